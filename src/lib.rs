@@ -1,0 +1,47 @@
+//! # munav
+//!
+//! µNav — *Robust Navigation in an Unknown Environment With Minimal Sensing
+//! and Representation* (F. Mastrogiovanni, A. Sgorbissa, R. Zaccaria, IEEE
+//! Trans. SMC-B 39(1), 2009) — with the Bug2 and artificial-potential-field
+//! baselines it is compared against, a 2-D world to run them in, and the
+//! paper's scenario families.
+//!
+//! The core is plain Rust on [`nalgebra`] types and does not know it may run
+//! in a browser; the only module that touches `wasm-bindgen` is `wasm`
+//! (compiled for `wasm32` only).
+//!
+//! Units: metres, seconds, radians; angles are positive counter-clockwise.
+//! Two frames appear: the **world frame** (fixed, the scenario's coordinates)
+//! and the **robot frame F_R** (origin on the robot, x axis along its current
+//! direction of motion). Every vector's doc says which frame it lives in.
+//!
+//! Module map:
+//! - [`geometry`], [`world`]: obstacles, closest-obstacle and collision queries.
+//! - [`scenario`]: the JSON scenario format and its validation.
+//! - [`sensor`]: the percept (what the robot senses, in F_R) and its noise model.
+//! - [`controller`]: the interface every navigation algorithm implements.
+//! - [`munav`], [`bug2`], [`apf`]: the algorithms, one module each.
+//! - [`sim`]: the fixed-step simulation loop, outcome and recorder.
+//! - [`presets`]: deterministic generators for the paper's scenario families.
+
+#![forbid(unsafe_code)]
+
+pub mod apf;
+pub mod bug2;
+pub mod controller;
+pub mod error;
+pub mod geometry;
+pub mod munav;
+pub mod presets;
+pub mod scenario;
+pub mod sensor;
+pub mod sim;
+pub mod world;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use controller::{Algorithm, Controller, Decision};
+pub use error::ScenarioError;
+pub use scenario::Scenario;
+

@@ -1,0 +1,2 @@
+//! The `munav` command-line tool.
+fn main() {}
