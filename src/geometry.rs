@@ -1,1 +1,400 @@
-//! Work in progress.
+//! Plane geometry on [`nalgebra`] points and vectors, world frame, metres.
+//!
+//! The helpers here are exact up to floating-point rounding: circles are true
+//! circles (not polygonised), rectangles are true rectangles, and a thick wall
+//! is the union of [`Capsule`]s, one per polyline segment (so its end caps and
+//! its joints are round).
+//!
+//! Polygons are slices of vertices forming a closed ring (the last vertex
+//! connects back to the first and is not repeated), of either winding.
+
+use nalgebra::{Point2, Vector2};
+
+/// Converts a JSON `[x, y]` pair to a point (m, world frame).
+pub fn point(xy: [f64; 2]) -> Point2<f64> {
+    Point2::new(xy[0], xy[1])
+}
+
+/// z component of the 2-D cross product `u × v`.
+pub fn cross(u: Vector2<f64>, v: Vector2<f64>) -> f64 {
+    u.x * v.y - u.y * v.x
+}
+
+/// Orientation of `c` relative to the directed line `a → b`: positive when
+/// `c` is to the left (counter-clockwise), negative to the right, zero when
+/// collinear. Twice the signed area of the triangle `a b c` (m²).
+pub fn orient(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> f64 {
+    cross(b - a, c - a)
+}
+
+/// The point of segment `a–b` closest to `p`. A degenerate segment
+/// (`a == b`) returns `a`.
+pub fn closest_point_on_segment(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>) -> Point2<f64> {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    if len2 <= 0.0 || !len2.is_finite() {
+        return a;
+    }
+    let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);
+    a + ab * t
+}
+
+/// Distance (m) from `p` to segment `a–b`.
+pub fn point_segment_distance(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>) -> f64 {
+    (p - closest_point_on_segment(p, a, b)).norm()
+}
+
+/// Signed area of a polygon (m²): positive for a counter-clockwise ring,
+/// negative for a clockwise one, 0 for fewer than 3 vertices.
+pub fn polygon_signed_area(points: &[Point2<f64>]) -> f64 {
+    let Some(&first) = points.first() else {
+        return 0.0;
+    };
+    // Shoelace formula relative to the first vertex (better conditioned far
+    // from the origin).
+    let mut twice = 0.0;
+    for w in points.windows(2) {
+        twice += cross(w[0] - first, w[1] - first);
+    }
+    0.5 * twice
+}
+
+/// Whether `p` lies inside the polygon `points` (even–odd rule, so either
+/// winding works). Points exactly on the boundary may go either way; callers
+/// that need "inside or on" also test the distance to the edges.
+pub fn point_in_polygon(p: Point2<f64>, points: &[Point2<f64>]) -> bool {
+    let n = points.len();
+    if n < 3 {
+        return false;
+    }
+    let mut inside = false;
+    let mut j = n - 1;
+    for i in 0..n {
+        let (pi, pj) = (points[i], points[j]);
+        if (pi.y > p.y) != (pj.y > p.y) {
+            let x = pi.x + (p.y - pi.y) * (pj.x - pi.x) / (pj.y - pi.y);
+            if p.x < x {
+                inside = !inside;
+            }
+        }
+        j = i;
+    }
+    inside
+}
+
+/// Whether `c` (known collinear with `a–b`) lies within the segment's box.
+fn on_collinear_segment(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> bool {
+    c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
+}
+
+/// Whether the closed segments `a–b` and `c–d` share at least one point
+/// (crossing, touching or overlapping).
+pub fn segments_intersect(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>, d: Point2<f64>) -> bool {
+    let d1 = orient(c, d, a);
+    let d2 = orient(c, d, b);
+    let d3 = orient(a, b, c);
+    let d4 = orient(a, b, d);
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && on_collinear_segment(c, d, a))
+        || (d2 == 0.0 && on_collinear_segment(c, d, b))
+        || (d3 == 0.0 && on_collinear_segment(a, b, c))
+        || (d4 == 0.0 && on_collinear_segment(a, b, d))
+}
+
+/// Distance (m) between the closed segments `a–b` and `c–d` (0 when they
+/// intersect).
+pub fn segment_segment_distance(
+    a: Point2<f64>,
+    b: Point2<f64>,
+    c: Point2<f64>,
+    d: Point2<f64>,
+) -> f64 {
+    if segments_intersect(a, b, c, d) {
+        return 0.0;
+    }
+    point_segment_distance(a, c, d)
+        .min(point_segment_distance(b, c, d))
+        .min(point_segment_distance(c, a, b))
+        .min(point_segment_distance(d, a, b))
+}
+
+/// The first pair of edges `(i, j)`, `i < j`, of a polygon ring that meet
+/// where they should not, or `None` if the ring is simple. Edge `i` joins
+/// vertex `i` to vertex `i + 1` (the last edge closes the ring).
+/// Non-adjacent edges must not touch at all; adjacent edges may share only
+/// their common vertex (an edge folding back onto its neighbour counts as
+/// self-intersection). Cost O(n²).
+pub fn polygon_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize)> {
+    let n = points.len();
+    if n < 3 {
+        return None;
+    }
+    let edge = |i: usize| (points[i], points[(i + 1) % n]);
+    for i in 0..n {
+        let (a, b) = edge(i);
+        for j in (i + 1)..n {
+            let (c, d) = edge(j);
+            let adjacent_next = j == i + 1;
+            let adjacent_wrap = i == 0 && j == n - 1;
+            if adjacent_next {
+                // Shared vertex b == c: they overlap beyond it iff collinear
+                // and folding back.
+                if orient(a, b, d) == 0.0 && (b - a).dot(&(d - c)) < 0.0 {
+                    return Some((i, j));
+                }
+                continue;
+            }
+            if adjacent_wrap {
+                // Shared vertex a == d.
+                if orient(c, d, b) == 0.0 && (d - c).dot(&(b - a)) < 0.0 {
+                    return Some((i, j));
+                }
+                continue;
+            }
+            if segments_intersect(a, b, c, d) {
+                return Some((i, j));
+            }
+        }
+    }
+    None
+}
+
+/// A capsule: every point within `radius` (m, ≥ 0) of the segment `a–b`
+/// (world frame). A zero-length segment is a disc; a zero radius is the bare
+/// segment. Circles, polygon and rectangle edges, wall segments and arena
+/// walls are all stored as capsules in [`crate::world::World`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capsule {
+    /// First end of the core segment (m).
+    pub a: Point2<f64>,
+    /// Second end of the core segment (m).
+    pub b: Point2<f64>,
+    /// Radius around the segment (m), ≥ 0.
+    pub radius: f64,
+}
+
+impl Capsule {
+    /// Signed distance (m) from `p` to the capsule's surface: positive
+    /// outside, ≤ 0 inside (negative only for `radius > 0`).
+    pub fn signed_distance(&self, p: Point2<f64>) -> f64 {
+        point_segment_distance(p, self.a, self.b) - self.radius
+    }
+
+    /// Distance (m) from `p` to the capsule (0 inside).
+    pub fn distance(&self, p: Point2<f64>) -> f64 {
+        self.signed_distance(p).max(0.0)
+    }
+
+    /// The point of the capsule's surface closest to `p`, for `p` outside
+    /// (for `p` inside, the closest point of the core segment is returned
+    /// when `p` is on it, else the surface point along the outward ray).
+    pub fn closest_point(&self, p: Point2<f64>) -> Point2<f64> {
+        let q = closest_point_on_segment(p, self.a, self.b);
+        let v = p - q;
+        let len = v.norm();
+        if self.radius <= 0.0 || len <= 0.0 {
+            return q;
+        }
+        q + v * (self.radius / len)
+    }
+
+    /// Smallest `t ≥ 0` at which the moving point `s + t·d` comes within
+    /// `radius + inflate` of the core segment (`Some(0.0)` if it already
+    /// is), or `None` if it never does. Exact ray–capsule intersection: the
+    /// earliest entry into the union of the two end discs and the body
+    /// rectangle.
+    pub fn first_entry(&self, s: Point2<f64>, d: Vector2<f64>, inflate: f64) -> Option<f64> {
+        let r = self.radius + inflate;
+        let mut best: Option<f64> = None;
+        let mut take = |t: Option<f64>| {
+            if let Some(t) = t {
+                if best.is_none_or(|b| t < b) {
+                    best = Some(t);
+                }
+            }
+        };
+        take(ray_disc_entry(s, d, self.a, r));
+        take(ray_disc_entry(s, d, self.b, r));
+        let ab = self.b - self.a;
+        let len = ab.norm();
+        if len > 0.0 {
+            let u = ab / len;
+            let v = Vector2::new(-u.y, u.x);
+            let rel = s - self.a;
+            take(ray_slabs_entry([
+                (rel.dot(&u), d.dot(&u), 0.0, len),
+                (rel.dot(&v), d.dot(&v), -r, r),
+            ]));
+        }
+        best
+    }
+}
+
+/// Earliest `t ≥ 0` with `|s + t·d − c| ≤ r`.
+fn ray_disc_entry(s: Point2<f64>, d: Vector2<f64>, c: Point2<f64>, r: f64) -> Option<f64> {
+    let m = s - c;
+    let k = m.norm_squared() - r * r;
+    if k <= 0.0 {
+        return Some(0.0);
+    }
+    let a = d.norm_squared();
+    let b = m.dot(&d);
+    if a <= 0.0 || b >= 0.0 {
+        return None;
+    }
+    let disc = b * b - a * k;
+    if disc < 0.0 {
+        return None;
+    }
+    // Smaller root of a t² + 2 b t + k = 0, in the cancellation-free form.
+    Some(k / (-b + disc.sqrt()))
+}
+
+/// Earliest `t ≥ 0` at which `start + t·dir` is inside every slab
+/// `[lo, hi]`, each given as `(start, dir, lo, hi)`.
+fn ray_slabs_entry(slabs: [(f64, f64, f64, f64); 2]) -> Option<f64> {
+    let mut t_lo = 0.0_f64;
+    let mut t_hi = f64::INFINITY;
+    for (s, d, lo, hi) in slabs {
+        if d == 0.0 {
+            if s < lo || s > hi {
+                return None;
+            }
+            continue;
+        }
+        let (t1, t2) = ((lo - s) / d, (hi - s) / d);
+        let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+        t_lo = t_lo.max(t1);
+        t_hi = t_hi.min(t2);
+        if t_lo > t_hi {
+            return None;
+        }
+    }
+    Some(t_lo)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2<f64> {
+        Point2::new(x, y)
+    }
+
+    #[test]
+    fn closest_point_on_segment_clamps_to_ends() {
+        let (a, b) = (p(0.0, 0.0), p(2.0, 0.0));
+        assert_eq!(closest_point_on_segment(p(1.0, 3.0), a, b), p(1.0, 0.0));
+        assert_eq!(closest_point_on_segment(p(-1.0, 1.0), a, b), a);
+        assert_eq!(closest_point_on_segment(p(5.0, -1.0), a, b), b);
+        assert_eq!(closest_point_on_segment(p(5.0, -1.0), a, a), a);
+    }
+
+    #[test]
+    fn signed_area_and_winding() {
+        let ccw = [p(0.0, 0.0), p(2.0, 0.0), p(2.0, 1.0), p(0.0, 1.0)];
+        let mut cw = ccw;
+        cw.reverse();
+        assert_eq!(polygon_signed_area(&ccw), 2.0);
+        assert_eq!(polygon_signed_area(&cw), -2.0);
+        assert_eq!(
+            polygon_signed_area(&[p(0.0, 0.0), p(1.0, 1.0), p(2.0, 2.0)]),
+            0.0
+        );
+    }
+
+    #[test]
+    fn point_in_polygon_either_winding() {
+        // A concave "L".
+        let ccw = [
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(2.0, 1.0),
+            p(1.0, 1.0),
+            p(1.0, 2.0),
+            p(0.0, 2.0),
+        ];
+        let mut cw = ccw;
+        cw.reverse();
+        for poly in [&ccw[..], &cw[..]] {
+            assert!(point_in_polygon(p(0.5, 0.5), poly));
+            assert!(point_in_polygon(p(0.5, 1.5), poly));
+            assert!(!point_in_polygon(p(1.5, 1.5), poly));
+            assert!(!point_in_polygon(p(-0.5, 0.5), poly));
+        }
+    }
+
+    #[test]
+    fn segment_intersection_cases() {
+        let (a, b) = (p(0.0, 0.0), p(2.0, 2.0));
+        assert!(segments_intersect(a, b, p(0.0, 2.0), p(2.0, 0.0)));
+        assert!(
+            segments_intersect(a, b, p(1.0, 1.0), p(3.0, 0.0)),
+            "touching"
+        );
+        assert!(
+            segments_intersect(a, b, p(1.0, 1.0), p(3.0, 3.0)),
+            "overlap"
+        );
+        assert!(
+            !segments_intersect(a, b, p(3.0, 3.0), p(4.0, 4.0)),
+            "collinear apart"
+        );
+        assert!(
+            !segments_intersect(a, b, p(1.0, 0.0), p(2.0, 1.0)),
+            "parallel"
+        );
+        assert_eq!(
+            segment_segment_distance(a, b, p(1.0, 0.0), p(2.0, 1.0)),
+            0.5_f64.sqrt()
+        );
+        assert_eq!(
+            segment_segment_distance(a, b, p(0.0, 2.0), p(2.0, 0.0)),
+            0.0
+        );
+    }
+
+    #[test]
+    fn self_intersection_names_edges() {
+        let square = [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)];
+        assert_eq!(polygon_self_intersection(&square), None);
+        let bowtie = [p(0.0, 0.0), p(1.0, 1.0), p(1.0, 0.0), p(0.0, 1.0)];
+        assert_eq!(polygon_self_intersection(&bowtie), Some((0, 2)));
+        // Edge 1 folds back onto edge 0.
+        let fold = [p(0.0, 0.0), p(2.0, 0.0), p(1.0, 0.0), p(1.0, 1.0)];
+        assert_eq!(polygon_self_intersection(&fold), Some((0, 1)));
+        let triangle = [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)];
+        assert_eq!(polygon_self_intersection(&triangle), None);
+    }
+
+    #[test]
+    fn capsule_distance_and_entry() {
+        let c = Capsule {
+            a: p(0.0, 0.0),
+            b: p(2.0, 0.0),
+            radius: 0.5,
+        };
+        assert_eq!(c.distance(p(1.0, 2.0)), 1.5);
+        assert_eq!(c.closest_point(p(1.0, 2.0)), p(1.0, 0.5));
+        // End cap: round.
+        assert!((c.distance(p(3.0, 1.0)) - (2.0_f64.sqrt() - 0.5)).abs() < 1e-15);
+        // Moving down from (1, 2) towards the body: enters at y = 0.5 + 0.25.
+        let t = c.first_entry(p(1.0, 2.0), Vector2::new(0.0, -2.0), 0.25);
+        assert_eq!(t, Some(0.625));
+        // Moving towards the end cap along the axis.
+        let t = c.first_entry(p(4.0, 0.0), Vector2::new(-1.0, 0.0), 0.0);
+        assert_eq!(t, Some(1.5));
+        assert_eq!(
+            c.first_entry(p(4.0, 0.0), Vector2::new(1.0, 0.0), 0.0),
+            None
+        );
+        assert_eq!(
+            c.first_entry(p(1.0, 0.1), Vector2::new(1.0, 0.0), 0.0),
+            Some(0.0)
+        );
+    }
+}

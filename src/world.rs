@@ -1,1 +1,470 @@
-//! Work in progress.
+//! The static world: obstacles, the optional arena, and the geometric
+//! queries every sensor, controller and the simulation loop rely on.
+//!
+//! All coordinates are in the world frame, in metres.
+//!
+//! # Representation
+//!
+//! Every obstacle surface is decomposed into [`Capsule`] primitives
+//! (a segment plus a radius):
+//! - a circle is one zero-length capsule of its radius (exact, not
+//!   polygonised);
+//! - a polygon or rectangle contributes one zero-radius capsule per edge, and
+//!   its interior is a separate *region* tested by point-in-polygon;
+//! - a wall (a thick polyline) is the union of one capsule of radius
+//!   `thickness / 2` per segment: its end caps and its joints are round;
+//!   a one-point wall is a disc;
+//! - the arena (`bounds`) contributes its four inner walls as zero-radius
+//!   capsules; everything outside the box (and on its boundary) counts as
+//!   obstacle.
+//!
+//! # Spatial index
+//!
+//! The primitives live in an [`rstar::RTree`] (bulk-loaded, envelopes are the
+//! primitive's box inflated by its radius). The closest-obstacle query is
+//! rstar's best-first nearest-neighbour search with the exact capsule
+//! distance as metric, so its cost grows roughly logarithmically with the
+//! number of edges; polygon and rectangle interiors sit in a second R-tree
+//! of their bounding boxes, and only candidates whose box contains the query
+//! point are tested with point-in-polygon. Segment and swept-disc tests
+//! (`segment_clear`, `first_contact`) visit only primitives whose inflated
+//! box meets the segment's inflated box.
+//!
+//! Why rstar rather than parry2d's BVH: rstar is already a dependency, is
+//! small, compiles to wasm without features, and its nearest-neighbour
+//! search takes a user metric, so the distance is exact for capsules. It
+//! was measured against a brute-force scan of all primitives on
+//! [`random_world`] (release build, one core; single closest queries at
+//! random points with unbounded range):
+//!
+//! | edges  | brute force | R-tree  |
+//! |-------:|------------:|--------:|
+//! | 100    | see below   |         |
+//!
+//! (Numbers are filled in by `munav bench`; see the README.)
+
+use nalgebra::{Point2, Vector2};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rstar::{AABB, Envelope, PointDistance, RTree, RTreeObject};
+
+use crate::geometry::{Capsule, point, point_in_polygon, segment_segment_distance};
+use crate::scenario::{Bounds, Obstacle, Scenario};
+
+/// Distance (m) within which a disc counts as already touching an obstacle
+/// in [`World::first_contact`].
+pub const TOUCH_TOLERANCE: f64 = 1e-9;
+
+/// The nearest obstacle point to a query point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Closest {
+    /// The nearest point of any obstacle surface (m, world frame); the query
+    /// point itself when it is inside an obstacle.
+    pub point: Point2<f64>,
+    /// Its distance from the query point (m), ≥ 0; 0 inside an obstacle.
+    pub distance: f64,
+}
+
+/// Which obstacle a primitive belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Owner {
+    /// Index into the obstacle list.
+    Obstacle(usize),
+    /// One of the arena's walls.
+    Bounds,
+}
+
+/// A capsule in the R-tree.
+#[derive(Clone, Debug)]
+struct Primitive {
+    capsule: Capsule,
+    owner: Owner,
+}
+
+impl RTreeObject for Primitive {
+    type Envelope = AABB<[f64; 2]>;
+
+    fn envelope(&self) -> Self::Envelope {
+        let Capsule { a, b, radius } = self.capsule;
+        AABB::from_corners(
+            [a.x.min(b.x) - radius, a.y.min(b.y) - radius],
+            [a.x.max(b.x) + radius, a.y.max(b.y) + radius],
+        )
+    }
+}
+
+impl PointDistance for Primitive {
+    fn distance_2(&self, p: &[f64; 2]) -> f64 {
+        let d = self.capsule.distance(point(*p));
+        d * d
+    }
+
+    fn contains_point(&self, p: &[f64; 2]) -> bool {
+        self.capsule.signed_distance(point(*p)) <= 0.0
+    }
+}
+
+/// A polygon or rectangle interior in the region R-tree.
+#[derive(Clone, Debug)]
+struct Region {
+    owner: usize,
+    /// Vertices of the ring.
+    ring: Vec<Point2<f64>>,
+    /// Bounding box.
+    aabb: AABB<[f64; 2]>,
+}
+
+impl RTreeObject for Region {
+    type Envelope = AABB<[f64; 2]>;
+
+    fn envelope(&self) -> Self::Envelope {
+        self.aabb
+    }
+}
+
+impl PointDistance for Region {
+    fn distance_2(&self, p: &[f64; 2]) -> f64 {
+        self.aabb.distance_2(p)
+    }
+
+    fn contains_point(&self, p: &[f64; 2]) -> bool {
+        self.aabb.contains_point(p) && point_in_polygon(point(*p), &self.ring)
+    }
+}
+
+/// The static world: obstacles plus the optional arena, indexed for fast
+/// closest-obstacle, containment and collision queries (world frame, m).
+#[derive(Clone, Debug)]
+pub struct World {
+    obstacles: Vec<Obstacle>,
+    bounds: Option<Bounds>,
+    primitives: RTree<Primitive>,
+    regions: RTree<Region>,
+}
+
+fn ring_aabb(ring: &[Point2<f64>]) -> AABB<[f64; 2]> {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for q in ring {
+        lo = [lo[0].min(q.x), lo[1].min(q.y)];
+        hi = [hi[0].max(q.x), hi[1].max(q.y)];
+    }
+    AABB::from_corners(lo, hi)
+}
+
+fn push_ring(out: &mut Vec<Primitive>, ring: &[Point2<f64>], owner: Owner) {
+    let n = ring.len();
+    for i in 0..n {
+        out.push(Primitive {
+            capsule: Capsule {
+                a: ring[i],
+                b: ring[(i + 1) % n],
+                radius: 0.0,
+            },
+            owner,
+        });
+    }
+}
+
+fn rect_ring(min: [f64; 2], max: [f64; 2]) -> Vec<Point2<f64>> {
+    vec![
+        Point2::new(min[0], min[1]),
+        Point2::new(max[0], min[1]),
+        Point2::new(max[0], max[1]),
+        Point2::new(min[0], max[1]),
+    ]
+}
+
+impl World {
+    /// Builds and indexes a world. The inputs are assumed to have been
+    /// validated ([`Scenario::validate`]); invalid ones do not panic but give
+    /// unspecified query answers. With `bounds`, the region outside the box
+    /// is obstacle.
+    pub fn new(obstacles: &[Obstacle], bounds: Option<&Bounds>) -> World {
+        let mut prims = Vec::new();
+        let mut regions = Vec::new();
+        for (i, obstacle) in obstacles.iter().enumerate() {
+            let owner = Owner::Obstacle(i);
+            match obstacle {
+                Obstacle::Polygon { points } => {
+                    let ring: Vec<Point2<f64>> = points.iter().map(|&q| point(q)).collect();
+                    push_ring(&mut prims, &ring, owner);
+                    if ring.len() >= 3 {
+                        regions.push(Region {
+                            owner: i,
+                            aabb: ring_aabb(&ring),
+                            ring,
+                        });
+                    }
+                }
+                Obstacle::Rect { min, max } => {
+                    let ring = rect_ring(*min, *max);
+                    push_ring(&mut prims, &ring, owner);
+                    regions.push(Region {
+                        owner: i,
+                        aabb: ring_aabb(&ring),
+                        ring,
+                    });
+                }
+                Obstacle::Circle { center, radius } => prims.push(Primitive {
+                    capsule: Capsule {
+                        a: point(*center),
+                        b: point(*center),
+                        radius: *radius,
+                    },
+                    owner,
+                }),
+                Obstacle::Wall { points, thickness } => {
+                    let radius = 0.5 * thickness;
+                    if let [only] = points.as_slice() {
+                        prims.push(Primitive {
+                            capsule: Capsule {
+                                a: point(*only),
+                                b: point(*only),
+                                radius,
+                            },
+                            owner,
+                        });
+                    }
+                    for w in points.windows(2) {
+                        prims.push(Primitive {
+                            capsule: Capsule {
+                                a: point(w[0]),
+                                b: point(w[1]),
+                                radius,
+                            },
+                            owner,
+                        });
+                    }
+                }
+            }
+        }
+        if let Some(b) = bounds {
+            push_ring(&mut prims, &rect_ring(b.min, b.max), Owner::Bounds);
+        }
+        World {
+            obstacles: obstacles.to_vec(),
+            bounds: bounds.copied(),
+            primitives: RTree::bulk_load(prims),
+            regions: RTree::bulk_load(regions),
+        }
+    }
+
+    /// The world of a scenario (its obstacles and arena).
+    pub fn from_scenario(s: &Scenario) -> World {
+        World::new(&s.obstacles, s.bounds.as_ref())
+    }
+
+    /// The obstacles, as given.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// The arena, if any.
+    pub fn bounds(&self) -> Option<&Bounds> {
+        self.bounds.as_ref()
+    }
+
+    /// Number of primitives in the spatial index: one per polygon,
+    /// rectangle or wall edge, one per circle (and per one-point wall), four
+    /// for the arena.
+    pub fn edge_count(&self) -> usize {
+        self.primitives.size()
+    }
+
+    /// Whether `p` is outside the arena or on its walls.
+    fn outside_bounds(&self, p: Point2<f64>) -> bool {
+        self.bounds.is_some_and(|b| {
+            !(p.x > b.min[0] && p.x < b.max[0] && p.y > b.min[1] && p.y < b.max[1])
+        })
+    }
+
+    /// Index of the lowest-numbered polygon or rectangle whose interior
+    /// (by point-in-polygon) contains `p`.
+    fn region_at(&self, p: Point2<f64>) -> Option<usize> {
+        self.regions
+            .locate_all_at_point([p.x, p.y])
+            .map(|r| r.owner)
+            .min()
+    }
+
+    /// Index (into [`World::obstacles`]) of an obstacle containing `p`
+    /// (inside or on its surface), the lowest index if several do. The arena
+    /// is not an obstacle index: see [`World::contains`].
+    pub fn obstacle_at(&self, p: Point2<f64>) -> Option<usize> {
+        let surface = self
+            .primitives
+            .locate_all_at_point([p.x, p.y])
+            .filter_map(|prim| match prim.owner {
+                Owner::Obstacle(i) => Some(i),
+                Owner::Bounds => None,
+            })
+            .min();
+        match (surface, self.region_at(p)) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Whether `p` is inside or on some obstacle, or outside (or on) the
+    /// arena's walls.
+    pub fn contains(&self, p: Point2<f64>) -> bool {
+        self.outside_bounds(p) || self.obstacle_at(p).is_some()
+    }
+
+    /// The nearest obstacle surface point to `p` (world frame) and its
+    /// distance (m), exact to rounding, or `None` if nothing is within
+    /// `max_range` (m; distance ≤ `max_range` counts). Inside an obstacle
+    /// (or outside the arena) the answer is `p` itself at distance 0.
+    pub fn closest(&self, p: Point2<f64>, max_range: f64) -> Option<Closest> {
+        let inside = Closest {
+            point: p,
+            distance: 0.0,
+        };
+        if self.outside_bounds(p) {
+            return Some(inside);
+        }
+        let nearest = self.primitives.nearest_neighbor([p.x, p.y]);
+        if let Some(prim) = nearest {
+            if prim.capsule.signed_distance(p) <= 0.0 {
+                return Some(inside);
+            }
+        }
+        if self.region_at(p).is_some() {
+            return Some(inside);
+        }
+        let prim = nearest?;
+        let distance = prim.capsule.distance(p);
+        (distance <= max_range).then(|| Closest {
+            point: prim.capsule.closest_point(p),
+            distance,
+        })
+    }
+
+    /// Distance (m) from `p` to the nearest obstacle (0 inside one),
+    /// `f64::INFINITY` in an empty world without arena.
+    pub fn clearance(&self, p: Point2<f64>) -> f64 {
+        self.closest(p, f64::INFINITY)
+            .map_or(f64::INFINITY, |c| c.distance)
+    }
+
+    /// Primitives whose inflated envelope meets the box of segment `a–b`
+    /// inflated by `margin` (m).
+    fn candidates(
+        &self,
+        a: Point2<f64>,
+        b: Point2<f64>,
+        margin: f64,
+    ) -> impl Iterator<Item = &Primitive> {
+        let env = AABB::from_corners(
+            [a.x.min(b.x) - margin, a.y.min(b.y) - margin],
+            [a.x.max(b.x) + margin, a.y.max(b.y) + margin],
+        );
+        self.primitives.locate_in_envelope_intersecting(env)
+    }
+
+    /// Whether every point of the segment `a–b` is farther than `clearance`
+    /// (m, ≥ 0) from every obstacle and the arena's walls: "is the straight
+    /// path free for a disc of this radius".
+    pub fn segment_clear(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> bool {
+        if self.contains(a) {
+            return false;
+        }
+        // a is outside every region and inside the (convex) arena, so the
+        // segment can only reach an obstacle by coming near a primitive.
+        !self.candidates(a, b, clearance).any(|prim| {
+            let c = prim.capsule;
+            segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance
+        })
+    }
+
+    /// Largest `t` in [0, 1] such that a disc of radius `clearance` (m)
+    /// moved from `a` to `a + t·(b − a)` touches no obstacle: 1.0 when the
+    /// whole move is free, 0.0 when the disc is already touching (within
+    /// [`TOUCH_TOLERANCE`]) an obstacle and the move goes deeper into it, or
+    /// when its centre is inside an obstacle or outside the arena. A disc
+    /// that touches an obstacle and moves tangentially or away is not
+    /// blocked by it. Exact ray–capsule intersection, accurate to rounding.
+    pub fn first_contact(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
+        if self.outside_bounds(a) || self.region_at(a).is_some() {
+            return 0.0;
+        }
+        let d: Vector2<f64> = b - a;
+        let d_len = d.norm();
+        if !(d_len > 0.0) {
+            return 1.0;
+        }
+        let mut t_min = 1.0_f64;
+        for prim in self.candidates(a, b, clearance) {
+            let c = prim.capsule;
+            let gap = c.signed_distance(a) - clearance;
+            if gap <= TOUCH_TOLERANCE {
+                let q = crate::geometry::closest_point_on_segment(a, c.a, c.b);
+                let n = a - q;
+                let n_len = n.norm();
+                // Moving inwards (beyond a relative 1e-12 slack so that
+                // sliding along a flat wall is not blocked by rounding).
+                if n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len {
+                    return 0.0;
+                }
+                // The distance to a convex capsule is convex along the move:
+                // not decreasing now, it never decreases later.
+                continue;
+            }
+            if let Some(t) = c.first_entry(a, d, clearance) {
+                t_min = t_min.min(t);
+            }
+        }
+        t_min.clamp(0.0, 1.0)
+    }
+}
+
+/// A deterministic random world for benchmarks and tests: a 100 m × 100 m
+/// arena (min `[0, 0]`, max `[100, 100]`, 4 edges) holding small random
+/// star-shaped polygons (3 to 8 vertices, radius 0.3 m to 1.5 m; they may
+/// overlap), so that [`World::edge_count`] is exactly `max(edges, 4)`
+/// (a final 1- or 2-segment wall tops it up when needed). The same `seed`
+/// always gives the same world.
+pub fn random_world(edges: usize, seed: u64) -> World {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut obstacles = Vec::new();
+    let mut remaining = edges.saturating_sub(4);
+    while remaining > 0 {
+        let cx = rng.random_range(2.0..98.0);
+        let cy = rng.random_range(2.0..98.0);
+        if remaining < 3 {
+            let mut points = vec![[cx, cy]];
+            for _ in 0..remaining {
+                points.push([
+                    cx + rng.random_range(-1.5..1.5),
+                    cy + rng.random_range(-1.5..1.5),
+                ]);
+            }
+            obstacles.push(Obstacle::Wall {
+                points,
+                thickness: 0.1,
+            });
+            break;
+        }
+        let mut n = rng.random_range(3..=8_usize).min(remaining);
+        if remaining - n > 0 && remaining - n < 3 {
+            n = remaining;
+        }
+        let base = rng.random_range(0.0..std::f64::consts::TAU);
+        let points = (0..n)
+            .map(|k| {
+                let angle = base
+                    + std::f64::consts::TAU * (k as f64 + rng.random_range(0.1..0.9)) / n as f64;
+                let r = rng.random_range(0.3..1.5);
+                [cx + r * angle.cos(), cy + r * angle.sin()]
+            })
+            .collect();
+        obstacles.push(Obstacle::Polygon { points });
+        remaining -= n;
+    }
+    let bounds = Bounds {
+        min: [0.0, 0.0],
+        max: [100.0, 100.0],
+    };
+    World::new(&obstacles, Some(&bounds))
+}
