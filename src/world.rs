@@ -48,7 +48,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rstar::{AABB, Envelope, PointDistance, RTree, RTreeObject};
 
-use crate::geometry::{Capsule, point, point_in_polygon, segment_segment_distance};
+use crate::geometry::{
+    Capsule, closest_point_on_segment, point, point_in_polygon, segment_segment_distance,
+};
 use crate::scenario::{Bounds, Obstacle, Scenario};
 
 /// Distance (m) within which a disc counts as already touching an obstacle
@@ -391,7 +393,7 @@ impl World {
         }
         let d: Vector2<f64> = b - a;
         let d_len = d.norm();
-        if !(d_len > 0.0) {
+        if d_len.is_nan() || d_len <= 0.0 {
             return 1.0;
         }
         let mut t_min = 1.0_f64;
@@ -399,7 +401,7 @@ impl World {
             let c = prim.capsule;
             let gap = c.signed_distance(a) - clearance;
             if gap <= TOUCH_TOLERANCE {
-                let q = crate::geometry::closest_point_on_segment(a, c.a, c.b);
+                let q = closest_point_on_segment(a, c.a, c.b);
                 let n = a - q;
                 let n_len = n.norm();
                 // Moving inwards (beyond a relative 1e-12 slack so that
@@ -467,4 +469,189 @@ pub fn random_world(edges: usize, seed: u64) -> World {
         max: [100.0, 100.0],
     };
     World::new(&obstacles, Some(&bounds))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2<f64> {
+        Point2::new(x, y)
+    }
+
+    fn square() -> Obstacle {
+        Obstacle::Polygon {
+            points: vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        }
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-12
+    }
+
+    #[test]
+    fn closest_point_on_a_square() {
+        let w = World::new(&[square()], None);
+        // Facing an edge.
+        let c = w.closest(p(0.5, 3.0), 10.0);
+        assert_eq!(
+            c,
+            Some(Closest {
+                point: p(0.5, 1.0),
+                distance: 2.0
+            })
+        );
+        // Diagonal from a corner.
+        let c = w.closest(p(4.0, 5.0), 10.0).map(|c| (c.point, c.distance));
+        assert_eq!(c, Some((p(1.0, 1.0), 5.0)));
+        // On an edge: inside-or-on, distance 0.
+        let c = w.closest(p(1.0, 0.25), 10.0);
+        assert_eq!(c.map(|c| c.distance), Some(0.0));
+        // Inside.
+        assert_eq!(
+            w.closest(p(0.3, 0.6), 10.0),
+            Some(Closest {
+                point: p(0.3, 0.6),
+                distance: 0.0
+            })
+        );
+        // Out of range.
+        assert_eq!(w.closest(p(0.5, 3.0), 1.999), None);
+        assert!(w.closest(p(0.5, 3.0), 2.0).is_some());
+    }
+
+    #[test]
+    fn polygon_of_either_winding() {
+        let cw = Obstacle::Polygon {
+            points: vec![[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]],
+        };
+        for w in [World::new(&[square()], None), World::new(&[cw], None)] {
+            assert!(w.contains(p(0.5, 0.5)));
+            assert_eq!(w.obstacle_at(p(0.5, 0.5)), Some(0));
+            assert!(!w.contains(p(1.5, 0.5)));
+            assert_eq!(w.clearance(p(-2.0, 0.5)), 2.0);
+        }
+    }
+
+    #[test]
+    fn circle_is_exact() {
+        let w = World::new(
+            &[Obstacle::Circle {
+                center: [2.0, 1.0],
+                radius: 0.5,
+            }],
+            None,
+        );
+        assert!(w.contains(p(2.1, 1.2)));
+        assert_eq!(w.closest(p(2.1, 1.2), 1.0).map(|c| c.distance), Some(0.0));
+        let c = w.closest(p(2.0, 4.0), 10.0);
+        assert_eq!(c.map(|c| (c.point, c.distance)), Some((p(2.0, 1.5), 2.5)));
+        // A direction no polygonisation would get exactly.
+        let q = p(2.0 + 3.0 * 0.3_f64.cos(), 1.0 + 3.0 * 0.3_f64.sin());
+        assert!(close(w.clearance(q), 2.5));
+    }
+
+    #[test]
+    fn wall_end_cap_is_round() {
+        let w = World::new(
+            &[Obstacle::Wall {
+                points: vec![[0.0, 0.0], [4.0, 0.0], [4.0, 3.0]],
+                thickness: 0.4,
+            }],
+            None,
+        );
+        // Beyond the first end, diagonally: round cap of radius 0.2.
+        let c = w.closest(p(-3.0, 4.0), 10.0);
+        let c = c.map(|c| (c.distance, c.point));
+        assert!(c.is_some_and(|(d, q)| close(d, 4.8) && close(q.x, -0.12) && close(q.y, 0.16)));
+        // Side of the first segment.
+        assert!(close(w.clearance(p(2.0, -1.0)), 0.8));
+        // Outside the joint corner: round, distance measured to (4, 0).
+        assert!(close(w.clearance(p(7.0, -4.0)), 4.8));
+        assert!(w.contains(p(4.1, 1.5)));
+        assert!(!w.contains(p(4.3, 1.5)));
+    }
+
+    #[test]
+    fn bounds_are_walls() {
+        let b = Bounds {
+            min: [0.0, 0.0],
+            max: [10.0, 5.0],
+        };
+        let w = World::new(&[], Some(&b));
+        assert_eq!(w.edge_count(), 4);
+        let c = w.closest(p(2.0, 4.0), 10.0);
+        assert_eq!(c.map(|c| (c.point, c.distance)), Some((p(2.0, 5.0), 1.0)));
+        assert_eq!(w.clearance(p(9.5, 2.0)), 0.5);
+        assert!(w.contains(p(11.0, 2.0)));
+        assert!(w.contains(p(10.0, 2.0)));
+        assert_eq!(w.obstacle_at(p(11.0, 2.0)), None);
+        assert_eq!(w.clearance(p(-1.0, 2.0)), 0.0);
+        assert!(!w.contains(p(5.0, 2.5)));
+        assert!(w.segment_clear(p(1.0, 1.0), p(9.0, 4.0), 0.5));
+        assert!(!w.segment_clear(p(1.0, 1.0), p(9.0, 4.8), 0.5));
+        assert_eq!(World::new(&[], None).clearance(p(0.0, 0.0)), f64::INFINITY);
+    }
+
+    #[test]
+    fn segment_clear_sees_obstacles_between() {
+        let w = World::new(&[square()], None);
+        assert!(!w.segment_clear(p(-1.0, 0.5), p(2.0, 0.5), 0.0));
+        assert!(w.segment_clear(p(-1.0, 1.5), p(2.0, 1.5), 0.4));
+        assert!(!w.segment_clear(p(-1.0, 1.5), p(2.0, 1.5), 0.5));
+        // Starting inside.
+        assert!(!w.segment_clear(p(0.5, 0.5), p(0.6, 0.5), 0.0));
+    }
+
+    #[test]
+    fn first_contact_against_a_wall() {
+        let w = World::new(
+            &[Obstacle::Wall {
+                points: vec![[5.0, -2.0], [5.0, 2.0]],
+                thickness: 0.2,
+            }],
+            None,
+        );
+        // Disc radius 0.5 moving +x from 0 to 10: touches when x = 5 - 0.1 - 0.5.
+        let t = w.first_contact(p(0.0, 0.0), p(10.0, 0.0), 0.5);
+        assert!(close(t, 0.44));
+        // Free move.
+        assert_eq!(w.first_contact(p(0.0, 0.0), p(4.0, 0.0), 0.5), 1.0);
+        // Touching, pushing in: blocked at once.
+        let touching = p(4.4, 0.0);
+        assert_eq!(w.first_contact(touching, p(4.5, 0.0), 0.5), 0.0);
+        // Touching, sliding along or leaving: free.
+        assert_eq!(w.first_contact(touching, p(4.4, 1.0), 0.5), 1.0);
+        assert_eq!(w.first_contact(touching, p(4.0, 1.0), 0.5), 1.0);
+        // Towards the round end cap at (5, 2), along y = 2.3: contact where
+        // the disc centre is 0.6 from (5, 2), at x = 5 - sqrt(0.36 - 0.09).
+        let t = w.first_contact(p(0.0, 2.3), p(10.0, 2.3), 0.5);
+        assert!(close(t * 10.0, 5.0 - 0.27_f64.sqrt()));
+        // After the clipped move the disc is at distance `clearance`.
+        let a = p(0.0, 2.3);
+        let stop = a + (p(10.0, 2.3) - a) * t;
+        assert!(close(w.clearance(stop), 0.5));
+    }
+
+    #[test]
+    fn first_contact_inside_or_outside_the_arena() {
+        let b = Bounds {
+            min: [0.0, 0.0],
+            max: [10.0, 10.0],
+        };
+        let w = World::new(&[square()], Some(&b));
+        assert_eq!(w.first_contact(p(0.5, 0.5), p(0.6, 0.5), 0.1), 0.0);
+        assert_eq!(w.first_contact(p(11.0, 5.0), p(12.0, 5.0), 0.1), 0.0);
+        let t = w.first_contact(p(5.0, 5.0), p(15.0, 5.0), 1.0);
+        assert!(close(t, 0.4));
+    }
+
+    #[test]
+    fn random_world_has_the_requested_edges() {
+        for edges in [4, 5, 6, 7, 100, 1000] {
+            assert_eq!(random_world(edges, 7).edge_count(), edges);
+        }
+        let (a, b) = (random_world(100, 3), random_world(100, 3));
+        assert_eq!(a.obstacles(), b.obstacles());
+    }
 }
