@@ -63,7 +63,9 @@ pub enum ScenarioError {
         field: String,
     },
     /// The start or goal is inside an obstacle (or closer to one than the robot's radius).
-    #[error("{field}: {which} is inside obstacle {obstacle} (or closer to it than the robot radius)")]
+    #[error(
+        "{field}: {which} is inside obstacle {obstacle} (or closer to it than the robot radius)"
+    )]
     InsideObstacle {
         /// `start` or `goal`.
         field: String,
@@ -71,6 +73,23 @@ pub enum ScenarioError {
         which: String,
         /// Index into `obstacles`.
         obstacle: usize,
+    },
+    /// The start or goal is inside the arena but closer to its walls than
+    /// the robot's radius.
+    #[error("{field}: {which} is closer to the arena walls than the robot radius")]
+    TooCloseToBounds {
+        /// `start` or `goal`.
+        field: String,
+        /// Human-readable name of the point ("start position", "goal").
+        which: String,
+    },
+    /// A polygon vertex equals the one before it (the ring has a zero-length edge).
+    #[error("{field}: vertex {index} repeats the previous vertex")]
+    RepeatedPoint {
+        /// JSON path of the points field.
+        field: String,
+        /// Index of the repeated vertex.
+        index: usize,
     },
     /// The start or goal lies outside the arena.
     #[error("{field}: outside the bounds")]

@@ -15,7 +15,12 @@
 //!
 //! Units are metres, seconds and radians, all in the world frame.
 
+use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
+
+use crate::error::ScenarioError;
+use crate::geometry;
+use crate::world::World;
 
 /// The only scenario format version this crate reads and writes.
 pub const FORMAT_VERSION: u32 = 1;
@@ -164,4 +169,359 @@ fn default_max_steps() -> u64 {
 }
 fn default_goal_tolerance() -> f64 {
     0.1
+}
+
+/// Smallest polygon area (relative to the square of its bounding-box
+/// extent) that is not considered zero.
+const ZERO_AREA_RELATIVE: f64 = 1e-12;
+
+/// Collects the problems of one scenario, in document order.
+struct Checker {
+    problems: Vec<ScenarioError>,
+}
+
+impl Checker {
+    fn push(&mut self, e: ScenarioError) {
+        self.problems.push(e);
+    }
+
+    /// Pushes `NotFinite` if `v` is NaN or infinite; returns whether it is finite.
+    fn finite(&mut self, field: &str, v: f64) -> bool {
+        let ok = v.is_finite();
+        if !ok {
+            self.push(ScenarioError::NotFinite {
+                field: field.to_owned(),
+            });
+        }
+        ok
+    }
+
+    fn finite_xy(&mut self, field: &str, v: Xy) -> bool {
+        self.finite(field, v[0]) & self.finite(field, v[1])
+    }
+
+    fn finite_points(&mut self, field: &str, points: &[Xy]) -> bool {
+        let mut ok = true;
+        for (k, &q) in points.iter().enumerate() {
+            ok &= self.finite_xy(&format!("{field}[{k}]"), q);
+        }
+        ok
+    }
+
+    fn range(&mut self, field: &str, v: f64, problem: &str, ok: impl Fn(f64) -> bool) -> bool {
+        if !self.finite(field, v) {
+            return false;
+        }
+        let good = ok(v);
+        if !good {
+            self.push(ScenarioError::OutOfRange {
+                field: field.to_owned(),
+                problem: problem.to_owned(),
+                value: v,
+            });
+        }
+        good
+    }
+
+    fn positive(&mut self, field: &str, v: f64) -> bool {
+        self.range(field, v, "must be > 0", |v| v > 0.0)
+    }
+
+    fn non_negative(&mut self, field: &str, v: f64) -> bool {
+        self.range(field, v, "must be ≥ 0", |v| v >= 0.0)
+    }
+
+    /// Checks a box; returns whether it is usable.
+    fn boxed(&mut self, field: &str, min: Xy, max: Xy) -> bool {
+        let finite = self.finite_xy(&format!("{field}.min"), min)
+            & self.finite_xy(&format!("{field}.max"), max);
+        if !finite {
+            return false;
+        }
+        let ok = min[0] < max[0] && min[1] < max[1];
+        if !ok {
+            self.push(ScenarioError::InvertedBox {
+                field: field.to_owned(),
+            });
+        }
+        ok
+    }
+
+    fn polygon(&mut self, field: &str, points: &[Xy]) -> bool {
+        if !self.finite_points(field, points) {
+            return false;
+        }
+        if points.len() < 3 {
+            self.push(ScenarioError::TooFewPoints {
+                field: field.to_owned(),
+                min: 3,
+                got: points.len(),
+            });
+            return false;
+        }
+        let n = points.len();
+        for k in 0..n {
+            if points[k] == points[(k + 1) % n] {
+                self.push(ScenarioError::RepeatedPoint {
+                    field: field.to_owned(),
+                    index: (k + 1) % n,
+                });
+                return false;
+            }
+        }
+        let ring: Vec<Point2<f64>> = points.iter().map(|&q| geometry::point(q)).collect();
+        // All vertices on one line: no area at all (checked before
+        // self-intersection, which a collinear ring also is).
+        let Some(&first) = ring.first() else {
+            return false;
+        };
+        let far = ring
+            .iter()
+            .copied()
+            .max_by(|a, b| {
+                (a - first)
+                    .norm_squared()
+                    .total_cmp(&(b - first).norm_squared())
+            })
+            .unwrap_or(first);
+        let scale2 = (far - first).norm_squared();
+        let spread = ring
+            .iter()
+            .map(|&q| geometry::orient(first, far, q).abs())
+            .fold(0.0, f64::max);
+        if spread <= ZERO_AREA_RELATIVE * scale2 {
+            self.push(ScenarioError::ZeroArea {
+                field: field.to_owned(),
+            });
+            return false;
+        }
+        if let Some((first, second)) = geometry::polygon_self_intersection(&ring) {
+            self.push(ScenarioError::SelfIntersecting {
+                field: field.to_owned(),
+                first,
+                second,
+            });
+            return false;
+        }
+        if geometry::polygon_signed_area(&ring).abs() <= ZERO_AREA_RELATIVE * scale2 {
+            self.push(ScenarioError::ZeroArea {
+                field: field.to_owned(),
+            });
+            return false;
+        }
+        true
+    }
+
+    fn obstacle(&mut self, i: usize, obstacle: &Obstacle) -> bool {
+        let field = format!("obstacles[{i}]");
+        match obstacle {
+            Obstacle::Polygon { points } => self.polygon(&format!("{field}.points"), points),
+            Obstacle::Circle { center, radius } => {
+                self.finite_xy(&format!("{field}.center"), *center)
+                    & self.positive(&format!("{field}.radius"), *radius)
+            }
+            Obstacle::Rect { min, max } => self.boxed(&field, *min, *max),
+            Obstacle::Wall { points, thickness } => {
+                let pf = format!("{field}.points");
+                let mut ok = self.finite_points(&pf, points);
+                if points.is_empty() {
+                    self.push(ScenarioError::TooFewPoints {
+                        field: pf,
+                        min: 1,
+                        got: 0,
+                    });
+                    ok = false;
+                }
+                ok & self.positive(&format!("{field}.thickness"), *thickness)
+            }
+        }
+    }
+
+    /// Start or goal against the world: inside the arena, clear of every
+    /// obstacle by more than the robot radius.
+    fn placement(&mut self, field: &str, which: &str, p: Xy, world: &World, radius: f64) {
+        let q = geometry::point(p);
+        if let Some(b) = world.bounds() {
+            let inside = q.x > b.min[0] && q.x < b.max[0] && q.y > b.min[1] && q.y < b.max[1];
+            if !inside {
+                self.push(ScenarioError::OutsideBounds {
+                    field: field.to_owned(),
+                });
+                return;
+            }
+            let wall = (q.x - b.min[0])
+                .min(b.max[0] - q.x)
+                .min(q.y - b.min[1])
+                .min(b.max[1] - q.y);
+            if wall <= radius {
+                self.push(ScenarioError::TooCloseToBounds {
+                    field: field.to_owned(),
+                    which: which.to_owned(),
+                });
+            }
+        }
+        if let Some(obstacle) = world.obstacle_near(q, radius) {
+            self.push(ScenarioError::InsideObstacle {
+                field: field.to_owned(),
+                which: which.to_owned(),
+                obstacle,
+            });
+        }
+    }
+}
+
+/// `Malformed`, prefixed with the JSON path where deserialization failed.
+fn malformed(path: &serde_path_to_error::Path, inner: &serde_json::Error) -> ScenarioError {
+    let path = path.to_string();
+    if path == "." {
+        ScenarioError::Malformed(inner.to_string())
+    } else {
+        ScenarioError::Malformed(format!("{path}: {inner}"))
+    }
+}
+
+/// `UnsupportedVersion` if `value` is an object whose `version` is a
+/// non-negative integer other than [`FORMAT_VERSION`].
+fn check_version(value: &serde_json::Value) -> Result<(), ScenarioError> {
+    match value.get("version").and_then(serde_json::Value::as_u64) {
+        Some(v) if v != u64::from(FORMAT_VERSION) => Err(ScenarioError::UnsupportedVersion(
+            u32::try_from(v).unwrap_or(u32::MAX),
+        )),
+        _ => Ok(()),
+    }
+}
+
+impl Scenario {
+    /// Parses a scenario from JSON text and validates it
+    /// ([`Scenario::validate`]).
+    ///
+    /// # Errors
+    /// [`ScenarioError::Malformed`] for text that is not JSON or does not
+    /// have the format's shape (the message starts with the JSON path where
+    /// it went wrong), [`ScenarioError::UnsupportedVersion`] for a version
+    /// other than [`FORMAT_VERSION`], and the first problem
+    /// [`Scenario::problems`] finds otherwise.
+    pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let parsed = serde_path_to_error::deserialize(&mut de)
+            .map_err(|e| malformed(e.path(), e.inner()))
+            .and_then(|s: Scenario| {
+                de.end()
+                    .map_err(|e| ScenarioError::Malformed(e.to_string()))?;
+                Ok(s)
+            });
+        match parsed {
+            Ok(scenario) => {
+                scenario.validate()?;
+                Ok(scenario)
+            }
+            Err(e) => {
+                // A future format version is reported as such rather than as
+                // a shape mismatch.
+                if let Ok(value) = serde_json::from_str::<serde_json::Value>(text) {
+                    check_version(&value)?;
+                }
+                Err(e)
+            }
+        }
+    }
+
+    /// Like [`Scenario::from_json`], from an already parsed JSON value (for
+    /// example one that came from JavaScript).
+    ///
+    /// # Errors
+    /// As [`Scenario::from_json`].
+    pub fn from_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+        check_version(&value)?;
+        let scenario: Scenario =
+            serde_path_to_error::deserialize(value).map_err(|e| malformed(e.path(), e.inner()))?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// The scenario as pretty-printed JSON. Non-finite numbers (which
+    /// [`Scenario::validate`] rejects) are written as `null`.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// Checks every field; `Ok` when [`Scenario::problems`] is empty.
+    ///
+    /// # Errors
+    /// The first problem found, in document order.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        match self.problems().into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// Every problem of the scenario, in document order (empty when it is
+    /// valid). Each error names the JSON path of the field at fault. The
+    /// start and goal are checked against the obstacles only when all the
+    /// obstacles and the bounds are themselves valid.
+    pub fn problems(&self) -> Vec<ScenarioError> {
+        let mut c = Checker {
+            problems: Vec::new(),
+        };
+        if self.version != FORMAT_VERSION {
+            c.push(ScenarioError::UnsupportedVersion(self.version));
+        }
+        let start_ok = c.finite_xy("start", self.start);
+        let goal_ok = c.finite_xy("goal", self.goal);
+        let mut world_ok = match &self.bounds {
+            Some(b) => c.boxed("bounds", b.min, b.max),
+            None => true,
+        };
+        for (i, obstacle) in self.obstacles.iter().enumerate() {
+            world_ok &= c.obstacle(i, obstacle);
+        }
+        let radius_ok = c.positive("robot.radius", self.robot.radius);
+        c.positive("robot.speed", self.robot.speed);
+        if let Some(rate) = self.robot.max_turn_rate {
+            c.positive("robot.max_turn_rate", rate);
+        }
+        c.positive("sensor.range", self.sensor.range);
+        c.non_negative("sensor.bearing_noise", self.sensor.bearing_noise);
+        c.non_negative("sensor.range_noise", self.sensor.range_noise);
+        c.range(
+            "sensor.dropout",
+            self.sensor.dropout,
+            "must be in [0, 1]",
+            |v| (0.0..=1.0).contains(&v),
+        );
+        c.positive("dt", self.dt);
+        if self.max_steps == 0 {
+            c.push(ScenarioError::OutOfRange {
+                field: "max_steps".to_owned(),
+                problem: "must be ≥ 1".to_owned(),
+                value: 0.0,
+            });
+        }
+        c.positive("goal_tolerance", self.goal_tolerance);
+        if let Some(Err(e)) = self.munav.as_ref().map(crate::munav::Params::validate) {
+            c.push(e);
+        }
+        if world_ok {
+            let world = World::from_scenario(self);
+            let radius = if radius_ok { self.robot.radius } else { 0.0 };
+            if start_ok {
+                c.placement("start", "start position", self.start, &world, radius);
+            }
+            if goal_ok {
+                c.placement("goal", "goal", self.goal, &world, radius);
+            }
+        }
+        c.problems
+    }
+
+    /// The start position as a point (m, world frame).
+    pub fn start_point(&self) -> Point2<f64> {
+        geometry::point(self.start)
+    }
+
+    /// The goal position as a point (m, world frame).
+    pub fn goal_point(&self) -> Point2<f64> {
+        geometry::point(self.goal)
+    }
 }

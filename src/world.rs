@@ -308,6 +308,25 @@ impl World {
         }
     }
 
+    /// Index of the lowest-numbered obstacle within `distance` (m, ≥ 0) of
+    /// `p` (inside one counts), ignoring the arena; `None` if there is none.
+    /// Used to check that a robot of radius `distance` placed at `p` is
+    /// clear.
+    pub fn obstacle_near(&self, p: Point2<f64>, distance: f64) -> Option<usize> {
+        let surface = self
+            .primitives
+            .locate_within_distance([p.x, p.y], distance * distance)
+            .filter_map(|prim| match prim.owner {
+                Owner::Obstacle(i) => Some(i),
+                Owner::Bounds => None,
+            })
+            .min();
+        match (surface, self.region_at(p)) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
     /// Whether `p` is inside or on some obstacle, or outside (or on) the
     /// arena's walls.
     pub fn contains(&self, p: Point2<f64>) -> bool {

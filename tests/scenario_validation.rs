@@ -1,0 +1,467 @@
+//! Every malformed-input case of the scenario format returns its typed error,
+//! naming the offending field; nothing panics on arbitrary input.
+
+#![expect(
+    clippy::expect_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
+
+use munav::error::ScenarioError;
+use munav::scenario::{Obstacle, Scenario};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::{Value, json};
+
+/// A valid scenario exercising every obstacle type.
+fn base() -> Value {
+    json!({
+        "version": 1,
+        "start": [1.0, 1.0],
+        "goal": [9.0, 9.0],
+        "bounds": { "min": [0.0, 0.0], "max": [10.0, 10.0] },
+        "obstacles": [
+            { "type": "polygon", "points": [[3.0, 3.0], [5.0, 3.0], [4.0, 5.0]] },
+            { "type": "circle", "center": [7.0, 2.0], "radius": 0.5 },
+            { "type": "rect", "min": [2.0, 6.0], "max": [3.0, 8.0] },
+            { "type": "wall", "points": [[6.0, 5.0], [8.0, 5.0], [8.0, 7.0]], "thickness": 0.2 }
+        ],
+        "robot": { "radius": 0.2, "speed": 0.5 },
+        "sensor": { "range": 1.0, "bearing_noise": 0.01, "range_noise": 0.01, "dropout": 0.1 },
+        "dt": 0.05, "seed": 3, "max_steps": 1000, "goal_tolerance": 0.1
+    })
+}
+
+/// Applies `edit` to the base scenario and returns the error it must raise.
+fn error_of(edit: impl FnOnce(&mut Value)) -> ScenarioError {
+    let mut v = base();
+    edit(&mut v);
+    match Scenario::from_value(v.clone()) {
+        Ok(_) => panic!("accepted an invalid scenario: {v}"),
+        Err(e) => {
+            // The text path gives the same answer as the value path (a
+            // shape error's message also gives the line and column there).
+            let from_text = Scenario::from_json(&v.to_string()).err();
+            match (&e, &from_text) {
+                (ScenarioError::Malformed(_), Some(ScenarioError::Malformed(_))) => {}
+                _ => assert_eq!(from_text.as_ref(), Some(&e)),
+            }
+            e
+        }
+    }
+}
+
+fn assert_names(e: &ScenarioError, field: &str) {
+    let msg = e.to_string();
+    assert!(
+        msg.contains(field),
+        "message {msg:?} does not name {field:?}"
+    );
+}
+
+#[test]
+fn base_scenario_is_valid_and_round_trips() {
+    let s = Scenario::from_value(base()).expect("base scenario is valid");
+    assert_eq!(s.problems(), vec![]);
+    assert_eq!(Scenario::from_json(&s.to_json()), Ok(s.clone()));
+    assert_eq!(s.start_point(), nalgebra::Point2::new(1.0, 1.0));
+    assert_eq!(s.goal_point(), nalgebra::Point2::new(9.0, 9.0));
+}
+
+#[test]
+fn defaults_fill_optional_fields() {
+    let s = Scenario::from_json(r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#);
+    let s = s.expect("minimal scenario is valid");
+    assert!(s.bounds.is_none() && s.obstacles.is_empty() && s.munav.is_none());
+    assert!(s.dt > 0.0 && s.max_steps > 0 && s.robot.radius > 0.0);
+}
+
+#[test]
+fn unknown_version() {
+    let e = error_of(|v| v["version"] = json!(2));
+    assert_eq!(e, ScenarioError::UnsupportedVersion(2));
+    assert_names(&e, "version");
+}
+
+#[test]
+fn unknown_obstacle_type_names_the_obstacle() {
+    let e = error_of(|v| v["obstacles"][1]["type"] = json!("hexagon"));
+    assert!(matches!(e, ScenarioError::Malformed(_)), "{e:?}");
+    assert_names(&e, "obstacles[1]");
+    assert_names(&e, "hexagon");
+}
+
+#[test]
+fn shape_errors_are_malformed_and_name_the_field() {
+    let e = error_of(|v| {
+        v.as_object_mut().map(|o| o.remove("start"));
+    });
+    assert!(matches!(e, ScenarioError::Malformed(_)), "{e:?}");
+    assert_names(&e, "start");
+    let e = error_of(|v| v["robot"]["wheels"] = json!(4));
+    assert!(matches!(e, ScenarioError::Malformed(_)), "{e:?}");
+    assert_names(&e, "wheels");
+    let e = error_of(|v| v["robot"]["radius"] = json!("big"));
+    assert_names(&e, "robot.radius");
+    let e = error_of(|v| v["goal"] = json!([1.0]));
+    assert_names(&e, "goal");
+    for text in [
+        "",
+        "{",
+        "[1, 2]",
+        "null",
+        "{\"version\": 1} trailing",
+        "{\"version\": -1}",
+    ] {
+        let e = Scenario::from_json(text);
+        assert!(
+            matches!(e, Err(ScenarioError::Malformed(_))),
+            "{text:?}: {e:?}"
+        );
+    }
+}
+
+/// A named edit of a scenario.
+type Edit = Box<dyn Fn(&mut Scenario)>;
+
+#[test]
+fn non_finite_numbers() {
+    // serde_json refuses NaN literals and out-of-range numbers at parse
+    // time; either way the answer is an error, not an infinite goal.
+    for text in [
+        r#"{"version": 1, "start": [0, 0], "goal": [1e999, 0]}"#,
+        r#"{"version": 1, "start": [0, 0], "goal": [NaN, 0]}"#,
+        r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "dt": -1e400}"#,
+    ] {
+        let e = Scenario::from_json(text).expect_err(text);
+        assert!(
+            matches!(
+                &e,
+                ScenarioError::Malformed(_) | ScenarioError::NotFinite { .. }
+            ),
+            "{e:?}"
+        );
+        println!("{text}: {e}");
+    }
+    // Scenarios built in code are checked too.
+    let s = Scenario::from_value(base()).expect("valid");
+    let cases: [(&str, Edit); 6] = [
+        ("start", Box::new(|s| s.start[0] = f64::NAN)),
+        ("robot.radius", Box::new(|s| s.robot.radius = f64::INFINITY)),
+        ("dt", Box::new(|s| s.dt = f64::NAN)),
+        ("sensor.dropout", Box::new(|s| s.sensor.dropout = f64::NAN)),
+        (
+            "obstacles[0].points[2]",
+            Box::new(|s| {
+                s.obstacles[0] = Obstacle::Polygon {
+                    points: vec![[3.0, 3.0], [5.0, 3.0], [4.0, f64::NEG_INFINITY]],
+                }
+            }),
+        ),
+        (
+            "bounds.max",
+            Box::new(|s| {
+                if let Some(b) = s.bounds.as_mut() {
+                    b.max[1] = f64::INFINITY;
+                }
+            }),
+        ),
+    ];
+    for (field, edit) in cases {
+        let mut bad = s.clone();
+        edit(&mut bad);
+        let e = bad.validate().expect_err(field);
+        assert_eq!(
+            e,
+            ScenarioError::NotFinite {
+                field: field.to_owned()
+            }
+        );
+        assert_names(&e, field);
+    }
+}
+
+#[test]
+fn polygon_with_too_few_points() {
+    let e = error_of(|v| v["obstacles"][0]["points"] = json!([[3.0, 3.0], [5.0, 3.0]]));
+    assert_eq!(
+        e,
+        ScenarioError::TooFewPoints {
+            field: "obstacles[0].points".into(),
+            min: 3,
+            got: 2
+        }
+    );
+    assert_names(&e, "obstacles[0].points");
+}
+
+#[test]
+fn zero_area_polygon() {
+    let e = error_of(|v| {
+        v["obstacles"][0]["points"] = json!([[3.0, 3.0], [4.0, 4.0], [5.0, 5.0], [3.5, 3.5]])
+    });
+    assert!(
+        matches!(&e, ScenarioError::ZeroArea { field } if field == "obstacles[0].points")
+            || matches!(&e, ScenarioError::SelfIntersecting { .. }),
+        "{e:?}"
+    );
+    let e = error_of(|v| v["obstacles"][0]["points"] = json!([[3.0, 3.0], [4.0, 4.0], [5.0, 5.0]]));
+    assert_eq!(
+        e,
+        ScenarioError::ZeroArea {
+            field: "obstacles[0].points".into()
+        }
+    );
+    assert_names(&e, "obstacles[0].points");
+}
+
+#[test]
+fn repeated_vertex() {
+    let e = error_of(|v| {
+        v["obstacles"][0]["points"] = json!([[3.0, 3.0], [5.0, 3.0], [5.0, 3.0], [4.0, 5.0]])
+    });
+    assert_eq!(
+        e,
+        ScenarioError::RepeatedPoint {
+            field: "obstacles[0].points".into(),
+            index: 2
+        }
+    );
+}
+
+#[test]
+fn self_intersecting_polygon_names_the_edges() {
+    let e = error_of(|v| {
+        v["obstacles"][0]["points"] = json!([[3.0, 3.0], [5.0, 5.0], [5.0, 3.0], [3.0, 5.0]])
+    });
+    assert_eq!(
+        e,
+        ScenarioError::SelfIntersecting {
+            field: "obstacles[0].points".into(),
+            first: 0,
+            second: 2
+        }
+    );
+    assert_names(&e, "edges 0 and 2");
+}
+
+#[test]
+fn non_positive_radius_and_thickness() {
+    for r in [0.0, -1.0] {
+        let e = error_of(|v| v["obstacles"][1]["radius"] = json!(r));
+        assert!(
+            matches!(&e, ScenarioError::OutOfRange { field, value, .. }
+                if field == "obstacles[1].radius" && *value == r),
+            "{e:?}"
+        );
+        assert_names(&e, "obstacles[1].radius");
+        let e = error_of(|v| v["obstacles"][3]["thickness"] = json!(r));
+        assert!(
+            matches!(&e, ScenarioError::OutOfRange { field, .. } if field == "obstacles[3].thickness"),
+            "{e:?}"
+        );
+    }
+    let e = error_of(|v| v["obstacles"][3]["points"] = json!([]));
+    assert_eq!(
+        e,
+        ScenarioError::TooFewPoints {
+            field: "obstacles[3].points".into(),
+            min: 1,
+            got: 0
+        }
+    );
+}
+
+#[test]
+fn inverted_rect_and_bounds() {
+    let e = error_of(|v| v["obstacles"][2]["max"] = json!([1.0, 8.0]));
+    assert_eq!(
+        e,
+        ScenarioError::InvertedBox {
+            field: "obstacles[2]".into()
+        }
+    );
+    assert_names(&e, "obstacles[2]");
+    let e = error_of(|v| v["bounds"]["max"] = json!([10.0, 0.0]));
+    assert_eq!(
+        e,
+        ScenarioError::InvertedBox {
+            field: "bounds".into()
+        }
+    );
+}
+
+#[test]
+fn start_or_goal_inside_or_near_an_obstacle() {
+    let e = error_of(|v| v["start"] = json!([4.0, 3.5]));
+    assert_eq!(
+        e,
+        ScenarioError::InsideObstacle {
+            field: "start".into(),
+            which: "start position".into(),
+            obstacle: 0
+        }
+    );
+    assert_names(&e, "start");
+    // 0.1 from the circle's surface, robot radius 0.2.
+    let e = error_of(|v| v["goal"] = json!([7.0, 2.6]));
+    assert!(
+        matches!(&e, ScenarioError::InsideObstacle { field, obstacle: 1, .. } if field == "goal"),
+        "{e:?}"
+    );
+    // Inside the wall's round joint region.
+    let e = error_of(|v| v["goal"] = json!([8.05, 5.0]));
+    assert!(
+        matches!(&e, ScenarioError::InsideObstacle { obstacle: 3, .. }),
+        "{e:?}"
+    );
+    let e = error_of(|v| v["goal"] = json!([2.5, 7.0]));
+    assert!(
+        matches!(&e, ScenarioError::InsideObstacle { obstacle: 2, .. }),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn start_or_goal_outside_the_bounds() {
+    let e = error_of(|v| v["start"] = json!([-1.0, 5.0]));
+    assert_eq!(
+        e,
+        ScenarioError::OutsideBounds {
+            field: "start".into()
+        }
+    );
+    assert_names(&e, "start");
+    let e = error_of(|v| v["goal"] = json!([9.9, 5.0]));
+    assert!(
+        matches!(&e, ScenarioError::TooCloseToBounds { field, .. } if field == "goal"),
+        "{e:?}"
+    );
+    assert_names(&e, "goal");
+}
+
+#[test]
+fn out_of_range_parameters() {
+    let cases: [(&str, &str, Value); 13] = [
+        ("dt", "", json!(0.0)),
+        ("dt", "", json!(-0.1)),
+        ("robot", "radius", json!(0.0)),
+        ("robot", "speed", json!(0.0)),
+        ("robot", "speed", json!(-1.0)),
+        ("robot", "max_turn_rate", json!(0.0)),
+        ("sensor", "range", json!(0.0)),
+        ("sensor", "bearing_noise", json!(-0.1)),
+        ("sensor", "range_noise", json!(-0.1)),
+        ("sensor", "dropout", json!(1.5)),
+        ("sensor", "dropout", json!(-0.1)),
+        ("goal_tolerance", "", json!(0.0)),
+        ("max_steps", "", json!(0)),
+    ];
+    for (outer, inner, value) in cases {
+        let field = if inner.is_empty() {
+            outer.to_owned()
+        } else {
+            format!("{outer}.{inner}")
+        };
+        let e = error_of(|v| {
+            if inner.is_empty() {
+                v[outer] = value.clone();
+            } else {
+                v[outer][inner] = value.clone();
+            }
+        });
+        assert!(
+            matches!(&e, ScenarioError::OutOfRange { field: f, .. } if *f == field),
+            "{field}: {e:?}"
+        );
+        assert_names(&e, &field);
+    }
+}
+
+#[test]
+fn problems_lists_every_fault() {
+    let mut v = base();
+    v["dt"] = json!(0.0);
+    v["sensor"]["dropout"] = json!(2.0);
+    v["obstacles"][1]["radius"] = json!(-1.0);
+    let s: Scenario = serde_json::from_value(v).expect("shape is fine");
+    let fields: Vec<String> = s
+        .problems()
+        .iter()
+        .map(|e| match e {
+            ScenarioError::OutOfRange { field, .. } => field.clone(),
+            other => format!("{other:?}"),
+        })
+        .collect();
+    assert_eq!(fields, ["obstacles[1].radius", "sensor.dropout", "dt"]);
+}
+
+/// Random edits of a valid scenario (numbers replaced by extreme values,
+/// values deleted or retyped, text truncated or corrupted) never panic.
+#[test]
+fn malformed_inputs_never_panic() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2009);
+    let text = base().to_string();
+    let specials = [
+        "0",
+        "-0",
+        "-1",
+        "1e308",
+        "-1e308",
+        "1e-320",
+        "null",
+        "true",
+        "\"x\"",
+        "[]",
+        "{}",
+        "[1e308, -1e308]",
+        "[[0,0],[0,0],[0,0]]",
+        "18446744073709551615",
+        "4294967297",
+    ];
+    let mut refused = 0;
+    for _ in 0..3000 {
+        let mut t: Vec<char> = text.chars().collect();
+        match rng.random_range(0..3) {
+            0 => {
+                // Replace a number or token with a special value.
+                let k = rng.random_range(0..t.len());
+                let end = (k + rng.random_range(1..6)).min(t.len());
+                let special = specials[rng.random_range(0..specials.len())];
+                t.splice(k..end, special.chars());
+            }
+            1 => {
+                t.truncate(rng.random_range(0..t.len()));
+            }
+            _ => {
+                let k = rng.random_range(0..t.len());
+                t[k] = ['"', ',', ']', '}', '9', '-', '.', 'e'][rng.random_range(0..8)];
+            }
+        }
+        let t: String = t.into_iter().collect();
+        if Scenario::from_json(&t).is_err() {
+            refused += 1;
+        }
+    }
+    assert!(
+        refused > 1000,
+        "most corruptions must be refused, {refused} were"
+    );
+}
+
+#[test]
+fn munav_parameters_are_checked() {
+    let e = error_of(|v| v["munav"] = json!({ "ul0": 20.0, "ul_max": 16.0 }));
+    assert!(matches!(e, ScenarioError::InvalidParameter { .. }), "{e:?}");
+    assert_names(&e, "munav.");
+    let e = error_of(|v| v["munav"] = json!({ "k1": 0.5 }));
+    assert_names(&e, "munav.k1");
+    assert!(
+        Scenario::from_value({
+            let mut v = base();
+            v["munav"] = json!({ "k1": 5.0 });
+            v
+        })
+        .is_ok()
+    );
+}
