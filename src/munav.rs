@@ -1,31 +1,180 @@
-//! µNav (Mastrogiovanni, Sgorbissa, Zaccaria 2009), sections III–VI.
+//! µNav (Mastrogiovanni, Sgorbissa, Zaccaria, "Robust Navigation in an
+//! Unknown Environment With Minimal Sensing and Representation", IEEE Trans.
+//! SMC-B 39(1), 2009), sections III–VI.
 //!
-//! Work in progress: the parameter struct is the fixed interface; the
-//! controller is being written (issue 3).
+//! The controller sees only a [`Percept`]: the goal bearing `g` and the
+//! closest-obstacle vector `r`, both in the robot frame F_R (origin on the
+//! robot, x axis along the current direction of motion). It has no
+//! position, no map and no odometry; the type of [`Controller::Input`]
+//! makes them unreachable.
+//!
+//! # What is implemented, by section
+//!
+//! - Section III: the potential [`potential`] (1) and its derivative
+//!   [`potential_derivative`] (2), the repulsive direction
+//!   [`repulsive_direction`], the tangents [`tangents`] (3), the weights
+//!   [`w_g`] (6), [`w_t`] (7), [`w_f`] (8), the normal law [`normal_law`] (4),
+//!   the forced boundary-following law [`boundary_law`] (9) and the tangent
+//!   choice [`choose_tangent`] (5).
+//! - Section IV: γ, φ, s(φ) ([`side_sign`], (11)), the loop detector α̂ (10)
+//!   and the upper bound αub (13); Rules 1 and 2 switch between (4) and (9).
+//! - Section V: α built by Algorithm 1 ([`AlphaBuilder`]), β (16) and Rule 3,
+//!   `UL = UL0 · max(F(α), F(β))` with F = [`ul_gain`]; Rule 2's cond3 uses
+//!   α (not α̂), as section V rewrites it.
+//! - Section VI: the random K2 of Algorithm 1 line 16, drawn uniformly in
+//!   `[0, Kgain·(Δαub_i − Δα_i)]` from the simulation's seeded generator.
+//!
+//! # Choices where the paper leaves room
+//!
+//! - **Discrete time.** The controller is called every `dt` seconds
+//!   ([`MuNav::with_time_step`], default [`DEFAULT_TIME_STEP`]); the
+//!   integrals (10), (13), (16) are sums over steps. γ̇·dt is the
+//!   *wrapped* difference (in (−π, π]) of successive γ samples
+//!   ([`wrap_angle`]), never the raw difference, so a goal bearing crossing
+//!   ±π does not create a spurious 2π jump.
+//! - **Noise filtering of γ̇.** α̂ (10) and β (16) use the raw wrapped
+//!   differences: with s(φ) constant the sum of the increments of α̂
+//!   telescopes to the change of γ, so noise does not accumulate in it and
+//!   Theorems 1–4 hold exactly in discrete time. αub (13) sums |γ̇|, which
+//!   noise does accumulate in: with the hexapod's ±5° bearing noise the raw
+//!   differences would add ≈ 2 rad/s of pure noise to αub, so cond3
+//!   (α ≤ αub) would be true again after a fraction of a loop whatever α is,
+//!   and the robot could never be forced to follow a boundary long enough to
+//!   escape a concavity (section IV notes that noise makes αub grow faster;
+//!   the filter keeps that effect small instead of dominant). αub therefore
+//!   integrates the increments of a first-order low-pass filter of γ on the
+//!   circle, time constant [`GAMMA_FILTER_TIME`] (0.25 s); without noise it
+//!   sums the same total turning, only slightly later.
+//! - **Hit and leave points** (section III): a hit is the first step at
+//!   which U > 0 after a step with U = 0 (the run starts as if the previous
+//!   step had U = 0); a leave is the first step at which U = 0 after a step
+//!   with U > 0. They trigger Algorithm 1 and the tangent choice only; no
+//!   position is ever stored. An obstacle beyond `rho_max` (or not sensed)
+//!   gives U = 0, so a dropped reading is a leave followed by a hit.
+//! - **Tangent choice (5).** Made at the hit point: the tangent with the
+//!   larger x component in F_R, i.e. the one closer to the current direction
+//!   of motion (ties, a head-on approach, pick the left tangent t1). The
+//!   choice (left or right) is kept while U > 0; t itself is recomputed from
+//!   the current f at every step.
+//! - **s(φ)** is `sign(sin φ)`, and 1 when `sin φ = 0`, including when no
+//!   obstacle is sensed (f = 0, φ reported as 0).
+//! - **Rounding of α̂ − α̂h** (Algorithm 1, Theorem 2): the difference is
+//!   snapped to the nearest multiple of 2π when it lies within
+//!   [`DEFAULT_ROUND_TOLERANCE`] (π/4) of it; otherwise (a segment that did
+//!   not start or end heading to the goal, e.g. when the run starts next to
+//!   an obstacle) it is used as measured. The branch of lines 6, 9, 12 is
+//!   then chosen by the sign of the (snapped) difference.
+//! - **αub** is reset to 0 at each switch to boundary following (Rule 1)
+//!   and integrates `|γ̇| + ε` from there on.
+//! - **K2** is drawn at every leave point (so the draws are visible even
+//!   when line 16 is not executed); `Δα_i` is the Δα of that leave and
+//!   `Δαub_i` the integral of `|γ̇| + ε` from the hit to the leave (αub
+//!   itself may be reset inside the segment); the upper bound is clamped at
+//!   ≥ 0.
+//! - **F** (Rule 3) is [`ul_gain`]:
+//!   `F(ξ) = 1 + (ULmax/UL0 − 1)·(1 − exp(−ξ/ξs))` for ξ > 0, 1 otherwise,
+//!   with ξs = [`UL_GAIN_SCALE`]; the same F is applied to α (rad) and β
+//!   (s), as the paper writes it.
+//! - **ρ and the robot's body.** The paper's robot is a point; ours is a
+//!   disc of radius r. U is computed from ρ as sensed (centre to closest
+//!   obstacle point); the defaults of [`Params`] place the followed
+//!   equipotentials well outside r (see [`equipotential_distance`]).
+//! - **Lost boundary.** Law (9) is zero when no obstacle is sensed (f = t =
+//!   0). In boundary following with U = 0 the robot keeps going straight at
+//!   Vref and, if nothing is sensed for [`LOST_TIME`], returns to the normal
+//!   law: there is no boundary to follow.
 
+use std::f64::consts::{PI, TAU};
+
+use nalgebra::Vector2;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::controller::{Controller, Decision};
+use crate::error::ScenarioError;
+use crate::sensor::Percept;
+
+/// Time step (s) assumed by [`MuNav::new`]: the scenario format's default.
+pub const DEFAULT_TIME_STEP: f64 = 0.05;
+
+/// Time constant (s) of the low-pass filter on γ whose increments feed αub
+/// (module docs, "Noise filtering").
+pub const GAMMA_FILTER_TIME: f64 = 0.25;
+
+/// Tolerance (rad) within which α̂ − α̂h is snapped to a multiple of 2π at a
+/// leave point (Algorithm 1).
+pub const DEFAULT_ROUND_TOLERANCE: f64 = PI / 4.0;
+
+/// Scale ξs of F (Rule 3), in the unit of its argument (rad for α, s for β):
+/// F has covered 63 % of its range at ξ = ξs. 4π is two loops' worth of α.
+pub const UL_GAIN_SCALE: f64 = 4.0 * PI;
+
+/// How long (s) boundary following continues straight ahead with nothing
+/// sensed before the normal law takes over again.
+pub const LOST_TIME: f64 = 1.0;
+
+/// Rounding slack (rad) of the test `αacc ≥ 2π` (line 15), so that K1
+/// zero-branch increments of 2π/K1 sum to a jump despite float rounding.
+const ACC_SLACK: f64 = 1e-9;
+
+/// Smallest range (m) used in U, to keep it finite if a reading is 0.
+const MIN_RHO: f64 = 1e-6;
+
 /// µNav's tunable parameters (the paper gives no numbers; see each field).
+///
+/// The defaults are chosen for the scenario defaults (sensor range 1 m,
+/// robot radius 0.1 m, speed 0.5 m/s). The equipotential `U = UL` lies at
+/// distance `ρ_L = 1/(√UL + 1/ρmax)` from the closest obstacle point
+/// ([`equipotential_distance`]); with ρmax = 1 m:
+///
+/// | UL | ρ_L (m) | clearance ρ_L − r (m) |
+/// |---|---|---|
+/// | UL0 = 1 | 0.50 | 0.40 |
+/// | 4 | 0.33 | 0.23 |
+/// | ULmax = 16 | 0.20 | 0.10 |
+///
+/// so the robot starts far from obstacles (0.4 m of clearance, four body
+/// radii) and, when Rule 3 raises UL to ULmax, still keeps one body radius of
+/// clearance, passing gaps wider than `2·ρ_L(ULmax) = 0.4 m` (twice its
+/// diameter). Gaps narrower than `2·ρ_L(UL0) = 1 m` are closed at the start.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
     /// ρmax: range beyond which obstacles do not contribute to U (m), > 0.
+    /// Default 1 m, the scenario's default sensor range: U is then 0
+    /// exactly where the sensor sees nothing. A smaller value shortens the
+    /// obstacle segments; a larger one than the sensor range only means U
+    /// jumps from 0 at the sensor's edge.
     pub rho_max: f64,
-    /// UL0: initial (minimum) equipotential followed around obstacles.
+    /// UL0: initial (minimum) equipotential followed around obstacles
+    /// (1/m²), > 0. Default 1: ρ_L = 0.5 m with ρmax = 1 m (table above).
     pub ul0: f64,
-    /// ULmax: maximum equipotential, ≥ UL0.
+    /// ULmax: maximum equipotential (1/m²), ≥ UL0. Default 16: ρ_L = 0.2 m,
+    /// one robot radius of clearance (table above).
     pub ul_max: f64,
-    /// λ1 of the sigmoid Wf (8).
+    /// λ1 > 0 of the sigmoid Wf (8). Default 0.6: Wf passes `UL/(1 + UL)`
+    /// (≥ 1/2 for UL ≥ 1) where `λ1·U = UL`, i.e. at U ≈ 1.7·UL just inside
+    /// the followed equipotential, and is below 0.1 on it (U = UL) for
+    /// every UL in [UL0, ULmax], so Wg and Wt dominate there as section III
+    /// requires.
     pub lambda1: f64,
-    /// λ2 of the sigmoid Wf (8).
+    /// λ2 ≥ 0 of the sigmoid Wf (8): its steepness (m²). Default 5.
     pub lambda2: f64,
-    /// K1 > 1 of Algorithm 1 line 10.
+    /// K1 > 1 of Algorithm 1 line 10: a segment with α̂ − α̂h = 0 raises α
+    /// by 2π/K1. Default 8 (π/4 per obstacle passed without looping): large
+    /// enough that passing many convex obstacles does not force long
+    /// detours, small enough that a loop made of such segments (Fig. 4(b))
+    /// is detected within a few turns.
     pub k1: f64,
-    /// Kgain ≪ 1 scaling the random K2 of Algorithm 1 line 16.
+    /// Kgain ≥ 0, ≪ 1, scaling the random K2 of Algorithm 1 line 16
+    /// (section VI). Default 0.01.
     pub k_gain: f64,
-    /// ε ≥ 0 of αub (13) (rad/s).
+    /// ε ≥ 0 of αub (13) (rad/s). Default 0.01: αub grows by at least
+    /// 0.01 rad per second of boundary following even along a straight wall.
     pub epsilon: f64,
-    /// Vref: reference speed of the motion laws (4), (9) (m/s).
+    /// Vref > 0: reference speed of the motion laws (4), (9) (m/s). Default
+    /// 0.5 m/s, the scenario's default robot speed.
     pub v_ref: f64,
 }
 
@@ -35,12 +184,1017 @@ impl Default for Params {
             rho_max: 1.0,
             ul0: 1.0,
             ul_max: 16.0,
-            lambda1: 1.0,
-            lambda2: 1.0,
-            k1: 4.0,
+            lambda1: 0.6,
+            lambda2: 5.0,
+            k1: 8.0,
             k_gain: 0.01,
             epsilon: 0.01,
             v_ref: 0.5,
         }
+    }
+}
+
+fn invalid(name: &str, problem: String) -> ScenarioError {
+    ScenarioError::InvalidParameter {
+        field: format!("munav.{name}"),
+        problem,
+    }
+}
+
+impl Params {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    ///
+    /// [`ScenarioError::InvalidParameter`] naming the field (`munav.<name>`)
+    /// when a value is not finite, when ρmax, UL0, Vref or λ1 is ≤ 0, when
+    /// λ2, ε or Kgain is < 0, when K1 ≤ 1, or when UL0 > ULmax.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use munav::munav::Params;
+    /// assert!(Params::default().validate().is_ok());
+    /// let bad = Params { ul0: 20.0, ..Params::default() };
+    /// assert!(bad.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let fields = [
+            ("rho_max", self.rho_max),
+            ("ul0", self.ul0),
+            ("ul_max", self.ul_max),
+            ("lambda1", self.lambda1),
+            ("lambda2", self.lambda2),
+            ("k1", self.k1),
+            ("k_gain", self.k_gain),
+            ("epsilon", self.epsilon),
+            ("v_ref", self.v_ref),
+        ];
+        for (name, value) in fields {
+            if !value.is_finite() {
+                return Err(invalid(name, format!("must be finite (got {value})")));
+            }
+        }
+        for (name, value) in [
+            ("rho_max", self.rho_max),
+            ("ul0", self.ul0),
+            ("v_ref", self.v_ref),
+            ("lambda1", self.lambda1),
+        ] {
+            if value <= 0.0 {
+                return Err(invalid(name, format!("must be > 0 (got {value})")));
+            }
+        }
+        for (name, value) in [
+            ("lambda2", self.lambda2),
+            ("epsilon", self.epsilon),
+            ("k_gain", self.k_gain),
+        ] {
+            if value < 0.0 {
+                return Err(invalid(name, format!("must be >= 0 (got {value})")));
+            }
+        }
+        if self.k1 <= 1.0 {
+            return Err(invalid("k1", format!("must be > 1 (got {})", self.k1)));
+        }
+        if self.ul0 > self.ul_max {
+            return Err(invalid(
+                "ul0",
+                format!(
+                    "must be <= ul_max (got ul0 = {}, ul_max = {})",
+                    self.ul0, self.ul_max
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Wraps an angle (rad) into (−π, π]. Non-finite input is returned as is.
+///
+/// ```
+/// use munav::munav::wrap_angle;
+/// use std::f64::consts::PI;
+/// assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
+/// assert_eq!(wrap_angle(-PI), PI);
+/// ```
+pub fn wrap_angle(angle: f64) -> f64 {
+    if !angle.is_finite() {
+        return angle;
+    }
+    let mut a = angle.rem_euclid(TAU);
+    if a > PI {
+        a -= TAU;
+    }
+    a
+}
+
+/// The potential U (1) at range ρ (m) with sensing range ρmax (m):
+/// `(1/ρ − 1/ρmax)²` if `ρ ≤ ρmax`, else 0 (unit 1/m²). ρ is clamped below
+/// at 1 µm so U stays finite; a NaN range counts as no obstacle.
+///
+/// ```
+/// use munav::munav::potential;
+/// assert!((potential(0.5, 1.0) - 1.0).abs() < 1e-12);
+/// assert_eq!(potential(1.5, 1.0), 0.0);
+/// ```
+pub fn potential(rho: f64, rho_max: f64) -> f64 {
+    if rho.is_nan() || rho > rho_max {
+        return 0.0;
+    }
+    let rho = rho.max(MIN_RHO);
+    (1.0 / rho - 1.0 / rho_max).powi(2)
+}
+
+/// dU/dρ (2) at range ρ (m): `−(2/ρ²)(1/ρ − 1/ρmax)` if `ρ ≤ ρmax`, else 0
+/// (1/m³). Always ≤ 0: U decreases away from obstacles.
+pub fn potential_derivative(rho: f64, rho_max: f64) -> f64 {
+    if rho.is_nan() || rho > rho_max {
+        return 0.0;
+    }
+    let rho = rho.max(MIN_RHO);
+    -(2.0 / (rho * rho)) * (1.0 / rho - 1.0 / rho_max)
+}
+
+/// Distance ρ_L (m) of the equipotential `U = ul` from the closest obstacle
+/// point: the inverse of (1), `1/(√UL + 1/ρmax)`. For UL = 0 it is ρmax.
+///
+/// ```
+/// use munav::munav::equipotential_distance;
+/// assert!((equipotential_distance(16.0, 1.0) - 0.2).abs() < 1e-12);
+/// ```
+pub fn equipotential_distance(ul: f64, rho_max: f64) -> f64 {
+    1.0 / (ul.max(0.0).sqrt() + 1.0 / rho_max)
+}
+
+/// The unit repulsive direction f (Definition 1, item 4), F_R: `−r/|r|`
+/// when an obstacle is sensed within ρmax (m), the zero vector otherwise.
+pub fn repulsive_direction(obstacle: Option<Vector2<f64>>, rho_max: f64) -> Vector2<f64> {
+    match obstacle {
+        Some(r) => {
+            let rho = r.norm();
+            if rho.is_finite() && rho > 0.0 && rho <= rho_max {
+                -r / rho
+            } else {
+                Vector2::zeros()
+            }
+        }
+        None => Vector2::zeros(),
+    }
+}
+
+/// The left and right tangents (3), F_R: `t1 = (f_y, −f_x)`,
+/// `t2 = (−f_y, f_x)`. Both are zero when f is.
+pub fn tangents(f: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+    (Vector2::new(f.y, -f.x), Vector2::new(-f.y, f.x))
+}
+
+/// Which tangent of (3) the robot follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tangent {
+    /// t1: the robot turns left and keeps the obstacle on its right (s = +1).
+    Left,
+    /// t2: the robot turns right and keeps the obstacle on its left (s = −1).
+    Right,
+}
+
+impl Tangent {
+    /// The vector of this tangent for repulsive direction f, F_R.
+    pub fn vector(self, f: Vector2<f64>) -> Vector2<f64> {
+        let (t1, t2) = tangents(f);
+        match self {
+            Tangent::Left => t1,
+            Tangent::Right => t2,
+        }
+    }
+}
+
+/// The tangent choice (5): the tangent whose x component in F_R is larger,
+/// i.e. the one closer to the current direction of motion. Ties (f_y = 0,
+/// head-on) pick [`Tangent::Left`].
+///
+/// ```
+/// use munav::munav::{choose_tangent, Tangent};
+/// use nalgebra::Vector2;
+/// // Obstacle ahead and to the right: r = (1, −1), f = (−1, 1)/√2.
+/// let f = Vector2::new(-1.0, 1.0).normalize();
+/// assert_eq!(choose_tangent(f), Tangent::Left);
+/// ```
+pub fn choose_tangent(f: Vector2<f64>) -> Tangent {
+    let (t1, t2) = tangents(f);
+    if t1.x >= t2.x {
+        Tangent::Left
+    } else {
+        Tangent::Right
+    }
+}
+
+/// s(φ) (11): the sign of sin φ, and 1 when sin φ = 0. φ in rad.
+///
+/// ```
+/// use munav::munav::side_sign;
+/// assert_eq!(side_sign(1.0), 1.0);
+/// assert_eq!(side_sign(-1.0), -1.0);
+/// assert_eq!(side_sign(0.0), 1.0);
+/// ```
+pub fn side_sign(phi: f64) -> f64 {
+    let s = phi.sin();
+    if s < 0.0 { -1.0 } else { 1.0 }
+}
+
+/// Wg (6): `1 − U/UL` if `U ≤ UL`, else 0.
+pub fn w_g(u: f64, ul: f64) -> f64 {
+    if u <= ul { 1.0 - u / ul } else { 0.0 }
+}
+
+/// Wt (7): `U/UL` if `U ≤ UL`, else 1.
+pub fn w_t(u: f64, ul: f64) -> f64 {
+    if u <= ul { u / ul } else { 1.0 }
+}
+
+/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`, computed in log
+/// space so it never overflows; 0 when U = 0.
+///
+/// ```
+/// use munav::munav::w_f;
+/// // λ1·U = UL = 1: 1 / (1 + 1·e⁰) = 1/2.
+/// assert!((w_f(1.0, 1.0, 1.0, 3.0) - 0.5).abs() < 1e-12);
+/// assert_eq!(w_f(0.0, 1.0, 1.0, 3.0), 0.0);
+/// ```
+pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
+    let x = lambda1 * u;
+    if x.is_nan() || x <= 0.0 {
+        return 0.0;
+    }
+    let exponent = (ul - x) * lambda2 - x.ln();
+    1.0 / (1.0 + exponent.exp())
+}
+
+/// F of Rule 3: `1 + (ratio − 1)·(1 − exp(−ξ/ξs))` for ξ > 0, 1 for ξ ≤ 0
+/// (and for NaN), with `ratio = ULmax/UL0` and ξs = [`UL_GAIN_SCALE`].
+/// Increasing, F(0) = 1, F(∞) = ratio.
+///
+/// ```
+/// use munav::munav::ul_gain;
+/// assert_eq!(ul_gain(-3.0, 16.0), 1.0);
+/// assert!((ul_gain(1e9, 16.0) - 16.0).abs() < 1e-9);
+/// ```
+pub fn ul_gain(xi: f64, ratio: f64) -> f64 {
+    if xi.is_nan() || xi <= 0.0 {
+        return 1.0;
+    }
+    1.0 + (ratio - 1.0) * (1.0 - (-xi / UL_GAIN_SCALE).exp())
+}
+
+/// The normal motion law (4), F_R (m/s): `[Wg·g + Wt·t + Wf·f]·Vref`.
+pub fn normal_law(
+    g: Vector2<f64>,
+    t: Vector2<f64>,
+    f: Vector2<f64>,
+    u: f64,
+    ul: f64,
+    params: &Params,
+) -> Vector2<f64> {
+    (g * w_g(u, ul) + t * w_t(u, ul) + f * w_f(u, ul, params.lambda1, params.lambda2))
+        * params.v_ref
+}
+
+/// The forced boundary-following law (9), F_R (m/s):
+/// `[−Wg·f + Wt·t + Wf·f]·Vref`.
+pub fn boundary_law(
+    t: Vector2<f64>,
+    f: Vector2<f64>,
+    u: f64,
+    ul: f64,
+    params: &Params,
+) -> Vector2<f64> {
+    (-f * w_g(u, ul) + t * w_t(u, ul) + f * w_f(u, ul, params.lambda1, params.lambda2))
+        * params.v_ref
+}
+
+/// The branch Algorithm 1 took at a leave point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LeaveBranch {
+    /// Lines 6–8: α̂ − α̂h = +2kπ (or positive, if not near a multiple).
+    Positive,
+    /// Lines 9–11: α̂ − α̂h = 0.
+    Zero,
+    /// Lines 12–13: α̂ − α̂h = −2kπ (or negative).
+    Negative,
+}
+
+/// α, built by Algorithm 1 (`update_alpha`, section V) from α̂.
+///
+/// Holds the paper's four state variables αh, α̂h, αacc, αmax (all initially
+/// 0) and α itself. Call [`AlphaBuilder::hit`] at a hit point,
+/// [`AlphaBuilder::on_segment`] at every other step of an obstacle segment,
+/// [`AlphaBuilder::leave`] at a leave point; α is unchanged elsewhere.
+///
+/// ```
+/// use munav::munav::AlphaBuilder;
+/// use std::f64::consts::PI;
+/// let mut a = AlphaBuilder::new(4.0);
+/// a.hit(0.0);
+/// assert_eq!(a.on_segment(1.0), 1.0);
+/// // Back to α̂ = 0 at the leave: d = 0, Δα = 2π/K1.
+/// assert!((a.leave(0.0, 0.0) - PI / 2.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlphaBuilder {
+    k1: f64,
+    tolerance: f64,
+    alpha: f64,
+    alpha_h: f64,
+    alpha_hat_h: f64,
+    alpha_acc: f64,
+    alpha_max: f64,
+    last_delta: f64,
+    last_branch: Option<LeaveBranch>,
+}
+
+impl AlphaBuilder {
+    /// A builder with all state 0, K1 `k1` (> 1) and the rounding tolerance
+    /// [`DEFAULT_ROUND_TOLERANCE`].
+    pub fn new(k1: f64) -> AlphaBuilder {
+        AlphaBuilder::with_tolerance(k1, DEFAULT_ROUND_TOLERANCE)
+    }
+
+    /// A builder with rounding tolerance `tolerance` (rad, clamped to
+    /// [0, π]): at a leave, α̂ − α̂h is snapped to the nearest multiple of 2π
+    /// when within `tolerance` of it.
+    pub fn with_tolerance(k1: f64, tolerance: f64) -> AlphaBuilder {
+        AlphaBuilder {
+            k1,
+            tolerance: if tolerance.is_nan() {
+                0.0
+            } else {
+                tolerance.clamp(0.0, PI)
+            },
+            alpha: 0.0,
+            alpha_h: 0.0,
+            alpha_hat_h: 0.0,
+            alpha_acc: 0.0,
+            alpha_max: 0.0,
+            last_delta: 0.0,
+            last_branch: None,
+        }
+    }
+
+    /// Lines 1–2, at a hit point: `αh ← α`, `α̂h ← α̂`.
+    pub fn hit(&mut self, alpha_hat: f64) {
+        self.alpha_h = self.alpha;
+        self.alpha_hat_h = alpha_hat;
+    }
+
+    /// Lines 3–4, on an obstacle segment: `α ← αh + (α̂ − α̂h)`. Returns α.
+    pub fn on_segment(&mut self, alpha_hat: f64) -> f64 {
+        self.alpha = self.alpha_h + (alpha_hat - self.alpha_hat_h);
+        self.alpha
+    }
+
+    /// α̂ − α̂h snapped to the nearest multiple of 2π when within the
+    /// tolerance of it, else as given (rad).
+    pub fn snapped_difference(&self, alpha_hat: f64) -> f64 {
+        let d = alpha_hat - self.alpha_hat_h;
+        let multiple = (d / TAU).round() * TAU;
+        if (d - multiple).abs() <= self.tolerance {
+            multiple
+        } else {
+            d
+        }
+    }
+
+    /// The branch of lines 6, 9, 12 and the Δα (rad) a leave at this α̂
+    /// would take, without changing the state.
+    pub fn leave_delta(&self, alpha_hat: f64) -> (LeaveBranch, f64) {
+        let d = self.snapped_difference(alpha_hat);
+        if d > 0.0 {
+            (LeaveBranch::Positive, d)
+        } else if d == 0.0 {
+            (LeaveBranch::Zero, TAU / self.k1)
+        } else {
+            (LeaveBranch::Negative, d)
+        }
+    }
+
+    /// Lines 5–21, at a leave point, with the random `k2` ≥ 0 of line 16.
+    /// Returns the new α.
+    pub fn leave(&mut self, alpha_hat: f64, k2: f64) -> f64 {
+        let (branch, delta) = self.leave_delta(alpha_hat);
+        if branch != LeaveBranch::Negative {
+            self.alpha_acc += delta;
+        }
+        if self.alpha_acc >= TAU - ACC_SLACK {
+            self.alpha = self.alpha_max + delta + k2;
+            self.alpha_acc = 0.0;
+        } else {
+            self.alpha = self.alpha_h + delta;
+        }
+        self.alpha_max = self.alpha_max.max(self.alpha);
+        self.last_delta = delta;
+        self.last_branch = Some(branch);
+        self.alpha
+    }
+
+    /// α (rad).
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    /// αh: α at the latest hit point (rad).
+    pub fn alpha_h(&self) -> f64 {
+        self.alpha_h
+    }
+
+    /// α̂h: α̂ at the latest hit point (rad).
+    pub fn alpha_hat_h(&self) -> f64 {
+        self.alpha_hat_h
+    }
+
+    /// αacc: the accumulated positive Δα since the latest jump (rad).
+    pub fn alpha_acc(&self) -> f64 {
+        self.alpha_acc
+    }
+
+    /// αmax: the largest α after any leave so far (rad).
+    pub fn alpha_max(&self) -> f64 {
+        self.alpha_max
+    }
+
+    /// Δα of the latest leave (rad), 0 before any.
+    pub fn last_delta(&self) -> f64 {
+        self.last_delta
+    }
+
+    /// The branch taken at the latest leave, `None` before any.
+    pub fn last_branch(&self) -> Option<LeaveBranch> {
+        self.last_branch
+    }
+
+    /// The rounding tolerance (rad).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+}
+
+/// Which motion law is active (switch A of the paper's Fig. 1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// The normal law (4).
+    Normal,
+    /// The forced boundary-following law (9).
+    BoundaryFollowing,
+}
+
+impl Mode {
+    /// The telemetry code: 0 for [`Mode::Normal`], 1 for
+    /// [`Mode::BoundaryFollowing`].
+    pub fn code(self) -> f64 {
+        match self {
+            Mode::Normal => 0.0,
+            Mode::BoundaryFollowing => 1.0,
+        }
+    }
+}
+
+/// Every detector after the latest step, for the browser's readouts.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Detectors {
+    /// Potential U (1) (1/m²).
+    pub u: f64,
+    /// UL, the equipotential followed (Rule 3) (1/m²).
+    pub ul: f64,
+    /// γ: goal direction in F_R (rad, (−π, π]), as sensed.
+    pub gamma: f64,
+    /// φ: direction of f in F_R (rad), 0 when no obstacle is sensed.
+    pub phi: f64,
+    /// s(φ) (11), ±1.
+    pub s_phi: f64,
+    /// α̂ (10) (rad).
+    pub alpha_hat: f64,
+    /// α from Algorithm 1 (rad).
+    pub alpha: f64,
+    /// αub (13) (rad).
+    pub alpha_ub: f64,
+    /// β (16) (s).
+    pub beta: f64,
+    /// The active motion law.
+    pub mode: Mode,
+    /// Wg (6).
+    pub wg: f64,
+    /// Wt (7).
+    pub wt: f64,
+    /// Wf (8).
+    pub wf: f64,
+}
+
+impl Default for Detectors {
+    fn default() -> Self {
+        Detectors {
+            u: 0.0,
+            ul: 0.0,
+            gamma: 0.0,
+            phi: 0.0,
+            s_phi: 1.0,
+            alpha_hat: 0.0,
+            alpha: 0.0,
+            alpha_ub: 0.0,
+            beta: 0.0,
+            mode: Mode::Normal,
+            wg: 1.0,
+            wt: 0.0,
+            wf: 0.0,
+        }
+    }
+}
+
+/// Telemetry channel names of [`MuNav`], in order.
+pub const CHANNELS: [&str; 15] = [
+    "U",
+    "UL",
+    "gamma",
+    "phi",
+    "s_phi",
+    "alpha_hat",
+    "alpha",
+    "alpha_ub",
+    "beta",
+    "mode",
+    "Wg",
+    "Wt",
+    "Wf",
+    "hit",
+    "leave",
+];
+
+/// The µNav controller (sections III–VI). Sees only the [`Percept`].
+///
+/// ```
+/// use munav::munav::{MuNav, Params};
+/// use munav::Controller;
+/// let nav = MuNav::new(Params::default())?;
+/// assert_eq!(nav.name(), "munav");
+/// # Ok::<(), munav::ScenarioError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct MuNav {
+    params: Params,
+    dt: f64,
+    switching: bool,
+    mode: Mode,
+    tangent: Tangent,
+    in_segment: bool,
+    gamma_prev: Option<f64>,
+    gamma_filtered: Option<f64>,
+    alpha_hat: f64,
+    alpha_ub: f64,
+    beta: f64,
+    segment_alpha_ub: f64,
+    builder: AlphaBuilder,
+    lost_time: f64,
+    hit_now: bool,
+    leave_now: bool,
+    k2_draws: u64,
+    last_k2: f64,
+    ul_peak: f64,
+    detectors: Detectors,
+}
+
+impl MuNav {
+    /// A controller with these parameters, time step [`DEFAULT_TIME_STEP`]
+    /// and switching (Rules 1–2) enabled.
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Params::validate`].
+    pub fn new(params: Params) -> Result<MuNav, ScenarioError> {
+        params.validate()?;
+        Ok(MuNav {
+            params,
+            dt: DEFAULT_TIME_STEP,
+            switching: true,
+            mode: Mode::Normal,
+            tangent: Tangent::Left,
+            in_segment: false,
+            gamma_prev: None,
+            gamma_filtered: None,
+            alpha_hat: 0.0,
+            alpha_ub: 0.0,
+            beta: 0.0,
+            segment_alpha_ub: 0.0,
+            builder: AlphaBuilder::new(params.k1),
+            lost_time: 0.0,
+            hit_now: false,
+            leave_now: false,
+            k2_draws: 0,
+            last_k2: 0.0,
+            ul_peak: params.ul0,
+            detectors: Detectors {
+                ul: params.ul0,
+                ..Detectors::default()
+            },
+        })
+    }
+
+    /// Sets the time step (s) between calls to [`Controller::step`], used by
+    /// the integrals (10), (13), (16); the simulation passes its `dt`.
+    ///
+    /// # Errors
+    ///
+    /// [`ScenarioError::InvalidParameter`] (`dt`) when `dt` is not finite
+    /// and > 0.
+    pub fn with_time_step(mut self, dt: f64) -> Result<MuNav, ScenarioError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ScenarioError::InvalidParameter {
+                field: "dt".to_string(),
+                problem: format!("must be finite and > 0 (got {dt})"),
+            });
+        }
+        self.dt = dt;
+        Ok(self)
+    }
+
+    /// Enables or disables switch A (Rules 1–2). With switching disabled
+    /// the robot always uses the normal law (4), as in the paper's Fig. 4:
+    /// the detectors are still computed and recorded. Not a [`Params`]
+    /// field: it exists to demonstrate why the rules are needed.
+    pub fn with_switching(mut self, enabled: bool) -> MuNav {
+        self.switching = enabled;
+        self
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The time step (s).
+    pub fn time_step(&self) -> f64 {
+        self.dt
+    }
+
+    /// Every detector after the latest step.
+    pub fn detectors(&self) -> Detectors {
+        self.detectors
+    }
+
+    /// Algorithm 1's state.
+    pub fn alpha_builder(&self) -> &AlphaBuilder {
+        &self.builder
+    }
+
+    /// The tangent chosen at the latest hit point (5).
+    pub fn tangent(&self) -> Tangent {
+        self.tangent
+    }
+
+    /// How many K2 values have been drawn (one per leave point).
+    pub fn k2_draws(&self) -> u64 {
+        self.k2_draws
+    }
+
+    /// The latest K2 drawn (rad), 0 before any.
+    pub fn last_k2(&self) -> f64 {
+        self.last_k2
+    }
+
+    /// The largest UL so far (1/m²).
+    pub fn ul_peak(&self) -> f64 {
+        self.ul_peak
+    }
+
+    /// One step of the detectors and the rules; returns the velocity in F_R
+    /// (m/s). Separated from [`Controller::step`] only to name the pieces.
+    fn update(&mut self, percept: &Percept, rng: &mut ChaCha8Rng) -> Vector2<f64> {
+        let p = self.params;
+        let dt = self.dt;
+
+        // Definition 1: g, r, ρ, U, f, t; Definition 6: γ, φ, s(φ).
+        let g = {
+            let n = percept.goal_bearing.norm();
+            if n.is_finite() && n > 0.0 {
+                percept.goal_bearing / n
+            } else {
+                Vector2::zeros()
+            }
+        };
+        let f = repulsive_direction(percept.obstacle, p.rho_max);
+        let sensed = f != Vector2::zeros();
+        let u = match percept.obstacle {
+            Some(r) if sensed => potential(r.norm(), p.rho_max),
+            _ => 0.0,
+        };
+        let gamma = g.y.atan2(g.x);
+        let phi = if sensed { f.y.atan2(f.x) } else { 0.0 };
+        let s = side_sign(phi);
+
+        // γ̇·dt: the wrapped difference of successive γ samples, for α̂ (10)
+        // and β (16); the same from the low-pass-filtered γ for αub (13).
+        let (d_gamma, d_gamma_filtered) = match (self.gamma_prev, self.gamma_filtered) {
+            (Some(prev), Some(prev_filtered)) => {
+                let a = dt / (GAMMA_FILTER_TIME + dt);
+                let step = a * wrap_angle(gamma - prev_filtered);
+                self.gamma_filtered = Some(wrap_angle(prev_filtered + step));
+                (wrap_angle(gamma - prev), step)
+            }
+            _ => {
+                self.gamma_filtered = Some(gamma);
+                (0.0, 0.0)
+            }
+        };
+        self.gamma_prev = Some(gamma);
+        self.alpha_hat += -d_gamma * s;
+        let ub_increment = d_gamma_filtered.abs() + p.epsilon * dt;
+        self.alpha_ub += ub_increment;
+        self.beta += -gamma.sin() * s * dt;
+
+        // Hit and leave points; tangent choice (5); Algorithm 1.
+        self.hit_now = false;
+        self.leave_now = false;
+        if u > 0.0 {
+            if self.in_segment {
+                self.segment_alpha_ub += ub_increment;
+                self.builder.on_segment(self.alpha_hat);
+            } else {
+                self.in_segment = true;
+                self.hit_now = true;
+                self.tangent = choose_tangent(f);
+                self.segment_alpha_ub = 0.0;
+                self.builder.hit(self.alpha_hat);
+                self.builder.on_segment(self.alpha_hat);
+            }
+        } else if self.in_segment {
+            self.in_segment = false;
+            self.leave_now = true;
+            let (_, delta) = self.builder.leave_delta(self.alpha_hat);
+            let bound = (p.k_gain * (self.segment_alpha_ub - delta)).max(0.0);
+            let k2 = rng.random::<f64>() * bound;
+            self.k2_draws += 1;
+            self.last_k2 = k2;
+            self.builder.leave(self.alpha_hat, k2);
+        }
+        let alpha = self.builder.alpha();
+
+        // Rule 3.
+        let ratio = p.ul_max / p.ul0;
+        let ul = p.ul0 * ul_gain(alpha, ratio).max(ul_gain(self.beta, ratio));
+        self.ul_peak = self.ul_peak.max(ul);
+
+        // Rules 1 and 2 (switch A).
+        let fg = f.dot(&g);
+        if self.switching {
+            match self.mode {
+                Mode::Normal => {
+                    if fg < 0.0 {
+                        self.mode = Mode::BoundaryFollowing;
+                        self.alpha_ub = 0.0;
+                        self.lost_time = 0.0;
+                    }
+                }
+                Mode::BoundaryFollowing => {
+                    if fg > 0.0 && alpha <= self.alpha_ub {
+                        self.mode = Mode::Normal;
+                    } else if sensed {
+                        self.lost_time = 0.0;
+                    } else {
+                        self.lost_time += dt;
+                        if self.lost_time >= LOST_TIME {
+                            self.mode = Mode::Normal;
+                        }
+                    }
+                }
+            }
+        }
+
+        let t = self.tangent.vector(f);
+        let velocity = match self.mode {
+            Mode::Normal => normal_law(g, t, f, u, ul, &p),
+            Mode::BoundaryFollowing if !sensed => Vector2::new(p.v_ref, 0.0),
+            Mode::BoundaryFollowing => boundary_law(t, f, u, ul, &p),
+        };
+
+        self.detectors = Detectors {
+            u,
+            ul,
+            gamma,
+            phi,
+            s_phi: s,
+            alpha_hat: self.alpha_hat,
+            alpha,
+            alpha_ub: self.alpha_ub,
+            beta: self.beta,
+            mode: self.mode,
+            wg: w_g(u, ul),
+            wt: w_t(u, ul),
+            wf: w_f(u, ul, p.lambda1, p.lambda2),
+        };
+        velocity
+    }
+}
+
+impl Controller for MuNav {
+    type Input = Percept;
+
+    fn name(&self) -> &'static str {
+        "munav"
+    }
+
+    fn channels(&self) -> &'static [&'static str] {
+        &CHANNELS
+    }
+
+    fn step(&mut self, input: &Percept, rng: &mut ChaCha8Rng) -> Decision {
+        let v = self.update(input, rng);
+        if v.iter().all(|c| c.is_finite()) {
+            Decision::Move(v)
+        } else {
+            Decision::Move(Vector2::zeros())
+        }
+    }
+
+    fn telemetry(&self, out: &mut [f64]) {
+        let d = &self.detectors;
+        let values = [
+            d.u,
+            d.ul,
+            d.gamma,
+            d.phi,
+            d.s_phi,
+            d.alpha_hat,
+            d.alpha,
+            d.alpha_ub,
+            d.beta,
+            d.mode.code(),
+            d.wg,
+            d.wt,
+            d.wf,
+            if self.hit_now { 1.0 } else { 0.0 },
+            if self.leave_now { 1.0 } else { 0.0 },
+        ];
+        for (slot, value) in out.iter_mut().zip(values) {
+            *slot = value;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_angle_maps_into_half_open_interval() {
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
+        assert_eq!(wrap_angle(0.25), 0.25);
+    }
+
+    #[test]
+    fn equipotential_distance_inverts_the_potential() {
+        for ul in [1.0, 4.0, 16.0] {
+            let rho = equipotential_distance(ul, 1.0);
+            assert!((potential(rho, 1.0) - ul).abs() < 1e-9);
+        }
+        assert!((equipotential_distance(1.0, 1.0) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn derivative_matches_finite_difference() {
+        let h = 1e-6;
+        let numeric = (potential(0.4 + h, 1.0) - potential(0.4 - h, 1.0)) / (2.0 * h);
+        assert!((potential_derivative(0.4, 1.0) - numeric).abs() < 1e-4);
+        assert_eq!(potential_derivative(1.2, 1.0), 0.0);
+    }
+
+    #[test]
+    fn weights_follow_six_and_seven() {
+        assert!((w_g(0.25, 1.0) - 0.75).abs() < 1e-12);
+        assert!((w_t(0.25, 1.0) - 0.25).abs() < 1e-12);
+        assert_eq!(w_g(2.0, 1.0), 0.0);
+        assert_eq!(w_t(2.0, 1.0), 1.0);
+    }
+
+    #[test]
+    fn wf_is_small_on_the_equipotential_and_large_inside_it() {
+        let p = Params::default();
+        for ul in [p.ul0, 4.0, p.ul_max] {
+            assert!(w_f(ul, ul, p.lambda1, p.lambda2) < 0.1, "UL {ul}");
+            assert!(w_f(3.0 * ul, ul, p.lambda1, p.lambda2) > 0.9, "UL {ul}");
+        }
+    }
+
+    #[test]
+    fn tangents_are_perpendicular_to_f() {
+        let f = Vector2::new(0.6, 0.8);
+        let (t1, t2) = tangents(f);
+        assert!(t1.dot(&f).abs() < 1e-12 && t2.dot(&f).abs() < 1e-12);
+        assert_eq!(t1, -t2);
+        // Obstacle ahead-left: r = (1, 1), f = (−1, −1)/√2 → right tangent.
+        assert_eq!(
+            choose_tangent(Vector2::new(-1.0, -1.0).normalize()),
+            Tangent::Right
+        );
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        let cases = [
+            (
+                Params {
+                    rho_max: 0.0,
+                    ..Params::default()
+                },
+                "munav.rho_max",
+            ),
+            (
+                Params {
+                    ul0: 20.0,
+                    ..Params::default()
+                },
+                "munav.ul0",
+            ),
+            (
+                Params {
+                    ul0: -1.0,
+                    ..Params::default()
+                },
+                "munav.ul0",
+            ),
+            (
+                Params {
+                    k1: 1.0,
+                    ..Params::default()
+                },
+                "munav.k1",
+            ),
+            (
+                Params {
+                    epsilon: -0.1,
+                    ..Params::default()
+                },
+                "munav.epsilon",
+            ),
+            (
+                Params {
+                    k_gain: -0.1,
+                    ..Params::default()
+                },
+                "munav.k_gain",
+            ),
+            (
+                Params {
+                    v_ref: 0.0,
+                    ..Params::default()
+                },
+                "munav.v_ref",
+            ),
+            (
+                Params {
+                    lambda1: 0.0,
+                    ..Params::default()
+                },
+                "munav.lambda1",
+            ),
+            (
+                Params {
+                    ul_max: f64::NAN,
+                    ..Params::default()
+                },
+                "munav.ul_max",
+            ),
+            (
+                Params {
+                    lambda2: f64::INFINITY,
+                    ..Params::default()
+                },
+                "munav.lambda2",
+            ),
+        ];
+        for (params, field) in cases {
+            match params.validate() {
+                Err(ScenarioError::InvalidParameter { field: got, .. }) => assert_eq!(got, field),
+                other => panic!("{field}: expected InvalidParameter, got {other:?}"),
+            }
+            assert!(MuNav::new(params).is_err());
+        }
+    }
+
+    #[test]
+    fn telemetry_has_one_value_per_channel() {
+        let mut nav = MuNav::new(Params::default()).unwrap();
+        let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+        let percept = Percept {
+            goal_bearing: Vector2::new(1.0, 0.0),
+            obstacle: Some(Vector2::new(0.5, 0.0)),
+        };
+        nav.step(&percept, &mut rng);
+        let mut out = vec![f64::NAN; nav.channels().len()];
+        nav.telemetry(&mut out);
+        assert!(out.iter().all(|v| v.is_finite()));
+        assert_eq!(out[0], 1.0); // U at 0.5 m
+        assert_eq!(out[9], 1.0); // obstacle between robot and goal: Rule 1
+        assert_eq!(out[13], 1.0); // hit
     }
 }
