@@ -1,1 +1,238 @@
-//! Work in progress.
+//! Artificial potential field (APF) baseline: plain gradient descent on the
+//! same obstacle potential as µNav (Khatib-style repulsion, see
+//! `ALGORITHM.md` eq. (1)–(2) and section III of Mastrogiovanni, Sgorbissa
+//! and Zaccaria 2009) plus a constant-strength attraction along the goal
+//! bearing.
+//!
+//! With `ρ = |r|` the distance to the closest obstacle point and `f = −r/ρ`
+//! the unit repulsive direction (robot frame F_R):
+//!
+//! ```text
+//! U(ρ)     = (1/ρ − 1/ρmax)²                 for ρ ≤ ρmax, else 0
+//! dU/dρ    = −(2/ρ²)·(1/ρ − 1/ρmax)          for ρ ≤ ρmax, else 0
+//! w        = g + k·|dU/dρ|·f
+//! v        = Vref · w / max(1, |w|)          (F_R, m/s)
+//! ```
+//!
+//! `k` is set so that head-on the repulsion balances the attraction at the
+//! [`Params::standoff`] distance: `k = 1 / |dU/dρ(standoff)|`. The norm of
+//! `w` is clipped, not normalised, so the robot slows down and stops where
+//! the two forces cancel: at a local minimum of the combined field (a
+//! U-shaped trap facing the goal), which is exactly the weakness µNav's
+//! boundary following removes. It uses only the [`Percept`].
+
+use nalgebra::Vector2;
+use rand_chacha::ChaCha8Rng;
+
+use crate::controller::{Controller, Decision};
+use crate::error::ScenarioError;
+use crate::scenario::Scenario;
+use crate::sensor::Percept;
+
+/// The obstacle potential `U(ρ) = (1/ρ − 1/ρmax)²` for `0 < ρ ≤ ρmax`, 0
+/// beyond (dimensionless; `ρ`, `ρmax` in m). Infinite at `ρ ≤ 0`.
+pub fn potential(rho: f64, rho_max: f64) -> f64 {
+    if rho > rho_max {
+        return 0.0;
+    }
+    if rho <= 0.0 {
+        return f64::INFINITY;
+    }
+    let a = 1.0 / rho - 1.0 / rho_max;
+    a * a
+}
+
+/// `dU/dρ = −(2/ρ²)(1/ρ − 1/ρmax)` for `0 < ρ ≤ ρmax`, 0 beyond (1/m);
+/// ≤ 0. Negative infinity at `ρ ≤ 0`.
+pub fn potential_slope(rho: f64, rho_max: f64) -> f64 {
+    if rho > rho_max {
+        return 0.0;
+    }
+    if rho <= 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    -(2.0 / (rho * rho)) * (1.0 / rho - 1.0 / rho_max)
+}
+
+/// APF parameters.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Params {
+    /// ρmax: distance beyond which obstacles do not repel (m), > 0.
+    pub rho_max: f64,
+    /// Vref: speed far from obstacles (m/s), > 0.
+    pub v_ref: f64,
+    /// Distance from the robot's centre to an obstacle straight ahead at
+    /// which repulsion equals attraction (m), in (0, ρmax).
+    pub standoff: f64,
+}
+
+impl Params {
+    /// Parameters for a scenario: ρmax is µNav's `rho_max` (from
+    /// `scenario.munav` or its default) capped by the sensing range, Vref is
+    /// the robot's speed, and the standoff is twice the robot's radius
+    /// (capped at ρmax/2).
+    pub fn for_scenario(scenario: &Scenario) -> Params {
+        let rho_max = scenario
+            .munav
+            .unwrap_or_default()
+            .rho_max
+            .min(scenario.sensor.range);
+        Params {
+            rho_max,
+            v_ref: scenario.robot.speed,
+            standoff: (2.0 * scenario.robot.radius).min(0.5 * rho_max),
+        }
+    }
+}
+
+/// The APF controller (name `apf`). Channels: `u` (the potential U at the
+/// current percept, dimensionless) and `grad_u` (`|dU/dρ|`, 1/m).
+#[derive(Clone, Debug)]
+pub struct Apf {
+    params: Params,
+    gain: f64,
+    u: f64,
+    grad: f64,
+}
+
+/// Telemetry channel names of [`Apf`].
+pub const CHANNELS: &[&str] = &["u", "grad_u"];
+
+impl Apf {
+    /// Builds the controller.
+    ///
+    /// # Errors
+    /// [`ScenarioError::InvalidParameter`] when a parameter is not finite,
+    /// not positive, or the standoff is not below ρmax.
+    pub fn new(params: Params) -> Result<Apf, ScenarioError> {
+        let bad = |field: &str, problem: &str| {
+            Err(ScenarioError::InvalidParameter {
+                field: format!("apf.{field}"),
+                problem: problem.into(),
+            })
+        };
+        for (field, value) in [
+            ("rho_max", params.rho_max),
+            ("v_ref", params.v_ref),
+            ("standoff", params.standoff),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return bad(field, "must be a finite number > 0");
+            }
+        }
+        if params.standoff >= params.rho_max {
+            return bad("standoff", "must be smaller than rho_max");
+        }
+        let gain = 1.0 / potential_slope(params.standoff, params.rho_max).abs();
+        Ok(Apf {
+            params,
+            gain,
+            u: 0.0,
+            grad: 0.0,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+}
+
+impl Controller for Apf {
+    type Input = Percept;
+
+    fn name(&self) -> &'static str {
+        "apf"
+    }
+
+    fn channels(&self) -> &'static [&'static str] {
+        CHANNELS
+    }
+
+    fn step(&mut self, percept: &Percept, _rng: &mut ChaCha8Rng) -> Decision {
+        let mut w = percept.goal_bearing;
+        self.u = 0.0;
+        self.grad = 0.0;
+        if let Some(r) = percept.obstacle {
+            let rho = r.norm();
+            if rho > 0.0 && rho <= self.params.rho_max {
+                self.u = potential(rho, self.params.rho_max);
+                self.grad = potential_slope(rho, self.params.rho_max).abs();
+                let f: Vector2<f64> = -r / rho;
+                w += f * (self.gain * self.grad);
+            }
+        }
+        let norm = w.norm();
+        if !norm.is_finite() {
+            return Decision::Move(Vector2::zeros());
+        }
+        Decision::Move(w * (self.params.v_ref / norm.max(1.0)))
+    }
+
+    fn telemetry(&self, out: &mut [f64]) {
+        for (slot, value) in out.iter_mut().zip([self.u, self.grad]) {
+            *slot = value;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn apf() -> Result<Apf, ScenarioError> {
+        Apf::new(Params {
+            rho_max: 1.0,
+            v_ref: 0.5,
+            standoff: 0.2,
+        })
+    }
+
+    #[test]
+    fn potential_known_values() {
+        assert_eq!(potential(0.5, 1.0), 1.0);
+        assert_eq!(potential(1.5, 1.0), 0.0);
+        assert_eq!(potential_slope(0.5, 1.0), -8.0);
+        assert_eq!(potential_slope(2.0, 1.0), 0.0);
+    }
+
+    #[test]
+    fn free_space_goes_to_goal_at_vref() -> Result<(), ScenarioError> {
+        let mut c = apf()?;
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let p = Percept {
+            goal_bearing: Vector2::new(0.0, 1.0),
+            obstacle: None,
+        };
+        assert_eq!(c.step(&p, &mut rng), Decision::Move(Vector2::new(0.0, 0.5)));
+        Ok(())
+    }
+
+    #[test]
+    fn balances_at_standoff_head_on() -> Result<(), ScenarioError> {
+        let mut c = apf()?;
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let p = Percept {
+            goal_bearing: Vector2::x(),
+            obstacle: Some(Vector2::new(0.2, 0.0)),
+        };
+        let Decision::Move(v) = c.step(&p, &mut rng) else {
+            return Err(ScenarioError::Malformed("unexpected decision".into()));
+        };
+        assert!(v.norm() < 1e-12, "{v}");
+        Ok(())
+    }
+
+    #[test]
+    fn rejects_standoff_beyond_range() {
+        assert!(
+            Apf::new(Params {
+                rho_max: 1.0,
+                v_ref: 0.5,
+                standoff: 1.0
+            })
+            .is_err()
+        );
+    }
+}

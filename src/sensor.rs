@@ -20,3 +20,145 @@ pub struct Percept {
     /// reading was not dropped; `None` otherwise.
     pub obstacle: Option<Vector2<f64>>,
 }
+
+use nalgebra::{Point2, Rotation2};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+use crate::scenario::SensorConfig;
+use crate::world::World;
+
+/// Smallest obstacle range (m) a noisy reading can report: range noise is
+/// clamped here so the reported vector never vanishes or flips.
+pub const MIN_NOISY_RANGE: f64 = 1e-6;
+
+/// The noise-free truth behind a [`Percept`], for the simulation's
+/// bookkeeping (never given to a controller).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reading {
+    /// What the controller is given.
+    pub percept: Percept,
+    /// True distance (m) from the robot's centre to the closest obstacle
+    /// point when it is within the sensing range (whether or not the
+    /// reading was dropped or perturbed); `None` beyond the range.
+    pub true_distance: Option<f64>,
+}
+
+/// The robot's two sensors and their noise (from [`SensorConfig`]).
+///
+/// Noise model, applied in this order at every call:
+/// 1. goal bearing: the true bearing angle plus a draw from
+///    `N(0, bearing_noise²)` (rad);
+/// 2. obstacle dropout: if the closest obstacle point is within `range`,
+///    the reading is lost with probability `dropout` (one uniform draw);
+/// 3. obstacle range: a kept reading's vector is scaled so that its length
+///    is the true distance plus a draw from `N(0, range_noise²)` (m),
+///    clamped to at least [`MIN_NOISY_RANGE`]; its direction is exact.
+///
+/// A draw is made only when its standard deviation or probability is > 0
+/// (and, for 2 and 3, only when an obstacle is within range), so a
+/// noise-free sensor consumes no random numbers and runs with and without
+/// noise share the rest of the generator's stream. Whether an obstacle is
+/// within range is decided on the true distance.
+#[derive(Clone, Copy, Debug)]
+pub struct SensorModel {
+    range: f64,
+    bearing: Option<Normal<f64>>,
+    range_noise: Option<Normal<f64>>,
+    dropout: f64,
+}
+
+impl SensorModel {
+    /// Builds the model. Standard deviations that are not finite and > 0
+    /// (e.g. a zero, which is the default) disable that noise; `dropout` is
+    /// clamped to [0, 1] (NaN counts as 0). The configuration is validated
+    /// with the scenario, so these fallbacks only keep this from panicking.
+    pub fn new(config: &SensorConfig) -> SensorModel {
+        let normal = |std: f64| {
+            (std.is_finite() && std > 0.0)
+                .then(|| Normal::new(0.0, std).ok())
+                .flatten()
+        };
+        SensorModel {
+            range: config.range,
+            bearing: normal(config.bearing_noise),
+            range_noise: normal(config.range_noise),
+            dropout: if config.dropout.is_nan() {
+                0.0
+            } else {
+                config.dropout.clamp(0.0, 1.0)
+            },
+        }
+    }
+
+    /// Sensing range ρmax of the closest-obstacle sensor (m).
+    pub fn range(&self) -> f64 {
+        self.range
+    }
+
+    /// Senses from a robot at `position` (world frame, m) moving along
+    /// `heading` (world frame, rad) towards `goal` (world frame, m). The
+    /// percept is in F_R. At the goal itself the bearing is F_R's x axis.
+    pub fn sense(
+        &self,
+        world: &World,
+        position: Point2<f64>,
+        heading: f64,
+        goal: Point2<f64>,
+        rng: &mut ChaCha8Rng,
+    ) -> Percept {
+        self.read(world, position, heading, goal, rng).percept
+    }
+
+    /// [`SensorModel::sense`] plus the noise-free obstacle distance.
+    pub fn read(
+        &self,
+        world: &World,
+        position: Point2<f64>,
+        heading: f64,
+        goal: Point2<f64>,
+        rng: &mut ChaCha8Rng,
+    ) -> Reading {
+        let to_robot = Rotation2::new(-heading);
+        let to_goal = goal - position;
+        let mut bearing = if to_goal.norm() > 0.0 {
+            let g = to_robot * to_goal;
+            g.y.atan2(g.x)
+        } else {
+            0.0
+        };
+        if let Some(n) = &self.bearing {
+            bearing += n.sample(rng);
+        }
+        let goal_bearing = Vector2::new(bearing.cos(), bearing.sin());
+
+        let closest = world.closest(position, self.range);
+        let true_distance = closest.map(|c| c.distance);
+        let obstacle = closest.and_then(|c| {
+            if self.dropout > 0.0 && rng.random::<f64>() < self.dropout {
+                return None;
+            }
+            let r = to_robot * (c.point - position);
+            let Some(n) = &self.range_noise else {
+                return Some(r);
+            };
+            let noisy = (c.distance + n.sample(rng)).max(MIN_NOISY_RANGE);
+            let len = r.norm();
+            Some(if len > 0.0 {
+                r * (noisy / len)
+            } else {
+                // Touching (distance 0): the direction is unknown; report
+                // straight ahead, the only direction the robot could have hit.
+                Vector2::new(noisy, 0.0)
+            })
+        });
+        Reading {
+            percept: Percept {
+                goal_bearing,
+                obstacle,
+            },
+            true_distance,
+        }
+    }
+}

@@ -1,1 +1,709 @@
-//! Work in progress.
+//! The fixed-step simulation loop: a disc robot in a [`World`], driven by a
+//! [`Controller`], with its [`Outcome`] and a bounded [`Recorder`].
+//!
+//! # One step
+//!
+//! 1. The controller is given the percept sensed at the current pose (built
+//!    into its [`Observation`] type) and the run's seeded generator, and
+//!    answers a [`Decision`].
+//! 2. [`Decision::Unreachable`] ends the run with [`Status::Unreachable`].
+//! 3. [`Decision::Move`] gives a velocity in F_R (m/s). It is rotated into
+//!    the world frame by the heading and clipped to the speed limit
+//!    `robot.speed`. Without a turn-rate limit the heading becomes the
+//!    direction of that velocity (when its norm exceeds 1e-9 m/s) and the
+//!    robot moves by `v·dt`. With `robot.max_turn_rate` (rad/s) the heading
+//!    turns towards the commanded direction by at most `max_turn_rate·dt`
+//!    and the robot moves along the new heading with the command's forward
+//!    component `max(0, v·heading)` (unicycle-like: it turns on the spot to
+//!    reverse).
+//! 4. The move never enters an obstacle: with `t = World::first_contact`
+//!    for a disc of `robot.radius`, a move with `t < 1` stops at
+//!    `t` less [`CONTACT_MARGIN`] m, and the step counts as one *contact*
+//!    (the outcome counts steps that were clipped, not touching time).
+//! 5. The goal is reached when the centre ends within `goal_tolerance` of
+//!    it, or when the straight move passes within `goal_tolerance` of it
+//!    (the robot then stops at the segment's point nearest the goal).
+//! 6. The new pose is sensed; the run times out when `steps` reaches
+//!    `max_steps` without reaching the goal.
+//!
+//! All randomness (sensor noise, µNav's K2) comes from one [`ChaCha8Rng`]
+//! seeded with `scenario.seed`: the same scenario gives the same run.
+
+use nalgebra::{Point2, Rotation2, Vector2};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use crate::apf::{self, Apf};
+use crate::bug2::{self, Bug2, Side};
+use crate::controller::{Algorithm, Controller, Decision, Observation, Truth};
+use crate::error::ScenarioError;
+use crate::geometry::{closest_point_on_segment, point};
+use crate::scenario::{Obstacle, Scenario};
+use crate::sensor::{Percept, SensorModel};
+use crate::world::World;
+
+/// Distance (m) kept between the robot's disc and an obstacle when a move
+/// is clipped, so that rounding never lets it touch.
+pub const CONTACT_MARGIN: f64 = 1e-6;
+
+/// Speeds (m/s) at or below this do not change the heading.
+const MIN_TURN_SPEED: f64 = 1e-9;
+
+/// How a run stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// Not finished.
+    Running,
+    /// The robot's centre came within `goal_tolerance` of the goal.
+    Reached,
+    /// The controller concluded the goal cannot be reached.
+    Unreachable,
+    /// `max_steps` steps ran without reaching the goal.
+    Timeout,
+}
+
+impl Status {
+    /// The lowercase name (`running`, `reached`, `unreachable`, `timeout`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Running => "running",
+            Status::Reached => "reached",
+            Status::Unreachable => "unreachable",
+            Status::Timeout => "timeout",
+        }
+    }
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Summary of a run so far.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Outcome {
+    /// How the run stands.
+    pub status: Status,
+    /// `status == Reached`.
+    pub reached: bool,
+    /// Steps simulated.
+    pub steps: u64,
+    /// Distance travelled by the robot's centre (m).
+    pub path_length: f64,
+    /// Simulated time, `steps · dt` (s).
+    pub time: f64,
+    /// Steps whose move was clipped at an obstacle.
+    pub contacts: u64,
+    /// Least distance between the robot's disc and any obstacle over the
+    /// run, sampled at every pose (m): centre-to-nearest-obstacle distance
+    /// minus the robot's radius. Infinite in an empty world without arena.
+    pub min_clearance: f64,
+}
+
+/// Object-safe view of any [`Controller`], so that a simulation can hold
+/// one chosen at run time. Builds the controller's input from the percept
+/// and the truth: that is the only place the truth can reach a controller,
+/// and only a [`crate::controller::Localized`] one receives it.
+trait DynController: Send {
+    fn step(&mut self, percept: &Percept, truth: &Truth, rng: &mut ChaCha8Rng) -> Decision;
+    fn name(&self) -> &'static str;
+    fn channels(&self) -> &'static [&'static str];
+    fn telemetry(&self, out: &mut [f64]);
+}
+
+impl<C: Controller + Send> DynController for C {
+    fn step(&mut self, percept: &Percept, truth: &Truth, rng: &mut ChaCha8Rng) -> Decision {
+        let input = C::Input::observe(percept, truth);
+        Controller::step(self, &input, rng)
+    }
+    fn name(&self) -> &'static str {
+        Controller::name(self)
+    }
+    fn channels(&self) -> &'static [&'static str] {
+        Controller::channels(self)
+    }
+    fn telemetry(&self, out: &mut [f64]) {
+        Controller::telemetry(self, out);
+    }
+}
+
+type Factory = Box<dyn Fn() -> Box<dyn DynController> + Send>;
+
+/// Where fresh controllers come from on [`Simulation::reset`].
+enum Source {
+    /// Rebuilt from the (possibly edited) scenario.
+    Builtin(Algorithm),
+    /// Copies of the controller given to [`Simulation::with_controller`].
+    Custom(Factory),
+}
+
+impl Source {
+    fn build(&self, scenario: &Scenario) -> Result<Box<dyn DynController>, ScenarioError> {
+        match self {
+            Source::Builtin(algorithm) => build_builtin(*algorithm, scenario),
+            Source::Custom(factory) => Ok(factory()),
+        }
+    }
+}
+
+fn build_builtin(
+    algorithm: Algorithm,
+    scenario: &Scenario,
+) -> Result<Box<dyn DynController>, ScenarioError> {
+    Ok(match algorithm {
+        Algorithm::Bug2Left => {
+            Box::new(Bug2::new(Side::Left, bug2::Params::for_scenario(scenario))?)
+        }
+        Algorithm::Bug2Right => Box::new(Bug2::new(
+            Side::Right,
+            bug2::Params::for_scenario(scenario),
+        )?),
+        Algorithm::Apf => Box::new(Apf::new(apf::Params::for_scenario(scenario))?),
+        Algorithm::MuNav => {
+            return Err(ScenarioError::InvalidParameter {
+                field: "algorithm".into(),
+                problem: "munav is not available yet".into(),
+            });
+        }
+    })
+}
+
+/// Most samples a [`Recorder`] holds. When full it keeps every other
+/// sample and doubles its stride, so memory stays below
+/// `RECORDER_CAPACITY · (3 + channels) · 8` bytes however long the run.
+pub const RECORDER_CAPACITY: usize = 20_000;
+
+/// The recorded history of a run: the robot's position and every telemetry
+/// channel, sampled every [`Recorder::stride`]-th step (sample 0 is the
+/// initial state; the final state of a finished run is always recorded).
+/// At most [`RECORDER_CAPACITY`] samples are kept: when full, every other
+/// sample is dropped and the stride doubles.
+#[derive(Clone, Debug)]
+pub struct Recorder {
+    names: &'static [&'static str],
+    stride: u64,
+    trajectory: Vec<f64>,
+    steps: Vec<f64>,
+    channels: Vec<Vec<f64>>,
+}
+
+impl Recorder {
+    fn new(names: &'static [&'static str]) -> Recorder {
+        Recorder {
+            names,
+            stride: 1,
+            trajectory: Vec::new(),
+            steps: Vec::new(),
+            channels: vec![Vec::new(); names.len()],
+        }
+    }
+
+    fn clear(&mut self, names: &'static [&'static str]) {
+        *self = Recorder::new(names);
+    }
+
+    /// Records a sample if `step` is on the stride, or unconditionally when
+    /// `force` (the final state).
+    fn record(&mut self, step: u64, position: Point2<f64>, telemetry: &[f64], force: bool) {
+        if step % self.stride != 0 && !force {
+            return;
+        }
+        if self.steps.last().is_some_and(|&s| s == step as f64) {
+            return;
+        }
+        if self.steps.len() >= RECORDER_CAPACITY {
+            self.decimate();
+            if step % self.stride != 0 && !force {
+                return;
+            }
+        }
+        self.trajectory.push(position.x);
+        self.trajectory.push(position.y);
+        self.steps.push(step as f64);
+        for (channel, value) in self.channels.iter_mut().zip(telemetry) {
+            channel.push(*value);
+        }
+    }
+
+    /// Keeps the samples whose step is a multiple of twice the stride.
+    fn decimate(&mut self) {
+        let stride = self.stride.saturating_mul(2);
+        let keep: Vec<bool> = self
+            .steps
+            .iter()
+            .map(|&s| (s as u64) % stride == 0)
+            .collect();
+        let mut i = 0;
+        self.steps.retain(|_| {
+            i += 1;
+            keep[i - 1]
+        });
+        let mut i = 0;
+        self.trajectory.retain(|_| {
+            i += 1;
+            keep[(i - 1) / 2]
+        });
+        for channel in &mut self.channels {
+            let mut i = 0;
+            channel.retain(|_| {
+                i += 1;
+                keep[i - 1]
+            });
+        }
+        self.stride = stride;
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// Whether no sample is recorded.
+    pub fn is_empty(&self) -> bool {
+        self.steps.is_empty()
+    }
+
+    /// Current sampling period (steps); a power of two.
+    pub fn stride(&self) -> u64 {
+        self.stride
+    }
+
+    /// Robot centre at each sample, flat `x0, y0, x1, y1, …` (world frame,
+    /// m); `2 · len()` values.
+    pub fn trajectory(&self) -> &[f64] {
+        &self.trajectory
+    }
+
+    /// Step index of each sample (as `f64`, for zero-copy views); `len()`
+    /// values, increasing.
+    pub fn steps(&self) -> &[f64] {
+        &self.steps
+    }
+
+    /// Names of the channels, in order (the controller's channels).
+    pub fn channel_names(&self) -> &'static [&'static str] {
+        self.names
+    }
+
+    /// Values of channel `i` at each sample (`len()` values); empty for an
+    /// index out of range.
+    pub fn channel(&self, i: usize) -> &[f64] {
+        self.channels.get(i).map_or(&[], Vec::as_slice)
+    }
+
+    /// Values of the channel called `name`, if the controller has one.
+    pub fn channel_by_name(&self, name: &str) -> Option<&[f64]> {
+        let i = self.names.iter().position(|n| *n == name)?;
+        Some(self.channel(i))
+    }
+}
+
+/// A scenario being run by one controller. See the module docs for what a
+/// step does.
+pub struct Simulation {
+    scenario: Scenario,
+    source: Source,
+    world: World,
+    sensor: SensorModel,
+    controller: Box<dyn DynController>,
+    rng: ChaCha8Rng,
+    position: Point2<f64>,
+    heading: f64,
+    percept: Percept,
+    status: Status,
+    steps: u64,
+    path_length: f64,
+    contacts: u64,
+    min_clearance: f64,
+    telemetry: Vec<f64>,
+    recorder: Recorder,
+    recording: bool,
+}
+
+impl Simulation {
+    /// Validates `scenario` and sets up a run of one of the crate's
+    /// algorithms, parametrised from the scenario (µNav from
+    /// `scenario.munav` or its defaults).
+    ///
+    /// # Errors
+    /// The scenario's validation error, or an invalid controller parameter.
+    pub fn new(scenario: &Scenario, algorithm: Algorithm) -> Result<Simulation, ScenarioError> {
+        scenario.validate()?;
+        let controller = build_builtin(algorithm, scenario)?;
+        Ok(Simulation::assemble(
+            scenario.clone(),
+            Source::Builtin(algorithm),
+            controller,
+        ))
+    }
+
+    /// Validates `scenario` and sets up a run of any controller. Each
+    /// [`Simulation::reset`] starts again from a clone of `controller` as
+    /// given here.
+    ///
+    /// # Errors
+    /// The scenario's validation error.
+    pub fn with_controller<C: Controller + Clone + Send + 'static>(
+        scenario: &Scenario,
+        controller: C,
+    ) -> Result<Simulation, ScenarioError> {
+        scenario.validate()?;
+        let first: Box<dyn DynController> = Box::new(controller.clone());
+        let factory: Factory = Box::new(move || Box::new(controller.clone()));
+        Ok(Simulation::assemble(
+            scenario.clone(),
+            Source::Custom(factory),
+            first,
+        ))
+    }
+
+    fn assemble(
+        scenario: Scenario,
+        source: Source,
+        controller: Box<dyn DynController>,
+    ) -> Simulation {
+        let world = World::from_scenario(&scenario);
+        let sensor = SensorModel::new(&scenario.sensor);
+        let mut sim = Simulation {
+            recorder: Recorder::new(controller.channels()),
+            telemetry: vec![f64::NAN; controller.channels().len()],
+            rng: ChaCha8Rng::seed_from_u64(scenario.seed),
+            position: point(scenario.start),
+            heading: 0.0,
+            percept: Percept {
+                goal_bearing: Vector2::x(),
+                obstacle: None,
+            },
+            status: Status::Running,
+            steps: 0,
+            path_length: 0.0,
+            contacts: 0,
+            min_clearance: f64::INFINITY,
+            recording: true,
+            scenario,
+            source,
+            world,
+            sensor,
+            controller,
+        };
+        sim.restart();
+        sim
+    }
+
+    /// Puts the robot at the start, facing the goal, and senses.
+    fn restart(&mut self) {
+        let start = point(self.scenario.start);
+        let goal = point(self.scenario.goal);
+        let to_goal = goal - start;
+        self.rng = ChaCha8Rng::seed_from_u64(self.scenario.seed);
+        self.position = start;
+        self.heading = if to_goal.norm() > 0.0 {
+            to_goal.y.atan2(to_goal.x)
+        } else {
+            0.0
+        };
+        self.status = Status::Running;
+        self.steps = 0;
+        self.path_length = 0.0;
+        self.contacts = 0;
+        self.min_clearance = f64::INFINITY;
+        self.telemetry = vec![f64::NAN; self.controller.channels().len()];
+        self.recorder.clear(self.controller.channels());
+        self.sense();
+        if to_goal.norm() <= self.scenario.goal_tolerance {
+            self.status = Status::Reached;
+        } else if self.scenario.max_steps == 0 {
+            self.status = Status::Timeout;
+        }
+        if self.recording {
+            let finished = self.status != Status::Running;
+            self.recorder
+                .record(0, self.position, &self.telemetry, finished);
+        }
+    }
+
+    /// Senses at the current pose and updates the minimum clearance.
+    fn sense(&mut self) {
+        let goal = point(self.scenario.goal);
+        let reading = self.sensor.read(
+            &self.world,
+            self.position,
+            self.heading,
+            goal,
+            &mut self.rng,
+        );
+        let radius = self.scenario.robot.radius;
+        match reading.true_distance {
+            Some(d) => self.min_clearance = self.min_clearance.min(d - radius),
+            // Nothing within range: the clearance is at least range − radius,
+            // so the exact (unbounded) query only matters before the first
+            // approach.
+            None if self.min_clearance > self.sensor.range() - radius => {
+                self.min_clearance = self
+                    .min_clearance
+                    .min(self.world.clearance(self.position) - radius);
+            }
+            None => {}
+        }
+        self.percept = reading.percept;
+    }
+
+    /// Simulates one step (see the module docs) and returns the status; a
+    /// no-op once the run has finished.
+    pub fn step(&mut self) -> Status {
+        if self.status != Status::Running {
+            return self.status;
+        }
+        let goal = point(self.scenario.goal);
+        let truth = Truth {
+            position: self.position,
+            heading: self.heading,
+            goal,
+        };
+        let decision = self.controller.step(&self.percept, &truth, &mut self.rng);
+        self.controller.telemetry(&mut self.telemetry);
+        let command = match decision {
+            Decision::Unreachable => {
+                self.status = Status::Unreachable;
+                if self.recording {
+                    self.recorder
+                        .record(self.steps, self.position, &self.telemetry, true);
+                }
+                return self.status;
+            }
+            Decision::Move(v) => v,
+        };
+        let displacement = self.motion(command);
+        let start = self.position;
+        let mut end = start + displacement;
+        let radius = self.scenario.robot.radius;
+        let t = self.world.first_contact(start, end, radius);
+        if t < 1.0 {
+            let len = displacement.norm();
+            let t_safe = if len > 0.0 {
+                (t - CONTACT_MARGIN / len).max(0.0)
+            } else {
+                0.0
+            };
+            end = start + displacement * t_safe;
+            self.contacts += 1;
+        }
+        let tolerance = self.scenario.goal_tolerance;
+        let nearest = closest_point_on_segment(goal, start, end);
+        let reached = (goal - nearest).norm() <= tolerance;
+        if reached {
+            end = nearest;
+        }
+        self.path_length += (end - start).norm();
+        self.position = end;
+        self.steps += 1;
+        self.sense();
+        if reached {
+            self.status = Status::Reached;
+        } else if self.steps >= self.scenario.max_steps {
+            self.status = Status::Timeout;
+        }
+        if self.recording {
+            let finished = self.status != Status::Running;
+            self.recorder
+                .record(self.steps, self.position, &self.telemetry, finished);
+        }
+        self.status
+    }
+
+    /// Turns a commanded F_R velocity into this step's world-frame
+    /// displacement (m), updating the heading.
+    fn motion(&mut self, command: Vector2<f64>) -> Vector2<f64> {
+        let robot = self.scenario.robot;
+        let dt = self.scenario.dt;
+        let mut v = Rotation2::new(self.heading) * command;
+        if !(v.x.is_finite() && v.y.is_finite()) {
+            v = Vector2::zeros();
+        }
+        let speed = v.norm();
+        if speed > robot.speed {
+            v *= robot.speed / speed;
+        }
+        let speed = v.norm();
+        if speed <= MIN_TURN_SPEED {
+            return Vector2::zeros();
+        }
+        let wanted = v.y.atan2(v.x);
+        match robot.max_turn_rate {
+            None => {
+                self.heading = wanted;
+                v * dt
+            }
+            Some(rate) => {
+                let max_turn = rate * dt;
+                let error = wrap_angle(wanted - self.heading);
+                self.heading = wrap_angle(self.heading + error.clamp(-max_turn, max_turn));
+                let h = Vector2::new(self.heading.cos(), self.heading.sin());
+                h * (v.dot(&h).max(0.0) * dt)
+            }
+        }
+    }
+
+    /// Runs up to `max_steps` more steps, stopping early when the run
+    /// finishes, and returns the outcome.
+    pub fn run(&mut self, max_steps: u64) -> Outcome {
+        for _ in 0..max_steps {
+            if self.step() != Status::Running {
+                break;
+            }
+        }
+        self.outcome()
+    }
+
+    /// How the run stands.
+    pub fn status(&self) -> Status {
+        self.status
+    }
+
+    /// Summary of the run so far.
+    pub fn outcome(&self) -> Outcome {
+        Outcome {
+            status: self.status,
+            reached: self.status == Status::Reached,
+            steps: self.steps,
+            path_length: self.path_length,
+            time: self.steps as f64 * self.scenario.dt,
+            contacts: self.contacts,
+            min_clearance: self.min_clearance,
+        }
+    }
+
+    /// Robot centre (world frame, m).
+    pub fn position(&self) -> Point2<f64> {
+        self.position
+    }
+
+    /// Direction of motion (world frame, rad, counter-clockwise from +x).
+    pub fn heading(&self) -> f64 {
+        self.heading
+    }
+
+    /// The percept sensed at the current pose (F_R): what the controller
+    /// sees at the next step.
+    pub fn percept(&self) -> &Percept {
+        &self.percept
+    }
+
+    /// The controller's stable name.
+    pub fn algorithm_name(&self) -> &'static str {
+        self.controller.name()
+    }
+
+    /// The controller's telemetry channel names.
+    pub fn channels(&self) -> &'static [&'static str] {
+        self.controller.channels()
+    }
+
+    /// Current value of each channel (NaN before the first step).
+    pub fn telemetry(&self) -> &[f64] {
+        &self.telemetry
+    }
+
+    /// The recorded history.
+    pub fn recorder(&self) -> &Recorder {
+        &self.recorder
+    }
+
+    /// Turns recording on or off (on by default). Turning it off keeps what
+    /// was recorded; turning it on again records from the next stride step.
+    pub fn set_recording(&mut self, on: bool) {
+        self.recording = on;
+    }
+
+    /// Whether steps are being recorded.
+    pub fn recording(&self) -> bool {
+        self.recording
+    }
+
+    /// The scenario being run.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The world built from the scenario.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// Starts the run again: the robot at the start, the generator reseeded
+    /// with `scenario.seed`, a fresh controller, the recorder cleared.
+    pub fn reset(&mut self) {
+        // A builtin controller was built from this scenario once already
+        // and parameters do not depend on what the setters change, so this
+        // cannot fail; keep the old controller's type if it somehow does.
+        if let Ok(controller) = self.source.build(&self.scenario) {
+            self.controller = controller;
+        }
+        self.restart();
+    }
+
+    /// Replaces the scenario after validating it; on error nothing changes.
+    fn replace(&mut self, scenario: Scenario) -> Result<(), ScenarioError> {
+        scenario.validate()?;
+        let controller = self.source.build(&scenario)?;
+        self.world = World::from_scenario(&scenario);
+        self.sensor = SensorModel::new(&scenario.sensor);
+        self.scenario = scenario;
+        self.controller = controller;
+        self.restart();
+        Ok(())
+    }
+
+    /// Moves the start (world frame, m), then resets.
+    ///
+    /// # Errors
+    /// The validation error of the edited scenario; the old state is kept.
+    pub fn set_start(&mut self, p: [f64; 2]) -> Result<(), ScenarioError> {
+        let mut scenario = self.scenario.clone();
+        scenario.start = p;
+        self.replace(scenario)
+    }
+
+    /// Moves the goal (world frame, m), then resets.
+    ///
+    /// # Errors
+    /// The validation error of the edited scenario; the old state is kept.
+    pub fn set_goal(&mut self, p: [f64; 2]) -> Result<(), ScenarioError> {
+        let mut scenario = self.scenario.clone();
+        scenario.goal = p;
+        self.replace(scenario)
+    }
+
+    /// Replaces the obstacles, rebuilds the world, then resets.
+    ///
+    /// # Errors
+    /// The validation error of the edited scenario; the old state is kept.
+    pub fn set_obstacles(&mut self, obstacles: Vec<Obstacle>) -> Result<(), ScenarioError> {
+        let mut scenario = self.scenario.clone();
+        scenario.obstacles = obstacles;
+        self.replace(scenario)
+    }
+
+    /// Replaces the whole scenario (same algorithm), then resets.
+    ///
+    /// # Errors
+    /// The validation error of the new scenario; the old state is kept.
+    pub fn set_scenario(&mut self, scenario: &Scenario) -> Result<(), ScenarioError> {
+        self.replace(scenario.clone())
+    }
+}
+
+/// Wraps an angle into (−π, π] (rad).
+pub fn wrap_angle(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut w = a % two_pi;
+    if w <= -std::f64::consts::PI {
+        w += two_pi;
+    } else if w > std::f64::consts::PI {
+        w -= two_pi;
+    }
+    w
+}
