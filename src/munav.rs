@@ -1173,17 +1173,18 @@ mod tests {
             ),
         ];
         for (params, field) in cases {
-            match params.validate() {
-                Err(ScenarioError::InvalidParameter { field: got, .. }) => assert_eq!(got, field),
-                other => panic!("{field}: expected InvalidParameter, got {other:?}"),
-            }
+            let got = match params.validate() {
+                Err(ScenarioError::InvalidParameter { field: got, .. }) => got,
+                other => format!("{other:?}"),
+            };
+            assert_eq!(got, field);
             assert!(MuNav::new(params).is_err());
         }
     }
 
     #[test]
-    fn telemetry_has_one_value_per_channel() {
-        let mut nav = MuNav::new(Params::default()).unwrap();
+    fn telemetry_has_one_value_per_channel() -> Result<(), ScenarioError> {
+        let mut nav = MuNav::new(Params::default())?;
         let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
         let percept = Percept {
             goal_bearing: Vector2::new(1.0, 0.0),
@@ -1196,5 +1197,6 @@ mod tests {
         assert_eq!(out[0], 1.0); // U at 0.5 m
         assert_eq!(out[9], 1.0); // obstacle between robot and goal: Rule 1
         assert_eq!(out[13], 1.0); // hit
+        Ok(())
     }
 }
