@@ -1,0 +1,278 @@
+// End-to-end tests of the demo page (www/index.html) in headless Chromium.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  setup, openPage, demoReady, shot, canvasPoint, toPage, choosePreset, fullSpeed, runToEnd,
+} from './harness.mjs';
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const status = '[data-testid="status"]';
+const world = '[data-testid="world"]';
+
+async function obstacles(page) {
+  return Number(await page.getAttribute(world, 'data-obstacles'));
+}
+
+test('the page loads with its hooks, a world and no console errors', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  for (const id of ['world', 'run', 'pause', 'step', 'reset', 'speed', 'algorithm', 'preset', 'status', 'plots']) {
+    assert.equal(await page.locator(`[data-testid="${id}"]`).count(), 1, `data-testid=${id}`);
+  }
+  assert.match(await page.textContent(status), /ready/);
+  assert.ok((await page.locator('[data-testid="preset"] option').count()) >= 9, 'presets listed');
+  await shot(page, 'demo-loaded');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a preset runs µNav to reached', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.selectOption('[data-testid="algorithm"]', 'munav');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.equal(out.status, 'reached', out.text);
+  assert.match(out.text, /reached/);
+  assert.ok(out.steps > 0);
+  // The plots received the run's samples.
+  assert.ok((await page.locator('[data-testid="plots"] canvas').count()) >= 2, 'two uPlot charts');
+  await shot(page, 'demo-blocks-reached');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a drawn obstacle blocks the straight path', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await fullSpeed(page);
+  const start = await canvasPoint(page, 'start');
+  const goal = await canvasPoint(page, 'goal');
+  const straight = Math.hypot(goal[0] - start[0], goal[1] - start[1]);
+  const free = await runToEnd(page);
+  assert.equal(free.status, 'reached', free.text);
+  assert.ok(free.pathLength < straight * 1.03, `free path ${free.pathLength} vs straight ${straight}`);
+
+  await page.click('[data-testid="reset"]');
+  await page.click('[data-testid="tool-rect"]');
+  const s = await canvasPoint(page, 'start-px');
+  const g = await canvasPoint(page, 'goal-px');
+  const mid = [(s[0] + g[0]) / 2, (s[1] + g[1]) / 2];
+  const half = 0.22 * Math.hypot(g[0] - s[0], g[1] - s[1]);
+  const [ax, ay] = await toPage(page, [mid[0] - half, mid[1] - half]);
+  const [bx, by] = await toPage(page, [mid[0] + half, mid[1] + half]);
+  const before = await obstacles(page);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 8 });
+  await page.mouse.up();
+  assert.equal(await obstacles(page), before + 1, 'the rectangle was added');
+
+  const blocked = await runToEnd(page);
+  assert.equal(blocked.status, 'reached', blocked.text);
+  assert.ok(
+    blocked.pathLength > straight * 1.05,
+    `the path (${blocked.pathLength} m) must detour around the box (straight ${straight} m)`,
+  );
+  await shot(page, 'demo-drawn-obstacle');
+
+  // Undo removes it again; the world survives a reload (local storage).
+  await page.click('[data-testid="undo"]');
+  assert.equal(await obstacles(page), before);
+  await page.click('[data-testid="redo"]');
+  assert.equal(await obstacles(page), before + 1);
+  await page.waitForTimeout(400);
+  await page.reload();
+  await demoReady(page);
+  assert.equal(await obstacles(page), before + 1, 'the edited world survives a reload');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('polygon and freehand wall tools add obstacles; the eraser removes them', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const before = await obstacles(page);
+  const box = await page.locator(world).boundingBox();
+  const at = (fx, fy) => [box.x + fx * box.width, box.y + fy * box.height];
+  await page.keyboard.press('p');
+  for (const [fx, fy] of [[0.2, 0.15], [0.3, 0.15], [0.25, 0.28]]) {
+    const [x, y] = at(fx, fy);
+    await page.mouse.click(x, y);
+  }
+  const [x0, y0] = at(0.2, 0.15);
+  await page.mouse.click(x0, y0);
+  assert.equal(await obstacles(page), before + 1, 'polygon closed on its first vertex');
+  await page.keyboard.press('w');
+  const [wx, wy] = at(0.7, 0.8);
+  await page.mouse.move(wx, wy);
+  await page.mouse.down();
+  await page.mouse.move(wx + 80, wy - 10, { steps: 10 });
+  await page.mouse.up();
+  assert.equal(await obstacles(page), before + 2, 'wall added');
+  await page.keyboard.press('e');
+  await page.mouse.click(wx + 40, wy - 5);
+  assert.equal(await obstacles(page), before + 1, 'eraser removed the wall');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the goal can be dragged, also while paused', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await page.click('[data-testid="step"]');
+  assert.equal(await page.getAttribute(status, 'data-phase'), 'paused');
+  const goal = await canvasPoint(page, 'goal');
+  const gpx = await canvasPoint(page, 'goal-px');
+  const [x, y] = await toPage(page, gpx);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x - 60, y + 40, { steps: 6 });
+  await page.mouse.up();
+  const moved = await canvasPoint(page, 'goal');
+  assert.ok(Math.hypot(moved[0] - goal[0], moved[1] - goal[1]) > 0.1, `goal moved from ${goal} to ${moved}`);
+  assert.ok(moved[0] < goal[0] && moved[1] < goal[1], 'left and down on screen is -x, -y in the world');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.equal(out.status, 'reached', out.text);
+  await shot(page, 'demo-goal-dragged');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('compare mode runs four algorithms and shows Ω', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.check('[data-testid="compare"]');
+  await fullSpeed(page);
+  await runToEnd(page, 120000);
+  const rows = page.locator('[data-testid="compare-table"] tbody tr');
+  assert.equal(await rows.count(), 4);
+  const omega = await page.textContent('[data-testid="omega"]');
+  assert.match(omega, /Ω = .* = \d+\.\d{3}/);
+  const value = Number(await page.getAttribute('[data-testid="omega"]', 'data-omega'));
+  assert.ok(value > 0 && Number.isFinite(value), `Ω = ${value}`);
+  await shot(page, 'demo-compare');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a bad file is refused with a message naming the problem, and the world is kept', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const goal = await page.getAttribute(world, 'data-goal');
+  const count = await obstacles(page);
+
+  await page.setInputFiles('[data-testid="load"]', {
+    name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"version": 1, "start": [0, 0],'),
+  });
+  const msg = page.locator('[data-testid="message"]');
+  await msg.waitFor({ state: 'visible' });
+  assert.match(await msg.textContent(), /broken\.json.*not valid JSON/);
+
+  // Valid JSON, invalid scenario, dropped onto the canvas.
+  const bad = JSON.stringify({
+    version: 1, start: [0, 0], goal: [5, 5], obstacles: [{ type: 'circle', center: [2, 2], radius: -1 }],
+  });
+  await page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'negative.json', { type: 'application/json' }));
+    document.getElementById('canvas-wrap').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, bad);
+  await page.waitForFunction(() => /negative\.json/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.match(await msg.textContent(), /radius/);
+  assert.equal(await page.getAttribute(world, 'data-goal'), goal, 'goal kept');
+  assert.equal(await obstacles(page), count, 'obstacles kept');
+  await shot(page, 'demo-bad-file');
+
+  // A good file is accepted.
+  const good = JSON.stringify({ version: 1, start: [0, 0], goal: [4, 3], obstacles: [{ type: 'rect', min: [1.5, 1], max: [2.5, 2] }] });
+  await page.setInputFiles('[data-testid="load"]', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(good) });
+  await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.goal === '4.00,3.00');
+  assert.equal(await obstacles(page), 1);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a share link round-trips the world and settings; a damaged one is refused', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'rooms');
+  await page.selectOption('[data-testid="algorithm"]', 'bug2-right');
+  const goal = await page.getAttribute(world, 'data-goal');
+  const start = await page.getAttribute(world, 'data-start');
+  const count = await obstacles(page);
+  await page.click('[data-testid="share"]');
+  const link = await page.inputValue('[data-testid="share-url"]');
+  assert.match(link, /#s=[A-Za-z0-9_-]+$/);
+
+  const other = await openPage(env, link.replace(env.url, ''));
+  await demoReady(other.page);
+  assert.equal(await other.page.getAttribute(world, 'data-goal'), goal);
+  assert.equal(await other.page.getAttribute(world, 'data-start'), start);
+  assert.equal(Number(await other.page.getAttribute(world, 'data-obstacles')), count);
+  assert.equal(await other.page.inputValue('[data-testid="algorithm"]'), 'bug2-right');
+  assert.equal(await other.page.inputValue('[data-testid="preset"]'), 'rooms');
+  assert.deepEqual(other.errors, []);
+  await other.context.close();
+
+  const damaged = await openPage(env, 'index.html#s=bm90IGpzb24');
+  await demoReady(damaged.page);
+  const msg = damaged.page.locator('[data-testid="message"]');
+  await msg.waitFor({ state: 'visible' });
+  assert.match(await msg.textContent(), /share link.*not base64url-encoded JSON/);
+  assert.match(await damaged.page.textContent(status), /ready/, 'a default world is loaded instead');
+  await shot(damaged.page, 'demo-bad-link');
+  assert.deepEqual(damaged.errors, []);
+  await damaged.context.close();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('keyboard shortcuts and the help overlay', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.keyboard.press('?');
+  const help = page.locator('[data-testid="help-overlay"]');
+  await help.waitFor({ state: 'visible' });
+  assert.match(await help.textContent(), /Rectangle/);
+  await shot(page, 'demo-help');
+  await page.keyboard.press('Escape');
+  await help.waitFor({ state: 'hidden' });
+  await page.keyboard.press(' ');
+  await page.waitForSelector(`${status}[data-phase="running"]`);
+  await page.keyboard.press(' ');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  await page.keyboard.press('0');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  await page.keyboard.press('2');
+  assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'bug2-left');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: the page fits and runs', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
+  await demoReady(page);
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 392, `no horizontal scrolling (scrollWidth ${width})`);
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.match(out.text, /reached|unreachable|timeout/);
+  await shot(page, 'demo-phone');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

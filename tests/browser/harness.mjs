@@ -1,0 +1,106 @@
+// Shared set-up for the browser tests: serves www/ with scripts/serve.mjs,
+// drives Debian's Chromium headless through playwright-core, collects console
+// errors, and saves screenshots into artifacts/ (git-ignored).
+
+import { mkdirSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const ARTIFACTS = join(root, 'artifacts');
+
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+/** Starts the server and the browser; call `close()` when done. */
+export async function setup() {
+  if (!existsSync(join(root, 'www', 'pkg', 'munav.js'))) {
+    throw new Error('www/pkg/munav.js is missing: run `make build` first');
+  }
+  if (!existsSync(join(root, 'www', 'vendor', 'uPlot.esm.js'))) {
+    throw new Error('www/vendor/ is missing: run `node scripts/vendor.mjs` (part of `make build`)');
+  }
+  mkdirSync(ARTIFACTS, { recursive: true });
+  const server = await startServer({ root: join(root, 'www'), host: '127.0.0.1', port: 0 });
+  const profile = mkdtempSync(join(tmpdir(), 'munav-chromium-'));
+  const browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', `--user-data-dir=${profile}`,
+    ],
+  });
+  return {
+    url: server.url,
+    browser,
+    async close() {
+      await browser.close();
+      await server.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * A fresh page (own context: empty local storage) that records console
+ * errors and uncaught exceptions in `errors`.
+ */
+export async function openPage(env, path = 'index.html', viewport = { width: 1280, height: 900 }) {
+  const context = await env.browser.newContext({ viewport });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') errors.push(`console: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
+  await page.goto(env.url + path);
+  return { page, context, errors };
+}
+
+/** Waits until the demo page has loaded the module and its first world. */
+export async function demoReady(page) {
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+}
+
+export function shot(page, name) {
+  return page.screenshot({ path: join(ARTIFACTS, `${name}.png`), fullPage: false });
+}
+
+/** The parsed "x,y" of a data attribute on the world canvas. */
+export async function canvasPoint(page, attr) {
+  const text = await page.getAttribute('[data-testid="world"]', `data-${attr}`);
+  return text.split(',').map(Number);
+}
+
+/** Canvas-relative pixels → page coordinates. */
+export async function toPage(page, [x, y]) {
+  const box = await page.locator('[data-testid="world"]').boundingBox();
+  return [box.x + x, box.y + y];
+}
+
+/** Selects a preset and waits for the world to be regenerated. */
+export async function choosePreset(page, name) {
+  await page.selectOption('[data-testid="preset"]', name);
+  await page.waitForFunction((n) => document.querySelector('[data-testid="preset"]').value === n, name);
+}
+
+/** Sets the speed slider to its maximum ("as fast as possible"). */
+export async function fullSpeed(page) {
+  const speed = page.locator('[data-testid="speed"]');
+  const max = await speed.getAttribute('max');
+  await speed.fill(max);
+}
+
+/** Clicks run and waits until every run has an outcome; returns the status element's data. */
+export async function runToEnd(page, timeout = 90000) {
+  await page.click('[data-testid="run"]');
+  await page.waitForSelector('[data-testid="status"][data-phase="finished"]', { timeout });
+  return page.$eval('[data-testid="status"]', (el) => ({
+    text: el.textContent,
+    status: el.dataset.status,
+    steps: Number(el.dataset.steps),
+    pathLength: Number(el.dataset.pathLength),
+  }));
+}

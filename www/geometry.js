@@ -1,0 +1,171 @@
+// Small 2-D helpers for the editor: hit tests, moving obstacles, bounding
+// boxes. Points are [x, y] in the world frame (m); obstacles follow the
+// scenario format (polygon, circle, rect, wall).
+
+/** Distance (m) from point p to the segment a–b. */
+export function segmentDistance(p, a, b) {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const len2 = dx * dx + dy * dy;
+  let t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0;
+  t = Math.max(0, Math.min(1, t));
+  return Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+function insideRing(p, ring) {
+  let inside = false;
+  for (let i = 0, j = ring.length - 1; i < ring.length; j = i++) {
+    const [xi, yi] = ring[i];
+    const [xj, yj] = ring[j];
+    if ((yi > p[1]) !== (yj > p[1]) && p[0] < ((xj - xi) * (p[1] - yi)) / (yj - yi) + xi) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+/**
+ * Whether point p (m) lies inside obstacle `ob` or within `slack` metres of it.
+ */
+export function hitsObstacle(ob, p, slack = 0) {
+  switch (ob.type) {
+    case 'rect':
+      return (
+        p[0] >= ob.min[0] - slack && p[0] <= ob.max[0] + slack &&
+        p[1] >= ob.min[1] - slack && p[1] <= ob.max[1] + slack
+      );
+    case 'circle':
+      return Math.hypot(p[0] - ob.center[0], p[1] - ob.center[1]) <= ob.radius + slack;
+    case 'polygon': {
+      if (insideRing(p, ob.points)) return true;
+      const n = ob.points.length;
+      for (let i = 0; i < n; i++) {
+        if (segmentDistance(p, ob.points[i], ob.points[(i + 1) % n]) <= slack) return true;
+      }
+      return false;
+    }
+    case 'wall': {
+      const pts = ob.points;
+      const reach = ob.thickness / 2 + slack;
+      if (pts.length === 1) return Math.hypot(p[0] - pts[0][0], p[1] - pts[0][1]) <= reach;
+      for (let i = 0; i + 1 < pts.length; i++) {
+        if (segmentDistance(p, pts[i], pts[i + 1]) <= reach) return true;
+      }
+      return false;
+    }
+    default:
+      return false;
+  }
+}
+
+/** Index of the topmost obstacle under p (m), or -1. */
+export function obstacleAt(obstacles, p, slack = 0) {
+  for (let i = obstacles.length - 1; i >= 0; i--) {
+    if (hitsObstacle(obstacles[i], p, slack)) return i;
+  }
+  return -1;
+}
+
+/** A copy of obstacle `ob` moved by (dx, dy) metres. */
+export function translateObstacle(ob, dx, dy) {
+  const mv = (q) => [q[0] + dx, q[1] + dy];
+  switch (ob.type) {
+    case 'rect':
+      return { ...ob, min: mv(ob.min), max: mv(ob.max) };
+    case 'circle':
+      return { ...ob, center: mv(ob.center) };
+    default:
+      return { ...ob, points: ob.points.map(mv) };
+  }
+}
+
+/** Axis-aligned bounding box {min, max} (m) of one obstacle. */
+export function obstacleBox(ob) {
+  switch (ob.type) {
+    case 'rect':
+      return { min: ob.min, max: ob.max };
+    case 'circle':
+      return {
+        min: [ob.center[0] - ob.radius, ob.center[1] - ob.radius],
+        max: [ob.center[0] + ob.radius, ob.center[1] + ob.radius],
+      };
+    default: {
+      const pad = ob.type === 'wall' ? ob.thickness / 2 : 0;
+      const xs = ob.points.map((q) => q[0]);
+      const ys = ob.points.map((q) => q[1]);
+      return {
+        min: [Math.min(...xs) - pad, Math.min(...ys) - pad],
+        max: [Math.max(...xs) + pad, Math.max(...ys) + pad],
+      };
+    }
+  }
+}
+
+/**
+ * The region worth showing for a scenario (m): its bounds when it has some,
+ * otherwise the box around start, goal and obstacles, with a margin.
+ */
+export function sceneBox(scenario) {
+  if (scenario.bounds) return scenario.bounds;
+  const min = [Math.min(scenario.start[0], scenario.goal[0]), Math.min(scenario.start[1], scenario.goal[1])];
+  const max = [Math.max(scenario.start[0], scenario.goal[0]), Math.max(scenario.start[1], scenario.goal[1])];
+  for (const ob of scenario.obstacles ?? []) {
+    const b = obstacleBox(ob);
+    min[0] = Math.min(min[0], b.min[0]);
+    min[1] = Math.min(min[1], b.min[1]);
+    max[0] = Math.max(max[0], b.max[0]);
+    max[1] = Math.max(max[1], b.max[1]);
+  }
+  const margin = Math.max(1, 0.1 * Math.max(max[0] - min[0], max[1] - min[1]));
+  return { min: [min[0] - margin, min[1] - margin], max: [max[0] + margin, max[1] + margin] };
+}
+
+/** Rotates vector v by angle `theta` (rad): F_R → world frame with the heading. */
+export function rotate(v, theta) {
+  const c = Math.cos(theta);
+  const s = Math.sin(theta);
+  return [c * v[0] - s * v[1], s * v[0] + c * v[1]];
+}
+
+/**
+ * Marching squares: the line segments where a row-major grid of `cols`×`rows`
+ * samples crosses `level`. Sample (i, j) sits at world point `at(i, j)`.
+ * Returns a flat array [x0, y0, x1, y1, ...] of segment endpoints (m).
+ */
+export function contour(values, cols, rows, level, at) {
+  const out = [];
+  const lerp = (i0, j0, i1, j1) => {
+    const a = values[j0 * cols + i0];
+    const b = values[j1 * cols + i1];
+    const t = a === b ? 0.5 : (level - a) / (b - a);
+    const p = at(i0, j0);
+    const q = at(i1, j1);
+    return [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])];
+  };
+  for (let j = 0; j + 1 < rows; j++) {
+    for (let i = 0; i + 1 < cols; i++) {
+      const v0 = values[j * cols + i] >= level ? 1 : 0;
+      const v1 = values[j * cols + i + 1] >= level ? 2 : 0;
+      const v2 = values[(j + 1) * cols + i + 1] >= level ? 4 : 0;
+      const v3 = values[(j + 1) * cols + i] >= level ? 8 : 0;
+      const code = v0 | v1 | v2 | v3;
+      if (code === 0 || code === 15) continue;
+      const bottom = () => lerp(i, j, i + 1, j);
+      const right = () => lerp(i + 1, j, i + 1, j + 1);
+      const top = () => lerp(i, j + 1, i + 1, j + 1);
+      const left = () => lerp(i, j, i, j + 1);
+      const pairs = {
+        1: [left, bottom], 2: [bottom, right], 3: [left, right], 4: [right, top],
+        5: [left, top, bottom, right], 6: [bottom, top], 7: [left, top], 8: [top, left],
+        9: [top, bottom], 10: [bottom, left, top, right], 11: [top, right], 12: [right, left],
+        13: [right, bottom], 14: [bottom, left],
+      }[code];
+      for (let k = 0; k < pairs.length; k += 2) {
+        const p = pairs[k]();
+        const q = pairs[k + 1]();
+        out.push(p[0], p[1], q[0], q[1]);
+      }
+    }
+  }
+  return out;
+}

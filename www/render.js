@@ -1,0 +1,524 @@
+// Canvas drawing of the world, the runs and the overlays.
+//
+// Three layers: a static layer (grid, heat map of U, obstacles), redrawn only
+// when the world or the view changes; a trail layer, to which each frame adds
+// only the trajectory segments recorded since the previous frame; and the
+// visible canvas, which composes both and draws what moves (robots, vectors,
+// markers, the equipotential line UL, the editor's preview).
+//
+// The world frame has y up; the screen has y down. `view` holds the world
+// point at the canvas centre (m) and the scale (CSS pixels per metre).
+
+import { contour, rotate, sceneBox } from './geometry.js';
+
+const COLORS = {
+  background: '#f7f8fa',
+  grid: '#e3e6eb',
+  obstacle: '#3d4753',
+  obstacleEdge: '#20262d',
+  selected: '#f39c12',
+  arena: '#20262d',
+  start: '#1a9850',
+  goal: '#d7301f',
+  seek: '#1f6fd1',
+  follow: '#e67e22',
+  bearing: '#1a9850',
+  obstacleVec: '#c0392b',
+  range: 'rgba(31, 111, 209, 0.55)',
+  ul: '#111111',
+  hit: '#c0392b',
+  leave: '#1a9850',
+  hover: '#111',
+};
+
+/** Zero-copy views over a Simulation's recorded buffers, rebuilt on demand. */
+export function simViews(mod, sim) {
+  const buf = mod.memory().buffer;
+  return {
+    xy: new Float64Array(buf, sim.trajectoryPtr(), sim.trajectoryLen()),
+    channel(i) {
+      return new Float64Array(buf, sim.channelPtr(i), sim.channelLen(i));
+    },
+  };
+}
+
+export class Renderer {
+  /** @param {HTMLCanvasElement} canvas */
+  constructor(canvas, mod) {
+    this.canvas = canvas;
+    this.mod = mod;
+    this.ctx = canvas.getContext('2d');
+    this.staticLayer = document.createElement('canvas');
+    this.trailLayer = document.createElement('canvas');
+    this.view = { cx: 0, cy: 0, scale: 40 };
+    this.width = 0;
+    this.height = 0;
+    this.dpr = 1;
+    this.staticDirty = true;
+    /** per-run trail progress: {samples, stride, epoch} */
+    this.trails = new Map();
+    this.trailEpoch = 0;
+    this.field = null;
+    this.fieldImage = null;
+    this.contourCache = { ul: NaN, segments: [] };
+    this.showGrid = true;
+  }
+
+  /** Matches the backing stores to the canvas's CSS size; true when it changed. */
+  resize() {
+    const rect = this.canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(rect.width));
+    const h = Math.max(1, Math.round(rect.height));
+    if (w === this.width && h === this.height && dpr === this.dpr) return false;
+    this.width = w;
+    this.height = h;
+    this.dpr = dpr;
+    for (const c of [this.canvas, this.staticLayer, this.trailLayer]) {
+      c.width = Math.round(w * dpr);
+      c.height = Math.round(h * dpr);
+    }
+    this.viewChanged();
+    return true;
+  }
+
+  viewChanged() {
+    this.staticDirty = true;
+    this.trailEpoch += 1;
+  }
+
+  /** Centres and scales the view on a world box {min, max} (m). */
+  fit(box) {
+    this.resize();
+    const w = box.max[0] - box.min[0];
+    const h = box.max[1] - box.min[1];
+    const pad = 0.92;
+    this.view.cx = (box.min[0] + box.max[0]) / 2;
+    this.view.cy = (box.min[1] + box.max[1]) / 2;
+    this.view.scale = Math.max(1e-3, pad * Math.min(this.width / Math.max(w, 1e-6), this.height / Math.max(h, 1e-6)));
+    this.viewChanged();
+  }
+
+  /** World (m) → canvas CSS pixels. */
+  toScreen(p) {
+    const { cx, cy, scale } = this.view;
+    return [(p[0] - cx) * scale + this.width / 2, this.height / 2 - (p[1] - cy) * scale];
+  }
+
+  /** Canvas CSS pixels → world (m). */
+  toWorld(px, py) {
+    const { cx, cy, scale } = this.view;
+    return [(px - this.width / 2) / scale + cx, (this.height / 2 - py) / scale + cy];
+  }
+
+  /** Moves the view by a screen displacement (px). */
+  pan(dx, dy) {
+    this.view.cx -= dx / this.view.scale;
+    this.view.cy += dy / this.view.scale;
+    this.viewChanged();
+  }
+
+  /** Zooms by `factor` keeping the world point under (px, py) fixed. */
+  zoomAt(px, py, factor) {
+    const before = this.toWorld(px, py);
+    this.view.scale = Math.min(5000, Math.max(2, this.view.scale * factor));
+    const after = this.toWorld(px, py);
+    this.view.cx += before[0] - after[0];
+    this.view.cy += before[1] - after[1];
+    this.viewChanged();
+  }
+
+  /** The world changed (obstacles, bounds): redraw the static layer. */
+  worldChanged() {
+    this.staticDirty = true;
+  }
+
+  /**
+   * Sets the sampled potential field {values, cols, rows, ul, rho_max} over
+   * `box` (m), or null to hide the heat map.
+   */
+  setField(field, box) {
+    this.field = field ? { ...field, box } : null;
+    this.fieldImage = field ? fieldImage(field) : null;
+    this.contourCache = { ul: NaN, segments: [] };
+    this.staticDirty = true;
+  }
+
+  /** Forgets the drawn trails (the runs were rebuilt or reset). */
+  resetTrails() {
+    this.trailEpoch += 1;
+  }
+
+  drawStatic(scenario, frame) {
+    const ctx = this.staticLayer.getContext('2d');
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    ctx.fillStyle = COLORS.background;
+    ctx.fillRect(0, 0, this.width, this.height);
+    if (this.showGrid) this.drawGrid(ctx, frame.gridStep ?? 1);
+    if (frame.overlays.heat && this.field && this.fieldImage) {
+      const { box } = this.field;
+      const [x0, y0] = this.toScreen([box.min[0], box.max[1]]);
+      const [x1, y1] = this.toScreen([box.max[0], box.min[1]]);
+      ctx.imageSmoothingEnabled = true;
+      ctx.drawImage(this.fieldImage, x0, y0, x1 - x0, y1 - y0);
+    }
+    if (scenario.bounds) {
+      const [x0, y0] = this.toScreen([scenario.bounds.min[0], scenario.bounds.max[1]]);
+      const [x1, y1] = this.toScreen([scenario.bounds.max[0], scenario.bounds.min[1]]);
+      ctx.strokeStyle = COLORS.arena;
+      ctx.lineWidth = 3;
+      ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
+    }
+    scenario.obstacles.forEach((ob, i) => {
+      this.obstaclePath(ctx, ob);
+      ctx.fillStyle = COLORS.obstacle;
+      if (ob.type === 'wall') {
+        ctx.strokeStyle = COLORS.obstacle;
+        ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
+        ctx.lineCap = 'round';
+        ctx.lineJoin = 'round';
+        ctx.stroke();
+      } else {
+        ctx.fill();
+        ctx.strokeStyle = COLORS.obstacleEdge;
+        ctx.lineWidth = 1;
+        ctx.stroke();
+      }
+      if (i === frame.selection) {
+        this.obstaclePath(ctx, ob);
+        ctx.setLineDash([5, 4]);
+        ctx.strokeStyle = COLORS.selected;
+        ctx.lineWidth = 2;
+        ctx.stroke();
+        ctx.setLineDash([]);
+      }
+    });
+    this.staticDirty = false;
+  }
+
+  drawGrid(ctx, step) {
+    let s = step;
+    while (s * this.view.scale < 12) s *= 2;
+    const a = this.toWorld(0, this.height);
+    const b = this.toWorld(this.width, 0);
+    ctx.strokeStyle = COLORS.grid;
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let x = Math.ceil(a[0] / s) * s; x <= b[0]; x += s) {
+      const px = Math.round(this.toScreen([x, 0])[0]) + 0.5;
+      ctx.moveTo(px, 0);
+      ctx.lineTo(px, this.height);
+    }
+    for (let y = Math.ceil(a[1] / s) * s; y <= b[1]; y += s) {
+      const py = Math.round(this.toScreen([0, y])[1]) + 0.5;
+      ctx.moveTo(0, py);
+      ctx.lineTo(this.width, py);
+    }
+    ctx.stroke();
+  }
+
+  /** Traces obstacle `ob` as the current path of `ctx`. */
+  obstaclePath(ctx, ob) {
+    ctx.beginPath();
+    switch (ob.type) {
+      case 'rect': {
+        const [x0, y0] = this.toScreen([ob.min[0], ob.max[1]]);
+        const [x1, y1] = this.toScreen([ob.max[0], ob.min[1]]);
+        ctx.rect(x0, y0, x1 - x0, y1 - y0);
+        break;
+      }
+      case 'circle': {
+        const [x, y] = this.toScreen(ob.center);
+        ctx.arc(x, y, ob.radius * this.view.scale, 0, 2 * Math.PI);
+        break;
+      }
+      case 'polygon':
+      case 'wall': {
+        ob.points.forEach((p, i) => {
+          const [x, y] = this.toScreen(p);
+          if (i === 0) ctx.moveTo(x, y);
+          else ctx.lineTo(x, y);
+        });
+        if (ob.type === 'polygon') ctx.closePath();
+        else if (ob.points.length === 1) {
+          const [x, y] = this.toScreen(ob.points[0]);
+          ctx.lineTo(x + 0.01, y);
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  /**
+   * Adds to the trail layer the segments each run recorded since the last
+   * frame; redraws a run's whole trail only when its recorder halved its
+   * samples (stride doubled), the runs were reset, or the view moved.
+   */
+  updateTrails(runs, colorByMode) {
+    const ctx = this.trailLayer.getContext('2d');
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    let clear = false;
+    for (const run of runs) {
+      const t = this.trails.get(run.sim);
+      if (!t || t.epoch !== this.trailEpoch || t.stride !== run.sim.stride() || run.sim.len() < t.samples) clear = true;
+    }
+    if (clear) {
+      ctx.clearRect(0, 0, this.width, this.height);
+      this.trails = new Map();
+      for (const run of runs) this.trails.set(run.sim, { samples: 0, stride: run.sim.stride(), epoch: this.trailEpoch });
+    }
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    for (const run of runs) {
+      const t = this.trails.get(run.sim);
+      const n = run.sim.len();
+      if (n < 2 || t.samples >= n) continue;
+      const views = simViews(this.mod, run.sim);
+      const modeIdx = colorByMode ? run.sim.channels().indexOf('mode') : -1;
+      const mode = modeIdx >= 0 ? views.channel(modeIdx) : null;
+      const xy = views.xy;
+      const from = Math.max(0, t.samples - 1);
+      ctx.lineWidth = runs.length > 1 ? 2.5 : 3;
+      let colour = null;
+      let started = false;
+      for (let i = from; i + 1 < n; i++) {
+        const c = mode ? (mode[i + 1] > 0.5 ? COLORS.follow : COLORS.seek) : run.color;
+        if (c !== colour) {
+          if (started) ctx.stroke();
+          ctx.strokeStyle = c;
+          colour = c;
+          ctx.beginPath();
+          const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
+          ctx.moveTo(x, y);
+          started = true;
+        }
+        const [x, y] = this.toScreen([xy[2 * i + 2], xy[2 * i + 3]]);
+        ctx.lineTo(x, y);
+      }
+      if (started) ctx.stroke();
+      t.samples = n;
+    }
+  }
+
+  /**
+   * Draws one frame.
+   * @param {object} frame {scenario, runs, primary, states, overlays, selection,
+   *   hoverSample, preview(ctx, renderer), dragMarker, gridStep, ul, epoch}
+   *   (`epoch` is the runner's: a new value drops the drawn trails)
+   */
+  draw(frame) {
+    this.resize();
+    const { scenario } = frame;
+    if (frame.epoch !== undefined && frame.epoch !== this.runEpoch) {
+      this.runEpoch = frame.epoch;
+      this.trailEpoch += 1;
+    }
+    if (this.staticDirty) this.drawStatic(scenario, frame);
+    if (frame.overlays.trail) this.updateTrails(frame.runs, frame.runs.length === 1);
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(this.staticLayer, 0, 0);
+    if (frame.overlays.trail) ctx.drawImage(this.trailLayer, 0, 0);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+
+    if (frame.overlays.heat && this.field && Number.isFinite(frame.ul)) this.drawEquipotential(ctx, frame.ul);
+
+    const primary = frame.runs[frame.primary ?? 0];
+    if (primary && frame.overlays.hitleave) this.drawHitLeave(ctx, primary);
+
+    frame.runs.forEach((run, i) => {
+      const st = frame.states[i];
+      if (!st) return;
+      const isPrimary = run === primary;
+      if (isPrimary && frame.overlays.range) {
+        const [x, y] = this.toScreen([st.x, st.y]);
+        ctx.strokeStyle = COLORS.range;
+        ctx.setLineDash([6, 5]);
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        ctx.arc(x, y, scenario.sensor?.range * this.view.scale || 0, 0, 2 * Math.PI);
+        ctx.stroke();
+        ctx.setLineDash([]);
+      }
+      if (isPrimary && frame.overlays.vectors) this.drawPercept(ctx, st);
+      this.drawRobot(ctx, st, run.color, scenario.robot?.radius ?? 0.1);
+    });
+
+    this.drawMarker(ctx, frame.dragMarker?.which === 'start' ? frame.dragMarker.at : scenario.start, COLORS.start, 'S');
+    this.drawMarker(ctx, frame.dragMarker?.which === 'goal' ? frame.dragMarker.at : scenario.goal, COLORS.goal, 'G');
+
+    if (primary && frame.hoverSample != null) {
+      const xy = simViews(this.mod, primary.sim).xy;
+      const i = frame.hoverSample;
+      if (2 * i + 1 < xy.length) {
+        const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
+        ctx.strokeStyle = COLORS.hover;
+        ctx.fillStyle = 'rgba(255,255,255,0.8)';
+        ctx.lineWidth = 2;
+        ctx.beginPath();
+        ctx.arc(x, y, 7, 0, 2 * Math.PI);
+        ctx.fill();
+        ctx.stroke();
+        ctx.beginPath();
+        ctx.moveTo(x - 11, y);
+        ctx.lineTo(x + 11, y);
+        ctx.moveTo(x, y - 11);
+        ctx.lineTo(x, y + 11);
+        ctx.stroke();
+      }
+    }
+    if (frame.preview) frame.preview(ctx, this);
+  }
+
+  drawEquipotential(ctx, ul) {
+    const f = this.field;
+    if (this.contourCache.ul !== ul) {
+      const { box, cols, rows } = f;
+      const dx = (box.max[0] - box.min[0]) / cols;
+      const dy = (box.max[1] - box.min[1]) / rows;
+      const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
+      this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at) };
+    }
+    const s = this.contourCache.segments;
+    ctx.strokeStyle = COLORS.ul;
+    ctx.lineWidth = 1.25;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    for (let k = 0; k < s.length; k += 4) {
+      const [x0, y0] = this.toScreen([s[k], s[k + 1]]);
+      const [x1, y1] = this.toScreen([s[k + 2], s[k + 3]]);
+      ctx.moveTo(x0, y0);
+      ctx.lineTo(x1, y1);
+    }
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+
+  drawHitLeave(ctx, run) {
+    const names = run.sim.channels();
+    const views = simViews(this.mod, run.sim);
+    const xy = views.xy;
+    for (const [name, colour] of [['hit', COLORS.hit], ['leave', COLORS.leave]]) {
+      const idx = names.indexOf(name);
+      if (idx < 0) continue;
+      const ch = views.channel(idx);
+      ctx.fillStyle = colour;
+      ctx.strokeStyle = '#fff';
+      ctx.lineWidth = 1.5;
+      for (let i = 0; i < ch.length; i++) {
+        if (!(ch[i] > 0.5) || 2 * i + 1 >= xy.length) continue;
+        const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
+        ctx.beginPath();
+        if (name === 'hit') ctx.rect(x - 4.5, y - 4.5, 9, 9);
+        else {
+          ctx.moveTo(x, y - 6);
+          ctx.lineTo(x + 6, y + 5);
+          ctx.lineTo(x - 6, y + 5);
+          ctx.closePath();
+        }
+        ctx.fill();
+        ctx.stroke();
+      }
+    }
+  }
+
+  /** Goal-bearing arrow and closest-obstacle vector, rotated F_R → world by the heading. */
+  drawPercept(ctx, st) {
+    const from = [st.x, st.y];
+    if (Array.isArray(st.goal_bearing)) {
+      const g = rotate(st.goal_bearing, st.heading);
+      const len = 44 / this.view.scale;
+      this.arrow(ctx, from, [st.x + g[0] * len, st.y + g[1] * len], COLORS.bearing);
+    }
+    if (Array.isArray(st.obstacle)) {
+      const r = rotate(st.obstacle, st.heading);
+      this.arrow(ctx, from, [st.x + r[0], st.y + r[1]], COLORS.obstacleVec);
+    }
+  }
+
+  arrow(ctx, a, b, colour) {
+    const [x0, y0] = this.toScreen(a);
+    const [x1, y1] = this.toScreen(b);
+    const ang = Math.atan2(y1 - y0, x1 - x0);
+    ctx.strokeStyle = colour;
+    ctx.fillStyle = colour;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(x0, y0);
+    ctx.lineTo(x1, y1);
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(x1, y1);
+    ctx.lineTo(x1 - 9 * Math.cos(ang - 0.4), y1 - 9 * Math.sin(ang - 0.4));
+    ctx.lineTo(x1 - 9 * Math.cos(ang + 0.4), y1 - 9 * Math.sin(ang + 0.4));
+    ctx.closePath();
+    ctx.fill();
+  }
+
+  drawRobot(ctx, st, colour, radius) {
+    const [x, y] = this.toScreen([st.x, st.y]);
+    const r = Math.max(5, radius * this.view.scale);
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(x, y);
+    ctx.lineTo(x + r * Math.cos(st.heading), y - r * Math.sin(st.heading));
+    ctx.stroke();
+  }
+
+  drawMarker(ctx, p, colour, label) {
+    const [x, y] = this.toScreen(p);
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(x, y, 10, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    ctx.fillStyle = '#fff';
+    ctx.font = 'bold 12px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(label, x, y + 0.5);
+  }
+
+  /** A default view box for the scenario. */
+  static boxOf(scenario) {
+    return sceneBox(scenario);
+  }
+}
+
+/** Renders the sampled U as a small image (row 0 at min y, so flipped). */
+function fieldImage(field) {
+  const { values, cols, rows } = field;
+  const c = document.createElement('canvas');
+  c.width = cols;
+  c.height = rows;
+  const ctx = c.getContext('2d');
+  const img = ctx.createImageData(cols, rows);
+  const top = Math.log1p(Math.max(4 * (field.ul || 1), 1e-9));
+  for (let j = 0; j < rows; j++) {
+    for (let i = 0; i < cols; i++) {
+      const u = values[j * cols + i];
+      const o = ((rows - 1 - j) * cols + i) * 4;
+      if (!(u > 0)) {
+        img.data[o + 3] = 0;
+        continue;
+      }
+      const t = Number.isFinite(u) ? Math.min(1, Math.log1p(u) / top) : 1;
+      img.data[o] = Math.round(200 - 110 * t);
+      img.data[o + 1] = Math.round(185 - 150 * t);
+      img.data[o + 2] = Math.round(235 - 75 * t);
+      img.data[o + 3] = Math.round(40 + 120 * t);
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  return c;
+}

@@ -1,0 +1,221 @@
+// The run controller: one or more wasm Simulations on the same world, driven
+// by real time, as an explicit state machine.
+//
+//   ready ──play──▶ running ──pause──▶ paused ──play──▶ running
+//     │                │                  │
+//     └──step──▶ paused│◀───── step ──────┘
+//                      └── every run has an outcome ──▶ finished
+//   any ──reset / new world / edit──▶ ready
+//
+// The simulation itself advances in fixed steps (dt, in Rust). Each animation
+// frame adds (real seconds elapsed × steps per second) to an accumulator and
+// runs its whole part, so the speed does not depend on the monitor's refresh
+// rate. At the fastest setting (`Infinity`) a frame steps for a fixed time
+// budget instead.
+
+/** The controller's states. */
+export const Phase = Object.freeze({
+  READY: 'ready',
+  RUNNING: 'running',
+  PAUSED: 'paused',
+  FINISHED: 'finished',
+});
+
+/** Colours of the runs, in algorithm order (readable on the light canvas). */
+export const RUN_COLORS = {
+  munav: '#1f6fd1',
+  'bug2-left': '#d1495b',
+  'bug2-right': '#8e44ad',
+  apf: '#2a9d55',
+};
+
+/** Human names of the algorithms. */
+export const ALGORITHM_NAMES = {
+  munav: 'µNav',
+  'bug2-left': 'Bug2 left',
+  'bug2-right': 'Bug2 right',
+  apf: 'APF',
+};
+
+/** Real-time frame budget (ms) spent stepping at the fastest speed. */
+const FRAME_BUDGET_MS = 10;
+/** Steps per wasm call at the fastest speed. */
+const CHUNK = 200;
+/** Longest real-time gap (s) a frame accounts for (a background tab pauses rAF). */
+const MAX_FRAME_GAP_S = 0.25;
+
+export class Runner {
+  /**
+   * @param {object} mod the loaded wasm module (see wasm.js)
+   * @param {(runner: Runner) => void} onPhase called after every phase change
+   */
+  constructor(mod, onPhase = () => {}) {
+    this.mod = mod;
+    this.onPhase = onPhase;
+    /** @type {{algorithm: string, color: string, sim: object}[]} */
+    this.runs = [];
+    this.phase = Phase.READY;
+    /** Steps per second; `Infinity` runs as fast as the frame budget allows. */
+    this.stepsPerSecond = 200;
+    this.acc = 0;
+    /** Bumped whenever the runs are rebuilt or reset, so views can drop caches. */
+    this.epoch = 0;
+  }
+
+  /**
+   * Replaces the runs with fresh Simulations of `scenario`, one per algorithm.
+   * The old Simulations are freed. Throws (keeping the old runs) when the
+   * module refuses the scenario or the parameters.
+   */
+  load(scenario, algorithms, params) {
+    const fresh = [];
+    try {
+      for (const algorithm of algorithms) {
+        const sim = new this.mod.Simulation(scenario, algorithm, algorithm === 'munav' ? params : undefined);
+        fresh.push({ algorithm, color: RUN_COLORS[algorithm] ?? '#333', sim });
+      }
+    } catch (err) {
+      for (const run of fresh) run.sim.free();
+      throw err;
+    }
+    this.freeRuns();
+    this.runs = fresh;
+    this.restart();
+  }
+
+  /** Frees every Simulation (call when the owner goes away). */
+  freeRuns() {
+    for (const run of this.runs) run.sim.free();
+    this.runs = [];
+  }
+
+  setPhase(phase) {
+    if (this.phase === phase) return;
+    this.phase = phase;
+    this.onPhase(this);
+  }
+
+  restart() {
+    this.acc = 0;
+    this.epoch += 1;
+    this.phase = null;
+    this.setPhase(Phase.READY);
+  }
+
+  /** Whether every run has an outcome. */
+  allFinished() {
+    return this.runs.length > 0 && this.runs.every((r) => r.sim.status() !== 'running');
+  }
+
+  play() {
+    if (this.phase === Phase.FINISHED || this.runs.length === 0) return;
+    this.acc = 0;
+    this.setPhase(Phase.RUNNING);
+  }
+
+  pause() {
+    if (this.phase === Phase.RUNNING) this.setPhase(Phase.PAUSED);
+  }
+
+  toggle() {
+    if (this.phase === Phase.RUNNING) this.pause();
+    else this.play();
+  }
+
+  /** One simulation step of every run, then paused (or finished). */
+  stepOnce() {
+    if (this.phase === Phase.FINISHED) return;
+    for (const run of this.runs) run.sim.step(1);
+    this.setPhase(this.allFinished() ? Phase.FINISHED : Phase.PAUSED);
+  }
+
+  reset() {
+    for (const run of this.runs) run.sim.reset();
+    this.restart();
+  }
+
+  /**
+   * Applies a world edit to every run: `edit(sim)` calls setStart / setGoal /
+   * setObstacles. The module validates; when it refuses, the error is thrown
+   * and the runs edited before are put back with `undo(sim)`.
+   */
+  editWorld(edit, undo) {
+    const done = [];
+    try {
+      for (const run of this.runs) {
+        edit(run.sim);
+        done.push(run.sim);
+      }
+    } catch (err) {
+      for (const sim of done) undo(sim);
+      throw err;
+    }
+    this.restart();
+  }
+
+  /**
+   * Advances by the real time `dt` (s) elapsed since the last frame. Returns
+   * the number of steps done by the first run.
+   */
+  advance(dt) {
+    if (this.phase !== Phase.RUNNING) return 0;
+    let done = 0;
+    if (this.stepsPerSecond === Infinity) {
+      const t0 = performance.now();
+      while (performance.now() - t0 < FRAME_BUDGET_MS && !this.allFinished()) {
+        done += this.stepAll(CHUNK);
+      }
+    } else {
+      this.acc += Math.min(dt, MAX_FRAME_GAP_S) * this.stepsPerSecond;
+      const n = Math.floor(this.acc);
+      this.acc -= n;
+      const t0 = performance.now();
+      for (let left = n; left > 0 && performance.now() - t0 < FRAME_BUDGET_MS; left -= CHUNK) {
+        done += this.stepAll(Math.min(left, CHUNK));
+      }
+    }
+    if (this.allFinished()) this.setPhase(Phase.FINISHED);
+    return done;
+  }
+
+  stepAll(n) {
+    let first = 0;
+    this.runs.forEach((run, i) => {
+      const k = run.sim.step(n);
+      if (i === 0) first = k;
+    });
+    return first;
+  }
+}
+
+/**
+ * Calls `frame(dtSeconds)` on every animation frame until the returned
+ * function is called.
+ */
+export function startLoop(frame) {
+  let last = performance.now();
+  let id = 0;
+  const tick = (now) => {
+    const dt = Math.max(0, (now - last) / 1000);
+    last = now;
+    frame(dt);
+    id = requestAnimationFrame(tick);
+  };
+  id = requestAnimationFrame(tick);
+  return () => cancelAnimationFrame(id);
+}
+
+/** Maps the log-scale speed slider (0…SPEED_MAX) to steps per second. */
+export const SPEED_MAX = 50;
+export function sliderToSpeed(value) {
+  const v = Number(value);
+  if (v >= SPEED_MAX) return Infinity;
+  return Math.round(10 ** (v / 10));
+}
+export function speedToSlider(sps) {
+  if (sps === Infinity) return SPEED_MAX;
+  return Math.max(0, Math.min(SPEED_MAX - 1, Math.round(10 * Math.log10(sps))));
+}
+export function speedLabel(sps) {
+  return sps === Infinity ? 'max' : `${sps} steps/s`;
+}

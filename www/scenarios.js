@@ -1,0 +1,174 @@
+// Keeping and sharing work: scenario files, share links, local storage,
+// PNG and CSV export. A "document" is {v, scenario, settings}: the scenario
+// in the crate's JSON format plus the page's settings (algorithm, compare,
+// µNav parameters, speed, overlays, preset). Everything read from outside is
+// checked with the module's validateScenario before it replaces the world.
+
+import { simViews } from './render.js';
+
+/** Version of the share-link / local-storage document. */
+export const DOC_VERSION = 1;
+const STORAGE_KEY = 'munav-demo/v1';
+
+/**
+ * µNav's parameters shown in the panel, with the defaults of
+ * `munav::Params::default()` (src/munav.rs) and the units of each.
+ */
+export const MUNAV_FIELDS = [
+  { key: 'rho_max', label: 'ρmax', unit: 'm', def: 1.0, step: 0.1, doc: 'range beyond which obstacles do not contribute to U' },
+  { key: 'ul0', label: 'UL0', unit: '', def: 1.0, step: 0.1, doc: 'initial equipotential followed around obstacles' },
+  { key: 'ul_max', label: 'ULmax', unit: '', def: 16.0, step: 1, doc: 'largest equipotential (UL grows up to it)' },
+  { key: 'lambda1', label: 'λ1', unit: '', def: 1.0, step: 0.1, doc: 'sigmoid Wf (8), scale' },
+  { key: 'lambda2', label: 'λ2', unit: '', def: 1.0, step: 0.1, doc: 'sigmoid Wf (8), steepness' },
+  { key: 'k1', label: 'K1', unit: '', def: 4.0, step: 0.5, doc: 'Algorithm 1: Δα = 2π/K1 when α̂ returns to its hit value' },
+  { key: 'k_gain', label: 'Kgain', unit: '', def: 0.01, step: 0.005, doc: 'scale of the random K2 (probabilistic completeness)' },
+  { key: 'epsilon', label: 'ε', unit: 'rad/s', def: 0.01, step: 0.005, doc: 'drift of the bound αub (13)' },
+  { key: 'v_ref', label: 'Vref', unit: 'm/s', def: 0.5, step: 0.05, doc: 'reference speed of the motion laws' },
+];
+
+/** Sensor noise fields of the scenario (sensor.*), shown in the noise panel. */
+export const NOISE_FIELDS = [
+  { key: 'bearing_noise', label: 'bearing σ', unit: '°', def: 0, step: 1, min: 0, max: 90, toModel: (v) => (v * Math.PI) / 180, fromModel: (v) => (v * 180) / Math.PI, doc: 'standard deviation of the goal-bearing noise' },
+  { key: 'range_noise', label: 'range σ', unit: 'm', def: 0, step: 0.01, min: 0, max: 1, toModel: (v) => v, fromModel: (v) => v, doc: 'standard deviation of the obstacle-range noise' },
+  { key: 'dropout', label: 'dropout', unit: 'p', def: 0, step: 0.05, min: 0, max: 1, toModel: (v) => v, fromModel: (v) => v, doc: 'probability that an obstacle reading is lost' },
+];
+
+export function munavDefaults() {
+  return Object.fromEntries(MUNAV_FIELDS.map((f) => [f.key, f.def]));
+}
+
+/**
+ * Problems with a value meant as a scenario: the module's own list, after
+ * making sure it is a JSON object at all. `[]` when valid.
+ */
+export function scenarioProblems(mod, value) {
+  if (value === null || typeof value !== 'object' || Array.isArray(value)) {
+    return ['the scenario must be a JSON object'];
+  }
+  try {
+    return Array.from(mod.validateScenario(value));
+  } catch (err) {
+    return [String(err?.message ?? err)];
+  }
+}
+
+/** Parses a scenario file's text; throws an Error naming the problem. */
+export function parseScenarioText(mod, text) {
+  let value;
+  try {
+    value = JSON.parse(text);
+  } catch (err) {
+    throw new Error(`not valid JSON (${err.message})`);
+  }
+  const problems = scenarioProblems(mod, value);
+  if (problems.length) throw new Error(problems.join('; '));
+  return value;
+}
+
+function bytesToBase64Url(bytes) {
+  let bin = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) {
+    bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  }
+  return btoa(bin).replaceAll('+', '-').replaceAll('/', '_').replace(/=+$/, '');
+}
+
+function base64UrlToBytes(text) {
+  const b64 = text.replaceAll('-', '+').replaceAll('_', '/');
+  const bin = atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
+  return Uint8Array.from(bin, (c) => c.charCodeAt(0));
+}
+
+/** The URL hash (without '#') carrying a document: `s=` + base64url(JSON). */
+export function encodeShare(doc) {
+  return `s=${bytesToBase64Url(new TextEncoder().encode(JSON.stringify(doc)))}`;
+}
+
+/**
+ * Decodes a share hash (with or without '#'). Returns null when the hash
+ * carries no document; throws an Error naming the problem when it is broken.
+ */
+export function decodeShare(mod, hash) {
+  const h = hash.replace(/^#/, '');
+  if (!h) return null;
+  const params = new URLSearchParams(h);
+  const s = params.get('s');
+  if (s === null) return null;
+  let doc;
+  try {
+    doc = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(base64UrlToBytes(s)));
+  } catch {
+    throw new Error('the link is damaged: its data is not base64url-encoded JSON');
+  }
+  return checkDoc(mod, doc);
+}
+
+function checkDoc(mod, doc) {
+  if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new Error('the link data must be an object');
+  if (doc.v !== DOC_VERSION) throw new Error(`v: unsupported version ${JSON.stringify(doc.v)} (expected ${DOC_VERSION})`);
+  const problems = scenarioProblems(mod, doc.scenario);
+  if (problems.length) throw new Error(`scenario: ${problems.join('; ')}`);
+  if (doc.settings !== undefined && (doc.settings === null || typeof doc.settings !== 'object')) {
+    throw new Error('settings: must be an object');
+  }
+  return { v: doc.v, scenario: doc.scenario, settings: doc.settings ?? {} };
+}
+
+export function saveLocal(doc) {
+  try {
+    localStorage.setItem(STORAGE_KEY, JSON.stringify(doc));
+  } catch {
+    // Storage full or disabled: the page works without persistence.
+  }
+}
+
+/** The document kept in local storage, or null when absent or no longer valid. */
+export function loadLocal(mod) {
+  let text = null;
+  try {
+    text = localStorage.getItem(STORAGE_KEY);
+  } catch {
+    return null;
+  }
+  if (!text) return null;
+  try {
+    return checkDoc(mod, JSON.parse(text));
+  } catch {
+    return null;
+  }
+}
+
+/** Offers `blob` to the user as a download called `name`. */
+export function download(name, blob) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/**
+ * The trajectory and telemetry of the runs as CSV: one row per recorded
+ * sample, columns algorithm, step, t (s), x (m), y (m), then every channel
+ * any run records (empty where a run lacks it).
+ */
+export function trajectoryCsv(mod, runs, dt) {
+  const channels = [];
+  for (const run of runs) for (const c of run.sim.channels()) if (!channels.includes(c)) channels.push(c);
+  const lines = [['algorithm', 'step', 't_s', 'x_m', 'y_m', ...channels].join(',')];
+  for (const run of runs) {
+    const names = run.sim.channels();
+    const views = simViews(mod, run.sim);
+    const steps = new Float64Array(mod.memory().buffer, run.sim.stepsPtr(), run.sim.stepsLen());
+    const cols = channels.map((c) => (names.includes(c) ? views.channel(names.indexOf(c)) : null));
+    for (let i = 0; i < steps.length; i++) {
+      const row = [run.algorithm, steps[i], +(steps[i] * dt).toFixed(6), views.xy[2 * i], views.xy[2 * i + 1]];
+      for (const col of cols) row.push(col ? col[i] : '');
+      lines.push(row.join(','));
+    }
+  }
+  return `${lines.join('\n')}\n`;
+}
