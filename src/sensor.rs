@@ -162,3 +162,129 @@ impl SensorModel {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Obstacle;
+    use rand::SeedableRng;
+
+    fn wall_world() -> World {
+        // The face x = 0.5 is the closest obstacle to the origin.
+        World::new(
+            &[Obstacle::Rect {
+                min: [0.5, -2.0],
+                max: [1.0, 2.0],
+            }],
+            None,
+        )
+    }
+
+    fn config(bearing: f64, range: f64, dropout: f64) -> SensorConfig {
+        SensorConfig {
+            range: 1.0,
+            bearing_noise: bearing,
+            range_noise: range,
+            dropout,
+        }
+    }
+
+    #[test]
+    fn readings_are_in_the_robot_frame() {
+        let model = SensorModel::new(&config(0.0, 0.0, 0.0));
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        // Heading +y: the world's +x is F_R's −y.
+        let p = model.sense(
+            &wall_world(),
+            Point2::origin(),
+            std::f64::consts::FRAC_PI_2,
+            Point2::new(3.0, 0.0),
+            &mut rng,
+        );
+        assert!((p.goal_bearing - Vector2::new(0.0, -1.0)).norm() < 1e-12);
+        let r = p.obstacle.unwrap_or_default();
+        assert!((r - Vector2::new(0.0, -0.5)).norm() < 1e-12, "{r}");
+    }
+
+    #[test]
+    fn nothing_beyond_range() {
+        let model = SensorModel::new(&config(0.0, 0.0, 0.0));
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let r = model.read(
+            &wall_world(),
+            Point2::new(-0.6, 0.0),
+            0.0,
+            Point2::new(-3.0, 0.0),
+            &mut rng,
+        );
+        assert_eq!(r.percept.obstacle, None);
+        assert_eq!(r.true_distance, None);
+        assert!((r.percept.goal_bearing - Vector2::new(-1.0, 0.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn noise_free_sensing_draws_no_random_numbers() {
+        let model = SensorModel::new(&config(0.0, 0.0, 0.0));
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let fresh = rng.clone();
+        model.sense(
+            &wall_world(),
+            Point2::origin(),
+            0.0,
+            Point2::new(0.0, 3.0),
+            &mut rng,
+        );
+        assert_eq!(rng, fresh);
+    }
+
+    #[test]
+    fn full_dropout_loses_the_obstacle_but_keeps_the_truth() {
+        let model = SensorModel::new(&config(0.0, 0.0, 1.0));
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let r = model.read(
+            &wall_world(),
+            Point2::origin(),
+            0.0,
+            Point2::new(0.0, 3.0),
+            &mut rng,
+        );
+        assert_eq!(r.percept.obstacle, None);
+        assert_eq!(r.true_distance, Some(0.5));
+    }
+
+    #[test]
+    fn noise_has_the_configured_spread_and_keeps_directions() {
+        let model = SensorModel::new(&config(0.1, 0.05, 0.2));
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let n = 4_000;
+        let (mut kept, mut sum, mut sum2, mut bearing2) = (0, 0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let p = model.sense(
+                &wall_world(),
+                Point2::origin(),
+                0.0,
+                Point2::new(3.0, 0.0),
+                &mut rng,
+            );
+            let b = p.goal_bearing.y.atan2(p.goal_bearing.x);
+            bearing2 += b * b;
+            assert!((p.goal_bearing.norm() - 1.0).abs() < 1e-12);
+            if let Some(r) = p.obstacle {
+                kept += 1;
+                assert!(r.y.abs() < 1e-12 && r.x > 0.0);
+                sum += r.x - 0.5;
+                sum2 += (r.x - 0.5) * (r.x - 0.5);
+            }
+        }
+        let kept_f = f64::from(kept);
+        let dropped = 1.0 - kept_f / f64::from(n);
+        assert!((dropped - 0.2).abs() < 0.03, "dropout {dropped}");
+        assert!((sum / kept_f).abs() < 0.005, "range bias");
+        assert!(((sum2 / kept_f).sqrt() - 0.05).abs() < 0.005, "range std");
+        let bearing_std = (bearing2 / f64::from(n)).sqrt();
+        assert!(
+            (bearing_std - 0.1).abs() < 0.01,
+            "bearing std {bearing_std}"
+        );
+    }
+}

@@ -707,3 +707,42 @@ pub fn wrap_angle(a: f64) -> f64 {
     }
     w
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_angle_stays_in_half_open_interval() {
+        use std::f64::consts::PI;
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
+        assert!((wrap_angle(-7.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
+        assert_eq!(wrap_angle(0.25), 0.25);
+    }
+
+    #[test]
+    fn recorder_decimates_to_a_power_of_two_stride() {
+        let mut r = Recorder::new(&["a"]);
+        let total = 3 * RECORDER_CAPACITY as u64;
+        for step in 0..=total {
+            r.record(step, Point2::new(step as f64, 0.0), &[step as f64], false);
+        }
+        assert!(r.len() <= RECORDER_CAPACITY);
+        assert_eq!(r.stride(), 4);
+        assert_eq!(r.len(), (total / 4 + 1) as usize);
+        for (i, &s) in r.steps().iter().enumerate() {
+            assert_eq!(s, (4 * i) as f64);
+            assert_eq!(r.channel(0)[i], s);
+            assert_eq!(r.trajectory()[2 * i], s);
+        }
+        // A final state off the stride is still recorded, once.
+        r.record(total + 1, Point2::new(0.0, 0.0), &[0.0], true);
+        r.record(total + 1, Point2::new(0.0, 0.0), &[0.0], true);
+        assert_eq!(r.steps().last(), Some(&((total + 1) as f64)));
+        assert_eq!(r.steps().len(), (total / 4 + 2) as usize);
+        assert!(r.channel(5).is_empty());
+        assert_eq!(r.channel_by_name("b"), None);
+    }
+}
