@@ -30,12 +30,15 @@ pub mod apf;
 pub mod bug2;
 pub mod controller;
 pub mod error;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod experiments;
 pub mod geometry;
 pub mod munav;
 pub mod presets;
 pub mod scenario;
 pub mod sensor;
 pub mod sim;
+pub mod svg;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]
