@@ -39,6 +39,7 @@ use crate::bug2::{self, Bug2, Side};
 use crate::controller::{Algorithm, Controller, Decision, Observation, Truth};
 use crate::error::ScenarioError;
 use crate::geometry::{closest_point_on_segment, point};
+use crate::munav::MuNav;
 use crate::scenario::{Obstacle, Scenario};
 use crate::sensor::{Percept, SensorModel};
 use crate::world::World;
@@ -163,10 +164,7 @@ fn build_builtin(
         )?),
         Algorithm::Apf => Box::new(Apf::new(apf::Params::for_scenario(scenario))?),
         Algorithm::MuNav => {
-            return Err(ScenarioError::InvalidParameter {
-                field: "algorithm".into(),
-                problem: "munav is not available yet".into(),
-            });
+            Box::new(MuNav::new(scenario.munav.unwrap_or_default())?.with_time_step(scenario.dt)?)
         }
     })
 }

@@ -120,7 +120,7 @@ impl Controller for GiveUp {
 
 #[test]
 fn same_seed_gives_the_same_trajectory() -> TestResult {
-    for algorithm in [Algorithm::Bug2Left, Algorithm::Apf] {
+    for algorithm in [Algorithm::Bug2Left, Algorithm::Apf, Algorithm::MuNav] {
         let s = noisy(block_scene(), 3);
         let mut a = Simulation::new(&s, algorithm)?;
         let mut b = Simulation::new(&s, algorithm)?;
@@ -190,8 +190,8 @@ fn a_robot_driven_into_a_wall_is_stopped_and_counts_contacts() -> TestResult {
 }
 
 #[test]
-fn baselines_never_penetrate_and_keep_clearance() -> TestResult {
-    for algorithm in [Algorithm::Bug2Left, Algorithm::Bug2Right, Algorithm::Apf] {
+fn no_algorithm_ever_penetrates_an_obstacle() -> TestResult {
+    for algorithm in Algorithm::ALL {
         let s = noisy(block_scene(), 11);
         let mut sim = Simulation::new(&s, algorithm)?;
         let o = sim.run(20_000);
