@@ -1,1 +1,1024 @@
-//! Work in progress.
+//! Deterministic generators for the scenario families of the paper's
+//! section VII ("Experiments in simulation", Figs. 13–20).
+//!
+//! Each family is a [`Preset`]: a name, what it reproduces, and the numeric
+//! parameters ([`ParamSpec`]) the paper varies, with defaults and ranges.
+//! [`generate`] builds a [`Scenario`] from a family name and parameter
+//! values; the same values always give the same scenario, byte for byte.
+//! Booleans and enumerations are numbers (`1` = inside, `0` = outside;
+//! office `configuration` `0` = top, `1` = bottom); angles are in degrees
+//! (the only place this crate uses degrees: they are what a user types).
+//!
+//! Every generated world is enclosed by an arena (`bounds`) with its lower
+//! left corner at the origin, uses the default robot (radius 0.1 m, speed
+//! 0.5 m/s) and sensor (range 1 m, no noise), and keeps every passage the
+//! robot must use at least 1.4 m wide (wall centre lines 1.6 m apart,
+//! walls 0.2 m thick), so that an algorithm keeping a few tens of
+//! centimetres from obstacles fits through. Each is valid
+//! ([`Scenario::validate`]) and its start and goal are connected for a
+//! robot keeping 0.4 m from every obstacle ([`connected`]); the tests check
+//! both over sweeps of every parameter.
+//!
+//! The paper gives no dimensions; the ones here are ours, chosen so the
+//! worlds are 10–60 m across. `max_steps` is set from the total obstacle
+//! boundary length: enough steps (0.025 m each at full speed) to travel it
+//! 20 times, at least 60 000 and at most 500 000.
+
+use std::f64::consts::PI;
+
+use nalgebra::Point2;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use crate::error::ScenarioError;
+use crate::scenario::{Bounds, FORMAT_VERSION, Obstacle, RobotConfig, Scenario, SensorConfig, Xy};
+use crate::world::World;
+
+/// The generator names, in the order of the paper's section VII (and
+/// `random`'s `base` parameter indexes this array).
+pub const NAMES: [&str; 8] = [
+    "blocks",
+    "rooms",
+    "spirals",
+    "s-shaped",
+    "office",
+    "cluttered",
+    "random",
+    "empty",
+];
+
+/// One numeric parameter of a generator.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ParamSpec {
+    /// Name used with `--set name=value` and in [`generate`].
+    pub name: &'static str,
+    /// Value used when the parameter is not given.
+    pub default: f64,
+    /// Smallest accepted value (inclusive).
+    pub min: f64,
+    /// Largest accepted value (inclusive).
+    pub max: f64,
+    /// Whether only whole numbers are accepted.
+    pub integer: bool,
+    /// What it means, with its unit.
+    pub doc: &'static str,
+}
+
+/// A scenario family.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Preset {
+    /// One of [`NAMES`].
+    pub name: &'static str,
+    /// What the family is and which figure of the paper it reproduces.
+    pub doc: &'static str,
+    /// Its parameters.
+    pub params: &'static [ParamSpec],
+}
+
+const fn int(name: &'static str, default: f64, min: f64, max: f64, doc: &'static str) -> ParamSpec {
+    ParamSpec {
+        name,
+        default,
+        min,
+        max,
+        integer: true,
+        doc,
+    }
+}
+
+const fn real(
+    name: &'static str,
+    default: f64,
+    min: f64,
+    max: f64,
+    doc: &'static str,
+) -> ParamSpec {
+    ParamSpec {
+        name,
+        default,
+        min,
+        max,
+        integer: false,
+        doc,
+    }
+}
+
+const PRESETS: [Preset; 8] = [
+    Preset {
+        name: "blocks",
+        doc: "Fig. 13: n rectangular blocks (d long, d/2 wide) in a row across the straight \
+              line from start to goal, each rotated by `angle` about its centre; alternate \
+              blocks are shifted 0.15 m sideways so the robot never hits one dead centre.",
+        params: &[
+            int(
+                "n",
+                3.0,
+                1.0,
+                8.0,
+                "number of blocks between start and goal",
+            ),
+            real(
+                "d",
+                3.0,
+                1.0,
+                8.0,
+                "block length across the start–goal line (m)",
+            ),
+            real(
+                "angle",
+                0.0,
+                -90.0,
+                90.0,
+                "orientation of the blocks' long axis from the perpendicular to the start–goal line (degrees, counter-clockwise)",
+            ),
+        ],
+    },
+    Preset {
+        name: "rooms",
+        doc: "Figs. 14 and 15: n concentric square rooms with one door each (doors alternate \
+              between the side away from the goal and the side facing it, so every room is a \
+              trap); the start is in the innermost room of the first of s such units stacked in \
+              a row towards the goal, the goal beyond the last unit.",
+        params: &[
+            int(
+                "n",
+                2.0,
+                1.0,
+                6.0,
+                "number of concentric rooms in each unit",
+            ),
+            real(
+                "d",
+                4.0,
+                2.0,
+                10.0,
+                "side of the innermost room (m, wall centre lines)",
+            ),
+            int(
+                "s",
+                1.0,
+                1.0,
+                4.0,
+                "number of stacked units in a row from start to goal",
+            ),
+        ],
+    },
+    Preset {
+        name: "spirals",
+        doc: "Fig. 16: an Archimedean spiral wall of n turns (corridor 1.6 m between wall centre \
+              lines), rotated by `angle` about its centre; start and goal inside or outside it.",
+        params: &[
+            int("n", 2.0, 1.0, 6.0, "number of spires (turns)"),
+            int(
+                "inside",
+                1.0,
+                0.0,
+                2.0,
+                "0 = start and goal outside on opposite sides, 1 = start at the centre and goal outside, 2 = start outside and goal at the centre",
+            ),
+            real(
+                "angle",
+                0.0,
+                -180.0,
+                180.0,
+                "orientation of the spiral (its outer opening) from the start–goal direction (degrees, counter-clockwise)",
+            ),
+        ],
+    },
+    Preset {
+        name: "s-shaped",
+        doc: "Fig. 17: an S-shaped wall (d × d, 0.4 m thick) with two concavities opening in \
+              opposite directions, rotated by `angle` about its centre; start and goal in a \
+              concavity (the lower one, opening away from the goal, for the start; the upper \
+              one, opening away from the start, for the goal) or outside.",
+        params: &[
+            real("d", 6.0, 4.0, 12.0, "size of the S (m)"),
+            int(
+                "start_inside",
+                1.0,
+                0.0,
+                1.0,
+                "1 = start inside a concavity, 0 = outside",
+            ),
+            int(
+                "goal_inside",
+                0.0,
+                0.0,
+                1.0,
+                "1 = goal inside a concavity, 0 = outside",
+            ),
+            real(
+                "angle",
+                0.0,
+                -180.0,
+                180.0,
+                "orientation of the S's axis (degrees, counter-clockwise)",
+            ),
+        ],
+    },
+    Preset {
+        name: "office",
+        doc: "Fig. 18: a central corridor (open at both ends) with n 4 m × 4 m rooms on each \
+              side, one door per room onto the corridor. Configuration 0 (top of Fig. 18): from \
+              the first room on one side to the last room on the other; configuration 1 \
+              (bottom): from outside the building to a middle room.",
+        params: &[
+            int(
+                "n",
+                3.0,
+                1.0,
+                8.0,
+                "number of rooms on each side of the corridor",
+            ),
+            int(
+                "configuration",
+                0.0,
+                0.0,
+                1.0,
+                "start/goal placement: 0 = top of Fig. 18, 1 = bottom",
+            ),
+        ],
+    },
+    Preset {
+        name: "cluttered",
+        doc: "Fig. 19: a cluster of small discs and squares on a jittered 5 × 5 grid (2.2 m \
+              pitch, gaps at least 1.2 m, centre cell always free); the goal beyond the cluster \
+              (top row of Fig. 19) or at its centre (bottom row).",
+        params: &[
+            real(
+                "density",
+                0.6,
+                0.1,
+                1.0,
+                "fraction of the 24 grid cells holding an obstacle",
+            ),
+            int(
+                "goal_inside",
+                0.0,
+                0.0,
+                1.0,
+                "1 = goal at the cluster's centre, 0 = beyond it",
+            ),
+            int(
+                "seed",
+                1.0,
+                0.0,
+                4_294_967_295.0,
+                "seed of the cell choice and jitter",
+            ),
+        ],
+    },
+    Preset {
+        name: "random",
+        doc: "Fig. 20: a base family's default scenario plus `count` random discs and squares \
+              (seeded), each rejected if it comes near the start or goal or disconnects them.",
+        params: &[
+            int(
+                "base",
+                0.0,
+                0.0,
+                7.0,
+                "base family, an index into the list of names: 0 blocks, 1 rooms, 2 spirals, 3 s-shaped, 4 office, 5 cluttered, 7 empty (6, random itself, is refused)",
+            ),
+            int("count", 12.0, 0.0, 60.0, "number of random obstacles added"),
+            int(
+                "seed",
+                1.0,
+                0.0,
+                4_294_967_295.0,
+                "seed of the random obstacles",
+            ),
+            real(
+                "size",
+                0.6,
+                0.2,
+                1.5,
+                "largest radius of a random obstacle (m)",
+            ),
+        ],
+    },
+    Preset {
+        name: "empty",
+        doc: "An empty arena: the goal straight ahead of the start (the trivial case).",
+        params: &[real("distance", 10.0, 1.0, 40.0, "start–goal distance (m)")],
+    },
+];
+
+/// Every generator, in the order of [`NAMES`].
+pub fn presets() -> &'static [Preset] {
+    &PRESETS
+}
+
+/// Checked parameter values of one generator call, looked up by name.
+struct Values {
+    values: Vec<(&'static str, f64)>,
+}
+
+impl Values {
+    /// The value of a parameter the generator declares. Unknown names give
+    /// NaN, which [`Scenario::validate`] would refuse (the tests call every
+    /// generator, so this cannot go unnoticed).
+    fn get(&self, name: &str) -> f64 {
+        self.values
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map_or(f64::NAN, |&(_, v)| v)
+    }
+
+    fn flag(&self, name: &str) -> bool {
+        self.get(name) >= 0.5
+    }
+
+    fn count(&self, name: &str) -> usize {
+        // Range-checked integers in [0, 2^32): the cast is exact.
+        self.get(name).max(0.0) as usize
+    }
+}
+
+fn preset_error(msg: String) -> ScenarioError {
+    ScenarioError::Preset(msg)
+}
+
+/// Looks up `name` and checks `params` against its specs.
+fn resolve(
+    name: &str,
+    params: &[(String, f64)],
+) -> Result<(&'static Preset, Values), ScenarioError> {
+    let preset = PRESETS.iter().find(|p| p.name == name).ok_or_else(|| {
+        preset_error(format!(
+            "unknown preset {name:?} (expected one of {})",
+            NAMES.join(", ")
+        ))
+    })?;
+    let mut values: Vec<(&'static str, f64)> =
+        preset.params.iter().map(|s| (s.name, s.default)).collect();
+    for (key, value) in params {
+        let slot = values.iter_mut().find(|(n, _)| *n == key).ok_or_else(|| {
+            let known: Vec<&str> = preset.params.iter().map(|s| s.name).collect();
+            preset_error(format!(
+                "{name}: unknown parameter {key:?} (expected {})",
+                known.join(", ")
+            ))
+        })?;
+        let spec = preset.params.iter().find(|s| s.name == key);
+        if let Some(spec) = spec {
+            if !value.is_finite() {
+                return Err(preset_error(format!(
+                    "{name}.{key}: must be a finite number"
+                )));
+            }
+            if *value < spec.min || *value > spec.max {
+                return Err(preset_error(format!(
+                    "{name}.{key}: {value} is out of range [{}, {}]",
+                    spec.min, spec.max
+                )));
+            }
+            if spec.integer && value.fract() != 0.0 {
+                return Err(preset_error(format!(
+                    "{name}.{key}: must be a whole number, got {value}"
+                )));
+            }
+        }
+        slot.1 = *value;
+    }
+    Ok((preset, Values { values }))
+}
+
+/// Builds the scenario of generator `name` with the given parameter
+/// values; parameters not given take their defaults.
+///
+/// # Errors
+/// [`ScenarioError::Preset`] naming the problem for an unknown generator,
+/// an unknown parameter, a non-finite, out-of-range or (for an integer
+/// parameter) fractional value, and for `random` with `base` = 6.
+///
+/// # Example
+/// ```
+/// use munav::presets;
+/// let s = presets::generate("spirals", &[("n".to_owned(), 3.0)]).unwrap();
+/// assert!(s.validate().is_ok());
+/// assert!(presets::generate("spirals", &[("spires".to_owned(), 3.0)]).is_err());
+/// ```
+pub fn generate(name: &str, params: &[(String, f64)]) -> Result<Scenario, ScenarioError> {
+    let (preset, v) = resolve(name, params)?;
+    match preset.name {
+        "blocks" => Ok(blocks(&v)),
+        "rooms" => Ok(rooms(&v)),
+        "spirals" => Ok(spirals(&v)),
+        "s-shaped" => Ok(s_shaped(&v)),
+        "office" => Ok(office(&v)),
+        "cluttered" => Ok(cluttered(&v)),
+        "random" => random(&v),
+        _ => Ok(empty(&v)),
+    }
+}
+
+/// The family's default scenario: [`generate`] with no parameters.
+///
+/// # Errors
+/// [`ScenarioError::Preset`] for an unknown name.
+pub fn default_scenario(name: &str) -> Result<Scenario, ScenarioError> {
+    generate(name, &[])
+}
+
+// ---------------------------------------------------------------------------
+// Geometry helpers (world frame, metres, radians).
+
+/// Thickness of room, office and spiral walls (m).
+const WALL: f64 = 0.2;
+/// Distance between the centre lines of walls bounding a corridor (m).
+const PITCH: f64 = 1.8;
+/// Gap between the centre-line ends of a wall at a door (m); the clear
+/// width is this minus [`WALL`] (the round caps), 1.4 m.
+const DOOR: f64 = 1.6;
+/// Free margin between the obstacles' bounding box and the arena (m).
+const MARGIN: f64 = 3.0;
+
+fn rotate(p: Xy, about: Xy, angle: f64) -> Xy {
+    let (s, c) = angle.sin_cos();
+    let (x, y) = (p[0] - about[0], p[1] - about[1]);
+    [about[0] + c * x - s * y, about[1] + s * x + c * y]
+}
+
+fn wall(points: Vec<Xy>, thickness: f64) -> Obstacle {
+    Obstacle::Wall { points, thickness }
+}
+
+/// A `2·half[0]` × `2·half[1]` rectangle centred on `c` and rotated by
+/// `angle`: a `Rect` when the angle is zero, a polygon otherwise.
+fn box_at(c: Xy, half: [f64; 2], angle: f64) -> Obstacle {
+    if angle == 0.0 {
+        return Obstacle::Rect {
+            min: [c[0] - half[0], c[1] - half[1]],
+            max: [c[0] + half[0], c[1] + half[1]],
+        };
+    }
+    let corners = [
+        [-half[0], -half[1]],
+        [half[0], -half[1]],
+        [half[0], half[1]],
+        [-half[0], half[1]],
+    ];
+    Obstacle::Polygon {
+        points: corners
+            .iter()
+            .map(|q| rotate([c[0] + q[0], c[1] + q[1]], c, angle))
+            .collect(),
+    }
+}
+
+/// Axis-aligned box `(min, max)` of an obstacle (m).
+fn extent(o: &Obstacle) -> (Xy, Xy) {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    let mut grow = |p: Xy, r: f64| {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k] - r);
+            hi[k] = hi[k].max(p[k] + r);
+        }
+    };
+    match o {
+        Obstacle::Polygon { points } => points.iter().for_each(|&p| grow(p, 0.0)),
+        Obstacle::Circle { center, radius } => grow(*center, *radius),
+        Obstacle::Rect { min, max } => {
+            grow(*min, 0.0);
+            grow(*max, 0.0);
+        }
+        Obstacle::Wall { points, thickness } => {
+            points.iter().for_each(|&p| grow(p, 0.5 * thickness));
+        }
+    }
+    (lo, hi)
+}
+
+/// Length of an obstacle's boundary (m): perimeter, or twice a wall's length.
+fn boundary_length(o: &Obstacle) -> f64 {
+    let dist = |a: &Xy, b: &Xy| (a[0] - b[0]).hypot(a[1] - b[1]);
+    match o {
+        Obstacle::Polygon { points } => {
+            let open: f64 = points.windows(2).map(|w| dist(&w[0], &w[1])).sum();
+            let close = match (points.first(), points.last()) {
+                (Some(a), Some(b)) => dist(a, b),
+                _ => 0.0,
+            };
+            open + close
+        }
+        Obstacle::Circle { radius, .. } => 2.0 * PI * radius,
+        Obstacle::Rect { min, max } => 2.0 * ((max[0] - min[0]) + (max[1] - min[1])),
+        Obstacle::Wall { points, thickness } => {
+            2.0 * points.windows(2).map(|w| dist(&w[0], &w[1])).sum::<f64>() + PI * thickness
+        }
+    }
+}
+
+fn shift(p: Xy, by: Xy) -> Xy {
+    let r = |v: f64| (v * 1e6).round() / 1e6;
+    [r(p[0] + by[0]), r(p[1] + by[1])]
+}
+
+fn shift_obstacle(o: Obstacle, by: Xy) -> Obstacle {
+    match o {
+        Obstacle::Polygon { points } => Obstacle::Polygon {
+            points: points.into_iter().map(|p| shift(p, by)).collect(),
+        },
+        Obstacle::Circle { center, radius } => Obstacle::Circle {
+            center: shift(center, by),
+            radius: (radius * 1e6).round() / 1e6,
+        },
+        Obstacle::Rect { min, max } => Obstacle::Rect {
+            min: shift(min, by),
+            max: shift(max, by),
+        },
+        Obstacle::Wall { points, thickness } => Obstacle::Wall {
+            points: points.into_iter().map(|p| shift(p, by)).collect(),
+            thickness,
+        },
+    }
+}
+
+/// Step length at full speed (m): default speed 0.5 m/s times dt 0.05 s.
+const STEP_LENGTH: f64 = 0.5 * 0.05;
+
+/// Wraps a layout in an arena [`MARGIN`] beyond everything, moved so the
+/// arena's lower left corner is the origin, with the default robot and
+/// sensor and a step budget from the boundary length.
+fn finish(start: Xy, goal: Xy, obstacles: Vec<Obstacle>) -> Scenario {
+    let mut lo = [start[0].min(goal[0]), start[1].min(goal[1])];
+    let mut hi = [start[0].max(goal[0]), start[1].max(goal[1])];
+    for o in &obstacles {
+        let (a, b) = extent(o);
+        for k in 0..2 {
+            lo[k] = lo[k].min(a[k]);
+            hi[k] = hi[k].max(b[k]);
+        }
+    }
+    let by = [MARGIN - lo[0], MARGIN - lo[1]];
+    let size = [hi[0] - lo[0] + 2.0 * MARGIN, hi[1] - lo[1] + 2.0 * MARGIN];
+    let boundary: f64 = obstacles.iter().map(boundary_length).sum();
+    let max_steps = (20.0 * boundary / STEP_LENGTH)
+        .clamp(60_000.0, 500_000.0)
+        .ceil() as u64;
+    Scenario {
+        version: FORMAT_VERSION,
+        start: shift(start, by),
+        goal: shift(goal, by),
+        bounds: Some(Bounds {
+            min: [0.0, 0.0],
+            max: shift(size, [0.0, 0.0]),
+        }),
+        obstacles: obstacles
+            .into_iter()
+            .map(|o| shift_obstacle(o, by))
+            .collect(),
+        robot: RobotConfig::default(),
+        sensor: SensorConfig::default(),
+        dt: 0.05,
+        seed: 0,
+        max_steps,
+        goal_tolerance: 0.1,
+        munav: None,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The families.
+
+fn blocks(v: &Values) -> Scenario {
+    let n = v.count("n");
+    let d = v.get("d");
+    let angle = v.get("angle").to_radians();
+    let half = [(0.25 * d).max(0.25), 0.5 * d];
+    // Extent of one rotated block along the start–goal line (x).
+    let ext = 2.0 * (half[0] * angle.cos().abs() + half[1] * angle.sin().abs());
+    let gap = 3.0;
+    let mut obstacles = Vec::with_capacity(n);
+    let mut x = gap + 0.5 * ext;
+    for i in 0..n {
+        let side = if i % 2 == 0 { 0.15 } else { -0.15 };
+        obstacles.push(box_at([x, side], half, angle));
+        x += ext + gap;
+    }
+    let goal_x = x - 0.5 * ext;
+    finish([0.0, 0.0], [goal_x, 0.0], obstacles)
+}
+
+/// A square ring of walls centred on `c`, half-side `h`, with a door
+/// centred on its left side (`door_right` false) or right side.
+fn ring(c: Xy, h: f64, door_right: bool) -> Obstacle {
+    let g = 0.5 * DOOR;
+    let local = [[-h, g], [-h, h], [h, h], [h, -h], [-h, -h], [-h, -g]];
+    let sign = if door_right { -1.0 } else { 1.0 };
+    wall(
+        local
+            .iter()
+            .map(|q| [c[0] + sign * q[0], c[1] + q[1]])
+            .collect(),
+        WALL,
+    )
+}
+
+fn rooms(v: &Values) -> Scenario {
+    let n = v.count("n");
+    let d = v.get("d");
+    let s = v.count("s");
+    let outer = 0.5 * d + (n.saturating_sub(1)) as f64 * PITCH + 0.5 * WALL;
+    let unit_pitch = 2.0 * outer + 3.0;
+    let mut obstacles = Vec::with_capacity(n * s);
+    for k in 0..s {
+        let c = [k as f64 * unit_pitch, 0.0];
+        for i in 0..n {
+            // Even rooms open away from the goal (+x), odd rooms towards it.
+            obstacles.push(ring(c, 0.5 * d + i as f64 * PITCH, i % 2 == 1));
+        }
+    }
+    let last = s.saturating_sub(1) as f64 * unit_pitch;
+    finish([0.0, 0.3], [last + outer + 3.0, 0.0], obstacles)
+}
+
+fn spirals(v: &Values) -> Scenario {
+    let n = v.count("n");
+    let inside = v.count("inside");
+    let angle = v.get("angle").to_radians();
+    let r0 = 1.5;
+    let segments = 36 * n;
+    let points = (0..=segments)
+        .map(|k| {
+            let theta = 2.0 * PI * k as f64 / 36.0;
+            let r = r0 + PITCH * theta / (2.0 * PI);
+            let (s, c) = (theta + angle).sin_cos();
+            [r * c, r * s]
+        })
+        .collect();
+    let outer = r0 + n as f64 * PITCH + 0.5 * WALL;
+    let far = outer + 3.0;
+    let (start, goal) = match inside {
+        1 => ([0.0, 0.0], [far, 0.0]),
+        2 => ([-far, 0.0], [0.0, 0.0]),
+        _ => ([-far, 0.0], [far, 0.0]),
+    };
+    finish(start, goal, vec![wall(points, WALL)])
+}
+
+fn s_shaped(v: &Values) -> Scenario {
+    let d = v.get("d");
+    let angle = v.get("angle").to_radians();
+    let h = 0.5 * d;
+    let local = [[h, h], [-h, h], [-h, 0.0], [h, 0.0], [h, -h], [-h, -h]];
+    let points = local
+        .iter()
+        .map(|&q| rotate(q, [0.0, 0.0], angle))
+        .collect();
+    let far = 0.75 * d + 2.5;
+    let start = if v.flag("start_inside") {
+        rotate([0.0, -0.5 * h], [0.0, 0.0], angle)
+    } else {
+        [-far, -0.5 * h]
+    };
+    let goal = if v.flag("goal_inside") {
+        rotate([0.0, 0.5 * h], [0.0, 0.0], angle)
+    } else {
+        [far, 0.5 * h]
+    };
+    finish(start, goal, vec![wall(points, 0.4)])
+}
+
+fn office(v: &Values) -> Scenario {
+    let n = v.count("n");
+    let bottom = v.flag("configuration");
+    let room = 4.0;
+    let corridor = 2.2;
+    let len = n as f64 * room;
+    let inner = 0.5 * corridor;
+    let outer = inner + room;
+    let mut obstacles = Vec::new();
+    for side in [1.0, -1.0] {
+        // Doors in the left part of top rooms, the right part of bottom ones.
+        let door_at = if side > 0.0 { 0.4 } else { 2.0 };
+        let mut x = 0.0;
+        for k in 0..n {
+            let x0 = k as f64 * room;
+            obstacles.push(wall(
+                vec![[x, side * inner], [x0 + door_at, side * inner]],
+                WALL,
+            ));
+            x = x0 + door_at + DOOR;
+        }
+        obstacles.push(wall(vec![[x, side * inner], [len, side * inner]], WALL));
+        obstacles.push(wall(vec![[0.0, side * outer], [len, side * outer]], WALL));
+        for k in 0..=n {
+            let x0 = k as f64 * room;
+            obstacles.push(wall(vec![[x0, side * inner], [x0, side * outer]], WALL));
+        }
+    }
+    let centre_y = inner + 0.5 * room;
+    let (start, goal) = if bottom {
+        let middle = (n.saturating_sub(1) / 2) as f64 * room + 0.5 * room;
+        ([0.5 * len + 0.3, -(outer + 2.5)], [middle, centre_y])
+    } else {
+        ([0.5 * room, centre_y], [len - 0.5 * room, -centre_y])
+    };
+    finish(start, goal, obstacles)
+}
+
+fn cluttered(v: &Values) -> Scenario {
+    let density = v.get("density");
+    let mut rng = ChaCha8Rng::seed_from_u64(v.get("seed") as u64);
+    let pitch = 2.2;
+    let mut cells: Vec<(i32, i32)> = (-2..=2)
+        .flat_map(|i| (-2..=2).map(move |j| (i, j)))
+        .filter(|&c| c != (0, 0))
+        .collect();
+    cells.shuffle(&mut rng);
+    let count = ((density * cells.len() as f64).round() as usize).clamp(1, cells.len());
+    let mut obstacles = Vec::with_capacity(count);
+    for &(i, j) in cells.iter().take(count) {
+        let c = [
+            f64::from(i) * pitch + rng.random_range(-0.1..=0.1),
+            f64::from(j) * pitch + rng.random_range(-0.1..=0.1),
+        ];
+        obstacles.push(blob(&mut rng, c, 0.3, 0.4));
+    }
+    let far = 2.0 * pitch + 0.5 + 3.0;
+    let goal = if v.flag("goal_inside") {
+        [0.0, 0.0]
+    } else {
+        [far, 0.0]
+    };
+    finish([-far, 0.35], goal, obstacles)
+}
+
+/// A disc or a rotated square (equally likely) centred on `c` whose
+/// circumscribed radius is drawn in `[r_min, r_max]` (m).
+fn blob(rng: &mut ChaCha8Rng, c: Xy, r_min: f64, r_max: f64) -> Obstacle {
+    let r = rng.random_range(r_min..=r_max);
+    if rng.random_bool(0.5) {
+        Obstacle::Circle {
+            center: c,
+            radius: r,
+        }
+    } else {
+        let a = rng.random_range(0.0..(0.5 * PI));
+        let h = r * std::f64::consts::FRAC_1_SQRT_2;
+        box_at(c, [h, h], a)
+    }
+}
+
+fn random(v: &Values) -> Result<Scenario, ScenarioError> {
+    let base = v.count("base");
+    let base_name = NAMES
+        .get(base)
+        .copied()
+        .filter(|&n| n != "random")
+        .ok_or_else(|| {
+            preset_error(format!(
+                "random.base: {base} is not a base family (0–5 or 7; 6 is random itself)"
+            ))
+        })?;
+    let mut scenario = default_scenario(base_name)?;
+    let count = v.count("count");
+    let size = v.get("size");
+    let mut rng = ChaCha8Rng::seed_from_u64(v.get("seed") as u64);
+    let Some(bounds) = scenario.bounds else {
+        return Ok(scenario);
+    };
+    let keep_off = scenario.robot.radius + 1.0;
+    let (start, goal) = (scenario.start, scenario.goal);
+    let near = |p: Xy, q: Xy, r: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < r + keep_off;
+    let draw = |rng: &mut ChaCha8Rng| -> Option<Obstacle> {
+        for _ in 0..100 {
+            let lo = [bounds.min[0] + size + 0.5, bounds.min[1] + size + 0.5];
+            let hi = [bounds.max[0] - size - 0.5, bounds.max[1] - size - 0.5];
+            if lo[0] >= hi[0] || lo[1] >= hi[1] {
+                return None;
+            }
+            let c = [
+                rng.random_range(lo[0]..hi[0]),
+                rng.random_range(lo[1]..hi[1]),
+            ];
+            if near(c, start, size) || near(c, goal, size) {
+                continue;
+            }
+            // Rounded like every generated coordinate, so JSON round-trips.
+            return Some(shift_obstacle(
+                blob(rng, c, 0.2_f64.min(size), size),
+                [0.0, 0.0],
+            ));
+        }
+        None
+    };
+    let base_len = scenario.obstacles.len();
+    // Common case first: add them all and check once.
+    let batch: Vec<Obstacle> = (0..count).filter_map(|_| draw(&mut rng)).collect();
+    scenario.obstacles.extend(batch);
+    if !connected(&scenario, CLEARANCE) || scenario.validate().is_err() {
+        // Otherwise add one at a time, rejecting those that disconnect.
+        scenario.obstacles.truncate(base_len);
+        let mut added = 0;
+        let mut attempts = 0;
+        while added < count && attempts < 20 * count.max(1) {
+            attempts += 1;
+            let Some(o) = draw(&mut rng) else { break };
+            scenario.obstacles.push(o);
+            if connected(&scenario, CLEARANCE) && scenario.validate().is_ok() {
+                added += 1;
+            } else {
+                scenario.obstacles.pop();
+            }
+        }
+    }
+    let boundary: f64 = scenario.obstacles.iter().map(boundary_length).sum();
+    scenario.max_steps = (20.0 * boundary / STEP_LENGTH)
+        .clamp(60_000.0, 500_000.0)
+        .ceil() as u64;
+    Ok(scenario)
+}
+
+fn empty(v: &Values) -> Scenario {
+    finish([0.0, 0.0], [v.get("distance"), 0.0], Vec::new())
+}
+
+// ---------------------------------------------------------------------------
+// Solvability.
+
+/// Clearance (m) the generators guarantee between obstacles and some path
+/// from start to goal: the robot's radius plus 0.3 m.
+pub const CLEARANCE: f64 = 0.4;
+
+/// Whether a disc keeping more than `clearance` (m) from every obstacle
+/// and the arena's walls can travel from the scenario's start to its goal:
+/// a flood fill over a square grid (spacing 0.1 m, coarser for worlds
+/// over about 4 million cells) anchored at the start, 8-connected, whose
+/// nodes are free when [`World::clearance`] exceeds `clearance`. The goal
+/// counts as reached when it is itself that clear and a reached node lies
+/// within 1.5 grid spacings of it. Without an arena the grid covers the
+/// obstacles, start and goal plus 3 m. A scenario with non-finite
+/// coordinates is not connected.
+pub fn connected(s: &Scenario, clearance: f64) -> bool {
+    let world = World::from_scenario(s);
+    let free = |p: Point2<f64>| world.clearance(p) > clearance;
+    let start = Point2::new(s.start[0], s.start[1]);
+    let goal = Point2::new(s.goal[0], s.goal[1]);
+    if !start
+        .coords
+        .iter()
+        .chain(goal.coords.iter())
+        .all(|c| c.is_finite())
+        || !free(start)
+        || !free(goal)
+    {
+        return false;
+    }
+    let (lo, hi) = match s.bounds {
+        Some(b) => (b.min, b.max),
+        None => {
+            let mut lo = [start.x.min(goal.x), start.y.min(goal.y)];
+            let mut hi = [start.x.max(goal.x), start.y.max(goal.y)];
+            for o in &s.obstacles {
+                let (a, b) = extent(o);
+                for k in 0..2 {
+                    lo[k] = lo[k].min(a[k]) - MARGIN;
+                    hi[k] = hi[k].max(b[k]) + MARGIN;
+                }
+            }
+            (lo, hi)
+        }
+    };
+    let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+    if !area.is_finite() {
+        return false;
+    }
+    let h = 0.1_f64.max((area / 4.0e6).sqrt());
+    // Node (i, j) sits at start + h·(i − i0, j − j0).
+    let i0 = ((start.x - lo[0]) / h).floor().max(0.0) as usize;
+    let j0 = ((start.y - lo[1]) / h).floor().max(0.0) as usize;
+    let ni = i0 + ((hi[0] - start.x) / h).floor().max(0.0) as usize + 1;
+    let nj = j0 + ((hi[1] - start.y) / h).floor().max(0.0) as usize + 1;
+    let at = |i: usize, j: usize| {
+        Point2::new(
+            start.x + (i as f64 - i0 as f64) * h,
+            start.y + (j as f64 - j0 as f64) * h,
+        )
+    };
+    // 0 = unseen, 1 = queued (free), 2 = blocked.
+    let mut state = vec![0_u8; ni * nj];
+    let mut queue = std::collections::VecDeque::new();
+    if let Some(cell) = state.get_mut(j0 * ni + i0) {
+        *cell = 1;
+        queue.push_back((i0, j0));
+    }
+    while let Some((i, j)) = queue.pop_front() {
+        let p = at(i, j);
+        if (p - goal).norm() <= 1.5 * h {
+            return true;
+        }
+        for (di, dj) in [
+            (-1, -1),
+            (-1, 0),
+            (-1, 1),
+            (0, -1),
+            (0, 1),
+            (1, -1),
+            (1, 0),
+            (1, 1),
+        ] {
+            let (Some(a), Some(b)) = (i.checked_add_signed(di), j.checked_add_signed(dj)) else {
+                continue;
+            };
+            if a >= ni || b >= nj {
+                continue;
+            }
+            let Some(cell) = state.get_mut(b * ni + a) else {
+                continue;
+            };
+            if *cell != 0 {
+                continue;
+            }
+            if free(at(a, b)) {
+                *cell = 1;
+                queue.push_back((a, b));
+            } else {
+                *cell = 2;
+            }
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotate_quarter_turn() {
+        let p = rotate([2.0, 1.0], [1.0, 1.0], 0.5 * PI);
+        assert!((p[0] - 1.0).abs() < 1e-12 && (p[1] - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn box_at_zero_angle_is_rect_and_rotated_is_polygon() {
+        assert!(matches!(
+            box_at([0.0, 0.0], [1.0, 2.0], 0.0),
+            Obstacle::Rect { .. }
+        ));
+        let Obstacle::Polygon { points } = box_at([0.0, 0.0], [1.0, 2.0], 0.3) else {
+            panic!("expected a polygon");
+        };
+        assert_eq!(points.len(), 4);
+        // Rotation keeps the half-diagonal.
+        for p in points {
+            assert!((p[0].hypot(p[1]) - 5.0_f64.sqrt()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn ring_door_gap_is_on_the_requested_side() {
+        let Obstacle::Wall { points, .. } = ring([0.0, 0.0], 2.0, true) else {
+            panic!("expected a wall");
+        };
+        let (first, last) = (points[0], points[points.len() - 1]);
+        assert_eq!(first[0], 2.0);
+        assert_eq!(last[0], 2.0);
+        assert!((first[1] - last[1] - DOOR).abs() < 1e-12);
+    }
+
+    #[test]
+    fn enclosed_goal_is_not_connected() {
+        let mut s = default_scenario("empty").unwrap();
+        let g = s.goal;
+        s.obstacles.push(Obstacle::Wall {
+            points: vec![
+                [g[0] - 1.0, g[1] - 1.0],
+                [g[0] + 1.0, g[1] - 1.0],
+                [g[0] + 1.0, g[1] + 1.0],
+                [g[0] - 1.0, g[1] + 1.0],
+                [g[0] - 1.0, g[1] - 1.0],
+            ],
+            thickness: 0.2,
+        });
+        assert!(!connected(&s, CLEARANCE));
+        // The same ring with a 1.4 m door: connected again.
+        s.obstacles.pop();
+        s.obstacles.push(ring(g, 1.0, false));
+        assert!(connected(&s, CLEARANCE));
+    }
+
+    #[test]
+    fn narrow_gap_blocks_a_wide_robot_only() {
+        let mut s = default_scenario("empty").unwrap();
+        let (x, y) = (0.5 * (s.start[0] + s.goal[0]), s.start[1]);
+        let top = s.bounds.unwrap().max[1];
+        // A wall across the arena with a 0.6 m gap on the straight line.
+        s.obstacles.push(Obstacle::Rect {
+            min: [x - 0.1, y + 0.3],
+            max: [x + 0.1, top],
+        });
+        s.obstacles.push(Obstacle::Rect {
+            min: [x - 0.1, 0.0],
+            max: [x + 0.1, y - 0.3],
+        });
+        assert!(connected(&s, 0.2));
+        assert!(!connected(&s, CLEARANCE));
+    }
+}
