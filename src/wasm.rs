@@ -39,9 +39,9 @@ use serde_json::{Map, Number, Value};
 use serde_wasm_bindgen::Serializer;
 use wasm_bindgen::prelude::*;
 
-use crate::apf;
 use crate::controller::Algorithm;
 use crate::error::ScenarioError;
+use crate::munav;
 use crate::presets;
 use crate::scenario::{Bounds, Scenario};
 use crate::sim::{self, Status};
@@ -320,7 +320,7 @@ impl Simulation {
     }
 
     /// µNav's parameters for this scenario (its own, or the defaults).
-    fn munav_params(&self) -> crate::munav::Params {
+    fn munav_params(&self) -> munav::Params {
         self.inner.scenario().munav.unwrap_or_default()
     }
 
@@ -586,10 +586,14 @@ impl Simulation {
             for col in 0..cols {
                 let x = bounds.min[0] + (f64::from(col) + 0.5) * dx;
                 let p = nalgebra::Point2::new(x, y);
-                // Inside an obstacle the distance is 0 and U infinite.
-                let u = world
-                    .closest(p, rho_max)
-                    .map_or(0.0, |c| apf::potential(c.distance, rho_max));
+                // Inside an obstacle (or on its surface) the distance is 0.
+                let u = world.closest(p, rho_max).map_or(0.0, |c| {
+                    if c.distance > 0.0 {
+                        munav::potential(c.distance, rho_max)
+                    } else {
+                        f64::INFINITY
+                    }
+                });
                 values.push(u);
             }
         }
