@@ -93,6 +93,9 @@ pub struct RowSpec {
     pub paper_claim: &'static str,
     /// Setup facts the paper does not give and we chose, for RESULTS.md.
     pub our_setup: &'static str,
+    /// The swept parameter whose effect on Ω RESULTS.md reports (Ω per
+    /// value, averaged over the other parameters).
+    pub trend: &'static str,
     /// The parameter sets, one per case.
     pub cases: Vec<Vec<(String, f64)>>,
 }
@@ -133,10 +136,14 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "number of blocks n",
             omega_paper: Some(0.8),
             paper_claim: "≈ 0.8 (µNav better as n grows)",
-            our_setup: "n blocks 3 m × 1.5 m in a row across the start–goal line (3 m apart), n swept, the blocks' axis rotated by 0°, 30° and 60°",
+            our_setup: "n blocks 3 m × 1.5 m in a row across the start–goal line (3 m apart), n swept, the blocks' axis rotated by −60° to 60° in steps of 30°",
+            trend: "n",
             cases: grid(&[
-                ("n", pick(q, &[1.0, 3.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])),
-                ("angle", pick(q, &[0.0], &[0.0, 30.0, 60.0])),
+                (
+                    "n",
+                    pick(q, &[1.0, 3.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]),
+                ),
+                ("angle", pick(q, &[0.0], &[-60.0, -30.0, 0.0, 30.0, 60.0])),
             ]),
         },
         RowSpec {
@@ -145,10 +152,14 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "block size d",
             omega_paper: Some(0.9),
             paper_claim: "≈ 0.9",
-            our_setup: "3 blocks of length d (width d/2) swept from 1 m to 8 m, the blocks' axis rotated by 0° and 30°",
+            our_setup: "3 blocks of length d (width d/2) swept from 1 m to 8 m, the blocks' axis rotated by −30°, 0° and 30°",
+            trend: "d",
             cases: grid(&[
-                ("d", pick(q, &[1.0, 5.0], &[1.0, 2.0, 3.0, 5.0, 8.0])),
-                ("angle", pick(q, &[0.0], &[0.0, 30.0])),
+                (
+                    "d",
+                    pick(q, &[1.0, 5.0], &[1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.5, 8.0]),
+                ),
+                ("angle", pick(q, &[0.0], &[-30.0, 0.0, 30.0])),
             ]),
         },
         RowSpec {
@@ -157,8 +168,12 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "concentric rooms n",
             omega_paper: Some(1.2),
             paper_claim: "≈ 1.2 (Bug2 better for n < 4, → 1 as n grows)",
-            our_setup: "the start inside n concentric square rooms (innermost 4 m, 1.6 m apart), one door each, doors alternating away from and towards the goal, goal outside",
-            cases: grid(&[("n", pick(q, &[1.0, 2.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]))]),
+            our_setup: "the start inside n concentric square rooms (innermost 3, 4 or 5 m, 1.6 m apart), one door each, doors alternating away from and towards the goal, goal outside",
+            trend: "n",
+            cases: grid(&[
+                ("n", pick(q, &[1.0, 2.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])),
+                ("d", pick(q, &[4.0], &[3.0, 4.0, 5.0])),
+            ]),
         },
         RowSpec {
             id: "rooms-d",
@@ -167,9 +182,13 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.5),
             paper_claim: "≈ 1.5",
             our_setup: "the start inside one square room whose door faces away from the goal, side d swept from 2 m to 10 m",
+            trend: "d",
             cases: grid(&[
                 ("n", &[1.0]),
-                ("d", pick(q, &[3.0, 6.0], &[2.0, 3.0, 4.0, 6.0, 8.0, 10.0])),
+                (
+                    "d",
+                    pick(q, &[3.0, 6.0], &[2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0]),
+                ),
             ]),
         },
         RowSpec {
@@ -178,8 +197,13 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "stacked rooms s",
             omega_paper: Some(2.5),
             paper_claim: "≈ 2.5",
-            our_setup: "s single rooms (4 m, door away from the goal) stacked in a row from start to goal, the start in the first",
-            cases: grid(&[("n", &[1.0]), ("s", pick(q, &[2.0], &[2.0, 3.0, 4.0]))]),
+            our_setup: "s single rooms (3, 4 or 6 m, door away from the goal) stacked in a row from start to goal, the start in the first",
+            trend: "s",
+            cases: grid(&[
+                ("n", &[1.0]),
+                ("s", pick(q, &[2.0], &[2.0, 3.0, 4.0])),
+                ("d", pick(q, &[4.0], &[3.0, 4.0, 6.0])),
+            ]),
         },
         RowSpec {
             id: "spirals",
@@ -187,11 +211,12 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "spires n = 1..4, start/goal inside/outside",
             omega_paper: Some(0.4),
             paper_claim: "≈ 0.4, decreasing with n",
-            our_setup: "an Archimedean spiral wall of n turns (1.6 m corridor); start and goal both outside, the start at the centre, or the goal at the centre; the spiral rotated by 0° and 90°",
+            our_setup: "an Archimedean spiral wall of n turns (1.6 m corridor); start and goal both outside, the start at the centre, or the goal at the centre; the spiral rotated by −90°, 0°, 90° and 180°",
+            trend: "n",
             cases: grid(&[
                 ("n", pick(q, &[1.0, 2.0], &[1.0, 2.0, 3.0, 4.0])),
                 ("inside", pick(q, &[1.0], &[0.0, 1.0, 2.0])),
-                ("angle", pick(q, &[0.0], &[0.0, 90.0])),
+                ("angle", pick(q, &[0.0], &[-90.0, 0.0, 90.0, 180.0])),
             ]),
         },
         RowSpec {
@@ -200,12 +225,13 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             varied: "size, start/goal in/out of concavities, axis",
             omega_paper: Some(0.8),
             paper_claim: "≈ 0.8",
-            our_setup: "an S-shaped wall of size d (4, 6, 9 m); start and goal each inside or outside a concavity; the S's axis rotated by 0° and 90°",
+            our_setup: "an S-shaped wall of size d (4, 6, 9, 12 m); start and goal each inside or outside a concavity; the S's axis rotated by −90°, 0°, 90° and 180°",
+            trend: "d",
             cases: grid(&[
-                ("d", pick(q, &[6.0], &[4.0, 6.0, 9.0])),
+                ("d", pick(q, &[6.0], &[4.0, 6.0, 9.0, 12.0])),
                 ("start_inside", pick(q, &[1.0], &[0.0, 1.0])),
                 ("goal_inside", pick(q, &[0.0, 1.0], &[0.0, 1.0])),
-                ("angle", pick(q, &[0.0], &[0.0, 90.0])),
+                ("angle", pick(q, &[0.0], &[-90.0, 0.0, 90.0, 180.0])),
             ]),
         },
         RowSpec {
@@ -215,8 +241,12 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.5),
             paper_claim: "≈ 0.5",
             our_setup: "a corridor (2.2 m wide, open at both ends) with n 4 m rooms on each side; from the first room on one side to the last room on the other (top of Fig. 18)",
+            trend: "n",
             cases: grid(&[
-                ("n", pick(q, &[2.0], &[2.0, 3.0, 4.0, 5.0])),
+                (
+                    "n",
+                    pick(q, &[2.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]),
+                ),
                 ("configuration", &[0.0]),
             ]),
         },
@@ -227,8 +257,12 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.4),
             paper_claim: "≈ 1.4",
             our_setup: "the same building; from outside it to a middle room (bottom of Fig. 18)",
+            trend: "n",
             cases: grid(&[
-                ("n", pick(q, &[2.0], &[2.0, 3.0, 4.0, 5.0])),
+                (
+                    "n",
+                    pick(q, &[2.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]),
+                ),
                 ("configuration", &[1.0]),
             ]),
         },
@@ -239,10 +273,11 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: None,
             paper_claim: "µNav better",
             our_setup: "a seeded cluster of small discs and squares on a jittered 5 × 5 grid (2.2 m pitch) between start and goal, goal beyond it; density (fraction of cells filled) and seed swept",
+            trend: "density",
             cases: grid(&[
                 ("goal_inside", &[0.0]),
-                ("density", pick(q, &[0.6], &[0.4, 0.6, 0.8])),
-                ("seed", pick(q, &[1.0], &[1.0, 2.0, 3.0])),
+                ("density", pick(q, &[0.6], &[0.3, 0.45, 0.6, 0.75, 0.9])),
+                ("seed", pick(q, &[1.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])),
             ]),
         },
         RowSpec {
@@ -252,10 +287,11 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: None,
             paper_claim: "Bug2 better",
             our_setup: "the same clusters with the goal at the cluster's centre",
+            trend: "density",
             cases: grid(&[
                 ("goal_inside", &[1.0]),
-                ("density", pick(q, &[0.6], &[0.4, 0.6, 0.8])),
-                ("seed", pick(q, &[1.0], &[1.0, 2.0, 3.0])),
+                ("density", pick(q, &[0.6], &[0.3, 0.45, 0.6, 0.75, 0.9])),
+                ("seed", pick(q, &[1.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])),
             ]),
         },
         RowSpec {
@@ -265,12 +301,16 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.4),
             paper_claim: "≈ 1.4 (high variance)",
             our_setup: "the default scenario of each base family (blocks, rooms, spirals, S-shaped, office, cluttered) plus 12 seeded random discs and squares (radius up to 0.6 m) that keep start and goal connected, several seeds each",
+            trend: "base",
             cases: grid(&[
                 (
                     "base",
                     pick(q, &[0.0, 3.0], &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0]),
                 ),
-                ("seed", pick(q, &[1.0], &[1.0, 2.0, 3.0, 4.0])),
+                (
+                    "seed",
+                    pick(q, &[1.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]),
+                ),
             ]),
         },
     ]
@@ -293,7 +333,9 @@ pub fn noise_levels(mode: Mode) -> Vec<NoiseLevel> {
         (2.0, 0.005),
         (5.0, 0.01),
         (10.0, 0.02),
+        (15.0, 0.035),
         (20.0, 0.05),
+        (30.0, 0.08),
     ];
     let chosen: &[(f64, f64)] = match mode {
         Mode::Quick => &[(0.0, 0.0), (5.0, 0.01), (20.0, 0.05)],
@@ -314,8 +356,15 @@ pub fn noise_scenes(mode: Mode) -> (Vec<&'static str>, Vec<u64>) {
     match mode {
         Mode::Quick => (vec!["blocks", "s-shaped"], vec![1, 2]),
         Mode::Full => (
-            vec!["blocks", "rooms", "spirals", "s-shaped", "office"],
-            (1..=8).collect(),
+            vec![
+                "blocks",
+                "rooms",
+                "spirals",
+                "s-shaped",
+                "office",
+                "cluttered",
+            ],
+            (1..=20).collect(),
         ),
     }
 }
@@ -429,6 +478,8 @@ impl RunRecord {
 pub struct CaseRecord {
     /// Short description of the case (its parameters).
     pub label: String,
+    /// The case's preset parameters (empty for the noise study).
+    pub params: Vec<(String, f64)>,
     /// µNav's run.
     pub munav: RunRecord,
     /// Bug2-left's run.
@@ -487,6 +538,7 @@ pub fn run_cases(jobs: &[CaseJob], max_steps: u64) -> Vec<CaseRecord> {
         .zip(runs.chunks(COMPARED.len()))
         .map(|((label, _), r)| CaseRecord {
             label: label.clone(),
+            params: Vec::new(),
             bug2_left: r
                 .first()
                 .cloned()
@@ -637,7 +689,11 @@ pub fn run_rows(mode: Mode, filter: Option<&str>) -> Vec<RowResult> {
         .into_iter()
         .zip(bounds)
         .map(|(spec, range)| {
-            let cases: Vec<CaseRecord> = records.get(range).map(<[_]>::to_vec).unwrap_or_default();
+            let mut cases: Vec<CaseRecord> =
+                records.get(range).map(<[_]>::to_vec).unwrap_or_default();
+            for (c, p) in cases.iter_mut().zip(&spec.cases) {
+                c.params.clone_from(p);
+            }
             let steps: Vec<CaseSteps> = cases.iter().map(CaseRecord::steps).collect();
             RowResult {
                 stats: row_stats(&steps),
@@ -938,8 +994,9 @@ pub struct Chart<'a> {
     pub y_label: &'a str,
     /// x values shared by every series.
     pub x: &'a [f64],
-    /// (name, values, colour) per series; values align with `x`.
-    pub series: Vec<(&'a str, &'a [f64], &'a str)>,
+    /// (name, values, colour, dash pattern or `""` for solid) per series;
+    /// values align with `x`.
+    pub series: Vec<(&'a str, &'a [f64], &'a str, &'a str)>,
 }
 
 fn nice_ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
@@ -976,7 +1033,7 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
             .fold(f64::NEG_INFINITY, f64::max);
     let mut ys_lo = f64::INFINITY;
     let mut ys_hi = f64::NEG_INFINITY;
-    for (_, v, _) in &c.series {
+    for (_, v, _, _) in &c.series {
         for y in v.iter().filter(finite) {
             ys_lo = ys_lo.min(*y);
             ys_hi = ys_hi.max(*y);
@@ -1048,7 +1105,12 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
         "black",
         c.y_label,
     );
-    for (k, (name, values, colour)) in c.series.iter().enumerate() {
+    for (k, (name, values, colour, dash)) in c.series.iter().enumerate() {
+        let style = if dash.is_empty() {
+            Style::stroke(colour, 1.5)
+        } else {
+            Style::stroke(colour, 1.5).dashed(dash)
+        };
         let mut run: Vec<(f64, f64)> = Vec::new();
         let stride = (c.x.len() / 2000).max(1);
         for (i, (x, y)) in c.x.iter().zip(values.iter()).enumerate() {
@@ -1058,7 +1120,7 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
             if x.is_finite() && y.is_finite() {
                 run.push((px(*x), py(*y)));
             } else if !run.is_empty() {
-                svg.polyline(&run, &Style::stroke(colour, 1.5));
+                svg.polyline(&run, &style);
                 run.clear();
             }
         }
@@ -1067,7 +1129,7 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
                 svg.circle(*x, *y, 2.5, &Style::fill(colour));
             }
         } else {
-            svg.polyline(&run, &Style::stroke(colour, 1.5));
+            svg.polyline(&run, &style);
         }
         let ly = y0 + top + 14.0 + 16.0 * k as f64;
         let lx = x0 + left + pw + 12.0;
@@ -1076,7 +1138,10 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
             ly - 4.0,
             lx + 18.0,
             ly - 4.0,
-            &Style::stroke(colour, 2.5),
+            &Style {
+                stroke_width: 2.5,
+                ..style.clone()
+            },
         );
         svg.text(lx + 22.0, ly, 11.0, Anchor::Start, "black", name);
     }
@@ -1187,10 +1252,10 @@ pub fn detector_figure(title: &str, scenario: &Scenario, max_steps: u64) -> (Str
         y_label: "rad",
         x,
         series: vec![
-            ("α̂ (10)", get(0), "#1f77b4"),
-            ("α (Alg. 1)", get(1), "#d62728"),
-            ("αub (13)", get(2), "#2ca02c"),
-            ("β (16)", get(3), "#9467bd"),
+            ("α̂ (10)", get(0), "#1f77b4", ""),
+            ("α (Alg. 1)", get(1), "#d62728", "5 3"),
+            ("αub (13)", get(2), "#2ca02c", ""),
+            ("β (16)", get(3), "#9467bd", ""),
         ],
     };
     let ul = Chart {
@@ -1198,7 +1263,7 @@ pub fn detector_figure(title: &str, scenario: &Scenario, max_steps: u64) -> (Str
         x_label: "time (s)",
         y_label: "UL",
         x,
-        series: vec![("UL (Rule 3)", get(4), "#ff7f0e")],
+        series: vec![("UL (Rule 3)", get(4), "#ff7f0e", "")],
     };
     let world_w = 360.0;
     let chart_w = 640.0;
@@ -1326,6 +1391,40 @@ fn timeouts(cases: &[CaseRecord]) -> (usize, usize) {
     (m, b)
 }
 
+/// Ω per value of the row's trend parameter (mean of the per-case Ω over
+/// the cases with that value), in sweep order.
+fn trend_values(spec: &RowSpec, cases: &[CaseRecord]) -> Vec<(f64, Option<f64>)> {
+    let mut values: Vec<f64> = Vec::new();
+    for c in cases {
+        if let Some((_, v)) = c.params.iter().find(|(k, _)| k == spec.trend) {
+            if !values.contains(v) {
+                values.push(*v);
+            }
+        }
+    }
+    values
+        .into_iter()
+        .map(|v| {
+            let steps: Vec<CaseSteps> = cases
+                .iter()
+                .filter(|c| c.params.iter().any(|(k, x)| k == spec.trend && *x == v))
+                .map(CaseRecord::steps)
+                .collect();
+            (v, row_stats(&steps).omega)
+        })
+        .collect()
+}
+
+fn trend_label(name: &str, v: f64) -> String {
+    if name == "base" {
+        let i = v.max(0.0) as usize;
+        return crate::presets::NAMES
+            .get(i)
+            .map_or_else(|| trim_num(v), |n| (*n).to_string());
+    }
+    trim_num(v)
+}
+
 fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> String {
     let munav_better = spec.paper_claim.starts_with("µNav");
     let v = verdict(stats.omega, spec.omega_paper, munav_better);
@@ -1367,6 +1466,24 @@ fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> Strin
             s.push_str(", so the step ratio is a length ratio.");
         }
     }
+    let trend = trend_values(spec, cases);
+    if trend.len() > 1 {
+        let parts: Vec<String> = trend
+            .iter()
+            .map(|(v, o)| format!("{} → {}", trend_label(spec.trend, *v), fmt_opt(*o)))
+            .collect();
+        let _ = write!(s, " Ω by {}: {}.", spec.trend, parts.join(", "));
+    }
+    let better = cases
+        .iter()
+        .filter_map(|c| case_omega(&c.steps()))
+        .filter(|o| *o < 1.0)
+        .count();
+    let _ = write!(
+        s,
+        " µNav took fewer steps than the mediated Bug2 in {better} of {} cases.",
+        stats.cases_in_omega
+    );
     let (mt, bt) = timeouts(cases);
     if mt > 0 || bt > 0 {
         let _ = write!(
@@ -1440,6 +1557,14 @@ impl Report {
         let robot = crate::scenario::RobotConfig::default();
         let sensor = crate::scenario::SensorConfig::default();
         let p = crate::munav::Params::default();
+        // Every preset shares robot, sensor and time step: read them off one.
+        let reference = crate::presets::generate("empty", &[]).ok();
+        let dt = reference.as_ref().map_or(f64::NAN, |s| s.dt);
+        let bug2_follow = reference.as_ref().map_or(f64::NAN, |s| {
+            crate::bug2::Params::for_scenario(s).follow_distance
+        });
+        // Distance from an obstacle at which U (1) equals `ul`.
+        let rho_at = |ul: f64| 1.0 / (ul.max(0.0).sqrt() + 1.0 / p.rho_max);
         o.push_str("# Reproducing the paper's experiments (section VII)\n\n");
         o.push_str("*Generated by `munav experiments");
         if self.mode == Mode::Quick {
@@ -1457,14 +1582,14 @@ impl Report {
             rayon::current_num_threads()
         );
         o.push_str("## How Ω is computed\n\n");
-        o.push_str("ω is the number of simulation steps a run takes to reach the goal, without noise (as in the paper). For every case we run µNav, Bug2-left and Bug2-right; Bug2 must choose its hand a priori, and the paper mediates both, so ω_Bug2 = (ω_left + ω_right)/2 and Ω_case = ω_µNav / ω_Bug2. A row's Ω is the **mean of Ω_case** over its cases (the paper speaks of a \"mean ratio\"; a mean of ratios weighs every case equally, where a ratio of sums would let the longest case dominate). A case in which any of the three runs does not reach the goal within the step budget (or Bug2 reports `unreachable`) has no ω: it is **excluded from Ω but counted** in the success columns and listed, with its status, in the per-case tables. Both algorithms head straight for the goal whenever the straight path to it is free within sensing range, as the paper requires.\n\n");
+        o.push_str("ω is the number of simulation steps a run takes to reach the goal, without noise (as in the paper). For every case we run µNav, Bug2-left and Bug2-right; Bug2 must choose its hand a priori, and the paper mediates both, so ω_Bug2 = (ω_left + ω_right)/2 and Ω_case = ω_µNav / ω_Bug2. A row's Ω is the **mean of Ω_case** over its cases (the paper speaks of a \"mean ratio\"; a mean of ratios weighs every case equally, where a ratio of sums would let the longest case dominate). A case in which any of the three runs does not reach the goal within the step budget (or Bug2 reports `unreachable`) has no ω: it is **excluded from Ω but counted** in the success columns and listed, with its status, in the per-case tables. The paper's third assumption (both algorithms head straight for the goal whenever they can see a free path to it) holds here as far as a closest-obstacle sensor can tell: Bug2 leaves the boundary when the goal is within sensing range and the way towards it is free of the closest obstacle (besides its M-line leave rule); µNav's normal law (4) heads to the goal whenever no obstacle is within ρmax, and Rule 2 releases boundary following as soon as the closest obstacle is behind (f·g > 0).\n\n");
         let _ = writeln!(
             o,
-            "Setup the paper does not give, chosen here: a disc robot of radius {} m moving at up to {} m/s with no turn-rate limit (the heading follows the velocity), time step dt = {} s (so a step is at most {:.3} m), sensing range {} m; µNav with ρmax = {}, UL0 = {}, ULmax = {}, λ1 = {}, λ2 = {}, K1 = {}, Kgain = {}, ε = {}, Vref = {} m/s; step budget {} steps per run. Both algorithms share robot, sensor and step, so Ω is also the ratio of travel times.\n",
+            "Setup the paper does not give, chosen here: a disc robot of radius {} m moving at up to {} m/s with no turn-rate limit (the heading follows the velocity), time step dt = {} s (so a step is at most {:.3} m), sensing range {} m; µNav with ρmax = {}, UL0 = {}, ULmax = {}, λ1 = {}, λ2 = {}, K1 = {}, Kgain = {}, ε = {}, Vref = {} m/s. Bug2 follows boundaries {:.2} m from the robot's centre, µNav's equipotentials U = UL0 and U = ULmax lie {:.2} m and {:.2} m from the obstacle, so µNav's detours are wider where it keeps UL low. Step budget: the preset's own `max_steps` (sized from the obstacles' boundary length), capped at {} steps per run. Robot, sensor and step are the same for both algorithms, so Ω is also the ratio of travel times.\n",
             robot.radius,
             robot.speed,
-            0.05,
-            robot.speed * 0.05,
+            dt,
+            robot.speed * dt,
             sensor.range,
             p.rho_max,
             p.ul0,
@@ -1475,6 +1600,9 @@ impl Report {
             p.k_gain,
             p.epsilon,
             p.v_ref,
+            bug2_follow,
+            rho_at(p.ul0),
+            rho_at(p.ul_max),
             self.mode.max_steps()
         );
         o.push_str("## The table\n\n");
@@ -1574,6 +1702,23 @@ impl Report {
             pct(a.stats.bug2_success),
             pct(b.stats.bug2_success)
         );
+        let levels: Vec<String> = self
+            .noise
+            .iter()
+            .map(|n| {
+                let (mt, bt) = timeouts(&n.cases);
+                format!(
+                    "{:.0}° → Ω {} (µNav failed {mt}, Bug2 failed {bt})",
+                    n.level.bearing.to_degrees(),
+                    fmt_opt(n.stats.omega)
+                )
+            })
+            .collect();
+        let _ = write!(
+            s,
+            " By bearing σ (range σ grows with it): {}.",
+            levels.join(", ")
+        );
         let decreasing = match (a.stats.omega, b.stats.omega) {
             (Some(x), Some(y)) => Some(y < x),
             _ => None,
@@ -1586,7 +1731,7 @@ impl Report {
             (Some(false), false) => "**Disagrees**: Ω does not decrease and Bug2 does not fail more often with noise in our runs.",
             (None, _) => "No Ω at one of the ends (no case solved by all three).",
         });
-        s.push_str(" Our Bug2 senses its own position exactly (it is I4); noise reaches it only through the range readings it follows the boundary with and the bearing, so it degrades less than a Bug2 whose odometry is also noisy would.");
+        s.push_str(" Ω at a level averages only the cases all three runs solved, so a falling success rate also changes which cases enter it. Our Bug2 senses its own position exactly (it is I4); noise reaches it only through the range readings it follows the boundary with and the bearing, so it degrades less than a Bug2 whose odometry is also noisy would.");
         s
     }
 }
@@ -1793,14 +1938,17 @@ fn noise_figures(
             x_label: "bearing noise σ (°); range noise grows with it",
             y_label: "Ω",
             x: &x,
-            series: vec![("Ω", &omega, "#1f77b4")],
+            series: vec![("Ω", &omega, "#1f77b4", "")],
         },
         Chart {
             title: "success rate against noise",
             x_label: "bearing noise σ (°); range noise grows with it",
             y_label: "fraction",
             x: &x,
-            series: vec![("µNav", &ms, "#2ca02c"), ("Bug2", &bs, "#d62728")],
+            series: vec![
+                ("µNav", &ms, "#2ca02c", ""),
+                ("Bug2", &bs, "#d62728", "5 3"),
+            ],
         },
     ];
     write_file(

@@ -1,0 +1,206 @@
+//! The experiment harness (issue 6): Ω on hand-checked step counts, the
+//! `experiments --quick --json` output, and SVG figures that parse as XML.
+
+#![cfg(not(target_arch = "wasm32"))]
+#![expect(clippy::panic, reason = "a test fails by panicking")]
+
+use munav::controller::Algorithm;
+use munav::experiments::{self, CaseSteps};
+
+fn case(munav: Option<u64>, left: Option<u64>, right: Option<u64>) -> CaseSteps {
+    CaseSteps {
+        munav,
+        bug2_left: left,
+        bug2_right: right,
+    }
+}
+
+#[test]
+fn case_omega_mediates_bug2_left_and_right() {
+    // ω_Bug2 = (100 + 60) / 2 = 80, so Ω = 80 / 80.
+    assert_eq!(
+        experiments::case_omega(&case(Some(80), Some(100), Some(60))),
+        Some(1.0)
+    );
+    // 30 / ((40 + 20) / 2) = 1.
+    assert_eq!(
+        experiments::case_omega(&case(Some(30), Some(40), Some(20))),
+        Some(1.0)
+    );
+    assert_eq!(
+        experiments::case_omega(&case(Some(50), Some(100), Some(100))),
+        Some(0.5)
+    );
+    // Any run that did not reach the goal leaves the case without Ω.
+    assert_eq!(
+        experiments::case_omega(&case(None, Some(10), Some(10))),
+        None
+    );
+    assert_eq!(
+        experiments::case_omega(&case(Some(10), None, Some(10))),
+        None
+    );
+    assert_eq!(
+        experiments::case_omega(&case(Some(10), Some(10), None)),
+        None
+    );
+}
+
+#[test]
+fn row_omega_on_a_hand_checked_family() {
+    // Four cases with known step counts:
+    //   1. µNav 80,  Bug2 100 / 60   → Ω = 80 / 80   = 1.0
+    //   2. µNav 50,  Bug2 100 / 100  → Ω = 50 / 100  = 0.5
+    //   3. µNav timed out, Bug2 40 / 40 → no Ω, µNav failure
+    //   4. µNav 30,  Bug2 left timed out, right 20 → no Ω, one Bug2 failure
+    //   5. µNav 90,  Bug2 30 / 90    → Ω = 90 / 60   = 1.5
+    let cases = [
+        case(Some(80), Some(100), Some(60)),
+        case(Some(50), Some(100), Some(100)),
+        case(None, Some(40), Some(40)),
+        case(Some(30), None, Some(20)),
+        case(Some(90), Some(30), Some(90)),
+    ];
+    let s = experiments::row_stats(&cases);
+    // Mean of the per-case ratios (1.0 + 0.5 + 1.5) / 3, not a ratio of sums
+    // (which would be 220 / 240).
+    let omega = s.omega.unwrap_or(f64::NAN);
+    assert!((omega - 1.0).abs() < 1e-12, "Ω = {omega}");
+    assert!((s.omega_std - 0.5).abs() < 1e-12, "sd = {}", s.omega_std);
+    assert_eq!(s.cases, 5);
+    assert_eq!(s.cases_in_omega, 3);
+    // Timeouts are counted, not dropped: µNav solved 4 of 5 cases, Bug2 9 of
+    // its 10 runs.
+    assert!((s.munav_success - 0.8).abs() < 1e-12);
+    assert!((s.bug2_success - 0.9).abs() < 1e-12);
+}
+
+#[test]
+fn row_without_any_complete_case_has_no_omega() {
+    let s = experiments::row_stats(&[case(None, Some(5), Some(5))]);
+    assert_eq!(s.omega, None);
+    assert_eq!(s.cases, 1);
+    assert_eq!(s.munav_success, 0.0);
+    assert_eq!(s.bug2_success, 1.0);
+}
+
+#[test]
+fn every_row_sweeps_valid_preset_parameters() {
+    // Checked against the presets' parameter specs (generating every full
+    // sweep's scenario would take minutes in a debug build).
+    for mode in [experiments::Mode::Quick, experiments::Mode::Full] {
+        for row in experiments::rows(mode) {
+            assert!(!row.cases.is_empty(), "{} has no case", row.id);
+            let preset = munav::presets::presets()
+                .iter()
+                .find(|p| p.name == row.family);
+            let Some(preset) = preset else {
+                panic!("{}: no preset {}", row.id, row.family);
+            };
+            for params in &row.cases {
+                assert!(params.iter().any(|(k, _)| k == row.trend), "{}", row.id);
+                for (k, v) in params {
+                    let spec = preset.params.iter().find(|s| s.name == k);
+                    let Some(spec) = spec else {
+                        panic!("{}: {} has no parameter {k}", row.id, row.family);
+                    };
+                    assert!(*v >= spec.min && *v <= spec.max, "{}: {k} = {v}", row.id);
+                    assert!(!spec.integer || v.fract() == 0.0, "{}: {k} = {v}", row.id);
+                }
+            }
+        }
+    }
+    // And the quick sweeps do generate.
+    for row in experiments::rows(experiments::Mode::Quick) {
+        for params in &row.cases {
+            let s = munav::presets::generate(row.family, params);
+            assert!(s.is_ok(), "{} {params:?}: {s:?}", row.id);
+        }
+    }
+}
+
+fn parse_svg(text: &str) -> roxmltree::Document<'_> {
+    match roxmltree::Document::parse(text) {
+        Ok(doc) => doc,
+        Err(e) => panic!("SVG is not well-formed XML: {e}"),
+    }
+}
+
+fn count(doc: &roxmltree::Document<'_>, tag: &str) -> usize {
+    doc.descendants()
+        .filter(|n| n.tag_name().name() == tag)
+        .count()
+}
+
+#[test]
+fn trajectory_figure_is_well_formed_svg() -> Result<(), munav::ScenarioError> {
+    let s = munav::presets::generate("blocks", &[("n".to_string(), 1.0)])?;
+    let traces: Vec<experiments::Trace> = experiments::COMPARED
+        .iter()
+        .map(|a| experiments::trace(&s, *a, 20_000, &[]).0)
+        .collect();
+    assert!(traces.iter().all(|t| t.record.reached), "{traces:?}");
+    let panels: Vec<_> = traces.iter().map(|t| (&s, t)).collect();
+    let text = experiments::trajectory_figure("blocks <n=1> & \"quotes\"", &panels);
+    let doc = parse_svg(&text);
+    let root = doc.root_element();
+    assert_eq!(root.tag_name().name(), "svg");
+    assert_eq!(
+        root.tag_name().namespace(),
+        Some("http://www.w3.org/2000/svg")
+    );
+    // One trajectory per algorithm, each with its recorded points.
+    let polylines: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.tag_name().name() == "polyline")
+        .collect();
+    assert_eq!(polylines.len(), 3);
+    for p in polylines {
+        let points = p.attribute("points").unwrap_or("");
+        assert!(points.split(' ').count() > 10, "{points}");
+    }
+    // The title survives escaping.
+    assert!(
+        doc.descendants()
+            .any(|n| n.text() == Some("blocks <n=1> & \"quotes\""))
+    );
+    Ok(())
+}
+
+#[test]
+fn detector_figure_plots_every_channel() {
+    let s = experiments::fig4a_scene();
+    let (text, trace) = experiments::detector_figure("Fig. 4(a)", &s, 40_000);
+    assert!(trace.record.reached, "{:?}", trace.record);
+    assert_eq!(trace.times.len(), trace.path.len());
+    let doc = parse_svg(&text);
+    // The trajectory, α̂, α, αub, β and UL, plus a legend line per series.
+    assert!(count(&doc, "polyline") >= 6);
+    for label in ["α̂ (10)", "α (Alg. 1)", "αub (13)", "β (16)", "UL (Rule 3)"] {
+        assert!(
+            doc.descendants().any(|n| n.text() == Some(label)),
+            "{label}"
+        );
+    }
+}
+
+#[test]
+fn fig4b_gap_is_closed_at_ul0_and_open_at_ul_max() {
+    let s = experiments::fig4b_scene();
+    assert!(s.validate().is_ok());
+    let p = munav::munav::Params::default();
+    // U at the centre of the gap: the closest obstacle is a wall end at half
+    // the gap's width.
+    let world = munav::world::World::from_scenario(&s);
+    let Some(munav::scenario::Obstacle::Wall { points, .. }) = s.obstacles.first() else {
+        panic!("the ring is one wall");
+    };
+    let (a, b) = (points[0], points[points.len() - 1]);
+    let mid = nalgebra::Point2::new(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
+    let rho = world.clearance(mid);
+    let u = munav::munav::potential(rho, p.rho_max);
+    assert!(u > p.ul0 && u < p.ul_max, "U = {u} in the gap");
+    // Bug2, which follows boundaries closer than µNav, gets in at once.
+    let r = experiments::run_one(&s, Algorithm::Bug2Left, 40_000);
+    assert!(r.reached, "{r:?}");
+}
