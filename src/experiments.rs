@@ -93,6 +93,9 @@ pub struct RowSpec {
     pub paper_claim: &'static str,
     /// Setup facts the paper does not give and we chose, for RESULTS.md.
     pub our_setup: &'static str,
+    /// Likely causes, specific to our setup, printed when our Ω is
+    /// respectively above (worse for µNav) or below the paper's.
+    pub why: [&'static str; 2],
     /// The swept parameter whose effect on Ω RESULTS.md reports (Ω per
     /// value, averaged over the other parameters).
     pub trend: &'static str,
@@ -137,6 +140,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.8),
             paper_claim: "≈ 0.8 (µNav better as n grows)",
             our_setup: "n blocks 3 m × 1.5 m in a row across the start–goal line (3 m apart), n swept, the blocks' axis rotated by −60° to 60° in steps of 30°",
+            why: [
+                "µNav keeps a wider berth than our Bug2 (the UL0 equipotential against Bug2's follow distance), which costs it more around short obstacles",
+                "our blocks are long across the M-line and alternate sides, so Bug2's M-line leave points cost it more than in the paper's scenes",
+            ],
             trend: "n",
             cases: grid(&[
                 (
@@ -153,6 +160,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.9),
             paper_claim: "≈ 0.9",
             our_setup: "3 blocks of length d (width d/2) swept from 1 m to 8 m, the blocks' axis rotated by −30°, 0° and 30°",
+            why: [
+                "µNav keeps a wider berth than our Bug2 (the UL0 equipotential against Bug2's follow distance), which costs it more around short obstacles",
+                "our blocks are long across the M-line and alternate sides, so Bug2's M-line leave points cost it more than in the paper's scenes",
+            ],
             trend: "d",
             cases: grid(&[
                 (
@@ -169,6 +180,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.2),
             paper_claim: "≈ 1.2 (Bug2 better for n < 4, → 1 as n grows)",
             our_setup: "the start inside n concentric square rooms (innermost 3, 4 or 5 m, 1.6 m apart), one door each, doors alternating away from and towards the goal, goal outside",
+            why: [
+                "every one of our rooms is a trap (doors alternate between the side away from the goal and the side facing it), and µNav recognises a trap only after following a room's walls far enough for α to build up, where Bug2 follows the wall straight out",
+                "our rooms are small against the 1.6 m corridors between them, so µNav's extra circuit inside each room is short",
+            ],
             trend: "n",
             cases: grid(&[
                 ("n", pick(q, &[1.0, 2.0], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0])),
@@ -182,6 +197,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.5),
             paper_claim: "≈ 1.5",
             our_setup: "the start inside one square room whose door faces away from the goal, side d swept from 2 m to 10 m",
+            why: [
+                "our single room's door faces away from the goal, so µNav must loop inside before α lets it follow the wall out, and the loop grows with d",
+                "our rooms are small against the 1.6 m corridors between them, so µNav's extra circuit inside each room is short",
+            ],
             trend: "d",
             cases: grid(&[
                 ("n", &[1.0]),
@@ -198,6 +217,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(2.5),
             paper_claim: "≈ 2.5",
             our_setup: "s single rooms (3, 4 or 6 m, door away from the goal) stacked in a row from start to goal, the start in the first",
+            why: [
+                "our stacked units are each a trap and µNav meets each as a new one",
+                "our stacked units stand 3 m apart with free space between them, so µNav meets each as a fresh single-room trap instead of exploring many leave segments of one stacked obstacle (the paper's Fig. 15), and Bug2's advantage from knowing its distance to the goal hardly shows",
+            ],
             trend: "s",
             cases: grid(&[
                 ("n", &[1.0]),
@@ -212,6 +235,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.4),
             paper_claim: "≈ 0.4, decreasing with n",
             our_setup: "an Archimedean spiral wall of n turns (1.6 m corridor); start and goal both outside, the start at the centre, or the goal at the centre; the spiral rotated by −90°, 0°, 90° and 180°",
+            why: [
+                "the mediated ω_Bug2 is only as large as Bug2's worse hand makes it, and in our Archimedean spiral (open corridor, round turns) the wrong hand costs Bug2 less than in the paper's spirals",
+                "in our spirals the wrong hand costs Bug2 more than in the paper's",
+            ],
             trend: "n",
             cases: grid(&[
                 ("n", pick(q, &[1.0, 2.0], &[1.0, 2.0, 3.0, 4.0])),
@@ -226,6 +253,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.8),
             paper_claim: "≈ 0.8",
             our_setup: "an S-shaped wall of size d (4, 6, 9, 12 m); start and goal each inside or outside a concavity; the S's axis rotated by −90°, 0°, 90° and 180°",
+            why: [
+                "in a few orientations µNav circles the S many times before it leaves (see the per-case table: those cases dominate the mean; the median is the better summary)",
+                "in our S the wrong hand sends Bug2 around the whole S",
+            ],
             trend: "d",
             cases: grid(&[
                 ("d", pick(q, &[6.0], &[4.0, 6.0, 9.0, 12.0])),
@@ -241,6 +272,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(0.5),
             paper_claim: "≈ 0.5",
             our_setup: "a corridor (2.2 m wide, open at both ends) with n 4 m rooms on each side; from the first room on one side to the last room on the other (top of Fig. 18)",
+            why: [
+                "our corridor is open at both ends and µNav may follow the building's outside",
+                "in our building the wrong hand sends Bug2 through the rooms on the far side",
+            ],
             trend: "n",
             cases: grid(&[
                 (
@@ -257,6 +292,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.4),
             paper_claim: "≈ 1.4",
             our_setup: "the same building; from outside it to a middle room (bottom of Fig. 18)",
+            why: [
+                "the goal room's door faces the corridor, and µNav must find it from outside the building",
+                "our bottom configuration starts outside the building below its middle: Bug2's M-line crosses the rooms on the near side and Bug2 follows their walls one by one, while µNav goes around them",
+            ],
             trend: "n",
             cases: grid(&[
                 (
@@ -273,6 +312,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: None,
             paper_claim: "µNav better",
             our_setup: "a seeded cluster of small discs and squares on a jittered 5 × 5 grid (2.2 m pitch) between start and goal, goal beyond it; density (fraction of cells filled) and seed swept",
+            why: [
+                "with our density and gaps µNav's low UL0 makes it go around the cluster, which is longer than Bug2's walk along the M-line through gaps 1.2 m or wider",
+                "µNav treats the cluster as a single obstacle",
+            ],
             trend: "density",
             cases: grid(&[
                 ("goal_inside", &[0.0]),
@@ -287,6 +330,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: None,
             paper_claim: "Bug2 better",
             our_setup: "the same clusters with the goal at the cluster's centre",
+            why: [
+                "µNav enters the cluster only after raising UL",
+                "our clusters' gaps (1.2 m or wider) are open to µNav already at UL0, so it does not have to loop and raise UL before entering",
+            ],
             trend: "density",
             cases: grid(&[
                 ("goal_inside", &[1.0]),
@@ -301,6 +348,10 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             omega_paper: Some(1.4),
             paper_claim: "≈ 1.4 (high variance)",
             our_setup: "the default scenario of each base family (blocks, rooms, spirals, S-shaped, office, cluttered) plus 12 seeded random discs and squares (radius up to 0.6 m) that keep start and goal connected, several seeds each",
+            why: [
+                "random obstacles added to traps (rooms) make µNav's loops longer",
+                "random obstacles mostly lengthen Bug2's boundary following",
+            ],
             trend: "base",
             cases: grid(&[
                 (
@@ -399,6 +450,9 @@ pub struct RowStats {
     pub omega: Option<f64>,
     /// Sample standard deviation of the per-case Ω (0 with fewer than 2).
     pub omega_std: f64,
+    /// Median of the per-case Ω; `None` if no case entered Ω. Robust to the
+    /// few cases where one algorithm loops for long.
+    pub omega_median: Option<f64>,
     /// Number of cases.
     pub cases: usize,
     /// Number of cases entering Ω (all three runs reached the goal).
@@ -431,6 +485,7 @@ pub fn row_stats(cases: &[CaseSteps]) -> RowStats {
     RowStats {
         omega,
         omega_std,
+        omega_median: median(&ratios),
         cases: total,
         cases_in_omega: n,
         munav_success: frac(munav_ok, total),
@@ -567,7 +622,34 @@ fn trim_num(v: f64) -> String {
     if v == v.trunc() && v.abs() < 1e9 {
         format!("{}", v as i64)
     } else {
-        format!("{v:.3}")
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').to_string()
+    }
+}
+
+/// Least-squares slope of `y` against `x`; `None` with fewer than two
+/// distinct `x`.
+pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
+    let n = points.len() as f64;
+    if points.len() < 2 {
+        return None;
+    }
+    let mx = points.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = points.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// Median of finite values; `None` for none.
+pub fn median(values: &[f64]) -> Option<f64> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => v.get(n / 2).copied(),
+        _ => Some(0.5 * (v.get(n / 2 - 1)? + v.get(n / 2)?)),
     }
 }
 
@@ -1466,6 +1548,30 @@ fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> Strin
             s.push_str(", so the step ratio is a length ratio.");
         }
     }
+    if let Some(m) = stats.omega_median {
+        let mut worst: Option<(&CaseRecord, f64)> = None;
+        let mut pulled = 0;
+        for c in cases {
+            if let Some(o) = case_omega(&c.steps()) {
+                if o > 2.0 * m && o > 1.5 {
+                    pulled += 1;
+                    if worst.is_none_or(|(_, w)| o > w) {
+                        worst = Some((c, o));
+                    }
+                }
+            }
+        }
+        if let Some((c, o)) = worst {
+            let _ = write!(
+                s,
+                " The mean is pulled up by {pulled} case{} whose Ω exceeds twice the median {m:.2} (worst: {}, Ω = {o:.2}, µNav travelling {:.0} m in {} steps).",
+                if pulled == 1 { "" } else { "s" },
+                c.label,
+                c.munav.path_length,
+                c.munav.steps
+            );
+        }
+    }
     let trend = trend_values(spec, cases);
     if trend.len() > 1 {
         let parts: Vec<String> = trend
@@ -1493,9 +1599,16 @@ fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> Strin
             2 * cases.len()
         );
     }
-    if v != Verdict::Agrees {
+    if v != Verdict::Agrees && v != Verdict::NoData {
+        let higher = match (stats.omega, spec.omega_paper) {
+            (Some(o), Some(p)) => o > p,
+            (Some(o), None) => o > 1.0,
+            _ => false,
+        };
+        let hint = if higher { spec.why[0] } else { spec.why[1] };
+        let _ = write!(s, " A likely cause in our setup: {hint}.");
         s.push_str(
-            " The paper gives neither the obstacle dimensions, the sensing range, µNav's gains nor the step size, so our scenes and robot are not its scenes and robot; a different ratio is a measurement of ours, not a refutation.",
+            " The paper gives neither its obstacles' dimensions, the sensing range, µNav's gains nor the step size, so our scenes and robot are not its own: a different ratio is a measurement of this implementation, not a refutation.",
         );
     }
     s
@@ -1606,16 +1719,17 @@ impl Report {
             self.mode.max_steps()
         );
         o.push_str("## The table\n\n");
-        o.push_str("| family | varied | Ω paper | Ω ours (± sd) | cases (in Ω) | µNav success | Bug2 success |\n|---|---|---|---|---|---|---|\n");
+        o.push_str("| family | varied | Ω paper | Ω ours (± sd) | median | cases (in Ω) | µNav success | Bug2 success |\n|---|---|---|---|---|---|---|---|\n");
         for r in &self.rows {
             let _ = writeln!(
                 o,
-                "| {} | {} | {} | {} ± {:.2} | {} ({}) | {} | {} |",
+                "| {} | {} | {} | {} ± {:.2} | {} | {} ({}) | {} | {} |",
                 r.spec.family,
                 r.spec.varied,
                 r.spec.paper_claim,
                 fmt_opt(r.stats.omega),
                 r.stats.omega_std,
+                fmt_opt(r.stats.omega_median),
                 r.stats.cases,
                 r.stats.cases_in_omega,
                 pct(r.stats.munav_success),
@@ -1625,10 +1739,11 @@ impl Report {
         for n in &self.noise {
             let _ = writeln!(
                 o,
-                "| sensing noise | {} | Ω decreases as noise grows | {} ± {:.2} | {} ({}) | {} | {} |",
+                "| sensing noise | {} | Ω decreases as noise grows | {} ± {:.2} | {} | {} ({}) | {} | {} |",
                 n.varied(),
                 fmt_opt(n.stats.omega),
                 n.stats.omega_std,
+                fmt_opt(n.stats.omega_median),
                 n.stats.cases,
                 n.stats.cases_in_omega,
                 pct(n.stats.munav_success),
@@ -1719,14 +1834,22 @@ impl Report {
             " By bearing σ (range σ grows with it): {}.",
             levels.join(", ")
         );
-        let decreasing = match (a.stats.omega, b.stats.omega) {
-            (Some(x), Some(y)) => Some(y < x),
+        // "Decreases" means: the least-squares slope of Ω against the
+        // bearing σ is negative and the noisiest level's Ω is below the
+        // noise-free one.
+        let points: Vec<(f64, f64)> = self
+            .noise
+            .iter()
+            .filter_map(|n| Some((n.level.bearing, n.stats.omega?)))
+            .collect();
+        let decreasing = match (a.stats.omega, b.stats.omega, slope(&points)) {
+            (Some(x), Some(y), Some(k)) => Some(y < x && k < 0.0),
             _ => None,
         };
         let bug2_worse = b.stats.bug2_success < a.stats.bug2_success;
         s.push(' ');
         s.push_str(match (decreasing, bug2_worse) {
-            (Some(true), _) => "**Agrees** with the paper: Ω decreases as noise grows.",
+            (Some(true), _) => "**Agrees** with the paper: Ω decreases as noise grows (negative least-squares trend, and lower at the largest noise than without).",
             (Some(false), true) => "**Partly agrees**: Ω does not decrease over the cases both solve, but Bug2 fails more often as noise grows (failed cases are outside Ω), which is the paper's other claim.",
             (Some(false), false) => "**Disagrees**: Ω does not decrease and Bug2 does not fail more often with noise in our runs.",
             (None, _) => "No Ω at one of the ends (no case solved by all three).",
@@ -2054,6 +2177,22 @@ mod tests {
         assert!(parse_args(&["--family".to_string()]).is_err());
         let o = parse_args(&["--quick".into(), "--family".into(), "blocks".into()]);
         assert_eq!(o.map(|o| o.quick), Ok(true));
+    }
+
+    #[test]
+    fn median_and_slope() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(&[]), None);
+        assert_eq!(slope(&[(0.0, 1.0), (1.0, 3.0), (2.0, 5.0)]), Some(2.0));
+        assert_eq!(slope(&[(1.0, 1.0), (1.0, 3.0)]), None);
+    }
+
+    #[test]
+    fn trimmed_numbers() {
+        assert_eq!(trim_num(2.0), "2");
+        assert_eq!(trim_num(1.5), "1.5");
+        assert_eq!(trim_num(0.45), "0.45");
     }
 
     #[test]
