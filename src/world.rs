@@ -345,7 +345,10 @@ impl World {
         if self.outside_bounds(p) {
             return Some(inside);
         }
-        let nearest = self.primitives.nearest_neighbor([p.x, p.y]);
+        // `RTree::nearest_neighbor` prunes with the min–max distance and can
+        // miss the true nearest (georust/rstar#13, reproduced here on
+        // `random_world(1000, 9)`); the best-first iterator is exact.
+        let nearest = self.primitives.nearest_neighbor_iter([p.x, p.y]).next();
         if let Some(prim) = nearest {
             if prim.capsule.signed_distance(p) <= 0.0 {
                 return Some(inside);

@@ -1,0 +1,311 @@
+//! The indexed world queries agree with a brute-force reference written
+//! independently here, on random worlds (fixed seeds) of every obstacle type.
+
+#![expect(clippy::panic, reason = "a test fails by panicking")]
+
+use munav::scenario::{Bounds, Obstacle};
+use munav::world::{World, random_world};
+use nalgebra::{Point2, Vector2};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const EXACT: f64 = 1e-9;
+
+fn pt(q: [f64; 2]) -> Point2<f64> {
+    Point2::new(q[0], q[1])
+}
+
+fn seg_dist(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>) -> f64 {
+    let ab = b - a;
+    let l2 = ab.norm_squared();
+    let t = if l2 > 0.0 {
+        ((p - a).dot(&ab) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + ab * t)).norm()
+}
+
+/// Winding number, independent of the crate's even–odd test.
+fn winding(p: Point2<f64>, ring: &[Point2<f64>]) -> i32 {
+    let mut w = 0;
+    for (i, &a) in ring.iter().enumerate() {
+        let b = ring[(i + 1) % ring.len()];
+        let side = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+        if a.y <= p.y && b.y > p.y && side > 0.0 {
+            w += 1;
+        } else if a.y > p.y && b.y <= p.y && side < 0.0 {
+            w -= 1;
+        }
+    }
+    w
+}
+
+fn rect_ring(min: [f64; 2], max: [f64; 2]) -> Vec<Point2<f64>> {
+    vec![pt(min), pt([max[0], min[1]]), pt(max), pt([min[0], max[1]])]
+}
+
+/// Distance from `p` to one obstacle (0 inside).
+fn obstacle_distance(p: Point2<f64>, o: &Obstacle) -> f64 {
+    let ring_distance = |ring: &[Point2<f64>]| {
+        if winding(p, ring) != 0 {
+            return 0.0;
+        }
+        (0..ring.len())
+            .map(|i| seg_dist(p, ring[i], ring[(i + 1) % ring.len()]))
+            .fold(f64::INFINITY, f64::min)
+    };
+    match o {
+        Obstacle::Polygon { points } => {
+            ring_distance(&points.iter().map(|&q| pt(q)).collect::<Vec<_>>())
+        }
+        Obstacle::Rect { min, max } => ring_distance(&rect_ring(*min, *max)),
+        Obstacle::Circle { center, radius } => ((p - pt(*center)).norm() - radius).max(0.0),
+        Obstacle::Wall { points, thickness } => {
+            let core = if points.len() == 1 {
+                (p - pt(points[0])).norm()
+            } else {
+                points
+                    .windows(2)
+                    .map(|w| seg_dist(p, pt(w[0]), pt(w[1])))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            (core - thickness / 2.0).max(0.0)
+        }
+    }
+}
+
+fn bounds_distance(p: Point2<f64>, b: &Bounds) -> f64 {
+    let d = (p.x - b.min[0])
+        .min(b.max[0] - p.x)
+        .min(p.y - b.min[1])
+        .min(b.max[1] - p.y);
+    d.max(0.0)
+}
+
+fn brute_clearance(w: &World, p: Point2<f64>) -> f64 {
+    let d = w
+        .obstacles()
+        .iter()
+        .map(|o| obstacle_distance(p, o))
+        .fold(f64::INFINITY, f64::min);
+    w.bounds().map_or(d, |b| d.min(bounds_distance(p, b)))
+}
+
+/// A world of every obstacle type, inside a 60 m × 40 m arena.
+fn mixed_world(n: usize, seed: u64) -> World {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut obs = Vec::new();
+    for k in 0..n {
+        let c = [rng.random_range(2.0..58.0), rng.random_range(2.0..38.0)];
+        obs.push(match k % 4 {
+            0 => {
+                let m = rng.random_range(3..12);
+                let base = rng.random_range(0.0..6.3);
+                Obstacle::Polygon {
+                    points: (0..m)
+                        .map(|i| {
+                            let a =
+                                base + 6.283 * (i as f64 + rng.random_range(0.1..0.9)) / m as f64;
+                            let r = rng.random_range(0.3..2.5);
+                            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+                        })
+                        .collect(),
+                }
+            }
+            1 => Obstacle::Circle {
+                center: c,
+                radius: rng.random_range(0.1..2.0),
+            },
+            2 => Obstacle::Rect {
+                min: c,
+                max: [
+                    c[0] + rng.random_range(0.1..3.0),
+                    c[1] + rng.random_range(0.1..3.0),
+                ],
+            },
+            _ => {
+                let m = rng.random_range(1..6);
+                let mut q = c;
+                let mut points = vec![q];
+                for _ in 1..m {
+                    q = [
+                        q[0] + rng.random_range(-2.0..2.0),
+                        q[1] + rng.random_range(-2.0..2.0),
+                    ];
+                    points.push(q);
+                }
+                Obstacle::Wall {
+                    points,
+                    thickness: rng.random_range(0.05..0.6),
+                }
+            }
+        });
+    }
+    let bounds = Bounds {
+        min: [0.0, 0.0],
+        max: [60.0, 40.0],
+    };
+    World::new(&obs, Some(&bounds))
+}
+
+fn random_point(rng: &mut ChaCha8Rng, w: &World) -> Point2<f64> {
+    let (lo, hi) = w
+        .bounds()
+        .map_or(([0.0, 0.0], [100.0, 100.0]), |b| (b.min, b.max));
+    // A little outside the arena too.
+    Point2::new(
+        rng.random_range(lo[0] - 1.0..hi[0] + 1.0),
+        rng.random_range(lo[1] - 1.0..hi[1] + 1.0),
+    )
+}
+
+fn check_closest(w: &World, queries: usize, seed: u64) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut inside = 0;
+    for _ in 0..queries {
+        let p = random_point(&mut rng, w);
+        let expected = brute_clearance(w, p);
+        let Some(c) = w.closest(p, f64::INFINITY) else {
+            panic!("no closest point at {p} in a bounded world");
+        };
+        assert!(
+            (c.distance - expected).abs() <= EXACT,
+            "at {p}: {} vs {expected}",
+            c.distance
+        );
+        assert!(
+            ((c.point - p).norm() - c.distance).abs() <= EXACT,
+            "point not at distance"
+        );
+        assert!(
+            brute_clearance(w, c.point) <= EXACT,
+            "closest point {} not on a surface",
+            c.point
+        );
+        assert_eq!(w.contains(p), expected == 0.0, "contains at {p}");
+        assert!((w.clearance(p) - expected).abs() <= EXACT);
+        // The range limit is inclusive.
+        assert_eq!(
+            w.closest(p, expected + 1e-6).map(|c| c.point),
+            Some(c.point)
+        );
+        if expected > 1e-6 {
+            assert_eq!(w.closest(p, expected - 1e-6), None);
+        }
+        match w.obstacle_at(p) {
+            Some(i) => {
+                inside += 1;
+                assert_eq!(obstacle_distance(p, &w.obstacles()[i]), 0.0);
+            }
+            None => assert!(w.obstacles().iter().all(|o| obstacle_distance(p, o) > 0.0)),
+        }
+    }
+    assert!(inside > 0, "some queries must land inside obstacles");
+}
+
+#[test]
+fn closest_matches_brute_force_on_mixed_worlds() {
+    let w = mixed_world(40, 1);
+    assert!(
+        w.edge_count() > 80 && w.edge_count() < 400,
+        "{}",
+        w.edge_count()
+    );
+    check_closest(&w, 3000, 11);
+    check_closest(&mixed_world(400, 2), 1000, 12);
+}
+
+#[test]
+fn closest_matches_brute_force_at_100_and_10000_edges() {
+    let small = random_world(100, 5);
+    assert_eq!(small.edge_count(), 100);
+    check_closest(&small, 2000, 21);
+    let large = random_world(10_000, 6);
+    assert_eq!(large.edge_count(), 10_000);
+    check_closest(&large, 100, 22);
+}
+
+#[test]
+fn empty_unbounded_world_has_no_obstacle() {
+    let w = World::new(&[], None);
+    let p = Point2::new(3.0, -4.0);
+    assert_eq!(w.closest(p, f64::INFINITY), None);
+    assert_eq!(w.clearance(p), f64::INFINITY);
+    assert!(!w.contains(p));
+    assert!(w.segment_clear(p, Point2::new(100.0, 100.0), 5.0));
+    assert_eq!(w.first_contact(p, Point2::new(100.0, 100.0), 5.0), 1.0);
+}
+
+/// Distance from segment a–b to the obstacles, by dense sampling plus the
+/// exact distance at the sampled points (a lower bound to within the
+/// sampling step).
+fn sampled_segment_clearance(w: &World, a: Point2<f64>, b: Point2<f64>, samples: usize) -> f64 {
+    (0..=samples)
+        .map(|k| brute_clearance(w, a + (b - a) * (k as f64 / samples as f64)))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn segment_clear_agrees_with_sampling() {
+    let w = mixed_world(60, 3);
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    let (mut clear, mut blocked) = (0, 0);
+    for _ in 0..200 {
+        let a = random_point(&mut rng, &w);
+        let b = a + Vector2::new(rng.random_range(-6.0..6.0), rng.random_range(-6.0..6.0));
+        let c = rng.random_range(0.0..0.5);
+        let len = (b - a).norm();
+        let samples = 150;
+        let sampled = sampled_segment_clearance(&w, a, b, samples);
+        // Sampling overestimates the true distance by at most half a step.
+        let step = len / samples as f64;
+        let answer = w.segment_clear(a, b, c);
+        if sampled <= c {
+            assert!(!answer, "{a}–{b} passes within {sampled} < {c}");
+            blocked += 1;
+        } else if sampled > c + step {
+            assert!(answer, "{a}–{b} stays {sampled} > {c} away");
+            clear += 1;
+        }
+    }
+    assert!(
+        clear > 50 && blocked > 50,
+        "{clear} clear, {blocked} blocked"
+    );
+}
+
+#[test]
+fn first_contact_stops_exactly_at_contact() {
+    let w = mixed_world(60, 4);
+    let mut rng = ChaCha8Rng::seed_from_u64(41);
+    let (mut clipped, mut free) = (0, 0);
+    for _ in 0..400 {
+        let a = random_point(&mut rng, &w);
+        let radius = rng.random_range(0.05..0.5);
+        if brute_clearance(&w, a) <= radius + 1e-6 {
+            continue;
+        }
+        let b = a + Vector2::new(rng.random_range(-4.0..4.0), rng.random_range(-4.0..4.0));
+        let t = w.first_contact(a, b, radius);
+        assert!((0.0..=1.0).contains(&t));
+        let stop = a + (b - a) * t;
+        // No penetration anywhere on the clipped move.
+        let on_path = sampled_segment_clearance(&w, a, stop, 100);
+        assert!(
+            on_path >= radius - EXACT,
+            "{a}→{stop} penetrates: {on_path} < {radius}"
+        );
+        if t < 1.0 {
+            clipped += 1;
+            let gap = brute_clearance(&w, stop) - radius;
+            assert!(gap.abs() <= EXACT, "clipped at {stop}, gap {gap}");
+            // From the contact, pushing on is blocked.
+            assert_eq!(w.first_contact(stop, b, radius), 0.0);
+        } else {
+            free += 1;
+            assert!(brute_clearance(&w, b) >= radius - EXACT);
+        }
+    }
+    assert!(clipped > 30 && free > 30, "{clipped} clipped, {free} free");
+}
