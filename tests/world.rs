@@ -105,8 +105,9 @@ fn mixed_world(n: usize, seed: u64) -> World {
                 Obstacle::Polygon {
                     points: (0..m)
                         .map(|i| {
-                            let a =
-                                base + 6.283 * (i as f64 + rng.random_range(0.1..0.9)) / m as f64;
+                            let a = base
+                                + std::f64::consts::TAU * (i as f64 + rng.random_range(0.1..0.9))
+                                    / m as f64;
                             let r = rng.random_range(0.3..2.5);
                             [c[0] + r * a.cos(), c[1] + r * a.sin()]
                         })
