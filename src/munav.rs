@@ -56,8 +56,20 @@
 //!   of motion (ties, a head-on approach, pick the left tangent t1). The
 //!   choice (left or right) is kept while U > 0; t itself is recomputed from
 //!   the current f at every step.
-//! - **s(φ)** is `sign(sin φ)`, and 1 when `sin φ = 0`, including when no
-//!   obstacle is sensed (f = 0, φ reported as 0).
+//! - **s(φ)** (11) is `sign(sin φ)`, 1 when `sin φ = 0` ([`side_sign`]).
+//!   With no obstacle sensed f = 0, φ is reported as 0 and s = 1. On an
+//!   obstacle segment (U > 0) s is the side of the tangent chosen at its
+//!   hit point: +1 for t1, −1 for t2 ([`Tangent::side_sign`]). This is
+//!   what `sign(sin φ)` equals along the paper's trajectories, and what the
+//!   paper relies on: "s(φ) depends exclusively on the tangent vector t
+//!   chosen to avoid obstacles" (section IV) and "s(φ) is constant along
+//!   O_i" (proof of Theorem 6). Evaluating sin φ literally flips s whenever
+//!   the robot turns its back to the obstacle (φ ≈ 0), which the normal
+//!   law does in discrete time when it peels off a wall inside a
+//!   concavity while U stays > 0; the flipped sign cancels the 2π that α̂
+//!   should gain per loop (Theorem 3), and in a U-shaped trap (the test
+//!   `tests/munav_traps.rs`) the robot then needs ≈ 8× more steps to
+//!   escape. The telemetry channel `s_phi` shows the s that α̂ and β use.
 //! - **Rounding of α̂ − α̂h** (Algorithm 1, Theorem 2): the difference is
 //!   snapped to the nearest multiple of 2π when it lies within
 //!   [`DEFAULT_ROUND_TOLERANCE`] (π/4) of it; otherwise (a segment that did
@@ -360,6 +372,16 @@ pub enum Tangent {
 }
 
 impl Tangent {
+    /// The value of s(φ) (11) along an obstacle segment followed with this
+    /// tangent: +1 for [`Tangent::Left`] (obstacle on the right, sin φ > 0),
+    /// −1 for [`Tangent::Right`].
+    pub fn side_sign(self) -> f64 {
+        match self {
+            Tangent::Left => 1.0,
+            Tangent::Right => -1.0,
+        }
+    }
+
     /// The vector of this tangent for repulsive direction f, F_R.
     pub fn vector(self, f: Vector2<f64>) -> Vector2<f64> {
         let (t1, t2) = tangents(f);
@@ -671,7 +693,8 @@ pub struct Detectors {
     pub gamma: f64,
     /// φ: direction of f in F_R (rad), 0 when no obstacle is sensed.
     pub phi: f64,
-    /// s(φ) (11), ±1.
+    /// s(φ) (11), ±1, as used by α̂ and β: the chosen tangent's side on
+    /// an obstacle segment (module docs).
     pub s_phi: f64,
     /// α̂ (10) (rad).
     pub alpha_hat: f64,
@@ -889,7 +912,14 @@ impl MuNav {
         };
         let gamma = g.y.atan2(g.x);
         let phi = if sensed { f.y.atan2(f.x) } else { 0.0 };
-        let s = side_sign(phi);
+        if u > 0.0 && !self.in_segment {
+            self.tangent = choose_tangent(f);
+        }
+        let s = if u > 0.0 {
+            self.tangent.side_sign()
+        } else {
+            side_sign(phi)
+        };
 
         // γ̇·dt: the wrapped difference of successive γ samples, for α̂ (10)
         // and β (16); the same from the low-pass-filtered γ for αub (13).
@@ -921,7 +951,6 @@ impl MuNav {
             } else {
                 self.in_segment = true;
                 self.hit_now = true;
-                self.tangent = choose_tangent(f);
                 self.segment_alpha_ub = 0.0;
                 self.builder.hit(self.alpha_hat);
                 self.builder.on_segment(self.alpha_hat);
