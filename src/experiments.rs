@@ -831,6 +831,8 @@ pub fn run_noise(mode: Mode) -> Vec<NoiseResult> {
 pub struct Trace {
     /// Panel title.
     pub title: String,
+    /// The algorithm that ran.
+    pub algorithm: Algorithm,
     /// Robot centre positions (m), in order.
     pub path: Vec<[f64; 2]>,
     /// Simulated time of each recorded sample (s), aligned with `path` and
@@ -856,6 +858,7 @@ pub fn trace(
         Err(e) => (
             Trace {
                 title,
+                algorithm,
                 path: Vec::new(),
                 times: Vec::new(),
                 record: RunRecord::error(e.to_string()),
@@ -883,6 +886,7 @@ pub fn trace(
             (
                 Trace {
                     title,
+                    algorithm,
                     path,
                     times,
                     record: RunRecord {
@@ -996,7 +1000,15 @@ fn decimate(path: &[[f64; 2]], max: usize) -> Vec<[f64; 2]> {
     out
 }
 
-const TRACE_COLOURS: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"];
+/// Trajectory colour of each algorithm in the figures.
+fn algorithm_colour(a: Algorithm) -> &'static str {
+    match a {
+        Algorithm::Bug2Left => "#1f77b4",
+        Algorithm::Bug2Right => "#d62728",
+        Algorithm::MuNav => "#2ca02c",
+        Algorithm::Apf => "#9467bd",
+    }
+}
 
 /// Draws one panel per trace, side by side, each on the same world.
 /// `scenes` gives the world per panel (usually the same scenario).
@@ -1022,7 +1034,7 @@ pub fn trajectory_figure(title: &str, panels: &[(&Scenario, &Trace)]) -> String 
             .iter()
             .map(|p| f.map(p[0], p[1]))
             .collect();
-        let colour = TRACE_COLOURS.get(i).copied().unwrap_or("#000000");
+        let colour = algorithm_colour(trace.algorithm);
         svg.polyline(&pts, &Style::stroke(colour, 1.6));
         let (sx, sy) = f.map(scenario.start[0], scenario.start[1]);
         svg.circle(sx, sy, 5.0, &Style::fill("#2ca02c"));
@@ -1885,19 +1897,24 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
         json: false,
     };
     let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--quick" => o.quick = true,
-            "--json" => o.json = true,
-            "--family" => {
-                let v = it.next().ok_or("--family needs a NAME")?;
-                o.family = Some(v.clone());
-            }
-            "--out" => {
-                let v = it.next().ok_or("--out needs a DIR")?;
-                o.out = PathBuf::from(v);
-            }
-            other => return Err(format!("experiments: unknown argument {other:?}")),
+    while let Some(word) = it.next() {
+        // `--flag value` and `--flag=value` are both accepted.
+        let (flag, inline) = match word.split_once('=') {
+            Some((f, v)) if f.starts_with("--") => (f, Some(v.to_string())),
+            _ => (word.as_str(), None),
+        };
+        let mut value = |what: &str| {
+            inline
+                .clone()
+                .or_else(|| it.next().cloned())
+                .ok_or_else(|| format!("experiments: {flag} needs a {what}"))
+        };
+        match flag {
+            "--quick" if inline.is_none() => o.quick = true,
+            "--json" if inline.is_none() => o.json = true,
+            "--family" => o.family = Some(value("NAME")?),
+            "--out" => o.out = PathBuf::from(value("DIR")?),
+            _ => return Err(format!("experiments: unknown argument {word:?}")),
         }
     }
     if let Some(f) = &o.family {
@@ -1969,9 +1986,19 @@ pub fn run(opts: &Options) -> Result<Report, String> {
     Ok(report)
 }
 
-/// The figure case of a row: the middle of its sweep.
-fn figure_case(spec: &RowSpec) -> Option<&Vec<(String, f64)>> {
-    spec.cases.get(spec.cases.len() / 2)
+/// The figure case of a row: the case whose Ω is closest to the row's
+/// median (a representative case), or the middle of the sweep when no
+/// case has an Ω.
+fn figure_case(row: &RowResult) -> Option<&Vec<(String, f64)>> {
+    let by_median = row.stats.omega_median.and_then(|m| {
+        row.cases
+            .iter()
+            .zip(&row.spec.cases)
+            .filter_map(|(c, p)| Some(((case_omega(&c.steps())? - m).abs(), p)))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, p)| p)
+    });
+    by_median.or_else(|| row.spec.cases.get(row.spec.cases.len() / 2))
 }
 
 fn row_figures(
@@ -1982,10 +2009,10 @@ fn row_figures(
     let jobs: Vec<(String, String, Scenario)> = rows
         .iter()
         .filter_map(|r| {
-            let params = figure_case(&r.spec)?;
+            let params = figure_case(r)?;
             let s = build_case(r.spec.family, params).ok()?;
             let title = format!(
-                "{} — {} ({})",
+                "{} — {}: {} (the case closest to the row's median Ω)",
                 r.spec.family,
                 r.spec.varied,
                 label_of(params)
@@ -2022,9 +2049,30 @@ fn noise_figures(
     // Fig. 21 style: one scene, Bug2 without noise, both Bug2 hands and µNav
     // with the largest noise.
     if let (Some(quiet), Some(loud)) = (noise.first(), noise.last()) {
+        // The scene and seed: the first case at the largest noise where a
+        // Bug2 run fails (the paper's Fig. 21(c)), else where Bug2's mean
+        // steps grew most over the noise-free run of the same case.
         let (scenes, seeds) = noise_scenes(mode);
-        let scene = scenes.first().copied().unwrap_or("blocks");
-        let seed = seeds.first().copied().unwrap_or(1);
+        let growth = |k: usize| {
+            let mean = |c: &CaseRecord| (c.bug2_left.steps + c.bug2_right.steps) as f64 / 2.0;
+            match (loud.cases.get(k), quiet.cases.get(k)) {
+                (Some(l), Some(q)) if mean(q) > 0.0 => mean(l) / mean(q),
+                _ => 0.0,
+            }
+        };
+        let k = loud
+            .cases
+            .iter()
+            .position(|c| !c.bug2_left.reached || !c.bug2_right.reached)
+            .or_else(|| {
+                (0..loud.cases.len())
+                    .filter(|&k| loud.cases.get(k).is_some_and(|c| c.munav.reached))
+                    .max_by(|&a, &b| growth(a).total_cmp(&growth(b)))
+            })
+            .unwrap_or(0);
+        let per_scene = seeds.len().max(1);
+        let scene = scenes.get(k / per_scene).copied().unwrap_or("blocks");
+        let seed = seeds.get(k % per_scene).copied().unwrap_or(1);
         if let Ok(base) = build_case(scene, &[]) {
             let s0 = with_noise(base.clone(), quiet.level, seed);
             let s1 = with_noise(base, loud.level, seed);
@@ -2175,6 +2223,13 @@ mod tests {
     fn parse_rejects_unknown() {
         assert!(parse_args(&["--bogus".to_string()]).is_err());
         assert!(parse_args(&["--family".to_string()]).is_err());
+        assert!(parse_args(&["--family=nope".to_string()]).is_err());
+        assert!(parse_args(&["--quick=1".to_string()]).is_err());
+        let o = parse_args(&["--out=x".into(), "--family=spirals".into()]);
+        assert_eq!(
+            o.map(|o| (o.out, o.family)),
+            Ok((PathBuf::from("x"), Some("spirals".to_string())))
+        );
         let o = parse_args(&["--quick".into(), "--family".into(), "blocks".into()]);
         assert_eq!(o.map(|o| o.quick), Ok(true));
     }
