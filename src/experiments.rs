@@ -32,8 +32,28 @@
 //! # Entry point
 //!
 //! [`cli`] implements `munav experiments [--quick] [--family NAME]
-//! [--out DIR] [--json]`. Cases run in parallel on all cores (rayon); the
-//! module is native-only.
+//! [--out DIR] [--json]`:
+//!
+//! - `--quick`: a few cases per row and a lower step cap (seconds);
+//!   without it, the full sweeps (under a minute on two cores today).
+//! - `--family NAME`: only the rows whose id (`rooms-s`) or preset family
+//!   (`rooms`) is NAME, or `noise` for the noise study alone.
+//! - `--out DIR` (default `docs`): writes `DIR/RESULTS.md` and
+//!   `DIR/figures/*.svg`, always (also with `--json`).
+//! - `--json`: prints one [`JsonRow`] per line on stdout instead of the
+//!   summary table.
+//!
+//! Progress goes to stderr. Cases run in parallel on all cores (rayon);
+//! the module is native-only.
+//!
+//! # Figures
+//!
+//! Written by hand as SVG text ([`crate::svg`]): per row, the world of the
+//! case closest to the row's median Ω with the Bug2-left, Bug2-right and
+//! µNav trajectories side by side (the style of the paper's Figs. 13–20);
+//! the noise figure (Fig. 21's style) and a chart of Ω and success rates
+//! against noise; and µNav's detectors α̂, α, αub, β and UL over time in
+//! the two traps of Fig. 4 ([`fig4a_scene`], [`fig4b_scene`]).
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
