@@ -31,17 +31,33 @@
 //! box meets the segment's inflated box.
 //!
 //! Why rstar rather than parry2d's BVH: rstar is already a dependency, is
-//! small, compiles to wasm without features, and its nearest-neighbour
-//! search takes a user metric, so the distance is exact for capsules. It
-//! was measured against a brute-force scan of all primitives on
-//! [`random_world`] (release build, one core; single closest queries at
-//! random points with unbounded range):
+//! small, compiles to wasm without features, and its best-first
+//! nearest-neighbour iterator takes a user metric, so the distance is exact
+//! for capsules (no polygonised circles, no margins). `RTree::nearest_neighbor`
+//! itself is not used: its min–max pruning can miss the true nearest
+//! primitive (georust/rstar#13; reproduced on `random_world(1000, 9)`), the
+//! iterator is exact. parry2d was not adopted: it would add a large
+//! dependency tree to the wasm module for no asymptotic gain.
 //!
-//! | edges  | brute force | R-tree  |
-//! |-------:|------------:|--------:|
-//! | 100    | see below   |         |
+//! Measured on [`random_world`] (release build, on a shared 2-core machine,
+//! so ±30 %), mean time per query at points spread over the arena; "brute"
+//! is a scan of every edge:
 //!
-//! (Numbers are filled in by `munav bench`; see the README.)
+//! | edges   | brute `clearance` | `clearance` | `closest` (1 m) | `first_contact` (2.7 cm move) | `segment_clear` (1.1 m) | build   |
+//! |--------:|------------------:|------------:|----------------:|------------------------------:|------------------------:|--------:|
+//! | 100     | 0.74 µs           | 0.89 µs     | 1.2 µs          | 0.40 µs                       | 0.86 µs                 | 0.1 ms  |
+//! | 1 000   | 8.7 µs            | 2.2 µs      | 1.9 µs          | 0.44 µs                       | 0.87 µs                 | 1.2 ms  |
+//! | 10 000  | 83 µs             | 2.9 µs      | 2.9 µs          | 0.76 µs                       | 1.5 µs                  | 16 ms   |
+//! | 100 000 | 970 µs            | 6.8 µs      | 6.9 µs          | 1.5 µs                        | 4.3 µs                  | 164 ms  |
+//!
+//! The brute scan grows linearly; the indexed queries grow roughly with the
+//! logarithm of the edge count. `munav bench` reports the same query rate.
+//!
+//! # Contact semantics
+//!
+//! Surfaces count as inside: a point on an edge, on a circle or on the arena
+//! walls is [`World::contains`]-ed, at distance 0. [`World::first_contact`]
+//! treats a disc within [`TOUCH_TOLERANCE`] of a surface as touching it.
 
 use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
