@@ -23,6 +23,30 @@
 //! - [`munav`], [`bug2`], [`apf`]: the algorithms, one module each.
 //! - [`sim`]: the fixed-step simulation loop, outcome and recorder.
 //! - [`presets`]: deterministic generators for the paper's scenario families.
+//!
+//! # Example
+//!
+//! Run µNav around a box between start and goal (the same snippet is in the
+//! README):
+//!
+//! ```
+//! use munav::sim::{Simulation, Status};
+//! use munav::{Algorithm, Scenario};
+//!
+//! let scenario = Scenario::from_json(
+//!     r#"{ "version": 1, "start": [0, 0], "goal": [8, 0],
+//!          "obstacles": [{ "type": "rect", "min": [3, -1], "max": [5, 1] }] }"#,
+//! )?;
+//! let mut sim = Simulation::new(&scenario, Algorithm::MuNav)?;
+//! let outcome = sim.run(scenario.max_steps);
+//! assert_eq!(outcome.status, Status::Reached);
+//! assert_eq!(outcome.contacts, 0);
+//! // The recorder holds the path (world frame, m) and every detector.
+//! let alpha_hat = sim.recorder().channel_by_name("alpha_hat");
+//! assert_eq!(alpha_hat.map(<[f64]>::len), Some(sim.recorder().len()));
+//! println!("{} steps, {:.2} m", outcome.steps, outcome.path_length);
+//! # Ok::<(), munav::ScenarioError>(())
+//! ```
 
 #![forbid(unsafe_code)]
 
