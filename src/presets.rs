@@ -848,8 +848,8 @@ pub const CLEARANCE: f64 = 0.4;
 
 /// Whether a disc keeping more than `clearance` (m) from every obstacle
 /// and the arena's walls can travel from the scenario's start to its goal:
-/// a flood fill over a square grid (spacing 0.1 m, coarser for worlds
-/// over about 4 million cells) anchored at the start, 8-connected, whose
+/// a flood fill over a square grid (spacing 0.15 m, coarser for worlds
+/// over about 2 million cells) anchored at the start, 8-connected, whose
 /// nodes are free when [`World::clearance`] exceeds `clearance`. The goal
 /// counts as reached when it is itself that clear and a reached node lies
 /// within 1.5 grid spacings of it. Without an arena the grid covers the
@@ -889,7 +889,7 @@ pub fn connected(s: &Scenario, clearance: f64) -> bool {
     if !area.is_finite() {
         return false;
     }
-    let h = 0.1_f64.max((area / 4.0e6).sqrt());
+    let h = 0.15_f64.max((area / 2.0e6).sqrt());
     // Node (i, j) sits at start + h·(i − i0, j − j0).
     let i0 = ((start.x - lo[0]) / h).floor().max(0.0) as usize;
     let j0 = ((start.y - lo[1]) / h).floor().max(0.0) as usize;
@@ -901,16 +901,18 @@ pub fn connected(s: &Scenario, clearance: f64) -> bool {
             start.y + (j as f64 - j0 as f64) * h,
         )
     };
-    // 0 = unseen, 1 = queued (free), 2 = blocked.
-    let mut state = vec![0_u8; ni * nj];
+    // Clearance is 1-Lipschitz, so a node whose clearance is known to be at
+    // least c makes every neighbour at distance δ at least c − δ clear:
+    // the world is queried only where that bound drops below `clearance`.
+    let mut seen = vec![false; ni * nj];
     let mut queue = std::collections::VecDeque::new();
-    if let Some(cell) = state.get_mut(j0 * ni + i0) {
-        *cell = 1;
-        queue.push_back((i0, j0));
+    if let Some(cell) = seen.get_mut(j0 * ni + i0) {
+        *cell = true;
+        queue.push_back((i0, j0, world.clearance(start)));
     }
-    while let Some((i, j)) = queue.pop_front() {
-        let p = at(i, j);
-        if (p - goal).norm() <= 1.5 * h {
+    let diagonal = h * std::f64::consts::SQRT_2;
+    while let Some((i, j, c)) = queue.pop_front() {
+        if (at(i, j) - goal).norm() <= 1.5 * h {
             return true;
         }
         for (di, dj) in [
@@ -929,17 +931,22 @@ pub fn connected(s: &Scenario, clearance: f64) -> bool {
             if a >= ni || b >= nj {
                 continue;
             }
-            let Some(cell) = state.get_mut(b * ni + a) else {
+            let Some(cell) = seen.get_mut(b * ni + a) else {
                 continue;
             };
-            if *cell != 0 {
+            if *cell {
                 continue;
             }
-            if free(at(a, b)) {
-                *cell = 1;
-                queue.push_back((a, b));
+            let step = if di != 0 && dj != 0 { diagonal } else { h };
+            let bound = if c - step > clearance {
+                c - step
             } else {
-                *cell = 2;
+                world.clearance(at(a, b))
+            };
+            // Decided exactly either way: never look at this node again.
+            *cell = true;
+            if bound > clearance {
+                queue.push_back((a, b, bound));
             }
         }
     }
@@ -947,6 +954,11 @@ pub fn connected(s: &Scenario, clearance: f64) -> bool {
 }
 
 #[cfg(test)]
+#[expect(
+    clippy::unwrap_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
 mod tests {
     use super::*;
 

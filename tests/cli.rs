@@ -1,0 +1,198 @@
+//! The `munav` command-line tool, run as a separate process.
+
+#![expect(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use munav::Scenario;
+use munav::presets::NAMES;
+
+fn munav(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the munav binary starts");
+    if let Some(mut pipe) = child.stdin.take() {
+        if let Some(text) = stdin {
+            // The tool may refuse its arguments before reading its input
+            // and close the pipe: that is not the test's concern.
+            let _ = pipe.write_all(text.as_bytes());
+        }
+    }
+    child.wait_with_output().expect("munav finishes")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Exit status 2, nothing on stdout, one line on stderr naming `needle`.
+fn assert_refused(o: &Output, needle: &str) {
+    assert_eq!(o.status.code(), Some(2), "stderr: {}", stderr(o));
+    assert!(o.stdout.is_empty(), "stdout: {}", stdout(o));
+    let err = stderr(o);
+    assert_eq!(err.trim_end().lines().count(), 1, "stderr: {err}");
+    assert!(err.contains(needle), "{needle:?} not in {err:?}");
+}
+
+#[test]
+fn presets_lists_every_family_with_defaults() {
+    let o = munav(&["presets"], None);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    let names: Vec<&str> = text.lines().filter_map(|l| l.split(' ').next()).collect();
+    assert_eq!(names, NAMES);
+    let blocks = text.lines().next().unwrap_or_default();
+    assert_eq!(blocks, "blocks n=3 d=3 angle=0");
+}
+
+#[test]
+fn preset_prints_a_valid_scenario() {
+    for name in NAMES {
+        let o = munav(&["preset", name], None);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let s = Scenario::from_json(&stdout(&o)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(s, munav::presets::default_scenario(name).unwrap());
+    }
+}
+
+#[test]
+fn preset_set_changes_parameters() {
+    let o = munav(&["preset", "rooms", "--set", "n=3", "--set=d=5"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = Scenario::from_json(&stdout(&o)).unwrap();
+    let expected = munav::presets::generate("rooms", &[("n".into(), 3.0), ("d".into(), 5.0)]);
+    assert_eq!(s, expected.unwrap());
+}
+
+#[test]
+fn preset_refuses_unknown_keys_names_and_values() {
+    assert_refused(
+        &munav(&["preset", "rooms", "--set", "doors=2"], None),
+        "doors",
+    );
+    assert_refused(
+        &munav(&["preset", "rooms", "--set", "n=99"], None),
+        "rooms.n",
+    );
+    assert_refused(&munav(&["preset", "rooms", "--set", "n=two"], None), "n");
+    assert_refused(
+        &munav(&["preset", "rooms", "--set", "n"], None),
+        "key=value",
+    );
+    assert_refused(&munav(&["preset", "castle"], None), "castle");
+    assert_refused(&munav(&["preset"], None), "NAME");
+}
+
+#[test]
+fn run_json_has_every_field() {
+    let scenario = stdout(&munav(&["preset", "empty", "--set", "distance=4"], None));
+    let o = munav(
+        &["run", "-", "--algo", "bug2-left", "--json"],
+        Some(&scenario),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert_eq!(text.trim_end().lines().count(), 1, "{text}");
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let obj = v.as_object().unwrap();
+    let mut keys: Vec<&str> = obj.keys().map(String::as_str).collect();
+    keys.sort_unstable();
+    assert_eq!(
+        keys,
+        [
+            "contacts",
+            "min_clearance",
+            "path_length",
+            "reached",
+            "status",
+            "steps",
+            "time"
+        ]
+    );
+    assert_eq!(v["status"], "reached");
+    assert_eq!(v["reached"], true);
+    let path = v["path_length"].as_f64().unwrap();
+    assert!((3.8..4.5).contains(&path), "path {path}");
+}
+
+#[test]
+fn run_reads_a_file_and_reports_timeout_exit_zero() {
+    let path = std::env::temp_dir().join(format!("munav-cli-{}.json", std::process::id()));
+    let scenario = stdout(&munav(&["preset", "blocks"], None));
+    std::fs::write(&path, scenario).unwrap();
+    let file = path.to_string_lossy().into_owned();
+    let o = munav(
+        &["run", &file, "--algo", "apf", "--max-steps", "10", "--json"],
+        None,
+    );
+    let _ = std::fs::remove_file(&path);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["status"], "timeout");
+    assert_eq!(v["steps"], 10);
+}
+
+#[test]
+fn run_human_readable() {
+    let scenario = stdout(&munav(&["preset", "empty", "--set", "distance=2"], None));
+    let o = munav(&["run", "-", "--algo=bug2-right"], Some(&scenario));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.starts_with("bug2-right: reached after "), "{text}");
+}
+
+#[test]
+fn run_refuses_bad_input() {
+    let good = stdout(&munav(&["preset", "empty"], None));
+    assert_refused(
+        &munav(&["run", "/nonexistent/munav.json", "--algo", "apf"], None),
+        "/nonexistent/munav.json",
+    );
+    assert_refused(
+        &munav(&["run", "-", "--algo", "apf"], Some("{ not json")),
+        "malformed",
+    );
+    let inside = good.replacen("\"version\": 1", "\"version\": 7", 1);
+    assert_refused(
+        &munav(&["run", "-", "--algo", "apf"], Some(&inside)),
+        "version",
+    );
+    let invalid = r#"{"version": 1, "start": [0, 0], "goal": [5, 0],
+        "obstacles": [{"type": "circle", "center": [0, 0], "radius": 1}]}"#;
+    assert_refused(
+        &munav(&["run", "-", "--algo", "apf"], Some(invalid)),
+        "start",
+    );
+    assert_refused(
+        &munav(&["run", "-", "--algo", "dijkstra"], Some(&good)),
+        "dijkstra",
+    );
+    assert_refused(&munav(&["run", "-"], Some(&good)), "--algo");
+    assert_refused(
+        &munav(&["run", "-", "--algo", "apf", "--fast"], Some(&good)),
+        "--fast",
+    );
+    assert_refused(
+        &munav(
+            &["run", "-", "--algo", "apf", "--max-steps", "-3"],
+            Some(&good),
+        ),
+        "--max-steps",
+    );
+    assert_refused(&munav(&["launch"], None), "launch");
+    assert_refused(&munav(&[], None), "missing command");
+}

@@ -1,0 +1,273 @@
+//! The paper's scenario families (section VII): every generator gives a
+//! valid, solvable scenario over its parameter range, deterministically.
+
+#![expect(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
+
+use munav::Scenario;
+use munav::presets::{self, CLEARANCE, NAMES, connected, default_scenario, generate, presets};
+use munav::scenario::Obstacle;
+
+fn set(pairs: &[(&str, f64)]) -> Vec<(String, f64)> {
+    pairs.iter().map(|&(k, v)| (k.to_owned(), v)).collect()
+}
+
+fn check(name: &str, params: &[(&str, f64)]) -> Scenario {
+    let s = generate(name, &set(params)).unwrap_or_else(|e| panic!("{name} {params:?}: {e}"));
+    if let Err(e) = s.validate() {
+        panic!("{name} {params:?} is invalid: {e}");
+    }
+    assert!(
+        connected(&s, CLEARANCE),
+        "{name} {params:?}: start and goal are not connected"
+    );
+    s
+}
+
+#[test]
+fn names_match_presets() {
+    let listed: Vec<&str> = presets().iter().map(|p| p.name).collect();
+    assert_eq!(listed, NAMES);
+    for p in presets() {
+        assert!(!p.doc.is_empty());
+        for spec in p.params {
+            assert!(
+                spec.min <= spec.default && spec.default <= spec.max,
+                "{}.{}",
+                p.name,
+                spec.name
+            );
+            assert!(!spec.integer || spec.default.fract() == 0.0);
+        }
+    }
+}
+
+#[test]
+fn every_default_is_valid_connected_and_bounded() {
+    for name in NAMES {
+        let s = check(name, &[]);
+        assert_eq!(s, default_scenario(name).unwrap());
+        let b = s.bounds.expect("every family has an arena");
+        assert_eq!(b.min, [0.0, 0.0]);
+        let size = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
+        assert!((8.0..=70.0).contains(&size), "{name}: arena {size} m");
+        assert!(s.max_steps >= 60_000, "{name}: max_steps {}", s.max_steps);
+        if name != "empty" {
+            assert!(!s.obstacles.is_empty(), "{name} has no obstacles");
+        }
+    }
+}
+
+#[test]
+fn defaults_are_not_trivial() {
+    // Apart from `empty`, the straight line from start to goal is blocked.
+    for name in NAMES.into_iter().filter(|&n| n != "empty") {
+        let s = default_scenario(name).unwrap();
+        let w = munav::world::World::from_scenario(&s);
+        let (a, b) = (
+            munav::geometry::point(s.start),
+            munav::geometry::point(s.goal),
+        );
+        assert!(
+            !w.segment_clear(a, b, s.robot.radius),
+            "{name}: straight path is free"
+        );
+    }
+}
+
+#[test]
+fn blocks_sweep() {
+    for n in 1..=8 {
+        let s = check("blocks", &[("n", f64::from(n))]);
+        assert_eq!(s.obstacles.len(), n as usize);
+    }
+    for d in [1.0, 2.0, 4.5, 8.0] {
+        check("blocks", &[("d", d), ("n", 4.0)]);
+    }
+    for angle in [-90.0, -60.0, -30.0, 0.0, 15.0, 45.0, 75.0, 90.0] {
+        let s = check("blocks", &[("angle", angle), ("d", 5.0)]);
+        let rotated = s
+            .obstacles
+            .iter()
+            .all(|o| matches!(o, Obstacle::Polygon { .. }));
+        assert_eq!(rotated, angle != 0.0, "angle {angle}");
+    }
+}
+
+#[test]
+fn rooms_sweep() {
+    for n in 1..=6 {
+        let s = check("rooms", &[("n", f64::from(n))]);
+        assert_eq!(s.obstacles.len(), n as usize);
+    }
+    for d in [2.0, 3.0, 6.0, 10.0] {
+        check("rooms", &[("d", d), ("n", 3.0)]);
+    }
+    for s in 1..=4 {
+        let sc = check("rooms", &[("s", f64::from(s)), ("n", 2.0)]);
+        assert_eq!(sc.obstacles.len(), 2 * s as usize);
+    }
+    check("rooms", &[("s", 4.0), ("n", 6.0), ("d", 10.0)]);
+}
+
+#[test]
+fn spirals_sweep() {
+    for n in 1..=6 {
+        for inside in 0..=2 {
+            check(
+                "spirals",
+                &[("n", f64::from(n)), ("inside", f64::from(inside))],
+            );
+        }
+    }
+    for inside in 0..=2 {
+        for angle in [-180.0, -90.0, 45.0, 135.0] {
+            check(
+                "spirals",
+                &[("n", 3.0), ("inside", f64::from(inside)), ("angle", angle)],
+            );
+        }
+    }
+}
+
+#[test]
+fn s_shaped_sweep() {
+    for start_inside in [0.0, 1.0] {
+        for goal_inside in [0.0, 1.0] {
+            let inside = [("start_inside", start_inside), ("goal_inside", goal_inside)];
+            for d in [4.0, 9.0, 12.0] {
+                check("s-shaped", &[inside[0], inside[1], ("d", d)]);
+            }
+            for angle in [-180.0, -45.0, 30.0, 90.0] {
+                check("s-shaped", &[inside[0], inside[1], ("angle", angle)]);
+            }
+        }
+    }
+}
+
+#[test]
+fn office_sweep() {
+    for n in 1..=8 {
+        for configuration in [0.0, 1.0] {
+            check(
+                "office",
+                &[("n", f64::from(n)), ("configuration", configuration)],
+            );
+        }
+    }
+}
+
+#[test]
+fn cluttered_sweep() {
+    for density in [0.1, 0.3, 0.6, 0.8, 1.0] {
+        for goal_inside in [0.0, 1.0] {
+            for seed in [1.0, 2.0, 7.0] {
+                check(
+                    "cluttered",
+                    &[
+                        ("density", density),
+                        ("goal_inside", goal_inside),
+                        ("seed", seed),
+                    ],
+                );
+            }
+        }
+    }
+    let full = check("cluttered", &[("density", 1.0)]);
+    assert_eq!(full.obstacles.len(), 24);
+}
+
+#[test]
+fn random_sweep_and_seeding() {
+    for base in [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 7.0] {
+        for seed in [1.0, 2.0] {
+            let s = check("random", &[("base", base), ("seed", seed), ("count", 20.0)]);
+            let plain = default_scenario(presets::NAMES[base as usize]).unwrap();
+            assert!(s.obstacles.len() > plain.obstacles.len(), "base {base}");
+            assert_eq!(s.obstacles[..plain.obstacles.len()], plain.obstacles[..]);
+            assert_eq!((s.start, s.goal), (plain.start, plain.goal));
+        }
+    }
+    let a = generate("random", &set(&[("seed", 3.0)])).unwrap();
+    let b = generate("random", &set(&[("seed", 3.0)])).unwrap();
+    let c = generate("random", &set(&[("seed", 4.0)])).unwrap();
+    assert_eq!(a.to_json(), b.to_json());
+    assert_ne!(a.obstacles, c.obstacles);
+    let none = check("random", &[("count", 0.0)]);
+    assert_eq!(
+        none.obstacles,
+        default_scenario("blocks").unwrap().obstacles
+    );
+}
+
+#[test]
+fn random_refuses_itself_as_base() {
+    let e = generate("random", &set(&[("base", 6.0)])).unwrap_err();
+    assert!(e.to_string().contains("random.base"), "{e}");
+}
+
+#[test]
+fn deterministic() {
+    for name in NAMES {
+        let a = default_scenario(name).unwrap().to_json();
+        let b = default_scenario(name).unwrap().to_json();
+        assert_eq!(a, b, "{name}");
+        let back = Scenario::from_json(&a).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(back, default_scenario(name).unwrap());
+    }
+}
+
+#[test]
+fn parameters_change_the_scenario() {
+    for p in presets() {
+        for spec in p.params {
+            let other = if spec.default == spec.max {
+                spec.min
+            } else {
+                spec.max
+            };
+            let a = default_scenario(p.name).unwrap();
+            let b = generate(p.name, &set(&[(spec.name, other)])).unwrap();
+            assert_ne!(a, b, "{}.{} has no effect", p.name, spec.name);
+        }
+    }
+}
+
+/// A generator call that must fail: name, parameters, text the error names.
+type BadCase<'a> = (&'a str, &'a [(&'a str, f64)], &'a str);
+
+#[test]
+fn bad_parameters_are_named() {
+    let cases: [BadCase; 6] = [
+        ("nope", &[], "nope"),
+        ("blocks", &[("size", 1.0)], "size"),
+        ("blocks", &[("n", 0.0)], "blocks.n"),
+        ("blocks", &[("n", 2.5)], "blocks.n"),
+        ("rooms", &[("d", f64::NAN)], "rooms.d"),
+        ("spirals", &[("inside", 3.0)], "spirals.inside"),
+    ];
+    for (name, params, needle) in cases {
+        match generate(name, &set(params)) {
+            Err(munav::ScenarioError::Preset(msg)) => {
+                assert!(msg.contains(needle), "{name} {params:?}: {msg}");
+            }
+            other => panic!("{name} {params:?}: expected a preset error, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn connected_detects_a_closed_room() {
+    // Close the innermost room's door: the start is shut in.
+    let mut s = generate("rooms", &set(&[("n", 1.0)])).unwrap();
+    if let Some(Obstacle::Wall { points, .. }) = s.obstacles.first_mut() {
+        let first = points[0];
+        points.push(first);
+    }
+    s.validate().unwrap();
+    assert!(!connected(&s, CLEARANCE));
+}
