@@ -6,8 +6,9 @@
 // Each (family, algorithm) pair runs its scenario from the start, repeatedly,
 // until at least S seconds (default 0.5) of stepping have been measured; a run
 // that finishes (reached / unreachable / timeout) is restarted with reset().
-// Steps per second = steps done / time spent inside sim.step(). Wall-clock
-// numbers: they depend on the machine and on what else it is doing.
+// Steps per second = steps done / time spent inside sim.step(), with the
+// recorder on (as in the demo). Wall-clock numbers: they depend on the
+// machine and on what else it is doing.
 
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
@@ -39,13 +40,13 @@ await api.default({ module_or_path: readFileSync(path.join(pkg, 'munav_bg.wasm')
 const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
 const CHUNK = 1000;
 
-function measure(scenario, algorithm) {
+function measure(scenario, algorithm, budget = seconds) {
   const sim = new api.Simulation(scenario, algorithm);
   try {
     let steps = 0;
     let elapsed = 0;
     let runs = 0;
-    while (elapsed < seconds * 1000) {
+    while (elapsed < budget * 1000) {
       const t0 = performance.now();
       const done = sim.step(CHUNK);
       elapsed += performance.now() - t0;
@@ -59,6 +60,12 @@ function measure(scenario, algorithm) {
   } finally {
     sim.free();
   }
+}
+
+// Warm-up: V8 first runs wasm with its baseline compiler and tiers up to
+// optimised code while it runs; measure only after every path has run.
+for (const family of api.presets()) {
+  for (const algorithm of ALGORITHMS) measure(api.preset(family.name, {}), algorithm, 0.05);
 }
 
 const results = [];
