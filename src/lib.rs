@@ -71,4 +71,3 @@ pub mod wasm;
 pub use controller::{Algorithm, Controller, Decision};
 pub use error::ScenarioError;
 pub use scenario::Scenario;
-
