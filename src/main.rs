@@ -257,10 +257,8 @@ fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {
 
 /// The `munav experiments` hook: issue 6 replaces this body with a call
 /// into `munav::experiments`.
-fn experiments(_words: &[String]) -> Result<(), Refused> {
-    Err(Refused(
-        "experiments: the experiment harness is not built yet (issue 6)".into(),
-    ))
+fn experiments(words: &[String]) -> Result<(), Refused> {
+    munav::experiments::cli(words).map_err(Refused)
 }
 
 // ---------------------------------------------------------------------------
