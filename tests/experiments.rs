@@ -204,3 +204,78 @@ fn fig4b_gap_is_closed_at_ul0_and_open_at_ul_max() {
     let r = experiments::run_one(&s, Algorithm::Bug2Left, 40_000);
     assert!(r.reached, "{r:?}");
 }
+
+fn munav_bin(args: &[&str]) -> std::process::Output {
+    match std::process::Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .output()
+    {
+        Ok(o) => o,
+        Err(e) => panic!("cannot run munav: {e}"),
+    }
+}
+
+#[test]
+fn quick_json_on_one_family_has_every_field() {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-quick");
+    let _ = std::fs::remove_dir_all(&out);
+    let Some(dir) = out.to_str() else {
+        panic!("temporary path is not UTF-8");
+    };
+    let o = munav_bin(&[
+        "experiments",
+        "--quick",
+        "--family",
+        "blocks-n",
+        "--json",
+        "--out",
+        dir,
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<serde_json::Value> = stdout
+        .lines()
+        .map(|l| match serde_json::from_str(l) {
+            Ok(v) => v,
+            Err(e) => panic!("not JSON: {l}: {e}"),
+        })
+        .collect();
+    assert_eq!(rows.len(), 1, "{stdout}");
+    let row = &rows[0];
+    assert_eq!(row["family"], "blocks");
+    assert_eq!(row["varied"], "number of blocks n");
+    assert_eq!(row["omega_paper"], 0.8);
+    let quick_cases = experiments::rows(experiments::Mode::Quick)
+        .iter()
+        .find(|r| r.id == "blocks-n")
+        .map_or(0, |r| r.cases.len());
+    assert_eq!(row["cases"].as_u64(), Some(quick_cases as u64));
+    for key in ["munav_success", "bug2_success"] {
+        let v = row[key].as_f64();
+        assert!(v.is_some_and(|v| (0.0..=1.0).contains(&v)), "{key}: {row}");
+    }
+    // Blocks are easy: everything reaches the goal, so Ω exists.
+    let omega = row["omega"].as_f64();
+    assert!(omega.is_some_and(|o| o > 0.0 && o < 5.0), "{row}");
+    // The files are written too, and the figure is well-formed.
+    let md = std::fs::read_to_string(out.join("RESULTS.md")).unwrap_or_default();
+    assert!(md.contains("| blocks | number of blocks n |"), "{md}");
+    let svg = std::fs::read_to_string(out.join("figures").join("blocks-n.svg")).unwrap_or_default();
+    let doc = parse_svg(&svg);
+    assert_eq!(count(&doc, "polyline"), 3);
+}
+
+#[test]
+fn bad_arguments_exit_with_status_2() {
+    for args in [
+        &["experiments", "--family", "nope"][..],
+        &["experiments", "--bogus"][..],
+        &["experiments", "--out"][..],
+    ] {
+        let o = munav_bin(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    }
+}
