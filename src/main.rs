@@ -264,7 +264,8 @@ fn experiments(words: &[String]) -> Result<(), Refused> {
 // ---------------------------------------------------------------------------
 // bench
 
-/// Steps simulated per algorithm and family (fewer when the run ends first).
+/// Steps timed per algorithm and family: one run capped at this many
+/// steps, repeated from the start while it finishes sooner.
 const BENCH_STEPS: u64 = 20_000;
 /// Closest-obstacle queries per world size.
 const BENCH_QUERIES: usize = 200_000;
@@ -279,8 +280,11 @@ struct Machine {
 struct StepRate {
     algorithm: &'static str,
     family: &'static str,
+    /// Status and length of one run (capped at [`BENCH_STEPS`]).
     status: &'static str,
     steps: u64,
+    /// Steps timed over the repeated runs, and their wall-clock time (s).
+    timed_steps: u64,
     seconds: f64,
     steps_per_second: f64,
 }
@@ -347,16 +351,24 @@ fn bench(words: &[String]) -> Result<(), Refused> {
             let scenario = presets::default_scenario(family)?;
             let mut sim = Simulation::new(&scenario, algorithm)?;
             sim.set_recording(false);
+            // One run of at most BENCH_STEPS steps, repeated from the start
+            // until BENCH_STEPS steps have been timed in total.
             let t = Instant::now();
             let outcome = sim.run(BENCH_STEPS);
+            let mut timed = outcome.steps.max(1);
+            while timed < BENCH_STEPS {
+                sim.reset();
+                timed += sim.run(BENCH_STEPS - timed).steps.max(1);
+            }
             let seconds = t.elapsed().as_secs_f64();
             let rate = StepRate {
                 algorithm: algorithm.name(),
                 family,
                 status: outcome.status.name(),
                 steps: outcome.steps,
+                timed_steps: timed,
                 seconds,
-                steps_per_second: per_second(outcome.steps as f64, seconds),
+                steps_per_second: per_second(timed as f64, seconds),
             };
             if !json {
                 emit(&format!(
