@@ -3,7 +3,7 @@
 // everything hangs off `app`, created once the wasm module has loaded.
 
 import { loadMunav, errorMessage } from './wasm.js';
-import { Runner, Phase, ALGORITHM_NAMES, startLoop, sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
+import { Runner, Phase, ALGORITHM_NAMES, FRAME_BUDGET_MS, startLoop, sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor, TOOLS } from './editor.js';
 import { Plots } from './plots.js';
@@ -156,7 +156,13 @@ function createApp(mod) {
   }
 
   function fitView() {
-    renderer.fit(sceneBox(state.scenario));
+    const box = sceneBox(state.scenario);
+    // The canvas takes the scene's shape, within the limits of the stylesheet.
+    const wrap = $('canvas-wrap');
+    const aspect = (box.max[1] - box.min[1]) / Math.max(1e-6, box.max[0] - box.min[0]);
+    const want = Math.round(wrap.clientWidth * aspect * 1.08 + 24);
+    wrap.style.height = `${Math.max(260, Math.min(want, Math.round(window.innerHeight * 0.72), 720))}px`;
+    renderer.fit(box);
     publishMarkers();
     state.dirty = true;
   }
@@ -182,15 +188,20 @@ function createApp(mod) {
     }
   }
 
-  /** Screen positions of start and goal, for tests and assistive tools. */
+  /** Start, goal and the view on the canvas's data attributes, for tests and assistive tools. */
   function publishMarkers() {
     if (!state.scenario) return;
     const fmt = (p) => p.map((v) => v.toFixed(2)).join(',');
-    canvas.dataset.start = fmt(state.scenario.start);
-    canvas.dataset.goal = fmt(state.scenario.goal);
-    canvas.dataset.startPx = fmt(renderer.toScreen(state.scenario.start));
-    canvas.dataset.goalPx = fmt(renderer.toScreen(state.scenario.goal));
-    canvas.dataset.obstacles = String(state.scenario.obstacles.length);
+    const data = {
+      start: fmt(state.scenario.start),
+      goal: fmt(state.scenario.goal),
+      startPx: fmt(renderer.toScreen(state.scenario.start)),
+      goalPx: fmt(renderer.toScreen(state.scenario.goal)),
+      obstacles: String(state.scenario.obstacles.length),
+      scale: renderer.view.scale.toFixed(3),
+      hover: String(state.hover ?? ''),
+    };
+    for (const [k, v] of Object.entries(data)) if (canvas.dataset[k] !== v) canvas.dataset[k] = v;
   }
 
   // ---- presets --------------------------------------------------------------
@@ -711,7 +722,7 @@ function createApp(mod) {
 
   function toggleHelp(show) {
     $('help-dialog').hidden = !show;
-    if (show) $('help-close').focus();
+    if (show) $('help-close').focus({ preventScroll: true });
   }
 
   const RUN_KEYS = [
@@ -845,7 +856,8 @@ function createApp(mod) {
   function draw() {
     const runs = runner.runs;
     const states = runs.map((r) => r.sim.state());
-    const ul = Number(states[0]?.telemetry?.UL ?? renderer.field?.ul);
+    const ulNow = Number(states[0]?.telemetry?.UL);
+    const ul = ulNow > 0 ? ulNow : Number(renderer.field?.ul);
     renderer.showGrid = true;
     renderer.draw({
       scenario: state.scenario,
@@ -861,11 +873,13 @@ function createApp(mod) {
       gridStep: editor.gridStep,
       ul,
     });
+    publishMarkers();
     state.dirty = false;
   }
 
   function frame(dt) {
     const stepped = runner.advance(dt);
+    const t0 = performance.now();
     const running = runner.phase === Phase.RUNNING;
     if (running || stepped || state.dirty) draw();
     if (running) {
@@ -880,6 +894,9 @@ function createApp(mod) {
         plots.update(primaryRun()?.sim, state.scenario.dt ?? 0.05);
       }
     }
+    // Keep the frame within ~14 ms: what drawing took is not spent stepping next time.
+    const drawMs = performance.now() - t0;
+    runner.budgetMs = Math.max(2, Math.min(FRAME_BUDGET_MS, 0.7 * runner.budgetMs + 0.3 * (14 - drawMs)));
   }
 
   // ---- start ----------------------------------------------------------------

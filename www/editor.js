@@ -109,7 +109,11 @@ export class Editor {
 
   down(e) {
     if (e.pointerType === 'mouse' && e.button !== 0 && e.button !== 1) return;
-    this.canvas.setPointerCapture?.(e.pointerId);
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // A synthetic or already-released pointer cannot be captured; the drag still works inside the canvas.
+    }
     this.pointers.set(e.pointerId, this.local(e));
     if (this.pointers.size === 2) {
       if (this.draft?.kind !== 'polygon') this.draft = null;

@@ -100,7 +100,10 @@ export class MunavSim extends HTMLElement {
   attributeChangedCallback(name) {
     if (!this.isConnected) return;
     if (name === 'controls') this.applyControls();
-    else if (name === 'speed' && this.runner) this.runner.stepsPerSecond = this.speedAttr();
+    else if (name === 'speed' && this.runner) {
+      this.runner.stepsPerSecond = this.speedAttr();
+      this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
+    }
     else if (name === 'overlays') this.dirty = true;
     else this.load();
   }
@@ -232,7 +235,7 @@ export class MunavSim extends HTMLElement {
       overlays: this.overlays(),
       selection: -1,
       hoverSample: null,
-      ul: Number(states[0]?.telemetry?.UL ?? this.renderer.field?.ul),
+      ul: Number(states[0]?.telemetry?.UL) > 0 ? Number(states[0].telemetry.UL) : Number(this.renderer.field?.ul),
     });
     this.dirty = false;
     this.readoutAge += dt;

@@ -19,18 +19,25 @@ const GROUPS = [
     ],
   },
   {
-    title: 'potential',
+    title: 'potential U and the followed level UL',
     series: [
-      ['UL', 'UL', '#b0179b'],
-      ['U', 'U', '#e67e22'],
-      ['goal_distance', 'distance to goal (m)', '#1f6fd1'],
-      ['hit_distance', 'distance to goal at hit (m)', '#d7301f'],
+      ['UL', 'UL', '#111111'],
+      ['U', 'U', '#8a5fc0'],
       ['grad', '|∇U|', '#1a9850'],
+    ],
+  },
+  {
+    title: 'Bug2: distances to the goal (m)',
+    series: [
+      ['goal_distance', 'now', '#1f6fd1'],
+      ['hit_distance', 'at the last hit point', '#d7301f'],
     ],
   },
 ];
 
 const BAND = 'rgba(230, 126, 34, 0.13)';
+/** Most points per series handed to uPlot (the recorder keeps up to 20 000). */
+const MAX_POINTS = 2500;
 
 export class Plots {
   /**
@@ -44,6 +51,7 @@ export class Plots {
     this.charts = [];
     this.key = '';
     this.mode = null;
+    this.every = 1;
     this.sync = uPlot.sync(`munav-${Math.random().toString(36).slice(2)}`);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(container);
@@ -92,7 +100,7 @@ export class Plots {
         ],
         hooks: {
           drawClear: [(u) => this.drawBand(u)],
-          setCursor: [(u) => this.onHover(u.cursor.idx ?? null)],
+          setCursor: [(u) => this.onHover(u.cursor.idx == null ? null : u.cursor.idx * this.every)],
         },
       };
       const el = document.createElement('div');
@@ -133,12 +141,20 @@ export class Plots {
     this.build(names);
     const buf = this.mod.memory().buffer;
     const steps = new Float64Array(buf, sim.stepsPtr(), sim.stepsLen());
-    const t = Array.from(steps, (s) => s * dt);
+    // At most MAX_POINTS points per series: every `every`-th recorded sample.
+    const every = Math.max(1, Math.ceil(steps.length / MAX_POINTS));
+    this.every = every;
+    const pick = (view, f) => {
+      const out = new Array(Math.ceil(view.length / every));
+      for (let i = 0, j = 0; i < view.length; i += every, j++) out[j] = f(view[i]);
+      return out;
+    };
+    const t = pick(steps, (s) => s * dt);
     const views = simViews(this.mod, sim);
     const modeIdx = names.indexOf('mode');
-    this.mode = modeIdx >= 0 ? Float64Array.from(views.channel(modeIdx)) : null;
+    this.mode = modeIdx >= 0 ? pick(views.channel(modeIdx), Number) : null;
     this.charts.forEach((chart, k) => {
-      const cols = this.groups[k].map((i) => Array.from(views.channel(i), clean));
+      const cols = this.groups[k].map((i) => pick(views.channel(i), clean));
       chart.setData([t, ...cols]);
     });
   }

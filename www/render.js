@@ -343,11 +343,15 @@ export class Renderer {
         ctx.setLineDash([]);
       }
       if (isPrimary && frame.overlays.vectors) this.drawPercept(ctx, st);
-      this.drawRobot(ctx, st, run.color, scenario.robot?.radius ?? 0.1);
     });
 
     this.drawMarker(ctx, frame.dragMarker?.which === 'start' ? frame.dragMarker.at : scenario.start, COLORS.start, 'S');
     this.drawMarker(ctx, frame.dragMarker?.which === 'goal' ? frame.dragMarker.at : scenario.goal, COLORS.goal, 'G');
+    // Robots last but one (the primary on top), so a robot at the goal stays visible.
+    for (let i = frame.runs.length - 1; i >= 0; i--) {
+      const st = frame.states[i];
+      if (st) this.drawRobot(ctx, st, frame.runs[i].color, scenario.robot?.radius ?? 0.1);
+    }
 
     if (primary && frame.hoverSample != null) {
       const xy = simViews(this.mod, primary.sim).xy;

@@ -24,8 +24,8 @@ export const Phase = Object.freeze({
 /** Colours of the runs, in algorithm order (readable on the light canvas). */
 export const RUN_COLORS = {
   munav: '#1f6fd1',
-  'bug2-left': '#d1495b',
-  'bug2-right': '#8e44ad',
+  'bug2-left': '#d1364b',
+  'bug2-right': '#b7791f',
   apf: '#2a9d55',
 };
 
@@ -37,8 +37,8 @@ export const ALGORITHM_NAMES = {
   apf: 'APF',
 };
 
-/** Real-time frame budget (ms) spent stepping at the fastest speed. */
-const FRAME_BUDGET_MS = 10;
+/** Largest real-time budget (ms) a frame spends stepping. */
+export const FRAME_BUDGET_MS = 10;
 /** Steps per wasm call at the fastest speed. */
 const CHUNK = 200;
 /** Longest real-time gap (s) a frame accounts for (a background tab pauses rAF). */
@@ -58,6 +58,8 @@ export class Runner {
     /** Steps per second; `Infinity` runs as fast as the frame budget allows. */
     this.stepsPerSecond = 200;
     this.acc = 0;
+    /** Real time (ms) a frame may spend stepping; the owner lowers it when drawing is slow. */
+    this.budgetMs = FRAME_BUDGET_MS;
     /** Bumped whenever the runs are rebuilt or reset, so views can drop caches. */
     this.epoch = 0;
   }
@@ -162,7 +164,7 @@ export class Runner {
     let done = 0;
     if (this.stepsPerSecond === Infinity) {
       const t0 = performance.now();
-      while (performance.now() - t0 < FRAME_BUDGET_MS && !this.allFinished()) {
+      while (performance.now() - t0 < this.budgetMs && !this.allFinished()) {
         done += this.stepAll(CHUNK);
       }
     } else {
@@ -170,7 +172,7 @@ export class Runner {
       const n = Math.floor(this.acc);
       this.acc -= n;
       const t0 = performance.now();
-      for (let left = n; left > 0 && performance.now() - t0 < FRAME_BUDGET_MS; left -= CHUNK) {
+      for (let left = n; left > 0 && performance.now() - t0 < this.budgetMs; left -= CHUNK) {
         done += this.stepAll(Math.min(left, CHUNK));
       }
     }

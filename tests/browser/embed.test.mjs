@@ -54,7 +54,10 @@ test('an element added later, and a bad attribute, are handled on their own', as
   await page.waitForFunction(() => document.getElementById('late').dataset.status === 'error');
   assert.match(await late.locator('[data-testid="status"]').textContent(), /cannot start/);
   await page.evaluate(() => document.getElementById('late').setAttribute('preset', 'empty'));
-  await page.waitForFunction(() => document.getElementById('late').dataset.phase === 'ready');
+  await page.waitForFunction(() => document.getElementById('late').dataset.phase === 'ready').catch(async (err) => {
+    const text = await late.locator('[data-testid="status"]').textContent();
+    throw new Error(`the element did not recover (status: ${text}): ${err.message}`);
+  });
   await page.evaluate(() => document.getElementById('late').remove());
   // The other elements keep running after one was removed.
   await page.waitForFunction(() => document.getElementById('sim-b').dataset.phase !== 'ready');

@@ -2,8 +2,7 @@
 // drives Debian's Chromium headless through playwright-core, collects console
 // errors, and saves screenshots into artifacts/ (git-ignored).
 
-import { mkdirSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync, existsSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -24,21 +23,26 @@ export async function setup() {
   }
   mkdirSync(ARTIFACTS, { recursive: true });
   const server = await startServer({ root: join(root, 'www'), host: '127.0.0.1', port: 0 });
-  const profile = mkdtempSync(join(tmpdir(), 'munav-chromium-'));
-  const browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', `--user-data-dir=${profile}`,
-    ],
-  });
+  let browser;
+  try {
+    // playwright-core gives the browser a fresh temporary profile of its own.
+    browser = await chromium.launch({
+      executablePath: CHROMIUM,
+      args: [
+        '--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync',
+      ],
+    });
+  } catch (err) {
+    await server.close();
+    throw err;
+  }
   return {
     url: server.url,
     browser,
     async close() {
       await browser.close();
       await server.close();
-      rmSync(profile, { recursive: true, force: true });
     },
   };
 }

@@ -1,0 +1,184 @@
+// End-to-end tests of the demo's panels, exports, view gestures and plots.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, toPage, canvasPoint } from './harness.mjs';
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const world = '[data-testid="world"]';
+const message = '[data-testid="message"]';
+
+async function data(page, name) {
+  return page.getAttribute(world, `data-${name}`);
+}
+
+async function downloadText(page, testid) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid="${testid}"]`)]);
+  return { name: dl.suggestedFilename(), bytes: await readFile(await dl.path()) };
+}
+
+test('changing a preset parameter regenerates the world', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  assert.equal(await data(page, 'obstacles'), '3');
+  await page.locator('[data-testid="preset-n"]').fill('5');
+  await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.obstacles === '5');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('µNav parameters: a bad value is refused, a good one applies, reset restores the defaults', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.locator('summary', { hasText: 'µNav parameters' }).click();
+  const rho = page.locator('[data-testid="param-rho_max"]');
+  assert.equal(await rho.inputValue(), '1');
+  await rho.fill('-2');
+  await rho.press('Enter');
+  await page.locator(message).waitFor({ state: 'visible' });
+  assert.match(await page.textContent(message), /rho_max/);
+  assert.equal(await rho.inputValue(), '1', 'the refused value is put back');
+  await rho.fill('1.5');
+  await rho.press('Enter');
+  const saved = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
+  assert.equal(saved.munav.rho_max, 1.5, 'a changed parameter is saved with the scenario');
+  await page.click('[data-testid="params-reset"]');
+  assert.equal(await rho.inputValue(), '1');
+  const plain = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
+  assert.equal(plain.munav, undefined, 'defaults are not written');
+  // Errors shown deliberately by the page are not console errors.
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('sensor noise goes into the scenario and the run still ends', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.locator('summary', { hasText: 'Sensor noise' }).click();
+  const bearing = page.locator('[data-testid="param-bearing_noise"]');
+  await bearing.fill('5');
+  await bearing.press('Enter');
+  const saved = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
+  assert.ok(Math.abs(saved.sensor.bearing_noise - (5 * Math.PI) / 180) < 1e-9, 'degrees in the panel, radians in the file');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.match(out.text, /reached|unreachable|timeout/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('CSV and PNG exports', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  const csv = await downloadText(page, 'csv');
+  assert.equal(csv.name, 'munav-trajectory.csv');
+  const lines = csv.bytes.toString('utf8').trim().split('\n');
+  const header = lines[0].split(',');
+  for (const col of ['algorithm', 'step', 't_s', 'x_m', 'y_m', 'alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'mode']) {
+    assert.ok(header.includes(col), `CSV column ${col}`);
+  }
+  const last = lines[lines.length - 1].split(',');
+  assert.equal(last[0], 'munav');
+  assert.equal(Number(last[1]), out.steps, 'the last sample is the last step');
+  const png = await downloadText(page, 'png');
+  assert.equal(png.name, 'munav.png');
+  assert.deepEqual([...png.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('hovering a plot marks the sample on the canvas', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await fullSpeed(page);
+  await runToEnd(page);
+  const over = await page.locator('[data-testid="plots"] .u-over').first().boundingBox();
+  await page.mouse.move(over.x + over.width * 0.4, over.y + over.height / 2);
+  await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.hover !== '');
+  const sample = Number(await data(page, 'hover'));
+  assert.ok(sample > 0, `hovered sample ${sample}`);
+  await shot(page, 'panels-plot-hover');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('select, move and delete an obstacle', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await page.keyboard.press('c');
+  const s = await canvasPoint(page, 'start-px');
+  const g = await canvasPoint(page, 'goal-px');
+  const [cx, cy] = await toPage(page, [(s[0] + g[0]) / 2, (s[1] + g[1]) / 2 - 120]);
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 30, cy, { steps: 4 });
+  await page.mouse.up();
+  assert.equal(await data(page, 'obstacles'), '1');
+  const drawn = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8')).obstacles[0];
+  assert.equal(drawn.type, 'circle');
+  const scale = Number(await data(page, 'scale'));
+  assert.ok(Math.abs(drawn.radius - 30 / scale) < 0.02, `radius ${drawn.radius} from a 30 px drag`);
+  await page.keyboard.press('v');
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 50, cy + 20, { steps: 5 });
+  await page.mouse.up();
+  const c = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8')).obstacles[0].center;
+  assert.ok(Math.abs(c[0] - drawn.center[0] - 50 / scale) < 0.02, 'moved right');
+  assert.ok(Math.abs(c[1] - drawn.center[1] + 20 / scale) < 0.02, 'moved down (−y)');
+  await page.keyboard.press('Delete');
+  assert.equal(await data(page, 'obstacles'), '0');
+  await page.keyboard.press('Control+z');
+  assert.equal(await data(page, 'obstacles'), '1');
+  const back = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
+  assert.deepEqual(back.obstacles[0].center, c, 'undo restores the moved circle');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('wheel and pinch zoom the view', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const box = await page.locator(world).boundingBox();
+  const mid = [box.x + box.width / 2, box.y + box.height / 2];
+  const s0 = Number(await data(page, 'scale'));
+  await page.mouse.move(mid[0], mid[1]);
+  await page.mouse.wheel(0, -300);
+  await page.waitForFunction((v) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > v, s0);
+  const s1 = Number(await data(page, 'scale'));
+
+  // Two fingers moving apart (real touch input through the DevTools protocol).
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, d) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints: type === 'touchEnd' ? [] : [
+        { x: mid[0] - d, y: mid[1], id: 1 },
+        { x: mid[0] + d, y: mid[1], id: 2 },
+      ],
+    });
+  await touch('touchStart', 40);
+  for (const d of [50, 60, 70, 80]) await touch('touchMove', d);
+  await touch('touchEnd', 0);
+  await page.waitForFunction((v) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > v * 1.5, s1);
+  assert.equal(await data(page, 'obstacles'), '3', 'a pinch draws nothing');
+  await page.keyboard.press('f');
+  await page.waitForFunction((v) => Math.abs(Number(document.querySelector('[data-testid="world"]').dataset.scale) - v) < 1e-6, s0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
