@@ -67,15 +67,17 @@
 //!   the robot turns its back to the obstacle (φ ≈ 0), which the normal
 //!   law does in discrete time when it peels off a wall inside a
 //!   concavity while U stays > 0; the flipped sign cancels the 2π that α̂
-//!   should gain per loop (Theorem 3), and in a U-shaped trap (the test
-//!   `tests/munav_traps.rs`) the robot then needs ≈ 8× more steps to
-//!   escape. The telemetry channel `s_phi` shows the s that α̂ and β use.
+//!   should gain per loop (Theorem 3): in the U-shaped trap of
+//!   `tests/munav_traps.rs` with the start 0.3 m off its axis, the robot
+//!   then needs 9082 steps instead of 1126 to escape. The telemetry channel `s_phi` shows the s that α̂ and β use.
 //! - **Rounding of α̂ − α̂h** (Algorithm 1, Theorem 2): the difference is
 //!   snapped to the nearest multiple of 2π when it lies within
 //!   [`DEFAULT_ROUND_TOLERANCE`] (π/4) of it; otherwise (a segment that did
 //!   not start or end heading to the goal, e.g. when the run starts next to
 //!   an obstacle) it is used as measured. The branch of lines 6, 9, 12 is
-//!   then chosen by the sign of the (snapped) difference.
+//!   then chosen by the sign of the (snapped) difference. The test
+//!   `αacc ≥ 2π` of line 15 allows 1e-9 rad of float rounding, so that K1
+//!   increments of 2π/K1 do add up to a jump.
 //! - **αub** is reset to 0 at each switch to boundary following (Rule 1)
 //!   and integrates `|γ̇| + ε` from there on.
 //! - **K2** is drawn at every leave point (so the draws are visible even
@@ -340,12 +342,13 @@ pub fn equipotential_distance(ul: f64, rho_max: f64) -> f64 {
 }
 
 /// The unit repulsive direction f (Definition 1, item 4), F_R: `−r/|r|`
-/// when an obstacle is sensed within ρmax (m), the zero vector otherwise.
+/// when an obstacle is sensed closer than ρmax (m), the zero vector
+/// otherwise (at ρ = ρmax the gradient of U vanishes, so f = 0 there too).
 pub fn repulsive_direction(obstacle: Option<Vector2<f64>>, rho_max: f64) -> Vector2<f64> {
     match obstacle {
         Some(r) => {
             let rho = r.norm();
-            if rho.is_finite() && rho > 0.0 && rho <= rho_max {
+            if rho.is_finite() && rho > 0.0 && rho < rho_max {
                 -r / rho
             } else {
                 Vector2::zeros()
@@ -841,12 +844,19 @@ impl MuNav {
     }
 
     /// Enables or disables switch A (Rules 1–2). With switching disabled
-    /// the robot always uses the normal law (4), as in the paper's Fig. 4:
-    /// the detectors are still computed and recorded. Not a [`Params`]
-    /// field: it exists to demonstrate why the rules are needed.
+    /// the robot always uses the normal law (4); the detectors are still
+    /// computed and recorded, and Rule 3 still sets UL. Section III's law
+    /// alone, which loops forever in the paper's Fig. 4(a), is
+    /// `with_switching(false)` with `ul_max == ul0` (UL fixed). Not a
+    /// [`Params`] field: it exists to demonstrate why the rules are needed.
     pub fn with_switching(mut self, enabled: bool) -> MuNav {
         self.switching = enabled;
         self
+    }
+
+    /// Whether switch A (Rules 1–2) is enabled.
+    pub fn switching(&self) -> bool {
+        self.switching
     }
 
     /// The parameters.
@@ -912,6 +922,7 @@ impl MuNav {
         };
         let gamma = g.y.atan2(g.x);
         let phi = if sensed { f.y.atan2(f.x) } else { 0.0 };
+        // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
             self.tangent = choose_tangent(f);
         }
@@ -941,7 +952,7 @@ impl MuNav {
         self.alpha_ub += ub_increment;
         self.beta += -gamma.sin() * s * dt;
 
-        // Hit and leave points; tangent choice (5); Algorithm 1.
+        // Hit and leave points; Algorithm 1; K2 drawn at each leave.
         self.hit_now = false;
         self.leave_now = false;
         if u > 0.0 {
