@@ -1238,12 +1238,16 @@ fn draw_chart(svg: &mut Svg, c: &Chart<'_>, x0: f64, y0: f64, w: f64, h: f64) {
                 run.clear();
             }
         }
-        if run.len() == 1 {
-            if let Some((x, y)) = run.first() {
-                svg.circle(*x, *y, 2.5, &Style::fill(colour));
-            }
-        } else {
+        if run.len() > 1 {
             svg.polyline(&run, &style);
+        }
+        // Sparse series (a few measured levels) get a marker per point.
+        if values.len() <= 30 {
+            for (x, y) in c.x.iter().zip(values.iter()) {
+                if x.is_finite() && y.is_finite() {
+                    svg.circle(px(*x), py(*y), 2.5, &Style::fill(colour));
+                }
+            }
         }
         let ly = y0 + top + 14.0 + 16.0 * k as f64;
         let lx = x0 + left + pw + 12.0;
@@ -1354,10 +1358,68 @@ pub fn fig4b_scene() -> Scenario {
     }
 }
 
+/// What the Fig. 4 figures show for comparison, in grey, beside µNav.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ablation {
+    /// Section III's normal law alone: Rules 1–2 disabled and UL fixed at
+    /// UL0 (the paper's Fig. 4(a) loop).
+    NormalLawOnly,
+    /// µNav with its rules but UL fixed at UL0 (ULmax = UL0), so Rule 3
+    /// cannot open the gap of Fig. 4(b).
+    FixedUl,
+}
+
+/// Steps the ablated controller of a Fig. 4 figure runs (it loops forever).
+const ABLATION_STEPS: u64 = 8_000;
+
+/// Runs the ablated µNav of `ablation` on `scenario` for `steps` steps.
+fn ablation_trace(scenario: &Scenario, ablation: Ablation, steps: u64) -> Option<Trace> {
+    let mut params = scenario.munav.unwrap_or_default();
+    params.ul_max = params.ul0;
+    let nav = crate::munav::MuNav::new(params)
+        .and_then(|n| n.with_time_step(scenario.dt))
+        .ok()?
+        .with_switching(ablation == Ablation::FixedUl);
+    let mut s = scenario.clone();
+    s.max_steps = steps;
+    let mut sim = Simulation::with_controller(&s, nav).ok()?;
+    sim.set_recording(true);
+    let o = sim.run(steps);
+    let rec = sim.recorder();
+    Some(Trace {
+        title: "ablation".to_string(),
+        algorithm: Algorithm::MuNav,
+        path: rec
+            .trajectory()
+            .chunks_exact(2)
+            .map(|p| [p[0], p[1]])
+            .collect(),
+        times: rec.steps().iter().map(|k| k * s.dt).collect(),
+        record: RunRecord {
+            status: o.status.to_string(),
+            reached: o.reached,
+            steps: o.steps,
+            path_length: o.path_length,
+            contacts: o.contacts,
+        },
+    })
+}
+
 /// Writes the detector figure of one Fig. 4 trap: µNav's trajectory beside
 /// the plots of α̂, α, αub, β (rad) and UL over time.
-pub fn detector_figure(title: &str, scenario: &Scenario, max_steps: u64) -> (String, Trace) {
+pub fn detector_figure(
+    title: &str,
+    scenario: &Scenario,
+    max_steps: u64,
+    ablation: Option<Ablation>,
+) -> (String, Trace) {
     let (tr, series) = trace(scenario, Algorithm::MuNav, max_steps, &DETECTOR_CHANNELS);
+    let ablated = ablation.map(|a| {
+        (
+            a,
+            ablation_trace(scenario, a, ABLATION_STEPS.min(max_steps)),
+        )
+    });
     let x = &tr.times;
     let get = |i: usize| series.get(i).map(Vec::as_slice).unwrap_or(&[]);
     let angles = Chart {
@@ -1387,6 +1449,13 @@ pub fn detector_figure(title: &str, scenario: &Scenario, max_steps: u64) -> (Str
     let (min, max) = world_box(scenario);
     let f = Frame::fit(min, max, 10.0, 40.0, world_w - 20.0, height - 90.0);
     draw_world(&mut svg, &f, scenario);
+    if let Some((_, Some(t))) = &ablated {
+        let pts: Vec<(f64, f64)> = decimate(&t.path, 3000)
+            .iter()
+            .map(|p| f.map(p[0], p[1]))
+            .collect();
+        svg.polyline(&pts, &Style::stroke("#888888", 1.2).dashed("4 3"));
+    }
     let pts: Vec<(f64, f64)> = decimate(&tr.path, 3000)
         .iter()
         .map(|p| f.map(p[0], p[1]))
@@ -1398,16 +1467,33 @@ pub fn detector_figure(title: &str, scenario: &Scenario, max_steps: u64) -> (Str
     svg.circle(gx, gy, 6.0, &Style::stroke("#d62728", 2.5));
     let r = &tr.record;
     svg.text(
-        world_w / 2.0,
+        10.0,
         height - 30.0,
-        11.0,
-        Anchor::Middle,
+        10.5,
+        Anchor::Start,
         "#333333",
         &format!(
-            "µNav {}: {} steps, path {:.1} m",
+            "µNav (green) {}: {} steps, path {:.1} m",
             r.status, r.steps, r.path_length
         ),
     );
+    if let Some((a, Some(t))) = &ablated {
+        let what = match a {
+            Ablation::NormalLawOnly => "normal law (4) alone, UL fixed",
+            Ablation::FixedUl => "µNav with UL fixed at UL0",
+        };
+        svg.text(
+            10.0,
+            height - 14.0,
+            10.5,
+            Anchor::Start,
+            "#555555",
+            &format!(
+                "grey dashed: {what}: {} after {} steps",
+                t.record.status, t.record.steps
+            ),
+        );
+    }
     draw_chart(&mut svg, &angles, world_w, 30.0, chart_w, 300.0);
     draw_chart(&mut svg, &ul, world_w, 330.0, chart_w, 190.0);
     (svg.finish(), tr)
@@ -2121,6 +2207,10 @@ fn noise_figures(
         .iter()
         .map(|n| n.stats.omega.unwrap_or(f64::NAN))
         .collect();
+    let omega_median: Vec<f64> = noise
+        .iter()
+        .map(|n| n.stats.omega_median.unwrap_or(f64::NAN))
+        .collect();
     let ms: Vec<f64> = noise.iter().map(|n| n.stats.munav_success).collect();
     let bs: Vec<f64> = noise.iter().map(|n| n.stats.bug2_success).collect();
     let charts = [
@@ -2129,7 +2219,10 @@ fn noise_figures(
             x_label: "bearing noise σ (°); range noise grows with it",
             y_label: "Ω",
             x: &x,
-            series: vec![("Ω", &omega, "#1f77b4", "")],
+            series: vec![
+                ("mean Ω", &omega, "#1f77b4", ""),
+                ("median Ω", &omega_median, "#1f77b4", "5 3"),
+            ],
         },
         Chart {
             title: "success rate against noise",
@@ -2159,17 +2252,19 @@ fn fig4_figures(mode: Mode, dir: &Path) -> Result<Vec<(String, String)>, String>
             "fig4a-detectors",
             "Fig. 4(a): U-shaped concavity facing the start, goal behind it",
             fig4a_scene(),
+            Ablation::NormalLawOnly,
         ),
         (
             "fig4b-detectors",
             "Fig. 4(b): goal inside a ring whose gap opens only for a raised UL",
             fig4b_scene(),
+            Ablation::FixedUl,
         ),
     ];
     let rendered: Vec<(String, String, String)> = scenes
         .par_iter()
-        .map(|(id, title, s)| {
-            let (svg, _) = detector_figure(title, s, mode.max_steps());
+        .map(|(id, title, s, ablation)| {
+            let (svg, _) = detector_figure(title, s, mode.max_steps(), Some(*ablation));
             ((*id).to_string(), (*title).to_string(), svg)
         })
         .collect();

@@ -170,12 +170,27 @@ fn trajectory_figure_is_well_formed_svg() -> Result<(), munav::ScenarioError> {
 #[test]
 fn detector_figure_plots_every_channel() {
     let s = experiments::fig4a_scene();
-    let (text, trace) = experiments::detector_figure("Fig. 4(a)", &s, 40_000);
+    let (text, trace) = experiments::detector_figure(
+        "Fig. 4(a)",
+        &s,
+        40_000,
+        Some(experiments::Ablation::NormalLawOnly),
+    );
     assert!(trace.record.reached, "{:?}", trace.record);
     assert_eq!(trace.times.len(), trace.path.len());
     let doc = parse_svg(&text);
-    // The trajectory, α̂, α, αub, β and UL, plus a legend line per series.
-    assert!(count(&doc, "polyline") >= 6);
+    // The two trajectories (µNav, the normal law alone), α̂, α, αub, β
+    // and UL.
+    assert!(count(&doc, "polyline") >= 7);
+    // The normal law alone does not get out of the U.
+    assert!(
+        doc.descendants().any(|n| {
+            n.text().is_some_and(|t| {
+                t.starts_with("grey dashed: normal law (4) alone, UL fixed: timeout")
+            })
+        }),
+        "{text}"
+    );
     for label in ["α̂ (10)", "α (Alg. 1)", "αub (13)", "β (16)", "UL (Rule 3)"] {
         assert!(
             doc.descendants().any(|n| n.text() == Some(label)),
