@@ -416,6 +416,7 @@ function createApp(mod) {
   function updateCompare() {
     const table = $('compare-table');
     table.hidden = !state.compare;
+    for (const el of document.querySelectorAll('.mode-legend')) el.hidden = state.compare;
     if (!state.compare) return;
     const body = table.tBodies[0];
     const outcomes = {};
@@ -894,9 +895,11 @@ function createApp(mod) {
         plots.update(primaryRun()?.sim, state.scenario.dt ?? 0.05);
       }
     }
-    // Keep the frame within ~14 ms: what drawing took is not spent stepping next time.
+    // Keep up with the display: when frames come late (slow drawing, a busy
+    // machine), spend less of the next ones stepping; recover slowly.
     const drawMs = performance.now() - t0;
-    runner.budgetMs = Math.max(2, Math.min(FRAME_BUDGET_MS, 0.7 * runner.budgetMs + 0.3 * (14 - drawMs)));
+    const late = dt > 0.021 || drawMs > 6;
+    runner.budgetMs = Math.max(2, Math.min(FRAME_BUDGET_MS, late ? runner.budgetMs * 0.8 : runner.budgetMs + 0.2));
   }
 
   // ---- start ----------------------------------------------------------------

@@ -400,31 +400,53 @@ export class Renderer {
     ctx.setLineDash([]);
   }
 
+  /**
+   * Hit points (squares) and leave points (triangles). While every step is
+   * recorded they come from the `hit` / `leave` channels; once the recorder
+   * thins its samples (stride > 1) an event's own step may be gone, so they
+   * are found where the recorded U leaves or returns to 0 (the paper's
+   * definition of hit and leave points).
+   */
   drawHitLeave(ctx, run) {
     const names = run.sim.channels();
     const views = simViews(this.mod, run.sim);
     const xy = views.xy;
-    for (const [name, colour] of [['hit', COLORS.hit], ['leave', COLORS.leave]]) {
-      const idx = names.indexOf(name);
-      if (idx < 0) continue;
-      const ch = views.channel(idx);
-      ctx.fillStyle = colour;
-      ctx.strokeStyle = '#fff';
-      ctx.lineWidth = 1.5;
-      for (let i = 0; i < ch.length; i++) {
-        if (!(ch[i] > 0.5) || 2 * i + 1 >= xy.length) continue;
-        const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
-        ctx.beginPath();
-        if (name === 'hit') ctx.rect(x - 4.5, y - 4.5, 9, 9);
-        else {
-          ctx.moveTo(x, y - 6);
-          ctx.lineTo(x + 6, y + 5);
-          ctx.lineTo(x - 6, y + 5);
-          ctx.closePath();
-        }
-        ctx.fill();
-        ctx.stroke();
+    const iu = names.indexOf('U');
+    const ih = names.indexOf('hit');
+    const il = names.indexOf('leave');
+    if (ih < 0 && il < 0) return;
+    const thinned = run.sim.stride() > 1 && iu >= 0;
+    const u = iu >= 0 ? views.channel(iu) : null;
+    const hit = ih >= 0 ? views.channel(ih) : null;
+    const leave = il >= 0 ? views.channel(il) : null;
+    const n = Math.min(xy.length / 2, u?.length ?? Infinity, hit?.length ?? Infinity);
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 1.5;
+    for (let i = 0; i < n; i++) {
+      let isHit;
+      let isLeave;
+      if (thinned) {
+        isHit = i > 0 && !(u[i - 1] > 0) && u[i] > 0;
+        isLeave = i > 0 && u[i - 1] > 0 && !(u[i] > 0);
+      } else {
+        isHit = hit?.[i] > 0.5;
+        isLeave = leave?.[i] > 0.5;
       }
+      if (!isHit && !isLeave) continue;
+      const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
+      ctx.beginPath();
+      if (isHit) {
+        ctx.fillStyle = COLORS.hit;
+        ctx.rect(x - 4.5, y - 4.5, 9, 9);
+      } else {
+        ctx.fillStyle = COLORS.leave;
+        ctx.moveTo(x, y - 6);
+        ctx.lineTo(x + 6, y + 5);
+        ctx.lineTo(x - 6, y + 5);
+        ctx.closePath();
+      }
+      ctx.fill();
+      ctx.stroke();
     }
   }
 

@@ -182,3 +182,26 @@ test('wheel and pinch zoom the view', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('grid snapping puts drawn corners on the grid', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await page.keyboard.press('g');
+  assert.equal(await page.isChecked('[data-testid="snap"]'), true);
+  await page.keyboard.press('r');
+  const s = await canvasPoint(page, 'start-px');
+  const [x, y] = await toPage(page, [s[0] + 37, s[1] - 93]);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 61, y - 47, { steps: 4 });
+  await page.mouse.up();
+  const saved = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
+  const rect = saved.obstacles[0];
+  assert.equal(rect.type, 'rect');
+  for (const v of [...rect.min, ...rect.max]) {
+    assert.ok(Math.abs(v / 0.5 - Math.round(v / 0.5)) < 1e-9, `${v} is on the 0.5 m grid`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
