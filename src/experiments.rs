@@ -194,6 +194,30 @@ pub fn rows(mode: Mode) -> Vec<RowSpec> {
             ]),
         },
         RowSpec {
+            id: "blocks-angle",
+            family: "blocks",
+            varied: "orientation of the blocks' axis",
+            omega_paper: None,
+            paper_claim: "µNav better (\"the same happens\" as for n and d; no number given)",
+            our_setup: "3 blocks 3 m × 1.5 m, their axis rotated from −90° to 90° in steps of 15° (0° is across the start–goal line)",
+            why: [
+                "µNav keeps a wider berth than our Bug2 (the UL0 equipotential against Bug2's follow distance), which costs it more around short obstacles",
+                "",
+            ],
+            trend: "angle",
+            cases: grid(&[(
+                "angle",
+                pick(
+                    q,
+                    &[45.0],
+                    &[
+                        -90.0, -75.0, -60.0, -45.0, -30.0, -15.0, 0.0, 15.0, 30.0, 45.0, 60.0,
+                        75.0, 90.0,
+                    ],
+                ),
+            )]),
+        },
+        RowSpec {
             id: "rooms-n",
             family: "rooms",
             varied: "concentric rooms n",
