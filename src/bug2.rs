@@ -8,18 +8,24 @@
 //! pose and the goal ([`Localized`]) and uses them for the M-line, the hit
 //! point and distances. Obstacles it knows only through the percept's
 //! closest-obstacle vector `r` (F_R, possibly noisy); it never reads the
-//! map. It heads along the percept's goal bearing `g`.
+//! map. Along the M-line it steers by its position; off the M-line (after
+//! a visibly-free leave, below) it heads along the percept's goal bearing
+//! `g`.
 //!
 //! # Behaviour
 //!
 //! With `ρ = |r|`, `f = −r/ρ` (away from the obstacle), `D` the distance to
 //! the goal and `d_f` the [`Params::follow_distance`]:
 //!
-//! - **To goal** (mode 0): move along `g` (plus a push along `f` when
-//!   `ρ < d_f` and the obstacle is not ahead). When `ρ ≤ d_f` and the
-//!   obstacle lies towards the goal (`f·g < 0`), and the goal is not
-//!   visibly free (below), record the hit point `H` and its distance to the
-//!   goal `D_H`, and follow the boundary.
+//! - **To goal** (mode 0): from the start and after an M-line leave, move
+//!   along the M-line (the line from the start, where the first step was
+//!   taken, to the goal) towards the goal, steering back onto it within a
+//!   step (`speed·dt`) so that hit points lie on it as in the original
+//!   algorithm; after a visibly-free leave, move along `g`. Add a push
+//!   along `f` when `ρ < d_f` and the obstacle is not ahead. When `ρ ≤ d_f`
+//!   and the obstacle lies in the direction of motion (`f·u < 0`), and the
+//!   goal is not proven free (below), record the hit point `H` and its
+//!   distance to the goal `D_H`, and follow the boundary.
 //! - **Boundary following** (mode 1): move along the tangent `t` (Left:
 //!   `t = (f_y, −f_x)`, turning left and keeping the obstacle on the right;
 //!   Right: `t = (−f_y, f_x)`), corrected by `k·(d_f − ρ)·f` (clipped to
@@ -28,8 +34,8 @@
 //! - **Leave** when the robot is strictly closer to the goal than the hit
 //!   point (`D < D_H − leave_margin`), moving towards the goal is free of
 //!   the closest obstacle (no reading, or `f·g ≥ 0`), and either
-//!   - it crossed the M-line (the line from the start, where the first step
-//!     was taken, to the goal) during the last step, or
+//!   - it is on the M-line: it crossed it during the last step or is
+//!     within half a step of it, or
 //!   - the goal is *visibly free*, the paper's section VII rule ("whenever
 //!     the robot can see a free path to the goal, it directly heads toward
 //!     it"), defined with what this sensor gives: the goal is within the
@@ -81,8 +87,13 @@ pub struct Params {
     /// following the boundary, which is also the hit distance (m); in
     /// (`radius`, `range`).
     pub follow_distance: f64,
-    /// Proportional gain k of the distance correction (1/m), > 0.
+    /// Proportional gain k of the distance correction while following, and
+    /// of the push away from an obstacle closer than `follow_distance`
+    /// while heading to the goal (1/m), > 0.
     pub gain: f64,
+    /// The simulation's time step (s), > 0: one step moves `speed·dt`
+    /// (used to steer back onto the M-line within a step).
+    pub dt: f64,
     /// How close to the hit point counts as having returned to it (m), > 0.
     pub return_tolerance: f64,
     /// How much closer to the goal than the hit point a leave point must be
@@ -106,6 +117,7 @@ impl Params {
             range,
             follow_distance,
             gain: 1.0 / margin,
+            dt: scenario.dt,
             return_tolerance: 0.5 * margin,
             leave_margin: 0.01,
         }
@@ -144,6 +156,7 @@ pub struct Bug2 {
     mode: Mode,
     hit: Option<Hit>,
     last_direction: Option<Vector2<f64>>,
+    on_line: bool,
     goal_distance: f64,
 }
 
@@ -169,6 +182,7 @@ impl Bug2 {
             ("range", params.range),
             ("follow_distance", params.follow_distance),
             ("gain", params.gain),
+            ("dt", params.dt),
             ("return_tolerance", params.return_tolerance),
         ] {
             if !(value.is_finite() && value > 0.0) {
@@ -193,6 +207,7 @@ impl Bug2 {
             mode: Mode::ToGoal,
             hit: None,
             last_direction: None,
+            on_line: true,
             goal_distance: f64::NAN,
         })
     }
@@ -208,7 +223,9 @@ impl Bug2 {
     }
 
     /// Boundary-following direction (world frame, unit) from the world-frame
-    /// closest-obstacle vector `r` (nonzero).
+    /// closest-obstacle vector `r` (nonzero): the tangent on the chosen
+    /// side plus `k·(follow_distance − ρ)` (clipped) along the repulsive
+    /// direction.
     fn follow_direction(&self, r: Vector2<f64>) -> Vector2<f64> {
         let rho = r.norm();
         let f = -r / rho;
@@ -237,7 +254,7 @@ impl Controller for Bug2 {
     }
 
     fn step(&mut self, input: &Localized, _rng: &mut ChaCha8Rng) -> Decision {
-        let p = &self.params;
+        let p = self.params;
         let pos = input.truth.position;
         let goal = input.truth.goal;
         let start = *self.start.get_or_insert(pos);
@@ -257,9 +274,31 @@ impl Controller for Bug2 {
         self.goal_distance = distance;
         let goal_side_free = f.is_none_or(|f| f.dot(&g) >= 0.0);
         let proven_free = distance + p.radius <= rho.min(p.range);
+        let step = p.speed * p.dt;
+        let line = goal - start;
+        let line_length = line.norm();
+        // Signed distance from the M-line (m, positive on its left).
+        let offset = |q: Point2<f64>| {
+            if line_length > 0.0 {
+                cross(line, q - start) / line_length
+            } else {
+                0.0
+            }
+        };
+        let to_goal = |on_line: bool| {
+            if on_line && line_length > 0.0 {
+                // Along the M-line, steering back onto it within a step.
+                // Towards the goal along the line (the robot may be beyond it).
+                let u = line / line_length * line.dot(&(goal - pos)).signum();
+                let e = (-offset(pos)).clamp(-step, step);
+                u * (step * step - e * e).sqrt() + Vector2::new(-line.y, line.x) * (e / line_length)
+            } else {
+                g
+            }
+        };
 
         if self.mode == Mode::ToGoal {
-            let blocking = f.is_some_and(|f| f.dot(&g) < 0.0);
+            let blocking = f.is_some_and(|f| f.dot(&to_goal(self.on_line)) < 0.0);
             if rho <= p.follow_distance && blocking && !proven_free {
                 self.mode = Mode::Follow;
                 self.hit = Some(Hit {
@@ -270,11 +309,11 @@ impl Controller for Bug2 {
             }
         } else if let Some(hit) = self.hit.as_mut() {
             let closer = distance < hit.distance - p.leave_margin;
-            let line = goal - start;
-            let crossed = cross(line, previous - start) * cross(line, pos - start) <= 0.0;
+            let crossed = offset(previous) * offset(pos) <= 0.0 || offset(pos).abs() <= 0.5 * step;
             let visible = distance <= p.range;
             if closer && goal_side_free && (crossed || visible) {
                 self.mode = Mode::ToGoal;
+                self.on_line = crossed && !visible;
                 self.hit = None;
             } else {
                 let tolerance = p.return_tolerance.max(1.5 * self.longest_step);
@@ -297,7 +336,7 @@ impl Controller for Bug2 {
                     }
                     _ => Vector2::zeros(),
                 };
-                let d = g + push;
+                let d = to_goal(self.on_line).normalize() + push;
                 let n = d.norm();
                 if n > 0.0 { d / n } else { g }
             }
