@@ -161,7 +161,7 @@ function createApp(mod) {
     const wrap = $('canvas-wrap');
     const aspect = (box.max[1] - box.min[1]) / Math.max(1e-6, box.max[0] - box.min[0]);
     const want = Math.round(wrap.clientWidth * aspect * 1.08 + 24);
-    wrap.style.height = `${Math.max(260, Math.min(want, Math.round(window.innerHeight * 0.72), 720))}px`;
+    wrap.style.height = `${Math.max(window.innerWidth < 600 ? 200 : 260, Math.min(want, Math.round(window.innerHeight * 0.72), 720))}px`;
     renderer.fit(box);
     publishMarkers();
     state.dirty = true;
@@ -397,7 +397,13 @@ function createApp(mod) {
     if (!run) return;
     const o = run.sim.outcome();
     let text;
-    if (runner.phase === Phase.FINISHED) {
+    if (runner.phase === Phase.FINISHED && state.compare) {
+      const each = runner.runs.map((r) => {
+        const ro = r.sim.outcome();
+        return `${ALGORITHM_NAMES[r.algorithm]} ${ro.status} (${ro.steps} steps)`;
+      });
+      text = `Compare finished: ${each.join(' · ')}`;
+    } else if (runner.phase === Phase.FINISHED) {
       text = runner.runs.map(outcomeText).join(' · ');
     } else if (runner.phase === Phase.READY) {
       text = `${state.compare ? 'Compare mode' : ALGORITHM_NAMES[run.algorithm]} ready — press Run (Space), or edit the world`;

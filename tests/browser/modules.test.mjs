@@ -1,0 +1,178 @@
+// Unit tests of the page's DOM-free modules (geometry, run controller,
+// share links), run under Node next to the browser tests.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { contour, hitsObstacle, obstacleAt, translateObstacle, rotate, sceneBox } from '../../www/geometry.js';
+import { Runner, Phase, sliderToSpeed, speedToSlider, SPEED_MAX } from '../../www/runner.js';
+import { encodeShare, decodeShare, scenarioProblems, DOC_VERSION } from '../../www/scenarios.js';
+
+test('hit tests of the four obstacle types', () => {
+  const rect = { type: 'rect', min: [0, 0], max: [2, 1] };
+  const circle = { type: 'circle', center: [5, 5], radius: 1 };
+  const tri = { type: 'polygon', points: [[0, 3], [2, 3], [1, 5]] };
+  const wall = { type: 'wall', points: [[10, 0], [10, 4]], thickness: 0.4 };
+  assert.ok(hitsObstacle(rect, [1, 0.5]));
+  assert.ok(!hitsObstacle(rect, [2.1, 0.5]));
+  assert.ok(hitsObstacle(rect, [2.1, 0.5], 0.2), 'slack');
+  assert.ok(hitsObstacle(circle, [5.7, 5.7]));
+  assert.ok(!hitsObstacle(circle, [5.8, 5.8]));
+  assert.ok(hitsObstacle(tri, [1, 4]));
+  assert.ok(!hitsObstacle(tri, [0.2, 4.5]));
+  assert.ok(hitsObstacle(wall, [10.19, 2]));
+  assert.ok(!hitsObstacle(wall, [10.21, 2]));
+  assert.ok(hitsObstacle(wall, [10, 4.19]), 'round cap');
+  assert.equal(obstacleAt([rect, circle, tri, wall], [5, 5]), 1);
+  assert.equal(obstacleAt([rect, circle], [8, 8]), -1);
+});
+
+test('moving obstacles keeps their shape', () => {
+  assert.deepEqual(translateObstacle({ type: 'rect', min: [0, 0], max: [1, 2] }, 1, -1), { type: 'rect', min: [1, -1], max: [2, 1] });
+  assert.deepEqual(translateObstacle({ type: 'circle', center: [0, 0], radius: 3 }, 2, 2), { type: 'circle', center: [2, 2], radius: 3 });
+  assert.deepEqual(
+    translateObstacle({ type: 'wall', points: [[0, 0], [1, 0]], thickness: 0.2 }, 0, 5),
+    { type: 'wall', points: [[0, 5], [1, 5]], thickness: 0.2 },
+  );
+});
+
+test('F_R → world rotation by the heading', () => {
+  const [x, y] = rotate([1, 0], Math.PI / 2);
+  assert.ok(Math.abs(x) < 1e-12 && Math.abs(y - 1) < 1e-12, 'ahead is +y when heading north');
+  const [a, b] = rotate([0, 1], Math.PI);
+  assert.ok(Math.abs(a) < 1e-12 && Math.abs(b + 1) < 1e-12, 'left is −y when heading west');
+});
+
+test('marching squares find a circle of the right radius', () => {
+  // f(x, y) = x² + y² on a 41×41 grid over [-2, 2]²; the level 1 is the unit circle.
+  const n = 41;
+  const at = (i, j) => [-2 + (4 * i) / (n - 1), -2 + (4 * j) / (n - 1)];
+  const values = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const [x, y] = at(i, j);
+    values[j * n + i] = x * x + y * y;
+  }
+  const seg = contour(values, n, n, 1, at);
+  assert.ok(seg.length >= 4 * 40, `${seg.length / 4} segments`);
+  for (let k = 0; k < seg.length; k += 2) {
+    assert.ok(Math.abs(Math.hypot(seg[k], seg[k + 1]) - 1) < 0.01, 'every endpoint lies on the circle');
+  }
+  assert.equal(contour(values, n, n, 100, at).length, 0, 'a level above the field has no line');
+});
+
+test('the scene box is the arena, or the points with a margin', () => {
+  const bounds = { min: [0, 0], max: [10, 5] };
+  assert.deepEqual(sceneBox({ start: [1, 1], goal: [2, 2], obstacles: [], bounds }), bounds);
+  const box = sceneBox({ start: [0, 0], goal: [10, 0], obstacles: [{ type: 'circle', center: [5, 3], radius: 1 }] });
+  assert.ok(box.min[0] < 0 && box.max[0] > 10 && box.max[1] > 4 && box.min[1] < 0);
+});
+
+test('the speed slider is logarithmic and its maximum is "as fast as possible"', () => {
+  assert.equal(sliderToSpeed(0), 1);
+  assert.equal(sliderToSpeed(20), 100);
+  assert.equal(sliderToSpeed(40), 10000);
+  assert.equal(sliderToSpeed(SPEED_MAX), Infinity);
+  for (const v of [0, 7, 23, 41, SPEED_MAX]) assert.equal(speedToSlider(sliderToSpeed(v)), v);
+});
+
+/** A stand-in for the wasm Simulation: walks `goalSteps` steps, then reaches. */
+class FakeSim {
+  constructor(goalSteps) {
+    this.goalSteps = goalSteps;
+    this.steps = 0;
+    this.freed = false;
+  }
+  step(n) {
+    const k = Math.max(0, Math.min(n, this.goalSteps - this.steps));
+    this.steps += k;
+    return k;
+  }
+  status() {
+    return this.steps >= this.goalSteps ? 'reached' : 'running';
+  }
+  reset() {
+    this.steps = 0;
+  }
+  free() {
+    this.freed = true;
+  }
+}
+
+function fakeModule(goalSteps) {
+  const made = [];
+  return {
+    made,
+    Simulation: class {
+      constructor(scenario, algorithm) {
+        if (algorithm === 'bad') throw new Error('algorithm: unknown algorithm "bad"');
+        const sim = new FakeSim(goalSteps[algorithm] ?? 100);
+        made.push(sim);
+        return sim;
+      }
+    },
+  };
+}
+
+test('the run controller is a state machine driven by real time', () => {
+  const mod = fakeModule({ munav: 100, 'bug2-left': 40 });
+  const phases = [];
+  const r = new Runner(mod, (x) => phases.push(x.phase));
+  r.load({}, ['munav'], {});
+  assert.equal(r.phase, Phase.READY);
+  assert.equal(r.advance(1), 0, 'ready does not step');
+  r.stepOnce();
+  assert.equal(r.phase, Phase.PAUSED);
+  assert.equal(r.runs[0].sim.steps, 1);
+  r.stepsPerSecond = 20;
+  r.play();
+  assert.equal(r.phase, Phase.RUNNING);
+  // 0.1 s + 0.125 s + 0.025 s at 20 steps/s: 2 + 2.5 + 0.5 steps → 2, 2, 1.
+  assert.equal(r.advance(0.1), 2);
+  assert.equal(r.advance(0.125), 2);
+  assert.equal(r.advance(0.025), 1);
+  assert.equal(r.runs[0].sim.steps, 6);
+  assert.equal(r.advance(10), 5, 'a long gap counts as at most 0.25 s');
+  r.pause();
+  assert.equal(r.advance(1), 0, 'paused does not step');
+  r.stepsPerSecond = Infinity;
+  r.play();
+  while (r.phase === Phase.RUNNING) r.advance(1 / 60);
+  assert.equal(r.phase, Phase.FINISHED);
+  assert.equal(r.runs[0].sim.steps, 100);
+  r.play();
+  assert.equal(r.phase, Phase.FINISHED, 'finished runs do not restart without a reset');
+  r.reset();
+  assert.equal(r.phase, Phase.READY);
+  assert.equal(r.runs[0].sim.steps, 0);
+  assert.deepEqual(phases, ['ready', 'paused', 'running', 'paused', 'running', 'finished', 'ready']);
+});
+
+test('the controller frees replaced simulations and keeps the old ones on refusal', () => {
+  const mod = fakeModule({ munav: 10, 'bug2-left': 5 });
+  const r = new Runner(mod);
+  r.load({}, ['munav', 'bug2-left'], {});
+  const first = [...mod.made];
+  assert.throws(() => r.load({}, ['munav', 'bad'], {}), /unknown algorithm/);
+  assert.equal(r.runs.length, 2, 'old runs kept');
+  assert.ok(first.every((s) => !s.freed));
+  assert.ok(mod.made[2].freed, 'the half-built new run was freed');
+  r.stepsPerSecond = Infinity;
+  r.play();
+  while (r.phase === Phase.RUNNING) r.advance(1 / 60);
+  assert.deepEqual(r.runs.map((x) => x.sim.steps), [10, 5], 'compare runs advance together, each to its end');
+  r.load({}, ['apf'], {});
+  assert.ok(first.every((s) => s.freed), 'replaced runs are freed');
+});
+
+test('share links round-trip unicode and refuse damaged data', () => {
+  const mod = { validateScenario: (s) => (s.start ? [] : ['malformed scenario: missing field `start`']) };
+  const doc = { v: DOC_VERSION, scenario: { version: 1, start: [0, 0], goal: [1, 2], note: 'µNav → ✓' }, settings: { algorithm: 'munav' } };
+  const hash = encodeShare(doc);
+  assert.match(hash, /^s=[A-Za-z0-9_-]+$/);
+  assert.deepEqual(decodeShare(mod, `#${hash}`), doc);
+  assert.equal(decodeShare(mod, ''), null);
+  assert.equal(decodeShare(mod, '#other=1'), null);
+  assert.throws(() => decodeShare(mod, '#s=%%%'), /not base64url-encoded JSON/);
+  assert.throws(() => decodeShare(mod, `#${encodeShare({ ...doc, v: 9 })}`), /v: unsupported version 9/);
+  assert.throws(() => decodeShare(mod, `#${encodeShare({ ...doc, scenario: { goal: [1, 1] } })}`), /scenario: malformed scenario: missing field `start`/);
+  assert.deepEqual(scenarioProblems(mod, [1, 2]), ['the scenario must be a JSON object']);
+});
