@@ -1748,7 +1748,9 @@ fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> Strin
             _ => false,
         };
         let hint = if higher { spec.why[0] } else { spec.why[1] };
-        let _ = write!(s, " A likely cause in our setup: {hint}.");
+        if !hint.is_empty() {
+            let _ = write!(s, " A likely cause in our setup: {hint}.");
+        }
         s.push_str(
             " The paper gives neither its obstacles' dimensions, the sensing range, µNav's gains nor the step size, so our scenes and robot are not its own: a different ratio is a measurement of this implementation, not a refutation.",
         );
