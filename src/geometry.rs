@@ -9,6 +9,7 @@
 //! connects back to the first and is not repeated), of either winding.
 
 use nalgebra::{Point2, Vector2};
+use rstar::RTreeObject;
 
 /// Converts a JSON `[x, y]` pair to a point (m, world frame).
 pub fn point(xy: [f64; 2]) -> Point2<f64> {
@@ -122,45 +123,63 @@ pub fn segment_segment_distance(
         .min(point_segment_distance(d, a, b))
 }
 
-/// The first pair of edges `(i, j)`, `i < j`, of a polygon ring that meet
-/// where they should not, or `None` if the ring is simple. Edge `i` joins
-/// vertex `i` to vertex `i + 1` (the last edge closes the ring).
-/// Non-adjacent edges must not touch at all; adjacent edges may share only
-/// their common vertex (an edge folding back onto its neighbour counts as
-/// self-intersection). Cost O(n²).
+/// Whether edges `i < j` of the ring `points` meet where they should not:
+/// non-adjacent edges must not touch at all; adjacent edges may share only
+/// their common vertex.
+fn edges_conflict(points: &[Point2<f64>], i: usize, j: usize) -> bool {
+    let n = points.len();
+    let (a, b) = (points[i], points[(i + 1) % n]);
+    let (c, d) = (points[j], points[(j + 1) % n]);
+    if j == i + 1 {
+        // Shared vertex b == c: they overlap beyond it iff collinear and
+        // folding back.
+        orient(a, b, d) == 0.0 && (b - a).dot(&(d - c)) < 0.0
+    } else if i == 0 && j == n - 1 {
+        // Shared vertex a == d.
+        orient(c, d, b) == 0.0 && (d - c).dot(&(b - a)) < 0.0
+    } else {
+        segments_intersect(a, b, c, d)
+    }
+}
+
+/// Rings with more vertices than this are checked through an R-tree of
+/// their edges' boxes rather than pair by pair.
+const SELF_INTERSECTION_BRUTE_MAX: usize = 64;
+
+/// The first pair of edges `(i, j)`, `i < j` (smallest `i`, then smallest
+/// `j`), of a polygon ring that meet where they should not, or `None` if
+/// the ring is simple. Edge `i` joins vertex `i` to vertex `i + 1` (the last
+/// edge closes the ring). Non-adjacent edges must not touch at all; adjacent
+/// edges may share only their common vertex (an edge folding back onto its
+/// neighbour counts as self-intersection). Small rings are checked pair by
+/// pair (O(n²)); larger ones only test pairs whose boxes overlap, found with
+/// an R-tree (about O(n log n) for rings without many overlapping boxes).
 pub fn polygon_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize)> {
+    use rstar::primitives::{GeomWithData, Rectangle};
     let n = points.len();
     if n < 3 {
         return None;
     }
-    let edge = |i: usize| (points[i], points[(i + 1) % n]);
-    for i in 0..n {
-        let (a, b) = edge(i);
-        for j in (i + 1)..n {
-            let (c, d) = edge(j);
-            let adjacent_next = j == i + 1;
-            let adjacent_wrap = i == 0 && j == n - 1;
-            if adjacent_next {
-                // Shared vertex b == c: they overlap beyond it iff collinear
-                // and folding back.
-                if orient(a, b, d) == 0.0 && (b - a).dot(&(d - c)) < 0.0 {
-                    return Some((i, j));
-                }
-                continue;
-            }
-            if adjacent_wrap {
-                // Shared vertex a == d.
-                if orient(c, d, b) == 0.0 && (d - c).dot(&(b - a)) < 0.0 {
-                    return Some((i, j));
-                }
-                continue;
-            }
-            if segments_intersect(a, b, c, d) {
-                return Some((i, j));
-            }
-        }
+    if n <= SELF_INTERSECTION_BRUTE_MAX {
+        return (0..n)
+            .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+            .find(|&(i, j)| edges_conflict(points, i, j));
     }
-    None
+    let boxes: Vec<GeomWithData<Rectangle<[f64; 2]>, usize>> = (0..n)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            GeomWithData::new(Rectangle::from_corners([a.x, a.y], [b.x, b.y]), i)
+        })
+        .collect();
+    let tree = rstar::RTree::bulk_load(boxes.clone());
+    boxes.iter().find_map(|edge| {
+        let i = edge.data;
+        tree.locate_in_envelope_intersecting(edge.geom().envelope())
+            .map(|other| other.data)
+            .filter(|&j| j > i && edges_conflict(points, i, j))
+            .min()
+            .map(|j| (i, j))
+    })
 }
 
 /// A capsule: every point within `radius` (m, ≥ 0) of the segment `a–b`
@@ -369,6 +388,43 @@ mod tests {
         assert_eq!(polygon_self_intersection(&fold), Some((0, 1)));
         let triangle = [p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)];
         assert_eq!(polygon_self_intersection(&triangle), None);
+    }
+
+    /// A star ring of `n` vertices, optionally with vertex `k` pushed across
+    /// the ring so that its edges cross others.
+    fn star(n: usize, broken: Option<usize>) -> Vec<Point2<f64>> {
+        (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                let r = if broken == Some(i) {
+                    -3.0
+                } else if i % 2 == 0 {
+                    1.0
+                } else {
+                    2.0
+                };
+                p(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn indexed_self_intersection_matches_pairwise() {
+        for n in [10, 65, 300] {
+            assert_eq!(polygon_self_intersection(&star(n, None)), None, "n = {n}");
+            for k in [0, 1, n / 2, n - 1] {
+                let ring = star(n, Some(k));
+                let expected = (0..n)
+                    .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+                    .find(|&(i, j)| edges_conflict(&ring, i, j));
+                assert!(expected.is_some());
+                assert_eq!(
+                    polygon_self_intersection(&ring),
+                    expected,
+                    "n = {n}, k = {k}"
+                );
+            }
+        }
     }
 
     #[test]

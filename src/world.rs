@@ -145,10 +145,16 @@ impl PointDistance for Region {
         self.aabb.distance_2(p)
     }
 
+    /// Box test only; [`World::region_at`] does the exact test.
     fn contains_point(&self, p: &[f64; 2]) -> bool {
-        self.aabb.contains_point(p) && point_in_polygon(point(*p), &self.ring)
+        self.aabb.contains_point(p)
     }
 }
+
+/// Rings with more vertices than this are tested for containment by
+/// counting the crossings of the primitives the R-tree finds along a ray,
+/// rather than by scanning every edge.
+const LARGE_RING: usize = 32;
 
 /// The static world: obstacles plus the optional arena, indexed for fast
 /// closest-obstacle, containment and collision queries (world frame, m).
@@ -302,8 +308,31 @@ impl World {
     fn region_at(&self, p: Point2<f64>) -> Option<usize> {
         self.regions
             .locate_all_at_point([p.x, p.y])
+            .filter(|r| self.inside_region(r, p))
             .map(|r| r.owner)
             .min()
+    }
+
+    /// Even–odd point-in-polygon for one region. Large rings cast a ray
+    /// towards +x, to the ring's box, and count the crossings of that
+    /// ring's edges among the primitives the R-tree returns along it (the
+    /// same crossing rule as [`point_in_polygon`]).
+    fn inside_region(&self, region: &Region, p: Point2<f64>) -> bool {
+        if region.ring.len() <= LARGE_RING {
+            return point_in_polygon(p, &region.ring);
+        }
+        let ray = AABB::from_corners([p.x, p.y], [region.aabb.upper()[0], p.y]);
+        let owner = Owner::Obstacle(region.owner);
+        let crossings = self
+            .primitives
+            .locate_in_envelope_intersecting(ray)
+            .filter(|prim| prim.owner == owner)
+            .filter(|prim| {
+                let Capsule { a, b, .. } = prim.capsule;
+                (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)
+            })
+            .count();
+        crossings % 2 == 1
     }
 
     /// Index (into [`World::obstacles`]) of an obstacle containing `p`
@@ -682,6 +711,29 @@ mod tests {
         assert_eq!(w.first_contact(p(11.0, 5.0), p(12.0, 5.0), 0.1), 0.0);
         let t = w.first_contact(p(5.0, 5.0), p(15.0, 5.0), 1.0);
         assert!(close(t, 0.4));
+    }
+
+    #[test]
+    fn large_ring_containment_matches_point_in_polygon() {
+        // A 500-vertex star (concave), tested through the ray-crossing path.
+        let ring: Vec<[f64; 2]> = (0..500)
+            .map(|i| {
+                let a = std::f64::consts::TAU * f64::from(i) / 500.0;
+                let r = if i % 2 == 0 { 5.0 } else { 3.0 };
+                [10.0 + r * a.cos(), 10.0 + r * a.sin()]
+            })
+            .collect();
+        let points: Vec<Point2<f64>> = ring.iter().map(|&q| point(q)).collect();
+        let w = World::new(&[Obstacle::Polygon { points: ring }], None);
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut inside = 0;
+        for _ in 0..5000 {
+            let q = p(rng.random_range(4.0..16.0), rng.random_range(4.0..16.0));
+            let expected = point_in_polygon(q, &points);
+            assert_eq!(w.region_at(q).is_some(), expected, "at {q}");
+            inside += usize::from(expected);
+        }
+        assert!(inside > 1000);
     }
 
     #[test]

@@ -45,33 +45,104 @@ fn rect_ring(min: [f64; 2], max: [f64; 2]) -> Vec<Point2<f64>> {
     vec![pt(min), pt([max[0], min[1]]), pt(max), pt([min[0], max[1]])]
 }
 
-/// Distance from `p` to one obstacle (0 inside).
-fn obstacle_distance(p: Point2<f64>, o: &Obstacle) -> f64 {
-    let ring_distance = |ring: &[Point2<f64>]| {
-        if winding(p, ring) != 0 {
-            return 0.0;
+/// An obstacle prepared for the reference: vertices as points, and a box
+/// (lower x, lower y, upper x, upper y) enclosing it.
+struct Shape {
+    obstacle: Obstacle,
+    points: Vec<Point2<f64>>,
+    aabb: [f64; 4],
+}
+
+/// The brute-force reference: scans every obstacle (skipping one only when
+/// its box is already farther than the best distance found).
+struct Reference {
+    shapes: Vec<Shape>,
+    bounds: Option<Bounds>,
+}
+
+impl Reference {
+    fn new(w: &World) -> Reference {
+        let shapes = w
+            .obstacles()
+            .iter()
+            .map(|o| {
+                let (points, pad) = match o {
+                    Obstacle::Polygon { points } => (points.iter().map(|&q| pt(q)).collect(), 0.0),
+                    Obstacle::Rect { min, max } => (rect_ring(*min, *max), 0.0),
+                    Obstacle::Circle { center, radius } => (vec![pt(*center)], *radius),
+                    Obstacle::Wall { points, thickness } => {
+                        (points.iter().map(|&q| pt(q)).collect(), thickness / 2.0)
+                    }
+                };
+                let mut aabb = [
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ];
+                for q in &points {
+                    aabb = [
+                        aabb[0].min(q.x),
+                        aabb[1].min(q.y),
+                        aabb[2].max(q.x),
+                        aabb[3].max(q.y),
+                    ];
+                }
+                let aabb = [aabb[0] - pad, aabb[1] - pad, aabb[2] + pad, aabb[3] + pad];
+                Shape {
+                    obstacle: o.clone(),
+                    points,
+                    aabb,
+                }
+            })
+            .collect();
+        Reference {
+            shapes,
+            bounds: w.bounds().copied(),
         }
-        (0..ring.len())
-            .map(|i| seg_dist(p, ring[i], ring[(i + 1) % ring.len()]))
-            .fold(f64::INFINITY, f64::min)
-    };
-    match o {
-        Obstacle::Polygon { points } => {
-            ring_distance(&points.iter().map(|&q| pt(q)).collect::<Vec<_>>())
+    }
+
+    /// Distance from `p` to obstacle `i` (0 inside).
+    fn distance(&self, i: usize, p: Point2<f64>) -> f64 {
+        let s = &self.shapes[i];
+        let ring = &s.points;
+        let ring_distance = || {
+            if winding(p, ring) != 0 {
+                return 0.0;
+            }
+            (0..ring.len())
+                .map(|i| seg_dist(p, ring[i], ring[(i + 1) % ring.len()]))
+                .fold(f64::INFINITY, f64::min)
+        };
+        match &s.obstacle {
+            Obstacle::Polygon { .. } | Obstacle::Rect { .. } => ring_distance(),
+            Obstacle::Circle { radius, .. } => ((p - ring[0]).norm() - radius).max(0.0),
+            Obstacle::Wall { thickness, .. } => {
+                let core = if ring.len() == 1 {
+                    (p - ring[0]).norm()
+                } else {
+                    ring.windows(2)
+                        .map(|w| seg_dist(p, w[0], w[1]))
+                        .fold(f64::INFINITY, f64::min)
+                };
+                (core - thickness / 2.0).max(0.0)
+            }
         }
-        Obstacle::Rect { min, max } => ring_distance(&rect_ring(*min, *max)),
-        Obstacle::Circle { center, radius } => ((p - pt(*center)).norm() - radius).max(0.0),
-        Obstacle::Wall { points, thickness } => {
-            let core = if points.len() == 1 {
-                (p - pt(points[0])).norm()
-            } else {
-                points
-                    .windows(2)
-                    .map(|w| seg_dist(p, pt(w[0]), pt(w[1])))
-                    .fold(f64::INFINITY, f64::min)
-            };
-            (core - thickness / 2.0).max(0.0)
+    }
+
+    fn clearance(&self, p: Point2<f64>) -> f64 {
+        let mut best = self
+            .bounds
+            .as_ref()
+            .map_or(f64::INFINITY, |b| bounds_distance(p, b));
+        for (i, s) in self.shapes.iter().enumerate() {
+            let dx = (s.aabb[0] - p.x).max(p.x - s.aabb[2]).max(0.0);
+            let dy = (s.aabb[1] - p.y).max(p.y - s.aabb[3]).max(0.0);
+            if dx * dx + dy * dy < best * best {
+                best = best.min(self.distance(i, p));
+            }
         }
+        best
     }
 }
 
@@ -83,15 +154,6 @@ fn bounds_distance(p: Point2<f64>, b: &Bounds) -> f64 {
     d.max(0.0)
 }
 
-fn brute_clearance(w: &World, p: Point2<f64>) -> f64 {
-    let d = w
-        .obstacles()
-        .iter()
-        .map(|o| obstacle_distance(p, o))
-        .fold(f64::INFINITY, f64::min);
-    w.bounds().map_or(d, |b| d.min(bounds_distance(p, b)))
-}
-
 /// A world of every obstacle type, inside a 60 m × 40 m arena.
 fn mixed_world(n: usize, seed: u64) -> World {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -100,7 +162,12 @@ fn mixed_world(n: usize, seed: u64) -> World {
         let c = [rng.random_range(2.0..58.0), rng.random_range(2.0..38.0)];
         obs.push(match k % 4 {
             0 => {
-                let m = rng.random_range(3..12);
+                // Some large rings, to exercise the indexed containment test.
+                let m = if k % 16 == 0 {
+                    rng.random_range(40..200)
+                } else {
+                    rng.random_range(3..12)
+                };
                 let base = rng.random_range(0.0..6.3);
                 Obstacle::Polygon {
                     points: (0..m)
@@ -162,11 +229,12 @@ fn random_point(rng: &mut ChaCha8Rng, w: &World) -> Point2<f64> {
 }
 
 fn check_closest(w: &World, queries: usize, seed: u64) {
+    let r = Reference::new(w);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut inside = 0;
     for _ in 0..queries {
         let p = random_point(&mut rng, w);
-        let expected = brute_clearance(w, p);
+        let expected = r.clearance(p);
         let Some(c) = w.closest(p, f64::INFINITY) else {
             panic!("no closest point at {p} in a bounded world");
         };
@@ -180,7 +248,7 @@ fn check_closest(w: &World, queries: usize, seed: u64) {
             "point not at distance"
         );
         assert!(
-            brute_clearance(w, c.point) <= EXACT,
+            r.clearance(c.point) <= EXACT,
             "closest point {} not on a surface",
             c.point
         );
@@ -197,9 +265,9 @@ fn check_closest(w: &World, queries: usize, seed: u64) {
         match w.obstacle_at(p) {
             Some(i) => {
                 inside += 1;
-                assert_eq!(obstacle_distance(p, &w.obstacles()[i]), 0.0);
+                assert_eq!(r.distance(i, p), 0.0);
             }
-            None => assert!(w.obstacles().iter().all(|o| obstacle_distance(p, o) > 0.0)),
+            None => assert!((0..r.shapes.len()).all(|i| r.distance(i, p) > 0.0)),
         }
     }
     assert!(inside > 0, "some queries must land inside obstacles");
@@ -209,12 +277,12 @@ fn check_closest(w: &World, queries: usize, seed: u64) {
 fn closest_matches_brute_force_on_mixed_worlds() {
     let w = mixed_world(40, 1);
     assert!(
-        w.edge_count() > 80 && w.edge_count() < 400,
+        w.edge_count() > 200 && w.edge_count() < 1000,
         "{}",
         w.edge_count()
     );
-    check_closest(&w, 3000, 11);
-    check_closest(&mixed_world(400, 2), 1000, 12);
+    check_closest(&w, 1500, 11);
+    check_closest(&mixed_world(400, 2), 400, 12);
 }
 
 #[test]
@@ -241,15 +309,16 @@ fn empty_unbounded_world_has_no_obstacle() {
 /// Distance from segment a–b to the obstacles, by dense sampling plus the
 /// exact distance at the sampled points (a lower bound to within the
 /// sampling step).
-fn sampled_segment_clearance(w: &World, a: Point2<f64>, b: Point2<f64>, samples: usize) -> f64 {
+fn sampled_segment_clearance(r: &Reference, a: Point2<f64>, b: Point2<f64>, samples: usize) -> f64 {
     (0..=samples)
-        .map(|k| brute_clearance(w, a + (b - a) * (k as f64 / samples as f64)))
+        .map(|k| r.clearance(a + (b - a) * (k as f64 / samples as f64)))
         .fold(f64::INFINITY, f64::min)
 }
 
 #[test]
 fn segment_clear_agrees_with_sampling() {
     let w = mixed_world(60, 3);
+    let r = Reference::new(&w);
     let mut rng = ChaCha8Rng::seed_from_u64(31);
     let (mut clear, mut blocked) = (0, 0);
     for _ in 0..200 {
@@ -257,8 +326,8 @@ fn segment_clear_agrees_with_sampling() {
         let b = a + Vector2::new(rng.random_range(-6.0..6.0), rng.random_range(-6.0..6.0));
         let c = rng.random_range(0.0..0.5);
         let len = (b - a).norm();
-        let samples = 150;
-        let sampled = sampled_segment_clearance(&w, a, b, samples);
+        let samples = 300;
+        let sampled = sampled_segment_clearance(&r, a, b, samples);
         // Sampling overestimates the true distance by at most half a step.
         let step = len / samples as f64;
         let answer = w.segment_clear(a, b, c);
@@ -279,12 +348,13 @@ fn segment_clear_agrees_with_sampling() {
 #[test]
 fn first_contact_stops_exactly_at_contact() {
     let w = mixed_world(60, 4);
+    let r = Reference::new(&w);
     let mut rng = ChaCha8Rng::seed_from_u64(41);
     let (mut clipped, mut free) = (0, 0);
     for _ in 0..400 {
         let a = random_point(&mut rng, &w);
         let radius = rng.random_range(0.05..0.5);
-        if brute_clearance(&w, a) <= radius + 1e-6 {
+        if r.clearance(a) <= radius + 1e-6 {
             continue;
         }
         let b = a + Vector2::new(rng.random_range(-4.0..4.0), rng.random_range(-4.0..4.0));
@@ -292,20 +362,20 @@ fn first_contact_stops_exactly_at_contact() {
         assert!((0.0..=1.0).contains(&t));
         let stop = a + (b - a) * t;
         // No penetration anywhere on the clipped move.
-        let on_path = sampled_segment_clearance(&w, a, stop, 100);
+        let on_path = sampled_segment_clearance(&r, a, stop, 100);
         assert!(
             on_path >= radius - EXACT,
             "{a}→{stop} penetrates: {on_path} < {radius}"
         );
         if t < 1.0 {
             clipped += 1;
-            let gap = brute_clearance(&w, stop) - radius;
+            let gap = r.clearance(stop) - radius;
             assert!(gap.abs() <= EXACT, "clipped at {stop}, gap {gap}");
             // From the contact, pushing on is blocked.
             assert_eq!(w.first_contact(stop, b, radius), 0.0);
         } else {
             free += 1;
-            assert!(brute_clearance(&w, b) >= radius - EXACT);
+            assert!(r.clearance(b) >= radius - EXACT);
         }
     }
     assert!(clipped > 30 && free > 30, "{clipped} clipped, {free} free");
