@@ -499,20 +499,22 @@ export class Renderer {
     ctx.stroke();
   }
 
+  /** Start / goal: a disc with a white rim, its letter beside it (a robot on it leaves the letter readable). */
   drawMarker(ctx, p, colour, label) {
     const [x, y] = this.toScreen(p);
     ctx.fillStyle = colour;
     ctx.strokeStyle = '#fff';
     ctx.lineWidth = 2;
     ctx.beginPath();
-    ctx.arc(x, y, 10, 0, 2 * Math.PI);
+    ctx.arc(x, y, 9, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
-    ctx.fillStyle = '#fff';
-    ctx.font = 'bold 12px system-ui, sans-serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(label, x, y + 0.5);
+    ctx.font = 'bold 13px system-ui, sans-serif';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'bottom';
+    ctx.lineWidth = 3;
+    ctx.strokeText(label, x + 8, y - 7);
+    ctx.fillText(label, x + 8, y - 7);
   }
 
   /** A default view box for the scenario. */

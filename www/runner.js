@@ -91,8 +91,9 @@ export class Runner {
     this.runs = [];
   }
 
-  setPhase(phase) {
-    if (this.phase === phase) return;
+  /** Enters `phase`; tells the owner when it changed, or always with `force` (a single step). */
+  setPhase(phase, force = false) {
+    if (this.phase === phase && !force) return;
     this.phase = phase;
     this.onPhase(this);
   }
@@ -128,7 +129,7 @@ export class Runner {
   stepOnce() {
     if (this.phase === Phase.FINISHED) return;
     for (const run of this.runs) run.sim.step(1);
-    this.setPhase(this.allFinished() ? Phase.FINISHED : Phase.PAUSED);
+    this.setPhase(this.allFinished() ? Phase.FINISHED : Phase.PAUSED, true);
   }
 
   reset() {

@@ -258,6 +258,9 @@ test('keyboard shortcuts and the help overlay', async () => {
   await page.waitForSelector(`${status}[data-phase="paused"]`);
   await page.keyboard.press('0');
   await page.waitForSelector(`${status}[data-phase="ready"]`);
+  for (let i = 0; i < 3; i++) await page.keyboard.press('.');
+  assert.equal(await page.getAttribute(status, 'data-steps'), '3', 'each single step shows');
+  await page.click('[data-testid="reset"]');
   await page.keyboard.press('2');
   assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'bug2-left');
   assert.deepEqual(errors, []);
