@@ -272,8 +272,9 @@ const PRESETS: [Preset; 8] = [
     },
     Preset {
         name: "random",
-        doc: "Fig. 20: a base family's default scenario plus `count` random discs and squares \
-              (seeded), each rejected if it comes near the start or goal or disconnects them.",
+        doc: "Fig. 20: a base family's default scenario plus up to `count` random discs and \
+              squares (seeded), each kept 1 m plus its size off the start and goal and at least \
+              1.2 m from every other obstacle and the arena (so fewer fit in tight bases).",
         params: &[
             int(
                 "base",
@@ -738,7 +739,8 @@ fn cluttered(v: &Values) -> Scenario {
             f64::from(i) * pitch + rng.random_range(-0.1..=0.1),
             f64::from(j) * pitch + rng.random_range(-0.1..=0.1),
         ];
-        obstacles.push(blob(&mut rng, c, 0.3, 0.4));
+        let r = rng.random_range(0.3..=0.4);
+        obstacles.push(blob(&mut rng, c, r));
     }
     let far = 2.0 * pitch + 0.5 + 3.0;
     let goal = if v.flag("goal_inside") {
@@ -750,9 +752,8 @@ fn cluttered(v: &Values) -> Scenario {
 }
 
 /// A disc or a rotated square (equally likely) centred on `c` whose
-/// circumscribed radius is drawn in `[r_min, r_max]` (m).
-fn blob(rng: &mut ChaCha8Rng, c: Xy, r_min: f64, r_max: f64) -> Obstacle {
-    let r = rng.random_range(r_min..=r_max);
+/// circumscribed radius is `r` (m).
+fn blob(rng: &mut ChaCha8Rng, c: Xy, r: f64) -> Obstacle {
     if rng.random_bool(0.5) {
         Obstacle::Circle {
             center: c,
@@ -764,6 +765,10 @@ fn blob(rng: &mut ChaCha8Rng, c: Xy, r_min: f64, r_max: f64) -> Obstacle {
         box_at(c, [h, h], a)
     }
 }
+
+/// Least free passage (m) between a random obstacle and any other obstacle
+/// or the arena's walls.
+const RANDOM_GAP: f64 = 1.2;
 
 fn random(v: &Values) -> Result<Scenario, ScenarioError> {
     let base = v.count("base");
@@ -784,49 +789,45 @@ fn random(v: &Values) -> Result<Scenario, ScenarioError> {
         return Ok(scenario);
     };
     let keep_off = scenario.robot.radius + 1.0;
-    let (start, goal) = (scenario.start, scenario.goal);
     let near = |p: Xy, q: Xy, r: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < r + keep_off;
-    let draw = |rng: &mut ChaCha8Rng| -> Option<Obstacle> {
-        for _ in 0..100 {
-            let lo = [bounds.min[0] + size + 0.5, bounds.min[1] + size + 0.5];
-            let hi = [bounds.max[0] - size - 0.5, bounds.max[1] - size - 0.5];
-            if lo[0] >= hi[0] || lo[1] >= hi[1] {
-                return None;
-            }
-            let c = [
-                rng.random_range(lo[0]..hi[0]),
-                rng.random_range(lo[1]..hi[1]),
-            ];
-            if near(c, start, size) || near(c, goal, size) {
-                continue;
-            }
-            // Rounded like every generated coordinate, so JSON round-trips.
-            return Some(shift_obstacle(
-                blob(rng, c, 0.2_f64.min(size), size),
-                [0.0, 0.0],
-            ));
-        }
-        None
-    };
+    let lo = [bounds.min[0] + size + 0.5, bounds.min[1] + size + 0.5];
+    let hi = [bounds.max[0] - size - 0.5, bounds.max[1] - size - 0.5];
+    if lo[0] >= hi[0] || lo[1] >= hi[1] {
+        return Ok(scenario);
+    }
     let base_len = scenario.obstacles.len();
-    // Common case first: add them all and check once.
-    let batch: Vec<Obstacle> = (0..count).filter_map(|_| draw(&mut rng)).collect();
-    scenario.obstacles.extend(batch);
-    if !connected(&scenario, CLEARANCE) || scenario.validate().is_err() {
-        // Otherwise add one at a time, rejecting those that disconnect.
-        scenario.obstacles.truncate(base_len);
-        let mut added = 0;
-        let mut attempts = 0;
-        while added < count && attempts < 20 * count.max(1) {
-            attempts += 1;
-            let Some(o) = draw(&mut rng) else { break };
-            scenario.obstacles.push(o);
-            if connected(&scenario, CLEARANCE) && scenario.validate().is_ok() {
-                added += 1;
-            } else {
-                scenario.obstacles.pop();
-            }
+    let mut world = World::from_scenario(&scenario);
+    let mut added = 0;
+    for _ in 0..200 * count {
+        if added == count {
+            break;
         }
+        let c = [
+            rng.random_range(lo[0]..hi[0]),
+            rng.random_range(lo[1]..hi[1]),
+        ];
+        let r = rng.random_range(0.2_f64.min(size)..=size);
+        // Off the start and goal, and a free passage of at least
+        // RANDOM_GAP to everything else, so no gap narrower than the
+        // families' own appears.
+        if near(c, scenario.start, r)
+            || near(c, scenario.goal, r)
+            || world.clearance(Point2::new(c[0], c[1])) < r + RANDOM_GAP
+        {
+            continue;
+        }
+        // Rounded like every generated coordinate, so JSON round-trips.
+        scenario
+            .obstacles
+            .push(shift_obstacle(blob(&mut rng, c, r), [0.0, 0.0]));
+        world = World::from_scenario(&scenario);
+        added += 1;
+    }
+    // The gap rule keeps start and goal connected; this is a safety net.
+    while scenario.obstacles.len() > base_len
+        && !(connected(&scenario, CLEARANCE) && scenario.validate().is_ok())
+    {
+        scenario.obstacles.pop();
     }
     let boundary: f64 = scenario.obstacles.iter().map(boundary_length).sum();
     scenario.max_steps = (20.0 * boundary / STEP_LENGTH)
