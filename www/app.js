@@ -225,6 +225,23 @@ function createApp(mod) {
     if (!def) return;
     for (const p of def.params) {
       const value = state.preset.params[p.name] ?? p.default;
+      const choices = p.integer ? enumChoices(p) : null;
+      if (choices) {
+        const label = document.createElement('label');
+        label.className = 'row';
+        label.title = p.doc;
+        const sel = document.createElement('select');
+        sel.dataset.testid = `preset-${p.name}`;
+        for (const [v, text] of choices) sel.append(new Option(`${v}: ${text}`, String(v)));
+        sel.value = String(value);
+        sel.addEventListener('change', () => {
+          state.preset.params = { ...state.preset.params, [p.name]: Number(sel.value) };
+          regeneratePreset(false);
+        });
+        label.append(`${p.name} `, sel, document.createElement('span'));
+        box.append(label);
+        continue;
+      }
       const wide = !Number.isFinite(p.max - p.min) || p.max - p.min > 1000;
       const step = p.integer ? 1 : (p.max - p.min) / 100;
       const label = document.createElement('label');
@@ -416,7 +433,37 @@ function createApp(mod) {
     st.dataset.status = o.status;
     st.dataset.steps = String(o.steps);
     st.dataset.pathLength = String(o.path_length);
+    updateTelemetry();
     updateCompare();
+  }
+
+  /** Names shown in the live readout, in order, with their labels. */
+  const READOUT = [
+    ['alpha_hat', 'α̂'], ['alpha', 'α'], ['alpha_ub', 'αub'], ['beta', 'β'], ['UL', 'UL'], ['U', 'U'],
+    ['gamma', 'γ'], ['phi', 'φ'], ['Wg', 'Wg'], ['Wt', 'Wt'], ['Wf', 'Wf'],
+    ['goal_distance', 'distance to goal (m)'], ['hit_distance', 'at hit (m)'], ['u', 'U'], ['grad_u', '|∇U|'],
+  ];
+
+  function updateTelemetry() {
+    const run = primaryRun();
+    const box = $('readout');
+    if (!run) return;
+    const st = run.sim.state();
+    const items = [];
+    const mode = st.mode === null || st.mode === undefined ? null : st.mode > 0.5 ? 'boundary following' : 'heading to the goal';
+    if (mode) items.push(['mode', mode]);
+    items.push(['obstacle', st.obstacle ? `${Math.hypot(st.obstacle[0], st.obstacle[1]).toFixed(2)} m` : 'none in range']);
+    for (const [key, label] of READOUT) {
+      const v = st.telemetry?.[key];
+      if (typeof v === 'number') items.push([label, Number.isFinite(v) ? v.toFixed(3) : '–']);
+    }
+    box.replaceChildren(...items.map(([k, v]) => {
+      const span = document.createElement('span');
+      const b = document.createElement('b');
+      b.textContent = k;
+      span.append(b, v);
+      return span;
+    }));
   }
 
   function updateCompare() {
@@ -940,6 +987,21 @@ function createApp(mod) {
   }
 
   return { start, state, runner };
+}
+
+/**
+ * The named values of a small integer preset parameter, read from its doc
+ * ("0 = outside, 1 = inside" or "0 blocks, 1 rooms"), or null when the doc
+ * does not name them.
+ */
+function enumChoices(p) {
+  if (!(p.max - p.min <= 8)) return null;
+  const named = new Map();
+  for (const m of p.doc.matchAll(/(\d+)\s*=\s*([^,;]+)/g)) named.set(Number(m[1]), m[2].trim());
+  if (named.size < 2) for (const m of p.doc.matchAll(/(?:^|[:,]\s*)(\d+) ([\w-]+)/g)) named.set(Number(m[1]), m[2]);
+  const out = [];
+  for (let v = p.min; v <= p.max; v++) if (named.has(v)) out.push([v, named.get(v)]);
+  return out.length >= 2 ? out : null;
 }
 
 function fmtNum(v) {

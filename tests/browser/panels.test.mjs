@@ -32,6 +32,13 @@ test('changing a preset parameter regenerates the world', async () => {
   assert.equal(await data(page, 'obstacles'), '3');
   await page.locator('[data-testid="preset-n"]').fill('5');
   await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.obstacles === '5');
+  // A parameter whose doc names its values is a choice.
+  await choosePreset(page, 'spirals');
+  const start = await data(page, 'start');
+  const inside = page.locator('[data-testid="preset-inside"]');
+  assert.match(await inside.textContent(), /start outside and goal at the centre/);
+  await inside.selectOption('2');
+  await page.waitForFunction((s) => document.querySelector('[data-testid="world"]').dataset.start !== s, start);
   assert.deepEqual(errors, []);
   await context.close();
 });
