@@ -144,3 +144,56 @@ fn reaches_every_family_default_scenario_without_contact() -> Result<(), Box<dyn
     }
     Ok(())
 }
+
+#[test]
+fn reaches_the_goal_under_sensor_noise() -> Result<(), Box<dyn std::error::Error>> {
+    for name in ["blocks", "office"] {
+        for seed in 1..=2 {
+            let mut s = presets::default_scenario(name)?;
+            s.sensor.bearing_noise = 0.05;
+            s.sensor.range_noise = 0.01;
+            s.sensor.dropout = 0.05;
+            s.seed = seed;
+            for a in BUG2 {
+                assert_clean_reach(name, a, &run(&s, a)?);
+            }
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn leaves_on_the_m_line_closer_than_the_hit_point() -> Result<(), Box<dyn std::error::Error>> {
+    // One block across the M-line y = 0: Bug2 hits it at x ≈ 3.8 and leaves
+    // on the far side at x ≈ 5.2, back on the M-line.
+    let s = scene(
+        [0.0, 0.0],
+        [10.0, 0.0],
+        vec![Obstacle::Rect {
+            min: [4.0, -1.0],
+            max: [5.0, 1.0],
+        }],
+    );
+    for a in BUG2 {
+        let mut sim = Simulation::new(&s, a)?;
+        let o = sim.run(s.max_steps);
+        assert_clean_reach("leave", a, &o);
+        let r = sim.recorder();
+        let mode = r.channel_by_name("mode").ok_or("no mode channel")?;
+        let hit = r.channel_by_name("hit_distance").ok_or("no hit channel")?;
+        let switches: Vec<usize> = (2..mode.len())
+            .filter(|&i| mode[i] != mode[i - 1])
+            .collect();
+        assert_eq!(switches.len(), 2, "one hit, one leave: {switches:?}");
+        let (h, l) = (switches[0], switches[1]);
+        assert!((hit[h] - 6.2).abs() < 0.03, "hit distance {}", hit[h]);
+        assert!(hit[l].is_nan());
+        let t = r.trajectory();
+        assert!((t[2 * l] - 5.2).abs() < 0.05 && t[2 * l + 1].abs() < 0.03);
+        // Sample 0 is the initial state (telemetry NaN).
+        assert!(mode[0].is_nan());
+        // Around a 2 m side at 0.2 m, plus the straight parts: 9.9 + 2·(1 + 0.2) ± corners.
+        assert!(o.path_length > 12.0 && o.path_length < 13.0, "{o:?}");
+    }
+    Ok(())
+}
