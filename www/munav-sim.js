@@ -17,9 +17,9 @@
 //                  (default "trail,vectors,range,hitleave")
 //
 // Each element owns its Simulation, renderer and animation loop, so several on
-// one page run independently. The host element reflects the run in its
-// `data-phase` and `data-status` attributes and fires a `munav-finished`
-// event with the outcome.
+// one page run independently; an element scrolled out of view holds still.
+// The host element reflects the run in its `data-phase` and `data-status`
+// attributes and fires a `munav-finished` event with the outcome.
 
 import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, ALGORITHM_NAMES, startLoop, speedLabel, sliderToSpeed, speedToSlider, SPEED_MAX } from './runner.js';
@@ -37,6 +37,7 @@ canvas { flex: 1; min-height: 0; width: 100%; display: block; }
   background: #fff; border-top: 1px solid #d5dae0; }
 button, select { font: inherit; padding: 0.2rem 0.55rem; border: 1px solid #9aa4af; border-radius: 5px;
   background: #fff; color: inherit; cursor: pointer; }
+button:disabled { opacity: 0.45; cursor: default; }
 button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px solid #1f6fd1; }
 .status { flex: 1; min-width: 8rem; color: #3b4550; font-variant-numeric: tabular-nums; }
 .status.error { color: #8a1c12; }
@@ -95,6 +96,7 @@ export class MunavSim extends HTMLElement {
     this.runner?.freeRuns();
     this.runner = null;
     this.resizeObserver?.disconnect();
+    this.visibility?.disconnect();
   }
 
   attributeChangedCallback(name) {
@@ -166,6 +168,10 @@ export class MunavSim extends HTMLElement {
           this.dirty = true;
         });
         this.resizeObserver.observe(this.$('canvas'));
+        this.visibility = new IntersectionObserver((entries) => {
+          this.visible = entries[entries.length - 1].isIntersecting;
+        });
+        this.visibility.observe(this);
       }
       const algorithm = this.getAttribute('algorithm') ?? 'munav';
       this.$('.algo').value = algorithm;
@@ -222,7 +228,8 @@ export class MunavSim extends HTMLElement {
 
   frame(dt) {
     const r = this.runner;
-    if (!r || !this.scenario) return;
+    // Scrolled out of sight: the run holds still (and costs nothing) until it is back.
+    if (!r || !this.scenario || this.visible === false) return;
     const stepped = r.advance(dt);
     if (!stepped && !this.dirty && r.phase !== Phase.RUNNING) return;
     const states = r.runs.map((run) => run.sim.state());

@@ -6,7 +6,7 @@
 // sample index, so the page can mark the robot's position at that time.
 
 import uPlot from './vendor/uPlot.esm.js';
-import { simViews } from './render.js';
+import { simViews, channelNames } from './render.js';
 
 const GROUPS = [
   {
@@ -138,7 +138,7 @@ export class Plots {
   /** Copies the run's recorded samples (plots keep their own arrays) and redraws. */
   update(sim, dt) {
     if (!sim) return;
-    const names = sim.channels();
+    const names = channelNames(sim);
     this.build(names);
     const buf = this.mod.memory().buffer;
     const steps = new Float64Array(buf, sim.stepsPtr(), sim.stepsLen());

@@ -31,6 +31,18 @@ const COLORS = {
   hover: '#111',
 };
 
+const channelCache = new WeakMap();
+
+/** A Simulation's channel names (fixed for its lifetime, so asked once). */
+export function channelNames(sim) {
+  let names = channelCache.get(sim);
+  if (!names) {
+    names = sim.channels();
+    channelCache.set(sim, names);
+  }
+  return names;
+}
+
 /** Zero-copy views over a Simulation's recorded buffers, rebuilt on demand. */
 export function simViews(mod, sim) {
   const buf = mod.memory().buffer;
@@ -276,7 +288,7 @@ export class Renderer {
       const n = run.sim.len();
       if (n < 2 || t.samples >= n) continue;
       const views = simViews(this.mod, run.sim);
-      const modeIdx = colorByMode ? run.sim.channels().indexOf('mode') : -1;
+      const modeIdx = colorByMode ? channelNames(run.sim).indexOf('mode') : -1;
       const mode = modeIdx >= 0 ? views.channel(modeIdx) : null;
       const xy = views.xy;
       const from = Math.max(0, t.samples - 1);
@@ -408,7 +420,7 @@ export class Renderer {
    * definition of hit and leave points).
    */
   drawHitLeave(ctx, run) {
-    const names = run.sim.channels();
+    const names = channelNames(run.sim);
     const views = simViews(this.mod, run.sim);
     const xy = views.xy;
     const iu = names.indexOf('U');
