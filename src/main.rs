@@ -257,8 +257,17 @@ fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {
 
 /// The `munav experiments` hook: issue 6 replaces this body with a call
 /// into `munav::experiments`.
+#[cfg(not(target_arch = "wasm32"))]
 fn experiments(words: &[String]) -> Result<(), Refused> {
     munav::experiments::cli(words).map_err(Refused)
+}
+
+/// The experiment harness is native-only (`munav::experiments` is not
+/// compiled for wasm32, where `cargo test --target wasm32-unknown-unknown`
+/// still builds this binary).
+#[cfg(target_arch = "wasm32")]
+fn experiments(_words: &[String]) -> Result<(), Refused> {
+    Err(Refused("experiments: not available in a wasm32 build".into()))
 }
 
 // ---------------------------------------------------------------------------
