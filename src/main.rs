@@ -267,7 +267,9 @@ fn experiments(words: &[String]) -> Result<(), Refused> {
 /// still builds this binary).
 #[cfg(target_arch = "wasm32")]
 fn experiments(_words: &[String]) -> Result<(), Refused> {
-    Err(Refused("experiments: not available in a wasm32 build".into()))
+    Err(Refused(
+        "experiments: not available in a wasm32 build".into(),
+    ))
 }
 
 // ---------------------------------------------------------------------------
