@@ -10,8 +10,8 @@ cd "$(dirname "$0")/.."
 
 OUT=www/pkg
 PROFILE=wasm-release
-WASM=target/wasm32-unknown-unknown/$PROFILE/munav.wasm
-OPT=target/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
+WASM=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.wasm
+OPT=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
 
 scripts/wasm-cargo.sh build --lib --profile "$PROFILE"
 
@@ -21,7 +21,6 @@ scripts/wasm-cargo.sh build --lib --profile "$PROFILE"
 # file's own `memory` export (wasm-bindgen issue 1116), so the binding exports
 # `wasmMemory` and munav.js re-exports it as `memory`.
 bindgen() {
-    rm -rf "$OUT"
     mkdir -p "$OUT"
     wasm-bindgen --target web --out-dir "$OUT" --out-name munav "$1"
     mv "$OUT/munav.js" "$OUT/munav_bindgen.js"
