@@ -28,18 +28,31 @@ function createApp(mod) {
   const canvas = $('world');
   const renderer = new Renderer(canvas, mod);
 
-  /** The page's whole state. */
+  /**
+   * The page's whole state (the runs themselves live in `runner`, the view in
+   * `renderer.view`, the edit history and tool in `editor`).
+   */
   const state = {
+    /** The world being edited, in the scenario format (world frame, m). */
     scenario: null,
+    /** The preset family the world came from and its parameters ({} = defaults). */
     preset: { name: null, params: {} },
+    /** The algorithm of a single run. */
     algorithm: 'munav',
+    /** Compare mode: every algorithm on the same world. */
     compare: false,
+    /** µNav's parameters, all fields (the panel's values). */
     params: munavDefaults(),
+    /** Which overlays are drawn. */
     overlays: Object.fromEntries(OVERLAYS.map((k) => [k, true])),
+    /** Sample index under the plots' cursor, or null. */
     hover: null,
+    /** Something changed that the next frame must draw. */
     dirty: true,
+    /** Seconds since the readouts / plots were last refreshed while running. */
     sinceReadout: 0,
     sincePlot: 0,
+    /** What the heat map was sampled for (obstacles, ρmax…), to resample only on change. */
     fieldKey: '',
     messageTimer: 0,
     persistTimer: 0,
@@ -513,14 +526,13 @@ function createApp(mod) {
     $('redo').disabled = editor.redoStack.length === 0;
   }
 
-  let messageTimer = 0;
   function showMessage(text, kind = 'error') {
     const el = $('message');
     el.textContent = text;
     el.dataset.kind = kind;
     el.hidden = false;
-    clearTimeout(messageTimer);
-    messageTimer = setTimeout(() => {
+    clearTimeout(state.messageTimer);
+    state.messageTimer = setTimeout(() => {
       el.hidden = true;
     }, kind === 'error' ? 12000 : 4000);
   }
@@ -912,7 +924,6 @@ function createApp(mod) {
     const states = runs.map((r) => r.sim.state());
     const ulNow = Number(states[0]?.telemetry?.UL);
     const ul = ulNow > 0 ? ulNow : Number(renderer.field?.ul);
-    renderer.showGrid = true;
     renderer.draw({
       scenario: state.scenario,
       runs,

@@ -9,7 +9,7 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { contour, rotate, sceneBox } from './geometry.js';
+import { contour, rotate } from './geometry.js';
 
 const COLORS = {
   background: '#f7f8fa',
@@ -527,11 +527,6 @@ export class Renderer {
     ctx.lineWidth = 3;
     ctx.strokeText(label, x + 8, y - 7);
     ctx.fillText(label, x + 8, y - 7);
-  }
-
-  /** A default view box for the scenario. */
-  static boxOf(scenario) {
-    return sceneBox(scenario);
   }
 }
 
