@@ -26,11 +26,20 @@ test('the embed page runs two independent elements to an outcome', async () => {
   await page.waitForTimeout(300);
   assert.equal(await page.evaluate(() => document.getElementById('sim-a').outcome.steps), paused, 'a paused element does not step');
   await a.locator('[data-testid="run"]').click();
+  // Each element announces its outcome once.
+  await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => {
+    const el = document.getElementById(id);
+    el.addEventListener('munav-finished', (e) => {
+      el.dataset.events = `${el.dataset.events ?? ''}${e.detail.status};`;
+    });
+  }));
   // Full speed for both, through the element's speed attribute.
   await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => document.getElementById(id).setAttribute('speed', 'max')));
   await page.waitForFunction(() => ['sim-a', 'sim-b'].every((id) => document.getElementById(id).dataset.phase === 'finished'), null, { timeout: 120000 });
   const outcomes = await page.evaluate(() => ['sim-a', 'sim-b'].map((id) => document.getElementById(id).outcome));
   assert.equal(outcomes[0].status, 'reached', 'µNav reaches the goal of the spiral');
+  assert.equal(await a.getAttribute('data-events'), 'reached;');
+  assert.equal(await b.getAttribute('data-events'), `${outcomes[1].status};`);
   for (const o of outcomes) assert.match(o.status, /reached|unreachable|timeout/);
   assert.match(await a.locator('[data-testid="status"]').textContent(), /µNav reached/);
   assert.match(await b.locator('[data-testid="status"]').textContent(), /Bug2 left/);
