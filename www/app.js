@@ -839,6 +839,9 @@ function createApp(mod) {
       return;
     }
     if (typing && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+    // A focused checkbox or slider keeps its own Space, Enter and arrow keys.
+    if (typing && [' ', 'Enter', 'ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown'].includes(e.key)) return;
+    if (e.target?.tagName === 'BUTTON' && (e.key === ' ' || e.key === 'Enter')) return;
     const mod1 = e.ctrlKey || e.metaKey;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
     if (mod1 && key === 'z') {
