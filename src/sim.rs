@@ -26,13 +26,16 @@
 //! 6. The new pose is sensed; the run times out when `steps` reaches
 //!    `max_steps` without reaching the goal.
 //!
+//! The robot starts at `scenario.start` facing the goal (the heading, and
+//! so F_R, is defined before the first move).
+//!
 //! All randomness (sensor noise, µNav's K2) comes from one [`ChaCha8Rng`]
 //! seeded with `scenario.seed`: the same scenario gives the same run.
 
 use nalgebra::{Point2, Rotation2, Vector2};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::apf::{self, Apf};
 use crate::bug2::{self, Bug2, Side};
@@ -52,7 +55,7 @@ pub const CONTACT_MARGIN: f64 = 1e-6;
 const MIN_TURN_SPEED: f64 = 1e-9;
 
 /// How a run stands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Status {
     /// Not finished.
@@ -100,7 +103,8 @@ pub struct Outcome {
     pub contacts: u64,
     /// Least distance between the robot's disc and any obstacle over the
     /// run, sampled at every pose (m): centre-to-nearest-obstacle distance
-    /// minus the robot's radius. Infinite in an empty world without arena.
+    /// minus the robot's radius. Infinite in an empty world without arena
+    /// (JSON `null`, as serde_json writes non-finite numbers).
     pub min_clearance: f64,
 }
 
@@ -538,7 +542,8 @@ impl Simulation {
             Some(rate) => {
                 let max_turn = rate * dt;
                 let error = wrap_angle(wanted - self.heading);
-                self.heading = wrap_angle(self.heading + error.clamp(-max_turn, max_turn));
+                // max/min rather than clamp: never panics, even on a bad rate.
+                self.heading = wrap_angle(self.heading + error.max(-max_turn).min(max_turn));
                 let h = Vector2::new(self.heading.cos(), self.heading.sin());
                 h * (v.dot(&h).max(0.0) * dt)
             }
@@ -709,6 +714,13 @@ pub fn wrap_angle(a: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn simulations_can_move_between_threads() {
+        fn assert_send<T: Send>() {}
+        assert_send::<Simulation>();
+        assert_send::<Outcome>();
+    }
 
     #[test]
     fn wrap_angle_stays_in_half_open_interval() {
