@@ -11,10 +11,11 @@
 //!
 //! Every generated world is enclosed by an arena (`bounds`) with its lower
 //! left corner at the origin, uses the default robot (radius 0.1 m, speed
-//! 0.5 m/s) and sensor (range 1 m, no noise), and keeps every passage the
-//! robot must use at least 1.4 m wide (wall centre lines 1.6 m apart,
-//! walls 0.2 m thick), so that an algorithm keeping a few tens of
-//! centimetres from obstacles fits through. Each is valid
+//! 0.5 m/s) and sensor (range 1 m, no noise), and keeps every passage at
+//! least 1.2 m wide (1.4 m between walls: their centre lines 1.6 m apart,
+//! walls 0.2 m thick; 1.2 m between cluttered or random obstacles), so that
+//! an algorithm keeping a few tens of centimetres from obstacles fits
+//! through. Each is valid
 //! ([`Scenario::validate`]) and its start and goal are connected for a
 //! robot keeping 0.4 m from every obstacle ([`connected`]); the tests check
 //! both over sweeps of every parameter.

@@ -60,6 +60,21 @@ fn presets_lists_every_family_with_defaults() {
 }
 
 #[test]
+fn help_prints_usage() {
+    let o = munav(&["help"], None);
+    assert!(o.status.success());
+    for command in [
+        "presets",
+        "preset NAME",
+        "run FILE|-",
+        "bench",
+        "experiments",
+    ] {
+        assert!(stdout(&o).contains(command), "{command}");
+    }
+}
+
+#[test]
 fn preset_prints_a_valid_scenario() {
     for name in NAMES {
         let o = munav(&["preset", name], None);

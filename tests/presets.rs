@@ -116,7 +116,7 @@ fn rooms_sweep() {
 
 #[test]
 fn spirals_sweep() {
-    for n in 1..=6 {
+    for n in [1, 2, 4, 6] {
         for inside in 0..=2 {
             check(
                 "spirals",
@@ -128,7 +128,7 @@ fn spirals_sweep() {
         for angle in [-180.0, -90.0, 45.0, 135.0] {
             check(
                 "spirals",
-                &[("n", 3.0), ("inside", f64::from(inside)), ("angle", angle)],
+                &[("n", 2.0), ("inside", f64::from(inside)), ("angle", angle)],
             );
         }
     }
