@@ -53,8 +53,6 @@ fn main() -> ExitCode {
         Some("preset") => preset(rest),
         Some("run") => run(rest),
         Some("bench") => bench(rest),
-        // Issue 6 adds the experiment harness in `munav::experiments`; its
-        // entry point takes the arguments after `experiments`.
         Some("experiments") => experiments(rest),
         Some("help" | "--help" | "-h") => emit(USAGE),
         Some(other) => Err(Refused(format!(
@@ -255,8 +253,8 @@ fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {
     ))
 }
 
-/// The `munav experiments` hook: issue 6 replaces this body with a call
-/// into `munav::experiments`.
+/// `munav experiments`: the experiment harness of issue 6
+/// (`munav::experiments::cli`), given the arguments after `experiments`.
 #[cfg(not(target_arch = "wasm32"))]
 fn experiments(words: &[String]) -> Result<(), Refused> {
     munav::experiments::cli(words).map_err(Refused)
