@@ -123,6 +123,58 @@ pub fn segment_segment_distance(
         .min(point_segment_distance(d, a, b))
 }
 
+/// Distance (m) from `p` to the axis-aligned box `[lo, hi]` (0 inside).
+pub fn point_box_distance(p: Point2<f64>, lo: Point2<f64>, hi: Point2<f64>) -> f64 {
+    let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
+    let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
+    dx.hypot(dy)
+}
+
+/// Distance (m) between segment `a–b` and the axis-aligned box `[lo, hi]`
+/// (0 when they meet). When they are disjoint the nearest pair involves an
+/// endpoint of the segment or a corner of the box (two disjoint convex
+/// polygons).
+pub fn segment_box_distance(
+    a: Point2<f64>,
+    b: Point2<f64>,
+    lo: Point2<f64>,
+    hi: Point2<f64>,
+) -> f64 {
+    // Liang–Barsky clipping of the segment against the box.
+    let d = b - a;
+    let mut t_lo = 0.0_f64;
+    let mut t_hi = 1.0_f64;
+    let mut meets = true;
+    for (s, dd, l, h) in [(a.x, d.x, lo.x, hi.x), (a.y, d.y, lo.y, hi.y)] {
+        if dd == 0.0 {
+            if s < l || s > h {
+                meets = false;
+                break;
+            }
+            continue;
+        }
+        let (t1, t2) = ((l - s) / dd, (h - s) / dd);
+        let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+        t_lo = t_lo.max(t1);
+        t_hi = t_hi.min(t2);
+        if t_lo > t_hi {
+            meets = false;
+            break;
+        }
+    }
+    if meets {
+        return 0.0;
+    }
+    let corners = [lo, Point2::new(hi.x, lo.y), hi, Point2::new(lo.x, hi.y)];
+    corners
+        .iter()
+        .map(|&c| point_segment_distance(c, a, b))
+        .fold(
+            point_box_distance(a, lo, hi).min(point_box_distance(b, lo, hi)),
+            f64::min,
+        )
+}
+
 /// Whether edges `i < j` of the ring `points` meet where they should not:
 /// non-adjacent edges must not touch at all; adjacent edges may share only
 /// their common vertex.
@@ -374,6 +426,23 @@ mod tests {
         assert_eq!(
             segment_segment_distance(a, b, p(0.0, 2.0), p(2.0, 0.0)),
             0.0
+        );
+    }
+
+    #[test]
+    fn segment_box_distance_cases() {
+        let (lo, hi) = (p(0.0, 0.0), p(2.0, 1.0));
+        assert_eq!(segment_box_distance(p(-1.0, 0.5), p(3.0, 0.5), lo, hi), 0.0);
+        assert_eq!(segment_box_distance(p(1.0, 0.5), p(1.2, 0.6), lo, hi), 0.0);
+        assert_eq!(segment_box_distance(p(-1.0, 3.0), p(3.0, 3.0), lo, hi), 2.0);
+        // Diagonal passing the corner (2, 1) at distance sqrt(2)/2.
+        let d = segment_box_distance(p(2.0, 3.0), p(4.0, 1.0), lo, hi);
+        assert!((d - 2.0_f64.sqrt()).abs() < 1e-15);
+        let d = segment_box_distance(p(3.0, 0.0), p(5.0, -2.0), lo, hi);
+        assert_eq!(d, 1.0);
+        assert_eq!(
+            segment_box_distance(p(3.0, 2.0), p(3.0, 2.0), lo, hi),
+            2.0_f64.sqrt()
         );
     }
 
