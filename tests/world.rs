@@ -380,3 +380,78 @@ fn first_contact_stops_exactly_at_contact() {
     }
     assert!(clipped > 30 && free > 30, "{clipped} clipped, {free} free");
 }
+
+/// Unvalidated input (NaN, infinities, empty or degenerate shapes) gives
+/// unspecified answers but never panics.
+#[test]
+fn invalid_worlds_do_not_panic() {
+    let nan = f64::NAN;
+    let inf = f64::INFINITY;
+    let obstacles = vec![
+        Obstacle::Polygon { points: vec![] },
+        Obstacle::Polygon {
+            points: vec![[0.0, 0.0], [1.0, 1.0]],
+        },
+        Obstacle::Polygon {
+            points: vec![[nan, 0.0], [1.0, inf], [2.0, 0.0]],
+        },
+        Obstacle::Polygon {
+            points: (0..40).map(|i| [f64::from(i % 3), nan]).collect(),
+        },
+        Obstacle::Circle {
+            center: [nan, 1.0],
+            radius: -1.0,
+        },
+        Obstacle::Circle {
+            center: [1.0, 1.0],
+            radius: inf,
+        },
+        Obstacle::Rect {
+            min: [2.0, 2.0],
+            max: [1.0, 1.0],
+        },
+        Obstacle::Wall {
+            points: vec![],
+            thickness: nan,
+        },
+        Obstacle::Wall {
+            points: vec![[0.0, 0.0]],
+            thickness: -3.0,
+        },
+    ];
+    let bounds = [
+        None,
+        Some(Bounds {
+            min: [5.0, 5.0],
+            max: [0.0, 0.0],
+        }),
+        Some(Bounds {
+            min: [nan, 0.0],
+            max: [inf, 1.0],
+        }),
+    ];
+    let queries = [
+        [0.5, 0.5],
+        [nan, 0.0],
+        [inf, -inf],
+        [1e300, -1e300],
+        [3.0, 3.0],
+    ];
+    for b in &bounds {
+        let w = World::new(&obstacles, b.as_ref());
+        for &q in &queries {
+            let p = pt(q);
+            let _ = w.closest(p, 1.0);
+            let _ = w.closest(p, nan);
+            let _ = w.contains(p);
+            let _ = w.obstacle_at(p);
+            let _ = w.obstacle_near(p, nan);
+            let _ = w.clearance(p);
+            for &r in &queries {
+                let _ = w.segment_clear(p, pt(r), 0.1);
+                let t = w.first_contact(p, pt(r), nan);
+                assert!((0.0..=1.0).contains(&t), "{t}");
+            }
+        }
+    }
+}
