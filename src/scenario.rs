@@ -401,6 +401,21 @@ impl Scenario {
     /// it went wrong), [`ScenarioError::UnsupportedVersion`] for a version
     /// other than [`FORMAT_VERSION`], and the first problem
     /// [`Scenario::problems`] finds otherwise.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use munav::{Scenario, ScenarioError};
+    /// let s = Scenario::from_json(r#"{"version": 1, "start": [0, 0], "goal": [4, 0],
+    ///     "obstacles": [{"type": "circle", "center": [2, 0], "radius": 0.5}]}"#)?;
+    /// assert_eq!(s.obstacles.len(), 1);
+    ///
+    /// let bad = Scenario::from_json(r#"{"version": 1, "start": [0, 0], "goal": [4, 0],
+    ///     "obstacles": [{"type": "circle", "center": [2, 0], "radius": -1}]}"#);
+    /// let message = bad.unwrap_err().to_string();
+    /// assert!(message.starts_with("obstacles[0].radius: must be > 0"));
+    /// # Ok::<(), ScenarioError>(())
+    /// ```
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
         let mut de = serde_json::Deserializer::from_str(text);
         let parsed = serde_path_to_error::deserialize(&mut de)

@@ -433,6 +433,19 @@ impl World {
     /// distance (m), exact to rounding, or `None` if nothing is within
     /// `max_range` (m; distance ≤ `max_range` counts). Inside an obstacle
     /// (or outside the arena) the answer is `p` itself at distance 0.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use munav::scenario::Obstacle;
+    /// use munav::world::World;
+    /// use nalgebra::Point2;
+    /// let square = Obstacle::Rect { min: [0.0, 0.0], max: [1.0, 1.0] };
+    /// let world = World::new(&[square], None);
+    /// let c = world.closest(Point2::new(4.0, 5.0), 10.0).unwrap();
+    /// assert_eq!((c.point, c.distance), (Point2::new(1.0, 1.0), 5.0));
+    /// assert_eq!(world.closest(Point2::new(4.0, 5.0), 4.9), None);
+    /// ```
     pub fn closest(&self, p: Point2<f64>, max_range: f64) -> Option<Closest> {
         let inside = Closest {
             point: p,
