@@ -196,8 +196,9 @@ impl Checker {
         ok
     }
 
+    /// One `NotFinite` for the pair if either coordinate is not finite.
     fn finite_xy(&mut self, field: &str, v: Xy) -> bool {
-        self.finite(field, v[0]) & self.finite(field, v[1])
+        self.finite(field, if v[0].is_finite() { v[1] } else { v[0] })
     }
 
     fn finite_points(&mut self, field: &str, points: &[Xy]) -> bool {

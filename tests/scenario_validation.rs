@@ -146,7 +146,7 @@ fn non_finite_numbers() {
     // Scenarios built in code are checked too.
     let s = Scenario::from_value(base()).expect("valid");
     let cases: [(&str, Edit); 6] = [
-        ("start", Box::new(|s| s.start[0] = f64::NAN)),
+        ("start", Box::new(|s| s.start = [f64::NAN, f64::INFINITY])),
         ("robot.radius", Box::new(|s| s.robot.radius = f64::INFINITY)),
         ("dt", Box::new(|s| s.dt = f64::NAN)),
         ("sensor.dropout", Box::new(|s| s.sensor.dropout = f64::NAN)),
@@ -170,6 +170,7 @@ fn non_finite_numbers() {
     for (field, edit) in cases {
         let mut bad = s.clone();
         edit(&mut bad);
+        assert_eq!(bad.problems().len(), 1, "{field}: {:?}", bad.problems());
         let e = bad.validate().expect_err(field);
         assert_eq!(
             e,
