@@ -53,6 +53,11 @@
 //! `D + radius ≤ ρmax` with no reading), so a goal next to a wall is
 //! reached.
 //!
+//! Bug2 assumes a robot that turns quickly: with a turn-rate limit below
+//! about `speed / follow_distance` (2.5 rad/s for the default robot) it
+//! cannot hold the follow distance round corners and may touch obstacles
+//! (the simulation clips such moves and counts contacts).
+//!
 //! Telemetry channels: `mode` (0 to goal, 1 boundary following),
 //! `goal_distance` (`D`, m) and `hit_distance` (`D_H`, the hit point's
 //! distance to the goal, m; NaN when not following).
