@@ -4,7 +4,7 @@
 //! answers with a [`Decision`]. What a controller may observe is fixed by its
 //! associated type [`Controller::Input`]:
 //!
-//! - [`Percept`](crate::sensor::Percept): only what the paper's robot senses
+//! - [`Percept`]: only what the paper's robot senses
 //!   (goal bearing and closest-obstacle vector, in F_R). µNav and APF use
 //!   this. A `Percept` holds no position, so a controller whose input is a
 //!   `Percept` cannot localise itself — this is enforced by the type system,
