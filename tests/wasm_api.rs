@@ -67,6 +67,14 @@ fn view(ptr: usize, len: usize) -> Result<Float64Array, JsValue> {
     ))
 }
 
+/// A copy of `len` f64s at `ptr`, taken on the JavaScript side first: a
+/// Rust allocation may grow the memory, which would detach a live view
+/// before `to_vec` has copied out of it.
+fn read(ptr: usize, len: usize) -> Result<Vec<f64>, JsValue> {
+    let live: JsValue = view(ptr, len)?.into();
+    Ok(Float64Array::new(&live).to_vec())
+}
+
 fn memory_bytes() -> Result<f64, JsValue> {
     num(&get(&wasm_memory(), "buffer")?, "byteLength")
 }
@@ -108,7 +116,7 @@ fn same_trajectory_as_native() -> TestResult {
     assert_eq!(num(&outcome, "contacts")?, 0.0);
     assert!((num(&outcome, "path_length")? - parity::PATH_LENGTH).abs() < parity::TOLERANCE);
     // The last recorded sample is the final position.
-    let trajectory = view(sim.trajectory_ptr(), sim.trajectory_len())?.to_vec();
+    let trajectory = read(sim.trajectory_ptr(), sim.trajectory_len())?;
     assert_eq!(trajectory.len(), 2 * sim.len());
     assert_eq!(trajectory[trajectory.len() - 2..], [x, y]);
     Ok(())
@@ -403,8 +411,8 @@ fn views_stay_correct_after_memory_grows() -> TestResult {
     let mut sim = simulation(&family("blocks")?, "bug2-left")?;
     sim.step(Some(200.0)).map_err(fail)?;
     let early_view = view(sim.trajectory_ptr(), sim.trajectory_len())?;
-    let early = early_view.to_vec();
-    let early_steps = view(sim.steps_ptr(), sim.steps_len())?.to_vec();
+    let early = Float64Array::new(early_view.as_ref()).to_vec();
+    let early_steps = read(sim.steps_ptr(), sim.steps_len())?;
     assert_eq!(early.len(), 2 * sim.len());
     assert_eq!(early_steps.len(), sim.len());
     let bytes_before = memory_bytes()?;
@@ -418,16 +426,13 @@ fn views_stay_correct_after_memory_grows() -> TestResult {
     assert_eq!(early_view.length(), 0, "the old view should be detached");
 
     // A view rebuilt from the pointers reads the same samples.
-    let again = view(sim.trajectory_ptr(), sim.trajectory_len())?.to_vec();
+    let again = read(sim.trajectory_ptr(), sim.trajectory_len())?;
     assert_eq!(again, early);
-    assert_eq!(
-        view(sim.steps_ptr(), sim.steps_len())?.to_vec(),
-        early_steps
-    );
+    assert_eq!(read(sim.steps_ptr(), sim.steps_len())?, early_steps);
 
     // And keeps tracking the run as it goes on.
     sim.step(Some(300.0)).map_err(fail)?;
-    let trajectory = view(sim.trajectory_ptr(), sim.trajectory_len())?.to_vec();
+    let trajectory = read(sim.trajectory_ptr(), sim.trajectory_len())?;
     let state = sim.state().map_err(fail)?;
     let n = trajectory.len();
     assert_eq!(trajectory[n - 2..], [num(&state, "x")?, num(&state, "y")?]);

@@ -22,13 +22,13 @@ pub const SCENARIO: &str = r#"{
 pub const ALGORITHM: &str = "bug2-left";
 
 /// Steps the run takes to reach the goal.
-pub const STEPS: u64 = 599;
+pub const STEPS: u64 = 597;
 
 /// Final robot centre (world frame, m).
-pub const END: [f64; 2] = [10.910014887177889, 4.197921541232708];
+pub const END: [f64; 2] = [10.914192435299539, 4.198283848705991];
 
 /// Path length of the run (m).
-pub const PATH_LENGTH: f64 = 14.974999999999968;
+pub const PATH_LENGTH: f64 = 14.925000000000086;
 
 /// Tolerance of the comparisons (m).
 pub const TOLERANCE: f64 = 1e-9;
