@@ -51,15 +51,23 @@
 //!   with U > 0. They trigger Algorithm 1 and the tangent choice only; no
 //!   position is ever stored. An obstacle beyond `rho_max` (or not sensed)
 //!   gives U = 0, so a dropped reading is a leave followed by a hit.
-//! - **Tangent choice (5).** Made at the hit point: the tangent with the
-//!   larger x component in F_R, i.e. the one closer to the current direction
-//!   of motion (ties, a head-on approach, pick the left tangent t1). The
-//!   choice (left or right) is kept while U > 0; t itself is recomputed from
-//!   the current f at every step.
+//! - **Tangent choice (5).** Made "when approaching the obstacle": at the
+//!   hit point, and again at every switch to boundary following (Rule 1,
+//!   which the paper describes with the same words, "when the robot is
+//!   approaching an obstacle"). It takes the tangent with the larger x
+//!   component in F_R, i.e. the one closer to the current direction of
+//!   motion (ties, a head-on approach, pick the left tangent t1). Between
+//!   those instants the choice (left or right) is kept; t itself is
+//!   recomputed from the current f at every step. Choosing only at hit
+//!   points would be wrong where U never returns to 0: in the nested rooms
+//!   of the `rooms` family (corridors narrower than 2ρmax) the whole run is
+//!   one obstacle segment, and a tangent fixed at the first hit sends the
+//!   robot the long way round at every later approach (3506 steps on the
+//!   default `rooms` scenario instead of 846; Bug2 needs 839–873).
 //! - **s(φ)** (11) is `sign(sin φ)`, 1 when `sin φ = 0` ([`side_sign`]).
 //!   With no obstacle sensed f = 0, φ is reported as 0 and s = 1. On an
-//!   obstacle segment (U > 0) s is the side of the tangent chosen at its
-//!   hit point: +1 for t1, −1 for t2 ([`Tangent::side_sign`]). This is
+//!   obstacle segment (U > 0) s is the side of the tangent currently
+//!   chosen: +1 for t1, −1 for t2 ([`Tangent::side_sign`]). This is
 //!   what `sign(sin φ)` equals along the paper's trajectories, and what the
 //!   paper relies on: "s(φ) depends exclusively on the tangent vector t
 //!   chosen to avoid obstacles" (section IV) and "s(φ) is constant along
@@ -738,6 +746,10 @@ impl Default for Detectors {
 }
 
 /// Telemetry channel names of [`MuNav`], in order.
+///
+/// `s_phi` is the s that α̂ (10) and β (16) actually use: `sign(sin φ)` in
+/// free space, the side of the chosen tangent on an obstacle segment (module
+/// docs, "s(φ)").
 pub const CHANNELS: [&str; 15] = [
     "U",
     "UL",
@@ -989,6 +1001,9 @@ impl MuNav {
             match self.mode {
                 Mode::Normal => {
                     if fg < 0.0 {
+                        // (5) again: Rule 1 is the paper's "approaching an
+                        // obstacle" (module docs, "Tangent choice").
+                        self.tangent = choose_tangent(f);
                         self.mode = Mode::BoundaryFollowing;
                         self.alpha_ub = 0.0;
                         self.lost_time = 0.0;

@@ -49,3 +49,23 @@ fn every_family_with_five_degrees_of_bearing_noise() -> Result<(), ScenarioError
     }
     Ok(())
 }
+
+/// Nested rooms keep U > 0 in their corridors, so the whole run is one
+/// obstacle segment; the tangent choice (5) must still be made at every
+/// approach (Rule 1), or µNav goes the long way round each room (it needed
+/// 3506 steps here while the tangent was chosen only at hit points).
+#[test]
+fn nested_rooms_choose_the_tangent_at_every_approach() -> Result<(), ScenarioError> {
+    use munav::Algorithm;
+    let s = presets::default_scenario("rooms")?;
+    let steps = |algorithm| -> Result<u64, ScenarioError> {
+        let mut sim = Simulation::new(&s, algorithm)?;
+        let outcome = sim.run(s.max_steps);
+        assert!(outcome.reached, "{algorithm:?}: {outcome:?}");
+        Ok(outcome.steps)
+    };
+    let munav = steps(Algorithm::MuNav)? as f64;
+    let bug2 = (steps(Algorithm::Bug2Left)? + steps(Algorithm::Bug2Right)?) as f64 / 2.0;
+    assert!(munav < 1.5 * bug2, "µNav {munav} steps, Bug2 mean {bug2}");
+    Ok(())
+}
