@@ -1656,7 +1656,16 @@ fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> Strin
         Some(p) => format!("the paper's ≈ {p}"),
         None => format!("the paper's \"{}\"", spec.paper_claim),
     };
-    let ours = fmt_opt(stats.omega);
+    let ours = if stats.omega.is_some() && stats.cases_in_omega < stats.cases {
+        format!(
+            "{} (over the {} of {} cases all three runs solved)",
+            fmt_opt(stats.omega),
+            stats.cases_in_omega,
+            stats.cases
+        )
+    } else {
+        fmt_opt(stats.omega)
+    };
     let mut s = match v {
         Verdict::Agrees => format!("**Agrees**: Ω = {ours} against {paper}."),
         Verdict::SameDirection => format!(
