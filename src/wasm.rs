@@ -250,6 +250,17 @@ pub fn wasm_memory() -> JsValue {
     wasm_bindgen::memory()
 }
 
+/// µNav's default parameters (`munav::Params::default()`) as a plain
+/// object `{rho_max, ul0, ul_max, lambda1, lambda2, k1, k_gain, epsilon,
+/// v_ref}`, so that a page shows and resets to the defaults the core uses.
+///
+/// # Errors
+/// Only if serialization fails (it does not for these plain numbers).
+#[wasm_bindgen(js_name = munavDefaults)]
+pub fn munav_defaults() -> Result<JsValue, JsError> {
+    to_js(&crate::munav::Params::default())
+}
+
 /// The crate version (`CARGO_PKG_VERSION`), e.g. `"0.1.0"`.
 #[wasm_bindgen]
 pub fn version() -> String {

@@ -12,7 +12,9 @@
 mod parity;
 
 use js_sys::{Array, Float64Array, JSON, Reflect};
-use munav::wasm::{Simulation, preset, presets, validate_scenario, version, wasm_memory};
+use munav::wasm::{
+    Simulation, munav_defaults, preset, presets, validate_scenario, version, wasm_memory,
+};
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -585,5 +587,25 @@ fn freeing_many_simulations_does_not_grow_memory() -> TestResult {
         round()?;
     }
     assert_eq!(memory_bytes()?, before);
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn munav_defaults_are_the_cores() -> TestResult {
+    let defaults = munav_defaults().map_err(fail)?;
+    let core = munav::munav::Params::default();
+    for (key, value) in [
+        ("rho_max", core.rho_max),
+        ("ul0", core.ul0),
+        ("ul_max", core.ul_max),
+        ("lambda1", core.lambda1),
+        ("lambda2", core.lambda2),
+        ("k1", core.k1),
+        ("k_gain", core.k_gain),
+        ("epsilon", core.epsilon),
+        ("v_ref", core.v_ref),
+    ] {
+        assert_eq!(num(&defaults, key)?, value, "{key}");
+    }
     Ok(())
 }

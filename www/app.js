@@ -42,7 +42,7 @@ function createApp(mod) {
     /** Compare mode: every algorithm on the same world. */
     compare: false,
     /** µNav's parameters, all fields (the panel's values). */
-    params: munavDefaults(),
+    params: munavDefaults(mod),
     /** Which overlays are drawn. */
     overlays: Object.fromEntries(OVERLAYS.map((k) => [k, true])),
     /** Sample index under the plots' cursor, or null. */
@@ -338,7 +338,9 @@ function createApp(mod) {
   function buildParamsPanel() {
     const box = $('munav-params');
     box.replaceChildren();
-    for (const f of MUNAV_FIELDS) {
+    const defaults = munavDefaults(mod);
+    for (const field of MUNAV_FIELDS) {
+      const f = { ...field, def: defaults[field.key] };
       paramInputs[f.key] = buildNumberField(box, f, state.params[f.key], (v, input) => {
         const old = state.params;
         state.params = { ...old, [f.key]: v };
@@ -564,7 +566,7 @@ function createApp(mod) {
     if (ALGORITHMS.includes(s.algorithm)) state.algorithm = s.algorithm;
     if (typeof s.compare === 'boolean') state.compare = s.compare;
     if (s.params && typeof s.params === 'object') {
-      const p = munavDefaults();
+      const p = munavDefaults(mod);
       for (const f of MUNAV_FIELDS) if (Number.isFinite(s.params[f.key])) p[f.key] = s.params[f.key];
       state.params = p;
     }
@@ -643,7 +645,7 @@ function createApp(mod) {
     }
     if (replaceWorld(scenario, { fit: true, source: file.name })) {
       if (scenario.munav) {
-        state.params = { ...munavDefaults(), ...scenario.munav };
+        state.params = { ...munavDefaults(mod), ...scenario.munav };
         syncParamInputs();
         try {
           rebuildRuns();
@@ -659,7 +661,7 @@ function createApp(mod) {
 
   function scenarioForSave() {
     const s = structuredClone(state.scenario);
-    const defaults = munavDefaults();
+    const defaults = munavDefaults(mod);
     const changed = MUNAV_FIELDS.some((f) => state.params[f.key] !== defaults[f.key]);
     if (changed) s.munav = { ...state.params };
     else delete s.munav;
@@ -738,7 +740,7 @@ function createApp(mod) {
       });
     }
     $('params-reset').addEventListener('click', () => {
-      state.params = munavDefaults();
+      state.params = munavDefaults(mod);
       syncParamInputs();
       rebuildSafely();
     });

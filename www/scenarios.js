@@ -11,19 +11,20 @@ export const DOC_VERSION = 1;
 const STORAGE_KEY = 'munav-demo/v1';
 
 /**
- * µNav's parameters shown in the panel, with the defaults of
- * `munav::Params::default()` (src/munav.rs) and the units of each.
+ * µNav's parameters shown in the panel, with the units of each. Their
+ * defaults come from the module (`munavDefaults()`, i.e.
+ * `munav::Params::default()`), never from a copy here.
  */
 export const MUNAV_FIELDS = [
-  { key: 'rho_max', label: 'ρmax', unit: 'm', def: 1.0, step: 0.1, doc: 'range beyond which obstacles do not contribute to U' },
-  { key: 'ul0', label: 'UL0', unit: '', def: 1.0, step: 0.1, doc: 'initial equipotential followed around obstacles' },
-  { key: 'ul_max', label: 'ULmax', unit: '', def: 16.0, step: 1, doc: 'largest equipotential (UL grows up to it)' },
-  { key: 'lambda1', label: 'λ1', unit: '', def: 1.0, step: 0.1, doc: 'sigmoid Wf (8), scale' },
-  { key: 'lambda2', label: 'λ2', unit: '', def: 1.0, step: 0.1, doc: 'sigmoid Wf (8), steepness' },
-  { key: 'k1', label: 'K1', unit: '', def: 4.0, step: 0.5, doc: 'Algorithm 1: Δα = 2π/K1 when α̂ returns to its hit value' },
-  { key: 'k_gain', label: 'Kgain', unit: '', def: 0.01, step: 0.005, doc: 'scale of the random K2 (probabilistic completeness)' },
-  { key: 'epsilon', label: 'ε', unit: 'rad/s', def: 0.01, step: 0.005, doc: 'drift of the bound αub (13)' },
-  { key: 'v_ref', label: 'Vref', unit: 'm/s', def: 0.5, step: 0.05, doc: 'reference speed of the motion laws' },
+  { key: 'rho_max', label: 'ρmax', unit: 'm', step: 0.1, doc: 'range beyond which obstacles do not contribute to U' },
+  { key: 'ul0', label: 'UL0', unit: '', step: 0.1, doc: 'initial equipotential followed around obstacles' },
+  { key: 'ul_max', label: 'ULmax', unit: '', step: 1, doc: 'largest equipotential (UL grows up to it)' },
+  { key: 'lambda1', label: 'λ1', unit: '', step: 0.1, doc: 'sigmoid Wf (8), scale' },
+  { key: 'lambda2', label: 'λ2', unit: '', step: 0.1, doc: 'sigmoid Wf (8), steepness' },
+  { key: 'k1', label: 'K1', unit: '', step: 0.5, doc: 'Algorithm 1: Δα = 2π/K1 when α̂ returns to its hit value' },
+  { key: 'k_gain', label: 'Kgain', unit: '', step: 0.005, doc: 'scale of the random K2 (probabilistic completeness)' },
+  { key: 'epsilon', label: 'ε', unit: 'rad/s', step: 0.005, doc: 'drift of the bound αub (13)' },
+  { key: 'v_ref', label: 'Vref', unit: 'm/s', step: 0.05, doc: 'reference speed of the motion laws' },
 ];
 
 /** Sensor noise fields of the scenario (sensor.*), shown in the noise panel. */
@@ -33,8 +34,10 @@ export const NOISE_FIELDS = [
   { key: 'dropout', label: 'dropout', unit: 'p', def: 0, step: 0.05, min: 0, max: 1, toModel: (v) => v, fromModel: (v) => v, doc: 'probability that an obstacle reading is lost' },
 ];
 
-export function munavDefaults() {
-  return Object.fromEntries(MUNAV_FIELDS.map((f) => [f.key, f.def]));
+/** µNav's default parameters, from the module: `{rho_max, ul0, ...}`. */
+export function munavDefaults(mod) {
+  const defaults = mod.munavDefaults();
+  return Object.fromEntries(MUNAV_FIELDS.map((f) => [f.key, defaults[f.key]]));
 }
 
 /**

@@ -49,6 +49,12 @@ test('µNav parameters: a bad value is refused, a good one applies, reset restor
   await page.locator('summary', { hasText: 'µNav parameters' }).click();
   const rho = page.locator('[data-testid="param-rho_max"]');
   assert.equal(await rho.inputValue(), '1');
+  // Every field starts at the default it shows, which comes from the module.
+  const shown = await page.$$eval('#munav-params label', (labels) =>
+    labels.map((l) => [l.querySelector('input').value, l.querySelector('small').textContent]));
+  assert.ok(shown.length >= 9, 'one field per parameter');
+  for (const [value, text] of shown) assert.match(text, new RegExp(`default ${value.replace('.', '\\.')}$`), text);
+  assert.equal(await page.inputValue('[data-testid="param-lambda1"]'), '0.6', 'the core default of λ1');
   await rho.fill('-2');
   await rho.press('Enter');
   await page.locator(message).waitFor({ state: 'visible' });
