@@ -71,3 +71,4 @@ pub mod wasm;
 pub use controller::{Algorithm, Controller, Decision};
 pub use error::ScenarioError;
 pub use scenario::Scenario;
+pub use sim::{Outcome, Simulation, Status};
