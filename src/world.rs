@@ -390,18 +390,7 @@ impl World {
     /// (inside or on its surface), the lowest index if several do. The arena
     /// is not an obstacle index: see [`World::contains`].
     pub fn obstacle_at(&self, p: Point2<f64>) -> Option<usize> {
-        let surface = self
-            .primitives
-            .locate_all_at_point([p.x, p.y])
-            .filter_map(|prim| match prim.owner {
-                Owner::Obstacle(i) => Some(i),
-                Owner::Bounds => None,
-            })
-            .min();
-        match (surface, self.region_at(p)) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        self.obstacle_near(p, 0.0)
     }
 
     /// Index of the lowest-numbered obstacle within `distance` (m, ≥ 0) of
