@@ -38,7 +38,7 @@ apt_install() {
         APT_UPDATED=1
     fi
     log "apt-get install $*"
-    "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@"
+    "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@"
 }
 
 # 1. The wasm32 target.
