@@ -1322,21 +1322,14 @@ pub fn fig4a_scene() -> Scenario {
         thickness: 0.2,
     };
     Scenario {
-        version: crate::scenario::FORMAT_VERSION,
-        start: [0.0, 0.0],
-        goal: [9.0, 0.0],
         bounds: Some(crate::scenario::Bounds {
             min: [-3.0, -6.0],
             max: [12.0, 6.0],
         }),
         obstacles: vec![wall(vec![[2.5, 2.5], [6.0, 2.5], [6.0, -2.5], [2.5, -2.5]])],
-        robot: Default::default(),
-        sensor: Default::default(),
-        dt: 0.05,
         seed: 1,
         max_steps: 60_000,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new([0.0, 0.0], [9.0, 0.0])
     }
 }
 
@@ -1345,8 +1338,7 @@ pub fn fig4a_scene() -> Scenario {
 /// one, so µNav must raise UL (through β) to enter.
 pub fn fig4b_scene() -> Scenario {
     let p = crate::munav::Params::default();
-    // Distance from an obstacle at which U = UL: ρ = 1 / (√UL + 1/ρmax).
-    let rho = |ul: f64| 1.0 / (ul.max(0.0).sqrt() + 1.0 / p.rho_max);
+    let rho = |ul: f64| crate::munav::equipotential_distance(ul, p.rho_max);
     // The gap's half-width sits halfway between the two distances.
     let half_gap = 0.5 * (rho(p.ul0) + rho(p.ul_max));
     let thickness = 0.2;
@@ -1364,21 +1356,14 @@ pub fn fig4b_scene() -> Scenario {
         })
         .collect();
     Scenario {
-        version: crate::scenario::FORMAT_VERSION,
-        start: [6.0, 0.5],
-        goal: [0.0, 0.0],
         bounds: Some(crate::scenario::Bounds {
             min: [-5.0, -5.0],
             max: [9.0, 5.0],
         }),
         obstacles: vec![Obstacle::Wall { points, thickness }],
-        robot: Default::default(),
-        sensor: Default::default(),
-        dt: 0.05,
         seed: 1,
         max_steps: 60_000,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new([6.0, 0.5], [0.0, 0.0])
     }
 }
 

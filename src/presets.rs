@@ -34,7 +34,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use crate::error::ScenarioError;
-use crate::scenario::{Bounds, FORMAT_VERSION, Obstacle, RobotConfig, Scenario, SensorConfig, Xy};
+use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
 use crate::world::World;
 
 /// The generator names, in the order of the paper's section VII (and
@@ -563,9 +563,6 @@ fn finish(start: Xy, goal: Xy, obstacles: Vec<Obstacle>) -> Scenario {
         .clamp(60_000.0, 500_000.0)
         .ceil() as u64;
     Scenario {
-        version: FORMAT_VERSION,
-        start: shift(start, by),
-        goal: shift(goal, by),
         bounds: Some(Bounds {
             min: [0.0, 0.0],
             max: shift(size, [0.0, 0.0]),
@@ -574,13 +571,8 @@ fn finish(start: Xy, goal: Xy, obstacles: Vec<Obstacle>) -> Scenario {
             .into_iter()
             .map(|o| shift_obstacle(o, by))
             .collect(),
-        robot: RobotConfig::default(),
-        sensor: SensorConfig::default(),
-        dt: 0.05,
-        seed: 0,
         max_steps,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new(shift(start, by), shift(goal, by))
     }
 }
 

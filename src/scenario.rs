@@ -393,6 +393,28 @@ fn check_version(value: &serde_json::Value) -> Result<(), ScenarioError> {
 }
 
 impl Scenario {
+    /// A scenario from `start` to `goal` (world frame, m) with everything
+    /// else at the format's defaults: no arena, no obstacles, default robot
+    /// and sensor, `dt`, `seed`, `max_steps` and `goal_tolerance` as a JSON
+    /// file that omits them. Not validated; change fields with struct
+    /// update syntax (`Scenario { obstacles, ..Scenario::new(s, g) }`).
+    pub fn new(start: Xy, goal: Xy) -> Scenario {
+        Scenario {
+            version: FORMAT_VERSION,
+            start,
+            goal,
+            bounds: None,
+            obstacles: Vec::new(),
+            robot: RobotConfig::default(),
+            sensor: SensorConfig::default(),
+            dt: default_dt(),
+            seed: 0,
+            max_steps: default_max_steps(),
+            goal_tolerance: default_goal_tolerance(),
+            munav: None,
+        }
+    }
+
     /// Parses a scenario from JSON text and validates it
     /// ([`Scenario::validate`]).
     ///

@@ -3,28 +3,21 @@
 //! in an open scene it reaches the goal.
 
 use munav::Algorithm;
-use munav::scenario::{Bounds, FORMAT_VERSION, Obstacle, RobotConfig, Scenario, SensorConfig};
+use munav::scenario::{Bounds, Obstacle, Scenario};
 use munav::sim::{Simulation, Status};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
 fn scene(obstacles: Vec<Obstacle>) -> Scenario {
     Scenario {
-        version: FORMAT_VERSION,
-        start: [0.0, 0.0],
-        goal: [10.0, 0.0],
         bounds: Some(Bounds {
             min: [-5.0, -5.0],
             max: [15.0, 5.0],
         }),
         obstacles,
-        robot: RobotConfig::default(),
-        sensor: SensorConfig::default(),
-        dt: 0.05,
         seed: 5,
         max_steps: 20_000,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new([0.0, 0.0], [10.0, 0.0])
     }
 }
 

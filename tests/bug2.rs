@@ -4,26 +4,19 @@
 
 use munav::Algorithm;
 use munav::presets;
-use munav::scenario::{Bounds, FORMAT_VERSION, Obstacle, RobotConfig, Scenario, SensorConfig};
+use munav::scenario::{Bounds, Obstacle, Scenario};
 use munav::sim::{Outcome, Simulation, Status};
 
 fn scene(start: [f64; 2], goal: [f64; 2], obstacles: Vec<Obstacle>) -> Scenario {
     Scenario {
-        version: FORMAT_VERSION,
-        start,
-        goal,
         bounds: Some(Bounds {
             min: [-5.0, -5.0],
             max: [15.0, 5.0],
         }),
         obstacles,
-        robot: RobotConfig::default(),
-        sensor: SensorConfig::default(),
-        dt: 0.05,
         seed: 1,
         max_steps: 20_000,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new(start, goal)
     }
 }
 

@@ -7,7 +7,7 @@ use std::f64::consts::{PI, TAU};
 use munav::Controller;
 use munav::ScenarioError;
 use munav::munav::{MuNav, Params};
-use munav::scenario::{FORMAT_VERSION, Obstacle, RobotConfig, Scenario, SensorConfig};
+use munav::scenario::{Obstacle, Scenario};
 use munav::sensor::Percept;
 use munav::sim::{Outcome, Simulation, Status};
 use nalgebra::{Rotation2, Vector2};
@@ -16,18 +16,10 @@ use rand_chacha::ChaCha8Rng;
 
 fn scenario(start: [f64; 2], goal: [f64; 2], obstacles: Vec<Obstacle>, max_steps: u64) -> Scenario {
     Scenario {
-        version: FORMAT_VERSION,
-        start,
-        goal,
-        bounds: None,
         obstacles,
-        robot: RobotConfig::default(),
-        sensor: SensorConfig::default(),
-        dt: 0.05,
         seed: 1,
         max_steps,
-        goal_tolerance: 0.1,
-        munav: None,
+        ..Scenario::new(start, goal)
     }
 }
 
