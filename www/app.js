@@ -788,9 +788,27 @@ function createApp(mod) {
     persistSoon();
   }
 
+  /** The element that had focus when the help opened, to give it back. */
+  let focusBeforeHelp = null;
+
   function toggleHelp(show) {
-    $('help-dialog').hidden = !show;
-    if (show) $('help-close').focus({ preventScroll: true });
+    const dialog = $('help-dialog');
+    if (show) {
+      focusBeforeHelp = document.activeElement;
+      dialog.hidden = false;
+      $('help-close').focus({ preventScroll: true });
+      return;
+    }
+    const hadFocus = dialog.contains(document.activeElement);
+    dialog.hidden = true;
+    // Hand focus back now: left on the hidden close button until the
+    // browser's own focus fix-up, it would swallow the next Space or Enter
+    // (the key handler leaves those to a focused button).
+    if (hadFocus) {
+      if (focusBeforeHelp?.isConnected && focusBeforeHelp !== document.body) focusBeforeHelp.focus({ preventScroll: true });
+      else document.activeElement?.blur();
+    }
+    focusBeforeHelp = null;
   }
 
   const RUN_KEYS = [

@@ -252,6 +252,8 @@ test('keyboard shortcuts and the help overlay', async () => {
   await shot(page, 'demo-help');
   await page.keyboard.press('Escape');
   await help.waitFor({ state: 'hidden' });
+  // Focus leaves the hidden dialog at once, so the next Space runs.
+  assert.notEqual(await page.evaluate(() => document.activeElement?.id), 'help-close');
   await page.keyboard.press(' ');
   await page.waitForSelector(`${status}[data-phase="running"]`);
   await page.keyboard.press(' ');
