@@ -1,0 +1,459 @@
+// The wiring of the controls: the run bar, the preset selector and its
+// parameters, the µNav-parameter and sensor-noise panels, the editing tools,
+// the overlay switches, the help dialog and the keyboard shortcuts. Each
+// control changes the page's state only through state.js (which validates
+// through the wasm module) and redraws through the readouts.
+
+import { errorMessage } from './wasm.js';
+import { sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
+import { TOOLS } from './editor.js';
+import { MUNAV_FIELDS, NOISE_FIELDS, munavDefaults } from './scenarios.js';
+import { ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers } from './state.js';
+import { showMessage, fmtNum } from './readouts.js';
+
+const $ = (id) => document.getElementById(id);
+
+// ---- presets ----------------------------------------------------------------
+
+export function buildPresetSelect(app) {
+  $('preset').replaceChildren(
+    new Option('— custom —', ''),
+    ...app.presetList.map((p) => new Option(p.name, p.name)),
+  );
+}
+
+/** The selected preset's parameters as sliders, number fields or choice lists. */
+export function buildPresetParams(app) {
+  const { state } = app;
+  const box = $('preset-params');
+  box.replaceChildren();
+  const def = app.presetList.find((p) => p.name === state.preset.name);
+  $('preset').value = def ? def.name : '';
+  $('preset-doc').textContent = def?.doc ?? 'A world of your own (drawn, loaded or edited).';
+  if (!def) return;
+  for (const p of def.params) {
+    const value = state.preset.params[p.name] ?? p.default;
+    const choices = p.integer ? enumChoices(p) : null;
+    if (choices) {
+      const label = document.createElement('label');
+      label.className = 'row';
+      label.title = p.doc;
+      const sel = document.createElement('select');
+      sel.dataset.testid = `preset-${p.name}`;
+      for (const [v, text] of choices) sel.append(new Option(`${v}: ${text}`, String(v)));
+      sel.value = String(value);
+      sel.addEventListener('change', () => {
+        state.preset.params = { ...state.preset.params, [p.name]: Number(sel.value) };
+        regeneratePreset(app, false);
+      });
+      label.append(`${p.name} `, sel, document.createElement('span'));
+      box.append(label);
+      continue;
+    }
+    const wide = !Number.isFinite(p.max - p.min) || p.max - p.min > 1000;
+    const step = p.integer ? 1 : (p.max - p.min) / 100;
+    const label = document.createElement('label');
+    label.className = 'row';
+    label.title = p.doc;
+    const input = document.createElement('input');
+    input.type = wide ? 'number' : 'range';
+    input.min = p.min;
+    input.max = p.max;
+    input.step = step;
+    input.value = value;
+    input.dataset.testid = `preset-${p.name}`;
+    input.dataset.param = p.name;
+    const out = document.createElement('output');
+    out.textContent = fmtNum(value);
+    input.addEventListener('input', () => {
+      const v = Number(input.value);
+      if (!Number.isFinite(v)) return;
+      out.textContent = fmtNum(v);
+      state.preset.params = { ...state.preset.params, [p.name]: p.integer ? Math.round(v) : v };
+      regeneratePreset(app, false);
+    });
+    label.append(`${p.name} `, input, out);
+    box.append(label);
+  }
+}
+
+/** Regenerates the world from the selected preset and its parameters. */
+export function regeneratePreset(app, fit) {
+  const { state } = app;
+  let scenario;
+  try {
+    scenario = app.mod.preset(state.preset.name, state.preset.params);
+  } catch (err) {
+    showMessage(app, `Preset refused: ${errorMessage(err)}`);
+    return false;
+  }
+  return replaceWorld(app, scenario, { fit, source: `preset ${state.preset.name}` });
+}
+
+function choosePreset(app, name) {
+  if (!name) {
+    app.state.preset = { name: null, params: {} };
+    buildPresetParams(app);
+    app.hooks.persist();
+    return;
+  }
+  app.state.preset = { name, params: {} };
+  buildPresetParams(app);
+  regeneratePreset(app, true);
+}
+
+/**
+ * The named values of a small integer preset parameter, read from its doc
+ * ("0 = outside, 1 = inside" or "0 blocks, 1 rooms"), or null when the doc
+ * does not name them.
+ */
+function enumChoices(p) {
+  if (!(p.max - p.min <= 8)) return null;
+  const named = new Map();
+  for (const m of p.doc.matchAll(/(\d+)\s*=\s*([^,;]+)/g)) named.set(Number(m[1]), m[2].trim());
+  if (named.size < 2) for (const m of p.doc.matchAll(/(?:^|[:,]\s*)(\d+) ([\w-]+)/g)) named.set(Number(m[1]), m[2]);
+  const out = [];
+  for (let v = p.min; v <= p.max; v++) if (named.has(v)) out.push([v, named.get(v)]);
+  return out.length >= 2 ? out : null;
+}
+
+// ---- settings panels --------------------------------------------------------
+
+function buildNumberField(app, container, f, value, onChange) {
+  const label = document.createElement('label');
+  label.className = 'row';
+  label.title = f.doc;
+  const input = document.createElement('input');
+  input.type = 'number';
+  input.step = f.step;
+  if (f.min !== undefined) input.min = f.min;
+  if (f.max !== undefined) input.max = f.max;
+  input.value = fmtNum(value);
+  input.dataset.testid = `param-${f.key}`;
+  input.addEventListener('change', () => {
+    const v = Number(input.value);
+    if (input.value === '' || !Number.isFinite(v)) {
+      showMessage(app, `${f.label}: "${input.value}" is not a number`);
+      return;
+    }
+    onChange(v, input);
+  });
+  const def = document.createElement('small');
+  def.textContent = `${f.unit ? `${f.unit}, ` : ''}default ${f.def}`;
+  label.append(`${f.label} `, input, def);
+  container.append(label);
+  return input;
+}
+
+export function buildParamsPanel(app) {
+  const { state } = app;
+  const box = $('munav-params');
+  box.replaceChildren();
+  const defaults = munavDefaults(app.mod);
+  for (const field of MUNAV_FIELDS) {
+    const f = { ...field, def: defaults[field.key] };
+    app.inputs.params[f.key] = buildNumberField(app, box, f, state.params[f.key], (v, input) => {
+      const old = state.params;
+      state.params = { ...old, [f.key]: v };
+      try {
+        rebuildRuns(app);
+        app.hooks.persist();
+      } catch (err) {
+        state.params = old;
+        input.value = fmtNum(old[f.key]);
+        showMessage(app, `Parameter refused: ${errorMessage(err)}`);
+      }
+    });
+  }
+}
+
+export function syncParamInputs(app) {
+  const inputs = app.inputs.params;
+  for (const f of MUNAV_FIELDS) if (inputs[f.key]) inputs[f.key].value = fmtNum(app.state.params[f.key]);
+}
+
+const SEED_FIELD = { key: 'seed', label: 'seed', unit: '', def: 0, step: 1, min: 0, doc: 'seed of the run (noise and µNav’s K2)' };
+
+export function buildNoisePanel(app) {
+  const { state } = app;
+  const box = $('noise-params');
+  box.replaceChildren();
+  const inputs = app.inputs.noise;
+  for (const f of NOISE_FIELDS) {
+    inputs[f.key] = buildNumberField(app, box, f, 0, (v) => {
+      const sensor = { ...(state.scenario.sensor ?? {}), [f.key]: f.toModel(v) };
+      replaceWorld(app, { ...state.scenario, sensor }, { keepHistory: true, source: `${f.label}` });
+      syncNoiseInputs(app);
+    });
+  }
+  inputs.seed = buildNumberField(app, box, SEED_FIELD, 0, (v) => {
+    replaceWorld(app, { ...state.scenario, seed: Math.max(0, Math.round(v)) }, { keepHistory: true, source: 'seed' });
+    syncNoiseInputs(app);
+  });
+}
+
+export function syncNoiseInputs(app) {
+  const s = app.state.scenario;
+  const inputs = app.inputs.noise;
+  if (!s || !inputs.seed) return;
+  for (const f of NOISE_FIELDS) inputs[f.key].value = fmtNum(f.fromModel(s.sensor?.[f.key] ?? 0));
+  inputs.seed.value = String(s.seed ?? 0);
+}
+
+// ---- tools ------------------------------------------------------------------
+
+export function buildTools(app) {
+  const box = $('tools');
+  for (const t of TOOLS) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.dataset.tool = t.id;
+    b.dataset.testid = `tool-${t.id}`;
+    b.title = `${t.label} (${t.key.toUpperCase()}): ${t.hint}`;
+    b.textContent = t.label;
+    b.addEventListener('click', () => setTool(app, t.id));
+    box.append(b);
+  }
+}
+
+export function setTool(app, id) {
+  app.editor.setTool(id);
+  for (const b of $('tools').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.tool === id));
+  const t = TOOLS.find((x) => x.id === id);
+  $('tool-hint').textContent = t ? `${t.label}: ${t.hint}. Drag S and G to move start and goal.` : '';
+}
+
+/** Every control shows the state's value (after a document was applied). */
+export function syncControls(app) {
+  const { state, runner } = app;
+  $('algorithm').value = state.algorithm;
+  $('compare').checked = state.compare;
+  $('speed').value = String(speedToSlider(runner.stepsPerSecond));
+  $('speed-label').textContent = speedLabel(runner.stepsPerSecond);
+  for (const el of document.querySelectorAll('[data-overlay]')) el.checked = state.overlays[el.dataset.overlay];
+  syncParamInputs(app);
+  syncNoiseInputs(app);
+  buildPresetParams(app);
+}
+
+// ---- help -------------------------------------------------------------------
+
+function toggleHelp(app, show) {
+  const dialog = $('help-dialog');
+  if (show) {
+    app.state.focusBeforeHelp = document.activeElement;
+    dialog.hidden = false;
+    $('help-close').focus({ preventScroll: true });
+    return;
+  }
+  const hadFocus = dialog.contains(document.activeElement);
+  dialog.hidden = true;
+  // Hand focus back now: left on the hidden close button until the
+  // browser's own focus fix-up, it would swallow the next Space or Enter
+  // (the key handler leaves those to a focused button).
+  const before = app.state.focusBeforeHelp;
+  if (hadFocus) {
+    if (before?.isConnected && before !== document.body) before.focus({ preventScroll: true });
+    else document.activeElement?.blur();
+  }
+  app.state.focusBeforeHelp = null;
+}
+
+const RUN_KEYS = [
+  ['Space', 'run / pause'],
+  ['. or →', 'single step'],
+  ['0 or Home', 'reset the run'],
+  ['+ / −', 'faster / slower'],
+  ['1 2 3 4', 'µNav, Bug2 left, Bug2 right, APF'],
+  ['M', 'compare mode on / off'],
+];
+const EDIT_KEYS = [
+  ['Ctrl+Z', 'undo'],
+  ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
+  ['Delete / Backspace', 'delete the selected obstacle'],
+  ['Enter', 'close the polygon being drawn'],
+  ['Esc', 'cancel the shape / selection, close this help'],
+  ['G', 'grid snapping on / off'],
+  ['F', 'fit the view'],
+  ['wheel / pinch', 'zoom; middle button or the pan tool drags the view'],
+  ['?', 'this help'],
+];
+
+export function buildHelp() {
+  const table = (title, rows) => {
+    const t = document.createElement('table');
+    t.innerHTML = `<caption>${title}</caption>`;
+    for (const [k, v] of rows) {
+      const tr = t.insertRow();
+      const kd = tr.insertCell();
+      kd.innerHTML = `<kbd>${k}</kbd>`;
+      tr.insertCell().textContent = v;
+    }
+    return t;
+  };
+  $('help-body').replaceChildren(
+    table('Running', RUN_KEYS),
+    table('Tools', TOOLS.map((t) => [t.key.toUpperCase(), `${t.label} — ${t.hint}`])),
+    table('Editing and view', EDIT_KEYS),
+  );
+}
+
+// ---- keyboard ---------------------------------------------------------------
+
+function onKey(app, e) {
+  const { state, runner, editor } = app;
+  const tag = e.target?.tagName;
+  const typing = tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA';
+  if (e.key === 'Escape') {
+    if (!$('help-dialog').hidden) toggleHelp(app, false);
+    else editor.cancel();
+    return;
+  }
+  if (typing && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+  // A focused checkbox or slider keeps its own Space, Enter and arrow keys.
+  if (typing && [' ', 'Enter', 'ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown'].includes(e.key)) return;
+  if (e.target?.tagName === 'BUTTON' && (e.key === ' ' || e.key === 'Enter')) return;
+  const mod1 = e.ctrlKey || e.metaKey;
+  const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+  if (mod1 && key === 'z') {
+    e.preventDefault();
+    if (e.shiftKey) editor.redo();
+    else editor.undo();
+    return;
+  }
+  if (mod1 && key === 'y') {
+    e.preventDefault();
+    editor.redo();
+    return;
+  }
+  if (mod1 || e.altKey) return;
+  const tool = TOOLS.find((t) => t.key === key);
+  if (tool) {
+    setTool(app, tool.id);
+    return;
+  }
+  switch (key) {
+    case ' ':
+      e.preventDefault();
+      runner.toggle();
+      break;
+    case '.':
+    case 'ArrowRight':
+      e.preventDefault();
+      runner.stepOnce();
+      break;
+    case '0':
+    case 'Home':
+      runner.reset();
+      break;
+    case '+':
+    case '=':
+    case '-':
+    case '_': {
+      const s = $('speed');
+      s.value = String(Number(s.value) + (key === '+' || key === '=' ? 2 : -2));
+      s.dispatchEvent(new Event('input'));
+      break;
+    }
+    case '1':
+    case '2':
+    case '3':
+    case '4':
+      state.algorithm = ALGORITHMS[Number(key) - 1];
+      $('algorithm').value = state.algorithm;
+      rebuildSafely(app);
+      break;
+    case 'm':
+      state.compare = !state.compare;
+      $('compare').checked = state.compare;
+      rebuildSafely(app);
+      break;
+    case 'g':
+      editor.snap = !editor.snap;
+      $('snap').checked = editor.snap;
+      break;
+    case 'f':
+      fitView(app);
+      break;
+    case 'Delete':
+    case 'Backspace':
+      e.preventDefault();
+      editor.deleteSelection();
+      break;
+    case 'Enter':
+      editor.closePolygon();
+      break;
+    case '?':
+      toggleHelp(app, $('help-dialog').hidden);
+      break;
+    default:
+      break;
+  }
+}
+
+// ---- wiring -----------------------------------------------------------------
+
+/** Connects the run bar, panels, tools, overlays, help and keyboard to the state. */
+export function wireControls(app) {
+  const { state, runner, editor, renderer, canvas } = app;
+  $('run').addEventListener('click', () => runner.play());
+  $('pause').addEventListener('click', () => runner.pause());
+  $('step').addEventListener('click', () => runner.stepOnce());
+  $('reset').addEventListener('click', () => runner.reset());
+  const speed = $('speed');
+  speed.max = String(SPEED_MAX);
+  speed.addEventListener('input', () => {
+    runner.stepsPerSecond = sliderToSpeed(speed.value);
+    $('speed-label').textContent = speedLabel(runner.stepsPerSecond);
+    app.hooks.persist();
+  });
+  $('algorithm').addEventListener('change', (e) => {
+    state.algorithm = e.target.value;
+    rebuildSafely(app);
+  });
+  $('compare').addEventListener('change', (e) => {
+    state.compare = e.target.checked;
+    rebuildSafely(app);
+  });
+  $('preset').addEventListener('change', (e) => choosePreset(app, e.target.value));
+  $('undo').addEventListener('click', () => editor.undo());
+  $('redo').addEventListener('click', () => editor.redo());
+  $('fit').addEventListener('click', () => fitView(app));
+  $('clear').addEventListener('click', () => editor.propose([]));
+  $('snap').addEventListener('change', (e) => {
+    editor.snap = e.target.checked;
+  });
+  $('grid-step').textContent = String(editor.gridStep);
+  for (const el of document.querySelectorAll('[data-overlay]')) {
+    el.addEventListener('change', () => {
+      state.overlays[el.dataset.overlay] = el.checked;
+      if (el.dataset.overlay === 'heat') refreshField(app);
+      renderer.worldChanged();
+      renderer.resetTrails();
+      state.dirty = true;
+      app.hooks.persist();
+    });
+  }
+  $('params-reset').addEventListener('click', () => {
+    state.params = munavDefaults(app.mod);
+    syncParamInputs(app);
+    rebuildSafely(app);
+  });
+  $('noise-reset').addEventListener('click', () => {
+    const sensor = { ...(state.scenario.sensor ?? {}), bearing_noise: 0, range_noise: 0, dropout: 0 };
+    replaceWorld(app, { ...state.scenario, sensor }, { keepHistory: true, source: 'noise' });
+  });
+  $('help-open').addEventListener('click', () => toggleHelp(app, true));
+  $('help-close').addEventListener('click', () => toggleHelp(app, false));
+  $('help-dialog').addEventListener('click', (e) => {
+    if (e.target === $('help-dialog')) toggleHelp(app, false);
+  });
+
+  window.addEventListener('keydown', (e) => onKey(app, e));
+  new ResizeObserver(() => {
+    if (renderer.resize()) {
+      publishMarkers(app);
+      state.dirty = true;
+    }
+  }).observe(canvas);
+}

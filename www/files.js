@@ -1,0 +1,192 @@
+// Files and sharing: the document that keeps the world and the settings
+// ({v, scenario, settings}), kept in local storage, put in a share link or
+// saved as JSON; loading a file (button or drop) or a link; the PNG and CSV
+// exports. Whatever is loaded is checked (scenarios.js, the wasm module)
+// before it replaces anything, and a refusal keeps the current world.
+
+import { errorMessage } from './wasm.js';
+import {
+  MUNAV_FIELDS, munavDefaults, parseScenarioText, encodeShare, decodeShare,
+  saveLocal, download, trajectoryCsv, DOC_VERSION,
+} from './scenarios.js';
+import { ALGORITHMS, OVERLAYS, rebuildRuns, replaceWorld } from './state.js';
+import { syncControls, syncParamInputs, buildPresetParams } from './controls.js';
+import { showMessage } from './readouts.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** The world and the settings as one document (the share-link and local-storage format). */
+export function currentDoc(app) {
+  const { state, runner } = app;
+  return {
+    v: DOC_VERSION,
+    scenario: state.scenario,
+    settings: {
+      algorithm: state.algorithm,
+      compare: state.compare,
+      params: state.params,
+      speed: runner.stepsPerSecond === Infinity ? 'max' : runner.stepsPerSecond,
+      overlays: state.overlays,
+      preset: state.preset,
+    },
+  };
+}
+
+/** Saves the document to local storage a moment after the last change. */
+export function persistSoon(app) {
+  clearTimeout(app.state.persistTimer);
+  app.state.persistTimer = setTimeout(() => saveLocal(currentDoc(app)), 200);
+}
+
+/** Takes the settings of a document that passed checks, ignoring unknown values. */
+function applySettings(app, s) {
+  const { state, runner } = app;
+  if (ALGORITHMS.includes(s.algorithm)) state.algorithm = s.algorithm;
+  if (typeof s.compare === 'boolean') state.compare = s.compare;
+  if (s.params && typeof s.params === 'object') {
+    const p = munavDefaults(app.mod);
+    for (const f of MUNAV_FIELDS) if (Number.isFinite(s.params[f.key])) p[f.key] = s.params[f.key];
+    state.params = p;
+  }
+  if (s.speed === 'max') runner.stepsPerSecond = Infinity;
+  else if (Number.isFinite(s.speed) && s.speed > 0) runner.stepsPerSecond = s.speed;
+  if (s.overlays && typeof s.overlays === 'object') {
+    for (const k of OVERLAYS) if (typeof s.overlays[k] === 'boolean') state.overlays[k] = s.overlays[k];
+  }
+  if (s.preset && typeof s.preset === 'object' && app.presetList.some((p) => p.name === s.preset.name)) {
+    state.preset = { name: s.preset.name, params: { ...(s.preset.params ?? {}) } };
+  } else {
+    state.preset = { name: null, params: {} };
+  }
+}
+
+/** Applies a whole document; on refusal everything is put back. */
+export function applyDoc(app, doc, source) {
+  const { state, runner } = app;
+  const saved = structuredClone({
+    algorithm: state.algorithm, compare: state.compare, params: state.params, overlays: state.overlays,
+    preset: state.preset, speed: runner.stepsPerSecond,
+  });
+  applySettings(app, doc.settings ?? {});
+  if (!replaceWorld(app, doc.scenario, { fit: true, source })) {
+    Object.assign(state, { algorithm: saved.algorithm, compare: saved.compare, params: saved.params, overlays: saved.overlays, preset: saved.preset });
+    runner.stepsPerSecond = saved.speed;
+    syncControls(app);
+    return false;
+  }
+  syncControls(app);
+  return true;
+}
+
+/** Loads the world and settings of a share link in the URL's hash, if there is one. */
+export function loadFromHash(app) {
+  let doc;
+  try {
+    doc = decodeShare(app.mod, location.hash);
+  } catch (err) {
+    showMessage(app, `Refused the share link: ${errorMessage(err)}. The current world is kept.`);
+    return false;
+  }
+  if (!doc) return false;
+  const hash = location.hash;
+  const ok = applyDoc(app, doc, 'the share link');
+  if (ok) {
+    history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
+    showMessage(app, 'Loaded the world from the share link.', 'info');
+  }
+  return ok;
+}
+
+/** Loads a scenario JSON file (with its µNav parameters, if any). */
+export async function loadFile(app, file) {
+  const { state } = app;
+  let text;
+  try {
+    text = await file.text();
+  } catch (err) {
+    showMessage(app, `Could not read ${file.name}: ${errorMessage(err)}`);
+    return;
+  }
+  let scenario;
+  try {
+    scenario = parseScenarioText(app.mod, text);
+  } catch (err) {
+    showMessage(app, `Refused ${file.name}: ${errorMessage(err)}. The current world is kept.`);
+    return;
+  }
+  if (replaceWorld(app, scenario, { fit: true, source: file.name })) {
+    if (scenario.munav) {
+      state.params = { ...munavDefaults(app.mod), ...scenario.munav };
+      syncParamInputs(app);
+      try {
+        rebuildRuns(app);
+      } catch (err) {
+        showMessage(app, `µNav parameters in ${file.name} refused: ${errorMessage(err)}`);
+      }
+    }
+    state.preset = { name: null, params: {} };
+    buildPresetParams(app);
+    showMessage(app, `Loaded ${file.name}.`, 'info');
+  }
+}
+
+/** The scenario as saved: with `munav` parameters only when they differ from the defaults. */
+function scenarioForSave(app) {
+  const s = structuredClone(app.state.scenario);
+  const defaults = munavDefaults(app.mod);
+  const changed = MUNAV_FIELDS.some((f) => app.state.params[f.key] !== defaults[f.key]);
+  if (changed) s.munav = { ...app.state.params };
+  else delete s.munav;
+  return s;
+}
+
+/** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
+export function wireFiles(app) {
+  const { canvas, runner, state } = app;
+  $('save').addEventListener('click', () => {
+    download('munav-scenario.json', new Blob([`${JSON.stringify(scenarioForSave(app), null, 2)}\n`], { type: 'application/json' }));
+  });
+  $('load').addEventListener('change', (e) => {
+    const file = e.target.files?.[0];
+    if (file) loadFile(app, file);
+    e.target.value = '';
+  });
+  $('share').addEventListener('click', async () => {
+    const hash = encodeShare(currentDoc(app));
+    history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
+    const field = $('share-url');
+    field.value = location.href;
+    field.hidden = false;
+    field.select();
+    try {
+      await navigator.clipboard.writeText(location.href);
+      showMessage(app, 'Share link copied to the clipboard (and in the address bar).', 'info');
+    } catch {
+      showMessage(app, 'Share link is in the address bar and the field below.', 'info');
+    }
+  });
+  $('png').addEventListener('click', () => {
+    state.dirty = true;
+    app.draw();
+    canvas.toBlob((blob) => blob && download('munav.png', blob), 'image/png');
+  });
+  $('csv').addEventListener('click', () => {
+    download('munav-trajectory.csv', new Blob([trajectoryCsv(app.mod, runner.runs, state.scenario.dt ?? 0.05)], { type: 'text/csv' }));
+  });
+
+  const wrap = $('canvas-wrap');
+  wrap.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    $('drop-hint').hidden = false;
+  });
+  wrap.addEventListener('dragleave', () => {
+    $('drop-hint').hidden = true;
+  });
+  wrap.addEventListener('drop', (e) => {
+    e.preventDefault();
+    $('drop-hint').hidden = true;
+    const file = e.dataTransfer?.files?.[0];
+    if (file) loadFile(app, file);
+  });
+  window.addEventListener('hashchange', () => loadFromHash(app));
+}

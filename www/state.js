@@ -1,0 +1,201 @@
+// The page's state: one explicit object (`createState`) and the transitions
+// of the world and the runs that every control goes through — rebuild the
+// runs, apply an edit through the module's setters (which validate), replace
+// the whole world, fit the view, resample the heat map. Every function takes
+// the page's context `app` ({mod, canvas, renderer, runner, plots, editor,
+// state, hooks}, built by app.js); nothing is global.
+
+import { errorMessage } from './wasm.js';
+import { sceneBox } from './geometry.js';
+import { munavDefaults, scenarioProblems } from './scenarios.js';
+import { updateReadouts, updateButtons, showMessage } from './readouts.js';
+
+/** The single-run algorithms, in shortcut order (1–4). */
+export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
+/** The canvas overlays that can be switched on and off. */
+export const OVERLAYS = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
+/** Heat-map resolution: cells along the longer side of the scene. */
+const FIELD_CELLS = 160;
+
+/**
+ * The page's whole state (the runs themselves live in `app.runner`, the view
+ * in `app.renderer.view`, the edit history and tool in `app.editor`).
+ */
+export function createState(mod) {
+  return {
+    /** The world being edited, in the scenario format (world frame, m). */
+    scenario: null,
+    /** The preset family the world came from and its parameters ({} = defaults). */
+    preset: { name: null, params: {} },
+    /** The algorithm of a single run. */
+    algorithm: 'munav',
+    /** Compare mode: every algorithm on the same world. */
+    compare: false,
+    /** µNav's parameters, all fields (the panel's values). */
+    params: munavDefaults(mod),
+    /** Which overlays are drawn. */
+    overlays: Object.fromEntries(OVERLAYS.map((k) => [k, true])),
+    /** Sample index under the plots' cursor, or null. */
+    hover: null,
+    /** Something changed that the next frame must draw. */
+    dirty: true,
+    /** Seconds since the readouts / plots were last refreshed while running. */
+    sinceReadout: 0,
+    sincePlot: 0,
+    /** What the heat map was sampled for (obstacles, ρmax…), to resample only on change. */
+    fieldKey: '',
+    messageTimer: 0,
+    persistTimer: 0,
+    /** The element that had focus when the help opened, to give it back. */
+    focusBeforeHelp: null,
+  };
+}
+
+/** The algorithms run now: one, or all of them in compare mode. */
+export function algorithms(app) {
+  return app.state.compare ? ALGORITHMS : [app.state.algorithm];
+}
+
+/** The first run (the one the readouts and plots follow), or null. */
+export function primaryRun(app) {
+  return app.runner.runs[0] ?? null;
+}
+
+/** Rebuilds every run from the state; throws (runs untouched) on refusal. */
+export function rebuildRuns(app, scenario = app.state.scenario) {
+  app.runner.load(scenario, algorithms(app), app.state.params);
+  afterRebuild(app);
+}
+
+/** Rebuilds the runs, showing a refusal instead of throwing; persists the settings. */
+export function rebuildSafely(app) {
+  try {
+    rebuildRuns(app);
+  } catch (err) {
+    showMessage(app, errorMessage(err));
+  }
+  app.hooks.persist();
+}
+
+/** Everything that follows new or restarted runs: caches, plots, readouts. */
+export function afterRebuild(app) {
+  const { state, renderer } = app;
+  renderer.worldChanged();
+  renderer.resetTrails();
+  refreshField(app);
+  state.hover = null;
+  app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
+  updateReadouts(app);
+  updateButtons(app);
+  publishMarkers(app);
+  state.dirty = true;
+}
+
+/**
+ * Applies a world edit through the module's setters (which validate).
+ * Returns whether it was accepted; on refusal shows why, and nothing changes.
+ */
+export function editWorld(app, patch, apply) {
+  const { state } = app;
+  const old = state.scenario;
+  try {
+    app.runner.editWorld(apply, (sim) => {
+      sim.setStart(old.start);
+      sim.setGoal(old.goal);
+      sim.setObstacles(old.obstacles);
+    });
+  } catch (err) {
+    showMessage(app, `Edit refused: ${errorMessage(err)}`);
+    return false;
+  }
+  state.scenario = { ...old, ...patch };
+  worldEdited(app);
+  if ('obstacles' in patch) state.fieldKey = '';
+  afterRebuild(app);
+  return true;
+}
+
+/** A different world (preset, file, link, undo): validated, then runs rebuilt. */
+export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario' } = {}) {
+  const { state } = app;
+  const problems = scenarioProblems(app.mod, scenario);
+  if (problems.length) {
+    showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`);
+    return false;
+  }
+  const old = state.scenario;
+  state.scenario = structuredClone(scenario);
+  try {
+    rebuildRuns(app);
+  } catch (err) {
+    state.scenario = old;
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    return false;
+  }
+  state.fieldKey = '';
+  refreshField(app);
+  if (!keepHistory) app.editor.clearHistory();
+  if (fit) fitView(app);
+  app.hooks.worldReplaced();
+  worldEdited(app);
+  return true;
+}
+
+/** The world changed by the user's hand: persist it and drop a stale share link. */
+export function worldEdited(app) {
+  if (location.hash) history.replaceState(null, '', location.pathname + location.search);
+  document.getElementById('share-url').hidden = true;
+  app.hooks.persist();
+}
+
+/** Fits the view (and the canvas's height) to the scene. */
+export function fitView(app) {
+  const box = sceneBox(app.state.scenario);
+  // The canvas takes the scene's shape, within the limits of the stylesheet.
+  const wrap = document.getElementById('canvas-wrap');
+  const aspect = (box.max[1] - box.min[1]) / Math.max(1e-6, box.max[0] - box.min[0]);
+  const want = Math.round(wrap.clientWidth * aspect * 1.08 + 24);
+  wrap.style.height = `${Math.max(window.innerWidth < 600 ? 200 : 260, Math.min(want, Math.round(window.innerHeight * 0.72), 720))}px`;
+  app.renderer.fit(box);
+  publishMarkers(app);
+  app.state.dirty = true;
+}
+
+/** Samples U for the heat map when the obstacles or ρmax changed. */
+export function refreshField(app) {
+  const { state } = app;
+  const run = primaryRun(app);
+  if (!run || !state.overlays.heat) return;
+  const key = JSON.stringify([state.scenario.obstacles, state.scenario.bounds, state.params.rho_max, state.scenario.sensor]);
+  if (key === state.fieldKey) return;
+  state.fieldKey = key;
+  const box = sceneBox(state.scenario);
+  const w = box.max[0] - box.min[0];
+  const h = box.max[1] - box.min[1];
+  const cols = Math.max(8, Math.round(w >= h ? FIELD_CELLS : (FIELD_CELLS * w) / h));
+  const rows = Math.max(8, Math.round(h >= w ? FIELD_CELLS : (FIELD_CELLS * h) / w));
+  try {
+    const field = run.sim.sampleField({ min: box.min, max: box.max }, cols, rows);
+    app.renderer.setField(field, box);
+  } catch (err) {
+    app.renderer.setField(null);
+    showMessage(app, `Heat map unavailable: ${errorMessage(err)}`);
+  }
+}
+
+/** Start, goal and the view on the canvas's data attributes, for tests and assistive tools. */
+export function publishMarkers(app) {
+  const { state, renderer, canvas } = app;
+  if (!state.scenario) return;
+  const fmt = (p) => p.map((v) => v.toFixed(2)).join(',');
+  const data = {
+    start: fmt(state.scenario.start),
+    goal: fmt(state.scenario.goal),
+    startPx: fmt(renderer.toScreen(state.scenario.start)),
+    goalPx: fmt(renderer.toScreen(state.scenario.goal)),
+    obstacles: String(state.scenario.obstacles.length),
+    scale: renderer.view.scale.toFixed(3),
+    hover: String(state.hover ?? ''),
+  };
+  for (const [k, v] of Object.entries(data)) if (canvas.dataset[k] !== v) canvas.dataset[k] = v;
+}
