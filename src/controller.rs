@@ -91,7 +91,8 @@ pub trait Controller {
     /// What this controller observes each step (see the module docs).
     type Input: Observation;
 
-    /// Short stable name (`munav`, `bug2-left`, `bug2-right`, `apf`).
+    /// Short stable name (`munav`, `munav-paper`, `bug2-left`, `bug2-right`,
+    /// `apf`).
     fn name(&self) -> &'static str;
 
     /// Names of the telemetry channels written by [`Controller::telemetry`],
@@ -110,9 +111,14 @@ pub trait Controller {
 /// The algorithms this crate provides, by their stable names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Algorithm {
-    /// µNav, section III–VI of the paper.
+    /// µNav, section III–VI of the paper, with the extensions chosen by
+    /// measurement ([`crate::munav::Extensions::default`]).
     #[serde(rename = "munav")]
     MuNav,
+    /// µNav exactly as published: every extension off
+    /// ([`crate::munav::Extensions::NONE`]).
+    #[serde(rename = "munav-paper")]
+    MuNavPaper,
     /// Bug2 keeping the obstacle on its right (turns left on contact).
     #[serde(rename = "bug2-left")]
     Bug2Left,
@@ -126,8 +132,9 @@ pub enum Algorithm {
 
 impl Algorithm {
     /// Every algorithm, in a fixed order.
-    pub const ALL: [Algorithm; 4] = [
+    pub const ALL: [Algorithm; 5] = [
         Algorithm::MuNav,
+        Algorithm::MuNavPaper,
         Algorithm::Bug2Left,
         Algorithm::Bug2Right,
         Algorithm::Apf,
@@ -137,6 +144,7 @@ impl Algorithm {
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::MuNav => "munav",
+            Algorithm::MuNavPaper => "munav-paper",
             Algorithm::Bug2Left => "bug2-left",
             Algorithm::Bug2Right => "bug2-right",
             Algorithm::Apf => "apf",

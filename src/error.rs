@@ -105,8 +105,11 @@ pub enum ScenarioError {
         /// What is wrong.
         problem: String,
     },
-    /// An algorithm name that is not `munav`, `bug2-left`, `bug2-right` or `apf`.
-    #[error("algorithm: unknown algorithm {0:?} (expected munav, bug2-left, bug2-right or apf)")]
+    /// An algorithm name that is not `munav`, `munav-paper`, `bug2-left`,
+    /// `bug2-right` or `apf`.
+    #[error(
+        "algorithm: unknown algorithm {0:?} (expected munav, munav-paper, bug2-left, bug2-right or apf)"
+    )]
     UnknownAlgorithm(String),
     /// A preset name or preset parameter that does not exist or is out of range.
     #[error("preset: {0}")]

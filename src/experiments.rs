@@ -950,6 +950,7 @@ pub fn trace(
 fn algorithm_title(a: Algorithm) -> &'static str {
     match a {
         Algorithm::MuNav => "µNav",
+        Algorithm::MuNavPaper => "µNav (paper)",
         Algorithm::Bug2Left => "Bug2 left",
         Algorithm::Bug2Right => "Bug2 right",
         Algorithm::Apf => "APF",
@@ -1050,6 +1051,7 @@ fn algorithm_colour(a: Algorithm) -> &'static str {
         Algorithm::Bug2Left => "#1f77b4",
         Algorithm::Bug2Right => "#d62728",
         Algorithm::MuNav => "#2ca02c",
+        Algorithm::MuNavPaper => "#8c564b",
         Algorithm::Apf => "#9467bd",
     }
 }

@@ -5,7 +5,8 @@
 //! munav preset NAME [--set key=value ...]         print a generated scenario (JSON)
 //! munav run FILE|- --algo ALGO [--max-steps N] [--json]
 //!                                                 run one scenario (ALGO: munav,
-//!                                                 bug2-left, bug2-right, apf)
+//!                                                 munav-paper, bug2-left,
+//!                                                 bug2-right, apf)
 //! munav bench [--json]                            steps/s and closest-obstacle queries/s
 //! munav experiments ...                           the paper's experiments (issue 6)
 //! ```
@@ -223,8 +224,9 @@ fn run(words: &[String]) -> Result<(), Refused> {
         }
     }
     let file = file.ok_or_else(|| Refused("run needs a scenario FILE or - for stdin".into()))?;
-    let algo = algo
-        .ok_or_else(|| Refused("run needs --algo (munav, bug2-left, bug2-right or apf)".into()))?;
+    let algo = algo.ok_or_else(|| {
+        Refused("run needs --algo (munav, munav-paper, bug2-left, bug2-right or apf)".into())
+    })?;
     let mut scenario = read_scenario(file)?;
     if let Some(n) = max_steps {
         scenario.max_steps = n;

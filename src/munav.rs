@@ -198,6 +198,24 @@ pub struct Params {
     /// Vref > 0: reference speed of the motion laws (4), (9) (m/s). Default
     /// 0.5 m/s, the scenario's default robot speed.
     pub v_ref: f64,
+    /// The extensions beyond the paper (module docs, "Extensions"), each a
+    /// named flag. Default: [`Extensions::default`], the setting chosen by
+    /// measurement; [`Extensions::NONE`] is the paper's algorithm exactly
+    /// (algorithm `munav-paper` always uses it, whatever this field says).
+    pub extensions: Extensions,
+}
+
+/// Extensions of µNav beyond the paper, each a named flag (scenario field
+/// `munav.extensions.<name>`). All off ([`Extensions::NONE`]) is the
+/// paper's algorithm exactly; [`Extensions::default`] is the setting of the
+/// `munav` algorithm, chosen by measurement (module docs, "Extensions").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Extensions {}
+
+impl Extensions {
+    /// Every extension off: the paper's algorithm exactly.
+    pub const NONE: Extensions = Extensions {};
 }
 
 impl Default for Params {
@@ -212,6 +230,7 @@ impl Default for Params {
             k_gain: 0.01,
             epsilon: 0.01,
             v_ref: 0.5,
+            extensions: Extensions::default(),
         }
     }
 }
@@ -779,6 +798,7 @@ pub const CHANNELS: [&str; 15] = [
 /// ```
 #[derive(Clone, Debug)]
 pub struct MuNav {
+    name: &'static str,
     params: Params,
     dt: f64,
     switching: bool,
@@ -811,6 +831,7 @@ impl MuNav {
     pub fn new(params: Params) -> Result<MuNav, ScenarioError> {
         params.validate()?;
         Ok(MuNav {
+            name: "munav",
             params,
             dt: DEFAULT_TIME_STEP,
             switching: true,
@@ -835,6 +856,30 @@ impl MuNav {
                 ..Detectors::default()
             },
         })
+    }
+
+    /// The paper's algorithm exactly (algorithm `munav-paper`): these
+    /// parameters with every extension off ([`Extensions::NONE`]).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Params::validate`].
+    ///
+    /// ```
+    /// use munav::munav::{Extensions, MuNav, Params};
+    /// use munav::Controller;
+    /// let nav = MuNav::paper(Params::default())?;
+    /// assert_eq!(nav.name(), "munav-paper");
+    /// assert_eq!(nav.params().extensions, Extensions::NONE);
+    /// # Ok::<(), munav::ScenarioError>(())
+    /// ```
+    pub fn paper(params: Params) -> Result<MuNav, ScenarioError> {
+        let mut nav = MuNav::new(Params {
+            extensions: Extensions::NONE,
+            ..params
+        })?;
+        nav.name = "munav-paper";
+        Ok(nav)
     }
 
     /// Sets the time step (s) between calls to [`Controller::step`], used by
@@ -1054,7 +1099,7 @@ impl Controller for MuNav {
     type Input = Percept;
 
     fn name(&self) -> &'static str {
-        "munav"
+        self.name
     }
 
     fn channels(&self) -> &'static [&'static str] {

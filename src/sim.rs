@@ -170,6 +170,9 @@ fn build_builtin(
         Algorithm::MuNav => {
             Box::new(MuNav::new(scenario.munav.unwrap_or_default())?.with_time_step(scenario.dt)?)
         }
+        Algorithm::MuNavPaper => {
+            Box::new(MuNav::paper(scenario.munav.unwrap_or_default())?.with_time_step(scenario.dt)?)
+        }
     })
 }
 

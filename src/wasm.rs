@@ -352,7 +352,7 @@ impl Simulation {
 impl Simulation {
     /// `new Simulation(scenario, algorithm, params?)`: validates the
     /// scenario object and sets up a run of `algorithm` (`munav`,
-    /// `bug2-left`, `bug2-right` or `apf`). `params`, when given, is a
+    /// `munav-paper`, `bug2-left`, `bug2-right` or `apf`). `params`, when given, is a
     /// µNav parameter object that replaces `scenario.munav`; missing fields
     /// take their defaults.
     ///
