@@ -12,8 +12,8 @@ import { Renderer } from './render.js';
 import { Editor } from './editor.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, replaceWorld, primaryRun, publishMarkers } from './state.js';
-import { updateReadouts, updateButtons } from './readouts.js';
+import { createState, editWorld, primaryRun, publishMarkers, snapshotWorld, restoreWorld } from './state.js';
+import { updateReadouts, updateButtons, showMessage } from './readouts.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -41,6 +41,7 @@ function createApp(mod) {
     hooks: {
       persist: () => persistSoon(app),
       worldReplaced: () => syncNoiseInputs(app),
+      presetChanged: () => buildPresetParams(app),
     },
     runner: null,
     plots: null,
@@ -67,7 +68,9 @@ function createApp(mod) {
     setObstacles: (obstacles) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles)),
     setMarker: (which, xy) =>
       editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy))),
-    restore: (snap) => replaceWorld(app, { ...app.state.scenario, ...snap }, { keepHistory: true }),
+    snapshot: () => snapshotWorld(app),
+    restore: (snap) => restoreWorld(app, snap),
+    notify: (text) => showMessage(app, text),
     redraw: () => {
       app.state.dirty = true;
     },
@@ -94,6 +97,7 @@ function draw(app) {
     states,
     overlays: state.overlays,
     selection: editor.selection,
+    highlight: state.highlight,
     hoverSample: state.hover,
     preview: (ctx, r) => editor.preview(ctx, r),
     dragMarker: editor.dragMarker(),
@@ -148,13 +152,14 @@ function start(app) {
   if (location.hash) loaded = loadFromHash(app);
   if (!loaded) {
     const local = loadLocal(mod);
-    if (local) loaded = applyDoc(app, local, 'the saved world');
+    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
   }
   if (!loaded) {
-    const name = app.presetList.some((p) => p.name === 'blocks') ? 'blocks' : app.presetList[0]?.name;
+    // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+    const name = app.presetList.some((p) => p.name === 'spirals') ? 'spirals' : app.presetList[0]?.name;
     state.preset = { name, params: {} };
     buildPresetParams(app);
-    loaded = regeneratePreset(app, true);
+    loaded = regeneratePreset(app, true, { keepMessage: true });
   }
   syncControls(app);
   updateButtons(app);

@@ -8,7 +8,9 @@ import { errorMessage } from './wasm.js';
 import { sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
 import { TOOLS } from './editor.js';
 import { MUNAV_FIELDS, NOISE_FIELDS, munavDefaults } from './scenarios.js';
-import { ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers } from './state.js';
+import {
+  ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld,
+} from './state.js';
 import { showMessage, fmtNum } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -29,7 +31,7 @@ export function buildPresetParams(app) {
   box.replaceChildren();
   const def = app.presetList.find((p) => p.name === state.preset.name);
   $('preset').value = def ? def.name : '';
-  $('preset-doc').textContent = def?.doc ?? 'A world of your own (drawn, loaded or edited).';
+  setDocText($('preset-doc'), def?.doc ?? 'A world of your own (drawn, loaded or edited).');
   if (!def) return;
   for (const p of def.params) {
     const value = state.preset.params[p.name] ?? p.default;
@@ -43,15 +45,16 @@ export function buildPresetParams(app) {
       for (const [v, text] of choices) sel.append(new Option(`${v}: ${text}`, String(v)));
       sel.value = String(value);
       sel.addEventListener('change', () => {
+        const snap = snapshotWorld(app);
         state.preset.params = { ...state.preset.params, [p.name]: Number(sel.value) };
-        regeneratePreset(app, false);
+        if (regeneratePreset(app, true)) app.editor.pushHistory(snap);
       });
       label.append(`${p.name} `, sel, document.createElement('span'));
       box.append(label);
       continue;
     }
     const wide = !Number.isFinite(p.max - p.min) || p.max - p.min > 1000;
-    const step = p.integer ? 1 : (p.max - p.min) / 100;
+    const step = p.integer ? 1 : niceStep(p);
     const label = document.createElement('label');
     label.className = 'row';
     label.title = p.doc;
@@ -65,20 +68,33 @@ export function buildPresetParams(app) {
     input.dataset.param = p.name;
     const out = document.createElement('output');
     out.textContent = fmtNum(value);
+    // One drag of the slider is one undoable step: the world before its
+    // first movement is kept until the slider is released ('change').
     input.addEventListener('input', () => {
       const v = Number(input.value);
       if (!Number.isFinite(v)) return;
       out.textContent = fmtNum(v);
+      const snap = state.presetGesture ?? snapshotWorld(app);
       state.preset.params = { ...state.preset.params, [p.name]: p.integer ? Math.round(v) : v };
-      regeneratePreset(app, false);
+      if (regeneratePreset(app, true) && !state.presetGesture) {
+        state.presetGesture = snap;
+        app.editor.pushHistory(snap);
+      }
+    });
+    input.addEventListener('change', () => {
+      state.presetGesture = null;
     });
     label.append(`${p.name} `, input, out);
     box.append(label);
   }
 }
 
-/** Regenerates the world from the selected preset and its parameters. */
-export function regeneratePreset(app, fit) {
+/**
+ * Regenerates the world from the selected preset and its parameters, keeping
+ * the user's sensor noise and seed (they are settings of the run, not of the
+ * world). The caller records the undo step.
+ */
+export function regeneratePreset(app, fit, { keepMessage = false } = {}) {
   const { state } = app;
   let scenario;
   try {
@@ -87,9 +103,16 @@ export function regeneratePreset(app, fit) {
     showMessage(app, `Preset refused: ${errorMessage(err)}`);
     return false;
   }
-  return replaceWorld(app, scenario, { fit, source: `preset ${state.preset.name}` });
+  const old = state.scenario;
+  if (old) {
+    scenario.sensor = { ...(scenario.sensor ?? {}) };
+    for (const f of NOISE_FIELDS) if (old.sensor?.[f.key] !== undefined) scenario.sensor[f.key] = old.sensor[f.key];
+    if (old.seed !== undefined) scenario.seed = old.seed;
+  }
+  return replaceWorld(app, scenario, { fit, keepHistory: true, keepMessage, source: `preset ${state.preset.name}` });
 }
 
+/** The preset selector changed: a new world, one undoable step ("custom" keeps the world). */
 function choosePreset(app, name) {
   if (!name) {
     app.state.preset = { name: null, params: {} };
@@ -97,9 +120,38 @@ function choosePreset(app, name) {
     app.hooks.persist();
     return;
   }
+  const snap = snapshotWorld(app);
+  const before = app.state.preset;
   app.state.preset = { name, params: {} };
+  if (regeneratePreset(app, true)) {
+    app.editor.pushHistory(snap);
+  } else {
+    app.state.preset = before;
+  }
   buildPresetParams(app);
-  regeneratePreset(app, true);
+}
+
+/**
+ * A slider step for a real preset parameter: a power of ten near a
+ * hundredth of the range that lands exactly on the default (a step of
+ * (max − min)/100 would turn a default of 3 into 3.03).
+ */
+export function niceStep(p) {
+  let step = 10 ** Math.floor(Math.log10((p.max - p.min) / 100));
+  const onGrid = (v) => Math.abs((v - p.min) / step - Math.round((v - p.min) / step)) < 1e-6;
+  while (step > 1e-6 && !onGrid(p.default)) step /= 10;
+  return step;
+}
+
+/** Sets a doc string's text, with its `code` spans as <code> (never as HTML). */
+function setDocText(el, text) {
+  const parts = String(text).split('`');
+  el.replaceChildren(...parts.map((part, i) => {
+    if (i % 2 === 0) return document.createTextNode(part);
+    const code = document.createElement('code');
+    code.textContent = part;
+    return code;
+  }));
 }
 
 /**
@@ -310,8 +362,13 @@ function onKey(app, e) {
     return;
   }
   if (typing && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
-  // A focused checkbox or slider keeps its own Space, Enter and arrow keys.
-  if (typing && [' ', 'Enter', 'ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown'].includes(e.key)) return;
+  // A focused checkbox keeps its own Space and Enter, a slider its arrow keys
+  // (Space does nothing on a slider, so it runs / pauses).
+  const own = e.target.type === 'range' ? ['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Home', 'End'] : [' ', 'Enter', 'ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown'];
+  if (typing && own.includes(e.key)) return;
+  // A button reached with the keyboard (Tab) keeps Space and Enter; one that
+  // was clicked gave its focus up at once (see wireControls), so Space is the
+  // page's run / pause whatever was clicked last.
   if (e.target?.tagName === 'BUTTON' && (e.key === ' ' || e.key === 'Enter')) return;
   const mod1 = e.ctrlKey || e.metaKey;
   const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
@@ -443,6 +500,9 @@ export function wireControls(app) {
     const sensor = { ...(state.scenario.sensor ?? {}), bearing_noise: 0, range_noise: 0, dropout: 0 };
     replaceWorld(app, { ...state.scenario, sensor }, { keepHistory: true, source: 'noise' });
   });
+  $('message').addEventListener('click', () => {
+    $('message').hidden = true;
+  });
   $('help-open').addEventListener('click', () => toggleHelp(app, true));
   $('help-close').addEventListener('click', () => toggleHelp(app, false));
   $('help-dialog').addEventListener('click', (e) => {
@@ -450,6 +510,20 @@ export function wireControls(app) {
   });
 
   window.addEventListener('keydown', (e) => onKey(app, e));
+  // A button or checkbox clicked with a pointer (detail > 0; keyboard
+  // activation has detail 0) does not keep the focus, so it cannot swallow
+  // the next Space or Enter.
+  document.addEventListener('click', (e) => {
+    const el = e.target instanceof Element ? e.target.closest('button, input[type="checkbox"], label.button') : null;
+    if (!el || e.detail === 0) return;
+    const release = () => {
+      const focused = document.activeElement;
+      if (focused && focused !== document.body && (focused === el || el.contains(focused) || focused === el.control)) focused.blur();
+    };
+    release();
+    // Again after the click's own default action (a label focuses its checkbox).
+    setTimeout(release, 0);
+  });
   new ResizeObserver(() => {
     if (renderer.resize()) {
       publishMarkers(app);

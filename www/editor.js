@@ -260,7 +260,12 @@ export class Editor {
         break;
       }
       case 'wall':
-        this.propose([...obstacles, { type: 'wall', points: d.points, thickness: this.wallThickness }]);
+        // A click (or a stroke shorter than one spacing) is not a wall.
+        if (d.points.length >= 2) {
+          this.propose([...obstacles, { type: 'wall', points: d.points, thickness: this.wallThickness }]);
+        } else {
+          this.host.notify?.('A freehand wall is drawn by dragging: a single click adds nothing.');
+        }
         break;
       case 'move': {
         const dx = d.to[0] - d.from[0];
@@ -296,6 +301,8 @@ export class Editor {
     this.draft = null;
     if (d.points.length >= 3) {
       this.propose([...this.host.scenario().obstacles, { type: 'polygon', points: d.points }]);
+    } else {
+      this.host.notify?.(`A polygon needs at least 3 vertices (got ${d.points.length}); nothing was added.`);
     }
     this.host.redraw();
   }
@@ -335,7 +342,9 @@ export class Editor {
     if (this.host.setObstacles(obstacles)) this.pushHistory(snapshot);
   }
 
+  /** What undo puts back: the host's own snapshot when it has one, else start, goal and obstacles. */
   snapshot() {
+    if (this.host.snapshot) return this.host.snapshot();
     const sc = this.host.scenario();
     return structuredClone({ start: sc.start, goal: sc.goal, obstacles: sc.obstacles });
   }

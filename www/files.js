@@ -61,14 +61,14 @@ function applySettings(app, s) {
 }
 
 /** Applies a whole document; on refusal everything is put back. */
-export function applyDoc(app, doc, source) {
+export function applyDoc(app, doc, source, { keepMessage = false } = {}) {
   const { state, runner } = app;
   const saved = structuredClone({
     algorithm: state.algorithm, compare: state.compare, params: state.params, overlays: state.overlays,
     preset: state.preset, speed: runner.stepsPerSecond,
   });
   applySettings(app, doc.settings ?? {});
-  if (!replaceWorld(app, doc.scenario, { fit: true, source })) {
+  if (!replaceWorld(app, doc.scenario, { fit: true, source, keepMessage })) {
     Object.assign(state, { algorithm: saved.algorithm, compare: saved.compare, params: saved.params, overlays: saved.overlays, preset: saved.preset });
     runner.stepsPerSecond = saved.speed;
     syncControls(app);

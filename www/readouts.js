@@ -133,16 +133,41 @@ export function updateButtons(app) {
   $('redo').disabled = editor.redoStack.length === 0;
 }
 
-/** Shows a message (`error` or `info`) for a while. */
+/**
+ * Shows a message (`error` or `info`) in its fixed place over the top of the
+ * canvas (it never moves the layout). Information fades after a few seconds;
+ * an error stays until the next successful edit (`clearError`) or a click on
+ * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
+ * highlights that obstacle on the canvas.
+ */
 export function showMessage(app, text, kind = 'error') {
   const el = $('message');
   el.textContent = text;
   el.dataset.kind = kind;
   el.hidden = false;
   clearTimeout(app.state.messageTimer);
-  app.state.messageTimer = setTimeout(() => {
+  if (kind !== 'error') {
+    app.state.messageTimer = setTimeout(() => {
+      el.hidden = true;
+    }, 5000);
+    return;
+  }
+  const named = /obstacles?\s*\[?\s*(\d+)\]?/.exec(text);
+  const idx = named ? Number(named[1]) : -1;
+  const count = app.state.scenario?.obstacles?.length ?? 0;
+  app.state.highlight = idx >= 0 && idx < count ? idx : -1;
+  el.dataset.obstacle = app.state.highlight >= 0 ? String(app.state.highlight) : '';
+  app.state.dirty = true;
+  app.renderer.worldChanged();
+}
+
+/** Hides an error message (a later edit succeeded); information stays until it fades. */
+export function clearError() {
+  const el = $('message');
+  if (el.dataset.kind === 'error') {
     el.hidden = true;
-  }, kind === 'error' ? 12000 : 4000);
+    el.dataset.obstacle = '';
+  }
 }
 
 /** A number as a short decimal (at most 6 decimals; non-finite values as is). */

@@ -29,7 +29,19 @@ const COLORS = {
   hit: '#c0392b',
   leave: '#1a9850',
   hover: '#111',
+  refused: '#e0115f',
 };
+
+/** A point inside or on an obstacle where its label goes (m). */
+function obstacleAnchor(ob) {
+  if (ob.type === 'circle') return ob.center;
+  if (ob.type === 'rect') return [(ob.min[0] + ob.max[0]) / 2, (ob.min[1] + ob.max[1]) / 2];
+  const pts = ob.points ?? [];
+  if (!pts.length) return [0, 0];
+  const sx = pts.reduce((a, p) => a + p[0], 0);
+  const sy = pts.reduce((a, p) => a + p[1], 0);
+  return [sx / pts.length, sy / pts.length];
+}
 
 const channelCache = new WeakMap();
 
@@ -195,6 +207,22 @@ export class Renderer {
         ctx.strokeStyle = COLORS.obstacleEdge;
         ctx.lineWidth = 1;
         ctx.stroke();
+      }
+      if (i === frame.highlight) {
+        // The obstacle a refusal names ("inside obstacle 6"): outlined, with its index.
+        this.obstaclePath(ctx, ob);
+        ctx.strokeStyle = COLORS.refused;
+        ctx.lineWidth = 4;
+        ctx.stroke();
+        const [lx, ly] = this.toScreen(obstacleAnchor(ob));
+        ctx.font = 'bold 13px system-ui, sans-serif';
+        ctx.textAlign = 'center';
+        ctx.textBaseline = 'middle';
+        ctx.fillStyle = COLORS.refused;
+        ctx.strokeStyle = '#fff';
+        ctx.lineWidth = 3;
+        ctx.strokeText(`obstacle ${i}`, lx, ly);
+        ctx.fillText(`obstacle ${i}`, lx, ly);
       }
       if (i === frame.selection) {
         this.obstaclePath(ctx, ob);

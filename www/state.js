@@ -8,7 +8,7 @@
 import { errorMessage } from './wasm.js';
 import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
-import { updateReadouts, updateButtons, showMessage } from './readouts.js';
+import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
 
 /** The single-run algorithms, in shortcut order (1–4). */
 export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
@@ -46,6 +46,10 @@ export function createState(mod) {
     fieldKey: '',
     messageTimer: 0,
     persistTimer: 0,
+    /** Index of the obstacle a refusal named (drawn highlighted), or -1. */
+    highlight: -1,
+    /** The world before the preset slider being dragged first moved (one undo step per drag). */
+    presetGesture: null,
     /** The element that had focus when the help opened, to give it back. */
     focusBeforeHelp: null,
   };
@@ -109,14 +113,25 @@ export function editWorld(app, patch, apply) {
     return false;
   }
   state.scenario = { ...old, ...patch };
+  state.highlight = -1;
+  clearError();
+  // An edited world is no longer the preset's: moving a preset slider now
+  // would regenerate it and lose the drawing, so the selector shows "custom".
+  if (state.preset.name) {
+    state.preset = { name: null, params: {} };
+    app.hooks.presetChanged();
+  }
   worldEdited(app);
   if ('obstacles' in patch) state.fieldKey = '';
   afterRebuild(app);
   return true;
 }
 
-/** A different world (preset, file, link, undo): validated, then runs rebuilt. */
-export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario' } = {}) {
+/**
+ * A different world (preset, file, link, undo): validated, then runs rebuilt.
+ * `keepMessage` leaves a message on screen that a success would clear.
+ */
+export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false } = {}) {
   const { state } = app;
   const problems = scenarioProblems(app.mod, scenario);
   if (problems.length) {
@@ -133,6 +148,10 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
     return false;
   }
   state.fieldKey = '';
+  state.highlight = -1;
+  // A later success makes an error stale (but not the fallback world loaded
+  // at start-up after a refused link, whose refusal the user must still see).
+  if (!keepMessage) clearError();
   refreshField(app);
   if (!keepHistory) app.editor.clearHistory();
   if (fit) fitView(app);
@@ -196,6 +215,22 @@ export function publishMarkers(app) {
     obstacles: String(state.scenario.obstacles.length),
     scale: renderer.view.scale.toFixed(3),
     hover: String(state.hover ?? ''),
+    highlight: state.highlight >= 0 ? String(state.highlight) : '',
   };
   for (const [k, v] of Object.entries(data)) if (canvas.dataset[k] !== v) canvas.dataset[k] = v;
+}
+
+/** The whole world and where it came from, for the undo history. */
+export function snapshotWorld(app) {
+  return structuredClone({ scenario: app.state.scenario, preset: app.state.preset });
+}
+
+/** Puts back a snapshot taken by `snapshotWorld` (undo / redo); refits when the arena changed. */
+export function restoreWorld(app, snap) {
+  const before = JSON.stringify(sceneBox(app.state.scenario));
+  if (!replaceWorld(app, snap.scenario, { keepHistory: true, source: 'undo' })) return false;
+  app.state.preset = structuredClone(snap.preset);
+  app.hooks.presetChanged();
+  if (JSON.stringify(sceneBox(app.state.scenario)) !== before) fitView(app);
+  return true;
 }

@@ -170,6 +170,7 @@ test('wheel and pinch zoom the view', async () => {
   const box = await page.locator(world).boundingBox();
   const mid = [box.x + box.width / 2, box.y + box.height / 2];
   const s0 = Number(await data(page, 'scale'));
+  const count = await data(page, 'obstacles');
   await page.mouse.move(mid[0], mid[1]);
   await page.mouse.wheel(0, -300);
   await page.waitForFunction((v) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > v, s0);
@@ -189,7 +190,7 @@ test('wheel and pinch zoom the view', async () => {
   for (const d of [50, 60, 70, 80]) await touch('touchMove', d);
   await touch('touchEnd', 0);
   await page.waitForFunction((v) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > v * 1.5, s1);
-  assert.equal(await data(page, 'obstacles'), '3', 'a pinch draws nothing');
+  assert.equal(await data(page, 'obstacles'), count, 'a pinch draws nothing');
   await page.keyboard.press('f');
   await page.waitForFunction((v) => Math.abs(Number(document.querySelector('[data-testid="world"]').dataset.scale) - v) < 1e-6, s0);
   assert.deepEqual(errors, []);
