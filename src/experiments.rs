@@ -2043,11 +2043,14 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
             _ => return Err(format!("experiments: unknown argument {word:?}")),
         }
     }
-    if let Some(f) = &o.family {
-        let known = rows(Mode::Full)
-            .iter()
-            .any(|r| r.id == f.as_str() || r.family == f.as_str())
-            || f == "noise";
+    check_family(o.family.as_deref())?;
+    Ok(o)
+}
+
+/// Refuses a `--family` that is neither a row id, a family, nor `noise`.
+fn check_family(family: Option<&str>) -> Result<(), String> {
+    if let Some(f) = family {
+        let known = rows(Mode::Full).iter().any(|r| r.id == f || r.family == f) || f == "noise";
         if !known {
             let names: Vec<&str> = rows(Mode::Full).iter().map(|r| r.id).collect();
             return Err(format!(
@@ -2056,7 +2059,7 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
             ));
         }
     }
-    Ok(o)
+    Ok(())
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), String> {
@@ -2301,8 +2304,14 @@ fn fig4_figures(mode: Mode, dir: &Path) -> Result<Vec<(String, String)>, String>
 /// `--json`, one JSON object per row) on stdout. Returns the message of a
 /// usage or I/O error.
 pub fn cli(args: &[String]) -> Result<(), String> {
-    let opts = parse_args(args)?;
-    let report = run(&opts)?;
+    execute(&parse_args(args)?)
+}
+
+/// `munav experiments` with its options parsed: checks `--family`, runs the
+/// harness, prints the rows (a table, or one JSON object per row).
+pub fn execute(opts: &Options) -> Result<(), String> {
+    check_family(opts.family.as_deref())?;
+    let report = run(opts)?;
     if opts.json {
         for row in report.json_rows() {
             let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;

@@ -60,18 +60,113 @@ fn presets_lists_every_family_with_defaults() {
 }
 
 #[test]
-fn help_prints_usage() {
+fn help_lists_every_command_and_each_has_its_own_help() {
     let o = munav(&["help"], None);
     assert!(o.status.success());
     for command in [
         "presets",
-        "preset NAME",
-        "run FILE|-",
+        "preset",
+        "run",
         "bench",
         "experiments",
+        "completions",
     ] {
-        assert!(stdout(&o).contains(command), "{command}");
+        assert!(stdout(&o).contains(&format!("\n  {command} ")), "{command}");
+        let o = munav(&[command, "--help"], None);
+        assert!(o.status.success(), "{command}: {}", stderr(&o));
+        assert!(
+            stdout(&o).contains(&format!("Usage: munav {command}")),
+            "{command}: {}",
+            stdout(&o)
+        );
     }
+    let run = stdout(&munav(&["help", "run"], None));
+    for needle in ["<FILE|->", "--algo <ALGO>", "--max-steps <N>", "--json"] {
+        assert!(run.contains(needle), "{needle}: {run}");
+    }
+}
+
+#[test]
+fn help_with_an_unknown_word_is_refused() {
+    assert_refused(&munav(&["help", "x"], None), "'x'");
+}
+
+#[test]
+fn version_prints_the_crate_version() {
+    let o = munav(&["--version"], None);
+    assert!(o.status.success());
+    assert_eq!(
+        stdout(&o).trim_end(),
+        format!("munav {}", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn typos_get_a_suggestion_on_one_line() {
+    assert_refused(&munav(&["presest"], None), "'presets'");
+    assert_refused(&munav(&["preset", "spiral"], None), "'spirals'");
+    assert_refused(
+        &munav(&["run", "-", "--algo", "bug2-lef"], Some("")),
+        "'bug2-left'",
+    );
+}
+
+#[test]
+fn completions_for_bash_name_every_command() {
+    let o = munav(&["completions", "bash"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let script = stdout(&o);
+    assert!(script.contains("complete -F _munav"), "{script}");
+    for command in ["presets", "preset", "run", "bench", "experiments"] {
+        assert!(script.contains(command), "{command}");
+    }
+    assert_refused(&munav(&["completions", "tcsh"], None), "tcsh");
+}
+
+#[cfg(unix)]
+#[test]
+fn non_utf8_arguments_are_refused_on_one_line() {
+    use std::ffi::OsStr;
+    use std::os::unix::ffi::OsStrExt;
+    let bad = OsStr::from_bytes(b"\xff\xfe");
+    for args in [
+        vec![bad],
+        vec![OsStr::new("preset"), bad],
+        vec![
+            OsStr::new("preset"),
+            OsStr::new("rooms"),
+            OsStr::new("--set"),
+            bad,
+        ],
+        vec![
+            OsStr::new("run"),
+            OsStr::new("-"),
+            OsStr::new("--algo"),
+            bad,
+        ],
+        vec![
+            OsStr::new("run"),
+            bad,
+            OsStr::new("--algo"),
+            OsStr::new("apf"),
+        ],
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+            .args(&args)
+            .stdin(Stdio::null())
+            .output()
+            .expect("munav runs");
+        assert_refused(&o, "munav: ");
+    }
+}
+
+#[test]
+fn quoted_input_stays_on_one_line() {
+    assert_refused(&munav(&["preset", "a\nb"], None), "a");
+    assert_refused(
+        &munav(&["run", "no\nsuch\nfile", "--algo", "apf"], None),
+        "no\\nsuch",
+    );
 }
 
 #[test]

@@ -1,0 +1,28 @@
+//! `munav completions SHELL`: a completion script from `clap_complete`.
+
+use clap::{Args, CommandFactory};
+use clap_complete::Shell;
+
+use super::{Cli, Refused};
+
+/// `munav completions`.
+#[derive(Debug, Args)]
+pub struct CompletionsArgs {
+    /// The shell, e.g. `bash` (install: `munav completions bash >
+    /// ~/.local/share/bash-completion/completions/munav`).
+    shell: Shell,
+}
+
+/// Prints the script on standard output.
+pub fn completions(args: CompletionsArgs) -> Result<(), Refused> {
+    let mut out = Vec::new();
+    clap_complete::generate(args.shell, &mut Cli::command(), "munav", &mut out);
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(&out).and_then(|()| stdout.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Refused(format!("standard output: {e}")))
+        }
+        _ => Ok(()),
+    }
+}

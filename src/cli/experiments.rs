@@ -1,0 +1,37 @@
+//! `munav experiments [--quick] [--family NAME] [--out DIR] [--json]`: the
+//! experiment harness ([`munav::experiments`]).
+
+use std::path::PathBuf;
+
+use clap::Args;
+use munav::experiments::{self as harness, Options};
+
+use super::Refused;
+
+/// `munav experiments`.
+#[derive(Debug, Args)]
+pub struct ExperimentsArgs {
+    /// Fewer cases per row (seconds instead of minutes).
+    #[arg(long)]
+    quick: bool,
+    /// Only one row (its id) or one family's rows; `noise` for the noise study.
+    #[arg(long, value_name = "NAME")]
+    family: Option<String>,
+    /// Where RESULTS.md and figures/ are written.
+    #[arg(long, value_name = "DIR", default_value = "docs")]
+    out: PathBuf,
+    /// Print one JSON object per row on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs the harness.
+pub fn experiments(args: ExperimentsArgs) -> Result<(), Refused> {
+    let opts = Options {
+        quick: args.quick,
+        family: args.family,
+        out: args.out,
+        json: args.json,
+    };
+    harness::execute(&opts).map_err(Refused)
+}

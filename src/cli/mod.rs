@@ -1,0 +1,169 @@
+//! The command line: one [`Command`] variant and one module per subcommand.
+//!
+//! To add a subcommand: a variant in [`Command`] whose payload is the
+//! subcommand's `#[derive(Args)]` struct, one arm in [`Command::execute`],
+//! and a module here with that struct and its `run` function returning
+//! `Result<(), Refused>`.
+
+use std::ffi::OsString;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod bench;
+mod completions;
+mod experiments;
+mod presets;
+mod run;
+
+/// µNav robot navigation (Mastrogiovanni, Sgorbissa, Zaccaria 2009) with
+/// the Bug2 and APF baselines: scenarios, runs, benchmarks and the paper's
+/// experiments.
+///
+/// Exit status: 0 when the command ran (for `run`, whatever the outcome),
+/// 2 with a one-line message on stderr for bad input.
+#[derive(Debug, Parser)]
+#[command(name = "munav", version, propagate_version = true)]
+pub struct Cli {
+    /// The subcommand; `None` is refused with a hint.
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// List the scenario generators with their parameters' defaults.
+    Presets(presets::PresetsArgs),
+    /// Print a generated scenario (the JSON format).
+    Preset(presets::PresetArgs),
+    /// Run one scenario and print its outcome.
+    Run(run::RunArgs),
+    /// Measure steps/s per algorithm and family, and closest-obstacle queries/s.
+    Bench(bench::BenchArgs),
+    /// Run the paper's experiments; write RESULTS.md and figures.
+    Experiments(experiments::ExperimentsArgs),
+    /// Print a shell completion script (e.g. `munav completions bash`).
+    Completions(completions::CompletionsArgs),
+}
+
+impl Command {
+    fn execute(self) -> Result<(), Refused> {
+        match self {
+            Command::Presets(a) => presets::list(a),
+            Command::Preset(a) => presets::preset(a),
+            Command::Run(a) => run::run(a),
+            Command::Bench(a) => bench::bench(a),
+            Command::Experiments(a) => experiments::experiments(a),
+            Command::Completions(a) => completions::completions(a),
+        }
+    }
+}
+
+/// A refused command line or input: printed on one line, exit status 2.
+pub struct Refused(pub String);
+
+impl<E: std::fmt::Display> From<E> for Refused {
+    fn from(e: E) -> Self {
+        Refused(e.to_string())
+    }
+}
+
+/// Parses `std::env::args_os()` and runs the command.
+pub fn main() -> ExitCode {
+    let result = parse(std::env::args_os()).and_then(|cli| match cli.command {
+        Some(command) => command.execute(),
+        None => Err(Refused(
+            "missing command (presets, preset, run, bench, experiments or completions; see `munav --help`)"
+                .into(),
+        )),
+    });
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Refused(msg)) => {
+            eprintln!("munav: {}", one_line(&msg));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Parses a command line. `--help` and `--version` are printed here and
+/// return a `Cli` without a command's work to do... they exit instead.
+fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
+    match Cli::try_parse_from(args) {
+        Ok(cli) => Ok(cli),
+        Err(e) if !e.use_stderr() => {
+            // --help, --version, `help`: print on stdout and stop.
+            let _ = e.print();
+            std::process::exit(0);
+        }
+        Err(e) => Err(Refused(clap_message(&e))),
+    }
+}
+
+/// clap's multi-line error ("error: ...", an indented list, a tip, the
+/// usage, "For more information...") as one line: the message and its
+/// details and tips, without the usage (`--help` shows that).
+fn clap_message(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let mut parts: Vec<String> = Vec::new();
+    for line in text.lines() {
+        let line = line.trim();
+        if line.starts_with("Usage:") || line.starts_with("For more information") {
+            break;
+        }
+        if line.is_empty() {
+            continue;
+        }
+        let line = line.strip_prefix("error: ").unwrap_or(line);
+        if line.starts_with("tip:") {
+            parts.push(format!("({line})"));
+        } else {
+            parts.push(line.to_owned());
+        }
+    }
+    parts.join(" ")
+}
+
+/// `text` with every control character escaped (as in a JSON string), so a
+/// message quoting user input stays on one line.
+fn one_line(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if c.is_control() => out.push_str(&format!("\\u{{{:04x}}}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Prints one line on standard output. A closed pipe (`munav presets |
+/// head -1`) ends the output quietly instead of panicking.
+pub fn emit(line: &str) -> Result<(), Refused> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{line}") {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other.map_err(|e| Refused(format!("standard output: {e}"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_command_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn control_characters_are_escaped() {
+        assert_eq!(one_line("a\nb\t\u{1b}c"), "a\\nb\\t\\u{001b}c");
+    }
+}

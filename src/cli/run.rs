@@ -1,0 +1,89 @@
+//! `munav run FILE|- --algo ALGO [--max-steps N] [--json]`.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use clap::builder::PossibleValuesParser;
+use munav::sim::{Outcome, Simulation};
+use munav::{Algorithm, Scenario};
+
+use super::{Refused, emit};
+
+/// `munav run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file (JSON), or `-` for standard input.
+    #[arg(value_name = "FILE|-")]
+    file: PathBuf,
+    /// The algorithm.
+    #[arg(long, value_name = "ALGO", value_parser = algorithm_names())]
+    algo: String,
+    /// Overrides the scenario's `max_steps`.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    max_steps: Option<u64>,
+    /// Print the outcome as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The algorithms' stable names, for `--algo` (with suggestions on typos).
+pub fn algorithm_names() -> PossibleValuesParser {
+    PossibleValuesParser::new(Algorithm::ALL.map(Algorithm::name))
+}
+
+/// Parses a name `algorithm_names` accepted.
+pub fn algorithm(name: &str) -> Result<Algorithm, Refused> {
+    Algorithm::from_name(name)
+        .ok_or_else(|| munav::ScenarioError::UnknownAlgorithm(name.to_owned()).into())
+}
+
+/// Reads and validates a scenario from a file, or standard input for `-`.
+pub fn read_scenario(path: &Path) -> Result<Scenario, Refused> {
+    let stdin = path.as_os_str() == "-";
+    let source = if stdin {
+        "standard input".to_owned()
+    } else {
+        format!("{:?}", path.display().to_string())
+    };
+    let text = if stdin {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| Refused(format!("{source}: {e}")))?;
+        text
+    } else {
+        std::fs::read_to_string(path).map_err(|e| Refused(format!("{source}: {e}")))?
+    };
+    Scenario::from_json(&text).map_err(|e| Refused(format!("{source}: {e}")))
+}
+
+/// Runs the scenario and prints its outcome; exit 0 whatever the outcome.
+pub fn run(args: RunArgs) -> Result<(), Refused> {
+    let algo = algorithm(&args.algo)?;
+    let mut scenario = read_scenario(&args.file)?;
+    if let Some(n) = args.max_steps {
+        scenario.max_steps = n;
+    }
+    let mut sim = Simulation::new(&scenario, algo)?;
+    sim.set_recording(false);
+    let outcome = sim.run(scenario.max_steps);
+    if args.json {
+        emit(&serde_json::to_string(&outcome)?)
+    } else {
+        print_outcome(algo, &outcome)
+    }
+}
+
+fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {
+    emit(&format!(
+        "{}: {} after {} steps ({:.2} s simulated), path {:.3} m, {} contacts, min clearance {:.3} m",
+        algo.name(),
+        o.status,
+        o.steps,
+        o.time,
+        o.path_length,
+        o.contacts,
+        o.min_clearance
+    ))
+}
