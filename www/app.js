@@ -13,7 +13,9 @@ import { Editor } from './editor.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, primaryRun, publishMarkers, snapshotWorld, restoreWorld } from './state.js';
-import { updateReadouts, updateButtons, showMessage } from './readouts.js';
+import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
+import { recordedState, sampleAtStep, stepsOf } from './replay.js';
+import { syncTimeline } from './controls.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -49,7 +51,12 @@ function createApp(mod) {
     draw: () => draw(app),
   };
 
-  app.runner = new Runner(mod, () => {
+  app.runner = new Runner(mod, (runner) => {
+    // Running or starting over leaves the replay: the robot is live again.
+    if (runner.phase === Phase.READY || runner.phase === Phase.RUNNING) {
+      app.state.replay = null;
+      app.state.replayPlaying = false;
+    }
     updateButtons(app);
     updateReadouts(app);
     app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05);
@@ -60,6 +67,8 @@ function createApp(mod) {
     if (sample !== app.state.hover) {
       app.state.hover = sample;
       app.state.dirty = true;
+      // The readout follows the cursor (and returns to the live state when it leaves).
+      updateTelemetry(app);
     }
   });
 
@@ -86,7 +95,15 @@ function createApp(mod) {
 function draw(app) {
   const { state, runner, renderer, editor } = app;
   const runs = runner.runs;
-  const states = runs.map((r) => r.sim.state());
+  let states;
+  if (state.replay != null && runs.length) {
+    // Replay: every run as recorded at the primary run's step on the timeline.
+    const step = stepsOf(app.mod, runs[0].sim)[state.replay] ?? 0;
+    states = runs.map((r, k) =>
+      recordedState(app.mod, r.sim, k === 0 ? state.replay : sampleAtStep(app.mod, r.sim, step), state.params.rho_max));
+  } else {
+    states = runs.map((r) => r.sim.state());
+  }
   const ulNow = Number(states[0]?.telemetry?.UL);
   const ul = ulNow > 0 ? ulNow : Number(renderer.field?.ul);
   renderer.draw({
@@ -105,6 +122,11 @@ function draw(app) {
     ul,
   });
   publishMarkers(app);
+  const st = states[0];
+  if (st) {
+    const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;
+    if (app.canvas.dataset.robot !== robot) app.canvas.dataset.robot = robot;
+  }
   state.dirty = false;
 }
 
@@ -113,7 +135,23 @@ function frame(app, dt) {
   const stepped = runner.advance(dt);
   const t0 = performance.now();
   const running = runner.phase === Phase.RUNNING;
+  if (state.replayPlaying && state.replay != null) {
+    // Replay plays the recording at the speed slider's steps per second.
+    const run = runner.runs[0];
+    const n = run ? run.sim.len() : 0;
+    state.replayAcc = (state.replayAcc ?? 0) + dt * Math.min(runner.stepsPerSecond, 2000) / (run?.sim.stride() ?? 1);
+    const k = Math.floor(state.replayAcc);
+    state.replayAcc -= k;
+    state.replay = Math.min(n - 1, state.replay + k);
+    if (state.replay >= n - 1) state.replayPlaying = false;
+    if (k > 0 || !state.replayPlaying) {
+      state.dirty = true;
+      updateTelemetry(app);
+      syncTimeline(app);
+    }
+  }
   if (running || stepped || state.dirty) draw(app);
+  if (running || stepped) syncTimeline(app);
   if (running) {
     state.sinceReadout += dt;
     state.sincePlot += dt;

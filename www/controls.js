@@ -5,13 +5,14 @@
 // through the wasm module) and redraws through the readouts.
 
 import { errorMessage } from './wasm.js';
-import { sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
+import { Phase, ALGORITHM_NAMES, RUN_COLORS, sliderToSpeed, speedToSlider, speedLabel, SPEED_MAX } from './runner.js';
 import { TOOLS } from './editor.js';
 import { MUNAV_FIELDS, NOISE_FIELDS, munavDefaults } from './scenarios.js';
 import {
-  ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld,
+  ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus,
 } from './state.js';
-import { showMessage, fmtNum } from './readouts.js';
+import { stepsOf } from './replay.js';
+import { showMessage, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -278,14 +279,113 @@ export function setTool(app, id) {
 /** Every control shows the state's value (after a document was applied). */
 export function syncControls(app) {
   const { state, runner } = app;
-  $('algorithm').value = state.algorithm;
-  $('compare').checked = state.compare;
+  syncAlgorithm(app);
   $('speed').value = String(speedToSlider(runner.stepsPerSecond));
   $('speed-label').textContent = speedLabel(runner.stepsPerSecond);
   for (const el of document.querySelectorAll('[data-overlay]')) el.checked = state.overlays[el.dataset.overlay];
   syncParamInputs(app);
   syncNoiseInputs(app);
   buildPresetParams(app);
+}
+
+
+// ---- algorithm, compare set, run, timeline ------------------------------------
+
+/** The selector shows "compare" (and is disabled) while comparing; the compare set is shown then. */
+export function syncAlgorithm(app) {
+  const { state } = app;
+  const sel = $('algorithm');
+  sel.value = state.compare ? 'compare' : state.algorithm;
+  sel.disabled = state.compare;
+  sel.title = state.compare ? 'Comparing: choose the algorithms with the boxes beside, or untick compare (M)' : '';
+  $('compare').checked = state.compare;
+  const set = $('compare-set');
+  set.hidden = !state.compare;
+  for (const box of set.querySelectorAll('input')) box.checked = state.compareSet.includes(box.value);
+}
+
+function buildCompareSet(app) {
+  const set = $('compare-set');
+  set.replaceChildren(...ALGORITHMS.map((a) => {
+    const label = document.createElement('label');
+    label.className = 'check';
+    label.title = `Include ${ALGORITHM_NAMES[a]} in the comparison`;
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.value = a;
+    box.dataset.testid = `compare-${a}`;
+    box.addEventListener('change', () => {
+      const chosen = new Set(app.state.compareSet);
+      if (box.checked) chosen.add(a);
+      else chosen.delete(a);
+      if (chosen.size === 0) {
+        box.checked = true;
+        showMessage(app, 'Compare needs at least one algorithm.', 'info');
+        return;
+      }
+      app.state.compareSet = ALGORITHMS.filter((x) => chosen.has(x));
+      rebuildSafely(app);
+    });
+    const sw = document.createElement('i');
+    sw.className = 'sw';
+    sw.style.background = RUN_COLORS[a];
+    label.append(box, sw, ALGORITHM_NAMES[a]);
+    return label;
+  }));
+}
+
+/** Run, or — after every run ended — run again from the start. */
+function runOrRestart(app) {
+  const { runner } = app;
+  if (runner.phase === Phase.FINISHED) runner.reset();
+  runner.play();
+}
+
+/** The timeline follows the primary run: its length, the shown sample and time. */
+export function syncTimeline(app) {
+  const { state, runner } = app;
+  const run = runner.runs[0];
+  const tl = $('timeline');
+  if (!run) return;
+  const n = run.sim.len();
+  const running = runner.phase === Phase.RUNNING;
+  const i = state.replay ?? n - 1;
+  const max = String(Math.max(0, n - 1));
+  if (tl.max !== max) tl.max = max;
+  if (tl.value !== String(i)) tl.value = String(i);
+  tl.disabled = n < 2;
+  const steps = stepsOf(app.mod, run.sim);
+  const t = (steps[Math.min(i, n - 1)] ?? 0) * (state.scenario.dt ?? 0.05);
+  $('timeline-label').textContent = `t = ${t.toFixed(2)} s${state.replay != null ? ' (replay)' : ''}`;
+  $('replay-play').disabled = running || n < 2;
+  $('replay-play').textContent = state.replayPlaying ? '❚❚ replay' : '▶ replay';
+}
+
+function wireTimeline(app) {
+  const { state, runner } = app;
+  const tl = $('timeline');
+  tl.addEventListener('input', () => {
+    if (runner.phase === Phase.RUNNING) runner.pause();
+    const n = runner.runs[0]?.sim.len() ?? 0;
+    const v = Math.max(0, Math.min(n - 1, Number(tl.value)));
+    state.replay = v >= n - 1 && runner.phase !== Phase.FINISHED && runner.phase !== Phase.PAUSED ? null : v;
+    state.replayPlaying = false;
+    state.dirty = true;
+    updateTelemetry(app);
+    syncTimeline(app);
+  });
+  $('replay-play').addEventListener('click', () => {
+    const n = runner.runs[0]?.sim.len() ?? 0;
+    if (state.replayPlaying) {
+      state.replayPlaying = false;
+    } else {
+      if (state.replay == null || state.replay >= n - 1) state.replay = 0;
+      state.replayPlaying = true;
+      state.replayAcc = 0;
+    }
+    state.dirty = true;
+    syncTimeline(app);
+  });
 }
 
 // ---- help -------------------------------------------------------------------
@@ -316,7 +416,7 @@ const RUN_KEYS = [
   ['. or →', 'single step'],
   ['0 or Home', 'reset the run'],
   ['+ / −', 'faster / slower'],
-  ['1 2 3 4', 'µNav, Bug2 left, Bug2 right, APF'],
+  ['1 2 3 4 5', 'µNav, Bug2 left, Bug2 right, APF, µNav as published'],
   ['M', 'compare mode on / off'],
 ];
 const EDIT_KEYS = [
@@ -392,7 +492,8 @@ function onKey(app, e) {
   switch (key) {
     case ' ':
       e.preventDefault();
-      runner.toggle();
+      if (runner.phase === Phase.RUNNING) runner.pause();
+      else runOrRestart(app);
       break;
     case '.':
     case 'ArrowRight':
@@ -416,13 +517,16 @@ function onKey(app, e) {
     case '2':
     case '3':
     case '4':
+    case '5':
       state.algorithm = ALGORITHMS[Number(key) - 1];
-      $('algorithm').value = state.algorithm;
+      state.compare = false;
+      syncAlgorithm(app);
       rebuildSafely(app);
       break;
     case 'm':
       state.compare = !state.compare;
-      $('compare').checked = state.compare;
+      state.focusRun = null;
+      syncAlgorithm(app);
       rebuildSafely(app);
       break;
     case 'g':
@@ -453,7 +557,9 @@ function onKey(app, e) {
 /** Connects the run bar, panels, tools, overlays, help and keyboard to the state. */
 export function wireControls(app) {
   const { state, runner, editor, renderer, canvas } = app;
-  $('run').addEventListener('click', () => runner.play());
+  $('run').addEventListener('click', () => runOrRestart(app));
+  buildCompareSet(app);
+  wireTimeline(app);
   $('pause').addEventListener('click', () => runner.pause());
   $('step').addEventListener('click', () => runner.stepOnce());
   $('reset').addEventListener('click', () => runner.reset());
@@ -465,11 +571,14 @@ export function wireControls(app) {
     app.hooks.persist();
   });
   $('algorithm').addEventListener('change', (e) => {
+    if (e.target.value === 'compare') return;
     state.algorithm = e.target.value;
     rebuildSafely(app);
   });
   $('compare').addEventListener('change', (e) => {
     state.compare = e.target.checked;
+    state.focusRun = null;
+    syncAlgorithm(app);
     rebuildSafely(app);
   });
   $('preset').addEventListener('change', (e) => choosePreset(app, e.target.value));
@@ -499,6 +608,14 @@ export function wireControls(app) {
   $('noise-reset').addEventListener('click', () => {
     const sensor = { ...(state.scenario.sensor ?? {}), bearing_noise: 0, range_noise: 0, dropout: 0 };
     replaceWorld(app, { ...state.scenario, sensor }, { keepHistory: true, source: 'noise' });
+  });
+  // A click on a compared run's outcome row draws that run on top (again: all alike).
+  $('compare-table').tBodies[0].addEventListener('click', (e) => {
+    const tr = e.target instanceof Element ? e.target.closest('tr[data-algorithm]') : null;
+    if (!tr) return;
+    state.focusRun = state.focusRun === tr.dataset.algorithm ? null : tr.dataset.algorithm;
+    applyFocus(app);
+    updateReadouts(app);
   });
   $('message').addEventListener('click', () => {
     $('message').hidden = true;

@@ -1,38 +1,34 @@
 // Live plots of a run's telemetry with uPlot (a small, well-kept charting
-// library, vendored from npm into www/vendor/): the loop detectors α̂, α,
-// αub, β (rad) in one chart and the potential U with the followed level UL
-// in another, against simulated time (s). Samples where the controller is in
-// boundary-following mode are shaded. Hovering either chart reports the
-// sample index, so the page can mark the robot's position at that time.
+// library, vendored from npm into www/vendor/), as small multiples a class
+// can read: each detector on its own scale (α̂; α with its bound αub, the
+// pair Rule 2 compares; β; U with the followed level UL), against simulated
+// time (s), cursors synchronised. Samples where the controller is in
+// boundary-following mode are shaded; vertical markers show the run's
+// events (hit, leave, Rule 1 / Rule 2 switches, α jumps, UL raised; see
+// explain.js). Every series' legend entry carries its explanation as a
+// tooltip. Hovering a chart reports the sample index, so the page can show
+// the robot and the readouts at that time.
 
 import uPlot from './vendor/uPlot.esm.js';
 import { simViews, channelNames } from './render.js';
+import { EXPLAIN, EVENT_KINDS, runEvents } from './explain.js';
 
 const GROUPS = [
+  { title: 'α̂: loop detector, eq. (10) (rad)', series: [['alpha_hat', 'α̂', '#1f6fd1']] },
   {
-    title: 'loop detectors (rad)',
-    series: [
-      ['alpha_hat', 'α̂', '#1f6fd1'],
-      ['alpha', 'α', '#d7301f'],
-      ['alpha_ub', 'αub', '#7b3294'],
-      ['beta', 'β', '#1a9850'],
-    ],
+    title: 'α (Algorithm 1) and its bound αub, eq. (13) (rad): Rule 2 needs α ≤ αub',
+    series: [['alpha', 'α', '#d7301f'], ['alpha_ub', 'αub', '#7b3294']],
   },
+  { title: 'β: loop detector, eq. (16) (rad)', series: [['beta', 'β', '#1a9850']] },
   {
-    title: 'potential U and the followed level UL',
-    series: [
-      ['UL', 'UL', '#111111'],
-      ['U', 'U', '#8a5fc0'],
-      ['u', 'U (APF)', '#8a5fc0'],
-      ['grad_u', '|∇U| (APF)', '#1a9850'],
-    ],
+    title: 'potential U, eq. (1), and the followed level UL (Rule 3)',
+    series: [['UL', 'UL', '#111111'], ['U', 'U', '#8a5fc0']],
   },
+  { title: 'APF: potential U', series: [['u', 'U (APF)', '#8a5fc0']] },
+  { title: 'APF: |∇U| (1/m)', series: [['grad_u', '|∇U| (APF)', '#1a9850']] },
   {
     title: 'Bug2: distances to the goal (m)',
-    series: [
-      ['goal_distance', 'now', '#1f6fd1'],
-      ['hit_distance', 'at the last hit point', '#d7301f'],
-    ],
+    series: [['goal_distance', 'now', '#1f6fd1'], ['hit_distance', 'at the last hit point', '#d7301f']],
   },
 ];
 
@@ -53,6 +49,8 @@ export class Plots {
     this.key = '';
     this.mode = null;
     this.every = 1;
+    /** The run's events (sample indices per kind), drawn as markers. */
+    this.events = null;
     this.sync = uPlot.sync(`munav-${Math.random().toString(36).slice(2)}`);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(container);
@@ -60,6 +58,11 @@ export class Plots {
 
   width() {
     return Math.max(200, Math.floor(this.container.clientWidth) - 8);
+  }
+
+  /** Chart height (CSS px, with title and axes): readable small multiples; lower on a phone. */
+  chartHeight() {
+    return window.innerWidth < 600 ? 130 : 150;
   }
 
   resize() {
@@ -75,6 +78,25 @@ export class Plots {
     this.charts = [];
     this.container.replaceChildren();
     this.groups = [];
+    // The key of the shaded band and of the event markers.
+    const legend = document.createElement('div');
+    legend.className = 'markers-legend';
+    legend.dataset.testid = 'markers-legend';
+    const band = document.createElement('span');
+    band.title = 'Shaded: the controller is in boundary-following mode (µNav: law (9), forced by Rule 1; Bug2: following the wall)';
+    band.innerHTML = '<i style="border-left:10px solid rgba(230,126,34,0.35)"></i>boundary following';
+    legend.append(band);
+    for (const [kind, style] of Object.entries(EVENT_KINDS)) {
+      const span = document.createElement('span');
+      span.title = style.note;
+      span.dataset.marker = kind;
+      const i = document.createElement('i');
+      i.style.borderLeftColor = style.colour;
+      i.style.borderLeftStyle = style.dash.length ? 'dashed' : 'solid';
+      span.append(i, style.label);
+      legend.append(span);
+    }
+    this.container.append(legend);
     for (const g of GROUPS) {
       const present = g.series.filter(([name]) => names.includes(name));
       if (!present.length) continue;
@@ -82,7 +104,7 @@ export class Plots {
       const opts = {
         title: g.title,
         width: this.width(),
-        height: 150,
+        height: this.chartHeight(),
         scales: { x: { time: false } },
         axes: [{ label: 'time (s)', size: 36 }, { size: 48 }],
         cursor: {
@@ -101,6 +123,7 @@ export class Plots {
         ],
         hooks: {
           drawClear: [(u) => this.drawBand(u)],
+          draw: [(u) => this.drawMarkers(u)],
           setCursor: [(u) => this.onHover(u.cursor.idx == null ? null : u.cursor.idx * this.every)],
         },
       };
@@ -108,6 +131,18 @@ export class Plots {
       this.container.append(el);
       const chart = new uPlot(opts, [[], ...present.map(() => [])], el);
       el.addEventListener('pointerleave', () => this.onHover(null));
+      // The legend's series names explain themselves.
+      const labels = el.querySelectorAll('.u-legend .u-series');
+      present.forEach(([name], k) => {
+        const row = labels[k + 1];
+        const ex = EXPLAIN[name];
+        if (row && ex) {
+          row.title = ex.note;
+          row.dataset.explain = name;
+        }
+      });
+      const title = el.querySelector('.u-title');
+      if (title) title.title = present.map(([name]) => EXPLAIN[name]?.note).filter(Boolean).join('\n\n');
       this.charts.push(chart);
       this.groups.push(indices);
     }
@@ -135,6 +170,33 @@ export class Plots {
     ctx.restore();
   }
 
+  /** Vertical markers at the run's events, over every chart. */
+  drawMarkers(u) {
+    const ev = this.events;
+    const xs = u.data[0];
+    if (!ev || !xs || xs.length < 2) return;
+    const ctx = u.ctx;
+    const { top, height } = u.bbox;
+    ctx.save();
+    ctx.lineWidth = Math.max(1, devicePixelRatio);
+    for (const [kind, list] of Object.entries(ev)) {
+      const style = EVENT_KINDS[kind];
+      if (!style || !list.length) continue;
+      ctx.strokeStyle = style.colour;
+      ctx.setLineDash(style.dash.map((d) => d * devicePixelRatio));
+      ctx.beginPath();
+      for (const i of list) {
+        const t = this.times?.[i];
+        if (t === undefined) continue;
+        const x = Math.round(u.valToPos(t, 'x', true)) + 0.5;
+        ctx.moveTo(x, top);
+        ctx.lineTo(x, top + height);
+      }
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
   /** Copies the run's recorded samples (plots keep their own arrays) and redraws. */
   update(sim, dt) {
     if (!sim) return;
@@ -152,6 +214,11 @@ export class Plots {
     };
     const t = pick(steps, (s) => s * dt);
     const views = simViews(this.mod, sim);
+    // Events at full resolution; their times from the (unthinned) step list.
+    this.events = runEvents(names, (i) => views.channel(i), steps.length, sim.stride());
+    this.times = Array.from(steps, (s) => s * dt);
+    const counts = Object.entries(this.events).map(([k, v]) => `${k}:${v.join(' ')}`).join(';');
+    if (this.container.dataset.events !== counts) this.container.dataset.events = counts;
     const modeIdx = names.indexOf('mode');
     this.mode = modeIdx >= 0 ? pick(views.channel(modeIdx), Number) : null;
     this.charts.forEach((chart, k) => {

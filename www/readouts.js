@@ -4,6 +4,8 @@
 // never change the world or the runs.
 
 import { Phase, ALGORITHM_NAMES } from './runner.js';
+import { simViews, channelNames } from './render.js';
+import { EXPLAIN, runEvents, narrate } from './explain.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -54,33 +56,101 @@ export function updateReadouts(app) {
   updateCompare(app);
 }
 
-/** Names shown in the live readout, in order, with their labels. */
+/** Channels shown in the live readout, in order (labels and notes from explain.js). */
 const READOUT = [
-  ['alpha_hat', 'α̂'], ['alpha', 'α'], ['alpha_ub', 'αub'], ['beta', 'β'], ['UL', 'UL'], ['U', 'U'],
-  ['gamma', 'γ'], ['phi', 'φ'], ['Wg', 'Wg'], ['Wt', 'Wt'], ['Wf', 'Wf'],
-  ['goal_distance', 'distance to goal (m)'], ['hit_distance', 'at hit (m)'], ['u', 'U'], ['grad_u', '|∇U|'],
+  'alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'gamma', 'phi', 's_phi', 'Wg', 'Wt', 'Wf',
+  'goal_distance', 'hit_distance', 'u', 'grad_u',
 ];
 
-function updateTelemetry(app) {
+/**
+ * The sample the readouts show: the one under the plots' cursor, else the
+ * replay position, else null (the live state).
+ */
+export function shownSample(app) {
+  const { state } = app;
+  if (state.hover != null) return state.hover;
+  if (state.replay != null) return state.replay;
+  return null;
+}
+
+function readoutItem(key, label, value) {
+  const span = document.createElement('span');
+  const b = document.createElement('b');
+  b.textContent = label;
+  span.append(b, value);
+  const ex = EXPLAIN[key];
+  if (ex) {
+    span.title = ex.note;
+    span.dataset.explain = key;
+  }
+  return span;
+}
+
+/** The live readout: what the robot senses and computes now, or at the shown sample. */
+export function updateTelemetry(app) {
   const run = app.runner.runs[0];
   const box = $('readout');
   if (!run) return;
-  const st = run.sim.state();
+  const i = shownSample(app);
   const items = [];
-  const mode = st.mode === null || st.mode === undefined ? null : st.mode > 0.5 ? 'boundary following' : 'heading to the goal';
-  if (mode) items.push(['mode', mode]);
-  items.push(['obstacle', st.obstacle ? `${Math.hypot(st.obstacle[0], st.obstacle[1]).toFixed(2)} m` : 'none in range']);
-  for (const [key, label] of READOUT) {
-    const v = st.telemetry?.[key];
-    if (typeof v === 'number') items.push([label, Number.isFinite(v) ? v.toFixed(3) : '–']);
+  const names = channelNames(run.sim);
+  let value;
+  let mode;
+  let rho;
+  if (i == null) {
+    const st = run.sim.state();
+    value = (key) => st.telemetry?.[key];
+    mode = st.mode;
+    rho = st.obstacle ? Math.hypot(st.obstacle[0], st.obstacle[1]) : null;
+    box.dataset.sample = '';
+  } else {
+    const views = simViews(app.mod, run.sim);
+    const steps = new Float64Array(app.mod.memory().buffer, run.sim.stepsPtr(), run.sim.stepsLen());
+    const j = Math.min(i, steps.length - 1);
+    value = (key) => {
+      const k = names.indexOf(key);
+      return k >= 0 ? views.channel(k)[j] : undefined;
+    };
+    mode = value('mode');
+    const u = value('U');
+    // ρ from U, eq. (1): U = (1/ρ − 1/ρmax)² within ρmax.
+    rho = u > 0 ? 1 / (Math.sqrt(u) + 1 / app.state.params.rho_max) : null;
+    items.push(readoutItem('', 'at', `t = ${(steps[j] * (app.state.scenario.dt ?? 0.05)).toFixed(2)} s (step ${steps[j]})`));
+    box.dataset.sample = String(j);
   }
-  box.replaceChildren(...items.map(([k, v]) => {
-    const span = document.createElement('span');
-    const b = document.createElement('b');
-    b.textContent = k;
-    span.append(b, v);
-    return span;
-  }));
+  if (mode !== null && mode !== undefined && Number.isFinite(mode)) {
+    items.push(readoutItem('mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)'));
+  }
+  if (names.includes('U') || i == null) {
+    items.push(readoutItem('obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range'));
+  }
+  for (const key of READOUT) {
+    const v = value(key);
+    if (typeof v !== 'number') continue;
+    const ex = EXPLAIN[key];
+    const unit = ex?.unit ? ` ${ex.unit}` : '';
+    items.push(readoutItem(key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–'));
+  }
+  box.replaceChildren(...items);
+  updateNarrative(app);
+}
+
+/** The "how µNav works" note: what the primary run is doing at the shown sample. */
+export function updateNarrative(app) {
+  const el = $('explain-now');
+  const run = app.runner.runs[0];
+  if (!el || !run) return;
+  const names = channelNames(run.sim);
+  const views = simViews(app.mod, run.sim);
+  const n = run.sim.len();
+  const channel = (k) => views.channel(k);
+  const events = runEvents(names, channel, n, run.sim.stride());
+  const shown = shownSample(app);
+  const i = shown ?? (app.runner.phase === Phase.READY ? -1 : n - 1);
+  const finished = shown == null && app.runner.phase === Phase.FINISHED;
+  const status = finished ? run.sim.status() : 'running';
+  const text = narrate(run.algorithm, names, channel, events, Math.min(i, n - 1), { status });
+  if (el.textContent !== text) el.textContent = text;
 }
 
 function updateCompare(app) {
@@ -95,8 +165,12 @@ function updateCompare(app) {
     const o = run.sim.outcome();
     outcomes[run.algorithm] = o;
     const tr = document.createElement('tr');
+    tr.dataset.algorithm = run.algorithm;
+    tr.dataset.testid = `outcome-${run.algorithm}`;
+    tr.title = 'Click to draw this run on top (click again to show all alike)';
+    if (state.focusRun === run.algorithm) tr.className = 'active';
     const sw = document.createElement('td');
-    sw.innerHTML = `<i class="sw" style="background:${run.color}"></i>`;
+    sw.append(lineSwatch(run.color, run.dash));
     tr.append(sw, ...[ALGORITHM_NAMES[run.algorithm], o.status, String(o.steps), o.path_length.toFixed(2)].map((t) => {
       const td = document.createElement('td');
       td.textContent = t;
@@ -122,11 +196,34 @@ function updateCompare(app) {
   omega.dataset.omega = Number.isFinite(value) ? String(value) : '';
 }
 
+/** A short line in a run's colour and dash pattern: the compare legend's key. */
+function lineSwatch(colour, dash = []) {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('width', '34');
+  svg.setAttribute('height', '10');
+  svg.setAttribute('class', 'line-swatch');
+  svg.dataset.colour = colour;
+  svg.dataset.dash = dash.join(',');
+  const line = document.createElementNS(ns, 'line');
+  line.setAttribute('x1', '1');
+  line.setAttribute('y1', '5');
+  line.setAttribute('x2', '33');
+  line.setAttribute('y2', '5');
+  line.setAttribute('stroke', colour);
+  line.setAttribute('stroke-width', '3');
+  if (dash.length) line.setAttribute('stroke-dasharray', dash.join(' '));
+  svg.append(line);
+  return svg;
+}
+
 /** Enables the run and history buttons that can act in the current phase. */
 export function updateButtons(app) {
   const { runner, editor } = app;
   const p = runner.phase;
-  $('run').disabled = p === Phase.RUNNING || p === Phase.FINISHED;
+  // After every run ended, Run starts them again from the start (no Reset needed).
+  $('run').disabled = p === Phase.RUNNING;
+  $('run').title = p === Phase.FINISHED ? 'Run again from the start (Space)' : 'Run (Space)';
   $('pause').disabled = p !== Phase.RUNNING;
   $('step').disabled = p === Phase.FINISHED;
   $('undo').disabled = editor.undoStack.length === 0;

@@ -10,6 +10,7 @@
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
 import { contour, rotate } from './geometry.js';
+import { runEvents } from './explain.js';
 
 const COLORS = {
   background: '#f7f8fa',
@@ -320,7 +321,9 @@ export class Renderer {
       const mode = modeIdx >= 0 ? views.channel(modeIdx) : null;
       const xy = views.xy;
       const from = Math.max(0, t.samples - 1);
-      ctx.lineWidth = runs.length > 1 ? 2.5 : 3;
+      ctx.lineWidth = runs.length > 1 ? (run.focused ? 4.5 : 2.5) : 3;
+      ctx.setLineDash(run.dash ?? []);
+      ctx.globalAlpha = run.faded ? 0.3 : 1;
       let colour = null;
       let started = false;
       for (let i = from; i + 1 < n; i++) {
@@ -340,6 +343,8 @@ export class Renderer {
       if (started) ctx.stroke();
       t.samples = n;
     }
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
   }
 
   /**
@@ -366,7 +371,11 @@ export class Renderer {
     if (frame.overlays.heat && this.field && Number.isFinite(frame.ul)) this.drawEquipotential(ctx, frame.ul);
 
     const primary = frame.runs[frame.primary ?? 0];
-    if (primary && frame.overlays.hitleave) this.drawHitLeave(ctx, primary);
+    // Bug2 as taught: its M-line from start to goal, hit and leave points on it.
+    if (frame.runs.some((r) => r.algorithm.startsWith('bug2'))) this.drawMLine(ctx, scenario);
+    if (frame.overlays.hitleave) {
+      for (const run of frame.runs) if (run === primary || run.algorithm.startsWith('bug2')) this.drawHitLeave(ctx, run);
+    }
 
     frame.runs.forEach((run, i) => {
       const st = frame.states[i];
@@ -413,7 +422,97 @@ export class Renderer {
         ctx.stroke();
       }
     }
+    this.drawScale(ctx);
     if (frame.preview) frame.preview(ctx, this);
+  }
+
+  /** Bug2's M-line: the straight line from start to goal it leaves and rejoins. */
+  drawMLine(ctx, scenario) {
+    const [x0, y0] = this.toScreen(scenario.start);
+    const [x1, y1] = this.toScreen(scenario.goal);
+    ctx.save();
+    ctx.strokeStyle = 'rgba(60, 60, 60, 0.75)';
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([10, 4, 2, 4]);
+    ctx.beginPath();
+    ctx.moveTo(x0, y0);
+    ctx.lineTo(x1, y1);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.fillStyle = '#333';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'bottom';
+    const ang = Math.atan2(y1 - y0, x1 - x0);
+    ctx.translate(x0 + (x1 - x0) * 0.18, y0 + (y1 - y0) * 0.18);
+    ctx.rotate(Math.abs(ang) > Math.PI / 2 ? ang + Math.PI : ang);
+    ctx.fillText('M-line', 0, -3);
+    ctx.restore();
+  }
+
+  /**
+   * A scale bar (bottom left) and metre ticks along the bottom and left
+   * edges, at a round spacing of 1, 2 or 5 × 10ⁿ m.
+   */
+  drawScale(ctx) {
+    const s = this.view.scale;
+    if (!(s > 0)) return;
+    const nice = (px) => {
+      const raw = px / s;
+      const p = 10 ** Math.floor(Math.log10(raw));
+      return [1, 2, 5, 10].map((k) => k * p).find((v) => v >= raw) ?? 10 * p;
+    };
+    ctx.save();
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillStyle = '#444';
+    ctx.strokeStyle = '#444';
+    ctx.lineWidth = 1;
+    const fmtM = (v) => String(Math.round(v * 1000) / 1000);
+    // Ticks: every `step` metres, labelled.
+    const step = nice(70);
+    const [wx0, wy0] = this.toWorld(0, this.height);
+    const [wx1, wy1] = this.toWorld(this.width, 0);
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'bottom';
+    for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
+      const [px] = this.toScreen([x, 0]);
+      ctx.beginPath();
+      ctx.moveTo(px, this.height);
+      ctx.lineTo(px, this.height - 6);
+      ctx.stroke();
+      if (px > 120) ctx.fillText(fmtM(x), px, this.height - 7);
+    }
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
+      const [, py] = this.toScreen([0, y]);
+      ctx.beginPath();
+      ctx.moveTo(0, py);
+      ctx.lineTo(6, py);
+      ctx.stroke();
+      if (py < this.height - 40) ctx.fillText(fmtM(y), 8, py);
+    }
+    // Scale bar.
+    const len = nice(80);
+    const px = len * s;
+    const x0 = 12;
+    const y0 = this.height - 26;
+    ctx.fillStyle = 'rgba(255, 255, 255, 0.8)';
+    ctx.fillRect(x0 - 6, y0 - 16, px + 56, 24);
+    ctx.strokeStyle = '#111';
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(x0, y0 - 5);
+    ctx.lineTo(x0, y0);
+    ctx.lineTo(x0 + px, y0);
+    ctx.lineTo(x0 + px, y0 - 5);
+    ctx.stroke();
+    ctx.fillStyle = '#111';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(`${fmtM(len)} m`, x0 + px + 6, y0 - 2);
+    ctx.restore();
+    this.scaleBar = { metres: len, px };
   }
 
   drawEquipotential(ctx, ul) {
@@ -441,52 +540,37 @@ export class Renderer {
   }
 
   /**
-   * Hit points (squares) and leave points (triangles). While every step is
-   * recorded they come from the `hit` / `leave` channels; once the recorder
-   * thins its samples (stride > 1) an event's own step may be gone, so they
-   * are found where the recorded U leaves or returns to 0 (the paper's
-   * definition of hit and leave points).
+   * Hit points (squares) and leave points (triangles) of a run, from its
+   * recorded channels (explain.js `runEvents`: µNav's `hit` / `leave`, or
+   * where U leaves / returns to 0 once the recorder thinned its samples;
+   * Bug2's switches into and out of boundary following). In compare mode
+   * each run's points have its colour as the outline.
    */
   drawHitLeave(ctx, run) {
     const names = channelNames(run.sim);
     const views = simViews(this.mod, run.sim);
     const xy = views.xy;
-    const iu = names.indexOf('U');
-    const ih = names.indexOf('hit');
-    const il = names.indexOf('leave');
-    if (ih < 0 && il < 0) return;
-    const thinned = run.sim.stride() > 1 && iu >= 0;
-    const u = iu >= 0 ? views.channel(iu) : null;
-    const hit = ih >= 0 ? views.channel(ih) : null;
-    const leave = il >= 0 ? views.channel(il) : null;
-    const n = Math.min(xy.length / 2, u?.length ?? Infinity, hit?.length ?? Infinity);
-    ctx.strokeStyle = '#fff';
+    const n = xy.length / 2;
+    const ev = runEvents(names, (i) => views.channel(i), n, run.sim.stride());
+    ctx.strokeStyle = run.algorithm.startsWith('bug2') ? run.color : '#fff';
     ctx.lineWidth = 1.5;
-    for (let i = 0; i < n; i++) {
-      let isHit;
-      let isLeave;
-      if (thinned) {
-        isHit = i > 0 && !(u[i - 1] > 0) && u[i] > 0;
-        isLeave = i > 0 && u[i - 1] > 0 && !(u[i] > 0);
-      } else {
-        isHit = hit?.[i] > 0.5;
-        isLeave = leave?.[i] > 0.5;
+    for (const [list, isHit] of [[ev.hit, true], [ev.leave, false]]) {
+      for (const i of list) {
+        const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
+        ctx.beginPath();
+        if (isHit) {
+          ctx.fillStyle = COLORS.hit;
+          ctx.rect(x - 4.5, y - 4.5, 9, 9);
+        } else {
+          ctx.fillStyle = COLORS.leave;
+          ctx.moveTo(x, y - 6);
+          ctx.lineTo(x + 6, y + 5);
+          ctx.lineTo(x - 6, y + 5);
+          ctx.closePath();
+        }
+        ctx.fill();
+        ctx.stroke();
       }
-      if (!isHit && !isLeave) continue;
-      const [x, y] = this.toScreen([xy[2 * i], xy[2 * i + 1]]);
-      ctx.beginPath();
-      if (isHit) {
-        ctx.fillStyle = COLORS.hit;
-        ctx.rect(x - 4.5, y - 4.5, 9, 9);
-      } else {
-        ctx.fillStyle = COLORS.leave;
-        ctx.moveTo(x, y - 6);
-        ctx.lineTo(x + 6, y + 5);
-        ctx.lineTo(x - 6, y + 5);
-        ctx.closePath();
-      }
-      ctx.fill();
-      ctx.stroke();
     }
   }
 
@@ -523,19 +607,29 @@ export class Renderer {
     ctx.fill();
   }
 
+  /** The robot: a disc with a pointed nose along its heading (the direction of motion). */
   drawRobot(ctx, st, colour, radius) {
     const [x, y] = this.toScreen([st.x, st.y]);
-    const r = Math.max(5, radius * this.view.scale);
+    const r = Math.max(6, radius * this.view.scale);
+    const c = Math.cos(st.heading);
+    const s = -Math.sin(st.heading);
     ctx.fillStyle = colour;
     ctx.strokeStyle = '#fff';
     ctx.lineWidth = 2;
     ctx.beginPath();
-    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    // Body and nose as one outline: the nose's tip 1.9 r ahead.
+    const tip = [x + 1.9 * r * c, y + 1.9 * r * s];
+    const side = 0.75;
+    ctx.moveTo(tip[0], tip[1]);
+    ctx.lineTo(x + r * Math.cos(Math.atan2(s, c) + side), y + r * Math.sin(Math.atan2(s, c) + side));
+    ctx.arc(x, y, r, Math.atan2(s, c) + side, Math.atan2(s, c) - side + 2 * Math.PI);
+    ctx.closePath();
     ctx.fill();
     ctx.stroke();
+    // A wheel axle across the body, so it reads as a robot, not a letter.
     ctx.beginPath();
-    ctx.moveTo(x, y);
-    ctx.lineTo(x + r * Math.cos(st.heading), y - r * Math.sin(st.heading));
+    ctx.moveTo(x - 0.8 * r * s, y + 0.8 * r * c);
+    ctx.lineTo(x + 0.8 * r * s, y - 0.8 * r * c);
     ctx.stroke();
   }
 

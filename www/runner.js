@@ -27,6 +27,16 @@ export const RUN_COLORS = {
   'bug2-left': '#d1364b',
   'bug2-right': '#b7791f',
   apf: '#2a9d55',
+  'munav-paper': '#6a3d9a',
+};
+
+/** Dash pattern (CSS px) of each run's trail, so overlapping runs stay apart (Bug2 left and right). */
+export const RUN_DASH = {
+  munav: [],
+  'bug2-left': [],
+  'bug2-right': [9, 6],
+  apf: [2, 4],
+  'munav-paper': [5, 3],
 };
 
 /** Human names of the algorithms. */
@@ -35,6 +45,7 @@ export const ALGORITHM_NAMES = {
   'bug2-left': 'Bug2 left',
   'bug2-right': 'Bug2 right',
   apf: 'APF',
+  'munav-paper': 'µNav as published',
 };
 
 /** Largest real-time budget (ms) a frame spends stepping. */
@@ -73,8 +84,9 @@ export class Runner {
     const fresh = [];
     try {
       for (const algorithm of algorithms) {
-        const sim = new this.mod.Simulation(scenario, algorithm, algorithm === 'munav' ? params : undefined);
-        fresh.push({ algorithm, color: RUN_COLORS[algorithm] ?? '#333', sim });
+        const mu = algorithm === 'munav' || algorithm === 'munav-paper';
+        const sim = new this.mod.Simulation(scenario, algorithm, mu ? params : undefined);
+        fresh.push({ algorithm, color: RUN_COLORS[algorithm] ?? '#333', dash: RUN_DASH[algorithm] ?? [], sim });
       }
     } catch (err) {
       for (const run of fresh) run.sim.free();

@@ -10,8 +10,10 @@ import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
 import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
 
-/** The single-run algorithms, in shortcut order (1–4). */
-export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
+/** The algorithms, in shortcut order (1–5); `munav-paper` is µNav exactly as published. */
+export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper'];
+/** The algorithms compare mode runs unless the user picks others. */
+export const COMPARE_DEFAULT = ['munav', 'bug2-left', 'bug2-right', 'apf'];
 /** The canvas overlays that can be switched on and off. */
 export const OVERLAYS = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
 /** Heat-map resolution: cells along the longer side of the scene. */
@@ -29,8 +31,16 @@ export function createState(mod) {
     preset: { name: null, params: {} },
     /** The algorithm of a single run. */
     algorithm: 'munav',
-    /** Compare mode: every algorithm on the same world. */
+    /** Compare mode: several algorithms on the same world. */
     compare: false,
+    /** The algorithms compare mode runs, in ALGORITHMS order. */
+    compareSet: [...COMPARE_DEFAULT],
+    /** The compared algorithm whose outcome row was clicked (drawn on top), or null. */
+    focusRun: null,
+    /** Sample of the primary run the timeline shows (replay), or null for the live state. */
+    replay: null,
+    /** Whether the replay is playing the recording. */
+    replayPlaying: false,
     /** µNav's parameters, all fields (the panel's values). */
     params: munavDefaults(mod),
     /** Which overlays are drawn. */
@@ -57,7 +67,21 @@ export function createState(mod) {
 
 /** The algorithms run now: one, or all of them in compare mode. */
 export function algorithms(app) {
-  return app.state.compare ? ALGORITHMS : [app.state.algorithm];
+  const { state } = app;
+  if (!state.compare) return [state.algorithm];
+  const set = ALGORITHMS.filter((a) => state.compareSet.includes(a));
+  return set.length ? set : [...COMPARE_DEFAULT];
+}
+
+/** Marks the focused run (outcome row clicked) and fades the others. */
+export function applyFocus(app) {
+  const focus = app.state.compare ? app.state.focusRun : null;
+  for (const run of app.runner.runs) {
+    run.focused = focus === run.algorithm;
+    run.faded = focus != null && !run.focused;
+  }
+  app.renderer.resetTrails();
+  app.state.dirty = true;
 }
 
 /** The first run (the one the readouts and plots follow), or null. */
@@ -88,6 +112,9 @@ export function afterRebuild(app) {
   renderer.resetTrails();
   refreshField(app);
   state.hover = null;
+  state.replay = null;
+  state.replayPlaying = false;
+  applyFocus(app);
   app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
   updateReadouts(app);
   updateButtons(app);
