@@ -1,5 +1,7 @@
 //! Deterministic generators for the scenario families of the paper's
-//! section VII ("Experiments in simulation", Figs. 13–20).
+//! section VII ("Experiments in simulation", Figs. 13–20), plus `maze`
+//! (seeded perfect mazes, optionally braided and with open rooms: not in
+//! the paper, the world a user drawing a trap starts from).
 //!
 //! Each family is a [`Preset`]: a name, what it reproduces, and the numeric
 //! parameters ([`ParamSpec`]) the paper varies, with defaults and ranges.
@@ -39,7 +41,7 @@ use crate::world::World;
 
 /// The generator names, in the order of the paper's section VII (and
 /// `random`'s `base` parameter indexes this array).
-pub const NAMES: [&str; 8] = [
+pub const NAMES: [&str; 9] = [
     "blocks",
     "rooms",
     "spirals",
@@ -48,6 +50,7 @@ pub const NAMES: [&str; 8] = [
     "cluttered",
     "random",
     "empty",
+    "maze",
 ];
 
 /// One numeric parameter of a generator.
@@ -106,7 +109,7 @@ const fn real(
     }
 }
 
-const PRESETS: [Preset; 8] = [
+const PRESETS: [Preset; 9] = [
     Preset {
         name: "blocks",
         doc: "Fig. 13: n rectangular blocks (d long, d/2 wide) in a row across the straight \
@@ -306,6 +309,68 @@ const PRESETS: [Preset; 8] = [
         doc: "An empty arena: the goal straight ahead of the start (the trivial case).",
         params: &[real("distance", 10.0, 1.0, 40.0, "start–goal distance (m)")],
     },
+    Preset {
+        name: "maze",
+        doc: "Not in the paper: a seeded perfect maze of cols × rows square cells (one path \
+              between any two cells), its walls `thickness` thick on the cell grid, the arena's \
+              edge its outer wall; corridors are cell − thickness wide (at least 1.2 m). A \
+              `braid` fraction of the remaining inner walls is removed (each removal makes a \
+              loop) and up to `rooms` open rooms of 2 × 2 or 3 × 3 cells are cleared. Start and \
+              goal sit at cell centres.",
+        params: &[
+            int("cols", 5.0, 2.0, 40.0, "cells across (x)"),
+            int("rows", 5.0, 2.0, 40.0, "cells down (y)"),
+            real(
+                "cell",
+                3.0,
+                1.25,
+                10.0,
+                "cell size: distance between wall centre lines (m)",
+            ),
+            real(
+                "thickness",
+                0.3,
+                0.05,
+                1.0,
+                "wall thickness (m); cell − thickness must be at least 1.2 m",
+            ),
+            int(
+                "placement",
+                0.0,
+                0.0,
+                3.0,
+                "start/goal cells: 0 = opposite corners, 1 = random (seeded, far apart), 2 = start in a corner and goal at the centre, 3 = start at the centre and goal in a corner",
+            ),
+            real(
+                "braid",
+                0.0,
+                0.0,
+                1.0,
+                "fraction of the perfect maze's inner walls removed (0 = perfect maze, 1 = no inner walls)",
+            ),
+            int(
+                "rooms",
+                0.0,
+                0.0,
+                20.0,
+                "number of open rooms (2 × 2 or 3 × 3 cells with their inner walls removed)",
+            ),
+            int(
+                "method",
+                0.0,
+                0.0,
+                1.0,
+                "maze generator: 0 = recursive backtracker (long winding corridors), 1 = Wilson (uniform spanning tree, many short dead ends)",
+            ),
+            int(
+                "seed",
+                1.0,
+                0.0,
+                4_294_967_295.0,
+                "seed of the maze, its loops, rooms and random placement",
+            ),
+        ],
+    },
 ];
 
 /// Every generator, in the order of [`NAMES`].
@@ -394,7 +459,8 @@ fn resolve(
 /// # Errors
 /// [`ScenarioError::Preset`] naming the problem for an unknown generator,
 /// an unknown parameter, a non-finite, out-of-range or (for an integer
-/// parameter) fractional value, and for `random` with `base` = 6.
+/// parameter) fractional value, for `random` with `base` = 6, and for a
+/// `maze` whose corridors (`cell − thickness`) are narrower than 1.2 m.
 ///
 /// # Example
 /// ```
@@ -413,6 +479,7 @@ pub fn generate(name: &str, params: &[(String, f64)]) -> Result<Scenario, Scenar
         "office" => Ok(office(&v)),
         "cluttered" => Ok(cluttered(&v)),
         "random" => random(&v),
+        "maze" => maze(&v),
         _ => Ok(empty(&v)),
     }
 }
@@ -834,6 +901,285 @@ fn empty(v: &Values) -> Scenario {
 }
 
 // ---------------------------------------------------------------------------
+// Mazes.
+
+/// Least corridor width of a `maze` (m): the families' least passage.
+pub const MAZE_MIN_CORRIDOR: f64 = 1.2;
+
+/// Which walls of a `cols × rows` cell grid stand: `east[j·cols + i]` is
+/// the wall between cell (i, j) and (i + 1, j) (unused for the last
+/// column), `north[j·cols + i]` the one between (i, j) and (i, j + 1).
+struct Walls {
+    cols: usize,
+    rows: usize,
+    east: Vec<bool>,
+    north: Vec<bool>,
+}
+
+impl Walls {
+    fn closed(cols: usize, rows: usize) -> Walls {
+        Walls {
+            cols,
+            rows,
+            east: vec![true; cols * rows],
+            north: vec![true; cols * rows],
+        }
+    }
+
+    /// Opens the wall between two 4-adjacent cells (no-op otherwise).
+    fn open(&mut self, a: (usize, usize), b: (usize, usize)) {
+        let ((i0, j0), (i1, j1)) = if (a.1, a.0) <= (b.1, b.0) {
+            (a, b)
+        } else {
+            (b, a)
+        };
+        let k = j0 * self.cols + i0;
+        if j0 == j1 && i1 == i0 + 1 {
+            if let Some(w) = self.east.get_mut(k) {
+                *w = false;
+            }
+        } else if i0 == i1 && j1 == j0 + 1 {
+            if let Some(w) = self.north.get_mut(k) {
+                *w = false;
+            }
+        }
+    }
+
+    /// The in-grid 4-neighbours of a cell.
+    fn neighbours(&self, (i, j): (usize, usize)) -> impl Iterator<Item = (usize, usize)> + use<> {
+        let (cols, rows) = (self.cols, self.rows);
+        [(-1, 0), (1, 0), (0, -1), (0, 1)]
+            .into_iter()
+            .filter_map(move |(di, dj)| {
+                let a = i.checked_add_signed(di)?;
+                let b = j.checked_add_signed(dj)?;
+                (a < cols && b < rows).then_some((a, b))
+            })
+    }
+
+    /// Every inner wall that stands, as the pair of cells it separates.
+    fn standing(&self) -> Vec<((usize, usize), (usize, usize))> {
+        let mut out = Vec::new();
+        for j in 0..self.rows {
+            for i in 0..self.cols {
+                let k = j * self.cols + i;
+                if i + 1 < self.cols && self.east.get(k) == Some(&true) {
+                    out.push(((i, j), (i + 1, j)));
+                }
+                if j + 1 < self.rows && self.north.get(k) == Some(&true) {
+                    out.push(((i, j), (i, j + 1)));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// A perfect maze by the recursive backtracker (an iterative depth-first
+/// search from a random cell, choosing unvisited neighbours at random).
+fn backtracker(walls: &mut Walls, rng: &mut ChaCha8Rng) {
+    let (cols, rows) = (walls.cols, walls.rows);
+    let mut seen = vec![false; cols * rows];
+    let first = (rng.random_range(0..cols), rng.random_range(0..rows));
+    let mut stack = vec![first];
+    if let Some(s) = seen.get_mut(first.1 * cols + first.0) {
+        *s = true;
+    }
+    while let Some(&cell) = stack.last() {
+        let fresh: Vec<(usize, usize)> = walls
+            .neighbours(cell)
+            .filter(|&(a, b)| seen.get(b * cols + a) == Some(&false))
+            .collect();
+        if fresh.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let next = fresh[rng.random_range(0..fresh.len())];
+        walls.open(cell, next);
+        if let Some(s) = seen.get_mut(next.1 * cols + next.0) {
+            *s = true;
+        }
+        stack.push(next);
+    }
+}
+
+/// A perfect maze by Wilson's algorithm (loop-erased random walks from
+/// each cell not yet in the tree): a uniformly random spanning tree.
+fn wilson(walls: &mut Walls, rng: &mut ChaCha8Rng) {
+    let (cols, rows) = (walls.cols, walls.rows);
+    let n = cols * rows;
+    let mut in_tree = vec![false; n];
+    let root = rng.random_range(0..n);
+    if let Some(t) = in_tree.get_mut(root) {
+        *t = true;
+    }
+    // next[k]: the direction the latest walk left cell k by (loop erasure
+    // is implicit: a revisited cell's exit is overwritten).
+    let mut next = vec![0usize; n];
+    let mut order: Vec<usize> = (0..n).collect();
+    order.shuffle(rng);
+    for &start in &order {
+        if in_tree.get(start) == Some(&true) {
+            continue;
+        }
+        let mut k = start;
+        while in_tree.get(k) == Some(&false) {
+            let cell = (k % cols, k / cols);
+            let options: Vec<(usize, usize)> = walls.neighbours(cell).collect();
+            let (a, b) = options[rng.random_range(0..options.len())];
+            let to = b * cols + a;
+            if let Some(x) = next.get_mut(k) {
+                *x = to;
+            }
+            k = to;
+        }
+        let mut k = start;
+        while in_tree.get(k) == Some(&false) {
+            if let Some(t) = in_tree.get_mut(k) {
+                *t = true;
+            }
+            let to = next.get(k).copied().unwrap_or(k);
+            walls.open((k % cols, k / cols), (to % cols, to / cols));
+            k = to;
+        }
+    }
+}
+
+fn maze(v: &Values) -> Result<Scenario, ScenarioError> {
+    let cols = v.count("cols");
+    let rows = v.count("rows");
+    let cell = v.get("cell");
+    let t = v.get("thickness");
+    let corridor = cell - t;
+    if corridor < MAZE_MIN_CORRIDOR - 1e-9 {
+        return Err(preset_error(format!(
+            "maze.thickness: corridors (cell − thickness = {} m) must be at least {MAZE_MIN_CORRIDOR} m wide",
+            (corridor * 1e6).round() / 1e6
+        )));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(v.get("seed") as u64);
+    let mut walls = Walls::closed(cols, rows);
+    if v.count("method") == 1 {
+        wilson(&mut walls, &mut rng);
+    } else {
+        backtracker(&mut walls, &mut rng);
+    }
+    // Open rooms: every inner wall of a k × k block of cells removed.
+    for _ in 0..v.count("rooms") {
+        let k = rng.random_range(2..=3).min(cols).min(rows);
+        let (i0, j0) = (
+            rng.random_range(0..=cols - k),
+            rng.random_range(0..=rows - k),
+        );
+        for j in j0..j0 + k {
+            for i in i0..i0 + k {
+                if i + 1 < i0 + k {
+                    walls.open((i, j), (i + 1, j));
+                }
+                if j + 1 < j0 + k {
+                    walls.open((i, j), (i, j + 1));
+                }
+            }
+        }
+    }
+    // Braid: a fraction of the remaining inner walls removed.
+    let mut standing = walls.standing();
+    standing.shuffle(&mut rng);
+    let remove = (v.get("braid") * standing.len() as f64).round() as usize;
+    for &(a, b) in standing.iter().take(remove) {
+        walls.open(a, b);
+    }
+    let (start, goal) = maze_cells(v.count("placement"), cols, rows, &mut rng);
+    // Grid line k at k·cell − t/2: the outer walls' inner faces are the
+    // arena's edges, x = 0 and x = cols·cell − t.
+    let line = |k: usize| k as f64 * cell - 0.5 * t;
+    let centre = |(i, j): (usize, usize)| [line(i) + 0.5 * cell, line(j) + 0.5 * cell];
+    let mut obstacles = Vec::new();
+    // Vertical runs: the east walls of column i along grid line i + 1,
+    // merged into maximal straight walls.
+    for i in 0..cols.saturating_sub(1) {
+        let mut j = 0;
+        while j < rows {
+            if walls.east.get(j * cols + i) != Some(&true) {
+                j += 1;
+                continue;
+            }
+            let j0 = j;
+            while j < rows && walls.east.get(j * cols + i) == Some(&true) {
+                j += 1;
+            }
+            let x = line(i + 1);
+            obstacles.push(wall(vec![[x, line(j0)], [x, line(j)]], t));
+        }
+    }
+    for j in 0..rows.saturating_sub(1) {
+        let mut i = 0;
+        while i < cols {
+            if walls.north.get(j * cols + i) != Some(&true) {
+                i += 1;
+                continue;
+            }
+            let i0 = i;
+            while i < cols && walls.north.get(j * cols + i) == Some(&true) {
+                i += 1;
+            }
+            let y = line(j + 1);
+            obstacles.push(wall(vec![[line(i0), y], [line(i), y]], t));
+        }
+    }
+    let size = [cols as f64 * cell - t, rows as f64 * cell - t];
+    let boundary: f64 =
+        obstacles.iter().map(boundary_length).sum::<f64>() + 2.0 * (size[0] + size[1]);
+    let max_steps = (20.0 * boundary / STEP_LENGTH)
+        .clamp(60_000.0, 500_000.0)
+        .ceil() as u64;
+    let origin = [0.0, 0.0];
+    Ok(Scenario {
+        bounds: Some(Bounds {
+            min: origin,
+            max: shift(size, origin),
+        }),
+        obstacles: obstacles
+            .into_iter()
+            .map(|o| shift_obstacle(o, origin))
+            .collect(),
+        max_steps,
+        ..Scenario::new(shift(centre(start), origin), shift(centre(goal), origin))
+    })
+}
+
+/// Start and goal cells for a maze's `placement` parameter.
+fn maze_cells(
+    placement: usize,
+    cols: usize,
+    rows: usize,
+    rng: &mut ChaCha8Rng,
+) -> ((usize, usize), (usize, usize)) {
+    let corner = (0, 0);
+    let far = (cols - 1, rows - 1);
+    let middle = (cols / 2, rows / 2);
+    match placement {
+        1 => {
+            // Distinct cells at least a third of the half-perimeter apart
+            // (Manhattan), so the task is not trivial; a bounded number of
+            // tries (the condition holds for about half of all pairs).
+            let least = ((cols + rows) / 3).max(1);
+            let mut pick = || (rng.random_range(0..cols), rng.random_range(0..rows));
+            for _ in 0..1000 {
+                let (a, b) = (pick(), pick());
+                if a.0.abs_diff(b.0) + a.1.abs_diff(b.1) >= least {
+                    return (a, b);
+                }
+            }
+            (corner, far)
+        }
+        2 => (corner, middle),
+        3 => (middle, corner),
+        _ => (corner, far),
+    }
+}
+
+// ---------------------------------------------------------------------------
 // Solvability.
 
 /// Clearance (m) the generators guarantee between obstacles and some path
@@ -955,6 +1301,51 @@ pub fn connected(s: &Scenario, clearance: f64) -> bool {
 )]
 mod tests {
     use super::*;
+
+    /// Whether the open inner walls join every cell, and how many there are.
+    fn spanning(w: &Walls) -> (bool, usize) {
+        let n = w.cols * w.rows;
+        let inner = (w.cols - 1) * w.rows + w.cols * (w.rows - 1);
+        let open = inner - w.standing().len();
+        let mut seen = vec![false; n];
+        let mut stack = vec![(0, 0)];
+        seen[0] = true;
+        let mut count = 1;
+        while let Some(c) = stack.pop() {
+            for d in w.neighbours(c) {
+                let (lo, hi) = if (c.1, c.0) <= (d.1, d.0) {
+                    (c, d)
+                } else {
+                    (d, c)
+                };
+                let k = lo.1 * w.cols + lo.0;
+                let wall = if lo.1 == hi.1 { w.east[k] } else { w.north[k] };
+                if !wall && !seen[d.1 * w.cols + d.0] {
+                    seen[d.1 * w.cols + d.0] = true;
+                    count += 1;
+                    stack.push(d);
+                }
+            }
+        }
+        (count == n, open)
+    }
+
+    #[test]
+    fn both_generators_make_spanning_trees() {
+        for (cols, rows) in [(2, 2), (5, 3), (1, 6), (12, 12)] {
+            for seed in 0..5 {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                let mut a = Walls::closed(cols, rows);
+                backtracker(&mut a, &mut rng);
+                let mut b = Walls::closed(cols, rows);
+                wilson(&mut b, &mut rng);
+                for w in [a, b] {
+                    // Connected with n − 1 openings: a tree (a perfect maze).
+                    assert_eq!(spanning(&w), (true, cols * rows - 1), "{cols}×{rows}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn rotate_quarter_turn() {

@@ -271,3 +271,161 @@ fn connected_detects_a_closed_room() {
     s.validate().unwrap();
     assert!(!connected(&s, CLEARANCE));
 }
+
+#[test]
+fn maze_sweep_is_valid_and_connected() {
+    for method in [0.0, 1.0] {
+        for (cols, rows) in [(2.0, 2.0), (4.0, 4.0), (7.0, 3.0), (2.0, 9.0)] {
+            for placement in 0..=3 {
+                let s = check(
+                    "maze",
+                    &[
+                        ("cols", cols),
+                        ("rows", rows),
+                        ("placement", f64::from(placement)),
+                        ("method", method),
+                        ("seed", 7.0 + f64::from(placement)),
+                    ],
+                );
+                assert_ne!(s.start, s.goal, "{cols}×{rows} placement {placement}");
+            }
+        }
+        for (cell, thickness) in [(1.25, 0.05), (1.5, 0.3), (3.0, 1.0), (4.3, 0.7)] {
+            for braid in [0.0, 0.3, 1.0] {
+                for rooms in [0.0, 4.0] {
+                    check(
+                        "maze",
+                        &[
+                            ("cell", cell),
+                            ("thickness", thickness),
+                            ("braid", braid),
+                            ("rooms", rooms),
+                            ("method", method),
+                        ],
+                    );
+                }
+            }
+        }
+    }
+    // The extremes: the largest maze, the widest cells, braided rooms.
+    check(
+        "maze",
+        &[
+            ("cols", 40.0),
+            ("rows", 40.0),
+            ("cell", 1.25),
+            ("thickness", 0.05),
+        ],
+    );
+    check(
+        "maze",
+        &[("cell", 10.0), ("thickness", 0.2), ("braid", 0.3)],
+    );
+    check(
+        "maze",
+        &[
+            ("cols", 16.0),
+            ("rows", 16.0),
+            ("rooms", 6.0),
+            ("braid", 0.2),
+        ],
+    );
+}
+
+#[test]
+fn maze_seeds_and_methods_differ_and_repeat() {
+    let maze = |params: &[(&str, f64)]| generate("maze", &set(params)).unwrap();
+    let a = maze(&[("seed", 3.0)]);
+    assert_eq!(a, maze(&[("seed", 3.0)]));
+    assert_ne!(a.obstacles, maze(&[("seed", 4.0)]).obstacles);
+    assert_ne!(
+        a.obstacles,
+        maze(&[("seed", 3.0), ("method", 1.0)]).obstacles
+    );
+    // Random placement moves start and goal with the seed.
+    let p = |seed| {
+        let s = maze(&[
+            ("placement", 1.0),
+            ("seed", seed),
+            ("cols", 9.0),
+            ("rows", 9.0),
+        ]);
+        (s.start, s.goal)
+    };
+    let first = p(1.0);
+    assert!((2..=5).any(|k| p(f64::from(k)) != first));
+}
+
+#[test]
+fn maze_braid_removes_walls_and_rooms_open_space() {
+    let walls = |params: &[(&str, f64)]| -> f64 {
+        generate("maze", &set(params))
+            .unwrap()
+            .obstacles
+            .iter()
+            .map(|o| match o {
+                Obstacle::Wall { points, .. } => {
+                    (points[1][0] - points[0][0]).abs() + (points[1][1] - points[0][1]).abs()
+                }
+                other => panic!("maze walls are 2-point walls, got {other:?}"),
+            })
+            .sum()
+    };
+    let cell = 3.0;
+    let (cols, rows) = (6.0, 5.0);
+    let base = [("cols", cols), ("rows", rows), ("cell", cell)];
+    // A perfect maze of n cells has n − 1 openings among its inner walls.
+    let inner = (cols - 1.0) * rows + cols * (rows - 1.0);
+    let perfect = walls(&base);
+    assert!(
+        (perfect - cell * (inner - (cols * rows - 1.0))).abs() < 1e-6,
+        "{perfect}"
+    );
+    assert!(walls(&[base[0], base[1], base[2], ("braid", 0.5)]) < perfect);
+    assert!(walls(&[base[0], base[1], base[2], ("rooms", 3.0)]) < perfect);
+    assert_eq!(walls(&[base[0], base[1], base[2], ("braid", 1.0)]), 0.0);
+}
+
+#[test]
+fn maze_corridors_are_cell_minus_thickness() {
+    use munav::world::World;
+    for (cell, t) in [(3.0, 0.3), (1.5, 0.3), (5.0, 1.0), (1.25, 0.05)] {
+        for method in [0.0, 1.0] {
+            let s = check(
+                "maze",
+                &[("cell", cell), ("thickness", t), ("method", method)],
+            );
+            let w = World::from_scenario(&s);
+            let b = s.bounds.unwrap();
+            let (cols, rows) = (5, 5);
+            assert!((b.max[0] - (cols as f64 * cell - t)).abs() < 1e-6);
+            assert!((b.max[1] - (rows as f64 * cell - t)).abs() < 1e-6);
+            let half = 0.5 * (cell - t);
+            let mut least = f64::INFINITY;
+            for j in 0..rows {
+                for i in 0..cols {
+                    let c = nalgebra::Point2::new(
+                        i as f64 * cell + 0.5 * (cell - t),
+                        j as f64 * cell + 0.5 * (cell - t),
+                    );
+                    let clear = w.clearance(c);
+                    assert!(clear >= half - 1e-6, "cell ({i}, {j}): {clear} < {half}");
+                    least = least.min(clear);
+                }
+            }
+            // Every cell of a perfect maze has a wall or the arena's edge
+            // on some side: the corridor is exactly cell − thickness wide.
+            assert!((least - half).abs() < 1e-6, "{least} vs {half}");
+            // Start and goal at cell centres (opposite corners by default).
+            assert!((s.start[0] - half).abs() < 1e-6 && (s.start[1] - half).abs() < 1e-6);
+            assert!((b.max[0] - s.goal[0] - half).abs() < 1e-6);
+        }
+    }
+}
+
+#[test]
+fn maze_refuses_narrow_corridors() {
+    let e = generate("maze", &set(&[("cell", 1.4), ("thickness", 0.3)])).unwrap_err();
+    assert!(e.to_string().contains("maze.thickness"), "{e}");
+    assert!(e.to_string().contains("1.2"), "{e}");
+}

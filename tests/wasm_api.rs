@@ -364,7 +364,7 @@ fn validate_scenario_lists_every_problem_and_never_throws() -> TestResult {
 }
 
 #[wasm_bindgen_test]
-fn presets_list_the_eight_families_and_generate_valid_scenarios() -> TestResult {
+fn presets_list_the_nine_families_and_generate_valid_scenarios() -> TestResult {
     let list = presets().map_err(fail)?;
     let list: Array = list.dyn_into()?;
     let names: Vec<String> = list
@@ -381,7 +381,8 @@ fn presets_list_the_eight_families_and_generate_valid_scenarios() -> TestResult 
             "office",
             "cluttered",
             "random",
-            "empty"
+            "empty",
+            "maze"
         ]
     );
     for p in list.iter() {
