@@ -950,6 +950,7 @@ pub fn trace(
 fn algorithm_title(a: Algorithm) -> &'static str {
     match a {
         Algorithm::MuNav => "µNav",
+        Algorithm::MuNavPaper => "µNav (paper)",
         Algorithm::Bug2Left => "Bug2 left",
         Algorithm::Bug2Right => "Bug2 right",
         Algorithm::Apf => "APF",
@@ -1050,6 +1051,7 @@ fn algorithm_colour(a: Algorithm) -> &'static str {
         Algorithm::Bug2Left => "#1f77b4",
         Algorithm::Bug2Right => "#d62728",
         Algorithm::MuNav => "#2ca02c",
+        Algorithm::MuNavPaper => "#8c564b",
         Algorithm::Apf => "#9467bd",
     }
 }
@@ -2043,11 +2045,14 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
             _ => return Err(format!("experiments: unknown argument {word:?}")),
         }
     }
-    if let Some(f) = &o.family {
-        let known = rows(Mode::Full)
-            .iter()
-            .any(|r| r.id == f.as_str() || r.family == f.as_str())
-            || f == "noise";
+    check_family(o.family.as_deref())?;
+    Ok(o)
+}
+
+/// Refuses a `--family` that is neither a row id, a family, nor `noise`.
+fn check_family(family: Option<&str>) -> Result<(), String> {
+    if let Some(f) = family {
+        let known = rows(Mode::Full).iter().any(|r| r.id == f || r.family == f) || f == "noise";
         if !known {
             let names: Vec<&str> = rows(Mode::Full).iter().map(|r| r.id).collect();
             return Err(format!(
@@ -2056,7 +2061,7 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
             ));
         }
     }
-    Ok(o)
+    Ok(())
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), String> {
@@ -2301,8 +2306,14 @@ fn fig4_figures(mode: Mode, dir: &Path) -> Result<Vec<(String, String)>, String>
 /// `--json`, one JSON object per row) on stdout. Returns the message of a
 /// usage or I/O error.
 pub fn cli(args: &[String]) -> Result<(), String> {
-    let opts = parse_args(args)?;
-    let report = run(&opts)?;
+    execute(&parse_args(args)?)
+}
+
+/// `munav experiments` with its options parsed: checks `--family`, runs the
+/// harness, prints the rows (a table, or one JSON object per row).
+pub fn execute(opts: &Options) -> Result<(), String> {
+    check_family(opts.family.as_deref())?;
+    let report = run(opts)?;
     if opts.json {
         for row in report.json_rows() {
             let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;
