@@ -60,6 +60,7 @@ function createApp(mod) {
     updateButtons(app);
     updateReadouts(app);
     app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05);
+    syncTimeline(app);
     app.state.dirty = true;
   });
 

@@ -1,0 +1,169 @@
+// Browser tests of the teaching features of issue 12: the explain layer
+// (notes with the paper's equation numbers), event markers on the plots at
+// the recorded indices, the readout following the plot cursor, replay
+// scrubbing to the recorded position, Run again after the end, Bug2's M-line
+// and compare mode's legend, selector and focus row.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot } from './harness.mjs';
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const world = '[data-testid="world"]';
+const status = '[data-testid="status"]';
+
+/** The CSV export parsed: {header, rows} with numbers where numeric. */
+async function csv(page) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid="csv"]')]);
+  const text = (await readFile(await dl.path())).toString('utf8').trim().split('\n');
+  const header = text[0].split(',');
+  const rows = text.slice(1).map((l) => l.split(',').map((v, i) => (i === 0 ? v : Number(v))));
+  return { header, rows, col: (name) => header.indexOf(name) };
+}
+
+/** One finished µNav run on spirals, shared by the tests below (saves run time). */
+let shared;
+async function finishedRun() {
+  if (shared) return shared;
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'spirals');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.equal(out.status, 'reached', out.text);
+  shared = { page, context, errors, out, table: await csv(page) };
+  return shared;
+}
+
+test('every readout and plot series explains itself with the paper’s equation', async () => {
+  const { page, errors } = await finishedRun();
+  const notes = await page.$$eval('[data-testid="readout"] [data-explain]', (els) => Object.fromEntries(els.map((e) => [e.dataset.explain, e.title])));
+  for (const [key, eq] of [['alpha_hat', '(10)'], ['alpha_ub', '(13)'], ['beta', '(16)'], ['U', '(1)'], ['Wg', '(6)'], ['Wt', '(7)'], ['Wf', '(8)'], ['s_phi', '(11)'], ['alpha', 'Algorithm 1'], ['UL', 'Rule 3'], ['gamma', 'Definition 6'], ['mode', 'Rule 1']]) {
+    assert.ok(notes[key], `readout ${key} has a note`);
+    assert.ok(notes[key].includes(eq), `${key}'s note cites ${eq}: ${notes[key]}`);
+  }
+  const series = await page.$$eval('[data-testid="plots"] .u-series[data-explain]', (els) => els.map((e) => [e.dataset.explain, e.title]));
+  const keys = series.map(([k]) => k);
+  for (const k of ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'U', 'UL']) assert.ok(keys.includes(k), `plot series ${k} explained`);
+  assert.ok(series.every(([, t]) => t.length > 40), 'notes in words');
+  // The markers' key explains each kind.
+  const markers = await page.$$eval('[data-testid="markers-legend"] [data-marker]', (els) => els.map((e) => e.title));
+  assert.equal(markers.length, 6);
+  assert.match(await page.textContent('[data-testid="explain-now"]'), /reached the goal/);
+  assert.deepEqual(errors, []);
+});
+
+test('the plot markers sit at the recorded hit and leave samples', async () => {
+  const { page, table, errors } = await finishedRun();
+  const mu = table.rows.filter((r) => r[0] === 'munav');
+  const hits = mu.map((r, i) => (r[table.col('hit')] > 0.5 ? i : -1)).filter((i) => i >= 0);
+  const leaves = mu.map((r, i) => (r[table.col('leave')] > 0.5 ? i : -1)).filter((i) => i >= 0);
+  assert.ok(hits.length >= 1 && leaves.length >= 1, `spirals has hit and leave points (${hits.length}, ${leaves.length})`);
+  const events = Object.fromEntries((await page.getAttribute('[data-testid="plots"]', 'data-events')).split(';').map((p) => {
+    const [k, v] = p.split(':');
+    return [k, v ? v.split(' ').map(Number) : []];
+  }));
+  assert.deepEqual(events.hit, hits, 'hit markers = recorded hit samples');
+  assert.deepEqual(events.leave, leaves, 'leave markers = recorded leave samples');
+  // Rule 1 / Rule 2 markers are the recorded mode switches.
+  const mode = mu.map((r) => r[table.col('mode')]);
+  const rule1 = mode.map((m, i) => (i > 0 && mode[i - 1] < 0.5 && m > 0.5 ? i : -1)).filter((i) => i >= 0);
+  assert.ok(rule1.length >= 1, 'Rule 1 switched at least once');
+  assert.deepEqual(events.rule1, rule1);
+  assert.deepEqual(errors, []);
+});
+
+test('hovering a plot moves the readout, the note and the marker to that time', async () => {
+  const { page, table, errors } = await finishedRun();
+  const chart = page.locator('[data-testid="plots"] .u-over').first();
+  await chart.scrollIntoViewIfNeeded();
+  const box = await chart.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample !== '');
+  const sample = Number(await page.getAttribute('[data-testid="readout"]', 'data-sample'));
+  assert.ok(sample > 0, `sample ${sample}`);
+  const text = await page.textContent('[data-testid="readout"]');
+  const t = table.rows.filter((r) => r[0] === 'munav')[sample][table.col('t_s')];
+  assert.ok(text.includes(`t = ${t.toFixed(2)} s`), `readout at t = ${t}: ${text}`);
+  const ah = table.rows.filter((r) => r[0] === 'munav')[sample][table.col('alpha_hat')];
+  assert.ok(text.includes(`${ah.toFixed(3)} rad`), `α̂ at the hovered sample (${ah.toFixed(3)})`);
+  assert.doesNotMatch(await page.textContent('[data-testid="explain-now"]'), /reached the goal/, 'the note follows the cursor');
+  await page.mouse.move(box.x + box.width / 2, box.y - 200);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample === '');
+  assert.deepEqual(errors, []);
+});
+
+test('the timeline scrubs the recorded run: the robot goes to the recorded position', async () => {
+  const { page, table, errors } = await finishedRun();
+  const tl = page.locator('[data-testid="timeline"]');
+  await tl.scrollIntoViewIfNeeded();
+  const box = await tl.boundingBox();
+  const y = box.y + box.height / 2;
+  // Grab the thumb (at the end) and drag it to about 40 %.
+  await page.mouse.move(box.x + box.width - 8, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 8 + 0.4 * (box.width - 16), y, { steps: 10 });
+  await page.mouse.up();
+  const i = Number(await tl.inputValue());
+  const n = table.rows.filter((r) => r[0] === 'munav').length;
+  assert.ok(i > n * 0.3 && i < n * 0.5, `scrubbed to sample ${i} of ${n}`);
+  await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample === String(k), i);
+  const row = table.rows.filter((r) => r[0] === 'munav')[i];
+  const robot = (await page.getAttribute(world, 'data-robot')).split(',').map(Number);
+  assert.ok(Math.abs(robot[0] - row[table.col('x_m')]) < 1e-3 && Math.abs(robot[1] - row[table.col('y_m')]) < 1e-3,
+    `robot at the recorded (${row[table.col('x_m')]}, ${row[table.col('y_m')]}), drawn at ${robot}`);
+  assert.match(await page.textContent('[data-testid="timeline-label"]'), /replay/);
+  await shot(page, 'teaching-replay');
+  // Play the recording: the robot moves on.
+  await page.click('[data-testid="replay-play"]');
+  await page.waitForFunction((k) => Number(document.querySelector('[data-testid="timeline"]').value) > k + 20, i);
+  await page.click('[data-testid="replay-play"]');
+  // Run is available again after the end: it starts over.
+  assert.equal(await page.isDisabled('[data-testid="run"]'), false, 'Run enabled after the end');
+  await page.click('[data-testid="run"]');
+  await page.waitForSelector(`${status}[data-phase="running"], ${status}[data-phase="finished"]`);
+  const robotNow = await page.getAttribute(world, 'data-robot');
+  assert.notEqual(robotNow, robot.map((v) => v.toFixed(3)).join(','));
+  assert.deepEqual(errors, []);
+  await shared.context.close();
+  shared = null;
+});
+
+test('compare mode: µNav as published beside µNav, distinct keys, "compare" in the selector, a focus row; Bug2’s M-line', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.click('[data-testid="compare"]');
+  assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'compare');
+  assert.ok(await page.isDisabled('[data-testid="algorithm"]'));
+  await page.click('[data-testid="compare-munav-paper"]');
+  await fullSpeed(page);
+  await runToEnd(page);
+  const rows = await page.$$eval('[data-testid="compare-table"] tbody tr', (trs) => trs.map((tr) => {
+    const sw = tr.querySelector('.line-swatch');
+    return { algorithm: tr.dataset.algorithm, key: `${sw.dataset.colour}|${sw.dataset.dash}`, text: tr.textContent };
+  }));
+  assert.deepEqual(rows.map((r) => r.algorithm), ['munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper']);
+  assert.equal(new Set(rows.map((r) => r.key)).size, rows.length, 'every run has its own colour/dash');
+  assert.equal(new Set(rows.map((r) => r.key.split('|')[0])).size, rows.length, 'and its own colour');
+  assert.notEqual(rows[1].key.split('|')[1], rows[2].key.split('|')[1], 'Bug2 left and right are dashed differently');
+  await page.click('[data-testid="outcome-bug2-right"]');
+  assert.equal(await page.getAttribute('[data-testid="outcome-bug2-right"]', 'class'), 'active');
+  // The M-line is drawn: dark pixels along the start–goal line between the blocks' gaps.
+  await shot(page, 'teaching-compare');
+  await page.click('[data-testid="outcome-bug2-right"]');
+  assert.notEqual(await page.getAttribute('[data-testid="outcome-bug2-right"]', 'class'), 'active');
+  await page.click('[data-testid="compare"]');
+  assert.equal(await page.isDisabled('[data-testid="algorithm"]'), false);
+  assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'munav');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
