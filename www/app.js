@@ -10,10 +10,11 @@ import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
+import { wireWorldTools } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, replaceWorld, primaryRun, publishMarkers } from './state.js';
-import { updateReadouts, updateButtons } from './readouts.js';
+import { updateReadouts, updateButtons, showMessage } from './readouts.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -64,15 +65,29 @@ function createApp(mod) {
 
   app.editor = new Editor(canvas, app.renderer, {
     scenario: () => app.state.scenario,
-    setObstacles: (obstacles) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles)),
-    setMarker: (which, xy) =>
-      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy))),
-    restore: (snap) => replaceWorld(app, { ...app.state.scenario, ...snap }, { keepHistory: true }),
+    setObstacles: (obstacles, opts) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts),
+    setMarker: (which, xy, opts) =>
+      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy)), opts),
+    restore: (snap) => {
+      const next = { ...app.state.scenario, ...snap };
+      if (!snap.bounds) delete next.bounds;
+      return replaceWorld(app, next, { keepHistory: true });
+    },
     redraw: () => {
       app.state.dirty = true;
     },
     changed: () => updateButtons(app),
-    selectionChanged: () => app.renderer.worldChanged(),
+    selectionChanged: () => {
+      app.state.dirty = true;
+    },
+    message: (text, kind) => showMessage(app, text, kind),
+    // Live mode: edits made while a run plays or after it ended start it over and keep it playing.
+    live: () => app.runner.phase === Phase.RUNNING || app.runner.phase === Phase.FINISHED,
+    resume: () => app.runner.play(),
+    restyle: () => {
+      app.renderer.worldChanged();
+      app.state.dirty = true;
+    },
   });
 
   return app;
@@ -93,11 +108,12 @@ function draw(app) {
     epoch: runner.epoch,
     states,
     overlays: state.overlays,
-    selection: editor.selection,
+    // The editor draws the selection and its handles itself (in `preview`).
+    selection: -1,
     hoverSample: state.hover,
     preview: (ctx, r) => editor.preview(ctx, r),
     dragMarker: editor.dragMarker(),
-    gridStep: editor.gridStep,
+    gridStep: editor.displayGrid(),
     ul,
   });
   publishMarkers(app);
@@ -106,7 +122,12 @@ function draw(app) {
 
 function frame(app, dt) {
   const { state, runner } = app;
+  // While a live drag is held the runs go as fast as the frame budget allows,
+  // so the whole path follows the pointer; the chosen speed resumes on release.
+  const chosen = runner.stepsPerSecond;
+  if (app.editor.liveDragging()) runner.stepsPerSecond = Infinity;
   const stepped = runner.advance(dt);
+  runner.stepsPerSecond = chosen;
   const t0 = performance.now();
   const running = runner.phase === Phase.RUNNING;
   if (running || stepped || state.dirty) draw(app);
@@ -141,6 +162,7 @@ function start(app) {
   buildHelp();
   wireControls(app);
   wireFiles(app);
+  wireWorldTools(app);
   setTool(app, 'select');
   app.renderer.resize();
 

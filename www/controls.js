@@ -261,7 +261,7 @@ function toggleHelp(app, show) {
 
 const RUN_KEYS = [
   ['Space', 'run / pause'],
-  ['. or →', 'single step'],
+  ['. or →', 'single step (→ nudges instead while obstacles are selected)'],
   ['0 or Home', 'reset the run'],
   ['+ / −', 'faster / slower'],
   ['1 2 3 4', 'µNav, Bug2 left, Bug2 right, APF'],
@@ -270,7 +270,13 @@ const RUN_KEYS = [
 const EDIT_KEYS = [
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
-  ['Delete / Backspace', 'delete the selected obstacle'],
+  ['Delete / Backspace', 'delete the selection; while drawing a polygon, remove its last vertex'],
+  ['Shift+click, drag a box', 'add to the selection; select every obstacle the box touches'],
+  ['Ctrl+C / Ctrl+X / Ctrl+V', 'copy / cut / paste obstacles'],
+  ['Ctrl+D', 'duplicate the selection'],
+  ['Ctrl+A', 'select every obstacle'],
+  ['arrows (Shift: ×10)', 'nudge the selection by 0.1 m (or one grid step when snapping)'],
+  ['Shift while rotating', 'rotate in 15° steps'],
   ['Enter', 'close the polygon being drawn'],
   ['Esc', 'cancel the shape / selection, close this help'],
   ['G', 'grid snapping on / off'],
@@ -326,6 +332,11 @@ function onKey(app, e) {
     editor.redo();
     return;
   }
+  // The editor's own keys first: clipboard, Delete, arrows that nudge a selection, Enter on a draft.
+  if (editor.key(e)) {
+    e.preventDefault();
+    return;
+  }
   if (mod1 || e.altKey) return;
   const tool = TOOLS.find((t) => t.key === key);
   if (tool) {
@@ -374,14 +385,6 @@ function onKey(app, e) {
       break;
     case 'f':
       fitView(app);
-      break;
-    case 'Delete':
-    case 'Backspace':
-      e.preventDefault();
-      editor.deleteSelection();
-      break;
-    case 'Enter':
-      editor.closePolygon();
       break;
     case '?':
       toggleHelp(app, $('help-dialog').hidden);

@@ -1,39 +1,75 @@
-// The world editor: drawing tools, selection, eraser, start/goal dragging,
-// pan and zoom, undo/redo. Pointer Events only, so mouse, pen and touch work
-// alike; two touching fingers pinch-zoom and pan.
+// The world editor: drawing tools, paint mode, selection with handles, the
+// eraser, start/goal dragging, pan and zoom, copy and paste, undo/redo.
+// Pointer Events only, so mouse, pen and touch work alike; two touching
+// fingers pinch-zoom and pan.
 //
 // The editor never changes the world itself: it proposes a new obstacle list
 // or marker position to its host, which validates it through the wasm module
-// and answers whether it was accepted.
+// and answers whether it was accepted. Every gesture (a drag, a stroke, a key
+// press, a paste) is one undo step: a snapshot is taken when it starts and
+// pushed once when it ends with the world changed.
+//
+// Live mode: when the host says a run is playing or has ended (`host.live()`),
+// dragging start, goal or an obstacle applies the change at every pointer
+// move and asks the host to keep playing (`host.resume()`), so the run starts
+// over under the pointer; otherwise the drag is previewed and applied on
+// release.
 
-import { obstacleAt, translateObstacle } from './geometry.js';
+import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
+import {
+  handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
+} from './shapes.js';
+import {
+  DEFAULT_CELL_M, CELL_MIN_M, CELL_MAX_M, MAX_STROKE_CELLS, cellKey, parseKey, cellOf, cellsAlongSegment,
+  readCells, applyStroke, cellsNear,
+} from './paint.js';
 
 /** The tools, their keyboard shortcuts and labels (also used by the help overlay). */
 export const TOOLS = [
-  { id: 'select', key: 'v', label: 'Select / move', hint: 'click an obstacle to select, drag to move, Delete removes it' },
+  { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
+  { id: 'paint', key: 'b', label: 'Paint cells', hint: 'drag to paint wall cells; a drag that starts on a painted cell erases' },
   { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other' },
-  { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close' },
+  { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last' },
   { id: 'circle', key: 'c', label: 'Circle', hint: 'drag from the centre outwards' },
-  { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'draw a thick stroke' },
-  { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them' },
+  { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'drag to draw a thick stroke' },
+  { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them (one undo step per stroke)' },
   { id: 'pan', key: 'h', label: 'Pan', hint: 'drag to move the view; the wheel or a pinch zooms' },
 ];
 
-/** Distance (CSS px) within which a click grabs start/goal or closes a polygon. */
+/** Distance (CSS px) within which a click grabs start/goal, a handle, or closes a polygon. */
 const GRAB_PX = 14;
+/** Radius (CSS px) of a handle's hit area. */
+const HANDLE_PX = 8;
+/** Distance (CSS px) of the rotate handle above the selection's box. */
+const ROTATE_PX = 26;
+/** Pointer travel (CSS px) below which a press is a click, not a drag. */
+const CLICK_PX = 4;
 /** Spacing (m) between the recorded points of a freehand wall. */
 const WALL_SPACING_M = 0.08;
-/** Smallest rectangle side / circle radius (m) a drag creates. */
-const MIN_SIZE_M = 0.05;
 /** Undo depth. */
 const HISTORY = 200;
+/** Offset (m) of each paste from what was copied. */
+const PASTE_OFFSET_M = 0.5;
+/** Arrow-key nudge (m), and with Shift. */
+const NUDGE_M = 0.1;
+const NUDGE_BIG_M = 1;
+/** Rotation snap with Shift (rad). */
+const ROTATE_SNAP = Math.PI / 12;
+
+/** Painted cells keep this multiple of the robot's radius clear around start and goal. */
+const ROBOT_CLEARANCE = 1.05;
+
+const ORANGE = '#f39c12';
+const RED = '#d7301f';
 
 export class Editor {
   /**
    * @param {HTMLCanvasElement} canvas
    * @param {import('./render.js').Renderer} renderer
-   * @param {object} host {scenario(): object, setObstacles(list): boolean,
-   *   setMarker(which, xy): boolean, restore(snapshot): boolean, redraw(), changed()}
+   * @param {object} host {scenario(): object,
+   *   setObstacles(list, {quiet, note}): boolean, setMarker(which, xy, {quiet}): boolean,
+   *   restore(snapshot): boolean, redraw(), changed(), selectionChanged(),
+   *   message(text, kind), live(): boolean, resume(), restyle()}
    */
   constructor(canvas, renderer, host) {
     this.canvas = canvas;
@@ -43,15 +79,24 @@ export class Editor {
     this.snap = false;
     /** Grid step (m) used by snapping and drawn on the canvas. */
     this.gridStep = 0.5;
+    /** Paint mode's cell size (m). */
+    this.cellSize = DEFAULT_CELL_M;
     /** Thickness (m) of freehand walls. */
     this.wallThickness = 0.2;
-    this.selection = -1;
+    /** Indices of the selected obstacles, ascending. */
+    this.selected = [];
+    /** The polygon being drawn: {points, hover} or null (kept across pointer presses). */
     this.draft = null;
+    /** What the held pointer is doing (see down()). */
+    this.drag = null;
     this.pointers = new Map();
-    this.gesture = null;
     this.undoStack = [];
     this.redoStack = [];
+    this.clipboard = null;
+    this.pasteCount = 0;
     this.spaceHeld = false;
+    /** The paint cell under the pointer (for the hover outline), or null. */
+    this.hoverCell = null;
     this.listen();
   }
 
@@ -61,6 +106,12 @@ export class Editor {
     c.addEventListener('pointermove', (e) => this.move(e));
     c.addEventListener('pointerup', (e) => this.up(e));
     c.addEventListener('pointercancel', (e) => this.cancelPointer(e));
+    c.addEventListener('pointerleave', () => {
+      if (this.hoverCell) {
+        this.hoverCell = null;
+        this.host.redraw();
+      }
+    });
     c.addEventListener('dblclick', (e) => {
       if (this.tool === 'polygon') {
         e.preventDefault();
@@ -76,12 +127,36 @@ export class Editor {
     c.addEventListener('contextmenu', (e) => e.preventDefault());
   }
 
+  // ---- tools and settings -------------------------------------------------
+
   setTool(tool) {
-    if (this.draft?.kind === 'polygon') this.draft = null;
+    if (this.draft && tool !== 'polygon') {
+      if (this.draft.points.length) this.host.message?.('The polygon draft was dropped (a different tool was chosen).', 'info');
+      this.draft = null;
+    }
     this.tool = tool;
     this.canvas.dataset.tool = tool;
+    this.canvas.style.cursor = '';
+    this.hoverCell = null;
+    this.host.restyle?.();
     this.host.redraw();
   }
+
+  /** Sets paint mode's cell size (m); returns false (unchanged) when out of range. */
+  setCellSize(m) {
+    if (!(m >= CELL_MIN_M && m <= CELL_MAX_M)) return false;
+    this.cellSize = m;
+    this.host.restyle?.();
+    this.host.redraw();
+    return true;
+  }
+
+  /** The grid step (m) the renderer should draw: paint cells in paint mode, the snap grid otherwise. */
+  displayGrid() {
+    return this.tool === 'paint' ? this.cellSize : this.gridStep;
+  }
+
+  // ---- coordinates and hit tests ------------------------------------------
 
   local(e) {
     const r = this.canvas.getBoundingClientRect();
@@ -92,7 +167,10 @@ export class Editor {
   worldAt(e, snap = this.snap) {
     const [x, y] = this.local(e);
     const p = this.renderer.toWorld(x, y);
-    if (!snap) return p;
+    return snap ? this.snapPoint(p) : p;
+  }
+
+  snapPoint(p) {
     const g = this.gridStep;
     return [Math.round(p[0] / g) * g, Math.round(p[1] / g) * g];
   }
@@ -107,6 +185,67 @@ export class Editor {
     return null;
   }
 
+  nearScreen(p, e, px = GRAB_PX) {
+    const [x, y] = this.local(e);
+    const [sx, sy] = this.renderer.toScreen(p);
+    return Math.hypot(sx - x, sy - y) <= px;
+  }
+
+  obstacleUnder(e) {
+    return obstacleAt(this.host.scenario().obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
+  }
+
+  /** The selected obstacles that still exist. */
+  selectedObstacles() {
+    const obs = this.host.scenario().obstacles;
+    return this.selected.filter((i) => i < obs.length).map((i) => obs[i]);
+  }
+
+  /** The rotate handle of the selection: {at (m), center (m)} or null. */
+  rotateHandle() {
+    const obs = this.selectedObstacles();
+    if (!obs.length || !obs.every(canRotate)) return null;
+    if (obs.length === 1 && obs[0].type === 'circle') return null;
+    const box = groupBox(obs);
+    const center = [(box.min[0] + box.max[0]) / 2, (box.min[1] + box.max[1]) / 2];
+    const top = this.renderer.toScreen([center[0], box.max[1]]);
+    return { at: this.renderer.toWorld(top[0], top[1] - ROTATE_PX), center };
+  }
+
+  /** The handles drawn for the selection (one obstacle: its shape handles; always the rotate handle). */
+  handles() {
+    const out = [];
+    const obs = this.selectedObstacles();
+    if (obs.length === 1) {
+      const s = this.renderer.view.scale;
+      for (const h of handlesOf(obs[0])) {
+        // Midpoints of edges too short on screen would sit on the vertex handles.
+        if (h.kind === 'mid') {
+          const pts = obs[0].points;
+          const a = pts[h.index];
+          const b = pts[(h.index + 1) % pts.length];
+          if (Math.hypot(b[0] - a[0], b[1] - a[1]) * s < 4 * HANDLE_PX) continue;
+        }
+        out.push(h);
+      }
+    }
+    const rot = this.rotateHandle();
+    if (rot) out.push({ kind: 'rotate', at: rot.at, center: rot.center, cursor: 'grab' });
+    return out;
+  }
+
+  /** The handle under the event (topmost: rotate, vertices, then midpoints), or null. */
+  handleAt(e) {
+    const hs = this.handles();
+    const order = ['rotate', 'vertex', 'radius', 'rect', 'mid'];
+    for (const kind of order) {
+      for (const h of hs) if (h.kind === kind && this.nearScreen(h.at, e, HANDLE_PX)) return h;
+    }
+    return null;
+  }
+
+  // ---- pointer events -----------------------------------------------------
+
   down(e) {
     if (e.pointerType === 'mouse' && e.button !== 0 && e.button !== 1) return;
     try {
@@ -116,60 +255,116 @@ export class Editor {
     }
     this.pointers.set(e.pointerId, this.local(e));
     if (this.pointers.size === 2) {
-      if (this.draft?.kind !== 'polygon') this.draft = null;
-      this.gesture = { kind: 'pinch', ...pinchOf(this.pointers) };
+      // A second finger: whatever the first began becomes a pinch (an unfinished stroke is dropped, a live edit kept).
+      this.finishLive();
+      this.drag = { kind: 'pinch', ...pinchOf(this.pointers) };
       return;
     }
     if (this.pointers.size > 2) return;
     const p = this.worldAt(e);
+    const live = Boolean(this.host.live?.());
     const marker = this.markerAt(e);
     if (marker && this.tool !== 'pan') {
-      this.gesture = { kind: 'marker', which: marker, at: this.worldAt(e) };
+      this.drag = { kind: 'marker', which: marker, at: this.host.scenario()[marker], live, snapshot: this.snapshot() };
+      this.setCursor('grabbing');
       this.host.redraw();
       return;
     }
     if (this.tool === 'pan' || e.button === 1 || this.spaceHeld) {
-      this.gesture = { kind: 'pan', last: this.local(e) };
+      this.drag = { kind: 'pan', last: this.local(e) };
       return;
     }
-    const sc = this.host.scenario();
     switch (this.tool) {
       case 'rect':
       case 'circle':
-        this.draft = { kind: this.tool, from: p, to: p };
+        this.drag = { kind: this.tool, from: p, to: p };
         break;
       case 'wall':
-        this.draft = { kind: 'wall', points: [p], last: p };
+        this.drag = { kind: 'wall', points: [p], last: p };
         break;
-      case 'polygon': {
-        const d = this.draft?.kind === 'polygon' ? this.draft : (this.draft = { kind: 'polygon', points: [], hover: p });
-        if (d.points.length >= 3 && this.nearScreen(d.points[0], e)) {
-          this.closePolygon();
-        } else if (!d.points.length || !this.nearScreen(d.points[d.points.length - 1], e, 4)) {
-          d.points.push(p);
-        }
+      case 'polygon':
+        this.polygonDown(e, p);
         break;
-      }
-      case 'select': {
-        const idx = obstacleAt(sc.obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
-        this.select(idx);
-        if (idx >= 0) this.draft = { kind: 'move', index: idx, from: p, to: p };
+      case 'paint':
+        this.paintDown(e);
         break;
-      }
+      case 'select':
+        this.selectDown(e, p, live);
+        break;
       case 'eraser':
-        this.draft = { kind: 'erase' };
+        this.drag = { kind: 'erase', snapshot: this.snapshot(), live, erased: 0 };
         this.eraseAt(e);
         break;
       default:
         break;
     }
+    this.publish();
     this.host.redraw();
+  }
+
+  selectDown(e, p, live) {
+    const obstacles = this.host.scenario().obstacles;
+    const h = this.handleAt(e);
+    if (h) {
+      const index = this.selected[0];
+      this.drag = {
+        kind: 'edit', op: h.kind === 'rotate' ? 'rotate' : 'handle', handle: h, indices: this.selected.slice(),
+        base: obstacles, from: p, start: this.worldAt(e, false), next: null, live, snapshot: this.snapshot(), index,
+      };
+      this.setCursor(h.kind === 'rotate' ? 'grabbing' : h.cursor);
+      return;
+    }
+    const idx = this.obstacleUnder(e);
+    if (idx < 0) {
+      this.drag = { kind: 'band', from: this.worldAt(e, false), to: this.worldAt(e, false), additive: e.shiftKey, startPx: this.local(e) };
+      return;
+    }
+    if (e.shiftKey) {
+      // Shift-click toggles one obstacle in or out of the selection.
+      const has = this.selected.includes(idx);
+      this.select(has ? this.selected.filter((i) => i !== idx) : [...this.selected, idx]);
+      return;
+    }
+    if (!this.selected.includes(idx)) this.select([idx]);
+    this.drag = {
+      kind: 'edit', op: 'move', indices: this.selected.slice(), base: obstacles, from: p, next: null, live,
+      snapshot: this.snapshot(),
+    };
+    this.setCursor('move');
+  }
+
+  polygonDown(e, p) {
+    const d = this.draft ?? (this.draft = { points: [], hover: p });
+    // A press on a draft vertex drags it; released without moving, on the first vertex it closes the polygon.
+    for (let k = 0; k < d.points.length; k++) {
+      const px = k === 0 && d.points.length >= 3 ? GRAB_PX : HANDLE_PX;
+      if (this.nearScreen(d.points[k], e, px)) {
+        this.drag = { kind: 'draft-vertex', index: k, startPx: this.local(e), moved: false, was: d.points[k] };
+        return;
+      }
+    }
+    d.points.push(p);
+    d.hover = p;
+  }
+
+  paintDown(e) {
+    const sc = this.host.scenario();
+    const cell = this.cellSize;
+    const { cells } = readCells(sc.obstacles, cell);
+    const p = this.worldAt(e, false);
+    const [i, j] = cellOf(p, cell);
+    const key = cellKey(i, j);
+    // PathFinding.js's convention: a stroke that starts on a painted cell erases, any other paints.
+    const radius = (sc.robot?.radius ?? 0.1) * ROBOT_CLEARANCE;
+    const blocked = new Set([sc.start, sc.goal].flatMap((q) => cellsNear(q, radius, cell)));
+    this.drag = { kind: 'paint', erase: cells.has(key), painted: cells, blocked, stroke: new Set([key]), last: p };
   }
 
   move(e) {
     if (this.pointers.has(e.pointerId)) this.pointers.set(e.pointerId, this.local(e));
-    const g = this.gesture;
-    if (g?.kind === 'pinch' && this.pointers.size >= 2) {
+    const g = this.drag;
+    if (g?.kind === 'pinch') {
+      if (this.pointers.size < 2) return;
       const now = pinchOf(this.pointers);
       this.renderer.pan(now.cx - g.cx, now.cy - g.cy);
       if (g.dist > 0) this.renderer.zoomAt(now.cx, now.cy, now.dist / g.dist);
@@ -177,43 +372,60 @@ export class Editor {
       this.host.redraw();
       return;
     }
-    if (g?.kind === 'pan') {
-      const here = this.local(e);
-      this.renderer.pan(here[0] - g.last[0], here[1] - g.last[1]);
-      g.last = here;
-      this.host.redraw();
-      return;
-    }
-    if (g?.kind === 'marker') {
-      g.at = this.worldAt(e);
-      this.host.redraw();
-      return;
-    }
-    const d = this.draft;
-    if (!d) {
-      this.canvas.style.cursor = this.markerAt(e) ? 'grab' : '';
+    if (!g) {
+      this.hover(e);
       return;
     }
     const p = this.worldAt(e);
-    switch (d.kind) {
+    switch (g.kind) {
+      case 'pan': {
+        const here = this.local(e);
+        this.renderer.pan(here[0] - g.last[0], here[1] - g.last[1]);
+        g.last = here;
+        break;
+      }
+      case 'marker':
+        g.at = p;
+        if (g.live) this.applyLive(() => this.host.setMarker(g.which, p, { quiet: true }));
+        break;
       case 'rect':
       case 'circle':
-      case 'move':
-        d.to = p;
+        g.to = p;
         break;
       case 'wall': {
         const q = this.worldAt(e, false);
-        if (Math.hypot(q[0] - d.last[0], q[1] - d.last[1]) >= WALL_SPACING_M) {
-          d.points.push(q);
-          d.last = q;
+        if (Math.hypot(q[0] - g.last[0], q[1] - g.last[1]) >= WALL_SPACING_M) {
+          g.points.push(q);
+          g.last = q;
         }
         break;
       }
-      case 'polygon':
-        d.hover = p;
+      case 'paint': {
+        const q = this.worldAt(e, false);
+        for (const [i, j] of cellsAlongSegment(g.last, q, this.cellSize)) {
+          if (g.stroke.size >= MAX_STROKE_CELLS) break;
+          g.stroke.add(cellKey(i, j));
+        }
+        g.last = q;
+        this.hoverCell = cellOf(q, this.cellSize);
         break;
+      }
       case 'erase':
         if (this.pointers.has(e.pointerId)) this.eraseAt(e);
+        break;
+      case 'band':
+        g.to = this.worldAt(e, false);
+        break;
+      case 'draft-vertex': {
+        const [x, y] = this.local(e);
+        if (!g.moved && Math.hypot(x - g.startPx[0], y - g.startPx[1]) < CLICK_PX) break;
+        g.moved = true;
+        if (this.draft) this.draft.points[g.index] = p;
+        break;
+      }
+      case 'edit':
+        g.next = this.editResult(g, p, e);
+        if (g.live && g.next) this.applyLive(() => this.host.setObstacles(g.next, { quiet: true }));
         break;
       default:
         break;
@@ -221,123 +433,411 @@ export class Editor {
     this.host.redraw();
   }
 
+  /** The obstacle list an edit drag gives with the pointer at p (m), or null for no change. */
+  editResult(g, p, e) {
+    const base = g.base;
+    const dx = p[0] - g.from[0];
+    const dy = p[1] - g.from[1];
+    if (g.op === 'move') {
+      if (dx === 0 && dy === 0) return null;
+      const set = new Set(g.indices);
+      return base.map((ob, i) => (set.has(i) ? translateObstacle(ob, dx, dy) : ob));
+    }
+    if (g.op === 'rotate') {
+      const c = g.handle.center;
+      const q = this.worldAt(e, false);
+      let theta = Math.atan2(q[1] - c[1], q[0] - c[0]) - Math.atan2(g.start[1] - c[1], g.start[0] - c[0]);
+      if (e.shiftKey) theta = Math.round(theta / ROTATE_SNAP) * ROTATE_SNAP;
+      if (theta === 0) return null;
+      const set = new Set(g.indices);
+      return base.map((ob, i) => (set.has(i) ? rotateObstacle(ob, c, theta) : ob));
+    }
+    const i = g.index;
+    if (!(i >= 0 && i < base.length)) return null;
+    const changed = dragHandle(base[i], g.handle, p);
+    return base.map((ob, k) => (k === i ? changed : ob));
+  }
+
+  /** Applies a change during a live drag and keeps the run playing. */
+  applyLive(apply) {
+    if (apply()) this.host.resume?.();
+  }
+
+  /** Cursor feedback while no button is held. */
+  hover(e) {
+    let cursor = '';
+    if (this.tool === 'paint') {
+      const c = cellOf(this.worldAt(e, false), this.cellSize);
+      if (!this.hoverCell || c[0] !== this.hoverCell[0] || c[1] !== this.hoverCell[1]) {
+        this.hoverCell = c;
+        this.host.redraw();
+      }
+    }
+    if (this.tool !== 'pan' && this.markerAt(e)) cursor = 'grab';
+    else if (this.tool === 'select') {
+      const h = this.handleAt(e);
+      if (h) cursor = h.cursor;
+      else if (this.obstacleUnder(e) >= 0) cursor = 'move';
+    } else if (this.tool === 'eraser' && this.obstacleUnder(e) >= 0) cursor = 'pointer';
+    else if (this.tool === 'polygon' && this.draft?.points.some((q) => this.nearScreen(q, e, HANDLE_PX))) cursor = 'move';
+    if (this.tool === 'polygon' && this.draft) {
+      this.draft.hover = this.worldAt(e);
+      this.host.redraw();
+    }
+    this.setCursor(cursor);
+  }
+
+  setCursor(cursor) {
+    if (this.canvas.style.cursor !== cursor) this.canvas.style.cursor = cursor;
+  }
+
   up(e) {
-    const wasPinch = this.gesture?.kind === 'pinch';
+    const wasPinch = this.drag?.kind === 'pinch';
     this.pointers.delete(e.pointerId);
     if (wasPinch) {
-      if (this.pointers.size < 2) this.gesture = null;
+      if (this.pointers.size < 2) this.drag = null;
       return;
     }
-    const g = this.gesture;
-    this.gesture = null;
-    if (g?.kind === 'marker') {
-      const sc = this.host.scenario();
-      const old = sc[g.which];
-      if (old[0] !== g.at[0] || old[1] !== g.at[1]) {
-        const snapshot = this.snapshot();
-        if (this.host.setMarker(g.which, g.at)) this.pushHistory(snapshot);
+    const g = this.drag;
+    this.drag = null;
+    this.setCursor('');
+    if (!g) return;
+    const sc = this.host.scenario();
+    const obstacles = sc.obstacles;
+    switch (g.kind) {
+      case 'marker': {
+        const moved = g.at[0] !== g.snapshot[g.which][0] || g.at[1] !== g.snapshot[g.which][1];
+        if (g.live) {
+          // What the moves applied is the world already (re-applying would start the run over):
+          // only a last refused position is tried once more, to say why.
+          const now = sc[g.which];
+          if ((now[0] !== g.at[0] || now[1] !== g.at[1]) && this.host.setMarker(g.which, g.at)) this.host.resume?.();
+          this.commit(g.snapshot);
+        } else if (moved && this.host.setMarker(g.which, g.at)) {
+          this.pushHistory(g.snapshot);
+        }
+        break;
       }
-      this.host.redraw();
-      return;
-    }
-    if (g) return;
-    const d = this.draft;
-    if (!d || d.kind === 'polygon') return;
-    this.draft = null;
-    const obstacles = this.host.scenario().obstacles;
-    switch (d.kind) {
       case 'rect': {
-        const min = [Math.min(d.from[0], d.to[0]), Math.min(d.from[1], d.to[1])];
-        const max = [Math.max(d.from[0], d.to[0]), Math.max(d.from[1], d.to[1])];
+        const min = [Math.min(g.from[0], g.to[0]), Math.min(g.from[1], g.to[1])];
+        const max = [Math.max(g.from[0], g.to[0]), Math.max(g.from[1], g.to[1])];
         if (max[0] - min[0] >= MIN_SIZE_M && max[1] - min[1] >= MIN_SIZE_M) {
           this.propose([...obstacles, { type: 'rect', min, max }]);
+        } else {
+          this.host.message?.('A rectangle is drawn by dragging from one corner to the other.', 'info');
         }
         break;
       }
       case 'circle': {
-        const radius = Math.hypot(d.to[0] - d.from[0], d.to[1] - d.from[1]);
-        if (radius >= MIN_SIZE_M) this.propose([...obstacles, { type: 'circle', center: d.from, radius }]);
+        const radius = Math.hypot(g.to[0] - g.from[0], g.to[1] - g.from[1]);
+        if (radius >= MIN_SIZE_M) this.propose([...obstacles, { type: 'circle', center: g.from, radius }]);
+        else this.host.message?.('A circle is drawn by dragging from its centre outwards.', 'info');
         break;
       }
       case 'wall':
-        this.propose([...obstacles, { type: 'wall', points: d.points, thickness: this.wallThickness }]);
-        break;
-      case 'move': {
-        const dx = d.to[0] - d.from[0];
-        const dy = d.to[1] - d.from[1];
-        if (dx !== 0 || dy !== 0) {
-          const next = obstacles.map((ob, i) => (i === d.index ? translateObstacle(ob, dx, dy) : ob));
-          this.propose(next);
+        if (g.points.length < 2) {
+          this.host.message?.('A freehand wall is drawn by dragging; a click alone adds nothing.', 'info');
+        } else {
+          this.propose([...obstacles, { type: 'wall', points: g.points, thickness: this.wallThickness }]);
         }
         break;
-      }
+      case 'paint':
+        this.finishStroke(g);
+        break;
+      case 'erase':
+        this.commit(g.snapshot);
+        if (g.live && g.erased) this.host.resume?.();
+        break;
+      case 'band':
+        this.finishBand(g, e);
+        break;
+      case 'draft-vertex':
+        if (!g.moved && g.index === 0 && this.draft?.points.length >= 3) this.closePolygon();
+        break;
+      case 'edit':
+        if (g.live) {
+          if (g.next && obstacles !== g.next && this.host.setObstacles(g.next)) this.host.resume?.();
+          this.commit(g.snapshot);
+        } else if (g.next) {
+          this.propose(g.next, { snapshot: g.snapshot });
+        }
+        break;
       default:
         break;
     }
+    this.hover(e);
+    this.publish();
     this.host.redraw();
   }
 
   cancelPointer(e) {
     this.pointers.delete(e.pointerId);
-    this.gesture = null;
-    if (this.draft?.kind !== 'polygon') this.draft = null;
+    this.finishLive();
+    this.drag = null;
     this.host.redraw();
   }
 
-  nearScreen(p, e, px = GRAB_PX) {
-    const [x, y] = this.local(e);
-    const [sx, sy] = this.renderer.toScreen(p);
-    return Math.hypot(sx - x, sy - y) <= px;
+  /** A live drag interrupted (pinch, cancel): what it already applied becomes one undo step. */
+  finishLive() {
+    const g = this.drag;
+    if (g?.snapshot && (g.live || g.kind === 'erase')) this.commit(g.snapshot);
   }
 
+  finishStroke(g) {
+    const sc = this.host.scenario();
+    const radius = (sc.robot?.radius ?? 0.1) * ROBOT_CLEARANCE;
+    const result = applyStroke(sc.obstacles, this.cellSize, g.stroke, g.erase, [sc.start, sc.goal], radius);
+    if (result.skipped) {
+      this.host.message?.(`${result.skipped} cell${result.skipped === 1 ? ' was' : 's were'} left free: a wall there would cover the start or the goal.`, 'info');
+    }
+    if (!result.changed) return;
+    this.select([]);
+    this.propose(result.obstacles);
+  }
+
+  finishBand(g, e) {
+    const [x, y] = this.local(e);
+    if (Math.hypot(x - g.startPx[0], y - g.startPx[1]) < CLICK_PX) {
+      if (!g.additive) this.select([]);
+      return;
+    }
+    const band = {
+      min: [Math.min(g.from[0], g.to[0]), Math.min(g.from[1], g.to[1])],
+      max: [Math.max(g.from[0], g.to[0]), Math.max(g.from[1], g.to[1])],
+    };
+    const hit = [];
+    this.host.scenario().obstacles.forEach((ob, i) => {
+      if (boxesOverlap(obstacleBox(ob), band)) hit.push(i);
+    });
+    this.select(g.additive ? [...new Set([...this.selected, ...hit])] : hit);
+  }
+
+  // ---- polygons -----------------------------------------------------------
+
+  /** Closes the polygon draft; a draft that cannot be a polygon is kept with a message. */
   closePolygon() {
     const d = this.draft;
-    if (d?.kind !== 'polygon') return;
-    this.draft = null;
-    if (d.points.length >= 3) {
-      this.propose([...this.host.scenario().obstacles, { type: 'polygon', points: d.points }]);
+    if (!d) return;
+    const keep = 'The draft is kept: drag a vertex to fix it, Backspace removes the last one, Esc drops it.';
+    if (d.points.length < 3) {
+      this.host.message?.(`A polygon needs at least 3 vertices (this one has ${d.points.length}): keep clicking. Esc drops the draft.`, 'info');
+      return;
+    }
+    if (crossingEdges(d.points, true).size) {
+      this.host.message?.(`The polygon's edges cross (shown in red). ${keep}`);
+      this.host.redraw();
+      return;
+    }
+    if (this.propose([...this.host.scenario().obstacles, { type: 'polygon', points: d.points }], { note: keep })) {
+      this.draft = null;
     }
     this.host.redraw();
+  }
+
+  /** Backspace while drawing a polygon: drops its last vertex. Returns whether there was a draft. */
+  popDraftVertex() {
+    if (!this.draft) return false;
+    this.draft.points.pop();
+    if (!this.draft.points.length) this.draft = null;
+    this.host.redraw();
+    return true;
   }
 
   /** Escape: drop the shape being drawn, or the selection. */
   cancel() {
-    if (this.draft) this.draft = null;
-    else this.select(-1);
+    if (this.drag && this.drag.kind !== 'pinch' && this.drag.kind !== 'pan') {
+      const g = this.drag;
+      this.drag = null;
+      if (g.snapshot && (g.live || g.kind === 'erase')) this.commit(g.snapshot);
+    } else if (this.draft) this.draft = null;
+    else this.select([]);
     this.host.redraw();
   }
 
-  select(idx) {
-    this.selection = idx;
-    this.host.selectionChanged?.(idx);
+  // ---- selection, clipboard, keys -------------------------------------------
+
+  /** Selects the obstacles at `indices` (or one index; -1 or [] for none). */
+  select(indices) {
+    const list = Array.isArray(indices) ? indices : indices >= 0 ? [indices] : [];
+    this.selected = [...new Set(list)].sort((a, b) => a - b);
+    this.publish();
+    this.host.selectionChanged?.(this.selected);
+    this.host.redraw();
+  }
+
+  /** The single selected index, or -1 (none or several). */
+  get selection() {
+    return this.selected.length === 1 ? this.selected[0] : -1;
+  }
+
+  selectAll() {
+    this.select(this.host.scenario().obstacles.map((_, i) => i));
   }
 
   deleteSelection() {
     const obstacles = this.host.scenario().obstacles;
-    if (this.selection < 0 || this.selection >= obstacles.length) return;
-    const idx = this.selection;
-    this.select(-1);
-    this.propose(obstacles.filter((_, i) => i !== idx));
+    const set = new Set(this.selected.filter((i) => i < obstacles.length));
+    if (!set.size) return;
+    this.select([]);
+    this.propose(obstacles.filter((_, i) => !set.has(i)));
   }
+
+  copy() {
+    const obs = this.selectedObstacles();
+    if (!obs.length) return false;
+    this.clipboard = structuredClone(obs);
+    this.pasteCount = 0;
+    this.host.message?.(`Copied ${obs.length} obstacle${obs.length === 1 ? '' : 's'}.`, 'info');
+    return true;
+  }
+
+  cut() {
+    if (!this.copy()) return;
+    this.deleteSelection();
+  }
+
+  /** Pastes the clipboard, offset from where it was copied, and selects the copies. */
+  paste() {
+    if (!this.clipboard?.length) {
+      this.host.message?.('Nothing to paste: select obstacles and press Ctrl+C first.', 'info');
+      return;
+    }
+    this.pasteCount += 1;
+    const off = PASTE_OFFSET_M * this.pasteCount;
+    this.insertCopies(this.clipboard.map((ob) => translateObstacle(ob, off, -off)));
+  }
+
+  /** Ctrl+D: copies of the selection beside it, selected. */
+  duplicate() {
+    const obs = this.selectedObstacles();
+    if (!obs.length) return;
+    this.insertCopies(obs.map((ob) => translateObstacle(ob, PASTE_OFFSET_M, -PASTE_OFFSET_M)));
+  }
+
+  insertCopies(copies) {
+    const obstacles = this.host.scenario().obstacles;
+    if (this.propose([...obstacles, ...copies])) {
+      this.select(copies.map((_, k) => obstacles.length + k));
+    }
+  }
+
+  /** Arrow keys: moves the selection (one undo step per press; a held key's repeats join it). */
+  nudge(dx, dy, repeat) {
+    const obstacles = this.host.scenario().obstacles;
+    const set = new Set(this.selected.filter((i) => i < obstacles.length));
+    if (!set.size) return false;
+    const next = obstacles.map((ob, i) => (set.has(i) ? translateObstacle(ob, dx, dy) : ob));
+    if (repeat && this.lastNudge === this.undoStack.length) {
+      this.host.setObstacles(next);
+    } else if (this.propose(next)) {
+      this.lastNudge = this.undoStack.length;
+    }
+    if (this.host.live?.()) this.host.resume?.();
+    return true;
+  }
+
+  /**
+   * The editor's own keys (call before the page's shortcuts): clipboard,
+   * Delete/Backspace, arrows with a selection, Ctrl+A. Returns true when the
+   * key was used.
+   */
+  key(e) {
+    const used = this.handleKey(e);
+    this.publish();
+    return used;
+  }
+
+  handleKey(e) {
+    const mod1 = e.ctrlKey || e.metaKey;
+    const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+    if (mod1 && !e.altKey) {
+      switch (key) {
+        case 'c': return this.copy();
+        case 'x': this.cut(); return true;
+        case 'v': this.paste(); return true;
+        case 'd': this.duplicate(); return true;
+        case 'a': this.selectAll(); return true;
+        default: return false;
+      }
+    }
+    if (mod1 || e.altKey) return false;
+    if (key === 'Delete' || key === 'Backspace') {
+      if (this.tool === 'polygon' && this.popDraftVertex()) return true;
+      this.deleteSelection();
+      return true;
+    }
+    if (key === 'Enter' && this.draft) {
+      this.closePolygon();
+      return true;
+    }
+    const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    if (arrows[key] && this.selected.length) {
+      const step = e.shiftKey ? NUDGE_BIG_M : this.snap ? this.gridStep : NUDGE_M;
+      return this.nudge(arrows[key][0] * step, arrows[key][1] * step, e.repeat);
+    }
+    return false;
+  }
+
+  // ---- changing the world -------------------------------------------------
 
   eraseAt(e) {
     const obstacles = this.host.scenario().obstacles;
     const idx = obstacleAt(obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
-    if (idx >= 0) {
-      this.select(-1);
-      this.propose(obstacles.filter((_, i) => i !== idx));
+    if (idx < 0) return;
+    this.select([]);
+    // Applied at once (the obstacle disappears under the pointer); the stroke is one undo step when it ends.
+    if (this.host.setObstacles(obstacles.filter((_, i) => i !== idx))) {
+      if (this.drag?.kind === 'erase') this.drag.erased += 1;
+      else this.host.changed?.();
     }
   }
 
-  /** Offers a new obstacle list to the host; records history when accepted. */
-  propose(obstacles) {
+  /**
+   * Offers a new obstacle list to the host; records one undo step when
+   * accepted (taken before the change, or `opts.snapshot`). `opts.note` is
+   * added to the host's message on refusal. Returns whether it was accepted.
+   */
+  propose(obstacles, opts = {}) {
+    const snapshot = opts.snapshot ?? this.snapshot();
+    const live = this.host.live?.();
+    const ok = this.host.setObstacles(obstacles, { note: opts.note });
+    if (ok) {
+      this.pushHistory(snapshot);
+      if (live) this.host.resume?.();
+    }
+    return ok;
+  }
+
+  /** Replaces the world by `patch` ({start, goal, obstacles, bounds}) as one undo step. */
+  replace(patch) {
     const snapshot = this.snapshot();
-    if (this.host.setObstacles(obstacles)) this.pushHistory(snapshot);
+    const live = this.host.live?.();
+    const next = { ...snapshot, ...patch };
+    if (!patch.bounds && 'bounds' in patch) delete next.bounds;
+    const ok = this.host.restore(next);
+    if (ok) {
+      if (live) this.host.resume?.();
+      this.select([]);
+      this.draft = null;
+      this.pushHistory(snapshot);
+    }
+    return ok;
+  }
+
+  /** One undo step for a gesture whose changes were already applied: pushed when the world differs from `snapshot`. */
+  commit(snapshot) {
+    const now = this.snapshot();
+    if (JSON.stringify(now) !== JSON.stringify(snapshot)) this.pushHistory(snapshot);
+    else this.host.changed?.();
   }
 
   snapshot() {
     const sc = this.host.scenario();
-    return structuredClone({ start: sc.start, goal: sc.goal, obstacles: sc.obstacles });
+    // What an edit can change: markers, obstacles, the arena and (a generated maze) the step limit.
+    const snap = { start: sc.start, goal: sc.goal, obstacles: sc.obstacles };
+    if (sc.bounds) snap.bounds = sc.bounds;
+    if (sc.max_steps !== undefined) snap.max_steps = sc.max_steps;
+    return structuredClone(snap);
   }
 
   pushHistory(snapshot) {
@@ -352,16 +852,20 @@ export class Editor {
     this.undoStack = [];
     this.redoStack = [];
     this.draft = null;
-    this.select(-1);
+    this.drag = null;
+    this.select([]);
   }
 
   undo() {
     const prev = this.undoStack.pop();
     if (!prev) return;
     const now = this.snapshot();
-    if (this.host.restore(prev)) this.redoStack.push(now);
-    else this.undoStack.push(prev);
-    this.select(-1);
+    const live = this.host.live?.();
+    if (this.host.restore(prev)) {
+      this.redoStack.push(now);
+      if (live) this.host.resume?.();
+    } else this.undoStack.push(prev);
+    this.select([]);
     this.host.changed?.();
   }
 
@@ -369,39 +873,59 @@ export class Editor {
     const next = this.redoStack.pop();
     if (!next) return;
     const now = this.snapshot();
-    if (this.host.restore(next)) this.undoStack.push(now);
-    else this.redoStack.push(next);
-    this.select(-1);
+    const live = this.host.live?.();
+    if (this.host.restore(next)) {
+      this.undoStack.push(now);
+      if (live) this.host.resume?.();
+    } else this.redoStack.push(next);
+    this.select([]);
     this.host.changed?.();
+  }
+
+  // ---- drawing ------------------------------------------------------------
+
+  /** The draft's vertex count and the selection's size on the canvas's data attributes, for tests and assistive tools. */
+  publish() {
+    const draft = String(this.draft?.points.length ?? 0);
+    if (this.canvas.dataset.draft !== draft) this.canvas.dataset.draft = draft;
+    const selected = String(this.selected.length);
+    if (this.canvas.dataset.selected !== selected) this.canvas.dataset.selected = selected;
+  }
+
+  /** Whether a live drag (start, goal or obstacles, while a run plays or after it ended) is held. */
+  liveDragging() {
+    return Boolean(this.drag?.live);
   }
 
   /** The marker being dragged, for the renderer: {which, at} or null. */
   dragMarker() {
-    return this.gesture?.kind === 'marker' ? this.gesture : null;
+    return this.drag?.kind === 'marker' ? this.drag : null;
   }
 
-  /** Draws the shape in progress on top of the frame. */
+  /** Draws the selection, its handles and the shape in progress on top of the frame. */
   preview(ctx, r) {
-    const d = this.draft;
-    if (!d) return;
+    this.publish();
     ctx.save();
-    ctx.strokeStyle = '#f39c12';
+    if (this.tool === 'paint') this.drawPaint(ctx, r);
+    this.drawSelection(ctx, r);
+    const g = this.drag;
+    ctx.strokeStyle = ORANGE;
     ctx.fillStyle = 'rgba(243, 156, 18, 0.25)';
     ctx.lineWidth = 2;
     ctx.setLineDash([6, 4]);
     ctx.beginPath();
-    switch (d.kind) {
+    switch (g?.kind) {
       case 'rect': {
-        const [x0, y0] = r.toScreen(d.from);
-        const [x1, y1] = r.toScreen(d.to);
+        const [x0, y0] = r.toScreen(g.from);
+        const [x1, y1] = r.toScreen(g.to);
         ctx.rect(x0, y0, x1 - x0, y1 - y0);
         ctx.fill();
         ctx.stroke();
         break;
       }
       case 'circle': {
-        const [x, y] = r.toScreen(d.from);
-        const rad = Math.hypot(d.to[0] - d.from[0], d.to[1] - d.from[1]) * r.view.scale;
+        const [x, y] = r.toScreen(g.from);
+        const rad = Math.hypot(g.to[0] - g.from[0], g.to[1] - g.from[1]) * r.view.scale;
         ctx.arc(x, y, rad, 0, 2 * Math.PI);
         ctx.fill();
         ctx.stroke();
@@ -413,54 +937,194 @@ export class Editor {
         ctx.lineWidth = Math.max(2, this.wallThickness * r.view.scale);
         ctx.lineCap = 'round';
         ctx.lineJoin = 'round';
-        d.points.forEach((p, i) => {
-          const [x, y] = r.toScreen(p);
-          if (i === 0) ctx.moveTo(x, y);
-          else ctx.lineTo(x, y);
-        });
-        if (d.points.length === 1) {
-          const [x, y] = r.toScreen(d.points[0]);
+        tracePolyline(ctx, r, g.points, false);
+        if (g.points.length === 1) {
+          const [x, y] = r.toScreen(g.points[0]);
           ctx.lineTo(x + 0.01, y);
         }
         ctx.stroke();
         break;
-      case 'polygon': {
-        const pts = d.hover ? [...d.points, d.hover] : d.points;
-        pts.forEach((p, i) => {
-          const [x, y] = r.toScreen(p);
-          if (i === 0) ctx.moveTo(x, y);
-          else ctx.lineTo(x, y);
-        });
+      case 'band': {
+        const [x0, y0] = r.toScreen(g.from);
+        const [x1, y1] = r.toScreen(g.to);
+        ctx.fillStyle = 'rgba(31, 111, 209, 0.1)';
+        ctx.strokeStyle = '#1f6fd1';
+        ctx.lineWidth = 1;
+        ctx.setLineDash([4, 3]);
+        ctx.rect(x0, y0, x1 - x0, y1 - y0);
+        ctx.fill();
         ctx.stroke();
-        ctx.setLineDash([]);
-        ctx.fillStyle = '#f39c12';
-        d.points.forEach((p, i) => {
-          const [x, y] = r.toScreen(p);
-          ctx.beginPath();
-          ctx.arc(x, y, i === 0 ? 6 : 4, 0, 2 * Math.PI);
-          ctx.fill();
-        });
         break;
       }
-      case 'move': {
-        const ob = this.host.scenario().obstacles[d.index];
-        if (ob) {
-          const moved = translateObstacle(ob, d.to[0] - d.from[0], d.to[1] - d.from[1]);
-          r.obstaclePath(ctx, moved);
-          if (moved.type === 'wall') {
-            ctx.lineWidth = Math.max(2, moved.thickness * r.view.scale);
-            ctx.strokeStyle = 'rgba(243, 156, 18, 0.6)';
-            ctx.setLineDash([]);
-          } else ctx.fill();
-          ctx.stroke();
+      case 'edit':
+        if (!g.live && g.next) {
+          for (const i of g.op === 'handle' ? [g.index] : g.indices) {
+            const ob = g.next[i];
+            if (ob) this.fillPreview(ctx, r, ob);
+          }
         }
         break;
-      }
       default:
         break;
     }
+    if (this.draft) this.drawDraft(ctx, r);
     ctx.restore();
   }
+
+  fillPreview(ctx, r, ob) {
+    r.obstaclePath(ctx, ob);
+    ctx.setLineDash([6, 4]);
+    ctx.lineWidth = 2;
+    if (ob.type === 'wall') {
+      ctx.lineWidth = Math.max(2, ob.thickness * r.view.scale);
+      ctx.strokeStyle = 'rgba(243, 156, 18, 0.6)';
+      ctx.setLineDash([]);
+      ctx.lineCap = 'round';
+      ctx.lineJoin = 'round';
+    } else {
+      ctx.fillStyle = 'rgba(243, 156, 18, 0.25)';
+      ctx.strokeStyle = ORANGE;
+      ctx.fill();
+    }
+    ctx.stroke();
+  }
+
+  drawSelection(ctx, r) {
+    const obs = this.selectedObstacles();
+    if (!obs.length) return;
+    ctx.save();
+    ctx.strokeStyle = ORANGE;
+    ctx.lineWidth = 2;
+    ctx.setLineDash([5, 4]);
+    for (const ob of obs) {
+      r.obstaclePath(ctx, ob);
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    if (obs.length > 1) {
+      const b = groupBox(obs);
+      const [x0, y0] = r.toScreen([b.min[0], b.max[1]]);
+      const [x1, y1] = r.toScreen([b.max[0], b.min[1]]);
+      ctx.lineWidth = 1;
+      ctx.setLineDash([3, 3]);
+      ctx.strokeRect(x0 - 3, y0 - 3, x1 - x0 + 6, y1 - y0 + 6);
+      ctx.setLineDash([]);
+    }
+    for (const h of this.handles()) {
+      const [x, y] = r.toScreen(h.at);
+      ctx.beginPath();
+      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = '#b86e00';
+      ctx.fillStyle = '#fff';
+      if (h.kind === 'rotate') {
+        const box = groupBox(obs);
+        const [tx, ty] = r.toScreen([(box.min[0] + box.max[0]) / 2, box.max[1]]);
+        ctx.moveTo(tx, ty);
+        ctx.lineTo(x, y + 6);
+        ctx.stroke();
+        ctx.beginPath();
+        ctx.arc(x, y, 6, 0, 2 * Math.PI);
+        ctx.fill();
+        ctx.stroke();
+        ctx.beginPath();
+        ctx.arc(x, y, 3, -0.2, Math.PI * 1.4);
+        ctx.stroke();
+      } else if (h.kind === 'mid') {
+        ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
+        ctx.fillStyle = 'rgba(255,255,255,0.8)';
+        ctx.fill();
+        ctx.stroke();
+      } else {
+        ctx.rect(x - 4, y - 4, 8, 8);
+        ctx.fill();
+        ctx.stroke();
+      }
+    }
+    ctx.restore();
+  }
+
+  drawPaint(ctx, r) {
+    const c = this.cellSize;
+    const s = c * r.view.scale;
+    const g = this.drag?.kind === 'paint' ? this.drag : null;
+    if (g) {
+      ctx.fillStyle = g.erase ? 'rgba(247, 248, 250, 0.85)' : 'rgba(243, 156, 18, 0.75)';
+      ctx.strokeStyle = g.erase ? RED : '#b86e00';
+      ctx.lineWidth = 1;
+      ctx.setLineDash([]);
+      for (const key of g.stroke) {
+        if (g.erase ? !g.painted.has(key) : g.blocked.has(key)) continue;
+        const [i, j] = parseKey(key);
+        const [x, y] = r.toScreen([i * c, (j + 1) * c]);
+        ctx.fillRect(x, y, s, s);
+        if (g.erase) ctx.strokeRect(x + 0.5, y + 0.5, s - 1, s - 1);
+      }
+    }
+    if (this.hoverCell) {
+      const [i, j] = this.hoverCell;
+      const [x, y] = r.toScreen([i * c, (j + 1) * c]);
+      ctx.strokeStyle = g?.erase ? RED : ORANGE;
+      ctx.lineWidth = 2;
+      ctx.setLineDash([]);
+      ctx.strokeRect(x, y, s, s);
+    }
+  }
+
+  drawDraft(ctx, r) {
+    const d = this.draft;
+    const pts = d.points;
+    let closing = false;
+    if (pts.length >= 3 && d.hover) {
+      const a = r.toScreen(d.hover);
+      const b = r.toScreen(pts[0]);
+      closing = Math.hypot(a[0] - b[0], a[1] - b[1]) <= GRAB_PX;
+    }
+    const line = closing || !d.hover ? pts : [...pts, d.hover];
+    const bad = crossingEdges(line, closing);
+    const ring = crossingEdges(line, true);
+    const closeBad = line.length >= 3 && ring.has(line.length - 1);
+    ctx.setLineDash([6, 4]);
+    ctx.lineWidth = 2;
+    for (let k = 0; k + 1 < line.length || (closing && k < line.length); k++) {
+      const a = r.toScreen(line[k]);
+      const b = r.toScreen(line[(k + 1) % line.length]);
+      ctx.beginPath();
+      ctx.strokeStyle = bad.has(k) ? RED : ORANGE;
+      ctx.lineWidth = bad.has(k) ? 3 : 2;
+      ctx.moveTo(a[0], a[1]);
+      ctx.lineTo(b[0], b[1]);
+      ctx.stroke();
+    }
+    if (!closing && line.length >= 3) {
+      // Where the polygon would close: faint, red when that edge would cross another.
+      const a = r.toScreen(line[line.length - 1]);
+      const b = r.toScreen(line[0]);
+      ctx.beginPath();
+      ctx.setLineDash([2, 5]);
+      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = closeBad ? RED : 'rgba(243, 156, 18, 0.6)';
+      ctx.moveTo(a[0], a[1]);
+      ctx.lineTo(b[0], b[1]);
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    pts.forEach((p, i) => {
+      const [x, y] = r.toScreen(p);
+      ctx.beginPath();
+      ctx.fillStyle = ORANGE;
+      ctx.arc(x, y, i === 0 ? 6 : 4, 0, 2 * Math.PI);
+      ctx.fill();
+    });
+  }
+}
+
+function tracePolyline(ctx, r, pts, closed) {
+  pts.forEach((p, i) => {
+    const [x, y] = r.toScreen(p);
+    if (i === 0) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
+  });
+  if (closed) ctx.closePath();
 }
 
 function pinchOf(pointers) {

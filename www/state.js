@@ -93,9 +93,10 @@ export function afterRebuild(app) {
 
 /**
  * Applies a world edit through the module's setters (which validate).
- * Returns whether it was accepted; on refusal shows why, and nothing changes.
+ * Returns whether it was accepted; on refusal shows why (unless `quiet`, with
+ * `note` after the reason), and nothing changes.
  */
-export function editWorld(app, patch, apply) {
+export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) {
   const { state } = app;
   const old = state.scenario;
   try {
@@ -105,7 +106,7 @@ export function editWorld(app, patch, apply) {
       sim.setObstacles(old.obstacles);
     });
   } catch (err) {
-    showMessage(app, `Edit refused: ${errorMessage(err)}`);
+    if (!quiet) showMessage(app, `Edit refused: ${errorMessage(err)}${note ? `. ${note}` : ''}`);
     return false;
   }
   state.scenario = { ...old, ...patch };

@@ -1,0 +1,159 @@
+// Unit tests of the editor's DOM-free modules (paint cells, shape editing,
+// the run-everything loop of "Try to trap it"), run under Node.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  cellKey, cellsAlongSegment, emitCells, readCells, applyStroke, cellsNear, isPainted,
+} from '../../www/paint.js';
+import { handlesOf, dragHandle, rotateObstacle, crossingEdges, segmentsCross } from '../../www/shapes.js';
+import { runAll, omegaOf, stretchOf } from '../../www/trap.js';
+
+test('a drag paints an unbroken 4-connected run of cells', () => {
+  const run = cellsAlongSegment([0.1, 0.1], [2.3, 0.2], 0.5);
+  assert.deepEqual(run, [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0]]);
+  const diag = cellsAlongSegment([0.1, 0.1], [1.3, 1.2], 0.5);
+  assert.deepEqual(diag.at(0), [0, 0]);
+  assert.deepEqual(diag.at(-1), [2, 2]);
+  for (let k = 1; k < diag.length; k++) {
+    const d = Math.abs(diag[k][0] - diag[k - 1][0]) + Math.abs(diag[k][1] - diag[k - 1][1]);
+    assert.equal(d, 1, 'each step moves to a side neighbour');
+  }
+  // Negative coordinates: floor, not truncation.
+  assert.deepEqual(cellsAlongSegment([-0.1, -0.1], [-0.2, -0.3], 0.5), [[-1, -1]]);
+  assert.equal(cellsAlongSegment([0, 0], [0, 0], 0.5).length, 1);
+});
+
+test('cells are emitted as merged rectangles and read back exactly', () => {
+  const cells = new Set();
+  for (let i = 0; i < 20; i++) cells.add(cellKey(i, 3));
+  for (let j = 0; j < 3; j++) cells.add(cellKey(0, j));
+  const rects = emitCells(cells, 0.5);
+  assert.deepEqual(rects, [
+    { type: 'rect', min: [0, 0], max: [0.5, 1.5] },
+    { type: 'rect', min: [0, 1.5], max: [10, 2] },
+  ]);
+  const back = readCells([{ type: 'circle', center: [9, 9], radius: 1 }, ...rects], 0.5);
+  assert.deepEqual([...back.cells].sort(), [...cells].sort());
+  assert.deepEqual(back.rest, [{ type: 'circle', center: [9, 9], radius: 1 }]);
+  // A 0.1 m cell size sees the same rectangles as 5 × 5 blocks of its cells.
+  assert.equal(readCells(rects, 0.1).cells.size, 25 * 23);
+  assert.ok(!isPainted({ type: 'rect', min: [0.2, 0], max: [1, 1] }, 0.5), 'off the grid: a shape, not paint');
+});
+
+test('a stroke paints or erases cells, and keeps start and goal free', () => {
+  const stroke = new Set([cellKey(0, 0), cellKey(1, 0), cellKey(2, 0)]);
+  const painted = applyStroke([], 1, stroke, false, [[1.5, 0.5]], 0.1);
+  assert.equal(painted.skipped, 1, 'the cell under the start stays free');
+  assert.deepEqual(painted.obstacles, [
+    { type: 'rect', min: [0, 0], max: [1, 1] },
+    { type: 'rect', min: [2, 0], max: [3, 1] },
+  ]);
+  const erased = applyStroke(painted.obstacles, 1, new Set([cellKey(0, 0)]), true);
+  assert.ok(erased.changed);
+  assert.deepEqual(erased.obstacles, [{ type: 'rect', min: [2, 0], max: [3, 1] }]);
+  const nothing = applyStroke(erased.obstacles, 1, new Set([cellKey(7, 7)]), true);
+  assert.equal(nothing.changed, false);
+  assert.equal(nothing.obstacles, erased.obstacles, 'no change: the same list');
+  // A robot on a cell corner touches all four cells around it.
+  assert.deepEqual(cellsNear([1, 1], 0.1, 0.5).sort(), ['1,1', '1,2', '2,1', '2,2']);
+});
+
+test('shape handles: vertices, midpoints, rectangle sides, circle radius', () => {
+  const tri = { type: 'polygon', points: [[0, 0], [2, 0], [1, 2]] };
+  const hs = handlesOf(tri);
+  assert.equal(hs.filter((h) => h.kind === 'vertex').length, 3);
+  assert.equal(hs.filter((h) => h.kind === 'mid').length, 3, 'a ring has as many edges as vertices');
+  assert.equal(handlesOf({ type: 'wall', points: [[0, 0], [1, 0], [1, 1]], thickness: 0.2 }).filter((h) => h.kind === 'mid').length, 2);
+  const moved = dragHandle(tri, hs[1], [3, 1]);
+  assert.deepEqual(moved.points, [[0, 0], [3, 1], [1, 2]]);
+  assert.deepEqual(tri.points[1], [2, 0], 'the original is not changed');
+  const mid = hs.find((h) => h.kind === 'mid' && h.index === 2);
+  assert.deepEqual(mid.at, [0.5, 1]);
+  assert.deepEqual(dragHandle(tri, mid, [0, 2]).points, [[0, 0], [2, 0], [1, 2], [0, 2]]);
+  const rect = { type: 'rect', min: [0, 0], max: [2, 1] };
+  const east = handlesOf(rect).find((h) => h.sx === 1 && h.sy === 0);
+  assert.deepEqual(dragHandle(rect, east, [5, 9]), { type: 'rect', min: [0, 0], max: [5, 1] }, 'a side handle moves one side');
+  assert.deepEqual(dragHandle(rect, east, [-1, 0]), { type: 'rect', min: [-1, 0], max: [0, 1] }, 'past the other side: flipped');
+  const circle = { type: 'circle', center: [1, 1], radius: 1 };
+  assert.equal(dragHandle(circle, handlesOf(circle)[0], [1, 4]).radius, 3);
+});
+
+test('rotation: a quarter turn keeps a rectangle, other angles make a polygon', () => {
+  const rect = { type: 'rect', min: [0, 0], max: [2, 1] };
+  assert.deepEqual(rotateObstacle(rect, [1, 0.5], Math.PI / 2), { type: 'rect', min: [0.5, -0.5], max: [1.5, 1.5] });
+  const poly = rotateObstacle(rect, [1, 0.5], Math.PI / 6);
+  assert.equal(poly.type, 'polygon');
+  assert.equal(poly.points.length, 4);
+  const d = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
+  assert.ok(Math.abs(d(poly.points[0], poly.points[1]) - 2) < 1e-8 && Math.abs(d(poly.points[1], poly.points[2]) - 1) < 1e-8);
+  assert.deepEqual(rotateObstacle({ type: 'circle', center: [2, 0], radius: 1 }, [0, 0], Math.PI).center, [-2, 0]);
+});
+
+test('crossing edges of a polygon draft', () => {
+  assert.ok(segmentsCross([0, 0], [2, 2], [0, 2], [2, 0]));
+  assert.ok(!segmentsCross([0, 0], [1, 0], [0, 1], [1, 1]));
+  assert.deepEqual([...crossingEdges([[0, 0], [2, 0], [0, 2], [2, 2]], true)].sort(), [1, 3], 'a bow tie');
+  assert.equal(crossingEdges([[0, 0], [2, 0], [2, 2], [0, 2]], true).size, 0, 'a square');
+  assert.equal(crossingEdges([[0, 0], [2, 0], [0, 2], [2, 2]], false).size, 0, 'open: the closing edge is not there yet');
+  assert.deepEqual([...crossingEdges([[0, 0], [2, 0], [1, 0]], false)].sort(), [0, 1], 'folding back onto itself');
+});
+
+/** A stand-in for the module's Simulation: reaches after `need` steps (or never). */
+function fakeModule(needs) {
+  return {
+    Simulation: class {
+      constructor(scenario, algorithm) {
+        this.algorithm = algorithm;
+        this.need = needs[algorithm];
+        this.done = 0;
+        this.freed = false;
+        fakeModule.made.push(this);
+      }
+      step(n) {
+        const k = this.need === Infinity ? n : Math.min(n, this.need - this.done);
+        this.done += k;
+        return k;
+      }
+      status() {
+        return this.done >= this.need ? 'reached' : 'running';
+      }
+      outcome() {
+        return { steps: this.done, path_length: this.done * 0.05, shortest_length: 10 };
+      }
+      free() {
+        this.freed = true;
+      }
+    },
+  };
+}
+fakeModule.made = [];
+
+test('try to trap it: every run to its end, a bounded time, Ω and path ÷ shortest', async () => {
+  fakeModule.made = [];
+  const mod = fakeModule({ munav: 300, 'bug2-left': 400, 'bug2-right': 600, apf: Infinity });
+  let progress = 0;
+  const rows = await runAll(mod, {}, ['munav', 'bug2-left', 'bug2-right', 'apf'], {}, {
+    timeLimitMs: 150,
+    onProgress: () => {
+      progress += 1;
+    },
+  });
+  assert.ok(progress >= 2, 'progress reported between slices');
+  assert.deepEqual(rows.map((r) => [r.algorithm, r.status, r.stopped]), [
+    ['munav', 'reached', false], ['bug2-left', 'reached', false], ['bug2-right', 'reached', false], ['apf', 'running', true],
+  ]);
+  assert.deepEqual(rows.slice(0, 3).map((r) => r.steps), [300, 400, 600]);
+  assert.ok(fakeModule.made.every((s) => s.freed), 'every Simulation freed');
+  const omega = omegaOf(rows);
+  assert.equal(omega[0], 300 / 500);
+  assert.equal(omega[3], null, 'no Ω for a run that did not reach');
+  assert.equal(stretchOf(rows[0]), 1.5);
+  assert.equal(stretchOf(rows[3]), null);
+  assert.deepEqual(omegaOf(rows.map((r) => (r.algorithm === 'bug2-right' ? { ...r, reached: false } : r))), [null, null, null, null]);
+  // An abort stops at the next slice.
+  const controller = new AbortController();
+  controller.abort();
+  const stopped = await runAll(mod, {}, ['apf'], {}, { signal: controller.signal });
+  assert.equal(stopped[0].stopped, true);
+});

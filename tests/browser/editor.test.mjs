@@ -1,0 +1,361 @@
+// End-to-end tests of the world editor (www/editor.js, www/worldtools.js) in
+// headless Chromium with real pointer events: paint mode, the maze
+// generator, shape editing, polygon drafts, live re-runs and "Try to trap it".
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, canvasPoint } from './harness.mjs';
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const world = '[data-testid="world"]';
+const message = '[data-testid="message"]';
+const status = '[data-testid="status"]';
+
+async function obstacleCount(page) {
+  return Number(await page.getAttribute(world, 'data-obstacles'));
+}
+
+/** The scenario as the Save JSON button exports it. */
+async function exported(page) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid="save"]')]);
+  return JSON.parse(await readFile(await dl.path(), 'utf8'));
+}
+
+/** A function mapping world points (m) to page pixels, from the canvas's published start marker and scale. */
+async function worldToPage(page) {
+  const s = await canvasPoint(page, 'start');
+  const spx = await canvasPoint(page, 'start-px');
+  const scale = Number(await page.getAttribute(world, 'data-scale'));
+  const box = await page.locator(world).boundingBox();
+  return (p) => [box.x + spx[0] + (p[0] - s[0]) * scale, box.y + spx[1] - (p[1] - s[1]) * scale];
+}
+
+async function drag(page, from, to, steps = 12) {
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps });
+  await page.mouse.up();
+}
+
+/** Cells of a `cell`-sized grid covered by the world's axis-aligned rectangles on that grid. */
+function paintedCells(scenario, cell) {
+  const cells = new Set();
+  for (const ob of scenario.obstacles) {
+    if (ob.type !== 'rect') continue;
+    const k = [...ob.min, ...ob.max].map((v) => v / cell);
+    if (!k.every((v) => Math.abs(v - Math.round(v)) < 1e-9)) continue;
+    for (let j = Math.round(k[1]); j < Math.round(k[3]); j++) {
+      for (let i = Math.round(k[0]); i < Math.round(k[2]); i++) cells.add(`${i},${j}`);
+    }
+  }
+  return cells;
+}
+
+test('paint mode: a 20-cell wall run painted and erased in one drag each, one undo step each', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await page.click('[data-testid="tool-paint"]');
+  const cell = 0.5;
+  assert.equal(await page.inputValue('[data-testid="cell-size"]'), String(cell));
+  const before = await exported(page);
+  const at = await worldToPage(page);
+  const s = before.start;
+  // A row of cells 2 m above the start, from the start's column eastwards.
+  const j = Math.floor((s[1] + 2) / cell);
+  const i0 = Math.floor(s[0] / cell);
+  const centre = (i) => at([(i + 0.5) * cell, (j + 0.5) * cell]);
+  await drag(page, centre(i0), centre(i0 + 19), 40);
+  const painted = await exported(page);
+  const cells = paintedCells(painted, cell);
+  const want = Array.from({ length: 20 }, (_, k) => `${i0 + k},${j}`);
+  assert.deepEqual([...cells].sort(), want.sort(), 'exactly the 20 cells under the drag are walls');
+  assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one merged rectangle');
+
+  // One undo removes the whole stroke; redo brings it back.
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step undoes the whole stroke');
+  await page.click('[data-testid="redo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20);
+
+  // A drag that starts on a painted cell erases (no mode switch), also one step.
+  await drag(page, centre(i0 + 19), centre(i0), 40);
+  assert.equal(paintedCells(await exported(page), cell).size, 0, 'the erasing drag cleared the run');
+  await page.click('[data-testid="undo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20, 'one undo step restores every erased cell');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a painted maze: walls stay clear of start and goal, and µNav runs through it', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  await page.click('[data-testid="tool-paint"]');
+  const sc = await exported(page);
+  const at = await worldToPage(page);
+  const [sx, sy] = sc.start;
+  const [gx] = sc.goal;
+  // Three vertical walls across the straight line, alternating gaps top and bottom.
+  const walls = [
+    [[sx + 2.5, sy - 3], [sx + 2.5, sy + 1.5]],
+    [[sx + 5.0, sy - 1.5], [sx + 5.0, sy + 3]],
+    [[sx + 7.5, sy - 3], [sx + 7.5, sy + 1.5]],
+  ];
+  for (const [a, b] of walls) await drag(page, at(a), at(b), 20);
+  // A stroke straight over the start leaves the start's cells free, and says so.
+  await drag(page, at([sx - 1, sy]), at([sx + 1, sy]), 10);
+  assert.match(await page.textContent(message), /left free/);
+  const painted = await exported(page);
+  assert.ok(painted.obstacles.length >= 4, `${painted.obstacles.length} obstacles`);
+  assert.ok(gx > sx + 8);
+  await page.keyboard.press('v');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.equal(out.status, 'reached', out.text);
+  await shot(page, 'editor-painted-maze');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the maze generator fills the world with a connected maze that a run solves; undo brings the old world back', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  const old = await exported(page);
+  await page.fill('[data-testid="maze-cols"]', '6');
+  await page.fill('[data-testid="maze-rows"]', '5');
+  await page.fill('[data-testid="maze-seed"]', '7');
+  await page.click('[data-testid="maze-generate"]');
+  const maze = await exported(page);
+  assert.ok(maze.bounds, 'the maze has an arena');
+  assert.ok(maze.obstacles.length >= 6, `${maze.obstacles.length} walls`);
+  assert.notDeepEqual(maze.start, old.start);
+  // The same parameters give the same maze (seeded).
+  await page.click('[data-testid="maze-generate"]');
+  assert.deepEqual((await exported(page)).obstacles, maze.obstacles, 'seeded: the same maze again');
+  await page.click('[data-testid="undo"]');
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, old.obstacles, 'one undo step per generation');
+  await page.click('[data-testid="redo"]');
+
+  // Connected: Bug2 (complete wherever a path exists) reaches the goal.
+  await page.selectOption('[data-testid="algorithm"]', 'bug2-left');
+  await fullSpeed(page);
+  const out = await runToEnd(page);
+  assert.equal(out.status, 'reached', out.text);
+  await shot(page, 'editor-generated-maze');
+
+  // "Try to trap it" runs every algorithm to its end and reports each.
+  await page.click('[data-testid="trap-run"]');
+  await page.waitForSelector('[data-testid="trap-status"][data-state="done"]', { timeout: 60000 });
+  const rows = await page.$$eval('[data-testid="trap-table"] tbody tr', (trs) =>
+    trs.map((tr) => ({ algorithm: tr.dataset.algorithm, status: tr.dataset.status, steps: Number(tr.dataset.steps), stretch: tr.dataset.stretch })));
+  assert.ok(rows.length >= 4, JSON.stringify(rows));
+  for (const r of rows) assert.ok(['reached', 'unreachable', 'timeout', 'stopped'].includes(r.status), JSON.stringify(r));
+  const bug = rows.find((r) => r.algorithm === 'bug2-left');
+  assert.equal(bug.status, 'reached');
+  assert.equal(bug.steps, out.steps, 'the same run as the page’s own');
+  for (const r of rows) {
+    if (r.stretch !== undefined) assert.ok(Number(r.stretch) >= 0.999, `path ÷ shortest ${r.stretch} ≥ 1`);
+  }
+  assert.match(await page.textContent('[data-testid="trap-status"]'), /Trapped|Nobody|Every/);
+  await shot(page, 'editor-trap');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('shape editing: vertex drag, midpoint insert and rectangle resize change the exported geometry', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const sc = await exported(page);
+  const at = await worldToPage(page);
+  const [sx, sy] = sc.start;
+  const scale = Number(await page.getAttribute(world, 'data-scale'));
+  const tri = [[sx + 3, sy + 2], [sx + 5, sy + 2], [sx + 4, sy + 3.5]];
+  await page.keyboard.press('p');
+  for (const q of tri) await page.mouse.click(...at(q));
+  await page.keyboard.press('Enter');
+  const n0 = (await exported(page)).obstacles.length;
+  assert.equal(n0, sc.obstacles.length + 1, 'the triangle was added');
+
+  await page.keyboard.press('v');
+  // Select it (click inside), then drag its second vertex by (+30 px, +40 px) on screen.
+  await page.mouse.click(...at([sx + 4, sy + 2.4]));
+  assert.equal(await page.getAttribute(world, 'data-selected'), '1');
+  const v1 = at(tri[1]);
+  await drag(page, v1, [v1[0] + 30, v1[1] + 40]);
+  const poly = (await exported(page)).obstacles.at(-1);
+  assert.equal(poly.type, 'polygon');
+  assert.equal(poly.points.length, 3);
+  assert.ok(Math.abs(poly.points[1][0] - (tri[1][0] + 30 / scale)) < 0.05, `x ${poly.points[1][0]}`);
+  assert.ok(Math.abs(poly.points[1][1] - (tri[1][1] - 40 / scale)) < 0.05, `y ${poly.points[1][1]}`);
+  assert.deepEqual(poly.points[0].map((v) => Math.round(v * 100) / 100), tri[0], 'the other vertices stay');
+
+  // Dragging the midpoint of edge 0 (vertex 0 → vertex 1) inserts a vertex there.
+  const mid = at([(poly.points[0][0] + poly.points[1][0]) / 2, (poly.points[0][1] + poly.points[1][1]) / 2]);
+  await drag(page, mid, [mid[0], mid[1] + 30]);
+  const poly4 = (await exported(page)).obstacles.at(-1);
+  assert.equal(poly4.points.length, 4, 'a vertex was inserted');
+  await page.click('[data-testid="undo"]');
+  assert.equal((await exported(page)).obstacles.at(-1).points.length, 3, 'the insertion is one undo step');
+
+  // A rectangle's corner handle resizes it.
+  await page.keyboard.press('r');
+  await drag(page, at([sx + 2, sy - 3]), at([sx + 4, sy - 2]));
+  await page.keyboard.press('v');
+  await page.mouse.click(...at([sx + 3, sy - 2.5]));
+  const corner = at([sx + 4, sy - 2]);
+  await drag(page, corner, [corner[0] + 2 * scale, corner[1]]);
+  const rect = (await exported(page)).obstacles.at(-1);
+  assert.equal(rect.type, 'rect');
+  assert.ok(Math.abs(rect.max[0] - (sx + 6)) < 0.05 && Math.abs(rect.min[0] - (sx + 2)) < 0.05, JSON.stringify(rect));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('rubber-band multi-select, Delete, and one undo step restores them all', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  const before = await exported(page);
+  assert.equal(before.obstacles.length, 3);
+  await page.keyboard.press('v');
+  const at = await worldToPage(page);
+  const [sx, sy] = before.start;
+  const [gx] = before.goal;
+  // From empty space above-left of the blocks to below-right of them, clear of start and goal.
+  const box = await page.locator(world).boundingBox();
+  const a = [at([sx + 0.6, 0])[0], box.y + 12];
+  const b = [at([gx - 0.6, 0])[0], box.y + box.height - 12];
+  assert.ok(Math.abs(at([sx, sy])[1] - a[1]) > 20, 'the band starts away from the start marker');
+  await drag(page, a, b, 10);
+  assert.equal(await page.getAttribute(world, 'data-selected'), '3', 'the band selected every block');
+  // Shift-click toggles one out and back in.
+  const first = before.obstacles[0];
+  const c = first.type === 'polygon'
+    ? first.points.reduce((m, q) => [m[0] + q[0] / first.points.length, m[1] + q[1] / first.points.length], [0, 0])
+    : [(first.min[0] + first.max[0]) / 2, (first.min[1] + first.max[1]) / 2];
+  await page.keyboard.down('Shift');
+  await page.mouse.click(...at(c));
+  assert.equal(await page.getAttribute(world, 'data-selected'), '2');
+  await page.mouse.click(...at(c));
+  await page.keyboard.up('Shift');
+  assert.equal(await page.getAttribute(world, 'data-selected'), '3');
+  await page.keyboard.press('Delete');
+  assert.equal(await obstacleCount(page), 0);
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step restores all three');
+
+  // Copy and paste: the copies are offset and selected; Ctrl+D duplicates.
+  await page.mouse.click(...at(c));
+  await page.keyboard.press('Control+c');
+  await page.keyboard.press('Control+v');
+  assert.equal(await obstacleCount(page), 4);
+  await page.keyboard.press('Control+d');
+  assert.equal(await obstacleCount(page), 5);
+  // Arrow keys nudge the selection (one undo step per press).
+  const pre = (await exported(page)).obstacles.at(-1);
+  await page.keyboard.press('ArrowUp');
+  const post = (await exported(page)).obstacles.at(-1);
+  const y = (ob) => (ob.type === 'polygon' ? ob.points[0][1] : ob.min[1]);
+  assert.ok(Math.abs(y(post) - y(pre) - 0.1) < 1e-9, `nudged by 0.1 m (${y(pre)} → ${y(post)})`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('polygon drafts: a crossing polygon is refused and kept, fixed by a vertex drag; too few points get a message', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const sc = await exported(page);
+  let at = await worldToPage(page);
+  const [sx, sy] = sc.start;
+  const n0 = sc.obstacles.length;
+  await page.keyboard.press('p');
+  // Two points and Enter: a message, nothing added, the draft kept.
+  await page.mouse.click(...at([sx + 3, sy + 1]));
+  await page.mouse.click(...at([sx + 5, sy + 1]));
+  await page.keyboard.press('Enter');
+  assert.match(await page.textContent(message), /at least 3 vertices/);
+  assert.equal(await obstacleCount(page), n0);
+  assert.equal(await page.getAttribute(world, 'data-draft'), '2');
+  // (The message above the canvas moved it down: map points afresh.)
+  at = await worldToPage(page);
+  // Two more points make a bow tie: edges 1 and 3 cross.
+  await page.mouse.click(...at([sx + 3, sy + 3]));
+  await page.mouse.click(...at([sx + 5, sy + 3]));
+  await page.keyboard.press('Enter');
+  assert.match(await page.textContent(message), /cross/);
+  assert.equal(await obstacleCount(page), n0, 'the crossing polygon was not added');
+  assert.equal(await page.getAttribute(world, 'data-draft'), '4', 'the draft survived the refusal');
+  at = await worldToPage(page);
+  // Drag the last vertex to the far left: the ring (3,1) → (5,1) → (3,3) → (2,3) no longer crosses itself.
+  await drag(page, at([sx + 5, sy + 3]), at([sx + 2, sy + 3]));
+  assert.equal(await page.getAttribute(world, 'data-draft'), '4', 'dragging a vertex adds none');
+  await page.keyboard.press('Enter');
+  assert.equal(await obstacleCount(page), n0 + 1, 'the fixed draft closed');
+  assert.equal(await page.getAttribute(world, 'data-draft'), '0');
+  const poly = (await exported(page)).obstacles.at(-1);
+  assert.equal(poly.points.length, 4);
+
+  // A click with the freehand wall tool adds no invisible dot: it explains instead.
+  await page.keyboard.press('w');
+  at = await worldToPage(page);
+  await page.mouse.click(...at([sx + 7, sy - 2]));
+  assert.match(await page.textContent(message), /drawn by dragging/);
+  assert.equal(await obstacleCount(page), n0 + 1);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('live mode: dragging the goal after a run ended re-runs at once, without pressing Run', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await fullSpeed(page);
+  const first = await runToEnd(page);
+  assert.equal(first.status, 'reached', first.text);
+  // Record every phase the status goes through from now on.
+  await page.evaluate(() => {
+    const el = document.querySelector('[data-testid="status"]');
+    window.phases = [];
+    new MutationObserver(() => window.phases.push(el.dataset.phase)).observe(el, { attributes: true, attributeFilter: ['data-phase'] });
+  });
+  const goal = await canvasPoint(page, 'goal');
+  const g = await page.locator(world).boundingBox().then(async (box) => {
+    const px = await canvasPoint(page, 'goal-px');
+    return [box.x + px[0], box.y + px[1]];
+  });
+  await page.mouse.move(g[0], g[1]);
+  await page.mouse.down();
+  await page.mouse.move(g[0] - 20, g[1] + 25, { steps: 5 });
+  // Mid-drag, the run has already started over.
+  const during = await page.evaluate(() => window.phases.slice());
+  assert.ok(during.includes('running'), `phases during the drag: ${during}`);
+  await page.mouse.move(g[0] - 40, g[1] + 50, { steps: 5 });
+  await page.mouse.up();
+  const moved = await canvasPoint(page, 'goal');
+  assert.ok(Math.hypot(moved[0] - goal[0], moved[1] - goal[1]) > 0.3, `goal moved ${goal} → ${moved}`);
+  await page.waitForSelector(`${status}[data-phase="finished"]`, { timeout: 60000 });
+  const second = await page.$eval(status, (el) => ({ status: el.dataset.status, steps: Number(el.dataset.steps) }));
+  assert.equal(second.status, 'reached');
+  assert.notEqual(second.steps, first.steps, 'a new run, to the new goal');
+  assert.ok(await page.isDisabled('[data-testid="run"]'), 'nobody pressed Run: it is disabled once finished');
+  // The drag is one undo step, and undoing it in live mode re-runs too.
+  await page.click('[data-testid="undo"]');
+  assert.equal((await canvasPoint(page, 'goal')).join(), goal.join());
+  await page.waitForSelector(`${status}[data-phase="finished"]`, { timeout: 60000 });
+  assert.equal(Number(await page.getAttribute(status, 'data-steps')), first.steps, 'the original run again');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,0 +1,222 @@
+// The editor's panel controls beyond the tool buttons: paint mode's cell
+// size, the maze generator (the core's `maze` preset, placed into the world
+// as one undo step) and "Try to trap it" (every algorithm on the current
+// world, run to completion without freezing the page, in a table with Ω and
+// path ÷ shortest path). Takes the page's context `app` (see app.js).
+
+import { errorMessage } from './wasm.js';
+import { ALGORITHMS, fitView } from './state.js';
+import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
+import { showMessage, fmtNum } from './readouts.js';
+import { buildPresetParams } from './controls.js';
+import { CELL_MIN_M, CELL_MAX_M } from './paint.js';
+import { runAll, omegaOf, stretchOf } from './trap.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** The maze generator's fields: preset parameter names shown, in order, with labels. */
+const MAZE_FIELDS = [
+  { name: 'cols', label: 'columns' },
+  { name: 'rows', label: 'rows' },
+  { name: 'cell', label: 'cell (m)' },
+  { name: 'braid', label: 'loops' },
+  { name: 'seed', label: 'seed' },
+];
+
+/** Names of algorithms the page's runner does not name itself. */
+const EXTRA_NAMES = { 'munav-paper': 'µNav (as published)' };
+
+/** Every algorithm the module accepts, for "Try to trap it": the page's four, and µNav as published where the module has it. */
+function trapAlgorithms(app) {
+  const list = [...ALGORITHMS];
+  try {
+    new app.mod.Simulation(app.state.scenario, 'munav-paper').free();
+    list.splice(1, 0, 'munav-paper');
+  } catch {
+    // An older module without the name: the four algorithms only.
+  }
+  return list;
+}
+
+function algorithmName(a) {
+  return ALGORITHM_NAMES[a] ?? EXTRA_NAMES[a] ?? a;
+}
+
+// ---- paint ------------------------------------------------------------------
+
+function wirePaint(app) {
+  const input = $('cell-size');
+  input.min = String(CELL_MIN_M);
+  input.max = String(CELL_MAX_M);
+  input.value = String(app.editor.cellSize);
+  input.addEventListener('change', () => {
+    const v = Number(input.value);
+    if (input.value === '' || !app.editor.setCellSize(v)) {
+      showMessage(app, `cell size: must be a number from ${CELL_MIN_M} to ${CELL_MAX_M} m (got "${input.value}")`);
+      input.value = String(app.editor.cellSize);
+    }
+  });
+}
+
+// ---- maze -------------------------------------------------------------------
+
+function wireMaze(app) {
+  const def = app.presetList.find((p) => p.name === 'maze');
+  const box = $('maze-fields');
+  if (!def) {
+    $('maze-tools').hidden = true;
+    return;
+  }
+  const inputs = {};
+  for (const f of MAZE_FIELDS) {
+    const p = def.params.find((q) => q.name === f.name);
+    if (!p) continue;
+    const label = document.createElement('label');
+    label.className = 'row';
+    label.title = p.doc;
+    const input = document.createElement('input');
+    input.type = 'number';
+    input.min = String(p.min);
+    input.max = String(p.max);
+    input.step = p.integer ? '1' : p.name === 'braid' ? '0.05' : '0.25';
+    input.value = String(p.default);
+    input.dataset.testid = `maze-${p.name}`;
+    label.append(`${f.label} `, input);
+    box.append(label);
+    inputs[p.name] = { input, p };
+  }
+  $('maze-generate').addEventListener('click', () => {
+    const params = {};
+    for (const [name, { input, p }] of Object.entries(inputs)) {
+      const v = Number(input.value);
+      if (input.value === '' || !Number.isFinite(v)) {
+        showMessage(app, `maze ${name}: "${input.value}" is not a number`);
+        return;
+      }
+      params[name] = p.integer ? Math.round(v) : v;
+    }
+    generateMaze(app, params);
+  });
+}
+
+/** Fills the world with the core's maze for `params`, as one undo step. */
+export function generateMaze(app, params) {
+  let scenario;
+  try {
+    scenario = app.mod.preset('maze', params);
+  } catch (err) {
+    showMessage(app, `Maze refused: ${errorMessage(err)}`);
+    return false;
+  }
+  const patch = {
+    start: scenario.start,
+    goal: scenario.goal,
+    obstacles: scenario.obstacles,
+    bounds: scenario.bounds ?? null,
+    max_steps: scenario.max_steps,
+  };
+  if (!app.editor.replace(patch)) return false;
+  app.state.preset = { name: null, params: {} };
+  buildPresetParams(app);
+  fitView(app);
+  showMessage(app, `Maze ${params.cols ?? ''}×${params.rows ?? ''} generated (seed ${params.seed ?? '–'}): edit it, then try to trap the robot. Undo (Ctrl+Z) brings the old world back.`, 'info');
+  return true;
+}
+
+// ---- try to trap it ---------------------------------------------------------
+
+function wireTrap(app) {
+  const button = $('trap-run');
+  let controller = null;
+  button.addEventListener('click', async () => {
+    if (controller) {
+      controller.abort();
+      return;
+    }
+    const scenario = structuredClone(app.state.scenario);
+    const algorithms = trapAlgorithms(app);
+    controller = new AbortController();
+    button.textContent = 'Stop';
+    button.dataset.state = 'running';
+    const status = $('trap-status');
+    status.textContent = 'Running every algorithm to the end…';
+    status.dataset.state = 'running';
+    $('trap').hidden = false;
+    try {
+      const rows = await runAll(app.mod, scenario, algorithms, app.state.params, {
+        signal: controller.signal,
+        onProgress: (partial, ms) => {
+          renderTrap(partial, false);
+          status.textContent = `Running every algorithm to the end… ${(ms / 1000).toFixed(1)} s`;
+        },
+      });
+      renderTrap(rows, true);
+      status.textContent = trapSummary(rows);
+      status.dataset.state = 'done';
+    } catch (err) {
+      status.textContent = `Could not run: ${errorMessage(err)}`;
+      status.dataset.state = 'error';
+    } finally {
+      controller = null;
+      button.textContent = 'Try to trap it';
+      button.dataset.state = '';
+    }
+  });
+}
+
+function trapSummary(rows) {
+  const trapped = rows.filter((r) => !r.reached);
+  const stopped = rows.some((r) => r.stopped);
+  const names = (list) => list.map((r) => algorithmName(r.algorithm)).join(', ');
+  let text;
+  if (!trapped.length) text = 'Nobody was trapped: every algorithm reached the goal.';
+  else if (trapped.length === rows.length) text = 'Every algorithm was trapped (or the goal cannot be reached).';
+  else text = `Trapped: ${names(trapped)}. Reached: ${names(rows.filter((r) => r.reached))}.`;
+  if (stopped) text += ' Runs marked “stopped” hit the time limit before their outcome.';
+  return text;
+}
+
+function renderTrap(rows, final) {
+  const omegas = omegaOf(rows);
+  const anyShortest = rows.some((r) => r.shortest_length !== null);
+  const body = $('trap-table').tBodies[0];
+  body.replaceChildren(...rows.map((r, k) => {
+    const tr = document.createElement('tr');
+    tr.dataset.algorithm = r.algorithm;
+    tr.dataset.status = r.stopped ? 'stopped' : r.status;
+    tr.dataset.steps = String(r.steps);
+    const stretch = stretchOf(r);
+    const cells = [
+      algorithmName(r.algorithm),
+      r.stopped ? 'stopped (time limit)' : r.status === 'running' && !final ? 'running…' : r.status,
+      String(r.steps),
+      r.path_length.toFixed(2),
+      omegas[k] === null ? '–' : omegas[k].toFixed(3),
+      stretch === null ? '–' : stretch.toFixed(3),
+    ];
+    const sw = document.createElement('td');
+    sw.innerHTML = `<i class="sw" style="background:${RUN_COLORS[r.algorithm] ?? RUN_COLORS.munav}"></i>`;
+    tr.append(sw, ...cells.map((t) => {
+      const td = document.createElement('td');
+      td.textContent = t;
+      return td;
+    }));
+    if (stretch !== null) tr.dataset.stretch = String(stretch);
+    if (omegas[k] !== null) tr.dataset.omega = String(omegas[k]);
+    return tr;
+  }));
+  const shortest = rows.find((r) => r.shortest_length !== null)?.shortest_length;
+  $('trap-note').textContent = [
+    'Ω = steps ÷ mean steps of Bug2 left and right (only where all three reached, as the paper counts).',
+    anyShortest
+      ? `Shortest path from start to goal: ${fmtNum(Math.round(shortest * 100) / 100)} m (for the robot's disc).`
+      : 'path ÷ shortest: this build of the module does not compute the shortest path, so the column stays empty.',
+  ].join(' ');
+}
+
+/** Connects the paint cell size, the maze generator and "Try to trap it" to the page. */
+export function wireWorldTools(app) {
+  wirePaint(app);
+  wireMaze(app);
+  wireTrap(app);
+}
