@@ -13,7 +13,7 @@ import { Editor } from './editor.js';
 import { wireWorldTools } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, replaceWorld, primaryRun, publishMarkers } from './state.js';
+import { createState, editWorld, replaceWorld, primaryRun, publishMarkers, refreshField } from './state.js';
 import { updateReadouts, updateButtons, showMessage } from './readouts.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
@@ -77,6 +77,7 @@ function createApp(mod) {
       app.state.dirty = true;
     },
     changed: () => updateButtons(app),
+    settled: () => refreshField(app),
     selectionChanged: () => {
       app.state.dirty = true;
     },

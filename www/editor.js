@@ -68,7 +68,7 @@ export class Editor {
    * @param {import('./render.js').Renderer} renderer
    * @param {object} host {scenario(): object,
    *   setObstacles(list, {quiet, note}): boolean, setMarker(which, xy, {quiet}): boolean,
-   *   restore(snapshot): boolean, redraw(), changed(), selectionChanged(),
+   *   restore(snapshot): boolean, redraw(), changed(), settled() (a gesture ended), selectionChanged(),
    *   message(text, kind), live(): boolean, resume(), restyle()}
    */
   constructor(canvas, renderer, host) {
@@ -567,6 +567,7 @@ export class Editor {
     }
     this.hover(e);
     this.publish();
+    this.host.settled?.();
     this.host.redraw();
   }
 
@@ -574,6 +575,7 @@ export class Editor {
     this.pointers.delete(e.pointerId);
     this.finishLive();
     this.drag = null;
+    this.host.settled?.();
     this.host.redraw();
   }
 

@@ -167,6 +167,8 @@ export function refreshField(app) {
   const { state } = app;
   const run = primaryRun(app);
   if (!run || !state.overlays.heat) return;
+  // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
+  if (app.editor?.liveDragging()) return;
   const key = JSON.stringify([state.scenario.obstacles, state.scenario.bounds, state.params.rho_max, state.scenario.sensor]);
   if (key === state.fieldKey) return;
   state.fieldKey = key;
