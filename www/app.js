@@ -13,7 +13,7 @@ import { Editor } from './editor.js';
 import { wireWorldTools } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, replaceWorld, primaryRun, publishMarkers, refreshField } from './state.js';
+import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
 import { updateReadouts, updateButtons, showMessage } from './readouts.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
@@ -41,7 +41,12 @@ function createApp(mod) {
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
       persist: () => persistSoon(app),
-      worldReplaced: () => syncNoiseInputs(app),
+      worldReplaced: () => {
+        syncNoiseInputs(app);
+        // Indices into the old obstacle list mean nothing in the new one.
+        app.editor.select([]);
+      },
+      presetChanged: () => buildPresetParams(app),
     },
     runner: null,
     plots: null,
@@ -68,11 +73,9 @@ function createApp(mod) {
     setObstacles: (obstacles, opts) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts),
     setMarker: (which, xy, opts) =>
       editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy)), opts),
-    restore: (snap) => {
-      const next = { ...app.state.scenario, ...snap };
-      if (!snap.bounds) delete next.bounds;
-      return replaceWorld(app, next, { keepHistory: true });
-    },
+    snapshot: () => snapshotWorld(app),
+    restore: (snap) => restoreWorld(app, snap),
+    notify: (text) => showMessage(app, text),
     redraw: () => {
       app.state.dirty = true;
     },
@@ -111,6 +114,7 @@ function draw(app) {
     overlays: state.overlays,
     // The editor draws the selection and its handles itself (in `preview`).
     selection: -1,
+    highlight: state.highlight,
     hoverSample: state.hover,
     preview: (ctx, r) => editor.preview(ctx, r),
     dragMarker: editor.dragMarker(),
@@ -171,13 +175,14 @@ function start(app) {
   if (location.hash) loaded = loadFromHash(app);
   if (!loaded) {
     const local = loadLocal(mod);
-    if (local) loaded = applyDoc(app, local, 'the saved world');
+    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
   }
   if (!loaded) {
-    const name = app.presetList.some((p) => p.name === 'blocks') ? 'blocks' : app.presetList[0]?.name;
+    // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+    const name = app.presetList.some((p) => p.name === 'spirals') ? 'spirals' : app.presetList[0]?.name;
     state.preset = { name, params: {} };
     buildPresetParams(app);
-    loaded = regeneratePreset(app, true);
+    loaded = regeneratePreset(app, true, { keepMessage: true });
   }
   syncControls(app);
   updateButtons(app);

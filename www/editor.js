@@ -68,7 +68,7 @@ export class Editor {
    * @param {import('./render.js').Renderer} renderer
    * @param {object} host {scenario(): object,
    *   setObstacles(list, {quiet, note}): boolean, setMarker(which, xy, {quiet}): boolean,
-   *   restore(snapshot): boolean, redraw(), changed(), settled() (a gesture ended), selectionChanged(),
+   *   snapshot(): object (what undo restores), restore(snapshot): boolean, redraw(), changed(), settled() (a gesture ended), selectionChanged(),
    *   message(text, kind), live(): boolean, resume(), restyle()}
    */
   constructor(canvas, renderer, host) {
@@ -810,22 +810,6 @@ export class Editor {
     return ok;
   }
 
-  /** Replaces the world by `patch` ({start, goal, obstacles, bounds}) as one undo step. */
-  replace(patch) {
-    const snapshot = this.snapshot();
-    const live = this.host.live?.();
-    const next = { ...snapshot, ...patch };
-    if (!patch.bounds && 'bounds' in patch) delete next.bounds;
-    const ok = this.host.restore(next);
-    if (ok) {
-      if (live) this.host.resume?.();
-      this.select([]);
-      this.draft = null;
-      this.pushHistory(snapshot);
-    }
-    return ok;
-  }
-
   /** One undo step for a gesture whose changes were already applied: pushed when the world differs from `snapshot`. */
   commit(snapshot) {
     const now = this.snapshot();
@@ -833,13 +817,11 @@ export class Editor {
     else this.host.changed?.();
   }
 
+  /** What undo puts back: the host's own snapshot when it has one, else start, goal and obstacles. */
   snapshot() {
+    if (this.host.snapshot) return this.host.snapshot();
     const sc = this.host.scenario();
-    // What an edit can change: markers, obstacles, the arena and (a generated maze) the step limit.
-    const snap = { start: sc.start, goal: sc.goal, obstacles: sc.obstacles };
-    if (sc.bounds) snap.bounds = sc.bounds;
-    if (sc.max_steps !== undefined) snap.max_steps = sc.max_steps;
-    return structuredClone(snap);
+    return structuredClone({ start: sc.start, goal: sc.goal, obstacles: sc.obstacles });
   }
 
   pushHistory(snapshot) {

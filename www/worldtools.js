@@ -5,10 +5,10 @@
 // path ÷ shortest path). Takes the page's context `app` (see app.js).
 
 import { errorMessage } from './wasm.js';
-import { ALGORITHMS, fitView } from './state.js';
+import { ALGORITHMS, snapshotWorld } from './state.js';
 import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
 import { showMessage, fmtNum } from './readouts.js';
-import { buildPresetParams } from './controls.js';
+import { buildPresetParams, regeneratePreset } from './controls.js';
 import { CELL_MIN_M, CELL_MAX_M } from './paint.js';
 import { runAll, omegaOf, stretchOf } from './trap.js';
 
@@ -99,26 +99,24 @@ function wireMaze(app) {
   });
 }
 
-/** Fills the world with the core's maze for `params`, as one undo step. */
+/**
+ * Fills the world with the core's maze for `params` (the `maze` preset, so
+ * the preset panel shows it too), as one undo step; in live mode the run
+ * starts over at once.
+ */
 export function generateMaze(app, params) {
-  let scenario;
-  try {
-    scenario = app.mod.preset('maze', params);
-  } catch (err) {
-    showMessage(app, `Maze refused: ${errorMessage(err)}`);
+  const { state, editor } = app;
+  const live = editor.host.live?.();
+  const snap = snapshotWorld(app);
+  const before = state.preset;
+  state.preset = { name: 'maze', params: { ...params } };
+  if (!regeneratePreset(app, true)) {
+    state.preset = before;
     return false;
   }
-  const patch = {
-    start: scenario.start,
-    goal: scenario.goal,
-    obstacles: scenario.obstacles,
-    bounds: scenario.bounds ?? null,
-    max_steps: scenario.max_steps,
-  };
-  if (!app.editor.replace(patch)) return false;
-  app.state.preset = { name: null, params: {} };
+  editor.pushHistory(snap);
   buildPresetParams(app);
-  fitView(app);
+  if (live) editor.host.resume?.();
   showMessage(app, `Maze ${params.cols ?? ''}×${params.rows ?? ''} generated (seed ${params.seed ?? '–'}): edit it, then try to trap the robot. Undo (Ctrl+Z) brings the old world back.`, 'info');
   return true;
 }
