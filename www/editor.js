@@ -265,7 +265,8 @@ export class Editor {
     const live = Boolean(this.host.live?.());
     const marker = this.markerAt(e);
     if (marker && this.tool !== 'pan') {
-      this.drag = { kind: 'marker', which: marker, at: this.host.scenario()[marker], live, snapshot: this.snapshot() };
+      const from = this.host.scenario()[marker];
+      this.drag = { kind: 'marker', which: marker, from, at: from, live, snapshot: this.snapshot() };
       this.setCursor('grabbing');
       this.host.redraw();
       return;
@@ -506,7 +507,7 @@ export class Editor {
     const obstacles = sc.obstacles;
     switch (g.kind) {
       case 'marker': {
-        const moved = g.at[0] !== g.snapshot[g.which][0] || g.at[1] !== g.snapshot[g.which][1];
+        const moved = g.at[0] !== g.from[0] || g.at[1] !== g.from[1];
         if (g.live) {
           // What the moves applied is the world already (re-applying would start the run over):
           // only a last refused position is tried once more, to say why.

@@ -289,24 +289,24 @@ test('polygon drafts: a crossing polygon is refused and kept, fixed by a vertex 
   const n0 = sc.obstacles.length;
   await page.keyboard.press('p');
   // Two points and Enter: a message, nothing added, the draft kept.
-  await page.mouse.click(...at([sx + 3, sy + 1]));
-  await page.mouse.click(...at([sx + 5, sy + 1]));
+  await page.mouse.click(...at([sx + 3, sy - 1]));
+  await page.mouse.click(...at([sx + 5, sy - 1]));
   await page.keyboard.press('Enter');
   assert.match(await page.textContent(message), /at least 3 vertices/);
   assert.equal(await obstacleCount(page), n0);
   assert.equal(await page.getAttribute(world, 'data-draft'), '2');
-  // (The message above the canvas moved it down: map points afresh.)
+  // (Messages sit over the top of the canvas, so the polygon is drawn below the start.)
   at = await worldToPage(page);
   // Two more points make a bow tie: edges 1 and 3 cross.
-  await page.mouse.click(...at([sx + 3, sy + 3]));
-  await page.mouse.click(...at([sx + 5, sy + 3]));
+  await page.mouse.click(...at([sx + 3, sy - 3]));
+  await page.mouse.click(...at([sx + 5, sy - 3]));
   await page.keyboard.press('Enter');
   assert.match(await page.textContent(message), /cross/);
   assert.equal(await obstacleCount(page), n0, 'the crossing polygon was not added');
   assert.equal(await page.getAttribute(world, 'data-draft'), '4', 'the draft survived the refusal');
   at = await worldToPage(page);
-  // Drag the last vertex to the far left: the ring (3,1) → (5,1) → (3,3) → (2,3) no longer crosses itself.
-  await drag(page, at([sx + 5, sy + 3]), at([sx + 2, sy + 3]));
+  // Drag the last vertex to the far left: the ring (3,−1) → (5,−1) → (3,−3) → (2,−3) no longer crosses itself.
+  await drag(page, at([sx + 5, sy - 3]), at([sx + 2, sy - 3]));
   assert.equal(await page.getAttribute(world, 'data-draft'), '4', 'dragging a vertex adds none');
   await page.keyboard.press('Enter');
   assert.equal(await obstacleCount(page), n0 + 1, 'the fixed draft closed');
@@ -317,7 +317,7 @@ test('polygon drafts: a crossing polygon is refused and kept, fixed by a vertex 
   // A click with the freehand wall tool adds no invisible dot: it explains instead.
   await page.keyboard.press('w');
   at = await worldToPage(page);
-  await page.mouse.click(...at([sx + 7, sy - 2]));
+  await page.mouse.click(...at([sx + 7, sy + 1]));
   assert.match(await page.textContent(message), /drawn by dragging/);
   assert.equal(await obstacleCount(page), n0 + 1);
   assert.deepEqual(errors, []);
