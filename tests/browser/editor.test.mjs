@@ -126,15 +126,9 @@ test('a painted maze: walls stay clear of start and goal, and µNav runs through
   await context.close();
 });
 
-test('the maze generator fills the world with a connected maze that a run solves; undo brings the old world back', async (t) => {
+test('the maze generator fills the world with a connected maze that a run solves; undo brings the old world back', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
-  if (await page.isHidden('#maze-tools')) {
-    // TEMPORARY until the core's maze preset lands on main (issue 9).
-    t.skip('this build of the module has no maze preset');
-    await context.close();
-    return;
-  }
   await choosePreset(page, 'blocks');
   const old = await exported(page);
   await page.fill('[data-testid="maze-cols"]', '6');
