@@ -10,9 +10,10 @@ import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
+import { wireWorldTools } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, primaryRun, publishMarkers, snapshotWorld, restoreWorld } from './state.js';
+import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
 import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
@@ -42,7 +43,11 @@ function createApp(mod) {
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
       persist: () => persistSoon(app),
-      worldReplaced: () => syncNoiseInputs(app),
+      worldReplaced: () => {
+        syncNoiseInputs(app);
+        // Indices into the old obstacle list mean nothing in the new one.
+        app.editor.select([]);
+      },
       presetChanged: () => buildPresetParams(app),
     },
     runner: null,
@@ -75,9 +80,9 @@ function createApp(mod) {
 
   app.editor = new Editor(canvas, app.renderer, {
     scenario: () => app.state.scenario,
-    setObstacles: (obstacles) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles)),
-    setMarker: (which, xy) =>
-      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy))),
+    setObstacles: (obstacles, opts) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts),
+    setMarker: (which, xy, opts) =>
+      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy)), opts),
     snapshot: () => snapshotWorld(app),
     restore: (snap) => restoreWorld(app, snap),
     notify: (text) => showMessage(app, text),
@@ -85,7 +90,18 @@ function createApp(mod) {
       app.state.dirty = true;
     },
     changed: () => updateButtons(app),
-    selectionChanged: () => app.renderer.worldChanged(),
+    settled: () => refreshField(app),
+    selectionChanged: () => {
+      app.state.dirty = true;
+    },
+    message: (text, kind) => showMessage(app, text, kind),
+    // Live mode: edits made while a run plays or after it ended start it over and keep it playing.
+    live: () => app.runner.phase === Phase.RUNNING || app.runner.phase === Phase.FINISHED,
+    resume: () => app.runner.play(),
+    restyle: () => {
+      app.renderer.worldChanged();
+      app.state.dirty = true;
+    },
   });
 
   return app;
@@ -114,12 +130,13 @@ function draw(app) {
     epoch: runner.epoch,
     states,
     overlays: state.overlays,
-    selection: editor.selection,
+    // The editor draws the selection and its handles itself (in `preview`).
+    selection: -1,
     highlight: state.highlight,
     hoverSample: state.hover,
     preview: (ctx, r) => editor.preview(ctx, r),
     dragMarker: editor.dragMarker(),
-    gridStep: editor.gridStep,
+    gridStep: editor.displayGrid(),
     ul,
   });
   publishMarkers(app);
@@ -133,7 +150,12 @@ function draw(app) {
 
 function frame(app, dt) {
   const { state, runner } = app;
+  // While a live drag is held the runs go as fast as the frame budget allows,
+  // so the whole path follows the pointer; the chosen speed resumes on release.
+  const chosen = runner.stepsPerSecond;
+  if (app.editor.liveDragging()) runner.stepsPerSecond = Infinity;
   const stepped = runner.advance(dt);
+  runner.stepsPerSecond = chosen;
   const t0 = performance.now();
   const running = runner.phase === Phase.RUNNING;
   if (state.replayPlaying && state.replay != null) {
@@ -184,6 +206,7 @@ function start(app) {
   buildHelp();
   wireControls(app);
   wireFiles(app);
+  wireWorldTools(app);
   setTool(app, 'select');
   app.renderer.resize();
 

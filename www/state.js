@@ -124,9 +124,10 @@ export function afterRebuild(app) {
 
 /**
  * Applies a world edit through the module's setters (which validate).
- * Returns whether it was accepted; on refusal shows why, and nothing changes.
+ * Returns whether it was accepted; on refusal shows why (unless `quiet`, with
+ * `note` after the reason), and nothing changes.
  */
-export function editWorld(app, patch, apply) {
+export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) {
   const { state } = app;
   const old = state.scenario;
   try {
@@ -136,7 +137,7 @@ export function editWorld(app, patch, apply) {
       sim.setObstacles(old.obstacles);
     });
   } catch (err) {
-    showMessage(app, `Edit refused: ${errorMessage(err)}`);
+    if (!quiet) showMessage(app, `Edit refused: ${errorMessage(err)}${note ? `. ${note}` : ''}`);
     return false;
   }
   state.scenario = { ...old, ...patch };
@@ -212,6 +213,8 @@ export function refreshField(app) {
   const { state } = app;
   const run = primaryRun(app);
   if (!run || !state.overlays.heat) return;
+  // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
+  if (app.editor?.liveDragging()) return;
   const key = JSON.stringify([state.scenario.obstacles, state.scenario.bounds, state.params.rho_max, state.scenario.sensor]);
   if (key === state.fieldKey) return;
   state.fieldKey = key;
