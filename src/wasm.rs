@@ -140,6 +140,11 @@ fn from_js_at(value: &JsValue, path: &str, depth: usize) -> Result<Value, Scenar
     ))
 }
 
+// The TypeScript types the signatures below name (`Scenario`, `Outcome`,
+// ...): copied into the generated `.d.ts` by wasm-bindgen.
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &str = include_str!("wasm_types.d.ts");
+
 /// Serializes a result for JavaScript (plain objects, `null` for `None`).
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     Ok(value.serialize(&Serializer::json_compatible())?)
@@ -181,7 +186,7 @@ fn scenario_from_js(scenario: &JsValue, params: &JsValue) -> Result<Scenario, Sc
 ///
 /// # Errors
 /// Only if serialization fails (it does not for these plain data).
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "PresetInfo[]")]
 pub fn presets() -> Result<JsValue, JsError> {
     to_js(presets::presets())
 }
@@ -193,8 +198,11 @@ pub fn presets() -> Result<JsValue, JsError> {
 /// # Errors
 /// An unknown family or parameter, a parameter that is not a number or is
 /// out of its range.
-#[wasm_bindgen]
-pub fn preset(name: &str, params: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "ResolvedScenario")]
+pub fn preset(
+    name: &str,
+    #[wasm_bindgen(unchecked_optional_param_type = "Record<string, number>")] params: JsValue,
+) -> Result<JsValue, JsError> {
     let mut pairs = Vec::new();
     match from_js(&params, "params")? {
         Value::Null => {}
@@ -218,8 +226,10 @@ pub fn preset(name: &str, params: JsValue) -> Result<JsValue, JsError> {
 
 /// Every problem of a scenario object, one message per problem naming the
 /// field (`[]` when it is valid). Never throws.
-#[wasm_bindgen(js_name = validateScenario)]
-pub fn validate_scenario(scenario: JsValue) -> js_sys::Array {
+#[wasm_bindgen(js_name = validateScenario, unchecked_return_type = "string[]")]
+pub fn validate_scenario(
+    #[wasm_bindgen(unchecked_param_type = "unknown")] scenario: JsValue,
+) -> js_sys::Array {
     let messages: Vec<String> = match from_js(&scenario, "") {
         Err(e) => vec![e.to_string()],
         Ok(doc) => match Scenario::from_value(doc.clone()) {
@@ -245,7 +255,7 @@ pub fn validate_scenario(scenario: JsValue) -> js_sys::Array {
 /// `memory` would clash with the wasm file's own export of its linear
 /// memory (wasm-bindgen issue 1116); `www/pkg/munav.js`, written by
 /// `scripts/build-wasm.sh`, re-exports it as `memory`.
-#[wasm_bindgen(js_name = wasmMemory)]
+#[wasm_bindgen(js_name = wasmMemory, unchecked_return_type = "WebAssembly.Memory")]
 pub fn wasm_memory() -> JsValue {
     wasm_bindgen::memory()
 }
@@ -256,7 +266,7 @@ pub fn wasm_memory() -> JsValue {
 ///
 /// # Errors
 /// Only if serialization fails (it does not for these plain numbers).
-#[wasm_bindgen(js_name = munavDefaults)]
+#[wasm_bindgen(js_name = munavDefaults, unchecked_return_type = "MunavParams")]
 pub fn munav_defaults() -> Result<JsValue, JsError> {
     to_js(&crate::munav::Params::default())
 }
@@ -361,9 +371,9 @@ impl Simulation {
     /// algorithm.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        scenario: JsValue,
-        algorithm: JsValue,
-        params: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "AlgorithmName")] algorithm: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Partial<MunavParams>")] params: JsValue,
     ) -> Result<Simulation, JsError> {
         let algorithm = algorithm_from_js(&algorithm)?;
         let scenario = scenario_from_js(&scenario, &params)?;
@@ -395,6 +405,7 @@ impl Simulation {
     }
 
     /// `'running'`, `'reached'`, `'unreachable'` or `'timeout'`.
+    #[wasm_bindgen(unchecked_return_type = "Status")]
     pub fn status(&self) -> String {
         self.inner.status().name().to_owned()
     }
@@ -405,11 +416,13 @@ impl Simulation {
     ///
     /// # Errors
     /// Only if serialization fails.
+    #[wasm_bindgen(unchecked_return_type = "Outcome")]
     pub fn outcome(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.outcome())
     }
 
     /// The algorithm's stable name.
+    #[wasm_bindgen(unchecked_return_type = "AlgorithmName")]
     pub fn algorithm(&self) -> String {
         self.inner.algorithm_name().to_owned()
     }
@@ -492,6 +505,7 @@ impl Simulation {
     ///
     /// # Errors
     /// Only if serialization fails.
+    #[wasm_bindgen(unchecked_return_type = "SimState")]
     pub fn state(&self) -> Result<JsValue, JsError> {
         let sim = &self.inner;
         let names = sim.channels();
@@ -519,7 +533,10 @@ impl Simulation {
     /// # Errors
     /// The edited scenario's problem; the simulation is unchanged.
     #[wasm_bindgen(js_name = setStart)]
-    pub fn set_start(&mut self, start: JsValue) -> Result<(), JsError> {
+    pub fn set_start(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Vec2")] start: JsValue,
+    ) -> Result<(), JsError> {
         Ok(self.edit("start", &start)?)
     }
 
@@ -528,7 +545,10 @@ impl Simulation {
     /// # Errors
     /// The edited scenario's problem; the simulation is unchanged.
     #[wasm_bindgen(js_name = setGoal)]
-    pub fn set_goal(&mut self, goal: JsValue) -> Result<(), JsError> {
+    pub fn set_goal(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Vec2")] goal: JsValue,
+    ) -> Result<(), JsError> {
         Ok(self.edit("goal", &goal)?)
     }
 
@@ -538,7 +558,10 @@ impl Simulation {
     /// # Errors
     /// The edited scenario's problem; the simulation is unchanged.
     #[wasm_bindgen(js_name = setObstacles)]
-    pub fn set_obstacles(&mut self, obstacles: JsValue) -> Result<(), JsError> {
+    pub fn set_obstacles(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Obstacle[]")] obstacles: JsValue,
+    ) -> Result<(), JsError> {
         Ok(self.edit("obstacles", &obstacles)?)
     }
 
@@ -551,6 +574,7 @@ impl Simulation {
     ///
     /// # Errors
     /// Only if serialization fails.
+    #[wasm_bindgen(unchecked_return_type = "ResolvedScenario")]
     pub fn scenario(&self) -> Result<JsValue, JsError> {
         to_js(self.inner.scenario())
     }
@@ -566,8 +590,13 @@ impl Simulation {
     ///
     /// # Errors
     /// Malformed bounds, `cols` or `rows` of 0, or more than 2²² cells.
-    #[wasm_bindgen(js_name = sampleField)]
-    pub fn sample_field(&self, bounds: JsValue, cols: u32, rows: u32) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(js_name = sampleField, unchecked_return_type = "FieldSample")]
+    pub fn sample_field(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Bounds")] bounds: JsValue,
+        cols: u32,
+        rows: u32,
+    ) -> Result<JsValue, JsError> {
         let bounds: Bounds = serde_json::from_value(from_js(&bounds, "bounds")?)
             .map_err(|e| ScenarioError::Malformed(format!("bounds: {e}")))?;
         if !(bounds.min[0] < bounds.max[0] && bounds.min[1] < bounds.max[1]) {

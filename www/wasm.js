@@ -2,8 +2,6 @@
 // main demo and every <munav-sim> element. The package (www/pkg/, built by
 // `make build`) follows the contract in docs/JS_API.md.
 
-const pkgUrl = new URL('./pkg/munav.js', import.meta.url);
-
 let loading = null;
 
 /**
@@ -13,7 +11,9 @@ let loading = null;
  */
 export function loadMunav() {
   if (!loading) {
-    loading = import(pkgUrl.href).then(async (mod) => {
+    // A literal specifier, resolved against this module: a browser finds the
+    // package next to it, and a bundler (Vite, esbuild) sees and bundles it.
+    loading = import('./pkg/munav.js').then(async (mod) => {
       const raw = await mod.default();
       // `init()` resolves to the instance's exports, whose `memory` is the
       // module's WebAssembly.Memory: the same object the package's

@@ -13,8 +13,11 @@ export const ARTIFACTS = join(root, 'artifacts');
 
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 
-/** Starts the server and the browser; call `close()` when done. */
-export async function setup() {
+/**
+ * Starts the server (of `serve`, www/ by default) and the browser; call
+ * `close()` when done.
+ */
+export async function setup({ serve = join(root, 'www') } = {}) {
   if (!existsSync(join(root, 'www', 'pkg', 'munav.js'))) {
     throw new Error('www/pkg/munav.js is missing: run `make build` first');
   }
@@ -22,7 +25,7 @@ export async function setup() {
     throw new Error('www/vendor/ is missing: run `node scripts/vendor.mjs` (part of `make build`)');
   }
   mkdirSync(ARTIFACTS, { recursive: true });
-  const server = await startServer({ root: join(root, 'www'), host: '127.0.0.1', port: 0 });
+  const server = await startServer({ root: serve, host: '127.0.0.1', port: 0 });
   let browser;
   try {
     // playwright-core gives the browser a fresh temporary profile of its own.

@@ -1,0 +1,209 @@
+// TypeScript types of the values that cross the JavaScript API of the wasm
+// module (src/wasm.rs). wasm-bindgen copies this text into the generated
+// `munav_bindgen.d.ts` (a `typescript_custom_section` in src/wasm.rs), and
+// the exports' signatures there name these types through
+// `unchecked_return_type` / `unchecked_param_type`. The contract is
+// docs/JS_API.md; the scenario format is docs/FORMAT.md.
+//
+// Kept in step with the Rust side by tests/npm/ (`npm test`): a type check
+// of a consumer file, and a run under Node that compares the keys of every
+// returned object with the keys declared here (tests/npm/api-keys.mjs).
+// Adding a field to Outcome, the state, µNav's Params, a preset's
+// description, or an obstacle type means adding it here and there.
+
+/** A point or vector `[x, y]`, world frame (m) unless said otherwise. */
+export type Vec2 = [number, number];
+
+/** An axis-aligned box, world frame (m). */
+export interface Bounds {
+    /** Lower-left corner. */
+    min: Vec2;
+    /** Upper-right corner. */
+    max: Vec2;
+}
+
+/** A simple polygon: a ring of at least 3 vertices, either winding, not closed by repeating the first. */
+export interface PolygonObstacle {
+    type: "polygon";
+    points: Vec2[];
+}
+
+/** A disc. */
+export interface CircleObstacle {
+    type: "circle";
+    center: Vec2;
+    /** m, > 0. */
+    radius: number;
+}
+
+/** An axis-aligned rectangle. */
+export interface RectObstacle {
+    type: "rect";
+    min: Vec2;
+    max: Vec2;
+}
+
+/** A thick polyline (drawn freehand): every point within `thickness / 2` of it is inside. */
+export interface WallObstacle {
+    type: "wall";
+    /** At least 1 vertex. */
+    points: Vec2[];
+    /** Full thickness (m), > 0. */
+    thickness: number;
+}
+
+/** One obstacle of the scenario format, world frame (m). */
+export type Obstacle = PolygonObstacle | CircleObstacle | RectObstacle | WallObstacle;
+
+/** The robot's body and motion limits. */
+export interface RobotConfig {
+    /** Radius of the disc-shaped body (m), > 0. Default 0.1. */
+    radius: number;
+    /** Speed limit (m/s), > 0. Default 0.5. */
+    speed: number;
+    /** Turn-rate limit (rad/s), > 0; absent: turns instantly. */
+    max_turn_rate?: number;
+}
+
+/** The range and goal-bearing sensors and their noise. */
+export interface SensorConfig {
+    /** Range of the closest-obstacle sensor (m), > 0. Default 1. */
+    range: number;
+    /** Standard deviation of the goal-bearing noise (rad), ≥ 0. */
+    bearing_noise: number;
+    /** Standard deviation of the obstacle-range noise (m), ≥ 0. */
+    range_noise: number;
+    /** Probability in [0, 1] that the obstacle reading is lost at a step. */
+    dropout: number;
+}
+
+/** µNav's parameters (the Rust `munav::munav::Params`; defaults from `munavDefaults()`). */
+export interface MunavParams {
+    /** ρmax (m), > 0. */
+    rho_max: number;
+    /** UL0 (1/m²), > 0. */
+    ul0: number;
+    /** ULmax (1/m²), ≥ UL0. */
+    ul_max: number;
+    /** λ1 > 0 of the sigmoid Wf. */
+    lambda1: number;
+    /** λ2 ≥ 0 of the sigmoid Wf (m²). */
+    lambda2: number;
+    /** K1 > 1 of Algorithm 1. */
+    k1: number;
+    /** Kgain ≥ 0, ≪ 1. */
+    k_gain: number;
+    /** ε ≥ 0 of αub (rad/s). */
+    epsilon: number;
+    /** Vref > 0 (m/s). */
+    v_ref: number;
+}
+
+/**
+ * A scenario as given to the module: only `version`, `start` and `goal`
+ * are required; missing fields take the format's defaults.
+ */
+export interface Scenario {
+    /** The scenario format version (docs/FORMAT.md). */
+    version: 1;
+    start: Vec2;
+    goal: Vec2;
+    /** Optional arena; its walls are obstacles. */
+    bounds?: Bounds;
+    obstacles?: Obstacle[];
+    robot?: Partial<RobotConfig>;
+    sensor?: Partial<SensorConfig>;
+    /** Fixed time step (s), > 0. Default 0.05. */
+    dt?: number;
+    /** Seed of every random draw. Default 0. */
+    seed?: number;
+    /** Step budget before `timeout`. Default 100000. */
+    max_steps?: number;
+    /** Goal reached within this distance of the robot's centre (m). Default 0.1. */
+    goal_tolerance?: number;
+    munav?: Partial<MunavParams>;
+}
+
+/** A scenario as the module returns it (`preset()`, `Simulation.scenario()`): every default filled in. */
+export interface ResolvedScenario extends Scenario {
+    obstacles: Obstacle[];
+    robot: RobotConfig;
+    sensor: SensorConfig;
+    dt: number;
+    seed: number;
+    max_steps: number;
+    goal_tolerance: number;
+    munav?: MunavParams;
+}
+
+/** How a run stands. */
+export type Status = "running" | "reached" | "unreachable" | "timeout";
+
+/** An algorithm's name, as `new Simulation(scenario, name)` takes it. */
+export type AlgorithmName = "munav" | "bug2-left" | "bug2-right" | "apf";
+
+/** The summary of a run so far (`Simulation.outcome()`). */
+export interface Outcome {
+    status: Status;
+    /** `status === "reached"`. */
+    reached: boolean;
+    /** Steps simulated. */
+    steps: number;
+    /** Distance travelled by the robot's centre (m). */
+    path_length: number;
+    /** Simulated time (s). */
+    time: number;
+    /** Steps whose move was clipped at an obstacle. */
+    contacts: number;
+    /** Least distance between the robot's disc and any obstacle (m); `Infinity` if none was ever in range. */
+    min_clearance: number;
+}
+
+/** The current step (`Simulation.state()`). */
+export interface SimState {
+    /** Steps simulated. */
+    step: number;
+    /** Robot centre, world frame (m). */
+    x: number;
+    y: number;
+    /** Direction of motion, world frame (rad). */
+    heading: number;
+    status: Status;
+    /** The controller's `mode` channel (0: towards the goal, 1: boundary following); `null` without one. */
+    mode: number | null;
+    /** Unit goal bearing, robot frame F_R. */
+    goal_bearing: Vec2;
+    /** Closest-obstacle vector, robot frame F_R (m); `null` when nothing is in range. */
+    obstacle: Vec2 | null;
+    /** Every channel's current value by name (NaN before the first step). */
+    telemetry: Record<string, number>;
+}
+
+/** One parameter of a scenario family. */
+export interface PresetParam {
+    name: string;
+    default: number;
+    min: number;
+    max: number;
+    integer: boolean;
+    doc: string;
+}
+
+/** A scenario family (`presets()`). */
+export interface PresetInfo {
+    name: string;
+    doc: string;
+    params: PresetParam[];
+}
+
+/** The obstacle potential sampled on a grid (`Simulation.sampleField()`). */
+export interface FieldSample {
+    /** `rows · cols` values of U, row-major, row 0 at `min` y; 0 beyond ρmax, `Infinity` inside obstacles. */
+    values: Float64Array;
+    cols: number;
+    rows: number;
+    /** The equipotential µNav currently follows (UL0 for the other algorithms). */
+    ul: number;
+    /** µNav's ρmax (m). */
+    rho_max: number;
+}

@@ -1,0 +1,97 @@
+// A TypeScript program using the munav package as a user would, type-checked
+// (`tsc --noEmit`, strict) against the installed package by package.test.mjs,
+// with the bundler and the Node module resolutions. Each `@ts-expect-error`
+// line must be an error: it fails the check if a type turned into `any` or
+// stopped rejecting what the module rejects at run time.
+
+import init, {
+    Simulation,
+    memory,
+    munavDefaults,
+    preset,
+    presets,
+    validateScenario,
+    version,
+    type AlgorithmName,
+    type FieldSample,
+    type Obstacle,
+    type Outcome,
+    type PresetInfo,
+    type ResolvedScenario,
+    type Scenario,
+    type SimState,
+    type Status,
+} from "munav";
+import { MunavSim, type MunavFinishedEvent } from "munav/munav-sim.js";
+
+export async function main(): Promise<Outcome> {
+    await init();
+    const families: PresetInfo[] = presets();
+    const first: string = families[0].params[0].name;
+    const scenario: ResolvedScenario = preset("spirals", { n: 2 });
+    const mine: Scenario = {
+        version: 1,
+        start: [0, 0],
+        goal: [8, 0],
+        obstacles: [{ type: "rect", min: [3, -1], max: [5, 1] }],
+        robot: { radius: 0.2 },
+    };
+    const problems: string[] = validateScenario(mine);
+    const defaults = munavDefaults();
+    const algorithm: AlgorithmName = "bug2-left";
+    const sim = new Simulation(scenario, "munav", { ul_max: defaults.ul_max, k1: 8 });
+    const other = new Simulation(mine, algorithm);
+    const done: number = sim.step(500) + sim.step();
+    const status: Status = sim.status();
+    const state: SimState = sim.state();
+    const turning: number | null = state.mode;
+    const sensed = state.obstacle === null ? 0 : state.obstacle[0];
+    const field: FieldSample = sim.sampleField({ min: [0, 0], max: [18, 15] }, 90, 75);
+    const u: number = field.values[0];
+    const mem: WebAssembly.Memory = memory();
+    const xy = new Float64Array(mem.buffer, sim.trajectoryPtr(), sim.trajectoryLen());
+    const obstacles: Obstacle[] = sim.scenario().obstacles;
+    sim.setObstacles([...obstacles, { type: "circle", center: [1, 1], radius: 0.3 }]);
+    sim.setGoal([15, 7]);
+    const name: AlgorithmName = other.algorithm();
+    const v: string = version();
+    other.free();
+    console.log(first, problems, done, status, turning, sensed, u, xy.length, name, v);
+
+    const el: MunavSim = document.createElement("munav-sim");
+    el.setAttribute("preset", "blocks");
+    el.addEventListener("munav-finished", (e: MunavFinishedEvent) => {
+        const reached: boolean = e.detail.reached;
+        console.log(reached, el.outcome?.steps);
+    });
+    const found: MunavSim | null = document.querySelector("munav-sim");
+    console.log(found?.outcome);
+
+    // What the types refuse (each one is refused at run time too).
+    // @ts-expect-error: the algorithm is one of the known names
+    new Simulation(scenario, "dijkstra");
+    // @ts-expect-error: a scenario needs its version, start and goal
+    new Simulation({ start: [0, 0], goal: [1, 1] }, "munav");
+    // @ts-expect-error: the scenario format version is 1
+    new Simulation({ version: 2, start: [0, 0], goal: [1, 1] }, "munav");
+    // @ts-expect-error: an obstacle's type is one of the format's
+    sim.setObstacles([{ type: "blob", center: [1, 1] }]);
+    // @ts-expect-error: a circle has a radius
+    sim.setObstacles([{ type: "circle", center: [1, 1] }]);
+    // @ts-expect-error: µNav has no parameter `rho`
+    new Simulation(scenario, "munav", { rho: 1 });
+    // @ts-expect-error: preset parameters are numbers
+    preset("spirals", { n: "2" });
+    // @ts-expect-error: a status is a string, not a number
+    const n: number = sim.status();
+    // @ts-expect-error: an outcome has no `success` field
+    console.log(sim.outcome().success, n);
+    // @ts-expect-error: memory() is a WebAssembly.Memory, not a buffer
+    memory().byteLength;
+    // @ts-expect-error: the element's outcome may be null before it loads
+    console.log(el.outcome.steps);
+
+    const outcome = sim.outcome();
+    sim.free();
+    return outcome;
+}
