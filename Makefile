@@ -4,6 +4,8 @@
 # and, for development:
 #   make build  set up and build the wasm package into www/pkg/
 #   make bench  build, then benchmark the wasm module under Node
+#   make package  build, then pack the npm package into target/npm/ and list
+#               the files the crate would carry (cargo package --list, offline)
 #
 # scripts/setup.sh installs what the machine lacks (idempotent);
 # scripts/wasm-cargo.sh runs cargo for wasm32 with whichever toolchain setup found.
@@ -20,7 +22,7 @@ define build_pkg
 	if [ -f scripts/vendor.mjs ]; then node scripts/vendor.mjs; fi
 endef
 
-.PHONY: setup build demo test bench
+.PHONY: setup build demo test bench package
 
 setup:
 	bash scripts/setup.sh
@@ -43,3 +45,7 @@ test: setup
 
 bench: build
 	node bench/wasm-bench.mjs
+
+package: build
+	node scripts/build-npm.mjs --pack
+	cargo package --list --allow-dirty --offline

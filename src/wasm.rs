@@ -373,7 +373,7 @@ impl Simulation {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
         #[wasm_bindgen(unchecked_param_type = "AlgorithmName")] algorithm: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Partial<MunavParams>")] params: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "MunavParamsInput")] params: JsValue,
     ) -> Result<Simulation, JsError> {
         let algorithm = algorithm_from_js(&algorithm)?;
         let scenario = scenario_from_js(&scenario, &params)?;

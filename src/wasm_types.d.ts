@@ -5,9 +5,9 @@
 // `unchecked_return_type` / `unchecked_param_type`. The contract is
 // docs/JS_API.md; the scenario format is docs/FORMAT.md.
 //
-// Kept in step with the Rust side by tests/npm/ (`npm test`): a type check
+// Kept in step with the Rust side by tests/packages/ (`npm test`): a type check
 // of a consumer file, and a run under Node that compares the keys of every
-// returned object with the keys declared here (tests/npm/api-keys.mjs).
+// returned object with the keys declared here (tests/packages/api-keys.mjs).
 // Adding a field to Outcome, the state, µNav's Params, a preset's
 // description, or an obstacle type means adding it here and there.
 
@@ -97,7 +97,17 @@ export interface MunavParams {
     epsilon: number;
     /** Vref > 0 (m/s). */
     v_ref: number;
+    /** The improvements over the paper, each a named option (all off: the paper's algorithm exactly). */
+    extensions: MunavExtensions;
 }
+
+/** µNav's extensions beyond the paper (the Rust `munav::munav::Extensions`). */
+export interface MunavExtensions {}
+
+/** µNav's parameters as given to the module: any subset; missing ones take their defaults. */
+export type MunavParamsInput = Partial<Omit<MunavParams, "extensions">> & {
+    extensions?: Partial<MunavExtensions>;
+};
 
 /**
  * A scenario as given to the module: only `version`, `start` and `goal`
@@ -121,7 +131,7 @@ export interface Scenario {
     max_steps?: number;
     /** Goal reached within this distance of the robot's centre (m). Default 0.1. */
     goal_tolerance?: number;
-    munav?: Partial<MunavParams>;
+    munav?: MunavParamsInput;
 }
 
 /** A scenario as the module returns it (`preset()`, `Simulation.scenario()`): every default filled in. */
@@ -139,8 +149,12 @@ export interface ResolvedScenario extends Scenario {
 /** How a run stands. */
 export type Status = "running" | "reached" | "unreachable" | "timeout";
 
-/** An algorithm's name, as `new Simulation(scenario, name)` takes it. */
-export type AlgorithmName = "munav" | "bug2-left" | "bug2-right" | "apf";
+/**
+ * An algorithm's name, as `new Simulation(scenario, name)` takes it:
+ * `munav-paper` is µNav exactly as published, `munav` the same with the
+ * extensions chosen by measurement.
+ */
+export type AlgorithmName = "munav" | "munav-paper" | "bug2-left" | "bug2-right" | "apf";
 
 /** The summary of a run so far (`Simulation.outcome()`). */
 export interface Outcome {

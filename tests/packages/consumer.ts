@@ -1,5 +1,5 @@
 // A TypeScript program using the munav package as a user would, type-checked
-// (`tsc --noEmit`, strict) against the installed package by package.test.mjs,
+// (`tsc --noEmit`, strict) against the installed package by npm.test.mjs,
 // with the bundler and the Node module resolutions. Each `@ts-expect-error`
 // line must be an error: it fails the check if a type turned into `any` or
 // stopped rejecting what the module rejects at run time.
@@ -14,6 +14,7 @@ import init, {
     version,
     type AlgorithmName,
     type FieldSample,
+    type MunavParamsInput,
     type Obstacle,
     type Outcome,
     type PresetInfo,
@@ -39,7 +40,10 @@ export async function main(): Promise<Outcome> {
     const problems: string[] = validateScenario(mine);
     const defaults = munavDefaults();
     const algorithm: AlgorithmName = "bug2-left";
-    const sim = new Simulation(scenario, "munav", { ul_max: defaults.ul_max, k1: 8 });
+    const params: MunavParamsInput = { ul_max: defaults.ul_max, k1: 8, extensions: {} };
+    const sim = new Simulation(scenario, "munav", params);
+    const paper = new Simulation(scenario, "munav-paper");
+    paper.free();
     const other = new Simulation(mine, algorithm);
     const done: number = sim.step(500) + sim.step();
     const status: Status = sim.status();

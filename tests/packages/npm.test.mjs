@@ -115,7 +115,7 @@ for (const a of process.argv.slice(2)) {
 console.log(JSON.stringify({
   outcome: sim.outcome(), version: version(), last: [xy.at(-2), xy.at(-1)], len: sim.len(),
   keys: {
-    outcome: keys(sim.outcome()), state: keys(sim.state()), munavParams: keys(munavDefaults()),
+    outcome: keys(sim.outcome()), state: keys(sim.state()), munavParams: keys(munavDefaults()), munavExtensions: keys(munavDefaults().extensions),
     presetInfo: [...new Set(presets().flatMap(keys))].sort(),
     presetParam: [...new Set(presets().flatMap((p) => p.params.flatMap(keys)))].sort(),
     fieldSample: keys(sim.sampleField({ min: [0, 0], max: [4, 4] }, 4, 4)),
@@ -136,7 +136,7 @@ sim.free();
   const manifest = JSON.parse(readFileSync(join(project, 'node_modules', 'munav', 'package.json'), 'utf8'));
   assert.equal(r.version, manifest.version, "version() is the package's version");
   for (const [name, keys] of Object.entries(r.keys)) {
-    assert.deepEqual(keys, KEYS[name], `the keys of ${name} are those its type declares (src/wasm_types.d.ts, tests/npm/api-keys.mjs)`);
+    assert.deepEqual(keys, KEYS[name], `the keys of ${name} are those its type declares (src/wasm_types.d.ts, tests/packages/api-keys.mjs)`);
   }
   const allowed = new Set(KEYS.scenario);
   for (const s of r.scenarios) {

@@ -2,7 +2,7 @@
 // The keys of every object the munav API returns, as its TypeScript types
 // declare them (src/wasm_types.d.ts). `tsc` checks each list against its
 // type (`@satisfies` with a Record over `keyof`: a key missing here or not
-// declared there fails), and package.test.mjs compares the lists with the
+// declared there fails), and npm.test.mjs compares the lists with the
 // objects a real run returns: so the types and the Rust side cannot drift.
 
 /** @satisfies {Record<keyof import('munav').Outcome, true>} */
@@ -12,7 +12,10 @@ const outcome = { status: true, reached: true, steps: true, path_length: true, t
 const state = { step: true, x: true, y: true, heading: true, status: true, mode: true, goal_bearing: true, obstacle: true, telemetry: true };
 
 /** @satisfies {Record<keyof import('munav').MunavParams, true>} */
-const munavParams = { rho_max: true, ul0: true, ul_max: true, lambda1: true, lambda2: true, k1: true, k_gain: true, epsilon: true, v_ref: true };
+const munavParams = { rho_max: true, ul0: true, ul_max: true, lambda1: true, lambda2: true, k1: true, k_gain: true, epsilon: true, v_ref: true, extensions: true };
+
+/** @satisfies {Record<keyof import('munav').MunavExtensions, true>} */
+const munavExtensions = {};
 
 /** @satisfies {Record<keyof import('munav').PresetInfo, true>} */
 const presetInfo = { name: true, doc: true, params: true };
@@ -47,7 +50,7 @@ const obstacles = {
 };
 
 /** @satisfies {Record<import('munav').AlgorithmName, true>} */
-const algorithms = { munav: true, 'bug2-left': true, 'bug2-right': true, apf: true };
+const algorithms = { munav: true, 'munav-paper': true, 'bug2-left': true, 'bug2-right': true, apf: true };
 
 /** @satisfies {Record<import('munav').Status, true>} */
 const statuses = { running: true, reached: true, unreachable: true, timeout: true };
@@ -59,6 +62,7 @@ export const KEYS = {
   outcome: keys(outcome),
   state: keys(state),
   munavParams: keys(munavParams),
+  munavExtensions: keys(munavExtensions),
   presetInfo: keys(presetInfo),
   presetParam: keys(presetParam),
   fieldSample: keys(fieldSample),
