@@ -22,7 +22,8 @@
 use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
-use crate::sensor::Percept;
+use crate::sensor::{Percept, Scan, SensorModel};
+use crate::world::World;
 
 /// What a controller decides at one step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,22 +49,48 @@ pub struct Truth {
     pub goal: Point2<f64>,
 }
 
+/// The simulation's means of taking a range scan for a controller that asks
+/// for one ([`Ranged`], [`Scanned`]). Constructed only by the simulation.
+pub struct Scanner<'a> {
+    pub(crate) world: &'a World,
+    pub(crate) sensor: &'a SensorModel,
+    pub(crate) rng: &'a mut ChaCha8Rng,
+}
+
+impl Scanner<'_> {
+    /// Scans with `rays` rays plus the goal ray, at the true pose.
+    fn scan(&mut self, percept: &Percept, truth: &Truth, rays: usize) -> Scan {
+        self.sensor.scan(
+            self.world,
+            truth.position,
+            truth.heading,
+            percept.goal_bearing,
+            rays,
+            self.rng,
+        )
+    }
+}
+
 /// Something a controller can be given at each step. Implemented by
-/// [`Percept`] and [`Localized`]; the trait is sealed.
+/// [`Percept`], [`Localized`], [`Ranged`] and [`Scanned`]; the trait is
+/// sealed.
 pub trait Observation: sealed::Sealed + Sized {
-    /// Builds the observation from the sensed percept and the ground truth.
+    /// Builds the observation from the sensed percept and the ground truth,
+    /// scanning when the observation holds a scan.
     #[doc(hidden)]
-    fn observe(percept: &Percept, truth: &Truth) -> Self;
+    fn observe(percept: &Percept, truth: &Truth, scanner: &mut Scanner<'_>) -> Self;
 }
 
 mod sealed {
     pub trait Sealed {}
     impl Sealed for crate::sensor::Percept {}
     impl Sealed for super::Localized {}
+    impl Sealed for super::Ranged {}
+    impl Sealed for super::Scanned {}
 }
 
 impl Observation for Percept {
-    fn observe(percept: &Percept, _truth: &Truth) -> Self {
+    fn observe(percept: &Percept, _truth: &Truth, _scanner: &mut Scanner<'_>) -> Self {
         percept.clone()
     }
 }
@@ -78,10 +105,56 @@ pub struct Localized {
 }
 
 impl Observation for Localized {
-    fn observe(percept: &Percept, truth: &Truth) -> Self {
+    fn observe(percept: &Percept, truth: &Truth, _scanner: &mut Scanner<'_>) -> Self {
         Localized {
             percept: percept.clone(),
             truth: *truth,
+        }
+    }
+}
+
+/// A [`Localized`] observation plus the free range towards the goal: the
+/// [`Scan::goal_range`] of one ray along the sensed goal bearing (DistBug,
+/// the wall follower).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ranged {
+    /// What the sensors report, in F_R (possibly noisy).
+    pub percept: Percept,
+    /// The robot's true position and heading and the goal, world frame.
+    pub truth: Truth,
+    /// Free range (m) along the sensed goal bearing, `INFINITY` when the
+    /// ray meets nothing within the sensing range.
+    pub goal_range: f64,
+}
+
+impl Observation for Ranged {
+    fn observe(percept: &Percept, truth: &Truth, scanner: &mut Scanner<'_>) -> Self {
+        Ranged {
+            percept: percept.clone(),
+            truth: *truth,
+            goal_range: scanner.scan(percept, truth, 0).goal_range,
+        }
+    }
+}
+
+/// A [`Localized`] observation plus a full range scan of
+/// [`SCAN_RAYS`](crate::sensor::SCAN_RAYS) rays in F_R (TangentBug).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scanned {
+    /// What the sensors report, in F_R (possibly noisy).
+    pub percept: Percept,
+    /// The robot's true position and heading and the goal, world frame.
+    pub truth: Truth,
+    /// The scan, robot frame F_R.
+    pub scan: Scan,
+}
+
+impl Observation for Scanned {
+    fn observe(percept: &Percept, truth: &Truth, scanner: &mut Scanner<'_>) -> Self {
+        Scanned {
+            percept: percept.clone(),
+            truth: *truth,
+            scan: scanner.scan(percept, truth, crate::sensor::SCAN_RAYS),
         }
     }
 }
@@ -92,7 +165,7 @@ pub trait Controller {
     type Input: Observation;
 
     /// Short stable name (`munav`, `munav-paper`, `bug2-left`, `bug2-right`,
-    /// `apf`).
+    /// `apf`, `bug1`, `distbug`, `tangent-bug`, `wall-left`, `wall-right`).
     fn name(&self) -> &'static str;
 
     /// Names of the telemetry channels written by [`Controller::telemetry`],
@@ -128,16 +201,39 @@ pub enum Algorithm {
     /// Plain gradient descent on µNav's potential.
     #[serde(rename = "apf")]
     Apf,
+    /// Bug1: circumnavigate, leave at the closest point ([`crate::bug1`]).
+    #[serde(rename = "bug1")]
+    Bug1,
+    /// DistBug: Bug2's following with a free-range leave rule
+    /// ([`crate::distbug`]).
+    #[serde(rename = "distbug")]
+    DistBug,
+    /// TangentBug: motion to goal through the scan's discontinuities
+    /// ([`crate::tangent_bug`]).
+    #[serde(rename = "tangent-bug")]
+    TangentBug,
+    /// Wall follower keeping the wall on its right (turns left)
+    /// ([`crate::wall_follower`]).
+    #[serde(rename = "wall-left")]
+    WallLeft,
+    /// Wall follower keeping the wall on its left (turns right).
+    #[serde(rename = "wall-right")]
+    WallRight,
 }
 
 impl Algorithm {
     /// Every algorithm, in a fixed order.
-    pub const ALL: [Algorithm; 5] = [
+    pub const ALL: [Algorithm; 10] = [
         Algorithm::MuNav,
         Algorithm::MuNavPaper,
         Algorithm::Bug2Left,
         Algorithm::Bug2Right,
         Algorithm::Apf,
+        Algorithm::Bug1,
+        Algorithm::DistBug,
+        Algorithm::TangentBug,
+        Algorithm::WallLeft,
+        Algorithm::WallRight,
     ];
 
     /// The stable name, as used by the CLI, the scenario files and JavaScript.
@@ -148,6 +244,11 @@ impl Algorithm {
             Algorithm::Bug2Left => "bug2-left",
             Algorithm::Bug2Right => "bug2-right",
             Algorithm::Apf => "apf",
+            Algorithm::Bug1 => "bug1",
+            Algorithm::DistBug => "distbug",
+            Algorithm::TangentBug => "tangent-bug",
+            Algorithm::WallLeft => "wall-left",
+            Algorithm::WallRight => "wall-right",
         }
     }
 

@@ -954,6 +954,11 @@ fn algorithm_title(a: Algorithm) -> &'static str {
         Algorithm::Bug2Left => "Bug2 left",
         Algorithm::Bug2Right => "Bug2 right",
         Algorithm::Apf => "APF",
+        Algorithm::Bug1 => "Bug1",
+        Algorithm::DistBug => "DistBug",
+        Algorithm::TangentBug => "TangentBug",
+        Algorithm::WallLeft => "wall follower left",
+        Algorithm::WallRight => "wall follower right",
     }
 }
 
@@ -1053,6 +1058,11 @@ fn algorithm_colour(a: Algorithm) -> &'static str {
         Algorithm::MuNav => "#2ca02c",
         Algorithm::MuNavPaper => "#8c564b",
         Algorithm::Apf => "#9467bd",
+        Algorithm::Bug1 => "#ff7f0e",
+        Algorithm::DistBug => "#17becf",
+        Algorithm::TangentBug => "#e377c2",
+        Algorithm::WallLeft => "#7f7f7f",
+        Algorithm::WallRight => "#bcbd22",
     }
 }
 

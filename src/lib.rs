@@ -20,7 +20,9 @@
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`sensor`]: the percept (what the robot senses, in F_R) and its noise model.
 //! - [`controller`]: the interface every navigation algorithm implements.
-//! - [`munav`], [`bug2`], [`apf`]: the algorithms, one module each.
+//! - [`munav`], [`bug2`], [`apf`], [`bug1`], [`distbug`], [`tangent_bug`],
+//!   [`wall_follower`]: the algorithms, one module each ([`boundary`]: the
+//!   boundary following the bug family shares).
 //! - [`sim`]: the fixed-step simulation loop, outcome and recorder.
 //! - [`presets`]: deterministic generators for the paper's scenario families.
 //!
@@ -51,8 +53,11 @@
 #![forbid(unsafe_code)]
 
 pub mod apf;
+pub mod boundary;
+pub mod bug1;
 pub mod bug2;
 pub mod controller;
+pub mod distbug;
 pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiments;
@@ -63,6 +68,8 @@ pub mod scenario;
 pub mod sensor;
 pub mod sim;
 pub mod svg;
+pub mod tangent_bug;
+pub mod wall_follower;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]

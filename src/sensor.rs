@@ -163,6 +163,79 @@ impl SensorModel {
     }
 }
 
+/// Rays of a [`Scan`]: one every 10°.
+pub const SCAN_RAYS: usize = 36;
+
+/// A range scan in F_R, for the bug family's TangentBug, DistBug and the
+/// wall follower (never given to µNav, whose input is a [`Percept`]).
+///
+/// Ray `i` points at angle `2π·i/N` from F_R's x axis (the direction of
+/// motion), N = `ranges.len()`. Each entry is the distance (m) from the
+/// robot's centre to the first obstacle point along the ray, or
+/// `f64::INFINITY` when the ray meets nothing within the sensing range
+/// (or its return was dropped). Noise as for the closest-obstacle reading:
+/// each return is lost with probability `dropout` and a kept one is
+/// perturbed by `N(0, range_noise²)`, clamped to at least
+/// [`MIN_NOISY_RANGE`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scan {
+    /// Range of each ray (m), `INFINITY` for no return; empty when only
+    /// [`Scan::goal_range`] was measured.
+    pub ranges: Vec<f64>,
+    /// Range (m) of one more ray along the sensed goal bearing
+    /// (`INFINITY` for no return): the free range `F` towards the goal.
+    pub goal_range: f64,
+}
+
+impl Scan {
+    /// Direction of ray `i` in F_R (unit).
+    pub fn direction(&self, i: usize) -> Vector2<f64> {
+        let n = self.ranges.len().max(1) as f64;
+        let a = std::f64::consts::TAU * i as f64 / n;
+        Vector2::new(a.cos(), a.sin())
+    }
+}
+
+impl SensorModel {
+    /// Scans from a robot at `position` moving along `heading` (world
+    /// frame): `rays` rays (0 for only the goal ray) plus the ray along
+    /// `goal_bearing` (F_R, unit, as sensed). See [`Scan`] for the noise.
+    pub fn scan(
+        &self,
+        world: &World,
+        position: Point2<f64>,
+        heading: f64,
+        goal_bearing: Vector2<f64>,
+        rays: usize,
+        rng: &mut ChaCha8Rng,
+    ) -> Scan {
+        let to_world = Rotation2::new(heading);
+        let mut cast = |u: Vector2<f64>| {
+            let end = position + to_world * u * self.range;
+            let t = world.first_contact(position, end, 0.0);
+            if t >= 1.0 {
+                return f64::INFINITY;
+            }
+            if self.dropout > 0.0 && rng.random::<f64>() < self.dropout {
+                return f64::INFINITY;
+            }
+            let d = t * self.range;
+            match &self.range_noise {
+                Some(n) => (d + n.sample(rng)).max(MIN_NOISY_RANGE),
+                None => d,
+            }
+        };
+        let mut ranges = Vec::with_capacity(rays);
+        for i in 0..rays {
+            let a = std::f64::consts::TAU * i as f64 / rays as f64;
+            ranges.push(cast(Vector2::new(a.cos(), a.sin())));
+        }
+        let g = goal_bearing.try_normalize(0.0).unwrap_or_else(Vector2::x);
+        let goal_range = cast(g);
+        Scan { ranges, goal_range }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -38,8 +38,12 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::apf::{self, Apf};
+use crate::bug1::Bug1;
 use crate::bug2::{self, Bug2, Side};
-use crate::controller::{Algorithm, Controller, Decision, Observation, Truth};
+use crate::distbug::DistBug;
+use crate::tangent_bug::TangentBug;
+use crate::wall_follower::WallFollower;
+use crate::controller::{Algorithm, Controller, Decision, Observation, Scanner, Truth};
 use crate::error::ScenarioError;
 use crate::geometry::{closest_point_on_segment, point};
 use crate::munav::MuNav;
@@ -113,16 +117,16 @@ pub struct Outcome {
 /// and the truth: that is the only place the truth can reach a controller,
 /// and only a [`crate::controller::Localized`] one receives it.
 trait DynController: Send {
-    fn step(&mut self, percept: &Percept, truth: &Truth, rng: &mut ChaCha8Rng) -> Decision;
+    fn step(&mut self, percept: &Percept, truth: &Truth, scanner: Scanner<'_>) -> Decision;
     fn name(&self) -> &'static str;
     fn channels(&self) -> &'static [&'static str];
     fn telemetry(&self, out: &mut [f64]);
 }
 
 impl<C: Controller + Send> DynController for C {
-    fn step(&mut self, percept: &Percept, truth: &Truth, rng: &mut ChaCha8Rng) -> Decision {
-        let input = C::Input::observe(percept, truth);
-        Controller::step(self, &input, rng)
+    fn step(&mut self, percept: &Percept, truth: &Truth, mut scanner: Scanner<'_>) -> Decision {
+        let input = C::Input::observe(percept, truth, &mut scanner);
+        Controller::step(self, &input, scanner.rng)
     }
     fn name(&self) -> &'static str {
         Controller::name(self)
@@ -170,6 +174,17 @@ fn build_builtin(
         Algorithm::MuNav => {
             Box::new(MuNav::new(scenario.munav.unwrap_or_default())?.with_time_step(scenario.dt)?)
         }
+        Algorithm::Bug1 => Box::new(Bug1::new(bug2::Params::for_scenario(scenario))?),
+        Algorithm::DistBug => Box::new(DistBug::new(bug2::Params::for_scenario(scenario))?),
+        Algorithm::TangentBug => Box::new(TangentBug::new(bug2::Params::for_scenario(scenario))?),
+        Algorithm::WallLeft => Box::new(WallFollower::new(
+            Side::Left,
+            bug2::Params::for_scenario(scenario),
+        )?),
+        Algorithm::WallRight => Box::new(WallFollower::new(
+            Side::Right,
+            bug2::Params::for_scenario(scenario),
+        )?),
         Algorithm::MuNavPaper => {
             Box::new(MuNav::paper(scenario.munav.unwrap_or_default())?.with_time_step(scenario.dt)?)
         }
@@ -468,7 +483,12 @@ impl Simulation {
             heading: self.heading,
             goal,
         };
-        let decision = self.controller.step(&self.percept, &truth, &mut self.rng);
+        let scanner = Scanner {
+            world: &self.world,
+            sensor: &self.sensor,
+            rng: &mut self.rng,
+        };
+        let decision = self.controller.step(&self.percept, &truth, scanner);
         self.controller.telemetry(&mut self.telemetry);
         let command = match decision {
             Decision::Unreachable => {

@@ -1,0 +1,199 @@
+//! Pieces shared by the bug family ([`bug1`](crate::bug1),
+//! [`bug2`](crate::bug2), [`distbug`](crate::distbug),
+//! [`tangent_bug`](crate::tangent_bug), [`wall_follower`](crate::wall_follower)):
+//! following an obstacle's boundary with the closest-obstacle vector, the
+//! motion towards a target with a push away from a close obstacle, the hit
+//! test, and the detector of a completed circuit round a point.
+//!
+//! Every vector here lives in one frame chosen by the caller (the bugs
+//! work in the world frame); lengths are in metres.
+
+use nalgebra::{Point2, Vector2};
+
+use crate::bug2::{Params, Side};
+use crate::geometry::point_segment_distance;
+
+/// Largest distance correction, as a multiple of the unit repulsive vector.
+pub const MAX_CORRECTION: f64 = 0.7;
+
+/// Boundary-following direction (unit) from the closest-obstacle vector
+/// `r` (nonzero): the tangent on `side` (Left: `(f_y, −f_x)`, the obstacle
+/// on the right; Right: `(−f_y, f_x)`), with `f = −r/|r|`, plus
+/// `gain·(follow_distance − |r|)` (clipped to ±[`MAX_CORRECTION`]) along
+/// `f`, which holds the distance `follow_distance`.
+pub fn follow_direction(side: Side, r: Vector2<f64>, params: &Params) -> Vector2<f64> {
+    let rho = r.norm();
+    let f = -r / rho;
+    let t = match side {
+        Side::Left => Vector2::new(f.y, -f.x),
+        Side::Right => Vector2::new(-f.y, f.x),
+    };
+    let c = (params.gain * (params.follow_distance - rho)).clamp(-MAX_CORRECTION, MAX_CORRECTION);
+    (t + f * c).normalize()
+}
+
+/// Direction (unit) towards `target` (a direction, any length) with a push
+/// along `f` (unit, away from the closest obstacle at distance `rho`) when
+/// the obstacle is closer than the follow distance; `target` itself when
+/// the sum vanishes.
+pub fn towards(target: Vector2<f64>, f: Option<Vector2<f64>>, rho: f64, params: &Params) -> Vector2<f64> {
+    let push = match f {
+        Some(f) if rho < params.follow_distance => {
+            f * (params.gain * (params.follow_distance - rho)).min(MAX_CORRECTION)
+        }
+        _ => Vector2::zeros(),
+    };
+    let Some(u) = target.try_normalize(0.0) else {
+        return target;
+    };
+    let d = u + push;
+    d.try_normalize(0.0).unwrap_or(u)
+}
+
+/// The bugs' hit test: the obstacle at distance `rho` (unit repulsive `f`)
+/// is within the follow distance and lies across the direction of motion
+/// `heading_to` (`f·heading_to < 0`), and the goal, `goal_distance` away,
+/// is not inside the disc the sensor proves free (`D + radius ≤ ρ`, or
+/// `≤ ρmax` with no reading).
+pub fn hits(
+    f: Option<Vector2<f64>>,
+    rho: f64,
+    heading_to: Vector2<f64>,
+    goal_distance: f64,
+    params: &Params,
+) -> bool {
+    let proven_free = goal_distance + params.radius <= rho.min(params.range);
+    let blocking = f.is_some_and(|f| f.dot(&heading_to) < 0.0);
+    rho <= params.follow_distance && blocking && !proven_free
+}
+
+/// Detects a return to a point after having left it: `returned` is true
+/// once the robot has been more than four tolerances away from `point`
+/// and then passes within one tolerance of it. The tolerance is the
+/// larger of the parameters' `return_tolerance` and 1.5 times the longest
+/// step seen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circuit {
+    /// The point, world frame (m).
+    pub point: Point2<f64>,
+    moved_away: bool,
+}
+
+impl Circuit {
+    /// Starts watching `point`.
+    pub fn new(point: Point2<f64>) -> Circuit {
+        Circuit {
+            point,
+            moved_away: false,
+        }
+    }
+
+    /// Updates with the step `previous → position` (world frame) and
+    /// reports whether it closed the circuit.
+    pub fn returned(
+        &mut self,
+        previous: Point2<f64>,
+        position: Point2<f64>,
+        longest_step: f64,
+        params: &Params,
+    ) -> bool {
+        let tolerance = params.return_tolerance.max(1.5 * longest_step);
+        if self.moved_away && point_segment_distance(self.point, previous, position) <= tolerance {
+            return true;
+        }
+        if (position - self.point).norm() > 4.0 * tolerance {
+            self.moved_away = true;
+        }
+        false
+    }
+}
+
+/// The world-frame geometry of one step that every bug computes first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Local {
+    /// Unit vector towards the goal, world frame (as sensed).
+    pub g: Vector2<f64>,
+    /// Vector to the closest obstacle point, world frame (m), if sensed.
+    pub r: Option<Vector2<f64>>,
+    /// Its length (m), `INFINITY` when nothing is sensed.
+    pub rho: f64,
+    /// Unit repulsive direction `−r/|r|`, world frame.
+    pub f: Option<Vector2<f64>>,
+    /// Distance from the robot to the goal (m).
+    pub goal_distance: f64,
+}
+
+impl Local {
+    /// From a percept in F_R and the true pose.
+    pub fn new(percept: &crate::sensor::Percept, truth: &crate::controller::Truth) -> Local {
+        let to_world = nalgebra::Rotation2::new(truth.heading);
+        let g = to_world * percept.goal_bearing;
+        let r = percept
+            .obstacle
+            .map(|r| to_world * r)
+            .filter(|r| r.norm() > 0.0);
+        let rho = r.map_or(f64::INFINITY, |r| r.norm());
+        Local {
+            g,
+            r,
+            rho,
+            f: r.map(|r| -r / r.norm()),
+            goal_distance: (truth.goal - truth.position).norm(),
+        }
+    }
+
+    /// Whether moving towards the goal is free of the closest obstacle (no
+    /// reading, or `f·g ≥ 0`).
+    pub fn goal_side_free(&self) -> bool {
+        self.f.is_none_or(|f| f.dot(&self.g) >= 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> Params {
+        Params {
+            speed: 0.5,
+            radius: 0.1,
+            range: 1.0,
+            follow_distance: 0.2,
+            gain: 10.0,
+            dt: 0.05,
+            return_tolerance: 0.05,
+            leave_margin: 0.01,
+        }
+    }
+
+    #[test]
+    fn following_keeps_the_obstacle_on_the_chosen_side() {
+        // Obstacle straight below at the follow distance: left tangent is +x.
+        let r = Vector2::new(0.0, -0.2);
+        let left = follow_direction(Side::Left, r, &params());
+        let right = follow_direction(Side::Right, r, &params());
+        assert!((left - Vector2::x()).norm() < 1e-12, "{left}");
+        assert!((right + Vector2::x()).norm() < 1e-12, "{right}");
+        // Too close: the correction pulls away (+y).
+        assert!(follow_direction(Side::Left, Vector2::new(0.0, -0.15), &params()).y > 0.0);
+    }
+
+    #[test]
+    fn circuit_needs_to_leave_before_returning() {
+        let p = params();
+        let mut c = Circuit::new(Point2::origin());
+        assert!(!c.returned(Point2::origin(), Point2::new(0.01, 0.0), 0.025, &p));
+        assert!(!c.returned(Point2::new(0.01, 0.0), Point2::new(1.0, 0.0), 0.025, &p));
+        assert!(c.returned(Point2::new(0.02, 0.1), Point2::new(0.02, -0.1), 0.025, &p));
+    }
+
+    #[test]
+    fn hit_only_when_blocking_and_goal_not_proven_free() {
+        let p = params();
+        let f = Some(Vector2::new(-1.0, 0.0));
+        assert!(hits(f, 0.2, Vector2::x(), 5.0, &p));
+        assert!(!hits(f, 0.2, -Vector2::x(), 5.0, &p));
+        assert!(!hits(f, 0.3, Vector2::x(), 5.0, &p));
+        assert!(!hits(f, 0.2, Vector2::x(), 0.05, &p));
+    }
+}

@@ -1,0 +1,167 @@
+//! DistBug (I. Kamon and E. Rivlin, "Sensory-based motion planning with
+//! global proofs", IEEE Trans. Robotics and Automation 13(6), 1997): Bug2's
+//! boundary following with a leave rule that uses the free range towards
+//! the goal, so the robot leaves an obstacle as soon as it can see that it
+//! will get closer than it has ever been.
+//!
+//! Localised like [`bug2`](crate::bug2), and given one range reading along
+//! the goal bearing ([`Ranged`]): `F`, the free range towards the goal,
+//! capped at the sensing range.
+//!
+//! # Behaviour
+//!
+//! - **To goal** (mode 0): along the goal bearing, pushed away from an
+//!   obstacle closer than the follow distance; a hit ([`boundary::hits`])
+//!   starts boundary following at the hit point `H`, turning left (the
+//!   obstacle on the right).
+//! - **Boundary following** (mode 1): `d_min` is the smallest distance to
+//!   the goal over the path since the hit. Leave (back to mode 0) when
+//!   moving towards the goal is free of the closest obstacle (`f·g ≥ 0`)
+//!   and either the goal is visible (`d ≤ F − radius`) or
+//!   `d − F' ≤ d_min − Step` (Kamon and Rivlin's rule: the free range
+//!   promises a point closer than any seen by at least `Step`), with
+//!   `F' = F − follow_distance` because this robot, a disc, stops at the
+//!   follow distance from what the ray met. `Step` is
+//!   the robot's safety margin `follow_distance − radius` (0.1 m for the
+//!   default robot). Coming back to `H` without leaving: **unreachable**.
+//!
+//! Telemetry channels: `mode`, `goal_distance` (m), `free_range` (`F`, m),
+//! `min_distance` (`d_min`, m, NaN when not following), `hit_x`, `hit_y`
+//! (world frame, m, NaN when not following).
+
+use nalgebra::{Point2, Rotation2, Vector2};
+use rand_chacha::ChaCha8Rng;
+
+use crate::boundary::{self, Circuit, Local};
+use crate::bug2::{Params, Side};
+use crate::controller::{Controller, Decision, Ranged};
+use crate::error::ScenarioError;
+
+/// Telemetry channel names of [`DistBug`].
+pub const CHANNELS: &[&str] = &[
+    "mode",
+    "goal_distance",
+    "free_range",
+    "min_distance",
+    "hit_x",
+    "hit_y",
+];
+
+/// The boundary-following episode in progress.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Follow {
+    hit: Circuit,
+    min_distance: f64,
+}
+
+/// The DistBug controller (name `distbug`).
+#[derive(Clone, Debug)]
+pub struct DistBug {
+    params: Params,
+    previous: Option<Point2<f64>>,
+    longest_step: f64,
+    follow: Option<Follow>,
+    last_direction: Option<Vector2<f64>>,
+    goal_distance: f64,
+    free_range: f64,
+}
+
+impl DistBug {
+    /// Builds the controller.
+    ///
+    /// # Errors
+    /// As [`Bug2::new`](crate::bug2::Bug2::new).
+    pub fn new(params: Params) -> Result<DistBug, ScenarioError> {
+        crate::bug2::Bug2::new(Side::Left, params)?;
+        Ok(DistBug {
+            params,
+            previous: None,
+            longest_step: 0.0,
+            follow: None,
+            last_direction: None,
+            goal_distance: f64::NAN,
+            free_range: f64::NAN,
+        })
+    }
+
+    /// Kamon and Rivlin's `Step` (m): the safety margin of the follow
+    /// distance.
+    pub fn step_length(&self) -> f64 {
+        self.params.follow_distance - self.params.radius
+    }
+}
+
+impl Controller for DistBug {
+    type Input = Ranged;
+
+    fn name(&self) -> &'static str {
+        "distbug"
+    }
+
+    fn channels(&self) -> &'static [&'static str] {
+        CHANNELS
+    }
+
+    fn step(&mut self, input: &Ranged, _rng: &mut ChaCha8Rng) -> Decision {
+        let p = self.params;
+        let pos = input.truth.position;
+        let previous = self.previous.replace(pos).unwrap_or(pos);
+        self.longest_step = self.longest_step.max((pos - previous).norm());
+        let local = Local::new(&input.percept, &input.truth);
+        let d = local.goal_distance;
+        let free = input.goal_range.min(p.range);
+        self.goal_distance = d;
+        self.free_range = free;
+        let step = self.step_length();
+
+        match self.follow.as_mut() {
+            None => {
+                if boundary::hits(local.f, local.rho, local.g, d, &p) {
+                    self.follow = Some(Follow {
+                        hit: Circuit::new(pos),
+                        min_distance: d,
+                    });
+                }
+            }
+            Some(follow) => {
+                follow.min_distance = follow.min_distance.min(d);
+                let visible = d <= free - p.radius;
+                // The robot stops following-distance short of what the ray met.
+                let reach = (free - p.follow_distance).max(0.0);
+                let promising = d - reach <= follow.min_distance - step;
+                if local.goal_side_free() && (visible || promising) {
+                    self.follow = None;
+                } else if follow.hit.returned(previous, pos, self.longest_step, &p) {
+                    return Decision::Unreachable;
+                }
+            }
+        }
+
+        let direction = match (self.follow, local.r) {
+            (Some(_), Some(r)) => boundary::follow_direction(Side::Left, r, &p),
+            (Some(_), None) => self.last_direction.unwrap_or(local.g),
+            (None, _) => boundary::towards(local.g, local.f, local.rho, &p),
+        };
+        self.last_direction = Some(direction);
+        let to_robot = Rotation2::new(input.truth.heading).inverse();
+        Decision::Move(to_robot * direction * p.speed)
+    }
+
+    fn telemetry(&self, out: &mut [f64]) {
+        let nan = f64::NAN;
+        let values = match self.follow {
+            None => [0.0, self.goal_distance, self.free_range, nan, nan, nan],
+            Some(f) => [
+                1.0,
+                self.goal_distance,
+                self.free_range,
+                f.min_distance,
+                f.hit.point.x,
+                f.hit.point.y,
+            ],
+        };
+        for (slot, value) in out.iter_mut().zip(values) {
+            *slot = value;
+        }
+    }
+}

@@ -1,0 +1,317 @@
+//! TangentBug (I. Kamon, E. Rivlin and E. Rimon, "A new range-sensor based
+//! globally convergent navigation algorithm for mobile robots", ICRA 1996;
+//! Int. J. Robotics Research 17(9), 1998): motion to the goal through the
+//! endpoints of the obstacles the range sensor sees, and boundary
+//! following with the `d_followed` / `d_reach` leave rule.
+//!
+//! Localised and given a full range scan ([`Scanned`]: the true pose, the
+//! goal, and [`SCAN_RAYS`](crate::sensor::SCAN_RAYS) rays within the
+//! sensing range R, plus the ray along the goal bearing).
+//!
+//! # Behaviour
+//!
+//! With `x` the robot, `T` the goal, `d = |x − T|`, `F` the free range
+//! along the goal bearing (capped at R):
+//!
+//! - **Motion to goal** (mode 0). If the goal ray is free up to the goal or
+//!   to R (`F ≥ min(d, R)`) the robot heads for the goal. Otherwise it
+//!   looks at the *discontinuities* of the scan: the last point of an
+//!   obstacle seen by a ray whose neighbour sees nothing within R, or sees
+//!   something at least [`JUMP`] farther or nearer. For each, the
+//!   subgoal `O` is the point at the same range on the neighbouring (free
+//!   side) ray, just past the obstacle's edge; the robot heads for the `O`
+//!   minimising the heuristic distance `|x − O| + |O − T|`, pushed away from
+//!   an obstacle closer than the follow distance. When the heuristic
+//!   distance of the best subgoal grows above its smallest value since the
+//!   last leave (the robot is in a local minimum), or nothing is visible
+//!   past a blocking obstacle, it switches to boundary following, on the
+//!   side of the chosen subgoal (left of the goal direction: turning left).
+//! - **Boundary following** (mode 1): `d_followed` is the smallest distance
+//!   to the goal of any point of the followed obstacle the scan has shown
+//!   since the switch (the followed obstacle in a scan: the run of
+//!   neighbouring rays without a [`JUMP`] between them around the ray
+//!   nearest the closest-obstacle vector); `d_reach` is the smallest distance to the goal of a
+//!   point of the visible region (each ray's obstacle point, or, for a ray
+//!   meeting nothing, its point at `R − follow_distance`). Leave (mode 0)
+//!   when `d_reach < d_followed − leave_margin` — free space closer to the
+//!   goal than anything on the obstacles seen — and moving towards the goal
+//!   is free of the closest obstacle. Coming back, without leaving, to the
+//!   point where the robot first came within the follow distance after the
+//!   switch: **unreachable**.
+//!
+//! Telemetry channels: `mode`, `goal_distance` (m), `heuristic` (the best
+//! subgoal's `|x − O| + |O − T|`, m, NaN when heading straight for the
+//! goal or following), `d_followed`, `d_reach` (m, NaN outside boundary
+//! following), `subgoal_x`, `subgoal_y` (the chosen subgoal, world frame,
+//! m, NaN when there is none) and `discontinuities` (how many the last
+//! scan showed).
+
+use nalgebra::{Point2, Rotation2, Vector2};
+use rand_chacha::ChaCha8Rng;
+
+use crate::boundary::{self, Circuit, Local};
+use crate::bug2::{Params, Side};
+use crate::controller::{Controller, Decision, Scanned};
+use crate::error::ScenarioError;
+use crate::geometry::cross;
+
+/// Smallest jump between the ranges of neighbouring rays (m) that counts
+/// as a discontinuity.
+pub const JUMP: f64 = 0.5;
+
+/// How much the best heuristic distance must exceed its smallest value
+/// (m) to count as a local minimum.
+pub const MINIMUM_SLACK: f64 = 0.01;
+
+/// Telemetry channel names of [`TangentBug`].
+pub const CHANNELS: &[&str] = &[
+    "mode",
+    "goal_distance",
+    "heuristic",
+    "d_followed",
+    "d_reach",
+    "subgoal_x",
+    "subgoal_y",
+    "discontinuities",
+];
+
+/// The boundary-following episode in progress.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Follow {
+    side: Side,
+    /// Where the robot first came to the follow distance: the point a
+    /// full circuit returns to.
+    start: Option<Circuit>,
+    d_followed: f64,
+    d_reach: f64,
+}
+
+/// The TangentBug controller (name `tangent-bug`).
+#[derive(Clone, Debug)]
+pub struct TangentBug {
+    params: Params,
+    previous: Option<Point2<f64>>,
+    longest_step: f64,
+    follow: Option<Follow>,
+    best_heuristic: f64,
+    last_direction: Option<Vector2<f64>>,
+    goal_distance: f64,
+    heuristic: f64,
+    subgoal: Option<Point2<f64>>,
+    discontinuities: usize,
+}
+
+/// The subgoals of one scan: world-frame points just past each
+/// discontinuity (at the obstacle ray's range, on the free-side ray).
+fn subgoals(input: &Scanned, params: &Params) -> Vec<Point2<f64>> {
+    let ranges = &input.scan.ranges;
+    let n = ranges.len();
+    let to_world = Rotation2::new(input.truth.heading);
+    let x = input.truth.position;
+    let mut out = Vec::new();
+    for i in 0..n {
+        let r = ranges[i];
+        if !r.is_finite() {
+            continue;
+        }
+        for j in [(i + 1) % n, (i + n - 1) % n] {
+            let other = ranges[j];
+            let edge = !other.is_finite() || other - r >= JUMP;
+            if edge && r > params.radius {
+                out.push(x + to_world * input.scan.direction(j) * r);
+            }
+        }
+    }
+    out
+}
+
+impl TangentBug {
+    /// Builds the controller.
+    ///
+    /// # Errors
+    /// As [`Bug2::new`](crate::bug2::Bug2::new).
+    pub fn new(params: Params) -> Result<TangentBug, ScenarioError> {
+        crate::bug2::Bug2::new(Side::Left, params)?;
+        Ok(TangentBug {
+            params,
+            previous: None,
+            longest_step: 0.0,
+            follow: None,
+            best_heuristic: f64::INFINITY,
+            last_direction: None,
+            goal_distance: f64::NAN,
+            heuristic: f64::NAN,
+            subgoal: None,
+            discontinuities: 0,
+        })
+    }
+
+    /// The scan's distances to the goal (m): `(followed, d_reach)`, the
+    /// smallest distance of a point the scan sees on the followed obstacle
+    /// (the run of neighbouring rays, without a [`JUMP`] between them,
+    /// that holds the ray nearest the closest-obstacle direction), and the
+    /// smallest distance of a point of the visible region (each ray's end:
+    /// its obstacle point, or a point `R − follow_distance` along a ray
+    /// that meets nothing, where this robot can still go).
+    fn distances(&self, input: &Scanned) -> (f64, f64) {
+        let p = &self.params;
+        let to_world = Rotation2::new(input.truth.heading);
+        let x = input.truth.position;
+        let goal = input.truth.goal;
+        let scan = &input.scan;
+        let n = scan.ranges.len();
+        let end = |range: f64, u: Vector2<f64>| {
+            let reach = if range.is_finite() {
+                range
+            } else {
+                (p.range - p.follow_distance).max(0.0)
+            };
+            (goal - (x + to_world * u * reach)).norm()
+        };
+        let mut d_reach = end(scan.goal_range, input.percept.goal_bearing);
+        for (i, &range) in scan.ranges.iter().enumerate() {
+            d_reach = d_reach.min(end(range, scan.direction(i)));
+        }
+        // The followed obstacle's run of rays, grown both ways from the ray
+        // nearest the closest obstacle.
+        let mut followed = f64::INFINITY;
+        if let (Some(r), true) = (input.percept.obstacle, n > 0) {
+            let angle = r.y.atan2(r.x).rem_euclid(std::f64::consts::TAU);
+            let first = ((angle / std::f64::consts::TAU * n as f64).round() as usize) % n;
+            let connected = |a: usize, b: usize| {
+                let (ra, rb) = (scan.ranges[a], scan.ranges[b]);
+                ra.is_finite() && rb.is_finite() && (ra - rb).abs() < JUMP
+            };
+            if scan.ranges[first].is_finite() {
+                followed = end(scan.ranges[first], scan.direction(first));
+                for step in [1, n - 1] {
+                    let mut i = first;
+                    for _ in 1..n {
+                        let j = (i + step) % n;
+                        if !connected(i, j) {
+                            break;
+                        }
+                        followed = followed.min(end(scan.ranges[j], scan.direction(j)));
+                        i = j;
+                    }
+                }
+            }
+        }
+        (followed, d_reach)
+    }
+}
+
+impl Controller for TangentBug {
+    type Input = Scanned;
+
+    fn name(&self) -> &'static str {
+        "tangent-bug"
+    }
+
+    fn channels(&self) -> &'static [&'static str] {
+        CHANNELS
+    }
+
+    fn step(&mut self, input: &Scanned, _rng: &mut ChaCha8Rng) -> Decision {
+        let p = self.params;
+        let pos = input.truth.position;
+        let goal = input.truth.goal;
+        let previous = self.previous.replace(pos).unwrap_or(pos);
+        self.longest_step = self.longest_step.max((pos - previous).norm());
+        let local = Local::new(&input.percept, &input.truth);
+        let d = local.goal_distance;
+        self.goal_distance = d;
+        let free = input.scan.goal_range.min(p.range);
+        let candidates = subgoals(input, &p);
+        self.discontinuities = candidates.len();
+        self.heuristic = f64::NAN;
+        self.subgoal = None;
+
+        let (followed, d_reach) = self.distances(input);
+        if let Some(follow) = self.follow.as_mut() {
+            follow.d_followed = follow.d_followed.min(followed);
+            if follow.start.is_none() && local.rho <= p.follow_distance + p.return_tolerance {
+                follow.start = Some(Circuit::new(pos));
+            }
+            follow.d_reach = d_reach;
+            if d_reach < follow.d_followed - p.leave_margin && local.goal_side_free() {
+                self.follow = None;
+                self.best_heuristic = f64::INFINITY;
+            } else if follow
+                .start
+                .as_mut()
+                .is_some_and(|c| c.returned(previous, pos, self.longest_step, &p))
+            {
+                return Decision::Unreachable;
+            }
+        }
+
+        let mut target = None;
+        if self.follow.is_none() {
+            let goal_in_view = free >= d.min(p.range);
+            if goal_in_view {
+                self.best_heuristic = self.best_heuristic.min(d);
+                target = Some(local.g);
+            } else {
+                let best = candidates
+                    .iter()
+                    .map(|&o| (o, (o - pos).norm() + (goal - o).norm()))
+                    .min_by(|a, b| a.1.total_cmp(&b.1));
+                match best {
+                    Some((o, h)) if h <= self.best_heuristic + MINIMUM_SLACK => {
+                        self.best_heuristic = self.best_heuristic.min(h);
+                        self.heuristic = h;
+                        self.subgoal = Some(o);
+                        target = Some(o - pos);
+                    }
+                    _ => {
+                        // Local minimum, or nothing visible past the obstacle:
+                        // follow it on the side of the best subgoal.
+                        let side = match best {
+                            Some((o, _)) if cross(local.g, o - pos) < 0.0 => Side::Right,
+                            _ => Side::Left,
+                        };
+                        self.follow = Some(Follow {
+                            side,
+                            start: None,
+                            d_followed: followed,
+                            d_reach,
+                        });
+                    }
+                }
+            }
+        }
+
+        let direction = match (self.follow, target, local.r) {
+            (Some(f), _, Some(r)) => boundary::follow_direction(f.side, r, &p),
+            (Some(_), _, None) => self.last_direction.unwrap_or(local.g),
+            (None, Some(t), _) => boundary::towards(t, local.f, local.rho, &p),
+            (None, None, _) => local.g,
+        };
+        self.last_direction = Some(direction);
+        let to_robot = Rotation2::new(input.truth.heading).inverse();
+        Decision::Move(to_robot * direction * p.speed)
+    }
+
+    fn telemetry(&self, out: &mut [f64]) {
+        let nan = f64::NAN;
+        let (mode, d_followed, d_reach) = match self.follow {
+            Some(f) => (1.0, f.d_followed, f.d_reach),
+            None => (0.0, nan, nan),
+        };
+        let (sx, sy) = self.subgoal.map_or((nan, nan), |o| (o.x, o.y));
+        let values = [
+            mode,
+            self.goal_distance,
+            self.heuristic,
+            d_followed,
+            d_reach,
+            sx,
+            sy,
+            self.discontinuities as f64,
+        ];
+        for (slot, value) in out.iter_mut().zip(values) {
+            *slot = value;
+        }
+    }
+}
