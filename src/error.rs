@@ -111,4 +111,29 @@ pub enum ScenarioError {
     /// A preset name or preset parameter that does not exist or is out of range.
     #[error("preset: {0}")]
     Preset(String),
+    /// A `grid` obstacle's size or cells are invalid (zero or too large a
+    /// size, cells that are not base64 or not the size's length).
+    #[error("{field}: {problem}")]
+    InvalidGrid {
+        /// JSON path of the field, e.g. `obstacles[0].cells`.
+        field: String,
+        /// What is wrong.
+        problem: String,
+    },
+    /// The start or goal lies in an occupied cell of a `grid` obstacle.
+    #[error(
+        "{field}: {which} is in occupied cell (column {col}, row {row}) of obstacle {obstacle}"
+    )]
+    InOccupiedCell {
+        /// `start` or `goal`.
+        field: String,
+        /// Human-readable name of the point ("start position", "goal").
+        which: String,
+        /// Index into `obstacles`.
+        obstacle: usize,
+        /// Column of the cell (0 at the grid's left).
+        col: usize,
+        /// Row of the cell (0 at the grid's bottom).
+        row: usize,
+    },
 }

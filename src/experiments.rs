@@ -979,6 +979,17 @@ fn world_box(s: &Scenario) -> ([f64; 2], [f64; 2]) {
             Obstacle::Wall { points, thickness } => {
                 points.iter().for_each(|p| grow(*p, thickness / 2.0));
             }
+            Obstacle::Grid {
+                origin,
+                resolution,
+                width,
+                height,
+                ..
+            } => {
+                let (min, max) = crate::grid::extent(*origin, *resolution, *width, *height);
+                grow(min, 0.0);
+                grow(max, 0.0);
+            }
         }
     }
     let m = 0.5;
@@ -1026,6 +1037,18 @@ fn draw_world(svg: &mut Svg, f: &Frame, s: &Scenario) {
                 } else {
                     svg.polyline(&pts, &Style::stroke("#6b6b6b", f.len(*thickness)));
                 }
+            }
+            Obstacle::Grid { .. } => {
+                // One path of the grid's merged rectangles, not one element per cell.
+                let rects: Vec<(f64, f64, f64, f64)> = crate::grid::obstacle_geometry(o)
+                    .rects
+                    .iter()
+                    .map(|[min, max]| {
+                        let (x, y) = f.map(min[0], max[1]);
+                        (x, y, f.len(max[0] - min[0]), f.len(max[1] - min[1]))
+                    })
+                    .collect();
+                svg.rects(&rects, &obstacle);
             }
         }
     }

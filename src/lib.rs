@@ -18,6 +18,8 @@
 //! Module map:
 //! - [`geometry`], [`world`]: obstacles, closest-obstacle and collision queries.
 //! - [`scenario`]: the JSON scenario format and its validation.
+//! - [`grid`]: the occupancy-grid obstacle (cell encoding, geometry).
+//! - [`import`]: MovingAI, ROS map_server and picture importers.
 //! - [`sensor`]: the percept (what the robot senses, in F_R) and its noise model.
 //! - [`controller`]: the interface every navigation algorithm implements.
 //! - [`munav`], [`bug2`], [`apf`]: the algorithms, one module each.
@@ -57,6 +59,8 @@ pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiments;
 pub mod geometry;
+pub mod grid;
+pub mod import;
 pub mod munav;
 pub mod presets;
 pub mod scenario;

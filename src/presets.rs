@@ -491,6 +491,17 @@ fn extent(o: &Obstacle) -> (Xy, Xy) {
         Obstacle::Wall { points, thickness } => {
             points.iter().for_each(|&p| grow(p, 0.5 * thickness));
         }
+        Obstacle::Grid {
+            origin,
+            resolution,
+            width,
+            height,
+            ..
+        } => {
+            let (min, max) = crate::grid::extent(*origin, *resolution, *width, *height);
+            grow(min, 0.0);
+            grow(max, 0.0);
+        }
     }
     (lo, hi)
 }
@@ -512,6 +523,7 @@ fn boundary_length(o: &Obstacle) -> f64 {
         Obstacle::Wall { points, thickness } => {
             2.0 * points.windows(2).map(|w| dist(&w[0], &w[1])).sum::<f64>() + PI * thickness
         }
+        Obstacle::Grid { .. } => crate::grid::boundary_length(o),
     }
 }
 
@@ -536,6 +548,19 @@ fn shift_obstacle(o: Obstacle, by: Xy) -> Obstacle {
         Obstacle::Wall { points, thickness } => Obstacle::Wall {
             points: points.into_iter().map(|p| shift(p, by)).collect(),
             thickness,
+        },
+        Obstacle::Grid {
+            origin,
+            resolution,
+            width,
+            height,
+            cells,
+        } => Obstacle::Grid {
+            origin: shift(origin, by),
+            resolution,
+            width,
+            height,
+            cells,
         },
     }
 }

@@ -7,19 +7,24 @@
 //!   "obstacles": [ { "type": "polygon", "points": [[x, y], ...] },
 //!                  { "type": "circle", "center": [x, y], "radius": r },
 //!                  { "type": "rect", "min": [x, y], "max": [x, y] },
-//!                  { "type": "wall", "points": [[x, y], ...], "thickness": w } ],
+//!                  { "type": "wall", "points": [[x, y], ...], "thickness": w },
+//!                  { "type": "grid", "origin": [x, y], "resolution": m,
+//!                    "width": w, "height": h, "cells": "base64 bitset" } ],
 //!   "robot":  { "radius": r, "speed": v },
 //!   "sensor": { "range": m, "bearing_noise": rad, "range_noise": m, "dropout": p },
 //!   "dt": s, "seed": n, "max_steps": n }
 //! ```
 //!
-//! Units are metres, seconds and radians, all in the world frame.
+//! Units are metres, seconds and radians, all in the world frame. The
+//! `grid` obstacle (an occupancy grid) and its cell encoding are described
+//! in [`crate::grid`].
 
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
 use crate::error::ScenarioError;
 use crate::geometry;
+use crate::grid::{self, Occupancy};
 use crate::world::World;
 
 /// The only scenario format version this crate reads and writes.
@@ -71,6 +76,34 @@ pub enum Obstacle {
         /// Full thickness (m), > 0.
         thickness: f64,
     },
+    /// An occupancy grid: square cells, each occupied or free (see
+    /// [`crate::grid`] for the encoding of `cells` and the row order).
+    Grid {
+        /// Lower-left corner of cell (0, 0) (m).
+        origin: Xy,
+        /// Side of a cell (m), > 0.
+        resolution: f64,
+        /// Number of columns, ≥ 1.
+        width: u64,
+        /// Number of rows, ≥ 1 (row 0 at the bottom).
+        height: u64,
+        /// The occupied cells: base64 of a row-major bitset.
+        cells: String,
+    },
+}
+
+impl Obstacle {
+    /// A `grid` obstacle holding `occupancy`, cell (0, 0) at `origin` (m),
+    /// cells `resolution` (m) wide.
+    pub fn grid(origin: Xy, resolution: f64, occupancy: &Occupancy) -> Obstacle {
+        Obstacle::Grid {
+            origin,
+            resolution,
+            width: occupancy.width() as u64,
+            height: occupancy.height() as u64,
+            cells: occupancy.encode(),
+        }
+    }
 }
 
 /// The robot's body and motion limits.
@@ -335,7 +368,67 @@ impl Checker {
                 }
                 ok & self.positive(&format!("{field}.thickness"), *thickness)
             }
+            Obstacle::Grid {
+                origin,
+                resolution,
+                width,
+                height,
+                cells,
+            } => {
+                let mut ok = self.finite_xy(&format!("{field}.origin"), *origin)
+                    & self.positive(&format!("{field}.resolution"), *resolution);
+                if let Err(e) = Occupancy::decode(*width, *height, cells) {
+                    self.push(ScenarioError::InvalidGrid {
+                        field: format!("{field}.{}", e.field),
+                        problem: e.problem,
+                    });
+                    ok = false;
+                }
+                if ok {
+                    // The far corner must be a finite number too.
+                    let far = [
+                        origin[0] + *width as f64 * resolution,
+                        origin[1] + *height as f64 * resolution,
+                    ];
+                    ok &= self.finite_xy(&format!("{field}.resolution"), far);
+                }
+                ok
+            }
         }
+    }
+
+    /// Start or goal in an occupied cell of a grid obstacle (a clearer
+    /// message than the generic one); returns whether one was found.
+    fn occupied_cell(&mut self, field: &str, which: &str, p: Xy, obstacles: &[Obstacle]) -> bool {
+        for (i, o) in obstacles.iter().enumerate() {
+            let Obstacle::Grid {
+                origin,
+                resolution,
+                width,
+                height,
+                cells,
+            } = o
+            else {
+                continue;
+            };
+            let Ok(g) = Occupancy::decode(*width, *height, cells) else {
+                continue;
+            };
+            if let Some((col, row)) = grid::cell_of(p, *origin, *resolution, g.width(), g.height())
+            {
+                if g.get(col, row) {
+                    self.push(ScenarioError::InOccupiedCell {
+                        field: field.to_owned(),
+                        which: which.to_owned(),
+                        obstacle: i,
+                        col,
+                        row,
+                    });
+                    return true;
+                }
+            }
+        }
+        false
     }
 
     /// Start or goal against the world: inside the arena, clear of every
@@ -543,10 +636,11 @@ impl Scenario {
         if world_ok {
             let world = World::from_scenario(self);
             let radius = if radius_ok { self.robot.radius } else { 0.0 };
-            if start_ok {
+            if start_ok && !c.occupied_cell("start", "start position", self.start, &self.obstacles)
+            {
                 c.placement("start", "start position", self.start, &world, radius);
             }
-            if goal_ok {
+            if goal_ok && !c.occupied_cell("goal", "goal", self.goal, &self.obstacles) {
                 c.placement("goal", "goal", self.goal, &world, radius);
             }
         }

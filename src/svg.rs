@@ -150,6 +150,28 @@ impl Svg {
         );
     }
 
+    /// Many axis-aligned rectangles `(x, y, w, h)` (top-left corner and
+    /// size, pixels) as one `<path>` element: an occupancy grid's merged
+    /// cells, without one element per rectangle.
+    pub fn rects(&mut self, rects: &[(f64, f64, f64, f64)], style: &Style) {
+        if rects.is_empty() {
+            return;
+        }
+        let mut d = String::with_capacity(rects.len() * 24);
+        for &(x, y, w, h) in rects {
+            let _ = write!(
+                d,
+                "M{} {}h{}v{}h{}z",
+                num(x),
+                num(y),
+                num(w.max(0.0)),
+                num(h.max(0.0)),
+                num(-w.max(0.0))
+            );
+        }
+        let _ = writeln!(self.body, r#"<path d="{d}" {}/>"#, style.attrs());
+    }
+
     /// Circle centred on `(cx, cy)` with radius `r` (pixels).
     pub fn circle(&mut self, cx: f64, cy: f64, r: f64, style: &Style) {
         let _ = writeln!(

@@ -14,6 +14,9 @@
 //! - a wall (a thick polyline) is the union of one capsule of radius
 //!   `thickness / 2` per segment: its end caps and its joints are round;
 //!   a one-point wall is a disc;
+//! - an occupancy grid contributes the boundary of its occupied region as
+//!   zero-radius capsules and its interior as rectangle regions, both made
+//!   by [`crate::grid`] (which measures the choice);
 //! - the arena (`bounds`) contributes its four inner walls as zero-radius
 //!   capsules; everything outside the box (and on its boundary) counts as
 //!   obstacle.
@@ -309,6 +312,29 @@ impl World {
                                 radius,
                             },
                             owner,
+                        });
+                    }
+                }
+                Obstacle::Grid { .. } => {
+                    // The grid's own module turns it into ordinary
+                    // primitives: boundary segments and interior rectangles.
+                    let geometry = crate::grid::obstacle_geometry(obstacle);
+                    for [a, b] in geometry.segments {
+                        prims.push(Primitive {
+                            capsule: Capsule {
+                                a: point(a),
+                                b: point(b),
+                                radius: 0.0,
+                            },
+                            owner,
+                        });
+                    }
+                    for [min, max] in geometry.rects {
+                        let ring = rect_ring(min, max);
+                        regions.push(Region {
+                            owner: i,
+                            aabb: ring_aabb(&ring),
+                            ring,
                         });
                     }
                 }

@@ -73,6 +73,17 @@ impl Reference {
                     Obstacle::Wall { points, thickness } => {
                         (points.iter().map(|&q| pt(q)).collect(), thickness / 2.0)
                     }
+                    Obstacle::Grid {
+                        origin,
+                        resolution,
+                        width,
+                        height,
+                        ..
+                    } => {
+                        let (min, max) =
+                            munav::grid::extent(*origin, *resolution, *width, *height);
+                        (rect_ring(min, max), 0.0)
+                    }
                 };
                 let mut aabb = [
                     f64::INFINITY,
@@ -126,6 +137,31 @@ impl Reference {
                         .fold(f64::INFINITY, f64::min)
                 };
                 (core - thickness / 2.0).max(0.0)
+            }
+            Obstacle::Grid {
+                origin,
+                resolution,
+                width,
+                height,
+                cells,
+            } => {
+                // Every occupied cell is a box.
+                let Ok(g) = munav::grid::Occupancy::decode(*width, *height, cells) else {
+                    return f64::INFINITY;
+                };
+                let mut best = f64::INFINITY;
+                for r in 0..g.height() {
+                    for c in 0..g.width() {
+                        if g.get(c, r) {
+                            let x0 = origin[0] + c as f64 * resolution;
+                            let y0 = origin[1] + r as f64 * resolution;
+                            let dx = (x0 - p.x).max(p.x - (x0 + resolution)).max(0.0);
+                            let dy = (y0 - p.y).max(p.y - (y0 + resolution)).max(0.0);
+                            best = best.min(dx.hypot(dy));
+                        }
+                    }
+                }
+                best
             }
         }
     }

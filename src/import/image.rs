@@ -1,0 +1,348 @@
+//! Pictures as maps: PGM (Netpbm `P5` binary and `P2` text, 8 or 16 bits)
+//! and PNG (any colour type and depth, decoded by the `png` crate), turned
+//! into an occupancy grid by a brightness threshold.
+//!
+//! Colour pixels are reduced to grey as the mean of their red, green and
+//! blue samples (what ROS `map_server` does), and a pixel with an alpha
+//! channel is composited over white first, so a transparent pixel is
+//! light. By default a pixel darker than the threshold is an obstacle:
+//! walls drawn in black on white.
+
+use std::io::Cursor;
+
+use crate::grid::{Occupancy, check_size};
+use crate::import::ImportError;
+
+/// Largest number of bytes the PNG decoder may allocate (64 MiB: a
+/// 4096 × 4096 RGBA picture).
+const PNG_MEMORY: usize = 64 << 20;
+
+/// A decoded greyscale picture, top row first.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Picture {
+    /// Width (pixels).
+    pub width: usize,
+    /// Height (pixels).
+    pub height: usize,
+    /// Full brightness (white): 255 for 8-bit pictures, up to 65535.
+    pub max: u16,
+    /// Brightness of each pixel, 0 (black) to `max`, row-major, the top
+    /// row first.
+    pub values: Vec<u16>,
+}
+
+impl Picture {
+    /// Brightness of pixel (`col`, `row` from the top) as a fraction of
+    /// full brightness, in [0, 1]; 1 outside the picture.
+    pub fn brightness(&self, col: usize, row: usize) -> f64 {
+        if col >= self.width || row >= self.height || self.max == 0 {
+            return 1.0;
+        }
+        let v = self
+            .values
+            .get(row * self.width + col)
+            .copied()
+            .unwrap_or(self.max);
+        f64::from(v.min(self.max)) / f64::from(self.max)
+    }
+
+    /// The occupancy grid: a pixel darker than `threshold` (a fraction of
+    /// full brightness) is an obstacle, or lighter than it with `invert`.
+    /// Rows are flipped (the picture's top row is the grid's last).
+    ///
+    /// # Errors
+    /// A picture over the grid size limit.
+    pub fn threshold(&self, threshold: f64, invert: bool) -> Result<Occupancy, ImportError> {
+        let mut grid = Occupancy::new_checked(self.width as u64, self.height as u64)?;
+        let h = self.height;
+        for row in 0..h {
+            for col in 0..self.width {
+                let dark = self.brightness(col, row) < threshold;
+                grid.set(col, h - 1 - row, dark != invert);
+            }
+        }
+        Ok(grid)
+    }
+}
+
+/// Decodes a PGM or PNG picture, recognised by its first bytes.
+///
+/// # Errors
+/// Neither format, or a malformed, truncated or too large picture.
+pub fn decode(bytes: &[u8]) -> Result<Picture, ImportError> {
+    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+        decode_png(bytes)
+    } else if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
+        decode_pgm(bytes)
+    } else {
+        Err(ImportError::new(
+            "image: not a PGM (P5 or P2) or PNG picture",
+        ))
+    }
+}
+
+/// Reads the whitespace-separated header numbers of a Netpbm file,
+/// skipping `#` comments; returns the number and the position after it.
+fn pgm_number(bytes: &[u8], mut at: usize, name: &str) -> Result<(u64, usize), ImportError> {
+    loop {
+        match bytes.get(at) {
+            Some(b'#') => {
+                while bytes.get(at).is_some_and(|&b| b != b'\n') {
+                    at += 1;
+                }
+            }
+            Some(b) if b.is_ascii_whitespace() => at += 1,
+            _ => break,
+        }
+    }
+    let start = at;
+    while bytes.get(at).is_some_and(u8::is_ascii_digit) {
+        at += 1;
+    }
+    let digits = bytes.get(start..at).unwrap_or_default();
+    if digits.is_empty() {
+        return Err(ImportError(format!("image: PGM header: missing {name}")));
+    }
+    let text = std::str::from_utf8(digits).unwrap_or("");
+    let v = text
+        .parse()
+        .map_err(|_| ImportError(format!("image: PGM header: {name} too large ({text})")))?;
+    Ok((v, at))
+}
+
+fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
+    let binary = bytes.starts_with(b"P5");
+    let (width, at) = pgm_number(bytes, 2, "width")?;
+    let (height, at) = pgm_number(bytes, at, "height")?;
+    let (max, at) = pgm_number(bytes, at, "maximum value")?;
+    let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
+    if max == 0 || max > 65535 {
+        return Err(ImportError(format!(
+            "image: PGM maximum value must be in 1..=65535 (got {max})"
+        )));
+    }
+    let max = max as u16;
+    let mut values = Vec::with_capacity(n);
+    if binary {
+        // One whitespace byte separates the header from the raster.
+        let raster = bytes.get(at + 1..).unwrap_or_default();
+        let per = if max < 256 { 1 } else { 2 };
+        if raster.len() < n * per {
+            return Err(ImportError(format!(
+                "image: PGM raster truncated: {width} × {height} pixels need {} bytes, got {}",
+                n * per,
+                raster.len()
+            )));
+        }
+        if per == 1 {
+            values.extend(raster.iter().take(n).map(|&b| u16::from(b)));
+        } else {
+            values.extend(
+                raster
+                    .chunks_exact(2)
+                    .take(n)
+                    .map(|p| u16::from_be_bytes([p[0], p[1]])),
+            );
+        }
+    } else {
+        let text = std::str::from_utf8(bytes.get(at..).unwrap_or_default())
+            .map_err(|_| ImportError::new("image: P2 raster is not text"))?;
+        for word in text.split_ascii_whitespace().take(n) {
+            let v: u16 = word.parse().map_err(|_| {
+                ImportError(format!("image: P2 raster: not a pixel value ({word:?})"))
+            })?;
+            values.push(v);
+        }
+        if values.len() < n {
+            return Err(ImportError(format!(
+                "image: PGM raster truncated: {width} × {height} pixels, got {}",
+                values.len()
+            )));
+        }
+    }
+    if let Some(v) = values.iter().find(|&&v| v > max) {
+        return Err(ImportError(format!(
+            "image: pixel value {v} exceeds the maximum {max}"
+        )));
+    }
+    Ok(Picture {
+        width: width as usize,
+        height: height as usize,
+        max,
+        values,
+    })
+}
+
+fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
+    let png_error = |e: png::DecodingError| ImportError(format!("image: PNG: {e}"));
+    let mut decoder =
+        png::Decoder::new_with_limits(Cursor::new(bytes), png::Limits { bytes: PNG_MEMORY });
+    decoder.set_transformations(png::Transformations::normalize_to_color8());
+    let mut reader = decoder.read_info().map_err(png_error)?;
+    let (width, height) = {
+        let info = reader.info();
+        (u64::from(info.width), u64::from(info.height))
+    };
+    let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| ImportError::new("image: PNG too large"))?;
+    let mut buf = vec![0; size];
+    let frame = reader.next_frame(&mut buf).map_err(png_error)?;
+    let samples = frame.color_type.samples();
+    let line = frame.line_size;
+    let mut values = Vec::with_capacity(n);
+    for row in 0..height as usize {
+        let Some(scan) = buf.get(row * line..row * line + width as usize * samples) else {
+            return Err(ImportError::new("image: PNG: truncated frame"));
+        };
+        for px in scan.chunks_exact(samples) {
+            let grey = |c: &[u8]| -> f64 {
+                c.iter().map(|&v| f64::from(v)).sum::<f64>() / c.len().max(1) as f64
+            };
+            let (colour, alpha) = match frame.color_type {
+                png::ColorType::GrayscaleAlpha | png::ColorType::Rgba => {
+                    let (c, a) = px.split_at(samples - 1);
+                    (grey(c), a.first().map_or(1.0, |&a| f64::from(a) / 255.0))
+                }
+                _ => (grey(px), 1.0),
+            };
+            // Over white: a transparent pixel is light.
+            let v = alpha * colour + (1.0 - alpha) * 255.0;
+            values.push(v.round().clamp(0.0, 255.0) as u16);
+        }
+    }
+    Ok(Picture {
+        width: width as usize,
+        height: height as usize,
+        max: 255,
+        values,
+    })
+}
+
+/// Writes a picture as a binary PGM (`P5`, 8 bits if `max` < 256).
+pub fn write_pgm(picture: &Picture) -> Vec<u8> {
+    let mut out = format!(
+        "P5\n{} {}\n{}\n",
+        picture.width, picture.height, picture.max
+    )
+    .into_bytes();
+    for &v in &picture.values {
+        if picture.max < 256 {
+            out.push(v.min(255) as u8);
+        } else {
+            out.extend_from_slice(&v.to_be_bytes());
+        }
+    }
+    out
+}
+
+/// The picture of a grid: black (0) for occupied cells, white (255) for
+/// free ones, the grid's top row first.
+pub fn picture_of(grid: &Occupancy) -> Picture {
+    let (w, h) = (grid.width(), grid.height());
+    let mut values = Vec::with_capacity(w * h);
+    for row in (0..h).rev() {
+        for col in 0..w {
+            values.push(if grid.get(col, row) { 0 } else { 255 });
+        }
+    }
+    Picture {
+        width: w,
+        height: h,
+        max: 255,
+        values,
+    }
+}
+
+/// Encodes a picture with at most 255 as full brightness as an 8-bit
+/// greyscale PNG.
+///
+/// # Errors
+/// A picture too large for PNG, or an encoder failure.
+pub fn write_png(picture: &Picture) -> Result<Vec<u8>, ImportError> {
+    let mut out = Vec::new();
+    let w = u32::try_from(picture.width).map_err(|_| ImportError::new("image: too wide"))?;
+    let h = u32::try_from(picture.height).map_err(|_| ImportError::new("image: too tall"))?;
+    let mut encoder = png::Encoder::new(&mut out, w, h);
+    encoder.set_color(png::ColorType::Grayscale);
+    encoder.set_depth(png::BitDepth::Eight);
+    let e = |e: png::EncodingError| ImportError(format!("image: PNG: {e}"));
+    let mut writer = encoder.write_header().map_err(e)?;
+    let data: Vec<u8> = picture.values.iter().map(|&v| v.min(255) as u8).collect();
+    writer.write_image_data(&data).map_err(e)?;
+    writer.finish().map_err(e)?;
+    Ok(out)
+}
+
+#[cfg(test)]
+#[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_binary_and_text_pgm() {
+        // 3 × 2: top row black, white, grey 100; bottom row white, black, 200.
+        let mut p5 = b"P5\n# a comment\n3 2\n255\n".to_vec();
+        p5.extend_from_slice(&[0, 255, 100, 255, 0, 200]);
+        let p2 = b"P2 3 2 255\n0 255 100\n255 0 200\n";
+        for bytes in [&p5[..], &p2[..]] {
+            let pic = decode(bytes).unwrap();
+            assert_eq!((pic.width, pic.height, pic.max), (3, 2, 255));
+            let g = pic.threshold(0.5, false).unwrap();
+            // Grid row 1 is the picture's top row.
+            assert_eq!(
+                (0..3).map(|c| g.get(c, 1)).collect::<Vec<_>>(),
+                [true, false, true]
+            );
+            assert_eq!(
+                (0..3).map(|c| g.get(c, 0)).collect::<Vec<_>>(),
+                [false, true, false]
+            );
+            let inverted = pic.threshold(0.5, true).unwrap();
+            assert!(!inverted.get(0, 1) && inverted.get(1, 1));
+        }
+    }
+
+    #[test]
+    fn sixteen_bit_pgm() {
+        let mut p5 = b"P5 2 1 65535\n".to_vec();
+        p5.extend_from_slice(&[0x00, 0x10, 0xff, 0x00]);
+        let pic = decode(&p5).unwrap();
+        assert_eq!(pic.values, [0x0010, 0xff00]);
+        let g = pic.threshold(0.5, false).unwrap();
+        assert!(g.get(0, 0) && !g.get(1, 0));
+    }
+
+    #[test]
+    fn png_round_trip() {
+        let mut g = Occupancy::new(5, 3).unwrap();
+        g.set(0, 0, true);
+        g.set(4, 2, true);
+        g.set(2, 1, true);
+        let png = write_png(&picture_of(&g)).unwrap();
+        let back = decode(&png).unwrap().threshold(0.5, false).unwrap();
+        assert_eq!(back, g);
+        let pgm = write_pgm(&picture_of(&g));
+        assert_eq!(decode(&pgm).unwrap().threshold(0.5, false).unwrap(), g);
+    }
+
+    #[test]
+    fn bad_pictures_are_refused() {
+        let cases: [(&[u8], &str); 8] = [
+            (b"GIF89a", "not a PGM"),
+            (b"P5\n3 2\n255\n\x00\x00", "truncated"),
+            (b"P5\n3\n", "missing height"),
+            (b"P5\n0 0\n255\n", "width: must be"),
+            (b"P5\n100000 100000\n255\n", "too large"),
+            (b"P5\n1 1\n0\n\x00", "maximum value"),
+            (b"P2 2 1 10\n3 11\n", "exceeds"),
+            (b"\x89PNG\r\n\x1a\n\x00\x00", "PNG"),
+        ];
+        for (bytes, expected) in cases {
+            let e = decode(bytes).unwrap_err().to_string();
+            assert!(e.contains(expected), "{bytes:?}: {e}");
+            assert!(!e.contains('\n'), "{e}");
+        }
+    }
+}

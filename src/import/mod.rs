@@ -1,0 +1,349 @@
+//! Importers: occupancy maps from other tools' formats, turned into
+//! scenarios with one [`grid`](crate::grid) obstacle. One module per format:
+//!
+//! - [`movingai`]: the MovingAI grid benchmarks, `.map` and `.scen`
+//!   (Sturtevant, *Benchmarks for Grid-Based Pathfinding*, IEEE TCIAIG 2012);
+//! - [`ros`]: ROS `map_server` maps, a YAML file and its PGM or PNG image;
+//! - [`image`]: a greyscale (or colour) PGM or PNG picture and a threshold.
+//!
+//! Every importer gives a [`GridMap`]: the occupied cells, the size of a
+//! cell and where cell (0, 0) sits in the world. The files count rows from
+//! the **top** (row 0 is the first line of a `.map`, the first scan line of
+//! an image); the world's y axis points up, so the importers flip the rows
+//! and the map reads the right way up in the world. Cell coordinates given
+//! to [`GridMap::scenario`] are counted as in the file (column, row from the
+//! top); the start and goal are put at the centres of those cells.
+//!
+//! Nothing here reads files: the caller passes the text or bytes (the CLI
+//! reads them, the page gets them from a drop).
+
+pub mod image;
+pub mod movingai;
+pub mod ros;
+
+use thiserror::Error;
+
+use crate::grid::Occupancy;
+use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
+
+/// Why a map file was refused: one line naming the file's part at fault
+/// (`line 3: ...`, `width: ...`, `image: ...`).
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+#[error("{0}")]
+pub struct ImportError(pub String);
+
+impl ImportError {
+    fn new(message: impl Into<String>) -> ImportError {
+        ImportError(message.into())
+    }
+}
+
+impl From<crate::grid::GridError> for ImportError {
+    fn from(e: crate::grid::GridError) -> Self {
+        ImportError(e.to_string())
+    }
+}
+
+/// An imported occupancy map in world units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GridMap {
+    /// The cells, row 0 at the bottom (the importers flip the files' rows).
+    pub occupancy: Occupancy,
+    /// Side of a cell (m), > 0.
+    pub resolution: f64,
+    /// Lower-left corner of the map (m, world frame).
+    pub origin: Xy,
+}
+
+/// A start and goal cell, counted as in the file: (column, row from the top).
+pub type CellPair = ((usize, usize), (usize, usize));
+
+impl GridMap {
+    /// Number of columns.
+    pub fn width(&self) -> usize {
+        self.occupancy.width()
+    }
+
+    /// Number of rows.
+    pub fn height(&self) -> usize {
+        self.occupancy.height()
+    }
+
+    /// Whether the cell (column, row from the top, as in the file) is
+    /// occupied; cells outside the map count as occupied.
+    pub fn blocked(&self, col: usize, row_from_top: usize) -> bool {
+        match self.height().checked_sub(row_from_top + 1) {
+            Some(row) if col < self.width() => self.occupancy.get(col, row),
+            _ => true,
+        }
+    }
+
+    /// World position (m) of the centre of a cell (column, row from the
+    /// top, as in the file).
+    pub fn cell_centre(&self, col: usize, row_from_top: usize) -> Xy {
+        let row = self.height() as f64 - 1.0 - row_from_top as f64;
+        [
+            self.origin[0] + (col as f64 + 0.5) * self.resolution,
+            self.origin[1] + (row + 0.5) * self.resolution,
+        ]
+    }
+
+    /// The `grid` obstacle holding this map.
+    pub fn obstacle(&self) -> Obstacle {
+        Obstacle::grid(self.origin, self.resolution, &self.occupancy)
+    }
+
+    /// The box the map covers (m, world frame).
+    pub fn bounds(&self) -> Bounds {
+        let (min, max) = crate::grid::extent(
+            self.origin,
+            self.resolution,
+            self.width() as u64,
+            self.height() as u64,
+        );
+        Bounds { min, max }
+    }
+
+    /// A scenario on this map from the centre of cell `start` to the centre
+    /// of cell `goal` (both (column, row from the top)): one `grid` obstacle,
+    /// the map's box as the arena (a benchmark's paths stay on the map), the
+    /// format's defaults otherwise, and a step budget of 5 times the
+    /// map's half-perimeter at full speed (at least the default 100,000), so
+    /// that a robot exploring a large map is not cut short.
+    ///
+    /// # Errors
+    /// A cell outside the map. The scenario is not validated (a start in
+    /// an occupied cell is reported by [`Scenario::validate`]).
+    pub fn scenario(
+        &self,
+        start: (usize, usize),
+        goal: (usize, usize),
+    ) -> Result<Scenario, ImportError> {
+        for (name, (c, r)) in [("start", start), ("goal", goal)] {
+            if c >= self.width() || r >= self.height() {
+                return Err(ImportError(format!(
+                    "{name}: cell ({c}, {r}) is outside the {} × {} map",
+                    self.width(),
+                    self.height()
+                )));
+            }
+        }
+        let mut s = Scenario::new(
+            self.cell_centre(start.0, start.1),
+            self.cell_centre(goal.0, goal.1),
+        );
+        s.obstacles = vec![self.obstacle()];
+        s.bounds = Some(self.bounds());
+        let half_perimeter = (self.width() + self.height()) as f64 * self.resolution;
+        let budget = (5.0 * half_perimeter / (s.robot.speed * s.dt)).ceil();
+        if budget.is_finite() && budget > s.max_steps as f64 {
+            s.max_steps = budget as u64;
+        }
+        Ok(s)
+    }
+
+    /// A start and goal for a map that comes without one: the start is the
+    /// first cell (from the bottom-left, row by row) whose neighbourhood
+    /// within `radius` (m) is free, the goal the cell of the same
+    /// 4-connected free region, equally clear, farthest from it by a
+    /// breadth-first walk. `None` when no cell is clear enough.
+    pub fn default_pair(&self, radius: f64) -> Option<CellPair> {
+        let (w, h) = (self.width(), self.height());
+        // Cells whose centre is more than `radius` from every occupied cell
+        // and from the map's edge: a (2k + 1)² block of free cells, k the
+        // least with (k + ½)·resolution > radius.
+        let k = ((radius / self.resolution - 0.5).floor() + 1.0).clamp(0.0, 1e6) as usize;
+        let clear = self.clear_cells(k);
+        let first = (0..w * h).find(|&i| clear.get(i).copied().unwrap_or(false))?;
+        let mut distance = vec![u32::MAX; w * h];
+        let mut queue = std::collections::VecDeque::from([first]);
+        if let Some(d) = distance.get_mut(first) {
+            *d = 0;
+        }
+        let mut last = first;
+        while let Some(i) = queue.pop_front() {
+            last = i;
+            let d = distance.get(i).copied().unwrap_or(0);
+            let (c, r) = (i % w, i / w);
+            let neighbours = [
+                (c > 0).then(|| i - 1),
+                (c + 1 < w).then(|| i + 1),
+                (r > 0).then(|| i - w),
+                (r + 1 < h).then(|| i + w),
+            ];
+            for j in neighbours.into_iter().flatten() {
+                if clear.get(j).copied().unwrap_or(false) && distance.get(j) == Some(&u32::MAX) {
+                    if let Some(dj) = distance.get_mut(j) {
+                        *dj = d + 1;
+                    }
+                    queue.push_back(j);
+                }
+            }
+        }
+        // Internal rows count from the bottom; the pair counts from the top.
+        let to_file = |i: usize| (i % w, h - 1 - i / w);
+        Some((to_file(first), to_file(last)))
+    }
+
+    /// For every cell (internal order, row 0 at the bottom): whether the
+    /// (2k + 1)² block around it lies on the map and is free. Summed-area
+    /// table, O(cells).
+    fn clear_cells(&self, k: usize) -> Vec<bool> {
+        let (w, h) = (self.width(), self.height());
+        let mut sum = vec![0_u32; (w + 1) * (h + 1)];
+        for r in 0..h {
+            for c in 0..w {
+                let v = u32::from(self.occupancy.get(c, r));
+                let at = |cc: usize, rr: usize| sum.get(rr * (w + 1) + cc).copied().unwrap_or(0);
+                let s = v + at(c, r + 1) + at(c + 1, r) - at(c, r);
+                if let Some(x) = sum.get_mut((r + 1) * (w + 1) + c + 1) {
+                    *x = s;
+                }
+            }
+        }
+        let at = |cc: usize, rr: usize| sum.get(rr * (w + 1) + cc).copied().unwrap_or(0);
+        let mut out = vec![false; w * h];
+        for r in k..h.saturating_sub(k) {
+            for c in k..w.saturating_sub(k) {
+                let (c0, r0, c1, r1) = (c - k, r - k, c + k + 1, r + k + 1);
+                let blocked = at(c1, r1) + at(c0, r0) - at(c0, r1) - at(c1, r0);
+                if let Some(x) = out.get_mut(r * w + c) {
+                    *x = blocked == 0;
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The formats [`import`] reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A MovingAI `.map` file (text).
+    MovingAi,
+    /// A ROS `map_server` YAML file (text) with its image.
+    Ros,
+    /// A PGM or PNG picture.
+    Image,
+}
+
+impl Kind {
+    /// The kind of a file from its name's extension: `.map`, `.yaml`/`.yml`,
+    /// `.pgm`/`.png` (case-insensitive).
+    pub fn from_file_name(name: &str) -> Option<Kind> {
+        let ext = name.rsplit_once('.')?.1.to_ascii_lowercase();
+        match ext.as_str() {
+            "map" => Some(Kind::MovingAi),
+            "yaml" | "yml" => Some(Kind::Ros),
+            "pgm" | "png" => Some(Kind::Image),
+            _ => None,
+        }
+    }
+
+    /// The kind from its name: `movingai` (or `map`), `ros` (or `yaml`),
+    /// `image` (or `pgm`, `png`).
+    pub fn from_name(name: &str) -> Option<Kind> {
+        match name {
+            "movingai" | "map" => Some(Kind::MovingAi),
+            "ros" | "yaml" => Some(Kind::Ros),
+            "image" | "pgm" | "png" => Some(Kind::Image),
+            _ => None,
+        }
+    }
+}
+
+/// Options shared by the importers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Side of a cell (m); `None` takes the format's own: 1 m for MovingAI
+    /// maps and pictures, the YAML's `resolution` for ROS maps.
+    pub cell: Option<f64>,
+    /// Pictures: the fraction of full brightness below which a pixel is an
+    /// obstacle (dark = wall), in (0, 1]; default 0.5.
+    pub threshold: f64,
+    /// Pictures: light pixels are obstacles instead of dark ones.
+    pub invert: bool,
+    /// ROS maps: cells between the YAML's thresholds (unknown) are free
+    /// rather than obstacles.
+    pub unknown_free: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            cell: None,
+            threshold: 0.5,
+            invert: false,
+            unknown_free: false,
+        }
+    }
+}
+
+impl Options {
+    /// Refuses a non-positive cell size or a threshold outside (0, 1].
+    ///
+    /// # Errors
+    /// The option at fault.
+    pub fn check(&self) -> Result<(), ImportError> {
+        if let Some(cell) = self.cell {
+            if !(cell.is_finite() && cell > 0.0) {
+                return Err(ImportError(format!(
+                    "cell: must be a number > 0 (got {cell})"
+                )));
+            }
+        }
+        if !(self.threshold > 0.0 && self.threshold <= 1.0) {
+            return Err(ImportError(format!(
+                "threshold: must be in (0, 1] (got {})",
+                self.threshold
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Imports a map of `kind` from its bytes (text formats as UTF-8). A ROS
+/// map needs its image's bytes too (`image`; the YAML's `image` field names
+/// the file, [`ros::image_name`] reads it).
+///
+/// # Errors
+/// Bad options, a malformed file, a map over the size limit, or a missing
+/// image for a ROS map; one line naming the part at fault.
+pub fn import(
+    kind: Kind,
+    bytes: &[u8],
+    image: Option<&[u8]>,
+    options: &Options,
+) -> Result<GridMap, ImportError> {
+    options.check()?;
+    let text =
+        || std::str::from_utf8(bytes).map_err(|e| ImportError(format!("not UTF-8 text ({e})")));
+    match kind {
+        Kind::MovingAi => {
+            let occupancy = movingai::parse_map(text()?)?;
+            Ok(GridMap {
+                occupancy,
+                resolution: options.cell.unwrap_or(1.0),
+                origin: [0.0, 0.0],
+            })
+        }
+        Kind::Ros => {
+            let meta = ros::parse_yaml(text()?)?;
+            let image = image.ok_or_else(|| {
+                ImportError(format!(
+                    "image: the map's image {:?} was not supplied",
+                    meta.image
+                ))
+            })?;
+            ros::import(&meta, image, options)
+        }
+        Kind::Image => {
+            let picture = image::decode(bytes)?;
+            Ok(GridMap {
+                occupancy: picture.threshold(options.threshold, options.invert)?,
+                resolution: options.cell.unwrap_or(1.0),
+                origin: [0.0, 0.0],
+            })
+        }
+    }
+}

@@ -1,0 +1,372 @@
+//! MovingAI grid benchmarks: `.map` and `.scen` files, as described on the
+//! benchmarks' "File Formats" page (N. Sturtevant, *Benchmarks for
+//! Grid-Based Pathfinding*, IEEE TCIAIG 4(2), 2012).
+//!
+//! A `.map` file:
+//!
+//! ```text
+//! type octile
+//! height 3
+//! width 4
+//! map
+//! @@@@
+//! @..T
+//! @@@@
+//! ```
+//!
+//! The header gives `type` (any word), `height` and `width` (in either
+//! order), then `map`, then `height` lines of `width` characters, the first
+//! line being the top row. `.`, `G` and `S` (swamp, passable) are free;
+//! `@`, `O` (out of bounds), `T` (trees) and `W` (water, not passable from
+//! ordinary terrain) are obstacles. Any other character is refused.
+//!
+//! A `.scen` file starts with `version 1` (or `version 1.0`); each further
+//! non-empty line holds nine fields separated by tabs (or spaces): bucket,
+//! map, map width, map height, start x, start y, goal x, goal y, optimal
+//! length (with √2 diagonals, no corner cutting). Coordinates are cells,
+//! (0, 0) at the top left.
+
+use crate::grid::Occupancy;
+use crate::import::ImportError;
+
+/// Reads a `.map` file into cells (rows flipped: the file's last line is
+/// row 0).
+///
+/// # Errors
+/// A missing or malformed header line, a size of 0 or over
+/// [`crate::grid::MAX_GRID_CELLS`], too few or too short/long rows, an
+/// unknown character; the message gives the line number.
+pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+    let mut width = None;
+    let mut height = None;
+    let mut typed = false;
+    loop {
+        let Some((n, line)) = lines.next() else {
+            return Err(ImportError::new(
+                "truncated header: expected `type`, `height`, `width` and `map` lines",
+            ));
+        };
+        let mut words = line.split_whitespace();
+        match (words.next(), words.next(), words.next()) {
+            (Some("type"), Some(_), None) => typed = true,
+            (Some(key @ ("height" | "width")), Some(value), None) => {
+                let v: u64 = value.parse().map_err(|_| {
+                    ImportError(format!(
+                        "line {n}: {key}: not a whole number (got {value:?})"
+                    ))
+                })?;
+                if key == "height" {
+                    height = Some(v);
+                } else {
+                    width = Some(v);
+                }
+            }
+            (Some("map"), None, None) => break,
+            _ => {
+                return Err(ImportError(format!(
+                    "line {n}: expected `type T`, `height H`, `width W` or `map` (got {:?})",
+                    truncate(line)
+                )));
+            }
+        }
+    }
+    if !typed {
+        return Err(ImportError::new("header: missing `type` line"));
+    }
+    let width = width.ok_or_else(|| ImportError::new("header: missing `width` line"))?;
+    let height = height.ok_or_else(|| ImportError::new("header: missing `height` line"))?;
+    let mut grid = Occupancy::new_checked(width, height)?;
+    let (w, h) = (grid.width(), grid.height());
+    for row in 0..h {
+        let Some((n, line)) = lines.next() else {
+            return Err(ImportError(format!(
+                "map: {row} rows, expected {h} (height)"
+            )));
+        };
+        let got = line.chars().count();
+        if got != w {
+            return Err(ImportError(format!(
+                "line {n}: {got} cells, expected {w} (width)"
+            )));
+        }
+        for (col, ch) in line.chars().enumerate() {
+            let blocked = match ch {
+                '.' | 'G' | 'S' => false,
+                '@' | 'O' | 'T' | 'W' => true,
+                other => {
+                    return Err(ImportError(format!(
+                        "line {n}, column {}: unknown map character {other:?} (expected one of . G S @ O T W)",
+                        col + 1
+                    )));
+                }
+            };
+            grid.set(col, h - 1 - row, blocked);
+        }
+    }
+    if let Some((n, extra)) = lines.find(|(_, l)| !l.trim().is_empty()) {
+        return Err(ImportError(format!(
+            "line {n}: more rows than the height {h} (got {:?})",
+            truncate(extra)
+        )));
+    }
+    Ok(grid)
+}
+
+/// The first 40 characters of a line, for messages.
+fn truncate(line: &str) -> String {
+    line.chars().take(40).collect()
+}
+
+/// One problem of a `.scen` file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenEntry {
+    /// Difficulty bucket (problems of similar optimal length).
+    pub bucket: u32,
+    /// The map's file name as written in the file.
+    pub map: String,
+    /// The map's width and height (cells).
+    pub size: (usize, usize),
+    /// Start cell (column, row from the top).
+    pub start: (usize, usize),
+    /// Goal cell (column, row from the top).
+    pub goal: (usize, usize),
+    /// Optimal octile path length (cells).
+    pub optimal: f64,
+}
+
+/// Reads a `.scen` file.
+///
+/// # Errors
+/// A missing `version` line, a line without nine fields, a field that is
+/// not a number; the message gives the line number and the field.
+pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+    match lines.next() {
+        Some((_, l)) if l.split_whitespace().next() == Some("version") => {
+            let v = l.split_whitespace().nth(1).unwrap_or("");
+            if !matches!(v, "1" | "1.0") {
+                return Err(ImportError(format!(
+                    "line 1: unsupported scenario version {v:?} (expected 1 or 1.0)"
+                )));
+            }
+        }
+        _ => {
+            return Err(ImportError::new(
+                "line 1: a .scen file starts with `version 1`",
+            ));
+        }
+    }
+    let mut out = Vec::new();
+    for (n, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        // Tabs separate the fields; a map path may then hold spaces.
+        let fields: Vec<&str> = if line.contains('\t') {
+            line.split('\t').map(str::trim).collect()
+        } else {
+            line.split_whitespace().collect()
+        };
+        let [bucket, map, w, h, sx, sy, gx, gy, optimal] = fields.as_slice() else {
+            return Err(ImportError(format!(
+                "line {n}: expected 9 fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal length), got {}",
+                fields.len()
+            )));
+        };
+        let int = |name: &str, v: &str| -> Result<usize, ImportError> {
+            v.parse().map_err(|_| {
+                ImportError(format!(
+                    "line {n}: {name}: not a whole number ≥ 0 (got {v:?})"
+                ))
+            })
+        };
+        let optimal: f64 = optimal
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite() && *v >= 0.0)
+            .ok_or_else(|| {
+                ImportError(format!(
+                    "line {n}: optimal length: not a number ≥ 0 (got {optimal:?})"
+                ))
+            })?;
+        out.push(ScenEntry {
+            bucket: bucket.parse().map_err(|_| {
+                ImportError(format!(
+                    "line {n}: bucket: not a whole number ≥ 0 (got {bucket:?})"
+                ))
+            })?,
+            map: (*map).to_owned(),
+            size: (int("map width", w)?, int("map height", h)?),
+            start: (int("start x", sx)?, int("start y", sy)?),
+            goal: (int("goal x", gx)?, int("goal y", gy)?),
+            optimal,
+        });
+    }
+    Ok(out)
+}
+
+/// Checks that every entry of a `.scen` file fits a map of `width × height`
+/// cells: its recorded size is the map's, and its start and goal are on it.
+///
+/// # Errors
+/// The first entry that does not fit (index counted from 0).
+pub fn check_scen(entries: &[ScenEntry], width: usize, height: usize) -> Result<(), ImportError> {
+    for (k, e) in entries.iter().enumerate() {
+        if e.size != (width, height) {
+            return Err(ImportError(format!(
+                "scen entry {k}: map size {} × {} differs from the map's {width} × {height}",
+                e.size.0, e.size.1
+            )));
+        }
+        for (name, (x, y)) in [("start", e.start), ("goal", e.goal)] {
+            if x >= width || y >= height {
+                return Err(ImportError(format!(
+                    "scen entry {k}: {name} ({x}, {y}) is outside the {width} × {height} map"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Writes cells as a `.map` file (`type octile`), the top row first.
+pub fn write_map(grid: &Occupancy) -> String {
+    let (w, h) = (grid.width(), grid.height());
+    let mut s = format!("type octile\nheight {h}\nwidth {w}\nmap\n");
+    s.reserve((w + 1) * h);
+    for row in (0..h).rev() {
+        for col in 0..w {
+            s.push(if grid.get(col, row) { '@' } else { '.' });
+        }
+        s.push('\n');
+    }
+    s
+}
+
+#[cfg(test)]
+#[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+mod tests {
+    use super::*;
+
+    const SMALL: &str = "type octile\nheight 3\nwidth 4\nmap\n@@@@\n@.GT\nOSW.\n";
+
+    #[test]
+    fn reads_a_small_map_top_row_first() {
+        let g = parse_map(SMALL).unwrap();
+        assert_eq!((g.width(), g.height()), (4, 3));
+        // File row 0 (top) is internal row 2.
+        assert!((0..4).all(|c| g.get(c, 2)));
+        let middle: Vec<bool> = (0..4).map(|c| g.get(c, 1)).collect();
+        assert_eq!(middle, [true, false, false, true]);
+        let bottom: Vec<bool> = (0..4).map(|c| g.get(c, 0)).collect();
+        assert_eq!(bottom, [true, false, true, false]);
+        assert_eq!(
+            write_map(&g),
+            SMALL.replace(['G', 'S'], ".").replace(['O', 'T', 'W'], "@")
+        );
+    }
+
+    #[test]
+    fn header_in_any_order_and_crlf() {
+        let text = "type octile\r\nwidth 2\r\nheight 1\r\nmap\r\n.@\r\n";
+        let g = parse_map(text).unwrap();
+        assert!(!g.get(0, 0) && g.get(1, 0));
+    }
+
+    #[test]
+    fn bad_maps_are_refused_with_the_line() {
+        let cases = [
+            ("type octile\nheight 3\n", "truncated header"),
+            (
+                "type octile\nheight x\nwidth 2\nmap\n",
+                "line 2: height: not a whole number",
+            ),
+            (
+                "type octile\nheight 1\nwidth 2\nmap\n.\n",
+                "line 5: 1 cells, expected 2 (width)",
+            ),
+            (
+                "type octile\nheight 2\nwidth 2\nmap\n..\n",
+                "map: 1 rows, expected 2 (height)",
+            ),
+            (
+                "type octile\nheight 1\nwidth 2\nmap\n.x\n",
+                "line 5, column 2: unknown map character 'x'",
+            ),
+            (
+                "type octile\nheight 0\nwidth 0\nmap\n",
+                "width: must be ≥ 1",
+            ),
+            (
+                "type octile\nheight 100000\nwidth 100000\nmap\n",
+                "too large",
+            ),
+            (
+                "type octile\nheight 1\nwidth 1\nmap\n.\n.\n",
+                "line 6: more rows than the height 1",
+            ),
+            ("height 1\nwidth 1\nmap\n.\n", "missing `type`"),
+            ("type octile\nheight 1\nmap\n.\n", "missing `width`"),
+            ("hello\n", "line 1: expected"),
+            ("", "truncated header"),
+        ];
+        for (text, expected) in cases {
+            let e = parse_map(text).unwrap_err().to_string();
+            assert!(e.contains(expected), "{text:?}: {e}");
+            assert!(!e.contains('\n'), "{e}");
+        }
+    }
+
+    #[test]
+    fn reads_a_scen_file() {
+        let text = "version 1\n0\tmaps/a.map\t4\t3\t1\t1\t2\t1\t1\n3\tmaps/a.map\t4\t3\t1\t2\t3\t2\t2.41421\n";
+        let e = parse_scen(text).unwrap();
+        assert_eq!(e.len(), 2);
+        assert_eq!(e[1].bucket, 3);
+        assert_eq!(e[1].map, "maps/a.map");
+        assert_eq!((e[1].start, e[1].goal, e[1].size), ((1, 2), (3, 2), (4, 3)));
+        assert!((e[1].optimal - 2.41421).abs() < 1e-12);
+        assert!(check_scen(&e, 4, 3).is_ok());
+        assert!(check_scen(&e, 5, 3).unwrap_err().0.contains("differs"));
+        // Space-separated, version 1.0.
+        assert_eq!(
+            parse_scen("version 1.0\n0 a.map 4 3 0 0 1 1 1.4\n")
+                .unwrap()
+                .len(),
+            1
+        );
+    }
+
+    #[test]
+    fn bad_scen_files_are_refused_with_the_line() {
+        let cases = [
+            ("", "starts with `version 1`"),
+            ("version 2\n", "unsupported scenario version"),
+            (
+                "version 1\n0\ta.map\t4\t3\t1\t1\t2\n",
+                "line 2: expected 9 fields",
+            ),
+            (
+                "version 1\n0\ta.map\t4\t3\t-1\t1\t2\t1\t1\n",
+                "line 2: start x: not a whole number",
+            ),
+            (
+                "version 1\n0\ta.map\t4\t3\t1\t1\t2\t1\tNaN\n",
+                "optimal length",
+            ),
+        ];
+        for (text, expected) in cases {
+            let e = parse_scen(text).unwrap_err().to_string();
+            assert!(e.contains(expected), "{text:?}: {e}");
+        }
+        let e = parse_scen("version 1\n0\ta.map\t4\t3\t9\t1\t2\t1\t1\n").unwrap();
+        assert!(check_scen(&e, 4, 3).unwrap_err().0.contains("outside"));
+    }
+}

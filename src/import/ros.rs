@@ -1,0 +1,314 @@
+//! ROS `map_server` maps: a YAML file describing an image (PGM or PNG),
+//! as documented for ROS `map_server` (and ROS 2 `nav2_map_server`):
+//!
+//! ```yaml
+//! image: office.pgm
+//! resolution: 0.05
+//! origin: [-10.0, -5.0, 0.0]
+//! negate: 0
+//! occupied_thresh: 0.65
+//! free_thresh: 0.196
+//! mode: trinary
+//! ```
+//!
+//! - `image`: the picture's file name, relative to the YAML file;
+//! - `resolution`: metres per pixel;
+//! - `origin`: the world pose `[x, y, yaw]` of the **lower-left** pixel;
+//!   only `yaw = 0` is supported (the grid obstacle is axis-aligned);
+//! - `negate`: 0 or 1 (or `false`/`true`): whether white is occupied;
+//! - `occupied_thresh`, `free_thresh`: a pixel's occupancy probability
+//!   `p = (255 − v) / 255` (or `v / 255` with `negate`), `v` the mean of its
+//!   colour channels, is occupied above `occupied_thresh`, free below
+//!   `free_thresh`, and unknown in between;
+//! - `mode` (optional): `trinary` (default) or `scale` read as above;
+//!   `raw` reads `v` itself as the occupancy in percent (`v > 100`
+//!   unknown).
+//!
+//! Unknown cells are obstacles by default ([`Options::unknown_free`]
+//! makes them free): a robot should not plan through what the map does not
+//! know. The YAML is parsed by `serde-saphyr` (a maintained, panic-free
+//! YAML parser); unknown keys are ignored, as `map_server` ignores them.
+
+use serde::Deserialize;
+
+use crate::import::image::decode;
+use crate::import::{GridMap, ImportError, Options};
+
+/// `negate` as ROS writes it: 0/1 or a boolean.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+enum Flag {
+    Bool(bool),
+    Int(i64),
+}
+
+#[derive(Debug, Deserialize)]
+struct Yaml {
+    image: Option<String>,
+    resolution: Option<f64>,
+    origin: Option<Vec<f64>>,
+    negate: Option<Flag>,
+    occupied_thresh: Option<f64>,
+    free_thresh: Option<f64>,
+    mode: Option<String>,
+}
+
+/// How pixel values are read ([`RosMap::mode`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Occupied, free or unknown by the two thresholds.
+    Trinary,
+    /// As `Trinary` for a binary grid (intermediate values are unknown).
+    Scale,
+    /// The pixel value is the occupancy in percent.
+    Raw,
+}
+
+/// The map's description, from the YAML file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RosMap {
+    /// The image's file name, relative to the YAML file.
+    pub image: String,
+    /// Metres per pixel, > 0.
+    pub resolution: f64,
+    /// World position (m) of the lower-left pixel's lower-left corner.
+    pub origin: [f64; 2],
+    /// Whether white is occupied.
+    pub negate: bool,
+    /// Occupancy probability above which a pixel is occupied.
+    pub occupied_thresh: f64,
+    /// Occupancy probability below which a pixel is free.
+    pub free_thresh: f64,
+    /// How pixel values are read.
+    pub mode: Mode,
+}
+
+/// Reads the YAML description of a ROS map.
+///
+/// # Errors
+/// Text that is not YAML, a missing `image`, `resolution`, `origin`,
+/// `occupied_thresh` or `free_thresh`, a value out of range, a rotated
+/// origin; the message names the key.
+pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
+    let yaml: Yaml = serde_saphyr::from_str(text).map_err(|e| {
+        let message = e.to_string();
+        let first = message.lines().next().unwrap_or("").trim().to_owned();
+        ImportError(format!("yaml: {first}"))
+    })?;
+    let missing = |key: &str| {
+        ImportError(format!(
+            "{key}: missing (a ROS map YAML needs image, resolution, origin, occupied_thresh and free_thresh)"
+        ))
+    };
+    let image = yaml.image.ok_or_else(|| missing("image"))?;
+    if image.trim().is_empty() {
+        return Err(ImportError::new("image: empty file name"));
+    }
+    let resolution = yaml.resolution.ok_or_else(|| missing("resolution"))?;
+    if !(resolution.is_finite() && resolution > 0.0) {
+        return Err(ImportError(format!(
+            "resolution: must be > 0 (got {resolution})"
+        )));
+    }
+    let origin = yaml.origin.ok_or_else(|| missing("origin"))?;
+    let [x, y, rest @ ..] = origin.as_slice() else {
+        return Err(ImportError::new("origin: expected [x, y, yaw]"));
+    };
+    if rest.len() > 1 || !x.is_finite() || !y.is_finite() {
+        return Err(ImportError::new(
+            "origin: expected [x, y, yaw] of finite numbers",
+        ));
+    }
+    if let Some(&yaw) = rest.first() {
+        if yaw != 0.0 {
+            return Err(ImportError(format!(
+                "origin: a rotated map (yaw {yaw} rad) is not supported; only yaw 0"
+            )));
+        }
+    }
+    let negate = match yaml.negate {
+        None | Some(Flag::Bool(false) | Flag::Int(0)) => false,
+        Some(Flag::Bool(true) | Flag::Int(1)) => true,
+        Some(Flag::Int(v)) => return Err(ImportError(format!("negate: must be 0 or 1 (got {v})"))),
+    };
+    let occupied_thresh = yaml
+        .occupied_thresh
+        .ok_or_else(|| missing("occupied_thresh"))?;
+    let free_thresh = yaml.free_thresh.ok_or_else(|| missing("free_thresh"))?;
+    for (key, v) in [
+        ("occupied_thresh", occupied_thresh),
+        ("free_thresh", free_thresh),
+    ] {
+        if !(0.0..=1.0).contains(&v) {
+            return Err(ImportError(format!("{key}: must be in [0, 1] (got {v})")));
+        }
+    }
+    if free_thresh > occupied_thresh {
+        return Err(ImportError(format!(
+            "free_thresh: must not exceed occupied_thresh ({free_thresh} > {occupied_thresh})"
+        )));
+    }
+    let mode = match yaml.mode.as_deref() {
+        None | Some("trinary") => Mode::Trinary,
+        Some("scale") => Mode::Scale,
+        Some("raw") => Mode::Raw,
+        Some(other) => {
+            return Err(ImportError(format!(
+                "mode: unknown mode {other:?} (expected trinary, scale or raw)"
+            )));
+        }
+    };
+    Ok(RosMap {
+        image,
+        resolution,
+        origin: [*x, *y],
+        negate,
+        occupied_thresh,
+        free_thresh,
+        mode,
+    })
+}
+
+/// The image file name a ROS map YAML refers to (for the caller to read).
+///
+/// # Errors
+/// As [`parse_yaml`].
+pub fn image_name(text: &str) -> Result<String, ImportError> {
+    parse_yaml(text).map(|m| m.image)
+}
+
+/// The map from its description and the bytes of its image. The cell size
+/// is the YAML's `resolution` unless `options.cell` overrides it.
+///
+/// # Errors
+/// An image that does not decode or is over the size limit.
+pub fn import(meta: &RosMap, image: &[u8], options: &Options) -> Result<GridMap, ImportError> {
+    let picture = decode(image)?;
+    let mut grid =
+        crate::grid::Occupancy::new_checked(picture.width as u64, picture.height as u64)?;
+    let h = picture.height;
+    for row in 0..h {
+        for col in 0..picture.width {
+            let b = picture.brightness(col, row);
+            let occupied = match meta.mode {
+                Mode::Raw => {
+                    let v = (b * f64::from(picture.max)).round();
+                    if v > 100.0 {
+                        None
+                    } else {
+                        classify(meta, v / 100.0)
+                    }
+                }
+                Mode::Trinary | Mode::Scale => {
+                    classify(meta, if meta.negate { b } else { 1.0 - b })
+                }
+            };
+            let blocked = occupied.unwrap_or(!options.unknown_free);
+            grid.set(col, h - 1 - row, blocked);
+        }
+    }
+    Ok(GridMap {
+        occupancy: grid,
+        resolution: options.cell.unwrap_or(meta.resolution),
+        origin: meta.origin,
+    })
+}
+
+/// Occupied (`Some(true)`), free (`Some(false)`) or unknown (`None`) for an
+/// occupancy probability `p`.
+fn classify(meta: &RosMap, p: f64) -> Option<bool> {
+    if p > meta.occupied_thresh {
+        Some(true)
+    } else if p < meta.free_thresh {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The YAML text for a map image `image` of this resolution and origin,
+/// with `map_server`'s usual thresholds.
+pub fn write_yaml(image: &str, resolution: f64, origin: [f64; 2]) -> String {
+    format!(
+        "image: {image}\nresolution: {resolution}\norigin: [{}, {}, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+        origin[0], origin[1]
+    )
+}
+
+#[cfg(test)]
+#[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+mod tests {
+    use super::*;
+
+    const YAML: &str = "image: room.pgm\nresolution: 0.05\norigin: [-1.0, 2.5, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+
+    #[test]
+    fn reads_the_yaml() {
+        let m = parse_yaml(YAML).unwrap();
+        assert_eq!(m.image, "room.pgm");
+        assert_eq!(
+            (m.resolution, m.origin, m.negate),
+            (0.05, [-1.0, 2.5], false)
+        );
+        assert_eq!(m.mode, Mode::Trinary);
+        assert_eq!(image_name(YAML).unwrap(), "room.pgm");
+        let negated = parse_yaml(&YAML.replace("negate: 0", "negate: true")).unwrap();
+        assert!(negated.negate);
+    }
+
+    #[test]
+    fn trinary_with_unknown_cells() {
+        // 3 × 1: black (occupied), white (free), mid grey 128 (unknown).
+        let mut pgm = b"P5 3 1 255\n".to_vec();
+        pgm.extend_from_slice(&[0, 255, 128]);
+        let m = parse_yaml(YAML).unwrap();
+        let map = import(&m, &pgm, &Options::default()).unwrap();
+        assert_eq!((map.resolution, map.origin), (0.05, [-1.0, 2.5]));
+        let cells: Vec<bool> = (0..3).map(|c| map.occupancy.get(c, 0)).collect();
+        assert_eq!(cells, [true, false, true]);
+        let free = Options {
+            unknown_free: true,
+            cell: Some(0.5),
+            ..Options::default()
+        };
+        let map = import(&m, &pgm, &free).unwrap();
+        assert_eq!(map.resolution, 0.5);
+        let cells: Vec<bool> = (0..3).map(|c| map.occupancy.get(c, 0)).collect();
+        assert_eq!(cells, [true, false, false]);
+        // Negated: white is occupied.
+        let neg = RosMap { negate: true, ..m };
+        let map = import(&neg, &pgm, &Options::default()).unwrap();
+        let cells: Vec<bool> = (0..3).map(|c| map.occupancy.get(c, 0)).collect();
+        assert_eq!(cells, [false, true, true]);
+    }
+
+    #[test]
+    fn bad_yaml_is_refused_naming_the_key() {
+        let cases = [
+            (YAML.replace("image: room.pgm\n", ""), "image: missing"),
+            (YAML.replace("0.05", "-1"), "resolution: must be > 0"),
+            (
+                YAML.replace("[-1.0, 2.5, 0.0]", "[1.0]"),
+                "origin: expected",
+            ),
+            (
+                YAML.replace("[-1.0, 2.5, 0.0]", "[1.0, 2.0, 0.5]"),
+                "rotated",
+            ),
+            (
+                YAML.replace("negate: 0", "negate: 3"),
+                "negate: must be 0 or 1",
+            ),
+            (YAML.replace("0.65", "1.5"), "occupied_thresh: must be in"),
+            (YAML.replace("0.196", "0.9"), "free_thresh: must not exceed"),
+            (format!("{YAML}mode: fancy\n"), "mode: unknown"),
+            ("image: [unclosed".to_owned(), "yaml:"),
+            ("- a list\n".to_owned(), "yaml:"),
+        ];
+        for (text, expected) in cases {
+            let e = parse_yaml(&text).unwrap_err().to_string();
+            assert!(e.contains(expected), "{text:?}: {e}");
+            assert!(!e.contains('\n'), "{e}");
+        }
+    }
+}

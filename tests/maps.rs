@@ -1,0 +1,270 @@
+//! Occupancy grids and the map importers: every importer round-trips
+//! (import → scenario → the occupied cells equal the input's) on the shipped
+//! example maps and on random grids, and the world built from a grid
+//! answers exactly as the union of its occupied cells.
+
+#![expect(
+    clippy::panic,
+    clippy::unwrap_used,
+    reason = "a test fails by panicking"
+)]
+
+use munav::grid::Occupancy;
+use munav::import::image::{picture_of, write_pgm, write_png};
+use munav::import::movingai::{check_scen, parse_scen, write_map};
+use munav::import::ros::{parse_yaml, write_yaml};
+use munav::import::{GridMap, Kind, Options, import};
+use munav::scenario::Obstacle;
+use munav::sim::{Simulation, Status};
+use munav::world::World;
+use munav::{Algorithm, Scenario};
+use nalgebra::Point2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const MAPS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/maps");
+const NAMES: [&str; 3] = ["maze", "rooms", "office"];
+
+fn read(name: &str) -> Vec<u8> {
+    std::fs::read(format!("{MAPS}/{name}")).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The occupied cells a scenario's only obstacle describes.
+fn cells_of(s: &Scenario) -> Occupancy {
+    match s.obstacles.as_slice() {
+        [
+            Obstacle::Grid {
+                width,
+                height,
+                cells,
+                ..
+            },
+        ] => Occupancy::decode(*width, *height, cells).unwrap_or_else(|e| panic!("{e}")),
+        other => panic!("expected one grid obstacle, got {other:?}"),
+    }
+}
+
+/// import → scenario → JSON → scenario → cells, and the world agrees with
+/// the cells at every cell centre.
+fn round_trip(map: &GridMap) -> Occupancy {
+    let pair = map
+        .default_pair(0.1)
+        .unwrap_or_else(|| panic!("no free pair on a {} × {} map", map.width(), map.height()));
+    let s = map
+        .scenario(pair.0, pair.1)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let back = Scenario::from_json(&s.to_json()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back, s);
+    let world = World::from_scenario(&back);
+    let cells = cells_of(&back);
+    for r in 0..cells.height() {
+        for c in 0..cells.width() {
+            let centre = map.cell_centre(c, cells.height() - 1 - r);
+            assert_eq!(
+                world.contains(Point2::new(centre[0], centre[1])),
+                cells.get(c, r),
+                "cell ({c}, {r})"
+            );
+        }
+    }
+    cells
+}
+
+#[test]
+fn every_format_of_the_shipped_maps_gives_the_same_cells() {
+    for name in NAMES {
+        let options = Options::default();
+        let from_map = import(
+            Kind::MovingAi,
+            &read(&format!("{name}.map")),
+            None,
+            &options,
+        )
+        .unwrap();
+        let yaml = read(&format!("{name}.yaml"));
+        let image = parse_yaml(std::str::from_utf8(&yaml).unwrap())
+            .unwrap()
+            .image;
+        let from_ros = import(Kind::Ros, &yaml, Some(&read(&image)), &options).unwrap();
+        let from_png = import(Kind::Image, &read(&format!("{name}.png")), None, &options).unwrap();
+        let from_pgm = import(Kind::Image, &read(&format!("{name}.pgm")), None, &options).unwrap();
+        assert!(from_map.occupancy.count_occupied() > 100, "{name}");
+        for other in [&from_ros, &from_png, &from_pgm] {
+            assert_eq!(other.occupancy, from_map.occupancy, "{name}");
+        }
+        assert_eq!((from_map.resolution, from_ros.resolution), (1.0, 0.5));
+        for map in [&from_map, &from_ros, &from_png] {
+            assert_eq!(round_trip(map), from_map.occupancy, "{name}");
+        }
+        // Every .scen pair fits its map and makes a valid scenario.
+        let scen =
+            parse_scen(std::str::from_utf8(&read(&format!("{name}.scen"))).unwrap()).unwrap();
+        assert!(scen.len() >= 20, "{name}");
+        check_scen(&scen, from_map.width(), from_map.height()).unwrap();
+        for e in &scen {
+            let s = from_map.scenario(e.start, e.goal).unwrap();
+            s.validate()
+                .unwrap_or_else(|err| panic!("{name} {e:?}: {err}"));
+            assert!(e.optimal >= 4.0);
+        }
+    }
+}
+
+/// A random grid: blobs and single cells, about `density` occupied.
+fn random_grid(rng: &mut ChaCha8Rng) -> Occupancy {
+    let (w, h) = (rng.random_range(1..48), rng.random_range(1..48));
+    let density = rng.random_range(0.0..0.6);
+    let mut g = Occupancy::new(w, h).unwrap();
+    for r in 0..h {
+        for c in 0..w {
+            g.set(c, r, rng.random_bool(density));
+        }
+    }
+    g
+}
+
+#[test]
+fn every_importer_round_trips_random_grids() {
+    let mut rng = ChaCha8Rng::seed_from_u64(42);
+    let options = Options::default();
+    for _ in 0..150 {
+        let g = random_grid(&mut rng);
+        let map = import(Kind::MovingAi, write_map(&g).as_bytes(), None, &options).unwrap();
+        assert_eq!(map.occupancy, g);
+        let pgm = write_pgm(&picture_of(&g));
+        assert_eq!(
+            import(Kind::Image, &pgm, None, &options).unwrap().occupancy,
+            g
+        );
+        let png = write_png(&picture_of(&g)).unwrap();
+        assert_eq!(
+            import(Kind::Image, &png, None, &options).unwrap().occupancy,
+            g
+        );
+        let yaml = write_yaml("m.pgm", 0.25, [-3.0, 7.5]);
+        let ros = import(Kind::Ros, yaml.as_bytes(), Some(&pgm), &options).unwrap();
+        assert_eq!(
+            (ros.occupancy.clone(), ros.origin),
+            (g.clone(), [-3.0, 7.5])
+        );
+        // The grid obstacle's own JSON round trip, through the world.
+        if ros.default_pair(0.1).is_some() {
+            assert_eq!(round_trip(&ros), g);
+        }
+    }
+}
+
+/// The world built from a grid has the exact clearance of the union of
+/// its occupied cells (brute force over the cells).
+#[test]
+fn grid_world_clearance_is_exact() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..30 {
+        let g = random_grid(&mut rng);
+        let (origin, res) = (
+            [rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0)],
+            0.5,
+        );
+        let world = World::new(&[Obstacle::grid(origin, res, &g)], None);
+        for _ in 0..200 {
+            let p = [
+                origin[0] + rng.random_range(-2.0..g.width() as f64 * res + 2.0),
+                origin[1] + rng.random_range(-2.0..g.height() as f64 * res + 2.0),
+            ];
+            let mut best = f64::INFINITY;
+            for r in 0..g.height() {
+                for c in 0..g.width() {
+                    if g.get(c, r) {
+                        let lo = [origin[0] + c as f64 * res, origin[1] + r as f64 * res];
+                        let dx = (lo[0] - p[0]).max(p[0] - (lo[0] + res)).max(0.0);
+                        let dy = (lo[1] - p[1]).max(p[1] - (lo[1] + res)).max(0.0);
+                        best = best.min(dx.hypot(dy));
+                    }
+                }
+            }
+            let got = world.clearance(Point2::new(p[0], p[1]));
+            let same = if best.is_finite() {
+                (got - best).abs() < 1e-9
+            } else {
+                got == best
+            };
+            assert!(same, "at {p:?}: world {got}, cells {best}");
+        }
+    }
+}
+
+#[test]
+fn grid_validation_names_the_field() {
+    let base = r#"{"version": 1, "start": [0.5, 0.5], "goal": [3.5, 1.5],
+        "obstacles": [{"type": "grid", "origin": [0, 0], "resolution": 1,
+                       "width": 4, "height": 2, "cells": "CELLS"}]}"#;
+    let with = |cells: &str| base.replace("CELLS", cells);
+    // 0b0000_0010: cell (1, 0) occupied.
+    assert!(Scenario::from_json(&with("Ag==")).is_ok());
+    let cases = [
+        (with("Ag"), "obstacles[0].cells: a 4 × 2 grid needs 1 bytes"),
+        (with("A!=="), "obstacles[0].cells: not valid base64"),
+        (
+            with("AQ=="),
+            "start: start position is in occupied cell (column 0, row 0) of obstacle 0",
+        ),
+        (
+            with("gA=="),
+            "goal: goal is in occupied cell (column 3, row 1) of obstacle 0",
+        ),
+        (
+            base.replace("\"resolution\": 1", "\"resolution\": 0")
+                .replace("CELLS", "Ag=="),
+            "obstacles[0].resolution: must be > 0",
+        ),
+        (
+            base.replace("\"width\": 4", "\"width\": 0")
+                .replace("CELLS", ""),
+            "obstacles[0].width: must be ≥ 1",
+        ),
+        (
+            base.replace("\"width\": 4", "\"width\": 100000")
+                .replace("\"height\": 2", "\"height\": 100000"),
+            "obstacles[0].width: grid of 100000 × 100000 cells is too large",
+        ),
+        (
+            base.replace("\"width\": 4", "\"width\": -4"),
+            "malformed scenario: obstacles[0]: invalid value: integer `-4`",
+        ),
+        // Next to an occupied cell, closer than the robot radius.
+        (
+            base.replace("[0.5, 0.5]", "[0.95, 0.5]")
+                .replace("CELLS", "Ag=="),
+            "start: start position is inside obstacle 0",
+        ),
+    ];
+    for (text, expected) in cases {
+        let e = Scenario::from_json(&text).unwrap_err().to_string();
+        assert!(e.starts_with(expected), "{e}\n  expected {expected}");
+    }
+}
+
+#[test]
+fn munav_reaches_goals_on_the_shipped_rooms() {
+    let map = import(
+        Kind::MovingAi,
+        &read("rooms.map"),
+        None,
+        &Options::default(),
+    )
+    .unwrap();
+    let scen = parse_scen(std::str::from_utf8(&read("rooms.scen")).unwrap()).unwrap();
+    let mut reached = 0;
+    for e in scen.iter().step_by(4) {
+        let s = map.scenario(e.start, e.goal).unwrap();
+        let mut sim = Simulation::new(&s, Algorithm::MuNav).unwrap();
+        let out = sim.run(s.max_steps);
+        reached += usize::from(out.status == Status::Reached);
+        if out.status == Status::Reached {
+            // Never shorter than the straight line between the cell centres.
+            let straight = (s.goal[0] - s.start[0]).hypot(s.goal[1] - s.start[1]);
+            assert!(out.path_length >= straight - s.goal_tolerance - 1e-9);
+        }
+    }
+    assert!(reached >= 4, "µNav reached {reached} of 6");
+}
