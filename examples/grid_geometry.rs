@@ -7,7 +7,10 @@
 //!
 //! `cargo run --release --example grid_geometry`
 
-#![expect(clippy::panic, reason = "a measurement script stops at the first failure")]
+#![expect(
+    clippy::panic,
+    reason = "a measurement script stops at the first failure"
+)]
 
 use std::time::Instant;
 
@@ -121,7 +124,9 @@ fn steps_per_second(s: &Scenario, steps: u64) -> f64 {
 }
 
 fn main() {
-    println!("| grid | rects | boundary segments | rect edges | build: boundary | build: rect edges | clearance: boundary | clearance: rect edges |");
+    println!(
+        "| grid | rects | boundary segments | rect edges | build: boundary | build: rect edges | clearance: boundary | clearance: rect edges |"
+    );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     for (name, g) in [("random 20 %", random_512(3)), ("maze", maze_511(5))] {
         let grid = Obstacle::grid([0.0, 0.0], 1.0, &g);

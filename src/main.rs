@@ -8,6 +8,12 @@
 //! munav bench [--json]                            steps/s and closest-obstacle queries/s
 //! munav experiments [--quick] [--family NAME] [--out DIR] [--json]
 //!                                                 the paper's experiments
+//! munav import FILE [--cell M] [--scen FILE --index K | --start C,R --goal C,R]
+//!                                                 a scenario on a MovingAI, ROS or picture map
+//! munav validate FILE|-                           check a scenario or map file
+//! munav run FILE --algo ALGO --trace FILE.csv     ...and write every step's state
+//! munav scen MAP SCEN [--algo ALGO]... [--buckets LIST] [--every N] [--json]
+//!                                                 a MovingAI benchmark: success, path ÷ optimal
 //! munav completions SHELL                         a shell completion script
 //! munav help [COMMAND], munav COMMAND --help, munav --version
 //! ```

@@ -80,8 +80,7 @@ impl Reference {
                         height,
                         ..
                     } => {
-                        let (min, max) =
-                            munav::grid::extent(*origin, *resolution, *width, *height);
+                        let (min, max) = munav::grid::extent(*origin, *resolution, *width, *height);
                         (rect_ring(min, max), 0.0)
                     }
                 };

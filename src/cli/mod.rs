@@ -13,8 +13,10 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod completions;
 mod experiments;
+mod import;
 mod presets;
 mod run;
+mod scen;
 
 /// µNav robot navigation (Mastrogiovanni, Sgorbissa, Zaccaria 2009) with
 /// the Bug2 and APF baselines: scenarios, runs, benchmarks and the paper's
@@ -45,6 +47,12 @@ enum Command {
     Experiments(experiments::ExperimentsArgs),
     /// Print a shell completion script (e.g. `munav completions bash`).
     Completions(completions::CompletionsArgs),
+    /// Import an occupancy map (MovingAI .map, ROS .yaml, .pgm/.png) and print a scenario on it.
+    Import(import::ImportArgs),
+    /// Check a scenario or a map file: `ok` (exit 0) or the first problem (exit 2).
+    Validate(import::ValidateArgs),
+    /// Run the problems of a MovingAI .scen file; success rate and path ÷ optimal per bucket.
+    Scen(scen::ScenArgs),
 }
 
 impl Command {
@@ -56,6 +64,9 @@ impl Command {
             Command::Bench(a) => bench::bench(a),
             Command::Experiments(a) => experiments::experiments(a),
             Command::Completions(a) => completions::completions(a),
+            Command::Import(a) => import::run(a),
+            Command::Validate(a) => import::validate(a),
+            Command::Scen(a) => scen::run(a),
         }
     }
 }
@@ -74,7 +85,7 @@ pub fn main() -> ExitCode {
     let result = parse(std::env::args_os()).and_then(|cli| match cli.command {
         Some(command) => command.execute(),
         None => Err(Refused(
-            "missing command (presets, preset, run, bench, experiments or completions; see `munav --help`)"
+            "missing command (presets, preset, run, bench, experiments, import, validate, scen or completions; see `munav --help`)"
                 .into(),
         )),
     });

@@ -25,6 +25,11 @@ pub struct RunArgs {
     /// Print the outcome as one JSON object.
     #[arg(long)]
     json: bool,
+    /// Write the run to this CSV file: one row per step (`step`, `time`
+    /// s, `x`, `y` m world frame, `heading` rad, then every telemetry
+    /// channel of the algorithm, by name).
+    #[arg(long, value_name = "FILE.csv")]
+    trace: Option<PathBuf>,
 }
 
 /// The algorithms' stable names, for `--algo` (with suggestions on typos).
@@ -67,12 +72,61 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
     }
     let mut sim = Simulation::new(&scenario, algo)?;
     sim.set_recording(false);
-    let outcome = sim.run(scenario.max_steps);
+    let outcome = match &args.trace {
+        Some(path) => run_traced(&mut sim, scenario.max_steps, scenario.dt, path)?,
+        None => sim.run(scenario.max_steps),
+    };
     if args.json {
         emit(&serde_json::to_string(&outcome)?)
     } else {
         print_outcome(algo, &outcome)
     }
+}
+
+/// Runs like [`Simulation::run`], writing every step's state to a CSV file.
+fn run_traced(
+    sim: &mut Simulation,
+    max_steps: u64,
+    dt: f64,
+    path: &Path,
+) -> Result<Outcome, Refused> {
+    use std::io::Write;
+    let at = |e: std::io::Error| Refused(format!("--trace {:?}: {e}", path.display().to_string()));
+    let file = std::fs::File::create(path).map_err(at)?;
+    let mut out = std::io::BufWriter::new(file);
+    let mut header = String::from("step,time,x,y,heading");
+    for name in sim.channels() {
+        header.push(',');
+        header.push_str(name);
+    }
+    writeln!(out, "{header}").map_err(at)?;
+    let row = |sim: &Simulation, step: u64, out: &mut std::io::BufWriter<std::fs::File>| {
+        let p = sim.position();
+        let mut line = format!(
+            "{step},{:?},{:?},{:?},{:?}",
+            step as f64 * dt,
+            p.x,
+            p.y,
+            sim.heading()
+        );
+        for v in sim.telemetry() {
+            line.push(',');
+            if v.is_finite() {
+                // Debug: shortest round-trip form, exponent for tiny or huge values.
+                line.push_str(&format!("{v:?}"));
+            }
+        }
+        writeln!(out, "{line}")
+    };
+    row(sim, 0, &mut out).map_err(at)?;
+    let mut step = 0;
+    while step < max_steps && sim.status() == munav::Status::Running {
+        sim.step();
+        step += 1;
+        row(sim, step, &mut out).map_err(at)?;
+    }
+    out.flush().map_err(at)?;
+    Ok(sim.outcome())
 }
 
 fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {

@@ -1,0 +1,204 @@
+//! `munav import FILE [--cell M] [--scen FILE --index K | --start C,R --goal C,R]`
+//! and `munav validate FILE`: occupancy maps in, scenarios out.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use munav::Scenario;
+use munav::import::movingai::{check_scen, parse_scen};
+use munav::import::{GridMap, Kind, Options, import, ros};
+
+use super::{Refused, emit};
+
+/// The importers' options, shared by `import` and `scen`.
+#[derive(Debug, Args)]
+pub struct MapOptions {
+    /// The file's format; by default from its extension (`.map`,
+    /// `.yaml`/`.yml`, `.pgm`/`.png`).
+    #[arg(long, value_name = "KIND", value_parser = ["movingai", "ros", "image"])]
+    kind: Option<String>,
+    /// Side of a cell (m); default 1 m for MovingAI maps and pictures, the
+    /// YAML's `resolution` for ROS maps.
+    #[arg(long, value_name = "M")]
+    cell: Option<f64>,
+    /// Pictures: brightness (fraction of white) below which a pixel is an obstacle.
+    #[arg(long, value_name = "T", default_value_t = 0.5)]
+    threshold: f64,
+    /// Pictures: light pixels are obstacles instead of dark ones.
+    #[arg(long)]
+    invert: bool,
+    /// ROS maps: unknown cells are free instead of obstacles.
+    #[arg(long)]
+    unknown_free: bool,
+}
+
+/// `munav import`.
+#[derive(Debug, Args)]
+pub struct ImportArgs {
+    /// The map: MovingAI `.map`, ROS `.yaml` (its image is read from beside
+    /// it), or a `.pgm`/`.png` picture.
+    #[arg(value_name = "FILE")]
+    file: PathBuf,
+    #[command(flatten)]
+    options: MapOptions,
+    /// Take the start and goal from this MovingAI `.scen` file...
+    #[arg(long, value_name = "FILE", requires = "index", conflicts_with_all = ["start", "goal"])]
+    scen: Option<PathBuf>,
+    /// ...its K-th problem (from 0).
+    #[arg(long, value_name = "K", requires = "scen")]
+    index: Option<usize>,
+    /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
+    /// the robot starts at the cell's centre. Default: a free cell near the
+    /// bottom-left corner.
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
+    start: Option<(usize, usize)>,
+    /// Goal cell `COLUMN,ROW`. Default: the free cell farthest from the start.
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
+    goal: Option<(usize, usize)>,
+}
+
+/// `munav validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// A scenario (JSON, or `-` for standard input) or a map file (`.map`,
+    /// `.scen`, `.yaml`, `.pgm`, `.png`).
+    #[arg(value_name = "FILE|-")]
+    file: PathBuf,
+}
+
+fn parse_cell(text: &str) -> Result<(usize, usize), String> {
+    let (c, r) = text
+        .split_once(',')
+        .ok_or_else(|| format!("expects COLUMN,ROW, got {text:?}"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<usize>()
+            .map_err(|_| format!("{v:?} is not a cell index (a whole number ≥ 0)"))
+    };
+    Ok((num(c)?, num(r)?))
+}
+
+fn quoted(path: &Path) -> String {
+    format!("{:?}", path.display().to_string())
+}
+
+fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
+    std::fs::read(path).map_err(|e| Refused(format!("{}: {e}", quoted(path))))
+}
+
+/// Reads and imports a map file (a ROS YAML's image from beside it).
+pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
+    let kind = match &options.kind {
+        Some(k) => Kind::from_name(k),
+        None => Kind::from_file_name(&path.to_string_lossy()),
+    }
+    .ok_or_else(|| {
+        Refused(format!(
+            "{}: unknown map format (expected .map, .yaml, .pgm or .png, or --kind)",
+            quoted(path)
+        ))
+    })?;
+    let opts = Options {
+        cell: options.cell,
+        threshold: options.threshold,
+        invert: options.invert,
+        unknown_free: options.unknown_free,
+    };
+    let bytes = read_bytes(path)?;
+    let at = |e: munav::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
+    let image = if kind == Kind::Ros {
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(path))))?;
+        let name = ros::image_name(text).map_err(at)?;
+        let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
+        let image = std::fs::read(&image_path).map_err(|e| {
+            Refused(format!(
+                "{}: image: {}: {e}",
+                quoted(path),
+                quoted(&image_path)
+            ))
+        })?;
+        Some(image)
+    } else {
+        None
+    };
+    import(kind, &bytes, image.as_deref(), &opts).map_err(at)
+}
+
+/// Reads a `.scen` file and checks it against the map.
+pub fn read_scen(
+    path: &Path,
+    map: &GridMap,
+) -> Result<Vec<munav::import::movingai::ScenEntry>, Refused> {
+    let bytes = read_bytes(path)?;
+    let text = std::str::from_utf8(&bytes)
+        .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(path))))?;
+    let at = |e: munav::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
+    let entries = parse_scen(text).map_err(at)?;
+    check_scen(&entries, map.width(), map.height()).map_err(at)?;
+    Ok(entries)
+}
+
+/// Imports a map and prints a scenario on it.
+pub fn run(args: ImportArgs) -> Result<(), Refused> {
+    let map = read_map(&args.file, &args.options)?;
+    let (start, goal) = match (&args.scen, args.index, args.start, args.goal) {
+        (Some(scen), Some(k), _, _) => {
+            let entries = read_scen(scen, &map)?;
+            let e = entries.get(k).ok_or_else(|| {
+                Refused(format!(
+                    "--index: {k} is past the last problem of {} (it has {})",
+                    quoted(scen),
+                    entries.len()
+                ))
+            })?;
+            (e.start, e.goal)
+        }
+        (_, _, Some(s), Some(g)) => (s, g),
+        _ => {
+            let radius = munav::scenario::RobotConfig::default().radius;
+            map.default_pair(radius).ok_or_else(|| {
+                Refused(format!(
+                    "{}: no free cell clear enough for the robot to start on",
+                    quoted(&args.file)
+                ))
+            })?
+        }
+    };
+    let scenario = map.scenario(start, goal)?;
+    scenario.validate()?;
+    emit(&scenario.to_json())
+}
+
+/// Validates a scenario or a map file: exit 0 with `ok`, or 2 with the
+/// first problem.
+pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
+    let name = args.file.to_string_lossy().to_ascii_lowercase();
+    if name.ends_with(".scen") {
+        let bytes = read_bytes(&args.file)?;
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(&args.file))))?;
+        let entries =
+            parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
+        return emit(&format!("ok: {} problems", entries.len()));
+    }
+    if Kind::from_file_name(&name).is_some() {
+        let options = MapOptions {
+            kind: None,
+            cell: None,
+            threshold: 0.5,
+            invert: false,
+            unknown_free: false,
+        };
+        let map = read_map(&args.file, &options)?;
+        return emit(&format!(
+            "ok: {} × {} cells, {} occupied, {} m per cell",
+            map.width(),
+            map.height(),
+            map.occupancy.count_occupied(),
+            map.resolution
+        ));
+    }
+    let scenario: Scenario = super::run::read_scenario(&args.file)?;
+    emit(&format!("ok: {} obstacles", scenario.obstacles.len()))
+}

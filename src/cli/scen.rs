@@ -1,0 +1,243 @@
+//! `munav scen MAP SCEN [--algo ALGO]... [--buckets LIST] [--every N] [--json]`:
+//! runs the problems of a MovingAI `.scen` file on its map, in parallel,
+//! and reports per bucket and algorithm the success rate and the path
+//! length over the optimal one (as MovingAI and McGuire et al. 2019 report
+//! results: the `.scen`'s optimal octile length, in cells, times the cell
+//! size).
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use munav::Algorithm;
+use munav::sim::{Simulation, Status};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::import::{MapOptions, read_map, read_scen};
+use super::run::{algorithm, algorithm_names};
+use super::{Refused, emit};
+
+/// `munav scen`.
+#[derive(Debug, Args)]
+pub struct ScenArgs {
+    /// The map (`.map`, or any format `munav import` reads).
+    #[arg(value_name = "MAP")]
+    map: PathBuf,
+    /// The MovingAI `.scen` file of problems on it.
+    #[arg(value_name = "SCEN")]
+    scen: PathBuf,
+    /// An algorithm to run; repeatable (default: munav).
+    #[arg(long, value_name = "ALGO", value_parser = algorithm_names())]
+    algo: Vec<String>,
+    /// Only these buckets: a list of numbers and ranges, e.g. `0,3,10-20`.
+    #[arg(long, value_name = "LIST", value_parser = parse_buckets)]
+    buckets: Option<Buckets>,
+    /// Run every N-th problem only (after the bucket filter).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    every: u64,
+    /// Overrides each run's step budget.
+    #[arg(long, value_name = "N")]
+    max_steps: Option<u64>,
+    /// Print one JSON object per (algorithm, bucket) row, in an array.
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    options: MapOptions,
+}
+
+/// Inclusive bucket ranges.
+#[derive(Clone, Debug)]
+struct Buckets(Vec<(u32, u32)>);
+
+fn parse_buckets(text: &str) -> Result<Buckets, String> {
+    text.split(',')
+        .map(|part| {
+            let num = |v: &str| {
+                v.trim()
+                    .parse::<u32>()
+                    .map_err(|_| format!("{v:?} is not a bucket number"))
+            };
+            match part.split_once('-') {
+                Some((a, b)) => {
+                    let (a, b) = (num(a)?, num(b)?);
+                    if a > b {
+                        return Err(format!("range {part:?} is empty"));
+                    }
+                    Ok((a, b))
+                }
+                None => num(part).map(|a| (a, a)),
+            }
+        })
+        .collect::<Result<_, _>>()
+        .map(Buckets)
+}
+
+/// One (algorithm, bucket) row of the report.
+#[derive(Debug, Serialize)]
+struct Row {
+    algorithm: &'static str,
+    /// `None` for the row over every bucket.
+    bucket: Option<u32>,
+    problems: usize,
+    reached: usize,
+    success_rate: f64,
+    /// Median and 95th percentile of path length ÷ optimal length over the
+    /// problems reached; `None` when none was.
+    ratio_median: Option<f64>,
+    ratio_p95: Option<f64>,
+    /// Problems that could not be run (invalid scenario).
+    errors: usize,
+}
+
+/// Quantile `q` of sorted values (nearest rank).
+fn quantile(sorted: &[f64], q: f64) -> Option<f64> {
+    if sorted.is_empty() {
+        return None;
+    }
+    let k = ((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
+    sorted.get(k - 1).copied()
+}
+
+struct Result1 {
+    algo: Algorithm,
+    bucket: u32,
+    /// `None` when the scenario was invalid; otherwise reached and ratio.
+    run: Option<(bool, f64)>,
+}
+
+fn row(algo: Algorithm, bucket: Option<u32>, results: &[&Result1]) -> Row {
+    let mut ratios: Vec<f64> = results
+        .iter()
+        .filter_map(|r| r.run.filter(|(ok, _)| *ok).map(|(_, ratio)| ratio))
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    let reached = ratios.len();
+    Row {
+        algorithm: algo.name(),
+        bucket,
+        problems: results.len(),
+        reached,
+        success_rate: if results.is_empty() {
+            0.0
+        } else {
+            reached as f64 / results.len() as f64
+        },
+        ratio_median: quantile(&ratios, 0.5),
+        ratio_p95: quantile(&ratios, 0.95),
+        errors: results.iter().filter(|r| r.run.is_none()).count(),
+    }
+}
+
+/// Runs the problems and prints the report.
+pub fn run(args: ScenArgs) -> Result<(), Refused> {
+    let map = read_map(&args.map, &args.options)?;
+    let entries = read_scen(&args.scen, &map)?;
+    let algos: Vec<Algorithm> = if args.algo.is_empty() {
+        vec![Algorithm::MuNav]
+    } else {
+        args.algo
+            .iter()
+            .map(|a| algorithm(a))
+            .collect::<Result<_, _>>()?
+    };
+    let selected: Vec<_> = entries
+        .iter()
+        .filter(|e| {
+            args.buckets
+                .as_ref()
+                .is_none_or(|b| b.0.iter().any(|&(lo, hi)| (lo..=hi).contains(&e.bucket)))
+        })
+        .step_by(usize::try_from(args.every).unwrap_or(usize::MAX))
+        .collect();
+    if selected.is_empty() {
+        return Err(Refused(
+            "no problem selected (check --buckets and --every against the .scen file)".into(),
+        ));
+    }
+    let jobs: Vec<_> = algos
+        .iter()
+        .flat_map(|&a| selected.iter().map(move |&e| (a, e)))
+        .collect();
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(jobs.len() as u64)
+    } else {
+        ProgressBar::with_draw_target(Some(jobs.len() as u64), ProgressDrawTarget::hidden())
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ~{eta} left")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let results: Vec<Result1> = jobs
+        .par_iter()
+        .map(|&(algo, e)| {
+            let run = map.scenario(e.start, e.goal).ok().and_then(|mut s| {
+                if let Some(n) = args.max_steps {
+                    s.max_steps = n;
+                }
+                let mut sim = Simulation::new(&s, algo).ok()?;
+                sim.set_recording(false);
+                let out = sim.run(s.max_steps);
+                let optimal = e.optimal * map.resolution;
+                let ratio = if optimal > 0.0 {
+                    out.path_length / optimal
+                } else {
+                    1.0
+                };
+                Some((out.status == Status::Reached, ratio))
+            });
+            bar.inc(1);
+            Result1 {
+                algo,
+                bucket: e.bucket,
+                run,
+            }
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut buckets: Vec<u32> = selected.iter().map(|e| e.bucket).collect();
+    buckets.sort_unstable();
+    buckets.dedup();
+    let mut rows = Vec::new();
+    for &algo in &algos {
+        let of_algo: Vec<&Result1> = results.iter().filter(|r| r.algo == algo).collect();
+        for &b in &buckets {
+            let in_bucket: Vec<&Result1> =
+                of_algo.iter().copied().filter(|r| r.bucket == b).collect();
+            rows.push(row(algo, Some(b), &in_bucket));
+        }
+        rows.push(row(algo, None, &of_algo));
+    }
+    if args.json {
+        return emit(&serde_json::to_string_pretty(&rows)?);
+    }
+    emit(&format!(
+        "{} problems of {} on {} ({} × {} cells, {} m each)",
+        selected.len(),
+        args.scen.display(),
+        args.map.display(),
+        map.width(),
+        map.height(),
+        map.resolution
+    ))?;
+    emit("algorithm   bucket  problems  success  path/optimal median  p95")?;
+    let fmt = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{v:.3}"));
+    for r in &rows {
+        let errors = if r.errors > 0 {
+            format!("  ({} invalid)", r.errors)
+        } else {
+            String::new()
+        };
+        emit(&format!(
+            "{:<11} {:>6}  {:>8}  {:>6.1}%  {:>19}  {:>5}{errors}",
+            r.algorithm,
+            r.bucket.map_or_else(|| "all".to_owned(), |b| b.to_string()),
+            r.problems,
+            100.0 * r.success_rate,
+            fmt(r.ratio_median),
+            fmt(r.ratio_p95),
+        ))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,287 @@
+//! The map commands of the `munav` tool, run as a separate process on the
+//! shipped example maps: `import`, `validate`, `run --trace`, `scen`, and
+//! bad map files refused on one line with exit status 2.
+
+#![expect(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use munav::Scenario;
+use munav::scenario::Obstacle;
+
+const MAPS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/maps");
+
+fn munav(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .output()
+        .expect("the munav binary starts")
+}
+
+fn map(name: &str) -> String {
+    format!("{MAPS}/{name}")
+}
+
+/// A scratch directory of this test process.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("munav-cli-maps-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn assert_refused(o: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
+    assert!(o.stdout.is_empty());
+    assert_eq!(err.trim_end().lines().count(), 1, "stderr: {err}");
+    assert!(err.contains(needle), "{needle:?} not in {err:?}");
+}
+
+#[test]
+fn import_prints_a_valid_scenario_from_every_format() {
+    let mut cells = Vec::new();
+    for file in ["office.map", "office.yaml", "office.png", "office.pgm"] {
+        let o = munav(&["import", &map(file)]);
+        assert!(
+            o.status.success(),
+            "{file}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+        let [
+            Obstacle::Grid {
+                width,
+                height,
+                cells: c,
+                resolution,
+                ..
+            },
+        ] = s.obstacles.as_slice()
+        else {
+            panic!("{file}: one grid obstacle expected");
+        };
+        assert_eq!((*width, *height), (64, 40));
+        assert_eq!(*resolution, if file.ends_with(".yaml") { 0.5 } else { 1.0 });
+        cells.push(c.clone());
+    }
+    assert!(cells.windows(2).all(|w| w[0] == w[1]));
+    // A .scen problem: cell (x, y) from the top-left, at the cell's centre.
+    let o = munav(&[
+        "import",
+        &map("rooms.map"),
+        "--scen",
+        &map("rooms.scen"),
+        "--index",
+        "0",
+        "--cell",
+        "0.5",
+    ]);
+    assert!(o.status.success());
+    let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    let first = std::fs::read_to_string(map("rooms.scen")).unwrap();
+    let f: Vec<f64> = first
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split('\t')
+        .skip(4)
+        .take(2)
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(s.start, [(f[0] + 0.5) * 0.5, (32.0 - f[1] - 0.5) * 0.5]);
+    // Explicit cells.
+    let o = munav(&[
+        "import",
+        &map("rooms.map"),
+        "--start",
+        "1,1",
+        "--goal",
+        "42,30",
+    ]);
+    let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert_eq!((s.start, s.goal), ([1.5, 30.5], [42.5, 1.5]));
+    assert_refused(
+        &munav(&[
+            "import",
+            &map("rooms.map"),
+            "--start",
+            "0,0",
+            "--goal",
+            "42,30",
+        ]),
+        "start: start position is in occupied cell (column 0, row 31)",
+    );
+    assert_refused(
+        &munav(&[
+            "import",
+            &map("rooms.map"),
+            "--scen",
+            &map("rooms.scen"),
+            "--index",
+            "99",
+        ]),
+        "--index: 99 is past the last problem",
+    );
+}
+
+#[test]
+fn validate_says_ok_or_names_the_problem() {
+    for file in ["maze.map", "maze.yaml", "maze.png", "maze.scen"] {
+        let o = munav(&["validate", &map(file)]);
+        assert!(o.status.success(), "{file}");
+        assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok"));
+    }
+    let dir = scratch("validate");
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, r#"{"version": 1, "start": [0.5, 0.5], "goal": [1.5, 0.5], "obstacles": [{"type": "grid", "origin": [0, 0], "resolution": 1, "width": 2, "height": 1, "cells": "AQ"}]}"#).unwrap();
+    assert_refused(
+        &munav(&["validate", bad.to_str().unwrap()]),
+        "obstacles[0].cells",
+    );
+}
+
+#[test]
+fn bad_map_files_are_refused_on_one_line() {
+    let dir = scratch("bad");
+    let cases: [(&str, &[u8], &str); 7] = [
+        ("truncated.map", b"type octile\nheight 4\n", "truncated header"),
+        ("wide.map", b"type octile\nheight 1\nwidth 3\nmap\n....\n", "line 5: 4 cells, expected 3 (width)"),
+        ("odd.map", b"type octile\nheight 1\nwidth 3\nmap\n.x.\n", "unknown map character 'x'"),
+        ("empty.map", b"type octile\nheight 0\nwidth 0\nmap\n", "width: must be"),
+        ("huge.map", b"type octile\nheight 100000\nwidth 100000\nmap\n", "too large"),
+        ("lost.yaml", b"image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "image: "),
+        ("junk.png", b"\x89PNG\r\n\x1a\nnot really", "PNG"),
+    ];
+    for (name, bytes, needle) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        assert_refused(&munav(&["import", path.to_str().unwrap()]), needle);
+        assert_refused(&munav(&["validate", path.to_str().unwrap()]), needle);
+    }
+}
+
+#[test]
+fn run_trace_writes_every_step_and_channel() {
+    let dir = scratch("trace");
+    let scenario = dir.join("rooms.json");
+    let o = munav(&[
+        "import",
+        &map("rooms.map"),
+        "--scen",
+        &map("rooms.scen"),
+        "--index",
+        "4",
+    ]);
+    std::fs::write(&scenario, &o.stdout).unwrap();
+    let trace = dir.join("trace.csv");
+    let o = munav(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--algo",
+        "munav",
+        "--json",
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let outcome: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(outcome["status"], "reached");
+    let csv = std::fs::read_to_string(&trace).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(&header[..5], ["step", "time", "x", "y", "heading"]);
+    for channel in ["alpha_hat", "alpha", "alpha_ub", "beta", "UL"] {
+        assert!(header.contains(&channel), "{channel} in {header:?}");
+    }
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let steps = outcome["steps"].as_u64().unwrap() as usize;
+    assert_eq!(rows.len(), steps + 1);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    let last = rows.last().unwrap();
+    let goal = Scenario::from_json(&std::fs::read_to_string(&scenario).unwrap())
+        .unwrap()
+        .goal;
+    let (x, y): (f64, f64) = (last[2].parse().unwrap(), last[3].parse().unwrap());
+    assert!((x - goal[0]).hypot(y - goal[1]) <= 0.1 + 1e-9);
+    assert_refused(
+        &munav(&[
+            "run",
+            scenario.to_str().unwrap(),
+            "--algo",
+            "munav",
+            "--trace",
+            "/nonexistent/dir/t.csv",
+        ]),
+        "--trace",
+    );
+}
+
+#[test]
+fn scen_reports_buckets_for_each_algorithm() {
+    let o = munav(&[
+        "scen",
+        &map("rooms.map"),
+        &map("rooms.scen"),
+        "--algo",
+        "munav",
+        "--algo",
+        "bug2-left",
+        "--every",
+        "3",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    for algo in ["munav", "bug2-left"] {
+        let all = rows
+            .iter()
+            .find(|r| r["algorithm"] == algo && r["bucket"].is_null())
+            .unwrap();
+        assert_eq!(all["problems"], 8);
+        let per_bucket: u64 = rows
+            .iter()
+            .filter(|r| r["algorithm"] == algo && !r["bucket"].is_null())
+            .map(|r| r["problems"].as_u64().unwrap())
+            .sum();
+        assert_eq!(per_bucket, 8);
+        let rate = all["success_rate"].as_f64().unwrap();
+        assert!(rate >= 0.5, "{algo}: {rate}");
+        // Any-angle paths may beat the octile optimum by up to 8 %.
+        assert!(all["ratio_median"].as_f64().unwrap() > 0.9);
+    }
+    // Text report, bucket filter.
+    let o = munav(&[
+        "scen",
+        &map("rooms.map"),
+        &map("rooms.scen"),
+        "--buckets",
+        "0-3",
+    ]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("path/optimal"), "{text}");
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("munav") && l.contains(" all "))
+    );
+    assert_refused(
+        &munav(&[
+            "scen",
+            &map("rooms.map"),
+            &map("rooms.scen"),
+            "--buckets",
+            "900",
+        ]),
+        "no problem selected",
+    );
+    assert_refused(
+        &munav(&["scen", &map("rooms.map"), &map("office.scen")]),
+        "differs from the map's",
+    );
+}
