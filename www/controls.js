@@ -612,6 +612,14 @@ export function wireControls(app) {
     const sensor = { ...(state.scenario.sensor ?? {}), bearing_noise: 0, range_noise: 0, dropout: 0 };
     replaceWorld(app, { ...state.scenario, sensor }, { keepHistory: true, source: 'noise' });
   });
+  // Narrow screens: tabs switch between the world, the plots and the settings.
+  for (const tab of document.querySelectorAll('.tabs [data-tab]')) {
+    tab.addEventListener('click', () => {
+      document.body.dataset.tab = tab.dataset.tab;
+      for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t === tab));
+      app.state.dirty = true;
+    });
+  }
   // A click on a compared run's outcome row draws that run on top (again: all alike).
   $('compare-table').tBodies[0].addEventListener('click', (e) => {
     const tr = e.target instanceof Element ? e.target.closest('tr[data-algorithm]') : null;

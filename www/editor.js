@@ -38,6 +38,8 @@ export const TOOLS = [
 
 /** Distance (CSS px) within which a click grabs start/goal, a handle, or closes a polygon. */
 const GRAB_PX = 14;
+/** The same for a finger or pen: start and goal are 44 px targets (a finger needs ≥ 32 px). */
+const TOUCH_GRAB_PX = 22;
 /** Radius (CSS px) of a handle's hit area. */
 const HANDLE_PX = 8;
 /** Distance (CSS px) of the rotate handle above the selection's box. */
@@ -180,7 +182,7 @@ export class Editor {
     const sc = this.host.scenario();
     for (const which of ['goal', 'start']) {
       const [mx, my] = this.renderer.toScreen(sc[which]);
-      if (Math.hypot(mx - x, my - y) <= GRAB_PX) return which;
+      if (Math.hypot(mx - x, my - y) <= (e.pointerType === 'mouse' ? GRAB_PX : TOUCH_GRAB_PX)) return which;
     }
     return null;
   }

@@ -12,6 +12,7 @@ import {
 import { ALGORITHMS, OVERLAYS, rebuildRuns, replaceWorld } from './state.js';
 import { syncControls, syncParamInputs, buildPresetParams } from './controls.js';
 import { showMessage } from './readouts.js';
+import { pngBlob, svgText } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -142,7 +143,7 @@ function scenarioForSave(app) {
 
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
-  const { canvas, runner, state } = app;
+  const { runner, state } = app;
   $('save').addEventListener('click', () => {
     download('munav-scenario.json', new Blob([`${JSON.stringify(scenarioForSave(app), null, 2)}\n`], { type: 'application/json' }));
   });
@@ -165,10 +166,14 @@ export function wireFiles(app) {
       showMessage(app, 'Share link is in the address bar and the field below.', 'info');
     }
   });
-  $('png').addEventListener('click', () => {
+  $('png').addEventListener('click', async () => {
     state.dirty = true;
     app.draw();
-    canvas.toBlob((blob) => blob && download('munav.png', blob), 'image/png');
+    const blob = await pngBlob(app);
+    if (blob) download('munav.png', blob);
+  });
+  $('svg').addEventListener('click', () => {
+    download('munav.svg', new Blob([svgText(app)], { type: 'image/svg+xml' }));
   });
   $('csv').addEventListener('click', () => {
     download('munav-trajectory.csv', new Blob([trajectoryCsv(app.mod, runner.runs, state.scenario.dt ?? 0.05)], { type: 'text/csv' }));

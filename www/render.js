@@ -45,6 +45,8 @@ function obstacleAnchor(ob) {
 }
 
 const channelCache = new WeakMap();
+/** Whether the main pointer is a finger (start and goal handles then show their touch area). */
+const COARSE_POINTER = typeof matchMedia === 'function' ? matchMedia('(pointer: coarse)') : null;
 
 /** A Simulation's channel names (fixed for its lifetime, so asked once). */
 export function channelNames(sim) {
@@ -636,6 +638,16 @@ export class Renderer {
   /** Start / goal: a disc with a white rim, its letter beside it (a robot on it leaves the letter readable). */
   drawMarker(ctx, p, colour, label) {
     const [x, y] = this.toScreen(p);
+    if (COARSE_POINTER?.matches) {
+      // On a touch screen, show the 44 px grab area of the handle.
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.arc(x, y, 22, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
     ctx.fillStyle = colour;
     ctx.strokeStyle = '#fff';
     ctx.lineWidth = 2;

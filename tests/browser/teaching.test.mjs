@@ -161,9 +161,67 @@ test('compare mode: µNav as published beside µNav, distinct keys, "compare" in
   await shot(page, 'teaching-compare');
   await page.click('[data-testid="outcome-bug2-right"]');
   assert.notEqual(await page.getAttribute('[data-testid="outcome-bug2-right"]', 'class'), 'active');
+
+  // Exports that stand alone: the PNG has a footer below the canvas, the SVG
+  // the world, one trajectory per run, the M-line, the key, the outcomes and a scale bar.
+  const download = async (testid) => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid="${testid}"]`)]);
+    return { name: dl.suggestedFilename(), bytes: await readFile(await dl.path()) };
+  };
+  const png = await download('png');
+  const canvasHeight = await page.$eval(world, (c) => c.height);
+  assert.deepEqual([...png.bytes.subarray(1, 4)], [0x50, 0x4e, 0x47]);
+  assert.ok(png.bytes.readUInt32BE(20) > canvasHeight + 60, `PNG ${png.bytes.readUInt32BE(20)} px high, canvas ${canvasHeight}`);
+  const svg = (await download('svg')).bytes.toString('utf8');
+  assert.match(svg, /^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+  assert.equal((svg.match(/class="trajectory"/g) ?? []).length, 5);
+  assert.equal((svg.match(/<g class="obstacles"[^]*?<\/g>/)[0].match(/<(rect|polygon|circle|polyline) /g) ?? []).length, 3);
+  assert.match(svg, /class="m-line"/);
+  assert.match(svg, /class="scale-bar"[^]*? m<\/text>/);
+  for (const name of ['µNav', 'Bug2 left', 'Bug2 right', 'APF', 'µNav as published']) assert.ok(svg.includes(`>${name}<`), `legend ${name}`);
+  assert.equal((svg.match(/class="outcome"/g) ?? []).length, 5);
   await page.click('[data-testid="compare"]');
   assert.equal(await page.isDisabled('[data-testid="algorithm"]'), false);
   assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'munav');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: tabs between world, plots and settings; start and goal grabbed by a finger 18 px off', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (err) => errors.push(err.message));
+  await page.goto(`${env.url}index.html`);
+  await demoReady(page);
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 392, `no horizontal scrolling (${width})`);
+  assert.ok(await page.isVisible('[data-testid="tab-plots"]'));
+  assert.ok(await page.isVisible(world));
+  assert.equal(await page.isVisible('[data-testid="plots"]'), false, 'plots behind their tab');
+  // A finger drags the goal from 18 px beside its centre (a 36 px target).
+  const gpx = (await page.getAttribute(world, 'data-goal-px')).split(',').map(Number);
+  const goal = await page.getAttribute(world, 'data-goal');
+  const box = await page.locator(world).boundingBox();
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+  const [x0, y0] = [box.x + gpx[0] + 18, box.y + gpx[1]];
+  await touch('touchStart', x0, y0);
+  for (let k = 1; k <= 5; k++) await touch('touchMove', x0 - 8 * k, y0 + 8 * k);
+  await touch('touchEnd', 0, 0);
+  await page.waitForFunction((g) => document.querySelector('[data-testid="world"]').dataset.goal !== g, goal);
+  await shot(page, 'teaching-phone-world');
+  await page.tap('[data-testid="tab-plots"]');
+  assert.ok(await page.isVisible('[data-testid="plots"]'));
+  assert.equal(await page.isVisible(world), false, 'the canvas gives the plots the screen');
+  assert.ok(await page.isVisible('[data-testid="run"]'), 'run controls stay');
+  await page.tap('[data-testid="run"]');
+  await page.waitForTimeout(1500);
+  await shot(page, 'teaching-phone-plots');
+  await page.tap('[data-testid="tab-settings"]');
+  assert.ok(await page.isVisible('[data-testid="preset"]'));
+  await page.tap('[data-testid="tab-world"]');
+  assert.ok(await page.isVisible(world));
   assert.deepEqual(errors, []);
   await context.close();
 });
