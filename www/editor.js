@@ -81,6 +81,8 @@ export class Editor {
     this.gridStep = 0.5;
     /** Paint mode's cell size (m). */
     this.cellSize = DEFAULT_CELL_M;
+    /** How painted cells are written into the world: 'grid' (one grid obstacle) or 'rects' (see paint.js). */
+    this.paintForm = 'rects';
     /** Thickness (m) of freehand walls. */
     this.wallThickness = 0.2;
     /** Indices of the selected obstacles, ascending. */
@@ -589,7 +591,7 @@ export class Editor {
   finishStroke(g) {
     const sc = this.host.scenario();
     const radius = (sc.robot?.radius ?? 0.1) * ROBOT_CLEARANCE;
-    const result = applyStroke(sc.obstacles, this.cellSize, g.stroke, g.erase, [sc.start, sc.goal], radius);
+    const result = applyStroke(sc.obstacles, this.cellSize, g.stroke, g.erase, [sc.start, sc.goal], radius, this.paintForm);
     if (result.skipped) {
       this.host.message?.(`${result.skipped} cell${result.skipped === 1 ? ' was' : 's were'} left free: a wall there would cover the start or the goal.`, 'info');
     }

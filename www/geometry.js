@@ -1,6 +1,8 @@
 // Small 2-D helpers for the editor: hit tests, moving obstacles, bounding
 // boxes. Points are [x, y] in the world frame (m); obstacles follow the
-// scenario format (polygon, circle, rect, wall).
+// scenario format (polygon, circle, rect, wall, grid).
+
+import { gridHits } from './grid.js';
 
 /** Distance (m) from point p to the segment a–b. */
 export function segmentDistance(p, a, b) {
@@ -44,6 +46,8 @@ export function hitsObstacle(ob, p, slack = 0) {
       }
       return false;
     }
+    case 'grid':
+      return gridHits(ob, p, slack);
     case 'wall': {
       const pts = ob.points;
       const reach = ob.thickness / 2 + slack;
@@ -74,6 +78,8 @@ export function translateObstacle(ob, dx, dy) {
       return { ...ob, min: mv(ob.min), max: mv(ob.max) };
     case 'circle':
       return { ...ob, center: mv(ob.center) };
+    case 'grid':
+      return { ...ob, origin: mv(ob.origin) };
     default:
       return { ...ob, points: ob.points.map(mv) };
   }
@@ -88,6 +94,11 @@ export function obstacleBox(ob) {
       return {
         min: [ob.center[0] - ob.radius, ob.center[1] - ob.radius],
         max: [ob.center[0] + ob.radius, ob.center[1] + ob.radius],
+      };
+    case 'grid':
+      return {
+        min: ob.origin,
+        max: [ob.origin[0] + ob.width * ob.resolution, ob.origin[1] + ob.height * ob.resolution],
       };
     default: {
       const pad = ob.type === 'wall' ? ob.thickness / 2 : 0;

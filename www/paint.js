@@ -4,9 +4,13 @@
 //
 // The cells are not kept anywhere but in the world itself, so saving, loading,
 // undo and sharing need nothing extra: `readCells` recovers them from the
-// obstacles (every rectangle whose corners lie on the grid is painted cells),
-// and `emitCells` turns a cell set back into obstacles (merged rectangles).
-// `emitCells` is the one place that decides the emitted form.
+// obstacles (every `grid` obstacle of that cell size on that grid, and every
+// rectangle whose corners lie on the grid, is painted cells), and `emitCells`
+// turns a cell set back into obstacles: one `grid` obstacle where the module
+// has that type, merged rectangles otherwise. `emitCells` is the one place
+// that decides the emitted form.
+
+import { gridBits, gridRuns, encodeCells } from './grid.js';
 
 /** Default cell size (m). */
 export const DEFAULT_CELL_M = 0.5;
@@ -75,8 +79,11 @@ function onGrid(v, cell) {
   return Math.abs(v - k * cell) <= 1e-9 * Math.max(1, Math.abs(v));
 }
 
-/** Whether obstacle `ob` is painted cells of a `cell`-sized grid. */
+/** Whether obstacle `ob` is painted cells of a `cell`-sized grid (an aligned rectangle or `grid` obstacle). */
 export function isPainted(ob, cell) {
+  if (ob?.type === 'grid') {
+    return Math.abs(ob.resolution - cell) <= 1e-9 * cell && ob.origin.every((v) => onGrid(v, cell)) && gridBits(ob) !== null;
+  }
   return (
     ob?.type === 'rect' &&
     ob.min.every((v) => onGrid(v, cell)) &&
@@ -98,6 +105,14 @@ export function readCells(obstacles, cell) {
       rest.push(ob);
       continue;
     }
+    if (ob.type === 'grid') {
+      const di = Math.round(ob.origin[0] / cell);
+      const dj = Math.round(ob.origin[1] / cell);
+      for (const q of gridRuns(ob)) {
+        for (let r = q.r0; r < q.r1; r++) for (let c = q.c0; c < q.c1; c++) cells.add(cellKey(di + c, dj + r));
+      }
+      continue;
+    }
     const i0 = Math.round(ob.min[0] / cell);
     const j0 = Math.round(ob.min[1] / cell);
     const i1 = Math.round(ob.max[0] / cell);
@@ -113,11 +128,14 @@ export function readCells(obstacles, cell) {
 }
 
 /**
- * The obstacles that draw a cell set: rectangles, merged greedily (runs along
- * x in each row, then identical runs of consecutive rows stacked), in a fixed
- * order so the same cells always give the same list.
+ * The obstacles that draw a cell set, in the given form: `'grid'`, one
+ * `grid` obstacle over the cells' bounding box (none for no cells), or
+ * `'rects'`, rectangles merged greedily (runs along x in each row, then
+ * identical runs of consecutive rows stacked). The same cells always give
+ * the same list.
  */
-export function emitCells(cells, cell) {
+export function emitCells(cells, cell, form = 'rects') {
+  if (form === 'grid') return emitGrid(cells, cell);
   const rows = new Map();
   for (const key of cells) {
     const [i, j] = parseKey(key);
@@ -155,8 +173,37 @@ export function emitCells(cells, cell) {
   }
   for (const r of open.values()) done.push(r);
   done.sort((a, b) => a.j0 - b.j0 || a.i0 - b.i0);
-  const fix = (v) => Math.round(v * cell * 1e9) / 1e9;
-  return done.map((r) => ({ type: 'rect', min: [fix(r.i0), fix(r.j0)], max: [fix(r.i1), fix(r.j1)] }));
+  return done.map((r) => ({ type: 'rect', min: [snapM(r.i0 * cell), snapM(r.j0 * cell)], max: [snapM(r.i1 * cell), snapM(r.j1 * cell)] }));
+}
+
+/** v (m) rounded to a nanometre, so 3 × 0.1 is written 0.3. */
+function snapM(v) {
+  return Math.round(v * 1e9) / 1e9;
+}
+
+function emitGrid(cells, cell) {
+  if (!cells.size) return [];
+  let i0 = Infinity;
+  let j0 = Infinity;
+  let i1 = -Infinity;
+  let j1 = -Infinity;
+  for (const key of cells) {
+    const [i, j] = parseKey(key);
+    i0 = Math.min(i0, i);
+    j0 = Math.min(j0, j);
+    i1 = Math.max(i1, i);
+    j1 = Math.max(j1, j);
+  }
+  const width = i1 - i0 + 1;
+  const height = j1 - j0 + 1;
+  return [{
+    type: 'grid',
+    origin: [snapM(i0 * cell), snapM(j0 * cell)],
+    resolution: cell,
+    width,
+    height,
+    cells: encodeCells(width, height, (c, r) => cells.has(cellKey(i0 + c, j0 + r))),
+  }];
 }
 
 /**
@@ -182,9 +229,10 @@ export function cellsNear(p, radius, cell) {
  * The obstacle list after one stroke: `stroke` (Set of keys) painted (`erase`
  * false) or erased (`erase` true) on `obstacles`. Cells within `keepClear` of
  * any point in `clearOf` (start, goal) stay free. Returns {obstacles, changed,
- * skipped} (skipped: how many cells were left free for that reason).
+ * skipped} (skipped: how many cells were left free for that reason). `form`
+ * is the emitted form (see `emitCells`).
  */
-export function applyStroke(obstacles, cell, stroke, erase, clearOf = [], keepClear = 0) {
+export function applyStroke(obstacles, cell, stroke, erase, clearOf = [], keepClear = 0, form = 'rects') {
   const { cells, rest } = readCells(obstacles, cell);
   const blocked = new Set(clearOf.flatMap((p) => cellsNear(p, keepClear, cell)));
   let changed = false;
@@ -199,5 +247,5 @@ export function applyStroke(obstacles, cell, stroke, erase, clearOf = [], keepCl
       changed = true;
     }
   }
-  return { obstacles: changed ? [...rest, ...emitCells(cells, cell)] : obstacles, changed, skipped };
+  return { obstacles: changed ? [...rest, ...emitCells(cells, cell, form)] : obstacles, changed, skipped };
 }

@@ -10,6 +10,7 @@
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
 import { contour, rotate } from './geometry.js';
+import { gridRects } from './grid.js';
 
 const COLORS = {
   background: '#f7f8fa',
@@ -272,6 +273,14 @@ export class Renderer {
         ctx.arc(x, y, ob.radius * this.view.scale, 0, 2 * Math.PI);
         break;
       }
+      case 'grid':
+        // The occupied cells, as merged rectangles (decoded once per obstacle).
+        for (const b of gridRects(ob)) {
+          const [x0, y0] = this.toScreen([b.min[0], b.max[1]]);
+          const [x1, y1] = this.toScreen([b.max[0], b.min[1]]);
+          ctx.rect(x0, y0, x1 - x0, y1 - y0);
+        }
+        break;
       case 'polygon':
       case 'wall': {
         ob.points.forEach((p, i) => {

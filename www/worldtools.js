@@ -44,7 +44,22 @@ function algorithmName(a) {
 
 // ---- paint ------------------------------------------------------------------
 
+/** Whether the module's scenario format has the `grid` obstacle (then paint mode writes one). */
+function hasGridObstacle(mod) {
+  const probe = {
+    version: 1, start: [0, 0], goal: [5, 5],
+    obstacles: [{ type: 'grid', origin: [2, 2], resolution: 1, width: 1, height: 1, cells: 'AQ==' }],
+  };
+  try {
+    return mod.validateScenario(probe).length === 0;
+  } catch {
+    return false;
+  }
+}
+
 function wirePaint(app) {
+  app.editor.paintForm = hasGridObstacle(app.mod) ? 'grid' : 'rects';
+  app.canvas.dataset.paintForm = app.editor.paintForm;
   const input = $('cell-size');
   input.min = String(CELL_MIN_M);
   input.max = String(CELL_MAX_M);

@@ -8,6 +8,8 @@ import {
 } from '../../www/paint.js';
 import { handlesOf, dragHandle, rotateObstacle, crossingEdges, segmentsCross } from '../../www/shapes.js';
 import { runAll, omegaOf, stretchOf } from '../../www/trap.js';
+import { gridBits, encodeCells, gridRects, gridHits } from '../../www/grid.js';
+import { hitsObstacle, obstacleBox, translateObstacle } from '../../www/geometry.js';
 
 test('a drag paints an unbroken 4-connected run of cells', () => {
   const run = cellsAlongSegment([0.1, 0.1], [2.3, 0.2], 0.5);
@@ -39,6 +41,33 @@ test('cells are emitted as merged rectangles and read back exactly', () => {
   // A 0.1 m cell size sees the same rectangles as 5 × 5 blocks of its cells.
   assert.equal(readCells(rects, 0.1).cells.size, 25 * 23);
   assert.ok(!isPainted({ type: 'rect', min: [0.2, 0], max: [1, 1] }, 0.5), 'off the grid: a shape, not paint');
+});
+
+test('grid obstacle cells: the example of the format, and a round trip', () => {
+  // The core's example: 4 × 2, bottom row 1 0 0 0, top row 1 1 1 1 → byte 0xF1 → "8Q==".
+  const ex = { type: 'grid', origin: [1, 2], resolution: 0.5, width: 4, height: 2, cells: '8Q==' };
+  assert.deepEqual([...gridBits(ex)], [0xf1]);
+  assert.equal(encodeCells(4, 2, (c, r) => r === 1 || c === 0), '8Q==');
+  assert.deepEqual(gridRects(ex), [
+    { min: [1, 2], max: [1.5, 2.5] },
+    { min: [1, 2.5], max: [3, 3] },
+  ]);
+  assert.ok(gridHits(ex, [1.2, 2.2]));
+  assert.ok(!gridHits(ex, [2.2, 2.2]), 'a free cell');
+  assert.ok(gridHits(ex, [1.6, 2.2], 0.15), 'within slack of an occupied cell');
+  assert.ok(hitsObstacle(ex, [2.9, 2.9]));
+  assert.deepEqual(obstacleBox(ex), { min: [1, 2], max: [3, 3] });
+  assert.deepEqual(translateObstacle(ex, 1, -1).origin, [2, 1]);
+  assert.equal(gridBits({ ...ex, cells: 'not base64!' }), null, 'malformed cells: null, no throw');
+  // Painted cells as one grid and back; an aligned grid of another size is a shape.
+  const cells = new Set([cellKey(-2, 1), cellKey(3, 1), cellKey(3, 4)]);
+  const [grid] = emitCells(cells, 0.5, 'grid');
+  assert.deepEqual({ ...grid, cells: undefined }, { type: 'grid', origin: [-1, 0.5], resolution: 0.5, width: 6, height: 4, cells: undefined });
+  assert.deepEqual([...readCells([grid], 0.5).cells].sort(), [...cells].sort());
+  assert.equal(readCells([grid], 0.25).cells.size, 0);
+  assert.deepEqual(emitCells(new Set(), 0.5, 'grid'), []);
+  const erased = applyStroke([grid], 0.5, new Set([cellKey(-2, 1)]), true, [], 0, 'grid');
+  assert.deepEqual(erased.obstacles[0].origin, [1.5, 0.5], 'the grid shrinks to the cells left');
 });
 
 test('a stroke paints or erases cells, and keeps start and goal free', () => {

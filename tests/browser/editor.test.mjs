@@ -6,6 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, canvasPoint } from './harness.mjs';
+import { gridRuns } from '../../www/grid.js';
 
 let env;
 before(async () => {
@@ -45,10 +46,21 @@ async function drag(page, from, to, steps = 12) {
   await page.mouse.up();
 }
 
-/** Cells of a `cell`-sized grid covered by the world's axis-aligned rectangles on that grid. */
+/**
+ * Cells of a `cell`-sized grid that are painted: occupied cells of `grid`
+ * obstacles of that size on that grid, and axis-aligned rectangles on it
+ * (paint mode writes one or the other, depending on the module).
+ */
 function paintedCells(scenario, cell) {
   const cells = new Set();
   for (const ob of scenario.obstacles) {
+    if (ob.type === 'grid' && ob.resolution === cell) {
+      const [di, dj] = ob.origin.map((v) => Math.round(v / cell));
+      for (const q of gridRuns(ob)) {
+        for (let r = q.r0; r < q.r1; r++) for (let c = q.c0; c < q.c1; c++) cells.add(`${di + c},${dj + r}`);
+      }
+      continue;
+    }
     if (ob.type !== 'rect') continue;
     const k = [...ob.min, ...ob.max].map((v) => v / cell);
     if (!k.every((v) => Math.abs(v - Math.round(v)) < 1e-9)) continue;
@@ -78,7 +90,7 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   const cells = paintedCells(painted, cell);
   const want = Array.from({ length: 20 }, (_, k) => `${i0 + k},${j}`);
   assert.deepEqual([...cells].sort(), want.sort(), 'exactly the 20 cells under the drag are walls');
-  assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one merged rectangle');
+  assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one obstacle (a merged rectangle or a grid)');
 
   // One undo removes the whole stroke; redo brings it back.
   await page.click('[data-testid="undo"]');
@@ -114,8 +126,11 @@ test('a painted maze: walls stay clear of start and goal, and µNav runs through
   // A stroke straight over the start leaves the start's cells free, and says so.
   await drag(page, at([sx - 1, sy]), at([sx + 1, sy]), 10);
   assert.match(await page.textContent(message), /left free/);
-  const painted = await exported(page);
-  assert.ok(painted.obstacles.length >= 4, `${painted.obstacles.length} obstacles`);
+  const painted = paintedCells(await exported(page), 0.5);
+  assert.ok(painted.size >= 3 * 8, `${painted.size} cells painted`);
+  for (const q of [sc.start, sc.goal]) {
+    assert.ok(!painted.has(`${Math.floor(q[0] / 0.5)},${Math.floor(q[1] / 0.5)}`), 'no wall on start or goal');
+  }
   assert.ok(gx > sx + 8);
   await page.keyboard.press('v');
   await fullSpeed(page);
@@ -255,6 +270,21 @@ test('rubber-band multi-select, Delete, and one undo step restores them all', as
   assert.equal(await obstacleCount(page), 0);
   await page.click('[data-testid="undo"]');
   assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step restores all three');
+
+  // One eraser stroke across the three blocks: gone as the pointer passes, and back with one undo.
+  await page.keyboard.press('e');
+  const mids = before.obstacles.map((ob) => {
+    const pts = ob.points ?? [ob.min, ob.max];
+    return at(pts.reduce((m, q) => [m[0] + q[0] / pts.length, m[1] + q[1] / pts.length], [0, 0]));
+  });
+  await page.mouse.move(...mids[0]);
+  await page.mouse.down();
+  for (const m of mids.slice(1)) await page.mouse.move(m[0], m[1], { steps: 8 });
+  await page.mouse.up();
+  assert.equal(await obstacleCount(page), 0, 'the stroke erased every block');
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step for the whole eraser stroke');
+  await page.keyboard.press('v');
 
   // Copy and paste: the copies are offset and selected; Ctrl+D duplicates.
   await page.mouse.click(...at(c));

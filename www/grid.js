@@ -1,0 +1,114 @@
+// The scenario format's `grid` obstacle on the JavaScript side (the format
+// itself is the core's `grid` module): decoding and encoding its `cells`
+// bitset, and its occupied cells as merged rectangles for drawing and hit
+// tests.
+//
+//   { "type": "grid", "origin": [x, y], "resolution": m, "width": w, "height": h, "cells": "base64" }
+//
+// Cell (column c, row r) is bit i = r·width + c of the bitset, bit i % 8
+// (least significant first) of byte i / 8; rows run bottom to top, so the
+// cell covers [x + c·m, x + (c+1)·m] × [y + r·m, y + (r+1)·m]. `cells` is
+// standard base64 with padding of exactly ⌈width·height / 8⌉ bytes.
+
+/** Decoded grids by obstacle object (obstacles are replaced, never mutated). */
+const decoded = new WeakMap();
+
+/** The bitset of a grid obstacle as bytes (a Uint8Array of ⌈w·h/8⌉ bytes), or null when malformed. */
+export function gridBits(ob) {
+  if (decoded.has(ob)) return decoded.get(ob);
+  let bits = null;
+  try {
+    const text = atob(ob.cells);
+    const n = Math.ceil((ob.width * ob.height) / 8);
+    if (text.length === n) {
+      bits = new Uint8Array(n);
+      for (let k = 0; k < n; k++) bits[k] = text.charCodeAt(k);
+    }
+  } catch {
+    bits = null;
+  }
+  decoded.set(ob, bits);
+  return bits;
+}
+
+/** Whether cell (c, r) of a decoded bitset of a `width`-column grid is occupied. */
+export function bitAt(bits, width, c, r) {
+  const i = r * width + c;
+  return ((bits[i >> 3] >> (i & 7)) & 1) === 1;
+}
+
+/** The `cells` string of a `width`×`height` grid whose occupied cells are `occupied(c, r)`. */
+export function encodeCells(width, height, occupied) {
+  const bits = new Uint8Array(Math.ceil((width * height) / 8));
+  for (let r = 0; r < height; r++) {
+    for (let c = 0; c < width; c++) {
+      if (!occupied(c, r)) continue;
+      const i = r * width + c;
+      bits[i >> 3] |= 1 << (i & 7);
+    }
+  }
+  let text = '';
+  for (let k = 0; k < bits.length; k += 0x8000) text += String.fromCharCode(...bits.subarray(k, k + 0x8000));
+  return btoa(text);
+}
+
+/**
+ * The occupied cells of a grid obstacle as merged rectangles [{c0, c1, r0, r1}]
+ * (cell index ranges, end exclusive): runs along each row, stacked with
+ * identical runs of the rows above.
+ */
+export function gridRuns(ob) {
+  const bits = gridBits(ob);
+  if (!bits) return [];
+  const out = [];
+  let open = new Map();
+  for (let r = 0; r < ob.height; r++) {
+    const next = new Map();
+    let c = 0;
+    while (c < ob.width) {
+      if (!bitAt(bits, ob.width, c, r)) {
+        c += 1;
+        continue;
+      }
+      const c0 = c;
+      while (c < ob.width && bitAt(bits, ob.width, c, r)) c += 1;
+      const key = `${c0},${c}`;
+      const run = open.get(key);
+      if (run) {
+        run.r1 = r + 1;
+        open.delete(key);
+        next.set(key, run);
+      } else {
+        next.set(key, { c0, c1: c, r0: r, r1: r + 1 });
+      }
+    }
+    for (const run of open.values()) out.push(run);
+    open = next;
+  }
+  for (const run of open.values()) out.push(run);
+  return out;
+}
+
+/** The occupied cells of a grid obstacle as world rectangles [{min, max}] (m). */
+export function gridRects(ob) {
+  const [x, y] = ob.origin;
+  const m = ob.resolution;
+  return gridRuns(ob).map((q) => ({ min: [x + q.c0 * m, y + q.r0 * m], max: [x + q.c1 * m, y + q.r1 * m] }));
+}
+
+/** Whether world point p (m) lies in an occupied cell of a grid obstacle, or within `slack` of one. */
+export function gridHits(ob, p, slack = 0) {
+  const bits = gridBits(ob);
+  if (!bits) return false;
+  const m = ob.resolution;
+  const c0 = Math.floor((p[0] - slack - ob.origin[0]) / m);
+  const c1 = Math.floor((p[0] + slack - ob.origin[0]) / m);
+  const r0 = Math.floor((p[1] - slack - ob.origin[1]) / m);
+  const r1 = Math.floor((p[1] + slack - ob.origin[1]) / m);
+  for (let r = Math.max(0, r0); r <= Math.min(ob.height - 1, r1); r++) {
+    for (let c = Math.max(0, c0); c <= Math.min(ob.width - 1, c1); c++) {
+      if (bitAt(bits, ob.width, c, r)) return true;
+    }
+  }
+  return false;
+}
