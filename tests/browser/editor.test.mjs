@@ -234,6 +234,17 @@ test('shape editing: vertex drag, midpoint insert and rectangle resize change th
   const rect = (await exported(page)).obstacles.at(-1);
   assert.equal(rect.type, 'rect');
   assert.ok(Math.abs(rect.max[0] - (sx + 6)) < 0.05 && Math.abs(rect.min[0] - (sx + 2)) < 0.05, JSON.stringify(rect));
+  // The rotate handle sits 26 px above the top edge's middle; a quarter turn with Shift (15° steps) keeps a rectangle.
+  const c = [(rect.min[0] + rect.max[0]) / 2, (rect.min[1] + rect.max[1]) / 2];
+  const top = at([c[0], rect.max[1]]);
+  await page.keyboard.down('Shift');
+  await drag(page, [top[0], top[1] - 26], at([c[0] + 2, c[1] + 0.02]));
+  await page.keyboard.up('Shift');
+  const turned = (await exported(page)).obstacles.at(-1);
+  assert.equal(turned.type, 'rect', JSON.stringify(turned));
+  const w = turned.max[0] - turned.min[0];
+  const h = turned.max[1] - turned.min[1];
+  assert.ok(Math.abs(w - (rect.max[1] - rect.min[1])) < 1e-6 && Math.abs(h - (rect.max[0] - rect.min[0])) < 1e-6, `turned ${w} × ${h}`);
   assert.deepEqual(errors, []);
   await context.close();
 });
