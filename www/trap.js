@@ -1,13 +1,19 @@
 // "Try to trap it": every algorithm on the current world, run to completion
-// in the background of the page (slices of a few milliseconds between which
-// the browser draws and handles input), with a bound on the wall-clock time.
-// The result is one row per algorithm: outcome, steps, path length, Ω and
-// path ÷ shortest path.
+// in slices of a few milliseconds (between which the thread handles its
+// messages, or the page draws and takes input), with a bound on the
+// wall-clock time. The page runs it in a worker (trap-worker.js), so its own
+// frames are not touched; `runAll` here is the loop itself, also usable on
+// the main thread. The result is one row per algorithm: outcome, steps, path
+// length, Ω and path ÷ shortest path.
 
 /** Real time (ms) one slice may step before handing the page back. */
 const SLICE_MS = 12;
-/** Largest number of steps per wasm call (the size adapts to the world's cost per step). */
-const MAX_CHUNK = 20000;
+/**
+ * Largest number of steps per wasm call. The size adapts to the world's cost
+ * per step, but that cost changes along a run (open space vs. many walls in
+ * range), so one call is kept short: at ~20 µs a step, 1000 steps are 20 ms.
+ */
+const MAX_CHUNK = 1000;
 /** Default bound (ms) on the whole comparison. */
 export const TRAP_TIME_LIMIT_MS = 20000;
 

@@ -10,7 +10,7 @@ import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
 import { showMessage, fmtNum } from './readouts.js';
 import { buildPresetParams, regeneratePreset } from './controls.js';
 import { CELL_MIN_M, CELL_MAX_M } from './paint.js';
-import { runAll, omegaOf, stretchOf } from './trap.js';
+import { runAll, omegaOf, stretchOf, TRAP_TIME_LIMIT_MS } from './trap.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -138,6 +138,62 @@ export function generateMaze(app, params) {
 
 // ---- try to trap it ---------------------------------------------------------
 
+/**
+ * Runs `runAll` in a worker (trap-worker.js), so the page keeps its frame
+ * rate; resolves to the rows, or, when stopped (`signal`) or past the time
+ * limit, to the last progress rows with the runs still going marked
+ * `stopped`. Rejects with {noWorker: true} when a module worker cannot start.
+ */
+/** The worker of the last comparison, kept (with its compiled module) for the next one. */
+let trapWorker = null;
+
+function runInWorker(scenario, algorithms, params, { onProgress, signal, timeLimitMs = TRAP_TIME_LIMIT_MS }) {
+  return new Promise((resolve, reject) => {
+    let worker;
+    try {
+      worker = trapWorker ?? new Worker(new URL('./trap-worker.js', import.meta.url), { type: 'module' });
+      trapWorker = worker;
+    } catch (err) {
+      reject(Object.assign(new Error(errorMessage(err)), { noWorker: true }));
+      return;
+    }
+    let last = null;
+    let settled = false;
+    const finish = (fn, keep = false) => {
+      if (settled) return;
+      settled = true;
+      clearTimeout(backstop);
+      signal?.removeEventListener('abort', stop);
+      if (!keep) {
+        worker.terminate();
+        if (trapWorker === worker) trapWorker = null;
+      }
+      fn();
+    };
+    // Stopped while it runs: the worker is in the middle of a call, so it goes (a new one next time).
+    const stop = () => finish(() => resolve((last ?? []).map((r) => ({ ...r, stopped: r.status === 'running' }))));
+    // The worker keeps the time limit itself; this catches one that hangs in a single long call.
+    const backstop = setTimeout(stop, timeLimitMs + 5000);
+    signal?.addEventListener('abort', stop);
+    worker.onmessage = (e) => {
+      const m = e.data;
+      if (m.kind === 'progress') {
+        last = m.rows;
+        onProgress?.(m.rows, m.ms);
+      } else if (m.kind === 'done') {
+        finish(() => resolve(m.rows), true);
+      } else {
+        finish(() => reject(new Error(m.message)), true);
+      }
+    };
+    worker.onerror = (e) => {
+      e.preventDefault();
+      finish(() => reject(Object.assign(new Error(e.message || 'the worker failed to start'), { noWorker: last === null })));
+    };
+    worker.postMessage({ scenario, algorithms, params, timeLimitMs });
+  });
+}
+
 function wireTrap(app) {
   const button = $('trap-run');
   let controller = null;
@@ -155,14 +211,22 @@ function wireTrap(app) {
     status.textContent = 'Running every algorithm to the end…';
     status.dataset.state = 'running';
     $('trap').hidden = false;
+    const opts = {
+      signal: controller.signal,
+      onProgress: (partial, ms) => {
+        renderTrap(partial, false);
+        status.textContent = `Running every algorithm to the end… ${(ms / 1000).toFixed(1)} s`;
+      },
+    };
     try {
-      const rows = await runAll(app.mod, scenario, algorithms, app.state.params, {
-        signal: controller.signal,
-        onProgress: (partial, ms) => {
-          renderTrap(partial, false);
-          status.textContent = `Running every algorithm to the end… ${(ms / 1000).toFixed(1)} s`;
-        },
-      });
+      let rows;
+      try {
+        rows = await runInWorker(scenario, algorithms, app.state.params, opts);
+      } catch (err) {
+        // No module workers here: the same loop on the page's thread, in short slices.
+        if (!err.noWorker) throw err;
+        rows = await runAll(app.mod, scenario, algorithms, app.state.params, opts);
+      }
       renderTrap(rows, true);
       status.textContent = trapSummary(rows);
       status.dataset.state = 'done';

@@ -1,0 +1,34 @@
+// The worker behind "Try to trap it": loads its own copy of the wasm module
+// and runs every algorithm on the world it is sent (trap.js `runAll`),
+// reporting progress at most every PROGRESS_MS. Messages in: {scenario,
+// algorithms, params, timeLimitMs}; out: {kind: 'progress', rows, ms},
+// {kind: 'done', rows} or {kind: 'error', message}. The page stops it early
+// with `terminate()`.
+
+import init, * as munav from './pkg/munav.js';
+import { runAll } from './trap.js';
+
+/** Least time (ms) between two progress messages. */
+const PROGRESS_MS = 100;
+
+let ready = null;
+
+self.onmessage = async (e) => {
+  const { scenario, algorithms, params, timeLimitMs } = e.data;
+  try {
+    ready ??= init();
+    await ready;
+    let last = -Infinity;
+    const rows = await runAll(munav, scenario, algorithms, params, {
+      timeLimitMs,
+      onProgress: (partial, ms) => {
+        if (ms - last < PROGRESS_MS) return;
+        last = ms;
+        self.postMessage({ kind: 'progress', rows: partial, ms });
+      },
+    });
+    self.postMessage({ kind: 'done', rows });
+  } catch (err) {
+    self.postMessage({ kind: 'error', message: String(err?.message ?? err) });
+  }
+};
