@@ -391,7 +391,9 @@ test('live mode: dragging the goal after a run ended re-runs at once, without pr
   const second = await page.$eval(status, (el) => ({ status: el.dataset.status, steps: Number(el.dataset.steps) }));
   assert.equal(second.status, 'reached');
   assert.notEqual(second.steps, first.steps, 'a new run, to the new goal');
-  assert.ok(await page.isDisabled('[data-testid="run"]'), 'nobody pressed Run: it is disabled once finished');
+  // Nobody pressed Run (the test never clicks it); after the end Run stays
+  // available to start over (issue 12), so it is enabled, titled "Run again".
+  assert.match(await page.getAttribute('[data-testid="run"]', 'title'), /again/);
   // The drag is one undo step, and undoing it in live mode re-runs too.
   await page.click('[data-testid="undo"]');
   assert.equal((await canvasPoint(page, 'goal')).join(), goal.join());
