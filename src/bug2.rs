@@ -62,12 +62,13 @@
 //! `goal_distance` (`D`, m) and `hit_distance` (`D_H`, the hit point's
 //! distance to the goal, m; NaN when not following).
 
-use nalgebra::{Point2, Rotation2, Vector2};
+use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
 use crate::controller::{Controller, Decision, Localized};
 use crate::error::ScenarioError;
 use crate::geometry::{cross, point_segment_distance};
+use crate::math;
 use crate::scenario::Scenario;
 
 /// Which way Bug2 turns when it meets an obstacle (chosen a priori).
@@ -266,12 +267,13 @@ impl Controller for Bug2 {
         let previous = self.previous.replace(pos).unwrap_or(pos);
         self.longest_step = self.longest_step.max((pos - previous).norm());
 
-        let to_world = Rotation2::new(input.truth.heading);
-        let g = to_world * input.percept.goal_bearing;
+        let heading = input.truth.heading;
+        let to_world = |v: Vector2<f64>| math::rotate(heading, v);
+        let g = to_world(input.percept.goal_bearing);
         let r = input
             .percept
             .obstacle
-            .map(|r| to_world * r)
+            .map(to_world)
             .filter(|r| r.norm() > 0.0);
         let rho = r.map_or(f64::INFINITY, |r| r.norm());
         let f = r.map(|r| -r / r.norm());
@@ -347,7 +349,7 @@ impl Controller for Bug2 {
             }
         };
         self.last_direction = Some(direction);
-        Decision::Move(to_world.inverse() * direction * p.speed)
+        Decision::Move(math::unrotate(heading, direction) * p.speed)
     }
 
     fn telemetry(&self, out: &mut [f64]) {

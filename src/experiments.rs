@@ -55,6 +55,7 @@
 //! against noise; and µNav's detectors α̂, α, αub, β and UL over time in
 //! the two traps of Fig. 4 ([`fig4a_scene`], [`fig4b_scene`]).
 
+use crate::math;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -515,7 +516,7 @@ pub fn row_stats(cases: &[CaseSteps]) -> RowStats {
     let omega = (n > 0).then(|| ratios.iter().sum::<f64>() / n as f64);
     let omega_std = match omega {
         Some(mean) if n > 1 => {
-            (ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+            (ratios.iter().map(|r| (r - mean) * (r - mean)).sum::<f64>() / (n - 1) as f64).sqrt()
         }
         _ => 0.0,
     };
@@ -680,7 +681,7 @@ pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
     }
     let mx = points.iter().map(|p| p.0).sum::<f64>() / n;
     let my = points.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
     let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
     (sxx > 0.0).then(|| sxy / sxx)
 }
@@ -1142,7 +1143,7 @@ pub struct Chart<'a> {
 fn nice_ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
     let span = (hi - lo).abs().max(1e-9);
     let raw = span / count.max(1) as f64;
-    let mag = 10f64.powf(raw.log10().floor());
+    let mag = math::powf(10.0, math::log10(raw).floor());
     let step = [1.0, 2.0, 5.0, 10.0]
         .iter()
         .map(|m| m * mag)
@@ -1354,7 +1355,7 @@ pub fn fig4b_scene() -> Scenario {
     let points: Vec<[f64; 2]> = (0..=n)
         .map(|i| {
             let a = gap_dir + half_angle + span * i as f64 / n as f64;
-            [radius * a.cos(), radius * a.sin()]
+            [radius * math::cos(a), radius * math::sin(a)]
         })
         .collect();
     Scenario {

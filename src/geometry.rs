@@ -8,6 +8,7 @@
 //! Polygons are slices of vertices forming a closed ring (the last vertex
 //! connects back to the first and is not repeated), of either winding.
 
+use crate::math;
 use nalgebra::{Point2, Vector2};
 use rstar::RTreeObject;
 
@@ -127,7 +128,7 @@ pub fn segment_segment_distance(
 pub fn point_box_distance(p: Point2<f64>, lo: Point2<f64>, hi: Point2<f64>) -> f64 {
     let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
     let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
-    dx.hypot(dy)
+    math::hypot(dx, dy)
 }
 
 /// Distance (m) between segment `a–b` and the axis-aligned box `[lo, hi]`
@@ -472,7 +473,7 @@ mod tests {
                 } else {
                     2.0
                 };
-                p(r * a.cos(), r * a.sin())
+                p(r * math::cos(a), r * math::sin(a))
             })
             .collect()
     }

@@ -16,6 +16,7 @@
 //! direction of motion). Every vector's doc says which frame it lives in.
 //!
 //! Module map:
+//! - [`math`]: the one implementation of sin, atan2, exp… (libm) on every target.
 //! - [`geometry`], [`world`]: obstacles, closest-obstacle and collision queries.
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`sensor`]: the percept (what the robot senses, in F_R) and its noise model.
@@ -57,6 +58,7 @@ pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiments;
 pub mod geometry;
+pub mod math;
 pub mod munav;
 pub mod presets;
 pub mod scenario;

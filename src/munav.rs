@@ -106,6 +106,7 @@
 //!   Vref and, if nothing is sensed for [`LOST_TIME`], returns to the normal
 //!   law: there is no boundary to follow.
 
+use crate::math;
 use std::f64::consts::{PI, TAU};
 
 use nalgebra::Vector2;
@@ -344,7 +345,8 @@ pub fn potential(rho: f64, rho_max: f64) -> f64 {
         return 0.0;
     }
     let rho = rho.max(MIN_RHO);
-    (1.0 / rho - 1.0 / rho_max).powi(2)
+    let d = 1.0 / rho - 1.0 / rho_max;
+    d * d
 }
 
 /// dU/dρ (2) at range ρ (m): `−(2/ρ²)(1/ρ − 1/ρmax)` if `ρ ≤ ρmax`, else 0
@@ -451,7 +453,7 @@ pub fn choose_tangent(f: Vector2<f64>) -> Tangent {
 /// assert_eq!(side_sign(0.0), 1.0);
 /// ```
 pub fn side_sign(phi: f64) -> f64 {
-    let s = phi.sin();
+    let s = math::sin(phi);
     if s < 0.0 { -1.0 } else { 1.0 }
 }
 
@@ -479,8 +481,8 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     if x.is_nan() || x <= 0.0 {
         return 0.0;
     }
-    let exponent = (ul - x) * lambda2 - x.ln();
-    1.0 / (1.0 + exponent.exp())
+    let exponent = (ul - x) * lambda2 - math::ln(x);
+    1.0 / (1.0 + math::exp(exponent))
 }
 
 /// F of Rule 3: `1 + (ratio − 1)·(1 − exp(−ξ/ξs))` for ξ > 0, 1 for ξ ≤ 0
@@ -496,7 +498,7 @@ pub fn ul_gain(xi: f64, ratio: f64) -> f64 {
     if xi.is_nan() || xi <= 0.0 {
         return 1.0;
     }
-    1.0 + (ratio - 1.0) * (1.0 - (-xi / UL_GAIN_SCALE).exp())
+    1.0 + (ratio - 1.0) * (1.0 - math::exp(-xi / UL_GAIN_SCALE))
 }
 
 /// The normal motion law (4), F_R (m/s): `[Wg·g + Wt·t + Wf·f]·Vref`.
@@ -977,8 +979,8 @@ impl MuNav {
             Some(r) if sensed => potential(r.norm(), p.rho_max),
             _ => 0.0,
         };
-        let gamma = g.y.atan2(g.x);
-        let phi = if sensed { f.y.atan2(f.x) } else { 0.0 };
+        let gamma = math::atan2(g.y, g.x);
+        let phi = if sensed { math::atan2(f.y, f.x) } else { 0.0 };
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
             self.tangent = choose_tangent(f);
@@ -1007,7 +1009,7 @@ impl MuNav {
         self.alpha_hat += -d_gamma * s;
         let ub_increment = d_gamma_filtered.abs() + p.epsilon * dt;
         self.alpha_ub += ub_increment;
-        self.beta += -gamma.sin() * s * dt;
+        self.beta += -math::sin(gamma) * s * dt;
 
         // Hit and leave points; Algorithm 1; K2 drawn at each leave.
         self.hit_now = false;

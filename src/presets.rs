@@ -25,6 +25,7 @@
 //! boundary length: enough steps (0.025 m each at full speed) to travel it
 //! 20 times, at least 60 000 and at most 500 000.
 
+use crate::math;
 use std::f64::consts::PI;
 
 use nalgebra::Point2;
@@ -439,7 +440,7 @@ const DOOR: f64 = 1.6;
 const MARGIN: f64 = 3.0;
 
 fn rotate(p: Xy, about: Xy, angle: f64) -> Xy {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = math::sin_cos(angle);
     let (x, y) = (p[0] - about[0], p[1] - about[1]);
     [about[0] + c * x - s * y, about[1] + s * x + c * y]
 }
@@ -497,7 +498,7 @@ fn extent(o: &Obstacle) -> (Xy, Xy) {
 
 /// Length of an obstacle's boundary (m): perimeter, or twice a wall's length.
 fn boundary_length(o: &Obstacle) -> f64 {
-    let dist = |a: &Xy, b: &Xy| (a[0] - b[0]).hypot(a[1] - b[1]);
+    let dist = |a: &Xy, b: &Xy| math::hypot(a[0] - b[0], a[1] - b[1]);
     match o {
         Obstacle::Polygon { points } => {
             let open: f64 = points.windows(2).map(|w| dist(&w[0], &w[1])).sum();
@@ -585,7 +586,7 @@ fn blocks(v: &Values) -> Scenario {
     let angle = v.get("angle").to_radians();
     let half = [(0.25 * d).max(0.25), 0.5 * d];
     // Extent of one rotated block along the start–goal line (x).
-    let ext = 2.0 * (half[0] * angle.cos().abs() + half[1] * angle.sin().abs());
+    let ext = 2.0 * (half[0] * math::cos(angle).abs() + half[1] * math::sin(angle).abs());
     let gap = 3.0;
     let mut obstacles = Vec::with_capacity(n);
     let mut x = gap + 0.5 * ext;
@@ -641,7 +642,7 @@ fn spirals(v: &Values) -> Scenario {
         .map(|k| {
             let theta = 2.0 * PI * k as f64 / 36.0;
             let r = r0 + PITCH * theta / (2.0 * PI);
-            let (s, c) = (theta + angle).sin_cos();
+            let (s, c) = math::sin_cos(theta + angle);
             [r * c, r * s]
         })
         .collect();
@@ -782,7 +783,7 @@ fn random(v: &Values) -> Result<Scenario, ScenarioError> {
         return Ok(scenario);
     };
     let keep_off = scenario.robot.radius + 1.0;
-    let near = |p: Xy, q: Xy, r: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < r + keep_off;
+    let near = |p: Xy, q: Xy, r: f64| math::hypot(p[0] - q[0], p[1] - q[1]) < r + keep_off;
     let lo = [bounds.min[0] + size + 0.5, bounds.min[1] + size + 0.5];
     let hi = [bounds.max[0] - size - 0.5, bounds.max[1] - size - 0.5];
     if lo[0] >= hi[0] || lo[1] >= hi[1] {
@@ -974,7 +975,7 @@ mod tests {
         assert_eq!(points.len(), 4);
         // Rotation keeps the half-diagonal.
         for p in points {
-            assert!((p[0].hypot(p[1]) - 5.0_f64.sqrt()).abs() < 1e-12);
+            assert!((math::hypot(p[0], p[1]) - 5.0_f64.sqrt()).abs() < 1e-12);
         }
     }
 

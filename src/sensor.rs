@@ -6,6 +6,7 @@
 //! frame F_R: origin at the robot's centre, x axis along the current
 //! direction of motion, y axis 90° counter-clockwise from it.
 
+use crate::math;
 use nalgebra::Vector2;
 
 /// One step's sensor reading. Holds no position, no heading and no map: a
@@ -21,10 +22,9 @@ pub struct Percept {
     pub obstacle: Option<Vector2<f64>>,
 }
 
-use nalgebra::{Point2, Rotation2};
+use nalgebra::Point2;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
 
 use crate::scenario::SensorConfig;
 use crate::world::World;
@@ -56,6 +56,8 @@ pub struct Reading {
 ///    is the true distance plus a draw from `N(0, range_noise²)` (m),
 ///    clamped to at least [`MIN_NOISY_RANGE`]; its direction is exact.
 ///
+/// A normal draw is [`crate::math::standard_normal`] (Box–Muller on two
+/// uniform draws, the same on every target) times the standard deviation.
 /// A draw is made only when its standard deviation or probability is > 0
 /// (and, for 2 and 3, only when an obstacle is within range), so a
 /// noise-free sensor consumes no random numbers and runs with and without
@@ -64,8 +66,10 @@ pub struct Reading {
 #[derive(Clone, Copy, Debug)]
 pub struct SensorModel {
     range: f64,
-    bearing: Option<Normal<f64>>,
-    range_noise: Option<Normal<f64>>,
+    /// Standard deviation of the bearing noise (rad), when > 0.
+    bearing: Option<f64>,
+    /// Standard deviation of the range noise (m), when > 0.
+    range_noise: Option<f64>,
     dropout: f64,
 }
 
@@ -75,11 +79,7 @@ impl SensorModel {
     /// clamped to [0, 1] (NaN counts as 0). The configuration is validated
     /// with the scenario, so these fallbacks only keep this from panicking.
     pub fn new(config: &SensorConfig) -> SensorModel {
-        let normal = |std: f64| {
-            (std.is_finite() && std > 0.0)
-                .then(|| Normal::new(0.0, std).ok())
-                .flatten()
-        };
+        let normal = |std: f64| (std.is_finite() && std > 0.0).then_some(std);
         SensorModel {
             range: config.range,
             bearing: normal(config.bearing_noise),
@@ -120,18 +120,18 @@ impl SensorModel {
         goal: Point2<f64>,
         rng: &mut ChaCha8Rng,
     ) -> Reading {
-        let to_robot = Rotation2::new(-heading);
+        let to_robot = |v: Vector2<f64>| math::unrotate(heading, v);
         let to_goal = goal - position;
         let mut bearing = if to_goal.norm() > 0.0 {
-            let g = to_robot * to_goal;
-            g.y.atan2(g.x)
+            let g = to_robot(to_goal);
+            math::atan2(g.y, g.x)
         } else {
             0.0
         };
         if let Some(n) = &self.bearing {
-            bearing += n.sample(rng);
+            bearing += n * math::standard_normal(rng);
         }
-        let goal_bearing = Vector2::new(bearing.cos(), bearing.sin());
+        let goal_bearing = Vector2::new(math::cos(bearing), math::sin(bearing));
 
         let closest = world.closest(position, self.range);
         let true_distance = closest.map(|c| c.distance);
@@ -139,11 +139,11 @@ impl SensorModel {
             if self.dropout > 0.0 && rng.random::<f64>() < self.dropout {
                 return None;
             }
-            let r = to_robot * (c.point - position);
+            let r = to_robot(c.point - position);
             let Some(n) = &self.range_noise else {
                 return Some(r);
             };
-            let noisy = (c.distance + n.sample(rng)).max(MIN_NOISY_RANGE);
+            let noisy = (c.distance + n * math::standard_normal(rng)).max(MIN_NOISY_RANGE);
             let len = r.norm();
             Some(if len > 0.0 {
                 r * (noisy / len)
@@ -266,7 +266,7 @@ mod tests {
                 Point2::new(3.0, 0.0),
                 &mut rng,
             );
-            let b = p.goal_bearing.y.atan2(p.goal_bearing.x);
+            let b = math::atan2(p.goal_bearing.y, p.goal_bearing.x);
             bearing2 += b * b;
             assert!((p.goal_bearing.norm() - 1.0).abs() < 1e-12);
             if let Some(r) = p.obstacle {

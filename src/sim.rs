@@ -32,7 +32,8 @@
 //! All randomness (sensor noise, µNav's K2) comes from one [`ChaCha8Rng`]
 //! seeded with `scenario.seed`: the same scenario gives the same run.
 
-use nalgebra::{Point2, Rotation2, Vector2};
+use crate::math;
+use nalgebra::{Point2, Vector2};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -406,7 +407,7 @@ impl Simulation {
         self.rng = ChaCha8Rng::seed_from_u64(self.scenario.seed);
         self.position = start;
         self.heading = if to_goal.norm() > 0.0 {
-            to_goal.y.atan2(to_goal.x)
+            math::atan2(to_goal.y, to_goal.x)
         } else {
             0.0
         };
@@ -524,7 +525,7 @@ impl Simulation {
     fn motion(&mut self, command: Vector2<f64>) -> Vector2<f64> {
         let robot = self.scenario.robot;
         let dt = self.scenario.dt;
-        let mut v = Rotation2::new(self.heading) * command;
+        let mut v = math::rotate(self.heading, command);
         if !(v.x.is_finite() && v.y.is_finite()) {
             v = Vector2::zeros();
         }
@@ -536,7 +537,7 @@ impl Simulation {
         if speed <= MIN_TURN_SPEED {
             return Vector2::zeros();
         }
-        let wanted = v.y.atan2(v.x);
+        let wanted = math::atan2(v.y, v.x);
         match robot.max_turn_rate {
             None => {
                 self.heading = wanted;
@@ -547,7 +548,7 @@ impl Simulation {
                 let error = wrap_angle(wanted - self.heading);
                 // max/min rather than clamp: never panics, even on a bad rate.
                 self.heading = wrap_angle(self.heading + error.max(-max_turn).min(max_turn));
-                let h = Vector2::new(self.heading.cos(), self.heading.sin());
+                let h = Vector2::new(math::cos(self.heading), math::sin(self.heading));
                 h * (v.dot(&h).max(0.0) * dt)
             }
         }

@@ -67,6 +67,7 @@
 //! walls is [`World::contains`]-ed, at distance 0. [`World::first_contact`]
 //! treats a disc within [`TOUCH_TOLERANCE`] of a surface as touching it.
 
+use crate::math;
 use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -578,7 +579,7 @@ pub fn random_world(edges: usize, seed: u64) -> World {
                 let angle = base
                     + std::f64::consts::TAU * (k as f64 + rng.random_range(0.1..0.9)) / n as f64;
                 let r = rng.random_range(0.3..1.5);
-                [cx + r * angle.cos(), cy + r * angle.sin()]
+                [cx + r * math::cos(angle), cy + r * math::sin(angle)]
             })
             .collect();
         obstacles.push(Obstacle::Polygon { points });
@@ -667,7 +668,10 @@ mod tests {
         let c = w.closest(p(2.0, 4.0), 10.0);
         assert_eq!(c.map(|c| (c.point, c.distance)), Some((p(2.0, 1.5), 2.5)));
         // A direction no polygonisation would get exactly.
-        let q = p(2.0 + 3.0 * 0.3_f64.cos(), 1.0 + 3.0 * 0.3_f64.sin());
+        let q = p(
+            2.0 + 3.0 * math::cos(0.3_f64),
+            1.0 + 3.0 * math::sin(0.3_f64),
+        );
         assert!(close(w.clearance(q), 2.5));
     }
 
@@ -773,7 +777,7 @@ mod tests {
             .map(|i| {
                 let a = std::f64::consts::TAU * f64::from(i) / 500.0;
                 let r = if i % 2 == 0 { 5.0 } else { 3.0 };
-                [10.0 + r * a.cos(), 10.0 + r * a.sin()]
+                [10.0 + r * math::cos(a), 10.0 + r * math::sin(a)]
             })
             .collect();
         let points: Vec<Point2<f64>> = ring.iter().map(|&q| point(q)).collect();

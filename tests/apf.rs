@@ -44,7 +44,10 @@ fn apf_is_trapped_in_a_u() -> TestResult {
     let stride = sim.recorder().stride() as usize;
     let back = (1_000 / stride).min(n - 1);
     let (x0, y0) = (t[2 * (n - 1 - back)], t[2 * (n - 1 - back) + 1]);
-    assert!((x0 - p.x).hypot(y0 - p.y) < 0.01, "still moving");
+    assert!(
+        munav::math::hypot(x0 - p.x, y0 - p.y) < 0.01,
+        "still moving"
+    );
     // At the bottom of the U the potential is high and the field balanced.
     let u = sim.telemetry()[0];
     assert!(u > 1.0, "U = {u}");

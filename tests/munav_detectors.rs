@@ -8,7 +8,7 @@ use munav::Controller;
 use munav::ScenarioError;
 use munav::munav::{AlphaBuilder, Detectors, LeaveBranch, Mode, MuNav, Params, Tangent};
 use munav::sensor::Percept;
-use nalgebra::{Point2, Rotation2, Vector2};
+use nalgebra::{Point2, Vector2};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -136,11 +136,11 @@ struct Sample {
 }
 
 fn percept(sample: &Sample) -> Percept {
-    let to_robot = Rotation2::new(-sample.heading);
+    let to_robot = |v| munav::math::unrotate(sample.heading, v);
     let g = sample.goal - sample.position;
     Percept {
-        goal_bearing: to_robot * (g / g.norm()),
-        obstacle: sample.closest.map(|c| to_robot * (c - sample.position)),
+        goal_bearing: to_robot(g / g.norm()),
+        obstacle: sample.closest.map(|c| to_robot(c - sample.position)),
     }
 }
 
@@ -200,7 +200,8 @@ fn circle(
     (0..=n)
         .map(|k| {
             let theta = dir * TAU * k as f64 / n as f64;
-            let position = center + Vector2::new(theta.cos(), theta.sin()) * r;
+            let position =
+                center + Vector2::new(munav::math::cos(theta), munav::math::sin(theta)) * r;
             Sample {
                 position,
                 heading: theta + dir * PI / 2.0,
@@ -325,7 +326,7 @@ fn detour() -> Vec<Sample> {
     let xs: Vec<f64> = (0..=900).map(|k| -3.0 + 0.01 * k as f64).collect();
     let y = |x: f64| {
         if x.abs() < 1.2 {
-            0.9 * (1.0 + (PI * x / 1.2).cos()) / 2.0
+            0.9 * (1.0 + munav::math::cos(PI * x / 1.2)) / 2.0
         } else {
             0.0
         }
@@ -337,7 +338,7 @@ fn detour() -> Vec<Sample> {
             let d = ahead - position;
             Sample {
                 position,
-                heading: d.y.atan2(d.x),
+                heading: munav::math::atan2(d.y, d.x),
                 goal,
                 closest: disc_closest(center, 0.3, position, 1.0),
             }

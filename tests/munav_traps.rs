@@ -10,7 +10,7 @@ use munav::munav::{MuNav, Params};
 use munav::scenario::{Obstacle, Scenario};
 use munav::sensor::Percept;
 use munav::sim::{Outcome, Simulation, Status};
-use nalgebra::{Rotation2, Vector2};
+use nalgebra::Vector2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -115,12 +115,12 @@ fn fig_4a_munav_escapes_the_concavity_and_reaches_the_goal() -> Result<(), Scena
 /// of ULmax = 16 (ρ_L = 0.2 m), so it is open at ULmax.
 fn ring() -> Scenario {
     let (radius, gap): (f64, f64) = (2.5, 0.7);
-    let half = ((gap + 0.2) / 2.0 / radius).asin();
+    let half = munav::math::asin((gap + 0.2) / 2.0 / radius);
     let n = 120;
     let points = (0..=n)
         .map(|k| {
             let t = half + (TAU - 2.0 * half) * f64::from(k) / f64::from(n);
-            [radius * t.cos(), radius * t.sin()]
+            [radius * munav::math::cos(t), radius * munav::math::sin(t)]
         })
         .collect();
     let wall = Obstacle::Wall {
@@ -249,14 +249,14 @@ fn k2_draws(seed: u64) -> Result<Vec<f64>, ScenarioError> {
         // right), straight: the goal straight ahead at the ends.
         let headings = (0..60)
             .map(|_| 0.0)
-            .chain((0..60).map(|k| PI / 2.0 * (f64::from(k) * PI / 60.0).sin()))
+            .chain((0..60).map(|k| PI / 2.0 * munav::math::sin(f64::from(k) * PI / 60.0)))
             .chain((0..60).map(|_| 0.0));
         for (k, heading) in headings.enumerate() {
             let in_range = (20..160).contains(&k);
-            let to_robot = Rotation2::new(-heading);
+            let to_robot = |v| munav::math::rotate(-heading, v);
             let percept = Percept {
-                goal_bearing: to_robot * Vector2::x(),
-                obstacle: in_range.then(|| to_robot * Vector2::new(0.2, -0.6)),
+                goal_bearing: to_robot(Vector2::x()),
+                obstacle: in_range.then(|| to_robot(Vector2::new(0.2, -0.6))),
             };
             let before = nav.k2_draws();
             nav.step(&percept, &mut rng);

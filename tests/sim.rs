@@ -84,7 +84,7 @@ impl Controller for WorldDirection {
     }
     fn step(&mut self, input: &Localized, _rng: &mut ChaCha8Rng) -> Decision {
         let a = self.0 - input.truth.heading;
-        Decision::Move(Vector2::new(a.cos(), a.sin()) * 10.0)
+        Decision::Move(Vector2::new(munav::math::cos(a), munav::math::sin(a)) * 10.0)
     }
     fn telemetry(&self, _out: &mut [f64]) {}
 }
@@ -174,7 +174,7 @@ fn a_robot_driven_into_a_wall_is_stopped_and_counts_contacts() -> TestResult {
         assert!(o.contacts > 300, "{o:?}");
         assert!((sim.position().x - 1.9).abs() < 1e-3, "{}", sim.position());
         assert!(
-            (sim.position().y - 1.9 * angle.tan()).abs() < 0.03,
+            (sim.position().y - 1.9 * munav::math::tan(angle)).abs() < 0.03,
             "{}",
             sim.position()
         );
@@ -261,7 +261,7 @@ fn the_turn_rate_limit_is_respected() -> TestResult {
     s.robot.max_turn_rate = None;
     let mut sim = Simulation::with_controller(&s, Constant(command))?;
     sim.step();
-    assert!((wrap_angle(sim.heading()) - command.y.atan2(command.x)).abs() < 1e-12);
+    assert!((wrap_angle(sim.heading()) - munav::math::atan2(command.y, command.x)).abs() < 1e-12);
     Ok(())
 }
 

@@ -499,7 +499,10 @@ fn state_reports_pose_percept_and_every_channel() -> TestResult {
         g.get(0).as_f64().unwrap_or(f64::NAN),
         g.get(1).as_f64().unwrap_or(f64::NAN),
     );
-    assert!((gx.hypot(gy) - 1.0).abs() < 1e-9, "unit goal bearing");
+    assert!(
+        (munav::math::hypot(gx, gy) - 1.0).abs() < 1e-9,
+        "unit goal bearing"
+    );
     let obstacle = get(&state, "obstacle")?;
     assert!(obstacle.is_null() || Array::is_array(&obstacle));
     let telemetry = get(&state, "telemetry")?;

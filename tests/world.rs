@@ -176,7 +176,10 @@ fn mixed_world(n: usize, seed: u64) -> World {
                                 + std::f64::consts::TAU * (i as f64 + rng.random_range(0.1..0.9))
                                     / m as f64;
                             let r = rng.random_range(0.3..2.5);
-                            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+                            [
+                                c[0] + r * munav::math::cos(a),
+                                c[1] + r * munav::math::sin(a),
+                            ]
                         })
                         .collect(),
                 }
