@@ -37,7 +37,7 @@ test: setup
 	$(WASM_CARGO) clippy --lib -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	cargo test
-	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api
+	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity
 	$(build_pkg)
 	if [ -f package.json ]; then npm test; fi
 
