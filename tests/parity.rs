@@ -22,7 +22,6 @@
 //! test must agree with it).
 
 #![expect(
-    clippy::unwrap_used,
     clippy::expect_used,
     clippy::panic,
     reason = "a test fails by panicking"
@@ -53,7 +52,11 @@ impl Fnv {
     }
 
     fn float(&mut self, x: f64) {
-        self.word(if x.is_nan() { 0x7ff8_0000_0000_0000 } else { x.to_bits() });
+        self.word(if x.is_nan() {
+            0x7ff8_0000_0000_0000
+        } else {
+            x.to_bits()
+        });
     }
 }
 
@@ -108,12 +111,10 @@ fn run(label: &str, scenario: &Scenario, algorithm: Algorithm) -> String {
         }
     }
     let status = sim.status().name();
-    h.word(status.len() as u64);
-    format!(
-        "{label} {} {steps} {status} {:016x}",
-        algorithm.name(),
-        h.0
-    )
+    for byte in status.bytes() {
+        h.word(u64::from(byte));
+    }
+    format!("{label} {} {steps} {status} {:016x}", algorithm.name(), h.0)
 }
 
 /// The fixture the current code produces.
@@ -170,9 +171,9 @@ fn the_corpus_covers_every_family_and_algorithm() {
     for p in presets() {
         for algorithm in Algorithm::ALL {
             let prefix = format!("{}:", p.name);
-            let covered = FIXTURE.lines().any(|l| {
-                l.starts_with(&prefix) && l.split(' ').nth(1) == Some(algorithm.name())
-            });
+            let covered = FIXTURE
+                .lines()
+                .any(|l| l.starts_with(&prefix) && l.split(' ').nth(1) == Some(algorithm.name()));
             assert!(covered, "{} {}", p.name, algorithm.name());
         }
     }
