@@ -114,4 +114,111 @@ pub enum ScenarioError {
     /// A preset name or preset parameter that does not exist or is out of range.
     #[error("preset: {0}")]
     Preset(String),
+    /// A list longer than a documented limit (`docs/LIMITS.md`).
+    #[error("{field}: too many {what} ({got}; at most {max})")]
+    TooMany {
+        /// JSON path of the list (or `obstacles` for a scenario-wide total).
+        field: String,
+        /// What is counted, e.g. "vertices".
+        what: String,
+        /// The limit.
+        max: usize,
+        /// Number supplied.
+        got: usize,
+    },
+}
+
+/// Longest text quoted from the input (a key, a type name) kept in a
+/// message; longer ones are cut with `…`.
+pub const MAX_QUOTED_CHARS: usize = 64;
+
+/// Longest message (in characters) kept; longer ones are cut with `…`.
+pub const MAX_MESSAGE_CHARS: usize = 600;
+
+/// `text` safe to show on one line: control characters, line and
+/// paragraph separators and bidirectional overrides escaped as in a JSON
+/// string (`\n`, `\u2028`), each span quoted between backticks (how serde
+/// quotes keys and type names) cut at [`MAX_QUOTED_CHARS`], and the whole
+/// cut at [`MAX_MESSAGE_CHARS`].
+pub fn one_line(text: &str) -> String {
+    let mut out = String::with_capacity(text.len().min(MAX_MESSAGE_CHARS + 8));
+    let mut quoted: Option<usize> = None;
+    let mut count = 0;
+    for c in text.chars() {
+        count += 1;
+        if count > MAX_MESSAGE_CHARS {
+            out.push('…');
+            break;
+        }
+        if c == '`' {
+            quoted = match quoted {
+                Some(_) => None,
+                None => Some(0),
+            };
+            out.push(c);
+            continue;
+        }
+        if let Some(n) = quoted.as_mut() {
+            *n += 1;
+            if *n > MAX_QUOTED_CHARS {
+                if *n == MAX_QUOTED_CHARS + 1 {
+                    out.push('…');
+                } else {
+                    count -= 1;
+                }
+                continue;
+            }
+        }
+        push_escaped(&mut out, c);
+    }
+    out
+}
+
+/// A key or name from the input for a field path: escaped as
+/// [`one_line`] does and cut at [`MAX_QUOTED_CHARS`].
+pub fn quote_key(key: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in key.chars().enumerate() {
+        if i == MAX_QUOTED_CHARS {
+            out.push('…');
+            break;
+        }
+        push_escaped(&mut out, c);
+    }
+    out
+}
+
+fn push_escaped(out: &mut String, c: char) {
+    match c {
+        '\n' => out.push_str("\\n"),
+        '\r' => out.push_str("\\r"),
+        '\t' => out.push_str("\\t"),
+        c if c.is_control()
+            || matches!(c, '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}')
+            || ('\u{202a}'..='\u{202e}').contains(&c)
+            || ('\u{2066}'..='\u{2069}').contains(&c) =>
+        {
+            out.push_str(&format!("\\u{:04x}", u32::from(c)));
+        }
+        c => out.push(c),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_line_escapes_and_cuts() {
+        assert_eq!(one_line("a\nb\u{2028}c\u{202e}"), "a\\nb\\u2028c\\u202e");
+        let long = format!("unknown field `{}`, expected `x`", "k".repeat(1000));
+        let msg = one_line(&long);
+        assert!(msg.ends_with("…`, expected `x`"), "{msg}");
+        assert!(msg.chars().count() < 100, "{msg}");
+        assert_eq!(
+            one_line(&"x".repeat(5000)).chars().count(),
+            MAX_MESSAGE_CHARS + 1
+        );
+        assert_eq!(quote_key("a\"b\n"), "a\"b\\n");
+    }
 }
