@@ -10,10 +10,13 @@ import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
+import { wireWorldTools } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, primaryRun, publishMarkers, snapshotWorld, restoreWorld } from './state.js';
-import { updateReadouts, updateButtons, showMessage } from './readouts.js';
+import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
+import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
+import { recordedState, sampleAtStep, stepsOf } from './replay.js';
+import { syncTimeline } from './controls.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -40,7 +43,11 @@ function createApp(mod) {
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
       persist: () => persistSoon(app),
-      worldReplaced: () => syncNoiseInputs(app),
+      worldReplaced: () => {
+        syncNoiseInputs(app);
+        // Indices into the old obstacle list mean nothing in the new one.
+        app.editor.select([]);
+      },
       presetChanged: () => buildPresetParams(app),
     },
     runner: null,
@@ -49,10 +56,16 @@ function createApp(mod) {
     draw: () => draw(app),
   };
 
-  app.runner = new Runner(mod, () => {
+  app.runner = new Runner(mod, (runner) => {
+    // Running or starting over leaves the replay: the robot is live again.
+    if (runner.phase === Phase.READY || runner.phase === Phase.RUNNING) {
+      app.state.replay = null;
+      app.state.replayPlaying = false;
+    }
     updateButtons(app);
     updateReadouts(app);
     app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05);
+    syncTimeline(app);
     app.state.dirty = true;
   });
 
@@ -60,14 +73,16 @@ function createApp(mod) {
     if (sample !== app.state.hover) {
       app.state.hover = sample;
       app.state.dirty = true;
+      // The readout follows the cursor (and returns to the live state when it leaves).
+      updateTelemetry(app);
     }
   });
 
   app.editor = new Editor(canvas, app.renderer, {
     scenario: () => app.state.scenario,
-    setObstacles: (obstacles) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles)),
-    setMarker: (which, xy) =>
-      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy))),
+    setObstacles: (obstacles, opts) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts),
+    setMarker: (which, xy, opts) =>
+      editWorld(app, { [which]: xy }, (sim) => (which === 'start' ? sim.setStart(xy) : sim.setGoal(xy)), opts),
     snapshot: () => snapshotWorld(app),
     restore: (snap) => restoreWorld(app, snap),
     notify: (text) => showMessage(app, text),
@@ -75,7 +90,18 @@ function createApp(mod) {
       app.state.dirty = true;
     },
     changed: () => updateButtons(app),
-    selectionChanged: () => app.renderer.worldChanged(),
+    settled: () => refreshField(app),
+    selectionChanged: () => {
+      app.state.dirty = true;
+    },
+    message: (text, kind) => showMessage(app, text, kind),
+    // Live mode: edits made while a run plays or after it ended start it over and keep it playing.
+    live: () => app.runner.phase === Phase.RUNNING || app.runner.phase === Phase.FINISHED,
+    resume: () => app.runner.play(),
+    restyle: () => {
+      app.renderer.worldChanged();
+      app.state.dirty = true;
+    },
   });
 
   return app;
@@ -86,7 +112,15 @@ function createApp(mod) {
 function draw(app) {
   const { state, runner, renderer, editor } = app;
   const runs = runner.runs;
-  const states = runs.map((r) => r.sim.state());
+  let states;
+  if (state.replay != null && runs.length) {
+    // Replay: every run as recorded at the primary run's step on the timeline.
+    const step = stepsOf(app.mod, runs[0].sim)[state.replay] ?? 0;
+    states = runs.map((r, k) =>
+      recordedState(app.mod, r.sim, k === 0 ? state.replay : sampleAtStep(app.mod, r.sim, step), state.params.rho_max));
+  } else {
+    states = runs.map((r) => r.sim.state());
+  }
   const ulNow = Number(states[0]?.telemetry?.UL);
   const ul = ulNow > 0 ? ulNow : Number(renderer.field?.ul);
   renderer.draw({
@@ -96,24 +130,51 @@ function draw(app) {
     epoch: runner.epoch,
     states,
     overlays: state.overlays,
-    selection: editor.selection,
+    // The editor draws the selection and its handles itself (in `preview`).
+    selection: -1,
     highlight: state.highlight,
     hoverSample: state.hover,
     preview: (ctx, r) => editor.preview(ctx, r),
     dragMarker: editor.dragMarker(),
-    gridStep: editor.gridStep,
+    gridStep: editor.displayGrid(),
     ul,
   });
   publishMarkers(app);
+  const st = states[0];
+  if (st) {
+    const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;
+    if (app.canvas.dataset.robot !== robot) app.canvas.dataset.robot = robot;
+  }
   state.dirty = false;
 }
 
 function frame(app, dt) {
   const { state, runner } = app;
+  // While a live drag is held the runs go as fast as the frame budget allows,
+  // so the whole path follows the pointer; the chosen speed resumes on release.
+  const chosen = runner.stepsPerSecond;
+  if (app.editor.liveDragging()) runner.stepsPerSecond = Infinity;
   const stepped = runner.advance(dt);
+  runner.stepsPerSecond = chosen;
   const t0 = performance.now();
   const running = runner.phase === Phase.RUNNING;
+  if (state.replayPlaying && state.replay != null) {
+    // Replay plays the recording at the speed slider's steps per second.
+    const run = runner.runs[0];
+    const n = run ? run.sim.len() : 0;
+    state.replayAcc = (state.replayAcc ?? 0) + dt * Math.min(runner.stepsPerSecond, 2000) / (run?.sim.stride() ?? 1);
+    const k = Math.floor(state.replayAcc);
+    state.replayAcc -= k;
+    state.replay = Math.min(n - 1, state.replay + k);
+    if (state.replay >= n - 1) state.replayPlaying = false;
+    if (k > 0 || !state.replayPlaying) {
+      state.dirty = true;
+      updateTelemetry(app);
+      syncTimeline(app);
+    }
+  }
   if (running || stepped || state.dirty) draw(app);
+  if (running || stepped) syncTimeline(app);
   if (running) {
     state.sinceReadout += dt;
     state.sincePlot += dt;
@@ -145,6 +206,7 @@ function start(app) {
   buildHelp();
   wireControls(app);
   wireFiles(app);
+  wireWorldTools(app);
   setTool(app, 'select');
   app.renderer.resize();
 
