@@ -16,6 +16,7 @@
 //! direction of motion). Every vector's doc says which frame it lives in.
 //!
 //! Module map:
+//! - [`math`]: the one implementation of sin, atan2, exp… (libm) on every target.
 //! - [`geometry`], [`world`]: obstacles, closest-obstacle and collision queries.
 //! - [`scenario`]: the JSON scenario format and its validation.
 //! - [`grid`]: the occupancy-grid obstacle (cell encoding, geometry).
@@ -61,6 +62,7 @@ pub mod experiments;
 pub mod geometry;
 pub mod grid;
 pub mod import;
+pub mod math;
 pub mod munav;
 pub mod presets;
 pub mod scenario;
