@@ -62,7 +62,7 @@ export interface WallObstacle {
 export interface GridObstacle {
     type: "grid";
     /** Lower-left corner of cell (0, 0) (m). */
-    origin: Point;
+    origin: Vec2;
     /** Side of a cell (m), > 0. */
     resolution: number;
     /** Columns, ≥ 1. */

@@ -208,7 +208,7 @@ fn run_trace_writes_every_step_and_channel() {
         .unwrap()
         .goal;
     let (x, y): (f64, f64) = (last[2].parse().unwrap(), last[3].parse().unwrap());
-    assert!((x - goal[0]).hypot(y - goal[1]) <= 0.1 + 1e-9);
+    assert!(munav::math::hypot(x - goal[0], y - goal[1]) <= 0.1 + 1e-9);
     assert_refused(
         &munav(&[
             "run",

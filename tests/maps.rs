@@ -178,7 +178,7 @@ fn grid_world_clearance_is_exact() {
                         let lo = [origin[0] + c as f64 * res, origin[1] + r as f64 * res];
                         let dx = (lo[0] - p[0]).max(p[0] - (lo[0] + res)).max(0.0);
                         let dy = (lo[1] - p[1]).max(p[1] - (lo[1] + res)).max(0.0);
-                        best = best.min(dx.hypot(dy));
+                        best = best.min(munav::math::hypot(dx, dy));
                     }
                 }
             }
@@ -262,7 +262,7 @@ fn munav_reaches_goals_on_the_shipped_rooms() {
         reached += usize::from(out.status == Status::Reached);
         if out.status == Status::Reached {
             // Never shorter than the straight line between the cell centres.
-            let straight = (s.goal[0] - s.start[0]).hypot(s.goal[1] - s.start[1]);
+            let straight = munav::math::hypot(s.goal[0] - s.start[0], s.goal[1] - s.start[1]);
             assert!(out.path_length >= straight - s.goal_tolerance - 1e-9);
         }
     }

@@ -156,7 +156,7 @@ impl Reference {
                             let y0 = origin[1] + r as f64 * resolution;
                             let dx = (x0 - p.x).max(p.x - (x0 + resolution)).max(0.0);
                             let dy = (y0 - p.y).max(p.y - (y0 + resolution)).max(0.0);
-                            best = best.min(dx.hypot(dy));
+                            best = best.min(munav::math::hypot(dx, dy));
                         }
                     }
                 }
