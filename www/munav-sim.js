@@ -4,35 +4,53 @@
 //   <script type="module" src="https://…/munav-sim.js"></script>
 //   <munav-sim preset="spirals" algorithm="munav" autoplay controls="minimal"></munav-sim>
 //
-// Attributes (all optional; changing one rebuilds the simulation):
+// Attributes (all optional; changing one rebuilds the simulation, except the
+// display ones marked *, which apply at once). docs/EMBED.md has an example of each.
 //   preset         scenario family from presets() (default "blocks")
 //   preset-params  JSON object of that family's parameters, e.g. '{"n": 3}'
 //   src            URL of a scenario JSON file (used instead of preset)
-//   algorithm      munav | bug2-left | bug2-right | apf (default munav)
+//   algorithm      munav | munav-paper | bug2-left | bug2-right | apf (default munav)
 //   autoplay       start running as soon as the world is loaded
-//   controls       "minimal" (run/pause, reset, status; the default),
-//                  "full" (plus algorithm and speed) or "none"
-//   speed          steps per second, or "max" (default 200)
-//   overlays       comma list of trail, vectors, range, hitleave, heat
+//   controls *     "minimal" (run/pause, reset, status; the default),
+//                  "full" (plus algorithm and speed) or "none" (a replay
+//                  button appears on the canvas when the run has ended)
+//   speed *        steps per second, or "max" (default 200)
+//   overlays *     comma list of trail, vectors, range, hitleave, heat
 //                  (default "trail,vectors,range,hitleave")
+//   plots *        small plots of α̂, α with αub, β, and U with UL, with
+//                  hit / leave / Rule 1 / Rule 2 markers (off unless present)
+//   readout *      the live values of the detectors, each with its note
+//   legend *       the key of the colours and symbols
+//   explain *      the "how µNav works" note that follows the run
+//   height *       height of the canvas (CSS length, or a number of px;
+//                  default: 3/4 of the element's width)
+// A boolean attribute is on when present, unless its value is "off" or "false".
 //
 // Each element owns its Simulation, renderer and animation loop, so several on
 // one page run independently; an element scrolled out of view holds still.
 // The host element reflects the run in its `data-phase` and `data-status`
-// attributes and fires a `munav-finished` event with the outcome.
+// attributes and fires a `munav-finished` event with the outcome. When the
+// world cannot be loaded (bad attribute, unreachable src) the canvas shows the
+// message instead of staying blank.
+//
+// The plots are drawn on a canvas here rather than with uPlot (as the demo
+// page does) so that the element, and the npm package that ships it, have no
+// dependencies.
 
 import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, ALGORITHM_NAMES, startLoop, speedLabel, sliderToSpeed, speedToSlider, SPEED_MAX } from './runner.js';
 import { Renderer } from './render.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
+import { EXPLAIN, EVENT_KINDS, runEvents, narrate } from './explain.js';
 
 const STYLE = `
-:host { display: block; position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 200px;
+:host { display: block; position: relative; width: 100%; min-height: 200px;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
   overflow: hidden; background: #f7f8fa; contain: content; }
-.box { position: absolute; inset: 0; display: flex; flex-direction: column; }
-canvas { flex: 1; min-height: 0; width: 100%; display: block; }
+.box { display: flex; flex-direction: column; }
+.stage { position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 160px; }
+canvas.world { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 .bar { display: flex; flex-wrap: wrap; gap: 0.4rem; align-items: center; padding: 0.3rem 0.4rem;
   background: #fff; border-top: 1px solid #d5dae0; }
 button, select { font: inherit; padding: 0.2rem 0.55rem; border: 1px solid #9aa4af; border-radius: 5px;
@@ -42,20 +60,63 @@ button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px s
 .status { flex: 1; min-width: 8rem; color: #3b4550; font-variant-numeric: tabular-nums; }
 .status.error { color: #8a1c12; }
 input[type=range] { width: 6rem; }
+.error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
+  text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
+.replay { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); font-size: 1.1rem;
+  padding: 0.5rem 1rem; box-shadow: 0 2px 8px rgba(0,0,0,0.2); }
+.readout { display: flex; flex-wrap: wrap; gap: 0.1rem 0.8rem; padding: 0.3rem 0.5rem; font-size: 0.8rem;
+  font-variant-numeric: tabular-nums; background: #fff; border-top: 1px solid #d5dae0; }
+.readout b { color: #56606b; font-weight: 600; margin-right: 0.2em; }
+.readout [title] { cursor: help; text-decoration: underline dotted #9aa4af; }
+.legend { display: flex; flex-wrap: wrap; gap: 0.1rem 0.8rem; padding: 0.3rem 0.5rem; font-size: 0.8rem; color: #56606b;
+  background: #fff; border-top: 1px solid #d5dae0; }
+.legend i { display: inline-block; width: 0.8em; height: 0.8em; margin-right: 0.25em; vertical-align: -0.05em; border-radius: 50%; }
+.explain { margin: 0; padding: 0.35rem 0.5rem; font-size: 0.85rem; background: #f3f0fa; border-top: 1px solid #d5dae0; }
+canvas.plots { display: block; width: 100%; height: 220px; background: #fff; border-top: 1px solid #d5dae0; }
 [hidden] { display: none !important; }
 `;
+
+/** The strips of the element's plots: [title, [channel, colour]…]. */
+const STRIPS = [
+  ['α̂ (10)', [['alpha_hat', '#1f6fd1']]],
+  ['α, αub (13)', [['alpha', '#d7301f'], ['alpha_ub', '#7b3294']]],
+  ['β (16)', [['beta', '#1a9850']]],
+  ['U (1), UL', [['UL', '#111111'], ['U', '#8a5fc0']]],
+  ['Bug2: distance (m)', [['goal_distance', '#1f6fd1'], ['hit_distance', '#d7301f']]],
+  ['APF: U', [['u', '#8a5fc0']]],
+];
+/** Channels of the element's readout. */
+const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_distance', 'hit_distance', 'u'];
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
 
 export class MunavSim extends HTMLElement {
-  static observedAttributes = ['preset', 'preset-params', 'src', 'algorithm', 'controls', 'speed', 'overlays'];
+  static observedAttributes = [
+    'preset', 'preset-params', 'src', 'algorithm', 'controls', 'speed', 'overlays', 'plots', 'readout', 'legend', 'explain', 'height',
+  ];
 
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
     root.innerHTML = `<style>${STYLE}</style>
       <div class="box">
-        <canvas part="canvas" data-testid="world" aria-label="µNav simulation"></canvas>
+        <div class="stage" part="stage">
+          <canvas class="world" part="canvas" data-testid="world" aria-label="µNav simulation"></canvas>
+          <div class="error-box" part="error" data-testid="error" role="alert" hidden></div>
+          <button type="button" class="replay" data-testid="replay" hidden>↻ Replay</button>
+        </div>
+        <div class="legend" part="legend" data-testid="legend" hidden>
+          <span><i style="background:#1f6fd1"></i>heading to the goal</span>
+          <span><i style="background:#e67e22"></i>boundary following</span>
+          <span><i style="background:#c0392b;border-radius:0"></i>hit</span>
+          <span><i style="background:#1a9850;border-radius:0;clip-path:polygon(50% 0,100% 100%,0 100%)"></i>leave</span>
+          <span><i style="background:#111;height:2px;vertical-align:0.2em;border-radius:0"></i>U = UL line</span>
+          <span><i style="background:#1a9850;height:2px;vertical-align:0.2em;border-radius:0"></i>goal bearing</span>
+          <span><i style="background:#c0392b;height:2px;vertical-align:0.2em;border-radius:0"></i>closest obstacle</span>
+        </div>
+        <div class="readout" part="readout" data-testid="readout" hidden></div>
+        <p class="explain" part="explain" data-testid="explain" aria-live="polite" hidden></p>
+        <canvas class="plots" part="plots" data-testid="plots" hidden></canvas>
         <div class="bar" part="controls">
           <button type="button" data-testid="run" class="play">▶ Run</button>
           <button type="button" data-testid="reset" class="reset">↺ Reset</button>
@@ -76,9 +137,15 @@ export class MunavSim extends HTMLElement {
     this.readoutAge = 0;
     this.dirty = true;
     this.$('.play').addEventListener('click', () => {
+      // After the end, Run starts over.
+      if (this.runner?.phase === Phase.FINISHED) this.runner.reset();
       this.runner?.toggle();
     });
     this.$('.reset').addEventListener('click', () => this.runner?.reset());
+    this.$('.replay').addEventListener('click', () => {
+      this.runner?.reset();
+      this.runner?.play();
+    });
     this.$('.algo').addEventListener('change', (e) => this.setAttribute('algorithm', e.target.value));
     this.$('.speed').addEventListener('input', (e) => {
       if (this.runner) this.runner.stepsPerSecond = sliderToSpeed(e.target.value);
@@ -87,7 +154,34 @@ export class MunavSim extends HTMLElement {
 
   connectedCallback() {
     this.applyControls();
+    this.applyDisplay();
     this.load();
+  }
+
+  /** Whether boolean attribute `name` is on (present, and not "off" / "false"). */
+  flag(name) {
+    const v = this.getAttribute(name);
+    return v !== null && v !== 'off' && v !== 'false';
+  }
+
+  /** Shows the parts the display attributes ask for and sizes the canvas. */
+  applyDisplay() {
+    this.$('.legend').hidden = !this.flag('legend');
+    this.$('.readout').hidden = !this.flag('readout');
+    this.$('.explain').hidden = !this.flag('explain');
+    this.$('.plots').hidden = !this.flag('plots');
+    const h = this.getAttribute('height');
+    const stage = this.$('.stage');
+    if (h !== null && h.trim() !== '') {
+      const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
+      stage.style.aspectRatio = 'auto';
+      stage.style.height = css;
+    } else {
+      stage.style.aspectRatio = '';
+      stage.style.height = '';
+    }
+    this.dirty = true;
+    this.extrasAge = Infinity;
   }
 
   disconnectedCallback() {
@@ -107,6 +201,7 @@ export class MunavSim extends HTMLElement {
       this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
     }
     else if (name === 'overlays') this.dirty = true;
+    else if (['plots', 'readout', 'legend', 'explain', 'height'].includes(name)) this.applyDisplay();
     else this.load();
   }
 
@@ -162,12 +257,12 @@ export class MunavSim extends HTMLElement {
       if (token !== this.loadToken || !this.isConnected) return;
       if (!this.runner) {
         this.runner = new Runner(mod, () => this.phaseChanged());
-        this.renderer = new Renderer(this.$('canvas'), mod);
+        this.renderer = new Renderer(this.$('canvas.world'), mod);
         this.resizeObserver = new ResizeObserver(() => {
           if (this.renderer.resize() && this.scenario) this.renderer.fit(sceneBox(this.scenario));
           this.dirty = true;
         });
-        this.resizeObserver.observe(this.$('canvas'));
+        this.resizeObserver.observe(this.$('canvas.world'));
         this.visibility = new IntersectionObserver((entries) => {
           this.visible = entries[entries.length - 1].isIntersecting;
         });
@@ -189,13 +284,19 @@ export class MunavSim extends HTMLElement {
       }
       this.stopLoop ??= startLoop((dt) => this.frame(dt));
       if (this.hasAttribute('autoplay')) this.runner.play();
+      this.$('.error-box').hidden = true;
       this.dirty = true;
       this.phaseChanged();
     } catch (err) {
       if (token !== this.loadToken) return;
+      const text = `cannot start: ${errorMessage(err)}`;
       const st = this.$('.status');
-      st.textContent = `cannot start: ${errorMessage(err)}`;
+      st.textContent = text;
       st.classList.add('error');
+      // On the canvas too, so an element without controls is not a blank box.
+      const box = this.$('.error-box');
+      box.textContent = `µNav ${text}`;
+      box.hidden = false;
       this.dataset.status = 'error';
     }
   }
@@ -205,8 +306,11 @@ export class MunavSim extends HTMLElement {
     if (!r) return;
     this.dataset.phase = r.phase;
     this.$('.play').textContent = r.phase === Phase.RUNNING ? '❚❚ Pause' : '▶ Run';
-    this.$('.play').disabled = r.phase === Phase.FINISHED;
+    this.$('.play').title = r.phase === Phase.FINISHED ? 'Run again from the start' : '';
+    // Without controls, an ended run offers a replay on the canvas.
+    this.$('.replay').hidden = !(r.phase === Phase.FINISHED && this.getAttribute('controls') === 'none');
     this.readout();
+    this.extrasAge = Infinity;
     if (r.phase === Phase.FINISHED) {
       this.dispatchEvent(new CustomEvent('munav-finished', { detail: r.runs[0].sim.outcome() }));
     }
@@ -250,6 +354,119 @@ export class MunavSim extends HTMLElement {
       this.readoutAge = 0;
       this.readout();
     }
+    this.extrasAge = (this.extrasAge ?? Infinity) + dt;
+    if (this.extrasAge > 0.25) {
+      this.extrasAge = 0;
+      this.drawExtras();
+    }
+  }
+
+  /** The readout, the explain note and the plots, for the attributes that ask for them. */
+  drawExtras() {
+    const run = this.runner?.runs[0];
+    if (!run) return;
+    const names = run.sim.channels();
+    const buf = this.mod.memory().buffer;
+    const n = run.sim.len();
+    const channel = (k) => new Float64Array(buf, run.sim.channelPtr(k), run.sim.channelLen(k));
+    const wantPlots = this.flag('plots');
+    const wantExplain = this.flag('explain');
+    const events = wantPlots || wantExplain ? runEvents(names, channel, n, run.sim.stride()) : null;
+    if (this.flag('readout')) {
+      const st = run.sim.state();
+      const items = [];
+      if (st.mode != null) items.push(['mode', 'mode', st.mode > 0.5 ? 'boundary following' : 'heading to the goal']);
+      for (const key of READOUT) {
+        const v = st.telemetry?.[key];
+        if (typeof v !== 'number') continue;
+        const ex = EXPLAIN[key];
+        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
+      }
+      this.$('.readout').replaceChildren(...items.map(([key, label, value]) => {
+        const span = document.createElement('span');
+        const b = document.createElement('b');
+        b.textContent = label;
+        span.append(b, value);
+        span.dataset.explain = key;
+        if (EXPLAIN[key]) span.title = EXPLAIN[key].note;
+        return span;
+      }));
+    }
+    if (wantExplain) {
+      const i = this.runner.phase === Phase.READY ? -1 : n - 1;
+      const status = this.runner.phase === Phase.FINISHED ? run.sim.status() : 'running';
+      this.$('.explain').textContent = narrate(run.algorithm, names, channel, events, i, { status });
+    }
+    if (wantPlots) this.drawPlots(names, channel, n, events);
+  }
+
+  /** Small strips of the detectors against the sample index, with the run's events as vertical lines. */
+  drawPlots(names, channel, n, events) {
+    const cv = this.$('.plots');
+    const strips = STRIPS.filter(([, series]) => series.some(([c]) => names.includes(c)));
+    const w = cv.clientWidth;
+    const h = cv.clientHeight;
+    if (!w || !h) return;
+    const dpr = devicePixelRatio || 1;
+    if (cv.width !== Math.round(w * dpr)) cv.width = Math.round(w * dpr);
+    if (cv.height !== Math.round(h * dpr)) cv.height = Math.round(h * dpr);
+    const ctx = cv.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+    const sh = h / Math.max(1, strips.length);
+    const left = 78;
+    const plotW = Math.max(10, w - left - 6);
+    const X = (i) => left + (n > 1 ? (i / (n - 1)) * plotW : 0);
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    const drawn = [];
+    strips.forEach(([title, series], k) => {
+      const top = k * sh + 4;
+      const bottom = (k + 1) * sh - 4;
+      let lo = Infinity;
+      let hi = -Infinity;
+      const views = series.filter(([c]) => names.includes(c)).map(([c, colour]) => [channel(names.indexOf(c)), colour]);
+      for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
+      if (!(hi >= lo)) { lo = 0; hi = 1; }
+      if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
+      const Y = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
+      ctx.fillStyle = '#3b4550';
+      ctx.fillText(title, 4, (top + bottom) / 2 - 7);
+      ctx.fillStyle = '#7a848f';
+      ctx.fillText(`${hi.toFixed(2)}…${lo.toFixed(2)}`, 4, (top + bottom) / 2 + 7);
+      ctx.strokeStyle = '#e3e6eb';
+      ctx.strokeRect(left, top, plotW, bottom - top);
+      for (const [kind, list] of Object.entries(events)) {
+        const style = EVENT_KINDS[kind];
+        if (!style || kind === 'ul' || kind === 'alpha') continue;
+        ctx.strokeStyle = style.colour;
+        ctx.setLineDash(style.dash);
+        ctx.beginPath();
+        for (const i of list) {
+          ctx.moveTo(Math.round(X(i)) + 0.5, top);
+          ctx.lineTo(Math.round(X(i)) + 0.5, bottom);
+        }
+        ctx.stroke();
+        ctx.setLineDash([]);
+      }
+      const every = Math.max(1, Math.floor(n / (plotW * 2)));
+      for (const [v, colour] of views) {
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        let pen = false;
+        for (let i = 0; i < n; i += every) {
+          if (!Number.isFinite(v[i])) { pen = false; continue; }
+          if (pen) ctx.lineTo(X(i), Y(v[i]));
+          else ctx.moveTo(X(i), Y(v[i]));
+          pen = true;
+        }
+        ctx.stroke();
+      }
+      drawn.push(title);
+    });
+    cv.dataset.strips = drawn.join('|');
+    cv.dataset.hits = events.hit.join(' ');
   }
 
   /** The current outcome of the run ({status, reached, steps, path_length, …}). */

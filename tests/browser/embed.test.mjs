@@ -73,3 +73,89 @@ test('an element added later, and a bad attribute, are handled on their own', as
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('display attributes: plots, readout, legend, explain and height; replay without controls; errors on the canvas; src', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'rich';
+    for (const [k, v] of Object.entries({ preset: 'blocks', plots: '', readout: '', legend: '', explain: '', height: '260', controls: 'none', speed: 'max', autoplay: '' })) el.setAttribute(k, v);
+    document.body.append(el);
+  });
+  const rich = page.locator('#rich');
+  await rich.scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.getElementById('rich').dataset.phase === 'finished', null, { timeout: 60000 });
+  assert.equal(await rich.getAttribute('data-status'), 'reached');
+  const stage = await rich.locator('.stage').boundingBox();
+  assert.ok(Math.abs(stage.height - 260) < 1, `height="260" gives a 260 px canvas (${stage.height})`);
+  assert.ok(await rich.locator('[data-testid="legend"]').isVisible());
+  const notes = await rich.locator('[data-testid="readout"] [data-explain]').evaluateAll((els) => els.map((e) => [e.dataset.explain, e.title]));
+  assert.ok(notes.some(([k, t]) => k === 'alpha_hat' && t.includes('(10)')), 'readout explained');
+  assert.match(await rich.locator('[data-testid="explain"]').textContent(), /reached the goal/);
+  await page.waitForFunction(() => document.getElementById('rich').shadowRoot.querySelector('[data-testid="plots"]').dataset.hits?.length > 0);
+  const strips = await rich.locator('[data-testid="plots"]').getAttribute('data-strips');
+  assert.equal(strips, 'α̂ (10)|α, αub (13)|β (16)|U (1), UL');
+  // controls="none": no bar, and a replay button once the run ended.
+  assert.equal(await rich.locator('.bar').isVisible(), false);
+  const replay = rich.locator('[data-testid="replay"]');
+  assert.ok(await replay.isVisible(), 'replay offered');
+  await shot(page, 'embed-rich');
+  await replay.click();
+  await page.waitForFunction(() => document.getElementById('rich').dataset.phase !== 'finished' || document.getElementById('rich').outcome.steps > 0);
+  assert.equal(await replay.isVisible(), await rich.getAttribute('data-phase') === 'finished');
+  // Switching a display attribute off hides its part at once.
+  await page.evaluate(() => document.getElementById('rich').setAttribute('plots', 'off'));
+  assert.equal(await rich.locator('[data-testid="plots"]').isVisible(), false);
+
+  // A bad world without controls: the message is on the canvas, not a blank box.
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'broken';
+    el.setAttribute('controls', 'none');
+    el.setAttribute('preset-params', '{not json');
+    document.body.append(el);
+  });
+  const broken = page.locator('#broken');
+  await broken.scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.getElementById('broken').dataset.status === 'error');
+  assert.ok(await broken.locator('[data-testid="error"]').isVisible());
+  assert.match(await broken.locator('[data-testid="error"]').textContent(), /preset-params/);
+
+  // src= a scenario file (here a data: URL of the empty arena).
+  await page.evaluate(async () => {
+    const { loadMunav } = await import('./wasm.js');
+    const mod = await loadMunav();
+    const el = document.createElement('munav-sim');
+    el.id = 'fromsrc';
+    el.setAttribute('src', `data:application/json,${encodeURIComponent(JSON.stringify(mod.preset('empty', { distance: 4 })))}`);
+    el.setAttribute('autoplay', '');
+    el.setAttribute('speed', 'max');
+    document.body.append(el);
+  });
+  await page.waitForFunction(() => document.getElementById('fromsrc').dataset.status === 'reached', null, { timeout: 30000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('every <munav-sim> example in docs/EMBED.md loads without an error', async () => {
+  const { readFileSync } = await import('node:fs');
+  const doc = readFileSync(new URL('../../docs/EMBED.md', import.meta.url), 'utf8');
+  const blocks = [...doc.matchAll(/```html\n([^]*?)```/g)].map((m) => m[1]);
+  // Every element example, except files that only exist on the reader's site.
+  const tags = blocks.flatMap((b) => b.match(/<munav-sim[^>]*>/g) ?? []).filter((t) => !/src="(?!data:)/.test(t));
+  assert.ok(tags.length >= 15, `${tags.length} examples`);
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const statuses = await page.evaluate(async (list) => {
+    const box = document.createElement('div');
+    box.innerHTML = list.map((t) => `${t.replace(/\s+autoplay/, '')}</munav-sim>`).join('');
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    const settled = () => els.every((el) => el.dataset.phase || el.dataset.status === 'error');
+    for (let k = 0; k < 200 && !settled(); k++) await new Promise((r) => setTimeout(r, 50));
+    return els.map((el) => `${el.outerHTML.slice(0, 90)} → ${el.dataset.status ?? 'none'}`);
+  }, tags);
+  const bad = statuses.filter((s) => /→ (error|none)$/.test(s));
+  assert.deepEqual(bad, [], 'examples that failed to load');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
