@@ -19,7 +19,10 @@
 // The element's modules are found by following its imports (es-module-lexer)
 // rather than listed, so a module the element starts importing is packaged
 // without an edit here; a bare import (an npm package) must be one of the
-// manifest's `dependencies`, and a computed import is refused. The manifest
+// manifest's `dependencies` (a dependency, not a copy: an import of
+// www/vendor/ is refused), and a computed import is refused. Today the
+// element imports no npm package (uPlot is the demo page's, through
+// plots.js), so the package has no dependencies. The manifest
 // is npm/package.json with `files` written from what was copied; its version
 // must be the crate's (Cargo.toml): one release, one number.
 
@@ -49,12 +52,13 @@ export function crateVersion() {
 }
 
 /**
- * Every module under www/ that `entry` (relative to www/) imports, directly
- * or not, itself included, as paths relative to www/; modules under www/pkg/
- * are left out (they are copied as PKG_FILES). Throws on a computed import,
- * an import leaving www/, a missing file, or a bare import not in `deps`.
+ * Every module under `base` (www/) that `entry` (relative to `base`)
+ * imports, directly or not, itself included, as paths relative to `base`;
+ * modules under pkg/ are left out (they are copied as PKG_FILES). Throws on
+ * a computed import, an import leaving `base` or of vendor/, a missing file,
+ * or a bare import not in `deps`.
  */
-export async function moduleGraph(entry, deps) {
+export async function moduleGraph(entry, deps, base = www) {
   await init;
   const seen = new Set();
   const todo = [entry];
@@ -62,14 +66,14 @@ export async function moduleGraph(entry, deps) {
     const rel = todo.pop();
     if (seen.has(rel)) continue;
     seen.add(rel);
-    const file = join(www, rel);
+    const file = join(base, rel);
     if (!existsSync(file)) throw new Error(`build-npm: ${rel} is imported but www/${rel} does not exist`);
     const source = readFileSync(file, 'utf8');
     const [imports] = parse(source, rel);
     const specifiers = [];
     for (const imp of imports) {
       if (imp.type === 'import-meta') continue;
-      if (typeof imp.specifier !== 'string') {
+      if (typeof imp.specifier !== 'string' || imp.glob) {
         throw new Error(`build-npm: www/${rel} has a computed import (${source.slice(imp.importStart, imp.importEnd)}); a bundler cannot follow it`);
       }
       specifiers.push(imp.specifier);
@@ -78,9 +82,12 @@ export async function moduleGraph(entry, deps) {
     for (const m of source.matchAll(/new URL\(\s*(['"])([^'"]+)\1\s*,\s*import\.meta\.url\s*\)/g)) specifiers.push(m[2]);
     for (const spec of specifiers) {
       if (spec.startsWith('./') || spec.startsWith('../')) {
-        const target = relative(www, resolve(dirname(file), spec));
+        const target = relative(base, resolve(dirname(file), spec));
         if (target.startsWith('..') || target.startsWith(sep)) throw new Error(`build-npm: www/${rel} imports ${spec}, outside www/`);
         if (target.split(sep)[0] === 'pkg') continue;
+        if (target.split(sep)[0] === 'vendor') {
+          throw new Error(`build-npm: www/${rel} imports ${spec}, a copy of an npm package (scripts/vendor.mjs): the package would carry a second copy of it; import it by its name instead, add it to the dependencies of npm/package.json, and map the name in the demo pages' import map`);
+        }
         todo.push(target.split(sep).join('/'));
       } else if (!spec.startsWith('node:')) {
         const name = spec.startsWith('@') ? spec.split('/').slice(0, 2).join('/') : spec.split('/')[0];

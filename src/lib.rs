@@ -47,6 +47,19 @@
 //! println!("{} steps, {:.2} m", outcome.steps, outcome.path_length);
 //! # Ok::<(), munav::ScenarioError>(())
 //! ```
+//!
+//! # Targets
+//!
+//! The crate has no cargo features; what it compiles depends on the target.
+//! Natively it is the library plus `experiments` (the harness behind
+//! `munav experiments`) and the `munav` command-line tool (`cargo install
+//! munav`; its `rayon` and `clap` dependencies are native-only). On
+//! `wasm32-unknown-unknown` it is the library plus the `wasm` module, the
+//! JavaScript binding (wasm-bindgen), which the npm package `munav` wraps;
+//! the `wasm-bindgen`, `js-sys` and `serde-wasm-bindgen` dependencies exist
+//! only there. docs.rs documents both targets. The scenario format's version
+//! policy and the crate's semver policy are in `docs/FORMAT.md` and
+//! `CHANGELOG.md`.
 
 #![forbid(unsafe_code)]
 

@@ -8,7 +8,7 @@
 //   - in Chromium, from a plain HTML page with an import map (no bundler):
 //     the API and the <munav-sim> element reach the goal;
 //   - in Chromium, from the same page built by Vite: the same.
-// Needs `make build` first (www/pkg/). About 15 s.
+// Needs `make build` first (www/pkg/). About 20 s on 2 cores.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -18,7 +18,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
-import { buildNpm } from '../../scripts/build-npm.mjs';
+import { buildNpm, moduleGraph } from '../../scripts/build-npm.mjs';
 import { setup, openPage, shot } from '../browser/harness.mjs';
 import { KEYS } from './api-keys.mjs';
 
@@ -197,4 +197,32 @@ test('in Chromium, the same page built by Vite runs the API and the element', as
   const assets = readdirSync(join(app, 'dist', 'assets'));
   assert.ok(assets.some((f) => f.endsWith('.wasm')), `Vite emitted the wasm file (${assets.join(', ')})`);
   await runPage('vite-app/dist/index.html', 'npm-vite');
+});
+
+test('the package follows the element\'s imports, and refuses what it cannot carry', async () => {
+  const base = mkdtempSync(join(tmpdir(), 'munav-graph-'));
+  try {
+    const write = (f, text) => {
+      mkdirSync(dirname(join(base, f)), { recursive: true });
+      writeFileSync(join(base, f), text);
+    };
+    write('el.js', "import { b } from './lib/b.js';\nexport const el = () => import('./pkg/munav.js');\n");
+    write('lib/b.js', "import './c.js';\nexport const b = new URL('./d.json', import.meta.url);\n");
+    write('lib/c.js', 'export {};\n');
+    write('lib/d.json', '{}');
+    assert.deepEqual(await moduleGraph('el.js', {}, base), ['el.js', 'lib/b.js', 'lib/c.js', 'lib/d.json']);
+    write('bare.js', "import { x } from 'left-pad';\n");
+    await assert.rejects(moduleGraph('bare.js', {}, base), /imports 'left-pad': add "left-pad" to the dependencies/);
+    assert.deepEqual(await moduleGraph('bare.js', { 'left-pad': '^1' }, base), ['bare.js']);
+    write('computed.js', "const name = 'x';\nimport(`./${name}.js`);\n");
+    await assert.rejects(moduleGraph('computed.js', {}, base), /computed import/);
+    write('vendored.js', "import u from './vendor/uPlot.esm.js';\n");
+    await assert.rejects(moduleGraph('vendored.js', {}, base), /a copy of an npm package/);
+    write('missing.js', "import './nowhere.js';\n");
+    await assert.rejects(moduleGraph('missing.js', {}, base), /nowhere.js does not exist/);
+    write('outside.js', "import '../../etc/x.js';\n");
+    await assert.rejects(moduleGraph('outside.js', {}, base), /outside www/);
+  } finally {
+    rmSync(base, { recursive: true, force: true });
+  }
 });
