@@ -100,12 +100,13 @@ test('the types check: a strict consumer compiles, and what they must refuse is 
 
 test("under Node, `import { Simulation } from 'munav'` runs µNav to the goal, and the objects match their types", async () => {
   writeFileSync(join(project, 'node-run.mjs'), `
-import { Simulation, preset, presets, munavDefaults, memory, version } from 'munav';
+import { Simulation, preset, presets, munavDefaults, memory, version, validateScenario } from 'munav';
 const sim = new Simulation(preset('spirals', { n: 2 }), 'munav');
 while (sim.status() === 'running') sim.step(10000);
 const xy = new Float64Array(memory().buffer, sim.trajectoryPtr(), sim.trajectoryLen());
 const keys = (o) => Object.keys(o).sort();
 const scenarios = presets().map((p) => preset(p.name));
+const [unknownType = ''] = validateScenario({ version: 1, start: [0, 0], goal: [1, 1], obstacles: [{ type: 'no-such-type' }] });
 let unknown = '';
 try { new Simulation(preset('empty'), 'no-such-algorithm'); } catch (e) { unknown = e.message; }
 const algorithms = {};
@@ -124,7 +125,7 @@ console.log(JSON.stringify({
     keys: keys(s), robot: keys(s.robot), sensor: keys(s.sensor), bounds: s.bounds ? keys(s.bounds) : null,
     obstacles: s.obstacles.map((o) => [o.type, keys(o)]),
   })),
-  unknown, algorithms,
+  unknown, unknownType, algorithms,
 }));
 sim.free();
 `);
@@ -152,6 +153,10 @@ sim.free();
       assert.deepEqual(keys, KEYS.obstacles[type], `the keys of a ${type} obstacle`);
     }
   }
+  // Obstacle: every type the module knows (the one its error lists) is declared.
+  const types = [...r.unknownType.slice(r.unknownType.indexOf('expected')).matchAll(/`([a-z0-9_-]+)`/g)].map((m) => m[1]);
+  assert.ok(types.length >= 4, `the error lists the obstacle types: ${r.unknownType}`);
+  assert.deepEqual(types.sort(), Object.keys(KEYS.obstacles).sort(), 'Obstacle lists every obstacle type the module knows (src/wasm_types.d.ts)');
   // AlgorithmName: every declared name runs, and every name the module knows is declared.
   for (const a of KEYS.algorithms) assert.equal(r.algorithms[a], a, `algorithm ${a} runs`);
   const listed = r.unknown.slice(r.unknown.indexOf('expected')).match(/[a-z][a-z0-9-]*/g).filter((w) => !['expected', 'or'].includes(w));
