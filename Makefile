@@ -38,6 +38,7 @@ test: setup
 	cargo clippy --all-targets -- -D warnings
 	$(WASM_CARGO) clippy --lib -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+	RUSTDOCFLAGS="-D warnings" $(WASM_CARGO) doc --lib --no-deps
 	cargo test
 	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity
 	$(build_pkg)

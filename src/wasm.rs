@@ -17,7 +17,7 @@
 //! # Input conversion
 //!
 //! Objects from JavaScript are converted to `serde_json::Value` by
-//! [`from_js`] (not by `serde-wasm-bindgen`, which would turn NaN into
+//! `from_js` (not by `serde-wasm-bindgen`, which would turn NaN into
 //! `null` and recurse without limit into a cyclic object) and then parsed
 //! by the core ([`Scenario::from_value`]), so that a scenario from
 //! JavaScript and one from a file go through the same checks. Results
