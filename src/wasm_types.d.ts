@@ -241,3 +241,37 @@ export interface FieldSample {
     /** µNav's ρmax (m). */
     rho_max: number;
 }
+
+/** Options of `importMap` (every field optional). */
+export interface ImportOptions {
+    /** Side of a cell (m); default 1 m for MovingAI maps and pictures, the YAML's `resolution` for ROS maps. */
+    cell?: number;
+    /** Pictures: brightness (fraction of white, in (0, 1]) below which a pixel is an obstacle; default 0.5. */
+    threshold?: number;
+    /** Pictures: light pixels are obstacles instead of dark ones. */
+    invert?: boolean;
+    /** ROS maps: unknown cells are free instead of obstacles. */
+    unknownFree?: boolean;
+    /** ROS maps: the bytes of the image the YAML names (PGM or PNG). */
+    image?: Uint8Array | ArrayBuffer;
+    /** Start cell `[column, row]`, row 0 at the top as in the file (with `goal`). */
+    start?: [number, number];
+    /** Goal cell `[column, row]` (with `start`). */
+    goal?: [number, number];
+    /** The text of a MovingAI `.scen` file (with `index`). */
+    scen?: string | Uint8Array | ArrayBuffer;
+    /** Which problem of `scen`, from 0. */
+    index?: number;
+}
+
+/** One problem of a MovingAI `.scen` file, cells counted from the top-left. */
+export interface ScenProblem {
+    bucket: number;
+    map: string;
+    width: number;
+    height: number;
+    start: [number, number];
+    goal: [number, number];
+    /** Optimal octile length (cells). */
+    optimal: number;
+}

@@ -33,7 +33,8 @@ use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
 pub struct ImportError(pub String);
 
 impl ImportError {
-    fn new(message: impl Into<String>) -> ImportError {
+    /// An error with this one-line message.
+    pub fn new(message: impl Into<String>) -> ImportError {
         ImportError(message.into())
     }
 }
@@ -345,5 +346,57 @@ pub fn import(
                 origin: [0.0, 0.0],
             })
         }
+    }
+}
+
+/// Where [`GridMap::scenario_for`] takes the start and goal from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pair<'a> {
+    /// [`GridMap::default_pair`] for the default robot.
+    Default,
+    /// These cells ((column, row from the top), start then goal).
+    Cells(CellPair),
+    /// Problem `index` (from 0) of a MovingAI `.scen` file's text.
+    Scen {
+        /// The `.scen` file's text.
+        text: &'a str,
+        /// Which problem, from 0.
+        index: usize,
+    },
+}
+
+impl GridMap {
+    /// A validated scenario on this map, its start and goal chosen by `pair`.
+    ///
+    /// # Errors
+    /// A malformed `.scen` file or one for another map size, an index past
+    /// its last problem, a cell outside the map, no cell clear enough for a
+    /// default pair, or a start or goal the scenario's validation refuses
+    /// (an occupied cell, too close to a wall).
+    pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
+        let (start, goal) = match pair {
+            Pair::Default => self
+                .default_pair(crate::scenario::RobotConfig::default().radius)
+                .ok_or_else(|| {
+                    ImportError::new("map: no free cell clear enough for the robot to start on")
+                })?,
+            Pair::Cells(cells) => cells,
+            Pair::Scen { text, index } => {
+                let entries =
+                    movingai::parse_scen(text).map_err(|e| ImportError(format!("scen: {e}")))?;
+                movingai::check_scen(&entries, self.width(), self.height())
+                    .map_err(|e| ImportError(format!("scen: {e}")))?;
+                let e = entries.get(index).ok_or_else(|| {
+                    ImportError(format!(
+                        "index: {index} is past the last problem of the .scen file (it has {})",
+                        entries.len()
+                    ))
+                })?;
+                (e.start, e.goal)
+            }
+        };
+        let s = self.scenario(start, goal)?;
+        s.validate().map_err(|e| ImportError(e.to_string()))?;
+        Ok(s)
     }
 }

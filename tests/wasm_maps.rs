@@ -1,0 +1,220 @@
+//! `importMap` and `parseScen` (`src/wasm.rs`, contract in
+//! `docs/JS_API.md`) under Node with `wasm-bindgen-test`, on the shipped
+//! example maps, and hostile input that must throw an `Error`, never trap.
+//!
+//! Run with
+//! `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner scripts/wasm-cargo.sh test --test wasm_maps`
+//! (part of `make test`).
+
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{JSON, Reflect, Uint8Array};
+use munav::wasm::{Simulation, import_map, parse_scen};
+use wasm_bindgen::{JsCast, JsError, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+type TestResult = Result<(), JsValue>;
+
+const ROOMS_MAP: &str = include_str!("../examples/maps/rooms.map");
+const ROOMS_SCEN: &str = include_str!("../examples/maps/rooms.scen");
+const ROOMS_YAML: &str = include_str!("../examples/maps/rooms.yaml");
+const ROOMS_PGM: &[u8] = include_bytes!("../examples/maps/rooms.pgm");
+const ROOMS_PNG: &[u8] = include_bytes!("../examples/maps/rooms.png");
+
+fn js(text: &str) -> Result<JsValue, JsValue> {
+    JSON::parse(text)
+}
+
+fn message(error: JsError) -> String {
+    let value: JsValue = error.into();
+    value
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_default()
+}
+
+fn bytes(b: &[u8]) -> JsValue {
+    Uint8Array::from(b).into()
+}
+
+/// The grid obstacle's `cells` of an imported scenario.
+fn cells(scenario: &JsValue) -> Result<String, JsValue> {
+    let obstacles = Reflect::get(scenario, &"obstacles".into())?;
+    let first = Reflect::get(&obstacles, &0.into())?;
+    assert_eq!(
+        Reflect::get(&first, &"type".into())?.as_string().as_deref(),
+        Some("grid")
+    );
+    Reflect::get(&first, &"cells".into())?
+        .as_string()
+        .ok_or_else(|| "cells is not a string".into())
+}
+
+#[wasm_bindgen_test]
+fn every_format_imports_the_same_cells_and_runs() -> TestResult {
+    let from_map =
+        import_map(ROOMS_MAP.into(), "movingai", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let options = js("{}")?;
+    Reflect::set(&options, &"image".into(), &bytes(ROOMS_PGM))?;
+    let from_ros = import_map(ROOMS_YAML.into(), "ros", options).map_err(JsValue::from)?;
+    let from_png =
+        import_map(bytes(ROOMS_PNG), "png", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let from_pgm =
+        import_map(bytes(ROOMS_PGM), "image", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let expected = cells(&from_map)?;
+    for s in [&from_ros, &from_png, &from_pgm] {
+        assert_eq!(cells(s)?, expected);
+    }
+    // A .scen problem, run to the goal.
+    let options = js(r#"{"index": 8}"#)?;
+    Reflect::set(&options, &"scen".into(), &ROOMS_SCEN.into())?;
+    let scenario = import_map(ROOMS_MAP.into(), "map", options).map_err(JsValue::from)?;
+    let mut sim =
+        Simulation::new(scenario, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
+    while sim.status() == "running" {
+        sim.step(Some(100_000.0)).map_err(JsValue::from)?;
+    }
+    assert_eq!(sim.status(), "reached");
+    // Explicit cells, row 0 at the top: cell (1, 1) of a 32-row map at 1 m.
+    let options = js(r#"{"start": [1, 1], "goal": [42, 30], "cell": 0.5}"#)?;
+    let s = import_map(ROOMS_MAP.into(), "movingai", options).map_err(JsValue::from)?;
+    let start = Reflect::get(&s, &"start".into())?;
+    assert_eq!(
+        JSON::stringify(&start)?.as_string().as_deref(),
+        Some("[0.75,15.25]")
+    );
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn parse_scen_lists_the_problems() -> TestResult {
+    let problems = parse_scen(ROOMS_SCEN.into()).map_err(JsValue::from)?;
+    let list: js_sys::Array = problems.dyn_into()?;
+    assert_eq!(list.length(), 24);
+    let first = list.get(0);
+    assert_eq!(Reflect::get(&first, &"width".into())?.as_f64(), Some(44.0));
+    assert!(
+        Reflect::get(&first, &"optimal".into())?
+            .as_f64()
+            .is_some_and(|v| v >= 4.0)
+    );
+    let e = parse_scen("version 9\n".into())
+        .map(|_| ())
+        .map_err(message);
+    assert!(e.is_err_and(|m| m.contains("unsupported scenario version")));
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
+    let huge = "type octile\nheight 100000\nwidth 100000\nmap\n";
+    let cases: Vec<(JsValue, &str, JsValue, &str)> = vec![
+        (
+            "type octile\nheight 2\n".into(),
+            "movingai",
+            JsValue::UNDEFINED,
+            "truncated header",
+        ),
+        (
+            "type octile\nheight 1\nwidth 3\nmap\n..\n".into(),
+            "movingai",
+            JsValue::UNDEFINED,
+            "expected 3 (width)",
+        ),
+        (
+            "type octile\nheight 1\nwidth 2\nmap\n.?\n".into(),
+            "movingai",
+            JsValue::UNDEFINED,
+            "unknown map character",
+        ),
+        (
+            "type octile\nheight 0\nwidth 0\nmap\n".into(),
+            "movingai",
+            JsValue::UNDEFINED,
+            "width: must be ≥ 1",
+        ),
+        (huge.into(), "movingai", JsValue::UNDEFINED, "too large"),
+        (
+            ROOMS_YAML.into(),
+            "ros",
+            JsValue::UNDEFINED,
+            "image: the map's image \"rooms.pgm\" was not supplied",
+        ),
+        (
+            bytes(b"\x89PNG\r\n\x1a\n\0\0\0"),
+            "png",
+            JsValue::UNDEFINED,
+            "PNG",
+        ),
+        (
+            JsValue::from_f64(3.0),
+            "movingai",
+            JsValue::UNDEFINED,
+            "data: expected a string",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "gif",
+            JsValue::UNDEFINED,
+            "kind: unknown map kind",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"colour": 1}"#)?,
+            "options.colour: unknown option",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"cell": -1}"#)?,
+            "cell: must be a number > 0",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"cell": "big"}"#)?,
+            "options.cell: expected a number",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"start": [0, 0], "goal": [5, 5]}"#)?,
+            "start: start position is in occupied cell",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"start": [-1, 0], "goal": [5, 5]}"#)?,
+            "options.start: expected [column, row]",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"start": [1, 1]}"#)?,
+            "start and goal go together",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"scen": "version 1\n", "index": 0}"#)?,
+            "index: 0 is past the last problem",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"start": [500, 1], "goal": [5, 5]}"#)?,
+            "start: cell (500, 1) is outside",
+        ),
+    ];
+    for (data, kind, options, expected) in cases {
+        let e = import_map(data, kind, options).map(|_| ()).map_err(message);
+        match e {
+            Err(m) => assert!(m.contains(expected), "{m:?} should contain {expected:?}"),
+            Ok(()) => panic!("{expected:?}: accepted"),
+        }
+    }
+    // Still working.
+    import_map(ROOMS_MAP.into(), "movingai", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    Ok(())
+}
