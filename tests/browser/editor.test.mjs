@@ -91,6 +91,9 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   const want = Array.from({ length: 20 }, (_, k) => `${i0 + k},${j}`);
   assert.deepEqual([...cells].sort(), want.sort(), 'exactly the 20 cells under the drag are walls');
   assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one obstacle (a merged rectangle or a grid)');
+  // A grid obstacle where the module has the type (data-paint-form says which), a rectangle otherwise.
+  const form = await page.getAttribute(world, 'data-paint-form');
+  assert.equal(painted.obstacles.at(-1).type, form === 'grid' ? 'grid' : 'rect', `paint form ${form}`);
 
   // One undo removes the whole stroke; redo brings it back.
   await page.click('[data-testid="undo"]');
