@@ -16,6 +16,7 @@
 // release.
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
+import { clearCellsAt } from './grid.js';
 import {
   handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
 } from './shapes.js';
@@ -789,11 +790,18 @@ export class Editor {
 
   eraseAt(e) {
     const obstacles = this.host.scenario().obstacles;
-    const idx = obstacleAt(obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
+    const p = this.worldAt(e, false);
+    const slack = 4 / this.renderer.view.scale;
+    const idx = obstacleAt(obstacles, p, slack);
     if (idx < 0) return;
     this.select([]);
-    // Applied at once (the obstacle disappears under the pointer); the stroke is one undo step when it ends.
-    if (this.host.setObstacles(obstacles.filter((_, i) => i !== idx))) {
+    // A grid loses only the cells under the pointer (all the painted walls are one grid); other obstacles go whole.
+    const ob = obstacles[idx];
+    const kept = ob.type === 'grid' ? clearCellsAt(ob, p, slack) : null;
+    if (kept === ob) return;
+    const next = kept ? obstacles.map((q, i) => (i === idx ? kept : q)) : obstacles.filter((_, i) => i !== idx);
+    // Applied at once (it disappears under the pointer); the stroke is one undo step when it ends.
+    if (this.host.setObstacles(next)) {
       if (this.drag?.kind === 'erase') this.drag.erased += 1;
       else this.host.changed?.();
     }

@@ -8,7 +8,7 @@ import {
 } from '../../www/paint.js';
 import { handlesOf, dragHandle, rotateObstacle, crossingEdges, segmentsCross } from '../../www/shapes.js';
 import { runAll, omegaOf, stretchOf } from '../../www/trap.js';
-import { gridBits, encodeCells, gridRects, gridHits } from '../../www/grid.js';
+import { gridBits, encodeCells, gridRects, gridHits, clearCellsAt } from '../../www/grid.js';
 import { hitsObstacle, obstacleBox, translateObstacle } from '../../www/geometry.js';
 
 test('a drag paints an unbroken 4-connected run of cells', () => {
@@ -59,6 +59,12 @@ test('grid obstacle cells: the example of the format, and a round trip', () => {
   assert.deepEqual(obstacleBox(ex), { min: [1, 2], max: [3, 3] });
   assert.deepEqual(translateObstacle(ex, 1, -1).origin, [2, 1]);
   assert.equal(gridBits({ ...ex, cells: 'not base64!' }), null, 'malformed cells: null, no throw');
+  // The eraser clears the cells under it; a free cell changes nothing; the last cell leaves no grid.
+  const cleared = clearCellsAt(ex, [2.2, 2.7]);
+  assert.equal(cleared.cells, encodeCells(4, 2, (c, r) => (r === 1 ? c !== 2 : c === 0)));
+  assert.equal(clearCellsAt(ex, [2.2, 2.2]), ex);
+  const one = { ...ex, cells: encodeCells(4, 2, (c, r) => c === 0 && r === 0) };
+  assert.equal(clearCellsAt(one, [1.1, 2.1]), null);
   // Painted cells as one grid and back; an aligned grid of another size is a shape.
   const cells = new Set([cellKey(-2, 1), cellKey(3, 1), cellKey(3, 4)]);
   const [grid] = emitCells(cells, 0.5, 'grid');

@@ -106,6 +106,14 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   assert.equal(paintedCells(await exported(page), cell).size, 0, 'the erasing drag cleared the run');
   await page.click('[data-testid="undo"]');
   assert.equal(paintedCells(await exported(page), cell).size, 20, 'one undo step restores every erased cell');
+  // The eraser tool takes one cell out of a grid (all the painted walls are one obstacle), a rectangle whole.
+  await page.keyboard.press('e');
+  await page.mouse.click(...centre(i0 + 5));
+  const left = paintedCells(await exported(page), cell);
+  assert.equal(left.size, form === 'grid' ? 19 : 0, `${left.size} cells left`);
+  if (form === 'grid') assert.ok(!left.has(`${i0 + 5},${j}`), 'the clicked cell is the one erased');
+  await page.click('[data-testid="undo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20);
   assert.deepEqual(errors, []);
   await context.close();
 });
