@@ -38,8 +38,9 @@ test: setup
 	cargo clippy --all-targets -- -D warnings
 	$(WASM_CARGO) clippy --lib -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+	RUSTDOCFLAGS="-D warnings" $(WASM_CARGO) doc --lib --no-deps
 	cargo test
-	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api
+	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity --test wasm_maps
 	$(build_pkg)
 	if [ -f package.json ]; then npm test; fi
 

@@ -16,6 +16,7 @@
 // release.
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
+import { clearCellsAt } from './grid.js';
 import {
   handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
 } from './shapes.js';
@@ -38,6 +39,8 @@ export const TOOLS = [
 
 /** Distance (CSS px) within which a click grabs start/goal, a handle, or closes a polygon. */
 const GRAB_PX = 14;
+/** The same for a finger or pen: start and goal are 44 px targets (a finger needs ≥ 32 px). */
+const TOUCH_GRAB_PX = 22;
 /** Radius (CSS px) of a handle's hit area. */
 const HANDLE_PX = 8;
 /** Distance (CSS px) of the rotate handle above the selection's box. */
@@ -81,6 +84,8 @@ export class Editor {
     this.gridStep = 0.5;
     /** Paint mode's cell size (m). */
     this.cellSize = DEFAULT_CELL_M;
+    /** How painted cells are written into the world: 'grid' (one grid obstacle) or 'rects' (see paint.js). */
+    this.paintForm = 'rects';
     /** Thickness (m) of freehand walls. */
     this.wallThickness = 0.2;
     /** Indices of the selected obstacles, ascending. */
@@ -180,7 +185,7 @@ export class Editor {
     const sc = this.host.scenario();
     for (const which of ['goal', 'start']) {
       const [mx, my] = this.renderer.toScreen(sc[which]);
-      if (Math.hypot(mx - x, my - y) <= GRAB_PX) return which;
+      if (Math.hypot(mx - x, my - y) <= (e.pointerType === 'mouse' ? GRAB_PX : TOUCH_GRAB_PX)) return which;
     }
     return null;
   }
@@ -589,7 +594,7 @@ export class Editor {
   finishStroke(g) {
     const sc = this.host.scenario();
     const radius = (sc.robot?.radius ?? 0.1) * ROBOT_CLEARANCE;
-    const result = applyStroke(sc.obstacles, this.cellSize, g.stroke, g.erase, [sc.start, sc.goal], radius);
+    const result = applyStroke(sc.obstacles, this.cellSize, g.stroke, g.erase, [sc.start, sc.goal], radius, this.paintForm);
     if (result.skipped) {
       this.host.message?.(`${result.skipped} cell${result.skipped === 1 ? ' was' : 's were'} left free: a wall there would cover the start or the goal.`, 'info');
     }
@@ -785,11 +790,18 @@ export class Editor {
 
   eraseAt(e) {
     const obstacles = this.host.scenario().obstacles;
-    const idx = obstacleAt(obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
+    const p = this.worldAt(e, false);
+    const slack = 4 / this.renderer.view.scale;
+    const idx = obstacleAt(obstacles, p, slack);
     if (idx < 0) return;
     this.select([]);
-    // Applied at once (the obstacle disappears under the pointer); the stroke is one undo step when it ends.
-    if (this.host.setObstacles(obstacles.filter((_, i) => i !== idx))) {
+    // A grid loses only the cells under the pointer (all the painted walls are one grid); other obstacles go whole.
+    const ob = obstacles[idx];
+    const kept = ob.type === 'grid' ? clearCellsAt(ob, p, slack) : null;
+    if (kept === ob) return;
+    const next = kept ? obstacles.map((q, i) => (i === idx ? kept : q)) : obstacles.filter((_, i) => i !== idx);
+    // Applied at once (it disappears under the pointer); the stroke is one undo step when it ends.
+    if (this.host.setObstacles(next)) {
       if (this.drag?.kind === 'erase') this.drag.erased += 1;
       else this.host.changed?.();
     }

@@ -6,6 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, canvasPoint } from './harness.mjs';
+import { gridRuns } from '../../www/grid.js';
 
 let env;
 before(async () => {
@@ -45,10 +46,21 @@ async function drag(page, from, to, steps = 12) {
   await page.mouse.up();
 }
 
-/** Cells of a `cell`-sized grid covered by the world's axis-aligned rectangles on that grid. */
+/**
+ * Cells of a `cell`-sized grid that are painted: occupied cells of `grid`
+ * obstacles of that size on that grid, and axis-aligned rectangles on it
+ * (paint mode writes one or the other, depending on the module).
+ */
 function paintedCells(scenario, cell) {
   const cells = new Set();
   for (const ob of scenario.obstacles) {
+    if (ob.type === 'grid' && ob.resolution === cell) {
+      const [di, dj] = ob.origin.map((v) => Math.round(v / cell));
+      for (const q of gridRuns(ob)) {
+        for (let r = q.r0; r < q.r1; r++) for (let c = q.c0; c < q.c1; c++) cells.add(`${di + c},${dj + r}`);
+      }
+      continue;
+    }
     if (ob.type !== 'rect') continue;
     const k = [...ob.min, ...ob.max].map((v) => v / cell);
     if (!k.every((v) => Math.abs(v - Math.round(v)) < 1e-9)) continue;
@@ -78,7 +90,10 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   const cells = paintedCells(painted, cell);
   const want = Array.from({ length: 20 }, (_, k) => `${i0 + k},${j}`);
   assert.deepEqual([...cells].sort(), want.sort(), 'exactly the 20 cells under the drag are walls');
-  assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one merged rectangle');
+  assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one obstacle (a merged rectangle or a grid)');
+  // A grid obstacle where the module has the type (data-paint-form says which), a rectangle otherwise.
+  const form = await page.getAttribute(world, 'data-paint-form');
+  assert.equal(painted.obstacles.at(-1).type, form === 'grid' ? 'grid' : 'rect', `paint form ${form}`);
 
   // One undo removes the whole stroke; redo brings it back.
   await page.click('[data-testid="undo"]');
@@ -91,6 +106,14 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   assert.equal(paintedCells(await exported(page), cell).size, 0, 'the erasing drag cleared the run');
   await page.click('[data-testid="undo"]');
   assert.equal(paintedCells(await exported(page), cell).size, 20, 'one undo step restores every erased cell');
+  // The eraser tool takes one cell out of a grid (all the painted walls are one obstacle), a rectangle whole.
+  await page.keyboard.press('e');
+  await page.mouse.click(...centre(i0 + 5));
+  const left = paintedCells(await exported(page), cell);
+  assert.equal(left.size, form === 'grid' ? 19 : 0, `${left.size} cells left`);
+  if (form === 'grid') assert.ok(!left.has(`${i0 + 5},${j}`), 'the clicked cell is the one erased');
+  await page.click('[data-testid="undo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20);
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -114,8 +137,11 @@ test('a painted maze: walls stay clear of start and goal, and µNav runs through
   // A stroke straight over the start leaves the start's cells free, and says so.
   await drag(page, at([sx - 1, sy]), at([sx + 1, sy]), 10);
   assert.match(await page.textContent(message), /left free/);
-  const painted = await exported(page);
-  assert.ok(painted.obstacles.length >= 4, `${painted.obstacles.length} obstacles`);
+  const painted = paintedCells(await exported(page), 0.5);
+  assert.ok(painted.size >= 3 * 8, `${painted.size} cells painted`);
+  for (const q of [sc.start, sc.goal]) {
+    assert.ok(!painted.has(`${Math.floor(q[0] / 0.5)},${Math.floor(q[1] / 0.5)}`), 'no wall on start or goal');
+  }
   assert.ok(gx > sx + 8);
   await page.keyboard.press('v');
   await fullSpeed(page);
@@ -219,6 +245,17 @@ test('shape editing: vertex drag, midpoint insert and rectangle resize change th
   const rect = (await exported(page)).obstacles.at(-1);
   assert.equal(rect.type, 'rect');
   assert.ok(Math.abs(rect.max[0] - (sx + 6)) < 0.05 && Math.abs(rect.min[0] - (sx + 2)) < 0.05, JSON.stringify(rect));
+  // The rotate handle sits 26 px above the top edge's middle; a quarter turn with Shift (15° steps) keeps a rectangle.
+  const c = [(rect.min[0] + rect.max[0]) / 2, (rect.min[1] + rect.max[1]) / 2];
+  const top = at([c[0], rect.max[1]]);
+  await page.keyboard.down('Shift');
+  await drag(page, [top[0], top[1] - 26], at([c[0] + 2, c[1] + 0.02]));
+  await page.keyboard.up('Shift');
+  const turned = (await exported(page)).obstacles.at(-1);
+  assert.equal(turned.type, 'rect', JSON.stringify(turned));
+  const w = turned.max[0] - turned.min[0];
+  const h = turned.max[1] - turned.min[1];
+  assert.ok(Math.abs(w - (rect.max[1] - rect.min[1])) < 1e-6 && Math.abs(h - (rect.max[0] - rect.min[0])) < 1e-6, `turned ${w} × ${h}`);
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -255,6 +292,21 @@ test('rubber-band multi-select, Delete, and one undo step restores them all', as
   assert.equal(await obstacleCount(page), 0);
   await page.click('[data-testid="undo"]');
   assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step restores all three');
+
+  // One eraser stroke across the three blocks: gone as the pointer passes, and back with one undo.
+  await page.keyboard.press('e');
+  const mids = before.obstacles.map((ob) => {
+    const pts = ob.points ?? [ob.min, ob.max];
+    return at(pts.reduce((m, q) => [m[0] + q[0] / pts.length, m[1] + q[1] / pts.length], [0, 0]));
+  });
+  await page.mouse.move(...mids[0]);
+  await page.mouse.down();
+  for (const m of mids.slice(1)) await page.mouse.move(m[0], m[1], { steps: 8 });
+  await page.mouse.up();
+  assert.equal(await obstacleCount(page), 0, 'the stroke erased every block');
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, before.obstacles, 'one undo step for the whole eraser stroke');
+  await page.keyboard.press('v');
 
   // Copy and paste: the copies are offset and selected; Ctrl+D duplicates.
   await page.mouse.click(...at(c));
