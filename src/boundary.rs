@@ -36,7 +36,12 @@ pub fn follow_direction(side: Side, r: Vector2<f64>, params: &Params) -> Vector2
 /// along `f` (unit, away from the closest obstacle at distance `rho`) when
 /// the obstacle is closer than the follow distance; `target` itself when
 /// the sum vanishes.
-pub fn towards(target: Vector2<f64>, f: Option<Vector2<f64>>, rho: f64, params: &Params) -> Vector2<f64> {
+pub fn towards(
+    target: Vector2<f64>,
+    f: Option<Vector2<f64>>,
+    rho: f64,
+    params: &Params,
+) -> Vector2<f64> {
     let push = match f {
         Some(f) if rho < params.follow_distance => {
             f * (params.gain * (params.follow_distance - rho)).min(MAX_CORRECTION)
@@ -126,11 +131,10 @@ pub struct Local {
 impl Local {
     /// From a percept in F_R and the true pose.
     pub fn new(percept: &crate::sensor::Percept, truth: &crate::controller::Truth) -> Local {
-        let to_world = nalgebra::Rotation2::new(truth.heading);
-        let g = to_world * percept.goal_bearing;
+        let g = crate::math::rotate(truth.heading, percept.goal_bearing);
         let r = percept
             .obstacle
-            .map(|r| to_world * r)
+            .map(|r| crate::math::rotate(truth.heading, r))
             .filter(|r| r.norm() > 0.0);
         let rho = r.map_or(f64::INFINITY, |r| r.norm());
         Local {

@@ -36,7 +36,7 @@
 //! and `Q` in the world frame (`hit_x`, `hit_y`, `best_x`, `best_y`, m,
 //! NaN outside).
 
-use nalgebra::{Point2, Rotation2};
+use nalgebra::Point2;
 use rand_chacha::ChaCha8Rng;
 
 use crate::boundary::{self, Circuit, Local};
@@ -44,6 +44,7 @@ use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Localized};
 use crate::error::ScenarioError;
 use crate::geometry::point_segment_distance;
+use crate::math;
 
 /// Telemetry channel names of [`Bug1`].
 pub const CHANNELS: &[&str] = &[
@@ -173,8 +174,7 @@ impl Controller for Bug1 {
             (None, _) => boundary::towards(local.g, local.f, local.rho, &p),
         };
         self.last_direction = Some(direction);
-        let to_robot = Rotation2::new(input.truth.heading).inverse();
-        Decision::Move(to_robot * direction * p.speed)
+        Decision::Move(math::unrotate(input.truth.heading, direction * p.speed))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -29,13 +29,14 @@
 //! `min_distance` (`d_min`, m, NaN when not following), `hit_x`, `hit_y`
 //! (world frame, m, NaN when not following).
 
-use nalgebra::{Point2, Rotation2, Vector2};
+use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
 use crate::boundary::{self, Circuit, Local};
 use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Ranged};
 use crate::error::ScenarioError;
+use crate::math;
 
 /// Telemetry channel names of [`DistBug`].
 pub const CHANNELS: &[&str] = &[
@@ -143,8 +144,7 @@ impl Controller for DistBug {
             (None, _) => boundary::towards(local.g, local.f, local.rho, &p),
         };
         self.last_direction = Some(direction);
-        let to_robot = Rotation2::new(input.truth.heading).inverse();
-        Decision::Move(to_robot * direction * p.speed)
+        Decision::Move(math::unrotate(input.truth.heading, direction * p.speed))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -192,7 +192,7 @@ impl Scan {
     pub fn direction(&self, i: usize) -> Vector2<f64> {
         let n = self.ranges.len().max(1) as f64;
         let a = std::f64::consts::TAU * i as f64 / n;
-        Vector2::new(a.cos(), a.sin())
+        math::unit(a)
     }
 }
 
@@ -209,9 +209,8 @@ impl SensorModel {
         rays: usize,
         rng: &mut ChaCha8Rng,
     ) -> Scan {
-        let to_world = Rotation2::new(heading);
         let mut cast = |u: Vector2<f64>| {
-            let end = position + to_world * u * self.range;
+            let end = position + math::rotate(heading, u * self.range);
             let t = world.first_contact(position, end, 0.0);
             if t >= 1.0 {
                 return f64::INFINITY;
@@ -221,14 +220,14 @@ impl SensorModel {
             }
             let d = t * self.range;
             match &self.range_noise {
-                Some(n) => (d + n.sample(rng)).max(MIN_NOISY_RANGE),
+                Some(n) => (d + n * math::standard_normal(rng)).max(MIN_NOISY_RANGE),
                 None => d,
             }
         };
         let mut ranges = Vec::with_capacity(rays);
         for i in 0..rays {
             let a = std::f64::consts::TAU * i as f64 / rays as f64;
-            ranges.push(cast(Vector2::new(a.cos(), a.sin())));
+            ranges.push(cast(math::unit(a)));
         }
         let g = goal_bearing.try_normalize(0.0).unwrap_or_else(Vector2::x);
         let goal_range = cast(g);

@@ -41,15 +41,15 @@ use serde::{Deserialize, Serialize};
 use crate::apf::{self, Apf};
 use crate::bug1::Bug1;
 use crate::bug2::{self, Bug2, Side};
-use crate::distbug::DistBug;
-use crate::tangent_bug::TangentBug;
-use crate::wall_follower::WallFollower;
 use crate::controller::{Algorithm, Controller, Decision, Observation, Scanner, Truth};
+use crate::distbug::DistBug;
 use crate::error::ScenarioError;
 use crate::geometry::{closest_point_on_segment, point};
 use crate::munav::MuNav;
 use crate::scenario::{Obstacle, Scenario};
 use crate::sensor::{Percept, SensorModel};
+use crate::tangent_bug::TangentBug;
+use crate::wall_follower::WallFollower;
 use crate::world::World;
 
 /// Distance (m) kept between the robot's disc and an obstacle when a move

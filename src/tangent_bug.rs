@@ -17,9 +17,9 @@
 //!   to R (`F ≥ min(d, R)`) the robot heads for the goal. Otherwise it
 //!   looks at the *discontinuities* of the scan: the last point of an
 //!   obstacle seen by a ray whose neighbour sees nothing within R, or sees
-//!   something at least [`JUMP`] farther or nearer. For each, the
-//!   subgoal `O` is the point at the same range on the neighbouring (free
-//!   side) ray, just past the obstacle's edge; the robot heads for the `O`
+//!   something at least [`JUMP`] farther. For each, the subgoal `O` is the
+//!   point twice the follow distance past the obstacle's edge, towards the
+//!   neighbouring (free side) ray; the robot heads for the `O`
 //!   minimising the heuristic distance `|x − O| + |O − T|`, pushed away from
 //!   an obstacle closer than the follow distance. When the heuristic
 //!   distance of the best subgoal grows above its smallest value since the
@@ -46,7 +46,7 @@
 //! m, NaN when there is none) and `discontinuities` (how many the last
 //! scan showed).
 
-use nalgebra::{Point2, Rotation2, Vector2};
+use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
 use crate::boundary::{self, Circuit, Local};
@@ -54,6 +54,7 @@ use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Scanned};
 use crate::error::ScenarioError;
 use crate::geometry::cross;
+use crate::math;
 
 /// Smallest jump between the ranges of neighbouring rays (m) that counts
 /// as a discontinuity.
@@ -102,11 +103,11 @@ pub struct TangentBug {
 }
 
 /// The subgoals of one scan: world-frame points just past each
-/// discontinuity (at the obstacle ray's range, on the free-side ray).
+/// discontinuity, twice the follow distance towards the free side.
 fn subgoals(input: &Scanned, params: &Params) -> Vec<Point2<f64>> {
     let ranges = &input.scan.ranges;
     let n = ranges.len();
-    let to_world = Rotation2::new(input.truth.heading);
+    let heading = input.truth.heading;
     let x = input.truth.position;
     let mut out = Vec::new();
     for i in 0..n {
@@ -118,7 +119,12 @@ fn subgoals(input: &Scanned, params: &Params) -> Vec<Point2<f64>> {
             let other = ranges[j];
             let edge = !other.is_finite() || other - r >= JUMP;
             if edge && r > params.radius {
-                out.push(x + to_world * input.scan.direction(j) * r);
+                // Past the edge, on the free side, by twice the follow
+                // distance, so that heading there clears the corner.
+                let (ui, uj) = (input.scan.direction(i), input.scan.direction(j));
+                let aside = (uj - ui).try_normalize(0.0).unwrap_or(uj);
+                let o = ui * r + aside * (2.0 * params.follow_distance);
+                out.push(x + math::rotate(heading, o));
             }
         }
     }
@@ -155,7 +161,7 @@ impl TangentBug {
     /// that meets nothing, where this robot can still go).
     fn distances(&self, input: &Scanned) -> (f64, f64) {
         let p = &self.params;
-        let to_world = Rotation2::new(input.truth.heading);
+        let heading = input.truth.heading;
         let x = input.truth.position;
         let goal = input.truth.goal;
         let scan = &input.scan;
@@ -166,7 +172,7 @@ impl TangentBug {
             } else {
                 (p.range - p.follow_distance).max(0.0)
             };
-            (goal - (x + to_world * u * reach)).norm()
+            (goal - (x + math::rotate(heading, u * reach))).norm()
         };
         let mut d_reach = end(scan.goal_range, input.percept.goal_bearing);
         for (i, &range) in scan.ranges.iter().enumerate() {
@@ -176,7 +182,7 @@ impl TangentBug {
         // nearest the closest obstacle.
         let mut followed = f64::INFINITY;
         if let (Some(r), true) = (input.percept.obstacle, n > 0) {
-            let angle = r.y.atan2(r.x).rem_euclid(std::f64::consts::TAU);
+            let angle = math::atan2(r.y, r.x).rem_euclid(std::f64::consts::TAU);
             let first = ((angle / std::f64::consts::TAU * n as f64).round() as usize) % n;
             let connected = |a: usize, b: usize| {
                 let (ra, rb) = (scan.ranges[a], scan.ranges[b]);
@@ -289,8 +295,7 @@ impl Controller for TangentBug {
             (None, None, _) => local.g,
         };
         self.last_direction = Some(direction);
-        let to_robot = Rotation2::new(input.truth.heading).inverse();
-        Decision::Move(to_robot * direction * p.speed)
+        Decision::Move(math::unrotate(input.truth.heading, direction * p.speed))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -27,13 +27,14 @@
 //!
 //! Telemetry channels: `mode`, `goal_distance` (m), `free_range` (`F`, m).
 
-use nalgebra::{Rotation2, Vector2};
+use nalgebra::Vector2;
 use rand_chacha::ChaCha8Rng;
 
 use crate::boundary::{self, Local};
 use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Ranged};
 use crate::error::ScenarioError;
+use crate::math;
 
 /// Telemetry channel names of [`WallFollower`].
 pub const CHANNELS: &[&str] = &["mode", "goal_distance", "free_range"];
@@ -101,8 +102,7 @@ impl Controller for WallFollower {
             (false, _) => boundary::towards(local.g, local.f, local.rho, &p),
         };
         self.last_direction = Some(direction);
-        let to_robot = Rotation2::new(input.truth.heading).inverse();
-        Decision::Move(to_robot * direction * p.speed)
+        Decision::Move(math::unrotate(input.truth.heading, direction * p.speed))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -1,0 +1,195 @@
+//! The bug family beside Bug2: Bug1, DistBug, TangentBug and the wall
+//! follower — reaching, reporting unreachable goals, Bug1's path bound,
+//! TangentBug's straight line to a visible goal, DistBug's early leave, the
+//! wall follower in perfect mazes, determinism.
+
+#![expect(
+    clippy::expect_used,
+    clippy::panic,
+    reason = "a test fails by panicking"
+)]
+
+use munav::presets;
+use munav::scenario::Obstacle;
+use munav::sim::{Simulation, Status};
+use munav::{Algorithm, Outcome, Scenario};
+
+const BUGS: [Algorithm; 3] = [Algorithm::Bug1, Algorithm::DistBug, Algorithm::TangentBug];
+
+fn run(s: &Scenario, a: Algorithm) -> (Outcome, Simulation) {
+    let mut sim = Simulation::new(s, a).expect("valid scenario");
+    let outcome = sim.run(s.max_steps);
+    (outcome, sim)
+}
+
+fn rect(min: [f64; 2], max: [f64; 2]) -> Obstacle {
+    Obstacle::Rect { min, max }
+}
+
+#[test]
+fn every_bug_reaches_every_family_default_without_contact() {
+    for family in presets::NAMES {
+        let s = presets::generate(family, &[]).expect("default preset");
+        for a in BUGS {
+            let (o, _) = run(&s, a);
+            assert_eq!(o.status, Status::Reached, "{} on {family}: {o:?}", a.name());
+            assert_eq!(o.contacts, 0, "{} on {family}", a.name());
+        }
+    }
+}
+
+#[test]
+fn an_enclosed_goal_is_reported_unreachable() {
+    // The goal inside a closed square ring of thick walls.
+    let mut s = Scenario::new([0.0, 0.0], [6.0, 0.0]);
+    s.obstacles = vec![
+        rect([4.0, -2.0], [8.0, -1.6]),
+        rect([4.0, 1.6], [8.0, 2.0]),
+        rect([4.0, -2.0], [4.4, 2.0]),
+        rect([7.6, -2.0], [8.0, 2.0]),
+    ];
+    s.max_steps = 20_000;
+    for a in [
+        Algorithm::Bug1,
+        Algorithm::DistBug,
+        Algorithm::TangentBug,
+        Algorithm::Bug2Left,
+    ] {
+        let (o, _) = run(&s, a);
+        assert_eq!(o.status, Status::Unreachable, "{}: {o:?}", a.name());
+        assert_eq!(o.contacts, 0, "{}", a.name());
+    }
+    // The wall follower keeps no memory: it cannot know, and times out.
+    let (o, _) = run(&s, Algorithm::WallLeft);
+    assert_eq!(o.status, Status::Timeout);
+}
+
+#[test]
+fn bug1_path_is_within_its_bound() {
+    // D + 1.5·Σ pᵢ, pᵢ the perimeter of the curve followed round obstacle
+    // i: a rectangle w × h offset by the follow distance d_f has perimeter
+    // 2(w + h) + 2π·d_f.
+    let follow = 0.2;
+    let perimeter = |w: f64, h: f64| 2.0 * (w + h) + std::f64::consts::TAU * follow;
+    type Case = (Vec<([f64; 2], [f64; 2])>, [f64; 2]);
+    let cases: [Case; 3] = [
+        (vec![([3.0, -1.0], [5.0, 1.0])], [8.0, 0.0]),
+        (vec![([3.0, -3.0], [4.0, 0.5])], [8.0, 0.0]),
+        (
+            vec![([2.0, -1.0], [3.0, 1.5]), ([5.0, -2.0], [6.5, 0.7])],
+            [9.0, 0.3],
+        ),
+    ];
+    for (rects, goal) in cases {
+        let mut s = Scenario::new([0.0, 0.0], goal);
+        s.obstacles = rects.iter().map(|&(a, b)| rect(a, b)).collect();
+        let (o, _) = run(&s, Algorithm::Bug1);
+        assert_eq!(o.status, Status::Reached, "{o:?}");
+        let d = (goal[0] * goal[0] + goal[1] * goal[1]).sqrt();
+        let bound = d + 1.5
+            * rects
+                .iter()
+                .map(|(a, b)| perimeter(b[0] - a[0], b[1] - a[1]))
+                .sum::<f64>();
+        assert!(o.path_length <= bound, "{} > {bound}", o.path_length);
+        // It does go round: longer than the straight line by most of a perimeter.
+        assert!(o.path_length > d + 2.0, "{}", o.path_length);
+    }
+}
+
+#[test]
+fn tangent_bug_heads_straight_for_a_visible_goal() {
+    // Obstacles beside the line, within sensing range of it.
+    let mut s = Scenario::new([0.0, 0.0], [8.0, 0.0]);
+    s.obstacles = vec![rect([2.0, 0.5], [3.0, 1.5]), rect([5.0, -1.5], [6.0, -0.5])];
+    let (o, _) = run(&s, Algorithm::TangentBug);
+    assert_eq!(o.status, Status::Reached);
+    assert!(o.path_length <= 8.0 + 1e-6, "{}", o.path_length);
+}
+
+#[test]
+fn tangent_bug_goes_round_by_a_discontinuity_not_along_the_wall() {
+    // A wall across the line, its lower end 0.5 m below the line and in
+    // sensing range from the start: TangentBug sees the end, heads past it and cuts
+    // the corner; Bug2 turning right goes the same way round but walks to
+    // the wall first and then along it.
+    let mut s = Scenario::new([2.4, 0.0], [8.0, 0.0]);
+    s.obstacles = vec![rect([3.0, -0.5], [3.4, 6.0])];
+    let (tb, _) = run(&s, Algorithm::TangentBug);
+    let (b2, _) = run(&s, Algorithm::Bug2Right);
+    assert_eq!(tb.status, Status::Reached);
+    assert_eq!(tb.contacts, 0);
+    assert!(
+        tb.path_length < b2.path_length,
+        "{} vs {}",
+        tb.path_length,
+        b2.path_length
+    );
+}
+
+/// The first step at which a run's `mode` channel goes from following (1)
+/// back to heading for the goal (0).
+fn first_leave(sim: &Simulation) -> Option<f64> {
+    let rec = sim.recorder();
+    let mode = rec.channel_by_name("mode").expect("mode channel");
+    let steps = rec.steps();
+    mode.windows(2)
+        .position(|w| w[0] == 1.0 && w[1] == 0.0)
+        .map(|i| steps[i + 1])
+}
+
+#[test]
+fn distbug_leaves_earlier_than_bug2() {
+    // A block much taller above the M-line than below: turning left, both
+    // go over the top; DistBug leaves once the goal is in free view past
+    // the far corner, Bug2 only back on the M-line.
+    let mut s = Scenario::new([0.0, 0.0], [7.0, 0.0]);
+    s.obstacles = vec![rect([3.0, -1.0], [4.0, 3.0])];
+    let (d, dsim) = run(&s, Algorithm::DistBug);
+    let (b, bsim) = run(&s, Algorithm::Bug2Left);
+    assert_eq!(d.status, Status::Reached);
+    assert_eq!(b.status, Status::Reached);
+    let (dl, bl) = (first_leave(&dsim), first_leave(&bsim));
+    let (Some(dl), Some(bl)) = (dl, bl) else {
+        panic!("no leave: distbug {dl:?}, bug2 {bl:?}");
+    };
+    assert!(dl < bl, "distbug leaves at step {dl}, bug2 at {bl}");
+    assert!(d.path_length < b.path_length);
+}
+
+#[test]
+fn the_wall_follower_solves_perfect_mazes() {
+    for seed in 1..=4 {
+        let params = [
+            ("cols".to_string(), 6.0),
+            ("rows".to_string(), 6.0),
+            ("cell".to_string(), 2.0),
+            ("seed".to_string(), f64::from(seed)),
+        ];
+        let s = presets::generate("maze", &params).expect("maze");
+        for a in [Algorithm::WallLeft, Algorithm::WallRight] {
+            let (o, _) = run(&s, a);
+            assert_eq!(o.status, Status::Reached, "{} seed {seed}: {o:?}", a.name());
+            assert_eq!(o.contacts, 0);
+        }
+    }
+}
+
+#[test]
+fn noisy_runs_are_deterministic_and_seeded() {
+    let mut s = presets::generate("cluttered", &[]).expect("preset");
+    s.sensor.bearing_noise = 0.05;
+    s.sensor.range_noise = 0.02;
+    s.sensor.dropout = 0.05;
+    for a in [
+        Algorithm::Bug1,
+        Algorithm::DistBug,
+        Algorithm::TangentBug,
+        Algorithm::WallLeft,
+    ] {
+        let (first, sim1) = run(&s, a);
+        let (second, sim2) = run(&s, a);
+        assert_eq!(first, second, "{}", a.name());
+        assert_eq!(sim1.recorder().trajectory(), sim2.recorder().trajectory());
+    }
+}
