@@ -208,15 +208,31 @@ const SELF_INTERSECTION_BRUTE_MAX: usize = 64;
 /// pair (O(n²)); larger ones only test pairs whose boxes overlap, found with
 /// an R-tree (about O(n log n) for rings without many overlapping boxes).
 pub fn polygon_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize)> {
+    polygon_self_intersection_within(points, usize::MAX).unwrap_or(None)
+}
+
+/// [`polygon_self_intersection`] that gives up, returning `Err(())`, once it
+/// has tested more than `budget` pairs of edges whose boxes overlap: the
+/// R-tree makes typical rings near-linear, but a ring of many long edges
+/// whose boxes all overlap (nested zigzags) has a quadratic number of
+/// candidate pairs. The answer, when `Ok`, is the same.
+///
+/// # Errors
+/// `Err(())` when the budget ran out before the check finished.
+#[expect(clippy::result_unit_err, reason = "the only failure is the budget")]
+pub fn polygon_self_intersection_within(
+    points: &[Point2<f64>],
+    budget: usize,
+) -> Result<Option<(usize, usize)>, ()> {
     use rstar::primitives::{GeomWithData, Rectangle};
     let n = points.len();
     if n < 3 {
-        return None;
+        return Ok(None);
     }
     if n <= SELF_INTERSECTION_BRUTE_MAX {
-        return (0..n)
+        return Ok((0..n)
             .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
-            .find(|&(i, j)| edges_conflict(points, i, j));
+            .find(|&(i, j)| edges_conflict(points, i, j)));
     }
     let boxes: Vec<GeomWithData<Rectangle<[f64; 2]>, usize>> = (0..n)
         .map(|i| {
@@ -225,14 +241,25 @@ pub fn polygon_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize
         })
         .collect();
     let tree = rstar::RTree::bulk_load(boxes.clone());
-    boxes.iter().find_map(|edge| {
+    let mut tested = 0_usize;
+    for edge in &boxes {
         let i = edge.data;
-        tree.locate_in_envelope_intersecting(edge.geom().envelope())
-            .map(|other| other.data)
-            .filter(|&j| j > i && edges_conflict(points, i, j))
-            .min()
-            .map(|j| (i, j))
-    })
+        let mut first = None;
+        for other in tree.locate_in_envelope_intersecting(edge.geom().envelope()) {
+            tested += 1;
+            if tested > budget {
+                return Err(());
+            }
+            let j = other.data;
+            if j > i && first.is_none_or(|f| j < f) && edges_conflict(points, i, j) {
+                first = Some(j);
+            }
+        }
+        if let Some(j) = first {
+            return Ok(Some((i, j)));
+        }
+    }
+    Ok(None)
 }
 
 /// A capsule: every point within `radius` (m, ≥ 0) of the segment `a–b`

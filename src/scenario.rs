@@ -18,7 +18,7 @@
 use nalgebra::Point2;
 use serde::{Deserialize, Serialize};
 
-use crate::error::ScenarioError;
+use crate::error::{ScenarioError, one_line};
 use crate::geometry;
 use crate::world::World;
 
@@ -175,6 +175,52 @@ fn default_goal_tolerance() -> f64 {
 /// extent) that is not considered zero.
 const ZERO_AREA_RELATIVE: f64 = 1e-12;
 
+/// The documented limits of the format (`docs/LIMITS.md`): every scenario
+/// past one is refused with an error naming the field, so that no accepted
+/// scenario takes more than about a second to validate and build, even in
+/// the browser, and the geometry stays in a range where `f64` is exact
+/// enough (the contact margin is 10⁻⁶ m).
+pub mod limits {
+    /// Largest |coordinate| (m) of any point: start, goal, bounds, vertices,
+    /// centres.
+    pub const MAX_COORDINATE: f64 = 1e6;
+    /// Largest obstacle size (m): a circle's radius, a wall's thickness.
+    pub const MAX_SIZE: f64 = 1e6;
+    /// Smallest robot radius (m).
+    pub const MIN_ROBOT_RADIUS: f64 = 1e-3;
+    /// Largest robot radius (m).
+    pub const MAX_ROBOT_RADIUS: f64 = 100.0;
+    /// Largest robot speed (m/s).
+    pub const MAX_SPEED: f64 = 100.0;
+    /// Largest turn-rate limit (rad/s).
+    pub const MAX_TURN_RATE: f64 = 1000.0;
+    /// Largest sensing range (m); the range must also exceed the robot's radius.
+    pub const MAX_RANGE: f64 = 1000.0;
+    /// Largest bearing-noise standard deviation (rad).
+    pub const MAX_BEARING_NOISE: f64 = std::f64::consts::PI;
+    /// Largest range-noise standard deviation (m).
+    pub const MAX_RANGE_NOISE: f64 = 1000.0;
+    /// Largest time step (s).
+    pub const MAX_DT: f64 = 1.0;
+    /// Largest goal tolerance (m).
+    pub const MAX_GOAL_TOLERANCE: f64 = 1e6;
+    /// Largest step budget.
+    pub const MAX_STEPS: u64 = 10_000_000;
+    /// Most obstacles in one scenario.
+    pub const MAX_OBSTACLES: usize = 10_000;
+    /// Most vertices of one polygon or wall.
+    pub const MAX_SHAPE_VERTICES: usize = 20_000;
+    /// Most vertices in one scenario (polygons and walls count their
+    /// points, a rectangle 4, a circle 1).
+    pub const MAX_TOTAL_VERTICES: usize = 100_000;
+    /// Most pairs of polygon edges with overlapping boxes that the
+    /// self-intersection check tests for one polygon; a polygon that needs
+    /// more (many long edges whose boxes all overlap) is refused.
+    pub const MAX_EDGE_PAIRS: usize = 2_000_000;
+    /// Longest scenario JSON text (bytes).
+    pub const MAX_JSON_BYTES: usize = 32 << 20;
+}
+
 /// Collects the problems of one scenario, in document order.
 struct Checker {
     problems: Vec<ScenarioError>,
@@ -196,9 +242,16 @@ impl Checker {
         ok
     }
 
-    /// One `NotFinite` for the pair if either coordinate is not finite.
+    /// One `NotFinite` for the pair if either coordinate is not finite, or
+    /// one `OutOfRange` if either is beyond [`limits::MAX_COORDINATE`].
     fn finite_xy(&mut self, field: &str, v: Xy) -> bool {
-        self.finite(field, if v[0].is_finite() { v[1] } else { v[0] })
+        if !self.finite(field, if v[0].is_finite() { v[1] } else { v[0] }) {
+            return false;
+        }
+        let big = if v[0].abs() > v[1].abs() { v[0] } else { v[1] };
+        self.range(field, big, "coordinates must be within ±1e6 m", |x| {
+            x.abs() <= limits::MAX_COORDINATE
+        })
     }
 
     fn finite_points(&mut self, field: &str, points: &[Xy]) -> bool {
@@ -228,8 +281,30 @@ impl Checker {
         self.range(field, v, "must be > 0", |v| v > 0.0)
     }
 
-    fn non_negative(&mut self, field: &str, v: f64) -> bool {
+    /// `v` > 0 and ≤ `max`; `unit` is printed after the limit.
+    fn positive_up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
+        self.positive(field, v)
+            && self.range(field, v, &format!("must be ≤ {max}{unit}"), |v| v <= max)
+    }
+
+    /// `v` ≥ 0 and ≤ `max`.
+    fn non_negative_up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
         self.range(field, v, "must be ≥ 0", |v| v >= 0.0)
+            && self.range(field, v, &format!("must be ≤ {max}{unit}"), |v| v <= max)
+    }
+
+    /// At most `max` items in `field`.
+    fn at_most(&mut self, field: &str, what: &str, got: usize, max: usize) -> bool {
+        let ok = got <= max;
+        if !ok {
+            self.push(ScenarioError::TooMany {
+                field: field.to_owned(),
+                what: what.to_owned(),
+                max,
+                got,
+            });
+        }
+        ok
     }
 
     /// Checks a box; returns whether it is usable.
@@ -249,6 +324,9 @@ impl Checker {
     }
 
     fn polygon(&mut self, field: &str, points: &[Xy]) -> bool {
+        if !self.at_most(field, "vertices", points.len(), limits::MAX_SHAPE_VERTICES) {
+            return false;
+        }
         if !self.finite_points(field, points) {
             return false;
         }
@@ -296,13 +374,26 @@ impl Checker {
             });
             return false;
         }
-        if let Some((first, second)) = geometry::polygon_self_intersection(&ring) {
-            self.push(ScenarioError::SelfIntersecting {
-                field: field.to_owned(),
-                first,
-                second,
-            });
-            return false;
+        match geometry::polygon_self_intersection_within(&ring, limits::MAX_EDGE_PAIRS) {
+            Ok(None) => {}
+            Ok(Some((first, second))) => {
+                self.push(ScenarioError::SelfIntersecting {
+                    field: field.to_owned(),
+                    first,
+                    second,
+                });
+                return false;
+            }
+            Err(()) => {
+                self.push(ScenarioError::InvalidParameter {
+                    field: field.to_owned(),
+                    problem: format!(
+                        "too many overlapping edges to check for self-intersection (more than {} pairs whose boxes overlap); split the polygon",
+                        limits::MAX_EDGE_PAIRS
+                    ),
+                });
+                return false;
+            }
         }
         if geometry::polygon_signed_area(&ring).abs() <= ZERO_AREA_RELATIVE * scale2 {
             self.push(ScenarioError::ZeroArea {
@@ -319,11 +410,19 @@ impl Checker {
             Obstacle::Polygon { points } => self.polygon(&format!("{field}.points"), points),
             Obstacle::Circle { center, radius } => {
                 self.finite_xy(&format!("{field}.center"), *center)
-                    & self.positive(&format!("{field}.radius"), *radius)
+                    & self.positive_up_to(
+                        &format!("{field}.radius"),
+                        *radius,
+                        limits::MAX_SIZE,
+                        " m",
+                    )
             }
             Obstacle::Rect { min, max } => self.boxed(&field, *min, *max),
             Obstacle::Wall { points, thickness } => {
                 let pf = format!("{field}.points");
+                if !self.at_most(&pf, "vertices", points.len(), limits::MAX_SHAPE_VERTICES) {
+                    return false;
+                }
                 let mut ok = self.finite_points(&pf, points);
                 if points.is_empty() {
                     self.push(ScenarioError::TooFewPoints {
@@ -333,7 +432,12 @@ impl Checker {
                     });
                     ok = false;
                 }
-                ok & self.positive(&format!("{field}.thickness"), *thickness)
+                ok & self.positive_up_to(
+                    &format!("{field}.thickness"),
+                    *thickness,
+                    limits::MAX_SIZE,
+                    " m",
+                )
             }
         }
     }
@@ -371,13 +475,63 @@ impl Checker {
     }
 }
 
-/// `Malformed`, prefixed with the JSON path where deserialization failed.
+/// `Malformed`, prefixed with the JSON path where deserialization failed,
+/// with what it quotes from the input escaped and cut ([`one_line`]).
 fn malformed(path: &serde_path_to_error::Path, inner: &serde_json::Error) -> ScenarioError {
     let path = path.to_string();
     if path == "." {
-        ScenarioError::Malformed(inner.to_string())
+        ScenarioError::Malformed(one_line(&inner.to_string()))
     } else {
-        ScenarioError::Malformed(format!("{path}: {inner}"))
+        ScenarioError::Malformed(one_line(&format!("{path}: {inner}")))
+    }
+}
+
+/// Refuses the sequence form of the format's objects, which serde's
+/// derived structs would accept (`[1, [0, 0], [5, 0]]` for a scenario,
+/// `[[0, 0], [1, 1]]` for `bounds`): the format says objects.
+fn check_objects(value: &serde_json::Value) -> Result<(), ScenarioError> {
+    use serde_json::Value;
+    let object = |v: &Value, field: &str| match v {
+        Value::Object(_) | Value::Null => Ok(()),
+        other => Err(ScenarioError::Malformed(format!(
+            "{field}: must be an object (got {})",
+            kind(other)
+        ))),
+    };
+    let Value::Object(map) = value else {
+        return Err(ScenarioError::Malformed(format!(
+            "the scenario must be an object (got {})",
+            kind(value)
+        )));
+    };
+    for key in ["bounds", "robot", "sensor", "munav"] {
+        if let Some(v) = map.get(key) {
+            object(v, key)?;
+        }
+    }
+    if let Some(Value::Array(obstacles)) = map.get("obstacles") {
+        for (i, o) in obstacles.iter().enumerate() {
+            if !o.is_object() {
+                return Err(ScenarioError::Malformed(format!(
+                    "obstacles[{i}]: must be an object with a \"type\" (got {})",
+                    kind(o)
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// "an array", "a number"…: what a JSON value is, for messages.
+fn kind(v: &serde_json::Value) -> &'static str {
+    use serde_json::Value;
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
     }
 }
 
@@ -440,12 +594,25 @@ impl Scenario {
     /// # Ok::<(), ScenarioError>(())
     /// ```
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+        if text.len() > limits::MAX_JSON_BYTES {
+            return Err(ScenarioError::Malformed(format!(
+                "the scenario text is {} bytes, more than the limit of {} (32 MiB)",
+                text.len(),
+                limits::MAX_JSON_BYTES
+            )));
+        }
+        // The shape, on a generic parse first (serde would take arrays for
+        // objects); the typed parse below keeps its exact error paths.
+        if let Ok(value) = serde_json::from_str::<serde_json::Value>(text) {
+            check_version(&value)?;
+            check_objects(&value)?;
+        }
         let mut de = serde_json::Deserializer::from_str(text);
         let parsed = serde_path_to_error::deserialize(&mut de)
             .map_err(|e| malformed(e.path(), e.inner()))
             .and_then(|s: Scenario| {
                 de.end()
-                    .map_err(|e| ScenarioError::Malformed(e.to_string()))?;
+                    .map_err(|e| ScenarioError::Malformed(one_line(&e.to_string())))?;
                 Ok(s)
             });
         match parsed {
@@ -471,10 +638,27 @@ impl Scenario {
     /// As [`Scenario::from_json`].
     pub fn from_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
         check_version(&value)?;
+        check_objects(&value)?;
         let scenario: Scenario =
             serde_path_to_error::deserialize(value).map_err(|e| malformed(e.path(), e.inner()))?;
         scenario.validate()?;
         Ok(scenario)
+    }
+
+    /// Every problem of a scenario given as a parsed JSON value: the one
+    /// shape problem ([`ScenarioError::Malformed`] or
+    /// [`ScenarioError::UnsupportedVersion`]) when it does not have the
+    /// format's shape, else [`Scenario::problems`]. Empty when
+    /// [`Scenario::from_value`] would accept it.
+    pub fn problems_of_value(value: serde_json::Value) -> Vec<ScenarioError> {
+        let shape = check_version(&value).and_then(|()| check_objects(&value));
+        if let Err(e) = shape {
+            return vec![e];
+        }
+        match serde_path_to_error::deserialize::<_, Scenario>(value) {
+            Ok(s) => s.problems(),
+            Err(e) => vec![malformed(e.path(), e.inner())],
+        }
     }
 
     /// The scenario as pretty-printed JSON. Non-finite numbers (which
@@ -511,32 +695,83 @@ impl Scenario {
             Some(b) => c.boxed("bounds", b.min, b.max),
             None => true,
         };
-        for (i, obstacle) in self.obstacles.iter().enumerate() {
-            world_ok &= c.obstacle(i, obstacle);
+        // The counts first: past them the per-obstacle checks are skipped.
+        let counts_ok = c.at_most(
+            "obstacles",
+            "obstacles",
+            self.obstacles.len(),
+            limits::MAX_OBSTACLES,
+        ) && c.at_most(
+            "obstacles",
+            "vertices in all obstacles",
+            self.vertex_count(),
+            limits::MAX_TOTAL_VERTICES,
+        );
+        world_ok &= counts_ok;
+        if counts_ok {
+            for (i, obstacle) in self.obstacles.iter().enumerate() {
+                world_ok &= c.obstacle(i, obstacle);
+            }
         }
-        let radius_ok = c.positive("robot.radius", self.robot.radius);
-        c.positive("robot.speed", self.robot.speed);
+        let mut radius_ok = c.positive_up_to(
+            "robot.radius",
+            self.robot.radius,
+            limits::MAX_ROBOT_RADIUS,
+            " m",
+        );
+        radius_ok = radius_ok
+            && c.range(
+                "robot.radius",
+                self.robot.radius,
+                "must be ≥ 0.001 m",
+                |r| r >= limits::MIN_ROBOT_RADIUS,
+            );
+        c.positive_up_to("robot.speed", self.robot.speed, limits::MAX_SPEED, " m/s");
         if let Some(rate) = self.robot.max_turn_rate {
-            c.positive("robot.max_turn_rate", rate);
+            c.positive_up_to("robot.max_turn_rate", rate, limits::MAX_TURN_RATE, " rad/s");
         }
-        c.positive("sensor.range", self.sensor.range);
-        c.non_negative("sensor.bearing_noise", self.sensor.bearing_noise);
-        c.non_negative("sensor.range_noise", self.sensor.range_noise);
+        if c.positive_up_to("sensor.range", self.sensor.range, limits::MAX_RANGE, " m") && radius_ok
+        {
+            let radius = self.robot.radius;
+            c.range(
+                "sensor.range",
+                self.sensor.range,
+                &format!("must be larger than robot.radius ({radius} m)"),
+                |r| r > radius,
+            );
+        }
+        c.non_negative_up_to(
+            "sensor.bearing_noise",
+            self.sensor.bearing_noise,
+            limits::MAX_BEARING_NOISE,
+            " rad",
+        );
+        c.non_negative_up_to(
+            "sensor.range_noise",
+            self.sensor.range_noise,
+            limits::MAX_RANGE_NOISE,
+            " m",
+        );
         c.range(
             "sensor.dropout",
             self.sensor.dropout,
             "must be in [0, 1]",
             |v| (0.0..=1.0).contains(&v),
         );
-        c.positive("dt", self.dt);
-        if self.max_steps == 0 {
+        c.positive_up_to("dt", self.dt, limits::MAX_DT, " s");
+        if self.max_steps == 0 || self.max_steps > limits::MAX_STEPS {
             c.push(ScenarioError::OutOfRange {
                 field: "max_steps".to_owned(),
-                problem: "must be ≥ 1".to_owned(),
-                value: 0.0,
+                problem: "must be in [1, 10000000]".to_owned(),
+                value: self.max_steps as f64,
             });
         }
-        c.positive("goal_tolerance", self.goal_tolerance);
+        c.positive_up_to(
+            "goal_tolerance",
+            self.goal_tolerance,
+            limits::MAX_GOAL_TOLERANCE,
+            " m",
+        );
         if let Some(Err(e)) = self.munav.as_ref().map(crate::munav::Params::validate) {
             c.push(e);
         }
@@ -551,6 +786,19 @@ impl Scenario {
             }
         }
         c.problems
+    }
+
+    /// Vertices of all obstacles, as [`limits::MAX_TOTAL_VERTICES`] counts
+    /// them (a polygon or wall its points, a rectangle 4, a circle 1).
+    pub fn vertex_count(&self) -> usize {
+        self.obstacles
+            .iter()
+            .map(|o| match o {
+                Obstacle::Polygon { points } | Obstacle::Wall { points, .. } => points.len(),
+                Obstacle::Rect { .. } => 4,
+                Obstacle::Circle { .. } => 1,
+            })
+            .fold(0, usize::saturating_add)
     }
 
     /// The start position as a point (m, world frame).

@@ -56,21 +56,71 @@ const MAX_DEPTH: usize = 32;
 /// 2048 × 2048 grid), so a typo in JavaScript cannot exhaust memory.
 const MAX_FIELD_CELLS: usize = 1 << 22;
 
+/// Longest [`Simulation::sample_field`] may compute (ms), checked after
+/// every row; past it the call fails naming `cols, rows`.
+const MAX_FIELD_MILLISECONDS: f64 = 2000.0;
+
 /// Largest integer a JavaScript number holds exactly (2^53 − 1).
 const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
+
+/// Most values (numbers, strings, array items, object entries, counted
+/// at every level) one conversion from JavaScript reads before giving up;
+/// enough for a scenario at the format's limits (100 000 vertices are
+/// 300 000 values). An array's length is checked against what is left
+/// before any item is read, so `new Array(2 ** 32 - 1)` is refused at once.
+const MAX_JS_VALUES: usize = 1_000_000;
+
+/// Longest string (UTF-16 units) read from JavaScript.
+const MAX_JS_STRING: u32 = 4096;
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray(v)`, which throws for a revoked proxy.
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn js_is_array(v: &JsValue) -> Result<bool, JsValue>;
+    /// `Object.keys(v)`: own enumerable string keys (what `JSON.stringify`
+    /// reads); a proxy's `ownKeys` trap may throw.
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn js_object_keys(v: &JsValue) -> Result<js_sys::Array, JsValue>;
+}
 
 /// Converts a JavaScript value into JSON. `path` is the JSON path of
 /// `value` (empty at the root), used in error messages.
 ///
+/// Every read that can run JavaScript (a getter, a proxy trap) goes
+/// through a `catch` import (`Reflect.get`, `Object.keys`,
+/// `Array.isArray`), so an exception becomes an error here instead of
+/// unwinding through the module; sizes are bounded by [`MAX_JS_VALUES`],
+/// [`MAX_JS_STRING`] and [`MAX_DEPTH`] before anything is iterated.
+///
 /// # Errors
 /// [`ScenarioError::NotFinite`] for NaN or ±Infinity, and
-/// [`ScenarioError::Malformed`] for functions, symbols, BigInts or
-/// nesting deeper than [`MAX_DEPTH`].
+/// [`ScenarioError::Malformed`] for functions, symbols, BigInts, a thrown
+/// exception, or anything past the size limits.
 fn from_js(value: &JsValue, path: &str) -> Result<Value, ScenarioError> {
-    from_js_at(value, path, 0)
+    let mut budget = MAX_JS_VALUES;
+    from_js_at(value, path, 0, &mut budget)
 }
 
-fn from_js_at(value: &JsValue, path: &str, depth: usize) -> Result<Value, ScenarioError> {
+/// The message of a JavaScript exception, escaped and cut.
+fn exception(e: &JsValue) -> String {
+    let text = e
+        .dyn_ref::<js_sys::Error>()
+        .and_then(|e| {
+            let m = e.message();
+            (m.length() <= MAX_JS_STRING).then(|| String::from(m))
+        })
+        .or_else(|| e.as_string().filter(|s| s.len() <= MAX_JS_STRING as usize))
+        .unwrap_or_else(|| "an exception".into());
+    crate::error::one_line(&text)
+}
+
+fn from_js_at(
+    value: &JsValue,
+    path: &str,
+    depth: usize,
+    budget: &mut usize,
+) -> Result<Value, ScenarioError> {
     let at = |problem: &str| {
         if path.is_empty() {
             ScenarioError::Malformed(problem.to_owned())
@@ -83,6 +133,12 @@ fn from_js_at(value: &JsValue, path: &str, depth: usize) -> Result<Value, Scenar
             "nested more than {MAX_DEPTH} levels deep (is the object cyclic?)"
         )));
     }
+    if *budget == 0 {
+        return Err(at(&format!(
+            "more than {MAX_JS_VALUES} values in all (see docs/LIMITS.md)"
+        )));
+    }
+    *budget -= 1;
     if value.is_null() || value.is_undefined() {
         return Ok(Value::Null);
     }
@@ -110,54 +166,150 @@ fn from_js_at(value: &JsValue, path: &str, depth: usize) -> Result<Value, Scenar
         };
         return Ok(Value::Number(number));
     }
-    if let Some(s) = value.as_string() {
-        return Ok(Value::String(s));
+    if let Some(s) = value.dyn_ref::<js_sys::JsString>() {
+        if s.length() > MAX_JS_STRING {
+            return Err(at(&format!(
+                "a string of {} characters (at most {MAX_JS_STRING})",
+                s.length()
+            )));
+        }
+        return Ok(Value::String(String::from(s)));
     }
-    if js_sys::Array::is_array(value) {
-        let array = js_sys::Array::from(value);
-        let mut items = Vec::with_capacity(array.length() as usize);
-        for (i, item) in array.iter().enumerate() {
-            items.push(from_js_at(&item, &format!("{path}[{i}]"), depth + 1)?);
+    if value.is_function() || !value.is_object() {
+        return Err(at(
+            "must be JSON data (an object, array, string, number, boolean or null)",
+        ));
+    }
+    let thrown = |e: JsValue| at(&format!("reading it threw: {}", exception(&e)));
+    if js_is_array(value).map_err(thrown)? {
+        let length = js_sys::Reflect::get(value, &JsValue::from_str("length"))
+            .map_err(thrown)?
+            .as_f64()
+            .unwrap_or(0.0);
+        if length > *budget as f64 {
+            return Err(at(&format!(
+                "an array of {length} items is too long (see docs/LIMITS.md)"
+            )));
+        }
+        let length = length as u32;
+        let mut items = Vec::with_capacity(length as usize);
+        for i in 0..length {
+            let item = js_sys::Reflect::get_u32(value, i).map_err(thrown)?;
+            items.push(from_js_at(
+                &item,
+                &format!("{path}[{i}]"),
+                depth + 1,
+                budget,
+            )?);
         }
         return Ok(Value::Array(items));
     }
-    if value.is_object() && !value.is_function() {
-        let mut map = Map::new();
-        for entry in js_sys::Object::entries(value.unchecked_ref()).iter() {
-            let pair = js_sys::Array::from(&entry);
-            let key = pair.get(0).as_string().unwrap_or_default();
-            let child = if path.is_empty() {
-                key.clone()
-            } else {
-                format!("{path}.{key}")
-            };
-            map.insert(key, from_js_at(&pair.get(1), &child, depth + 1)?);
-        }
-        return Ok(Value::Object(map));
+    let keys = js_object_keys(value).map_err(thrown)?;
+    if keys.length() as usize > *budget {
+        return Err(at(&format!(
+            "an object with {} keys is too large (see docs/LIMITS.md)",
+            keys.length()
+        )));
     }
-    Err(at(
-        "must be JSON data (an object, array, string, number, boolean or null)",
-    ))
+    let mut map = Map::new();
+    for i in 0..keys.length() {
+        let key = keys.get(i);
+        if key
+            .dyn_ref::<js_sys::JsString>()
+            .is_some_and(|k| k.length() > MAX_JS_STRING)
+        {
+            return Err(at(&format!("a key longer than {MAX_JS_STRING} characters")));
+        }
+        let Some(name) = key.as_string() else {
+            continue;
+        };
+        let shown = crate::error::quote_key(&name);
+        let child = if path.is_empty() {
+            shown
+        } else {
+            format!("{path}.{shown}")
+        };
+        let item = js_sys::Reflect::get(value, &key).map_err(thrown)?;
+        map.insert(name, from_js_at(&item, &child, depth + 1, budget)?);
+    }
+    Ok(Value::Object(map))
 }
-
-// The TypeScript types the signatures below name (`Scenario`, `Outcome`,
-// ...): copied into the generated `.d.ts` by wasm-bindgen.
-#[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &str = include_str!("wasm_types.d.ts");
 
 /// Serializes a result for JavaScript (plain objects, `null` for `None`).
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     Ok(value.serialize(&Serializer::json_compatible())?)
 }
 
+/// "a number", "a Symbol"…: what a JavaScript argument is, for messages.
+fn js_kind(value: &JsValue) -> &'static str {
+    if value.is_undefined() {
+        "undefined"
+    } else if value.is_null() {
+        "null"
+    } else if value.as_bool().is_some() {
+        "a boolean"
+    } else if value.as_f64().is_some() {
+        "a number"
+    } else if value.is_string() {
+        "a string"
+    } else if value.is_symbol() {
+        "a Symbol"
+    } else if value.is_bigint() {
+        "a BigInt"
+    } else if value.is_function() {
+        "a function"
+    } else {
+        "an object"
+    }
+}
+
+/// A wrong argument: names it and says what it must be.
+fn bad_argument(name: &str, expected: &str, value: &JsValue) -> ScenarioError {
+    ScenarioError::InvalidParameter {
+        field: name.to_owned(),
+        problem: format!("must be {expected} (got {})", js_kind(value)),
+    }
+}
+
+/// A string argument (at most [`MAX_JS_STRING`] characters).
+fn string_arg(value: &JsValue, name: &str) -> Result<String, ScenarioError> {
+    match value.dyn_ref::<js_sys::JsString>() {
+        Some(s) if s.length() <= MAX_JS_STRING => Ok(String::from(s)),
+        Some(_) => Err(bad_argument(name, "a short string", value)),
+        None => Err(bad_argument(name, "a string", value)),
+    }
+}
+
+/// A number argument; `default` when `undefined` (and there is one).
+fn number_arg(value: &JsValue, name: &str, default: Option<f64>) -> Result<f64, ScenarioError> {
+    match (value.as_f64(), default) {
+        (Some(x), _) => Ok(x),
+        (None, Some(d)) if value.is_undefined() => Ok(d),
+        _ => Err(bad_argument(name, "a number", value)),
+    }
+}
+
+/// A whole-number argument in `0..=max`.
+fn index_arg(value: &JsValue, name: &str, max: f64) -> Result<u32, ScenarioError> {
+    let x = number_arg(value, name, None)?;
+    if x.fract() == 0.0 && (0.0..=max).contains(&x) {
+        Ok(x as u32)
+    } else {
+        Err(ScenarioError::OutOfRange {
+            field: name.to_owned(),
+            problem: format!("must be a whole number in [0, {max}]"),
+            value: x,
+        })
+    }
+}
+
 /// Parses an algorithm name from JavaScript.
 fn algorithm_from_js(value: &JsValue) -> Result<Algorithm, ScenarioError> {
-    let name = value.as_string().ok_or_else(|| {
-        ScenarioError::UnknownAlgorithm(
-            value.as_f64().map_or_else(|| "?".into(), |x| x.to_string()),
-        )
-    })?;
-    Algorithm::from_name(&name).ok_or(ScenarioError::UnknownAlgorithm(name))
+    let name = string_arg(value, "algorithm")?;
+    // The message quotes the name with Rust's escaping; cut it first.
+    Algorithm::from_name(&name).ok_or_else(|| {
+        ScenarioError::UnknownAlgorithm(name.chars().take(crate::error::MAX_QUOTED_CHARS).collect())
+    })
 }
 
 /// Builds and validates a scenario from JavaScript, with `params` (a
@@ -200,23 +352,30 @@ pub fn presets() -> Result<JsValue, JsError> {
 /// out of its range.
 #[wasm_bindgen(unchecked_return_type = "ResolvedScenario")]
 pub fn preset(
-    name: &str,
+    #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "Record<string, number>")] params: JsValue,
 ) -> Result<JsValue, JsError> {
+    let name = crate::error::quote_key(&string_arg(&name, "name")?);
+    let name = name.as_str();
     let mut pairs = Vec::new();
     match from_js(&params, "params")? {
         Value::Null => {}
         Value::Object(map) => {
             for (key, value) in map {
                 let x = value.as_f64().ok_or_else(|| {
-                    ScenarioError::Preset(format!("{name}.{key}: must be a number (got {value})"))
+                    ScenarioError::Preset(format!(
+                        "{name}.{}: must be a number (got {})",
+                        crate::error::quote_key(&key),
+                        crate::error::quote_key(&value.to_string())
+                    ))
                 })?;
                 pairs.push((key, x));
             }
         }
         other => {
             return Err(ScenarioError::Preset(format!(
-                "params must be an object like {{n: 3}} (got {other})"
+                "params must be an object like {{n: 3}} (got {})",
+                crate::error::quote_key(&other.to_string())
             ))
             .into());
         }
@@ -232,18 +391,10 @@ pub fn validate_scenario(
 ) -> js_sys::Array {
     let messages: Vec<String> = match from_js(&scenario, "") {
         Err(e) => vec![e.to_string()],
-        Ok(doc) => match Scenario::from_value(doc.clone()) {
-            Ok(s) => s.problems().iter().map(ToString::to_string).collect(),
-            // The shape is wrong: that is the one problem to report. When
-            // the shape is right but a value is not, `from_value` stops at
-            // the first problem; list them all instead.
-            Err(e) => match serde_json::from_value::<Scenario>(doc) {
-                Ok(s) if !s.problems().is_empty() => {
-                    s.problems().iter().map(ToString::to_string).collect()
-                }
-                _ => vec![e.to_string()],
-            },
-        },
+        Ok(doc) => Scenario::problems_of_value(doc)
+            .iter()
+            .map(ToString::to_string)
+            .collect(),
     };
     messages.into_iter().map(JsValue::from).collect()
 }
@@ -386,8 +537,11 @@ impl Simulation {
     ///
     /// # Errors
     /// `n` negative or NaN.
-    pub fn step(&mut self, n: Option<f64>) -> Result<f64, JsError> {
-        let n = n.unwrap_or(1.0);
+    pub fn step(
+        &mut self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] n: JsValue,
+    ) -> Result<f64, JsError> {
+        let n = number_arg(&n, "n", Some(1.0))?;
         if n.is_nan() || n < 0.0 {
             return Err(ScenarioError::OutOfRange {
                 field: "n".into(),
@@ -484,8 +638,12 @@ impl Simulation {
     /// # Errors
     /// `i` is not below `channels().length`.
     #[wasm_bindgen(js_name = channelPtr)]
-    pub fn channel_ptr(&self, i: usize) -> Result<usize, JsError> {
-        Ok(self.channel_slice(i)?.as_ptr() as usize)
+    pub fn channel_ptr(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] i: JsValue,
+    ) -> Result<usize, JsError> {
+        let i = index_arg(&i, "i", f64::from(u32::MAX))?;
+        Ok(self.channel_slice(i as usize)?.as_ptr() as usize)
     }
 
     /// Number of `f64`s in channel `i` (`len()`).
@@ -493,8 +651,12 @@ impl Simulation {
     /// # Errors
     /// `i` is not below `channels().length`.
     #[wasm_bindgen(js_name = channelLen)]
-    pub fn channel_len(&self, i: usize) -> Result<usize, JsError> {
-        Ok(self.channel_slice(i)?.len())
+    pub fn channel_len(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] i: JsValue,
+    ) -> Result<usize, JsError> {
+        let i = index_arg(&i, "i", f64::from(u32::MAX))?;
+        Ok(self.channel_slice(i as usize)?.len())
     }
 
     /// `{step, x, y, heading, status, mode, goal_bearing, obstacle,
@@ -594,11 +756,14 @@ impl Simulation {
     pub fn sample_field(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Bounds")] bounds: JsValue,
-        cols: u32,
-        rows: u32,
+        #[wasm_bindgen(unchecked_param_type = "number")] cols: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] rows: JsValue,
     ) -> Result<JsValue, JsError> {
-        let bounds: Bounds = serde_json::from_value(from_js(&bounds, "bounds")?)
-            .map_err(|e| ScenarioError::Malformed(format!("bounds: {e}")))?;
+        let cols = index_arg(&cols, "cols", f64::from(u32::MAX))?;
+        let rows = index_arg(&rows, "rows", f64::from(u32::MAX))?;
+        let bounds: Bounds = serde_json::from_value(from_js(&bounds, "bounds")?).map_err(|e| {
+            ScenarioError::Malformed(crate::error::one_line(&format!("bounds: {e}")))
+        })?;
         if !(bounds.min[0] < bounds.max[0] && bounds.min[1] < bounds.max[1]) {
             return Err(ScenarioError::InvertedBox {
                 field: "bounds".into(),
@@ -621,7 +786,17 @@ impl Simulation {
         let dx = (bounds.max[0] - bounds.min[0]) / f64::from(cols);
         let dy = (bounds.max[1] - bounds.min[1]) / f64::from(rows);
         let mut values = Vec::with_capacity(cells);
+        let started = js_sys::Date::now();
         for row in 0..rows {
+            if js_sys::Date::now() - started > MAX_FIELD_MILLISECONDS {
+                return Err(ScenarioError::InvalidParameter {
+                    field: "cols, rows".into(),
+                    problem: format!(
+                        "sampling {cols} × {rows} cells took more than {MAX_FIELD_MILLISECONDS} ms (stopped at row {row}); use fewer cells"
+                    ),
+                }
+                .into());
+            }
             let y = bounds.min[1] + (f64::from(row) + 0.5) * dy;
             for col in 0..cols {
                 let x = bounds.min[0] + (f64::from(col) + 0.5) * dx;
