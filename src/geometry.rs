@@ -206,33 +206,20 @@ const SELF_INTERSECTION_BRUTE_MAX: usize = 64;
 /// edges may share only their common vertex (an edge folding back onto its
 /// neighbour counts as self-intersection). Small rings are checked pair by
 /// pair (O(n²)); larger ones only test pairs whose boxes overlap, found with
-/// an R-tree (about O(n log n) for rings without many overlapping boxes).
+/// an R-tree (about O(n log n) for rings without many overlapping boxes),
+/// and when that takes more than 32 tests per edge, a Shamos–Hoey sweep
+/// line decides in O(n log n) (its pair is a conflicting one, not
+/// necessarily the first).
 pub fn polygon_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize)> {
-    polygon_self_intersection_within(points, usize::MAX).unwrap_or(None)
-}
-
-/// [`polygon_self_intersection`] that gives up, returning `Err(())`, once it
-/// has tested more than `budget` pairs of edges whose boxes overlap: the
-/// R-tree makes typical rings near-linear, but a ring of many long edges
-/// whose boxes all overlap (nested zigzags) has a quadratic number of
-/// candidate pairs. The answer, when `Ok`, is the same.
-///
-/// # Errors
-/// `Err(())` when the budget ran out before the check finished.
-#[expect(clippy::result_unit_err, reason = "the only failure is the budget")]
-pub fn polygon_self_intersection_within(
-    points: &[Point2<f64>],
-    budget: usize,
-) -> Result<Option<(usize, usize)>, ()> {
     use rstar::primitives::{GeomWithData, Rectangle};
     let n = points.len();
     if n < 3 {
-        return Ok(None);
+        return None;
     }
     if n <= SELF_INTERSECTION_BRUTE_MAX {
-        return Ok((0..n)
+        return (0..n)
             .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
-            .find(|&(i, j)| edges_conflict(points, i, j)));
+            .find(|&(i, j)| edges_conflict(points, i, j));
     }
     let boxes: Vec<GeomWithData<Rectangle<[f64; 2]>, usize>> = (0..n)
         .map(|i| {
@@ -241,25 +228,104 @@ pub fn polygon_self_intersection_within(
         })
         .collect();
     let tree = rstar::RTree::bulk_load(boxes.clone());
-    let mut tested = 0_usize;
+    // Pairs of overlapping boxes tested before falling back to the sweep.
+    let mut budget = SELF_INTERSECTION_PAIRS_PER_EDGE.saturating_mul(n);
     for edge in &boxes {
         let i = edge.data;
         let mut first = None;
         for other in tree.locate_in_envelope_intersecting(edge.geom().envelope()) {
-            tested += 1;
-            if tested > budget {
-                return Err(());
+            if budget == 0 {
+                return sweep_self_intersection(points);
             }
+            budget -= 1;
             let j = other.data;
             if j > i && first.is_none_or(|f| j < f) && edges_conflict(points, i, j) {
                 first = Some(j);
             }
         }
         if let Some(j) = first {
-            return Ok(Some((i, j)));
+            return Some((i, j));
         }
     }
-    Ok(None)
+    None
+}
+
+/// Pairs of edges with overlapping boxes [`polygon_self_intersection`]
+/// tests per edge before it switches to the sweep line.
+const SELF_INTERSECTION_PAIRS_PER_EDGE: usize = 32;
+
+/// Shamos–Hoey sweep line: whether any two edges of the ring conflict (as
+/// [`edges_conflict`] decides), in O(n log n) comparisons whatever the
+/// shape (the R-tree's worst case is a ring of many long edges whose boxes
+/// overlap, such as a star with thousands of spikes). Returns a
+/// conflicting pair `(i, j)`, `i < j`, not necessarily the first.
+///
+/// Edges are ordered left to right (by x, then y); at each endpoint, in
+/// that order, an edge enters the sweep status (ordered by height at the
+/// sweep position) and is tested against its neighbours there, or leaves
+/// it and its two neighbours are tested against each other. Any two
+/// intersecting edges are neighbours at some event before the first
+/// intersection point, so the first conflict found proves one exists.
+fn sweep_self_intersection(points: &[Point2<f64>]) -> Option<(usize, usize)> {
+    let n = points.len();
+    let lex = |a: Point2<f64>, b: Point2<f64>| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y));
+    // Each edge as (left, right) endpoints.
+    let ends: Vec<(Point2<f64>, Point2<f64>)> = (0..n)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            if lex(a, b).is_le() { (a, b) } else { (b, a) }
+        })
+        .collect();
+    // Events: (point, 0 = enter / 1 = leave, edge). Entering first at a
+    // shared point, so that edges meeting there are compared.
+    let mut events: Vec<(Point2<f64>, u8, usize)> = Vec::with_capacity(2 * n);
+    for (i, &(l, r)) in ends.iter().enumerate() {
+        events.push((l, 0, i));
+        events.push((r, 1, i));
+    }
+    events.sort_by(|a, b| lex(a.0, b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let pair = |i: usize, j: usize| (i.min(j), i.max(j));
+    let conflict = |i: usize, j: usize| edges_conflict(points, i.min(j), i.max(j));
+    // Is edge `s` (entering at its left end) below edge `t` in the status?
+    let below = |s: usize, t: usize| -> bool {
+        let (sl, sr) = ends[s];
+        let (tl, tr) = ends[t];
+        let o = orient(tl, tr, sl);
+        if o != 0.0 {
+            return o < 0.0;
+        }
+        let o = orient(tl, tr, sr);
+        if o != 0.0 {
+            return o < 0.0;
+        }
+        s < t
+    };
+    let mut status: Vec<usize> = Vec::new();
+    for &(_, kind, i) in &events {
+        if kind == 0 {
+            let k = status.partition_point(|&t| !below(i, t));
+            status.insert(k, i);
+            if k > 0 && conflict(i, status[k - 1]) {
+                return Some(pair(i, status[k - 1]));
+            }
+            if let Some(&next) = status.get(k + 1) {
+                if conflict(i, next) {
+                    return Some(pair(i, next));
+                }
+            }
+        } else if let Some(k) = status.iter().position(|&t| t == i) {
+            status.remove(k);
+            if k > 0 {
+                if let Some(&next) = status.get(k) {
+                    let prev = status[k - 1];
+                    if conflict(prev, next) {
+                        return Some(pair(prev, next));
+                    }
+                }
+            }
+        }
+    }
+    None
 }
 
 /// A capsule: every point within `radius` (m, ≥ 0) of the segment `a–b`
@@ -503,6 +569,37 @@ mod tests {
                 p(r * math::cos(a), r * math::sin(a))
             })
             .collect()
+    }
+
+    #[test]
+    fn the_sweep_agrees_with_pairwise() {
+        for n in [10, 65, 300] {
+            assert_eq!(sweep_self_intersection(&star(n, None)), None, "n = {n}");
+            for k in [0, 1, n / 2, n - 1] {
+                let ring = star(n, Some(k));
+                let found = sweep_self_intersection(&ring);
+                assert!(
+                    found.is_some_and(|(i, j)| i < j && edges_conflict(&ring, i, j)),
+                    "n = {n}, k = {k}: {found:?}"
+                );
+            }
+        }
+        // A dense spiky star: the R-tree's worst case goes to the sweep.
+        let spikes: Vec<Point2<f64>> = (0..4000)
+            .map(|k| {
+                let a = std::f64::consts::TAU * f64::from(k) / 4000.0;
+                let r = if k % 2 == 0 { 20.0 } else { 10.0 };
+                p(r * math::cos(a), r * math::sin(a))
+            })
+            .collect();
+        assert_eq!(polygon_self_intersection(&spikes), None);
+        let mut crossed = spikes.clone();
+        crossed.swap(1000, 1002);
+        let found = polygon_self_intersection(&crossed);
+        assert!(
+            found.is_some_and(|(i, j)| edges_conflict(&crossed, i, j)),
+            "{found:?}"
+        );
     }
 
     #[test]

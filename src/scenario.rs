@@ -213,10 +213,6 @@ pub mod limits {
     /// Most vertices in one scenario (polygons and walls count their
     /// points, a rectangle 4, a circle 1).
     pub const MAX_TOTAL_VERTICES: usize = 100_000;
-    /// Most pairs of polygon edges with overlapping boxes that the
-    /// self-intersection check tests for one polygon; a polygon that needs
-    /// more (many long edges whose boxes all overlap) is refused.
-    pub const MAX_EDGE_PAIRS: usize = 2_000_000;
     /// Longest scenario JSON text (bytes).
     pub const MAX_JSON_BYTES: usize = 32 << 20;
 }
@@ -374,26 +370,13 @@ impl Checker {
             });
             return false;
         }
-        match geometry::polygon_self_intersection_within(&ring, limits::MAX_EDGE_PAIRS) {
-            Ok(None) => {}
-            Ok(Some((first, second))) => {
-                self.push(ScenarioError::SelfIntersecting {
-                    field: field.to_owned(),
-                    first,
-                    second,
-                });
-                return false;
-            }
-            Err(()) => {
-                self.push(ScenarioError::InvalidParameter {
-                    field: field.to_owned(),
-                    problem: format!(
-                        "too many overlapping edges to check for self-intersection (more than {} pairs whose boxes overlap); split the polygon",
-                        limits::MAX_EDGE_PAIRS
-                    ),
-                });
-                return false;
-            }
+        if let Some((first, second)) = geometry::polygon_self_intersection(&ring) {
+            self.push(ScenarioError::SelfIntersecting {
+                field: field.to_owned(),
+                first,
+                second,
+            });
+            return false;
         }
         if geometry::polygon_signed_area(&ring).abs() <= ZERO_AREA_RELATIVE * scale2 {
             self.push(ScenarioError::ZeroArea {

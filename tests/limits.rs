@@ -1,0 +1,262 @@
+//! Hostile and extreme scenarios (issue 11, items 4–8): the documented
+//! limits (`docs/LIMITS.md`) are refused by name, messages stay on one
+//! line, array forms are refused, every algorithm accepts what validation
+//! accepts, and polygon validation stays fast at the limits.
+
+#![expect(clippy::panic, reason = "a test fails by panicking")]
+
+use munav::scenario::limits;
+use munav::sim::Simulation;
+use munav::{Algorithm, Scenario, ScenarioError};
+
+/// The scenario refused, with a one-line message starting with `field`.
+fn refused(text: &str, field: &str) -> String {
+    match Scenario::from_json(text) {
+        Ok(_) => panic!("accepted: {}", &text[..text.len().min(200)]),
+        Err(e) => {
+            let msg = e.to_string();
+            assert!(
+                msg.starts_with(field),
+                "{field:?} is not the start of {msg:?}"
+            );
+            assert!(!msg.contains('\n') && !msg.contains('\r'), "{msg:?}");
+            assert!(msg.chars().count() <= 700, "{} chars", msg.chars().count());
+            msg
+        }
+    }
+}
+
+/// A scenario from (0, 0) to (5, 0) with the fields of `extra` (`, "key":
+/// value...`) added or replaced.
+fn with(extra: &str) -> String {
+    let base = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
+    let extra = format!("{{{}}}", extra.trim_start().trim_start_matches(','));
+    let (Ok(serde_json::Value::Object(mut map)), Ok(serde_json::Value::Object(extra))) = (
+        serde_json::from_str::<serde_json::Value>(base),
+        serde_json::from_str::<serde_json::Value>(&extra),
+    ) else {
+        panic!("not a JSON object: {extra}");
+    };
+    map.extend(extra);
+    serde_json::Value::Object(map).to_string()
+}
+
+#[test]
+fn extreme_numbers_are_refused_by_name() {
+    for (extra, field) in [
+        (r#", "start": [1e308, 0]"#, "start"),
+        (r#", "goal": [0, -2e6]"#, "goal"),
+        (
+            r#", "obstacles": [{"type": "wall", "points": [[-1e308, 0], [1e308, 0]], "thickness": 1}]"#,
+            "obstacles[0].points[0]",
+        ),
+        (
+            r#", "obstacles": [{"type": "rect", "min": [-1e200, 3], "max": [1e200, 4]}]"#,
+            "obstacles[0].min",
+        ),
+        (
+            r#", "obstacles": [{"type": "circle", "center": [9, 9], "radius": 1e7}]"#,
+            "obstacles[0].radius",
+        ),
+        (r#", "dt": 5e153"#, "dt"),
+        (r#", "dt": 1.5"#, "dt"),
+        (r#", "robot": {"radius": 1e-300}"#, "robot.radius"),
+        (r#", "robot": {"radius": 1000}"#, "robot.radius"),
+        (r#", "robot": {"speed": 1e9}"#, "robot.speed"),
+        (
+            r#", "robot": {"max_turn_rate": 1e9}"#,
+            "robot.max_turn_rate",
+        ),
+        (r#", "sensor": {"range": 1e6}"#, "sensor.range"),
+        (
+            r#", "sensor": {"bearing_noise": 10}"#,
+            "sensor.bearing_noise",
+        ),
+        (r#", "sensor": {"range_noise": 1e5}"#, "sensor.range_noise"),
+        (r#", "goal_tolerance": 1e9"#, "goal_tolerance"),
+        (r#", "max_steps": 100000000000"#, "max_steps"),
+        (
+            r#", "bounds": {"min": [-1e7, -1], "max": [10, 10]}"#,
+            "bounds.min",
+        ),
+    ] {
+        refused(&with(extra), field);
+    }
+}
+
+#[test]
+fn the_limits_themselves_are_accepted() {
+    let edge = format!(
+        r#"{{"version": 1, "start": [-{m}, 0], "goal": [{m}, 0], "dt": 1,
+            "robot": {{"radius": 0.001, "speed": 100}}, "max_steps": 10000000,
+            "sensor": {{"range": 1000, "bearing_noise": 3.14, "range_noise": 1000}}}}"#,
+        m = limits::MAX_COORDINATE
+    );
+    if let Err(e) = Scenario::from_json(&edge) {
+        panic!("{e}");
+    }
+}
+
+#[test]
+fn a_range_within_the_robot_is_refused_by_validation_not_by_bug2() {
+    let msg = refused(
+        &with(r#", "robot": {"radius": 0.5}, "sensor": {"range": 0.4}"#),
+        "sensor.range",
+    );
+    assert!(msg.contains("robot.radius"), "{msg}");
+    refused(
+        &with(r#", "robot": {"radius": 0.5}, "sensor": {"range": 0.5}"#),
+        "sensor.range",
+    );
+}
+
+#[test]
+fn every_algorithm_accepts_what_validation_accepts() {
+    // Small and large robots and ranges near the limits.
+    for (radius, range, speed, dt) in [
+        (0.001, 0.0011, 0.01, 1.0),
+        (0.5, 0.5001, 100.0, 1.0),
+        (100.0, 1000.0, 100.0, 0.001),
+        (0.1, 1000.0, 1e-6, 1e-6),
+    ] {
+        let text = with(&format!(
+            r#", "goal": [500, 0], "robot": {{"radius": {radius}, "speed": {speed}}},
+                "sensor": {{"range": {range}}}, "dt": {dt}"#
+        ));
+        let s = Scenario::from_json(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        for algorithm in Algorithm::ALL {
+            if let Err(e) = Simulation::new(&s, algorithm) {
+                panic!("{} refuses {text}: {e}", algorithm.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn array_forms_are_refused() {
+    refused(
+        "[1, [0, 0], [5, 0]]",
+        "malformed scenario: the scenario must be an object",
+    );
+    refused(
+        &with(r#", "bounds": [[-1, -1], [9, 9]]"#),
+        "malformed scenario: bounds",
+    );
+    refused(
+        &with(r#", "robot": [0.1, 0.5]"#),
+        "malformed scenario: robot",
+    );
+    refused(
+        &with(r#", "sensor": [1, 0, 0, 0]"#),
+        "malformed scenario: sensor",
+    );
+    refused(&with(r#", "munav": [1, 16]"#), "malformed scenario: munav");
+    refused(
+        &with(r#", "obstacles": [["circle", [2, 2], 1]]"#),
+        "malformed scenario: obstacles[0]",
+    );
+    let value = serde_json::json!([1, [0, 0], [5, 0]]);
+    assert!(matches!(
+        Scenario::from_value(value),
+        Err(ScenarioError::Malformed(_))
+    ));
+}
+
+#[test]
+fn quoted_input_is_escaped_and_cut() {
+    let key = format!("evil\n\u{2028}\u{202e}{}", "k".repeat(10_000));
+    let text = with(&format!(r#", {}: 1"#, serde_json::Value::String(key)));
+    let msg = refused(&text, "malformed scenario");
+    assert!(msg.contains("evil\\n\\u2028\\u202e"), "{msg}");
+    let kind = format!(
+        r#", "obstacles": [{{"type": {}}}]"#,
+        serde_json::Value::String("x\r\n".repeat(5000))
+    );
+    let msg = refused(&with(&kind), "malformed scenario: obstacles[0]");
+    assert!(msg.contains("x\\r\\n"), "{msg}");
+}
+
+fn ring(points: &[[f64; 2]]) -> String {
+    let obstacle = serde_json::json!({"type": "polygon", "points": points});
+    with(&format!(
+        r#", "start": [-1000, -1000], "goal": [-990, -1000], "obstacles": [{obstacle}]"#
+    ))
+}
+
+/// A star with `n` vertices alternating between radii 10 and 20.
+fn star(n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            let r = if k % 2 == 0 { 20.0 } else { 10.0 };
+            [r * munav::math::cos(a), r * munav::math::sin(a)]
+        })
+        .collect()
+}
+
+/// A simple polygon of `n` long, nearly parallel diagonal edges whose boxes
+/// all overlap: the R-tree's worst case.
+fn zigzag(n: usize) -> Vec<[f64; 2]> {
+    let teeth = n / 2;
+    let e = 1e-3;
+    let mut points = Vec::with_capacity(2 * teeth + 2);
+    for k in 0..teeth {
+        let k = k as f64;
+        points.push([0.0, 2.0 * k * e]);
+        points.push([100.0, 100.0 + (2.0 * k + 1.0) * e]);
+    }
+    points.push([100.0, 100.0 + 2.0 * teeth as f64 * e + 5.0]);
+    points.push([-5.0, 2.0 * teeth as f64 * e + 5.0]);
+    points
+}
+
+#[test]
+fn polygon_validation_is_bounded_at_the_vertex_limit() {
+    // At the limit, a star is accepted; one more vertex is refused by name.
+    let n = limits::MAX_SHAPE_VERTICES;
+    let start = std::time::Instant::now();
+    if let Err(e) = Scenario::from_json(&ring(&star(n))) {
+        panic!("{e}");
+    }
+    let star_time = start.elapsed();
+    let msg = refused(&ring(&star(n + 2)), "obstacles[0].points");
+    assert!(msg.contains("too many vertices"), "{msg}");
+    // The R-tree's worst case (every box overlaps every other) is still
+    // decided, by the sweep line, in O(n log n).
+    let start = std::time::Instant::now();
+    if let Err(e) = Scenario::from_json(&ring(&zigzag(n - 2))) {
+        panic!("{e}");
+    }
+    let zigzag_time = start.elapsed();
+    let mut crossed = zigzag(n - 2);
+    crossed.swap(5000, 5002);
+    refused(
+        &ring(&crossed),
+        "obstacles[0].points: polygon intersects itself",
+    );
+    // Generous bounds for a debug build on a loaded machine; the release
+    // numbers are in docs/LIMITS.md.
+    assert!(star_time.as_secs_f64() < 20.0, "{star_time:?}");
+    assert!(zigzag_time.as_secs_f64() < 20.0, "{zigzag_time:?}");
+}
+
+#[test]
+fn obstacle_counts_are_limited() {
+    let circle = r#"{"type": "circle", "center": [100, 100], "radius": 1}"#;
+    let many = vec![circle; limits::MAX_OBSTACLES + 1].join(",");
+    let msg = refused(&with(&format!(r#", "obstacles": [{many}]"#)), "obstacles");
+    assert!(msg.contains("too many obstacles"), "{msg}");
+    let wall = format!(
+        r#"{{"type": "wall", "points": {}, "thickness": 0.1}}"#,
+        serde_json::json!(vec![[100.0, 100.0]; 15_000])
+    );
+    let walls = [wall.as_str(); 7].join(",");
+    let msg = refused(&with(&format!(r#", "obstacles": [{walls}]"#)), "obstacles");
+    assert!(msg.contains("too many vertices in all obstacles"), "{msg}");
+}
+
+#[test]
+fn oversized_text_is_refused_before_parsing() {
+    let text = " ".repeat(limits::MAX_JSON_BYTES + 1);
+    refused(&text, "malformed scenario: the scenario text is");
+}
