@@ -53,7 +53,27 @@ export interface WallObstacle {
 }
 
 /** One obstacle of the scenario format, world frame (m). */
-export type Obstacle = PolygonObstacle | CircleObstacle | RectObstacle | WallObstacle;
+/**
+ * An occupancy grid: `width × height` square cells `resolution` m wide, the
+ * lower-left corner of cell (0, 0) at `origin`, rows counted from the bottom.
+ * `cells` is standard base64 of a bitset: cell (c, r) is bit `r · width + c`,
+ * least significant bit first in each byte, 1 = occupied. `importMap` makes one.
+ */
+export interface GridObstacle {
+    type: "grid";
+    /** Lower-left corner of cell (0, 0) (m). */
+    origin: Vec2;
+    /** Side of a cell (m), > 0. */
+    resolution: number;
+    /** Columns, ≥ 1. */
+    width: number;
+    /** Rows, ≥ 1 (at most 2^24 cells in all). */
+    height: number;
+    /** Base64 of the bitset, exactly ceil(width · height / 8) bytes. */
+    cells: string;
+}
+
+export type Obstacle = PolygonObstacle | CircleObstacle | RectObstacle | WallObstacle | GridObstacle;
 
 /** The robot's body and motion limits. */
 export interface RobotConfig {

@@ -10,6 +10,7 @@
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
 import { contour, rotate } from './geometry.js';
+import { gridRects } from './grid.js';
 import { runEvents } from './explain.js';
 
 const COLORS = {
@@ -45,6 +46,8 @@ function obstacleAnchor(ob) {
 }
 
 const channelCache = new WeakMap();
+/** Whether the main pointer is a finger (start and goal handles then show their touch area). */
+const COARSE_POINTER = typeof matchMedia === 'function' ? matchMedia('(pointer: coarse)') : null;
 
 /** A Simulation's channel names (fixed for its lifetime, so asked once). */
 export function channelNames(sim) {
@@ -273,6 +276,14 @@ export class Renderer {
         ctx.arc(x, y, ob.radius * this.view.scale, 0, 2 * Math.PI);
         break;
       }
+      case 'grid':
+        // The occupied cells, as merged rectangles (decoded once per obstacle).
+        for (const b of gridRects(ob)) {
+          const [x0, y0] = this.toScreen([b.min[0], b.max[1]]);
+          const [x1, y1] = this.toScreen([b.max[0], b.min[1]]);
+          ctx.rect(x0, y0, x1 - x0, y1 - y0);
+        }
+        break;
       case 'polygon':
       case 'wall': {
         ob.points.forEach((p, i) => {
@@ -636,6 +647,16 @@ export class Renderer {
   /** Start / goal: a disc with a white rim, its letter beside it (a robot on it leaves the letter readable). */
   drawMarker(ctx, p, colour, label) {
     const [x, y] = this.toScreen(p);
+    if (COARSE_POINTER?.matches) {
+      // On a touch screen, show the 44 px grab area of the handle.
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.arc(x, y, 22, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
     ctx.fillStyle = colour;
     ctx.strokeStyle = '#fff';
     ctx.lineWidth = 2;
