@@ -782,6 +782,11 @@ impl Scenario {
             "vertices in all obstacles",
             self.vertex_count(),
             limits::MAX_TOTAL_VERTICES,
+        ) && c.at_most(
+            "obstacles",
+            "cells in all grids",
+            usize::try_from(self.grid_cells()).unwrap_or(usize::MAX),
+            usize::try_from(crate::grid::MAX_GRID_CELLS).unwrap_or(usize::MAX),
         );
         world_ok &= counts_ok;
         if counts_ok {
@@ -874,8 +879,21 @@ impl Scenario {
                 Obstacle::Polygon { points } | Obstacle::Wall { points, .. } => points.len(),
                 Obstacle::Rect { .. } => 4,
                 Obstacle::Circle { .. } => 1,
+                // A grid's cost is bounded by its cells (see `grid_cells`).
+                Obstacle::Grid { .. } => 4,
             })
             .fold(0, usize::saturating_add)
+    }
+
+    /// Cells of all `grid` obstacles together (`width · height` each).
+    pub fn grid_cells(&self) -> u64 {
+        self.obstacles
+            .iter()
+            .map(|o| match o {
+                Obstacle::Grid { width, height, .. } => width.saturating_mul(*height),
+                _ => 0,
+            })
+            .fold(0, u64::saturating_add)
     }
 
     /// The start position as a point (m, world frame).
