@@ -50,7 +50,8 @@
 //!   step had U = 0); a leave is the first step at which U = 0 after a step
 //!   with U > 0. They trigger Algorithm 1 and the tangent choice only; no
 //!   position is ever stored. An obstacle beyond `rho_max` (or not sensed)
-//!   gives U = 0, so a dropped reading is a leave followed by a hit.
+//!   gives U = 0, so in the paper's algorithm a dropped reading is a leave
+//!   followed by a hit (extension `hold_dropouts` bridges it).
 //! - **Tangent choice (5).** Made "when approaching the obstacle": at the
 //!   hit point, and again at every switch to boundary following (Rule 1,
 //!   which the paper describes with the same words, "when the robot is
@@ -105,8 +106,78 @@
 //!   0). In boundary following with U = 0 the robot keeps going straight at
 //!   Vref and, if nothing is sensed for [`LOST_TIME`], returns to the normal
 //!   law: there is no boundary to follow.
+//!
+//! # Where the paper's algorithm stalls (issue 9), and the extensions
+//!
+//! Measured with the telemetry (α̂, α, αub, β, UL, hit, leave, mode) on
+//! the cases the issue names. Each extension is a flag of [`Extensions`]
+//! (scenario field `munav.extensions`); algorithm `munav-paper` runs with
+//! [`Extensions::NONE`], the paper exactly; `munav` with
+//! [`Extensions::default`] (all on, chosen by the measurements below).
+//!
+//! - **A loop that is one obstacle segment.** In the bottom `office`
+//!   configuration with n ≥ 5 (corridor 1.4 m wide, walls on both sides
+//!   closer than ρmax) and in mazes with corridors below 2ρmax, U never
+//!   returns to 0, so there is a single hit point and no leave point.
+//!   Step by step (office n = 5): Rule 1 switches to (9), the robot follows
+//!   the corridor wall until αub ≈ 22 rad exceeds α, Rule 2 sends it to the
+//!   goal, the goal is behind the opposite wall, Rule 1 switches again with
+//!   the tangent re-chosen by (5), and it shuttles between the corridor's
+//!   ends (period ≈ 3700 steps). α = αh + (α̂ − α̂h) only follows α̂,
+//!   whose change per shuttle is 0: the loop is Theorem 9's case 2a, whose
+//!   proof needs the K1 increment of a *leave point*, which never comes.
+//!   UL saturates through F(α) or F(β) and does not help (the corridor is
+//!   open at ULmax too). The same periodic pattern (α̂ constant, α
+//!   constant, Rule 1/Rule 2 switches at the same places) appears in 4×4
+//!   perfect mazes with 1.5 m cells and in the 4×4, 3 m-cell maze once UL is
+//!   high enough that the robot hugs the walls (U > 0 everywhere).
+//!   Extensions: `switch_segments` (a Rule 2 switch with U > 0 followed by
+//!   a Rule 1 switch before any leave is a leave/hit pair for Algorithm 1,
+//!   the difference snapped to the nearest multiple of 2π so that the
+//!   small residue of a non-closed episode counts as the paper's d = 0 and
+//!   adds 2π/K1 rather than lowering α) and `heading_segments` (the robot
+//!   heading to the goal again, γ crossing 0 under (4), after boundary
+//!   following on the segment, is a leave/hit pair: the endpoints of
+//!   Theorem 2 without U = 0). With them α grows on every such loop and
+//!   Theorem 9's argument applies again.
+//! - **A dropped reading is a leave and a hit.** With dropout p the sensor
+//!   reports nothing for a step; the paper's µNav reads U = 0, so every
+//!   dropout on an obstacle segment runs Algorithm 1 (a leave with d ≈ 0,
+//!   Δα = 2π/K1, then a hit), α grows by ≈ π/4 per dropout (α ≈ 9400 rad
+//!   after 200 000 steps on `cluttered` with p = 0.1), cond3 is never true
+//!   again, the robot follows boundaries for ever, and the step with f = 0
+//!   drives it straight at the obstacle (contacts). Measured on the 8
+//!   family defaults × 6 seeds × 4 noise levels within the issue's bounds
+//!   (bearing ≤ 10°, range ≤ 0.03 m, dropout ≤ 0.1): the paper's µNav
+//!   reaches 123 of 192, 14 runs touch; with `hold_dropouts` 192 of 192,
+//!   none touches. Theorems 9–11 assume the percept is the true one; this is
+//!   an implementation of missing information, not a change of the
+//!   algorithm.
+//! - **s-shaped and spirals outliers.** The s-shaped cases that timed out
+//!   (3 of 64) and the spirals case (1 of 48) are corridor loops of the
+//!   first kind (the robot shuttles inside an arm of the S or between
+//!   spires with U > 0); with the segment extensions all 112 cases reach.
+//!   The remaining large Ω (up to ≈ 25) come from long boundary following
+//!   after α has grown, which is the paper's behaviour (Theorem 9 makes the
+//!   robot follow *longer* each loop).
+//! - **Suspected, not the cause.** β grows on convex detours (β ≈ +26 after
+//!   the first corridor in office n = 5) so UL is at ULmax early; but at
+//!   ULmax the passages are open and the failures above persist with UL
+//!   fixed, so F's scale and β are not what stalls. K2 (Kgain = 0.01) is
+//!   drawn at leave points only, so where there are none it cannot help
+//!   whatever its scale. Choosing the tangent only at hit points (and not at
+//!   every Rule 1 switch) or once for the whole run makes mazes worse (31
+//!   of 64 instead of 42), so the re-choice stays.
+//! - **Mazes in general.** On 64 scratch mazes (4×4 to 12×12, cells 1.5–3 m,
+//!   walls 0.3 m, perfect and 20 % braided) both variants reach 42 of 64
+//!   within 400 000 steps: the extensions turn some timeouts into arrivals
+//!   and some arrivals into timeouts. What remains is not a stall of
+//!   Algorithm 1 (α grows) but the cost of the leave rule: each leave
+//!   needs αub ≥ α, i.e. ever more goal-bearing turning, and each new hit
+//!   re-chooses the tangent, so the robot does not follow the maze wall
+//!   consistently. Not solved here.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use nalgebra::Vector2;
 use rand::Rng;
@@ -131,6 +202,14 @@ pub const DEFAULT_ROUND_TOLERANCE: f64 = PI / 4.0;
 /// Scale ξs of F (Rule 3), in the unit of its argument (rad for α, s for β):
 /// F has covered 63 % of its range at ξ = ξs. 4π is two loops' worth of α.
 pub const UL_GAIN_SCALE: f64 = 4.0 * PI;
+
+/// Longest time (s) a dropped obstacle reading is bridged by the previous
+/// one (extension `hold_dropouts`).
+pub const HOLD_TIME: f64 = 0.25;
+
+/// A reading closer than this fraction of ρmax cannot vanish in one step by
+/// motion (extension `hold_dropouts`).
+const HOLD_RANGE_FRACTION: f64 = 0.9;
 
 /// How long (s) boundary following continues straight ahead with nothing
 /// sensed before the normal law takes over again.
@@ -209,13 +288,52 @@ pub struct Params {
 /// `munav.extensions.<name>`). All off ([`Extensions::NONE`]) is the
 /// paper's algorithm exactly; [`Extensions::default`] is the setting of the
 /// `munav` algorithm, chosen by measurement (module docs, "Extensions").
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct Extensions {}
+pub struct Extensions {
+    /// `switch_segments`: where Rule 2 sends the robot to the goal while U
+    /// is still > 0 and Rule 1 switches it back to boundary following before
+    /// U returns to 0 (a corridor narrower than 2ρmax, a loop that is one
+    /// obstacle segment), the Rule 2 switch counts as a leave point (α̂
+    /// taken there, the difference snapped to the nearest multiple of 2π)
+    /// and the Rule 1 switch as the next hit point, so Algorithm 1 runs once
+    /// per boundary-following episode and α grows on every loop (Theorem 9).
+    pub switch_segments: bool,
+    /// `heading_segments`: after some boundary following on an obstacle
+    /// segment, the robot heading to the goal again (γ crossing 0 under the
+    /// normal law) with U still > 0 ends the segment and starts the next,
+    /// as a leave and a hit: Theorem 2's endpoints (γ = 0), without U = 0.
+    pub heading_segments: bool,
+    /// `hold_dropouts`: an obstacle reading that vanishes although the
+    /// obstacle was closer than 0.9·ρmax (it cannot have left the range in
+    /// one step) is a dropped reading, not U = 0: the previous reading is
+    /// used for up to [`HOLD_TIME`], so a dropout fakes no leave and hit
+    /// and does not blind the motion laws.
+    pub hold_dropouts: bool,
+}
 
 impl Extensions {
     /// Every extension off: the paper's algorithm exactly.
-    pub const NONE: Extensions = Extensions {};
+    pub const NONE: Extensions = Extensions {
+        switch_segments: false,
+        heading_segments: false,
+        hold_dropouts: false,
+    };
+
+    /// Every extension on.
+    pub const ALL: Extensions = Extensions {
+        switch_segments: true,
+        heading_segments: true,
+        hold_dropouts: true,
+    };
+}
+
+impl Default for Extensions {
+    /// The setting of the `munav` algorithm, chosen by measurement (module
+    /// docs, "Extensions").
+    fn default() -> Self {
+        Extensions::ALL
+    }
 }
 
 impl Default for Params {
@@ -689,6 +807,16 @@ impl AlphaBuilder {
     pub fn tolerance(&self) -> f64 {
         self.tolerance
     }
+
+    /// Sets the rounding tolerance (rad, clamped to [0, π]; NaN counts
+    /// as 0).
+    pub fn set_tolerance(&mut self, tolerance: f64) {
+        self.tolerance = if tolerance.is_nan() {
+            0.0
+        } else {
+            tolerance.clamp(0.0, PI)
+        };
+    }
 }
 
 /// Which motion law is active (switch A of the paper's Fig. 1).
@@ -818,6 +946,10 @@ pub struct MuNav {
     k2_draws: u64,
     last_k2: f64,
     ul_peak: f64,
+    followed_since_hit: bool,
+    switched_to_goal: Option<f64>,
+    last_reading: Option<Vector2<f64>>,
+    held_time: f64,
     detectors: Detectors,
 }
 
@@ -851,6 +983,10 @@ impl MuNav {
             k2_draws: 0,
             last_k2: 0.0,
             ul_peak: params.ul0,
+            followed_since_hit: false,
+            switched_to_goal: None,
+            last_reading: None,
+            held_time: 0.0,
             detectors: Detectors {
                 ul: params.ul0,
                 ..Detectors::default()
@@ -956,10 +1092,62 @@ impl MuNav {
         self.ul_peak
     }
 
+    /// The obstacle reading the laws use: the percept's, or, with
+    /// `hold_dropouts`, the previous one when the percept has none although
+    /// the obstacle was too close to leave the range in one step (a dropped
+    /// reading: missing information, not U = 0), for at most [`HOLD_TIME`].
+    fn reading(&mut self, sensed: Option<Vector2<f64>>, hold: bool) -> Option<Vector2<f64>> {
+        if sensed.is_some() || !hold {
+            self.held_time = 0.0;
+            self.last_reading = sensed;
+            return sensed;
+        }
+        let limit = HOLD_RANGE_FRACTION * self.params.rho_max;
+        match self.last_reading {
+            Some(r) if r.norm() < limit && self.held_time + self.dt <= HOLD_TIME + 1e-9 => {
+                self.held_time += self.dt;
+                Some(r)
+            }
+            _ => {
+                self.held_time = 0.0;
+                self.last_reading = None;
+                None
+            }
+        }
+    }
+
+    /// A hit point (Algorithm 1 lines 1–2); also the start of a segment
+    /// made by an extension.
+    fn begin_segment(&mut self) {
+        self.hit_now = true;
+        self.segment_alpha_ub = 0.0;
+        self.followed_since_hit = false;
+        self.switched_to_goal = None;
+        self.builder.hit(self.alpha_hat);
+        self.builder.on_segment(self.alpha_hat);
+    }
+
+    /// A leave point at α̂ = `alpha_hat` (Algorithm 1 lines 5–21, with the
+    /// rounding tolerance `tolerance`), K2 drawn from `rng`.
+    fn end_segment(&mut self, alpha_hat: f64, tolerance: f64, rng: &mut ChaCha8Rng) {
+        self.leave_now = true;
+        self.switched_to_goal = None;
+        let saved = self.builder.tolerance();
+        self.builder.set_tolerance(tolerance);
+        let (_, delta) = self.builder.leave_delta(alpha_hat);
+        let bound = (self.params.k_gain * (self.segment_alpha_ub - delta)).max(0.0);
+        let k2 = rng.random::<f64>() * bound;
+        self.k2_draws += 1;
+        self.last_k2 = k2;
+        self.builder.leave(alpha_hat, k2);
+        self.builder.set_tolerance(saved);
+    }
+
     /// One step of the detectors and the rules; returns the velocity in F_R
     /// (m/s). Separated from [`Controller::step`] only to name the pieces.
     fn update(&mut self, percept: &Percept, rng: &mut ChaCha8Rng) -> Vector2<f64> {
         let p = self.params;
+        let ext = p.extensions;
         let dt = self.dt;
 
         // Definition 1: g, r, ρ, U, f, t; Definition 6: γ, φ, s(φ).
@@ -971,9 +1159,10 @@ impl MuNav {
                 Vector2::zeros()
             }
         };
-        let f = repulsive_direction(percept.obstacle, p.rho_max);
+        let obstacle = self.reading(percept.obstacle, ext.hold_dropouts);
+        let f = repulsive_direction(obstacle, p.rho_max);
         let sensed = f != Vector2::zeros();
-        let u = match percept.obstacle {
+        let u = match obstacle {
             Some(r) if sensed => potential(r.norm(), p.rho_max),
             _ => 0.0,
         };
@@ -1003,6 +1192,11 @@ impl MuNav {
                 (0.0, 0.0)
             }
         };
+        // The goal came straight ahead during this step (γ crossed 0, not
+        // ±π): the robot is heading to the goal.
+        let heads_to_goal = self.gamma_prev.is_some_and(|prev| {
+            (prev <= 0.0) != (gamma < 0.0) && wrap_angle(gamma - prev).abs() < FRAC_PI_2
+        });
         self.gamma_prev = Some(gamma);
         self.alpha_hat += -d_gamma * s;
         let ub_increment = d_gamma_filtered.abs() + p.epsilon * dt;
@@ -1013,25 +1207,27 @@ impl MuNav {
         self.hit_now = false;
         self.leave_now = false;
         if u > 0.0 {
-            if self.in_segment {
-                self.segment_alpha_ub += ub_increment;
-                self.builder.on_segment(self.alpha_hat);
-            } else {
+            if !self.in_segment {
                 self.in_segment = true;
-                self.hit_now = true;
-                self.segment_alpha_ub = 0.0;
-                self.builder.hit(self.alpha_hat);
+                self.begin_segment();
+            } else if ext.heading_segments
+                && self.mode == Mode::Normal
+                && self.followed_since_hit
+                && heads_to_goal
+            {
+                // Extension `heading_segments`: heading to the goal again
+                // after boundary following, with U still > 0, ends the
+                // segment and starts the next one, as a leave and a hit
+                // would.
+                self.end_segment(self.alpha_hat, self.builder.tolerance(), rng);
+                self.begin_segment();
+            } else {
+                self.segment_alpha_ub += ub_increment;
                 self.builder.on_segment(self.alpha_hat);
             }
         } else if self.in_segment {
             self.in_segment = false;
-            self.leave_now = true;
-            let (_, delta) = self.builder.leave_delta(self.alpha_hat);
-            let bound = (p.k_gain * (self.segment_alpha_ub - delta)).max(0.0);
-            let k2 = rng.random::<f64>() * bound;
-            self.k2_draws += 1;
-            self.last_k2 = k2;
-            self.builder.leave(self.alpha_hat, k2);
+            self.end_segment(self.alpha_hat, self.builder.tolerance(), rng);
         }
         let alpha = self.builder.alpha();
 
@@ -1046,10 +1242,18 @@ impl MuNav {
             match self.mode {
                 Mode::Normal => {
                     if fg < 0.0 {
+                        if let Some(alpha_hat_left) = self.switched_to_goal.take() {
+                            // Extension `switch_segments`: the segment ended
+                            // where Rule 2 sent the robot to the goal; this
+                            // Rule 1 switch starts the next one.
+                            self.end_segment(alpha_hat_left, PI, rng);
+                            self.begin_segment();
+                        }
                         // (5) again: Rule 1 is the paper's "approaching an
                         // obstacle" (module docs, "Tangent choice").
                         self.tangent = choose_tangent(f);
                         self.mode = Mode::BoundaryFollowing;
+                        self.followed_since_hit = true;
                         self.alpha_ub = 0.0;
                         self.lost_time = 0.0;
                     }
@@ -1057,6 +1261,9 @@ impl MuNav {
                 Mode::BoundaryFollowing => {
                     if fg > 0.0 && alpha <= self.alpha_ub {
                         self.mode = Mode::Normal;
+                        if ext.switch_segments && u > 0.0 {
+                            self.switched_to_goal = Some(self.alpha_hat);
+                        }
                     } else if sensed {
                         self.lost_time = 0.0;
                     } else {

@@ -212,7 +212,7 @@ fn circle(
 }
 
 fn loop_change(samples: &[Sample]) -> Result<(f64, Trace), ScenarioError> {
-    let mut nav = MuNav::new(Params::default())?;
+    let mut nav = MuNav::paper(Params::default())?;
     let trace = drive(&mut nav, samples);
     let first = trace.detectors.first().map_or(f64::NAN, |d| d.alpha_hat);
     let last = trace.detectors.last().map_or(f64::NAN, |d| d.alpha_hat);
@@ -349,7 +349,7 @@ fn detour() -> Vec<Sample> {
 fn hit_and_leave_points_and_theorem_1_on_the_free_segment() -> Result<(), ScenarioError> {
     let samples = detour();
     let params = Params::default();
-    let mut nav = MuNav::new(params)?.with_switching(false);
+    let mut nav = MuNav::paper(params)?.with_switching(false);
     let trace = drive(&mut nav, &samples);
     let in_range: Vec<bool> = samples.iter().map(|s| s.closest.is_some()).collect();
     let first_in = in_range.iter().position(|&b| b).unwrap_or(usize::MAX);
@@ -394,7 +394,7 @@ fn hit_and_leave_points_and_theorem_1_on_the_free_segment() -> Result<(), Scenar
 
 #[test]
 fn tangent_choice_is_made_at_the_hit_and_kept_while_u_is_positive() -> Result<(), ScenarioError> {
-    let mut nav = MuNav::new(Params::default())?;
+    let mut nav = MuNav::paper(Params::default())?;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let goal = Vector2::new(1.0, 0.0);
     let mut step = |obstacle: Option<Vector2<f64>>| {
@@ -419,7 +419,7 @@ fn tangent_choice_is_made_at_the_hit_and_kept_while_u_is_positive() -> Result<()
 
 #[test]
 fn rule_1_switches_to_boundary_following_and_resets_alpha_ub() -> Result<(), ScenarioError> {
-    let mut nav = MuNav::new(Params::default())?;
+    let mut nav = MuNav::paper(Params::default())?;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     // Obstacle to the side, goal ahead: f·g = 0, no switch; αub grows by ε·dt.
     nav.step(

@@ -65,7 +65,7 @@ fn u_trap(max_steps: u64) -> Scenario {
 fn fig_4a_the_normal_law_alone_loops_forever_in_a_concavity() -> Result<(), ScenarioError> {
     // Section III's law (4) alone: no switch A, and UL fixed.
     let s = u_trap(20_000);
-    let (outcome, sim) = run(&s, MuNav::new(fixed_ul())?.with_switching(false))?;
+    let (outcome, sim) = run(&s, MuNav::paper(fixed_ul())?.with_switching(false))?;
     assert_eq!(outcome.status, Status::Timeout, "{outcome:?}");
     assert!(!outcome.reached);
     assert_eq!(outcome.contacts, 0);
@@ -88,7 +88,7 @@ fn fig_4a_the_normal_law_alone_loops_forever_in_a_concavity() -> Result<(), Scen
 fn fig_4a_munav_escapes_the_concavity_and_reaches_the_goal() -> Result<(), ScenarioError> {
     let s = u_trap(20_000);
     for (params, label) in [(Params::default(), "defaults"), (fixed_ul(), "UL fixed")] {
-        let (outcome, sim) = run(&s, MuNav::new(params)?)?;
+        let (outcome, sim) = run(&s, MuNav::paper(params)?)?;
         assert!(outcome.reached, "{label}: {outcome:?}");
         assert_eq!(outcome.contacts, 0, "{label}");
         assert!(outcome.steps < 4_000, "{label}: {} steps", outcome.steps);
@@ -133,7 +133,7 @@ fn ring() -> Scenario {
 #[test]
 fn fig_4b_munav_raises_ul_and_passes_the_gap() -> Result<(), ScenarioError> {
     let s = ring();
-    let (outcome, sim) = run(&s, MuNav::new(Params::default())?)?;
+    let (outcome, sim) = run(&s, MuNav::paper(Params::default())?)?;
     assert!(outcome.reached, "{outcome:?}");
     assert_eq!(outcome.contacts, 0);
     // β grew while the robot circled the ring (goal on the obstacle side),
@@ -148,7 +148,7 @@ fn fig_4b_munav_raises_ul_and_passes_the_gap() -> Result<(), ScenarioError> {
 #[test]
 fn fig_4b_without_rule_3_the_gap_stays_closed() -> Result<(), ScenarioError> {
     let s = ring();
-    let (outcome, sim) = run(&s, MuNav::new(fixed_ul())?)?;
+    let (outcome, sim) = run(&s, MuNav::paper(fixed_ul())?)?;
     assert_eq!(outcome.status, Status::Timeout, "{outcome:?}");
     assert_eq!(outcome.contacts, 0);
     // It circled outside the ring, β growing all along.
@@ -171,7 +171,7 @@ fn oblique(from_left: bool) -> Scenario {
 fn tangent_choice_keeps_turning_gently() -> Result<(), ScenarioError> {
     for from_left in [true, false] {
         let s = oblique(from_left);
-        let (outcome, sim) = run(&s, MuNav::new(Params::default())?)?;
+        let (outcome, sim) = run(&s, MuNav::paper(Params::default())?)?;
         assert!(outcome.reached, "from_left {from_left}: {outcome:?}");
         assert_eq!(outcome.contacts, 0);
         // Coming from the left (moving +x) the gentle tangent is the left
@@ -222,7 +222,7 @@ fn noisy(mut s: Scenario, seed: u64) -> Scenario {
 fn same_seed_same_trajectory_different_seed_different_trajectory() -> Result<(), ScenarioError> {
     let trajectory = |seed| -> Result<(Outcome, Vec<f64>), ScenarioError> {
         let s = noisy(u_trap(6_000), seed);
-        let (outcome, sim) = run(&s, MuNav::new(Params::default())?)?;
+        let (outcome, sim) = run(&s, MuNav::paper(Params::default())?)?;
         Ok((outcome, sim.recorder().trajectory().to_vec()))
     };
     let (a, ta) = trajectory(11)?;
@@ -238,7 +238,7 @@ fn same_seed_same_trajectory_different_seed_different_trajectory() -> Result<(),
 /// The K2 values drawn while driving `nav` along four scripted detours
 /// around discs (U > 0 from hit to leave), with generator `seed`.
 fn k2_draws(seed: u64) -> Result<Vec<f64>, ScenarioError> {
-    let mut nav = MuNav::new(Params {
+    let mut nav = MuNav::paper(Params {
         k_gain: 0.5,
         ..Params::default()
     })?;
