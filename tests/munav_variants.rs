@@ -79,17 +79,16 @@ fn dropped_readings_fake_no_hit_points_with_hold_dropouts() -> Result<(), Scenar
 #[test]
 fn every_family_under_noise_and_dropout_without_contact() -> Result<(), ScenarioError> {
     for name in munav::presets::NAMES {
-        for seed in [1] {
-            let mut s = munav::presets::default_scenario(name)?;
-            s.sensor.bearing_noise = 10f64.to_radians();
-            s.sensor.range_noise = 0.03;
-            s.sensor.dropout = 0.1;
-            s.seed = seed;
-            let mut sim = Simulation::new(&s, Algorithm::MuNav)?;
-            let o = sim.run(s.max_steps);
-            assert!(o.reached, "{name} seed {seed}: {o:?}");
-            assert_eq!(o.contacts, 0, "{name} seed {seed}: {o:?}");
-        }
+        let seed = 1;
+        let mut s = munav::presets::default_scenario(name)?;
+        s.sensor.bearing_noise = 10f64.to_radians();
+        s.sensor.range_noise = 0.03;
+        s.sensor.dropout = 0.1;
+        s.seed = seed;
+        let mut sim = Simulation::new(&s, Algorithm::MuNav)?;
+        let o = sim.run(s.max_steps);
+        assert!(o.reached, "{name} seed {seed}: {o:?}");
+        assert_eq!(o.contacts, 0, "{name} seed {seed}: {o:?}");
     }
     Ok(())
 }

@@ -364,7 +364,7 @@ fn validate_scenario_lists_every_problem_and_never_throws() -> TestResult {
 }
 
 #[wasm_bindgen_test]
-fn presets_list_the_eight_families_and_generate_valid_scenarios() -> TestResult {
+fn presets_list_the_nine_families_and_generate_valid_scenarios() -> TestResult {
     let list = presets().map_err(fail)?;
     let list: Array = list.dyn_into()?;
     let names: Vec<String> = list
@@ -381,7 +381,8 @@ fn presets_list_the_eight_families_and_generate_valid_scenarios() -> TestResult 
             "office",
             "cluttered",
             "random",
-            "empty"
+            "empty",
+            "maze"
         ]
     );
     for p in list.iter() {
@@ -499,7 +500,10 @@ fn state_reports_pose_percept_and_every_channel() -> TestResult {
         g.get(0).as_f64().unwrap_or(f64::NAN),
         g.get(1).as_f64().unwrap_or(f64::NAN),
     );
-    assert!((gx.hypot(gy) - 1.0).abs() < 1e-9, "unit goal bearing");
+    assert!(
+        (munav::math::hypot(gx, gy) - 1.0).abs() < 1e-9,
+        "unit goal bearing"
+    );
     let obstacle = get(&state, "obstacle")?;
     assert!(obstacle.is_null() || Array::is_array(&obstacle));
     let telemetry = get(&state, "telemetry")?;

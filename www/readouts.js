@@ -1,0 +1,274 @@
+// The readouts: the status line, the live telemetry readout, the compare
+// table with Ω, the enabled state of the buttons, and the message line. They
+// only read the page's state (`app`, see state.js) and write the DOM; they
+// never change the world or the runs.
+
+import { Phase, ALGORITHM_NAMES } from './runner.js';
+import { simViews, channelNames } from './render.js';
+import { EXPLAIN, runEvents, narrate } from './explain.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** One line of a run's outcome (or progress). */
+export function outcomeText(run) {
+  const name = ALGORITHM_NAMES[run.algorithm] ?? run.algorithm;
+  const o = run.sim.outcome();
+  switch (o.status) {
+    case 'reached':
+      return `${name} reached the goal: ${o.steps} steps, path ${o.path_length.toFixed(2)} m, ${o.time.toFixed(1)} s`;
+    case 'unreachable':
+      return `${name} concluded the goal is unreachable after ${o.steps} steps (path ${o.path_length.toFixed(2)} m)`;
+    case 'timeout':
+      return `${name}: timeout after ${o.steps} steps without reaching the goal`;
+    default:
+      return `${name}: step ${o.steps}, path ${o.path_length.toFixed(2)} m`;
+  }
+}
+
+/** The status line (text and data attributes), the telemetry readout and the compare table. */
+export function updateReadouts(app) {
+  const { state, runner } = app;
+  const st = $('status');
+  const run = runner.runs[0];
+  if (!run) return;
+  const o = run.sim.outcome();
+  let text;
+  if (runner.phase === Phase.FINISHED && state.compare) {
+    const each = runner.runs.map((r) => {
+      const ro = r.sim.outcome();
+      return `${ALGORITHM_NAMES[r.algorithm]} ${ro.status} (${ro.steps} steps)`;
+    });
+    text = `Compare finished: ${each.join(' · ')}`;
+  } else if (runner.phase === Phase.FINISHED) {
+    text = runner.runs.map(outcomeText).join(' · ');
+  } else if (runner.phase === Phase.READY) {
+    text = `${state.compare ? 'Compare mode' : ALGORITHM_NAMES[run.algorithm]} ready — press Run (Space), or edit the world`;
+  } else {
+    const verb = runner.phase === Phase.RUNNING ? 'running' : 'paused';
+    text = `${verb} — ${runner.runs.map(outcomeText).join(' · ')}`;
+  }
+  st.textContent = text;
+  st.dataset.phase = runner.phase;
+  st.dataset.status = o.status;
+  st.dataset.steps = String(o.steps);
+  st.dataset.pathLength = String(o.path_length);
+  updateTelemetry(app);
+  updateCompare(app);
+}
+
+/** Channels shown in the live readout, in order (labels and notes from explain.js). */
+const READOUT = [
+  'alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'gamma', 'phi', 's_phi', 'Wg', 'Wt', 'Wf',
+  'goal_distance', 'hit_distance', 'u', 'grad_u',
+];
+
+/**
+ * The sample the readouts show: the one under the plots' cursor, else the
+ * replay position, else null (the live state).
+ */
+export function shownSample(app) {
+  const { state } = app;
+  if (state.hover != null) return state.hover;
+  if (state.replay != null) return state.replay;
+  return null;
+}
+
+function readoutItem(key, label, value) {
+  const span = document.createElement('span');
+  const b = document.createElement('b');
+  b.textContent = label;
+  span.append(b, value);
+  const ex = EXPLAIN[key];
+  if (ex) {
+    span.title = ex.note;
+    span.dataset.explain = key;
+  }
+  return span;
+}
+
+/** The live readout: what the robot senses and computes now, or at the shown sample. */
+export function updateTelemetry(app) {
+  const run = app.runner.runs[0];
+  const box = $('readout');
+  if (!run) return;
+  const i = shownSample(app);
+  const items = [];
+  const names = channelNames(run.sim);
+  let value;
+  let mode;
+  let rho;
+  if (i == null) {
+    const st = run.sim.state();
+    value = (key) => st.telemetry?.[key];
+    mode = st.mode;
+    rho = st.obstacle ? Math.hypot(st.obstacle[0], st.obstacle[1]) : null;
+    box.dataset.sample = '';
+  } else {
+    const views = simViews(app.mod, run.sim);
+    const steps = new Float64Array(app.mod.memory().buffer, run.sim.stepsPtr(), run.sim.stepsLen());
+    const j = Math.min(i, steps.length - 1);
+    value = (key) => {
+      const k = names.indexOf(key);
+      return k >= 0 ? views.channel(k)[j] : undefined;
+    };
+    mode = value('mode');
+    const u = value('U');
+    // ρ from U, eq. (1): U = (1/ρ − 1/ρmax)² within ρmax.
+    rho = u > 0 ? 1 / (Math.sqrt(u) + 1 / app.state.params.rho_max) : null;
+    items.push(readoutItem('', 'at', `t = ${(steps[j] * (app.state.scenario.dt ?? 0.05)).toFixed(2)} s (step ${steps[j]})`));
+    box.dataset.sample = String(j);
+  }
+  if (mode !== null && mode !== undefined && Number.isFinite(mode)) {
+    items.push(readoutItem('mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)'));
+  }
+  if (names.includes('U') || i == null) {
+    items.push(readoutItem('obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range'));
+  }
+  for (const key of READOUT) {
+    const v = value(key);
+    if (typeof v !== 'number') continue;
+    const ex = EXPLAIN[key];
+    const unit = ex?.unit ? ` ${ex.unit}` : '';
+    items.push(readoutItem(key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–'));
+  }
+  box.replaceChildren(...items);
+  updateNarrative(app);
+}
+
+/** The "how µNav works" note: what the primary run is doing at the shown sample. */
+export function updateNarrative(app) {
+  const el = $('explain-now');
+  const run = app.runner.runs[0];
+  if (!el || !run) return;
+  const names = channelNames(run.sim);
+  const views = simViews(app.mod, run.sim);
+  const n = run.sim.len();
+  const channel = (k) => views.channel(k);
+  const events = runEvents(names, channel, n, run.sim.stride());
+  const shown = shownSample(app);
+  const i = shown ?? (app.runner.phase === Phase.READY ? -1 : n - 1);
+  const finished = shown == null && app.runner.phase === Phase.FINISHED;
+  const status = finished ? run.sim.status() : 'running';
+  const text = narrate(run.algorithm, names, channel, events, Math.min(i, n - 1), { status });
+  if (el.textContent !== text) el.textContent = text;
+}
+
+function updateCompare(app) {
+  const { state, runner } = app;
+  const table = $('compare-table');
+  table.hidden = !state.compare;
+  for (const el of document.querySelectorAll('.mode-legend')) el.hidden = state.compare;
+  if (!state.compare) return;
+  const body = table.tBodies[0];
+  const outcomes = {};
+  const rows = runner.runs.map((run) => {
+    const o = run.sim.outcome();
+    outcomes[run.algorithm] = o;
+    const tr = document.createElement('tr');
+    tr.dataset.algorithm = run.algorithm;
+    tr.dataset.testid = `outcome-${run.algorithm}`;
+    tr.title = 'Click to draw this run on top (click again to show all alike)';
+    if (state.focusRun === run.algorithm) tr.className = 'active';
+    const sw = document.createElement('td');
+    sw.append(lineSwatch(run.color, run.dash));
+    tr.append(sw, ...[ALGORITHM_NAMES[run.algorithm], o.status, String(o.steps), o.path_length.toFixed(2)].map((t) => {
+      const td = document.createElement('td');
+      td.textContent = t;
+      return td;
+    }));
+    return tr;
+  });
+  body.replaceChildren(...rows);
+  const mu = outcomes.munav;
+  const bugs = [outcomes['bug2-left'], outcomes['bug2-right']].filter(Boolean);
+  const omega = $('omega');
+  if (!mu || bugs.length < 2) {
+    omega.textContent = '';
+    return;
+  }
+  const mean = (bugs[0].steps + bugs[1].steps) / 2;
+  const value = mean > 0 ? mu.steps / mean : NaN;
+  const final = runner.phase === Phase.FINISHED;
+  const allReached = mu.reached && bugs.every((b) => b.reached);
+  let note = final ? '' : ' (live)';
+  if (final && !allReached) note = ' (not every run reached the goal; the paper counts reached runs only)';
+  omega.textContent = `Ω = steps(µNav) / mean steps(Bug2 left, Bug2 right) = ${mu.steps} / ${fmtNum(mean)} = ${Number.isFinite(value) ? value.toFixed(3) : '–'}${note}`;
+  omega.dataset.omega = Number.isFinite(value) ? String(value) : '';
+}
+
+/** A short line in a run's colour and dash pattern: the compare legend's key. */
+function lineSwatch(colour, dash = []) {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = document.createElementNS(ns, 'svg');
+  svg.setAttribute('width', '34');
+  svg.setAttribute('height', '10');
+  svg.setAttribute('class', 'line-swatch');
+  svg.dataset.colour = colour;
+  svg.dataset.dash = dash.join(',');
+  const line = document.createElementNS(ns, 'line');
+  line.setAttribute('x1', '1');
+  line.setAttribute('y1', '5');
+  line.setAttribute('x2', '33');
+  line.setAttribute('y2', '5');
+  line.setAttribute('stroke', colour);
+  line.setAttribute('stroke-width', '3');
+  if (dash.length) line.setAttribute('stroke-dasharray', dash.join(' '));
+  svg.append(line);
+  return svg;
+}
+
+/** Enables the run and history buttons that can act in the current phase. */
+export function updateButtons(app) {
+  const { runner, editor } = app;
+  const p = runner.phase;
+  // After every run ended, Run starts them again from the start (no Reset needed).
+  $('run').disabled = p === Phase.RUNNING;
+  $('run').title = p === Phase.FINISHED ? 'Run again from the start (Space)' : 'Run (Space)';
+  $('pause').disabled = p !== Phase.RUNNING;
+  $('step').disabled = p === Phase.FINISHED;
+  $('undo').disabled = editor.undoStack.length === 0;
+  $('redo').disabled = editor.redoStack.length === 0;
+}
+
+/**
+ * Shows a message (`error` or `info`) in its fixed place over the top of the
+ * canvas (it never moves the layout). Information fades after a few seconds;
+ * an error stays until the next successful edit (`clearError`) or a click on
+ * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
+ * highlights that obstacle on the canvas.
+ */
+export function showMessage(app, text, kind = 'error') {
+  const el = $('message');
+  el.textContent = text;
+  el.dataset.kind = kind;
+  el.hidden = false;
+  clearTimeout(app.state.messageTimer);
+  if (kind !== 'error') {
+    app.state.messageTimer = setTimeout(() => {
+      el.hidden = true;
+    }, 5000);
+    return;
+  }
+  const named = /obstacles?\s*\[?\s*(\d+)\]?/.exec(text);
+  const idx = named ? Number(named[1]) : -1;
+  const count = app.state.scenario?.obstacles?.length ?? 0;
+  app.state.highlight = idx >= 0 && idx < count ? idx : -1;
+  el.dataset.obstacle = app.state.highlight >= 0 ? String(app.state.highlight) : '';
+  app.state.dirty = true;
+  app.renderer.worldChanged();
+}
+
+/** Hides an error message (a later edit succeeded); information stays until it fades. */
+export function clearError() {
+  const el = $('message');
+  if (el.dataset.kind === 'error') {
+    el.hidden = true;
+    el.dataset.obstacle = '';
+  }
+}
+
+/** A number as a short decimal (at most 6 decimals; non-finite values as is). */
+export function fmtNum(v) {
+  if (!Number.isFinite(v)) return String(v);
+  return String(Math.round(v * 1e6) / 1e6);
+}
