@@ -40,7 +40,7 @@ test: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	RUSTDOCFLAGS="-D warnings" $(WASM_CARGO) doc --lib --no-deps
 	cargo test
-	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity --test wasm_maps
+	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity --test wasm_maps --test wasm_hostile
 	$(build_pkg)
 	if [ -f package.json ]; then npm test; fi
 

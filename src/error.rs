@@ -166,12 +166,12 @@ pub const MAX_MESSAGE_CHARS: usize = 600;
 /// quotes keys and type names) cut at [`MAX_QUOTED_CHARS`], and the whole
 /// cut at [`MAX_MESSAGE_CHARS`].
 pub fn one_line(text: &str) -> String {
-    let mut out = String::with_capacity(text.len().min(MAX_MESSAGE_CHARS + 8));
-    let mut quoted: Option<usize> = None;
+    let mut out = String::with_capacity(text.len().min(4 * MAX_MESSAGE_CHARS));
+    // Characters of `out`, and of the current backtick-quoted span.
     let mut count = 0;
+    let mut quoted: Option<usize> = None;
     for c in text.chars() {
-        count += 1;
-        if count > MAX_MESSAGE_CHARS {
+        if count >= MAX_MESSAGE_CHARS {
             out.push('…');
             break;
         }
@@ -181,6 +181,7 @@ pub fn one_line(text: &str) -> String {
                 None => Some(0),
             };
             out.push(c);
+            count += 1;
             continue;
         }
         if let Some(n) = quoted.as_mut() {
@@ -188,13 +189,14 @@ pub fn one_line(text: &str) -> String {
             if *n > MAX_QUOTED_CHARS {
                 if *n == MAX_QUOTED_CHARS + 1 {
                     out.push('…');
-                } else {
-                    count -= 1;
+                    count += 1;
                 }
                 continue;
             }
         }
+        let before = out.len();
         push_escaped(&mut out, c);
+        count += out[before..].chars().count();
     }
     out
 }

@@ -885,12 +885,21 @@ impl Scenario {
             .fold(0, usize::saturating_add)
     }
 
-    /// Cells of all `grid` obstacles together (`width · height` each).
+    /// Cells of the `grid` obstacles together (`width · height` each),
+    /// counting only grids within [`crate::grid::MAX_GRID_CELLS`] on their
+    /// own (a larger one is refused by its own check, naming its size).
     pub fn grid_cells(&self) -> u64 {
         self.obstacles
             .iter()
             .map(|o| match o {
-                Obstacle::Grid { width, height, .. } => width.saturating_mul(*height),
+                Obstacle::Grid { width, height, .. } => {
+                    let cells = width.saturating_mul(*height);
+                    if cells <= crate::grid::MAX_GRID_CELLS {
+                        cells
+                    } else {
+                        0
+                    }
+                }
                 _ => 0,
             })
             .fold(0, u64::saturating_add)

@@ -103,6 +103,11 @@ fn from_js(value: &JsValue, path: &str) -> Result<Value, ScenarioError> {
     from_js_at(value, path, 0, &mut budget)
 }
 
+/// `field: reading it threw: message`.
+fn threw(field: &str, e: &JsValue) -> ScenarioError {
+    ScenarioError::Malformed(format!("{field}: reading it threw: {}", exception(e)))
+}
+
 /// The message of a JavaScript exception, escaped and cut.
 fn exception(e: &JsValue) -> String {
     let text = e
@@ -195,13 +200,9 @@ fn from_js_at(
         let length = length as u32;
         let mut items = Vec::with_capacity(length as usize);
         for i in 0..length {
-            let item = js_sys::Reflect::get_u32(value, i).map_err(thrown)?;
-            items.push(from_js_at(
-                &item,
-                &format!("{path}[{i}]"),
-                depth + 1,
-                budget,
-            )?);
+            let child = format!("{path}[{i}]");
+            let item = js_sys::Reflect::get_u32(value, i).map_err(|e| threw(&child, &e))?;
+            items.push(from_js_at(&item, &child, depth + 1, budget)?);
         }
         return Ok(Value::Array(items));
     }
@@ -230,7 +231,7 @@ fn from_js_at(
         } else {
             format!("{path}.{shown}")
         };
-        let item = js_sys::Reflect::get(value, &key).map_err(thrown)?;
+        let item = js_sys::Reflect::get(value, &key).map_err(|e| threw(&child, &e))?;
         map.insert(name, from_js_at(&item, &child, depth + 1, budget)?);
     }
     Ok(Value::Object(map))

@@ -82,7 +82,7 @@ fn memory_bytes() -> Result<f64, JsValue> {
 }
 
 fn family(name: &str) -> Result<JsValue, JsValue> {
-    preset(name, JsValue::UNDEFINED).map_err(fail)
+    preset(JsValue::from_str(name), JsValue::UNDEFINED).map_err(fail)
 }
 
 fn simulation(scenario: &JsValue, algorithm: &str) -> Result<Simulation, JsValue> {
@@ -98,7 +98,7 @@ fn simulation(scenario: &JsValue, algorithm: &str) -> Result<Simulation, JsValue
 fn finish(sim: &mut Simulation) -> Result<f64, JsValue> {
     let mut total = 0.0;
     while sim.status() == "running" {
-        total += sim.step(Some(10_000.0)).map_err(fail)?;
+        total += sim.step(JsValue::from(10_000.0)).map_err(fail)?;
     }
     Ok(total)
 }
@@ -193,7 +193,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
             good.clone(),
             JsValue::from_f64(3.0),
             JsValue::UNDEFINED,
-            "algorithm: unknown algorithm",
+            "algorithm: must be a string (got a number)",
         ),
         (
             good.clone(),
@@ -230,7 +230,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
         }
         // The module still works after the throw.
         let mut sim = simulation(&good, "bug2-left")?;
-        assert_eq!(sim.step(Some(5.0)).map_err(fail)?, 5.0);
+        assert_eq!(sim.step(JsValue::from(5.0)).map_err(fail)?, 5.0);
     }
 
     let cyclic = js(r#"{"version": 1}"#)?;
@@ -244,7 +244,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
         ("blocks", js(r#"{"n": "x"}"#)?, "blocks.n: must be a number"),
         ("blocks", js(r#"{"n": 1e9}"#)?, "out of range"),
     ] {
-        let got = preset(name, params).map(|_| ());
+        let got = preset(JsValue::from_str(name), params).map(|_| ());
         assert!(
             got.is_err_and(|e| message(e).contains(expected)),
             "preset {name}: expected {expected:?}"
@@ -252,7 +252,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
     }
 
     let mut sim = simulation(&good, "bug2-left")?;
-    sim.step(Some(10.0)).map_err(fail)?;
+    sim.step(JsValue::from(10.0)).map_err(fail)?;
     let before = text(&sim.scenario().map_err(fail)?)?;
     let start = get(&good, "start")?;
     let edits: Vec<(Result<(), JsError>, &str)> = vec![
@@ -282,46 +282,62 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
     assert_eq!(num(&sim.state().map_err(fail)?, "step")?, 10.0);
     for (result, expected) in [
         (
-            sim.step(Some(-1.0)).map(|_| ()),
+            sim.step(JsValue::from(-1.0)).map(|_| ()),
             "n: must be a number of steps",
         ),
         (
-            sim.step(Some(f64::NAN)).map(|_| ()),
+            sim.step(JsValue::from(f64::NAN)).map(|_| ()),
             "n: must be a number of steps",
         ),
         (
-            sim.channel_ptr(99).map(|_| ()),
+            sim.channel_ptr(JsValue::from(99)).map(|_| ()),
             "channel: index 99 out of range",
         ),
         (
-            sim.channel_len(3).map(|_| ()),
+            sim.channel_len(JsValue::from(3)).map(|_| ()),
             "channel: index 3 out of range",
         ),
         (
-            sim.sample_field(js(r#"{"min": [1, 1], "max": [0, 0]}"#)?, 3, 3)
-                .map(|_| ()),
+            sim.sample_field(
+                js(r#"{"min": [1, 1], "max": [0, 0]}"#)?,
+                JsValue::from(3),
+                JsValue::from(3),
+            )
+            .map(|_| ()),
             "bounds: min must be smaller than max",
         ),
         (
-            sim.sample_field(js(r#"{"min": [0, 0]}"#)?, 3, 3)
-                .map(|_| ()),
+            sim.sample_field(
+                js(r#"{"min": [0, 0]}"#)?,
+                JsValue::from(3),
+                JsValue::from(3),
+            )
+            .map(|_| ()),
             "bounds: missing field `max`",
         ),
         (
-            sim.sample_field(js(r#"{"min": [0, 0], "max": [1, 1]}"#)?, 0, 3)
-                .map(|_| ()),
+            sim.sample_field(
+                js(r#"{"min": [0, 0], "max": [1, 1]}"#)?,
+                JsValue::from(0),
+                JsValue::from(3),
+            )
+            .map(|_| ()),
             "cols, rows: must be ≥ 1",
         ),
         (
-            sim.sample_field(js(r#"{"min": [0, 0], "max": [1, 1]}"#)?, 4096, 4096)
-                .map(|_| ()),
+            sim.sample_field(
+                js(r#"{"min": [0, 0], "max": [1, 1]}"#)?,
+                JsValue::from(4096),
+                JsValue::from(4096),
+            )
+            .map(|_| ()),
             "cols, rows",
         ),
     ] {
         let got = result.map_or_else(message, |()| "no error".into());
         assert!(got.contains(expected), "expected {expected:?} in {got:?}");
     }
-    assert_eq!(sim.step(Some(1.0)).map_err(fail)?, 1.0);
+    assert_eq!(sim.step(JsValue::from(1.0)).map_err(fail)?, 1.0);
     Ok(())
 }
 
@@ -399,8 +415,8 @@ fn presets_list_the_nine_families_and_generate_valid_scenarios() -> TestResult {
         assert_eq!(num(&scenario, "version")?, 1.0);
     }
     // Parameters change the scenario; missing ones take their defaults.
-    let three = preset("blocks", js(r#"{"n": 3}"#)?).map_err(fail)?;
-    let five = preset("blocks", js(r#"{"n": 5}"#)?).map_err(fail)?;
+    let three = preset(JsValue::from_str("blocks"), js(r#"{"n": 3}"#)?).map_err(fail)?;
+    let five = preset(JsValue::from_str("blocks"), js(r#"{"n": 5}"#)?).map_err(fail)?;
     let count = |s: &JsValue| -> Result<u32, JsValue> {
         Ok(get(s, "obstacles")?.dyn_into::<Array>()?.length())
     };
@@ -412,7 +428,7 @@ fn presets_list_the_nine_families_and_generate_valid_scenarios() -> TestResult {
 #[wasm_bindgen_test]
 fn views_stay_correct_after_memory_grows() -> TestResult {
     let mut sim = simulation(&family("blocks")?, "bug2-left")?;
-    sim.step(Some(200.0)).map_err(fail)?;
+    sim.step(JsValue::from(200.0)).map_err(fail)?;
     let early_view = view(sim.trajectory_ptr(), sim.trajectory_len())?;
     let early = Float64Array::new(early_view.as_ref()).to_vec();
     let early_steps = read(sim.steps_ptr(), sim.steps_len())?;
@@ -423,7 +439,7 @@ fn views_stay_correct_after_memory_grows() -> TestResult {
     // A long run of another simulation in between, then enough live data
     // to force the memory to grow whatever the allocator had in reserve.
     let mut long = simulation(&family("spirals")?, "apf")?;
-    long.step(Some(50_000.0)).map_err(fail)?;
+    long.step(JsValue::from(50_000.0)).map_err(fail)?;
     let ballast = vec![1u8; 64 << 20];
     assert!(memory_bytes()? > bytes_before, "memory did not grow");
     assert_eq!(early_view.length(), 0, "the old view should be detached");
@@ -434,7 +450,7 @@ fn views_stay_correct_after_memory_grows() -> TestResult {
     assert_eq!(read(sim.steps_ptr(), sim.steps_len())?, early_steps);
 
     // And keeps tracking the run as it goes on.
-    sim.step(Some(300.0)).map_err(fail)?;
+    sim.step(JsValue::from(300.0)).map_err(fail)?;
     let trajectory = read(sim.trajectory_ptr(), sim.trajectory_len())?;
     let state = sim.state().map_err(fail)?;
     let n = trajectory.len();
@@ -444,8 +460,8 @@ fn views_stay_correct_after_memory_grows() -> TestResult {
     let telemetry = get(&state, "telemetry")?;
     for (i, name) in names.iter().enumerate() {
         let channel = view(
-            sim.channel_ptr(i).map_err(fail)?,
-            sim.channel_len(i).map_err(fail)?,
+            sim.channel_ptr(JsValue::from(i)).map_err(fail)?,
+            sim.channel_len(JsValue::from(i)).map_err(fail)?,
         )?;
         assert_eq!(channel.length() as usize, sim.len());
         let last = channel.get_index(channel.length() - 1);
@@ -488,7 +504,7 @@ fn state_reports_pose_percept_and_every_channel() -> TestResult {
     for name in ["U", "UL", "alpha_hat", "alpha", "alpha_ub", "beta", "mode"] {
         assert!(channels.iter().any(|c| c == name), "{name} in {channels:?}");
     }
-    sim.step(Some(50.0)).map_err(fail)?;
+    sim.step(JsValue::from(50.0)).map_err(fail)?;
     let state = sim.state().map_err(fail)?;
     assert_eq!(num(&state, "step")?, 50.0);
     assert_eq!(
@@ -522,7 +538,7 @@ fn state_reports_pose_percept_and_every_channel() -> TestResult {
     assert_eq!(num(&sim.state().map_err(fail)?, "step")?, 0.0);
     let moved = get(&sim.scenario().map_err(fail)?, "goal")?;
     assert_eq!(get(&moved, "1")?.as_f64(), Some(gy - 0.5));
-    sim.step(Some(20.0)).map_err(fail)?;
+    sim.step(JsValue::from(20.0)).map_err(fail)?;
     sim.reset();
     assert_eq!(num(&sim.state().map_err(fail)?, "step")?, 0.0);
     assert_eq!(sim.len(), 1);
@@ -540,7 +556,11 @@ fn sample_field_is_the_potential_at_cell_centres() -> TestResult {
     let sim = Simulation::new(scenario, "munav".into(), js(r#"{"rho_max": 2}"#)?).map_err(fail)?;
     // 10 × 1 cells over x ∈ [0, 10], y ∈ [4.5, 5.5]: centres at x = 0.5, 1.5, …
     let field = sim
-        .sample_field(js(r#"{"min": [0, 4.5], "max": [10, 5.5]}"#)?, 10, 1)
+        .sample_field(
+            js(r#"{"min": [0, 4.5], "max": [10, 5.5]}"#)?,
+            JsValue::from(10),
+            JsValue::from(1),
+        )
         .map_err(fail)?;
     assert_eq!(num(&field, "cols")?, 10.0);
     assert_eq!(num(&field, "rows")?, 1.0);
@@ -560,7 +580,11 @@ fn sample_field_is_the_potential_at_cell_centres() -> TestResult {
     assert_eq!(values[9], 0.0);
     // Rows go up from min y.
     let field = sim
-        .sample_field(js(r#"{"min": [4.5, 2], "max": [5.5, 8]}"#)?, 1, 6)
+        .sample_field(
+            js(r#"{"min": [4.5, 2], "max": [5.5, 8]}"#)?,
+            JsValue::from(1),
+            JsValue::from(6),
+        )
         .map_err(fail)?;
     let column: Float64Array = get(&field, "values")?.dyn_into()?;
     let column = column.to_vec();
@@ -576,7 +600,7 @@ fn freeing_many_simulations_does_not_grow_memory() -> TestResult {
     let round = || -> TestResult {
         for algorithm in ["munav", "bug2-left", "bug2-right", "apf"] {
             let mut sim = simulation(&scenario, algorithm)?;
-            sim.step(Some(100.0)).map_err(fail)?;
+            sim.step(JsValue::from(100.0)).map_err(fail)?;
             sim.state().map_err(fail)?;
             // Dropping is what `sim.free()` does from JavaScript.
             drop(sim);

@@ -72,7 +72,7 @@ fn every_format_imports_the_same_cells_and_runs() -> TestResult {
     let mut sim =
         Simulation::new(scenario, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
     while sim.status() == "running" {
-        sim.step(Some(100_000.0)).map_err(JsValue::from)?;
+        sim.step(JsValue::from(100_000.0)).map_err(JsValue::from)?;
     }
     assert_eq!(sim.status(), "reached");
     // Explicit cells, row 0 at the top: cell (1, 1) of a 32-row map at 1 m.

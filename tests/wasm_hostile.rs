@@ -1,0 +1,244 @@
+//! Hostile JavaScript values against the wasm API (issue 11, items 1–2):
+//! wrong argument types, getters and proxies that throw, revoked proxies,
+//! huge and sparse arrays. Every call returns an `Error` naming the
+//! argument or field, nothing traps, and a `Simulation` stays usable after
+//! a failed call.
+//!
+//! Run with
+//! `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner scripts/wasm-cargo.sh test --test wasm_hostile`
+//! (part of `make test`).
+
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Function, JSON};
+use munav::wasm::{Simulation, preset, validate_scenario};
+use wasm_bindgen::{JsCast, JsError, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+type TestResult = Result<(), JsValue>;
+
+/// The value of a JavaScript expression.
+fn eval(expr: &str) -> Result<JsValue, JsValue> {
+    Function::new_no_args(&format!("return ({expr});")).call0(&JsValue::UNDEFINED)
+}
+
+fn message(e: JsError) -> String {
+    JsValue::from(e)
+        .dyn_into::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_default()
+}
+
+/// `result` is an error whose one-line message contains `needle`.
+fn refused<T>(result: Result<T, JsError>, needle: &str, what: &str) -> TestResult {
+    match result {
+        Ok(_) => Err(JsValue::from_str(&format!("{what}: accepted"))),
+        Err(e) => {
+            let m = message(e);
+            if m.contains(needle) && !m.contains('\n') {
+                Ok(())
+            } else {
+                Err(JsValue::from_str(&format!(
+                    "{what}: {needle:?} not in {m:?}"
+                )))
+            }
+        }
+    }
+}
+
+const GOOD: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0],
+    "obstacles": [{"type": "circle", "center": [2.5, 1.5], "radius": 0.5}]}"#;
+
+fn good_sim() -> Result<Simulation, JsValue> {
+    Simulation::new(
+        JSON::parse(GOOD)?,
+        JsValue::from_str("munav"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)
+}
+
+/// Values of every wrong type.
+const WRONG: [&str; 8] = [
+    "5",
+    "true",
+    "({})",
+    "Symbol('s')",
+    "null",
+    "undefined",
+    "10n",
+    "(() => 1)",
+];
+
+#[wasm_bindgen_test]
+fn preset_checks_its_name_argument() -> TestResult {
+    for expr in WRONG {
+        refused(preset(eval(expr)?, JsValue::UNDEFINED), "name", expr)?;
+    }
+    refused(
+        preset(JsValue::from_str(&"x".repeat(100_000)), JsValue::UNDEFINED),
+        "name",
+        "a long name",
+    )?;
+    // Still works.
+    preset(JsValue::from_str("blocks"), JsValue::UNDEFINED).map_err(JsValue::from)?;
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn constructor_and_methods_check_their_arguments() -> TestResult {
+    let scenario = JSON::parse(GOOD)?;
+    for expr in WRONG {
+        refused(
+            Simulation::new(scenario.clone(), eval(expr)?, JsValue::UNDEFINED),
+            "algorithm",
+            expr,
+        )?;
+    }
+    let mut sim = good_sim()?;
+    for expr in ["'5'", "Symbol()", "null", "({})", "10n"] {
+        refused(sim.step(eval(expr)?), "n", expr)?;
+        refused(sim.channel_ptr(eval(expr)?), "i", expr)?;
+        refused(sim.channel_len(eval(expr)?), "i", expr)?;
+        let bounds = eval("({min: [0, 0], max: [1, 1]})")?;
+        refused(
+            sim.sample_field(bounds.clone(), eval(expr)?, JsValue::from(3)),
+            "cols",
+            expr,
+        )?;
+        refused(
+            sim.sample_field(bounds, JsValue::from(3), eval(expr)?),
+            "rows",
+            expr,
+        )?;
+    }
+    refused(sim.channel_ptr(JsValue::from(-1)), "i", "-1")?;
+    refused(sim.channel_ptr(JsValue::from(1.5)), "i", "1.5")?;
+    // undefined is the default step count.
+    assert_eq!(sim.step(JsValue::UNDEFINED).map_err(JsValue::from)?, 1.0);
+    Ok(())
+}
+
+/// A scenario whose `field` getter throws.
+fn throwing(field: &str) -> String {
+    format!(
+        "{{version: 1, start: [0, 0], goal: [5, 0], get {field}() {{ throw new Error('boom\\nline two'); }}}}"
+    )
+}
+
+#[wasm_bindgen_test]
+fn throwing_getters_become_errors_and_the_simulation_stays_usable() -> TestResult {
+    let mut sim = good_sim()?;
+    for round in 0..300 {
+        let hostile = eval(&throwing("obstacles"))?;
+        refused(
+            Simulation::new(hostile, JsValue::from_str("munav"), JsValue::UNDEFINED),
+            "obstacles: reading it threw: boom\\nline two",
+            "constructor",
+        )?;
+        let obstacles = eval("[{type: 'circle', center: [1, 1], get radius() { throw 7; }}]")?;
+        refused(
+            sim.set_obstacles(obstacles),
+            "obstacles[0].radius: reading it threw",
+            "setObstacles",
+        )?;
+        refused(
+            sim.set_goal(eval(
+                "new Proxy([], { get() { throw new Error('trap'); } })",
+            )?),
+            "goal",
+            "setGoal proxy",
+        )?;
+        if round % 100 == 0 {
+            sim.step(JsValue::from(5)).map_err(JsValue::from)?;
+        }
+    }
+    // The simulation still steps and still takes a valid edit.
+    sim.set_goal(eval("[6, 0]")?).map_err(JsValue::from)?;
+    let done = sim.step(JsValue::from(10)).map_err(JsValue::from)?;
+    assert_eq!(done, 10.0);
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn validate_scenario_never_throws_and_never_runs_long() -> TestResult {
+    let cases = [
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: new Array(2 ** 32 - 1)})",
+            "obstacles",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: new Array(1e7)})",
+            "obstacles",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: [,,]})",
+            "obstacles[0]",
+        ),
+        (
+            "new Proxy({}, { ownKeys() { throw new Error('keys'); } })",
+            "keys",
+        ),
+        (
+            "(() => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; })()",
+            "threw",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: (() => { const r = Proxy.revocable([], {}); r.revoke(); return r.proxy; })()})",
+            "obstacles",
+        ),
+        (&throwing("start"), "start: reading it threw"),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], seed: 10n})",
+            "seed",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], [Symbol('k')]: 1, robot: Symbol()})",
+            "robot",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], robot: () => 1})",
+            "robot",
+        ),
+        ("[1, [0, 0], [5, 0]]", "must be an object"),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], bounds: [[-1, -1], [9, 9]]})",
+            "bounds: must be an object",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], ['k\\n'.repeat(1000)]: 1})",
+            "\\n",
+        ),
+        (
+            "(() => { const o = {version: 1, start: [0, 0], goal: [5, 0]}; o.self = o; return o; })()",
+            "nested",
+        ),
+        (
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: [{type: 'x'.repeat(1e6)}]})",
+            "string of",
+        ),
+    ];
+    for (expr, needle) in cases {
+        let started = js_sys::Date::now();
+        let messages: Array = validate_scenario(eval(expr)?);
+        let elapsed = js_sys::Date::now() - started;
+        let text: Vec<String> = messages.iter().filter_map(|m| m.as_string()).collect();
+        if text.is_empty() || !text.iter().any(|m| m.contains(needle)) {
+            return Err(JsValue::from_str(&format!(
+                "{expr}: {needle:?} not in {text:?}"
+            )));
+        }
+        if text
+            .iter()
+            .any(|m| m.contains('\n') || m.chars().count() > 700)
+        {
+            return Err(JsValue::from_str(&format!(
+                "{expr}: not one line: {text:?}"
+            )));
+        }
+        if elapsed > 2000.0 {
+            return Err(JsValue::from_str(&format!("{expr}: {elapsed} ms")));
+        }
+    }
+    Ok(())
+}
