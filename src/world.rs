@@ -20,46 +20,41 @@
 //!
 //! # Spatial index
 //!
-//! The primitives live in an [`rstar::RTree`] (bulk-loaded, envelopes are the
-//! primitive's box inflated by its radius). The closest-obstacle query is
-//! rstar's best-first nearest-neighbour search with the exact capsule
-//! distance as metric, so its cost grows roughly logarithmically with the
-//! number of edges; polygon and rectangle interiors sit in a second R-tree
-//! of their bounding boxes, and only candidates whose box contains the query
-//! point are tested with point-in-polygon (rings of more than 32 vertices
-//! by counting the crossings of the primitives the R-tree finds along a
-//! ray, so a large polygon is not scanned edge by edge). Segment and
-//! swept-disc tests (`segment_clear`, `first_contact`) visit only
-//! primitives whose inflated box comes within the margin of the segment.
+//! The primitives sit in a uniform grid (`src/world/grid.rs`): square cells of about
+//! one cell per primitive over the primitives' extent, each cell listing the
+//! primitives whose capsule touches it, in one flat array. The
+//! closest-obstacle query reads the (at most 3 × 3) cells around the query
+//! point when its range is shorter than a cell — the simulation's case,
+//! bounded by the sensing range — and otherwise visits rings of cells,
+//! nearest first, until the next ring is farther than the best distance
+//! found; a distance transform of the empty cells lets an unbounded query
+//! jump over empty space. Polygon and rectangle interiors are listed by
+//! their boxes in the same grid, and only the regions of the query's cell
+//! are tested with point-in-polygon (rings of more than 32 vertices through
+//! horizontal bands of their edges, so a large polygon is not scanned edge
+//! by edge). Segment and swept-disc tests (`segment_clear`,
+//! `first_contact`) visit the cells a capsule around the segment covers,
+//! row by row.
 //!
-//! Why rstar rather than parry2d's BVH: rstar is already a dependency, is
-//! small, compiles to wasm without features, and its best-first
-//! nearest-neighbour iterator takes a user metric, so the distance is exact
-//! for capsules (no polygonised circles, no margins). `RTree::nearest_neighbor`
-//! itself is not used: its min–max pruning can miss the true nearest
-//! primitive (georust/rstar#13; reproduced on `random_world(1000, 9)`), the
-//! iterator is exact. parry2d was not adopted: it would add a large
-//! dependency tree to the wasm module for no asymptotic gain.
+//! Why a grid: the queries the simulation makes are bounded by the sensing
+//! range, which a grid answers by reading a few cells, with no tree
+//! descent; it builds in one counting pass and one filling pass (no sort),
+//! so a 50 000-edge occupancy-map world indexes in a few milliseconds.
+//! Measured against the options on [`random_world`] at 100, 1 000 and
+//! 10 000 edges (`cargo run --release --example query_bench`, callgrind
+//! instruction counts per range-1 m query, which the machine's load does
+//! not change): the previous rstar R-tree's exact best-first iterator took
+//! 2.5–27× the instructions of a plain 1 m grid, a brute-force scan 2× at
+//! 100 edges and linear growth beyond; parry2d's QBVH would add its
+//! dependency tree to the wasm module for a tree descent per query. This
+//! grid: 575, 794 and 1 755 instructions per query, against 326, 461 and
+//! 1 746 for the 1 m reference grid (0.57×, 0.58×, 0.99× its speed), with
+//! the same answers (checked to 1e-12 by the example).
 //!
-//! Measured on [`random_world`] (release build, on a shared 2-core machine,
-//! so ±30 %), mean time per query at points spread over the arena; "brute"
-//! is a scan of every edge:
-//!
-//! | edges   | brute `clearance` | `clearance` | `closest` (1 m) | `first_contact` (2.7 cm move) | `segment_clear` (1.1 m) | build   |
-//! |--------:|------------------:|------------:|----------------:|------------------------------:|------------------------:|--------:|
-//! | 100     | 0.74 µs           | 0.89 µs     | 1.2 µs          | 0.40 µs                       | 0.86 µs                 | 0.1 ms  |
-//! | 1 000   | 8.7 µs            | 2.2 µs      | 1.9 µs          | 0.44 µs                       | 0.87 µs                 | 1.2 ms  |
-//! | 10 000  | 83 µs             | 2.9 µs      | 2.9 µs          | 0.76 µs                       | 1.5 µs                  | 16 ms   |
-//! | 100 000 | 970 µs            | 6.8 µs      | 6.9 µs          | 1.5 µs                        | 4.3 µs                  | 164 ms  |
-//!
-//! Segment queries descend only into R-tree nodes whose box is within the
-//! margin of the segment itself (not merely of its bounding box): for
-//! `segment_clear` along a ~100 m diagonal at 10 000 edges this takes
-//! 3–5 µs, against 40–50 µs for a plain bounding-box query, and costs the
-//! same for short moves.
-//!
-//! The brute scan grows linearly; the indexed queries grow roughly with the
-//! logarithm of the edge count. `munav bench` reports the same query rate.
+//! The index is built once per world from its primitives alone (the
+//! `Grid` type knows nothing of obstacles): moving obstacles can be kept in
+//! a second, small index queried alongside it, the answers combined by
+//! taking the nearer, without rebuilding this one.
 //!
 //! # Contact semantics
 //!
@@ -70,13 +65,15 @@
 use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rstar::{AABB, Envelope, PointDistance, RTree, RTreeObject, SelectionFunction};
 
 use crate::geometry::{
-    Capsule, closest_point_on_segment, point, point_in_polygon, segment_box_distance,
-    segment_segment_distance,
+    Capsule, closest_point_on_segment, point, point_in_polygon, segment_segment_distance,
 };
 use crate::scenario::{Bounds, Obstacle, Scenario};
+
+mod grid;
+
+use grid::Grid;
 
 /// Distance (m) within which a disc counts as already touching an obstacle
 /// in [`World::first_contact`].
@@ -101,110 +98,131 @@ enum Owner {
     Bounds,
 }
 
-/// A capsule in the R-tree.
-#[derive(Clone, Debug)]
-struct Primitive {
-    capsule: Capsule,
-    owner: Owner,
-}
+/// Rings with more vertices than this are tested for containment through
+/// their [`Bands`] rather than by scanning every edge.
+const LARGE_RING: usize = 32;
 
-impl RTreeObject for Primitive {
-    type Envelope = AABB<[f64; 2]>;
-
-    fn envelope(&self) -> Self::Envelope {
-        let Capsule { a, b, radius } = self.capsule;
-        AABB::from_corners(
-            [a.x.min(b.x) - radius, a.y.min(b.y) - radius],
-            [a.x.max(b.x) + radius, a.y.max(b.y) + radius],
-        )
-    }
-}
-
-impl PointDistance for Primitive {
-    fn distance_2(&self, p: &[f64; 2]) -> f64 {
-        let d = self.capsule.distance(point(*p));
-        d * d
-    }
-
-    fn contains_point(&self, p: &[f64; 2]) -> bool {
-        self.capsule.signed_distance(point(*p)) <= 0.0
-    }
-}
-
-/// A polygon or rectangle interior in the region R-tree.
+/// A polygon or rectangle interior.
 #[derive(Clone, Debug)]
 struct Region {
     owner: usize,
     /// Vertices of the ring.
     ring: Vec<Point2<f64>>,
-    /// Bounding box.
-    aabb: AABB<[f64; 2]>,
+    /// Bounding box (lower corner, upper corner).
+    lo: [f64; 2],
+    hi: [f64; 2],
+    /// For rings of more than [`LARGE_RING`] vertices: their edges sorted
+    /// into horizontal bands.
+    bands: Option<Bands>,
 }
 
-impl RTreeObject for Region {
-    type Envelope = AABB<[f64; 2]>;
-
-    fn envelope(&self) -> Self::Envelope {
-        self.aabb
-    }
-}
-
-impl PointDistance for Region {
-    fn distance_2(&self, p: &[f64; 2]) -> f64 {
-        self.aabb.distance_2(p)
-    }
-
-    /// Box test only; [`World::region_at`] does the exact test.
-    fn contains_point(&self, p: &[f64; 2]) -> bool {
-        self.aabb.contains_point(p)
-    }
-}
-
-/// Rings with more vertices than this are tested for containment by
-/// counting the crossings of the primitives the R-tree finds along a ray,
-/// rather than by scanning every edge.
-const LARGE_RING: usize = 32;
-
-/// R-tree selection of the primitives whose envelope is within `margin`
-/// (m) of segment `a–b`.
-struct NearSegment {
-    a: Point2<f64>,
-    b: Point2<f64>,
-    margin: f64,
-    /// The segment's box inflated by `margin`: a cheap first test.
-    inflated: AABB<[f64; 2]>,
-}
-
-impl NearSegment {
-    fn new(a: Point2<f64>, b: Point2<f64>, margin: f64) -> NearSegment {
-        NearSegment {
-            a,
-            b,
-            margin,
-            inflated: AABB::from_corners(
-                [a.x.min(b.x) - margin, a.y.min(b.y) - margin],
-                [a.x.max(b.x) + margin, a.y.max(b.y) + margin],
-            ),
+impl Region {
+    fn new(owner: usize, ring: Vec<Point2<f64>>) -> Region {
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for q in &ring {
+            lo = [lo[0].min(q.x), lo[1].min(q.y)];
+            hi = [hi[0].max(q.x), hi[1].max(q.y)];
+        }
+        let bands = (ring.len() > LARGE_RING).then(|| Bands::new(&ring, lo[1], hi[1]));
+        Region {
+            owner,
+            ring,
+            lo,
+            hi,
+            bands,
         }
     }
 
-    fn near(&self, envelope: &AABB<[f64; 2]>) -> bool {
-        if !self.inflated.intersects(envelope) {
+    /// Even–odd point-in-polygon, `p` within the box. Large rings count the
+    /// crossings of a ray towards +x among the edges of `p`'s band (the same
+    /// crossing rule as [`point_in_polygon`]).
+    fn contains(&self, p: Point2<f64>) -> bool {
+        if !(p.x >= self.lo[0] && p.x <= self.hi[0] && p.y >= self.lo[1] && p.y <= self.hi[1]) {
             return false;
         }
-        let (lo, hi) = (envelope.lower(), envelope.upper());
-        segment_box_distance(self.a, self.b, point(lo), point(hi)) <= self.margin
+        let Some(bands) = &self.bands else {
+            return point_in_polygon(p, &self.ring);
+        };
+        let n = self.ring.len();
+        let crossings = bands
+            .edges_at(p.y)
+            .iter()
+            .filter(|&&e| {
+                let e = e as usize;
+                let (a, b) = (self.ring[e], self.ring[(e + 1) % n]);
+                (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)
+            })
+            .count();
+        crossings % 2 == 1
     }
 }
 
-impl SelectionFunction<Primitive> for NearSegment {
-    fn should_unpack_parent(&self, envelope: &AABB<[f64; 2]>) -> bool {
-        self.near(envelope)
+/// The edges of a large ring sorted into horizontal bands of equal height:
+/// every edge is listed in each band its y range overlaps, so a horizontal
+/// ray meets only edges of its own band.
+#[derive(Clone, Debug)]
+struct Bands {
+    y0: f64,
+    inv_height: f64,
+    start: Vec<u32>,
+    edges: Vec<u32>,
+}
+
+impl Bands {
+    fn new(ring: &[Point2<f64>], lo: f64, hi: f64) -> Bands {
+        let n = ring.len();
+        let count = (n / 4).max(1);
+        let span = hi - lo;
+        let inv_height = if span.is_finite() && span > 0.0 {
+            count as f64 / span
+        } else {
+            0.0
+        };
+        let band = |y: f64| band_of(y, lo, inv_height, count);
+        let range = |e: usize| {
+            let (a, c) = (ring[e], ring[(e + 1) % n]);
+            (band(a.y.min(c.y)), band(a.y.max(c.y)))
+        };
+        let mut start = vec![0_u32; count + 1];
+        for e in 0..n {
+            let (b0, b1) = range(e);
+            for s in &mut start[b0 + 1..=b1 + 1] {
+                *s += 1;
+            }
+        }
+        for i in 0..count {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut edges = vec![0_u32; start[count] as usize];
+        for e in 0..n {
+            let (b0, b1) = range(e);
+            for slot in &mut fill[b0..=b1] {
+                edges[*slot as usize] = e as u32;
+                *slot += 1;
+            }
+        }
+        Bands {
+            y0: lo,
+            inv_height,
+            start,
+            edges,
+        }
     }
 
-    fn should_unpack_leaf(&self, leaf: &Primitive) -> bool {
-        self.near(&leaf.envelope())
+    fn edges_at(&self, y: f64) -> &[u32] {
+        let b = band_of(y, self.y0, self.inv_height, self.start.len() - 1);
+        let (s, e) = (self.start[b] as usize, self.start[b + 1] as usize);
+        self.edges.get(s..e).unwrap_or(&[])
     }
+}
+
+/// The band of `y` among `count` bands from `y0`, clamped (monotonic in
+/// `y`; NaN gives 0).
+fn band_of(y: f64, y0: f64, inv_height: f64, count: usize) -> usize {
+    // The cast truncates and saturates: `floor` clamped at 0, no libm call.
+    (((y - y0) * inv_height) as usize).min(count - 1)
 }
 
 /// The static world: obstacles plus the optional arena, indexed for fast
@@ -213,31 +231,24 @@ impl SelectionFunction<Primitive> for NearSegment {
 pub struct World {
     obstacles: Vec<Obstacle>,
     bounds: Option<Bounds>,
-    primitives: RTree<Primitive>,
-    regions: RTree<Region>,
+    /// Every obstacle surface as capsules, in obstacle order (the arena's
+    /// walls last), and the obstacle each belongs to.
+    capsules: Vec<Capsule>,
+    owners: Vec<Owner>,
+    regions: Vec<Region>,
+    /// The index over `capsules` and the regions' boxes.
+    grid: Grid,
 }
 
-fn ring_aabb(ring: &[Point2<f64>]) -> AABB<[f64; 2]> {
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    for q in ring {
-        lo = [lo[0].min(q.x), lo[1].min(q.y)];
-        hi = [hi[0].max(q.x), hi[1].max(q.y)];
-    }
-    AABB::from_corners(lo, hi)
-}
-
-fn push_ring(out: &mut Vec<Primitive>, ring: &[Point2<f64>], owner: Owner) {
+fn push_ring(caps: &mut Vec<Capsule>, owners: &mut Vec<Owner>, ring: &[Point2<f64>], owner: Owner) {
     let n = ring.len();
     for i in 0..n {
-        out.push(Primitive {
-            capsule: Capsule {
-                a: ring[i],
-                b: ring[(i + 1) % n],
-                radius: 0.0,
-            },
-            owner,
+        caps.push(Capsule {
+            a: ring[i],
+            b: ring[(i + 1) % n],
+            radius: 0.0,
         });
+        owners.push(owner);
     }
 }
 
@@ -256,72 +267,70 @@ impl World {
     /// unspecified query answers. With `bounds`, the region outside the box
     /// is obstacle.
     pub fn new(obstacles: &[Obstacle], bounds: Option<&Bounds>) -> World {
-        let mut prims = Vec::new();
+        let mut caps = Vec::new();
+        let mut owners = Vec::new();
         let mut regions = Vec::new();
         for (i, obstacle) in obstacles.iter().enumerate() {
             let owner = Owner::Obstacle(i);
             match obstacle {
                 Obstacle::Polygon { points } => {
                     let ring: Vec<Point2<f64>> = points.iter().map(|&q| point(q)).collect();
-                    push_ring(&mut prims, &ring, owner);
+                    push_ring(&mut caps, &mut owners, &ring, owner);
                     if ring.len() >= 3 {
-                        regions.push(Region {
-                            owner: i,
-                            aabb: ring_aabb(&ring),
-                            ring,
-                        });
+                        regions.push(Region::new(i, ring));
                     }
                 }
                 Obstacle::Rect { min, max } => {
                     let ring = rect_ring(*min, *max);
-                    push_ring(&mut prims, &ring, owner);
-                    regions.push(Region {
-                        owner: i,
-                        aabb: ring_aabb(&ring),
-                        ring,
-                    });
+                    push_ring(&mut caps, &mut owners, &ring, owner);
+                    regions.push(Region::new(i, ring));
                 }
-                Obstacle::Circle { center, radius } => prims.push(Primitive {
-                    capsule: Capsule {
+                Obstacle::Circle { center, radius } => {
+                    caps.push(Capsule {
                         a: point(*center),
                         b: point(*center),
                         radius: *radius,
-                    },
-                    owner,
-                }),
+                    });
+                    owners.push(owner);
+                }
                 Obstacle::Wall { points, thickness } => {
                     let radius = 0.5 * thickness;
                     if let [only] = points.as_slice() {
-                        prims.push(Primitive {
-                            capsule: Capsule {
-                                a: point(*only),
-                                b: point(*only),
-                                radius,
-                            },
-                            owner,
+                        caps.push(Capsule {
+                            a: point(*only),
+                            b: point(*only),
+                            radius,
                         });
+                        owners.push(owner);
                     }
                     for w in points.windows(2) {
-                        prims.push(Primitive {
-                            capsule: Capsule {
-                                a: point(w[0]),
-                                b: point(w[1]),
-                                radius,
-                            },
-                            owner,
+                        caps.push(Capsule {
+                            a: point(w[0]),
+                            b: point(w[1]),
+                            radius,
                         });
+                        owners.push(owner);
                     }
                 }
             }
         }
         if let Some(b) = bounds {
-            push_ring(&mut prims, &rect_ring(b.min, b.max), Owner::Bounds);
+            push_ring(
+                &mut caps,
+                &mut owners,
+                &rect_ring(b.min, b.max),
+                Owner::Bounds,
+            );
         }
+        let boxes: Vec<([f64; 2], [f64; 2])> = regions.iter().map(|r| (r.lo, r.hi)).collect();
+        let grid = Grid::build(&caps, &boxes);
         World {
             obstacles: obstacles.to_vec(),
             bounds: bounds.copied(),
-            primitives: RTree::bulk_load(prims),
-            regions: RTree::bulk_load(regions),
+            capsules: caps,
+            owners,
+            regions,
+            grid,
         }
     }
 
@@ -344,7 +353,13 @@ impl World {
     /// rectangle or wall edge, one per circle (and per one-point wall), four
     /// for the arena.
     pub fn edge_count(&self) -> usize {
-        self.primitives.size()
+        self.capsules.len()
+    }
+
+    /// The capsule of primitive `i` (an index the grid gave).
+    fn capsule(&self, i: u32) -> &Capsule {
+        // The grid lists only indices below `capsules.len()`.
+        &self.capsules[i as usize]
     }
 
     /// Whether `p` is outside the arena or on its walls.
@@ -357,33 +372,13 @@ impl World {
     /// Index of the lowest-numbered polygon or rectangle whose interior
     /// (by point-in-polygon) contains `p`.
     fn region_at(&self, p: Point2<f64>) -> Option<usize> {
-        self.regions
-            .locate_all_at_point([p.x, p.y])
-            .filter(|r| self.inside_region(r, p))
+        self.grid
+            .regions_at(p)
+            .iter()
+            .filter_map(|&r| self.regions.get(r as usize))
+            .filter(|r| r.contains(p))
             .map(|r| r.owner)
             .min()
-    }
-
-    /// Even–odd point-in-polygon for one region. Large rings cast a ray
-    /// towards +x, to the ring's box, and count the crossings of that
-    /// ring's edges among the primitives the R-tree returns along it (the
-    /// same crossing rule as [`point_in_polygon`]).
-    fn inside_region(&self, region: &Region, p: Point2<f64>) -> bool {
-        if region.ring.len() <= LARGE_RING {
-            return point_in_polygon(p, &region.ring);
-        }
-        let ray = AABB::from_corners([p.x, p.y], [region.aabb.upper()[0], p.y]);
-        let owner = Owner::Obstacle(region.owner);
-        let crossings = self
-            .primitives
-            .locate_in_envelope_intersecting(ray)
-            .filter(|prim| prim.owner == owner)
-            .filter(|prim| {
-                let Capsule { a, b, .. } = prim.capsule;
-                (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)
-            })
-            .count();
-        crossings % 2 == 1
     }
 
     /// Index (into [`World::obstacles`]) of an obstacle containing `p`
@@ -398,14 +393,19 @@ impl World {
     /// Used to check that a robot of radius `distance` placed at `p` is
     /// clear.
     pub fn obstacle_near(&self, p: Point2<f64>, distance: f64) -> Option<usize> {
-        let surface = self
-            .primitives
-            .locate_within_distance([p.x, p.y], distance * distance)
-            .filter_map(|prim| match prim.owner {
-                Owner::Obstacle(i) => Some(i),
-                Owner::Bounds => None,
-            })
-            .min();
+        let mut surface: Option<usize> = None;
+        let limit = distance * distance;
+        self.grid.near_segment(p, p, distance, |i| {
+            if let Owner::Obstacle(o) = self.owners[i as usize] {
+                if surface.is_none_or(|s| o < s) {
+                    let d = self.capsule(i).distance(p);
+                    if d * d <= limit {
+                        surface = Some(o);
+                    }
+                }
+            }
+            false
+        });
         match (surface, self.region_at(p)) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
@@ -421,7 +421,10 @@ impl World {
     /// The nearest obstacle surface point to `p` (world frame) and its
     /// distance (m), exact to rounding, or `None` if nothing is within
     /// `max_range` (m; distance ≤ `max_range` counts). Inside an obstacle
-    /// (or outside the arena) the answer is `p` itself at distance 0.
+    /// (or outside the arena) the answer is `p` itself at distance 0. When
+    /// several primitives are nearest at exactly the same distance, the
+    /// first one (in obstacle order, edge order within an obstacle, the
+    /// arena last) gives the point.
     ///
     /// # Example
     ///
@@ -443,22 +446,15 @@ impl World {
         if self.outside_bounds(p) {
             return Some(inside);
         }
-        // `RTree::nearest_neighbor` prunes with the min–max distance and can
-        // miss the true nearest (georust/rstar#13, reproduced here on
-        // `random_world(1000, 9)`); the best-first iterator is exact.
-        let nearest = self.primitives.nearest_neighbor_iter([p.x, p.y]).next();
-        if let Some(prim) = nearest {
-            if prim.capsule.signed_distance(p) <= 0.0 {
-                return Some(inside);
-            }
-        }
-        if self.region_at(p).is_some() {
+        let nearest = self
+            .grid
+            .nearest(p, max_range, |i| self.capsule(i).distance(p));
+        if nearest.is_some_and(|(_, d)| d <= 0.0) || self.region_at(p).is_some() {
             return Some(inside);
         }
-        let prim = nearest?;
-        let distance = prim.capsule.distance(p);
-        (distance <= max_range).then(|| Closest {
-            point: prim.capsule.closest_point(p),
+        let (i, distance) = nearest?;
+        Some(Closest {
+            point: self.capsule(i).closest_point(p),
             distance,
         })
     }
@@ -470,21 +466,6 @@ impl World {
             .map_or(f64::INFINITY, |c| c.distance)
     }
 
-    /// Primitives whose (inflated) envelope comes within `margin` (m) of
-    /// segment `a–b`: the R-tree descends only into nodes whose box is that
-    /// close to the segment, so a long segment does not visit the whole
-    /// world.
-    fn candidates(
-        &self,
-        a: Point2<f64>,
-        b: Point2<f64>,
-        margin: f64,
-    ) -> impl Iterator<Item = &Primitive> {
-        // Slack for rounding in the box distance.
-        self.primitives
-            .locate_with_selection_function(NearSegment::new(a, b, margin + 1e-9))
-    }
-
     /// Whether every point of the segment `a–b` is farther than `clearance`
     /// (m, ≥ 0) from every obstacle and the arena's walls: "is the straight
     /// path free for a disc of this radius".
@@ -494,8 +475,9 @@ impl World {
         }
         // a is outside every region and inside the (convex) arena, so the
         // segment can only reach an obstacle by coming near a primitive.
-        !self.candidates(a, b, clearance).any(|prim| {
-            let c = prim.capsule;
+        // Slack for rounding in the cell cover.
+        !self.grid.near_segment(a, b, clearance + 1e-9, |i| {
+            let c = self.capsule(i);
             segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance
         })
     }
@@ -517,27 +499,27 @@ impl World {
             return 1.0;
         }
         let mut t_min = 1.0_f64;
-        for prim in self.candidates(a, b, clearance + TOUCH_TOLERANCE) {
-            let c = prim.capsule;
-            let gap = c.signed_distance(a) - clearance;
-            if gap <= TOUCH_TOLERANCE {
-                let q = closest_point_on_segment(a, c.a, c.b);
-                let n = a - q;
-                let n_len = n.norm();
-                // Moving inwards (beyond a relative 1e-12 slack so that
-                // sliding along a flat wall is not blocked by rounding).
-                if n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len {
-                    return 0.0;
+        let blocked = self
+            .grid
+            .near_segment(a, b, clearance + TOUCH_TOLERANCE + 1e-9, |i| {
+                let c = self.capsule(i);
+                let gap = c.signed_distance(a) - clearance;
+                if gap <= TOUCH_TOLERANCE {
+                    let q = closest_point_on_segment(a, c.a, c.b);
+                    let n = a - q;
+                    let n_len = n.norm();
+                    // Moving inwards (beyond a relative 1e-12 slack so that
+                    // sliding along a flat wall is not blocked by rounding).
+                    // The distance to a convex capsule is convex along the
+                    // move: not decreasing now, it never decreases later.
+                    return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
                 }
-                // The distance to a convex capsule is convex along the move:
-                // not decreasing now, it never decreases later.
-                continue;
-            }
-            if let Some(t) = c.first_entry(a, d, clearance) {
-                t_min = t_min.min(t);
-            }
-        }
-        t_min.clamp(0.0, 1.0)
+                if let Some(t) = c.first_entry(a, d, clearance) {
+                    t_min = t_min.min(t);
+                }
+                false
+            });
+        if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
     }
 }
 

@@ -1,0 +1,584 @@
+//! A uniform grid over the world's primitives: the spatial index behind
+//! every [`World`](super::World) query.
+//!
+//! The extent of the (finite) primitives is cut into square cells of side
+//! `h`, chosen from the density of the primitives (about
+//! [`CELLS_PER_ITEM`] cells per primitive, see [`Grid::cell_size`]). Each
+//! primitive is listed in every cell its capsule (or box, for regions)
+//! touches, in compressed rows (`start[c]..start[c + 1]` into `items`), so a
+//! query reads contiguous memory. Items that are not finite go to a `loose`
+//! list that every query scans, so unvalidated input gives unspecified
+//! answers but never an unbounded index.
+//!
+//! The nearest-item search visits the rings of cells around the query's
+//! cell, nearest ring first, and stops as soon as the next ring is farther
+//! than the best distance found (or than the query's range); a Chebyshev
+//! distance transform of the empty cells lets an unbounded query skip the
+//! empty rings around it in one step, so a query far from everything does
+//! not walk the empty space ring by ring. Segment queries visit the cells
+//! that a capsule around the segment covers, row by row.
+//!
+//! Cell membership is conservative: every item is listed in each cell whose
+//! box comes within a small pad (a billionth of the world's scale) of it,
+//! and every distance bound used to stop a search is lowered by the same
+//! pad, so rounding can make a query look at one cell too many, never one
+//! too few.
+
+use nalgebra::Point2;
+
+use crate::geometry::Capsule;
+
+/// Target number of cells per indexed primitive.
+pub const CELLS_PER_ITEM: f64 = 1.0;
+
+/// Most cells along one axis.
+const MAX_DIM: f64 = 4096.0;
+
+/// Most cells in all.
+const MAX_CELLS: f64 = (1 << 21) as f64;
+
+/// The grid's geometry: origin, cell size and dimensions.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    x0: f64,
+    y0: f64,
+    h: f64,
+    inv_h: f64,
+    nx: usize,
+    ny: usize,
+    /// Rounding slack (m): items are registered this much wider, and
+    /// distance bounds are lowered by it.
+    pad: f64,
+}
+
+impl Frame {
+    /// A frame covering `[lo, hi]` with cells of side `h` (finite, > 0).
+    fn new(lo: [f64; 2], hi: [f64; 2], h: f64) -> Frame {
+        let scale = lo[0]
+            .abs()
+            .max(lo[1].abs())
+            .max(hi[0].abs())
+            .max(hi[1].abs())
+            + h;
+        let pad = 1e-9 * scale;
+        let x0 = lo[0] - pad;
+        let y0 = lo[1] - pad;
+        let nx = (((hi[0] + pad - x0) / h) as usize).saturating_add(1);
+        let ny = (((hi[1] + pad - y0) / h) as usize).saturating_add(1);
+        Frame {
+            x0,
+            y0,
+            h,
+            inv_h: 1.0 / h,
+            nx,
+            ny,
+            pad,
+        }
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.nx * self.ny
+    }
+
+    /// Column of `x`, clamped into the grid (NaN gives 0). The cast
+    /// truncates and saturates, which is `floor` clamped at 0 without a
+    /// libm call; monotonic in `x`.
+    fn col(&self, x: f64) -> usize {
+        (((x - self.x0) * self.inv_h) as usize).min(self.nx - 1)
+    }
+
+    /// Row of `y`, clamped into the grid (as [`Frame::col`]).
+    fn row(&self, y: f64) -> usize {
+        (((y - self.y0) * self.inv_h) as usize).min(self.ny - 1)
+    }
+
+    /// Lower x edge of column `i` (m).
+    fn left(&self, i: usize) -> f64 {
+        self.x0 + i as f64 * self.h
+    }
+
+    /// Lower y edge of row `j` (m).
+    fn bottom(&self, j: usize) -> f64 {
+        self.y0 + j as f64 * self.h
+    }
+
+    /// Distance (m) from `p` to the box of cell `(i, j)`, less the pad.
+    fn cell_distance(&self, p: Point2<f64>, i: usize, j: usize) -> f64 {
+        let (l, b) = (self.left(i), self.bottom(j));
+        let dx = (l - p.x).max(p.x - (l + self.h)).max(0.0);
+        let dy = (b - p.y).max(p.y - (b + self.h)).max(0.0);
+        (dx * dx + dy * dy).sqrt() - self.pad
+    }
+
+    /// Calls `visit(row, first column, last column)` for every run of cells
+    /// in a row that the capsule of segment `a–b` and radius `r` (m, ≥ 0)
+    /// comes near (within the pad): a superset of the cells it touches.
+    /// All inputs finite.
+    pub fn cover(
+        &self,
+        a: Point2<f64>,
+        b: Point2<f64>,
+        r: f64,
+        mut visit: impl FnMut(usize, usize, usize),
+    ) {
+        let m = r + self.pad;
+        let (ylo, yhi) = (a.y.min(b.y) - m, a.y.max(b.y) + m);
+        let (j0, j1) = (self.row(ylo), self.row(yhi));
+        let d = b - a;
+        for j in j0..=j1 {
+            // The part of the segment whose y is within m of row j's band.
+            let band_lo = self.bottom(j) - m;
+            let band_hi = self.bottom(j) + self.h + m;
+            let (xa, xb) = if d.y == 0.0 {
+                (a.x.min(b.x), a.x.max(b.x))
+            } else {
+                let t1 = (band_lo - a.y) / d.y;
+                let t2 = (band_hi - a.y) / d.y;
+                let (t1, t2) = (t1.min(t2).max(0.0), t1.max(t2).min(1.0));
+                if t1 > t2 {
+                    // Rounding at the band's edge: take the nearer end.
+                    let t = t1.min(1.0);
+                    (a.x + t * d.x, a.x + t * d.x)
+                } else {
+                    let (x1, x2) = (a.x + t1 * d.x, a.x + t2 * d.x);
+                    (x1.min(x2), x1.max(x2))
+                }
+            };
+            visit(j, self.col(xa - m), self.col(xb + m));
+        }
+    }
+}
+
+/// Items listed per cell, in compressed rows, plus the distance transform
+/// of the empty cells.
+#[derive(Clone, Debug)]
+pub struct Cells {
+    start: Vec<u32>,
+    items: Vec<u32>,
+    /// Chebyshev distance (cells) from each cell to the nearest non-empty
+    /// cell, saturated at `u16::MAX`; `u16::MAX` everywhere when all cells
+    /// are empty.
+    empty_rings: Vec<u16>,
+}
+
+impl Cells {
+    /// Builds the lists: `cover(item, emit)` calls `emit(row, col_lo,
+    /// col_hi)` for the cell runs of each of the `count` items.
+    fn build(
+        frame: &Frame,
+        count: usize,
+        mut cover: impl FnMut(usize, &mut dyn FnMut(usize, usize, usize)),
+    ) -> Cells {
+        let cells = frame.cells();
+        let nx = frame.nx;
+        let mut start = vec![0_u32; cells + 1];
+        for item in 0..count {
+            cover(item, &mut |j, i0, i1| {
+                for c in &mut start[j * nx + i0..=j * nx + i1] {
+                    *c += 1;
+                }
+            });
+        }
+        // Prefix sums: start[c] is the end of cell c's run, then moved back.
+        let mut total = 0_u32;
+        for c in &mut start {
+            total += *c;
+            *c = total;
+        }
+        let mut items = vec![0_u32; total as usize];
+        for item in (0..count).rev() {
+            cover(item, &mut |j, i0, i1| {
+                for c in j * nx + i0..=j * nx + i1 {
+                    start[c] -= 1;
+                    items[start[c] as usize] = item as u32;
+                }
+            });
+        }
+        let empty_rings = chebyshev_transform(&start, frame.nx, frame.ny);
+        Cells {
+            start,
+            items,
+            empty_rings,
+        }
+    }
+
+    /// Items of cell `c`, in increasing order.
+    fn of(&self, c: usize) -> &[u32] {
+        let (s, e) = (self.start[c] as usize, self.start[c + 1] as usize);
+        self.items.get(s..e).unwrap_or(&[])
+    }
+}
+
+/// Chebyshev distance transform (two passes over the 8-neighbourhood) of
+/// the non-empty cells of a grid.
+fn chebyshev_transform(start: &[u32], nx: usize, ny: usize) -> Vec<u16> {
+    let mut d: Vec<u16> = (0..nx * ny)
+        .map(|c| if start[c + 1] > start[c] { 0 } else { u16::MAX })
+        .collect();
+    let relax = |d: &mut Vec<u16>, c: usize, n: usize| {
+        let v = d[n].saturating_add(1);
+        if v < d[c] {
+            d[c] = v;
+        }
+    };
+    for j in 0..ny {
+        for i in 0..nx {
+            let c = j * nx + i;
+            if i > 0 {
+                relax(&mut d, c, c - 1);
+            }
+            if j > 0 {
+                relax(&mut d, c, c - nx);
+                if i > 0 {
+                    relax(&mut d, c, c - nx - 1);
+                }
+                if i + 1 < nx {
+                    relax(&mut d, c, c - nx + 1);
+                }
+            }
+        }
+    }
+    for j in (0..ny).rev() {
+        for i in (0..nx).rev() {
+            let c = j * nx + i;
+            if i + 1 < nx {
+                relax(&mut d, c, c + 1);
+            }
+            if j + 1 < ny {
+                relax(&mut d, c, c + nx);
+                if i + 1 < nx {
+                    relax(&mut d, c, c + nx + 1);
+                }
+                if i > 0 {
+                    relax(&mut d, c, c + nx - 1);
+                }
+            }
+        }
+    }
+    d
+}
+
+/// A nearest-item search in progress.
+struct Search {
+    /// The nearest item so far and its distance.
+    best: Option<(u32, f64)>,
+    /// Items farther than this are not wanted: the range, then the best
+    /// distance.
+    bound: f64,
+}
+
+impl Search {
+    #[inline]
+    fn consider(&mut self, item: u32, d: f64) {
+        let better = match self.best {
+            None => d <= self.bound,
+            Some((b, bd)) => d < bd || (d == bd && item < b),
+        };
+        if better {
+            self.best = Some((item, d));
+            self.bound = d;
+        }
+    }
+
+    /// Whether an item at distance 0 was found: nothing can beat it (ties
+    /// at 0 do not matter to the caller, which answers "inside").
+    fn done(&self) -> bool {
+        self.best.is_some_and(|(_, d)| d <= 0.0)
+    }
+}
+
+/// The grid over a list of capsules, and over the boxes of the regions.
+#[derive(Clone, Debug)]
+pub struct Grid {
+    frame: Frame,
+    capsules: Cells,
+    regions: Cells,
+    /// Capsules with a non-finite coordinate or radius: scanned by every
+    /// query.
+    loose: Vec<u32>,
+}
+
+/// Whether every number of a capsule is finite (a negative radius is
+/// treated as finite: it only shrinks the capsule).
+fn finite(c: &Capsule) -> bool {
+    c.a.x.is_finite()
+        && c.a.y.is_finite()
+        && c.b.x.is_finite()
+        && c.b.y.is_finite()
+        && c.radius.is_finite()
+}
+
+/// A capsule's box, inflated by its radius (when positive).
+fn capsule_box(c: &Capsule) -> ([f64; 2], [f64; 2]) {
+    let r = c.radius.max(0.0);
+    (
+        [c.a.x.min(c.b.x) - r, c.a.y.min(c.b.y) - r],
+        [c.a.x.max(c.b.x) + r, c.a.y.max(c.b.y) + r],
+    )
+}
+
+impl Grid {
+    /// The cell side (m) for `n` items spread over `[lo, hi]`: about
+    /// [`CELLS_PER_ITEM`] cells per item, within [`MAX_DIM`] cells along
+    /// each axis and [`MAX_CELLS`] in all.
+    fn cell_size(lo: [f64; 2], hi: [f64; 2], n: usize) -> f64 {
+        let (w, t) = (hi[0] - lo[0], hi[1] - lo[1]);
+        let longest = w.max(t);
+        if !(longest.is_finite() && longest > 0.0) {
+            return 1.0;
+        }
+        let target = (n as f64 * CELLS_PER_ITEM).clamp(1.0, MAX_CELLS);
+        // A thin extent still gets square cells; keep the count bounded.
+        let area = w.max(longest / MAX_DIM) * t.max(longest / MAX_DIM);
+        (area / target).sqrt().max(longest / MAX_DIM)
+    }
+
+    /// Indexes `capsules`, and `regions` by their boxes (`(lo, hi)`, each
+    /// within the capsules' extent: a region's edges are capsules).
+    pub fn build(capsules: &[Capsule], regions: &[([f64; 2], [f64; 2])]) -> Grid {
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        let mut loose = Vec::new();
+        let mut indexed = Vec::with_capacity(capsules.len());
+        for (i, c) in capsules.iter().enumerate() {
+            if finite(c) {
+                let (l, h) = capsule_box(c);
+                lo = [lo[0].min(l[0]), lo[1].min(l[1])];
+                hi = [hi[0].max(h[0]), hi[1].max(h[1])];
+                indexed.push(i);
+            } else {
+                loose.push(i as u32);
+            }
+        }
+        if indexed.is_empty() {
+            lo = [0.0, 0.0];
+            hi = [0.0, 0.0];
+        }
+        let mut h = Grid::cell_size(lo, hi, indexed.len());
+        loop {
+            let frame = Frame::new(lo, hi, h);
+            // Count the entries first: long or large items in small cells
+            // could make them explode; then coarsen the grid.
+            let mut entries = 0_usize;
+            for &i in &indexed {
+                let c = &capsules[i];
+                frame.cover(c.a, c.b, c.radius.max(0.0), |_, i0, i1| {
+                    entries += i1 - i0 + 1
+                });
+            }
+            let budget = 16 * indexed.len() + 4 * frame.cells() + 64;
+            if entries > budget && frame.cells() > 1 {
+                h *= 2.0;
+                continue;
+            }
+            let caps = Cells::build(&frame, capsules.len(), |item, emit| {
+                let c = &capsules[item];
+                if finite(c) {
+                    frame.cover(c.a, c.b, c.radius.max(0.0), &mut *emit);
+                }
+            });
+            let regs = Cells::build(&frame, regions.len(), |item, emit| {
+                let (l, h) = regions[item];
+                if l.iter().chain(&h).all(|v| v.is_finite()) && l[0] <= h[0] && l[1] <= h[1] {
+                    let (i0, i1) = (frame.col(l[0]), frame.col(h[0]));
+                    for j in frame.row(l[1])..=frame.row(h[1]) {
+                        emit(j, i0, i1);
+                    }
+                }
+            });
+            return Grid {
+                frame,
+                capsules: caps,
+                regions: regs,
+                loose,
+            };
+        }
+    }
+
+    /// Regions whose box cell holds `p` (a superset of those containing it;
+    /// none for a point outside the grid).
+    pub fn regions_at(&self, p: Point2<f64>) -> &[u32] {
+        let f = &self.frame;
+        let (fx, fy) = ((p.x - f.x0) * f.inv_h, (p.y - f.y0) * f.inv_h);
+        if !(fx >= 0.0 && fy >= 0.0 && fx < f.nx as f64 && fy < f.ny as f64) {
+            return &[];
+        }
+        self.regions.of(f.row(p.y) * f.nx + f.col(p.x))
+    }
+
+    /// The item minimising `distance(item)` among those within `max_range`
+    /// (m, inclusive) of `p`, ties to the lowest item; `distance` must be
+    /// the exact distance from `p` to the item's capsule (≥ 0). Stops at the
+    /// first item at distance 0.
+    pub fn nearest(
+        &self,
+        p: Point2<f64>,
+        max_range: f64,
+        distance: impl Fn(u32) -> f64,
+    ) -> Option<(u32, f64)> {
+        let mut s = Search {
+            best: None,
+            bound: max_range,
+        };
+        for &item in &self.loose {
+            s.consider(item, distance(item));
+        }
+        let f = &self.frame;
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            // Scan everything: no cell is nearer than another.
+            for &item in &self.capsules.items {
+                s.consider(item, distance(item));
+            }
+            return s.best;
+        }
+        let (ci, cj) = (f.col(p.x), f.row(p.y));
+        let c0 = cj * f.nx + ci;
+        // A query bounded by less than a cell: the (at most 3 × 3) cells of
+        // its box, its own cell first.
+        if max_range <= f.h {
+            let r = max_range + f.pad;
+            self.scan(ci, cj, p, &mut s, &distance);
+            for j in f.row(p.y - r)..=f.row(p.y + r) {
+                for i in f.col(p.x - r)..=f.col(p.x + r) {
+                    if s.done() {
+                        return s.best;
+                    }
+                    if (i, j) != (ci, cj) {
+                        self.scan(i, j, p, &mut s, &distance);
+                    }
+                }
+            }
+            return s.best;
+        }
+        // Otherwise rings of cells, nearest first. Rings nearer than the
+        // nearest non-empty cell are empty.
+        let first = usize::from(
+            self.capsules
+                .empty_rings
+                .get(c0)
+                .copied()
+                .unwrap_or(u16::MAX),
+        );
+        if first == usize::from(u16::MAX) {
+            return s.best;
+        }
+        let mut k = first;
+        loop {
+            if s.done() {
+                return s.best;
+            }
+            // Cells of ring k lie outside the box of rings < k: the
+            // distance from p to its sides that still have cells beyond.
+            let (i_lo, i_hi) = (ci as isize - k as isize, ci + k);
+            let (j_lo, j_hi) = (cj as isize - k as isize, cj + k);
+            let mut reach = f64::INFINITY;
+            if i_lo >= 0 {
+                reach = reach.min(p.x - f.left(ci + 1 - k));
+            }
+            if i_hi < f.nx {
+                reach = reach.min(f.left(ci + k) - p.x);
+            }
+            if j_lo >= 0 {
+                reach = reach.min(p.y - f.bottom(cj + 1 - k));
+            }
+            if j_hi < f.ny {
+                reach = reach.min(f.bottom(cj + k) - p.y);
+            }
+            if reach == f64::INFINITY {
+                return s.best; // The ring is past every side of the grid.
+            }
+            if k > 0 && reach.max(0.0) - f.pad > s.bound {
+                return s.best;
+            }
+            if k == 0 {
+                self.scan(ci, cj, p, &mut s, &distance);
+            } else {
+                let i0 = i_lo.max(0) as usize;
+                let i1 = i_hi.min(f.nx - 1);
+                // Bottom and top rows of the ring, then its two sides.
+                if j_lo >= 0 {
+                    for i in i0..=i1 {
+                        self.scan(i, j_lo as usize, p, &mut s, &distance);
+                    }
+                }
+                if j_hi < f.ny {
+                    for i in i0..=i1 {
+                        self.scan(i, j_hi, p, &mut s, &distance);
+                    }
+                }
+                let j0 = (j_lo + 1).max(0) as usize;
+                let j1 = (j_hi - 1).min(f.ny - 1);
+                for j in j0..=j1 {
+                    if i_lo >= 0 {
+                        self.scan(i_lo as usize, j, p, &mut s, &distance);
+                    }
+                    if i_hi < f.nx {
+                        self.scan(i_hi, j, p, &mut s, &distance);
+                    }
+                }
+            }
+            k += 1;
+        }
+    }
+
+    /// Considers the items of cell `(i, j)` unless the cell is farther than
+    /// the search's bound.
+    #[inline]
+    fn scan(
+        &self,
+        i: usize,
+        j: usize,
+        p: Point2<f64>,
+        s: &mut Search,
+        distance: &impl Fn(u32) -> f64,
+    ) {
+        let f = &self.frame;
+        let cell = self.capsules.of(j * f.nx + i);
+        if cell.is_empty() || f.cell_distance(p, i, j) > s.bound {
+            return;
+        }
+        for &item in cell {
+            s.consider(item, distance(item));
+        }
+    }
+
+    /// Calls `visit(item)` for every item whose capsule may come within
+    /// `margin` (m, ≥ 0) of segment `a–b` (a superset; an item may be
+    /// visited more than once); stops early when `visit` returns `true`,
+    /// and then returns `true`.
+    pub fn near_segment(
+        &self,
+        a: Point2<f64>,
+        b: Point2<f64>,
+        margin: f64,
+        mut visit: impl FnMut(u32) -> bool,
+    ) -> bool {
+        for &item in &self.loose {
+            if visit(item) {
+                return true;
+            }
+        }
+        let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+        if !(finite && margin.is_finite()) {
+            // Not coverable: every item is a candidate.
+            return self.capsules.items.iter().any(|&item| visit(item));
+        }
+        let f = &self.frame;
+        let mut stop = false;
+        f.cover(a, b, margin.max(0.0), |j, i0, i1| {
+            if stop {
+                return;
+            }
+            for c in j * f.nx + i0..=j * f.nx + i1 {
+                for &item in self.capsules.of(c) {
+                    if visit(item) {
+                        stop = true;
+                        return;
+                    }
+                }
+            }
+        });
+        stop
+    }
+}
