@@ -17,7 +17,9 @@
 //!    component `max(0, v·heading)` (unicycle-like: it turns on the spot to
 //!    reverse).
 //! 4. The move never enters an obstacle: with `t = World::first_contact`
-//!    for a disc of `robot.radius`, a move with `t < 1` stops at
+//!    for a disc of `robot.radius` (not computed, and 1, when the move is
+//!    shorter than [`free_move`] of the clearance just sensed), a move with
+//!    `t < 1` stops at
 //!    `t` less [`CONTACT_MARGIN`] m, and the step counts as one *contact*
 //!    (the outcome counts steps that were clipped, not touching time).
 //! 5. The goal is reached when the centre ends within `goal_tolerance` of
@@ -45,7 +47,7 @@ use crate::geometry::{closest_point_on_segment, point};
 use crate::munav::MuNav;
 use crate::scenario::{Obstacle, Scenario};
 use crate::sensor::{Percept, SensorModel};
-use crate::world::World;
+use crate::world::{TOUCH_TOLERANCE, World};
 
 /// Distance (m) kept between the robot's disc and an obstacle when a move
 /// is clipped, so that rounding never lets it touch.
@@ -326,6 +328,9 @@ pub struct Simulation {
     telemetry: Vec<f64>,
     recorder: Recorder,
     recording: bool,
+    /// Moves shorter than this (m) from the current position cannot reach
+    /// an obstacle (see [`free_move`]); set by every sensing.
+    free_move: f64,
 }
 
 impl Simulation {
@@ -388,6 +393,7 @@ impl Simulation {
             contacts: 0,
             min_clearance: f64::INFINITY,
             recording: true,
+            free_move: 0.0,
             scenario,
             source,
             world,
@@ -441,6 +447,9 @@ impl Simulation {
             &mut self.rng,
         );
         let radius = self.scenario.robot.radius;
+        // Nothing within range means every obstacle is farther than it.
+        let clearance = reading.true_distance.unwrap_or(self.sensor.range());
+        self.free_move = free_move(clearance, radius, self.position);
         match reading.true_distance {
             Some(d) => self.min_clearance = self.min_clearance.min(d - radius),
             // Nothing within range: the clearance is at least range − radius,
@@ -485,7 +494,12 @@ impl Simulation {
         let start = self.position;
         let mut end = start + displacement;
         let radius = self.scenario.robot.radius;
-        let t = self.world.first_contact(start, end, radius);
+        // The swept-disc test only when the move could reach an obstacle.
+        let t = if displacement.norm() < self.free_move {
+            1.0
+        } else {
+            self.world.first_contact(start, end, radius)
+        };
         if t < 1.0 {
             let len = displacement.norm();
             let t_safe = if len > 0.0 {
@@ -700,6 +714,19 @@ impl Simulation {
     pub fn set_scenario(&mut self, scenario: &Scenario) -> Result<(), ScenarioError> {
         self.replace(scenario.clone())
     }
+}
+
+/// The longest move (m) that provably leaves [`World::first_contact`] at
+/// 1 for a disc of `radius` (m) at `position` whose centre is `clearance`
+/// (m) from the nearest obstacle: every point of a shorter move is farther
+/// than `radius` plus twice [`TOUCH_TOLERANCE`] from every obstacle, so no
+/// capsule is touched or entered along it (the margin also covers the
+/// rounding of the test, relative to the coordinates' size). Negative when
+/// the disc is already that close, and NaN-safe (a NaN gives a NaN, which
+/// no move length is below).
+pub fn free_move(clearance: f64, radius: f64, position: Point2<f64>) -> f64 {
+    let scale = position.x.abs() + position.y.abs() + 1.0;
+    clearance - radius - 2.0 * TOUCH_TOLERANCE - 1e-12 * scale
 }
 
 /// Wraps an angle into (−π, π] (rad).

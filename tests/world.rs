@@ -9,7 +9,7 @@ use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-const EXACT: f64 = 1e-9;
+const EXACT: f64 = 1e-12;
 
 fn pt(q: [f64; 2]) -> Point2<f64> {
     Point2::new(q[0], q[1])
@@ -454,4 +454,66 @@ fn invalid_worlds_do_not_panic() {
             }
         }
     }
+}
+
+/// The simulation skips `first_contact` for moves shorter than
+/// `sim::free_move` of the sensed clearance: on random worlds of every
+/// obstacle type, every such move (in any direction, up to the bound
+/// itself) is indeed free, for discs of several radii.
+#[test]
+fn moves_shorter_than_the_free_move_are_never_clipped() {
+    let mut checked = 0;
+    for (w, seed) in [(mixed_world(60, 8), 81), (random_world(2_000, 9), 82)] {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        for _ in 0..3_000 {
+            let a = random_point(&mut rng, &w);
+            let radius = rng.random_range(0.0..0.4);
+            let clearance = w.clearance(a);
+            let free = munav::sim::free_move(clearance, radius, a);
+            if free.is_nan() || free <= 0.0 {
+                continue;
+            }
+            // Lengths up to just below the bound, biased towards it.
+            let len = free * (1.0 - rng.random_range(0.0_f64..1.0).powi(4)) * (1.0 - 1e-15);
+            let angle = rng.random_range(0.0..std::f64::consts::TAU);
+            let b = a + Vector2::new(angle.cos(), angle.sin()) * len;
+            assert_eq!(
+                w.first_contact(a, b, radius),
+                1.0,
+                "{a}→{b}, radius {radius}, clearance {clearance}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 2_000, "{checked}");
+}
+
+/// A world like an imported occupancy map: thousands of small rectangles
+/// in a dense maze-like pattern (the grid index's hard case: many
+/// primitives per sensing range), checked against brute force.
+#[test]
+fn closest_matches_brute_force_on_a_dense_rect_map() {
+    let mut rng = ChaCha8Rng::seed_from_u64(91);
+    let mut obstacles = Vec::new();
+    let cell = 0.05;
+    for j in 0..200 {
+        for i in 0..200 {
+            // Walls on a 10-cell lattice with gaps, plus clutter.
+            let wall = (i % 10 == 0 || j % 10 == 0) && rng.random_range(0..4) != 0;
+            if wall || rng.random_range(0..40) == 0 {
+                let (x, y) = (f64::from(i) * cell, f64::from(j) * cell);
+                obstacles.push(Obstacle::Rect {
+                    min: [x, y],
+                    max: [x + cell, y + cell],
+                });
+            }
+        }
+    }
+    let bounds = Bounds {
+        min: [-0.5, -0.5],
+        max: [10.5, 10.5],
+    };
+    let w = World::new(&obstacles, Some(&bounds));
+    assert!(w.edge_count() > 20_000, "{}", w.edge_count());
+    check_closest(&w, 60, 92);
 }
