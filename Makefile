@@ -4,6 +4,7 @@
 # and, for development:
 #   make build  set up and build the wasm package into www/pkg/
 #   make bench  build, then benchmark the wasm module under Node
+#   make bench-page  build, then benchmark the demo page in headless Chromium
 #
 # scripts/setup.sh installs what the machine lacks (idempotent);
 # scripts/wasm-cargo.sh runs cargo for wasm32 with whichever toolchain setup found.
@@ -20,7 +21,7 @@ define build_pkg
 	if [ -f scripts/vendor.mjs ]; then node scripts/vendor.mjs; fi
 endef
 
-.PHONY: setup build demo test bench
+.PHONY: setup build demo test bench bench-page
 
 setup:
 	bash scripts/setup.sh
@@ -43,3 +44,7 @@ test: setup
 
 bench: build
 	node bench/wasm-bench.mjs
+
+# The page in headless Chromium at max speed: steps/s and fps (not part of `make test`).
+bench-page: build
+	node bench/page-bench.mjs

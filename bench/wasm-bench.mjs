@@ -7,8 +7,9 @@
 // until at least S seconds (default 0.5) of stepping have been measured; a run
 // that finishes (reached / unreachable / timeout) is restarted with reset().
 // Steps per second = steps done / time spent inside sim.step(), with the
-// recorder on (as in the demo). Wall-clock numbers: they depend on the
-// machine and on what else it is doing.
+// recorder on (as in the demo) and off (sim.setRecording(false), the bare
+// step, as `munav bench` measures natively). Wall-clock numbers: they depend
+// on the machine and on what else it is doing.
 
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
@@ -40,9 +41,10 @@ await api.default({ module_or_path: readFileSync(path.join(pkg, 'munav_bg.wasm')
 const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
 const CHUNK = 1000;
 
-function measure(scenario, algorithm, budget = seconds) {
+function measure(scenario, algorithm, budget = seconds, recording = true) {
   const sim = new api.Simulation(scenario, algorithm);
   try {
+    if (!recording) sim.setRecording(false);
     let steps = 0;
     let elapsed = 0;
     let runs = 0;
@@ -72,7 +74,9 @@ const results = [];
 for (const family of api.presets()) {
   const scenario = api.preset(family.name, {});
   for (const algorithm of ALGORITHMS) {
-    results.push({ family: family.name, algorithm, ...measure(scenario, algorithm) });
+    for (const recording of [true, false]) {
+      results.push({ family: family.name, algorithm, recording, ...measure(scenario, algorithm, seconds, recording) });
+    }
   }
 }
 
@@ -87,14 +91,16 @@ if (json) {
   console.log(JSON.stringify({ machine, results }, null, 2));
 } else {
   console.log(`munav ${machine.munav} wasm, Node ${machine.node}, ${machine.cpu} (${machine.cores} cores)`);
-  console.log('steps per second (thousands), family default scenarios:');
-  console.log(['family'.padEnd(10), ...ALGORITHMS.map((a) => a.padStart(11))].join(''));
+  console.log('steps per second (thousands), family default scenarios, recorder on / off:');
+  console.log(`| family | ${ALGORITHMS.join(' | ')} |`);
+  console.log(`|---|${ALGORITHMS.map(() => '--:').join('|')}|`);
   const families = [...new Set(results.map((r) => r.family))];
   for (const family of families) {
     const row = ALGORITHMS.map((algorithm) => {
-      const r = results.find((x) => x.family === family && x.algorithm === algorithm);
-      return (r.steps_per_second / 1000).toFixed(0).padStart(11);
+      const rate = (recording) =>
+        (results.find((x) => x.family === family && x.algorithm === algorithm && x.recording === recording).steps_per_second / 1000).toFixed(0);
+      return `${rate(true)} / ${rate(false)}`;
     });
-    console.log([family.padEnd(10), ...row].join(''));
+    console.log(`| ${family} | ${row.join(' | ')} |`);
   }
 }

@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 
 OUT=www/pkg
 PROFILE=wasm-release
+# binaryen's level; WASM_OPT_LEVEL=-Os etc. to compare (README, "Size and speed").
+WASM_OPT_LEVEL=${WASM_OPT_LEVEL:--O3}
 WASM=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.wasm
 OPT=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
 
@@ -52,7 +54,7 @@ smoke() {
 # The features are those rustc's wasm32 target enables by default.
 optimised=0
 if command -v wasm-opt >/dev/null 2>&1; then
-    if wasm-opt -Os --enable-bulk-memory --enable-mutable-globals \
+    if wasm-opt "$WASM_OPT_LEVEL" --enable-bulk-memory --enable-mutable-globals \
         --enable-nontrapping-float-to-int --enable-sign-ext \
         --enable-reference-types --enable-multivalue \
         "$WASM" -o "$OPT"; then
@@ -76,4 +78,4 @@ fi
 raw=$(wc -c <"$OUT/munav_bg.wasm")
 gz=$(gzip -9 -c "$OUT/munav_bg.wasm" | wc -c)
 printf 'www/pkg/munav_bg.wasm: %d bytes raw, %d bytes gzipped (gzip -9)%s\n' \
-    "$raw" "$gz" "$([ "$optimised" = 1 ] && echo ', wasm-opt -Os' || echo ', not wasm-opt optimised')"
+    "$raw" "$gz" "$([ "$optimised" = 1 ] && echo ", wasm-opt $WASM_OPT_LEVEL" || echo ', not wasm-opt optimised')"

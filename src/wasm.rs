@@ -547,6 +547,14 @@ impl Simulation {
         self.inner.reset();
     }
 
+    /// Turns the recorder on or off (on by default): off, steps record no
+    /// trajectory or telemetry samples (what is recorded stays), as for
+    /// benchmarks that measure the bare step.
+    #[wasm_bindgen(js_name = setRecording)]
+    pub fn set_recording(&mut self, on: bool) {
+        self.inner.set_recording(on);
+    }
+
     /// The current scenario object (with any edits).
     ///
     /// # Errors

@@ -7,7 +7,7 @@
 // the context, runs the frame loop and starts the page. Nothing is global.
 
 import { loadMunav, errorMessage } from './wasm.js';
-import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
+import { Runner, Phase, startLoop, achievedLabel } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
 import { wireWorldTools } from './worldtools.js';
@@ -142,17 +142,15 @@ function frame(app, dt) {
     if (state.sinceReadout >= READOUT_PERIOD_S) {
       state.sinceReadout = 0;
       updateReadouts(app);
+      document.getElementById('speed-label').textContent = achievedLabel(runner.stepsPerSecond, runner.achieved);
     }
     if (state.sincePlot >= PLOT_PERIOD_S) {
       state.sincePlot = 0;
       app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
     }
   }
-  // Keep up with the display: when frames come late (slow drawing, a busy
-  // machine), spend less of the next ones stepping; recover slowly.
-  const drawMs = performance.now() - t0;
-  const late = dt > 0.021 || drawMs > 6;
-  runner.budgetMs = Math.max(2, Math.min(FRAME_BUDGET_MS, late ? runner.budgetMs * 0.8 : runner.budgetMs + 0.2));
+  // Keep up with the display: step for what the frame leaves after drawing.
+  runner.planBudget(dt * 1000, performance.now() - t0);
 }
 
 // ---- start ------------------------------------------------------------------
@@ -187,6 +185,8 @@ function start(app) {
   syncControls(app);
   updateButtons(app);
   startLoop((dt) => frame(app, dt));
+  // `?bench`: bench/page-bench.mjs reads the runner's step count.
+  if (new URLSearchParams(location.search).has('bench')) window.munavBench = app;
   document.body.dataset.ready = 'true';
 }
 

@@ -74,6 +74,9 @@ export class Renderer {
     this.ctx = canvas.getContext('2d');
     this.staticLayer = document.createElement('canvas');
     this.trailLayer = document.createElement('canvas');
+    /** The U = UL contour, stroked once per (UL, view) and blitted each frame. */
+    this.contourLayer = document.createElement('canvas');
+    this.contourDrawn = null;
     this.view = { cx: 0, cy: 0, scale: 40 };
     this.width = 0;
     this.height = 0;
@@ -98,7 +101,7 @@ export class Renderer {
     this.width = w;
     this.height = h;
     this.dpr = dpr;
-    for (const c of [this.canvas, this.staticLayer, this.trailLayer]) {
+    for (const c of [this.canvas, this.staticLayer, this.trailLayer, this.contourLayer]) {
       c.width = Math.round(w * dpr);
       c.height = Math.round(h * dpr);
     }
@@ -109,6 +112,7 @@ export class Renderer {
   viewChanged() {
     this.staticDirty = true;
     this.trailEpoch += 1;
+    this.contourDrawn = null;
   }
 
   /** Centres and scales the view on a world box {min, max} (m). */
@@ -165,6 +169,7 @@ export class Renderer {
     this.field = field ? { ...field, box } : null;
     this.fieldImage = field ? fieldImage(field) : null;
     this.contourCache = { ul: NaN, segments: [] };
+    this.contourDrawn = null;
     this.staticDirty = true;
   }
 
@@ -416,28 +421,51 @@ export class Renderer {
     if (frame.preview) frame.preview(ctx, this);
   }
 
+  /**
+   * The U = UL line, from the cached field. The marching squares run again
+   * only when UL moved the line by a visible amount (over half a pixel at
+   * the current zoom: the line lies where the distance to the obstacles is
+   * ρ_L = 1 / (√UL + 1/ρmax), eq. (1) inverted), and the dashed segments
+   * are stroked into their own layer only then (or when the view moved);
+   * every other frame blits that layer.
+   */
   drawEquipotential(ctx, ul) {
     const f = this.field;
-    if (this.contourCache.ul !== ul) {
+    const rhoMax = f.rho_max > 0 ? f.rho_max : 1;
+    const lineAt = (u) => 1 / (Math.sqrt(Math.max(0, u)) + 1 / rhoMax);
+    const cached = this.contourCache.ul;
+    const moved = !Number.isFinite(cached) || Math.abs(lineAt(ul) - lineAt(cached)) * this.view.scale > 0.5;
+    if (moved) {
       const { box, cols, rows } = f;
       const dx = (box.max[0] - box.min[0]) / cols;
       const dy = (box.max[1] - box.min[1]) / rows;
       const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
       this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at) };
+      this.contourDrawn = null;
     }
-    const s = this.contourCache.segments;
-    ctx.strokeStyle = COLORS.ul;
-    ctx.lineWidth = 1.25;
-    ctx.setLineDash([4, 3]);
-    ctx.beginPath();
-    for (let k = 0; k < s.length; k += 4) {
-      const [x0, y0] = this.toScreen([s[k], s[k + 1]]);
-      const [x1, y1] = this.toScreen([s[k + 2], s[k + 3]]);
-      ctx.moveTo(x0, y0);
-      ctx.lineTo(x1, y1);
+    if (this.contourDrawn !== this.contourCache) {
+      const layer = this.contourLayer.getContext('2d');
+      layer.setTransform(1, 0, 0, 1, 0, 0);
+      layer.clearRect(0, 0, this.contourLayer.width, this.contourLayer.height);
+      layer.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+      const s = this.contourCache.segments;
+      layer.strokeStyle = COLORS.ul;
+      layer.lineWidth = 1.25;
+      layer.setLineDash([4, 3]);
+      layer.beginPath();
+      for (let k = 0; k < s.length; k += 4) {
+        const [x0, y0] = this.toScreen([s[k], s[k + 1]]);
+        const [x1, y1] = this.toScreen([s[k + 2], s[k + 3]]);
+        layer.moveTo(x0, y0);
+        layer.lineTo(x1, y1);
+      }
+      layer.stroke();
+      this.contourDrawn = this.contourCache;
     }
-    ctx.stroke();
-    ctx.setLineDash([]);
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(this.contourLayer, 0, 0);
+    ctx.restore();
   }
 
   /**

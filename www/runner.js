@@ -10,8 +10,13 @@
 // The simulation itself advances in fixed steps (dt, in Rust). Each animation
 // frame adds (real seconds elapsed × steps per second) to an accumulator and
 // runs its whole part, so the speed does not depend on the monitor's refresh
-// rate. At the fastest setting (`Infinity`) a frame steps for a fixed time
-// budget instead.
+// rate. At the fastest setting (`Infinity`) a frame steps for the time the
+// frame leaves after drawing (`planBudget`): the display's frame interval
+// less the last drawing time and a margin for the browser's own work.
+//
+// `achieved` is the measured rate: steps of the first run per real second,
+// over the last second or so (what the speed readout shows beside the
+// requested speed).
 
 /** The controller's states. */
 export const Phase = Object.freeze({
@@ -38,7 +43,11 @@ export const ALGORITHM_NAMES = {
 };
 
 /** Largest real-time budget (ms) a frame spends stepping. */
-export const FRAME_BUDGET_MS = 10;
+export const FRAME_BUDGET_MS = 14;
+/** Least real-time budget (ms): the simulation always advances. */
+const MIN_BUDGET_MS = 1;
+/** Time (ms) left in every frame for the browser's compositing and input. */
+const FRAME_MARGIN_MS = 3;
 /** Steps per wasm call at the fastest speed. */
 const CHUNK = 200;
 /** Longest real-time gap (s) a frame accounts for (a background tab pauses rAF). */
@@ -59,9 +68,42 @@ export class Runner {
     this.stepsPerSecond = 200;
     this.acc = 0;
     /** Real time (ms) a frame may spend stepping; the owner lowers it when drawing is slow. */
-    this.budgetMs = FRAME_BUDGET_MS;
+    this.budgetMs = 8;
     /** Bumped whenever the runs are rebuilt or reset, so views can drop caches. */
     this.epoch = 0;
+    /** Smoothed frame interval (ms) of the display. */
+    this.frameMs = 1000 / 60;
+    /** Measured steps per second of the first run (0 until it has run). */
+    this.achieved = 0;
+    this.rateSteps = 0;
+    this.rateMs = 0;
+    /** Steps done by all runs together since the runner was made (benchmarks read it). */
+    this.totalSteps = 0;
+  }
+
+  /**
+   * Sizes the next frame's stepping budget at maximum speed from what the
+   * frame leaves: `dtMs` is the real time since the last frame, `drawMs`
+   * what drawing (and readouts) took in it.
+   */
+  planBudget(dtMs, drawMs) {
+    // Track the display's interval (ignoring gaps such as a hidden tab).
+    if (dtMs > 0 && dtMs < 100) this.frameMs += 0.1 * (dtMs - this.frameMs);
+    const interval = Math.max(1000 / 144, Math.min(1000 / 30, this.frameMs));
+    const left = interval - drawMs - FRAME_MARGIN_MS;
+    this.budgetMs = Math.max(MIN_BUDGET_MS, Math.min(FRAME_BUDGET_MS, left));
+  }
+
+  /** Adds `steps` done over `ms` of real time to the measured rate. */
+  measure(steps, ms) {
+    this.rateSteps += steps;
+    this.rateMs += ms;
+    if (this.rateMs >= 500) {
+      const now = (1000 * this.rateSteps) / this.rateMs;
+      this.achieved = this.achieved > 0 ? 0.5 * (this.achieved + now) : now;
+      this.rateSteps = 0;
+      this.rateMs = 0;
+    }
   }
 
   /**
@@ -100,6 +142,9 @@ export class Runner {
 
   restart() {
     this.acc = 0;
+    this.achieved = 0;
+    this.rateSteps = 0;
+    this.rateMs = 0;
     this.epoch += 1;
     this.phase = null;
     this.setPhase(Phase.READY);
@@ -162,6 +207,7 @@ export class Runner {
    */
   advance(dt) {
     if (this.phase !== Phase.RUNNING) return 0;
+    if (dt > 0 && dt <= MAX_FRAME_GAP_S) this.rateMs += dt * 1000;
     let done = 0;
     if (this.stepsPerSecond === Infinity) {
       const t0 = performance.now();
@@ -177,6 +223,7 @@ export class Runner {
         done += this.stepAll(Math.min(left, CHUNK));
       }
     }
+    this.measure(done, 0);
     if (this.allFinished()) this.setPhase(Phase.FINISHED);
     return done;
   }
@@ -185,6 +232,7 @@ export class Runner {
     let first = 0;
     this.runs.forEach((run, i) => {
       const k = run.sim.step(n);
+      this.totalSteps += k;
       if (i === 0) first = k;
     });
     return first;
@@ -221,4 +269,13 @@ export function speedToSlider(sps) {
 }
 export function speedLabel(sps) {
   return sps === Infinity ? 'max' : `${sps} steps/s`;
+}
+
+/** "max · 1.2 M/s achieved": the requested speed and the measured one. */
+export function achievedLabel(sps, achieved) {
+  const requested = speedLabel(sps);
+  if (!(achieved > 0)) return requested;
+  const rate =
+    achieved >= 1e6 ? `${(achieved / 1e6).toFixed(1)} M` : achieved >= 1e4 ? `${Math.round(achieved / 1e3)} k` : `${Math.round(achieved)}`;
+  return `${requested} · ${rate} steps/s achieved`;
 }

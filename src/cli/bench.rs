@@ -1,12 +1,15 @@
-//! `munav bench [--json]`: steps/s per algorithm and family, and
-//! closest-obstacle queries/s at three world sizes.
+//! `munav bench [--json]`: steps/s per algorithm and family with the
+//! recorder off and on, closest-obstacle queries/s at three world sizes,
+//! and a 512 × 512 occupancy-map world (build time, µNav steps/s).
 
 use std::time::Instant;
 
 use clap::Args;
 use munav::Algorithm;
 use munav::presets;
+use munav::scenario::{Bounds, Obstacle, Scenario};
 use munav::sim::Simulation;
+use munav::world::World;
 use nalgebra::Point2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -37,6 +40,8 @@ struct Machine {
 struct StepRate {
     algorithm: &'static str,
     family: &'static str,
+    /// Whether the recorder was on.
+    recording: bool,
     /// Status and length of one run (capped at [`BENCH_STEPS`]).
     status: &'static str,
     steps: u64,
@@ -61,6 +66,145 @@ struct Bench {
     machine: Machine,
     steps: Vec<StepRate>,
     closest: Vec<QueryRate>,
+    grid_map: GridMap,
+}
+
+#[derive(Serialize)]
+struct GridMap {
+    /// Rectangles and primitives of the world.
+    rects: usize,
+    edges: usize,
+    /// `World::new` time (ms), best of three.
+    build_ms: f64,
+    /// µNav on it, recorder off, and on the `office` default for the ratio.
+    steps_per_second: f64,
+    office_steps_per_second: f64,
+}
+
+/// A 512 × 512 occupancy map of 5 cm cells (25.6 m square) as an importer
+/// would turn it into geometry: a seeded 16 × 16 maze of 3-cell-thick walls
+/// plus 1 % clutter cells, every run of occupied cells in a row one
+/// rectangle; start and goal in opposite corner cells of the maze.
+fn grid_map_scenario() -> Scenario {
+    const N: usize = 512;
+    const MAZE: usize = 16;
+    const CELL: usize = N / MAZE;
+    const WALL: usize = 3;
+    let mut rng = ChaCha8Rng::seed_from_u64(512);
+    let mut occupied = vec![false; N * N];
+    let fill = |occupied: &mut Vec<bool>, i0: usize, i1: usize, j0: usize, j1: usize| {
+        for j in j0..j1.min(N) {
+            for i in i0..i1.min(N) {
+                occupied[j * N + i] = true;
+            }
+        }
+    };
+    // Every wall present, then a depth-first carve removes the passages.
+    let mut right = vec![true; MAZE * MAZE];
+    let mut up = vec![true; MAZE * MAZE];
+    let mut seen = vec![false; MAZE * MAZE];
+    let mut stack = vec![0_usize];
+    seen[0] = true;
+    while let Some(&c) = stack.last() {
+        let (x, y) = (c % MAZE, c / MAZE);
+        let mut next = Vec::new();
+        if x + 1 < MAZE && !seen[c + 1] {
+            next.push(c + 1);
+        }
+        if x > 0 && !seen[c - 1] {
+            next.push(c - 1);
+        }
+        if y + 1 < MAZE && !seen[c + MAZE] {
+            next.push(c + MAZE);
+        }
+        if y > 0 && !seen[c - MAZE] {
+            next.push(c - MAZE);
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let n = next[rng.random_range(0..next.len())];
+        match n {
+            n if n == c + 1 => right[c] = false,
+            n if n + 1 == c => right[n] = false,
+            n if n == c + MAZE => up[c] = false,
+            _ => up[n] = false,
+        }
+        seen[n] = true;
+        stack.push(n);
+    }
+    for c in 0..MAZE * MAZE {
+        let (x, y) = ((c % MAZE) * CELL, (c / MAZE) * CELL);
+        if right[c] && c % MAZE + 1 < MAZE {
+            fill(&mut occupied, x + CELL - WALL, x + CELL, y, y + CELL + WALL);
+        }
+        if up[c] && c / MAZE + 1 < MAZE {
+            fill(&mut occupied, x, x + CELL + WALL, y + CELL - WALL, y + CELL);
+        }
+    }
+    for c in &mut occupied {
+        if rng.random_range(0..100) == 0 {
+            *c = true;
+        }
+    }
+    // Keep the start and goal cells free.
+    for (ci, cj) in [(0, 0), (MAZE - 1, MAZE - 1)] {
+        for j in cj * CELL + 4..(cj + 1) * CELL - 4 {
+            for i in ci * CELL + 4..(ci + 1) * CELL - 4 {
+                occupied[j * N + i] = false;
+            }
+        }
+    }
+    let size = 0.05;
+    let mut obstacles = Vec::new();
+    for j in 0..N {
+        let mut i = 0;
+        while i < N {
+            if occupied[j * N + i] {
+                let start = i;
+                while i < N && occupied[j * N + i] {
+                    i += 1;
+                }
+                obstacles.push(Obstacle::Rect {
+                    min: [start as f64 * size, j as f64 * size],
+                    max: [i as f64 * size, (j + 1) as f64 * size],
+                });
+            } else {
+                i += 1;
+            }
+        }
+    }
+    let centre = |c: usize| (c as f64 + 0.5) * (CELL as f64) * size;
+    let mut scenario = Scenario::new([centre(0), centre(0)], [centre(MAZE - 1), centre(MAZE - 1)]);
+    scenario.obstacles = obstacles;
+    scenario.bounds = Some(Bounds {
+        min: [0.0, 0.0],
+        max: [N as f64 * size, N as f64 * size],
+    });
+    scenario.max_steps = BENCH_STEPS;
+    scenario
+}
+
+/// Steps per second of one algorithm on a scenario: one run of at most
+/// [`BENCH_STEPS`] steps, repeated from the start until that many steps
+/// have been timed. Returns the first run's outcome and the rate.
+fn step_rate(
+    scenario: &Scenario,
+    algorithm: Algorithm,
+    recording: bool,
+) -> Result<(munav::Outcome, u64, f64), Refused> {
+    let mut sim = Simulation::new(scenario, algorithm)?;
+    sim.set_recording(recording);
+    let t = Instant::now();
+    let outcome = sim.run(BENCH_STEPS);
+    let mut timed = outcome.steps.max(1);
+    while timed < BENCH_STEPS {
+        sim.reset();
+        timed += sim.run(BENCH_STEPS - timed).steps.max(1);
+    }
+    let seconds = t.elapsed().as_secs_f64();
+    Ok((outcome, timed, seconds))
 }
 
 fn machine() -> Machine {
@@ -97,34 +241,31 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
     for algorithm in Algorithm::ALL {
         for family in presets::NAMES {
             let scenario = presets::default_scenario(family)?;
-            let mut sim = Simulation::new(&scenario, algorithm)?;
-            sim.set_recording(false);
-            // One run of at most BENCH_STEPS steps, repeated from the start
-            // until BENCH_STEPS steps have been timed in total.
-            let t = Instant::now();
-            let outcome = sim.run(BENCH_STEPS);
-            let mut timed = outcome.steps.max(1);
-            while timed < BENCH_STEPS {
-                sim.reset();
-                timed += sim.run(BENCH_STEPS - timed).steps.max(1);
+            for recording in [false, true] {
+                let (outcome, timed, seconds) = step_rate(&scenario, algorithm, recording)?;
+                let rate = StepRate {
+                    algorithm: algorithm.name(),
+                    family,
+                    recording,
+                    status: outcome.status.name(),
+                    steps: outcome.steps,
+                    timed_steps: timed,
+                    seconds,
+                    steps_per_second: per_second(timed as f64, seconds),
+                };
+                if !json {
+                    emit(&format!(
+                        "steps   {:<11} {:<10} recorder {:<3} {:>6} steps ({:<11}) {:>12.0} steps/s",
+                        rate.algorithm,
+                        rate.family,
+                        if recording { "on" } else { "off" },
+                        rate.steps,
+                        rate.status,
+                        rate.steps_per_second
+                    ))?;
+                }
+                steps.push(rate);
             }
-            let seconds = t.elapsed().as_secs_f64();
-            let rate = StepRate {
-                algorithm: algorithm.name(),
-                family,
-                status: outcome.status.name(),
-                steps: outcome.steps,
-                timed_steps: timed,
-                seconds,
-                steps_per_second: per_second(timed as f64, seconds),
-            };
-            if !json {
-                emit(&format!(
-                    "steps   {:<10} {:<10} {:>6} steps ({:<11}) {:>12.0} steps/s",
-                    rate.algorithm, rate.family, rate.steps, rate.status, rate.steps_per_second
-                ))?;
-            }
-            steps.push(rate);
         }
     }
     let mut closest = Vec::new();
@@ -161,11 +302,42 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
             closest.push(rate);
         }
     }
+    let map = grid_map_scenario();
+    let mut build_ms = f64::INFINITY;
+    let mut edges = 0;
+    for _ in 0..3 {
+        let t = Instant::now();
+        let world = World::from_scenario(&map);
+        build_ms = build_ms.min(t.elapsed().as_secs_f64() * 1e3);
+        edges = world.edge_count();
+    }
+    let (_, timed, seconds) = step_rate(&map, Algorithm::MuNav, false)?;
+    let office = presets::default_scenario("office")?;
+    let (_, office_timed, office_seconds) = step_rate(&office, Algorithm::MuNav, false)?;
+    let grid_map = GridMap {
+        rects: map.obstacles.len(),
+        edges,
+        build_ms,
+        steps_per_second: per_second(timed as f64, seconds),
+        office_steps_per_second: per_second(office_timed as f64, office_seconds),
+    };
+    if !json {
+        emit(&format!(
+            "grid map 512 x 512: {} rects, {} edges, World::new {:.1} ms; µNav {:.0} steps/s ({:.0} % of office, {:.0} steps/s)",
+            grid_map.rects,
+            grid_map.edges,
+            grid_map.build_ms,
+            grid_map.steps_per_second,
+            100.0 * grid_map.steps_per_second / grid_map.office_steps_per_second,
+            grid_map.office_steps_per_second
+        ))?;
+    }
     if json {
         let report = Bench {
             machine,
             steps,
             closest,
+            grid_map,
         };
         emit(&serde_json::to_string(&report)?)?;
     }
