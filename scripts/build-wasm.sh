@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 OUT=www/pkg
 PROFILE=wasm-release
 # binaryen's level; WASM_OPT_LEVEL=-Os etc. to compare (README, "Size and speed").
-WASM_OPT_LEVEL=${WASM_OPT_LEVEL:--O3}
+WASM_OPT_LEVEL=${WASM_OPT_LEVEL:--Os}
 WASM=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.wasm
 OPT=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
 

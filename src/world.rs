@@ -321,22 +321,15 @@ impl World {
                     // primitives: boundary segments and interior rectangles.
                     let geometry = crate::grid::obstacle_geometry(obstacle);
                     for [a, b] in geometry.segments {
-                        prims.push(Primitive {
-                            capsule: Capsule {
-                                a: point(a),
-                                b: point(b),
-                                radius: 0.0,
-                            },
-                            owner,
+                        caps.push(Capsule {
+                            a: point(a),
+                            b: point(b),
+                            radius: 0.0,
                         });
+                        owners.push(owner);
                     }
                     for [min, max] in geometry.rects {
-                        let ring = rect_ring(min, max);
-                        regions.push(Region {
-                            owner: i,
-                            aabb: ring_aabb(&ring),
-                            ring,
-                        });
+                        regions.push(Region::new(i, rect_ring(min, max)));
                     }
                 }
             }

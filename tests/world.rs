@@ -512,9 +512,10 @@ fn moves_shorter_than_the_free_move_are_never_clipped() {
                 continue;
             }
             // Lengths up to just below the bound, biased towards it.
-            let len = free * (1.0 - rng.random_range(0.0_f64..1.0).powi(4)) * (1.0 - 1e-15);
+            let u: f64 = rng.random_range(0.0..1.0);
+            let len = free * (1.0 - u * u * u * u) * (1.0 - 1e-15);
             let angle = rng.random_range(0.0..std::f64::consts::TAU);
-            let b = a + Vector2::new(angle.cos(), angle.sin()) * len;
+            let b = a + Vector2::new(munav::math::cos(angle), munav::math::sin(angle)) * len;
             assert_eq!(
                 w.first_contact(a, b, radius),
                 1.0,
