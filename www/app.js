@@ -17,6 +17,7 @@ import { createState, editWorld, primaryRun, publishMarkers, refreshField, snaps
 import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
+import { EXPLAIN } from './explain.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -145,6 +146,11 @@ function draw(app) {
     const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;
     if (app.canvas.dataset.robot !== robot) app.canvas.dataset.robot = robot;
   }
+  const bar = renderer.scaleBar;
+  if (bar) {
+    const text = `${bar.metres},${bar.px.toFixed(1)}`;
+    if (app.canvas.dataset.scaleBar !== text) app.canvas.dataset.scaleBar = text;
+  }
   state.dirty = false;
 }
 
@@ -204,6 +210,8 @@ function start(app) {
   buildParamsPanel(app);
   buildNoisePanel(app);
   buildHelp();
+  // The canvas legend explains itself too.
+  for (const el of document.querySelectorAll('#canvas-legend [data-explain]')) el.title = EXPLAIN[el.dataset.explain]?.note ?? '';
   wireControls(app);
   wireFiles(app);
   wireWorldTools(app);

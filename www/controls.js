@@ -68,13 +68,14 @@ export function buildPresetParams(app) {
     input.dataset.testid = `preset-${p.name}`;
     input.dataset.param = p.name;
     const out = document.createElement('output');
-    out.textContent = fmtNum(value);
+    const unit = unitOf(p.doc);
+    out.textContent = `${fmtNum(value)}${unit}`;
     // One drag of the slider is one undoable step: the world before its
     // first movement is kept until the slider is released ('change').
     input.addEventListener('input', () => {
       const v = Number(input.value);
       if (!Number.isFinite(v)) return;
-      out.textContent = fmtNum(v);
+      out.textContent = `${fmtNum(v)}${unit}`;
       const snap = state.presetGesture ?? snapshotWorld(app);
       state.preset.params = { ...state.preset.params, [p.name]: p.integer ? Math.round(v) : v };
       if (regeneratePreset(app, true) && !state.presetGesture) {
@@ -142,6 +143,13 @@ export function niceStep(p) {
   const onGrid = (v) => Math.abs((v - p.min) / step - Math.round((v - p.min) / step)) < 1e-6;
   while (step > 1e-6 && !onGrid(p.default)) step /= 10;
   return step;
+}
+
+/** The unit a preset parameter's doc names in its trailing parentheses ("… (m)", "(degrees, …)"), for display. */
+export function unitOf(doc) {
+  const m = /\((m|degrees|s|m\/s)\b[^)]*\)\s*$/.exec(String(doc));
+  if (!m) return '';
+  return m[1] === 'degrees' ? '°' : ` ${m[1]}`;
 }
 
 /** Sets a doc string's text, with its `code` spans as <code> (never as HTML). */

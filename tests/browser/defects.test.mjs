@@ -193,6 +193,8 @@ test('noise survives a preset switch; sliders hold their defaults; docs show cod
   await demoReady(page);
   await choosePreset(page, 'blocks');
   assert.equal(await page.inputValue('[data-testid="preset-d"]'), '3', 'd holds its default of 3');
+  assert.equal(await page.locator('[data-testid="preset-d"] + output').textContent(), '3 m', 'with its unit');
+  assert.equal(await page.locator('[data-testid="preset-angle"] + output').textContent(), '0°');
   await page.locator('summary', { hasText: 'Sensor noise' }).click();
   const bearing = page.locator('[data-testid="param-bearing_noise"]');
   await bearing.fill('5');

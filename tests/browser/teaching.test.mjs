@@ -58,6 +58,16 @@ test('every readout and plot series explains itself with the paper’s equation'
   const markers = await page.$$eval('[data-testid="markers-legend"] [data-marker]', (els) => els.map((e) => e.title));
   assert.equal(markers.length, 6);
   assert.match(await page.textContent('[data-testid="explain-now"]'), /reached the goal/);
+  // The canvas legend explains hit and leave points and the modes.
+  const legend = await page.$$eval('[data-testid="canvas-legend"] [data-explain]', (els) => Object.fromEntries(els.map((e) => [e.dataset.explain, e.title])));
+  assert.match(legend.hit, /U becomes > 0/);
+  assert.match(legend.leave, /drops back to 0/);
+  assert.match(legend.mode, /Rule 1/);
+  // A scale bar of a round length, drawn to the view's scale.
+  const [metres, px] = (await page.getAttribute(world, 'data-scale-bar')).split(',').map(Number);
+  const scale = Number(await page.getAttribute(world, 'data-scale'));
+  assert.ok([1, 2, 5].some((k) => Math.abs(metres / 10 ** Math.floor(Math.log10(metres)) - k) < 1e-9), `round length ${metres} m`);
+  assert.ok(Math.abs(px - metres * scale) < 0.2, `${metres} m = ${px} px at ${scale} px/m`);
   assert.deepEqual(errors, []);
 });
 
