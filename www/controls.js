@@ -622,10 +622,15 @@ export function wireControls(app) {
   });
   // Narrow screens: tabs switch between the world, the plots and the settings.
   for (const tab of document.querySelectorAll('.tabs [data-tab]')) {
-    tab.addEventListener('click', () => {
+    const show = () => {
       document.body.dataset.tab = tab.dataset.tab;
       for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t === tab));
       app.state.dirty = true;
+    };
+    tab.addEventListener('click', show);
+    // A finger held a little long makes no click; lifting it on the tab still switches.
+    tab.addEventListener('pointerup', (e) => {
+      if (e.pointerType !== 'mouse') show();
     });
   }
   // A click on a compared run's outcome row draws that run on top (again: all alike).

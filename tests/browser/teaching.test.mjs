@@ -222,6 +222,7 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   await page.waitForFunction((g) => document.querySelector('[data-testid="world"]').dataset.goal !== g, goal);
   await shot(page, 'teaching-phone-world');
   await page.tap('[data-testid="tab-plots"]');
+  await page.waitForSelector('body[data-tab="plots"]', { timeout: 5000 });
   await page.locator('[data-testid="plots"]').waitFor({ state: 'visible', timeout: 5000 });
   assert.equal(await page.isVisible(world), false, 'the canvas gives the plots the screen');
   assert.ok(await page.isVisible('[data-testid="run"]'), 'run controls stay');
