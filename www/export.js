@@ -128,6 +128,21 @@ export function svgText(app) {
       out.push(`<circle cx="${X(ob.center[0])}" cy="${Y(ob.center[1])}" r="${(ob.radius * k).toFixed(1)}"/>`);
     } else if (ob.type === 'polygon') {
       out.push(`<polygon points="${ob.points.map(P).join(' ')}"/>`);
+    } else if (ob.type === 'grid') {
+      // One rectangle per run of occupied cells in a row.
+      const bits = Uint8Array.from(atob(ob.cells), (c) => c.charCodeAt(0));
+      const on = (c, r) => (bits[(r * ob.width + c) >> 3] >> ((r * ob.width + c) & 7)) & 1;
+      const cw = ob.resolution * k;
+      for (let r = 0; r < ob.height; r++) {
+        for (let c = 0; c < ob.width; c++) {
+          if (!on(c, r)) continue;
+          let e = c;
+          while (e + 1 < ob.width && on(e + 1, r)) e++;
+          const y = ob.origin[1] + (r + 1) * ob.resolution;
+          out.push(`<rect x="${X(ob.origin[0] + c * ob.resolution)}" y="${Y(y)}" width="${((e - c + 1) * cw).toFixed(1)}" height="${cw.toFixed(1)}" stroke="none"/>`);
+          c = e;
+        }
+      }
     } else if (ob.type === 'wall') {
       out.push(`<polyline points="${ob.points.map(P).join(' ')}" fill="none" stroke="#3d4753" stroke-width="${(ob.thickness * k).toFixed(1)}" stroke-linecap="round" stroke-linejoin="round"/>`);
     }

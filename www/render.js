@@ -9,7 +9,7 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { contour, rotate } from './geometry.js';
+import { contour, rotate, obstacleBox } from './geometry.js';
 import { gridRects } from './grid.js';
 import { runEvents } from './explain.js';
 
@@ -34,15 +34,10 @@ const COLORS = {
   refused: '#e0115f',
 };
 
-/** A point inside or on an obstacle where its label goes (m). */
+/** A point inside or on an obstacle where its label goes (m): the centre of its box. */
 function obstacleAnchor(ob) {
-  if (ob.type === 'circle') return ob.center;
-  if (ob.type === 'rect') return [(ob.min[0] + ob.max[0]) / 2, (ob.min[1] + ob.max[1]) / 2];
-  const pts = ob.points ?? [];
-  if (!pts.length) return [0, 0];
-  const sx = pts.reduce((a, p) => a + p[0], 0);
-  const sy = pts.reduce((a, p) => a + p[1], 0);
-  return [sx / pts.length, sy / pts.length];
+  const b = obstacleBox(ob);
+  return [(b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2];
 }
 
 const channelCache = new WeakMap();
