@@ -10,7 +10,7 @@ import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
-import { wireWorldTools } from './worldtools.js';
+import { wireWorldTools, markTrapStale } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
@@ -42,7 +42,10 @@ function createApp(mod) {
     inputs: { params: {}, noise: {} },
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
-      persist: () => persistSoon(app),
+      persist: () => {
+        persistSoon(app);
+        markTrapStale(app);
+      },
       worldReplaced: () => {
         syncNoiseInputs(app);
         // Indices into the old obstacle list mean nothing in the new one.

@@ -102,6 +102,8 @@ export class Editor {
     this.spaceHeld = false;
     /** The paint cell under the pointer (for the hover outline), or null. */
     this.hoverCell = null;
+    /** The painted cells of the last obstacle list asked about: {obstacles, cell, cells}. */
+    this.paintCache = null;
     this.listen();
   }
 
@@ -353,10 +355,20 @@ export class Editor {
     d.hover = p;
   }
 
+  /** The painted cells of the world at the current cell size (cached per obstacle list). */
+  paintedCells() {
+    const obstacles = this.host.scenario().obstacles;
+    const c = this.paintCache;
+    if (c?.obstacles === obstacles && c.cell === this.cellSize) return c.cells;
+    const { cells } = readCells(obstacles, this.cellSize);
+    this.paintCache = { obstacles, cell: this.cellSize, cells };
+    return cells;
+  }
+
   paintDown(e) {
     const sc = this.host.scenario();
     const cell = this.cellSize;
-    const { cells } = readCells(sc.obstacles, cell);
+    const cells = this.paintedCells();
     const p = this.worldAt(e, false);
     const [i, j] = cellOf(p, cell);
     const key = cellKey(i, j);
@@ -1060,7 +1072,9 @@ export class Editor {
     if (this.hoverCell) {
       const [i, j] = this.hoverCell;
       const [x, y] = r.toScreen([i * c, (j + 1) * c]);
-      ctx.strokeStyle = g?.erase ? RED : ORANGE;
+      // Red where a press would erase (a painted cell), orange where it would paint.
+      const erase = g ? g.erase : this.paintedCells().has(cellKey(i, j));
+      ctx.strokeStyle = erase ? RED : ORANGE;
       ctx.lineWidth = 2;
       ctx.setLineDash([]);
       ctx.strokeRect(x, y, s, s);

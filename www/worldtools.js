@@ -194,6 +194,22 @@ function runInWorker(scenario, algorithms, params, { onProgress, signal, timeLim
   });
 }
 
+/** The world a comparison ran on, to say when the table no longer matches the world. */
+let trapWorld = null;
+
+function worldKey(scenario) {
+  return JSON.stringify(scenario);
+}
+
+/** Marks the comparison's table as out of date once the world differs from the one it ran on. */
+export function markTrapStale(app) {
+  const status = $('trap-status');
+  if (!trapWorld || !app.state.scenario || status.dataset.state !== 'done' || status.dataset.stale === 'true') return;
+  if (worldKey(app.state.scenario) === trapWorld) return;
+  status.dataset.stale = 'true';
+  status.textContent += ' (The world has changed since: press “Try to trap it” again.)';
+}
+
 function wireTrap(app) {
   const button = $('trap-run');
   let controller = null;
@@ -203,6 +219,7 @@ function wireTrap(app) {
       return;
     }
     const scenario = structuredClone(app.state.scenario);
+    trapWorld = worldKey(scenario);
     const algorithms = trapAlgorithms(app);
     controller = new AbortController();
     button.textContent = 'Stop';
@@ -210,6 +227,7 @@ function wireTrap(app) {
     const status = $('trap-status');
     status.textContent = 'Running every algorithm to the end…';
     status.dataset.state = 'running';
+    status.dataset.stale = 'false';
     $('trap').hidden = false;
     const opts = {
       signal: controller.signal,

@@ -195,6 +195,10 @@ test('the maze generator fills the world with a connected maze that a run solves
   }
   assert.match(await page.textContent('[data-testid="trap-status"]'), /Trapped|Nobody|Every/);
   await shot(page, 'editor-trap');
+  // An edit afterwards marks the table as out of date.
+  await page.click('[data-testid="undo"]');
+  await page.waitForSelector('[data-testid="trap-status"][data-stale="true"]');
+  assert.match(await page.textContent('[data-testid="trap-status"]'), /changed since/);
   assert.deepEqual(errors, []);
   await context.close();
 });
