@@ -104,10 +104,12 @@ export function svgText(app) {
   const { scenario } = app.state;
   const box = sceneBox(scenario);
   const k = SVG_SCALE;
-  const W = Math.ceil((box.max[0] - box.min[0]) * k);
-  const H = Math.ceil((box.max[1] - box.min[1]) * k);
-  const X = (x) => ((x - box.min[0]) * k).toFixed(1);
-  const Y = (y) => ((box.max[1] - y) * k).toFixed(1);
+  // A margin, so the arena's border is drawn whole.
+  const M = 8;
+  const W = Math.ceil((box.max[0] - box.min[0]) * k) + 2 * M;
+  const H = Math.ceil((box.max[1] - box.min[1]) * k) + 2 * M;
+  const X = (x) => ((x - box.min[0]) * k + M).toFixed(1);
+  const Y = (y) => ((box.max[1] - y) * k + M).toFixed(1);
   const P = (p) => `${X(p[0])},${Y(p[1])}`;
   const legend = legendEntries(app);
   const lines = outcomeLines(app);
