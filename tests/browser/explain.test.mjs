@@ -1,0 +1,73 @@
+// Known-answer tests of the explain layer's event finder and narrative
+// (www/explain.js, DOM-free), on hand-built channels.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { runEvents, narrate, EXPLAIN, EVENT_KINDS } from '../../www/explain.js';
+
+const NAMES = ['U', 'UL', 'alpha_hat', 'alpha', 'alpha_ub', 'mode', 'hit', 'leave', 'Wg', 'Wt'];
+function channels(rows) {
+  const cols = NAMES.map((_, k) => Float64Array.from(rows.map((r) => r[k])));
+  return (k) => cols[k];
+}
+/** A run: hit at 1, Rule 1 at 2, α̂ (and α) rising by 2π until Rule 2 at 71, UL up by 60 % at 40, leave at 72 (α jumping by `jump`). */
+function run(jump) {
+  const rows = [];
+  for (let i = 0; i < 80; i++) {
+    const on = i >= 1 && i < 72;
+    const ah = Math.min(1, Math.max(0, (i - 1) / 69)) * 2 * Math.PI;
+    const alpha = i >= 72 ? 2 * Math.PI + jump : ah;
+    rows.push([on ? 0.5 : 0, i >= 40 ? 1.6 : 1, ah, alpha, ah + 0.5, i >= 2 && i < 71 ? 1 : 0, i === 1 ? 1 : 0, i === 72 ? 1 : 0, on ? 0.2 : 1, on ? 0.8 : 0]);
+  }
+  return rows;
+}
+const ROWS = run(0.8);
+
+test('events come from the recorded channels', () => {
+  const ev = runEvents(NAMES, channels(ROWS), ROWS.length, 1);
+  assert.deepEqual(ev.hit, [1]);
+  assert.deepEqual(ev.leave, [72]);
+  assert.deepEqual(ev.rule1, [2]);
+  assert.deepEqual(ev.rule2, [71]);
+  assert.deepEqual(ev.alpha, [72], 'only the jump at the leave point, not α following α̂');
+  assert.deepEqual(ev.ul, [40], 'UL marked when it rose by half');
+  // A thinned recording finds hit and leave where U leaves / returns to 0.
+  const thin = runEvents(NAMES, channels(ROWS.map((r) => [...r.slice(0, 6), 0, 0, ...r.slice(8)])), ROWS.length, 2);
+  assert.deepEqual(thin.hit, [1]);
+  assert.deepEqual(thin.leave, [72]);
+});
+
+test('Bug2: hit and leave are its switches into and out of boundary following', () => {
+  const names = ['mode', 'goal_distance', 'hit_distance'];
+  const mode = Float64Array.from([0, 0, 1, 1, 0, 1, 0]);
+  const ev = runEvents(names, (k) => (k === 0 ? mode : new Float64Array(7)), 7, 1);
+  assert.deepEqual(ev.hit, [2, 5]);
+  assert.deepEqual(ev.leave, [4, 6]);
+  assert.deepEqual(ev.rule1, []);
+});
+
+test('the narrative names the latest event with the paper’s rule, and the state otherwise', () => {
+  const ch = channels(ROWS);
+  const ev = runEvents(NAMES, ch, ROWS.length, 1);
+  assert.match(narrate('munav', NAMES, ch, ev, 2, { recent: 0 }), /Rule 1, cond1: f·g < 0/);
+  assert.match(narrate('munav', NAMES, ch, ev, 1, { recent: 0 }), /Hit point/);
+  assert.match(narrate('munav', NAMES, ch, ev, 30, { recent: 0 }), /Forced boundary following, law \(9\)/);
+  assert.match(narrate('munav', NAMES, ch, ev, 71, { recent: 0 }), /Rule 2/);
+  assert.match(narrate('munav', NAMES, ch, ev, 72, { recent: 0 }), /α jumped by 0\.80 rad/);
+  // A leave point without an α jump: α̂ rose by 2π since the hit (Theorem 3).
+  const plain = run(0);
+  const ch2 = channels(plain);
+  const ev2 = runEvents(NAMES, ch2, plain.length, 1);
+  assert.deepEqual(ev2.alpha, []);
+  assert.match(narrate('munav', NAMES, ch2, ev2, 72, { recent: 0 }), /\+2π since the hit point/);
+  assert.match(narrate('munav', NAMES, ch, ev, 79, { recent: 0 }), /Free segment/);
+  assert.match(narrate('munav', NAMES, ch, ev, 79, { status: 'reached' }), /reached the goal/);
+  assert.match(narrate('munav', NAMES, ch, ev, -1), /Press Run/);
+});
+
+test('every kind and quantity has a note', () => {
+  for (const key of ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'gamma', 'phi', 's_phi', 'Wg', 'Wt', 'Wf', 'hit', 'leave', 'mode']) {
+    assert.ok(EXPLAIN[key]?.note.length > 40, key);
+  }
+  for (const kind of ['hit', 'leave', 'rule1', 'rule2', 'alpha', 'ul']) assert.ok(EVENT_KINDS[kind], kind);
+});
