@@ -10,13 +10,14 @@ import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, startLoop, achievedLabel } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
-import { wireWorldTools } from './worldtools.js';
+import { wireWorldTools, markTrapStale } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
 import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
+import { EXPLAIN } from './explain.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -42,7 +43,10 @@ function createApp(mod) {
     inputs: { params: {}, noise: {} },
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
-      persist: () => persistSoon(app),
+      persist: () => {
+        persistSoon(app);
+        markTrapStale(app);
+      },
       worldReplaced: () => {
         syncNoiseInputs(app);
         // Indices into the old obstacle list mean nothing in the new one.
@@ -145,6 +149,11 @@ function draw(app) {
     const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;
     if (app.canvas.dataset.robot !== robot) app.canvas.dataset.robot = robot;
   }
+  const bar = renderer.scaleBar;
+  if (bar) {
+    const text = `${bar.metres},${bar.px.toFixed(1)}`;
+    if (app.canvas.dataset.scaleBar !== text) app.canvas.dataset.scaleBar = text;
+  }
   state.dirty = false;
 }
 
@@ -202,6 +211,8 @@ function start(app) {
   buildParamsPanel(app);
   buildNoisePanel(app);
   buildHelp();
+  // The canvas legend explains itself too.
+  for (const el of document.querySelectorAll('#canvas-legend [data-explain]')) el.title = EXPLAIN[el.dataset.explain]?.note ?? '';
   wireControls(app);
   wireFiles(app);
   wireWorldTools(app);
