@@ -9,9 +9,12 @@ import type { Outcome } from './pkg/munav.js';
  * `preset-params` (a JSON object), `src` (a scenario file's URL),
  * `algorithm`, `autoplay`, `controls` (`minimal` | `full` | `none`),
  * `speed` (steps per second or `max`), `overlays` (comma list of `trail`,
- * `vectors`, `range`, `hitleave`, `heat`). The host reflects the run in its
- * `data-phase` and `data-status` attributes and fires `munav-finished`
- * (detail: the run's {@link Outcome}) when the run ends.
+ * `vectors`, `range`, `hitleave`, `heat`), and the display switches
+ * `plots`, `readout`, `legend`, `explain` (on when present, unless `off` or
+ * `false`) and `height` (a CSS length or a number of px); docs/EMBED.md has
+ * an example of each. The host reflects the run in its `data-phase` and
+ * `data-status` attributes and fires `munav-finished` (detail: the run's
+ * {@link Outcome}) when the run ends.
  */
 export declare class MunavSim extends HTMLElement {
     /** The attributes whose change rebuilds or restyles the simulation. */

@@ -11,6 +11,7 @@
 // same way in the demo and in an installed package:
 //
 //   package.json README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE
+//   docs/    JS_API.md FORMAT.md EMBED.md
 //   pkg/     munav.js munav.d.ts   browser and bundler entry (call init())
 //            node.js node.d.ts     Node entry (instantiated on import)
 //            munav_bindgen.js munav_bindgen.d.ts munav_bg.wasm
@@ -40,7 +41,10 @@ const PKG_FILES = ['munav.js', 'munav.d.ts', 'node.js', 'node.d.ts', 'munav_bind
 /** The element's entry module, relative to www/. */
 const ELEMENT = 'munav-sim.js';
 /** Files of the repository copied to the package's root. */
-const ROOT_FILES = [['npm/README.md', 'README.md'], ['CHANGELOG.md', 'CHANGELOG.md'], ['LICENSE-MIT', 'LICENSE-MIT'], ['LICENSE-APACHE', 'LICENSE-APACHE'], ['npm/munav-sim.d.ts', 'munav-sim.d.ts']];
+const ROOT_FILES = [
+  ['npm/README.md', 'README.md'], ['CHANGELOG.md', 'CHANGELOG.md'], ['LICENSE-MIT', 'LICENSE-MIT'], ['LICENSE-APACHE', 'LICENSE-APACHE'],
+  ['npm/munav-sim.d.ts', 'munav-sim.d.ts'], ['docs/JS_API.md', 'docs/JS_API.md'], ['docs/FORMAT.md', 'docs/FORMAT.md'], ['docs/EMBED.md', 'docs/EMBED.md'],
+];
 
 /** The `[package]` version of Cargo.toml. */
 export function crateVersion() {
