@@ -91,6 +91,9 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   const want = Array.from({ length: 20 }, (_, k) => `${i0 + k},${j}`);
   assert.deepEqual([...cells].sort(), want.sort(), 'exactly the 20 cells under the drag are walls');
   assert.equal(painted.obstacles.length, before.obstacles.length + 1, 'the run is one obstacle (a merged rectangle or a grid)');
+  // A grid obstacle where the module has the type (data-paint-form says which), a rectangle otherwise.
+  const form = await page.getAttribute(world, 'data-paint-form');
+  assert.equal(painted.obstacles.at(-1).type, form === 'grid' ? 'grid' : 'rect', `paint form ${form}`);
 
   // One undo removes the whole stroke; redo brings it back.
   await page.click('[data-testid="undo"]');
@@ -103,6 +106,14 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   assert.equal(paintedCells(await exported(page), cell).size, 0, 'the erasing drag cleared the run');
   await page.click('[data-testid="undo"]');
   assert.equal(paintedCells(await exported(page), cell).size, 20, 'one undo step restores every erased cell');
+  // The eraser tool takes one cell out of a grid (all the painted walls are one obstacle), a rectangle whole.
+  await page.keyboard.press('e');
+  await page.mouse.click(...centre(i0 + 5));
+  const left = paintedCells(await exported(page), cell);
+  assert.equal(left.size, form === 'grid' ? 19 : 0, `${left.size} cells left`);
+  if (form === 'grid') assert.ok(!left.has(`${i0 + 5},${j}`), 'the clicked cell is the one erased');
+  await page.click('[data-testid="undo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20);
   assert.deepEqual(errors, []);
   await context.close();
 });
