@@ -122,7 +122,14 @@ export interface MunavParams {
 }
 
 /** µNav's extensions beyond the paper (the Rust `munav::munav::Extensions`). */
-export interface MunavExtensions {}
+export interface MunavExtensions {
+    /** A Rule 2 switch while U > 0 counts as a leave point and the next Rule 1 switch as a hit point. */
+    switch_segments: boolean;
+    /** Heading to the goal again (γ crossing 0) with U > 0 ends an obstacle segment and starts the next. */
+    heading_segments: boolean;
+    /** A reading that vanishes closer than 0.9·ρmax is a dropout: the previous one is held briefly. */
+    hold_dropouts: boolean;
+}
 
 /** µNav's parameters as given to the module: any subset; missing ones take their defaults. */
 export type MunavParamsInput = Partial<Omit<MunavParams, "extensions">> & {

@@ -15,7 +15,7 @@ const state = { step: true, x: true, y: true, heading: true, status: true, mode:
 const munavParams = { rho_max: true, ul0: true, ul_max: true, lambda1: true, lambda2: true, k1: true, k_gain: true, epsilon: true, v_ref: true, extensions: true };
 
 /** @satisfies {Record<keyof import('munav').MunavExtensions, true>} */
-const munavExtensions = {};
+const munavExtensions = { switch_segments: true, heading_segments: true, hold_dropouts: true };
 
 /** @satisfies {Record<keyof import('munav').PresetInfo, true>} */
 const presetInfo = { name: true, doc: true, params: true };
@@ -47,6 +47,7 @@ const obstacles = {
   circle: { type: true, center: true, radius: true },
   rect: { type: true, min: true, max: true },
   wall: { type: true, points: true, thickness: true },
+  grid: { type: true, origin: true, resolution: true, width: true, height: true, cells: true },
 };
 
 /** @satisfies {Record<import('munav').AlgorithmName, true>} */

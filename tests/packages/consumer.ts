@@ -6,6 +6,8 @@
 
 import init, {
     Simulation,
+    importMap,
+    parseScen,
     memory,
     munavDefaults,
     preset,
@@ -14,6 +16,8 @@ import init, {
     version,
     type AlgorithmName,
     type FieldSample,
+    type ImportOptions,
+    type ScenProblem,
     type MunavParamsInput,
     type Obstacle,
     type Outcome,
@@ -40,7 +44,8 @@ export async function main(): Promise<Outcome> {
     const problems: string[] = validateScenario(mine);
     const defaults = munavDefaults();
     const algorithm: AlgorithmName = "bug2-left";
-    const params: MunavParamsInput = { ul_max: defaults.ul_max, k1: 8, extensions: {} };
+    const params: MunavParamsInput = { ul_max: defaults.ul_max, k1: 8, extensions: { hold_dropouts: false } };
+    const paperLike: boolean = defaults.extensions.switch_segments;
     const sim = new Simulation(scenario, "munav", params);
     const paper = new Simulation(scenario, "munav-paper");
     paper.free();
@@ -57,10 +62,14 @@ export async function main(): Promise<Outcome> {
     const obstacles: Obstacle[] = sim.scenario().obstacles;
     sim.setObstacles([...obstacles, { type: "circle", center: [1, 1], radius: 0.3 }]);
     sim.setGoal([15, 7]);
+    const options: ImportOptions = { cell: 0.5, start: [0, 0], goal: [1, 1] };
+    const imported: ResolvedScenario = importMap("type octile\nheight 2\nwidth 2\nmap\n..\n..\n", "movingai", options);
+    const problemsOfScen: ScenProblem[] = parseScen(new Uint8Array(0));
+    console.log(imported.obstacles.length, problemsOfScen.length);
     const name: AlgorithmName = other.algorithm();
     const v: string = version();
     other.free();
-    console.log(first, problems, done, status, turning, sensed, u, xy.length, name, v);
+    console.log(first, problems, done, status, turning, sensed, u, xy.length, name, v, paperLike);
 
     const el: MunavSim = document.createElement("munav-sim");
     el.setAttribute("preset", "blocks");
@@ -84,6 +93,10 @@ export async function main(): Promise<Outcome> {
     sim.setObstacles([{ type: "circle", center: [1, 1] }]);
     // @ts-expect-error: µNav has no parameter `rho`
     new Simulation(scenario, "munav", { rho: 1 });
+    // @ts-expect-error: an extension is a named flag, not a number
+    new Simulation(scenario, "munav", { extensions: { hold_dropouts: 1 } });
+    // @ts-expect-error: importMap has no option `cel`
+    importMap("", "movingai", { cel: 1 });
     // @ts-expect-error: preset parameters are numbers
     preset("spirals", { n: "2" });
     // @ts-expect-error: a status is a string, not a number

@@ -27,6 +27,6 @@ test('cargo package carries the crate and nothing of the web side', () => {
   assert.ok(tracked.some((f) => f === 'src/wasm_types.d.ts') && tracked.length > 20, 'git lists the sources');
   const missing = tracked.filter((f) => !files.has(f));
   assert.deepEqual(missing, [], 'the crate carries every source, test and example');
-  const foreign = [...files].filter((f) => /^(www|npm|node_modules|target|artifacts|bench|scripts|\.ci|tests\/browser|tests\/packages|docs\/figures)\/|^package(-lock)?\.json$|\.(png|svg)$/.test(f));
+  const foreign = [...files].filter((f) => /^(www|npm|node_modules|target|artifacts|bench|scripts|\.ci|tests\/browser|tests\/packages|docs\/figures)\/|^package(-lock)?\.json$|^docs\/[^/]*\.svg$/.test(f));
   assert.deepEqual(foreign, [], 'the crate carries nothing of the web side, the scripts or build output');
 });
