@@ -112,6 +112,18 @@ fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
     }
 }
 
+/// Parses a command line without running it or printing anything:
+/// `Ok` when it parses (or asks for help or the version), else the
+/// one-line message `main` would print. For the fuzz target and the
+/// property test.
+pub fn check_args<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), String> {
+    match Cli::try_parse_from(args) {
+        Ok(_) => Ok(()),
+        Err(e) if !e.use_stderr() => Ok(()),
+        Err(e) => Err(one_line(&clap_message(&e))),
+    }
+}
+
 /// clap's multi-line error ("error: ...", an indented list, a tip, the
 /// usage, "For more information...") as one line: the message and its
 /// details and tips, without the usage (`--help` shows that).
@@ -171,6 +183,91 @@ mod tests {
     fn the_command_definition_is_consistent() {
         use clap::CommandFactory;
         Cli::command().debug_assert();
+    }
+
+    /// A seeded property test of the parser: 20 000 command lines built
+    /// from the CLI's own words, typos, values and hostile bytes parse or
+    /// are refused on one line, never panic.
+    #[test]
+    fn any_command_line_parses_or_is_refused_on_one_line() {
+        use std::os::unix::ffi::OsStringExt;
+        let words: &[&str] = &[
+            "presets",
+            "preset",
+            "run",
+            "bench",
+            "experiments",
+            "completions",
+            "help",
+            "-",
+            "--set",
+            "--set=n=3",
+            "n=3",
+            "--algo",
+            "--algo=munav",
+            "munav",
+            "bug2-left",
+            "apf",
+            "--max-steps",
+            "-3",
+            "10",
+            "1e99",
+            "--json",
+            "--quick",
+            "--family",
+            "--out",
+            "--help",
+            "-h",
+            "--version",
+            "-V",
+            "bash",
+            "zsh",
+            "spirals",
+            "rooms",
+            "",
+            "=",
+            "--",
+            "--=",
+            "-x",
+            "a\nb",
+            "\u{202e}",
+            "--set=",
+            "x=y=z",
+        ];
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut refused = 0;
+        for _ in 0..20_000 {
+            let len = (next() % 6) as usize;
+            let mut args = vec![OsString::from("munav")];
+            for _ in 0..len {
+                let r = next();
+                let word = if r % 10 == 0 {
+                    // Raw bytes, invalid UTF-8 included.
+                    let bytes: Vec<u8> = (0..(r >> 8) % 6).map(|k| (r >> (k * 8)) as u8).collect();
+                    OsString::from_vec(bytes)
+                } else {
+                    OsString::from(words[(r >> 4) as usize % words.len()])
+                };
+                args.push(word);
+            }
+            if let Err(message) = check_args(args.clone()) {
+                refused += 1;
+                assert!(
+                    !message.contains('\n') && !message.is_empty(),
+                    "{args:?}: {message:?}"
+                );
+            }
+        }
+        assert!(
+            refused > 1000,
+            "only {refused} refusals: the generator is too tame"
+        );
     }
 
     #[test]
