@@ -167,15 +167,25 @@
 //!   drawn at leave points only, so where there are none it cannot help
 //!   whatever its scale. Choosing the tangent only at hit points (and not at
 //!   every Rule 1 switch) or once for the whole run makes mazes worse (31
-//!   of 64 instead of 42), so the re-choice stays.
-//! - **Mazes in general.** On 64 scratch mazes (4×4 to 12×12, cells 1.5–3 m,
-//!   walls 0.3 m, perfect and 20 % braided) both variants reach 42 of 64
-//!   within 400 000 steps: the extensions turn some timeouts into arrivals
-//!   and some arrivals into timeouts. What remains is not a stall of
-//!   Algorithm 1 (α grows) but the cost of the leave rule: each leave
-//!   needs αub ≥ α, i.e. ever more goal-bearing turning, and each new hit
-//!   re-chooses the tangent, so the robot does not follow the maze wall
-//!   consistently. Not solved here.
+//!   of 64 scratch mazes reached instead of 42), so the re-choice stays.
+//! - **Mazes in general.** Not solved. On 72 mazes of the `maze` family
+//!   (4×4 to 16×16, cells 1.5–4 m, perfect and braid 0.2, seeds 1–4,
+//!   400 000 steps) the paper's variant reaches 57, the default 49
+//!   (`hold_dropouts` alone: 57, it changes nothing without dropouts;
+//!   `switch_segments` with it: 52; `heading_segments` with it: 55), 0
+//!   contacts in all; on the family default over seeds 1–24, 21 and 20.
+//!   What remains is not a stall of Algorithm 1 (α grows) but the cost of
+//!   the leave rule: each leave needs αub ≥ α, i.e. ever more goal-bearing
+//!   turning after the latest Rule 1 switch, and each new approach
+//!   re-chooses the tangent, so the robot does not follow the maze's wall
+//!   consistently; the segment extensions make α grow faster and so the
+//!   episodes longer. The default keeps them on because they remove every
+//!   stall of the paper's table (below), which the issue weighs more.
+//! - **Measured choice of the default** (`munav experiments`, full run):
+//!   paper-exact spirals 47/48, s-shaped 61/64 (Ω 4.13 ± 7.81),
+//!   office-bottom 4/8; all extensions on: 48/48, 64/64 (Ω 2.28 ± 3.88),
+//!   7/8, every other row unchanged at 100 %; `heading_segments` and
+//!   `hold_dropouts` without `switch_segments`: 48/48, 61/64, 4/8.
 
 use crate::math;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};

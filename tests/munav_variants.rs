@@ -121,3 +121,24 @@ fn corridor_loops_run_algorithm_one_with_segment_extensions() -> Result<(), Scen
     assert!(ext >= 10, "extended: {ext} leave points");
     Ok(())
 }
+
+/// The `maze` family's default (5×5 perfect maze, 3 m cells, opposite
+/// corners) over 24 seeds: the default µNav never touches a wall and
+/// reaches most goals within 40 000 steps (measured: 17 of 24; 20 of 24
+/// within the family's budget, the paper's variant 21 of 24). The margin
+/// allows for the chaotic sensitivity of long runs to the last bit of a
+/// float; the open problem is in the module docs ("Mazes in general").
+#[test]
+fn seeded_mazes_without_contact() -> Result<(), ScenarioError> {
+    let mut reached = 0;
+    for seed in 1..=24 {
+        let s = munav::presets::generate("maze", &[("seed".to_string(), f64::from(seed))])?;
+        let mut sim = Simulation::new(&s, Algorithm::MuNav)?;
+        sim.set_recording(false);
+        let o = sim.run(40_000);
+        assert_eq!(o.contacts, 0, "seed {seed}: {o:?}");
+        reached += usize::from(o.reached);
+    }
+    assert!(reached >= 15, "{reached} of 24 mazes reached");
+    Ok(())
+}
