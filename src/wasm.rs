@@ -603,7 +603,8 @@ pub fn wasm_memory() -> JsValue {
 
 /// µNav's default parameters (`munav::Params::default()`) as a plain
 /// object `{rho_max, ul0, ul_max, lambda1, lambda2, k1, k_gain, epsilon,
-/// v_ref}`, so that a page shows and resets to the defaults the core uses.
+/// v_ref, extensions: {switch_segments, heading_segments, hold_dropouts}}`,
+/// so that a page shows and resets to the defaults the core uses.
 ///
 /// # Errors
 /// Only if serialization fails (it does not for these plain numbers).
