@@ -116,6 +116,10 @@ fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
 /// `Ok` when it parses (or asks for help or the version), else the
 /// one-line message `main` would print. For the fuzz target and the
 /// property test.
+#[cfg_attr(
+    not(test),
+    expect(dead_code, reason = "used by the property test and fuzz/")
+)]
 pub fn check_args<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), String> {
     match Cli::try_parse_from(args) {
         Ok(_) => Ok(()),
