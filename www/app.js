@@ -7,16 +7,17 @@
 // the context, runs the frame loop and starts the page. Nothing is global.
 
 import { loadMunav, errorMessage } from './wasm.js';
-import { Runner, Phase, FRAME_BUDGET_MS, startLoop } from './runner.js';
+import { Runner, Phase, startLoop, achievedLabel } from './runner.js';
 import { Renderer } from './render.js';
 import { Editor } from './editor.js';
-import { wireWorldTools } from './worldtools.js';
+import { wireWorldTools, markTrapStale } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
 import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
+import { EXPLAIN } from './explain.js';
 import {
   buildPresetSelect, buildPresetParams, buildTools, buildParamsPanel, buildNoisePanel, buildHelp,
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
@@ -42,7 +43,10 @@ function createApp(mod) {
     inputs: { params: {}, noise: {} },
     /** What the state module calls back into (set below, so dependencies stay one way). */
     hooks: {
-      persist: () => persistSoon(app),
+      persist: () => {
+        persistSoon(app);
+        markTrapStale(app);
+      },
       worldReplaced: () => {
         syncNoiseInputs(app);
         // Indices into the old obstacle list mean nothing in the new one.
@@ -145,6 +149,11 @@ function draw(app) {
     const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;
     if (app.canvas.dataset.robot !== robot) app.canvas.dataset.robot = robot;
   }
+  const bar = renderer.scaleBar;
+  if (bar) {
+    const text = `${bar.metres},${bar.px.toFixed(1)}`;
+    if (app.canvas.dataset.scaleBar !== text) app.canvas.dataset.scaleBar = text;
+  }
   state.dirty = false;
 }
 
@@ -181,17 +190,15 @@ function frame(app, dt) {
     if (state.sinceReadout >= READOUT_PERIOD_S) {
       state.sinceReadout = 0;
       updateReadouts(app);
+      document.getElementById('speed-label').textContent = achievedLabel(runner.stepsPerSecond, runner.achieved);
     }
     if (state.sincePlot >= PLOT_PERIOD_S) {
       state.sincePlot = 0;
       app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
     }
   }
-  // Keep up with the display: when frames come late (slow drawing, a busy
-  // machine), spend less of the next ones stepping; recover slowly.
-  const drawMs = performance.now() - t0;
-  const late = dt > 0.021 || drawMs > 6;
-  runner.budgetMs = Math.max(2, Math.min(FRAME_BUDGET_MS, late ? runner.budgetMs * 0.8 : runner.budgetMs + 0.2));
+  // Keep up with the display: step for what the frame leaves after drawing.
+  runner.planBudget(dt * 1000, performance.now() - t0);
 }
 
 // ---- start ------------------------------------------------------------------
@@ -204,6 +211,8 @@ function start(app) {
   buildParamsPanel(app);
   buildNoisePanel(app);
   buildHelp();
+  // The canvas legend explains itself too.
+  for (const el of document.querySelectorAll('#canvas-legend [data-explain]')) el.title = EXPLAIN[el.dataset.explain]?.note ?? '';
   wireControls(app);
   wireFiles(app);
   wireWorldTools(app);
@@ -226,6 +235,8 @@ function start(app) {
   syncControls(app);
   updateButtons(app);
   startLoop((dt) => frame(app, dt));
+  // `?bench`: bench/page-bench.mjs reads the runner's step count.
+  if (new URLSearchParams(location.search).has('bench')) window.munavBench = app;
   document.body.dataset.ready = 'true';
 }
 

@@ -9,7 +9,8 @@
 //   preset         scenario family from presets() (default "blocks")
 //   preset-params  JSON object of that family's parameters, e.g. '{"n": 3}'
 //   src            URL of a scenario JSON file (used instead of preset)
-//   algorithm      munav | munav-paper | bug2-left | bug2-right | apf (default munav)
+//   algorithm      munav | munav-paper | bug2-left | bug2-right | apf | bug1 | distbug |
+//                  tangent-bug | wall-left | wall-right (default munav)
 //   autoplay       start running as soon as the world is loaded
 //   controls *     "minimal" (run/pause, reset, status; the default),
 //                  "full" (plus algorithm and speed) or "none" (a replay

@@ -10,8 +10,11 @@ import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
 import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
 
-/** The algorithms, in shortcut order (1–5); `munav-paper` is µNav exactly as published. */
-export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper'];
+/** The algorithms, in shortcut order (1–9, then 0); `munav-paper` is µNav exactly as published. */
+export const ALGORITHMS = [
+  'munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper',
+  'bug1', 'distbug', 'tangent-bug', 'wall-left', 'wall-right',
+];
 /** The algorithms compare mode runs unless the user picks others. */
 export const COMPARE_DEFAULT = ['munav', 'bug2-left', 'bug2-right', 'apf'];
 /** The canvas overlays that can be switched on and off. */

@@ -23,23 +23,13 @@ const MAZE_FIELDS = [
   { name: 'seed', label: 'seed' },
 ];
 
-/** Names of algorithms the page's runner does not name itself. */
-const EXTRA_NAMES = { 'munav-paper': 'µNav (as published)' };
-
-/** Every algorithm the module accepts, for "Try to trap it": the page's four, and µNav as published where the module has it. */
-function trapAlgorithms(app) {
-  const list = [...ALGORITHMS];
-  try {
-    new app.mod.Simulation(app.state.scenario, 'munav-paper').free();
-    list.splice(1, 0, 'munav-paper');
-  } catch {
-    // An older module without the name: the four algorithms only.
-  }
-  return list;
+/** Every algorithm, for "Try to trap it". */
+function trapAlgorithms() {
+  return [...ALGORITHMS];
 }
 
 function algorithmName(a) {
-  return ALGORITHM_NAMES[a] ?? EXTRA_NAMES[a] ?? a;
+  return ALGORITHM_NAMES[a] ?? a;
 }
 
 // ---- paint ------------------------------------------------------------------
@@ -194,6 +184,22 @@ function runInWorker(scenario, algorithms, params, { onProgress, signal, timeLim
   });
 }
 
+/** The world a comparison ran on, to say when the table no longer matches the world. */
+let trapWorld = null;
+
+function worldKey(scenario) {
+  return JSON.stringify(scenario);
+}
+
+/** Marks the comparison's table as out of date once the world differs from the one it ran on. */
+export function markTrapStale(app) {
+  const status = $('trap-status');
+  if (!trapWorld || !app.state.scenario || status.dataset.state !== 'done' || status.dataset.stale === 'true') return;
+  if (worldKey(app.state.scenario) === trapWorld) return;
+  status.dataset.stale = 'true';
+  status.textContent += ' (The world has changed since: press “Try to trap it” again.)';
+}
+
 function wireTrap(app) {
   const button = $('trap-run');
   let controller = null;
@@ -203,13 +209,15 @@ function wireTrap(app) {
       return;
     }
     const scenario = structuredClone(app.state.scenario);
-    const algorithms = trapAlgorithms(app);
+    trapWorld = worldKey(scenario);
+    const algorithms = trapAlgorithms();
     controller = new AbortController();
     button.textContent = 'Stop';
     button.dataset.state = 'running';
     const status = $('trap-status');
     status.textContent = 'Running every algorithm to the end…';
     status.dataset.state = 'running';
+    status.dataset.stale = 'false';
     $('trap').hidden = false;
     const opts = {
       signal: controller.signal,
