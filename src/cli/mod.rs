@@ -117,7 +117,7 @@ fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
 /// one-line message `main` would print. For the fuzz target and the
 /// property test.
 #[cfg_attr(
-    not(test),
+    not(any(test, fuzzing)),
     expect(dead_code, reason = "used by the property test and fuzz/")
 )]
 pub fn check_args<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), String> {
