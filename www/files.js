@@ -13,6 +13,7 @@ import { ALGORITHMS, OVERLAYS, rebuildRuns, replaceWorld } from './state.js';
 import { syncControls, syncParamInputs, buildPresetParams } from './controls.js';
 import { showMessage } from './readouts.js';
 import { pngBlob, svgText } from './export.js';
+import { isMapDrop, loadMapFiles } from './maps.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -190,8 +191,10 @@ export function wireFiles(app) {
   wrap.addEventListener('drop', (e) => {
     e.preventDefault();
     $('drop-hint').hidden = true;
-    const file = e.dataTransfer?.files?.[0];
-    if (file) loadFile(app, file);
+    const files = e.dataTransfer?.files;
+    // Occupancy maps (.map, .scen, .yaml + image, .pgm, .png): maps.js.
+    if (files && isMapDrop(files)) loadMapFiles(app, files);
+    else if (files?.[0]) loadFile(app, files[0]);
   });
   window.addEventListener('hashchange', () => loadFromHash(app));
 }

@@ -11,6 +11,7 @@
 
 import { contour, rotate } from './geometry.js';
 import { gridRects } from './grid.js';
+import { gridImage } from './gridimage.js';
 import { runEvents } from './explain.js';
 
 const COLORS = {
@@ -198,15 +199,23 @@ export class Renderer {
       ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
     }
     scenario.obstacles.forEach((ob, i) => {
-      this.obstaclePath(ctx, ob);
-      ctx.fillStyle = COLORS.obstacle;
-      if (ob.type === 'wall') {
+      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle) : null;
+      if (bitmap) {
+        // One pixel per cell, scaled without smoothing (gridimage.js).
+        const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
+        const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
+        ctx.imageSmoothingEnabled = false;
+        ctx.drawImage(bitmap, x0, y0, x1 - x0, y1 - y0);
+      } else if (ob.type === 'wall') {
+        this.obstaclePath(ctx, ob);
         ctx.strokeStyle = COLORS.obstacle;
         ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
         ctx.lineCap = 'round';
         ctx.lineJoin = 'round';
         ctx.stroke();
       } else {
+        this.obstaclePath(ctx, ob);
+        ctx.fillStyle = COLORS.obstacle;
         ctx.fill();
         ctx.strokeStyle = COLORS.obstacleEdge;
         ctx.lineWidth = 1;

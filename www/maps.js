@@ -1,0 +1,122 @@
+// Occupancy maps on the page: files dropped on the canvas (a MovingAI `.map`,
+// its `.scen`, a ROS `.yaml` with its `.pgm`/`.png`, or a picture) are handed
+// as bytes to the module's importMap (docs/JS_API.md), which decodes them in
+// the core, so the page, the CLI and the npm package read maps the same way.
+// A dropped `.scen` offers its problems in a picker under the canvas. A
+// refused file keeps the current world. (Grid obstacles are drawn as one
+// bitmap each: gridimage.js.)
+
+import { errorMessage } from './wasm.js';
+import { replaceWorld } from './state.js';
+import { showMessage } from './readouts.js';
+
+const MAP_EXT = /\.(map|scen|ya?ml|pgm|png)$/i;
+
+/** Whether a drop holds map files (rather than a scenario JSON). */
+export function isMapDrop(files) {
+  return [...files].some((f) => MAP_EXT.test(f.name));
+}
+
+const ext = (name) => name.toLowerCase().replace(/^.*\./, '');
+
+/** The last map imported, so that a `.scen` dropped later applies to it. */
+const last = { data: null, kind: null, options: {}, name: '', problems: null, scenName: '' };
+
+/** Imports `data` of `kind` with `options` and replaces the world; false (the world kept) on refusal. */
+function importAndShow(app, data, kind, options, source) {
+  let scenario;
+  try {
+    scenario = app.mod.importMap(data, kind, options);
+  } catch (err) {
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    return false;
+  }
+  if (!replaceWorld(app, scenario, { fit: true, source })) return false;
+  const g = scenario.obstacles[0];
+  showMessage(app, `Loaded ${source}: ${g.width} × ${g.height} cells of ${g.resolution} m.`, 'info');
+  return true;
+}
+
+/** Loads the map files of one drop: a map, optionally its image (ROS) and a `.scen`. */
+export async function loadMapFiles(app, fileList) {
+  const files = [...fileList];
+  let bytes;
+  try {
+    bytes = await Promise.all(files.map(async (f) => new Uint8Array(await f.arrayBuffer())));
+  } catch (err) {
+    showMessage(app, `Could not read the dropped files: ${errorMessage(err)}`);
+    return false;
+  }
+  const byExt = (...names) => files.findIndex((f) => names.includes(ext(f.name)));
+  const yaml = byExt('yaml', 'yml');
+  const map = byExt('map');
+  const scen = byExt('scen');
+  if (scen >= 0) {
+    try {
+      last.problems = app.mod.parseScen(bytes[scen]);
+      last.scenName = files[scen].name;
+      last.scenBytes = bytes[scen];
+    } catch (err) {
+      showMessage(app, `Refused ${files[scen].name}: ${errorMessage(err)}. The current world is kept.`);
+      return false;
+    }
+  }
+  if (yaml >= 0) {
+    const text = new TextDecoder().decode(bytes[yaml]);
+    const named = /^\s*image\s*:\s*["']?([^"'\n#]+?)["']?\s*(#.*)?$/m.exec(text)?.[1]?.split(/[\\/]/).pop();
+    let image = files.findIndex((f) => f.name === named);
+    if (image < 0) image = byExt('pgm', 'png');
+    const options = image >= 0 ? { image: bytes[image] } : {};
+    Object.assign(last, { data: bytes[yaml], kind: 'ros', options, name: files[yaml].name });
+  } else if (map >= 0) {
+    Object.assign(last, { data: bytes[map], kind: 'movingai', options: {}, name: files[map].name });
+  } else {
+    const image = byExt('pgm', 'png');
+    if (image >= 0) Object.assign(last, { data: bytes[image], kind: 'image', options: {}, name: files[image].name });
+    else if (scen < 0) return false;
+  }
+  if (!last.data) {
+    showMessage(app, `Loaded ${last.scenName}: drop its .map file too to run its problems.`, 'info');
+    return false;
+  }
+  const mapDropped = yaml >= 0 || map >= 0 || byExt('pgm', 'png') >= 0;
+  showPicker(app);
+  if (scen >= 0 && last.problems?.length) return pickProblem(app, 0);
+  if (mapDropped) return importAndShow(app, last.data, last.kind, last.options, last.name);
+  return false;
+}
+
+/** Loads problem `k` of the last `.scen` on the last map. */
+function pickProblem(app, k) {
+  const options = { ...last.options, scen: last.scenBytes, index: k };
+  const ok = importAndShow(app, last.data, last.kind, options, `${last.name}, problem ${k} of ${last.scenName}`);
+  const pick = document.getElementById('scen-pick');
+  if (pick) pick.value = String(k);
+  return ok;
+}
+
+/** The `.scen` problem picker under the canvas (shown once a `.scen` was dropped). */
+function showPicker(app) {
+  let pick = document.getElementById('scen-pick');
+  if (!last.problems?.length) {
+    if (pick) pick.hidden = true;
+    return;
+  }
+  if (!pick) {
+    pick = document.createElement('select');
+    pick.id = 'scen-pick';
+    pick.dataset.testid = 'scen-pick';
+    pick.setAttribute('aria-label', 'Problem of the dropped .scen file');
+    pick.addEventListener('change', () => pickProblem(app, Number(pick.value)));
+    document.getElementById('canvas-wrap')?.after(pick);
+  }
+  pick.hidden = false;
+  pick.replaceChildren(
+    ...last.problems.map((p, k) => {
+      const o = document.createElement('option');
+      o.value = String(k);
+      o.textContent = `#${k} bucket ${p.bucket}: (${p.start}) → (${p.goal}), optimal ${p.optimal.toFixed(2)}`;
+      return o;
+    }),
+  );
+}
