@@ -69,6 +69,10 @@ if [ "$optimised" = 0 ]; then
     smoke
 fi
 
+# The example maps, for the page's "open example map" menu (www/maps.js).
+mkdir -p "$OUT/maps"
+cp examples/maps/* "$OUT/maps/"
+
 raw=$(wc -c <"$OUT/munav_bg.wasm")
 gz=$(gzip -9 -c "$OUT/munav_bg.wasm" | wc -c)
 printf 'www/pkg/munav_bg.wasm: %d bytes raw, %d bytes gzipped (gzip -9)%s\n' \

@@ -22,6 +22,7 @@ import {
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
 } from './controls.js';
 import { wireFiles, persistSoon, loadFromHash, applyDoc } from './files.js';
+import { wireMapExamples } from './maps.js';
 
 /** Seconds between plot refreshes while running. */
 const PLOT_PERIOD_S = 0.25;
@@ -206,6 +207,7 @@ function start(app) {
   buildHelp();
   wireControls(app);
   wireFiles(app);
+  wireMapExamples(app);
   wireWorldTools(app);
   setTool(app, 'select');
   app.renderer.resize();

@@ -4,7 +4,8 @@
 // the core, so the page, the CLI and the npm package read maps the same way.
 // A dropped `.scen` offers its problems in a picker under the canvas. A
 // refused file keeps the current world. (Grid obstacles are drawn as one
-// bitmap each: gridimage.js.)
+// bitmap each: gridimage.js.) The "open example map" menu loads the maps of
+// examples/maps/, which `make build` copies to www/pkg/maps/.
 
 import { errorMessage } from './wasm.js';
 import { replaceWorld } from './state.js';
@@ -119,4 +120,36 @@ function showPicker(app) {
       return o;
     }),
   );
+}
+
+/** The example maps (examples/maps/) and the files of each entry of the menu. */
+const EXAMPLES = ['maze', 'rooms', 'office'].flatMap((name) => [
+  { label: `${name} (.map + .scen)`, files: [`${name}.map`, `${name}.scen`] },
+  { label: `${name} (ROS .yaml + .pgm)`, files: [`${name}.yaml`, `${name}.pgm`] },
+  { label: `${name} (.png picture)`, files: [`${name}.png`] },
+]);
+
+/** The "open example map" menu under the canvas. */
+export function wireMapExamples(app) {
+  const menu = document.createElement('select');
+  menu.id = 'map-example';
+  menu.dataset.testid = 'map-example';
+  menu.setAttribute('aria-label', 'Open an example map');
+  menu.append(new Option('open example map…', ''), ...EXAMPLES.map((e, k) => new Option(e.label, String(k))));
+  menu.addEventListener('change', async () => {
+    const entry = EXAMPLES[Number(menu.value)];
+    menu.value = '';
+    if (!entry) return;
+    try {
+      const files = await Promise.all(entry.files.map(async (name) => {
+        const res = await fetch(new URL(`./pkg/maps/${name}`, import.meta.url));
+        if (!res.ok) throw new Error(`${name}: HTTP ${res.status}`);
+        return new File([await res.arrayBuffer()], name);
+      }));
+      await loadMapFiles(app, files);
+    } catch (err) {
+      showMessage(app, `Could not open the example map: ${errorMessage(err)}. The current world is kept.`);
+    }
+  });
+  document.getElementById('canvas-wrap')?.after(menu);
 }

@@ -26,23 +26,26 @@
 //!
 //! Unknown cells are obstacles by default ([`Options::unknown_free`]
 //! makes them free): a robot should not plan through what the map does not
-//! know. The YAML is parsed by `serde-saphyr` (a maintained, panic-free
-//! YAML parser); unknown keys are ignored, as `map_server` ignores them.
-
-use serde::Deserialize;
+//! know. Unknown keys are ignored, as `map_server` ignores them.
+//!
+//! The YAML is read by a small reader of the flat mapping `map_server`
+//! writes (`key: value` lines, quoted strings, the flow list of `origin`,
+//! comments), not by a full YAML parser: `serde-saphyr` (maintained,
+//! panic-free) was tried and made the wasm module 2.8 times larger
+//! (1,084,752 bytes against 383,364, after `wasm-opt -Os`), for files of
+//! seven scalar keys.
 
 use crate::import::image::decode;
 use crate::import::{GridMap, ImportError, Options};
 
 /// `negate` as ROS writes it: 0/1 or a boolean.
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 enum Flag {
     Bool(bool),
     Int(i64),
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default)]
 struct Yaml {
     image: Option<String>,
     resolution: Option<f64>,
@@ -51,6 +54,89 @@ struct Yaml {
     occupied_thresh: Option<f64>,
     free_thresh: Option<f64>,
     mode: Option<String>,
+}
+
+/// A scalar without its quotes and trailing comment.
+fn scalar(raw: &str) -> String {
+    let v = raw.trim();
+    for q in ['"', '\''] {
+        if let Some(inner) = v.strip_prefix(q) {
+            if let Some(end) = inner.find(q) {
+                return inner.get(..end).unwrap_or("").to_owned();
+            }
+        }
+    }
+    v.split(" #").next().unwrap_or("").trim().to_owned()
+}
+
+/// Reads the flat `key: value` mapping `map_server` writes (scalars, quoted
+/// strings, a flow list `[x, y, yaw]`, `#` comments), keys named above;
+/// other keys are ignored, as `map_server` ignores them.
+fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
+    let mut y = Yaml::default();
+    for (n, line) in text.lines().enumerate() {
+        let n = n + 1;
+        let line = line.trim_end_matches('\r');
+        let content = line.trim_start();
+        if content.is_empty() || content.starts_with('#') || content == "---" || content == "..." {
+            continue;
+        }
+        if line.starts_with([' ', '\t']) {
+            // An indented line continues a nested value: none of the keys
+            // read here has one.
+            continue;
+        }
+        let Some((key, value)) = content.split_once(':') else {
+            return Err(ImportError(format!(
+                "yaml line {n}: expected `key: value` (got {:?})",
+                content.chars().take(40).collect::<String>()
+            )));
+        };
+        let key = scalar(key);
+        let number = |v: &str| -> Result<f64, ImportError> {
+            let t = scalar(v);
+            t.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| ImportError(format!("{key}: not a number (got {t:?})")))
+        };
+        match key.as_str() {
+            "image" => y.image = Some(scalar(value)),
+            "resolution" => y.resolution = Some(number(value)?),
+            "occupied_thresh" => y.occupied_thresh = Some(number(value)?),
+            "free_thresh" => y.free_thresh = Some(number(value)?),
+            "mode" => y.mode = Some(scalar(value)),
+            "negate" => {
+                let t = scalar(value);
+                y.negate = Some(match t.as_str() {
+                    "true" | "True" => Flag::Bool(true),
+                    "false" | "False" => Flag::Bool(false),
+                    other => Flag::Int(other.parse().map_err(|_| {
+                        ImportError(format!("negate: must be 0 or 1 (got {other:?})"))
+                    })?),
+                });
+            }
+            "origin" => {
+                let v = value.split(" #").next().unwrap_or("").trim();
+                let inner = v
+                    .strip_prefix('[')
+                    .and_then(|v| v.strip_suffix(']'))
+                    .ok_or_else(|| ImportError::new("origin: expected [x, y, yaw]"))?;
+                y.origin = Some(
+                    inner
+                        .split(',')
+                        .map(|x| {
+                            x.trim().parse::<f64>().map_err(|_| {
+                                ImportError::new("origin: expected [x, y, yaw] of finite numbers")
+                            })
+                        })
+                        .collect::<Result<_, _>>()?,
+                );
+            }
+            _ => {}
+        }
+    }
+    Ok(y)
 }
 
 /// How pixel values are read ([`RosMap::mode`]).
@@ -90,11 +176,7 @@ pub struct RosMap {
 /// `occupied_thresh` or `free_thresh`, a value out of range, a rotated
 /// origin; the message names the key.
 pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
-    let yaml: Yaml = serde_saphyr::from_str(text).map_err(|e| {
-        let message = e.to_string();
-        let first = message.lines().next().unwrap_or("").trim().to_owned();
-        ImportError(format!("yaml: {first}"))
-    })?;
+    let yaml = read_mapping(text)?;
     let missing = |key: &str| {
         ImportError(format!(
             "{key}: missing (a ROS map YAML needs image, resolution, origin, occupied_thresh and free_thresh)"
@@ -302,8 +384,11 @@ mod tests {
             (YAML.replace("0.65", "1.5"), "occupied_thresh: must be in"),
             (YAML.replace("0.196", "0.9"), "free_thresh: must not exceed"),
             (format!("{YAML}mode: fancy\n"), "mode: unknown"),
-            ("image: [unclosed".to_owned(), "yaml:"),
-            ("- a list\n".to_owned(), "yaml:"),
+            (
+                "- a list\n".to_owned(),
+                "yaml line 1: expected `key: value`",
+            ),
+            (YAML.replace("0.05", "fine"), "resolution: not a number"),
         ];
         for (text, expected) in cases {
             let e = parse_yaml(&text).unwrap_err().to_string();

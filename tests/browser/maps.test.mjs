@@ -1,6 +1,6 @@
 // Occupancy maps dropped on the demo's canvas (www/maps.js): a MovingAI
 // .map runs to reached, a .scen offers its problems, a ROS .yaml with its
-// image loads, and a bad map is refused with the world kept.
+// image loads, the example menu opens a map, and a bad map is refused with the world kept.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -62,6 +62,10 @@ test('a dropped .map with its .scen offers the problems; ROS yaml + pgm loads', 
   await drop(page, [file('maze.yaml'), file('maze.pgm')]);
   await page.waitForFunction(() => /Loaded maze\.yaml/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.match(await message(page), /31 × 31 cells of 0\.5 m/);
+
+  // The "open example map" menu.
+  await page.selectOption('[data-testid="map-example"]', { label: 'rooms (.png picture)' });
+  await page.waitForFunction(() => /Loaded rooms\.png/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.deepEqual(errors, []);
   await context.close();
 });
