@@ -10,6 +10,7 @@
 import { errorMessage } from './wasm.js';
 import { replaceWorld } from './state.js';
 import { showMessage } from './readouts.js';
+import { buildPresetParams } from './controls.js';
 
 const MAP_EXT = /\.(map|scen|ya?ml|pgm|png)$/i;
 
@@ -33,6 +34,9 @@ function importAndShow(app, data, kind, options, source) {
     return false;
   }
   if (!replaceWorld(app, scenario, { fit: true, source })) return false;
+  // No longer a preset's world (as for a loaded scenario file).
+  app.state.preset = { name: null, params: {} };
+  buildPresetParams(app);
   const g = scenario.obstacles[0];
   showMessage(app, `Loaded ${source}: ${g.width} × ${g.height} cells of ${g.resolution} m.`, 'info');
   return true;

@@ -48,11 +48,11 @@ pub struct ImportArgs {
     #[arg(long, value_name = "K", requires = "scen")]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
-    /// the robot starts at the cell's centre. Default: a free cell near the
-    /// bottom-left corner.
+    /// the robot starts at the cell's centre. Default: the first cell from
+    /// the bottom-left at least 1 m from every wall.
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
     start: Option<(usize, usize)>,
-    /// Goal cell `COLUMN,ROW`. Default: the free cell farthest from the start.
+    /// Goal cell `COLUMN,ROW`. Default: the equally clear cell farthest from the start.
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
     goal: Option<(usize, usize)>,
 }
@@ -155,15 +155,12 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
             (e.start, e.goal)
         }
         (_, _, Some(s), Some(g)) => (s, g),
-        _ => {
-            let radius = munav::scenario::RobotConfig::default().radius;
-            map.default_pair(radius).ok_or_else(|| {
-                Refused(format!(
-                    "{}: no free cell clear enough for the robot to start on",
-                    quoted(&args.file)
-                ))
-            })?
-        }
+        _ => map.roomy_pair().ok_or_else(|| {
+            Refused(format!(
+                "{}: no free cell clear enough for the robot to start on",
+                quoted(&args.file)
+            ))
+        })?,
     };
     let scenario = map.scenario(start, goal)?;
     scenario.validate()?;

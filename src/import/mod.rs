@@ -186,6 +186,16 @@ impl GridMap {
         Some((to_file(first), to_file(last)))
     }
 
+    /// The default start and goal of an imported map: [`GridMap::default_pair`]
+    /// for cells at least 1 m (the default sensing range) from every wall,
+    /// where µNav has room to move, or, on a map without such cells, for
+    /// the default robot's radius.
+    pub fn roomy_pair(&self) -> Option<CellPair> {
+        let radius = crate::scenario::RobotConfig::default().radius;
+        self.default_pair(crate::scenario::SensorConfig::default().range)
+            .or_else(|| self.default_pair(radius))
+    }
+
     /// For every cell (internal order, row 0 at the bottom): whether the
     /// (2k + 1)² block around it lies on the map and is free. Summed-area
     /// table, O(cells).
@@ -375,11 +385,9 @@ impl GridMap {
     /// (an occupied cell, too close to a wall).
     pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
         let (start, goal) = match pair {
-            Pair::Default => self
-                .default_pair(crate::scenario::RobotConfig::default().radius)
-                .ok_or_else(|| {
-                    ImportError::new("map: no free cell clear enough for the robot to start on")
-                })?,
+            Pair::Default => self.roomy_pair().ok_or_else(|| {
+                ImportError::new("map: no free cell clear enough for the robot to start on")
+            })?,
             Pair::Cells(cells) => cells,
             Pair::Scen { text, index } => {
                 let entries =

@@ -31,9 +31,9 @@
 //! The YAML is read by a small reader of the flat mapping `map_server`
 //! writes (`key: value` lines, quoted strings, the flow list of `origin`,
 //! comments), not by a full YAML parser: `serde-saphyr` (maintained,
-//! panic-free) was tried and made the wasm module 2.8 times larger
-//! (1,084,752 bytes against 383,364, after `wasm-opt -Os`), for files of
-//! seven scalar keys.
+//! panic-free) was tried and made the wasm module almost twice as large
+//! (1,084,752 bytes against 557,367 with this reader, after `wasm-opt
+//! -Os`), for files of seven scalar keys.
 
 use crate::import::image::decode;
 use crate::import::{GridMap, ImportError, Options};
