@@ -237,6 +237,12 @@ fn from_js_at(
     Ok(Value::Object(map))
 }
 
+// The TypeScript types the signatures below name (`Scenario`, `Outcome`,
+// ...): copied into the generated `.d.ts` by wasm-bindgen. Without this
+// section the signatures name types that do not exist (tests/packages fails).
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &str = include_str!("wasm_types.d.ts");
+
 /// Serializes a result for JavaScript (plain objects, `null` for `None`).
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     Ok(value.serialize(&Serializer::json_compatible())?)
