@@ -4,6 +4,7 @@
 # and, for development:
 #   make build  set up and build the wasm package into www/pkg/
 #   make bench  build, then benchmark the wasm module under Node
+#   make bench-page  build, then benchmark the demo page in headless Chromium
 #   make package  build, then pack the npm package into target/npm/ and list
 #               the files the crate would carry (cargo package --list, offline)
 #
@@ -22,7 +23,7 @@ define build_pkg
 	if [ -f scripts/vendor.mjs ]; then node scripts/vendor.mjs; fi
 endef
 
-.PHONY: setup build demo test bench package
+.PHONY: setup build demo test bench bench-page package
 
 setup:
 	bash scripts/setup.sh
@@ -40,12 +41,16 @@ test: setup
 	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 	RUSTDOCFLAGS="-D warnings" $(WASM_CARGO) doc --lib --no-deps
 	cargo test
-	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity --test wasm_maps
+	$(WASM_RUNNER) $(WASM_CARGO) test --test wasm_api --test parity --test wasm_maps --test wasm_hostile
 	$(build_pkg)
 	if [ -f package.json ]; then npm test; fi
 
 bench: build
 	node bench/wasm-bench.mjs
+
+# The page in headless Chromium at max speed: steps/s and fps (not part of `make test`).
+bench-page: build
+	node bench/page-bench.mjs
 
 package: build
 	node scripts/build-npm.mjs --pack
