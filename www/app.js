@@ -23,6 +23,7 @@ import {
   wireControls, setTool, syncControls, syncNoiseInputs, regeneratePreset,
 } from './controls.js';
 import { wireFiles, persistSoon, loadFromHash, applyDoc } from './files.js';
+import { wireMapExamples } from './maps.js';
 
 /** Seconds between plot refreshes while running. */
 const PLOT_PERIOD_S = 0.25;
@@ -215,6 +216,7 @@ function start(app) {
   for (const el of document.querySelectorAll('#canvas-legend [data-explain]')) el.title = EXPLAIN[el.dataset.explain]?.note ?? '';
   wireControls(app);
   wireFiles(app);
+  wireMapExamples(app);
   wireWorldTools(app);
   setTool(app, 'select');
   app.renderer.resize();
