@@ -242,3 +242,39 @@ fn validate_scenario_never_throws_and_never_runs_long() -> TestResult {
     }
     Ok(())
 }
+
+/// A 20 000-vertex polygon (the per-polygon limit) of spikes, the R-tree's
+/// bad case, validated from a JavaScript object: measured in this (debug)
+/// wasm build and bounded loosely; docs/LIMITS.md quotes the number.
+#[wasm_bindgen_test]
+fn a_polygon_at_the_vertex_limit_validates_in_bounded_time() -> TestResult {
+    let scenario = eval(
+        "(() => { const n = 20000, points = [];
+           for (let k = 0; k < n; k++) {
+             const a = 2 * Math.PI * k / n, r = k % 2 ? 10 : 20;
+             points.push([r * Math.cos(a), r * Math.sin(a)]);
+           }
+           return {version: 1, start: [-100, -100], goal: [-90, -100],
+                   obstacles: [{type: 'polygon', points}]}; })()",
+    )?;
+    let started = js_sys::Date::now();
+    let messages = validate_scenario(scenario.clone());
+    let validate = js_sys::Date::now() - started;
+    let started = js_sys::Date::now();
+    let sim = Simulation::new(scenario, JsValue::from_str("munav"), JsValue::UNDEFINED);
+    let build = js_sys::Date::now() - started;
+    web_sys_log(&format!(
+        "20 000-vertex star: validateScenario {validate:.0} ms, new Simulation {build:.0} ms (debug wasm)"
+    ));
+    if messages.length() != 0 || sim.is_err() {
+        return Err(JsValue::from_str("the star is refused"));
+    }
+    if validate > 15_000.0 || build > 15_000.0 {
+        return Err(JsValue::from_str(&format!("{validate} ms, {build} ms")));
+    }
+    Ok(())
+}
+
+fn web_sys_log(text: &str) {
+    wasm_bindgen_test::console_log!("{}", text);
+}
