@@ -61,6 +61,7 @@ pub mod munav;
 pub mod presets;
 pub mod scenario;
 pub mod sensor;
+pub mod shortest;
 pub mod sim;
 pub mod svg;
 pub mod world;

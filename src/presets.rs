@@ -539,7 +539,7 @@ fn box_at(c: Xy, half: [f64; 2], angle: f64) -> Obstacle {
 }
 
 /// Axis-aligned box `(min, max)` of an obstacle (m).
-fn extent(o: &Obstacle) -> (Xy, Xy) {
+pub(crate) fn extent(o: &Obstacle) -> (Xy, Xy) {
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     let mut grow = |p: Xy, r: f64| {
