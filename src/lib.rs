@@ -16,8 +16,11 @@
 //! direction of motion). Every vector's doc says which frame it lives in.
 //!
 //! Module map:
+//! - [`math`]: the one implementation of sin, atan2, exp… (libm) on every target.
 //! - [`geometry`], [`world`]: obstacles, closest-obstacle and collision queries.
 //! - [`scenario`]: the JSON scenario format and its validation.
+//! - [`grid`]: the occupancy-grid obstacle (cell encoding, geometry).
+//! - [`import`]: MovingAI, ROS map_server and picture importers.
 //! - [`sensor`]: the percept (what the robot senses, in F_R) and its noise model.
 //! - [`controller`]: the interface every navigation algorithm implements.
 //! - [`munav`], [`bug2`], [`apf`]: the algorithms, one module each.
@@ -47,6 +50,19 @@
 //! println!("{} steps, {:.2} m", outcome.steps, outcome.path_length);
 //! # Ok::<(), munav::ScenarioError>(())
 //! ```
+//!
+//! # Targets
+//!
+//! The crate has no cargo features; what it compiles depends on the target.
+//! Natively it is the library plus `experiments` (the harness behind
+//! `munav experiments`) and the `munav` command-line tool (`cargo install
+//! munav`; its `rayon` and `clap` dependencies are native-only). On
+//! `wasm32-unknown-unknown` it is the library plus the `wasm` module, the
+//! JavaScript binding (wasm-bindgen), which the npm package `munav` wraps;
+//! the `wasm-bindgen`, `js-sys` and `serde-wasm-bindgen` dependencies exist
+//! only there. docs.rs documents both targets. The scenario format's version
+//! policy and the crate's semver policy are in `docs/FORMAT.md` and
+//! `CHANGELOG.md`.
 
 #![forbid(unsafe_code)]
 
@@ -57,6 +73,9 @@ pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiments;
 pub mod geometry;
+pub mod grid;
+pub mod import;
+pub mod math;
 pub mod munav;
 pub mod presets;
 pub mod scenario;

@@ -10,8 +10,10 @@ import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
 import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
 
-/** The single-run algorithms, in shortcut order (1–4). */
-export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf'];
+/** The algorithms, in shortcut order (1–5); `munav-paper` is µNav exactly as published. */
+export const ALGORITHMS = ['munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper'];
+/** The algorithms compare mode runs unless the user picks others. */
+export const COMPARE_DEFAULT = ['munav', 'bug2-left', 'bug2-right', 'apf'];
 /** The canvas overlays that can be switched on and off. */
 export const OVERLAYS = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
 /** Heat-map resolution: cells along the longer side of the scene. */
@@ -29,8 +31,16 @@ export function createState(mod) {
     preset: { name: null, params: {} },
     /** The algorithm of a single run. */
     algorithm: 'munav',
-    /** Compare mode: every algorithm on the same world. */
+    /** Compare mode: several algorithms on the same world. */
     compare: false,
+    /** The algorithms compare mode runs, in ALGORITHMS order. */
+    compareSet: [...COMPARE_DEFAULT],
+    /** The compared algorithm whose outcome row was clicked (drawn on top), or null. */
+    focusRun: null,
+    /** Sample of the primary run the timeline shows (replay), or null for the live state. */
+    replay: null,
+    /** Whether the replay is playing the recording. */
+    replayPlaying: false,
     /** µNav's parameters, all fields (the panel's values). */
     params: munavDefaults(mod),
     /** Which overlays are drawn. */
@@ -57,7 +67,21 @@ export function createState(mod) {
 
 /** The algorithms run now: one, or all of them in compare mode. */
 export function algorithms(app) {
-  return app.state.compare ? ALGORITHMS : [app.state.algorithm];
+  const { state } = app;
+  if (!state.compare) return [state.algorithm];
+  const set = ALGORITHMS.filter((a) => state.compareSet.includes(a));
+  return set.length ? set : [...COMPARE_DEFAULT];
+}
+
+/** Marks the focused run (outcome row clicked) and fades the others. */
+export function applyFocus(app) {
+  const focus = app.state.compare ? app.state.focusRun : null;
+  for (const run of app.runner.runs) {
+    run.focused = focus === run.algorithm;
+    run.faded = focus != null && !run.focused;
+  }
+  app.renderer.resetTrails();
+  app.state.dirty = true;
 }
 
 /** The first run (the one the readouts and plots follow), or null. */
@@ -88,6 +112,9 @@ export function afterRebuild(app) {
   renderer.resetTrails();
   refreshField(app);
   state.hover = null;
+  state.replay = null;
+  state.replayPlaying = false;
+  applyFocus(app);
   app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
   updateReadouts(app);
   updateButtons(app);
@@ -97,9 +124,10 @@ export function afterRebuild(app) {
 
 /**
  * Applies a world edit through the module's setters (which validate).
- * Returns whether it was accepted; on refusal shows why, and nothing changes.
+ * Returns whether it was accepted; on refusal shows why (unless `quiet`, with
+ * `note` after the reason), and nothing changes.
  */
-export function editWorld(app, patch, apply) {
+export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) {
   const { state } = app;
   const old = state.scenario;
   try {
@@ -109,7 +137,7 @@ export function editWorld(app, patch, apply) {
       sim.setObstacles(old.obstacles);
     });
   } catch (err) {
-    showMessage(app, `Edit refused: ${errorMessage(err)}`);
+    if (!quiet) showMessage(app, `Edit refused: ${errorMessage(err)}${note ? `. ${note}` : ''}`);
     return false;
   }
   state.scenario = { ...old, ...patch };
@@ -185,6 +213,8 @@ export function refreshField(app) {
   const { state } = app;
   const run = primaryRun(app);
   if (!run || !state.overlays.heat) return;
+  // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
+  if (app.editor?.liveDragging()) return;
   const key = JSON.stringify([state.scenario.obstacles, state.scenario.bounds, state.params.rho_max, state.scenario.sensor]);
   if (key === state.fieldKey) return;
   state.fieldKey = key;
