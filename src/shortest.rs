@@ -202,7 +202,7 @@ fn grid_path(
         }
     };
     let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-    if !area.is_finite() || !(limits.spacing > 0.0) {
+    if !area.is_finite() || !limits.spacing.is_finite() || limits.spacing <= 0.0 {
         return None;
     }
     let h = limits

@@ -228,6 +228,7 @@ fn run_json_has_every_field() {
             "min_clearance",
             "path_length",
             "reached",
+            "shortest_length",
             "status",
             "steps",
             "time"
@@ -237,6 +238,8 @@ fn run_json_has_every_field() {
     assert_eq!(v["reached"], true);
     let path = v["path_length"].as_f64().unwrap();
     assert!((3.8..4.5).contains(&path), "path {path}");
+    // An empty arena: the shortest path is the straight line.
+    assert_eq!(v["shortest_length"].as_f64(), Some(4.0));
 }
 
 #[test]
@@ -254,6 +257,10 @@ fn run_reads_a_file_and_reports_timeout_exit_zero() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["status"], "timeout");
     assert_eq!(v["steps"], 10);
+    // Around the blocks: longer than the straight line.
+    let sc = munav::presets::default_scenario("blocks").unwrap();
+    let straight = (sc.goal_point() - sc.start_point()).norm();
+    assert!(v["shortest_length"].as_f64().unwrap() > straight);
 }
 
 #[test]

@@ -8,6 +8,7 @@
     reason = "a test fails by panicking"
 )]
 
+use munav::math::{acos, atan2, hypot};
 use munav::scenario::{Bounds, Obstacle};
 use munav::shortest::{Limits, Path, shortest_path};
 use munav::world::World;
@@ -37,9 +38,9 @@ fn solve(obstacles: &[Obstacle], bounds: Option<Bounds>, s: [f64; 2], g: [f64; 2
 /// `rho`) to `q`, wrapping it on the side where the arc between the two
 /// points' directions (seen from `c`) measures `span` radians.
 fn around(p: [f64; 2], c: [f64; 2], rho: f64, q: [f64; 2], span: f64) -> f64 {
-    let d = |a: [f64; 2]| (a[0] - c[0]).hypot(a[1] - c[1]);
+    let d = |a: [f64; 2]| hypot(a[0] - c[0], a[1] - c[1]);
     let (dp, dq) = (d(p), d(q));
-    let arc = span - (rho / dp).acos() - (rho / dq).acos();
+    let arc = span - acos(rho / dp) - acos(rho / dq);
     (dp * dp - rho * rho).sqrt() + (dq * dq - rho * rho).sqrt() + rho * arc
 }
 
@@ -51,7 +52,7 @@ fn empty_world_is_the_straight_line() {
     };
     let p = solve(&[], Some(bounds), [1.0, 1.0], [19.0, 8.0]).unwrap();
     assert_eq!(p.points.len(), 2);
-    assert!((p.length - 18.0_f64.hypot(7.0)).abs() < 1e-12);
+    assert!((p.length - hypot(18.0, 7.0)).abs() < 1e-12);
 }
 
 #[test]
@@ -69,8 +70,8 @@ fn around_a_disc() {
         let rho = radius + R;
         // Directions from the centre to start and goal: the arc over the
         // top spans the angle between them the short way round.
-        let a = (start[1]).atan2(start[0] - 5.0);
-        let b = (goal[1]).atan2(goal[0] - 5.0);
+        let a = atan2(start[1], start[0] - 5.0);
+        let b = atan2(goal[1], goal[0] - 5.0);
         let span = (a - b)
             .abs()
             .min(2.0 * std::f64::consts::PI - (a - b).abs());
@@ -112,7 +113,7 @@ fn through_a_gap_in_a_wall() {
     for (start, goal) in [([0.0, 0.0], [10.0, 0.0]), ([1.0, -3.0], [9.0, 1.0])] {
         let p = solve(&walls, Some(bounds), start, goal).unwrap();
         let c = [5.0, 2.4];
-        let angle = |q: [f64; 2]| (q[1] - c[1]).atan2(q[0] - c[0]);
+        let angle = |q: [f64; 2]| atan2(q[1] - c[1], q[0] - c[0]);
         // Both directions point below the wall's end; the string goes over
         // it, the long way round the circle.
         let inner = (angle(start) - angle(goal)).abs();
@@ -149,7 +150,7 @@ fn closed_room_has_no_path() {
         min: [0.0, 0.0],
         max: [10.0, 10.0],
     };
-    assert!(solve(&[ring.clone()], Some(bounds), [1.0, 1.0], [5.0, 5.0]).is_none());
+    assert!(solve(std::slice::from_ref(&ring), Some(bounds), [1.0, 1.0], [5.0, 5.0]).is_none());
     // A gap narrower than the disc: still no path.
     let gap = Obstacle::Wall {
         points: vec![[0.0, 5.0], [4.9, 5.0]],

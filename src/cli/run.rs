@@ -22,7 +22,9 @@ pub struct RunArgs {
     /// Overrides the scenario's `max_steps`.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     max_steps: Option<u64>,
-    /// Print the outcome as one JSON object.
+    /// Print the outcome as one JSON object, with `shortest_length`: the
+    /// length (m) of the shortest path found for the robot's disc from
+    /// start to goal (`munav::shortest`), `null` where none is found.
     #[arg(long)]
     json: bool,
     /// Write the run to this CSV file: one row per step (`step`, `time`
@@ -76,10 +78,15 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
         Some(path) => run_traced(&mut sim, scenario.max_steps, scenario.dt, path)?,
         None => sim.run(scenario.max_steps),
     };
+    let shortest = munav::shortest::for_scenario(&scenario).map(|p| p.length);
     if args.json {
-        emit(&serde_json::to_string(&outcome)?)
+        let mut value = serde_json::to_value(outcome)?;
+        if let Some(map) = value.as_object_mut() {
+            map.insert("shortest_length".to_owned(), serde_json::json!(shortest));
+        }
+        emit(&serde_json::to_string(&value)?)
     } else {
-        print_outcome(algo, &outcome)
+        print_outcome(algo, &outcome, shortest)
     }
 }
 
@@ -129,9 +136,13 @@ fn run_traced(
     Ok(sim.outcome())
 }
 
-fn print_outcome(algo: Algorithm, o: &Outcome) -> Result<(), Refused> {
+fn print_outcome(algo: Algorithm, o: &Outcome, shortest: Option<f64>) -> Result<(), Refused> {
+    let shortest = match shortest {
+        Some(l) => format!(", shortest path {l:.3} m"),
+        None => String::new(),
+    };
     emit(&format!(
-        "{}: {} after {} steps ({:.2} s simulated), path {:.3} m, {} contacts, min clearance {:.3} m",
+        "{}: {} after {} steps ({:.2} s simulated), path {:.3} m, {} contacts, min clearance {:.3} m{shortest}",
         algo.name(),
         o.status,
         o.steps,
