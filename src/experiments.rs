@@ -55,6 +55,8 @@
 //! against noise; and µNav's detectors α̂, α, αub, β and UL over time in
 //! the two traps of Fig. 4 ([`fig4a_scene`], [`fig4b_scene`]).
 
+pub mod success;
+
 use crate::math;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -1818,6 +1820,8 @@ pub struct Report {
     pub seconds: f64,
     /// Figure file names (relative to the output dir) with captions.
     pub figures: Vec<(String, String)>,
+    /// The success benchmark (when run) and its figures.
+    pub success: Option<(success::Benchmark, Vec<(String, String)>)>,
 }
 
 impl Report {
@@ -1826,6 +1830,13 @@ impl Report {
         let mut v: Vec<JsonRow> = self.rows.iter().map(RowResult::json).collect();
         v.extend(self.noise.iter().enumerate().map(|(i, n)| n.json(i)));
         v
+    }
+
+    /// The `--json` objects of the success benchmark (`"kind": "success"`).
+    pub fn json_success(&self) -> Vec<success::JsonSuccess> {
+        self.success
+            .as_ref()
+            .map_or_else(Vec::new, |(b, _)| b.json())
     }
 
     /// The text of `RESULTS.md`.
@@ -1961,6 +1972,9 @@ impl Report {
                 let _ = writeln!(o, "![{caption}]({file})\n");
             }
         }
+        if let Some((bench, figures)) = &self.success {
+            o.push_str(&bench.markdown(figures));
+        }
         o
     }
 
@@ -2076,11 +2090,13 @@ pub fn parse_args(args: &[String]) -> Result<Options, String> {
 /// Refuses a `--family` that is neither a row id, a family, nor `noise`.
 fn check_family(family: Option<&str>) -> Result<(), String> {
     if let Some(f) = family {
-        let known = rows(Mode::Full).iter().any(|r| r.id == f || r.family == f) || f == "noise";
+        let known = rows(Mode::Full).iter().any(|r| r.id == f || r.family == f)
+            || f == "noise"
+            || f == "success";
         if !known {
             let names: Vec<&str> = rows(Mode::Full).iter().map(|r| r.id).collect();
             return Err(format!(
-                "experiments: unknown family {f:?} (expected a family, one of {}, or noise)",
+                "experiments: unknown family {f:?} (expected a family, one of {}, noise or success)",
                 names.join(", ")
             ));
         }
@@ -2098,7 +2114,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
     let mode = if opts.quick { Mode::Quick } else { Mode::Full };
     let filter = opts.family.as_deref();
     let t0 = Instant::now();
-    let rows = if filter == Some("noise") {
+    let rows = if filter == Some("noise") || filter == Some("success") {
         Vec::new()
     } else {
         run_rows(mode, filter)
@@ -2128,6 +2144,17 @@ pub fn run(opts: &Options) -> Result<Report, String> {
     if filter.is_none() {
         figures.extend(fig4_figures(mode, &fig_dir)?);
     }
+    let success = if filter.is_none() || filter == Some("success") {
+        let bench = success::run(mode);
+        let mut files = Vec::new();
+        for (file, svg, caption) in bench.figures() {
+            write_file(&fig_dir.join(&file), &svg)?;
+            files.push((format!("figures/{file}"), caption));
+        }
+        Some((bench, files))
+    } else {
+        None
+    };
     let report = Report {
         mode,
         filter: opts.family.clone(),
@@ -2135,6 +2162,7 @@ pub fn run(opts: &Options) -> Result<Report, String> {
         noise,
         seconds: t0.elapsed().as_secs_f64(),
         figures,
+        success,
     };
     write_file(&opts.out.join("RESULTS.md"), &report.markdown())?;
     eprintln!("experiments: done in {:.1} s", report.seconds);
@@ -2343,6 +2371,10 @@ pub fn execute(opts: &Options) -> Result<(), String> {
             let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;
             println!("{line}");
         }
+        for row in report.json_success() {
+            let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;
+            println!("{line}");
+        }
     } else {
         let mut by_family: BTreeMap<&str, usize> = BTreeMap::new();
         for r in &report.rows {
@@ -2362,6 +2394,22 @@ pub fn execute(opts: &Options) -> Result<(), String> {
                 100.0 * j.munav_success,
                 100.0 * j.bug2_success
             );
+        }
+        if let Some((bench, _)) = &report.success {
+            println!(
+                "\nsuccess benchmark ({} worlds, noise-free): success, path ÷ shortest median / p95",
+                bench.worlds.len()
+            );
+            for a in success::ALGORITHMS {
+                let s = bench.stats(None, a.name(), 0);
+                println!(
+                    "{:<12} {:>6.1}% {:>6} {:>6}",
+                    a.name(),
+                    100.0 * s.success,
+                    s.median_ratio.map_or("-".into(), |x| format!("{x:.2}")),
+                    s.p95_ratio.map_or("-".into(), |x| format!("{x:.2}"))
+                );
+            }
         }
         println!("wrote {}", opts.out.join("RESULTS.md").display());
     }

@@ -294,3 +294,81 @@ fn bad_arguments_exit_with_status_2() {
         assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     }
 }
+
+#[test]
+fn quick_success_benchmark_json_has_every_class_and_algorithm() {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-success");
+    let _ = std::fs::remove_dir_all(&out);
+    let Some(dir) = out.to_str() else {
+        panic!("temporary path is not UTF-8");
+    };
+    let o = munav_bin(&[
+        "experiments",
+        "--quick",
+        "--family",
+        "success",
+        "--json",
+        "--out",
+        dir,
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<serde_json::Value> = stdout
+        .lines()
+        .map(|l| match serde_json::from_str(l) {
+            Ok(v) => v,
+            Err(e) => panic!("not JSON: {l}: {e}"),
+        })
+        .collect();
+    let algorithms = ["munav", "munav-paper", "bug2-left", "bug2-right", "apf"];
+    let worlds = experiments::success::worlds(experiments::Mode::Quick);
+    let mut classes: Vec<&str> = worlds.iter().map(|w| w.class).collect();
+    classes.dedup();
+    let levels = experiments::success::noise_levels(experiments::Mode::Quick).len();
+    // Noise-free: every class and `all`; noisy levels: `all` only.
+    assert_eq!(
+        rows.len(),
+        algorithms.len() * (classes.len() + 1 + (levels - 1)),
+        "{stdout}"
+    );
+    for row in &rows {
+        assert_eq!(row["kind"], "success", "{row}");
+        assert!(algorithms.contains(&row["algorithm"].as_str().unwrap_or("")));
+        for key in [
+            "worlds",
+            "runs",
+            "reached",
+            "contacts",
+            "runs_with_contacts",
+        ] {
+            assert!(row[key].is_u64(), "{key}: {row}");
+        }
+        for key in ["bearing_deg", "range", "dropout"] {
+            assert!(row["noise"][key].is_f64(), "{key}: {row}");
+        }
+        let s = row["success"].as_f64().unwrap_or(-1.0);
+        assert!((0.0..=1.0).contains(&s), "{row}");
+        if row["reached"].as_u64() > Some(0) {
+            let (m, p) = (row["median_ratio"].as_f64(), row["p95_ratio"].as_f64());
+            assert!(m.is_some_and(|m| m > 0.9) && p >= m, "{row}");
+        }
+    }
+    // Every run on an empty arena is the straight line: ratio ≈ 1.
+    let empty: Vec<&serde_json::Value> = rows.iter().filter(|r| r["class"] == "empty").collect();
+    assert_eq!(empty.len(), algorithms.len());
+    for r in empty {
+        assert_eq!(r["success"], 1.0, "{r}");
+        assert!(
+            r["p95_ratio"].as_f64().is_some_and(|p| p <= 1.0 + 1e-9),
+            "{r}"
+        );
+    }
+    let md = std::fs::read_to_string(out.join("RESULTS.md")).unwrap_or_default();
+    assert!(md.contains("## Success beyond the paper"), "{md}");
+    for file in ["success-ratio.svg", "success-noise.svg"] {
+        let svg = std::fs::read_to_string(out.join("figures").join(file)).unwrap_or_default();
+        let doc = parse_svg(&svg);
+        assert_eq!(count(&doc, "polyline"), algorithms.len(), "{file}");
+    }
+}

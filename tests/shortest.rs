@@ -150,7 +150,15 @@ fn closed_room_has_no_path() {
         min: [0.0, 0.0],
         max: [10.0, 10.0],
     };
-    assert!(solve(std::slice::from_ref(&ring), Some(bounds), [1.0, 1.0], [5.0, 5.0]).is_none());
+    assert!(
+        solve(
+            std::slice::from_ref(&ring),
+            Some(bounds),
+            [1.0, 1.0],
+            [5.0, 5.0]
+        )
+        .is_none()
+    );
     // A gap narrower than the disc: still no path.
     let gap = Obstacle::Wall {
         points: vec![[0.0, 5.0], [4.9, 5.0]],

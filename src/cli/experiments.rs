@@ -14,7 +14,8 @@ pub struct ExperimentsArgs {
     /// Fewer cases per row (seconds instead of minutes).
     #[arg(long)]
     quick: bool,
-    /// Only one row (its id) or one family's rows; `noise` for the noise study.
+    /// Only one row (its id) or one family's rows; `noise` for the noise
+    /// study; `success` for the success benchmark (with its noise part).
     #[arg(long, value_name = "NAME")]
     family: Option<String>,
     /// Where RESULTS.md and figures/ are written.

@@ -1,0 +1,939 @@
+//! The success benchmark (beyond the paper): how often each algorithm
+//! reaches the goal, and how long its path is against the shortest
+//! possible one, over hundreds of generated worlds; and the same worlds
+//! under sensing noise.
+//!
+//! # Worlds ([`worlds`])
+//!
+//! - **Mazes** (the `maze` family): cols and rows drawn from 4–16 cells,
+//!   corridors (cell − thickness) from 1.2 to 4 m, walls 0.1–0.5 m thick,
+//!   both generators, every start/goal placement; half of them perfect
+//!   (class `maze, perfect`), half with loops (braid 5–30 %) and some with
+//!   open rooms (class `maze, loops`). Parameters are drawn from a fixed
+//!   seed, so the list is the same on every run.
+//! - **Every family's parameter sweep**: `blocks`, `rooms`, `spirals`,
+//!   `s-shaped`, `office`, `cluttered` and `empty` over grids of their
+//!   parameters (one class per family).
+//! - **Random clutter** (the `random` family: every base pattern plus
+//!   30 seeded random obstacles, several seeds).
+//!
+//! # Measures
+//!
+//! For each world the shortest path of the robot's disc is computed
+//! ([`crate::shortest`]); a world where none is found is *unsolved* and
+//! left out of every rate (it is listed). Each algorithm gets a budget of
+//! [`BUDGET_FACTOR`] × the shortest length, converted to steps at full
+//! speed (`budget = ⌈50 · L / (speed · dt)⌉`, at most [`MAX_BUDGET`]), and
+//! succeeds when it reaches the goal within it. Per world class and
+//! algorithm: the success rate, the median and 95th percentile (nearest
+//! rank) of path length ÷ shortest over the runs that reached the goal,
+//! and contacts (steps clipped at an obstacle), summed and as the number of
+//! runs with any.
+//!
+//! The noise benchmark runs the same worlds (every one in the full
+//! sweep, a few with `--quick`) at [`noise_levels`]: Gaussian bearing
+//! noise up to 10°, range noise up to 0.03 m and dropout up to 0.1, one
+//! seed per world.
+
+use rayon::prelude::*;
+use serde::Serialize;
+use std::fmt::Write as _;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::{Chart, Mode, algorithm_colour, algorithm_title, charts_figure};
+use crate::controller::Algorithm;
+use crate::scenario::Scenario;
+use crate::sim::Simulation;
+
+/// The algorithms compared, in table order.
+pub const ALGORITHMS: [Algorithm; 5] = [
+    Algorithm::MuNav,
+    Algorithm::MuNavPaper,
+    Algorithm::Bug2Left,
+    Algorithm::Bug2Right,
+    Algorithm::Apf,
+];
+
+/// A run's budget is this many times the shortest path length.
+pub const BUDGET_FACTOR: f64 = 50.0;
+
+/// Largest step budget of one run, whatever the shortest length.
+pub const MAX_BUDGET: u64 = 2_000_000;
+
+/// One generated world of the benchmark.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WorldSpec {
+    /// Its class in the tables.
+    pub class: &'static str,
+    /// The preset family.
+    pub family: &'static str,
+    /// The preset parameters.
+    pub params: Vec<(String, f64)>,
+}
+
+impl WorldSpec {
+    /// `family k=v k=v`.
+    pub fn label(&self) -> String {
+        let mut s = self.family.to_string();
+        for (k, v) in &self.params {
+            let _ = write!(s, " {k}={}", super::trim_num(*v));
+        }
+        s
+    }
+}
+
+fn spec(class: &'static str, family: &'static str, params: &[(&str, f64)]) -> WorldSpec {
+    WorldSpec {
+        class,
+        family,
+        params: params.iter().map(|&(k, v)| (k.to_string(), v)).collect(),
+    }
+}
+
+/// Rounds to 2 decimals (labels stay short; the preset rounds coordinates).
+fn r2(v: f64) -> f64 {
+    (v * 100.0).round() / 100.0
+}
+
+/// The benchmark's worlds (see the module docs): 303 in the full sweep,
+/// 28 with `--quick`.
+pub fn worlds(mode: Mode) -> Vec<WorldSpec> {
+    let quick = mode == Mode::Quick;
+    let mut out = Vec::new();
+    let mazes = if quick { 8 } else { 150 };
+    let mut rng = ChaCha8Rng::seed_from_u64(2009);
+    for k in 0..mazes {
+        let max_cells = if quick { 6 } else { 16 };
+        let cols = f64::from(rng.random_range(4..=max_cells));
+        let rows = f64::from(rng.random_range(4..=max_cells));
+        let corridor = r2(rng.random_range(1.21..=4.0));
+        let thickness = r2(rng.random_range(0.1..=0.5));
+        let loops = k % 2 == 1;
+        let braid = if loops {
+            r2(rng.random_range(0.05..=0.3))
+        } else {
+            0.0
+        };
+        let rooms = if loops && k % 4 == 3 {
+            f64::from(rng.random_range(1..=3))
+        } else {
+            0.0
+        };
+        out.push(spec(
+            if loops {
+                "maze, loops"
+            } else {
+                "maze, perfect"
+            },
+            "maze",
+            &[
+                ("cols", cols),
+                ("rows", rows),
+                ("cell", r2(corridor + thickness)),
+                ("thickness", thickness),
+                ("placement", f64::from(k % 4)),
+                ("braid", braid),
+                ("rooms", rooms),
+                ("method", f64::from(u32::from(k % 3 == 2))),
+                ("seed", f64::from(k)),
+            ],
+        ));
+    }
+    let sweep = |family: &'static str, axes: &[(&str, &[f64])], out: &mut Vec<WorldSpec>| {
+        let grid = super::grid(axes);
+        let take: Vec<Vec<(String, f64)>> = if quick {
+            // The first and the last case of the grid.
+            let mut v: Vec<_> = grid.first().cloned().into_iter().collect();
+            if grid.len() > 1 {
+                v.extend(grid.last().cloned());
+            }
+            v
+        } else {
+            grid
+        };
+        for params in take {
+            out.push(WorldSpec {
+                class: family,
+                family,
+                params,
+            });
+        }
+    };
+    sweep(
+        "blocks",
+        &[
+            ("n", &[1.0, 4.0, 8.0]),
+            ("d", &[2.0, 5.0]),
+            ("angle", &[-60.0, 0.0, 45.0, 90.0]),
+        ],
+        &mut out,
+    );
+    sweep(
+        "rooms",
+        &[
+            ("n", &[1.0, 2.0, 4.0, 6.0]),
+            ("s", &[1.0, 3.0]),
+            ("d", &[4.0, 8.0]),
+        ],
+        &mut out,
+    );
+    sweep(
+        "spirals",
+        &[
+            ("n", &[1.0, 2.0, 4.0, 6.0]),
+            ("inside", &[0.0, 1.0, 2.0]),
+            ("angle", &[0.0, 135.0]),
+        ],
+        &mut out,
+    );
+    sweep(
+        "s-shaped",
+        &[
+            ("d", &[4.0, 8.0, 12.0]),
+            ("start_inside", &[0.0, 1.0]),
+            ("goal_inside", &[0.0, 1.0]),
+            ("angle", &[0.0, 90.0]),
+        ],
+        &mut out,
+    );
+    sweep(
+        "office",
+        &[
+            ("n", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]),
+            ("configuration", &[0.0, 1.0]),
+        ],
+        &mut out,
+    );
+    sweep(
+        "cluttered",
+        &[
+            ("density", &[0.2, 0.6, 1.0]),
+            ("goal_inside", &[0.0, 1.0]),
+            ("seed", &[1.0, 2.0, 3.0]),
+        ],
+        &mut out,
+    );
+    sweep("empty", &[("distance", &[1.0, 10.0, 40.0])], &mut out);
+    let random: Vec<WorldSpec> = super::grid(&[
+        ("base", &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 7.0]),
+        ("seed", &[1.0, 2.0, 3.0, 4.0]),
+        ("count", &[30.0]),
+    ])
+    .into_iter()
+    .map(|params| WorldSpec {
+        class: "random clutter",
+        family: "random",
+        params,
+    })
+    .collect();
+    if quick {
+        out.extend(random.into_iter().step_by(14));
+    } else {
+        out.extend(random);
+    }
+    out
+}
+
+/// One level of the noise benchmark.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct NoiseSpec {
+    /// Standard deviation of the goal-bearing noise (degrees).
+    pub bearing_deg: f64,
+    /// Standard deviation of the obstacle-range noise (m).
+    pub range: f64,
+    /// Probability that a reading is lost.
+    pub dropout: f64,
+}
+
+impl NoiseSpec {
+    fn label(&self) -> String {
+        format!(
+            "{}°, {} m, {}",
+            super::trim_num(self.bearing_deg),
+            super::trim_num(self.range),
+            super::trim_num(self.dropout)
+        )
+    }
+
+    fn apply(&self, s: &mut Scenario, seed: u64) {
+        s.sensor.bearing_noise = self.bearing_deg.to_radians();
+        s.sensor.range_noise = self.range;
+        s.sensor.dropout = self.dropout;
+        s.seed = seed;
+    }
+}
+
+/// The noise levels: none, then growing to the bounds (bearing
+/// 10°, range 0.03 m, dropout 0.1) together.
+pub fn noise_levels(mode: Mode) -> Vec<NoiseSpec> {
+    let all = [
+        (0.0, 0.0, 0.0),
+        (2.0, 0.01, 0.02),
+        (5.0, 0.02, 0.05),
+        (10.0, 0.03, 0.1),
+    ];
+    let chosen: Vec<(f64, f64, f64)> = match mode {
+        Mode::Quick => vec![all[0], all[3]],
+        Mode::Full => all.to_vec(),
+    };
+    chosen
+        .into_iter()
+        .map(|(bearing_deg, range, dropout)| NoiseSpec {
+            bearing_deg,
+            range,
+            dropout,
+        })
+        .collect()
+}
+
+/// One run of the benchmark.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Run {
+    /// Index into [`Benchmark::worlds`].
+    pub world: usize,
+    /// The algorithm's name.
+    pub algorithm: &'static str,
+    /// Index into [`Benchmark::noise`].
+    pub noise: usize,
+    /// `reached`, `timeout`, `unreachable`, or `error: …`.
+    pub status: String,
+    /// Whether the goal was reached within the budget.
+    pub reached: bool,
+    /// Steps taken.
+    pub steps: u64,
+    /// Path length (m).
+    pub path_length: f64,
+    /// Steps clipped at an obstacle.
+    pub contacts: u64,
+    /// Path length ÷ shortest length, for a run that reached the goal.
+    pub ratio: Option<f64>,
+}
+
+/// A world's shortest path and budget.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WorldRecord {
+    /// The world.
+    pub spec: WorldSpec,
+    /// Shortest path length (m), `None` if none was found (or the world
+    /// could not be built).
+    pub shortest: Option<f64>,
+    /// Step budget of every run on it (0 when unsolved).
+    pub budget: u64,
+    /// Why the world could not be built, if it could not.
+    pub error: Option<String>,
+}
+
+/// Everything the benchmark measured.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Benchmark {
+    /// The worlds, their shortest paths and budgets.
+    pub worlds: Vec<WorldRecord>,
+    /// The noise levels (level 0 is noise-free).
+    pub noise: Vec<NoiseSpec>,
+    /// Every run.
+    pub runs: Vec<Run>,
+    /// Wall-clock time (s).
+    pub seconds: f64,
+}
+
+/// Summary of a set of runs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    /// Runs counted (on solved worlds).
+    pub runs: usize,
+    /// Runs that reached the goal within the budget.
+    pub reached: usize,
+    /// `reached / runs` (NaN without runs; JSON `null`).
+    pub success: f64,
+    /// Median path ÷ shortest over the reached runs.
+    pub median_ratio: Option<f64>,
+    /// 95th percentile (nearest rank) of path ÷ shortest over the reached
+    /// runs.
+    pub p95_ratio: Option<f64>,
+    /// Contacts summed over the runs.
+    pub contacts: u64,
+    /// Runs with at least one contact.
+    pub runs_with_contacts: usize,
+}
+
+/// The `q`-quantile (0 < q ≤ 1) by nearest rank: the smallest value with
+/// at least `q·n` values at or below it.
+pub fn nearest_rank(values: &[f64], q: f64) -> Option<f64> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| !x.is_nan()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let rank = (q * v.len() as f64).ceil().max(1.0) as usize;
+    v.get(rank.min(v.len()) - 1).copied()
+}
+
+/// Statistics of `runs` (runs on unsolved worlds must be left out by the
+/// caller).
+pub fn stats<'a>(runs: impl IntoIterator<Item = &'a Run>) -> Stats {
+    let mut n = 0;
+    let mut reached = 0;
+    let mut ratios = Vec::new();
+    let mut contacts = 0;
+    let mut with_contacts = 0;
+    for r in runs {
+        n += 1;
+        if r.reached {
+            reached += 1;
+        }
+        if let Some(x) = r.ratio {
+            ratios.push(x);
+        }
+        contacts += r.contacts;
+        if r.contacts > 0 {
+            with_contacts += 1;
+        }
+    }
+    Stats {
+        runs: n,
+        reached,
+        success: if n > 0 {
+            reached as f64 / n as f64
+        } else {
+            f64::NAN
+        },
+        median_ratio: super::median(&ratios),
+        p95_ratio: nearest_rank(&ratios, 0.95),
+        contacts,
+        runs_with_contacts: with_contacts,
+    }
+}
+
+/// Step budget for a shortest length `l` (m).
+pub fn budget(l: f64, s: &Scenario) -> u64 {
+    let per_step = s.robot.speed * s.dt;
+    let steps = (BUDGET_FACTOR * l / per_step).ceil();
+    if steps.is_finite() && steps > 0.0 {
+        (steps as u64).min(MAX_BUDGET)
+    } else {
+        0
+    }
+}
+
+/// Runs the benchmark. Progress goes to stderr.
+pub fn run(mode: Mode) -> Benchmark {
+    let t0 = std::time::Instant::now();
+    let specs = worlds(mode);
+    let noise = noise_levels(mode);
+    let built: Vec<(WorldRecord, Option<Scenario>)> = specs
+        .par_iter()
+        .map(
+            |spec| match crate::presets::generate(spec.family, &spec.params) {
+                Err(e) => (
+                    WorldRecord {
+                        spec: spec.clone(),
+                        shortest: None,
+                        budget: 0,
+                        error: Some(e.to_string()),
+                    },
+                    None,
+                ),
+                Ok(s) => {
+                    let shortest = crate::shortest::for_scenario(&s).map(|p| p.length);
+                    let budget = shortest.map_or(0, |l| budget(l, &s));
+                    (
+                        WorldRecord {
+                            spec: spec.clone(),
+                            shortest,
+                            budget,
+                            error: None,
+                        },
+                        Some(s),
+                    )
+                }
+            },
+        )
+        .collect();
+    eprintln!(
+        "experiments: success benchmark: {} worlds, shortest paths in {:.1} s",
+        built.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    // Noisy levels on every world in the full sweep, on the first 10
+    // with --quick.
+    let noisy_worlds = match mode {
+        Mode::Quick => 10,
+        Mode::Full => usize::MAX,
+    };
+    let mut jobs: Vec<(usize, Algorithm, usize)> = Vec::new();
+    for (w, (rec, s)) in built.iter().enumerate() {
+        if s.is_none() || rec.shortest.is_none() {
+            continue;
+        }
+        for (k, _) in noise.iter().enumerate() {
+            if k > 0 && w >= noisy_worlds {
+                continue;
+            }
+            for a in ALGORITHMS {
+                jobs.push((w, a, k));
+            }
+        }
+    }
+    let runs: Vec<Run> = jobs
+        .par_iter()
+        .map(|&(w, a, k)| {
+            let (rec, s) = &built[w];
+            let mut s = s
+                .clone()
+                .unwrap_or_else(|| Scenario::new([0.0; 2], [1.0, 0.0]));
+            if let Some(level) = noise.get(k) {
+                level.apply(&mut s, 1 + w as u64);
+            }
+            s.max_steps = rec.budget.max(1);
+            let shortest = rec.shortest.unwrap_or(f64::NAN);
+            match Simulation::new(&s, a) {
+                Err(e) => Run {
+                    world: w,
+                    algorithm: a.name(),
+                    noise: k,
+                    status: format!("error: {e}"),
+                    reached: false,
+                    steps: 0,
+                    path_length: 0.0,
+                    contacts: 0,
+                    ratio: None,
+                },
+                Ok(mut sim) => {
+                    sim.set_recording(false);
+                    let o = sim.run(s.max_steps);
+                    Run {
+                        world: w,
+                        algorithm: a.name(),
+                        noise: k,
+                        status: o.status.to_string(),
+                        reached: o.reached,
+                        steps: o.steps,
+                        path_length: o.path_length,
+                        contacts: o.contacts,
+                        ratio: o.reached.then(|| o.path_length / shortest),
+                    }
+                }
+            }
+        })
+        .collect();
+    let bench = Benchmark {
+        worlds: built.into_iter().map(|(r, _)| r).collect(),
+        noise,
+        runs,
+        seconds: t0.elapsed().as_secs_f64(),
+    };
+    eprintln!(
+        "experiments: success benchmark: {} runs in {:.1} s",
+        bench.runs.len(),
+        bench.seconds
+    );
+    bench
+}
+
+/// One `--json` object of the benchmark: one class, algorithm and noise
+/// level.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct JsonSuccess {
+    /// Always `"success"`.
+    pub kind: &'static str,
+    /// World class, or `all`.
+    pub class: String,
+    /// Algorithm name.
+    pub algorithm: &'static str,
+    /// The noise level.
+    pub noise: NoiseSpec,
+    /// Worlds of the class (solved or not).
+    pub worlds: usize,
+    /// The statistics (over the solved worlds).
+    #[serde(flatten)]
+    pub stats: Stats,
+}
+
+impl Benchmark {
+    /// The classes, in the order of [`worlds`].
+    pub fn classes(&self) -> Vec<&'static str> {
+        let mut v: Vec<&'static str> = Vec::new();
+        for w in &self.worlds {
+            if !v.contains(&w.spec.class) {
+                v.push(w.spec.class);
+            }
+        }
+        v
+    }
+
+    /// Runs of one algorithm at one noise level on the worlds of a class
+    /// (`None`: every class).
+    fn select<'a>(
+        &'a self,
+        class: Option<&'a str>,
+        algorithm: &'a str,
+        noise: usize,
+    ) -> impl Iterator<Item = &'a Run> + 'a {
+        self.runs.iter().filter(move |r| {
+            r.algorithm == algorithm
+                && r.noise == noise
+                && class.is_none_or(|c| self.worlds.get(r.world).is_some_and(|w| w.spec.class == c))
+        })
+    }
+
+    /// Statistics of one algorithm at one noise level on a class.
+    pub fn stats(&self, class: Option<&str>, algorithm: &str, noise: usize) -> Stats {
+        stats(self.select(class, algorithm, noise))
+    }
+
+    /// The `--json` objects: per noise level, per class (and `all`), per
+    /// algorithm. Noisy levels only for `all`.
+    pub fn json(&self) -> Vec<JsonSuccess> {
+        let mut out = Vec::new();
+        for (k, level) in self.noise.iter().enumerate() {
+            let mut classes: Vec<Option<&str>> = vec![None];
+            if k == 0 {
+                classes.extend(self.classes().into_iter().map(Some));
+            }
+            for class in classes {
+                let worlds = self
+                    .worlds
+                    .iter()
+                    .filter(|w| class.is_none_or(|c| w.spec.class == c))
+                    .count();
+                for a in ALGORITHMS {
+                    out.push(JsonSuccess {
+                        kind: "success",
+                        class: class.unwrap_or("all").to_string(),
+                        algorithm: a.name(),
+                        noise: *level,
+                        worlds,
+                        stats: self.stats(class, a.name(), k),
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// The figures: (file name, SVG text, caption).
+    pub fn figures(&self) -> Vec<(String, String, String)> {
+        let mut out = Vec::new();
+        // Fraction of solved worlds reached within k × the shortest path.
+        let ks: Vec<f64> = (0..=34).map(|i| f64::from(i) * 0.05).collect();
+        let xs: Vec<f64> = ks.clone();
+        let series: Vec<(Algorithm, Vec<f64>)> = ALGORITHMS
+            .iter()
+            .map(|&a| {
+                let runs: Vec<&Run> = self.select(None, a.name(), 0).collect();
+                let n = runs.len().max(1) as f64;
+                let ys = ks
+                    .iter()
+                    .map(|lk| {
+                        let k = crate::math::powf(10.0, *lk);
+                        runs.iter()
+                            .filter(|r| r.ratio.is_some_and(|x| x <= k))
+                            .count() as f64
+                            / n
+                    })
+                    .collect();
+                (a, ys)
+            })
+            .collect();
+        let chart = Chart {
+            title: "Solved worlds reached within k × the shortest path (noise-free)",
+            x_label: "log10 k (1 = 10×, 1.7 = 50× the shortest path)",
+            y_label: "fraction of worlds",
+            x: &xs,
+            series: series
+                .iter()
+                .map(|(a, ys)| (algorithm_title(*a), ys.as_slice(), algorithm_colour(*a), ""))
+                .collect(),
+        };
+        out.push((
+            "success-ratio.svg".to_string(),
+            charts_figure(&[chart], 760.0, 340.0),
+            "Fraction of the benchmark's solved worlds each algorithm reached with a path at most k times the shortest (noise-free); the right end is the budget, 50×.".to_string(),
+        ));
+        if self.noise.len() > 1 {
+            let xs: Vec<f64> = self.noise.iter().map(|n| n.bearing_deg).collect();
+            let series: Vec<(Algorithm, Vec<f64>)> = ALGORITHMS
+                .iter()
+                .map(|&a| {
+                    let ys = (0..self.noise.len())
+                        .map(|k| 100.0 * self.stats(None, a.name(), k).success)
+                        .collect();
+                    (a, ys)
+                })
+                .collect();
+            let chart = Chart {
+                title: "Success under sensing noise (range σ and dropout grow with the bearing σ)",
+                x_label: "bearing noise σ (degrees)",
+                y_label: "success (%)",
+                x: &xs,
+                series: series
+                    .iter()
+                    .map(|(a, ys)| (algorithm_title(*a), ys.as_slice(), algorithm_colour(*a), ""))
+                    .collect(),
+            };
+            out.push((
+                "success-noise.svg".to_string(),
+                charts_figure(&[chart], 760.0, 340.0),
+                "Success rate within 50× the shortest path against the noise level, on the benchmark's worlds.".to_string(),
+            ));
+        }
+        out
+    }
+
+    /// The RESULTS.md section.
+    pub fn markdown(&self, figures: &[(String, String)]) -> String {
+        let mut o = String::new();
+        let solved = self.worlds.iter().filter(|w| w.shortest.is_some()).count();
+        let _ = writeln!(
+            o,
+            "## Success beyond the paper: {} generated worlds\n",
+            self.worlds.len()
+        );
+        let _ = writeln!(
+            o,
+            "Not in the paper. Worlds: seeded mazes (4–16 cells a side, corridors 1.2–4 m, perfect or with loops and open rooms), every family's parameter sweep, and random clutter (module `munav::experiments::success`). For each world the shortest path of the robot's disc is computed (`munav::shortest`: A* on a clearance grid, string pulling and relaxation; within 0.002 % of the closed-form answer on its test worlds, never shorter than the optimum); {solved} of {} worlds have one (the others are listed below and left out of every rate). Each run's budget is {} × the shortest length at full speed (at most {} steps); *success* is reaching the goal within it. *path ÷ shortest* is over the runs that reached the goal (median / 95th percentile, nearest rank); a robot that stops within the goal tolerance (0.1 m) can come in slightly under 1. {} runs in {:.0} s.\n",
+            self.worlds.len(),
+            super::trim_num(BUDGET_FACTOR),
+            MAX_BUDGET,
+            self.runs.len(),
+            self.seconds
+        );
+        o.push_str("### Success rate, and path ÷ shortest (median / p95), noise-free\n\n");
+        o.push_str("| class | worlds |");
+        for a in ALGORITHMS {
+            let _ = write!(o, " {} |", algorithm_title(a));
+        }
+        o.push_str("\n|---|---:|");
+        for _ in ALGORITHMS {
+            o.push_str("---|");
+        }
+        o.push('\n');
+        let mut classes: Vec<Option<&str>> = self.classes().into_iter().map(Some).collect();
+        classes.push(None);
+        for class in &classes {
+            let n = self
+                .worlds
+                .iter()
+                .filter(|w| w.shortest.is_some() && class.is_none_or(|c| w.spec.class == c))
+                .count();
+            let name = class.map_or("**all**".to_string(), str::to_string);
+            let _ = write!(o, "| {name} | {n} |");
+            for a in ALGORITHMS {
+                let s = self.stats(*class, a.name(), 0);
+                let _ = write!(
+                    o,
+                    " {} ({} / {}) |",
+                    pct(s.success),
+                    ratio(s.median_ratio),
+                    ratio(s.p95_ratio)
+                );
+            }
+            o.push('\n');
+        }
+        o.push_str("\n### Contacts (runs with any / steps clipped), noise-free\n\n");
+        o.push_str("| algorithm | runs | runs with contacts | contacts |\n|---|---:|---:|---:|\n");
+        for a in ALGORITHMS {
+            let s = self.stats(None, a.name(), 0);
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} |",
+                algorithm_title(a),
+                s.runs,
+                s.runs_with_contacts,
+                s.contacts
+            );
+        }
+        if self.noise.len() > 1 {
+            let noisy_worlds: usize = {
+                let mut w: Vec<usize> = self
+                    .runs
+                    .iter()
+                    .filter(|r| r.noise == 1)
+                    .map(|r| r.world)
+                    .collect();
+                w.dedup();
+                w.len()
+            };
+            let _ = writeln!(
+                o,
+                "\n### Under sensing noise ({noisy_worlds} worlds per level, one seed each)\n\nSuccess rate, path ÷ shortest median, and runs with contacts / contacts, per noise level (bearing σ, range σ, dropout probability).\n"
+            );
+            o.push_str("| noise |");
+            for a in ALGORITHMS {
+                let _ = write!(o, " {} |", algorithm_title(a));
+            }
+            o.push_str("\n|---|");
+            for _ in ALGORITHMS {
+                o.push_str("---|");
+            }
+            o.push('\n');
+            for (k, level) in self.noise.iter().enumerate() {
+                let _ = write!(o, "| {} |", level.label());
+                for a in ALGORITHMS {
+                    // The same worlds at every level.
+                    let s = stats(self.select(None, a.name(), k).filter(|r| {
+                        k > 0 || self.runs.iter().any(|q| q.noise == 1 && q.world == r.world)
+                    }));
+                    let _ = write!(
+                        o,
+                        " {} ({}; {} / {}) |",
+                        pct(s.success),
+                        ratio(s.median_ratio),
+                        s.runs_with_contacts,
+                        s.contacts
+                    );
+                }
+                o.push('\n');
+            }
+        }
+        o.push('\n');
+        for (file, caption) in figures {
+            let _ = writeln!(o, "![{caption}]({file})\n");
+        }
+        // Failures of the default µNav, and unsolved worlds.
+        let failures: Vec<String> = self
+            .select(None, Algorithm::MuNav.name(), 0)
+            .filter(|r| !r.reached)
+            .filter_map(|r| {
+                let w = self.worlds.get(r.world)?;
+                Some(format!(
+                    "`{}` ({}, {} steps)",
+                    w.spec.label(),
+                    r.status,
+                    r.steps
+                ))
+            })
+            .collect();
+        if failures.is_empty() {
+            o.push_str("µNav (default) reached the goal on every solved world, noise-free.\n\n");
+        } else {
+            let shown: Vec<&String> = failures.iter().take(30).collect();
+            let _ = writeln!(
+                o,
+                "µNav (default) failed on {} solved worlds, noise-free{}: {}.\n",
+                failures.len(),
+                if failures.len() > shown.len() {
+                    " (the first 30)"
+                } else {
+                    ""
+                },
+                shown
+                    .iter()
+                    .map(|s| s.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        }
+        let unsolved: Vec<String> = self
+            .worlds
+            .iter()
+            .filter(|w| w.shortest.is_none())
+            .map(|w| match &w.error {
+                Some(e) => format!("`{}` ({e})", w.spec.label()),
+                None => format!("`{}`", w.spec.label()),
+            })
+            .collect();
+        if !unsolved.is_empty() {
+            let _ = writeln!(
+                o,
+                "No shortest path found (left out): {}.\n",
+                unsolved.join(", ")
+            );
+        }
+        o
+    }
+}
+
+fn pct(v: f64) -> String {
+    if v.is_finite() {
+        format!("{:.1} %", 100.0 * v)
+    } else {
+        "–".to_string()
+    }
+}
+
+fn ratio(v: Option<f64>) -> String {
+    v.map_or_else(|| "–".to_string(), |x| format!("{x:.2}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(reached: bool, ratio: Option<f64>, contacts: u64) -> Run {
+        Run {
+            world: 0,
+            algorithm: "munav",
+            noise: 0,
+            status: if reached { "reached" } else { "timeout" }.to_string(),
+            reached,
+            steps: 10,
+            path_length: 1.0,
+            contacts,
+            ratio,
+        }
+    }
+
+    #[test]
+    fn nearest_rank_by_hand() {
+        let v: Vec<f64> = (1..=20).map(f64::from).collect();
+        // 95 % of 20 = 19: the 19th smallest.
+        assert_eq!(nearest_rank(&v, 0.95), Some(19.0));
+        assert_eq!(nearest_rank(&v, 0.5), Some(10.0));
+        assert_eq!(nearest_rank(&[3.0], 0.95), Some(3.0));
+        assert_eq!(nearest_rank(&[2.0, 1.0, 3.0], 0.95), Some(3.0));
+        assert_eq!(nearest_rank(&[], 0.5), None);
+    }
+
+    #[test]
+    fn stats_by_hand() {
+        let runs = [
+            run(true, Some(1.0), 0),
+            run(true, Some(3.0), 2),
+            run(false, None, 0),
+            run(true, Some(2.0), 0),
+            run(false, None, 5),
+        ];
+        let s = stats(&runs);
+        assert_eq!(s.runs, 5);
+        assert_eq!(s.reached, 3);
+        assert!((s.success - 0.6).abs() < 1e-12);
+        assert_eq!(s.median_ratio, Some(2.0));
+        assert_eq!(s.p95_ratio, Some(3.0));
+        assert_eq!(s.contacts, 7);
+        assert_eq!(s.runs_with_contacts, 2);
+        let none = stats(&[]);
+        assert!(none.success.is_nan() && none.median_ratio.is_none());
+    }
+
+    #[test]
+    fn budget_is_fifty_shortest_lengths_in_steps() {
+        let s = Scenario::new([0.0, 0.0], [1.0, 0.0]);
+        // 50 × 10 m at 0.5 m/s × 0.05 s = 0.025 m per step.
+        assert_eq!(budget(10.0, &s), 20_000);
+        assert_eq!(budget(1e9, &s), MAX_BUDGET);
+        assert_eq!(budget(f64::NAN, &s), 0);
+    }
+
+    #[test]
+    fn at_least_300_worlds_every_class_and_valid_parameters() {
+        let w = worlds(Mode::Full);
+        assert!(w.len() >= 300, "{}", w.len());
+        let mazes = w.iter().filter(|x| x.family == "maze").count();
+        assert!(mazes >= 100);
+        for family in crate::presets::NAMES {
+            assert!(w.iter().any(|x| x.family == family), "{family}");
+        }
+        for x in &w {
+            assert!(
+                crate::presets::generate(x.family, &x.params).is_ok(),
+                "{}",
+                x.label()
+            );
+        }
+        let q = worlds(Mode::Quick);
+        assert!(q.len() < 40 && q.len() >= 20, "{}", q.len());
+    }
+}
