@@ -30,10 +30,13 @@
 //! and contacts (steps clipped at an obstacle), summed and as the number of
 //! runs with any.
 //!
-//! The noise benchmark runs the same worlds (every one in the full
-//! sweep, a few with `--quick`) at [`noise_levels`]: Gaussian bearing
-//! noise up to 10°, range noise up to 0.03 m and dropout up to 0.1, one
-//! seed per world.
+//! A run that travels less than [`STALL_DISTANCE`] in [`STALL_STEPS`]
+//! steps is stopped as `stalled` (a failure; see [`run_until_stalled`]).
+//!
+//! The noise benchmark runs the same worlds (every third one in the full
+//! sweep, 101 worlds of every class; the first 6 with `--quick`) at
+//! [`noise_levels`]: Gaussian bearing noise up to 10°, range noise up to
+//! 0.03 m and dropout up to 0.1 together, one seed per world.
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -98,11 +101,11 @@ fn r2(v: f64) -> f64 {
 }
 
 /// The benchmark's worlds (see the module docs): 303 in the full sweep,
-/// 28 with `--quick`.
+/// 20 with `--quick`.
 pub fn worlds(mode: Mode) -> Vec<WorldSpec> {
     let quick = mode == Mode::Quick;
     let mut out = Vec::new();
-    let mazes = if quick { 8 } else { 150 };
+    let mazes = if quick { 4 } else { 150 };
     let mut rng = ChaCha8Rng::seed_from_u64(2009);
     for k in 0..mazes {
         let max_cells = if quick { 6 } else { 16 };
@@ -417,6 +420,32 @@ pub fn budget(l: f64, s: &Scenario) -> u64 {
     }
 }
 
+/// Steps per stall check.
+pub const STALL_STEPS: u64 = 20_000;
+
+/// A run whose path grows by less than this (m) in [`STALL_STEPS`] steps
+/// is stopped as stalled.
+pub const STALL_DISTANCE: f64 = 0.05;
+
+/// Runs to the end of the scenario's budget, or until the robot has
+/// travelled less than [`STALL_DISTANCE`] in [`STALL_STEPS`] steps (at
+/// full speed it would travel 500 m): standing still, it cannot get
+/// anywhere (APF at a local minimum), and the rest of a 50× budget would
+/// only cost time. Returns the outcome and whether it stalled.
+pub fn run_until_stalled(sim: &mut Simulation) -> (crate::sim::Outcome, bool) {
+    let mut last = 0.0;
+    loop {
+        let o = sim.run(STALL_STEPS);
+        if o.status != crate::sim::Status::Running {
+            return (o, false);
+        }
+        if o.path_length - last < STALL_DISTANCE {
+            return (o, true);
+        }
+        last = o.path_length;
+    }
+}
+
 /// Runs the benchmark. Progress goes to stderr.
 pub fn run(mode: Mode) -> Benchmark {
     let t0 = std::time::Instant::now();
@@ -456,11 +485,11 @@ pub fn run(mode: Mode) -> Benchmark {
         built.len(),
         t0.elapsed().as_secs_f64()
     );
-    // Noisy levels on every world in the full sweep, on the first 10
-    // with --quick.
-    let noisy_worlds = match mode {
-        Mode::Quick => 10,
-        Mode::Full => usize::MAX,
+    // Noisy levels on every third world in the full sweep (101 worlds
+    // of every class), on the first 6 with --quick.
+    let noisy = |w: usize| match mode {
+        Mode::Quick => w < 6,
+        Mode::Full => w % 3 == 0,
     };
     let mut jobs: Vec<(usize, Algorithm, usize)> = Vec::new();
     for (w, (rec, s)) in built.iter().enumerate() {
@@ -468,7 +497,7 @@ pub fn run(mode: Mode) -> Benchmark {
             continue;
         }
         for (k, _) in noise.iter().enumerate() {
-            if k > 0 && w >= noisy_worlds {
+            if k > 0 && !noisy(w) {
                 continue;
             }
             for a in ALGORITHMS {
@@ -502,12 +531,16 @@ pub fn run(mode: Mode) -> Benchmark {
                 },
                 Ok(mut sim) => {
                     sim.set_recording(false);
-                    let o = sim.run(s.max_steps);
+                    let (o, stalled) = run_until_stalled(&mut sim);
                     Run {
                         world: w,
                         algorithm: a.name(),
                         noise: k,
-                        status: o.status.to_string(),
+                        status: if stalled {
+                            "stalled".to_string()
+                        } else {
+                            o.status.to_string()
+                        },
                         reached: o.reached,
                         steps: o.steps,
                         path_length: o.path_length,
@@ -926,7 +959,9 @@ mod tests {
         for family in crate::presets::NAMES {
             assert!(w.iter().any(|x| x.family == family), "{family}");
         }
-        for x in &w {
+        // A sample of them builds (all of them would take a minute in a
+        // debug build; the harness reports any that does not).
+        for x in w.iter().step_by(25) {
             assert!(
                 crate::presets::generate(x.family, &x.params).is_ok(),
                 "{}",
@@ -934,6 +969,6 @@ mod tests {
             );
         }
         let q = worlds(Mode::Quick);
-        assert!(q.len() < 40 && q.len() >= 20, "{}", q.len());
+        assert_eq!(q.len(), 20);
     }
 }
