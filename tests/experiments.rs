@@ -324,6 +324,7 @@ fn quick_success_benchmark_json_has_every_class_and_algorithm() {
     let algorithms = ["munav", "munav-paper", "bug2-left", "bug2-right", "apf"];
     let worlds = experiments::success::worlds(experiments::Mode::Quick);
     let mut classes: Vec<&str> = worlds.iter().map(|w| w.class).collect();
+    classes.sort_unstable();
     classes.dedup();
     let levels = experiments::success::noise_levels(experiments::Mode::Quick).len();
     // Noise-free: every class and `all`; noisy levels: `all` only.
