@@ -122,7 +122,14 @@ export interface MunavParams {
 }
 
 /** µNav's extensions beyond the paper (the Rust `munav::munav::Extensions`). */
-export interface MunavExtensions {}
+export interface MunavExtensions {
+    /** A Rule 2 switch while U > 0 counts as a leave point and the next Rule 1 switch as a hit point. */
+    switch_segments: boolean;
+    /** Heading to the goal again (γ crossing 0) with U > 0 ends an obstacle segment and starts the next. */
+    heading_segments: boolean;
+    /** A reading that vanishes closer than 0.9·ρmax is a dropout: the previous one is held briefly. */
+    hold_dropouts: boolean;
+}
 
 /** µNav's parameters as given to the module: any subset; missing ones take their defaults. */
 export type MunavParamsInput = Partial<Omit<MunavParams, "extensions">> & {
@@ -240,4 +247,38 @@ export interface FieldSample {
     ul: number;
     /** µNav's ρmax (m). */
     rho_max: number;
+}
+
+/** Options of `importMap` (every field optional). */
+export interface ImportOptions {
+    /** Side of a cell (m); default 1 m for MovingAI maps and pictures, the YAML's `resolution` for ROS maps. */
+    cell?: number;
+    /** Pictures: brightness (fraction of white, in (0, 1]) below which a pixel is an obstacle; default 0.5. */
+    threshold?: number;
+    /** Pictures: light pixels are obstacles instead of dark ones. */
+    invert?: boolean;
+    /** ROS maps: unknown cells are free instead of obstacles. */
+    unknownFree?: boolean;
+    /** ROS maps: the bytes of the image the YAML names (PGM or PNG). */
+    image?: Uint8Array | ArrayBuffer;
+    /** Start cell `[column, row]`, row 0 at the top as in the file (with `goal`). */
+    start?: [number, number];
+    /** Goal cell `[column, row]` (with `start`). */
+    goal?: [number, number];
+    /** The text of a MovingAI `.scen` file (with `index`). */
+    scen?: string | Uint8Array | ArrayBuffer;
+    /** Which problem of `scen`, from 0. */
+    index?: number;
+}
+
+/** One problem of a MovingAI `.scen` file, cells counted from the top-left. */
+export interface ScenProblem {
+    bucket: number;
+    map: string;
+    width: number;
+    height: number;
+    start: [number, number];
+    goal: [number, number];
+    /** Optimal octile length (cells). */
+    optimal: number;
 }

@@ -16,6 +16,7 @@
 // release.
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
+import { clearCellsAt } from './grid.js';
 import {
   handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
 } from './shapes.js';
@@ -101,6 +102,8 @@ export class Editor {
     this.spaceHeld = false;
     /** The paint cell under the pointer (for the hover outline), or null. */
     this.hoverCell = null;
+    /** The painted cells of the last obstacle list asked about: {obstacles, cell, cells}. */
+    this.paintCache = null;
     this.listen();
   }
 
@@ -352,10 +355,20 @@ export class Editor {
     d.hover = p;
   }
 
+  /** The painted cells of the world at the current cell size (cached per obstacle list). */
+  paintedCells() {
+    const obstacles = this.host.scenario().obstacles;
+    const c = this.paintCache;
+    if (c?.obstacles === obstacles && c.cell === this.cellSize) return c.cells;
+    const { cells } = readCells(obstacles, this.cellSize);
+    this.paintCache = { obstacles, cell: this.cellSize, cells };
+    return cells;
+  }
+
   paintDown(e) {
     const sc = this.host.scenario();
     const cell = this.cellSize;
-    const { cells } = readCells(sc.obstacles, cell);
+    const cells = this.paintedCells();
     const p = this.worldAt(e, false);
     const [i, j] = cellOf(p, cell);
     const key = cellKey(i, j);
@@ -789,11 +802,18 @@ export class Editor {
 
   eraseAt(e) {
     const obstacles = this.host.scenario().obstacles;
-    const idx = obstacleAt(obstacles, this.worldAt(e, false), 4 / this.renderer.view.scale);
+    const p = this.worldAt(e, false);
+    const slack = 4 / this.renderer.view.scale;
+    const idx = obstacleAt(obstacles, p, slack);
     if (idx < 0) return;
     this.select([]);
-    // Applied at once (the obstacle disappears under the pointer); the stroke is one undo step when it ends.
-    if (this.host.setObstacles(obstacles.filter((_, i) => i !== idx))) {
+    // A grid loses only the cells under the pointer (all the painted walls are one grid); other obstacles go whole.
+    const ob = obstacles[idx];
+    const kept = ob.type === 'grid' ? clearCellsAt(ob, p, slack) : null;
+    if (kept === ob) return;
+    const next = kept ? obstacles.map((q, i) => (i === idx ? kept : q)) : obstacles.filter((_, i) => i !== idx);
+    // Applied at once (it disappears under the pointer); the stroke is one undo step when it ends.
+    if (this.host.setObstacles(next)) {
       if (this.drag?.kind === 'erase') this.drag.erased += 1;
       else this.host.changed?.();
     }
@@ -1052,7 +1072,9 @@ export class Editor {
     if (this.hoverCell) {
       const [i, j] = this.hoverCell;
       const [x, y] = r.toScreen([i * c, (j + 1) * c]);
-      ctx.strokeStyle = g?.erase ? RED : ORANGE;
+      // Red where a press would erase (a painted cell), orange where it would paint.
+      const erase = g ? g.erase : this.paintedCells().has(cellKey(i, j));
+      ctx.strokeStyle = erase ? RED : ORANGE;
       ctx.lineWidth = 2;
       ctx.setLineDash([]);
       ctx.strokeRect(x, y, s, s);
