@@ -1869,6 +1869,8 @@ impl Report {
             self.seconds,
             rayon::current_num_threads()
         );
+        // Where the paper's part begins (left out when nothing of it ran).
+        let paper_start = o.len();
         o.push_str("## How Ω is computed\n\n");
         o.push_str("ω is the number of simulation steps a run takes to reach the goal, without noise (as in the paper). For every case we run µNav, Bug2-left and Bug2-right; Bug2 must choose its hand a priori, and the paper mediates both, so ω_Bug2 = (ω_left + ω_right)/2 and Ω_case = ω_µNav / ω_Bug2. A row's Ω is the **mean of Ω_case** over its cases (the paper speaks of a \"mean ratio\"; a mean of ratios weighs every case equally, where a ratio of sums would let the longest case dominate). A case in which any of the three runs does not reach the goal within the step budget (or Bug2 reports `unreachable`) has no ω: it is **excluded from Ω but counted** in the success columns and listed, with its status, in the per-case tables. The paper's third assumption (both algorithms head straight for the goal whenever they can see a free path to it) holds here as far as a closest-obstacle sensor can tell: Bug2 leaves the boundary when the goal is within sensing range and the way towards it is free of the closest obstacle (besides its M-line leave rule); µNav's normal law (4) heads to the goal whenever no obstacle is within ρmax, and Rule 2 releases boundary following as soon as the closest obstacle is behind (f·g > 0).\n\n");
         let _ = writeln!(
@@ -1968,11 +1970,14 @@ impl Report {
         if !fig4.is_empty() {
             o.push_str("## The Fig. 4 traps: µNav's detectors over time\n\n");
             o.push_str("α̂ (10) integrates the goal bearing's rotation signed by the obstacle's side, α is built from it by Algorithm 1 (it jumps at leave points), αub (13) bounds it from above since the last switch to boundary following, β (16) grows while the robot circles without the goal getting closer in bearing; UL follows Rule 3, UL = UL0·max(F(α), F(β)).\n\n");
-            for (file, caption) in fig4 {
+            for (file, caption) in &fig4 {
                 let _ = writeln!(o, "![{caption}]({file})\n");
             }
         }
         if let Some((bench, figures)) = &self.success {
+            if self.rows.is_empty() && self.noise.is_empty() && fig4.is_empty() {
+                o.truncate(paper_start);
+            }
             o.push_str(&bench.markdown(figures));
         }
         o
