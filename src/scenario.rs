@@ -759,6 +759,26 @@ impl Scenario {
     /// start and goal are checked against the obstacles only when all the
     /// obstacles and the bounds are themselves valid.
     pub fn problems(&self) -> Vec<ScenarioError> {
+        self.problems_and_world().0
+    }
+
+    /// [`Scenario::validate`], returning the world that validation built to
+    /// check the start and the goal, so that a caller that needs the world
+    /// does not build it a second time.
+    ///
+    /// # Errors
+    /// The first problem found, in document order.
+    pub fn validated_world(&self) -> Result<World, ScenarioError> {
+        let (problems, world) = self.problems_and_world();
+        match problems.into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(world.unwrap_or_else(|| World::from_scenario(self))),
+        }
+    }
+
+    /// Every problem, and the world when the obstacles and bounds were valid
+    /// enough to build it.
+    fn problems_and_world(&self) -> (Vec<ScenarioError>, Option<World>) {
         let mut c = Checker {
             problems: Vec::new(),
         };
@@ -856,18 +876,18 @@ impl Scenario {
         if let Some(Err(e)) = self.munav.as_ref().map(crate::munav::Params::validate) {
             c.push(e);
         }
-        if world_ok {
-            let world = World::from_scenario(self);
+        let world = world_ok.then(|| World::from_scenario(self));
+        if let Some(world) = &world {
             let radius = if radius_ok { self.robot.radius } else { 0.0 };
             if start_ok && !c.occupied_cell("start", "start position", self.start, &self.obstacles)
             {
-                c.placement("start", "start position", self.start, &world, radius);
+                c.placement("start", "start position", self.start, world, radius);
             }
             if goal_ok && !c.occupied_cell("goal", "goal", self.goal, &self.obstacles) {
-                c.placement("goal", "goal", self.goal, &world, radius);
+                c.placement("goal", "goal", self.goal, world, radius);
             }
         }
-        c.problems
+        (c.problems, world)
     }
 
     /// Vertices of all obstacles, as [`limits::MAX_TOTAL_VERTICES`] counts

@@ -357,10 +357,11 @@ impl Simulation {
     /// # Errors
     /// The scenario's validation error, or an invalid controller parameter.
     pub fn new(scenario: &Scenario, algorithm: Algorithm) -> Result<Simulation, ScenarioError> {
-        scenario.validate()?;
+        let world = scenario.validated_world()?;
         let controller = build_builtin(algorithm, scenario)?;
         Ok(Simulation::assemble(
             scenario.clone(),
+            world,
             Source::Builtin(algorithm),
             controller,
         ))
@@ -376,11 +377,12 @@ impl Simulation {
         scenario: &Scenario,
         controller: C,
     ) -> Result<Simulation, ScenarioError> {
-        scenario.validate()?;
+        let world = scenario.validated_world()?;
         let first: Box<dyn DynController> = Box::new(controller.clone());
         let factory: Factory = Box::new(move || Box::new(controller.clone()));
         Ok(Simulation::assemble(
             scenario.clone(),
+            world,
             Source::Custom(factory),
             first,
         ))
@@ -388,10 +390,10 @@ impl Simulation {
 
     fn assemble(
         scenario: Scenario,
+        world: World,
         source: Source,
         controller: Box<dyn DynController>,
     ) -> Simulation {
-        let world = World::from_scenario(&scenario);
         let sensor = SensorModel::new(&scenario.sensor);
         let mut sim = Simulation {
             recorder: Recorder::new(controller.channels()),
@@ -688,9 +690,9 @@ impl Simulation {
 
     /// Replaces the scenario after validating it; on error nothing changes.
     fn replace(&mut self, scenario: Scenario) -> Result<(), ScenarioError> {
-        scenario.validate()?;
+        let world = scenario.validated_world()?;
         let controller = self.source.build(&scenario)?;
-        self.world = World::from_scenario(&scenario);
+        self.world = world;
         self.sensor = SensorModel::new(&scenario.sensor);
         self.scenario = scenario;
         self.controller = controller;

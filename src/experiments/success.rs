@@ -51,12 +51,17 @@ use crate::scenario::Scenario;
 use crate::sim::Simulation;
 
 /// The algorithms compared, in table order.
-pub const ALGORITHMS: [Algorithm; 5] = [
+pub const ALGORITHMS: [Algorithm; 10] = [
     Algorithm::MuNav,
     Algorithm::MuNavPaper,
     Algorithm::Bug2Left,
     Algorithm::Bug2Right,
     Algorithm::Apf,
+    Algorithm::Bug1,
+    Algorithm::DistBug,
+    Algorithm::TangentBug,
+    Algorithm::WallLeft,
+    Algorithm::WallRight,
 ];
 
 /// A run's budget is this many times the shortest path length.

@@ -119,6 +119,8 @@ test('hovering a plot marks the sample on the canvas', async () => {
   await choosePreset(page, 'blocks');
   await fullSpeed(page);
   await runToEnd(page);
+  // The plots may sit below the fold on the test's viewport: scroll to them, as a user would.
+  await page.locator('[data-testid="plots"] .u-over').first().scrollIntoViewIfNeeded();
   const over = await page.locator('[data-testid="plots"] .u-over').first().boundingBox();
   await page.mouse.move(over.x + over.width * 0.4, over.y + over.height / 2);
   await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.hover !== '');

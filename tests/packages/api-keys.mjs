@@ -51,7 +51,10 @@ const obstacles = {
 };
 
 /** @satisfies {Record<import('munav').AlgorithmName, true>} */
-const algorithms = { munav: true, 'munav-paper': true, 'bug2-left': true, 'bug2-right': true, apf: true };
+const algorithms = {
+  munav: true, 'munav-paper': true, 'bug2-left': true, 'bug2-right': true, apf: true,
+  bug1: true, distbug: true, 'tangent-bug': true, 'wall-left': true, 'wall-right': true,
+};
 
 /** @satisfies {Record<import('munav').Status, true>} */
 const statuses = { running: true, reached: true, unreachable: true, timeout: true };
