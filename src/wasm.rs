@@ -71,8 +71,24 @@ const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 /// before any item is read, so `new Array(2 ** 32 - 1)` is refused at once.
 const MAX_JS_VALUES: usize = 1_000_000;
 
-/// Longest string (UTF-16 units) read from JavaScript.
+/// Longest key, string argument or quoted exception message (UTF-16
+/// units) read from JavaScript.
 const MAX_JS_STRING: u32 = 4096;
+
+/// Longest string value inside a scenario (UTF-16 units): the base64 cells
+/// of a `grid` obstacle at the format's limit of 2^24 cells take 2.8 M
+/// characters.
+const MAX_JS_TEXT: u32 = 1 << 22;
+
+/// Most characters (UTF-16 units) of all string values of one conversion,
+/// as much as the 32 MiB of JSON text a scenario file may have.
+const MAX_JS_CHARS: usize = 1 << 25;
+
+/// What one conversion may still read: values and string characters.
+struct Budget {
+    values: usize,
+    chars: usize,
+}
 
 #[wasm_bindgen]
 extern "C" {
@@ -92,14 +108,18 @@ extern "C" {
 /// through a `catch` import (`Reflect.get`, `Object.keys`,
 /// `Array.isArray`), so an exception becomes an error here instead of
 /// unwinding through the module; sizes are bounded by [`MAX_JS_VALUES`],
-/// [`MAX_JS_STRING`] and [`MAX_DEPTH`] before anything is iterated.
+/// [`MAX_JS_STRING`] (keys), [`MAX_JS_TEXT`] and [`MAX_JS_CHARS`] (string
+/// values) and [`MAX_DEPTH`] before anything is iterated.
 ///
 /// # Errors
 /// [`ScenarioError::NotFinite`] for NaN or ±Infinity, and
 /// [`ScenarioError::Malformed`] for functions, symbols, BigInts, a thrown
 /// exception, or anything past the size limits.
 fn from_js(value: &JsValue, path: &str) -> Result<Value, ScenarioError> {
-    let mut budget = MAX_JS_VALUES;
+    let mut budget = Budget {
+        values: MAX_JS_VALUES,
+        chars: MAX_JS_CHARS,
+    };
     from_js_at(value, path, 0, &mut budget)
 }
 
@@ -125,7 +145,7 @@ fn from_js_at(
     value: &JsValue,
     path: &str,
     depth: usize,
-    budget: &mut usize,
+    budget: &mut Budget,
 ) -> Result<Value, ScenarioError> {
     let at = |problem: &str| {
         if path.is_empty() {
@@ -139,12 +159,12 @@ fn from_js_at(
             "nested more than {MAX_DEPTH} levels deep (is the object cyclic?)"
         )));
     }
-    if *budget == 0 {
+    if budget.values == 0 {
         return Err(at(&format!(
             "more than {MAX_JS_VALUES} values in all (see docs/LIMITS.md)"
         )));
     }
-    *budget -= 1;
+    budget.values -= 1;
     if value.is_null() || value.is_undefined() {
         return Ok(Value::Null);
     }
@@ -173,12 +193,19 @@ fn from_js_at(
         return Ok(Value::Number(number));
     }
     if let Some(s) = value.dyn_ref::<js_sys::JsString>() {
-        if s.length() > MAX_JS_STRING {
+        if s.length() > MAX_JS_TEXT {
             return Err(at(&format!(
-                "a string of {} characters (at most {MAX_JS_STRING})",
+                "a string of {} characters (at most {MAX_JS_TEXT})",
                 s.length()
             )));
         }
+        let length = s.length() as usize;
+        if length > budget.chars {
+            return Err(at(&format!(
+                "more than {MAX_JS_CHARS} characters in all strings (see docs/LIMITS.md)"
+            )));
+        }
+        budget.chars -= length;
         return Ok(Value::String(String::from(s)));
     }
     if value.is_function() || !value.is_object() {
@@ -192,7 +219,7 @@ fn from_js_at(
             .map_err(thrown)?
             .as_f64()
             .unwrap_or(0.0);
-        if length > *budget as f64 {
+        if length > budget.values as f64 {
             return Err(at(&format!(
                 "an array of {length} items is too long (see docs/LIMITS.md)"
             )));
@@ -207,7 +234,7 @@ fn from_js_at(
         return Ok(Value::Array(items));
     }
     let keys = js_object_keys(value).map_err(thrown)?;
-    if keys.length() as usize > *budget {
+    if keys.length() as usize > budget.values {
         return Err(at(&format!(
             "an object with {} keys is too large (see docs/LIMITS.md)",
             keys.length()

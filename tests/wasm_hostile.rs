@@ -214,7 +214,7 @@ fn validate_scenario_never_throws_and_never_runs_long() -> TestResult {
             "nested",
         ),
         (
-            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: [{type: 'x'.repeat(1e6)}]})",
+            "({version: 1, start: [0, 0], goal: [5, 0], obstacles: [{type: 'x'.repeat(5e6)}]})",
             "string of",
         ),
     ];

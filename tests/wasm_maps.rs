@@ -87,6 +87,27 @@ fn every_format_imports_the_same_cells_and_runs() -> TestResult {
 }
 
 #[wasm_bindgen_test]
+fn a_512_by_512_map_goes_from_import_to_a_simulation() -> TestResult {
+    // A map whose `cells` string (44 k characters of base64) is far longer
+    // than a key may be: every eighth column blocked except a door row.
+    let mut text = String::from("type octile\nheight 512\nwidth 512\nmap\n");
+    for y in 0..512 {
+        for x in 0..512 {
+            text.push(if x % 8 == 7 && y % 64 != 3 { '@' } else { '.' });
+        }
+        text.push('\n');
+    }
+    let options = js(r#"{"start": [0, 3], "goal": [20, 3]}"#)?;
+    let scenario = import_map(text.into(), "movingai", options).map_err(JsValue::from)?;
+    assert!(cells(&scenario)?.len() > 40_000);
+    let mut sim =
+        Simulation::new(scenario, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
+    sim.step(JsValue::from(100.0)).map_err(JsValue::from)?;
+    assert_eq!(sim.status(), "running");
+    Ok(())
+}
+
+#[wasm_bindgen_test]
 fn parse_scen_lists_the_problems() -> TestResult {
     let problems = parse_scen(ROOMS_SCEN.into()).map_err(JsValue::from)?;
     let list: js_sys::Array = problems.dyn_into()?;
