@@ -800,6 +800,19 @@ impl Simulation {
         to_js(&self.inner.outcome())
     }
 
+    /// `shortestLength()`: the length (m) of the shortest collision-free
+    /// path found for the robot's disc from the current start to the
+    /// current goal in the current world (`munav::shortest`: A* on a
+    /// clearance grid, then string pulling; never shorter than the optimum,
+    /// within 0.002 % of it on its test worlds), or `undefined` where none is
+    /// found at the grid's resolution. Computed at each call: tens of
+    /// milliseconds on the default scenes, up to about half a second on the
+    /// largest worlds; call it once per world.
+    #[wasm_bindgen(js_name = shortestLength)]
+    pub fn shortest_length(&self) -> Option<f64> {
+        crate::shortest::for_scenario(self.inner.scenario()).map(|p| p.length)
+    }
+
     /// The algorithm's stable name.
     #[wasm_bindgen(unchecked_return_type = "AlgorithmName")]
     pub fn algorithm(&self) -> String {

@@ -637,3 +637,21 @@ fn munav_defaults_are_the_cores() -> TestResult {
     }
     Ok(())
 }
+
+#[wasm_bindgen_test]
+fn shortest_length_is_the_straight_line_in_an_empty_world_and_longer_round_a_wall() -> TestResult {
+    let empty = js(r#"{"version": 1, "start": [0, 0], "goal": [6, 8]}"#)?;
+    let sim = Simulation::new(empty, "bug2-left".into(), JsValue::UNDEFINED).map_err(fail)?;
+    let l = sim
+        .shortest_length()
+        .ok_or("no shortest path in an empty world")?;
+    assert!((l - 10.0).abs() < 1e-6, "{l}");
+    let walled = js(r#"{"version": 1, "start": [0, 0], "goal": [8, 0],
+        "obstacles": [{"type": "rect", "min": [3, -2], "max": [4, 2]}]}"#)?;
+    let sim = Simulation::new(walled, "munav".into(), JsValue::UNDEFINED).map_err(fail)?;
+    let l = sim
+        .shortest_length()
+        .ok_or("no shortest path round a wall")?;
+    assert!(l > 8.5 && l < 9.5, "{l}");
+    Ok(())
+}

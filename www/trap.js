@@ -66,13 +66,16 @@ export async function runAll(mod, scenario, algorithms, params, opts = {}) {
       }
       await yieldToPage();
     }
-    return sims.map((s) => rowOf(s, stopped));
+    // One world for every run: its shortest path is asked of the module once.
+    const l = typeof sims[0]?.sim.shortestLength === 'function' ? sims[0].sim.shortestLength() : undefined;
+    const shortest = Number.isFinite(l) ? l : null;
+    return sims.map((s) => rowOf(s, stopped, shortest));
   } finally {
     for (const s of sims) s.sim.free();
   }
 }
 
-function rowOf(s, stopped) {
+function rowOf(s, stopped, shortest = null) {
   const o = s.sim.outcome();
   const status = s.sim.status();
   return {
@@ -82,7 +85,7 @@ function rowOf(s, stopped) {
     steps: o.steps,
     path_length: o.path_length,
     // The core's shortest collision-free path length (m), where it computes one.
-    shortest_length: Number.isFinite(o.shortest_length) ? o.shortest_length : null,
+    shortest_length: shortest,
     stopped: stopped && status === 'running',
   };
 }

@@ -190,6 +190,8 @@ test('the maze generator fills the world with a connected maze that a run solves
   const bug = rows.find((r) => r.algorithm === 'bug2-left');
   assert.equal(bug.status, 'reached');
   assert.equal(bug.steps, out.steps, 'the same run as the page’s own');
+  // The module computes the shortest path, so a run that reached has path ÷ shortest.
+  assert.ok(bug.stretch !== undefined && Number(bug.stretch) >= 0.999, `Bug2's path ÷ shortest: ${bug.stretch}`);
   for (const r of rows) {
     if (r.stretch !== undefined) assert.ok(Number(r.stretch) >= 0.999, `path ÷ shortest ${r.stretch} ≥ 1`);
   }
