@@ -321,7 +321,20 @@ fn quick_success_benchmark_json_has_every_class_and_algorithm() {
             Err(e) => panic!("not JSON: {l}: {e}"),
         })
         .collect();
-    let algorithms = ["munav", "munav-paper", "bug2-left", "bug2-right", "apf"];
+    let algorithms: Vec<&str> = experiments::success::ALGORITHMS
+        .iter()
+        .map(|a| a.name())
+        .collect();
+    for name in [
+        "munav",
+        "munav-paper",
+        "bug2-left",
+        "bug2-right",
+        "apf",
+        "bug1",
+    ] {
+        assert!(algorithms.contains(&name), "{name} is benchmarked");
+    }
     let worlds = experiments::success::worlds(experiments::Mode::Quick);
     let mut classes: Vec<&str> = worlds.iter().map(|w| w.class).collect();
     classes.sort_unstable();
