@@ -113,6 +113,32 @@ impl Circuit {
     }
 }
 
+/// The robot's last position and longest step so far, which the bugs'
+/// return tests need (a step's length bounds how close to a point the
+/// discrete path passes).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Trail {
+    previous: Option<Point2<f64>>,
+    longest_step: f64,
+}
+
+impl Trail {
+    /// Records the robot at `position` (world frame) and returns the
+    /// previous position (`position` itself at the first call) and the
+    /// length of the step between them (m).
+    pub fn advance(&mut self, position: Point2<f64>) -> (Point2<f64>, f64) {
+        let previous = self.previous.replace(position).unwrap_or(position);
+        let moved = (position - previous).norm();
+        self.longest_step = self.longest_step.max(moved);
+        (previous, moved)
+    }
+
+    /// The longest step so far (m).
+    pub fn longest_step(&self) -> f64 {
+        self.longest_step
+    }
+}
+
 /// The world-frame geometry of one step that every bug computes first.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Local {

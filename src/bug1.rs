@@ -39,7 +39,7 @@
 use nalgebra::Point2;
 use rand_chacha::ChaCha8Rng;
 
-use crate::boundary::{self, Circuit, Local};
+use crate::boundary::{self, Circuit, Local, Trail};
 use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Localized};
 use crate::error::ScenarioError;
@@ -77,8 +77,7 @@ struct Tour {
 #[derive(Clone, Debug)]
 pub struct Bug1 {
     params: Params,
-    previous: Option<Point2<f64>>,
-    longest_step: f64,
+    trail: Trail,
     tour: Option<Tour>,
     last_direction: Option<nalgebra::Vector2<f64>>,
     goal_distance: f64,
@@ -93,8 +92,7 @@ impl Bug1 {
         crate::bug2::Bug2::new(Side::Left, params)?;
         Ok(Bug1 {
             params,
-            previous: None,
-            longest_step: 0.0,
+            trail: Trail::default(),
             tour: None,
             last_direction: None,
             goal_distance: f64::NAN,
@@ -116,9 +114,7 @@ impl Controller for Bug1 {
     fn step(&mut self, input: &Localized, _rng: &mut ChaCha8Rng) -> Decision {
         let p = self.params;
         let pos = input.truth.position;
-        let previous = self.previous.replace(pos).unwrap_or(pos);
-        let moved = (pos - previous).norm();
-        self.longest_step = self.longest_step.max(moved);
+        let (previous, moved) = self.trail.advance(pos);
         let local = Local::new(&input.percept, &input.truth);
         let d = local.goal_distance;
         self.goal_distance = d;
@@ -145,7 +141,10 @@ impl Controller for Bug1 {
                         tour.best_distance = d;
                         tour.best_at = tour.travelled;
                     }
-                    if tour.hit.returned(previous, pos, self.longest_step, &p) {
+                    if tour
+                        .hit
+                        .returned(previous, pos, self.trail.longest_step(), &p)
+                    {
                         if tour.best_distance >= tour.hit_distance - p.leave_margin {
                             return Decision::Unreachable;
                         }
@@ -154,7 +153,7 @@ impl Controller for Bug1 {
                     }
                 }
                 Some(_) => {
-                    let tolerance = p.return_tolerance.max(1.5 * self.longest_step);
+                    let tolerance = p.return_tolerance.max(1.5 * self.trail.longest_step());
                     if point_segment_distance(tour.best, previous, pos) <= tolerance {
                         let blocked = local.rho <= p.follow_distance && !local.goal_side_free();
                         if blocked {

@@ -65,6 +65,7 @@
 use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
+use crate::boundary::{self, MAX_CORRECTION};
 use crate::controller::{Controller, Decision, Localized};
 use crate::error::ScenarioError;
 use crate::geometry::{cross, point_segment_distance};
@@ -148,9 +149,6 @@ struct Hit {
     moved_away: bool,
 }
 
-/// Largest distance correction, as a multiple of the unit repulsive vector.
-const MAX_CORRECTION: f64 = 0.7;
-
 /// The Bug2 controller (names `bug2-left`, `bug2-right`).
 #[derive(Clone, Debug)]
 pub struct Bug2 {
@@ -229,19 +227,10 @@ impl Bug2 {
     }
 
     /// Boundary-following direction (world frame, unit) from the world-frame
-    /// closest-obstacle vector `r` (nonzero): the tangent on the chosen
-    /// side plus `k·(follow_distance − ρ)` (clipped) along the repulsive
-    /// direction.
+    /// closest-obstacle vector `r` (nonzero): the bug family's
+    /// [`boundary::follow_direction`] on the chosen side.
     fn follow_direction(&self, r: Vector2<f64>) -> Vector2<f64> {
-        let rho = r.norm();
-        let f = -r / rho;
-        let t = match self.side {
-            Side::Left => Vector2::new(f.y, -f.x),
-            Side::Right => Vector2::new(-f.y, f.x),
-        };
-        let c = (self.params.gain * (self.params.follow_distance - rho))
-            .clamp(-MAX_CORRECTION, MAX_CORRECTION);
-        (t + f * c).normalize()
+        boundary::follow_direction(self.side, r, &self.params)
     }
 }
 

@@ -29,10 +29,10 @@
 //! `min_distance` (`d_min`, m, NaN when not following), `hit_x`, `hit_y`
 //! (world frame, m, NaN when not following).
 
-use nalgebra::{Point2, Vector2};
+use nalgebra::Vector2;
 use rand_chacha::ChaCha8Rng;
 
-use crate::boundary::{self, Circuit, Local};
+use crate::boundary::{self, Circuit, Local, Trail};
 use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Ranged};
 use crate::error::ScenarioError;
@@ -59,8 +59,7 @@ struct Follow {
 #[derive(Clone, Debug)]
 pub struct DistBug {
     params: Params,
-    previous: Option<Point2<f64>>,
-    longest_step: f64,
+    trail: Trail,
     follow: Option<Follow>,
     last_direction: Option<Vector2<f64>>,
     goal_distance: f64,
@@ -76,8 +75,7 @@ impl DistBug {
         crate::bug2::Bug2::new(Side::Left, params)?;
         Ok(DistBug {
             params,
-            previous: None,
-            longest_step: 0.0,
+            trail: Trail::default(),
             follow: None,
             last_direction: None,
             goal_distance: f64::NAN,
@@ -106,8 +104,7 @@ impl Controller for DistBug {
     fn step(&mut self, input: &Ranged, _rng: &mut ChaCha8Rng) -> Decision {
         let p = self.params;
         let pos = input.truth.position;
-        let previous = self.previous.replace(pos).unwrap_or(pos);
-        self.longest_step = self.longest_step.max((pos - previous).norm());
+        let (previous, _) = self.trail.advance(pos);
         let local = Local::new(&input.percept, &input.truth);
         let d = local.goal_distance;
         let free = input.goal_range.min(p.range);
@@ -132,7 +129,10 @@ impl Controller for DistBug {
                 let promising = d - reach <= follow.min_distance - step;
                 if local.goal_side_free() && (visible || promising) {
                     self.follow = None;
-                } else if follow.hit.returned(previous, pos, self.longest_step, &p) {
+                } else if follow
+                    .hit
+                    .returned(previous, pos, self.trail.longest_step(), &p)
+                {
                     return Decision::Unreachable;
                 }
             }

@@ -49,7 +49,7 @@
 use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
-use crate::boundary::{self, Circuit, Local};
+use crate::boundary::{self, Circuit, Local, Trail};
 use crate::bug2::{Params, Side};
 use crate::controller::{Controller, Decision, Scanned};
 use crate::error::ScenarioError;
@@ -91,8 +91,7 @@ struct Follow {
 #[derive(Clone, Debug)]
 pub struct TangentBug {
     params: Params,
-    previous: Option<Point2<f64>>,
-    longest_step: f64,
+    trail: Trail,
     follow: Option<Follow>,
     best_heuristic: f64,
     last_direction: Option<Vector2<f64>>,
@@ -140,8 +139,7 @@ impl TangentBug {
         crate::bug2::Bug2::new(Side::Left, params)?;
         Ok(TangentBug {
             params,
-            previous: None,
-            longest_step: 0.0,
+            trail: Trail::default(),
             follow: None,
             best_heuristic: f64::INFINITY,
             last_direction: None,
@@ -222,8 +220,7 @@ impl Controller for TangentBug {
         let p = self.params;
         let pos = input.truth.position;
         let goal = input.truth.goal;
-        let previous = self.previous.replace(pos).unwrap_or(pos);
-        self.longest_step = self.longest_step.max((pos - previous).norm());
+        let (previous, _) = self.trail.advance(pos);
         let local = Local::new(&input.percept, &input.truth);
         let d = local.goal_distance;
         self.goal_distance = d;
@@ -246,7 +243,7 @@ impl Controller for TangentBug {
             } else if follow
                 .start
                 .as_mut()
-                .is_some_and(|c| c.returned(previous, pos, self.longest_step, &p))
+                .is_some_and(|c| c.returned(previous, pos, self.trail.longest_step(), &p))
             {
                 return Decision::Unreachable;
             }
