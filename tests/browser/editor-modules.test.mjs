@@ -154,7 +154,11 @@ function fakeModule(needs) {
         return this.done >= this.need ? 'reached' : 'running';
       }
       outcome() {
-        return { steps: this.done, path_length: this.done * 0.05, shortest_length: 10 };
+        return { steps: this.done, path_length: this.done * 0.05 };
+      }
+      shortestLength() {
+        fakeModule.shortestCalls += 1;
+        return 10;
       }
       free() {
         this.freed = true;
@@ -163,9 +167,11 @@ function fakeModule(needs) {
   };
 }
 fakeModule.made = [];
+fakeModule.shortestCalls = 0;
 
 test('try to trap it: every run to its end, a bounded time, Ω and path ÷ shortest', async () => {
   fakeModule.made = [];
+  fakeModule.shortestCalls = 0;
   const mod = fakeModule({ munav: 300, 'bug2-left': 400, 'bug2-right': 600, apf: Infinity });
   let progress = 0;
   const rows = await runAll(mod, {}, ['munav', 'bug2-left', 'bug2-right', 'apf'], {}, {
@@ -184,6 +190,7 @@ test('try to trap it: every run to its end, a bounded time, Ω and path ÷ short
   assert.equal(omega[0], 300 / 500);
   assert.equal(omega[3], null, 'no Ω for a run that did not reach');
   assert.equal(stretchOf(rows[0]), 1.5);
+  assert.equal(fakeModule.shortestCalls, 1, 'the shortest path is asked for once per world');
   assert.equal(stretchOf(rows[3]), null);
   assert.deepEqual(omegaOf(rows.map((r) => (r.algorithm === 'bug2-right' ? { ...r, reached: false } : r))), [null, null, null, null]);
   // An abort stops at the next slice.
