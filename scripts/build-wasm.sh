@@ -19,7 +19,7 @@ OPT=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
 scripts/wasm-cargo.sh build --lib --profile "$PROFILE"
 
 # wasm-bindgen writes munav.js and munav_bg.wasm from INPUT; the glue then
-# moves to munav_bindgen.js and the package's own entries, npm/pkg/ (the same
+# moves to munav_bindgen.js and the package's own entries, npm/entries/ (the same
 # files the npm package carries: scripts/build-npm.mjs), take its place:
 # munav.js re-exports it, adding `memory` (docs/JS_API.md): a Rust export of
 # that name would clash with the wasm file's own `memory` export
@@ -31,7 +31,7 @@ bindgen() {
     wasm-bindgen --target web --out-dir "$OUT" --out-name munav "$1"
     mv "$OUT/munav.js" "$OUT/munav_bindgen.js"
     mv "$OUT/munav.d.ts" "$OUT/munav_bindgen.d.ts"
-    cp npm/pkg/munav.js npm/pkg/munav.d.ts npm/pkg/node.js npm/pkg/node.d.ts "$OUT/"
+    cp npm/entries/munav.js npm/entries/munav.d.ts npm/entries/node.js npm/entries/node.d.ts "$OUT/"
 }
 
 # Loads the package under Node (its Node entry, which finds the wasm file
