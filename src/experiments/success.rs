@@ -50,19 +50,8 @@ use crate::controller::Algorithm;
 use crate::scenario::Scenario;
 use crate::sim::Simulation;
 
-/// The algorithms compared, in table order.
-pub const ALGORITHMS: [Algorithm; 10] = [
-    Algorithm::MuNav,
-    Algorithm::MuNavPaper,
-    Algorithm::Bug2Left,
-    Algorithm::Bug2Right,
-    Algorithm::Apf,
-    Algorithm::Bug1,
-    Algorithm::DistBug,
-    Algorithm::TangentBug,
-    Algorithm::WallLeft,
-    Algorithm::WallRight,
-];
+/// The algorithms compared, in table order: every algorithm of the crate.
+pub const ALGORITHMS: [Algorithm; Algorithm::ALL.len()] = Algorithm::ALL;
 
 /// A run's budget is this many times the shortest path length.
 pub const BUDGET_FACTOR: f64 = 50.0;
