@@ -163,38 +163,54 @@ export function rotate(v, theta) {
  */
 export function contour(values, cols, rows, level, at) {
   const out = [];
-  const lerp = (i0, j0, i1, j1) => {
+  /** Appends the point where the edge from sample (i0, j0) to (i1, j1) crosses the level. */
+  const cross = (i0, j0, i1, j1) => {
     const a = values[j0 * cols + i0];
     const b = values[j1 * cols + i1];
     const t = a === b ? 0.5 : (level - a) / (b - a);
     const p = at(i0, j0);
     const q = at(i1, j1);
-    return [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])];
+    out.push(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]));
+  };
+  /** Appends the crossing on edge `e` of cell (i, j): 0 bottom, 1 right, 2 top, 3 left. */
+  const edge = (e, i, j) => {
+    if (e === 0) cross(i, j, i + 1, j);
+    else if (e === 1) cross(i + 1, j, i + 1, j + 1);
+    else if (e === 2) cross(i, j + 1, i + 1, j + 1);
+    else cross(i, j, i, j + 1);
   };
   for (let j = 0; j + 1 < rows; j++) {
+    const row = j * cols;
+    // Corner bits of the cell's left side, carried to the next cell (its right side is the next one's left).
+    let b0 = values[row] >= level ? 1 : 0;
+    let b3 = values[row + cols] >= level ? 8 : 0;
     for (let i = 0; i + 1 < cols; i++) {
-      const v0 = values[j * cols + i] >= level ? 1 : 0;
-      const v1 = values[j * cols + i + 1] >= level ? 2 : 0;
-      const v2 = values[(j + 1) * cols + i + 1] >= level ? 4 : 0;
-      const v3 = values[(j + 1) * cols + i] >= level ? 8 : 0;
-      const code = v0 | v1 | v2 | v3;
+      const b1 = values[row + i + 1] >= level ? 2 : 0;
+      const b2 = values[row + cols + i + 1] >= level ? 4 : 0;
+      const code = b0 | b1 | b2 | b3;
+      b0 = b1 >> 1;
+      b3 = b2 << 1;
       if (code === 0 || code === 15) continue;
-      const bottom = () => lerp(i, j, i + 1, j);
-      const right = () => lerp(i + 1, j, i + 1, j + 1);
-      const top = () => lerp(i, j + 1, i + 1, j + 1);
-      const left = () => lerp(i, j, i, j + 1);
-      const pairs = {
-        1: [left, bottom], 2: [bottom, right], 3: [left, right], 4: [right, top],
-        5: [left, top, bottom, right], 6: [bottom, top], 7: [left, top], 8: [top, left],
-        9: [top, bottom], 10: [bottom, left, top, right], 11: [top, right], 12: [right, left],
-        13: [right, bottom], 14: [bottom, left],
-      }[code];
-      for (let k = 0; k < pairs.length; k += 2) {
-        const p = pairs[k]();
-        const q = pairs[k + 1]();
-        out.push(p[0], p[1], q[0], q[1]);
+      const k = 4 * code;
+      edge(CONTOUR_EDGES[k], i, j);
+      edge(CONTOUR_EDGES[k + 1], i, j);
+      if (CONTOUR_EDGES[k + 2] >= 0) {
+        edge(CONTOUR_EDGES[k + 2], i, j);
+        edge(CONTOUR_EDGES[k + 3], i, j);
       }
     }
   }
   return out;
 }
+
+/**
+ * The edges (0 bottom, 1 right, 2 top, 3 left) each marching-squares case
+ * joins, four per case (corner bits: 1 at (i, j), 2 at (i + 1, j), 4 at
+ * (i + 1, j + 1), 8 at (i, j + 1)); −1: the case has one segment.
+ */
+const CONTOUR_EDGES = Int8Array.from([
+  -1, -1, -1, -1, 3, 0, -1, -1, 0, 1, -1, -1, 3, 1, -1, -1,
+  1, 2, -1, -1, 3, 2, 0, 1, 0, 2, -1, -1, 3, 2, -1, -1,
+  2, 3, -1, -1, 2, 0, -1, -1, 0, 3, 2, 1, 2, 1, -1, -1,
+  1, 3, -1, -1, 1, 0, -1, -1, 0, 3, -1, -1, -1, -1, -1, -1,
+]);

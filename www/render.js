@@ -8,10 +8,21 @@
 // same new trail segments (`Tee`: stroking the few new segments twice costs
 // far less than blending a whole transparent layer every frame); a contour
 // layer (the U = UL line), stroked only when UL moved it visibly, at most
-// every CONTOUR_PERIOD_MS while the run plays. The visible canvas (opaque)
-// copies the base layer (a plain copy: both are opaque), blends the contour
-// layer, and draws what moves (robots, vectors, markers, moving obstacles,
-// the editor's preview).
+// every CONTOUR_PERIOD_MS while the run plays; a marks layer (transparent):
+// the contour layer with what is drawn over it and changes only now and
+// then — Bug2's M-line, the runs' hit and leave points — rebuilt when one of
+// them changed (the markers of a growing run at most every
+// EVENTS_PERIOD_MS). The visible canvas (opaque) copies the base layer,
+// blends the marks layer, and draws what moves (robots, vectors, markers,
+// moving obstacles, the editor's preview).
+//
+// Software rendering (headless Chromium, a machine without a GPU) decides
+// the costs: a layer is copied with `source-over` (an opaque source onto an
+// opaque canvas is a plain copy), never with `copy`, which Skia does ~10×
+// slower; what changes a few times a second is drawn a few times a second,
+// not every frame (the hit / leave markers' raster cost a frame more than
+// all of its other drawing); the contour is stroked only when it moved (a
+// maze's U = UL line has ~10 k dashed segments: tens of ms in software).
 //
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
@@ -105,7 +116,14 @@ export class Renderer {
     /** The U = UL contour, stroked once per (UL, view) and blitted each frame. */
     this.contourLayer = document.createElement('canvas');
     this.contourDrawn = null;
+    /** The contour layer with the M-line and the hit / leave markers over it (see `updateMarks`). */
+    this.marksLayer = document.createElement('canvas');
+    /** What the marks layer shows (`marksParts`), and whether it has anything to blend. */
+    this.marksKey = null;
+    this.marksEmpty = true;
     this.view = { cx: 0, cy: 0, scale: 40 };
+    /** Bumped whenever the view (or the canvas size) changed. */
+    this.viewEpoch = 0;
     this.width = 0;
     this.height = 0;
     this.dpr = 1;
@@ -150,7 +168,7 @@ export class Renderer {
     this.width = w;
     this.height = h;
     this.dpr = dpr;
-    for (const c of [this.canvas, this.staticLayer, this.trailLayer, this.baseLayer, this.contourLayer]) {
+    for (const c of [this.canvas, this.staticLayer, this.trailLayer, this.baseLayer, this.contourLayer, this.marksLayer]) {
       c.width = Math.round(w * dpr);
       c.height = Math.round(h * dpr);
     }
@@ -159,6 +177,7 @@ export class Renderer {
   }
 
   viewChanged() {
+    this.viewEpoch += 1;
     this.staticDirty = true;
     this.trailEpoch += 1;
     this.contourDrawn = null;
@@ -547,27 +566,26 @@ export class Renderer {
     if (this.baseDirty) {
       const base = this.baseLayer.getContext('2d', { alpha: false });
       base.setTransform(1, 0, 0, 1, 0, 0);
-      base.globalCompositeOperation = 'copy';
+      // Both opaque: `source-over` copies (and is far faster than `copy` in software rendering).
       base.drawImage(this.staticLayer, 0, 0);
-      base.globalCompositeOperation = 'source-over';
       if (trail) base.drawImage(this.trailLayer, 0, 0);
       this.baseDirty = false;
     }
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.globalCompositeOperation = 'copy';
     ctx.drawImage(this.baseLayer, 0, 0);
-    ctx.globalCompositeOperation = 'source-over';
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (frame.dynamic) frame.dynamic(ctx, this);
 
-    if (frame.overlays.heat && this.field && Number.isFinite(frame.ul)) this.drawEquipotential(ctx, frame.ul, frame.running);
-
     const primary = frame.runs[frame.primary ?? 0];
-    // Bug2 as taught: its M-line from start to goal, hit and leave points on it.
-    if (frame.runs.some((r) => r.algorithm.startsWith('bug2'))) this.drawMLine(ctx, scenario);
+    // The U = UL line, Bug2's M-line (Bug2 as taught: hit and leave points on it), hit and leave points.
+    this.updateMarks(frame, primary);
+    if (!this.marksEmpty) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(this.marksLayer, 0, 0);
+      ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    }
     if (frame.overlays.hitleave) {
-      for (const run of frame.runs) if (run === primary || isBug(run.algorithm)) this.drawHitLeave(ctx, run);
       // The bugs' own state (bugstate.js): hit, closest, look points, TangentBug's subgoals, Bug2's belief.
       const crosses = [];
       const drawn = frame.runs.map((run) => [run.algorithm, drawBugState(ctx, this, run, channelNames(run.sim), simViews(this.mod, run.sim), crosses)]);
@@ -718,14 +736,61 @@ export class Renderer {
   }
 
   /**
-   * The U = UL line, from the cached field. The marching squares run again
-   * only when UL moved the line by a visible amount (over half a pixel at
-   * the current zoom: the line lies where the distance to the obstacles is
-   * ρ_L = 1 / (√UL + 1/ρmax), eq. (1) inverted), and the dashed segments
-   * are stroked into their own layer only then (or when the view moved);
-   * every other frame blits that layer.
+   * Brings the marks layer up to date and says whether it has anything to
+   * blend: the U = UL line (with the heat map), Bug2's M-line (when a run is
+   * Bug2) and the hit / leave points of the primary run and of every bug
+   * (with that overlay), in that order. It is redrawn only when one of them
+   * changed: the contour (`updateContour`), the runs' events (`events`,
+   * rescanned at most every EVENTS_PERIOD_MS while a run grows), the world
+   * or the view.
    */
-  drawEquipotential(ctx, ul, running = false) {
+  updateMarks(frame, primary) {
+    const heat = Boolean(frame.overlays.heat && this.field && Number.isFinite(frame.ul));
+    if (heat) this.updateContour(frame.ul, frame.running);
+    const mline = frame.runs.some((r) => r.algorithm.startsWith('bug2'));
+    const parts = [this.viewEpoch, heat ? this.contourDrawn : null, mline ? frame.scenario : null];
+    const marked = [];
+    if (frame.overlays.hitleave) {
+      for (const run of frame.runs) {
+        if (run !== primary && !isBug(run.algorithm)) continue;
+        const views = simViews(this.mod, run.sim);
+        const ev = this.events(run.sim, channelNames(run.sim), views, views.xy.length / 2);
+        marked.push([run, views, ev]);
+        parts.push(run.sim, ev, run.color, run.algorithm);
+      }
+    }
+    const key = this.marksKey;
+    if (key && key.length === parts.length && parts.every((p, k) => p === key[k])) return;
+    this.marksKey = parts;
+    const layer = this.marksLayer.getContext('2d');
+    layer.setTransform(1, 0, 0, 1, 0, 0);
+    layer.clearRect(0, 0, this.marksLayer.width, this.marksLayer.height);
+    let empty = true;
+    if (heat && this.contourCache.segments.length) {
+      layer.drawImage(this.contourLayer, 0, 0);
+      empty = false;
+    }
+    layer.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    if (mline) {
+      this.drawMLine(layer, frame.scenario);
+      empty = false;
+    }
+    for (const [run, views, ev] of marked) {
+      if (ev.hit.length || ev.leave.length) empty = false;
+      this.drawHitLeave(layer, run, views.xy, ev);
+    }
+    this.marksEmpty = empty;
+  }
+
+  /**
+   * The U = UL line, from the cached field, into the contour layer. The
+   * marching squares run again only when UL moved the line by a visible
+   * amount (over half a pixel at the current zoom: the line lies where the
+   * distance to the obstacles is ρ_L = 1 / (√UL + 1/ρmax), eq. (1)
+   * inverted), at most every CONTOUR_PERIOD_MS while the run plays, and the
+   * dashed segments are stroked only then (or when the view moved).
+   */
+  updateContour(ul, running = false) {
     const f = this.field;
     const rhoMax = f.rho_max > 0 ? f.rho_max : 1;
     const lineAt = (u) => 1 / (Math.sqrt(Math.max(0, u)) + 1 / rhoMax);
@@ -752,34 +817,28 @@ export class Renderer {
       layer.lineWidth = 1.25;
       layer.setLineDash([4, 3]);
       layer.beginPath();
+      // World → canvas CSS px (toScreen, inlined: no arrays per point).
+      const { cx, cy, scale } = this.view;
+      const ox = this.width / 2 - cx * scale;
+      const oy = this.height / 2 + cy * scale;
       for (let k = 0; k < s.length; k += 4) {
-        const [x0, y0] = this.toScreen([s[k], s[k + 1]]);
-        const [x1, y1] = this.toScreen([s[k + 2], s[k + 3]]);
-        layer.moveTo(x0, y0);
-        layer.lineTo(x1, y1);
+        layer.moveTo(ox + s[k] * scale, oy - s[k + 1] * scale);
+        layer.lineTo(ox + s[k + 2] * scale, oy - s[k + 3] * scale);
       }
       layer.stroke();
       this.contourDrawn = this.contourCache;
     }
-    ctx.save();
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.contourLayer, 0, 0);
-    ctx.restore();
   }
 
   /**
    * Hit points (squares) and leave points (triangles) of a run, from its
-   * recorded channels (explain.js `runEvents`: µNav's `hit` / `leave`, or
-   * where U leaves / returns to 0 once the recorder thinned its samples;
-   * Bug2's switches into and out of boundary following). In compare mode
-   * each run's points have its colour as the outline.
+   * recorded channels (`ev`: explain.js `runEvents`, see `events`: µNav's
+   * `hit` / `leave`, or where U leaves / returns to 0 once the recorder
+   * thinned its samples; Bug2's switches into and out of boundary
+   * following) at its recorded positions `xy`. In compare mode each run's
+   * points have its colour as the outline.
    */
-  drawHitLeave(ctx, run) {
-    const names = channelNames(run.sim);
-    const views = simViews(this.mod, run.sim);
-    const xy = views.xy;
-    const n = xy.length / 2;
-    const ev = this.events(run.sim, names, views, n);
+  drawHitLeave(ctx, run, xy, ev) {
     ctx.strokeStyle = isBug(run.algorithm) ? run.color : '#fff';
     ctx.lineWidth = 1.5;
     for (const [list, isHit] of [[ev.hit, true], [ev.leave, false]]) {
@@ -803,10 +862,13 @@ export class Renderer {
   }
 
   /**
-   * `runEvents` of a run's first `n` samples, cached: a scan of the whole
+   * The hit and leave points ({hit, leave}: sample indices) of a run's first
+   * `n` samples (explain.js `runEvents`), cached: a scan of the whole
    * recording, so while the run grows it is redone at most every
    * EVENTS_PERIOD_MS (the markers of the newest samples lag by that much);
-   * at once when the run has ended, was thinned or started over.
+   * at once when the run has ended, was thinned or started over. The same
+   * object comes back while the points stay the same (the marks layer is
+   * redrawn only when it changes).
    */
   events(sim, names, views, n) {
     const stride = sim.stride();
@@ -814,7 +876,11 @@ export class Renderer {
     const c = this.eventCache.get(sim);
     const same = c && c.epoch === this.runEpoch && c.stride === stride && n >= c.n;
     if (same && (c.n === n || (now - c.at < EVENTS_PERIOD_MS && sim.status() === 'running'))) return c.ev;
-    const ev = runEvents(names, (i) => views.channel(i), n, stride);
+    const all = runEvents(names, (i) => views.channel(i), n, stride);
+    let ev = { hit: all.hit, leave: all.leave };
+    // The same points as before (the run grew without one), none at the sample that was the last one then
+    // (a provisional one, which the recorder may have rewritten since): the same object.
+    if (same && samePoints(ev.hit, c.ev.hit, c.n - 1) && samePoints(ev.leave, c.ev.leave, c.n - 1)) ev = c.ev;
     this.eventCache.set(sim, { n, stride, epoch: this.runEpoch, at: now, ev });
     return ev;
   }
@@ -977,6 +1043,11 @@ class Tee {
     this.a.stroke();
     this.b.stroke();
   }
+}
+
+/** Whether two lists of sample indices are the same, every index below `below`. */
+function samePoints(a, b, below) {
+  return a.length === b.length && a.every((v, i) => v === b[i] && v < below);
 }
 
 /** How many of the (increasing) recorded `steps` are at most `step`. */
