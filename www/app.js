@@ -88,7 +88,7 @@ function createApp(mod) {
       app.state.fieldKey = '';
       refreshField(app);
     }
-    app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05);
+    app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05, app.runner.epoch);
     syncTimeline(app);
     app.state.dirty = true;
   });
@@ -250,7 +250,7 @@ function frame(app, dt) {
       updateReadouts(app);
       syncEvents(app);
       syncTimeline(app);
-      document.getElementById('speed-label').textContent = achievedLabel(runner.stepsPerSecond, runner.achieved, runner.fps);
+      showSpeed(runner);
     }
     if (state.sincePlot >= Math.max(PLOT_PERIOD_S, (PLOT_COST_RATIO * (state.plotMs ?? 0)) / 1000)) {
       state.sincePlot = 0;
@@ -260,7 +260,7 @@ function frame(app, dt) {
         state.fieldKey = '';
         refreshField(app);
       }
-      app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
+      app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05, runner.epoch);
       // The charts redraw in a microtask queued by setData: this one runs after it.
       queueMicrotask(() => {
         state.plotMs = performance.now() - p0;
@@ -269,8 +269,15 @@ function frame(app, dt) {
   }
   // The frame that finished the runs: their measured rate.
   if (stepped && !running) {
-    document.getElementById('speed-label').textContent = achievedLabel(runner.stepsPerSecond, runner.achieved, runner.fps);
+    showSpeed(runner);
   }
+}
+
+/** The speed label: the requested speed, the achieved rate and the frame rate (written only when it changed). */
+function showSpeed(runner) {
+  const el = document.getElementById('speed-label');
+  const text = achievedLabel(runner.stepsPerSecond, runner.achieved, runner.fps);
+  if (el.textContent !== text) el.textContent = text;
 }
 
 // ---- start ------------------------------------------------------------------

@@ -361,12 +361,16 @@ export function syncTimeline(app) {
   const max = String(Math.max(0, n - 1));
   if (tl.max !== max) tl.max = max;
   if (tl.value !== String(i)) tl.value = String(i);
-  tl.disabled = n < 2;
+  if (tl.disabled !== n < 2) tl.disabled = n < 2;
   const steps = stepsOf(app.mod, run.sim);
   const t = (steps[Math.min(i, n - 1)] ?? 0) * (state.scenario.dt ?? 0.05);
-  $('timeline-label').textContent = `t = ${t.toFixed(2)} s${state.replay != null ? ' (replay)' : ''}`;
-  $('replay-play').disabled = running || n < 2;
-  $('replay-play').textContent = state.replayPlaying ? '❚❚ replay' : '▶ replay';
+  // Only what changed is written (this follows a playing run ten times a second).
+  const label = `t = ${t.toFixed(2)} s${state.replay != null ? ' (replay)' : ''}`;
+  if ($('timeline-label').textContent !== label) $('timeline-label').textContent = label;
+  const play = $('replay-play');
+  if (play.disabled !== (running || n < 2)) play.disabled = running || n < 2;
+  const playText = state.replayPlaying ? '❚❚ replay' : '▶ replay';
+  if (play.textContent !== playText) play.textContent = playText;
 }
 
 function wireTimeline(app) {

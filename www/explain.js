@@ -58,22 +58,47 @@ const UL_RISE = 0.5;
  * points are then found where U leaves or returns to 0 (their definition).
  */
 export function runEvents(names, channel, n, stride = 1) {
-  const ch = (name) => {
-    const i = names.indexOf(name);
-    return i >= 0 ? channel(i) : null;
+  const scan = newScan(names, stride);
+  scanTo(scan, channel, n);
+  return scan.out;
+}
+
+/** The event kinds `runEvents` lists. */
+const KINDS = ['hit', 'leave', 'rule1', 'rule2', 'alpha', 'ul'];
+
+/** Where `runEvents` of a run stood after its last scan: the lists so far and what the next sample is compared with. */
+function newScan(names, stride) {
+  const at = (name) => names.indexOf(name);
+  return {
+    names,
+    stride,
+    /** Samples scanned (the lists hold the events of samples [1, n)). */
+    n: 0,
+    out: Object.fromEntries(KINDS.map((k) => [k, []])),
+    /** The UL of the last "UL raised" mark, and what it was before sample n − 1 was scanned. */
+    ulMark: NaN,
+    ulMarkBefore: NaN,
+    idx: { U: at('U'), hit: at('hit'), leave: at('leave'), mode: at('mode'), alpha: at('alpha'), UL: at('UL') },
+    bug1: names.includes('best_x'),
   };
-  const out = { hit: [], leave: [], rule1: [], rule2: [], alpha: [], ul: [] };
-  const U = ch('U');
-  const hit = ch('hit');
-  const leave = ch('leave');
-  const mode = ch('mode');
-  const alpha = ch('alpha');
-  const UL = ch('UL');
+}
+
+/** Scans samples [max(1, scan.n), n) into `scan.out`. */
+function scanTo(scan, channel, n) {
+  const { idx, stride, out } = scan;
+  const ch = (i) => (i >= 0 ? channel(i) : null);
+  const U = ch(idx.U);
+  const hit = ch(idx.hit);
+  const leave = ch(idx.leave);
+  const mode = ch(idx.mode);
+  const alpha = ch(idx.alpha);
+  const UL = ch(idx.UL);
   const munav = U !== null && alpha !== null;
-  const bug1 = names.includes('best_x');
+  const bug1 = scan.bug1;
   const following = (m) => (bug1 ? m === 1 || m === 2 : m === 1);
-  let ulMark = NaN;
-  for (let i = 1; i < n; i++) {
+  let ulMark = scan.ulMark;
+  for (let i = Math.max(1, scan.n); i < n; i++) {
+    if (i === n - 1) scan.ulMarkBefore = ulMark;
     if (munav) {
       if (hit && stride === 1 ? hit[i] > 0.5 : !(U[i - 1] > 0) && U[i] > 0) out.hit.push(i);
       if (leave && stride === 1 ? leave[i] > 0.5 : U[i - 1] > 0 && !(U[i] > 0)) out.leave.push(i);
@@ -100,7 +125,40 @@ export function runEvents(names, channel, n, stride = 1) {
       }
     }
   }
-  return out;
+  scan.ulMark = ulMark;
+  scan.n = Math.max(scan.n, n);
+}
+
+const scans = new WeakMap();
+
+/**
+ * `runEvents` of a run that grows, for the readouts, plots and renderer that
+ * follow it: the scan goes on from where the last call for the same `owner`
+ * (the run's Simulation) stopped, so a frame reads only the samples
+ * recorded since (the last sample seen is scanned again: it may have been
+ * the recorder's provisional final one). It starts over when `epoch` (the
+ * runner's: a reset or an edit), the channel names, the recorder's stride
+ * (it halved its samples) changed or there are fewer samples. Returns fresh
+ * lists (the caller may keep them; the scan's own go on growing).
+ */
+export function runEventsOf(owner, epoch, names, channel, n, stride = 1) {
+  let scan = scans.get(owner);
+  if (!scan || scan.epoch !== epoch || scan.names !== names || scan.stride !== stride || n < scan.n) {
+    scan = newScan(names, stride);
+    scan.epoch = epoch;
+    scans.set(owner, scan);
+  } else if (scan.n > 1 && n > 0) {
+    // Sample n − 1 of the last scan again: drop its events and the UL mark it set.
+    const last = scan.n - 1;
+    for (const k of KINDS) {
+      const list = scan.out[k];
+      while (list.length && list[list.length - 1] >= last) list.pop();
+    }
+    scan.ulMark = scan.ulMarkBefore;
+    scan.n = last;
+  }
+  scanTo(scan, channel, n);
+  return Object.fromEntries(KINDS.map((k) => [k, scan.out[k].slice()]));
 }
 
 /** The value of channel `name` at sample i, or NaN. */

@@ -11,7 +11,7 @@
 
 import uPlot from './vendor/uPlot.esm.js';
 import { simViews, stepsView, channelNames } from './render.js';
-import { EXPLAIN, EVENT_KINDS, runEvents } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEvents, runEventsOf } from './explain.js';
 
 const GROUPS = [
   { title: 'α̂: loop detector, eq. (10) (rad)', series: [['alpha_hat', 'α̂', '#1f6fd1']] },
@@ -207,8 +207,12 @@ export class Plots {
     ctx.restore();
   }
 
-  /** Copies the run's recorded samples (plots keep their own arrays) and redraws. */
-  update(sim, dt) {
+  /**
+   * Copies the run's recorded samples (plots keep their own arrays) and
+   * redraws. `epoch` (the runner's) lets the events be scanned on from the
+   * last update (explain.js `runEventsOf`).
+   */
+  update(sim, dt, epoch) {
     if (!sim) return;
     const names = channelNames(sim);
     this.build(names);
@@ -224,7 +228,10 @@ export class Plots {
     const t = pick(steps, (s) => s * dt);
     const views = simViews(this.mod, sim);
     // Events at full resolution; their times from the (unthinned) step list.
-    this.events = runEvents(names, (i) => views.channel(i), steps.length, sim.stride());
+    const channel = (i) => views.channel(i);
+    this.events = epoch === undefined
+      ? runEvents(names, channel, steps.length, sim.stride())
+      : runEventsOf(sim, epoch, names, channel, steps.length, sim.stride());
     this.times = Array.from(steps, (s) => s * dt);
     const counts = Object.entries(this.events).map(([k, v]) => `${k}:${v.join(' ')}`).join(';');
     if (this.container.dataset.events !== counts) this.container.dataset.events = counts;

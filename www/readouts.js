@@ -5,7 +5,7 @@
 
 import { Phase, ALGORITHM_NAMES } from './runner.js';
 import { simViews, stepsView, channelNames } from './render.js';
-import { EXPLAIN, runEvents, narrate } from './explain.js';
+import { EXPLAIN, runEventsOf, narrate } from './explain.js';
 import { isDynamicScenario } from './geometry.js';
 
 const $ = (id) => document.getElementById(id);
@@ -65,13 +65,14 @@ export function updateReadouts(app) {
     const verb = runner.phase === Phase.RUNNING ? 'running' : 'paused';
     text = `${verb} — ${runner.runs.map(line).join(' · ')}`;
   }
-  st.textContent = text;
-  st.dataset.phase = runner.phase;
-  st.dataset.status = o.status;
-  st.dataset.steps = String(o.steps);
-  st.dataset.pathLength = String(o.path_length);
-  st.dataset.contacts = String(o.contacts ?? 0);
-  st.dataset.obstacleContacts = String(o.obstacle_contacts ?? 0);
+  // Only what changed is written (the readouts follow a playing run ten times a second: each write lays out and repaints).
+  setText(st, text);
+  setData(st, 'phase', runner.phase);
+  setData(st, 'status', o.status);
+  setData(st, 'steps', String(o.steps));
+  setData(st, 'pathLength', String(o.path_length));
+  setData(st, 'contacts', String(o.contacts ?? 0));
+  setData(st, 'obstacleContacts', String(o.obstacle_contacts ?? 0));
   updateTelemetry(app);
   updateCompare(app);
 }
@@ -91,6 +92,34 @@ export function shownSample(app) {
   if (state.hover != null) return state.hover;
   if (state.replay != null) return state.replay;
   return null;
+}
+
+/** Sets an element's text when it differs. */
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Sets a data attribute when it differs. */
+function setData(el, name, value) {
+  if (el.dataset[name] !== value) el.dataset[name] = value;
+}
+
+/**
+ * Shows `items` ([key, label, value]) as the readout's spans: rebuilt when
+ * the keys or labels changed, else only the values that changed are
+ * written (a playing run updates them ten times a second).
+ */
+function showItems(box, items) {
+  const sig = items.map(([key, label]) => `${key}\u0000${label}`).join('\u0001');
+  if (box.readoutSig !== sig || box.children.length !== items.length) {
+    box.readoutSig = sig;
+    box.replaceChildren(...items.map(([key, label, value]) => readoutItem(key, label, value)));
+    return;
+  }
+  items.forEach(([, , value], k) => {
+    const text = box.children[k].lastChild;
+    if (text.data !== value) text.data = value;
+  });
 }
 
 function readoutItem(key, label, value) {
@@ -122,7 +151,7 @@ export function updateTelemetry(app) {
     value = (key) => st.telemetry?.[key];
     mode = st.mode;
     rho = st.obstacle ? Math.hypot(st.obstacle[0], st.obstacle[1]) : null;
-    box.dataset.sample = '';
+    setData(box, 'sample', '');
   } else {
     const views = simViews(app.mod, run.sim);
     const steps = stepsView(app.mod, run.sim);
@@ -135,23 +164,23 @@ export function updateTelemetry(app) {
     const u = value('U');
     // ρ from U, eq. (1): U = (1/ρ − 1/ρmax)² within ρmax.
     rho = u > 0 ? 1 / (Math.sqrt(u) + 1 / app.state.params.rho_max) : null;
-    items.push(readoutItem('', 'at', `t = ${(steps[j] * (app.state.scenario.dt ?? 0.05)).toFixed(2)} s (step ${steps[j]})`));
-    box.dataset.sample = String(j);
+    items.push(['', 'at', `t = ${(steps[j] * (app.state.scenario.dt ?? 0.05)).toFixed(2)} s (step ${steps[j]})`]);
+    setData(box, 'sample', String(j));
   }
   if (mode !== null && mode !== undefined && Number.isFinite(mode)) {
-    items.push(readoutItem('mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)'));
+    items.push(['mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)']);
   }
   if (names.includes('U') || i == null) {
-    items.push(readoutItem('obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range'));
+    items.push(['obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range']);
   }
   for (const key of READOUT) {
     const v = value(key);
     if (typeof v !== 'number') continue;
     const ex = EXPLAIN[key];
     const unit = ex?.unit ? ` ${ex.unit}` : '';
-    items.push(readoutItem(key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–'));
+    items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–']);
   }
-  box.replaceChildren(...items);
+  showItems(box, items);
   updateNarrative(app);
 }
 
@@ -164,7 +193,7 @@ export function updateNarrative(app) {
   const views = simViews(app.mod, run.sim);
   const n = run.sim.len();
   const channel = (k) => views.channel(k);
-  const events = runEvents(names, channel, n, run.sim.stride());
+  const events = runEventsOf(run.sim, app.runner.epoch, names, channel, n, run.sim.stride());
   const shown = shownSample(app);
   const i = shown ?? (app.runner.phase === Phase.READY ? -1 : n - 1);
   const finished = shown == null && app.runner.phase === Phase.FINISHED;
@@ -181,9 +210,19 @@ function updateCompare(app) {
   if (!state.compare) return;
   const body = table.tBodies[0];
   const outcomes = {};
-  const rows = runner.runs.map((run) => {
+  // The rows are rebuilt when the runs (or the focused one) changed; else only the cells that changed are written.
+  const sig = `${runner.runs.map((r) => `${r.algorithm}:${r.color}:${r.dash}`).join(',')}|${state.focusRun ?? ''}`;
+  const rebuild = body.dataset.sig !== sig || body.rows.length !== runner.runs.length;
+  const rows = runner.runs.map((run, k) => {
     const o = run.sim.outcome();
     outcomes[run.algorithm] = o;
+    const contacts = `${o.contacts ?? 0} · ${o.obstacle_contacts ?? 0}`;
+    const cells = [ALGORITHM_NAMES[run.algorithm], o.status, String(o.steps), o.path_length.toFixed(2), contacts];
+    if (!rebuild) {
+      const tds = body.rows[k].cells;
+      cells.forEach((t, c) => setText(tds[c + 1], t));
+      return null;
+    }
     const tr = document.createElement('tr');
     tr.dataset.algorithm = run.algorithm;
     tr.dataset.testid = `outcome-${run.algorithm}`;
@@ -191,15 +230,17 @@ function updateCompare(app) {
     if (state.focusRun === run.algorithm) tr.className = 'active';
     const sw = document.createElement('td');
     sw.append(lineSwatch(run.color, run.dash));
-    const contacts = `${o.contacts ?? 0} · ${o.obstacle_contacts ?? 0}`;
-    tr.append(sw, ...[ALGORITHM_NAMES[run.algorithm], o.status, String(o.steps), o.path_length.toFixed(2), contacts].map((t) => {
+    tr.append(sw, ...cells.map((t) => {
       const td = document.createElement('td');
       td.textContent = t;
       return td;
     }));
     return tr;
   });
-  body.replaceChildren(...rows);
+  if (rebuild) {
+    body.dataset.sig = sig;
+    body.replaceChildren(...rows);
+  }
   const mu = outcomes.munav;
   const bugs = [outcomes['bug2-left'], outcomes['bug2-right']].filter(Boolean);
   const omega = $('omega');
@@ -213,8 +254,8 @@ function updateCompare(app) {
   const allReached = mu.reached && bugs.every((b) => b.reached);
   let note = final ? '' : ' (live)';
   if (final && !allReached) note = ' (not every run reached the goal; the paper counts reached runs only)';
-  omega.textContent = `Ω = steps(µNav) / mean steps(Bug2 left, Bug2 right) = ${mu.steps} / ${fmtNum(mean)} = ${Number.isFinite(value) ? value.toFixed(3) : '–'}${note}`;
-  omega.dataset.omega = Number.isFinite(value) ? String(value) : '';
+  setText(omega, `Ω = steps(µNav) / mean steps(Bug2 left, Bug2 right) = ${mu.steps} / ${fmtNum(mean)} = ${Number.isFinite(value) ? value.toFixed(3) : '–'}${note}`);
+  setData(omega, 'omega', Number.isFinite(value) ? String(value) : '');
 }
 
 /** A short line in a run's colour and dash pattern: the compare legend's key. */

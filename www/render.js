@@ -30,7 +30,7 @@
 import { contour, rotate, obstacleBox } from './geometry.js';
 import { gridRects } from './grid.js';
 import { gridImage } from './gridimage.js';
-import { runEvents } from './explain.js';
+import { runEventsOf } from './explain.js';
 import { drawBugState, isBug } from './bugstate.js';
 
 const COLORS = {
@@ -876,7 +876,7 @@ export class Renderer {
     const c = this.eventCache.get(sim);
     const same = c && c.epoch === this.runEpoch && c.stride === stride && n >= c.n;
     if (same && (c.n === n || (now - c.at < EVENTS_PERIOD_MS && sim.status() === 'running'))) return c.ev;
-    const all = runEvents(names, (i) => views.channel(i), n, stride);
+    const all = runEventsOf(sim, this.runEpoch, names, (i) => views.channel(i), n, stride);
     let ev = { hit: all.hit, leave: all.leave };
     // The same points as before (the run grew without one), none at the sample that was the last one then
     // (a provisional one, which the recorder may have rewritten since): the same object.

@@ -118,7 +118,7 @@ export function afterRebuild(app) {
   state.replay = null;
   state.replayPlaying = false;
   applyFocus(app);
-  app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05);
+  app.plots.update(primaryRun(app)?.sim, state.scenario.dt ?? 0.05, app.runner.epoch);
   updateReadouts(app);
   updateButtons(app);
   publishMarkers(app);

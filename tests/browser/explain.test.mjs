@@ -3,7 +3,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { runEvents, narrate, EXPLAIN, EVENT_KINDS } from '../../www/explain.js';
+import { runEvents, runEventsOf, narrate, EXPLAIN, EVENT_KINDS } from '../../www/explain.js';
 
 const NAMES = ['U', 'UL', 'alpha_hat', 'alpha', 'alpha_ub', 'mode', 'hit', 'leave', 'Wg', 'Wt'];
 function channels(rows) {
@@ -88,4 +88,39 @@ test('every kind and quantity has a note', () => {
     assert.ok(EXPLAIN[key]?.note.length > 40, key);
   }
   for (const kind of ['hit', 'leave', 'rule1', 'rule2', 'alpha', 'ul']) assert.ok(EVENT_KINDS[kind], kind);
+});
+
+test('a growing run scanned piece by piece has the events of one whole scan', () => {
+  // Random µNav-like and bug-like channels; the run grows by a few samples at a time, its last sample
+  // rewritten before the next piece (as a provisional final sample may be), and it starts over.
+  let seed = 11;
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  const sets = [NAMES, ['mode', 'goal_distance', 'best_x']];
+  for (let trial = 0; trial < 40; trial++) {
+    const names = sets[trial % 2];
+    const len = 50 + Math.floor(rnd() * 400);
+    const cols = names.map((name) => {
+      const c = new Float64Array(len);
+      let v = 0;
+      for (let i = 0; i < len; i++) {
+        if (rnd() < 0.1) v = name === 'mode' ? Math.floor(rnd() * 4) : name === 'UL' ? 1 + 3 * rnd() : rnd() < 0.5 ? 0 : rnd() * 7;
+        c[i] = rnd() < 0.02 ? NaN : v;
+      }
+      return c;
+    });
+    const owner = {};
+    let n = 0;
+    const epoch = trial % 3;
+    while (n < len) {
+      const before = n;
+      n = Math.min(len, n + 1 + Math.floor(rnd() * 30));
+      if (before > 0 && rnd() < 0.5) for (const c of cols) c[before - 1] = rnd() < 0.5 ? 0 : 5 * rnd();
+      const ch = (k) => cols[k].subarray(0, n);
+      const stride = trial % 4 === 3 ? 2 : 1;
+      assert.deepEqual(runEventsOf(owner, epoch, names, ch, n, stride), runEvents(names, ch, n, stride), `trial ${trial}, ${n} samples`);
+    }
+    // Started over (a new epoch), shorter: a fresh scan.
+    const ch = (k) => cols[k];
+    assert.deepEqual(runEventsOf(owner, epoch + 1, names, ch, 20, 1), runEvents(names, ch, 20, 1));
+  }
 });
