@@ -447,6 +447,34 @@
 //!   the office rows: no length tells the two apart) and gives 98.7 /
 //!   94.1, 99.0 / 96.0, 98.7 / 96.0, 96.7 / 94.1 % (means 98.28 /
 //!   95.05 %). Neither is kept.
+//!
+//!   Which extension makes the outliers (measured after `near_goal`, each
+//!   flag turned off alone, and each alone on, in the scenario's
+//!   `munav.extensions`; steps to the goal): `s-shaped d=6
+//!   start_inside=0 goal_inside=0 angle=90` default 10 518, without
+//!   `heading_segments` 1 442, `munav-paper` 1 429, without any other flag
+//!   10 511–14 216; the spirals outliers (K2 seed 1) `n=2 inside=1
+//!   angle=0` 11 188 → 1 541 without `heading_segments` (`munav-paper`
+//!   3 693), `n=3 inside=1 angle=-90` 16 628 → 9 612 (paper 6 976),
+//!   `n=4 inside=1 angle=-90` 34 238 → 15 205 (paper: timeout at 205 725),
+//!   `n=4 inside=1 angle=180` 14 042 → 8 407 (paper 13 962). With
+//!   `switch_segments` as the only flag they take 1 429, 1 533, 8 838,
+//!   6 616 and 6 550. So it is `heading_segments`' pair at the γ crossing
+//!   that a Rule 2 release makes two steps later (step 345 after the
+//!   release at 343 in the S), followed by the paper's own leave at U = 0:
+//!   α gains 2·2π/K1 per release instead of 2π/K1, and the release inside
+//!   the first arm that the paper's variant takes (step 828, α = 5.75 =
+//!   αub) does not come. The default without `heading_segments` (the
+//!   table and the success benchmark, `munav experiments` and `--family
+//!   success --algorithm munav --noise-level 0|3 --seed 0..3`): s-shaped
+//!   1.22 ± 1.52 → 0.96 ± 0.30, spirals 0.97 ± 0.77 → 1.06 ± 0.91,
+//!   office-bottom 4.01 ± 7.38 → 7.19 ± 9.24, rooms-n 2.85 → 2.98,
+//!   random 1.58 → 1.08; success noise-free 98.7 / 98.7 / 98.7 / 97.4 %
+//!   → 98.7 / 97.0 / 97.7 / 96.7 % (office 16/16 → 14/16 with seed 0),
+//!   at the noise bounds 97.0 / 98.0 / 95.0 / 99.0 % → 99.0 / 96.0 /
+//!   98.0 / 96.0 %, 0 contacts. It costs noise-free success, so the flag
+//!   stays on; the s-shaped row's sd of 1.52 is the price of the office
+//!   shuttle's faster α, as with the tail flag above.
 //! - **Passing the goal with α > αub (extension `near_goal`).** After the
 //!   noise section, the default failed on 16 of the benchmark's 303 worlds
 //!   noise-free (13 perfect mazes, 3 with loops; all timeouts at 50× the
