@@ -104,9 +104,8 @@ const canvasLoop = (page, secs, w, h) =>
       await new Promise((done) => {
         const tick = () => {
           frames += 1;
-          ctx.globalCompositeOperation = 'copy';
+          // Opaque onto opaque: source-over copies (Skia's software `copy` is ~10× slower).
           ctx.drawImage(src, 0, 0);
-          ctx.globalCompositeOperation = 'source-over';
           ctx.fillStyle = '#1f6fd1';
           ctx.fillRect((frames * 7) % c.width, (frames * 3) % c.height, 8, 8);
           if (performance.now() - t0 < s * 1000) requestAnimationFrame(tick);

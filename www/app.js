@@ -88,7 +88,8 @@ function createApp(mod) {
       app.state.fieldKey = '';
       refreshField(app);
     }
-    app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05, app.runner.epoch);
+    // Entering `running` changes no sample (the plots follow a playing run on their own period).
+    if (runner.phase !== Phase.RUNNING) app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05, runner.epoch);
     syncTimeline(app);
     app.state.dirty = true;
   });

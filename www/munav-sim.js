@@ -25,10 +25,16 @@
 //   explain *      the "how µNav works" note that follows the run
 //   height *       height of the canvas (CSS length, or a number of px;
 //                  default: 3/4 of the element's width)
+//   worker         "off": the run is stepped on the page's thread (read when
+//                  the element starts). By default a world where nothing
+//                  moves by itself is stepped in a Web Worker, as on the demo
+//                  page (sim-worker.js, remotesim.js); on the page's thread
+//                  when the browser gives no module worker or it fails
 // A boolean attribute is on when present, unless its value is "off" or "false".
 //
-// Each element owns its Simulation, renderer and animation loop, so several on
-// one page run independently; an element scrolled out of view holds still.
+// Each element owns its Simulation (and its worker), renderer and animation
+// loop, so several on one page run independently; an element scrolled out of
+// view holds still (its worker too).
 // The host element reflects the run in its `data-phase` and `data-status`
 // attributes and fires a `munav-finished` event with the outcome. When the
 // world cannot be loaded (bad attribute, unreachable src) the canvas shows the
@@ -40,11 +46,12 @@
 
 import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, ALGORITHM_NAMES, startLoop, speedLabel, sliderToSpeed, speedToSlider, SPEED_MAX } from './runner.js';
-import { Renderer } from './render.js';
+import { Renderer, simViews, channelNames } from './render.js';
+import { SimWorker } from './remotesim.js';
 import { DynamicLayer } from './dynlayer.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
-import { EXPLAIN, EVENT_KINDS, runEvents, narrate } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
 
 const STYLE = `
 :host { display: block; position: relative; width: 100%; min-height: 200px;
@@ -190,6 +197,7 @@ export class MunavSim extends HTMLElement {
     this.stopLoop?.();
     this.stopLoop = null;
     this.runner?.freeRuns();
+    this.runner?.host?.terminate();
     this.runner = null;
     this.resizeObserver?.disconnect();
     this.visibility?.disconnect();
@@ -259,6 +267,15 @@ export class MunavSim extends HTMLElement {
       if (token !== this.loadToken || !this.isConnected) return;
       if (!this.runner) {
         this.runner = new Runner(mod, () => this.phaseChanged());
+        // The runs of static worlds are stepped in a worker (remotesim.js), as on the demo page; `worker="off"`: on the page's thread.
+        const off = ['off', 'false'].includes(this.getAttribute('worker'));
+        if (!off && typeof Worker === 'function') {
+          try {
+            this.runner.useWorker(new SimWorker());
+          } catch {
+            // No worker (a page that forbids them): the runs stay on the page's thread.
+          }
+        }
         this.renderer = new Renderer(this.$('canvas.world'), mod);
         // Obstacles that move are drawn where they are now, with their paths (dynlayer.js).
         this.dynamic = new DynamicLayer();
@@ -340,8 +357,10 @@ export class MunavSim extends HTMLElement {
 
   frame(dt) {
     const r = this.runner;
-    // Scrolled out of sight: the run holds still (and costs nothing) until it is back.
-    if (!r || !this.scenario || this.visible === false) return;
+    // Scrolled out of sight: the run holds still (and costs nothing, its worker too) until it is back.
+    if (!r || !this.scenario) return;
+    r.hold(this.visible === false);
+    if (this.visible === false) return;
     const stepped = r.advance(dt);
     if (!stepped && !this.dirty && r.phase !== Phase.RUNNING) return;
     const states = r.runs.map((run) => run.sim.state());
@@ -383,13 +402,14 @@ export class MunavSim extends HTMLElement {
   drawExtras() {
     const run = this.runner?.runs[0];
     if (!run) return;
-    const names = run.sim.channels();
-    const buf = this.mod.memory().buffer;
+    const names = channelNames(run.sim);
+    // The recorder's views (a worker's run: its mirror, remotesim.js).
+    const views = simViews(this.mod, run.sim);
     const n = run.sim.len();
-    const channel = (k) => new Float64Array(buf, run.sim.channelPtr(k), run.sim.channelLen(k));
+    const channel = (k) => views.channel(k);
     const wantPlots = this.flag('plots');
     const wantExplain = this.flag('explain');
-    const events = wantPlots || wantExplain ? runEvents(names, channel, n, run.sim.stride()) : null;
+    const events = wantPlots || wantExplain ? runEventsOf(run.sim, this.runner.epoch, names, channel, n, run.sim.stride()) : null;
     if (this.flag('readout')) {
       const st = run.sim.state();
       const items = [];

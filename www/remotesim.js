@@ -95,7 +95,7 @@ export class SimWorker {
   /** Every run back to step 0 (after `edit`s, or a reset); the mirrors are dropped until the worker's first update. */
   reset() {
     this.gen += 1;
-    for (const s of this.sims) s.mirror = null;
+    for (const s of this.sims) s.dropMirror();
     this.pendingSteps = this.sims.map(() => 0);
     this.post({ kind: 'reset', gen: this.gen });
   }
@@ -161,13 +161,22 @@ export class RemoteSim {
     this.shadow = shadow;
     /** What the worker last posted: null until the first update after a reset. */
     this.mirror = null;
+    /** The mirror dropped at the last reset: its arrays are filled again by the next run (no regrowing them). */
+    this.spare = null;
     this.names = Array.from(shadow.channels());
+  }
+
+  /** Back to step 0: the shadow answers until the worker's first update. */
+  dropMirror() {
+    if (this.mirror) this.spare = this.mirror;
+    this.mirror = null;
   }
 
   apply(u) {
     let m = this.mirror;
-    if (!m || u.from === 0) {
-      m = this.mirror ?? { steps: new Column(), xy: new Column(2), channels: this.names.map(() => new Column()) };
+    if (!m) {
+      m = this.spare ?? { steps: new Column(), xy: new Column(2), channels: this.names.map(() => new Column()) };
+      this.spare = null;
       this.mirror = m;
     }
     m.steps.put(u.from, u.steps);

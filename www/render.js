@@ -589,11 +589,11 @@ export class Renderer {
       // The bugs' own state (bugstate.js): hit, closest, look points, TangentBug's subgoals, Bug2's belief.
       const crosses = [];
       const drawn = frame.runs.map((run) => [run.algorithm, drawBugState(ctx, this, run, channelNames(run.sim), simViews(this.mod, run.sim), crosses)]);
-      this.canvas.dataset.bugState = drawn.filter(([, d]) => d.length).map(([a, d]) => `${a}:${d.join('+')}`).join(';');
-      this.canvas.dataset.discontinuities = JSON.stringify(crosses);
+      this.publish('bugState', drawn.filter(([, d]) => d.length).map(([a, d]) => `${a}:${d.join('+')}`).join(';'));
+      this.publish('discontinuities', JSON.stringify(crosses));
     } else {
-      this.canvas.dataset.bugState = '';
-      this.canvas.dataset.discontinuities = '[]';
+      this.publish('bugState', '');
+      this.publish('discontinuities', '[]');
     }
 
     frame.runs.forEach((run, i) => {
@@ -644,6 +644,11 @@ export class Renderer {
     }
     this.drawScale(ctx);
     if (frame.preview) frame.preview(ctx, this);
+  }
+
+  /** Sets a data attribute of the canvas (for tests and assistive tools) when it changed. */
+  publish(name, value) {
+    if (this.canvas.dataset[name] !== value) this.canvas.dataset[name] = value;
   }
 
   /** Bug2's M-line: the straight line from start to goal it leaves and rejoins. */

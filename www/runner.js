@@ -144,6 +144,25 @@ export class Runner {
     this.sentSps = null;
     /** Real time (ms) the worker spent stepping since the runner was made (benchmarks read it). */
     this.workerStepMs = 0;
+    /** Whether the worker's runs are held still without a phase change (`hold`). */
+    this.held = false;
+  }
+
+  /**
+   * Holds the worker's runs still (`on`: an embedded element scrolled out of
+   * view, which draws nothing) or lets them go on, without a phase change.
+   * Runs on the page's thread need nothing: they step only in `advance`.
+   */
+  hold(on) {
+    const held = Boolean(on);
+    if (held === this.held) return;
+    this.held = held;
+    if (!this.remote || this.phase !== Phase.RUNNING) return;
+    if (held) this.host.post({ kind: 'pause' });
+    else {
+      this.sentSps = this.stepsPerSecond;
+      this.host.post({ kind: 'play', sps: this.stepsPerSecond });
+    }
   }
 
   /**
@@ -291,7 +310,8 @@ export class Runner {
   play() {
     if (this.phase === Phase.FINISHED || this.runs.length === 0) return;
     this.acc = 0;
-    if (this.remote) {
+    // Held (`hold`): the worker starts when the hold ends.
+    if (this.remote && !this.held) {
       this.host.takeSteps();
       this.sentSps = this.stepsPerSecond;
       this.host.post({ kind: 'play', sps: this.stepsPerSecond });

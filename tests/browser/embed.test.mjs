@@ -12,6 +12,21 @@ after(async () => {
   await env?.close();
 });
 
+/** The steps of element `id` once two readings 100 ms apart agree (a worker's last update has come in). */
+function settledSteps(page, id) {
+  return page.evaluate(async (elId) => {
+    const el = document.getElementById(elId);
+    let last = -1;
+    for (let k = 0; k < 100; k++) {
+      const steps = el.outcome?.steps ?? 0;
+      if (steps === last) return steps;
+      last = steps;
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    throw new Error(`${elId} kept stepping`);
+  }, id);
+}
+
 test('the embed page runs two independent elements to an outcome', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const a = page.locator('#sim-a');
@@ -22,7 +37,8 @@ test('the embed page runs two independent elements to an outcome', async () => {
   await a.locator('[data-testid="run"]').click();
   assert.equal(await a.getAttribute('data-phase'), 'paused');
   assert.equal(await b.getAttribute('data-phase'), 'running');
-  const paused = await page.evaluate(() => document.getElementById('sim-a').outcome.steps);
+  // The pause takes effect in the element's worker: an update sent before it may still come in, then nothing moves.
+  const paused = await settledSteps(page, 'sim-a');
   await page.waitForTimeout(300);
   assert.equal(await page.evaluate(() => document.getElementById('sim-a').outcome.steps), paused, 'a paused element does not step');
   await a.locator('[data-testid="run"]').click();
@@ -132,7 +148,58 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
     el.setAttribute('speed', 'max');
     document.body.append(el);
   });
+  // In view: an element out of view holds still (in its worker, too quickly for this short run to end first).
+  await page.locator('#fromsrc').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.getElementById('fromsrc').dataset.status === 'reached', null, { timeout: 30000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an element steps in a worker, or on the page\'s thread with worker="off", to the same outcome; out of view it holds still', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    for (const [id, worker] of [['w-off', 'off'], ['w-on', null]]) {
+      const el = document.createElement('munav-sim');
+      el.id = id;
+      for (const [k, v] of Object.entries({ preset: 'spirals', algorithm: 'munav', speed: 'max', autoplay: '', height: '160' })) el.setAttribute(k, v);
+      if (worker) el.setAttribute('worker', worker);
+      document.body.prepend(el);
+    }
+  });
+  await page.waitForFunction(() => ['w-on', 'w-off'].every((id) => document.getElementById(id).dataset.phase === 'finished'), null, { timeout: 120000 });
+  const [on, off] = await page.evaluate(() => ['w-on', 'w-off'].map((id) => {
+    const el = document.getElementById(id);
+    return { remote: el.runner.remote, outcome: el.outcome };
+  }));
+  assert.equal(on.remote, true, 'stepped in a worker by default');
+  assert.equal(off.remote, false, 'worker="off": on the page\'s thread');
+  assert.equal(on.outcome.status, 'reached');
+  assert.deepEqual(on.outcome, off.outcome, 'the same run either way');
+
+  // An element below the fold holds still (its worker too) until it is scrolled into view, and again when it leaves.
+  await page.evaluate(() => {
+    const spacer = document.createElement('div');
+    spacer.style.height = '4000px';
+    const el = document.createElement('munav-sim');
+    el.id = 'below';
+    for (const [k, v] of Object.entries({ preset: 'spirals', algorithm: 'munav', speed: '400', autoplay: '', height: '160' })) el.setAttribute(k, v);
+    document.body.append(spacer, el);
+    window.scrollTo(0, 0);
+  });
+  await page.waitForFunction(() => document.getElementById('below').dataset.phase === 'running', null, { timeout: 30000 });
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => document.getElementById('below').runner.remote), true);
+  // (It may take a few steps before its first visibility report.)
+  const early = await settledSteps(page, 'below');
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), early, 'out of view: it holds still');
+  await page.locator('#below').scrollIntoViewIfNeeded();
+  await page.waitForFunction((n) => document.getElementById('below').outcome.steps > n, early, { timeout: 30000 });
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const held = await settledSteps(page, 'below');
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), held, 'scrolled away: it holds still');
+  assert.equal(await page.getAttribute('#below', 'data-phase'), 'running', 'holding is no pause');
   assert.deepEqual(errors, []);
   await context.close();
 });
