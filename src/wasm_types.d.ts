@@ -203,6 +203,8 @@ export interface MunavExtensions {
     smooth_bearing: boolean;
     /** The goal's distance is estimated by motion parallax (two bearings 0.5·ρmax of the robot's own motion apart); Rule 2 releases boundary following without cond3 (α ≤ αub) when f·g > 0 and the goal is estimated within 2·ρmax, a distance halved after each such release that Rule 1 catches again. */
     near_goal: boolean;
+    /** Once α has reached 8π (four loops), the side of the tangent choice (5) is kept at every later hit point and Rule 1 switch, as a wall follower keeps its hand (re-chosen only where Rule 1 catches a `near_goal` release). */
+    keep_hand: boolean;
 }
 
 /** µNav's parameters as given to the module: any subset; missing ones take their defaults. */

@@ -400,3 +400,58 @@ fn the_goal_passed_at_close_range_releases_with_near_goal() -> Result<(), Scenar
     }
     Ok(())
 }
+
+/// Failure class "mazes: a random walk of episodes" (module docs): in a
+/// perfect 14×7 maze with 2.45 m cells (one of the success benchmark's
+/// worlds), once α is above 25 rad the robot shuttles between two release
+/// points, (31.6, 6.0) and (13.9, 0.4), because the tangent choice (5) at
+/// each Rule 1 switch reverses the direction in which it follows the
+/// walls. With `keep_hand` the side is kept from α = 8π on, the
+/// traversal of the walls goes on and the goal is reached; measured over
+/// K2's seeds 1–12 within 40 000 steps: 10 of 12 with it, 1 without, 0
+/// for the paper's algorithm.
+#[test]
+fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioError> {
+    let mut s = maze(&[
+        ("cols", 14.0),
+        ("rows", 7.0),
+        ("cell", 2.45),
+        ("thickness", 0.44),
+        ("placement", 0.0),
+        ("braid", 0.0),
+        ("rooms", 0.0),
+        ("method", 1.0),
+        ("seed", 128.0),
+    ])?;
+    let without = Params {
+        extensions: Extensions {
+            keep_hand: false,
+            ..Extensions::default()
+        },
+        ..Params::default()
+    };
+    let (mut with_reached, mut without_reached) = (0, 0);
+    for seed in 1..=6 {
+        s.seed = seed;
+        s.munav = None;
+        let with = run_unrecorded(&s, Algorithm::MuNav, 40_000)?;
+        assert_eq!(with.contacts, 0);
+        with_reached += u32::from(with.reached);
+        let paper = run_unrecorded(&s, Algorithm::MuNavPaper, 40_000)?;
+        assert!(!paper.reached, "seed {seed}, munav-paper: {paper:?}");
+        s.munav = Some(without);
+        let off = run_unrecorded(&s, Algorithm::MuNav, 40_000)?;
+        assert_eq!(off.contacts, 0);
+        without_reached += u32::from(off.reached);
+    }
+    // Measured: 5 of 6 with (seed 3 needs longer), 0 of 6 without.
+    assert!(
+        with_reached >= 5,
+        "keep_hand on: {with_reached} of 6 reached"
+    );
+    assert_eq!(
+        without_reached, 0,
+        "keep_hand off: {without_reached} of 6 reached"
+    );
+    Ok(())
+}

@@ -533,8 +533,62 @@
 //!   is shortened so that the body stays [`HOLD_CLEARANCE`] inside it
 //!   (the simulation passes the robot's radius, [`MuNav::with_body_radius`]).
 //!   That run: 0 contacts; noise-free runs are unchanged (nothing is held).
+//! - **Mazes: a random walk of episodes (extension `keep_hand`).** With
+//!   the six extensions above and `near_goal`, the default reached 98.5 %
+//!   of the 303 worlds noise-free over world seeds 0–7 (`munav experiments
+//!   --family success --algorithm munav --noise-level 0 --seed N`; 98.7,
+//!   98.7, 98.7, 97.4, 98.0, 99.0, 98.7, 99.0 %). Nearly all failures were
+//!   perfect mazes (96.2 % of them reached), whose goal the robot never came
+//!   near. Step by step on `maze cols=14 rows=7 cell=2.45 thickness=0.44
+//!   placement=0 braid=0 rooms=0 method=1 seed=128` (scenario seed 129,
+//!   budget 75 858 steps, a timeout): up to step ≈ 20 000 the robot
+//!   explores, 63 of the 98 cells; then α ≈ 37 rad, and from step 19 855 on
+//!   it shuttles between two release points, (31.6, 6.0) and (13.9, 0.4),
+//!   ≈ 5 900 steps a round trip. At each end Rule 2 releases it (αub ≥ α),
+//!   the goal is behind the next wall, Rule 1 switches back within a metre,
+//!   and (5) picks the tangent closer to the robot's motion, which is the
+//!   side that follows the walls back the way it came. α goes 36.8, 42.5,
+//!   37.0, 44.4, 38.9, 45.6 at the successive switches (the legs wind in
+//!   opposite senses, so Algorithm 1 also takes some back), and 8 new cells
+//!   are entered in the last 56 000 steps. Theorem 9 still holds (α does
+//!   grow, slowly), but the search is a random walk over the boundary.
+//!   In a perfect maze every wall joins the outer one, so following one
+//!   boundary with one hand visits every cell: the wall follower reaches
+//!   all 75 of seed 0's perfect mazes. The extension keeps the side of the
+//!   tangent once α reaches [`KEEP_HAND_ALPHA`] (8π, four loops, so a run
+//!   that has not looped keeps (5) at every approach). Only a Rule 1 switch
+//!   catching a `near_goal` release chooses it again by (5): that release
+//!   was a false alarm that crossed to the facing wall, where the kept side
+//!   would follow the walls back. Rules 1–3, Algorithm 1 and K2 are
+//!   unchanged, so Theorem 9's releases still take the robot off a closed
+//!   loop (an island in a maze with loops). In the maze above the robot
+//!   keeps going at step 19 855 and reaches at step 24 499. Measured (world
+//!   seeds 0–7, noise-free / at the noise bounds; 303 / 101 worlds per
+//!   seed):
+//!   - before: means 98.5 / 97.8 % (noisy 97.0, 98.0, 95.0, 99.0, 99.0,
+//!     99.0, 97.0, 98.0 %); perfect mazes 96.2 %, median path ÷ shortest
+//!     5.60–8.93 by seed;
+//!   - with `keep_hand`: means 99.4 / 98.0 % (noise-free 100.0, 99.3,
+//!     100.0, 99.3, 99.7, 99.0, 99.3, 98.3 %; noisy 99.0, 99.0, 99.0, 99.0,
+//!     99.0, 95.0, 96.0, 98.0 %), 0 contacts; perfect mazes 98.8 %, median
+//!     5.93–8.87; every class but the mazes 100 % on every seed;
+//!   - variants, seeds 0–3 only (means, noise-free / noisy; before: 98.4 /
+//!     97.3 %): the side kept from α = 2π 99.2 / 97.5 %, from 4π 99.7 /
+//!     98.0 %, from 8π 99.7 / 99.0 %, from 16π 99.2 / 98.3 %; from 2π and
+//!     not chosen again after a caught `near_goal` release 99.2 / 94.3 %
+//!     (the false alarms under noise then reverse the traversal); the side
+//!     chosen once for the whole run 98.4 % noise-free (mazes with loops
+//!     94.7–96.0 %: the islands); kept only at the Rule 1 switch after a
+//!     Rule 2 release with U > 0 98.5 %.
+//!
+//!   The paper's table: office-bottom Ω 4.01 ± 7.38 → 2.48 ± 3.98,
+//!   rooms-n 2.85 ± 1.63 → 3.40 ± 3.34 (the rings' doors: a kept side that
+//!   is the long way round a ring costs up to a lap), the other rows
+//!   unchanged within 0.01. The noise row at noise beyond the issue's
+//!   bounds gets slower: 1.25, 1.24, 0.99, 0.97 → 1.29, 1.39, 1.41, 1.29
+//!   at 10°, 15°, 20°, 30°.
 //! - **Measured choice of the default** (`munav experiments`, full run,
-//!   docs/RESULTS.md; all seven flags on in `munav`, none in
+//!   docs/RESULTS.md; all eight flags on in `munav`, none in
 //!   `munav-paper`):
 //!   - success benchmark, 303 worlds, noise-free: `munav` 98.7 %,
 //!     `munav-paper` 92.1 %; perfect mazes 96.0 % and 76.0 % (median path
@@ -618,6 +672,11 @@ pub const PARALLAX_BASELINE_RANGES: f64 = 0.5;
 /// `near_goal` trusts a triangulation (≈ 1.1°); below it the goal counts as
 /// far.
 const MIN_PARALLAX_SINE: f64 = 0.02;
+
+/// α (rad) from which extension `keep_hand` keeps the side of the tangent
+/// choice: four loops' worth, so that a run that has not looped keeps the
+/// paper's re-choice (5) at every approach.
+pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
 
 /// How long (s) boundary following continues straight ahead with nothing
 /// sensed before the normal law takes over again.
@@ -775,6 +834,19 @@ pub struct Extensions {
     /// until two triangulations in a row put the goal farther than twice
     /// the full distance.
     pub near_goal: bool,
+    /// `keep_hand`: once α has reached [`KEEP_HAND_ALPHA`] (four loops),
+    /// the side chosen by the tangent choice (5) is kept at every later hit
+    /// point and Rule 1 switch, as a wall follower keeps its hand, instead
+    /// of being re-chosen towards the current direction of motion. Only a
+    /// Rule 1 switch that catches a `near_goal` release (a false alarm)
+    /// chooses it again by (5), and keeps that. Where the followed
+    /// boundaries are connected (a perfect maze: every wall joins the outer
+    /// one) the episodes of boundary following then continue one traversal
+    /// of the boundary instead of reversing it at random, which made the
+    /// search a random walk (module docs, "Mazes: a random walk of
+    /// episodes"). Rules 1–3, Algorithm 1 and K2 are unchanged, so
+    /// Theorem 9's releases still take the robot off a closed loop.
+    pub keep_hand: bool,
 }
 
 impl Extensions {
@@ -787,6 +859,7 @@ impl Extensions {
         smooth_range: false,
         smooth_bearing: false,
         near_goal: false,
+        keep_hand: false,
     };
 
     /// Every extension on.
@@ -798,6 +871,7 @@ impl Extensions {
         smooth_range: true,
         smooth_bearing: true,
         near_goal: true,
+        keep_hand: true,
     };
 }
 
@@ -1531,6 +1605,8 @@ pub struct MuNav {
     /// Extension `near_goal`: the current normal-law episode began with a
     /// release that cond3 alone would not have made.
     near_goal_release: bool,
+    /// Extension `keep_hand`: the side of the tangent is kept from now on.
+    hand_kept: bool,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -1581,6 +1657,7 @@ impl MuNav {
             triangulations: [f64::INFINITY; 2],
             near_goal_range: NEAR_GOAL_RANGES * params.rho_max,
             near_goal_release: false,
+            hand_kept: false,
             f: Vector2::zeros(),
             alpha_gain: None,
             detectors: Detectors {
@@ -1946,6 +2023,24 @@ impl MuNav {
         self.builder.set_tolerance(saved);
     }
 
+    /// The tangent choice (5) at a hit point or a Rule 1 switch; `caught`:
+    /// the switch catches a `near_goal` release. With extension `keep_hand`
+    /// the side is kept once α has reached [`KEEP_HAND_ALPHA`], except at a
+    /// caught release.
+    fn choose_hand(&mut self, f: Vector2<f64>, caught: bool) {
+        if !self.params.extensions.keep_hand {
+            self.tangent = choose_tangent(f);
+            return;
+        }
+        if self.hand_kept && !caught {
+            return;
+        }
+        self.tangent = choose_tangent(f);
+        if self.builder.alpha() >= KEEP_HAND_ALPHA {
+            self.hand_kept = true;
+        }
+    }
+
     /// One step of the detectors and the rules; returns the velocity in F_R
     /// (m/s). Separated from [`Controller::step`] only to name the pieces.
     fn update(&mut self, percept: &Percept, rng: &mut ChaCha8Rng) -> Vector2<f64> {
@@ -1983,7 +2078,7 @@ impl MuNav {
         let gamma = math::atan2(g.y, g.x);
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
-            self.tangent = choose_tangent(f);
+            self.choose_hand(f, false);
         }
         let s = if u > 0.0 {
             self.tangent.side_sign()
@@ -2077,7 +2172,7 @@ impl MuNav {
                         }
                         // (5) again: Rule 1 is the paper's "approaching an
                         // obstacle" (module docs, "Tangent choice").
-                        self.tangent = choose_tangent(f);
+                        self.choose_hand(f, caught);
                         self.mode = Mode::BoundaryFollowing;
                         self.followed_since_hit = true;
                         // A caught `near_goal` release does not restart

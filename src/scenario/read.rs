@@ -597,7 +597,7 @@ pub(crate) fn munav(v: &Value, path: &str) -> Read<munav::Params> {
 
 /// µNav's `extensions` flags.
 fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
-    const NAMES: [&str; 7] = [
+    const NAMES: [&str; 8] = [
         "switch_segments",
         "heading_segments",
         "hold_dropouts",
@@ -605,6 +605,7 @@ fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
         "smooth_range",
         "smooth_bearing",
         "near_goal",
+        "keep_hand",
     ];
     let mut e = munav::Extensions::default();
     fields(v, path, "struct Extensions", &NAMES, &mut |key, v, path| {
@@ -616,6 +617,7 @@ fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
             "smooth_range" => &mut e.smooth_range,
             "smooth_bearing" => &mut e.smooth_bearing,
             "near_goal" => &mut e.near_goal,
+            "keep_hand" => &mut e.keep_hand,
             _ => return Err(unknown_field(path, key, &NAMES)),
         };
         *slot = plain(v, path)?;
