@@ -157,11 +157,11 @@ impl SensorModel {
         )
     }
 
-    /// [`SensorModel::read`] for the heading whose `(sin, cos)` is
-    /// `heading` ([`math::sin_cos`]), which the simulation keeps for its
-    /// motion step, and with the closest-obstacle query started from
-    /// `hint` ([`World::closest_hinted`]): the same reading to the last
-    /// bit, without computing them again.
+    /// [`SensorModel::read`] for the heading given as its `(sin, cos)`
+    /// (the simulation carries the direction of motion as a unit vector,
+    /// not as an angle), and with the closest-obstacle query started from
+    /// `hint` ([`World::closest_hinted`], whose answers do not depend on
+    /// it).
     pub(crate) fn read_turned(
         &self,
         world: &World,
@@ -172,20 +172,15 @@ impl SensorModel {
         rng: &mut ChaCha8Rng,
     ) -> Reading {
         let to_robot = |v: Vector2<f64>| math::unrotate_by(heading, v);
-        let to_goal = goal - position;
-        let mut bearing = if to_goal.norm() > 0.0 {
-            let g = to_robot(to_goal);
-            math::atan2(g.y, g.x)
-        } else {
-            0.0
+        // The unit vector to the goal in F_R (the bearing 0 at the goal),
+        // turned by the bearing noise's angle.
+        let g = to_robot(goal - position);
+        let n = g.norm();
+        let exact = if n > 0.0 { g / n } else { Vector2::x() };
+        let goal_bearing = match &self.bearing {
+            Some(sd) => math::rotate_by(math::sin_cos(sd * math::standard_normal(rng)), exact),
+            None => exact,
         };
-        if let Some(n) = &self.bearing {
-            bearing += n * math::standard_normal(rng);
-        }
-        // libm's sincos returns sin and cos to the last bit (same
-        // reduction, same kernels), in one reduction.
-        let (sin, cos) = math::sin_cos(bearing);
-        let goal_bearing = Vector2::new(cos, sin);
 
         let closest = world.closest_hinted(position, self.range, hint);
         let true_distance = closest.map(|c| c.distance);

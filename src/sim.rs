@@ -136,6 +136,8 @@ trait DynController: Send {
     fn name(&self) -> &'static str;
     fn channels(&self) -> &'static [&'static str];
     fn telemetry(&self, out: &mut [f64]);
+    /// Whether the controller's observation holds the [`Truth`].
+    fn observes_truth(&self) -> bool;
 }
 
 impl<C: Controller + Send> DynController for C {
@@ -151,6 +153,9 @@ impl<C: Controller + Send> DynController for C {
     }
     fn telemetry(&self, out: &mut [f64]) {
         Controller::telemetry(self, out);
+    }
+    fn observes_truth(&self) -> bool {
+        C::Input::TRUTH
     }
 }
 
@@ -388,7 +393,19 @@ pub struct Simulation {
     controller: Box<dyn DynController>,
     rng: ChaCha8Rng,
     position: Point2<f64>,
+    /// The heading (rad), unless `heading_of` is set.
     heading: f64,
+    /// The world-frame velocity whose direction the heading became at the
+    /// latest move, when it did: the heading is then its `atan2`, computed
+    /// only when something reads it ([`Simulation::heading`], a controller
+    /// that is given the truth, a turn-rate limit).
+    heading_of: Option<Vector2<f64>>,
+    /// The heading's (sin, cos), always current: the direction of motion
+    /// as a unit vector, which the sensing and the motion rotate by.
+    turned: (f64, f64),
+    /// Whether the controller's observation holds the truth (its heading
+    /// is then computed every step).
+    truth_heading: bool,
     percept: Percept,
     status: Status,
     steps: u64,
@@ -411,9 +428,6 @@ pub struct Simulation {
     /// Whether the controller has decided since the last restart (before
     /// that, its telemetry is NaN).
     decided: bool,
-    /// A heading and its `math::sin_cos`, computed by the last sensing and
-    /// reused by the next motion step while the heading is still that one.
-    turned: (f64, (f64, f64)),
     recorder: Recorder,
     recording: bool,
     /// Moves shorter than this (m) from the current position cannot reach
@@ -502,7 +516,9 @@ impl Simulation {
             recorder: Recorder::new(controller.channels()),
             telemetry: vec![f64::NAN; controller.channels().len()],
             decided: false,
-            turned: (0.0, (0.0, 1.0)),
+            turned: (0.0, 1.0),
+            heading_of: None,
+            truth_heading: true,
             rng: ChaCha8Rng::seed_from_u64(scenario.seed),
             position: point(scenario.start),
             heading: 0.0,
@@ -550,6 +566,9 @@ impl Simulation {
         } else {
             0.0
         };
+        self.heading_of = None;
+        self.turned = math::sin_cos(self.heading);
+        self.truth_heading = self.controller.observes_truth();
         self.status = Status::Running;
         self.steps = 0;
         self.path_length = 0.0;
@@ -577,12 +596,10 @@ impl Simulation {
     /// Senses at the current pose and updates the minimum clearance.
     fn sense(&mut self) {
         let goal = self.goal;
-        let turned = math::sin_cos(self.heading);
-        self.turned = (self.heading, turned);
         let reading = self.sensor.read_turned(
             &self.world,
             self.position,
-            turned,
+            self.turned,
             goal,
             &mut self.closest_hint,
             &mut self.rng,
@@ -624,7 +641,12 @@ impl Simulation {
         let goal = self.goal;
         let truth = Truth {
             position: self.position,
-            heading: self.heading,
+            // A controller that does not observe the truth is not given it.
+            heading: if self.truth_heading {
+                self.heading()
+            } else {
+                f64::NAN
+            },
             goal,
         };
         let scanner = Scanner {
@@ -809,14 +831,7 @@ impl Simulation {
     fn motion(&mut self, command: Vector2<f64>) -> Vector2<f64> {
         let robot = self.scenario.robot;
         let dt = self.scenario.dt;
-        // The heading's sin and cos as the last sensing computed them.
-        let (at, turned) = self.turned;
-        let turned = if at.to_bits() == self.heading.to_bits() {
-            turned
-        } else {
-            math::sin_cos(self.heading)
-        };
-        let mut v = math::rotate_by(turned, command);
+        let mut v = math::rotate_by(self.turned, command);
         if !(v.x.is_finite() && v.y.is_finite()) {
             v = Vector2::zeros();
         }
@@ -828,18 +843,23 @@ impl Simulation {
         if speed <= MIN_TURN_SPEED {
             return Vector2::zeros();
         }
-        let wanted = math::atan2(v.y, v.x);
         match robot.max_turn_rate {
             None => {
-                self.heading = wanted;
+                // The heading becomes the direction of v: its unit vector
+                // now, its angle when read.
+                self.heading_of = Some(v);
+                self.turned = (v.y / speed, v.x / speed);
                 v * dt
             }
             Some(rate) => {
+                let wanted = math::atan2(v.y, v.x);
                 let max_turn = rate * dt;
-                let error = wrap_angle(wanted - self.heading);
+                let error = wrap_angle(wanted - self.heading());
                 // max/min rather than clamp: never panics, even on a bad rate.
-                self.heading = wrap_angle(self.heading + error.max(-max_turn).min(max_turn));
-                let h = Vector2::new(math::cos(self.heading), math::sin(self.heading));
+                self.heading = wrap_angle(self.heading() + error.max(-max_turn).min(max_turn));
+                self.heading_of = None;
+                self.turned = math::sin_cos(self.heading);
+                let h = Vector2::new(self.turned.1, self.turned.0);
                 h * (v.dot(&h).max(0.0) * dt)
             }
         }
@@ -882,7 +902,10 @@ impl Simulation {
 
     /// Direction of motion (world frame, rad, counter-clockwise from +x).
     pub fn heading(&self) -> f64 {
-        self.heading
+        match self.heading_of {
+            Some(v) => math::atan2(v.y, v.x),
+            None => self.heading,
+        }
     }
 
     /// The percept sensed at the current pose (F_R): what the controller

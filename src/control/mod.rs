@@ -112,6 +112,10 @@ pub trait Observation: sealed::Sealed + Sized {
     /// scanning when the observation holds a scan.
     #[doc(hidden)]
     fn observe(percept: &Percept, truth: &Truth, scanner: &mut Scanner<'_>) -> Self;
+    /// Whether the observation holds the truth (the simulation gives a
+    /// controller whose observation does not a `Truth` without heading).
+    #[doc(hidden)]
+    const TRUTH: bool = true;
 }
 
 mod sealed {
@@ -123,6 +127,7 @@ mod sealed {
 }
 
 impl Observation for Percept {
+    const TRUTH: bool = false;
     fn observe(percept: &Percept, _truth: &Truth, _scanner: &mut Scanner<'_>) -> Self {
         percept.clone()
     }

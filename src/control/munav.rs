@@ -1076,8 +1076,9 @@ pub fn w_t(u: f64, ul: f64) -> f64 {
     if u <= ul { u / ul } else { 1.0 }
 }
 
-/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`, computed in log
-/// space so it never overflows; 0 when U = 0.
+/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`; 0 when U = 0. An
+/// exponential that overflows makes the denominator infinite and Wf 0
+/// (its exact value is then below 10⁻²⁹⁰), never a NaN.
 ///
 /// ```
 /// use munav::control::munav::w_f;
@@ -1090,8 +1091,7 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     if x.is_nan() || x <= 0.0 {
         return 0.0;
     }
-    let exponent = (ul - x) * lambda2 - math::ln(x);
-    1.0 / (1.0 + math::exp(exponent))
+    1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
 
 /// tan of [`RANGE_FILTER_RESET_ANGLE`] less and plus a margin (about
@@ -1797,11 +1797,14 @@ impl MuNav {
         };
         let predicted = self.turned(prev);
         let a = self.dt / (GAMMA_FILTER_TIME + self.dt);
-        let from = math::atan2(predicted.y, predicted.x);
-        let angle = from + a * wrap_angle(math::atan2(g.y, g.x) - from);
-        // One reduction for both (libm's sincos: the same bits as sin, cos).
-        let (sin, cos) = math::sin_cos(angle);
-        let out = Vector2::new(cos, sin);
+        // The wrapped angle from the prediction to g, in (−π, π], is the
+        // atan2 of their cross and dot products; the prediction (unit) is
+        // turned by the filter's fraction of it.
+        let cross = predicted.x * g.y - predicted.y * g.x;
+        let dot = predicted.x * g.x + predicted.y * g.y;
+        let (sin, cos) = math::sin_cos(a * math::atan2(cross, dot));
+        let from = predicted / predicted.norm();
+        let out = Vector2::new(cos * from.x - sin * from.y, sin * from.x + cos * from.y);
         self.goal_smooth = Some(out);
         out
     }
@@ -2018,7 +2021,13 @@ impl MuNav {
         }
         let ub_increment = d_gamma_filtered.abs() + p.epsilon * dt;
         self.alpha_ub += ub_increment;
-        self.beta += -math::sin(gamma) * s * dt;
+        // sin γ of the unit g (0 when g is zero, where γ = 0).
+        let sin_gamma = if g == Vector2::zeros() {
+            0.0
+        } else {
+            g.y / g.norm()
+        };
+        self.beta += -sin_gamma * s * dt;
 
         // Hit and leave points; Algorithm 1; K2 drawn at each leave.
         self.hit_now = false;
