@@ -562,22 +562,22 @@
 //!   (the simulation passes the robot's radius, [`MuNav::with_body_radius`]).
 //!   That run: 0 contacts; noise-free runs are unchanged (nothing is held).
 //! - **Mazes: a random walk of episodes (extension `keep_hand`).** With
-//!   the six extensions above and `near_goal`, the default reached 98.5 %
+//!   the six extensions above and `near_goal`, the default reached 98.4 %
 //!   of the 303 worlds noise-free over world seeds 0–7 (`munav experiments
 //!   --family success --algorithm munav --noise-level 0 --seed N`; 98.7,
-//!   98.7, 98.7, 97.4, 98.0, 99.0, 98.7, 99.0 %). Nearly all failures were
-//!   perfect mazes (96.2 % of them reached), whose goal the robot never came
+//!   98.3, 98.7, 96.7, 98.3, 99.0, 98.3, 99.3 %). Most failures were
+//!   perfect mazes (96.5 % of them reached), whose goal the robot never came
 //!   near. Step by step on `maze cols=14 rows=7 cell=2.45 thickness=0.44
 //!   placement=0 braid=0 rooms=0 method=1 seed=128` (scenario seed 129,
 //!   budget 75 858 steps, a timeout): up to step ≈ 20 000 the robot
-//!   explores, 63 of the 98 cells; then α ≈ 37 rad, and from step 19 855 on
+//!   explores, 62 of the 98 cells; then α ≈ 37 rad, and from step 19 855 on
 //!   it shuttles between two release points, (31.6, 6.0) and (13.9, 0.4),
 //!   ≈ 5 900 steps a round trip. At each end Rule 2 releases it (αub ≥ α),
 //!   the goal is behind the next wall, Rule 1 switches back within a metre,
 //!   and (5) picks the tangent closer to the robot's motion, which is the
 //!   side that follows the walls back the way it came. α goes 36.8, 42.5,
 //!   37.0, 44.4, 38.9, 45.6 at the successive switches (the legs wind in
-//!   opposite senses, so Algorithm 1 also takes some back), and 8 new cells
+//!   opposite senses, so Algorithm 1 also takes some back), and 9 new cells
 //!   are entered in the last 56 000 steps. Theorem 9 still holds (α does
 //!   grow, slowly), but the search is a random walk over the boundary.
 //!   In a perfect maze every wall joins the outer one, so following one
@@ -593,15 +593,16 @@
 //!   keeps going at step 19 855 and reaches at step 24 499. Measured (world
 //!   seeds 0–7, noise-free / at the noise bounds; 303 / 101 worlds per
 //!   seed):
-//!   - before: means 98.5 / 97.8 % (noisy 97.0, 98.0, 95.0, 99.0, 99.0,
-//!     99.0, 97.0, 98.0 %); perfect mazes 96.2 %, median path ÷ shortest
-//!     5.60–8.93 by seed;
-//!   - with `keep_hand`: means 99.4 / 98.0 % (noise-free 100.0, 99.3,
-//!     100.0, 99.3, 99.7, 99.0, 99.3, 98.3 %; noisy 99.0, 99.0, 99.0, 99.0,
-//!     99.0, 95.0, 96.0, 98.0 %), 0 contacts; perfect mazes 98.8 %, median
-//!     5.93–8.87; every class but the mazes 100 % on every seed;
-//!   - variants, seeds 0–3 only (means, noise-free / noisy; before: 98.4 /
-//!     97.3 %): the side kept from α = 2π 99.2 / 97.5 %, from 4π 99.7 /
+//!   - before: means 98.4 / 97.6 % (noisy 98, 98, 96, 99, 98, 97, 98,
+//!     97 %); perfect mazes 96.5 % (median path ÷ shortest 5.60–9.06 by
+//!     seed), mazes with loops 98.2 %;
+//!   - with `keep_hand`: means 99.4 / 98.3 % (noise-free 100.0, 99.0,
+//!     99.7, 99.0, 99.7, 99.3, 99.3, 99.0 %; noisy 99, 99, 98, 99, 99, 97,
+//!     97, 98 %), 0 contacts; perfect mazes 98.7 % (median 5.92–8.87),
+//!     mazes with loops 98.8 %; every other class 100 % on every seed;
+//!   - variants, measured before the unit-vector step of the simulation
+//!     (which changed the last bits of every run), seeds 0–3 (means,
+//!     noise-free / noisy; before: 98.4 / 97.3 %): the side kept from α = 2π 99.2 / 97.5 %, from 4π 99.7 /
 //!     98.0 %, from 8π 99.7 / 99.0 %, from 16π 99.2 / 98.3 %; from 2π and
 //!     not chosen again after a caught `near_goal` release 99.2 / 94.3 %
 //!     (the false alarms under noise then reverse the traversal); the side
