@@ -73,6 +73,7 @@
 mod charts;
 mod figures;
 mod mcguire;
+mod noise;
 mod progress;
 mod reasons;
 mod report;
@@ -85,6 +86,7 @@ mod traps;
 
 pub use charts::*;
 pub use figures::*;
+pub use noise::*;
 pub use progress::*;
 pub use reasons::*;
 pub use report::*;

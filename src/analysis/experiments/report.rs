@@ -411,6 +411,7 @@ impl Report {
             o.push_str("### Sensing noise\n\n");
             o.push_str(&self.noise_sentence());
             o.push_str("\n\n");
+            o.push_str(&noise_reasons(&self.noise));
             for (file, caption) in self.figures.iter().filter(|(f, _)| f.contains("noise")) {
                 let _ = writeln!(o, "![{caption}]({file})\n");
             }

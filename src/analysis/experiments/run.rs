@@ -17,6 +17,10 @@ pub struct RunRecord {
     pub path_length: f64,
     /// Steps in which a command was clipped at an obstacle.
     pub contacts: u64,
+    /// The run's step budget (its scenario's `max_steps` under the
+    /// harness's cap); 0 where it is not known (a refused scenario, a
+    /// figure's run).
+    pub budget: u64,
     /// What the controller's telemetry showed over the run (zero for a run
     /// that was refused or not summarised).
     pub telemetry: RunTelemetry,
@@ -131,6 +135,7 @@ impl RunRecord {
             steps: 0,
             path_length: 0.0,
             contacts: 0,
+            budget: 0,
             telemetry: RunTelemetry::default(),
         }
     }
@@ -142,12 +147,24 @@ impl RunRecord {
             steps: o.steps,
             path_length: o.path_length,
             contacts: o.contacts,
+            budget: 0,
             telemetry,
         }
     }
 
     pub(super) fn omega(&self) -> Option<u64> {
         self.reached.then_some(self.steps)
+    }
+
+    /// ω, or for a run that ran and did not reach the goal (a timeout, or
+    /// Bug2's `unreachable`) its step budget: a lower bound on the ω it
+    /// would have had. `None` for a refused run or an unknown budget.
+    pub(super) fn omega_or_budget(&self) -> Option<u64> {
+        if self.reached {
+            Some(self.steps)
+        } else {
+            (self.budget > 0 && !self.status.starts_with("error")).then_some(self.budget)
+        }
     }
 }
 
@@ -175,6 +192,18 @@ impl CaseRecord {
             bug2_right: self.bug2_right.omega(),
         }
     }
+
+    /// The step counts with every run that did not reach the goal counted
+    /// at its step budget ([`RunRecord::omega_or_budget`]): Ω of these is
+    /// an upper bound on the case's Ω where Bug2 failed, a lower bound where
+    /// µNav did.
+    pub fn bounded_steps(&self) -> CaseSteps {
+        CaseSteps {
+            munav: self.munav.omega_or_budget(),
+            bug2_left: self.bug2_left.omega_or_budget(),
+            bug2_right: self.bug2_right.omega_or_budget(),
+        }
+    }
 }
 
 /// Runs `algorithm` on `scenario` for at most `scenario.max_steps` and at
@@ -195,7 +224,10 @@ pub fn run_one(scenario: &Scenario, algorithm: Algorithm, cap: u64) -> RunRecord
                     break;
                 }
             }
-            RunRecord::of(&sim.outcome(), sum.sum)
+            RunRecord {
+                budget: max_steps,
+                ..RunRecord::of(&sim.outcome(), sum.sum)
+            }
         }
     }
 }
@@ -214,20 +246,9 @@ pub fn run_cases_with(
     max_steps: u64,
     progress: &dyn Progress,
 ) -> Vec<CaseRecord> {
-    let runs: Vec<RunRecord> = jobs
-        .par_iter()
-        .flat_map_iter(|(_, s)| COMPARED.iter().map(move |a| (s, *a)))
-        .map(|(s, a)| {
-            let record = match s {
-                Ok(s) => run_one(s, a, max_steps),
-                Err(e) => RunRecord::error(e.clone()),
-            };
-            progress.advance();
-            record
-        })
-        .collect();
+    let runs = run_algorithms(jobs, &COMPARED, max_steps, progress);
     jobs.iter()
-        .zip(runs.chunks(COMPARED.len()))
+        .zip(&runs)
         .map(|((label, _), r)| CaseRecord {
             label: label.clone(),
             params: Vec::new(),
@@ -288,6 +309,10 @@ pub struct NoiseResult {
     pub cases: Vec<CaseRecord>,
     /// The summary.
     pub stats: RowStats,
+    /// The same cases with both Bug2 runs repeated on the true pose
+    /// (`bug2.odometry` off: sensing noise only; µNav's run is the one of
+    /// `cases`); the same as `cases` at a level without odometry.
+    pub true_pose: Vec<CaseRecord>,
 }
 
 /// The JSON object printed per row by `--json`.
@@ -419,20 +444,89 @@ pub fn run_noise(mode: Mode, progress: &dyn Progress) -> Vec<NoiseResult> {
             }
         }
     }
-    progress.stage("noise study", (jobs.len() * COMPARED.len()) as u64);
+    // The same cases with Bug2 on the true pose, where it has odometry.
+    let true_pose_jobs: Vec<CaseJob> = jobs
+        .iter()
+        .filter(|(_, s)| {
+            s.as_ref()
+                .is_ok_and(|s| s.bug2.is_some_and(|b| b.odometry.is_some()))
+        })
+        .map(|(label, s)| {
+            let s = s.clone().map(|mut s| {
+                s.bug2 = None;
+                s
+            });
+            (label.clone(), s)
+        })
+        .collect();
+    progress.stage(
+        "noise study",
+        (jobs.len() * COMPARED.len() + true_pose_jobs.len() * BUG2.len()) as u64,
+    );
     let records = run_cases_with(&jobs, mode.max_steps(), progress);
+    let mut true_pose = run_algorithms(&true_pose_jobs, &BUG2, mode.max_steps(), progress)
+        .into_iter()
+        .map(|runs| {
+            let mut runs = runs.into_iter();
+            let left = runs.next();
+            (left, runs.next())
+        });
     let per = scenes.len() * seeds.len();
     levels
         .into_iter()
         .zip(records.chunks(per.max(1)))
         .map(|(level, cases)| {
             let steps: Vec<CaseSteps> = cases.iter().map(CaseRecord::steps).collect();
+            let odometry =
+                crate::control::bug2::odometry_for_sensing(level.bearing, level.range).is_some();
+            let true_pose = cases
+                .iter()
+                .map(|c| {
+                    let mut c = c.clone();
+                    if odometry {
+                        if let Some((Some(left), Some(right))) = true_pose.next() {
+                            c.bug2_left = left;
+                            c.bug2_right = right;
+                        }
+                    }
+                    c
+                })
+                .collect();
             NoiseResult {
                 level,
                 stats: row_stats(&steps),
                 cases: cases.to_vec(),
+                true_pose,
             }
         })
+        .collect()
+}
+
+/// Bug2's two hands, in [`COMPARED`]'s order.
+const BUG2: [Algorithm; 2] = [Algorithm::Bug2Left, Algorithm::Bug2Right];
+
+/// Runs `algorithms` on every job, in parallel: one list of records per
+/// job, in `algorithms`' order.
+fn run_algorithms(
+    jobs: &[CaseJob],
+    algorithms: &[Algorithm],
+    max_steps: u64,
+    progress: &dyn Progress,
+) -> Vec<Vec<RunRecord>> {
+    let runs: Vec<RunRecord> = jobs
+        .par_iter()
+        .flat_map_iter(|(_, s)| algorithms.iter().map(move |a| (s, *a)))
+        .map(|(s, a)| {
+            let record = match s {
+                Ok(s) => run_one(s, a, max_steps),
+                Err(e) => RunRecord::error(e.clone()),
+            };
+            progress.advance();
+            record
+        })
+        .collect();
+    runs.chunks(algorithms.len().max(1))
+        .map(<[RunRecord]>::to_vec)
         .collect()
 }
 
