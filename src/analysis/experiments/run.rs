@@ -193,10 +193,12 @@ impl CaseRecord {
         }
     }
 
-    /// The step counts with every run that did not reach the goal counted
-    /// at its step budget ([`RunRecord::omega_or_budget`]): Ω of these is
-    /// an upper bound on the case's Ω where Bug2 failed, a lower bound where
-    /// µNav did.
+    /// The step counts with every run that ran and did not reach the goal
+    /// (a timeout, or Bug2's `unreachable`) counted at its step budget
+    /// ([`RunRecord::budget`]), a lower bound on the ω it would have had:
+    /// Ω of these is an upper bound on the case's Ω where only Bug2
+    /// failed, a lower bound where only µNav did. A refused run stays
+    /// `None`.
     pub fn bounded_steps(&self) -> CaseSteps {
         CaseSteps {
             munav: self.munav.omega_or_budget(),
