@@ -620,3 +620,60 @@ fn hinted_closest_is_closest_whatever_the_hint() {
     }
     assert!(found > 2_000, "{found}");
 }
+
+/// The hint's two-item shortcut (a robot between two walls, or at a
+/// corner, where the nearest two swap): walks along a corridor's centre
+/// line (both walls at exactly the same distance), just off it, and
+/// around the inside of a corner, carrying the hint; every answer is the
+/// unhinted one to the last bit.
+#[test]
+fn hinted_closest_between_two_walls_is_closest() {
+    let obstacles = [
+        Obstacle::Rect {
+            min: [0.0, 0.0],
+            max: [10.0, 1.0],
+        },
+        Obstacle::Rect {
+            min: [0.0, 2.0],
+            max: [10.0, 3.0],
+        },
+        Obstacle::Rect {
+            min: [10.0, 0.0],
+            max: [11.0, 3.0],
+        },
+    ];
+    let bounds = Bounds {
+        min: [-1.0, -1.0],
+        max: [12.0, 4.0],
+    };
+    let w = World::new(&obstacles, Some(&bounds));
+    let same = |a: Option<munav::world::Closest>, b: Option<munav::world::Closest>| match (a, b) {
+        (Some(a), Some(b)) => {
+            a.distance.to_bits() == b.distance.to_bits()
+                && a.point.x.to_bits() == b.point.x.to_bits()
+                && a.point.y.to_bits() == b.point.y.to_bits()
+        }
+        (None, None) => true,
+        _ => false,
+    };
+    for offset in [0.0, 1e-9, 0.01, 0.2] {
+        for range in [0.4, 0.5, 0.6, 1.0, f64::INFINITY] {
+            let mut hint = ClosestHint::default();
+            // Along the centre line to the corner, then up its side.
+            for k in 0..=500 {
+                let t = f64::from(k) * 0.02;
+                let p = if t <= 9.5 {
+                    Point2::new(t, 1.5 + offset)
+                } else {
+                    Point2::new(9.5 - offset, 1.5 - (t - 9.5))
+                };
+                let want = w.closest(p, range);
+                let got = w.closest_hinted(p, range, &mut hint);
+                assert!(
+                    same(got, want),
+                    "at {p}, range {range}: {got:?} vs {want:?}"
+                );
+            }
+        }
+    }
+}

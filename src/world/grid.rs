@@ -265,14 +265,18 @@ fn chebyshev_transform(start: &[u32], nx: usize, ny: usize) -> Vec<u16> {
 struct Search {
     /// The nearest item so far and its distance.
     best: Option<(u32, f64)>,
+    /// When `floor` is asked for: the second-nearest item considered
+    /// within the range, and its distance (ties broken by item, as for
+    /// `best`).
+    second: Option<(u32, f64)>,
     /// The bound items must beat: the range, then the best distance, or,
-    /// when `floor` is asked for, the distance of the second-nearest item
+    /// when `floor` is asked for, the distance of the third-nearest item
     /// considered. In that case every item considered, other than the
-    /// best, is at least this far, and the search only skips cells and
-    /// items farther than it, so at the end it bounds from below the
-    /// distance of every item but the best ([`Memo`]).
+    /// best and the second, is at least this far, and the search only
+    /// skips cells and items farther than it, so at the end it bounds from
+    /// below the distance of every item but those two ([`Memo`]).
     bound: f64,
-    /// Whether to keep `bound` at the second-nearest distance (for a
+    /// Whether to keep `bound` at the third-nearest distance (for a
     /// [`Memo`]) rather than the nearest (the tighter search).
     floor: bool,
 }
@@ -280,6 +284,10 @@ struct Search {
 impl Search {
     #[inline]
     fn consider(&mut self, item: u32, d: f64) {
+        if self.floor {
+            self.consider_floor(item, d);
+            return;
+        }
         match self.best {
             None => {
                 if d <= self.bound {
@@ -302,6 +310,45 @@ impl Search {
         }
     }
 
+    /// [`Search::consider`] keeping the two nearest items and the bound
+    /// below every other one.
+    #[inline]
+    fn consider_floor(&mut self, item: u32, d: f64) {
+        let Some((b, bd)) = self.best else {
+            if d <= self.bound {
+                self.best = Some((item, d));
+            }
+            return;
+        };
+        if item == b || self.second.is_some_and(|(s, _)| s == item) {
+            // An item listed in several cells.
+            return;
+        }
+        if d < bd || (d == bd && item < b) {
+            if let Some((_, sd)) = self.second {
+                self.bound = self.bound.min(sd);
+            }
+            self.second = Some((b, bd));
+            self.best = Some((item, d));
+            return;
+        }
+        match self.second {
+            None => {
+                if d <= self.bound {
+                    self.second = Some((item, d));
+                }
+            }
+            Some((s, sd)) => {
+                if d < sd || (d == sd && item < s) {
+                    self.bound = self.bound.min(sd);
+                    self.second = Some((item, d));
+                } else if d < self.bound {
+                    self.bound = d;
+                }
+            }
+        }
+    }
+
     /// Whether an item at distance 0 was found: nothing can beat it (ties
     /// at 0 do not matter to the caller, which answers "inside").
     fn done(&self) -> bool {
@@ -311,17 +358,23 @@ impl Search {
 
 /// What a nearest-item search leaves for the next one (see
 /// [`Grid::nearest`]): at `at`, every item but `best` was at least `floor`
-/// away (computed distances), in the grid numbered `grid`. Since a
-/// distance changes by at most the distance moved, a query from a point
-/// `δ` from `at` whose `best` is nearer than `floor − δ` (less a margin for
-/// rounding) has `best` for its answer without searching; so does "none"
-/// for a query whose range is below `floor − δ` when there was no `best`.
+/// away, and every item but `best` and `second` at least `floor2`
+/// (computed distances), in the grid numbered `grid`. Since a distance
+/// changes by at most the distance moved, a query from a point `δ` from
+/// `at` whose `best` is nearer than `floor − δ` (less a margin for
+/// rounding) has `best` for its answer without searching; so does the
+/// nearer of `best` and `second` when it is nearer than `floor2 − δ` (a
+/// robot between two walls, or at a corner, where the two nearest swap);
+/// and "none" for a query whose range is below `floor − δ` when there was
+/// no `best`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Memo {
     grid: u64,
     at: Point2<f64>,
     best: Option<u32>,
+    second: Option<u32>,
     floor: f64,
+    floor2: f64,
 }
 
 impl Default for Memo {
@@ -330,7 +383,9 @@ impl Default for Memo {
             grid: u64::MAX,
             at: Point2::origin(),
             best: None,
+            second: None,
             floor: f64::NEG_INFINITY,
+            floor2: f64::NEG_INFINITY,
         }
     }
 }
@@ -522,7 +577,8 @@ impl Grid {
         if memo.grid == self.id && self.loose.is_empty() && finite_p {
             let m = p - memo.at;
             let moved = (m.x * m.x + m.y * m.y).sqrt();
-            let lower = memo.floor - moved - (f.pad + 1e-12 * (p.x.abs() + p.y.abs()));
+            let margin = moved + (f.pad + 1e-12 * (p.x.abs() + p.y.abs()));
+            let lower = memo.floor - margin;
             match memo.best {
                 Some(i) if (i as usize) < self.count => {
                     let d = distance(i);
@@ -534,6 +590,24 @@ impl Grid {
                     if max_range < d.min(lower) {
                         return None;
                     }
+                    if let Some(j) = memo.second.filter(|&j| (j as usize) < self.count) {
+                        // The nearer of the two (ties to the lower item, as
+                        // the search breaks them), if nearer than every
+                        // other item.
+                        let e = distance(j);
+                        let (k, dk) = if e < d || (e == d && j < i) {
+                            (j, e)
+                        } else {
+                            (i, d)
+                        };
+                        let lower2 = memo.floor2 - margin;
+                        if dk < lower2 {
+                            return (dk <= max_range).then_some((k, dk));
+                        }
+                        if max_range < dk.min(lower2) {
+                            return None;
+                        }
+                    }
                 }
                 None if max_range < lower => return None,
                 _ => {}
@@ -541,15 +615,19 @@ impl Grid {
         }
         let hint = memo.best;
         let found = self.search(p, max_range, hint, true, &distance);
+        let keep = !found.done() && finite_p;
         *memo = Memo {
             grid: self.id,
             at: p,
             best: found.best.map(|(i, _)| i),
-            floor: if found.done() || !finite_p {
-                f64::NEG_INFINITY
-            } else {
-                found.bound
+            second: found.second.map(|(i, _)| i),
+            // Every item but the best is at least as far as the second.
+            floor: match found.second {
+                _ if !keep => f64::NEG_INFINITY,
+                Some((_, d)) => d.min(found.bound),
+                None => found.bound,
             },
+            floor2: if keep { found.bound } else { f64::NEG_INFINITY },
         };
         found.best
     }
@@ -567,6 +645,7 @@ impl Grid {
     ) -> Search {
         let mut s = Search {
             best: None,
+            second: None,
             bound: max_range,
             floor,
         };
