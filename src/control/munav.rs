@@ -475,6 +475,20 @@
 //!   98.0 / 96.0 %, 0 contacts. It costs noise-free success, so the flag
 //!   stays on; the s-shaped row's sd of 1.52 is the price of the office
 //!   shuttle's faster α, as with the tail flag above.
+//! - **The noise row's rise at 10° (rooms; measured, not changed).** The
+//!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
+//!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
+//!   RESULTS.md's noise table). On the default `rooms` scene, 8 seeds per
+//!   setting: noise-free 1 610 steps; bearing 10° alone 1 108–3 039
+//!   (median ≈ 1 130); range 0.02 m alone 2 094–3 716; both 1 800–3 755.
+//!   So it is the range noise: it jitters the command, F_R turns with it,
+//!   and αub (13), which sums |γ̇| of the filtered γ, grows by 1.49 rad
+//!   per metre of boundary following against 0.85 noise-free (0.93 with
+//!   the bearing noise alone). Rule 2 then releases sooner, 4.4 times per
+//!   run inside the inner room against 2 noise-free, at its corners,
+//!   where the goal is behind the wall, and the robot shuttles between
+//!   them until α has grown past that. Section IV says noise makes αub
+//!   grow faster; this is that effect, not a Bug2 or measurement effect.
 //! - **Passing the goal with α > αub (extension `near_goal`).** After the
 //!   noise section, the default failed on 16 of the benchmark's 303 worlds
 //!   noise-free (13 perfect mazes, 3 with loops; all timeouts at 50× the
