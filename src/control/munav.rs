@@ -475,6 +475,20 @@
 //!   98.0 / 96.0 %, 0 contacts. It costs noise-free success, so the flag
 //!   stays on; the s-shaped row's sd of 1.52 is the price of the office
 //!   shuttle's faster α, as with the tail flag above.
+//! - **The noise row's rise at 10° (rooms; measured, not changed).** The
+//!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
+//!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
+//!   RESULTS.md's noise table). On the default `rooms` scene, 8 seeds per
+//!   setting: noise-free 1 610 steps; bearing 10° alone 1 108–3 039
+//!   (median ≈ 1 130); range 0.02 m alone 2 094–3 716; both 1 800–3 755.
+//!   So it is the range noise: it jitters the command, F_R turns with it,
+//!   and αub (13), which sums |γ̇| of the filtered γ, grows by 1.49 rad
+//!   per metre of boundary following against 0.85 noise-free (0.93 with
+//!   the bearing noise alone). Rule 2 then releases sooner, 4.4 times per
+//!   run inside the inner room against 2 noise-free, at its corners,
+//!   where the goal is behind the wall, and the robot shuttles between
+//!   them until α has grown past that. Section IV says noise makes αub
+//!   grow faster; this is that effect, not a Bug2 or measurement effect.
 //! - **Passing the goal with α > αub (extension `near_goal`).** After the
 //!   noise section, the default failed on 16 of the benchmark's 303 worlds
 //!   noise-free (13 perfect mazes, 3 with loops; all timeouts at 50× the
@@ -561,8 +575,63 @@
 //!   is shortened so that the body stays [`HOLD_CLEARANCE`] inside it
 //!   (the simulation passes the robot's radius, [`MuNav::with_body_radius`]).
 //!   That run: 0 contacts; noise-free runs are unchanged (nothing is held).
+//! - **Mazes: a random walk of episodes (extension `keep_hand`).** With
+//!   the six extensions above and `near_goal`, the default reached 98.4 %
+//!   of the 303 worlds noise-free over world seeds 0–7 (`munav experiments
+//!   --family success --algorithm munav --noise-level 0 --seed N`; 98.7,
+//!   98.3, 98.7, 96.7, 98.3, 99.0, 98.3, 99.3 %). Most failures were
+//!   perfect mazes (96.5 % of them reached), whose goal the robot never came
+//!   near. Step by step on `maze cols=14 rows=7 cell=2.45 thickness=0.44
+//!   placement=0 braid=0 rooms=0 method=1 seed=128` (scenario seed 129,
+//!   budget 75 858 steps, a timeout): up to step ≈ 20 000 the robot
+//!   explores, 62 of the 98 cells; then α ≈ 37 rad, and from step 19 855 on
+//!   it shuttles between two release points, (31.6, 6.0) and (13.9, 0.4),
+//!   ≈ 5 900 steps a round trip. At each end Rule 2 releases it (αub ≥ α),
+//!   the goal is behind the next wall, Rule 1 switches back within a metre,
+//!   and (5) picks the tangent closer to the robot's motion, which is the
+//!   side that follows the walls back the way it came. α goes 36.8, 42.5,
+//!   37.0, 44.4, 38.9, 45.6 at the successive switches (the legs wind in
+//!   opposite senses, so Algorithm 1 also takes some back), and 9 new cells
+//!   are entered in the last 56 000 steps. Theorem 9 still holds (α does
+//!   grow, slowly), but the search is a random walk over the boundary.
+//!   In a perfect maze every wall joins the outer one, so following one
+//!   boundary with one hand visits every cell: the wall follower reaches
+//!   all 75 of seed 0's perfect mazes. The extension keeps the side of the
+//!   tangent once α reaches [`KEEP_HAND_ALPHA`] (8π, four loops, so a run
+//!   that has not looped keeps (5) at every approach). Only a Rule 1 switch
+//!   catching a `near_goal` release chooses it again by (5): that release
+//!   was a false alarm that crossed to the facing wall, where the kept side
+//!   would follow the walls back. Rules 1–3, Algorithm 1 and K2 are
+//!   unchanged, so Theorem 9's releases still take the robot off a closed
+//!   loop (an island in a maze with loops). In the maze above the robot
+//!   keeps going at step 19 855 and reaches at step 24 499. Measured (world
+//!   seeds 0–7, noise-free / at the noise bounds; 303 / 101 worlds per
+//!   seed):
+//!   - before: means 98.4 / 97.6 % (noisy 98, 98, 96, 99, 98, 97, 98,
+//!     97 %); perfect mazes 96.5 % (median path ÷ shortest 5.60–9.06 by
+//!     seed), mazes with loops 98.2 %;
+//!   - with `keep_hand`: means 99.4 / 98.3 % (noise-free 100.0, 99.0,
+//!     99.7, 99.0, 99.7, 99.3, 99.3, 99.0 %; noisy 99, 99, 98, 99, 99, 97,
+//!     97, 98 %), 0 contacts; perfect mazes 98.7 % (median 5.92–8.87),
+//!     mazes with loops 98.8 %; every other class 100 % on every seed;
+//!   - variants, measured before the unit-vector step of the simulation
+//!     (which changed the last bits of every run), seeds 0–3 (means,
+//!     noise-free / noisy; before: 98.4 / 97.3 %): the side kept from α = 2π 99.2 / 97.5 %, from 4π 99.7 /
+//!     98.0 %, from 8π 99.7 / 99.0 %, from 16π 99.2 / 98.3 %; from 2π and
+//!     not chosen again after a caught `near_goal` release 99.2 / 94.3 %
+//!     (the false alarms under noise then reverse the traversal); the side
+//!     chosen once for the whole run 98.4 % noise-free (mazes with loops
+//!     94.7–96.0 %: the islands); kept only at the Rule 1 switch after a
+//!     Rule 2 release with U > 0 98.5 %.
+//!
+//!   The paper's table: office-bottom Ω 4.01 ± 7.38 → 2.48 ± 3.98,
+//!   rooms-n 2.85 ± 1.63 → 3.40 ± 3.34 (the rings' doors: a kept side that
+//!   is the long way round a ring costs up to a lap), the other rows
+//!   unchanged within 0.01. The noise row at noise beyond the issue's
+//!   bounds gets slower: 1.25, 1.24, 0.99, 0.97 → 1.29, 1.39, 1.41, 1.29
+//!   at 10°, 15°, 20°, 30°.
 //! - **Measured choice of the default** (`munav experiments`, full run,
-//!   docs/RESULTS.md; all seven flags on in `munav`, none in
+//!   docs/RESULTS.md; all eight flags on in `munav`, none in
 //!   `munav-paper`):
 //!   - success benchmark, 303 worlds, noise-free: `munav` 98.7 %,
 //!     `munav-paper` 92.1 %; perfect mazes 96.0 % and 76.0 % (median path
@@ -646,6 +715,11 @@ pub const PARALLAX_BASELINE_RANGES: f64 = 0.5;
 /// `near_goal` trusts a triangulation (≈ 1.1°); below it the goal counts as
 /// far.
 const MIN_PARALLAX_SINE: f64 = 0.02;
+
+/// α (rad) from which extension `keep_hand` keeps the side of the tangent
+/// choice: four loops' worth, so that a run that has not looped keeps the
+/// paper's re-choice (5) at every approach.
+pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
 
 /// How long (s) boundary following continues straight ahead with nothing
 /// sensed before the normal law takes over again.
@@ -803,6 +877,19 @@ pub struct Extensions {
     /// until two triangulations in a row put the goal farther than twice
     /// the full distance.
     pub near_goal: bool,
+    /// `keep_hand`: once α has reached [`KEEP_HAND_ALPHA`] (four loops),
+    /// the side chosen by the tangent choice (5) is kept at every later hit
+    /// point and Rule 1 switch, as a wall follower keeps its hand, instead
+    /// of being re-chosen towards the current direction of motion. Only a
+    /// Rule 1 switch that catches a `near_goal` release (a false alarm)
+    /// chooses it again by (5), and keeps that. Where the followed
+    /// boundaries are connected (a perfect maze: every wall joins the outer
+    /// one) the episodes of boundary following then continue one traversal
+    /// of the boundary instead of reversing it at random, which made the
+    /// search a random walk (module docs, "Mazes: a random walk of
+    /// episodes"). Rules 1–3, Algorithm 1 and K2 are unchanged, so
+    /// Theorem 9's releases still take the robot off a closed loop.
+    pub keep_hand: bool,
 }
 
 impl Extensions {
@@ -815,6 +902,7 @@ impl Extensions {
         smooth_range: false,
         smooth_bearing: false,
         near_goal: false,
+        keep_hand: false,
     };
 
     /// Every extension on.
@@ -826,6 +914,7 @@ impl Extensions {
         smooth_range: true,
         smooth_bearing: true,
         near_goal: true,
+        keep_hand: true,
     };
 }
 
@@ -1104,8 +1193,9 @@ pub fn w_t(u: f64, ul: f64) -> f64 {
     if u <= ul { u / ul } else { 1.0 }
 }
 
-/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`, computed in log
-/// space so it never overflows; 0 when U = 0.
+/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`; 0 when U = 0. An
+/// exponential that overflows makes the denominator infinite and Wf 0
+/// (its exact value is then below 10⁻²⁹⁰), never a NaN.
 ///
 /// ```
 /// use munav::control::munav::w_f;
@@ -1118,8 +1208,7 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     if x.is_nan() || x <= 0.0 {
         return 0.0;
     }
-    let exponent = (ul - x) * lambda2 - math::ln(x);
-    1.0 / (1.0 + math::exp(exponent))
+    1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
 
 /// tan of [`RANGE_FILTER_RESET_ANGLE`] less and plus a margin (about
@@ -1559,6 +1648,8 @@ pub struct MuNav {
     /// Extension `near_goal`: the current normal-law episode began with a
     /// release that cond3 alone would not have made.
     near_goal_release: bool,
+    /// Extension `keep_hand`: the side of the tangent is kept from now on.
+    hand_kept: bool,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -1609,6 +1700,7 @@ impl MuNav {
             triangulations: [f64::INFINITY; 2],
             near_goal_range: NEAR_GOAL_RANGES * params.rho_max,
             near_goal_release: false,
+            hand_kept: false,
             f: Vector2::zeros(),
             alpha_gain: None,
             detectors: Detectors {
@@ -1825,11 +1917,14 @@ impl MuNav {
         };
         let predicted = self.turned(prev);
         let a = self.dt / (GAMMA_FILTER_TIME + self.dt);
-        let from = math::atan2(predicted.y, predicted.x);
-        let angle = from + a * wrap_angle(math::atan2(g.y, g.x) - from);
-        // One reduction for both (libm's sincos: the same bits as sin, cos).
-        let (sin, cos) = math::sin_cos(angle);
-        let out = Vector2::new(cos, sin);
+        // The wrapped angle from the prediction to g, in (−π, π], is the
+        // atan2 of their cross and dot products; the prediction (unit) is
+        // turned by the filter's fraction of it.
+        let cross = predicted.x * g.y - predicted.y * g.x;
+        let dot = predicted.x * g.x + predicted.y * g.y;
+        let (sin, cos) = math::sin_cos(a * math::atan2(cross, dot));
+        let from = predicted / predicted.norm();
+        let out = Vector2::new(cos * from.x - sin * from.y, sin * from.x + cos * from.y);
         self.goal_smooth = Some(out);
         out
     }
@@ -1974,6 +2069,24 @@ impl MuNav {
         self.builder.set_tolerance(saved);
     }
 
+    /// The tangent choice (5) at a hit point or a Rule 1 switch; `caught`:
+    /// the switch catches a `near_goal` release. With extension `keep_hand`
+    /// the side is kept once α has reached [`KEEP_HAND_ALPHA`], except at a
+    /// caught release.
+    fn choose_hand(&mut self, f: Vector2<f64>, caught: bool) {
+        if !self.params.extensions.keep_hand {
+            self.tangent = choose_tangent(f);
+            return;
+        }
+        if self.hand_kept && !caught {
+            return;
+        }
+        self.tangent = choose_tangent(f);
+        if self.builder.alpha() >= KEEP_HAND_ALPHA {
+            self.hand_kept = true;
+        }
+    }
+
     /// One step of the detectors and the rules; returns the velocity in F_R
     /// (m/s). Separated from [`Controller::step`] only to name the pieces.
     fn update(&mut self, percept: &Percept, rng: &mut ChaCha8Rng) -> Vector2<f64> {
@@ -2011,7 +2124,7 @@ impl MuNav {
         let gamma = math::atan2(g.y, g.x);
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
-            self.tangent = choose_tangent(f);
+            self.choose_hand(f, false);
         }
         let s = if u > 0.0 {
             self.tangent.side_sign()
@@ -2046,7 +2159,13 @@ impl MuNav {
         }
         let ub_increment = d_gamma_filtered.abs() + p.epsilon * dt;
         self.alpha_ub += ub_increment;
-        self.beta += -math::sin(gamma) * s * dt;
+        // sin γ of the unit g (0 when g is zero, where γ = 0).
+        let sin_gamma = if g == Vector2::zeros() {
+            0.0
+        } else {
+            g.y / g.norm()
+        };
+        self.beta += -sin_gamma * s * dt;
 
         // Hit and leave points; Algorithm 1; K2 drawn at each leave.
         self.hit_now = false;
@@ -2105,7 +2224,7 @@ impl MuNav {
                         }
                         // (5) again: Rule 1 is the paper's "approaching an
                         // obstacle" (module docs, "Tangent choice").
-                        self.tangent = choose_tangent(f);
+                        self.choose_hand(f, caught);
                         self.mode = Mode::BoundaryFollowing;
                         self.followed_since_hit = true;
                         // A caught `near_goal` release does not restart
