@@ -21,6 +21,11 @@
 // of one that only copies a canvas of the world canvas's size each frame
 // (what this browser and machine give at most, and at least cost).
 //
+// Also, per row: what one frame's drawing costs the CPU (*draw CPU*): the
+// main thread's time (thread time from Chromium's trace, not wall time, so
+// it does not count the waits for a core on a loaded machine) for the
+// page's draw() and the canvas's flush, 100 times on the paused run.
+//
 // --root serves another copy of the page (e.g. a base commit's www/, with
 // this build's pkg/ and vendor/ beside it) to compare a change with its base.
 //
@@ -118,6 +123,37 @@ const canvasLoop = (page, secs, w, h) =>
     },
     [secs, w, h],
   );
+
+/**
+ * The main thread's CPU time (ms) of one frame's drawing: the page's draw()
+ * and a flush of the canvas (getImageData of one pixel, which makes the
+ * browser rasterise what was drawn), `n` times in one task, from the trace's
+ * thread time of that task (the main thread's longest); the median of three.
+ */
+async function drawCpu(browser, page, n = 100) {
+  const each = [];
+  for (let rep = 0; rep < 3; rep++) {
+    await browser.startTracing(page, { categories: ['toplevel'] });
+    await page.evaluate((k) => {
+      const app = window.munavBench;
+      const ctx = app.canvas.getContext('2d');
+      for (let i = 0; i < k; i++) {
+        app.state.dirty = true;
+        app.draw();
+        ctx.getImageData(0, 0, 1, 1);
+      }
+    }, n);
+    const trace = JSON.parse((await browser.stopTracing()).toString());
+    const events = trace.traceEvents ?? trace;
+    const main = new Set(events.filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+    let task = null;
+    for (const e of events) {
+      if (e.ph === 'X' && e.name === 'ThreadControllerImpl::RunTask' && main.has(`${e.pid}:${e.tid}`) && e.dur > (task?.dur ?? 0)) task = e;
+    }
+    each.push(task?.tdur > 0 ? task.tdur / 1000 / n : NaN);
+  }
+  return each.sort((x, y) => x - y)[1];
+}
 
 const ri = args.indexOf('--root');
 const env = await setup(ri >= 0 ? { serve: args[ri + 1] } : {});
@@ -235,7 +271,8 @@ try {
           };
         }, seconds);
         if (where === 'worker' && !r.remote) throw new Error('page-bench: the page did not step in its worker');
-        results.push({ thread: where, mode: compare ? 'compare' : 'single', heat, raw_wasm_steps_per_second: rawNow, ...r });
+        const drawMs = await drawCpu(env.browser, page);
+        results.push({ thread: where, mode: compare ? 'compare' : 'single', heat, raw_wasm_steps_per_second: rawNow, ...r, draw_cpu_ms: drawMs });
       }
     }
     if (errors.length) console.error(`page-bench: page errors:\n${errors.join('\n')}`);
@@ -254,12 +291,13 @@ if (json) {
   console.log('stepping share: the part of real time the stepping thread (the page\'s, or the worker) spent in the wasm calls');
   console.log(`an empty requestAnimationFrame loop: ${loops.blank_fps.toFixed(0)} fps on a blank page, ${loops.idle_page_fps.toFixed(0)} fps on the demo page with nothing running`);
   console.log(`a loop that only copies a canvas of the world's size (${loops.canvas_size.join(' × ')} px) each frame: ${loops.canvas_copy_fps.toFixed(0)} fps`);
-  console.log('| stepped in | mode | runs | heat map | steps/s (all runs) | raw wasm steps/s | of raw wasm | stepping share | fps |');
-  console.log('|---|---|--:|---|--:|--:|--:|--:|--:|');
+  console.log('draw CPU: the main thread\'s CPU time for one frame\'s drawing (draw() and the canvas flush) on the paused run');
+  console.log('| stepped in | mode | runs | heat map | steps/s (all runs) | raw wasm steps/s | of raw wasm | stepping share | fps | draw CPU |');
+  console.log('|---|---|--:|---|--:|--:|--:|--:|--:|--:|');
   for (const r of results) {
     const rw = r.raw_wasm_steps_per_second;
     console.log(
-      `| ${r.thread} | ${r.mode} | ${r.runs} | ${r.heat ? 'on' : 'off'} | ${(r.steps_per_second / 1000).toFixed(0)} k | ${(rw / 1000).toFixed(0)} k | ${((100 * r.steps_per_second) / rw).toFixed(0)} % | ${(100 * r.step_share).toFixed(0)} % | ${r.fps.toFixed(0)} |`,
+      `| ${r.thread} | ${r.mode} | ${r.runs} | ${r.heat ? 'on' : 'off'} | ${(r.steps_per_second / 1000).toFixed(0)} k | ${(rw / 1000).toFixed(0)} k | ${((100 * r.steps_per_second) / rw).toFixed(0)} % | ${(100 * r.step_share).toFixed(0)} % | ${r.fps.toFixed(0)} | ${r.draw_cpu_ms.toFixed(2)} ms |`,
     );
   }
 }
