@@ -15,7 +15,11 @@
 //!   Bug2's), its Rule 1 switches and hit points per run, α at arrival and
 //!   the share of steps with UL at ULmax, in those cases against the others,
 //!   and which of them follows Ω_case most closely across the row (Spearman
-//!   rank correlation).
+//!   rank correlation);
+//! - *which extension*: µNav rerun on up to [`ABLATED_CASES`] of the most
+//!   extreme cases with each of `munav`'s extensions off in turn and as
+//!   `munav-paper` ([`ablate`]), and the row's Ω with those cases so rerun
+//!   for the flag that moves them most towards the paper.
 
 use super::*;
 
@@ -401,6 +405,199 @@ pub fn measured_reason(cases: &[CaseRecord], target: &Target) -> String {
     s
 }
 
+/// Turns one extension off.
+type FlagOff = fn(&mut crate::control::munav::Extensions);
+
+/// `munav`'s extensions by name, each with how to turn it off.
+const FLAGS: [(&str, FlagOff); 7] = [
+    ("switch_segments", |e| e.switch_segments = false),
+    ("heading_segments", |e| e.heading_segments = false),
+    ("hold_dropouts", |e| e.hold_dropouts = false),
+    ("smooth_winding", |e| e.smooth_winding = false),
+    ("smooth_range", |e| e.smooth_range = false),
+    ("smooth_bearing", |e| e.smooth_bearing = false),
+    ("near_goal", |e| e.near_goal = false),
+];
+
+/// How many of a row's most extreme cases [`ablate`] reruns.
+pub const ABLATED_CASES: usize = 3;
+
+/// µNav rerun on one of a row's most extreme cases with one extension off
+/// at a time, and as `munav-paper`.
+#[derive(Clone, Debug)]
+pub struct FlagRerun {
+    /// The case's index in the row.
+    pub case: usize,
+    /// The variant's name (an extension turned off, or `munav-paper`) and
+    /// its run.
+    pub runs: Vec<(&'static str, RunRecord)>,
+}
+
+/// The indices of up to [`ABLATED_CASES`] cases with the most extreme Ω on
+/// the side of `target` that the row's Ω lies (none when it meets it).
+pub fn extreme_cases(cases: &[CaseRecord], target: &Target) -> Vec<usize> {
+    let omegas: Vec<(usize, f64)> = cases
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| Some((i, case_omega(&c.steps())?)))
+        .collect();
+    let Some(omega) = mean(&omegas.iter().map(|x| x.1).collect::<Vec<_>>()) else {
+        return Vec::new();
+    };
+    if target.contains(omega) {
+        return Vec::new();
+    }
+    let above = omega > target.hi;
+    let mut v: Vec<(usize, f64)> = omegas
+        .into_iter()
+        .filter(|&(_, o)| if above { o > target.hi } else { o < target.lo })
+        .collect();
+    v.sort_by(|a, b| {
+        if above {
+            b.1.total_cmp(&a.1)
+        } else {
+            a.1.total_cmp(&b.1)
+        }
+    });
+    v.into_iter().take(ABLATED_CASES).map(|x| x.0).collect()
+}
+
+/// Reruns µNav on `cases` (index and scenario): with each of `munav`'s
+/// extensions off in turn, and as `munav-paper`, at most `cap` steps each.
+pub fn ablate(cases: &[(usize, Scenario)], cap: u64) -> Vec<FlagRerun> {
+    let jobs: Vec<(usize, &Scenario, Option<usize>)> = cases
+        .iter()
+        .flat_map(|(i, s)| (0..=FLAGS.len()).map(move |f| (*i, s, (f < FLAGS.len()).then_some(f))))
+        .collect();
+    let runs: Vec<(usize, &'static str, RunRecord)> = jobs
+        .par_iter()
+        .map(|&(i, s, flag)| match flag.and_then(|f| FLAGS.get(f)) {
+            Some((name, off)) => {
+                let mut s = s.clone();
+                let mut p = s.munav.unwrap_or_default();
+                off(&mut p.extensions);
+                s.munav = Some(p);
+                (i, *name, run_one(&s, Algorithm::MuNav, cap))
+            }
+            None => (i, "munav-paper", run_one(s, Algorithm::MuNavPaper, cap)),
+        })
+        .collect();
+    cases
+        .iter()
+        .map(|(i, _)| FlagRerun {
+            case: *i,
+            runs: runs
+                .iter()
+                .filter(|r| r.0 == *i)
+                .map(|r| (r.1, r.2.clone()))
+                .collect(),
+        })
+        .collect()
+}
+
+/// The sentence on a row's [`FlagRerun`]s: the mean Ω of the rerun cases
+/// per variant, which variant moves them most towards `target`, and the
+/// row's Ω and sd with those cases so rerun. Empty without ablations.
+pub fn ablation_sentence(cases: &[CaseRecord], reruns: &[FlagRerun], target: &Target) -> String {
+    let labelled: Vec<(&FlagRerun, &CaseRecord)> = reruns
+        .iter()
+        .filter_map(|a| Some((a, cases.get(a.case)?)))
+        .collect();
+    if labelled.is_empty() {
+        return String::new();
+    }
+    let with = |c: &CaseRecord, r: Option<&RunRecord>| {
+        let mut steps = c.steps();
+        steps.munav = r.and_then(RunRecord::omega);
+        case_omega(&steps)
+    };
+    let now = mean(
+        &labelled
+            .iter()
+            .filter_map(|(_, c)| case_omega(&c.steps()))
+            .collect::<Vec<_>>(),
+    );
+    let Some((first, _)) = labelled.first() else {
+        return String::new();
+    };
+    // Per variant: the rerun cases' mean Ω (None if one did not reach).
+    let variants: Vec<(&str, Option<f64>)> = first
+        .runs
+        .iter()
+        .map(|(name, _)| {
+            let v: Option<Vec<f64>> = labelled
+                .iter()
+                .map(|(a, c)| with(c, a.runs.iter().find(|r| r.0 == *name).map(|r| &r.1)))
+                .collect();
+            (*name, v.and_then(|v| mean(&v)))
+        })
+        .collect();
+    let shown: Vec<String> = variants
+        .iter()
+        .map(|(name, v)| {
+            let what = if *name == "munav-paper" {
+                "`munav-paper`".to_string()
+            } else {
+                format!("without `{name}`")
+            };
+            format!(
+                "{what} {}",
+                v.map_or_else(|| "— (a run did not reach)".into(), |v| format!("{v:.2}"))
+            )
+        })
+        .collect();
+    let names: Vec<&str> = labelled.iter().map(|(_, c)| c.label.as_str()).collect();
+    let mut s = format!(
+        " Rerun with one of `munav`'s extensions off at a time, the {} {} ({}) {} a mean Ω of {} with all on; {}.",
+        labelled.len(),
+        if labelled.len() == 1 { "case" } else { "cases" },
+        names.join("; "),
+        if labelled.len() == 1 { "has" } else { "have" },
+        fmt_opt(now),
+        shown.join(", ")
+    );
+    let best = variants
+        .iter()
+        .filter(|(name, _)| *name != "munav-paper")
+        .filter_map(|(name, v)| Some((*name, (*v)?)))
+        .min_by(|a, b| {
+            (a.1 - target.reference)
+                .abs()
+                .total_cmp(&(b.1 - target.reference).abs())
+        });
+    if let (Some((name, v)), Some(now)) = (best, now) {
+        if (v - target.reference).abs() < (now - target.reference).abs() {
+            let mut omegas: Vec<f64> = Vec::new();
+            for (i, c) in cases.iter().enumerate() {
+                let rerun = labelled
+                    .iter()
+                    .find(|(a, _)| a.case == i)
+                    .and_then(|(a, _)| a.runs.iter().find(|r| r.0 == name));
+                let o = match rerun {
+                    Some((_, r)) => with(c, Some(r)),
+                    None => case_omega(&c.steps()),
+                };
+                omegas.extend(o);
+            }
+            let m = mean(&omegas).unwrap_or(f64::NAN);
+            let sd = if omegas.len() > 1 {
+                (omegas.iter().map(|o| (o - m) * (o - m)).sum::<f64>() / (omegas.len() - 1) as f64)
+                    .sqrt()
+            } else {
+                0.0
+            };
+            let _ = write!(
+                s,
+                " Turning off `{name}` moves them most ({} → {v:.2}); with only those cases so rerun the row's Ω would be {m:.2} ± {sd:.2} (what the flag does to the other cases and to the success benchmark is not measured here; the `munav` module docs have both).",
+                fmt_opt(Some(now))
+            );
+        } else {
+            s.push_str(" No single extension turned off moves them towards the paper's value.");
+        }
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -472,6 +669,57 @@ mod tests {
             "{s}"
         );
         assert!(s.contains("µNav's path is 1.90× Bug2's mean path"), "{s}");
+    }
+
+    #[test]
+    fn the_extreme_cases_are_rerun_and_the_flag_that_mends_them_is_named() {
+        // Nine cases at Ω = 1, one at Ω = 10; rerun, the outlier takes 100
+        // steps without `heading_segments` and 1000 without any other.
+        let mut cases: Vec<CaseRecord> = (0..9)
+            .map(|i| case(&format!("c{i}"), run(100, 10.0, 10, 1)))
+            .collect();
+        cases.push(case("bad", run(1000, 100.0, 900, 12)));
+        let target = Target::of(Some(1.0), true);
+        assert_eq!(extreme_cases(&cases, &target), vec![9]);
+        assert!(extreme_cases(&cases[..9], &target).is_empty());
+        let runs = FLAGS
+            .iter()
+            .map(|(name, _)| *name)
+            .chain(["munav-paper"])
+            .map(|name| {
+                let steps = if name == "heading_segments" {
+                    100
+                } else {
+                    1000
+                };
+                (name, run(steps, 10.0, 10, 1))
+            })
+            .collect();
+        let reruns = [FlagRerun { case: 9, runs }];
+        let s = ablation_sentence(&cases, &reruns, &target);
+        assert!(
+            s.contains("the 1 case (bad) has a mean Ω of 10.00 with all on"),
+            "{s}"
+        );
+        assert!(
+            s.contains("without `heading_segments` 1.00, without `hold_dropouts` 10.00"),
+            "{s}"
+        );
+        assert!(
+            s.contains("Turning off `heading_segments` moves them most (10.00 → 1.00)"),
+            "{s}"
+        );
+        assert!(s.contains("the row's Ω would be 1.00 ± 0.00"), "{s}");
+        assert!(ablation_sentence(&cases, &[], &target).is_empty());
+    }
+
+    #[test]
+    fn the_reruns_cover_every_extension() {
+        let mut e = crate::control::munav::Extensions::ALL;
+        for (_, off) in FLAGS {
+            off(&mut e);
+        }
+        assert_eq!(e, crate::control::munav::Extensions::NONE);
     }
 
     #[test]

@@ -126,7 +126,12 @@ pub(super) fn trend_label(name: &str, v: f64) -> String {
     trim_num(v)
 }
 
-pub(super) fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord]) -> String {
+pub(super) fn row_sentence(
+    spec: &RowSpec,
+    stats: &RowStats,
+    cases: &[CaseRecord],
+    reruns: &[FlagRerun],
+) -> String {
     let munav_better = spec.paper_claim.starts_with("µNav");
     let v = verdict(stats.omega, spec.omega_paper, munav_better);
     let paper = match spec.omega_paper {
@@ -229,10 +234,9 @@ pub(super) fn row_sentence(spec: &RowSpec, stats: &RowStats, cases: &[CaseRecord
         );
     }
     if v != Verdict::Agrees && v != Verdict::NoData {
-        s.push_str(&measured_reason(
-            cases,
-            &Target::of(spec.omega_paper, munav_better),
-        ));
+        let target = Target::of(spec.omega_paper, munav_better);
+        s.push_str(&measured_reason(cases, &target));
+        s.push_str(&ablation_sentence(cases, reruns, &target));
         s.push_str(
             " The paper gives neither its obstacles' dimensions, the sensing range, µNav's gains nor the step size, so our scenes and robot are not its own: a different ratio is a measurement of this implementation, not a refutation.",
         );
@@ -327,7 +331,22 @@ impl Report {
             o,
             "`; do not edit by hand. {} runs, {:.0} s of wall-clock time on {} threads.*\n",
             3 * (self.rows.iter().map(|r| r.cases.len()).sum::<usize>()
-                + self.noise.iter().map(|n| n.cases.len()).sum::<usize>()),
+                + self.noise.iter().map(|n| n.cases.len()).sum::<usize>())
+                + self
+                    .rows
+                    .iter()
+                    .flat_map(|r| &r.reruns)
+                    .map(|a| a.runs.len())
+                    .sum::<usize>()
+                + 2 * self
+                    .noise
+                    .iter()
+                    .filter(|n| {
+                        crate::control::bug2::odometry_for_sensing(n.level.bearing, n.level.range)
+                            .is_some()
+                    })
+                    .map(|n| n.true_pose.len())
+                    .sum::<usize>(),
             self.seconds,
             rayon::current_num_threads()
         );
@@ -397,7 +416,7 @@ impl Report {
                 r.spec.family,
                 r.spec.varied,
                 r.spec.our_setup,
-                row_sentence(&r.spec, &r.stats, &r.cases)
+                row_sentence(&r.spec, &r.stats, &r.cases, &r.reruns)
             );
             if let Some((file, caption)) = self.figures.iter().find(|(f, _)| f.contains(r.spec.id))
             {

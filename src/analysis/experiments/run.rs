@@ -300,6 +300,9 @@ pub struct RowResult {
     pub cases: Vec<CaseRecord>,
     /// The summary.
     pub stats: RowStats,
+    /// µNav rerun with one extension off at a time on the row's most
+    /// extreme cases ([`extreme_cases`]), where Ω misses the paper's target.
+    pub reruns: Vec<FlagRerun>,
 }
 
 /// One measured level of the noise study.
@@ -413,8 +416,16 @@ pub fn run_rows(mode: Mode, filter: Option<&str>, progress: &dyn Progress) -> Ve
                 c.params.clone_from(p);
             }
             let steps: Vec<CaseSteps> = cases.iter().map(CaseRecord::steps).collect();
+            // µNav with one extension off at a time on the row's most
+            // extreme cases, where the row misses the paper's target.
+            let target = Target::of(spec.omega_paper, spec.paper_claim.starts_with("µNav"));
+            let extreme: Vec<(usize, Scenario)> = extreme_cases(&cases, &target)
+                .into_iter()
+                .filter_map(|i| Some((i, build_case(spec.family, spec.cases.get(i)?).ok()?)))
+                .collect();
             RowResult {
                 stats: row_stats(&steps),
+                reruns: ablate(&extreme, mode.max_steps()),
                 spec,
                 cases,
             }
