@@ -567,7 +567,8 @@ pub fn ablation_sentence(cases: &[CaseRecord], reruns: &[FlagRerun], target: &Ta
                 .total_cmp(&(b.1 - target.reference).abs())
         });
     if let (Some((name, v)), Some(now)) = (best, now) {
-        if (v - target.reference).abs() < (now - target.reference).abs() {
+        // At least 5 % of the way to the paper's value, not float noise.
+        if (v - target.reference).abs() < 0.95 * (now - target.reference).abs() {
             let mut omegas: Vec<f64> = Vec::new();
             for (i, c) in cases.iter().enumerate() {
                 let rerun = labelled
