@@ -95,6 +95,31 @@ fn import_prints_a_valid_scenario_from_every_format() {
         .map(|v| v.parse().unwrap())
         .collect();
     assert_eq!(s.start, [(f[0] + 0.5) * 0.5, (32.0 - f[1] - 0.5) * 0.5]);
+    // The budget: the map's own (at least 100 000 steps) for this short
+    // problem, 50 × the optimal length at full speed (the success
+    // benchmark's rule) for a long one: 400 cells of 0.5 m at 0.5 m/s and
+    // dt = 0.05 s.
+    assert_eq!(s.max_steps, 100_000);
+    let dir = scratch("budget");
+    let long = dir.join("long.scen");
+    std::fs::write(
+        &long,
+        "version 1\n9\trooms.map\t44\t32\t21\t9\t15\t9\t400.0\n",
+    )
+    .unwrap();
+    let o = munav(&[
+        "import",
+        &map("rooms.map"),
+        "--scen",
+        long.to_str().unwrap(),
+        "--index",
+        "0",
+        "--cell",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert_eq!(s.max_steps, 400_000);
     // Explicit cells.
     let o = munav(&[
         "import",

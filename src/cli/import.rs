@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use munav::Scenario;
-use munav::scenario::import::movingai::{check_scen, parse_scen};
+use munav::analysis::experiments::success::budget;
+use munav::scenario::import::movingai::{ScenEntry, check_scen, parse_scen};
 use munav::scenario::import::{GridMap, Kind, Options, import, ros};
 
 use super::{Refused, emit};
@@ -44,7 +45,8 @@ pub struct ImportArgs {
     /// Take the start and goal from this MovingAI `.scen` file...
     #[arg(long, value_name = "FILE", requires = "index", conflicts_with_all = ["start", "goal"])]
     scen: Option<PathBuf>,
-    /// ...its K-th problem (from 0).
+    /// ...its K-th problem (from 0). The scenario's step budget is then at
+    /// least 50 × the problem's optimal length at full speed.
     #[arg(long, value_name = "K", requires = "scen")]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
@@ -139,10 +141,21 @@ pub fn read_scen(
     Ok(entries)
 }
 
+/// The scenario of one `.scen` problem on `map`: the map's scenario
+/// ([`GridMap::scenario`]), with a step budget of at least the success
+/// benchmark's, [`BUDGET_FACTOR`](munav::analysis::experiments::success::BUDGET_FACTOR) × the problem's optimal length at full
+/// speed, so that a long problem on a small map is not cut short (the map's
+/// own budget grows with its half-perimeter, not with the problem).
+pub fn problem_scenario(map: &GridMap, e: &ScenEntry) -> Result<Scenario, Refused> {
+    let mut s = map.scenario(e.start, e.goal)?;
+    s.max_steps = s.max_steps.max(budget(e.optimal * map.resolution, &s));
+    Ok(s)
+}
+
 /// Imports a map and prints a scenario on it.
 pub fn run(args: ImportArgs) -> Result<(), Refused> {
     let map = read_map(&args.file, &args.options)?;
-    let (start, goal) = match (&args.scen, args.index, args.start, args.goal) {
+    let scenario = match (&args.scen, args.index, args.start, args.goal) {
         (Some(scen), Some(k), _, _) => {
             let entries = read_scen(scen, &map)?;
             let e = entries.get(k).ok_or_else(|| {
@@ -152,17 +165,19 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
                     entries.len()
                 ))
             })?;
-            (e.start, e.goal)
+            problem_scenario(&map, e)?
         }
-        (_, _, Some(s), Some(g)) => (s, g),
-        _ => map.roomy_pair().ok_or_else(|| {
-            Refused(format!(
-                "{}: no free cell clear enough for the robot to start on",
-                quoted(&args.file)
-            ))
-        })?,
+        (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
+        _ => {
+            let (s, g) = map.roomy_pair().ok_or_else(|| {
+                Refused(format!(
+                    "{}: no free cell clear enough for the robot to start on",
+                    quoted(&args.file)
+                ))
+            })?;
+            map.scenario(s, g)?
+        }
     };
-    let scenario = map.scenario(start, goal)?;
     scenario.validate()?;
     emit(&scenario.to_json())
 }

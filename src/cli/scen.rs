@@ -13,7 +13,7 @@ use munav::sim::{Simulation, Status};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::import::{MapOptions, read_map, read_scen};
+use super::import::{MapOptions, problem_scenario, read_map, read_scen};
 use super::run::{algorithm, algorithm_names};
 use super::{Refused, emit};
 
@@ -35,7 +35,9 @@ pub struct ScenArgs {
     /// Run every N-th problem only (after the bucket filter).
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     every: u64,
-    /// Overrides each run's step budget.
+    /// Overrides each run's step budget (default: the larger of the map's,
+    /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
+    /// length at full speed, the success benchmark's rule).
     #[arg(long, value_name = "N")]
     max_steps: Option<u64>,
     /// Print one JSON object per (algorithm, bucket) row, in an array.
@@ -162,7 +164,7 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
     let results: Vec<Result1> = jobs
         .par_iter()
         .map(|&(algo, e)| {
-            let run = map.scenario(e.start, e.goal).ok().and_then(|mut s| {
+            let run = problem_scenario(&map, e).ok().and_then(|mut s| {
                 if let Some(n) = args.max_steps {
                     s.max_steps = n;
                 }
