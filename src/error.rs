@@ -21,7 +21,7 @@ pub enum ScenarioError {
         field: String,
     },
     /// A length, radius, thickness, speed or time step that must be > 0 (or ≥ 0) is not.
-    #[error("{field}: {problem} (got {value})")]
+    #[error("{field}: {problem} (got {})", Number(*.value))]
     OutOfRange {
         /// JSON path of the field.
         field: String,
@@ -153,6 +153,28 @@ pub enum ScenarioError {
     },
 }
 
+/// A number as messages quote it: as Rust prints it, except that a huge
+/// or tiny magnitude is written with an exponent (`1e300`, `5e-301`, not
+/// hundreds of digits) and the non-finite values as JavaScript names them
+/// (`NaN`, `Infinity`, `-Infinity`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Number(pub f64);
+
+impl std::fmt::Display for Number {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.is_nan() {
+            f.write_str("NaN")
+        } else if v.is_infinite() {
+            f.write_str(if v > 0.0 { "Infinity" } else { "-Infinity" })
+        } else if v != 0.0 && !(1e-6..1e16).contains(&v.abs()) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
 /// Longest text quoted from the input (a key, a type name) kept in a
 /// message; longer ones are cut with `…`.
 pub const MAX_QUOTED_CHARS: usize = 64;
@@ -234,6 +256,44 @@ fn push_escaped(out: &mut String, c: char) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_quoted_short() {
+        let shown: Vec<String> = [
+            1e300,
+            -5e-301,
+            0.5,
+            0.0,
+            -3.0,
+            1e15,
+            1e16,
+            f64::NAN,
+            f64::INFINITY,
+        ]
+        .iter()
+        .map(|&v| Number(v).to_string())
+        .collect();
+        assert_eq!(
+            shown,
+            [
+                "1e300",
+                "-5e-301",
+                "0.5",
+                "0",
+                "-3",
+                "1000000000000000",
+                "1e16",
+                "NaN",
+                "Infinity"
+            ]
+        );
+        let e = ScenarioError::OutOfRange {
+            field: "dt".into(),
+            problem: "must be ≤ 1 s".into(),
+            value: 5e153,
+        };
+        assert_eq!(e.to_string(), "dt: must be ≤ 1 s (got 5e153)");
+    }
 
     #[test]
     fn one_line_escapes_and_cuts() {

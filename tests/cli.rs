@@ -314,3 +314,41 @@ fn run_refuses_bad_input() {
     assert_refused(&munav(&["launch"], None), "launch");
     assert_refused(&munav(&[], None), "missing command");
 }
+
+/// An endless or oversized input (a mistaken path, `/dev/zero`, a pipe that
+/// never ends) is refused after the size limit, not read into memory
+/// until the machine runs out of it.
+#[test]
+fn oversized_inputs_are_refused_after_the_limit() {
+    let big = " ".repeat(munav::scenario::limits::MAX_JSON_BYTES + 1);
+    assert_refused(
+        &munav(&["run", "-", "--algo", "apf"], Some(&big)),
+        "standard input: larger than the limit of 33554432 bytes",
+    );
+    assert_refused(
+        &munav(&["validate", "-"], Some(&big)),
+        "larger than the limit",
+    );
+    if std::path::Path::new("/dev/zero").exists() {
+        assert_refused(
+            &munav(&["run", "/dev/zero", "--algo", "apf"], None),
+            "\"/dev/zero\": larger than the limit of 33554432 bytes",
+        );
+        for kind in ["movingai", "image", "ros"] {
+            assert_refused(
+                &munav(&["import", "--kind", kind, "/dev/zero"], None),
+                "larger than the limit of 268435456 bytes",
+            );
+        }
+    }
+    // A text that is not UTF-8 says so, with the file's name.
+    let dir = std::env::temp_dir().join(format!("munav-cli-utf8-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("latin1.json");
+    std::fs::write(&path, b"{\"version\": 1, \"name\": \"\xe9\"}").unwrap();
+    assert_refused(
+        &munav(&["run", path.to_str().unwrap(), "--algo", "apf"], None),
+        "not UTF-8 text",
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -285,3 +285,83 @@ fn scen_reports_buckets_for_each_algorithm() {
         "differs from the map's",
     );
 }
+
+/// Found by probing the importers (before → now):
+/// `scen --max-steps 0` counted every problem as invalid with exit 0 → refused;
+/// a byte-order mark before `type octile` was an unknown header line → read past;
+/// `--cell 1e5` made a step budget over the format's limit and was refused
+/// for `max_steps`, which the user never gave → the budget is capped;
+/// `--cell 1e300` was refused naming `start` → names `cell`;
+/// a ROS `origin` of 1e300 was refused naming `start` → names `origin`.
+#[test]
+fn importer_options_and_headers_found_by_probing() {
+    let dir = scratch("probes");
+    let open = dir.join("open.map");
+    std::fs::write(
+        &open,
+        "type octile\nheight 5\nwidth 5\nmap\n.....\n.....\n.....\n.....\n.....\n",
+    )
+    .unwrap();
+    let scen = dir.join("open.scen");
+    std::fs::write(&scen, "version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n").unwrap();
+    let (open, scen) = (open.to_str().unwrap(), scen.to_str().unwrap());
+    for n in ["0", "10000001"] {
+        assert_refused(
+            &munav(&["scen", open, scen, "--max-steps", n]),
+            &format!("--max-steps: must be in [1, 10000000] (got {n})"),
+        );
+    }
+    let bom = dir.join("bom.map");
+    std::fs::write(
+        &bom,
+        "\u{feff}type octile\r\nheight 1\r\nwidth 3\r\nmap\r\n...\r\n",
+    )
+    .unwrap();
+    let o = munav(&["validate", bom.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bom_scen = dir.join("bom.scen");
+    std::fs::write(
+        &bom_scen,
+        "\u{feff}version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n",
+    )
+    .unwrap();
+    let o = munav(&[
+        "import",
+        open,
+        "--scen",
+        bom_scen.to_str().unwrap(),
+        "--index",
+        "0",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+
+    let o = munav(&["import", open, "--cell", "1e5"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert_eq!(s.max_steps, munav::scenario::limits::MAX_STEPS);
+    assert_refused(
+        &munav(&["import", open, "--cell", "1e300"]),
+        "cell: a 5 × 5 map of 1e300 m cells reaches (5e300, 5e300), beyond ±1e6 m",
+    );
+    let pgm = dir.join("far.pgm");
+    std::fs::write(&pgm, b"P2 2 2 255 255 255 255 255\n").unwrap();
+    let yaml = dir.join("far.yaml");
+    std::fs::write(
+        &yaml,
+        "image: far.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+    )
+    .unwrap();
+    assert_refused(
+        &munav(&["validate", yaml.to_str().unwrap()]),
+        "origin: must be within ±1e6 m (got [1e300, 0])",
+    );
+    std::fs::write(
+        &yaml,
+        "image: far.pgm\nresolution: 1e7\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+    )
+    .unwrap();
+    assert_refused(
+        &munav(&["validate", yaml.to_str().unwrap()]),
+        "resolution: a 2 × 2 map of 10000000 m cells",
+    );
+}

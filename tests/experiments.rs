@@ -309,12 +309,62 @@ fn bad_arguments_exit_with_status_2() {
         &["experiments", "--family", "nope"][..],
         &["experiments", "--bogus"][..],
         &["experiments", "--out"][..],
+        // The success benchmark's selection with another family would be
+        // ignored: refused instead.
+        &[
+            "experiments",
+            "--quick",
+            "--family",
+            "blocks-n",
+            "--seed",
+            "3",
+        ][..],
+        &[
+            "experiments",
+            "--quick",
+            "--family",
+            "noise",
+            "--noise-level",
+            "1",
+        ][..],
+        &[
+            "experiments",
+            "--quick",
+            "--family",
+            "spirals",
+            "--algorithm",
+            "apf",
+        ][..],
     ] {
         let o = munav_bin(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     }
+}
+
+/// An output folder that cannot be made is refused before any run, on one
+/// line (before, the rows ran first and their work was lost).
+#[test]
+fn an_unusable_output_folder_is_refused_before_running() {
+    let file = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-out-is-a-file");
+    std::fs::write(&file, "not a folder").unwrap_or_else(|e| panic!("{e}"));
+    let Some(out) = file.to_str() else {
+        panic!("temporary path is not UTF-8");
+    };
+    let o = munav_bin(&[
+        "experiments",
+        "--quick",
+        "--family",
+        "blocks-n",
+        "--out",
+        out,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("cannot create"), "{stderr}");
+    assert!(!stderr.contains("rows in"), "ran before refusing: {stderr}");
 }
 
 #[test]

@@ -261,3 +261,148 @@ fn oversized_text_is_refused_before_parsing() {
     let text = " ".repeat(limits::MAX_JSON_BYTES + 1);
     refused(&text, "malformed scenario: the scenario text is");
 }
+
+/// The message for `text`, which must be refused.
+fn message_of(text: &str) -> String {
+    match Scenario::from_json(text) {
+        Ok(_) => panic!("accepted: {}", &text[..text.len().min(200)]),
+        Err(e) => {
+            let msg = e.to_string();
+            assert!(!msg.contains('\n'), "{msg:?}");
+            msg
+        }
+    }
+}
+
+/// A text that is not JSON names the field being read where the text went
+/// wrong (before: only the line and column), and says why `NaN` and
+/// `Infinity` are refused.
+#[test]
+fn json_syntax_errors_name_the_field() {
+    for (text, prefix, suffix) in [
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "dt": NaN}"#,
+            "malformed scenario: dt: expected value at line 1 column ",
+            " (JSON has no NaN or Infinity; write a finite number)",
+        ),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "sensor": {"range": 1e400}}"#,
+            "malformed scenario: sensor.range: number out of range at line 1 column ",
+            "",
+        ),
+        (
+            "{\"version\": 1, \"start\": [0, 0],\n \"goal\": [5, -Infinity]}",
+            "malformed scenario: goal[1]: invalid number at line 2 column ",
+            " (JSON has no NaN or Infinity; write a finite number)",
+        ),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "obstacles": [{"type": "circle", "center": [1, 1] "radius": 1}]}"#,
+            "malformed scenario: obstacles[0]: expected `,` or `}` at line 1 column ",
+            "",
+        ),
+    ] {
+        let msg = message_of(text);
+        assert!(
+            msg.starts_with(prefix) && msg.ends_with(suffix),
+            "{msg:?} should start with {prefix:?} and end with {suffix:?}"
+        );
+    }
+    // Deep nesting: the path is cut, the problem stays in the message.
+    let deep = format!(
+        r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "x": {}{}}}"#,
+        "[".repeat(5000),
+        "]".repeat(5000)
+    );
+    let msg = message_of(&deep);
+    assert!(msg.contains("…: recursion limit exceeded"), "{msg}");
+    assert!(msg.chars().count() < 250, "{msg}");
+}
+
+/// A UTF-8 byte-order mark (what Windows editors write) is read past.
+#[test]
+fn a_byte_order_mark_is_read_past() {
+    let text = "\u{feff}{\"version\": 1, \"start\": [0, 0], \"goal\": [5, 0]}";
+    if let Err(e) = Scenario::from_json(text) {
+        panic!("{e}");
+    }
+}
+
+/// Huge and tiny numbers are quoted with an exponent, not hundreds of
+/// digits that push the rest of the message out.
+#[test]
+fn numbers_in_messages_are_short() {
+    let msg = refused(&with(r#", "dt": 5e153"#), "dt");
+    assert_eq!(msg, "dt: must be ≤ 1 s (got 5e153)");
+    let msg = refused(&with(r#", "robot": {"radius": 1e-300}"#), "robot.radius");
+    assert_eq!(msg, "robot.radius: must be ≥ 0.001 m (got 1e-300)");
+}
+
+/// Moving discs, each tested at every step: 2 000 of them (the vertex
+/// limit) and 10 000 000 steps ran for about 20 minutes natively. The step
+/// budget now shrinks with the number of per-step obstacles, and the
+/// refusal says how far; `max_steps` given at the limit is accepted and
+/// runs within seconds.
+#[test]
+fn many_moving_obstacles_bound_the_step_budget() {
+    let scenario = |n: usize, max_steps: u64, events: &str| {
+        let discs: Vec<String> = (0..n)
+            .map(|i| {
+                let (x, y) = (-5.0 - (i % 40) as f64, -20.0 + (i / 40) as f64 * 0.8);
+                format!(
+                    r#"{{"type": "circle", "center": [{x}, {y}], "radius": 0.05,
+                        "motion": {{"type": "waypoints", "points": [[{x}, {y}], [{}, {y}]], "speed": 0.1}}}}"#,
+                    x + 0.5
+                )
+            })
+            .collect();
+        format!(
+            r#"{{"version": 1, "start": [0, 0], "goal": [500, 0], "max_steps": {max_steps},
+                "obstacles": [{}], "events": [{events}]}}"#,
+            discs.join(",")
+        )
+    };
+    let msg = refused(&scenario(2000, 10_000_000, ""), "max_steps");
+    assert_eq!(
+        msg,
+        "max_steps: must be ≤ 50000 with 2000 moving, added or removed obstacles (each is tested at every step; at most 100000000 steps × obstacles) (got 10000000)"
+    );
+    let at_limit = scenario(2000, limits::MAX_DYNAMIC_STEPS / 2000, "");
+    let s = Scenario::from_json(&at_limit).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.dynamic_obstacle_count(), 2000);
+    refused(
+        &scenario(2000, limits::MAX_DYNAMIC_STEPS / 2000 + 1, ""),
+        "max_steps",
+    );
+    // Few moving obstacles keep the whole step budget.
+    let few = scenario(10, limits::MAX_STEPS, "");
+    if let Err(e) = Scenario::from_json(&few) {
+        panic!("{e}");
+    }
+    // Added and removed obstacles count too (a removed one once).
+    let events = r#"{"when": {"time": 1}, "do": {"type": "add_obstacle", "obstacle": {"type": "circle", "center": [3, 3], "radius": 0.1}}},
+        {"when": {"time": 2}, "do": {"type": "remove_obstacle", "index": 10}},
+        {"when": {"time": 3}, "do": {"type": "remove_obstacle", "index": 10}},
+        {"when": {"time": 4}, "do": {"type": "remove_obstacle", "index": 0}}"#;
+    let text = scenario(10, 1000, events);
+    let s = Scenario::from_json(&text).unwrap_or_else(|e| panic!("{e}"));
+    // 10 moving (obstacle 0 among them) + 1 added (index 10, removed too).
+    assert_eq!(s.dynamic_obstacle_count(), 11);
+    let msg = refused(&scenario(10, limits::MAX_STEPS, events), "max_steps");
+    assert!(
+        msg.contains("with 11 moving, added or removed obstacles"),
+        "{msg}"
+    );
+    // At the limit, a run is bounded in wall time: a loose guard (seconds
+    // are expected; a loaded debug build may be slower), not a speed test.
+    let s = Scenario::from_json(&at_limit).unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&s, Algorithm::MuNav).unwrap_or_else(|e| panic!("{e}"));
+    sim.set_recording(false);
+    let t = std::time::Instant::now();
+    let o = sim.run(5_000);
+    assert_eq!(o.steps, 5_000);
+    let per_step = t.elapsed().as_secs_f64() / 5_000.0;
+    assert!(
+        per_step * (limits::MAX_DYNAMIC_STEPS / 2000) as f64 <= 600.0,
+        "{per_step} s per step at the limit"
+    );
+}

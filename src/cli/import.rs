@@ -83,7 +83,12 @@ fn quoted(path: &Path) -> String {
 }
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
-    std::fs::read(path).map_err(|e| Refused(format!("{}: {e}", quoted(path))))
+    super::read_capped(
+        path,
+        false,
+        munav::scenario::import::MAX_FILE_BYTES,
+        &quoted(path),
+    )
 }
 
 /// Reads and imports a map file (a ROS YAML's image from beside it).
@@ -111,13 +116,13 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
             .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(path))))?;
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
-        let image = std::fs::read(&image_path).map_err(|e| {
-            Refused(format!(
-                "{}: image: {}: {e}",
-                quoted(path),
-                quoted(&image_path)
-            ))
-        })?;
+        let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
+        let image = super::read_capped(
+            &image_path,
+            false,
+            munav::scenario::import::MAX_FILE_BYTES,
+            &source,
+        )?;
         Some(image)
     } else {
         None

@@ -169,6 +169,43 @@ fn one_line(text: &str) -> String {
     out
 }
 
+/// The bytes of the file at `path`, or of standard input where `path` is
+/// `-` and `stdin` is set, at most `limit` bytes: a longer input
+/// (`/dev/zero`, a mistaken multi-gigabyte file) is refused after reading
+/// `limit + 1` bytes instead of filling the memory. `source` names the
+/// input in messages.
+pub fn read_capped(
+    path: &std::path::Path,
+    stdin: bool,
+    limit: usize,
+    source: &str,
+) -> Result<Vec<u8>, Refused> {
+    use std::io::Read;
+    let at = |e: std::io::Error| Refused(format!("{source}: {e}"));
+    let cap = u64::try_from(limit).unwrap_or(u64::MAX).saturating_add(1);
+    let mut bytes = Vec::new();
+    if stdin && path.as_os_str() == "-" {
+        std::io::stdin()
+            .lock()
+            .take(cap)
+            .read_to_end(&mut bytes)
+            .map_err(at)?;
+    } else {
+        std::fs::File::open(path)
+            .map_err(at)?
+            .take(cap)
+            .read_to_end(&mut bytes)
+            .map_err(at)?;
+    }
+    if bytes.len() > limit {
+        return Err(Refused(format!(
+            "{source}: larger than the limit of {limit} bytes ({} MiB)",
+            limit >> 20
+        )));
+    }
+    Ok(bytes)
+}
+
 /// Prints one line on standard output. A closed pipe (`munav presets |
 /// head -1`) ends the output quietly instead of panicking.
 pub fn emit(line: &str) -> Result<(), Refused> {

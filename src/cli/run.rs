@@ -1,6 +1,5 @@
 //! `munav run FILE|- --algo ALGO [--max-steps N] [--json]`.
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
@@ -47,31 +46,29 @@ pub fn algorithm(name: &str) -> Result<Algorithm, Refused> {
 
 /// Reads and validates a scenario from a file, or standard input for `-`.
 pub fn read_scenario(path: &Path) -> Result<Scenario, Refused> {
+    read_scenario_with_max_steps(path, None)
+}
+
+/// [`read_scenario`], its `max_steps` replaced by `max_steps` (when given)
+/// before validation.
+fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<Scenario, Refused> {
     let stdin = path.as_os_str() == "-";
     let source = if stdin {
         "standard input".to_owned()
     } else {
         format!("{:?}", path.display().to_string())
     };
-    let text = if stdin {
-        let mut text = String::new();
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| Refused(format!("{source}: {e}")))?;
-        text
-    } else {
-        std::fs::read_to_string(path).map_err(|e| Refused(format!("{source}: {e}")))?
-    };
-    Scenario::from_json(&text).map_err(|e| Refused(format!("{source}: {e}")))
+    let bytes = super::read_capped(path, true, munav::scenario::limits::MAX_JSON_BYTES, &source)?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| Refused(format!("{source}: not UTF-8 text ({})", e.utf8_error())))?;
+    Scenario::from_json_with_max_steps(&text, max_steps)
+        .map_err(|e| Refused(format!("{source}: {e}")))
 }
 
 /// Runs the scenario and prints its outcome; exit 0 whatever the outcome.
 pub fn run(args: RunArgs) -> Result<(), Refused> {
     let algo = algorithm(&args.algo)?;
-    let mut scenario = read_scenario(&args.file)?;
-    if let Some(n) = args.max_steps {
-        scenario.max_steps = n;
-    }
+    let scenario = read_scenario_with_max_steps(&args.file, args.max_steps)?;
     let mut sim = Simulation::new(&scenario, algo)?;
     sim.set_recording(false);
     let outcome = match &args.trace {

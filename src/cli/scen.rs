@@ -130,6 +130,15 @@ fn row(algo: Algorithm, bucket: Option<u32>, results: &[&Result1]) -> Row {
 
 /// Runs the problems and prints the report.
 pub fn run(args: ScenArgs) -> Result<(), Refused> {
+    if let Some(n) = args.max_steps {
+        let max = munav::scenario::limits::MAX_STEPS;
+        if n == 0 || n > max {
+            // Each run would refuse it and count as invalid, in silence.
+            return Err(Refused(format!(
+                "--max-steps: must be in [1, {max}] (got {n})"
+            )));
+        }
+    }
     let map = read_map(&args.map, &args.options)?;
     let entries = read_scen(&args.scen, &map)?;
     let algos: Vec<Algorithm> = if args.algo.is_empty() {

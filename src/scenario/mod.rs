@@ -251,6 +251,13 @@ pub mod limits {
     pub const MAX_DYNAMIC_VERTICES: usize = 2_000;
     /// Most events in one scenario.
     pub const MAX_EVENTS: usize = 1_000;
+    /// Most `max_steps` × (obstacles that move, that events add or remove,
+    /// or that were edited during a run): each is tested one by one at
+    /// every step, about 60 ns each natively, so a run at this limit takes
+    /// seconds, not the 20 minutes that 10 000 000 steps among 2 000 moving
+    /// discs took. With 2 000 moving obstacles `max_steps` may be 50 000;
+    /// with 10, the whole [`MAX_STEPS`].
+    pub const MAX_DYNAMIC_STEPS: u64 = 100_000_000;
 }
 
 /// Collects the problems of one scenario, in document order.
@@ -323,6 +330,25 @@ impl Checker {
     fn non_negative_up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
         self.range(field, v, "must be ≥ 0", |v| v >= 0.0)
             && self.range(field, v, &format!("must be ≤ {max}{unit}"), |v| v <= max)
+    }
+
+    /// `max_steps` within [`limits::MAX_DYNAMIC_STEPS`] for `dynamic`
+    /// obstacles tested at every step.
+    fn dynamic_steps(&mut self, max_steps: u64, dynamic: usize) -> bool {
+        let dynamic = u64::try_from(dynamic).unwrap_or(u64::MAX);
+        if dynamic == 0 || max_steps.saturating_mul(dynamic) <= limits::MAX_DYNAMIC_STEPS {
+            return true;
+        }
+        self.push(ScenarioError::OutOfRange {
+            field: "max_steps".to_owned(),
+            problem: format!(
+                "must be ≤ {} with {dynamic} moving, added or removed obstacles (each is tested at every step; at most {} steps × obstacles)",
+                limits::MAX_DYNAMIC_STEPS / dynamic,
+                limits::MAX_DYNAMIC_STEPS
+            ),
+            value: max_steps as f64,
+        });
+        false
     }
 
     /// At most `max` items in `field`.
@@ -874,6 +900,19 @@ impl Scenario {
     /// # Ok::<(), ScenarioError>(())
     /// ```
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+        Scenario::from_json_with_max_steps(text, None)
+    }
+
+    /// [`Scenario::from_json`] with the text's `max_steps` replaced by
+    /// `max_steps` when it is given, before validation (`munav run
+    /// --max-steps`: a budget the file's own limits refuse can be lowered).
+    ///
+    /// # Errors
+    /// As [`Scenario::from_json`].
+    pub fn from_json_with_max_steps(
+        text: &str,
+        max_steps: Option<u64>,
+    ) -> Result<Scenario, ScenarioError> {
         if text.len() > limits::MAX_JSON_BYTES {
             return Err(ScenarioError::Malformed(format!(
                 "the scenario text is {} bytes, more than the limit of {} (32 MiB)",
@@ -884,10 +923,18 @@ impl Scenario {
         // One path for text and values: the JSON value first, then the
         // format (`from_value`). A JSON value keeps the last of a repeated
         // key; the text is refused instead.
-        let value: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| ScenarioError::Malformed(one_line(&e.to_string())))?;
+        // A byte-order mark (Windows editors write one) is not JSON: read past it.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let value: serde_json::Value = match serde_json::from_str(text) {
+            Ok(value) => value,
+            Err(e) => return Err(read::syntax_error(text, &e)),
+        };
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
+        let mut value = value;
+        if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
+            map.insert("max_steps".to_owned(), n.into());
+        }
         Scenario::from_value(value)
     }
 
@@ -1174,6 +1221,8 @@ impl Scenario {
                 problem: "must be in [1, 10000000]".to_owned(),
                 value: self.max_steps as f64,
             });
+        } else {
+            c.dynamic_steps(self.max_steps, self.dynamic_obstacle_count());
         }
         c.positive_up_to(
             "goal_tolerance",
@@ -1266,12 +1315,17 @@ impl Scenario {
                 limits::MAX_TOTAL_VERTICES,
             ) {
                 // Conservative: the edited obstacle joins the per-step ones.
-                c.at_most(
+                if c.at_most(
                     &field,
                     "vertices in moving, added or removed obstacles",
                     self.moving_vertex_count().saturating_add(new),
                     limits::MAX_DYNAMIC_VERTICES,
-                );
+                ) {
+                    c.dynamic_steps(
+                        self.max_steps,
+                        self.dynamic_obstacle_count().saturating_add(1),
+                    );
+                }
             }
         }
         c.problems
@@ -1316,6 +1370,27 @@ impl Scenario {
             .map(|(_, o)| shape_vertices(o));
         let added = self.added_obstacles().map(|o| shape_vertices(&o.shape));
         own.chain(added).fold(0, usize::saturating_add)
+    }
+
+    /// How many obstacles the simulation updates per step: the moving
+    /// ones, the ones events add and the ones they remove (each once).
+    pub fn dynamic_obstacle_count(&self) -> usize {
+        let mut removed: Vec<usize> = self
+            .events
+            .iter()
+            .filter_map(|e| match e.action {
+                Action::RemoveObstacle { index } => Some(index),
+                _ => None,
+            })
+            // Moving ones and added ones are counted below.
+            .filter(|&i| i < self.obstacles.len() && self.motion(i).is_none())
+            .collect();
+        removed.sort_unstable();
+        removed.dedup();
+        let moving = (0..self.obstacles.len())
+            .filter(|&i| self.motion(i).is_some())
+            .count();
+        moving + removed.len() + self.added_obstacles().count()
     }
 
     /// Cells of the `grid` obstacles together (`width · height` each),

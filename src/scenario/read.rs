@@ -776,9 +776,60 @@ pub(crate) fn refuse_repeated_keys(text: &str) -> Read<()> {
         Ok(Unique) => Ok(()),
         Err(e) => {
             let path = e.path().to_string();
-            let path = if path == "." { String::new() } else { path };
+            // `.` is the root; a last `?` a key not read yet (a syntax
+            // error between two entries of an object).
+            let path = match path.as_str() {
+                "." | "?" => String::new(),
+                p => p.strip_suffix(".?").unwrap_or(p).to_owned(),
+            };
+            // A path through thousands of nested arrays would push the
+            // problem out of the cut message: keep its start.
+            let path = if path.chars().count() > MAX_PATH_CHARS {
+                let mut cut: String = path.chars().take(MAX_PATH_CHARS).collect();
+                cut.push('…');
+                cut
+            } else {
+                path
+            };
             Err(error(&path, e.into_inner()))
         }
+    }
+}
+
+/// Longest JSON path (characters) quoted before a problem with the text.
+const MAX_PATH_CHARS: usize = 120;
+
+/// The message for a text that is not JSON (`e`, serde_json's error):
+/// serde_json's own, after the JSON path of the value being read where
+/// there is one (`dt: expected value at line 1 column 46`, read again by
+/// the path-tracking reader of [`refuse_repeated_keys`]), with a hint
+/// where the value is `NaN` or `Infinity`, which JSON does not have.
+pub(crate) fn syntax_error(text: &str, e: &serde_json::Error) -> ScenarioError {
+    let message = match refuse_repeated_keys(text) {
+        Err(ScenarioError::Malformed(m)) => m,
+        _ => one_line(&e.to_string()),
+    };
+    // The text at the error: `column` counts bytes of `line` from 1.
+    let rest = text
+        .lines()
+        .nth(e.line().saturating_sub(1))
+        .and_then(|l| l.get(e.column().saturating_sub(1)..))
+        .unwrap_or("");
+    let non_finite = [
+        "NaN",
+        "Infinity",
+        "-Infinity",
+        "+Infinity",
+        "nan",
+        "inf",
+        "-inf",
+    ];
+    if e.is_syntax() && non_finite.iter().any(|w| rest.starts_with(w)) {
+        ScenarioError::Malformed(one_line(&format!(
+            "{message} (JSON has no NaN or Infinity; write a finite number)"
+        )))
+    } else {
+        ScenarioError::Malformed(message)
     }
 }
 

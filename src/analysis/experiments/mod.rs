@@ -223,12 +223,31 @@ fn parse_algorithms(names: &str) -> Result<Vec<Algorithm>, String> {
 fn check_selection(o: &Options) -> Result<(), String> {
     let mode = if o.quick { Mode::Quick } else { Mode::Full };
     let levels = success::noise_levels(mode).len();
-    match o.success.noise_level {
-        Some(k) if k >= levels => Err(format!(
+    if let Some(k) = o.success.noise_level.filter(|&k| k >= levels) {
+        return Err(format!(
             "experiments: --noise-level must be below {levels} (got {k})"
-        )),
-        _ => Ok(()),
+        ));
     }
+    // The selection is the success benchmark's: with another family it
+    // would be ignored without a word.
+    if let Some(f) = o.family.as_deref().filter(|&f| f != "success") {
+        let flag = if o.success.algorithms.is_some() {
+            Some("--algorithm")
+        } else if o.success.noise_level.is_some() {
+            Some("--noise-level")
+        } else if o.success.seed != 0 {
+            Some("--seed")
+        } else {
+            None
+        };
+        if let Some(flag) = flag {
+            return Err(format!(
+                "experiments: {flag} selects runs of the success benchmark only (--family success, or no --family), not of {:?}",
+                crate::error::one_line(f)
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Refuses a `--family` that is neither a row id, a family, nor `noise`.
@@ -264,6 +283,11 @@ pub fn run_with(opts: &Options, progress: &dyn Progress) -> Result<Report, Strin
     let mode = if opts.quick { Mode::Quick } else { Mode::Full };
     let filter = opts.family.as_deref();
     let t0 = Instant::now();
+    // Before the runs: an output directory that cannot be made is refused
+    // at once, not after minutes of work that would then be lost.
+    let fig_dir = opts.out.join("figures");
+    std::fs::create_dir_all(&fig_dir)
+        .map_err(|e| format!("cannot create {}: {e}", fig_dir.display()))?;
     let rows = if matches!(filter, Some("noise" | "success" | "robustness")) {
         Vec::new()
     } else {
@@ -283,9 +307,6 @@ pub fn run_with(opts: &Options, progress: &dyn Progress) -> Result<Report, Strin
         "experiments: noise study done at {:.1} s",
         t0.elapsed().as_secs_f64()
     ));
-    let fig_dir = opts.out.join("figures");
-    std::fs::create_dir_all(&fig_dir)
-        .map_err(|e| format!("cannot create {}: {e}", fig_dir.display()))?;
     let mut figures = Vec::new();
     figures.extend(row_figures(&rows, mode, &fig_dir)?);
     if !noise.is_empty() {

@@ -26,6 +26,13 @@ use thiserror::Error;
 use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
 use crate::world::occupancy::Occupancy;
 
+/// Largest map file (a `.map`, a ROS YAML or its image, a picture, a
+/// `.scen`) read (bytes, 256 MiB): a text PGM of the largest grid
+/// ([`MAX_GRID_CELLS`](crate::world::occupancy::MAX_GRID_CELLS) 16-bit
+/// values) is about 100 MiB. The CLI stops reading past it, so a mistaken
+/// path (`/dev/zero`) is refused instead of filling the memory.
+pub const MAX_FILE_BYTES: usize = 256 << 20;
+
 /// Why a map file was refused: one line naming the file's part at fault
 /// (`line 3: ...`, `width: ...`, `image: ...`).
 #[derive(Clone, Debug, Error, PartialEq, Eq)]
@@ -43,6 +50,12 @@ impl From<crate::world::occupancy::GridError> for ImportError {
     fn from(e: crate::world::occupancy::GridError) -> Self {
         ImportError(e.to_string())
     }
+}
+
+/// `text` without a leading byte-order mark (U+FEFF), which editors on
+/// Windows write at the start of UTF-8 files: the text formats read past it.
+pub(crate) fn without_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
 /// An imported occupancy map in world units.
@@ -87,6 +100,37 @@ impl GridMap {
             self.origin[0] + (col as f64 + 0.5) * self.resolution,
             self.origin[1] + (row + 0.5) * self.resolution,
         ]
+    }
+
+    /// Refuses a map that reaches beyond the format's coordinate limit
+    /// (±[`MAX_COORDINATE`](crate::scenario::limits::MAX_COORDINATE) m),
+    /// naming the origin or the cell size (`size_field`) at fault rather
+    /// than the start the scenario's validation would name.
+    ///
+    /// # Errors
+    /// The field at fault and the corner beyond the limit.
+    pub fn check_extent(&self, size_field: &str) -> Result<(), ImportError> {
+        let limit = crate::scenario::limits::MAX_COORDINATE;
+        let far = |xy: Xy| xy.iter().any(|v| v.is_nan() || v.abs() > limit);
+        if far(self.origin) {
+            return Err(ImportError(format!(
+                "origin: must be within ±1e6 m (got [{}, {}])",
+                crate::error::Number(self.origin[0]),
+                crate::error::Number(self.origin[1])
+            )));
+        }
+        let corner = self.bounds().max;
+        if far(corner) {
+            return Err(ImportError(format!(
+                "{size_field}: a {} × {} map of {} m cells reaches ({}, {}), beyond ±1e6 m",
+                self.width(),
+                self.height(),
+                crate::error::Number(self.resolution),
+                crate::error::Number(corner[0]),
+                crate::error::Number(corner[1])
+            )));
+        }
+        Ok(())
     }
 
     /// The `grid` obstacle holding this map.
@@ -138,7 +182,9 @@ impl GridMap {
         let half_perimeter = (self.width() + self.height()) as f64 * self.resolution;
         let budget = (5.0 * half_perimeter / (s.robot.speed * s.dt)).ceil();
         if budget.is_finite() && budget > s.max_steps as f64 {
-            s.max_steps = budget as u64;
+            // At most the format's limit: the budget is derived, not given,
+            // so a map of large cells is not refused for it.
+            s.max_steps = (budget as u64).min(crate::scenario::limits::MAX_STEPS);
         }
         Ok(s)
     }
@@ -327,16 +373,24 @@ pub fn import(
     options: &Options,
 ) -> Result<GridMap, ImportError> {
     options.check()?;
+    for (what, b) in [("map", Some(bytes)), ("image", image)] {
+        if let Some(b) = b.filter(|b| b.len() > MAX_FILE_BYTES) {
+            return Err(ImportError(format!(
+                "{what}: the file is {} bytes, more than the limit of {MAX_FILE_BYTES} (256 MiB)",
+                b.len()
+            )));
+        }
+    }
     let text =
         || std::str::from_utf8(bytes).map_err(|e| ImportError(format!("not UTF-8 text ({e})")));
-    match kind {
+    let map = match kind {
         Kind::MovingAi => {
             let occupancy = movingai::parse_map(text()?)?;
-            Ok(GridMap {
+            GridMap {
                 occupancy,
                 resolution: options.cell.unwrap_or(1.0),
                 origin: [0.0, 0.0],
-            })
+            }
         }
         Kind::Ros => {
             let meta = ros::parse_yaml(text()?)?;
@@ -346,17 +400,24 @@ pub fn import(
                     meta.image
                 ))
             })?;
-            ros::import(&meta, image, options)
+            ros::import(&meta, image, options)?
         }
         Kind::Image => {
             let picture = image::decode(bytes)?;
-            Ok(GridMap {
+            GridMap {
                 occupancy: picture.threshold(options.threshold, options.invert)?,
                 resolution: options.cell.unwrap_or(1.0),
                 origin: [0.0, 0.0],
-            })
+            }
         }
-    }
+    };
+    let size_field = if options.cell.is_none() && kind == Kind::Ros {
+        "resolution"
+    } else {
+        "cell"
+    };
+    map.check_extent(size_field)?;
+    Ok(map)
 }
 
 /// Where [`GridMap::scenario_for`] takes the start and goal from.

@@ -37,7 +37,7 @@ use crate::world::occupancy::Occupancy;
 /// [`crate::world::occupancy::MAX_GRID_CELLS`], too few or too short/long rows, an
 /// unknown character; the message gives the line number.
 pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
-    let mut lines = text
+    let mut lines = crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
@@ -144,7 +144,7 @@ pub struct ScenEntry {
 /// A missing `version` line, a line without nine fields, a field that is
 /// not a number; the message gives the line number and the field.
 pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
-    let mut lines = text
+    let mut lines = crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));

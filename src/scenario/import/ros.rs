@@ -74,7 +74,10 @@ fn scalar(raw: &str) -> String {
 /// other keys are ignored, as `map_server` ignores them.
 fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     let mut y = Yaml::default();
-    for (n, line) in text.lines().enumerate() {
+    for (n, line) in crate::scenario::import::without_bom(text)
+        .lines()
+        .enumerate()
+    {
         let n = n + 1;
         let line = line.trim_end_matches('\r');
         let content = line.trim_start();
