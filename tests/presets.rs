@@ -246,8 +246,14 @@ type BadCase<'a> = (&'a str, &'a [(&'a str, f64)], &'a str);
 
 #[test]
 fn bad_parameters_are_named() {
-    let cases: [BadCase; 6] = [
+    let cases: [BadCase; 7] = [
         ("nope", &[], "nope"),
+        // A huge value is quoted with an exponent, not 301 digits.
+        (
+            "empty",
+            &[("distance", 1e300)],
+            "empty.distance: 1e300 is out of range",
+        ),
         ("blocks", &[("size", 1.0)], "size"),
         ("blocks", &[("n", 0.0)], "blocks.n"),
         ("blocks", &[("n", 2.5)], "blocks.n"),

@@ -190,7 +190,10 @@ impl Odometry {
             if !(value.is_finite() && (low..=1.0).contains(&value)) {
                 return Err(ScenarioError::InvalidParameter {
                     field: format!("bug2.odometry.{field}"),
-                    problem: format!("must be a finite number in [{low}, 1] (got {value})"),
+                    problem: format!(
+                        "must be a finite number in [{low}, 1] (got {})",
+                        crate::error::Number(value)
+                    ),
                 });
             }
         }

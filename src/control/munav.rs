@@ -851,6 +851,7 @@ impl Params {
     /// assert!(bad.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        use crate::error::Number;
         let fields = [
             ("rho_max", self.rho_max),
             ("ul0", self.ul0),
@@ -864,7 +865,10 @@ impl Params {
         ];
         for (name, value) in fields {
             if !value.is_finite() {
-                return Err(invalid(name, format!("must be finite (got {value})")));
+                return Err(invalid(
+                    name,
+                    format!("must be finite (got {})", Number(value)),
+                ));
             }
         }
         for (name, value) in [
@@ -874,7 +878,10 @@ impl Params {
             ("lambda1", self.lambda1),
         ] {
             if value <= 0.0 {
-                return Err(invalid(name, format!("must be > 0 (got {value})")));
+                return Err(invalid(
+                    name,
+                    format!("must be > 0 (got {})", Number(value)),
+                ));
             }
         }
         for (name, value) in [
@@ -883,18 +890,25 @@ impl Params {
             ("k_gain", self.k_gain),
         ] {
             if value < 0.0 {
-                return Err(invalid(name, format!("must be >= 0 (got {value})")));
+                return Err(invalid(
+                    name,
+                    format!("must be >= 0 (got {})", Number(value)),
+                ));
             }
         }
         if self.k1 <= 1.0 {
-            return Err(invalid("k1", format!("must be > 1 (got {})", self.k1)));
+            return Err(invalid(
+                "k1",
+                format!("must be > 1 (got {})", Number(self.k1)),
+            ));
         }
         if self.ul0 > self.ul_max {
             return Err(invalid(
                 "ul0",
                 format!(
                     "must be <= ul_max (got ul0 = {}, ul_max = {})",
-                    self.ul0, self.ul_max
+                    Number(self.ul0),
+                    Number(self.ul_max)
                 ),
             ));
         }

@@ -552,8 +552,10 @@ fn resolve(
             }
             if *value < spec.min || *value > spec.max {
                 return Err(preset_error(format!(
-                    "{name}.{key}: {value} is out of range [{}, {}]",
-                    spec.min, spec.max
+                    "{name}.{key}: {} is out of range [{}, {}]",
+                    crate::error::Number(*value),
+                    spec.min,
+                    spec.max
                 )));
             }
             if spec.integer && value.fract() != 0.0 {

@@ -113,11 +113,39 @@ fn pgm_number(bytes: &[u8], mut at: usize, name: &str) -> Result<(u64, usize), I
     Ok((v, at))
 }
 
+/// Whether the byte at `at` may end a header token: whitespace or the `#`
+/// of a comment.
+fn pgm_separator(bytes: &[u8], at: usize) -> bool {
+    bytes
+        .get(at)
+        .is_some_and(|&b| b == b'#' || b.is_ascii_whitespace())
+}
+
 fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     let binary = bytes.starts_with(b"P5");
+    // `P512 512 255` is not a 12 × 512 picture: a separator must follow the
+    // magic number and every header number, or the raster would be read
+    // from the wrong byte without a word.
+    if !pgm_separator(bytes, 2) {
+        return Err(ImportError::new(
+            "image: PGM header: expected whitespace after the magic number P5 or P2",
+        ));
+    }
     let (width, at) = pgm_number(bytes, 2, "width")?;
     let (height, at) = pgm_number(bytes, at, "height")?;
-    let (max, at) = pgm_number(bytes, at, "maximum value")?;
+    let (max, mut at) = pgm_number(bytes, at, "maximum value")?;
+    if at < bytes.len() && !pgm_separator(bytes, at) {
+        return Err(ImportError::new(
+            "image: PGM header: expected whitespace after the maximum value",
+        ));
+    }
+    // A comment after the maximum value runs to the end of its line, whose
+    // newline is then the byte before the raster (as Netpbm reads it).
+    if bytes.get(at) == Some(&b'#') {
+        while bytes.get(at).is_some_and(|&b| b != b'\n') {
+            at += 1;
+        }
+    }
     let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
     if max == 0 || max > 65535 {
         return Err(ImportError(format!(
@@ -355,6 +383,26 @@ mod tests {
             let inverted = pic.threshold(0.5, true).unwrap();
             assert!(!inverted.get(0, 1) && inverted.get(1, 1));
         }
+    }
+
+    /// Found by probing: `P52 2 255` was read as a 2 × 2 picture from the
+    /// byte after `P5`, and `255#c` took the comment's bytes as pixels.
+    #[test]
+    fn pgm_header_tokens_are_separated() {
+        for glued in [
+            &b"P52 2 255\n\x00\xff\xff\x00"[..],
+            b"P5 2 2 255x\x00\xff\xff\x00",
+        ] {
+            let e = decode(glued).unwrap_err().to_string();
+            assert!(
+                e.starts_with("image: PGM header: expected whitespace after"),
+                "{e}"
+            );
+        }
+        let pic = decode(b"P5 2 2 255#comment\n\x00\xff\xff\x00").unwrap();
+        assert_eq!(pic.values, [0, 255, 255, 0]);
+        let pic = decode(b"P2 2 2 255#comment\n0 255 255 0\n").unwrap();
+        assert_eq!(pic.values, [0, 255, 255, 0]);
     }
 
     #[test]

@@ -345,14 +345,15 @@ impl Options {
         if let Some(cell) = self.cell {
             if !(cell.is_finite() && cell > 0.0) {
                 return Err(ImportError(format!(
-                    "cell: must be a number > 0 (got {cell})"
+                    "cell: must be a number > 0 (got {})",
+                    crate::error::Number(cell)
                 )));
             }
         }
         if !(self.threshold > 0.0 && self.threshold <= 1.0) {
             return Err(ImportError(format!(
                 "threshold: must be in (0, 1] (got {})",
-                self.threshold
+                crate::error::Number(self.threshold)
             )));
         }
         Ok(())

@@ -192,7 +192,8 @@ pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
     let resolution = yaml.resolution.ok_or_else(|| missing("resolution"))?;
     if !(resolution.is_finite() && resolution > 0.0) {
         return Err(ImportError(format!(
-            "resolution: must be > 0 (got {resolution})"
+            "resolution: must be > 0 (got {})",
+            crate::error::Number(resolution)
         )));
     }
     let origin = yaml.origin.ok_or_else(|| missing("origin"))?;
@@ -225,7 +226,10 @@ pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
         ("free_thresh", free_thresh),
     ] {
         if !(0.0..=1.0).contains(&v) {
-            return Err(ImportError(format!("{key}: must be in [0, 1] (got {v})")));
+            return Err(ImportError(format!(
+                "{key}: must be in [0, 1] (got {})",
+                crate::error::Number(v)
+            )));
         }
     }
     if free_thresh > occupied_thresh {
