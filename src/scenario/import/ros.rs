@@ -74,7 +74,10 @@ fn scalar(raw: &str) -> String {
 /// other keys are ignored, as `map_server` ignores them.
 fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     let mut y = Yaml::default();
-    for (n, line) in text.lines().enumerate() {
+    for (n, line) in crate::scenario::import::without_bom(text)
+        .lines()
+        .enumerate()
+    {
         let n = n + 1;
         let line = line.trim_end_matches('\r');
         let content = line.trim_start();
@@ -189,7 +192,8 @@ pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
     let resolution = yaml.resolution.ok_or_else(|| missing("resolution"))?;
     if !(resolution.is_finite() && resolution > 0.0) {
         return Err(ImportError(format!(
-            "resolution: must be > 0 (got {resolution})"
+            "resolution: must be > 0 (got {})",
+            crate::error::Number(resolution)
         )));
     }
     let origin = yaml.origin.ok_or_else(|| missing("origin"))?;
@@ -222,7 +226,10 @@ pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
         ("free_thresh", free_thresh),
     ] {
         if !(0.0..=1.0).contains(&v) {
-            return Err(ImportError(format!("{key}: must be in [0, 1] (got {v})")));
+            return Err(ImportError(format!(
+                "{key}: must be in [0, 1] (got {})",
+                crate::error::Number(v)
+            )));
         }
     }
     if free_thresh > occupied_thresh {
