@@ -474,7 +474,13 @@
 //!   at the noise bounds 97.0 / 98.0 / 95.0 / 99.0 % → 99.0 / 96.0 /
 //!   98.0 / 96.0 %, 0 contacts. It costs noise-free success, so the flag
 //!   stays on; the s-shaped row's sd of 1.52 is the price of the office
-//!   shuttle's faster α, as with the tail flag above.
+//!   shuttle's faster α, as with the tail flag above. Skipping only that
+//!   crossing (the first one after a Rule 2 release, before any leave or
+//!   Rule 1 switch), measured with `keep_hand` on (`munav experiments
+//!   --family s-shaped|spirals|office`): s-shaped 1.20 ± 1.53 → 0.94 ±
+//!   0.30, but spirals 0.97 ± 0.78 → 1.12 ± 1.10 and office-bottom
+//!   2.48 ± 3.98 → 4.30 ± 4.31 (median 0.35 → 3.78), so it is not kept
+//!   either.
 //! - **The noise row's rise at 10° (rooms; measured, not changed).** The
 //!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
 //!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
