@@ -268,3 +268,131 @@ fn munav_reaches_goals_on_the_shipped_rooms() {
     }
     assert!(reached >= 4, "µNav reached {reached} of 6");
 }
+
+/// One random corruption of `bytes`: a byte changed, inserted or deleted,
+/// the file cut, a run repeated, or a number replaced by an extreme one.
+fn mutate(rng: &mut ChaCha8Rng, bytes: &mut Vec<u8>) {
+    const NUMBERS: [&[u8]; 9] = [
+        b"0",
+        b"-1",
+        b"4096",
+        b"4097",
+        b"65535",
+        b"18446744073709551616",
+        b"1e308",
+        b"NaN",
+        b"\xef\xbb\xbf",
+    ];
+    let len = bytes.len();
+    let at = if len == 0 {
+        0
+    } else {
+        rng.random_range(0..len)
+    };
+    match rng.random_range(0..6) {
+        0 if len > 0 => bytes[at] = rng.random(),
+        1 => bytes.insert(
+            at,
+            *b" \n\r\t#.@0123456789"
+                .get(rng.random_range(0..17))
+                .unwrap(),
+        ),
+        2 if len > 0 => {
+            bytes.remove(at);
+        }
+        3 => bytes.truncate(at),
+        4 if len > 0 => {
+            let end = (at + rng.random_range(1..32)).min(len);
+            let run = bytes[at..end].to_vec();
+            bytes.splice(at..at, run);
+        }
+        _ => {
+            // A run of digits (or the byte at `at`) becomes an extreme number.
+            let end = (at..len)
+                .find(|&i| !bytes[i].is_ascii_digit())
+                .unwrap_or(len)
+                .max((at + 1).min(len));
+            let n = NUMBERS[rng.random_range(0..NUMBERS.len())];
+            bytes.splice(at..end, n.iter().copied());
+        }
+    }
+}
+
+/// A format, a file's bytes and a ROS map's image.
+type ImportCase<'a> = (Kind, &'a [u8], Option<&'a [u8]>);
+
+/// Seeded fuzzing of every importer (`cargo fuzz` has no target for them):
+/// 2 000 corrupted copies each of a `.map`, a `.scen`, a binary and a text
+/// PGM, a PNG and a ROS YAML, each through `import` (and `parse_scen`) and,
+/// when that succeeds, to a validated scenario. Nothing may panic, and every
+/// refusal is one non-empty line.
+#[test]
+fn corrupted_map_files_are_refused_on_one_line_or_imported() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    let mut grid = Occupancy::new(9, 7).unwrap();
+    for (c, r) in [(3, 3), (4, 3), (5, 5), (0, 6), (8, 0)] {
+        grid.set(c, r, true);
+    }
+    let map = write_map(&grid).into_bytes();
+    let scen =
+        b"version 1\n0\tm.map\t9\t7\t1\t1\t7\t5\t8.2\n1\tm.map\t9\t7\t2\t1\t6\t2\t4\n".to_vec();
+    let p5 = write_pgm(&picture_of(&grid));
+    let p2 = b"P2\n# corner\n3 2\n255\n0 255 100\n255 0 200\n".to_vec();
+    let png = write_png(&picture_of(&grid)).unwrap();
+    let yaml = write_yaml("m.pgm", 0.25, [-3.0, 7.5]).into_bytes();
+    let one_line = |what: &str, e: &dyn std::fmt::Display| {
+        let m = e.to_string();
+        assert!(
+            !m.is_empty() && !m.contains('\n') && !m.contains('\r'),
+            "{what}: {m:?}"
+        );
+    };
+    let options = Options::default();
+    let mut imported = 0;
+    for k in 0..2000 {
+        let mut files = [
+            map.clone(),
+            scen.clone(),
+            p5.clone(),
+            p2.clone(),
+            png.clone(),
+            yaml.clone(),
+        ];
+        for f in &mut files {
+            for _ in 0..rng.random_range(1..4) {
+                mutate(&mut rng, f);
+            }
+        }
+        let [map, scen, p5, p2, png, yaml] = &files;
+        let text = String::from_utf8_lossy(scen);
+        if let Err(e) = parse_scen(&text) {
+            one_line("scen", &e);
+        }
+        let cases: [ImportCase<'_>; 5] = [
+            (Kind::MovingAi, map, None),
+            (Kind::Image, p5, None),
+            (Kind::Image, p2, None),
+            (Kind::Image, png, None),
+            (Kind::Ros, yaml, Some(if k % 2 == 0 { p5 } else { png })),
+        ];
+        for (kind, bytes, image) in cases {
+            match import(kind, bytes, image, &options) {
+                Err(e) => one_line(&format!("{kind:?} {k}"), &e),
+                Ok(m) => {
+                    imported += 1;
+                    let pair = munav::scenario::import::Pair::Scen {
+                        text: &text,
+                        index: 0,
+                    };
+                    for pair in [munav::scenario::import::Pair::Default, pair] {
+                        if let Err(e) = m.scenario_for(pair) {
+                            one_line(&format!("{kind:?} {k} scenario"), &e);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // The corruptions leave some files readable: the success path is run too.
+    assert!(imported > 500, "only {imported} imported");
+}

@@ -225,6 +225,13 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     };
     let (width, height) = (u64::from(header.width()), u64::from(header.height()));
     let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
+    // Rows of filtered samples: at most 8 bytes a pixel (RGBA, 16 bits)
+    // and a filter byte a row.
+    let raw = header
+        .required_bytes_rgba8bpc()
+        .saturating_mul(2)
+        .saturating_add(header.height() as usize);
+    check_image_data(bytes, raw)?;
     let mut buf = vec![0; header.required_bytes_rgba8bpc()];
     let mut image = minipng::decode_png(bytes, &mut buf).map_err(png_error)?;
     image.convert_to_rgba8bpc().map_err(png_error)?;
@@ -242,6 +249,64 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
         max: 255,
         values,
     })
+}
+
+/// Checks the zlib stream of a PNG's `IDAT` chunks with `miniz_oxide`'s
+/// inflater before `minipng` reads it: `minipng` 1.0.0 indexes out of
+/// bounds (a panic natively, a trap in wasm) on a stream whose Huffman code
+/// lengths are over-subscribed, which `miniz_oxide` refuses (it checks each
+/// code is complete, as zlib does). The data is inflated through a 32 KiB
+/// ring buffer, nothing kept, and at most `limit` bytes of it, so a stream
+/// that inflates far past what the picture needs (a "zip bomb") stops there.
+///
+/// # Errors
+/// A corrupt or truncated stream, or one longer than `limit`.
+fn check_image_data(bytes: &[u8], limit: usize) -> Result<(), ImportError> {
+    use miniz_oxide::inflate::TINFLStatus;
+    use miniz_oxide::inflate::core::{DecompressorOxide, decompress, inflate_flags};
+    // The chunks after the 8-byte signature: length, type, data, CRC.
+    let mut data = Vec::new();
+    let mut at = 8_usize;
+    while let Some(head) = bytes.get(at..at.saturating_add(8)) {
+        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        let Some(body) = bytes.get(at + 8..(at + 8).saturating_add(len)) else {
+            break; // a truncated chunk: minipng reports it
+        };
+        match &head[4..8] {
+            b"IDAT" => data.extend_from_slice(body),
+            b"IEND" => break,
+            _ => {}
+        }
+        at = at.saturating_add(12).saturating_add(len);
+    }
+    let corrupt = |what: &str| ImportError(format!("image: PNG: corrupt image data ({what})"));
+    let mut inflater = DecompressorOxide::new();
+    let mut ring = vec![0_u8; 1 << 15];
+    let (mut input, mut out_pos, mut total) = (&data[..], 0_usize, 0_usize);
+    loop {
+        let (status, read, written) = decompress(
+            &mut inflater,
+            input,
+            &mut ring,
+            out_pos,
+            inflate_flags::TINFL_FLAG_PARSE_ZLIB_HEADER,
+        );
+        input = input.get(read..).unwrap_or_default();
+        out_pos = (out_pos + written) & (ring.len() - 1);
+        total = total.saturating_add(written);
+        if total > limit {
+            return Err(corrupt("it inflates to more than the picture needs"));
+        }
+        match status {
+            TINFLStatus::Done => return Ok(()),
+            TINFLStatus::HasMoreOutput => {}
+            TINFLStatus::NeedsMoreInput | TINFLStatus::FailedCannotMakeProgress => {
+                return Err(corrupt("truncated"));
+            }
+            TINFLStatus::Adler32Mismatch => return Err(corrupt("checksum mismatch")),
+            _ => return Err(corrupt("invalid deflate stream")),
+        }
+    }
 }
 
 /// The brightness (0–255) of a pixel of mean colour `colour` and opacity
@@ -403,6 +468,25 @@ mod tests {
         assert_eq!(pic.values, [0, 255, 255, 0]);
         let pic = decode(b"P2 2 2 255#comment\n0 255 255 0\n").unwrap();
         assert_eq!(pic.values, [0, 255, 255, 0]);
+    }
+
+    /// Found by the seeded fuzzing in tests/maps.rs: a corrupted 9 × 7 PNG
+    /// on which `minipng` 1.0.0 indexed out of bounds (a panic natively, a
+    /// trap in wasm). Its image data is refused before `minipng` reads it.
+    #[test]
+    fn a_png_that_panicked_minipng_is_refused() {
+        let hex = concat!(
+            "89504e470d0a1a0a0000000d4948445200000009000000070800000000fff038",
+            "bc0000002649444154789c3dca81090000083635353335300dff7fb9a2324198",
+            "a090d8c4805dcdce135ffb0c383258ea7a0517300dff7fb9a2324198a090d8c4",
+            "805dcdce135ffb0c383258ea7a05170a26477f0000000049454e44ae426082",
+        );
+        let bytes: Vec<u8> = (0..hex.len())
+            .step_by(2)
+            .map(|i| u8::from_str_radix(&hex[i..i + 2], 16).unwrap())
+            .collect();
+        let e = decode(&bytes).unwrap_err().to_string();
+        assert!(e.starts_with("image: PNG: corrupt image data"), "{e}");
     }
 
     #[test]
