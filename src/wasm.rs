@@ -497,10 +497,13 @@ fn cell_from_js(value: &Value, field: &str) -> Result<(usize, usize), ImportErro
 #[wasm_bindgen(js_name = importMap, unchecked_return_type = "ResolvedScenario")]
 pub fn import_map(
     #[wasm_bindgen(unchecked_param_type = "string | Uint8Array | ArrayBuffer")] data: JsValue,
-    kind: &str,
+    #[wasm_bindgen(unchecked_param_type = "string")] kind: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "ImportOptions")] options: JsValue,
 ) -> Result<JsValue, JsError> {
-    to_js(&import_map_inner(&data, kind, &options)?)
+    // Checked here: a `&str` parameter made the glue read a number's
+    // `length` and write past the module's memory (a trap).
+    let kind = string_arg(&kind, "kind")?;
+    to_js(&import_map_inner(&data, &kind, &options)?)
 }
 
 fn import_map_inner(
@@ -554,7 +557,8 @@ fn import_map_inner(
                     let v = number(&value)?;
                     if !(v >= 0.0 && v.fract() == 0.0 && v <= MAX_SAFE_INTEGER) {
                         return Err(ImportError(format!(
-                            "{field}: expected a whole number ≥ 0 (got {v})"
+                            "{field}: expected a whole number ≥ 0 (got {})",
+                            crate::error::Number(v)
                         )));
                     }
                     index = Some(v as usize);
@@ -1166,9 +1170,19 @@ impl Simulation {
     /// Turns the recorder on or off (on by default): off, steps record no
     /// trajectory or telemetry samples (what is recorded stays), as for
     /// benchmarks that measure the bare step.
+    ///
+    /// # Errors
+    /// `on` not a boolean (the recorder is unchanged).
     #[wasm_bindgen(js_name = setRecording)]
-    pub fn set_recording(&mut self, on: bool) {
+    pub fn set_recording(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "boolean")] on: JsValue,
+    ) -> Result<(), JsError> {
+        let on = on
+            .as_bool()
+            .ok_or_else(|| bad_argument("on", "true or false", &on))?;
         self.inner.set_recording(on);
+        Ok(())
     }
 
     /// The current scenario object (with any edits).

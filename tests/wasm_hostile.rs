@@ -114,6 +114,30 @@ fn constructor_and_methods_check_their_arguments() -> TestResult {
     }
     refused(sim.channel_ptr(JsValue::from(-1)), "i", "-1")?;
     refused(sim.channel_ptr(JsValue::from(1.5)), "i", "1.5")?;
+    refused(
+        sim.channel_ptr(JsValue::from(f64::INFINITY)),
+        "(got Infinity)",
+        "Infinity",
+    )?;
+    refused(
+        sim.channel_ptr(JsValue::from(1e300)),
+        "(got 1e300)",
+        "1e300",
+    )?;
+    // setRecording took any value and read its truthiness: a string
+    // "false" turned the recorder on. Now only a boolean.
+    for expr in ["'false'", "0", "null", "undefined", "({})"] {
+        refused(
+            sim.set_recording(eval(expr)?),
+            "on: must be true or false",
+            expr,
+        )?;
+    }
+    sim.set_recording(JsValue::FALSE).map_err(JsValue::from)?;
+    let before = sim.len();
+    sim.step(JsValue::from(3)).map_err(JsValue::from)?;
+    assert_eq!(sim.len(), before, "recorder off: no samples");
+    sim.set_recording(JsValue::TRUE).map_err(JsValue::from)?;
     // undefined is the default step count.
     assert_eq!(sim.step(JsValue::UNDEFINED).map_err(JsValue::from)?, 1.0);
     Ok(())

@@ -52,15 +52,20 @@ fn cells(scenario: &JsValue) -> Result<String, JsValue> {
 
 #[wasm_bindgen_test]
 fn every_format_imports_the_same_cells_and_runs() -> TestResult {
-    let from_map =
-        import_map(ROOMS_MAP.into(), "movingai", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let from_map = import_map(
+        ROOMS_MAP.into(),
+        JsValue::from("movingai"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)?;
     let options = js("{}")?;
     Reflect::set(&options, &"image".into(), &bytes(ROOMS_PGM))?;
-    let from_ros = import_map(ROOMS_YAML.into(), "ros", options).map_err(JsValue::from)?;
-    let from_png =
-        import_map(bytes(ROOMS_PNG), "png", JsValue::UNDEFINED).map_err(JsValue::from)?;
-    let from_pgm =
-        import_map(bytes(ROOMS_PGM), "image", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let from_ros =
+        import_map(ROOMS_YAML.into(), JsValue::from("ros"), options).map_err(JsValue::from)?;
+    let from_png = import_map(bytes(ROOMS_PNG), JsValue::from("png"), JsValue::UNDEFINED)
+        .map_err(JsValue::from)?;
+    let from_pgm = import_map(bytes(ROOMS_PGM), JsValue::from("image"), JsValue::UNDEFINED)
+        .map_err(JsValue::from)?;
     let expected = cells(&from_map)?;
     for s in [&from_ros, &from_png, &from_pgm] {
         assert_eq!(cells(s)?, expected);
@@ -68,7 +73,8 @@ fn every_format_imports_the_same_cells_and_runs() -> TestResult {
     // A .scen problem, run to the goal.
     let options = js(r#"{"index": 8}"#)?;
     Reflect::set(&options, &"scen".into(), &ROOMS_SCEN.into())?;
-    let scenario = import_map(ROOMS_MAP.into(), "map", options).map_err(JsValue::from)?;
+    let scenario =
+        import_map(ROOMS_MAP.into(), JsValue::from("map"), options).map_err(JsValue::from)?;
     let mut sim =
         Simulation::new(scenario, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
     while sim.status() == "running" {
@@ -77,7 +83,8 @@ fn every_format_imports_the_same_cells_and_runs() -> TestResult {
     assert_eq!(sim.status(), "reached");
     // Explicit cells, row 0 at the top: cell (1, 1) of a 32-row map at 1 m.
     let options = js(r#"{"start": [1, 1], "goal": [42, 30], "cell": 0.5}"#)?;
-    let s = import_map(ROOMS_MAP.into(), "movingai", options).map_err(JsValue::from)?;
+    let s =
+        import_map(ROOMS_MAP.into(), JsValue::from("movingai"), options).map_err(JsValue::from)?;
     let start = Reflect::get(&s, &"start".into())?;
     assert_eq!(
         JSON::stringify(&start)?.as_string().as_deref(),
@@ -98,7 +105,8 @@ fn a_512_by_512_map_goes_from_import_to_a_simulation() -> TestResult {
         text.push('\n');
     }
     let options = js(r#"{"start": [0, 3], "goal": [20, 3]}"#)?;
-    let scenario = import_map(text.into(), "movingai", options).map_err(JsValue::from)?;
+    let scenario =
+        import_map(text.into(), JsValue::from("movingai"), options).map_err(JsValue::from)?;
     assert!(cells(&scenario)?.len() > 40_000);
     let mut sim =
         Simulation::new(scenario, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
@@ -237,13 +245,36 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
         ),
     ];
     for (data, kind, options, expected) in cases {
-        let e = import_map(data, kind, options).map(|_| ()).map_err(message);
+        let e = import_map(data, kind.into(), options)
+            .map(|_| ())
+            .map_err(message);
         match e {
             Err(m) => assert!(m.contains(expected), "{m:?} should contain {expected:?}"),
             Ok(()) => panic!("{expected:?}: accepted"),
         }
     }
+    // A kind that is not a string: the glue of a `&str` parameter read a
+    // number's `length` and wrote out of the module's memory (a trap,
+    // "memory access out of bounds"); now it is an argument error.
+    for kind in [
+        JsValue::from(f64::NAN),
+        JsValue::from(7),
+        JsValue::UNDEFINED,
+        JsValue::NULL,
+        JsValue::TRUE,
+        js("{}")?,
+    ] {
+        match import_map(ROOMS_MAP.into(), kind, JsValue::UNDEFINED).map_err(message) {
+            Err(m) => assert!(m.starts_with("kind: must be a string (got "), "{m}"),
+            Ok(_) => panic!("a kind that is not a string was accepted"),
+        }
+    }
     // Still working.
-    import_map(ROOMS_MAP.into(), "movingai", JsValue::UNDEFINED).map_err(JsValue::from)?;
+    import_map(
+        ROOMS_MAP.into(),
+        JsValue::from("movingai"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)?;
     Ok(())
 }
