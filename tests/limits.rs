@@ -406,3 +406,40 @@ fn many_moving_obstacles_bound_the_step_budget() {
         "{per_step} s per step at the limit"
     );
 }
+
+/// Events are tested at every step until they fire: 1 000 time events and
+/// 10 000 000 steps took about 80 s (0.81 s per 100 000 steps, measured).
+/// Every 8 events count as one per-step obstacle in the step budget.
+#[test]
+fn many_events_bound_the_step_budget() {
+    let scenario = |events: usize, max_steps: u64| {
+        let list: Vec<String> = (0..events)
+            .map(|i| {
+                format!(
+                    r#"{{"when": {{"time": {}}}, "do": {{"type": "move_goal", "to": [5, 0]}}}}"#,
+                    1e6 + i as f64
+                )
+            })
+            .collect();
+        format!(
+            r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "max_steps": {max_steps},
+                "events": [{}]}}"#,
+            list.join(",")
+        )
+    };
+    let msg = refused(&scenario(1000, 10_000_000), "max_steps");
+    assert_eq!(
+        msg,
+        "max_steps: must be ≤ 800000 with 0 moving, added or removed obstacles and 1000 events (each is tested at every step; at most 100000000 steps × (obstacles + events ÷ 8)) (got 10000000)"
+    );
+    for (events, max_steps) in [
+        (1000, 800_000),
+        (8, limits::MAX_STEPS),
+        (3, limits::MAX_STEPS),
+    ] {
+        if let Err(e) = Scenario::from_json(&scenario(events, max_steps)) {
+            panic!("{events} events, {max_steps} steps: {e}");
+        }
+    }
+    refused(&scenario(81, limits::MAX_STEPS), "max_steps");
+}

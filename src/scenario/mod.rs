@@ -257,7 +257,12 @@ pub mod limits {
     /// seconds, not the 20 minutes that 10 000 000 steps among 2 000 moving
     /// discs took. With 2 000 moving obstacles `max_steps` may be 50 000;
     /// with 10, the whole [`MAX_STEPS`].
+    /// With events, which are tested at every step until they fire: each
+    /// [`EVENTS_PER_OBSTACLE`] count as one such obstacle (1 000 time
+    /// events and 10 000 000 steps took about 80 s).
     pub const MAX_DYNAMIC_STEPS: u64 = 100_000_000;
+    /// Events that count as one per-step obstacle in [`MAX_DYNAMIC_STEPS`].
+    pub const EVENTS_PER_OBSTACLE: usize = 8;
 }
 
 /// Collects the problems of one scenario, in document order.
@@ -333,17 +338,25 @@ impl Checker {
     }
 
     /// `max_steps` within [`limits::MAX_DYNAMIC_STEPS`] for `dynamic`
-    /// obstacles tested at every step.
-    fn dynamic_steps(&mut self, max_steps: u64, dynamic: usize) -> bool {
-        let dynamic = u64::try_from(dynamic).unwrap_or(u64::MAX);
-        if dynamic == 0 || max_steps.saturating_mul(dynamic) <= limits::MAX_DYNAMIC_STEPS {
+    /// obstacles and `events` events tested at every step (an event costs
+    /// about an eighth of a moving obstacle: ≈ 8 ns for a time trigger,
+    /// 3 ns for an enter box).
+    fn dynamic_steps(&mut self, max_steps: u64, dynamic: usize, events: usize) -> bool {
+        let units = dynamic.saturating_add(events.div_ceil(limits::EVENTS_PER_OBSTACLE));
+        let units = u64::try_from(units).unwrap_or(u64::MAX);
+        if units == 0 || max_steps.saturating_mul(units) <= limits::MAX_DYNAMIC_STEPS {
             return true;
         }
+        let (what, budget) = if events == 0 {
+            (String::new(), "obstacles")
+        } else {
+            (format!(" and {events} events"), "(obstacles + events ÷ 8)")
+        };
         self.push(ScenarioError::OutOfRange {
             field: "max_steps".to_owned(),
             problem: format!(
-                "must be ≤ {} with {dynamic} moving, added or removed obstacles (each is tested at every step; at most {} steps × obstacles)",
-                limits::MAX_DYNAMIC_STEPS / dynamic,
+                "must be ≤ {} with {dynamic} moving, added or removed obstacles{what} (each is tested at every step; at most {} steps × {budget})",
+                limits::MAX_DYNAMIC_STEPS / units,
                 limits::MAX_DYNAMIC_STEPS
             ),
             value: max_steps as f64,
@@ -1222,7 +1235,11 @@ impl Scenario {
                 value: self.max_steps as f64,
             });
         } else {
-            c.dynamic_steps(self.max_steps, self.dynamic_obstacle_count());
+            c.dynamic_steps(
+                self.max_steps,
+                self.dynamic_obstacle_count(),
+                self.events.len(),
+            );
         }
         c.positive_up_to(
             "goal_tolerance",
@@ -1324,6 +1341,7 @@ impl Scenario {
                     c.dynamic_steps(
                         self.max_steps,
                         self.dynamic_obstacle_count().saturating_add(1),
+                        self.events.len(),
                     );
                 }
             }
