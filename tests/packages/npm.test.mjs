@@ -178,6 +178,8 @@ async function runPage(path, name) {
   await page.waitForSelector('munav-sim[data-phase="finished"]', { timeout: 60000 });
   assert.equal(await page.getAttribute('munav-sim', 'data-status'), 'reached', 'the element runs µNav to the goal');
   assert.equal(await page.evaluate(() => document.getElementById('sim').outcome.status), 'reached');
+  // The packed element finds its worker (sim-worker.js and its copy of the module) there too.
+  assert.equal(await page.evaluate(() => document.getElementById('sim').runner.remote), true, 'the element stepped its run in its worker');
   await shot(page, name);
   assert.deepEqual(errors, [], 'no console error, no missing file');
   await context.close();
