@@ -639,19 +639,22 @@
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all eight flags on in `munav`, none in
 //!   `munav-paper`):
-//!   - success benchmark, 303 worlds, noise-free: `munav` 98.7 %,
-//!     `munav-paper` 92.1 %; perfect mazes 96.0 % and 76.0 % (median path
-//!     ÷ shortest 7.21 and 8.01); mazes with loops 98.7 % and 94.7 %;
-//!     every other class 100 % for `munav`; 0 contacts;
-//!   - at the noise bounds (101 worlds): `munav` 97.0 %,
+//!   - success benchmark, 303 worlds, noise-free: `munav` 100.0 %
+//!     (median path ÷ shortest 2.00, p95 19.8), `munav-paper` 92.1 %;
+//!     perfect mazes 100.0 % and 76.0 % (median 7.72 and 8.01); mazes with
+//!     loops 100.0 % and 94.7 %; every class 100 % for `munav`; 0
+//!     contacts (world seed 0; over seeds 0–7 the mean is 99.4 %, item
+//!     "Mazes: a random walk of episodes");
+//!   - at the noise bounds (101 worlds): `munav` 99.0 %,
 //!     `munav-paper` 33.7 %; 0 contacts for `munav`;
 //!   - the paper's table: every row 100 % for both algorithms; s-shaped
-//!     Ω 1.22 ± 1.52, spirals 0.97 ± 0.77, office-bottom 4.01 ± 7.38 (the
-//!     measured reasons are in RESULTS.md).
+//!     Ω 1.20 ± 1.53, spirals 0.97 ± 0.78, office-bottom 2.48 ± 3.98,
+//!     rooms-n 3.40 ± 3.34 (the measured reasons are in RESULTS.md).
 //!
 //!   Earlier settings on the same benchmark: λ1 = 0.6 with three flags,
 //!   79.5 % noise-free and 73 % under noise; λ1 = 0.9 with six flags
-//!   94.7 % and 93.1 %. Earlier still (λ1 = 0.6): without
+//!   94.7 % and 93.1 %; seven flags (without `keep_hand`) 98.7 % and
+//!   97.0 %. Earlier still (λ1 = 0.6): without
 //!   `switch_segments`, the s-shaped row reached 61/64 and office-bottom
 //!   4/8.
 
