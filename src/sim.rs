@@ -1085,9 +1085,10 @@ impl Simulation {
         obstacle: ObstacleEntry,
         change: Change,
     ) -> Result<(), ScenarioError> {
+        let edited: Vec<usize> = self.edited.iter().map(|(i, _)| *i).collect();
         if let Some(e) = self
             .scenario
-            .obstacle_problems(index, &obstacle)
+            .obstacle_problems(index, &obstacle, &edited)
             .into_iter()
             .next()
         {

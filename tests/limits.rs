@@ -443,3 +443,51 @@ fn many_events_bound_the_step_budget() {
     }
     refused(&scenario(81, limits::MAX_STEPS), "max_steps");
 }
+
+/// Every obstacle edited during a run is tested at every step from then
+/// on, so edits count toward the step budget too: in a static scenario
+/// with `max_steps` 10 000 000 (10 per-step obstacles allowed), the 11th
+/// distinct obstacle edited is refused, naming the budget; editing one
+/// already edited again is not counted twice.
+#[test]
+fn edits_during_a_run_bound_the_step_budget() {
+    let discs: Vec<String> = (0..30)
+        .map(|i| {
+            format!(
+                r#"{{"type": "circle", "center": [{}, 10], "radius": 0.1}}"#,
+                i as f64
+            )
+        })
+        .collect();
+    let text = format!(
+        r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "max_steps": {},
+            "obstacles": [{}]}}"#,
+        limits::MAX_STEPS,
+        discs.join(",")
+    );
+    let s = Scenario::from_json(&text).unwrap_or_else(|e| panic!("{e}"));
+    let allowed = usize::try_from(limits::MAX_DYNAMIC_STEPS / limits::MAX_STEPS).unwrap_or(0);
+    assert_eq!(allowed, 10);
+    let mut sim = Simulation::new(&s, Algorithm::MuNav).unwrap_or_else(|e| panic!("{e}"));
+    sim.run(3);
+    for i in 0..allowed {
+        if let Err(e) = sim.move_obstacle(i, [0.0, 0.01]) {
+            panic!("edit {i}: {e}");
+        }
+        // Again: still one per-step obstacle.
+        if let Err(e) = sim.move_obstacle(i, [0.0, 0.01]) {
+            panic!("edit {i} again: {e}");
+        }
+    }
+    let Err(e) = sim.move_obstacle(allowed, [0.0, 0.01]) else {
+        panic!("edit {allowed} accepted");
+    };
+    assert_eq!(
+        e.to_string(),
+        "max_steps: must be ≤ 9090909 with 11 moving, added, removed or edited obstacles (each is tested at every step; at most 100000000 steps × obstacles) (got 10000000)"
+    );
+    // The refused edit changed nothing; an edited one may still be edited.
+    if let Err(e) = sim.move_obstacle(0, [0.0, 0.01]) {
+        panic!("{e}");
+    }
+}

@@ -341,7 +341,14 @@ impl Checker {
     /// obstacles and `events` events tested at every step (an event costs
     /// about an eighth of a moving obstacle: ≈ 8 ns for a time trigger,
     /// 3 ns for an enter box).
-    fn dynamic_steps(&mut self, max_steps: u64, dynamic: usize, events: usize) -> bool {
+    /// `edits`: the count includes obstacles edited during a run.
+    fn dynamic_steps(
+        &mut self,
+        max_steps: u64,
+        dynamic: usize,
+        events: usize,
+        edits: bool,
+    ) -> bool {
         let units = dynamic.saturating_add(events.div_ceil(limits::EVENTS_PER_OBSTACLE));
         let units = u64::try_from(units).unwrap_or(u64::MAX);
         if units == 0 || max_steps.saturating_mul(units) <= limits::MAX_DYNAMIC_STEPS {
@@ -355,8 +362,13 @@ impl Checker {
         self.push(ScenarioError::OutOfRange {
             field: "max_steps".to_owned(),
             problem: format!(
-                "must be ≤ {} with {dynamic} moving, added or removed obstacles{what} (each is tested at every step; at most {} steps × {budget})",
+                "must be ≤ {} with {dynamic} {} obstacles{what} (each is tested at every step; at most {} steps × {budget})",
                 limits::MAX_DYNAMIC_STEPS / units,
+                if edits {
+                    "moving, added, removed or edited"
+                } else {
+                    "moving, added or removed"
+                },
                 limits::MAX_DYNAMIC_STEPS
             ),
             value: max_steps as f64,
@@ -1239,6 +1251,7 @@ impl Scenario {
                 self.max_steps,
                 self.dynamic_obstacle_count(),
                 self.events.len(),
+                false,
             );
         }
         c.positive_up_to(
@@ -1303,7 +1316,17 @@ impl Scenario {
     /// shape, its motion and the format's vertex limits, fields named
     /// `obstacles[index]…`), without the start and goal placement checks:
     /// what an edit during a run must pass. Empty when it may replace it.
-    pub fn obstacle_problems(&self, index: usize, entry: &ObstacleEntry) -> Vec<ScenarioError> {
+    ///
+    /// `edited` holds the indices of the obstacles already edited during
+    /// the run (each is tested at every step from its edit on, as this one
+    /// will be): they count toward [`limits::MAX_DYNAMIC_VERTICES`] and
+    /// [`limits::MAX_DYNAMIC_STEPS`] with the moving, added and removed ones.
+    pub fn obstacle_problems(
+        &self,
+        index: usize,
+        entry: &ObstacleEntry,
+        edited: &[usize],
+    ) -> Vec<ScenarioError> {
         let Some(old) = self.obstacles.get(index) else {
             return vec![ScenarioError::InvalidParameter {
                 field: "index".to_owned(),
@@ -1331,18 +1354,16 @@ impl Scenario {
                 total,
                 limits::MAX_TOTAL_VERTICES,
             ) {
-                // Conservative: the edited obstacle joins the per-step ones.
+                // Every edited obstacle joins the per-step ones (it stays
+                // one until the run is reset), this one too.
+                let (count, vertices) = self.per_step_after_edit(index, new, edited);
                 if c.at_most(
                     &field,
-                    "vertices in moving, added or removed obstacles",
-                    self.moving_vertex_count().saturating_add(new),
+                    "vertices in moving, added, removed or edited obstacles",
+                    vertices,
                     limits::MAX_DYNAMIC_VERTICES,
                 ) {
-                    c.dynamic_steps(
-                        self.max_steps,
-                        self.dynamic_obstacle_count().saturating_add(1),
-                        self.events.len(),
-                    );
+                    c.dynamic_steps(self.max_steps, count, self.events.len(), true);
                 }
             }
         }
@@ -1388,6 +1409,45 @@ impl Scenario {
             .map(|(_, o)| shape_vertices(o));
         let added = self.added_obstacles().map(|o| shape_vertices(&o.shape));
         own.chain(added).fold(0, usize::saturating_add)
+    }
+
+    /// How many obstacles are tested at every step, and their vertices
+    /// (as [`limits::MAX_TOTAL_VERTICES`] counts them), once obstacle
+    /// `index` is replaced by one of `new_vertices` during a run in which
+    /// the obstacles `edited` were edited: the moving, removed and added
+    /// ones, the edited ones and `index`, each once.
+    fn per_step_after_edit(
+        &self,
+        index: usize,
+        new_vertices: usize,
+        edited: &[usize],
+    ) -> (usize, usize) {
+        let removed: Vec<usize> = self
+            .events
+            .iter()
+            .filter_map(|e| match e.action {
+                Action::RemoveObstacle { index } => Some(index),
+                _ => None,
+            })
+            .collect();
+        let own = self.obstacles.iter().enumerate().filter(|(i, _)| {
+            *i == index || edited.contains(i) || self.motion(*i).is_some() || removed.contains(i)
+        });
+        let (mut count, mut vertices) = (0usize, 0usize);
+        for (i, o) in own {
+            count += 1;
+            let v = if i == index {
+                new_vertices
+            } else {
+                shape_vertices(o)
+            };
+            vertices = vertices.saturating_add(v);
+        }
+        for o in self.added_obstacles() {
+            count += 1;
+            vertices = vertices.saturating_add(shape_vertices(&o.shape));
+        }
+        (count, vertices)
     }
 
     /// How many obstacles the simulation updates per step: the moving
