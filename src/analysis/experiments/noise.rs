@@ -362,6 +362,7 @@ mod tests {
             },
             stats: row_stats(&steps),
             true_pose: cases.clone(),
+            true_pose_runs: 0,
             cases,
         }
     }

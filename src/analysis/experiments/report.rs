@@ -338,15 +338,7 @@ impl Report {
                     .flat_map(|r| &r.reruns)
                     .map(|a| a.runs.len())
                     .sum::<usize>()
-                + 2 * self
-                    .noise
-                    .iter()
-                    .filter(|n| {
-                        crate::control::bug2::odometry_for_sensing(n.level.bearing, n.level.range)
-                            .is_some()
-                    })
-                    .map(|n| n.true_pose.len())
-                    .sum::<usize>(),
+                + self.noise.iter().map(|n| n.true_pose_runs).sum::<usize>(),
             self.seconds,
             rayon::current_num_threads()
         );

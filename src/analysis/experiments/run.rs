@@ -318,6 +318,9 @@ pub struct NoiseResult {
     /// (`bug2.odometry` off: sensing noise only; µNav's run is the one of
     /// `cases`); the same as `cases` at a level without odometry.
     pub true_pose: Vec<CaseRecord>,
+    /// How many Bug2 runs were made for `true_pose` (none for a case
+    /// without odometry or whose scenario failed to build).
+    pub true_pose_runs: usize,
 }
 
 /// The JSON object printed per row by `--json`.
@@ -457,62 +460,71 @@ pub fn run_noise(mode: Mode, progress: &dyn Progress) -> Vec<NoiseResult> {
             }
         }
     }
-    // The same cases with Bug2 on the true pose, where it has odometry.
-    let true_pose_jobs: Vec<CaseJob> = jobs
+    // The same cases with Bug2 on the true pose, where it has odometry;
+    // each rerun keeps its job's index, so a case whose scenario failed to
+    // build (and is not rerun) cannot shift the reruns of later cases.
+    let rerun: Vec<(usize, CaseJob)> = jobs
         .iter()
-        .filter(|(_, s)| {
+        .enumerate()
+        .filter(|(_, (_, s))| {
             s.as_ref()
                 .is_ok_and(|s| s.bug2.is_some_and(|b| b.odometry.is_some()))
         })
-        .map(|(label, s)| {
+        .map(|(i, (label, s))| {
             let s = s.clone().map(|mut s| {
                 s.bug2 = None;
                 s
             });
-            (label.clone(), s)
+            (i, (label.clone(), s))
         })
         .collect();
+    let (rerun_index, true_pose_jobs): (Vec<usize>, Vec<CaseJob>) = rerun.into_iter().unzip();
     progress.stage(
         "noise study",
         (jobs.len() * COMPARED.len() + true_pose_jobs.len() * BUG2.len()) as u64,
     );
     let records = run_cases_with(&jobs, mode.max_steps(), progress);
-    let mut true_pose = run_algorithms(&true_pose_jobs, &BUG2, mode.max_steps(), progress)
-        .into_iter()
-        .map(|runs| {
-            let mut runs = runs.into_iter();
-            let left = runs.next();
-            (left, runs.next())
-        });
+    let reruns = run_algorithms(&true_pose_jobs, &BUG2, mode.max_steps(), progress);
+    let (true_pose, rerun_counts) = with_true_pose(&records, rerun_index.into_iter().zip(reruns));
     let per = scenes.len() * seeds.len();
     levels
         .into_iter()
         .zip(records.chunks(per.max(1)))
-        .map(|(level, cases)| {
+        .zip(
+            true_pose
+                .chunks(per.max(1))
+                .zip(rerun_counts.chunks(per.max(1))),
+        )
+        .map(|((level, cases), (true_pose, counts))| {
             let steps: Vec<CaseSteps> = cases.iter().map(CaseRecord::steps).collect();
-            let odometry =
-                crate::control::bug2::odometry_for_sensing(level.bearing, level.range).is_some();
-            let true_pose = cases
-                .iter()
-                .map(|c| {
-                    let mut c = c.clone();
-                    if odometry {
-                        if let Some((Some(left), Some(right))) = true_pose.next() {
-                            c.bug2_left = left;
-                            c.bug2_right = right;
-                        }
-                    }
-                    c
-                })
-                .collect();
             NoiseResult {
                 level,
                 stats: row_stats(&steps),
                 cases: cases.to_vec(),
-                true_pose,
+                true_pose: true_pose.to_vec(),
+                true_pose_runs: counts.iter().sum(),
             }
         })
         .collect()
+}
+
+/// `records` with the Bug2 runs of each `(job index, [left, right])` of
+/// `reruns` in place of the record's own, and the number of runs taken from
+/// `reruns` per record (0 where a record has none: it is kept as it is).
+fn with_true_pose(
+    records: &[CaseRecord],
+    reruns: impl IntoIterator<Item = (usize, Vec<RunRecord>)>,
+) -> (Vec<CaseRecord>, Vec<usize>) {
+    let mut out = records.to_vec();
+    let mut counts = vec![0; records.len()];
+    for (i, runs) in reruns {
+        if let (Some(c), Some(n), [left, right]) = (out.get_mut(i), counts.get_mut(i), &runs[..]) {
+            c.bug2_left = left.clone();
+            c.bug2_right = right.clone();
+            *n = runs.len();
+        }
+    }
+    (out, counts)
 }
 
 /// Bug2's two hands, in [`COMPARED`]'s order.
@@ -565,6 +577,53 @@ mod tests {
             .collect()
     }
 
+    /// A case without a rerun (its scenario failed to build) between two
+    /// with one keeps its own runs and does not shift the later reruns.
+    #[test]
+    fn true_pose_reruns_go_to_their_own_case_by_index() {
+        let record = |name: &str| CaseRecord {
+            label: name.to_string(),
+            params: Vec::new(),
+            bug2_left: RunRecord::error(format!("{name} left")),
+            bug2_right: RunRecord::error(format!("{name} right")),
+            munav: RunRecord::error(format!("{name} munav")),
+        };
+        let records = [record("a"), record("b"), record("c")];
+        let rerun = |name: &str| {
+            vec![
+                RunRecord::error(format!("{name} true left")),
+                RunRecord::error(format!("{name} true right")),
+            ]
+        };
+        let (out, counts) = with_true_pose(&records, [(0, rerun("a")), (2, rerun("c"))]);
+        let hands: Vec<(&str, &str, &str)> = out
+            .iter()
+            .map(|c| {
+                (
+                    c.bug2_left.status.as_str(),
+                    c.bug2_right.status.as_str(),
+                    c.munav.status.as_str(),
+                )
+            })
+            .collect();
+        assert_eq!(
+            hands,
+            [
+                (
+                    "error: a true left",
+                    "error: a true right",
+                    "error: a munav"
+                ),
+                ("error: b left", "error: b right", "error: b munav"),
+                (
+                    "error: c true left",
+                    "error: c true right",
+                    "error: c munav"
+                ),
+            ]
+        );
+        assert_eq!(counts, [2, 0, 2]);
+    }
     #[test]
     fn telemetry_sums_switches_segments_and_saturation() {
         let s = Scenario::new([0.0, 0.0], [1.0, 0.0]);
