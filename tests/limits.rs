@@ -392,6 +392,15 @@ fn many_moving_obstacles_bound_the_step_budget() {
         msg.contains("with 11 moving, added or removed obstacles"),
         "{msg}"
     );
+    // Without `max_steps` the default 100 000 applies, and the refusal
+    // says so (1 500 moving discs allow 66 666 steps).
+    let text = scenario(1500, 1, "").replace(r#""max_steps": 1,"#, "");
+    assert!(!text.contains("max_steps"));
+    let msg = refused(&text, "max_steps");
+    assert_eq!(
+        msg,
+        "max_steps: not given, so the default 100000 applies, and it must be ≤ 66666 with 1500 moving, added or removed obstacles (each is tested at every step; at most 100000000 steps × obstacles) (got 100000)"
+    );
     // At the limit, a run is bounded in wall time: a loose guard (seconds
     // are expected; a loaded debug build may be slower), not a speed test.
     let s = Scenario::from_json(&at_limit).unwrap_or_else(|e| panic!("{e}"));

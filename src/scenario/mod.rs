@@ -970,8 +970,25 @@ impl Scenario {
     /// As [`Scenario::from_json`].
     pub fn from_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
         let scenario = Scenario::parse(&value)?;
-        scenario.validate()?;
-        Ok(scenario)
+        match scenario.validate() {
+            // A budget the text did not give: say that the default applies.
+            Err(ScenarioError::OutOfRange {
+                field,
+                problem,
+                value: got,
+            }) if field == "max_steps" && value.get("max_steps").is_none() => {
+                Err(ScenarioError::OutOfRange {
+                    field,
+                    problem: format!(
+                        "not given, so the default {} applies, and it {problem}",
+                        default_max_steps()
+                    ),
+                    value: got,
+                })
+            }
+            Err(e) => Err(e),
+            Ok(()) => Ok(scenario),
+        }
     }
 
     /// The scenario a JSON value holds, not validated, read by [`read`]
