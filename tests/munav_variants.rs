@@ -403,13 +403,14 @@ fn the_goal_passed_at_close_range_releases_with_near_goal() -> Result<(), Scenar
 
 /// Failure class "mazes: a random walk of episodes" (module docs): in a
 /// perfect 14×7 maze with 2.45 m cells (one of the success benchmark's
-/// worlds), once α is above 25 rad the robot shuttles between two release
-/// points, (31.6, 6.0) and (13.9, 0.4), because the tangent choice (5) at
-/// each Rule 1 switch reverses the direction in which it follows the
-/// walls. With `keep_hand` the side is kept from α = 8π on, the
-/// traversal of the walls goes on and the goal is reached; measured over
-/// K2's seeds 1–12 within 40 000 steps: 10 of 12 with it, 1 without, 0
-/// for the paper's algorithm.
+/// worlds), from step 19 855 on (α ≈ 37 rad) the robot shuttles between
+/// two release points, (31.6, 6.0) and (13.9, 0.4), because the tangent
+/// choice (5) at each Rule 1 switch reverses the direction in which it
+/// follows the walls. With `keep_hand` the side is kept from α = 8π on,
+/// the traversal of the walls goes on and the goal is reached. Measured
+/// over K2's seeds 1–12 within 40 000 steps: 10 of 12 with it, 1 without
+/// (seed 12), 0 for the paper's algorithm; the test runs seeds 1–6 (5 of
+/// 6 with it, seed 3 needing longer; none without).
 #[test]
 fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioError> {
     let mut s = maze(&[

@@ -160,9 +160,16 @@ export class Runner {
     if (!this.remote || this.phase !== Phase.RUNNING) return;
     if (held) this.host.post({ kind: 'pause' });
     else {
-      this.sentSps = this.stepsPerSecond;
-      this.host.post({ kind: 'play', sps: this.stepsPerSecond });
+      this.acc = 0;
+      this.resumeRemote();
     }
+  }
+
+  /** Starts the worker's runs, with the steps counted so far dropped. */
+  resumeRemote() {
+    this.host.takeSteps();
+    this.sentSps = this.stepsPerSecond;
+    this.host.post({ kind: 'play', sps: this.stepsPerSecond });
   }
 
   /**
@@ -311,11 +318,7 @@ export class Runner {
     if (this.phase === Phase.FINISHED || this.runs.length === 0) return;
     this.acc = 0;
     // Held (`hold`): the worker starts when the hold ends.
-    if (this.remote && !this.held) {
-      this.host.takeSteps();
-      this.sentSps = this.stepsPerSecond;
-      this.host.post({ kind: 'play', sps: this.stepsPerSecond });
-    }
+    if (this.remote && !this.held) this.resumeRemote();
     this.setPhase(Phase.RUNNING);
   }
 

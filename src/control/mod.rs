@@ -112,8 +112,9 @@ pub trait Observation: sealed::Sealed + Sized {
     /// scanning when the observation holds a scan.
     #[doc(hidden)]
     fn observe(percept: &Percept, truth: &Truth, scanner: &mut Scanner<'_>) -> Self;
-    /// Whether the observation holds the truth (the simulation gives a
-    /// controller whose observation does not a `Truth` without heading).
+    /// Whether the observation holds the truth. A controller whose
+    /// observation does not hold it is given a `Truth` whose heading is
+    /// NaN, so the simulation need not compute the heading's angle.
     #[doc(hidden)]
     const TRUTH: bool = true;
 }

@@ -1216,20 +1216,26 @@ pub fn w_t(u: f64, ul: f64) -> f64 {
     if u <= ul { u / ul } else { 1.0 }
 }
 
-/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`; 0 when U = 0. An
-/// exponential that overflows makes the denominator infinite and Wf 0
-/// (its exact value is then below 10⁻²⁹⁰), never a NaN.
+/// Wf (8): `1 / (1 + (λ1·U)⁻¹ · exp((UL − λ1·U)·λ2))`; 0 when U = 0, and
+/// its limit 1 when λ1·U is infinite. An exponential that overflows makes
+/// the denominator infinite and Wf 0 (its exact value is then below
+/// λ1·U·10⁻³⁰⁸). Never a NaN for finite UL and λ2 ≥ 0.
 ///
 /// ```
 /// use munav::control::munav::w_f;
 /// // λ1·U = UL = 1: 1 / (1 + 1·e⁰) = 1/2.
 /// assert!((w_f(1.0, 1.0, 1.0, 3.0) - 0.5).abs() < 1e-12);
 /// assert_eq!(w_f(0.0, 1.0, 1.0, 3.0), 0.0);
+/// // An infinite λ1·U with λ2 = 0 gives the limit, not (UL − ∞)·0 = NaN.
+/// assert_eq!(w_f(f64::INFINITY, 1.0, 1.0, 0.0), 1.0);
 /// ```
 pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     let x = lambda1 * u;
     if x.is_nan() || x <= 0.0 {
         return 0.0;
+    }
+    if x.is_infinite() {
+        return 1.0;
     }
     1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
@@ -2372,6 +2378,40 @@ impl Controller for MuNav {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+
+    /// Extension `keep_hand`'s side: re-chosen by (5) below
+    /// [`KEEP_HAND_ALPHA`], kept from the first choice at or above it
+    /// (also after α falls back), chosen again (and kept) only where Rule 1
+    /// catches a `near_goal` release; never kept by the paper's algorithm.
+    #[test]
+    fn keep_hand_keeps_the_side_from_eight_pi() -> Result<(), ScenarioError> {
+        // (5) picks t1 (Left) for f_y ≥ 0 and t2 (Right) for f_y < 0.
+        let (left, right) = (Vector2::new(0.0, 1.0), Vector2::new(0.0, -1.0));
+        let mut nav = MuNav::new(Params::default())?;
+        nav.choose_hand(right, false);
+        assert_eq!(nav.tangent, Tangent::Right);
+        nav.builder.alpha = KEEP_HAND_ALPHA - 1e-9;
+        nav.choose_hand(left, false);
+        assert_eq!(nav.tangent, Tangent::Left, "below 8π: re-chosen");
+        nav.builder.alpha = KEEP_HAND_ALPHA;
+        nav.choose_hand(right, false);
+        assert_eq!(nav.tangent, Tangent::Right, "at 8π: chosen once more");
+        nav.choose_hand(left, false);
+        assert_eq!(nav.tangent, Tangent::Right, "then kept");
+        nav.builder.alpha = 0.0;
+        nav.choose_hand(left, false);
+        assert_eq!(nav.tangent, Tangent::Right, "kept after α falls back");
+        nav.choose_hand(left, true);
+        assert_eq!(nav.tangent, Tangent::Left, "a caught release re-chooses");
+        nav.choose_hand(right, false);
+        assert_eq!(nav.tangent, Tangent::Left, "and keeps that");
+        let mut paper = MuNav::paper(Params::default())?;
+        paper.builder.alpha = 10.0 * KEEP_HAND_ALPHA;
+        paper.choose_hand(right, false);
+        paper.choose_hand(left, false);
+        assert_eq!(paper.tangent, Tangent::Left, "munav-paper: (5) every time");
+        Ok(())
+    }
 
     #[test]
     fn reset_tangents_bracket_the_reset_angle() {
