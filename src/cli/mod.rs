@@ -180,28 +180,51 @@ pub fn read_capped(
     limit: usize,
     source: &str,
 ) -> Result<Vec<u8>, Refused> {
-    use std::io::Read;
     let at = |e: std::io::Error| Refused(format!("{source}: {e}"));
-    let cap = u64::try_from(limit).unwrap_or(u64::MAX).saturating_add(1);
-    let mut bytes = Vec::new();
-    if stdin && path.as_os_str() == "-" {
-        std::io::stdin()
-            .lock()
-            .take(cap)
-            .read_to_end(&mut bytes)
-            .map_err(at)?;
-    } else {
-        std::fs::File::open(path)
-            .map_err(at)?
-            .take(cap)
-            .read_to_end(&mut bytes)
-            .map_err(at)?;
-    }
-    if bytes.len() > limit {
-        return Err(Refused(format!(
+    let too_large = || {
+        Refused(format!(
             "{source}: larger than the limit of {limit} bytes ({} MiB)",
             limit >> 20
-        )));
+        ))
+    };
+    let bytes = if stdin && path.as_os_str() == "-" {
+        read_at_most(std::io::stdin().lock(), limit).map_err(at)?
+    } else {
+        let file = std::fs::File::open(path).map_err(at)?;
+        // A regular file says how long it is: refuse before reading.
+        let meta = file.metadata().map_err(at)?;
+        if meta.is_file() && meta.len() > u64::try_from(limit).unwrap_or(u64::MAX) {
+            return Err(too_large());
+        }
+        read_at_most(file, limit).map_err(at)?
+    };
+    if bytes.len() > limit {
+        return Err(too_large());
+    }
+    Ok(bytes)
+}
+
+/// The bytes of `r`, at most `limit + 1` of them (one more than `limit`
+/// tells a longer input), in a buffer that never holds more than
+/// `limit + 1` bytes: it grows by doubling, but not past that.
+fn read_at_most(mut r: impl std::io::Read, limit: usize) -> std::io::Result<Vec<u8>> {
+    const CHUNK: usize = 64 << 10;
+    let cap = limit.saturating_add(1);
+    let mut bytes: Vec<u8> = Vec::with_capacity(cap.min(CHUNK));
+    let mut chunk = vec![0u8; CHUNK.min(cap)];
+    while bytes.len() < cap {
+        let want = chunk.len().min(cap - bytes.len());
+        let n = match r.read(&mut chunk[..want]) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if bytes.capacity() - bytes.len() < n {
+            let grown = bytes.capacity().saturating_mul(2).max(bytes.len() + n);
+            bytes.reserve_exact(grown.min(cap) - bytes.len());
+        }
+        bytes.extend_from_slice(&chunk[..n]);
     }
     Ok(bytes)
 }
@@ -219,6 +242,43 @@ pub fn emit(line: &str) -> Result<(), Refused> {
 
 #[cfg(test)]
 mod tests {
+    /// A stream longer than the limit is read to one byte past it, and
+    /// the buffer never holds more than that (growing by doubling alone
+    /// took up to twice the limit).
+    #[test]
+    fn a_long_stream_is_read_to_one_byte_past_the_limit() {
+        use std::io::Read;
+        for limit in [0, 1, 1000, 65_536, 200_001, 3_000_000] {
+            let long = std::io::repeat(7).take(u64::try_from(limit).unwrap_or(0) + 1000);
+            let got = super::read_at_most(long, limit).unwrap_or_default();
+            assert_eq!(got.len(), limit + 1, "limit {limit}");
+            assert!(
+                got.capacity() <= limit + 1,
+                "limit {limit}: {}",
+                got.capacity()
+            );
+            let short = std::io::repeat(7).take(u64::try_from(limit).unwrap_or(0));
+            let got = super::read_at_most(short, limit).unwrap_or_default();
+            assert_eq!(got.len(), limit);
+        }
+    }
+
+    /// A regular file longer than the limit is refused (from its length,
+    /// before it is read); one at the limit is read whole.
+    #[test]
+    fn a_long_regular_file_is_refused_before_reading() {
+        let path = std::env::temp_dir().join(format!("munav-read-capped-{}", std::process::id()));
+        let written = std::fs::write(&path, vec![b'x'; 5000]);
+        assert!(written.is_ok(), "{written:?}");
+        let got = super::read_capped(&path, false, 4999, "f");
+        let ok = super::read_capped(&path, false, 5000, "f");
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(
+            got.err().map(|e| e.0),
+            Some("f: larger than the limit of 4999 bytes (0 MiB)".to_owned())
+        );
+        assert_eq!(ok.ok().map(|b| b.len()), Some(5000));
+    }
     use super::*;
 
     #[test]
