@@ -338,10 +338,10 @@ fn numbers_in_messages_are_short() {
 }
 
 /// Moving discs, each tested at every step: 2 000 of them (the vertex
-/// limit) and 10 000 000 steps ran for about 20 minutes natively. The step
-/// budget now shrinks with the number of per-step obstacles, and the
-/// refusal says how far; `max_steps` given at the limit is accepted and
-/// runs within seconds.
+/// limit) and 10 000 000 steps ran for about 40 minutes natively (23.6 s
+/// per 100 000 steps, measured). The step budget now shrinks with the
+/// number of per-step obstacles, and the refusal says how far; `max_steps`
+/// given at the limit is accepted and runs within seconds.
 #[test]
 fn many_moving_obstacles_bound_the_step_budget() {
     let scenario = |n: usize, max_steps: u64, events: &str| {

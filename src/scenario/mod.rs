@@ -254,9 +254,9 @@ pub mod limits {
     /// Most `max_steps` × (obstacles that move, that events add or remove,
     /// or that were edited during a run): each is tested one by one at
     /// every step, about 60 ns each natively, so a run at this limit takes
-    /// seconds, not the 20 minutes that 10 000 000 steps among 2 000 moving
-    /// discs took. With 2 000 moving obstacles `max_steps` may be 50 000;
-    /// with 10, the whole [`MAX_STEPS`].
+    /// seconds, not the 40 minutes that 10 000 000 steps among 2 000 moving
+    /// discs took (23.6 s per 100 000 steps). With 2 000 moving obstacles
+    /// `max_steps` may be 50 000; with 10, the whole [`MAX_STEPS`].
     /// With events, which are tested at every step until they fire: each
     /// [`EVENTS_PER_OBSTACLE`] count as one such obstacle (1 000 time
     /// events and 10 000 000 steps took about 80 s).
