@@ -715,13 +715,37 @@ mod tests {
         assert!(ablation_sentence(&cases, &[], &target).is_empty());
     }
 
+    /// Each name's closure turns off exactly the extension of that name
+    /// (its scenario field), and the names cover every extension.
     #[test]
     fn the_reruns_cover_every_extension() {
-        let mut e = crate::control::munav::Extensions::ALL;
-        for (_, off) in FLAGS {
+        use crate::control::munav::Extensions;
+        let fields = |e: Extensions| -> Vec<(String, serde_json::Value)> {
+            match serde_json::to_value(e) {
+                Ok(serde_json::Value::Object(m)) => m.into_iter().collect(),
+                other => panic!("Extensions serialized as {other:?}"),
+            }
+        };
+        let all = fields(Extensions::ALL);
+        assert!(all.iter().all(|(_, v)| *v == serde_json::Value::Bool(true)));
+        let mut names: Vec<&str> = FLAGS.iter().map(|(name, _)| *name).collect();
+        names.sort_unstable();
+        let mut keys: Vec<&str> = all.iter().map(|(k, _)| k.as_str()).collect();
+        keys.sort_unstable();
+        assert_eq!(names, keys);
+        let mut e = Extensions::ALL;
+        for (name, off) in FLAGS {
+            let mut one = Extensions::ALL;
+            off(&mut one);
+            let off_keys: Vec<String> = fields(one)
+                .into_iter()
+                .filter(|(_, v)| *v != serde_json::Value::Bool(true))
+                .map(|(k, _)| k)
+                .collect();
+            assert_eq!(off_keys, [name], "the closure paired with `{name}`");
             off(&mut e);
         }
-        assert_eq!(e, crate::control::munav::Extensions::NONE);
+        assert_eq!(e, Extensions::NONE);
     }
 
     #[test]
