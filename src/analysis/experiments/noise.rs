@@ -254,7 +254,7 @@ pub fn noise_reasons(noise: &[NoiseResult]) -> String {
     let failures: usize = timeouts + levels.iter().map(|l| l.bug2_unreachable).sum::<usize>();
     let _ = write!(
         o,
-        " With every run that did not reach counted at its step budget (a lower bound on that run's ω, so a case where Bug2 loops enters Ω instead of leaving it; {timeouts} of Bug2's {failures} failed runs are timeouts, the loops of the paper's Fig. 21(c)): {}. With Bug2 on the true pose (sensing noise only, no odometry): {}",
+        " With every run that did not reach counted at its step budget (a lower bound on that run's ω, so a case where Bug2 loops enters Ω instead of leaving it; {timeouts} of Bug2's {failures} failed runs are timeouts (a loop, as in the paper's Fig. 21(c), would end as one)): {}. With Bug2 on the true pose (sensing noise only, no odometry): {}",
         direction(&levels, |l| l.bounded),
         direction(&levels, |l| l.true_pose),
     );
