@@ -43,10 +43,6 @@ fn seed(c: &CaseRecord) -> Option<u64> {
     c.label.rsplit_once("seed ")?.1.trim().parse().ok()
 }
 
-fn mean(v: &[f64]) -> Option<f64> {
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
-
 /// Ω (mean of the per-case Ω) over `cases`, with the step counts `steps`
 /// gives, and how many cases entered it.
 fn omega_of(cases: &[&CaseRecord], steps: fn(&CaseRecord) -> CaseSteps) -> (Option<f64>, usize) {

@@ -97,10 +97,6 @@ const QUANTITIES: [Quantity; 6] = [
     },
 ];
 
-fn mean(v: &[f64]) -> Option<f64> {
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
-
 /// Ranks (1-based, ties sharing their mean rank).
 fn ranks(v: &[f64]) -> Vec<f64> {
     let mut idx: Vec<usize> = (0..v.len()).collect();
@@ -569,25 +565,24 @@ pub fn ablation_sentence(cases: &[CaseRecord], reruns: &[FlagRerun], target: &Ta
     if let (Some((name, v)), Some(now)) = (best, now) {
         // At least 5 % of the way to the paper's value, not float noise.
         if (v - target.reference).abs() < 0.95 * (now - target.reference).abs() {
-            let mut omegas: Vec<f64> = Vec::new();
-            for (i, c) in cases.iter().enumerate() {
-                let rerun = labelled
-                    .iter()
-                    .find(|(a, _)| a.case == i)
-                    .and_then(|(a, _)| a.runs.iter().find(|r| r.0 == name));
-                let o = match rerun {
-                    Some((_, r)) => with(c, Some(r)),
-                    None => case_omega(&c.steps()),
-                };
-                omegas.extend(o);
-            }
-            let m = mean(&omegas).unwrap_or(f64::NAN);
-            let sd = if omegas.len() > 1 {
-                (omegas.iter().map(|o| (o - m) * (o - m)).sum::<f64>() / (omegas.len() - 1) as f64)
-                    .sqrt()
-            } else {
-                0.0
-            };
+            // The row's cases, those rerun with `name` off.
+            let steps: Vec<CaseSteps> = cases
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let mut steps = c.steps();
+                    if let Some((_, r)) = labelled
+                        .iter()
+                        .find(|(a, _)| a.case == i)
+                        .and_then(|(a, _)| a.runs.iter().find(|r| r.0 == name))
+                    {
+                        steps.munav = r.omega();
+                    }
+                    steps
+                })
+                .collect();
+            let row = row_stats(&steps);
+            let (m, sd) = (row.omega.unwrap_or(f64::NAN), row.omega_std);
             let _ = write!(
                 s,
                 " Turning off `{name}` moves them most ({} → {v:.2}); with only those cases so rerun the row's Ω would be {m:.2} ± {sd:.2} (what the flag does to the other cases and to the success benchmark is not measured here; the `munav` module docs have both).",

@@ -47,7 +47,7 @@ pub struct RowStats {
 pub fn row_stats(cases: &[CaseSteps]) -> RowStats {
     let ratios: Vec<f64> = cases.iter().filter_map(case_omega).collect();
     let n = ratios.len();
-    let omega = (n > 0).then(|| ratios.iter().sum::<f64>() / n as f64);
+    let omega = mean(&ratios);
     let omega_std = match omega {
         Some(mean) if n > 1 => {
             (ratios.iter().map(|r| (r - mean) * (r - mean)).sum::<f64>() / (n - 1) as f64).sqrt()
@@ -84,6 +84,11 @@ pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
     let sxx: f64 = points.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
     let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
     (sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// The arithmetic mean; `None` of no values.
+pub(super) fn mean(v: &[f64]) -> Option<f64> {
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
 }
 
 /// Median of finite values; `None` for none.
