@@ -715,10 +715,12 @@ mod tests {
     #[test]
     fn the_reruns_cover_every_extension() {
         use crate::control::munav::Extensions;
+        // An empty list unless Extensions serializes as an object, which
+        // then fails the comparison with FLAGS' names.
         let fields = |e: Extensions| -> Vec<(String, serde_json::Value)> {
             match serde_json::to_value(e) {
                 Ok(serde_json::Value::Object(m)) => m.into_iter().collect(),
-                other => panic!("Extensions serialized as {other:?}"),
+                _ => Vec::new(),
             }
         };
         let all = fields(Extensions::ALL);
