@@ -43,10 +43,6 @@ fn seed(c: &CaseRecord) -> Option<u64> {
     c.label.rsplit_once("seed ")?.1.trim().parse().ok()
 }
 
-fn mean(v: &[f64]) -> Option<f64> {
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
-
 /// Ω (mean of the per-case Ω) over `cases`, with the step counts `steps`
 /// gives, and how many cases entered it.
 fn omega_of(cases: &[&CaseRecord], steps: fn(&CaseRecord) -> CaseSteps) -> (Option<f64>, usize) {
@@ -254,7 +250,7 @@ pub fn noise_reasons(noise: &[NoiseResult]) -> String {
     let failures: usize = timeouts + levels.iter().map(|l| l.bug2_unreachable).sum::<usize>();
     let _ = write!(
         o,
-        " With every run that did not reach counted at its step budget (a lower bound on that run's ω, so a case where Bug2 loops enters Ω instead of leaving it; {timeouts} of Bug2's {failures} failed runs are timeouts, the loops of the paper's Fig. 21(c)): {}. With Bug2 on the true pose (sensing noise only, no odometry): {}",
+        " With every run that did not reach counted at its step budget (a lower bound on that run's ω, so a case where Bug2 loops enters Ω instead of leaving it; {timeouts} of Bug2's {failures} failed runs are timeouts (a loop, as in the paper's Fig. 21(c), would end as one)): {}. With Bug2 on the true pose (sensing noise only, no odometry): {}",
         direction(&levels, |l| l.bounded),
         direction(&levels, |l| l.true_pose),
     );
