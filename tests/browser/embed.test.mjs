@@ -118,7 +118,9 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
   await shot(page, 'embed-rich');
   await replay.click();
   await page.waitForFunction(() => document.getElementById('rich').dataset.phase !== 'finished' || document.getElementById('rich').outcome.steps > 0);
-  assert.equal(await replay.isVisible(), await rich.getAttribute('data-phase') === 'finished');
+  // Read in one task: the run (in its worker) may end between two reads.
+  const [shown, finished] = await rich.evaluate((el) => [!el.shadowRoot.querySelector('[data-testid="replay"]').hidden, el.dataset.phase === 'finished']);
+  assert.equal(shown, finished, 'the replay button is offered exactly when the run has ended');
   // Switching a display attribute off hides its part at once.
   await page.evaluate(() => document.getElementById('rich').setAttribute('plots', 'off'));
   assert.equal(await rich.locator('[data-testid="plots"]').isVisible(), false);
