@@ -1410,22 +1410,7 @@ impl Scenario {
     /// obstacles the simulation updates per step: the moving ones, the ones
     /// events add and the ones they remove.
     pub fn moving_vertex_count(&self) -> usize {
-        let removed: Vec<usize> = self
-            .events
-            .iter()
-            .filter_map(|e| match e.action {
-                Action::RemoveObstacle { index } => Some(index),
-                _ => None,
-            })
-            .collect();
-        let own = self
-            .obstacles
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| self.motion(*i).is_some() || removed.contains(i))
-            .map(|(_, o)| shape_vertices(o));
-        let added = self.added_obstacles().map(|o| shape_vertices(&o.shape));
-        own.chain(added).fold(0, usize::saturating_add)
+        self.per_step(|_| false, None).1
     }
 
     /// How many obstacles are tested at every step, and their vertices
@@ -1439,6 +1424,27 @@ impl Scenario {
         new_vertices: usize,
         edited: &[usize],
     ) -> (usize, usize) {
+        self.per_step(
+            |i| i == index || edited.contains(&i),
+            Some((index, new_vertices)),
+        )
+    }
+
+    /// How many obstacles the simulation updates per step: the moving
+    /// ones, the ones events add and the ones they remove (each once).
+    pub fn dynamic_obstacle_count(&self) -> usize {
+        self.per_step(|_| false, None).0
+    }
+
+    /// The obstacles tested at every step, each once, and their vertices:
+    /// the moving ones, the ones events remove, those for which `also`
+    /// holds, and the ones events add; obstacle `replaced.0` counts with
+    /// `replaced.1` vertices.
+    fn per_step(
+        &self,
+        also: impl Fn(usize) -> bool,
+        replaced: Option<(usize, usize)>,
+    ) -> (usize, usize) {
         let removed: Vec<usize> = self
             .events
             .iter()
@@ -1447,16 +1453,17 @@ impl Scenario {
                 _ => None,
             })
             .collect();
-        let own = self.obstacles.iter().enumerate().filter(|(i, _)| {
-            *i == index || edited.contains(i) || self.motion(*i).is_some() || removed.contains(i)
-        });
+        let own = self
+            .obstacles
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| also(*i) || self.motion(*i).is_some() || removed.contains(i));
         let (mut count, mut vertices) = (0usize, 0usize);
         for (i, o) in own {
             count += 1;
-            let v = if i == index {
-                new_vertices
-            } else {
-                shape_vertices(o)
+            let v = match replaced {
+                Some((index, new_vertices)) if index == i => new_vertices,
+                _ => shape_vertices(o),
             };
             vertices = vertices.saturating_add(v);
         }
@@ -1465,27 +1472,6 @@ impl Scenario {
             vertices = vertices.saturating_add(shape_vertices(&o.shape));
         }
         (count, vertices)
-    }
-
-    /// How many obstacles the simulation updates per step: the moving
-    /// ones, the ones events add and the ones they remove (each once).
-    pub fn dynamic_obstacle_count(&self) -> usize {
-        let mut removed: Vec<usize> = self
-            .events
-            .iter()
-            .filter_map(|e| match e.action {
-                Action::RemoveObstacle { index } => Some(index),
-                _ => None,
-            })
-            // Moving ones and added ones are counted below.
-            .filter(|&i| i < self.obstacles.len() && self.motion(i).is_none())
-            .collect();
-        removed.sort_unstable();
-        removed.dedup();
-        let moving = (0..self.obstacles.len())
-            .filter(|&i| self.motion(i).is_some())
-            .count();
-        moving + removed.len() + self.added_obstacles().count()
     }
 
     /// Cells of the `grid` obstacles together (`width · height` each),
