@@ -559,6 +559,19 @@ fn closest_matches_brute_force_on_a_dense_rect_map() {
     check_closest(&w, 60, 92);
 }
 
+/// Whether two closest-obstacle answers are the same to the last bit.
+fn same_bits(a: Option<munav::world::Closest>, b: Option<munav::world::Closest>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            a.distance.to_bits() == b.distance.to_bits()
+                && a.point.x.to_bits() == b.point.x.to_bits()
+                && a.point.y.to_bits() == b.point.y.to_bits()
+        }
+        (None, None) => true,
+        _ => false,
+    }
+}
+
 /// `closest_hinted` answers exactly what `closest` answers (the same bits),
 /// whatever the hint: fresh, carried along a walk, left by a far-away query,
 /// or left by another world; and the walk's answers match brute force.
@@ -570,15 +583,6 @@ fn hinted_closest_is_closest_whatever_the_hint() {
         random_world(3_000, 8),
     ];
     let mut rng = ChaCha8Rng::seed_from_u64(31);
-    let same = |a: Option<munav::world::Closest>, b: Option<munav::world::Closest>| match (a, b) {
-        (Some(a), Some(b)) => {
-            a.distance.to_bits() == b.distance.to_bits()
-                && a.point.x.to_bits() == b.point.x.to_bits()
-                && a.point.y.to_bits() == b.point.y.to_bits()
-        }
-        (None, None) => true,
-        _ => false,
-    };
     // A hint left by the last world's queries, to start the next world's.
     let mut foreign = ClosestHint::default();
     let mut found = 0;
@@ -598,7 +602,7 @@ fn hinted_closest_is_closest_whatever_the_hint() {
                 let got = w.closest_hinted(p, range, &mut hint);
                 let want = w.closest(p, range);
                 assert!(
-                    same(got, want),
+                    same_bits(got, want),
                     "at {p}, range {range}: {got:?} vs {want:?}"
                 );
                 let expected = r.clearance(p);
@@ -613,7 +617,7 @@ fn hinted_closest_is_closest_whatever_the_hint() {
                 // A hint from an unrelated query elsewhere.
                 let mut stale = ClosestHint::default();
                 w.closest_hinted(random_point(&mut rng, w), f64::INFINITY, &mut stale);
-                assert!(same(w.closest_hinted(p, range, &mut stale), want));
+                assert!(same_bits(w.closest_hinted(p, range, &mut stale), want));
             }
             foreign = hint;
         }
@@ -647,15 +651,6 @@ fn hinted_closest_between_two_walls_is_closest() {
         max: [12.0, 4.0],
     };
     let w = World::new(&obstacles, Some(&bounds));
-    let same = |a: Option<munav::world::Closest>, b: Option<munav::world::Closest>| match (a, b) {
-        (Some(a), Some(b)) => {
-            a.distance.to_bits() == b.distance.to_bits()
-                && a.point.x.to_bits() == b.point.x.to_bits()
-                && a.point.y.to_bits() == b.point.y.to_bits()
-        }
-        (None, None) => true,
-        _ => false,
-    };
     for offset in [0.0, 1e-9, 0.01, 0.2] {
         for range in [0.4, 0.5, 0.6, 1.0, f64::INFINITY] {
             let mut hint = ClosestHint::default();
@@ -670,7 +665,7 @@ fn hinted_closest_between_two_walls_is_closest() {
                 let want = w.closest(p, range);
                 let got = w.closest_hinted(p, range, &mut hint);
                 assert!(
-                    same(got, want),
+                    same_bits(got, want),
                     "at {p}, range {range}: {got:?} vs {want:?}"
                 );
             }
