@@ -95,3 +95,47 @@ fn smooth_bearing_keeps_the_noisy_s_shaped_run_short() -> Result<(), ScenarioErr
     assert_eq!(over_seeds(Algorithm::MuNavPaper, Extensions::ALL)?, paper);
     Ok(())
 }
+
+/// The noise study's rise at 10° (module docs of `munav::control::munav`,
+/// "The noise row's rise at 10°"): on the default `rooms` scene (start in
+/// the inner room) with the noise study's 10° of bearing noise and 0.02 m
+/// of range noise, a range filter with a fixed 0.1 s time constant left
+/// enough noise to flip Wf; the robot zig-zagged across the equipotential,
+/// αub grew faster, Rule 2 released early and the robot looped the inner
+/// room once more (measured, noise seeds 1–8: 2 808–4 714 steps, median
+/// 2 824, against 1 123 noise-free). With the filter's gain set by the
+/// noise it measures, the runs take about as long as noise-free (measured:
+/// 1 081–1 157 steps on seven seeds, 7 423 on one; median 1 104).
+#[test]
+fn smooth_range_adapts_to_the_noise_in_the_rooms_scene() -> Result<(), ScenarioError> {
+    let mut steps = Vec::new();
+    let mut contacts = 0;
+    let noise_free = {
+        let s = presets::generate("rooms", &[])?;
+        let mut sim = Simulation::new(&s, Algorithm::MuNav)?;
+        sim.set_recording(false);
+        let o = sim.run(s.max_steps);
+        assert!(o.reached);
+        o.steps
+    };
+    for seed in 1..=8 {
+        let mut s = presets::generate("rooms", &[])?;
+        s.sensor.bearing_noise = 10f64.to_radians();
+        s.sensor.range_noise = 0.02;
+        s.seed = seed;
+        let mut sim = Simulation::new(&s, Algorithm::MuNav)?;
+        sim.set_recording(false);
+        let o = sim.run(s.max_steps);
+        assert!(o.reached, "seed {seed}: {:?}", o.status);
+        steps.push(o.steps);
+        contacts += o.contacts;
+    }
+    steps.sort_unstable();
+    let median = (steps[3] + steps[4]) / 2;
+    assert_eq!(contacts, 0);
+    assert!(
+        median * 10 <= noise_free * 13,
+        "median {median} steps at 10° against {noise_free} noise-free ({steps:?})"
+    );
+    Ok(())
+}

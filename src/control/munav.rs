@@ -784,8 +784,20 @@ pub const UL_GAIN_SCALE: f64 = 4.0 * PI;
 pub const HOLD_TIME: f64 = 0.25;
 
 /// Time constant (s) of the low-pass filter on the obstacle range
-/// (extension `smooth_range`): two steps at the default `dt`.
+/// (extension `smooth_range`): two steps at the default `dt`. It is the
+/// filter's fastest setting: measured range noise slows it
+/// (module docs, "The noise row's rise at 10°").
 pub const RANGE_FILTER_TIME: f64 = 0.1;
+
+/// Rate (m/s) at which the range the robot's motion makes may differ from
+/// the prediction of `smooth_range` (curved obstacles, a robot that does
+/// not move exactly as commanded): the process noise of its gain,
+/// q = 0.002 m per step at the default `dt` (module docs, "The noise row's rise at 10°").
+pub const RANGE_MODEL_RATE: f64 = 0.04;
+
+/// Time constant (s) over which `smooth_range` measures the spread of its
+/// innovations (the readings less its predictions), i.e. the range noise.
+pub const RANGE_NOISE_TIME: f64 = 1.0;
 
 /// Largest amount (m) by which the filtered range of `smooth_range` may
 /// exceed the current reading: two steps at the default speed and `dt`.
@@ -953,7 +965,12 @@ pub struct Extensions {
     /// predicts each step's range from the previous estimate carried by the
     /// robot's own last command, and is never more than
     /// [`RANGE_FILTER_MARGIN`] farther than the current reading, so the
-    /// filter's lag cannot hide an approaching obstacle. ρ is a continuous
+    /// filter's lag cannot hide an approaching obstacle. Its gain follows
+    /// the noise it measures in its innovations (a steady-state Kalman gain,
+    /// module docs, "The noise row's rise at 10°"), at most that of the time constant; while the
+    /// noise slows it, the prediction is the previous closest point seen
+    /// along the reading's direction, exact for a flat wall and for a
+    /// point. ρ is a continuous
     /// function of the robot's position, so filtering it removes only
     /// noise. It keeps range noise
     /// from flipping Wg, Wt and Wf between steps (at ULmax, 0.03 m of noise
@@ -1767,6 +1784,12 @@ pub struct MuNav {
     carries_frame: bool,
     goal_smooth: Option<Vector2<f64>>,
     r_smooth: Option<Vector2<f64>>,
+    /// Extension `smooth_range`: the mean square of the range filter's
+    /// innovations (m²), its estimate of the range noise's variance.
+    range_noise_var: f64,
+    /// Extension `smooth_range`: the previous step's innovation (m), while
+    /// the filter runs.
+    range_innovation: Option<f64>,
     /// Extension `near_goal`: the anchor of the parallax baseline (its
     /// position and the goal bearing sensed there, both carried into the
     /// current F_R by the robot's commands).
@@ -1906,6 +1929,8 @@ impl MuNav {
             },
             goal_smooth: None,
             r_smooth: None,
+            range_noise_var: 0.0,
+            range_innovation: None,
             parallax_anchor: None,
             triangulations: [f64::INFINITY; 2],
             near_goal_range: NEAR_GOAL_RANGES * params.rho_max,
@@ -2225,24 +2250,77 @@ impl MuNav {
         match reading {
             Some(r) if r.norm().is_finite() && r.norm() > 0.0 => {
                 let rho = r.norm();
-                let a = self.dt / (RANGE_FILTER_TIME + self.dt);
-                let filtered = self.r_smooth.map_or(rho, |prev| {
-                    let predicted = self.carried(prev);
-                    let range = predicted.norm();
-                    if range.is_finite() && range > 0.0 && within_reset_angle(r, predicted) {
-                        (range + a * (rho - range)).min(rho + RANGE_FILTER_MARGIN)
-                    } else {
-                        rho
+                let filtered = match self.r_smooth {
+                    None => rho,
+                    Some(prev) => {
+                        let predicted = self.carried(prev);
+                        let range = predicted.norm();
+                        // The previous closest point, carried, seen along the
+                        // reading's direction: its distance for a point
+                        // obstacle, and the distance of a flat wall through
+                        // it (where `range` is s²/2ρ too far after a step s
+                        // along the wall).
+                        let along = predicted.dot(&r) / rho;
+                        if range.is_finite()
+                            && range > 0.0
+                            && along > 0.0
+                            && within_reset_angle(r, predicted)
+                        {
+                            let (gain, slowed) = self.range_gain(rho - along);
+                            let base = if slowed { along } else { range };
+                            (base + gain * (rho - base)).min(rho + RANGE_FILTER_MARGIN)
+                        } else {
+                            self.range_innovation = None;
+                            rho
+                        }
                     }
-                });
+                };
                 let out = r * (filtered / rho);
                 self.r_smooth = Some(out);
                 Some(out)
             }
             _ => {
                 self.r_smooth = None;
+                self.range_innovation = None;
                 reading
             }
+        }
+    }
+
+    /// Extension `smooth_range`: the gain of the range filter for this
+    /// step, given the innovation `nu` (m: the reading less the filter's
+    /// prediction along the reading's direction), and whether the noise
+    /// slows the filter below its fastest setting. Half the mean square of
+    /// the change of the innovation from step to step is tracked (time
+    /// constant [`RANGE_NOISE_TIME`]) as the noise's variance σ̂²: for white
+    /// noise it is σ², while a prediction error that changes smoothly (a
+    /// corner rounded without noise) adds almost nothing, so noise-free runs
+    /// keep the fastest setting. The gain is the
+    /// steady-state Kalman gain of a range that the prediction misses by
+    /// q = [`RANGE_MODEL_RATE`]·dt per step, measured with noise σ̂
+    /// (`K = λ(√(λ² + 4) − λ)/2`, λ = q/σ̂), and never above the gain of a
+    /// first-order filter of time constant [`RANGE_FILTER_TIME`]. Without
+    /// noise the innovations are ≈ 0 and the gain is that filter's; with
+    /// 0.02 m of noise it is ≈ 0.1 (a time constant of ≈ 0.45 s).
+    fn range_gain(&mut self, nu: f64) -> (f64, bool) {
+        if let Some(prev) = self.range_innovation.replace(nu) {
+            // Half the square of the change of the innovation: the noise's
+            // variance for white noise; ≈ 0 for a prediction error that
+            // changes smoothly (a corner rounded without noise).
+            let d = nu - prev;
+            let b = self.dt / (RANGE_NOISE_TIME + self.dt);
+            self.range_noise_var += b * (0.5 * d * d - self.range_noise_var);
+        }
+        let cap = self.dt / (RANGE_FILTER_TIME + self.dt);
+        if !(self.range_noise_var > 0.0) {
+            return (cap, false);
+        }
+        let l = RANGE_MODEL_RATE * self.dt / self.range_noise_var.sqrt();
+        let gain = l * ((l * l + 4.0).sqrt() - l) / 2.0;
+        if gain < cap {
+            (gain, true)
+        } else {
+            (cap, false)
         }
     }
 
@@ -2628,6 +2706,30 @@ mod tests {
         paper.choose_hand(right, false);
         paper.choose_hand(left, false);
         assert_eq!(paper.tangent, Tangent::Left, "munav-paper: (5) every time");
+        Ok(())
+    }
+
+    /// Extension `smooth_range`'s gain: the first-order filter's without
+    /// noise (innovations 0), ≈ 0.1 (the Kalman gain for q = 0.002 m per
+    /// step and σ = 0.02 m) once it has measured 0.02 m of noise.
+    #[test]
+    fn range_gain_follows_the_measured_noise() -> Result<(), ScenarioError> {
+        let mut nav = MuNav::new(Params::default())?;
+        let cap = nav.dt / (RANGE_FILTER_TIME + nav.dt);
+        for _ in 0..100 {
+            assert_eq!(nav.range_gain(0.0), (cap, false));
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut gains = Vec::new();
+        for k in 0..400 {
+            let g = nav.range_gain(0.02 * math::standard_normal(&mut rng));
+            if k >= 100 {
+                assert!(g.1, "slowed at step {k}");
+                gains.push(g.0);
+            }
+        }
+        let mean = gains.iter().sum::<f64>() / gains.len() as f64;
+        assert!(mean > 0.08 && mean < 0.12, "mean gain {mean}");
         Ok(())
     }
 
