@@ -117,6 +117,9 @@ function createApp(mod) {
     }
   });
 
+  // Charts that come into view while a run plays catch up at once (a phase change updates them anyway).
+  app.plots.onShow = () => updatePlots(app);
+
   app.editor = new Editor(canvas, app.renderer, {
     scenario: () => app.state.scenario,
     setObstacles: (obstacles, opts) => editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts),
@@ -277,11 +280,14 @@ function frame(app, dt) {
         state.fieldKey = '';
         refreshField(app);
       }
-      updatePlots(app);
-      // The charts redraw in a microtask queued by setData: this one runs after it.
-      queueMicrotask(() => {
-        state.plotMs = performance.now() - p0;
-      });
+      // Charts off the screen (scrolled away, behind a tab) are not redrawn: they catch up when shown (`plots.onShow`).
+      if (app.plots.visible) {
+        updatePlots(app);
+        // The charts redraw in a microtask queued by setData: this one runs after it.
+        queueMicrotask(() => {
+          state.plotMs = performance.now() - p0;
+        });
+      } else app.plots.behind = true;
     }
   }
   // The frame that finished the runs: their measured rate.

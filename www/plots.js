@@ -64,6 +64,26 @@ export class Plots {
     this.sync = uPlot.sync(`munav-${Math.random().toString(36).slice(2)}`);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(container);
+    /**
+     * Whether any of the charts is on the screen (scrolled into view, not
+     * behind a hidden tab): a playing run's periodic redraws are skipped
+     * while none is (`app.js` then sets `behind`), and `onShow` brings them
+     * up to date when they come into view.
+     */
+    this.visible = true;
+    /** Whether a redraw was skipped while the charts were out of view (`update` clears it). */
+    this.behind = false;
+    /** Called when the charts come into view with a redraw skipped (`behind`). */
+    this.onShow = () => {};
+    if (typeof IntersectionObserver === 'function') {
+      this.intersection = new IntersectionObserver((entries) => {
+        const visible = entries[entries.length - 1].isIntersecting;
+        if (visible === this.visible) return;
+        this.visible = visible;
+        if (visible && this.behind) this.onShow();
+      });
+      this.intersection.observe(container);
+    }
   }
 
   width() {
@@ -213,6 +233,7 @@ export class Plots {
    * last update (explain.js `runEventsOf`).
    */
   update(sim, dt, epoch) {
+    this.behind = false;
     if (!sim) return;
     const names = channelNames(sim);
     this.build(names);
@@ -245,6 +266,7 @@ export class Plots {
 
   destroy() {
     this.resizeObserver.disconnect();
+    this.intersection?.disconnect();
     for (const c of this.charts) c.destroy();
     this.charts = [];
   }
