@@ -10,7 +10,7 @@
 // first and optimises hot functions later).
 //
 //   make build && node bench/page-bench.mjs [--seconds S] [--json] [--root DIR] [--thread page|worker|both]
-//                                           [--world PRESET[:param=value,...]]   (or: make bench-page)
+//                                           [--world PRESET[:param=value,...]] [--viewport WxH]   (or: make bench-page)
 //
 // --thread: where the runs are stepped: on the page's thread (`page`: the
 // page opened with `?worker=0`) or in the simulation worker (`worker`, the
@@ -29,6 +29,11 @@
 // drawing costs the CPU on the paused run (*draw CPU*: the page's draw()
 // and the canvas's flush, 100 times), which leaves out what only a running
 // page rasterises (new trail segments, a new U = UL line, the marks layer).
+//
+// --viewport: the page's size in CSS px, 1280x900 by default, where the
+// plots lie below the fold (a playing run does not redraw charts off the
+// screen; each row is measured scrolled to the top); a taller one (e.g.
+// 1280x1700) puts them on the screen.
 //
 // --root serves another copy of the page (e.g. a base commit's www/, with
 // this build's pkg/ and vendor/ beside it) to compare a change with its base.
@@ -68,6 +73,12 @@ if (!['page', 'worker', 'both'].includes(thread)) {
   process.exit(2);
 }
 const threads = thread === 'both' ? ['page', 'worker'] : [thread];
+const vi = args.indexOf('--viewport');
+const [vw, vh] = (vi >= 0 ? args[vi + 1] : '1280x900').split('x').map(Number);
+if (!(vw > 0 && vh > 0)) {
+  console.error('page-bench: --viewport must be WIDTHxHEIGHT (CSS px)');
+  process.exit(2);
+}
 
 /** Frames per second of a requestAnimationFrame loop that does nothing, for `secs` seconds. */
 const blankLoop = (page, secs) =>
@@ -196,7 +207,7 @@ try {
     await context.close();
   }
   for (const where of threads) {
-    const { page, errors, context } = await openPage(env, `index.html?bench&worker=${where === 'worker' ? 1 : 0}`);
+    const { page, errors, context } = await openPage(env, `index.html?bench&worker=${where === 'worker' ? 1 : 0}`, { width: vw, height: vh });
     await demoReady(page);
     await page.selectOption('[data-testid="preset"]', presetName);
     for (const [name, value] of presetParams) {
@@ -235,6 +246,8 @@ try {
       }, secs);
     await rawRate(1); // warm-up
     if (where === threads[0]) {
+      // Whether the plots are on the screen at the top of the page (the page skips a playing run's redraws of charts out of view).
+      loops.plots_in_view = await page.evaluate(() => document.getElementById('plots').getBoundingClientRect().top < innerHeight);
       loops.idle_page_fps = await blankLoop(page, 2);
       const box = await page.locator('[data-testid="world"]').boundingBox();
       loops.canvas_size = [Math.round(box.width), Math.round(box.height)];
@@ -249,6 +262,9 @@ try {
         }
         const cmp = page.locator('[data-testid="compare"]');
         if ((await cmp.isChecked()) !== compare) await cmp.click();
+        // The clicks scroll the panel's checkboxes into view: back to the top of the page, as it opens
+        // (the plots lie below the fold at the bench's 1280 × 900 viewport unless --viewport makes it taller).
+        await page.evaluate(() => window.scrollTo(0, 0));
         await page.waitForTimeout(300);
         const rawNow = await rawRate(Math.min(seconds, 2));
         raw = Math.max(raw ?? 0, rawNow);
@@ -322,13 +338,14 @@ try {
 
 const machine = { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, load: os.loadavg()[0] };
 if (json) {
-  console.log(JSON.stringify({ machine, world: worldArg, raw_wasm_steps_per_second: raw, ...loops, results }, null, 2));
+  console.log(JSON.stringify({ machine, world: worldArg, viewport: [vw, vh], raw_wasm_steps_per_second: raw, ...loops, results }, null, 2));
 } else {
   console.log(`${machine.cpu} (${machine.cores} cores), load average ${machine.load.toFixed(1)}; ${worldArg}, speed max, every overlay on`);
   console.log('raw wasm: the same runs in the same browser, nothing drawn, measured just before each row');
   console.log('stepping share: the part of real time the stepping thread (the page\'s, or the worker) spent in the wasm calls');
   console.log(`an empty requestAnimationFrame loop: ${loops.blank_fps.toFixed(0)} fps on a blank page, ${loops.idle_page_fps.toFixed(0)} fps on the demo page with nothing running`);
   console.log(`a loop that only copies a canvas of the world's size (${loops.canvas_size.join(' × ')} px) each frame: ${loops.canvas_copy_fps.toFixed(0)} fps`);
+  console.log(`viewport ${vw} × ${vh} CSS px: the plots are ${loops.plots_in_view ? 'on the screen' : 'below the fold (not redrawn while the runs play)'}`);
   console.log('main CPU / frame: the page\'s main thread\'s CPU time per frame while running (thread time, from the trace)');
   console.log('worker CPU, other CPU: the CPU time of the simulation worker\'s thread, and of every other thread of the browser (compositor, raster, GPU, browser process), per second of real time');
   console.log('draw CPU: the main thread\'s CPU time for one frame\'s drawing (draw() and the canvas flush) on the paused run');

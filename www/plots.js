@@ -215,10 +215,16 @@ export class Plots {
       ctx.strokeStyle = style.colour;
       ctx.setLineDash(style.dash.map((d) => d * devicePixelRatio));
       ctx.beginPath();
+      // One line per pixel column: events closer than a pixel (a maze's thousands of α jumps) would
+      // stroke the same line again (the same pixels, as one path's stroke covers overlaps once, but at
+      // a raster cost of tens of ms per redraw in software rendering).
+      const drawn = new Set();
       for (const i of list) {
         const t = this.times?.[i];
         if (t === undefined) continue;
         const x = Math.round(u.valToPos(t, 'x', true)) + 0.5;
+        if (drawn.has(x)) continue;
+        drawn.add(x);
         ctx.moveTo(x, top);
         ctx.lineTo(x, top + height);
       }
