@@ -6,7 +6,8 @@
 # --converge --low-memory-unused --zero-filled-memory when installed, then
 # the wasm-bindgen CLI (--target web, without the name and producers
 # sections). Checks
-# that the package loads and runs under Node, and prints the raw and gzipped
+# that the package loads and runs under Node and that the module names no
+# directory of this machine, and prints the raw and gzipped
 # size of the .wasm.
 set -euo pipefail
 
@@ -85,6 +86,15 @@ if [ "$optimised" = 0 ]; then
     bindgen "$WASM"
     smoke
 fi
+
+# The module is published (npm package, page): it must not name this
+# machine's directories (scripts/wasm-cargo.sh remaps the cargo home).
+for dir in "${CARGO_HOME:-${HOME:-}/.cargo}" "${HOME:-}" "$PWD"; do
+    if [ "${#dir}" -gt 1 ] && grep -qF "$dir/" "$OUT/munav_bg.wasm"; then
+        echo "build-wasm: $OUT/munav_bg.wasm contains the path $dir/ of this machine" >&2
+        exit 1
+    fi
+done
 
 # The example maps, for the page's "open example map" menu (www/maps.js).
 mkdir -p "$OUT/maps"

@@ -43,6 +43,13 @@ fi
 sub=$1
 shift
 
+# Panic messages carry the source path of the code that panics, and the
+# .wasm ships in the npm package: dependencies' paths under this machine's
+# cargo home are written as /cargo/... (the crate's own are relative, the
+# standard library's are /rustc/<commit>/...). scripts/build-wasm.sh checks
+# that no path of the machine is left in the module.
+export RUSTFLAGS="${RUSTFLAGS:+$RUSTFLAGS }--remap-path-prefix=${CARGO_HOME:-${HOME:-}/.cargo}=/cargo"
+
 case "$(route)" in
 rustup)
     exec cargo "$sub" --target "$TARGET" "$@"
