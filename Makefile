@@ -4,6 +4,8 @@
 # and, for development:
 #   make build  set up and build the wasm package into www/pkg/
 #   make bench  build, then benchmark the wasm module under Node
+#   make bench-ratio  build, then the wasm module against the native build
+#               (interleaved rounds, wall clock and CPU time)
 #   make bench-page  build, then benchmark the demo page in headless Chromium
 #   make package  build, then pack the npm package into target/npm/ and list
 #               the files the crate would carry (cargo package --list, offline)
@@ -23,7 +25,7 @@ define build_pkg
 	if [ -f scripts/vendor.mjs ]; then node scripts/vendor.mjs; fi
 endef
 
-.PHONY: setup build demo test bench bench-page package
+.PHONY: setup build demo test bench bench-ratio bench-page package
 
 setup:
 	bash scripts/setup.sh
@@ -47,6 +49,10 @@ test: setup
 
 bench: build
 	node bench/wasm-bench.mjs
+
+bench-ratio: build
+	cargo build --release
+	node bench/wasm-native.mjs
 
 # The page in headless Chromium at max speed: steps/s and fps (not part of `make test`).
 bench-page: build

@@ -8,8 +8,11 @@
 // that finishes (reached / unreachable / timeout) is restarted with reset().
 // Steps per second = steps done / time spent inside sim.step(), with the
 // recorder on (as in the demo) and off (sim.setRecording(false), the bare
-// step, as `munav bench` measures natively). Wall-clock numbers: they depend
-// on the machine and on what else it is doing.
+// step, as `munav bench` measures natively), per second of wall clock and per
+// second of the process's CPU time (process.cpuUsage(), user + system) spent
+// in those calls. The wall clock also counts the time other processes hold
+// the core, so on a loaded machine the CPU rate is the one to compare;
+// bench/wasm-native.mjs sets both against `munav bench`.
 
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
@@ -47,18 +50,29 @@ function measure(scenario, algorithm, budget = seconds, recording = true) {
     if (!recording) sim.setRecording(false);
     let steps = 0;
     let elapsed = 0;
+    let cpu = 0;
     let runs = 0;
     while (elapsed < budget * 1000) {
+      const c0 = process.cpuUsage();
       const t0 = performance.now();
       const done = sim.step(CHUNK);
       elapsed += performance.now() - t0;
+      const c = process.cpuUsage(c0);
+      cpu += (c.user + c.system) / 1e6;
       steps += done;
       if (sim.status() !== 'running') {
         runs += 1;
         sim.reset();
       }
     }
-    return { steps, seconds: elapsed / 1000, steps_per_second: steps / (elapsed / 1000), runs };
+    return {
+      steps,
+      seconds: elapsed / 1000,
+      steps_per_second: steps / (elapsed / 1000),
+      cpu_seconds: cpu,
+      steps_per_cpu_second: cpu > 0 ? steps / cpu : null,
+      runs,
+    };
   } finally {
     sim.free();
   }

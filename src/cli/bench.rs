@@ -1,6 +1,12 @@
 //! `munav bench [--json]`: steps/s per algorithm and family with the
 //! recorder off and on, closest-obstacle queries/s at three world sizes,
 //! and a 512 × 512 occupancy-map world (build time, µNav steps/s).
+//!
+//! Step rates are given per second of wall clock and per second of the
+//! thread's CPU time (Unix): on a loaded machine the wall clock also counts
+//! the time other processes hold the core, the CPU time does not, so the
+//! CPU rate is the one to compare between sittings and with `make bench`
+//! (wasm under Node, which reports the same two rates).
 
 use std::time::Instant;
 
@@ -25,8 +31,13 @@ pub struct BenchArgs {
     json: bool,
 }
 /// Steps timed per algorithm and family: one run capped at this many
-/// steps, repeated from the start while it finishes sooner.
+/// steps, repeated from the start while it finishes sooner and until at
+/// least [`BENCH_SECONDS`] have been timed.
 const BENCH_STEPS: u64 = 20_000;
+/// The least wall-clock time (s) timed per algorithm and family: 20 000
+/// steps of a fast step are a few milliseconds, too short to average the
+/// machine's interruptions out.
+const BENCH_SECONDS: f64 = 0.1;
 /// Closest-obstacle queries per world size.
 const BENCH_QUERIES: usize = 200_000;
 
@@ -49,6 +60,48 @@ struct StepRate {
     timed_steps: u64,
     seconds: f64,
     steps_per_second: f64,
+    /// The thread's CPU time over the same steps (s) and the steps per
+    /// second of it; `null` where the platform has no thread CPU clock.
+    cpu_seconds: Option<f64>,
+    steps_per_cpu_second: Option<f64>,
+}
+
+/// Wall-clock and CPU time of a piece of work, in seconds.
+#[derive(Clone, Copy)]
+struct Timing {
+    seconds: f64,
+    cpu_seconds: Option<f64>,
+}
+
+/// Times `work` by the wall clock and the calling thread's CPU clock.
+fn timed<T>(work: impl FnOnce() -> T) -> (T, Timing) {
+    let cpu0 = thread_cpu_seconds();
+    let t = Instant::now();
+    let value = work();
+    let seconds = t.elapsed().as_secs_f64();
+    let cpu_seconds = thread_cpu_seconds()
+        .zip(cpu0)
+        .map(|(end, start)| end - start);
+    (
+        value,
+        Timing {
+            seconds,
+            cpu_seconds,
+        },
+    )
+}
+
+/// The calling thread's CPU time (s): `CLOCK_THREAD_CPUTIME_ID`.
+#[cfg(unix)]
+fn thread_cpu_seconds() -> Option<f64> {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
+    Some(t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
+}
+
+/// No thread CPU clock off Unix: the CPU rates are `null`.
+#[cfg(not(unix))]
+fn thread_cpu_seconds() -> Option<f64> {
+    None
 }
 
 #[derive(Serialize)]
@@ -247,23 +300,26 @@ fn grid_map_scenario(as_grid: bool) -> Result<Scenario, Refused> {
 
 /// Steps per second of one algorithm on a scenario: one run of at most
 /// [`BENCH_STEPS`] steps, repeated from the start until that many steps
-/// have been timed. Returns the first run's outcome and the rate.
+/// and [`BENCH_SECONDS`] have been timed. Returns the first run's outcome,
+/// the steps timed and their time.
 fn step_rate(
     scenario: &Scenario,
     algorithm: Algorithm,
     recording: bool,
-) -> Result<(munav::Outcome, u64, f64), Refused> {
+) -> Result<(munav::Outcome, u64, Timing), Refused> {
     let mut sim = Simulation::new(scenario, algorithm)?;
     sim.set_recording(recording);
-    let t = Instant::now();
-    let outcome = sim.run(BENCH_STEPS);
-    let mut timed = outcome.steps.max(1);
-    while timed < BENCH_STEPS {
-        sim.reset();
-        timed += sim.run(BENCH_STEPS - timed).steps.max(1);
-    }
-    let seconds = t.elapsed().as_secs_f64();
-    Ok((outcome, timed, seconds))
+    let ((outcome, steps), timing) = timed(|| {
+        let start = Instant::now();
+        let outcome = sim.run(BENCH_STEPS);
+        let mut steps = outcome.steps.max(1);
+        while steps < BENCH_STEPS || start.elapsed().as_secs_f64() < BENCH_SECONDS {
+            sim.reset();
+            steps += sim.run(BENCH_STEPS).steps.max(1);
+        }
+        (outcome, steps)
+    });
+    Ok((outcome, steps, timing))
 }
 
 /// The dynamic benchmark (see [`Dynamic`]).
@@ -275,10 +331,10 @@ fn dynamic_cost(office: &Scenario) -> Result<Dynamic, Refused> {
     let mut fixed = Vec::new();
     let mut dynamic = Vec::new();
     for _ in 0..DYNAMIC_REPEATS {
-        let (_, timed, seconds) = step_rate(office, Algorithm::MuNav, false)?;
-        fixed.push(seconds / timed as f64);
-        let (_, timed, seconds) = step_rate(&moving, Algorithm::MuNav, false)?;
-        dynamic.push(seconds / timed as f64);
+        let (_, steps, timing) = step_rate(office, Algorithm::MuNav, false)?;
+        fixed.push(timing.seconds / steps as f64);
+        let (_, steps, timing) = step_rate(&moving, Algorithm::MuNav, false)?;
+        dynamic.push(timing.seconds / steps as f64);
     }
     let median = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
@@ -331,7 +387,7 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
         for family in presets::NAMES {
             let scenario = presets::default_scenario(family)?;
             for recording in [false, true] {
-                let (outcome, timed, seconds) = step_rate(&scenario, algorithm, recording)?;
+                let (outcome, timed, timing) = step_rate(&scenario, algorithm, recording)?;
                 let rate = StepRate {
                     algorithm: algorithm.name(),
                     family,
@@ -339,12 +395,19 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
                     status: outcome.status.name(),
                     steps: outcome.steps,
                     timed_steps: timed,
-                    seconds,
-                    steps_per_second: per_second(timed as f64, seconds),
+                    seconds: timing.seconds,
+                    steps_per_second: per_second(timed as f64, timing.seconds),
+                    cpu_seconds: timing.cpu_seconds,
+                    steps_per_cpu_second: timing
+                        .cpu_seconds
+                        .map(|cpu| per_second(timed as f64, cpu)),
                 };
                 if !json {
+                    let cpu = rate
+                        .steps_per_cpu_second
+                        .map_or(String::new(), |r| format!(" {r:>12.0} per CPU second"));
                     emit(&format!(
-                        "steps   {:<11} {:<10} recorder {:<3} {:>6} steps ({:<11}) {:>12.0} steps/s",
+                        "steps   {:<11} {:<10} recorder {:<3} {:>6} steps ({:<11}) {:>12.0} steps/s{cpu}",
                         rate.algorithm,
                         rate.family,
                         if recording { "on" } else { "off" },
@@ -393,22 +456,22 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
     }
     let map = grid_map_scenario(false)?;
     let (edges, build_ms) = build_time(&map);
-    let (_, timed, seconds) = step_rate(&map, Algorithm::MuNav, false)?;
+    let (_, timed, timing) = step_rate(&map, Algorithm::MuNav, false)?;
     let grid = grid_map_scenario(true)?;
     let (grid_edges, grid_build_ms) = build_time(&grid);
-    let (_, grid_timed, grid_seconds) = step_rate(&grid, Algorithm::MuNav, false)?;
+    let (_, grid_timed, grid_timing) = step_rate(&grid, Algorithm::MuNav, false)?;
     let office = presets::default_scenario("office")?;
-    let (_, office_timed, office_seconds) = step_rate(&office, Algorithm::MuNav, false)?;
+    let (_, office_timed, office_timing) = step_rate(&office, Algorithm::MuNav, false)?;
     let grid_map = GridMap {
         rects: map.obstacles.len(),
         edges,
         build_ms,
-        steps_per_second: per_second(timed as f64, seconds),
-        office_steps_per_second: per_second(office_timed as f64, office_seconds),
+        steps_per_second: per_second(timed as f64, timing.seconds),
+        office_steps_per_second: per_second(office_timed as f64, office_timing.seconds),
         grid_obstacle: GridObstacle {
             edges: grid_edges,
             build_ms: grid_build_ms,
-            steps_per_second: per_second(grid_timed as f64, grid_seconds),
+            steps_per_second: per_second(grid_timed as f64, grid_timing.seconds),
         },
     };
     if !json {
@@ -454,4 +517,33 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
         emit(&serde_json::to_string(&report)?)?;
     }
     Ok(())
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::timed;
+    use std::time::{Duration, Instant};
+
+    #[test]
+    fn the_cpu_clock_counts_work_and_not_waiting() {
+        let ((), waiting) = timed(|| std::thread::sleep(Duration::from_millis(60)));
+        let cpu = waiting.cpu_seconds.unwrap_or(f64::NAN);
+        assert!(waiting.seconds >= 0.06, "{}", waiting.seconds);
+        assert!((0.0..0.03).contains(&cpu), "asleep: {cpu} s of CPU");
+        let (sum, working) = timed(|| {
+            let start = Instant::now();
+            let mut sum = 0_u64;
+            while start.elapsed() < Duration::from_millis(60) {
+                sum = sum.wrapping_add(std::hint::black_box(1));
+            }
+            sum
+        });
+        std::hint::black_box(sum);
+        let cpu = working.cpu_seconds.unwrap_or(f64::NAN);
+        assert!(
+            cpu > 0.0 && cpu <= working.seconds + 1e-3,
+            "busy: {cpu} s of CPU in {} s",
+            working.seconds
+        );
+    }
 }
