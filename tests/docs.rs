@@ -1,6 +1,7 @@
 //! The published documentation: the README's Rust example is the crate
 //! documentation's first example (so the first thing docs.rs shows is what
-//! the README promises, and `cargo test` runs it as a doctest), and the
+//! the README promises, and `cargo test` runs it as a doctest), the
+//! README's figure and the output it quotes are today's runs, and the
 //! scenario format's version in docs/FORMAT.md is the crate's.
 
 #![expect(
@@ -59,4 +60,92 @@ fn the_format_reference_names_the_current_version() {
         format.contains(&current),
         "docs/FORMAT.md does not say: {current}"
     );
+}
+
+/// `x` cut (not rounded) to `decimals` decimals, as the README quotes a
+/// long number followed by "…".
+fn cut(x: f64, decimals: usize) -> String {
+    let long = format!("{x:.12}");
+    let point = long.find('.').unwrap_or(long.len());
+    format!("{}…", &long[..(point + 1 + decimals).min(long.len())])
+}
+
+/// The README's text with every run of whitespace one space (its lines
+/// wrap inside quoted output).
+fn readme_words() -> String {
+    read("README.md")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[test]
+fn the_readme_figure_and_its_caption_are_todays_runs() {
+    use munav::Algorithm;
+    use munav::analysis::experiments::{trace, trajectory_figure};
+    // What `cargo run --release --example readme_figure` draws.
+    let scenario = munav::scenario::presets::default_scenario("spirals").expect("preset");
+    let algorithms = [Algorithm::MuNav, Algorithm::Bug2Left, Algorithm::Bug2Right];
+    let traces: Vec<_> = algorithms
+        .iter()
+        .map(|&a| trace(&scenario, a, scenario.max_steps, &[]).0)
+        .collect();
+    let panels: Vec<_> = traces.iter().map(|t| (&scenario, t)).collect();
+    let title = "default 'spirals' scenario (start: green dot, goal: red ring)";
+    assert!(
+        trajectory_figure(title, &panels) == read("docs/readme-figure.svg"),
+        "docs/readme-figure.svg is not what today's code draws: \
+         run `cargo run --release --example readme_figure`"
+    );
+    let steps: Vec<_> = traces.iter().map(|t| t.record.steps).collect();
+    let caption = format!(
+        "µNav {} steps, Bug2 left {}, Bug2 right {}",
+        steps[0], steps[1], steps[2]
+    );
+    assert!(
+        readme_words().contains(&caption),
+        "README.md's figure caption does not say: {caption}"
+    );
+}
+
+#[test]
+fn the_readme_node_example_prints_what_the_readme_says() {
+    use munav::sim::Simulation;
+    // The example's run, natively (tests/parity.rs: the wasm build's runs
+    // are the same to the last bit).
+    let scenario =
+        munav::scenario::presets::generate("spirals", &[("n".to_owned(), 2.0)]).expect("preset");
+    let mut sim = Simulation::new(&scenario, munav::Algorithm::MuNav).expect("simulation");
+    let o = sim.run(scenario.max_steps);
+    let outcome = format!(
+        "{{ status: '{}', reached: {}, steps: {}, path_length: {}, time: {}, contacts: {}, \
+         obstacle_contacts: {}, min_clearance: {} }}",
+        o.status.name(),
+        o.reached,
+        o.steps,
+        cut(o.path_length, 2),
+        o.time,
+        o.contacts,
+        o.obstacle_contacts,
+        cut(o.min_clearance, 3)
+    );
+    let recorder = sim.recorder();
+    let xy = recorder.trajectory();
+    let alpha_hat = recorder
+        .channel_by_name("alpha_hat")
+        .expect("α̂ is recorded");
+    let samples = format!(
+        "{} samples; last position ({:.2}, {:.2}) m; final α̂ {:.3} rad",
+        recorder.len(),
+        xy[xy.len() - 2],
+        xy[xy.len() - 1],
+        alpha_hat[alpha_hat.len() - 1]
+    );
+    let readme = readme_words();
+    for printed in [outcome, samples] {
+        assert!(
+            readme.contains(&format!("`{printed}`")),
+            "README.md does not quote what its Node example prints: `{printed}`"
+        );
+    }
 }
