@@ -701,7 +701,13 @@ impl Simulation {
                 end = near_second;
             }
         }
-        self.path_length += (corner - start).norm() + (end - corner).norm();
+        // The second leg's length only when there is one (+0 adds nothing).
+        let first_leg = (corner - start).norm();
+        self.path_length += if corner == end {
+            first_leg
+        } else {
+            first_leg + (end - corner).norm()
+        };
         self.position = end;
         self.steps += 1;
         if !reached && (self.world.is_dynamic() || !self.fired.is_empty()) {

@@ -1730,6 +1730,8 @@ pub struct MuNav {
     name: &'static str,
     params: Params,
     dt: f64,
+    /// What depends only on the parameters and `dt`, computed once.
+    fixed: Fixed,
     switching: bool,
     mode: Mode,
     tangent: Tangent,
@@ -1791,6 +1793,29 @@ pub struct MuNav {
     /// The latest step's U, UL, γ, s, α and weights, for [`MuNav::detectors`]
     /// (the other detectors are the controller's own state).
     latest: Latest,
+}
+
+/// The per-step constants of a controller: functions of its parameters and
+/// time step alone, computed when those are set (the same operations on
+/// the same numbers as at each step, so the same bits).
+#[derive(Clone, Copy, Debug)]
+struct Fixed {
+    /// The low-pass filters' fraction per step, `dt/(T + dt)`, for γ
+    /// (T = [`GAMMA_FILTER_TIME`]) and for the range (T = [`RANGE_FILTER_TIME`]).
+    gamma_fraction: f64,
+    range_fraction: f64,
+    /// Rule 3's `ratio = ULmax/UL0`.
+    ul_ratio: f64,
+}
+
+impl Fixed {
+    fn of(params: &Params, dt: f64) -> Fixed {
+        Fixed {
+            gamma_fraction: dt / (GAMMA_FILTER_TIME + dt),
+            range_fraction: dt / (RANGE_FILTER_TIME + dt),
+            ul_ratio: params.ul_max / params.ul0,
+        }
+    }
 }
 
 /// What [`MuNav::detectors`] reports that the controller does not keep as
@@ -1876,6 +1901,7 @@ impl MuNav {
             name: "munav",
             params,
             dt: DEFAULT_TIME_STEP,
+            fixed: Fixed::of(&params, DEFAULT_TIME_STEP),
             switching: true,
             mode: Mode::Normal,
             tangent: Tangent::Left,
@@ -1967,6 +1993,7 @@ impl MuNav {
             });
         }
         self.dt = dt;
+        self.fixed = Fixed::of(&self.params, dt);
         Ok(self)
     }
 
@@ -2147,7 +2174,7 @@ impl MuNav {
             return g;
         };
         let predicted = self.turned(prev);
-        let a = self.dt / (GAMMA_FILTER_TIME + self.dt);
+        let a = self.fixed.gamma_fraction;
         // The wrapped angle from the prediction to g, in (−π, π], is the
         // atan2 of their cross and dot products; the prediction (unit) is
         // turned by the filter's fraction of it.
@@ -2225,7 +2252,7 @@ impl MuNav {
         match reading {
             Some(r) if r.norm().is_finite() && r.norm() > 0.0 => {
                 let rho = r.norm();
-                let a = self.dt / (RANGE_FILTER_TIME + self.dt);
+                let a = self.fixed.range_fraction;
                 let filtered = self.r_smooth.map_or(rho, |prev| {
                     let predicted = self.carried(prev);
                     let range = predicted.norm();
@@ -2381,7 +2408,7 @@ impl MuNav {
         let raw = self.gamma_prev.map(|prev| (prev, wrap_angle(gamma - prev)));
         let (d_gamma, d_gamma_filtered) = match (raw, self.gamma_filtered) {
             (Some((_, d)), Some(prev_filtered)) => {
-                let a = dt / (GAMMA_FILTER_TIME + dt);
+                let a = self.fixed.gamma_fraction;
                 let step = a * wrap_angle(gamma - prev_filtered);
                 self.gamma_filtered = Some(wrap_angle(prev_filtered + step));
                 (d, step)
@@ -2441,8 +2468,7 @@ impl MuNav {
         let alpha = self.builder.alpha();
 
         // Rule 3.
-        let ratio = self.params.ul_max / self.params.ul0;
-        let ul = self.params.ul0 * self.rule3_gain(alpha, ratio);
+        let ul = self.params.ul0 * self.rule3_gain(alpha, self.fixed.ul_ratio);
         self.ul_peak = self.ul_peak.max(ul);
 
         // Rules 1 and 2 (switch A).
