@@ -1747,6 +1747,8 @@ pub struct MuNav {
     name: &'static str,
     params: Params,
     dt: f64,
+    /// What depends only on the parameters and `dt`, computed once.
+    fixed: Fixed,
     switching: bool,
     mode: Mode,
     tangent: Tangent,
@@ -1814,6 +1816,36 @@ pub struct MuNav {
     /// The latest step's U, UL, γ, s, α and weights, for [`MuNav::detectors`]
     /// (the other detectors are the controller's own state).
     latest: Latest,
+}
+
+/// The per-step constants of a controller: functions of its parameters and
+/// time step alone, computed when those are set (the same operations on
+/// the same numbers as at each step, so the same bits).
+#[derive(Clone, Copy, Debug)]
+struct Fixed {
+    /// The low-pass filters' fraction per step, `dt/(T + dt)`, for γ
+    /// (T = [`GAMMA_FILTER_TIME`]) and for the range (T = [`RANGE_FILTER_TIME`]).
+    gamma_fraction: f64,
+    range_fraction: f64,
+    /// The same for the range noise's variance (T = [`RANGE_NOISE_TIME`]),
+    /// and the process noise q = [`RANGE_MODEL_RATE`]·dt of the range
+    /// filter's gain (m).
+    noise_fraction: f64,
+    range_model_step: f64,
+    /// Rule 3's `ratio = ULmax/UL0`.
+    ul_ratio: f64,
+}
+
+impl Fixed {
+    fn of(params: &Params, dt: f64) -> Fixed {
+        Fixed {
+            gamma_fraction: dt / (GAMMA_FILTER_TIME + dt),
+            range_fraction: dt / (RANGE_FILTER_TIME + dt),
+            noise_fraction: dt / (RANGE_NOISE_TIME + dt),
+            range_model_step: RANGE_MODEL_RATE * dt,
+            ul_ratio: params.ul_max / params.ul0,
+        }
+    }
 }
 
 /// What [`MuNav::detectors`] reports that the controller does not keep as
@@ -1899,6 +1931,7 @@ impl MuNav {
             name: "munav",
             params,
             dt: DEFAULT_TIME_STEP,
+            fixed: Fixed::of(&params, DEFAULT_TIME_STEP),
             switching: true,
             mode: Mode::Normal,
             tangent: Tangent::Left,
@@ -1992,6 +2025,7 @@ impl MuNav {
             });
         }
         self.dt = dt;
+        self.fixed = Fixed::of(&self.params, dt);
         Ok(self)
     }
 
@@ -2172,7 +2206,7 @@ impl MuNav {
             return g;
         };
         let predicted = self.turned(prev);
-        let a = self.dt / (GAMMA_FILTER_TIME + self.dt);
+        let a = self.fixed.gamma_fraction;
         // The wrapped angle from the prediction to g, in (−π, π], is the
         // atan2 of their cross and dot products; the prediction (unit) is
         // turned by the filter's fraction of it.
@@ -2308,14 +2342,14 @@ impl MuNav {
             // variance for white noise; ≈ 0 for a prediction error that
             // changes smoothly (a corner rounded without noise).
             let d = nu - prev;
-            let b = self.dt / (RANGE_NOISE_TIME + self.dt);
+            let b = self.fixed.noise_fraction;
             self.range_noise_var += b * (0.5 * d * d - self.range_noise_var);
         }
-        let cap = self.dt / (RANGE_FILTER_TIME + self.dt);
+        let cap = self.fixed.range_fraction;
         if !(self.range_noise_var > 0.0) {
             return (cap, false);
         }
-        let l = RANGE_MODEL_RATE * self.dt / self.range_noise_var.sqrt();
+        let l = self.fixed.range_model_step / self.range_noise_var.sqrt();
         let gain = l * ((l * l + 4.0).sqrt() - l) / 2.0;
         if gain < cap {
             (gain, true)
@@ -2459,7 +2493,7 @@ impl MuNav {
         let raw = self.gamma_prev.map(|prev| (prev, wrap_angle(gamma - prev)));
         let (d_gamma, d_gamma_filtered) = match (raw, self.gamma_filtered) {
             (Some((_, d)), Some(prev_filtered)) => {
-                let a = dt / (GAMMA_FILTER_TIME + dt);
+                let a = self.fixed.gamma_fraction;
                 let step = a * wrap_angle(gamma - prev_filtered);
                 self.gamma_filtered = Some(wrap_angle(prev_filtered + step));
                 (d, step)
@@ -2519,8 +2553,7 @@ impl MuNav {
         let alpha = self.builder.alpha();
 
         // Rule 3.
-        let ratio = self.params.ul_max / self.params.ul0;
-        let ul = self.params.ul0 * self.rule3_gain(alpha, ratio);
+        let ul = self.params.ul0 * self.rule3_gain(alpha, self.fixed.ul_ratio);
         self.ul_peak = self.ul_peak.max(ul);
 
         // Rules 1 and 2 (switch A).
