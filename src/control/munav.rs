@@ -2350,7 +2350,9 @@ impl MuNav {
             return (cap, false);
         }
         let l = self.fixed.range_model_step / self.range_noise_var.sqrt();
-        let gain = l * ((l * l + 4.0).sqrt() - l) / 2.0;
+        // λ(√(λ² + 4) − λ)/2, written without the cancellation that makes
+        // it 0 instead of ≈ 1 for a large λ (σ̂ ≈ 0, no noise).
+        let gain = 2.0 * l / ((l * l + 4.0).sqrt() + l);
         if gain < cap {
             (gain, true)
         } else {
