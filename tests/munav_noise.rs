@@ -105,7 +105,7 @@ fn smooth_bearing_keeps_the_noisy_s_shaped_run_short() -> Result<(), ScenarioErr
 /// room once more (measured, noise seeds 1–8: 2 808–4 714 steps, median
 /// 2 824, against 1 123 noise-free). With the filter's gain set by the
 /// noise it measures, the runs take about as long as noise-free (measured:
-/// 1 081–1 157 steps on seven seeds, 7 423 on one; median 1 104).
+/// 1 089–1 130 steps on seven seeds, 4 054 on one; median 1 110).
 #[test]
 fn smooth_range_adapts_to_the_noise_in_the_rooms_scene() -> Result<(), ScenarioError> {
     let mut steps = Vec::new();

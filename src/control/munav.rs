@@ -551,7 +551,8 @@
 //!   seeds 1–6 within 40 000 steps); `keep_hand`'s test uses maze seed 114,
 //!   where the releases still restart the wall following at random (0 of 6
 //!   without it, 6 of 6 with it).
-//! - **The noise row's rise at 10° (rooms; measured, not changed).** The
+//! - **The noise row's rise at 10° (rooms; `smooth_range`'s gain set by the
+//!   noise it measures, changed).** The
 //!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
 //!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
 //!   RESULTS.md's noise table). On the default `rooms` scene, 8 seeds per
@@ -584,6 +585,71 @@
 //!   step, αub 1.21 per metre), but the success benchmark noise-free
 //!   1 203 → 1 201 of 1 212 runs (seeds 0–3), one run with a contact at
 //!   the noise bounds (seed 0), and s-shaped Ω 1.20 ± 1.53 → 1.76 ± 3.52.
+//!
+//!   The quantity that flips is Wf (8). Near U = UL its sigmoid rises from
+//!   ≈ 0 to ≈ 1 within ΔU ≈ 1 (λ2 = 5; at UL ≈ 11.8 its midpoint is
+//!   U ≈ 12.5), while the range the 0.1 s filter leaves at 0.02 m of noise
+//!   (σ ≈ 0.009 m) moves U by ≈ ±1.2 (dU/dρ ≈ −135 m⁻¹ at ρ_L = 0.23 m).
+//!   Trace (seed 1, range noise alone, steps 760–820 on the inner room's
+//!   wall): on single steps Wf jumps to 0.4–0.99. The command turns
+//!   0.3–0.8 rad away from the wall, and up to 1.1 rad back at the next
+//!   step. Each such kick adds ≈ 0.15 rad to αub through the filtered γ.
+//!   The zig-zag is a real turn of F_R, so it does belong in αub (13)
+//!   (`smooth_bearing` passes the robot's own turns, as it should, and
+//!   αub's filter takes a sixth of each). What is wrong is the estimate of ρ
+//!   that drives it. A fixed longer time constant lags without noise and is
+//!   still too fast at 0.05 m.
+//!
+//!   So `smooth_range` now sets its gain from the noise it measures. The
+//!   gain is the steady-state Kalman gain `2λ/(√(λ² + 4) + λ)`, with
+//!   λ = q/σ̂ and q = [`RANGE_MODEL_RATE`]·dt = 0.002 m per step (what
+//!   the prediction may miss per step). σ̂² is half the mean square, over
+//!   [`RANGE_NOISE_TIME`] = 1 s, of the change of the innovation (reading −
+//!   prediction) between steps. That is σ² for white noise and ≈ 0 for a
+//!   smoothly changing prediction error, such as a corner rounded without
+//!   noise. The gain is never above the 0.1 s filter's (1/3 per step).
+//!   At 0.02 m it is ≈ 0.1 (≈ 0.45 s), at 0.03 m ≈ 0.065, at 0.05 m
+//!   ≈ 0.04. While the gain is below 1/3, the prediction is the carried
+//!   previous closest point seen along the reading's direction, which is
+//!   exact for a flat wall and for a point. The carried point's distance
+//!   (the prediction at 1/3) is s²/2ρ too far after a step s along a wall
+//!   (0.0016 m at ρ = 0.2 m), which a slow filter accumulates to
+//!   ≈ (1 − K)/K times that: ≈ 0.02 m at 0.03 m of noise, the robot riding
+//!   2 cm inside the equipotential. Without noise, σ̂ = 0 and the filter
+//!   is exactly as before: noise-free runs are bit-identical (the parity
+//!   corpus' noise-free lines, every noise-free row of the table and the
+//!   noise-free success benchmark unchanged).
+//!
+//!   Measured (`munav experiments`, world seed 0; the success benchmark
+//!   `--family success --algorithm munav --noise-level 0|3 --seed 0..7`;
+//!   before → after):
+//!   - the noise study's Ω at 0°, 2°, 5°, 10°, 15°, 20°, 30°: 1.06, 0.99,
+//!     0.91, 1.28, 1.15, 1.49, 0.85 → 1.06, 0.97, 1.01, 0.95, 0.84, 0.75,
+//!     0.73. It now falls (least-squares slope < 0), and its one rise
+//!     (2° → 5°, 0.97 → 1.01) does not appear in both halves of the seeds.
+//!     Rooms at 10° 3.46 → 1.56, at 20° 4.54 → 1.50. The default rooms
+//!     scene at 10° / 0.02 m, noise seeds 1–8: median 2 824 → 1 110 steps
+//!     (noise-free 1 123);
+//!   - every other row of the table unchanged;
+//!   - success at the noise bounds: seeds 0–7 100, 99, 98, 98, 100, 99,
+//!     98, 99 % → 98, 97, 99, 99, 99, 99, 100, 100 % (799 → 799 of 808
+//!     runs), 0 contacts.
+//!
+//!   Variants measured and not kept (the same commands):
+//!   - the gain from the innovations' own mean square, with the carried
+//!     point's distance as the prediction throughout: Ω 1.06, 1.04, 1.01,
+//!     0.89, 0.90, 0.79, 0.58; at the noise bounds 100, 96, 99, 99, 99,
+//!     100, 98, 99 % (790 of 808), with one run with a contact
+//!     (`maze cols=15 rows=16 cell=2.68 thickness=0.26 placement=2 seed=66`,
+//!     noise seed 67, step 22 456). There, with the 2 cm bias above, a
+//!     held reading of the side wall led the robot into a wall end;
+//!   - the projected prediction at every gain: the noise-free rows change
+//!     (office-bottom 2.48 → 3.32, s-shaped 1.20 → 1.23), and Ω rises at
+//!     2° → 5° and 15° → 20° in both halves of the seeds;
+//!   - the projection only while slowed, σ̂² from the innovations' mean
+//!     square: noise-free success 100.0, 99.0, 98.7, 98.7 % (seeds 0–3),
+//!     because transients such as a corner rounded without noise read as
+//!     noise.
 //! - **Passing the goal with α > αub (extension `near_goal`).** After the
 //!   noise section, the default failed on 16 of the benchmark's 303 worlds
 //!   noise-free (13 perfect mazes, 3 with loops; all timeouts at 50× the
@@ -2346,7 +2412,7 @@ impl MuNav {
             self.range_noise_var += b * (0.5 * d * d - self.range_noise_var);
         }
         let cap = self.fixed.range_fraction;
-        if !(self.range_noise_var > 0.0) {
+        if self.range_noise_var.is_nan() || self.range_noise_var <= 0.0 {
             return (cap, false);
         }
         let l = self.fixed.range_model_step / self.range_noise_var.sqrt();
