@@ -135,7 +135,9 @@ fn corridor_loops_run_algorithm_one_with_segment_extensions() -> Result<(), Scen
     let paper = draws(MuNav::paper(params)?)?;
     let ext = draws(MuNav::new(params)?)?;
     assert!(paper <= 3, "paper: {paper} leave points");
-    assert!(ext >= 10, "extended: {ext} leave points");
+    // Measured: 9 (the run reaches at step 8 812; before the corridor
+    // shuttle was ended by `keep_hand`, 10 or more in 19 000 steps).
+    assert!(ext >= 6, "extended: {ext} leave points");
     Ok(())
 }
 
@@ -407,14 +409,12 @@ fn the_goal_passed_at_close_range_releases_with_near_goal() -> Result<(), Scenar
 /// points from step 19 855 on, because the tangent choice (5) at each Rule
 /// 1 switch reversed the direction in which it followed the walls. That
 /// maze is solved without `keep_hand` since `switch_segments` reads α̂ at
-/// the Rule 1 catch (module docs, "The release's winding"), so the test
-/// uses maze seed 114 of the same generator, where without `keep_hand`
-/// the releases still restart the wall following in a new direction
-/// every few thousand steps (13 of them in 40 000 steps, none reaching the
-/// goal's half of the maze). With `keep_hand` the side is kept from α = 8π
-/// on and the traversal of the walls goes on. Measured over K2's seeds
-/// 1–6 within 40 000 steps: 6 of 6 with it (at most 33 630 steps), none
-/// without, none for the paper's algorithm.
+/// the Rule 1 catch (module docs, "The release's winding"), and maze seed
+/// 114, which this test used next, since a release is counted once
+/// (module docs, "The corridor shuttle"), so the test uses maze seed 121
+/// of the same generator. Measured over K2's seeds 1–6 within 40 000
+/// steps: 6 of 6 with `keep_hand` (at most 16 296 steps), none without,
+/// 1 of 6 for the paper's algorithm.
 #[test]
 fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioError> {
     let mut s = maze(&[
@@ -426,7 +426,7 @@ fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioE
         ("braid", 0.0),
         ("rooms", 0.0),
         ("method", 1.0),
-        ("seed", 114.0),
+        ("seed", 121.0),
     ])?;
     let without = Params {
         extensions: Extensions {
@@ -435,7 +435,7 @@ fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioE
         },
         ..Params::default()
     };
-    let (mut with_reached, mut without_reached) = (0, 0);
+    let (mut with_reached, mut without_reached, mut paper_reached) = (0, 0, 0);
     for seed in 1..=6 {
         s.seed = seed;
         s.munav = None;
@@ -443,13 +443,13 @@ fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioE
         assert_eq!(with.contacts, 0);
         with_reached += u32::from(with.reached);
         let paper = run_unrecorded(&s, Algorithm::MuNavPaper, 40_000)?;
-        assert!(!paper.reached, "seed {seed}, munav-paper: {paper:?}");
+        paper_reached += u32::from(paper.reached);
         s.munav = Some(without);
         let off = run_unrecorded(&s, Algorithm::MuNav, 40_000)?;
         assert_eq!(off.contacts, 0);
         without_reached += u32::from(off.reached);
     }
-    // Measured: 6 of 6 with, 0 of 6 without.
+    // Measured: 6 of 6 with, 0 of 6 without, 1 of 6 for munav-paper.
     assert!(
         with_reached >= 5,
         "keep_hand on: {with_reached} of 6 reached"
@@ -457,6 +457,10 @@ fn a_kept_hand_ends_the_shuttle_between_release_points() -> Result<(), ScenarioE
     assert_eq!(
         without_reached, 0,
         "keep_hand off: {without_reached} of 6 reached"
+    );
+    assert!(
+        paper_reached <= 2,
+        "munav-paper: {paper_reached} of 6 reached"
     );
     Ok(())
 }
@@ -504,5 +508,67 @@ fn a_caught_release_keeps_the_normal_laws_winding() -> Result<(), ScenarioError>
     );
     let paper = run_unrecorded(&s, Algorithm::MuNavPaper, s.max_steps)?;
     assert!(paper.reached && paper.contacts == 0, "{paper:?}");
+    Ok(())
+}
+
+/// Failure class "a release counted twice": in `s-shaped d=6
+/// start_inside=0 goal_inside=0 angle=90` Rule 2 releases the robot with
+/// U > 0 (step 343) and the normal law turns it to the goal two steps
+/// later. `heading_segments` used to end the segment at that γ crossing
+/// and the paper's leave at U = 0 followed (step 395): α gained 2·2π/K1
+/// for one release, the release inside the first arm that the paper's
+/// algorithm takes (α = αub at step 828) never came, and the robot
+/// shuttled along the S (10 518 steps). The crossing is now the segment's
+/// leave only if Rule 1 comes before U returns to 0: 1 442 steps, as
+/// `munav-paper` (1 429).
+#[test]
+fn a_release_that_reaches_free_space_is_counted_once() -> Result<(), ScenarioError> {
+    let params: Vec<(String, f64)> = [
+        ("d", 6.0),
+        ("start_inside", 0.0),
+        ("goal_inside", 0.0),
+        ("angle", 90.0),
+    ]
+    .iter()
+    .map(|&(k, v)| (k.to_string(), v))
+    .collect();
+    let s = munav::scenario::presets::generate("s-shaped", &params)?;
+    let o = run_unrecorded(&s, Algorithm::MuNav, s.max_steps)?;
+    assert!(o.reached && o.contacts == 0, "{o:?}");
+    assert!(o.steps < 2_000, "{} steps", o.steps);
+    let paper = run_unrecorded(&s, Algorithm::MuNavPaper, s.max_steps)?;
+    assert!(paper.reached && paper.contacts == 0, "{paper:?}");
+    assert!(paper.steps < 2_000, "munav-paper: {} steps", paper.steps);
+    Ok(())
+}
+
+/// Failure class "the corridor shuttle": in `office n=5 configuration=1`
+/// Rule 2 releases the robot at an end of the corridor, heading to the
+/// goal along the wall's line, Rule 1 catches it within 0.8 m on the
+/// door's other jamb, nearly head-on, and (5) picks the side that enters
+/// the end room and follows the whole top wing's outside to the other end,
+/// where the same happens: every leg a zero segment (α + 2π/K1), until
+/// `keep_hand` kept the side at α = 8π (41 463 steps). `keep_hand` now
+/// also keeps the side where (5) would reverse it at the second such catch
+/// in a row on one obstacle segment: 6 917 steps. Without `keep_hand` the
+/// shuttle goes on past the budget below.
+#[test]
+fn a_second_reversal_in_a_corridor_shuttle_keeps_the_hand() -> Result<(), ScenarioError> {
+    let params: Vec<(String, f64)> = [("n", 5.0), ("configuration", 1.0)]
+        .iter()
+        .map(|&(k, v)| (k.to_string(), v))
+        .collect();
+    let mut s = munav::scenario::presets::generate("office", &params)?;
+    let o = run_unrecorded(&s, Algorithm::MuNav, 12_000)?;
+    assert!(o.reached && o.contacts == 0, "{o:?}");
+    s.munav = Some(Params {
+        extensions: Extensions {
+            keep_hand: false,
+            ..Extensions::default()
+        },
+        ..Params::default()
+    });
+    let off = run_unrecorded(&s, Algorithm::MuNav, 12_000)?;
+    assert!(!off.reached && off.contacts == 0, "keep_hand off: {off:?}");
     Ok(())
 }

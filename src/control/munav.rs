@@ -1751,6 +1751,16 @@ pub struct MuNav {
     /// Extension `switch_segments`: Rule 2 released boundary following
     /// while U > 0, and no leave point has come since.
     switched_to_goal: bool,
+    /// Extension `heading_segments`: γ crossed 0 under the normal law after
+    /// boundary following on this segment, with U > 0; α̂ and the segment's
+    /// αub integral there. It is the segment's leave only if Rule 1 comes
+    /// before U returns to 0 (module docs, "The release counted once").
+    heading_crossing: Option<(f64, f64)>,
+    /// Extension `keep_hand`: a Rule 1 switch catching a release with U > 0
+    /// ended a zero segment where (5) reversed the side, and no other such
+    /// switch, nor a leave at U = 0, has come since (module docs, "The
+    /// corridor shuttle").
+    shuttle_reversal: bool,
     last_reading: Option<Vector2<f64>>,
     held_time: f64,
     /// Extension `hold_dropouts`: the disc the last real reading proved
@@ -1895,6 +1905,8 @@ impl MuNav {
             ul_peak: params.ul0,
             followed_since_hit: false,
             switched_to_goal: false,
+            heading_crossing: None,
+            shuttle_reversal: false,
             last_reading: None,
             held_time: 0.0,
             free_disc: None,
@@ -2298,6 +2310,14 @@ impl MuNav {
         self.builder.on_segment(self.alpha_hat);
     }
 
+    /// A segment made by an extension that began at α̂ = `alpha_hat_h`
+    /// (an earlier step of this segment) and is read now.
+    fn begin_segment_at(&mut self, alpha_hat_h: f64) {
+        self.begin_segment();
+        self.builder.hit(alpha_hat_h);
+        self.builder.on_segment(self.alpha_hat);
+    }
+
     /// A leave point at α̂ = `alpha_hat` (Algorithm 1 lines 5–21, with the
     /// rounding tolerance `tolerance`), K2 drawn from `rng`.
     fn end_segment(&mut self, alpha_hat: f64, tolerance: f64, rng: &mut ChaCha8Rng) {
@@ -2329,6 +2349,35 @@ impl MuNav {
         self.tangent = choose_tangent(f);
         if self.builder.alpha() >= KEEP_HAND_ALPHA {
             self.hand_kept = true;
+        }
+    }
+
+    /// The tangent choice (5) at a Rule 1 switch that catches a Rule 2
+    /// release made with U > 0, after the segment it ends has been counted.
+    /// With extension `keep_hand`, where that segment was a zero segment
+    /// (Algorithm 1 line 10) and (5) reverses the side at the second such
+    /// switch in a row on one obstacle segment, the robot has gone out and
+    /// back along one boundary between two release points (one period of
+    /// Theorem 9's case 2a loop): the side is kept from then on, as from
+    /// [`KEEP_HAND_ALPHA`] (module docs, "The corridor shuttle").
+    fn choose_hand_after_release(&mut self, f: Vector2<f64>) {
+        if !self.params.extensions.keep_hand || self.hand_kept {
+            self.choose_hand(f, false);
+            return;
+        }
+        let before = self.tangent;
+        self.choose_hand(f, false);
+        let zero = self.builder.last_branch() == Some(LeaveBranch::Zero);
+        if zero && self.tangent != before {
+            // The second reversal in a row ends one period of the shuttle
+            // (out and back): the side is kept from the next switch on.
+            if std::mem::take(&mut self.shuttle_reversal) {
+                self.hand_kept = true;
+            } else {
+                self.shuttle_reversal = true;
+            }
+        } else {
+            self.shuttle_reversal = false;
         }
     }
 
@@ -2423,19 +2472,26 @@ impl MuNav {
                 && self.followed_since_hit
                 && heads_to_goal
                 && !self.near_goal_release
+                && self.heading_crossing.is_none()
             {
                 // Extension `heading_segments`: heading to the goal again
                 // after boundary following, with U still > 0, ends the
                 // segment and starts the next one, as a leave and a hit
-                // would.
-                self.end_segment(self.alpha_hat, self.builder.tolerance(), rng);
-                self.begin_segment();
+                // would, if Rule 1 switches before U returns to 0;
+                // otherwise the paper's leave at U = 0 is the segment's
+                // only one (module docs, "The release counted once").
+                self.heading_crossing = Some((self.alpha_hat, self.segment_alpha_ub));
+                self.followed_since_hit = false;
+                self.segment_alpha_ub += ub_increment;
+                self.builder.on_segment(self.alpha_hat);
             } else {
                 self.segment_alpha_ub += ub_increment;
                 self.builder.on_segment(self.alpha_hat);
             }
         } else if self.in_segment {
             self.in_segment = false;
+            self.heading_crossing = None;
+            self.shuttle_reversal = false;
             self.end_segment(self.alpha_hat, self.builder.tolerance(), rng);
         }
         let alpha = self.builder.alpha();
@@ -2451,6 +2507,17 @@ impl MuNav {
             match self.mode {
                 Mode::Normal => {
                     if fg < 0.0 {
+                        let released_with_u =
+                            self.switched_to_goal || self.heading_crossing.is_some();
+                        if let Some((crossing, ub)) = self.heading_crossing.take() {
+                            // Extension `heading_segments`: the crossing was
+                            // the segment's leave, and the next segment's hit.
+                            let since = self.segment_alpha_ub - ub;
+                            self.segment_alpha_ub = ub;
+                            self.end_segment(crossing, self.builder.tolerance(), rng);
+                            self.begin_segment_at(crossing);
+                            self.segment_alpha_ub = since;
+                        }
                         if std::mem::take(&mut self.switched_to_goal) {
                             // Extension `switch_segments`: the segment that
                             // Rule 2's release began to end ends here, with
@@ -2473,7 +2540,11 @@ impl MuNav {
                         }
                         // (5) again: Rule 1 is the paper's "approaching an
                         // obstacle" (module docs, "Tangent choice").
-                        self.choose_hand(f, caught);
+                        if released_with_u && !caught {
+                            self.choose_hand_after_release(f);
+                        } else {
+                            self.choose_hand(f, caught);
+                        }
                         self.mode = Mode::BoundaryFollowing;
                         self.followed_since_hit = true;
                         // A caught `near_goal` release does not restart
