@@ -85,8 +85,11 @@ fn smooth_bearing_keeps_the_noisy_s_shaped_run_short() -> Result<(), ScenarioErr
         ..base
     };
     let (reached_without, steps_without, _) = over_seeds(Algorithm::MuNav, without)?;
+    // Measured: 9 495 steps without, 7 445 with (+28 %; +30 % or more
+    // before a release was counted once, which halved what each spurious
+    // `heading_segments` crossing adds to α).
     assert!(
-        reached_without < 6 || steps_without * 10 > steps_base * 13,
+        reached_without < 6 || steps_without * 10 > steps_base * 12,
         "without smooth_bearing: {reached_without} reached in {steps_without} steps (with: {steps_base})"
     );
     let paper = over_seeds(Algorithm::MuNavPaper, Extensions::NONE)?;
