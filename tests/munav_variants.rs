@@ -411,7 +411,8 @@ fn the_goal_passed_at_close_range_releases_with_near_goal() -> Result<(), Scenar
 /// maze is solved without `keep_hand` since `switch_segments` reads α̂ at
 /// the Rule 1 catch (module docs, "The release's winding"), and maze seed
 /// 114, which this test used next, since a release is counted once
-/// (module docs, "The corridor shuttle"), so the test uses maze seed 121
+/// (module docs, "The release counted once, and the corridor shuttle"),
+/// so the test uses maze seed 121
 /// of the same generator. Measured over K2's seeds 1–6 within 40 000
 /// steps: 6 of 6 with `keep_hand` (at most 16 296 steps), none without,
 /// 1 of 6 for the paper's algorithm.

@@ -551,6 +551,88 @@
 //!   seeds 1–6 within 40 000 steps); `keep_hand`'s test uses maze seed 114,
 //!   where the releases still restart the wall following at random (0 of 6
 //!   without it, 6 of 6 with it).
+//! - **The release counted once, and the corridor shuttle
+//!   (`heading_segments`, `keep_hand`; landed).** The fix of the item "The
+//!   table's outliers" above, counting a Rule 2 release with U > 0 once,
+//!   was blocked by office-bottom. Telemetry on `office n=7
+//!   configuration=1` with the release counted once (47 297 steps, Bug2
+//!   3 082 / 9 136): at step 5 408 Rule 2 releases the robot at (29.0,
+//!   11.4), under the jamb of the top wing's last door. The robot is
+//!   already heading to the goal along the wall's line (γ = 0.08, α =
+//!   10.9 ≤ αub = 19.5), so the normal law goes straight on through the
+//!   doorway, and 37 steps (0.8 m) later Rule 1 catches it with the door's
+//!   other jamb straight ahead (U = 0.2, f 0.3 rad off head-on). (5) is
+//!   then nearly a tie and picks the side that enters the end room. The
+//!   robot loops the room (α̂ + 4.9), follows the whole top wing's outside
+//!   to the other end (α̂ − 4.9) and is released and caught there in the
+//!   same way, with (5) reversing the side again. Every leg (≈ 2 200 steps)
+//!   is a zero segment (α + 2π/K1), and the shuttle lasts until `keep_hand`
+//!   keeps the side at α = 8π. With the double count the same shuttle
+//!   happens or not by chance: at n = 5 and 6 it happens today too (41 463
+//!   and 47 405 steps). Over start x ± 0.1, ± 0.2 m at n = 5–8 it came in
+//!   12 of 16 runs (the others 2 256–2 341 steps).
+//!   - **No rule on the side at the catch itself separates the cases.**
+//!     Measured (`munav experiments --family office|s-shaped|spirals|rooms`,
+//!     with the release counted once):
+//!     - the side kept at every catch of a release made with U > 0:
+//!       office-bottom 0.41, s-shaped 1.61 ± 3.04 (`d=6,9,12 start_inside=1
+//!       goal_inside=0 angle=90`: the robot loops under the normal law
+//!       between release and catch, and (5)'s reversal is what gets it out),
+//!       rooms-n 2.10;
+//!     - kept only where the normal law did not wind between the release
+//!       and the catch (|Δα̂| ≤ π/4): rooms-n 2.17. In the rings the robot
+//!       crosses a corridor straight to the facing wall, where keeping the
+//!       side reverses the travel;
+//!     - kept only where, in addition, the catch is head-on within π/8:
+//!       rooms-n 1.66. The rooms catch is 0.41 rad off head-on, the office
+//!       one 0.30: no local angle tells them apart;
+//!     - `KEEP_HAND_ALPHA` 8π → 4π: office-bottom 1.44, but the success
+//!       benchmark's office class median path ÷ shortest 4.71, and at the
+//!       noise bounds 787 of 808 runs against 799 (seeds 0–7).
+//!   - **What landed: the shuttle is recognised after one period.** The
+//!     loop is Theorem 9's case 2a: each leg ends at a Rule 1 switch that
+//!     catches a release made with U > 0, the segment it ends is a zero
+//!     segment (Algorithm 1 line 10), and (5) reverses the side there. Two
+//!     such switches in a row on one obstacle segment (no leave at U = 0
+//!     between them) are one period, out and back along one boundary.
+//!     After it, `keep_hand` keeps the side, as it does from α = 8π. The
+//!     third catch then goes on along the corridor to the goal's door.
+//!     Rules 1–3, Algorithm 1 and K2 are unchanged. A catch that ends a
+//!     segment that is not a zero segment, or where (5) keeps the side,
+//!     restarts the count, as does a leave at U = 0. In the rings of
+//!     `rooms` each catch leads to a new ring: counting every reversing
+//!     catch, zero segment or not, rooms-n was 1.57.
+//!   - **And the release counted once** (`heading_segments`): the γ
+//!     crossing after a release is the segment's leave only if Rule 1 comes
+//!     before U returns to 0. The crossing's α̂ and the segment's αub
+//!     integral are kept, and the pair is made at the Rule 1 switch with
+//!     them. Otherwise the paper's leave at U = 0 is the segment's only
+//!     one. In the S the robot then leaves the first arm where
+//!     `munav-paper` does (1 442 steps; 10 518 before).
+//!
+//!   Measured, before → after (`munav experiments --family F`, world seed
+//!   0; the cheap release profile, bit-identical): s-shaped Ω 1.20 ± 1.53
+//!   → 0.94 ± 0.30 (paper 0.8), office-bottom 2.48 ± 3.98 → 1.07 ± 0.80
+//!   (1.4; n = 5–8: 41 463, 47 405, 2 265, 2 335 → 6 917, 7 307, 8 849,
+//!   9 236 steps, and 6 912–9 245 over the start offsets above),
+//!   office-top 0.78 → 0.79, spirals 0.90 ± 0.64 unchanged, rooms-n and
+//!   rooms-d 1.19 unchanged, rooms-s 1.80 ± 0.57 → 1.53 ± 0.56 (2.5). The
+//!   last moves away from the paper's number: the stacked rooms' releases
+//!   are no longer counted twice, so µNav is faster. On the success
+//!   benchmark (`munav experiments --family success --algorithm munav
+//!   --noise-level 0|3 --seed S`, S = 0–7), noise-free 2 411 → 2 413 of
+//!   2 424 runs, per seed 302, 300, 301, 300, 302, 301, 303, 302 → 303,
+//!   302, 302, 302, 300, 301, 301, 302. At the noise bounds 799 → 798 of
+//!   808: 101, 100, 99, 99, 101, 100, 99, 100 → 99, 101, 101, 99, 101,
+//!   98, 101, 98. 0 contacts. Perfect mazes' median path ÷ shortest by
+//!   seed 6.50, 7.35, 7.00, 7.77, 6.30, 7.95, 4.96, 5.88 → 6.88, 6.79,
+//!   6.46, 7.51, 6.75, 6.89, 6.70, 6.49. The office class's median goes
+//!   1.83 → 4.71 and its p95 41.1 → 8.4: the offices that used to escape
+//!   the shuttle by chance now pay one period, and those that never did
+//!   now pay only one. The release counted once alone gave 2 415 and 798
+//!   runs, office median 4.71 and p95 41.1. Keeping the side already at
+//!   the second reversing catch (not after it) gave office-bottom 0.86 ±
+//!   0.58, but 299 of 303 noise-free runs with seed 1.
 //! - **The noise row's rise at 10° (rooms; measured, not changed).** The
 //!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
 //!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
@@ -926,7 +1008,10 @@ pub struct Extensions {
     /// `heading_segments`: after some boundary following on an obstacle
     /// segment, the robot heading to the goal again (γ crossing 0 under the
     /// normal law) with U still > 0 ends the segment and starts the next,
-    /// as a leave and a hit: Theorem 2's endpoints (γ = 0), without U = 0.
+    /// as a leave and a hit: Theorem 2's endpoints (γ = 0), without U = 0,
+    /// if Rule 1 switches before U returns to 0; otherwise the paper's leave
+    /// at U = 0 is the segment's only one, so a release is counted once
+    /// (module docs, "The release counted once, and the corridor shuttle").
     pub heading_segments: bool,
     /// `hold_dropouts`: an obstacle reading that vanishes although the
     /// obstacle was closer than 0.9·ρmax (it cannot have left the range in
@@ -994,7 +1079,11 @@ pub struct Extensions {
     /// one) the episodes of boundary following then continue one traversal
     /// of the boundary instead of reversing it at random, which made the
     /// search a random walk (module docs, "Mazes: a random walk of
-    /// episodes"). Rules 1–3, Algorithm 1 and K2 are unchanged, so
+    /// episodes"). The side is also kept after one period of a shuttle:
+    /// two Rule 1 switches in a row on one obstacle segment that catch a
+    /// release made with U > 0, end a zero segment and where (5) reverses
+    /// the side (module docs, "The release counted once, and the corridor
+    /// shuttle"). Rules 1–3, Algorithm 1 and K2 are unchanged, so
     /// Theorem 9's releases still take the robot off a closed loop.
     pub keep_hand: bool,
 }
@@ -1756,7 +1845,8 @@ pub struct MuNav {
     /// Extension `heading_segments`: γ crossed 0 under the normal law after
     /// boundary following on this segment, with U > 0; α̂ and the segment's
     /// αub integral there. It is the segment's leave only if Rule 1 comes
-    /// before U returns to 0 (module docs, "The release counted once").
+    /// before U returns to 0 (module docs, "The release counted once, and
+    /// the corridor shuttle").
     heading_crossing: Option<(f64, f64)>,
     /// Extension `keep_hand`: a Rule 1 switch catching a release with U > 0
     /// ended a zero segment where (5) reversed the side, and no other such
@@ -2386,7 +2476,8 @@ impl MuNav {
     /// switch in a row on one obstacle segment, the robot has gone out and
     /// back along one boundary between two release points (one period of
     /// Theorem 9's case 2a loop): the side is kept from then on, as from
-    /// [`KEEP_HAND_ALPHA`] (module docs, "The corridor shuttle").
+    /// [`KEEP_HAND_ALPHA`] (module docs, "The release counted once, and the
+    /// corridor shuttle").
     fn choose_hand_after_release(&mut self, f: Vector2<f64>) {
         if !self.params.extensions.keep_hand || self.hand_kept {
             self.choose_hand(f, false);
@@ -2506,7 +2597,8 @@ impl MuNav {
                 // segment and starts the next one, as a leave and a hit
                 // would, if Rule 1 switches before U returns to 0;
                 // otherwise the paper's leave at U = 0 is the segment's
-                // only one (module docs, "The release counted once").
+                // only one (module docs, "The release counted once, and the
+                // corridor shuttle").
                 self.heading_crossing = Some((self.alpha_hat, self.segment_alpha_ub));
                 self.followed_since_hit = false;
                 self.segment_alpha_ub += ub_increment;
