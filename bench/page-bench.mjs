@@ -24,8 +24,10 @@
 // Also, per row, from Chromium's trace (thread time, not wall time, so the
 // waits for a core on a loaded machine do not count): the main thread's CPU
 // time per frame while the runs play (*main CPU / frame*), the CPU time of
-// the simulation worker's thread and of every other thread of the browser
-// per second of real time (*worker CPU*, *other CPU*); and what one frame's
+// the page's dedicated workers' threads (the simulation worker's and the
+// contour worker's: the trace names both "DedicatedWorker thread") and of
+// every other thread of the browser per second of real time (*worker CPU*,
+// *other CPU*); and what one frame's
 // drawing costs the CPU on the paused run (*draw CPU*: the page's draw()
 // and the canvas's flush, 100 times), which leaves out what only a running
 // page rasterises (new trail segments, a new U = UL line, the marks layer).
@@ -347,7 +349,7 @@ if (json) {
   console.log(`a loop that only copies a canvas of the world's size (${loops.canvas_size.join(' × ')} px) each frame: ${loops.canvas_copy_fps.toFixed(0)} fps`);
   console.log(`viewport ${vw} × ${vh} CSS px: the plots are ${loops.plots_in_view ? 'on the screen' : 'below the fold (not redrawn while the runs play)'}`);
   console.log('main CPU / frame: the page\'s main thread\'s CPU time per frame while running (thread time, from the trace)');
-  console.log('worker CPU, other CPU: the CPU time of the simulation worker\'s thread, and of every other thread of the browser (compositor, raster, GPU, browser process), per second of real time');
+  console.log('worker CPU, other CPU: the CPU time of the dedicated workers\' threads (simulation and contour workers), and of every other thread of the browser (compositor, raster, GPU, browser process), per second of real time');
   console.log('draw CPU: the main thread\'s CPU time for one frame\'s drawing (draw() and the canvas flush) on the paused run');
   console.log('| stepped in | mode | runs | heat map | steps/s (all runs) | raw wasm steps/s | of raw wasm | stepping share | fps | main CPU / frame | worker CPU | other CPU | draw CPU |');
   console.log('|---|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|');
