@@ -543,12 +543,16 @@ impl Capsule {
     /// the core segment to `p` ([`closest_point_on_segment`]), for a
     /// caller that has it already.
     pub fn surface_point(&self, p: Point2<f64>, q: Point2<f64>) -> Point2<f64> {
-        let v = p - q;
-        let len = v.norm();
+        self.surface_point_at(p, q, (p - q).norm())
+    }
+
+    /// [`Capsule::surface_point`] given also `len`, `(p − q).norm()`, for a
+    /// caller that has computed it (the same bits).
+    pub fn surface_point_at(&self, p: Point2<f64>, q: Point2<f64>, len: f64) -> Point2<f64> {
         if self.radius <= 0.0 || len <= 0.0 {
             return q;
         }
-        q + v * (self.radius / len)
+        q + (p - q) * (self.radius / len)
     }
 
     /// Smallest `t ≥ 0` at which the moving point `s + t·d` comes within

@@ -1095,17 +1095,19 @@ impl World {
             return Some(inside);
         }
         // The closest point of the segment behind the latest distance,
-        // which is most often the answer's: its surface point is then
-        // derived from it as `Capsule::closest_point` does, without
-        // projecting again (the same operations on the same numbers).
-        let last = std::cell::Cell::new((u32::MAX, p));
+        // which is most often the answer's, and its distance: the surface
+        // point is then derived from them as `Capsule::closest_point` does,
+        // without projecting or taking the square root again (the same
+        // operations on the same numbers).
+        let last = std::cell::Cell::new((u32::MAX, p, 0.0));
         let nearest = self
             .grid
             .nearest(p, max_range, hint.map(|h| &mut h.0), |i| {
                 let c = self.capsule(i);
                 let q = closest_point_on_segment(p, c.a, c.b);
-                last.set((i, q));
-                ((p - q).norm() - c.radius).max(0.0)
+                let len = (p - q).norm();
+                last.set((i, q, len));
+                (len - c.radius).max(0.0)
             });
         if nearest.is_some_and(|(_, d)| d <= 0.0) || self.region_at(p).is_some() {
             return Some(inside);
@@ -1113,7 +1115,7 @@ impl World {
         let (i, distance) = nearest?;
         let c = self.capsule(i);
         let point = match last.get() {
-            (j, q) if j == i => c.surface_point(p, q),
+            (j, q, len) if j == i => c.surface_point_at(p, q, len),
             _ => c.closest_point(p),
         };
         Some(Closest { point, distance })
