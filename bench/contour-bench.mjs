@@ -10,7 +10,7 @@
 // call); d3's time includes mapping its rings to world coordinates, as the
 // page would. Wall-clock numbers: they depend on the machine and its load
 // (printed). The page keeps its own version while it is the faster one
-// (README, "Size and speed"); it recomputes the contour only when UL moves
+// (docs/PERFORMANCE.md); it recomputes the contour only when UL moves
 // the line by more than half a pixel, so either costs a few ms now and then.
 
 import os from 'node:os';

@@ -15,8 +15,8 @@ cd "$(dirname "$0")/.."
 
 OUT=www/pkg
 PROFILE=wasm-release
-# binaryen's passes; WASM_OPT_FLAGS=-Os etc. to compare (README, "Size and
-# speed"). --low-memory-unused: nothing reads or writes the first KiB of
+# binaryen's passes; WASM_OPT_FLAGS=-Os etc. to compare (docs/PERFORMANCE.md).
+# --low-memory-unused: nothing reads or writes the first KiB of
 # memory (wasm-ld puts the 1 MiB stack first, growing down towards 0, and
 # the data above it; only a stack overflow, which wasm32 does not guard
 # against anyway, would reach it), so binaryen may fold constant offsets

@@ -9,7 +9,7 @@
 //! its flattened shape once more; in the wasm build that code was about
 //! 34 kB of the gzipped module, and serde's derived code for the plain
 //! objects with `serde_path_to_error` (which named the path of a problem)
-//! another 15 kB (README, "Size and speed"). Reading the [`Value`] directly
+//! another 15 kB (docs/PERFORMANCE.md). Reading the [`Value`] directly
 //! is a few kB, and it names the field of every problem down to the leaf
 //! (`obstacles[0].center[1]`, where serde's buffered read stopped at
 //! `obstacles[0]`). The messages are serde's (`missing field`, `unknown
@@ -447,7 +447,7 @@ pub(crate) fn list<T>(v: &Value, path: &str, item: fn(&Value, &str) -> Read<T>) 
 /// `-1`, expected u64`; `tests/scenario.rs` and the unit tests below pin
 /// them). Not through serde's deserializer: its `Unexpected` prints floats
 /// with `core`'s float formatting, which nothing else in the wasm module
-/// needs (≈ 7 kB gzipped; README, "Size and speed").
+/// needs (≈ 7 kB gzipped; docs/PERFORMANCE.md).
 fn plain<T: Leaf>(v: &Value, path: &str) -> Read<T> {
     T::leaf(v).map_err(|problem| error(path, problem))
 }
