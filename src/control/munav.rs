@@ -632,7 +632,15 @@
 //!   now pay only one. The release counted once alone gave 2 415 and 798
 //!   runs, office median 4.71 and p95 41.1. Keeping the side already at
 //!   the second reversing catch (not after it) gave office-bottom 0.86 ±
-//!   0.58, but 299 of 303 noise-free runs with seed 1.
+//!   0.58, but 299 of 303 noise-free runs with seed 1. The other rows of
+//!   the table are unchanged within 0.02 (blocks-n 0.91 → 0.89). The noise
+//!   study (`munav experiments`, full run) at 0°, 2°, 5°, 10°, 15°, 20°,
+//!   30°: Ω 1.06, 0.99, 0.91, 1.28, 1.15, 1.49, 0.85 → 1.06, 1.02, 1.16,
+//!   1.37, 1.28, 1.25, 0.92. Its least-squares trend is now negative
+//!   (RESULTS.md's verdict "partly agrees" → "agrees"), but it rises at
+//!   2° → 5° as well as at 5° → 10°. At 5° that is spirals (Ω 0.93 → 2.01
+//!   over its 17 cases; RESULTS.md: Bug2's steps, not µNav's median,
+//!   moved it) and office (0.40 → 0.95); at 10° rooms is 3.46 → 3.29.
 //! - **The noise row's rise at 10° (rooms; measured, not changed).** The
 //!   noise study's Ω rises from 5° to 10° in every block of 20 seeds
 //!   (seeds 1–100), and the family that moves it is `rooms` (Ω 1.9 → 3.4,
