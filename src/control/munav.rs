@@ -725,6 +725,17 @@
 //!     98, 99 % → 98, 97, 99, 99, 99, 99, 100, 100 % (799 → 799 of 808
 //!     runs), 0 contacts.
 //!
+//!   Re-measured on top of the item "The release counted once" (its
+//!   figures are the "before"): the noise study's Ω 1.06, 1.02, 1.16,
+//!   1.37, 1.28, 1.25, 0.92 → 1.06, 1.02, 1.03, 1.05, 0.88, 0.81, 0.57. It
+//!   falls (slope < 0); its rises (2° → 5°, 1.02 → 1.03; 5° → 10°, 1.03 →
+//!   1.05) do not appear in both halves of the seeds. At 10° the largest
+//!   Ω is now spirals (1.86 over its 9 cases), no longer rooms (3.29 →
+//!   1.54). The table's other rows and the noise-free runs are unchanged.
+//!   Success at the noise bounds, seeds 0–7: 99, 101, 101, 99, 101, 98,
+//!   101, 98 → 100, 100, 100, 101, 99, 101, 99, 100 of 101 (798 → 800 of
+//!   808), 0 contacts.
+//!
 //!   Variants measured and not kept (the same commands):
 //!   - the gain from the innovations' own mean square, with the carried
 //!     point's distance as the prediction throughout: Ω 1.06, 1.04, 1.01,
