@@ -669,7 +669,8 @@ impl Simulation {
         let mut end = start + displacement;
         let radius = self.scenario.robot.radius;
         // The swept-disc test only when the move could reach an obstacle.
-        let t = if displacement.norm() < self.free_move {
+        let moved = displacement.norm();
+        let t = if moved < self.free_move {
             1.0
         } else {
             self.world.first_contact(start, end, radius)
@@ -678,7 +679,7 @@ impl Simulation {
         // surface (step 4 of the module docs).
         let mut corner = end;
         if t < 1.0 {
-            let len = displacement.norm();
+            let len = moved;
             let t_safe = if len > 0.0 {
                 (t - CONTACT_MARGIN / len).max(0.0)
             } else {
@@ -689,12 +690,23 @@ impl Simulation {
             self.contacts += 1;
         }
         let tolerance = self.scenario.goal_tolerance;
-        let near_first = closest_point_on_segment(goal, start, corner);
-        let mut reached = (goal - near_first).norm() <= tolerance;
-        if reached {
-            corner = near_first;
-            end = near_first;
-        } else if corner != end {
+        // The first leg lies within `moved` of `start`: a goal farther from
+        // `start` than the tolerance plus that, plus a slack far beyond the
+        // rounding of either test (relative to the coordinates' size), is
+        // not reached along it, and needs no projection (a NaN is not far).
+        let to_goal = goal - start;
+        let scale = 1.0 + goal.x.abs() + goal.y.abs() + start.x.abs() + start.y.abs();
+        let reach = tolerance + moved + 1e-9 * scale;
+        let mut reached = false;
+        if to_goal.norm_squared() <= reach * reach || reach.is_nan() {
+            let near_first = closest_point_on_segment(goal, start, corner);
+            reached = (goal - near_first).norm() <= tolerance;
+            if reached {
+                corner = near_first;
+                end = near_first;
+            }
+        }
+        if !reached && corner != end {
             let near_second = closest_point_on_segment(goal, corner, end);
             reached = (goal - near_second).norm() <= tolerance;
             if reached {
