@@ -751,6 +751,16 @@
 //!     square: noise-free success 100.0, 99.0, 98.7, 98.7 % (seeds 0–3),
 //!     because transients such as a corner rounded without noise read as
 //!     noise.
+//!
+//!   Also measured and not kept (lead, after the two landings above): the
+//!   free disc of `hold_dropouts` shrunk by 3σ̂ of the measured range noise,
+//!   because the disc takes its radius from the raw, noisy reading. The
+//!   noise-free runs are unchanged (no dropouts). Success over world seeds
+//!   0–7 at the benchmark's noise levels 1, 2 and 3 (2°, 5°, 10°): 805,
+//!   804, 800 → 801, 800, 801 of 808, 0 contacts either way. It loses 7
+//!   runs at the lower levels, where the smaller disc slows the robot
+//!   through every dropout, and saves none from a contact, so the raw
+//!   reading stays the disc's radius.
 //! - **Passing the goal with α > αub (extension `near_goal`).** After the
 //!   noise section, the default failed on 16 of the benchmark's 303 worlds
 //!   noise-free (13 perfect mazes, 3 with loops; all timeouts at 50× the
