@@ -81,19 +81,10 @@ fn readme_words() -> String {
 
 #[test]
 fn the_readme_figure_and_its_caption_are_todays_runs() {
-    use munav::Algorithm;
-    use munav::analysis::experiments::{trace, trajectory_figure};
-    // What `cargo run --release --example readme_figure` draws.
-    let scenario = munav::scenario::presets::default_scenario("spirals").expect("preset");
-    let algorithms = [Algorithm::MuNav, Algorithm::Bug2Left, Algorithm::Bug2Right];
-    let traces: Vec<_> = algorithms
-        .iter()
-        .map(|&a| trace(&scenario, a, scenario.max_steps, &[]).0)
-        .collect();
-    let panels: Vec<_> = traces.iter().map(|t| (&scenario, t)).collect();
-    let title = "default 'spirals' scenario (start: green dot, goal: red ring)";
+    let (svg, traces) =
+        munav::analysis::experiments::default_scenario_figure("spirals").expect("figure");
     assert!(
-        trajectory_figure(title, &panels) == read("docs/readme-figure.svg"),
+        svg == read("docs/readme-figure.svg"),
         "docs/readme-figure.svg is not what today's code draws: \
          run `cargo run --release --example readme_figure`"
     );

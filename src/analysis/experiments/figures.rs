@@ -198,6 +198,21 @@ pub(super) fn algorithm_colour(a: Algorithm) -> &'static str {
     }
 }
 
+/// µNav, Bug2-left and Bug2-right run on family `family`'s default
+/// scenario to the end of its budget, and the figure of their three paths
+/// side by side: the README's picture (`examples/readme_figure.rs` writes
+/// it, `tests/docs.rs` checks it is today's).
+pub fn default_scenario_figure(family: &str) -> Result<(String, Vec<Trace>), crate::ScenarioError> {
+    let scenario = crate::scenario::presets::default_scenario(family)?;
+    let traces: Vec<Trace> = [Algorithm::MuNav, Algorithm::Bug2Left, Algorithm::Bug2Right]
+        .iter()
+        .map(|&a| trace(&scenario, a, scenario.max_steps, &[]).0)
+        .collect();
+    let panels: Vec<_> = traces.iter().map(|t| (&scenario, t)).collect();
+    let title = format!("default '{family}' scenario (start: green dot, goal: red ring)");
+    Ok((trajectory_figure(&title, &panels), traces))
+}
+
 /// Draws one panel per trace, side by side, each on the same world.
 /// `scenes` gives the world per panel (usually the same scenario).
 pub fn trajectory_figure(title: &str, panels: &[(&Scenario, &Trace)]) -> String {
