@@ -679,9 +679,8 @@ impl Simulation {
         // surface (step 4 of the module docs).
         let mut corner = end;
         if t < 1.0 {
-            let len = moved;
-            let t_safe = if len > 0.0 {
-                (t - CONTACT_MARGIN / len).max(0.0)
+            let t_safe = if moved > 0.0 {
+                (t - CONTACT_MARGIN / moved).max(0.0)
             } else {
                 0.0
             };

@@ -387,20 +387,20 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
         for family in presets::NAMES {
             let scenario = presets::default_scenario(family)?;
             for recording in [false, true] {
-                let (outcome, timed, timing) = step_rate(&scenario, algorithm, recording)?;
+                let (outcome, timed_steps, timing) = step_rate(&scenario, algorithm, recording)?;
                 let rate = StepRate {
                     algorithm: algorithm.name(),
                     family,
                     recording,
                     status: outcome.status.name(),
                     steps: outcome.steps,
-                    timed_steps: timed,
+                    timed_steps,
                     seconds: timing.seconds,
-                    steps_per_second: per_second(timed as f64, timing.seconds),
+                    steps_per_second: per_second(timed_steps as f64, timing.seconds),
                     cpu_seconds: timing.cpu_seconds,
                     steps_per_cpu_second: timing
                         .cpu_seconds
-                        .map(|cpu| per_second(timed as f64, cpu)),
+                        .map(|cpu| per_second(timed_steps as f64, cpu)),
                 };
                 if !json {
                     let cpu = rate
@@ -456,7 +456,7 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
     }
     let map = grid_map_scenario(false)?;
     let (edges, build_ms) = build_time(&map);
-    let (_, timed, timing) = step_rate(&map, Algorithm::MuNav, false)?;
+    let (_, map_steps, map_timing) = step_rate(&map, Algorithm::MuNav, false)?;
     let grid = grid_map_scenario(true)?;
     let (grid_edges, grid_build_ms) = build_time(&grid);
     let (_, grid_timed, grid_timing) = step_rate(&grid, Algorithm::MuNav, false)?;
@@ -466,7 +466,7 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
         rects: map.obstacles.len(),
         edges,
         build_ms,
-        steps_per_second: per_second(timed as f64, timing.seconds),
+        steps_per_second: per_second(map_steps as f64, map_timing.seconds),
         office_steps_per_second: per_second(office_timed as f64, office_timing.seconds),
         grid_obstacle: GridObstacle {
             edges: grid_edges,
