@@ -573,3 +573,37 @@ fn a_second_reversal_in_a_corridor_shuttle_keeps_the_hand() -> Result<(), Scenar
     assert!(!off.reached && off.contacts == 0, "keep_hand off: {off:?}");
     Ok(())
 }
+
+/// Failure class "the near-goal shuttle" (module docs): in the 10×12 maze
+/// with loops below (one of the success benchmark's worlds with world seed
+/// 2), the goal lies 1.7 m beyond the end of a wall beside the robot's
+/// corridor. `near_goal` releases the robot towards it at each end of a
+/// 13 m stretch of wall; Rule 1 catches it within 35 steps on the wall end
+/// beside the straight line, and (5) reverses the side at each catch, so
+/// the robot shuttled along the same stretch for ever (a timeout at 60 000
+/// steps with K2's seeds 0–5; α grows by ≈ 2π a leg, αub is not restarted
+/// at a caught release, and the rare cond3 release is caught the same
+/// way). `keep_hand` now keeps the side at the second reversing catch of a
+/// `near_goal` release in a row: 3 221–5 356 steps over the same seeds.
+/// `munav-paper` has neither extension and takes 17 459–17 500 steps or
+/// times out, as before.
+#[test]
+fn a_caught_near_goal_release_does_not_reverse_twice() -> Result<(), ScenarioError> {
+    let mut s = maze(&[
+        ("cols", 10.0),
+        ("rows", 12.0),
+        ("cell", 2.23),
+        ("thickness", 0.21),
+        ("placement", 1.0),
+        ("braid", 0.12),
+        ("rooms", 0.0),
+        ("method", 1.0),
+        ("seed", 2089.0),
+    ])?;
+    for seed in 0..=3 {
+        s.seed = seed;
+        let o = run_unrecorded(&s, Algorithm::MuNav, 8_000)?;
+        assert!(o.reached && o.contacts == 0, "K2 seed {seed}: {o:?}");
+    }
+    Ok(())
+}

@@ -902,6 +902,141 @@
 //!   unchanged within 0.01. The noise row at noise beyond the issue's
 //!   bounds gets slower: 1.25, 1.24, 0.99, 0.97 → 1.29, 1.39, 1.41, 1.29
 //!   at 10°, 15°, 20°, 30°.
+//! - **The near-goal shuttle (`keep_hand`; landed).** After the items
+//!   above the default failed on 11 of the 2 424 noise-free runs of the
+//!   success benchmark over world seeds 0–7 (`munav experiments --family
+//!   success --algorithm munav --noise-level 0 --seed S`), all timeouts.
+//!   Three of them (world seeds 1, 2 and 6) are one limit cycle. Step by
+//!   step on `maze cols=10 rows=12 cell=2.23 thickness=0.21 placement=1
+//!   braid=0.12 rooms=0 method=1 seed=2089` (world seed 2; goal at (9.9,
+//!   21.1)): from step ≈ 40 000 on, α ≈ 410–450 rad and the hand is kept.
+//!   The robot follows a 13 m stretch of wall round the goal's cell, from
+//!   (8.4, 21.7) to (10.6, 19.5) and back (≈ 526 steps a leg). At each end
+//!   the goal is 1.7 m away and `near_goal` releases it (α > αub). Heading
+//!   straight to the goal, it passes the end of a wall beside that line;
+//!   f·g turns negative there and Rule 1 catches it within 35 steps,
+//!   although the goal is in free sight. A caught `near_goal` release
+//!   re-chooses the side by (5), and (5) picks the tangent back along the
+//!   wall the robot came by. The next leg takes it to the other end, which
+//!   does the same. Each leg winds α̂ by ≈ +5.5 rad (the side and the
+//!   direction both reverse, so the sign of −γ̇·s does not). The release
+//!   distance, halved at each catch, is restored on every leg, which goes
+//!   farther than 4·ρmax from the goal. Since αub is not restarted at a
+//!   caught release, cond3 comes every ≈ 40 legs (αub gains ≈ 16 rad a
+//!   leg, α ≈ 5.5), but that release is caught the same way. No K2 is drawn, and the cycle is deterministic:
+//!   a timeout at 60 000 steps with every one of K2's seeds 0–5. The other
+//!   two (`maze cols=9 rows=14 cell=2.68 thickness=0.3 placement=2
+//!   method=1 seed=1110`, a perfect maze, and `cols=16 rows=12 cell=2.09
+//!   thickness=0.31 placement=1 braid=0.17 method=1 seed=6017`) show the
+//!   same pattern: two catch points, the side alternating, α + 6 a leg.
+//!   `keep_hand` already keeps the side after one period of the corridor
+//!   shuttle of cond3 releases. It now also keeps the side at a caught
+//!   `near_goal` release where (5) would reverse it for the second time in
+//!   a row. A leave at U = 0 restarts that count. In the maze above the
+//!   robot then goes on round the wall end and reaches the goal in 3 221–5
+//!   356 steps over K2's seeds 0–5. `munav-paper` (no extension) takes
+//!   17 459–17 500 steps or times out, as before. Measured, before → after
+//!   (success benchmark, seeds 0–7; noise-free runs reached of 303):
+//!   - per seed: 303, 302, 302, 302, 300, 301, 301, 302 → 303, 303, 303,
+//!     302, 300, 300, 302, 302 (2 413 → 2 415 of 2 424). Seed 5 loses a
+//!     small perfect maze (`cols=4 rows=10 cell=2.15 thickness=0.31
+//!     placement=2 method=0 seed=5042`) that took 29.8 × the shortest
+//!     before, in the cycles of episodes of the next item (it passed
+//!     1.5 m from the goal again and again); a caught release now keeps a
+//!     side that (5) reversed before, and the cycle outlasts the budget;
+//!   - at the noise bounds (`--noise-level 3`, 101 worlds): 100, 100, 100,
+//!     101, 99, 101, 99, 100 → 99, 100, 100, 101, 99, 101, 100, 100 (800 →
+//!     800 of 808), 0 contacts;
+//!   - the maze classes' path ÷ shortest change only where a run changed
+//!     (seed 0 is bit-identical; seed 2, loops, median 2.47 → 2.51 with the
+//!     formerly failed run counted, p95 23.72 unchanged).
+//! - **The tail of path ÷ shortest in mazes: the kept hand's cycles of
+//!   episodes (diagnosed; the fixes measured and not kept).** On world
+//!   seed 0 the default's path ÷ shortest is 6.88 / 18.99 (median / p95)
+//!   on the 75 perfect mazes and 2.44 / 21.39 on the 75 with loops. The
+//!   wall followers get 3.84 / 14.57 (left) and 4.34 / 11.09 (right) on
+//!   the perfect ones. In many of µNav's worst perfect mazes either hand
+//!   of the wall follower is fast: maze seed 36 (15×13, 3.13 m cells)
+//!   22.7 against 3.85 and 4.25, seed 76 17.0 against 1.90 and 2.19, seed
+//!   112 16.7 against 2.16 and 3.68. Traces of the 16 worst maze runs of
+//!   seed 0 (ratios 14.6–38.4): the hand is kept (α ≥ 8π) after 120–600 m
+//!   of path, and in 11 of them most of the path comes after that, e.g.
+//!   seed 36: 257 of 2 409 m before, seed 86: 409 of 2 071 m before. The
+//!   waste is not in the hand: it is that Rule 2 still releases every
+//!   ≈ α rad of boundary turning (αub restarts at each Rule 1 switch), 2–15
+//!   times (median 8) after the hand is kept. Step by step on maze seed 36 from step
+//!   10 478 (α = 27.8, side −1 → +1 kept): each episode follows the walls
+//!   for 2 400–9 600 steps until αub ≥ α. Then Rule 2 releases the robot
+//!   at a wall end with the goal on the free side. It crosses a cell (U =
+//!   0, a real leave and hit) and the kept hand follows the wall it meets.
+//!   In a perfect maze every wall is one boundary, so each release jumps
+//!   to another point of the same traversal. The jumps chain into a cycle
+//!   over the left half of the maze: release points (19.0, 8.8) at steps
+//!   39 290 and 60 657, hit points (8.1, 7.8) at 13 430 and 86 332, and the
+//!   goal's quarter of the maze (x > 35 m, y > 25 m) is entered only at
+//!   step 93 542 (of 97 396). Each cycle
+//!   winds α̂ by +2π (α̂ at the hits 20.5 → 77.1 over ≈ 9 turns), so
+//!   Algorithm 1 does count it as a loop, and Theorem 9's argument holds:
+//!   α grows (27.8 → 93.5) and the cycle ends. But that growth is
+//!   additive, 2π a loop, while the episodes are already ≈ α ≥ 8π long, so
+//!   one loop lengthens them by a few per cent and the same cycle comes
+//!   round several times. With a kept hand a release in a corridor also
+//!   reverses the travel: the facing wall, followed with the same hand, is
+//!   followed backwards (the reason why keeping the hand from 4π measures
+//!   worse, below). Measured (world seed 0 unless said; perfect / with
+//!   loops, median / p95 over the runs that reached, and failures; the
+//!   default: 6.88 / 18.99 and 2.44 / 21.39, no failure):
+//!   - no cond3 release at all once the hand is kept (what a wall follower
+//!     does): 5.86 / 13.46 and 2.39 / 10.37, but 10 mazes with loops
+//!     fail (their goal is off the boundary being followed, or the robot
+//!     circles an island). This bounds what the releases cost: ≈ 1 on the
+//!     median and 5 on the p95 of perfect mazes;
+//!   - cond3 releases once the hand is kept only after the episode has
+//!     wound α̂ by 2π − π/4 (a lap of an island): 5.87 / 16.34 and 2.45 /
+//!     16.10, 1 perfect and 5 loops fail;
+//!   - the releases spaced geometrically once the hand is kept (cond3
+//!     also needs αub ≥ a reach that starts at α and grows ×1.5 at each
+//!     cond3 release): 5.87 / 16.17 and 2.44 / 25.51, no failure. Over
+//!     seeds 0–7 the perfect mazes' p95 falls on every seed (18.99, 25.49,
+//!     29.06, 24.75, 33.69, 29.99, 27.15, 37.44 → 16.17, 21.54, 24.39,
+//!     23.31, 18.88, 23.02, 20.88, 19.91) and the median on six of eight;
+//!     but a robot trapped round an island now waits exponentially longer
+//!     for the release that takes it off: mazes with loops 94.7–100 %
+//!     (noise-free success 98.3 % on seed 2, 98.7 % on seeds 3 and 4).
+//!     With the near-goal fix above as well: 98.7–99.7 % noise-free and 95–
+//!     98 % at the noise bounds. ×2: 4 mazes with loops fail on seed 0; ×2
+//!     only while α ≥ 8π (α falls below it round an island wound the
+//!     negative way): 1 fails on seed 0, 2 on seed 2; the reach doubled
+//!     only at a leave whose Algorithm 1 branch is positive (a detected
+//!     loop): perfect 6.17 / 16.86 (1 fails), loops 2.45 / 21.78, seed 2
+//!     2 loops fail; ×1.5 that way: 6.23 / 18.25 and 2.45 / 21.42;
+//!   - at the Rule 1 switch that ends a cond3 release with the hand kept,
+//!     the side whose tangent is closer to the direction of travel at the
+//!     release (carried into F_R by the robot's commands: the facing wall
+//!     of a corridor is followed forwards), and that side kept: 5.86 /
+//!     19.35 and 2.44 / 20.33 (seed 2: 6.16 / 26.47, 1 perfect and 1 loops
+//!     fail, against 6.46 / 29.06 and 1); the same at every catch of a
+//!     release before the hand is kept too: 6.10 / 25.45; with the side
+//!     kept from α = 4π or from the start: 5.73 / 26.78 and 5.40 / 21.58
+//!     (loops 2.79 / 17.84; seed 2: 5 fail);
+//!   - `KEEP_HAND_ALPHA` 8π → 4π (re-measured on today's code): perfect
+//!     mazes 8.07 / 22.82 (seed 0) and 9.44 / 26.96 (seed 2), worse: more
+//!     of the run has a kept hand that reverses at corridor crossings.
+//!
+//!   None keeps success ≥ 99 % on every seed while shortening the tail, so
+//!   the releases stay the paper's. Two more failure patterns: in these
+//!   variants' traces (not among the default's failures), an island
+//!   circled the negative way, where every lap is Algorithm 1's
+//!   negative branch (d = −2π), so α falls without bound, cond3 always
+//!   holds, and the robot is released at the same point of each lap and
+//!   caught 9 steps later (`maze cols=14 rows=4 cell=1.48 thickness=0.18
+//!   placement=3 braid=0.27 rooms=2 seed=91`: α = −272 at step 21 734,
+//!   423 steps a lap; no K2 is drawn on that branch, so Theorem 11's
+//!   randomness never comes); and, among the default's failures, the
+//!   cycles of episodes above with α̂ + 0 a cycle (α + 2π/K1), e.g.
+//!   `cols=15 rows=16 cell=3.33 braid=0.17 rooms=1 seed=5035` (world seed
+//!   5): the same hit point (40.9, 28.0) every ≈ 4 100 steps with α 54.0,
+//!   54.7, 55.5.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all eight flags on in `munav`, none in
 //!   `munav-paper`):
@@ -1195,8 +1330,11 @@ pub struct Extensions {
     /// two Rule 1 switches in a row on one obstacle segment that catch a
     /// release made with U > 0, end a zero segment and where (5) reverses
     /// the side (module docs, "The release counted once, and the corridor
-    /// shuttle"). Rules 1–3, Algorithm 1 and K2 are unchanged, so
-    /// Theorem 9's releases still take the robot off a closed loop.
+    /// shuttle"). A Rule 1 switch that catches a `near_goal` release does
+    /// not reverse the side a second time in a row: where (5) would, the
+    /// side is kept (module docs, "The near-goal shuttle"). Rules 1–3,
+    /// Algorithm 1 and K2 are unchanged, so Theorem 9's releases still take
+    /// the robot off a closed loop.
     pub keep_hand: bool,
 }
 
@@ -1965,6 +2103,11 @@ pub struct MuNav {
     /// switch, nor a leave at U = 0, has come since (module docs, "The
     /// corridor shuttle").
     shuttle_reversal: bool,
+    /// Extension `keep_hand`: a Rule 1 switch catching a `near_goal`
+    /// release reversed the side by (5), and no other such switch, nor a
+    /// leave at U = 0, has come since (module docs, "The near-goal
+    /// shuttle").
+    caught_reversal: bool,
     last_reading: Option<Vector2<f64>>,
     held_time: f64,
     /// Extension `hold_dropouts`: the disc the last real reading proved
@@ -2148,6 +2291,7 @@ impl MuNav {
             switched_to_goal: false,
             heading_crossing: None,
             shuttle_reversal: false,
+            caught_reversal: false,
             last_reading: None,
             held_time: 0.0,
             free_disc: None,
@@ -2636,7 +2780,8 @@ impl MuNav {
     /// The tangent choice (5) at a hit point or a Rule 1 switch; `caught`:
     /// the switch catches a `near_goal` release. With extension `keep_hand`
     /// the side is kept once α has reached [`KEEP_HAND_ALPHA`], except at a
-    /// caught release.
+    /// caught release, and a caught release does not reverse the side a
+    /// second time in a row (module docs, "The near-goal shuttle").
     fn choose_hand(&mut self, f: Vector2<f64>, caught: bool) {
         if !self.params.extensions.keep_hand {
             self.tangent = choose_tangent(f);
@@ -2644,6 +2789,15 @@ impl MuNav {
         }
         if self.hand_kept && !caught {
             return;
+        }
+        if caught {
+            let reverses = choose_tangent(f) != self.tangent;
+            // The second reversal in a row would send the robot back along
+            // the wall it has just followed out and back: keep the side.
+            if std::mem::replace(&mut self.caught_reversal, reverses) && reverses {
+                self.caught_reversal = false;
+                return;
+            }
         }
         self.tangent = choose_tangent(f);
         if self.builder.alpha() >= KEEP_HAND_ALPHA {
@@ -2793,6 +2947,7 @@ impl MuNav {
             self.in_segment = false;
             self.heading_crossing = None;
             self.shuttle_reversal = false;
+            self.caught_reversal = false;
             self.end_segment(self.alpha_hat, self.builder.tolerance(), rng);
         }
         let alpha = self.builder.alpha();
