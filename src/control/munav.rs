@@ -950,6 +950,10 @@
 //!   - the maze classes' path ÷ shortest change only where a run changed
 //!     (seed 0 is bit-identical; seed 2, loops, median 2.47 → 2.51 with the
 //!     formerly failed run counted, p95 23.72 unchanged).
+//!   - the paper's table (`munav experiments`): every row unchanged; the
+//!     noise study's Ω at 2°, 5°, 10°, 15°, 20°, 30°: 1.02, 1.03, 1.05,
+//!     0.88, 0.81, 0.57 → 1.03, 1.02, 0.97, 0.87, 0.81, 0.66 (0°: 1.06),
+//!     now not rising at any level (it rose at 2° → 5° and 5° → 10°).
 //! - **The tail of path ÷ shortest in mazes: the kept hand's cycles of
 //!   episodes (diagnosed; the fixes measured and not kept).** On world
 //!   seed 0 the default's path ÷ shortest is 6.88 / 18.99 (median / p95)
