@@ -429,6 +429,10 @@ fn quick_success_benchmark_json_has_every_class_and_algorithm() {
     }
     let md = std::fs::read_to_string(out.join("RESULTS.md")).unwrap_or_default();
     assert!(md.contains("## Success beyond the paper"), "{md}");
+    // The mapping planner's yardstick: on the empty arenas, the grid's
+    // shortest path exactly.
+    assert!(md.contains("### What a map buys"), "{md}");
+    assert!(md.contains("| empty | 2 | 1.00 / 1.00 |"), "{md}");
     for file in ["success-ratio.svg", "success-noise.svg"] {
         let svg = std::fs::read_to_string(out.join("figures").join(file)).unwrap_or_default();
         let doc = parse_svg(&svg);

@@ -177,6 +177,102 @@ fn costs(h: f64) -> (u64, u64) {
     (straight, diagonal)
 }
 
+/// The clearance grid of [`shortest_path`] (module docs, step 1): square,
+/// of spacing `h`, anchored at the start, over the arena (or the
+/// obstacles' box plus 3 m without one). The planner yardstick
+/// ([`crate::analysis::explorer`]) works on the same grid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Grid {
+    /// Spacing (m).
+    pub h: f64,
+    /// The start's node (the grid's origin).
+    pub origin: (usize, usize),
+    /// Nodes across and down.
+    pub ni: usize,
+    pub nj: usize,
+    /// The start (world frame, m): node `origin` sits on it.
+    pub start: Point2<f64>,
+    /// Clearance (m) a node needs to be free: `radius + h/√2`.
+    pub need: f64,
+}
+
+impl Grid {
+    /// The grid for a disc of `radius` from `start` to `goal` in `world`
+    /// with `limits`; `None` when it cannot be built (non-finite extent or
+    /// spacing, or more than twice `limits.max_cells` nodes).
+    pub fn new(
+        world: &World,
+        start: Point2<f64>,
+        goal: Point2<f64>,
+        radius: f64,
+        limits: &Limits,
+    ) -> Option<Grid> {
+        let (lo, hi) = match world.bounds() {
+            Some(b) => (b.min, b.max),
+            None => {
+                let mut lo = [start.x.min(goal.x), start.y.min(goal.y)];
+                let mut hi = [start.x.max(goal.x), start.y.max(goal.y)];
+                for o in world.obstacles() {
+                    let (a, b) = crate::world::motion::shape_box(o);
+                    for k in 0..2 {
+                        lo[k] = lo[k].min(a[k]);
+                        hi[k] = hi[k].max(b[k]);
+                    }
+                }
+                ([lo[0] - 3.0, lo[1] - 3.0], [hi[0] + 3.0, hi[1] + 3.0])
+            }
+        };
+        let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+        if !area.is_finite() || !limits.spacing.is_finite() || limits.spacing <= 0.0 {
+            return None;
+        }
+        let h = limits
+            .spacing
+            .max((area / limits.max_cells.max(1) as f64).sqrt());
+        // Node (i, j) sits at start + h·(i − i0, j − j0), 0 ≤ i < ni.
+        let i0 = ((start.x - lo[0]) / h).floor().max(0.0) as usize;
+        let j0 = ((start.y - lo[1]) / h).floor().max(0.0) as usize;
+        let ni = i0 + ((hi[0] - start.x) / h).floor().max(0.0) as usize + 1;
+        let nj = j0 + ((hi[1] - start.y) / h).floor().max(0.0) as usize + 1;
+        if ni.saturating_mul(nj) > 2 * limits.max_cells.max(1) {
+            return None;
+        }
+        Some(Grid {
+            h,
+            origin: (i0, j0),
+            ni,
+            nj,
+            start,
+            need: radius + h * std::f64::consts::FRAC_1_SQRT_2,
+        })
+    }
+
+    /// Node `(i, j)`'s position.
+    pub fn at(&self, (i, j): (usize, usize)) -> Point2<f64> {
+        Point2::new(
+            self.start.x + (i as f64 - self.origin.0 as f64) * self.h,
+            self.start.y + (j as f64 - self.origin.1 as f64) * self.h,
+        )
+    }
+
+    /// Integer edge costs (µm), straight and diagonal.
+    pub fn costs(&self) -> (u64, u64) {
+        costs(self.h)
+    }
+
+    /// Whether the path may end at node position `p`: within 1.5 `h` of
+    /// the goal, with the straight segment to it clear for the disc.
+    pub fn joins_goal(
+        &self,
+        world: &World,
+        p: Point2<f64>,
+        goal: Point2<f64>,
+        radius: f64,
+    ) -> bool {
+        (p - goal).norm() <= 1.5 * self.h && world.segment_clear(p, goal, radius)
+    }
+}
+
 /// A\* over the clearance grid: the grid spacing and the path's vertices
 /// (start, grid nodes, goal).
 fn grid_path(
@@ -186,43 +282,17 @@ fn grid_path(
     radius: f64,
     limits: &Limits,
 ) -> Option<(f64, Vec<Point2<f64>>)> {
-    let (lo, hi) = match world.bounds() {
-        Some(b) => (b.min, b.max),
-        None => {
-            let mut lo = [start.x.min(goal.x), start.y.min(goal.y)];
-            let mut hi = [start.x.max(goal.x), start.y.max(goal.y)];
-            for o in world.obstacles() {
-                let (a, b) = crate::world::motion::shape_box(o);
-                for k in 0..2 {
-                    lo[k] = lo[k].min(a[k]);
-                    hi[k] = hi[k].max(b[k]);
-                }
-            }
-            ([lo[0] - 3.0, lo[1] - 3.0], [hi[0] + 3.0, hi[1] + 3.0])
-        }
-    };
-    let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-    if !area.is_finite() || !limits.spacing.is_finite() || limits.spacing <= 0.0 {
-        return None;
-    }
-    let h = limits
-        .spacing
-        .max((area / limits.max_cells.max(1) as f64).sqrt());
-    // Node (i, j) sits at start + h·(i − i0, j − j0), 0 ≤ i < ni.
-    let i0 = ((start.x - lo[0]) / h).floor().max(0.0) as usize;
-    let j0 = ((start.y - lo[1]) / h).floor().max(0.0) as usize;
-    let ni = i0 + ((hi[0] - start.x) / h).floor().max(0.0) as usize + 1;
-    let nj = j0 + ((hi[1] - start.y) / h).floor().max(0.0) as usize + 1;
-    if ni.saturating_mul(nj) > 2 * limits.max_cells.max(1) {
-        return None;
-    }
-    let at = |(i, j): (usize, usize)| {
-        Point2::new(
-            start.x + (i as f64 - i0 as f64) * h,
-            start.y + (j as f64 - j0 as f64) * h,
-        )
-    };
-    let need = radius + h * std::f64::consts::FRAC_1_SQRT_2;
+    let grid = Grid::new(world, start, goal, radius, limits)?;
+    let Grid {
+        h,
+        origin,
+        ni,
+        nj,
+        need,
+        ..
+    } = grid;
+    let (i0, j0) = origin;
+    let at = |n: (usize, usize)| grid.at(n);
     // Lower bounds on each node's clearance (NaN: not known yet).
     let mut bound = vec![f64::NAN; ni * nj];
     let (cs, cd) = costs(h);
@@ -234,7 +304,6 @@ fn grid_path(
         let (a, b) = if dx > dy { (dx, dy) } else { (dy, dx) };
         (a - b) * cs + b * cd
     };
-    let origin = (i0, j0);
     let successors = |&(i, j): &(usize, usize)| {
         let here = at((i, j));
         let c = if (i, j) == origin {
@@ -274,10 +343,7 @@ fn grid_path(
         }
         out
     };
-    let success = |n: &(usize, usize)| {
-        let p = at(*n);
-        (p - goal).norm() <= 1.5 * h && world.segment_clear(p, goal, radius)
-    };
+    let success = |n: &(usize, usize)| grid.joins_goal(world, at(*n), goal, radius);
     let (nodes, _) = astar(&origin, successors, octile, success)?;
     let mut points: Vec<Point2<f64>> = nodes.into_iter().map(at).collect();
     if let Some(first) = points.first_mut() {

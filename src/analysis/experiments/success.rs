@@ -30,6 +30,17 @@
 //! and contacts (steps clipped at an obstacle), summed and as the number of
 //! runs with any.
 //!
+//! **What a map buys**: on every solved world the harness also runs a
+//! yardstick that is not a controller ([`crate::analysis::explorer`]): a
+//! planner that knows its position, maps every grid node it senses within
+//! ρmax, assumes the rest free and follows the shortest path on that
+//! belief (D\* Lite). Its path ÷ shortest is against the same grid's
+//! full-knowledge shortest path ([`ExplorerRecord::ratio`]; the table also
+//! gives it ÷ the continuous shortest path), per class beside µNav's and
+//! the best mapless baseline's. µNav cannot do this by design (no
+//! position, no map): the table says what the target of path ≤ 2× the
+//! shortest (median) and ≤ 6× (p95) on mazes costs.
+//!
 //! A run that travels less than [`STALL_DISTANCE`] in [`STALL_STEPS`]
 //! steps is stopped as `stalled` (a failure; see [`run_until_stalled`]).
 //!
@@ -358,6 +369,48 @@ pub struct WorldRecord {
     pub budget: u64,
     /// Why the world could not be built, if it could not.
     pub error: Option<String>,
+    /// The mapping planner's yardstick on it (`None` when unsolved).
+    pub explorer: Option<ExplorerRecord>,
+}
+
+/// What the yardstick planner that knows its position and maps what it
+/// senses ([`crate::analysis::explorer`]) did on a world.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ExplorerRecord {
+    /// `reached`, `unreachable` or `budget`.
+    pub status: &'static str,
+    /// Length travelled on the grid (m).
+    pub length: f64,
+    /// The same grid's shortest length under full knowledge (m).
+    pub grid_shortest: Option<f64>,
+    /// Length ÷ the same grid's shortest length, when reached: the
+    /// yardstick's number.
+    pub ratio: Option<f64>,
+    /// Length ÷ the world's shortest length (the continuous one of the
+    /// other columns), when reached.
+    pub ratio_shortest: Option<f64>,
+    /// Grid spacing (m).
+    pub spacing: f64,
+    /// Moves from grid node to grid node.
+    pub moves: u64,
+    /// Plan repairs (sensing changed the belief).
+    pub repairs: u64,
+}
+
+impl ExplorerRecord {
+    fn new(e: &crate::analysis::explorer::Exploration, shortest: f64) -> ExplorerRecord {
+        let reached = e.status == crate::analysis::explorer::Status::Reached;
+        ExplorerRecord {
+            status: e.status.name(),
+            length: e.length,
+            grid_shortest: e.grid_shortest,
+            ratio: e.ratio(),
+            ratio_shortest: (reached && shortest > 0.0).then(|| e.length / shortest),
+            spacing: e.spacing,
+            moves: e.moves,
+            repairs: e.repairs,
+        }
+    }
 }
 
 /// Everything the benchmark measured.
@@ -531,6 +584,7 @@ pub fn run_selected(mode: Mode, selection: &Selection, progress: &dyn Progress) 
                         shortest: None,
                         budget: 0,
                         error: Some(e.to_string()),
+                        explorer: None,
                     },
                     None,
                 ),
@@ -543,6 +597,7 @@ pub fn run_selected(mode: Mode, selection: &Selection, progress: &dyn Progress) 
                             shortest,
                             budget,
                             error: None,
+                            explorer: None,
                         },
                         Some(s),
                     )
@@ -556,6 +611,30 @@ pub fn run_selected(mode: Mode, selection: &Selection, progress: &dyn Progress) 
         "experiments: success benchmark: {} worlds, shortest paths in {:.1} s",
         built.len(),
         t0.elapsed().as_secs_f64()
+    ));
+    // The mapping planner's yardstick on every solved world.
+    let t1 = std::time::Instant::now();
+    progress.stage(
+        "success benchmark: mapping planner yardstick",
+        built.len() as u64,
+    );
+    let explored: Vec<Option<ExplorerRecord>> = built
+        .par_iter()
+        .map(|(rec, s)| {
+            let _done = Advance(progress);
+            let (Some(s), Some(l)) = (s, rec.shortest) else {
+                return None;
+            };
+            crate::analysis::explorer::for_scenario(s).map(|e| ExplorerRecord::new(&e, l))
+        })
+        .collect();
+    let mut built = built;
+    for ((rec, _), e) in built.iter_mut().zip(explored) {
+        rec.explorer = e;
+    }
+    progress.note(&format!(
+        "experiments: success benchmark: mapping planner yardstick in {:.1} s",
+        t1.elapsed().as_secs_f64()
     ));
     // Noisy levels on every third world in the full sweep (101 worlds
     // of every class), on the first 6 with --quick.
@@ -639,6 +718,27 @@ pub fn run_selected(mode: Mode, selection: &Selection, progress: &dyn Progress) 
         bench.seconds
     ));
     bench
+}
+
+/// A row of the "What a map buys" table.
+#[derive(Clone, Copy)]
+enum MapRow<'a> {
+    /// One class.
+    Class(&'a str),
+    /// Every maze.
+    Mazes,
+    /// Every world.
+    All,
+}
+
+impl MapRow<'_> {
+    fn keeps(self, w: &WorldRecord) -> bool {
+        match self {
+            MapRow::Class(c) => w.spec.class == c,
+            MapRow::Mazes => w.spec.family == "maze",
+            MapRow::All => true,
+        }
+    }
 }
 
 /// One `--json` object of the benchmark: one class, algorithm and noise
@@ -774,6 +874,112 @@ impl Benchmark {
                 );
             }
             o.push('\n');
+        }
+    }
+
+    /// The yardstick's rows: per class (`Some`), then every maze and every
+    /// world; (label, whether a world is in the row).
+    fn map_rows(&self) -> Vec<(String, MapRow<'_>)> {
+        let mut rows: Vec<(String, MapRow<'_>)> = self
+            .classes()
+            .into_iter()
+            .map(|c| (c.to_string(), MapRow::Class(c)))
+            .collect();
+        rows.push(("**all mazes**".to_string(), MapRow::Mazes));
+        rows.push(("**all**".to_string(), MapRow::All));
+        rows
+    }
+
+    /// "What a map buys": per class, the mapping planner's path ÷ shortest
+    /// ([`crate::analysis::explorer`]) beside µNav's and the best mapless
+    /// baseline's; nothing when the yardstick was not run.
+    fn map_markdown(&self, o: &mut String) {
+        let explored: Vec<&ExplorerRecord> = self
+            .worlds
+            .iter()
+            .filter_map(|w| w.explorer.as_ref())
+            .collect();
+        if explored.is_empty() {
+            return;
+        }
+        let solved = self.worlds.iter().filter(|w| w.shortest.is_some()).count();
+        let reached = explored.iter().filter(|e| e.status == "reached").count();
+        let repairs: Vec<f64> = explored.iter().map(|e| e.repairs as f64).collect();
+        let _ = writeln!(
+            o,
+            "\n### What a map buys\n\nA yardstick, not a controller (`munav::analysis::explorer`): a planner that **knows its position and maps what it senses** — it remembers every node of the shortest-path grid within the sensing range ρmax of where it has been (more than a closest-obstacle sensor reports), assumes the nodes it has not sensed are free, follows the shortest path to the goal on that belief and repairs it (D* Lite) whenever a sensed obstacle blocks it. µNav cannot do this by design: it has no position and keeps no map. Its path ÷ shortest is against the same grid's shortest path under full knowledge (both 8-connected on the grid: an empty world gives 1); *÷ shortest* divides the same length by the continuous shortest path of the other columns. It reached the goal on {reached} of the {} solved worlds it ran on ({solved} solved; median {} plan repairs). Beside it: µNav (default), and the best mapless baseline of the class (the algorithm other than µNav's two variants with the highest success rate, then the lowest median), median / p95 (success).\n",
+            explored.len(),
+            super::median(&repairs).map_or("–".to_string(), |m| super::trim_num(m.round()))
+        );
+        o.push_str("| class | worlds | map + position, ÷ same grid | map + position, ÷ shortest | µNav | best mapless baseline |\n|---|---:|---|---|---|---|\n");
+        let others: Vec<Algorithm> = ALGORITHMS
+            .iter()
+            .copied()
+            .filter(|a| !matches!(a, Algorithm::MuNav | Algorithm::MuNavPaper))
+            .collect();
+        for (label, keep) in self.map_rows() {
+            let in_row = |w: usize| self.worlds.get(w).is_some_and(|rec| keep.keeps(rec));
+            let recs: Vec<&ExplorerRecord> = self
+                .worlds
+                .iter()
+                .filter(|w| w.shortest.is_some() && keep.keeps(w))
+                .filter_map(|w| w.explorer.as_ref())
+                .collect();
+            let grid: Vec<f64> = recs.iter().filter_map(|e| e.ratio).collect();
+            let cont: Vec<f64> = recs.iter().filter_map(|e| e.ratio_shortest).collect();
+            let pair = |v: &[f64]| {
+                format!(
+                    "{} / {}",
+                    ratio(super::median(v)),
+                    ratio(nearest_rank(v, 0.95))
+                )
+            };
+            let of =
+                |a: Algorithm| stats(self.select(None, a.name(), 0).filter(|r| in_row(r.world)));
+            let munav = of(Algorithm::MuNav);
+            let munav_cell = if munav.runs == 0 {
+                "–".to_string()
+            } else {
+                format!(
+                    "{} / {} ({})",
+                    ratio(munav.median_ratio),
+                    ratio(munav.p95_ratio),
+                    pct(munav.success)
+                )
+            };
+            let best = others
+                .iter()
+                .map(|&a| (a, of(a)))
+                .filter(|(_, s)| s.runs > 0)
+                .min_by(|(_, x), (_, y)| {
+                    y.success.total_cmp(&x.success).then(
+                        x.median_ratio
+                            .unwrap_or(f64::INFINITY)
+                            .total_cmp(&y.median_ratio.unwrap_or(f64::INFINITY)),
+                    )
+                });
+            let best_cell = best.map_or("–".to_string(), |(a, s)| {
+                format!(
+                    "{}: {} / {} ({})",
+                    algorithm_title(a),
+                    ratio(s.median_ratio),
+                    ratio(s.p95_ratio),
+                    pct(s.success)
+                )
+            });
+            let unreached = recs.len() - grid.len();
+            let _ = writeln!(
+                o,
+                "| {label} | {}{} | {} | {} | {munav_cell} | {best_cell} |",
+                recs.len(),
+                if unreached > 0 {
+                    format!(" ({unreached} not reached)")
+                } else {
+                    String::new()
+                },
+                pair(&grid),
+                pair(&cont)
+            );
         }
     }
 
@@ -914,6 +1120,7 @@ impl Benchmark {
             o.push('\n');
         }
         self.hands_markdown(&mut o);
+        self.map_markdown(&mut o);
         o.push_str("\n### Contacts (runs with any / steps clipped), noise-free\n\n");
         o.push_str("| algorithm | runs | runs with contacts | contacts |\n|---|---:|---:|---:|\n");
         for a in ALGORITHMS {
@@ -1120,6 +1327,7 @@ mod tests {
             shortest: Some(1.0),
             budget: 100,
             error: None,
+            explorer: None,
         };
         let on = |w: usize, a: Algorithm, ratio: Option<f64>| Run {
             world: w,
@@ -1160,6 +1368,91 @@ mod tests {
             b.paired_hands(Some("maze, loops"), l, r, mean),
             (0, None, None)
         );
+    }
+
+    #[test]
+    fn what_a_map_buys_by_hand() {
+        let explored = |ratio: Option<f64>| ExplorerRecord {
+            status: if ratio.is_some() {
+                "reached"
+            } else {
+                "unreachable"
+            },
+            length: 2.0,
+            grid_shortest: Some(1.0),
+            ratio,
+            ratio_shortest: ratio.map(|r| 1.1 * r),
+            spacing: 0.05,
+            moves: 40,
+            repairs: 3,
+        };
+        let world =
+            |class: &'static str, family: &'static str, e: Option<ExplorerRecord>| WorldRecord {
+                spec: spec(class, family, &[]),
+                shortest: Some(1.0),
+                budget: 100,
+                error: None,
+                explorer: e,
+            };
+        let on = |w: usize, a: Algorithm, ratio: Option<f64>| Run {
+            world: w,
+            algorithm: a.name(),
+            ..run(ratio.is_some(), ratio, 0)
+        };
+        let b = Benchmark {
+            worlds: vec![
+                world("maze, perfect", "maze", Some(explored(Some(2.0)))),
+                world("maze, perfect", "maze", Some(explored(Some(4.0)))),
+                world("blocks", "blocks", Some(explored(None))),
+            ],
+            noise: vec![NoiseSpec {
+                bearing_deg: 0.0,
+                range: 0.0,
+                dropout: 0.0,
+            }],
+            runs: vec![
+                on(0, Algorithm::MuNav, Some(5.0)),
+                on(1, Algorithm::MuNav, Some(7.0)),
+                on(2, Algorithm::MuNav, Some(1.5)),
+                // Bug2 left: lower median, but fails a world; Bug1 reaches
+                // both and is the best baseline of the mazes.
+                on(0, Algorithm::Bug2Left, Some(1.0)),
+                on(1, Algorithm::Bug2Left, None),
+                on(0, Algorithm::Bug1, Some(8.0)),
+                on(1, Algorithm::Bug1, Some(10.0)),
+                on(2, Algorithm::Bug2Left, Some(1.2)),
+            ],
+            seconds: 0.0,
+        };
+        let mut o = String::new();
+        b.map_markdown(&mut o);
+        assert!(o.contains("### What a map buys"), "{o}");
+        assert!(o.contains("µNav cannot do this by design"), "{o}");
+        assert!(
+            o.contains("reached the goal on 2 of the 3 solved worlds"),
+            "{o}"
+        );
+        assert!(
+            o.contains("| maze, perfect | 2 | 3.00 / 4.00 | 3.30 / 4.40 | 6.00 / 7.00 (100.0 %) | Bug1: 9.00 / 10.00 (100.0 %) |"),
+            "{o}"
+        );
+        assert!(
+            o.contains("| blocks | 1 (1 not reached) | – / – | – / – | 1.50 / 1.50 (100.0 %) | Bug2 left: 1.20 / 1.20 (100.0 %) |"),
+            "{o}"
+        );
+        assert!(o.contains("| **all mazes** | 2 | 3.00 / 4.00 |"), "{o}");
+        assert!(
+            o.contains("| **all** | 3 (1 not reached) | 3.00 / 4.00 |"),
+            "{o}"
+        );
+        // Without the yardstick, no section.
+        let mut none = String::new();
+        Benchmark {
+            worlds: vec![world("blocks", "blocks", None)],
+            ..b
+        }
+        .map_markdown(&mut none);
+        assert!(none.is_empty());
     }
 
     #[test]
