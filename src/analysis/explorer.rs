@@ -36,9 +36,12 @@
 //!   octile distance to the robot, consistent with the edge costs): the
 //!   shortest-path distance to the goal over the belief is kept up to date
 //!   incrementally as nodes are found blocked, instead of replanning from
-//!   scratch. The `pathfinding` crate has no incremental planner; on a
-//!   250 000-node grid a planner that replans from scratch at every
-//!   blocked step would cost minutes per maze. A move goes to the
+//!   scratch. The `pathfinding` crate has no incremental planner, and
+//!   replanning from scratch does not fit the benchmark: its largest maze
+//!   takes 4 800 repairs, and one of the crate's A\* searches over a
+//!   500 × 500 grid with one long wall took 0.04–0.06 s (release build,
+//!   loaded 2-core machine), about 4 minutes for that maze against 0.7 s
+//!   here. A move goes to the
 //!   neighbour minimising edge cost + distance (ties: the first in
 //!   [`crate::geometry::lattice_neighbours`]' order).
 //! - **Length**: what it travels on the grid (a straight move `h`, a
@@ -46,6 +49,10 @@
 //!   shortest path under full knowledge (A\* of the `pathfinding` crate on
 //!   the true free nodes, with the same goal hop), so both carry the same
 //!   discretisation: an empty world gives exactly 1.
+//! - **Cost**: over the success benchmark's 303 worlds, 20 s on 2 cores
+//!   (release build, load ≈ 4); at most 0.7 s for one world (a 16 × 10
+//!   maze of 4.15 m cells: 250 000 nodes, 1.2 M node expansions, 4 800
+//!   repairs, at load ≈ 9).
 //! - **Bounds**: each node is sensed once (one clearance query, fewer with
 //!   the Lipschitz fill below); the moves are capped at 4 × the node count
 //!   ([`Status::Budget`], not met on any benchmark world). Clearance is

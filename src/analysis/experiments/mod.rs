@@ -432,6 +432,17 @@ pub fn execute_with(opts: &Options, progress: &dyn Progress) -> Result<(), Strin
                     );
                 }
             }
+            let fmt = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.2}"));
+            for (label, mazes) in [("all worlds", false), ("mazes", true)] {
+                let (ran, reached, median, p95) = bench.yardstick(mazes);
+                if ran > 0 {
+                    println!(
+                        "yardstick, a planner with position and map ({label}): {reached} of {ran} reached, path / same-grid shortest {} / {}",
+                        fmt(median),
+                        fmt(p95)
+                    );
+                }
+            }
         }
         println!("wrote {}", opts.out.join("RESULTS.md").display());
     }

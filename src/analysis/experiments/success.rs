@@ -890,6 +890,26 @@ impl Benchmark {
         rows
     }
 
+    /// The mapping planner yardstick's path ÷ the same grid's shortest on
+    /// the solved worlds (the mazes only when `mazes`): (worlds it ran on,
+    /// worlds it reached, median, p95).
+    pub fn yardstick(&self, mazes: bool) -> (usize, usize, Option<f64>, Option<f64>) {
+        let row = if mazes { MapRow::Mazes } else { MapRow::All };
+        let recs: Vec<&ExplorerRecord> = self
+            .worlds
+            .iter()
+            .filter(|w| w.shortest.is_some() && row.keeps(w))
+            .filter_map(|w| w.explorer.as_ref())
+            .collect();
+        let v: Vec<f64> = recs.iter().filter_map(|e| e.ratio).collect();
+        (
+            recs.len(),
+            v.len(),
+            super::median(&v),
+            nearest_rank(&v, 0.95),
+        )
+    }
+
     /// "What a map buys": per class, the mapping planner's path ÷ shortest
     /// ([`crate::analysis::explorer`]) beside µNav's and the best mapless
     /// baseline's; nothing when the yardstick was not run.
