@@ -9,8 +9,9 @@
 // far less than blending a whole transparent layer every frame); a contour
 // layer (the U = UL line), stroked only when UL moved it visibly, at most
 // every CONTOUR_PERIOD_MS while the run plays (on the demo page, a playing
-// run's new levels are stroked in a worker, `useContourWorker`, and come back
-// as an ImageBitmap that stands in for the layer); a marks layer (transparent):
+// run's new levels are stroked in a worker, `useContourWorker`, one at a time
+// and resting between them, and come back as an ImageBitmap that stands in
+// for the layer); a marks layer (transparent):
 // the contour layer with what is drawn over it and changes only now and
 // then — Bug2's M-line, the runs' hit and leave points — rebuilt when one of
 // them changed (the markers of a growing run at most every
@@ -67,8 +68,19 @@ const channelCache = new WeakMap();
 const TRAIL_MIN_PX = 1.5;
 /** Side (CSS px) of the squares a trail remembers it crossed (see `strokeTrail`). */
 const TRAIL_CELL_PX = 2;
-/** Least time (ms) between two contours of U = UL while a run plays (the line then lags UL by at most this). */
+/** Least time (ms) between two contours of U = UL while a run plays (the line then lags UL by at most this, or by the contour worker's rest). */
 const CONTOUR_PERIOD_MS = 100;
+/**
+ * How long the contour worker rests after each line, as a multiple of the
+ * time the line took it (post to reply): it is then busy at most a third of
+ * the time. At `max` a run's UL moves the line every CONTOUR_PERIOD_MS, and a
+ * maze's line costs the worker 35–80 ms of software raster, so without a rest
+ * it was busy nearly all the time, on a core the simulation worker needs
+ * (2-core machine: maze 40 × 40, 15 lines a second).
+ */
+const CONTOUR_WORKER_REST = 2;
+/** How many still lines (see `Renderer.contourStill`) are kept. */
+const CONTOUR_STILL = 4;
 /** Longest time (ms) the hit / leave markers of a growing run are not rescanned. */
 const EVENTS_PERIOD_MS = 100;
 /** Whether the main pointer is a finger (start and goal handles then show their touch area). */
@@ -115,11 +127,31 @@ export class Renderer {
     /** The static layer with the trail over it (opaque: the visible canvas copies it without blending). */
     this.baseLayer = document.createElement('canvas');
     this.baseDirty = true;
-    /** The U = UL contour, stroked once per (UL, view) and blitted each frame. */
-    this.contourLayer = document.createElement('canvas');
-    /** The contour (a `contourCache`) the marks layer shows, and what it is drawn from: the contour layer or a worker's ImageBitmap. */
+    /**
+     * The U = UL contour, stroked once per (UL, view) and blitted each frame:
+     * an OffscreenCanvas whose strokes become ImageBitmaps (the still lines,
+     * `contourStill`), or a canvas where there is no OffscreenCanvas.
+     */
+    this.contourLayer = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
+    /**
+     * The contour (a `contourCache`) the marks layer shows, and what it is
+     * drawn from: an ImageBitmap (`contourImage`: a still line stroked here or
+     * a worker's; `contourFrom` says which: 'page', 'still' (stroked here
+     * before, for the same view, field and level), 'worker'), or the contour
+     * layer itself when there is no OffscreenCanvas.
+     */
     this.contourDrawn = null;
     this.contourImage = null;
+    this.contourImageOwned = false;
+    this.contourFrom = null;
+    /**
+     * The last CONTOUR_STILL lines stroked here (a paused, ended or reset
+     * run's, a new view's): {key (contourKey), cache (contourCache), image}.
+     * A run that starts again on the same world comes back to the same
+     * levels (UL0 at the reset, about ULmax at the end of a maze), which
+     * then cost no tracing and no stroke.
+     */
+    this.contourStill = [];
     /** The (view, field) the shown contour was stroked for. */
     this.contourFor = null;
     /** The contour worker (`useContourWorker`), or null: every contour is stroked here. */
@@ -197,16 +229,23 @@ export class Renderer {
    * comes back. Only while a run plays and only a new level on the same view
    * and field goes there (the line shown meanwhile is the last one, as when
    * CONTOUR_PERIOD_MS holds it back); a new view or field, a paused or ended
-   * run, are stroked here at once, as without a worker. If the worker fails,
+   * run, are stroked here at once, as without a worker. The worker takes one
+   * line at a time and rests CONTOUR_WORKER_REST times as long as each took
+   * (`contourWorkerReady`); the level is not even traced here until it can
+   * take it, so the newest UL is what it gets. If the worker fails,
    * everything is stroked here again.
    */
   useContourWorker(worker, redraw = () => {}) {
-    const cw = { worker, redraw, busy: null, seq: 0 };
+    const cw = { worker, redraw, busy: null, seq: 0, restUntil: -Infinity };
     this.contourWorker = cw;
     worker.onmessage = (e) => {
       const { id, bitmap, error } = e.data;
       const job = cw.busy;
       cw.busy = null;
+      if (job) {
+        const now = performance.now();
+        cw.restUntil = now + CONTOUR_WORKER_REST * (now - job.at);
+      }
       if (error || !job || job.id !== id) {
         bitmap?.close();
         if (error) this.dropContourWorker(error);
@@ -214,15 +253,35 @@ export class Renderer {
       }
       // Newer than the line shown, for the same view and field: show it.
       if (this.contourFor === job.key && (this.contourDrawn?.seq ?? -1) < job.cache.seq && job.key === this.contourKey()) {
-        this.contourImage?.close?.();
-        this.contourImage = bitmap;
+        this.showContour(bitmap, 'worker');
         this.contourDrawn = job.cache;
         redraw();
       } else bitmap.close();
-      // UL moved again meanwhile: the newest level goes next.
-      if (this.contourDrawn !== this.contourCache && this.contourFor === this.contourKey()) this.postContour();
+      // A level traced meanwhile goes when the worker has rested (`updateContour`, at the next frames).
     };
     worker.onerror = (e) => this.dropContourWorker(e.message || 'the contour worker failed');
+  }
+
+  /**
+   * Shows `image` as the U = UL line, from `from` ('page', 'still',
+   * 'worker'). A worker's bitmap is this renderer's to close when another
+   * replaces it; a still line's belongs to `contourStill`.
+   */
+  showContour(image, from) {
+    if (this.contourImageOwned) this.contourImage?.close?.();
+    this.contourImage = image;
+    this.contourImageOwned = from === 'worker';
+    this.contourFrom = from;
+  }
+
+  /** Forgets the still lines (the field changed), closing their bitmaps (the one shown too: nothing shows it any more). */
+  dropStillContours() {
+    for (const e of this.contourStill) e.image?.close?.();
+    this.contourStill = [];
+    if (!this.contourImageOwned) {
+      this.contourImage = null;
+      this.contourFrom = null;
+    }
   }
 
   dropContourWorker(message) {
@@ -256,13 +315,19 @@ export class Renderer {
     return xy;
   }
 
-  /** Sends the current contour to the worker, unless it is busy (its reply sends the newest then). */
+  /** Whether the contour worker would take a line now: not busy, and rested after its last one. */
+  contourWorkerReady(now = performance.now()) {
+    const cw = this.contourWorker;
+    return Boolean(cw && !cw.busy && now >= cw.restUntil);
+  }
+
+  /** Sends the current contour to the worker, unless it is busy (`updateContour` sends the newest once it is ready). */
   postContour() {
     const cw = this.contourWorker;
     if (!cw || cw.busy) return;
     const xy = this.contourPoints();
     cw.seq += 1;
-    cw.busy = { id: cw.seq, cache: this.contourCache, key: this.contourKey() };
+    cw.busy = { id: cw.seq, cache: this.contourCache, key: this.contourKey(), at: performance.now() };
     cw.worker.postMessage({ id: cw.seq, width: this.contourLayer.width, height: this.contourLayer.height, dpr: this.dpr, xy }, [xy.buffer]);
   }
 
@@ -321,6 +386,7 @@ export class Renderer {
     this.fieldImage = field ? fieldImage(field) : null;
     this.contourCache = { ul: NaN, segments: [], seq: -1 };
     this.contourDrawn = null;
+    this.dropStillContours();
     this.staticDirty = true;
   }
 
@@ -876,37 +942,67 @@ export class Renderer {
    * amount (over half a pixel at the current zoom: the line lies where the
    * distance to the obstacles is ρ_L = 1 / (√UL + 1/ρmax), eq. (1)
    * inverted), at most every CONTOUR_PERIOD_MS while the run plays, and the
-   * dashed segments are stroked only then (or when the view moved).
+   * dashed segments are stroked only then (or when the view moved). A
+   * playing run's levels go to the contour worker, when it is ready for one
+   * (`useContourWorker`); the others are stroked here, unless one of the
+   * still lines stroked here before is within half a pixel of it
+   * (`contourStill`).
    */
   updateContour(ul, running = false) {
     const f = this.field;
     const rhoMax = f.rho_max > 0 ? f.rho_max : 1;
     const lineAt = (u) => 1 / (Math.sqrt(Math.max(0, u)) + 1 / rhoMax);
+    const visible = (a, b) => Math.abs(lineAt(a) - lineAt(b)) * this.view.scale > 0.5;
     const cached = this.contourCache.ul;
     const now = performance.now();
-    const moved = !Number.isFinite(cached) || Math.abs(lineAt(ul) - lineAt(cached)) * this.view.scale > 0.5;
-    // While the run plays, at most every CONTOUR_PERIOD_MS; at once when it paused or ended.
-    if (moved && (!running || !Number.isFinite(cached) || now - (this.contourAt ?? -Infinity) >= CONTOUR_PERIOD_MS)) {
+    const moved = !Number.isFinite(cached) || visible(ul, cached);
+    const key = this.contourKey();
+    const viaWorker = Boolean(this.contourWorker && running && this.contourDrawn && this.contourFor === key);
+    // While the run plays, at most every CONTOUR_PERIOD_MS and when the worker can take it; at once when it paused or ended.
+    if (
+      moved &&
+      (!running || !Number.isFinite(cached) || now - (this.contourAt ?? -Infinity) >= CONTOUR_PERIOD_MS) &&
+      (!viaWorker || this.contourWorkerReady(now))
+    ) {
       this.contourAt = now;
-      const { box, cols, rows } = f;
-      const dx = (box.max[0] - box.min[0]) / cols;
-      const dy = (box.max[1] - box.min[1]) / rows;
-      const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
       this.contourSeq = (this.contourSeq ?? 0) + 1;
-      this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at), seq: this.contourSeq };
+      const still = viaWorker ? null : this.contourStill.find((e) => e.key === key && !visible(ul, e.cache.ul));
+      if (still) {
+        // Its line again, with a new sequence number: an older line of the worker's that comes back now is not shown over it.
+        still.cache.seq = this.contourSeq;
+        this.contourCache = still.cache;
+      } else {
+        const { box, cols, rows } = f;
+        const dx = (box.max[0] - box.min[0]) / cols;
+        const dy = (box.max[1] - box.min[1]) / rows;
+        const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
+        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at), seq: this.contourSeq };
+      }
     }
     if (this.contourDrawn === this.contourCache) return;
-    const key = this.contourKey();
-    if (this.contourWorker && running && this.contourDrawn && this.contourFor === key) {
+    if (viaWorker) {
       // Only the level moved while the run plays: the worker strokes it, the last line stays meanwhile.
       this.postContour();
       return;
     }
-    strokeContour(this.contourLayer.getContext('2d'), this.contourPoints(), this.dpr);
-    this.contourImage?.close?.();
-    this.contourImage = null;
     this.contourDrawn = this.contourCache;
     this.contourFor = key;
+    const still = this.contourStill.find((e) => e.key === key && e.cache === this.contourCache);
+    if (still) {
+      this.showContour(still.image, 'still');
+      return;
+    }
+    strokeContour(this.contourLayer.getContext('2d'), this.contourPoints(), this.dpr);
+    if (typeof this.contourLayer.transferToImageBitmap !== 'function') {
+      this.showContour(null, 'page');
+      return;
+    }
+    const image = this.contourLayer.transferToImageBitmap();
+    this.showContour(image, 'page');
+    // Kept for this view and field, newest first; the others' bitmaps are closed (none of them is the one shown).
+    const keep = [{ key, cache: this.contourCache, image }, ...this.contourStill.filter((e) => e.key === key)];
+    for (const e of [...this.contourStill.filter((e) => e.key !== key), ...keep.slice(CONTOUR_STILL)]) e.image.close();
+    this.contourStill = keep.slice(0, CONTOUR_STILL);
   }
 
   /**

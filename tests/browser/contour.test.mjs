@@ -1,7 +1,8 @@
 // The U = UL line of a playing run is stroked in its own worker
 // (www/contour-worker.js, render.js `useContourWorker`): the page blends what
 // comes back with the same pixels as its own stroke; a paused run, a new view
-// are stroked on the page's thread at once, as without the worker.
+// are stroked on the page's thread at once, as without the worker, and a
+// level stroked there before for the same view is shown again without a stroke.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -17,7 +18,7 @@ after(async () => {
 
 /**
  * The shown contour against a stroke of the same segments on the page's
- * thread: {from: 'worker' | 'page', same (pixels equal), ink (pixels drawn), current (the newest level is shown)}.
+ * thread: {from: 'worker' | 'page' | 'still', same (pixels equal), ink (pixels drawn), current (the newest level is shown)}.
  */
 function shownContour(page) {
   return page.evaluate(async () => {
@@ -41,7 +42,7 @@ function shownContour(page) {
       if (shown[i] !== own[i]) same = false;
       if (i % 4 === 3 && own[i]) ink += 1;
     }
-    return { from: r.contourImage ? 'worker' : 'page', same, ink, current: r.contourDrawn === r.contourCache };
+    return { from: r.contourFrom, same, ink, current: r.contourDrawn === r.contourCache };
   });
 }
 
@@ -86,5 +87,77 @@ test('a playing run\'s U = UL line comes from the contour worker, with the page\
   assert.equal(zoomed.from, 'page');
   assert.ok(zoomed.current && zoomed.same);
   await shot(page, 'contour-worker-paused-zoomed');
+  assert.deepEqual(errors, []);
+});
+
+test('the contour worker rests after each line: a playing run\'s next level waits for it, then it gets the newest', async () => {
+  const { page, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await choosePreset(page, 'maze');
+  // The line of the paused run, stroked on the page's thread (the heat map is on by default).
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const r = await page.evaluate(async () => {
+    const r = window.munavBench.renderer;
+    const cw = r.contourWorker;
+    const out = { drawn: r.contourDrawn === r.contourCache };
+    // One line through the worker, as a playing run sends it: afterwards it rests twice as long as the line took.
+    const posted = performance.now();
+    r.contourCache = { ...r.contourCache, seq: r.contourCache.seq + 1 };
+    r.postContour();
+    out.busy = !r.contourWorkerReady();
+    await new Promise((done) => {
+      const wait = () => (cw.busy ? setTimeout(wait, 5) : done());
+      wait();
+    });
+    const replied = performance.now();
+    // restUntil = reply + 2 (reply − post): after the post, and within 3 × what the wait took.
+    out.rest = cw.restUntil - posted;
+    out.took = replied - posted;
+    // While it rests, a level that moved the line is not even traced; the last line stays.
+    cw.restUntil = performance.now() + 60000;
+    r.contourAt = -Infinity;
+    const before = r.contourCache;
+    const ul = before.ul * 2 + 1;
+    r.updateContour(ul, true);
+    out.waited = r.contourCache === before && !cw.busy;
+    // Rested: the newest level is traced and goes to the worker.
+    cw.restUntil = -Infinity;
+    r.updateContour(ul, true);
+    out.sent = r.contourCache !== before && r.contourCache.ul === ul && cw.busy?.cache === r.contourCache;
+    return out;
+  });
+  assert.ok(r.drawn, 'the paused run\'s line is drawn');
+  assert.ok(r.busy, 'the worker takes one line at a time');
+  assert.ok(r.rest > 0 && r.rest <= 3 * r.took + 1, `it rests twice what the line took (until ${r.rest.toFixed(1)} ms after the post; the line took ≤ ${r.took.toFixed(1)} ms)`);
+  assert.ok(r.waited, 'a level waits while the worker rests');
+  assert.ok(r.sent, 'then the newest level goes');
+  assert.deepEqual(errors, []);
+});
+
+test('a run that starts again shows the line it had at the start without stroking it again, with the same pixels', async () => {
+  const { page, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await choosePreset(page, 'maze');
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const first = await shownContour(page);
+  assert.equal(first.from, 'page', 'the ready run\'s line is stroked here');
+  const ul0 = await page.evaluate(() => window.munavBench.renderer.contourCache.ul);
+  await page.locator('[data-testid="speed"]').fill('1000');
+  await page.click('[data-testid="run"]');
+  await page.waitForSelector('[data-testid="status"][data-phase="finished"]', { timeout: 90000 });
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const ended = await shownContour(page);
+  assert.ok(ended.current && ended.same, 'the ended run shows its last level');
+  const ulEnd = await page.evaluate(() => window.munavBench.renderer.contourCache.ul);
+  assert.ok(ulEnd > ul0, `UL grew (${ul0} → ${ulEnd})`);
+  // Reset: UL is UL0 again, the line stroked at the start comes back.
+  const kept = await page.evaluate(() => window.munavBench.renderer.contourStill.length);
+  assert.ok(kept >= 2, `the start's and the end's lines are kept (${kept})`);
+  await page.click('[data-testid="reset"]');
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const again = await shownContour(page);
+  assert.equal(again.from, 'still');
+  assert.ok(again.current && again.same && again.ink > 100, 'the start\'s line, current, with the pixels of a fresh stroke');
+  assert.equal(await page.evaluate(() => window.munavBench.renderer.contourCache.ul), ul0);
   assert.deepEqual(errors, []);
 });
