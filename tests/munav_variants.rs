@@ -2,6 +2,7 @@
 //! every extension off) and `munav` (the extensions chosen by measurement).
 
 use munav::control::munav::{Extensions, MuNav, Params};
+use munav::scenario::import::{Kind, Options, import};
 use munav::sim::Simulation;
 use munav::{Algorithm, Controller, Scenario, ScenarioError};
 
@@ -603,6 +604,46 @@ fn a_caught_near_goal_release_does_not_reverse_twice() -> Result<(), ScenarioErr
     for seed in 0..=3 {
         s.seed = seed;
         let o = run_unrecorded(&s, Algorithm::MuNav, 8_000)?;
+        assert!(o.reached && o.contacts == 0, "K2 seed {seed}: {o:?}");
+    }
+    Ok(())
+}
+
+/// A MovingAI map of `width` × `width` cells (1 m), each blocked with
+/// probability `per_mille` / 1000, drawn row by row from the top by
+/// xorshift64 from `seed`: a self-made random benchmark map.
+fn random_grid_map(width: usize, per_mille: u64, seed: u64) -> String {
+    let mut x = seed;
+    let mut text = format!("type octile\nheight {width}\nwidth {width}\nmap\n");
+    for _ in 0..width {
+        for _ in 0..width {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            text.push(if x % 1000 < per_mille { '@' } else { '.' });
+        }
+        text.push('\n');
+    }
+    text
+}
+
+/// Failure class "the kept side's cycle" (module docs): on a random grid
+/// map (96 × 96 cells of 1 m, 30 % blocked), from near one corner to near
+/// the opposite one, the robot comes within 20 m of the goal after
+/// ≈ 16 000 steps with α ≥ 8π, so `keep_hand` keeps its side; with that
+/// side every release near the goal is caught on an obstacle the side
+/// leads away from, and the robot wandered the goal's quarter of the map
+/// for 116 000 to over 400 000 steps (K2 seeds 0–5). The kept side is now
+/// reversed after every further 8π of α: 20 000–33 000 steps.
+/// `munav-paper`, without the extension, takes 33 673 steps (seed 0).
+#[test]
+fn a_kept_side_is_reversed_after_four_more_loops() -> Result<(), Box<dyn std::error::Error>> {
+    let map = random_grid_map(96, 300, 3);
+    let grid = import(Kind::MovingAi, map.as_bytes(), None, &Options::default())?;
+    let mut s = grid.scenario((4, 91), (88, 1))?;
+    for seed in 0..=3 {
+        s.seed = seed;
+        let o = run_unrecorded(&s, Algorithm::MuNav, 60_000)?;
         assert!(o.reached && o.contacts == 0, "K2 seed {seed}: {o:?}");
     }
     Ok(())

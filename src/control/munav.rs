@@ -1041,6 +1041,65 @@
 //!   `cols=15 rows=16 cell=3.33 braid=0.17 rooms=1 seed=5035` (world seed
 //!   5): the same hit point (40.9, 28.0) every ≈ 4 100 steps with α 54.0,
 //!   54.7, 55.5.
+//! - **The kept side's cycle (extension `keep_hand`; mended: the kept
+//!   side is reversed after every further 8π of α).** On large random
+//!   grid maps (self-made MovingAI maps of 256² and 512² cells of 1 m, 10–
+//!   30 % of them blocked, start and goal within a few cells of two
+//!   corners or edges) the default timed out at 3 000 000 steps on 5 of
+//!   18 problems, where `munav-paper` timed out on 1 and Bug2-left on none;
+//!   every one reached with `keep_hand` off. Step by step on the 512² map
+//!   at 20 % (start cell (7, 509), goal (510, 7), 1.5 m from the map's
+//!   east edge): α reaches 8π at step 11 981, at (70.4, 92.6), 590 m from
+//!   the goal, so the side is kept from the next Rule 1 switch on. The
+//!   robot works its way across the clutter and, at step 193 188, Rule 2
+//!   releases it 0.85 m from the goal (α = 43). The goal is behind a block
+//!   beside the edge; Rule 1 catches the release, and the kept side is the
+//!   one that leads away, along the edge. From there each tour of the map's
+//!   outer boundary (≈ 2 km, ≈ 80 000 steps) brings the robot back to the
+//!   same approach, where the same side takes it away again: α swings
+//!   between 5 and 250 (Algorithm 1 also takes back on the legs wound the
+//!   other way) and K2 moves the release points, but nothing changes the
+//!   side. Theorem 11's randomness acts on α and on when Rule 2 fires, not
+//!   on the side, so a kept side that always leads away makes the run a
+//!   deterministic cycle: the kept side undoes the probabilistic
+//!   completeness the paper's re-choice (5) keeps. The mend: once kept,
+//!   the side is reversed whenever α has grown by another
+//!   [`KEEP_HAND_ALPHA`] since it was kept or last reversed (four more
+//!   loops without the goal), so both sides recur for ever while each is
+//!   still kept long enough to traverse a maze's boundary. On the 18
+//!   problems (`munav import MAP --start C,R --goal C,R`, then `munav run
+//!   --algo munav --max-steps 3000000`): 18 of 18 reached, the five
+//!   timeouts in 174 000–457 000 steps, the six other runs that took over
+//!   100 000 steps (0.19–2.57 M) in 0.05–0.43 M, six unchanged, one 1.1×
+//!   slower. On 29 smaller problems (96² and 128² maps, 20–30 % blocked,
+//!   corner to corner, xorshift64 seeds 1–6) the 17 runs that took over
+//!   100 000 steps (0.12–0.84 M, and two timeouts at 1 M) take 0.02–0.14 M;
+//!   of the other 12, six are unchanged, three faster (1.2–4.5×), three
+//!   slower (1.5–1.7×). Variants measured on the same problems and on the
+//!   success benchmark (seeds 0–3, noise-free): reversing after every
+//!   further 16π, or after 8π, 16π, 32π, … (doubling): 18 of 18, but up to
+//!   1.4 M steps; the side kept only while α ≥ 8π (re-chosen by (5) when α
+//!   falls below): 2 of the 6 worst still time out. Test:
+//!   `a_kept_side_is_reversed_after_four_more_loops` (a 96² map at 30 %:
+//!   20 000–33 000 steps against 116 000 to more than 400 000).
+//! - **A held reading's disc under range noise (extensions `hold_dropouts`
+//!   and `smooth_range`; mended).** The free disc of a held reading took
+//!   its radius from the last real reading, which range noise makes up to
+//!   ≈ 3σ too long (noted in the item "The noise row's rise at 10°"). At the
+//!   noise bounds (10°, 0.03 m, 0.1) with the kept side's reversal, one
+//!   benchmark run touched (`maze cols=11 rows=15 cell=3.1 thickness=0.17
+//!   placement=2 seed=126`, scenario seed 127, step 70 274): following a
+//!   wall up at ρ ≈ 0.2 m, the last real reading was 0.234 m, 0.03 m more
+//!   than the filter's estimate of that step (0.202 m) and than the truth
+//!   (0.205 m); five readings then dropped in a row, and in the disc of
+//!   0.234 m the robot ran 0.1 m on into a wall end ahead (true clearance
+//!   0.100 m = its radius at step 70 274, the held range still 0.232 m).
+//!   With `smooth_range` on, the disc's radius is now at most that step's
+//!   filtered range, the estimate the noise is filtered out of: that run
+//!   reaches the goal without a contact. Shrinking the disc by 3σ̂ instead
+//!   (item "The noise row's rise at 10°") cost runs; this takes away only
+//!   what the noise added. Noise-free runs hold nothing and are unchanged. Test:
+//!   `a_held_readings_disc_is_no_larger_than_the_filtered_range`.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all eight flags on in `munav`, none in
 //!   `munav-paper`):
@@ -1149,7 +1208,8 @@ const MIN_PARALLAX_SINE: f64 = 0.02;
 
 /// α (rad) from which extension `keep_hand` keeps the side of the tangent
 /// choice: four loops' worth, so that a run that has not looped keeps the
-/// paper's re-choice (5) at every approach.
+/// paper's re-choice (5) at every approach. Also how much further α must
+/// grow, with the side kept, before the kept side is reversed.
 pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
 
 /// How long (s) boundary following continues straight ahead with nothing
@@ -1336,9 +1396,13 @@ pub struct Extensions {
     /// the side (module docs, "The release counted once, and the corridor
     /// shuttle"). A Rule 1 switch that catches a `near_goal` release does
     /// not reverse the side a second time in a row: where (5) would, the
-    /// side is kept (module docs, "The near-goal shuttle"). Rules 1–3,
-    /// Algorithm 1 and K2 are unchanged, so Theorem 9's releases still take
-    /// the robot off a closed loop.
+    /// side is kept (module docs, "The near-goal shuttle"). A kept side is
+    /// reversed whenever α has grown by another [`KEEP_HAND_ALPHA`] since
+    /// it was kept or last reversed: a side kept for ever can lead away
+    /// from the goal at every approach, a cycle no K2 breaks (module docs,
+    /// "The kept side's cycle"). Rules 1–3, Algorithm 1 and K2 are
+    /// unchanged, so Theorem 9's releases still take the robot off a
+    /// closed loop.
     pub keep_hand: bool,
 }
 
@@ -1591,6 +1655,14 @@ impl Tangent {
         match self {
             Tangent::Left => 1.0,
             Tangent::Right => -1.0,
+        }
+    }
+
+    /// The other tangent.
+    pub fn opposite(self) -> Tangent {
+        match self {
+            Tangent::Left => Tangent::Right,
+            Tangent::Right => Tangent::Left,
         }
     }
 
@@ -2151,6 +2223,8 @@ pub struct MuNav {
     near_goal_release: bool,
     /// Extension `keep_hand`: the side of the tangent is kept from now on.
     hand_kept: bool,
+    /// Extension `keep_hand`: α when the side was kept, or last reversed.
+    hand_kept_alpha: f64,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -2314,6 +2388,7 @@ impl MuNav {
             near_goal_range: NEAR_GOAL_RANGES * params.rho_max,
             near_goal_release: false,
             hand_kept: false,
+            hand_kept_alpha: 0.0,
             f: Vector2::zeros(),
             alpha_gain: None,
             latest: Latest {
@@ -2471,10 +2546,18 @@ impl MuNav {
         }
         // The free disc is the last real reading's (centred where it was
         // taken), made at the first held step: a step with a reading does
-        // not pay for it.
-        let disc = self
-            .free_disc
-            .or_else(|| self.last_reading.map(|r| (Vector2::zeros(), r.norm())));
+        // not pay for it. With `smooth_range` its radius is at most that
+        // step's filtered range: a reading that range noise put farther
+        // than the filter's estimate would make the disc too large by the
+        // noise (module docs, "A held reading's disc under range noise").
+        let filtered = self
+            .r_smooth
+            .filter(|_| self.params.extensions.smooth_range)
+            .map_or(f64::INFINITY, |r| r.norm());
+        let disc = self.free_disc.or_else(|| {
+            self.last_reading
+                .map(|r| (Vector2::zeros(), r.norm().min(filtered)))
+        });
         self.free_disc = disc.map(|(c, rho)| (self.carried(c), rho));
         let limit = HOLD_RANGE_FRACTION * self.params.rho_max;
         match self.last_reading {
@@ -2792,6 +2875,13 @@ impl MuNav {
             return;
         }
         if self.hand_kept && !caught {
+            // Four more loops with this side: the other one, kept as long
+            // (module docs, "The kept side's cycle").
+            let alpha = self.builder.alpha();
+            if alpha >= self.hand_kept_alpha + KEEP_HAND_ALPHA {
+                self.tangent = self.tangent.opposite();
+                self.hand_kept_alpha = alpha;
+            }
             return;
         }
         if caught {
@@ -2804,9 +2894,16 @@ impl MuNav {
             }
         }
         self.tangent = choose_tangent(f);
-        if self.builder.alpha() >= KEEP_HAND_ALPHA {
-            self.hand_kept = true;
+        if !self.hand_kept && self.builder.alpha() >= KEEP_HAND_ALPHA {
+            self.keep_the_hand();
         }
+    }
+
+    /// Extension `keep_hand`: the side of the tangent is kept from now on
+    /// (reversed after every further [`KEEP_HAND_ALPHA`] of α).
+    fn keep_the_hand(&mut self) {
+        self.hand_kept = true;
+        self.hand_kept_alpha = self.builder.alpha();
     }
 
     /// The tangent choice (5) at a Rule 1 switch that catches a Rule 2
@@ -2830,7 +2927,7 @@ impl MuNav {
             // The second reversal in a row ends one period of the shuttle
             // (out and back): the side is kept from the next switch on.
             if std::mem::take(&mut self.shuttle_reversal) {
-                self.hand_kept = true;
+                self.keep_the_hand();
             } else {
                 self.shuttle_reversal = true;
             }
@@ -3484,6 +3581,31 @@ mod tests {
             );
         }
         assert!(travelled.norm() > 0.15, "{travelled:?}: the robot did move");
+        Ok(())
+    }
+
+    /// The free disc of a held reading under range noise: the last real
+    /// reading (0.26 m) is 0.06 m farther than `smooth_range`'s estimate of
+    /// that step (0.20 m), as a 2σ excursion of 0.03 m of noise puts it; the
+    /// disc takes the estimate, so the robot may not move into the 0.06 m
+    /// the noise added. With `smooth_range` off it is the reading's.
+    #[test]
+    fn a_held_readings_disc_is_no_larger_than_the_filtered_range() -> Result<(), ScenarioError> {
+        for (smooth, radius) in [(true, 0.20), (false, 0.26)] {
+            let params = Params {
+                extensions: Extensions {
+                    smooth_range: smooth,
+                    ..Extensions::default()
+                },
+                ..Params::default()
+            };
+            let mut nav = MuNav::new(params)?.with_body_radius(0.1);
+            nav.reading(Some(Vector2::new(0.0, -0.26)), true);
+            nav.r_smooth = Some(Vector2::new(0.0, -0.20));
+            assert_eq!(nav.reading(None, true), Some(Vector2::new(0.0, -0.26)));
+            let disc = nav.free_disc.map(|(_, rho)| rho);
+            assert_eq!(disc, Some(radius), "smooth_range {smooth}");
+        }
         Ok(())
     }
 
