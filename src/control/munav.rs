@@ -1019,10 +1019,20 @@
 //!     release (carried into F_R by the robot's commands: the facing wall
 //!     of a corridor is followed forwards), and that side kept: 5.86 /
 //!     19.35 and 2.44 / 20.33 (seed 2: 6.16 / 26.47, 1 perfect and 1 loops
-//!     fail, against 6.46 / 29.06 and 1); the same at every catch of a
-//!     release before the hand is kept too: 6.10 / 25.45; with the side
-//!     kept from α = 4π or from the start: 5.73 / 26.78 and 5.40 / 21.58
-//!     (loops 2.79 / 17.84; seed 2: 5 fail);
+//!     fail, against 6.46 / 29.06 and 1). With the near-goal fix above,
+//!     over seeds 0–7, the perfect mazes' median falls on 7 of 8 seeds
+//!     (6.88, 6.80, 6.46, 7.30, 6.75, 6.83, 6.63, 6.49 → 5.86, 6.50, 5.91,
+//!     6.96, 6.13, 6.99, 5.42, 5.77) but their p95 rises on 5 (18.99,
+//!     25.49, 29.06, 24.75, 33.69, 29.99, 24.74, 29.25 → 19.35, 30.07,
+//!     26.47, 31.87, 26.90, 25.75, 27.27, 38.36), and seed 5 reaches 98.7 %
+//!     noise-free (801 of 808 runs at the noise bounds). Only where the
+//!     release never reached U = 0 (a corridor crossing; a hit after a
+//!     leave keeps the hand), seeds 0–3: perfect 6.66 / 19.64, 6.50 /
+//!     27.51, 6.94 / 29.06, 6.55 / 24.75, and 97 % at the noise bounds on
+//!     seed 0. On seed 0 again: the same side rule at every catch of a
+//!     release, also before the hand is kept, 6.10 / 25.45; the rule with
+//!     the side kept from α = 4π or from the start, 5.73 / 26.78 and
+//!     5.40 / 21.58 (loops 2.79 / 17.84; seed 2: 5 fail);
 //!   - `KEEP_HAND_ALPHA` 8π → 4π (re-measured on today's code): perfect
 //!     mazes 8.07 / 22.82 (seed 0) and 9.44 / 26.96 (seed 2), worse: more
 //!     of the run has a kept hand that reverses at corridor crossings.
