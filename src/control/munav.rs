@@ -946,10 +946,16 @@
 //!     side that (5) reversed before, and the cycle outlasts the budget;
 //!   - at the noise bounds (`--noise-level 3`, 101 worlds): 100, 100, 100,
 //!     101, 99, 101, 99, 100 → 99, 100, 100, 101, 99, 101, 100, 100 (800 →
-//!     800 of 808), 0 contacts;
-//!   - the maze classes' path ÷ shortest change only where a run changed
-//!     (seed 0 is bit-identical; seed 2, loops, median 2.47 → 2.51 with the
-//!     formerly failed run counted, p95 23.72 unchanged).
+//!     800 of 808), 0 contacts; at noise levels 1 and 2 (2°, 5°)
+//!     unchanged, 805 and 804 of 808;
+//!   - path ÷ shortest (median / p95, the benchmark's RESULTS.md) where
+//!     it changed; seeds 0 and 4 are unchanged. Perfect mazes: seed 1
+//!     6.79 → 6.80 (the recovered run counted), seed 3 7.51 / 24.75 →
+//!     7.30 / 24.75, seed 5 6.89 → 6.83, seed 6 6.70 / 27.15 → 6.63 /
+//!     24.74, seed 7 6.49 / 37.44 → 6.49 / 29.25 (the shuttle also ended
+//!     some runs that did reach, late). Mazes with loops: seed 2 2.47 →
+//!     2.51, seed 3 1.90 / 18.67 → 1.90 / 16.86, seed 6 1.77 / 22.53 →
+//!     1.82 / 24.58 (recovered runs counted).
 //!   - the paper's table (`munav experiments`): every row unchanged; the
 //!     noise study's Ω at 2°, 5°, 10°, 15°, 20°, 30°: 1.02, 1.03, 1.05,
 //!     0.88, 0.81, 0.57 → 1.03, 1.02, 0.97, 0.87, 0.81, 0.66 (0°: 1.06),
