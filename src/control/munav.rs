@@ -946,10 +946,16 @@
 //!     side that (5) reversed before, and the cycle outlasts the budget;
 //!   - at the noise bounds (`--noise-level 3`, 101 worlds): 100, 100, 100,
 //!     101, 99, 101, 99, 100 → 99, 100, 100, 101, 99, 101, 100, 100 (800 →
-//!     800 of 808), 0 contacts;
-//!   - the maze classes' path ÷ shortest change only where a run changed
-//!     (seed 0 is bit-identical; seed 2, loops, median 2.47 → 2.51 with the
-//!     formerly failed run counted, p95 23.72 unchanged).
+//!     800 of 808), 0 contacts; at noise levels 1 and 2 (2°, 5°)
+//!     unchanged, 805 and 804 of 808;
+//!   - path ÷ shortest (median / p95, the benchmark's RESULTS.md) where
+//!     it changed; seeds 0 and 4 are unchanged. Perfect mazes: seed 1
+//!     6.79 → 6.80 (the recovered run counted), seed 3 7.51 / 24.75 →
+//!     7.30 / 24.75, seed 5 6.89 → 6.83, seed 6 6.70 / 27.15 → 6.63 /
+//!     24.74, seed 7 6.49 / 37.44 → 6.49 / 29.25 (the shuttle also ended
+//!     some runs that did reach, late). Mazes with loops: seed 2 2.47 →
+//!     2.51, seed 3 1.90 / 18.67 → 1.90 / 16.86, seed 6 1.77 / 22.53 →
+//!     1.82 / 24.58 (recovered runs counted).
 //!   - the paper's table (`munav experiments`): every row unchanged; the
 //!     noise study's Ω at 2°, 5°, 10°, 15°, 20°, 30°: 1.02, 1.03, 1.05,
 //!     0.88, 0.81, 0.57 → 1.03, 1.02, 0.97, 0.87, 0.81, 0.66 (0°: 1.06),
@@ -1019,10 +1025,20 @@
 //!     release (carried into F_R by the robot's commands: the facing wall
 //!     of a corridor is followed forwards), and that side kept: 5.86 /
 //!     19.35 and 2.44 / 20.33 (seed 2: 6.16 / 26.47, 1 perfect and 1 loops
-//!     fail, against 6.46 / 29.06 and 1); the same at every catch of a
-//!     release before the hand is kept too: 6.10 / 25.45; with the side
-//!     kept from α = 4π or from the start: 5.73 / 26.78 and 5.40 / 21.58
-//!     (loops 2.79 / 17.84; seed 2: 5 fail);
+//!     fail, against 6.46 / 29.06 and 1). With the near-goal fix above,
+//!     over seeds 0–7, the perfect mazes' median falls on 7 of 8 seeds
+//!     (6.88, 6.80, 6.46, 7.30, 6.75, 6.83, 6.63, 6.49 → 5.86, 6.50, 5.91,
+//!     6.96, 6.13, 6.99, 5.42, 5.77) but their p95 rises on 5 (18.99,
+//!     25.49, 29.06, 24.75, 33.69, 29.99, 24.74, 29.25 → 19.35, 30.07,
+//!     26.47, 31.87, 26.90, 25.75, 27.27, 38.36), and seed 5 reaches 98.7 %
+//!     noise-free (801 of 808 runs at the noise bounds). Only where the
+//!     release never reached U = 0 (a corridor crossing; a hit after a
+//!     leave keeps the hand), seeds 0–3: perfect 6.66 / 19.64, 6.50 /
+//!     27.51, 6.94 / 29.06, 6.55 / 24.75, and 97 % at the noise bounds on
+//!     seed 0. On seed 0 again: the same side rule at every catch of a
+//!     release, also before the hand is kept, 6.10 / 25.45; the rule with
+//!     the side kept from α = 4π or from the start, 5.73 / 26.78 and
+//!     5.40 / 21.58 (loops 2.79 / 17.84; seed 2: 5 fail);
 //!   - `KEEP_HAND_ALPHA` 8π → 4π (re-measured on today's code): perfect
 //!     mazes 8.07 / 22.82 (seed 0) and 9.44 / 26.96 (seed 2), worse: more
 //!     of the run has a kept hand that reverses at corridor crossings.
