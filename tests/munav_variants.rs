@@ -634,10 +634,11 @@ fn random_grid_map(width: usize, per_mille: u64, seed: u64) -> String {
 /// side every release near the goal is caught on an obstacle the side
 /// leads away from, and the robot wandered the goal's quarter of the map
 /// for 116 000 to over 400 000 steps (K2 seeds 0–5). The kept side is now
-/// reversed after every further 8π of α: 20 000–33 000 steps.
-/// `munav-paper`, without the extension, takes 33 673 steps (seed 0).
+/// reversed after 16π more of α, then after twice as much each time:
+/// 34 000–50 000 steps. `munav-paper`, without the extension, takes 33 673
+/// steps (seed 0).
 #[test]
-fn a_kept_side_is_reversed_after_four_more_loops() -> Result<(), Box<dyn std::error::Error>> {
+fn a_kept_side_is_reversed_after_eight_more_loops() -> Result<(), Box<dyn std::error::Error>> {
     let map = random_grid_map(96, 300, 3);
     let grid = import(Kind::MovingAi, map.as_bytes(), None, &Options::default())?;
     let mut s = grid.scenario((4, 91), (88, 1))?;

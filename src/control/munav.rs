@@ -1058,51 +1058,59 @@
 //!   5): the same hit point (40.9, 28.0) every ≈ 4 100 steps with α 54.0,
 //!   54.7, 55.5.
 //! - **The kept side's cycle (extension `keep_hand`; mended: the kept
-//!   side is reversed after every further 8π of α).** On large random
-//!   grid maps (self-made MovingAI maps of 256² and 512² cells of 1 m, 10–
-//!   30 % of them blocked, start and goal within a few cells of two
-//!   corners or edges) the default timed out at 3 000 000 steps on 5 of
-//!   18 problems, where `munav-paper` timed out on 1 and Bug2-left on none;
-//!   every one reached with `keep_hand` off. Step by step on the 512² map
-//!   at 20 % (start cell (7, 509), goal (510, 7), 1.5 m from the map's
-//!   east edge): α reaches 8π at step 11 981, at (70.4, 92.6), 590 m from
-//!   the goal, so the side is kept from the next Rule 1 switch on. The
-//!   robot works its way across the clutter and, at step 193 188, Rule 2
-//!   releases it 0.85 m from the goal (α = 43). The goal is behind a block
-//!   beside the edge; Rule 1 catches the release, and the kept side is the
-//!   one that leads away, along the edge. From there each tour of the map's
-//!   outer boundary (≈ 2 km, ≈ 80 000 steps) brings the robot back to the
-//!   same approach, where the same side takes it away again: α swings
-//!   between 5 and 250 (Algorithm 1 also takes back on the legs wound the
-//!   other way) and K2 moves the release points, but nothing changes the
-//!   side. Theorem 11's randomness acts on α and on when Rule 2 fires, not
-//!   on the side, so a kept side that always leads away makes the run a
-//!   deterministic cycle: the kept side undoes the probabilistic
-//!   completeness the paper's re-choice (5) keeps. The mend: once kept,
-//!   the side is reversed whenever α has grown by another
-//!   [`KEEP_HAND_ALPHA`] since it was kept or last reversed (four more
-//!   loops without the goal), so both sides recur for ever while each is
-//!   still kept long enough to traverse a maze's boundary. On the 18
-//!   problems (`munav import MAP --start C,R --goal C,R`, then `munav run
-//!   --algo munav --max-steps 3000000`): 18 of 18 reached, the five
-//!   timeouts in 174 000–457 000 steps, the six other runs that took over
-//!   100 000 steps (0.19–2.57 M) in 0.05–0.43 M, six unchanged, one 1.1×
-//!   slower. On 29 smaller problems (96² and 128² maps, 20–30 % blocked,
-//!   corner to corner, xorshift64 seeds 1–6) the 17 runs that took over
-//!   100 000 steps (0.12–0.84 M, and two timeouts at 1 M) take 0.02–0.14 M;
-//!   of the other 12, six are unchanged, three faster (1.2–4.5×), three
-//!   slower (1.5–1.7×). Variants measured on the same problems and on the
-//!   success benchmark (seeds 0–3, noise-free): reversing after every
-//!   further 16π, or after 8π, 16π, 32π, … (doubling): 18 of 18, but up to
-//!   1.4 M steps; the side kept only while α ≥ 8π (re-chosen by (5) when α
-//!   falls below): 2 of the 6 worst still time out. Test:
-//!   `a_kept_side_is_reversed_after_four_more_loops` (a 96² map at 30 %:
-//!   20 000–33 000 steps against 116 000 to more than 400 000).
+//!   side is reversed after eight more loops, then after twice as many
+//!   each time).** On large random grid maps (self-made MovingAI maps of
+//!   256² and 512² cells of 1 m, 10–30 % of them blocked, start and goal
+//!   within a few cells of two corners or edges) the default timed out at
+//!   3 000 000 steps on 5 of 18 problems, where `munav-paper` timed out on
+//!   1 and Bug2-left on none; every one reached with `keep_hand` off. Step
+//!   by step on the 512² map at 20 % (start cell (7, 509), goal (510, 7),
+//!   1.5 m from the map's east edge): α reaches 8π at step 11 981, at
+//!   (70.4, 92.6), 590 m from the goal, so the side is kept from the next
+//!   Rule 1 switch on. The robot works its way across the clutter and, at
+//!   step 193 188, Rule 2 releases it 0.85 m from the goal (α = 43). The
+//!   goal is behind a block beside the edge; Rule 1 catches the release,
+//!   and the kept side is the one that leads away, along the edge. From
+//!   there each tour of the map's outer boundary (≈ 2 km, ≈ 80 000 steps)
+//!   brings the robot back to the same approach, where the same side takes
+//!   it away again: α swings between 5 and 250 (Algorithm 1 also takes
+//!   back on the legs wound the other way) and K2 moves the release
+//!   points, but nothing changes the side. Theorem 11's randomness acts on
+//!   α and on when Rule 2 fires, not on the side, so a side kept for ever
+//!   that leads away makes the run a deterministic cycle: keeping it undoes
+//!   the probabilistic completeness the paper's re-choice (5) keeps. The
+//!   mend: once kept, the side is reversed when α has grown by
+//!   2·[`KEEP_HAND_ALPHA`] (eight loops without the goal) since it was
+//!   kept, and again each time α has grown by twice the previous span
+//!   since the last reversal. Both sides recur for ever, and each kept
+//!   phase is longer than the last, so a world that needs one side for
+//!   many loops (a spiral's turns, a maze's traversal) still gets it.
+//!   On the 18 problems (`munav import MAP --start C,R --goal C,R`, then
+//!   `munav run --algo munav --max-steps 3000000`): 18 of 18 reached, the
+//!   five timeouts in 0.10–2.80 M steps, the six other runs that took over
+//!   100 000 steps (0.19–2.57 M) in 0.07–0.50 M, seven unchanged. On 29
+//!   smaller problems (96² and 128² maps, 20–30 % blocked, corner to
+//!   corner, xorshift64 seeds 1–6) the 17 runs that took over 100 000
+//!   steps (0.12–0.84 M, and two timeouts at 1 M) take 0.03–0.39 M; of the
+//!   other 12, ten are unchanged, one is 1.2× faster and one 2.4× slower
+//!   (0.10 → 0.24 M).
+//!   Variants measured on the same problems and on the success benchmark:
+//!   the side reversed after every further 8π (no doubling): the 18 in
+//!   0.02–0.46 M steps, but the sweep's `spirals n=6 inside=1 angle=0`
+//!   (world seed 3) timed out, its six turns needing more than four loops
+//!   of one side; doubling from 8π: that spiral reached, the 18 in up to
+//!   1.44 M and one of the small problems 0.32 M instead of 0.02 M for its
+//!   other K2 seeds; the side kept only while α ≥ 8π (re-chosen
+//!   by (5) when α falls below): 2 of the 6 worst still time out. Test:
+//!   `a_kept_side_is_reversed_after_eight_more_loops` (a 96² map at 30 %:
+//!   34 000–50 000 steps for K2 seeds 0–5, against 116 000 to more than
+//!   400 000).
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
 //!   ≈ 3σ too long (noted in the item "The noise row's rise at 10°"). At the
-//!   noise bounds (10°, 0.03 m, 0.1) with the kept side's reversal, one
+//!   noise bounds (10°, 0.03 m, 0.1), with the kept side reversed after
+//!   every further 8π (the first variant of the item above), one
 //!   benchmark run touched (`maze cols=11 rows=15 cell=3.1 thickness=0.17
 //!   placement=2 seed=126`, scenario seed 127, step 70 274): following a
 //!   wall up at ρ ≈ 0.2 m, the last real reading was 0.234 m, 0.03 m more
@@ -1224,8 +1232,9 @@ const MIN_PARALLAX_SINE: f64 = 0.02;
 
 /// α (rad) from which extension `keep_hand` keeps the side of the tangent
 /// choice: four loops' worth, so that a run that has not looped keeps the
-/// paper's re-choice (5) at every approach. Also how much further α must
-/// grow, with the side kept, before the kept side is reversed.
+/// paper's re-choice (5) at every approach. Twice this is how much further α
+/// must grow, with the side kept, before the kept side is first reversed
+/// (the span doubles at each reversal).
 pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
 
 /// How long (s) boundary following continues straight ahead with nothing
@@ -1413,10 +1422,10 @@ pub struct Extensions {
     /// shuttle"). A Rule 1 switch that catches a `near_goal` release does
     /// not reverse the side a second time in a row: where (5) would, the
     /// side is kept (module docs, "The near-goal shuttle"). A kept side is
-    /// reversed whenever α has grown by another [`KEEP_HAND_ALPHA`] since
-    /// it was kept or last reversed: a side kept for ever can lead away
-    /// from the goal at every approach, a cycle no K2 breaks (module docs,
-    /// "The kept side's cycle"). Rules 1–3, Algorithm 1 and K2 are
+    /// reversed once α has grown by 2·[`KEEP_HAND_ALPHA`] (eight loops)
+    /// since it was kept, and again after twice as much each time: a side
+    /// kept for ever can lead away from the goal at every approach, a cycle
+    /// no K2 breaks (module docs, "The kept side's cycle"). Rules 1–3, Algorithm 1 and K2 are
     /// unchanged, so Theorem 9's releases still take the robot off a
     /// closed loop.
     pub keep_hand: bool,
@@ -2241,6 +2250,9 @@ pub struct MuNav {
     hand_kept: bool,
     /// Extension `keep_hand`: α when the side was kept, or last reversed.
     hand_kept_alpha: f64,
+    /// Extension `keep_hand`: how much further α must grow before the kept
+    /// side is reversed (doubled at each reversal).
+    hand_kept_span: f64,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -2405,6 +2417,7 @@ impl MuNav {
             near_goal_release: false,
             hand_kept: false,
             hand_kept_alpha: 0.0,
+            hand_kept_span: 2.0 * KEEP_HAND_ALPHA,
             f: Vector2::zeros(),
             alpha_gain: None,
             latest: Latest {
@@ -2891,12 +2904,13 @@ impl MuNav {
             return;
         }
         if self.hand_kept && !caught {
-            // Four more loops with this side: the other one, kept as long
-            // (module docs, "The kept side's cycle").
+            // The side's span of α used up without the goal: the other
+            // side, for twice as long (module docs, "The kept side's cycle").
             let alpha = self.builder.alpha();
-            if alpha >= self.hand_kept_alpha + KEEP_HAND_ALPHA {
+            if alpha >= self.hand_kept_alpha + self.hand_kept_span {
                 self.tangent = self.tangent.opposite();
                 self.hand_kept_alpha = alpha;
+                self.hand_kept_span *= 2.0;
             }
             return;
         }
@@ -2916,10 +2930,12 @@ impl MuNav {
     }
 
     /// Extension `keep_hand`: the side of the tangent is kept from now on
-    /// (reversed after every further [`KEEP_HAND_ALPHA`] of α).
+    /// (reversed once α has grown by 2·[`KEEP_HAND_ALPHA`], then by twice
+    /// as much for each later reversal).
     fn keep_the_hand(&mut self) {
         self.hand_kept = true;
         self.hand_kept_alpha = self.builder.alpha();
+        self.hand_kept_span = 2.0 * KEEP_HAND_ALPHA;
     }
 
     /// The tangent choice (5) at a Rule 1 switch that catches a Rule 2
