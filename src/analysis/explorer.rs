@@ -65,7 +65,7 @@ use std::collections::BinaryHeap;
 use nalgebra::Point2;
 use pathfinding::directed::astar::astar;
 
-use super::shortest::{Grid, Limits};
+use super::shortest::{Grid, Limits, endpoints_clear};
 use crate::scenario::Scenario;
 use crate::world::World;
 
@@ -168,15 +168,7 @@ pub fn explore(
     range: f64,
     limits: &Limits,
 ) -> Option<Exploration> {
-    let finite = start
-        .coords
-        .iter()
-        .chain(goal.coords.iter())
-        .all(|c| c.is_finite());
-    if !finite || !radius.is_finite() || radius < 0.0 || range.is_nan() {
-        return None;
-    }
-    if world.clearance(start) <= radius || world.clearance(goal) <= radius {
+    if range.is_nan() || !endpoints_clear(world, start, goal, radius) {
         return None;
     }
     let grid = Grid::new(world, start, goal, radius, limits)?;

@@ -102,6 +102,29 @@ fn polyline_length(points: &[Point2<f64>]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
+/// Whether `start` and `goal` are finite, `radius` is finite and ≥ 0, and
+/// both points are clear of `world` by more than `radius`: what the grid
+/// searches here and in [`crate::analysis::explorer`] need of their input.
+pub(super) fn endpoints_clear(
+    world: &World,
+    start: Point2<f64>,
+    goal: Point2<f64>,
+    radius: f64,
+) -> bool {
+    let finite = start
+        .coords
+        .iter()
+        .chain(goal.coords.iter())
+        .all(|c| c.is_finite());
+    if !finite || !radius.is_finite() || radius < 0.0 {
+        return false;
+    }
+    if world.clearance(start) <= radius || world.clearance(goal) <= radius {
+        return false;
+    }
+    true
+}
+
 /// The shortest path found for the scenario's robot (its radius) from its
 /// start to its goal, with the default [`Limits`]; `None` when the grid
 /// finds none (see the module docs) or the scenario has non-finite
@@ -128,15 +151,7 @@ pub fn shortest_path(
     radius: f64,
     limits: &Limits,
 ) -> Option<Path> {
-    let finite = start
-        .coords
-        .iter()
-        .chain(goal.coords.iter())
-        .all(|c| c.is_finite());
-    if !finite || !radius.is_finite() || radius < 0.0 {
-        return None;
-    }
-    if world.clearance(start) <= radius || world.clearance(goal) <= radius {
+    if !endpoints_clear(world, start, goal, radius) {
         return None;
     }
     if world.segment_clear(start, goal, radius) {

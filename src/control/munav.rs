@@ -2579,11 +2579,11 @@ impl MuNav {
         // step's filtered range: a reading that range noise put farther
         // than the filter's estimate would make the disc too large by the
         // noise (module docs, "A held reading's disc under range noise").
-        let filtered = self
-            .r_smooth
-            .filter(|_| self.params.extensions.smooth_range)
-            .map_or(f64::INFINITY, |r| r.norm());
         let disc = self.free_disc.or_else(|| {
+            let filtered = self
+                .r_smooth
+                .filter(|_| self.params.extensions.smooth_range)
+                .map_or(f64::INFINITY, |r| r.norm());
             self.last_reading
                 .map(|r| (Vector2::zeros(), r.norm().min(filtered)))
         });

@@ -890,17 +890,20 @@ impl Benchmark {
         rows
     }
 
+    /// The mapping planner yardstick's records of the solved worlds in `row`.
+    fn explored(&self, row: MapRow<'_>) -> Vec<&ExplorerRecord> {
+        self.worlds
+            .iter()
+            .filter(|w| w.shortest.is_some() && row.keeps(w))
+            .filter_map(|w| w.explorer.as_ref())
+            .collect()
+    }
+
     /// The mapping planner yardstick's path ÷ the same grid's shortest on
     /// the solved worlds (the mazes only when `mazes`): (worlds it ran on,
     /// worlds it reached, median, p95).
     pub fn yardstick(&self, mazes: bool) -> (usize, usize, Option<f64>, Option<f64>) {
-        let row = if mazes { MapRow::Mazes } else { MapRow::All };
-        let recs: Vec<&ExplorerRecord> = self
-            .worlds
-            .iter()
-            .filter(|w| w.shortest.is_some() && row.keeps(w))
-            .filter_map(|w| w.explorer.as_ref())
-            .collect();
+        let recs = self.explored(if mazes { MapRow::Mazes } else { MapRow::All });
         let v: Vec<f64> = recs.iter().filter_map(|e| e.ratio).collect();
         (
             recs.len(),
@@ -939,12 +942,7 @@ impl Benchmark {
             .collect();
         for (label, keep) in self.map_rows() {
             let in_row = |w: usize| self.worlds.get(w).is_some_and(|rec| keep.keeps(rec));
-            let recs: Vec<&ExplorerRecord> = self
-                .worlds
-                .iter()
-                .filter(|w| w.shortest.is_some() && keep.keeps(w))
-                .filter_map(|w| w.explorer.as_ref())
-                .collect();
+            let recs = self.explored(keep);
             let grid: Vec<f64> = recs.iter().filter_map(|e| e.ratio).collect();
             let cont: Vec<f64> = recs.iter().filter_map(|e| e.ratio_shortest).collect();
             let pair = |v: &[f64]| {
