@@ -141,7 +141,12 @@ test('a run that starts again shows the line it had at the start without strokin
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   const first = await shownContour(page);
   assert.equal(first.from, 'page', 'the ready run\'s line is stroked here');
-  const ul0 = await page.evaluate(() => window.munavBench.renderer.contourCache.ul);
+  // The start's line, remembered to find it again after the reset.
+  const ul0 = await page.evaluate(() => {
+    const r = window.munavBench.renderer;
+    window.startLine = r.contourCache;
+    return r.contourCache.ul;
+  });
   await page.locator('[data-testid="speed"]').fill('1000');
   await page.click('[data-testid="run"]');
   await page.waitForSelector('[data-testid="status"][data-phase="finished"]', { timeout: 90000 });
@@ -151,13 +156,16 @@ test('a run that starts again shows the line it had at the start without strokin
   const ulEnd = await page.evaluate(() => window.munavBench.renderer.contourCache.ul);
   assert.ok(ulEnd > ul0, `UL grew (${ul0} → ${ulEnd})`);
   // Reset: UL is UL0 again, the line stroked at the start comes back.
-  const kept = await page.evaluate(() => window.munavBench.renderer.contourStill.length);
-  assert.ok(kept >= 2, `the start's and the end's lines are kept (${kept})`);
+  // The end's line is kept too when it was stroked here; when the worker's last line was already the end's
+  // level, that one is shown and nothing is stroked, so only the start's line is certain to be kept.
+  const kept = await page.evaluate(() => window.munavBench.renderer.contourStill.some((e) => e.cache === window.startLine));
+  assert.ok(kept, "the start's line is kept");
   await page.click('[data-testid="reset"]');
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   const again = await shownContour(page);
   assert.equal(again.from, 'still');
   assert.ok(again.current && again.same && again.ink > 100, 'the start\'s line, current, with the pixels of a fresh stroke');
   assert.equal(await page.evaluate(() => window.munavBench.renderer.contourCache.ul), ul0);
+  assert.ok(await page.evaluate(() => window.munavBench.renderer.contourCache === window.startLine), "it is the start's line itself");
   assert.deepEqual(errors, []);
 });
