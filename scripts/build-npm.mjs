@@ -14,7 +14,9 @@
 //   docs/    JS_API.md FORMAT.md EMBED.md
 //   pkg/     munav.js munav.d.ts   browser and bundler entry (call init())
 //            node.js node.d.ts     Node entry (instantiated on import)
-//            munav_bindgen.js munav_bindgen.d.ts munav_bg.wasm
+//            munav_bindgen.js munav_bindgen.d.ts munav_bg.wasm   the core module
+//            munav_maps_bindgen.js munav_maps_bindgen.d.ts munav_maps_bg.wasm
+//                                  the maps module (loaded on first use)
 //   munav-sim.js munav-sim.d.ts    the element, and the modules it imports
 //
 // The element's modules are found by following its imports (es-module-lexer)
@@ -37,7 +39,10 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const www = join(root, 'www');
 
 /** The generated files of www/pkg/ that the package carries. */
-const PKG_FILES = ['munav.js', 'munav.d.ts', 'node.js', 'node.d.ts', 'munav_bindgen.js', 'munav_bindgen.d.ts', 'munav_bg.wasm'];
+const PKG_FILES = [
+  'munav.js', 'munav.d.ts', 'node.js', 'node.d.ts', 'munav_bindgen.js', 'munav_bindgen.d.ts', 'munav_bg.wasm',
+  'munav_maps_bindgen.js', 'munav_maps_bindgen.d.ts', 'munav_maps_bg.wasm',
+];
 /** The element's entry module, relative to www/. */
 const ELEMENT = 'munav-sim.js';
 /** Files of the repository copied to the package's root. */

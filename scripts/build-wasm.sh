@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# Builds the wasm package into www/pkg/ (munav.js, node.js, munav_bindgen.js,
-# munav_bg.wasm and their .d.ts; git-ignored):
+# Builds the wasm package into www/pkg/ (git-ignored): two modules from the
+# one crate, each a cargo build of one feature (Cargo.toml [features]):
+#   wasm-core -> munav_bg.wasm + munav_bindgen.js: what the page needs to
+#                start (presets, validation, Simulation);
+#   wasm-maps -> munav_maps_bg.wasm + munav_maps_bindgen.js: importMap,
+#                parseScen, shortestLength, which the package's entries
+#                (npm/entries/munav.js, node.js) load on first use;
+# plus those entries (munav.js, node.js and their .d.ts). Each module:
 # cargo (profile wasm-release: the crate at opt-level 2, its dependencies at
 # "z", one codegen unit, no LTO; Cargo.toml), binaryen's wasm-opt -Oz
 # --converge --low-memory-unused --zero-filled-memory when installed, then
 # the wasm-bindgen CLI (--target web, without the name and producers
 # sections). Checks
-# that the package loads and runs under Node and that the module names no
-# directory of this machine, and prints the raw and gzipped
-# size of the .wasm.
+# that the package loads and runs under Node (both modules) and that the
+# modules name no directory of this machine, and prints the raw and gzipped
+# size of each .wasm.
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -24,10 +30,15 @@ PROFILE=wasm-release
 # memory (not imported), which starts zeroed. -Oz --converge and the two
 # assumptions saved 2.5 kB gzipped at the same speed (measured 24 Dec 2026).
 WASM_OPT_FLAGS=${WASM_OPT_FLAGS:--Oz --converge --low-memory-unused --zero-filled-memory}
-WASM=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.wasm
-OPT=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE/munav.opt.wasm
+DIR=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE
+WASM=$DIR/munav.wasm
 
-scripts/wasm-cargo.sh build --lib --profile "$PROFILE"
+# The two modules (cargo writes both to $WASM, so each is copied away):
+# $DIR/munav_core.wasm and $DIR/munav_maps.wasm.
+for module in core maps; do
+    scripts/wasm-cargo.sh build --lib --profile "$PROFILE" --no-default-features --features "wasm-$module"
+    cp "$WASM" "$DIR/munav_$module.wasm"
+done
 
 # wasm-bindgen writes munav.js and munav_bg.wasm from INPUT; the glue then
 # moves to munav_bindgen.js and the package's own entries, npm/entries/ (the same
@@ -46,17 +57,26 @@ bindgen() {
         --out-dir "$OUT" --out-name munav "$1"
     mv "$OUT/munav.js" "$OUT/munav_bindgen.js"
     mv "$OUT/munav.d.ts" "$OUT/munav_bindgen.d.ts"
+    # The maps module: its glue fetches munav_maps_bg.wasm from next to
+    # itself (the entries import it only when a map function is called).
+    wasm-bindgen --target web --remove-name-section --remove-producers-section \
+        --out-dir "$OUT" --out-name munav_maps "$2"
+    mv "$OUT/munav_maps.js" "$OUT/munav_maps_bindgen.js"
+    mv "$OUT/munav_maps.d.ts" "$OUT/munav_maps_bindgen.d.ts"
     cp npm/entries/munav.js npm/entries/munav.d.ts npm/entries/node.js npm/entries/node.d.ts "$OUT/"
 }
 
-# Loads the package under Node (its Node entry, which finds the wasm file
-# next to itself) and runs a short simulation.
+# Loads the package under Node (its Node entry, which finds the wasm files
+# next to itself), runs a short simulation and calls the maps module.
 smoke() {
     node --input-type=module -e "
         const m = await import('./$OUT/node.js');
-        const sim = new m.Simulation(m.preset('empty', {}), 'munav');
+        const scenario = m.preset('empty', {});
+        const sim = new m.Simulation(scenario, 'munav');
         if (sim.step(10) !== 10 || !(m.memory().buffer.byteLength > 0)) throw new Error('bad run');
         sim.free();
+        const map = await m.importMap('type octile\\nheight 1\\nwidth 2\\nmap\\n..\\n', 'movingai');
+        if (map.obstacles[0].width !== 2 || !((await m.shortestLength(scenario)) > 0)) throw new Error('bad maps module');
     "
 }
 
@@ -65,12 +85,16 @@ smoke() {
 # The features are those rustc's wasm32 target enables by default.
 optimised=0
 if command -v wasm-opt >/dev/null 2>&1; then
-    # shellcheck disable=SC2086 # WASM_OPT_FLAGS is a list of flags
-    if wasm-opt $WASM_OPT_FLAGS --enable-bulk-memory --enable-mutable-globals \
-        --enable-nontrapping-float-to-int --enable-sign-ext \
-        --enable-reference-types --enable-multivalue \
-        "$WASM" -o "$OPT"; then
-        bindgen "$OPT"
+    ok=1
+    for module in core maps; do
+        # shellcheck disable=SC2086 # WASM_OPT_FLAGS is a list of flags
+        wasm-opt $WASM_OPT_FLAGS --enable-bulk-memory --enable-mutable-globals \
+            --enable-nontrapping-float-to-int --enable-sign-ext \
+            --enable-reference-types --enable-multivalue \
+            "$DIR/munav_$module.wasm" -o "$DIR/munav_$module.opt.wasm" || ok=0
+    done
+    if [ "$ok" = 1 ]; then
+        bindgen "$DIR/munav_core.opt.wasm" "$DIR/munav_maps.opt.wasm"
         if smoke; then
             optimised=1
         else
@@ -83,24 +107,28 @@ else
     echo "build-wasm: wasm-opt not installed; skipping size optimisation" >&2
 fi
 if [ "$optimised" = 0 ]; then
-    bindgen "$WASM"
+    bindgen "$DIR/munav_core.wasm" "$DIR/munav_maps.wasm"
     smoke
 fi
 
-# The module is published (npm package, page): it must not name this
+# The modules are published (npm package, page): they must not name this
 # machine's directories (scripts/wasm-cargo.sh remaps the cargo home).
-for dir in "${CARGO_HOME:-${HOME:-}/.cargo}" "${HOME:-}" "$PWD"; do
-    if [ "${#dir}" -gt 1 ] && grep -qF "$dir/" "$OUT/munav_bg.wasm"; then
-        echo "build-wasm: $OUT/munav_bg.wasm contains the path $dir/ of this machine" >&2
-        exit 1
-    fi
+for wasm in "$OUT/munav_bg.wasm" "$OUT/munav_maps_bg.wasm"; do
+    for dir in "${CARGO_HOME:-${HOME:-}/.cargo}" "${HOME:-}" "$PWD"; do
+        if [ "${#dir}" -gt 1 ] && grep -qF "$dir/" "$wasm"; then
+            echo "build-wasm: $wasm contains the path $dir/ of this machine" >&2
+            exit 1
+        fi
+    done
 done
 
 # The example maps, for the page's "open example map" menu (www/maps.js).
 mkdir -p "$OUT/maps"
 cp examples/maps/* "$OUT/maps/"
 
-raw=$(wc -c <"$OUT/munav_bg.wasm")
-gz=$(gzip -9 -c "$OUT/munav_bg.wasm" | wc -c)
-printf 'www/pkg/munav_bg.wasm: %d bytes raw, %d bytes gzipped (gzip -9)%s\n' \
-    "$raw" "$gz" "$([ "$optimised" = 1 ] && echo ", wasm-opt $WASM_OPT_FLAGS" || echo ', not wasm-opt optimised')"
+for wasm in "$OUT/munav_bg.wasm" "$OUT/munav_maps_bg.wasm"; do
+    raw=$(wc -c <"$wasm")
+    gz=$(gzip -9 -c "$wasm" | wc -c)
+    printf '%s: %d bytes raw, %d bytes gzipped (gzip -9)%s\n' \
+        "$wasm" "$raw" "$gz" "$([ "$optimised" = 1 ] && echo ", wasm-opt $WASM_OPT_FLAGS" || echo ', not wasm-opt optimised')"
+done

@@ -89,7 +89,10 @@ pub mod sensor;
 pub mod sim;
 pub mod world;
 
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(
+    target_arch = "wasm32",
+    any(feature = "wasm-core", feature = "wasm-maps")
+))]
 pub mod wasm;
 
 pub use control::{Algorithm, Controller, Decision};

@@ -6,7 +6,7 @@
 //! `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner scripts/wasm-cargo.sh test --test wasm_api`
 //! (part of `make test`).
 
-#![cfg(target_arch = "wasm32")]
+#![cfg(all(target_arch = "wasm32", feature = "wasm-core"))]
 
 #[path = "wasm_parity.rs"]
 mod parity;
@@ -638,24 +638,6 @@ fn munav_defaults_are_the_cores() -> TestResult {
     ] {
         assert_eq!(num(&defaults, key)?, value, "{key}");
     }
-    Ok(())
-}
-
-#[wasm_bindgen_test]
-fn shortest_length_is_the_straight_line_in_an_empty_world_and_longer_round_a_wall() -> TestResult {
-    let empty = js(r#"{"version": 1, "start": [0, 0], "goal": [6, 8]}"#)?;
-    let sim = Simulation::new(empty, "bug2-left".into(), JsValue::UNDEFINED).map_err(fail)?;
-    let l = sim
-        .shortest_length()
-        .ok_or("no shortest path in an empty world")?;
-    assert!((l - 10.0).abs() < 1e-6, "{l}");
-    let walled = js(r#"{"version": 1, "start": [0, 0], "goal": [8, 0],
-        "obstacles": [{"type": "rect", "min": [3, -2], "max": [4, 2]}]}"#)?;
-    let sim = Simulation::new(walled, "munav".into(), JsValue::UNDEFINED).map_err(fail)?;
-    let l = sim
-        .shortest_length()
-        .ok_or("no shortest path round a wall")?;
-    assert!(l > 8.5 && l < 9.5, "{l}");
     Ok(())
 }
 

@@ -8,7 +8,7 @@
 //! `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner scripts/wasm-cargo.sh test --test wasm_hostile`
 //! (part of `make test`).
 
-#![cfg(target_arch = "wasm32")]
+#![cfg(all(target_arch = "wasm32", feature = "wasm-core"))]
 
 use js_sys::{Array, Function, JSON};
 use munav::wasm::{Simulation, preset, validate_scenario};

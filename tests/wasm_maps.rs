@@ -1,15 +1,18 @@
-//! `importMap` and `parseScen` (`src/wasm.rs`, contract in
-//! `docs/JS_API.md`) under Node with `wasm-bindgen-test`, on the shipped
+//! The maps module's exports, `importMap`, `parseScen` and
+//! `shortestLength` (`src/wasm/maps_api.rs`, feature `wasm-maps`, contract
+//! in `docs/JS_API.md`) under Node with `wasm-bindgen-test`, on the shipped
 //! example maps, and hostile input that must throw an `Error`, never trap.
+//! Built with both features (the default), so that the scenarios they make
+//! are run by the core's `Simulation` in the same module.
 //!
 //! Run with
 //! `CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner scripts/wasm-cargo.sh test --test wasm_maps`
 //! (part of `make test`).
 
-#![cfg(target_arch = "wasm32")]
+#![cfg(all(target_arch = "wasm32", feature = "wasm-core", feature = "wasm-maps"))]
 
 use js_sys::{JSON, Reflect, Uint8Array};
-use munav::wasm::{Simulation, import_map, parse_scen};
+use munav::wasm::{Simulation, import_map, parse_scen, shortest_length};
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -277,4 +280,55 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
     )
     .map_err(JsValue::from)?;
     Ok(())
+}
+
+#[wasm_bindgen_test]
+fn shortest_length_is_the_straight_line_in_an_empty_world_and_longer_round_a_wall() -> TestResult {
+    let empty = js(r#"{"version": 1, "start": [0, 0], "goal": [6, 8]}"#)?;
+    let l = shortest_length(empty)
+        .map_err(JsValue::from)?
+        .ok_or("no shortest path in an empty world")?;
+    assert!((l - 10.0).abs() < 1e-6, "{l}");
+    // A simulation's scenario(), as the page passes it (with its edits).
+    let walled = js(r#"{"version": 1, "start": [0, 0], "goal": [8, 0],
+        "obstacles": [{"type": "rect", "min": [3, -2], "max": [4, 2]}]}"#)?;
+    let mut sim =
+        Simulation::new(walled, "munav".into(), JsValue::UNDEFINED).map_err(JsValue::from)?;
+    let l = shortest_length(sim.scenario().map_err(JsValue::from)?)
+        .map_err(JsValue::from)?
+        .ok_or("no shortest path round a wall")?;
+    assert!(l > 8.5 && l < 9.5, "{l}");
+    sim.set_goal(js("[0, 6]")?).map_err(JsValue::from)?;
+    let l = shortest_length(sim.scenario().map_err(JsValue::from)?)
+        .map_err(JsValue::from)?
+        .ok_or("no shortest path to the moved goal")?;
+    assert!((l - 6.0).abs() < 1e-6, "{l}");
+    Ok(())
+}
+
+#[wasm_bindgen_test]
+fn shortest_length_refuses_a_bad_scenario_naming_the_field() {
+    for (scenario, field) in [
+        (r#"{"version": 1, "start": [0, 0]}"#, "goal"),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [1, "x"]}"#,
+            "goal",
+        ),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [1, 1], "obstacles": [{"type": "circle", "center": [5, 5], "radius": -1}]}"#,
+            "obstacles[0].radius",
+        ),
+    ] {
+        let Ok(value) = js(scenario) else {
+            panic!("bad test JSON {scenario}");
+        };
+        match shortest_length(value).map_err(message) {
+            Err(m) => assert!(m.contains(field) && !m.contains('\n'), "{scenario}: {m}"),
+            Ok(l) => panic!("{scenario}: accepted ({l:?})"),
+        }
+    }
+    for value in [JsValue::UNDEFINED, JsValue::from(3), JsValue::from("x")] {
+        let m = shortest_length(value.clone()).map_err(message).err();
+        assert!(m.is_some_and(|m| !m.is_empty()), "{value:?} accepted");
+    }
 }

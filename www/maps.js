@@ -1,7 +1,9 @@
 // Occupancy maps on the page: files dropped on the canvas (a MovingAI `.map`,
 // its `.scen`, a ROS `.yaml` with its `.pgm`/`.png`, or a picture) are handed
-// as bytes to the module's importMap (docs/JS_API.md), which decodes them in
+// as bytes to the package's importMap (docs/JS_API.md), which decodes them in
 // the core, so the page, the CLI and the npm package read maps the same way.
+// importMap and parseScen are asynchronous: the first call loads the maps
+// module (munav_maps_bg.wasm), which the page does not need to start.
 // A dropped `.scen` offers its problems in a picker under the canvas. A
 // refused file keeps the current world. (Grid obstacles are drawn as one
 // bitmap each: gridimage.js.) The "open example map" menu loads the maps of
@@ -25,10 +27,10 @@ const ext = (name) => name.toLowerCase().replace(/^.*\./, '');
 const last = { data: null, kind: null, options: {}, name: '', problems: null, scenName: '' };
 
 /** Imports `data` of `kind` with `options` and replaces the world; false (the world kept) on refusal. */
-function importAndShow(app, data, kind, options, source) {
+async function importAndShow(app, data, kind, options, source) {
   let scenario;
   try {
-    scenario = app.mod.importMap(data, kind, options);
+    scenario = await app.mod.importMap(data, kind, options);
   } catch (err) {
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
@@ -58,7 +60,7 @@ export async function loadMapFiles(app, fileList) {
   const scen = byExt('scen');
   if (scen >= 0) {
     try {
-      last.problems = app.mod.parseScen(bytes[scen]);
+      last.problems = await app.mod.parseScen(bytes[scen]);
       last.scenName = files[scen].name;
       last.scenBytes = bytes[scen];
     } catch (err) {
@@ -92,9 +94,9 @@ export async function loadMapFiles(app, fileList) {
 }
 
 /** Loads problem `k` of the last `.scen` on the last map. */
-function pickProblem(app, k) {
+async function pickProblem(app, k) {
   const options = { ...last.options, scen: last.scenBytes, index: k };
-  const ok = importAndShow(app, last.data, last.kind, options, `${last.name}, problem ${k} of ${last.scenName}`);
+  const ok = await importAndShow(app, last.data, last.kind, options, `${last.name}, problem ${k} of ${last.scenName}`);
   const pick = document.getElementById('scen-pick');
   if (pick) pick.value = String(k);
   return ok;

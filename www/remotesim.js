@@ -7,7 +7,7 @@
 // page's thread that is never stepped. Edits go to the shadow first (it
 // validates: a refusal throws at once, as with a Simulation, and nothing is
 // sent), then to the worker; the world's queries (channels, scenario,
-// sampleField, motionPaths, shortestLength, obstacleAt, goalAt) are the
+// sampleField, motionPaths, obstacleAt, goalAt) are the
 // shadow's. What stepping changes (the recorder's samples, state(),
 // outcome(), status, time, the obstacles moved live) is mirrored from the
 // worker's updates into growable arrays; until the first update after a
@@ -281,10 +281,6 @@ export class RemoteSim {
 
   motionPaths() {
     return this.shadow.motionPaths();
-  }
-
-  shortestLength() {
-    return this.shadow.shortestLength();
   }
 
   obstacleAt(i, step) {

@@ -66,8 +66,17 @@ export async function runAll(mod, scenario, algorithms, params, opts = {}) {
       }
       await yieldToPage();
     }
-    // One world for every run: its shortest path is asked of the module once.
-    const l = typeof sims[0]?.sim.shortestLength === 'function' ? sims[0].sim.shortestLength() : undefined;
+    // One world for every run: its shortest path is asked of the module once
+    // (the maps module, loaded on this first call; a module without it, or a
+    // refusal, leaves the column empty).
+    let l;
+    if (typeof mod.shortestLength === 'function' && sims.length) {
+      try {
+        l = await mod.shortestLength(sims[0].sim.scenario());
+      } catch {
+        l = undefined;
+      }
+    }
     const shortest = Number.isFinite(l) ? l : null;
     return sims.map((s) => rowOf(s, stopped, shortest));
   } finally {

@@ -156,13 +156,17 @@ function fakeModule(needs) {
       outcome() {
         return { steps: this.done, path_length: this.done * 0.05 };
       }
-      shortestLength() {
-        fakeModule.shortestCalls += 1;
-        return 10;
+      scenario() {
+        return {};
       }
       free() {
         this.freed = true;
       }
+    },
+    // As the package's: asynchronous (it loads the maps module).
+    async shortestLength() {
+      fakeModule.shortestCalls += 1;
+      return 10;
     },
   };
 }

@@ -32,11 +32,17 @@ const message = (page) => page.locator('[data-testid="message"]').textContent();
 
 test('a dropped .map is drawn and µNav runs it to reached', async () => {
   const { page, context, errors } = await openPage(env);
+  // The map importers live in the second module, fetched on the first import only.
+  const fetched = [];
+  page.on('request', (r) => fetched.push(new URL(r.url()).pathname.split('/').pop()));
   await demoReady(page);
+  assert.ok(fetched.includes('munav_bg.wasm'), 'the core module loads at start');
+  assert.ok(!fetched.includes('munav_maps_bg.wasm'), 'the maps module is not loaded at start');
   await drop(page, [file('rooms.map')]);
   await page.waitForFunction(() => /Loaded rooms\.map/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.match(await message(page), /44 × 32 cells of 1 m/);
   assert.equal(await page.getAttribute(world, 'data-obstacles'), '1');
+  assert.equal(fetched.filter((f) => f === 'munav_maps_bg.wasm').length, 1, 'the maps module is loaded on the first import, once');
   await fullSpeed(page);
   const out = await runToEnd(page);
   assert.equal(out.status, 'reached', out.text);

@@ -8,6 +8,7 @@ import init, {
     Simulation,
     importMap,
     parseScen,
+    shortestLength,
     memory,
     munavDefaults,
     preset,
@@ -91,9 +92,10 @@ export async function main(): Promise<Outcome> {
     // @ts-expect-error: a motion needs its type's fields
     sim.setObstacle(0, { type: "circle", center: [1, 1], radius: 1, motion: { type: "rotate" } });
     const options: ImportOptions = { cell: 0.5, start: [0, 0], goal: [1, 1] };
-    const imported: ResolvedScenario = importMap("type octile\nheight 2\nwidth 2\nmap\n..\n..\n", "movingai", options);
-    const problemsOfScen: ScenProblem[] = parseScen(new Uint8Array(0));
-    console.log(imported.obstacles.length, problemsOfScen.length);
+    const imported: ResolvedScenario = await importMap("type octile\nheight 2\nwidth 2\nmap\n..\n..\n", "movingai", options);
+    const problemsOfScen: ScenProblem[] = await parseScen(new Uint8Array(0));
+    const shortest: number | undefined = await shortestLength(sim.scenario());
+    console.log(imported.obstacles.length, problemsOfScen.length, shortest);
     const name: AlgorithmName = other.algorithm();
     const v: string = version();
     other.free();
@@ -124,7 +126,9 @@ export async function main(): Promise<Outcome> {
     // @ts-expect-error: an extension is a named flag, not a number
     new Simulation(scenario, "munav", { extensions: { hold_dropouts: 1 } });
     // @ts-expect-error: importMap has no option `cel`
-    importMap("", "movingai", { cel: 1 });
+    void importMap("", "movingai", { cel: 1 });
+    // @ts-expect-error: importMap is asynchronous (it loads the maps module)
+    const notYet: ResolvedScenario = importMap("", "movingai");
     // @ts-expect-error: preset parameters are numbers
     preset("spirals", { n: "2" });
     // @ts-expect-error: a status is a string, not a number

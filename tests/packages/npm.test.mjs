@@ -32,13 +32,16 @@ let env;
 
 /** The demo script both browser pages run: the API to the end, then the element. */
 const PAGE_SCRIPT = `
-import init, { Simulation, preset } from 'munav';
+import init, { Simulation, preset, importMap, shortestLength } from 'munav';
 import 'munav/munav-sim.js';
 
 await init();
 const sim = new Simulation(preset('spirals', { n: 2 }), 'munav');
 while (sim.status() === 'running') sim.step(10000);
-document.body.dataset.api = JSON.stringify(sim.outcome());
+// The maps module, loaded on this first call (its own .wasm).
+const map = await importMap('type octile\\nheight 2\\nwidth 3\\nmap\\n...\\n...\\n', 'movingai');
+const shortest = await shortestLength(sim.scenario());
+document.body.dataset.api = JSON.stringify({ ...sim.outcome(), mapWidth: map.obstacles[0].width, shortest });
 sim.free();
 const el = document.createElement('munav-sim');
 el.id = 'sim';
@@ -67,7 +70,7 @@ test('the tarball holds the module, the glue, the types and the element, and not
   const manifest = JSON.parse(readFileSync(join(installed, 'package.json'), 'utf8'));
   assert.equal(manifest.name, 'munav');
   assert.deepEqual(manifest.dependencies ?? {}, {}, 'the package has no dependencies');
-  for (const f of ['pkg/munav.js', 'pkg/munav.d.ts', 'pkg/node.js', 'pkg/munav_bindgen.js', 'pkg/munav_bg.wasm', 'munav-sim.js', 'munav-sim.d.ts', 'wasm.js', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
+  for (const f of ['pkg/munav.js', 'pkg/munav.d.ts', 'pkg/node.js', 'pkg/munav_bindgen.js', 'pkg/munav_bg.wasm', 'pkg/munav_maps_bindgen.js', 'pkg/munav_maps_bg.wasm', 'munav-sim.js', 'munav-sim.d.ts', 'wasm.js', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
     assert.ok(existsSync(join(installed, f)), `${f} is in the package`);
   }
   const top = readdirSync(installed);
@@ -100,7 +103,7 @@ test('the types check: a strict consumer compiles, and what they must refuse is 
 
 test("under Node, `import { Simulation } from 'munav'` runs µNav to the goal, and the objects match their types", async () => {
   writeFileSync(join(project, 'node-run.mjs'), `
-import { Simulation, preset, presets, munavDefaults, memory, version, validateScenario } from 'munav';
+import { Simulation, preset, presets, munavDefaults, memory, version, validateScenario, importMap, parseScen, shortestLength } from 'munav';
 const sim = new Simulation(preset('spirals', { n: 2 }), 'munav');
 while (sim.status() === 'running') sim.step(10000);
 // Read at once: a later call that grows the module's memory detaches the view (docs/JS_API.md).
@@ -111,6 +114,14 @@ const scenarios = presets().map((p) => preset(p.name));
 const [unknownType = ''] = validateScenario({ version: 1, start: [0, 0], goal: [1, 1], obstacles: [{ type: 'no-such-type' }] });
 let unknown = '';
 try { new Simulation(preset('empty'), 'no-such-algorithm'); } catch (e) { unknown = e.message; }
+// The maps module (read from next to node.js on the first call).
+async function maps() {
+  const map = await importMap('type octile\\nheight 1\\nwidth 4\\nmap\\n....\\n', 'movingai', { start: [0, 0], goal: [3, 0] });
+  const problems = await parseScen('version 1\\n0\\tm.map\\t4\\t1\\t0\\t0\\t3\\t0\\t3\\n');
+  let refused = '';
+  try { await importMap('', 'no-such-kind'); } catch (e) { refused = e.message; }
+  return { width: map.obstacles[0].width, problems: problems.length, shortest: await shortestLength(map), refused };
+}
 const algorithms = {};
 for (const a of process.argv.slice(2)) {
   try { algorithms[a] = new Simulation(preset('empty'), a).algorithm(); } catch (e) { algorithms[a] = e.message; }
@@ -127,7 +138,7 @@ console.log(JSON.stringify({
     keys: keys(s), robot: keys(s.robot), sensor: keys(s.sensor), bounds: s.bounds ? keys(s.bounds) : null,
     obstacles: s.obstacles.map((o) => [o.type, keys(o), o.motion ? [o.motion.type, keys(o.motion)] : null]),
   })),
-  unknown, unknownType, algorithms,
+  unknown, unknownType, algorithms, maps: await maps(),
 }));
 sim.free();
 `);
@@ -138,6 +149,10 @@ sim.free();
   assert.equal(r.len, r.outcome.steps + 1, 'every step recorded, from sample 0');
   const manifest = JSON.parse(readFileSync(join(project, 'node_modules', 'munav', 'package.json'), 'utf8'));
   assert.equal(r.version, manifest.version, "version() is the package's version");
+  assert.equal(r.maps.width, 4, 'importMap (the maps module) imports a map under Node');
+  assert.equal(r.maps.problems, 1, 'parseScen reads a .scen');
+  assert.ok(r.maps.shortest > 2 && r.maps.shortest < 4, `shortestLength on the imported map (${r.maps.shortest})`);
+  assert.match(r.maps.refused, /^kind: unknown map kind/, 'a refusal rejects with the field named');
   for (const [name, keys] of Object.entries(r.keys)) {
     assert.deepEqual(keys, KEYS[name], `the keys of ${name} are those its type declares (src/wasm_types.d.ts, tests/packages/api-keys.mjs)`);
   }
@@ -177,6 +192,8 @@ async function runPage(path, name) {
   await page.waitForFunction(() => document.body.dataset.api, null, { timeout: 30000 });
   const api = JSON.parse(await page.evaluate(() => document.body.dataset.api));
   assert.equal(api.status, 'reached', 'the API runs µNav to the goal');
+  assert.equal(api.mapWidth, 3, 'importMap loads the maps module and imports a map');
+  assert.ok(api.shortest > 0 && api.shortest <= api.path_length, `shortestLength answers (${api.shortest} m)`);
   await page.waitForSelector('munav-sim[data-phase="finished"]', { timeout: 60000 });
   assert.equal(await page.getAttribute('munav-sim', 'data-status'), 'reached', 'the element runs µNav to the goal');
   assert.equal(await page.evaluate(() => document.getElementById('sim').outcome.status), 'reached');
@@ -210,7 +227,7 @@ test('in Chromium, the same page built by Vite runs the API and the element', as
   // The defaults, except a relative base (the page is served from a sub-folder) and a target with top-level await.
   await build({ root: app, configFile: false, logLevel: 'error', base: './', build: { outDir: 'dist', emptyOutDir: true, target: 'es2022' } });
   const assets = readdirSync(join(app, 'dist', 'assets'));
-  assert.ok(assets.some((f) => f.endsWith('.wasm')), `Vite emitted the wasm file (${assets.join(', ')})`);
+  assert.equal(assets.filter((f) => f.endsWith('.wasm')).length, 2, `Vite emitted both wasm files (${assets.join(', ')})`);
   await runPage('vite-app/dist/index.html', 'npm-vite');
 });
 
