@@ -6,6 +6,20 @@
 //! zero-copy views of the recorder's buffers. The contract it implements,
 //! with the buffer layouts, is `docs/JS_API.md`.
 //!
+//! # Two modules
+//!
+//! The exports are in two submodules, each behind a cargo feature (both on
+//! by default, which gives one module with every export):
+//! `core_api` (`wasm-core`: presets, validation, µNav's defaults and
+//! `Simulation`) and `maps_api` (`wasm-maps`: `importMap`, `parseScen`,
+//! `shortestLength`). `scripts/build-wasm.sh` builds the crate once per
+//! feature, so the page loads the core at start and the maps module only
+//! when a map function is first called (the package's entries make those
+//! asynchronous). The two share no memory: what crosses between them is a
+//! JavaScript value, such as the scenario object `importMap` returns and
+//! `new Simulation` reads. This file holds what both use: the conversion
+//! of JavaScript values to JSON and back, and the argument checks.
+//!
 //! # Errors
 //!
 //! Every fallible export returns `Result<_, JsError>`: JavaScript sees a
@@ -19,7 +33,7 @@
 //! Objects from JavaScript are converted to `serde_json::Value` by
 //! `from_js` (not by `serde-wasm-bindgen`, which would turn NaN into
 //! `null` and recurse without limit into a cyclic object) and then parsed
-//! by the core ([`Scenario::from_value`]), so that a scenario from
+//! by the core ([`crate::Scenario::from_value`]), so that a scenario from
 //! JavaScript and one from a file go through the same checks. Results
 //! cross back through `serde-wasm-bindgen` with
 //! [`Serializer::json_compatible`]: maps become plain objects, `None`
@@ -28,7 +42,7 @@
 //! # Buffers
 //!
 //! `trajectoryPtr`/`stepsPtr`/`channelPtr` return byte offsets into the
-//! module's memory ([`wasm_memory`]) of the recorder's `f64` vectors (native
+//! module's memory (`wasmMemory`) of the recorder's `f64` vectors (native
 //! little-endian, 8-byte aligned), valid until the next call that steps,
 //! edits or resets the simulation, or frees it. JavaScript builds
 //! `new Float64Array(memory().buffer, ptr, len)` afresh each frame, since a
