@@ -36,6 +36,8 @@ build: setup
 demo: build
 	node scripts/serve.mjs --root www --host 127.0.0.1 --port $(PORT)
 
+# The wasm tests build the crate's default features (wasm-core and wasm-maps:
+# one module with every export), so wasm_maps reaches importMap and Simulation.
 test: setup
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
