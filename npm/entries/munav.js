@@ -15,12 +15,21 @@ export { wasmMemory as memory } from './munav_bindgen.js';
 
 let maps = null;
 
-/** The maps module's exports, loaded and instantiated on the first call. */
+/**
+ * The maps module's exports, loaded and instantiated on the first call. A
+ * failed load (the file missing, the network down) is not remembered: the
+ * next call tries again.
+ */
 function loadMaps() {
-  maps ??= import('./munav_maps_bindgen.js').then(async (mod) => {
-    await mod.default();
-    return mod;
-  });
+  maps ??= import('./munav_maps_bindgen.js')
+    .then(async (mod) => {
+      await mod.default();
+      return mod;
+    })
+    .catch((err) => {
+      maps = null;
+      throw err;
+    });
   return maps;
 }
 

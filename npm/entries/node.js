@@ -16,12 +16,17 @@ export { default } from './munav.js';
 
 let maps = null;
 
-/** The maps module's exports, read from disk and instantiated on the first call. */
+/** The maps module's exports, read from disk and instantiated on the first call (a failure is retried on the next). */
 function loadMaps() {
-  maps ??= import('./munav_maps_bindgen.js').then((mod) => {
-    mod.initSync({ module: readFileSync(new URL('./munav_maps_bg.wasm', import.meta.url)) });
-    return mod;
-  });
+  maps ??= import('./munav_maps_bindgen.js')
+    .then((mod) => {
+      mod.initSync({ module: readFileSync(new URL('./munav_maps_bg.wasm', import.meta.url)) });
+      return mod;
+    })
+    .catch((err) => {
+      maps = null;
+      throw err;
+    });
   return maps;
 }
 

@@ -98,3 +98,20 @@ test('a bad map is refused with a one-line message and the world is kept', async
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('when the maps module cannot be fetched, the map is refused, the world kept, and the next drop loads it', async () => {
+  const { page, context } = await openPage(env);
+  let refuse = true;
+  await context.route('**/pkg/munav_maps_bg.wasm', (route) => (refuse ? route.fulfill({ status: 404, body: 'gone' }) : route.continue()));
+  await demoReady(page);
+  const goal = await page.getAttribute(world, 'data-goal');
+  await drop(page, [file('rooms.map')]);
+  await page.waitForFunction(() => /Refused rooms\.map/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.match(await message(page), /current world is kept/);
+  assert.equal(await page.getAttribute(world, 'data-goal'), goal, 'goal kept');
+  refuse = false;
+  await drop(page, [file('rooms.map')]);
+  await page.waitForFunction(() => /Loaded rooms\.map/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '1');
+  await context.close();
+});
