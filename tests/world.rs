@@ -581,6 +581,7 @@ fn hinted_closest_is_closest_whatever_the_hint() {
         mixed_world(40, 3),
         random_world(100, 7),
         random_world(3_000, 8),
+        occupancy_world(9),
     ];
     let mut rng = ChaCha8Rng::seed_from_u64(31);
     // A hint left by the last world's queries, to start the next world's.
@@ -623,6 +624,105 @@ fn hinted_closest_is_closest_whatever_the_hint() {
         }
     }
     assert!(found > 2_000, "{found}");
+}
+
+/// A world of one occupancy map (random blocks of cells, some large enough
+/// that their inside is farther than a short range from every edge) in an
+/// arena, as the importers make.
+fn occupancy_world(seed: u64) -> World {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (cols, rows) = (120, 80);
+    let mut grid =
+        munav::world::occupancy::Occupancy::new(cols, rows).unwrap_or_else(|e| panic!("{e}"));
+    for _ in 0..40 {
+        let (c, r) = (rng.random_range(0..cols), rng.random_range(0..rows));
+        let (w, h) = (rng.random_range(1..25), rng.random_range(1..25));
+        for i in c..(c + w).min(cols) {
+            for j in r..(r + h).min(rows) {
+                grid.set(i, j, true);
+            }
+        }
+    }
+    let map = Obstacle::grid([0.3, -0.2], 0.5, &grid);
+    let bounds = Bounds {
+        min: [0.0, 0.0],
+        max: [60.0, 40.0],
+    };
+    World::new(&[map], Some(&bounds))
+}
+
+/// Walks carrying the hint into and out of polygons, rectangles and
+/// occupancy cells, with ranges shorter than the depth of their insides
+/// (where the answer is the containment test's, not a primitive's), answer
+/// as the unhinted query, to the last bit, and distance 0 exactly where
+/// the world contains the point.
+#[test]
+fn hinted_containment_follows_walks_in_and_out() {
+    let ring = |c: [f64; 2], r: f64, m: usize| {
+        (0..m)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / m as f64;
+                [
+                    c[0] + r * munav::math::cos(a),
+                    c[1] + r * munav::math::sin(a),
+                ]
+            })
+            .collect::<Vec<_>>()
+    };
+    let shapes = World::new(
+        &[
+            Obstacle::Rect {
+                min: [10.0, 10.0],
+                max: [20.0, 20.0],
+            },
+            Obstacle::Polygon {
+                points: ring([35.0, 15.0], 6.0, 7),
+            },
+            Obstacle::Polygon {
+                points: ring([50.0, 25.0], 8.0, 100),
+            },
+        ],
+        Some(&Bounds {
+            min: [0.0, 0.0],
+            max: [60.0, 40.0],
+        }),
+    );
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut inside = 0;
+    for w in [&shapes, &occupancy_world(11)] {
+        for range in [0.05, 0.3, 1.0, f64::INFINITY] {
+            let mut hint = ClosestHint::default();
+            let mut p = Point2::new(1.0, 1.0);
+            // Long straight legs in random directions, 3 cm a step.
+            let mut heading = Vector2::new(1.0, 0.0);
+            for k in 0..6_000 {
+                if k % 300 == 0 {
+                    let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                    heading = Vector2::new(munav::math::cos(a), munav::math::sin(a));
+                }
+                p += heading * 0.03;
+                if !(p.x > 0.0 && p.x < 60.0 && p.y > 0.0 && p.y < 40.0) {
+                    p = Point2::new(30.0, 20.0);
+                }
+                let want = w.closest(p, range);
+                let got = w.closest_hinted(p, range, &mut hint);
+                assert!(
+                    same_bits(got, want),
+                    "at {p}, range {range}: {got:?} vs {want:?}"
+                );
+                let contained = w.contains(p);
+                if contained {
+                    inside += 1;
+                }
+                assert_eq!(
+                    contained,
+                    got.is_some_and(|c| c.distance == 0.0),
+                    "at {p}, range {range}"
+                );
+            }
+        }
+    }
+    assert!(inside > 1_000, "{inside}");
 }
 
 /// The hint's two-item shortcut (a robot between two walls, or at a

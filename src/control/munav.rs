@@ -1581,15 +1581,15 @@ impl Params {
 /// assert_eq!(wrap_angle(-PI), PI);
 /// ```
 pub fn wrap_angle(angle: f64) -> f64 {
-    if !angle.is_finite() {
-        return angle;
-    }
     // `angle.rem_euclid(TAU)` to the last bit: it is `angle % TAU`, plus
     // TAU when negative, and `%` (fmod, exact) returns `angle` itself when
     // |angle| < TAU, as every angle µNav wraps is; only larger ones pay for
-    // the fmod.
+    // the fmod, and for the test of a non-finite angle (which fails the
+    // first comparison).
     let r = if angle.abs() < TAU {
         angle
+    } else if !angle.is_finite() {
+        return angle;
     } else {
         angle % TAU
     };
@@ -1646,7 +1646,7 @@ pub fn repulsive_direction(obstacle: Option<Vector2<f64>>, rho_max: f64) -> Vect
     match obstacle {
         Some(r) => {
             let rho = r.norm();
-            if rho.is_finite() && rho > 0.0 && rho < rho_max {
+            if rho > 0.0 && rho < rho_max && rho < f64::INFINITY {
                 -r / rho
             } else {
                 Vector2::zeros()
@@ -1776,6 +1776,12 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
         return 1.0;
     }
     1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
+}
+
+/// `x.is_finite() && x > 0.0`, as two comparisons (a NaN fails both).
+#[inline]
+fn positive_finite(x: f64) -> bool {
+    x > 0.0 && x < f64::INFINITY
 }
 
 /// tan of [`RANGE_FILTER_RESET_ANGLE`] less and plus a margin (about
@@ -2312,13 +2318,22 @@ struct Latest {
 /// shift are computed once per command, and give the same bits as
 /// computing them at each use. A command too small to move the robot
 /// (≤ 1e-9 m/s, or not finite) leaves the frame as it was.
+///
+/// The turn is kept as the images of the old frame's axes in the new one,
+/// `(cos, −sin)` and `(sin, cos)`, so that turning a vector is two
+/// products of a stored pair and a sum, which the compiler packs two-wide
+/// without shuffling the cosine and sine into place first (the same
+/// products and sums as the rotation written out, so the same bits: see
+/// [`FrameChange::turned`]).
 #[derive(Clone, Copy, Debug)]
 struct FrameChange {
     /// Whether the command moved the robot (otherwise the frame is kept).
     moved: bool,
-    /// cos and sin of the angle of v: v/|v|.
-    cos: f64,
-    sin: f64,
+    /// The old x axis in the new frame: `(cos, −sin)` of the angle of v
+    /// (cos, sin = v/|v|).
+    x_axis: Vector2<f64>,
+    /// The old y axis in the new frame: `(sin, cos)`.
+    y_axis: Vector2<f64>,
     /// v·dt with |v| capped at Vref (m, old F_R).
     shift: Vector2<f64>,
 }
@@ -2326,31 +2341,34 @@ struct FrameChange {
 impl FrameChange {
     const NONE: FrameChange = FrameChange {
         moved: false,
-        cos: 1.0,
-        sin: 0.0,
+        x_axis: Vector2::new(1.0, -0.0),
+        y_axis: Vector2::new(0.0, 1.0),
         shift: Vector2::new(0.0, 0.0),
     };
 
     fn of(v: Vector2<f64>, v_ref: f64, dt: f64) -> FrameChange {
         let speed = v.norm();
-        if !(speed.is_finite() && speed > 1e-9) {
+        if !(speed > 1e-9 && speed < f64::INFINITY) {
             return FrameChange::NONE;
         }
+        let (cos, sin) = (v.x / speed, v.y / speed);
         FrameChange {
             moved: true,
-            cos: v.x / speed,
-            sin: v.y / speed,
+            x_axis: Vector2::new(cos, -sin),
+            y_axis: Vector2::new(sin, cos),
             shift: v * (speed.min(v_ref) / speed * dt),
         }
     }
 
-    /// A direction of the old frame in the new one (turned, not moved).
+    /// A direction of the old frame in the new one (turned, not moved):
+    /// `(c·r.x + s·r.y, −s·r.x + c·r.y)`, computed as
+    /// `r.x·(c, −s) + r.y·(s, c)`: the same four products (negating `s`
+    /// before or after the product is exact) and the same two sums.
     fn turned(&self, r: Vector2<f64>) -> Vector2<f64> {
         if !self.moved {
             return r;
         }
-        let (c, s) = (self.cos, self.sin);
-        Vector2::new(c * r.x + s * r.y, -s * r.x + c * r.y)
+        self.x_axis * r.x + self.y_axis * r.y
     }
 
     /// A point of the old frame in the new one (moved and turned).
@@ -2739,7 +2757,7 @@ impl MuNav {
     /// one) resets the filter.
     fn smoothed(&mut self, reading: Option<Vector2<f64>>) -> Option<Vector2<f64>> {
         match reading {
-            Some(r) if r.norm().is_finite() && r.norm() > 0.0 => {
+            Some(r) if positive_finite(r.norm()) => {
                 let rho = r.norm();
                 let filtered = match self.r_smooth {
                     None => rho,
@@ -2752,10 +2770,7 @@ impl MuNav {
                         // it (where `range` is s²/2ρ too far after a step s
                         // along the wall).
                         let along = predicted.dot(&r) / rho;
-                        if range.is_finite()
-                            && range > 0.0
-                            && along > 0.0
-                            && within_reset_angle(r, predicted)
+                        if positive_finite(range) && along > 0.0 && within_reset_angle(r, predicted)
                         {
                             let (gain, slowed) = self.range_gain(rho - along);
                             let base = if slowed { along } else { range };
@@ -2977,7 +2992,7 @@ impl MuNav {
         // Definition 1: g, r, ρ, U, f, t; Definition 6: γ, φ, s(φ).
         let g = {
             let n = percept.goal_bearing.norm();
-            if n.is_finite() && n > 0.0 {
+            if positive_finite(n) {
                 percept.goal_bearing / n
             } else {
                 Vector2::zeros()
@@ -3254,7 +3269,39 @@ impl Controller for MuNav {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
+    use rand::{Rng, SeedableRng};
+
+    /// `FrameChange::turned` (two stored axes, two products and a sum) is
+    /// the rotation by the command's angle written out, to the last bit,
+    /// signed zeros included.
+    #[test]
+    fn frame_change_turns_as_the_rotation_written_out() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut pick = |rng: &mut ChaCha8Rng| match rng.random_range(0..8) {
+            0 => 0.0,
+            1 => -0.0,
+            2 => 1.0,
+            _ => rng.random_range(-5.0..5.0),
+        };
+        for _ in 0..20_000 {
+            let v = Vector2::new(pick(&mut rng), pick(&mut rng));
+            let r = Vector2::new(pick(&mut rng), pick(&mut rng));
+            let frame = FrameChange::of(v, 0.5, 0.1);
+            let speed = v.norm();
+            let want = if speed > 1e-9 {
+                let (c, s) = (v.x / speed, v.y / speed);
+                Vector2::new(c * r.x + s * r.y, -s * r.x + c * r.y)
+            } else {
+                r
+            };
+            let got = frame.turned(r);
+            assert_eq!(
+                (got.x.to_bits(), got.y.to_bits()),
+                (want.x.to_bits(), want.y.to_bits()),
+                "v {v:?}, r {r:?}"
+            );
+        }
+    }
 
     /// Extension `keep_hand`'s side: re-chosen by (5) below
     /// [`KEEP_HAND_ALPHA`], kept from the first choice at or above it
