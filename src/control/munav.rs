@@ -1727,7 +1727,7 @@ fn direction_angle(f: Vector2<f64>) -> f64 {
     if f == Vector2::zeros() {
         0.0
     } else {
-        math::atan2(f.y, f.x)
+        atan2(f.y, f.x)
     }
 }
 
@@ -1778,6 +1778,27 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
 
+/// 2⁶⁰: below this ratio |y|/x, [`atan2`] takes the quotient's arctangent.
+const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
+
+/// `math::atan2(y, x)` to the last bit, without the special cases' tests
+/// where it is the arctangent of the quotient: for finite x > 0 and
+/// |y| < 2⁶⁰·x (no infinity, NaN or zero x, and a quotient far from the
+/// ±π/2 that atan2 returns past 2⁶⁴), the angle of (x, y) needs no
+/// quadrant correction and libm's atan2 is `atan(|y/x|)` with y's sign,
+/// which is `atan(y/x)` (its atan is odd to the last bit: it works on |t|
+/// and sets the sign). Everything else (x ≤ 0 in the step's uses: a goal
+/// behind, a prediction more than π/2 off) goes to atan2 itself. A unit
+/// test compares the two on random and edge arguments.
+#[inline]
+fn atan2(y: f64, x: f64) -> f64 {
+    if x > 0.0 && x < f64::INFINITY && y.abs() < x * ATAN2_RATIO {
+        math::atan(y / x)
+    } else {
+        math::atan2(y, x)
+    }
+}
+
 /// `x.is_finite() && x > 0.0`, as two comparisons (a NaN fails both).
 #[inline]
 fn positive_finite(x: f64) -> bool {
@@ -1811,7 +1832,7 @@ fn within_reset_angle(r: Vector2<f64>, predicted: Vector2<f64>) -> bool {
             return false;
         }
     }
-    let turn = wrap_angle(math::atan2(r.y, r.x) - math::atan2(predicted.y, predicted.x));
+    let turn = wrap_angle(atan2(r.y, r.x) - atan2(predicted.y, predicted.x));
     turn.abs() <= RANGE_FILTER_RESET_ANGLE
 }
 
@@ -2687,7 +2708,7 @@ impl MuNav {
         // turned by the filter's fraction of it.
         let cross = predicted.x * g.y - predicted.y * g.x;
         let dot = predicted.x * g.x + predicted.y * g.y;
-        let (sin, cos) = math::sin_cos(a * math::atan2(cross, dot));
+        let (sin, cos) = math::sin_cos(a * atan2(cross, dot));
         let from = predicted / predicted.norm();
         let out = Vector2::new(cos * from.x - sin * from.y, sin * from.x + cos * from.y);
         self.goal_smooth = Some(out);
@@ -3016,7 +3037,7 @@ impl MuNav {
             Some(r) if sensed => potential(r.norm(), self.params.rho_max),
             _ => 0.0,
         };
-        let gamma = math::atan2(g.y, g.x);
+        let gamma = atan2(g.y, g.x);
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
             self.choose_hand(f, false);
@@ -3270,6 +3291,58 @@ impl Controller for MuNav {
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
+
+    /// The step's `atan2` is libm's, to the last bit, on random arguments of
+    /// every quadrant and scale and on the edges (zeros of either sign,
+    /// x = 1, subnormals, infinities, NaN, ratios about 2⁶⁰ and 2⁶⁴).
+    #[test]
+    fn atan2_is_libms_atan2() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let edges = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1e-300,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            ATAN2_RATIO,
+            ATAN2_RATIO * (1.0 + f64::EPSILON),
+            ATAN2_RATIO * (1.0 - f64::EPSILON),
+            ATAN2_RATIO * 16.0,
+            1.0 / ATAN2_RATIO,
+        ];
+        let check = |y: f64, x: f64| {
+            let (got, want) = (atan2(y, x), math::atan2(y, x));
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                "atan2({y:e}, {x:e}): {got:e} vs {want:e}"
+            );
+        };
+        for &y in &edges {
+            for &x in &edges {
+                check(y, x);
+                check(-y, x);
+                check(y, -x);
+            }
+        }
+        for _ in 0..200_000 {
+            let scale = |rng: &mut ChaCha8Rng| {
+                let e: i32 = rng.random_range(-80..80);
+                rng.random_range(-1.0..1.0) * 2f64.powi(e)
+            };
+            let (y, x) = (scale(&mut rng), scale(&mut rng));
+            check(y, x);
+            // Unit vectors, as the step's arguments are.
+            let (s, c) = math::sin_cos(rng.random_range(-4.0..4.0));
+            check(s, c);
+        }
+    }
 
     /// `FrameChange::turned` (two stored axes, two products and a sum) is
     /// the rotation by the command's angle written out, to the last bit,
