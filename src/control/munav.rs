@@ -3334,7 +3334,7 @@ mod tests {
         for _ in 0..200_000 {
             let scale = |rng: &mut ChaCha8Rng| {
                 let e: i32 = rng.random_range(-80..80);
-                rng.random_range(-1.0..1.0) * 2f64.powi(e)
+                rng.random_range(-1.0..1.0) * f64::from_bits(((1023 + e) as u64) << 52)
             };
             let (y, x) = (scale(&mut rng), scale(&mut rng));
             check(y, x);
@@ -3350,7 +3350,7 @@ mod tests {
     #[test]
     fn frame_change_turns_as_the_rotation_written_out() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let mut pick = |rng: &mut ChaCha8Rng| match rng.random_range(0..8) {
+        let pick = |rng: &mut ChaCha8Rng| match rng.random_range(0..8) {
             0 => 0.0,
             1 => -0.0,
             2 => 1.0,
