@@ -324,9 +324,12 @@ impl Checker {
             return false;
         }
         let big = if v[0].abs() > v[1].abs() { v[0] } else { v[1] };
-        self.range(field, big, "coordinates must be within ±1e6 m", |x| {
-            x.abs() <= limits::MAX_COORDINATE
-        })
+        self.range(
+            field,
+            big,
+            "coordinates must be within ±1e6 m",
+            big.abs() <= limits::MAX_COORDINATE,
+        )
     }
 
     fn finite_points(&mut self, field: &str, points: &[Xy]) -> bool {
@@ -337,11 +340,15 @@ impl Checker {
         ok
     }
 
-    fn range(&mut self, field: &str, v: f64, problem: &str, ok: impl Fn(f64) -> bool) -> bool {
+    /// `NotFinite` unless `v` is finite, else `OutOfRange` with `problem`
+    /// unless `good` (the caller's test of `v`). One function for every
+    /// check, not inlined: validation runs once per scenario, and each
+    /// inlined copy of the pushes cost the wasm module bytes.
+    #[inline(never)]
+    fn range(&mut self, field: &str, v: f64, problem: &str, good: bool) -> bool {
         if !self.finite(field, v) {
             return false;
         }
-        let good = ok(v);
         if !good {
             self.push(ScenarioError::OutOfRange {
                 field: field.to_owned(),
@@ -353,29 +360,32 @@ impl Checker {
     }
 
     fn positive(&mut self, field: &str, v: f64) -> bool {
-        self.range(field, v, "must be > 0", |v| v > 0.0)
+        self.range(field, v, "must be > 0", v > 0.0)
     }
 
     /// `v` > 0 and ≤ `max`; `unit` is printed after the limit.
     fn positive_up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
-        self.positive(field, v)
-            && self.range(
-                field,
-                v,
-                &format!("must be ≤ {}{unit}", crate::error::Number(max)),
-                |v| v <= max,
-            )
+        self.positive(field, v) && self.up_to(field, v, max, unit)
+    }
+
+    /// A finite `v` ≤ `max`, else `OutOfRange` `must be ≤ max unit` (the
+    /// message written only then).
+    #[inline(never)]
+    fn up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
+        let good = v <= max;
+        if !good {
+            self.push(ScenarioError::OutOfRange {
+                field: field.to_owned(),
+                problem: format!("must be ≤ {}{unit}", crate::error::Number(max)),
+                value: v,
+            });
+        }
+        good
     }
 
     /// `v` ≥ 0 and ≤ `max`.
     fn non_negative_up_to(&mut self, field: &str, v: f64, max: f64, unit: &str) -> bool {
-        self.range(field, v, "must be ≥ 0", |v| v >= 0.0)
-            && self.range(
-                field,
-                v,
-                &format!("must be ≤ {}{unit}", crate::error::Number(max)),
-                |v| v <= max,
-            )
+        self.range(field, v, "must be ≥ 0", v >= 0.0) && self.up_to(field, v, max, unit)
     }
 
     /// `max_steps` within [`limits::MAX_DYNAMIC_STEPS`] for `dynamic`
@@ -622,9 +632,12 @@ impl Checker {
                     return false;
                 }
                 let speed = crate::math::hypot(velocity[0], velocity[1]);
-                if !self.range(&vf, speed, "speed must be ≤ 100 m/s", |v| {
-                    v <= limits::MAX_SPEED
-                }) {
+                if !self.range(
+                    &vf,
+                    speed,
+                    "speed must be ≤ 100 m/s",
+                    speed <= limits::MAX_SPEED,
+                ) {
                     return false;
                 }
                 let wf = format!("{mf}.within");
@@ -683,7 +696,7 @@ impl Checker {
                     &format!("{mf}.period"),
                     *period,
                     "must be in [0.001, 1000000] s",
-                    |p| (1e-3..=1e6).contains(&p),
+                    (1e-3..=1e6).contains(period),
                 );
                 ok & self.finite(&format!("{mf}.phase"), *phase)
             }
@@ -694,7 +707,7 @@ impl Checker {
                         &rf,
                         *rate,
                         "must be non-zero and within ±1000 rad/s",
-                        |r| r != 0.0 && r.abs() <= limits::MAX_TURN_RATE,
+                        *rate != 0.0 && rate.abs() <= limits::MAX_TURN_RATE,
                     )
             }
         }
@@ -706,9 +719,7 @@ impl Checker {
         let field = format!("events[{i}]");
         match &event.when {
             Trigger::Time(t) => {
-                self.range(&format!("{field}.when.time"), *t, "must be ≥ 0 s", |t| {
-                    t >= 0.0
-                });
+                self.range(&format!("{field}.when.time"), *t, "must be ≥ 0 s", *t >= 0.0);
             }
             Trigger::Enter(b) => {
                 self.boxed(&format!("{field}.when.enter"), b.min, b.max);
@@ -1269,7 +1280,7 @@ impl Scenario {
                 "robot.radius",
                 self.robot.radius,
                 "must be ≥ 0.001 m",
-                |r| r >= limits::MIN_ROBOT_RADIUS,
+                self.robot.radius >= limits::MIN_ROBOT_RADIUS,
             );
         c.positive_up_to("robot.speed", self.robot.speed, limits::MAX_SPEED, " m/s");
         if let Some(rate) = self.robot.max_turn_rate {
@@ -1285,7 +1296,7 @@ impl Scenario {
                     "must be larger than robot.radius ({} m)",
                     crate::error::Number(radius)
                 ),
-                |r| r > radius,
+                self.sensor.range > radius,
             );
         }
         c.non_negative_up_to(
@@ -1304,7 +1315,7 @@ impl Scenario {
             "sensor.dropout",
             self.sensor.dropout,
             "must be in [0, 1]",
-            |v| (0.0..=1.0).contains(&v),
+            (0.0..=1.0).contains(&self.sensor.dropout),
         );
         c.positive_up_to("dt", self.dt, limits::MAX_DT, " s");
         if self.max_steps == 0 || self.max_steps > limits::MAX_STEPS {
