@@ -274,6 +274,7 @@ struct Checker {
 }
 
 impl Checker {
+    #[inline(never)]
     fn push(&mut self, e: ScenarioError) {
         self.problems.push(e);
     }
@@ -307,6 +308,7 @@ impl Checker {
     }
 
     /// Pushes `NotFinite` if `v` is NaN or infinite; returns whether it is finite.
+    #[inline(never)]
     fn finite(&mut self, field: &str, v: f64) -> bool {
         let ok = v.is_finite();
         if !ok {
@@ -319,6 +321,7 @@ impl Checker {
 
     /// One `NotFinite` for the pair if either coordinate is not finite, or
     /// one `OutOfRange` if either is beyond [`limits::MAX_COORDINATE`].
+    #[inline(never)]
     fn finite_xy(&mut self, field: &str, v: Xy) -> bool {
         if !self.finite(field, if v[0].is_finite() { v[1] } else { v[0] }) {
             return false;
@@ -428,6 +431,7 @@ impl Checker {
     }
 
     /// At most `max` items in `field`.
+    #[inline(never)]
     fn at_most(&mut self, field: &str, what: &str, got: usize, max: usize) -> bool {
         let ok = got <= max;
         if !ok {
@@ -442,6 +446,7 @@ impl Checker {
     }
 
     /// Checks a box; returns whether it is usable.
+    #[inline(never)]
     fn boxed(&mut self, field: &str, min: Xy, max: Xy) -> bool {
         let finite = self.finite_xy(&format!("{field}.min"), min)
             & self.finite_xy(&format!("{field}.max"), max);
