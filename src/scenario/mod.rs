@@ -265,6 +265,14 @@ pub mod limits {
     pub const EVENTS_PER_OBSTACLE: usize = 8;
 }
 
+/// `field.key`, the path of a field's member in messages (one function
+/// for the checks' many paths: each inlined `format!` cost the wasm module
+/// bytes).
+#[inline(never)]
+fn dot(field: &str, key: &str) -> String {
+    format!("{field}.{key}")
+}
+
 /// Collects the problems of one scenario, in document order.
 struct Checker {
     problems: Vec<ScenarioError>,
@@ -299,7 +307,7 @@ impl Checker {
             )
         };
         self.push(ScenarioError::InvalidGrid {
-            field: format!("{field}.cells"),
+            field: dot(field, "cells"),
             problem: format!(
                 "{what}, more than the limit {MAX_GRID_PRIMITIVES} (its world would take seconds and gigabytes to build: crop or downsample the map)"
             ),
@@ -448,8 +456,8 @@ impl Checker {
     /// Checks a box; returns whether it is usable.
     #[inline(never)]
     fn boxed(&mut self, field: &str, min: Xy, max: Xy) -> bool {
-        let finite = self.finite_xy(&format!("{field}.min"), min)
-            & self.finite_xy(&format!("{field}.max"), max);
+        let finite =
+            self.finite_xy(&dot(field, "min"), min) & self.finite_xy(&dot(field, "max"), max);
         if !finite {
             return false;
         }
@@ -548,19 +556,14 @@ impl Checker {
     /// Checks one obstacle's shape, `field` its JSON path.
     fn shape(&mut self, field: &str, obstacle: &Obstacle) -> bool {
         match obstacle {
-            Obstacle::Polygon { points } => self.polygon(&format!("{field}.points"), points),
+            Obstacle::Polygon { points } => self.polygon(&dot(field, "points"), points),
             Obstacle::Circle { center, radius } => {
-                self.finite_xy(&format!("{field}.center"), *center)
-                    & self.positive_up_to(
-                        &format!("{field}.radius"),
-                        *radius,
-                        limits::MAX_SIZE,
-                        " m",
-                    )
+                self.finite_xy(&dot(field, "center"), *center)
+                    & self.positive_up_to(&dot(field, "radius"), *radius, limits::MAX_SIZE, " m")
             }
             Obstacle::Rect { min, max } => self.boxed(field, *min, *max),
             Obstacle::Wall { points, thickness } => {
-                let pf = format!("{field}.points");
+                let pf = dot(field, "points");
                 if !self.at_most(&pf, "vertices", points.len(), limits::MAX_SHAPE_VERTICES) {
                     return false;
                 }
@@ -574,7 +577,7 @@ impl Checker {
                     ok = false;
                 }
                 ok & self.positive_up_to(
-                    &format!("{field}.thickness"),
+                    &dot(field, "thickness"),
                     *thickness,
                     limits::MAX_SIZE,
                     " m",
@@ -587,8 +590,8 @@ impl Checker {
                 height,
                 cells,
             } => {
-                let mut ok = self.finite_xy(&format!("{field}.origin"), *origin)
-                    & self.positive(&format!("{field}.resolution"), *resolution);
+                let mut ok = self.finite_xy(&dot(field, "origin"), *origin)
+                    & self.positive(&dot(field, "resolution"), *resolution);
                 match Occupancy::decode(*width, *height, cells) {
                     Err(e) => {
                         self.push(ScenarioError::InvalidGrid {
@@ -605,7 +608,7 @@ impl Checker {
                         origin[0] + *width as f64 * resolution,
                         origin[1] + *height as f64 * resolution,
                     ];
-                    ok &= self.finite_xy(&format!("{field}.resolution"), far);
+                    ok &= self.finite_xy(&dot(field, "resolution"), far);
                 }
                 ok
             }
@@ -621,7 +624,7 @@ impl Checker {
         motion: &Motion,
         bounds: Option<&Bounds>,
     ) -> bool {
-        let mf = format!("{field}.motion");
+        let mf = dot(field, "motion");
         let invalid = |problem: &str| ScenarioError::InvalidParameter {
             field: mf.clone(),
             problem: problem.to_owned(),
@@ -632,7 +635,7 @@ impl Checker {
         }
         match motion {
             Motion::Linear { velocity, within } => {
-                let vf = format!("{mf}.velocity");
+                let vf = dot(&mf, "velocity");
                 if !self.finite_xy(&vf, *velocity) {
                     return false;
                 }
@@ -645,7 +648,7 @@ impl Checker {
                 ) {
                     return false;
                 }
-                let wf = format!("{mf}.within");
+                let wf = dot(&mf, "within");
                 let Some(b) = within.as_ref().or(bounds) else {
                     self.push(ScenarioError::InvalidParameter {
                         field: wf,
@@ -671,10 +674,10 @@ impl Checker {
                 true
             }
             Motion::Waypoints { points, speed } => {
-                if !self.closed_points(&format!("{mf}.points"), "waypoints", points, 2) {
+                if !self.closed_points(&dot(&mf, "points"), "waypoints", points, 2) {
                     return false;
                 }
-                self.positive_up_to(&format!("{mf}.speed"), *speed, limits::MAX_SPEED, " m/s")
+                self.positive_up_to(&dot(&mf, "speed"), *speed, limits::MAX_SPEED, " m/s")
             }
             Motion::Oscillate {
                 direction,
@@ -682,7 +685,7 @@ impl Checker {
                 period,
                 phase,
             } => {
-                let df = format!("{mf}.direction");
+                let df = dot(&mf, "direction");
                 let mut ok = self.finite_xy(&df, *direction);
                 if ok && direction[0] == 0.0 && direction[1] == 0.0 {
                     self.push(ScenarioError::InvalidParameter {
@@ -691,23 +694,19 @@ impl Checker {
                     });
                     ok = false;
                 }
-                ok &= self.positive_up_to(
-                    &format!("{mf}.amplitude"),
-                    *amplitude,
-                    limits::MAX_SIZE,
-                    " m",
-                );
+                ok &=
+                    self.positive_up_to(&dot(&mf, "amplitude"), *amplitude, limits::MAX_SIZE, " m");
                 ok &= self.range(
-                    &format!("{mf}.period"),
+                    &dot(&mf, "period"),
                     *period,
                     "must be in [0.001, 1000000] s",
                     (1e-3..=1e6).contains(period),
                 );
-                ok & self.finite(&format!("{mf}.phase"), *phase)
+                ok & self.finite(&dot(&mf, "phase"), *phase)
             }
             Motion::Rotate { center, rate } => {
-                let rf = format!("{mf}.rate");
-                self.finite_xy(&format!("{mf}.center"), *center)
+                let rf = dot(&mf, "rate");
+                self.finite_xy(&dot(&mf, "center"), *center)
                     & self.range(
                         &rf,
                         *rate,
@@ -724,22 +723,22 @@ impl Checker {
         let field = format!("events[{i}]");
         match &event.when {
             Trigger::Time(t) => {
-                self.range(&format!("{field}.when.time"), *t, "must be ≥ 0 s", *t >= 0.0);
+                self.range(&dot(&field, "when.time"), *t, "must be ≥ 0 s", *t >= 0.0);
             }
             Trigger::Enter(b) => {
-                self.boxed(&format!("{field}.when.enter"), b.min, b.max);
+                self.boxed(&dot(&field, "when.enter"), b.min, b.max);
             }
         }
-        let af = format!("{field}.do");
+        let af = dot(&field, "do");
         match &event.action {
             Action::Teleport { to } | Action::MoveGoal { to } => {
-                self.finite_xy(&format!("{af}.to"), *to);
+                self.finite_xy(&dot(&af, "to"), *to);
             }
             Action::Push { by } => {
-                self.finite_xy(&format!("{af}.by"), *by);
+                self.finite_xy(&dot(&af, "by"), *by);
             }
             Action::AddObstacle { obstacle } => {
-                let of = format!("{af}.obstacle");
+                let of = dot(&af, "obstacle");
                 if self.shape(&of, &obstacle.shape) {
                     if let Some(m) = &obstacle.motion {
                         self.motion(&of, &obstacle.shape, m, bounds);
@@ -749,7 +748,7 @@ impl Checker {
             Action::RemoveObstacle { index } => {
                 if *index >= obstacles {
                     self.push(ScenarioError::InvalidParameter {
-                        field: format!("{af}.index"),
+                        field: dot(&af, "index"),
                         problem: format!(
                             "no obstacle {index} (the scenario and its events have {obstacles})"
                         ),
