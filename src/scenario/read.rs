@@ -46,6 +46,7 @@ fn error(path: &str, problem: impl Display) -> ScenarioError {
 }
 
 /// `path.key`, or `key` at the root.
+#[inline(never)]
 fn child(path: &str, key: &str) -> String {
     if path.is_empty() {
         key.to_owned()
@@ -76,6 +77,7 @@ fn unexpected(v: &Value) -> String {
 }
 
 /// `invalid type: <what v is>, expected <expected>`.
+#[inline(never)]
 fn invalid_type(path: &str, v: &Value, expected: &str) -> ScenarioError {
     error(
         path,
@@ -125,6 +127,7 @@ impl<'a> Object<'a> {
     }
 
     /// Refuses any key not in `fields` (nor `tag`, when given).
+    #[inline(never)]
     fn only(&self, tag: Option<&str>, fields: &[&str]) -> Read<()> {
         for key in self.map.keys() {
             if Some(key.as_str()) != tag && !fields.contains(&key.as_str()) {
@@ -140,6 +143,7 @@ impl<'a> Object<'a> {
     }
 
     /// The value of `key`, which must be there.
+    #[inline(never)]
     fn required(&self, key: &str) -> Read<&'a Value> {
         self.map
             .get(key)
@@ -147,6 +151,7 @@ impl<'a> Object<'a> {
     }
 
     /// The tag: the string `key`, one of `names`.
+    #[inline(never)]
     fn tag(&self, key: &str, names: &[&str]) -> Read<&'a str> {
         let path = child(self.path, key);
         match self.required(key)? {
@@ -163,14 +168,17 @@ impl<'a> Object<'a> {
         }
     }
 
+    #[inline(never)]
     fn f64(&self, key: &str) -> Read<f64> {
         number(self.required(key)?, &child(self.path, key))
     }
 
+    #[inline(never)]
     fn xy(&self, key: &str) -> Read<Xy> {
         xy(self.required(key)?, &child(self.path, key))
     }
 
+    #[inline(never)]
     fn points(&self, key: &str) -> Read<Vec<Xy>> {
         let path = child(self.path, key);
         match self.required(key)? {
@@ -184,6 +192,7 @@ impl<'a> Object<'a> {
     }
 
     /// A whole number ≥ 0 (`ty` is the Rust type serde would name).
+    #[inline(never)]
     fn whole(&self, key: &str, ty: &str) -> Read<u64> {
         let path = child(self.path, key);
         let v = self.required(key)?;
@@ -199,6 +208,7 @@ impl<'a> Object<'a> {
         }
     }
 
+    #[inline(never)]
     fn string(&self, key: &str) -> Read<String> {
         let path = child(self.path, key);
         match self.required(key)? {
@@ -209,6 +219,7 @@ impl<'a> Object<'a> {
 }
 
 /// A number (any JSON number, as serde reads an `f64`).
+#[inline(never)]
 fn number(v: &Value, path: &str) -> Read<f64> {
     match v {
         Value::Number(n) => n.as_f64().ok_or_else(|| invalid_type(path, v, "f64")),
@@ -217,6 +228,7 @@ fn number(v: &Value, path: &str) -> Read<f64> {
 }
 
 /// `[x, y]`: an array of exactly two numbers.
+#[inline(never)]
 fn xy(v: &Value, path: &str) -> Read<Xy> {
     const EXPECTED: &str = "an array of length 2";
     match v {
