@@ -38,6 +38,12 @@ pub(crate) type Read<T> = Result<T, ScenarioError>;
 
 /// `Malformed`: `path: problem`, or the problem alone at the root.
 fn error(path: &str, problem: impl Display) -> ScenarioError {
+    malformed(path, &problem)
+}
+
+/// [`error`] for any message: one function, not one per message type.
+#[inline(never)]
+fn malformed(path: &str, problem: &dyn Display) -> ScenarioError {
     if path.is_empty() {
         ScenarioError::Malformed(one_line(&problem.to_string()))
     } else {
@@ -57,6 +63,7 @@ fn child(path: &str, key: &str) -> String {
 
 /// How serde names a JSON value it did not expect (`string "x"`,
 /// `integer `5``, `map`), for `invalid type: …, expected …`.
+#[inline(never)]
 fn unexpected(v: &Value) -> String {
     match v {
         Value::Null => "null".into(),
@@ -86,6 +93,7 @@ fn invalid_type(path: &str, v: &Value, expected: &str) -> ScenarioError {
 }
 
 /// serde's list of names: `` `a` ``, `` `a` or `b` ``, `` one of `a`, `b`, `c` ``.
+#[inline(never)]
 fn one_of(names: &[&str]) -> String {
     match names {
         [] => "nothing".into(),
@@ -99,6 +107,7 @@ fn one_of(names: &[&str]) -> String {
 }
 
 /// serde's `unknown field `key`, expected …` for the object at `path`.
+#[inline(never)]
 fn unknown_field(path: &str, key: &str, fields: &[&str]) -> ScenarioError {
     let expected = if fields.is_empty() {
         "there are no fields".to_owned()
@@ -460,6 +469,7 @@ pub(crate) fn list<T>(v: &Value, path: &str, item: fn(&Value, &str) -> Read<T>) 
 /// them). Not through serde's deserializer: its `Unexpected` prints floats
 /// with `core`'s float formatting, which nothing else in the wasm module
 /// needs (≈ 7 kB gzipped; docs/PERFORMANCE.md).
+#[inline(never)]
 fn plain<T: Leaf>(v: &Value, path: &str) -> Read<T> {
     T::leaf(v).map_err(|problem| error(path, problem))
 }
@@ -467,6 +477,7 @@ fn plain<T: Leaf>(v: &Value, path: &str) -> Read<T> {
 /// How serde names a JSON value in its messages (serde_json's
 /// `Value::unexpected`): unlike [`unexpected`], strings are not cut and
 /// floats are written by `zmij`, as serde_json writes them.
+#[inline(never)]
 fn serde_unexpected(v: &Value) -> String {
     match v {
         Value::Number(n) if n.is_f64() => {
@@ -485,6 +496,7 @@ pub(crate) trait Leaf: Sized {
 }
 
 /// serde's `invalid type` message.
+#[inline(never)]
 fn wrong_type(v: &Value, expected: &str) -> String {
     format!("invalid type: {}, expected {expected}", serde_unexpected(v))
 }
@@ -584,6 +596,7 @@ fn fields(
 /// `[x, y]` as serde reads an `[f64; 2]`: the items in order, then the
 /// length (`invalid length 1, expected an array of length 2`; `invalid
 /// length 3, expected fewer elements in array`).
+#[inline(never)]
 pub(crate) fn pair(v: &Value, path: &str) -> Read<Xy> {
     const EXPECTED: &str = "an array of length 2";
     let Value::Array(items) = v else {
