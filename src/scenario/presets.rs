@@ -501,6 +501,7 @@ impl Values {
     /// The value of a parameter the generator declares. Unknown names give
     /// NaN, which [`Scenario::validate`] would refuse (the tests call every
     /// generator, so this cannot go unnoticed).
+    #[inline(never)]
     fn get(&self, name: &str) -> f64 {
         self.values
             .iter()
@@ -625,18 +626,21 @@ const DOOR: f64 = 1.6;
 /// Free margin between the obstacles' bounding box and the arena (m).
 const MARGIN: f64 = 3.0;
 
+#[inline(never)]
 fn rotate(p: Xy, about: Xy, angle: f64) -> Xy {
     let (s, c) = math::sin_cos(angle);
     let (x, y) = (p[0] - about[0], p[1] - about[1]);
     [about[0] + c * x - s * y, about[1] + s * x + c * y]
 }
 
+#[inline(never)]
 fn wall(points: Vec<Xy>, thickness: f64) -> Obstacle {
     Obstacle::Wall { points, thickness }
 }
 
 /// A `2·half[0]` × `2·half[1]` rectangle centred on `c` and rotated by
 /// `angle`: a `Rect` when the angle is zero, a polygon otherwise.
+#[inline(never)]
 fn box_at(c: Xy, half: [f64; 2], angle: f64) -> Obstacle {
     if angle == 0.0 {
         return Obstacle::Rect {
@@ -679,6 +683,7 @@ fn boundary_length(o: &Obstacle) -> f64 {
     }
 }
 
+#[inline(never)]
 fn shift(p: Xy, by: Xy) -> Xy {
     let r = |v: f64| (v * 1e6).round() / 1e6;
     [r(p[0] + by[0]), r(p[1] + by[1])]
@@ -810,6 +815,7 @@ fn rooms(v: &Values) -> Scenario {
 
 /// `v` rounded to 10⁻⁶ (m, s, rad): what the JSON text holds exactly, so
 /// that a generated scenario reads back from its JSON unchanged.
+#[inline(never)]
 fn round6(v: f64) -> f64 {
     (v * 1e6).round() / 1e6
 }
