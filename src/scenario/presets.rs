@@ -31,6 +31,7 @@ use crate::math;
 use std::f64::consts::PI;
 
 use nalgebra::Point2;
+use rand::distr::uniform::{SampleRange, SampleUniform};
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -492,6 +493,19 @@ pub fn presets() -> &'static [Preset] {
     &PRESETS
 }
 
+/// `random_range` through one function per range type, not inlined at
+/// each of the generators' draws (the same draws, so the same scenarios).
+trait Draw {
+    fn draw<T: SampleUniform, R: SampleRange<T>>(&mut self, range: R) -> T;
+}
+
+impl Draw for ChaCha8Rng {
+    #[inline(never)]
+    fn draw<T: SampleUniform, R: SampleRange<T>>(&mut self, range: R) -> T {
+        self.random_range(range)
+    }
+}
+
 /// Checked parameter values of one generator call, looked up by name.
 struct Values {
     values: Vec<(&'static str, f64)>,
@@ -846,14 +860,10 @@ fn corridor_walkers(v: &Values) -> Scenario {
     let low = y0 + 0.5 * WALL + WALKER_RADIUS + 0.05;
     let high = y1 - 0.5 * WALL - WALKER_RADIUS - 0.05;
     for k in 0..n {
-        let x = x0 + length * (0.15 + 0.7 * (k as f64 + rng.random_range(0.2..0.8)) / n as f64);
-        let speed = mean * rng.random_range(0.7..1.3);
+        let x = x0 + length * (0.15 + 0.7 * (k as f64 + rng.draw(0.2..0.8)) / n as f64);
+        let speed = mean * rng.draw(0.7..1.3);
         // The first person starts on the centre line, the others anywhere.
-        let y = if k == 0 {
-            mid
-        } else {
-            rng.random_range(low..high)
-        };
+        let y = if k == 0 { mid } else { rng.draw(low..high) };
         let up = rng.random_bool(0.5);
         let (first, second) = if up { (high, low) } else { (low, high) };
         let r = round6;
@@ -975,11 +985,11 @@ pub fn with_walkers(s: &Scenario, n: usize, speed: f64, seed: u64) -> Scenario {
             break;
         }
         let p = Point2::new(
-            rng.random_range(b.min[0] + r + 0.05..b.max[0] - r - 0.05),
-            rng.random_range(b.min[1] + r + 0.05..b.max[1] - r - 0.05),
+            rng.draw(b.min[0] + r + 0.05..b.max[0] - r - 0.05),
+            rng.draw(b.min[1] + r + 0.05..b.max[1] - r - 0.05),
         );
-        let heading = rng.random_range(0.0..std::f64::consts::TAU);
-        let v = speed * rng.random_range(0.7..1.3);
+        let heading = rng.draw(0.0..std::f64::consts::TAU);
+        let v = speed * rng.draw(0.7..1.3);
         if world.clearance(p) < r + 0.3 || (p - start).norm() < 1.5 || (p - goal).norm() < 1.5 {
             continue;
         }
@@ -1098,10 +1108,10 @@ fn cluttered(v: &Values) -> Scenario {
     let mut obstacles = Vec::with_capacity(count);
     for &(i, j) in cells.iter().take(count) {
         let c = [
-            f64::from(i) * pitch + rng.random_range(-0.1..=0.1),
-            f64::from(j) * pitch + rng.random_range(-0.1..=0.1),
+            f64::from(i) * pitch + rng.draw(-0.1..=0.1),
+            f64::from(j) * pitch + rng.draw(-0.1..=0.1),
         ];
-        let r = rng.random_range(0.3..=0.4);
+        let r = rng.draw(0.3..=0.4);
         obstacles.push(blob(&mut rng, c, r));
     }
     let far = 2.0 * pitch + 0.5 + 3.0;
@@ -1122,7 +1132,7 @@ fn blob(rng: &mut ChaCha8Rng, c: Xy, r: f64) -> Obstacle {
             radius: r,
         }
     } else {
-        let a = rng.random_range(0.0..(0.5 * PI));
+        let a = rng.draw(0.0..(0.5 * PI));
         let h = r * std::f64::consts::FRAC_1_SQRT_2;
         box_at(c, [h, h], a)
     }
@@ -1164,11 +1174,8 @@ fn random(v: &Values) -> Result<Scenario, ScenarioError> {
         if added == count {
             break;
         }
-        let c = [
-            rng.random_range(lo[0]..hi[0]),
-            rng.random_range(lo[1]..hi[1]),
-        ];
-        let r = rng.random_range(0.2_f64.min(size)..=size);
+        let c = [rng.draw(lo[0]..hi[0]), rng.draw(lo[1]..hi[1])];
+        let r = rng.draw(0.2_f64.min(size)..=size);
         // Off the start and goal, and a free passage of at least
         // RANDOM_GAP to everything else, so no gap narrower than the
         // families' own appears.
@@ -1282,7 +1289,7 @@ impl Walls {
 fn backtracker(walls: &mut Walls, rng: &mut ChaCha8Rng) {
     let (cols, rows) = (walls.cols, walls.rows);
     let mut seen = vec![false; cols * rows];
-    let first = (rng.random_range(0..cols), rng.random_range(0..rows));
+    let first = (rng.draw(0..cols), rng.draw(0..rows));
     let mut stack = vec![first];
     if let Some(s) = seen.get_mut(first.1 * cols + first.0) {
         *s = true;
@@ -1296,7 +1303,7 @@ fn backtracker(walls: &mut Walls, rng: &mut ChaCha8Rng) {
             stack.pop();
             continue;
         }
-        let next = fresh[rng.random_range(0..fresh.len())];
+        let next = fresh[rng.draw(0..fresh.len())];
         walls.open(cell, next);
         if let Some(s) = seen.get_mut(next.1 * cols + next.0) {
             *s = true;
@@ -1311,7 +1318,7 @@ fn wilson(walls: &mut Walls, rng: &mut ChaCha8Rng) {
     let (cols, rows) = (walls.cols, walls.rows);
     let n = cols * rows;
     let mut in_tree = vec![false; n];
-    let root = rng.random_range(0..n);
+    let root = rng.draw(0..n);
     if let Some(t) = in_tree.get_mut(root) {
         *t = true;
     }
@@ -1328,7 +1335,7 @@ fn wilson(walls: &mut Walls, rng: &mut ChaCha8Rng) {
         while in_tree.get(k) == Some(&false) {
             let cell = (k % cols, k / cols);
             let options: Vec<(usize, usize)> = walls.neighbours(cell).collect();
-            let (a, b) = options[rng.random_range(0..options.len())];
+            let (a, b) = options[rng.draw(0..options.len())];
             let to = b * cols + a;
             if let Some(x) = next.get_mut(k) {
                 *x = to;
@@ -1369,11 +1376,8 @@ fn maze(v: &Values) -> Result<Scenario, ScenarioError> {
     }
     // Open rooms: every inner wall of a k × k block of cells removed.
     for _ in 0..v.count("rooms") {
-        let k = rng.random_range(2..=3).min(cols).min(rows);
-        let (i0, j0) = (
-            rng.random_range(0..=cols - k),
-            rng.random_range(0..=rows - k),
-        );
+        let k = rng.draw(2..=3).min(cols).min(rows);
+        let (i0, j0) = (rng.draw(0..=cols - k), rng.draw(0..=rows - k));
         for j in j0..j0 + k {
             for i in i0..i0 + k {
                 if i + 1 < i0 + k {
@@ -1467,7 +1471,7 @@ fn maze_cells(
             // (Manhattan), so the task is not trivial; a bounded number of
             // tries (the condition holds for about half of all pairs).
             let least = ((cols + rows) / 3).max(1);
-            let mut pick = || (rng.random_range(0..cols), rng.random_range(0..rows));
+            let mut pick = || (rng.draw(0..cols), rng.draw(0..rows));
             for _ in 0..1000 {
                 let (a, b) = (pick(), pick());
                 if a.0.abs_diff(b.0) + a.1.abs_diff(b.1) >= least {
