@@ -941,6 +941,7 @@ impl Scenario {
     /// and sensor, `dt`, `seed`, `max_steps` and `goal_tolerance` as a JSON
     /// file that omits them. Not validated; change fields with struct
     /// update syntax (`Scenario { obstacles, ..Scenario::new(s, g) }`).
+    #[inline(never)]
     pub fn new(start: Xy, goal: Xy) -> Scenario {
         Scenario {
             version: FORMAT_VERSION,

@@ -677,6 +677,7 @@ fn box_at(c: Xy, half: [f64; 2], angle: f64) -> Obstacle {
 }
 
 /// Length of an obstacle's boundary (m): perimeter, or twice a wall's length.
+#[inline(never)]
 fn boundary_length(o: &Obstacle) -> f64 {
     let dist = |a: &Xy, b: &Xy| math::hypot(a[0] - b[0], a[1] - b[1]);
     match o {
@@ -796,6 +797,7 @@ fn blocks(v: &Values) -> Scenario {
 
 /// A square ring of walls centred on `c`, half-side `h`, with a door
 /// centred on its left side (`door_right` false) or right side.
+#[inline(never)]
 fn ring(c: Xy, h: f64, door_right: bool) -> Obstacle {
     let g = 0.5 * DOOR;
     let local = [[-h, g], [-h, h], [h, h], [h, -h], [-h, -h], [-h, -g]];
