@@ -150,19 +150,24 @@ fn exception(e: &JsValue) -> String {
     crate::error::one_line(&text)
 }
 
+/// `Malformed`: `path: problem`, or the problem alone at the root (one
+/// function for the many refusals of [`from_js_at`]).
+#[inline(never)]
+fn malformed_at(path: &str, problem: &str) -> ScenarioError {
+    if path.is_empty() {
+        ScenarioError::Malformed(problem.to_owned())
+    } else {
+        ScenarioError::Malformed(format!("{path}: {problem}"))
+    }
+}
+
 fn from_js_at(
     value: &JsValue,
     path: &str,
     depth: usize,
     budget: &mut Budget,
 ) -> Result<Value, ScenarioError> {
-    let at = |problem: &str| {
-        if path.is_empty() {
-            ScenarioError::Malformed(problem.to_owned())
-        } else {
-            ScenarioError::Malformed(format!("{path}: {problem}"))
-        }
-    };
+    let at = |problem: &str| malformed_at(path, problem);
     if depth > MAX_DEPTH {
         return Err(ScenarioError::Malformed(format!(
             "nested more than {MAX_DEPTH} levels deep (is the object cyclic?)"
