@@ -609,7 +609,13 @@ impl Simulation {
         let clearance = reading.true_distance.unwrap_or(self.sensor.range());
         self.free_move = free_move(clearance, radius, self.position);
         match reading.true_distance {
-            Some(d) => self.min_clearance = self.min_clearance.min(d - radius),
+            // `min_clearance.min(d − radius)` as one comparison: the minimum
+            // starts at ∞ and is never NaN, and a NaN clearance leaves it.
+            Some(d) => {
+                if d - radius < self.min_clearance {
+                    self.min_clearance = d - radius;
+                }
+            }
             // Nothing within range: the clearance is at least range − radius,
             // so the exact query only matters before the first approach,
             // and only when it could lower the minimum: bounded by the
@@ -849,10 +855,13 @@ impl Simulation {
         let robot = self.scenario.robot;
         let dt = self.scenario.dt;
         let mut v = math::rotate_by(self.turned, command);
-        if !(v.x.is_finite() && v.y.is_finite()) {
-            v = Vector2::zeros();
-        }
         let mut speed = v.norm();
+        // A command with a non-finite component, or whose length overflows
+        // (scaled to `robot.speed`, which is finite, it becomes a zero
+        // vector), does not move the robot; one test of the length.
+        if !(speed < f64::INFINITY) {
+            return Vector2::zeros();
+        }
         if speed > robot.speed {
             v *= robot.speed / speed;
             speed = v.norm();

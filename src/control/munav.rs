@@ -1613,7 +1613,8 @@ pub fn potential(rho: f64, rho_max: f64) -> f64 {
     if rho.is_nan() || rho > rho_max {
         return 0.0;
     }
-    let rho = rho.max(MIN_RHO);
+    // `rho.max(MIN_RHO)` for a non-NaN ρ, as one comparison.
+    let rho = if rho < MIN_RHO { MIN_RHO } else { rho };
     let d = 1.0 / rho - 1.0 / rho_max;
     d * d
 }
@@ -2377,7 +2378,9 @@ impl FrameChange {
             moved: true,
             x_axis: Vector2::new(cos, -sin),
             y_axis: Vector2::new(sin, cos),
-            shift: v * (speed.min(v_ref) / speed * dt),
+            // `speed.min(v_ref)` for a finite speed (a NaN v_ref gives the
+            // speed), as one comparison.
+            shift: v * (if v_ref < speed { v_ref } else { speed } / speed * dt),
         }
     }
 
@@ -2795,7 +2798,11 @@ impl MuNav {
                         {
                             let (gain, slowed) = self.range_gain(rho - along);
                             let base = if slowed { along } else { range };
-                            (base + gain * (rho - base)).min(rho + RANGE_FILTER_MARGIN)
+                            // `a.min(b)` as one comparison: neither is NaN
+                            // (ρ and the base are positive and finite, and
+                            // the gain is below its finite cap).
+                            let (a, b) = (base + gain * (rho - base), rho + RANGE_FILTER_MARGIN);
+                            if b < a { b } else { a }
                         } else {
                             self.range_innovation = None;
                             rho
@@ -3123,7 +3130,11 @@ impl MuNav {
 
         // Rule 3.
         let ul = self.params.ul0 * self.rule3_gain(alpha, self.fixed.ul_ratio);
-        self.ul_peak = self.ul_peak.max(ul);
+        // `ul_peak.max(ul)` as one comparison: the peak starts at the
+        // (finite, validated) UL0 and a NaN UL leaves it.
+        if ul > self.ul_peak {
+            self.ul_peak = ul;
+        }
 
         // Rules 1 and 2 (switch A).
         let fg = f.dot(&g);
@@ -3184,7 +3195,9 @@ impl MuNav {
                     // Two triangulations in a row must agree that the goal
                     // is far, or that it is near.
                     let [latest, previous] = self.triangulations;
-                    let far = latest.min(previous);
+                    // `latest.min(previous)` as one comparison: each is a
+                    // positive distance or ∞, never NaN.
+                    let far = if previous < latest { previous } else { latest };
                     if far.is_finite() && far > 2.0 * NEAR_GOAL_RANGES * self.params.rho_max {
                         // Extension `near_goal`: a new approach to the
                         // goal gets the whole release distance again.
