@@ -33,7 +33,9 @@ pub fn orient(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> f64 {
 pub fn closest_point_on_segment(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>) -> Point2<f64> {
     let ab = b - a;
     let len2 = ab.norm_squared();
-    if len2 <= 0.0 || !len2.is_finite() {
+    // Not positive and finite (`0 < len2 ≤ f64::MAX`, which a NaN fails;
+    // two comparisons, where `is_finite` becomes a float-class test).
+    if !(len2 > 0.0 && len2 <= f64::MAX) {
         return a;
     }
     let t = ((p - a).dot(&ab) / len2).clamp(0.0, 1.0);

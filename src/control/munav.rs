@@ -1647,7 +1647,8 @@ pub fn repulsive_direction(obstacle: Option<Vector2<f64>>, rho_max: f64) -> Vect
     match obstacle {
         Some(r) => {
             let rho = r.norm();
-            if rho > 0.0 && rho < rho_max && rho < f64::INFINITY {
+            // ρ positive and finite (see `positive_finite`), below ρmax.
+            if rho > 0.0 && rho <= f64::MAX && rho < rho_max {
                 -r / rho
             } else {
                 Vector2::zeros()
@@ -1779,7 +1780,8 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
 
-/// 2⁶⁰: below this ratio |y|/x, [`atan2`] takes the quotient's arctangent.
+/// 2⁶⁰: below this ratio |y|/x, [`atan2`] takes the quotient's arctangent
+/// (and x must be finite times it).
 const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
 
 /// `math::atan2(y, x)` to the last bit, without the special cases' tests
@@ -1793,17 +1795,23 @@ const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
 /// test compares the two on random and edge arguments.
 #[inline]
 fn atan2(y: f64, x: f64) -> f64 {
-    if x > 0.0 && x < f64::INFINITY && y.abs() < x * ATAN2_RATIO {
+    // x > 0 and a finite x·2⁶⁰ above |y| (so x and y are finite too);
+    // tested this way rather than with `x < ∞`, which the compiler turns
+    // into a float-class test of three times the instructions.
+    let limit = x * ATAN2_RATIO;
+    if x > 0.0 && y.abs() < limit && limit < f64::INFINITY {
         math::atan(y / x)
     } else {
         math::atan2(y, x)
     }
 }
 
-/// `x.is_finite() && x > 0.0`, as two comparisons (a NaN fails both).
+/// `x.is_finite() && x > 0.0`, written as the two comparisons `0 < x ≤
+/// f64::MAX` (a NaN fails both): the compiler turns `is_finite`, or
+/// `x < ∞`, into a float-class test of about fifteen integer instructions.
 #[inline]
 fn positive_finite(x: f64) -> bool {
-    x > 0.0 && x < f64::INFINITY
+    x > 0.0 && x <= f64::MAX
 }
 
 /// tan of [`RANGE_FILTER_RESET_ANGLE`] less and plus a margin (about
@@ -2370,7 +2378,7 @@ impl FrameChange {
 
     fn of(v: Vector2<f64>, v_ref: f64, dt: f64) -> FrameChange {
         let speed = v.norm();
-        if !(speed > 1e-9 && speed < f64::INFINITY) {
+        if !(speed > 1e-9 && speed <= f64::MAX) {
             return FrameChange::NONE;
         }
         let (cos, sin) = (v.x / speed, v.y / speed);
@@ -3198,7 +3206,9 @@ impl MuNav {
                     // `latest.min(previous)` as one comparison: each is a
                     // positive distance or ∞, never NaN.
                     let far = if previous < latest { previous } else { latest };
-                    if far.is_finite() && far > 2.0 * NEAR_GOAL_RANGES * self.params.rho_max {
+                    // `far.is_finite() && far > k`: far > k rules out −∞
+                    // and NaN, far ≤ f64::MAX rules out +∞.
+                    if far > 2.0 * NEAR_GOAL_RANGES * self.params.rho_max && far <= f64::MAX {
                         // Extension `near_goal`: a new approach to the
                         // goal gets the whole release distance again.
                         self.near_goal_range = NEAR_GOAL_RANGES * self.params.rho_max;
@@ -3268,7 +3278,8 @@ impl Controller for MuNav {
     fn step(&mut self, input: &Percept, rng: &mut ChaCha8Rng) -> Decision {
         let mut v = self.update(input, rng);
         v = self.within_free_disc(v);
-        if !v.iter().all(|c| c.is_finite()) {
+        // Both components finite (|c| ≤ f64::MAX fails for ±∞ and NaN).
+        if !(v.x.abs() <= f64::MAX && v.y.abs() <= f64::MAX) {
             v = Vector2::zeros();
         }
         self.set_command(v);

@@ -573,7 +573,10 @@ impl Grid {
             return self.search(p, max_range, None, false, &distance).best;
         };
         let f = &self.frame;
-        let finite_p = p.x.is_finite() && p.y.is_finite();
+        // `p.x.is_finite() && p.y.is_finite()` as two comparisons (the
+        // compiler makes a float-class test of `is_finite`, several times
+        // the instructions).
+        let finite_p = p.x.abs() <= f64::MAX && p.y.abs() <= f64::MAX;
         if memo.grid == self.id && self.loose.is_empty() && finite_p {
             let m = p - memo.at;
             let moved = (m.x * m.x + m.y * m.y).sqrt();
@@ -653,8 +656,8 @@ impl Grid {
             s.consider(item, distance(item));
         }
         let f = &self.frame;
-        if !(p.x.is_finite() && p.y.is_finite()) {
-            // Scan everything: no cell is nearer than another.
+        if !(p.x.abs() <= f64::MAX && p.y.abs() <= f64::MAX) {
+            // Not finite: scan everything, no cell is nearer than another.
             for &item in &self.capsules.items {
                 s.consider(item, distance(item));
             }
