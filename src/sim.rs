@@ -611,11 +611,8 @@ impl Simulation {
         match reading.true_distance {
             // `min_clearance.min(d − radius)` as one comparison: the minimum
             // starts at ∞ and is never NaN, and a NaN clearance leaves it.
-            Some(d) => {
-                if d - radius < self.min_clearance {
-                    self.min_clearance = d - radius;
-                }
-            }
+            Some(d) if d - radius < self.min_clearance => self.min_clearance = d - radius,
+            Some(_) => {}
             // Nothing within range: the clearance is at least range − radius,
             // so the exact query only matters before the first approach,
             // and only when it could lower the minimum: bounded by the
@@ -859,7 +856,7 @@ impl Simulation {
         // A command with a non-finite component, or whose length overflows
         // (scaled to `robot.speed`, which is finite, it becomes a zero
         // vector), does not move the robot; one test of the length.
-        if !(speed < f64::INFINITY) {
+        if speed > f64::MAX || speed.is_nan() {
             return Vector2::zeros();
         }
         if speed > robot.speed {
