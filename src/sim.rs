@@ -681,7 +681,12 @@ impl Simulation {
         // The move's legs: straight, or to the contact and then along the
         // surface (step 4 of the module docs).
         let mut corner = end;
-        if t < 1.0 {
+        // Whether the move was clipped and slid: otherwise `corner` is
+        // `end`, and the second leg's tests below (`corner != end`) need
+        // not compare them (with a NaN in them, those tests would leave
+        // `end` and `reached` as they are and give a NaN length too).
+        let slid = t < 1.0;
+        if slid {
             let t_safe = if moved > 0.0 {
                 (t - CONTACT_MARGIN / moved).max(0.0)
             } else {
@@ -708,7 +713,7 @@ impl Simulation {
                 end = near_first;
             }
         }
-        if !reached && corner != end {
+        if !reached && slid && corner != end {
             let near_second = closest_point_on_segment(goal, corner, end);
             reached = (goal - near_second).norm() <= tolerance;
             if reached {
@@ -717,7 +722,7 @@ impl Simulation {
         }
         // The second leg's length only when there is one (+0 adds nothing).
         let first_leg = (corner - start).norm();
-        self.path_length += if corner == end {
+        self.path_length += if !slid || corner == end {
             first_leg
         } else {
             first_leg + (end - corner).norm()
