@@ -45,7 +45,14 @@
 // the end and start of a run heavily); `--world maze:cols=40,rows=40` (a
 // 500 k-step run, steadier) or any preset with its parameters.
 // A run that finishes is reset and played again, so each measurement lasts
-// S seconds (default 3). Wall-clock numbers: they depend on the machine and
+// S seconds (default 3): in the animation frame that showed it finished
+// (the page's frame callback draws it first), through the runner's reset()
+// and play(), the calls the page's Reset and Run buttons make, so what is
+// measured is what a user who restarts a finished run at once would see.
+// So a run shorter than a frame gets at most one run per frame (*frames /
+// run* is 1 at best), and its steps/s are at most fps × its steps, whatever
+// the raw rate (spirals n = 6: 12.7 k steps, ≤ 0.76 M steps/s at 60 fps).
+// Wall-clock numbers: they depend on the machine and
 // on what else it is doing; the table prints the load average.
 
 import os from 'node:os';
@@ -290,6 +297,7 @@ try {
           // Let the budget settle for half a second, then measure.
           await new Promise((done) => setTimeout(done, 500));
           let frames = 0;
+          let restarts = 0;
           const steps0 = runner.totalSteps;
           const t0 = performance.now();
           performance.mark('page-bench:start');
@@ -298,7 +306,10 @@ try {
           await new Promise((done) => {
             const tick = () => {
               frames += 1;
+              // The finished runs were drawn in this frame (the page's frame callback runs before this one):
+              // start them again as a user's Reset and Run would (the same runner calls the buttons make).
               if (runner.phase === 'finished') {
+                restarts += 1;
                 runner.reset();
                 runner.play();
               }
@@ -317,6 +328,7 @@ try {
             runs: runner.runs.length,
             steps_per_second: (1000 * (runner.totalSteps - steps0)) / ms,
             frames,
+            restarts,
             fps: (1000 * frames) / ms,
             step_share: stepMs / ms,
           };
@@ -351,12 +363,13 @@ if (json) {
   console.log('main CPU / frame: the page\'s main thread\'s CPU time per frame while running (thread time, from the trace)');
   console.log('worker CPU, other CPU: the CPU time of the dedicated workers\' threads (simulation and contour workers), and of every other thread of the browser (compositor, raster, GPU, browser process), per second of real time');
   console.log('draw CPU: the main thread\'s CPU time for one frame\'s drawing (draw() and the canvas flush) on the paused run');
-  console.log('| stepped in | mode | runs | heat map | steps/s (all runs) | raw wasm steps/s | of raw wasm | stepping share | fps | main CPU / frame | worker CPU | other CPU | draw CPU |');
-  console.log('|---|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|');
+  console.log('frames / run: frames per run played to its end and started again (1 at best: each finished run is shown in a frame before it starts again; – when no run ended)');
+  console.log('| stepped in | mode | runs | heat map | steps/s (all runs) | raw wasm steps/s | of raw wasm | stepping share | fps | frames / run | main CPU / frame | worker CPU | other CPU | draw CPU |');
+  console.log('|---|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|');
   for (const r of results) {
     const rw = r.raw_wasm_steps_per_second;
     console.log(
-      `| ${r.thread} | ${r.mode} | ${r.runs} | ${r.heat ? 'on' : 'off'} | ${(r.steps_per_second / 1000).toFixed(0)} k | ${(rw / 1000).toFixed(0)} k | ${((100 * r.steps_per_second) / rw).toFixed(0)} % | ${(100 * r.step_share).toFixed(0)} % | ${r.fps.toFixed(0)} | ${r.main_cpu_ms_per_frame.toFixed(1)} ms | ${(100 * r.worker_cpu_share).toFixed(0)} % | ${(100 * r.other_cpu_share).toFixed(0)} % | ${r.draw_cpu_ms.toFixed(2)} ms |`,
+      `| ${r.thread} | ${r.mode} | ${r.runs} | ${r.heat ? 'on' : 'off'} | ${(r.steps_per_second / 1000).toFixed(0)} k | ${(rw / 1000).toFixed(0)} k | ${((100 * r.steps_per_second) / rw).toFixed(0)} % | ${(100 * r.step_share).toFixed(0)} % | ${r.fps.toFixed(0)} | ${r.restarts ? (r.frames / r.restarts).toFixed(2) : '–'} | ${r.main_cpu_ms_per_frame.toFixed(1)} ms | ${(100 * r.worker_cpu_share).toFixed(0)} % | ${(100 * r.other_cpu_share).toFixed(0)} % | ${r.draw_cpu_ms.toFixed(2)} ms |`,
     );
   }
 }

@@ -96,6 +96,12 @@ function createApp(mod) {
 
   // The runs of static worlds are stepped in a worker (remotesim.js), the page only draws; `?worker=0`: on the page's thread.
   if (new URLSearchParams(location.search).get('worker') !== '0' && typeof Worker === 'function') app.runner.useWorker(new SimWorker());
+  // The samples an update brings are stroked onto the trail when it comes, between frames (the next frame only copies them).
+  app.runner.onRemote = (runner) => {
+    if (app.state.replay == null && app.state.scenario) {
+      app.renderer.prepareTrails(runner.runs, runner.epoch, app.state.overlays.trail, trailJumpOf(app.state.scenario));
+    }
+  };
   // The U = UL line of a playing run is stroked in a worker of its own (contour-worker.js; render.js `useContourWorker`).
   if (typeof Worker === 'function' && typeof OffscreenCanvas === 'function') {
     try {
@@ -119,6 +125,27 @@ function createApp(mod) {
 
   // Charts that come into view while a run plays catch up at once (a phase change updates them anyway).
   app.plots.onShow = () => updatePlots(app);
+
+  // The telemetry readout and its note (below the fold on a laptop's screen): a playing run's ten
+  // updates a second skip them while neither is on the screen (readouts.js `updateReadouts`); they
+  // catch up when one comes into view.
+  app.telemetryHidden = false;
+  app.telemetryBehind = false;
+  if (typeof IntersectionObserver === 'function') {
+    const shown = new Map();
+    const watch = new IntersectionObserver((entries) => {
+      for (const e of entries) shown.set(e.target, e.isIntersecting);
+      app.telemetryHidden = ![...shown.values()].some(Boolean);
+      if (!app.telemetryHidden && app.telemetryBehind) {
+        app.telemetryBehind = false;
+        updateTelemetry(app);
+      }
+    });
+    for (const id of ['readout', 'explain-now']) {
+      const el = document.getElementById(id);
+      if (el) watch.observe(el);
+    }
+  }
 
   app.editor = new Editor(canvas, app.renderer, {
     scenario: () => app.state.scenario,
@@ -170,6 +197,11 @@ function updatePlots(app) {
   app.plots.update(primaryRun(app)?.sim, app.state.scenario?.dt ?? 0.05, app.runner.epoch);
 }
 
+/** Farther in a step than the robot drives (3 × speed × dt): a teleport or a push (the trail draws it dashed). */
+function trailJumpOf(scenario) {
+  return 3 * (scenario.robot?.speed ?? 0.5) * (scenario.dt ?? 0.05);
+}
+
 function draw(app) {
   const { state, runner, renderer, editor } = app;
   const runs = runner.runs;
@@ -212,8 +244,7 @@ function draw(app) {
     dynamic: dyn.draw,
     goalNow: dyn.goalNow,
     running: runner.phase === Phase.RUNNING,
-    // Farther in a step than the robot drives (3 × speed × dt): a teleport or a push.
-    trailJump: 3 * (state.scenario.robot?.speed ?? 0.5) * (state.scenario.dt ?? 0.05),
+    trailJump: trailJumpOf(state.scenario),
   });
   app.dynamic.publish(app.canvas, renderer);
   publishMarkers(app);
@@ -267,7 +298,7 @@ function frame(app, dt) {
     state.sincePlot += dt;
     if (state.sinceReadout >= READOUT_PERIOD_S) {
       state.sinceReadout = 0;
-      updateReadouts(app);
+      updateReadouts(app, true);
       syncEvents(app);
       syncTimeline(app);
       showSpeed(runner);

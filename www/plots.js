@@ -66,15 +66,20 @@ export class Plots {
     this.resizeObserver.observe(container);
     /**
      * Whether any of the charts is on the screen (scrolled into view, not
-     * behind a hidden tab): a playing run's periodic redraws are skipped
-     * while none is (`app.js` then sets `behind`), and `onShow` brings them
-     * up to date when they come into view.
+     * behind a hidden tab): while none is, the charts are not redrawn (a
+     * playing run's periodic redraws are skipped, `app.js` then sets
+     * `behind`; an `update` at a phase change, a run's end or reset, scans
+     * the events and sets `data-events` but leaves the charts' data as it
+     * is and sets `behind`), and `onShow` brings them up to date when they
+     * come into view, or when a pointer comes over them first.
      */
     this.visible = true;
     /** Whether a redraw was skipped while the charts were out of view (`update` clears it). */
     this.behind = false;
     /** Called when the charts come into view with a redraw skipped (`behind`). */
     this.onShow = () => {};
+    /** The events the charts' markers show (`events` as of the charts' data). */
+    this.shownEvents = null;
     if (typeof IntersectionObserver === 'function') {
       this.intersection = new IntersectionObserver((entries) => {
         const visible = entries[entries.length - 1].isIntersecting;
@@ -84,6 +89,18 @@ export class Plots {
       });
       this.intersection.observe(container);
     }
+    // A pointer over the charts before the observer said they are in view (it reports at the next
+    // frame): they are, and they catch up before uPlot reads the cursor (pointer events come before
+    // the mouse events uPlot listens to).
+    container.addEventListener(
+      'pointerover',
+      () => {
+        if (this.visible && !this.behind) return;
+        this.visible = true;
+        if (this.behind) this.onShow();
+      },
+      { capture: true },
+    );
   }
 
   width() {
@@ -202,7 +219,7 @@ export class Plots {
 
   /** Vertical markers at the run's events, over every chart. */
   drawMarkers(u) {
-    const ev = this.events;
+    const ev = this.shownEvents;
     const xs = u.data[0];
     if (!ev || !xs || xs.length < 2) return;
     const ctx = u.ctx;
@@ -244,6 +261,19 @@ export class Plots {
     const names = channelNames(sim);
     this.build(names);
     const steps = stepsView(this.mod, sim);
+    const views = simViews(this.mod, sim);
+    // Events at full resolution; their times from the (unthinned) step list.
+    const channel = (i) => views.channel(i);
+    this.events = epoch === undefined
+      ? runEvents(names, channel, steps.length, sim.stride())
+      : runEventsOf(sim, epoch, names, channel, steps.length, sim.stride());
+    const counts = Object.entries(this.events).map(([k, v]) => `${k}:${v.join(' ')}`).join(';');
+    if (this.container.dataset.events !== counts) this.container.dataset.events = counts;
+    // Off the screen: the charts wait (their copy of the samples and uPlot's redraw, the bulk of the cost) until they are shown.
+    if (!this.visible) {
+      this.behind = true;
+      return;
+    }
     // At most MAX_POINTS points per series: every `every`-th recorded sample.
     const every = Math.max(1, Math.ceil(steps.length / MAX_POINTS));
     this.every = every;
@@ -253,15 +283,8 @@ export class Plots {
       return out;
     };
     const t = pick(steps, (s) => s * dt);
-    const views = simViews(this.mod, sim);
-    // Events at full resolution; their times from the (unthinned) step list.
-    const channel = (i) => views.channel(i);
-    this.events = epoch === undefined
-      ? runEvents(names, channel, steps.length, sim.stride())
-      : runEventsOf(sim, epoch, names, channel, steps.length, sim.stride());
     this.times = Array.from(steps, (s) => s * dt);
-    const counts = Object.entries(this.events).map(([k, v]) => `${k}:${v.join(' ')}`).join(';');
-    if (this.container.dataset.events !== counts) this.container.dataset.events = counts;
+    this.shownEvents = this.events;
     const modeIdx = names.indexOf('mode');
     this.mode = modeIdx >= 0 ? pick(views.channel(modeIdx), Number) : null;
     this.charts.forEach((chart, k) => {

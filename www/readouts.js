@@ -40,8 +40,14 @@ export function outcomeText(run, dynamic = false) {
   }
 }
 
-/** The status line (text and data attributes), the telemetry readout and the compare table. */
-export function updateReadouts(app) {
+/**
+ * The status line (text and data attributes), the telemetry readout and the
+ * compare table. `live`: the periodic update of a playing run, which leaves
+ * out the telemetry readout and its note while they are off the screen
+ * (`app.telemetryHidden`, app.js: they catch up when they come into view;
+ * every phase change updates them).
+ */
+export function updateReadouts(app, live = false) {
   const { state, runner } = app;
   const st = $('status');
   const run = runner.runs[0];
@@ -73,7 +79,8 @@ export function updateReadouts(app) {
   setData(st, 'pathLength', String(o.path_length));
   setData(st, 'contacts', String(o.contacts ?? 0));
   setData(st, 'obstacleContacts', String(o.obstacle_contacts ?? 0));
-  updateTelemetry(app);
+  if (live && app.telemetryHidden) app.telemetryBehind = true;
+  else updateTelemetry(app);
   updateCompare(app);
 }
 

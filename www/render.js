@@ -85,6 +85,12 @@ const CONTOUR_STILL = 4;
 const EVENTS_PERIOD_MS = 100;
 /** Whether the main pointer is a finger (start and goal handles then show their touch area). */
 const COARSE_POINTER = typeof matchMedia === 'function' ? matchMedia('(pointer: coarse)') : null;
+/** Whether the pointer is coarse (a touch screen), kept from the media query's change events (reading `matches` every frame can cost a style update). */
+let coarse = Boolean(COARSE_POINTER?.matches);
+COARSE_POINTER?.addEventListener?.('change', (e) => {
+  coarse = e.matches;
+});
+const coarsePointer = () => coarse;
 
 /** A Simulation's channel names (fixed for its lifetime, so asked once). */
 export function channelNames(sim) {
@@ -554,6 +560,8 @@ export class Renderer {
     }
     if (clear) {
       layer.clearRect(0, 0, this.width, this.height);
+      // Nothing on the trail layer: the base layer is the static layer until a segment is drawn.
+      this.trailEmpty = true;
       this.baseDirty = true;
       this.trails = new Map();
       for (const run of runs) this.trails.set(run.sim, { samples: 0, lastStep: -1, stride: run.sim.stride(), epoch: this.trailEpoch, cells: null });
@@ -568,6 +576,7 @@ export class Renderer {
       if (n < 2 || t.samples >= n) continue;
       t.cells ??= new Uint8Array(Math.ceil(this.width / TRAIL_CELL_PX) * Math.ceil(this.height / TRAIL_CELL_PX));
       this.strokeTrail(ctx, run, runs.length, t.samples, n, colorByMode, jumpPerStep, t.cells);
+      this.trailEmpty = false;
       t.samples = n;
       t.lastStep = stepsView(this.mod, run.sim)[n - 1];
     }
@@ -701,10 +710,7 @@ export class Renderer {
   draw(frame) {
     this.resize(true);
     const { scenario } = frame;
-    if (frame.epoch !== undefined && frame.epoch !== this.runEpoch) {
-      this.runEpoch = frame.epoch;
-      this.trailEpoch += 1;
-    }
+    this.trailsFor(frame.epoch);
     if (this.staticDirty) this.drawStatic(scenario, frame);
     const trail = Boolean(frame.overlays.trail);
     if (trail !== this.baseTrail) {
@@ -712,14 +718,7 @@ export class Renderer {
       this.baseDirty = true;
     }
     if (trail) this.updateTrails(frame.runs, frame.runs.length === 1, frame.trailJump ?? Infinity);
-    if (this.baseDirty) {
-      const base = this.baseLayer.getContext('2d', { alpha: false });
-      base.setTransform(1, 0, 0, 1, 0, 0);
-      // Both opaque: `source-over` copies (and is far faster than `copy` in software rendering).
-      base.drawImage(this.staticLayer, 0, 0);
-      if (trail) base.drawImage(this.trailLayer, 0, 0);
-      this.baseDirty = false;
-    }
+    this.updateBase();
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(this.baseLayer, 0, 0);
@@ -793,6 +792,45 @@ export class Renderer {
     }
     this.drawScale(ctx);
     if (frame.preview) frame.preview(ctx, this);
+  }
+
+  /** The runner's `epoch`: a new one drops the drawn trails. */
+  trailsFor(epoch) {
+    if (epoch !== undefined && epoch !== this.runEpoch) {
+      this.runEpoch = epoch;
+      this.trailEpoch += 1;
+    }
+  }
+
+  /** Rebuilds the base layer (the static layer, the trail layer over it) when it is out of date. */
+  updateBase() {
+    if (!this.baseDirty) return;
+    const base = this.baseLayer.getContext('2d', { alpha: false });
+    base.setTransform(1, 0, 0, 1, 0, 0);
+    // Both opaque: `source-over` copies (and is far faster than `copy` in software rendering).
+    base.drawImage(this.staticLayer, 0, 0);
+    if (this.baseTrail && !this.trailEmpty) base.drawImage(this.trailLayer, 0, 0);
+    this.baseDirty = false;
+  }
+
+  /**
+   * Strokes the trails' new samples onto the base layer now and has the
+   * browser rasterise them (a copy of one of its pixels), between frames:
+   * called when the worker's update brings samples (app.js), so the next
+   * frame's `draw` has no trail to stroke and only copies the base layer
+   * (a run at max that ends within a frame brings its whole trail in one
+   * update). What `draw` would do with the same runs, `epoch` and trail
+   * setting; nothing when the frame has more to redo first (the canvas
+   * may have changed size, the static layer is out of date, the trail was
+   * switched on or off): `draw` does it all then.
+   */
+  prepareTrails(runs, epoch, trail, trailJump = Infinity) {
+    if (this.sizeDirty || this.staticDirty || Boolean(trail) !== this.baseTrail || !trail) return;
+    this.trailsFor(epoch);
+    this.updateTrails(runs, runs.length === 1, trailJump);
+    this.updateBase();
+    this.flushScratch ??= Object.assign(document.createElement('canvas'), { width: 1, height: 1 });
+    this.flushScratch.getContext('2d').drawImage(this.baseLayer, 0, 0, 1, 1, 0, 0, 1, 1);
   }
 
   /** Sets a data attribute of the canvas (for tests and assistive tools) when it changed. */
@@ -1122,7 +1160,7 @@ export class Renderer {
   /** Start / goal: a disc with a white rim, its letter beside it (a robot on it leaves the letter readable). */
   drawMarker(ctx, p, colour, label) {
     const [x, y] = this.toScreen(p);
-    if (COARSE_POINTER?.matches) {
+    if (coarsePointer()) {
       // On a touch screen, show the 44 px grab area of the handle.
       ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
       ctx.strokeStyle = colour;

@@ -146,6 +146,8 @@ export class Runner {
     this.workerStepMs = 0;
     /** Whether the worker's runs are held still without a phase change (`hold`). */
     this.held = false;
+    /** Called when an update from the worker was taken (before any phase change it brings): the page may draw ahead. */
+    this.onRemote = () => {};
   }
 
   /**
@@ -190,6 +192,7 @@ export class Runner {
     }
     const ms = this.host.takeStepMs();
     this.workerStepMs += ms;
+    this.onRemote(this);
     if (this.phase === Phase.RUNNING) return;
     if (this.phase === Phase.PAUSED && this.allFinished()) this.setPhase(Phase.FINISHED);
     else this.onPhase(this);

@@ -160,6 +160,9 @@ function handle(msg) {
       for (const r of runs) r.sim.reset();
       playing = false;
       fresh();
+      // Nothing to post: the page shows its shadows at step 0 until the first update of the new run
+      // (posting one would only delay the first steps, and take the one slot an update has in flight).
+      dirty = false;
       break;
     case 'play':
     case 'pace':
