@@ -566,6 +566,10 @@ export class Renderer {
       this.trails = new Map();
       for (const run of runs) this.trails.set(run.sim, { samples: 0, lastStep: -1, stride: run.sim.stride(), epoch: this.trailEpoch, cells: null });
     }
+    // The trail starts over (a reset, a new view) on an up-to-date static layer: the base layer is that
+    // layer now, and the new segments go onto it as below, rather than onto the trail layer and then
+    // the whole trail layer blended over the base.
+    if (clear && this.baseDirty && !this.staticDirty) this.updateBase();
     // New segments go onto the base layer too, unless it is rebuilt from the layers this frame anyway.
     const base = this.baseDirty ? null : this.baseLayer.getContext('2d', { alpha: false });
     base?.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
@@ -829,8 +833,20 @@ export class Renderer {
     this.trailsFor(epoch);
     this.updateTrails(runs, runs.length === 1, trailJump);
     this.updateBase();
+    this.flush(this.baseLayer);
+  }
+
+  /**
+   * Has the browser rasterise what was drawn on `canvas` so far, now (a
+   * copy of one of its pixels onto a scratch canvas): the pending drawing
+   * is paid here rather than at the next read of the canvas.
+   */
+  flush(canvas) {
     this.flushScratch ??= Object.assign(document.createElement('canvas'), { width: 1, height: 1 });
-    this.flushScratch.getContext('2d').drawImage(this.baseLayer, 0, 0, 1, 1, 0, 0, 1, 1);
+    const scratch = this.flushScratch.getContext('2d');
+    // Cleared first: the scratch canvas's own recording holds no more than this one copy.
+    scratch.clearRect(0, 0, 1, 1);
+    scratch.drawImage(canvas, 0, 0, 1, 1, 0, 0, 1, 1);
   }
 
   /** Sets a data attribute of the canvas (for tests and assistive tools) when it changed. */
