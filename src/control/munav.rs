@@ -1780,8 +1780,8 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
 }
 
-/// 2⁶⁰: below this ratio |y|/x, [`atan2`] takes the quotient's arctangent
-/// (and x must be finite times it).
+/// 2⁶⁰: below this ratio |y|/x (with x·2⁶⁰ finite), [`atan2`] takes the
+/// quotient's arctangent.
 const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
 
 /// `math::atan2(y, x)` to the last bit, without the special cases' tests
