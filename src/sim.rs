@@ -609,7 +609,10 @@ impl Simulation {
         let clearance = reading.true_distance.unwrap_or(self.sensor.range());
         self.free_move = free_move(clearance, radius, self.position);
         match reading.true_distance {
-            Some(d) => self.min_clearance = self.min_clearance.min(d - radius),
+            // `min_clearance.min(d − radius)` as one comparison: the minimum
+            // starts at ∞ and is never NaN, and a NaN clearance leaves it.
+            Some(d) if d - radius < self.min_clearance => self.min_clearance = d - radius,
+            Some(_) => {}
             // Nothing within range: the clearance is at least range − radius,
             // so the exact query only matters before the first approach,
             // and only when it could lower the minimum: bounded by the
@@ -678,7 +681,12 @@ impl Simulation {
         // The move's legs: straight, or to the contact and then along the
         // surface (step 4 of the module docs).
         let mut corner = end;
-        if t < 1.0 {
+        // Whether the move was clipped and slid: otherwise `corner` is
+        // `end`, and the second leg's tests below (`corner != end`) need
+        // not compare them (with a NaN in them, those tests would leave
+        // `end` and `reached` as they are and give a NaN length too).
+        let slid = t < 1.0;
+        if slid {
             let t_safe = if moved > 0.0 {
                 (t - CONTACT_MARGIN / moved).max(0.0)
             } else {
@@ -705,7 +713,7 @@ impl Simulation {
                 end = near_first;
             }
         }
-        if !reached && corner != end {
+        if !reached && slid && corner != end {
             let near_second = closest_point_on_segment(goal, corner, end);
             reached = (goal - near_second).norm() <= tolerance;
             if reached {
@@ -714,7 +722,7 @@ impl Simulation {
         }
         // The second leg's length only when there is one (+0 adds nothing).
         let first_leg = (corner - start).norm();
-        self.path_length += if corner == end {
+        self.path_length += if !slid || corner == end {
             first_leg
         } else {
             first_leg + (end - corner).norm()
@@ -849,10 +857,13 @@ impl Simulation {
         let robot = self.scenario.robot;
         let dt = self.scenario.dt;
         let mut v = math::rotate_by(self.turned, command);
-        if !(v.x.is_finite() && v.y.is_finite()) {
-            v = Vector2::zeros();
-        }
         let mut speed = v.norm();
+        // A command with a non-finite component, or whose length overflows
+        // (scaled to `robot.speed`, which is finite, it becomes a zero
+        // vector), does not move the robot; one test of the length.
+        if speed > f64::MAX || speed.is_nan() {
+            return Vector2::zeros();
+        }
         if speed > robot.speed {
             v *= robot.speed / speed;
             speed = v.norm();
