@@ -89,14 +89,34 @@ pub enum Action {
 /// An obstacle as the JSON format writes it: a shape and its optional
 /// `motion` (an entry of the scenario's `obstacles` list, or the obstacle
 /// of an [`Action::AddObstacle`] event).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ObstacleEntry {
     /// The shape.
-    #[serde(flatten)]
     pub shape: Obstacle,
     /// Its motion, timed from the start of the run.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub motion: Option<Motion>,
+}
+
+impl Serialize for ObstacleEntry {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        EntryRef {
+            shape: &self.shape,
+            motion: self.motion.as_ref(),
+        }
+        .serialize(serializer)
+    }
+}
+
+/// An obstacle entry by reference, as it serializes (the shape's fields
+/// and then its `motion`): what [`ObstacleEntry`] and a scenario's
+/// obstacles (shapes and motions kept apart) write, with one copy of the
+/// code.
+#[derive(Serialize)]
+pub(super) struct EntryRef<'a> {
+    #[serde(flatten)]
+    pub(super) shape: &'a Obstacle,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(super) motion: Option<&'a Motion>,
 }
 
 impl ObstacleEntry {

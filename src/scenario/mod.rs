@@ -49,8 +49,8 @@ pub const FORMAT_VERSION: u32 = 1;
 /// In JSON an obstacle's motion is its `motion` field; here it is
 /// `motions[i]` for `obstacles[i]`, kept beside the shapes so that the
 /// [`Obstacle`] type stays the shape alone.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(from = "wire::Scenario", into = "wire::Scenario")]
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(from = "wire::Scenario")]
 pub struct Scenario {
     /// Format version; must be [`FORMAT_VERSION`].
     pub version: u32,
@@ -88,21 +88,22 @@ pub struct Scenario {
     pub events: Vec<Event>,
 }
 
-/// The JSON shape of a scenario: the same fields, an obstacle's motion
-/// inside the obstacle object.
+/// The JSON shape of a scenario as serde reads it: the same fields, an
+/// obstacle's motion inside the obstacle object (writing: the hand
+/// `Serialize` below).
 mod wire {
-    use serde::{Deserialize, Serialize};
+    use serde::Deserialize;
 
     use super::events::ObstacleEntry as Obstacle;
     use super::{Bounds, Event, RobotConfig, SensorConfig, Xy};
 
-    #[derive(Clone, Debug, Serialize, Deserialize)]
+    #[derive(Clone, Debug, Deserialize)]
     #[serde(deny_unknown_fields)]
     pub struct Scenario {
         pub version: u32,
         pub start: Xy,
         pub goal: Xy,
-        #[serde(default, skip_serializing_if = "Option::is_none")]
+        #[serde(default)]
         pub bounds: Option<Bounds>,
         #[serde(default)]
         pub obstacles: Vec<Obstacle>,
@@ -118,11 +119,11 @@ mod wire {
         pub max_steps: u64,
         #[serde(default = "super::default_goal_tolerance")]
         pub goal_tolerance: f64,
-        #[serde(default, skip_serializing_if = "Option::is_none")]
+        #[serde(default)]
         pub munav: Option<crate::control::munav::Params>,
-        #[serde(default, skip_serializing_if = "Option::is_none")]
+        #[serde(default)]
         pub bug2: Option<crate::control::bug2::Config>,
-        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        #[serde(default)]
         pub events: Vec<Event>,
     }
 
@@ -148,35 +149,69 @@ mod wire {
             }
         }
     }
+}
 
-    impl From<super::Scenario> for Scenario {
-        fn from(s: super::Scenario) -> Scenario {
-            let mut motions = s.motions.into_iter();
-            let obstacles = s
-                .obstacles
-                .into_iter()
-                .map(|shape| Obstacle {
-                    shape,
-                    motion: motions.next().flatten(),
-                })
-                .collect();
-            Scenario {
-                version: s.version,
-                start: s.start,
-                goal: s.goal,
-                bounds: s.bounds,
-                obstacles,
-                robot: s.robot,
-                sensor: s.sensor,
-                dt: s.dt,
-                seed: s.seed,
-                max_steps: s.max_steps,
-                goal_tolerance: s.goal_tolerance,
-                munav: s.munav,
-                bug2: s.bug2,
-                events: s.events,
-            }
+/// A scenario serializes as the JSON format writes it (the fields in the
+/// format's order, an obstacle's motion inside the obstacle object, the
+/// optional fields left out when `None` or empty): the calls the derived
+/// code of a wire struct made, written by hand so that serializing
+/// neither clones the scenario nor moves it into another struct.
+impl Serialize for Scenario {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let bounds = self.bounds.is_some();
+        let munav = self.munav.is_some();
+        let bug2 = self.bug2.is_some();
+        let events = !self.events.is_empty();
+        let len =
+            10 + usize::from(bounds) + usize::from(munav) + usize::from(bug2) + usize::from(events);
+        let mut s = serializer.serialize_struct("Scenario", len)?;
+        s.serialize_field("version", &self.version)?;
+        s.serialize_field("start", &self.start)?;
+        s.serialize_field("goal", &self.goal)?;
+        if bounds {
+            s.serialize_field("bounds", &self.bounds)?;
+        } else {
+            s.skip_field("bounds")?;
         }
+        s.serialize_field("obstacles", &Entries(self))?;
+        s.serialize_field("robot", &self.robot)?;
+        s.serialize_field("sensor", &self.sensor)?;
+        s.serialize_field("dt", &self.dt)?;
+        s.serialize_field("seed", &self.seed)?;
+        s.serialize_field("max_steps", &self.max_steps)?;
+        s.serialize_field("goal_tolerance", &self.goal_tolerance)?;
+        if munav {
+            s.serialize_field("munav", &self.munav)?;
+        } else {
+            s.skip_field("munav")?;
+        }
+        if bug2 {
+            s.serialize_field("bug2", &self.bug2)?;
+        } else {
+            s.skip_field("bug2")?;
+        }
+        if events {
+            s.serialize_field("events", &self.events)?;
+        } else {
+            s.skip_field("events")?;
+        }
+        s.end()
+    }
+}
+
+/// A scenario's obstacles with their motions, as the list of obstacle
+/// objects the format writes.
+struct Entries<'a>(&'a Scenario);
+
+impl Serialize for Entries<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.obstacles.iter().enumerate().map(|(i, shape)| {
+            events::EntryRef {
+                shape,
+                motion: self.0.motion(i),
+            }
+        }))
     }
 }
 
