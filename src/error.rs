@@ -176,29 +176,44 @@ impl std::fmt::Display for Number {
         // module) then has no user in the wasm build. The layout is checked
         // against `{}` and `{:e}` on many values (tests below).
         let mut buffer = zmij::Buffer::new();
-        let text = buffer.format_finite(v);
-        let (negative, text) = match text.strip_prefix('-') {
-            Some(rest) => (true, rest),
-            None => (false, text),
+        let text = buffer.format_finite(v).as_bytes();
+        let (negative, text) = match text.split_first() {
+            Some((b'-', rest)) => (true, rest),
+            _ => (false, text),
         };
-        let (mantissa, exponent) = match text.split_once('e') {
-            Some((m, e)) => (m, e.parse::<i32>().map_err(|_| std::fmt::Error)?),
-            None => (text, 0),
-        };
-        // v = 0.DIGITS × 10^point, DIGITS without leading or trailing zeros.
-        let dot = mantissa.find('.').unwrap_or(mantissa.len());
-        let all = mantissa.as_bytes();
-        let leading = all
-            .iter()
-            .take_while(|&&b| b == b'0' || b == b'.')
-            .filter(|&&b| b == b'0')
-            .count();
-        let mut digits: Vec<u8> = all
-            .iter()
-            .copied()
-            .filter(|&b| b != b'.')
-            .skip(leading)
-            .collect();
+        // `text` is MANTISSA[eEXPONENT]; v = 0.DIGITS × 10^point, DIGITS
+        // without leading or trailing zeros. One pass over the bytes
+        // (zmij writes ASCII digits, '.', 'e', '-'), no parsing or
+        // searching code of `core`.
+        let mut exponent: i32 = 0;
+        let mut exponent_sign = 1;
+        let mut in_exponent = false;
+        let mut dot: Option<i32> = None;
+        let mut position: i32 = 0;
+        let mut leading: i32 = 0;
+        let mut digits: Vec<u8> = Vec::with_capacity(20);
+        for &b in text {
+            match b {
+                b'e' | b'E' => in_exponent = true,
+                b'-' if in_exponent => exponent_sign = -1,
+                b'+' => {}
+                b'0'..=b'9' if in_exponent => {
+                    exponent = exponent
+                        .saturating_mul(10)
+                        .saturating_add(i32::from(b - b'0'));
+                }
+                b'.' => dot = Some(position),
+                b'0'..=b'9' => {
+                    position += 1;
+                    if b == b'0' && digits.is_empty() {
+                        leading += 1;
+                    } else {
+                        digits.push(b);
+                    }
+                }
+                _ => return Err(std::fmt::Error),
+            }
+        }
         while digits.last() == Some(&b'0') {
             digits.pop();
         }
@@ -208,8 +223,7 @@ impl std::fmt::Display for Number {
         if digits.is_empty() {
             return f.write_str("0");
         }
-        let point = i32::try_from(dot).map_err(|_| std::fmt::Error)? + exponent
-            - i32::try_from(leading).map_err(|_| std::fmt::Error)?;
+        let point = dot.unwrap_or(position) + exponent_sign * exponent - leading;
         let digits = std::str::from_utf8(&digits).map_err(|_| std::fmt::Error)?;
         let zeros = |f: &mut std::fmt::Formatter<'_>, n: i32| -> std::fmt::Result {
             (0..n).try_for_each(|_| f.write_str("0"))
