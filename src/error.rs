@@ -298,9 +298,7 @@ pub fn one_line(text: &str) -> String {
                 continue;
             }
         }
-        let before = out.len();
-        push_escaped(&mut out, c);
-        count += out[before..].chars().count();
+        count += push_escaped(&mut out, c);
     }
     out
 }
@@ -319,19 +317,34 @@ pub fn quote_key(key: &str) -> String {
     out
 }
 
-fn push_escaped(out: &mut String, c: char) {
+/// Pushes `c`, escaped if it must be; returns the characters pushed.
+fn push_escaped(out: &mut String, c: char) -> usize {
     match c {
-        '\n' => out.push_str("\\n"),
-        '\r' => out.push_str("\\r"),
-        '\t' => out.push_str("\\t"),
+        '\n' => {
+            out.push_str("\\n");
+            2
+        }
+        '\r' => {
+            out.push_str("\\r");
+            2
+        }
+        '\t' => {
+            out.push_str("\\t");
+            2
+        }
         c if c.is_control()
             || matches!(c, '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}')
             || ('\u{202a}'..='\u{202e}').contains(&c)
             || ('\u{2066}'..='\u{2069}').contains(&c) =>
         {
+            // All of these are below U+10000: `\u` and four hex digits.
             out.push_str(&format!("\\u{:04x}", u32::from(c)));
+            6
         }
-        c => out.push(c),
+        c => {
+            out.push(c);
+            1
+        }
     }
 }
 
