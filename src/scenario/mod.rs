@@ -300,6 +300,23 @@ pub mod limits {
     pub const EVENTS_PER_OBSTACLE: usize = 8;
 }
 
+/// `names` separated by `, `, each between two `quote`s (empty for none):
+/// for the lists of names in messages (one loop instead of `join`'s
+/// generic code and a `Vec` of quoted copies).
+#[inline(never)]
+pub(crate) fn joined(names: &[&str], quote: &str) -> String {
+    let mut out = String::new();
+    for (i, name) in names.iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        out.push_str(quote);
+        out.push_str(name);
+        out.push_str(quote);
+    }
+    out
+}
+
 /// `field.key`, the path of a field's member in messages (one function
 /// for the checks' many paths: each inlined `format!` cost the wasm module
 /// bytes).

@@ -545,7 +545,7 @@ fn resolve(
     let preset = PRESETS.iter().find(|p| p.name == name).ok_or_else(|| {
         preset_error(format!(
             "unknown preset {name:?} (expected one of {})",
-            ALL_NAMES.join(", ")
+            crate::scenario::joined(&ALL_NAMES, "")
         ))
     })?;
     let mut values: Vec<(&'static str, f64)> =
@@ -555,7 +555,7 @@ fn resolve(
             let known: Vec<&str> = preset.params.iter().map(|s| s.name).collect();
             preset_error(format!(
                 "{name}: unknown parameter {key:?} (expected {})",
-                known.join(", ")
+                crate::scenario::joined(&known, "")
             ))
         })?;
         let spec = preset.params.iter().find(|s| s.name == key);
