@@ -190,11 +190,15 @@ impl<'a> Object<'a> {
     fn points(&self, key: &str) -> Read<Vec<Xy>> {
         let path = child(self.path, key);
         match self.required(key)? {
-            Value::Array(items) => items
-                .iter()
-                .enumerate()
-                .map(|(i, v)| xy(v, &format!("{path}[{i}]")))
-                .collect(),
+            Value::Array(items) => {
+                // A loop rather than collecting `Result`s (the same first
+                // error): the adapter's code is generic, one copy per list.
+                let mut points = Vec::with_capacity(items.len());
+                for (i, v) in items.iter().enumerate() {
+                    points.push(xy(v, &format!("{path}[{i}]"))?);
+                }
+                Ok(points)
+            }
             other => Err(invalid_type(&path, other, "a sequence")),
         }
     }
@@ -452,11 +456,13 @@ pub(crate) fn action(v: &Value, path: &str) -> Read<Action> {
 /// `v` as a list read item by item with `item` (`path[i]`).
 pub(crate) fn list<T>(v: &Value, path: &str, item: fn(&Value, &str) -> Read<T>) -> Read<Vec<T>> {
     match v {
-        Value::Array(items) => items
-            .iter()
-            .enumerate()
-            .map(|(i, v)| item(v, &format!("{path}[{i}]")))
-            .collect(),
+        Value::Array(items) => {
+            let mut out = Vec::with_capacity(items.len());
+            for (i, v) in items.iter().enumerate() {
+                out.push(item(v, &format!("{path}[{i}]"))?);
+            }
+            Ok(out)
+        }
         other => Err(invalid_type(path, other, "a sequence")),
     }
 }
