@@ -261,6 +261,11 @@ impl std::fmt::Display for Number {
 /// message; longer ones are cut with `…`.
 pub const MAX_QUOTED_CHARS: usize = 64;
 
+/// The first `n` characters of `text` (all of it when shorter).
+pub fn first_chars(text: &str, n: usize) -> &str {
+    text.char_indices().nth(n).map_or(text, |(i, _)| &text[..i])
+}
+
 /// Longest message (in characters) kept; longer ones are cut with `…`.
 pub const MAX_MESSAGE_CHARS: usize = 600;
 

@@ -75,7 +75,7 @@ fn unexpected(v: &Value) -> String {
             _ => "a number".into(),
         },
         Value::String(s) => {
-            let cut: String = s.chars().take(crate::error::MAX_QUOTED_CHARS).collect();
+            let cut = crate::error::first_chars(s, crate::error::MAX_QUOTED_CHARS);
             format!("string {cut:?}")
         }
         Value::Array(_) => "sequence".into(),

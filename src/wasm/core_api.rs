@@ -69,7 +69,9 @@ fn algorithm_from_js(value: &JsValue) -> Result<Algorithm, ScenarioError> {
     let name = string_arg(value, "algorithm")?;
     // The message quotes the name with Rust's escaping; cut it first.
     Algorithm::from_name(&name).ok_or_else(|| {
-        ScenarioError::UnknownAlgorithm(name.chars().take(crate::error::MAX_QUOTED_CHARS).collect())
+        ScenarioError::UnknownAlgorithm(
+            crate::error::first_chars(&name, crate::error::MAX_QUOTED_CHARS).to_owned(),
+        )
     })
 }
 
