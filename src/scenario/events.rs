@@ -107,16 +107,70 @@ impl Serialize for ObstacleEntry {
     }
 }
 
-/// An obstacle entry by reference, as it serializes (the shape's fields
-/// and then its `motion`): what [`ObstacleEntry`] and a scenario's
-/// obstacles (shapes and motions kept apart) write, with one copy of the
-/// code.
-#[derive(Serialize)]
+/// An obstacle entry by reference, as it serializes: one object, the
+/// shape's `type` and fields (as [`Obstacle`]'s own `Serialize` writes
+/// them) and then its `motion` unless `None`. What [`ObstacleEntry`] and a
+/// scenario's obstacles (shapes and motions kept apart) write, with one
+/// copy of the code. Written as a struct with the same field calls as
+/// `Obstacle`'s derived code, so the serializer's per-type field code is
+/// shared with it (`#[serde(flatten)]` went through a map and serde's
+/// `FlatMapSerializer`, another copy per field type); in JSON a struct and
+/// a map are the same object.
 pub(super) struct EntryRef<'a> {
-    #[serde(flatten)]
     pub(super) shape: &'a Obstacle,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub(super) motion: Option<&'a Motion>,
+}
+
+impl Serialize for EntryRef<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let fields = match self.shape {
+            Obstacle::Polygon { .. } => 1,
+            Obstacle::Circle { .. } | Obstacle::Rect { .. } | Obstacle::Wall { .. } => 2,
+            Obstacle::Grid { .. } => 5,
+        };
+        let len = 1 + fields + usize::from(self.motion.is_some());
+        let mut s = serializer.serialize_struct("Obstacle", len)?;
+        match self.shape {
+            Obstacle::Polygon { points } => {
+                s.serialize_field("type", "polygon")?;
+                s.serialize_field("points", points)?;
+            }
+            Obstacle::Circle { center, radius } => {
+                s.serialize_field("type", "circle")?;
+                s.serialize_field("center", center)?;
+                s.serialize_field("radius", radius)?;
+            }
+            Obstacle::Rect { min, max } => {
+                s.serialize_field("type", "rect")?;
+                s.serialize_field("min", min)?;
+                s.serialize_field("max", max)?;
+            }
+            Obstacle::Wall { points, thickness } => {
+                s.serialize_field("type", "wall")?;
+                s.serialize_field("points", points)?;
+                s.serialize_field("thickness", thickness)?;
+            }
+            Obstacle::Grid {
+                origin,
+                resolution,
+                width,
+                height,
+                cells,
+            } => {
+                s.serialize_field("type", "grid")?;
+                s.serialize_field("origin", origin)?;
+                s.serialize_field("resolution", resolution)?;
+                s.serialize_field("width", width)?;
+                s.serialize_field("height", height)?;
+                s.serialize_field("cells", cells)?;
+            }
+        }
+        if let Some(motion) = self.motion {
+            s.serialize_field("motion", motion)?;
+        }
+        s.end()
+    }
 }
 
 impl ObstacleEntry {
