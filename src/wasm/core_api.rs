@@ -23,6 +23,7 @@ const MAX_FIELD_CELLS: usize = 1 << 22;
 const MAX_FIELD_MILLISECONDS: f64 = 2000.0;
 
 /// A number argument; `default` when `undefined` (and there is one).
+#[inline(never)]
 fn number_arg(value: &JsValue, name: &str, default: Option<f64>) -> Result<f64, ScenarioError> {
     match (value.as_f64(), default) {
         (Some(x), _) => Ok(x),
@@ -32,6 +33,7 @@ fn number_arg(value: &JsValue, name: &str, default: Option<f64>) -> Result<f64, 
 }
 
 /// A whole-number argument in `0..=max`.
+#[inline(never)]
 fn index_arg(value: &JsValue, name: &str, max: f64) -> Result<u32, ScenarioError> {
     let x = number_arg(value, name, None)?;
     if x.fract() == 0.0 && (0.0..=max).contains(&x) {
@@ -50,6 +52,7 @@ fn index_arg(value: &JsValue, name: &str, max: f64) -> Result<u32, ScenarioError
 
 /// A recorded step number from JavaScript (argument `step`): a whole
 /// number in [0, 2⁵³].
+#[inline(never)]
 fn step_arg(value: &JsValue) -> Result<u64, ScenarioError> {
     const MAX: f64 = 9_007_199_254_740_992.0;
     let x = number_arg(value, "step", None)?;
