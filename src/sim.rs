@@ -203,21 +203,30 @@ fn build_builtin(
             &scenario.sensor,
             &scenario.munav.unwrap_or_default(),
         ))?),
-        Algorithm::MuNav => Box::new(
-            MuNav::new(scenario.munav.unwrap_or_default())?
-                .with_time_step(scenario.dt)?
-                .with_body_radius(scenario.robot.radius),
-        ),
+        Algorithm::MuNav | Algorithm::MuNavPaper => {
+            let params = scenario.munav.unwrap_or_default();
+            let munav = if algorithm == Algorithm::MuNav {
+                MuNav::new(params)?
+            } else {
+                MuNav::paper(params)?
+            };
+            Box::new(
+                munav
+                    .with_time_step(scenario.dt)?
+                    .with_body_radius(scenario.robot.radius),
+            )
+        }
         Algorithm::Bug1 => Box::new(Bug1::new(bug_params(scenario))?),
         Algorithm::DistBug => Box::new(DistBug::new(bug_params(scenario))?),
         Algorithm::TangentBug => Box::new(TangentBug::new(bug_params(scenario))?),
-        Algorithm::WallLeft => Box::new(WallFollower::new(Side::Left, bug_params(scenario))?),
-        Algorithm::WallRight => Box::new(WallFollower::new(Side::Right, bug_params(scenario))?),
-        Algorithm::MuNavPaper => Box::new(
-            MuNav::paper(scenario.munav.unwrap_or_default())?
-                .with_time_step(scenario.dt)?
-                .with_body_radius(scenario.robot.radius),
-        ),
+        Algorithm::WallLeft | Algorithm::WallRight => {
+            let side = if algorithm == Algorithm::WallLeft {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            Box::new(WallFollower::new(side, bug_params(scenario))?)
+        }
     })
 }
 
