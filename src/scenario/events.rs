@@ -204,3 +204,67 @@ impl Trigger {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `EntryRef` writes a shape's fields by hand, beside `Obstacle`'s
+    /// derived `Serialize`: without a motion it must write what that
+    /// derive writes, for every kind of shape, and with one the same object
+    /// plus `motion`.
+    #[test]
+    fn an_entry_writes_its_shape_as_the_obstacle_itself_does() -> Result<(), serde_json::Error> {
+        let shapes = [
+            Obstacle::Polygon {
+                points: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+            },
+            Obstacle::Circle {
+                center: [1.0, 2.0],
+                radius: 0.5,
+            },
+            Obstacle::Rect {
+                min: [0.0, 0.0],
+                max: [2.0, 1.0],
+            },
+            Obstacle::Wall {
+                points: vec![[0.0, 0.0], [1.5, -2.0]],
+                thickness: 0.2,
+            },
+            Obstacle::Grid {
+                origin: [0.0, 0.0],
+                resolution: 0.5,
+                width: 3,
+                height: 2,
+                cells: "Pw==".into(),
+            },
+        ];
+        let motion = Motion::Linear {
+            velocity: [0.1, 0.2],
+            within: None,
+        };
+        for shape in &shapes {
+            let own = serde_json::to_value(shape)?;
+            let bare = EntryRef {
+                shape,
+                motion: None,
+            };
+            assert_eq!(serde_json::to_value(&bare)?, own);
+            let moving = EntryRef {
+                shape,
+                motion: Some(&motion),
+            };
+            let mut want = own.clone();
+            if let serde_json::Value::Object(fields) = &mut want {
+                fields.insert("motion".into(), serde_json::to_value(&motion)?);
+            }
+            assert_eq!(serde_json::to_value(&moving)?, want);
+            // The text too: the same keys in the same order, `motion` last.
+            let text = serde_json::to_string(shape)?;
+            assert_eq!(serde_json::to_string(&bare)?, text);
+            let fields = text.strip_suffix('}').unwrap_or(&text);
+            assert!(serde_json::to_string(&moving)?.starts_with(fields));
+        }
+        Ok(())
+    }
+}
