@@ -547,3 +547,52 @@ fn grid_primitives_are_limited_before_the_world_is_built() {
         "{msg}"
     );
 }
+
+/// Obstacles far smaller than their coordinates (a 1e-15 m triangle at
+/// (1, 1), a 1e-12 m grid cell, a circle of radius 5e-324) are valid, and
+/// build and run like any other. Before, the world's index sized its cells
+/// for the obstacles' extent, not for the frame around them padded by 1e-9
+/// of the coordinates: trillions of cells (a failed allocation, an abort of
+/// the process or a trap in wasm) or tens of millions (gigabytes, and
+/// seconds per step as every query scanned them), and a subnormal extent
+/// gave cells of width 0 (a run that never ended).
+#[test]
+fn tiny_obstacles_build_and_run_in_bounded_time() {
+    let started = std::time::Instant::now();
+    for e in [1e-9, 1e-12, 1e-15] {
+        let triangle = serde_json::json!([[1.0, 1.0], [1.0 + e, 1.0], [1.0, 1.0 + e]]);
+        for obstacle in [
+            serde_json::json!({"type": "polygon", "points": triangle}),
+            serde_json::json!({"type": "rect", "min": [1, 1], "max": [1.0 + e, 1.0 + e]}),
+            serde_json::json!({"type": "wall", "points": [[1, 1], [1.0 + e, 1]], "thickness": e}),
+            serde_json::json!({"type": "wall", "points": [[1, 1]], "thickness": e}),
+            serde_json::json!({"type": "circle", "center": [1, 1], "radius": e}),
+            serde_json::json!({"type": "grid", "origin": [1, 1], "resolution": e,
+                "width": 1, "height": 1, "cells": "AQ=="}),
+            serde_json::json!({"type": "polygon", "points": triangle,
+                "motion": {"type": "rotate", "center": [1, 1], "rate": 1}}),
+            serde_json::json!({"type": "circle", "center": [5e5, 1], "radius": e * 1e5}),
+        ] {
+            let text = with(&format!(r#", "obstacles": [{obstacle}]"#));
+            let s = Scenario::from_json(&text).unwrap_or_else(|err| panic!("{text}: {err}"));
+            for algorithm in Algorithm::ALL {
+                let mut sim = Simulation::new(&s, algorithm)
+                    .unwrap_or_else(|err| panic!("{} refuses {text}: {err}", algorithm.name()));
+                sim.run(20);
+            }
+        }
+    }
+    let subnormal = with(
+        r#", "start": [5, 0], "goal": [9, 0],
+            "obstacles": [{"type": "circle", "center": [0, 0], "radius": 5e-324}]"#,
+    );
+    let s = Scenario::from_json(&subnormal).unwrap_or_else(|e| panic!("{e}"));
+    for algorithm in Algorithm::ALL {
+        let mut sim = Simulation::new(&s, algorithm).unwrap_or_else(|e| panic!("{e}"));
+        sim.run(20);
+    }
+    // Each world has one obstacle: a guard against runs of minutes, with a
+    // debug build's and a loaded machine's slack (release: well under 1 s).
+    let t = started.elapsed();
+    assert!(t.as_secs_f64() < 60.0, "{t:?}");
+}

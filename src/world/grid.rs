@@ -472,6 +472,21 @@ impl Grid {
             hi = [0.0, 0.0];
         }
         let mut h = Grid::cell_size(lo, hi, indexed.len());
+        // The frame is padded by 1e-9 of the coordinates' size. Around an
+        // extent smaller than that (a 1e-15 m triangle at (1, 1), a 1e-12
+        // m grid cell), cells sized for the extent numbered in the
+        // trillions (a failed allocation: an abort) or in the millions
+        // (gigabytes, and queries from outside scanning them all, seconds
+        // per step): there, size them for the padded extent. No world whose
+        // obstacles span more than 2e-9 of their coordinates' size changes.
+        let pad = Frame::new(lo, hi, h).pad;
+        if !indexed.is_empty() && 2.0 * pad > (hi[0] - lo[0]).max(hi[1] - lo[1]) {
+            let (plo, phi) = ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]);
+            h = h.max(Grid::cell_size(plo, phi, indexed.len()));
+        }
+        // A subnormal extent (a circle of radius 5e-324) gave h = 0: cells
+        // of zero width, an infinite column count, an index overflow.
+        h = h.max(f64::MIN_POSITIVE);
         loop {
             let frame = Frame::new(lo, hi, h);
             // Count the entries first: long or large items in small cells
