@@ -198,11 +198,14 @@ fn build_builtin(
             let odometry = scenario.bug2.and_then(|c| c.odometry);
             Box::new(Bug2::new(side, bug_params(scenario))?.with_odometry(odometry))
         }
-        Algorithm::Apf => Box::new(Apf::new(apf::Params::for_robot(
-            &scenario.robot,
-            &scenario.sensor,
-            &scenario.munav.unwrap_or_default(),
-        ))?),
+        Algorithm::Apf => Box::new(
+            Apf::new(apf::Params::for_robot(
+                &scenario.robot,
+                &scenario.sensor,
+                &scenario.munav.unwrap_or_default(),
+            ))?
+            .with_body(scenario.robot.radius, scenario.sensor.range, scenario.dt),
+        ),
         Algorithm::MuNav | Algorithm::MuNavPaper => {
             let params = scenario.munav.unwrap_or_default();
             let munav = if algorithm == Algorithm::MuNav {
@@ -213,7 +216,9 @@ fn build_builtin(
             Box::new(
                 munav
                     .with_time_step(scenario.dt)?
-                    .with_body_radius(scenario.robot.radius),
+                    .with_body_radius(scenario.robot.radius)
+                    .with_sensor_range(scenario.sensor.range)
+                    .with_speed_limit(scenario.robot.speed),
             )
         }
         Algorithm::Bug1 => Box::new(Bug1::new(bug_params(scenario))?),

@@ -88,6 +88,9 @@ pub struct Apf {
     gain: f64,
     u: f64,
     grad: f64,
+    /// The body's radius (m), the sensor's range (m) and the time step
+    /// (s) of [`Apf::with_body`], for [`crate::control::within_sensed_disc`].
+    body: (f64, f64, f64),
 }
 
 /// Telemetry channel names of [`Apf`].
@@ -124,7 +127,28 @@ impl Apf {
             gain,
             u: 0.0,
             grad: 0.0,
+            body: (0.0, f64::INFINITY, 0.0),
         })
+    }
+
+    /// Sets the robot's body radius (m), the sensor's range (m) and the
+    /// time step (s), so that no step leaves the disc the reading proves
+    /// free ([`crate::control::within_sensed_disc`]); the simulation passes
+    /// the scenario's. Without it (radius 0, range ∞, dt 0) the command is
+    /// never shortened. Values that are not finite and ≥ 0 (the range: > 0)
+    /// are taken as those.
+    pub fn with_body(mut self, radius: f64, range: f64, dt: f64) -> Apf {
+        let ok = |x: f64| x.is_finite() && x >= 0.0;
+        self.body = (
+            if ok(radius) { radius } else { 0.0 },
+            if ok(range) && range > 0.0 {
+                range
+            } else {
+                f64::INFINITY
+            },
+            if ok(dt) { dt } else { 0.0 },
+        );
+        self
     }
 
     /// The parameters.
@@ -161,7 +185,16 @@ impl Controller for Apf {
         if !norm.is_finite() {
             return Decision::Move(Vector2::zeros());
         }
-        Decision::Move(w * (self.params.v_ref / norm.max(1.0)))
+        let (radius, range, dt) = self.body;
+        let v = w * (self.params.v_ref / norm.max(1.0));
+        Decision::Move(crate::control::within_sensed_disc(
+            v,
+            percept.obstacle,
+            range,
+            radius,
+            self.params.v_ref,
+            dt,
+        ))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -231,6 +231,11 @@ pub struct Pilot {
     /// The robot's pose at the last [`Pilot::sense`].
     position: Point2<f64>,
     heading: f64,
+    /// The closest-obstacle vector (F_R) sensed at the last
+    /// [`Pilot::sense`], as the sensor gave it (a dropped reading is
+    /// `None`), and the sensor's range (m), for
+    /// [`crate::control::within_sensed_disc`].
+    sensed: (Option<Vector2<f64>>, f64),
 }
 
 impl Pilot {
@@ -246,6 +251,7 @@ impl Pilot {
         self.held.fill(&mut local, truth.position, range);
         self.position = truth.position;
         self.heading = truth.heading;
+        self.sensed = (percept.obstacle, range);
         Sensed {
             local,
             previous,
@@ -289,7 +295,15 @@ impl Pilot {
         self.last_direction = Some(direction);
         let blind = self.held.blind_step(self.position, params);
         let speed = params.speed.min(blind / params.dt);
-        Decision::Move(crate::math::unrotate(self.heading, direction * speed))
+        let (obstacle, range) = self.sensed;
+        Decision::Move(crate::control::within_sensed_disc(
+            crate::math::unrotate(self.heading, direction * speed),
+            obstacle,
+            range,
+            params.radius,
+            params.speed,
+            params.dt,
+        ))
     }
 }
 

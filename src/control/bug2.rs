@@ -88,7 +88,7 @@
 use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
 
-use crate::control::boundary::{self, MAX_CORRECTION};
+use crate::control::boundary::{self, Held, Local, MAX_CORRECTION};
 use crate::control::{Controller, Decision, Localized, RobotConfig};
 use crate::error::ScenarioError;
 use crate::geometry::{cross, point_segment_distance};
@@ -327,6 +327,7 @@ pub struct Bug2 {
     goal_distance: f64,
     odometry: Option<DeadReckoning>,
     believed: Point2<f64>,
+    held: Held,
 }
 
 /// Telemetry channel names of [`Bug2`].
@@ -390,6 +391,7 @@ impl Bug2 {
             goal_distance: f64::NAN,
             odometry: None,
             believed: Point2::new(f64::NAN, f64::NAN),
+            held: Held::default(),
         })
     }
 
@@ -460,9 +462,19 @@ impl Controller for Bug2 {
             .obstacle
             .map(to_world)
             .filter(|r| r.norm() > 0.0);
-        let rho = r.map_or(f64::INFINITY, |r| r.norm());
-        let f = r.map(|r| -r / r.norm());
         let distance = (goal - pos).norm();
+        // A dropped reading filled in from the last obstacle point seen
+        // (as the other bugs do, `boundary::Held`), in the frame of the
+        // position Bug2 believes it is at.
+        let mut local = Local {
+            g,
+            r,
+            rho: r.map_or(f64::INFINITY, |r| r.norm()),
+            f: r.map(|r| -r / r.norm()),
+            goal_distance: distance,
+        };
+        self.held.fill(&mut local, pos, p.range);
+        let (r, rho, f) = (local.r, local.rho, local.f);
         self.goal_distance = distance;
         let goal_side_free = f.is_none_or(|f| f.dot(&g) >= 0.0);
         let proven_free = distance + p.radius <= rho.min(p.range);
@@ -548,7 +560,17 @@ impl Controller for Bug2 {
             }
         };
         self.last_direction = Some(direction);
-        Decision::Move(math::unrotate(heading, direction) * p.speed)
+        // On a filled-in reading no farther than the disc the last real
+        // one proved free.
+        let speed = p.speed.min(self.held.blind_step(pos, &p) / p.dt);
+        Decision::Move(crate::control::within_sensed_disc(
+            math::unrotate(heading, direction) * speed,
+            input.percept.obstacle,
+            p.range,
+            p.radius,
+            p.speed,
+            p.dt,
+        ))
     }
 
     fn telemetry(&self, out: &mut [f64]) {

@@ -220,6 +220,80 @@ pub trait Controller {
     fn telemetry(&self, out: &mut [f64]);
 }
 
+/// How far (m) inside the edge of the disc a reading proves free
+/// [`within_sensed_disc`] keeps the robot's body.
+pub const STEP_CLEARANCE: f64 = 1e-4;
+
+/// The command `v` (F_R, m/s) shortened, when needed, so that the step it
+/// makes in `dt` s (at most `speed`·dt long: the simulation caps the speed
+/// at the robot's limit `speed`, m/s) keeps a body of `radius` m inside the
+/// disc the reading `obstacle` (the percept's closest-obstacle vector r,
+/// F_R) proves free of obstacles, less [`STEP_CLEARANCE`]: every obstacle
+/// point is at least the sensed range |r| from the robot's centre, or at
+/// least `range` (the sensor's range, m) when nothing is sensed. A step of
+/// at most `|r| − radius − STEP_CLEARANCE` therefore cannot reach an
+/// obstacle, whatever its direction and whatever lies beyond the disc (a
+/// wall end ahead, a thin wall, a corner): what a discrete time step needs
+/// and continuous time gives for free. A step that fits is returned
+/// unchanged, so a controller whose steps are short against its clearance
+/// (every default, noise-free) runs exactly as without it.
+///
+/// A step that does not fit is shortened to fit, which can bring the body
+/// to [`STEP_CLEARANCE`] of the disc's edge (pressed against a wall; a
+/// start touching one). From there the shortened step would not move it,
+/// so where it is longer the part of `v` leading away from the closest
+/// point is the move, its step at most the disc's edge less
+/// [`crate::world::CONTACT_MARGIN`]
+/// (inside the disc: still proven free, in any direction the simulation
+/// turns it, e.g. under a turn-rate limit), or [`STEP_CLEARANCE`] for a
+/// body closer to it than that margin. The clearance then grows by a
+/// factor at each step that leads away.
+///
+/// The disc is as exact as the reading: range noise makes it uncertain by
+/// as much, and a dropped reading (nothing sensed) cannot be told from open
+/// space here. Every controller of the crate ends its step with it.
+pub fn within_sensed_disc(
+    v: Vector2<f64>,
+    obstacle: Option<Vector2<f64>>,
+    range: f64,
+    radius: f64,
+    speed: f64,
+    dt: f64,
+) -> Vector2<f64> {
+    let rho = obstacle.map_or(range, |r| r.norm().min(range));
+    let allowed = rho - radius - STEP_CLEARANCE;
+    let norm = v.norm();
+    let step = norm.min(speed) * dt;
+    // A step that fits (or a NaN, left to the simulation's checks).
+    if step <= allowed || step.is_nan() {
+        return v;
+    }
+    // Shortened to fit: the speed becomes allowed / dt, below the limit
+    // (allowed < step).
+    let fitted = if allowed > 0.0 {
+        v * (allowed / (norm * dt))
+    } else {
+        Vector2::zeros()
+    };
+    // Within the contact margin of the closest point (a start that
+    // touches, which validation allows), only that point is known: a step
+    // of STEP_CLEARANCE straight away from it.
+    let edge = rho - radius - crate::world::CONTACT_MARGIN;
+    let edge = if edge > 0.0 { edge } else { STEP_CLEARANCE };
+    let away = match obstacle {
+        Some(r) if r.norm() > 0.0 && dt > 0.0 => {
+            let away = -r / r.norm();
+            away * v.dot(&away).max(0.0).min(speed).min(edge / dt)
+        }
+        _ => Vector2::zeros(),
+    };
+    if away.norm() > fitted.norm() {
+        away
+    } else {
+        fitted
+    }
+}
+
 /// The algorithms this crate provides, by their stable names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Algorithm {
@@ -294,5 +368,52 @@ impl Algorithm {
     /// Parses a stable name; `None` for an unknown one.
     pub fn from_name(name: &str) -> Option<Algorithm> {
         Algorithm::ALL.into_iter().find(|a| a.name() == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_step_that_fits_is_unchanged_and_a_longer_one_shortened() {
+        let v = Vector2::new(0.5, 0.0);
+        // Obstacle 0.3 m ahead, radius 0.1 m: 0.025 m fits, 0.5 m does not.
+        let wall = Some(Vector2::new(0.3, 0.0));
+        assert_eq!(within_sensed_disc(v, wall, 1.0, 0.1, 0.5, 0.05), v);
+        let short = within_sensed_disc(v, wall, 1.0, 0.1, 0.5, 1.0);
+        assert!(
+            (short.norm() - (0.2 - STEP_CLEARANCE)).abs() < 1e-12,
+            "{short}"
+        );
+        assert!(short.y == 0.0 && short.x > 0.0);
+        // A command above the speed limit is measured at the limit.
+        let fast = Vector2::new(5.0, 0.0);
+        assert_eq!(within_sensed_disc(fast, wall, 1.0, 0.1, 0.5, 0.05), fast);
+        let clipped = within_sensed_disc(fast, wall, 1.0, 0.1, 0.5, 1.0);
+        assert!(clipped.norm() * 1.0 <= 0.2 - STEP_CLEARANCE + 1e-12);
+        // Nothing sensed: the sensor's range bounds the step.
+        let blind = within_sensed_disc(v, None, 0.3, 0.1, 0.5, 1.0);
+        assert!((blind.norm() - (0.2 - STEP_CLEARANCE)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn at_the_edge_only_the_way_out_moves() {
+        // Body touching the point 0.1 m ahead (radius 0.1 m).
+        let wall = Some(Vector2::new(0.100_000_001, 0.0));
+        let into = Vector2::new(0.5, 0.0);
+        assert_eq!(
+            within_sensed_disc(into, wall, 1.0, 0.1, 0.5, 0.05),
+            Vector2::zeros()
+        );
+        let along_and_out = Vector2::new(-0.3, 0.4);
+        let out = within_sensed_disc(along_and_out, wall, 1.0, 0.1, 0.5, 0.05);
+        assert!(out.x < 0.0 && out.y == 0.0, "{out}");
+        assert!(out.norm() * 0.05 <= STEP_CLEARANCE + 1e-15);
+        // Just outside the margin: the way out, no longer than the disc's edge.
+        let near = Some(Vector2::new(0.1 + 0.5 * STEP_CLEARANCE, 0.0));
+        let out = within_sensed_disc(along_and_out, near, 1.0, 0.1, 0.5, 0.05);
+        assert!(out.x < 0.0 && out.y == 0.0, "{out}");
+        assert!(out.norm() * 0.05 <= 0.5 * STEP_CLEARANCE);
     }
 }

@@ -106,6 +106,46 @@
 //!   0). In boundary following with U = 0 the robot keeps going straight at
 //!   Vref and, if nothing is sensed for [`LOST_TIME`], returns to the normal
 //!   law: there is no boundary to follow.
+//! - **The step stays in the disc the reading proves free (both
+//!   variants).** In continuous time the laws never reach an obstacle; in
+//!   discrete time one step of Vref·dt can, when it is longer than the
+//!   clearance (dt = 1 s or Vref = 10 m/s give 0.5 m steps against 0.1 m of
+//!   clearance at ULmax). Every command therefore goes through
+//!   [`crate::control::within_sensed_disc`], as every controller's does: a
+//!   step longer than |r| − radius (or the sensor's range less the radius,
+//!   nothing sensed) is shortened to fit. With the defaults (0.025 m steps,
+//!   ≥ 0.1 m clearance) it never acts noise-free, so both variants' runs
+//!   are unchanged there (the success benchmark's 303 noise-free worlds give
+//!   the same runs to the bit); it is what continuous time gives, not a
+//!   change of the laws.
+//!
+//! # What the algorithm cannot do (limits, not defects)
+//!
+//! - **A body larger than the followed equipotential.** The paper's robot
+//!   is a point: the innermost equipotential it follows, at UL = ULmax, lies
+//!   at ρ_L = 1/(1/ρmax + √ULmax) from the robot's centre (0.2 m with the
+//!   defaults). With a body radius at or above ρ_L (radius ≥ 0.2 m with the
+//!   defaults; ρmax = 0.15 m; UL0 = ULmax = 100) the laws drive the body
+//!   into the wall: the free disc stops it short, so there is no contact,
+//!   but boundary following presses it there and the run ends as a timeout.
+//!   Choose ρmax and ULmax so that ρ_L exceeds the radius by a few steps
+//!   (the defaults give 0.1 m for radius 0.1 m).
+//! - **A blind sensor.** A dropped reading and open space look the same (no
+//!   obstacle within range). With dropout probability 1 the robot drives
+//!   blind and touches the first obstacle in its way. Near 1 the paper's
+//!   variant, which reads a dropout as U = 0, drives blind at every dropout
+//!   and touches (all 8 family defaults with obstacles at 0.9);
+//!   `hold_dropouts` keeps the body in the last proven-free disc for
+//!   [`HOLD_TIME`] + [`BLIND_TIME`] of missing readings, which makes runs
+//!   slow but clear at 0.9 and leaves contacts at 0.99 (the disc's hold
+//!   runs out). The issue's bounds (dropout ≤ 0.1) touch nothing.
+//! - **Range noise beyond the clearance.** The free disc is as exact as the
+//!   reading: with range noise of the order of the clearance at ULmax
+//!   (σ = 0.1–0.3 m against 0.1 m) a reading too long lets the step reach
+//!   the wall; `smooth_range` keeps `munav` clear at σ = 0.3 m on the
+//!   family defaults, `munav-paper` touches.
+//! - **A goal bearing that carries no information** (bearing noise σ ≈ π)
+//!   leaves nothing to navigate by: the runs time out without contact.
 //!
 //! # Where the paper's algorithm stalls (issue 9), and the extensions
 //!
@@ -1182,6 +1222,14 @@ pub const UL_GAIN_SCALE: f64 = 4.0 * PI;
 /// one (extension `hold_dropouts`).
 pub const HOLD_TIME: f64 = 0.25;
 
+/// Longest time (s) after [`HOLD_TIME`] during which, with still no
+/// reading, the robot's body is kept in the disc the last real reading
+/// proved free (extension `hold_dropouts`): the laws see U = 0 (nothing is
+/// held), but no step leaves the disc. Under a dropout probability p the
+/// chance that a nearby obstacle goes unseen for this long is
+/// p^((HOLD_TIME + BLIND_TIME)/dt): 2·10⁻⁵ at p = 0.9 and dt = 0.05 s.
+pub const BLIND_TIME: f64 = 5.0;
+
 /// Time constant (s) of the low-pass filter on the obstacle range
 /// (extension `smooth_range`): two steps at the default `dt`. It is the
 /// filter's fastest setting: measured range noise slows it
@@ -1207,8 +1255,9 @@ pub const RANGE_FILTER_MARGIN: f64 = 0.05;
 /// another obstacle point has become the closest.
 pub const RANGE_FILTER_RESET_ANGLE: f64 = 0.5;
 
-/// A reading closer than this fraction of ρmax cannot vanish in one step by
-/// motion (extension `hold_dropouts`).
+/// A reading closer than this fraction of ρmax (or of the sensor's range,
+/// when shorter) cannot vanish in one step by motion (extension
+/// `hold_dropouts`).
 const HOLD_RANGE_FRACTION: f64 = 0.9;
 
 /// Clearance (m) that extension `hold_dropouts` keeps between the robot's
@@ -1353,7 +1402,11 @@ pub struct Extensions {
     /// blind the motion laws. While a reading is held, the command is
     /// shortened so that the robot's body stays in the disc the last real
     /// reading showed free ([`HOLD_CLEARANCE`] inside its edge): a held
-    /// reading cannot show a nearer obstacle point coming into range.
+    /// reading cannot show a nearer obstacle point coming into range. When
+    /// the hold runs out with still no reading, the laws see U = 0 but the
+    /// body stays in that disc for up to [`BLIND_TIME`] more, so a long run
+    /// of dropouts (dropout probability near 1) does not drive it blind
+    /// into the wall it was beside.
     pub hold_dropouts: bool,
     /// `smooth_winding`: α̂ (10) integrates the increments of the low-pass
     /// filtered γ that αub already uses ([`GAMMA_FILTER_TIME`]) instead of
@@ -2247,12 +2300,21 @@ pub struct MuNav {
     caught_reversal: bool,
     last_reading: Option<Vector2<f64>>,
     held_time: f64,
+    /// Time (s) since the hold of `hold_dropouts` ran out with still no
+    /// reading, while the free disc is kept ([`BLIND_TIME`]); 0 otherwise.
+    blind_time: f64,
     /// Extension `hold_dropouts`: the disc the last real reading proved
     /// free (its centre in the current F_R, carried by the robot's
     /// commands, and its radius, m), made at the first held step.
     free_disc: Option<(Vector2<f64>, f64)>,
     /// The robot's body radius (m), for the free disc ([`MuNav::with_body_radius`]).
     body_radius: f64,
+    /// The sensor's range (m), for [`crate::control::within_sensed_disc`]
+    /// ([`MuNav::with_sensor_range`]).
+    sensor_range: f64,
+    /// The robot's speed limit (m/s), for the same
+    /// ([`MuNav::with_speed_limit`]).
+    speed_limit: f64,
     /// The robot's own last command as the change of F_R it made, for
     /// [`MuNav::turned`] and [`MuNav::carried`] (computed once per step).
     frame: FrameChange,
@@ -2450,8 +2512,11 @@ impl MuNav {
             caught_reversal: false,
             last_reading: None,
             held_time: 0.0,
+            blind_time: 0.0,
             free_disc: None,
             body_radius: 0.0,
+            sensor_range: f64::INFINITY,
+            speed_limit: f64::INFINITY,
             frame: FrameChange::NONE,
             carries_frame: {
                 let e = params.extensions;
@@ -2541,6 +2606,35 @@ impl MuNav {
         self
     }
 
+    /// Sets the sensor's range (m, > 0; default ∞): with nothing sensed,
+    /// no step is longer than the range less the body radius
+    /// ([`crate::control::within_sensed_disc`], which every step goes
+    /// through, in both variants); the simulation passes the scenario's.
+    /// A range that is not finite and > 0 is taken as ∞.
+    pub fn with_sensor_range(mut self, range: f64) -> MuNav {
+        self.sensor_range = if range.is_finite() && range > 0.0 {
+            range
+        } else {
+            f64::INFINITY
+        };
+        self
+    }
+
+    /// Sets the robot's speed limit (m/s, > 0; default ∞), which the
+    /// simulation applies to every command: the step
+    /// [`crate::control::within_sensed_disc`] measures is at most this
+    /// speed times dt (a Vref above the limit does not shorten steps that
+    /// fit); the simulation passes the robot's. A speed that is not finite
+    /// and > 0 is taken as ∞.
+    pub fn with_speed_limit(mut self, speed: f64) -> MuNav {
+        self.speed_limit = if speed.is_finite() && speed > 0.0 {
+            speed
+        } else {
+            f64::INFINITY
+        };
+        self
+    }
+
     /// Enables or disables switch A (Rules 1–2). With switching disabled
     /// the robot always uses the normal law (4); the detectors are still
     /// computed and recorded, and Rule 3 still sets UL. Section III's law
@@ -2619,6 +2713,7 @@ impl MuNav {
     fn reading(&mut self, sensed: Option<Vector2<f64>>, hold: bool) -> Option<Vector2<f64>> {
         if sensed.is_some() || !hold {
             self.held_time = 0.0;
+            self.blind_time = 0.0;
             self.last_reading = sensed;
             self.free_disc = None;
             return sensed;
@@ -2638,7 +2733,9 @@ impl MuNav {
                 .map(|r| (Vector2::zeros(), r.norm().min(filtered)))
         });
         self.free_disc = disc.map(|(c, rho)| (self.carried(c), rho));
-        let limit = HOLD_RANGE_FRACTION * self.params.rho_max;
+        // Within the range the sensor sees (a sensor shorter than ρmax
+        // loses every obstacle below ρmax: that is no dropout).
+        let limit = HOLD_RANGE_FRACTION * self.params.rho_max.min(self.sensor_range);
         match self.last_reading {
             Some(r) if r.norm() < limit && self.held_time + self.dt <= HOLD_TIME + 1e-9 => {
                 self.held_time += self.dt;
@@ -2646,8 +2743,19 @@ impl MuNav {
                 self.last_reading = Some(moved);
                 Some(moved)
             }
+            // The hold ran out (or had: blind) with still no reading: the
+            // disc stays in force for up to BLIND_TIME.
+            _ if (self.held_time > 0.0 || self.blind_time > 0.0)
+                && self.blind_time + self.dt <= BLIND_TIME + 1e-9 =>
+            {
+                self.held_time = 0.0;
+                self.blind_time += self.dt;
+                self.last_reading = None;
+                None
+            }
             _ => {
                 self.held_time = 0.0;
+                self.blind_time = 0.0;
                 self.last_reading = None;
                 self.free_disc = None;
                 None
@@ -2667,7 +2775,8 @@ impl MuNav {
     /// as [`MuNav::carried`] carries it (a robot that moves as commanded, up
     /// to Vref). No change when nothing is held.
     fn within_free_disc(&self, v: Vector2<f64>) -> Vector2<f64> {
-        let Some((centre, rho)) = self.free_disc.filter(|_| self.held_time > 0.0) else {
+        let active = self.held_time > 0.0 || self.blind_time > 0.0;
+        let Some((centre, rho)) = self.free_disc.filter(|_| active) else {
             return v;
         };
         let allowed = rho - self.body_radius - HOLD_CLEARANCE;
@@ -3278,6 +3387,14 @@ impl Controller for MuNav {
     fn step(&mut self, input: &Percept, rng: &mut ChaCha8Rng) -> Decision {
         let mut v = self.update(input, rng);
         v = self.within_free_disc(v);
+        v = crate::control::within_sensed_disc(
+            v,
+            input.obstacle,
+            self.sensor_range,
+            self.body_radius,
+            self.speed_limit,
+            self.dt,
+        );
         // Both components finite (|c| ≤ f64::MAX fails for ±∞ and NaN).
         if !(v.x.abs() <= f64::MAX && v.y.abs() <= f64::MAX) {
             v = Vector2::zeros();
