@@ -425,3 +425,62 @@ fn importer_options_and_headers_found_by_probing() {
         "resolution: a 2 × 2 map of 10000000 m cells",
     );
 }
+
+/// `--trace` never loses a file: one naming the scenario itself is refused
+/// before the run (the CSV replaced the scenario), and a trace that fails
+/// part way (here a file-size limit of 1 KiB, EFBIG) leaves a file already
+/// there as it was (it was truncated) and no partial trace; a trace that
+/// succeeds replaces it, and one to a device (`/dev/null`) is written there.
+#[test]
+fn a_failed_trace_loses_no_file() {
+    let dir = scratch("trace-keep");
+    let scenario = dir.join("s.json");
+    let text = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
+    std::fs::write(&scenario, text).unwrap();
+    let s = scenario.to_str().unwrap();
+    let o = munav(&["run", s, "--algo", "munav", "--trace", s]);
+    assert_refused(&o, "is the scenario file itself");
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // The same file through another path.
+    let other = format!("{}/./s.json", dir.display());
+    let o = munav(&["run", s, "--algo", "munav", "--trace", &other]);
+    assert_refused(&o, "is the scenario file itself");
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+
+    let trace = dir.join("t.csv");
+    std::fs::write(&trace, "precious\n").unwrap();
+    let limited = Command::new("sh")
+        .arg("-c")
+        .arg(r#"trap '' XFSZ; ulimit -f 1; exec "$0" "$@""#)
+        .arg(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", s, "--algo", "munav", "--trace"])
+        .arg(&trace)
+        .output()
+        .unwrap();
+    assert_refused(&limited, "--trace");
+    assert_eq!(std::fs::read_to_string(&trace).unwrap(), "precious\n");
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "{left:?}");
+
+    let o = munav(&[
+        "run",
+        s,
+        "--algo",
+        "munav",
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        std::fs::read_to_string(&trace)
+            .unwrap()
+            .starts_with("step,time,x,y,heading")
+    );
+    let o = munav(&["run", s, "--algo", "munav", "--trace", "/dev/null"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}

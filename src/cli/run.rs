@@ -72,7 +72,10 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
     let mut sim = Simulation::new(&scenario, algo)?;
     sim.set_recording(false);
     let outcome = match &args.trace {
-        Some(path) => run_traced(&mut sim, scenario.max_steps, scenario.dt, path)?,
+        Some(path) => {
+            refuse_trace_over_input(path, &args.file)?;
+            run_traced(&mut sim, scenario.max_steps, scenario.dt, path)?
+        }
         None => sim.run(scenario.max_steps),
     };
     let shortest = munav::analysis::shortest::for_scenario(&scenario).map(|p| p.length);
@@ -87,23 +90,81 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
     }
 }
 
+/// Refuses a `--trace` that names the scenario file itself (`munav run
+/// s.json --trace s.json`), which the CSV would replace.
+fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
+    if input.as_os_str() == "-" {
+        return Ok(());
+    }
+    let same = match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if same {
+        return Err(Refused(format!(
+            "--trace {:?}: is the scenario file itself; the trace would replace it",
+            trace.display().to_string()
+        )));
+    }
+    Ok(())
+}
+
 /// Runs like [`Simulation::run`], writing every step's state to a CSV file.
+/// A trace to a regular file (new or existing) goes to a temporary file
+/// beside it, renamed over it once every row is written: a run that fails
+/// (a full disk) leaves the file already there as it was, and no partial
+/// trace. A device or pipe (`/dev/stdout`) is written directly.
 fn run_traced(
     sim: &mut Simulation,
     max_steps: u64,
     dt: f64,
     path: &Path,
 ) -> Result<Outcome, Refused> {
-    use std::io::Write;
     let at = |e: std::io::Error| Refused(format!("--trace {:?}: {e}", path.display().to_string()));
-    let file = std::fs::File::create(path).map_err(at)?;
+    let target = match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => {
+            return Err(at(std::io::Error::from(std::io::ErrorKind::IsADirectory)));
+        }
+        Ok(m) if !m.is_file() => {
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(at)?;
+            return write_trace(sim, max_steps, dt, file).map_err(at);
+        }
+        // Through a symbolic link, the file it names is replaced.
+        Ok(_) => std::fs::canonicalize(path).map_err(at)?,
+        Err(_) => path.to_path_buf(),
+    };
+    let name = target.file_name().unwrap_or_default().to_string_lossy();
+    let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
+    let written = std::fs::File::create_new(&temp)
+        .and_then(|file| write_trace(sim, max_steps, dt, file))
+        .and_then(|outcome| {
+            std::fs::rename(&temp, &target)?;
+            Ok(outcome)
+        });
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temp);
+    }
+    written.map_err(at)
+}
+
+/// [`run_traced`]'s rows, written to `file`.
+fn write_trace(
+    sim: &mut Simulation,
+    max_steps: u64,
+    dt: f64,
+    file: std::fs::File,
+) -> std::io::Result<Outcome> {
+    use std::io::Write;
     let mut out = std::io::BufWriter::new(file);
     let mut header = String::from("step,time,x,y,heading");
     for name in sim.channels() {
         header.push(',');
         header.push_str(name);
     }
-    writeln!(out, "{header}").map_err(at)?;
+    writeln!(out, "{header}")?;
     let row = |sim: &Simulation, step: u64, out: &mut std::io::BufWriter<std::fs::File>| {
         let p = sim.position();
         let mut line = format!(
@@ -122,14 +183,14 @@ fn run_traced(
         }
         writeln!(out, "{line}")
     };
-    row(sim, 0, &mut out).map_err(at)?;
+    row(sim, 0, &mut out)?;
     let mut step = 0;
     while step < max_steps && sim.status() == munav::Status::Running {
         sim.step();
         step += 1;
-        row(sim, step, &mut out).map_err(at)?;
+        row(sim, step, &mut out)?;
     }
-    out.flush().map_err(at)?;
+    out.flush()?;
     Ok(sim.outcome())
 }
 
