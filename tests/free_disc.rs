@@ -145,7 +145,7 @@ fn a_sensor_that_drops_nine_readings_in_ten_makes_no_contact() {
     // Bug2 fills a dropped reading in from the last point seen, as the
     // other bugs do; µNav (`hold_dropouts`) keeps the body in the last
     // proven-free disc past the hold. The paper's µNav reads a dropout as
-    // U = 0 and touches (a limit, module docs of `munav`); APF likewise.
+    // U = 0 and touches (a limit, module docs of `munav`).
     let mut s = family("blocks");
     s.sensor.dropout = 0.9;
     s.max_steps = 30_000;
@@ -162,6 +162,12 @@ fn a_sensor_that_drops_nine_readings_in_ten_makes_no_contact() {
         assert_eq!(outcome.contacts, 0, "{}: {outcome:?}", algorithm.name());
         assert_eq!(outcome.status, Status::Reached, "{}", algorithm.name());
     }
+    // APF keeps the body in the last proven-free disc too (its local
+    // minima leave it short of the goal: a timeout).
+    let mut sim = Simulation::new(&s, Algorithm::Apf).unwrap_or_else(|e| panic!("{e}"));
+    sim.set_recording(false);
+    let outcome = sim.run(s.max_steps);
+    assert_eq!(outcome.contacts, 0, "apf: {outcome:?}");
 }
 
 #[test]

@@ -91,7 +91,15 @@ pub struct Apf {
     /// The body's radius (m), the sensor's range (m) and the time step
     /// (s) of [`Apf::with_body`], for [`crate::control::within_sensed_disc`].
     body: (f64, f64, f64),
+    /// After a reading closer than [`DROPOUT_RANGE_FRACTION`] of the
+    /// range: how far (m) the body may still move and stay in the disc it
+    /// proved free, and the time (s) since it without a reading.
+    blind: Option<(f64, f64)>,
 }
+
+/// A reading closer than this fraction of the sensing range cannot vanish
+/// in one step by motion: its vanishing is a dropped reading.
+const DROPOUT_RANGE_FRACTION: f64 = 0.9;
 
 /// Telemetry channel names of [`Apf`].
 pub const CHANNELS: &[&str] = &["u", "grad_u"];
@@ -128,6 +136,7 @@ impl Apf {
             u: 0.0,
             grad: 0.0,
             body: (0.0, f64::INFINITY, 0.0),
+            blind: None,
         })
     }
 
@@ -135,7 +144,11 @@ impl Apf {
     /// time step (s), so that no step leaves the disc the reading proves
     /// free ([`crate::control::within_sensed_disc`]); the simulation passes
     /// the scenario's. Without it (radius 0, range ∞, dt 0) the command is
-    /// never shortened. Values that are not finite and ≥ 0 (the range: > 0)
+    /// never shortened. A reading that vanishes although it was closer
+    /// than 0.9 of the range (a dropout: it cannot have left the range in
+    /// one step) keeps the body, for up to [`munav::BLIND_TIME`], in the
+    /// disc the last real reading proved free: the steps taken since are
+    /// summed, so no frame is needed. Values that are not finite and ≥ 0 (the range: > 0)
     /// are taken as those.
     pub fn with_body(mut self, radius: f64, range: f64, dt: f64) -> Apf {
         let ok = |x: f64| x.is_finite() && x >= 0.0;
@@ -186,7 +199,26 @@ impl Controller for Apf {
             return Decision::Move(Vector2::zeros());
         }
         let (radius, range, dt) = self.body;
-        let v = w * (self.params.v_ref / norm.max(1.0));
+        let mut v = w * (self.params.v_ref / norm.max(1.0));
+        // A dropped reading: no farther than the disc the last real one
+        // proved free, for at most `munav::BLIND_TIME` (the distance moved
+        // since is at most the sum of the steps, whatever the frame did).
+        match (percept.obstacle, self.blind) {
+            (Some(r), _) => {
+                let rho = r.norm();
+                self.blind = (rho < DROPOUT_RANGE_FRACTION * range.min(self.params.rho_max))
+                    .then_some((rho - radius - crate::control::STEP_CLEARANCE, 0.0));
+            }
+            (None, Some((left, time))) if time + dt <= munav::BLIND_TIME + 1e-9 => {
+                let step = v.norm() * dt;
+                let allowed = left.max(0.0);
+                if step > allowed {
+                    v *= allowed / step;
+                }
+                self.blind = Some((left - v.norm() * dt, time + dt));
+            }
+            (None, _) => self.blind = None,
+        }
         Decision::Move(crate::control::within_sensed_disc(
             v,
             percept.obstacle,
