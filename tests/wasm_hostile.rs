@@ -310,3 +310,61 @@ fn a_polygon_at_the_vertex_limit_validates_in_bounded_time() -> TestResult {
 fn web_sys_log(text: &str) {
     wasm_bindgen_test::console_log!("{}", text);
 }
+
+/// `step(1e12)` returns after a bounded chunk, not at the end of the run:
+/// with 10⁷ steps allowed and a far goal it ran every one of them in one
+/// call (2 s in the release module, minutes in this debug build; hours on a
+/// world whose steps take a millisecond). The steps are the same however
+/// the calls split them, and the next call goes on.
+#[wasm_bindgen_test]
+fn a_huge_step_count_returns_after_a_bounded_chunk() -> TestResult {
+    let far = r#"{"version": 1, "start": [0, 0], "goal": [999999, 0], "max_steps": 10000000}"#;
+    let make = || {
+        Simulation::new(
+            JSON::parse(far)?,
+            JsValue::from_str("munav"),
+            JsValue::UNDEFINED,
+        )
+        .map_err(JsValue::from)
+    };
+    let mut sim = make()?;
+    sim.set_recording(JsValue::FALSE).map_err(JsValue::from)?;
+    let started = js_sys::Date::now();
+    let done = sim.step(JsValue::from(1e12)).map_err(JsValue::from)?;
+    let elapsed = js_sys::Date::now() - started;
+    web_sys_log(&format!(
+        "step(1e12): {done} steps in {elapsed:.0} ms (debug wasm)"
+    ));
+    if sim.status() != "running" || !(1.0..1e7).contains(&done) {
+        return Err(JsValue::from_str(&format!(
+            "step(1e12) did {done} steps, status {}",
+            sim.status()
+        )));
+    }
+    // About 1 s, plus up to 256 steps; loosely, for a loaded machine.
+    if elapsed > 20_000.0 {
+        return Err(JsValue::from_str(&format!("step(1e12) took {elapsed} ms")));
+    }
+    let more = sim.step(JsValue::from(1e12)).map_err(JsValue::from)?;
+    if more < 1.0 {
+        return Err(JsValue::from_str("the next call did no step"));
+    }
+    // The same run in calls of 100 steps (never timed) is at the same place.
+    let mut other = make()?;
+    other.set_recording(JsValue::FALSE).map_err(JsValue::from)?;
+    let total = done + more;
+    let mut k = 0.0;
+    while k < total {
+        k += other
+            .step(JsValue::from((total - k).min(100.0)))
+            .map_err(JsValue::from)?;
+    }
+    let (a, b) = (
+        sim.state().map_err(JsValue::from)?,
+        other.state().map_err(JsValue::from)?,
+    );
+    if JSON::stringify(&a)? != JSON::stringify(&b)? {
+        return Err(JsValue::from_str("a different state after the same steps"));
+    }
+    Ok(())
+}

@@ -22,6 +22,15 @@ const MAX_FIELD_CELLS: usize = 1 << 22;
 /// every row; past it the call fails naming `cols, rows`.
 const MAX_FIELD_MILLISECONDS: f64 = 2000.0;
 
+/// Longest one [`Simulation::step`] call runs (ms) before it returns with
+/// fewer steps done than asked: `step(1e12)` on a world whose steps take a
+/// millisecond (10⁷ of them are allowed) ran for hours and froze the page.
+const MAX_STEP_MILLISECONDS: f64 = 1000.0;
+
+/// Steps between two looks at the clock in [`Simulation::step`]: a call of
+/// fewer steps never reads it.
+const STEP_CLOCK_EVERY: u32 = 256;
+
 /// A number argument; `default` when `undefined` (and there is one).
 #[inline(never)]
 fn number_arg(value: &JsValue, name: &str, default: Option<f64>) -> Result<f64, ScenarioError> {
@@ -301,7 +310,10 @@ impl Simulation {
     }
 
     /// Advances up to `n` steps (1 when omitted), stopping early when the
-    /// run finishes; returns the number of steps done.
+    /// run finishes or after about [`MAX_STEP_MILLISECONDS`] of stepping
+    /// (at least one step is done; call again to go on); returns the
+    /// number of steps done. The steps are the same however they are
+    /// split into calls.
     ///
     /// # Errors
     /// `n` negative or NaN.
@@ -319,9 +331,23 @@ impl Simulation {
             .into());
         }
         let mut done = 0.0;
+        // Read only by a call long enough to reach the first look.
+        let started = if n >= f64::from(STEP_CLOCK_EVERY) {
+            js_sys::Date::now()
+        } else {
+            0.0
+        };
+        let mut since_clock = 0;
         while done < n.floor() && self.inner.status() == Status::Running {
             self.inner.step();
             done += 1.0;
+            since_clock += 1;
+            if since_clock == STEP_CLOCK_EVERY {
+                since_clock = 0;
+                if js_sys::Date::now() - started > MAX_STEP_MILLISECONDS {
+                    break;
+                }
+            }
         }
         Ok(done)
     }
