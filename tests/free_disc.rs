@@ -183,3 +183,22 @@ fn a_sensor_shorter_than_rho_max_is_no_dropout() {
     assert_eq!(outcome.contacts, 0, "{outcome:?}");
     assert_eq!(outcome.status, Status::Reached, "{outcome:?}");
 }
+
+#[test]
+fn a_robot_pushed_against_a_wall_leaves_it() {
+    // A push stops the body CONTACT_MARGIN short of the wall: the disc's
+    // edge is then within rounding of it, and the guard must still let the
+    // robot move away (it stayed there for the rest of the run).
+    let s = Scenario::from_json(
+        r#"{ "version": 1, "start": [0, 1], "goal": [6, 1], "max_steps": 20000,
+             "bounds": { "min": [-2, -2], "max": [8, 4] },
+             "obstacles": [{ "type": "rect", "min": [-1, -1], "max": [5, 0] }],
+             "events": [{ "when": { "time": 1 }, "do": { "type": "push", "by": [0, -3] } }] }"#,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    for (a, status) in no_contacts("pushed against a wall", &s, 20_000) {
+        if matches!(a, Algorithm::MuNav | Algorithm::MuNavPaper) {
+            assert_eq!(status, Status::Reached, "{}", a.name());
+        }
+    }
+}

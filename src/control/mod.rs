@@ -245,9 +245,10 @@ pub const STEP_CLEARANCE: f64 = 1e-4;
 /// point is the move, its step at most the disc's edge less
 /// [`crate::world::CONTACT_MARGIN`]
 /// (inside the disc: still proven free, in any direction the simulation
-/// turns it, e.g. under a turn-rate limit), or [`STEP_CLEARANCE`] for a
-/// body closer to it than that margin. The clearance then grows by a
-/// factor at each step that leads away.
+/// turns it, e.g. under a turn-rate limit), and at least [`STEP_CLEARANCE`]
+/// (a body within that of the margin: pushed against a wall, whose push
+/// stops it the margin short, or started touching one). The clearance then
+/// grows by a factor at each step that leads away.
 ///
 /// The disc is as exact as the reading: range noise makes it uncertain by
 /// as much, and a dropped reading (nothing sensed) cannot be told from open
@@ -275,11 +276,12 @@ pub fn within_sensed_disc(
     } else {
         Vector2::zeros()
     };
-    // Within the contact margin of the closest point (a start that
-    // touches, which validation allows), only that point is known: a step
-    // of STEP_CLEARANCE straight away from it.
-    let edge = rho - radius - crate::world::CONTACT_MARGIN;
-    let edge = if edge > 0.0 { edge } else { STEP_CLEARANCE };
+    // Within STEP_CLEARANCE of the contact margin (a start that touches,
+    // which validation allows; a push, which stops the body the margin
+    // short of the wall), the disc's edge would stop the way out below the
+    // coordinates' rounding too: a step of STEP_CLEARANCE straight away
+    // from the closest point, the only one known, is taken then.
+    let edge = (rho - radius - crate::world::CONTACT_MARGIN).max(STEP_CLEARANCE);
     let away = match obstacle {
         Some(r) if r.norm() > 0.0 && dt > 0.0 => {
             let away = -r / r.norm();
@@ -410,10 +412,10 @@ mod tests {
         let out = within_sensed_disc(along_and_out, wall, 1.0, 0.1, 0.5, 0.05);
         assert!(out.x < 0.0 && out.y == 0.0, "{out}");
         assert!(out.norm() * 0.05 <= STEP_CLEARANCE + 1e-15);
-        // Just outside the margin: the way out, no longer than the disc's edge.
+        // Just outside the margin: the way out, STEP_CLEARANCE long.
         let near = Some(Vector2::new(0.1 + 0.5 * STEP_CLEARANCE, 0.0));
         let out = within_sensed_disc(along_and_out, near, 1.0, 0.1, 0.5, 0.05);
         assert!(out.x < 0.0 && out.y == 0.0, "{out}");
-        assert!(out.norm() * 0.05 <= 0.5 * STEP_CLEARANCE);
+        assert!(out.norm() * 0.05 <= STEP_CLEARANCE + 1e-15);
     }
 }

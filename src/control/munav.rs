@@ -146,6 +146,12 @@
 //!   family defaults, `munav-paper` touches.
 //! - **A goal bearing that carries no information** (bearing noise σ ≈ π)
 //!   leaves nothing to navigate by: the runs time out without contact.
+//! - **An obstacle faster than the robot.** A disc of 0.3 m coming from
+//!   behind along the robot's line at 1 m/s (the robot's limit is 0.5 m/s)
+//!   reaches it whatever it does (`obstacle_contacts`, the obstacle's
+//!   doing). µNav, which senses it coming as the closest obstacle, turns
+//!   aside along the equipotential: 6 such steps on that scene, against 147
+//!   for Bug2, APF and the bugs, which keep their line.
 //!
 //! # Where the paper's algorithm stalls (issue 9), and the extensions
 //!
