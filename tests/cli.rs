@@ -352,3 +352,41 @@ fn oversized_inputs_are_refused_after_the_limit() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A long `munav run` (up to 10⁷ steps, hours on a heavy world) shows its
+/// progress on a terminal (here the pseudo-terminal of util-linux
+/// `script`): before, it printed nothing until the end. Without a terminal
+/// (every other test) nothing but the outcome is printed.
+#[test]
+fn a_long_run_shows_its_progress_on_a_terminal() {
+    let script = Command::new("script").arg("--version").output();
+    if !script.is_ok_and(|o| o.status.success()) {
+        eprintln!("skipped: no util-linux `script` to give munav a terminal");
+        return;
+    }
+    let path = std::env::temp_dir().join(format!("munav-cli-progress-{}.json", std::process::id()));
+    let far = r#"{"version": 1, "start": [0, 0], "goal": [999999, 0], "max_steps": 200000}"#;
+    std::fs::write(&path, far).unwrap();
+    let command = format!(
+        "{} run {} --algo munav",
+        env!("CARGO_BIN_EXE_munav"),
+        path.display()
+    );
+    let o = Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let plain = munav(&["run", &path.to_string_lossy(), "--algo", "munav"], None);
+    let _ = std::fs::remove_file(&path);
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{shown}");
+    assert!(shown.contains("/200000 steps"), "{shown:?}");
+    assert!(
+        shown.contains("munav: timeout after 200000 steps"),
+        "{shown:?}"
+    );
+    assert!(plain.status.success());
+    assert!(plain.stderr.is_empty(), "{}", stderr(&plain));
+    assert!(stdout(&plain).starts_with("munav: timeout after 200000 steps"));
+}

@@ -1,4 +1,4 @@
-//! The progress bar of long subcommands (`scen`, `experiments`): drawn on
+//! The progress bar of long subcommands (`run`, `scen`, `experiments`): drawn on
 //! stderr when it is a terminal, hidden when it is not or with `--json`.
 
 use std::io::IsTerminal as _;

@@ -71,13 +71,23 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
     let scenario = read_scenario_with_max_steps(&args.file, args.max_steps)?;
     let mut sim = Simulation::new(&scenario, algo)?;
     sim.set_recording(false);
+    // A run may take long (10⁷ steps, a heavy world): a bar on a terminal.
+    let bar = super::progress::bar(scenario.max_steps, "steps", args.json);
     let outcome = match &args.trace {
         Some(path) => {
             refuse_trace_over_input(path, &args.file)?;
-            run_traced(&mut sim, scenario.max_steps, scenario.dt, path)?
+            run_traced(&mut sim, scenario.max_steps, scenario.dt, path, &bar)
         }
-        None => sim.run(scenario.max_steps),
+        None => {
+            while sim.status() == munav::Status::Running {
+                sim.run(PROGRESS_STEPS);
+                bar.set_position(sim.outcome().steps);
+            }
+            Ok(sim.outcome())
+        }
     };
+    bar.finish_and_clear();
+    let outcome = outcome?;
     let shortest = munav::analysis::shortest::for_scenario(&scenario).map(|p| p.length);
     if args.json {
         let mut value = serde_json::to_value(outcome)?;
@@ -89,6 +99,9 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
         print_outcome(algo, &outcome, shortest)
     }
 }
+
+/// Steps between two updates of `munav run`'s progress bar.
+const PROGRESS_STEPS: u64 = 16_384;
 
 /// Refuses a `--trace` that names the scenario file itself (`munav run
 /// s.json --trace s.json`), which the CSV would replace.
@@ -119,6 +132,7 @@ fn run_traced(
     max_steps: u64,
     dt: f64,
     path: &Path,
+    bar: &indicatif::ProgressBar,
 ) -> Result<Outcome, Refused> {
     let at = |e: std::io::Error| Refused(format!("--trace {:?}: {e}", path.display().to_string()));
     let target = match std::fs::metadata(path) {
@@ -130,7 +144,7 @@ fn run_traced(
                 .write(true)
                 .open(path)
                 .map_err(at)?;
-            return write_trace(sim, max_steps, dt, file).map_err(at);
+            return write_trace(sim, max_steps, dt, file, bar).map_err(at);
         }
         // Through a symbolic link, the file it names is replaced.
         Ok(_) => std::fs::canonicalize(path).map_err(at)?,
@@ -139,7 +153,7 @@ fn run_traced(
     let name = target.file_name().unwrap_or_default().to_string_lossy();
     let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
     let written = std::fs::File::create_new(&temp)
-        .and_then(|file| write_trace(sim, max_steps, dt, file))
+        .and_then(|file| write_trace(sim, max_steps, dt, file, bar))
         .and_then(|outcome| {
             std::fs::rename(&temp, &target)?;
             Ok(outcome)
@@ -156,6 +170,7 @@ fn write_trace(
     max_steps: u64,
     dt: f64,
     file: std::fs::File,
+    bar: &indicatif::ProgressBar,
 ) -> std::io::Result<Outcome> {
     use std::io::Write;
     let mut out = std::io::BufWriter::new(file);
@@ -189,6 +204,9 @@ fn write_trace(
         sim.step();
         step += 1;
         row(sim, step, &mut out)?;
+        if step % PROGRESS_STEPS == 0 {
+            bar.set_position(step);
+        }
     }
     out.flush()?;
     Ok(sim.outcome())
