@@ -7,8 +7,9 @@
 #                parseScen, shortestLength, which the package's entries
 #                (npm/entries/munav.js, node.js) load on first use;
 # plus those entries (munav.js, node.js and their .d.ts). Each module:
-# cargo (profile wasm-release: the crate at opt-level 2, its dependencies at
-# "z", one codegen unit, no LTO; Cargo.toml), binaryen's wasm-opt -Oz
+# cargo (profile wasm-release: the crate at opt-level 2 with an inlining
+# threshold of 180, its dependencies at "s", one codegen unit, no LTO;
+# Cargo.toml), binaryen's wasm-opt -Oz
 # --converge --low-memory-unused --zero-filled-memory when installed, then
 # the wasm-bindgen CLI (--target web, without the name and producers
 # sections). Checks
@@ -33,10 +34,21 @@ WASM_OPT_FLAGS=${WASM_OPT_FLAGS:--Oz --converge --low-memory-unused --zero-fille
 DIR=${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/$PROFILE
 WASM=$DIR/munav.wasm
 
+# LLVM's inlining threshold for the crate's own code (cargo rustc passes it
+# to this crate only; the dependencies keep their profile's): 180 instead of
+# opt-level 2's 225. The core module is 1.5 kB gzip smaller (150,319 ->
+# 148,814 B at f53cbeb) with the same steps per CPU second under Node
+# (bench/wasm-native.mjs; docs/PERFORMANCE.md). Smaller thresholds shrink it
+# further but slow Bug2 (120: -2.0 kB, Bug2 about 5 % slower; 50: -4.7 kB,
+# 10-20 % slower), and the size does not fall monotonically between 140 and
+# 225 (inlining decisions move in steps), so the value is a measured point.
+INLINE_THRESHOLD=${INLINE_THRESHOLD:-180}
+
 # The two modules (cargo writes both to $WASM, so each is copied away):
 # $DIR/munav_core.wasm and $DIR/munav_maps.wasm.
 for module in core maps; do
-    scripts/wasm-cargo.sh build --lib --profile "$PROFILE" --no-default-features --features "wasm-$module"
+    scripts/wasm-cargo.sh rustc --lib --profile "$PROFILE" --no-default-features --features "wasm-$module" \
+        -- -C "llvm-args=-inline-threshold=$INLINE_THRESHOLD"
     cp "$WASM" "$DIR/munav_$module.wasm"
 done
 
