@@ -125,6 +125,20 @@ extern "C" {
 /// [`ScenarioError::Malformed`] for functions, symbols, BigInts, a thrown
 /// exception, or anything past the size limits.
 fn from_js(value: &JsValue, path: &str) -> Result<Value, ScenarioError> {
+    // A whole scenario (the root) that JSON cannot hold either (NaN, a
+    // BigInt, a function) is named as the others are by the core
+    // (`new Simulation(NaN)` said "value: must be a finite number").
+    if path.is_empty()
+        && (value.as_f64().is_some_and(|x| !x.is_finite())
+            || value.is_bigint()
+            || value.is_symbol()
+            || value.is_function())
+    {
+        return Err(ScenarioError::Malformed(format!(
+            "the scenario must be an object (got {})",
+            js_kind(value)
+        )));
+    }
     let mut budget = Budget {
         values: MAX_JS_VALUES,
         chars: MAX_JS_CHARS,

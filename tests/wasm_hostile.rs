@@ -368,3 +368,34 @@ fn a_huge_step_count_returns_after_a_bounded_chunk() -> TestResult {
     }
     Ok(())
 }
+
+/// A whole scenario that is NaN, Infinity, a BigInt, a Symbol or a
+/// function is refused as the other non-objects are, by
+/// `new Simulation`, `validateScenario` and (in the maps module)
+/// `shortestLength`: `new Simulation(NaN)` said "value: must be a finite
+/// number", and a BigInt "malformed scenario: must be JSON data (…)",
+/// neither naming the scenario.
+#[wasm_bindgen_test]
+fn a_scenario_that_is_not_an_object_is_named() -> TestResult {
+    for (expr, kind) in [
+        ("NaN", "a number"),
+        ("-Infinity", "a number"),
+        ("10n", "a BigInt"),
+        ("Symbol('s')", "a Symbol"),
+        ("(() => 1)", "a function"),
+        ("5", "a number"),
+    ] {
+        let want = format!("malformed scenario: the scenario must be an object (got {kind})");
+        refused(
+            Simulation::new(eval(expr)?, JsValue::from_str("munav"), JsValue::UNDEFINED),
+            &want,
+            expr,
+        )?;
+        let messages = validate_scenario(eval(expr)?);
+        let first = messages.get(0).as_string().unwrap_or_default();
+        if messages.length() != 1 || first != want {
+            return Err(JsValue::from_str(&format!("{expr}: {first:?}")));
+        }
+    }
+    Ok(())
+}
