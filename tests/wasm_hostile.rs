@@ -341,7 +341,7 @@ fn a_huge_step_count_returns_after_a_bounded_chunk() -> TestResult {
             sim.status()
         )));
     }
-    // About 1 s, plus up to 256 steps; loosely, for a loaded machine.
+    // About 1 s, plus up to 64 steps; loosely, for a loaded machine.
     if elapsed > 20_000.0 {
         return Err(JsValue::from_str(&format!("step(1e12) took {elapsed} ms")));
     }
@@ -396,6 +396,45 @@ fn a_scenario_that_is_not_an_object_is_named() -> TestResult {
         if messages.length() != 1 || first != want {
             return Err(JsValue::from_str(&format!("{expr}: {first:?}")));
         }
+    }
+    Ok(())
+}
+
+/// A call of fewer steps than the clock's period is bounded too when each
+/// step is slow: tangent-bug's 37 rays through a knot of 10 000 wall
+/// vertices within its 1000 m range take milliseconds per step (3.7 ms in
+/// the release module, far more in this debug build), and `step(200)` ran
+/// all 200 without a look at the clock (a knot of 100 000 vertices: 50 ms
+/// per step, 13 s for the first 256).
+#[wasm_bindgen_test]
+fn slow_steps_are_bounded_from_the_first_one() -> TestResult {
+    let scenario = eval(
+        "(() => { let seed = 1; const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+           const obstacles = [];
+           for (let k = 0; k < 5; k++) {
+             const points = [];
+             for (let i = 0; i < 2000; i++) points.push([5 + rnd(), 5 + rnd()]);
+             obstacles.push({type: 'wall', points, thickness: 0.01});
+           }
+           return {version: 1, start: [0, 0], goal: [20, 20], obstacles, sensor: {range: 1000}}; })()",
+    )?;
+    let mut sim = Simulation::new(
+        scenario,
+        JsValue::from_str("tangent-bug"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)?;
+    let started = js_sys::Date::now();
+    let done = sim.step(JsValue::from(200)).map_err(JsValue::from)?;
+    let elapsed = js_sys::Date::now() - started;
+    web_sys_log(&format!(
+        "knot: step(200) did {done} in {elapsed:.0} ms (debug wasm)"
+    ));
+    if sim.status() != "running" || !(1.0..200.0).contains(&done) || elapsed > 15_000.0 {
+        return Err(JsValue::from_str(&format!(
+            "step(200) did {done} steps in {elapsed} ms, status {}",
+            sim.status()
+        )));
     }
     Ok(())
 }

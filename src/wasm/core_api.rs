@@ -27,9 +27,12 @@ const MAX_FIELD_MILLISECONDS: f64 = 2000.0;
 /// millisecond (10⁷ of them are allowed) ran for hours and froze the page.
 const MAX_STEP_MILLISECONDS: f64 = 1000.0;
 
-/// Steps between two looks at the clock in [`Simulation::step`]: a call of
-/// fewer steps never reads it.
-const STEP_CLOCK_EVERY: u32 = 256;
+/// Most steps between two looks at the clock in [`Simulation::step`]; the
+/// first looks come after 1, 2, 4, … steps, so that a world whose steps take
+/// 50 ms (tangent-bug in a knot of 100 000 wall vertices within its range)
+/// stops near the limit too (with looks every 256 steps, such a call took
+/// 13 s). A call of one step never reads the clock.
+const STEP_CLOCK_EVERY: u32 = 64;
 
 /// A number argument; `default` when `undefined` (and there is one).
 #[inline(never)]
@@ -331,22 +334,19 @@ impl Simulation {
             .into());
         }
         let mut done = 0.0;
-        // Read only by a call long enough to reach the first look.
-        let started = if n >= f64::from(STEP_CLOCK_EVERY) {
-            js_sys::Date::now()
-        } else {
-            0.0
-        };
-        let mut since_clock = 0;
+        let timed = n >= 2.0;
+        let started = if timed { js_sys::Date::now() } else { 0.0 };
+        let (mut since_clock, mut next_look) = (0, 1);
         while done < n.floor() && self.inner.status() == Status::Running {
             self.inner.step();
             done += 1.0;
             since_clock += 1;
-            if since_clock == STEP_CLOCK_EVERY {
-                since_clock = 0;
+            if timed && since_clock == next_look {
                 if js_sys::Date::now() - started > MAX_STEP_MILLISECONDS {
                     break;
                 }
+                since_clock = 0;
+                next_look = (2 * next_look).min(STEP_CLOCK_EVERY);
             }
         }
         Ok(done)
