@@ -313,10 +313,9 @@ impl Simulation {
     }
 
     /// Advances up to `n` steps (1 when omitted), stopping early when the
-    /// run finishes or after about [`MAX_STEP_MILLISECONDS`] of stepping
-    /// (at least one step is done; call again to go on); returns the
-    /// number of steps done. The steps are the same however they are
-    /// split into calls.
+    /// run finishes or after about 1 s of stepping (at least one step is
+    /// done; call again to go on); returns the number of steps done. The
+    /// steps are the same however they are split into calls.
     ///
     /// # Errors
     /// `n` negative or NaN.
