@@ -432,6 +432,66 @@ fn importer_options_and_headers_found_by_probing() {
 /// there as it was (it was truncated) and no partial trace; a trace that
 /// succeeds replaces it, and one to a device (`/dev/null`) is written there.
 #[test]
+fn failed_experiments_lose_no_file() {
+    // RESULTS.md and the figures already there are kept when writing them
+    // fails (here: a file-size limit below a figure's size).
+    let dir = scratch("experiments-keep");
+    let figures = dir.join("figures");
+    std::fs::create_dir_all(&figures).unwrap();
+    let kept = [
+        "RESULTS.md",
+        "figures/blocks-n.svg",
+        "figures/blocks-d.svg",
+        "figures/blocks-angle.svg",
+    ];
+    for name in kept {
+        std::fs::write(dir.join(name), "precious\n").unwrap();
+    }
+    let limited = Command::new("sh")
+        .arg("-c")
+        .arg(r#"trap '' XFSZ; ulimit -f 16; exec "$0" "$@""#)
+        .arg(env!("CARGO_BIN_EXE_munav"))
+        .args(["experiments", "--quick", "--family", "blocks", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&limited.stderr);
+    assert_eq!(limited.status.code(), Some(2), "stderr: {err}");
+    let last = err.trim_end().lines().last().unwrap_or_default();
+    assert!(last.contains("cannot write"), "{last:?}");
+    for name in kept {
+        assert_eq!(
+            std::fs::read_to_string(dir.join(name)).unwrap(),
+            "precious\n",
+            "{name}"
+        );
+    }
+    let left: Vec<_> = std::fs::read_dir(&figures)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(left.len(), 3, "{left:?}");
+    // Without the limit, every file is replaced.
+    let o = munav(&[
+        "experiments",
+        "--quick",
+        "--family",
+        "blocks",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for name in kept {
+        assert_ne!(
+            std::fs::read_to_string(dir.join(name)).unwrap(),
+            "precious\n",
+            "{name}"
+        );
+    }
+}
+
+#[test]
 fn a_failed_trace_loses_no_file() {
     let dir = scratch("trace-keep");
     let scenario = dir.join("s.json");
