@@ -1331,18 +1331,25 @@ pub const MOTION_PATH_POINTS: usize = 256;
 /// naming `field`.
 fn check_vector(field: &str, v: [f64; 2]) -> Result<(), ScenarioError> {
     for x in v {
-        if !x.is_finite() {
-            return Err(ScenarioError::NotFinite {
-                field: field.to_owned(),
-            });
-        }
-        if x.abs() > crate::scenario::limits::MAX_COORDINATE {
-            return Err(ScenarioError::OutOfRange {
-                field: field.to_owned(),
-                problem: "coordinates must be within ±1e6 m".to_owned(),
-                value: x,
-            });
-        }
+        check_coordinate(field, x)?;
+    }
+    Ok(())
+}
+
+/// A coordinate or shift `x` (m) given as `field`: finite and within the
+/// format's coordinate limit.
+pub(crate) fn check_coordinate(field: &str, x: f64) -> Result<(), ScenarioError> {
+    if !x.is_finite() {
+        return Err(ScenarioError::NotFinite {
+            field: field.to_owned(),
+        });
+    }
+    if x.abs() > crate::scenario::limits::MAX_COORDINATE {
+        return Err(ScenarioError::OutOfRange {
+            field: field.to_owned(),
+            problem: "coordinates must be within ±1e6 m".to_owned(),
+            value: x,
+        });
     }
     Ok(())
 }

@@ -743,7 +743,22 @@ fn live_edits_and_drawing_in_a_dynamic_world() -> TestResult {
         sim.push_robot(JsValue::from(f64::NAN), JsValue::from(0.0))
             .unwrap_err(),
     );
-    assert!(e.starts_with("by:"), "{e}");
+    assert!(e.starts_with("dx:"), "{e}");
+    // Each shift argument is named: not finite, or beyond the coordinate limit.
+    let e = message(
+        sim.move_obstacle(
+            JsValue::from(0.0),
+            JsValue::from(0.0),
+            JsValue::from(f64::INFINITY),
+        )
+        .unwrap_err(),
+    );
+    assert!(e.starts_with("dy:"), "{e}");
+    let e = message(
+        sim.push_robot(JsValue::from(0.0), JsValue::from(2e6))
+            .unwrap_err(),
+    );
+    assert!(e.starts_with("dy:") && e.contains("1e6"), "{e}");
     let e = message(
         sim.push_robot(JsValue::from_str("1"), JsValue::from(0.0))
             .unwrap_err(),

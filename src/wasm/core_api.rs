@@ -44,6 +44,19 @@ fn number_arg(value: &JsValue, name: &str, default: Option<f64>) -> Result<f64, 
     }
 }
 
+/// The shift arguments `dx`, `dy` (world frame, m) of `moveObstacle` and
+/// `pushRobot`, each refused by its own name when it is not a finite number
+/// within the format's coordinate limit.
+#[inline(never)]
+fn shift_args(dx: &JsValue, dy: &JsValue) -> Result<[f64; 2], ScenarioError> {
+    let mut by = [0.0; 2];
+    for (k, (value, name)) in [(dx, "dx"), (dy, "dy")].into_iter().enumerate() {
+        by[k] = number_arg(value, name, None)?;
+        crate::sim::check_coordinate(name, by[k])?;
+    }
+    Ok(by)
+}
+
 /// A whole-number argument in `0..=max`.
 #[inline(never)]
 fn index_arg(value: &JsValue, name: &str, max: f64) -> Result<u32, ScenarioError> {
@@ -558,8 +571,9 @@ impl Simulation {
     /// with it; the scenario keeps the edit.
     ///
     /// # Errors
-    /// `index` not one of the scenario's obstacles, `dx`/`dy` not finite
-    /// numbers, or the moved obstacle's problem; nothing changes then.
+    /// `index` not one of the scenario's obstacles, `dx`/`dy` (each named)
+    /// not finite numbers within ±1e6 m, or the moved obstacle's problem;
+    /// nothing changes then.
     #[wasm_bindgen(js_name = moveObstacle)]
     pub fn move_obstacle(
         &mut self,
@@ -568,7 +582,7 @@ impl Simulation {
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
     ) -> Result<(), JsError> {
         let i = index_arg(&index, "index", f64::from(u32::MAX))?;
-        let by = [number_arg(&dx, "dx", None)?, number_arg(&dy, "dy", None)?];
+        let by = shift_args(&dx, &dy)?;
         Ok(self.inner.move_obstacle(i as usize, by)?)
     }
 
@@ -578,14 +592,14 @@ impl Simulation {
     /// has finished.
     ///
     /// # Errors
-    /// `dx`/`dy` not finite numbers.
+    /// `dx`/`dy` (each named) not finite numbers within ±1e6 m.
     #[wasm_bindgen(js_name = pushRobot)]
     pub fn push_robot(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
     ) -> Result<(), JsError> {
-        let by = [number_arg(&dx, "dx", None)?, number_arg(&dy, "dy", None)?];
+        let by = shift_args(&dx, &dy)?;
         Ok(self.inner.push_robot(by)?)
     }
 
