@@ -9,7 +9,7 @@
     reason = "a test fails by panicking"
 )]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use munav::Scenario;
@@ -33,6 +33,29 @@ fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("munav-cli-maps-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+/// `munav ARGS` with the file-size limit at `blocks` (`ulimit -f`): a write
+/// past it fails (EFBIG) instead of stopping the process.
+fn munav_with_file_limit(blocks: u32, args: &[&str]) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            r#"trap '' XFSZ; ulimit -f {blocks}; exec "$0" "$@""#
+        ))
+        .arg(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The names of the entries of `dir`.
+fn names_in(dir: &Path) -> Vec<std::ffi::OsString> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name())
+        .collect()
 }
 
 fn assert_refused(o: &Output, needle: &str) {
@@ -447,14 +470,11 @@ fn failed_experiments_lose_no_file() {
     for name in kept {
         std::fs::write(dir.join(name), "precious\n").unwrap();
     }
-    let limited = Command::new("sh")
-        .arg("-c")
-        .arg(r#"trap '' XFSZ; ulimit -f 16; exec "$0" "$@""#)
-        .arg(env!("CARGO_BIN_EXE_munav"))
-        .args(["experiments", "--quick", "--family", "blocks", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
+    let out = dir.to_str().unwrap();
+    let limited = munav_with_file_limit(
+        16,
+        &["experiments", "--quick", "--family", "blocks", "--out", out],
+    );
     let err = String::from_utf8_lossy(&limited.stderr);
     assert_eq!(limited.status.code(), Some(2), "stderr: {err}");
     let last = err.trim_end().lines().last().unwrap_or_default();
@@ -466,21 +486,10 @@ fn failed_experiments_lose_no_file() {
             "{name}"
         );
     }
-    let left: Vec<_> = std::fs::read_dir(&figures)
-        .unwrap()
-        .filter_map(Result::ok)
-        .map(|e| e.file_name())
-        .collect();
+    let left = names_in(&figures);
     assert_eq!(left.len(), 3, "{left:?}");
     // Without the limit, every file is replaced.
-    let o = munav(&[
-        "experiments",
-        "--quick",
-        "--family",
-        "blocks",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
+    let o = munav(&["experiments", "--quick", "--family", "blocks", "--out", out]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for name in kept {
         assert_ne!(
@@ -509,31 +518,14 @@ fn a_failed_trace_loses_no_file() {
 
     let trace = dir.join("t.csv");
     std::fs::write(&trace, "precious\n").unwrap();
-    let limited = Command::new("sh")
-        .arg("-c")
-        .arg(r#"trap '' XFSZ; ulimit -f 1; exec "$0" "$@""#)
-        .arg(env!("CARGO_BIN_EXE_munav"))
-        .args(["run", s, "--algo", "munav", "--trace"])
-        .arg(&trace)
-        .output()
-        .unwrap();
+    let t = trace.to_str().unwrap();
+    let limited = munav_with_file_limit(1, &["run", s, "--algo", "munav", "--trace", t]);
     assert_refused(&limited, "--trace");
     assert_eq!(std::fs::read_to_string(&trace).unwrap(), "precious\n");
-    let left: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(Result::ok)
-        .map(|e| e.file_name())
-        .collect();
+    let left = names_in(&dir);
     assert_eq!(left.len(), 2, "{left:?}");
 
-    let o = munav(&[
-        "run",
-        s,
-        "--algo",
-        "munav",
-        "--trace",
-        trace.to_str().unwrap(),
-    ]);
+    let o = munav(&["run", s, "--algo", "munav", "--trace", t]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
         std::fs::read_to_string(&trace)

@@ -135,7 +135,7 @@ fn run_traced(
     bar: &indicatif::ProgressBar,
 ) -> Result<Outcome, Refused> {
     let at = |e: std::io::Error| Refused(format!("--trace {:?}: {e}", path.display().to_string()));
-    let target = match std::fs::metadata(path) {
+    match std::fs::metadata(path) {
         Ok(m) if m.is_dir() => {
             return Err(at(std::io::Error::from(std::io::ErrorKind::IsADirectory)));
         }
@@ -146,22 +146,10 @@ fn run_traced(
                 .map_err(at)?;
             return write_trace(sim, max_steps, dt, file, bar).map_err(at);
         }
-        // Through a symbolic link, the file it names is replaced.
-        Ok(_) => std::fs::canonicalize(path).map_err(at)?,
-        Err(_) => path.to_path_buf(),
-    };
-    let name = target.file_name().unwrap_or_default().to_string_lossy();
-    let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
-    let written = std::fs::File::create_new(&temp)
-        .and_then(|file| write_trace(sim, max_steps, dt, file, bar))
-        .and_then(|outcome| {
-            std::fs::rename(&temp, &target)?;
-            Ok(outcome)
-        });
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temp);
+        _ => {}
     }
-    written.map_err(at)
+    munav::analysis::replace_file(path, |file| write_trace(sim, max_steps, dt, file, bar))
+        .map_err(at)
 }
 
 /// [`run_traced`]'s rows, written to `file`.

@@ -270,19 +270,14 @@ fn check_family(family: Option<&str>) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes `text` to `path` through a temporary file beside it, renamed over
-/// it once complete: a write that fails (a full disk) leaves the file that
-/// was there as it was, and no partial one. Through a symbolic link, the
-/// file it names is replaced.
+/// Writes `text` to `path` through a temporary file beside it
+/// ([`crate::analysis::replace_file`]): a failed write keeps the file that
+/// was there.
 fn write_file(path: &Path, text: &str) -> Result<(), String> {
-    let target = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
-    let name = target.file_name().unwrap_or_default().to_string_lossy();
-    let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
-    let written = std::fs::write(&temp, text).and_then(|()| std::fs::rename(&temp, &target));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
-    written.map_err(|e| format!("cannot write {}: {e}", path.display()))
+    crate::analysis::replace_file(path, |mut file| {
+        std::io::Write::write_all(&mut file, text.as_bytes())
+    })
+    .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// Runs the harness and writes `RESULTS.md` and `figures/*.svg` into
