@@ -261,9 +261,24 @@ pub fn within_sensed_disc(
     speed: f64,
     dt: f64,
 ) -> Vector2<f64> {
-    let rho = obstacle.map_or(range, |r| r.norm().min(range));
+    let sensed = obstacle.map(|r| (r, r.norm()));
+    within_sensed_disc_measured(v, v.norm(), sensed, range, radius, speed, dt)
+}
+
+/// [`within_sensed_disc`] given the lengths it needs: `norm` = |v| and the
+/// reading with its range |r|, for a controller that has computed them
+/// already (the same bits as computing them here).
+pub(crate) fn within_sensed_disc_measured(
+    v: Vector2<f64>,
+    norm: f64,
+    obstacle: Option<(Vector2<f64>, f64)>,
+    range: f64,
+    radius: f64,
+    speed: f64,
+    dt: f64,
+) -> Vector2<f64> {
+    let rho = obstacle.map_or(range, |(_, rho)| rho.min(range));
     let allowed = rho - radius - STEP_CLEARANCE;
-    let norm = v.norm();
     let step = norm.min(speed) * dt;
     // A step that fits (or a NaN, left to the simulation's checks).
     if step <= allowed || step.is_nan() {
@@ -283,8 +298,8 @@ pub fn within_sensed_disc(
     // from the closest point, the only one known, is taken then.
     let edge = (rho - radius - crate::world::CONTACT_MARGIN).max(STEP_CLEARANCE);
     let away = match obstacle {
-        Some(r) if r.norm() > 0.0 && dt > 0.0 => {
-            let away = -r / r.norm();
+        Some((r, rho)) if rho > 0.0 && dt > 0.0 => {
+            let away = -r / rho;
             away * v.dot(&away).max(0.0).min(speed).min(edge / dt)
         }
         _ => Vector2::zeros(),

@@ -1669,12 +1669,18 @@ pub fn wrap_angle(angle: f64) -> f64 {
 /// assert_eq!(potential(1.5, 1.0), 0.0);
 /// ```
 pub fn potential(rho: f64, rho_max: f64) -> f64 {
+    potential_inverted(rho, rho_max, 1.0 / rho_max)
+}
+
+/// [`potential`] given `inv_rho_max` = 1/ρmax (1/m), which a controller
+/// computes once.
+fn potential_inverted(rho: f64, rho_max: f64, inv_rho_max: f64) -> f64 {
     if rho.is_nan() || rho > rho_max {
         return 0.0;
     }
     // `rho.max(MIN_RHO)` for a non-NaN ρ, as one comparison.
     let rho = if rho < MIN_RHO { MIN_RHO } else { rho };
-    let d = 1.0 / rho - 1.0 / rho_max;
+    let d = 1.0 / rho - inv_rho_max;
     d * d
 }
 
@@ -1865,6 +1871,53 @@ fn atan2(y: f64, x: f64) -> f64 {
     }
 }
 
+/// The noise variance σ̂² (m²) at or below which [`MuNav::range_gain`]'s
+/// Kalman gain for process noise `q` (m) is at least its `cap`, so that the
+/// gain is the cap without computing it: K(λ) = λ(√(λ² + 4) − λ)/2 solves
+/// K²/(1 − K) = λ², which increases with K, so K ≥ cap exactly where
+/// λ² = q²/σ̂² ≥ cap²/(1 − cap), i.e. σ̂² ≤ q²(1 − cap)/cap². The bound
+/// is lowered by 10⁻⁶ of itself: λ is then above the exact limit by
+/// 5·10⁻⁷ of itself, which moves K by at least 5·10⁻⁷·2(1 − K)/(2 − K)
+/// of itself (K's elasticity in λ), above 10⁻⁹ for a cap up to 0.99 and
+/// far beyond the few roundings of the gain's formula, so the formula
+/// would give at least the cap too. A cap above 0.99 (a step longer than
+/// a hundred filter time constants), where that margin shrinks towards
+/// the rounding, or a degenerate `q`, gets 0: only σ̂² ≤ 0 is the cap
+/// then, as without this bound.
+/// `v.norm() < limit`, to the last bit, mostly without the square root:
+/// |v|² (as computed) more than 10⁻⁹ of itself away from limit² decides
+/// it, since the rounding of either square and of the root moves them by
+/// a few 10⁻¹⁶ of themselves (nalgebra's norm is the root of the same
+/// |v|²); only in between is the root taken. (NaN and infinite arguments,
+/// and a limit ≤ 0 below |v|², go to the root too.)
+fn within_length(v: Vector2<f64>, limit: f64) -> bool {
+    let (n2, l2) = (v.norm_squared(), limit * limit);
+    if n2 < l2 * (1.0 - 1e-9) && limit > 0.0 && l2 <= f64::MAX {
+        true
+    } else if n2 > l2 * (1.0 + 1e-9) && n2 <= f64::MAX {
+        false
+    } else {
+        v.norm() < limit
+    }
+}
+
+/// The steady-state Kalman gain `K = λ(√(λ² + 4) − λ)/2`, λ = q/σ̂, of a
+/// range that the prediction misses by `q` (m) per step, measured with
+/// noise variance `var` = σ̂² > 0 (m²); written without the cancellation
+/// that makes it 0 instead of ≈ 1 for a large λ (σ̂ ≈ 0, no noise).
+fn kalman_gain(q: f64, var: f64) -> f64 {
+    let l = q / var.sqrt();
+    2.0 * l / ((l * l + 4.0).sqrt() + l)
+}
+
+fn range_quiet_var(q: f64, cap: f64) -> f64 {
+    if !(cap > 0.0 && cap <= 0.99 && positive_finite(q)) {
+        return 0.0;
+    }
+    let bound = q * q * (1.0 - cap) / (cap * cap) * (1.0 - 1e-6);
+    if positive_finite(bound) { bound } else { 0.0 }
+}
+
 /// `x.is_finite() && x > 0.0`, written as the two comparisons `0 < x ≤
 /// f64::MAX` (a NaN fails both): the compiler turns `is_finite`, or
 /// `x < ∞`, into a float-class test of about fifteen integer instructions.
@@ -1919,6 +1972,18 @@ pub fn ul_gain(xi: f64, ratio: f64) -> f64 {
     }
     1.0 + (ratio - 1.0) * (1.0 - math::exp(-xi / UL_GAIN_SCALE))
 }
+
+/// An argument ξ of [`ul_gain`] above which F(ξ) is at least every other
+/// F (rad): 701·ξs, so that the computed −ξ/ξs is below −700 (its rounding
+/// moves it by 10⁻¹³ at most), where `1 − exp(−ξ/ξs)` rounds to 1.
+const F_SATURATED: f64 = 701.0 * UL_GAIN_SCALE;
+
+/// A difference ξ − η (rad) at or above which F(ξ) ≥ F(η) as computed:
+/// 2·10⁻⁶·ξs, so that the computed quotients −η/ξs and −ξ/ξs (each within
+/// 10⁻¹³ of its exact value below [`F_SATURATED`], and ξ − η computed
+/// within 10⁻¹⁶ of itself) differ by more than 10⁻⁶, which libm's exp
+/// (error < 1 ulp) cannot reverse.
+const F_ORDER_MARGIN: f64 = 2e-6 * UL_GAIN_SCALE;
 
 /// The normal motion law (4), F_R (m/s): `[Wg·g + Wt·t + Wf·f]·Vref`.
 pub fn normal_law(
@@ -2380,8 +2445,14 @@ struct Fixed {
     /// filter's gain (m).
     noise_fraction: f64,
     range_model_step: f64,
+    /// A noise variance σ̂² (m²) at or below which the range filter's
+    /// Kalman gain is provably at its cap, `range_fraction` (see
+    /// [`MuNav::range_gain`]).
+    range_quiet_var: f64,
     /// Rule 3's `ratio = ULmax/UL0`.
     ul_ratio: f64,
+    /// `1/ρmax` (1/m), as the potential (1) computes it.
+    inv_rho_max: f64,
 }
 
 impl Fixed {
@@ -2391,7 +2462,9 @@ impl Fixed {
             range_fraction: dt / (RANGE_FILTER_TIME + dt),
             noise_fraction: dt / (RANGE_NOISE_TIME + dt),
             range_model_step: RANGE_MODEL_RATE * dt,
+            range_quiet_var: range_quiet_var(RANGE_MODEL_RATE * dt, dt / (RANGE_FILTER_TIME + dt)),
             ul_ratio: params.ul_max / params.ul0,
+            inv_rho_max: 1.0 / params.rho_max,
         }
     }
 }
@@ -2444,8 +2517,7 @@ impl FrameChange {
         shift: Vector2::new(0.0, 0.0),
     };
 
-    fn of(v: Vector2<f64>, v_ref: f64, dt: f64) -> FrameChange {
-        let speed = v.norm();
+    fn of(v: Vector2<f64>, speed: f64, v_ref: f64, dt: f64) -> FrameChange {
         if !(speed > 1e-9 && speed <= f64::MAX) {
             return FrameChange::NONE;
         }
@@ -2851,7 +2923,7 @@ impl MuNav {
             return;
         };
         let (a, ga) = (self.carried(a), self.turned(ga));
-        if a.norm() < PARALLAX_BASELINE_RANGES * self.params.rho_max {
+        if within_length(a, PARALLAX_BASELINE_RANGES * self.params.rho_max) {
             self.parallax_anchor = Some((a, ga));
             return;
         }
@@ -2883,9 +2955,9 @@ impl MuNav {
     /// Records the command `v` (F_R, m/s) just issued as the change of
     /// frame the next step carries its estimates by; only where an
     /// extension carries one (the paper's algorithm carries nothing).
-    fn set_command(&mut self, v: Vector2<f64>) {
+    fn set_command(&mut self, v: Vector2<f64>, speed: f64) {
         if self.carries_frame {
-            self.frame = FrameChange::of(v, self.params.v_ref, self.dt);
+            self.frame = FrameChange::of(v, speed, self.params.v_ref, self.dt);
         }
     }
 
@@ -2902,10 +2974,9 @@ impl MuNav {
     /// [`RANGE_FILTER_RESET_ANGLE`] away from the prediction (another
     /// obstacle point became the closest). No reading (or a degenerate
     /// one) resets the filter.
-    fn smoothed(&mut self, reading: Option<Vector2<f64>>) -> Option<Vector2<f64>> {
+    fn smoothed(&mut self, reading: Option<(Vector2<f64>, f64)>) -> Option<Vector2<f64>> {
         match reading {
-            Some(r) if positive_finite(r.norm()) => {
-                let rho = r.norm();
+            Some((r, rho)) if positive_finite(rho) => {
                 let filtered = match self.r_smooth {
                     None => rho,
                     Some(prev) => {
@@ -2939,7 +3010,7 @@ impl MuNav {
             _ => {
                 self.r_smooth = None;
                 self.range_innovation = None;
-                reading
+                reading.map(|(r, _)| r)
             }
         }
     }
@@ -2969,13 +3040,12 @@ impl MuNav {
             self.range_noise_var += b * (0.5 * d * d - self.range_noise_var);
         }
         let cap = self.fixed.range_fraction;
-        if self.range_noise_var.is_nan() || self.range_noise_var <= 0.0 {
+        // No noise worth slowing for (σ̂² ≤ 0 included): the gain below
+        // would be at least the cap (a noise-free run's every step).
+        if self.range_noise_var.is_nan() || self.range_noise_var <= self.fixed.range_quiet_var {
             return (cap, false);
         }
-        let l = self.fixed.range_model_step / self.range_noise_var.sqrt();
-        // λ(√(λ² + 4) − λ)/2, written without the cancellation that makes
-        // it 0 instead of ≈ 1 for a large λ (σ̂ ≈ 0, no noise).
-        let gain = 2.0 * l / ((l * l + 4.0).sqrt() + l);
+        let gain = kalman_gain(self.fixed.range_model_step, self.range_noise_var);
         if gain < cap {
             (gain, true)
         } else {
@@ -2994,17 +3064,21 @@ impl MuNav {
     /// differ by a factor above 1 + 10⁻⁶, which libm's exp (error < 1 ulp,
     /// FreeBSD's e_exp.c) cannot reverse, and every other operation of F
     /// rounds monotonically (ratio ≥ 1, validated). Both are computed only
-    /// within that margin of each other.
+    /// within that margin of each other. The tests are made on ξ and η
+    /// themselves, with the margins scaled by ξs and widened ([`F_SATURATED`],
+    /// [`F_ORDER_MARGIN`]) past the rounding of the quotients −ξ/ξs that F
+    /// computes, so that they take no division.
     fn rule3_gain(&mut self, alpha: f64, ratio: f64) -> f64 {
         let beta = self.beta;
-        let (x_alpha, x_beta) = (-alpha / UL_GAIN_SCALE, -beta / UL_GAIN_SCALE);
         let alpha_dominates = beta.is_nan()
             || beta <= 0.0
-            || (alpha > 0.0 && (x_alpha < -700.0 || x_beta >= x_alpha + 1e-6));
+            || (alpha > 0.0 && (alpha > F_SATURATED || alpha - beta >= F_ORDER_MARGIN));
         if !alpha_dominates {
             // β > 0 here.
-            let beta_dominates =
-                alpha.is_nan() || alpha <= 0.0 || x_beta < -700.0 || x_alpha >= x_beta + 1e-6;
+            let beta_dominates = alpha.is_nan()
+                || alpha <= 0.0
+                || beta > F_SATURATED
+                || beta - alpha >= F_ORDER_MARGIN;
             if beta_dominates {
                 return ul_gain(beta, ratio);
             }
@@ -3136,7 +3210,12 @@ impl MuNav {
 
     /// One step of the detectors and the rules; returns the velocity in F_R
     /// (m/s). Separated from [`Controller::step`] only to name the pieces.
-    fn update(&mut self, percept: &Percept, rng: &mut ChaCha8Rng) -> Vector2<f64> {
+    fn update(
+        &mut self,
+        percept: &Percept,
+        sensed: Option<(Vector2<f64>, f64)>,
+        rng: &mut ChaCha8Rng,
+    ) -> Vector2<f64> {
         // The flags are read where used (copying all eight is not free).
         let dt = self.dt;
 
@@ -3159,12 +3238,20 @@ impl MuNav {
         }
         let mut obstacle = self.reading(percept.obstacle, self.params.extensions.hold_dropouts);
         if self.params.extensions.smooth_range {
-            obstacle = self.smoothed(obstacle);
+            // The reading with its range: the sensed one's, computed once
+            // per step, unless a held reading replaced it.
+            let measured = match (obstacle, sensed) {
+                (Some(_), Some(sensed)) => Some(sensed),
+                _ => obstacle.map(|r| (r, r.norm())),
+            };
+            obstacle = self.smoothed(measured);
         }
         let f = repulsive_direction(obstacle, self.params.rho_max);
         let sensed = f != Vector2::zeros();
         let u = match obstacle {
-            Some(r) if sensed => potential(r.norm(), self.params.rho_max),
+            Some(r) if sensed => {
+                potential_inverted(r.norm(), self.params.rho_max, self.fixed.inv_rho_max)
+            }
             _ => 0.0,
         };
         let gamma = atan2(g.y, g.x);
@@ -3391,21 +3478,30 @@ impl Controller for MuNav {
     }
 
     fn step(&mut self, input: &Percept, rng: &mut ChaCha8Rng) -> Decision {
-        let mut v = self.update(input, rng);
+        // The reading's range and the command's speed are each computed
+        // once, for the filters, the disc and the frame change.
+        let sensed = input.obstacle.map(|r| (r, r.norm()));
+        let mut v = self.update(input, sensed, rng);
         v = self.within_free_disc(v);
-        v = crate::control::within_sensed_disc(
+        let speed = v.norm();
+        let fitted = crate::control::within_sensed_disc_measured(
             v,
-            input.obstacle,
+            speed,
+            sensed,
             self.sensor_range,
             self.body_radius,
             self.speed_limit,
             self.dt,
         );
         // Both components finite (|c| ≤ f64::MAX fails for ±∞ and NaN).
-        if !(v.x.abs() <= f64::MAX && v.y.abs() <= f64::MAX) {
-            v = Vector2::zeros();
-        }
-        self.set_command(v);
+        let (v, speed) = if !(fitted.x.abs() <= f64::MAX && fitted.y.abs() <= f64::MAX) {
+            (Vector2::zeros(), 0.0)
+        } else if fitted == v {
+            (v, speed)
+        } else {
+            (fitted, fitted.norm())
+        };
+        self.set_command(v, speed);
         Decision::Move(v)
     }
 
@@ -3506,7 +3602,7 @@ mod tests {
         for _ in 0..20_000 {
             let v = Vector2::new(pick(&mut rng), pick(&mut rng));
             let r = Vector2::new(pick(&mut rng), pick(&mut rng));
-            let frame = FrameChange::of(v, 0.5, 0.1);
+            let frame = FrameChange::of(v, v.norm(), 0.5, 0.1);
             let speed = v.norm();
             let want = if speed > 1e-9 {
                 let (c, s) = (v.x / speed, v.y / speed);
@@ -3579,6 +3675,30 @@ mod tests {
         let mean = gains.iter().sum::<f64>() / gains.len() as f64;
         assert!(mean > 0.08 && mean < 0.12, "mean gain {mean}");
         Ok(())
+    }
+
+    #[test]
+    fn the_quiet_variance_bounds_the_capped_gain() {
+        for dt in [1e-4, 0.01, 0.05, 0.1, 0.5, 2.0, 10.0, 1e3] {
+            let (q, cap) = (RANGE_MODEL_RATE * dt, dt / (RANGE_FILTER_TIME + dt));
+            let quiet = range_quiet_var(q, cap);
+            if cap > 0.99 {
+                assert_eq!(quiet, 0.0, "dt {dt}");
+                continue;
+            }
+            // At and below the bound the formula gives at least the cap;
+            // a little above it, less: the bound is within 10⁻⁵ of the
+            // exact limit, not merely safe.
+            for k in 0..200 {
+                let var = quiet * (1.0 - k as f64 * 1e-3);
+                if var > 0.0 {
+                    assert!(kalman_gain(q, var) >= cap, "dt {dt}, var {var}");
+                }
+            }
+            assert!(kalman_gain(q, quiet * (1.0 + 1e-5)) < cap, "dt {dt}");
+        }
+        assert_eq!(range_quiet_var(f64::NAN, 0.5), 0.0);
+        assert_eq!(range_quiet_var(0.01, f64::NAN), 0.0);
     }
 
     #[test]
@@ -3940,7 +4060,7 @@ mod tests {
     #[test]
     fn parallax_finds_the_goal_distance_from_the_robots_own_motion() -> Result<(), ScenarioError> {
         let mut nav = MuNav::new(Params::default())?;
-        nav.set_command(Vector2::new(0.5, 0.0));
+        nav.set_command(Vector2::new(0.5, 0.0), 0.5);
         let goal = Vector2::new(3.0, 2.0);
         let mut checked = 0;
         for k in 0..60_u32 {
@@ -3962,7 +4082,7 @@ mod tests {
         assert_eq!(checked, 1);
         // Heading straight at the goal gives no parallax: the goal is far.
         let mut nav = MuNav::new(Params::default())?;
-        nav.set_command(Vector2::new(0.5, 0.0));
+        nav.set_command(Vector2::new(0.5, 0.0), 0.5);
         for _ in 0..60 {
             nav.parallax(Vector2::new(1.0, 0.0));
         }
