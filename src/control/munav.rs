@@ -1224,6 +1224,9 @@ pub const DEFAULT_ROUND_TOLERANCE: f64 = PI / 4.0;
 /// F has covered 63 % of its range at ξ = ξs. 4π is two loops' worth of α.
 pub const UL_GAIN_SCALE: f64 = 4.0 * PI;
 
+/// 1/ξs ([`UL_GAIN_SCALE`]), by which F's argument is multiplied.
+const UL_GAIN_SCALE_INV: f64 = 1.0 / UL_GAIN_SCALE;
+
 /// Longest time (s) a dropped obstacle reading is bridged by the previous
 /// one (extension `hold_dropouts`).
 pub const HOLD_TIME: f64 = 0.25;
@@ -1842,7 +1845,8 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
     if x.is_infinite() {
         return 1.0;
     }
-    1.0 / (1.0 + math::exp((ul - x) * lambda2) / x)
+    // 1/(1 + e/x) as x/(x + e): one division (an overflowing e gives 0).
+    x / (x + math::exp((ul - x) * lambda2))
 }
 
 /// 2⁶⁰: below this ratio |y|/x (with x·2⁶⁰ finite), [`atan2`] takes the
@@ -1970,16 +1974,17 @@ pub fn ul_gain(xi: f64, ratio: f64) -> f64 {
     if xi.is_nan() || xi <= 0.0 {
         return 1.0;
     }
-    1.0 + (ratio - 1.0) * (1.0 - math::exp(-xi / UL_GAIN_SCALE))
+    1.0 + (ratio - 1.0) * (1.0 - math::exp(xi * -UL_GAIN_SCALE_INV))
 }
 
 /// An argument ξ of [`ul_gain`] above which F(ξ) is at least every other
-/// F (rad): 701·ξs, so that the computed −ξ/ξs is below −700 (its rounding
-/// moves it by 10⁻¹³ at most), where `1 − exp(−ξ/ξs)` rounds to 1.
+/// F (rad): 701·ξs, so that the computed −ξ/ξs (the product of ξ and the
+/// rounded −1/ξs) is below −700 (its rounding moves it by 10⁻¹³ at most),
+/// where `1 − exp(−ξ/ξs)` rounds to 1.
 const F_SATURATED: f64 = 701.0 * UL_GAIN_SCALE;
 
 /// A difference ξ − η (rad) at or above which F(ξ) ≥ F(η) as computed:
-/// 2·10⁻⁶·ξs, so that the computed quotients −η/ξs and −ξ/ξs (each within
+/// 2·10⁻⁶·ξs, so that the computed −η/ξs and −ξ/ξs (each within
 /// 10⁻¹³ of its exact value below [`F_SATURATED`], and ξ − η computed
 /// within 10⁻¹⁶ of itself) differ by more than 10⁻⁶, which libm's exp
 /// (error < 1 ulp) cannot reverse.
@@ -2392,7 +2397,9 @@ pub struct MuNav {
     /// Whether an extension carries an estimate into the next frame
     /// (`hold_dropouts`, `smooth_range`, `smooth_bearing`, `near_goal`).
     carries_frame: bool,
-    goal_smooth: Option<Vector2<f64>>,
+    /// Extension `smooth_bearing`: the filtered γ (rad) and its unit
+    /// vector g (F_R).
+    goal_smooth: Option<(f64, Vector2<f64>)>,
     r_smooth: Option<Vector2<f64>>,
     /// Extension `smooth_range`: the mean square of the range filter's
     /// innovations (m²), its estimate of the range noise's variance.
@@ -2886,31 +2893,43 @@ impl MuNav {
         self.frame.carried(r)
     }
 
-    /// Extension `smooth_bearing`: the goal bearing `g` (unit, F_R)
-    /// low-pass filtered with time constant [`GAMMA_FILTER_TIME`] in a frame
-    /// carried by the robot's own commands: the previous estimate is turned
-    /// into the current F_R by the angle of the last command
-    /// ([`MuNav::turned`]), then moved towards the sensed bearing by the
-    /// filter's fraction of the (wrapped) difference. The frame's rotation
-    /// is taken out exactly, so only the noise is filtered, not the robot's
-    /// turns.
-    fn bearing_smoothed(&mut self, g: Vector2<f64>) -> Vector2<f64> {
-        let Some(prev) = self.goal_smooth else {
-            self.goal_smooth = Some(g);
-            return g;
+    /// Extension `smooth_bearing`: the goal bearing of the sensed `raw`
+    /// (F_R, nonzero and finite; its length does not matter) low-pass
+    /// filtered with time constant [`GAMMA_FILTER_TIME`] in a frame carried
+    /// by the robot's own commands, as its angle γ (rad, in (−π, π]) and
+    /// its unit vector g. The previous estimate is turned into the current
+    /// F_R by the angle of the last command ([`MuNav::turned`]), then moved
+    /// towards the sensed bearing by the filter's fraction of the (wrapped)
+    /// difference. The frame's rotation is taken out exactly, so only the
+    /// noise is filtered, not the robot's turns.
+    ///
+    /// The wrapped difference from the prediction to the sensed bearing,
+    /// in (−π, π], is the arctangent of their cross and dot products (at
+    /// any length of `raw`); g is the prediction turned by the filter's
+    /// fraction of it, and γ the prediction's angle (the previous γ less
+    /// the command's angle) plus that fraction: no arctangent of g itself.
+    fn bearing_smoothed(&mut self, raw: Vector2<f64>) -> (f64, Vector2<f64>) {
+        let Some((prev_gamma, prev)) = self.goal_smooth else {
+            let estimate = (atan2(raw.y, raw.x), raw / raw.norm());
+            self.goal_smooth = Some(estimate);
+            return estimate;
         };
-        let predicted = self.turned(prev);
-        let a = self.fixed.gamma_fraction;
-        // The wrapped angle from the prediction to g, in (−π, π], is the
-        // atan2 of their cross and dot products; the prediction (unit) is
-        // turned by the filter's fraction of it.
-        let cross = predicted.x * g.y - predicted.y * g.x;
-        let dot = predicted.x * g.x + predicted.y * g.y;
-        let (sin, cos) = math::sin_cos(a * atan2(cross, dot));
-        let from = predicted / predicted.norm();
-        let out = Vector2::new(cos * from.x - sin * from.y, sin * from.x + cos * from.y);
-        self.goal_smooth = Some(out);
-        out
+        let (predicted_gamma, from) = if self.frame.moved {
+            // The command's angle: the atan2 of its sine and cosine.
+            let turn = atan2(self.frame.y_axis.x, self.frame.x_axis.x);
+            let p = self.turned(prev);
+            (wrap_angle(prev_gamma - turn), p / p.norm())
+        } else {
+            (prev_gamma, prev)
+        };
+        let cross = from.x * raw.y - from.y * raw.x;
+        let dot = from.x * raw.x + from.y * raw.y;
+        let step = self.fixed.gamma_fraction * atan2(cross, dot);
+        let (sin, cos) = math::sin_cos(step);
+        let g = Vector2::new(cos * from.x - sin * from.y, sin * from.x + cos * from.y);
+        let estimate = (wrap_angle(predicted_gamma + step), g);
+        self.goal_smooth = Some(estimate);
+        estimate
     }
 
     /// Extension `near_goal`: carries the parallax anchor into the current
@@ -2961,8 +2980,9 @@ impl MuNav {
         }
     }
 
-    /// Extension `smooth_range`: the reading `r` (F_R, m) with its length
-    /// replaced by a first-order low-pass filter of the ranges (time
+    /// Extension `smooth_range`: the range of the reading `r` (F_R, m, given
+    /// with its length |r|) replaced by a first-order low-pass filter of the
+    /// ranges (time
     /// constant [`RANGE_FILTER_TIME`]) whose previous value is carried into
     /// the current F_R by the robot's own last command ([`MuNav::carried`]):
     /// the filter predicts the range the robot's motion makes, and filters
@@ -2973,8 +2993,9 @@ impl MuNav {
     /// reading when the reading's direction is more than
     /// [`RANGE_FILTER_RESET_ANGLE`] away from the prediction (another
     /// obstacle point became the closest). No reading (or a degenerate
-    /// one) resets the filter.
-    fn smoothed(&mut self, reading: Option<(Vector2<f64>, f64)>) -> Option<Vector2<f64>> {
+    /// one, whose |r| is returned) resets the filter. The reading's
+    /// direction is kept: only its range is filtered.
+    fn smoothed(&mut self, reading: Option<(Vector2<f64>, f64)>) -> Option<f64> {
         match reading {
             Some((r, rho)) if positive_finite(rho) => {
                 let filtered = match self.r_smooth {
@@ -3003,14 +3024,14 @@ impl MuNav {
                         }
                     }
                 };
-                let out = r * (filtered / rho);
-                self.r_smooth = Some(out);
-                Some(out)
+                // The filtered closest point, for the next step's prediction.
+                self.r_smooth = Some(r * (filtered / rho));
+                Some(filtered)
             }
             _ => {
                 self.r_smooth = None;
                 self.range_innovation = None;
-                reading.map(|(r, _)| r)
+                reading.map(|(_, rho)| rho)
             }
         }
     }
@@ -3066,8 +3087,8 @@ impl MuNav {
     /// rounds monotonically (ratio ≥ 1, validated). Both are computed only
     /// within that margin of each other. The tests are made on ξ and η
     /// themselves, with the margins scaled by ξs and widened ([`F_SATURATED`],
-    /// [`F_ORDER_MARGIN`]) past the rounding of the quotients −ξ/ξs that F
-    /// computes, so that they take no division.
+    /// [`F_ORDER_MARGIN`]) past the rounding of the −ξ/ξs that F computes,
+    /// so that they take no division.
     fn rule3_gain(&mut self, alpha: f64, ratio: f64) -> f64 {
         let beta = self.beta;
         let alpha_dominates = beta.is_nan()
@@ -3220,41 +3241,47 @@ impl MuNav {
         let dt = self.dt;
 
         // Definition 1: g, r, ρ, U, f, t; Definition 6: γ, φ, s(φ).
-        let g = {
-            let n = percept.goal_bearing.norm();
-            if positive_finite(n) {
-                percept.goal_bearing / n
-            } else {
-                Vector2::zeros()
-            }
-        };
-        let g = if self.params.extensions.smooth_bearing && g != Vector2::zeros() {
-            self.bearing_smoothed(g)
+        // g (unit, or zero for a degenerate bearing), γ, and sin γ (0 when
+        // g is zero, where γ = 0).
+        let raw = percept.goal_bearing;
+        let n2 = raw.norm_squared();
+        let (g, gamma, sin_gamma) = if !positive_finite(n2) {
+            (Vector2::zeros(), 0.0, 0.0)
+        } else if self.params.extensions.smooth_bearing {
+            let (gamma, g) = self.bearing_smoothed(raw);
+            (g, gamma, g.y)
         } else {
-            g
+            let g = raw / n2.sqrt();
+            (g, atan2(g.y, g.x), g.y / g.norm())
         };
         if self.params.extensions.near_goal && g != Vector2::zeros() {
             self.parallax(g);
         }
-        let mut obstacle = self.reading(percept.obstacle, self.params.extensions.hold_dropouts);
-        if self.params.extensions.smooth_range {
-            // The reading with its range: the sensed one's, computed once
-            // per step, unless a held reading replaced it.
-            let measured = match (obstacle, sensed) {
-                (Some(_), Some(sensed)) => Some(sensed),
-                _ => obstacle.map(|r| (r, r.norm())),
-            };
-            obstacle = self.smoothed(measured);
-        }
-        let f = repulsive_direction(obstacle, self.params.rho_max);
-        let sensed = f != Vector2::zeros();
-        let u = match obstacle {
-            Some(r) if sensed => {
-                potential_inverted(r.norm(), self.params.rho_max, self.fixed.inv_rho_max)
-            }
-            _ => 0.0,
+        // The reading r with its length |r|: the sensed one's, computed
+        // once per step, unless a held reading replaced it.
+        let obstacle = self.reading(percept.obstacle, self.params.extensions.hold_dropouts);
+        let measured = match (obstacle, sensed) {
+            (Some(_), Some(sensed)) => Some(sensed),
+            _ => obstacle.map(|r| (r, r.norm())),
         };
-        let gamma = atan2(g.y, g.x);
+        // ρ: |r|, or the range filter's estimate with `smooth_range`, which
+        // keeps r's direction. f (`repulsive_direction` of r at range ρ)
+        // and U (1).
+        let rho = if self.params.extensions.smooth_range {
+            self.smoothed(measured)
+        } else {
+            measured.map(|(_, norm)| norm)
+        };
+        let (f, u) = match (measured, rho) {
+            (Some((r, norm)), Some(rho))
+                if positive_finite(rho) && rho < self.params.rho_max && positive_finite(norm) =>
+            {
+                let u = potential_inverted(rho, self.params.rho_max, self.fixed.inv_rho_max);
+                (-r / norm, u)
+            }
+            _ => (Vector2::zeros(), 0.0),
+        };
+        let sensed = f != Vector2::zeros();
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
             self.choose_hand(f, false);
@@ -3292,12 +3319,6 @@ impl MuNav {
         }
         let ub_increment = d_gamma_filtered.abs() + self.params.epsilon * dt;
         self.alpha_ub += ub_increment;
-        // sin γ of the unit g (0 when g is zero, where γ = 0).
-        let sin_gamma = if g == Vector2::zeros() {
-            0.0
-        } else {
-            g.y / g.norm()
-        };
         self.beta += -sin_gamma * s * dt;
 
         // Hit and leave points; Algorithm 1; K2 drawn at each leave.
