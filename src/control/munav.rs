@@ -3257,12 +3257,14 @@ impl MuNav {
         if self.params.extensions.near_goal && g != Vector2::zeros() {
             self.parallax(g);
         }
-        // The reading r with its length |r|: the sensed one's, computed
-        // once per step, unless a held reading replaced it.
+        // The reading r with its length |r|: the sensed one's (which
+        // `reading` returns whenever there is one), computed once per step,
+        // or a held reading's.
         let obstacle = self.reading(percept.obstacle, self.params.extensions.hold_dropouts);
-        let measured = match (obstacle, sensed) {
-            (Some(_), Some(sensed)) => Some(sensed),
-            _ => obstacle.map(|r| (r, r.norm())),
+        let measured = if sensed.is_some() {
+            sensed
+        } else {
+            obstacle.map(|r| (r, r.norm()))
         };
         // ρ: |r|, or the range filter's estimate with `smooth_range`, which
         // keeps r's direction. f (`repulsive_direction` of r at range ρ)
@@ -3729,6 +3731,54 @@ mod tests {
         assert!(inside < RANGE_FILTER_RESET_ANGLE - 1e-7, "{inside}");
         assert!(outside > RANGE_FILTER_RESET_ANGLE + 1e-7, "{outside}");
         assert!(outside - inside < 1e-3);
+    }
+
+    #[test]
+    fn within_length_is_the_norm_comparison() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let specials = [0.0, -0.0, 1e-300, 1e300, f64::INFINITY, f64::NAN, 0.5, 1.0];
+        for i in 0..200_000 {
+            let v = if i % 10 == 0 {
+                Vector2::new(specials[i % 8], specials[(i / 8) % 8])
+            } else {
+                Vector2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0))
+            };
+            // Limits near |v| (within a few ulps and within 1e-9), and far.
+            let n = v.norm();
+            let limit = match i % 5 {
+                0 => n,
+                1 => n * (1.0 + rng.random_range(-4e-16..4e-16)),
+                2 => n * (1.0 + rng.random_range(-2e-9..2e-9)),
+                3 => rng.random_range(-1.0..3.0),
+                _ => specials[i % 8],
+            };
+            assert_eq!(within_length(v, limit), v.norm() < limit, "{v:?} {limit}");
+        }
+    }
+
+    #[test]
+    fn the_filtered_bearing_is_a_unit_vector_at_its_angle() -> Result<(), ScenarioError> {
+        // γ is carried as the prediction's angle plus the filter's step,
+        // g as the prediction turned by that step: over a long run of
+        // turning commands and noisy bearings they stay each other's.
+        let mut nav = MuNav::new(Params::default())?;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for k in 0..100_000 {
+            let a = rng.random_range(-PI..PI);
+            let raw = Vector2::new(math::cos(a), math::sin(a)) * rng.random_range(0.1..10.0);
+            let (gamma, g) = nav.bearing_smoothed(raw);
+            assert!(
+                (g.norm() - 1.0).abs() < 1e-13,
+                "step {k}: |g| = {}",
+                g.norm()
+            );
+            let off = wrap_angle(gamma - atan2(g.y, g.x)).abs();
+            assert!(off < 1e-10, "step {k}: γ {gamma} is {off} from g's angle");
+            assert!(gamma > -PI && gamma <= PI, "step {k}: γ {gamma}");
+            let v = Vector2::new(rng.random_range(0.0..0.5), rng.random_range(-0.5..0.5));
+            nav.set_command(v, v.norm());
+        }
+        Ok(())
     }
 
     #[test]
