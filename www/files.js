@@ -148,10 +148,15 @@ export function wireFiles(app) {
   $('save').addEventListener('click', () => {
     download('munav-scenario.json', new Blob([`${JSON.stringify(scenarioForSave(app), null, 2)}\n`], { type: 'application/json' }));
   });
+  // The Load button opens the file chooser: a scenario JSON, or a map's
+  // files chosen together (as a drop on the canvas takes them), so the
+  // keyboard and a touch screen, which cannot drop files, load maps too.
+  $('load-open').addEventListener('click', () => $('load').click());
   $('load').addEventListener('change', (e) => {
-    const file = e.target.files?.[0];
-    if (file) loadFile(app, file);
+    const files = [...(e.target.files ?? [])];
     e.target.value = '';
+    if (isMapDrop(files)) loadMapFiles(app, files);
+    else if (files[0]) loadFile(app, files[0]);
   });
   $('share').addEventListener('click', async () => {
     const hash = encodeShare(currentDoc(app));

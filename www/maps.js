@@ -23,8 +23,16 @@ export function isMapDrop(files) {
 
 const ext = (name) => name.toLowerCase().replace(/^.*\./, '');
 
-/** The last map imported, so that a `.scen` dropped later applies to it. */
-const last = { data: null, kind: null, options: {}, name: '', problems: null, scenName: '' };
+/**
+ * The last map imported and the `.scen` problems offered for it, so that a
+ * `.scen` dropped later applies to it. Changed only when an import succeeds
+ * (a refused map or `.scen` leaves the world, this and the picker as they were),
+ * except for a `.scen` dropped before any map, which waits here for its map.
+ */
+const last = { data: null, kind: null, options: {}, name: '', problems: null, scenName: '', scenBytes: null, index: 0 };
+
+/** A file name without its directories and extension ("maps/dao/arena.map" → "arena"). */
+const stem = (name) => String(name).split(/[\\/]/).pop().replace(/\.[^.]*$/, '');
 
 /** Imports `data` of `kind` with `options` and replaces the world; false (the world kept) on refusal. */
 async function importAndShow(app, data, kind, options, source) {
@@ -44,7 +52,7 @@ async function importAndShow(app, data, kind, options, source) {
   return true;
 }
 
-/** Loads the map files of one drop: a map, optionally its image (ROS) and a `.scen`. */
+/** Loads the map files of one drop (or one choice of the Load button): a map, optionally its image (ROS) and a `.scen`. */
 export async function loadMapFiles(app, fileList) {
   const files = [...fileList];
   let bytes;
@@ -56,49 +64,64 @@ export async function loadMapFiles(app, fileList) {
   }
   const byExt = (...names) => files.findIndex((f) => names.includes(ext(f.name)));
   const yaml = byExt('yaml', 'yml');
-  const map = byExt('map');
+  const mapFile = byExt('map');
   const scen = byExt('scen');
+  let scenState = { problems: last.problems, scenName: last.scenName, scenBytes: last.scenBytes };
   if (scen >= 0) {
     try {
-      last.problems = await app.mod.parseScen(bytes[scen]);
-      last.scenName = files[scen].name;
-      last.scenBytes = bytes[scen];
+      scenState = { problems: await app.mod.parseScen(bytes[scen]), scenName: files[scen].name, scenBytes: bytes[scen] };
     } catch (err) {
       showMessage(app, `Refused ${files[scen].name}: ${errorMessage(err)}. The current world is kept.`);
       return false;
     }
   }
+  let map = null;
   if (yaml >= 0) {
     const text = new TextDecoder().decode(bytes[yaml]);
     const named = /^\s*image\s*:\s*["']?([^"'\n#]+?)["']?\s*(#.*)?$/m.exec(text)?.[1]?.split(/[\\/]/).pop();
     let image = files.findIndex((f) => f.name === named);
     if (image < 0) image = byExt('pgm', 'png');
     const options = image >= 0 ? { image: bytes[image] } : {};
-    Object.assign(last, { data: bytes[yaml], kind: 'ros', options, name: files[yaml].name });
-  } else if (map >= 0) {
-    Object.assign(last, { data: bytes[map], kind: 'movingai', options: {}, name: files[map].name });
+    map = { data: bytes[yaml], kind: 'ros', options, name: files[yaml].name };
+  } else if (mapFile >= 0) {
+    map = { data: bytes[mapFile], kind: 'movingai', options: {}, name: files[mapFile].name };
   } else {
     const image = byExt('pgm', 'png');
-    if (image >= 0) Object.assign(last, { data: bytes[image], kind: 'image', options: {}, name: files[image].name });
+    if (image >= 0) map = { data: bytes[image], kind: 'image', options: {}, name: files[image].name };
     else if (scen < 0) return false;
   }
-  if (!last.data) {
-    showMessage(app, `Loaded ${last.scenName}: drop its .map file too to run its problems.`, 'info');
+  // A new map without a `.scen` keeps the problems held only when they are
+  // its own (the `.scen` names its map: "arena.map" for arena.map,
+  // arena.yaml or arena.png); another map's problems are dropped.
+  if (map && scen < 0 && scenState.problems && !scenState.problems.every((p) => stem(p.map) === stem(map.name))) {
+    scenState = { problems: null, scenName: '', scenBytes: null };
+  }
+  const target = map ?? (last.data ? { data: last.data, kind: last.kind, options: last.options, name: last.name } : null);
+  if (!target) {
+    Object.assign(last, scenState);
+    showMessage(app, `Loaded ${last.scenName}: load (or drop) its .map file too to run its problems.`, 'info');
     return false;
   }
-  const mapDropped = yaml >= 0 || map >= 0 || byExt('pgm', 'png') >= 0;
+  const withProblems = Boolean(scenState.problems?.length);
+  if (!map && !withProblems) {
+    showMessage(app, `${files[scen].name} holds no problems. The current world is kept.`);
+    return false;
+  }
+  const options = withProblems ? { ...target.options, scen: scenState.scenBytes, index: 0 } : target.options;
+  const source = withProblems ? `${target.name}, problem 0 of ${scenState.scenName}` : target.name;
+  if (!(await importAndShow(app, target.data, target.kind, options, source))) return false;
+  Object.assign(last, target, scenState, { index: 0 });
   showPicker(app);
-  if (scen >= 0 && last.problems?.length) return pickProblem(app, 0);
-  if (mapDropped) return importAndShow(app, last.data, last.kind, last.options, last.name);
-  return false;
+  return true;
 }
 
-/** Loads problem `k` of the last `.scen` on the last map. */
+/** Loads problem `k` of the last `.scen` on the last map (the picker shows the problem on the canvas). */
 async function pickProblem(app, k) {
   const options = { ...last.options, scen: last.scenBytes, index: k };
   const ok = await importAndShow(app, last.data, last.kind, options, `${last.name}, problem ${k} of ${last.scenName}`);
+  if (ok) last.index = k;
   const pick = document.getElementById('scen-pick');
-  if (pick) pick.value = String(k);
+  if (pick) pick.value = String(last.index);
   return ok;
 }
 
@@ -126,6 +149,7 @@ function showPicker(app) {
       return o;
     }),
   );
+  pick.value = String(last.index);
 }
 
 /** The example maps (examples/maps/) and the files of each entry of the menu. */

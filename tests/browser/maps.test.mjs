@@ -115,3 +115,82 @@ test('when the maps module cannot be fetched, the map is refused, the world kept
   assert.equal(await page.getAttribute(world, 'data-obstacles'), '1');
   await context.close();
 });
+
+// Small maps of our own: an 8 × 6 MovingAI map with a .scen of three problems, another 5 × 5 map.
+const TINY_MAP = 'type octile\nheight 6\nwidth 8\nmap\n@@@@@@@@\n@......@\n@..@@..@\n@..@...@\n@......@\n@@@@@@@@\n';
+const TINY_SCEN = 'version 1\n0\ttiny.map\t8\t6\t1\t1\t6\t4\t5.82842712\n0\ttiny.map\t8\t6\t1\t4\t6\t1\t5.82842712\n0\ttiny.map\t8\t6\t3\t1\t6\t1\t3\n';
+const OTHER_MAP = 'type octile\nheight 5\nwidth 5\nmap\n@@@@@\n@...@\n@.@.@\n@...@\n@@@@@\n';
+const own = (name, text) => ({ name, bytes: [...Buffer.from(text)] });
+const untilMessage = (page, re) => page.waitForFunction((src) => new RegExp(src).test(document.querySelector('[data-testid="message"]').textContent), re.source);
+
+test('the .scen picker belongs to the map it was dropped with: another map hides it, a refused map changes nothing', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const pick = page.locator('[data-testid="scen-pick"]');
+  await drop(page, [own('tiny.map', TINY_MAP), own('tiny.scen', TINY_SCEN)]);
+  await untilMessage(page, /problem 0 of tiny\.scen/);
+  assert.equal(await pick.locator('option').count(), 3);
+  await pick.selectOption('1');
+  await untilMessage(page, /problem 1 of tiny\.scen/);
+  const goal1 = await page.getAttribute(world, 'data-goal');
+
+  // A refused map: world, picker and the map the picker's problems go to stay.
+  await drop(page, [own('broken.map', 'type octile\nheight 2\nwidth 3\nmap\n@@\n')]);
+  await untilMessage(page, /Refused broken\.map/);
+  assert.ok(await pick.isVisible(), 'the picker stays');
+  assert.equal(await pick.inputValue(), '1', 'on the problem shown');
+  assert.equal(await page.getAttribute(world, 'data-goal'), goal1);
+  await pick.selectOption('2');
+  await untilMessage(page, /Loaded tiny\.map, problem 2 of tiny\.scen/);
+
+  // A refused .scen: the same.
+  await drop(page, [own('bad.scen', 'version 1\n0\ttiny.map\t8\t6\t1\t1\t99\t4\t5.8\n')]);
+  await untilMessage(page, /Refused tiny\.map, problem 0 of bad\.scen/);
+  assert.equal(await pick.locator('option').count(), 3, 'the picker keeps tiny.scen');
+  assert.equal(await pick.inputValue(), '2');
+
+  // Another map without a .scen: tiny.scen's problems are not its own.
+  await drop(page, [own('other.map', OTHER_MAP)]);
+  await untilMessage(page, /Loaded other\.map: 5 × 5/);
+  assert.equal(await pick.isVisible(), false, 'no picker of another map\'s problems');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the Load button, reached with the keyboard, loads a map with its .scen chosen together', async () => {
+  const { page, context, errors } = await openPage(env);
+  // Listening from the start turns the file chooser's interception on before any press (waitForEvent alone can race it).
+  const choosers = [];
+  page.on('filechooser', (c) => choosers.push(c));
+  const nextChooser = async (n) => {
+    for (let k = 0; k < 200 && choosers.length < n; k++) await page.waitForTimeout(50);
+    assert.equal(choosers.length, n, 'the file chooser opened');
+    return choosers[n - 1];
+  };
+  await demoReady(page);
+  let reached = false;
+  for (let k = 0; k < 40 && !reached; k++) {
+    await page.keyboard.press('Tab');
+    reached = await page.evaluate(() => document.activeElement?.dataset.testid === 'load-open');
+  }
+  assert.ok(reached, 'Tab reaches the Load button');
+  await page.keyboard.press('Enter');
+  const chooser = await nextChooser(1);
+  assert.ok(chooser.isMultiple(), 'a map and its .scen are chosen together');
+  await chooser.setFiles([
+    { name: 'tiny.map', mimeType: 'text/plain', buffer: Buffer.from(TINY_MAP) },
+    { name: 'tiny.scen', mimeType: 'text/plain', buffer: Buffer.from(TINY_SCEN) },
+  ]);
+  await untilMessage(page, /Loaded tiny\.map, problem 0 of tiny\.scen: 8 × 6 cells of 1 m/);
+  assert.equal(await page.getAttribute(world, 'data-start'), '1.50,4.50', 'problem 0\'s start (row 1 from the top)');
+  assert.equal(await page.locator('[data-testid="scen-pick"] option').count(), 3);
+  // A scenario JSON still loads through it.
+  await page.click('[data-testid="load-open"]');
+  const again = await nextChooser(2);
+  const json = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [] });
+  await again.setFiles({ name: 'plain.json', mimeType: 'application/json', buffer: Buffer.from(json) });
+  await untilMessage(page, /Loaded plain\.json/);
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '0');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
