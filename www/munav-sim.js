@@ -279,8 +279,13 @@ export class MunavSim extends HTMLElement {
         this.renderer = new Renderer(this.$('canvas.world'), mod);
         // Obstacles that move are drawn where they are now, with their paths (dynlayer.js).
         this.dynamic = new DynamicLayer();
+        // A new size refits the world (the element has no pan or zoom). The
+        // size is compared with the last fit's, not taken from resize()'s
+        // answer: a playing run's frame may have measured the new size first.
         this.resizeObserver = new ResizeObserver(() => {
-          if (this.renderer.resize() && this.scenario) this.renderer.fit(sceneBox(this.scenario));
+          this.renderer.resize();
+          const size = `${this.renderer.width}x${this.renderer.height}`;
+          if (this.scenario && size !== this.fittedSize) this.fitWorld();
           this.dirty = true;
         });
         this.resizeObserver.observe(this.$('canvas.world'));
@@ -295,7 +300,7 @@ export class MunavSim extends HTMLElement {
       this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
       this.runner.load(scenario, [algorithm]);
       this.scenario = scenario;
-      this.renderer.fit(sceneBox(scenario));
+      this.fitWorld();
       this.renderer.worldChanged();
       if (this.overlays().heat) {
         const box = sceneBox(scenario);
@@ -320,6 +325,12 @@ export class MunavSim extends HTMLElement {
       box.hidden = false;
       this.dataset.status = 'error';
     }
+  }
+
+  /** Fits the view to the world at the canvas's size (kept in `fittedSize`). */
+  fitWorld() {
+    this.renderer.fit(sceneBox(this.scenario));
+    this.fittedSize = `${this.renderer.width}x${this.renderer.height}`;
   }
 
   phaseChanged() {

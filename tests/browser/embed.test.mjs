@@ -228,3 +228,32 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a playing element refits its world when the page narrows (a phone turned, a window resized)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html', { width: 1366, height: 900 });
+  const a = page.locator('#sim-a');
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
+  // Where the world's box lies on the element's canvas, as a fraction of the canvas (0..1 when it is all shown).
+  const extent = () => a.evaluate(async (el) => {
+    const { sceneBox } = await import('./geometry.js');
+    const box = sceneBox(el.scenario);
+    const r = el.renderer;
+    const [x0, y0] = r.toScreen(box.min);
+    const [x1, y1] = r.toScreen(box.max);
+    return { left: x0 / r.width, right: x1 / r.width, top: y1 / r.height, bottom: y0 / r.height, width: r.width };
+  });
+  let before = (await extent()).width;
+  for (const size of [{ width: 390, height: 844 }, { width: 1000, height: 800 }]) {
+    await page.setViewportSize(size);
+    await page.waitForFunction((w) => document.getElementById('sim-a').renderer.width !== w, before);
+    await page.waitForTimeout(300);
+    assert.equal(await a.getAttribute('data-phase'), 'running', 'still playing');
+    const e = await extent();
+    assert.ok(e.left >= -0.01 && e.right <= 1.01 && e.top >= -0.01 && e.bottom <= 1.01, `the whole world shows at ${size.width} px: ${JSON.stringify(e)}`);
+    assert.ok(Math.max(e.right - e.left, e.bottom - e.top) > 0.85, `and fills the canvas: ${JSON.stringify(e)}`);
+    await shot(page, `embed-resized-${size.width}`);
+    before = e.width;
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
