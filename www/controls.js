@@ -402,15 +402,19 @@ function wireTimeline(app) {
 
 // ---- help -------------------------------------------------------------------
 
+/** The page behind the help dialog: inert while it is open (aria-modal), so Tab and a screen reader stay in the dialog. */
+const BEHIND_HELP = ['header.top', 'main.layout', 'footer.foot'];
+
 function toggleHelp(app, show) {
   const dialog = $('help-dialog');
+  for (const sel of BEHIND_HELP) document.querySelector(sel)?.toggleAttribute('inert', Boolean(show));
   if (show) {
     app.state.focusBeforeHelp = document.activeElement;
     dialog.hidden = false;
     $('help-close').focus({ preventScroll: true });
     return;
   }
-  const hadFocus = dialog.contains(document.activeElement);
+  const hadFocus = dialog.contains(document.activeElement) || document.activeElement === document.body;
   dialog.hidden = true;
   // Hand focus back now: left on the hidden close button until the
   // browser's own focus fix-up, it would swallow the next Space or Enter
@@ -480,6 +484,16 @@ function onKey(app, e) {
     if (!$('help-dialog').hidden) toggleHelp(app, false);
     else editor.cancel();
     return;
+  }
+  // The help dialog is modal: Tab goes round its own controls, and no shortcut reaches the page behind it.
+  if (!$('help-dialog').hidden) {
+    if (e.key === 'Tab') {
+      const stops = [...$('help-dialog').querySelectorAll('button, [href], input, select, [tabindex]:not([tabindex="-1"])')];
+      const at = stops.indexOf(document.activeElement);
+      e.preventDefault();
+      stops[(at + (e.shiftKey ? -1 : 1) + stops.length) % stops.length]?.focus();
+    }
+    if (e.key !== '?') return;
   }
   if (typing && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
   // A focused checkbox keeps its own Space and Enter, a slider its arrow keys

@@ -272,6 +272,32 @@ test('keyboard shortcuts and the help overlay', async () => {
   await context.close();
 });
 
+test('the help dialog is modal: Tab stays in it, the page behind takes no keys, focus comes back', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.focus('[data-testid="help"]');
+  await page.keyboard.press('Enter');
+  const help = page.locator('[data-testid="help-overlay"]');
+  await help.waitFor({ state: 'visible' });
+  const inDialog = () => page.evaluate(() => document.getElementById('help-dialog').contains(document.activeElement));
+  for (const key of ['Tab', 'Tab', 'Shift+Tab', 'Tab']) {
+    await page.keyboard.press(key);
+    assert.ok(await inDialog(), `after ${key} the focus is still in the dialog`);
+  }
+  // Shortcuts do not reach the page behind: no tool change, no run.
+  await page.keyboard.press('r');
+  assert.equal(await page.getAttribute('[data-testid="world"]', 'data-tool'), 'select');
+  assert.equal(await page.evaluate(() => document.querySelector('main').inert), true, 'the page behind is inert');
+  await page.keyboard.press('Escape');
+  await help.waitFor({ state: 'hidden' });
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'help', 'focus back on the help button');
+  assert.equal(await page.evaluate(() => document.querySelector('main').inert), false);
+  await page.keyboard.press('r');
+  assert.equal(await page.getAttribute('[data-testid="world"]', 'data-tool'), 'rect', 'shortcuts work again');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('phone width: the page fits and runs', async () => {
   const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
   await demoReady(page);
