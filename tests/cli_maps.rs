@@ -447,6 +447,35 @@ fn importer_options_and_headers_found_by_probing() {
         &munav(&["validate", yaml.to_str().unwrap()]),
         "resolution: a 2 × 2 map of 10000000 m cells",
     );
+
+    // Cells too small for the robot name the option that fixes it and the
+    // size that would; a map with no free cell says so.
+    assert_refused(
+        &munav(&["import", open, "--cell", "1e-9"]),
+        "cell: at 1e-9 m per cell the widest free space (5 × 5 cells, 5e-9 m) is not wider than the robot (0.2 m across): a cell size above 0.04 m would fit it",
+    );
+    let o = munav(&["import", open, "--cell", "0.041"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let full = dir.join("full.map");
+    std::fs::write(&full, "type octile\nheight 2\nwidth 2\nmap\n@@\n@@\n").unwrap();
+    assert_refused(
+        &munav(&["import", full.to_str().unwrap()]),
+        "map: every cell is occupied",
+    );
+    // A header key given twice (the last won) and a P2 picture with more
+    // values than its size are refused, not read with the wrong size.
+    let twice = dir.join("twice.map");
+    std::fs::write(&twice, "type octile\nheight 1\nwidth 3\nwidth 1\nmap\n.\n").unwrap();
+    assert_refused(
+        &munav(&["validate", twice.to_str().unwrap()]),
+        "line 4: width: given twice in the header",
+    );
+    let long = dir.join("long.pgm");
+    std::fs::write(&long, b"P2 2 1 255\n255 255\n255 255\n").unwrap();
+    assert_refused(
+        &munav(&["validate", long.to_str().unwrap()]),
+        "image: P2 raster: more than the 2 × 1 pixel values of the header",
+    );
 }
 
 /// `--trace` never loses a file: one naming the scenario itself is refused

@@ -175,10 +175,7 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
         (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
         _ => {
             let (s, g) = map.roomy_pair().ok_or_else(|| {
-                Refused(format!(
-                    "{}: no free cell clear enough for the robot to start on",
-                    quoted(&args.file)
-                ))
+                Refused(format!("{}: {}", quoted(&args.file), map.no_pair_error()))
             })?;
             map.scenario(s, g)?
         }

@@ -178,7 +178,8 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     } else {
         let text = std::str::from_utf8(bytes.get(at..).unwrap_or_default())
             .map_err(|_| ImportError::new("image: P2 raster is not text"))?;
-        for word in text.split_ascii_whitespace().take(n) {
+        let mut words = text.split_ascii_whitespace();
+        for word in words.by_ref().take(n) {
             let v: u16 = word.parse().map_err(|_| {
                 ImportError(format!("image: P2 raster: not a pixel value ({word:?})"))
             })?;
@@ -188,6 +189,14 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
             return Err(ImportError(format!(
                 "image: PGM raster truncated: {width} × {height} pixels, got {}",
                 values.len()
+            )));
+        }
+        // A plain PGM holds one picture: more values mean the header's
+        // width or height is wrong, and reading on would shift every row.
+        if let Some(extra) = words.next() {
+            return Err(ImportError(format!(
+                "image: P2 raster: more than the {width} × {height} pixel values of the header (extra {:?})",
+                extra.chars().take(20).collect::<String>()
             )));
         }
     }
@@ -600,8 +609,10 @@ mod tests {
 
     #[test]
     fn bad_pictures_are_refused() {
-        let cases: [(&[u8], &str); 8] = [
+        let cases: [(&[u8], &str); 10] = [
             (b"GIF89a", "not a PGM"),
+            (b"P2 2 1 10\n3 1 4\n", "more than the 2 × 1 pixel values"),
+            (b"P2 1 2 10\n3\n1\n\n5 9\n", "extra \"5\""),
             (b"P5\n3 2\n255\n\x00\x00", "truncated"),
             (b"P5\n3\n", "missing height"),
             (b"P5\n0 0\n255\n", "width: must be"),

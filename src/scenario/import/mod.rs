@@ -260,6 +260,39 @@ impl GridMap {
             .or_else(|| self.default_pair(radius))
     }
 
+    /// Why [`GridMap::roomy_pair`] found no start: every cell occupied, or
+    /// the free space narrower than the default robot at this cell size,
+    /// with the cell size that would fit it (the `cell` option: `--cell` on
+    /// the command line, `cell` in `importMap`'s options).
+    pub fn no_pair_error(&self) -> ImportError {
+        let radius = crate::scenario::RobotConfig::default().radius;
+        let any = |k: usize| self.clear_cells(k).contains(&true);
+        if !any(0) {
+            return ImportError::new(
+                "map: every cell is occupied: no free cell for the robot to start on",
+            );
+        }
+        // The widest free block, (2k + 1)² cells: clear at k implies clear
+        // at every smaller k, so bisect on k.
+        let (mut lo, mut hi) = (0, self.width().min(self.height()) / 2 + 1);
+        while hi - lo > 1 {
+            let mid = lo + (hi - lo) / 2;
+            if any(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let across = 2 * lo + 1;
+        ImportError(format!(
+            "cell: at {} m per cell the widest free space ({across} × {across} cells, {} m) is not wider than the robot ({} m across): a cell size above {} m would fit it",
+            crate::error::Number(self.resolution),
+            crate::error::Number(across as f64 * self.resolution),
+            crate::error::Number(2.0 * radius),
+            crate::error::Number(radius / (lo as f64 + 0.5)),
+        ))
+    }
+
     /// For every cell (internal order, row 0 at the bottom): whether the
     /// (2k + 1)² block around it lies on the map and is free. Summed-area
     /// table, O(cells).
@@ -466,9 +499,7 @@ impl GridMap {
     /// (an occupied cell, too close to a wall).
     pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
         let (start, goal) = match pair {
-            Pair::Default => self.roomy_pair().ok_or_else(|| {
-                ImportError::new("map: no free cell clear enough for the robot to start on")
-            })?,
+            Pair::Default => self.roomy_pair().ok_or_else(|| self.no_pair_error())?,
             Pair::Cells(cells) => cells,
             Pair::Scen { text, index } => {
                 let entries =

@@ -51,19 +51,33 @@ pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
             ));
         };
         let mut words = line.split_whitespace();
+        let repeated = |key: &str| {
+            ImportError(format!(
+                "line {n}: {key}: given twice in the header (keep one `{key}` line)"
+            ))
+        };
         match (words.next(), words.next(), words.next()) {
-            (Some("type"), Some(_), None) => typed = true,
+            (Some("type"), Some(_), None) => {
+                if typed {
+                    return Err(repeated("type"));
+                }
+                typed = true;
+            }
             (Some(key @ ("height" | "width")), Some(value), None) => {
+                let slot = if key == "height" {
+                    &mut height
+                } else {
+                    &mut width
+                };
+                if slot.is_some() {
+                    return Err(repeated(key));
+                }
                 let v: u64 = value.parse().map_err(|_| {
                     ImportError(format!(
                         "line {n}: {key}: not a whole number (got {value:?})"
                     ))
                 })?;
-                if key == "height" {
-                    height = Some(v);
-                } else {
-                    width = Some(v);
-                }
+                *slot = Some(v);
             }
             (Some("map"), None, None) => break,
             _ => {
@@ -315,6 +329,18 @@ mod tests {
             ("height 1\nwidth 1\nmap\n.\n", "missing `type`"),
             ("type octile\nheight 1\nmap\n.\n", "missing `width`"),
             ("hello\n", "line 1: expected"),
+            (
+                "type octile\nheight 1\nwidth 1\nheight 2\nmap\n.\n",
+                "line 4: height: given twice",
+            ),
+            (
+                "type octile\nwidth 3\nheight 1\nwidth 1\nmap\n.\n",
+                "line 4: width: given twice",
+            ),
+            (
+                "type octile\ntype grid\nheight 1\nwidth 1\nmap\n.\n",
+                "line 2: type: given twice",
+            ),
             ("", "truncated header"),
         ];
         for (text, expected) in cases {
