@@ -12,7 +12,7 @@ import {
   ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus,
 } from './state.js';
 import { stepsOf } from './replay.js';
-import { showMessage, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
+import { showMessage, clearError, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -219,6 +219,8 @@ export function buildParamsPanel(app) {
       try {
         rebuildRuns(app);
         app.hooks.persist();
+        // The value was taken: an earlier refusal no longer holds.
+        clearError();
       } catch (err) {
         state.params = old;
         input.value = fmtNum(old[f.key]);
@@ -639,6 +641,7 @@ export function wireControls(app) {
   $('params-reset').addEventListener('click', () => {
     state.params = munavDefaults(app.mod);
     syncParamInputs(app);
+    clearError();
     rebuildSafely(app);
   });
   $('noise-reset').addEventListener('click', () => {

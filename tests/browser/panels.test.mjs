@@ -64,10 +64,16 @@ test('µNav parameters: a bad value is refused, a good one applies, reset restor
   assert.equal(await rho.inputValue(), '1', 'the refused value is put back');
   await rho.fill('1.5');
   await rho.press('Enter');
+  await page.locator(message).waitFor({ state: 'hidden', timeout: 2000 });
+  assert.equal(await page.isVisible(message), false, 'a value that is taken clears the earlier refusal');
   const saved = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
   assert.equal(saved.munav.rho_max, 1.5, 'a changed parameter is saved with the scenario');
+  await rho.fill('0');
+  await rho.press('Enter');
+  await page.locator(message).waitFor({ state: 'visible' });
   await page.click('[data-testid="params-reset"]');
   assert.equal(await rho.inputValue(), '1');
+  assert.equal(await page.isVisible(message), false, 'reset to the defaults clears the refusal');
   const plain = JSON.parse((await downloadText(page, 'save')).bytes.toString('utf8'));
   assert.equal(plain.munav, undefined, 'defaults are not written');
   // Errors shown deliberately by the page are not console errors.
