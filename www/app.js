@@ -381,5 +381,6 @@ loadMunav()
     const st = document.getElementById('status');
     st.textContent = `The simulator could not start: ${errorMessage(err)}. Build the wasm package with \`make build\`.`;
     st.dataset.status = 'error';
+    document.getElementById('status-live').textContent = st.textContent;
     console.error(err);
   });

@@ -68,6 +68,7 @@ button:disabled { opacity: 0.45; cursor: default; }
 button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px solid #1f6fd1; }
 .status { flex: 1; min-width: 8rem; color: #3b4550; font-variant-numeric: tabular-nums; }
 .status.error { color: #8a1c12; }
+.live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 input[type=range] { width: 6rem; }
 .error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
   text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
@@ -133,8 +134,9 @@ export class MunavSim extends HTMLElement {
             ${Object.entries(ALGORITHM_NAMES).map(([k, v]) => `<option value="${k}">${v}</option>`).join('')}
           </select>
           <input type="range" data-testid="speed" class="speed" min="0" max="${SPEED_MAX}" aria-label="speed">
-          <span class="status" data-testid="status" role="status">loading…</span>
+          <span class="status" data-testid="status">loading…</span>
         </div>
+        <span class="live" data-testid="status-live" role="status" aria-live="polite"></span>
       </div>`;
     this.$ = (sel) => root.querySelector(sel);
     this.mod = null;
@@ -323,6 +325,7 @@ export class MunavSim extends HTMLElement {
       const box = this.$('.error-box');
       box.textContent = `µNav ${text}`;
       box.hidden = false;
+      this.$('.live').textContent = box.textContent;
       this.dataset.status = 'error';
     }
   }
@@ -364,6 +367,11 @@ export class MunavSim extends HTMLElement {
     else if (o.status === 'unreachable') st.textContent = `${name}: unreachable (after ${o.steps} steps)${hits}`;
     else if (o.status === 'timeout') st.textContent = `${name}: timeout after ${o.steps} steps${hits}`;
     else st.textContent = `${name}: step ${o.steps} · ${speedLabel(this.runner.stepsPerSecond)}`;
+    // The status line changes ten times a second while a run plays: not a
+    // live region. Its hidden twin tells a screen reader what changed.
+    const spoken = this.runner.phase === Phase.RUNNING ? `${name}: running` : this.runner.phase === Phase.READY ? `${name}: ready` : st.textContent;
+    const live = this.$('.live');
+    if (live.textContent !== spoken) live.textContent = spoken;
   }
 
   frame(dt) {

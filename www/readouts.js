@@ -73,6 +73,14 @@ export function updateReadouts(app, live = false) {
   }
   // Only what changed is written (the readouts follow a playing run ten times a second: each write lays out and repaints).
   setText(st, text);
+  // The status line is not a live region: a playing run rewrites it ten times
+  // a second, which a screen reader would read out without end. Its live twin
+  // (visually hidden) says what changed for the user: ready, running (which
+  // algorithms), paused or a single step (with the step), finished (the outcomes).
+  const spoken = runner.phase === Phase.RUNNING
+    ? `running — ${runner.runs.map((r) => ALGORITHM_NAMES[r.algorithm]).join(', ')}`
+    : text;
+  setText($('status-live'), spoken);
   setData(st, 'phase', runner.phase);
   setData(st, 'status', o.status);
   setData(st, 'steps', String(o.steps));

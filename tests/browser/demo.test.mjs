@@ -310,3 +310,30 @@ test('phone width: the page fits and runs', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('screen readers hear the phase changes, not every step: the live status changes once when a run starts', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Every live region of the page, and how often each changes.
+  await page.evaluate(() => {
+    window.liveChanges = [];
+    for (const el of document.querySelectorAll('[aria-live], [role="status"]')) {
+      new MutationObserver(() => window.liveChanges.push(`${el.id}: ${el.textContent}`)).observe(el, { childList: true, characterData: true, subtree: true });
+    }
+  });
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 0);
+  await page.waitForTimeout(2000);
+  const statusChanges = await page.evaluate(() => window.liveChanges.filter((c) => c.startsWith('status')));
+  assert.ok(Number(await page.getAttribute(status, 'data-steps')) > 100, 'the run plays');
+  assert.match(await page.textContent(status), /running — µNav: step \d+/, 'the status line shows the steps');
+  assert.deepEqual(statusChanges, ['status-live: running — µNav'], 'the live status said "running" once');
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /^paused — µNav: step \d+/);
+  await fullSpeed(page);
+  await runToEnd(page);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /reached/, 'and the outcome');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

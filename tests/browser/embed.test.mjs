@@ -257,3 +257,25 @@ test('a playing element refits its world when the page narrows (a phone turned, 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('an element\'s live status speaks at phase changes only, not at every step (and with controls="none")', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const changes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="quiet" preset="spirals" controls="none" speed="400" autoplay></munav-sim>';
+    const el = box.firstChild;
+    // The shadow root is there from the element's construction, before it loads and plays.
+    const seen = [];
+    const live = [...el.shadowRoot.querySelectorAll('[aria-live], [role="status"]')].filter((x) => !x.closest('[hidden], .bar'));
+    for (const x of live) new MutationObserver(() => seen.push(x.textContent)).observe(x, { childList: true, characterData: true, subtree: true });
+    document.body.prepend(box);
+    for (let k = 0; k < 200 && el.dataset.phase !== 'running'; k++) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => setTimeout(r, 2000));
+    return { seen, steps: el.outcome.steps, regions: live.length };
+  });
+  assert.ok(changes.regions >= 1, 'a live region outside the hidden controls');
+  assert.ok(changes.steps > 100, `the run plays (${changes.steps} steps)`);
+  assert.deepEqual(changes.seen, ['µNav: running']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
