@@ -351,6 +351,14 @@ function runOrRestart(app) {
   runner.play();
 }
 
+/** One step of the runs; a replay being watched ends (the step is shown live, as Run shows the run). */
+function stepOnce(app) {
+  app.state.replay = null;
+  app.state.replayPlaying = false;
+  app.state.dirty = true;
+  app.runner.stepOnce();
+}
+
 /** The timeline follows the primary run: its length, the shown sample and time. */
 export function syncTimeline(app) {
   const { state, runner } = app;
@@ -539,7 +547,7 @@ function onKey(app, e) {
     case '.':
     case 'ArrowRight':
       e.preventDefault();
-      runner.stepOnce();
+      stepOnce(app);
       break;
     case '0':
     case 'Home':
@@ -599,7 +607,7 @@ export function wireControls(app) {
   buildCompareSet(app);
   wireTimeline(app);
   $('pause').addEventListener('click', () => runner.pause());
-  $('step').addEventListener('click', () => runner.stepOnce());
+  $('step').addEventListener('click', () => stepOnce(app));
   $('reset').addEventListener('click', () => runner.reset());
   const speed = $('speed');
   speed.max = String(SPEED_MAX);

@@ -236,3 +236,26 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  const tl = page.locator('[data-testid="timeline"]');
+  const box = await tl.boundingBox();
+  await page.mouse.click(box.x + 8 + 0.3 * (box.width - 16), box.y + box.height / 2);
+  await page.waitForFunction(() => /replay/.test(document.querySelector('[data-testid="timeline-label"]').textContent));
+  const replayed = await page.getAttribute(world, 'data-robot');
+  const steps = Number(await page.getAttribute(status, 'data-steps'));
+  await page.click('[data-testid="step"]');
+  await page.waitForSelector(`${status}[data-steps="${steps + 1}"]`);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample === '', null, { timeout: 5000 });
+  assert.doesNotMatch(await page.textContent('[data-testid="timeline-label"]'), /replay/, 'the timeline is live again');
+  assert.equal(await tl.inputValue(), await tl.getAttribute('max'), 'at its end');
+  assert.notEqual(await page.getAttribute(world, 'data-robot'), replayed, 'the robot is drawn where the run is');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
