@@ -26,7 +26,9 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use nalgebra::Point2;
+use std::ops::ControlFlow;
+
+use nalgebra::{Point2, Vector2};
 
 use crate::geometry::Capsule;
 
@@ -356,6 +358,46 @@ impl Search {
     }
 }
 
+/// Whether the box `bx` (`[x_lo, y_lo, x_hi, y_hi]`), widened by `wide`,
+/// misses every point `a + s·d` with `0 ≤ s ≤ s_max`; `inv` holds `1/d.x`
+/// and `1/d.y`. An axis along which `d` is too small for its inverse to be
+/// finite does not bound `s` (only `d.x == 0` tests the position), so
+/// rounding or overflow can only make the box look nearer.
+#[inline]
+fn misses(
+    a: Point2<f64>,
+    d: Vector2<f64>,
+    inv: Vector2<f64>,
+    s_max: f64,
+    wide: f64,
+    bx: &[f64; 4],
+) -> bool {
+    let (mut lo, mut hi) = (0.0_f64, s_max);
+    for (p, dp, ip, l, h) in [
+        (a.x, d.x, inv.x, bx[0], bx[2]),
+        (a.y, d.y, inv.y, bx[1], bx[3]),
+    ] {
+        let (l, h) = (l - wide, h + wide);
+        if dp == 0.0 {
+            if p < l || p > h {
+                return true;
+            }
+        } else if ip.is_finite() {
+            let (t1, t2) = ((l - p) * ip, (h - p) * ip);
+            let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+            lo = lo.max(t1);
+            hi = hi.min(t2);
+        }
+    }
+    lo > hi
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Items [`Grid::along_segment`] passed to its visitor on this thread.
+    pub static VISITS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
 /// What a nearest-item search leaves for the next one (see
 /// [`Grid::nearest`]): at `at`, every item but `best` was at least `floor`
 /// away, and every item but `best` and `second` at least `floor2`
@@ -536,6 +578,16 @@ impl Grid {
                 loose,
             };
         }
+    }
+
+    /// The corners (m) of the box the grid's cells cover.
+    #[cfg(test)]
+    pub fn frame_box(&self) -> ([f64; 2], [f64; 2]) {
+        let f = &self.frame;
+        (
+            [f.x0, f.y0],
+            [f.x0 + f.nx as f64 * f.h, f.y0 + f.ny as f64 * f.h],
+        )
     }
 
     /// Regions whose box cell holds `p` (a superset of those containing it;
@@ -831,6 +883,140 @@ impl Grid {
             }
             s.consider(item, distance(item));
         }
+    }
+
+    /// Visits the items whose capsule may come within `margin` (m, ≥ 0) of
+    /// the segment `a–b` front to back, for a first-contact search:
+    /// `visit(item)` returns `Continue(t)`, the smallest parameter along
+    /// the segment (`a + t·(b − a)`) that can still matter (a first contact
+    /// found so far; never increasing from one call to the next), or
+    /// `Break(())` to stop, and then `along_segment` returns `true`.
+    ///
+    /// Every item with a point within `margin` of a point `a + s·(b − a)`,
+    /// `0 ≤ s ≤ min(t, 1)`, is visited (an item may be visited more than
+    /// once); items only farther along are skipped. The cells are read in
+    /// slabs across the segment's major axis, from `a`'s side, and the
+    /// search stops at the first slab that begins beyond `t`; within a
+    /// slab, an item is skipped when its box, widened by `margin`, misses
+    /// the part `s ∈ [0, min(t, 1)]` of the segment. Both tests are widened
+    /// by twice the pad, so rounding can make the search read an item too
+    /// many, never one too few. Cost: the items near the segment up to the
+    /// first contact, instead of along all of it ([`Grid::near_segment`]).
+    pub fn along_segment(
+        &self,
+        a: Point2<f64>,
+        b: Point2<f64>,
+        margin: f64,
+        mut visit: impl FnMut(u32) -> ControlFlow<(), f64>,
+    ) -> bool {
+        let mut bound = f64::INFINITY;
+        let mut take = |item: u32, bound: &mut f64| match visit(item) {
+            ControlFlow::Break(()) => true,
+            ControlFlow::Continue(t) => {
+                *bound = t;
+                false
+            }
+        };
+        for &item in &self.loose {
+            if take(item, &mut bound) {
+                return true;
+            }
+        }
+        let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+        if !(finite && margin.is_finite()) {
+            // Not coverable: every item is a candidate.
+            return self
+                .capsules
+                .items
+                .iter()
+                .any(|&item| take(item, &mut bound));
+        }
+        let f = &self.frame;
+        // The cover's margin (as `cover`), and the slack of the tests that
+        // skip: the listing's pad and the bounds' rounding.
+        let m = margin.max(0.0) + f.pad;
+        let wide = m + 2.0 * f.pad;
+        let d = b - a;
+        let inv = Vector2::new(1.0 / d.x, 1.0 / d.y);
+        // (u, v): the major and minor axes.
+        let x_major = d.x.abs() >= d.y.abs();
+        let (au, av, du, dv) = if x_major {
+            (a.x, a.y, d.x, d.y)
+        } else {
+            (a.y, a.x, d.y, d.x)
+        };
+        let (nu, nv) = if x_major { (f.nx, f.ny) } else { (f.ny, f.nx) };
+        let (u0, v0) = if x_major { (f.x0, f.y0) } else { (f.y0, f.x0) };
+        let index_u = |u: f64| (((u - u0) * f.inv_h) as usize).min(nu - 1);
+        let index_v = |v: f64| (((v - v0) * f.inv_h) as usize).min(nv - 1);
+        let inv_du = if x_major { inv.x } else { inv.y };
+        // Slabs from a's side to b's: k = first, first ± 1, …, last.
+        let forward = du >= 0.0;
+        let (first, last) = if forward {
+            (index_u(au - m), index_u(au + du + m))
+        } else {
+            (index_u(au + m), index_u(au + du - m))
+        };
+        let count = first.abs_diff(last) + 1;
+        for n in 0..count {
+            let k = if forward { first + n } else { first - n };
+            let lo_u = u0 + k as f64 * f.h;
+            let hi_u = lo_u + f.h;
+            // Every point listed in slab k is at least this far along the
+            // segment (less the slack): stop once it is beyond the bound.
+            if inv_du.is_finite() {
+                let entry = if forward {
+                    (lo_u - wide - au) * inv_du
+                } else {
+                    (hi_u + wide - au) * inv_du
+                };
+                if entry > bound {
+                    return false;
+                }
+            }
+            // The part of the segment whose u is within m of the slab, and
+            // the cells its v range (± m) covers.
+            let (va, vb) = if du == 0.0 {
+                (av.min(av + dv), av.max(av + dv))
+            } else {
+                let t1 = (lo_u - m - au) / du;
+                let t2 = (hi_u + m - au) / du;
+                let (t1, t2) = (t1.min(t2).max(0.0), t1.max(t2).min(1.0));
+                if t1 > t2 {
+                    let t = t1.min(1.0);
+                    (av + t * dv, av + t * dv)
+                } else {
+                    let (v1, v2) = (av + t1 * dv, av + t2 * dv);
+                    (v1.min(v2), v1.max(v2))
+                }
+            };
+            for r in index_v(va - m)..=index_v(vb + m) {
+                let c = if x_major { r * f.nx + k } else { k * f.nx + r };
+                let (Some(&start), Some(&end)) =
+                    (self.capsules.start.get(c), self.capsules.start.get(c + 1))
+                else {
+                    continue;
+                };
+                let (start, end) = (start as usize, end as usize);
+                let (Some(items), Some(boxes)) = (
+                    self.capsules.items.get(start..end),
+                    self.boxes.get(start..end),
+                ) else {
+                    continue;
+                };
+                for (&item, bx) in items.iter().zip(boxes) {
+                    if misses(a, d, inv, bound.min(1.0), wide, bx) {
+                        continue;
+                    }
+                    #[cfg(test)]
+                    VISITS.with(|v| v.set(v.get() + 1));
+                    if take(item, &mut bound) {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
     }
 
     /// Calls `visit(item)` for every item whose capsule may come within

@@ -76,6 +76,8 @@
 //! walls is [`World::contains`]-ed, at distance 0. [`World::first_contact`]
 //! treats a disc within [`TOUCH_TOLERANCE`] of a surface as touching it.
 
+use std::ops::ControlFlow;
+
 use crate::math;
 use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
@@ -1178,6 +1180,38 @@ impl World {
             .fold(t, f64::min)
     }
 
+    /// Primitive `i` against the move `a + t·d` (`d_len = |d| > 0`) of a
+    /// disc of radius `clearance`: `true` when the disc touches it (within
+    /// [`TOUCH_TOLERANCE`]) and moves inwards, otherwise lowers `t_min` to
+    /// its first contact, if any.
+    #[inline]
+    fn contact(
+        &self,
+        i: u32,
+        a: Point2<f64>,
+        d: Vector2<f64>,
+        d_len: f64,
+        clearance: f64,
+        t_min: &mut f64,
+    ) -> bool {
+        let c = self.capsule(i);
+        let gap = c.signed_distance(a) - clearance;
+        if gap <= TOUCH_TOLERANCE {
+            let q = closest_point_on_segment(a, c.a, c.b);
+            let n = a - q;
+            let n_len = n.norm();
+            // Moving inwards (beyond a relative 1e-12 slack so that
+            // sliding along a flat wall is not blocked by rounding).
+            // The distance to a convex capsule is convex along the
+            // move: not decreasing now, it never decreases later.
+            return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
+        }
+        if let Some(t) = c.first_entry(a, d, clearance) {
+            *t_min = t_min.min(t);
+        }
+        false
+    }
+
     /// [`World::first_contact`] against the grid's obstacles and the arena.
     fn fixed_first_contact(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
         if self.outside_bounds(a) || self.region_at(a).is_some() {
@@ -1189,26 +1223,28 @@ impl World {
             return 1.0;
         }
         let mut t_min = 1.0_f64;
-        let blocked = self
-            .grid
-            .near_segment(a, b, clearance + TOUCH_TOLERANCE + 1e-9, |i| {
-                let c = self.capsule(i);
-                let gap = c.signed_distance(a) - clearance;
-                if gap <= TOUCH_TOLERANCE {
-                    let q = closest_point_on_segment(a, c.a, c.b);
-                    let n = a - q;
-                    let n_len = n.norm();
-                    // Moving inwards (beyond a relative 1e-12 slack so that
-                    // sliding along a flat wall is not blocked by rounding).
-                    // The distance to a convex capsule is convex along the
-                    // move: not decreasing now, it never decreases later.
-                    return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
+        let margin = clearance + TOUCH_TOLERANCE + 1e-9;
+        let blocked = if clearance >= 0.0 {
+            // Front to back, stopping past the first contact found: the
+            // minimum over the items read, a superset of those that can
+            // touch the disc before `t_min` (a contact at `t` has a surface
+            // point within `clearance` of `a + t·d`, less than the margin;
+            // a touching item is within it of `a`), so the same minimum as
+            // over all of them.
+            self.grid.along_segment(a, b, margin, |i| {
+                if self.contact(i, a, d, d_len, clearance, &mut t_min) {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(t_min)
                 }
-                if let Some(t) = c.first_entry(a, d, clearance) {
-                    t_min = t_min.min(t);
-                }
-                false
-            });
+            })
+        } else {
+            // A negative or NaN clearance (a disc that is not one): every
+            // item along the whole segment, as for any clearance before.
+            self.grid.near_segment(a, b, margin, |i| {
+                self.contact(i, a, d, d_len, clearance, &mut t_min)
+            })
+        };
         if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
     }
 }
@@ -1426,6 +1462,122 @@ mod tests {
         let a = p(0.0, 2.3);
         let stop = a + (p(10.0, 2.3) - a) * t;
         assert!(close(w.clearance(stop), 0.5));
+    }
+
+    /// [`World::fixed_first_contact`] as it was before the front-to-back
+    /// search: every item listed along the whole segment.
+    fn first_contact_of_all(w: &World, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
+        if w.outside_bounds(a) || w.region_at(a).is_some() {
+            return 0.0;
+        }
+        let d: Vector2<f64> = b - a;
+        let d_len = d.norm();
+        if d_len.is_nan() || d_len <= 0.0 {
+            return 1.0;
+        }
+        let mut t_min = 1.0_f64;
+        let margin = clearance + TOUCH_TOLERANCE + 1e-9;
+        let blocked = w.grid.near_segment(a, b, margin, |i| {
+            w.contact(i, a, d, d_len, clearance, &mut t_min)
+        });
+        if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
+    }
+
+    /// Walls of random points in the square `[c, c + 1]²` (segments
+    /// crossing everywhere), a circle, and `random_world`-like polygons.
+    fn knot(walls: usize, points: usize, c: f64, seed: u64) -> Vec<Obstacle> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut obstacles: Vec<Obstacle> = (0..walls)
+            .map(|_| Obstacle::Wall {
+                points: (0..points)
+                    .map(|_| {
+                        [
+                            c + rng.random_range(0.0..1.0),
+                            c + rng.random_range(0.0..1.0),
+                        ]
+                    })
+                    .collect(),
+                thickness: 0.001,
+            })
+            .collect();
+        obstacles.push(Obstacle::Circle {
+            center: [c - 3.0, c + 0.5],
+            radius: 0.7,
+        });
+        obstacles
+    }
+
+    /// The front-to-back search gives the full scan's answer to the last
+    /// bit: rays and fat sweeps of every length (short moves, sensor rays
+    /// far past the world), from free points, from inside obstacles, from
+    /// touching positions, in sparse and dense worlds, near the origin and
+    /// at large coordinates.
+    #[test]
+    fn front_to_back_contact_is_the_full_scans() {
+        let mut worlds = vec![random_world(3000, 7), random_world(200, 8)];
+        for (c, seed) in [(5.0, 1), (-3.5e5, 2), (0.0, 3)] {
+            worlds.push(World::new(&knot(3, 300, c, seed), None));
+        }
+        let bounds = Bounds {
+            min: [-2.0, -2.0],
+            max: [8.0, 8.0],
+        };
+        worlds.push(World::new(&knot(2, 200, 5.0, 4), Some(&bounds)));
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut checked = 0;
+        for w in &worlds {
+            let (lo, hi) = (w.grid.frame_box().0, w.grid.frame_box().1);
+            for _ in 0..4000 {
+                let mut a = Point2::new(
+                    rng.random_range(lo[0] - 2.0..hi[0] + 2.0),
+                    rng.random_range(lo[1] - 2.0..hi[1] + 2.0),
+                );
+                let clearance = [0.0, 0.0, 0.01, 0.2, 1.0, 3.0][rng.random_range(0..6_usize)];
+                if rng.random_range(0..4) == 0 {
+                    // Touching the nearest surface, or nearly.
+                    if let Some(c) = w.closest(a, f64::INFINITY) {
+                        let n = (a - c.point).try_normalize(0.0).unwrap_or_else(Vector2::x);
+                        let e = [0.0, 1e-10, -1e-10, 2e-9][rng.random_range(0..4_usize)];
+                        a = c.point + n * (clearance + e);
+                    }
+                }
+                let length = [0.01, 0.3, 2.0, 30.0, 1000.0][rng.random_range(0..5_usize)];
+                let angle = rng.random_range(0.0..std::f64::consts::TAU);
+                let b = a + Vector2::new(math::cos(angle), math::sin(angle)) * length;
+                let t = w.fixed_first_contact(a, b, clearance);
+                let reference = first_contact_of_all(w, a, b, clearance);
+                assert_eq!(
+                    t.to_bits(),
+                    reference.to_bits(),
+                    "{a:?} → {b:?}, clearance {clearance}: {t} against {reference}"
+                );
+                checked += usize::from(t > 0.0 && t < 1.0);
+            }
+        }
+        // Most rays end at a contact somewhere along them.
+        assert!(checked > 3000, "{checked}");
+    }
+
+    /// A sensor ray into a dense knot of segments reads the items up to
+    /// its first contact, not those along its whole length: a count of
+    /// work, not a timing.
+    #[test]
+    fn a_ray_into_a_knot_reads_few_items() {
+        let w = World::new(&knot(5, 2000, 5.0, 5), None);
+        let (a, b) = (p(0.0, 0.0), p(707.0, 707.0));
+        let visits = || grid::VISITS.with(|v| v.get());
+        let before = visits();
+        let t = w.first_contact(a, b, 0.0);
+        let front = visits() - before;
+        let mut all = 0_u64;
+        w.grid.near_segment(a, b, TOUCH_TOLERANCE + 1e-9, |_| {
+            all += 1;
+            false
+        });
+        assert_eq!(t.to_bits(), first_contact_of_all(&w, a, b, 0.0).to_bits());
+        assert!(t > 0.0 && t < 0.01, "{t}");
+        assert!(all > 10_000, "{all}");
+        assert!(front < 200, "{front} of {all}");
     }
 
     #[test]

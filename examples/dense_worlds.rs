@@ -1,0 +1,233 @@
+//! Worlds that push munav outside µNav's own step, for measuring the ray
+//! casts of the range-scanning controllers and the shortest-path
+//! reference: a deterministic generator of each (no third-party data) and
+//! a driver that times them.
+//!
+//!     cargo build --release --example dense_worlds
+//!     target/release/examples/dense_worlds write DIR      # DIR/NAME.json
+//!     target/release/examples/dense_worlds steps NAME ALGORITHM STEPS
+//!     target/release/examples/dense_worlds shortest NAME
+//!
+//! `steps` runs the simulation for `STEPS` steps (restarting at the end of
+//! a run) and prints the time per step; under `valgrind --tool=callgrind
+//! --toggle-collect='*run_steps*'` it gives the instructions. `shortest`
+//! times `analysis::shortest::for_scenario` and prints the length.
+//!
+//! The worlds (`NAME`):
+//! - `knot`: five walls of 20 000 random points each in one square metre
+//!   (segments crossing everywhere), the robot outside, range 1000 m;
+//! - `circles`: 10 000 random circles in a 200 m arena, range 50 m;
+//! - `stars`: five star polygons of 20 000 spiky vertices, range 1000 m;
+//! - `blocks`: a 100 m arena of 400 rectangles in rows (an office-like
+//!   sparse world with long free sight lines), range 30 m;
+//! - `same-circles`, `same-rects`: 10 000 copies of one circle (one
+//!   rectangle) between start and goal;
+//! - `near-circles`: 10 000 circles of radius 40–50 m whose centres lie
+//!   within 1 m of the origin (overlapping, none identical);
+//! - `nested-rects`: 10 000 nested squares.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use munav::Algorithm;
+use munav::scenario::Scenario;
+use munav::sim::{Simulation, Status};
+use serde_json::{Value, json};
+
+/// The names `world` knows.
+const NAMES: [&str; 9] = [
+    "knot",
+    "circles",
+    "stars",
+    "blocks",
+    "same-circles",
+    "same-rects",
+    "near-circles",
+    "nested-rects",
+    "far-circles",
+];
+
+/// A small deterministic generator (xorshift64*), uniform in [0, 1).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// The scenario `name` as JSON.
+fn world(name: &str) -> Option<Value> {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let v = match name {
+        "knot" => {
+            let walls: Vec<Value> = (0..5)
+                .map(|_| {
+                    let points: Vec<[f64; 2]> = (0..20_000)
+                        .map(|_| [rng.range(5.0, 6.0), rng.range(5.0, 6.0)])
+                        .collect();
+                    json!({"type": "wall", "points": points, "thickness": 0.001})
+                })
+                .collect();
+            json!({"version": 1, "start": [0, 0], "goal": [20, 20],
+                   "sensor": {"range": 1000}, "obstacles": walls})
+        }
+        "circles" => {
+            let mut obstacles = Vec::new();
+            while obstacles.len() < 10_000 {
+                let (x, y) = (rng.range(2.0, 198.0), rng.range(2.0, 198.0));
+                let r = rng.range(0.2, 0.6);
+                // Keep the corners of start and goal free.
+                if (x < 6.0 && y < 6.0) || (x > 194.0 && y > 194.0) {
+                    continue;
+                }
+                obstacles.push(json!({"type": "circle", "center": [x, y], "radius": r}));
+            }
+            json!({"version": 1, "start": [1, 1], "goal": [199, 199],
+                   "bounds": {"min": [0, 0], "max": [200, 200]},
+                   "sensor": {"range": 50}, "obstacles": obstacles})
+        }
+        "stars" => {
+            let stars: Vec<Value> = (0..5)
+                .map(|k| {
+                    let (cx, cy) = (20.0 + 15.0 * k as f64, 50.0 + 10.0 * (k % 2) as f64);
+                    let n = 20_000;
+                    let points: Vec<[f64; 2]> = (0..n)
+                        .map(|i| {
+                            let a = std::f64::consts::TAU * i as f64 / n as f64;
+                            let r = if i % 2 == 0 { 6.0 } else { rng.range(3.0, 5.5) };
+                            {
+                                let (s, c) = munav::math::sin_cos(a);
+                                [cx + r * c, cy + r * s]
+                            }
+                        })
+                        .collect();
+                    json!({"type": "polygon", "points": points})
+                })
+                .collect();
+            json!({"version": 1, "start": [5, 50], "goal": [100, 52],
+                   "sensor": {"range": 1000}, "obstacles": stars})
+        }
+        "blocks" => {
+            let mut obstacles = Vec::new();
+            for i in 0..20 {
+                for j in 0..20 {
+                    let (x, y) = (3.0 + 5.0 * i as f64, 3.0 + 5.0 * j as f64);
+                    let (w, t) = (rng.range(0.5, 3.0), rng.range(0.2, 1.0));
+                    obstacles.push(json!({"type": "rect", "min": [x, y], "max": [x + w, y + t]}));
+                }
+            }
+            json!({"version": 1, "start": [1, 1], "goal": [99, 99],
+                   "bounds": {"min": [0, 0], "max": [100, 100]},
+                   "sensor": {"range": 30}, "obstacles": obstacles})
+        }
+        "same-circles" => {
+            let o = json!({"type": "circle", "center": [0, 0], "radius": 50});
+            json!({"version": 1, "start": [-60, 0], "goal": [60, 0],
+                   "obstacles": vec![o; 10_000]})
+        }
+        "same-rects" => {
+            let o = json!({"type": "rect", "min": [-50, -50], "max": [50, 50]});
+            json!({"version": 1, "start": [-60, 0], "goal": [60, 0],
+                   "obstacles": vec![o; 10_000]})
+        }
+        "near-circles" => {
+            let obstacles: Vec<Value> = (0..10_000)
+                .map(|_| {
+                    let (x, y) = (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+                    json!({"type": "circle", "center": [x, y], "radius": rng.range(40.0, 50.0)})
+                })
+                .collect();
+            json!({"version": 1, "start": [-60, 0], "goal": [60, 0],
+                   "obstacles": obstacles})
+        }
+        "nested-rects" => {
+            let obstacles: Vec<Value> = (0..10_000)
+                .map(|k| {
+                    let s = 500.0 - 0.04 * k as f64;
+                    json!({"type": "rect", "min": [-s, -s], "max": [s, s]})
+                })
+                .collect();
+            json!({"version": 1, "start": [-600, 0], "goal": [600, 0],
+                   "obstacles": obstacles})
+        }
+        "far-circles" => {
+            // 10 000 overlapping circles far from a start and goal that see
+            // each other round them: the reference's grid is mostly open.
+            let obstacles: Vec<Value> = (0..10_000)
+                .map(|_| {
+                    let (x, y) = (rng.range(-5.0, 5.0), rng.range(-5.0, 5.0));
+                    json!({"type": "circle", "center": [x, y], "radius": rng.range(5.0, 10.0)})
+                })
+                .collect();
+            json!({"version": 1, "start": [-30, 0], "goal": [30, 1],
+                   "bounds": {"min": [-40, -40], "max": [40, 40]},
+                   "obstacles": obstacles})
+        }
+        _ => return None,
+    };
+    Some(v)
+}
+
+#[inline(never)]
+fn run_steps(sim: &mut Simulation, steps: u64) -> u64 {
+    let mut done = 0;
+    while done < steps {
+        if sim.step() != Status::Running {
+            sim.reset();
+        }
+        done += 1;
+    }
+    done
+}
+
+fn scenario(name: &str) -> Result<Scenario, Box<dyn std::error::Error>> {
+    let v = world(name).ok_or_else(|| format!("unknown world {name:?}; one of {NAMES:?}"))?;
+    Ok(Scenario::from_value(v)?)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let arg = |i: usize| args.get(i).map(String::as_str);
+    match arg(1) {
+        Some("write") => {
+            let dir = arg(2).ok_or("write DIR")?;
+            std::fs::create_dir_all(dir)?;
+            for name in NAMES {
+                let s = scenario(name)?;
+                std::fs::write(format!("{dir}/{name}.json"), s.to_json())?;
+            }
+        }
+        Some("steps") => {
+            let s = scenario(arg(2).ok_or("steps NAME ALGORITHM STEPS")?)?;
+            let algorithm = Algorithm::from_name(arg(3).unwrap_or("tangent-bug"))
+                .ok_or("unknown algorithm")?;
+            let steps: u64 = arg(4).and_then(|n| n.parse().ok()).unwrap_or(1000);
+            let mut sim = Simulation::new(&s, algorithm)?;
+            let t = Instant::now();
+            black_box(run_steps(&mut sim, steps));
+            let e = t.elapsed().as_secs_f64();
+            println!("{:.3} ms per step ({steps} steps in {e:.3} s)", 1e3 * e / steps as f64);
+        }
+        Some("shortest") => {
+            let s = scenario(arg(2).ok_or("shortest NAME")?)?;
+            let t = Instant::now();
+            let p = munav::analysis::shortest::for_scenario(&s);
+            let e = t.elapsed().as_secs_f64();
+            match p {
+                Some(p) => println!("length {:?} (h {}) in {e:.3} s", p.length, p.spacing),
+                None => println!("none in {e:.3} s"),
+            }
+        }
+        _ => return Err(format!("usage: dense_worlds write DIR | steps NAME ALGORITHM STEPS | shortest NAME; NAME one of {NAMES:?}").into()),
+    }
+    Ok(())
+}
