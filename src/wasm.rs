@@ -78,7 +78,7 @@ const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 /// enough for a scenario at the format's limits (100 000 vertices are
 /// 300 000 values). An array's length is checked against what is left
 /// before any item is read, so `new Array(2 ** 32 - 1)` is refused at once.
-const MAX_JS_VALUES: usize = 1_000_000;
+const MAX_JS_VALUES: usize = crate::scenario::limits::MAX_JSON_VALUES;
 
 /// Longest key, string argument or quoted exception message (UTF-16
 /// units) read from JavaScript.
@@ -247,6 +247,21 @@ fn from_js_at(
             .map_err(thrown)?
             .as_f64()
             .unwrap_or(0.0);
+        // The scenario's lists by their length, as the text's are
+        // (`Scenario::from_json`), before their items are read.
+        let list_max = match path {
+            "obstacles" => Some(crate::scenario::limits::MAX_OBSTACLES),
+            "events" => Some(crate::scenario::limits::MAX_EVENTS),
+            _ => None,
+        };
+        if let Some(max) = list_max.filter(|&max| length > max as f64) {
+            return Err(ScenarioError::TooMany {
+                field: path.to_owned(),
+                what: path.to_owned(),
+                max,
+                got: length as usize,
+            });
+        }
         if length > budget.values as f64 {
             return Err(at(&format!(
                 "an array of {} items is too long (see docs/LIMITS.md)",

@@ -390,3 +390,50 @@ fn a_long_run_shows_its_progress_on_a_terminal() {
     assert!(plain.stderr.is_empty(), "{}", stderr(&plain));
     assert!(stdout(&plain).starts_with("munav: timeout after 200000 steps"));
 }
+
+/// `munav validate -` of `text` on stdin with the address space limited to
+/// `kib` KiB (`ulimit -v`): an allocation past it fails (the process aborts).
+fn validate_within(kib: u32, text: &str) -> Output {
+    let mut child = Command::new("sh")
+        .arg("-c")
+        .arg(format!(r#"ulimit -v {kib}; exec "$0" validate -"#))
+        .arg(env!("CARGO_BIN_EXE_munav"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("sh starts");
+    if let Some(mut pipe) = child.stdin.take() {
+        let _ = pipe.write_all(text.as_bytes());
+    }
+    child.wait_with_output().expect("munav finishes")
+}
+
+/// A large text is refused by its counts before it is parsed, in a few
+/// tens of MB: 300 000 events (20 MB of JSON) took 740 MB and 2.5 s to be
+/// refused, 3 million small objects under an unknown key (30 MB) 2.6 GB;
+/// under a limit of 250 MB both aborted with "memory allocation of 632
+/// bytes failed".
+#[test]
+fn large_texts_are_refused_in_bounded_memory() {
+    const KIB: u32 = 250_000;
+    let ok = validate_within(KIB, r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#);
+    assert!(ok.status.success(), "stderr: {}", stderr(&ok));
+    let event = r#"{"when":{"time":1},"do":{"type":"push","by":[0.1,0]}}"#;
+    let events = format!(
+        r#"{{"version":1,"start":[0,0],"goal":[5,0],"events":[{}]}}"#,
+        vec![event; 300_000].join(",")
+    );
+    assert_refused(
+        &validate_within(KIB, &events),
+        "events: too many events (300000; at most 1000)",
+    );
+    let objects = format!(
+        r#"{{"version":1,"start":[0,0],"goal":[5,0],"x":[{}]}}"#,
+        vec![r#"{"a":0}"#; 3_000_000].join(",")
+    );
+    assert_refused(
+        &validate_within(KIB, &objects),
+        "more than 1000000 values in all",
+    );
+}

@@ -256,6 +256,38 @@ fn obstacle_counts_are_limited() {
     assert!(msg.contains("too many vertices in all obstacles"), "{msg}");
 }
 
+/// A text's values are counted before it is parsed, as the wasm module
+/// counts an object's (the root, every container and every item), and the
+/// lists by their length: a parsed text of small objects took 25 to 90
+/// times its size in memory (tests/cli.rs checks the memory).
+#[test]
+fn values_and_lists_are_counted_before_the_text_is_parsed() {
+    let base = r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "x": ["#;
+    // The root, version, start and its 2 items, goal and its 2, x: 9.
+    let zeros = |n: usize| format!("{base}{}]}}", vec!["0"; n].join(","));
+    let at_limit = limits::MAX_JSON_VALUES - 9;
+    let msg = message_of(&zeros(at_limit));
+    assert!(msg.contains("unknown field `x`"), "{msg}");
+    let msg = message_of(&zeros(at_limit + 1));
+    assert_eq!(
+        msg,
+        format!(
+            "malformed scenario: x[{at_limit}]: more than {} values in all (see docs/LIMITS.md)",
+            limits::MAX_JSON_VALUES
+        )
+    );
+    // The count of a list is the whole list's, and comes before the
+    // problems of its items.
+    let event = r#"{"when": {"time": 1}, "do": {"type": "push", "by": [0.1, 0]}}"#;
+    let events = vec![event; 200_000].join(",");
+    let msg = refused(&with(&format!(r#", "events": [{events}]"#)), "events");
+    assert_eq!(msg, "events: too many events (200000; at most 1000)");
+    let circle = r#"{"type": "circle", "center": [100, 100], "radius": -1}"#;
+    let many = vec![circle; 300_000].join(",");
+    let msg = refused(&with(&format!(r#", "obstacles": [{many}]"#)), "obstacles");
+    assert_eq!(msg, "obstacles: too many obstacles (300000; at most 10000)");
+}
+
 #[test]
 fn oversized_text_is_refused_before_parsing() {
     let text = " ".repeat(limits::MAX_JSON_BYTES + 1);

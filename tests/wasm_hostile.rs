@@ -400,6 +400,60 @@ fn a_scenario_that_is_not_an_object_is_named() -> TestResult {
     Ok(())
 }
 
+/// The scenario's lists are refused by their length, before their items
+/// are read, with the message a text gets natively (`Scenario::from_json`,
+/// tests/limits.rs): 300 000 events were read until the values ran out
+/// (`events[124999].do.by[0]: more than 1000000 values in all`).
+#[wasm_bindgen_test]
+fn the_lists_are_refused_by_their_length_as_in_a_text() -> TestResult {
+    let event = "({when: {time: 1}, do: {type: 'push', by: [0.1, 0]}})";
+    let circle = "({type: 'circle', center: [100, 100], radius: -1})";
+    for (key, item, n, want) in [
+        (
+            "events",
+            event,
+            300_000,
+            "events: too many events (300000; at most 1000)",
+        ),
+        (
+            "obstacles",
+            circle,
+            300_000,
+            "obstacles: too many obstacles (300000; at most 10000)",
+        ),
+    ] {
+        let scenario = eval(&format!(
+            "{{version: 1, start: [0, 0], goal: [5, 0], {key}: Array.from({{length: {n}}}, () => {item})}}"
+        ))?;
+        refused(
+            Simulation::new(
+                scenario.clone(),
+                JsValue::from_str("munav"),
+                JsValue::UNDEFINED,
+            ),
+            want,
+            key,
+        )?;
+        let messages = validate_scenario(scenario);
+        let first = messages.get(0).as_string().unwrap_or_default();
+        if first != want {
+            return Err(JsValue::from_str(&format!("{key}: {first:?}")));
+        }
+        let native = match munav::Scenario::from_json(&String::from(JSON::stringify(&eval(
+            &format!(
+                "{{version: 1, start: [0, 0], goal: [5, 0], {key}: Array.from({{length: {n}}}, () => {item})}}"
+            ),
+        )?)?)) {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        };
+        if native != want {
+            return Err(JsValue::from_str(&format!("{key}, from text: {native:?}")));
+        }
+    }
+    Ok(())
+}
+
 /// A call of fewer steps than the clock's period is bounded too when each
 /// step is slow: tangent-bug's 37 rays through a knot of 10 000 wall
 /// vertices within its 1000 m range take milliseconds per step (3.7 ms in

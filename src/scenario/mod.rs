@@ -280,6 +280,12 @@ pub mod limits {
     pub const MAX_TOTAL_VERTICES: usize = 100_000;
     /// Longest scenario JSON text (bytes).
     pub const MAX_JSON_BYTES: usize = 32 << 20;
+    /// Most JSON values (objects, arrays, numbers, strings, … at every
+    /// level) of one scenario, in a text or an object from JavaScript: a
+    /// scenario at the other limits has under 400 000 (100 000 vertices are
+    /// 300 000); a 30 MB text of a million small objects took 2.6 GB to
+    /// parse before the counts were checked.
+    pub const MAX_JSON_VALUES: usize = 1_000_000;
     /// Most vertices (counted as [`MAX_TOTAL_VERTICES`] counts them) of the
     /// obstacles the simulation moves, adds or removes, which are tested
     /// one by one at every step.
@@ -1064,6 +1070,33 @@ impl Scenario {
         // key; the text is refused instead.
         // A byte-order mark (Windows editors write one) is not JSON: read past it.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        // The counts before the parse, whose memory grows with them (a
+        // `serde_json::Value` of 300 000 events took 740 MB).
+        let sizes = read::sizes(text);
+        for (field, got, max) in [
+            ("obstacles", sizes.obstacles, limits::MAX_OBSTACLES),
+            ("events", sizes.events, limits::MAX_EVENTS),
+        ] {
+            if got > max {
+                return Err(ScenarioError::TooMany {
+                    field: field.to_owned(),
+                    what: field.to_owned(),
+                    max,
+                    got,
+                });
+            }
+        }
+        if let Some(path) = sizes.over {
+            let problem = format!(
+                "more than {} values in all (see docs/LIMITS.md)",
+                limits::MAX_JSON_VALUES
+            );
+            return Err(ScenarioError::Malformed(if path.is_empty() {
+                problem
+            } else {
+                format!("{path}: {problem}")
+            }));
+        }
         let value: serde_json::Value = match serde_json::from_str(text) {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),

@@ -916,6 +916,142 @@ pub(crate) fn refuse_repeated_keys(text: &str) -> Read<()> {
     }
 }
 
+/// What [`sizes`] counts in a JSON text, without building it.
+#[derive(Debug, Default)]
+pub(crate) struct Sizes {
+    /// Every value (objects, arrays, and their items, at every level), as
+    /// the wasm module counts a JavaScript object it converts.
+    pub values: usize,
+    /// Items of the root object's `obstacles` array (0 if it is not one).
+    pub obstacles: usize,
+    /// Items of the root object's `events` array (0 if it is not one).
+    pub events: usize,
+    /// The JSON path of the first value past
+    /// [`MAX_JSON_VALUES`](super::limits::MAX_JSON_VALUES), if any.
+    pub over: Option<String>,
+    /// The path of the value being read.
+    path: String,
+}
+
+/// Which list of the root object a value is.
+#[derive(Clone, Copy, PartialEq)]
+enum Counted {
+    Nothing,
+    Obstacles,
+    Events,
+}
+
+/// Reads one JSON value of a text for [`sizes`], keeping only counts.
+struct Scan<'a> {
+    sizes: &'a mut Sizes,
+    root: bool,
+    counted: Counted,
+}
+
+impl<'de> serde::de::DeserializeSeed<'de> for Scan<'_> {
+    type Value = ();
+
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        let sizes = &mut *self.sizes;
+        if sizes.values == super::limits::MAX_JSON_VALUES && sizes.over.is_none() {
+            sizes.over = Some(sizes.path.clone());
+        }
+        sizes.values = sizes.values.saturating_add(1);
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for Scan<'_> {
+    type Value = ();
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("any JSON value")
+    }
+    fn visit_bool<E>(self, _: bool) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_i64<E>(self, _: i64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_u64<E>(self, _: u64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_f64<E>(self, _: f64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_str<E>(self, _: &str) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_unit<E>(self) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        let sizes = self.sizes;
+        let at = sizes.path.len();
+        for i in 0_usize.. {
+            use std::fmt::Write;
+            // Writing to a `String` does not fail.
+            let _ = write!(sizes.path, "[{i}]");
+            let item = Scan {
+                sizes: &mut *sizes,
+                root: false,
+                counted: Counted::Nothing,
+            };
+            let more = seq.next_element_seed(item)?.is_some();
+            sizes.path.truncate(at);
+            if !more {
+                break;
+            }
+            match self.counted {
+                Counted::Obstacles => sizes.obstacles += 1,
+                Counted::Events => sizes.events += 1,
+                Counted::Nothing => {}
+            }
+        }
+        Ok(())
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+        let sizes = self.sizes;
+        let at = sizes.path.len();
+        while let Some(key) = map.next_key::<String>()? {
+            if !sizes.path.is_empty() {
+                sizes.path.push('.');
+            }
+            sizes.path.push_str(&quote_key(&key));
+            let counted = match (self.root, key.as_str()) {
+                (true, "obstacles") => Counted::Obstacles,
+                (true, "events") => Counted::Events,
+                _ => Counted::Nothing,
+            };
+            map.next_value_seed(Scan {
+                sizes: &mut *sizes,
+                root: false,
+                counted,
+            })?;
+            sizes.path.truncate(at);
+        }
+        Ok(())
+    }
+}
+
+/// Counts the values of a JSON text and the items of its `obstacles` and
+/// `events` lists, in constant memory (but for the nesting and one key),
+/// before it is parsed into a [`Value`]: a 30 MB text of small objects
+/// took 2.6 GB as a `Value`. Stops at the first syntax error (the parse
+/// that follows reports it), with what was counted up to there.
+pub(crate) fn sizes(text: &str) -> Sizes {
+    use serde::de::DeserializeSeed;
+    let mut sizes = Sizes::default();
+    let mut de = serde_json::Deserializer::from_str(text);
+    let _ = Scan {
+        sizes: &mut sizes,
+        root: true,
+        counted: Counted::Nothing,
+    }
+    .deserialize(&mut de);
+    sizes
+}
+
 /// Longest JSON path (characters) quoted before a problem with the text.
 const MAX_PATH_CHARS: usize = 120;
 
