@@ -14,6 +14,7 @@
 //   docs/    JS_API.md FORMAT.md EMBED.md
 //   pkg/     munav.js munav.d.ts   browser and bundler entry (call init())
 //            node.js node.d.ts     Node entry (instantiated on import)
+//            maps-loader.js        the maps functions both entries share
 //            munav_bindgen.js munav_bindgen.d.ts munav_bg.wasm   the core module
 //            munav_maps_bindgen.js munav_maps_bindgen.d.ts munav_maps_bg.wasm
 //                                  the maps module (loaded on first use)
@@ -40,7 +41,7 @@ const www = join(root, 'www');
 
 /** The generated files of www/pkg/ that the package carries. */
 const PKG_FILES = [
-  'munav.js', 'munav.d.ts', 'node.js', 'node.d.ts', 'munav_bindgen.js', 'munav_bindgen.d.ts', 'munav_bg.wasm',
+  'munav.js', 'munav.d.ts', 'node.js', 'node.d.ts', 'maps-loader.js', 'munav_bindgen.js', 'munav_bindgen.d.ts', 'munav_bg.wasm',
   'munav_maps_bindgen.js', 'munav_maps_bindgen.d.ts', 'munav_maps_bg.wasm',
 ];
 /** The element's entry module, relative to www/. */

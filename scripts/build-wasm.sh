@@ -6,7 +6,8 @@
 #   wasm-maps -> munav_maps_bg.wasm + munav_maps_bindgen.js: importMap,
 #                parseScen, shortestLength, which the package's entries
 #                (npm/entries/munav.js, node.js) load on first use;
-# plus those entries (munav.js, node.js and their .d.ts). Each module:
+# plus those entries (munav.js, node.js, their .d.ts and the maps-loader.js
+# they share). Each module:
 # cargo (profile wasm-release: the crate at opt-level 2 with an inlining
 # threshold of 180, its dependencies at "s", one codegen unit, no LTO;
 # Cargo.toml), binaryen's wasm-opt -Oz
@@ -75,7 +76,7 @@ bindgen() {
         --out-dir "$OUT" --out-name munav_maps "$2"
     mv "$OUT/munav_maps.js" "$OUT/munav_maps_bindgen.js"
     mv "$OUT/munav_maps.d.ts" "$OUT/munav_maps_bindgen.d.ts"
-    cp npm/entries/munav.js npm/entries/munav.d.ts npm/entries/node.js npm/entries/node.d.ts "$OUT/"
+    cp npm/entries/munav.js npm/entries/munav.d.ts npm/entries/node.js npm/entries/node.d.ts npm/entries/maps-loader.js "$OUT/"
 }
 
 # Loads the package under Node (its Node entry, which finds the wasm files

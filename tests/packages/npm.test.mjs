@@ -70,7 +70,7 @@ test('the tarball holds the module, the glue, the types and the element, and not
   const manifest = JSON.parse(readFileSync(join(installed, 'package.json'), 'utf8'));
   assert.equal(manifest.name, 'munav');
   assert.deepEqual(manifest.dependencies ?? {}, {}, 'the package has no dependencies');
-  for (const f of ['pkg/munav.js', 'pkg/munav.d.ts', 'pkg/node.js', 'pkg/munav_bindgen.js', 'pkg/munav_bg.wasm', 'pkg/munav_maps_bindgen.js', 'pkg/munav_maps_bg.wasm', 'munav-sim.js', 'munav-sim.d.ts', 'wasm.js', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
+  for (const f of ['pkg/munav.js', 'pkg/munav.d.ts', 'pkg/node.js', 'pkg/maps-loader.js', 'pkg/munav_bindgen.js', 'pkg/munav_bg.wasm', 'pkg/munav_maps_bindgen.js', 'pkg/munav_maps_bg.wasm', 'munav-sim.js', 'munav-sim.d.ts', 'wasm.js', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
     assert.ok(existsSync(join(installed, f)), `${f} is in the package`);
   }
   const top = readdirSync(installed);
