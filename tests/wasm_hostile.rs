@@ -400,6 +400,87 @@ fn a_scenario_that_is_not_an_object_is_named() -> TestResult {
     Ok(())
 }
 
+/// A getter that frees the simulation whose call reads it: `free()` throws
+/// (the call holds the simulation), the call refuses the obstacle, and the
+/// simulation is freed when the call returns, not leaked (wasm-bindgen
+/// 0.2.130's handles count the call's borrow; docs/JS_API.md): 40 such
+/// simulations of 2 000 discs (≈ 0.5 MB each) leave the memory as it was.
+/// A getter that steps it gets wasm-bindgen's aliasing error.
+#[wasm_bindgen_test]
+fn a_getter_that_frees_its_simulation_frees_it_once_the_call_returns() -> TestResult {
+    let scenario = "({version: 1, start: [0, 0], goal: [5, 0], obstacles: Array.from({length: 2000}, (_, i) => ({type: 'circle', center: [10 + i % 50, 10 + Math.floor(i / 50)], radius: 0.2}))})";
+    let edit = Function::new_with_args(
+        "sim, reenter",
+        "const o = {type: 'circle', center: [3, 3]};
+         let inner = '';
+         Object.defineProperty(o, 'radius', {enumerable: true, get() {
+             try { reenter(sim); } catch (e) { inner = e.message; }
+             return 0.5;
+         }});
+         let outer = '';
+         try { sim.setObstacles([o]); } catch (e) { outer = e.message; }
+         let after = '';
+         try { sim.step(1); } catch (e) { after = e.message; }
+         return [inner, outer, after];",
+    );
+    let free = eval("(sim) => sim.free()")?;
+    let step = eval("(sim) => sim.step(1)")?;
+    let run = |reenter: &JsValue| -> Result<Vec<String>, JsValue> {
+        let sim = Simulation::new(
+            eval(scenario)?,
+            JsValue::from_str("munav"),
+            JsValue::UNDEFINED,
+        )
+        .map_err(JsValue::from)?;
+        let out: Array = edit
+            .call2(&JsValue::UNDEFINED, &JsValue::from(sim), reenter)?
+            .into();
+        Ok(out
+            .iter()
+            .map(|m| m.as_string().unwrap_or_default())
+            .collect())
+    };
+    let stepped = run(&step)?;
+    if !(stepped[0].contains("recursive use of an object")
+        && stepped[1].is_empty()
+        && stepped[2].is_empty())
+    {
+        return Err(JsValue::from_str(&format!(
+            "a getter that steps: {stepped:?}"
+        )));
+    }
+    let memory = || {
+        wasm_bindgen::memory()
+            .dyn_into::<js_sys::WebAssembly::Memory>()
+            .map(|m| {
+                m.buffer()
+                    .dyn_into::<js_sys::ArrayBuffer>()
+                    .map(|b| b.byte_length())
+            })
+    };
+    let before = memory()??;
+    for _ in 0..40 {
+        let freed = run(&free)?;
+        // A later call throws: `null pointer passed to rust` (release
+        // glue) or `Attempt to use a moved value` (this debug glue).
+        if !(freed[0] == "attempted to take ownership of Rust value while it was borrowed"
+            && freed[1].is_empty()
+            && !freed[2].is_empty())
+        {
+            return Err(JsValue::from_str(&format!(
+                "a getter that frees: {freed:?}"
+            )));
+        }
+    }
+    let grown = memory()?? - before;
+    if grown > 4 << 20 {
+        return Err(JsValue::from_str(&format!(
+            "the memory grew by {grown} bytes: the freed simulations leaked"
+        )));
+    }
+    Ok(())
+}
+
 /// The scenario's lists are refused by their length, before their items
 /// are read, with the message a text gets natively (`Scenario::from_json`,
 /// tests/limits.rs): 300 000 events were read until the values ran out
