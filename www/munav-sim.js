@@ -148,12 +148,16 @@ export class MunavSim extends HTMLElement {
     this.readoutAge = 0;
     this.dirty = true;
     this.$('.play').addEventListener('click', () => {
+      if (this.failed) return;
       // After the end, Run starts over.
       if (this.runner?.phase === Phase.FINISHED) this.runner.reset();
       this.runner?.toggle();
     });
-    this.$('.reset').addEventListener('click', () => this.runner?.reset());
+    this.$('.reset').addEventListener('click', () => {
+      if (!this.failed) this.runner?.reset();
+    });
     this.$('.replay').addEventListener('click', () => {
+      if (this.failed) return;
       this.runner?.reset();
       this.runner?.play();
     });
@@ -267,6 +271,7 @@ export class MunavSim extends HTMLElement {
       this.mod = mod;
       const scenario = await this.scenarioFromAttributes(mod);
       if (token !== this.loadToken || !this.isConnected) return;
+      this.failed = false;
       if (!this.runner) {
         this.runner = new Runner(mod, () => this.phaseChanged());
         // The runs of static worlds are stepped in a worker (remotesim.js), as on the demo page; `worker="off"`: on the page's thread.
@@ -317,6 +322,11 @@ export class MunavSim extends HTMLElement {
       this.phaseChanged();
     } catch (err) {
       if (token !== this.loadToken) return;
+      // The world before the bad attribute stops under the message: its run
+      // no longer plays, rewrites the status or answers Run (the element is in
+      // error until an attribute loads a world).
+      this.failed = true;
+      this.runner?.pause();
       const text = `cannot start: ${errorMessage(err)}`;
       const st = this.$('.status');
       st.textContent = text;
@@ -353,7 +363,7 @@ export class MunavSim extends HTMLElement {
 
   readout() {
     const run = this.runner?.runs[0];
-    if (!run) return;
+    if (!run || this.failed) return;
     const o = run.sim.outcome();
     const name = ALGORITHM_NAMES[run.algorithm];
     const st = this.$('.status');
@@ -377,7 +387,7 @@ export class MunavSim extends HTMLElement {
   frame(dt) {
     const r = this.runner;
     // Scrolled out of sight: the run holds still (and costs nothing, its worker too) until it is back.
-    if (!r || !this.scenario) return;
+    if (!r || !this.scenario || this.failed) return;
     r.hold(this.visible === false);
     if (this.visible === false) return;
     const stepped = r.advance(dt);

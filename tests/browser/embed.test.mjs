@@ -279,3 +279,27 @@ test('an element\'s live status speaks at phase changes only, not at every step 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a bad attribute on a playing element stops its old run under the message: data-status stays "error", Run does nothing, a good value loads', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const a = page.locator('#sim-a');
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
+  await a.evaluate((el) => el.setAttribute('preset', 'nope'));
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.status === 'error');
+  const status = () => a.evaluate((el) => el.shadowRoot.querySelector('[data-testid="status"]').textContent);
+  const held = await settledSteps(page, 'sim-a');
+  await page.waitForTimeout(500);
+  assert.equal(await a.getAttribute('data-status'), 'error', 'still in error');
+  assert.match(await status(), /cannot start: preset: unknown preset "nope"/, 'the status line keeps the reason');
+  assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'the old run does not go on under the message');
+  await a.locator('[data-testid="run"]').click();
+  await page.waitForTimeout(400);
+  assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'Run does not start the hidden run');
+  assert.equal(await a.getAttribute('data-status'), 'error');
+  await a.evaluate((el) => el.setAttribute('preset', 'rooms'));
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.status === 'running');
+  assert.equal(await a.evaluate((el) => el.shadowRoot.querySelector('[data-testid="error"]').hidden), true);
+  await page.waitForFunction(() => document.getElementById('sim-a').outcome.steps > 20, null, { timeout: 10000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
