@@ -259,3 +259,29 @@ test('Step while the timeline shows an earlier sample goes back to the live robo
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('phone width: the settings and plots tabs show their own panels near the top, without the canvas\'s key, hints and map menu', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
+  await demoReady(page);
+  const shown = (sel) => page.isVisible(sel);
+  await page.click('[data-testid="tab-settings"]');
+  const panelTop = await page.evaluate(() => document.querySelector('.panel summary').getBoundingClientRect().top);
+  assert.ok(panelTop < 450, `the settings start in the first half of the screen (at ${panelTop} px of 844)`);
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="timeline"]', '[data-testid="readout"]', '[data-testid="edit-mode"]']) {
+    assert.equal(await shown(sel), false, `${sel} is the world's, not shown with the settings`);
+  }
+  assert.ok(await shown('[data-testid="run"]') && await shown('[data-testid="status"]'), 'the run bar and status stay');
+  await page.click('[data-testid="tab-plots"]');
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="edit-mode"]']) {
+    assert.equal(await shown(sel), false, `${sel} is not shown with the plots`);
+  }
+  assert.ok(await shown('[data-testid="timeline"]') && await shown('[data-testid="readout"]'), 'the timeline and readout follow the plots');
+  const plotsTop = await page.evaluate(() => document.getElementById('plots').getBoundingClientRect().top);
+  assert.ok(plotsTop < 600, `the plots start on the first screen (at ${plotsTop} px)`);
+  await page.click('[data-testid="tab-world"]');
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="timeline"]', '[data-testid="readout"]']) {
+    assert.ok(await shown(sel), `${sel} is back with the world`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
