@@ -79,6 +79,8 @@ function createApp(mod) {
       app.state.replay = null;
       app.state.replayPlaying = false;
     }
+    // A run that starts over has no measured rate yet: the label drops the last run's.
+    if (runner.phase === Phase.READY) showSpeed(runner);
     updateButtons(app);
     updateReadouts(app);
     syncEditMode(app);

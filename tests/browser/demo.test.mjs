@@ -337,3 +337,22 @@ test('screen readers hear the phase changes, not every step: the live status cha
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the speed label drops the last run\'s measured rate when the run starts over (Reset, an edit)', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const label = '#speed-label';
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  assert.match(await page.textContent(label), /^200 steps\/s · \d+\/s · \d+ fps$/, 'while running: the achieved rate and fps');
+  await page.click('[data-testid="reset"]');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after Reset, only the requested speed');
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  await page.selectOption('[data-testid="algorithm"]', 'bug2-left');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after a change of algorithm too');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
