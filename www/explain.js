@@ -12,6 +12,7 @@
  */
 export const EXPLAIN = {
   mode: { label: 'mode', unit: '', note: 'Which motion law drives the robot: heading to the goal, law (4), or forced boundary following, law (9). Rule 1 switches to (9) when the obstacle lies between robot and goal (cond1: f·g < 0); Rule 2 switches back when f·g > 0 (cond2) and α ≤ αub (cond3).' },
+  bug_mode: { label: 'mode', unit: '', note: 'Which of its two behaviours the algorithm is in: heading to the goal, or following an obstacle’s boundary until its own leave rule lets it go (Bug2: back on the M-line closer to the goal than the hit point). µNav’s two motion laws and its switching rules do not apply.' },
   obstacle: { label: 'obstacle ρ', unit: 'm', note: 'ρ = |r|, the distance to the closest obstacle point, sensed only within ρmax (Definition 1).' },
   alpha_hat: { label: 'α̂', unit: 'rad', note: 'Loop detector α̂, eq. (10): the integral of −γ̇·s(φ). Over an obstacle segment from hit to leave point it changes by a multiple of 2π (Theorem 2): +2π for each loop that does not contain the goal (Theorem 3), 0 for one around the goal (Theorem 4).' },
   alpha: { label: 'α', unit: 'rad', note: 'Loop detector α, Algorithm 1: follows α̂ on an obstacle segment and is corrected at each leave point (2π/K1 added when α̂ came back unchanged; a jump to αmax + Δα + K2 after a full 2π of such increments). Rule 2 lets the robot leave only when α ≤ αub.' },

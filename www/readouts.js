@@ -183,7 +183,12 @@ export function updateTelemetry(app) {
     setData(box, 'sample', String(j));
   }
   if (mode !== null && mode !== undefined && Number.isFinite(mode)) {
-    items.push(['mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)']);
+    // Laws (4) and (9) are µNav's; the bug family's two behaviours are their own.
+    if (run.algorithm === 'munav' || run.algorithm === 'munav-paper') {
+      items.push(['mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)']);
+    } else {
+      items.push(['bug_mode', 'mode', mode > 0.5 ? 'following the boundary' : 'heading to the goal']);
+    }
   }
   if (names.includes('U') || i == null) {
     items.push(['obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range']);

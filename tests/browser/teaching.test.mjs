@@ -285,3 +285,26 @@ test('phone width: the settings and plots tabs show their own panels near the to
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorithm\'s mode is its own', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const mode = () => page.$eval('[data-testid="readout"] span:first-child', (s) => ({ text: s.textContent, title: s.title }));
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 60);
+  await page.click('[data-testid="pause"]');
+  const mu = await mode();
+  assert.match(mu.text, /^mode.*\((4|9)\)$/, mu.text);
+  assert.match(mu.title, /Rule 1/);
+  for (const algorithm of ['bug2-left', 'bug1', 'tangent-bug', 'wall-right']) {
+    await page.selectOption('[data-testid="algorithm"]', algorithm);
+    await page.click('[data-testid="run"]');
+    await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 60);
+    await page.click('[data-testid="pause"]');
+    const m = await mode();
+    assert.match(m.text, /^mode(heading to the goal|following the boundary)$/, `${algorithm}: ${m.text}`);
+    assert.doesNotMatch(m.title, /Rule 1|law \(4\)|\(9\)/, `${algorithm}: its note is not µNav's`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
