@@ -49,11 +49,12 @@
 //! memory growth detaches every existing view.
 
 use serde::Serialize;
-use serde_json::{Map, Number, Value};
+use serde_json::{Map, Value};
 use serde_wasm_bindgen::Serializer;
 use wasm_bindgen::prelude::*;
 
 use crate::error::ScenarioError;
+use crate::scenario::MAX_SAFE_INTEGER;
 
 #[cfg(feature = "wasm-core")]
 mod core_api;
@@ -69,9 +70,6 @@ pub use maps_api::*;
 /// format needs 4 (`obstacles[i].points[j][k]`). Protects against cyclic
 /// objects.
 const MAX_DEPTH: usize = 32;
-
-/// Largest integer a JavaScript number holds exactly (2^53 − 1).
-const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 
 /// Most values (numbers, strings, array items, object entries, counted
 /// at every level) one conversion from JavaScript reads before giving up;
@@ -209,15 +207,7 @@ fn from_js_at(
                 },
             });
         }
-        let number = if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
-            if x >= 0.0 {
-                Number::from(x as u64)
-            } else {
-                Number::from(x as i64)
-            }
-        } else {
-            Number::from_f64(x).ok_or_else(|| at("not a finite number"))?
-        };
+        let number = crate::scenario::js_number(x).ok_or_else(|| at("not a finite number"))?;
         return Ok(Value::Number(number));
     }
     if let Some(s) = value.dyn_ref::<js_sys::JsString>() {

@@ -517,3 +517,28 @@ fn with_field_reads_like_the_edited_document() {
     }
     assert!(scenario.with_field("seed", json!(3)).is_err());
 }
+
+/// A text reads natively as it reads in the browser, where `JSON.parse`
+/// gives JavaScript numbers to the wasm module: a whole float is an
+/// integer there (`"seed": 1e3`, `"max_steps": 5000.0`, `"version": 1.0`
+/// were refused natively, `expected u64`, and accepted on the page), and
+/// `-0.0` is 0 (natively it stayed −0). Floats that are not whole, or
+/// beyond 2^53, are refused by both.
+#[test]
+fn whole_floats_read_as_the_wasm_module_reads_them() {
+    let text = r#"{"version": 1.0, "start": [-0.0, 1], "goal": [5e0, 0], "seed": 1e3, "max_steps": 5000.0,
+        "obstacles": [{"type": "grid", "origin": [2, 2], "resolution": 0.5, "width": 2.0, "height": 1e0, "cells": "AQ=="}],
+        "events": [{"when": {"time": 1}, "do": {"type": "remove_obstacle", "index": 0.0}}]}"#;
+    let s = Scenario::from_json(text).expect("whole floats are integers");
+    let integers = r#"{"version": 1, "start": [0, 1], "goal": [5, 0], "seed": 1000, "max_steps": 5000,
+        "obstacles": [{"type": "grid", "origin": [2, 2], "resolution": 0.5, "width": 2, "height": 1, "cells": "AQ=="}],
+        "events": [{"when": {"time": 1}, "do": {"type": "remove_obstacle", "index": 0}}]}"#;
+    assert_eq!(s, Scenario::from_json(integers).expect("valid"));
+    assert_eq!(s.start[0].to_bits(), 0.0_f64.to_bits(), "-0.0 reads as 0");
+    for (field, value) in [("seed", "1.5"), ("seed", "1e19"), ("max_steps", "-1.0")] {
+        let text =
+            format!(r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "{field}": {value}}}"#);
+        let e = Scenario::from_json(&text).expect_err(value).to_string();
+        assert!(e.contains(field), "{value}: {e}");
+    }
+}

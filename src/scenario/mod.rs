@@ -967,6 +967,44 @@ fn check_objects(value: &serde_json::Value) -> Result<(), ScenarioError> {
     Ok(())
 }
 
+/// Largest integer a JavaScript number holds exactly (2^53 − 1).
+pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
+
+/// A finite number `x` as JSON has it once JavaScript has read it (the
+/// wasm module's conversion of a JavaScript number): a whole number within
+/// ±(2^53 − 1) is an integer (JavaScript has no `1.0` apart from `1`, and
+/// `-0` is `0`), anything else a float; `None` for NaN and ±∞.
+pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
+    if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
+        Some(if x >= 0.0 {
+            serde_json::Number::from(x as u64)
+        } else {
+            serde_json::Number::from(x as i64)
+        })
+    } else {
+        serde_json::Number::from_f64(x)
+    }
+}
+
+/// Every float of `v` as [`js_number`] has it, so that a text reads
+/// natively as it reads in the browser (`JSON.parse`, then the wasm
+/// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
+/// refused natively (`expected u64`) and accepted on the page, and a `-0.0`
+/// coordinate was −0 natively and 0 in wasm.
+fn numbers_as_in_javascript(v: &mut serde_json::Value) {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) if n.is_f64() => {
+            if let Some(js) = n.as_f64().and_then(js_number) {
+                *n = js;
+            }
+        }
+        Value::Array(items) => items.iter_mut().for_each(numbers_as_in_javascript),
+        Value::Object(map) => map.values_mut().for_each(numbers_as_in_javascript),
+        _ => {}
+    }
+}
+
 /// "an array", "a number"…: what a JSON value is, for messages (which name
 /// the kind rather than quote the value: the wasm module's argument checks
 /// use it too).
@@ -1097,13 +1135,13 @@ impl Scenario {
                 format!("{path}: {problem}")
             }));
         }
-        let value: serde_json::Value = match serde_json::from_str(text) {
+        let mut value: serde_json::Value = match serde_json::from_str(text) {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),
         };
+        numbers_as_in_javascript(&mut value);
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
-        let mut value = value;
         if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
             map.insert("max_steps".to_owned(), n.into());
         }
