@@ -12,7 +12,7 @@ import {
   ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus,
 } from './state.js';
 import { stepsOf } from './replay.js';
-import { showMessage, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
+import { showMessage, clearError, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -219,6 +219,8 @@ export function buildParamsPanel(app) {
       try {
         rebuildRuns(app);
         app.hooks.persist();
+        // The value was taken: an earlier refusal no longer holds.
+        clearError();
       } catch (err) {
         state.params = old;
         input.value = fmtNum(old[f.key]);
@@ -347,6 +349,14 @@ function runOrRestart(app) {
   const { runner } = app;
   if (runner.phase === Phase.FINISHED) runner.reset();
   runner.play();
+}
+
+/** One step of the runs; a replay being watched ends (the step is shown live, as Run shows the run). */
+function stepOnce(app) {
+  app.state.replay = null;
+  app.state.replayPlaying = false;
+  app.state.dirty = true;
+  app.runner.stepOnce();
 }
 
 /** The timeline follows the primary run: its length, the shown sample and time. */
@@ -537,7 +547,7 @@ function onKey(app, e) {
     case '.':
     case 'ArrowRight':
       e.preventDefault();
-      runner.stepOnce();
+      stepOnce(app);
       break;
     case '0':
     case 'Home':
@@ -597,7 +607,7 @@ export function wireControls(app) {
   buildCompareSet(app);
   wireTimeline(app);
   $('pause').addEventListener('click', () => runner.pause());
-  $('step').addEventListener('click', () => runner.stepOnce());
+  $('step').addEventListener('click', () => stepOnce(app));
   $('reset').addEventListener('click', () => runner.reset());
   const speed = $('speed');
   speed.max = String(SPEED_MAX);
@@ -639,6 +649,7 @@ export function wireControls(app) {
   $('params-reset').addEventListener('click', () => {
     state.params = munavDefaults(app.mod);
     syncParamInputs(app);
+    clearError();
     rebuildSafely(app);
   });
   $('noise-reset').addEventListener('click', () => {
