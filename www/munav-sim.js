@@ -54,7 +54,7 @@ import { scenarioProblems } from './scenarios.js';
 import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
 
 const STYLE = `
-:host { display: block; position: relative; width: 100%; min-height: 200px;
+:host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
   overflow: hidden; background: #f7f8fa; contain: content; }
 .box { display: flex; flex-direction: column; }
@@ -191,9 +191,12 @@ export class MunavSim extends HTMLElement {
       const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
       stage.style.aspectRatio = 'auto';
       stage.style.height = css;
+      // The height asked for, not the default's floor of 160 px (down to 60 px).
+      stage.style.minHeight = '60px';
     } else {
       stage.style.aspectRatio = '';
       stage.style.height = '';
+      stage.style.minHeight = '';
     }
     this.dirty = true;
     this.extrasAge = Infinity;

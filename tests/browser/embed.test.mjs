@@ -303,3 +303,27 @@ test('a bad attribute on a playing element stops its old run under the message: 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('height is the canvas\'s height, and the element ends where its parts end (no empty band under a short canvas)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const sizes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.style.width = '330px';
+    box.innerHTML = '<munav-sim id="bare" preset="blocks" controls="none" height="150"></munav-sim>'
+      + '<munav-sim id="barred" preset="blocks" height="120"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (let k = 0; k < 200 && !els.every((e) => e.dataset.phase === 'ready'); k++) await new Promise((r) => setTimeout(r, 50));
+    return els.map((e) => {
+      const h = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect().height;
+      return { id: e.id, host: e.getBoundingClientRect().height, canvas: h('canvas.world'), parts: h('.box') };
+    });
+  });
+  const [bare, barred] = sizes;
+  assert.equal(bare.canvas, 150, `height="150": a 150 px canvas (${JSON.stringify(bare)})`);
+  assert.ok(Math.abs(bare.host - (bare.parts + 2)) <= 1, `no empty band below the canvas: ${JSON.stringify(bare)}`);
+  assert.equal(barred.canvas, 120, JSON.stringify(barred));
+  assert.ok(Math.abs(barred.host - (barred.parts + 2)) <= 1, `the element ends under its controls: ${JSON.stringify(barred)}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
