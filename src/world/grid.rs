@@ -364,7 +364,7 @@ impl Search {
 /// finite does not bound `s` (only `d.x == 0` tests the position), so
 /// rounding or overflow can only make the box look nearer.
 #[inline]
-fn misses(
+pub(super) fn misses(
     a: Point2<f64>,
     d: Vector2<f64>,
     inv: Vector2<f64>,
@@ -467,6 +467,22 @@ fn finite(c: &Capsule) -> bool {
         && c.radius.is_finite()
 }
 
+/// Which capsules are exact copies of an earlier one: the same end points
+/// and radius, bit for bit, so every distance, contact and test gives the
+/// same numbers for both, and the earlier one (the lower index, so the
+/// lower owner: the world numbers primitives in obstacle order) decides
+/// every query: stacked identical obstacles cost one.
+fn copies(capsules: &[Capsule]) -> Vec<bool> {
+    let mut seen = std::collections::HashSet::with_capacity(capsules.len());
+    capsules
+        .iter()
+        .map(|c| {
+            let key = [c.a.x, c.a.y, c.b.x, c.b.y, c.radius].map(f64::to_bits);
+            finite(c) && !seen.insert(key)
+        })
+        .collect()
+}
+
 /// A capsule's box, inflated by its radius (when positive).
 fn capsule_box(c: &Capsule) -> ([f64; 2], [f64; 2]) {
     let r = c.radius.max(0.0);
@@ -493,13 +509,19 @@ impl Grid {
     }
 
     /// Indexes `capsules`, and `regions` by their boxes (`(lo, hi)`, each
-    /// within the capsules' extent: a region's edges are capsules).
-    pub fn build(capsules: &[Capsule], regions: &[([f64; 2], [f64; 2])]) -> Grid {
+    /// within the capsules' extent: a region's edges are capsules; `None`
+    /// for a region not to list). A capsule that is an exact copy of an
+    /// earlier one (the same five numbers, bit for bit) is not listed.
+    pub fn build(capsules: &[Capsule], regions: &[Option<([f64; 2], [f64; 2])>]) -> Grid {
+        let copy = copies(capsules);
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         let mut loose = Vec::new();
         let mut indexed = Vec::with_capacity(capsules.len());
         for (i, c) in capsules.iter().enumerate() {
+            if copy[i] {
+                continue;
+            }
             if finite(c) {
                 let (l, h) = capsule_box(c);
                 lo = [lo[0].min(l[0]), lo[1].min(l[1])];
@@ -547,12 +569,14 @@ impl Grid {
             }
             let caps = Cells::build(&frame, capsules.len(), |item, emit| {
                 let c = &capsules[item];
-                if finite(c) {
+                if finite(c) && !copy[item] {
                     frame.cover(c.a, c.b, c.radius.max(0.0), &mut *emit);
                 }
             });
             let regs = Cells::build(&frame, regions.len(), |item, emit| {
-                let (l, h) = regions[item];
+                let Some((l, h)) = regions[item] else {
+                    return;
+                };
                 if l.iter().chain(&h).all(|v| v.is_finite()) && l[0] <= h[0] && l[1] <= h[1] {
                     let (i0, i1) = (frame.col(l[0]), frame.col(h[0]));
                     for j in frame.row(l[1])..=frame.row(h[1]) {
@@ -588,6 +612,24 @@ impl Grid {
             [f.x0, f.y0],
             [f.x0 + f.nx as f64 * f.h, f.y0 + f.ny as f64 * f.h],
         )
+    }
+
+    /// The rounding slack (m) of the grid's cells: a billionth of the
+    /// coordinates' size.
+    pub fn pad(&self) -> f64 {
+        self.frame.pad
+    }
+
+    /// Number of capsule entries in the cells (an item once per cell).
+    #[cfg(test)]
+    pub fn listed(&self) -> usize {
+        self.capsules.items.len()
+    }
+
+    /// Number of region entries in the cells.
+    #[cfg(test)]
+    pub fn listed_regions(&self) -> usize {
+        self.regions.items.len()
     }
 
     /// Regions whose box cell holds `p` (a superset of those containing it;

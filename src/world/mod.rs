@@ -84,7 +84,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::{
-    Capsule, closest_point_on_segment, point, point_in_polygon, segment_segment_distance,
+    Capsule, closest_point_on_segment, point, point_in_polygon, point_segment_distance,
+    segment_segment_distance,
 };
 mod grid;
 pub mod motion;
@@ -479,7 +480,21 @@ impl World {
                 Owner::Bounds,
             );
         }
-        let boxes: Vec<([f64; 2], [f64; 2])> = regions.iter().map(|r| (r.lo, r.hi)).collect();
+        // A region whose ring is an exact copy of an earlier one's is not
+        // listed: the same containment, and the earlier one has the lower
+        // owner.
+        let mut seen = std::collections::HashSet::new();
+        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
+            .iter()
+            .map(|r| {
+                let key: Vec<u64> = r
+                    .ring
+                    .iter()
+                    .flat_map(|q| [q.x.to_bits(), q.y.to_bits()])
+                    .collect();
+                seen.insert(key).then_some((r.lo, r.hi))
+            })
+            .collect();
         let grid = Grid::build(&caps, &boxes);
         World {
             obstacles: obstacles.to_vec(),
@@ -1151,10 +1166,10 @@ impl World {
         // a is outside every region and inside the (convex) arena, so the
         // segment can only reach an obstacle by coming near a primitive.
         // Slack for rounding in the cell cover.
-        !self.grid.near_segment(a, b, clearance + 1e-9, |i| {
-            let c = self.capsule(i);
-            segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance
-        })
+        let probe = SegmentProbe::new(a, b, clearance, self.grid.pad());
+        !self
+            .grid
+            .near_segment(a, b, clearance + 1e-9, |i| probe.near(self.capsule(i)))
     }
 
     /// Largest `t` in [0, 1] such that a disc of radius `clearance` (m)
@@ -1247,6 +1262,86 @@ impl World {
         };
         if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
     }
+}
+
+/// The test of [`World::segment_clear`] against one primitive, which many
+/// primitives near the segment (stacked or overlapping obstacles) make the
+/// cost of the query: "is `segment_segment_distance(a, b, c.a, c.b) −
+/// c.radius ≤ clearance`", decided without computing that distance where
+/// a cheaper bound settles it with a margin beyond rounding.
+struct SegmentProbe {
+    a: Point2<f64>,
+    b: Point2<f64>,
+    d: Vector2<f64>,
+    inv: Vector2<f64>,
+    clearance: f64,
+    /// Far beyond the rounding of the distances compared (m): the grid's
+    /// pad (a billionth of the world's coordinates) plus 10⁻¹² of the
+    /// query's.
+    margin: f64,
+}
+
+impl SegmentProbe {
+    fn new(a: Point2<f64>, b: Point2<f64>, clearance: f64, pad: f64) -> SegmentProbe {
+        let d = b - a;
+        let size = a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs() + clearance.abs();
+        SegmentProbe {
+            a,
+            b,
+            d,
+            inv: Vector2::new(1.0 / d.x, 1.0 / d.y),
+            clearance,
+            margin: pad + 1e-12 * size,
+        }
+    }
+
+    /// The exact test's answer. The distance from `c.a` to the segment is
+    /// one of the terms whose minimum `segment_segment_distance` takes (the
+    /// same function on the same numbers), so within the clearance it
+    /// answers "near" as the exact test would. For a disc (`c.a == c.b`) it
+    /// is also the exact distance up to rounding, so beyond the clearance
+    /// by the margin the answer is "not near"; for a segment, it is when a
+    /// box round it, widened by the clearance and the margin, misses the
+    /// segment. Only between the two is the exact distance computed.
+    #[inline]
+    fn near(&self, c: &Capsule) -> bool {
+        let e = point_segment_distance(c.a, self.a, self.b) - c.radius;
+        if e <= self.clearance {
+            return true;
+        }
+        if c.a == c.b {
+            if e > self.clearance + self.margin {
+                return false;
+            }
+        } else {
+            let r = c.radius.max(0.0);
+            let bx = [
+                c.a.x.min(c.b.x) - r,
+                c.a.y.min(c.b.y) - r,
+                c.a.x.max(c.b.x) + r,
+                c.a.y.max(c.b.y) + r,
+            ];
+            if grid::misses(
+                self.a,
+                self.d,
+                self.inv,
+                1.0,
+                self.clearance + self.margin,
+                &bx,
+            ) {
+                return false;
+            }
+        }
+        #[cfg(test)]
+        EXACT_TESTS.with(|n| n.set(n.get() + 1));
+        segment_segment_distance(self.a, self.b, c.a, c.b) - c.radius <= self.clearance
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Exact distances [`SegmentProbe::near`] computed on this thread.
+    static EXACT_TESTS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
 }
 
 /// A deterministic random world for benchmarks and tests: a 100 m × 100 m
@@ -1578,6 +1673,114 @@ mod tests {
         assert!(t > 0.0 && t < 0.01, "{t}");
         assert!(all > 10_000, "{all}");
         assert!(front < 200, "{front} of {all}");
+    }
+
+    /// Copies of obstacles, stacked on the originals (the same numbers),
+    /// answer every query as the originals alone, to the last bit and with
+    /// the same obstacle index (the first copy's), and are not listed in
+    /// the grid: the work of a query does not grow with the copies.
+    #[test]
+    fn stacked_copies_answer_as_the_first_one() {
+        let mut rng = ChaCha8Rng::seed_from_u64(21);
+        let mut originals = knot(1, 40, 5.0, 6);
+        originals.push(square());
+        originals.push(Obstacle::Rect {
+            min: [2.0, 1.0],
+            max: [3.5, 4.0],
+        });
+        originals.push(Obstacle::Circle {
+            center: [7.0, 2.0],
+            radius: 1.2,
+        });
+        let n = originals.len();
+        let stacked: Vec<Obstacle> = (0..60).flat_map(|_| originals.clone()).collect();
+        let bounds = Bounds {
+            min: [-5.0, -4.0],
+            max: [12.0, 10.0],
+        };
+        let one = World::new(&originals, Some(&bounds));
+        let many = World::new(&stacked, Some(&bounds));
+        assert_eq!(many.grid.listed(), one.grid.listed());
+        assert_eq!(many.grid.listed_regions(), one.grid.listed_regions());
+        for _ in 0..3000 {
+            let a = p(rng.random_range(-6.0..13.0), rng.random_range(-5.0..11.0));
+            let b = p(rng.random_range(-6.0..13.0), rng.random_range(-5.0..11.0));
+            let r = [0.0, 0.1, 0.4][rng.random_range(0..3_usize)];
+            let (x, y) = (one.closest(a, 3.0), many.closest(a, 3.0));
+            assert_eq!(
+                x.map(|c| c.distance.to_bits()),
+                y.map(|c| c.distance.to_bits())
+            );
+            assert_eq!(
+                x.map(|c| [c.point.x.to_bits(), c.point.y.to_bits()]),
+                y.map(|c| [c.point.x.to_bits(), c.point.y.to_bits()])
+            );
+            assert_eq!(one.obstacle_near(a, r), many.obstacle_near(a, r));
+            assert!(one.obstacle_near(a, r).is_none_or(|i| i < n));
+            assert_eq!(one.contains(a), many.contains(a));
+            assert_eq!(one.segment_clear(a, b, r), many.segment_clear(a, b, r));
+            assert_eq!(
+                one.first_contact(a, b, r).to_bits(),
+                many.first_contact(a, b, r).to_bits()
+            );
+        }
+    }
+
+    /// [`SegmentProbe::near`] answers as the exact test on every
+    /// primitive: discs and segments, thin and thick, near and far, at
+    /// segments tangent to a disc within a hair of the clearance, at large
+    /// coordinates; and, away from the clearance's edge, without the exact
+    /// distance.
+    #[test]
+    fn segment_probe_is_the_exact_test() {
+        let mut rng = ChaCha8Rng::seed_from_u64(22);
+        let mut exact = 0_u64;
+        let mut tests = 0_u64;
+        for scale in [1.0, 1e3, 3e5] {
+            for _ in 0..20_000 {
+                let q = |rng: &mut ChaCha8Rng| {
+                    p(
+                        scale + rng.random_range(-5.0..5.0),
+                        rng.random_range(-5.0..5.0) - scale,
+                    )
+                };
+                let c0 = q(&mut rng);
+                let c = Capsule {
+                    a: c0,
+                    b: if rng.random_range(0..2) == 0 {
+                        c0
+                    } else {
+                        q(&mut rng)
+                    },
+                    radius: [0.0, 0.05, 1.0, 3.0][rng.random_range(0..4_usize)],
+                };
+                let clearance = [0.0, 0.2, 1.0][rng.random_range(0..3_usize)];
+                let (a, b) = if rng.random_range(0..3) == 0 {
+                    // Tangent to the disc round c.a at the clearance, or a
+                    // hair nearer or farther.
+                    let u = Vector2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+                        .try_normalize(0.0)
+                        .unwrap_or_else(Vector2::x);
+                    let hair = [0.0, 1e-12, -1e-12, 1e-9, -1e-9][rng.random_range(0..5_usize)];
+                    let foot = c.a + u * (c.radius + clearance + hair);
+                    let along = Vector2::new(-u.y, u.x) * rng.random_range(0.1..4.0);
+                    (foot - along, foot + along)
+                } else {
+                    (q(&mut rng), q(&mut rng))
+                };
+                let probe = SegmentProbe::new(a, b, clearance, 1e-9 * (scale + 10.0));
+                let before = EXACT_TESTS.with(|n| n.get());
+                let near = probe.near(&c);
+                exact += EXACT_TESTS.with(|n| n.get()) - before;
+                tests += 1;
+                let reference = segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance;
+                assert_eq!(near, reference, "{a:?}–{b:?} against {c:?} at {clearance}");
+            }
+        }
+        // A third of the cases sit on the clearance's edge by construction
+        // (those of them against segments and far from the tangent point
+        // are decided by the box); most others need no exact distance.
+        assert!(exact * 3 < tests, "{exact} exact of {tests}");
     }
 
     #[test]
