@@ -310,3 +310,49 @@ test('phone width: the page fits and runs', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('screen readers hear the phase changes, not every step: the live status changes once when a run starts', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Every live region of the page, and how often each changes.
+  await page.evaluate(() => {
+    window.liveChanges = [];
+    for (const el of document.querySelectorAll('[aria-live], [role="status"]')) {
+      new MutationObserver(() => window.liveChanges.push(`${el.id}: ${el.textContent}`)).observe(el, { childList: true, characterData: true, subtree: true });
+    }
+  });
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 0);
+  await page.waitForTimeout(2000);
+  const statusChanges = await page.evaluate(() => window.liveChanges.filter((c) => c.startsWith('status')));
+  assert.ok(Number(await page.getAttribute(status, 'data-steps')) > 100, 'the run plays');
+  assert.match(await page.textContent(status), /running — µNav: step \d+/, 'the status line shows the steps');
+  assert.deepEqual(statusChanges, ['status-live: running — µNav'], 'the live status said "running" once');
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /^paused — µNav: step \d+/);
+  await fullSpeed(page);
+  await runToEnd(page);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /reached/, 'and the outcome');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the speed label drops the last run\'s measured rate when the run starts over (Reset, an edit)', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const label = '#speed-label';
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  assert.match(await page.textContent(label), /^200 steps\/s · \d+\/s · \d+ fps$/, 'while running: the achieved rate and fps');
+  await page.click('[data-testid="reset"]');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after Reset, only the requested speed');
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  await page.selectOption('[data-testid="algorithm"]', 'bug2-left');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after a change of algorithm too');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

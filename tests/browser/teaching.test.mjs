@@ -236,3 +236,75 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  const tl = page.locator('[data-testid="timeline"]');
+  const box = await tl.boundingBox();
+  await page.mouse.click(box.x + 8 + 0.3 * (box.width - 16), box.y + box.height / 2);
+  await page.waitForFunction(() => /replay/.test(document.querySelector('[data-testid="timeline-label"]').textContent));
+  const replayed = await page.getAttribute(world, 'data-robot');
+  const steps = Number(await page.getAttribute(status, 'data-steps'));
+  await page.click('[data-testid="step"]');
+  await page.waitForSelector(`${status}[data-steps="${steps + 1}"]`);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample === '', null, { timeout: 5000 });
+  assert.doesNotMatch(await page.textContent('[data-testid="timeline-label"]'), /replay/, 'the timeline is live again');
+  assert.equal(await tl.inputValue(), await tl.getAttribute('max'), 'at its end');
+  assert.notEqual(await page.getAttribute(world, 'data-robot'), replayed, 'the robot is drawn where the run is');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: the settings and plots tabs show their own panels near the top, without the canvas\'s key, hints and map menu', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
+  await demoReady(page);
+  const shown = (sel) => page.isVisible(sel);
+  await page.click('[data-testid="tab-settings"]');
+  const panelTop = await page.evaluate(() => document.querySelector('.panel summary').getBoundingClientRect().top);
+  assert.ok(panelTop < 450, `the settings start in the first half of the screen (at ${panelTop} px of 844)`);
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="timeline"]', '[data-testid="readout"]', '[data-testid="edit-mode"]']) {
+    assert.equal(await shown(sel), false, `${sel} is the world's, not shown with the settings`);
+  }
+  assert.ok(await shown('[data-testid="run"]') && await shown('[data-testid="status"]'), 'the run bar and status stay');
+  await page.click('[data-testid="tab-plots"]');
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="edit-mode"]']) {
+    assert.equal(await shown(sel), false, `${sel} is not shown with the plots`);
+  }
+  assert.ok(await shown('[data-testid="timeline"]') && await shown('[data-testid="readout"]'), 'the timeline and readout follow the plots');
+  const plotsTop = await page.evaluate(() => document.getElementById('plots').getBoundingClientRect().top);
+  assert.ok(plotsTop < 600, `the plots start on the first screen (at ${plotsTop} px)`);
+  await page.click('[data-testid="tab-world"]');
+  for (const sel of ['#canvas-legend', '[data-testid="map-example"]', '[data-testid="timeline"]', '[data-testid="readout"]']) {
+    assert.ok(await shown(sel), `${sel} is back with the world`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorithm\'s mode is its own', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const mode = () => page.$eval('[data-testid="readout"] span:first-child', (s) => ({ text: s.textContent, title: s.title }));
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 60);
+  await page.click('[data-testid="pause"]');
+  const mu = await mode();
+  assert.match(mu.text, /^mode.*\((4|9)\)$/, mu.text);
+  assert.match(mu.title, /Rule 1/);
+  for (const algorithm of ['bug2-left', 'bug1', 'tangent-bug', 'wall-right']) {
+    await page.selectOption('[data-testid="algorithm"]', algorithm);
+    await page.click('[data-testid="run"]');
+    await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 60);
+    await page.click('[data-testid="pause"]');
+    const m = await mode();
+    assert.match(m.text, /^mode(heading to the goal|following the boundary)$/, `${algorithm}: ${m.text}`);
+    assert.doesNotMatch(m.title, /Rule 1|law \(4\)|\(9\)/, `${algorithm}: its note is not µNav's`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
