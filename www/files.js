@@ -142,6 +142,9 @@ function scenarioForSave(app) {
   return s;
 }
 
+/** The longest link Share puts in the address bar (characters): Chromium's limit of 2 MiB for a URL it navigates to. */
+const SHARE_MAX_CHARS = 2 * 2 ** 20;
+
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
   const { runner, state } = app;
@@ -160,6 +163,13 @@ export function wireFiles(app) {
   });
   $('share').addEventListener('click', async () => {
     const hash = encodeShare(currentDoc(app));
+    const length = location.href.length - location.hash.length + hash.length + 1;
+    if (length > SHARE_MAX_CHARS) {
+      // Chromium does not open a link this long (Firefox and Safari fail sooner), so a link would not round-trip.
+      showMessage(app, `No share link: this world makes a ${(length / 2 ** 20).toFixed(1)} MB link, and browsers open links of at most 2 MB. Save JSON keeps it (Load file… opens it).`);
+      $('share-url').hidden = true;
+      return;
+    }
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     const field = $('share-url');
     field.value = location.href;

@@ -356,3 +356,28 @@ test('the speed label drops the last run\'s measured rate when the run starts ov
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('Share refuses a link too long for a browser to open (over 2 MB) and says to save the file instead', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // 100 000 polygon vertices with long decimals (the most the format takes): a 4 MB link.
+  const obstacles = [];
+  for (let k = 0; k < 1000; k++) {
+    const cx = 20 + (k % 40) * 1.5 + 0.123456789;
+    const cy = 20 + Math.floor(k / 40) * 1.5 + 0.987654321;
+    const points = [];
+    for (let j = 0; j < 100; j++) points.push([cx + 0.4 * Math.cos((2 * Math.PI * j) / 100), cy + 0.4 * Math.sin((2 * Math.PI * j) / 100)]);
+    obstacles.push({ type: 'polygon', points });
+  }
+  const scenario = { version: 1, start: [1, 1], goal: [90, 70], obstacles };
+  await page.setInputFiles('[data-testid="load"]', { name: 'dense.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scenario)) });
+  await page.waitForFunction(() => /Loaded dense\.json/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 30000 });
+  await page.click('[data-testid="share"]');
+  await page.waitForFunction(() => /No share link/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 30000 });
+  const text = await page.textContent('[data-testid="message"]');
+  assert.match(text, /makes a \d+\.\d MB link, and browsers open links of at most 2 MB\. Save JSON keeps it/);
+  assert.equal(await page.evaluate(() => location.hash), '', 'the address bar is not given a link that would not open');
+  assert.equal(await page.isVisible('[data-testid="share-url"]'), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
