@@ -99,6 +99,8 @@ function wireMaze(app) {
         return;
       }
       params[name] = p.integer ? Math.round(v) : v;
+      // The field shows what the maze is made with (2.5 columns are 3).
+      if (Number(input.value) !== params[name]) input.value = String(params[name]);
     }
     generateMaze(app, params);
   });

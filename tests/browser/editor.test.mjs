@@ -419,3 +419,15 @@ test('live mode: dragging the goal after a run ended re-runs at once, without pr
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.fill('[data-testid="maze-cols"]', '2.5');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /Maze 3×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.equal(await page.inputValue('[data-testid="maze-cols"]'), '3', 'the field says 3, as the maze and its message do');
+  assert.equal(await page.inputValue('[data-testid="preset-cols"]'), '3', 'and the preset panel');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
