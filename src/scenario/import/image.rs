@@ -178,7 +178,14 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     } else {
         let text = std::str::from_utf8(bytes.get(at..).unwrap_or_default())
             .map_err(|_| ImportError::new("image: P2 raster is not text"))?;
-        let mut words = text.split_ascii_whitespace();
+        // Comments run from `#` to the end of the line, in the raster too
+        // (as Netpbm's reader skips them between any two values).
+        let mut words = text.split(['\n', '\r']).flat_map(|line| {
+            line.split('#')
+                .next()
+                .unwrap_or("")
+                .split_ascii_whitespace()
+        });
         for word in words.by_ref().take(n) {
             let v: u16 = word.parse().map_err(|_| {
                 ImportError(format!("image: P2 raster: not a pixel value ({word:?})"))
@@ -460,7 +467,9 @@ mod tests {
     }
 
     /// Found by probing: `P52 2 255` was read as a 2 × 2 picture from the
-    /// byte after `P5`, and `255#c` took the comment's bytes as pixels.
+    /// byte after `P5`, and `255#c` took the comment's bytes as pixels. A
+    /// comment in a P2 raster (which Netpbm's reader skips) was refused as
+    /// `not a pixel value ("#c")`, and after the last value as one too many.
     #[test]
     fn pgm_header_tokens_are_separated() {
         for glued in [
@@ -475,6 +484,8 @@ mod tests {
         }
         let pic = decode(b"P5 2 2 255#comment\n\x00\xff\xff\x00").unwrap();
         assert_eq!(pic.values, [0, 255, 255, 0]);
+        let pic = decode(b"P2 3 1 255\n255 #c\n 255 0#d\n# end\n").unwrap();
+        assert_eq!(pic.values, [255, 255, 0]);
         let pic = decode(b"P2 2 2 255#comment\n0 255 255 0\n").unwrap();
         assert_eq!(pic.values, [0, 255, 255, 0]);
     }
