@@ -74,6 +74,7 @@ fn scalar(raw: &str) -> String {
 /// other keys are ignored, as `map_server` ignores them.
 fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     let mut y = Yaml::default();
+    let mut seen: [Option<usize>; 7] = [None; 7];
     for (n, line) in crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
@@ -96,6 +97,29 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
             )));
         };
         let key = scalar(key);
+        // YAML keys are unique; which of two `resolution`s a reader takes
+        // is the reader's (this one took the last).
+        const KNOWN: [&str; 7] = [
+            "image",
+            "resolution",
+            "origin",
+            "negate",
+            "occupied_thresh",
+            "free_thresh",
+            "mode",
+        ];
+        if let Some(slot) = KNOWN
+            .iter()
+            .position(|&k| k == key)
+            .and_then(|k| seen.get_mut(k))
+        {
+            if let Some(first) = slot {
+                return Err(ImportError(format!(
+                    "{key}: given twice in the YAML (lines {first} and {n})"
+                )));
+            }
+            *slot = Some(n);
+        }
         let number = |v: &str| -> Result<f64, ImportError> {
             let t = scalar(v);
             t.parse::<f64>()
@@ -401,6 +425,14 @@ mod tests {
                 "yaml line 1: expected `key: value`",
             ),
             (YAML.replace("0.05", "fine"), "resolution: not a number"),
+            (
+                format!("{YAML}resolution: 1.0\n"),
+                "resolution: given twice in the YAML (lines 2 and 7)",
+            ),
+            (
+                format!("image: other.pgm\n{YAML}"),
+                "image: given twice in the YAML (lines 1 and 2)",
+            ),
         ];
         for (text, expected) in cases {
             let e = parse_yaml(&text).unwrap_err().to_string();
