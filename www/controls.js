@@ -286,6 +286,13 @@ export function setTool(app, id) {
   $('tool-hint').textContent = t ? `${t.label}: ${t.hint}. Drag S and G to move start and goal.` : '';
 }
 
+/** Narrow screens: shows the tab `name` ('world', 'plots' or 'settings'). */
+export function showTab(app, name) {
+  document.body.dataset.tab = name;
+  for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t.dataset.tab === name));
+  app.state.dirty = true;
+}
+
 /** Every control shows the state's value (after a document was applied). */
 export function syncControls(app) {
   const { state, runner } = app;
@@ -658,11 +665,7 @@ export function wireControls(app) {
   });
   // Narrow screens: tabs switch between the world, the plots and the settings.
   for (const tab of document.querySelectorAll('.tabs [data-tab]')) {
-    const show = () => {
-      document.body.dataset.tab = tab.dataset.tab;
-      for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t === tab));
-      app.state.dirty = true;
-    };
+    const show = () => showTab(app, tab.dataset.tab);
     tab.addEventListener('click', show);
     // A finger held a little long makes no click; lifting it on the tab still switches.
     tab.addEventListener('pointerup', (e) => {

@@ -8,7 +8,7 @@ import { errorMessage } from './wasm.js';
 import { ALGORITHMS, snapshotWorld } from './state.js';
 import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
 import { showMessage, fmtNum } from './readouts.js';
-import { buildPresetParams, regeneratePreset } from './controls.js';
+import { buildPresetParams, regeneratePreset, showTab } from './controls.js';
 import { CELL_MIN_M, CELL_MAX_M } from './paint.js';
 import { runAll, omegaOf, stretchOf, TRAP_TIME_LIMIT_MS } from './trap.js';
 
@@ -221,6 +221,12 @@ function wireTrap(app) {
     status.dataset.state = 'running';
     status.dataset.stale = 'false';
     $('trap').hidden = false;
+    // Narrow screens: the results are under the Plots tab, not beside this
+    // button (the Settings tab): go there, or the button seems to do nothing.
+    if (!$('trap').getClientRects().length && getComputedStyle(document.querySelector('.tabs')).display !== 'none') {
+      showTab(app, 'plots');
+      $('trap').scrollIntoView({ block: 'start' });
+    }
     const opts = {
       signal: controller.signal,
       onProgress: (partial, ms) => {

@@ -308,3 +308,21 @@ test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorith
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('phone width: "Try to trap it" on the settings tab shows its results (the plots tab), in a table that does not widen the page', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
+  await demoReady(page);
+  await page.click('[data-testid="tab-settings"]');
+  await choosePreset(page, 'blocks');
+  await page.click('[data-testid="trap-run"]');
+  await page.waitForSelector('[data-testid="trap-status"]', { state: 'visible', timeout: 5000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.tab), 'plots', 'the tab with the results is shown');
+  assert.equal(await page.getAttribute('[data-testid="tab-plots"]', 'aria-selected'), 'true');
+  await page.waitForSelector('[data-testid="trap-status"][data-state="done"]', { timeout: 90000 });
+  assert.ok(await page.isVisible('[data-testid="trap-table"]'));
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 392, `the page does not scroll sideways (scrollWidth ${width})`);
+  await shot(page, 'teaching-phone-trap');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
