@@ -484,26 +484,36 @@ export class MunavSim extends HTMLElement {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, w, h);
     const sh = h / Math.max(1, strips.length);
-    const left = 78;
-    const plotW = Math.max(10, w - left - 6);
-    const X = (i) => left + (n > 1 ? (i / (n - 1)) * plotW : 0);
     ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'middle';
-    const drawn = [];
-    strips.forEach(([title, series], k) => {
-      const top = k * sh + 4;
-      const bottom = (k + 1) * sh - 4;
+    // Each strip's range, then a label column as wide as its widest text:
+    // the title in the middle, the top and bottom values at the strip's edges.
+    const ranged = strips.map(([title, series]) => {
       let lo = Infinity;
       let hi = -Infinity;
       const views = series.filter(([c]) => names.includes(c)).map(([c, colour]) => [channel(names.indexOf(c)), colour]);
       for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
       if (!(hi >= lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
+      return { title, views, lo, hi, labels: [hi.toFixed(2), lo.toFixed(2)] };
+    });
+    const widest = Math.max(0, ...ranged.flatMap((r) => [r.title, ...r.labels].map((t) => ctx.measureText(t).width)));
+    const left = Math.min(Math.max(60, Math.ceil(widest) + 10), Math.round(w / 2));
+    const plotW = Math.max(10, w - left - 6);
+    const X = (i) => left + (n > 1 ? (i / (n - 1)) * plotW : 0);
+    cv.dataset.plotLeft = String(left);
+    const drawn = [];
+    ranged.forEach(({ title, views, lo, hi, labels }, k) => {
+      const top = k * sh + 4;
+      const bottom = (k + 1) * sh - 4;
       const Y = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
       ctx.fillStyle = '#3b4550';
-      ctx.fillText(title, 4, (top + bottom) / 2 - 7);
-      ctx.fillStyle = '#7a848f';
-      ctx.fillText(`${hi.toFixed(2)}…${lo.toFixed(2)}`, 4, (top + bottom) / 2 + 7);
+      ctx.fillText(title, 4, (top + bottom) / 2);
+      ctx.fillStyle = '#6b7580';
+      ctx.textAlign = 'right';
+      ctx.fillText(labels[0], left - 4, top + 5);
+      ctx.fillText(labels[1], left - 4, bottom - 5);
+      ctx.textAlign = 'left';
       ctx.strokeStyle = '#e3e6eb';
       ctx.strokeRect(left, top, plotW, bottom - top);
       for (const [kind, list] of Object.entries(events)) {

@@ -327,3 +327,33 @@ test('height is the canvas\'s height, and the element ends where its parts end (
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the element\'s plots keep their titles and values out of the plotted area (a Bug2 title is wider than µNav\'s)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html', { width: 390, height: 844 });
+  const text = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="bugplots" preset="spirals" algorithm="bug2-left" autoplay speed="max" controls="none" plots height="200"></munav-sim>';
+    document.body.prepend(box);
+    const el = box.firstChild;
+    for (let k = 0; k < 400 && el.dataset.phase !== 'finished'; k++) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => setTimeout(r, 600));
+    const cv = el.shadowRoot.querySelector('[data-testid="plots"]');
+    const dpr = devicePixelRatio || 1;
+    // The plotted area begins at the label column's right edge (78 px before the column was measured).
+    const left = Number(cv.dataset.plotLeft ?? 78);
+    const x0 = Math.round((left + 1) * dpr);
+    const img = cv.getContext('2d').getImageData(x0, 0, Math.round(60 * dpr), cv.height).data;
+    // Text is drawn in dark greys; the plot's lines are coloured (blue, red, green) and its frame light grey.
+    let grey = 0;
+    for (let i = 0; i < img.length; i += 4) {
+      const [r, g, b, a] = [img[i], img[i + 1], img[i + 2], img[i + 3]];
+      if (a > 128 && Math.max(r, g, b) < 140 && Math.max(r, g, b) - Math.min(r, g, b) < 25) grey += 1;
+    }
+    return { strips: cv.dataset.strips, grey, phase: el.dataset.phase };
+  });
+  assert.equal(text.phase, 'finished');
+  assert.match(text.strips, /Bug2: distance/);
+  assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
