@@ -308,6 +308,21 @@ pub fn one_line(text: &str) -> String {
     out
 }
 
+/// Why `bytes` are not UTF-8 text (`e`, from `std::str::from_utf8`), for
+/// the one-line refusal of a text file: `not UTF-8 text (…)`, or, for a
+/// file that starts with a UTF-16 byte-order mark (Windows Notepad's
+/// "Unicode"), that it is UTF-16 and should be saved as UTF-8.
+pub fn not_utf8(bytes: &[u8], e: &std::str::Utf8Error) -> String {
+    match bytes {
+        [0xFF, 0xFE, ..] | [0xFE, 0xFF, ..] => format!(
+            "not UTF-8 text: it is UTF-16 (it starts with the byte-order mark {:02X} {:02X}); save it as UTF-8",
+            bytes.first().copied().unwrap_or_default(),
+            bytes.get(1).copied().unwrap_or_default()
+        ),
+        _ => format!("not UTF-8 text ({e})"),
+    }
+}
+
 /// A key or name from the input for a field path: escaped as
 /// [`one_line`] does and cut at [`MAX_QUOTED_CHARS`].
 pub fn quote_key(key: &str) -> String {

@@ -437,3 +437,54 @@ fn large_texts_are_refused_in_bounded_memory() {
         "more than 1000000 values in all",
     );
 }
+
+/// A scenario saved as UTF-16 (Windows Notepad's "Unicode") says so, and an
+/// empty one says it is empty: they were refused as `not UTF-8 text
+/// (invalid utf-8 sequence of 1 bytes from index 0)` and `EOF while parsing
+/// a value at line 1 column 0`.
+#[test]
+fn utf16_and_empty_texts_say_what_they_are() {
+    let dir = std::env::temp_dir().join(format!("munav-cli-text-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
+    for (name, bom, big_endian) in [
+        ("le.json", [0xFF, 0xFE], false),
+        ("be.json", [0xFE, 0xFF], true),
+    ] {
+        let mut bytes = bom.to_vec();
+        for unit in text.encode_utf16() {
+            let pair = if big_endian {
+                unit.to_be_bytes()
+            } else {
+                unit.to_le_bytes()
+            };
+            bytes.extend(pair);
+        }
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        assert_refused(
+            &munav(&["validate", path.to_str().unwrap()], None),
+            &format!(
+                "not UTF-8 text: it is UTF-16 (it starts with the byte-order mark {:02X} {:02X}); save it as UTF-8",
+                bom[0], bom[1]
+            ),
+        );
+    }
+    for empty in ["", "\u{feff}", " \r\n\t"] {
+        assert_refused(
+            &munav(&["validate", "-"], Some(empty)),
+            "standard input: malformed scenario: the scenario text is empty",
+        );
+    }
+    let map = dir.join("le.map");
+    let mut bytes = vec![0xFF, 0xFE];
+    for unit in "type octile\nheight 1\nwidth 1\nmap\n.\n".encode_utf16() {
+        bytes.extend(unit.to_le_bytes());
+    }
+    std::fs::write(&map, bytes).unwrap();
+    assert_refused(
+        &munav(&["validate", map.to_str().unwrap()], None),
+        "not UTF-8 text: it is UTF-16",
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -114,8 +114,13 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     let bytes = read_bytes(path)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
-        let text = std::str::from_utf8(&bytes)
-            .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(path))))?;
+        let text = std::str::from_utf8(&bytes).map_err(|e| {
+            Refused(format!(
+                "{}: {}",
+                quoted(path),
+                munav::error::not_utf8(&bytes, &e)
+            ))
+        })?;
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
@@ -138,8 +143,13 @@ pub fn read_scen(
     map: &GridMap,
 ) -> Result<Vec<munav::scenario::import::movingai::ScenEntry>, Refused> {
     let bytes = read_bytes(path)?;
-    let text = std::str::from_utf8(&bytes)
-        .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(path))))?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        Refused(format!(
+            "{}: {}",
+            quoted(path),
+            munav::error::not_utf8(&bytes, &e)
+        ))
+    })?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let entries = parse_scen(text).map_err(at)?;
     check_scen(&entries, map.width(), map.height()).map_err(at)?;
@@ -190,8 +200,13 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let name = args.file.to_string_lossy().to_ascii_lowercase();
     if name.ends_with(".scen") {
         let bytes = read_bytes(&args.file)?;
-        let text = std::str::from_utf8(&bytes)
-            .map_err(|e| Refused(format!("{}: not UTF-8 text ({e})", quoted(&args.file))))?;
+        let text = std::str::from_utf8(&bytes).map_err(|e| {
+            Refused(format!(
+                "{}: {}",
+                quoted(&args.file),
+                munav::error::not_utf8(&bytes, &e)
+            ))
+        })?;
         let entries =
             parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
         return emit(&format!("ok: {} problems", entries.len()));

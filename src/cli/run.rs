@@ -59,8 +59,12 @@ fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<S
         format!("{:?}", path.display().to_string())
     };
     let bytes = super::read_capped(path, true, munav::scenario::limits::MAX_JSON_BYTES, &source)?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| Refused(format!("{source}: not UTF-8 text ({})", e.utf8_error())))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Refused(format!(
+            "{source}: {}",
+            munav::error::not_utf8(e.as_bytes(), &e.utf8_error())
+        ))
+    })?;
     Scenario::from_json_with_max_steps(&text, max_steps)
         .map_err(|e| Refused(format!("{source}: {e}")))
 }

@@ -1108,6 +1108,12 @@ impl Scenario {
         // key; the text is refused instead.
         // A byte-order mark (Windows editors write one) is not JSON: read past it.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        if text.trim().is_empty() {
+            // serde_json's `EOF while parsing a value at line 1 column 0`.
+            return Err(ScenarioError::Malformed(
+                "the scenario text is empty (a scenario is a JSON object)".to_owned(),
+            ));
+        }
         // The counts before the parse, whose memory grows with them (a
         // `serde_json::Value` of 300 000 events took 740 MB).
         let sizes = read::sizes(text);

@@ -434,7 +434,7 @@ pub fn import(
         }
     }
     let text =
-        || std::str::from_utf8(bytes).map_err(|e| ImportError(format!("not UTF-8 text ({e})")));
+        || std::str::from_utf8(bytes).map_err(|e| ImportError(crate::error::not_utf8(bytes, &e)));
     let map = match kind {
         Kind::MovingAi => {
             let occupancy = movingai::parse_map(text()?)?;
