@@ -1001,6 +1001,31 @@ impl World {
         }
     }
 
+    /// `self.fixed_obstacle_near(p, 0.0).is_some()`, without the lowest
+    /// index: stops at the first obstacle primitive at distance 0 from `p`,
+    /// and skips those whose box `p` is outside of by more than a margin
+    /// beyond rounding (a billionth of the coordinates, and at least
+    /// 10⁻¹⁵⁰ m, so that their squared distance cannot underflow to 0).
+    fn fixed_obstacle_touches(&self, p: Point2<f64>) -> bool {
+        let margin = (self.grid.pad() + 1e-12 * (p.x.abs() + p.y.abs())).max(1e-150);
+        self.grid.near_segment(p, p, 0.0, |i| {
+            if !matches!(self.owners[i as usize], Owner::Obstacle(_)) {
+                return false;
+            }
+            let c = self.capsule(i);
+            let r = c.radius.max(0.0) + margin;
+            if p.x < c.a.x.min(c.b.x) - r
+                || p.x > c.a.x.max(c.b.x) + r
+                || p.y < c.a.y.min(c.b.y) - r
+                || p.y > c.a.y.max(c.b.y) + r
+            {
+                return false;
+            }
+            let d = c.distance(p);
+            d * d <= 0.0
+        }) || self.region_at(p).is_some()
+    }
+
     /// Whether `p` is inside or on some obstacle, or outside (or on) the
     /// arena's walls.
     pub fn contains(&self, p: Point2<f64>) -> bool {
@@ -1160,7 +1185,7 @@ impl World {
 
     /// [`World::segment_clear`] among the grid's obstacles and the arena.
     fn fixed_segment_clear(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> bool {
-        if self.outside_bounds(a) || self.fixed_obstacle_near(a, 0.0).is_some() {
+        if self.outside_bounds(a) || self.fixed_obstacle_touches(a) {
             return false;
         }
         // a is outside every region and inside the (convex) arena, so the
@@ -1718,6 +1743,21 @@ mod tests {
             assert_eq!(one.obstacle_near(a, r), many.obstacle_near(a, r));
             assert!(one.obstacle_near(a, r).is_none_or(|i| i < n));
             assert_eq!(one.contains(a), many.contains(a));
+            assert_eq!(
+                one.fixed_obstacle_touches(a),
+                one.fixed_obstacle_near(a, 0.0).is_some()
+            );
+            assert_eq!(
+                many.fixed_obstacle_touches(a),
+                many.fixed_obstacle_near(a, 0.0).is_some()
+            );
+            if let Some(c) = x {
+                // On a surface (or a rounding off it).
+                assert_eq!(
+                    many.fixed_obstacle_touches(c.point),
+                    many.fixed_obstacle_near(c.point, 0.0).is_some()
+                );
+            }
             assert_eq!(one.segment_clear(a, b, r), many.segment_clear(a, b, r));
             assert_eq!(
                 one.first_contact(a, b, r).to_bits(),
