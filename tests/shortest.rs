@@ -196,3 +196,31 @@ fn bad_input_gives_none() {
     let w = World::new(&disc, None);
     assert!(shortest_path(&w, o, Point2::new(10.0, 0.0), R, &zero).is_none());
 }
+
+/// Obstacles stacked on one another (the same numbers) are one obstacle to
+/// the reference: the same path to the last bit as with one copy of each,
+/// a circle and a rectangle, in a handful of queries' time (each copy was
+/// distance-tested by every query: 10,000 copies took seconds).
+#[test]
+fn stacked_copies_give_the_one_copys_path() {
+    let one = [
+        Obstacle::Circle {
+            center: [0.0, 0.3],
+            radius: 2.0,
+        },
+        Obstacle::Rect {
+            min: [3.0, -2.0],
+            max: [4.0, 1.5],
+        },
+    ];
+    let stacked: Vec<Obstacle> = (0..3000).flat_map(|_| one.clone()).collect();
+    let bounds = Some(Bounds {
+        min: [-6.0, -5.0],
+        max: [8.0, 5.0],
+    });
+    let (s, g) = ([-4.0, 0.0], [7.0, 0.2]);
+    let a = solve(&one, bounds, s, g).unwrap();
+    let b = solve(&stacked, bounds, s, g).unwrap();
+    assert_eq!(a.length.to_bits(), b.length.to_bits());
+    assert_eq!(a.points, b.points);
+}
