@@ -49,11 +49,12 @@
 //! memory growth detaches every existing view.
 
 use serde::Serialize;
-use serde_json::{Map, Number, Value};
+use serde_json::{Map, Value};
 use serde_wasm_bindgen::Serializer;
 use wasm_bindgen::prelude::*;
 
 use crate::error::ScenarioError;
+use crate::scenario::MAX_SAFE_INTEGER;
 
 #[cfg(feature = "wasm-core")]
 mod core_api;
@@ -70,15 +71,12 @@ pub use maps_api::*;
 /// objects.
 const MAX_DEPTH: usize = 32;
 
-/// Largest integer a JavaScript number holds exactly (2^53 − 1).
-const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
-
 /// Most values (numbers, strings, array items, object entries, counted
 /// at every level) one conversion from JavaScript reads before giving up;
 /// enough for a scenario at the format's limits (100 000 vertices are
 /// 300 000 values). An array's length is checked against what is left
 /// before any item is read, so `new Array(2 ** 32 - 1)` is refused at once.
-const MAX_JS_VALUES: usize = 1_000_000;
+const MAX_JS_VALUES: usize = crate::scenario::limits::MAX_JSON_VALUES;
 
 /// Longest key, string argument or quoted exception message (UTF-16
 /// units) read from JavaScript.
@@ -209,15 +207,7 @@ fn from_js_at(
                 },
             });
         }
-        let number = if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
-            if x >= 0.0 {
-                Number::from(x as u64)
-            } else {
-                Number::from(x as i64)
-            }
-        } else {
-            Number::from_f64(x).ok_or_else(|| at("not a finite number"))?
-        };
+        let number = crate::scenario::js_number(x).ok_or_else(|| at("not a finite number"))?;
         return Ok(Value::Number(number));
     }
     if let Some(s) = value.dyn_ref::<js_sys::JsString>() {
@@ -247,6 +237,21 @@ fn from_js_at(
             .map_err(thrown)?
             .as_f64()
             .unwrap_or(0.0);
+        // The scenario's lists by their length, as the text's are
+        // (`Scenario::from_json`), before their items are read.
+        let list_max = match path {
+            "obstacles" => Some(crate::scenario::limits::MAX_OBSTACLES),
+            "events" => Some(crate::scenario::limits::MAX_EVENTS),
+            _ => None,
+        };
+        if let Some(max) = list_max.filter(|&max| length > max as f64) {
+            return Err(ScenarioError::TooMany {
+                field: path.to_owned(),
+                what: path.to_owned(),
+                max,
+                got: length as usize,
+            });
+        }
         if length > budget.values as f64 {
             return Err(at(&format!(
                 "an array of {} items is too long (see docs/LIMITS.md)",

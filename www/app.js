@@ -79,6 +79,8 @@ function createApp(mod) {
       app.state.replay = null;
       app.state.replayPlaying = false;
     }
+    // A run that starts over has no measured rate yet: the label drops the last run's.
+    if (runner.phase === Phase.READY) showSpeed(runner);
     updateButtons(app);
     updateReadouts(app);
     syncEditMode(app);
@@ -381,5 +383,6 @@ loadMunav()
     const st = document.getElementById('status');
     st.textContent = `The simulator could not start: ${errorMessage(err)}. Build the wasm package with \`make build\`.`;
     st.dataset.status = 'error';
+    document.getElementById('status-live').textContent = st.textContent;
     console.error(err);
   });

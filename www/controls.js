@@ -12,7 +12,7 @@ import {
   ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus,
 } from './state.js';
 import { stepsOf } from './replay.js';
-import { showMessage, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
+import { showMessage, clearError, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -219,6 +219,8 @@ export function buildParamsPanel(app) {
       try {
         rebuildRuns(app);
         app.hooks.persist();
+        // The value was taken: an earlier refusal no longer holds.
+        clearError();
       } catch (err) {
         state.params = old;
         input.value = fmtNum(old[f.key]);
@@ -282,6 +284,13 @@ export function setTool(app, id) {
   for (const b of $('tools').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.tool === id));
   const t = TOOLS.find((x) => x.id === id);
   $('tool-hint').textContent = t ? `${t.label}: ${t.hint}. Drag S and G to move start and goal.` : '';
+}
+
+/** Narrow screens: shows the tab `name` ('world', 'plots' or 'settings'). */
+export function showTab(app, name) {
+  document.body.dataset.tab = name;
+  for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t.dataset.tab === name));
+  app.state.dirty = true;
 }
 
 /** Every control shows the state's value (after a document was applied). */
@@ -349,6 +358,14 @@ function runOrRestart(app) {
   runner.play();
 }
 
+/** One step of the runs; a replay being watched ends (the step is shown live, as Run shows the run). */
+function stepOnce(app) {
+  app.state.replay = null;
+  app.state.replayPlaying = false;
+  app.state.dirty = true;
+  app.runner.stepOnce();
+}
+
 /** The timeline follows the primary run: its length, the shown sample and time. */
 export function syncTimeline(app) {
   const { state, runner } = app;
@@ -402,15 +419,19 @@ function wireTimeline(app) {
 
 // ---- help -------------------------------------------------------------------
 
+/** The page behind the help dialog: inert while it is open (aria-modal), so Tab and a screen reader stay in the dialog. */
+const BEHIND_HELP = ['header.top', 'main.layout', 'footer.foot'];
+
 function toggleHelp(app, show) {
   const dialog = $('help-dialog');
+  for (const sel of BEHIND_HELP) document.querySelector(sel)?.toggleAttribute('inert', Boolean(show));
   if (show) {
     app.state.focusBeforeHelp = document.activeElement;
     dialog.hidden = false;
     $('help-close').focus({ preventScroll: true });
     return;
   }
-  const hadFocus = dialog.contains(document.activeElement);
+  const hadFocus = dialog.contains(document.activeElement) || document.activeElement === document.body;
   dialog.hidden = true;
   // Hand focus back now: left on the hidden close button until the
   // browser's own focus fix-up, it would swallow the next Space or Enter
@@ -481,6 +502,16 @@ function onKey(app, e) {
     else editor.cancel();
     return;
   }
+  // The help dialog is modal: Tab goes round its own controls, and no shortcut reaches the page behind it.
+  if (!$('help-dialog').hidden) {
+    if (e.key === 'Tab') {
+      const stops = [...$('help-dialog').querySelectorAll('button, [href], input, select, [tabindex]:not([tabindex="-1"])')];
+      const at = stops.indexOf(document.activeElement);
+      e.preventDefault();
+      stops[(at + (e.shiftKey ? -1 : 1) + stops.length) % stops.length]?.focus();
+    }
+    if (e.key !== '?') return;
+  }
   if (typing && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
   // A focused checkbox keeps its own Space and Enter, a slider its arrow keys
   // (Space does nothing on a slider, so it runs / pauses).
@@ -523,7 +554,7 @@ function onKey(app, e) {
     case '.':
     case 'ArrowRight':
       e.preventDefault();
-      runner.stepOnce();
+      stepOnce(app);
       break;
     case '0':
     case 'Home':
@@ -583,7 +614,7 @@ export function wireControls(app) {
   buildCompareSet(app);
   wireTimeline(app);
   $('pause').addEventListener('click', () => runner.pause());
-  $('step').addEventListener('click', () => runner.stepOnce());
+  $('step').addEventListener('click', () => stepOnce(app));
   $('reset').addEventListener('click', () => runner.reset());
   const speed = $('speed');
   speed.max = String(SPEED_MAX);
@@ -625,6 +656,7 @@ export function wireControls(app) {
   $('params-reset').addEventListener('click', () => {
     state.params = munavDefaults(app.mod);
     syncParamInputs(app);
+    clearError();
     rebuildSafely(app);
   });
   $('noise-reset').addEventListener('click', () => {
@@ -633,11 +665,7 @@ export function wireControls(app) {
   });
   // Narrow screens: tabs switch between the world, the plots and the settings.
   for (const tab of document.querySelectorAll('.tabs [data-tab]')) {
-    const show = () => {
-      document.body.dataset.tab = tab.dataset.tab;
-      for (const t of document.querySelectorAll('.tabs [data-tab]')) t.setAttribute('aria-selected', String(t === tab));
-      app.state.dirty = true;
-    };
+    const show = () => showTab(app, tab.dataset.tab);
     tab.addEventListener('click', show);
     // A finger held a little long makes no click; lifting it on the tab still switches.
     tab.addEventListener('pointerup', (e) => {

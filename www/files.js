@@ -142,19 +142,34 @@ function scenarioForSave(app) {
   return s;
 }
 
+/** The longest link Share puts in the address bar (characters): Chromium's limit of 2 MiB for a URL it navigates to. */
+const SHARE_MAX_CHARS = 2 * 2 ** 20;
+
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
   const { runner, state } = app;
   $('save').addEventListener('click', () => {
     download('munav-scenario.json', new Blob([`${JSON.stringify(scenarioForSave(app), null, 2)}\n`], { type: 'application/json' }));
   });
+  // The Load button opens the file chooser: a scenario JSON, or a map's
+  // files chosen together (as a drop on the canvas takes them), so the
+  // keyboard and a touch screen, which cannot drop files, load maps too.
+  $('load-open').addEventListener('click', () => $('load').click());
   $('load').addEventListener('change', (e) => {
-    const file = e.target.files?.[0];
-    if (file) loadFile(app, file);
+    const files = [...(e.target.files ?? [])];
     e.target.value = '';
+    if (isMapDrop(files)) loadMapFiles(app, files);
+    else if (files[0]) loadFile(app, files[0]);
   });
   $('share').addEventListener('click', async () => {
     const hash = encodeShare(currentDoc(app));
+    const length = location.href.length - location.hash.length + hash.length + 1;
+    if (length > SHARE_MAX_CHARS) {
+      // Chromium does not open a link this long (Firefox and Safari fail sooner), so a link would not round-trip.
+      showMessage(app, `No share link: this world makes a ${(length / 2 ** 20).toFixed(1)} MB link, and browsers open links of at most 2 MB. Save JSON keeps it (Load file… opens it).`);
+      $('share-url').hidden = true;
+      return;
+    }
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     const field = $('share-url');
     field.value = location.href;

@@ -54,7 +54,7 @@ import { scenarioProblems } from './scenarios.js';
 import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
 
 const STYLE = `
-:host { display: block; position: relative; width: 100%; min-height: 200px;
+:host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
   overflow: hidden; background: #f7f8fa; contain: content; }
 .box { display: flex; flex-direction: column; }
@@ -68,6 +68,7 @@ button:disabled { opacity: 0.45; cursor: default; }
 button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px solid #1f6fd1; }
 .status { flex: 1; min-width: 8rem; color: #3b4550; font-variant-numeric: tabular-nums; }
 .status.error { color: #8a1c12; }
+.live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 input[type=range] { width: 6rem; }
 .error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
   text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
@@ -133,8 +134,9 @@ export class MunavSim extends HTMLElement {
             ${Object.entries(ALGORITHM_NAMES).map(([k, v]) => `<option value="${k}">${v}</option>`).join('')}
           </select>
           <input type="range" data-testid="speed" class="speed" min="0" max="${SPEED_MAX}" aria-label="speed">
-          <span class="status" data-testid="status" role="status">loading…</span>
+          <span class="status" data-testid="status">loading…</span>
         </div>
+        <span class="live" data-testid="status-live" role="status" aria-live="polite"></span>
       </div>`;
     this.$ = (sel) => root.querySelector(sel);
     this.mod = null;
@@ -146,12 +148,16 @@ export class MunavSim extends HTMLElement {
     this.readoutAge = 0;
     this.dirty = true;
     this.$('.play').addEventListener('click', () => {
+      if (this.failed) return;
       // After the end, Run starts over.
       if (this.runner?.phase === Phase.FINISHED) this.runner.reset();
       this.runner?.toggle();
     });
-    this.$('.reset').addEventListener('click', () => this.runner?.reset());
+    this.$('.reset').addEventListener('click', () => {
+      if (!this.failed) this.runner?.reset();
+    });
     this.$('.replay').addEventListener('click', () => {
+      if (this.failed) return;
       this.runner?.reset();
       this.runner?.play();
     });
@@ -185,9 +191,12 @@ export class MunavSim extends HTMLElement {
       const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
       stage.style.aspectRatio = 'auto';
       stage.style.height = css;
+      // The height asked for, not the default's floor of 160 px (down to 60 px).
+      stage.style.minHeight = '60px';
     } else {
       stage.style.aspectRatio = '';
       stage.style.height = '';
+      stage.style.minHeight = '';
     }
     this.dirty = true;
     this.extrasAge = Infinity;
@@ -265,6 +274,7 @@ export class MunavSim extends HTMLElement {
       this.mod = mod;
       const scenario = await this.scenarioFromAttributes(mod);
       if (token !== this.loadToken || !this.isConnected) return;
+      this.failed = false;
       if (!this.runner) {
         this.runner = new Runner(mod, () => this.phaseChanged());
         // The runs of static worlds are stepped in a worker (remotesim.js), as on the demo page; `worker="off"`: on the page's thread.
@@ -279,8 +289,13 @@ export class MunavSim extends HTMLElement {
         this.renderer = new Renderer(this.$('canvas.world'), mod);
         // Obstacles that move are drawn where they are now, with their paths (dynlayer.js).
         this.dynamic = new DynamicLayer();
+        // A new size refits the world (the element has no pan or zoom). The
+        // size is compared with the last fit's, not taken from resize()'s
+        // answer: a playing run's frame may have measured the new size first.
         this.resizeObserver = new ResizeObserver(() => {
-          if (this.renderer.resize() && this.scenario) this.renderer.fit(sceneBox(this.scenario));
+          this.renderer.resize();
+          const size = `${this.renderer.width}x${this.renderer.height}`;
+          if (this.scenario && size !== this.fittedSize) this.fitWorld();
           this.dirty = true;
         });
         this.resizeObserver.observe(this.$('canvas.world'));
@@ -295,7 +310,7 @@ export class MunavSim extends HTMLElement {
       this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
       this.runner.load(scenario, [algorithm]);
       this.scenario = scenario;
-      this.renderer.fit(sceneBox(scenario));
+      this.fitWorld();
       this.renderer.worldChanged();
       if (this.overlays().heat) {
         const box = sceneBox(scenario);
@@ -310,6 +325,11 @@ export class MunavSim extends HTMLElement {
       this.phaseChanged();
     } catch (err) {
       if (token !== this.loadToken) return;
+      // The world before the bad attribute stops under the message: its run
+      // no longer plays, rewrites the status or answers Run (the element is in
+      // error until an attribute loads a world).
+      this.failed = true;
+      this.runner?.pause();
       const text = `cannot start: ${errorMessage(err)}`;
       const st = this.$('.status');
       st.textContent = text;
@@ -318,8 +338,15 @@ export class MunavSim extends HTMLElement {
       const box = this.$('.error-box');
       box.textContent = `µNav ${text}`;
       box.hidden = false;
+      this.$('.live').textContent = box.textContent;
       this.dataset.status = 'error';
     }
+  }
+
+  /** Fits the view to the world at the canvas's size (kept in `fittedSize`). */
+  fitWorld() {
+    this.renderer.fit(sceneBox(this.scenario));
+    this.fittedSize = `${this.renderer.width}x${this.renderer.height}`;
   }
 
   phaseChanged() {
@@ -339,7 +366,7 @@ export class MunavSim extends HTMLElement {
 
   readout() {
     const run = this.runner?.runs[0];
-    if (!run) return;
+    if (!run || this.failed) return;
     const o = run.sim.outcome();
     const name = ALGORITHM_NAMES[run.algorithm];
     const st = this.$('.status');
@@ -353,12 +380,17 @@ export class MunavSim extends HTMLElement {
     else if (o.status === 'unreachable') st.textContent = `${name}: unreachable (after ${o.steps} steps)${hits}`;
     else if (o.status === 'timeout') st.textContent = `${name}: timeout after ${o.steps} steps${hits}`;
     else st.textContent = `${name}: step ${o.steps} · ${speedLabel(this.runner.stepsPerSecond)}`;
+    // The status line changes ten times a second while a run plays: not a
+    // live region. Its hidden twin tells a screen reader what changed.
+    const spoken = this.runner.phase === Phase.RUNNING ? `${name}: running` : this.runner.phase === Phase.READY ? `${name}: ready` : st.textContent;
+    const live = this.$('.live');
+    if (live.textContent !== spoken) live.textContent = spoken;
   }
 
   frame(dt) {
     const r = this.runner;
     // Scrolled out of sight: the run holds still (and costs nothing, its worker too) until it is back.
-    if (!r || !this.scenario) return;
+    if (!r || !this.scenario || this.failed) return;
     r.hold(this.visible === false);
     if (this.visible === false) return;
     const stepped = r.advance(dt);
@@ -452,26 +484,36 @@ export class MunavSim extends HTMLElement {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, w, h);
     const sh = h / Math.max(1, strips.length);
-    const left = 78;
-    const plotW = Math.max(10, w - left - 6);
-    const X = (i) => left + (n > 1 ? (i / (n - 1)) * plotW : 0);
     ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'middle';
-    const drawn = [];
-    strips.forEach(([title, series], k) => {
-      const top = k * sh + 4;
-      const bottom = (k + 1) * sh - 4;
+    // Each strip's range, then a label column as wide as its widest text:
+    // the title in the middle, the top and bottom values at the strip's edges.
+    const ranged = strips.map(([title, series]) => {
       let lo = Infinity;
       let hi = -Infinity;
       const views = series.filter(([c]) => names.includes(c)).map(([c, colour]) => [channel(names.indexOf(c)), colour]);
       for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
       if (!(hi >= lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
+      return { title, views, lo, hi, labels: [hi.toFixed(2), lo.toFixed(2)] };
+    });
+    const widest = Math.max(0, ...ranged.flatMap((r) => [r.title, ...r.labels].map((t) => ctx.measureText(t).width)));
+    const left = Math.min(Math.max(60, Math.ceil(widest) + 10), Math.round(w / 2));
+    const plotW = Math.max(10, w - left - 6);
+    const X = (i) => left + (n > 1 ? (i / (n - 1)) * plotW : 0);
+    cv.dataset.plotLeft = String(left);
+    const drawn = [];
+    ranged.forEach(({ title, views, lo, hi, labels }, k) => {
+      const top = k * sh + 4;
+      const bottom = (k + 1) * sh - 4;
       const Y = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
       ctx.fillStyle = '#3b4550';
-      ctx.fillText(title, 4, (top + bottom) / 2 - 7);
-      ctx.fillStyle = '#7a848f';
-      ctx.fillText(`${hi.toFixed(2)}…${lo.toFixed(2)}`, 4, (top + bottom) / 2 + 7);
+      ctx.fillText(title, 4, (top + bottom) / 2);
+      ctx.fillStyle = '#6b7580';
+      ctx.textAlign = 'right';
+      ctx.fillText(labels[0], left - 4, top + 5);
+      ctx.fillText(labels[1], left - 4, bottom - 5);
+      ctx.textAlign = 'left';
       ctx.strokeStyle = '#e3e6eb';
       ctx.strokeRect(left, top, plotW, bottom - top);
       for (const [kind, list] of Object.entries(events)) {

@@ -73,6 +73,14 @@ export function updateReadouts(app, live = false) {
   }
   // Only what changed is written (the readouts follow a playing run ten times a second: each write lays out and repaints).
   setText(st, text);
+  // The status line is not a live region: a playing run rewrites it ten times
+  // a second, which a screen reader would read out without end. Its live twin
+  // (visually hidden) says what changed for the user: ready, running (which
+  // algorithms), paused or a single step (with the step), finished (the outcomes).
+  const spoken = runner.phase === Phase.RUNNING
+    ? `running — ${runner.runs.map((r) => ALGORITHM_NAMES[r.algorithm]).join(', ')}`
+    : text;
+  setText($('status-live'), spoken);
   setData(st, 'phase', runner.phase);
   setData(st, 'status', o.status);
   setData(st, 'steps', String(o.steps));
@@ -175,7 +183,12 @@ export function updateTelemetry(app) {
     setData(box, 'sample', String(j));
   }
   if (mode !== null && mode !== undefined && Number.isFinite(mode)) {
-    items.push(['mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)']);
+    // Laws (4) and (9) are µNav's; the bug family's two behaviours are their own.
+    if (run.algorithm === 'munav' || run.algorithm === 'munav-paper') {
+      items.push(['mode', 'mode', mode > 0.5 ? 'boundary following (9)' : 'heading to the goal (4)']);
+    } else {
+      items.push(['bug_mode', 'mode', mode > 0.5 ? 'following the boundary' : 'heading to the goal']);
+    }
   }
   if (names.includes('U') || i == null) {
     items.push(['obstacle', 'obstacle ρ', rho != null ? `${rho.toFixed(2)} m` : 'none in range']);

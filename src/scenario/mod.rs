@@ -280,6 +280,12 @@ pub mod limits {
     pub const MAX_TOTAL_VERTICES: usize = 100_000;
     /// Longest scenario JSON text (bytes).
     pub const MAX_JSON_BYTES: usize = 32 << 20;
+    /// Most JSON values (objects, arrays, numbers, strings, … at every
+    /// level) of one scenario, in a text or an object from JavaScript: a
+    /// scenario at the other limits has under 400 000 (100 000 vertices are
+    /// 300 000); a 30 MB text of a million small objects took 2.6 GB to
+    /// parse before the counts were checked.
+    pub const MAX_JSON_VALUES: usize = 1_000_000;
     /// Most vertices (counted as [`MAX_TOTAL_VERTICES`] counts them) of the
     /// obstacles the simulation moves, adds or removes, which are tested
     /// one by one at every step.
@@ -961,6 +967,44 @@ fn check_objects(value: &serde_json::Value) -> Result<(), ScenarioError> {
     Ok(())
 }
 
+/// Largest integer a JavaScript number holds exactly (2^53 − 1).
+pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
+
+/// A finite number `x` as JSON has it once JavaScript has read it (the
+/// wasm module's conversion of a JavaScript number): a whole number within
+/// ±(2^53 − 1) is an integer (JavaScript has no `1.0` apart from `1`, and
+/// `-0` is `0`), anything else a float; `None` for NaN and ±∞.
+pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
+    if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
+        Some(if x >= 0.0 {
+            serde_json::Number::from(x as u64)
+        } else {
+            serde_json::Number::from(x as i64)
+        })
+    } else {
+        serde_json::Number::from_f64(x)
+    }
+}
+
+/// Every float of `v` as [`js_number`] has it, so that a text reads
+/// natively as it reads in the browser (`JSON.parse`, then the wasm
+/// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
+/// refused natively (`expected u64`) and accepted on the page, and a `-0.0`
+/// coordinate was −0 natively and 0 in wasm.
+fn numbers_as_in_javascript(v: &mut serde_json::Value) {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) if n.is_f64() => {
+            if let Some(js) = n.as_f64().and_then(js_number) {
+                *n = js;
+            }
+        }
+        Value::Array(items) => items.iter_mut().for_each(numbers_as_in_javascript),
+        Value::Object(map) => map.values_mut().for_each(numbers_as_in_javascript),
+        _ => {}
+    }
+}
+
 /// "an array", "a number"…: what a JSON value is, for messages (which name
 /// the kind rather than quote the value: the wasm module's argument checks
 /// use it too).
@@ -1064,13 +1108,46 @@ impl Scenario {
         // key; the text is refused instead.
         // A byte-order mark (Windows editors write one) is not JSON: read past it.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let value: serde_json::Value = match serde_json::from_str(text) {
+        if text.trim().is_empty() {
+            // serde_json's `EOF while parsing a value at line 1 column 0`.
+            return Err(ScenarioError::Malformed(
+                "the scenario text is empty (a scenario is a JSON object)".to_owned(),
+            ));
+        }
+        // The counts before the parse, whose memory grows with them (a
+        // `serde_json::Value` of 300 000 events took 740 MB).
+        let sizes = read::sizes(text);
+        for (field, got, max) in [
+            ("obstacles", sizes.obstacles, limits::MAX_OBSTACLES),
+            ("events", sizes.events, limits::MAX_EVENTS),
+        ] {
+            if got > max {
+                return Err(ScenarioError::TooMany {
+                    field: field.to_owned(),
+                    what: field.to_owned(),
+                    max,
+                    got,
+                });
+            }
+        }
+        if let Some(path) = sizes.over {
+            let problem = format!(
+                "more than {} values in all (see docs/LIMITS.md)",
+                limits::MAX_JSON_VALUES
+            );
+            return Err(ScenarioError::Malformed(if path.is_empty() {
+                problem
+            } else {
+                format!("{path}: {problem}")
+            }));
+        }
+        let mut value: serde_json::Value = match serde_json::from_str(text) {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),
         };
+        numbers_as_in_javascript(&mut value);
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
-        let mut value = value;
         if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
             map.insert("max_steps".to_owned(), n.into());
         }

@@ -76,13 +76,16 @@
 //! walls is [`World::contains`]-ed, at distance 0. [`World::first_contact`]
 //! treats a disc within [`TOUCH_TOLERANCE`] of a surface as touching it.
 
+use std::ops::ControlFlow;
+
 use crate::math;
 use nalgebra::{Point2, Vector2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::{
-    Capsule, closest_point_on_segment, point, point_in_polygon, segment_segment_distance,
+    Capsule, closest_point_on_segment, point, point_in_polygon, point_segment_distance,
+    segment_segment_distance,
 };
 mod grid;
 pub mod motion;
@@ -477,7 +480,21 @@ impl World {
                 Owner::Bounds,
             );
         }
-        let boxes: Vec<([f64; 2], [f64; 2])> = regions.iter().map(|r| (r.lo, r.hi)).collect();
+        // A region whose ring is an exact copy of an earlier one's is not
+        // listed: the same containment, and the earlier one has the lower
+        // owner.
+        let mut seen = std::collections::HashSet::new();
+        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
+            .iter()
+            .map(|r| {
+                let key: Vec<u64> = r
+                    .ring
+                    .iter()
+                    .flat_map(|q| [q.x.to_bits(), q.y.to_bits()])
+                    .collect();
+                seen.insert(key).then_some((r.lo, r.hi))
+            })
+            .collect();
         let grid = Grid::build(&caps, &boxes);
         World {
             obstacles: obstacles.to_vec(),
@@ -984,6 +1001,31 @@ impl World {
         }
     }
 
+    /// `self.fixed_obstacle_near(p, 0.0).is_some()`, without the lowest
+    /// index: stops at the first obstacle primitive at distance 0 from `p`,
+    /// and skips those whose box `p` is outside of by more than a margin
+    /// beyond rounding (a billionth of the coordinates, and at least
+    /// 10⁻¹⁵⁰ m, so that their squared distance cannot underflow to 0).
+    fn fixed_obstacle_touches(&self, p: Point2<f64>) -> bool {
+        let margin = (self.grid.pad() + 1e-12 * (p.x.abs() + p.y.abs())).max(1e-150);
+        self.grid.near_segment(p, p, 0.0, |i| {
+            if !matches!(self.owners[i as usize], Owner::Obstacle(_)) {
+                return false;
+            }
+            let c = self.capsule(i);
+            let r = c.radius.max(0.0) + margin;
+            if p.x < c.a.x.min(c.b.x) - r
+                || p.x > c.a.x.max(c.b.x) + r
+                || p.y < c.a.y.min(c.b.y) - r
+                || p.y > c.a.y.max(c.b.y) + r
+            {
+                return false;
+            }
+            let d = c.distance(p);
+            d * d <= 0.0
+        }) || self.region_at(p).is_some()
+    }
+
     /// Whether `p` is inside or on some obstacle, or outside (or on) the
     /// arena's walls.
     pub fn contains(&self, p: Point2<f64>) -> bool {
@@ -1143,16 +1185,16 @@ impl World {
 
     /// [`World::segment_clear`] among the grid's obstacles and the arena.
     fn fixed_segment_clear(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> bool {
-        if self.outside_bounds(a) || self.fixed_obstacle_near(a, 0.0).is_some() {
+        if self.outside_bounds(a) || self.fixed_obstacle_touches(a) {
             return false;
         }
         // a is outside every region and inside the (convex) arena, so the
         // segment can only reach an obstacle by coming near a primitive.
         // Slack for rounding in the cell cover.
-        !self.grid.near_segment(a, b, clearance + 1e-9, |i| {
-            let c = self.capsule(i);
-            segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance
-        })
+        let probe = SegmentProbe::new(a, b, clearance, self.grid.pad());
+        !self
+            .grid
+            .near_segment(a, b, clearance + 1e-9, |i| probe.near(self.capsule(i)))
     }
 
     /// Largest `t` in [0, 1] such that a disc of radius `clearance` (m)
@@ -1178,6 +1220,38 @@ impl World {
             .fold(t, f64::min)
     }
 
+    /// Primitive `i` against the move `a + t·d` (`d_len = |d| > 0`) of a
+    /// disc of radius `clearance`: `true` when the disc touches it (within
+    /// [`TOUCH_TOLERANCE`]) and moves inwards, otherwise lowers `t_min` to
+    /// its first contact, if any.
+    #[inline]
+    fn contact(
+        &self,
+        i: u32,
+        a: Point2<f64>,
+        d: Vector2<f64>,
+        d_len: f64,
+        clearance: f64,
+        t_min: &mut f64,
+    ) -> bool {
+        let c = self.capsule(i);
+        let gap = c.signed_distance(a) - clearance;
+        if gap <= TOUCH_TOLERANCE {
+            let q = closest_point_on_segment(a, c.a, c.b);
+            let n = a - q;
+            let n_len = n.norm();
+            // Moving inwards (beyond a relative 1e-12 slack so that
+            // sliding along a flat wall is not blocked by rounding).
+            // The distance to a convex capsule is convex along the
+            // move: not decreasing now, it never decreases later.
+            return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
+        }
+        if let Some(t) = c.first_entry(a, d, clearance) {
+            *t_min = t_min.min(t);
+        }
+        false
+    }
+
     /// [`World::first_contact`] against the grid's obstacles and the arena.
     fn fixed_first_contact(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
         if self.outside_bounds(a) || self.region_at(a).is_some() {
@@ -1189,28 +1263,110 @@ impl World {
             return 1.0;
         }
         let mut t_min = 1.0_f64;
-        let blocked = self
-            .grid
-            .near_segment(a, b, clearance + TOUCH_TOLERANCE + 1e-9, |i| {
-                let c = self.capsule(i);
-                let gap = c.signed_distance(a) - clearance;
-                if gap <= TOUCH_TOLERANCE {
-                    let q = closest_point_on_segment(a, c.a, c.b);
-                    let n = a - q;
-                    let n_len = n.norm();
-                    // Moving inwards (beyond a relative 1e-12 slack so that
-                    // sliding along a flat wall is not blocked by rounding).
-                    // The distance to a convex capsule is convex along the
-                    // move: not decreasing now, it never decreases later.
-                    return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
+        let margin = clearance + TOUCH_TOLERANCE + 1e-9;
+        let blocked = if clearance >= 0.0 {
+            // Front to back, stopping past the first contact found: the
+            // minimum over the items read, a superset of those that can
+            // touch the disc before `t_min` (a contact at `t` has a surface
+            // point within `clearance` of `a + t·d`, less than the margin;
+            // a touching item is within it of `a`), so the same minimum as
+            // over all of them.
+            self.grid.along_segment(a, b, margin, |i| {
+                if self.contact(i, a, d, d_len, clearance, &mut t_min) {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(t_min)
                 }
-                if let Some(t) = c.first_entry(a, d, clearance) {
-                    t_min = t_min.min(t);
-                }
-                false
-            });
+            })
+        } else {
+            // A negative or NaN clearance (a disc that is not one): every
+            // item along the whole segment, as for any clearance before.
+            self.grid.near_segment(a, b, margin, |i| {
+                self.contact(i, a, d, d_len, clearance, &mut t_min)
+            })
+        };
         if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
     }
+}
+
+/// The test of [`World::segment_clear`] against one primitive, which many
+/// primitives near the segment (stacked or overlapping obstacles) make the
+/// cost of the query: "is `segment_segment_distance(a, b, c.a, c.b) −
+/// c.radius ≤ clearance`", decided without computing that distance where
+/// a cheaper bound settles it with a margin beyond rounding.
+struct SegmentProbe {
+    a: Point2<f64>,
+    b: Point2<f64>,
+    d: Vector2<f64>,
+    inv: Vector2<f64>,
+    clearance: f64,
+    /// Far beyond the rounding of the distances compared (m): the grid's
+    /// pad (a billionth of the world's coordinates) plus 10⁻¹² of the
+    /// query's.
+    margin: f64,
+}
+
+impl SegmentProbe {
+    fn new(a: Point2<f64>, b: Point2<f64>, clearance: f64, pad: f64) -> SegmentProbe {
+        let d = b - a;
+        let size = a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs() + clearance.abs();
+        SegmentProbe {
+            a,
+            b,
+            d,
+            inv: Vector2::new(1.0 / d.x, 1.0 / d.y),
+            clearance,
+            margin: pad + 1e-12 * size,
+        }
+    }
+
+    /// The exact test's answer. The distance from `c.a` to the segment is
+    /// one of the terms whose minimum `segment_segment_distance` takes (the
+    /// same function on the same numbers), so within the clearance it
+    /// answers "near" as the exact test would. For a disc (`c.a == c.b`) it
+    /// is also the exact distance up to rounding, so beyond the clearance
+    /// by the margin the answer is "not near"; for a segment, it is when a
+    /// box round it, widened by the clearance and the margin, misses the
+    /// segment. Only between the two is the exact distance computed.
+    #[inline]
+    fn near(&self, c: &Capsule) -> bool {
+        let e = point_segment_distance(c.a, self.a, self.b) - c.radius;
+        if e <= self.clearance {
+            return true;
+        }
+        if c.a == c.b {
+            if e > self.clearance + self.margin {
+                return false;
+            }
+        } else {
+            let r = c.radius.max(0.0);
+            let bx = [
+                c.a.x.min(c.b.x) - r,
+                c.a.y.min(c.b.y) - r,
+                c.a.x.max(c.b.x) + r,
+                c.a.y.max(c.b.y) + r,
+            ];
+            if grid::misses(
+                self.a,
+                self.d,
+                self.inv,
+                1.0,
+                self.clearance + self.margin,
+                &bx,
+            ) {
+                return false;
+            }
+        }
+        #[cfg(test)]
+        EXACT_TESTS.with(|n| n.set(n.get() + 1));
+        segment_segment_distance(self.a, self.b, c.a, c.b) - c.radius <= self.clearance
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Exact distances [`SegmentProbe::near`] computed on this thread.
+    static EXACT_TESTS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
 }
 
 /// A deterministic random world for benchmarks and tests: a 100 m × 100 m
@@ -1426,6 +1582,245 @@ mod tests {
         let a = p(0.0, 2.3);
         let stop = a + (p(10.0, 2.3) - a) * t;
         assert!(close(w.clearance(stop), 0.5));
+    }
+
+    /// [`World::fixed_first_contact`] as it was before the front-to-back
+    /// search: every item listed along the whole segment.
+    fn first_contact_of_all(w: &World, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
+        if w.outside_bounds(a) || w.region_at(a).is_some() {
+            return 0.0;
+        }
+        let d: Vector2<f64> = b - a;
+        let d_len = d.norm();
+        if d_len.is_nan() || d_len <= 0.0 {
+            return 1.0;
+        }
+        let mut t_min = 1.0_f64;
+        let margin = clearance + TOUCH_TOLERANCE + 1e-9;
+        let blocked = w.grid.near_segment(a, b, margin, |i| {
+            w.contact(i, a, d, d_len, clearance, &mut t_min)
+        });
+        if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
+    }
+
+    /// Walls of random points in the square `[c, c + 1]²` (segments
+    /// crossing everywhere), a circle, and `random_world`-like polygons.
+    fn knot(walls: usize, points: usize, c: f64, seed: u64) -> Vec<Obstacle> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut obstacles: Vec<Obstacle> = (0..walls)
+            .map(|_| Obstacle::Wall {
+                points: (0..points)
+                    .map(|_| {
+                        [
+                            c + rng.random_range(0.0..1.0),
+                            c + rng.random_range(0.0..1.0),
+                        ]
+                    })
+                    .collect(),
+                thickness: 0.001,
+            })
+            .collect();
+        obstacles.push(Obstacle::Circle {
+            center: [c - 3.0, c + 0.5],
+            radius: 0.7,
+        });
+        obstacles
+    }
+
+    /// The front-to-back search gives the full scan's answer to the last
+    /// bit: rays and fat sweeps of every length (short moves, sensor rays
+    /// far past the world), from free points, from inside obstacles, from
+    /// touching positions, in sparse and dense worlds, near the origin and
+    /// at large coordinates.
+    #[test]
+    fn front_to_back_contact_is_the_full_scans() {
+        let mut worlds = vec![random_world(3000, 7), random_world(200, 8)];
+        for (c, seed) in [(5.0, 1), (-3.5e5, 2), (0.0, 3)] {
+            worlds.push(World::new(&knot(3, 300, c, seed), None));
+        }
+        let bounds = Bounds {
+            min: [-2.0, -2.0],
+            max: [8.0, 8.0],
+        };
+        worlds.push(World::new(&knot(2, 200, 5.0, 4), Some(&bounds)));
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut checked = 0;
+        for w in &worlds {
+            let (lo, hi) = (w.grid.frame_box().0, w.grid.frame_box().1);
+            for _ in 0..4000 {
+                let mut a = Point2::new(
+                    rng.random_range(lo[0] - 2.0..hi[0] + 2.0),
+                    rng.random_range(lo[1] - 2.0..hi[1] + 2.0),
+                );
+                let clearance = [0.0, 0.0, 0.01, 0.2, 1.0, 3.0][rng.random_range(0..6_usize)];
+                if rng.random_range(0..4) == 0 {
+                    // Touching the nearest surface, or nearly.
+                    if let Some(c) = w.closest(a, f64::INFINITY) {
+                        let n = (a - c.point).try_normalize(0.0).unwrap_or_else(Vector2::x);
+                        let e = [0.0, 1e-10, -1e-10, 2e-9][rng.random_range(0..4_usize)];
+                        a = c.point + n * (clearance + e);
+                    }
+                }
+                let length = [0.01, 0.3, 2.0, 30.0, 1000.0][rng.random_range(0..5_usize)];
+                let angle = rng.random_range(0.0..std::f64::consts::TAU);
+                let b = a + Vector2::new(math::cos(angle), math::sin(angle)) * length;
+                let t = w.fixed_first_contact(a, b, clearance);
+                let reference = first_contact_of_all(w, a, b, clearance);
+                assert_eq!(
+                    t.to_bits(),
+                    reference.to_bits(),
+                    "{a:?} → {b:?}, clearance {clearance}: {t} against {reference}"
+                );
+                checked += usize::from(t > 0.0 && t < 1.0);
+            }
+        }
+        // Most rays end at a contact somewhere along them.
+        assert!(checked > 3000, "{checked}");
+    }
+
+    /// A sensor ray into a dense knot of segments reads the items up to
+    /// its first contact, not those along its whole length: a count of
+    /// work, not a timing.
+    #[test]
+    fn a_ray_into_a_knot_reads_few_items() {
+        let w = World::new(&knot(5, 2000, 5.0, 5), None);
+        let (a, b) = (p(0.0, 0.0), p(707.0, 707.0));
+        let visits = || grid::VISITS.with(|v| v.get());
+        let before = visits();
+        let t = w.first_contact(a, b, 0.0);
+        let front = visits() - before;
+        let mut all = 0_u64;
+        w.grid.near_segment(a, b, TOUCH_TOLERANCE + 1e-9, |_| {
+            all += 1;
+            false
+        });
+        assert_eq!(t.to_bits(), first_contact_of_all(&w, a, b, 0.0).to_bits());
+        assert!(t > 0.0 && t < 0.01, "{t}");
+        assert!(all > 10_000, "{all}");
+        assert!(front < 200, "{front} of {all}");
+    }
+
+    /// Copies of obstacles, stacked on the originals (the same numbers),
+    /// answer every query as the originals alone, to the last bit and with
+    /// the same obstacle index (the first copy's), and are not listed in
+    /// the grid: the work of a query does not grow with the copies.
+    #[test]
+    fn stacked_copies_answer_as_the_first_one() {
+        let mut rng = ChaCha8Rng::seed_from_u64(21);
+        let mut originals = knot(1, 40, 5.0, 6);
+        originals.push(square());
+        originals.push(Obstacle::Rect {
+            min: [2.0, 1.0],
+            max: [3.5, 4.0],
+        });
+        originals.push(Obstacle::Circle {
+            center: [7.0, 2.0],
+            radius: 1.2,
+        });
+        let n = originals.len();
+        let stacked: Vec<Obstacle> = (0..60).flat_map(|_| originals.clone()).collect();
+        let bounds = Bounds {
+            min: [-5.0, -4.0],
+            max: [12.0, 10.0],
+        };
+        let one = World::new(&originals, Some(&bounds));
+        let many = World::new(&stacked, Some(&bounds));
+        assert_eq!(many.grid.listed(), one.grid.listed());
+        assert_eq!(many.grid.listed_regions(), one.grid.listed_regions());
+        for _ in 0..3000 {
+            let a = p(rng.random_range(-6.0..13.0), rng.random_range(-5.0..11.0));
+            let b = p(rng.random_range(-6.0..13.0), rng.random_range(-5.0..11.0));
+            let r = [0.0, 0.1, 0.4][rng.random_range(0..3_usize)];
+            let (x, y) = (one.closest(a, 3.0), many.closest(a, 3.0));
+            assert_eq!(
+                x.map(|c| c.distance.to_bits()),
+                y.map(|c| c.distance.to_bits())
+            );
+            assert_eq!(
+                x.map(|c| [c.point.x.to_bits(), c.point.y.to_bits()]),
+                y.map(|c| [c.point.x.to_bits(), c.point.y.to_bits()])
+            );
+            assert_eq!(one.obstacle_near(a, r), many.obstacle_near(a, r));
+            assert!(one.obstacle_near(a, r).is_none_or(|i| i < n));
+            assert_eq!(one.contains(a), many.contains(a));
+            assert_eq!(
+                one.fixed_obstacle_touches(a),
+                one.fixed_obstacle_near(a, 0.0).is_some()
+            );
+            assert_eq!(
+                many.fixed_obstacle_touches(a),
+                many.fixed_obstacle_near(a, 0.0).is_some()
+            );
+            if let Some(c) = x {
+                // On a surface (or a rounding off it).
+                assert_eq!(
+                    many.fixed_obstacle_touches(c.point),
+                    many.fixed_obstacle_near(c.point, 0.0).is_some()
+                );
+            }
+            assert_eq!(one.segment_clear(a, b, r), many.segment_clear(a, b, r));
+            assert_eq!(
+                one.first_contact(a, b, r).to_bits(),
+                many.first_contact(a, b, r).to_bits()
+            );
+        }
+    }
+
+    /// [`SegmentProbe::near`] answers as the exact test on every
+    /// primitive: discs and segments, thin and thick, near and far, at
+    /// segments tangent to a disc within a hair of the clearance, at large
+    /// coordinates; and, away from the clearance's edge, without the exact
+    /// distance.
+    #[test]
+    fn segment_probe_is_the_exact_test() {
+        let mut rng = ChaCha8Rng::seed_from_u64(22);
+        let mut exact = 0_u64;
+        let mut tests = 0_u64;
+        for scale in [1.0, 1e3, 3e5] {
+            for _ in 0..20_000 {
+                let q = |rng: &mut ChaCha8Rng| {
+                    p(
+                        scale + rng.random_range(-5.0..5.0),
+                        rng.random_range(-5.0..5.0) - scale,
+                    )
+                };
+                let c0 = q(&mut rng);
+                let c = Capsule {
+                    a: c0,
+                    b: if rng.random_range(0..2) == 0 {
+                        c0
+                    } else {
+                        q(&mut rng)
+                    },
+                    radius: [0.0, 0.05, 1.0, 3.0][rng.random_range(0..4_usize)],
+                };
+                let clearance = [0.0, 0.2, 1.0][rng.random_range(0..3_usize)];
+                let (a, b) = if rng.random_range(0..3) == 0 {
+                    // Tangent to the disc round c.a at the clearance, or a
+                    // hair nearer or farther.
+                    let u = Vector2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+                        .try_normalize(0.0)
+                        .unwrap_or_else(Vector2::x);
+                    let hair = [0.0, 1e-12, -1e-12, 1e-9, -1e-9][rng.random_range(0..5_usize)];
+                    let foot = c.a + u * (c.radius + clearance + hair);
+                    let along = Vector2::new(-u.y, u.x) * rng.random_range(0.1..4.0);
+                    (foot - along, foot + along)
+                } else {
+                    (q(&mut rng), q(&mut rng))
+                };
+                let probe = SegmentProbe::new(a, b, clearance, 1e-9 * (scale + 10.0));
+                let before = EXACT_TESTS.with(|n| n.get());
+                let near = probe.near(&c);
+                exact += EXACT_TESTS.with(|n| n.get()) - before;
+                tests += 1;
+                let reference = segment_segment_distance(a, b, c.a, c.b) - c.radius <= clearance;
+                assert_eq!(near, reference, "{a:?}–{b:?} against {c:?} at {clearance}");
+            }
+        }
+        // A third of the cases sit on the clearance's edge by construction
+        // (those of them against segments and far from the tangent point
+        // are decided by the box); most others need no exact distance.
+        assert!(exact * 3 < tests, "{exact} exact of {tests}");
     }
 
     #[test]

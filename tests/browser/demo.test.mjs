@@ -272,6 +272,32 @@ test('keyboard shortcuts and the help overlay', async () => {
   await context.close();
 });
 
+test('the help dialog is modal: Tab stays in it, the page behind takes no keys, focus comes back', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.focus('[data-testid="help"]');
+  await page.keyboard.press('Enter');
+  const help = page.locator('[data-testid="help-overlay"]');
+  await help.waitFor({ state: 'visible' });
+  const inDialog = () => page.evaluate(() => document.getElementById('help-dialog').contains(document.activeElement));
+  for (const key of ['Tab', 'Tab', 'Shift+Tab', 'Tab']) {
+    await page.keyboard.press(key);
+    assert.ok(await inDialog(), `after ${key} the focus is still in the dialog`);
+  }
+  // Shortcuts do not reach the page behind: no tool change, no run.
+  await page.keyboard.press('r');
+  assert.equal(await page.getAttribute('[data-testid="world"]', 'data-tool'), 'select');
+  assert.equal(await page.evaluate(() => document.querySelector('main').inert), true, 'the page behind is inert');
+  await page.keyboard.press('Escape');
+  await help.waitFor({ state: 'hidden' });
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'help', 'focus back on the help button');
+  assert.equal(await page.evaluate(() => document.querySelector('main').inert), false);
+  await page.keyboard.press('r');
+  assert.equal(await page.getAttribute('[data-testid="world"]', 'data-tool'), 'rect', 'shortcuts work again');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('phone width: the page fits and runs', async () => {
   const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
   await demoReady(page);
@@ -281,6 +307,77 @@ test('phone width: the page fits and runs', async () => {
   const out = await runToEnd(page);
   assert.match(out.text, /reached|unreachable|timeout/);
   await shot(page, 'demo-phone');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('screen readers hear the phase changes, not every step: the live status changes once when a run starts', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Every live region of the page, and how often each changes.
+  await page.evaluate(() => {
+    window.liveChanges = [];
+    for (const el of document.querySelectorAll('[aria-live], [role="status"]')) {
+      new MutationObserver(() => window.liveChanges.push(`${el.id}: ${el.textContent}`)).observe(el, { childList: true, characterData: true, subtree: true });
+    }
+  });
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 0);
+  await page.waitForTimeout(2000);
+  const statusChanges = await page.evaluate(() => window.liveChanges.filter((c) => c.startsWith('status')));
+  assert.ok(Number(await page.getAttribute(status, 'data-steps')) > 100, 'the run plays');
+  assert.match(await page.textContent(status), /running — µNav: step \d+/, 'the status line shows the steps');
+  assert.deepEqual(statusChanges, ['status-live: running — µNav'], 'the live status said "running" once');
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /^paused — µNav: step \d+/);
+  await fullSpeed(page);
+  await runToEnd(page);
+  assert.match(await page.textContent('[data-testid="status-live"]'), /reached/, 'and the outcome');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the speed label drops the last run\'s measured rate when the run starts over (Reset, an edit)', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const label = '#speed-label';
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  assert.match(await page.textContent(label), /^200 steps\/s · \d+\/s · \d+ fps$/, 'while running: the achieved rate and fps');
+  await page.click('[data-testid="reset"]');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after Reset, only the requested speed');
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => /·/.test(document.querySelector('#speed-label').textContent), null, { timeout: 10000 });
+  await page.selectOption('[data-testid="algorithm"]', 'bug2-left');
+  await page.waitForSelector(`${status}[data-phase="ready"]`);
+  assert.equal(await page.textContent(label), '200 steps/s', 'after a change of algorithm too');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Share refuses a link too long for a browser to open (over 2 MB) and says to save the file instead', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // 100 000 polygon vertices with long decimals (the most the format takes): a 4 MB link.
+  const obstacles = [];
+  for (let k = 0; k < 1000; k++) {
+    const cx = 20 + (k % 40) * 1.5 + 0.123456789;
+    const cy = 20 + Math.floor(k / 40) * 1.5 + 0.987654321;
+    const points = [];
+    for (let j = 0; j < 100; j++) points.push([cx + 0.4 * Math.cos((2 * Math.PI * j) / 100), cy + 0.4 * Math.sin((2 * Math.PI * j) / 100)]);
+    obstacles.push({ type: 'polygon', points });
+  }
+  const scenario = { version: 1, start: [1, 1], goal: [90, 70], obstacles };
+  await page.setInputFiles('[data-testid="load"]', { name: 'dense.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scenario)) });
+  await page.waitForFunction(() => /Loaded dense\.json/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 30000 });
+  await page.click('[data-testid="share"]');
+  await page.waitForFunction(() => /No share link/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 30000 });
+  const text = await page.textContent('[data-testid="message"]');
+  assert.match(text, /makes a \d+\.\d MB link, and browsers open links of at most 2 MB\. Save JSON keeps it/);
+  assert.equal(await page.evaluate(() => location.hash), '', 'the address bar is not given a link that would not open');
+  assert.equal(await page.isVisible('[data-testid="share-url"]'), false);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -228,3 +228,132 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a playing element refits its world when the page narrows (a phone turned, a window resized)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html', { width: 1366, height: 900 });
+  const a = page.locator('#sim-a');
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
+  // Where the world's box lies on the element's canvas, as a fraction of the canvas (0..1 when it is all shown).
+  const extent = () => a.evaluate(async (el) => {
+    const { sceneBox } = await import('./geometry.js');
+    const box = sceneBox(el.scenario);
+    const r = el.renderer;
+    const [x0, y0] = r.toScreen(box.min);
+    const [x1, y1] = r.toScreen(box.max);
+    return { left: x0 / r.width, right: x1 / r.width, top: y1 / r.height, bottom: y0 / r.height, width: r.width };
+  });
+  let before = (await extent()).width;
+  for (const size of [{ width: 390, height: 844 }, { width: 1000, height: 800 }]) {
+    await page.setViewportSize(size);
+    await page.waitForFunction((w) => document.getElementById('sim-a').renderer.width !== w, before);
+    await page.waitForTimeout(300);
+    assert.equal(await a.getAttribute('data-phase'), 'running', 'still playing');
+    const e = await extent();
+    assert.ok(e.left >= -0.01 && e.right <= 1.01 && e.top >= -0.01 && e.bottom <= 1.01, `the whole world shows at ${size.width} px: ${JSON.stringify(e)}`);
+    assert.ok(Math.max(e.right - e.left, e.bottom - e.top) > 0.85, `and fills the canvas: ${JSON.stringify(e)}`);
+    await shot(page, `embed-resized-${size.width}`);
+    before = e.width;
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an element\'s live status speaks at phase changes only, not at every step (and with controls="none")', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const changes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="quiet" preset="spirals" controls="none" speed="400" autoplay></munav-sim>';
+    const el = box.firstChild;
+    // The shadow root is there from the element's construction, before it loads and plays.
+    const seen = [];
+    const live = [...el.shadowRoot.querySelectorAll('[aria-live], [role="status"]')].filter((x) => !x.closest('[hidden], .bar'));
+    for (const x of live) new MutationObserver(() => seen.push(x.textContent)).observe(x, { childList: true, characterData: true, subtree: true });
+    document.body.prepend(box);
+    for (let k = 0; k < 200 && el.dataset.phase !== 'running'; k++) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => setTimeout(r, 2000));
+    return { seen, steps: el.outcome.steps, regions: live.length };
+  });
+  assert.ok(changes.regions >= 1, 'a live region outside the hidden controls');
+  assert.ok(changes.steps > 100, `the run plays (${changes.steps} steps)`);
+  assert.deepEqual(changes.seen, ['µNav: running']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a bad attribute on a playing element stops its old run under the message: data-status stays "error", Run does nothing, a good value loads', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const a = page.locator('#sim-a');
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
+  await a.evaluate((el) => el.setAttribute('preset', 'nope'));
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.status === 'error');
+  const status = () => a.evaluate((el) => el.shadowRoot.querySelector('[data-testid="status"]').textContent);
+  const held = await settledSteps(page, 'sim-a');
+  await page.waitForTimeout(500);
+  assert.equal(await a.getAttribute('data-status'), 'error', 'still in error');
+  assert.match(await status(), /cannot start: preset: unknown preset "nope"/, 'the status line keeps the reason');
+  assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'the old run does not go on under the message');
+  await a.locator('[data-testid="run"]').click();
+  await page.waitForTimeout(400);
+  assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'Run does not start the hidden run');
+  assert.equal(await a.getAttribute('data-status'), 'error');
+  await a.evaluate((el) => el.setAttribute('preset', 'rooms'));
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.status === 'running');
+  assert.equal(await a.evaluate((el) => el.shadowRoot.querySelector('[data-testid="error"]').hidden), true);
+  await page.waitForFunction(() => document.getElementById('sim-a').outcome.steps > 20, null, { timeout: 10000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('height is the canvas\'s height, and the element ends where its parts end (no empty band under a short canvas)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const sizes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.style.width = '330px';
+    box.innerHTML = '<munav-sim id="bare" preset="blocks" controls="none" height="150"></munav-sim>'
+      + '<munav-sim id="barred" preset="blocks" height="120"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (let k = 0; k < 200 && !els.every((e) => e.dataset.phase === 'ready'); k++) await new Promise((r) => setTimeout(r, 50));
+    return els.map((e) => {
+      const h = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect().height;
+      return { id: e.id, host: e.getBoundingClientRect().height, canvas: h('canvas.world'), parts: h('.box') };
+    });
+  });
+  const [bare, barred] = sizes;
+  assert.equal(bare.canvas, 150, `height="150": a 150 px canvas (${JSON.stringify(bare)})`);
+  assert.ok(Math.abs(bare.host - (bare.parts + 2)) <= 1, `no empty band below the canvas: ${JSON.stringify(bare)}`);
+  assert.equal(barred.canvas, 120, JSON.stringify(barred));
+  assert.ok(Math.abs(barred.host - (barred.parts + 2)) <= 1, `the element ends under its controls: ${JSON.stringify(barred)}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the element\'s plots keep their titles and values out of the plotted area (a Bug2 title is wider than µNav\'s)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html', { width: 390, height: 844 });
+  const text = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="bugplots" preset="spirals" algorithm="bug2-left" autoplay speed="max" controls="none" plots height="200"></munav-sim>';
+    document.body.prepend(box);
+    const el = box.firstChild;
+    for (let k = 0; k < 400 && el.dataset.phase !== 'finished'; k++) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => setTimeout(r, 600));
+    const cv = el.shadowRoot.querySelector('[data-testid="plots"]');
+    const dpr = devicePixelRatio || 1;
+    // The plotted area begins at the label column's right edge (78 px before the column was measured).
+    const left = Number(cv.dataset.plotLeft ?? 78);
+    const x0 = Math.round((left + 1) * dpr);
+    const img = cv.getContext('2d').getImageData(x0, 0, Math.round(60 * dpr), cv.height).data;
+    // Text is drawn in dark greys; the plot's lines are coloured (blue, red, green) and its frame light grey.
+    let grey = 0;
+    for (let i = 0; i < img.length; i += 4) {
+      const [r, g, b, a] = [img[i], img[i + 1], img[i + 2], img[i + 3]];
+      if (a > 128 && Math.max(r, g, b) < 140 && Math.max(r, g, b) - Math.min(r, g, b) < 25) grey += 1;
+    }
+    return { strips: cv.dataset.strips, grey, phase: el.dataset.phase };
+  });
+  assert.equal(text.phase, 'finished');
+  assert.match(text.strips, /Bug2: distance/);
+  assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

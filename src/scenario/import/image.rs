@@ -178,7 +178,15 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     } else {
         let text = std::str::from_utf8(bytes.get(at..).unwrap_or_default())
             .map_err(|_| ImportError::new("image: P2 raster is not text"))?;
-        for word in text.split_ascii_whitespace().take(n) {
+        // Comments run from `#` to the end of the line, in the raster too
+        // (as Netpbm's reader skips them between any two values).
+        let mut words = text.split(['\n', '\r']).flat_map(|line| {
+            line.split('#')
+                .next()
+                .unwrap_or("")
+                .split_ascii_whitespace()
+        });
+        for word in words.by_ref().take(n) {
             let v: u16 = word.parse().map_err(|_| {
                 ImportError(format!("image: P2 raster: not a pixel value ({word:?})"))
             })?;
@@ -188,6 +196,14 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
             return Err(ImportError(format!(
                 "image: PGM raster truncated: {width} × {height} pixels, got {}",
                 values.len()
+            )));
+        }
+        // A plain PGM holds one picture: more values mean the header's
+        // width or height is wrong, and reading on would shift every row.
+        if let Some(extra) = words.next() {
+            return Err(ImportError(format!(
+                "image: P2 raster: more than the {width} × {height} pixel values of the header (extra {:?})",
+                extra.chars().take(20).collect::<String>()
             )));
         }
     }
@@ -451,7 +467,9 @@ mod tests {
     }
 
     /// Found by probing: `P52 2 255` was read as a 2 × 2 picture from the
-    /// byte after `P5`, and `255#c` took the comment's bytes as pixels.
+    /// byte after `P5`, and `255#c` took the comment's bytes as pixels. A
+    /// comment in a P2 raster (which Netpbm's reader skips) was refused as
+    /// `not a pixel value ("#c")`, and after the last value as one too many.
     #[test]
     fn pgm_header_tokens_are_separated() {
         for glued in [
@@ -466,6 +484,8 @@ mod tests {
         }
         let pic = decode(b"P5 2 2 255#comment\n\x00\xff\xff\x00").unwrap();
         assert_eq!(pic.values, [0, 255, 255, 0]);
+        let pic = decode(b"P2 3 1 255\n255 #c\n 255 0#d\n# end\n").unwrap();
+        assert_eq!(pic.values, [255, 255, 0]);
         let pic = decode(b"P2 2 2 255#comment\n0 255 255 0\n").unwrap();
         assert_eq!(pic.values, [0, 255, 255, 0]);
     }
@@ -600,8 +620,10 @@ mod tests {
 
     #[test]
     fn bad_pictures_are_refused() {
-        let cases: [(&[u8], &str); 8] = [
+        let cases: [(&[u8], &str); 10] = [
             (b"GIF89a", "not a PGM"),
+            (b"P2 2 1 10\n3 1 4\n", "more than the 2 × 1 pixel values"),
+            (b"P2 1 2 10\n3\n1\n\n5 9\n", "extra \"5\""),
             (b"P5\n3 2\n255\n\x00\x00", "truncated"),
             (b"P5\n3\n", "missing height"),
             (b"P5\n0 0\n255\n", "width: must be"),
