@@ -54,6 +54,7 @@ use serde_wasm_bindgen::Serializer;
 use wasm_bindgen::prelude::*;
 
 use crate::error::ScenarioError;
+#[cfg(feature = "wasm-maps")]
 use crate::scenario::MAX_SAFE_INTEGER;
 
 #[cfg(feature = "wasm-core")]

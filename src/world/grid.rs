@@ -467,12 +467,31 @@ fn finite(c: &Capsule) -> bool {
         && c.radius.is_finite()
 }
 
+/// Whether exact copies of a primitive or of a region's ring are listed
+/// once ([`copies`], `World::new`). Every answer is the same either way
+/// (the first copy decides them), so only the time differs: stacked copies
+/// cost one instead of each. The wasm module the page loads at start (a
+/// wasm build without the `wasm-maps` feature: `scripts/build-wasm.sh`'s
+/// core module) leaves it out: its two hash sets are 2.9 kB of that
+/// module's 150 kB gzip budget (docs/PERFORMANCE.md), and a simulation
+/// among 10,000 stacked copies runs there at thousands of steps per second
+/// without it; the shortest-path reference, where the copies cost seconds,
+/// is in the maps module, which has it, as has every native build.
+pub(crate) const LISTS_COPIES_ONCE: bool =
+    cfg!(any(not(target_arch = "wasm32"), feature = "wasm-maps"));
+
 /// Which capsules are exact copies of an earlier one: the same end points
 /// and radius, bit for bit, so every distance, contact and test gives the
 /// same numbers for both, and the earlier one (the lower index, so the
 /// lower owner: the world numbers primitives in obstacle order) decides
 /// every query: stacked identical obstacles cost one.
+///
+/// Not in the wasm module the page loads first (a wasm build without the
+/// `wasm-maps` feature: [`LISTS_COPIES_ONCE`]).
 fn copies(capsules: &[Capsule]) -> Vec<bool> {
+    if !LISTS_COPIES_ONCE {
+        return vec![false; capsules.len()];
+    }
     let mut seen = std::collections::HashSet::with_capacity(capsules.len());
     capsules
         .iter()
