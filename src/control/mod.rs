@@ -267,7 +267,9 @@ pub fn within_sensed_disc(
 
 /// [`within_sensed_disc`] given the lengths it needs: `norm` = |v| and the
 /// reading with its range |r|, for a controller that has computed them
-/// already (the same bits as computing them here).
+/// already (the same bits as computing them here). Not inlined into the
+/// controllers in wasm, where each copy would cost the module's size.
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 pub(crate) fn within_sensed_disc_measured(
     v: Vector2<f64>,
     norm: f64,

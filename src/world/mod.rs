@@ -483,13 +483,13 @@ impl World {
         // A region whose ring is an exact copy of an earlier one's is not
         // listed: the same containment, and the earlier one has the lower
         // owner (where copies are listed once: `grid::LISTS_COPIES_ONCE`).
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = grid::LISTS_COPIES_ONCE.then(std::collections::HashSet::new);
         let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
             .iter()
             .map(|r| {
-                if !grid::LISTS_COPIES_ONCE {
+                let Some(seen) = seen.as_mut() else {
                     return Some((r.lo, r.hi));
-                }
+                };
                 let key: Vec<u64> = r
                     .ring
                     .iter()
