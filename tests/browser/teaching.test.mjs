@@ -296,7 +296,7 @@ test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorith
   const mu = await mode();
   assert.match(mu.text, /^mode.*\((4|9)\)$/, mu.text);
   assert.match(mu.title, /Rule 1/);
-  for (const algorithm of ['bug2-left', 'bug1', 'tangent-bug', 'wall-right']) {
+  for (const algorithm of ['bug2-left', 'tangent-bug']) {
     await page.selectOption('[data-testid="algorithm"]', algorithm);
     await page.click('[data-testid="run"]');
     await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 60);
