@@ -286,6 +286,14 @@ fn values_and_lists_are_counted_before_the_text_is_parsed() {
     let many = vec![circle; 300_000].join(",");
     let msg = refused(&with(&format!(r#", "obstacles": [{many}]"#)), "obstacles");
     assert_eq!(msg, "obstacles: too many obstacles (300000; at most 10000)");
+    // A list given twice is refused for the repeated key, not counted twice.
+    let circle = r#"{"type": "circle", "center": [100, 100], "radius": 1}"#;
+    let half = vec![circle; 6_000].join(",");
+    let text = format!(
+        r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "obstacles": [{half}], "obstacles": [{half}]}}"#
+    );
+    let msg = message_of(&text);
+    assert!(msg.contains("duplicate field `obstacles`"), "{msg}");
 }
 
 #[test]

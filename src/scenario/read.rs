@@ -1013,14 +1013,17 @@ impl<'de> serde::de::Visitor<'de> for Scan<'_> {
     fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
         let sizes = self.sizes;
         let at = sizes.path.len();
+        let mut seen = [false; 2];
         while let Some(key) = map.next_key::<String>()? {
             if !sizes.path.is_empty() {
                 sizes.path.push('.');
             }
             sizes.path.push_str(&quote_key(&key));
+            // A list given twice is counted once: the repeated key is the
+            // problem, refused after the parse (`duplicate field`).
             let counted = match (self.root, key.as_str()) {
-                (true, "obstacles") => Counted::Obstacles,
-                (true, "events") => Counted::Events,
+                (true, "obstacles") if !std::mem::replace(&mut seen[0], true) => Counted::Obstacles,
+                (true, "events") if !std::mem::replace(&mut seen[1], true) => Counted::Events,
                 _ => Counted::Nothing,
             };
             map.next_value_seed(Scan {
