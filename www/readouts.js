@@ -222,11 +222,27 @@ export function updateNarrative(app) {
   if (el.textContent !== text) el.textContent = text;
 }
 
+/** The canvas key's two trail colours: µNav's laws (4) and (9), or a bug algorithm's own two behaviours. */
+function modeLegend(algorithm) {
+  const mu = algorithm === 'munav' || algorithm === 'munav-paper';
+  const key = mu ? 'mode' : 'bug_mode';
+  const texts = mu ? ['heading to goal (4)', 'boundary following (9)'] : ['heading to goal', 'following the boundary'];
+  document.querySelectorAll('.mode-legend').forEach((el, k) => {
+    const text = el.lastChild;
+    if (text?.nodeType === 3 && text.data !== texts[k]) text.data = texts[k];
+    if (el.dataset.explain !== key) {
+      el.dataset.explain = key;
+      el.title = EXPLAIN[key]?.note ?? '';
+    }
+  });
+}
+
 function updateCompare(app) {
   const { state, runner } = app;
   const table = $('compare-table');
   table.hidden = !state.compare;
   for (const el of document.querySelectorAll('.mode-legend')) el.hidden = state.compare;
+  modeLegend(runner.runs[0]?.algorithm);
   if (!state.compare) return;
   const body = table.tBodies[0];
   const outcomes = {};

@@ -304,7 +304,13 @@ test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorith
     const m = await mode();
     assert.match(m.text, /^mode(heading to the goal|following the boundary)$/, `${algorithm}: ${m.text}`);
     assert.doesNotMatch(m.title, /Rule 1|law \(4\)|\(9\)/, `${algorithm}: its note is not µNav's`);
+    // The canvas key of the trail's two colours says the same.
+    const key = await page.$$eval('#canvas-legend .mode-legend', (els) => els.map((e) => `${e.textContent}|${e.title}`));
+    assert.deepEqual(key.map((k) => k.split('|')[0]), ['heading to goal', 'following the boundary'], `${algorithm}: ${key}`);
+    assert.ok(key.every((k) => !/Rule 1/.test(k)), `${algorithm}: the key's notes are not µNav's`);
   }
+  await page.selectOption('[data-testid="algorithm"]', 'munav');
+  assert.deepEqual(await page.$$eval('#canvas-legend .mode-legend', (els) => els.map((e) => e.textContent)), ['heading to goal (4)', 'boundary following (9)']);
   assert.deepEqual(errors, []);
   await context.close();
 });
