@@ -90,6 +90,13 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
             // read here has one.
             continue;
         }
+        if content.starts_with('{') {
+            // `{image: a.pgm, resolution: 0.05}` read as the key `{image`
+            // said `image: missing`.
+            return Err(ImportError(format!(
+                "yaml line {n}: a flow mapping {{…}} is not read: write one `key: value` line per key, as map_server does"
+            )));
+        }
         let Some((key, value)) = content.split_once(':') else {
             return Err(ImportError(format!(
                 "yaml line {n}: expected `key: value` (got {:?})",
@@ -428,6 +435,10 @@ mod tests {
             (
                 format!("{YAML}resolution: 1.0\n"),
                 "resolution: given twice in the YAML (lines 2 and 7)",
+            ),
+            (
+                "{image: room.pgm, resolution: 0.05}\n".to_owned(),
+                "yaml line 1: a flow mapping {…} is not read",
             ),
             (
                 format!("image: other.pgm\n{YAML}"),
