@@ -535,6 +535,10 @@ fn whole_floats_read_as_the_wasm_module_reads_them() {
         "events": [{"when": {"time": 1}, "do": {"type": "remove_obstacle", "index": 0}}]}"#;
     assert_eq!(s, Scenario::from_json(integers).expect("valid"));
     assert_eq!(s.start[0].to_bits(), 0.0_f64.to_bits(), "-0.0 reads as 0");
+    // The parsed value reads the same (tests/property.rs checks it broadly).
+    let value: Value = serde_json::from_str(text).expect("JSON");
+    assert!(Scenario::problems_of_value(value.clone()).is_empty());
+    assert_eq!(Scenario::from_value(value).expect("valid"), s);
     for (field, value) in [("seed", "1.5"), ("seed", "1e19"), ("max_steps", "-1.0")] {
         let text =
             format!(r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "{field}": {value}}}"#);

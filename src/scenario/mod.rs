@@ -990,7 +990,10 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// natively as it reads in the browser (`JSON.parse`, then the wasm
 /// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
 /// refused natively (`expected u64`) and accepted on the page, and a `-0.0`
-/// coordinate was −0 natively and 0 in wasm.
+/// coordinate was −0 natively and 0 in wasm. Applied by every reader of a
+/// JSON value ([`Scenario::from_value`], [`Scenario::problems_of_value`],
+/// [`Scenario::with_field`]), so that a text and its parsed value agree
+/// (the wasm module's values are already so).
 fn numbers_as_in_javascript(v: &mut serde_json::Value) {
     use serde_json::Value;
     match v {
@@ -1145,7 +1148,6 @@ impl Scenario {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),
         };
-        numbers_as_in_javascript(&mut value);
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
         if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
@@ -1159,7 +1161,8 @@ impl Scenario {
     ///
     /// # Errors
     /// As [`Scenario::from_json`].
-    pub fn from_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+    pub fn from_value(mut value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         let scenario = Scenario::parse(&value)?;
         match scenario.validate() {
             // A budget the text did not give: say that the default applies.
@@ -1213,8 +1216,9 @@ impl Scenario {
     pub fn with_field(
         &self,
         key: &str,
-        value: serde_json::Value,
+        mut value: serde_json::Value,
     ) -> Result<Scenario, ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         let mut s = self.clone();
         match key {
             "start" => s.start = read::pair(&value, key)?,
@@ -1245,7 +1249,8 @@ impl Scenario {
     /// [`ScenarioError::UnsupportedVersion`]) when it does not have the
     /// format's shape, else [`Scenario::problems`]. Empty when
     /// [`Scenario::from_value`] would accept it.
-    pub fn problems_of_value(value: serde_json::Value) -> Vec<ScenarioError> {
+    pub fn problems_of_value(mut value: serde_json::Value) -> Vec<ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         match Scenario::parse(&value) {
             Ok(s) => s.problems(),
             Err(e) => vec![e],
