@@ -974,6 +974,7 @@ pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 /// wasm module's conversion of a JavaScript number): a whole number within
 /// ±(2^53 − 1) is an integer (JavaScript has no `1.0` apart from `1`, and
 /// `-0` is `0`), anything else a float; `None` for NaN and ±∞.
+#[inline(never)]
 pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
     if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
         Some(if x >= 0.0 {
@@ -994,6 +995,7 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// JSON value ([`Scenario::from_value`], [`Scenario::problems_of_value`],
 /// [`Scenario::with_field`]), so that a text and its parsed value agree
 /// (the wasm module's values are already so).
+#[inline(never)]
 fn numbers_as_in_javascript(v: &mut serde_json::Value) {
     use serde_json::Value;
     match v {
@@ -1002,8 +1004,16 @@ fn numbers_as_in_javascript(v: &mut serde_json::Value) {
                 *n = js;
             }
         }
-        Value::Array(items) => items.iter_mut().for_each(numbers_as_in_javascript),
-        Value::Object(map) => map.values_mut().for_each(numbers_as_in_javascript),
+        Value::Array(items) => {
+            for item in items {
+                numbers_as_in_javascript(item);
+            }
+        }
+        Value::Object(map) => {
+            for item in map.values_mut() {
+                numbers_as_in_javascript(item);
+            }
+        }
         _ => {}
     }
 }
