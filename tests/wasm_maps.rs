@@ -332,3 +332,38 @@ fn shortest_length_refuses_a_bad_scenario_naming_the_field() {
         assert!(m.is_some_and(|m| !m.is_empty()), "{value:?} accepted");
     }
 }
+
+/// A `.scen` or map given as UTF-16 bytes (Windows Notepad's "Unicode")
+/// says so, as the command line does: `parseScen` said `data: not UTF-8
+/// text`.
+#[wasm_bindgen_test]
+fn utf16_bytes_say_what_they_are() -> TestResult {
+    let utf16 = |text: &str| {
+        let mut b = vec![0xFF, 0xFE];
+        for unit in text.encode_utf16() {
+            b.extend(unit.to_le_bytes());
+        }
+        b
+    };
+    let want =
+        "not UTF-8 text: it is UTF-16 (it starts with the byte-order mark FF FE); save it as UTF-8";
+    let scen = match parse_scen(bytes(&utf16(ROOMS_SCEN))) {
+        Ok(_) => String::from("accepted"),
+        Err(e) => message(e),
+    };
+    if scen != format!("data: {want}") {
+        return Err(JsValue::from_str(&format!("parseScen: {scen:?}")));
+    }
+    let map = match import_map(
+        bytes(&utf16(ROOMS_MAP)),
+        "movingai".into(),
+        JsValue::UNDEFINED,
+    ) {
+        Ok(_) => String::from("accepted"),
+        Err(e) => message(e),
+    };
+    if map != want {
+        return Err(JsValue::from_str(&format!("importMap: {map:?}")));
+    }
+    Ok(())
+}

@@ -108,10 +108,14 @@ fn import_map_inner(
                 "unknownFree" => opts.unknown_free = flag(&value)?,
                 "image" => image = Some(bytes_from_js(&value, &field)?),
                 "scen" => {
-                    scen = Some(
-                        String::from_utf8(bytes_from_js(&value, &field)?)
-                            .map_err(|_| ImportError(format!("{field}: not UTF-8 text")))?,
-                    );
+                    scen = Some(String::from_utf8(bytes_from_js(&value, &field)?).map_err(
+                        |e| {
+                            ImportError(format!(
+                                "{field}: {}",
+                                crate::error::not_utf8(e.as_bytes(), &e.utf8_error())
+                            ))
+                        },
+                    )?);
                 }
                 "index" => {
                     let v = number(&value)?;
@@ -185,7 +189,8 @@ pub fn parse_scen(
         optimal: f64,
     }
     let bytes = bytes_from_js(&data, "data")?;
-    let text = std::str::from_utf8(&bytes).map_err(|_| ImportError::new("data: not UTF-8 text"))?;
+    let text = std::str::from_utf8(&bytes)
+        .map_err(|e| ImportError(format!("data: {}", crate::error::not_utf8(&bytes, &e))))?;
     let entries = crate::scenario::import::movingai::parse_scen(text)?;
     let problems: Vec<Problem<'_>> = entries
         .iter()
