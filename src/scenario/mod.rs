@@ -974,6 +974,7 @@ pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 /// wasm module's conversion of a JavaScript number): a whole number within
 /// ±(2^53 − 1) is an integer (JavaScript has no `1.0` apart from `1`, and
 /// `-0` is `0`), anything else a float; `None` for NaN and ±∞.
+#[inline(never)]
 pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
     if x.fract() == 0.0 && x.abs() <= MAX_SAFE_INTEGER {
         Some(if x >= 0.0 {
@@ -990,7 +991,11 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// natively as it reads in the browser (`JSON.parse`, then the wasm
 /// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
 /// refused natively (`expected u64`) and accepted on the page, and a `-0.0`
-/// coordinate was −0 natively and 0 in wasm.
+/// coordinate was −0 natively and 0 in wasm. Applied by every reader of a
+/// JSON value ([`Scenario::from_value`], [`Scenario::problems_of_value`],
+/// [`Scenario::with_field`]), so that a text and its parsed value agree
+/// (the wasm module's values are already so).
+#[inline(never)]
 fn numbers_as_in_javascript(v: &mut serde_json::Value) {
     use serde_json::Value;
     match v {
@@ -999,8 +1004,16 @@ fn numbers_as_in_javascript(v: &mut serde_json::Value) {
                 *n = js;
             }
         }
-        Value::Array(items) => items.iter_mut().for_each(numbers_as_in_javascript),
-        Value::Object(map) => map.values_mut().for_each(numbers_as_in_javascript),
+        Value::Array(items) => {
+            for item in items {
+                numbers_as_in_javascript(item);
+            }
+        }
+        Value::Object(map) => {
+            for item in map.values_mut() {
+                numbers_as_in_javascript(item);
+            }
+        }
         _ => {}
     }
 }
@@ -1145,7 +1158,6 @@ impl Scenario {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),
         };
-        numbers_as_in_javascript(&mut value);
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
         if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
@@ -1159,7 +1171,8 @@ impl Scenario {
     ///
     /// # Errors
     /// As [`Scenario::from_json`].
-    pub fn from_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+    pub fn from_value(mut value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         let scenario = Scenario::parse(&value)?;
         match scenario.validate() {
             // A budget the text did not give: say that the default applies.
@@ -1213,8 +1226,9 @@ impl Scenario {
     pub fn with_field(
         &self,
         key: &str,
-        value: serde_json::Value,
+        mut value: serde_json::Value,
     ) -> Result<Scenario, ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         let mut s = self.clone();
         match key {
             "start" => s.start = read::pair(&value, key)?,
@@ -1245,7 +1259,8 @@ impl Scenario {
     /// [`ScenarioError::UnsupportedVersion`]) when it does not have the
     /// format's shape, else [`Scenario::problems`]. Empty when
     /// [`Scenario::from_value`] would accept it.
-    pub fn problems_of_value(value: serde_json::Value) -> Vec<ScenarioError> {
+    pub fn problems_of_value(mut value: serde_json::Value) -> Vec<ScenarioError> {
+        numbers_as_in_javascript(&mut value);
         match Scenario::parse(&value) {
             Ok(s) => s.problems(),
             Err(e) => vec![e],
