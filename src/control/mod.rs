@@ -252,7 +252,9 @@ pub const STEP_CLEARANCE: f64 = 1e-4;
 ///
 /// The disc is as exact as the reading: range noise makes it uncertain by
 /// as much, and a dropped reading (nothing sensed) cannot be told from open
-/// space here. Every controller of the crate ends its step with it.
+/// space here. Every controller of the crate ends its step with it (in
+/// wasm as a call, not a copy in each controller, for the module's size).
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 pub fn within_sensed_disc(
     v: Vector2<f64>,
     obstacle: Option<Vector2<f64>>,

@@ -1173,6 +1173,14 @@ impl Scenario {
     /// As [`Scenario::from_json`].
     pub fn from_value(mut value: serde_json::Value) -> Result<Scenario, ScenarioError> {
         numbers_as_in_javascript(&mut value);
+        Scenario::from_js_value(value)
+    }
+
+    /// [`Scenario::from_value`] of a value from JavaScript (the wasm
+    /// module's `from_js`), whose numbers are already as JavaScript has
+    /// them: without the walk that makes them so (0.2 kB of the module the
+    /// page loads first).
+    pub(crate) fn from_js_value(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
         let scenario = Scenario::parse(&value)?;
         match scenario.validate() {
             // A budget the text did not give: say that the default applies.
@@ -1229,6 +1237,16 @@ impl Scenario {
         mut value: serde_json::Value,
     ) -> Result<Scenario, ScenarioError> {
         numbers_as_in_javascript(&mut value);
+        self.with_js_field(key, value)
+    }
+
+    /// [`Scenario::with_field`] with a value from JavaScript (see
+    /// [`Scenario::from_js_value`]).
+    pub(crate) fn with_js_field(
+        &self,
+        key: &str,
+        value: serde_json::Value,
+    ) -> Result<Scenario, ScenarioError> {
         let mut s = self.clone();
         match key {
             "start" => s.start = read::pair(&value, key)?,
@@ -1261,6 +1279,12 @@ impl Scenario {
     /// [`Scenario::from_value`] would accept it.
     pub fn problems_of_value(mut value: serde_json::Value) -> Vec<ScenarioError> {
         numbers_as_in_javascript(&mut value);
+        Scenario::problems_of_js_value(value)
+    }
+
+    /// [`Scenario::problems_of_value`] of a value from JavaScript (see
+    /// [`Scenario::from_js_value`]).
+    pub(crate) fn problems_of_js_value(value: serde_json::Value) -> Vec<ScenarioError> {
         match Scenario::parse(&value) {
             Ok(s) => s.problems(),
             Err(e) => vec![e],

@@ -121,7 +121,7 @@ fn scenario_from_js(scenario: &JsValue, params: &JsValue) -> Result<Scenario, Sc
             }
         }
     }
-    Scenario::from_value(doc)
+    Scenario::from_js_value(doc)
 }
 
 /// The scenario families: `[{name, doc, params: [{name, default, min, max,
@@ -182,7 +182,7 @@ pub fn validate_scenario(
 ) -> js_sys::Array {
     let messages: Vec<String> = match from_js(&scenario, "") {
         Err(e) => vec![e.to_string()],
-        Ok(doc) => Scenario::problems_of_value(doc)
+        Ok(doc) => Scenario::problems_of_js_value(doc)
             .iter()
             .map(ToString::to_string)
             .collect(),
@@ -279,7 +279,7 @@ impl Simulation {
     /// changes.
     fn edit(&mut self, key: &str, value: &JsValue) -> Result<(), ScenarioError> {
         let replacement = from_js(value, key)?;
-        let scenario = self.inner.scenario().with_field(key, replacement)?;
+        let scenario = self.inner.scenario().with_js_field(key, replacement)?;
         self.inner.set_scenario(&scenario)
     }
 

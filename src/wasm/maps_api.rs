@@ -223,6 +223,6 @@ pub fn parse_scen(
 pub fn shortest_length(
     #[wasm_bindgen(unchecked_param_type = "Scenario")] scenario: JsValue,
 ) -> Result<Option<f64>, JsError> {
-    let scenario = Scenario::from_value(from_js(&scenario, "")?)?;
+    let scenario = Scenario::from_js_value(from_js(&scenario, "")?)?;
     Ok(crate::analysis::shortest::for_scenario(&scenario).map(|p| p.length))
 }
