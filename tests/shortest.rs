@@ -199,8 +199,10 @@ fn bad_input_gives_none() {
 
 /// Obstacles stacked on one another (the same numbers) are one obstacle to
 /// the reference: the same path to the last bit as with one copy of each,
-/// a circle and a rectangle, in a handful of queries' time (each copy was
-/// distance-tested by every query: 10,000 copies took seconds).
+/// a circle and a rectangle, once the world merges its copies
+/// (`World::merge_copies`, which `for_scenario` does), in a handful of
+/// queries' time (each copy was distance-tested by every query: 10,000
+/// copies took seconds).
 #[test]
 fn stacked_copies_give_the_one_copys_path() {
     let one = [
@@ -220,7 +222,10 @@ fn stacked_copies_give_the_one_copys_path() {
     });
     let (s, g) = ([-4.0, 0.0], [7.0, 0.2]);
     let a = solve(&one, bounds, s, g).unwrap();
-    let b = solve(&stacked, bounds, s, g).unwrap();
+    let mut world = World::new(&stacked, bounds.as_ref());
+    world.merge_copies();
+    let (s, g) = (Point2::new(s[0], s[1]), Point2::new(g[0], g[1]));
+    let b = shortest_path(&world, s, g, R, &Limits::default()).unwrap();
     assert_eq!(a.length.to_bits(), b.length.to_bits());
     assert_eq!(a.points, b.points);
 }

@@ -130,7 +130,9 @@ pub(super) fn endpoints_clear(
 /// finds none (see the module docs) or the scenario has non-finite
 /// coordinates.
 pub fn for_scenario(s: &Scenario) -> Option<Path> {
-    let world = s.world();
+    let mut world = s.world();
+    // Stacked copies of an obstacle cost as one; every answer the same.
+    world.merge_copies();
     shortest_path(
         &world,
         s.start_point(),

@@ -360,9 +360,10 @@ impl Search {
 
 /// Whether the box `bx` (`[x_lo, y_lo, x_hi, y_hi]`), widened by `wide`,
 /// misses every point `a + s·d` with `0 ≤ s ≤ s_max`; `inv` holds `1/d.x`
-/// and `1/d.y`. An axis along which `d` is too small for its inverse to be
-/// finite does not bound `s` (only `d.x == 0` tests the position), so
-/// rounding or overflow can only make the box look nearer.
+/// and `1/d.y`. An axis along which `d` is too small or too large for its
+/// inverse to be finite and non-zero does not bound `s` (only `d.x == 0`
+/// tests the position), so rounding or overflow can only make the box look
+/// nearer.
 #[inline]
 pub(super) fn misses(
     a: Point2<f64>,
@@ -382,7 +383,7 @@ pub(super) fn misses(
             if p < l || p > h {
                 return true;
             }
-        } else if ip.is_finite() {
+        } else if ip.is_finite() && ip != 0.0 {
             let (t1, t2) = ((l - p) * ip, (h - p) * ip);
             let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
             lo = lo.max(t1);
@@ -472,16 +473,63 @@ fn finite(c: &Capsule) -> bool {
 /// same numbers for both, and the earlier one (the lower index, so the
 /// lower owner: the world numbers primitives in obstacle order) decides
 /// every query: stacked identical obstacles cost one.
-fn copies(capsules: &[Capsule]) -> Vec<bool> {
-    let mut seen = std::collections::HashSet::with_capacity(capsules.len());
-    capsules
-        .iter()
-        .map(|c| {
-            let key = [c.a.x, c.a.y, c.b.x, c.b.y, c.radius].map(f64::to_bits);
-            finite(c) && !seen.insert(key)
+pub(super) fn copies(capsules: &[Capsule]) -> Vec<bool> {
+    let key = |c: &Capsule| [c.a.x, c.a.y, c.b.x, c.b.y, c.radius].map(f64::to_bits);
+    first_copies(
+        capsules.len(),
+        &|i| {
+            let c = &capsules[i];
+            finite(c).then(|| mix([c.a.x, c.a.y, c.b.x, c.b.y, c.radius]))
+        },
+        &|i, j| key(&capsules[i]) == key(&capsules[j]),
+    )
+}
+
+/// A hash of the bits of numbers (multiply and rotate; not keyed: see
+/// [`first_copies`] for why a collision costs only a bounded probe).
+pub(super) fn mix(values: impl IntoIterator<Item = f64>) -> u64 {
+    values.into_iter().fold(0x243f_6a88_85a3_08d3_u64, |h, v| {
+        (h ^ v.to_bits())
+            .wrapping_mul(0x9e37_79b9_7f4a_7c15)
+            .rotate_left(29)
+    })
+}
+
+/// For each of `n` things, whether it equals (`same(i, j)`) an earlier one:
+/// an open-addressing table of the first ones by `hash` (`None`: never a
+/// copy, nor listed). A thing whose probe passes [`MAX_PROBE`] slots is
+/// taken as no copy (kept: still correct, only not merged), so inputs made
+/// to collide cost at most that many comparisons each.
+pub(super) fn first_copies(
+    n: usize,
+    hash: &dyn Fn(usize) -> Option<u64>,
+    same: &dyn Fn(usize, usize) -> bool,
+) -> Vec<bool> {
+    let size = (2 * n).next_power_of_two().max(2);
+    let mut table = vec![usize::MAX; size];
+    (0..n)
+        .map(|i| {
+            let Some(h) = hash(i) else {
+                return false;
+            };
+            let mut slot = (h >> 7) as usize & (size - 1);
+            for _ in 0..MAX_PROBE {
+                match table[slot] {
+                    usize::MAX => {
+                        table[slot] = i;
+                        return false;
+                    }
+                    j if same(i, j) => return true,
+                    _ => slot = (slot + 1) & (size - 1),
+                }
+            }
+            false
         })
         .collect()
 }
+
+/// Most slots [`first_copies`] probes for one thing.
+const MAX_PROBE: usize = 64;
 
 /// A capsule's box, inflated by its radius (when positive).
 fn capsule_box(c: &Capsule) -> ([f64; 2], [f64; 2]) {
@@ -510,16 +558,21 @@ impl Grid {
 
     /// Indexes `capsules`, and `regions` by their boxes (`(lo, hi)`, each
     /// within the capsules' extent: a region's edges are capsules; `None`
-    /// for a region not to list). A capsule that is an exact copy of an
-    /// earlier one (the same five numbers, bit for bit) is not listed.
-    pub fn build(capsules: &[Capsule], regions: &[Option<([f64; 2], [f64; 2])>]) -> Grid {
-        let copy = copies(capsules);
+    /// for a region not to list). A capsule whose entry of `skip` is true
+    /// (an exact copy of an earlier one, [`copies`]) is not listed; `skip`
+    /// may be shorter than `capsules` (empty: list all).
+    pub fn build(
+        capsules: &[Capsule],
+        regions: &[Option<([f64; 2], [f64; 2])>],
+        skip: &[bool],
+    ) -> Grid {
+        let copy = |i: usize| skip.get(i).copied().unwrap_or(false);
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         let mut loose = Vec::new();
         let mut indexed = Vec::with_capacity(capsules.len());
         for (i, c) in capsules.iter().enumerate() {
-            if copy[i] {
+            if copy(i) {
                 continue;
             }
             if finite(c) {
@@ -569,7 +622,7 @@ impl Grid {
             }
             let caps = Cells::build(&frame, capsules.len(), |item, emit| {
                 let c = &capsules[item];
-                if finite(c) && !copy[item] {
+                if finite(c) && !copy(item) {
                     frame.cover(c.a, c.b, c.radius.max(0.0), &mut *emit);
                 }
             });
@@ -951,6 +1004,21 @@ impl Grid {
         margin: f64,
         mut visit: impl FnMut(u32) -> ControlFlow<(), f64>,
     ) -> bool {
+        self.walk(a, b, margin, true, &mut visit)
+    }
+
+    /// The traversal behind [`Grid::along_segment`] (`prune`) and
+    /// [`Grid::near_segment`] (every item of every covered cell, the bound
+    /// ignored): one copy of the code for every visitor.
+    #[inline(never)]
+    fn walk(
+        &self,
+        a: Point2<f64>,
+        b: Point2<f64>,
+        margin: f64,
+        prune: bool,
+        visit: &mut dyn FnMut(u32) -> ControlFlow<(), f64>,
+    ) -> bool {
         let mut bound = f64::INFINITY;
         let mut take = |item: u32, bound: &mut f64| match visit(item) {
             ControlFlow::Break(()) => true,
@@ -964,7 +1032,14 @@ impl Grid {
                 return true;
             }
         }
-        let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
+        let d = b - a;
+        // `d` too (end points near ±f64::MAX can overflow it).
+        let finite = a.x.is_finite()
+            && a.y.is_finite()
+            && b.x.is_finite()
+            && b.y.is_finite()
+            && d.x.is_finite()
+            && d.y.is_finite();
         if !(finite && margin.is_finite()) {
             // Not coverable: every item is a candidate.
             return self
@@ -978,7 +1053,6 @@ impl Grid {
         // skip: the listing's pad and the bounds' rounding.
         let m = margin.max(0.0) + f.pad;
         let wide = m + 2.0 * f.pad;
-        let d = b - a;
         let inv = Vector2::new(1.0 / d.x, 1.0 / d.y);
         // (u, v): the major and minor axes.
         let x_major = d.x.abs() >= d.y.abs();
@@ -1006,7 +1080,7 @@ impl Grid {
             let hi_u = lo_u + f.h;
             // Every point listed in slab k is at least this far along the
             // segment (less the slack): stop once it is beyond the bound.
-            if inv_du.is_finite() {
+            if prune && inv_du.is_finite() {
                 let entry = if forward {
                     (lo_u - wide - au) * inv_du
                 } else {
@@ -1047,11 +1121,13 @@ impl Grid {
                     continue;
                 };
                 for (&item, bx) in items.iter().zip(boxes) {
-                    if misses(a, d, inv, bound.min(1.0), wide, bx) {
+                    if prune && misses(a, d, inv, bound.min(1.0), wide, bx) {
                         continue;
                     }
                     #[cfg(test)]
-                    VISITS.with(|v| v.set(v.get() + 1));
+                    if prune {
+                        VISITS.with(|v| v.set(v.get() + 1));
+                    }
                     if take(item, &mut bound) {
                         return true;
                     }
@@ -1072,31 +1148,12 @@ impl Grid {
         margin: f64,
         mut visit: impl FnMut(u32) -> bool,
     ) -> bool {
-        for &item in &self.loose {
+        self.walk(a, b, margin, false, &mut |item| {
             if visit(item) {
-                return true;
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(f64::INFINITY)
             }
-        }
-        let finite = a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite();
-        if !(finite && margin.is_finite()) {
-            // Not coverable: every item is a candidate.
-            return self.capsules.items.iter().any(|&item| visit(item));
-        }
-        let f = &self.frame;
-        let mut stop = false;
-        f.cover(a, b, margin.max(0.0), |j, i0, i1| {
-            if stop {
-                return;
-            }
-            for c in j * f.nx + i0..=j * f.nx + i1 {
-                for &item in self.capsules.of(c) {
-                    if visit(item) {
-                        stop = true;
-                        return;
-                    }
-                }
-            }
-        });
-        stop
+        })
     }
 }

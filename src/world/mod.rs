@@ -480,22 +480,9 @@ impl World {
                 Owner::Bounds,
             );
         }
-        // A region whose ring is an exact copy of an earlier one's is not
-        // listed: the same containment, and the earlier one has the lower
-        // owner.
-        let mut seen = std::collections::HashSet::new();
-        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
-            .iter()
-            .map(|r| {
-                let key: Vec<u64> = r
-                    .ring
-                    .iter()
-                    .flat_map(|q| [q.x.to_bits(), q.y.to_bits()])
-                    .collect();
-                seen.insert(key).then_some((r.lo, r.hi))
-            })
-            .collect();
-        let grid = Grid::build(&caps, &boxes);
+        let boxes: Vec<Option<([f64; 2], [f64; 2])>> =
+            regions.iter().map(|r| Some((r.lo, r.hi))).collect();
+        let grid = Grid::build(&caps, &boxes, &[]);
         World {
             obstacles: obstacles.to_vec(),
             bounds: bounds.copied(),
@@ -506,6 +493,33 @@ impl World {
             movers: Vec::new(),
             time: 0.0,
         }
+    }
+
+    /// Lists in the spatial index only the first of primitives that are
+    /// exact copies of one another (the same end points and radius, bit for
+    /// bit), and of regions whose rings are: every query answers as before,
+    /// to the last bit and with the same obstacle index (the first copy has
+    /// the lowest index and owner, primitives being numbered in obstacle
+    /// order), and stacked identical obstacles cost one. The shortest-path
+    /// reference merges its world so ([`crate::analysis::shortest`]); the
+    /// simulation does not (its world is in the core wasm module, whose
+    /// size this would grow by about 1 kB).
+    pub fn merge_copies(&mut self) {
+        let skip = grid::copies(&self.capsules);
+        let regions = &self.regions;
+        let ring = |i: usize| regions[i].ring.iter().flat_map(|q| [q.x, q.y]);
+        let copy = grid::first_copies(regions.len(), &|i| Some(grid::mix(ring(i))), &|i, j| {
+            regions[i].ring.len() == regions[j].ring.len()
+                && ring(i)
+                    .zip(ring(j))
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+        });
+        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
+            .iter()
+            .zip(copy)
+            .map(|(r, copy)| (!copy).then_some((r.lo, r.hi)))
+            .collect();
+        self.grid = Grid::build(&self.capsules, &boxes, &skip);
     }
 
     /// A world whose obstacles `i` with `dynamic[i]` are kept out of the
@@ -1724,7 +1738,10 @@ mod tests {
             max: [12.0, 10.0],
         };
         let one = World::new(&originals, Some(&bounds));
-        let many = World::new(&stacked, Some(&bounds));
+        let mut many = World::new(&stacked, Some(&bounds));
+        let unmerged = many.grid.listed();
+        many.merge_copies();
+        assert!(unmerged > 50 * many.grid.listed());
         assert_eq!(many.grid.listed(), one.grid.listed());
         assert_eq!(many.grid.listed_regions(), one.grid.listed_regions());
         for _ in 0..3000 {
