@@ -997,14 +997,18 @@ impl Grid {
     /// by twice the pad, so rounding can make the search read an item too
     /// many, never one too few. Cost: the items near the segment up to the
     /// first contact, instead of along all of it ([`Grid::near_segment`]).
+    ///
+    /// Without `prune`, every item of every covered cell is visited, as
+    /// [`Grid::near_segment`] does, and the bound is ignored.
     pub fn along_segment(
         &self,
         a: Point2<f64>,
         b: Point2<f64>,
         margin: f64,
+        prune: bool,
         mut visit: impl FnMut(u32) -> ControlFlow<(), f64>,
     ) -> bool {
-        self.walk(a, b, margin, true, &mut visit)
+        self.walk(a, b, margin, prune, &mut visit)
     }
 
     /// The traversal behind [`Grid::along_segment`] (`prune`) and

@@ -1278,27 +1278,22 @@ impl World {
         }
         let mut t_min = 1.0_f64;
         let margin = clearance + TOUCH_TOLERANCE + 1e-9;
-        let blocked = if clearance >= 0.0 {
-            // Front to back, stopping past the first contact found: the
-            // minimum over the items read, a superset of those that can
-            // touch the disc before `t_min` (a contact at `t` has a surface
-            // point within `clearance` of `a + t·d`, less than the margin;
-            // a touching item is within it of `a`), so the same minimum as
-            // over all of them.
-            self.grid.along_segment(a, b, margin, |i| {
+        // Front to back, stopping past the first contact found: the
+        // minimum over the items read, a superset of those that can touch
+        // the disc before `t_min` (a contact at `t` has a surface point
+        // within `clearance` of `a + t·d`, less than the margin; a touching
+        // item is within it of `a`), so the same minimum as over all of
+        // them. A negative or NaN clearance (a disc that is not one) reads
+        // every item along the whole segment, as any clearance did before.
+        let blocked = self
+            .grid
+            .along_segment(a, b, margin, clearance >= 0.0, |i| {
                 if self.contact(i, a, d, d_len, clearance, &mut t_min) {
                     ControlFlow::Break(())
                 } else {
                     ControlFlow::Continue(t_min)
                 }
-            })
-        } else {
-            // A negative or NaN clearance (a disc that is not one): every
-            // item along the whole segment, as for any clearance before.
-            self.grid.near_segment(a, b, margin, |i| {
-                self.contact(i, a, d, d_len, clearance, &mut t_min)
-            })
-        };
+            });
         if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
     }
 }
