@@ -1861,8 +1861,10 @@ const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
 /// which is `atan(y/x)` (its atan is odd to the last bit: it works on |t|
 /// and sets the sign). Everything else (x ≤ 0 in the step's uses: a goal
 /// behind, a prediction more than π/2 off) goes to atan2 itself. A unit
-/// test compares the two on random and edge arguments.
-#[inline]
+/// test compares the two on random and edge arguments. A call in wasm,
+/// where each inlined copy would cost the module's size.
+#[cfg_attr(not(target_arch = "wasm32"), inline)]
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 fn atan2(y: f64, x: f64) -> f64 {
     // x > 0 and a finite x·2⁶⁰ above |y| (so x and y are finite too);
     // tested this way rather than with `x < ∞`, which the compiler turns
