@@ -474,62 +474,15 @@ fn finite(c: &Capsule) -> bool {
 /// lower owner: the world numbers primitives in obstacle order) decides
 /// every query: stacked identical obstacles cost one.
 pub(super) fn copies(capsules: &[Capsule]) -> Vec<bool> {
-    let key = |c: &Capsule| [c.a.x, c.a.y, c.b.x, c.b.y, c.radius].map(f64::to_bits);
-    first_copies(
-        capsules.len(),
-        &|i| {
-            let c = &capsules[i];
-            finite(c).then(|| mix([c.a.x, c.a.y, c.b.x, c.b.y, c.radius]))
-        },
-        &|i, j| key(&capsules[i]) == key(&capsules[j]),
-    )
-}
-
-/// A hash of the bits of numbers (multiply and rotate; not keyed: see
-/// [`first_copies`] for why a collision costs only a bounded probe).
-pub(super) fn mix(values: impl IntoIterator<Item = f64>) -> u64 {
-    values.into_iter().fold(0x243f_6a88_85a3_08d3_u64, |h, v| {
-        (h ^ v.to_bits())
-            .wrapping_mul(0x9e37_79b9_7f4a_7c15)
-            .rotate_left(29)
-    })
-}
-
-/// For each of `n` things, whether it equals (`same(i, j)`) an earlier one:
-/// an open-addressing table of the first ones by `hash` (`None`: never a
-/// copy, nor listed). A thing whose probe passes [`MAX_PROBE`] slots is
-/// taken as no copy (kept: still correct, only not merged), so inputs made
-/// to collide cost at most that many comparisons each.
-pub(super) fn first_copies(
-    n: usize,
-    hash: &dyn Fn(usize) -> Option<u64>,
-    same: &dyn Fn(usize, usize) -> bool,
-) -> Vec<bool> {
-    let size = (2 * n).next_power_of_two().max(2);
-    let mut table = vec![usize::MAX; size];
-    (0..n)
-        .map(|i| {
-            let Some(h) = hash(i) else {
-                return false;
-            };
-            let mut slot = (h >> 7) as usize & (size - 1);
-            for _ in 0..MAX_PROBE {
-                match table[slot] {
-                    usize::MAX => {
-                        table[slot] = i;
-                        return false;
-                    }
-                    j if same(i, j) => return true,
-                    _ => slot = (slot + 1) & (size - 1),
-                }
-            }
-            false
+    let mut seen = std::collections::HashSet::with_capacity(capsules.len());
+    capsules
+        .iter()
+        .map(|c| {
+            let key = [c.a.x, c.a.y, c.b.x, c.b.y, c.radius].map(f64::to_bits);
+            finite(c) && !seen.insert(key)
         })
         .collect()
 }
-
-/// Most slots [`first_copies`] probes for one thing.
-const MAX_PROBE: usize = 64;
 
 /// A capsule's box, inflated by its radius (when positive).
 fn capsule_box(c: &Capsule) -> ([f64; 2], [f64; 2]) {

@@ -506,18 +506,18 @@ impl World {
     /// size this would grow by about 1 kB).
     pub fn merge_copies(&mut self) {
         let skip = grid::copies(&self.capsules);
-        let regions = &self.regions;
-        let ring = |i: usize| regions[i].ring.iter().flat_map(|q| [q.x, q.y]);
-        let copy = grid::first_copies(regions.len(), &|i| Some(grid::mix(ring(i))), &|i, j| {
-            regions[i].ring.len() == regions[j].ring.len()
-                && ring(i)
-                    .zip(ring(j))
-                    .all(|(x, y)| x.to_bits() == y.to_bits())
-        });
-        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = regions
+        let mut seen = std::collections::HashSet::with_capacity(self.regions.len());
+        let boxes: Vec<Option<([f64; 2], [f64; 2])>> = self
+            .regions
             .iter()
-            .zip(copy)
-            .map(|(r, copy)| (!copy).then_some((r.lo, r.hi)))
+            .map(|r| {
+                let ring: Vec<u64> = r
+                    .ring
+                    .iter()
+                    .flat_map(|q| [q.x.to_bits(), q.y.to_bits()])
+                    .collect();
+                seen.insert(ring).then_some((r.lo, r.hi))
+            })
             .collect();
         self.grid = Grid::build(&self.capsules, &boxes, &skip);
     }
