@@ -93,6 +93,18 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
     )
 }
 
+/// The file `path`'s `bytes` as UTF-8 text, or a refusal that names the
+/// file and says what the bytes are (`munav::error::not_utf8`).
+fn utf8_text<'a>(path: &Path, bytes: &'a [u8]) -> Result<&'a str, Refused> {
+    std::str::from_utf8(bytes).map_err(|e| {
+        Refused(format!(
+            "{}: {}",
+            quoted(path),
+            munav::error::not_utf8(bytes, &e)
+        ))
+    })
+}
+
 /// Reads and imports a map file (a ROS YAML's image from beside it).
 pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     let kind = match &options.kind {
@@ -114,13 +126,7 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     let bytes = read_bytes(path)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
-        let text = std::str::from_utf8(&bytes).map_err(|e| {
-            Refused(format!(
-                "{}: {}",
-                quoted(path),
-                munav::error::not_utf8(&bytes, &e)
-            ))
-        })?;
+        let text = utf8_text(path, &bytes)?;
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
@@ -143,13 +149,7 @@ pub fn read_scen(
     map: &GridMap,
 ) -> Result<Vec<munav::scenario::import::movingai::ScenEntry>, Refused> {
     let bytes = read_bytes(path)?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| {
-        Refused(format!(
-            "{}: {}",
-            quoted(path),
-            munav::error::not_utf8(&bytes, &e)
-        ))
-    })?;
+    let text = utf8_text(path, &bytes)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let entries = parse_scen(text).map_err(at)?;
     check_scen(&entries, map.width(), map.height()).map_err(at)?;
@@ -200,13 +200,7 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let name = args.file.to_string_lossy().to_ascii_lowercase();
     if name.ends_with(".scen") {
         let bytes = read_bytes(&args.file)?;
-        let text = std::str::from_utf8(&bytes).map_err(|e| {
-            Refused(format!(
-                "{}: {}",
-                quoted(&args.file),
-                munav::error::not_utf8(&bytes, &e)
-            ))
-        })?;
+        let text = utf8_text(&args.file, &bytes)?;
         let entries =
             parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
         return emit(&format!("ok: {} problems", entries.len()));
