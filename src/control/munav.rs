@@ -2466,12 +2466,14 @@ struct Fixed {
 
 impl Fixed {
     fn of(params: &Params, dt: f64) -> Fixed {
+        let range_fraction = dt / (RANGE_FILTER_TIME + dt);
+        let range_model_step = RANGE_MODEL_RATE * dt;
         Fixed {
             gamma_fraction: dt / (GAMMA_FILTER_TIME + dt),
-            range_fraction: dt / (RANGE_FILTER_TIME + dt),
+            range_fraction,
             noise_fraction: dt / (RANGE_NOISE_TIME + dt),
-            range_model_step: RANGE_MODEL_RATE * dt,
-            range_quiet_var: range_quiet_var(RANGE_MODEL_RATE * dt, dt / (RANGE_FILTER_TIME + dt)),
+            range_model_step,
+            range_quiet_var: range_quiet_var(range_model_step, range_fraction),
             ul_ratio: params.ul_max / params.ul0,
             inv_rho_max: 1.0 / params.rho_max,
         }
