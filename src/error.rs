@@ -108,7 +108,8 @@ pub enum ScenarioError {
     /// An algorithm name that is not one of
     /// [`Algorithm::ALL`](crate::Algorithm::ALL)'s names.
     #[error(
-        "algorithm: unknown algorithm {0:?} (expected munav, munav-paper, bug2-left, bug2-right, apf, bug1, distbug, tangent-bug, wall-left or wall-right)"
+        "algorithm: unknown algorithm {} (expected munav, munav-paper, bug2-left, bug2-right, apf, bug1, distbug, tangent-bug, wall-left or wall-right)",
+        Quoted(.0)
     )]
     UnknownAlgorithm(String),
     /// A preset name or preset parameter that does not exist or is out of range.
@@ -151,6 +152,34 @@ pub enum ScenarioError {
         /// Number supplied.
         got: usize,
     },
+}
+
+/// A text quoted in a message as Rust's `{:?}` quotes a `str`: between
+/// double quotes, with `"`, `\\`, `\0`, `\t`, `\r`, `\n` and the other
+/// control characters escaped (`\u{1b}`). Unlike `{:?}`, the other
+/// characters are written as they are ([`one_line`] escapes the line
+/// separators and bidirectional controls of the whole message), so that
+/// `core`'s tables of printable characters stay out of the wasm module.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quoted<'a>(pub &'a str);
+
+impl std::fmt::Display for Quoted<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("\"")?;
+        for c in self.0.chars() {
+            match c {
+                '"' => f.write_str("\\\"")?,
+                '\\' => f.write_str("\\\\")?,
+                '\0' => f.write_str("\\0")?,
+                '\t' => f.write_str("\\t")?,
+                '\r' => f.write_str("\\r")?,
+                '\n' => f.write_str("\\n")?,
+                c if c.is_control() => write!(f, "\\u{{{:x}}}", u32::from(c))?,
+                c => std::fmt::Write::write_char(f, c)?,
+            }
+        }
+        f.write_str("\"")
+    }
 }
 
 /// A number as messages quote it: as Rust prints it, except that a huge
@@ -230,7 +259,7 @@ impl std::fmt::Display for Number {
         };
         if !(1e-6..1e16).contains(&v.abs()) {
             // `{:e}`: d[.ddd]eX
-            let (first, rest) = digits.split_at(1);
+            let (first, rest) = digits.split_at_checked(1).ok_or(std::fmt::Error)?;
             f.write_str(first)?;
             if !rest.is_empty() {
                 f.write_str(".")?;
@@ -247,8 +276,9 @@ impl std::fmt::Display for Number {
                 f.write_str(digits)?;
                 zeros(f, point - len)
             } else {
-                let (int, frac) =
-                    digits.split_at(usize::try_from(point).map_err(|_| std::fmt::Error)?);
+                let (int, frac) = digits
+                    .split_at_checked(usize::try_from(point).map_err(|_| std::fmt::Error)?)
+                    .ok_or(std::fmt::Error)?;
                 f.write_str(int)?;
                 f.write_str(".")?;
                 f.write_str(frac)
@@ -263,7 +293,12 @@ pub const MAX_QUOTED_CHARS: usize = 64;
 
 /// The first `n` characters of `text` (all of it when shorter).
 pub fn first_chars(text: &str, n: usize) -> &str {
-    text.char_indices().nth(n).map_or(text, |(i, _)| &text[..i])
+    // `get`, not `&text[..i]`: `i` is a boundary, and a slice that the
+    // compiler cannot prove one would link `core`'s slicing panic.
+    text.char_indices()
+        .nth(n)
+        .and_then(|(i, _)| text.get(..i))
+        .unwrap_or(text)
 }
 
 /// Longest message (in characters) kept; longer ones are cut with `…`.
@@ -476,6 +511,33 @@ mod tests {
             value: 5e153,
         };
         assert_eq!(e.to_string(), "dt: must be ≤ 1 s (got 5e153)");
+    }
+
+    #[test]
+    fn quoted_is_debug_but_for_unprintable_characters() {
+        for s in [
+            "spirals",
+            "a\"b\\c'd",
+            "tab\there\nnew\r\0",
+            "\u{1b}[31m\u{7f}\u{85}",
+            "µNav é 漢字 🙂",
+            "",
+        ] {
+            assert_eq!(Quoted(s).to_string(), format!("{s:?}"));
+        }
+        // `{:?}` writes `"\u{200b}"`; one_line escapes the line separators.
+        assert_eq!(
+            Quoted("\u{200b}\u{2028}").to_string(),
+            "\"\u{200b}\u{2028}\""
+        );
+        assert_eq!(one_line(&Quoted("\u{2028}").to_string()), "\"\\u2028\"");
+    }
+
+    #[test]
+    fn first_chars_cuts_at_a_character() {
+        assert_eq!(first_chars("µNav", 2), "µN");
+        assert_eq!(first_chars("µNav", 9), "µNav");
+        assert_eq!(first_chars("", 0), "");
     }
 
     #[test]

@@ -544,7 +544,8 @@ fn resolve(
 ) -> Result<(&'static Preset, Values), ScenarioError> {
     let preset = PRESETS.iter().find(|p| p.name == name).ok_or_else(|| {
         preset_error(format!(
-            "unknown preset {name:?} (expected one of {})",
+            "unknown preset {} (expected one of {})",
+            crate::error::Quoted(name),
             crate::scenario::joined(&ALL_NAMES, "")
         ))
     })?;
@@ -554,7 +555,8 @@ fn resolve(
         let slot = values.iter_mut().find(|(n, _)| *n == key).ok_or_else(|| {
             let known: Vec<&str> = preset.params.iter().map(|s| s.name).collect();
             preset_error(format!(
-                "{name}: unknown parameter {key:?} (expected {})",
+                "{name}: unknown parameter {} (expected {})",
+                crate::error::Quoted(key),
                 crate::scenario::joined(&known, "")
             ))
         })?;

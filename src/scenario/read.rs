@@ -76,7 +76,7 @@ fn unexpected(v: &Value) -> String {
         },
         Value::String(s) => {
             let cut = crate::error::first_chars(s, crate::error::MAX_QUOTED_CHARS);
-            format!("string {cut:?}")
+            format!("string {}", crate::error::Quoted(cut))
         }
         Value::Array(_) => "sequence".into(),
         Value::Object(_) => "map".into(),
@@ -489,7 +489,7 @@ fn serde_unexpected(v: &Value) -> String {
             let x = n.as_f64().unwrap_or(f64::NAN);
             format!("floating point `{}`", zmij::Buffer::new().format(x))
         }
-        Value::String(s) => format!("string {s:?}"),
+        Value::String(s) => format!("string {}", crate::error::Quoted(s)),
         other => unexpected(other),
     }
 }
