@@ -62,9 +62,6 @@
 //! grid. The world uses the boundary. On the random 512 × 512 map, import +
 //! validation + world build takes 87 ms and the scenario's JSON is 44 kB.
 
-use base64::Engine as _;
-use base64::engine::general_purpose::STANDARD;
-
 use super::{Obstacle, Xy};
 
 /// Most cells a grid may have (`width · height`): 2²⁴ = 16,777,216, a
@@ -98,6 +95,133 @@ impl std::fmt::Display for GridError {
 }
 
 impl std::error::Error for GridError {}
+
+/// The standard base64 alphabet (RFC 4648, section 4).
+const BASE64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+/// The value of each byte as a base64 character, [`NOT_BASE64`] for the
+/// bytes that are not one.
+const SEXTETS: [u8; 256] = {
+    let mut table = [NOT_BASE64; 256];
+    let mut i = 0;
+    while i < 64 {
+        table[BASE64[i] as usize] = i as u8;
+        i += 1;
+    }
+    table
+};
+
+/// [`SEXTETS`]' mark of a byte that is not a base64 character.
+const NOT_BASE64: u8 = 0xFF;
+
+/// `bytes` in standard base64 with `=` padding (RFC 4648, section 4).
+fn base64_encode(bytes: &[u8]) -> String {
+    let mut out = Vec::with_capacity(bytes.len().div_ceil(3) * 4);
+    let sextet = |v: u32, k: u32| BASE64[(v >> (18 - 6 * k) & 63) as usize];
+    for group in bytes.chunks(3) {
+        let mut v = [0u8; 3];
+        v[..group.len()].copy_from_slice(group);
+        let v = u32::from(v[0]) << 16 | u32::from(v[1]) << 8 | u32::from(v[2]);
+        out.extend_from_slice(&[sextet(v, 0), sextet(v, 1), sextet(v, 2), sextet(v, 3)]);
+        let end = out.len();
+        if let Some(padding) = out.get_mut(end + group.len() - 3..) {
+            padding.fill(b'=');
+        }
+    }
+    // Only ASCII was written.
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// The bytes of standard base64 text with canonical `=` padding, as the
+/// `base64` crate's `STANDARD` engine reads it (tested against it): the
+/// length a multiple of 4, `=` only as the last one or two characters,
+/// and the unused low bits of the last character before them 0 (so each
+/// bitset has one text). The crate is not linked: its decoder took 1.5 kB
+/// of the gzipped wasm module. The error says what is wrong where
+/// (offsets count bytes from 0).
+fn base64_decode(text: &[u8]) -> Result<Vec<u8>, String> {
+    if text.len() % 4 != 0 {
+        return Err(format!("{} characters, not a multiple of 4", text.len()));
+    }
+    let quads = text.len() / 4;
+    let mut out = Vec::with_capacity(quads * 3);
+    for (q, quad) in text.chunks_exact(4).enumerate() {
+        let s = [0, 1, 2, 3].map(|k| quad.get(k).map_or(NOT_BASE64, |&c| SEXTETS[usize::from(c)]));
+        let v =
+            u32::from(s[0]) << 18 | u32::from(s[1]) << 12 | u32::from(s[2]) << 6 | u32::from(s[3]);
+        if s.iter().all(|&x| x != NOT_BASE64) {
+            out.extend_from_slice(&[(v >> 16) as u8, (v >> 8) as u8, v as u8]);
+        } else if q + 1 == quads {
+            out.extend_from_slice(&last_quad(quad, 4 * q)?);
+        } else {
+            return Err(not_base64(quad, 4 * q, 4));
+        }
+    }
+    Ok(out)
+}
+
+/// The 1 to 3 bytes of the text's last four characters (at `offset`),
+/// which one or two `=` may end.
+#[inline(never)]
+fn last_quad(quad: &[u8], offset: usize) -> Result<Vec<u8>, String> {
+    let pad = quad.iter().rev().take_while(|&&c| c == b'=').count().min(3);
+    let data = quad.get(..4 - pad).unwrap_or_default();
+    if pad > 2 {
+        return Err(misplaced_padding(offset + 4 - pad));
+    }
+    if data.iter().any(|&c| SEXTETS[usize::from(c)] == NOT_BASE64) {
+        return Err(not_base64(quad, offset, 4 - pad));
+    }
+    let v = data.iter().enumerate().fold(0u32, |v, (k, &c)| {
+        v | u32::from(SEXTETS[usize::from(c)]) << (18 - 6 * k)
+    });
+    // 1 or 2 bytes before the padding; what the last character carries
+    // beyond them must be 0.
+    if v & ((1 << (8 * pad)) - 1) != 0 {
+        return Err(format!(
+            "the character at offset {} has bits after the last byte",
+            offset + 3 - pad
+        ));
+    }
+    Ok(v.to_be_bytes()
+        .iter()
+        .skip(1)
+        .take(3 - pad)
+        .copied()
+        .collect())
+}
+
+/// Why the first `len` bytes of `quad` (at `offset`) are not all base64
+/// characters.
+#[inline(never)]
+fn not_base64(quad: &[u8], offset: usize, len: usize) -> String {
+    let Some((k, &c)) = quad
+        .iter()
+        .take(len)
+        .enumerate()
+        .find(|&(_, &c)| SEXTETS[usize::from(c)] == NOT_BASE64)
+    else {
+        return format!("offset {offset}: not base64");
+    };
+    let at = offset + k;
+    if c == b'=' {
+        misplaced_padding(at)
+    } else if c.is_ascii_graphic() {
+        format!(
+            "'{}' at offset {at} is not a base64 character",
+            char::from(c)
+        )
+    } else {
+        format!(
+            "byte {} at offset {at} is not a base64 character",
+            u32::from(c)
+        )
+    }
+}
+
+fn misplaced_padding(offset: usize) -> String {
+    format!("'=' at offset {offset} (padding is one or two '=' at the end)")
+}
 
 /// A `width × height` occupancy grid, row 0 at the bottom, stored as the
 /// format's bitset (see the module docs).
@@ -183,7 +307,7 @@ impl Occupancy {
                 ),
             });
         }
-        let bits = STANDARD.decode(cells).map_err(|e| GridError {
+        let bits = base64_decode(cells.as_bytes()).map_err(|e| GridError {
             field: "cells",
             problem: format!("not valid base64 ({e})"),
         })?;
@@ -212,7 +336,7 @@ impl Occupancy {
 
     /// The format's `cells` string (standard base64 of the bitset).
     pub fn encode(&self) -> String {
-        STANDARD.encode(&self.bits)
+        base64_encode(&self.bits)
     }
 
     /// Number of columns.
@@ -515,6 +639,65 @@ pub fn cell_of(
 #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
 mod tests {
     use super::*;
+
+    #[test]
+    fn base64_is_the_base64_crates_standard_engine() {
+        use base64::Engine as _;
+        use base64::engine::general_purpose::STANDARD;
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(64);
+        let odd = b"=!- \n\x00\xc3\xa9_.~";
+        let (mut accepted, mut refused) = (0, 0);
+        for round in 0..20_000 {
+            let len = rng.random_range(0..40);
+            let bytes: Vec<u8> = (0..len).map(|_| rng.random()).collect();
+            let text = base64_encode(&bytes);
+            assert_eq!(text, STANDARD.encode(&bytes));
+            assert_eq!(base64_decode(text.as_bytes()), Ok(bytes));
+            // Mutated texts: accepted and refused alike.
+            let mut t = text.into_bytes();
+            for _ in 0..rng.random_range(1..4) {
+                if t.is_empty() {
+                    break;
+                }
+                let i = rng.random_range(0..t.len());
+                t[i] = match rng.random_range(0..3) {
+                    0 => BASE64[rng.random_range(0..64)],
+                    1 => b'=',
+                    _ => odd[rng.random_range(0..odd.len())],
+                };
+            }
+            if round % 10 == 0 {
+                t.truncate(rng.random_range(0..=t.len()));
+            }
+            let ours = base64_decode(&t);
+            assert_eq!(
+                ours.as_ref().ok(),
+                STANDARD.decode(&t).ok().as_ref(),
+                "{t:?}"
+            );
+            if ours.is_ok() {
+                accepted += 1;
+            } else {
+                refused += 1;
+            }
+        }
+        assert!(accepted > 1000 && refused > 1000, "{accepted} {refused}");
+        assert_eq!(
+            base64_decode(b"8Q!="),
+            Err("'!' at offset 2 is not a base64 character".to_owned())
+        );
+        assert_eq!(
+            base64_decode(b"AB=="),
+            Err("the character at offset 1 has bits after the last byte".to_owned())
+        );
+        assert_eq!(base64_decode(b"AA==AAAA"), Err(misplaced_padding(2)));
+        assert_eq!(base64_decode(b"A=A="), Err(misplaced_padding(1)));
+        assert_eq!(
+            base64_decode("AAé".as_bytes()),
+            Err("byte 195 at offset 2 is not a base64 character".to_owned())
+        );
+    }
 
     /// A grid from rows of `#` (occupied) and `.`, written top row first.
     fn grid(rows: &[&str]) -> Occupancy {
