@@ -546,3 +546,47 @@ fn whole_floats_read_as_the_wasm_module_reads_them() {
         assert!(e.contains(field), "{value}: {e}");
     }
 }
+
+/// A number in a scenario text reads as the nearest float to its decimal
+/// digits, as JavaScript's `JSON.parse` reads it (the page, and the wasm
+/// module, which gets the parsed numbers). serde_json's default parser is
+/// not correctly rounded: about 9 % of the shortest digits a float prints as
+/// (`JSON.stringify`'s, the page's saved scenarios', `munav preset`'s) read
+/// back one or two units in the last place off (`3.4832834817486558` as
+/// `3.483283481748656`), so `munav run` of a scenario saved from the page,
+/// or of a maze generated with a non-round `cell`, ran a different world
+/// than the page and diverged from it (found by comparing native and wasm
+/// runs on random maze parameters). The `float_roundtrip` feature reads
+/// them exactly.
+#[test]
+fn every_number_reads_as_javascript_reads_it() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut misread = Vec::new();
+    for _ in 0..400 {
+        // Shortest round-trip digits, as JavaScript prints a number.
+        let xs: Vec<f64> = (0..4).map(|_| rng.random_range(-1e4..1e4)).collect();
+        let text = format!(
+            r#"{{"version": 1, "start": [{:?}, {:?}], "goal": [{:?}, {:?}]}}"#,
+            xs[0], xs[1], xs[2], xs[3]
+        );
+        let s = Scenario::from_json(&text).expect("valid");
+        let value: Value = serde_json::from_str(&text).expect("JSON");
+        let from_value = Scenario::from_value(value).expect("valid");
+        for (k, read) in [s.start, s.goal, from_value.start, from_value.goal]
+            .concat()
+            .into_iter()
+            .enumerate()
+        {
+            let x = xs[k % 4];
+            if read.to_bits() != x.to_bits() {
+                misread.push(format!("{x:?} read as {read:?}"));
+            }
+        }
+    }
+    assert!(
+        misread.is_empty(),
+        "{} misread: {:?}",
+        misread.len(),
+        &misread[..misread.len().min(5)]
+    );
+}
