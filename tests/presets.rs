@@ -432,9 +432,40 @@ fn maze_corridors_are_cell_minus_thickness() {
     }
 }
 
+/// Every combination of the advertised ranges is a maze: walls too thick
+/// for the cell (cell − thickness below 1.2 m; e.g. `cell`'s minimum 1.25
+/// with the default thickness 0.3, a slider at its end on the page) are
+/// thinned to cell − 1.2 m. They were refused (`maze.thickness: corridors
+/// (cell − thickness = 0.95 m) must be at least 1.2 m wide`).
 #[test]
-fn maze_refuses_narrow_corridors() {
-    let e = generate("maze", &set(&[("cell", 1.4), ("thickness", 0.3)])).unwrap_err();
-    assert!(e.to_string().contains("maze.thickness"), "{e}");
-    assert!(e.to_string().contains("1.2"), "{e}");
+fn maze_thins_walls_too_thick_for_the_cell() {
+    let spec = |name: &str| {
+        presets()
+            .iter()
+            .find(|p| p.name == "maze")
+            .and_then(|p| p.params.iter().find(|s| s.name == name))
+            .copied()
+            .unwrap()
+    };
+    let (cell, thickness) = (spec("cell"), spec("thickness"));
+    for c in [cell.min, 1.4, 1.7, 2.1] {
+        let too_thick = [thickness.default, thickness.max, c - 1.19];
+        for t in too_thick.into_iter().filter(|t| c - t < 1.2 - 1e-9) {
+            let s = check("maze", &[("cell", c), ("thickness", t)]);
+            // Walls as thick as the cell allows: corridors exactly 1.2 m.
+            let b = s.bounds.unwrap();
+            let thinned = c - 1.2;
+            assert!(
+                (b.max[0] - (5.0 * c - thinned)).abs() < 1e-9,
+                "cell {c} thickness {t}"
+            );
+            assert!(s.obstacles.iter().all(|o| matches!(o,
+                Obstacle::Wall { thickness, .. } if (thickness - thinned).abs() < 1e-12)));
+            assert!(thinned >= thickness.min - 1e-9);
+        }
+    }
+    // A thickness that fits is kept, to the bit (the scenarios of before).
+    let s = check("maze", &[("cell", 1.25), ("thickness", 0.05)]);
+    assert!(s.obstacles.iter().all(|o| matches!(o,
+        Obstacle::Wall { thickness, .. } if *thickness == 0.05)));
 }

@@ -344,7 +344,8 @@ const PRESETS: [Preset; 12] = [
         name: "maze",
         doc: "Not in the paper: a seeded perfect maze of cols × rows square cells (one path \
               between any two cells), its walls `thickness` thick on the cell grid, the arena's \
-              edge its outer wall; corridors are cell − thickness wide (at least 1.2 m). A \
+              edge its outer wall; corridors are cell − thickness wide (at least 1.2 m: thicker \
+              walls are thinned to cell − 1.2 m). A \
               `braid` fraction of the remaining inner walls is removed (each removal makes a \
               loop) and up to `rooms` open rooms of 2 × 2 or 3 × 3 cells are cleared. Start and \
               goal sit at cell centres.",
@@ -363,7 +364,7 @@ const PRESETS: [Preset; 12] = [
                 0.3,
                 0.05,
                 1.0,
-                "wall thickness (m); cell − thickness must be at least 1.2 m",
+                "wall thickness (m); at most cell − 1.2 m, thicker walls are thinned to it",
             ),
             int(
                 "placement",
@@ -591,8 +592,9 @@ fn resolve(
 /// # Errors
 /// [`ScenarioError::Preset`] naming the problem for an unknown generator,
 /// an unknown parameter, a non-finite, out-of-range or (for an integer
-/// parameter) fractional value, for `random` with `base` = 6, and for a
-/// `maze` whose corridors (`cell − thickness`) are narrower than 1.2 m.
+/// parameter) fractional value, and for `random` with `base` = 6. (A
+/// `maze` whose `thickness` would leave corridors narrower than 1.2 m is
+/// not refused: its walls are thinned to `cell − 1.2`.)
 ///
 /// # Example
 /// ```
@@ -611,7 +613,7 @@ pub fn generate(name: &str, params: &[(String, f64)]) -> Result<Scenario, Scenar
         "office" => Ok(office(&v)),
         "cluttered" => Ok(cluttered(&v)),
         "random" => random(&v),
-        "maze" => maze(&v),
+        "maze" => Ok(maze(&v)),
         "corridor-walkers" => Ok(corridor_walkers(&v)),
         "revolving-door" => Ok(revolving_door(&v)),
         "kidnap" => Ok(kidnap(&v)),
@@ -1356,19 +1358,18 @@ fn wilson(walls: &mut Walls, rng: &mut ChaCha8Rng) {
     }
 }
 
-fn maze(v: &Values) -> Result<Scenario, ScenarioError> {
+fn maze(v: &Values) -> Scenario {
     let cols = v.count("cols");
     let rows = v.count("rows");
     let cell = v.get("cell");
-    let t = v.get("thickness");
-    let corridor = cell - t;
-    if corridor < MAZE_MIN_CORRIDOR - 1e-9 {
-        return Err(preset_error(format!(
-            "maze.thickness: corridors (cell − thickness = {} m) must be at least {} m wide",
-            crate::error::Number((corridor * 1e6).round() / 1e6),
-            crate::error::Number(MAZE_MIN_CORRIDOR)
-        )));
-    }
+    // Walls thicker than the cell leaves room for (cell − thickness below
+    // the least corridor) are thinned to it, so that every combination of
+    // the advertised ranges is a maze: cell's minimum 1.25 with the default
+    // thickness 0.3 gives walls 0.05 m thick (thickness's minimum).
+    let t = match v.get("thickness") {
+        t if cell - t < MAZE_MIN_CORRIDOR - 1e-9 => cell - MAZE_MIN_CORRIDOR,
+        t => t,
+    };
     let mut rng = ChaCha8Rng::seed_from_u64(v.get("seed") as u64);
     let mut walls = Walls::closed(cols, rows);
     if v.count("method") == 1 {
@@ -1443,7 +1444,7 @@ fn maze(v: &Values) -> Result<Scenario, ScenarioError> {
         .clamp(60_000.0, 500_000.0)
         .ceil() as u64;
     let origin = [0.0, 0.0];
-    Ok(Scenario {
+    Scenario {
         bounds: Some(Bounds {
             min: origin,
             max: shift(size, origin),
@@ -1454,7 +1455,7 @@ fn maze(v: &Values) -> Result<Scenario, ScenarioError> {
             .collect(),
         max_steps,
         ..Scenario::new(shift(centre(start), origin), shift(centre(goal), origin))
-    })
+    }
 }
 
 /// Start and goal cells for a maze's `placement` parameter.
