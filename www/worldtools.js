@@ -88,17 +88,23 @@ function wireMaze(app) {
     input.dataset.testid = `maze-${p.name}`;
     label.append(`${f.label} `, input);
     box.append(label);
-    inputs[p.name] = { input, p };
+    inputs[p.name] = { input, p, label: f.label.replace(/ \(.*\)$/, '') };
   }
   $('maze-generate').addEventListener('click', () => {
     const params = {};
-    for (const [name, { input, p }] of Object.entries(inputs)) {
+    // A refusal names the field as it reads here ("columns", "loops"), not
+    // the preset's parameter (`cols`, `braid`) the core's message would.
+    for (const [name, { input, p, label }] of Object.entries(inputs)) {
       const v = Number(input.value);
       if (input.value === '' || !Number.isFinite(v)) {
-        showMessage(app, `maze ${name}: "${input.value}" is not a number`);
+        showMessage(app, `maze ${label}: "${input.value}" is not a number`);
         return;
       }
       params[name] = p.integer ? Math.round(v) : v;
+      if (!(params[name] >= p.min && params[name] <= p.max)) {
+        showMessage(app, `maze ${label}: ${fmtNum(params[name])} is out of range [${p.min}, ${p.max}]`);
+        return;
+      }
       // The field shows what the maze is made with (2.5 columns are 3).
       if (Number(input.value) !== params[name]) input.value = String(params[name]);
     }

@@ -431,3 +431,22 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a maze field out of its range is refused by the name the field shows, and the smallest cell makes a maze', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.fill('[data-testid="maze-cols"]', '50');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze columns: 50 is out of range \[2, 40\]/.test(document.querySelector('[data-testid="message"]').textContent));
+  await page.fill('[data-testid="maze-cols"]', '4');
+  await page.fill('[data-testid="maze-braid"]', '-1');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze loops: -1 is out of range \[0, 1\]/.test(document.querySelector('[data-testid="message"]').textContent));
+  // The cell field at its minimum with the default wall thickness: walls are thinned, not refused.
+  await page.fill('[data-testid="maze-braid"]', '0');
+  await page.fill('[data-testid="maze-cell"]', '1.25');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /Maze 4×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
