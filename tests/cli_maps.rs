@@ -565,3 +565,44 @@ fn a_failed_trace_loses_no_file() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A `.scen` problem imported by the page (`importMap` with `scen` and
+/// `index`, which is `GridMap::scenario_for` with `Pair::Scen`) is the
+/// scenario `munav import --scen --index` prints, step budget included:
+/// the budget of 50 × the problem's optimal length at full speed was the
+/// CLI's alone, so a long problem on a small map timed out on the page
+/// after the map's 100 000 steps where the CLI ran it for up to 2 M (found
+/// by a sweep comparing the two on random maps and problems).
+#[test]
+fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
+    use munav::scenario::import::{Kind, Options, Pair, import};
+    let mut longer = 0;
+    for name in ["maze", "office", "rooms"] {
+        let bytes = std::fs::read(map(&format!("{name}.map"))).unwrap();
+        let text = std::fs::read_to_string(map(&format!("{name}.scen"))).unwrap();
+        let grid = import(Kind::MovingAi, &bytes, None, &Options::default()).unwrap();
+        let problems = text.lines().filter(|l| !l.trim().is_empty()).count() - 1;
+        for index in (0..problems).step_by(3) {
+            let page = grid
+                .scenario_for(Pair::Scen { text: &text, index })
+                .unwrap();
+            let o = munav(&[
+                "import",
+                &map(&format!("{name}.map")),
+                "--scen",
+                &map(&format!("{name}.scen")),
+                "--index",
+                &index.to_string(),
+            ]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            let cli = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+            assert_eq!(page, cli, "{name} problem {index}");
+            // The map's own budget depends on its size only.
+            let own = grid.scenario((0, 0), (0, 0)).unwrap().max_steps;
+            if page.max_steps > own {
+                longer += 1;
+            }
+        }
+    }
+    assert!(longer > 0, "some problem needs more than its map's budget");
+}

@@ -5,7 +5,6 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use munav::Scenario;
-use munav::analysis::experiments::success::budget;
 use munav::scenario::import::movingai::{ScenEntry, check_scen, parse_scen};
 use munav::scenario::import::{GridMap, Kind, Options, import, ros};
 
@@ -156,15 +155,10 @@ pub fn read_scen(
     Ok(entries)
 }
 
-/// The scenario of one `.scen` problem on `map`: the map's scenario
-/// ([`GridMap::scenario`]), with a step budget of at least the success
-/// benchmark's, [`BUDGET_FACTOR`](munav::analysis::experiments::success::BUDGET_FACTOR) × the problem's optimal length at full
-/// speed, so that a long problem on a small map is not cut short (the map's
-/// own budget grows with its half-perimeter, not with the problem).
+/// The scenario of one `.scen` problem on `map`, with its step budget
+/// ([`GridMap::problem_scenario`], as the page's `importMap`).
 pub fn problem_scenario(map: &GridMap, e: &ScenEntry) -> Result<Scenario, Refused> {
-    let mut s = map.scenario(e.start, e.goal)?;
-    s.max_steps = s.max_steps.max(budget(e.optimal * map.resolution, &s));
-    Ok(s)
+    Ok(map.problem_scenario(e)?)
 }
 
 /// Imports a map and prints a scenario on it.

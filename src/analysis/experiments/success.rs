@@ -76,11 +76,9 @@ use crate::sim::Simulation;
 /// The algorithms compared, in table order: every algorithm of the crate.
 pub const ALGORITHMS: [Algorithm; Algorithm::ALL.len()] = Algorithm::ALL;
 
-/// A run's budget is this many times the shortest path length.
-pub const BUDGET_FACTOR: f64 = 50.0;
-
-/// Largest step budget of one run, whatever the shortest length.
-pub const MAX_BUDGET: u64 = 2_000_000;
+/// A run's budget: the same as a `.scen` problem's (`munav import --scen`,
+/// `importMap`'s `scen`).
+pub use crate::scenario::import::{BUDGET_FACTOR, MAX_BUDGET, budget};
 
 /// One generated world of the benchmark.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -491,17 +489,6 @@ pub fn stats<'a>(runs: impl IntoIterator<Item = &'a Run>) -> Stats {
         p95_ratio: nearest_rank(&ratios, 0.95),
         contacts,
         runs_with_contacts: with_contacts,
-    }
-}
-
-/// Step budget for a shortest length `l` (m).
-pub fn budget(l: f64, s: &Scenario) -> u64 {
-    let per_step = s.robot.speed * s.dt;
-    let steps = (BUDGET_FACTOR * l / per_step).ceil();
-    if steps.is_finite() && steps > 0.0 {
-        (steps as u64).min(MAX_BUDGET)
-    } else {
-        0
     }
 }
 

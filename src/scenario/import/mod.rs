@@ -33,6 +33,27 @@ use crate::world::occupancy::Occupancy;
 /// path (`/dev/zero`) is refused instead of filling the memory.
 pub const MAX_FILE_BYTES: usize = 256 << 20;
 
+/// A `.scen` problem's step budget, and a run's of the success benchmark
+/// (`munav::analysis::experiments::success`), is this many times the
+/// shortest path length (m) at full speed.
+pub const BUDGET_FACTOR: f64 = 50.0;
+
+/// Largest step budget of one run, whatever the shortest length.
+pub const MAX_BUDGET: u64 = 2_000_000;
+
+/// Step budget for a shortest length `l` (m) in scenario `s`:
+/// `⌈BUDGET_FACTOR · l / (speed · dt)⌉`, at most [`MAX_BUDGET`]; 0 when
+/// that is not a positive number.
+pub fn budget(l: f64, s: &Scenario) -> u64 {
+    let per_step = s.robot.speed * s.dt;
+    let steps = (BUDGET_FACTOR * l / per_step).ceil();
+    if steps.is_finite() && steps > 0.0 {
+        (steps as u64).min(MAX_BUDGET)
+    } else {
+        0
+    }
+}
+
 /// Why a map file was refused: one line naming the file's part at fault
 /// (`line 3: ...`, `width: ...`, `image: ...`).
 #[derive(Clone, Debug, Error, PartialEq, Eq)]
@@ -490,6 +511,20 @@ pub enum Pair<'a> {
 }
 
 impl GridMap {
+    /// The scenario of one `.scen` problem ([`GridMap::scenario`] of its
+    /// cells), with a step budget of at least [`budget`] of the problem's
+    /// optimal length, so that a long problem on a small map is not cut
+    /// short (the map's own budget grows with its half-perimeter, not with
+    /// the problem). Not validated.
+    ///
+    /// # Errors
+    /// A cell outside the map.
+    pub fn problem_scenario(&self, e: &movingai::ScenEntry) -> Result<Scenario, ImportError> {
+        let mut s = self.scenario(e.start, e.goal)?;
+        s.max_steps = s.max_steps.max(budget(e.optimal * self.resolution, &s));
+        Ok(s)
+    }
+
     /// A validated scenario on this map, its start and goal chosen by `pair`.
     ///
     /// # Errors
@@ -498,9 +533,12 @@ impl GridMap {
     /// default pair, or a start or goal the scenario's validation refuses
     /// (an occupied cell, too close to a wall).
     pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
-        let (start, goal) = match pair {
-            Pair::Default => self.roomy_pair().ok_or_else(|| self.no_pair_error())?,
-            Pair::Cells(cells) => cells,
+        let s = match pair {
+            Pair::Default => {
+                let (start, goal) = self.roomy_pair().ok_or_else(|| self.no_pair_error())?;
+                self.scenario(start, goal)?
+            }
+            Pair::Cells((start, goal)) => self.scenario(start, goal)?,
             Pair::Scen { text, index } => {
                 let entries =
                     movingai::parse_scen(text).map_err(|e| ImportError(format!("scen: {e}")))?;
@@ -512,10 +550,9 @@ impl GridMap {
                         entries.len()
                     ))
                 })?;
-                (e.start, e.goal)
+                self.problem_scenario(e)?
             }
         };
-        let s = self.scenario(start, goal)?;
         s.validate().map_err(|e| ImportError(e.to_string()))?;
         Ok(s)
     }
