@@ -590,3 +590,39 @@ fn every_number_reads_as_javascript_reads_it() {
         &misread[..misread.len().min(5)]
     );
 }
+
+/// An integer beyond 2^53 − 1 reads as the float JavaScript makes of it
+/// (`JSON.parse` holds no larger integer exactly: 2^53 + 1 becomes 2^53),
+/// so a file is refused or accepted alike by `munav run` and the page:
+/// `"seed": 9007199254740992` was a valid seed natively and refused on the
+/// page (`seed: invalid type: floating point …, expected u64`), and a large
+/// integer in the wrong place was named `integer` natively, `floating
+/// point` on the page (found by a sweep comparing native and wasm
+/// validation of mutated scenarios).
+#[test]
+fn integers_beyond_javascripts_read_as_javascript_reads_them() {
+    let with = |field: &str, value: &str| {
+        format!(r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "{field}": {value}}}"#)
+    };
+    assert!(Scenario::from_json(&with("seed", "9007199254740991")).is_ok());
+    for value in ["9007199254740992", "18446744073709551615"] {
+        let e = Scenario::from_json(&with("seed", value)).expect_err(value);
+        assert!(
+            e.to_string().contains("seed: invalid type: floating point"),
+            "{e}"
+        );
+        let problems =
+            Scenario::problems_of_value(serde_json::from_str(&with("seed", value)).unwrap());
+        assert_eq!(
+            problems.first().map(ToString::to_string),
+            Some(e.to_string())
+        );
+    }
+    // As the float it is in JavaScript, wherever it stands.
+    let e = Scenario::from_json(&with("obstacles", r#"[{"type": -9007199254740993}]"#))
+        .expect_err("not a type");
+    let f = Scenario::from_json(&with("obstacles", r#"[{"type": -9007199254740992.0}]"#))
+        .expect_err("not a type");
+    assert_eq!(e.to_string(), f.to_string());
+    assert!(e.to_string().contains("floating point"), "{e}");
+}

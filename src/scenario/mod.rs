@@ -990,8 +990,10 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// Every float of `v` as [`js_number`] has it, so that a text reads
 /// natively as it reads in the browser (`JSON.parse`, then the wasm
 /// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
-/// refused natively (`expected u64`) and accepted on the page, and a `-0.0`
-/// coordinate was −0 natively and 0 in wasm. Applied by every reader of a
+/// refused natively (`expected u64`) and accepted on the page, a `-0.0`
+/// coordinate was −0 natively and 0 in wasm, and `"seed": 2^53` (or any
+/// integer JavaScript cannot hold exactly) was accepted natively and refused
+/// on the page. Applied by every reader of a
 /// JSON value ([`Scenario::from_value`], [`Scenario::problems_of_value`],
 /// [`Scenario::with_field`]), so that a text and its parsed value agree
 /// (the wasm module's values are already so).
@@ -999,7 +1001,9 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 fn numbers_as_in_javascript(v: &mut serde_json::Value) {
     use serde_json::Value;
     match v {
-        Value::Number(n) if n.is_f64() => {
+        // An integer beyond ±(2^53 − 1) too: JavaScript reads it as the
+        // nearest float (2^53 + 1 as 2^53), which integer fields refuse.
+        Value::Number(n) => {
             if let Some(js) = n.as_f64().and_then(js_number) {
                 *n = js;
             }
