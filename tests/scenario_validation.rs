@@ -612,7 +612,7 @@ fn integers_beyond_javascripts_read_as_javascript_reads_them() {
             "{e}"
         );
         let problems =
-            Scenario::problems_of_value(serde_json::from_str(&with("seed", value)).unwrap());
+            Scenario::problems_of_value(serde_json::from_str(&with("seed", value)).expect("JSON"));
         assert_eq!(
             problems.first().map(ToString::to_string),
             Some(e.to_string())
