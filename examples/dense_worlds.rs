@@ -7,11 +7,14 @@
 //!     target/release/examples/dense_worlds write DIR      # DIR/NAME.json
 //!     target/release/examples/dense_worlds steps NAME ALGORITHM STEPS
 //!     target/release/examples/dense_worlds shortest NAME
+//!     target/release/examples/dense_worlds build NAME [ROUNDS]
 //!
 //! `steps` runs the simulation for `STEPS` steps (restarting at the end of
 //! a run) and prints the time per step; under `valgrind --tool=callgrind
 //! --toggle-collect='*run_steps*'` it gives the instructions. `shortest`
 //! times `analysis::shortest::for_scenario` and prints the length.
+//! `build` times `Scenario::world` (the world and its grid index) over
+//! `ROUNDS` builds (default 5) and prints the fastest and the median.
 //!
 //! The worlds (`NAME`):
 //! - `knot`: five walls of 20 000 random points each in one square metre
@@ -217,6 +220,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let e = t.elapsed().as_secs_f64();
             println!("{:.3} ms per step ({steps} steps in {e:.3} s)", 1e3 * e / steps as f64);
         }
+        Some("build") => {
+            let s = scenario(arg(2).ok_or("build NAME [ROUNDS]")?)?;
+            let rounds: usize = arg(3).and_then(|n| n.parse().ok()).unwrap_or(5).max(1);
+            let mut times: Vec<f64> = (0..rounds)
+                .map(|_| {
+                    let t = Instant::now();
+                    black_box(s.world());
+                    t.elapsed().as_secs_f64()
+                })
+                .collect();
+            times.sort_by(f64::total_cmp);
+            println!(
+                "world built in {:.1} ms (fastest of {rounds}), median {:.1} ms",
+                1e3 * times[0],
+                1e3 * times[rounds / 2]
+            );
+        }
         Some("shortest") => {
             let s = scenario(arg(2).ok_or("shortest NAME")?)?;
             let t = Instant::now();
@@ -227,7 +247,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 None => println!("none in {e:.3} s"),
             }
         }
-        _ => return Err(format!("usage: dense_worlds write DIR | steps NAME ALGORITHM STEPS | shortest NAME; NAME one of {NAMES:?}").into()),
+        _ => return Err(format!("usage: dense_worlds write DIR | steps NAME ALGORITHM STEPS | shortest NAME | build NAME [ROUNDS]; NAME one of {NAMES:?}").into()),
     }
     Ok(())
 }

@@ -115,6 +115,13 @@ impl Frame {
         (dx * dx + dy * dy).sqrt() - self.pad
     }
 
+    /// The first and last rows that [`Frame::cover`] visits for the same
+    /// capsule: it visits at least one cell in each.
+    fn rows(&self, a: Point2<f64>, b: Point2<f64>, r: f64) -> (usize, usize) {
+        let m = r + self.pad;
+        (self.row(a.y.min(b.y) - m), self.row(a.y.max(b.y) + m))
+    }
+
     /// Calls `visit(row, first column, last column)` for every run of cells
     /// in a row that the capsule of segment `a–b` and radius `r` (m, ≥ 0)
     /// comes near (within the pad): a superset of the cells it touches.
@@ -127,8 +134,7 @@ impl Frame {
         mut visit: impl FnMut(usize, usize, usize),
     ) {
         let m = r + self.pad;
-        let (ylo, yhi) = (a.y.min(b.y) - m, a.y.max(b.y) + m);
-        let (j0, j1) = (self.row(ylo), self.row(yhi));
+        let (j0, j1) = self.rows(a, b, r);
         let d = b - a;
         for j in j0..=j1 {
             // The part of the segment whose y is within m of row j's band.
@@ -167,23 +173,43 @@ pub struct Cells {
 }
 
 impl Cells {
-    /// Builds the lists: `cover(item, emit)` calls `emit(row, col_lo,
-    /// col_hi)` for the cell runs of each of the `count` items.
-    fn build(
+    /// The number of entries of each cell (`start`, one more for the
+    /// end) and in all: `cover(item, emit)` calls `emit(row, col_lo,
+    /// col_hi)` for the cell runs of each of the `count` items. Stops at
+    /// the first item that takes the total past `limit` (the counts are
+    /// then incomplete).
+    fn count(
         frame: &Frame,
         count: usize,
+        limit: usize,
         mut cover: impl FnMut(usize, &mut dyn FnMut(usize, usize, usize)),
-    ) -> Cells {
-        let cells = frame.cells();
+    ) -> (Vec<u32>, usize) {
         let nx = frame.nx;
-        let mut start = vec![0_u32; cells + 1];
+        let mut start = vec![0_u32; frame.cells() + 1];
+        let mut entries = 0_usize;
         for item in 0..count {
             cover(item, &mut |j, i0, i1| {
+                entries += i1 - i0 + 1;
                 for c in &mut start[j * nx + i0..=j * nx + i1] {
                     *c += 1;
                 }
             });
+            if entries > limit {
+                break;
+            }
         }
+        (start, entries)
+    }
+
+    /// Builds the lists from the complete counts of [`Cells::count`]
+    /// (`start`) and the same `cover`.
+    fn build(
+        frame: &Frame,
+        mut start: Vec<u32>,
+        count: usize,
+        mut cover: impl FnMut(usize, &mut dyn FnMut(usize, usize, usize)),
+    ) -> Cells {
+        let nx = frame.nx;
         // Prefix sums: start[c] is the end of cell c's run, then moved back.
         let mut total = 0_u32;
         for c in &mut start {
@@ -509,6 +535,28 @@ impl Grid {
         (area / target).sqrt().max(longest / MAX_DIM)
     }
 
+    /// The cell side (m) the coarsening of [`Grid::build`] starts from,
+    /// for `n` items over `[lo, hi]`: [`Grid::cell_size`], made safe for
+    /// extents too small for the frame's pad.
+    fn first_cell_size(lo: [f64; 2], hi: [f64; 2], n: usize) -> f64 {
+        let mut h = Grid::cell_size(lo, hi, n);
+        // The frame is padded by 1e-9 of the coordinates' size. Around an
+        // extent smaller than that (a 1e-15 m triangle at (1, 1), a 1e-12
+        // m grid cell), cells sized for the extent numbered in the
+        // trillions (a failed allocation: an abort) or in the millions
+        // (gigabytes, and queries from outside scanning them all, seconds
+        // per step): there, size them for the padded extent. No world whose
+        // obstacles span more than 2e-9 of their coordinates' size changes.
+        let pad = Frame::new(lo, hi, h).pad;
+        if n > 0 && 2.0 * pad > (hi[0] - lo[0]).max(hi[1] - lo[1]) {
+            let (plo, phi) = ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]);
+            h = h.max(Grid::cell_size(plo, phi, n));
+        }
+        // A subnormal extent (a circle of radius 5e-324) gave h = 0: cells
+        // of zero width, an infinite column count, an index overflow.
+        h.max(f64::MIN_POSITIVE)
+    }
+
     /// Indexes `capsules`, and `regions` by their boxes (`(lo, hi)`, each
     /// within the capsules' extent: a region's edges are capsules; `None`
     /// for a region not to list). A capsule whose entry of `skip` is true
@@ -541,45 +589,47 @@ impl Grid {
             lo = [0.0, 0.0];
             hi = [0.0, 0.0];
         }
-        let mut h = Grid::cell_size(lo, hi, indexed.len());
-        // The frame is padded by 1e-9 of the coordinates' size. Around an
-        // extent smaller than that (a 1e-15 m triangle at (1, 1), a 1e-12
-        // m grid cell), cells sized for the extent numbered in the
-        // trillions (a failed allocation: an abort) or in the millions
-        // (gigabytes, and queries from outside scanning them all, seconds
-        // per step): there, size them for the padded extent. No world whose
-        // obstacles span more than 2e-9 of their coordinates' size changes.
-        let pad = Frame::new(lo, hi, h).pad;
-        if !indexed.is_empty() && 2.0 * pad > (hi[0] - lo[0]).max(hi[1] - lo[1]) {
-            let (plo, phi) = ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]);
-            h = h.max(Grid::cell_size(plo, phi, indexed.len()));
-        }
-        // A subnormal extent (a circle of radius 5e-324) gave h = 0: cells
-        // of zero width, an infinite column count, an index overflow.
-        h = h.max(f64::MIN_POSITIVE);
+        let mut h = Grid::first_cell_size(lo, hi, indexed.len());
         loop {
             let frame = Frame::new(lo, hi, h);
-            // Count the entries first: long or large items in small cells
-            // could make them explode; then coarsen the grid.
-            let mut entries = 0_usize;
+            // Long or large items in small cells could make the entries
+            // explode: past the budget, coarsen the grid. The count stops
+            // at the first item past it (a world of long segments spent
+            // most of its build counting them all in cells too small).
+            let budget = 16 * indexed.len() + 4 * frame.cells() + 64;
+            let limit = if frame.cells() > 1 {
+                budget
+            } else {
+                usize::MAX
+            };
+            let mut cover = |item: usize, emit: &mut dyn FnMut(usize, usize, usize)| {
+                let c = &capsules[item];
+                if finite(c) && !copy(item) {
+                    frame.cover(c.a, c.b, c.radius.max(0.0), emit);
+                }
+            };
+            // Each row a capsule spans holds at least one of its entries: a
+            // bound that refuses most frames too fine without covering.
+            let mut rows = 0_usize;
             for &i in &indexed {
                 let c = &capsules[i];
-                frame.cover(c.a, c.b, c.radius.max(0.0), |_, i0, i1| {
-                    entries += i1 - i0 + 1
-                });
+                let (j0, j1) = frame.rows(c.a, c.b, c.radius.max(0.0));
+                rows += j1 - j0 + 1;
+                if rows > limit {
+                    break;
+                }
             }
-            let budget = 16 * indexed.len() + 4 * frame.cells() + 64;
-            if entries > budget && frame.cells() > 1 {
+            if rows > limit {
                 h *= 2.0;
                 continue;
             }
-            let caps = Cells::build(&frame, capsules.len(), |item, emit| {
-                let c = &capsules[item];
-                if finite(c) && !copy(item) {
-                    frame.cover(c.a, c.b, c.radius.max(0.0), &mut *emit);
-                }
-            });
-            let regs = Cells::build(&frame, regions.len(), |item, emit| {
+            let (start, entries) = Cells::count(&frame, capsules.len(), limit, &mut cover);
+            if entries > limit {
+                h *= 2.0;
+                continue;
+            }
+            let caps = Cells::build(&frame, start, capsules.len(), &mut cover);
+            let mut cover = |item: usize, emit: &mut dyn FnMut(usize, usize, usize)| {
                 let Some((l, h)) = regions[item] else {
                     return;
                 };
@@ -589,7 +639,9 @@ impl Grid {
                         emit(j, i0, i1);
                     }
                 }
-            });
+            };
+            let (start, _) = Cells::count(&frame, regions.len(), usize::MAX, &mut cover);
+            let regs = Cells::build(&frame, start, regions.len(), &mut cover);
             let boxes = caps
                 .items
                 .iter()
@@ -1112,5 +1164,86 @@ impl Grid {
                 ControlFlow::Continue(f64::INFINITY)
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every entry [`Frame::cover`] gives `capsules` in `frame`.
+    fn entries(frame: &Frame, capsules: &[Capsule]) -> usize {
+        let mut n = 0;
+        for c in capsules {
+            frame.cover(c.a, c.b, c.radius, |_, i0, i1| n += i1 - i0 + 1);
+        }
+        n
+    }
+
+    /// A capsule from (x0, y0) to (x1, y1).
+    fn capsule(x0: f64, y0: f64, x1: f64, y1: f64, radius: f64) -> Capsule {
+        Capsule {
+            a: Point2::new(x0, y0),
+            b: Point2::new(x1, y1),
+            radius,
+        }
+    }
+
+    #[test]
+    fn coarsening_keeps_the_finest_frame_within_the_budget() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // Long segments crossing a square (coarsened several times), short
+        // ones (not coarsened), and short ones with a few long ones.
+        let long: Vec<Capsule> = (0..4000)
+            .map(|_| capsule(next(), next(), next(), next(), 0.001))
+            .collect();
+        let short: Vec<Capsule> = (0..4000)
+            .map(|_| {
+                let (x, y) = (100.0 * next(), 100.0 * next());
+                capsule(x, y, x + next(), y + next(), 0.0)
+            })
+            .collect();
+        let mixed: Vec<Capsule> = short
+            .iter()
+            .take(1000)
+            .copied()
+            .chain((0..300).map(|k| {
+                let y = f64::from(k) / 3.0;
+                capsule(0.0, y, 100.0, 100.0 - y, 3.0)
+            }))
+            .collect();
+        let mut coarsened = 0;
+        for capsules in [&long, &short, &mixed] {
+            let grid = Grid::build(capsules, &[], &[]);
+            let frame = grid.frame;
+            let n = capsules.len();
+            let budget = |f: &Frame| 16 * n + 4 * f.cells() + 64;
+            assert_eq!(grid.listed(), entries(&frame, capsules));
+            assert!(grid.listed() <= budget(&frame));
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for c in capsules.iter() {
+                let (l, h) = capsule_box(c);
+                lo = [lo[0].min(l[0]), lo[1].min(l[1])];
+                hi = [hi[0].max(h[0]), hi[1].max(h[1])];
+            }
+            let first = Grid::first_cell_size(lo, hi, n);
+            let mut doubled = first;
+            while doubled < frame.h {
+                doubled *= 2.0;
+            }
+            assert_eq!(doubled, frame.h, "{first}");
+            if frame.h > first {
+                coarsened += 1;
+                let finer = Frame::new(lo, hi, frame.h / 2.0);
+                assert!(entries(&finer, capsules) > budget(&finer));
+            }
+        }
+        assert!(coarsened >= 2, "{coarsened}");
     }
 }
