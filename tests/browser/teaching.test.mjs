@@ -315,7 +315,7 @@ test('the readout names µNav\'s laws (4) and (9) for µNav only; a bug algorith
   await context.close();
 });
 
-test('phone width: "Try to trap it" on the settings tab shows its results (the plots tab), in a table that does not widen the page', async () => {
+test('phone width: "Try to trap it" on the settings tab shows its results (the plots tab), in a table that fits (narrower: a shade marks its cut edge)', async () => {
   const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
   await demoReady(page);
   await page.click('[data-testid="tab-settings"]');
@@ -328,7 +328,41 @@ test('phone width: "Try to trap it" on the settings tab shows its results (the p
   assert.ok(await page.isVisible('[data-testid="trap-table"]'));
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 392, `the page does not scroll sideways (scrollWidth ${width})`);
+  // All seven columns fit in the phone's width: the last one is not off the side.
+  const fit = () => page.$eval('[data-testid="trap-table"]', (t) => {
+    const box = t.parentElement;
+    const last = Math.max(...[...t.querySelectorAll('th:last-child, td:last-child')].map((c) => c.getBoundingClientRect().right));
+    return { last, right: box.getBoundingClientRect().right, overflow: box.scrollWidth - box.clientWidth };
+  });
+  const at390 = await fit();
+  assert.ok(at390.last <= at390.right + 0.5 && at390.overflow <= 0, `at 390 px the last column ends inside the box: ${JSON.stringify(at390)}`);
   await shot(page, 'teaching-phone-trap');
+  // Narrower still (320 px) the table scrolls in its box, and a shade at the
+  // cut edge says so; scrolled to its end, the shade there is gone.
+  await page.setViewportSize({ width: 320, height: 700 });
+  await page.locator('[data-testid="trap-table"] tbody').scrollIntoViewIfNeeded();
+  assert.ok((await fit()).overflow > 0, 'at 320 px the table is wider than its box');
+  const edgeShade = async () => {
+    const r = await page.$eval('[data-testid="trap"]', (b) => {
+      const body = b.querySelector('tbody').getBoundingClientRect();
+      return { x: b.getBoundingClientRect().right - 3, y: body.top, height: Math.min(body.height, innerHeight - body.top) };
+    });
+    const png = await page.screenshot({ clip: { x: r.x, y: r.y, width: 2, height: r.height } });
+    // The mean brightness (0–255) of that 2 px column just inside the box's right edge.
+    return page.evaluate(async (b64) => {
+      const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const c = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
+      c.drawImage(bmp, 0, 0);
+      const d = c.getImageData(0, 0, bmp.width, bmp.height).data;
+      let sum = 0;
+      for (let i = 0; i < d.length; i += 4) sum += (d[i] + d[i + 1] + d[i + 2]) / 3;
+      return sum / (d.length / 4);
+    }, png.toString('base64'));
+  };
+  const cut = await edgeShade();
+  await page.$eval('[data-testid="trap"]', (b) => { b.scrollLeft = b.scrollWidth; });
+  const end = await edgeShade();
+  assert.ok(end - cut > 12, `a shade marks the cut edge (brightness ${cut.toFixed(0)} there, ${end.toFixed(0)} once scrolled to the end)`);
   assert.deepEqual(errors, []);
   await context.close();
 });
