@@ -15,7 +15,7 @@ import { wireWorldTools, markTrapStale } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
 import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
-import { updateReadouts, updateButtons, updateTelemetry, showMessage } from './readouts.js';
+import { updateReadouts, updateButtons, updateTelemetry, showMessage, followedIndex } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
 import { EXPLAIN } from './explain.js';
@@ -209,16 +209,19 @@ function draw(app) {
   const runs = runner.runs;
   let states;
   let replayStep = null;
+  // The run the readouts and the timeline follow (compare mode: the one chosen in the table).
+  const primary = Math.min(followedIndex(app), Math.max(0, runs.length - 1));
   if (state.replay != null && runs.length) {
-    // Replay: every run as recorded at the primary run's step on the timeline.
-    const step = stepsOf(app.mod, runs[0].sim)[state.replay] ?? 0;
+    // Replay: every run as recorded at the followed run's step on the timeline.
+    const step = stepsOf(app.mod, runs[primary].sim)[state.replay] ?? 0;
     replayStep = step;
     states = runs.map((r, k) =>
-      recordedState(app.mod, r.sim, k === 0 ? state.replay : sampleAtStep(app.mod, r.sim, step), state.params.rho_max));
+      recordedState(app.mod, r.sim, k === primary ? state.replay : sampleAtStep(app.mod, r.sim, step), state.params.rho_max));
   } else {
     states = runs.map((r) => r.sim.state());
   }
-  const ulNow = Number(states[0]?.telemetry?.UL);
+  // The U = UL line of the followed run when it has a UL (µNav), else the first run's.
+  const ulNow = Number(states[primary]?.telemetry?.UL ?? states[0]?.telemetry?.UL);
   const ul = ulNow > 0 ? ulNow : Number(renderer.field?.ul);
   const held = editor.carrying();
   const heldState = held ? states[held.run] : null;
@@ -230,7 +233,7 @@ function draw(app) {
   renderer.draw({
     scenario: state.scenario,
     runs,
-    primary: 0,
+    primary,
     epoch: runner.epoch,
     states,
     overlays: state.overlays,
@@ -279,7 +282,7 @@ function frame(app, dt) {
   const running = runner.phase === Phase.RUNNING;
   if (state.replayPlaying && state.replay != null) {
     // Replay plays the recording at the speed slider's steps per second.
-    const run = runner.runs[0];
+    const run = primaryRun(app);
     const n = run ? run.sim.len() : 0;
     state.replayAcc = (state.replayAcc ?? 0) + dt * Math.min(runner.stepsPerSecond, 2000) / (run?.sim.stride() ?? 1);
     const k = Math.floor(state.replayAcc);

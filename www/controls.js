@@ -9,9 +9,9 @@ import { Phase, ALGORITHM_NAMES, RUN_COLORS, sliderToSpeed, speedToSlider, speed
 import { TOOLS } from './editor.js';
 import { MUNAV_FIELDS, NOISE_FIELDS, munavDefaults } from './scenarios.js';
 import {
-  ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus,
+  ALGORITHMS, rebuildRuns, rebuildSafely, replaceWorld, refreshField, fitView, publishMarkers, snapshotWorld, applyFocus, primaryRun,
 } from './state.js';
-import { stepsOf } from './replay.js';
+import { stepsOf, sampleAtStep } from './replay.js';
 import { showMessage, clearError, fmtNum, updateTelemetry, updateReadouts } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -369,7 +369,7 @@ function stepOnce(app) {
 /** The timeline follows the primary run: its length, the shown sample and time. */
 export function syncTimeline(app) {
   const { state, runner } = app;
-  const run = runner.runs[0];
+  const run = primaryRun(app);
   const tl = $('timeline');
   if (!run) return;
   const n = run.sim.len();
@@ -395,7 +395,7 @@ function wireTimeline(app) {
   const tl = $('timeline');
   tl.addEventListener('input', () => {
     if (runner.phase === Phase.RUNNING) runner.pause();
-    const n = runner.runs[0]?.sim.len() ?? 0;
+    const n = primaryRun(app)?.sim.len() ?? 0;
     const v = Math.max(0, Math.min(n - 1, Number(tl.value)));
     state.replay = v >= n - 1 && runner.phase !== Phase.FINISHED && runner.phase !== Phase.PAUSED ? null : v;
     state.replayPlaying = false;
@@ -404,7 +404,7 @@ function wireTimeline(app) {
     syncTimeline(app);
   });
   $('replay-play').addEventListener('click', () => {
-    const n = runner.runs[0]?.sim.len() ?? 0;
+    const n = primaryRun(app)?.sim.len() ?? 0;
     if (state.replayPlaying) {
       state.replayPlaying = false;
     } else {
@@ -415,6 +415,26 @@ function wireTimeline(app) {
     state.dirty = true;
     syncTimeline(app);
   });
+}
+
+/**
+ * Compare mode: the readouts, the note, the plots and the timeline follow
+ * the run of `algorithm` (null: the first), drawn on top. A replay stays at
+ * the same step; the plots' cursor is dropped (its sample was the other run's).
+ */
+export function followRun(app, algorithm) {
+  const { state, runner } = app;
+  const before = primaryRun(app);
+  const step = state.replay != null && before ? stepsOf(app.mod, before.sim)[state.replay] : null;
+  state.focusRun = algorithm;
+  applyFocus(app);
+  const now = primaryRun(app);
+  if (step != null && now) state.replay = sampleAtStep(app.mod, now.sim, step);
+  state.hover = null;
+  app.plots.update(now?.sim, state.scenario.dt ?? 0.05, runner.epoch);
+  updateReadouts(app);
+  updateTelemetry(app);
+  syncTimeline(app);
 }
 
 // ---- help -------------------------------------------------------------------
@@ -672,13 +692,13 @@ export function wireControls(app) {
       if (e.pointerType !== 'mouse') show();
     });
   }
-  // A click on a compared run's outcome row draws that run on top (again: all alike).
+  // A click on a compared run's outcome row (or Space / Enter on its name,
+  // a toggle button) draws that run on top and makes the readouts, the note,
+  // the plots and the timeline follow it (again: all alike, the first followed).
   $('compare-table').tBodies[0].addEventListener('click', (e) => {
     const tr = e.target instanceof Element ? e.target.closest('tr[data-algorithm]') : null;
     if (!tr) return;
-    state.focusRun = state.focusRun === tr.dataset.algorithm ? null : tr.dataset.algorithm;
-    applyFocus(app);
-    updateReadouts(app);
+    followRun(app, state.focusRun === tr.dataset.algorithm ? null : tr.dataset.algorithm);
   });
   $('message').addEventListener('click', () => {
     $('message').hidden = true;

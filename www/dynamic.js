@@ -14,7 +14,7 @@
 import { Phase } from './runner.js';
 import { obstacleBox, isDynamicScenario } from './geometry.js';
 import { boxCentre, drawnRun } from './dynlayer.js';
-import { editWorld, worldEdited, primaryRun } from './state.js';
+import { editWorld, worldEdited } from './state.js';
 import { showMessage, fmtNum } from './readouts.js';
 import { errorMessage } from './wasm.js';
 
@@ -109,7 +109,8 @@ export function moveLive(app, indices, dx, dy) {
  * changed them there; the motion's waypoints and centre move with a drag).
  */
 function syncObstacles(app) {
-  const run = primaryRun(app);
+  // Live edits went to every run: the first one's world has them.
+  const run = app.runner.runs[0];
   if (!run) return;
   const { obstacles } = run.sim.scenario();
   app.state.scenario = { ...app.state.scenario, obstacles };

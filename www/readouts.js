@@ -11,6 +11,25 @@ import { isDynamicScenario } from './geometry.js';
 const $ = (id) => document.getElementById(id);
 
 /**
+ * Index of the run the readouts, the note, the plots and the timeline
+ * follow: in compare mode the run chosen in the outcome table
+ * (`state.focusRun`), else the first.
+ */
+export function followedIndex(app) {
+  const { state, runner } = app;
+  if (state.compare && state.focusRun != null) {
+    const k = runner.runs.findIndex((r) => r.algorithm === state.focusRun);
+    if (k >= 0) return k;
+  }
+  return 0;
+}
+
+/** The run the readouts follow (see `followedIndex`), or undefined. */
+export function followedRun(app) {
+  return app.runner.runs[followedIndex(app)];
+}
+
+/**
  * The contacts of an outcome, robot-caused and obstacle-caused apart
  * (`contacts`: the robot drove into something; `obstacle_contacts`: a moving
  * obstacle reached it), when there are any or the world changes during the
@@ -152,7 +171,7 @@ function readoutItem(key, label, value) {
 
 /** The live readout: what the robot senses and computes now, or at the shown sample. */
 export function updateTelemetry(app) {
-  const run = app.runner.runs[0];
+  const run = followedRun(app);
   const box = $('readout');
   if (!run) return;
   const i = shownSample(app);
@@ -204,10 +223,10 @@ export function updateTelemetry(app) {
   updateNarrative(app);
 }
 
-/** The "how µNav works" note: what the primary run is doing at the shown sample. */
+/** The "how µNav works" note: what the followed run is doing at the shown sample. */
 export function updateNarrative(app) {
   const el = $('explain-now');
-  const run = app.runner.runs[0];
+  const run = followedRun(app);
   if (!el || !run) return;
   const names = channelNames(run.sim);
   const views = simViews(app.mod, run.sim);
@@ -241,13 +260,16 @@ function updateCompare(app) {
   const { state, runner } = app;
   const table = $('compare-table');
   table.hidden = !state.compare;
+  updateFollows(app);
   for (const el of document.querySelectorAll('.mode-legend')) el.hidden = state.compare;
   modeLegend(runner.runs[0]?.algorithm);
   if (!state.compare) return;
   const body = table.tBodies[0];
   const outcomes = {};
-  // The rows are rebuilt when the runs (or the focused one) changed; else only the cells that changed are written.
-  const sig = `${runner.runs.map((r) => `${r.algorithm}:${r.color}:${r.dash}`).join(',')}|${state.focusRun ?? ''}`;
+  // The rows are rebuilt when the runs changed; else only the cells that
+  // changed are written (and the chosen row marked in place, so a button
+  // chosen with the keyboard keeps the focus).
+  const sig = runner.runs.map((r) => `${r.algorithm}:${r.color}:${r.dash}`).join(',');
   const rebuild = body.dataset.sig !== sig || body.rows.length !== runner.runs.length;
   const rows = runner.runs.map((run, k) => {
     const o = run.sim.outcome();
@@ -256,17 +278,26 @@ function updateCompare(app) {
     const cells = [ALGORITHM_NAMES[run.algorithm], o.status, String(o.steps), o.path_length.toFixed(2), contacts];
     if (!rebuild) {
       const tds = body.rows[k].cells;
-      cells.forEach((t, c) => setText(tds[c + 1], t));
+      // The name cell holds the row's button (written when the rows are built).
+      cells.forEach((t, c) => {
+        if (c > 0) setText(tds[c + 1], t);
+      });
       return null;
     }
     const tr = document.createElement('tr');
     tr.dataset.algorithm = run.algorithm;
     tr.dataset.testid = `outcome-${run.algorithm}`;
-    tr.title = 'Click to draw this run on top (click again to show all alike)';
-    if (state.focusRun === run.algorithm) tr.className = 'active';
     const sw = document.createElement('td');
     sw.append(lineSwatch(run.color, run.dash));
-    tr.append(sw, ...cells.map((t) => {
+    // The name is a toggle button, so the keyboard reaches the choice (Tab, then Space or Enter) and a screen reader hears its state.
+    const name = document.createElement('td');
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'follow';
+    button.dataset.testid = `follow-${run.algorithm}`;
+    button.textContent = cells[0];
+    name.append(button);
+    tr.append(sw, name, ...cells.slice(1).map((t) => {
       const td = document.createElement('td');
       td.textContent = t;
       return td;
@@ -276,6 +307,17 @@ function updateCompare(app) {
   if (rebuild) {
     body.dataset.sig = sig;
     body.replaceChildren(...rows);
+  }
+  for (const tr of body.rows) {
+    const chosen = state.focusRun === tr.dataset.algorithm;
+    const cls = chosen ? 'active' : '';
+    if (tr.className !== cls) tr.className = cls;
+    const title = chosen
+      ? 'The readouts, the note and the plots follow this run, drawn on top (choose it again: every run alike, the readouts follow the first)'
+      : 'Follow this run: the readouts, the note and the plots show it, and it is drawn on top';
+    if (tr.title !== title) tr.title = title;
+    const button = tr.querySelector('button.follow');
+    if (button && button.getAttribute('aria-pressed') !== String(chosen)) button.setAttribute('aria-pressed', String(chosen));
   }
   const mu = outcomes.munav;
   const bugs = [outcomes['bug2-left'], outcomes['bug2-right']].filter(Boolean);
@@ -292,6 +334,31 @@ function updateCompare(app) {
   if (final && !allReached) note = ' (not every run reached the goal; the paper counts reached runs only)';
   setText(omega, `Ω = steps(µNav) / mean steps(Bug2 left, Bug2 right) = ${mu.steps} / ${fmtNum(mean)} = ${Number.isFinite(value) ? value.toFixed(3) : '–'}${note}`);
   setData(omega, 'omega', Number.isFinite(value) ? String(value) : '');
+}
+
+/**
+ * Compare mode's line over the readouts: which run they, the note and the
+ * plots follow (in its colour and dash), and how to choose another. A
+ * polite live region: it changes only when the user chooses.
+ */
+function updateFollows(app) {
+  const el = $('follows');
+  if (!el) return;
+  const { state, runner } = app;
+  const run = followedRun(app);
+  el.hidden = !state.compare || !run;
+  if (el.hidden) return;
+  const chosen = state.focusRun === run.algorithm;
+  const sig = `${run.algorithm}:${run.color}:${run.dash}:${chosen}:${runner.runs.length}`;
+  if (el.dataset.sig === sig) return;
+  el.dataset.sig = sig;
+  el.dataset.algorithm = run.algorithm;
+  const name = document.createElement('b');
+  name.textContent = ALGORITHM_NAMES[run.algorithm] ?? run.algorithm;
+  el.replaceChildren(
+    'Readouts, note and plots follow ', lineSwatch(run.color, run.dash), ' ', name,
+    chosen ? ' (chosen in the table; choose it again to show every run alike).' : ' (the first run): choose another run in the table below.',
+  );
 }
 
 /** A short line in a run's colour and dash pattern: the compare legend's key. */

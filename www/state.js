@@ -8,7 +8,7 @@
 import { errorMessage } from './wasm.js';
 import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
-import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
+import { updateReadouts, updateButtons, showMessage, clearError, followedRun } from './readouts.js';
 
 /** The algorithms, in shortcut order (1–9, then 0); `munav-paper` is µNav exactly as published. */
 export const ALGORITHMS = [
@@ -38,7 +38,7 @@ export function createState(mod) {
     compare: false,
     /** The algorithms compare mode runs, in ALGORITHMS order. */
     compareSet: [...COMPARE_DEFAULT],
-    /** The compared algorithm whose outcome row was clicked (drawn on top), or null. */
+    /** The compared algorithm whose outcome row was chosen (drawn on top, followed by the readouts and plots), or null. */
     focusRun: null,
     /** Sample of the primary run the timeline shows (replay), or null for the live state. */
     replay: null,
@@ -87,9 +87,9 @@ export function applyFocus(app) {
   app.state.dirty = true;
 }
 
-/** The first run (the one the readouts and plots follow), or null. */
+/** The run the readouts, plots and timeline follow (compare mode: the one chosen in the table, else the first), or null. */
 export function primaryRun(app) {
-  return app.runner.runs[0] ?? null;
+  return followedRun(app) ?? null;
 }
 
 /** Rebuilds every run from the state; throws (runs untouched) on refusal. */
@@ -214,7 +214,8 @@ export function fitView(app) {
 /** Samples U for the heat map when the obstacles or ρmax changed. */
 export function refreshField(app) {
   const { state } = app;
-  const run = primaryRun(app);
+  // The first run's: the heat map is of the world (with µNav's ρmax), whichever run the readouts follow.
+  const run = app.runner.runs[0];
   if (!run || !state.overlays.heat) return;
   // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
   if (app.editor?.liveDragging()) return;

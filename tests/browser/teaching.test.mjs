@@ -197,6 +197,75 @@ test('compare mode: µNav as published beside µNav, distinct keys, "compare" in
   await context.close();
 });
 
+test('compare mode: the readouts, the note, the plots and the timeline follow the run chosen in the table (click, or Space / Enter on its name), and say which', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.click('[data-testid="compare"]');
+  await fullSpeed(page);
+  await runToEnd(page);
+  const shown = () => page.evaluate(() => {
+    const q = (id) => document.querySelector(`[data-testid="${id}"]`);
+    return {
+      follows: q('follows').dataset.algorithm,
+      followsText: q('follows').textContent,
+      visible: !q('follows').hidden,
+      readout: [...q('readout').querySelectorAll('[data-explain]')].map((e) => e.dataset.explain),
+      note: q('explain-now').textContent,
+      plots: [...document.querySelectorAll('.plots .u-title')].map((e) => e.textContent).join(' | '),
+      max: Number(q('timeline').max),
+      time: q('timeline-label').textContent,
+      pressed: [...document.querySelectorAll('[data-testid="compare-table"] button.follow')].map((b) => `${b.dataset.testid}:${b.getAttribute('aria-pressed')}`),
+    };
+  });
+  const steps = Object.fromEntries(await page.$$eval('[data-testid="compare-table"] tbody tr', (trs) => trs.map((tr) => [tr.dataset.algorithm, Number(tr.cells[3].textContent)])));
+  const first = await shown();
+  assert.ok(first.visible);
+  assert.equal(first.follows, 'munav');
+  assert.match(first.followsText, /follow.*µNav \(the first run\)/);
+  assert.ok(first.readout.includes('alpha_hat'), 'µNav\'s readout');
+  assert.match(first.plots, /α̂/);
+  assert.match(first.note, /µNav/);
+
+  await page.click('[data-testid="outcome-bug2-right"]');
+  const bug = await shown();
+  assert.equal(bug.follows, 'bug2-right');
+  assert.match(bug.followsText, /Bug2 right \(chosen/);
+  assert.ok(!bug.readout.includes('alpha_hat') && bug.readout.includes('goal_distance'), `Bug2's own readout: ${bug.readout}`);
+  assert.match(bug.note, /Bug2/);
+  assert.doesNotMatch(bug.plots, /α̂/);
+  assert.notEqual(bug.max, first.max, 'the timeline is the followed run\'s recording');
+  assert.ok(bug.pressed.includes('follow-bug2-right:true') && bug.pressed.filter((p) => p.endsWith(':true')).length === 1, bug.pressed.join());
+  assert.ok(steps['bug2-right'] !== steps.munav, 'the two runs differ, so the test tells them apart');
+
+  // The keyboard: the run's name is a toggle button; Space chooses, Enter again goes back to the first run; the focus stays on it.
+  await page.focus('[data-testid="follow-apf"]');
+  await page.keyboard.press('Space');
+  const apf = await shown();
+  assert.equal(apf.follows, 'apf');
+  assert.equal(await page.evaluate(() => document.activeElement.dataset.testid), 'follow-apf');
+  assert.equal(await page.getAttribute('[data-testid="outcome-apf"]', 'class'), 'active');
+  assert.equal(await page.getAttribute('[data-testid="status"]', 'data-phase'), 'finished', 'Space on the button did not start the runs again');
+  await page.keyboard.press('Enter');
+  assert.equal((await shown()).follows, 'munav');
+  assert.equal(await page.evaluate(() => document.activeElement.dataset.testid), 'follow-apf');
+
+  // A replay stays at the same step when another run is chosen.
+  await page.$eval('[data-testid="timeline"]', (tl) => {
+    tl.value = String(Math.floor(Number(tl.max) / 2));
+    tl.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  const before = (await shown()).time;
+  await page.click('[data-testid="outcome-bug2-left"]');
+  const after = await shown();
+  const t = (text) => Number(/t = ([\d.]+)/.exec(text)[1]);
+  assert.ok(Math.abs(t(after.time) - t(before)) < 0.5, `replay at ${before}, then ${after.time}`);
+  assert.match(after.time, /replay/);
+  await shot(page, 'teaching-compare-follow');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('phone width: tabs between world, plots and settings; start and goal grabbed by a finger 18 px off', async () => {
   const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
