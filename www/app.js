@@ -170,6 +170,12 @@ function createApp(mod) {
       syncMotionPanel(app);
     },
     message: (text, kind) => showMessage(app, text, kind),
+    // What the keyboard selected, moved or deleted, for screen readers (a polite live region).
+    announce: (text) => {
+      const el = document.getElementById('world-live');
+      // The same words again (the same obstacle reached twice) are still read: a no-break space toggles at the end.
+      if (el) el.textContent = el.textContent === text ? `${text}\u00a0` : text;
+    },
     // Live mode: edits made while a run plays or after it ended start it over and keep it playing.
     live: () => app.runner.phase === Phase.RUNNING || app.runner.phase === Phase.FINISHED,
     resume: () => app.runner.play(),

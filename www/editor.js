@@ -19,6 +19,13 @@
 // obstacle's body moves it in the running world with each pointer delta
 // (no restart; dynamic.js), and Shift-dragging a robot (also while paused)
 // carries it. Hit tests use the obstacles where they are drawn now.
+//
+// Keyboard: the canvas is focusable; while it has the focus, Tab and
+// Shift+Tab select the obstacles one after another (in the world's order,
+// the view panned to show each), so arrows, Delete and the clipboard keys
+// act on one obstacle without a pointer. Past the last (or the first), or
+// after Esc, Tab leaves the canvas as usual. What is selected, moved or
+// deleted is said through `host.announce` (a polite live region).
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
 import { clearCellsAt } from './grid.js';
@@ -32,7 +39,7 @@ import {
 
 /** The tools, their keyboard shortcuts and labels (also used by the help overlay). */
 export const TOOLS = [
-  { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
+  { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), or Tab through the obstacles on the focused canvas; drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
   { id: 'paint', key: 'b', label: 'Paint cells', hint: 'drag to paint wall cells; a drag that starts on a painted cell erases' },
   { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other' },
   { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last' },
@@ -68,6 +75,8 @@ const ROTATE_SNAP = Math.PI / 12;
 const ROBOT_CLEARANCE = 1.05;
 
 const ORANGE = '#f39c12';
+/** The keyboard focus ring around the selected obstacles (the page's accent). */
+const FOCUS_RING = '#1f6fd1';
 const RED = '#d7301f';
 
 export class Editor {
@@ -109,6 +118,10 @@ export class Editor {
     this.spaceHeld = false;
     /** The paint cell under the pointer (for the hover outline), or null. */
     this.hoverCell = null;
+    /** Esc was pressed on the focused canvas: the next Tab leaves it instead of selecting. */
+    this.tabOut = false;
+    /** After a keyboard delete: the index Tab goes on from (the next obstacle takes the deleted one's place), or null. */
+    this.tabFrom = null;
     /** The painted cells of the last obstacle list asked about: {obstacles, cell, cells}. */
     this.paintCache = null;
     this.listen();
@@ -139,6 +152,14 @@ export class Editor {
       this.host.redraw();
     }, { passive: false });
     c.addEventListener('contextmenu', (e) => e.preventDefault());
+    c.addEventListener('focus', () => {
+      this.tabOut = false;
+      const n = this.host.scenario()?.obstacles?.length ?? 0;
+      const sel = this.selection >= 0 ? ` ${this.describe(this.selection)} is selected.` : '';
+      this.host.announce?.(`World editor, ${n} obstacle${n === 1 ? '' : 's'}.${sel} Tab and Shift+Tab select them in turn; arrows move the selection, Delete removes it, Esc clears it (then Tab leaves).`);
+      this.host.redraw();
+    });
+    c.addEventListener('blur', () => this.host.redraw());
   }
 
   // ---- tools and settings -------------------------------------------------
@@ -715,6 +736,11 @@ export class Editor {
 
   /** Escape: drop the shape being drawn, or the selection. */
   cancel() {
+    if (document.activeElement === this.canvas) {
+      // Pressed on the focused canvas: the next Tab goes on to the page.
+      this.tabOut = true;
+      if (this.selected.length && !this.drag && !this.draft) this.host.announce?.('Selection cleared. Tab leaves the world.');
+    }
     if (this.drag && this.drag.kind !== 'pinch' && this.drag.kind !== 'pan') {
       const g = this.drag;
       this.drag = null;
@@ -731,6 +757,10 @@ export class Editor {
   select(indices) {
     const list = Array.isArray(indices) ? indices : indices >= 0 ? [indices] : [];
     this.selected = [...new Set(list)].sort((a, b) => a - b);
+    if (this.selected.length) {
+      this.tabOut = false;
+      this.tabFrom = null;
+    }
     this.publish();
     this.host.selectionChanged?.(this.selected);
     this.host.redraw();
@@ -743,14 +773,86 @@ export class Editor {
 
   selectAll() {
     this.select(this.host.scenario().obstacles.map((_, i) => i));
+    const n = this.selected.length;
+    this.host.announce?.(`All ${n} obstacle${n === 1 ? '' : 's'} selected.`);
+  }
+
+  /**
+   * Tab (`back`: Shift+Tab) on the focused canvas: selects the next (previous)
+   * obstacle after (before) the selection, the first (last) when none is, and
+   * pans the view to it when it is off the screen. Returns false, having
+   * cleared the selection, when there is none further (or Esc was pressed
+   * since the canvas got the focus): the Tab then leaves the canvas.
+   */
+  cycle(back) {
+    const n = this.host.scenario().obstacles.length;
+    if (this.tabOut || !n) return false;
+    const sel = this.selected.filter((i) => i < n);
+    let next;
+    if (!sel.length && this.tabFrom != null) next = back ? this.tabFrom - 1 : this.tabFrom;
+    else if (!sel.length) next = back ? n - 1 : 0;
+    else next = back ? Math.min(...sel) - 1 : Math.max(...sel) + 1;
+    this.tabFrom = null;
+    if (next < 0 || next >= n) {
+      this.select([]);
+      return false;
+    }
+    this.select([next]);
+    this.reveal(next);
+    this.host.announce?.(`${this.describe(next)}. Arrows move it, Delete removes it.`);
+    return true;
+  }
+
+  /** Pans the view so that obstacle `i` is on the screen (centred) when it is not all on it. */
+  reveal(i) {
+    const ob = this.host.scenario().obstacles[i];
+    if (!ob) return;
+    const r = this.renderer;
+    const box = obstacleBox(ob);
+    const [x0, y0] = r.toScreen([box.min[0], box.max[1]]);
+    const [x1, y1] = r.toScreen([box.max[0], box.min[1]]);
+    if (x0 >= 0 && y0 >= 0 && x1 <= r.width && y1 <= r.height) return;
+    const [sx, sy] = r.toScreen([(box.min[0] + box.max[0]) / 2, (box.min[1] + box.max[1]) / 2]);
+    r.pan(r.width / 2 - sx, r.height / 2 - sy);
+    this.host.redraw();
+  }
+
+  /** Obstacle `i` in words, for the live region, numbered as the panel and the refusals number it: "Obstacle 2 (3 of 12): rectangle 2 × 1 m, centre (4, 5)". */
+  describe(i) {
+    const obstacles = this.host.scenario().obstacles;
+    const ob = obstacles[i];
+    if (!ob) return '';
+    const m = (v) => String(Math.round(v * 100) / 100);
+    const box = obstacleBox(ob);
+    const w = box.max[0] - box.min[0];
+    const h = box.max[1] - box.min[1];
+    const centre = `centre (${m((box.min[0] + box.max[0]) / 2)}, ${m((box.min[1] + box.max[1]) / 2)})`;
+    let what;
+    switch (ob.type) {
+      case 'rect': what = `rectangle ${m(w)} × ${m(h)} m, ${centre}`; break;
+      case 'circle': what = `circle of radius ${m(ob.radius)} m, centre (${m(ob.center[0])}, ${m(ob.center[1])})`; break;
+      case 'polygon': what = `polygon of ${ob.points.length} vertices, ${m(w)} × ${m(h)} m, ${centre}`; break;
+      case 'wall': what = `wall of ${ob.points.length} points, ${m(ob.thickness)} m thick, ${m(w)} × ${m(h)} m, ${centre}`; break;
+      case 'grid': what = `grid of ${ob.width} × ${ob.height} cells of ${m(ob.resolution)} m, ${centre}`; break;
+      default: what = `${ob.type}, ${centre}`;
+    }
+    const moving = ob.motion ? `, moving (${ob.motion.type ?? 'motion'})` : '';
+    return `Obstacle ${i} (${i + 1} of ${obstacles.length}): ${what}${moving}`;
   }
 
   deleteSelection() {
     const obstacles = this.host.scenario().obstacles;
     const set = new Set(this.selected.filter((i) => i < obstacles.length));
     if (!set.size) return;
+    const one = set.size === 1 ? [...set][0] : -1;
     this.select([]);
-    this.propose(obstacles.filter((_, i) => !set.has(i)));
+    if (this.propose(obstacles.filter((_, i) => !set.has(i)))) {
+      const left = obstacles.length - set.size;
+      const what = one >= 0 ? `Obstacle ${one}` : `${set.size} obstacles`;
+      // The next Tab selects the obstacle that took its place.
+      this.tabFrom = one >= 0 ? one : null;
+      this.host.announce?.(`${what} deleted; ${left} left.`);
+    }
   }
 
   copy() {
@@ -798,12 +900,19 @@ export class Editor {
     const set = new Set(this.selected.filter((i) => i < obstacles.length));
     if (!set.size) return false;
     const next = obstacles.map((ob, i) => (set.has(i) ? translateObstacle(ob, dx, dy) : ob));
+    let moved = false;
     if (repeat && this.lastNudge === this.undoStack.length) {
-      this.host.setObstacles(next);
+      moved = this.host.setObstacles(next);
     } else if (this.propose(next)) {
       this.lastNudge = this.undoStack.length;
+      moved = true;
     }
     if (this.host.live?.()) this.host.resume?.();
+    if (moved) {
+      const box = groupBox(this.selectedObstacles());
+      const m = (v) => String(Math.round(v * 100) / 100);
+      this.host.announce?.(`Moved; centre (${m((box.min[0] + box.max[0]) / 2)}, ${m((box.min[1] + box.max[1]) / 2)}).`);
+    }
     return true;
   }
 
@@ -832,6 +941,8 @@ export class Editor {
       }
     }
     if (mod1 || e.altKey) return false;
+    // Tab on the focused canvas goes through the obstacles (false: it leaves the canvas).
+    if (key === 'Tab' && document.activeElement === this.canvas) return this.cycle(e.shiftKey);
     if (key === 'Delete' || key === 'Backspace') {
       if (this.tool === 'polygon' && this.popDraftVertex()) return true;
       this.deleteSelection();
@@ -1058,6 +1169,17 @@ export class Editor {
     const obs = this.selectedObstacles();
     if (!obs.length) return;
     ctx.save();
+    // Reached with the keyboard: a focus ring around each selected obstacle, so the selection is found at a glance.
+    if (document.activeElement === this.canvas && this.canvas.matches(':focus-visible')) {
+      ctx.strokeStyle = FOCUS_RING;
+      ctx.lineWidth = 3;
+      for (const ob of obs) {
+        const b = obstacleBox(ob);
+        const [x0, y0] = r.toScreen([b.min[0], b.max[1]]);
+        const [x1, y1] = r.toScreen([b.max[0], b.min[1]]);
+        ctx.strokeRect(x0 - 6, y0 - 6, x1 - x0 + 12, y1 - y0 + 12);
+      }
+    }
     ctx.strokeStyle = ORANGE;
     ctx.lineWidth = 2;
     ctx.setLineDash([5, 4]);

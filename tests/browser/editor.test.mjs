@@ -431,3 +431,84 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the keyboard alone selects one obstacle: Tab onto the canvas, Tab / Shift+Tab through the obstacles with a focus ring, arrows move it, Delete removes it; said in a live region', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  // Save JSON clicked from script (a pointer's click would take the focus off the canvas).
+  const saved = async () => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.$eval('[data-testid="save"]', (b) => b.click())]);
+    return JSON.parse(await readFile(await dl.path(), 'utf8'));
+  };
+  const before = (await saved()).obstacles;
+  assert.equal(before.length, 3);
+  const live = () => page.textContent('[data-testid="world-live"]');
+  const selected = () => page.getAttribute(world, 'data-selected');
+  const focused = () => page.evaluate(() => document.activeElement?.dataset.testid ?? document.activeElement?.id);
+  // From the control before it, Tab reaches the canvas (nothing selected yet: the live region says how to go on).
+  await page.focus('[data-testid="compare"]');
+  await page.keyboard.press('Tab');
+  assert.equal(await focused(), 'world');
+  assert.equal(await selected(), '0');
+  assert.match(await live(), /3 obstacles.*Tab/);
+  // The canvas shows its focus (an outline).
+  assert.notEqual(await page.$eval(world, (c) => getComputedStyle(c).outlineStyle), 'none');
+  const blank = await page.locator(world).screenshot();
+  await page.keyboard.press('Tab');
+  assert.equal(await focused(), 'world', 'Tab stays on the canvas while there are obstacles to go through');
+  assert.equal(await selected(), '1');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 0: rect');
+  assert.match(await live(), /^Obstacle 0 \(1 of 3\): rectangle 1\.5 × 3 m/);
+  // The focus ring (the accent blue, #1f6fd1) around the selected obstacle: pixels that were not there before.
+  const ringed = await page.locator(world).screenshot();
+  const blue = async (png) => page.evaluate(async (b64) => {
+    const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+    const c = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
+    c.drawImage(bmp, 0, 0);
+    const d = c.getImageData(6, 6, bmp.width - 12, bmp.height - 12).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 31) < 25 && Math.abs(d[i + 1] - 111) < 25 && Math.abs(d[i + 2] - 209) < 25) n += 1;
+    return n;
+  }, png.toString('base64'));
+  const ring = (await blue(ringed)) - (await blue(blank));
+  assert.ok(ring > 200, `a focus ring is drawn around the obstacle (${ring} accent pixels more)`);
+  await page.keyboard.press('Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 0: rect');
+  await page.keyboard.press('Tab');
+  // Arrows move the one obstacle chosen (0.1 m up), Delete removes it, and the next Tab takes the one after it.
+  await page.keyboard.press('ArrowUp');
+  assert.match(await live(), /Moved/);
+  let now = (await saved()).obstacles;
+  assert.ok(Math.abs(now[1].min[1] - before[1].min[1] - 0.1) < 1e-9, 'obstacle 1 moved up 0.1 m');
+  assert.deepEqual(now[0], before[0]);
+  assert.deepEqual(now[2], before[2]);
+  await page.keyboard.press('Delete');
+  assert.match(await live(), /Obstacle 1 deleted; 2 left/);
+  now = (await saved()).obstacles;
+  assert.deepEqual(now, [before[0], before[2]]);
+  await page.keyboard.press('Tab');
+  assert.deepEqual((await saved()).obstacles[1], before[2]);
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect', 'the obstacle after the deleted one');
+  // Past the last obstacle Tab leaves the canvas; Shift+Tab comes back to the last; Esc, then Tab, leaves it too.
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'world', 'no keyboard trap: Tab goes on to the page');
+  assert.equal(await selected(), '0');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await focused(), 'world');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect');
+  await page.keyboard.press('Escape');
+  assert.equal(await selected(), '0');
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'world');
+  // Undo (the toolbar's button, by keyboard) puts both edits back.
+  await page.focus('[data-testid="undo"]');
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Enter');
+  assert.deepEqual((await saved()).obstacles, before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
