@@ -20,12 +20,14 @@
 // (no restart; dynamic.js), and Shift-dragging a robot (also while paused)
 // carries it. Hit tests use the obstacles where they are drawn now.
 //
-// Keyboard: the canvas is focusable; while it has the focus, Tab and
-// Shift+Tab select the obstacles one after another (in the world's order,
-// the view panned to show each), so arrows, Delete and the clipboard keys
-// act on one obstacle without a pointer. Past the last (or the first), or
-// after Esc, Tab leaves the canvas as usual. What is selected, moved or
-// deleted is said through `host.announce` (a polite live region).
+// Keyboard: the canvas is one stop of the page's Tab order. On it, Enter
+// selects the first obstacle; while one is selected, Tab and Shift+Tab go
+// to the next and previous (in the world's order, the view panned to show
+// each), so arrows, Delete and the clipboard keys act on one obstacle
+// without a pointer. Past the last (or the first), or with nothing selected
+// (Esc clears the selection), Tab leaves the canvas as usual. What is
+// selected, moved or deleted is said through `host.announce` (a polite
+// live region).
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
 import { clearCellsAt } from './grid.js';
@@ -39,7 +41,7 @@ import {
 
 /** The tools, their keyboard shortcuts and labels (also used by the help overlay). */
 export const TOOLS = [
-  { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), or Tab through the obstacles on the focused canvas; drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
+  { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), or on the focused canvas Enter, then Tab through the obstacles; drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
   { id: 'paint', key: 'b', label: 'Paint cells', hint: 'drag to paint wall cells; a drag that starts on a painted cell erases' },
   { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other' },
   { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last' },
@@ -118,8 +120,6 @@ export class Editor {
     this.spaceHeld = false;
     /** The paint cell under the pointer (for the hover outline), or null. */
     this.hoverCell = null;
-    /** Esc was pressed on the focused canvas: the next Tab leaves it instead of selecting. */
-    this.tabOut = false;
     /** After a keyboard delete: the index Tab goes on from (the next obstacle takes the deleted one's place), or null. */
     this.tabFrom = null;
     /** The painted cells of the last obstacle list asked about: {obstacles, cell, cells}. */
@@ -153,10 +153,10 @@ export class Editor {
     }, { passive: false });
     c.addEventListener('contextmenu', (e) => e.preventDefault());
     c.addEventListener('focus', () => {
-      this.tabOut = false;
       const n = this.host.scenario()?.obstacles?.length ?? 0;
       const sel = this.selection >= 0 ? ` ${this.describe(this.selection)} is selected.` : '';
-      this.host.announce?.(`World editor, ${n} obstacle${n === 1 ? '' : 's'}.${sel} Tab and Shift+Tab select them in turn; arrows move the selection, Delete removes it, Esc clears it (then Tab leaves).`);
+      const how = n ? ' Enter selects the first, then Tab and Shift+Tab go through them; arrows move the selection, Delete removes it, Esc clears it.' : '';
+      this.host.announce?.(`World editor, ${n} obstacle${n === 1 ? '' : 's'}.${sel}${how}`);
       this.host.redraw();
     });
     c.addEventListener('blur', () => this.host.redraw());
@@ -737,8 +737,8 @@ export class Editor {
   /** Escape: drop the shape being drawn, or the selection. */
   cancel() {
     if (document.activeElement === this.canvas) {
-      // Pressed on the focused canvas: the next Tab goes on to the page.
-      this.tabOut = true;
+      // Pressed on the focused canvas: nothing selected, so the next Tab goes on to the page.
+      this.tabFrom = null;
       if (this.selected.length && !this.drag && !this.draft) this.host.announce?.('Selection cleared. Tab leaves the world.');
     }
     if (this.drag && this.drag.kind !== 'pinch' && this.drag.kind !== 'pan') {
@@ -757,10 +757,7 @@ export class Editor {
   select(indices) {
     const list = Array.isArray(indices) ? indices : indices >= 0 ? [indices] : [];
     this.selected = [...new Set(list)].sort((a, b) => a - b);
-    if (this.selected.length) {
-      this.tabOut = false;
-      this.tabFrom = null;
-    }
+    if (this.selected.length) this.tabFrom = null;
     this.publish();
     this.host.selectionChanged?.(this.selected);
     this.host.redraw();
@@ -778,19 +775,21 @@ export class Editor {
   }
 
   /**
-   * Tab (`back`: Shift+Tab) on the focused canvas: selects the next (previous)
-   * obstacle after (before) the selection, the first (last) when none is, and
-   * pans the view to it when it is off the screen. Returns false, having
-   * cleared the selection, when there is none further (or Esc was pressed
-   * since the canvas got the focus): the Tab then leaves the canvas.
+   * Tab (`back`: Shift+Tab) on the focused canvas while obstacles are
+   * selected (or one was just deleted by key): selects the next (previous)
+   * one, and pans the view to it when it is off the screen. Returns false
+   * when nothing is selected, or, having cleared the selection, when there
+   * is none further: the Tab then leaves the canvas (one stop of the page's
+   * Tab order, however many obstacles). `start`: Enter, which selects the
+   * first obstacle with nothing selected.
    */
-  cycle(back) {
+  cycle(back, start = false) {
     const n = this.host.scenario().obstacles.length;
-    if (this.tabOut || !n) return false;
     const sel = this.selected.filter((i) => i < n);
+    if (!n || (!start && !sel.length && this.tabFrom == null)) return false;
     let next;
     if (!sel.length && this.tabFrom != null) next = back ? this.tabFrom - 1 : this.tabFrom;
-    else if (!sel.length) next = back ? n - 1 : 0;
+    else if (!sel.length) next = 0;
     else next = back ? Math.min(...sel) - 1 : Math.max(...sel) + 1;
     this.tabFrom = null;
     if (next < 0 || next >= n) {
@@ -941,8 +940,9 @@ export class Editor {
       }
     }
     if (mod1 || e.altKey) return false;
-    // Tab on the focused canvas goes through the obstacles (false: it leaves the canvas).
+    // Tab on the focused canvas goes through the selected obstacles (false: it leaves the canvas); Enter starts at the first.
     if (key === 'Tab' && document.activeElement === this.canvas) return this.cycle(e.shiftKey);
+    if (key === 'Enter' && !e.shiftKey && document.activeElement === this.canvas && !this.draft && !this.selected.length) return this.cycle(false, true);
     if (key === 'Delete' || key === 'Backspace') {
       if (this.tool === 'polygon' && this.popDraftVertex()) return true;
       this.deleteSelection();

@@ -432,7 +432,7 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   await context.close();
 });
 
-test('the keyboard alone selects one obstacle: Tab onto the canvas, Tab / Shift+Tab through the obstacles with a focus ring, arrows move it, Delete removes it; said in a live region', async () => {
+test('the keyboard alone selects one obstacle: Tab onto the canvas (one stop), Enter, then Tab / Shift+Tab through the obstacles with a focus ring, arrows move it, Delete removes it; said in a live region', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await choosePreset(page, 'blocks');
@@ -451,12 +451,18 @@ test('the keyboard alone selects one obstacle: Tab onto the canvas, Tab / Shift+
   await page.keyboard.press('Tab');
   assert.equal(await focused(), 'world');
   assert.equal(await selected(), '0');
-  assert.match(await live(), /3 obstacles.*Tab/);
+  assert.match(await live(), /3 obstacles.*Enter selects the first/);
   // The canvas shows its focus (an outline).
   assert.notEqual(await page.$eval(world, (c) => getComputedStyle(c).outlineStyle), 'none');
-  const blank = await page.locator(world).screenshot();
+  // One stop of the Tab order: with nothing selected, Tab goes on past it, and Shift+Tab comes back.
   await page.keyboard.press('Tab');
-  assert.equal(await focused(), 'world', 'Tab stays on the canvas while there are obstacles to go through');
+  assert.notEqual(await focused(), 'world');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await focused(), 'world');
+  assert.equal(await selected(), '0');
+  const blank = await page.locator(world).screenshot();
+  await page.keyboard.press('Enter');
+  assert.equal(await focused(), 'world');
   assert.equal(await selected(), '1');
   assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 0: rect');
   assert.match(await live(), /^Obstacle 0 \(1 of 3\): rectangle 1\.5 × 3 m/);
@@ -492,16 +498,18 @@ test('the keyboard alone selects one obstacle: Tab onto the canvas, Tab / Shift+
   await page.keyboard.press('Tab');
   assert.deepEqual((await saved()).obstacles[1], before[2]);
   assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect', 'the obstacle after the deleted one');
-  // Past the last obstacle Tab leaves the canvas; Shift+Tab comes back to the last; Esc, then Tab, leaves it too.
+  // Past the last obstacle Tab leaves the canvas (no keyboard trap); back on it, Enter, Tab, then Esc: Tab leaves it too.
   await page.keyboard.press('Tab');
   assert.notEqual(await focused(), 'world', 'no keyboard trap: Tab goes on to the page');
   assert.equal(await selected(), '0');
   await page.keyboard.press('Shift+Tab');
   assert.equal(await focused(), 'world');
-  await page.keyboard.press('Shift+Tab');
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Tab');
   assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect');
   await page.keyboard.press('Escape');
   assert.equal(await selected(), '0');
+  assert.match(await live(), /Selection cleared/);
   await page.keyboard.press('Tab');
   assert.notEqual(await focused(), 'world');
   // Undo (the toolbar's button, by keyboard) puts both edits back.
