@@ -6,7 +6,7 @@
 
 import { errorMessage } from './wasm.js';
 import {
-  MUNAV_FIELDS, munavDefaults, parseScenarioText, encodeShare, decodeShare,
+  MUNAV_FIELDS, munavDefaults, parseScenarioText, shareBytes, shareHashLength, encodeShareBytes, decodeShare,
   saveLocal, download, trajectoryCsv, DOC_VERSION,
 } from './scenarios.js';
 import { ALGORITHMS, OVERLAYS, rebuildRuns, replaceWorld } from './state.js';
@@ -62,7 +62,7 @@ function applySettings(app, s) {
   }
 }
 
-/** Applies a whole document; on refusal everything is put back. */
+/** Applies a whole document (checked by `decodeShare` / `loadLocal`: `checkDoc`); on refusal everything is put back. */
 export function applyDoc(app, doc, source, { keepMessage = false } = {}) {
   const { state, runner } = app;
   const saved = structuredClone({
@@ -70,7 +70,7 @@ export function applyDoc(app, doc, source, { keepMessage = false } = {}) {
     preset: state.preset, speed: runner.stepsPerSecond,
   });
   applySettings(app, doc.settings ?? {});
-  if (!replaceWorld(app, doc.scenario, { fit: true, source, keepMessage })) {
+  if (!replaceWorld(app, doc.scenario, { fit: true, source, keepMessage, checked: true })) {
     Object.assign(state, { algorithm: saved.algorithm, compare: saved.compare, params: saved.params, overlays: saved.overlays, preset: saved.preset });
     runner.stepsPerSecond = saved.speed;
     syncControls(app);
@@ -116,7 +116,8 @@ export async function loadFile(app, file) {
     showMessage(app, `Refused ${file.name}: ${errorMessage(err)}. The current world is kept.`);
     return;
   }
-  if (replaceWorld(app, scenario, { fit: true, source: file.name })) {
+  // parseScenarioText checked it.
+  if (replaceWorld(app, scenario, { fit: true, source: file.name, checked: true })) {
     if (scenario.munav) {
       state.params = { ...munavDefaults(app.mod), ...scenario.munav };
       syncParamInputs(app);
@@ -162,14 +163,16 @@ export function wireFiles(app) {
     else if (files[0]) loadFile(app, files[0]);
   });
   $('share').addEventListener('click', async () => {
-    const hash = encodeShare(currentDoc(app));
-    const length = location.href.length - location.hash.length + hash.length + 1;
+    // The link's length is known from the document's bytes: a world too large for a link is refused before encoding it (a third of a second for a 4000 × 4000 map).
+    const bytes = shareBytes(currentDoc(app));
+    const length = location.href.length - location.hash.length + shareHashLength(bytes) + 1;
     if (length > SHARE_MAX_CHARS) {
       // Chromium does not open a link this long (Firefox and Safari fail sooner), so a link would not round-trip.
       showMessage(app, `No share link: this world makes a ${(length / 2 ** 20).toFixed(1)} MB link, and browsers open links of at most 2 MB. Save JSON keeps it (Load file… opens it).`);
       $('share-url').hidden = true;
       return;
     }
+    const hash = encodeShareBytes(bytes);
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     const field = $('share-url');
     field.value = location.href;

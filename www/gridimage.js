@@ -2,7 +2,7 @@
 // scaled without smoothing, so a 512 × 512 map costs one drawImage rather
 // than thousands of rectangles (render.js).
 
-import { gridBits, bitAt } from './grid.js';
+import { gridBits } from './grid.js';
 
 /** Bitmaps of grid obstacles, by obstacle object (obstacles are replaced, never mutated). */
 const images = new WeakMap();
@@ -27,16 +27,26 @@ export function gridImage(ob, colour) {
   probe.fillStyle = colour;
   probe.fillRect(0, 0, 1, 1);
   const [r, g, b] = probe.getImageData(0, 0, 1, 1).data;
-  const px = img.data;
-  for (let row = 0; row < ob.height; row++) {
-    const y = ob.height - 1 - row;
-    for (let c = 0; c < ob.width; c++) {
-      if (!bitAt(bits, ob.width, c, row)) continue;
-      const i = 4 * (y * ob.width + c);
-      px[i] = r;
-      px[i + 1] = g;
-      px[i + 2] = b;
-      px[i + 3] = 255;
+  // One 32-bit write per occupied cell (RGBA in memory order: little-endian
+  // on every platform browsers run on, checked below), found a set bit at a
+  // time, and a byte of free cells skipped at once: a 4000 × 4000 map in
+  // tens of ms, not hundreds.
+  const little = new Uint8Array(new Uint32Array([1]).buffer)[0] === 1;
+  const fill = little ? ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0 : ((r << 24) | (g << 16) | (b << 8) | 255) >>> 0;
+  const w = ob.width;
+  const cells = w * ob.height;
+  const px = new Uint32Array(img.data.buffer, img.data.byteOffset, cells);
+  const top = ob.height - 1;
+  for (let k = 0; k < bits.length; k++) {
+    let byte = bits[k];
+    while (byte !== 0) {
+      const low = byte & -byte;
+      const i = (k << 3) + 31 - Math.clz32(low);
+      byte ^= low;
+      if (i >= cells) break;
+      // Cell i is column i % w of row i / w, counted from the bottom; the image's rows run from the top.
+      const row = (i / w) | 0;
+      px[(top - row) * w + (i - row * w)] = fill;
     }
   }
   ctx.putImageData(img, 0, 0);

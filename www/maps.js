@@ -8,13 +8,93 @@
 // refused file keeps the current world. (Grid obstacles are drawn as one
 // bitmap each: gridimage.js.) The "open example map" menu loads the maps of
 // examples/maps/, which `make build` copies to www/pkg/maps/.
+//
+// The decoding runs in a worker (maps-worker.js, its own copy of the maps
+// module; on the page's thread where workers are missing or it fails), so a
+// large map does not freeze the page: a progress line over the canvas says
+// what is happening (`body[data-loading]` while it lasts), the page goes on
+// drawing and taking input, and a map chosen meanwhile supersedes it. Only
+// building the new world's Simulations stays on the page's thread (they are
+// the page's runs), after a frame that shows that step.
 
 import { errorMessage } from './wasm.js';
-import { replaceWorld } from './state.js';
+import { replaceWorld, buildSimulations } from './state.js';
 import { showMessage } from './readouts.js';
 import { buildPresetParams } from './controls.js';
 
 const MAP_EXT = /\.(map|scen|ya?ml|pgm|png)$/i;
+
+/** The maps worker and its pending calls, or `failed` once it could not run (then the page's thread decodes). */
+const worker = { w: null, seq: 0, pending: new Map(), failed: typeof Worker !== 'function' };
+
+/**
+ * `importMap` or `parseScen` (`op`) with `args`: in the maps worker, else with
+ * the page's module. Rejects with the module's refusal as an Error.
+ */
+function mapsCall(app, op, ...args) {
+  if (!worker.failed && !worker.w) {
+    try {
+      worker.w = new Worker(new URL('./maps-worker.js', import.meta.url), { type: 'module' });
+      worker.w.onmessage = (e) => {
+        const call = worker.pending.get(e.data.id);
+        if (!call) return;
+        worker.pending.delete(e.data.id);
+        if (e.data.ok) call.resolve(e.data.value);
+        else call.reject(new Error(e.data.message));
+      };
+      // The worker's module did not load (a 404, no module workers): the calls in flight, and all later ones, run on the page's thread.
+      worker.w.onerror = (e) => {
+        e.preventDefault?.();
+        worker.failed = true;
+        worker.w.terminate();
+        worker.w = null;
+        const calls = [...worker.pending.values()];
+        worker.pending.clear();
+        for (const call of calls) call.fallback();
+      };
+    } catch {
+      worker.failed = true;
+      worker.w = null;
+    }
+  }
+  const local = () => app.mod[op](...args);
+  if (worker.failed) return local();
+  return new Promise((resolve, reject) => {
+    const id = ++worker.seq;
+    worker.pending.set(id, { resolve, reject, fallback: () => local().then(resolve, reject) });
+    worker.w.postMessage({ id, op, args });
+  });
+}
+
+/** The map load going on (its number; a later one supersedes it). */
+let loads = 0;
+
+/** Shows a load's progress over the canvas (stays until the next message) and marks the page as loading. */
+function progress(app, text) {
+  showMessage(app, text, 'progress');
+  document.body.dataset.loading = 'map';
+}
+
+function doneLoading() {
+  delete document.body.dataset.loading;
+}
+
+/** Resolves after the next frame was drawn (so a progress line is on the screen before a long step), or after 100 ms in a background tab. */
+function nextPaint() {
+  return new Promise((resolve) => {
+    const done = () => setTimeout(resolve, 0);
+    const timer = setTimeout(resolve, 100);
+    requestAnimationFrame(() => {
+      clearTimeout(timer);
+      done();
+    });
+  });
+}
+
+/** "16.0 MB", "980 kB": a file's size. */
+function sizeText(n) {
+  return n >= 1e6 ? `${(n / 1e6).toFixed(1)} MB` : `${Math.max(1, Math.round(n / 1e3))} kB`;
+}
 
 /** Whether a drop holds map files (rather than a scenario JSON). */
 export function isMapDrop(files) {
@@ -34,16 +114,52 @@ const last = { data: null, kind: null, options: {}, name: '', problems: null, sc
 /** A file name without its directories and extension ("maps/dao/arena.map" → "arena"). */
 const stem = (name) => String(name).split(/[\\/]/).pop().replace(/\.[^.]*$/, '');
 
-/** Imports `data` of `kind` with `options` and replaces the world; false (the world kept) on refusal. */
+/**
+ * Imports `data` of `kind` with `options` and replaces the world; false (the
+ * world kept) on refusal, or when a later load superseded this one.
+ */
 async function importAndShow(app, data, kind, options, source) {
+  const token = ++loads;
+  const bytes = data.length + (options.image?.length ?? 0);
+  progress(app, `Reading ${source} (${sizeText(bytes)})…`);
   let scenario;
   try {
-    scenario = await app.mod.importMap(data, kind, options);
+    scenario = await mapsCall(app, 'importMap', data, kind, options);
   } catch (err) {
+    if (token !== loads) return false;
+    doneLoading();
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
   }
-  if (!replaceWorld(app, scenario, { fit: true, source })) return false;
+  if (token !== loads) return false;
+  const grid = scenario.obstacles?.[0];
+  const cells = grid?.width ? ` (${grid.width} × ${grid.height} cells)` : '';
+  // The runs' Simulations, one per frame (each builds the whole world on the page's thread), with the step shown.
+  let prebuilt;
+  try {
+    prebuilt = await buildSimulations(app, scenario, async (k, n) => {
+      progress(app, `Building the world of ${source}${cells}${n > 1 ? `: run ${k + 1} of ${n}` : ''}…`);
+      await nextPaint();
+      return token === loads;
+    });
+  } catch (err) {
+    if (token !== loads) return false;
+    doneLoading();
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    return false;
+  }
+  if (prebuilt && token === loads) {
+    progress(app, `Drawing ${source}${cells}…`);
+    await nextPaint();
+  }
+  if (!prebuilt || token !== loads) {
+    for (const sim of prebuilt?.sims ?? []) sim.free();
+    return false;
+  }
+  // The importer's scenario is valid by construction, and the Simulations checked it: no second, separate validation.
+  const ok = replaceWorld(app, scenario, { fit: true, source, checked: true, prebuilt });
+  doneLoading();
+  if (!ok) return false;
   // No longer a preset's world (as for a loaded scenario file).
   app.state.preset = { name: null, params: {} };
   buildPresetParams(app);
@@ -59,6 +175,7 @@ export async function loadMapFiles(app, fileList) {
   try {
     bytes = await Promise.all(files.map(async (f) => new Uint8Array(await f.arrayBuffer())));
   } catch (err) {
+    doneLoading();
     showMessage(app, `Could not read the dropped files: ${errorMessage(err)}`);
     return false;
   }
@@ -69,7 +186,7 @@ export async function loadMapFiles(app, fileList) {
   let scenState = { problems: last.problems, scenName: last.scenName, scenBytes: last.scenBytes };
   if (scen >= 0) {
     try {
-      scenState = { problems: await app.mod.parseScen(bytes[scen]), scenName: files[scen].name, scenBytes: bytes[scen] };
+      scenState = { problems: await mapsCall(app, 'parseScen', bytes[scen]), scenName: files[scen].name, scenBytes: bytes[scen] };
     } catch (err) {
       showMessage(app, `Refused ${files[scen].name}: ${errorMessage(err)}. The current world is kept.`);
       return false;

@@ -408,6 +408,8 @@ export function showMessage(app, text, kind = 'error') {
   el.dataset.kind = kind;
   el.hidden = false;
   clearTimeout(app.state.messageTimer);
+  // A long load's progress stays until the load's own next message.
+  if (kind === 'progress') return;
   if (kind !== 'error') {
     app.state.messageTimer = setTimeout(() => {
       el.hidden = true;

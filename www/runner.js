@@ -254,22 +254,30 @@ export class Runner {
   /**
    * Replaces the runs with fresh Simulations of `scenario`, one per algorithm.
    * The old Simulations are freed. Throws (keeping the old runs) when the
-   * module refuses the scenario or the parameters.
+   * module refuses the scenario or the parameters. `prebuilt`: Simulations
+   * of this scenario made beforehand ({algorithms, params, sims}, e.g. one
+   * per frame while a large map loads): used where they were made for the
+   * same algorithm and parameters, else freed; the runner owns them.
    */
-  load(scenario, algorithms, params) {
+  load(scenario, algorithms, params, prebuilt = null) {
     const fresh = [];
     const specs = [];
+    const ready = (prebuilt?.sims ?? []).slice();
+    const usable = (k, algorithm) => prebuilt && prebuilt.algorithms[k] === algorithm && prebuilt.params === params && ready[k];
     try {
-      for (const algorithm of algorithms) {
+      for (const [k, algorithm] of algorithms.entries()) {
         const mu = algorithm === 'munav' || algorithm === 'munav-paper';
-        const sim = new this.mod.Simulation(scenario, algorithm, mu ? params : undefined);
+        const sim = usable(k, algorithm) ? ready[k] : new this.mod.Simulation(scenario, algorithm, mu ? params : undefined);
+        if (sim === ready[k]) ready[k] = null;
         fresh.push({ algorithm, color: RUN_COLORS[algorithm] ?? '#333', dash: RUN_DASH[algorithm] ?? [], sim });
         specs.push({ scenario, algorithm, params: mu ? params : undefined });
       }
     } catch (err) {
       for (const run of fresh) run.sim.free();
+      for (const sim of ready) sim?.free();
       throw err;
     }
+    for (const sim of ready) sim?.free();
     this.freeRuns();
     // In the worker (when there is one and nothing in the world moves by itself): these Simulations become the shadows.
     const wasRemote = this.remote;

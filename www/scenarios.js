@@ -84,7 +84,21 @@ function base64UrlToBytes(text) {
 
 /** The URL hash (without '#') carrying a document: `s=` + base64url(JSON). */
 export function encodeShare(doc) {
-  return `s=${bytesToBase64Url(new TextEncoder().encode(JSON.stringify(doc)))}`;
+  return encodeShareBytes(shareBytes(doc));
+}
+
+/** A document's JSON as UTF-8: what a share link carries (`encodeShareBytes` makes the hash). */
+export function shareBytes(doc) {
+  return new TextEncoder().encode(JSON.stringify(doc));
+}
+
+/** The length of the hash `encodeShareBytes(bytes)` makes, without making it (unpadded base64: 4 characters per 3 bytes). */
+export function shareHashLength(bytes) {
+  return 2 + Math.ceil((bytes.length * 4) / 3);
+}
+
+export function encodeShareBytes(bytes) {
+  return `s=${bytesToBase64Url(bytes)}`;
 }
 
 /**

@@ -92,10 +92,38 @@ export function primaryRun(app) {
   return followedRun(app) ?? null;
 }
 
-/** Rebuilds every run from the state; throws (runs untouched) on refusal. */
-export function rebuildRuns(app, scenario = app.state.scenario) {
-  app.runner.load(scenario, algorithms(app), app.state.params);
+/** Rebuilds every run from the state; throws (runs untouched) on refusal. `prebuilt`: see `buildSimulations`. */
+export function rebuildRuns(app, scenario = app.state.scenario, prebuilt = null) {
+  app.runner.load(scenario, algorithms(app), app.state.params, prebuilt);
   afterRebuild(app);
+}
+
+/**
+ * The Simulations the runs of `scenario` will need, made one at a time:
+ * `before(k, n)` is awaited before the k-th of n (e.g. to show progress and
+ * let a frame be drawn: on a 4000 × 4000 map each takes most of a second of
+ * the page's thread) and may answer false to give up (they are freed; null
+ * is returned). Throws, having freed them, when the module refuses. The
+ * result goes to `replaceWorld`'s `prebuilt`.
+ */
+export async function buildSimulations(app, scenario, before) {
+  const list = algorithms(app);
+  const params = app.state.params;
+  const sims = [];
+  try {
+    for (const [k, algorithm] of list.entries()) {
+      if ((await before(k, list.length)) === false) {
+        for (const sim of sims) sim.free();
+        return null;
+      }
+      const mu = algorithm === 'munav' || algorithm === 'munav-paper';
+      sims.push(new app.mod.Simulation(scenario, algorithm, mu ? params : undefined));
+    }
+  } catch (err) {
+    for (const sim of sims) sim.free();
+    throw err;
+  }
+  return { algorithms: list, params, sims };
 }
 
 /** Rebuilds the runs, showing a refusal instead of throwing; persists the settings. */
@@ -161,18 +189,24 @@ export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) 
 /**
  * A different world (preset, file, link, undo): validated, then runs rebuilt.
  * `keepMessage` leaves a message on screen that a success would clear.
+ * `checked`: the scenario was validated already (a file, a link, local
+ * storage) or made by the module's importer, so the list of its problems is
+ * not asked for again (on a 4000 × 4000 map that is most of a second; the
+ * Simulations still check it, and a refusal keeps the world as before).
+ * `prebuilt`: the runs' Simulations made already (`buildSimulations`).
  */
-export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false } = {}) {
+export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false, checked = false, prebuilt = null } = {}) {
   const { state } = app;
-  const problems = scenarioProblems(app.mod, scenario);
+  const problems = checked ? [] : scenarioProblems(app.mod, scenario);
   if (problems.length) {
+    for (const sim of prebuilt?.sims ?? []) sim.free();
     showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`);
     return false;
   }
   const old = state.scenario;
   state.scenario = structuredClone(scenario);
   try {
-    rebuildRuns(app);
+    rebuildRuns(app, state.scenario, prebuilt);
   } catch (err) {
     state.scenario = old;
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);

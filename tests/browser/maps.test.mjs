@@ -58,10 +58,10 @@ test('a dropped .map with its .scen offers the problems; ROS yaml + pgm loads', 
   const pick = page.locator('[data-testid="scen-pick"]');
   await pick.waitFor({ state: 'visible' });
   assert.equal(await pick.locator('option').count(), 24);
-  await page.waitForFunction(() => /problem 0 of office\.scen/.test(document.querySelector('[data-testid="message"]').textContent));
+  await page.waitForFunction(() => /Loaded office\.map, problem 0 of office\.scen/.test(document.querySelector('[data-testid="message"]').textContent));
   const goal0 = await page.getAttribute(world, 'data-goal');
   await pick.selectOption('5');
-  await page.waitForFunction(() => /problem 5 of office\.scen/.test(document.querySelector('[data-testid="message"]').textContent));
+  await page.waitForFunction(() => /Loaded office\.map, problem 5 of office\.scen/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.notEqual(await page.getAttribute(world, 'data-goal'), goal0, 'problem 5 has its own goal');
   await shot(page, 'maps-office-scen');
 
@@ -88,7 +88,11 @@ test('a bad map is refused with a one-line message and the world is kept', async
   ];
   for (const [name, text, expected] of bad) {
     await drop(page, [{ name, bytes: [...Buffer.from(text)] }]);
-    await page.waitForFunction((n) => document.querySelector('[data-testid="message"]').textContent.includes(n), name);
+    // The load's own message, not its progress line ("Reading wide.map…").
+    await page.waitForFunction((n) => {
+      const box = document.querySelector('[data-testid="message"]');
+      return box.textContent.includes(n) && box.dataset.kind !== 'progress';
+    }, name);
     const m = await message(page);
     assert.match(m, expected);
     assert.match(m, /current world is kept/);
@@ -128,10 +132,10 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await demoReady(page);
   const pick = page.locator('[data-testid="scen-pick"]');
   await drop(page, [own('tiny.map', TINY_MAP), own('tiny.scen', TINY_SCEN)]);
-  await untilMessage(page, /problem 0 of tiny\.scen/);
+  await untilMessage(page, /Loaded tiny\.map, problem 0 of tiny\.scen/);
   assert.equal(await pick.locator('option').count(), 3);
   await pick.selectOption('1');
-  await untilMessage(page, /problem 1 of tiny\.scen/);
+  await untilMessage(page, /Loaded tiny\.map, problem 1 of tiny\.scen/);
   const goal1 = await page.getAttribute(world, 'data-goal');
 
   // A refused map: world, picker and the map the picker's problems go to stay.
@@ -192,5 +196,84 @@ test('the Load button, reached with the keyboard, loads a map with its .scen cho
   await untilMessage(page, /Loaded plain\.json/);
   assert.equal(await page.getAttribute(world, 'data-obstacles'), '0');
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** A `size × size` P5 picture of rooms (`room` px, 3 px walls with doors): a large map of our own, for the load's timing. */
+function roomsPgm(size, room = 40) {
+  const head = Buffer.from(`P5\n${size} ${size}\n255\n`);
+  const px = Buffer.alloc(size * size, 254);
+  for (let y = 0; y < size; y++) {
+    for (let x = 0; x < size; x++) if (x % room < 3 || y % room < 3) px[y * size + x] = 0;
+  }
+  for (let y0 = 0; y0 < size; y0 += room) {
+    for (let x0 = 0; x0 < size; x0 += room) {
+      for (let k = 12; k < 20 && y0 + k < size && x0 + k < size; k++) {
+        for (let t = 0; t < 3; t++) {
+          px[(y0 + k) * size + x0 + t] = 254;
+          px[(y0 + t) * size + x0 + k] = 254;
+        }
+      }
+    }
+  }
+  return Buffer.concat([head, px]);
+}
+
+test('a 4000 × 4000 map loads without freezing the page: decoded in a worker, its progress shown, frames drawn meanwhile; a map chosen meanwhile wins', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Every message shown, and every animation frame, with its time.
+  await page.evaluate(() => {
+    window.seen = [];
+    window.frames = [];
+    const box = document.querySelector('[data-testid="message"]');
+    new MutationObserver(() => window.seen.push([performance.now(), box.textContent, document.body.dataset.loading ?? ''])).observe(box, { childList: true, characterData: true, subtree: true });
+    const tick = (t) => {
+      window.frames.push(t);
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const big = roomsPgm(4000);
+  await page.setInputFiles('[data-testid="load"]', { name: 'big.pgm', mimeType: 'image/x-portable-graymap', buffer: big });
+  await untilMessage(page, /Loaded big\.pgm: 4000 × 4000 cells/);
+  const { seen, frames } = await page.evaluate(() => ({ seen: window.seen, frames: window.frames }));
+  const at = (re) => seen.find(([, text]) => re.test(text));
+  const reading = at(/^Reading big\.pgm \(16\.0 MB\)…$/);
+  const building = at(/^Building the world of big\.pgm \(4000 × 4000 cells\)…$/);
+  assert.ok(reading && building && at(/^Drawing big\.pgm/), `the load says what it is doing: ${seen.map((s) => s[1]).join(' | ')}`);
+  assert.equal(reading[2], 'map', 'body[data-loading] while it loads');
+  assert.equal(await page.evaluate(() => document.body.dataset.loading ?? null), null, 'and not after');
+  // While the worker decodes the map, the page goes on drawing frames.
+  const during = frames.filter((t) => t > reading[0] && t < building[0]);
+  const gaps = during.slice(1).map((t, k) => t - during[k]);
+  assert.ok(building[0] - reading[0] > 200, `decoding took ${Math.round(building[0] - reading[0])} ms`);
+  assert.ok(during.length >= 5, `${during.length} frames drawn in the ${Math.round(building[0] - reading[0])} ms of decoding`);
+  assert.ok(Math.max(...gaps) < 1000, `the longest frame while decoding took ${Math.round(Math.max(...gaps))} ms`);
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '1');
+
+  // A map chosen while another is still being read wins: the first one's result is dropped when it comes.
+  await page.setInputFiles('[data-testid="load"]', { name: 'big2.pgm', mimeType: 'image/x-portable-graymap', buffer: big });
+  await untilMessage(page, /^Reading big2\.pgm/);
+  await drop(page, [own('other.map', OTHER_MAP)]);
+  await untilMessage(page, /Loaded other\.map/);
+  await page.waitForTimeout(300);
+  assert.match(await message(page), /Loaded other\.map/);
+  assert.ok(!(await page.evaluate(() => window.seen.some(([, text]) => /Loaded big2/.test(text)))), 'the superseded map is not loaded');
+  assert.equal(await page.evaluate(() => document.body.dataset.loading ?? null), null);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('without the maps worker (blocked), a map is decoded on the page\'s thread and loads as before', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html', undefined, {
+    prepare: (ctx) => ctx.route('**/maps-worker.js', (route) => route.fulfill({ status: 404, body: 'gone' })),
+  });
+  await demoReady(page);
+  await drop(page, [own('tiny.map', TINY_MAP), own('tiny.scen', TINY_SCEN)]);
+  await untilMessage(page, /Loaded tiny\.map, problem 0 of tiny\.scen/);
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '1');
+  assert.equal(await page.locator('[data-testid="scen-pick"] option').count(), 3);
+  assert.deepEqual(errors.filter((e) => !/maps-worker|404/.test(e)), []);
   await context.close();
 });

@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { contour, hitsObstacle, obstacleAt, translateObstacle, rotate, sceneBox } from '../../www/geometry.js';
 import { Runner, Phase, sliderToSpeed, speedToSlider, SPEED_MAX, achievedLabel } from '../../www/runner.js';
-import { encodeShare, decodeShare, scenarioProblems, DOC_VERSION } from '../../www/scenarios.js';
+import { encodeShare, decodeShare, scenarioProblems, DOC_VERSION, shareBytes, shareHashLength } from '../../www/scenarios.js';
 
 test('hit tests of the four obstacle types', () => {
   const rect = { type: 'rect', min: [0, 0], max: [2, 1] };
@@ -188,6 +188,11 @@ test('share links round-trip unicode and refuse damaged data', () => {
   const doc = { v: DOC_VERSION, scenario: { version: 1, start: [0, 0], goal: [1, 2], note: 'µNav → ✓' }, settings: { algorithm: 'munav' } };
   const hash = encodeShare(doc);
   assert.match(hash, /^s=[A-Za-z0-9_-]+$/);
+  // Share refuses an overlong link from the length alone, before encoding: it is exact for every remainder of the byte count by 3.
+  for (const note of ['', 'a', 'ab', 'abc', 'µ', '✓✓', 'x'.repeat(1001)]) {
+    const d = { ...doc, scenario: { ...doc.scenario, note } };
+    assert.equal(shareHashLength(shareBytes(d)), encodeShare(d).length, JSON.stringify(note));
+  }
   assert.deepEqual(decodeShare(mod, `#${hash}`), doc);
   assert.equal(decodeShare(mod, ''), null);
   assert.equal(decodeShare(mod, '#other=1'), null);
