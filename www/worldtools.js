@@ -88,17 +88,30 @@ function wireMaze(app) {
     input.dataset.testid = `maze-${p.name}`;
     label.append(`${f.label} `, input);
     box.append(label);
-    inputs[p.name] = { input, p };
+    inputs[p.name] = { input, p, label: f.label.replace(/ \(.*\)$/, '') };
+    input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
   }
   $('maze-generate').addEventListener('click', () => {
     const params = {};
-    for (const [name, { input, p }] of Object.entries(inputs)) {
+    // A field out of its range is refused here, in the words the panel uses
+    // ("columns", not the preset's `maze.cols`), and marked for the keyboard and screen readers.
+    const refuse = (input, text) => {
+      input.setAttribute('aria-invalid', 'true');
+      input.focus();
+      showMessage(app, `${text} The world is kept.`);
+    };
+    for (const [name, { input, p, label }] of Object.entries(inputs)) {
       const v = Number(input.value);
-      if (input.value === '' || !Number.isFinite(v)) {
-        showMessage(app, `maze ${name}: "${input.value}" is not a number`);
+      if (input.value.trim() === '' || !Number.isFinite(v)) {
+        refuse(input, `Maze ${label}: "${input.value}" is not a number.`);
         return;
       }
-      params[name] = p.integer ? Math.round(v) : v;
+      const r = p.integer ? Math.round(v) : v;
+      if ((Number.isFinite(p.min) && r < p.min) || (Number.isFinite(p.max) && r > p.max)) {
+        refuse(input, `Maze ${label}: ${fmtNum(r)} is out of range (${fmtNum(p.min)} to ${fmtNum(p.max)}).`);
+        return;
+      }
+      params[name] = r;
       // The field shows what the maze is made with (2.5 columns are 3).
       if (Number(input.value) !== params[name]) input.value = String(params[name]);
     }

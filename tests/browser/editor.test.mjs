@@ -420,7 +420,7 @@ test('live mode: dragging the goal after a run ended re-runs at once, without pr
   await context.close();
 });
 
-test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3', async () => {
+test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3; 50 columns are refused in the field\'s own words', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await page.fill('[data-testid="maze-cols"]', '2.5');
@@ -428,6 +428,20 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   await page.waitForFunction(() => /Maze 3×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.equal(await page.inputValue('[data-testid="maze-cols"]'), '3', 'the field says 3, as the maze and its message do');
   assert.equal(await page.inputValue('[data-testid="preset-cols"]'), '3', 'and the preset panel');
+  // Out of range: refused in the panel's words ("columns", not the preset's maze.cols), the field marked and focused, the world kept.
+  const obstacles = await page.getAttribute(world, 'data-obstacles');
+  await page.fill('[data-testid="maze-cols"]', '50');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /Maze columns/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.match(await page.textContent(message), /^Maze columns: 50 is out of range \(2 to \d+\)\. The world is kept\.$/);
+  assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), 'true');
+  assert.equal(await page.evaluate(() => document.activeElement.dataset.testid), 'maze-cols');
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), obstacles);
+  await page.fill('[data-testid="maze-cols"]', '4');
+  assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), null, 'typing clears the mark');
+  await page.fill('[data-testid="maze-braid"]', '');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /Maze loops/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.deepEqual(errors, []);
   await context.close();
 });
