@@ -297,6 +297,10 @@ export class MunavSim extends HTMLElement {
           const size = `${this.renderer.width}x${this.renderer.height}`;
           if (this.scenario && size !== this.fittedSize) this.fitWorld();
           this.dirty = true;
+          // A resize clears the canvas: out of view no frame redraws it, so it
+          // would come back into view blank for a frame. Drawn now (the
+          // observer runs before the page is painted), it never shows so.
+          if (this.visible === false && this.scenario && !this.failed && this.runner?.runs.length) this.paint();
         });
         this.resizeObserver.observe(this.$('canvas.world'));
         this.visibility = new IntersectionObserver((entries) => {
@@ -395,6 +399,27 @@ export class MunavSim extends HTMLElement {
     if (this.visible === false) return;
     const stepped = r.advance(dt);
     if (!stepped && !this.dirty && r.phase !== Phase.RUNNING) return;
+    this.paint();
+    this.readoutAge += dt;
+    if (this.readoutAge > 0.1) {
+      this.readoutAge = 0;
+      this.readout();
+    }
+    this.extrasAge = (this.extrasAge ?? Infinity) + dt;
+    if (this.extrasAge > 0.25) {
+      this.extrasAge = 0;
+      this.drawExtras();
+      // Moving obstacles: the heat map of U follows them.
+      if (this.dynamic.moving() && this.overlays().heat && r.phase === Phase.RUNNING) {
+        const box = sceneBox(this.scenario);
+        this.renderer.setField(r.runs[0].sim.sampleField(box, 120, 90), box);
+      }
+    }
+  }
+
+  /** Draws the world and the runs as they are now (a frame's drawing; also a resize's while out of view). */
+  paint() {
+    const r = this.runner;
     const states = r.runs.map((run) => run.sim.state());
     const dyn = this.dynamic.prepare(this.renderer, this.scenario, r.runs, { epoch: r.epoch, states });
     this.renderer.draw({
@@ -413,21 +438,6 @@ export class MunavSim extends HTMLElement {
       trailJump: 3 * (this.scenario.robot?.speed ?? 0.5) * (this.scenario.dt ?? 0.05),
     });
     this.dirty = false;
-    this.readoutAge += dt;
-    if (this.readoutAge > 0.1) {
-      this.readoutAge = 0;
-      this.readout();
-    }
-    this.extrasAge = (this.extrasAge ?? Infinity) + dt;
-    if (this.extrasAge > 0.25) {
-      this.extrasAge = 0;
-      this.drawExtras();
-      // Moving obstacles: the heat map of U follows them.
-      if (this.dynamic.moving() && this.overlays().heat && r.phase === Phase.RUNNING) {
-        const box = sceneBox(this.scenario);
-        this.renderer.setField(r.runs[0].sim.sampleField(box, 120, 90), box);
-      }
-    }
   }
 
   /** The readout, the explain note and the plots, for the attributes that ask for them. */

@@ -357,3 +357,32 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('an element resized while scrolled out of view is drawn at its new size, so it never comes back into view blank', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html', { width: 1366, height: 900 });
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
+  // Out of view: a tall spacer above the pair, scrolled to the top.
+  await page.evaluate(() => {
+    const spacer = document.createElement('div');
+    spacer.style.height = '3000px';
+    document.querySelector('.pair').before(spacer);
+    window.scrollTo(0, 0);
+  });
+  await page.waitForFunction(() => document.getElementById('sim-a').visible === false);
+  // The page narrows (a phone turned): the canvas is resized, which clears it.
+  const before = await page.evaluate(() => document.getElementById('sim-a').renderer.width);
+  await page.setViewportSize({ width: 500, height: 900 });
+  await page.waitForFunction((w) => document.getElementById('sim-a').renderer.width !== w, before);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const drawn = await page.evaluate(() => {
+    const cv = document.getElementById('sim-a').shadowRoot.querySelector('canvas.world');
+    const d = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data;
+    let opaque = 0;
+    for (let i = 3; i < d.length; i += 16) if (d[i] > 0) opaque += 1;
+    return { opaque: opaque / (d.length / 16), width: cv.width };
+  });
+  assert.ok(drawn.opaque > 0.9, `the canvas (${drawn.width} px) holds the world while out of view: ${(drawn.opaque * 100).toFixed(0)} % drawn`);
+  assert.equal(await page.evaluate(() => document.getElementById('sim-a').visible), false, 'still out of view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
