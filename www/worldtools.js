@@ -93,25 +93,25 @@ function wireMaze(app) {
   }
   $('maze-generate').addEventListener('click', () => {
     const params = {};
-    // A field out of its range is refused here, in the words the panel uses
-    // ("columns", not the preset's `maze.cols`), and marked for the keyboard and screen readers.
+    // A refusal names the field as it reads here ("columns", "loops"), not
+    // the preset's parameter (`cols`, `braid`) the core's message would; the
+    // field is marked (aria-invalid) and focused, for the keyboard and screen readers.
     const refuse = (input, text) => {
       input.setAttribute('aria-invalid', 'true');
       input.focus();
-      showMessage(app, `${text} The world is kept.`);
+      showMessage(app, text);
     };
     for (const [name, { input, p, label }] of Object.entries(inputs)) {
       const v = Number(input.value);
-      if (input.value.trim() === '' || !Number.isFinite(v)) {
-        refuse(input, `Maze ${label}: "${input.value}" is not a number.`);
+      if (input.value === '' || !Number.isFinite(v)) {
+        refuse(input, `maze ${label}: "${input.value}" is not a number`);
         return;
       }
-      const r = p.integer ? Math.round(v) : v;
-      if ((Number.isFinite(p.min) && r < p.min) || (Number.isFinite(p.max) && r > p.max)) {
-        refuse(input, `Maze ${label}: ${fmtNum(r)} is out of range (${fmtNum(p.min)} to ${fmtNum(p.max)}).`);
+      params[name] = p.integer ? Math.round(v) : v;
+      if (!(params[name] >= p.min && params[name] <= p.max)) {
+        refuse(input, `maze ${label}: ${fmtNum(params[name])} is out of range [${p.min}, ${p.max}]`);
         return;
       }
-      params[name] = r;
       // The field shows what the maze is made with (2.5 columns are 3).
       if (Number(input.value) !== params[name]) input.value = String(params[name]);
     }

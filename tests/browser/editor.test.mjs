@@ -420,7 +420,7 @@ test('live mode: dragging the goal after a run ended re-runs at once, without pr
   await context.close();
 });
 
-test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3; 50 columns are refused in the field\'s own words', async () => {
+test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3; a refused field is marked invalid and focused', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await page.fill('[data-testid="maze-cols"]', '2.5');
@@ -428,12 +428,11 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   await page.waitForFunction(() => /Maze 3×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.equal(await page.inputValue('[data-testid="maze-cols"]'), '3', 'the field says 3, as the maze and its message do');
   assert.equal(await page.inputValue('[data-testid="preset-cols"]'), '3', 'and the preset panel');
-  // Out of range: refused in the panel's words ("columns", not the preset's maze.cols), the field marked and focused, the world kept.
+  // Out of range (the message is the next test's): the field is marked for screen readers and focused, and the world kept.
   const obstacles = await page.getAttribute(world, 'data-obstacles');
   await page.fill('[data-testid="maze-cols"]', '50');
   await page.click('[data-testid="maze-generate"]');
-  await page.waitForFunction(() => /Maze columns/.test(document.querySelector('[data-testid="message"]').textContent));
-  assert.match(await page.textContent(message), /^Maze columns: 50 is out of range \(2 to \d+\)\. The world is kept\.$/);
+  await page.waitForFunction(() => /maze columns: 50 is out of range/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), 'true');
   assert.equal(await page.evaluate(() => document.activeElement.dataset.testid), 'maze-cols');
   assert.equal(await page.getAttribute(world, 'data-obstacles'), obstacles);
@@ -441,7 +440,8 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), null, 'typing clears the mark');
   await page.fill('[data-testid="maze-braid"]', '');
   await page.click('[data-testid="maze-generate"]');
-  await page.waitForFunction(() => /Maze loops/.test(document.querySelector('[data-testid="message"]').textContent));
+  await page.waitForFunction(() => /maze loops: "" is not a number/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.equal(await page.getAttribute('[data-testid="maze-braid"]', 'aria-invalid'), 'true');
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -531,6 +531,25 @@ test('the keyboard alone selects one obstacle: Tab onto the canvas (one stop), E
   await page.keyboard.press('Enter');
   await page.keyboard.press('Enter');
   assert.deepEqual((await saved()).obstacles, before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a maze field out of its range is refused by the name the field shows, and the smallest cell makes a maze', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.fill('[data-testid="maze-cols"]', '50');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze columns: 50 is out of range \[2, 40\]/.test(document.querySelector('[data-testid="message"]').textContent));
+  await page.fill('[data-testid="maze-cols"]', '4');
+  await page.fill('[data-testid="maze-braid"]', '-1');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze loops: -1 is out of range \[0, 1\]/.test(document.querySelector('[data-testid="message"]').textContent));
+  // The cell field at its minimum with the default wall thickness: walls are thinned, not refused.
+  await page.fill('[data-testid="maze-braid"]', '0');
+  await page.fill('[data-testid="maze-cell"]', '1.25');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /Maze 4×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.deepEqual(errors, []);
   await context.close();
 });
