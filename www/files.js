@@ -145,6 +145,13 @@ function scenarioForSave(app) {
 
 /** The longest link Share puts in the address bar (characters): Chromium's limit of 2 MiB for a URL it navigates to. */
 const SHARE_MAX_CHARS = 2 * 2 ** 20;
+/**
+ * The longest link also shown (selected) in the field under the buttons: a
+ * text field given a megabyte-long value and selected took over a second of
+ * the page's thread (a 2800 × 2800 map's 1.7 MB link), and nobody copies
+ * that by hand; a longer link is in the address bar and the clipboard only.
+ */
+const SHARE_FIELD_MAX_CHARS = 64 * 1024;
 
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
@@ -175,14 +182,16 @@ export function wireFiles(app) {
     const hash = encodeShareBytes(bytes);
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     const field = $('share-url');
-    field.value = location.href;
-    field.hidden = false;
-    field.select();
+    const shown = location.href.length <= SHARE_FIELD_MAX_CHARS;
+    field.hidden = !shown;
+    field.value = shown ? location.href : '';
+    if (shown) field.select();
+    const size = shown ? '' : ` (${(location.href.length / 2 ** 20).toFixed(1)} MB)`;
     try {
       await navigator.clipboard.writeText(location.href);
-      showMessage(app, 'Share link copied to the clipboard (and in the address bar).', 'info');
+      showMessage(app, `Share link${size} copied to the clipboard (and in the address bar).`, 'info');
     } catch {
-      showMessage(app, 'Share link is in the address bar and the field below.', 'info');
+      showMessage(app, shown ? 'Share link is in the address bar and the field below.' : `Share link${size} is in the address bar (too long to show in a field).`, 'info');
     }
   });
   $('png').addEventListener('click', async () => {

@@ -357,6 +357,35 @@ test('the speed label drops the last run\'s measured rate when the run starts ov
   await context.close();
 });
 
+test('Share of a large world (a 1 MB link) puts it in the address bar, not in a selected text field, and the link opens', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // A 2000 × 2000 grid of rooms (3-cell walls every 40 cells, with doors): a 0.9 MB link.
+  const { encodeCells } = await import('../../www/grid.js');
+  const n = 2000;
+  const wall = (c, r) => (c % 40 < 3 || r % 40 < 3) && !((c % 40) >= 12 && (c % 40) < 20) && !((r % 40) >= 12 && (r % 40) < 20);
+  const scenario = {
+    version: 1, start: [20.5, 20.5], goal: [60.5, 20.5],
+    obstacles: [{ type: 'grid', origin: [0, 0], resolution: 0.1, width: n, height: n, cells: encodeCells(n, n, wall) }],
+  };
+  await page.setInputFiles('[data-testid="load"]', { name: 'rooms.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scenario)) });
+  await page.waitForFunction(() => /Loaded rooms\.json/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+  await page.click('[data-testid="share"]');
+  await page.waitForFunction(() => /Share link \(\d\.\d MB\)/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 30000 });
+  const url = page.url();
+  assert.ok(url.length > 500000 && url.length < 2 * 2 ** 20, `a ${(url.length / 2 ** 20).toFixed(2)} MB link`);
+  assert.match(await page.textContent('[data-testid="message"]'), /in the address bar/);
+  assert.equal(await page.isVisible('[data-testid="share-url"]'), false, 'not in the text field');
+  assert.equal(await page.inputValue('[data-testid="share-url"]'), '');
+  const other = await context.newPage();
+  await other.goto(url);
+  await other.waitForSelector('body[data-ready="true"]', { timeout: 60000 });
+  await other.waitForFunction(() => /Loaded the world from the share link/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+  assert.equal(await other.getAttribute('[data-testid="world"]', 'data-goal'), '60.50,20.50');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('Share refuses a link too long for a browser to open (over 2 MB) and says to save the file instead', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
