@@ -79,7 +79,10 @@ function bytesToBase64Url(bytes) {
 function base64UrlToBytes(text) {
   const b64 = text.replaceAll('-', '+').replaceAll('_', '/');
   const bin = atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
-  return Uint8Array.from(bin, (c) => c.charCodeAt(0));
+  // A plain loop: Uint8Array.from with a mapping function took 0.4 s of a 1.7 MB link's start-up.
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
 }
 
 /** The URL hash (without '#') carrying a document: `s=` + base64url(JSON). */
