@@ -626,3 +626,49 @@ fn integers_beyond_javascripts_read_as_javascript_reads_them() {
     assert_eq!(e.to_string(), f.to_string());
     assert!(e.to_string().contains("floating point"), "{e}");
 }
+
+/// Inside `bounds` a message names the field with the dotted path every
+/// other object has (`bounds.min[1]`, as `events[0].when.enter.min[1]`),
+/// and a point with too many numbers says what it must be, as one with too
+/// few does. Were `bounds: min[1]: …` and `start: invalid length 3,
+/// expected fewer elements in array` (serde's old wording, kept by the
+/// hand reader; seen in a sweep of mutated scenarios).
+#[test]
+fn bounds_and_points_are_named_as_every_field() {
+    let read = |extra: &str| {
+        let text = format!(r#"{{"version": 1, "start": [0, 0], "goal": [1, 1], {extra}}}"#);
+        Scenario::from_json(&text).expect_err(extra).to_string()
+    };
+    for (extra, message) in [
+        (
+            r#""bounds": {"min": [0, "q"], "max": [2, 2]}"#,
+            r#"bounds.min[1]: invalid type: string "q", expected f64"#,
+        ),
+        (
+            r#""bounds": {"min": [0], "max": [2, 2]}"#,
+            "bounds.min: invalid length 1, expected an array of length 2",
+        ),
+        (
+            r#""bounds": {"min": [0, 0]}"#,
+            "bounds: missing field `max`",
+        ),
+        (
+            r#""bounds": {"min": [0, 0], "max": [2, 2, 2]}"#,
+            "bounds.max: invalid length 3, expected an array of length 2",
+        ),
+        (
+            r#""events": [{"when": {"enter": {"min": [0, 0], "max": [1, 1, 1]}}, "do": {"type": "push", "by": [0, 0]}}]"#,
+            "events[0].when.enter.max: invalid length 3, expected an array of length 2",
+        ),
+    ] {
+        let e = read(extra);
+        assert!(e.ends_with(message), "{extra}: {e}");
+    }
+    let e = Scenario::from_json(r#"{"version": 1, "start": [0, 0, 0], "goal": [1, 1]}"#)
+        .expect_err("three numbers");
+    assert!(
+        e.to_string()
+            .ends_with("start: invalid length 3, expected an array of length 2"),
+        "{e}"
+    );
+}

@@ -920,15 +920,12 @@ fn shape_vertices(o: &Obstacle) -> usize {
 
 /// Reads a box `{min, max}` of the format (a scenario's `bounds`, a
 /// region to sample) from JSON, not validated, with the messages of the
-/// scenario's `bounds`: `bounds: max[1]: invalid type: string "q", expected f64`.
+/// scenario's `bounds`: `bounds.max[1]: invalid type: string "q", expected f64`.
 ///
 /// # Errors
 /// [`ScenarioError::Malformed`] naming the field at fault.
 pub fn bounds_from_value(value: &serde_json::Value) -> Result<Bounds, ScenarioError> {
-    read::bounds(value, "").map_err(|e| match e {
-        ScenarioError::Malformed(m) => ScenarioError::Malformed(one_line(&format!("bounds: {m}"))),
-        other => other,
-    })
+    read::bounds(value, "bounds")
 }
 
 /// Refuses the sequence form of the format's objects, which serde's

@@ -599,8 +599,8 @@ fn fields(
 }
 
 /// `[x, y]` as serde reads an `[f64; 2]`: the items in order, then the
-/// length (`invalid length 1, expected an array of length 2`; `invalid
-/// length 3, expected fewer elements in array`).
+/// length (`invalid length 1, expected an array of length 2`, and so for
+/// 3, where serde said `expected fewer elements in array`).
 #[inline(never)]
 pub(crate) fn pair(v: &Value, path: &str) -> Read<Xy> {
     const EXPECTED: &str = "an array of length 2";
@@ -620,10 +620,7 @@ pub(crate) fn pair(v: &Value, path: &str) -> Read<Xy> {
     if items.len() > 2 {
         return Err(error(
             path,
-            format_args!(
-                "invalid length {}, expected fewer elements in array",
-                items.len()
-            ),
+            format_args!("invalid length {}, expected {EXPECTED}", items.len()),
         ));
     }
     Ok(xy)
@@ -805,14 +802,7 @@ pub(crate) fn scenario(v: &Value) -> Read<Scenario> {
             "version" => version = Some(plain(v, path)?),
             "start" => start = Some(pair(v, path)?),
             "goal" => goal = Some(pair(v, path)?),
-            // serde read `bounds` through the hand reader, as a value of
-            // its own: the path inside it follows `bounds: `.
-            "bounds" => {
-                s.bounds = maybe(v, "", bounds).map_err(|e| match e {
-                    ScenarioError::Malformed(m) => error(path, m),
-                    other => other,
-                })?;
-            }
+            "bounds" => s.bounds = maybe(v, path, bounds)?,
             "robot" => s.robot = robot(v, path)?,
             "sensor" => s.sensor = sensor(v, path)?,
             "dt" => s.dt = plain(v, path)?,
