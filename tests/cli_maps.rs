@@ -143,6 +143,29 @@ fn import_prints_a_valid_scenario_from_every_format() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
     assert_eq!(s.max_steps, 400_000);
+    // A problem longer than the success benchmark's cap (2 000 000 steps)
+    // keeps the whole rule, 5 000 cells of 0.5 m → 5 000 000 steps, up to
+    // the format's 10 000 000 (50 000 cells would be 50 000 000).
+    for (optimal, budget) in [("5000.0", 5_000_000), ("50000.0", 10_000_000)] {
+        std::fs::write(
+            &long,
+            format!("version 1\n9\trooms.map\t44\t32\t21\t9\t15\t9\t{optimal}\n"),
+        )
+        .unwrap();
+        let o = munav(&[
+            "import",
+            &map("rooms.map"),
+            "--scen",
+            long.to_str().unwrap(),
+            "--index",
+            "0",
+            "--cell",
+            "0.5",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
+        assert_eq!(s.max_steps, budget, "optimal {optimal}");
+    }
     // Explicit cells.
     let o = munav(&[
         "import",

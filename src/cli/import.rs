@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use munav::Scenario;
-use munav::analysis::experiments::success::budget;
+use munav::analysis::experiments::success::budget_at_most;
 use munav::scenario::import::movingai::{ScenEntry, check_scen, parse_scen};
 use munav::scenario::import::{GridMap, Kind, Options, import, ros};
 
@@ -46,7 +46,8 @@ pub struct ImportArgs {
     #[arg(long, value_name = "FILE", requires = "index", conflicts_with_all = ["start", "goal"])]
     scen: Option<PathBuf>,
     /// ...its K-th problem (from 0). The scenario's step budget is then at
-    /// least 50 × the problem's optimal length at full speed.
+    /// least 50 × the problem's optimal length at full speed (at most
+    /// 10,000,000 steps, the format's limit).
     #[arg(long, value_name = "K", requires = "scen")]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
@@ -158,12 +159,23 @@ pub fn read_scen(
 
 /// The scenario of one `.scen` problem on `map`: the map's scenario
 /// ([`GridMap::scenario`]), with a step budget of at least the success
-/// benchmark's, [`BUDGET_FACTOR`](munav::analysis::experiments::success::BUDGET_FACTOR) × the problem's optimal length at full
+/// benchmark's rule, [`BUDGET_FACTOR`](munav::analysis::experiments::success::BUDGET_FACTOR) × the problem's optimal length at full
 /// speed, so that a long problem on a small map is not cut short (the map's
-/// own budget grows with its half-perimeter, not with the problem).
+/// own budget grows with its half-perimeter, not with the problem). Unlike
+/// the benchmark's generated worlds, whose budget stops at
+/// [`MAX_BUDGET`](munav::analysis::experiments::success::MAX_BUDGET), a
+/// problem keeps the whole 50 × up to the format's
+/// [`MAX_STEPS`](munav::scenario::limits::MAX_STEPS): the long problems of a
+/// large map (a 512 × 512 maze's paths run to thousands of cells) would
+/// otherwise get a fraction of the rule.
 pub fn problem_scenario(map: &GridMap, e: &ScenEntry) -> Result<Scenario, Refused> {
     let mut s = map.scenario(e.start, e.goal)?;
-    s.max_steps = s.max_steps.max(budget(e.optimal * map.resolution, &s));
+    let rule = budget_at_most(
+        e.optimal * map.resolution,
+        &s,
+        munav::scenario::limits::MAX_STEPS,
+    );
+    s.max_steps = s.max_steps.max(rule);
     Ok(s)
 }
 

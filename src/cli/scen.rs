@@ -37,7 +37,8 @@ pub struct ScenArgs {
     every: u64,
     /// Overrides each run's step budget (default: the larger of the map's,
     /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
-    /// length at full speed, the success benchmark's rule).
+    /// length at full speed, the success benchmark's rule; at most
+    /// 10,000,000 steps, the format's limit).
     #[arg(long, value_name = "N")]
     max_steps: Option<u64>,
     /// Print one JSON object per (algorithm, bucket) row, in an array.

@@ -494,12 +494,20 @@ pub fn stats<'a>(runs: impl IntoIterator<Item = &'a Run>) -> Stats {
     }
 }
 
-/// Step budget for a shortest length `l` (m).
+/// Step budget for a shortest length `l` (m): [`budget_at_most`] of
+/// [`MAX_BUDGET`].
 pub fn budget(l: f64, s: &Scenario) -> u64 {
+    budget_at_most(l, s, MAX_BUDGET)
+}
+
+/// [`BUDGET_FACTOR`] × the shortest length `l` (m) in steps at full speed,
+/// `⌈50 · l / (speed · dt)⌉`, at most `cap` steps; 0 for a length that gives
+/// no positive finite count.
+pub fn budget_at_most(l: f64, s: &Scenario, cap: u64) -> u64 {
     let per_step = s.robot.speed * s.dt;
     let steps = (BUDGET_FACTOR * l / per_step).ceil();
     if steps.is_finite() && steps > 0.0 {
-        (steps as u64).min(MAX_BUDGET)
+        (steps as u64).min(cap)
     } else {
         0
     }
@@ -1511,6 +1519,8 @@ mod tests {
         // 50 × 10 m at 0.5 m/s × 0.05 s = 0.025 m per step.
         assert_eq!(budget(10.0, &s), 20_000);
         assert_eq!(budget(1e9, &s), MAX_BUDGET);
+        assert_eq!(budget_at_most(2_000.0, &s, 10_000_000), 4_000_000);
+        assert_eq!(budget_at_most(1e9, &s, 10_000_000), 10_000_000);
         assert_eq!(budget(f64::NAN, &s), 0);
     }
 
