@@ -33,6 +33,33 @@ use crate::world::occupancy::Occupancy;
 /// path (`/dev/zero`) is refused instead of filling the memory.
 pub const MAX_FILE_BYTES: usize = 256 << 20;
 
+/// A `.scen` problem's step budget, and a run's of the success benchmark
+/// (`munav::analysis::experiments::success`), is this many times the
+/// shortest path length (m) at full speed.
+pub const BUDGET_FACTOR: f64 = 50.0;
+
+/// Largest step budget of one run of the success benchmark, whatever the
+/// shortest length.
+pub const MAX_BUDGET: u64 = 2_000_000;
+
+/// Step budget of the success benchmark for a shortest length `l` (m) in
+/// scenario `s`: [`budget_at_most`] [`MAX_BUDGET`].
+pub fn budget(l: f64, s: &Scenario) -> u64 {
+    budget_at_most(l, s, MAX_BUDGET)
+}
+
+/// `⌈BUDGET_FACTOR · l / (speed · dt)⌉` steps for a shortest length `l` (m)
+/// in scenario `s`, at most `cap`; 0 when that is not a positive number.
+pub fn budget_at_most(l: f64, s: &Scenario, cap: u64) -> u64 {
+    let per_step = s.robot.speed * s.dt;
+    let steps = (BUDGET_FACTOR * l / per_step).ceil();
+    if steps.is_finite() && steps > 0.0 {
+        (steps as u64).min(cap)
+    } else {
+        0
+    }
+}
+
 /// Why a map file was refused: one line naming the file's part at fault
 /// (`line 3: ...`, `width: ...`, `image: ...`).
 #[derive(Clone, Debug, Error, PartialEq, Eq)]
@@ -490,6 +517,29 @@ pub enum Pair<'a> {
 }
 
 impl GridMap {
+    /// The scenario of one `.scen` problem ([`GridMap::scenario`] of its
+    /// cells), with a step budget of at least [`BUDGET_FACTOR`] × the
+    /// problem's optimal length at full speed, so that a long problem on a
+    /// small map is not cut short (the map's own budget grows with its
+    /// half-perimeter, not with the problem). Not cut at the success
+    /// benchmark's [`MAX_BUDGET`] but at the format's
+    /// [`MAX_STEPS`](crate::scenario::limits::MAX_STEPS): the long problems
+    /// of a large map (a 512 × 512 maze's run to thousands of cells) would
+    /// otherwise get a fraction of the rule. Not validated.
+    ///
+    /// # Errors
+    /// A cell outside the map.
+    pub fn problem_scenario(&self, e: &movingai::ScenEntry) -> Result<Scenario, ImportError> {
+        let mut s = self.scenario(e.start, e.goal)?;
+        let rule = budget_at_most(
+            e.optimal * self.resolution,
+            &s,
+            crate::scenario::limits::MAX_STEPS,
+        );
+        s.max_steps = s.max_steps.max(rule);
+        Ok(s)
+    }
+
     /// A validated scenario on this map, its start and goal chosen by `pair`.
     ///
     /// # Errors
@@ -498,9 +548,12 @@ impl GridMap {
     /// default pair, or a start or goal the scenario's validation refuses
     /// (an occupied cell, too close to a wall).
     pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
-        let (start, goal) = match pair {
-            Pair::Default => self.roomy_pair().ok_or_else(|| self.no_pair_error())?,
-            Pair::Cells(cells) => cells,
+        let s = match pair {
+            Pair::Default => {
+                let (start, goal) = self.roomy_pair().ok_or_else(|| self.no_pair_error())?;
+                self.scenario(start, goal)?
+            }
+            Pair::Cells((start, goal)) => self.scenario(start, goal)?,
             Pair::Scen { text, index } => {
                 let entries =
                     movingai::parse_scen(text).map_err(|e| ImportError(format!("scen: {e}")))?;
@@ -512,10 +565,9 @@ impl GridMap {
                         entries.len()
                     ))
                 })?;
-                (e.start, e.goal)
+                self.problem_scenario(e)?
             }
         };
-        let s = self.scenario(start, goal)?;
         s.validate().map_err(|e| ImportError(e.to_string()))?;
         Ok(s)
     }
