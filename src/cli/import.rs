@@ -45,7 +45,8 @@ pub struct ImportArgs {
     #[arg(long, value_name = "FILE", requires = "index", conflicts_with_all = ["start", "goal"])]
     scen: Option<PathBuf>,
     /// ...its K-th problem (from 0). The scenario's step budget is then at
-    /// least 50 × the problem's optimal length at full speed.
+    /// least 50 × the problem's optimal length at full speed (at most
+    /// 10,000,000 steps, the format's limit).
     #[arg(long, value_name = "K", requires = "scen")]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
