@@ -8,7 +8,7 @@
 import { errorMessage } from './wasm.js';
 import { sceneBox } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
-import { updateReadouts, updateButtons, showMessage, clearError } from './readouts.js';
+import { updateReadouts, updateButtons, showMessage, clearError, followedRun } from './readouts.js';
 
 /** The algorithms, in shortcut order (1–9, then 0); `munav-paper` is µNav exactly as published. */
 export const ALGORITHMS = [
@@ -38,7 +38,7 @@ export function createState(mod) {
     compare: false,
     /** The algorithms compare mode runs, in ALGORITHMS order. */
     compareSet: [...COMPARE_DEFAULT],
-    /** The compared algorithm whose outcome row was clicked (drawn on top), or null. */
+    /** The compared algorithm whose outcome row was chosen (drawn on top, followed by the readouts and plots), or null. */
     focusRun: null,
     /** Sample of the primary run the timeline shows (replay), or null for the live state. */
     replay: null,
@@ -87,15 +87,43 @@ export function applyFocus(app) {
   app.state.dirty = true;
 }
 
-/** The first run (the one the readouts and plots follow), or null. */
+/** The run the readouts, plots and timeline follow (compare mode: the one chosen in the table, else the first), or null. */
 export function primaryRun(app) {
-  return app.runner.runs[0] ?? null;
+  return followedRun(app) ?? null;
 }
 
-/** Rebuilds every run from the state; throws (runs untouched) on refusal. */
-export function rebuildRuns(app, scenario = app.state.scenario) {
-  app.runner.load(scenario, algorithms(app), app.state.params);
+/** Rebuilds every run from the state; throws (runs untouched) on refusal. `prebuilt`: see `buildSimulations`. */
+export function rebuildRuns(app, scenario = app.state.scenario, prebuilt = null) {
+  app.runner.load(scenario, algorithms(app), app.state.params, prebuilt);
   afterRebuild(app);
+}
+
+/**
+ * The Simulations the runs of `scenario` will need, made one at a time:
+ * `before(k, n)` is awaited before the k-th of n (e.g. to show progress and
+ * let a frame be drawn: on a 4000 × 4000 map each takes most of a second of
+ * the page's thread) and may answer false to give up (they are freed; null
+ * is returned). Throws, having freed them, when the module refuses. The
+ * result goes to `replaceWorld`'s `prebuilt`.
+ */
+export async function buildSimulations(app, scenario, before) {
+  const list = algorithms(app);
+  const params = app.state.params;
+  const sims = [];
+  try {
+    for (const [k, algorithm] of list.entries()) {
+      if ((await before(k, list.length)) === false) {
+        for (const sim of sims) sim.free();
+        return null;
+      }
+      const mu = algorithm === 'munav' || algorithm === 'munav-paper';
+      sims.push(new app.mod.Simulation(scenario, algorithm, mu ? params : undefined));
+    }
+  } catch (err) {
+    for (const sim of sims) sim.free();
+    throw err;
+  }
+  return { algorithms: list, params, sims };
 }
 
 /** Rebuilds the runs, showing a refusal instead of throwing; persists the settings. */
@@ -161,18 +189,24 @@ export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) 
 /**
  * A different world (preset, file, link, undo): validated, then runs rebuilt.
  * `keepMessage` leaves a message on screen that a success would clear.
+ * `checked`: the scenario was validated already (a file, a link, local
+ * storage) or made by the module's importer, so the list of its problems is
+ * not asked for again (on a 4000 × 4000 map that is most of a second; the
+ * Simulations still check it, and a refusal keeps the world as before).
+ * `prebuilt`: the runs' Simulations made already (`buildSimulations`).
  */
-export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false } = {}) {
+export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false, checked = false, prebuilt = null } = {}) {
   const { state } = app;
-  const problems = scenarioProblems(app.mod, scenario);
+  const problems = checked ? [] : scenarioProblems(app.mod, scenario);
   if (problems.length) {
+    for (const sim of prebuilt?.sims ?? []) sim.free();
     showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`);
     return false;
   }
   const old = state.scenario;
   state.scenario = structuredClone(scenario);
   try {
-    rebuildRuns(app);
+    rebuildRuns(app, state.scenario, prebuilt);
   } catch (err) {
     state.scenario = old;
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
@@ -214,7 +248,8 @@ export function fitView(app) {
 /** Samples U for the heat map when the obstacles or ρmax changed. */
 export function refreshField(app) {
   const { state } = app;
-  const run = primaryRun(app);
+  // The first run's: the heat map is of the world (with µNav's ρmax), whichever run the readouts follow.
+  const run = app.runner.runs[0];
   if (!run || !state.overlays.heat) return;
   // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
   if (app.editor?.liveDragging()) return;

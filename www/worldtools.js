@@ -89,20 +89,27 @@ function wireMaze(app) {
     label.append(`${f.label} `, input);
     box.append(label);
     inputs[p.name] = { input, p, label: f.label.replace(/ \(.*\)$/, '') };
+    input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
   }
   $('maze-generate').addEventListener('click', () => {
     const params = {};
     // A refusal names the field as it reads here ("columns", "loops"), not
-    // the preset's parameter (`cols`, `braid`) the core's message would.
+    // the preset's parameter (`cols`, `braid`) the core's message would; the
+    // field is marked (aria-invalid) and focused, for the keyboard and screen readers.
+    const refuse = (input, text) => {
+      input.setAttribute('aria-invalid', 'true');
+      input.focus();
+      showMessage(app, text);
+    };
     for (const [name, { input, p, label }] of Object.entries(inputs)) {
       const v = Number(input.value);
       if (input.value === '' || !Number.isFinite(v)) {
-        showMessage(app, `maze ${label}: "${input.value}" is not a number`);
+        refuse(input, `maze ${label}: "${input.value}" is not a number`);
         return;
       }
       params[name] = p.integer ? Math.round(v) : v;
       if (!(params[name] >= p.min && params[name] <= p.max)) {
-        showMessage(app, `maze ${label}: ${fmtNum(params[name])} is out of range [${p.min}, ${p.max}]`);
+        refuse(input, `maze ${label}: ${fmtNum(params[name])} is out of range [${p.min}, ${p.max}]`);
         return;
       }
       // The field shows what the maze is made with (2.5 columns are 3).
