@@ -420,7 +420,7 @@ test('live mode: dragging the goal after a run ended re-runs at once, without pr
   await context.close();
 });
 
-test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3', async () => {
+test('the maze fields show what the maze is made with: 2.5 columns are generated, and shown, as 3; a refused field is marked invalid and focused', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await page.fill('[data-testid="maze-cols"]', '2.5');
@@ -428,6 +428,109 @@ test('the maze fields show what the maze is made with: 2.5 columns are generated
   await page.waitForFunction(() => /Maze 3×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
   assert.equal(await page.inputValue('[data-testid="maze-cols"]'), '3', 'the field says 3, as the maze and its message do');
   assert.equal(await page.inputValue('[data-testid="preset-cols"]'), '3', 'and the preset panel');
+  // Out of range (the message is the next test's): the field is marked for screen readers and focused, and the world kept.
+  const obstacles = await page.getAttribute(world, 'data-obstacles');
+  await page.fill('[data-testid="maze-cols"]', '50');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze columns: 50 is out of range/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), 'true');
+  assert.equal(await page.evaluate(() => document.activeElement.dataset.testid), 'maze-cols');
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), obstacles);
+  await page.fill('[data-testid="maze-cols"]', '4');
+  assert.equal(await page.getAttribute('[data-testid="maze-cols"]', 'aria-invalid'), null, 'typing clears the mark');
+  await page.fill('[data-testid="maze-braid"]', '');
+  await page.click('[data-testid="maze-generate"]');
+  await page.waitForFunction(() => /maze loops: "" is not a number/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.equal(await page.getAttribute('[data-testid="maze-braid"]', 'aria-invalid'), 'true');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the keyboard alone selects one obstacle: Tab onto the canvas (one stop), Enter, then Tab / Shift+Tab through the obstacles with a focus ring, arrows move it, Delete removes it; said in a live region', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  // Save JSON clicked from script (a pointer's click would take the focus off the canvas).
+  const saved = async () => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.$eval('[data-testid="save"]', (b) => b.click())]);
+    return JSON.parse(await readFile(await dl.path(), 'utf8'));
+  };
+  const before = (await saved()).obstacles;
+  assert.equal(before.length, 3);
+  const live = () => page.textContent('[data-testid="world-live"]');
+  const selected = () => page.getAttribute(world, 'data-selected');
+  const focused = () => page.evaluate(() => document.activeElement?.dataset.testid ?? document.activeElement?.id);
+  // From the control before it, Tab reaches the canvas (nothing selected yet: the live region says how to go on).
+  await page.focus('[data-testid="compare"]');
+  await page.keyboard.press('Tab');
+  assert.equal(await focused(), 'world');
+  assert.equal(await selected(), '0');
+  assert.match(await live(), /3 obstacles.*Enter selects the first/);
+  // The canvas shows its focus (an outline).
+  assert.notEqual(await page.$eval(world, (c) => getComputedStyle(c).outlineStyle), 'none');
+  // One stop of the Tab order: with nothing selected, Tab goes on past it, and Shift+Tab comes back.
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'world');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await focused(), 'world');
+  assert.equal(await selected(), '0');
+  const blank = await page.locator(world).screenshot();
+  await page.keyboard.press('Enter');
+  assert.equal(await focused(), 'world');
+  assert.equal(await selected(), '1');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 0: rect');
+  assert.match(await live(), /^Obstacle 0 \(1 of 3\): rectangle 1\.5 × 3 m/);
+  // The focus ring (the accent blue, #1f6fd1) around the selected obstacle: pixels that were not there before.
+  const ringed = await page.locator(world).screenshot();
+  const blue = async (png) => page.evaluate(async (b64) => {
+    const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+    const c = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d');
+    c.drawImage(bmp, 0, 0);
+    const d = c.getImageData(6, 6, bmp.width - 12, bmp.height - 12).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 31) < 25 && Math.abs(d[i + 1] - 111) < 25 && Math.abs(d[i + 2] - 209) < 25) n += 1;
+    return n;
+  }, png.toString('base64'));
+  const ring = (await blue(ringed)) - (await blue(blank));
+  assert.ok(ring > 200, `a focus ring is drawn around the obstacle (${ring} accent pixels more)`);
+  await page.keyboard.press('Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 0: rect');
+  await page.keyboard.press('Tab');
+  // Arrows move the one obstacle chosen (0.1 m up), Delete removes it, and the next Tab takes the one after it.
+  await page.keyboard.press('ArrowUp');
+  assert.match(await live(), /Moved/);
+  let now = (await saved()).obstacles;
+  assert.ok(Math.abs(now[1].min[1] - before[1].min[1] - 0.1) < 1e-9, 'obstacle 1 moved up 0.1 m');
+  assert.deepEqual(now[0], before[0]);
+  assert.deepEqual(now[2], before[2]);
+  await page.keyboard.press('Delete');
+  assert.match(await live(), /Obstacle 1 deleted; 2 left/);
+  now = (await saved()).obstacles;
+  assert.deepEqual(now, [before[0], before[2]]);
+  await page.keyboard.press('Tab');
+  assert.deepEqual((await saved()).obstacles[1], before[2]);
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect', 'the obstacle after the deleted one');
+  // Past the last obstacle Tab leaves the canvas (no keyboard trap); back on it, Enter, Tab, then Esc: Tab leaves it too.
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'world', 'no keyboard trap: Tab goes on to the page');
+  assert.equal(await selected(), '0');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await focused(), 'world');
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Tab');
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect');
+  await page.keyboard.press('Escape');
+  assert.equal(await selected(), '0');
+  assert.match(await live(), /Selection cleared/);
+  await page.keyboard.press('Tab');
+  assert.notEqual(await focused(), 'world');
+  // Undo (the toolbar's button, by keyboard) puts both edits back.
+  await page.focus('[data-testid="undo"]');
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Enter');
+  assert.deepEqual((await saved()).obstacles, before);
   assert.deepEqual(errors, []);
   await context.close();
 });
