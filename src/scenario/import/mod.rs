@@ -38,17 +38,23 @@ pub const MAX_FILE_BYTES: usize = 256 << 20;
 /// shortest path length (m) at full speed.
 pub const BUDGET_FACTOR: f64 = 50.0;
 
-/// Largest step budget of one run, whatever the shortest length.
+/// Largest step budget of one run of the success benchmark, whatever the
+/// shortest length.
 pub const MAX_BUDGET: u64 = 2_000_000;
 
-/// Step budget for a shortest length `l` (m) in scenario `s`:
-/// `⌈BUDGET_FACTOR · l / (speed · dt)⌉`, at most [`MAX_BUDGET`]; 0 when
-/// that is not a positive number.
+/// Step budget of the success benchmark for a shortest length `l` (m) in
+/// scenario `s`: [`budget_at_most`] [`MAX_BUDGET`].
 pub fn budget(l: f64, s: &Scenario) -> u64 {
+    budget_at_most(l, s, MAX_BUDGET)
+}
+
+/// `⌈BUDGET_FACTOR · l / (speed · dt)⌉` steps for a shortest length `l` (m)
+/// in scenario `s`, at most `cap`; 0 when that is not a positive number.
+pub fn budget_at_most(l: f64, s: &Scenario, cap: u64) -> u64 {
     let per_step = s.robot.speed * s.dt;
     let steps = (BUDGET_FACTOR * l / per_step).ceil();
     if steps.is_finite() && steps > 0.0 {
-        (steps as u64).min(MAX_BUDGET)
+        (steps as u64).min(cap)
     } else {
         0
     }
@@ -512,16 +518,25 @@ pub enum Pair<'a> {
 
 impl GridMap {
     /// The scenario of one `.scen` problem ([`GridMap::scenario`] of its
-    /// cells), with a step budget of at least [`budget`] of the problem's
-    /// optimal length, so that a long problem on a small map is not cut
-    /// short (the map's own budget grows with its half-perimeter, not with
-    /// the problem). Not validated.
+    /// cells), with a step budget of at least [`BUDGET_FACTOR`] × the
+    /// problem's optimal length at full speed, so that a long problem on a
+    /// small map is not cut short (the map's own budget grows with its
+    /// half-perimeter, not with the problem). Not cut at the success
+    /// benchmark's [`MAX_BUDGET`] but at the format's
+    /// [`MAX_STEPS`](crate::scenario::limits::MAX_STEPS): the long problems
+    /// of a large map (a 512 × 512 maze's run to thousands of cells) would
+    /// otherwise get a fraction of the rule. Not validated.
     ///
     /// # Errors
     /// A cell outside the map.
     pub fn problem_scenario(&self, e: &movingai::ScenEntry) -> Result<Scenario, ImportError> {
         let mut s = self.scenario(e.start, e.goal)?;
-        s.max_steps = s.max_steps.max(budget(e.optimal * self.resolution, &s));
+        let rule = budget_at_most(
+            e.optimal * self.resolution,
+            &s,
+            crate::scenario::limits::MAX_STEPS,
+        );
+        s.max_steps = s.max_steps.max(rule);
         Ok(s)
     }
 
