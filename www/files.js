@@ -6,7 +6,7 @@
 
 import { errorMessage } from './wasm.js';
 import {
-  MUNAV_FIELDS, munavDefaults, parseScenarioText, encodeShare, decodeShare,
+  MUNAV_FIELDS, munavDefaults, parseScenarioText, shareBytes, shareHashLength, encodeShareBytes, decodeShare,
   saveLocal, download, trajectoryCsv, DOC_VERSION,
 } from './scenarios.js';
 import { ALGORITHMS, OVERLAYS, rebuildRuns, replaceWorld } from './state.js';
@@ -62,7 +62,7 @@ function applySettings(app, s) {
   }
 }
 
-/** Applies a whole document; on refusal everything is put back. */
+/** Applies a whole document (checked by `decodeShare` / `loadLocal`: `checkDoc`); on refusal everything is put back. */
 export function applyDoc(app, doc, source, { keepMessage = false } = {}) {
   const { state, runner } = app;
   const saved = structuredClone({
@@ -70,7 +70,7 @@ export function applyDoc(app, doc, source, { keepMessage = false } = {}) {
     preset: state.preset, speed: runner.stepsPerSecond,
   });
   applySettings(app, doc.settings ?? {});
-  if (!replaceWorld(app, doc.scenario, { fit: true, source, keepMessage })) {
+  if (!replaceWorld(app, doc.scenario, { fit: true, source, keepMessage, checked: true })) {
     Object.assign(state, { algorithm: saved.algorithm, compare: saved.compare, params: saved.params, overlays: saved.overlays, preset: saved.preset });
     runner.stepsPerSecond = saved.speed;
     syncControls(app);
@@ -116,7 +116,8 @@ export async function loadFile(app, file) {
     showMessage(app, `Refused ${file.name}: ${errorMessage(err)}. The current world is kept.`);
     return;
   }
-  if (replaceWorld(app, scenario, { fit: true, source: file.name })) {
+  // parseScenarioText checked it.
+  if (replaceWorld(app, scenario, { fit: true, source: file.name, checked: true })) {
     if (scenario.munav) {
       state.params = { ...munavDefaults(app.mod), ...scenario.munav };
       syncParamInputs(app);
@@ -144,6 +145,13 @@ function scenarioForSave(app) {
 
 /** The longest link Share puts in the address bar (characters): Chromium's limit of 2 MiB for a URL it navigates to. */
 const SHARE_MAX_CHARS = 2 * 2 ** 20;
+/**
+ * The longest link also shown (selected) in the field under the buttons: a
+ * text field given a megabyte-long value and selected took over a second of
+ * the page's thread (a 2800 × 2800 map's 1.7 MB link), and nobody copies
+ * that by hand; a longer link is in the address bar and the clipboard only.
+ */
+const SHARE_FIELD_MAX_CHARS = 64 * 1024;
 
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
@@ -162,24 +170,28 @@ export function wireFiles(app) {
     else if (files[0]) loadFile(app, files[0]);
   });
   $('share').addEventListener('click', async () => {
-    const hash = encodeShare(currentDoc(app));
-    const length = location.href.length - location.hash.length + hash.length + 1;
+    // The link's length is known from the document's bytes: a world too large for a link is refused before encoding it (a third of a second for a 4000 × 4000 map).
+    const bytes = shareBytes(currentDoc(app));
+    const length = location.href.length - location.hash.length + shareHashLength(bytes) + 1;
     if (length > SHARE_MAX_CHARS) {
       // Chromium does not open a link this long (Firefox and Safari fail sooner), so a link would not round-trip.
       showMessage(app, `No share link: this world makes a ${(length / 2 ** 20).toFixed(1)} MB link, and browsers open links of at most 2 MB. Save JSON keeps it (Load file… opens it).`);
       $('share-url').hidden = true;
       return;
     }
+    const hash = encodeShareBytes(bytes);
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     const field = $('share-url');
-    field.value = location.href;
-    field.hidden = false;
-    field.select();
+    const shown = location.href.length <= SHARE_FIELD_MAX_CHARS;
+    field.hidden = !shown;
+    field.value = shown ? location.href : '';
+    if (shown) field.select();
+    const size = shown ? '' : ` (${(location.href.length / 2 ** 20).toFixed(1)} MB)`;
     try {
       await navigator.clipboard.writeText(location.href);
-      showMessage(app, 'Share link copied to the clipboard (and in the address bar).', 'info');
+      showMessage(app, `Share link${size} copied to the clipboard (and in the address bar).`, 'info');
     } catch {
-      showMessage(app, 'Share link is in the address bar and the field below.', 'info');
+      showMessage(app, shown ? 'Share link is in the address bar and the field below.' : `Share link${size} is in the address bar (too long to show in a field).`, 'info');
     }
   });
   $('png').addEventListener('click', async () => {

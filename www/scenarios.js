@@ -79,12 +79,29 @@ function bytesToBase64Url(bytes) {
 function base64UrlToBytes(text) {
   const b64 = text.replaceAll('-', '+').replaceAll('_', '/');
   const bin = atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
-  return Uint8Array.from(bin, (c) => c.charCodeAt(0));
+  // A plain loop: Uint8Array.from with a mapping function took 0.4 s of a 1.7 MB link's start-up.
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
 }
 
 /** The URL hash (without '#') carrying a document: `s=` + base64url(JSON). */
 export function encodeShare(doc) {
-  return `s=${bytesToBase64Url(new TextEncoder().encode(JSON.stringify(doc)))}`;
+  return encodeShareBytes(shareBytes(doc));
+}
+
+/** A document's JSON as UTF-8: what a share link carries (`encodeShareBytes` makes the hash). */
+export function shareBytes(doc) {
+  return new TextEncoder().encode(JSON.stringify(doc));
+}
+
+/** The length of the hash `encodeShareBytes(bytes)` makes, without making it (unpadded base64: 4 characters per 3 bytes). */
+export function shareHashLength(bytes) {
+  return 2 + Math.ceil((bytes.length * 4) / 3);
+}
+
+export function encodeShareBytes(bytes) {
+  return `s=${bytesToBase64Url(bytes)}`;
 }
 
 /**
