@@ -672,3 +672,34 @@ fn bounds_and_points_are_named_as_every_field() {
         "{e}"
     );
 }
+
+/// A version the format does not know reads the same as text and as a
+/// value (the page's path), and a version too large for the format's
+/// integer is refused with its own value: `"version": 9007199254740992`
+/// (a float in JavaScript) was `unsupported scenario version 4294967295`
+/// natively and the next problem on the page, and `5000000000` was
+/// `unsupported scenario version 4294967295` on both.
+#[test]
+fn an_unknown_version_reads_the_same_as_text_and_as_a_value() {
+    for version in ["2", "2.0", "5000000000", "9007199254740992", "-1", "1.5"] {
+        let text =
+            format!(r#"{{"version": {version}, "start": [0, 0], "goal": [1, 0], "foo": 1}}"#);
+        let e = Scenario::from_json(&text).expect_err(version).to_string();
+        let value: Value = serde_json::from_str(&text).expect("JSON");
+        let problems = Scenario::problems_of_value(value.clone());
+        assert_eq!(
+            problems.first().map(ToString::to_string),
+            Some(e.clone()),
+            "{version}"
+        );
+        let from_value = Scenario::from_value(value).expect_err(version).to_string();
+        assert_eq!(from_value, e, "{version}");
+        assert!(!e.contains("4294967295"), "{version}: {e}");
+    }
+    let e = Scenario::from_json(r#"{"version": 2, "start": [0, 0], "goal": [1, 0], "foo": 1}"#)
+        .expect_err("version 2");
+    assert_eq!(
+        e.to_string(),
+        "version: unsupported scenario version 2 (expected 1)"
+    );
+}

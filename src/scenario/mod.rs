@@ -1034,13 +1034,17 @@ pub(crate) fn kind(v: &serde_json::Value) -> &'static str {
     }
 }
 
-/// `UnsupportedVersion` if `value` is an object whose `version` is a
-/// non-negative integer other than [`FORMAT_VERSION`].
+/// `UnsupportedVersion` if `value` is an object whose `version` is an
+/// integer in `u32` other than [`FORMAT_VERSION`] (a larger one is refused
+/// by the reader, with its own value: it was reported as version
+/// 4294967295).
 fn check_version(value: &serde_json::Value) -> Result<(), ScenarioError> {
-    match value.get("version").and_then(serde_json::Value::as_u64) {
-        Some(v) if v != u64::from(FORMAT_VERSION) => Err(ScenarioError::UnsupportedVersion(
-            u32::try_from(v).unwrap_or(u32::MAX),
-        )),
+    match value
+        .get("version")
+        .and_then(serde_json::Value::as_u64)
+        .and_then(|v| u32::try_from(v).ok())
+    {
+        Some(v) if v != FORMAT_VERSION => Err(ScenarioError::UnsupportedVersion(v)),
         _ => Ok(()),
     }
 }
@@ -1159,12 +1163,16 @@ impl Scenario {
             Ok(value) => value,
             Err(e) => return Err(read::syntax_error(text, &e)),
         };
+        // The numbers as the page has them before the version is read, so
+        // that `"version": 9007199254740992` (a float in JavaScript) is
+        // refused as in the page, not as an unsupported version.
+        numbers_as_in_javascript(&mut value);
         check_version(&value)?;
         read::refuse_repeated_keys(text)?;
         if let (Some(n), Some(map)) = (max_steps, value.as_object_mut()) {
             map.insert("max_steps".to_owned(), n.into());
         }
-        Scenario::from_value(value)
+        Scenario::from_js_value(value)
     }
 
     /// Like [`Scenario::from_json`], from an already parsed JSON value (for
