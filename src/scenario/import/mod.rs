@@ -240,12 +240,17 @@ impl GridMap {
     /// 4-connected free region, equally clear, farthest from it by a
     /// breadth-first walk. `None` when no cell is clear enough.
     pub fn default_pair(&self, radius: f64) -> Option<CellPair> {
+        self.pair_within(&self.clearance(), radius)
+    }
+
+    /// [`GridMap::default_pair`] from the map's [`GridMap::clearance`].
+    fn pair_within(&self, clearance: &[u16], radius: f64) -> Option<CellPair> {
         let (w, h) = (self.width(), self.height());
         // Cells whose centre is more than `radius` from every occupied cell
         // and from the map's edge: a (2k + 1)² block of free cells, k the
         // least with (k + ½)·resolution > radius.
         let k = ((radius / self.resolution - 0.5).floor() + 1.0).clamp(0.0, 1e6) as usize;
-        let clear = self.clear_cells(k);
+        let clear: Vec<bool> = clearance.iter().map(|&d| usize::from(d) > k).collect();
         let first = (0..w * h).find(|&i| clear.get(i).copied().unwrap_or(false))?;
         let mut distance = vec![u32::MAX; w * h];
         let mut queue = std::collections::VecDeque::from([first]);
@@ -283,8 +288,9 @@ impl GridMap {
     /// the default robot's radius.
     pub fn roomy_pair(&self) -> Option<CellPair> {
         let radius = crate::scenario::RobotConfig::default().radius;
-        self.default_pair(crate::scenario::SensorConfig::default().range)
-            .or_else(|| self.default_pair(radius))
+        let clearance = self.clearance();
+        self.pair_within(&clearance, crate::scenario::SensorConfig::default().range)
+            .or_else(|| self.pair_within(&clearance, radius))
     }
 
     /// Why [`GridMap::roomy_pair`] found no start: every cell occupied, or
@@ -293,23 +299,19 @@ impl GridMap {
     /// the command line, `cell` in `importMap`'s options).
     pub fn no_pair_error(&self) -> ImportError {
         let radius = crate::scenario::RobotConfig::default().radius;
-        let any = |k: usize| self.clear_cells(k).contains(&true);
-        if !any(0) {
+        // The widest free block, (2k + 1)² cells: k is one less than the
+        // largest clearance (one distance transform, where bisecting on k
+        // took a dozen summed-area tables: 2.6 s on a 4096² map).
+        let Some(lo) = self
+            .clearance()
+            .into_iter()
+            .max()
+            .and_then(|d| usize::from(d).checked_sub(1))
+        else {
             return ImportError::new(
                 "map: every cell is occupied: no free cell for the robot to start on",
             );
-        }
-        // The widest free block, (2k + 1)² cells: clear at k implies clear
-        // at every smaller k, so bisect on k.
-        let (mut lo, mut hi) = (0, self.width().min(self.height()) / 2 + 1);
-        while hi - lo > 1 {
-            let mid = lo + (hi - lo) / 2;
-            if any(mid) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
+        };
         let across = 2 * lo + 1;
         ImportError(format!(
             "cell: at {} m per cell the widest free space ({across} × {across} cells, {} m) is not wider than the robot ({} m across): a cell size above {} m would fit it",
@@ -320,34 +322,65 @@ impl GridMap {
         ))
     }
 
-    /// For every cell (internal order, row 0 at the bottom): whether the
-    /// (2k + 1)² block around it lies on the map and is free. Summed-area
-    /// table, O(cells).
-    fn clear_cells(&self, k: usize) -> Vec<bool> {
+    /// For every cell (internal order, row 0 at the bottom): its Chebyshev
+    /// distance (cells, saturated at `u16::MAX`) to the nearest occupied
+    /// cell or cell off the map, so 0 for an occupied cell; the (2k + 1)²
+    /// block around a cell lies on the map and is free when it is above k.
+    /// The two raster passes over the 8-neighbourhood of Rosenfeld and
+    /// Pfaltz (exact for this distance), started from each free cell's
+    /// distance to the map's edge, each row taking its three neighbours
+    /// in the row before at once, then its own left (right) neighbour.
+    fn clearance(&self) -> Vec<u16> {
         let (w, h) = (self.width(), self.height());
-        let mut sum = vec![0_u32; (w + 1) * (h + 1)];
+        let mut d = vec![0_u16; w * h];
+        for (r, row) in d.chunks_exact_mut(w.max(1)).enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                if !self.occupancy.get(c, r) {
+                    let edge = (c + 1).min(r + 1).min(w - c).min(h - r);
+                    *x = u16::try_from(edge).unwrap_or(u16::MAX);
+                }
+            }
+        }
+        // `row` (in place) against the row passed before it (`done`, as
+        // long): each cell from the nearest of the three next to it there.
+        let from_row = |row: &mut [u16], done: &[u16]| {
+            let n = row.len().min(done.len());
+            if n < 2 {
+                if let (Some(x), Some(&y)) = (row.first_mut(), done.first()) {
+                    *x = (*x).min(y.saturating_add(1));
+                }
+                return;
+            }
+            row[0] = row[0].min(done[0].min(done[1]).saturating_add(1));
+            row[n - 1] = row[n - 1].min(done[n - 2].min(done[n - 1]).saturating_add(1));
+            for (x, near) in row[1..n - 1].iter_mut().zip(done.windows(3)) {
+                *x = (*x).min(near[0].min(near[1]).min(near[2]).saturating_add(1));
+            }
+        };
         for r in 0..h {
-            for c in 0..w {
-                let v = u32::from(self.occupancy.get(c, r));
-                let at = |cc: usize, rr: usize| sum.get(rr * (w + 1) + cc).copied().unwrap_or(0);
-                let s = v + at(c, r + 1) + at(c + 1, r) - at(c, r);
-                if let Some(x) = sum.get_mut((r + 1) * (w + 1) + c + 1) {
-                    *x = s;
-                }
+            let (before, rest) = d.split_at_mut(r * w);
+            let row = rest.get_mut(..w).unwrap_or_default();
+            if let Some(done) = before
+                .get(before.len().saturating_sub(w)..)
+                .filter(|_| r > 0)
+            {
+                from_row(row, done);
+            }
+            for c in 1..row.len() {
+                row[c] = row[c].min(row[c - 1].saturating_add(1));
             }
         }
-        let at = |cc: usize, rr: usize| sum.get(rr * (w + 1) + cc).copied().unwrap_or(0);
-        let mut out = vec![false; w * h];
-        for r in k..h.saturating_sub(k) {
-            for c in k..w.saturating_sub(k) {
-                let (c0, r0, c1, r1) = (c - k, r - k, c + k + 1, r + k + 1);
-                let blocked = at(c1, r1) + at(c0, r0) - at(c0, r1) - at(c1, r0);
-                if let Some(x) = out.get_mut(r * w + c) {
-                    *x = blocked == 0;
-                }
+        for r in (0..h).rev() {
+            let (row, after) = d.split_at_mut((r + 1) * w);
+            let row = row.get_mut(r * w..).unwrap_or_default();
+            if let Some(done) = after.get(..w) {
+                from_row(row, done);
+            }
+            for c in (1..row.len()).rev() {
+                row[c - 1] = row[c - 1].min(row[c].saturating_add(1));
             }
         }
-        out
+        d
     }
 }
 
@@ -570,5 +603,58 @@ impl GridMap {
         };
         s.validate().map_err(|e| ImportError(e.to_string()))?;
         Ok(s)
+    }
+}
+
+#[cfg(test)]
+#[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clearance_is_the_distance_to_the_nearest_wall_or_edge() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let sizes = [(1, 1), (1, 7), (9, 1), (2, 2), (13, 8), (17, 23), (40, 31)];
+        for (round, &(w, h)) in sizes.iter().cycle().take(60).enumerate() {
+            let mut occupancy = Occupancy::new_checked(w, h).unwrap();
+            // From a full map to an empty one.
+            let density = round % 6;
+            for r in 0..h as usize {
+                for c in 0..w as usize {
+                    occupancy.set(c, r, next() % 40 < density as u64 * density as u64);
+                }
+            }
+            let map = GridMap {
+                occupancy,
+                resolution: 1.0,
+                origin: [0.0, 0.0],
+            };
+            let (w, h) = (w as isize, h as isize);
+            let d = map.clearance();
+            for r in 0..h {
+                for c in 0..w {
+                    // Brute force: the nearest occupied cell or cell off the map.
+                    let mut want = (c + 1).min(r + 1).min(w - c).min(h - r);
+                    for rr in 0..h {
+                        for cc in 0..w {
+                            if map.occupancy.get(cc as usize, rr as usize) {
+                                want = want.min((c - cc).abs().max((r - rr).abs()));
+                            }
+                        }
+                    }
+                    assert_eq!(
+                        isize::from(d[(r * w + c) as usize] as i16),
+                        want,
+                        "{w}×{h} ({c}, {r})"
+                    );
+                }
+            }
+        }
     }
 }
