@@ -11,6 +11,12 @@
 //!   (class `maze, perfect`), half with loops (braid 5–30 %) and some with
 //!   open rooms (class `maze, loops`). Parameters are drawn from a fixed
 //!   seed, so the list is the same on every run.
+//! - **Large mazes** ([`LARGE_MAZES`] of them, class `maze, large`): the
+//!   same draw with 24–40 cells a side and corridors of 1.2–2.5 m, half
+//!   perfect, half with loops, from a stream of their own, last in the
+//!   list (the other worlds, and the noise benchmark's every third one,
+//!   are those of a benchmark without them). The scale of a MovingAI maze
+//!   map, where a mapless search's path grows faster than the shortest.
 //! - **Every family's parameter sweep**: `blocks`, `rooms`, `spirals`,
 //!   `s-shaped`, `office`, `cluttered` and `empty` over grids of their
 //!   parameters (one class per family).
@@ -115,10 +121,63 @@ fn r2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-/// The benchmark's worlds (see the module docs): 303 in the full sweep,
+/// The benchmark's worlds (see the module docs): 315 in the full sweep,
 /// 20 with `--quick`.
 pub fn worlds(mode: Mode) -> Vec<WorldSpec> {
     worlds_seeded(mode, 0)
+}
+
+/// How many large mazes (24–40 cells a side) the full benchmark has: half
+/// perfect, half with loops, in one class.
+pub const LARGE_MAZES: u32 = 12;
+
+/// A batch of the benchmark's seeded mazes: `count` of them, `cells` a side
+/// (columns and rows drawn apart), corridors `corridor` m wide, even ones
+/// perfect (`classes[0]`), odd ones with loops and some with open rooms
+/// (`classes[1]`); the preset seeds start at `first_seed`.
+struct MazeDraw {
+    count: u32,
+    cells: std::ops::RangeInclusive<u32>,
+    corridor: std::ops::RangeInclusive<f64>,
+    classes: [&'static str; 2],
+    first_seed: f64,
+}
+
+impl MazeDraw {
+    fn draw(&self, rng: &mut ChaCha8Rng, offset: f64, out: &mut Vec<WorldSpec>) {
+        for k in 0..self.count {
+            let cols = f64::from(rng.random_range(self.cells.clone()));
+            let rows = f64::from(rng.random_range(self.cells.clone()));
+            let corridor = r2(rng.random_range(self.corridor.clone()));
+            let thickness = r2(rng.random_range(0.1..=0.5));
+            let loops = k % 2 == 1;
+            let braid = if loops {
+                r2(rng.random_range(0.05..=0.3))
+            } else {
+                0.0
+            };
+            let rooms = if loops && k % 4 == 3 {
+                f64::from(rng.random_range(1..=3))
+            } else {
+                0.0
+            };
+            out.push(spec(
+                self.classes[usize::from(loops)],
+                "maze",
+                &[
+                    ("cols", cols),
+                    ("rows", rows),
+                    ("cell", r2(corridor + thickness)),
+                    ("thickness", thickness),
+                    ("placement", f64::from(k % 4)),
+                    ("braid", braid),
+                    ("rooms", rooms),
+                    ("method", f64::from(u32::from(k % 3 == 2))),
+                    ("seed", self.first_seed + f64::from(k) + 1000.0 * offset),
+                ],
+            ));
+        }
+    }
 }
 
 /// The benchmark's worlds drawn with seed `seed`: 0 gives [`worlds`];
@@ -127,47 +186,17 @@ pub fn worlds(mode: Mode) -> Vec<WorldSpec> {
 pub fn worlds_seeded(mode: Mode, seed: u64) -> Vec<WorldSpec> {
     let quick = mode == Mode::Quick;
     let mut out = Vec::new();
-    let mazes = if quick { 4 } else { 150 };
-    let mut rng = ChaCha8Rng::seed_from_u64(2009 + seed);
     // Preset seeds are exact in f64 far beyond this.
     let offset = (seed % 1_000_000) as f64;
-    for k in 0..mazes {
-        let max_cells = if quick { 6 } else { 16 };
-        let cols = f64::from(rng.random_range(4..=max_cells));
-        let rows = f64::from(rng.random_range(4..=max_cells));
-        let corridor = r2(rng.random_range(1.21..=4.0));
-        let thickness = r2(rng.random_range(0.1..=0.5));
-        let loops = k % 2 == 1;
-        let braid = if loops {
-            r2(rng.random_range(0.05..=0.3))
-        } else {
-            0.0
-        };
-        let rooms = if loops && k % 4 == 3 {
-            f64::from(rng.random_range(1..=3))
-        } else {
-            0.0
-        };
-        out.push(spec(
-            if loops {
-                "maze, loops"
-            } else {
-                "maze, perfect"
-            },
-            "maze",
-            &[
-                ("cols", cols),
-                ("rows", rows),
-                ("cell", r2(corridor + thickness)),
-                ("thickness", thickness),
-                ("placement", f64::from(k % 4)),
-                ("braid", braid),
-                ("rooms", rooms),
-                ("method", f64::from(u32::from(k % 3 == 2))),
-                ("seed", f64::from(k) + 1000.0 * offset),
-            ],
-        ));
-    }
+    let small = MazeDraw {
+        count: if quick { 4 } else { 150 },
+        cells: if quick { 4..=6 } else { 4..=16 },
+        corridor: 1.21..=4.0,
+        classes: ["maze, perfect", "maze, loops"],
+        first_seed: 0.0,
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(2009 + seed);
+    small.draw(&mut rng, offset, &mut out);
     let sweep = |family: &'static str, axes: &[(&str, &[f64])], out: &mut Vec<WorldSpec>| {
         let grid = super::grid(axes);
         let take: Vec<Vec<(String, f64)>> = if quick {
@@ -270,6 +299,20 @@ pub fn worlds_seeded(mode: Mode, seed: u64) -> Vec<WorldSpec> {
         out.extend(random.into_iter().step_by(14));
     } else {
         out.extend(random);
+        // Last, and from their own stream: the other worlds, and which of
+        // them the noise benchmark runs (every third), stay the same.
+        let large = MazeDraw {
+            count: LARGE_MAZES,
+            cells: 24..=40,
+            corridor: 1.21..=2.5,
+            classes: ["maze, large", "maze, large"],
+            first_seed: 500.0,
+        };
+        large.draw(
+            &mut ChaCha8Rng::seed_from_u64(4018 + seed),
+            offset,
+            &mut out,
+        );
     }
     out
 }
@@ -1085,7 +1128,7 @@ impl Benchmark {
         );
         let _ = writeln!(
             o,
-            "Not in the paper. Worlds: seeded mazes (4–16 cells a side, corridors 1.2–4 m, perfect or with loops and open rooms), every family's parameter sweep, and random clutter (module `munav::analysis::experiments::success`). For each world the shortest path of the robot's disc is computed (`munav::analysis::shortest`: A* on a clearance grid, string pulling and relaxation; within 0.002 % of the closed-form answer on its test worlds, never shorter than the optimum); {solved} of {} worlds have one (the others are listed below and left out of every rate). Each run's budget is {} × the shortest length at full speed (at most {} steps); *success* is reaching the goal within it. *path ÷ shortest* is over the runs that reached the goal (median / 95th percentile, nearest rank); a robot that stops within the goal tolerance (0.1 m) can come in slightly under 1. {} runs in {:.0} s.\n",
+            "Not in the paper. Worlds: seeded mazes (4–16 cells a side, corridors 1.2–4 m, perfect or with loops and open rooms; and, as `maze, large`, 24–40 cells a side with corridors of 1.2–2.5 m), every family's parameter sweep, and random clutter (module `munav::analysis::experiments::success`). For each world the shortest path of the robot's disc is computed (`munav::analysis::shortest`: A* on a clearance grid, string pulling and relaxation; within 0.002 % of the closed-form answer on its test worlds, never shorter than the optimum); {solved} of {} worlds have one (the others are listed below and left out of every rate). Each run's budget is {} × the shortest length at full speed (at most {} steps); *success* is reaching the goal within it. *path ÷ shortest* is over the runs that reached the goal (median / 95th percentile, nearest rank); a robot that stops within the goal tolerance (0.1 m) can come in slightly under 1. {} runs in {:.0} s.\n",
             self.worlds.len(),
             super::trim_num(BUDGET_FACTOR),
             MAX_BUDGET,
@@ -1521,5 +1564,45 @@ mod tests {
         }
         let q = worlds(Mode::Quick);
         assert_eq!(q.len(), 20);
+    }
+
+    #[test]
+    fn large_mazes_come_last_and_leave_the_other_worlds_alone() {
+        let w = worlds(Mode::Full);
+        let n = LARGE_MAZES as usize;
+        let (rest, large) = w.split_at(w.len() - n);
+        assert!(rest.iter().all(|x| x.class != "maze, large"));
+        let param = |x: &WorldSpec, k: &str| {
+            x.params
+                .iter()
+                .find(|(name, _)| name == k)
+                .map(|(_, v)| *v)
+                .unwrap_or(f64::NAN)
+        };
+        for x in large {
+            assert_eq!((x.class, x.family), ("maze, large", "maze"));
+            for k in ["cols", "rows"] {
+                assert!((24.0..=40.0).contains(&param(x, k)), "{}", x.label());
+            }
+            let corridor = param(x, "cell") - param(x, "thickness");
+            assert!((1.2..=2.51).contains(&corridor), "{}", x.label());
+        }
+        // Half perfect, half with loops.
+        assert_eq!(
+            large.iter().filter(|x| param(x, "braid") > 0.0).count(),
+            n / 2
+        );
+        // The small mazes are the draw they were before the large ones
+        // came: the first and the last of the published list.
+        assert_eq!(
+            rest[0].label(),
+            "maze cols=7 rows=4 cell=4.2 thickness=0.43 placement=0 braid=0 rooms=0 method=0 seed=0"
+        );
+        assert_eq!(
+            rest[149].label(),
+            "maze cols=11 rows=6 cell=2.17 thickness=0.41 placement=1 braid=0.24 rooms=0 method=1 seed=149"
+        );
+        let small = rest.iter().filter(|x| x.family == "maze").count();
+        assert_eq!(small, 150);
     }
 }
