@@ -49,8 +49,9 @@
 //!   shortest path under full knowledge (A\* of the `pathfinding` crate on
 //!   the true free nodes, with the same goal hop), so both carry the same
 //!   discretisation: an empty world gives exactly 1.
-//! - **Cost**: over the success benchmark's 303 worlds, 20 s on 2 cores
-//!   (release build, load ≈ 4); at most 0.7 s for one world (a 16 × 10
+//! - **Cost**: over the success benchmark's 303 worlds before its large
+//!   mazes, 20 s on 2 cores (release build, load ≈ 4); over its 315 worlds
+//!   with them, 27 s (load ≈ 8); at most 0.7 s for one small world (a 16 × 10
 //!   maze of 4.15 m cells: 250 000 nodes, 1.2 M node expansions, 4 800
 //!   repairs, at load ≈ 9).
 //! - **Bounds**: each node is sensed once (one clearance query, fewer with
