@@ -629,3 +629,31 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
     }
     assert!(longer > 0, "some problem needs more than its map's budget");
 }
+
+/// A ROS map whose free space is narrower than the robot at the YAML's
+/// `resolution` is refused naming `resolution` (the field the user can
+/// change there), with `--cell` naming `cell`; both said `cell: … a cell
+/// size above 0.2 m would fit it`, for a file without any cell size
+/// (found by comparing `munav validate` and `munav import` on random maps).
+#[test]
+fn a_too_fine_ros_map_names_its_resolution() {
+    let dir = scratch("too-fine");
+    std::fs::write(
+        dir.join("tiny.yaml"),
+        "image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("tiny.pgm"),
+        "P2\n3 3\n255\n0 0 0\n0 255 0\n0 0 0\n",
+    )
+    .unwrap();
+    let yaml = dir.join("tiny.yaml");
+    let yaml = yaml.to_str().unwrap();
+    let o = munav(&["import", yaml]);
+    assert_refused(&o, "resolution: at 0.1 m per cell");
+    assert_refused(&o, "a resolution above 0.2 m would fit it");
+    let o = munav(&["import", yaml, "--cell", "0.1"]);
+    assert_refused(&o, "cell: at 0.1 m per cell");
+    assert_refused(&o, "a cell size above 0.2 m would fit it");
+}

@@ -367,3 +367,31 @@ fn utf16_bytes_say_what_they_are() -> TestResult {
     }
     Ok(())
 }
+
+/// A ROS map whose free space is narrower than the robot at the YAML's
+/// `resolution` is refused naming `resolution`, the field the user can
+/// change there, as the command line does; with a `cell` option, `cell`.
+/// Both said `cell: … a cell size above 0.2 m would fit it`, for a file
+/// without any cell size.
+#[wasm_bindgen_test]
+fn a_too_fine_ros_map_names_its_resolution() -> TestResult {
+    let yaml = "image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let pgm = b"P2\n3 3\n255\n0 0 0\n0 255 0\n0 0 0\n";
+    let refusal = |options: &str| -> Result<String, JsValue> {
+        let options = js(options)?;
+        Reflect::set(&options, &"image".into(), &bytes(pgm))?;
+        Ok(match import_map(yaml.into(), "ros".into(), options) {
+            Ok(_) => String::from("accepted"),
+            Err(e) => message(e),
+        })
+    };
+    let by_yaml = refusal("{}")?;
+    let by_option = refusal(r#"{"cell": 0.1}"#)?;
+    if !by_yaml.starts_with("resolution: at 0.1 m per cell")
+        || !by_yaml.ends_with("a resolution above 0.2 m would fit it")
+        || !by_option.starts_with("cell: at 0.1 m per cell")
+    {
+        return Err(JsValue::from_str(&format!("{by_yaml:?} / {by_option:?}")));
+    }
+    Ok(())
+}

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use munav::Scenario;
 use munav::scenario::import::movingai::{ScenEntry, check_scen, parse_scen};
-use munav::scenario::import::{GridMap, Kind, Options, import, ros};
+use munav::scenario::import::{GridMap, Kind, Options, import, ros, size_field};
 
 use super::{Refused, emit};
 
@@ -105,9 +105,9 @@ fn utf8_text<'a>(path: &Path, bytes: &'a [u8]) -> Result<&'a str, Refused> {
     })
 }
 
-/// Reads and imports a map file (a ROS YAML's image from beside it).
-pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
-    let kind = match &options.kind {
+/// The map file's format: `--kind`, or from its extension.
+fn kind_of(path: &Path, options: &MapOptions) -> Result<Kind, Refused> {
+    match &options.kind {
         Some(k) => Kind::from_name(k),
         None => Kind::from_file_name(&path.to_string_lossy()),
     }
@@ -116,13 +116,23 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
             "{}: unknown map format (expected .map, .yaml, .pgm or .png, or --kind)",
             quoted(path)
         ))
-    })?;
-    let opts = Options {
+    })
+}
+
+/// The importers' options of the command line's.
+fn options_of(options: &MapOptions) -> Options {
+    Options {
         cell: options.cell,
         threshold: options.threshold,
         invert: options.invert,
         unknown_free: options.unknown_free,
-    };
+    }
+}
+
+/// Reads and imports a map file (a ROS YAML's image from beside it).
+pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
+    let kind = kind_of(path, options)?;
+    let opts = options_of(options);
     let bytes = read_bytes(path)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
@@ -180,7 +190,14 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
         (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
         _ => {
             let (s, g) = map.roomy_pair().ok_or_else(|| {
-                Refused(format!("{}: {}", quoted(&args.file), map.no_pair_error()))
+                // Read once already, so the kind is known.
+                let field = kind_of(&args.file, &args.options)
+                    .map_or("cell", |k| size_field(k, &options_of(&args.options)));
+                Refused(format!(
+                    "{}: {}",
+                    quoted(&args.file),
+                    map.no_pair_error_for(field)
+                ))
             })?;
             map.scenario(s, g)?
         }

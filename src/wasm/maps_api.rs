@@ -148,7 +148,11 @@ fn import_map_inner(
     let pair = match (&scen, index, start, goal) {
         (Some(text), Some(index), None, None) => Pair::Scen { text, index },
         (None, None, Some(s), Some(g)) => Pair::Cells((s, g)),
-        (None, None, None, None) => Pair::Default,
+        // The default pair (`Pair::Default`), its refusal naming the cell
+        // size as the map has it (a ROS map's `resolution`).
+        (None, None, None, None) => Pair::Cells(map.roomy_pair().ok_or_else(|| {
+            map.no_pair_error_for(crate::scenario::import::size_field(kind, &opts))
+        })?),
         (Some(_), None, _, _) | (None, Some(_), _, _) => {
             return Err(ImportError::new(
                 "options: scen and index go together (the .scen text and a problem number)",

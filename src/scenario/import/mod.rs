@@ -292,6 +292,13 @@ impl GridMap {
     /// with the cell size that would fit it (the `cell` option: `--cell` on
     /// the command line, `cell` in `importMap`'s options).
     pub fn no_pair_error(&self) -> ImportError {
+        self.no_pair_error_for("cell")
+    }
+
+    /// [`GridMap::no_pair_error`] naming the cell size `size_field`
+    /// ([`size_field`]: a ROS map's `resolution` when no cell size was
+    /// given, which is what the user can change there).
+    pub fn no_pair_error_for(&self, size_field: &str) -> ImportError {
         let radius = crate::scenario::RobotConfig::default().radius;
         let any = |k: usize| self.clear_cells(k).contains(&true);
         if !any(0) {
@@ -311,8 +318,13 @@ impl GridMap {
             }
         }
         let across = 2 * lo + 1;
+        let what = if size_field == "cell" {
+            "cell size"
+        } else {
+            size_field
+        };
         ImportError(format!(
-            "cell: at {} m per cell the widest free space ({across} × {across} cells, {} m) is not wider than the robot ({} m across): a cell size above {} m would fit it",
+            "{size_field}: at {} m per cell the widest free space ({across} × {across} cells, {} m) is not wider than the robot ({} m across): a {what} above {} m would fit it",
             crate::error::Number(self.resolution),
             crate::error::Number(across as f64 * self.resolution),
             crate::error::Number(2.0 * radius),
@@ -438,6 +450,17 @@ impl Options {
     }
 }
 
+/// What a message names the map's cell size by: `resolution` for a ROS map
+/// without [`Options::cell`] (the YAML's field gave it), `cell` otherwise
+/// (the option, or the 1 m default).
+pub fn size_field(kind: Kind, options: &Options) -> &'static str {
+    if options.cell.is_none() && kind == Kind::Ros {
+        "resolution"
+    } else {
+        "cell"
+    }
+}
+
 /// Imports a map of `kind` from its bytes (text formats as UTF-8). A ROS
 /// map needs its image's bytes too (`image`; the YAML's `image` field names
 /// the file, [`ros::image_name`] reads it).
@@ -490,11 +513,7 @@ pub fn import(
             }
         }
     };
-    let size_field = if options.cell.is_none() && kind == Kind::Ros {
-        "resolution"
-    } else {
-        "cell"
-    };
+    let size_field = size_field(kind, options);
     map.check_extent(size_field)?;
     map.check_detail()?;
     Ok(map)
