@@ -475,7 +475,7 @@ const RUN_KEYS = [
 const EDIT_KEYS = [
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
-  ['Enter, then Tab / Shift+Tab (the world focused)', 'select the first obstacle, then the next / previous (with nothing selected, or past the last, Tab leaves the world)'],
+  ['Enter, then Tab / Shift+Tab (the world focused)', 'select the first obstacle, then the next / previous, then the start and the goal (arrows move them); with nothing selected, or past the goal, Tab leaves the world'],
   ['Delete / Backspace', 'delete the selection; while drawing a polygon, remove its last vertex'],
   ['Shift+click, drag a box', 'add to the selection; select every obstacle the box touches'],
   ['Ctrl+C / Ctrl+X / Ctrl+V', 'copy / cut / paste obstacles'],

@@ -23,8 +23,9 @@
 // Keyboard: the canvas is one stop of the page's Tab order. On it, Enter
 // selects the first obstacle; while one is selected, Tab and Shift+Tab go
 // to the next and previous (in the world's order, the view panned to show
-// each), so arrows, Delete and the clipboard keys act on one obstacle
-// without a pointer. Past the last (or the first), or with nothing selected
+// each), then to the start and the goal, so arrows, Delete and the
+// clipboard keys act on one obstacle, and arrows move S and G, without a
+// pointer. Past the goal (or the first obstacle), or with nothing selected
 // (Esc clears the selection), Tab leaves the canvas as usual. What is
 // selected, moved or deleted is said through `host.announce` (a polite
 // live region).
@@ -120,6 +121,8 @@ export class Editor {
     this.spaceHeld = false;
     /** The paint cell under the pointer (for the hover outline), or null. */
     this.hoverCell = null;
+    /** The start or goal chosen with the keyboard (Tab past the last obstacle): 'start', 'goal' or null. */
+    this.keyMarker = null;
     /** After a keyboard delete: the index Tab goes on from (the next obstacle takes the deleted one's place), or null. */
     this.tabFrom = null;
     /** The painted cells of the last obstacle list asked about: {obstacles, cell, cells}. */
@@ -155,7 +158,9 @@ export class Editor {
     c.addEventListener('focus', () => {
       const n = this.host.scenario()?.obstacles?.length ?? 0;
       const sel = this.selection >= 0 ? ` ${this.describe(this.selection)} is selected.` : '';
-      const how = n ? ' Enter selects the first, then Tab and Shift+Tab go through them; arrows move the selection, Delete removes it, Esc clears it.' : '';
+      const how = n
+        ? ' Enter selects the first, then Tab and Shift+Tab go through them and on to the start and the goal; arrows move the selection, Delete removes it, Esc clears it.'
+        : ' Enter selects the start, then Tab the goal; arrows move them, Esc clears the selection.';
       this.host.announce?.(`World editor, ${n} obstacle${n === 1 ? '' : 's'}.${sel}${how}`);
       this.host.redraw();
     });
@@ -758,6 +763,7 @@ export class Editor {
     const list = Array.isArray(indices) ? indices : indices >= 0 ? [indices] : [];
     this.selected = [...new Set(list)].sort((a, b) => a - b);
     if (this.selected.length) this.tabFrom = null;
+    this.keyMarker = null;
     this.publish();
     this.host.selectionChanged?.(this.selected);
     this.host.redraw();
@@ -786,19 +792,61 @@ export class Editor {
   cycle(back, start = false) {
     const n = this.host.scenario().obstacles.length;
     const sel = this.selected.filter((i) => i < n);
-    if (!n || (!start && !sel.length && this.tabFrom == null)) return false;
+    // The items in Tab order: the obstacles 0 … n − 1, then the start (n) and the goal (n + 1).
+    const at = this.keyMarker ? n + (this.keyMarker === 'goal' ? 1 : 0) : null;
+    if (at === null && !start && !sel.length && this.tabFrom == null) return false;
     let next;
-    if (!sel.length && this.tabFrom != null) next = back ? this.tabFrom - 1 : this.tabFrom;
+    if (at !== null) next = back ? at - 1 : at + 1;
+    else if (!sel.length && this.tabFrom != null) next = back ? this.tabFrom - 1 : this.tabFrom;
     else if (!sel.length) next = 0;
     else next = back ? Math.min(...sel) - 1 : Math.max(...sel) + 1;
     this.tabFrom = null;
-    if (next < 0 || next >= n) {
+    if (next < 0 || next > n + 1) {
       this.select([]);
       return false;
+    }
+    if (next >= n) {
+      this.select([]);
+      const which = next === n ? 'start' : 'goal';
+      this.keyMarker = which;
+      const [x, y] = this.host.scenario()[which];
+      this.revealPoint([x, y]);
+      const m = (v) => String(Math.round(v * 100) / 100);
+      this.host.announce?.(`${which === 'start' ? 'Start S' : 'Goal G'} at (${m(x)}, ${m(y)}). Arrows move it.`);
+      this.publish();
+      this.host.redraw();
+      return true;
     }
     this.select([next]);
     this.reveal(next);
     this.host.announce?.(`${this.describe(next)}. Arrows move it, Delete removes it.`);
+    return true;
+  }
+
+  /** Pans the view so that world point `p` is on the screen (centred) when it is not. */
+  revealPoint(p) {
+    const r = this.renderer;
+    const [sx, sy] = r.toScreen(p);
+    if (sx >= 0 && sy >= 0 && sx <= r.width && sy <= r.height) return;
+    r.pan(r.width / 2 - sx, r.height / 2 - sy);
+    this.host.redraw();
+  }
+
+  /** Arrow keys on the start or goal chosen with the keyboard: moves it (one undo step per press; a held key's repeats join it). */
+  nudgeMarker(dx, dy, repeat) {
+    const which = this.keyMarker;
+    const [x, y] = this.host.scenario()[which];
+    const snapshot = this.snapshot();
+    const live = this.host.live?.();
+    if (!this.host.setMarker(which, [x + dx, y + dy])) return true;
+    if (!(repeat && this.lastNudge === this.undoStack.length)) {
+      this.pushHistory(snapshot);
+      this.lastNudge = this.undoStack.length;
+    } else this.host.changed?.();
+    if (live) this.host.resume?.();
+    const [nx, ny] = this.host.scenario()[which];
+    const m = (v) => String(Math.round(v * 100) / 100);
+    this.host.announce?.(`${which === 'start' ? 'Start' : 'Goal'} moved to (${m(nx)}, ${m(ny)}).`);
     return true;
   }
 
@@ -942,7 +990,11 @@ export class Editor {
     if (mod1 || e.altKey) return false;
     // Tab on the focused canvas goes through the selected obstacles (false: it leaves the canvas); Enter starts at the first.
     if (key === 'Tab' && document.activeElement === this.canvas) return this.cycle(e.shiftKey);
-    if (key === 'Enter' && !e.shiftKey && document.activeElement === this.canvas && !this.draft && !this.selected.length) return this.cycle(false, true);
+    if (key === 'Enter' && !e.shiftKey && document.activeElement === this.canvas && !this.draft && !this.selected.length && !this.keyMarker) return this.cycle(false, true);
+    if (this.keyMarker && (key === 'Delete' || key === 'Backspace')) {
+      this.host.announce?.(`The ${this.keyMarker} cannot be deleted; arrows move it.`);
+      return true;
+    }
     if (key === 'Delete' || key === 'Backspace') {
       if (this.tool === 'polygon' && this.popDraftVertex()) return true;
       this.deleteSelection();
@@ -953,6 +1005,10 @@ export class Editor {
       return true;
     }
     const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    if (arrows[key] && this.keyMarker) {
+      const step = e.shiftKey ? NUDGE_BIG_M : this.snap ? this.gridStep : NUDGE_M;
+      return this.nudgeMarker(arrows[key][0] * step, arrows[key][1] * step, e.repeat);
+    }
     if (arrows[key] && this.selected.length) {
       const step = e.shiftKey ? NUDGE_BIG_M : this.snap ? this.gridStep : NUDGE_M;
       return this.nudge(arrows[key][0] * step, arrows[key][1] * step, e.repeat);
@@ -1061,6 +1117,8 @@ export class Editor {
     if (this.canvas.dataset.draft !== draft) this.canvas.dataset.draft = draft;
     const selected = String(this.selected.length);
     if (this.canvas.dataset.selected !== selected) this.canvas.dataset.selected = selected;
+    const marker = this.keyMarker ?? '';
+    if (this.canvas.dataset.keyMarker !== marker) this.canvas.dataset.keyMarker = marker;
   }
 
   /** Whether a live drag (start, goal or obstacles, while a run plays or after it ended) is held. */
@@ -1166,6 +1224,17 @@ export class Editor {
   }
 
   drawSelection(ctx, r) {
+    // The start or goal chosen with the keyboard: a focus ring around it.
+    if (this.keyMarker && document.activeElement === this.canvas) {
+      const [x, y] = r.toScreen(this.host.scenario()[this.keyMarker]);
+      ctx.save();
+      ctx.strokeStyle = FOCUS_RING;
+      ctx.lineWidth = 3;
+      ctx.beginPath();
+      ctx.arc(x, y, 16, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.restore();
+    }
     const obs = this.selectedObstacles();
     if (!obs.length) return;
     ctx.save();

@@ -512,7 +512,11 @@ test('the keyboard alone selects one obstacle: Tab onto the canvas (one stop), E
   await page.keyboard.press('Tab');
   assert.deepEqual((await saved()).obstacles[1], before[2]);
   assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 1: rect', 'the obstacle after the deleted one');
-  // Past the last obstacle Tab leaves the canvas (no keyboard trap); back on it, Enter, Tab, then Esc: Tab leaves it too.
+  // After the last obstacle come the start and the goal, then Tab leaves the canvas (no keyboard trap); back on it, Enter, Tab, then Esc: Tab leaves it too.
+  await page.keyboard.press('Tab');
+  assert.equal(await page.getAttribute(world, 'data-key-marker'), 'start');
+  await page.keyboard.press('Tab');
+  assert.equal(await page.getAttribute(world, 'data-key-marker'), 'goal');
   await page.keyboard.press('Tab');
   assert.notEqual(await focused(), 'world', 'no keyboard trap: Tab goes on to the page');
   assert.equal(await selected(), '0');
@@ -550,6 +554,53 @@ test('a maze field out of its range is refused by the name the field shows, and 
   await page.fill('[data-testid="maze-cell"]', '1.25');
   await page.click('[data-testid="maze-generate"]');
   await page.waitForFunction(() => /Maze 4×5 generated/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the keyboard alone moves the start and the goal: after the last obstacle Tab selects S, then G; arrows move them, one undo step each', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  const live = () => page.textContent('[data-testid="world-live"]');
+  const marker = () => page.getAttribute(world, 'data-key-marker');
+  const start = await canvasPoint(page, 'start');
+  const goal = await canvasPoint(page, 'goal');
+  await page.focus(world);
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  assert.equal(await marker(), 'start');
+  assert.equal(await page.getAttribute(world, 'data-selected'), '0');
+  assert.match(await live(), /^Start S at \(/);
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  const moved = await canvasPoint(page, 'start');
+  assert.ok(Math.abs(moved[0] - start[0]) < 1e-9 && Math.abs(moved[1] - (start[1] - 0.2)) < 1e-6, `the start went down 0.2 m: ${moved}`);
+  assert.match(await live(), /^Start moved to/);
+  await page.keyboard.press('Delete');
+  assert.match(await live(), /cannot be deleted/);
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '3');
+  await page.keyboard.press('Tab');
+  assert.equal(await marker(), 'goal');
+  await page.keyboard.press('Shift+ArrowLeft');
+  const g2 = await canvasPoint(page, 'goal');
+  assert.ok(Math.abs(g2[0] - (goal[0] - 1)) < 1e-6, `Shift+arrow moves the goal 1 m: ${g2}`);
+  // Shift+Tab goes back to the start, Tab twice leaves the canvas (past the goal).
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await marker(), 'start');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  assert.notEqual(await page.evaluate(() => document.activeElement?.dataset.testid), 'world');
+  assert.equal(await marker(), '');
+  // Three presses, three undo steps: the goal comes back first, then the start's two moves.
+  await page.focus('[data-testid="undo"]');
+  await page.keyboard.press('Enter');
+  assert.deepEqual(await canvasPoint(page, 'goal'), goal);
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Enter');
+  assert.deepEqual(await canvasPoint(page, 'start'), start);
   assert.deepEqual(errors, []);
   await context.close();
 });
