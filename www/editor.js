@@ -44,9 +44,9 @@ import {
 export const TOOLS = [
   { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), or on the focused canvas Enter, then Tab through the obstacles; drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
   { id: 'paint', key: 'b', label: 'Paint cells', hint: 'drag to paint wall cells; a drag that starts on a painted cell erases' },
-  { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other' },
+  { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other (or Enter on the focused canvas: a 1 m square at the centre of the view)' },
   { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last' },
-  { id: 'circle', key: 'c', label: 'Circle', hint: 'drag from the centre outwards' },
+  { id: 'circle', key: 'c', label: 'Circle', hint: 'drag from the centre outwards (or Enter on the focused canvas: a circle of radius 0.5 m at the centre of the view)' },
   { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'drag to draw a thick stroke' },
   { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them (one undo step per stroke)' },
   { id: 'pan', key: 'h', label: 'Pan', hint: 'drag to move the view; the wheel or a pinch zooms' },
@@ -823,6 +823,22 @@ export class Editor {
     return true;
   }
 
+  /** The keyboard's way to draw: a 1 × 1 m rectangle (or a circle of radius 0.5 m) at the view's centre, selected; true (the key was used). */
+  insertAtCentre() {
+    const r = this.renderer;
+    let c = r.toWorld(r.width / 2, r.height / 2);
+    if (this.snap) c = this.snapPoint(c);
+    const ob = this.tool === 'rect'
+      ? { type: 'rect', min: [c[0] - 0.5, c[1] - 0.5], max: [c[0] + 0.5, c[1] + 0.5] }
+      : { type: 'circle', center: c, radius: 0.5 };
+    const obstacles = this.host.scenario().obstacles;
+    if (this.propose([...obstacles, ob])) {
+      this.select([obstacles.length]);
+      this.host.announce?.(`Added: ${this.describe(obstacles.length)}. Arrows move it, Delete removes it.`);
+    }
+    return true;
+  }
+
   /** Pans the view so that world point `p` is on the screen (centred) when it is not. */
   revealPoint(p) {
     const r = this.renderer;
@@ -990,6 +1006,8 @@ export class Editor {
     if (mod1 || e.altKey) return false;
     // Tab on the focused canvas goes through the selected obstacles (false: it leaves the canvas); Enter starts at the first.
     if (key === 'Tab' && document.activeElement === this.canvas) return this.cycle(e.shiftKey);
+    // Enter with the rectangle or circle tool on the focused canvas: a 1 m shape at the view's centre, selected (then the arrows move it).
+    if (key === 'Enter' && document.activeElement === this.canvas && !this.draft && (this.tool === 'rect' || this.tool === 'circle')) return this.insertAtCentre();
     if (key === 'Enter' && !e.shiftKey && document.activeElement === this.canvas && !this.draft && !this.selected.length && !this.keyMarker) return this.cycle(false, true);
     if (this.keyMarker && (key === 'Delete' || key === 'Backspace')) {
       this.host.announce?.(`The ${this.keyMarker} cannot be deleted; arrows move it.`);

@@ -604,3 +604,24 @@ test('the keyboard alone moves the start and the goal: after the last obstacle T
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the keyboard alone draws: with the rectangle or circle tool, Enter on the canvas adds one at the centre of the view, selected, and the arrows place it', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.focus(world);
+  await page.keyboard.press('r');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '4');
+  assert.equal(await page.getAttribute(world, 'data-selected'), '1');
+  assert.match(await page.textContent('[data-testid="world-live"]'), /^Added: Obstacle 3 \(4 of 4\): rectangle 1 × 1 m/);
+  await page.keyboard.press('Shift+ArrowUp');
+  assert.match(await page.textContent('[data-testid="world-live"]'), /^Moved/);
+  await page.keyboard.press('c');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '5');
+  assert.match(await page.textContent('[data-testid="world-live"]'), /circle of radius 0\.5 m/);
+  assert.equal(await page.textContent('[data-testid="obstacle-title"]'), 'obstacle 4: circle');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
