@@ -116,22 +116,30 @@ const stem = (name) => String(name).split(/[\\/]/).pop().replace(/\.[^.]*$/, '')
 
 /**
  * Imports `data` of `kind` with `options` and replaces the world; false (the
- * world kept) on refusal, or when a later load superseded this one.
+ * world kept) on refusal, or when a later load (or another world) superseded this one.
  */
 async function importAndShow(app, data, kind, options, source) {
   const token = ++loads;
+  // Another world chosen meanwhile (a preset, a file, a link, undo: every replaceWorld counts) wins too.
+  const epoch = app.state.worldEpoch;
+  const current = () => token === loads && app.state.worldEpoch === epoch;
+  // Dropped: the progress line goes, unless a later map load owns it.
+  const drop = () => {
+    if (token === loads) doneLoading();
+    return false;
+  };
   const bytes = data.length + (options.image?.length ?? 0);
   progress(app, `Reading ${source} (${sizeText(bytes)})…`);
   let scenario;
   try {
     scenario = await mapsCall(app, 'importMap', data, kind, options);
   } catch (err) {
-    if (token !== loads) return false;
+    if (!current()) return drop();
     doneLoading();
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
   }
-  if (token !== loads) return false;
+  if (!current()) return drop();
   const grid = scenario.obstacles?.[0];
   const cells = grid?.width ? ` (${grid.width} × ${grid.height} cells)` : '';
   // The runs' Simulations, one per frame (each builds the whole world on the page's thread), with the step shown.
@@ -140,21 +148,21 @@ async function importAndShow(app, data, kind, options, source) {
     prebuilt = await buildSimulations(app, scenario, async (k, n) => {
       progress(app, `Building the world of ${source}${cells}${n > 1 ? `: run ${k + 1} of ${n}` : ''}…`);
       await nextPaint();
-      return token === loads;
+      return current();
     });
   } catch (err) {
-    if (token !== loads) return false;
+    if (!current()) return drop();
     doneLoading();
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
   }
-  if (prebuilt && token === loads) {
+  if (prebuilt && current()) {
     progress(app, `Drawing ${source}${cells}…`);
     await nextPaint();
   }
-  if (!prebuilt || token !== loads) {
+  if (!prebuilt || !current()) {
     for (const sim of prebuilt?.sims ?? []) sim.free();
-    return false;
+    return drop();
   }
   // The importer's scenario is valid by construction, and the Simulations checked it: no second, separate validation.
   const ok = replaceWorld(app, scenario, { fit: true, source, checked: true, prebuilt });

@@ -65,6 +65,8 @@ export function createState(mod) {
     presetGesture: null,
     /** The element that had focus when the help opened, to give it back. */
     focusBeforeHelp: null,
+    /** Counts the worlds put in place by `replaceWorld` (a map still loading gives way to one chosen after it). */
+    worldEpoch: 0,
   };
 }
 
@@ -212,6 +214,7 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
   }
+  state.worldEpoch += 1;
   state.fieldKey = '';
   state.highlight = -1;
   // A later success makes an error stale (but not the fallback world loaded

@@ -277,3 +277,18 @@ test('without the maps worker (blocked), a map is decoded on the page\'s thread 
   assert.deepEqual(errors.filter((e) => !/maps-worker|404/.test(e)), []);
   await context.close();
 });
+
+test('a world chosen while a large map is still being read wins: the map is dropped when it comes', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await page.setInputFiles('[data-testid="load"]', { name: 'late.pgm', mimeType: 'image/x-portable-graymap', buffer: roomsPgm(4000) });
+  await untilMessage(page, /^Reading late\.pgm/);
+  await page.selectOption('[data-testid="preset"]', 'blocks');
+  await page.waitForFunction(() => !document.body.dataset.loading, null, { timeout: 90000 });
+  await page.waitForTimeout(300);
+  assert.equal(await page.inputValue('[data-testid="preset"]'), 'blocks');
+  assert.equal(await page.getAttribute(world, 'data-obstacles'), '3', 'the preset\'s three blocks, not the map');
+  assert.doesNotMatch(await message(page), /Loaded late\.pgm/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
