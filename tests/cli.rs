@@ -205,6 +205,14 @@ fn preset_refuses_unknown_keys_names_and_values() {
     );
     assert_refused(&munav(&["preset", "castle"], None), "castle");
     assert_refused(&munav(&["preset"], None), "NAME");
+    // A parameter given twice is refused, not the last one silently taken.
+    assert_refused(
+        &munav(
+            &["preset", "maze", "--set", "cols=5", "--set", "cols=6"],
+            None,
+        ),
+        "--set: cols is given twice (cols=5, then cols=6)",
+    );
 }
 
 #[test]

@@ -45,8 +45,17 @@ pub fn list(_: PresetsArgs) -> Result<(), Refused> {
     Ok(())
 }
 
-/// Prints the generated scenario as JSON.
+/// Prints the generated scenario as JSON. A parameter given twice is
+/// refused, as the importers refuse a key given twice: which of the two
+/// was meant is not for the tool to guess.
 pub fn preset(args: PresetArgs) -> Result<(), Refused> {
+    for (k, (key, value)) in args.set.iter().enumerate() {
+        if let Some((_, first)) = args.set[..k].iter().find(|(other, _)| other == key) {
+            return Err(Refused(format!(
+                "--set: {key} is given twice ({key}={first}, then {key}={value})"
+            )));
+        }
+    }
     let scenario = generators::generate(&args.name, &args.set)?;
     emit(&scenario.to_json())
 }
