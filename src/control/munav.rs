@@ -1151,6 +1151,19 @@
 //!   `a_kept_side_is_reversed_after_eight_more_loops` (a 96² map at 30 %:
 //!   34 000–50 000 steps for K2 seeds 0–5, against 116 000 to more than
 //!   400 000).
+//! - **Large mazes: the kept side's trade (extension `keep_hand`;
+//!   measured, not mended).** On 16 `maze` presets of 24–40 cells a side
+//!   (corridors 1.2–2.5 m, half with loops, preset seeds 700–715, one K2
+//!   seed each, budget 50 × the shortest, at most 2 000 000 steps) the
+//!   default reached 12, 7 of the 8 perfect mazes and 5 of the 8 with
+//!   loops. Without `keep_hand`: 13, 5 perfect and 8 with loops;
+//!   `munav-paper`: 7, 1 perfect and 6 with loops (median path ÷ shortest
+//!   10.2, 10.2, 8.4). The kept side wins a perfect maze, whose walls all
+//!   join, and loses one with loops, where it goes the long way round each
+//!   island until its reversal span (eight loops, doubling) runs out. The
+//!   success benchmark's class `maze, large` shows the same: µNav 10 of 12
+//!   noise-free, a median path about twice Bug2-left's. A kept side that
+//!   gives way sooner while loops show has not been measured yet.
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
