@@ -1162,8 +1162,16 @@
 //!   join, and loses one with loops, where it goes the long way round each
 //!   island until its reversal span (eight loops, doubling) runs out. The
 //!   success benchmark's class `maze, large` shows the same: µNav 10 of 12
-//!   noise-free, a median path about twice Bug2-left's. A kept side that
-//!   gives way sooner while loops show has not been measured yet.
+//!   noise-free, a median path about twice Bug2-left's. One variant
+//!   measured, not taken: the first reversal after 8π more (four loops)
+//!   instead of 16π, still doubling. On the 16 mazes it reached 15 (7
+//!   perfect, 8 with loops; median 13.6). On the success benchmark (world
+//!   seed 0, noise-free) `maze, large` went from 10 to 11 of 12 (median
+//!   14.8 → 12.7), but the p95 of the perfect mazes went from 19.0 to 23.8
+//!   and that of the mazes with loops from 21.4 to 22.4; every other class
+//!   was unchanged. Taking it needs the other world seeds and the noise
+//!   levels, and a look at the spirals: six turns of one side, which the
+//!   variant without doubling lost.
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
