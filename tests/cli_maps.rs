@@ -121,32 +121,18 @@ fn import_prints_a_valid_scenario_from_every_format() {
     // The budget: the map's own (at least 100 000 steps) for this short
     // problem, 50 × the optimal length at full speed (the success
     // benchmark's rule) for a long one: 400 cells of 0.5 m at 0.5 m/s and
-    // dt = 0.05 s.
+    // dt = 0.05 s. A problem longer than the success benchmark's cap
+    // (2 000 000 steps) keeps the whole rule, 5 000 cells of 0.5 m →
+    // 5 000 000 steps, up to the format's 10 000 000 (50 000 cells would
+    // be 50 000 000).
     assert_eq!(s.max_steps, 100_000);
     let dir = scratch("budget");
     let long = dir.join("long.scen");
-    std::fs::write(
-        &long,
-        "version 1\n9\trooms.map\t44\t32\t21\t9\t15\t9\t400.0\n",
-    )
-    .unwrap();
-    let o = munav(&[
-        "import",
-        &map("rooms.map"),
-        "--scen",
-        long.to_str().unwrap(),
-        "--index",
-        "0",
-        "--cell",
-        "0.5",
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
-    assert_eq!(s.max_steps, 400_000);
-    // A problem longer than the success benchmark's cap (2 000 000 steps)
-    // keeps the whole rule, 5 000 cells of 0.5 m → 5 000 000 steps, up to
-    // the format's 10 000 000 (50 000 cells would be 50 000 000).
-    for (optimal, budget) in [("5000.0", 5_000_000), ("50000.0", 10_000_000)] {
+    for (optimal, budget) in [
+        ("400.0", 400_000),
+        ("5000.0", 5_000_000),
+        ("50000.0", 10_000_000),
+    ] {
         std::fs::write(
             &long,
             format!("version 1\n9\trooms.map\t44\t32\t21\t9\t15\t9\t{optimal}\n"),
