@@ -1163,15 +1163,92 @@
 //!   island until its reversal span (eight loops, doubling) runs out. The
 //!   success benchmark's class `maze, large` shows the same: µNav 10 of 12
 //!   noise-free, a median path about twice Bug2-left's. One variant
-//!   measured, not taken: the first reversal after 8π more (four loops)
-//!   instead of 16π, still doubling. On the 16 mazes it reached 15 (7
-//!   perfect, 8 with loops; median 13.6). On the success benchmark (world
-//!   seed 0, noise-free) `maze, large` went from 10 to 11 of 12 (median
-//!   14.8 → 12.7), but the p95 of the perfect mazes went from 19.0 to 23.8
-//!   and that of the mazes with loops from 21.4 to 22.4; every other class
-//!   was unchanged. Taking it needs the other world seeds and the noise
-//!   levels, and a look at the spirals: six turns of one side, which the
-//!   variant without doubling lost.
+//!   measured first, on world seed 0 only: the first reversal after 8π
+//!   more (four loops) instead of 16π, still doubling: `maze, large` 10 →
+//!   11 of 12, perfect mazes' p95 19.0 → 23.8.
+//!
+//!   Why the runs fail (traced; world seeds 0–15 of the success
+//!   benchmark's large-maze draw, 192 mazes, noise-free, the benchmark's
+//!   budget and K2 seeds): the default reached 163 (85 of 96 perfect, 78 of
+//!   96 with loops). Of the 29 failures, all timeouts, the 18 in mazes
+//!   with loops end with α̂ far below zero (−26 to −239 rad; one at −1):
+//!   the kept side follows walls round a closed path the negative way.
+//!   Every such lap is Algorithm 1's negative branch, so α falls, while
+//!   the reversal span is measured on α's growth: the reversal comes late
+//!   or never (two of them keep one side to the timeout). Step by step
+//!   on `maze cols=36 rows=31 cell=2.08 thickness=0.41 placement=1
+//!   braid=0.21 rooms=0 method=0 seed=501` (world seed 0, scenario seed
+//!   305, budget 140 015 steps; Bug2-left reaches in 8 665, the left wall
+//!   follower in 8 939): the side is kept at α = 28.3. From step ≈ 40 000
+//!   to the timeout the robot follows the walls of two interlocked islands
+//!   beside the start and the corridors round them, α̂ −13 → −194 (29
+//!   laps' worth). Rule 2 releases it every ≈ 3 000 steps (αub reaches the
+//!   falling α) and Rule 1 catches it 20–60 steps later on the same walls;
+//!   α stays between 10 and 80 until one reversal, at step ≈ 134 000.
+//!   The 11 failed perfect mazes (10 traced) end with α̂ large and
+//!   positive (85–227) after one or two reversals: the traversal is too
+//!   long, not cyclic (goals in the middle of 28 × 40 cells); the wall
+//!   followers' traversal without releases is far shorter there: over
+//!   world seeds 0–7 the left wall follower
+//!   reaches 48 of 48 perfect large mazes (median path ÷ shortest 5.88),
+//!   µNav 44 (20.4), Bug2-left 44 (14.4); with loops the wall followers
+//!   reach 3 of 48, µNav 36, Bug2-left 48.
+//!
+//!   Reversal rules measured (the default first; success rate over the
+//!   runs, median / p95 of path ÷ shortest over the runs that reached).
+//!   Sets (`examples/maze_sweep.rs` makes and runs each): the large draw
+//!   of world seeds 0–15 noise-free (192 runs) and 0–7 at the noise bounds
+//!   (96); 16 mazes of 24–40 cells drawn the same way from their own
+//!   stream (preset seeds 700–715, another draw than the 16 above); the
+//!   small mazes of world seeds 0–7 (1 200); 36 random grid maps (96² and
+//!   128², 20–30 % blocked, corner to corner, budget 50 × the shortest up
+//!   to 3 M steps);
+//!   24 grid mazes of 60–100 × 60–100 rooms (corridors two cells of
+//!   0.6–1.2 m, half braided 5–30 %, up to 6 M steps); 72 spirals (n
+//!   1–6, inside 0–2, four angles) noise-free and at the noise bounds;
+//!   the whole benchmark at world seeds 0–3 (noise-free and the noise
+//!   bounds) and 0–1 (2° and 5°):
+//!   - the default: large 163 / 192 (perfect 20.4 / 40.1, loops 5.8 /
+//!     41.3), at the noise bounds 78 / 96; the 16: 15 noise-free, 12 at
+//!     the noise bounds; small mazes 597 + 592 of 600 + 600 (perfect 6.79
+//!     / 26.78); random grids 32 / 36; grid mazes 18 / 24; spirals 72 and
+//!     72 of 72;
+//!   - first reversal after 8π, doubling (the lead above): large 165
+//!     (perfect 88, loops 77), noise bounds 75; the 16: 14 and 14; small
+//!     mazes 596 + 594; random grids 36; grid mazes 17; spirals 72 and 72,
+//!     but `spirals n=6 inside=1 angle=0` lost at 2° (world seed 0); the
+//!     small perfect mazes' p95 19.8 → 22.2 at 2° (world seeds 0–1) and
+//!     27.6 → 31.7 at the noise bounds (0–3);
+//!   - also reversed when α̂ has fallen by the span since the side was kept
+//!     or reversed (the negative laps end a kept phase too), first span
+//!     16π: large 161 (loops 76), noise bounds 77, the 16: 16 and 14,
+//!     random grids 34, grid mazes 18, small mazes 597 + 593, spirals
+//!     unchanged.
+//!     With that fall at half the span: large 166 (loops 81). A reversal
+//!     does not stop the negative winding: in the traced maze (reversed at
+//!     step ≈ 74 000) α̂ went on falling with the other side, −44 → −154
+//!     in 22 000 steps, though the robot did leave the islands and reached
+//!     at step 103 973;
+//!   - the same with the first span 8π: large 171 (perfect 88, loops 83),
+//!     but noise bounds 74, and two of the 72 spirals lost noise-free (`n=5
+//!     inside=1 angle=135`, `n=6 inside=1 angle=-135`; also `n=6 inside=1
+//!     angle=0` of world seed 3);
+//!   - the span counted as the sum of |Δα| over the leaves since the side
+//!     was kept or reversed (both branches), first span 16π: large 167
+//!     (perfect 85, loops 82), noise bounds 81; the 16: 13 and 13; small
+//!     mazes 596 + 596; random grids 34; grid mazes 16; spirals 72 and 72;
+//!     the whole benchmark at the noise bounds (world seeds 0–3) gains 5
+//!     runs, at 2° loses one maze with loops, and the small perfect mazes'
+//!     p95 rises 19.8 → 27.2 at 2° and 25.7 → 30.5 at 5°;
+//!   - once the side is kept, a cond3 release only after the episode has
+//!     wound α̂ by 2π − π/4 either way (a lap, as the Pledge algorithm
+//!     counts turning): large 33 of 48 on world seeds 0–3 against the
+//!     default's 39.
+//!
+//!   None wins overall: each moves which runs reach (the differences are
+//!   of a few runs in 192, in both directions, of the size of the spread
+//!   between world seeds), and the variants with an earlier first
+//!   reversal lose spirals or runs under noise. The default is unchanged.
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
