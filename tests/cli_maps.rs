@@ -643,3 +643,141 @@ fn a_too_fine_ros_map_names_its_resolution() {
     assert_refused(&o, "cell: at 0.1 m per cell");
     assert_refused(&o, "a cell size above 0.2 m would fit it");
 }
+
+/// `munav validate MAP` refuses what `munav import MAP` refuses, with the
+/// same message, and accepts what it accepts: it said `ok` for maps that
+/// import refused for want of a default start and goal (every cell
+/// occupied, or free space narrower than the robot), and it takes the
+/// importers' options (`--cell` here) to check a map as import reads it.
+/// Random small maps of every density, seeded.
+#[test]
+fn validate_refuses_what_import_refuses() {
+    let dir = scratch("agree");
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = move |n: u64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state % n
+    };
+    let (mut ok, mut refused) = (0, 0);
+    for k in 0..36 {
+        let (w, h) = (1 + next(9), 1 + next(9));
+        let density = next(5);
+        let mut text = format!("type octile\nheight {h}\nwidth {w}\nmap\n");
+        for _ in 0..h {
+            for _ in 0..w {
+                text.push(if next(8) < density * 2 { '@' } else { '.' });
+            }
+            text.push('\n');
+        }
+        let path = dir.join(format!("m{k}.map"));
+        std::fs::write(&path, &text).unwrap();
+        let path = path.to_str().unwrap();
+        let cell = ["1", "0.3", "0.1"][k % 3];
+        let import = munav(&["import", path, "--cell", cell]);
+        let validate = munav(&["validate", path, "--cell", cell]);
+        assert_eq!(
+            import.status.success(),
+            validate.status.success(),
+            "{text}--cell {cell}: import {:?}, validate {:?}",
+            String::from_utf8_lossy(&import.stderr),
+            String::from_utf8_lossy(&validate.stdout),
+        );
+        if import.status.success() {
+            ok += 1;
+            let said = String::from_utf8_lossy(&validate.stdout);
+            assert!(
+                said.starts_with("ok: ") && said.contains("default start cell ("),
+                "{said}"
+            );
+        } else {
+            refused += 1;
+            assert_refused(&validate, "");
+            assert_eq!(import.stderr, validate.stderr, "{text}--cell {cell}");
+        }
+    }
+    assert!(ok > 5 && refused > 5, "ok {ok}, refused {refused}");
+    // Every cell occupied: refused by both, naming the map.
+    let full = dir.join("full.map");
+    std::fs::write(&full, "type octile\nheight 2\nwidth 3\nmap\n@@@\n@@@\n").unwrap();
+    let o = munav(&["validate", full.to_str().unwrap()]);
+    assert_refused(&o, "map: every cell is occupied");
+    // A .scen alone says what was checked.
+    let o = munav(&["validate", &map("maze.scen")]);
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("not checked against a map"),
+        "{o:?}"
+    );
+}
+
+/// Found by sweeping the map commands with hostile files and options
+/// (before → now): a `.scen` written for another map of the same size ran
+/// its problems on this one without a word → refused naming both maps
+/// (compared by file name without the extension, so `office.png` takes
+/// `office.scen`'s `office.map`); `--cell -1` was `unexpected argument
+/// '-1'` and `--cell abc` `invalid float literal` (Rust's words) → the
+/// option's own check, before the file is read (it named the file, as if
+/// the file were at fault); `--index 0e3` was `invalid digit found in
+/// string` → read as the whole number it is.
+#[test]
+fn scen_for_another_map_and_option_values_found_by_sweeping() {
+    let dir = scratch("sweep");
+    let small = dir.join("small.map");
+    std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
+    let other = dir.join("other.scen");
+    std::fs::write(
+        &other,
+        "version 1\n0\tmaps/dao/other.map\t3\t1\t0\t0\t2\t0\t2\n",
+    )
+    .unwrap();
+    let (small, other) = (small.to_str().unwrap(), other.to_str().unwrap());
+    let needle = r#"problem 0 is for the map "maps/dao/other.map", not "small.map""#;
+    assert_refused(&munav(&["scen", small, other]), needle);
+    assert_refused(
+        &munav(&["import", small, "--scen", other, "--index", "0"]),
+        needle,
+    );
+    // The same map under another format's extension, or another directory.
+    let same = dir.join("same.scen");
+    std::fs::write(&same, "version 1\n0\tsub\\Small.MAP\t3\t1\t0\t0\t2\t0\t2\n").unwrap();
+    let o = munav(&["scen", small, same.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = munav(&[
+        "import",
+        small,
+        "--scen",
+        same.to_str().unwrap(),
+        "--index",
+        "0e3",
+    ]);
+    assert!(
+        o.status.success(),
+        "--index 0e3: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for (args, needle) in [
+        (
+            vec!["import", "/nonexistent.map", "--cell", "-1"],
+            "--cell: must be a number > 0 (got -1)",
+        ),
+        (
+            vec!["validate", "/nonexistent.map", "--threshold", "NaN"],
+            "--threshold: must be in (0, 1] (got NaN)",
+        ),
+        (
+            vec!["import", small, "--cell", "abc"],
+            r#"'--cell <M>': must be a number (got "abc")"#,
+        ),
+        (
+            vec!["scen", small, other, "--every", "0"],
+            r#"must be a whole number ≥ 1 (got "0")"#,
+        ),
+        (
+            vec!["scen", small, other, "--max-steps", "-5"],
+            r#"must be a whole number ≥ 0 (got "-5")"#,
+        ),
+    ] {
+        assert_refused(&munav(&args), needle);
+    }
+}

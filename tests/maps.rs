@@ -229,7 +229,7 @@ fn grid_validation_names_the_field() {
         ),
         (
             base.replace("\"width\": 4", "\"width\": -4"),
-            "malformed scenario: obstacles[0].width: invalid value: integer `-4`",
+            "malformed scenario: obstacles[0].width: must be a whole number ≥ 0 (got -4)",
         ),
         // Next to an occupied cell, closer than the robot radius.
         (

@@ -188,6 +188,26 @@ fn names_a_field(message: &str) -> bool {
     path || malformed
 }
 
+/// A message in serde's words for Rust types (`expected f64`, `struct
+/// Event`, `unknown variant`, `invalid type: sequence`), which these
+/// messages were before 24 Dec 2026, rather than the format's.
+fn speaks_rust(message: &str) -> bool {
+    [
+        "f64",
+        "u64",
+        "u32",
+        "usize",
+        "struct ",
+        "variant",
+        "sequence",
+        "floating point",
+        "invalid type",
+        "integer `",
+    ]
+    .iter()
+    .any(|w| message.contains(w))
+}
+
 #[test]
 fn twenty_thousand_generated_scenarios_never_panic_and_refusals_name_a_field() {
     let mut g = Gen(0x2545_f491_4f6c_dd1d);
@@ -229,6 +249,10 @@ fn twenty_thousand_generated_scenarios_never_panic_and_refusals_name_a_field() {
                 assert!(
                     names_a_field(&message),
                     "case {case}: no field in {message:?}\n{text}"
+                );
+                assert!(
+                    !speaks_rust(&message),
+                    "case {case}: Rust's words in {message:?}\n{text}"
                 );
             }
         }

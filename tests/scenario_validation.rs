@@ -521,7 +521,7 @@ fn with_field_reads_like_the_edited_document() {
 /// A text reads natively as it reads in the browser, where `JSON.parse`
 /// gives JavaScript numbers to the wasm module: a whole float is an
 /// integer there (`"seed": 1e3`, `"max_steps": 5000.0`, `"version": 1.0`
-/// were refused natively, `expected u64`, and accepted on the page), and
+/// were refused natively, as not whole numbers, and accepted on the page), and
 /// `-0.0` is 0 (natively it stayed −0). Floats that are not whole, or
 /// beyond 2^53, are refused by both.
 #[test]
@@ -595,9 +595,9 @@ fn every_number_reads_as_javascript_reads_it() {
 /// (`JSON.parse` holds no larger integer exactly: 2^53 + 1 becomes 2^53),
 /// so a file is refused or accepted alike by `munav run` and the page:
 /// `"seed": 9007199254740992` was a valid seed natively and refused on the
-/// page (`seed: invalid type: floating point …, expected u64`), and a large
-/// integer in the wrong place was named `integer` natively, `floating
-/// point` on the page (found by a sweep comparing native and wasm
+/// page (`seed: must be a whole number from 0 to 9007199254740991`), and a
+/// large integer in the wrong place was named an integer natively, a float
+/// on the page (found by a sweep comparing native and wasm
 /// validation of mutated scenarios).
 #[test]
 fn integers_beyond_javascripts_read_as_javascript_reads_them() {
@@ -608,7 +608,8 @@ fn integers_beyond_javascripts_read_as_javascript_reads_them() {
     for value in ["9007199254740992", "18446744073709551615"] {
         let e = Scenario::from_json(&with("seed", value)).expect_err(value);
         assert!(
-            e.to_string().contains("seed: invalid type: floating point"),
+            e.to_string()
+                .contains("seed: must be a whole number from 0 to 9007199254740991 (got "),
             "{e}"
         );
         let problems =
@@ -624,7 +625,11 @@ fn integers_beyond_javascripts_read_as_javascript_reads_them() {
     let f = Scenario::from_json(&with("obstacles", r#"[{"type": -9007199254740992.0}]"#))
         .expect_err("not a type");
     assert_eq!(e.to_string(), f.to_string());
-    assert!(e.to_string().contains("floating point"), "{e}");
+    assert!(
+        e.to_string()
+            .ends_with("obstacles[0].type: must be one of `polygon`, `circle`, `rect`, `wall`, `grid` (got -9007199254740992)"),
+        "{e}"
+    );
 }
 
 /// Inside `bounds` a message names the field with the dotted path every
@@ -632,7 +637,8 @@ fn integers_beyond_javascripts_read_as_javascript_reads_them() {
 /// and a point with too many numbers says what it must be, as one with too
 /// few does. Were `bounds: min[1]: …` and `start: invalid length 3,
 /// expected fewer elements in array` (serde's old wording, kept by the
-/// hand reader; seen in a sweep of mutated scenarios).
+/// hand reader; seen in a sweep of mutated scenarios), then serde's Rust
+/// words (`expected f64`).
 #[test]
 fn bounds_and_points_are_named_as_every_field() {
     let read = |extra: &str| {
@@ -642,11 +648,11 @@ fn bounds_and_points_are_named_as_every_field() {
     for (extra, message) in [
         (
             r#""bounds": {"min": [0, "q"], "max": [2, 2]}"#,
-            r#"bounds.min[1]: invalid type: string "q", expected f64"#,
+            r#"bounds.min[1]: must be a number (got "q")"#,
         ),
         (
             r#""bounds": {"min": [0], "max": [2, 2]}"#,
-            "bounds.min: invalid length 1, expected an array of length 2",
+            "bounds.min: must be [x, y], an array of 2 numbers (got an array of 1)",
         ),
         (
             r#""bounds": {"min": [0, 0]}"#,
@@ -654,11 +660,11 @@ fn bounds_and_points_are_named_as_every_field() {
         ),
         (
             r#""bounds": {"min": [0, 0], "max": [2, 2, 2]}"#,
-            "bounds.max: invalid length 3, expected an array of length 2",
+            "bounds.max: must be [x, y], an array of 2 numbers (got an array of 3)",
         ),
         (
             r#""events": [{"when": {"enter": {"min": [0, 0], "max": [1, 1, 1]}}, "do": {"type": "push", "by": [0, 0]}}]"#,
-            "events[0].when.enter.max: invalid length 3, expected an array of length 2",
+            "events[0].when.enter.max: must be [x, y], an array of 2 numbers (got an array of 3)",
         ),
     ] {
         let e = read(extra);
@@ -668,7 +674,7 @@ fn bounds_and_points_are_named_as_every_field() {
         .expect_err("three numbers");
     assert!(
         e.to_string()
-            .ends_with("start: invalid length 3, expected an array of length 2"),
+            .ends_with("start: must be [x, y], an array of 2 numbers (got an array of 3)"),
         "{e}"
     );
 }

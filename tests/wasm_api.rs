@@ -205,7 +205,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
             good.clone(),
             "munav".into(),
             js(r#"{"k1": "four"}"#)?,
-            "munav.k1: invalid type",
+            "munav.k1: must be a number (got \"four\")",
         ),
         (
             good.clone(),
@@ -260,7 +260,10 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
             sim.set_start(xy(f64::INFINITY, 0.0)),
             "start[0]: must be a finite number",
         ),
-        (sim.set_goal("x".into()), "goal: invalid type"),
+        (
+            sim.set_goal("x".into()),
+            "goal: must be [x, y], an array of 2 numbers (got \"x\")",
+        ),
         (
             sim.set_obstacles(js(&format!(
                 r#"[{{"type": "circle", "center": {}, "radius": 1}}]"#,
@@ -270,7 +273,7 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
         ),
         (
             sim.set_obstacles(JsValue::from_f64(1.0)),
-            "obstacles: invalid type",
+            "obstacles: must be an array (got 1)",
         ),
     ];
     for (result, expected) in edits {

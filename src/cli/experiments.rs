@@ -34,11 +34,11 @@ pub struct ExperimentsArgs {
     algorithm: Option<Vec<Algorithm>>,
     /// Success benchmark: only this noise level (0 = noise-free; 3 = the
     /// issue's bounds in the full sweep, 1 with --quick).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", value_parser = super::index, allow_negative_numbers = true)]
     noise_level: Option<usize>,
     /// Success benchmark: 0 = the published worlds; another value draws
     /// other mazes, clutter and noise.
-    #[arg(long, value_name = "N", default_value_t = 0)]
+    #[arg(long, value_name = "N", default_value_t = 0, value_parser = super::whole, allow_negative_numbers = true)]
     seed: u64,
 }
 

@@ -19,10 +19,10 @@ pub struct MapOptions {
     kind: Option<String>,
     /// Side of a cell (m); default 1 m for MovingAI maps and pictures, the
     /// YAML's `resolution` for ROS maps.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", value_parser = super::number, allow_negative_numbers = true)]
     cell: Option<f64>,
     /// Pictures: brightness (fraction of white) below which a pixel is an obstacle.
-    #[arg(long, value_name = "T", default_value_t = 0.5)]
+    #[arg(long, value_name = "T", default_value_t = 0.5, value_parser = super::number, allow_negative_numbers = true)]
     threshold: f64,
     /// Pictures: light pixels are obstacles instead of dark ones.
     #[arg(long)]
@@ -47,7 +47,7 @@ pub struct ImportArgs {
     /// ...its K-th problem (from 0). The scenario's step budget is then at
     /// least 50 × the problem's optimal length at full speed (at most
     /// 10,000,000 steps, the format's limit).
-    #[arg(long, value_name = "K", requires = "scen")]
+    #[arg(long, value_name = "K", requires = "scen", value_parser = super::index, allow_negative_numbers = true)]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
     /// the robot starts at the cell's centre. Default: the first cell from
@@ -63,9 +63,13 @@ pub struct ImportArgs {
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
     /// A scenario (JSON, or `-` for standard input) or a map file (`.map`,
-    /// `.scen`, `.yaml`, `.pgm`, `.png`).
+    /// `.scen`, `.yaml`, `.pgm`, `.png`). A map is checked as `munav
+    /// import` (with the same options) reads it: it must hold a default
+    /// start and goal for the robot.
     #[arg(value_name = "FILE|-")]
     file: PathBuf,
+    #[command(flatten)]
+    options: MapOptions,
 }
 
 fn parse_cell(text: &str) -> Result<(usize, usize), String> {
@@ -133,6 +137,9 @@ fn options_of(options: &MapOptions) -> Options {
 pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     let kind = kind_of(path, options)?;
     let opts = options_of(options);
+    // The options first, by their flags (`--cell: must be a number > 0`),
+    // not after the file as if it were at fault.
+    opts.check().map_err(|e| Refused(format!("--{e}")))?;
     let bytes = read_bytes(path)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
@@ -153,9 +160,13 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     import(kind, &bytes, image.as_deref(), &opts).map_err(at)
 }
 
-/// Reads a `.scen` file and checks it against the map.
+/// Reads a `.scen` file and checks it against the map read from
+/// `map_path`: its size, its cells, and the map each problem names (a
+/// path in the file, compared by its file name without the extension, so
+/// that `office.scen`'s `office.map` is `office.png` too).
 pub fn read_scen(
     path: &Path,
+    map_path: &Path,
     map: &GridMap,
 ) -> Result<Vec<munav::scenario::import::movingai::ScenEntry>, Refused> {
     let bytes = read_bytes(path)?;
@@ -163,6 +174,28 @@ pub fn read_scen(
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let entries = parse_scen(text).map_err(at)?;
     check_scen(&entries, map.width(), map.height()).map_err(at)?;
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().to_lowercase())
+            .unwrap_or_default()
+    };
+    let ours = stem(map_path);
+    // A name as written in the file, with `/` or `\` between directories.
+    let named = |e: &ScenEntry| {
+        let file = e.map.rsplit(['/', '\\']).next().unwrap_or(&e.map);
+        stem(Path::new(file))
+    };
+    if let Some((k, e)) = entries.iter().enumerate().find(|(_, e)| named(e) != ours) {
+        return Err(Refused(format!(
+            "{}: problem {k} is for the map {}, not {} (a .scen names the map it was made for: rename the map file if it is that map)",
+            quoted(path),
+            munav::error::Quoted(munav::error::first_chars(
+                &e.map,
+                munav::error::MAX_QUOTED_CHARS
+            )),
+            quoted(map_path.file_name().map_or(map_path, Path::new))
+        )));
+    }
     Ok(entries)
 }
 
@@ -177,7 +210,7 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
     let map = read_map(&args.file, &args.options)?;
     let scenario = match (&args.scen, args.index, args.start, args.goal) {
         (Some(scen), Some(k), _, _) => {
-            let entries = read_scen(scen, &map)?;
+            let entries = read_scen(scen, &args.file, &map)?;
             let e = entries.get(k).ok_or_else(|| {
                 Refused(format!(
                     "--index: {k} is past the last problem of {} (it has {})",
@@ -188,22 +221,33 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
             problem_scenario(&map, e)?
         }
         (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
-        _ => {
-            let (s, g) = map.roomy_pair().ok_or_else(|| {
-                // Read once already, so the kind is known.
-                let field = kind_of(&args.file, &args.options)
-                    .map_or("cell", |k| size_field(k, &options_of(&args.options)));
-                Refused(format!(
-                    "{}: {}",
-                    quoted(&args.file),
-                    map.no_pair_error_for(field)
-                ))
-            })?;
-            map.scenario(s, g)?
-        }
+        _ => default_scenario(&args.file, &args.options, &map)?.0,
     };
     scenario.validate()?;
     emit(&scenario.to_json())
+}
+
+/// The scenario `munav import` makes of `map` without `--start`/`--goal`
+/// or `--scen`, validated, with its cells (start, goal), or the refusal:
+/// no cell clear enough for the robot (naming the cell size to change), or
+/// the scenario's problem.
+fn default_scenario(
+    file: &Path,
+    options: &MapOptions,
+    map: &GridMap,
+) -> Result<(Scenario, munav::scenario::import::CellPair), Refused> {
+    let pair = map.roomy_pair().ok_or_else(|| {
+        // Read once already, so the kind is known.
+        let field = kind_of(file, options).map_or("cell", |k| size_field(k, &options_of(options)));
+        Refused(format!(
+            "{}: {}",
+            quoted(file),
+            map.no_pair_error_for(field)
+        ))
+    })?;
+    let scenario = map.scenario(pair.0, pair.1)?;
+    scenario.validate()?;
+    Ok((scenario, pair))
 }
 
 /// Validates a scenario or a map file: exit 0 with `ok`, or 2 with the
@@ -215,23 +259,27 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         let text = utf8_text(&args.file, &bytes)?;
         let entries =
             parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
-        return emit(&format!("ok: {} problems", entries.len()));
-    }
-    if Kind::from_file_name(&name).is_some() {
-        let options = MapOptions {
-            kind: None,
-            cell: None,
-            threshold: 0.5,
-            invert: false,
-            unknown_free: false,
-        };
-        let map = read_map(&args.file, &options)?;
+        // A .scen names its map but is read alone: say so, rather than
+        // an `ok` that `munav scen MAP SCEN` may then refuse.
         return emit(&format!(
-            "ok: {} × {} cells, {} occupied, {} m per cell",
+            "ok: {} problems, read but not checked against a map (`munav scen MAP {}` checks them on one)",
+            entries.len(),
+            args.file.display()
+        ));
+    }
+    if args.options.kind.is_some() || Kind::from_file_name(&name).is_some() {
+        let map = read_map(&args.file, &args.options)?;
+        let (_, (start, goal)) = default_scenario(&args.file, &args.options, &map)?;
+        return emit(&format!(
+            "ok: {} × {} cells, {} occupied, {} m per cell; munav import's default start cell ({}, {}), goal cell ({}, {})",
             map.width(),
             map.height(),
             map.occupancy.count_occupied(),
-            map.resolution
+            munav::error::Number(map.resolution),
+            start.0,
+            start.1,
+            goal.0,
+            goal.1
         ));
     }
     let scenario: Scenario = super::run::read_scenario(&args.file)?;

@@ -72,6 +72,48 @@ impl Command {
     }
 }
 
+/// A number option's value (`--cell 0.05`), or what it must be: Rust's
+/// own messages (`invalid float literal`, `invalid digit found in string`)
+/// are not the command line's words. NaN and ∞ parse; the option's own
+/// check names them.
+pub(crate) fn number(text: &str) -> Result<f64, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("must be a number (got {text:?})"))
+}
+
+/// A whole-number option's value (`--max-steps 5000`, `--index 3`), or
+/// what it must be: `1e3` and `5000.0` are taken when whole, as the
+/// scenario format takes them.
+pub(crate) fn whole(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    if let Ok(n) = t.parse::<u64>() {
+        return Ok(n);
+    }
+    match t.parse::<f64>() {
+        Ok(x) if x.fract() == 0.0 && (0.0..=9_007_199_254_740_991.0).contains(&x) => Ok(x as u64),
+        Ok(x) if x.fract() == 0.0 && x > 0.0 => Err(format!(
+            "must be a whole number from 0 to 9007199254740991 (got {text:?})"
+        )),
+        _ => Err(format!("must be a whole number ≥ 0 (got {text:?})")),
+    }
+}
+
+/// [`whole`] as an index (`usize`).
+pub(crate) fn index(text: &str) -> Result<usize, String> {
+    whole(text).and_then(|n| {
+        usize::try_from(n).map_err(|_| format!("must be a whole number ≥ 0 (got {text:?})"))
+    })
+}
+
+/// [`whole`], at least 1.
+pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
+    match whole(text)? {
+        0 => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
+        n => Ok(n),
+    }
+}
+
 /// A refused command line or input: printed on one line, exit status 2.
 pub struct Refused(pub String);
 
@@ -289,7 +331,9 @@ mod tests {
 
     /// A seeded property test of the parser: 20 000 command lines built
     /// from the CLI's own words, typos, values and hostile bytes parse or
-    /// are refused on one line, never panic.
+    /// are refused on one line, never panic, and never in Rust's words
+    /// (`invalid digit found in string`, `1..18446744073709551615`, which
+    /// the number options said).
     #[test]
     fn any_command_line_parses_or_is_refused_on_one_line() {
         use std::os::unix::ffi::OsStringExt;
@@ -335,6 +379,27 @@ mod tests {
             "\u{202e}",
             "--set=",
             "x=y=z",
+            "import",
+            "validate",
+            "scen",
+            "x.map",
+            "--cell",
+            "--threshold",
+            "--index",
+            "--scen",
+            "--every",
+            "--seed",
+            "--noise-level",
+            "--buckets",
+            "--start",
+            "0,a",
+            "0",
+            "-1",
+            "1.5",
+            "1e3",
+            "nan",
+            "abc",
+            "99999999999999999999999",
         ];
         let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
         let mut next = move || {
@@ -364,6 +429,18 @@ mod tests {
                     !message.contains('\n') && !message.is_empty(),
                     "{args:?}: {message:?}"
                 );
+                for rust in [
+                    "literal",
+                    "digit found",
+                    "target type",
+                    "empty string",
+                    "..",
+                    "f64",
+                    "u64",
+                    "usize",
+                ] {
+                    assert!(!message.contains(rust), "{args:?}: {message:?}");
+                }
             }
         }
         assert!(

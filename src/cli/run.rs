@@ -19,7 +19,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "ALGO", value_parser = algorithm_names())]
     algo: String,
     /// Overrides the scenario's `max_steps`.
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = super::whole)]
     max_steps: Option<u64>,
     /// Print the outcome as one JSON object, with `shortest_length`: the
     /// length (m) of the shortest path found for the robot's disc from

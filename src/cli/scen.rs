@@ -33,13 +33,13 @@ pub struct ScenArgs {
     #[arg(long, value_name = "LIST", value_parser = parse_buckets)]
     buckets: Option<Buckets>,
     /// Run every N-th problem only (after the bucket filter).
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = super::positive_whole, allow_negative_numbers = true)]
     every: u64,
     /// Overrides each run's step budget (default: the larger of the map's,
     /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
     /// length at full speed, the success benchmark's rule; at most
     /// 10,000,000 steps, the format's limit).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = super::whole, allow_negative_numbers = true)]
     max_steps: Option<u64>,
     /// Print one JSON object per (algorithm, bucket) row, in an array.
     #[arg(long)]
@@ -58,7 +58,7 @@ fn parse_buckets(text: &str) -> Result<Buckets, String> {
             let num = |v: &str| {
                 v.trim()
                     .parse::<u32>()
-                    .map_err(|_| format!("{v:?} is not a bucket number"))
+                    .map_err(|_| format!("{v:?} is not a bucket number (a whole number ≥ 0)"))
             };
             match part.split_once('-') {
                 Some((a, b)) => {
@@ -152,7 +152,7 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         }
     }
     let map = read_map(&args.map, &args.options)?;
-    let entries = read_scen(&args.scen, &map)?;
+    let entries = read_scen(&args.scen, &args.map, &map)?;
     let algos: Vec<Algorithm> = if args.algo.is_empty() {
         vec![Algorithm::MuNav]
     } else {

@@ -920,7 +920,7 @@ fn shape_vertices(o: &Obstacle) -> usize {
 
 /// Reads a box `{min, max}` of the format (a scenario's `bounds`, a
 /// region to sample) from JSON, not validated, with the messages of the
-/// scenario's `bounds`: `bounds.max[1]: invalid type: string "q", expected f64`.
+/// scenario's `bounds`: `bounds.max[1]: must be a number (got "q")`.
 ///
 /// # Errors
 /// [`ScenarioError::Malformed`] naming the field at fault.
@@ -987,7 +987,7 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// Every float of `v` as [`js_number`] has it, so that a text reads
 /// natively as it reads in the browser (`JSON.parse`, then the wasm
 /// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
-/// refused natively (`expected u64`) and accepted on the page, a `-0.0`
+/// refused natively (as not whole numbers) and accepted on the page, a `-0.0`
 /// coordinate was −0 natively and 0 in wasm, and `"seed": 2^53` (or any
 /// integer JavaScript cannot hold exactly) was accepted natively and refused
 /// on the page. Applied by every reader of a

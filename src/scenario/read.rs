@@ -12,14 +12,16 @@
 //! another 15 kB (docs/PERFORMANCE.md). Reading the [`Value`] directly
 //! is a few kB, and it names the field of every problem down to the leaf
 //! (`obstacles[0].center[1]`, where serde's buffered read stopped at
-//! `obstacles[0]`). The messages are serde's (`missing field`, `unknown
-//! field … expected …`, `invalid type: …, expected f64`): the plain objects
-//! are read in the order and with the paths serde's code and
-//! `serde_path_to_error` gave, their leaves by serde's own code for `f64`,
-//! `u64`, `bool`. The serde `Deserialize` impls of the tagged types call the
-//! same functions (one implementation of the format); those of the plain
-//! types stay derived, for other uses of the types, and a unit test checks
-//! that what they write reads back here.
+//! `obstacles[0]`). The messages are the format's own words, not serde's
+//! (which named Rust types: `expected f64`, `struct Event`, `unknown
+//! variant`): `missing field`, `unknown field … expected …`, `must be a
+//! number (got "a")`, `must be an event object with "when" and "do" (got
+//! an array)`. The plain objects are read in the order and with the paths
+//! serde's derived code and `serde_path_to_error` gave. The serde
+//! `Deserialize` impls of the tagged types call the same functions (one
+//! implementation of the format); those of the plain types stay derived,
+//! for other uses of the types, and a unit test checks that what they
+//! write reads back here.
 
 use std::fmt::Display;
 
@@ -61,36 +63,48 @@ fn child(path: &str, key: &str) -> String {
     }
 }
 
-/// How serde names a JSON value it did not expect (`string "x"`,
-/// `integer `5``, `map`), for `invalid type: …, expected …`.
+/// How a message shows a JSON value that is not what the format expects:
+/// `null`, `true`, a number as JavaScript writes it (`-4`, `1.5`,
+/// `1e300`), a string quoted (cut at
+/// [`MAX_QUOTED_CHARS`](crate::error::MAX_QUOTED_CHARS) characters),
+/// `an array`, `an object`.
 #[inline(never)]
-fn unexpected(v: &Value) -> String {
+fn got(v: &Value) -> String {
     match v {
         Value::Null => "null".into(),
-        Value::Bool(b) => format!("boolean `{b}`"),
-        Value::Number(n) => match (n.as_u64(), n.as_i64(), n.as_f64()) {
-            (Some(u), _, _) => format!("integer `{u}`"),
-            (None, Some(i), _) => format!("integer `{i}`"),
-            (None, None, Some(x)) => format!("floating point `{}`", crate::error::Number(x)),
-            _ => "a number".into(),
+        Value::Bool(b) => if *b { "true" } else { "false" }.into(),
+        Value::Number(n) => match (n.as_u64(), n.as_i64()) {
+            (Some(u), _) => u.to_string(),
+            (None, Some(i)) => i.to_string(),
+            _ => crate::error::Number(n.as_f64().unwrap_or(f64::NAN)).to_string(),
         },
         Value::String(s) => {
             let cut = crate::error::first_chars(s, crate::error::MAX_QUOTED_CHARS);
-            format!("string {}", crate::error::Quoted(cut))
+            crate::error::Quoted(cut).to_string()
         }
-        Value::Array(_) => "sequence".into(),
-        Value::Object(_) => "map".into(),
+        Value::Array(_) => "an array".into(),
+        Value::Object(_) => "an object".into(),
     }
 }
 
-/// `invalid type: <what v is>, expected <expected>`.
+/// `must be <expected> (got <v>)`, without the path.
+#[inline(never)]
+fn must_be(expected: &str, v: &Value) -> String {
+    format!("must be {expected} (got {})", got(v))
+}
+
+/// `path: must be <expected> (got <v>)`.
 #[inline(never)]
 fn invalid_type(path: &str, v: &Value, expected: &str) -> ScenarioError {
-    error(
-        path,
-        format_args!("invalid type: {}, expected {expected}", unexpected(v)),
-    )
+    error(path, must_be(expected, v))
 }
+
+/// What the format calls its leaves in messages.
+const NUMBER: &str = "a number";
+/// A whole number field (`seed`, `max_steps`, a grid's `width`).
+const WHOLE: &str = "a whole number ≥ 0";
+/// A point, `start`, a box's `min`.
+const POINT: &str = "[x, y], an array of 2 numbers";
 
 /// serde's list of names: `` `a` ``, `` `a` or `b` ``, `` one of `a`, `b`, `c` ``.
 #[inline(never)]
@@ -167,12 +181,12 @@ impl<'a> Object<'a> {
             Value::String(s) => Err(error(
                 &path,
                 format_args!(
-                    "unknown variant `{}`, expected {}",
+                    "unknown type `{}`, expected {}",
                     quote_key(s),
                     one_of(names)
                 ),
             )),
-            other => Err(invalid_type(&path, other, "a string")),
+            other => Err(invalid_type(&path, other, &one_of(names))),
         }
     }
 
@@ -199,25 +213,14 @@ impl<'a> Object<'a> {
                 }
                 Ok(points)
             }
-            other => Err(invalid_type(&path, other, "a sequence")),
+            other => Err(invalid_type(&path, other, "an array of points [x, y]")),
         }
     }
 
-    /// A whole number ≥ 0 (`ty` is the Rust type serde would name).
+    /// A whole number ≥ 0.
     #[inline(never)]
-    fn whole(&self, key: &str, ty: &str) -> Read<u64> {
-        let path = child(self.path, key);
-        let v = self.required(key)?;
-        match v {
-            Value::Number(n) => n.as_u64().ok_or_else(|| match n.as_i64() {
-                Some(i) => error(
-                    &path,
-                    format_args!("invalid value: integer `{i}`, expected {ty}"),
-                ),
-                None => invalid_type(&path, v, ty),
-            }),
-            other => Err(invalid_type(&path, other, ty)),
-        }
+    fn whole(&self, key: &str) -> Read<u64> {
+        plain(self.required(key)?, &child(self.path, key))
     }
 
     #[inline(never)]
@@ -230,19 +233,15 @@ impl<'a> Object<'a> {
     }
 }
 
-/// A number (any JSON number, as serde reads an `f64`).
+/// A number (any JSON number).
 #[inline(never)]
 fn number(v: &Value, path: &str) -> Read<f64> {
-    match v {
-        Value::Number(n) => n.as_f64().ok_or_else(|| invalid_type(path, v, "f64")),
-        other => Err(invalid_type(path, other, "f64")),
-    }
+    plain(v, path)
 }
 
 /// `[x, y]`: an array of exactly two numbers.
 #[inline(never)]
 fn xy(v: &Value, path: &str) -> Read<Xy> {
-    const EXPECTED: &str = "an array of length 2";
     match v {
         Value::Array(items) => match items.as_slice() {
             [x, y] => Ok([
@@ -251,16 +250,16 @@ fn xy(v: &Value, path: &str) -> Read<Xy> {
             ]),
             _ => Err(error(
                 path,
-                format_args!("invalid length {}, expected {EXPECTED}", items.len()),
+                format_args!("must be {POINT} (got an array of {})", items.len()),
             )),
         },
-        other => Err(invalid_type(path, other, EXPECTED)),
+        other => Err(invalid_type(path, other, POINT)),
     }
 }
 
 /// A box `{min, max}`.
 pub(crate) fn bounds(v: &Value, path: &str) -> Read<Bounds> {
-    let o = Object::new(v, path, "struct Bounds")?;
+    let o = Object::new(v, path, "a box object with \"min\" and \"max\"")?;
     o.only(None, &["min", "max"])?;
     Ok(Bounds {
         min: o.xy("min")?,
@@ -305,8 +304,8 @@ fn shape(o: &Object<'_>, motion: bool) -> Read<Obstacle> {
         _ => Obstacle::Grid {
             origin: o.xy("origin")?,
             resolution: o.f64("resolution")?,
-            width: o.whole("width", "u64")?,
-            height: o.whole("height", "u64")?,
+            width: o.whole("width")?,
+            height: o.whole("height")?,
             cells: o.string("cells")?,
         },
     })
@@ -314,12 +313,15 @@ fn shape(o: &Object<'_>, motion: bool) -> Read<Obstacle> {
 
 /// A shape alone (no `motion`).
 pub(crate) fn obstacle(v: &Value, path: &str) -> Read<Obstacle> {
-    shape(&Object::new(v, path, "an object with a \"type\"")?, false)
+    shape(&Object::new(v, path, OBSTACLE)?, false)
 }
+
+/// What an obstacle must be.
+const OBSTACLE: &str = "an obstacle object with a \"type\"";
 
 /// An obstacle with its optional `motion`.
 pub(crate) fn obstacle_entry(v: &Value, path: &str) -> Read<ObstacleEntry> {
-    let o = Object::new(v, path, "an object with a \"type\"")?;
+    let o = Object::new(v, path, OBSTACLE)?;
     let shape = shape(&o, true)?;
     let motion = match o.optional("motion") {
         Some(m) => Some(motion(m, &child(path, "motion"))?),
@@ -331,7 +333,7 @@ pub(crate) fn obstacle_entry(v: &Value, path: &str) -> Read<ObstacleEntry> {
 /// A motion object.
 pub(crate) fn motion(v: &Value, path: &str) -> Read<Motion> {
     const TYPES: [&str; 4] = ["linear", "waypoints", "oscillate", "rotate"];
-    let o = Object::new(v, path, "an object with a \"type\"")?;
+    let o = Object::new(v, path, "a motion object with a \"type\"")?;
     let ty = o.tag("type", &TYPES)?;
     Ok(match ty {
         "linear" => {
@@ -375,7 +377,7 @@ pub(crate) fn motion(v: &Value, path: &str) -> Read<Motion> {
 
 /// One event `{when, do}`.
 pub(crate) fn event(v: &Value, path: &str) -> Read<Event> {
-    let o = Object::new(v, path, "struct Event")?;
+    let o = Object::new(v, path, "an event object with \"when\" and \"do\"")?;
     o.only(None, &["when", "do"])?;
     Ok(Event {
         when: trigger(o.required("when")?, &child(path, "when"))?,
@@ -386,12 +388,19 @@ pub(crate) fn event(v: &Value, path: &str) -> Read<Event> {
 /// A trigger: `{"time": t}` or `{"enter": box}`.
 pub(crate) fn trigger(v: &Value, path: &str) -> Read<Trigger> {
     const VARIANTS: [&str; 2] = ["time", "enter"];
-    let o = Object::new(v, path, "a map with a single key (`time` or `enter`)")?;
+    let o = Object::new(
+        v,
+        path,
+        "a trigger object, {\"time\": seconds} or {\"enter\": box}",
+    )?;
     let mut entries = o.map.iter();
     let (Some((key, value)), None) = (entries.next(), entries.next()) else {
         return Err(error(
             path,
-            "invalid value: map, expected map with a single key",
+            format_args!(
+                "must have one key, `time` or `enter` (got {} keys)",
+                o.map.len()
+            ),
         ));
     };
     match key.as_str() {
@@ -400,7 +409,7 @@ pub(crate) fn trigger(v: &Value, path: &str) -> Read<Trigger> {
         other => Err(error(
             path,
             format_args!(
-                "unknown variant `{}`, expected {}",
+                "unknown trigger `{}`, expected {}",
                 quote_key(other),
                 one_of(&VARIANTS)
             ),
@@ -417,7 +426,7 @@ pub(crate) fn action(v: &Value, path: &str) -> Read<Action> {
         "remove_obstacle",
         "move_goal",
     ];
-    let o = Object::new(v, path, "an object with a \"type\"")?;
+    let o = Object::new(v, path, "an action object with a \"type\"")?;
     let ty = o.tag("type", &TYPES)?;
     Ok(match ty {
         "teleport" => {
@@ -436,12 +445,12 @@ pub(crate) fn action(v: &Value, path: &str) -> Read<Action> {
         }
         "remove_obstacle" => {
             o.only(Some("type"), &["index"])?;
-            let index = o.whole("index", "usize")?;
+            let index = o.whole("index")?;
             Action::RemoveObstacle {
                 index: usize::try_from(index).map_err(|_| {
                     error(
                         &child(path, "index"),
-                        format_args!("invalid value: integer `{index}`, expected usize"),
+                        format_args!("must be an obstacle's index (got {index})"),
                     )
                 })?,
             }
@@ -463,96 +472,56 @@ pub(crate) fn list<T>(v: &Value, path: &str, item: fn(&Value, &str) -> Read<T>) 
             }
             Ok(out)
         }
-        other => Err(invalid_type(path, other, "a sequence")),
+        other => Err(invalid_type(path, other, "an array")),
     }
 }
 
-/// A plain value (a number, a whole number, a flag) read as serde's own
-/// code for `T` reads it from a JSON value, with serde's messages
-/// (`invalid type: string "a", expected f64`, `invalid value: integer
-/// `-1`, expected u64`; `tests/scenario.rs` and the unit tests below pin
-/// them). Not through serde's deserializer: its `Unexpected` prints floats
-/// with `core`'s float formatting, which nothing else in the wasm module
-/// needs (≈ 7 kB gzipped; docs/PERFORMANCE.md).
+/// A plain value (a number, a whole number, a flag), or the message
+/// naming what it must be (`must be a number (got "a")`; the unit tests
+/// below pin them). Not through serde's deserializer: its messages name
+/// Rust types (`expected f64`), and its `Unexpected` prints floats with
+/// `core`'s float formatting, which nothing else in the wasm module needs
+/// (≈ 7 kB gzipped; docs/PERFORMANCE.md).
 #[inline(never)]
 fn plain<T: Leaf>(v: &Value, path: &str) -> Read<T> {
     T::leaf(v).map_err(|problem| error(path, problem))
 }
 
-/// How serde names a JSON value in its messages (serde_json's
-/// `Value::unexpected`): unlike [`unexpected`], strings are not cut and
-/// floats are written by `zmij`, as serde_json writes them.
-#[inline(never)]
-fn serde_unexpected(v: &Value) -> String {
-    match v {
-        Value::Number(n) if n.is_f64() => {
-            let x = n.as_f64().unwrap_or(f64::NAN);
-            format!("floating point `{}`", zmij::Buffer::new().format(x))
-        }
-        Value::String(s) => format!("string {}", crate::error::Quoted(s)),
-        other => unexpected(other),
-    }
-}
-
-/// A leaf type of the plain objects, read as serde reads it.
+/// A leaf type of the format.
 pub(crate) trait Leaf: Sized {
-    /// `v` as `Self`, or serde's message.
+    /// `v` as `Self`, or what it must be.
     fn leaf(v: &Value) -> Result<Self, String>;
-}
-
-/// serde's `invalid type` message.
-#[inline(never)]
-fn wrong_type(v: &Value, expected: &str) -> String {
-    format!("invalid type: {}, expected {expected}", serde_unexpected(v))
 }
 
 impl Leaf for f64 {
     fn leaf(v: &Value) -> Result<f64, String> {
-        match v {
-            Value::Number(n) => n.as_f64().ok_or_else(|| wrong_type(v, "f64")),
-            other => Err(wrong_type(other, "f64")),
-        }
+        v.as_f64().ok_or_else(|| must_be(NUMBER, v))
     }
 }
 
 impl Leaf for bool {
     fn leaf(v: &Value) -> Result<bool, String> {
-        v.as_bool().ok_or_else(|| wrong_type(v, "a boolean"))
+        v.as_bool().ok_or_else(|| must_be("true or false", v))
     }
 }
 
 impl Leaf for u64 {
     fn leaf(v: &Value) -> Result<u64, String> {
-        match v {
-            Value::Number(n) if n.is_u64() => n.as_u64().ok_or_else(|| wrong_type(v, "u64")),
-            Value::Number(n) if n.is_i64() => Err(format!(
-                "invalid value: integer `{}`, expected u64",
-                n.as_i64().unwrap_or_default()
-            )),
-            other => Err(wrong_type(other, "u64")),
-        }
-    }
-}
-
-impl Leaf for u32 {
-    fn leaf(v: &Value) -> Result<u32, String> {
-        match v {
-            Value::Number(n) if n.is_u64() || n.is_i64() => {
-                let (u, i) = (n.as_u64(), n.as_i64());
-                match u.map(u32::try_from) {
-                    Some(Ok(x)) => Ok(x),
-                    Some(Err(_)) => Err(format!(
-                        "invalid value: integer `{}`, expected u32",
-                        u.unwrap_or_default()
-                    )),
-                    None => Err(format!(
-                        "invalid value: integer `{}`, expected u32",
-                        i.unwrap_or_default()
-                    )),
-                }
-            }
-            other => Err(wrong_type(other, "u32")),
-        }
+        v.as_u64().ok_or_else(|| {
+            // A whole number JavaScript cannot hold exactly reads as a
+            // float (`numbers_as_in_javascript`): say where the limit is.
+            let huge = v
+                .as_f64()
+                .is_some_and(|x| x.fract() == 0.0 && x > super::MAX_SAFE_INTEGER);
+            must_be(
+                if huge {
+                    "a whole number from 0 to 9007199254740991"
+                } else {
+                    WHOLE
+                },
+                v,
+            )
+        })
     }
 }
 
@@ -576,7 +545,7 @@ fn maybe<T>(v: &Value, path: &str, read: fn(&Value, &str) -> Read<T>) -> Read<Op
 /// The fields of the object `v` the way serde's derived code for a struct
 /// with `deny_unknown_fields` read them: its keys in the object's order,
 /// each one of `names` (else serde's `unknown field`, at the key's path)
-/// and handed to `field` with its path. `what` (`struct RobotConfig`)
+/// and handed to `field` with its path. `what` (`a robot object`)
 /// names what `v` must be; the sequence form serde also took
 /// (`"extensions": [true]`) is refused, as [`super::check_objects`] does
 /// for the top-level objects: the format says objects.
@@ -598,53 +567,40 @@ fn fields(
     Ok(())
 }
 
-/// `[x, y]` as serde reads an `[f64; 2]`: the items in order, then the
-/// length (`invalid length 1, expected an array of length 2`, and so for
-/// 3, where serde said `expected fewer elements in array`).
-#[inline(never)]
+/// `[x, y]` (`start`, `goal`).
 pub(crate) fn pair(v: &Value, path: &str) -> Read<Xy> {
-    const EXPECTED: &str = "an array of length 2";
-    let Value::Array(items) = v else {
-        return Err(invalid_type(path, v, EXPECTED));
-    };
-    let mut xy = [0.0; 2];
-    for (i, slot) in xy.iter_mut().enumerate() {
-        let Some(item) = items.get(i) else {
-            return Err(error(
+    xy(v, path)
+}
+
+/// The scenario's `version`: 1 ([`super::FORMAT_VERSION`]); another whole
+/// number in `u32` is [`ScenarioError::UnsupportedVersion`] (checked
+/// before the fields are read, `check_version`), anything else is named
+/// here.
+fn version(v: &Value, path: &str) -> Read<u32> {
+    v.as_u64()
+        .and_then(|x| u32::try_from(x).ok())
+        .ok_or_else(|| match v {
+            Value::Number(_) => error(
                 path,
-                format_args!("invalid length {i}, expected {EXPECTED}"),
-            ));
-        };
-        *slot = plain(item, &format!("{path}[{i}]"))?;
-    }
-    if items.len() > 2 {
-        return Err(error(
-            path,
-            format_args!("invalid length {}, expected {EXPECTED}", items.len()),
-        ));
-    }
-    Ok(xy)
+                format_args!("unsupported scenario version {} (expected 1)", got(v)),
+            ),
+            other => invalid_type(path, other, "1, the format's version"),
+        })
 }
 
 /// The scenario's `robot`.
 pub(crate) fn robot(v: &Value, path: &str) -> Read<RobotConfig> {
     let mut r = RobotConfig::default();
     const NAMES: [&str; 3] = ["radius", "speed", "max_turn_rate"];
-    fields(
-        v,
-        path,
-        "struct RobotConfig",
-        &NAMES,
-        &mut |key, v, path| {
-            match key {
-                "radius" => r.radius = plain(v, path)?,
-                "speed" => r.speed = plain(v, path)?,
-                "max_turn_rate" => r.max_turn_rate = plain(v, path)?,
-                _ => return Err(unknown_field(path, key, &NAMES)),
-            }
-            Ok(())
-        },
-    )?;
+    fields(v, path, "a robot object", &NAMES, &mut |key, v, path| {
+        match key {
+            "radius" => r.radius = plain(v, path)?,
+            "speed" => r.speed = plain(v, path)?,
+            "max_turn_rate" => r.max_turn_rate = plain(v, path)?,
+            _ => return Err(unknown_field(path, key, &NAMES)),
+        }
+        Ok(())
+    })?;
     Ok(r)
 }
 
@@ -652,23 +608,17 @@ pub(crate) fn robot(v: &Value, path: &str) -> Read<RobotConfig> {
 pub(crate) fn sensor(v: &Value, path: &str) -> Read<SensorConfig> {
     let mut s = SensorConfig::default();
     const NAMES: [&str; 4] = ["range", "bearing_noise", "range_noise", "dropout"];
-    fields(
-        v,
-        path,
-        "struct SensorConfig",
-        &NAMES,
-        &mut |key, v, path| {
-            let x = plain(v, path)?;
-            match key {
-                "range" => s.range = x,
-                "bearing_noise" => s.bearing_noise = x,
-                "range_noise" => s.range_noise = x,
-                "dropout" => s.dropout = x,
-                _ => return Err(unknown_field(path, key, &NAMES)),
-            }
-            Ok(())
-        },
-    )?;
+    fields(v, path, "a sensor object", &NAMES, &mut |key, v, path| {
+        let x = plain(v, path)?;
+        match key {
+            "range" => s.range = x,
+            "bearing_noise" => s.bearing_noise = x,
+            "range_noise" => s.range_noise = x,
+            "dropout" => s.dropout = x,
+            _ => return Err(unknown_field(path, key, &NAMES)),
+        }
+        Ok(())
+    })?;
     Ok(s)
 }
 
@@ -687,26 +637,32 @@ pub(crate) fn munav(v: &Value, path: &str) -> Read<munav::Params> {
         "extensions",
     ];
     let mut p = munav::Params::default();
-    fields(v, path, "struct Params", &NAMES, &mut |key, v, path| {
-        let slot = match key {
-            "extensions" => {
-                p.extensions = extensions(v, path)?;
-                return Ok(());
-            }
-            "rho_max" => &mut p.rho_max,
-            "ul0" => &mut p.ul0,
-            "ul_max" => &mut p.ul_max,
-            "lambda1" => &mut p.lambda1,
-            "lambda2" => &mut p.lambda2,
-            "k1" => &mut p.k1,
-            "k_gain" => &mut p.k_gain,
-            "epsilon" => &mut p.epsilon,
-            "v_ref" => &mut p.v_ref,
-            _ => return Err(unknown_field(path, key, &NAMES)),
-        };
-        *slot = plain(v, path)?;
-        Ok(())
-    })?;
+    fields(
+        v,
+        path,
+        "an object of µNav parameters",
+        &NAMES,
+        &mut |key, v, path| {
+            let slot = match key {
+                "extensions" => {
+                    p.extensions = extensions(v, path)?;
+                    return Ok(());
+                }
+                "rho_max" => &mut p.rho_max,
+                "ul0" => &mut p.ul0,
+                "ul_max" => &mut p.ul_max,
+                "lambda1" => &mut p.lambda1,
+                "lambda2" => &mut p.lambda2,
+                "k1" => &mut p.k1,
+                "k_gain" => &mut p.k_gain,
+                "epsilon" => &mut p.epsilon,
+                "v_ref" => &mut p.v_ref,
+                _ => return Err(unknown_field(path, key, &NAMES)),
+            };
+            *slot = plain(v, path)?;
+            Ok(())
+        },
+    )?;
     Ok(p)
 }
 
@@ -723,21 +679,27 @@ fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
         "keep_hand",
     ];
     let mut e = munav::Extensions::default();
-    fields(v, path, "struct Extensions", &NAMES, &mut |key, v, path| {
-        let slot = match key {
-            "switch_segments" => &mut e.switch_segments,
-            "heading_segments" => &mut e.heading_segments,
-            "hold_dropouts" => &mut e.hold_dropouts,
-            "smooth_winding" => &mut e.smooth_winding,
-            "smooth_range" => &mut e.smooth_range,
-            "smooth_bearing" => &mut e.smooth_bearing,
-            "near_goal" => &mut e.near_goal,
-            "keep_hand" => &mut e.keep_hand,
-            _ => return Err(unknown_field(path, key, &NAMES)),
-        };
-        *slot = plain(v, path)?;
-        Ok(())
-    })?;
+    fields(
+        v,
+        path,
+        "an object of µNav extensions (true or false each)",
+        &NAMES,
+        &mut |key, v, path| {
+            let slot = match key {
+                "switch_segments" => &mut e.switch_segments,
+                "heading_segments" => &mut e.heading_segments,
+                "hold_dropouts" => &mut e.hold_dropouts,
+                "smooth_winding" => &mut e.smooth_winding,
+                "smooth_range" => &mut e.smooth_range,
+                "smooth_bearing" => &mut e.smooth_bearing,
+                "near_goal" => &mut e.near_goal,
+                "keep_hand" => &mut e.keep_hand,
+                _ => return Err(unknown_field(path, key, &NAMES)),
+            };
+            *slot = plain(v, path)?;
+            Ok(())
+        },
+    )?;
     Ok(e)
 }
 
@@ -747,7 +709,7 @@ pub(crate) fn bug2(v: &Value, path: &str) -> Read<bug2::Config> {
     fields(
         v,
         path,
-        "struct Config",
+        "an object of Bug2 options",
         &["odometry"],
         &mut |_, v, path| {
             c.odometry = maybe(v, path, odometry)?;
@@ -761,16 +723,22 @@ pub(crate) fn bug2(v: &Value, path: &str) -> Read<bug2::Config> {
 fn odometry(v: &Value, path: &str) -> Read<bug2::Odometry> {
     let mut o = bug2::Odometry::default();
     const NAMES: [&str; 3] = ["heading_drift", "heading_noise", "distance_noise"];
-    fields(v, path, "struct Odometry", &NAMES, &mut |key, v, path| {
-        let x = plain(v, path)?;
-        match key {
-            "heading_drift" => o.heading_drift = x,
-            "heading_noise" => o.heading_noise = x,
-            "distance_noise" => o.distance_noise = x,
-            _ => return Err(unknown_field(path, key, &NAMES)),
-        }
-        Ok(())
-    })?;
+    fields(
+        v,
+        path,
+        "an odometry object",
+        &NAMES,
+        &mut |key, v, path| {
+            let x = plain(v, path)?;
+            match key {
+                "heading_drift" => o.heading_drift = x,
+                "heading_noise" => o.heading_noise = x,
+                "distance_noise" => o.distance_noise = x,
+                _ => return Err(unknown_field(path, key, &NAMES)),
+            }
+            Ok(())
+        },
+    )?;
     Ok(o)
 }
 
@@ -797,9 +765,9 @@ pub(crate) fn scenario(v: &Value) -> Read<Scenario> {
     ];
     let mut s = Scenario::new([0.0; 2], [0.0; 2]);
     let (mut version, mut start, mut goal) = (None, None, None);
-    fields(v, "", "struct Scenario", &NAMES, &mut |key, v, path| {
+    fields(v, "", "a scenario object", &NAMES, &mut |key, v, path| {
         match key {
-            "version" => version = Some(plain(v, path)?),
+            "version" => version = Some(self::version(v, path)?),
             "start" => start = Some(pair(v, path)?),
             "goal" => goal = Some(pair(v, path)?),
             "bounds" => s.bounds = maybe(v, path, bounds)?,
@@ -1126,42 +1094,47 @@ mod tests {
     use super::*;
     use serde_json::json;
 
-    /// serde's own reading of `v` as `T`, as [`plain`] stands in for.
-    fn by_serde<T: serde::de::DeserializeOwned>(v: &Value) -> Result<T, String> {
-        T::deserialize(v).map_err(|e| e.to_string())
-    }
-
+    /// Every leaf says what it must be in the format's words, never a
+    /// Rust type (serde's `expected f64`, `u64`, `floating point`,
+    /// `sequence`, `map`, which these messages were).
     #[test]
-    fn leaves_read_as_serde_reads_them() {
-        let values = [
-            json!(null),
-            json!(true),
-            json!(false),
-            json!(0),
-            json!(7),
-            json!(-1),
-            json!(4_294_967_295_u64),
-            json!(4_294_967_296_u64),
-            json!(u64::MAX),
-            json!(i64::MIN),
-            json!(2.0),
-            json!(-0.0),
-            json!(1.5),
-            json!(1e300),
-            json!(1e-7),
-            json!(0.1),
-            json!("a"),
-            json!("a \"quoted\"\n line"),
-            json!([1, 2]),
-            json!({"x": 1}),
+    fn leaves_name_what_they_must_be_in_the_format_words() {
+        let cases = [
+            (json!("a"), "\"a\""),
+            (json!(null), "null"),
+            (json!(true), "true"),
+            (json!(-1), "-1"),
+            (json!(1.5), "1.5"),
+            (json!(1e300), "1e300"),
+            (json!([1, 2]), "an array"),
+            (json!({"x": 1}), "an object"),
         ];
-        for v in &values {
-            assert_eq!(f64::leaf(v), by_serde::<f64>(v), "{v}");
-            assert_eq!(bool::leaf(v), by_serde::<bool>(v), "{v}");
-            assert_eq!(u64::leaf(v), by_serde::<u64>(v), "{v}");
-            assert_eq!(u32::leaf(v), by_serde::<u32>(v), "{v}");
-            assert_eq!(<Option<f64>>::leaf(v), by_serde::<Option<f64>>(v), "{v}");
+        for (v, shown) in &cases {
+            let want = |what: &str| Some(format!("must be {what} (got {shown})"));
+            if !v.is_number() {
+                assert_eq!(f64::leaf(v).err(), want("a number"), "{v}");
+            }
+            if !v.is_boolean() {
+                assert_eq!(bool::leaf(v).err(), want("true or false"), "{v}");
+            }
+            let whole = if v.as_f64().is_some_and(|x| x > 1e16) {
+                "a whole number from 0 to 9007199254740991"
+            } else {
+                "a whole number ≥ 0"
+            };
+            assert_eq!(u64::leaf(v).err(), want(whole), "{v}");
         }
+        assert_eq!(f64::leaf(&json!(-1)), Ok(-1.0));
+        assert_eq!(u64::leaf(&json!(7)), Ok(7));
+        assert_eq!(<Option<f64>>::leaf(&json!(null)), Ok(None));
+        assert_eq!(<Option<f64>>::leaf(&json!(0.5)), Ok(Some(0.5)));
+        assert_eq!(
+            u64::leaf(&json!(9_007_199_254_740_992.0)),
+            Err("must be a whole number from 0 to 9007199254740991 (got 9007199254740992)".into())
+        );
+        let long = json!("é".repeat(100));
+        let m = u64::leaf(&long).expect_err("a string");
+        assert!(m.ends_with(&format!("\"{}\")", "é".repeat(64))), "{m}");
     }
 
     fn message<T: std::fmt::Debug>(r: Read<T>) -> String {
@@ -1172,15 +1145,15 @@ mod tests {
     }
 
     #[test]
-    fn problems_name_the_leaf_field_in_serde_words() {
+    fn problems_name_the_leaf_field_in_the_format_words() {
         let cases = [
             (
                 json!({"type": "circle", "center": [1, "a"], "radius": 1}),
-                "o.center[1]: invalid type: string \"a\", expected f64",
+                "o.center[1]: must be a number (got \"a\")",
             ),
             (
                 json!({"type": "circle", "center": [1], "radius": 1}),
-                "o.center: invalid length 1, expected an array of length 2",
+                "o.center: must be [x, y], an array of 2 numbers (got an array of 1)",
             ),
             (
                 json!({"type": "circle", "center": [1, 2]}),
@@ -1192,28 +1165,28 @@ mod tests {
             ),
             (
                 json!({"type": "hexagon"}),
-                "o.type: unknown variant `hexagon`, expected one of `polygon`, `circle`, `rect`, `wall`, `grid`",
+                "o.type: unknown type `hexagon`, expected one of `polygon`, `circle`, `rect`, `wall`, `grid`",
             ),
             (json!({"radius": 1}), "o: missing field `type`"),
             (
                 json!({"type": 3}),
-                "o.type: invalid type: integer `3`, expected a string",
+                "o.type: must be one of `polygon`, `circle`, `rect`, `wall`, `grid` (got 3)",
             ),
             (
                 json!([1, 2]),
-                "o: invalid type: sequence, expected an object with a \"type\"",
+                "o: must be an obstacle object with a \"type\" (got an array)",
             ),
             (
                 json!({"type": "grid", "origin": [0, 0], "resolution": 1, "width": -4, "height": 1, "cells": ""}),
-                "o.width: invalid value: integer `-4`, expected u64",
+                "o.width: must be a whole number ≥ 0 (got -4)",
             ),
             (
                 json!({"type": "grid", "origin": [0, 0], "resolution": 1, "width": 1.5, "height": 1, "cells": ""}),
-                "o.width: invalid type: floating point `1.5`, expected u64",
+                "o.width: must be a whole number ≥ 0 (got 1.5)",
             ),
             (
                 json!({"type": "wall", "points": {"a": 1}, "thickness": 0.1}),
-                "o.points: invalid type: map, expected a sequence",
+                "o.points: must be an array of points [x, y] (got an object)",
             ),
             (
                 json!({"type": "circle", "center": [1, 2], "radius": 1, "motion": {"type": "rotate", "center": [0, 0]}}),
@@ -1256,24 +1229,24 @@ mod tests {
         let cases = [
             (
                 json!({"when": {"time": 1, "enter": {"min": [0, 0], "max": [1, 1]}}, "do": {"type": "push", "by": [1, 0]}}),
-                "e.when: invalid value: map, expected map with a single key",
+                "e.when: must have one key, `time` or `enter` (got 2 keys)",
             ),
             (
                 json!({"when": {"soon": 1}, "do": {"type": "push", "by": [1, 0]}}),
-                "e.when: unknown variant `soon`, expected `time` or `enter`",
+                "e.when: unknown trigger `soon`, expected `time` or `enter`",
             ),
             (
                 json!({"when": "time", "do": {"type": "push", "by": [1, 0]}}),
-                "e.when: invalid type: string \"time\", expected a map with a single key (`time` or `enter`)",
+                "e.when: must be a trigger object, {\"time\": seconds} or {\"enter\": box} (got \"time\")",
             ),
             (json!({"when": {"time": 1}}), "e: missing field `do`"),
             (
                 json!({"when": {"time": 1}, "do": {"type": "remove_obstacle", "index": -1}}),
-                "e.do.index: invalid value: integer `-1`, expected usize",
+                "e.do.index: must be a whole number ≥ 0 (got -1)",
             ),
             (
                 json!({"when": {"time": 1}, "do": {"type": "add_obstacle", "obstacle": {"type": "circle", "center": [0, 0], "radius": "r"}}}),
-                "e.do.obstacle.radius: invalid type: string \"r\", expected f64",
+                "e.do.obstacle.radius: must be a number (got \"r\")",
             ),
             (
                 json!({"when": {"time": 1}, "do": {"type": "teleport", "to": [0, 0]}, "then": 2}),
