@@ -1133,7 +1133,7 @@ mod tests {
             Err("must be a whole number from 0 to 9007199254740991 (got 9007199254740992)".into())
         );
         let long = json!("é".repeat(100));
-        let m = u64::leaf(&long).expect_err("a string");
+        let m = u64::leaf(&long).err().unwrap_or_default();
         assert!(m.ends_with(&format!("\"{}\")", "é".repeat(64))), "{m}");
     }
 
