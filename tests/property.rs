@@ -1,9 +1,11 @@
 //! Seeded property test of the scenario entry point (issue 11): 20 000
 //! generated scenario texts — valid ones, ones with extreme, wrong-typed,
-//! missing or hostile fields, array forms, random obstacles — go through
-//! parsing, validation and world building. No input panics; every refusal
-//! is one line naming a field; every accepted scenario is accepted by every
-//! algorithm and runs. (The same checks, unbounded, are the `scenario`
+//! missing or hostile fields, array forms, random obstacles (grids of
+//! extreme or inconsistent sizes among them), motions, events, Bug2's
+//! odometry and µNav's extensions — go through parsing, validation and
+//! world building. No input panics; every refusal is one line naming a
+//! field in the format's words (never serde's Rust types); every accepted
+//! scenario is accepted by every algorithm and runs. (The same checks, unbounded, are the `scenario`
 //! target of `cargo fuzz`, see `fuzz/Cargo.toml`.)
 
 #![expect(clippy::panic, reason = "a test fails by panicking")]
@@ -46,6 +48,15 @@ impl Gen {
         json!(x)
     }
 
+    /// Usually a small number, sometimes an extreme one.
+    fn mostly_small(&mut self) -> Value {
+        if self.chance(4) {
+            self.number()
+        } else {
+            json!(self.small())
+        }
+    }
+
     fn small(&mut self) -> f64 {
         self.below(1000) as f64 / 100.0
     }
@@ -79,8 +90,77 @@ impl Gen {
         Value::Array((0..n).map(|_| self.xy()).collect())
     }
 
+    /// A motion of any type, with ordinary or extreme numbers, or junk.
+    fn motion(&mut self) -> Value {
+        let mut m = match self.below(5) {
+            0 => json!({"type": "linear", "velocity": self.xy()}),
+            1 => {
+                json!({"type": "linear", "velocity": [0.1, 0], "within": {"min": self.xy(), "max": self.xy()}})
+            }
+            2 => {
+                json!({"type": "waypoints", "points": self.points(), "speed": self.mostly_small()})
+            }
+            3 => {
+                json!({"type": "oscillate", "direction": self.xy(), "amplitude": self.mostly_small(),
+                        "period": self.mostly_small(), "phase": self.mostly_small()})
+            }
+            _ => json!({"type": "rotate", "center": self.xy(), "rate": self.mostly_small()}),
+        };
+        if self.chance(10) {
+            m = self.junk();
+        }
+        m
+    }
+
+    /// A grid obstacle: sizes and cells ordinary, extreme or inconsistent.
+    fn grid(&mut self) -> Value {
+        let sizes = [0_u64, 1, 2, 3, 4096, 4097, 1 << 24, 1 << 40];
+        let (w, h) = if self.chance(3) {
+            (sizes[self.below(8) as usize], sizes[self.below(8) as usize])
+        } else {
+            (1 + self.below(4), 1 + self.below(4))
+        };
+        let cells = match self.below(5) {
+            0 => json!("AA=="),
+            1 => json!("////"),
+            2 => json!("!!"),
+            3 => self.junk(),
+            // Zero bits, of the right length when the size is small.
+            _ => {
+                let bytes = (w * h).min(64).div_ceil(8);
+                let mut b64 = "AAAA".repeat((bytes / 3) as usize);
+                b64.push_str(["", "AA==", "AAA="][(bytes % 3) as usize]);
+                json!(b64)
+            }
+        };
+        json!({"type": "grid", "origin": self.xy(), "resolution": self.mostly_small(),
+               "width": w, "height": h, "cells": cells})
+    }
+
+    /// An event: a time or box trigger and any action, or junk.
+    fn event(&mut self) -> Value {
+        let when = match self.below(4) {
+            0 => json!({"time": self.mostly_small()}),
+            1 => json!({"enter": {"min": self.xy(), "max": self.xy()}}),
+            2 => json!({"time": 1, "enter": {"min": [0, 0], "max": [1, 1]}}),
+            _ => self.junk(),
+        };
+        let action = match self.below(6) {
+            0 => json!({"type": "teleport", "to": self.xy()}),
+            1 => json!({"type": "push", "by": self.xy()}),
+            2 => json!({"type": "add_obstacle", "obstacle": self.obstacle()}),
+            3 => json!({"type": "remove_obstacle", "index": self.mostly_small()}),
+            4 => json!({"type": "move_goal", "to": self.xy()}),
+            _ => self.junk(),
+        };
+        if self.chance(15) {
+            return self.junk();
+        }
+        json!({"when": when, "do": action})
+    }
+
     fn obstacle(&mut self) -> Value {
-        let mut o = match self.below(5) {
+        let mut o = match self.below(6) {
             0 => json!({"type": "circle", "center": self.xy(), "radius": self.small()}),
             1 => {
                 let (a, b) = (self.xy(), self.xy());
@@ -88,8 +168,14 @@ impl Gen {
             }
             2 => json!({"type": "polygon", "points": self.points()}),
             3 => json!({"type": "wall", "points": self.points(), "thickness": self.small()}),
+            4 => self.grid(),
             _ => json!({"type": self.junk()}),
         };
+        if self.chance(5) {
+            if let Value::Object(map) = &mut o {
+                map.insert("motion".into(), self.motion());
+            }
+        }
         if self.chance(10) {
             o = self.junk();
         }
@@ -122,9 +208,16 @@ impl Gen {
             "obstacles".into(),
             Value::Array((0..n).map(|_| self.obstacle()).collect()),
         );
+        if self.chance(5) {
+            let n = self.below(4);
+            map.insert(
+                "events".into(),
+                Value::Array((0..n).map(|_| self.event()).collect()),
+            );
+        }
         // Mutate a few fields.
         for _ in 0..self.below(4) {
-            let (key, value) = match self.below(16) {
+            let (key, value) = match self.below(19) {
                 0 => ("start", self.xy()),
                 1 => ("goal", self.xy()),
                 2 => ("dt", self.number()),
@@ -152,6 +245,15 @@ impl Gen {
                 12 => ("munav", json!({"ul0": self.number()})),
                 13 => ("seed", self.number()),
                 14 => ("extra\u{7}", json!(1)),
+                15 => (
+                    "bug2",
+                    json!({"odometry": {"heading_drift": self.number(), "distance_noise": self.number()}}),
+                ),
+                16 => (
+                    "munav",
+                    json!({"extensions": {"keep_hand": self.junk(), "near_goal": true}}),
+                ),
+                17 => ("events", self.junk()),
                 _ => ("obstacles", self.junk()),
             };
             map.insert(key.into(), value);
