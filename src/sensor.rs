@@ -25,7 +25,7 @@ pub struct Percept {
 use nalgebra::Point2;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::world::{ClosestHint, World};
 
@@ -46,7 +46,7 @@ pub struct Reading {
 }
 
 /// The range sensor and the goal-bearing sensor, and their noise.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SensorConfig {
     /// Sensing range ρmax of the closest-obstacle sensor (m), measured from

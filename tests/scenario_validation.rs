@@ -709,3 +709,66 @@ fn an_unknown_version_reads_the_same_as_text_and_as_a_value() {
         "version: unsupported scenario version 2 (expected 1)"
     );
 }
+
+/// serde's `Deserialize` of the format's types (a Rust API user's
+/// `serde_json::from_str::<Scenario>`, `from_value::<RobotConfig>`) reads
+/// them as the format does, with its messages: it was serde's derived code,
+/// whose messages named Rust types (`invalid type: string "a", expected
+/// f64`, `struct RobotConfig`) and which took a scenario in serde's
+/// sequence form (`[1, [0, 0], [5, 0]]`). Not validated (as before).
+#[test]
+fn serde_deserialize_reads_as_the_format_reads() {
+    use munav::control::{RobotConfig, bug2, munav as m};
+    use munav::sensor::SensorConfig;
+    let text = r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "dt": -1, "seed": 1e3}"#;
+    let s: Scenario = serde_json::from_str(text).expect("the shape is fine");
+    assert_eq!((s.dt, s.seed), (-1.0, 1000));
+    assert!(s.validate().is_err());
+    let refused = |text: &str| -> String {
+        serde_json::from_str::<Scenario>(text)
+            .expect_err(text)
+            .to_string()
+    };
+    for (text, message) in [
+        (
+            r#"{"version": 1, "start": [0, "a"], "goal": [5, 0]}"#,
+            r#"start[1]: must be a number (got "a")"#,
+        ),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "robot": {"radius": true}}"#,
+            "robot.radius: must be a number (got true)",
+        ),
+        (
+            r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "events": [3]}"#,
+            r#"events[0]: must be an event object with "when" and "do" (got 3)"#,
+        ),
+        (
+            r#"[1, [0, 0], [5, 0]]"#,
+            "the scenario must be an object (got an array)",
+        ),
+    ] {
+        let e = refused(text);
+        assert!(e.contains(message), "{text}: {e}");
+    }
+    let e = serde_json::from_str::<RobotConfig>(r#"{"speed": "fast"}"#).expect_err("a string");
+    assert_eq!(e.to_string(), r#"speed: must be a number (got "fast")"#);
+    let e = serde_json::from_str::<SensorConfig>(r#"{"rang": 1}"#).expect_err("misspelt");
+    assert!(
+        e.to_string().starts_with("rang: unknown field `rang`"),
+        "{e}"
+    );
+    let e = serde_json::from_str::<m::Params>(r#"{"extensions": {"keep_hand": 1}}"#)
+        .expect_err("not a flag");
+    assert_eq!(
+        e.to_string(),
+        "extensions.keep_hand: must be true or false (got 1)"
+    );
+    let c: bug2::Config =
+        serde_json::from_str(r#"{"odometry": {"heading_noise": 0.01}}"#).expect("valid");
+    assert_eq!(c.odometry.map(|o| o.heading_noise), Some(0.01));
+    // What serde writes reads back.
+    let p = m::Params::default();
+    let again: m::Params =
+        serde_json::from_value(serde_json::to_value(p).expect("serialises")).expect("reads back");
+    assert_eq!(again, p);
+}

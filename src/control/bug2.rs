@@ -164,7 +164,7 @@ impl Params {
 /// draws ([`math::standard_normal`]) made only when their coefficient is
 /// nonzero. Both noises are random walks: the standard deviation of the
 /// heading error after `L` m is `heading_noise·√L`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Odometry {
     /// Systematic heading drift (rad per m travelled, either sign), |·| ≤ 1.
@@ -228,7 +228,7 @@ pub const ODOMETRY_HEADING_PER_BEARING: f64 = 0.1;
 pub const ODOMETRY_DISTANCE_PER_RANGE: f64 = 1.0;
 
 /// Bug2's scenario options (scenario field `bug2`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Config {
     /// Dead reckoning instead of the true pose; `None` (the default) uses

@@ -21,7 +21,7 @@
 
 use nalgebra::{Point2, Vector2};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::sensor::{Percept, Scan, SensorModel};
 use crate::world::World;
@@ -36,7 +36,7 @@ pub mod tangent_bug;
 pub mod wall_follower;
 
 /// The robot's body and motion limits.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotConfig {
     /// Radius of the disc-shaped body (m), > 0.

@@ -1344,7 +1344,7 @@ const MIN_RHO: f64 = 1e-6;
 /// radii) and, when Rule 3 raises UL to ULmax, still keeps one body radius of
 /// clearance, passing gaps wider than `2·ρ_L(ULmax) = 0.4 m` (twice its
 /// diameter). Gaps narrower than `2·ρ_L(UL0) = 1 m` are closed at the start.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
     /// ρmax: range beyond which obstacles do not contribute to U (m), > 0.
@@ -1400,7 +1400,7 @@ pub struct Params {
 /// `munav.extensions.<name>`). All off ([`Extensions::NONE`]) is the
 /// paper's algorithm exactly; [`Extensions::default`] is the setting of the
 /// `munav` algorithm, chosen by measurement (module docs, "Extensions").
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Extensions {
     /// `switch_segments`: where Rule 2 sends the robot to the goal while U

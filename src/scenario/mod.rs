@@ -49,8 +49,7 @@ pub const FORMAT_VERSION: u32 = 1;
 /// In JSON an obstacle's motion is its `motion` field; here it is
 /// `motions[i]` for `obstacles[i]`, kept beside the shapes so that the
 /// [`Obstacle`] type stays the shape alone.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(from = "wire::Scenario")]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
     /// Format version; must be [`FORMAT_VERSION`].
     pub version: u32,
@@ -88,66 +87,16 @@ pub struct Scenario {
     pub events: Vec<Event>,
 }
 
-/// The JSON shape of a scenario as serde reads it: the same fields, an
-/// obstacle's motion inside the obstacle object (writing: the hand
-/// `Serialize` below).
-mod wire {
-    use serde::Deserialize;
-
-    use super::events::ObstacleEntry as Obstacle;
-    use super::{Bounds, Event, RobotConfig, SensorConfig, Xy};
-
-    #[derive(Clone, Debug, Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Scenario {
-        pub version: u32,
-        pub start: Xy,
-        pub goal: Xy,
-        #[serde(default)]
-        pub bounds: Option<Bounds>,
-        #[serde(default)]
-        pub obstacles: Vec<Obstacle>,
-        #[serde(default)]
-        pub robot: RobotConfig,
-        #[serde(default)]
-        pub sensor: SensorConfig,
-        #[serde(default = "super::default_dt")]
-        pub dt: f64,
-        #[serde(default)]
-        pub seed: u64,
-        #[serde(default = "super::default_max_steps")]
-        pub max_steps: u64,
-        #[serde(default = "super::default_goal_tolerance")]
-        pub goal_tolerance: f64,
-        #[serde(default)]
-        pub munav: Option<crate::control::munav::Params>,
-        #[serde(default)]
-        pub bug2: Option<crate::control::bug2::Config>,
-        #[serde(default)]
-        pub events: Vec<Event>,
-    }
-
-    impl From<Scenario> for super::Scenario {
-        fn from(w: Scenario) -> super::Scenario {
-            let (obstacles, motions) = super::split_entries(w.obstacles);
-            super::Scenario {
-                version: w.version,
-                start: w.start,
-                goal: w.goal,
-                bounds: w.bounds,
-                obstacles,
-                robot: w.robot,
-                sensor: w.sensor,
-                dt: w.dt,
-                seed: w.seed,
-                max_steps: w.max_steps,
-                goal_tolerance: w.goal_tolerance,
-                munav: w.munav,
-                bug2: w.bug2,
-                motions,
-                events: w.events,
-            }
-        }
+/// A scenario deserializes as [`Scenario::from_value`] reads it, without
+/// the validation (call [`Scenario::validate`]): the format's shape, its
+/// defaults and its messages (`start[1]: must be a number (got "a")`),
+/// not serde's derived code's (`expected f64`, `struct Event`), and the
+/// numbers as JavaScript reads them.
+impl<'de> Deserialize<'de> for Scenario {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Scenario, D::Error> {
+        let mut value = serde_json::Value::deserialize(deserializer)?;
+        numbers_as_in_javascript(&mut value);
+        Scenario::parse(&value).map_err(serde::de::Error::custom)
     }
 }
 

@@ -18,10 +18,11 @@
 //! number (got "a")`, `must be an event object with "when" and "do" (got
 //! an array)`. The plain objects are read in the order and with the paths
 //! serde's derived code and `serde_path_to_error` gave. The serde
-//! `Deserialize` impls of the tagged types call the same functions (one
-//! implementation of the format); those of the plain types stay derived,
-//! for other uses of the types, and a unit test checks that what they
-//! write reads back here.
+//! `Deserialize` impls of the format's types (the tagged and the plain
+//! objects here, [`Scenario`] in its module) call the same functions (one
+//! implementation of the format, one set of messages); their `Serialize`
+//! stays derived, and a unit test checks that what it writes reads back
+//! here.
 
 use std::fmt::Display;
 
@@ -1080,6 +1081,12 @@ macro_rules! deserialize_by_hand {
 }
 
 deserialize_by_hand! {
+    RobotConfig => robot,
+    SensorConfig => sensor,
+    munav::Params => munav,
+    munav::Extensions => extensions,
+    bug2::Config => bug2,
+    bug2::Odometry => odometry,
     Bounds => bounds,
     Obstacle => obstacle,
     ObstacleEntry => obstacle_entry,
