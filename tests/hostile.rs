@@ -11,6 +11,7 @@
 
 #![expect(
     clippy::unwrap_used,
+    clippy::expect_used,
     clippy::panic,
     reason = "a test fails by panicking"
 )]
@@ -419,5 +420,48 @@ fn edits_of_a_running_simulation_with_extreme_values() {
                 algorithm.name()
             );
         }
+    }
+}
+
+/// A value of 100 000 characters in a map file is quoted cut: the
+/// importers quoted header values, YAML keys and values, pixel words and
+/// `.scen` fields whole (messages of 100 kB; found by this sweep).
+#[test]
+fn long_values_in_map_files_are_quoted_cut() {
+    let long = "9".repeat(100_000);
+    let word = "k".repeat(100_000);
+    let picture = b"P5\n1 1\n255\n\xff".to_vec();
+    let cases: Vec<(Kind, String)> = vec![
+        (
+            Kind::MovingAi,
+            format!("type octile\nheight {long}\nwidth 3\nmap\n...\n"),
+        ),
+        (
+            Kind::MovingAi,
+            format!("type octile\n{word}\nwidth 3\nmap\n...\n"),
+        ),
+        (
+            Kind::MovingAi,
+            format!("type octile\nheight 1\nwidth 3\nmap\n...\n{word}\n"),
+        ),
+        (
+            Kind::Ros,
+            format!("image: m.pgm\nresolution: {long}x\norigin: [0, 0, 0]\n"),
+        ),
+        (Kind::Ros, format!("image: m.pgm\n{word}\n")),
+        (Kind::Image, format!("P2\n1 1\n255\n{word}\n")),
+    ];
+    for (kind, text) in cases {
+        let e = import(kind, text.as_bytes(), Some(&picture), &Options::default())
+            .expect_err("refused");
+        check_refusal(&format!("{kind:?}"), &e.to_string());
+    }
+    for scen in [
+        format!("version {long}\n"),
+        format!("version 1\n0\tm.map\t3\t1\t{long}\t0\t2\t0\t2\n"),
+        format!("version 1\n{word}\n"),
+    ] {
+        let e = movingai::parse_scen(&scen).expect_err("refused");
+        check_refusal("scen", &e.to_string());
     }
 }

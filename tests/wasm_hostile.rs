@@ -573,3 +573,85 @@ fn slow_steps_are_bounded_from_the_first_one() -> TestResult {
     }
     Ok(())
 }
+
+/// A malformed scenario gets the same message from JavaScript
+/// (`validateScenario`, `new Simulation`) as its JSON text gets natively
+/// (`Scenario::from_json`, the CLI's reader), in the format's words: the
+/// cases are the kinds of value the reader names (a number, a whole
+/// number, a point, an object of each kind, a list, a type, a trigger),
+/// each once wrong.
+#[wasm_bindgen_test]
+fn malformed_scenarios_get_the_text_s_message_in_the_format_s_words() -> TestResult {
+    let base = "version: 1, start: [0, 0], goal: [5, 0]";
+    let cases = [
+        ("start: [0, 'a']", r#"start[1]: must be a number (got "a")"#),
+        (
+            "start: [0, 0, 0]",
+            "start: must be [x, y], an array of 2 numbers (got an array of 3)",
+        ),
+        ("seed: -1", "seed: must be a whole number ≥ 0 (got -1)"),
+        ("seed: 1.5", "seed: must be a whole number ≥ 0 (got 1.5)"),
+        (
+            "robot: {radius: true}",
+            "robot.radius: must be a number (got true)",
+        ),
+        (
+            "munav: {extensions: {keep_hand: 1}}",
+            "munav.extensions.keep_hand: must be true or false (got 1)",
+        ),
+        (
+            "obstacles: {}",
+            "obstacles: must be an array (got an object)",
+        ),
+        (
+            "obstacles: [{type: 'hexagon'}]",
+            "obstacles[0].type: unknown type `hexagon`",
+        ),
+        (
+            "obstacles: [{type: 3}]",
+            "obstacles[0].type: must be one of `polygon`",
+        ),
+        (
+            "obstacles: [{type: 'polygon', points: 3}]",
+            "obstacles[0].points: must be an array of points [x, y] (got 3)",
+        ),
+        (
+            "events: [[]]",
+            r#"events[0]: must be an event object with "when" and "do" (got an array)"#,
+        ),
+        (
+            "events: [{when: {soon: 1}, do: {type: 'push', by: [0, 0]}}]",
+            "events[0].when: unknown trigger `soon`",
+        ),
+        (
+            "events: [{when: {time: 1}, do: {type: 'remove_obstacle', index: -2}}]",
+            "events[0].do.index: must be a whole number ≥ 0 (got -2)",
+        ),
+        (
+            "bounds: {min: [0, 0], max: [1, 'x']}",
+            r#"bounds.max[1]: must be a number (got "x")"#,
+        ),
+    ];
+    for (field, want) in cases {
+        let scenario = eval(&format!("{{{base}, {field}}}"))?;
+        let first = validate_scenario(scenario.clone())
+            .get(0)
+            .as_string()
+            .unwrap_or_default();
+        let native = match munav::Scenario::from_json(&String::from(JSON::stringify(&scenario)?)) {
+            Ok(_) => String::from("accepted"),
+            Err(e) => e.to_string(),
+        };
+        if first != native || !first.contains(want) {
+            return Err(JsValue::from_str(&format!(
+                "{field}: from JavaScript {first:?}, from text {native:?}, want {want:?}"
+            )));
+        }
+        refused(
+            Simulation::new(scenario, JsValue::from_str("munav"), JsValue::UNDEFINED),
+            want,
+            field,
+        )?;
+    }
+    Ok(())
+}

@@ -195,11 +195,21 @@ fn clap_message(e: &clap::Error) -> String {
     parts.join(" ")
 }
 
+/// Longest message printed (characters), cut with `…`: a message quoting a
+/// command-line value or a file name quotes it whole (an argument of
+/// 100 000 characters made a line of 100 kB).
+const MAX_MESSAGE_CHARS: usize = 1000;
+
 /// `text` with every control character escaped (as in a JSON string), so a
-/// message quoting user input stays on one line.
+/// message quoting user input stays on one line, and cut at
+/// [`MAX_MESSAGE_CHARS`].
 fn one_line(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
+    let mut out = String::with_capacity(text.len().min(4 * MAX_MESSAGE_CHARS));
+    for (k, c) in text.chars().enumerate() {
+        if k == MAX_MESSAGE_CHARS {
+            out.push('…');
+            break;
+        }
         match c {
             '\n' => out.push_str("\\n"),
             '\r' => out.push_str("\\r"),
@@ -452,5 +462,21 @@ mod tests {
     #[test]
     fn control_characters_are_escaped() {
         assert_eq!(one_line("a\nb\t\u{1b}c"), "a\\nb\\t\\u{001b}c");
+    }
+
+    #[test]
+    fn a_long_message_is_cut() {
+        let long = format!("--algo: {}", "x".repeat(100_000));
+        let line = one_line(&long);
+        assert_eq!(line.chars().count(), MAX_MESSAGE_CHARS + 1);
+        assert!(line.ends_with('…') && line.starts_with("--algo: x"));
+        let args = ["munav", "run", "--algo", &"x".repeat(100_000), "f"].map(OsString::from);
+        let message = check_args(args).err().unwrap_or_default();
+        assert!(message.starts_with("invalid value 'xxx"), "{message}");
+        assert!(
+            message.chars().count() <= MAX_MESSAGE_CHARS + 1,
+            "{}",
+            message.len()
+        );
     }
 }

@@ -61,9 +61,14 @@ pub fn budget_at_most(l: f64, s: &Scenario, cap: u64) -> u64 {
 }
 
 /// Why a map file was refused: one line naming the file's part at fault
-/// (`line 3: ...`, `width: ...`, `image: ...`).
+/// (`line 3: ...`, `width: ...`, `image: ...`). Shown as
+/// [`one_line`](crate::error::one_line) shows a scenario's messages: cut at
+/// [`MAX_MESSAGE_CHARS`](crate::error::MAX_MESSAGE_CHARS) characters, and
+/// what it quotes from the file at
+/// [`MAX_QUOTED_CHARS`](crate::error::MAX_QUOTED_CHARS) (a header value of
+/// 100 000 digits was quoted whole: a message of 100 kB).
 #[derive(Clone, Debug, Error, PartialEq, Eq)]
-#[error("{0}")]
+#[error("{}", crate::error::one_line(.0))]
 pub struct ImportError(pub String);
 
 impl ImportError {
