@@ -20,6 +20,8 @@
 // obstacleAt / goalAt, which in such a world are the world itself
 // (`isDynamicScenario` false, geometry.js).
 
+import { sharedModule } from './wasm.js';
+
 /** A growable Float64Array with `n` values in use. */
 class Column {
   constructor(width = 1) {
@@ -52,12 +54,15 @@ export class SimWorker {
   /**
    * @param {(host: SimWorker) => void} onData called after each update taken (and after an error)
    * @param {{worker?: object, frame?: (f: () => void) => void}} [opts] the worker (by default a new
-   *   sim-worker.js) and the frame scheduler of the acks (by default requestAnimationFrame); the
-   *   Node tests pass stand-ins
+   *   sim-worker.js), the frame scheduler of the acks (by default requestAnimationFrame) and the
+   *   compiled core module sent to the worker (by default the page's, wasm.js `sharedModule`;
+   *   null: the worker loads its own); the Node tests pass stand-ins
    */
-  constructor(onData = () => {}, { worker, frame } = {}) {
+  constructor(onData = () => {}, { worker, frame, module = sharedModule() } = {}) {
     this.onData = onData;
     this.worker = worker ?? new Worker(new URL('./sim-worker.js', import.meta.url), { type: 'module' });
+    // The page's compiled module, so the worker neither fetches nor compiles its own (wasm.js).
+    if (module) this.worker.postMessage({ kind: 'module', module });
     this.frame = frame ?? ((f) => requestAnimationFrame(f));
     /** Counts world changes (load, reset, edit): updates of an older one are dropped. */
     this.gen = 0;
@@ -69,6 +74,8 @@ export class SimWorker {
     this.pendingMs = 0;
     /** Whether the worker failed: it died, or its module did not load (the runner then steps on the page's thread, the current runs too). */
     this.failed = false;
+    /** Whether the worker has its module (its 'ready' came). */
+    this.ready = false;
     this.error = '';
     this.ackQueued = false;
     this.worker.onmessage = (e) => this.take(e.data);
@@ -115,6 +122,10 @@ export class SimWorker {
   }
 
   take(msg) {
+    if (msg.kind === 'ready') {
+      this.ready = true;
+      return;
+    }
     if (msg.kind === 'fatal') {
       // The worker's module did not load: it will take nothing, so it goes.
       console.error(`simulation worker: ${msg.message}`);

@@ -19,6 +19,8 @@
 //   {kind: 'call', run, method, args}                               an edit of one run (setStart, setGoal, setObstacles, setObstacle, moveObstacle)
 //   {kind: 'push', run, to: [x, y]}                                 carry run's robot towards `to` (swept)
 //   {kind: 'ack'}                                                   the page took the last update
+//   {kind: 'module', module}                                        first: the page's compiled core module to instantiate (wasm.js
+//                                                                   `sharedModule`); without it the worker loads munav_bg.wasm itself
 // Out: {kind: 'ready'}, {kind: 'update', gen, runs: [...], steps: [...] (per run, since the last), ms (spent stepping since the last)}, {kind: 'error', gen, message} (a message it could not take),
 // {kind: 'fatal', message} (the module did not load: the worker takes nothing).
 
@@ -205,7 +207,39 @@ function handle(msg) {
 }
 
 const pending = [];
+/** Whether the module's instantiation has begun (at the first message). */
+let started = false;
+
+/**
+ * Instantiates the module: from `module`, the page's compiled copy
+ * (wasm.js `sharedModule`: nothing fetched or compiled here), else from
+ * the file next to the glue; a copy that fails is fetched again.
+ */
+function start(module) {
+  started = true;
+  const ready = module ? init({ module_or_path: module }).catch(() => init()) : init();
+  ready.then(
+    () => {
+      mod = munav;
+      self.postMessage({ kind: 'ready' });
+      for (const msg of pending.splice(0)) take(msg);
+    },
+    // Fatal: the page's side (remotesim.js) steps the runs on the page's thread instead.
+    (err) => self.postMessage({ kind: 'fatal', message: `the worker could not load the module: ${String(err?.message ?? err)}` }),
+  );
+}
+
 self.onmessage = (e) => {
+  if (!started) {
+    // The page's first message: its compiled module ({kind: 'module', module}), or, from a
+    // page that has none, already one to take (the module is then loaded from its file).
+    if (e.data?.kind === 'module') {
+      start(e.data.module);
+      return;
+    }
+    start(null);
+  }
+  if (e.data?.kind === 'module') return;
   if (!mod) {
     pending.push(e.data);
     return;
@@ -221,13 +255,3 @@ function take(msg) {
   }
   loop();
 }
-
-init().then(
-  () => {
-    mod = munav;
-    self.postMessage({ kind: 'ready' });
-    for (const msg of pending.splice(0)) take(msg);
-  },
-  // Fatal: the page's side (remotesim.js) steps the runs on the page's thread instead.
-  (err) => self.postMessage({ kind: 'fatal', message: `the worker could not load the module: ${String(err?.message ?? err)}` }),
-);

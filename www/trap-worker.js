@@ -1,7 +1,9 @@
-// The worker behind "Try to trap it": loads its own copy of the wasm module
-// and runs every algorithm on the world it is sent (trap.js `runAll`),
-// reporting progress at most every PROGRESS_MS. Messages in: {scenario,
-// algorithms, params, timeLimitMs}; out: {kind: 'progress', rows, ms},
+// The worker behind "Try to trap it": its own copy of the wasm module
+// (instantiated from the page's compiled module when the message brings it,
+// wasm.js `sharedModule`; else loaded from its file) runs every algorithm on
+// the world it is sent (trap.js `runAll`), reporting progress at most every
+// PROGRESS_MS. Messages in: {scenario, algorithms, params, timeLimitMs,
+// module}; out: {kind: 'progress', rows, ms},
 // {kind: 'done', rows} or {kind: 'error', message}. The page stops it early
 // with `terminate()`.
 
@@ -14,9 +16,9 @@ const PROGRESS_MS = 100;
 let ready = null;
 
 self.onmessage = async (e) => {
-  const { scenario, algorithms, params, timeLimitMs } = e.data;
+  const { scenario, algorithms, params, timeLimitMs, module } = e.data;
   try {
-    ready ??= init();
+    ready ??= module ? init({ module_or_path: module }).catch(() => init()) : init();
     await ready;
     let last = -Infinity;
     const rows = await runAll(munav, scenario, algorithms, params, {

@@ -4,7 +4,7 @@
 // world, run to completion without freezing the page, in a table with Ω and
 // path ÷ shortest path). Takes the page's context `app` (see app.js).
 
-import { errorMessage } from './wasm.js';
+import { errorMessage, sharedModule } from './wasm.js';
 import { ALGORITHMS, snapshotWorld } from './state.js';
 import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
 import { showMessage, fmtNum } from './readouts.js';
@@ -195,7 +195,8 @@ function runInWorker(scenario, algorithms, params, { onProgress, signal, timeLim
       e.preventDefault();
       finish(() => reject(Object.assign(new Error(e.message || 'the worker failed to start'), { noWorker: last === null })));
     };
-    worker.postMessage({ scenario, algorithms, params, timeLimitMs });
+    // The page's compiled module: the worker instantiates it rather than fetching and compiling its own.
+    worker.postMessage({ scenario, algorithms, params, timeLimitMs, module: sharedModule() });
   });
 }
 

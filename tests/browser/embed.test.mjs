@@ -386,3 +386,45 @@ test('an element resized while scrolled out of view is drawn at its new size, so
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** A page of `n` elements (served at /four.html by the test's route), each autoplaying its own world. */
+function embedsPage(n) {
+  const presets = ['spirals', 'blocks', 'rooms', 's-shaped', 'office', 'cluttered'];
+  const els = Array.from({ length: n }, (_, k) => `<munav-sim id="e${k}" preset="${presets[k % presets.length]}" autoplay controls="minimal"></munav-sim>`).join('\n');
+  return `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>embeds</title><link rel="icon" href="data:,">
+<script type="module" src="munav-sim.js"></script></head><body style="width:900px">${els}</body></html>`;
+}
+
+test('a page of four elements fetches and compiles the core module once: every worker gets the page\'s compiled module', async () => {
+  const wasm = [];
+  const { page, context, errors } = await openPage(env, 'embed-four.html', { width: 1000, height: 3200 }, {
+    prepare: async (ctx) => {
+      await ctx.route('**/embed-four.html', (route) => route.fulfill({ contentType: 'text/html', body: embedsPage(4) }));
+      // The context's requests: the page's and its workers' alike (a route sees only the page's).
+      ctx.on('request', (r) => {
+        if (r.url().endsWith('/munav_bg.wasm')) wasm.push(r.url());
+      });
+    },
+  });
+  await page.waitForFunction(() => [0, 1, 2, 3].every((k) => Number(document.getElementById(`e${k}`).outcome?.steps) > 0), null, { timeout: 60000 });
+  // Every element's run is in its worker (not fallen back to the page's thread).
+  assert.deepEqual(await page.evaluate(() => [0, 1, 2, 3].map((k) => document.getElementById(`e${k}`).runner.remote)), [true, true, true, true]);
+  // Once every worker has its module (each posted its 'ready'), still the one request.
+  await page.waitForFunction(() => [0, 1, 2, 3].every((k) => document.getElementById(`e${k}`).runner.host.ready), null, { timeout: 60000 });
+  assert.equal(wasm.length, 1, `munav_bg.wasm fetched ${wasm.length} times`);
+  assert.deepEqual(errors, []);
+  await context.close();
+
+  // The demo page too: its simulation worker and its trap worker take the page's module.
+  const demo = await openPage(env, 'index.html?bench&worker=1', undefined, {
+    prepare: async (ctx) => ctx.on('request', (r) => {
+      if (r.url().endsWith('/munav_bg.wasm')) wasm.push(r.url());
+    }),
+  });
+  await demo.page.waitForFunction(() => window.munavBench?.runner.host?.ready, null, { timeout: 60000 });
+  await demo.page.click('[data-testid="trap-run"]');
+  await demo.page.waitForSelector('[data-testid="trap-status"][data-state="done"]', { timeout: 120000 });
+  assert.equal(wasm.length, 2, `the demo page fetched munav_bg.wasm ${wasm.length - 1} times`);
+  assert.deepEqual(demo.errors, []);
+  await demo.context.close();
+});

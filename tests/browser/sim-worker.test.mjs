@@ -43,6 +43,8 @@ async function readsOver(ms) {
 const updates = () => out.filter((m) => m.kind === 'update');
 
 test('a stalled update stops the loop until the ack (as fast as it can, and paced)', async () => {
+  // The page's first message: its compiled module (none here: the worker loads its own, which node.js made).
+  send({ kind: 'module', module: null });
   for (let t = 0; !out.some((m) => m.kind === 'ready'); t += 1) {
     assert.ok(t < 100, 'the worker is ready');
     await sleep(10);

@@ -219,14 +219,17 @@ test('a world with moving obstacles stays on the page thread', async () => {
 });
 
 test("the worker's module does not load: the page steps the current runs on its own thread and runs to the end", async () => {
-  // The page's own module loads; the worker's request for it (the second) is held, then refused with a 404.
+  // The page's compiled copy for its workers (wasm.js `compileCore`: a streaming request, then
+  // one for the bytes) is refused, so the worker has none and loads its own; the page's own
+  // instance (the third request) loads; the worker's request (the fourth) is held, then refused.
   let release;
   const released = new Promise((resolve) => (release = resolve));
   let requests = 0;
   const prepare = (context) =>
     context.route('**/pkg/munav_bg.wasm', async (route) => {
       requests += 1;
-      if (requests === 1) return route.continue();
+      if (requests <= 2) return route.fulfill({ status: 404, contentType: 'text/plain', body: 'not here' });
+      if (requests === 3) return route.continue();
       await released;
       return route.fulfill({ status: 404, contentType: 'text/plain', body: 'not here' });
     });
@@ -238,7 +241,7 @@ test("the worker's module does not load: the page steps the current runs on its 
   await page.click('[data-testid="run"]');
   await page.waitForSelector(`${status}[data-phase="running"]`);
   assert.equal(Number(await page.getAttribute(status, 'data-steps')), 0);
-  assert.equal(requests, 2, "the worker's request is held");
+  assert.equal(requests, 4, "the worker's request is held");
   release();
   // Fatal: the current runs go back to the page's thread at once and play on to the end.
   await page.waitForSelector(`${status}[data-phase="finished"]`, { timeout: 90000 });
