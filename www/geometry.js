@@ -237,3 +237,113 @@ const CONTOUR_EDGES = Int8Array.from([
   2, 3, -1, -1, 2, 0, -1, -1, 0, 3, 2, 1, 2, 1, -1, -1,
   1, 3, -1, -1, 1, 0, -1, -1, 0, 3, -1, -1, -1, -1, -1, -1,
 ]);
+
+/**
+ * How far (px) the rectangle `w` × `h` centred at `c` and turned by `angle`
+ * (rad) reaches into the things to avoid: discs `{x, y, r}` and axis-aligned
+ * boxes `{x0, y0, x1, y1}` (canvas px). 0: it touches none of them.
+ */
+export function labelOverlap(c, w, h, angle, avoid) {
+  const cos = Math.cos(angle);
+  const sin = Math.sin(angle);
+  const hw = w / 2;
+  const hh = h / 2;
+  let total = 0;
+  for (const a of avoid) {
+    if (a.r !== undefined) {
+      // The disc's centre in the label's frame, and the label's point nearest it.
+      const dx = a.x - c[0];
+      const dy = a.y - c[1];
+      const u = dx * cos + dy * sin;
+      const v = -dx * sin + dy * cos;
+      const nu = Math.max(-hw, Math.min(hw, u));
+      const nv = Math.max(-hh, Math.min(hh, v));
+      const d = Math.hypot(u - nu, v - nv);
+      if (d < a.r) total += a.r - d;
+    } else {
+      // Separating axes: the box's two and the label's two; the overlap is the smallest.
+      const corners = [[-hw, -hh], [hw, -hh], [hw, hh], [-hw, hh]].map(([u, v]) => [c[0] + u * cos - v * sin, c[1] + u * sin + v * cos]);
+      const box = [[a.x0, a.y0], [a.x1, a.y0], [a.x1, a.y1], [a.x0, a.y1]];
+      let least = Infinity;
+      for (const [ax, ay] of [[1, 0], [0, 1], [cos, sin], [-sin, cos]]) {
+        const span = (pts) => {
+          let lo = Infinity;
+          let hi = -Infinity;
+          for (const [x, y] of pts) {
+            const p = x * ax + y * ay;
+            lo = Math.min(lo, p);
+            hi = Math.max(hi, p);
+          }
+          return [lo, hi];
+        };
+        const [l1, h1] = span(corners);
+        const [l2, h2] = span(box);
+        least = Math.min(least, Math.min(h1, h2) - Math.max(l1, l2));
+        if (least <= 0) break;
+      }
+      if (least > 0) total += least;
+    }
+  }
+  return total;
+}
+
+/**
+ * Where a label `w` × `h` px goes along the segment a → b (canvas px): on
+ * one side of it, parallel to it and upright, at `gap` px from it, at the
+ * first of a few places along it (from near `a` outwards, then either side)
+ * that touches none of `avoid` (discs and boxes, `labelOverlap`), stays
+ * inside `bounds` ({width, height}) and, by `covers(points)` (how many of
+ * the label's sample points, canvas px, lie on something it had better not
+ * hide, e.g. obstacles), covers nothing; else the place that touches the
+ * markers least, then covers least. Returns {x, y, angle} (the label's
+ * centre and turn) or null when the segment is too short to hold it.
+ */
+export function placeLineLabel(a, b, w, h, avoid, bounds, { gap = 3, covers = null } = {}) {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const len = Math.hypot(dx, dy);
+  if (!(len > w)) return null;
+  const ang = Math.atan2(dy, dx);
+  // Upright: the text never reads upside down.
+  const angle = Math.abs(ang) > Math.PI / 2 ? ang + Math.PI : ang;
+  const cos = Math.cos(angle);
+  const sin = Math.sin(angle);
+  // The label's "up" (its −v direction) in canvas px.
+  const up = [sin, -cos];
+  const edge = (w / 2) / len;
+  const ts = [0.18, 0.3, 0.42, 0.55, 0.68, 0.8, 0.1, 0.9].filter((t) => t >= edge && t <= 1 - edge);
+  if (!ts.length) ts.push(0.5);
+  const margin = 2;
+  const ex = (Math.abs(cos) * w + Math.abs(sin) * h) / 2;
+  const ey = (Math.abs(sin) * w + Math.abs(cos) * h) / 2;
+  const outside = (c) => {
+    if (!bounds) return 0;
+    return Math.max(0, margin + ex - c[0]) + Math.max(0, c[0] + ex + margin - bounds.width) + Math.max(0, margin + ey - c[1]) + Math.max(0, c[1] + ey + margin - bounds.height);
+  };
+  // Sample points of the label (a 5 × 3 lattice over its box), for `covers`.
+  const samples = (c) => {
+    const pts = [];
+    for (let i = 0; i < 5; i++) {
+      for (let j = 0; j < 3; j++) {
+        const u = (i / 4 - 0.5) * w;
+        const v = (j / 2 - 0.5) * h;
+        pts.push([c[0] + u * cos - v * sin, c[1] + u * sin + v * cos]);
+      }
+    }
+    return pts;
+  };
+  let best = null;
+  for (const t of ts) {
+    for (const side of [1, -1]) {
+      const off = side * (gap + h / 2);
+      const c = [a[0] + dx * t + up[0] * off, a[1] + dy * t + up[1] * off];
+      // Less than half a pixel into a marker counts as clear.
+      const touch = labelOverlap(c, w, h, angle, avoid) + outside(c);
+      const clash = touch < 0.5 ? 0 : touch;
+      const hidden = covers ? covers(samples(c)) : 0;
+      if (!best || clash < best.clash || (clash === best.clash && hidden < best.hidden)) best = { x: c[0], y: c[1], angle, clash, hidden };
+      if (clash === 0 && hidden === 0) return best;
+    }
+  }
+  return best;
+}

@@ -30,7 +30,7 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { contour, strokeContour, rotate, obstacleBox } from './geometry.js';
+import { contour, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
 import { gridRects } from './grid.js';
 import { gridImage } from './gridimage.js';
 import { runEventsOf } from './explain.js';
@@ -83,6 +83,8 @@ const CONTOUR_WORKER_REST = 2;
 const CONTOUR_STILL = 4;
 /** Longest time (ms) the hit / leave markers of a growing run are not rescanned. */
 const EVENTS_PERIOD_MS = 100;
+/** Obstacles up to which the M-line's label looks for a place off them (16 places × 15 points × each obstacle). */
+const LABEL_OBSTACLES_MAX = 500;
 /** Whether the main pointer is a finger (start and goal handles then show their touch area). */
 const COARSE_POINTER = typeof matchMedia === 'function' ? matchMedia('(pointer: coarse)') : null;
 /** Whether the pointer is coarse (a touch screen), kept from the media query's change events (reading `matches` every frame can cost a style update). */
@@ -91,6 +93,13 @@ COARSE_POINTER?.addEventListener?.('change', (e) => {
   coarse = e.matches;
 });
 const coarsePointer = () => coarse;
+
+/** The round length (1, 2 or 5 × 10ⁿ m) that `px` pixels at least span at `scale` px per metre. */
+function niceLength(px, scale) {
+  const raw = px / scale;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((k) => k * p).find((v) => v >= raw) ?? 10 * p;
+}
 
 /** A Simulation's channel names (fixed for its lifetime, so asked once). */
 export function channelNames(sim) {
@@ -854,8 +863,15 @@ export class Renderer {
     if (this.canvas.dataset[name] !== value) this.canvas.dataset[name] = value;
   }
 
-  /** Bug2's M-line: the straight line from start to goal it leaves and rejoins. */
-  drawMLine(ctx, scenario) {
+  /**
+   * Bug2's M-line: the straight line from start to goal it leaves and
+   * rejoins, with its label beside it where the label covers none of the
+   * markers (start and goal with their letters and the robot at the start,
+   * the hit and leave points `points` [[x, y]…] in canvas px), the scale bar
+   * or the edges' ticks (geometry.js `placeLineLabel`). Its place is
+   * published as `data-mline-label` ("x,y,width,height,angle": centre, px, rad).
+   */
+  drawMLine(ctx, scenario, points = []) {
     const [x0, y0] = this.toScreen(scenario.start);
     const [x1, y1] = this.toScreen(scenario.goal);
     ctx.save();
@@ -868,14 +884,55 @@ export class Renderer {
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.font = '12px system-ui, sans-serif';
-    ctx.fillStyle = '#333';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'bottom';
-    const ang = Math.atan2(y1 - y0, x1 - x0);
-    ctx.translate(x0 + (x1 - x0) * 0.18, y0 + (y1 - y0) * 0.18);
-    ctx.rotate(Math.abs(ang) > Math.PI / 2 ? ang + Math.PI : ang);
-    ctx.fillText('M-line', 0, -3);
+    const text = 'M-line';
+    const w = ctx.measureText(text).width + 4;
+    const h = 14;
+    // Where it can, off the obstacles too (a wall under the text makes it hard to read); not
+    // looked for in a world of thousands of obstacles (a maze), where the markers alone count.
+    const obstacles = scenario.obstacles ?? [];
+    const covers = obstacles.length <= LABEL_OBSTACLES_MAX
+      ? (pts) => pts.reduce((n, p) => n + (obstacleAt(obstacles, this.toWorld(p[0], p[1])) >= 0 ? 1 : 0), 0)
+      : null;
+    const place = placeLineLabel([x0, y0], [x1, y1], w, h, this.labelAvoid(scenario, points), { width: this.width, height: this.height }, { covers });
+    this.publish('mlineLabel', place ? [place.x, place.y, w, h, place.angle].map((v) => v.toFixed(2)).join(',') : '');
+    if (place) {
+      ctx.translate(place.x, place.y);
+      ctx.rotate(place.angle);
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'middle';
+      // A light halo: legible over a trail or an obstacle.
+      ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+      ctx.lineWidth = 3;
+      ctx.lineJoin = 'round';
+      ctx.strokeText(text, 0, 0);
+      ctx.fillStyle = '#333';
+      ctx.fillText(text, 0, 0);
+    }
     ctx.restore();
+  }
+
+  /**
+   * What a label on the world keeps clear of (canvas px; geometry.js
+   * `labelOverlap`): the start and goal discs (their touch area on a touch
+   * screen) with their letters, the robot at the start, `points` (markers,
+   * [[x, y]…]), the scale bar and the ticks' labels along the left and
+   * bottom edges.
+   */
+  labelAvoid(scenario, points = []) {
+    const avoid = [];
+    const grab = coarsePointer() ? 22 : 11;
+    const robot = 1.9 * (scenario.robot?.radius ?? 0.1) * this.view.scale;
+    for (const [p, extra] of [[scenario.start, robot], [scenario.goal, 0]]) {
+      const [x, y] = this.toScreen(p);
+      avoid.push({ x, y, r: Math.max(grab, extra + 2) });
+      // The letter: bold 13 px, its left bottom corner at (x + 8, y − 7).
+      avoid.push({ x0: x + 6, y0: y - 22, x1: x + 21, y1: y - 5 });
+    }
+    for (const [x, y] of points) avoid.push({ x, y, r: 8 });
+    // The scale bar's box (drawScale), a bar of a round length of at least 80 px.
+    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 44, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
+    avoid.push({ x0: 0, y0: 0, x1: 34, y1: this.height }, { x0: 0, y0: this.height - 20, x1: this.width, y1: this.height });
+    return avoid;
   }
 
   /**
@@ -885,11 +942,7 @@ export class Renderer {
   drawScale(ctx) {
     const s = this.view.scale;
     if (!(s > 0)) return;
-    const nice = (px) => {
-      const raw = px / s;
-      const p = 10 ** Math.floor(Math.log10(raw));
-      return [1, 2, 5, 10].map((k) => k * p).find((v) => v >= raw) ?? 10 * p;
-    };
+    const nice = (px) => niceLength(px, s);
     ctx.save();
     ctx.font = '11px system-ui, sans-serif';
     ctx.fillStyle = '#444';
@@ -980,8 +1033,13 @@ export class Renderer {
     }
     layer.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (mline) {
-      this.drawMLine(layer, frame.scenario);
+      // The label keeps clear of the hit and leave points drawn over the line.
+      const points = [];
+      for (const [, views, ev] of marked) for (const i of [...ev.hit, ...ev.leave]) points.push(this.toScreen([views.xy[2 * i], views.xy[2 * i + 1]]));
+      this.drawMLine(layer, frame.scenario, points);
       empty = false;
+    } else {
+      this.publish('mlineLabel', '');
     }
     for (const [run, views, ev] of marked) {
       if (ev.hit.length || ev.leave.length) empty = false;

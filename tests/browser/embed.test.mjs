@@ -428,3 +428,56 @@ test('a page of four elements fetches and compiles the core module once: every w
   assert.deepEqual(demo.errors, []);
   await demo.context.close();
 });
+
+/** Whether the label box ("x,y,w,h,angle": centre, size, turn) reaches within `r` px of point p. */
+function labelNear([x, y, w, h, a], p, r) {
+  const dx = p[0] - x;
+  const dy = p[1] - y;
+  const u = dx * Math.cos(a) + dy * Math.sin(a);
+  const v = -dx * Math.sin(a) + dy * Math.cos(a);
+  const du = Math.max(0, Math.abs(u) - w / 2);
+  const dv = Math.max(0, Math.abs(v) - h / 2);
+  return Math.hypot(du, dv) < r;
+}
+
+test('the M-line\'s label keeps off the start and goal markers, whatever the start and goal (embed page, short and reversed lines)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const worlds = [
+    null, // the embed page's own spiral
+    { version: 1, start: [1, 1], goal: [3.2, 1.6], obstacles: [], bounds: { min: [0, 0], max: [10, 8] } },
+    { version: 1, start: [9, 7], goal: [1, 1], obstacles: [{ type: 'circle', center: [5, 4], radius: 1 }], bounds: { min: [0, 0], max: [10, 8] } },
+    { version: 1, start: [0.5, 4], goal: [9.5, 4.2], obstacles: [{ type: 'rect', min: [4, 3], max: [6, 5] }], bounds: { min: [0, 0], max: [10, 8] } },
+  ];
+  for (const w of worlds) {
+    if (w) {
+      await page.evaluate((json) => {
+        const el = document.getElementById('sim-b');
+        el.setAttribute('src', `data:application/json,${encodeURIComponent(json)}`);
+      }, JSON.stringify(w));
+    }
+    await page.waitForFunction((want) => {
+      const el = document.getElementById('sim-b');
+      const sc = el.scenario;
+      return el.renderer && sc && (!want || (sc.start[0] === want[0] && sc.start[1] === want[1]));
+    }, w?.start ?? null, { timeout: 30000 });
+    // Two frames later the new world's marks are drawn.
+    const got = await page.evaluate(async () => {
+      for (let k = 0; k < 2; k++) await new Promise((r) => requestAnimationFrame(r));
+      const el = document.getElementById('sim-b');
+      const label = el.shadowRoot.querySelector('canvas.world').dataset.mlineLabel;
+      const sc = el.scenario;
+      return { label: (label ?? '').split(',').map(Number), s: el.renderer.toScreen(sc.start), g: el.renderer.toScreen(sc.goal), w: el.renderer.width, h: el.renderer.height };
+    });
+    assert.equal(got.label.length, 5, 'the label\'s place is published');
+    for (const [name, p] of [['start', got.s], ['goal', got.g]]) {
+      // The marker's disc (radius 9) and its letter (up and to the right of it).
+      assert.ok(!labelNear(got.label, p, 11), `the label ${got.label} covers the ${name} marker at ${p}`);
+      assert.ok(!labelNear(got.label, [p[0] + 13, p[1] - 13], 7), `the label ${got.label} covers the ${name}'s letter`);
+    }
+    const [x, y] = got.label;
+    assert.ok(x > 0 && y > 0 && x < got.w && y < got.h, 'the label is on the canvas');
+  }
+  await shot(page, 'embed-mline-label');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
