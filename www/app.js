@@ -176,6 +176,17 @@ function createApp(mod) {
       // The same words again (the same obstacle reached twice) are still read: a no-break space toggles at the end.
       if (el) el.textContent = el.textContent === text ? `${text}\u00a0` : text;
     },
+    // F2 on an obstacle chosen with the keyboard: its coordinates in the selected obstacle panel (Esc there comes back, controls.js).
+    editFields: (i) => {
+      syncMotionPanel(app);
+      const field = document.querySelector('#shape-fields input, #shape-fields textarea') ?? document.getElementById('motion-type');
+      if (!field || document.getElementById('obstacle-panel').hidden) return false;
+      document.getElementById('obstacle-panel').open = true;
+      field.focus();
+      field.select?.();
+      app.editor.host.announce(`Obstacle ${i}'s shape: change a field and leave it (Tab) to apply; Esc goes back to the world.`);
+      return true;
+    },
     // Live mode: edits made while a run plays or after it ended start it over and keep it playing.
     live: () => app.runner.phase === Phase.RUNNING || app.runner.phase === Phase.FINISHED,
     resume: () => app.runner.play(),

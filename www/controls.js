@@ -476,6 +476,8 @@ const EDIT_KEYS = [
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
   ['Enter, then Tab / Shift+Tab (the world focused)', 'select the first obstacle, then the next / previous, then the start and the goal (arrows move them); with nothing selected, or past the goal, Tab leaves the world'],
+  ['F2 (or Enter with the select tool)', 'type the selected obstacle\'s coordinates (vertices, corners, centre…) in its panel; Esc there goes back to the world'],
+  ['Enter with a drawing tool (the world focused)', 'add its shape at the centre of the view: a 1 m square, a circle, a triangle or a 2 m wall'],
   ['Delete / Backspace', 'delete the selection; while drawing a polygon, remove its last vertex'],
   ['Shift+click, drag a box', 'add to the selection; select every obstacle the box touches'],
   ['Ctrl+C / Ctrl+X / Ctrl+V', 'copy / cut / paste obstacles'],
@@ -520,7 +522,11 @@ function onKey(app, e) {
   const typing = tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA';
   if (e.key === 'Escape') {
     if (!$('help-dialog').hidden) toggleHelp(app, false);
-    else editor.cancel();
+    else if (e.target instanceof Element && e.target.closest('#obstacle-panel') && !$('obstacle-panel').hidden) {
+      // From the selected obstacle's fields (reached with F2): back to the world, the obstacle still selected.
+      app.canvas.focus();
+      editor.host.announce?.(`Back in the world: ${editor.describe(editor.selection)}.`);
+    } else editor.cancel();
     return;
   }
   // The help dialog is modal: Tab goes round its own controls, and no shortcut reaches the page behind it.

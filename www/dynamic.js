@@ -171,6 +171,23 @@ export const MOTION_TYPES = {
   },
 };
 
+/** The fields of each obstacle type's shape, in the scenario format (docs/FORMAT.md): what the panel lets one type. */
+export const SHAPE_FIELDS = {
+  rect: [
+    { key: 'min', label: 'min corner', kind: 'pair', unit: 'm', hint: 'x, y' },
+    { key: 'max', label: 'max corner', kind: 'pair', unit: 'm', hint: 'x, y' },
+  ],
+  circle: [
+    { key: 'center', label: 'centre', kind: 'pair', unit: 'm', hint: 'x, y' },
+    { key: 'radius', label: 'radius', kind: 'number', unit: 'm', step: 0.1 },
+  ],
+  polygon: [{ key: 'points', label: 'vertices', kind: 'points', unit: 'm', hint: 'x, y; x, y; x, y; …' }],
+  wall: [
+    { key: 'points', label: 'points', kind: 'points', unit: 'm', hint: 'x, y; x, y; …' },
+    { key: 'thickness', label: 'thickness', kind: 'number', unit: 'm', step: 0.05 },
+  ],
+};
+
 /** A motion of `type` for obstacle `ob` to start from (the panel's defaults when the type is chosen). */
 export function defaultMotion(type, ob, scenario) {
   const c = boxCentre(ob).map((v) => Math.round(v * 100) / 100);
@@ -255,10 +272,11 @@ export function wireMotionPanel(app) {
 }
 
 /**
- * Shows the selected obstacle's motion in the panel (hidden unless exactly
- * one of the scenario's obstacles is selected). The fields are rebuilt only
- * when the selection or its motion changed (or `force`), so what the user
- * typed stays after a refusal.
+ * Shows the selected obstacle's shape and motion in the panel (hidden unless
+ * exactly one of the scenario's obstacles is selected). The shape's fields
+ * are rebuilt when the selection or the obstacle changed, the motion's when
+ * the selection or its motion changed (or `force`), so what the user typed
+ * stays after a refusal.
  */
 export function syncMotionPanel(app, force = false) {
   const panel = $('obstacle-panel');
@@ -268,7 +286,13 @@ export function syncMotionPanel(app, force = false) {
   panel.hidden = !ob;
   if (!ob) {
     panel.dataset.index = '';
+    shown.ob = null;
     return;
+  }
+  if (force || shown.ob !== ob || shown.index !== i) {
+    shown.ob = ob;
+    shown.index = i;
+    renderShape(app, ob);
   }
   const motion = ob.motion ?? null;
   const key = `${i}:${JSON.stringify(motion)}`;
@@ -284,39 +308,93 @@ export function syncMotionPanel(app, force = false) {
   if (ob.type === 'grid') $('motion-doc').textContent = 'A painted grid cannot move.';
 }
 
+/** The obstacle whose shape the panel's fields show (an edit makes a new object: they are rebuilt). */
+const shown = { ob: null, index: -1 };
+
+/** One labelled input of a field (`prefix`-`key` its test id), calling `onChange` when changed. */
+function fieldInput(f, value, prefix, onChange) {
+  const label = document.createElement('label');
+  label.className = 'row';
+  label.title = f.hint ?? `${f.label} (${f.unit})`;
+  const input = document.createElement(f.kind === 'points' ? 'textarea' : 'input');
+  if (f.kind === 'number') {
+    input.type = 'number';
+    input.step = String(f.step ?? 0.1);
+  } else if (f.kind !== 'points') {
+    input.type = 'text';
+  } else {
+    input.rows = 2;
+  }
+  if (f.hint) input.placeholder = f.hint;
+  input.dataset.testid = `${prefix}-${f.key}`;
+  input.dataset.field = f.key;
+  input.value = fieldText(f, value);
+  input.dataset.shown = input.value;
+  input.addEventListener('change', onChange);
+  const unit = document.createElement('small');
+  unit.textContent = f.unit;
+  label.append(`${f.label} `, input, unit);
+  return label;
+}
+
+/**
+ * The shape's fields of obstacle `ob` (its coordinates as text: the
+ * keyboard's way to place any vertex, point or corner exactly). A changed
+ * field applies the whole shape as typed (`applyObstacle`: validated, one
+ * undo step); a refusal shows its one line naming the field.
+ */
+function renderShape(app, ob) {
+  const box = $('shape-fields');
+  if (!box) return;
+  const fields = SHAPE_FIELDS[ob.type] ?? [];
+  setShapeError('');
+  box.replaceChildren(...fields.map((f) => fieldInput(f, ob[f.key], 'shape', () => {
+    const i = app.editor.selection;
+    const base = app.state.scenario.obstacles[i];
+    if (!base) return;
+    const next = { ...base };
+    for (const g of SHAPE_FIELDS[base.type] ?? []) {
+      const input = box.querySelector(`[data-field="${g.key}"]`);
+      // A field left as shown keeps the value itself (the text rounds it to 10⁻⁶ m).
+      if (input && input.value === input.dataset.shown && base[g.key] !== undefined) continue;
+      const r = parseField(g, input?.value ?? '', `obstacles[${i}]`);
+      if (r.error) {
+        setShapeError(r.error);
+        return;
+      }
+      next[g.key] = r.value;
+    }
+    if (applyObstacle(app, i, next, setShapeError)) {
+      setShapeError('');
+      app.editor.host.announce?.(`Changed: ${app.editor.describe(i)}.`);
+    }
+  })));
+  if (ob.type === 'grid') {
+    const p = document.createElement('p');
+    p.className = 'doc';
+    p.textContent = 'Painted cells: edit them with the paint tool (B) or the eraser (E).';
+    box.append(p);
+  }
+}
+
+function setShapeError(text) {
+  const el = $('shape-error');
+  if (!el) return;
+  el.textContent = text;
+  el.hidden = !text;
+}
+
 /** The fields of motion `type`, filled from `motion`. */
 function renderFields(app, type, motion) {
   const box = $('motion-fields');
   const def = MOTION_TYPES[type] ?? MOTION_TYPES.none;
   $('motion-doc').textContent = def.doc ?? 'The obstacle stays where it is drawn.';
-  box.replaceChildren(...def.fields.map((f) => {
-    const label = document.createElement('label');
-    label.className = 'row';
-    label.title = f.hint ?? `${f.label} (${f.unit})`;
-    const input = document.createElement(f.kind === 'points' ? 'textarea' : 'input');
-    if (f.kind === 'number') {
-      input.type = 'number';
-      input.step = String(f.step ?? 0.1);
-    } else if (f.kind !== 'points') {
-      input.type = 'text';
-    } else {
-      input.rows = 2;
-    }
-    if (f.hint) input.placeholder = f.hint;
-    input.dataset.testid = `motion-${f.key}`;
-    input.dataset.field = f.key;
-    input.value = fieldText(f, motion?.[f.key]);
-    input.addEventListener('change', () => {
-      const i = app.editor.selection;
-      const parsed = readFields(app, type, i);
-      if (parsed.error) setError(parsed.error);
-      else applyMotion(app, i, parsed.motion);
-    });
-    const unit = document.createElement('small');
-    unit.textContent = f.unit;
-    label.append(`${f.label} `, input, unit);
-    return label;
-  }));
+  box.replaceChildren(...def.fields.map((f) => fieldInput(f, motion?.[f.key], 'motion', () => {
+    const i = app.editor.selection;
+    const parsed = readFields(app, type, i);
+    if (parsed.error) setError(parsed.error);
+    else applyMotion(app, i, parsed.motion);
+  })));
 }
 
 /** The panel's fields as a motion object, or {error}. */
@@ -341,18 +419,30 @@ function setError(text) {
 
 /**
  * Gives obstacle `i` the motion `motion` (null: none), validated by the
- * module. While the run plays: `setObstacle` on every run (the run goes on);
- * otherwise an edit of the world as any other (the run starts over). One
- * undo step. A refusal shows its one line (naming the field) under the
- * fields, which keep what was typed; nothing changes.
+ * module (`applyObstacle`). A refusal shows its one line (naming the field)
+ * under the fields, which keep what was typed; nothing changes.
  */
 export function applyMotion(app, i, motion) {
-  const { state } = app;
-  const base = state.scenario.obstacles[i];
+  const base = app.state.scenario.obstacles[i];
   if (!base) return false;
   const ob = { ...base };
   delete ob.motion;
   if (motion) ob.motion = motion;
+  if (!applyObstacle(app, i, ob, setError)) return false;
+  setError('');
+  return true;
+}
+
+/**
+ * Replaces obstacle `i` by `ob`, validated by the module. While the run
+ * plays: `setObstacle` on every run (the run goes on); otherwise an edit of
+ * the world as any other (the run starts over). One undo step. A refusal
+ * goes to `fail` (its one line, naming the field) and changes nothing.
+ */
+export function applyObstacle(app, i, ob, fail) {
+  const { state } = app;
+  const base = state.scenario.obstacles[i];
+  if (!base) return false;
   const snapshot = app.editor.snapshot();
   if (liveWorld(app)) {
     const done = [];
@@ -363,7 +453,7 @@ export function applyMotion(app, i, motion) {
       }
     } catch (err) {
       for (const sim of done) sim.setObstacle(i, base);
-      setError(errorMessage(err));
+      fail(errorMessage(err));
       return false;
     }
     state.scenario = { ...state.scenario, obstacles: state.scenario.obstacles.map((o, k) => (k === i ? ob : o)) };
@@ -375,17 +465,16 @@ export function applyMotion(app, i, motion) {
     const obstacles = state.scenario.obstacles.map((o, k) => (k === i ? ob : o));
     const problems = app.mod.validateScenario({ ...state.scenario, obstacles });
     if (problems.length) {
-      setError(problems[0]);
+      fail(problems[0]);
       return false;
     }
     if (!editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), { quiet: true })) {
-      setError(`obstacles[${i}]: refused by the simulation`);
+      fail(`obstacles[${i}]: refused by the simulation`);
       return false;
     }
     app.editor.pushHistory(snapshot);
     syncMotionPanel(app, true);
   }
-  setError('');
   state.dirty = true;
   return true;
 }

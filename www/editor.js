@@ -45,9 +45,9 @@ export const TOOLS = [
   { id: 'select', key: 'v', label: 'Select / edit', hint: 'click or drag a box to select (Shift adds), or on the focused canvas Enter, then Tab through the obstacles; drag to move, handles resize, reshape and rotate; Delete, Ctrl+C/V/D, arrows nudge' },
   { id: 'paint', key: 'b', label: 'Paint cells', hint: 'drag to paint wall cells; a drag that starts on a painted cell erases' },
   { id: 'rect', key: 'r', label: 'Rectangle', hint: 'drag from one corner to the other (or Enter on the focused canvas: a 1 m square at the centre of the view)' },
-  { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last' },
+  { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last (or Enter on the focused canvas: a triangle at the centre of the view, its points typed in the selected obstacle panel)' },
   { id: 'circle', key: 'c', label: 'Circle', hint: 'drag from the centre outwards (or Enter on the focused canvas: a circle of radius 0.5 m at the centre of the view)' },
-  { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'drag to draw a thick stroke' },
+  { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'drag to draw a thick stroke (or Enter on the focused canvas: a 2 m wall at the centre of the view, its points typed in the selected obstacle panel)' },
   { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them (one undo step per stroke)' },
   { id: 'pan', key: 'h', label: 'Pan', hint: 'drag to move the view; the wheel or a pinch zooms' },
 ];
@@ -68,6 +68,8 @@ const WALL_SPACING_M = 0.08;
 const HISTORY = 200;
 /** Offset (m) of each paste from what was copied. */
 const PASTE_OFFSET_M = 0.5;
+/** The tools whose shape Enter on the focused canvas adds at the centre of the view. */
+const KEY_DRAWN = ['rect', 'circle', 'polygon', 'wall'];
 /** Arrow-key nudge (m), and with Shift. */
 const NUDGE_M = 0.1;
 const NUDGE_BIG_M = 1;
@@ -159,7 +161,7 @@ export class Editor {
       const n = this.host.scenario()?.obstacles?.length ?? 0;
       const sel = this.selection >= 0 ? ` ${this.describe(this.selection)} is selected.` : '';
       const how = n
-        ? ' Enter selects the first, then Tab and Shift+Tab go through them and on to the start and the goal; arrows move the selection, Delete removes it, Esc clears it.'
+        ? ' Enter selects the first, then Tab and Shift+Tab go through them and on to the start and the goal; arrows move the selection, F2 types its coordinates, Delete removes it, Esc clears it.'
         : ' Enter selects the start, then Tab the goal; arrows move them, Esc clears the selection.';
       this.host.announce?.(`World editor, ${n} obstacle${n === 1 ? '' : 's'}.${sel}${how}`);
       this.host.redraw();
@@ -819,22 +821,33 @@ export class Editor {
     }
     this.select([next]);
     this.reveal(next);
-    this.host.announce?.(`${this.describe(next)}. Arrows move it, Delete removes it.`);
+    this.host.announce?.(`${this.describe(next)}. Arrows move it, F2 types its coordinates, Delete removes it.`);
     return true;
   }
 
-  /** The keyboard's way to draw: a 1 × 1 m rectangle (or a circle of radius 0.5 m) at the view's centre, selected; true (the key was used). */
+  /**
+   * The keyboard's way to draw (Enter on the focused canvas with a drawing
+   * tool): a shape at the view's centre, selected, so the arrows move it and
+   * the selected obstacle's panel edits its coordinates — a 1 × 1 m
+   * rectangle, a circle of radius 0.5 m, a triangle 1 m wide (polygon) or a
+   * 2 m wall; true (the key was used).
+   */
   insertAtCentre() {
     const r = this.renderer;
     let c = r.toWorld(r.width / 2, r.height / 2);
     if (this.snap) c = this.snapPoint(c);
-    const ob = this.tool === 'rect'
-      ? { type: 'rect', min: [c[0] - 0.5, c[1] - 0.5], max: [c[0] + 0.5, c[1] + 0.5] }
-      : { type: 'circle', center: c, radius: 0.5 };
+    const at = (dx, dy) => [c[0] + dx, c[1] + dy];
+    let ob;
+    switch (this.tool) {
+      case 'rect': ob = { type: 'rect', min: at(-0.5, -0.5), max: at(0.5, 0.5) }; break;
+      case 'circle': ob = { type: 'circle', center: c, radius: 0.5 }; break;
+      case 'polygon': ob = { type: 'polygon', points: [at(-0.5, -0.5), at(0.5, -0.5), at(0, 0.5)] }; break;
+      default: ob = { type: 'wall', points: [at(-1, 0), at(1, 0)], thickness: this.wallThickness }; break;
+    }
     const obstacles = this.host.scenario().obstacles;
     if (this.propose([...obstacles, ob])) {
       this.select([obstacles.length]);
-      this.host.announce?.(`Added: ${this.describe(obstacles.length)}. Arrows move it, Delete removes it.`);
+      this.host.announce?.(`Added: ${this.describe(obstacles.length)}. Arrows move it, F2 types its ${ob.type === 'polygon' || ob.type === 'wall' ? 'points' : 'coordinates'}, Delete removes it.`);
     }
     return true;
   }
@@ -1006,8 +1019,12 @@ export class Editor {
     if (mod1 || e.altKey) return false;
     // Tab on the focused canvas goes through the selected obstacles (false: it leaves the canvas); Enter starts at the first.
     if (key === 'Tab' && document.activeElement === this.canvas) return this.cycle(e.shiftKey);
-    // Enter with the rectangle or circle tool on the focused canvas: a 1 m shape at the view's centre, selected (then the arrows move it).
-    if (key === 'Enter' && document.activeElement === this.canvas && !this.draft && (this.tool === 'rect' || this.tool === 'circle')) return this.insertAtCentre();
+    // F2 (or Enter with the select tool) on the focused canvas with one obstacle selected: to its coordinates in the panel.
+    if ((key === 'F2' || (key === 'Enter' && this.tool === 'select')) && document.activeElement === this.canvas && this.selection >= 0 && !this.draft) {
+      return this.host.editFields?.(this.selection) ?? false;
+    }
+    // Enter with a drawing tool on the focused canvas: a shape at the view's centre, selected (then the arrows move it, the panel types its coordinates).
+    if (key === 'Enter' && document.activeElement === this.canvas && !this.draft && KEY_DRAWN.includes(this.tool)) return this.insertAtCentre();
     if (key === 'Enter' && !e.shiftKey && document.activeElement === this.canvas && !this.draft && !this.selected.length && !this.keyMarker) return this.cycle(false, true);
     if (this.keyMarker && (key === 'Delete' || key === 'Backspace')) {
       this.host.announce?.(`The ${this.keyMarker} cannot be deleted; arrows move it.`);

@@ -625,3 +625,65 @@ test('the keyboard alone draws: with the rectangle or circle tool, Enter on the 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the keyboard alone draws a polygon and a wall and types their points: Enter with P or W adds one, F2 goes to its coordinates, a changed field reshapes it (validated, one undo step), Esc goes back', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const n0 = await obstacleCount(page);
+  const [sx, sy] = (await exported(page)).start;
+  const live = () => page.textContent('[data-testid="world-live"]');
+  await page.focus(world);
+  await page.keyboard.press('p');
+  await page.keyboard.press('Enter');
+  assert.equal(await obstacleCount(page), n0 + 1);
+  assert.match(await live(), /^Added: Obstacle \d+ \(\d+ of \d+\): polygon of 3 vertices.*F2 types its points/);
+  // F2: the focus goes to the selected obstacle's vertices.
+  await page.keyboard.press('F2');
+  const points = page.locator('[data-testid="shape-points"]');
+  assert.equal(await points.evaluate((el) => el === document.activeElement), true, 'F2 focuses the vertices field');
+  const quad = [[sx + 2, sy + 1], [sx + 4, sy + 1], [sx + 4, sy + 3], [sx + 2, sy + 3]];
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type(quad.map((p) => p.join(', ')).join('; '));
+  await page.keyboard.press('Tab');
+  let poly = (await exported(page)).obstacles.at(-1);
+  assert.equal(poly.type, 'polygon');
+  assert.deepEqual(poly.points, quad, 'the typed vertices are the polygon');
+  assert.match(await live(), /^Changed: Obstacle \d+ .*polygon of 4 vertices/);
+  // A refused shape (crossing edges) names the field and changes nothing.
+  await points.fill(`${sx + 2}, ${sy + 1}; ${sx + 4}, ${sy + 3}; ${sx + 4}, ${sy + 1}; ${sx + 2}, ${sy + 3}`);
+  await points.dispatchEvent('change');
+  await page.locator('[data-testid="shape-error"]').waitFor({ state: 'visible' });
+  assert.match(await page.textContent('[data-testid="shape-error"]'), /obstacles\[\d+\]/);
+  assert.deepEqual((await exported(page)).obstacles.at(-1).points, quad);
+  // Esc in the field: back to the world, the polygon still selected.
+  await points.focus();
+  await page.keyboard.press('Escape');
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'world');
+  assert.equal(await page.getAttribute(world, 'data-selected'), '1');
+  // Undo takes the typed reshape back (one step): the triangle again.
+  await page.keyboard.press('Control+z');
+  poly = (await exported(page)).obstacles.at(-1);
+  assert.equal(poly.points.length, 3);
+
+  // The wall tool: Enter adds a 2 m wall; its thickness and points are typed the same way.
+  await page.focus(world);
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('w');
+  await page.keyboard.press('Enter');
+  assert.equal(await obstacleCount(page), n0 + 2);
+  assert.match(await live(), /wall of 2 points, 0\.2 m thick/);
+  await page.keyboard.press('F2');
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type(`${sx + 1}, ${sy - 1}; ${sx + 1}, ${sy + 4}; ${sx + 6}, ${sy + 4}`);
+  await page.keyboard.press('Tab');
+  await page.locator('[data-testid="shape-thickness"]').fill('0.3');
+  await page.keyboard.press('Tab');
+  const wall = (await exported(page)).obstacles.at(-1);
+  assert.equal(wall.type, 'wall');
+  assert.deepEqual(wall.points, [[sx + 1, sy - 1], [sx + 1, sy + 4], [sx + 6, sy + 4]]);
+  assert.equal(wall.thickness, 0.3);
+  await shot(page, 'editor-keyboard-polygon-wall');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
