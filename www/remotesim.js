@@ -90,10 +90,16 @@ export class SimWorker {
     this.worker.postMessage(msg);
   }
 
-  /** New runs: `specs` [{scenario, algorithm, params}], each with its shadow Simulation. */
-  load(specs, shadows) {
+  /**
+   * New runs: `specs` [{scenario, algorithm, params}], each with its shadow
+   * Simulation `shadows[k]`, or, where there is none, sharing the first
+   * (`names[k]`: that run's channel names; see RemoteSim).
+   */
+  load(specs, shadows, names = []) {
     this.gen += 1;
-    this.sims = specs.map((spec, k) => new RemoteSim(this, k, shadows[k]));
+    // Fewer shadows than runs: every run shares the first.
+    const world = shadows.length < specs.length ? { sim: shadows[0], applied: 0, refs: 0 } : null;
+    this.sims = specs.map((spec, k) => new RemoteSim(this, k, world ?? shadows[k], { algorithm: spec.algorithm, params: spec.params, names: names[k] }));
     this.pendingSteps = specs.map(() => 0);
     this.post({ kind: 'load', gen: this.gen, runs: specs });
     return this.sims;
@@ -164,17 +170,47 @@ export class SimWorker {
   }
 }
 
-/** A Simulation stepped in the worker, read from its mirror (see the file's note). */
+/**
+ * A Simulation stepped in the worker, read from its mirror (see the file's
+ * note). Its shadow is its own Simulation, or one it shares with the other
+ * runs of the world (`SimWorker.load` without one for it: a large map is
+ * built once on the page's thread, not once per compared algorithm). A run
+ * sharing a shadow of another algorithm answers, until the worker's first
+ * update, what a Simulation of its own answers at step 0 — the robot at the
+ * start facing the goal with the same reading and outcome (neither depends
+ * on the algorithm before its first step), its own channels, all NaN (a
+ * Simulation's telemetry before its first step) — and sends an edit to the
+ * shared shadow only once for all the runs (each run's edits are counted;
+ * the shadow takes the first run's call of each, and a refusal, which can
+ * only come from that call, leaves every count as it was).
+ */
 export class RemoteSim {
-  constructor(host, k, shadow) {
+  /**
+   * @param {SimWorker} host
+   * @param {number} k the run's index in the worker
+   * @param {object} shadow its own Simulation, or the shared `{sim, applied, refs}`
+   * @param {{algorithm?: string, params?: object, names?: string[]}} [spec] the run's algorithm,
+   *   µNav parameters and channel names (needed with a shared shadow)
+   */
+  constructor(host, k, shadow, spec = {}) {
     this.host = host;
     this.k = k;
-    this.shadow = shadow;
+    const shared = shadow && typeof shadow.sim === 'object' && 'applied' in shadow;
+    /** The world shared with other runs (`{sim, applied, refs}`), or a world of its own. */
+    this.world = shared ? shadow : { sim: shadow, applied: 0, refs: 0 };
+    this.world.refs += 1;
+    this.shadow = this.world.sim;
+    this.spec = spec;
+    /** Edits this run sent (`call`). */
+    this.calls = this.world.applied;
     /** What the worker last posted: null until the first update after a reset. */
     this.mirror = null;
     /** The mirror dropped at the last reset: its arrays are filled again by the next run (no regrowing them). */
     this.spare = null;
-    this.names = Array.from(shadow.channels());
+    this.names = spec.names ? Array.from(spec.names) : Array.from(this.shadow.channels());
+    this.algorithmName = spec.algorithm ?? this.shadow.algorithm();
+    /** Whether the shadow is of another algorithm (its step-0 answers are then made for this run's channels). */
+    this.borrowed = this.algorithmName !== this.shadow.algorithm();
   }
 
   /** Back to step 0: the shadow answers until the worker's first update. */
@@ -220,7 +256,12 @@ export class RemoteSim {
   }
 
   state() {
-    return this.mirror ? this.mirror.state : this.shadow.state();
+    if (this.mirror) return this.mirror.state;
+    const st = this.shadow.state();
+    if (!this.borrowed) return st;
+    // Step 0 of this run's algorithm: the same pose, reading and time; its own channels, not yet computed.
+    const telemetry = Object.fromEntries(this.names.map((n) => [n, NaN]));
+    return { ...st, mode: this.names.includes('mode') ? NaN : null, telemetry };
   }
 
   time() {
@@ -237,10 +278,10 @@ export class RemoteSim {
     if (!m) {
       const buf = mod.memory().buffer;
       const s = this.shadow;
-      return {
-        xy: new Float64Array(buf, s.trajectoryPtr(), s.trajectoryLen()),
-        channel: (i) => new Float64Array(buf, s.channelPtr(i), s.channelLen(i)),
-      };
+      const xy = new Float64Array(buf, s.trajectoryPtr(), s.trajectoryLen());
+      // Another algorithm's shadow: this run's channels at step 0 are NaN, one per sample.
+      if (this.borrowed) return { xy, channel: () => new Float64Array(s.len()).fill(NaN) };
+      return { xy, channel: (i) => new Float64Array(buf, s.channelPtr(i), s.channelLen(i)) };
     }
     return { xy: m.xy.view(), channel: (i) => m.channels[i].view() };
   }
@@ -276,7 +317,7 @@ export class RemoteSim {
   }
 
   algorithm() {
-    return this.shadow.algorithm();
+    return this.algorithmName;
   }
 
   scenario() {
@@ -307,9 +348,19 @@ export class RemoteSim {
   }
 
   // ---- edits: the shadow validates, then the worker ----
-  /** Calls `method` on the shadow (which throws on a refusal) and then on the worker's run. */
+  /**
+   * Calls `method` on the shadow (which throws on a refusal) and then on the
+   * worker's run; a shared shadow that took this edit from another run's
+   * call already is not called again.
+   */
   call(method, ...args) {
-    const r = this.shadow[method](...args);
+    const n = this.calls + 1;
+    let r;
+    if (n > this.world.applied) {
+      r = this.shadow[method](...args);
+      this.world.applied = n;
+    }
+    this.calls = n;
     this.host.post({ kind: 'call', run: this.k, method, args });
     return r;
   }
@@ -344,7 +395,29 @@ export class RemoteSim {
     this.shadow.reset();
   }
 
+  /** Frees the shadow (a shared one when its last run goes). */
   free() {
-    this.shadow.free();
+    this.world.refs -= 1;
+    if (this.world.refs <= 0 && this.shadow) {
+      this.shadow.free();
+      this.world.sim = null;
+    }
+  }
+
+  /**
+   * A Simulation of this run's world on the page's thread (the worker
+   * failed): its own shadow (the shared one is its first run's, of that
+   * run's algorithm and parameters), or, for a run that shared another's, a
+   * new Simulation of the shadow's world (edits included) for its
+   * algorithm. Call on the first run first.
+   */
+  takeShadow(mod) {
+    this.world.refs -= 1;
+    if (!this.borrowed && !this.world.taken) {
+      this.world.taken = true;
+      return this.shadow;
+    }
+    const mu = this.algorithmName === 'munav' || this.algorithmName === 'munav-paper';
+    return new mod.Simulation(this.shadow.scenario(), this.algorithmName, mu ? this.spec.params : undefined);
   }
 }

@@ -98,6 +98,20 @@ const CHUNK = 200;
 /** Longest real-time gap (s) a frame accounts for (a background tab pauses rAF). */
 const MAX_FRAME_GAP_S = 0.25;
 
+/**
+ * The channel names of `algorithm`, from a Simulation of `scenario` without
+ * its obstacles (cheap whatever the map; its robot, sensor and bounds kept,
+ * so `params` are checked as for the scenario itself: a refusal throws).
+ */
+export function channelsOf(mod, scenario, algorithm, params) {
+  const probe = new mod.Simulation({ ...scenario, obstacles: [], events: [] }, algorithm, params);
+  try {
+    return Array.from(probe.channels());
+  } finally {
+    probe.free();
+  }
+}
+
 export class Runner {
   /**
    * @param {object} mod the loaded wasm module (see wasm.js)
@@ -207,7 +221,8 @@ export class Runner {
   fallBack() {
     const playing = this.phase === Phase.RUNNING;
     this.remote = false;
-    for (const run of this.runs) run.sim = run.sim.shadow;
+    // The first run takes the (shared) shadow; a run that shared it gets a Simulation of its own.
+    for (const run of this.runs) run.sim = run.sim.takeShadow(this.mod);
     this.restart();
     if (playing) this.play();
   }
@@ -262,36 +277,56 @@ export class Runner {
   load(scenario, algorithms, params, prebuilt = null) {
     const fresh = [];
     const specs = [];
+    const names = [];
     const ready = (prebuilt?.sims ?? []).slice();
     const usable = (k, algorithm) => prebuilt && prebuilt.algorithms[k] === algorithm && prebuilt.params === params && ready[k];
+    // In the worker: one Simulation of the world on the page's thread, the first run's, shared by
+    // every run as its shadow (a 4000 × 4000 map costs most of a second to build, per Simulation).
+    const remote = this.willStepRemotely(scenario);
     try {
       for (const [k, algorithm] of algorithms.entries()) {
         const mu = algorithm === 'munav' || algorithm === 'munav-paper';
-        const sim = usable(k, algorithm) ? ready[k] : new this.mod.Simulation(scenario, algorithm, mu ? params : undefined);
-        if (sim === ready[k]) ready[k] = null;
+        const p = mu ? params : undefined;
+        let sim = null;
+        if (k === 0 || !remote) {
+          sim = usable(k, algorithm) ? ready[k] : new this.mod.Simulation(scenario, algorithm, p);
+          if (sim === ready[k]) ready[k] = null;
+        } else {
+          // The others' algorithms and parameters are still checked (the first problem thrown, as a
+          // Simulation of their own would), and their channels read, on the world without its obstacles.
+          names[k] = channelsOf(this.mod, scenario, algorithm, p);
+        }
         fresh.push({ algorithm, color: RUN_COLORS[algorithm] ?? '#333', dash: RUN_DASH[algorithm] ?? [], sim });
-        specs.push({ scenario, algorithm, params: mu ? params : undefined });
+        specs.push({ scenario, algorithm, params: p });
       }
     } catch (err) {
-      for (const run of fresh) run.sim.free();
+      for (const run of fresh) run.sim?.free();
       for (const sim of ready) sim?.free();
       throw err;
     }
     for (const sim of ready) sim?.free();
     this.freeRuns();
-    // In the worker (when there is one and nothing in the world moves by itself): these Simulations become the shadows.
     const wasRemote = this.remote;
-    this.remote = Boolean(this.host && !this.host.failed && !isDynamicScenario(scenario));
+    this.remote = remote;
     // Back on the page's thread: the worker drops its runs (they may still be playing).
     if (wasRemote && !this.remote) this.host.load([], []);
     if (this.remote) {
-      const remote = this.host.load(specs, fresh.map((r) => r.sim));
+      const sims = this.host.load(specs, [fresh[0].sim], names);
       fresh.forEach((r, k) => {
-        r.sim = remote[k];
+        r.sim = sims[k];
       });
     }
     this.runs = fresh;
     this.restart();
+  }
+
+  /**
+   * Whether the runs of `scenario` would be stepped in the worker (there is
+   * one, it has not failed, and nothing in the world moves by itself): then
+   * `load` needs one Simulation of it on the page's thread, not one per run.
+   */
+  willStepRemotely(scenario) {
+    return Boolean(this.host && !this.host.failed && !isDynamicScenario(scenario));
   }
 
   /** Frees every Simulation (call when the owner goes away). */

@@ -101,7 +101,8 @@ export function rebuildRuns(app, scenario = app.state.scenario, prebuilt = null)
 }
 
 /**
- * The Simulations the runs of `scenario` will need, made one at a time:
+ * The Simulations the runs of `scenario` will need (one per run, or the
+ * first run's alone when they are stepped in the worker), made one at a time:
  * `before(k, n)` is awaited before the k-th of n (e.g. to show progress and
  * let a frame be drawn: on a 4000 × 4000 map each takes most of a second of
  * the page's thread) and may answer false to give up (they are freed; null
@@ -112,9 +113,11 @@ export async function buildSimulations(app, scenario, before) {
   const list = algorithms(app);
   const params = app.state.params;
   const sims = [];
+  // Runs stepped in the worker share one Simulation on the page's thread (runner.js `load`): only the first is made.
+  const n = app.runner.willStepRemotely(scenario) ? 1 : list.length;
   try {
-    for (const [k, algorithm] of list.entries()) {
-      if ((await before(k, list.length)) === false) {
+    for (const [k, algorithm] of list.slice(0, n).entries()) {
+      if ((await before(k, n)) === false) {
         for (const sim of sims) sim.free();
         return null;
       }
@@ -299,7 +302,9 @@ export function snapshotWorld(app) {
 /** Puts back a snapshot taken by `snapshotWorld` (undo / redo); refits when the arena changed. */
 export function restoreWorld(app, snap) {
   const before = JSON.stringify(sceneBox(app.state.scenario));
-  if (!replaceWorld(app, snap.scenario, { keepHistory: true, source: 'undo' })) return false;
+  // A snapshot is a world the page had accepted: not checked again (the Simulations still check it;
+  // on a 4000 × 4000 map the list of its problems costs most of a second).
+  if (!replaceWorld(app, snap.scenario, { keepHistory: true, source: 'undo', checked: true })) return false;
   app.state.preset = structuredClone(snap.preset);
   app.hooks.presetChanged();
   if (JSON.stringify(sceneBox(app.state.scenario)) !== before) fitView(app);

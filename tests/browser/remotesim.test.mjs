@@ -167,7 +167,11 @@ test("the worker's module did not load: the runner steps the current runs on the
   assert.equal(host.failed, true);
   assert.equal(host.worker.terminated, true);
   assert.equal(runner.remote, false);
-  runner.runs.forEach((r, k) => assert.equal(r.sim, shadows[k], "the shadow is the run's Simulation"));
+  // The first run's shadow (shared by both) is its Simulation; the other run gets one of its own, of its algorithm.
+  assert.equal(shadows[0], shadows[1], 'the runs shared one shadow');
+  assert.equal(runner.runs[0].sim, shadows[0], "the shadow is the first run's Simulation");
+  assert.notEqual(runner.runs[1].sim, shadows[0]);
+  assert.equal(runner.runs[1].sim.algorithm(), 'bug2-left');
   assert.equal(runner.phase, Phase.RUNNING, 'it plays on');
   const sent = host.posted.length;
   assert.equal(runner.advance(0.1), 100, "stepped on the page's thread");
@@ -177,4 +181,83 @@ test("the worker's module did not load: the runner steps the current runs on the
   runner.load(scenario, ['munav'], undefined);
   assert.equal(runner.remote, false);
   runner.freeRuns();
+});
+
+/** The module with its Simulation constructor counting the Simulations made of a world with obstacles. */
+function countingModule() {
+  const made = { full: 0 };
+  const Simulation = function Simulation(scenario, algorithm, params) {
+    if (scenario.obstacles?.length) made.full += 1;
+    return new mod.Simulation(scenario, algorithm, params);
+  };
+  return { mod: { ...mod, Simulation }, made };
+}
+
+/** What a run answers at step 0 (before any update from the worker). */
+function stepZero(sim) {
+  const views = sim.views ? sim.views(mod) : {
+    xy: new Float64Array(mod.memory().buffer, sim.trajectoryPtr(), sim.trajectoryLen()),
+    channel: (i) => new Float64Array(mod.memory().buffer, sim.channelPtr(i), sim.channelLen(i)),
+  };
+  const names = Array.from(sim.channels());
+  return {
+    algorithm: sim.algorithm(), len: sim.len(), status: sim.status(), outcome: sim.outcome(), state: sim.state(), names,
+    xy: Array.from(views.xy), channels: names.map((_, i) => Array.from(views.channel(i))),
+  };
+}
+
+test('runs stepped in the worker share one shadow: one Simulation of the world on the page, whatever the number of compared runs, each run answering its own step 0; an edit reaches the shadow once', () => {
+  const all = ['munav', 'bug2-left', 'bug2-right', 'apf', 'munav-paper', 'bug1', 'distbug', 'tangent-bug', 'wall-left', 'wall-right'];
+  const worlds = [
+    mod.preset('blocks', {}),
+    { ...mod.preset('rooms', {}), seed: 7, sensor: { ...mod.preset('rooms', {}).sensor, range_noise: 0.05, bearing_noise: 0.05, dropout: 0.1 } },
+    // Ended at step 0: the start within the goal's tolerance.
+    { version: 1, start: [1, 1], goal: [1.05, 1], obstacles: [{ type: 'circle', center: [3, 3], radius: 0.5 }] },
+    // An obstacle in range at the start (the reading at step 0 has one).
+    { version: 1, start: [1, 1], goal: [5, 1], obstacles: [{ type: 'circle', center: [1.6, 1.2], radius: 0.3 }] },
+  ];
+  const params = { ...mod.munavDefaults(), rho_max: 1.5 };
+  for (const scenario of worlds) {
+    const { mod: counted, made } = countingModule();
+    const runner = new Runner(counted);
+    const host = new FakeHost();
+    runner.useWorker(host);
+    runner.load(scenario, all, params);
+    assert.equal(runner.remote, true);
+    assert.equal(made.full, 1, `${all.length} runs, one Simulation of the world on the page`);
+    const own = (a) => new mod.Simulation(scenario, a, a.startsWith('munav') ? params : undefined);
+    for (const run of runner.runs) {
+      const real = own(run.algorithm);
+      assert.deepStrictEqual(stepZero(run.sim), stepZero(real), `${run.algorithm}: its step 0`);
+      real.free();
+    }
+    // An edit: the shadow validates it once; every run's worker gets it.
+    const shadow = runner.runs[0].sim.shadow;
+    let validated = 0;
+    const setGoal = shadow.setGoal.bind(shadow);
+    shadow.setGoal = (xy) => {
+      validated += 1;
+      return setGoal(xy);
+    };
+    const sent = host.posted.length;
+    assert.throws(() => runner.editWorld((sim) => sim.setGoal([Number.NaN, 0]), () => {}));
+    assert.equal(host.posted.length, sent, 'a refused edit sends nothing');
+    const goal = [scenario.goal[0] + 0.5, scenario.goal[1] + 0.25];
+    runner.editWorld((sim) => sim.setGoal(goal), () => {});
+    assert.equal(validated, 2, 'the refused edit and the accepted one, each validated once');
+    assert.equal(host.posted.filter((m) => m.kind === 'call').length, all.length, 'one call per run');
+    const edited = { ...scenario, goal };
+    for (const run of runner.runs) {
+      const real = new mod.Simulation(edited, run.algorithm, run.algorithm.startsWith('munav') ? params : undefined);
+      assert.deepStrictEqual(stepZero(run.sim), stepZero(real), `${run.algorithm}: its step 0 after the edit`);
+      real.free();
+    }
+    // Freed once, by the last run that goes.
+    runner.freeRuns();
+    assert.equal(shadow.__wbg_ptr, 0, 'the shadow is freed');
+  }
+  // Invalid µNav parameters are still refused at load, by any run that takes them (here not the first).
+  const runner = new Runner(mod);
+  runner.useWorker(new FakeHost());
+  assert.throws(() => runner.load(mod.preset('blocks', {}), ['bug2-left', 'munav'], { ...mod.munavDefaults(), rho_max: -1 }), /rho_max/);
 });
