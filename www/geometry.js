@@ -294,9 +294,10 @@ export function labelOverlap(c, w, h, angle, avoid) {
  * that touches none of `avoid` (discs and boxes, `labelOverlap`), stays
  * inside `bounds` ({width, height}) and, by `covers(points)` (how many of
  * the label's sample points, canvas px, lie on something it had better not
- * hide, e.g. obstacles), covers nothing; else the place that touches the
- * markers least, then covers least. Returns {x, y, angle} (the label's
- * centre and turn) or null when the segment is too short to hold it.
+ * hide, e.g. obstacles), covers nothing; else, of the places that touch
+ * no marker, the one that covers least. Returns {x, y, angle} (the label's
+ * centre and turn), or null when the segment is too short to hold it or
+ * every place touches a marker (no label then: the key names the line).
  */
 export function placeLineLabel(a, b, w, h, avoid, bounds, { gap = 3, covers = null } = {}) {
   const dx = b[0] - a[0];
@@ -345,5 +346,5 @@ export function placeLineLabel(a, b, w, h, avoid, bounds, { gap = 3, covers = nu
       if (clash === 0 && hidden === 0) return best;
     }
   }
-  return best;
+  return best.clash === 0 ? best : null;
 }

@@ -447,13 +447,15 @@ test('the M-line\'s label keeps off the start and goal markers, whatever the sta
     { version: 1, start: [1, 1], goal: [3.2, 1.6], obstacles: [], bounds: { min: [0, 0], max: [10, 8] } },
     { version: 1, start: [9, 7], goal: [1, 1], obstacles: [{ type: 'circle', center: [5, 4], radius: 1 }], bounds: { min: [0, 0], max: [10, 8] } },
     { version: 1, start: [0.5, 4], goal: [9.5, 4.2], obstacles: [{ type: 'rect', min: [4, 3], max: [6, 5] }], bounds: { min: [0, 0], max: [10, 8] } },
+    // Start and goal 0.7 m apart: wherever the label went it would cover one of them.
+    { version: 1, start: [5, 4], goal: [5.6, 4.3], obstacles: [], bounds: { min: [0, 0], max: [10, 8] }, tooShort: true },
   ];
   for (const w of worlds) {
     if (w) {
       await page.evaluate((json) => {
         const el = document.getElementById('sim-b');
         el.setAttribute('src', `data:application/json,${encodeURIComponent(json)}`);
-      }, JSON.stringify(w));
+      }, JSON.stringify({ ...w, tooShort: undefined }));
     }
     await page.waitForFunction((want) => {
       const el = document.getElementById('sim-b');
@@ -468,6 +470,10 @@ test('the M-line\'s label keeps off the start and goal markers, whatever the sta
       const sc = el.scenario;
       return { label: (label ?? '').split(',').map(Number), s: el.renderer.toScreen(sc.start), g: el.renderer.toScreen(sc.goal), w: el.renderer.width, h: el.renderer.height };
     });
+    if (w?.tooShort) {
+      assert.deepEqual(got.label, [0], 'no place clear of the markers: no label (the key names the line)');
+      continue;
+    }
     assert.equal(got.label.length, 5, 'the label\'s place is published');
     for (const [name, p] of [['start', got.s], ['goal', got.g]]) {
       // The marker's disc (radius 9) and its letter (up and to the right of it).
