@@ -82,6 +82,10 @@ input[type=range] { width: 6rem; }
   background: #fff; border-top: 1px solid #d5dae0; }
 .legend i { display: inline-block; width: 0.8em; height: 0.8em; margin-right: 0.25em; vertical-align: -0.05em; border-radius: 50%; }
 .explain { margin: 0; padding: 0.35rem 0.5rem; font-size: 0.85rem; background: #f3f0fa; border-top: 1px solid #d5dae0; }
+.plot-key { display: flex; flex-wrap: wrap; gap: 0.1rem 0.8rem; padding: 0.25rem 0.5rem 0; font-size: 0.75rem; color: #56606b;
+  background: #fff; border-top: 1px solid #d5dae0; }
+.plot-key i { display: inline-block; width: 0; height: 0.9em; margin-right: 0.3em; vertical-align: -0.1em; border-left: 2px solid; }
+.plot-key [title] { cursor: help; }
 canvas.plots { display: block; width: 100%; height: 220px; background: #fff; border-top: 1px solid #d5dae0; }
 [hidden] { display: none !important; }
 `;
@@ -126,6 +130,7 @@ export class MunavSim extends HTMLElement {
         </div>
         <div class="readout" part="readout" data-testid="readout" hidden></div>
         <p class="explain" part="explain" data-testid="explain" aria-live="polite" hidden></p>
+        <div class="plot-key" part="plot-key" data-testid="plot-key" hidden></div>
         <canvas class="plots" part="plots" data-testid="plots" hidden></canvas>
         <div class="bar" part="controls">
           <button type="button" data-testid="run" class="play">▶ Run</button>
@@ -185,6 +190,7 @@ export class MunavSim extends HTMLElement {
     this.$('.readout').hidden = !this.flag('readout');
     this.$('.explain').hidden = !this.flag('explain');
     this.$('.plots').hidden = !this.flag('plots');
+    this.$('.plot-key').hidden = !this.flag('plots');
     const h = this.getAttribute('height');
     const stage = this.$('.stage');
     if (h !== null && h.trim() !== '') {
@@ -556,7 +562,33 @@ export class MunavSim extends HTMLElement {
       drawn.push(title);
     });
     cv.dataset.strips = drawn.join('|');
+    this.plotKey(names);
     cv.dataset.hits = events.hit.join(' ');
+  }
+
+  /**
+   * The key of the plots' vertical lines: hit and leave, and for µNav (its
+   * U and α channels) the Rule 1 and Rule 2 switches, each in the colour and
+   * dash it is drawn with, its note as the title.
+   */
+  plotKey(names) {
+    const munav = names.includes('U') && names.includes('alpha');
+    const kinds = munav ? ['hit', 'leave', 'rule1', 'rule2'] : ['hit', 'leave'];
+    const box = this.$('.plot-key');
+    const key = kinds.join(',');
+    if (box.dataset.kinds === key) return;
+    box.dataset.kinds = key;
+    box.replaceChildren(...kinds.map((kind) => {
+      const style = EVENT_KINDS[kind];
+      const span = document.createElement('span');
+      const mark = document.createElement('i');
+      mark.style.borderLeftColor = style.colour;
+      mark.style.borderLeftStyle = style.dash.length ? 'dashed' : 'solid';
+      span.append(mark, style.label);
+      span.title = style.note;
+      span.dataset.kind = kind;
+      return span;
+    }));
   }
 
   /** The current outcome of the run ({status, reached, steps, path_length, …}). */

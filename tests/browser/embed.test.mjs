@@ -111,6 +111,11 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
   await page.waitForFunction(() => document.getElementById('rich').shadowRoot.querySelector('[data-testid="plots"]').dataset.hits?.length > 0);
   const strips = await rich.locator('[data-testid="plots"]').getAttribute('data-strips');
   assert.equal(strips, 'α̂ (10)|α, αub (13)|β (16)|U (1), UL');
+  // The plots' vertical lines are named in a key, each in its drawn colour, its note on hover.
+  const key = await rich.locator('[data-testid="plot-key"] [data-kind]').evaluateAll((els) => els.map((e) => [e.dataset.kind, e.textContent, getComputedStyle(e.querySelector('i')).borderLeftColor, e.title]));
+  assert.deepEqual(key.map(([k, t]) => [k, t]), [['hit', 'hit'], ['leave', 'leave'], ['rule1', 'Rule 1'], ['rule2', 'Rule 2']]);
+  assert.deepEqual(key.map(([, , c]) => c), ['rgb(192, 57, 43)', 'rgb(26, 152, 80)', 'rgb(230, 126, 34)', 'rgb(31, 111, 209)'], 'the colours the plots draw them in (explain.js EVENT_KINDS)');
+  assert.ok(key.every(([, , , title]) => title.length > 10), 'each with its note');
   // controls="none": no bar, and a replay button once the run ended.
   assert.equal(await rich.locator('.bar').isVisible(), false);
   const replay = rich.locator('[data-testid="replay"]');
@@ -124,6 +129,7 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
   // Switching a display attribute off hides its part at once.
   await page.evaluate(() => document.getElementById('rich').setAttribute('plots', 'off'));
   assert.equal(await rich.locator('[data-testid="plots"]').isVisible(), false);
+  assert.equal(await rich.locator('[data-testid="plot-key"]').isVisible(), false, 'and its key');
 
   // A bad world without controls: the message is on the canvas, not a blank box.
   await page.evaluate(() => {
@@ -353,6 +359,9 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   });
   assert.equal(text.phase, 'finished');
   assert.match(text.strips, /Bug2: distance/);
+  // Bug2's key names only the lines its plot has (no Rule 1 / Rule 2: those are µNav's).
+  const kinds = await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plot-key"]').dataset.kinds);
+  assert.equal(kinds, 'hit,leave');
   assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
   assert.deepEqual(errors, []);
   await context.close();
