@@ -963,16 +963,23 @@ export class Renderer {
       ctx.stroke();
       if (px > 120) ctx.fillText(fmtM(x), px, this.height - 7);
     }
+    // The left edge's labels stand just above their ticks, not beside them: a tick before a
+    // number on its line reads as a minus sign ("–10" for y = 10).
     ctx.textAlign = 'left';
-    ctx.textBaseline = 'middle';
+    ctx.textBaseline = 'bottom';
+    const yTicks = [];
     for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
       const [, py] = this.toScreen([0, y]);
       ctx.beginPath();
       ctx.moveTo(0, py);
       ctx.lineTo(6, py);
       ctx.stroke();
-      if (py < this.height - 40) ctx.fillText(fmtM(y), 8, py);
+      if (py < this.height - 40 && py > 14) {
+        ctx.fillText(fmtM(y), 2, py - 1);
+        yTicks.push(`${py.toFixed(1)}:${fmtM(y)}`);
+      }
     }
+    this.publish('yTicks', yTicks.join(';'));
     // Scale bar.
     const len = nice(80);
     const px = len * s;

@@ -496,3 +496,33 @@ test('the M-line\'s label keeps off the start and goal markers, whatever the sta
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the left edge\'s metre labels stand above their ticks, so "10" does not read as "–10"', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.waitForFunction(() => document.getElementById('sim-a').shadowRoot.querySelector('canvas.world').dataset.yTicks?.length > 0, null, { timeout: 30000 });
+  const rows = await page.evaluate(() => {
+    const cv = document.getElementById('sim-a').shadowRoot.querySelector('canvas.world');
+    const dpr = cv.width / cv.clientWidth;
+    const ctx = cv.getContext('2d');
+    return cv.dataset.yTicks.split(';').map((t) => {
+      const [py, label] = t.split(':');
+      // Dark (text) pixels on the tick's own line, right of the 6 px tick: a label beside the tick puts them there.
+      const y = Math.round(Number(py) * dpr);
+      const img = ctx.getImageData(Math.round(8 * dpr), y - 1, Math.round(16 * dpr), 3).data;
+      let dark = 0;
+      for (let i = 0; i < img.length; i += 4) if (Math.max(img[i], img[i + 1], img[i + 2]) < 120) dark += 1;
+      // And the label itself is drawn just above the tick.
+      const above = ctx.getImageData(Math.round(2 * dpr), y - Math.round(12 * dpr), Math.round(14 * dpr), Math.round(10 * dpr)).data;
+      let text = 0;
+      for (let i = 0; i < above.length; i += 4) if (Math.max(above[i], above[i + 1], above[i + 2]) < 120) text += 1;
+      return { label, dark, text };
+    });
+  });
+  assert.ok(rows.length >= 2, `ticks: ${JSON.stringify(rows)}`);
+  for (const r of rows) {
+    assert.equal(r.dark, 0, `no text on the line of the tick of ${r.label}`);
+    assert.ok(r.text > 0, `the label ${r.label} above its tick`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
