@@ -120,13 +120,14 @@ export class MunavSim extends HTMLElement {
           <button type="button" class="replay" data-testid="replay" hidden>↻ Replay</button>
         </div>
         <div class="legend" part="legend" data-testid="legend" hidden>
-          <span><i style="background:#1f6fd1"></i>heading to the goal</span>
-          <span><i style="background:#e67e22"></i>boundary following</span>
-          <span><i style="background:#c0392b;border-radius:0"></i>hit</span>
-          <span><i style="background:#1a9850;border-radius:0;clip-path:polygon(50% 0,100% 100%,0 100%)"></i>leave</span>
-          <span><i style="background:#111;height:2px;vertical-align:0.2em;border-radius:0"></i>U = UL line</span>
-          <span><i style="background:#1a9850;height:2px;vertical-align:0.2em;border-radius:0"></i>goal bearing</span>
-          <span><i style="background:#c0392b;height:2px;vertical-align:0.2em;border-radius:0"></i>closest obstacle</span>
+          <span data-key="trail"><i style="background:#1f6fd1"></i>heading to the goal</span>
+          <span data-key="trail"><i style="background:#e67e22"></i>boundary following</span>
+          <span data-key="hitleave"><i style="background:#c0392b;border-radius:0"></i>hit</span>
+          <span data-key="hitleave"><i style="background:#1a9850;border-radius:0;clip-path:polygon(50% 0,100% 100%,0 100%)"></i>leave</span>
+          <span data-key="heat"><i style="background:#111;height:2px;vertical-align:0.2em;border-radius:0"></i>U = UL line</span>
+          <span data-key="mline"><i style="background:#444;height:2px;vertical-align:0.2em;border-radius:0"></i>M-line</span>
+          <span data-key="vectors"><i style="background:#1a9850;height:2px;vertical-align:0.2em;border-radius:0"></i>goal bearing</span>
+          <span data-key="vectors"><i style="background:#c0392b;height:2px;vertical-align:0.2em;border-radius:0"></i>closest obstacle</span>
         </div>
         <div class="readout" part="readout" data-testid="readout" hidden></div>
         <p class="explain" part="explain" data-testid="explain" aria-live="polite" hidden></p>
@@ -225,9 +226,24 @@ export class MunavSim extends HTMLElement {
       this.runner.stepsPerSecond = this.speedAttr();
       this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
     }
-    else if (name === 'overlays') this.dirty = true;
+    else if (name === 'overlays') {
+      this.dirty = true;
+      this.applyLegend();
+    }
     else if (['plots', 'readout', 'legend', 'explain', 'height'].includes(name)) this.applyDisplay();
     else this.load();
+  }
+
+  /**
+   * Shows the legend's entries for what is drawn: the trail's colours, hit
+   * and leave, the U = UL line (with the heat overlay), Bug2's M-line, the
+   * percept's vectors.
+   */
+  applyLegend() {
+    const on = this.overlays();
+    const algorithm = this.runner?.runs[0]?.algorithm ?? this.getAttribute('algorithm') ?? 'munav';
+    const shown = { ...on, mline: algorithm.startsWith('bug2') };
+    for (const span of this.shadowRoot.querySelectorAll('.legend [data-key]')) span.hidden = !shown[span.dataset.key];
   }
 
   applyControls() {
@@ -320,6 +336,7 @@ export class MunavSim extends HTMLElement {
       this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
       this.runner.load(scenario, [algorithm]);
       this.scenario = scenario;
+      this.applyLegend();
       this.fitWorld();
       this.renderer.worldChanged();
       if (this.overlays().heat) {

@@ -526,3 +526,27 @@ test('the left edge\'s metre labels stand above their ticks, so "10" does not re
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('the element\'s legend names what is drawn: the overlays shown, and the M-line for Bug2', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const shown = (id) => page.evaluate((elId) => [...document.getElementById(elId).shadowRoot.querySelectorAll('.legend span')]
+    .filter((s) => getComputedStyle(s).display !== 'none').map((s) => s.textContent.trim()), id);
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'keyed';
+    el.setAttribute('preset', 'blocks');
+    el.setAttribute('legend', '');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('keyed').dataset.phase === 'ready');
+  assert.deepEqual(await shown('keyed'), ['heading to the goal', 'boundary following', 'hit', 'leave', 'goal bearing', 'closest obstacle'], 'the default overlays, µNav');
+  await page.evaluate(() => {
+    const el = document.getElementById('keyed');
+    el.setAttribute('overlays', 'trail,hitleave,heat');
+    el.setAttribute('algorithm', 'bug2-left');
+  });
+  await page.waitForFunction(() => document.getElementById('keyed').runner?.runs[0]?.algorithm === 'bug2-left');
+  assert.deepEqual(await shown('keyed'), ['heading to the goal', 'boundary following', 'hit', 'leave', 'U = UL line', 'M-line']);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
