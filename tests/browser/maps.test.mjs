@@ -31,10 +31,12 @@ async function drop(page, files) {
 const message = (page) => page.locator('[data-testid="message"]').textContent();
 
 test('a dropped .map is drawn and µNav runs it to reached', async () => {
-  const { page, context, errors } = await openPage(env);
-  // The map importers live in the second module, fetched on the first import only.
+  // The map importers live in the second module, fetched on the first import only. Listened to
+  // from before the page loads: the core module's request starts with the page's first scripts.
   const fetched = [];
-  page.on('request', (r) => fetched.push(new URL(r.url()).pathname.split('/').pop()));
+  const { page, context, errors } = await openPage(env, 'index.html', undefined, {
+    prepare: (ctx) => ctx.on('request', (r) => fetched.push(new URL(r.url()).pathname.split('/').pop())),
+  });
   await demoReady(page);
   assert.ok(fetched.includes('munav_bg.wasm'), 'the core module loads at start');
   assert.ok(!fetched.includes('munav_maps_bg.wasm'), 'the maps module is not loaded at start');
