@@ -61,8 +61,15 @@ export class SimWorker {
   constructor(onData = () => {}, { worker, frame, module = sharedModule() } = {}) {
     this.onData = onData;
     this.worker = worker ?? new Worker(new URL('./sim-worker.js', import.meta.url), { type: 'module' });
-    // The page's compiled module, so the worker neither fetches nor compiles its own (wasm.js).
-    if (module) this.worker.postMessage({ kind: 'module', module });
+    // The page's compiled module, so the worker neither fetches nor compiles its own (wasm.js);
+    // where it cannot be sent (a DataCloneError), the worker's first message is another and it loads its own.
+    if (module) {
+      try {
+        this.worker.postMessage({ kind: 'module', module });
+      } catch {
+        // The worker loads the file itself.
+      }
+    }
     this.frame = frame ?? ((f) => requestAnimationFrame(f));
     /** Counts world changes (load, reset, edit): updates of an older one are dropped. */
     this.gen = 0;

@@ -196,7 +196,12 @@ function runInWorker(scenario, algorithms, params, { onProgress, signal, timeLim
       finish(() => reject(Object.assign(new Error(e.message || 'the worker failed to start'), { noWorker: last === null })));
     };
     // The page's compiled module: the worker instantiates it rather than fetching and compiling its own.
-    worker.postMessage({ scenario, algorithms, params, timeLimitMs, module: sharedModule() });
+    try {
+      worker.postMessage({ scenario, algorithms, params, timeLimitMs, module: sharedModule() });
+    } catch {
+      // A module that cannot be sent: the worker loads its own.
+      worker.postMessage({ scenario, algorithms, params, timeLimitMs });
+    }
   });
 }
 

@@ -261,3 +261,19 @@ test('runs stepped in the worker share one shadow: one Simulation of the world o
   runner.useWorker(new FakeHost());
   assert.throws(() => runner.load(mod.preset('blocks', {}), ['bug2-left', 'munav'], { ...mod.munavDefaults(), rho_max: -1 }), /rho_max/);
 });
+
+test('a compiled module the worker cannot be sent (DataCloneError) leaves the worker to load its own: the SimWorker still starts', () => {
+  const posted = [];
+  const worker = {
+    postMessage(msg) {
+      if (msg.kind === 'module') throw new DOMException('could not be cloned', 'DataCloneError');
+      posted.push(msg);
+    },
+    terminate() {},
+  };
+  const host = new SimWorker(() => {}, { worker, frame: (f) => f(), module: {} });
+  assert.equal(host.failed, false);
+  const [remote] = host.load([{}], [new mod.Simulation(mod.preset('blocks', {}), 'munav')]);
+  assert.equal(posted[0].kind, 'load', "the worker's first message is the load: it then loads the module itself");
+  remote.free();
+});
