@@ -111,6 +111,11 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
   await page.waitForFunction(() => document.getElementById('rich').shadowRoot.querySelector('[data-testid="plots"]').dataset.hits?.length > 0);
   const strips = await rich.locator('[data-testid="plots"]').getAttribute('data-strips');
   assert.equal(strips, 'α̂ (10)|α, αub (13)|β (16)|U (1), UL');
+  // The plots' vertical lines are named in a key, each in its drawn colour, its note on hover.
+  const key = await rich.locator('[data-testid="plot-key"] [data-kind]').evaluateAll((els) => els.map((e) => [e.dataset.kind, e.textContent, getComputedStyle(e.querySelector('i')).borderLeftColor, e.title]));
+  assert.deepEqual(key.map(([k, t]) => [k, t]), [['hit', 'hit'], ['leave', 'leave'], ['rule1', 'Rule 1'], ['rule2', 'Rule 2']]);
+  assert.deepEqual(key.map(([, , c]) => c), ['rgb(192, 57, 43)', 'rgb(26, 152, 80)', 'rgb(230, 126, 34)', 'rgb(31, 111, 209)'], 'the colours the plots draw them in (explain.js EVENT_KINDS)');
+  assert.ok(key.every(([, , , title]) => title.length > 10), 'each with its note');
   // controls="none": no bar, and a replay button once the run ended.
   assert.equal(await rich.locator('.bar').isVisible(), false);
   const replay = rich.locator('[data-testid="replay"]');
@@ -124,6 +129,7 @@ test('display attributes: plots, readout, legend, explain and height; replay wit
   // Switching a display attribute off hides its part at once.
   await page.evaluate(() => document.getElementById('rich').setAttribute('plots', 'off'));
   assert.equal(await rich.locator('[data-testid="plots"]').isVisible(), false);
+  assert.equal(await rich.locator('[data-testid="plot-key"]').isVisible(), false, 'and its key');
 
   // A bad world without controls: the message is on the canvas, not a blank box.
   await page.evaluate(() => {
@@ -353,6 +359,9 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   });
   assert.equal(text.phase, 'finished');
   assert.match(text.strips, /Bug2: distance/);
+  // Bug2's key names only the lines its plot has (no Rule 1 / Rule 2: those are µNav's).
+  const kinds = await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plot-key"]').dataset.kinds);
+  assert.equal(kinds, 'hit,leave');
   assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
   assert.deepEqual(errors, []);
   await context.close();
@@ -383,6 +392,161 @@ test('an element resized while scrolled out of view is drawn at its new size, so
   });
   assert.ok(drawn.opaque > 0.9, `the canvas (${drawn.width} px) holds the world while out of view: ${(drawn.opaque * 100).toFixed(0)} % drawn`);
   assert.equal(await page.evaluate(() => document.getElementById('sim-a').visible), false, 'still out of view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** A page of `n` elements (served at /four.html by the test's route), each autoplaying its own world. */
+function embedsPage(n) {
+  const presets = ['spirals', 'blocks', 'rooms', 's-shaped', 'office', 'cluttered'];
+  const els = Array.from({ length: n }, (_, k) => `<munav-sim id="e${k}" preset="${presets[k % presets.length]}" autoplay controls="minimal"></munav-sim>`).join('\n');
+  return `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>embeds</title><link rel="icon" href="data:,">
+<script type="module" src="munav-sim.js"></script></head><body style="width:900px">${els}</body></html>`;
+}
+
+test('a page of four elements fetches and compiles the core module once: every worker gets the page\'s compiled module', async () => {
+  const wasm = [];
+  const { page, context, errors } = await openPage(env, 'embed-four.html', { width: 1000, height: 3200 }, {
+    prepare: async (ctx) => {
+      await ctx.route('**/embed-four.html', (route) => route.fulfill({ contentType: 'text/html', body: embedsPage(4) }));
+      // The context's requests: the page's and its workers' alike (a route sees only the page's).
+      ctx.on('request', (r) => {
+        if (r.url().endsWith('/munav_bg.wasm')) wasm.push(r.url());
+      });
+    },
+  });
+  await page.waitForFunction(() => [0, 1, 2, 3].every((k) => Number(document.getElementById(`e${k}`).outcome?.steps) > 0), null, { timeout: 60000 });
+  // Every element's run is in its worker (not fallen back to the page's thread).
+  assert.deepEqual(await page.evaluate(() => [0, 1, 2, 3].map((k) => document.getElementById(`e${k}`).runner.remote)), [true, true, true, true]);
+  // Once every worker has its module (each posted its 'ready'), still the one request.
+  await page.waitForFunction(() => [0, 1, 2, 3].every((k) => document.getElementById(`e${k}`).runner.host.ready), null, { timeout: 60000 });
+  assert.equal(wasm.length, 1, `munav_bg.wasm fetched ${wasm.length} times`);
+  assert.deepEqual(errors, []);
+  await context.close();
+
+  // The demo page too: its simulation worker and its trap worker take the page's module.
+  const demo = await openPage(env, 'index.html?bench&worker=1', undefined, {
+    prepare: async (ctx) => ctx.on('request', (r) => {
+      if (r.url().endsWith('/munav_bg.wasm')) wasm.push(r.url());
+    }),
+  });
+  await demo.page.waitForFunction(() => window.munavBench?.runner.host?.ready, null, { timeout: 60000 });
+  await demo.page.click('[data-testid="trap-run"]');
+  await demo.page.waitForSelector('[data-testid="trap-status"][data-state="done"]', { timeout: 120000 });
+  assert.equal(wasm.length, 2, `the demo page fetched munav_bg.wasm ${wasm.length - 1} times`);
+  assert.deepEqual(demo.errors, []);
+  await demo.context.close();
+});
+
+/** Whether the label box ("x,y,w,h,angle": centre, size, turn) reaches within `r` px of point p. */
+function labelNear([x, y, w, h, a], p, r) {
+  const dx = p[0] - x;
+  const dy = p[1] - y;
+  const u = dx * Math.cos(a) + dy * Math.sin(a);
+  const v = -dx * Math.sin(a) + dy * Math.cos(a);
+  const du = Math.max(0, Math.abs(u) - w / 2);
+  const dv = Math.max(0, Math.abs(v) - h / 2);
+  return Math.hypot(du, dv) < r;
+}
+
+test('the M-line\'s label keeps off the start and goal markers, whatever the start and goal (embed page, short and reversed lines)', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const worlds = [
+    null, // the embed page's own spiral
+    { version: 1, start: [1, 1], goal: [3.2, 1.6], obstacles: [], bounds: { min: [0, 0], max: [10, 8] } },
+    { version: 1, start: [9, 7], goal: [1, 1], obstacles: [{ type: 'circle', center: [5, 4], radius: 1 }], bounds: { min: [0, 0], max: [10, 8] } },
+    { version: 1, start: [0.5, 4], goal: [9.5, 4.2], obstacles: [{ type: 'rect', min: [4, 3], max: [6, 5] }], bounds: { min: [0, 0], max: [10, 8] } },
+    // Start and goal 0.7 m apart: wherever the label went it would cover one of them.
+    { version: 1, start: [5, 4], goal: [5.6, 4.3], obstacles: [], bounds: { min: [0, 0], max: [10, 8] }, tooShort: true },
+  ];
+  for (const w of worlds) {
+    if (w) {
+      await page.evaluate((json) => {
+        const el = document.getElementById('sim-b');
+        el.setAttribute('src', `data:application/json,${encodeURIComponent(json)}`);
+      }, JSON.stringify({ ...w, tooShort: undefined }));
+    }
+    await page.waitForFunction((want) => {
+      const el = document.getElementById('sim-b');
+      const sc = el.scenario;
+      return el.renderer && sc && (!want || (sc.start[0] === want[0] && sc.start[1] === want[1]));
+    }, w?.start ?? null, { timeout: 30000 });
+    // Two frames later the new world's marks are drawn.
+    const got = await page.evaluate(async () => {
+      for (let k = 0; k < 2; k++) await new Promise((r) => requestAnimationFrame(r));
+      const el = document.getElementById('sim-b');
+      const label = el.shadowRoot.querySelector('canvas.world').dataset.mlineLabel;
+      const sc = el.scenario;
+      return { label: (label ?? '').split(',').map(Number), s: el.renderer.toScreen(sc.start), g: el.renderer.toScreen(sc.goal), w: el.renderer.width, h: el.renderer.height };
+    });
+    if (w?.tooShort) {
+      assert.deepEqual(got.label, [0], 'no place clear of the markers: no label (the key names the line)');
+      continue;
+    }
+    assert.equal(got.label.length, 5, 'the label\'s place is published');
+    for (const [name, p] of [['start', got.s], ['goal', got.g]]) {
+      // The marker's disc (radius 9) and its letter (up and to the right of it).
+      assert.ok(!labelNear(got.label, p, 11), `the label ${got.label} covers the ${name} marker at ${p}`);
+      assert.ok(!labelNear(got.label, [p[0] + 13, p[1] - 13], 7), `the label ${got.label} covers the ${name}'s letter`);
+    }
+    const [x, y] = got.label;
+    assert.ok(x > 0 && y > 0 && x < got.w && y < got.h, 'the label is on the canvas');
+  }
+  await shot(page, 'embed-mline-label');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the left edge\'s metre labels stand above their ticks, so "10" does not read as "–10"', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.waitForFunction(() => document.getElementById('sim-a').shadowRoot.querySelector('canvas.world').dataset.yTicks?.length > 0, null, { timeout: 30000 });
+  const rows = await page.evaluate(() => {
+    const cv = document.getElementById('sim-a').shadowRoot.querySelector('canvas.world');
+    const dpr = cv.width / cv.clientWidth;
+    const ctx = cv.getContext('2d');
+    return cv.dataset.yTicks.split(';').map((t) => {
+      const [py, label] = t.split(':');
+      // Dark (text) pixels on the tick's own line, right of the 6 px tick: a label beside the tick puts them there.
+      const y = Math.round(Number(py) * dpr);
+      const img = ctx.getImageData(Math.round(8 * dpr), y - 1, Math.round(16 * dpr), 3).data;
+      let dark = 0;
+      for (let i = 0; i < img.length; i += 4) if (Math.max(img[i], img[i + 1], img[i + 2]) < 120) dark += 1;
+      // And the label itself is drawn just above the tick.
+      const above = ctx.getImageData(Math.round(2 * dpr), y - Math.round(12 * dpr), Math.round(14 * dpr), Math.round(10 * dpr)).data;
+      let text = 0;
+      for (let i = 0; i < above.length; i += 4) if (Math.max(above[i], above[i + 1], above[i + 2]) < 120) text += 1;
+      return { label, dark, text };
+    });
+  });
+  assert.ok(rows.length >= 2, `ticks: ${JSON.stringify(rows)}`);
+  for (const r of rows) {
+    assert.equal(r.dark, 0, `no text on the line of the tick of ${r.label}`);
+    assert.ok(r.text > 0, `the label ${r.label} above its tick`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the element\'s legend names what is drawn: the overlays shown, and the M-line for Bug2', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const shown = (id) => page.evaluate((elId) => [...document.getElementById(elId).shadowRoot.querySelectorAll('.legend span')]
+    .filter((s) => getComputedStyle(s).display !== 'none').map((s) => s.textContent.trim()), id);
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'keyed';
+    el.setAttribute('preset', 'blocks');
+    el.setAttribute('legend', '');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('keyed').dataset.phase === 'ready');
+  assert.deepEqual(await shown('keyed'), ['heading to the goal', 'boundary following', 'hit', 'leave', 'goal bearing', 'closest obstacle'], 'the default overlays, µNav');
+  await page.evaluate(() => {
+    const el = document.getElementById('keyed');
+    el.setAttribute('overlays', 'trail,hitleave,heat');
+    el.setAttribute('algorithm', 'bug2-left');
+  });
+  await page.waitForFunction(() => document.getElementById('keyed').runner?.runs[0]?.algorithm === 'bug2-left');
+  assert.deepEqual(await shown('keyed'), ['heading to the goal', 'boundary following', 'hit', 'leave', 'U = UL line', 'M-line']);
   assert.deepEqual(errors, []);
   await context.close();
 });
