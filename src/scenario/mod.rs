@@ -49,8 +49,7 @@ pub const FORMAT_VERSION: u32 = 1;
 /// In JSON an obstacle's motion is its `motion` field; here it is
 /// `motions[i]` for `obstacles[i]`, kept beside the shapes so that the
 /// [`Obstacle`] type stays the shape alone.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(from = "wire::Scenario")]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
     /// Format version; must be [`FORMAT_VERSION`].
     pub version: u32,
@@ -88,66 +87,16 @@ pub struct Scenario {
     pub events: Vec<Event>,
 }
 
-/// The JSON shape of a scenario as serde reads it: the same fields, an
-/// obstacle's motion inside the obstacle object (writing: the hand
-/// `Serialize` below).
-mod wire {
-    use serde::Deserialize;
-
-    use super::events::ObstacleEntry as Obstacle;
-    use super::{Bounds, Event, RobotConfig, SensorConfig, Xy};
-
-    #[derive(Clone, Debug, Deserialize)]
-    #[serde(deny_unknown_fields)]
-    pub struct Scenario {
-        pub version: u32,
-        pub start: Xy,
-        pub goal: Xy,
-        #[serde(default)]
-        pub bounds: Option<Bounds>,
-        #[serde(default)]
-        pub obstacles: Vec<Obstacle>,
-        #[serde(default)]
-        pub robot: RobotConfig,
-        #[serde(default)]
-        pub sensor: SensorConfig,
-        #[serde(default = "super::default_dt")]
-        pub dt: f64,
-        #[serde(default)]
-        pub seed: u64,
-        #[serde(default = "super::default_max_steps")]
-        pub max_steps: u64,
-        #[serde(default = "super::default_goal_tolerance")]
-        pub goal_tolerance: f64,
-        #[serde(default)]
-        pub munav: Option<crate::control::munav::Params>,
-        #[serde(default)]
-        pub bug2: Option<crate::control::bug2::Config>,
-        #[serde(default)]
-        pub events: Vec<Event>,
-    }
-
-    impl From<Scenario> for super::Scenario {
-        fn from(w: Scenario) -> super::Scenario {
-            let (obstacles, motions) = super::split_entries(w.obstacles);
-            super::Scenario {
-                version: w.version,
-                start: w.start,
-                goal: w.goal,
-                bounds: w.bounds,
-                obstacles,
-                robot: w.robot,
-                sensor: w.sensor,
-                dt: w.dt,
-                seed: w.seed,
-                max_steps: w.max_steps,
-                goal_tolerance: w.goal_tolerance,
-                munav: w.munav,
-                bug2: w.bug2,
-                motions,
-                events: w.events,
-            }
-        }
+/// A scenario deserializes as [`Scenario::from_value`] reads it, without
+/// the validation (call [`Scenario::validate`]): the format's shape, its
+/// defaults and its messages (`start[1]: must be a number (got "a")`),
+/// not serde's derived code's (`expected f64`, `struct Event`), and the
+/// numbers as JavaScript reads them.
+impl<'de> Deserialize<'de> for Scenario {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Scenario, D::Error> {
+        let mut value = serde_json::Value::deserialize(deserializer)?;
+        numbers_as_in_javascript(&mut value);
+        Scenario::parse(&value).map_err(serde::de::Error::custom)
     }
 }
 
@@ -920,7 +869,7 @@ fn shape_vertices(o: &Obstacle) -> usize {
 
 /// Reads a box `{min, max}` of the format (a scenario's `bounds`, a
 /// region to sample) from JSON, not validated, with the messages of the
-/// scenario's `bounds`: `bounds.max[1]: invalid type: string "q", expected f64`.
+/// scenario's `bounds`: `bounds.max[1]: must be a number (got "q")`.
 ///
 /// # Errors
 /// [`ScenarioError::Malformed`] naming the field at fault.
@@ -987,7 +936,7 @@ pub(crate) fn js_number(x: f64) -> Option<serde_json::Number> {
 /// Every float of `v` as [`js_number`] has it, so that a text reads
 /// natively as it reads in the browser (`JSON.parse`, then the wasm
 /// module): `"seed": 1e3`, `"max_steps": 5000.0` and `"version": 1.0` were
-/// refused natively (`expected u64`) and accepted on the page, a `-0.0`
+/// refused natively (as not whole numbers) and accepted on the page, a `-0.0`
 /// coordinate was −0 natively and 0 in wasm, and `"seed": 2^53` (or any
 /// integer JavaScript cannot hold exactly) was accepted natively and refused
 /// on the page. Applied by every reader of a
