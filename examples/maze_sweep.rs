@@ -1,8 +1,9 @@
 //! Success and path length of one algorithm over a set of large worlds,
 //! for measuring a change to µNav's maze behaviour beyond the success
 //! benchmark (module docs of `control::munav`, "Large mazes: the kept
-//! side's trade"): per class, the runs that reached, the median and 95th
-//! percentile (nearest rank) of path ÷ shortest and of steps over them.
+//! side's negative laps"): per class, the runs that reached, the median
+//! and 95th percentile (nearest rank) of path ÷ shortest and of steps over
+//! them.
 //!
 //!     cargo build --release --example maze_sweep
 //!     target/release/examples/maze_sweep SET NOISE ALGORITHM [OUT.tsv]

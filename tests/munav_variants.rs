@@ -635,13 +635,47 @@ fn random_grid_map(width: usize, per_mille: u64, seed: u64) -> String {
 /// leads away from, and the robot wandered the goal's quarter of the map
 /// for 116 000 to over 400 000 steps (K2 seeds 0–5). The kept side is now
 /// reversed after 16π more of α, then after twice as much each time:
-/// 34 000–50 000 steps. `munav-paper`, without the extension, takes 33 673
-/// steps (seed 0).
+/// 34 000–50 000 steps. Since a kept side that winds the negative way is
+/// also given up (module docs, "Large mazes: the kept side's negative
+/// laps"): 23 000–61 500 steps for seeds 0–3 (up to 73 000 for seeds 4–5,
+/// where the reversal alone took up to 270 000). `munav-paper`, without
+/// the extension, takes 33 673 steps (seed 0).
 #[test]
 fn a_kept_side_is_reversed_after_eight_more_loops() -> Result<(), Box<dyn std::error::Error>> {
     let map = random_grid_map(96, 300, 3);
     let grid = import(Kind::MovingAi, map.as_bytes(), None, &Options::default())?;
     let mut s = grid.scenario((4, 91), (88, 1))?;
+    for seed in 0..=3 {
+        s.seed = seed;
+        let o = run_unrecorded(&s, Algorithm::MuNav, 75_000)?;
+        assert!(o.reached && o.contacts == 0, "K2 seed {seed}: {o:?}");
+    }
+    Ok(())
+}
+
+/// Failure class "the kept side's negative laps" (module docs, "Large
+/// mazes"): in a maze with loops (16 × 24 cells, braided 8 %, not one of
+/// the success benchmark's) `keep_hand` keeps the side, and that side then
+/// winds the robot round closed paths the negative way (α̂ 24 → −8 between
+/// steps 24 000 and 30 000). Those laps are Algorithm 1's
+/// negative branch, so α, on which the kept side's reversal span is
+/// measured, does not grow, and the robot timed out at 60 000 steps for
+/// K2 seeds 0–2 (it reached at 176 531, 187 903 and 284 413 steps). A kept
+/// side is now given up once α̂ has fallen by half its span: 50 488–51 461
+/// steps for seeds 0–2, 33 040 for seed 3 (unchanged).
+#[test]
+fn a_kept_side_winding_the_negative_way_is_given_up() -> Result<(), ScenarioError> {
+    let mut s = maze(&[
+        ("cols", 16.0),
+        ("rows", 24.0),
+        ("cell", 2.5),
+        ("thickness", 0.37),
+        ("placement", 1.0),
+        ("braid", 0.08),
+        ("rooms", 0.0),
+        ("method", 0.0),
+        ("seed", 41037.0),
+    ])?;
     for seed in 0..=3 {
         s.seed = seed;
         let o = run_unrecorded(&s, Algorithm::MuNav, 60_000)?;

@@ -1150,9 +1150,11 @@
 //!   by (5) when α falls below): 2 of the 6 worst still time out. Test:
 //!   `a_kept_side_is_reversed_after_eight_more_loops` (a 96² map at 30 %:
 //!   34 000–50 000 steps for K2 seeds 0–5, against 116 000 to more than
-//!   400 000).
-//! - **Large mazes: the kept side's trade (extension `keep_hand`;
-//!   measured, not mended).** On 16 `maze` presets of 24–40 cells a side
+//!   400 000; 23 000–73 000 since the mend of the item "Large mazes: the
+//!   kept side's negative laps").
+//! - **Large mazes: the kept side's negative laps (extension `keep_hand`;
+//!   mended: a kept side whose laps wind the negative way is given up).**
+//!   On 16 `maze` presets of 24–40 cells a side
 //!   (corridors 1.2–2.5 m, half with loops, preset seeds 700–715, one K2
 //!   seed each, budget 50 × the shortest, at most 2 000 000 steps) the
 //!   default reached 12, 7 of the 8 perfect mazes and 5 of the 8 with
@@ -1245,10 +1247,39 @@
 //!     counts turning): large 33 of 48 on world seeds 0–3 against the
 //!     default's 39.
 //!
-//!   None wins overall: each moves which runs reach (the differences are
-//!   of a few runs in 192, in both directions, of the size of the spread
-//!   between world seeds), and the variants with an earlier first
-//!   reversal lose spirals or runs under noise. The default is unchanged.
+//!
+//!   None of these wins overall: each moves which runs reach (a few runs
+//!   in 192, in both directions, the size of the spread between world
+//!   seeds), and those with an earlier first reversal lose spirals or runs
+//!   under noise. What the traces call for is not a reversal but an end
+//!   to the kept side where it winds the negative way: the mend gives the
+//!   side up once α̂ has fallen by half the reversal span (8π at first)
+//!   since the side was kept or last reversed, and (5) chooses again, as
+//!   in the paper, until α has grown by [`KEEP_HAND_ALPHA`] more; then the
+//!   side is kept again with the first span. A perfect maze's traversal
+//!   does not wind that way, so its runs are unchanged. Measured on the
+//!   same sets, default before → after: large 163 → 171 of 192 (with
+//!   loops 78 → 86, median / p95 5.8 / 41.3 → 7.1 / 42.4, the recovered
+//!   runs being long; perfect 85 → 85, every run the same), at the noise
+//!   bounds 78 → 80 of 96; the 16: 15 → 15 and 12 → 13; small mazes 597 +
+//!   592 → 597 + 594; random grids 32 → 36 of 36 (p95 16.3 → 13.5, median
+//!   steps 38 000 → 25 000); grid mazes 18 → 20 of 24 (with loops 8 → 10);
+//!   spirals 72 and 72, unchanged; the whole benchmark at world seeds 0–3
+//!   noise-free and at the noise bounds and 0–1 at 2° and 5°: 5 runs more
+//!   reached (large mazes at 2° and at the noise bounds, a small maze with
+//!   loops at 5°, `rooms n=6 s=3 d=8` at 2° and at the noise bounds) and
+//!   one lost (`maze cols=26 rows=39 cell=2.33 thickness=0.21 placement=3
+//!   braid=0.29 rooms=3 seed=503` at 5°, world seed 0: 83 781 steps before,
+//!   a timeout at 136 700 now); the p95 of `rooms` at 2° 13.8 → 44.6 with
+//!   the recovered run; every other class's distribution unchanged. In
+//!   docs/RESULTS.md (world seed 0): `maze, large` 10 → 11 of 12 (median
+//!   14.8 → 18.1: the recovered run is long), noise-free 99.4 → 99.7 %,
+//!   at 2° 99.0 → 100.0 %, at 5° 99.0 → 98.1 % (that maze), at the noise
+//!   bounds unchanged; the paper's table unchanged (only the s-shaped
+//!   row's rerun without `heading_segments`: 2.91 → 5.12).
+//!   Test: `a_kept_side_winding_the_negative_way_is_given_up` (a 16 × 24
+//!   maze with loops: 50 488–51 461 steps for K2 seeds 0–2, against
+//!   176 531–284 413).
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
@@ -1585,7 +1616,13 @@ pub struct Extensions {
     /// reversed once α has grown by 2·[`KEEP_HAND_ALPHA`] (eight loops)
     /// since it was kept, and again after twice as much each time: a side
     /// kept for ever can lead away from the goal at every approach, a cycle
-    /// no K2 breaks (module docs, "The kept side's cycle"). Rules 1–3, Algorithm 1 and K2 are
+    /// no K2 breaks (module docs, "The kept side's cycle"). A kept side is
+    /// given up, and (5) chooses again until α has grown by
+    /// [`KEEP_HAND_ALPHA`] more, once α̂ has fallen by half that span since
+    /// the side was kept or last reversed: the side winds the robot round
+    /// a closed path the negative way, laps that Algorithm 1 takes off α,
+    /// so a span measured on α would not run out (module docs, "Large
+    /// mazes: the kept side's negative laps"). Rules 1–3, Algorithm 1 and K2 are
     /// unchanged, so Theorem 9's releases still take the robot off a
     /// closed loop.
     pub keep_hand: bool,
@@ -2529,6 +2566,12 @@ pub struct MuNav {
     /// Extension `keep_hand`: how much further α must grow before the kept
     /// side is reversed (doubled at each reversal).
     hand_kept_span: f64,
+    /// Extension `keep_hand`: α̂ when the side was kept, or last reversed.
+    hand_kept_alpha_hat: f64,
+    /// Extension `keep_hand`: the α from which the side is kept
+    /// ([`KEEP_HAND_ALPHA`]; four loops more than α when a kept side was
+    /// given up for winding the robot the negative way).
+    hand_keep_from: f64,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -2720,6 +2763,8 @@ impl MuNav {
             hand_kept: false,
             hand_kept_alpha: 0.0,
             hand_kept_span: 2.0 * KEEP_HAND_ALPHA,
+            hand_kept_alpha_hat: 0.0,
+            hand_keep_from: KEEP_HAND_ALPHA,
             f: Vector2::zeros(),
             alpha_gain: None,
             latest: Latest {
@@ -3258,24 +3303,40 @@ impl MuNav {
 
     /// The tangent choice (5) at a hit point or a Rule 1 switch; `caught`:
     /// the switch catches a `near_goal` release. With extension `keep_hand`
-    /// the side is kept once α has reached [`KEEP_HAND_ALPHA`], except at a
-    /// caught release, and a caught release does not reverse the side a
-    /// second time in a row (module docs, "The near-goal shuttle").
+    /// the side is kept once α has reached [`KEEP_HAND_ALPHA`] (or four
+    /// loops more than where a kept side was given up), except at a caught
+    /// release, and a caught release does not reverse the side a second
+    /// time in a row (module docs, "The near-goal shuttle"). A kept side is
+    /// reversed when α has grown by its span, and given up when α̂ has
+    /// fallen by half of it (module docs, "Large mazes: the kept side's
+    /// negative laps").
     fn choose_hand(&mut self, f: Vector2<f64>, caught: bool) {
         if !self.params.extensions.keep_hand {
             self.tangent = choose_tangent(f);
             return;
         }
         if self.hand_kept && !caught {
-            // The side's span of α used up without the goal: the other
-            // side, for twice as long (module docs, "The kept side's cycle").
             let alpha = self.builder.alpha();
-            if alpha >= self.hand_kept_alpha + self.hand_kept_span {
-                self.tangent = self.tangent.opposite();
-                self.hand_kept_alpha = alpha;
-                self.hand_kept_span *= 2.0;
+            if self.hand_kept_alpha_hat - self.alpha_hat >= 0.5 * self.hand_kept_span {
+                // The kept side has wound the robot the negative way, laps
+                // that Algorithm 1 takes off α, so its span would not run
+                // out: (5) again (below), until α has grown by four loops
+                // more (module docs, "Large mazes: the kept side's negative
+                // laps").
+                self.hand_kept = false;
+                self.hand_keep_from = alpha + KEEP_HAND_ALPHA;
+            } else {
+                // The side's span of α used up without the goal: the other
+                // side, for twice as long (module docs, "The kept side's
+                // cycle").
+                if alpha >= self.hand_kept_alpha + self.hand_kept_span {
+                    self.tangent = self.tangent.opposite();
+                    self.hand_kept_alpha = alpha;
+                    self.hand_kept_alpha_hat = self.alpha_hat;
+                    self.hand_kept_span *= 2.0;
+                }
+                return;
             }
-            return;
         }
         if caught {
             let reverses = choose_tangent(f) != self.tangent;
@@ -3287,7 +3348,7 @@ impl MuNav {
             }
         }
         self.tangent = choose_tangent(f);
-        if !self.hand_kept && self.builder.alpha() >= KEEP_HAND_ALPHA {
+        if !self.hand_kept && self.builder.alpha() >= self.hand_keep_from {
             self.keep_the_hand();
         }
     }
@@ -3296,6 +3357,7 @@ impl MuNav {
     /// (reversed once α has grown by 2·[`KEEP_HAND_ALPHA`], then by twice
     /// as much for each later reversal).
     fn keep_the_hand(&mut self) {
+        self.hand_kept_alpha_hat = self.alpha_hat;
         self.hand_kept = true;
         self.hand_kept_alpha = self.builder.alpha();
         self.hand_kept_span = 2.0 * KEEP_HAND_ALPHA;
