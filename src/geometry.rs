@@ -563,7 +563,48 @@ impl Capsule {
     /// earliest entry into the union of the two end discs and the body
     /// rectangle.
     pub fn first_entry(&self, s: Point2<f64>, d: Vector2<f64>, inflate: f64) -> Option<f64> {
+        self.entry_from(s, inflate).first_entry(d)
+    }
+
+    /// The part of [`Capsule::first_entry`] from `s` that does not depend
+    /// on the move, for many moves from one point (a range scan's rays).
+    pub fn entry_from(&self, s: Point2<f64>, inflate: f64) -> EntryFrom {
         let r = self.radius + inflate;
+        let disc = |c: Point2<f64>| {
+            let m = s - c;
+            (m, m.norm_squared() - r * r)
+        };
+        let ab = self.b - self.a;
+        let len = ab.norm();
+        let body = (len > 0.0).then(|| {
+            let u = ab / len;
+            let v = Vector2::new(-u.y, u.x);
+            let rel = s - self.a;
+            (u, v, rel.dot(&u), rel.dot(&v))
+        });
+        EntryFrom {
+            ends: [disc(self.a), disc(self.b)],
+            body,
+            len,
+            r,
+        }
+    }
+}
+
+/// A capsule seen from a start point `s` ([`Capsule::entry_from`]): the end
+/// discs' `s − c` and `|s − c|² − r²`, and the body's axes with `s`'s
+/// coordinates along them.
+#[derive(Clone, Copy, Debug)]
+pub struct EntryFrom {
+    ends: [(Vector2<f64>, f64); 2],
+    body: Option<(Vector2<f64>, Vector2<f64>, f64, f64)>,
+    len: f64,
+    r: f64,
+}
+
+impl EntryFrom {
+    /// [`Capsule::first_entry`] of the move `s + t·d`.
+    pub fn first_entry(&self, d: Vector2<f64>) -> Option<f64> {
         let mut best: Option<f64> = None;
         let mut take = |t: Option<f64>| {
             if let Some(t) = t {
@@ -572,27 +613,22 @@ impl Capsule {
                 }
             }
         };
-        take(ray_disc_entry(s, d, self.a, r));
-        take(ray_disc_entry(s, d, self.b, r));
-        let ab = self.b - self.a;
-        let len = ab.norm();
-        if len > 0.0 {
-            let u = ab / len;
-            let v = Vector2::new(-u.y, u.x);
-            let rel = s - self.a;
+        for (m, k) in self.ends {
+            take(ray_disc_entry(m, k, d));
+        }
+        if let Some((u, v, su, sv)) = self.body {
             take(ray_slabs_entry([
-                (rel.dot(&u), d.dot(&u), 0.0, len),
-                (rel.dot(&v), d.dot(&v), -r, r),
+                (su, d.dot(&u), 0.0, self.len),
+                (sv, d.dot(&v), -self.r, self.r),
             ]));
         }
         best
     }
 }
 
-/// Earliest `t ≥ 0` with `|s + t·d − c| ≤ r`.
-fn ray_disc_entry(s: Point2<f64>, d: Vector2<f64>, c: Point2<f64>, r: f64) -> Option<f64> {
-    let m = s - c;
-    let k = m.norm_squared() - r * r;
+/// Earliest `t ≥ 0` with `|s + t·d − c| ≤ r`, given `m = s − c` and
+/// `k = |m|² − r²`.
+fn ray_disc_entry(m: Vector2<f64>, k: f64, d: Vector2<f64>) -> Option<f64> {
     if k <= 0.0 {
         return Some(0.0);
     }

@@ -215,6 +215,18 @@ impl SensorModel {
 /// Rays of a [`Scan`]: one every 10°.
 pub const SCAN_RAYS: usize = 36;
 
+/// Direction (F_R, unit) of ray `i` of `rays`: at angle `2π·i/rays`.
+fn ray_direction(i: usize, rays: usize) -> Vector2<f64> {
+    math::unit(std::f64::consts::TAU * i as f64 / rays as f64)
+}
+
+/// The [`SCAN_RAYS`] directions of [`ray_direction`], computed once: a
+/// scan of TangentBug or DistBug took a sine and cosine per ray.
+fn scan_directions() -> &'static [Vector2<f64>; SCAN_RAYS] {
+    static DIRECTIONS: std::sync::OnceLock<[Vector2<f64>; SCAN_RAYS]> = std::sync::OnceLock::new();
+    DIRECTIONS.get_or_init(|| std::array::from_fn(|i| ray_direction(i, SCAN_RAYS)))
+}
+
 /// A range scan in F_R, for the bug family's TangentBug, DistBug and the
 /// wall follower (never given to µNav, whose input is a [`Percept`]).
 ///
@@ -239,9 +251,11 @@ pub struct Scan {
 impl Scan {
     /// Direction of ray `i` in F_R (unit).
     pub fn direction(&self, i: usize) -> Vector2<f64> {
-        let n = self.ranges.len().max(1) as f64;
-        let a = std::f64::consts::TAU * i as f64 / n;
-        math::unit(a)
+        let n = self.ranges.len().max(1);
+        match scan_directions().get(i) {
+            Some(&u) if n == SCAN_RAYS => u,
+            _ => ray_direction(i, n),
+        }
     }
 }
 
@@ -258,9 +272,14 @@ impl SensorModel {
         rays: usize,
         rng: &mut ChaCha8Rng,
     ) -> Scan {
-        let mut cast = |u: Vector2<f64>| {
-            let end = position + math::rotate(heading, u * self.range);
-            let t = world.first_contact(position, end, 0.0);
+        // One sine and cosine of the heading for every ray (`rotate` by the
+        // angle, to the last bit).
+        let turn = math::sin_cos(heading);
+        let end = |u: Vector2<f64>| position + math::rotate_by(turn, u * self.range);
+        let goal_end = end(goal_bearing.try_normalize(0.0).unwrap_or_else(Vector2::x));
+        // A return from the move's fraction `t` to the first contact, with
+        // the noise's draws (rays in order, the goal ray last).
+        let mut range = |t: f64| {
             if t >= 1.0 {
                 return f64::INFINITY;
             }
@@ -273,13 +292,26 @@ impl SensorModel {
                 None => d,
             }
         };
-        let mut ranges = Vec::with_capacity(rays);
-        for i in 0..rays {
-            let a = std::f64::consts::TAU * i as f64 / rays as f64;
-            ranges.push(cast(math::unit(a)));
+        if rays == 0 {
+            let goal_range = range(world.first_contact(position, goal_end, 0.0));
+            return Scan {
+                ranges: Vec::new(),
+                goal_range,
+            };
         }
-        let g = goal_bearing.try_normalize(0.0).unwrap_or_else(Vector2::x);
-        let goal_range = cast(g);
+        let mut ends = Vec::with_capacity(rays + 1);
+        if rays == SCAN_RAYS {
+            ends.extend(scan_directions().iter().map(|&u| end(u)));
+        } else {
+            ends.extend((0..rays).map(|i| end(ray_direction(i, rays))));
+        }
+        ends.push(goal_end);
+        let mut ranges = Vec::with_capacity(ends.len());
+        world.first_contacts(position, &ends, 0.0, &mut ranges);
+        for r in &mut ranges {
+            *r = range(*r);
+        }
+        let goal_range = ranges.pop().unwrap_or(f64::INFINITY);
         Scan { ranges, goal_range }
     }
 }

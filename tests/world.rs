@@ -772,3 +772,69 @@ fn hinted_closest_between_two_walls_is_closest() {
         }
     }
 }
+
+/// `World::first_contacts` (a range scan's fan of moves from one point)
+/// gives each move's `first_contact` to the last bit: on sparse worlds
+/// (the items near the fan gathered once), a dense one (each move walked),
+/// a world with moving obstacles, for discs of radius 0 (rays) and more,
+/// from free points, points on and inside obstacles and outside the arena.
+#[test]
+fn a_fan_of_moves_gives_each_moves_first_contact_to_the_bit() {
+    let office = munav::scenario::presets::default_scenario("office")
+        .unwrap_or_else(|e| panic!("office: {e}"));
+    let mut moving = munav::scenario::presets::with_walkers(&office, 10, 0.5, 1).world();
+    moving.advance(3.0, Point2::new(-100.0, -100.0), 0.1);
+    assert!(moving.is_dynamic());
+    let worlds = [
+        (mixed_world(60, 4), 91),
+        (mixed_world(12, 5), 92),
+        (random_world(2_000, 9), 93),
+        (office.world(), 94),
+        (moving, 95),
+    ];
+    let (mut compared, mut clipped) = (0_usize, 0_usize);
+    for (w, seed) in &worlds {
+        let mut rng = ChaCha8Rng::seed_from_u64(*seed);
+        for k in 0..300 {
+            let mut a = random_point(&mut rng, w);
+            // Every third start on an obstacle's surface, a little off it
+            // or inside it: the touching and blocked cases.
+            if k % 3 == 0 {
+                if let Some(c) = w.closest(a, f64::INFINITY) {
+                    a = c.point + (a - c.point) * rng.random_range(-0.01..0.01);
+                }
+            }
+            let radius = match k % 4 {
+                0 | 1 => 0.0,
+                2 => rng.random_range(0.0..0.3),
+                _ => 0.1,
+            };
+            let length = [0.05, 1.0, 2.5, 8.0][k % 4] * rng.random_range(0.5..1.0);
+            let n = rng.random_range(1..40);
+            let turn = rng.random_range(0.0..std::f64::consts::TAU);
+            let ends: Vec<Point2<f64>> = (0..n)
+                .map(|i| {
+                    let angle = turn + std::f64::consts::TAU * i as f64 / n as f64;
+                    a + Vector2::new(munav::math::cos(angle), munav::math::sin(angle)) * length
+                })
+                .collect();
+            let mut fan = Vec::new();
+            w.first_contacts(a, &ends, radius, &mut fan);
+            assert_eq!(fan.len(), ends.len());
+            for (&b, &t) in ends.iter().zip(&fan) {
+                let one = w.first_contact(a, b, radius);
+                assert_eq!(
+                    t.to_bits(),
+                    one.to_bits(),
+                    "{a}→{b}, radius {radius}: {t} vs {one}"
+                );
+                compared += 1;
+                clipped += usize::from(t < 1.0);
+            }
+        }
+    }
+    assert!(
+        compared > 20_000 && clipped > 3_000,
+        "{compared} compared, {clipped} clipped"
+    );
+}

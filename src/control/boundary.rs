@@ -325,10 +325,11 @@ pub struct Local {
 impl Local {
     /// From a percept in F_R and the true pose.
     pub fn new(percept: &crate::sensor::Percept, truth: &crate::control::Truth) -> Local {
-        let g = crate::math::rotate(truth.heading, percept.goal_bearing);
+        let turn = crate::math::sin_cos(truth.heading);
+        let g = crate::math::rotate_by(turn, percept.goal_bearing);
         let r = percept
             .obstacle
-            .map(|r| crate::math::rotate(truth.heading, r))
+            .map(|r| crate::math::rotate_by(turn, r))
             .filter(|r| r.norm() > 0.0);
         let rho = r.map_or(f64::INFINITY, |r| r.norm());
         Local {

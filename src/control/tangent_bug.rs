@@ -166,7 +166,8 @@ struct Candidate {
 fn subgoals(input: &Scanned, params: &Params) -> Vec<Candidate> {
     let ranges = &input.scan.ranges;
     let n = ranges.len();
-    let heading = input.truth.heading;
+    // `rotate` by the heading, its sine and cosine taken once.
+    let turn = math::sin_cos(input.truth.heading);
     let x = input.truth.position;
     let mut out = Vec::new();
     for i in 0..n {
@@ -184,8 +185,8 @@ fn subgoals(input: &Scanned, params: &Params) -> Vec<Candidate> {
                 let aside = (uj - ui).try_normalize(0.0).unwrap_or(uj);
                 let o = ui * r + aside * (2.0 * params.follow_distance);
                 out.push(Candidate {
-                    subgoal: x + math::rotate(heading, o),
-                    edge: x + math::rotate(heading, ui * r),
+                    subgoal: x + math::rotate_by(turn, o),
+                    edge: x + math::rotate_by(turn, ui * r),
                     ray: i,
                 });
             }
@@ -246,7 +247,7 @@ impl TangentBug {
     /// that meets nothing, where this robot can still go).
     fn distances(&self, input: &Scanned) -> (f64, f64, Point2<f64>) {
         let p = &self.params;
-        let heading = input.truth.heading;
+        let turn = math::sin_cos(input.truth.heading);
         let x = input.truth.position;
         let goal = input.truth.goal;
         let scan = &input.scan;
@@ -257,7 +258,7 @@ impl TangentBug {
             } else {
                 (p.range - p.follow_distance).max(0.0)
             };
-            x + math::rotate(heading, u * reach)
+            x + math::rotate_by(turn, u * reach)
         };
         let end = |range: f64, u: Vector2<f64>| (goal - point(range, u)).norm();
         let mut reach_point = point(scan.goal_range, input.percept.goal_bearing);

@@ -399,21 +399,67 @@ pub(super) fn misses(
     wide: f64,
     bx: &[f64; 4],
 ) -> bool {
-    let (mut lo, mut hi) = (0.0_f64, s_max);
-    for (p, dp, ip, l, h) in [
-        (a.x, d.x, inv.x, bx[0], bx[2]),
-        (a.y, d.y, inv.y, bx[1], bx[3]),
-    ] {
-        let (l, h) = (l - wide, h + wide);
+    misses_from(&axes(d, inv), s_max, &relative_box(a, wide, bx))
+}
+
+/// How a segment's direction bounds `s` along one axis in [`misses`].
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Axis {
+    /// The direction is 0 along it: the start must lie within the box.
+    Still,
+    /// `1/d` along it, finite and non-zero.
+    Slope(f64),
+    /// `1/d` not finite or zero: no bound.
+    Free,
+}
+
+/// The [`Axis`] of `d` along x and y (`inv` as for [`misses`]).
+#[inline]
+pub(super) fn axes(d: Vector2<f64>, inv: Vector2<f64>) -> [Axis; 2] {
+    [(d.x, inv.x), (d.y, inv.y)].map(|(dp, ip)| {
         if dp == 0.0 {
-            if p < l || p > h {
-                return true;
-            }
+            Axis::Still
         } else if ip.is_finite() && ip != 0.0 {
-            let (t1, t2) = ((l - p) * ip, (h - p) * ip);
-            let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
-            lo = lo.max(t1);
-            hi = hi.min(t2);
+            Axis::Slope(ip)
+        } else {
+            Axis::Free
+        }
+    })
+}
+
+/// The box `bx` widened by `wide`, relative to the start `a`:
+/// `[x_lo − a.x, y_lo − a.y, x_hi − a.x, y_hi − a.y]`.
+#[inline]
+pub(super) fn relative_box(a: Point2<f64>, wide: f64, bx: &[f64; 4]) -> [f64; 4] {
+    [
+        (bx[0] - wide) - a.x,
+        (bx[1] - wide) - a.y,
+        (bx[2] + wide) - a.x,
+        (bx[3] + wide) - a.y,
+    ]
+}
+
+/// [`misses`] given the segment's [`axes`] and the [`relative_box`], for
+/// many segments from one start: each computed once. (The start lies below
+/// a bound `l` exactly when `l − a > 0`: a difference of floats has the
+/// sign of the exact difference.)
+#[inline]
+pub(super) fn misses_from(axes: &[Axis; 2], s_max: f64, rel: &[f64; 4]) -> bool {
+    let (mut lo, mut hi) = (0.0_f64, s_max);
+    for (axis, l, h) in [(axes[0], rel[0], rel[2]), (axes[1], rel[1], rel[3])] {
+        match axis {
+            Axis::Still => {
+                if l > 0.0 || h < 0.0 {
+                    return true;
+                }
+            }
+            Axis::Slope(ip) => {
+                let (t1, t2) = (l * ip, h * ip);
+                let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+                lo = lo.max(t1);
+                hi = hi.min(t2);
+            }
+            Axis::Free => {}
         }
     }
     lo > hi
@@ -1144,6 +1190,58 @@ impl Grid {
             }
         }
         false
+    }
+
+    /// The items that [`Grid::along_segment`] could visit for some segment
+    /// within the box `[lo, hi]` (m) and `margin` (m, ≥ 0): the entries of
+    /// every cell that the box widened by the margin and the pad covers,
+    /// with their boxes (an item listed in several of those cells comes
+    /// once per cell, with the same box), into `out` (cleared first); not the
+    /// [`Grid::loose`] items, which every query visits unconditionally.
+    /// Returns `false`, with `out` unspecified, when the box
+    /// or the margin is not finite, or the box covers more than
+    /// `max_cells` cells: the caller then walks each segment instead.
+    pub fn in_box(
+        &self,
+        lo: Point2<f64>,
+        hi: Point2<f64>,
+        margin: f64,
+        max_cells: usize,
+        out: &mut Vec<(u32, [f64; 4])>,
+    ) -> bool {
+        out.clear();
+        let f = &self.frame;
+        let m = margin.max(0.0) + f.pad;
+        if ![lo.x, lo.y, hi.x, hi.y, m].iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        let (i0, i1) = (f.col(lo.x - m), f.col(hi.x + m));
+        let (j0, j1) = (f.row(lo.y - m), f.row(hi.y + m));
+        if (i1 - i0 + 1).saturating_mul(j1 - j0 + 1) > max_cells {
+            return false;
+        }
+        for j in j0..=j1 {
+            let (Some(&start), Some(&end)) = (
+                self.capsules.start.get(j * f.nx + i0),
+                self.capsules.start.get(j * f.nx + i1 + 1),
+            ) else {
+                continue;
+            };
+            let (start, end) = (start as usize, end as usize);
+            if let (Some(items), Some(boxes)) = (
+                self.capsules.items.get(start..end),
+                self.boxes.get(start..end),
+            ) {
+                out.extend(items.iter().copied().zip(boxes.iter().copied()));
+            }
+        }
+        true
+    }
+
+    /// Capsules with a non-finite coordinate or radius, which every query
+    /// visits.
+    pub fn loose(&self) -> &[u32] {
+        &self.loose
     }
 
     /// Calls `visit(item)` for every item whose capsule may come within

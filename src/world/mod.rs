@@ -84,7 +84,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::{
-    Capsule, closest_point_on_segment, point, point_in_polygon, point_segment_distance,
+    Capsule, EntryFrom, closest_point_on_segment, point, point_in_polygon, point_segment_distance,
     segment_segment_distance,
 };
 mod grid;
@@ -371,6 +371,46 @@ pub struct Sweep {
 /// Distance (m) kept between the robot's disc and an obstacle when a move
 /// or a push stops at it, so that rounding never lets it touch.
 pub const CONTACT_MARGIN: f64 = 1e-6;
+
+/// The most grid cells a fan of moves from one point may span for
+/// [`World::first_contacts`] to gather the items near it once: a fan of
+/// rays a few cells long reads fewer cells along each ray than in its box.
+const FAN_MAX_CELLS: usize = 16;
+
+/// The fewest moves for which [`World::first_contacts`] gathers the items
+/// near the fan (fewer are walked one by one: a walk reads only the cells
+/// along its move).
+const FAN_MIN_MOVES: usize = 4;
+
+/// A primitive seen from a disc's centre ([`World::contact_from`]).
+#[derive(Clone, Copy, Debug)]
+enum ContactFrom {
+    /// The disc touches it (within [`TOUCH_TOLERANCE`]): the vector from
+    /// the closest point of its core segment to the centre, and its length.
+    Touching(Vector2<f64>, f64),
+    /// Apart from it: its first entry along a move.
+    Apart(EntryFrom),
+}
+
+impl ContactFrom {
+    /// [`World::contact`] of the move `d` (`d_len = |d| > 0`).
+    #[inline]
+    fn contact(&self, d: Vector2<f64>, d_len: f64, t_min: &mut f64) -> bool {
+        match self {
+            // Moving inwards (beyond a relative 1e-12 slack so that
+            // sliding along a flat wall is not blocked by rounding).
+            // The distance to a convex capsule is convex along the
+            // move: not decreasing now, it never decreases later.
+            ContactFrom::Touching(n, n_len) => *n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len,
+            ContactFrom::Apart(entry) => {
+                if let Some(t) = entry.first_entry(d) {
+                    *t_min = t_min.min(t);
+                }
+                false
+            }
+        }
+    }
+}
 
 fn push_ring(caps: &mut Vec<Capsule>, owners: &mut Vec<Owner>, ring: &[Point2<f64>], owner: Owner) {
     let n = ring.len();
@@ -1220,6 +1260,101 @@ impl World {
     /// blocked by it. Exact ray–capsule intersection, accurate to rounding.
     pub fn first_contact(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
         let t = self.fixed_first_contact(a, b, clearance);
+        self.movers_first_contact(a, b, clearance, t)
+    }
+
+    /// [`World::first_contact`] of the moves from `a` to each of `ends`,
+    /// in order, into `out` (cleared first): the same values to the last
+    /// bit, for a fan of moves from one point (a range scan's rays). The
+    /// items near the fan are gathered once and each move tests their
+    /// boxes, where a move alone walks the grid's cells along it; a fan
+    /// of few moves, or whose box covers many cells (a dense world, long
+    /// rays), walks each move as [`World::first_contact`] does.
+    pub fn first_contacts(
+        &self,
+        a: Point2<f64>,
+        ends: &[Point2<f64>],
+        clearance: f64,
+        out: &mut Vec<f64>,
+    ) {
+        out.clear();
+        let margin = clearance + TOUCH_TOLERANCE + 1e-9;
+        let (mut lo, mut hi) = (a, a);
+        for b in ends {
+            lo = Point2::new(lo.x.min(b.x), lo.y.min(b.y));
+            hi = Point2::new(hi.x.max(b.x), hi.y.max(b.y));
+        }
+        let mut near = Vec::new();
+        // Only a pruned walk (clearance ≥ 0) skips items by their boxes.
+        if !(ends.len() >= FAN_MIN_MOVES
+            && clearance >= 0.0
+            && self.grid.in_box(lo, hi, margin, FAN_MAX_CELLS, &mut near))
+        {
+            out.extend(ends.iter().map(|&b| self.first_contact(a, b, clearance)));
+            return;
+        }
+        let start_blocked = self.outside_bounds(a) || self.region_at(a).is_some();
+        let loose: Vec<(f64, ContactFrom)> = self
+            .grid
+            .loose()
+            .iter()
+            .map(|&i| self.contact_from(i, a, clearance))
+            .collect();
+        let pad = self.grid.pad();
+        // The widening of `Grid::along_segment`'s box test.
+        let wide = margin + 3.0 * pad;
+        // Nearest first (by the gap between the disc and the item): a move
+        // stops reading items at the first one farther from `a` than its
+        // contact so far, which the move cannot reach before that contact.
+        // Each item once: its entries (one per cell) have the same gap, so
+        // they are neighbours in the order by gap and item.
+        let mut near: Vec<(f64, u32, [f64; 4], ContactFrom)> = near
+            .iter()
+            .map(|&(i, bx)| {
+                let (gap, from) = self.contact_from(i, a, clearance);
+                (gap, i, grid::relative_box(a, wide, &bx), from)
+            })
+            .collect();
+        math::sort_stable_by(&mut near, |x, y| {
+            x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).is_lt()
+        });
+        near.dedup_by_key(|e| e.1);
+        for &b in ends {
+            let d: Vector2<f64> = b - a;
+            let d_len = d.norm();
+            let t = if start_blocked {
+                0.0
+            } else if d_len.is_nan() || d_len <= 0.0 {
+                1.0
+            } else if !(d.x.is_finite() && d.y.is_finite()) {
+                // Ends so far apart that `d` overflows: the walk's own case.
+                self.fixed_first_contact(a, b, clearance)
+            } else {
+                let axes = grid::axes(d, Vector2::new(1.0 / d.x, 1.0 / d.y));
+                let mut t_min = 1.0_f64;
+                // A contact at `t` is within `clearance` of the item, so
+                // `gap ≤ t·d_len` exactly; the margins are far beyond the
+                // rounding of `gap` and of the computed entry (even a
+                // grazing one's, whose square root loses half the digits).
+                let slack = wide + 1e-12 * (a.x.abs() + a.y.abs());
+                let reach = d_len * (1.0 + 1e-6);
+                let mut blocked = loose.iter().any(|c| c.1.contact(d, d_len, &mut t_min));
+                for (gap, _, rel, c) in &near {
+                    if blocked || *gap > t_min * reach + slack {
+                        break;
+                    }
+                    blocked = !grid::misses_from(&axes, t_min.min(1.0), rel)
+                        && c.contact(d, d_len, &mut t_min);
+                }
+                if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
+            };
+            out.push(self.movers_first_contact(a, b, clearance, t));
+        }
+    }
+
+    /// The moving obstacles' part of [`World::first_contact`]: `t` (the
+    /// fixed obstacles' answer) lowered to their first contact.
+    fn movers_first_contact(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64, t: f64) -> f64 {
         if self.movers.is_empty() || t <= 0.0 {
             return t;
         }
@@ -1248,22 +1383,27 @@ impl World {
         clearance: f64,
         t_min: &mut f64,
     ) -> bool {
+        self.contact_from(i, a, clearance)
+            .1
+            .contact(d, d_len, t_min)
+    }
+
+    /// The part of [`World::contact`] from `a` that does not depend on the
+    /// move, for many moves from one point, with the gap (m) between the
+    /// disc at `a` and the item (the item's signed distance less
+    /// `clearance`).
+    #[inline]
+    fn contact_from(&self, i: u32, a: Point2<f64>, clearance: f64) -> (f64, ContactFrom) {
         let c = self.capsule(i);
         let gap = c.signed_distance(a) - clearance;
-        if gap <= TOUCH_TOLERANCE {
+        let from = if gap <= TOUCH_TOLERANCE {
             let q = closest_point_on_segment(a, c.a, c.b);
             let n = a - q;
-            let n_len = n.norm();
-            // Moving inwards (beyond a relative 1e-12 slack so that
-            // sliding along a flat wall is not blocked by rounding).
-            // The distance to a convex capsule is convex along the
-            // move: not decreasing now, it never decreases later.
-            return n_len <= 0.0 || n.dot(&d) < -1e-12 * n_len * d_len;
-        }
-        if let Some(t) = c.first_entry(a, d, clearance) {
-            *t_min = t_min.min(t);
-        }
-        false
+            ContactFrom::Touching(n, n.norm())
+        } else {
+            ContactFrom::Apart(c.entry_from(a, clearance))
+        };
+        (gap, from)
     }
 
     /// [`World::first_contact`] against the grid's obstacles and the arena.
