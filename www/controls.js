@@ -145,11 +145,18 @@ export function niceStep(p) {
   return step;
 }
 
-/** The unit a preset parameter's doc names in its trailing parentheses ("… (m)", "(degrees, …)"), for display. */
+/**
+ * The unit a preset parameter's doc names in parentheses ("… (m)", "(m/s)",
+ * "(degrees, …)", "(degrees per second, …)", "wall thickness (m); at most
+ * …"): the last parenthesised group that starts with a unit, for display.
+ * The longer units are tried first: "(m/s)" is not metres.
+ */
 export function unitOf(doc) {
-  const m = /\((m|degrees|s|m\/s)\b[^)]*\)\s*$/.exec(String(doc));
+  const all = [...String(doc).matchAll(/\((m\/s|degrees per second|degrees|m|s)(?![\w/])[^)]*\)/g)];
+  const m = all.at(-1);
   if (!m) return '';
-  return m[1] === 'degrees' ? '°' : ` ${m[1]}`;
+  const unit = { degrees: '°', 'degrees per second': '°/s' }[m[1]];
+  return unit ?? ` ${m[1]}`;
 }
 
 /** Sets a doc string's text, with its `code` spans as <code> (never as HTML). */

@@ -220,3 +220,20 @@ function countColour(page, rgb) {
     return n;
   }, rgb);
 }
+
+test('a preset slider shows its own unit: m/s is not metres, degrees per second not degrees, a unit before a semicolon counts', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const shown = (name) => page.locator(`[data-testid="preset-${name}"] + output`).textContent();
+  await choosePreset(page, 'corridor-walkers');
+  assert.match(await shown('speed'), / m\/s$/);
+  assert.match(await shown('length'), /\d m$/);
+  await choosePreset(page, 'revolving-door');
+  assert.match(await shown('rate'), /°\/s$/);
+  await choosePreset(page, 'maze');
+  assert.match(await shown('thickness'), /\d m$/, 'wall thickness (m); at most …');
+  await choosePreset(page, 'kidnap');
+  assert.match(await shown('time'), /\d s$/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
