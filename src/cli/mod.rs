@@ -72,6 +72,48 @@ impl Command {
     }
 }
 
+/// A number option's value (`--cell 0.05`), or what it must be: Rust's
+/// own messages (`invalid float literal`, `invalid digit found in string`)
+/// are not the command line's words. NaN and ∞ parse; the option's own
+/// check names them.
+pub(crate) fn number(text: &str) -> Result<f64, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("must be a number (got {text:?})"))
+}
+
+/// A whole-number option's value (`--max-steps 5000`, `--index 3`), or
+/// what it must be: `1e3` and `5000.0` are taken when whole, as the
+/// scenario format takes them.
+pub(crate) fn whole(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    if let Ok(n) = t.parse::<u64>() {
+        return Ok(n);
+    }
+    match t.parse::<f64>() {
+        Ok(x) if x.fract() == 0.0 && (0.0..=9_007_199_254_740_991.0).contains(&x) => Ok(x as u64),
+        Ok(x) if x.fract() == 0.0 && x > 0.0 => Err(format!(
+            "must be a whole number from 0 to 9007199254740991 (got {text:?})"
+        )),
+        _ => Err(format!("must be a whole number ≥ 0 (got {text:?})")),
+    }
+}
+
+/// [`whole`] as an index (`usize`).
+pub(crate) fn index(text: &str) -> Result<usize, String> {
+    whole(text).and_then(|n| {
+        usize::try_from(n).map_err(|_| format!("must be a whole number ≥ 0 (got {text:?})"))
+    })
+}
+
+/// [`whole`], at least 1.
+pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
+    match whole(text)? {
+        0 => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
+        n => Ok(n),
+    }
+}
+
 /// A refused command line or input: printed on one line, exit status 2.
 pub struct Refused(pub String);
 
@@ -153,11 +195,21 @@ fn clap_message(e: &clap::Error) -> String {
     parts.join(" ")
 }
 
+/// Longest message printed (characters), cut with `…`: a message quoting a
+/// command-line value or a file name quotes it whole (an argument of
+/// 100 000 characters made a line of 100 kB).
+const MAX_MESSAGE_CHARS: usize = 1000;
+
 /// `text` with every control character escaped (as in a JSON string), so a
-/// message quoting user input stays on one line.
+/// message quoting user input stays on one line, and cut at
+/// [`MAX_MESSAGE_CHARS`].
 fn one_line(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
+    let mut out = String::with_capacity(text.len().min(4 * MAX_MESSAGE_CHARS));
+    for (k, c) in text.chars().enumerate() {
+        if k == MAX_MESSAGE_CHARS {
+            out.push('…');
+            break;
+        }
         match c {
             '\n' => out.push_str("\\n"),
             '\r' => out.push_str("\\r"),
@@ -289,7 +341,9 @@ mod tests {
 
     /// A seeded property test of the parser: 20 000 command lines built
     /// from the CLI's own words, typos, values and hostile bytes parse or
-    /// are refused on one line, never panic.
+    /// are refused on one line, never panic, and never in Rust's words
+    /// (`invalid digit found in string`, `1..18446744073709551615`, which
+    /// the number options said).
     #[test]
     fn any_command_line_parses_or_is_refused_on_one_line() {
         use std::os::unix::ffi::OsStringExt;
@@ -335,6 +389,27 @@ mod tests {
             "\u{202e}",
             "--set=",
             "x=y=z",
+            "import",
+            "validate",
+            "scen",
+            "x.map",
+            "--cell",
+            "--threshold",
+            "--index",
+            "--scen",
+            "--every",
+            "--seed",
+            "--noise-level",
+            "--buckets",
+            "--start",
+            "0,a",
+            "0",
+            "-1",
+            "1.5",
+            "1e3",
+            "nan",
+            "abc",
+            "99999999999999999999999",
         ];
         let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
         let mut next = move || {
@@ -364,6 +439,18 @@ mod tests {
                     !message.contains('\n') && !message.is_empty(),
                     "{args:?}: {message:?}"
                 );
+                for rust in [
+                    "literal",
+                    "digit found",
+                    "target type",
+                    "empty string",
+                    "..",
+                    "f64",
+                    "u64",
+                    "usize",
+                ] {
+                    assert!(!message.contains(rust), "{args:?}: {message:?}");
+                }
             }
         }
         assert!(
@@ -375,5 +462,21 @@ mod tests {
     #[test]
     fn control_characters_are_escaped() {
         assert_eq!(one_line("a\nb\t\u{1b}c"), "a\\nb\\t\\u{001b}c");
+    }
+
+    #[test]
+    fn a_long_message_is_cut() {
+        let long = format!("--algo: {}", "x".repeat(100_000));
+        let line = one_line(&long);
+        assert_eq!(line.chars().count(), MAX_MESSAGE_CHARS + 1);
+        assert!(line.ends_with('…') && line.starts_with("--algo: x"));
+        let args = ["munav", "run", "--algo", &"x".repeat(100_000), "f"].map(OsString::from);
+        let message = check_args(args).err().unwrap_or_default();
+        assert!(message.starts_with("invalid value 'xxx"), "{message}");
+        assert!(
+            message.chars().count() <= MAX_MESSAGE_CHARS + 1,
+            "{}",
+            message.len()
+        );
     }
 }
