@@ -179,6 +179,11 @@ function createApp(mod) {
     // F2 on an obstacle chosen with the keyboard: its coordinates in the selected obstacle panel (Esc there comes back, controls.js).
     editFields: (i) => {
       syncMotionPanel(app);
+      if (app.state.scenario.obstacles[i]?.type === 'grid') {
+        // Painted cells have no coordinates to type (and cannot move): the focus stays on the world.
+        app.editor.host.announce(`Obstacle ${i} is painted cells: edit them with the paint tool (B) or the eraser (E).`);
+        return true;
+      }
       const field = document.querySelector('#shape-fields input, #shape-fields textarea') ?? document.getElementById('motion-type');
       if (!field || document.getElementById('obstacle-panel').hidden) return false;
       document.getElementById('obstacle-panel').open = true;

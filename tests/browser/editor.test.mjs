@@ -683,6 +683,22 @@ test('the keyboard alone draws a polygon and a wall and types their points: Ente
   assert.equal(wall.type, 'wall');
   assert.deepEqual(wall.points, [[sx + 1, sy - 1], [sx + 1, sy + 4], [sx + 6, sy + 4]]);
   assert.equal(wall.thickness, 0.3);
+  // Painted cells have no coordinates: F2 says how to edit them and leaves the focus on the world.
+  await page.focus(world);
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('b');
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + 40, box.y + box.height - 60);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 90, box.y + box.height - 60, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.press('v');
+  await page.focus(world);
+  for (let k = 0; k < 10 && !/grid of/.test(await live()); k++) await page.keyboard.press(k === 0 ? 'Enter' : 'Tab');
+  assert.match(await live(), /grid of/, 'the painted cells selected');
+  await page.keyboard.press('F2');
+  assert.match(await live(), /painted cells: edit them with the paint tool/);
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'world');
   await shot(page, 'editor-keyboard-polygon-wall');
   assert.deepEqual(errors, []);
   await context.close();
