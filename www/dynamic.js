@@ -463,13 +463,11 @@ export function applyObstacle(app, i, ob, fail) {
     liveEditEnded(app);
   } else {
     const obstacles = state.scenario.obstacles.map((o, k) => (k === i ? ob : o));
-    const problems = app.mod.validateScenario({ ...state.scenario, obstacles });
-    if (problems.length) {
-      fail(problems[0]);
-      return false;
-    }
-    if (!editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), { quiet: true })) {
-      fail(`obstacles[${i}]: refused by the simulation`);
+    // The runs' setters validate (their refusal names the field): no list of problems asked for
+    // first, which on a large map is a second build of the world.
+    let why = '';
+    if (!editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), { quiet: true, refused: (m) => (why = m) })) {
+      fail(why || `obstacles[${i}]: refused by the simulation`);
       return false;
     }
     app.editor.pushHistory(snapshot);

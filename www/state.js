@@ -161,9 +161,9 @@ export function afterRebuild(app) {
 /**
  * Applies a world edit through the module's setters (which validate).
  * Returns whether it was accepted; on refusal shows why (unless `quiet`, with
- * `note` after the reason), and nothing changes.
+ * `note` after the reason), hands the reason to `refused`, and nothing changes.
  */
-export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) {
+export function editWorld(app, patch, apply, { quiet = false, note = '', refused = null } = {}) {
   const { state } = app;
   const old = state.scenario;
   try {
@@ -173,6 +173,7 @@ export function editWorld(app, patch, apply, { quiet = false, note = '' } = {}) 
       sim.setObstacles(old.obstacles);
     });
   } catch (err) {
+    refused?.(errorMessage(err));
     if (!quiet) showMessage(app, `Edit refused: ${errorMessage(err)}${note ? `. ${note}` : ''}`);
     return false;
   }

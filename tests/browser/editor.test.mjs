@@ -703,3 +703,31 @@ test('the keyboard alone draws a polygon and a wall and types their points: Ente
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a typed shape is validated by the runs\' own setters, not by a list of the whole world\'s problems first (a second build of a large map)', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.evaluate(() => {
+    const app = window.munavBench;
+    const mod = app.mod;
+    window.validations = 0;
+    app.mod = { ...mod, validateScenario: (sc) => { window.validations += 1; return mod.validateScenario(sc); } };
+  });
+  await page.focus(world);
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('F2');
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('6, 3');
+  await page.keyboard.press('Tab');
+  await page.waitForFunction(() => /^Changed: /.test(document.querySelector('[data-testid="world-live"]').textContent));
+  // And a refusal still names the field.
+  const max = page.locator('[data-testid="shape-max"]');
+  await max.fill('1, 1');
+  await max.dispatchEvent('change');
+  await page.locator('[data-testid="shape-error"]').waitFor({ state: 'visible' });
+  assert.match(await page.textContent('[data-testid="shape-error"]'), /^obstacles\[0\]/);
+  assert.equal(await page.evaluate(() => window.validations), 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
