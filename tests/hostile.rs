@@ -260,6 +260,24 @@ fn declared_sizes_over_little_data_are_refused_or_read() {
     assert!(imported > 60, "only {imported} imported");
 }
 
+/// A PNG whose header declares more pixels than a map may have is refused
+/// for its size, as a PGM or a `.map` is, whatever data follows: it was
+/// `image: PNG: compressed data too small` (`minipng` checks the data
+/// against the size first; found by the sweep above).
+#[test]
+fn a_png_too_large_is_refused_for_its_size() {
+    for (w, h) in [(100_000, 100_000), (u32::MAX, 1), (4097, 4097)] {
+        let e = import(Kind::Image, &png(w, h, 100, 0), None, &Options::default())
+            .expect_err("too large");
+        assert!(
+            e.to_string().starts_with(&format!(
+                "image: width: grid of {w} × {h} cells is too large"
+            )),
+            "{w} × {h}: {e}"
+        );
+    }
+}
+
 /// ROS YAML files with extreme and malformed values of every key, over a
 /// small valid picture: imported, or refused naming the key (or the
 /// line).

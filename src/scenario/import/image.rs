@@ -227,6 +227,20 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
 /// them with a one-line error.
 fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     let png_error = |e: minipng::Error| ImportError(format!("image: PNG: {e}"));
+    // The size its header declares, checked before `minipng` reads the
+    // header: a 100000 × 100000 picture of a few bytes was `compressed data
+    // too small` (its check of the data against the size comes first).
+    if let (Some(b"IHDR"), Some(w), Some(h)) = (
+        bytes.get(12..16),
+        bytes.get(16..20).and_then(|b| <[u8; 4]>::try_from(b).ok()),
+        bytes.get(20..24).and_then(|b| <[u8; 4]>::try_from(b).ok()),
+    ) {
+        check_size(
+            u64::from(u32::from_be_bytes(w)),
+            u64::from(u32::from_be_bytes(h)),
+        )
+        .map_err(|e| ImportError(format!("image: {e}")))?;
+    }
     let header = match minipng::decode_png_header(bytes) {
         Ok(header) => header,
         #[cfg(not(target_arch = "wasm32"))]
