@@ -128,6 +128,17 @@ fn import_prints_a_valid_scenario_from_every_format() {
     assert_eq!(s.max_steps, 100_000);
     let dir = scratch("budget");
     let long = dir.join("long.scen");
+    // A map large enough to hold paths of 50 000 cells (a .scen's optimal
+    // length is refused past 1.5 × its cells): open, 200 × 200.
+    let open = dir.join("open.map");
+    std::fs::write(
+        &open,
+        format!(
+            "type octile\nheight 200\nwidth 200\nmap\n{}",
+            format!("{}\n", ".".repeat(200)).repeat(200)
+        ),
+    )
+    .unwrap();
     for (optimal, budget) in [
         ("400.0", 400_000),
         ("5000.0", 5_000_000),
@@ -135,12 +146,12 @@ fn import_prints_a_valid_scenario_from_every_format() {
     ] {
         std::fs::write(
             &long,
-            format!("version 1\n9\trooms.map\t44\t32\t21\t9\t15\t9\t{optimal}\n"),
+            format!("version 1\n9\topen.map\t200\t200\t21\t9\t15\t9\t{optimal}\n"),
         )
         .unwrap();
         let o = munav(&[
             "import",
-            &map("rooms.map"),
+            open.to_str().unwrap(),
             "--scen",
             long.to_str().unwrap(),
             "--index",
@@ -780,4 +791,46 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
     ] {
         assert_refused(&munav(&args), needle);
     }
+}
+
+/// A `.scen` whose optimal length is longer than any path on its map
+/// (`1e308`: every ratio 0, the step budget at the format's limit) is
+/// refused naming the entry, by `munav scen` and `munav import --scen`;
+/// one without problems says so, not `no problem selected (check --buckets
+/// and --every …)` (found by sweeping `munav scen`).
+#[test]
+fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
+    let dir = scratch("optimal");
+    let small = dir.join("small.map");
+    std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
+    let small = small.to_str().unwrap();
+    for (optimal, ok) in [("1e308", false), ("3", true), ("3.1", false), ("2", true)] {
+        let scen = dir.join(format!("o{optimal}.scen"));
+        std::fs::write(
+            &scen,
+            format!("version 1\n0\tsmall.map\t3\t1\t0\t0\t2\t0\t{optimal}\n"),
+        )
+        .unwrap();
+        let scen = scen.to_str().unwrap();
+        for o in [
+            munav(&["scen", small, scen]),
+            munav(&["import", small, "--scen", scen, "--index", "0"]),
+        ] {
+            if ok {
+                assert!(
+                    o.status.success(),
+                    "{optimal}: {}",
+                    String::from_utf8_lossy(&o.stderr)
+                );
+            } else {
+                assert_refused(&o, "scen entry 0: optimal length");
+            }
+        }
+    }
+    let empty = dir.join("empty.scen");
+    std::fs::write(&empty, "version 1\n").unwrap();
+    assert_refused(
+        &munav(&["scen", small, empty.to_str().unwrap()]),
+        "empty.scen\": no problems",
+    );
 }

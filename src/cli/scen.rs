@@ -171,6 +171,12 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         })
         .step_by(usize::try_from(args.every).unwrap_or(usize::MAX))
         .collect();
+    if entries.is_empty() {
+        return Err(Refused(format!(
+            "{:?}: no problems (a .scen file lists one a line after `version 1`)",
+            args.scen.display().to_string()
+        )));
+    }
     if selected.is_empty() {
         return Err(Refused(
             "no problem selected (check --buckets and --every against the .scen file)".into(),

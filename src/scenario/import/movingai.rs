@@ -227,7 +227,8 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
 }
 
 /// Checks that every entry of a `.scen` file fits a map of `width × height`
-/// cells: its recorded size is the map's, and its start and goal are on it.
+/// cells: its recorded size is the map's, its start and goal are on it, and
+/// its optimal length is no longer than a path through every cell.
 ///
 /// # Errors
 /// The first entry that does not fit (index counted from 0).
@@ -245,6 +246,19 @@ pub fn check_scen(entries: &[ScenEntry], width: usize, height: usize) -> Result<
                     "scen entry {k}: {name} ({x}, {y}) is outside the {width} × {height} map"
                 )));
             }
+        }
+        // No shortest path on the map is longer than a diagonal step into
+        // every cell (1.5 a step, what some old benchmarks charged for a
+        // diagonal; √2 in the current ones): an optimal length past that
+        // (`1e308`) made every ratio 0 and the step budget the format's
+        // limit.
+        let longest = (width as f64 * height as f64 - 1.0).max(0.0) * 1.5;
+        if e.optimal > longest + 1e-6 * longest.max(1.0) {
+            return Err(ImportError(format!(
+                "scen entry {k}: optimal length {} is longer than any path on the {width} × {height} map (at most {})",
+                crate::error::Number(e.optimal),
+                crate::error::Number(longest)
+            )));
         }
     }
     Ok(())
