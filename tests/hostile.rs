@@ -483,3 +483,22 @@ fn long_values_in_map_files_are_quoted_cut() {
         check_refusal("scen", &e.to_string());
     }
 }
+
+/// A ROS `origin` beyond the format's limit is refused before the image is
+/// decoded: it was refused after (2.9 s for a 4096 × 4096 PNG on the loaded
+/// shared machine), so an image that does not decode was named first.
+#[test]
+fn a_ros_origin_too_far_is_refused_before_the_image_is_read() {
+    let yaml = "image: m.png\nresolution: 0.05\norigin: [1e308, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let e = import(
+        Kind::Ros,
+        yaml.as_bytes(),
+        Some(b"not a picture"),
+        &Options::default(),
+    )
+    .expect_err("too far");
+    assert_eq!(
+        e.to_string(),
+        "origin: must be within ±1e6 m (got [1e308, 0])"
+    );
+}

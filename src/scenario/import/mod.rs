@@ -84,6 +84,23 @@ impl From<crate::world::occupancy::GridError> for ImportError {
     }
 }
 
+/// Refuses a map origin beyond the format's coordinate limit
+/// (±[`MAX_COORDINATE`](crate::scenario::limits::MAX_COORDINATE) m).
+///
+/// # Errors
+/// `origin: must be within ±1e6 m (got [x, y])`.
+pub(crate) fn check_origin(origin: Xy) -> Result<(), ImportError> {
+    let limit = crate::scenario::limits::MAX_COORDINATE;
+    if origin.iter().any(|v| v.is_nan() || v.abs() > limit) {
+        return Err(ImportError(format!(
+            "origin: must be within ±1e6 m (got [{}, {}])",
+            crate::error::Number(origin[0]),
+            crate::error::Number(origin[1])
+        )));
+    }
+    Ok(())
+}
+
 /// `text` without a leading byte-order mark (U+FEFF), which editors on
 /// Windows write at the start of UTF-8 files: the text formats read past it.
 pub(crate) fn without_bom(text: &str) -> &str {
@@ -162,13 +179,7 @@ impl GridMap {
     pub fn check_extent(&self, size_field: &str) -> Result<(), ImportError> {
         let limit = crate::scenario::limits::MAX_COORDINATE;
         let far = |xy: Xy| xy.iter().any(|v| v.is_nan() || v.abs() > limit);
-        if far(self.origin) {
-            return Err(ImportError(format!(
-                "origin: must be within ±1e6 m (got [{}, {}])",
-                crate::error::Number(self.origin[0]),
-                crate::error::Number(self.origin[1])
-            )));
-        }
+        check_origin(self.origin)?;
         let corner = self.bounds().max;
         if far(corner) {
             return Err(ImportError(format!(

@@ -306,6 +306,8 @@ pub fn image_name(text: &str) -> Result<String, ImportError> {
 /// # Errors
 /// An image that does not decode or is over the size limit.
 pub fn import(meta: &RosMap, image: &[u8], options: &Options) -> Result<GridMap, ImportError> {
+    // Before the image is decoded (seconds for a large one).
+    crate::scenario::import::check_origin(meta.origin)?;
     let picture = decode(image)?;
     let mut grid = crate::world::occupancy::Occupancy::new_checked(
         picture.width as u64,
