@@ -327,7 +327,9 @@ fn json_syntax_errors_name_the_field() {
         ),
         (
             r#"{"version": 1, "start": [0, 0], "goal": [5, 0], "sensor": {"range": 1e400}}"#,
-            "malformed scenario: sensor.range: number out of range at line 1 column ",
+            // As the page reads it (`JSON.parse`: Infinity); was serde_json's
+            // `sensor.range: number out of range at line 1 column …`.
+            "sensor.range: must be a finite number",
             "",
         ),
         (

@@ -772,3 +772,31 @@ fn serde_deserialize_reads_as_the_format_reads() {
         serde_json::from_value(serde_json::to_value(p).expect("serialises")).expect("reads back");
     assert_eq!(again, p);
 }
+
+/// A number beyond the largest float in a scenario text (`1e400`) is
+/// refused as the page refuses it, where `JSON.parse` makes it Infinity:
+/// `dt: must be a finite number`. It was serde_json's `malformed scenario:
+/// dt: number out of range at line 1 column 50` natively.
+#[test]
+fn a_number_beyond_the_largest_float_reads_as_the_page_reads_it() {
+    for (extra, field) in [
+        (r#""dt": 1e400"#, "dt"),
+        (
+            r#""bounds": {"min": [0, -1e400], "max": [9, 9]}"#,
+            "bounds.min[1]",
+        ),
+        (r#""robot": {"speed": 2e308}"#, "robot.speed"),
+        (
+            r#""obstacles": [{"type": "circle", "center": [1, 1], "radius": 1e999}]"#,
+            "obstacles[0].radius",
+        ),
+    ] {
+        let text = format!(r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], {extra}}}"#);
+        let e = Scenario::from_json(&text).expect_err(extra);
+        assert_eq!(
+            e.to_string(),
+            format!("{field}: must be a finite number"),
+            "{text}"
+        );
+    }
+}

@@ -1042,6 +1042,18 @@ pub(crate) fn syntax_error(text: &str, e: &serde_json::Error) -> ScenarioError {
         "inf",
         "-inf",
     ];
+    // A number beyond ±1.8e308 (`1e400`): JavaScript's `JSON.parse` reads
+    // it as ±Infinity, which the page's module names `dt: must be a finite
+    // number`; so here, where serde_json said `dt: number out of range at
+    // line 1 column 50`.
+    if let Some((field, _)) = message
+        .rsplit_once(": number out of range at line ")
+        .filter(|(field, _)| !field.is_empty() && !field.contains(' '))
+    {
+        return ScenarioError::NotFinite {
+            field: field.to_owned(),
+        };
+    }
     if e.is_syntax() && non_finite.iter().any(|w| rest.starts_with(w)) {
         ScenarioError::Malformed(one_line(&format!(
             "{message} (JSON has no NaN or Infinity; write a finite number)"
