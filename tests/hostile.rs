@@ -260,6 +260,24 @@ fn declared_sizes_over_little_data_are_refused_or_read() {
     assert!(imported > 60, "only {imported} imported");
 }
 
+/// A PNG whose header declares more pixels than a map may have is refused
+/// for its size, as a PGM or a `.map` is, whatever data follows: it was
+/// `image: PNG: compressed data too small` (`minipng` checks the data
+/// against the size first; found by the sweep above).
+#[test]
+fn a_png_too_large_is_refused_for_its_size() {
+    for (w, h) in [(100_000, 100_000), (u32::MAX, 1), (4097, 4097)] {
+        let e = import(Kind::Image, &png(w, h, 100, 0), None, &Options::default())
+            .expect_err("too large");
+        assert!(
+            e.to_string().starts_with(&format!(
+                "image: width: grid of {w} × {h} cells is too large"
+            )),
+            "{w} × {h}: {e}"
+        );
+    }
+}
+
 /// ROS YAML files with extreme and malformed values of every key, over a
 /// small valid picture: imported, or refused naming the key (or the
 /// line).
@@ -464,4 +482,23 @@ fn long_values_in_map_files_are_quoted_cut() {
         let e = movingai::parse_scen(&scen).expect_err("refused");
         check_refusal("scen", &e.to_string());
     }
+}
+
+/// A ROS `origin` beyond the format's limit is refused before the image is
+/// decoded: it was refused after (2.9 s for a 4096 × 4096 PNG on the loaded
+/// shared machine), so an image that does not decode was named first.
+#[test]
+fn a_ros_origin_too_far_is_refused_before_the_image_is_read() {
+    let yaml = "image: m.png\nresolution: 0.05\norigin: [1e308, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let e = import(
+        Kind::Ros,
+        yaml.as_bytes(),
+        Some(b"not a picture"),
+        &Options::default(),
+    )
+    .expect_err("too far");
+    assert_eq!(
+        e.to_string(),
+        "origin: must be within ±1e6 m (got [1e308, 0])"
+    );
 }

@@ -683,7 +683,51 @@ test('the keyboard alone draws a polygon and a wall and types their points: Ente
   assert.equal(wall.type, 'wall');
   assert.deepEqual(wall.points, [[sx + 1, sy - 1], [sx + 1, sy + 4], [sx + 6, sy + 4]]);
   assert.equal(wall.thickness, 0.3);
+  // Painted cells have no coordinates: F2 says how to edit them and leaves the focus on the world.
+  await page.focus(world);
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('b');
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + 40, box.y + box.height - 60);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 90, box.y + box.height - 60, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.press('v');
+  await page.focus(world);
+  for (let k = 0; k < 10 && !/grid of/.test(await live()); k++) await page.keyboard.press(k === 0 ? 'Enter' : 'Tab');
+  assert.match(await live(), /grid of/, 'the painted cells selected');
+  await page.keyboard.press('F2');
+  assert.match(await live(), /painted cells: edit them with the paint tool/);
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'world');
   await shot(page, 'editor-keyboard-polygon-wall');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a typed shape is validated by the runs\' own setters, not by a list of the whole world\'s problems first (a second build of a large map)', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  await page.evaluate(() => {
+    const app = window.munavBench;
+    const mod = app.mod;
+    window.validations = 0;
+    app.mod = { ...mod, validateScenario: (sc) => { window.validations += 1; return mod.validateScenario(sc); } };
+  });
+  await page.focus(world);
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('F2');
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('6, 3');
+  await page.keyboard.press('Tab');
+  await page.waitForFunction(() => /^Changed: /.test(document.querySelector('[data-testid="world-live"]').textContent));
+  // And a refusal still names the field.
+  const max = page.locator('[data-testid="shape-max"]');
+  await max.fill('1, 1');
+  await max.dispatchEvent('change');
+  await page.locator('[data-testid="shape-error"]').waitFor({ state: 'visible' });
+  assert.match(await page.textContent('[data-testid="shape-error"]'), /^obstacles\[0\]/);
+  assert.equal(await page.evaluate(() => window.validations), 0);
   assert.deepEqual(errors, []);
   await context.close();
 });
