@@ -1618,11 +1618,12 @@ pub struct Extensions {
     /// kept for ever can lead away from the goal at every approach, a cycle
     /// no K2 breaks (module docs, "The kept side's cycle"). A kept side is
     /// given up, and (5) chooses again until α has grown by
-    /// [`KEEP_HAND_ALPHA`] more, once α̂ has fallen by half that span since
-    /// the side was kept or last reversed: the side winds the robot round
-    /// a closed path the negative way, laps that Algorithm 1 takes off α,
-    /// so a span measured on α would not run out (module docs, "Large
-    /// mazes: the kept side's negative laps"). Rules 1–3, Algorithm 1 and K2 are
+    /// [`KEEP_HAND_ALPHA`] more, once α̂ has fallen by half the current
+    /// reversal span since the side was kept or last reversed: the side
+    /// winds the robot round a closed path the negative way, laps that
+    /// Algorithm 1 takes off α, so a span measured on α would not run out
+    /// (module docs, "Large mazes: the kept side's negative laps"). Rules
+    /// 1–3, Algorithm 1 and K2 are
     /// unchanged, so Theorem 9's releases still take the robot off a
     /// closed loop.
     pub keep_hand: bool,
