@@ -1319,6 +1319,11 @@ impl World {
             x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).is_lt()
         });
         near.dedup_by_key(|e| e.1);
+        // A contact at `t` is within `clearance` of the item, so `gap ≤
+        // t·|d|` exactly; the margins (`slack`, and 10⁻⁶ of `|d|` below)
+        // are far beyond the rounding of `gap` and of the computed entry
+        // (even a grazing one's, whose square root loses half the digits).
+        let slack = wide + 1e-12 * (a.x.abs() + a.y.abs());
         for &b in ends {
             let d: Vector2<f64> = b - a;
             let d_len = d.norm();
@@ -1332,11 +1337,6 @@ impl World {
             } else {
                 let axes = grid::axes(d, Vector2::new(1.0 / d.x, 1.0 / d.y));
                 let mut t_min = 1.0_f64;
-                // A contact at `t` is within `clearance` of the item, so
-                // `gap ≤ t·d_len` exactly; the margins are far beyond the
-                // rounding of `gap` and of the computed entry (even a
-                // grazing one's, whose square root loses half the digits).
-                let slack = wide + 1e-12 * (a.x.abs() + a.y.abs());
                 let reach = d_len * (1.0 + 1e-6);
                 let mut blocked = loose.iter().any(|c| c.1.contact(d, d_len, &mut t_min));
                 for (gap, _, rel, c) in &near {
