@@ -127,7 +127,7 @@ impl Gen {
             3 => self.junk(),
             // Zero bits, of the right length when the size is small.
             _ => {
-                let bytes = (w * h).min(64).div_ceil(8);
+                let bytes = w.saturating_mul(h).min(64).div_ceil(8);
                 let mut b64 = "AAAA".repeat((bytes / 3) as usize);
                 b64.push_str(["", "AA==", "AAA="][(bytes % 3) as usize]);
                 json!(b64)
