@@ -35,7 +35,9 @@ use std::io::Write as _;
 
 use munav::Algorithm;
 use munav::analysis::experiments::Mode;
-use munav::analysis::experiments::success::{WorldSpec, run_until_stalled, worlds_seeded};
+use munav::analysis::experiments::success::{
+    MazeDraw, WorldSpec, run_until_stalled, worlds_seeded,
+};
 use munav::scenario::Scenario;
 use munav::scenario::import::{GridMap, budget_at_most};
 use munav::world::occupancy::Occupancy;
@@ -46,55 +48,22 @@ use rayon::prelude::*;
 
 type Error = Box<dyn std::error::Error + Send + Sync>;
 
-fn r2(v: f64) -> f64 {
-    (v * 100.0).round() / 100.0
-}
-
 fn params(list: &[(&str, f64)]) -> Vec<(String, f64)> {
     list.iter().map(|&(k, v)| (k.to_string(), v)).collect()
 }
 
 /// `set16`: drawn as the success benchmark draws its large mazes.
 fn set16() -> Vec<WorldSpec> {
-    let mut rng = ChaCha8Rng::seed_from_u64(7000);
-    (0..16_u32)
-        .map(|k| {
-            let cols = f64::from(rng.random_range(24..=40_u32));
-            let rows = f64::from(rng.random_range(24..=40_u32));
-            let corridor = r2(rng.random_range(1.21..=2.5));
-            let thickness = r2(rng.random_range(0.1..=0.5));
-            let loops = k % 2 == 1;
-            let braid = if loops {
-                r2(rng.random_range(0.05..=0.3))
-            } else {
-                0.0
-            };
-            let rooms = if loops && k % 4 == 3 {
-                f64::from(rng.random_range(1..=3_u32))
-            } else {
-                0.0
-            };
-            WorldSpec {
-                class: if loops {
-                    "set16, loops"
-                } else {
-                    "set16, perfect"
-                },
-                family: "maze",
-                params: params(&[
-                    ("cols", cols),
-                    ("rows", rows),
-                    ("cell", r2(corridor + thickness)),
-                    ("thickness", thickness),
-                    ("placement", f64::from(k % 4)),
-                    ("braid", braid),
-                    ("rooms", rooms),
-                    ("method", f64::from(u32::from(k % 3 == 2))),
-                    ("seed", 700.0 + f64::from(k)),
-                ]),
-            }
-        })
-        .collect()
+    let mut out = Vec::new();
+    MazeDraw {
+        count: 16,
+        cells: 24..=40,
+        corridor: 1.21..=2.5,
+        classes: ["set16, perfect", "set16, loops"],
+        first_seed: 700.0,
+    }
+    .draw(&mut ChaCha8Rng::seed_from_u64(7000), 0.0, &mut out);
+    out
 }
 
 /// A grid maze of `n × m` rooms (see the module docs), seeded by `seed`.

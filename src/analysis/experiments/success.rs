@@ -134,17 +134,25 @@ pub const LARGE_MAZES: u32 = 12;
 /// A batch of the benchmark's seeded mazes: `count` of them, `cells` a side
 /// (columns and rows drawn apart), corridors `corridor` m wide, even ones
 /// perfect (`classes[0]`), odd ones with loops and some with open rooms
-/// (`classes[1]`); the preset seeds start at `first_seed`.
-struct MazeDraw {
-    count: u32,
-    cells: std::ops::RangeInclusive<u32>,
-    corridor: std::ops::RangeInclusive<f64>,
-    classes: [&'static str; 2],
-    first_seed: f64,
+/// (`classes[1]`); the preset seeds start at `first_seed`. Public so that
+/// a study (`examples/maze_sweep.rs`) draws its mazes as the benchmark does.
+pub struct MazeDraw {
+    /// How many mazes.
+    pub count: u32,
+    /// Cells a side (columns and rows drawn apart).
+    pub cells: std::ops::RangeInclusive<u32>,
+    /// Corridor width (m).
+    pub corridor: std::ops::RangeInclusive<f64>,
+    /// The classes of the perfect mazes and of those with loops.
+    pub classes: [&'static str; 2],
+    /// The first maze's preset seed.
+    pub first_seed: f64,
 }
 
 impl MazeDraw {
-    fn draw(&self, rng: &mut ChaCha8Rng, offset: f64, out: &mut Vec<WorldSpec>) {
+    /// Appends the batch to `out`, drawing from `rng`; the preset seeds are
+    /// offset by `1000 × offset` (the world seed).
+    pub fn draw(&self, rng: &mut ChaCha8Rng, offset: f64, out: &mut Vec<WorldSpec>) {
         for k in 0..self.count {
             let cols = f64::from(rng.random_range(self.cells.clone()));
             let rows = f64::from(rng.random_range(self.cells.clone()));
