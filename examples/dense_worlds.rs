@@ -27,7 +27,17 @@
 //!   rectangle) between start and goal;
 //! - `near-circles`: 10 000 circles of radius 40–50 m whose centres lie
 //!   within 1 m of the origin (overlapping, none identical);
-//! - `nested-rects`: 10 000 nested squares.
+//! - `nested-rects`: 10 000 nested squares;
+//! - `ros-maze`: a 512 × 512 occupancy map of 5 cm cells as one `grid`
+//!   obstacle (a ROS map's size): a 16 × 16 maze of 3-cell walls and 1 %
+//!   clutter cells, range 3.5 m (a laser scanner's);
+//! - `movingai-maze`: the same kind of map at 1024 × 1024 cells of 1 m (a
+//!   large MovingAI map), 32 × 32 maze cells, range 10 m;
+//! - `corridor`: a closed corridor 2 km long and 2 m wide, the goal beyond
+//!   its far end (boundary following along 4 km of wall), range 5 m;
+//! - `open-clutter`: a 1 km arena, 10 000 small circles in a 100 m
+//!   square at one corner and one at each other corner, start and goal in
+//!   the open (long rays across empty cells), range 1000 m.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -35,10 +45,11 @@ use std::time::Instant;
 use munav::Algorithm;
 use munav::scenario::Scenario;
 use munav::sim::{Simulation, Status};
+use munav::world::occupancy::Occupancy;
 use serde_json::{Value, json};
 
 /// The names `world` knows.
-const NAMES: [&str; 9] = [
+const NAMES: [&str; 13] = [
     "knot",
     "circles",
     "stars",
@@ -48,6 +59,10 @@ const NAMES: [&str; 9] = [
     "near-circles",
     "nested-rects",
     "far-circles",
+    "ros-maze",
+    "movingai-maze",
+    "corridor",
+    "open-clutter",
 ];
 
 /// A small deterministic generator (xorshift64*), uniform in [0, 1).
@@ -65,6 +80,92 @@ impl Rng {
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next()
     }
+}
+
+/// A seeded maze occupancy map of `n × n` cells: `maze × maze` maze cells
+/// whose walls are `wall` cells thick (every wall, then a depth-first carve
+/// of the passages), `clutter` of the free cells occupied at random, the
+/// corner maze cells kept free; cells `resolution` m wide from the origin.
+/// The start and goal (the corner maze cells' centres) and the obstacle
+/// (`None` for a grid too large for the format).
+fn maze_map(
+    rng: &mut Rng,
+    n: usize,
+    maze: usize,
+    wall: usize,
+    clutter: f64,
+    resolution: f64,
+) -> Option<([f64; 2], [f64; 2], Value)> {
+    let cell = n / maze;
+    let mut grid = Occupancy::new(n, n).ok()?;
+    let (mut right, mut up) = (vec![true; maze * maze], vec![true; maze * maze]);
+    let mut seen = vec![false; maze * maze];
+    let mut stack = vec![0_usize];
+    seen[0] = true;
+    while let Some(&c) = stack.last() {
+        let (x, y) = (c % maze, c / maze);
+        let mut next = Vec::new();
+        if x + 1 < maze && !seen[c + 1] {
+            next.push(c + 1);
+        }
+        if x > 0 && !seen[c - 1] {
+            next.push(c - 1);
+        }
+        if y + 1 < maze && !seen[c + maze] {
+            next.push(c + maze);
+        }
+        if y > 0 && !seen[c - maze] {
+            next.push(c - maze);
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let k = ((rng.next() * next.len() as f64) as usize).min(next.len() - 1);
+        let m = next[k];
+        match m {
+            m if m == c + 1 => right[c] = false,
+            m if m + 1 == c => right[m] = false,
+            m if m == c + maze => up[c] = false,
+            _ => up[m] = false,
+        }
+        seen[m] = true;
+        stack.push(m);
+    }
+    let mut fill = |i0: usize, i1: usize, j0: usize, j1: usize| {
+        for j in j0..j1.min(n) {
+            for i in i0..i1.min(n) {
+                grid.set(i, j, true);
+            }
+        }
+    };
+    for c in 0..maze * maze {
+        let (x, y) = ((c % maze) * cell, (c / maze) * cell);
+        if right[c] && c % maze + 1 < maze {
+            fill(x + cell - wall, x + cell, y, y + cell + wall);
+        }
+        if up[c] && c / maze + 1 < maze {
+            fill(x, x + cell + wall, y + cell - wall, y + cell);
+        }
+    }
+    for j in 0..n {
+        for i in 0..n {
+            let corner = |k: usize| k / cell == 0 || k / cell == maze - 1;
+            let keep_free = corner(i) && corner(j) && (i / cell == j / cell);
+            if !keep_free && rng.next() < clutter {
+                grid.set(i, j, true);
+            }
+        }
+    }
+    let centre =
+        |m: usize| (m as f64 + 0.5) * (cell as f64) * resolution - 0.5 * wall as f64 * resolution;
+    let obstacle = json!({"type": "grid", "origin": [0, 0], "resolution": resolution,
+                          "width": n, "height": n, "cells": grid.encode()});
+    Some((
+        [centre(0), centre(0)],
+        [centre(maze - 1), centre(maze - 1)],
+        obstacle,
+    ))
 }
 
 /// The scenario `name` as JSON.
@@ -174,6 +275,40 @@ fn world(name: &str) -> Option<Value> {
             json!({"version": 1, "start": [-30, 0], "goal": [30, 1],
                    "bounds": {"min": [-40, -40], "max": [40, 40]},
                    "obstacles": obstacles})
+        }
+        "ros-maze" => {
+            let (start, goal, map) = maze_map(&mut rng, 512, 16, 3, 0.01, 0.05)?;
+            let side = 512.0 * 0.05;
+            json!({"version": 1, "start": start, "goal": goal,
+                   "bounds": {"min": [0, 0], "max": [side, side]},
+                   "sensor": {"range": 3.5}, "obstacles": [map]})
+        }
+        "movingai-maze" => {
+            let (start, goal, map) = maze_map(&mut rng, 1024, 32, 3, 0.01, 1.0)?;
+            json!({"version": 1, "start": start, "goal": goal,
+                   "bounds": {"min": [0, 0], "max": [1024, 1024]},
+                   "sensor": {"range": 10}, "obstacles": [map]})
+        }
+        "corridor" => {
+            let wall =
+                |points: Vec<[f64; 2]>| json!({"type": "wall", "points": points, "thickness": 0.2});
+            json!({"version": 1, "start": [1, 0], "goal": [2010, 0],
+            "sensor": {"range": 5}, "obstacles": [
+                wall(vec![[0.0, -1.0], [2000.0, -1.0], [2000.0, 1.0], [0.0, 1.0], [0.0, -1.0]]),
+            ]})
+        }
+        "open-clutter" => {
+            let mut obstacles: Vec<Value> = [[5.0, 995.0], [995.0, 5.0], [995.0, 995.0]]
+                .iter()
+                .map(|c| json!({"type": "circle", "center": c, "radius": 1.0}))
+                .collect();
+            while obstacles.len() < 10_000 {
+                let (x, y) = (rng.range(0.0, 100.0), rng.range(0.0, 100.0));
+                obstacles.push(json!({"type": "circle", "center": [x, y], "radius": 0.3}));
+            }
+            json!({"version": 1, "start": [300, 500], "goal": [700, 500],
+                   "bounds": {"min": [0, 0], "max": [1000, 1000]},
+                   "sensor": {"range": 1000}, "obstacles": obstacles})
         }
         _ => return None,
     };

@@ -469,6 +469,8 @@ pub(super) fn misses_from(axes: &[Axis; 2], s_max: f64, rel: &[f64; 4]) -> bool 
 thread_local! {
     /// Items [`Grid::along_segment`] passed to its visitor on this thread.
     pub static VISITS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+    /// Slabs [`Grid::along_segment`] read the cells of on this thread.
+    pub static SLABS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
 }
 
 /// What a nearest-item search leaves for the next one (see
@@ -1129,7 +1131,31 @@ impl Grid {
             (index_u(au + m), index_u(au + du - m))
         };
         let count = first.abs_diff(last) + 1;
-        for n in 0..count {
+        // The rows of the cells that slabs `k_lo..=k_hi` cover: the part of
+        // the segment whose u is within m of them, its v range ± m.
+        let rows = |k_lo: usize, k_hi: usize| {
+            let lo_u = u0 + k_lo as f64 * f.h;
+            let hi_u = u0 + k_hi as f64 * f.h + f.h;
+            let (va, vb) = if du == 0.0 {
+                (av.min(av + dv), av.max(av + dv))
+            } else {
+                let t1 = (lo_u - m - au) / du;
+                let t2 = (hi_u + m - au) / du;
+                let (t1, t2) = (t1.min(t2).max(0.0), t1.max(t2).min(1.0));
+                if t1 > t2 {
+                    let t = t1.min(1.0);
+                    (av + t * dv, av + t * dv)
+                } else {
+                    let (v1, v2) = (av + t1 * dv, av + t2 * dv);
+                    (v1.min(v2), v1.max(v2))
+                }
+            };
+            (index_v(va - m), index_v(vb + m))
+        };
+        let cell = |k: usize, r: usize| if x_major { r * f.nx + k } else { k * f.nx + r };
+        let axes = axes(d, inv);
+        let mut n = 0;
+        'slabs: while n < count {
             let k = if forward { first + n } else { first - n };
             let lo_u = u0 + k as f64 * f.h;
             let hi_u = lo_u + f.h;
@@ -1146,7 +1172,8 @@ impl Grid {
                 }
             }
             // The part of the segment whose u is within m of the slab, and
-            // the cells its v range (± m) covers.
+            // the cells its v range (± m) covers: `rows(k, k)`, written
+            // out for the compiler.
             let (va, vb) = if du == 0.0 {
                 (av.min(av + dv), av.max(av + dv))
             } else {
@@ -1161,8 +1188,41 @@ impl Grid {
                     (v1.min(v2), v1.max(v2))
                 }
             };
-            for r in index_v(va - m)..=index_v(vb + m) {
-                let c = if x_major { r * f.nx + k } else { k * f.nx + r };
+            let (r0, r1) = (index_v(va - m), index_v(vb + m));
+            // Empty space: the cells within Chebyshev distance e − 1 of
+            // the slab's first cell are empty, so the next slabs whose cells all
+            // lie among them (with a row to spare for the rounding of
+            // their rows) hold nothing to visit: skip them, which the
+            // bound's test above would not have stopped at either.
+            let e = usize::from(
+                self.capsules
+                    .empty_rings
+                    .get(cell(k, r0))
+                    .copied()
+                    .unwrap_or(0),
+            );
+            if e >= 3 {
+                // The rows of that square.
+                let (lo, hi) = (r0.saturating_sub(e - 1), r0 + (e - 1));
+                let mut skip = (e - 1).min(count - n);
+                while skip > 0 {
+                    let (q0, q1) = if forward {
+                        rows(k, k + skip - 1)
+                    } else {
+                        rows(k + 1 - skip, k)
+                    };
+                    if q0.saturating_sub(1) >= lo && q1 < hi {
+                        n += skip;
+                        continue 'slabs;
+                    }
+                    skip /= 4;
+                }
+            }
+            n += 1;
+            #[cfg(test)]
+            SLABS.with(|v| v.set(v.get() + 1));
+            for r in r0..=r1 {
+                let c = cell(k, r);
                 let (Some(&start), Some(&end)) =
                     (self.capsules.start.get(c), self.capsules.start.get(c + 1))
                 else {
@@ -1176,7 +1236,7 @@ impl Grid {
                     continue;
                 };
                 for (&item, bx) in items.iter().zip(boxes) {
-                    if prune && misses(a, d, inv, bound.min(1.0), wide, bx) {
+                    if prune && misses_from(&axes, bound.min(1.0), &relative_box(a, wide, bx)) {
                         continue;
                     }
                     #[cfg(test)]

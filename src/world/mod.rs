@@ -1286,14 +1286,23 @@ impl World {
         }
         let mut near = Vec::new();
         // Only a pruned walk (clearance ≥ 0) skips items by their boxes.
+        let start_blocked = self.outside_bounds(a) || self.region_at(a).is_some();
         if !(ends.len() >= FAN_MIN_MOVES
             && clearance >= 0.0
             && self.grid.in_box(lo, hi, margin, FAN_MAX_CELLS, &mut near))
         {
-            out.extend(ends.iter().map(|&b| self.first_contact(a, b, clearance)));
+            // Each move walked, as `first_contact` does, the start's test
+            // taken once.
+            out.extend(ends.iter().map(|&b| {
+                let t = if start_blocked {
+                    0.0
+                } else {
+                    self.fixed_first_contact_from(a, b, clearance)
+                };
+                self.movers_first_contact(a, b, clearance, t)
+            }));
             return;
         }
-        let start_blocked = self.outside_bounds(a) || self.region_at(a).is_some();
         let loose: Vec<(f64, ContactFrom)> = self
             .grid
             .loose()
@@ -1411,6 +1420,12 @@ impl World {
         if self.outside_bounds(a) || self.region_at(a).is_some() {
             return 0.0;
         }
+        self.fixed_first_contact_from(a, b, clearance)
+    }
+
+    /// [`World::fixed_first_contact`] from a start `a` outside every
+    /// region and inside the arena.
+    fn fixed_first_contact_from(&self, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
         let d: Vector2<f64> = b - a;
         let d_len = d.norm();
         if d_len.is_nan() || d_len <= 0.0 {
@@ -1825,6 +1840,148 @@ mod tests {
         }
         // Most rays end at a contact somewhere along them.
         assert!(checked > 3000, "{checked}");
+    }
+
+    /// [`World::fixed_first_contact`] over every primitive, without the
+    /// grid.
+    fn first_contact_brute(w: &World, a: Point2<f64>, b: Point2<f64>, clearance: f64) -> f64 {
+        if w.outside_bounds(a) || w.region_at(a).is_some() {
+            return 0.0;
+        }
+        let d: Vector2<f64> = b - a;
+        let d_len = d.norm();
+        if d_len.is_nan() || d_len <= 0.0 {
+            return 1.0;
+        }
+        let mut t_min = 1.0_f64;
+        let n = u32::try_from(w.capsules.len()).unwrap_or(u32::MAX);
+        let blocked = (0..n).any(|i| w.contact(i, a, d, d_len, clearance, &mut t_min));
+        if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
+    }
+
+    /// Worlds with wide empty space between small dense clusters, where
+    /// the walk skips empty slabs by the grid's distance transform: every
+    /// cast, sweep and clearance test gives the answer of all the
+    /// primitives, to the last bit, at grazing distances too.
+    #[test]
+    fn skipping_empty_space_keeps_every_answer() {
+        let mut rng = ChaCha8Rng::seed_from_u64(31);
+        let mut worlds = Vec::new();
+        for (spread, seed) in [(1000.0, 1_u64), (60.0, 2), (5.0e4, 3)] {
+            let mut obstacles = Vec::new();
+            // A dense cluster (fine cells), a few far circles and a long
+            // thin wall across the empty space.
+            for _ in 0..200 {
+                let (x, y) = (
+                    rng.random_range(0.0..0.05 * spread),
+                    rng.random_range(0.0..0.05 * spread),
+                );
+                obstacles.push(Obstacle::Circle {
+                    center: [x, y],
+                    radius: rng.random_range(0.001..0.01) * spread,
+                });
+            }
+            for _ in 0..6 {
+                obstacles.push(Obstacle::Circle {
+                    center: [rng.random_range(0.0..spread), rng.random_range(0.0..spread)],
+                    radius: rng.random_range(0.0005..0.02) * spread,
+                });
+            }
+            obstacles.push(Obstacle::Wall {
+                points: vec![[0.2 * spread, 0.9 * spread], [0.9 * spread, 0.3 * spread]],
+                thickness: 0.001 * spread,
+            });
+            let bounds = Bounds {
+                min: [-0.1 * spread, -0.1 * spread],
+                max: [1.1 * spread, 1.1 * spread],
+            };
+            let with_bounds = seed % 2 == 1;
+            worlds.push((
+                World::new(&obstacles, with_bounds.then_some(&bounds)),
+                spread,
+            ));
+            let _ = seed;
+        }
+        let mut checked = 0;
+        for (w, spread) in &worlds {
+            let objects: Vec<Point2<f64>> = w.capsules.iter().map(|c| c.a).collect();
+            for k in 0..3000 {
+                let mut a = Point2::new(
+                    rng.random_range(-0.2 * spread..1.2 * spread),
+                    rng.random_range(-0.2 * spread..1.2 * spread),
+                );
+                let clearance = [0.0, 0.0, 0.001, 0.01, 0.1][rng.random_range(0..5_usize)] * spread;
+                if k % 4 == 0 {
+                    if let Some(c) = w.closest(a, f64::INFINITY) {
+                        let n = (a - c.point).try_normalize(0.0).unwrap_or_else(Vector2::x);
+                        let e = [0.0, 1e-10, -1e-10, 2e-9][rng.random_range(0..4_usize)];
+                        a = c.point + n * (clearance + e);
+                    }
+                }
+                // Towards a primitive's end (grazing it, or just past it),
+                // or anywhere.
+                let b = if k % 3 == 0 {
+                    let q = objects[rng.random_range(0..objects.len())];
+                    let side =
+                        Vector2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                    let past = q + side
+                        * (clearance + [0.0, 1e-9, 0.01][rng.random_range(0..3_usize)] * spread);
+                    a + (past - a) * rng.random_range(0.5..2.0)
+                } else {
+                    let angle = rng.random_range(0.0..std::f64::consts::TAU);
+                    let length = [0.01, 0.3, 1.0, 3.0][rng.random_range(0..4_usize)] * spread;
+                    a + Vector2::new(math::cos(angle), math::sin(angle)) * length
+                };
+                let t = w.fixed_first_contact(a, b, clearance);
+                let reference = first_contact_brute(w, a, b, clearance);
+                assert_eq!(
+                    t.to_bits(),
+                    reference.to_bits(),
+                    "{a:?} → {b:?}, clearance {clearance}: {t} against {reference}"
+                );
+                let clear = w.fixed_segment_clear(a, b, clearance);
+                let all = !w.outside_bounds(a)
+                    && !w.fixed_obstacle_touches(a)
+                    && w.capsules.iter().all(|c| {
+                        crate::geometry::segment_segment_distance(a, b, c.a, c.b) - c.radius
+                            > clearance
+                    });
+                assert_eq!(clear, all, "{a:?} → {b:?}, clearance {clearance}");
+                checked += usize::from(t > 0.0 && t < 1.0);
+            }
+        }
+        assert!(checked > 2500, "{checked}");
+    }
+
+    /// A ray across empty space reads few slabs of cells: a count of
+    /// work, not a timing.
+    #[test]
+    fn a_ray_across_empty_space_skips_its_slabs() {
+        // Two clusters of 2 000 small circles at opposite corners of a
+        // 1 km square: cells about 16 m wide, and a ray of about 1.2 km
+        // between them crosses some 75 slabs, nearly all empty.
+        let mut rng = ChaCha8Rng::seed_from_u64(32);
+        let mut obstacles = Vec::new();
+        for corner in [0.0, 950.0] {
+            for _ in 0..2000 {
+                obstacles.push(Obstacle::Circle {
+                    center: [
+                        corner + rng.random_range(0.0..50.0),
+                        corner + rng.random_range(0.0..50.0),
+                    ],
+                    radius: 0.2,
+                });
+            }
+        }
+        let w = World::new(&obstacles, None);
+        let (a, b) = (p(60.0, 60.0), p(940.0, 945.0));
+        let slabs = || grid::SLABS.with(|v| v.get());
+        let before = slabs();
+        let t = w.first_contact(a, b, 0.0);
+        let read = slabs() - before;
+        assert_eq!(t.to_bits(), first_contact_brute(&w, a, b, 0.0).to_bits());
+        assert_eq!(t, 1.0);
+        assert!(read < 20, "{read} slabs read");
     }
 
     /// A sensor ray into a dense knot of segments reads the items up to
