@@ -26,7 +26,8 @@
 //!   odd ones braided 5–30 %), start in the left tenth, goal in the right
 //!   tenth, as a `grid` obstacle (the maps importers' form);
 //! - `rgrid`: 36 random grid maps (96² and 128² cells of 1 m, 20, 25 and
-//!   30 % blocked, xorshift64 seeds 1–6, as `tests/munav_variants.rs`),
+//!   30 % blocked, xorshift64 seeds 1–6, as `tests/munav_variants.rs`;
+//!   `rgrid:LO:HI` with seeds LO–HI),
 //!   from near the top-left corner to near the bottom-right one;
 //! - `spirals`: 72 `spirals` presets (n 1–6, inside 0–2, angle 0, 45, 135,
 //!   −135).
@@ -274,17 +275,23 @@ fn main() -> Result<(), Error> {
                 .collect()
         }
         "rgrid" => {
+            // `rgrid` is xorshift64 seeds 1–6; `rgrid:LO:HI` seeds LO–HI.
+            let seeds = if parts.len() > 1 {
+                arg(1)?..=arg(2)?
+            } else {
+                1..=6
+            };
             let mut v = Vec::new();
             for width in [96.0, 128.0] {
                 for per_mille in [200.0, 250.0, 300.0] {
-                    for seed in 1..=6 {
+                    for seed in seeds.clone() {
                         v.push(WorldSpec {
                             class: "rgrid",
                             family: "rgrid",
                             params: params(&[
                                 ("width", width),
                                 ("per_mille", per_mille),
-                                ("seed", f64::from(seed)),
+                                ("seed", seed as f64),
                             ]),
                         });
                     }
