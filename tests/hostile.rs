@@ -287,11 +287,10 @@ fn ros_yaml_values_are_read_or_refused_by_name() {
         "0", "-0", "1", "0.05", "-1", "1e-9", "1e-300", "1e300", "1e309", "nan", ".nan", ".inf",
         "-.inf", "0x10", "1_000", "", "\"0.05\"", "[]", "{}", "~", "null", "true",
     ];
-    // Not 1e-300 m cells: such a world is refused (the robot does not fit)
-    // after its index is built among subnormal numbers, about a second
-    // each natively (bounded, but a sweep of hundreds would take minutes
-    // in a debug build).
-    let resolutions: Vec<&str> = numbers.iter().copied().filter(|&n| n != "1e-300").collect();
+    // 1e-300 m cells included: such a world is refused (the robot does not
+    // fit), which took about a second while the world's index sized its
+    // cells by an area that underflowed (4097 × 4097 cells).
+    let resolutions = numbers;
     let origins = [
         "[0, 0, 0]",
         "[-10.5, 3, 0]",

@@ -628,6 +628,22 @@ fn tiny_obstacles_build_and_run_in_bounded_time() {
         let mut sim = Simulation::new(&s, algorithm).unwrap_or_else(|e| panic!("{e}"));
         sim.run(20);
     }
+    // Obstacles of 1e-200 m and less at the origin, where the frame's pad
+    // is as small as they are: the area the index sized its cells by
+    // underflowed to 0, giving 4097 × 4097 cells per build (6.8 s and
+    // 2.1 GB natively for one run).
+    for e in [1e-160, 1e-200, 1e-300, 1e-320] {
+        let text = with(&format!(
+            r#", "start": [5, 0], "goal": [9, 0], "obstacles": [
+                {{"type": "circle", "center": [0, 0], "radius": {e:e}}},
+                {{"type": "circle", "center": [{e:e}, {e:e}], "radius": {e:e}}}]"#
+        ));
+        let s = Scenario::from_json(&text).unwrap_or_else(|err| panic!("{text}: {err}"));
+        for algorithm in Algorithm::ALL {
+            let mut sim = Simulation::new(&s, algorithm).unwrap_or_else(|err| panic!("{err}"));
+            sim.run(20);
+        }
+    }
     // Each world has one obstacle: a guard against runs of minutes, with a
     // debug build's and a loaded machine's slack (release: well under 1 s).
     let t = started.elapsed();

@@ -578,7 +578,16 @@ impl Grid {
         let target = (n as f64 * CELLS_PER_ITEM).clamp(1.0, MAX_CELLS);
         // A thin extent still gets square cells; keep the count bounded.
         let area = w.max(longest / MAX_DIM) * t.max(longest / MAX_DIM);
-        (area / target).sqrt().max(longest / MAX_DIM)
+        if area >= f64::MIN_POSITIVE * MAX_CELLS {
+            return (area / target).sqrt().max(longest / MAX_DIM);
+        }
+        // An extent under about 1e-151 m (circles of radius 1e-200 at the
+        // origin): its area underflowed to 0, so the cells were sized
+        // `longest / MAX_DIM`, 4097 × 4097 of them (2 GB and seconds per
+        // build). The same in units of the longest side; not used above,
+        // where it would change the bits of a rounding.
+        let area = (w / longest).max(1.0 / MAX_DIM) * (t / longest).max(1.0 / MAX_DIM);
+        longest * (area / target).sqrt().max(1.0 / MAX_DIM)
     }
 
     /// The cell side (m) the coarsening of [`Grid::build`] starts from,
@@ -1343,5 +1352,32 @@ mod tests {
             }
         }
         assert!(coarsened >= 2, "{coarsened}");
+    }
+
+    #[test]
+    fn a_tiny_extent_gets_as_few_cells_as_a_unit_one() {
+        // Two discs, a segment and a thin box, scaled from 1 m down to
+        // subnormal sizes, at the origin (where the frame's pad, 1e-9 of
+        // the coordinates, is as small as they are) and off it.
+        let shapes = |s: f64, x: f64| {
+            vec![
+                capsule(x, 0.0, x, 0.0, s),
+                capsule(x + s, s, x + s, s, s),
+                capsule(x - 3.0 * s, 2.0 * s, x + s, -s, 0.0),
+                capsule(x, 0.0, x + 4.0 * s, 0.0, 0.01 * s),
+            ]
+        };
+        let unit = Grid::build(&shapes(1.0, 0.0), &[], &[]).frame.cells();
+        for k in 0..=323 {
+            let s = 10_f64.powi(-k);
+            for x in [0.0, 1.0, -1e6] {
+                let grid = Grid::build(&shapes(s, x), &[], &[]);
+                let cells = grid.frame.cells();
+                assert!(
+                    cells <= 4 * unit + 16,
+                    "1e-{k} at {x}: {cells} cells, {unit} at 1 m"
+                );
+            }
+        }
     }
 }
