@@ -788,9 +788,48 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
             vec!["scen", small, other, "--max-steps", "-5"],
             r#"must be a whole number ≥ 0 (got "-5")"#,
         ),
+        // Was `≥ 0`, which 0 then is not.
+        (
+            vec!["scen", small, other, "--every", "-3"],
+            r#"must be a whole number ≥ 1 (got "-3")"#,
+        ),
+        (
+            vec!["scen", small, other, "--limit", "0"],
+            r#"'--limit <N>': must be a whole number ≥ 1 (got "0")"#,
+        ),
     ] {
         assert_refused(&munav(&args), needle);
     }
+}
+
+/// `munav scen --limit N` runs the first N problems selected (after
+/// `--buckets` and `--every`), a trial of a large `.scen` file, and the
+/// report says how many of the file's problems ran.
+#[test]
+fn scen_limit_runs_the_first_problems_selected() {
+    let (m, s) = (map("rooms.map"), map("rooms.scen"));
+    let count = |args: &[&str]| {
+        let mut all = vec!["scen", &m, &s, "--json"];
+        all.extend_from_slice(args);
+        let o = munav(&all);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let rows: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+        let all = rows.iter().find(|r| r["bucket"].is_null()).unwrap();
+        all["problems"].as_u64().unwrap()
+    };
+    let every = count(&[]);
+    assert!(every > 5, "{every}");
+    assert_eq!(count(&["--limit", "5"]), 5);
+    assert_eq!(count(&["--limit", "1e9"]), every);
+    assert_eq!(count(&["--every", "3", "--limit", "2"]), 2);
+    assert_eq!(count(&["--buckets", "1-2", "--limit", "3"]), 3);
+    let o = munav(&["scen", &m, &s, "--limit", "3"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.starts_with(&format!("3 of the {every} problems of ")),
+        "{text}"
+    );
 }
 
 /// A `.scen` whose optimal length is longer than any path on its map

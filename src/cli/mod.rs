@@ -108,9 +108,11 @@ pub(crate) fn index(text: &str) -> Result<usize, String> {
 
 /// [`whole`], at least 1.
 pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
-    match whole(text)? {
-        0 => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
-        n => Ok(n),
+    match whole(text) {
+        Ok(0) => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
+        Ok(n) => Ok(n),
+        // `--every -3` said `≥ 0`, which 0 then was not.
+        Err(e) => Err(e.replace("≥ 0", "≥ 1").replace("from 0 to", "from 1 to")),
     }
 }
 

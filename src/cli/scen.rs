@@ -1,4 +1,4 @@
-//! `munav scen MAP SCEN [--algo ALGO]... [--buckets LIST] [--every N] [--json]`:
+//! `munav scen MAP SCEN [--algo ALGO]... [--buckets LIST] [--every N] [--limit N] [--json]`:
 //! runs the problems of a MovingAI `.scen` file on its map, in parallel,
 //! and reports per bucket and algorithm the success rate and the path
 //! length over the optimal one (as MovingAI and McGuire et al. 2019 report
@@ -35,6 +35,10 @@ pub struct ScenArgs {
     /// Run every N-th problem only (after the bucket filter).
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = super::positive_whole, allow_negative_numbers = true)]
     every: u64,
+    /// Run at most the first N problems (after `--buckets` and `--every`):
+    /// a trial of a large `.scen` file (every problem runs by default).
+    #[arg(long, value_name = "N", value_parser = super::positive_whole, allow_negative_numbers = true)]
+    limit: Option<u64>,
     /// Overrides each run's step budget (default: the larger of the map's,
     /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
     /// length at full speed, the success benchmark's rule; at most
@@ -170,6 +174,10 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
                 .is_none_or(|b| b.0.iter().any(|&(lo, hi)| (lo..=hi).contains(&e.bucket)))
         })
         .step_by(usize::try_from(args.every).unwrap_or(usize::MAX))
+        .take(
+            args.limit
+                .map_or(usize::MAX, |n| usize::try_from(n).unwrap_or(usize::MAX)),
+        )
         .collect();
     if entries.is_empty() {
         return Err(Refused(format!(
@@ -246,8 +254,9 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         return emit(&serde_json::to_string_pretty(&rows)?);
     }
     emit(&format!(
-        "{} problems of {} on {} ({} × {} cells, {} m each)",
+        "{} of the {} problems of {} on {} ({} × {} cells, {} m each)",
         selected.len(),
+        entries.len(),
         args.scen.display(),
         args.map.display(),
         map.width(),

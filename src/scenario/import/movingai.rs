@@ -152,11 +152,18 @@ pub struct ScenEntry {
     pub optimal: f64,
 }
 
+/// Most problems a `.scen` file may hold: 1 000 000. MovingAI's own files
+/// hold at most a few thousand (ten per bucket); at the limit a file is read
+/// in about a second and takes about 150 MB (5 000 000 took 5 s and 700 MB
+/// before being run one by one).
+pub const MAX_SCEN_PROBLEMS: usize = 1_000_000;
+
 /// Reads a `.scen` file.
 ///
 /// # Errors
 /// A missing `version` line, a line without nine fields, a field that is
-/// not a number; the message gives the line number and the field.
+/// not a number, more than [`MAX_SCEN_PROBLEMS`] problems; the message
+/// gives the line number and the field.
 pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
     let mut lines = crate::scenario::import::without_bom(text)
         .lines()
@@ -181,6 +188,11 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
     for (n, line) in lines {
         if line.trim().is_empty() {
             continue;
+        }
+        if out.len() == MAX_SCEN_PROBLEMS {
+            return Err(ImportError(format!(
+                "line {n}: more than {MAX_SCEN_PROBLEMS} problems, the limit of a .scen file (split it)"
+            )));
         }
         // Tabs separate the fields; a map path may then hold spaces.
         let fields: Vec<&str> = if line.contains('\t') {
@@ -284,6 +296,22 @@ mod tests {
     use super::*;
 
     const SMALL: &str = "type octile\nheight 3\nwidth 4\nmap\n@@@@\n@.GT\nOSW.\n";
+
+    #[test]
+    fn a_scen_file_holds_at_most_a_million_problems() {
+        let line = "0\tm.map\t5\t5\t0\t0\t4\t4\t5.6\n";
+        let mut text = String::from("version 1\n");
+        text.push_str(&line.repeat(MAX_SCEN_PROBLEMS));
+        assert_eq!(parse_scen(&text).unwrap().len(), MAX_SCEN_PROBLEMS);
+        // Blank lines are not problems; the next one is refused.
+        text.push_str("\n\n");
+        text.push_str(line);
+        let e = parse_scen(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "line 1000004: more than 1000000 problems, the limit of a .scen file (split it)"
+        );
+    }
 
     #[test]
     fn reads_a_small_map_top_row_first() {
