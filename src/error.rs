@@ -182,6 +182,23 @@ impl std::fmt::Display for Quoted<'_> {
     }
 }
 
+/// An I/O error as messages give it: the system's description without the
+/// ` (os error N)` that Rust's `Display` adds (`No such file or directory`,
+/// `No space left on device`); an error that is not the system's as it is.
+#[derive(Clone, Copy, Debug)]
+pub struct Io<'a>(pub &'a std::io::Error);
+
+impl std::fmt::Display for Io<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let text = self.0.to_string();
+        let bare = self
+            .0
+            .raw_os_error()
+            .and_then(|code| text.strip_suffix(&format!(" (os error {code})")));
+        f.write_str(bare.unwrap_or(&text))
+    }
+}
+
 /// A number as messages quote it: as Rust prints it, except that a huge
 /// or tiny magnitude is written with an exponent (`1e300`, `5e-301`, not
 /// hundreds of digits) and the non-finite values as JavaScript names them
@@ -511,6 +528,21 @@ mod tests {
             value: 5e153,
         };
         assert_eq!(e.to_string(), "dt: must be ≤ 1 s (got 5e153)");
+    }
+
+    #[test]
+    fn io_errors_read_without_rust_s_os_error_suffix() {
+        for code in [2, 13, 21, 28] {
+            let e = std::io::Error::from_raw_os_error(code);
+            let text = Io(&e).to_string();
+            assert!(!text.contains("os error"), "{text}");
+            assert!(!text.is_empty());
+            assert_eq!(format!("{text} (os error {code})"), e.to_string());
+        }
+        let e = std::io::Error::other("the disk said no (os error 5)");
+        assert_eq!(Io(&e).to_string(), "the disk said no (os error 5)");
+        let e = std::io::Error::from(std::io::ErrorKind::IsADirectory);
+        assert_eq!(Io(&e).to_string(), e.to_string());
     }
 
     #[test]

@@ -286,8 +286,30 @@ fn run_refuses_bad_input() {
     let good = stdout(&munav(&["preset", "empty"], None));
     assert_refused(
         &munav(&["run", "/nonexistent/munav.json", "--algo", "apf"], None),
-        "/nonexistent/munav.json",
+        "\"/nonexistent/munav.json\": No such file or directory",
     );
+    // The system's words, without Rust's `(os error N)`: reading a
+    // directory, writing a full device.
+    let dir = std::env::temp_dir();
+    let o = munav(&["run", dir.to_str().unwrap(), "--algo", "apf"], None);
+    assert_refused(&o, "Is a directory");
+    assert!(!stderr(&o).contains("os error"), "{}", stderr(&o));
+    if std::path::Path::new("/dev/full").exists() {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+            .args(["preset", "empty"])
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2));
+        assert_eq!(
+            String::from_utf8_lossy(&o.stderr).trim_end(),
+            "munav: standard output: No space left on device"
+        );
+    }
     assert_refused(
         &munav(&["run", "-", "--algo", "apf"], Some("{ not json")),
         "malformed",

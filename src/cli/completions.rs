@@ -20,9 +20,10 @@ pub fn completions(args: CompletionsArgs) -> Result<(), Refused> {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     match stdout.write_all(&out).and_then(|()| stdout.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(Refused(format!("standard output: {e}")))
-        }
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Refused(format!(
+            "standard output: {}",
+            munav::error::Io(&e)
+        ))),
         _ => Ok(()),
     }
 }

@@ -234,7 +234,7 @@ pub fn read_capped(
     limit: usize,
     source: &str,
 ) -> Result<Vec<u8>, Refused> {
-    let at = |e: std::io::Error| Refused(format!("{source}: {e}"));
+    let at = |e: std::io::Error| Refused(format!("{source}: {}", munav::error::Io(&e)));
     let too_large = || {
         Refused(format!(
             "{source}: larger than the limit of {limit} bytes ({} MiB)",
@@ -290,7 +290,7 @@ pub fn emit(line: &str) -> Result<(), Refused> {
     let mut out = std::io::stdout().lock();
     match writeln!(out, "{line}") {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => other.map_err(|e| Refused(format!("standard output: {e}"))),
+        other => other.map_err(|e| Refused(format!("standard output: {}", munav::error::Io(&e)))),
     }
 }
 

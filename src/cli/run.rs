@@ -138,7 +138,13 @@ fn run_traced(
     path: &Path,
     bar: &indicatif::ProgressBar,
 ) -> Result<Outcome, Refused> {
-    let at = |e: std::io::Error| Refused(format!("--trace {:?}: {e}", path.display().to_string()));
+    let at = |e: std::io::Error| {
+        Refused(format!(
+            "--trace {:?}: {}",
+            path.display().to_string(),
+            munav::error::Io(&e)
+        ))
+    };
     match std::fs::metadata(path) {
         Ok(m) if m.is_dir() => {
             return Err(at(std::io::Error::from(std::io::ErrorKind::IsADirectory)));

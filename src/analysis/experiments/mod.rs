@@ -277,7 +277,7 @@ fn write_file(path: &Path, text: &str) -> Result<(), String> {
     crate::analysis::replace_file(path, |mut file| {
         std::io::Write::write_all(&mut file, text.as_bytes())
     })
-    .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    .map_err(|e| format!("cannot write {}: {}", path.display(), crate::error::Io(&e)))
 }
 
 /// Runs the harness and writes `RESULTS.md` and `figures/*.svg` into
@@ -294,8 +294,13 @@ pub fn run_with(opts: &Options, progress: &dyn Progress) -> Result<Report, Strin
     // Before the runs: an output directory that cannot be made is refused
     // at once, not after minutes of work that would then be lost.
     let fig_dir = opts.out.join("figures");
-    std::fs::create_dir_all(&fig_dir)
-        .map_err(|e| format!("cannot create {}: {e}", fig_dir.display()))?;
+    std::fs::create_dir_all(&fig_dir).map_err(|e| {
+        format!(
+            "cannot create {}: {}",
+            fig_dir.display(),
+            crate::error::Io(&e)
+        )
+    })?;
     let rows = if matches!(filter, Some("noise" | "success" | "robustness")) {
         Vec::new()
     } else {
