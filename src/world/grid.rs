@@ -1368,8 +1368,11 @@ mod tests {
             ]
         };
         let unit = Grid::build(&shapes(1.0, 0.0), &[], &[]).frame.cells();
+        let mut s = 1.0;
         for k in 0..=323 {
-            let s = 10_f64.powi(-k);
+            if k > 0 {
+                s /= 10.0;
+            }
             for x in [0.0, 1.0, -1e6] {
                 let grid = Grid::build(&shapes(s, x), &[], &[]);
                 let cells = grid.frame.cells();
