@@ -14,7 +14,7 @@ import { Editor } from './editor.js';
 import { wireWorldTools, markTrapStale } from './worldtools.js';
 import { Plots } from './plots.js';
 import { loadLocal } from './scenarios.js';
-import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld } from './state.js';
+import { createState, editWorld, primaryRun, publishMarkers, refreshField, snapshotWorld, restoreWorld, worldConfirmed, worldRefused } from './state.js';
 import { updateReadouts, updateButtons, updateTelemetry, showMessage, followedIndex } from './readouts.js';
 import { recordedState, sampleAtStep, stepsOf } from './replay.js';
 import { syncTimeline } from './controls.js';
@@ -98,6 +98,9 @@ function createApp(mod) {
 
   // The runs of static worlds are stepped in a worker (remotesim.js), the page only draws; `?worker=0`: on the page's thread.
   if (new URLSearchParams(location.search).get('worker') !== '0' && typeof Worker === 'function') app.runner.useWorker(new SimWorker());
+  // A detached world (too large for the page's thread) is validated by the worker: what it refuses is undone.
+  app.runner.onConfirmed = () => worldConfirmed(app);
+  app.runner.onRefused = (message, what) => worldRefused(app, message, what);
   // The samples an update brings are stroked onto the trail when it comes, between frames (the next frame only copies them).
   app.runner.onRemote = (runner) => {
     if (app.state.replay == null && app.state.scenario) {

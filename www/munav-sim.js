@@ -47,7 +47,7 @@
 import { loadMunav, errorMessage } from './wasm.js';
 import { Runner, Phase, ALGORITHM_NAMES, startLoop, speedLabel, sliderToSpeed, speedToSlider, SPEED_MAX } from './runner.js';
 import { Renderer, simViews, channelNames } from './render.js';
-import { SimWorker } from './remotesim.js';
+import { SimWorker, heavyCells, DETACH_CELLS } from './remotesim.js';
 import { DynamicLayer } from './dynlayer.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
@@ -273,7 +273,8 @@ export class MunavSim extends HTMLElement {
       const res = await fetch(new URL(src, document.baseURI));
       if (!res.ok) throw new Error(`src: ${src} answered ${res.status}`);
       const scenario = await res.json();
-      const problems = scenarioProblems(mod, scenario);
+      // A world too large to check on the page's thread is checked by the Simulation that builds it (here or in the worker).
+      const problems = heavyCells(scenario) >= DETACH_CELLS ? [] : scenarioProblems(mod, scenario);
       if (problems.length) throw new Error(`src: ${problems.join('; ')}`);
       return scenario;
     }
@@ -299,6 +300,8 @@ export class MunavSim extends HTMLElement {
       this.failed = false;
       if (!this.runner) {
         this.runner = new Runner(mod, () => this.phaseChanged());
+        // A world too large for the page's thread is built (and validated) by the worker: its refusal shows here.
+        this.runner.onRefused = (message) => this.showFailure(new Error(message));
         // The runs of static worlds are stepped in a worker (remotesim.js), as on the demo page; `worker="off"`: on the page's thread.
         const off = ['off', 'false'].includes(this.getAttribute('worker'));
         if (!off && typeof Worker === 'function') {
@@ -339,12 +342,8 @@ export class MunavSim extends HTMLElement {
       this.applyLegend();
       this.fitWorld();
       this.renderer.worldChanged();
-      if (this.overlays().heat) {
-        const box = sceneBox(scenario);
-        this.renderer.setField(this.runner.runs[0].sim.sampleField(box, 120, 90), box);
-      } else {
-        this.renderer.setField(null);
-      }
+      if (this.overlays().heat) this.sampleHeat(token);
+      else this.renderer.setField(null);
       this.stopLoop ??= startLoop((dt) => this.frame(dt));
       if (this.hasAttribute('autoplay')) this.runner.play();
       this.$('.error-box').hidden = true;
@@ -352,22 +351,52 @@ export class MunavSim extends HTMLElement {
       this.phaseChanged();
     } catch (err) {
       if (token !== this.loadToken) return;
-      // The world before the bad attribute stops under the message: its run
-      // no longer plays, rewrites the status or answers Run (the element is in
-      // error until an attribute loads a world).
-      this.failed = true;
-      this.runner?.pause();
-      const text = `cannot start: ${errorMessage(err)}`;
-      const st = this.$('.status');
-      st.textContent = text;
-      st.classList.add('error');
-      // On the canvas too, so an element without controls is not a blank box.
-      const box = this.$('.error-box');
-      box.textContent = `µNav ${text}`;
-      box.hidden = false;
-      this.$('.live').textContent = box.textContent;
-      this.dataset.status = 'error';
+      this.showFailure(err);
     }
+  }
+
+  /**
+   * The heat map of the world loaded as `token`: sampled here, or, for a
+   * world too large to build on the page's thread (remotesim.js, detached),
+   * by the worker, drawn when it comes.
+   */
+  sampleHeat(token) {
+    const box = sceneBox(this.scenario);
+    const sim = this.runner.runs[0].sim;
+    if (!sim.detached) {
+      this.renderer.setField(sim.sampleField(box, 120, 90), box);
+      return;
+    }
+    this.renderer.setField(null);
+    sim.requestField(box, 120, 90).then(
+      (field) => {
+        if (token !== this.loadToken || this.runner.runs[0]?.sim !== sim) return;
+        this.renderer.setField(field, box);
+        this.dirty = true;
+      },
+      () => {
+        // No heat map (the world was refused, or the worker failed: that shows itself).
+      },
+    );
+  }
+
+  /** The element cannot show its world (`err`): the message on the canvas and in the status line. */
+  showFailure(err) {
+    // The world before the bad attribute stops under the message: its run
+    // no longer plays, rewrites the status or answers Run (the element is in
+    // error until an attribute loads a world).
+    this.failed = true;
+    this.runner?.pause();
+    const text = `cannot start: ${errorMessage(err)}`;
+    const st = this.$('.status');
+    st.textContent = text;
+    st.classList.add('error');
+    // On the canvas too, so an element without controls is not a blank box.
+    const box = this.$('.error-box');
+    box.textContent = `µNav ${text}`;
+    box.hidden = false;
+    this.$('.live').textContent = box.textContent;
+    this.dataset.status = 'error';
   }
 
   /** Fits the view to the world at the canvas's size (kept in `fittedSize`). */

@@ -84,6 +84,9 @@ export function updateReadouts(app, live = false) {
     text = `Compare finished: ${each.join(' · ')}`;
   } else if (runner.phase === Phase.FINISHED) {
     text = runner.runs.map(line).join(' · ');
+  } else if (runner.phase === Phase.READY && runner.pending()) {
+    // A world too large for the page's thread, being built in the simulation worker (remotesim.js, detached).
+    text = `${state.compare ? 'Compare mode' : ALGORITHM_NAMES[run.algorithm]}: building the world in the simulation worker… (Run starts it when built)`;
   } else if (runner.phase === Phase.READY) {
     text = `${state.compare ? 'Compare mode' : ALGORITHM_NAMES[run.algorithm]} ready — press Run (Space), or edit the world`;
   } else {

@@ -19,8 +19,69 @@
 // (no motion, no events): the shadow at step 0 answers replay's
 // obstacleAt / goalAt, which in such a world are the world itself
 // (`isDynamicScenario` false, geometry.js).
+//
+// A *detached* run has no shadow: the world is too large to build on the
+// page's thread (`heavyCells`: a 2048 × 2048 map costs about half a second
+// per build, and every edit is a build). Its world is the page's copy of
+// the scenario, edited as the calls go (`applyCall`); the worker builds the
+// runs and validates each edit, and posts step 0 at once after a load, a
+// reset or an edit (until it comes, step 0 is made from the scenario:
+// `stepZero`). A refusal comes back asynchronously (`onRefused`: the page
+// puts back the last world the worker confirmed, `onConfirmed`), and the
+// heat map is sampled by the worker (`requestField`).
 
 import { sharedModule } from './wasm.js';
+import { translateObstacle } from './geometry.js';
+
+/**
+ * Cells of a world's grids above which its runs stepped in the worker are
+ * detached (no Simulation of it on the page's thread): a 256 × 256 map
+ * builds in 15–30 ms, a 512 × 512 in 30–120 ms, a 2048 × 2048 in 0.4–0.7 s
+ * (headless Chromium, 2-core VM, unloaded).
+ */
+export const DETACH_CELLS = 1 << 17;
+/** Obstacles (of any kind) from which a world is detached whatever its grids. */
+export const DETACH_OBSTACLES = 4000;
+
+/**
+ * The size of `scenario`'s world for `DETACH_CELLS`: its grids' cells, with
+ * `DETACH_OBSTACLES` or more obstacles counting as `DETACH_CELLS`.
+ */
+export function heavyCells(scenario) {
+  const obstacles = Array.isArray(scenario?.obstacles) ? scenario.obstacles : [];
+  if (obstacles.length >= DETACH_OBSTACLES) return DETACH_CELLS;
+  let cells = 0;
+  for (const ob of obstacles) {
+    if (ob?.type === 'grid') {
+      const w = Number(ob.width);
+      const h = Number(ob.height);
+      if (w > 0 && h > 0) cells += w * h;
+    }
+  }
+  return cells;
+}
+
+/**
+ * The scenario after the edit `method(...args)` of a Simulation (the page's
+ * copy of a detached run's world; the worker's run validates the same call).
+ */
+export function applyCall(scenario, method, args) {
+  const obstacles = scenario.obstacles ?? [];
+  switch (method) {
+    case 'setStart':
+      return { ...scenario, start: [...args[0]] };
+    case 'setGoal':
+      return { ...scenario, goal: [...args[0]] };
+    case 'setObstacles':
+      return { ...scenario, obstacles: args[0] };
+    case 'setObstacle':
+      return { ...scenario, obstacles: obstacles.map((o, k) => (k === args[0] ? args[1] : o)) };
+    case 'moveObstacle':
+      return { ...scenario, obstacles: obstacles.map((o, k) => (k === args[0] && o ? translateObstacle(o, args[1], args[2]) : o)) };
+    default:
+      return scenario;
+  }
+}
 
 /** A growable Float64Array with `n` values in use. */
 class Column {
@@ -85,12 +146,46 @@ export class SimWorker {
     this.ready = false;
     this.error = '';
     this.ackQueued = false;
+    /** Whether the current runs are detached (no shadow: the worker validates, see the file's note). */
+    this.detached = false;
+    /** The gen of the last load (a refusal from before it is stale). */
+    this.loadGen = 0;
+    /** Edits (`call`) posted since the last load: an update that counted as many confirms them. */
+    this.calls = 0;
+    /** Called when the worker refused a detached world or one of its edits (with its one line, and 'load' or 'edit'): the page puts back the last world confirmed. */
+    this.onRefused = () => {};
+    /** Called when an update confirmed every load and edit posted so far (detached runs). */
+    this.onConfirmed = () => {};
+    /** Heat-map requests in flight: id → {resolve, reject}. */
+    this.fields = new Map();
+    this.fieldId = 0;
     this.worker.onmessage = (e) => this.take(e.data);
     this.worker.onerror = (e) => {
       this.failed = true;
       this.error = e.message || 'the simulation worker failed';
+      this.dropFields();
       this.onData(this);
     };
+  }
+
+  /** The heat-map requests in flight fail (the worker failed). */
+  dropFields() {
+    for (const f of this.fields.values()) f.reject(new Error(this.error || 'the simulation worker failed'));
+    this.fields.clear();
+  }
+
+  /**
+   * The first run's `sampleField(box, cols, rows)`, sampled in the worker:
+   * a promise of the field (as a Simulation returns it), rejected with the
+   * worker's refusal (or when it failed).
+   */
+  requestField(box, cols, rows) {
+    if (this.failed) return Promise.reject(new Error(this.error || 'the simulation worker failed'));
+    const id = ++this.fieldId;
+    return new Promise((resolve, reject) => {
+      this.fields.set(id, { resolve, reject });
+      this.post({ kind: 'field', id, box, cols, rows });
+    });
   }
 
   post(msg) {
@@ -102,13 +197,22 @@ export class SimWorker {
    * Simulation `shadows[k]`, or, where there is none, sharing the first
    * (`names[k]`: that run's channel names; see RemoteSim).
    */
-  load(specs, shadows, names = []) {
+  load(specs, shadows, names = [], { detached = null } = {}) {
     this.gen += 1;
+    this.loadGen = this.gen;
+    this.calls = 0;
+    this.detached = Boolean(detached) && specs.length > 0;
+    // Detached (`{resolved}`: the scenario's defaults, from a probe): no shadow, the page's copy of the world.
     // Fewer shadows than runs: every run shares the first.
-    const world = shadows.length < specs.length ? { sim: shadows[0], applied: 0, refs: 0 } : null;
+    const world = this.detached
+      ? { sim: null, scenario: specs[0].scenario, resolved: detached.resolved ?? {}, applied: 0, refs: 0 }
+      : shadows.length < specs.length
+        ? { sim: shadows[0], applied: 0, refs: 0 }
+        : null;
     this.sims = specs.map((spec, k) => new RemoteSim(this, k, world ?? shadows[k], { algorithm: spec.algorithm, params: spec.params, names: names[k] }));
     this.pendingSteps = specs.map(() => 0);
-    this.post({ kind: 'load', gen: this.gen, runs: specs });
+    // A detached load asks for step 0 at once (and after each reset): the page has no shadow to answer it.
+    this.post({ kind: 'load', gen: this.gen, runs: specs, initial: this.detached });
     return this.sims;
   }
 
@@ -145,6 +249,7 @@ export class SimWorker {
       this.failed = true;
       this.error = msg.message;
       this.worker.terminate();
+      this.dropFields();
       this.onData(this);
       return;
     }
@@ -152,6 +257,21 @@ export class SimWorker {
       console.error(`simulation worker: ${msg.message}`);
       this.error = msg.message;
       this.onData(this);
+      return;
+    }
+    if (msg.kind === 'field') {
+      const f = this.fields.get(msg.id);
+      this.fields.delete(msg.id);
+      if (f && msg.field) f.resolve(msg.field);
+      else f?.reject(new Error(msg.message ?? 'the heat map could not be sampled'));
+      return;
+    }
+    if (msg.kind === 'refused') {
+      // A load or an edit of a detached world the worker refused (the page validated nothing);
+      // of a world with a shadow (which accepted it) it cannot happen, but is shown the same way.
+      // One of an older world (loaded again since) is stale.
+      if (msg.gen < this.loadGen) return;
+      this.onRefused(msg.message, msg.what);
       return;
     }
     if (msg.kind !== 'update') return;
@@ -169,6 +289,8 @@ export class SimWorker {
       this.pendingSteps[k] = (this.pendingSteps[k] ?? 0) + msg.steps[k];
     });
     this.pendingMs += msg.ms ?? 0;
+    // Every load and edit posted so far was taken: the page's world is the worker's.
+    if (this.detached && msg.calls === this.calls) this.onConfirmed();
     this.onData(this);
   }
 
@@ -190,23 +312,31 @@ export class SimWorker {
  * shared shadow only once for all the runs (each run's edits are counted;
  * the shadow takes the first run's call of each, and a refusal, which can
  * only come from that call, leaves every count as it was).
+ *
+ * A detached run (`world.sim` null) has no shadow: its world is the page's
+ * copy of the scenario (edited by `applyCall` once for all the runs, as a
+ * shared shadow is), its step 0 until the worker's first update is made
+ * from it (`stepZero`), and its heat map is the worker's (`requestField`).
  */
 export class RemoteSim {
   /**
    * @param {SimWorker} host
    * @param {number} k the run's index in the worker
-   * @param {object} shadow its own Simulation, or the shared `{sim, applied, refs}`
+   * @param {object} shadow its own Simulation, or the shared `{sim, applied, refs}` (`sim` null:
+   *   detached, with `{scenario, resolved}`: the page's copy of the world and its defaults)
    * @param {{algorithm?: string, params?: object, names?: string[]}} [spec] the run's algorithm,
-   *   µNav parameters and channel names (needed with a shared shadow)
+   *   µNav parameters and channel names (needed with a shared shadow or none)
    */
   constructor(host, k, shadow, spec = {}) {
     this.host = host;
     this.k = k;
-    const shared = shadow && typeof shadow.sim === 'object' && 'applied' in shadow;
+    const shared = shadow && typeof shadow === 'object' && 'applied' in shadow && 'refs' in shadow;
     /** The world shared with other runs (`{sim, applied, refs}`), or a world of its own. */
     this.world = shared ? shadow : { sim: shadow, applied: 0, refs: 0 };
     this.world.refs += 1;
     this.shadow = this.world.sim;
+    /** Whether the run has no shadow (the worker validates its edits; see the file's note). */
+    this.detached = !this.shadow;
     this.spec = spec;
     /** Edits this run sent (`call`). */
     this.calls = this.world.applied;
@@ -217,19 +347,62 @@ export class RemoteSim {
     this.names = spec.names ? Array.from(spec.names) : Array.from(this.shadow.channels());
     this.algorithmName = spec.algorithm ?? this.shadow.algorithm();
     /** Whether the shadow is of another algorithm (its step-0 answers are then made for this run's channels). */
-    this.borrowed = this.algorithmName !== this.shadow.algorithm();
+    this.borrowed = !this.detached && this.algorithmName !== this.shadow.algorithm();
+    if (this.detached) this.mirror = this.stepZero();
   }
 
-  /** Back to step 0: the shadow answers until the worker's first update. */
+  /**
+   * A detached run's step 0, made from its world (what `Simulation.restart`
+   * sets): the robot at the start facing the goal, reached when the start
+   * is within the goal tolerance (`max_steps` is at least 1), every
+   * channel NaN, nothing sensed yet (no obstacle, the least clearance
+   * Infinity: the worker's first update says what is in range). `synthetic` until that update replaces it.
+   */
+  stepZero() {
+    const sc = this.world.scenario;
+    const r = this.world.resolved ?? {};
+    const [sx, sy] = sc.start;
+    const [gx, gy] = sc.goal;
+    const d = Math.hypot(gx - sx, gy - sy);
+    const tolerance = Number(sc.goal_tolerance ?? r.goal_tolerance ?? 0);
+    const status = d <= tolerance ? 'reached' : 'running';
+    const m = this.spare ?? { steps: new Column(), xy: new Column(2), channels: this.names.map(() => new Column()) };
+    this.spare = null;
+    m.steps.put(0, [0]);
+    m.xy.put(0, [sx, sy]);
+    for (const c of m.channels) c.put(0, [NaN]);
+    const telemetry = Object.fromEntries(this.names.map((n) => [n, NaN]));
+    m.synthetic = true;
+    m.len = 1;
+    m.stride = 1;
+    m.status = status;
+    m.time = 0;
+    m.dynamic = null;
+    m.outcome = { status, reached: status === 'reached', steps: 0, path_length: 0, time: 0, contacts: 0, obstacle_contacts: 0, min_clearance: Infinity };
+    m.state = {
+      step: 0, x: sx, y: sy, heading: d > 0 ? Math.atan2(gy - sy, gx - sx) : 0, status,
+      mode: this.names.includes('mode') ? NaN : null, goal_bearing: [1, 0], obstacle: null, telemetry, time: 0, goal: [gx, gy],
+    };
+    return m;
+  }
+
+  /** Whether the worker has not yet posted this run's step 0 (a detached run's world is still being built there). */
+  pending() {
+    return Boolean(this.mirror?.synthetic);
+  }
+
+  /** Back to step 0: the shadow answers until the worker's first update (a detached run: its made-up step 0). */
   dropMirror() {
-    if (this.mirror) this.spare = this.mirror;
+    if (this.mirror && !this.mirror.synthetic) this.spare = this.mirror;
     this.mirror = null;
+    if (this.detached) this.mirror = this.stepZero();
   }
 
   apply(u) {
     let m = this.mirror;
-    if (!m) {
-      m = this.spare ?? { steps: new Column(), xy: new Column(2), channels: this.names.map(() => new Column()) };
+    if (!m || m.synthetic) {
+      m = m?.synthetic ? m : this.spare ?? { steps: new Column(), xy: new Column(2), channels: this.names.map(() => new Column()) };
+      m.synthetic = false;
       this.spare = null;
       this.mirror = m;
     }
@@ -304,21 +477,26 @@ export class RemoteSim {
     return Uint32Array.from(this.mirror.dynamic?.idx ?? []);
   }
 
+  /** Obstacle `i` of the world as the scenario has it (a detached run's), or null past the end. */
+  worldObstacle(i) {
+    return this.world.scenario.obstacles?.[i] ?? null;
+  }
+
   obstacleNow(i) {
     const d = this.mirror?.dynamic;
-    if (!d) return this.shadow.obstacleNow(i);
-    const k = d.idx.indexOf(i);
-    return k >= 0 ? d.now[k] : this.shadow.obstacleNow(i);
+    const k = d ? d.idx.indexOf(i) : -1;
+    if (k >= 0) return d.now[k];
+    return this.detached ? this.worldObstacle(i) : this.shadow.obstacleNow(i);
   }
 
   obstaclesNow() {
-    const all = this.shadow.obstaclesNow();
+    const all = this.detached ? (this.world.scenario.obstacles ?? []).slice() : this.shadow.obstaclesNow();
     const d = this.mirror?.dynamic;
     if (d) d.idx.forEach((i, k) => (all[i] = d.now[k]));
     return all;
   }
 
-  // ---- the world: the shadow's ----
+  // ---- the world: the shadow's (a detached run's: the page's copy) ----
   channels() {
     return this.names.slice();
   }
@@ -328,29 +506,45 @@ export class RemoteSim {
   }
 
   scenario() {
+    if (this.detached) return { ...this.world.resolved, ...this.world.scenario };
     return this.shadow.scenario();
   }
 
   sampleField(box, cols, rows) {
-    const f = this.shadow.sampleField(box, cols, rows);
-    // The level followed now is the run's (the shadow stays at step 0).
+    if (this.detached) throw new Error('the heat map of a detached world is sampled in the worker (requestField)');
+    return this.withUl(this.shadow.sampleField(box, cols, rows));
+  }
+
+  /** The field with the level followed now (the run's UL; the shadow stays at step 0). */
+  withUl(f) {
     const ul = Number(this.state()?.telemetry?.UL);
     return ul > 0 ? { ...f, ul } : f;
   }
 
+  /** `sampleField` of the first run's world in the worker (a promise; see `SimWorker.requestField`). */
+  requestField(box, cols, rows) {
+    return this.host.requestField(box, cols, rows).then((f) => this.withUl(f));
+  }
+
   motionPaths() {
+    // A static world (the worker steps no other): nothing moves; an obstacle given a motion while the run plays draws no path.
+    if (this.detached) return (this.world.scenario.obstacles ?? []).map(() => null);
     return this.shadow.motionPaths();
   }
 
   obstacleAt(i, step) {
+    // The world is static: as the mirror has it (live edits included).
+    if (this.detached) return this.obstacleNow(i);
     return this.shadow.obstacleAt(i, step);
   }
 
   obstaclesAt(step) {
+    if (this.detached) return this.obstaclesNow();
     return this.shadow.obstaclesAt(step);
   }
 
   goalAt(step) {
+    if (this.detached) return [...this.world.scenario.goal];
     return this.shadow.goalAt(step);
   }
 
@@ -358,16 +552,20 @@ export class RemoteSim {
   /**
    * Calls `method` on the shadow (which throws on a refusal) and then on the
    * worker's run; a shared shadow that took this edit from another run's
-   * call already is not called again.
+   * call already is not called again. A detached run's world takes the edit
+   * (`applyCall`, once for all the runs) and the worker validates it: a
+   * refusal comes later (`SimWorker.onRefused`).
    */
   call(method, ...args) {
     const n = this.calls + 1;
     let r;
     if (n > this.world.applied) {
-      r = this.shadow[method](...args);
+      if (this.detached) this.world.scenario = applyCall(this.world.scenario, method, args);
+      else r = this.shadow[method](...args);
       this.world.applied = n;
     }
     this.calls = n;
+    this.host.calls += 1;
     this.host.post({ kind: 'call', run: this.k, method, args });
     return r;
   }
@@ -399,7 +597,7 @@ export class RemoteSim {
   }
 
   reset() {
-    this.shadow.reset();
+    this.shadow?.reset();
   }
 
   /** Frees the shadow (a shared one when its last run goes). */
@@ -414,17 +612,19 @@ export class RemoteSim {
   /**
    * A Simulation of this run's world on the page's thread (the worker
    * failed): its own shadow (the shared one is its first run's, of that
-   * run's algorithm and parameters), or, for a run that shared another's, a
-   * new Simulation of the shadow's world (edits included) for its
-   * algorithm. Call on the first run first.
+   * run's algorithm and parameters), or, for a run that shared another's or
+   * is detached, a new Simulation of the world (edits included) for its
+   * algorithm (which throws if the world is one the worker had not yet
+   * confirmed and the module refuses). Call on the first run first.
    */
   takeShadow(mod) {
     this.world.refs -= 1;
-    if (!this.borrowed && !this.world.taken) {
+    if (!this.detached && !this.borrowed && !this.world.taken) {
       this.world.taken = true;
       return this.shadow;
     }
     const mu = this.algorithmName === 'munav' || this.algorithmName === 'munav-paper';
-    return new mod.Simulation(this.shadow.scenario(), this.algorithmName, mu ? this.spec.params : undefined);
+    const scenario = this.detached ? this.world.scenario : this.shadow.scenario();
+    return new mod.Simulation(scenario, this.algorithmName, mu ? this.spec.params : undefined);
   }
 }

@@ -28,6 +28,7 @@
 // time (what the speed readout shows beside the requested speed).
 
 import { isDynamicScenario } from './geometry.js';
+import { heavyCells, DETACH_CELLS } from './remotesim.js';
 
 /** The controller's states. */
 export const Phase = Object.freeze({
@@ -104,9 +105,18 @@ const MAX_FRAME_GAP_S = 0.25;
  * so `params` are checked as for the scenario itself: a refusal throws).
  */
 export function channelsOf(mod, scenario, algorithm, params) {
+  return probeOf(mod, scenario, algorithm, params).names;
+}
+
+/**
+ * `channelsOf`'s probe: the channel names and, with `resolved`, the
+ * scenario with its defaults filled in (`Simulation.scenario()`, without
+ * the obstacles and events).
+ */
+export function probeOf(mod, scenario, algorithm, params, resolved = false) {
   const probe = new mod.Simulation({ ...scenario, obstacles: [], events: [] }, algorithm, params);
   try {
-    return Array.from(probe.channels());
+    return { names: Array.from(probe.channels()), resolved: resolved ? probe.scenario() : null };
   } finally {
     probe.free();
   }
@@ -162,6 +172,18 @@ export class Runner {
     this.held = false;
     /** Called when an update from the worker was taken (before any phase change it brings): the page may draw ahead. */
     this.onRemote = () => {};
+    /**
+     * Worlds of at least this many grid cells (remotesim.js `heavyCells`)
+     * are detached when stepped in the worker: no Simulation of them on the
+     * page's thread; the worker validates their edits.
+     */
+    this.detachCells = DETACH_CELLS;
+    /** Whether the current runs are detached. */
+    this.detached = false;
+    /** The worker refused the detached world or an edit of it (its one line; 'load' or 'edit'): the owner puts back the last one confirmed. */
+    this.onRefused = () => {};
+    /** The worker confirmed every load and edit of the detached world so far. */
+    this.onConfirmed = () => {};
   }
 
   /**
@@ -195,6 +217,12 @@ export class Runner {
   useWorker(host) {
     this.host = host;
     host.onData = () => this.remoteData();
+    host.onRefused = (message, what) => {
+      if (this.remote && this.detached) this.onRefused(message, what);
+    };
+    host.onConfirmed = () => {
+      if (this.remote && this.detached) this.onConfirmed();
+    };
   }
 
   /** An update from the worker was taken: outside a running phase the page shows it now. */
@@ -221,8 +249,23 @@ export class Runner {
   fallBack() {
     const playing = this.phase === Phase.RUNNING;
     this.remote = false;
-    // The first run takes the (shared) shadow; a run that shared it gets a Simulation of its own.
-    for (const run of this.runs) run.sim = run.sim.takeShadow(this.mod);
+    const detached = this.detached;
+    this.detached = false;
+    // The first run takes the (shared) shadow; a run that shared it, or a detached one, gets a Simulation of its own.
+    const built = [];
+    try {
+      for (const run of this.runs) built.push(run.sim.takeShadow(this.mod));
+    } catch (err) {
+      // A detached world's edit the worker had not yet validated, refused here: no runs (the owner puts the last world back).
+      for (const sim of built) sim.free();
+      this.runs = [];
+      this.restart();
+      if (detached) this.onRefused(err?.message ?? String(err), 'edit');
+      return;
+    }
+    this.runs.forEach((run, k) => {
+      run.sim = built[k];
+    });
     this.restart();
     if (playing) this.play();
   }
@@ -281,14 +324,21 @@ export class Runner {
     const ready = (prebuilt?.sims ?? []).slice();
     const usable = (k, algorithm) => prebuilt && prebuilt.algorithms[k] === algorithm && prebuilt.params === params && ready[k];
     // In the worker: one Simulation of the world on the page's thread, the first run's, shared by
-    // every run as its shadow (a 4000 × 4000 map costs most of a second to build, per Simulation).
+    // every run as its shadow (a 4000 × 4000 map costs most of a second to build, per Simulation);
+    // a detached world none (the worker builds and validates it).
     const remote = this.willStepRemotely(scenario);
+    const detached = this.detaches(scenario);
+    let resolved = null;
     try {
       for (const [k, algorithm] of algorithms.entries()) {
         const mu = algorithm === 'munav' || algorithm === 'munav-paper';
         const p = mu ? params : undefined;
         let sim = null;
-        if (k === 0 || !remote) {
+        if (detached) {
+          const probe = probeOf(this.mod, scenario, algorithm, p, k === 0);
+          names[k] = probe.names;
+          if (k === 0) resolved = probe.resolved;
+        } else if (k === 0 || !remote) {
           sim = usable(k, algorithm) ? ready[k] : new this.mod.Simulation(scenario, algorithm, p);
           if (sim === ready[k]) ready[k] = null;
         } else {
@@ -310,8 +360,9 @@ export class Runner {
     this.remote = remote;
     // Back on the page's thread: the worker drops its runs (they may still be playing).
     if (wasRemote && !this.remote) this.host.load([], []);
+    this.detached = detached;
     if (this.remote) {
-      const sims = this.host.load(specs, [fresh[0].sim], names);
+      const sims = this.host.load(specs, detached ? [] : [fresh[0].sim], names, { detached: detached ? { resolved } : null });
       fresh.forEach((r, k) => {
         r.sim = sims[k];
       });
@@ -329,10 +380,31 @@ export class Runner {
     return Boolean(this.host && !this.host.failed && !isDynamicScenario(scenario));
   }
 
+  /**
+   * Whether the runs of `scenario` would be detached: stepped in the worker
+   * with no Simulation of it on the page's thread (a world of `detachCells`
+   * grid cells or more). Its edits and its load are then validated by the
+   * worker, asynchronously (`onRefused`), and its heat map sampled there.
+   */
+  detaches(scenario) {
+    return this.willStepRemotely(scenario) && heavyCells(scenario) >= this.detachCells;
+  }
+
+  /** How many Simulations of `scenario` the runs of `count` algorithms build on the page's thread (`load`). */
+  pageSimulations(scenario, count) {
+    if (this.detaches(scenario)) return 0;
+    return this.willStepRemotely(scenario) ? Math.min(1, count) : count;
+  }
+
   /** Frees every Simulation (call when the owner goes away). */
   freeRuns() {
     for (const run of this.runs) run.sim.free();
     this.runs = [];
+  }
+
+  /** Whether the first run is detached and the worker has not yet posted its step 0 (its world is being built there). */
+  pending() {
+    return Boolean(this.remote && this.detached && this.runs[0]?.sim.pending?.());
   }
 
   /** Enters `phase`; tells the owner when it changed, or always with `force` (a single step). */

@@ -12,16 +12,22 @@
 //
 // Messages in (each with `gen`, the page's count of world changes; updates
 // carry the gen of the last one taken, so the page drops stale ones):
-//   {kind: 'load', gen, runs: [{scenario, algorithm, params}]}   new runs (at step 0)
+//   {kind: 'load', gen, runs: [{scenario, algorithm, params}], initial}   new runs (at step 0); `initial`: the page has
+//                                                                   no shadow of them (remotesim.js, detached), so step 0
+//                                                                   is posted at once, after each reset and edit too
 //   {kind: 'reset', gen}                                            every run back to step 0
 //   {kind: 'play', sps}  {kind: 'pace', sps}  {kind: 'pause'}       run at sps steps/s (Infinity: as fast as it can)
 //   {kind: 'step'}                                                  one step of every run, then paused
 //   {kind: 'call', run, method, args}                               an edit of one run (setStart, setGoal, setObstacles, setObstacle, moveObstacle)
 //   {kind: 'push', run, to: [x, y]}                                 carry run's robot towards `to` (swept)
 //   {kind: 'ack'}                                                   the page took the last update
+//   {kind: 'field', id, box, cols, rows}                            the first run's sampleField (the heat map)
 //   {kind: 'module', module}                                        first: the page's compiled core module to instantiate (wasm.js
 //                                                                   `sharedModule`); without it the worker loads munav_bg.wasm itself
-// Out: {kind: 'ready'}, {kind: 'update', gen, runs: [...], steps: [...] (per run, since the last), ms (spent stepping since the last)}, {kind: 'error', gen, message} (a message it could not take),
+// Out: {kind: 'ready'}, {kind: 'update', gen, calls (edits taken since the load), runs: [...], steps: [...] (per run, since the last), ms (spent stepping since the last)},
+// {kind: 'error', gen, message} (a message it could not take), {kind: 'field', id, field | message},
+// {kind: 'refused', gen, what: 'load' | 'edit', message} (a load or an edit the module refused: the runs then take nothing but
+// the next load, posting nothing, since the page's world is no longer theirs),
 // {kind: 'fatal', message} (the module did not load: the worker takes nothing).
 
 import init, * as munav from './pkg/munav.js';
@@ -51,6 +57,12 @@ let stepped = [];
 let dirty = false;
 /** Real time (ms) spent in the wasm steps since the last update. */
 let busyMs = 0;
+/** Whether step 0 is posted after a load, a reset or an edit (the page has no shadow: 'load' `initial`). */
+let initial = false;
+/** Edits taken since the last load (updates carry it: the page knows which of its edits they include). */
+let calls = 0;
+/** Whether a load or an edit was refused since the last load (everything but a load, an ack and a field is then dropped). */
+let refused = false;
 let scheduled = false;
 let timer = 0;
 
@@ -97,7 +109,7 @@ function stepAll(n) {
 function post() {
   const out = runs.map((r) => updateOf(r, mod));
   const transfer = out.flatMap(transfersOf);
-  self.postMessage({ kind: 'update', gen, runs: out, steps: stepped, ms: busyMs, playing }, transfer);
+  self.postMessage({ kind: 'update', gen, calls, runs: out, steps: stepped, ms: busyMs, playing }, transfer);
   stepped = runs.map(() => 0);
   busyMs = 0;
   inFlight = true;
@@ -144,16 +156,46 @@ function loop() {
   }
 }
 
+/** The page's world is not the runs' any more: say why, and take nothing but the next load. */
+function refuse(err, what) {
+  refused = true;
+  playing = false;
+  dirty = false;
+  self.postMessage({ kind: 'refused', gen, what, message: String(err?.message ?? err) });
+}
+
+/** The first run's heat map (`sampleField`), its values sent as a transferred copy. */
+function field(msg) {
+  try {
+    if (!runs.length || refused) throw new Error('no world to sample');
+    const f = runs[0].sim.sampleField(msg.box, msg.cols, msg.rows);
+    const values = new Float64Array(f.values);
+    self.postMessage({ kind: 'field', id: msg.id, field: { ...f, values } }, [values.buffer]);
+  } catch (err) {
+    self.postMessage({ kind: 'field', id: msg.id, message: String(err?.message ?? err) });
+  }
+}
+
 function handle(msg) {
+  if (refused && msg.kind !== 'load' && msg.kind !== 'ack' && msg.kind !== 'field') return;
   switch (msg.kind) {
     case 'load': {
       freeRuns();
       gen = msg.gen;
-      runs = msg.runs.map((r) => {
-        const sim = new munav.Simulation(r.scenario, r.algorithm, r.params);
-        return { sim, names: Array.from(sim.channels()), sentLen: 0, sentStride: 0 };
-      });
+      initial = Boolean(msg.initial);
+      calls = 0;
+      refused = false;
       playing = false;
+      try {
+        for (const r of msg.runs) {
+          const sim = new munav.Simulation(r.scenario, r.algorithm, r.params);
+          runs.push({ sim, names: Array.from(sim.channels()), sentLen: 0, sentStride: 0 });
+        }
+      } catch (err) {
+        freeRuns();
+        refuse(err, 'load');
+        break;
+      }
       fresh();
       break;
     }
@@ -164,7 +206,11 @@ function handle(msg) {
       fresh();
       // Nothing to post: the page shows its shadows at step 0 until the first update of the new run
       // (posting one would only delay the first steps, and take the one slot an update has in flight).
-      dirty = false;
+      // Without shadows (`initial`) step 0 goes at once: it is the page's only answer.
+      dirty = initial;
+      break;
+    case 'field':
+      field(msg);
       break;
     case 'play':
     case 'pace':
@@ -186,7 +232,14 @@ function handle(msg) {
       break;
     case 'call':
       // An edit the page's shadow accepted (remotesim.js): the same call on the same run.
-      runs[msg.run]?.sim[msg.method](...msg.args);
+      // Without shadows this is where it is validated: a refusal leaves the runs as they were.
+      calls += 1;
+      try {
+        runs[msg.run]?.sim[msg.method](...msg.args);
+      } catch (err) {
+        refuse(err, 'edit');
+        break;
+      }
       dirty = true;
       break;
     case 'push': {

@@ -67,6 +67,8 @@ export function createState(mod) {
     focusBeforeHelp: null,
     /** Counts the worlds put in place by `replaceWorld` (a map still loading gives way to one chosen after it). */
     worldEpoch: 0,
+    /** The last world the runs accepted ({scenario, preset, undo: the undo stack's length}): put back when a detached world's worker refuses (`worldRefused`). */
+    accepted: null,
   };
 }
 
@@ -113,8 +115,9 @@ export async function buildSimulations(app, scenario, before) {
   const list = algorithms(app);
   const params = app.state.params;
   const sims = [];
-  // Runs stepped in the worker share one Simulation on the page's thread (runner.js `load`): only the first is made.
-  const n = app.runner.willStepRemotely(scenario) ? 1 : list.length;
+  // Runs stepped in the worker share one Simulation on the page's thread (runner.js `load`): only the first is made;
+  // a detached world none.
+  const n = app.runner.pageSimulations(scenario, list.length);
   try {
     for (const [k, algorithm] of list.slice(0, n).entries()) {
       if ((await before(k, n)) === false) {
@@ -155,6 +158,8 @@ export function afterRebuild(app) {
   updateReadouts(app);
   updateButtons(app);
   publishMarkers(app);
+  // Runs with a Simulation on the page validated the world already; a detached one's worker confirms it later.
+  if (!app.runner.detached) worldConfirmed(app);
   state.dirty = true;
 }
 
@@ -203,7 +208,9 @@ export function editWorld(app, patch, apply, { quiet = false, note = '', refused
  */
 export function replaceWorld(app, scenario, { fit = false, keepHistory = false, source = 'scenario', keepMessage = false, checked = false, prebuilt = null } = {}) {
   const { state } = app;
-  const problems = checked ? [] : scenarioProblems(app.mod, scenario);
+  // A detached world (runner.js `detaches`: too large to build on the page's thread) is validated by
+  // the worker that builds it; a refusal puts the last world back (`worldRefused`).
+  const problems = checked || app.runner.detaches(scenario) ? [] : scenarioProblems(app.mod, scenario);
   if (problems.length) {
     for (const sim of prebuilt?.sims ?? []) sim.free();
     showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`);
@@ -252,6 +259,19 @@ export function fitView(app) {
   app.state.dirty = true;
 }
 
+/** A number for each obstacle list (by identity) the heat map was sampled for. */
+const listIds = new WeakMap();
+let lastListId = 0;
+function listId(list) {
+  if (!list || typeof list !== 'object') return 0;
+  let id = listIds.get(list);
+  if (!id) {
+    id = ++lastListId;
+    listIds.set(list, id);
+  }
+  return id;
+}
+
 /** Samples U for the heat map when the obstacles or ρmax changed. */
 export function refreshField(app) {
   const { state } = app;
@@ -260,7 +280,9 @@ export function refreshField(app) {
   if (!run || !state.overlays.heat) return;
   // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
   if (app.editor?.liveDragging()) return;
-  const key = JSON.stringify([state.scenario.obstacles, state.scenario.bounds, state.params.rho_max, state.scenario.sensor]);
+  // The obstacle list by identity (lists are replaced, never changed in place): a string of a large map's
+  // list costs tens of ms at every edit, moving the start included.
+  const key = `${listId(state.scenario.obstacles)} ${JSON.stringify([state.scenario.bounds, state.params.rho_max, state.scenario.sensor])}`;
   if (key === state.fieldKey) return;
   state.fieldKey = key;
   const box = sceneBox(state.scenario);
@@ -268,6 +290,26 @@ export function refreshField(app) {
   const h = box.max[1] - box.min[1];
   const cols = Math.max(8, Math.round(w >= h ? FIELD_CELLS : (FIELD_CELLS * w) / h));
   const rows = Math.max(8, Math.round(h >= w ? FIELD_CELLS : (FIELD_CELLS * h) / w));
+  if (run.sim.detached) {
+    // Sampled by the worker (the page has no Simulation of this world): drawn when it comes, if still
+    // the one wanted; meanwhile the last one stays, unless it was of another arena.
+    const shown = app.renderer.field?.box;
+    if (!shown || JSON.stringify([shown.min, shown.max]) !== JSON.stringify([box.min, box.max])) app.renderer.setField(null);
+    run.sim.requestField({ min: box.min, max: box.max }, cols, rows).then(
+      (field) => {
+        if (state.fieldKey !== key || app.runner.runs[0] !== run) return;
+        app.renderer.setField(field, box);
+        state.dirty = true;
+      },
+      (err) => {
+        if (state.fieldKey !== key || app.runner.runs[0] !== run) return;
+        app.renderer.setField(null);
+        state.dirty = true;
+        showMessage(app, `Heat map unavailable: ${errorMessage(err)}`);
+      },
+    );
+    return;
+  }
   try {
     const field = run.sim.sampleField({ min: box.min, max: box.max }, cols, rows);
     app.renderer.setField(field, box);
@@ -275,6 +317,41 @@ export function refreshField(app) {
     app.renderer.setField(null);
     showMessage(app, `Heat map unavailable: ${errorMessage(err)}`);
   }
+}
+
+/**
+ * The worker confirmed the detached world as the page has it now (every
+ * load and edit sent so far): the world a later refusal puts back.
+ */
+export function worldConfirmed(app) {
+  const { state } = app;
+  state.accepted = { scenario: state.scenario, preset: state.preset, undo: app.editor?.undoStack.length ?? 0 };
+}
+
+/**
+ * The worker refused the detached world or an edit of it (runner.js
+ * `onRefused`): the last world it confirmed is put back (the edits made
+ * since, built on the refused one, go too, with their undo steps), and the
+ * refusal is shown.
+ */
+export function worldRefused(app, message, what = 'edit') {
+  const { state } = app;
+  const back = state.accepted;
+  const refused = what === 'load' ? `Refused the world: ${message}.` : `Edit refused: ${message}.`;
+  if (!back || back.scenario === state.scenario) {
+    showMessage(app, refused);
+    return;
+  }
+  state.accepted = null;
+  const editor = app.editor;
+  if (editor && editor.undoStack.length > back.undo) {
+    editor.undoStack.length = back.undo;
+    editor.redoStack.length = 0;
+  }
+  replaceWorld(app, back.scenario, { keepHistory: true, checked: true, source: 'the world' });
+  state.preset = back.preset;
+  app.hooks.presetChanged();
+  showMessage(app, `${refused} The world is back as it was.`);
 }
 
 /** Start, goal and the view on the canvas's data attributes, for tests and assistive tools. */

@@ -242,8 +242,11 @@ test('a 4000 × 4000 map loads without freezing the page: decoded in a worker, i
   const { seen, frames } = await page.evaluate(() => ({ seen: window.seen, frames: window.frames }));
   const at = (re) => seen.find(([, text]) => re.test(text));
   const reading = at(/^Reading big\.pgm \(16\.0 MB\)…$/);
-  const building = at(/^Building the world of big\.pgm \(4000 × 4000 cells\)…$/);
-  assert.ok(reading && building && at(/^Drawing big\.pgm/), `the load says what it is doing: ${seen.map((s) => s[1]).join(' | ')}`);
+  // Decoded, the map is drawn; its world is built in the simulation worker, not on the page's thread
+  // (remotesim.js, detached: no "Building the world" step on the page).
+  const building = at(/^Drawing big\.pgm \(4000 × 4000 cells\)…$/);
+  assert.ok(reading && building, `the load says what it is doing: ${seen.map((s) => s[1]).join(' | ')}`);
+  assert.ok(!at(/^Building the world/), 'nothing built on the page');
   assert.equal(reading[2], 'map', 'body[data-loading] while it loads');
   assert.equal(await page.evaluate(() => document.body.dataset.loading ?? null), null, 'and not after');
   // While the worker decodes the map, the page goes on drawing frames

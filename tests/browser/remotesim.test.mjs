@@ -4,7 +4,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { SimWorker } from '../../www/remotesim.js';
+import { SimWorker, heavyCells, applyCall, DETACH_CELLS } from '../../www/remotesim.js';
 import { updateOf } from '../../www/simupdate.js';
 import { Runner, Phase } from '../../www/runner.js';
 
@@ -33,7 +33,7 @@ class FakeHost extends SimWorker {
   /** Steps the Simulation of each run `workers[k]` ({sim, names, sentLen, sentStride}, as in sim-worker.js) n times and feeds the update. */
   feed(workers, n) {
     const steps = workers.map((w) => w.sim.step(n));
-    this.take({ kind: 'update', gen: this.gen, runs: workers.map((w) => updateOf(w, mod)), steps, ms: 0 });
+    this.take({ kind: 'update', gen: this.gen, calls: this.calls, runs: workers.map((w) => updateOf(w, mod)), steps, ms: 0 });
   }
 }
 
@@ -260,6 +260,126 @@ test('runs stepped in the worker share one shadow: one Simulation of the world o
   const runner = new Runner(mod);
   runner.useWorker(new FakeHost());
   assert.throws(() => runner.load(mod.preset('blocks', {}), ['bug2-left', 'munav'], { ...mod.munavDefaults(), rho_max: -1 }), /rho_max/);
+});
+
+test('a detached world: no Simulation of it on the page; step 0 made from the scenario until the worker posts its own; edits to the page copy and every run; refusals, confirmations and the fallback', () => {
+  const all = ['munav', 'bug2-left', 'apf', 'tangent-bug', 'wall-right'];
+  const worlds = [
+    mod.preset('blocks', {}),
+    // Ended at step 0: the start within the goal's tolerance (the scenario's own, and the default).
+    { version: 1, start: [1, 1], goal: [1.4, 1], goal_tolerance: 0.5, obstacles: [{ type: 'circle', center: [3, 3], radius: 0.5 }] },
+    { version: 1, start: [1, 1], goal: [1.05, 1], obstacles: [{ type: 'circle', center: [3, 3], radius: 0.5 }] },
+    // An obstacle in range at the start: the worker's step 0 has it, the made-up one not yet.
+    { version: 1, start: [1, 1], goal: [5, 1], obstacles: [{ type: 'circle', center: [1.6, 1.2], radius: 0.3 }] },
+  ];
+  const params = { ...mod.munavDefaults(), rho_max: 1.5 };
+  const own = (scenario, a) => new mod.Simulation(scenario, a, a.startsWith('munav') ? params : undefined);
+  // The made-up step 0: nothing sensed yet; the heading and the goal bearing (robot frame) from JavaScript's
+  // trigonometry, the core's own to within a few ulps.
+  const round = (v) => Math.round(v * 1e12) / 1e12 + 0;
+  const unsensed = (z) => ({
+    ...z,
+    state: { ...z.state, obstacle: null, heading: round(z.state.heading), goal_bearing: z.state.goal_bearing.map(round) },
+    outcome: { ...z.outcome, min_clearance: Infinity },
+  });
+  const madeUp = (z) => ({ ...z, state: { ...z.state, heading: round(z.state.heading), goal_bearing: z.state.goal_bearing.map(round) } });
+  for (const scenario of worlds) {
+    const { mod: counted, made } = countingModule();
+    const runner = new Runner(counted);
+    const host = new FakeHost();
+    runner.useWorker(host);
+    runner.detachCells = 0;
+    let confirmed = 0;
+    let refused = null;
+    runner.onConfirmed = () => (confirmed += 1);
+    runner.onRefused = (message, what) => (refused = { message, what });
+    runner.load(scenario, all, params);
+    assert.equal(runner.detached, true);
+    assert.equal(made.full, 0, 'no Simulation of the world on the page');
+    assert.equal(host.posted.find((m) => m.kind === 'load').initial, true, 'the worker is asked for step 0 at once');
+    for (const run of runner.runs) {
+      const real = own(scenario, run.algorithm);
+      assert.equal(run.sim.pending(), true);
+      assert.deepStrictEqual(madeUp(stepZero(run.sim)), unsensed(stepZero(real)), `${run.algorithm}: its step 0 made from the scenario`);
+      real.free();
+    }
+    // The worker's step 0 (its runs built): every answer is a Simulation's, and the world is confirmed.
+    const workers = all.map((a) => {
+      const sim = own(scenario, a);
+      return { sim, names: Array.from(sim.channels()), sentLen: 0, sentStride: 0 };
+    });
+    host.feed(workers, 0);
+    assert.equal(confirmed, 1);
+    for (const [k, run] of runner.runs.entries()) {
+      assert.equal(run.sim.pending(), false);
+      assert.deepStrictEqual(stepZero(run.sim), stepZero(workers[k].sim), `${run.algorithm}: the worker's step 0`);
+    }
+    // An edit: the page's copy takes it once, every run's worker gets it; nothing is validated on the page.
+    const goal = [scenario.goal[0] + 0.5, scenario.goal[1] + 0.25];
+    runner.editWorld((sim) => sim.setGoal(goal), () => {});
+    assert.equal(host.posted.filter((m) => m.kind === 'call').length, all.length, 'one call per run');
+    const edited = { ...scenario, goal };
+    for (const run of runner.runs) {
+      assert.deepStrictEqual(run.sim.scenario().goal, goal);
+      const real = own(edited, run.algorithm);
+      assert.deepStrictEqual(madeUp(stepZero(run.sim)), unsensed(stepZero(real)), `${run.algorithm}: step 0 after the edit`);
+      real.free();
+    }
+    // An update from before the worker took the calls confirms nothing; one after them does.
+    host.take({ kind: 'update', gen: host.gen, calls: 0, runs: workers.map((w) => updateOf(w, mod)), steps: all.map(() => 0), ms: 0 });
+    assert.equal(confirmed, 1);
+    for (const w of workers) w.sim.setGoal(goal);
+    host.feed(workers, 0);
+    assert.equal(confirmed, 2);
+    // A refusal reaches the owner; one of a world loaded again since is stale.
+    host.take({ kind: 'refused', gen: host.gen, what: 'edit', message: 'goal: inside obstacle 0' });
+    assert.deepStrictEqual(refused, { message: 'goal: inside obstacle 0', what: 'edit' });
+    refused = null;
+    host.take({ kind: 'refused', gen: host.loadGen - 1, what: 'load', message: 'old' });
+    assert.equal(refused, null, 'a stale refusal is dropped');
+    // The worker fails: every run gets a Simulation of the edited world on the page.
+    host.take({ kind: 'fatal', message: 'gone' });
+    assert.equal(runner.remote, false);
+    assert.equal(runner.detached, false);
+    assert.equal(made.full, all.length);
+    for (const run of runner.runs) assert.deepStrictEqual(run.sim.scenario().goal, goal);
+    runner.freeRuns();
+    for (const w of workers) w.sim.free();
+  }
+});
+
+test('which worlds are detached: their grids\' cells (or a very long obstacle list); the page copy follows every edit as a Simulation does', () => {
+  const grid = (w, h) => ({ type: 'grid', origin: [0, 0], resolution: 0.1, width: w, height: h, cells: '' });
+  assert.equal(heavyCells({ obstacles: [grid(512, 512), { type: 'rect', min: [0, 0], max: [1, 1] }] }), 512 * 512);
+  assert.ok(heavyCells({ obstacles: [grid(512, 512)] }) >= DETACH_CELLS, 'a 512 × 512 map is detached');
+  assert.ok(heavyCells({ obstacles: [grid(256, 256)] }) < DETACH_CELLS, 'a 256 × 256 map is not');
+  assert.equal(heavyCells({ obstacles: [grid(-3, 5), null] }), 0);
+  assert.ok(heavyCells({ obstacles: Array.from({ length: 5000 }, () => ({ type: 'circle', center: [0, 0], radius: 1 })) }) >= DETACH_CELLS);
+  // applyCall against the module's setters, on a world with a moving obstacle (its waypoints move with it).
+  const scenario = {
+    version: 1, start: [0, 0], goal: [9, 0],
+    obstacles: [
+      { type: 'rect', min: [3, -1], max: [4, 1] },
+      { type: 'circle', center: [6, 3], radius: 0.5, motion: { type: 'waypoints', points: [[6, 3], [6, 5]], speed: 0.2 } },
+      { type: 'polygon', points: [[1, 3], [2, 3], [1.5, 4]] },
+    ],
+  };
+  const sim = new mod.Simulation(scenario, 'munav');
+  let copy = scenario;
+  const calls = [
+    ['setStart', [[0.5, 0.25]]], ['setGoal', [[8, 1]]], ['moveObstacle', [1, 0.5, -0.25]], ['moveObstacle', [2, -0.5, 0.5]],
+    ['setObstacle', [0, { type: 'rect', min: [3, -2], max: [4.5, 1] }]], ['moveObstacle', [0, 0.25, 0]],
+  ];
+  for (const [method, args] of calls) {
+    sim[method](...args);
+    copy = applyCall(copy, method, args);
+    const got = sim.scenario();
+    assert.deepStrictEqual([copy.start, copy.goal], [got.start, got.goal], method);
+    assert.deepStrictEqual(JSON.parse(JSON.stringify(copy.obstacles)), JSON.parse(JSON.stringify(got.obstacles)), method);
+  }
+  sim.setObstacles([]);
+  assert.deepStrictEqual(applyCall(copy, 'setObstacles', [[]]).obstacles, sim.scenario().obstacles);
+  sim.free();
 });
 
 test('a compiled module the worker cannot be sent (DataCloneError) leaves the worker to load its own: the SimWorker still starts', () => {

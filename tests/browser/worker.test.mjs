@@ -268,3 +268,112 @@ test("the worker's module does not load: the page steps the current runs on its 
   for (const e of errors) assert.match(e, /simulation worker: the worker could not load the module|404/);
   await context.close();
 });
+
+/** A 600 × 600 .pgm of rooms 40 cells wide with 8-cell doors (1 m cells: a world too large to build on the page's thread). */
+function roomsPgm(size = 600, room = 40) {
+  const head = Buffer.from(`P5\n${size} ${size}\n255\n`);
+  const px = Buffer.alloc(size * size, 254);
+  for (let y = 0; y < size; y++) {
+    for (let x = 0; x < size; x++) if (x % room < 3 || y % room < 3 || x >= size - 3 || y >= size - 3) px[y * size + x] = 0;
+  }
+  for (let y0 = 0; y0 < size; y0 += room) {
+    for (let x0 = 0; x0 < size; x0 += room) {
+      for (let k = 14; k < 22 && y0 + k < size && x0 + k < size; k++) {
+        for (let t = 0; t < 3; t++) {
+          px[(y0 + k) * size + x0 + t] = 254;
+          px[(y0 + t) * size + x0 + k] = 254;
+        }
+      }
+    }
+  }
+  return Buffer.concat([head, px]);
+}
+
+/** Loads the rooms map through the Load button's file input, with the page's Simulations counted (`window.built`: of a world with obstacles). */
+async function loadRooms(page) {
+  await page.evaluate(() => {
+    const app = window.munavBench;
+    const S = app.mod.Simulation;
+    window.built = 0;
+    const Simulation = new Proxy(S, {
+      construct(target, args) {
+        if (args[0]?.obstacles?.length) window.built += 1;
+        return new target(...args);
+      },
+    });
+    app.mod = { ...app.mod, Simulation };
+    app.runner.mod = app.mod;
+  });
+  await page.setInputFiles('[data-testid="load"]', { name: 'rooms600.pgm', mimeType: 'image/x-portable-graymap', buffer: roomsPgm() });
+  await page.waitForFunction(() => /Loaded rooms600\.pgm: 600 × 600 cells/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+}
+
+/** Places start and goal (world frame, m) as the editor does at the end of a drag. */
+function placeMarkers(page, start, goal) {
+  return page.evaluate(([s, g]) => {
+    const host = window.munavBench.editor.host;
+    return host.setMarker('start', s) && host.setMarker('goal', g);
+  }, [start, goal]);
+}
+
+test('a 600 × 600 map is built and validated in the worker alone: step 0 and the heat map from there, a drag of the start, a refused drag of the goal undone, the run as on the page thread', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench&worker=1');
+  await demoReady(page);
+  await loadRooms(page);
+  // The world is built in the worker: the page says so until the worker's step 0 and heat map come.
+  await page.waitForFunction(() => {
+    const app = window.munavBench;
+    return app.runner.detached && !app.runner.pending() && app.renderer.field !== null;
+  }, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => window.built), 0, 'no Simulation of the map on the page');
+  assert.match(await page.textContent(status), /ready — press Run/);
+  await placeMarkers(page, [20, 30], [60, 30]);
+  // The start dragged by the mouse within its room: taken, and confirmed by the worker.
+  const from = await toPage(page, await canvasPoint(page, 'start-px'));
+  const scale = Number(await page.getAttribute(world, 'data-scale'));
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(from[0] + (k * 4 * scale) / 5, from[1] + (k * 2 * scale) / 5);
+  await page.mouse.up();
+  const moved = await canvasPoint(page, 'start');
+  assert.ok(Math.abs(moved[0] - 24) < 0.5 && Math.abs(moved[1] - 28) < 0.5, `start dragged to ${moved}`);
+  await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario);
+  // The goal dragged onto a wall (x = 80…83 m): the worker refuses, the page puts the goal back and says why.
+  const goalPx = await toPage(page, await canvasPoint(page, 'goal-px'));
+  await page.mouse.move(goalPx[0], goalPx[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(goalPx[0] + (k * 21.5 * scale) / 5, goalPx[1]);
+  await page.mouse.up();
+  await page.waitForFunction(() => /^Edit refused: goal/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.match(await page.textContent('[data-testid="message"]'), /The world is back as it was/);
+  assert.deepEqual(await canvasPoint(page, 'goal'), [60, 30]);
+  await shot(page, 'worker-detached-refused');
+  // Undo takes back the drag of the start (the refused edit left no undo step).
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual(await canvasPoint(page, 'start'), [20, 30]);
+  await page.click('[data-testid="redo"]');
+  const start = await page.evaluate(() => window.munavBench.state.scenario.start);
+  await fullSpeed(page);
+  const end = await runToEnd(page, 120000);
+  assert.equal(end.status, 'reached');
+  assert.equal(await page.evaluate(() => window.built), 0, 'still none');
+  const out = await outcomes(page);
+  await shot(page, 'worker-detached-reached');
+  // The same world on the page's thread: the same run to the last digit.
+  const other = await openPage(env, 'index.html?bench&worker=0');
+  await demoReady(other.page);
+  await loadRooms(other.page);
+  assert.equal(await placeMarkers(other.page, start, [60, 30]), true);
+  await fullSpeed(other.page);
+  await runToEnd(other.page, 120000);
+  const there = await outcomes(other.page);
+  assert.equal(out.remote, true);
+  assert.equal(there.remote, false);
+  // (The last point is read from the worker's mirror only.)
+  const bare = (runs) => runs.map(({ last, ...r }) => r);
+  assert.deepEqual(bare(out.runs), bare(there.runs));
+  assert.deepEqual(errors, []);
+  assert.deepEqual(other.errors, []);
+  await other.context.close();
+  await context.close();
+});
