@@ -262,8 +262,12 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
         .saturating_mul(2)
         .saturating_add(header.height() as usize);
     check_image_data(bytes, raw)?;
+    let palette = palette_entries(bytes)?;
     let mut buf = vec![0; header.required_bytes_rgba8bpc()];
     let mut image = minipng::decode_png(bytes, &mut buf).map_err(png_error)?;
+    if let Some(entries) = palette {
+        check_indices(&image, entries)?;
+    }
     image.convert_to_rgba8bpc().map_err(png_error)?;
     let mut values = Vec::with_capacity(n);
     for px in image.pixels().chunks_exact(4).take(n) {
@@ -281,6 +285,67 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     })
 }
 
+/// The chunks of a PNG after its signature (type, data), up to `IEND` or
+/// the first truncated chunk (which the decoder reports).
+fn png_chunks(bytes: &[u8]) -> impl Iterator<Item = (&[u8], &[u8])> {
+    let mut at = 8_usize;
+    std::iter::from_fn(move || {
+        let head = bytes.get(at..at.saturating_add(8))?;
+        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        let body = bytes.get(at + 8..(at + 8).saturating_add(len))?;
+        at = at.saturating_add(12).saturating_add(len);
+        Some((&head[4..8], body))
+    })
+    .take_while(|(kind, _)| *kind != b"IEND")
+}
+
+/// The number of entries of an indexed-colour PNG's palette (`None` for
+/// another colour type). `minipng` reads a missing `PLTE` chunk, or a pixel
+/// past the palette's end, as opaque black: a picture of walls, refused
+/// as `every cell is occupied` far from the cause.
+///
+/// # Errors
+/// An indexed picture without a palette.
+fn palette_entries(bytes: &[u8]) -> Result<Option<usize>, ImportError> {
+    if bytes.get(12..16) != Some(b"IHDR") || bytes.get(25) != Some(&3) {
+        return Ok(None);
+    }
+    png_chunks(bytes)
+        .find(|(kind, _)| *kind == b"PLTE")
+        .map(|(_, body)| Some(body.len() / 3))
+        .ok_or_else(|| {
+            ImportError::new(
+                "image: PNG: an indexed-colour picture without its palette (no PLTE chunk)",
+            )
+        })
+}
+
+/// Refuses an indexed picture with a pixel past the palette's `entries`.
+///
+/// # Errors
+/// The first such pixel (column, row from the top) and its index.
+fn check_indices(image: &minipng::ImageData<'_>, entries: usize) -> Result<(), ImportError> {
+    let depth = image.bit_depth() as usize;
+    if depth > 8 || entries >= 1 << depth {
+        return Ok(());
+    }
+    let (width, row_bytes) = (image.width() as usize, image.bytes_per_row());
+    let rows = image.pixels().chunks(row_bytes.max(1));
+    for (r, row) in rows.take(image.height() as usize).enumerate() {
+        for c in 0..width {
+            let bit = c * depth;
+            let byte = row.get(bit / 8).copied().unwrap_or(0);
+            let index = usize::from(byte >> (8 - depth - bit % 8)) & ((1 << depth) - 1);
+            if index >= entries {
+                return Err(ImportError(format!(
+                    "image: PNG: pixel ({c}, {r}) is palette entry {index}, past the palette's {entries} entries"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Checks the zlib stream of a PNG's `IDAT` chunks with `miniz_oxide`'s
 /// inflater before `minipng` reads it: `minipng` 1.0.0 indexes out of
 /// bounds (a panic natively, a trap in wasm) on a stream whose Huffman code
@@ -296,18 +361,8 @@ fn check_image_data(bytes: &[u8], limit: usize) -> Result<(), ImportError> {
     use miniz_oxide::inflate::core::{DecompressorOxide, decompress, inflate_flags};
     // The chunks after the 8-byte signature: length, type, data, CRC.
     let mut data = Vec::new();
-    let mut at = 8_usize;
-    while let Some(head) = bytes.get(at..at.saturating_add(8)) {
-        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
-        let Some(body) = bytes.get(at + 8..(at + 8).saturating_add(len)) else {
-            break; // a truncated chunk: minipng reports it
-        };
-        match &head[4..8] {
-            b"IDAT" => data.extend_from_slice(body),
-            b"IEND" => break,
-            _ => {}
-        }
-        at = at.saturating_add(12).saturating_add(len);
+    for (_, body) in png_chunks(bytes).filter(|(kind, _)| *kind == b"IDAT") {
+        data.extend_from_slice(body);
     }
     let corrupt = |what: &str| ImportError(format!("image: PNG: corrupt image data ({what})"));
     let mut inflater = DecompressorOxide::new();
@@ -630,6 +685,71 @@ mod tests {
         ));
         let plain = random_png(png::ColorType::Grayscale, png::BitDepth::Eight, 1, 1);
         assert_eq!(decode(&bytes).unwrap(), decode(&plain).unwrap());
+    }
+
+    /// An indexed picture without a palette, or with a pixel past its
+    /// palette, is refused: `minipng` read both as opaque black (walls),
+    /// so `every cell is occupied` or a wall that is not in the picture.
+    #[test]
+    fn an_indexed_png_needs_a_palette_covering_its_pixels() {
+        let encode = |depth: png::BitDepth, palette: Option<Vec<u8>>, data: &[u8], w: u32| {
+            let mut out = Vec::new();
+            let mut encoder = png::Encoder::new(&mut out, w, 2);
+            encoder.set_color(png::ColorType::Indexed);
+            encoder.set_depth(depth);
+            if let Some(p) = palette {
+                encoder.set_palette(p);
+            }
+            let mut writer = encoder.write_header().unwrap();
+            writer.write_image_data(data).unwrap();
+            writer.finish().unwrap();
+            out
+        };
+        let black_white = vec![0, 0, 0, 255, 255, 255];
+        // 8 bits: 3 × 2 pixels, the last one index 2 of a 2-entry palette.
+        let ok = encode(
+            png::BitDepth::Eight,
+            Some(black_white.clone()),
+            &[0, 1, 1, 1, 1, 1],
+            3,
+        );
+        assert_eq!(decode(&ok).unwrap().values, [0, 255, 255, 255, 255, 255]);
+        let past = encode(
+            png::BitDepth::Eight,
+            Some(black_white.clone()),
+            &[0, 1, 1, 1, 1, 2],
+            3,
+        );
+        assert_eq!(
+            decode(&past).unwrap_err().to_string(),
+            "image: PNG: pixel (2, 1) is palette entry 2, past the palette's 2 entries"
+        );
+        // 2 bits: 5 pixels a row, packed; index 3 at column 4 of row 0.
+        let packed = encode(
+            png::BitDepth::Two,
+            Some(black_white.clone()),
+            &[0b0101_0101, 0b1100_0000, 0, 0],
+            5,
+        );
+        assert_eq!(
+            decode(&packed).unwrap_err().to_string(),
+            "image: PNG: pixel (4, 0) is palette entry 3, past the palette's 2 entries"
+        );
+        let full = encode(
+            png::BitDepth::Two,
+            Some([black_white.clone(), black_white].concat()),
+            &[0b0101_0101, 0b1100_0000, 0, 0],
+            5,
+        );
+        assert_eq!(decode(&full).unwrap().values[4], 255);
+        // Without a PLTE chunk (the encoder insists on one: cut it out).
+        let mut bytes = ok.clone();
+        let at = bytes.windows(4).position(|w| w == b"PLTE").unwrap() - 4;
+        bytes.drain(at..at + 12 + 6);
+        assert_eq!(
+            decode(&bytes).unwrap_err().to_string(),
+            "image: PNG: an indexed-colour picture without its palette (no PLTE chunk)"
+        );
     }
 
     #[test]
