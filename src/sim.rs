@@ -872,9 +872,18 @@ impl Simulation {
         let dt = self.scenario.dt;
         let mut v = math::rotate_by(self.turned, command);
         let mut speed = v.norm();
-        // A command with a non-finite component, or whose length overflows
-        // (scaled to `robot.speed`, which is finite, it becomes a zero
-        // vector), does not move the robot; one test of the length.
+        if speed > f64::MAX && v.x.is_finite() && v.y.is_finite() {
+            // A finite command whose length overflows (a component past
+            // about 1e154 m/s) is clipped to the speed limit like any
+            // other, through the same vector scaled by 2^-600 (exactly:
+            // the same direction, a finite length).
+            const TWO_TO_MINUS_600: f64 = f64::from_bits((1023 - 600) << 52);
+            let scaled = v * TWO_TO_MINUS_600;
+            v = scaled * (robot.speed / scaled.norm());
+            speed = v.norm();
+        }
+        // A command with a non-finite component does not move the robot;
+        // one test of the length.
         if speed > f64::MAX || speed.is_nan() {
             return Vector2::zeros();
         }

@@ -406,3 +406,45 @@ fn min_clearance_is_the_exact_minimum_over_the_path() -> TestResult {
     }
     Ok(())
 }
+
+/// A command is clipped to the speed limit whatever its length: one whose
+/// length overflows (components past about 1e154 m/s) moves the robot
+/// like a command of the same direction at the limit; before, it was a
+/// stop, as for a command with a NaN or an infinite component, which
+/// still does not move it. With and without a turn-rate limit.
+#[test]
+fn an_overflowing_command_is_clipped_like_any_other() -> TestResult {
+    for rate in [None, Some(2.0)] {
+        let mut s = scene([0.0, 0.0], [10.0, 0.0], vec![]);
+        s.robot.max_turn_rate = rate;
+        let run = |v: Vector2<f64>| -> Result<_, ScenarioError> {
+            let mut sim = Simulation::with_controller(&s, Constant(v))?;
+            // Not a multiple of 8 steps: a constant 45° command turns
+            // the robot round an octagon back to its start.
+            sim.run(37);
+            Ok((sim.position(), sim.heading()))
+        };
+        for (x, y) in [(1.0, 1.0), (1.0, -0.25), (0.3, 1.0), (1.0, 0.0)] {
+            let reference = run(Vector2::new(x, y))?;
+            assert!(reference.0.coords.norm() > 0.01, "{x}, {y}: {reference:?}");
+            for scale in [1e154, 1e200, 1e300, f64::MAX / 4.0] {
+                // The same moves but for the last bits of their rounding.
+                let huge = run(Vector2::new(x * scale, y * scale))?;
+                let off = (huge.0 - reference.0).norm() + (huge.1 - reference.1).abs();
+                assert!(
+                    off < 1e-9,
+                    "{x}, {y} × {scale:e}, rate {rate:?}: {huge:?}, {reference:?}"
+                );
+            }
+        }
+        for bad in [
+            Vector2::new(f64::NAN, 1.0),
+            Vector2::new(f64::INFINITY, 0.0),
+            Vector2::new(1.0, f64::NEG_INFINITY),
+        ] {
+            let (p, _) = run(bad)?;
+            assert_eq!([p.x, p.y], [0.0, 0.0], "{bad:?}");
+        }
+    }
+    Ok(())
+}
