@@ -873,3 +873,70 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
         "empty.scen\": no problems",
     );
 }
+
+/// A map file given where a scenario is read (`munav run`, `munav
+/// validate` of a file without a map extension) says what it is and which
+/// command reads it, instead of serde_json's `expected ident at line 1
+/// column 2` (a `.map`), `expected value` (YAML, `.scen`) or `not UTF-8
+/// text` (PNG, PGM); the command given works. A JSON scenario under a map's
+/// name still runs, and a map option given to `validate` with a scenario
+/// is refused rather than ignored.
+#[test]
+fn a_map_given_as_a_scenario_says_what_it_is() {
+    let dir = scratch("not-a-scenario");
+    for (file, what, kind) in [
+        ("rooms.map", "a MovingAI map", "movingai"),
+        ("rooms.png", "a PNG picture", "image"),
+        ("rooms.pgm", "a PGM picture", "image"),
+        ("rooms.yaml", "a ROS map YAML", "ros"),
+    ] {
+        let path = map(file);
+        let needle = format!("{what}, not a scenario (JSON): `munav import {path:?}` makes");
+        assert_refused(&munav(&["run", &path, "--algo", "munav"]), &needle);
+        // Without its extension.
+        let bare = dir.join(file.replace('.', "-"));
+        std::fs::copy(&path, &bare).unwrap();
+        let bare = bare.to_str().unwrap();
+        let needle = format!("`munav import --kind {kind} {bare:?}` makes");
+        assert_refused(&munav(&["run", bare, "--algo", "munav"]), &needle);
+        assert_refused(&munav(&["validate", bare]), &needle);
+        // The command works (a YAML's image is not beside the copy).
+        if kind != "ros" {
+            let o = munav(&["import", "--kind", kind, bare]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        }
+    }
+    assert_refused(
+        &munav(&["run", &map("rooms.scen"), "--algo", "munav"]),
+        "a MovingAI .scen file of problems on a map, not a scenario (JSON): `munav scen MAP",
+    );
+    // A scenario named like a map runs; map options on it are refused.
+    let scenario = dir.join("scenario.map");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#,
+    )
+    .unwrap();
+    let scenario = scenario.to_str().unwrap();
+    let o = munav(&["run", scenario, "--algo", "munav"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json = dir.join("s.json");
+    std::fs::copy(scenario, &json).unwrap();
+    let json = json.to_str().unwrap();
+    assert!(munav(&["validate", json]).status.success());
+    for option in [
+        &["--cell", "0.5"][..],
+        &["--invert"],
+        &["--threshold", "0.3"],
+    ] {
+        let mut args = vec!["validate", json];
+        args.extend_from_slice(option);
+        assert_refused(
+            &munav(&args),
+            &format!(
+                "{}: is for a map file, and {json:?} is read as a scenario",
+                option[0]
+            ),
+        );
+    }
+}

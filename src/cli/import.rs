@@ -283,5 +283,20 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         ));
     }
     let scenario: Scenario = super::run::read_scenario(&args.file)?;
+    // A map option on a scenario would be ignored: `ok` for a file the
+    // user meant as a map (a name without a map extension).
+    let o = &args.options;
+    let given = [
+        ("--cell", o.cell.is_some()),
+        ("--threshold", o.threshold != 0.5),
+        ("--invert", o.invert),
+        ("--unknown-free", o.unknown_free),
+    ];
+    if let Some((option, _)) = given.iter().find(|(_, given)| *given) {
+        return Err(Refused(format!(
+            "{option}: is for a map file, and {} is read as a scenario (JSON): give --kind for a map whose name has no .map, .yaml, .pgm or .png extension",
+            quoted(&args.file)
+        )));
+    }
     emit(&format!("ok: {} obstacles", scenario.obstacles.len()))
 }
