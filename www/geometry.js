@@ -160,16 +160,43 @@ export function rotate(v, theta) {
  * Marching squares: the line segments where a row-major grid of `cols`×`rows`
  * samples crosses `level`. Sample (i, j) sits at world point `at(i, j)`.
  * Returns a flat array [x0, y0, x1, y1, ...] of segment endpoints (m).
+ *
+ * With `rhoMax` (µNav's ρmax, m) the values are U(ρ) = (1/ρ − 1/ρmax)² of
+ * eq. (1) (`sampleField`): the crossing is found by interpolating the
+ * distances ρ (linear across a wall's face, where U is not: U's own
+ * interpolation put the line up to a third of a cell too far out), and an
+ * edge from a sample inside an obstacle (U = Infinity) is crossed ρ − ρ_L
+ * from its outer sample (without `rhoMax`: half-way). Interpolating U there
+ * gave NaN (∞ / ∞), which the canvas skips — so the next segment was drawn
+ * from the last point: straight dashed lines across a map whose walls are
+ * thinner than the field's cells.
  */
-export function contour(values, cols, rows, level, at) {
+export function contour(values, cols, rows, level, at, rhoMax = null) {
   const out = [];
+  const distance = (u) => (u > 0 ? 1 / (Math.sqrt(u) + 1 / rhoMax) : rhoMax);
+  const inner = rhoMax > 0 ? distance(level) : NaN;
   /** Appends the point where the edge from sample (i0, j0) to (i1, j1) crosses the level. */
   const cross = (i0, j0, i1, j1) => {
     const a = values[j0 * cols + i0];
     const b = values[j1 * cols + i1];
-    const t = a === b ? 0.5 : (level - a) / (b - a);
     const p = at(i0, j0);
     const q = at(i1, j1);
+    let t;
+    if (a === b) t = 0.5;
+    else if (Number.isFinite(a) && Number.isFinite(b)) {
+      // With ρmax, the distances are interpolated (linear across a wall's face, where U is steep).
+      if (inner > 0) {
+        const da = distance(a);
+        const db = distance(b);
+        t = da === db ? 0.5 : (inner - da) / (db - da);
+      } else t = (level - a) / (b - a);
+    } else {
+      // One end inside an obstacle; the other (below the level) is ρ from it.
+      const outer = Number.isFinite(a) ? a : b;
+      const length = Math.hypot(q[0] - p[0], q[1] - p[1]);
+      const u = inner > 0 && length > 0 ? Math.min(1, Math.max(0, (distance(outer) - inner) / length)) : 0.5;
+      t = Number.isFinite(a) ? u : 1 - u;
+    }
     out.push(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]));
   };
   /** Appends the crossing on edge `e` of cell (i, j): 0 bottom, 1 right, 2 top, 3 left. */

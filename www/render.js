@@ -323,11 +323,26 @@ export class Renderer {
     const { cx, cy, scale } = this.view;
     const ox = this.width / 2 - cx * scale;
     const oy = this.height / 2 + cy * scale;
-    for (let k = 0; k + 1 < s.length; k += 2) {
-      xy[k] = ox + s[k] * scale;
-      xy[k + 1] = oy - s[k + 1] * scale;
+    // Segments wholly off the canvas are left out: the canvas dashes a path before it clips it, so
+    // zoomed in on a large map the off-screen part of the line cost most of a stroke (150 ms a
+    // view change on a 1024 × 1024 map). Each segment is a path of its own (its dashes start
+    // at its first point): leaving others out changes no pixel.
+    const x1 = this.width + 2;
+    const y1 = this.height + 2;
+    let n = 0;
+    for (let k = 0; k + 3 < s.length; k += 4) {
+      const ax = ox + s[k] * scale;
+      const ay = oy - s[k + 1] * scale;
+      const bx = ox + s[k + 2] * scale;
+      const by = oy - s[k + 3] * scale;
+      if ((ax < -2 && bx < -2) || (ax > x1 && bx > x1) || (ay < -2 && by < -2) || (ay > y1 && by > y1)) continue;
+      xy[n] = ax;
+      xy[n + 1] = ay;
+      xy[n + 2] = bx;
+      xy[n + 3] = by;
+      n += 4;
     }
-    return xy;
+    return n === xy.length ? xy : xy.slice(0, n);
   }
 
   /** Whether the contour worker would take a line now: not busy, and rested after its last one. */
@@ -1095,7 +1110,7 @@ export class Renderer {
         const dx = (box.max[0] - box.min[0]) / cols;
         const dy = (box.max[1] - box.min[1]) / rows;
         const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
-        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at), seq: this.contourSeq };
+        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at, rhoMax), seq: this.contourSeq };
       }
     }
     if (this.contourDrawn === this.contourCache) return;

@@ -59,6 +59,31 @@ test('marching squares find a circle of the right radius', () => {
   assert.equal(contour(values, n, n, 100, at).length, 0, 'a level above the field has no line');
 });
 
+test('marching squares next to samples inside an obstacle (U = Infinity): no NaN, the crossing at the level\'s distance', () => {
+  // U(ρ) = (1/ρ − 1/ρmax)² around a square obstacle of half-side 0.3 at the origin, on a grid of 0.5 m
+  // cells: the samples nearest it are inside (Infinity), their neighbours outside the level's line.
+  const n = 21;
+  const rhoMax = 2;
+  const at = (i, j) => [-5 + 0.5 * i, -5 + 0.5 * j];
+  const rho = (x, y) => Math.hypot(Math.max(0, Math.abs(x) - 0.3), Math.max(0, Math.abs(y) - 0.3));
+  const values = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const d = rho(...at(i, j));
+    values[j * n + i] = d === 0 ? Infinity : d >= rhoMax ? 0 : (1 / d - 1 / rhoMax) ** 2;
+  }
+  const rhoL = 0.4;
+  const level = (1 / rhoL - 1 / rhoMax) ** 2;
+  const seg = contour(values, n, n, level, at, rhoMax);
+  assert.ok(seg.length >= 4 * 4, `${seg.length / 4} segments`);
+  assert.ok(seg.every(Number.isFinite), 'every endpoint is a number');
+  // On the four sides of the square (the corners' edges cut diagonally), at the level's distance.
+  for (let k = 0; k < seg.length; k += 2) {
+    assert.ok(Math.abs(rho(seg[k], seg[k + 1]) - rhoL) < 0.15, `(${seg[k]}, ${seg[k + 1]}) is ${rho(seg[k], seg[k + 1])} m from it`);
+  }
+  // Without ρmax: half-way along such an edge, still numbers.
+  assert.ok(contour(values, n, n, level, at).every(Number.isFinite));
+});
+
 test('the scene box is the arena, or the points with a margin', () => {
   const bounds = { min: [0, 0], max: [10, 5] };
   assert.deepEqual(sceneBox({ start: [1, 1], goal: [2, 2], obstacles: [], bounds }), bounds);
