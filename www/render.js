@@ -370,6 +370,8 @@ export class Renderer {
     this.view.cx = (box.min[0] + box.max[0]) / 2;
     this.view.cy = (box.min[1] + box.max[1]) / 2;
     this.view.scale = Math.max(1e-3, pad * Math.min(this.width / Math.max(w, 1e-6), this.height / Math.max(h, 1e-6)));
+    /** The scale the last fit chose (`zoomAt` zooms out to a quarter of it). */
+    this.fitScale = this.view.scale;
     this.viewChanged();
   }
 
@@ -395,7 +397,10 @@ export class Renderer {
   /** Zooms by `factor` keeping the world point under (px, py) fixed. */
   zoomAt(px, py, factor) {
     const before = this.toWorld(px, py);
-    this.view.scale = Math.min(5000, Math.max(2, this.view.scale * factor));
+    // Out to a quarter of the fitted scale (a 1 km map is fitted at about 1 px/m: a floor of
+    // 2 px/m made its first wheel step a jump, and the whole map out of the wheel's reach).
+    const least = Math.min(2, (this.fitScale ?? 2) / 4);
+    this.view.scale = Math.min(5000, Math.max(least, this.view.scale * factor));
     const after = this.toWorld(px, py);
     this.view.cx += before[0] - after[0];
     this.view.cy += before[1] - after[1];

@@ -207,6 +207,31 @@ test('wheel and pinch zoom the view', async () => {
   await context.close();
 });
 
+test('the wheel zooms a 1 km world smoothly both ways, out to the whole world and beyond', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await page.evaluate(async () => {
+    const st = await import('./state.js');
+    const sc = { version: 1, start: [50, 50], goal: [950, 950], bounds: { min: [0, 0], max: [1000, 1000] }, obstacles: [{ type: 'rect', min: [400, 400], max: [600, 600] }] };
+    st.replaceWorld(window.munavBench, sc, { fit: true });
+  });
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const s0 = Number(await data(page, 'scale'));
+  assert.ok(s0 < 1, `fitted at ${s0} px/m`);
+  // One wheel step each way: the scale moves by the wheel's factor (e^±0.15), not to a floor of 2 px/m.
+  for (const dy of [-100, 100, 100]) {
+    const before = Number(await data(page, 'scale'));
+    await page.mouse.wheel(0, dy);
+    await page.waitForFunction((v) => Number(document.querySelector('[data-testid="world"]').dataset.scale) !== v, before);
+    const ratio = Number(await data(page, 'scale')) / before;
+    assert.ok(Math.abs(ratio - Math.exp(-dy * 0.0015)) < 0.01, `a step of ${dy} zoomed by ${ratio}`);
+  }
+  assert.ok(Number(await data(page, 'scale')) < s0, 'out beyond the fitted view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('grid snapping puts drawn corners on the grid', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
