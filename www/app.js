@@ -291,6 +291,9 @@ function draw(app) {
   state.dirty = false;
 }
 
+/** How long (ms) the view stays still before the heat map is sampled for it. */
+const FIELD_SETTLE_MS = 150;
+
 function frame(app, dt) {
   const { state, runner } = app;
   // While a live drag is held the runs go as fast as the frame budget allows,
@@ -321,6 +324,16 @@ function frame(app, dt) {
     }
   }
   if (running || stepped || state.dirty) draw(app);
+  // The view moved (wheel, pinch, pan, fit): the heat map follows once it has settled (zoomed in,
+  // it is sampled over the view: state.js `fieldBox`; a resample costs tens of ms).
+  if (app.renderer.viewEpoch !== app.fieldView) {
+    app.fieldView = app.renderer.viewEpoch;
+    clearTimeout(app.fieldTimer);
+    app.fieldTimer = setTimeout(() => {
+      refreshField(app);
+      state.dirty = true;
+    }, FIELD_SETTLE_MS);
+  }
   // While running, the timeline follows at the readouts' rate (each update lays out and repaints the page).
   if (stepped && !running) syncTimeline(app);
   if (running) {

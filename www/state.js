@@ -259,6 +259,30 @@ export function fitView(app) {
   app.state.dirty = true;
 }
 
+/** Zoomed in to less than this share of the scene's area, the heat map is sampled over the view only. */
+const FIELD_VIEW_SHARE = 0.25;
+
+/**
+ * The box (m) the heat map is sampled over: the scene, or, zoomed in on a
+ * part of it, the view with a margin of half its size on each side (within
+ * the scene): FIELD_CELLS across a 1 km map are 6 m each, which zoomed in
+ * is a blur beside the obstacles and a U = UL line metres off.
+ */
+export function fieldBox(scene, renderer) {
+  if (!renderer?.toWorld || !(renderer.width > 0) || !(renderer.height > 0)) return scene;
+  const [ax, ay] = renderer.toWorld(0, renderer.height);
+  const [bx, by] = renderer.toWorld(renderer.width, 0);
+  const sw = scene.max[0] - scene.min[0];
+  const sh = scene.max[1] - scene.min[1];
+  const vw = bx - ax;
+  const vh = by - ay;
+  if (!(vw > 0 && vh > 0) || vw * vh >= FIELD_VIEW_SHARE * sw * sh) return scene;
+  const min = [Math.max(scene.min[0], ax - vw / 2), Math.max(scene.min[1], ay - vh / 2)];
+  const max = [Math.min(scene.max[0], bx + vw / 2), Math.min(scene.max[1], by + vh / 2)];
+  if (!(min[0] < max[0] && min[1] < max[1])) return scene;
+  return { min, max };
+}
+
 /** A number for each obstacle list (by identity) the heat map was sampled for. */
 const listIds = new WeakMap();
 let lastListId = 0;
@@ -282,19 +306,20 @@ export function refreshField(app) {
   if (app.editor?.liveDragging()) return;
   // The obstacle list by identity (lists are replaced, never changed in place): a string of a large map's
   // list costs tens of ms at every edit, moving the start included.
-  const key = `${listId(state.scenario.obstacles)} ${JSON.stringify([state.scenario.bounds, state.params.rho_max, state.scenario.sensor])}`;
+  const box = fieldBox(sceneBox(state.scenario), app.renderer);
+  const key = `${listId(state.scenario.obstacles)} ${JSON.stringify([state.scenario.bounds, state.params.rho_max, state.scenario.sensor, box])}`;
   if (key === state.fieldKey) return;
   state.fieldKey = key;
-  const box = sceneBox(state.scenario);
   const w = box.max[0] - box.min[0];
   const h = box.max[1] - box.min[1];
   const cols = Math.max(8, Math.round(w >= h ? FIELD_CELLS : (FIELD_CELLS * w) / h));
   const rows = Math.max(8, Math.round(h >= w ? FIELD_CELLS : (FIELD_CELLS * h) / w));
   if (run.sim.detached) {
     // Sampled by the worker (the page has no Simulation of this world): drawn when it comes, if still
-    // the one wanted; meanwhile the last one stays, unless it was of another arena.
+    // the one wanted; meanwhile the last one stays, unless it covers none of this one's box.
     const shown = app.renderer.field?.box;
-    if (!shown || JSON.stringify([shown.min, shown.max]) !== JSON.stringify([box.min, box.max])) app.renderer.setField(null);
+    const overlap = shown && shown.min[0] < box.max[0] && box.min[0] < shown.max[0] && shown.min[1] < box.max[1] && box.min[1] < shown.max[1];
+    if (!overlap) app.renderer.setField(null);
     run.sim.requestField({ min: box.min, max: box.max }, cols, rows).then(
       (field) => {
         if (state.fieldKey !== key || app.runner.runs[0] !== run) return;

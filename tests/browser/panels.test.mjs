@@ -228,6 +228,18 @@ test('the wheel zooms a 1 km world smoothly both ways, out to the whole world an
     assert.ok(Math.abs(ratio - Math.exp(-dy * 0.0015)) < 0.01, `a step of ${dy} zoomed by ${ratio}`);
   }
   assert.ok(Number(await data(page, 'scale')) < s0, 'out beyond the fitted view');
+  // The heat map is of the whole world; zoomed in on a corner of it, of the view (with a margin), sampled once the view settles.
+  const fieldBox = () => page.evaluate(() => window.munavBench.renderer.field?.box);
+  assert.deepEqual(await fieldBox(), { min: [0, 0], max: [1000, 1000] });
+  for (let k = 0; k < 4; k++) await page.mouse.wheel(0, -400);
+  await page.waitForFunction(() => (window.munavBench.renderer.field?.box.max[0] ?? 1000) < 1000);
+  const [f, v] = await page.evaluate(() => {
+    const r = window.munavBench.renderer;
+    return [r.field.box, { min: r.toWorld(0, r.height), max: r.toWorld(r.width, 0) }];
+  });
+  assert.ok(f.min[0] < v.min[0] && f.min[1] < v.min[1] && f.max[0] > v.max[0] && f.max[1] > v.max[1], `the field ${JSON.stringify(f)} covers the view ${JSON.stringify(v)}`);
+  await page.keyboard.press('f');
+  await page.waitForFunction(() => window.munavBench.renderer.field?.box.max[0] === 1000);
   assert.deepEqual(errors, []);
   await context.close();
 });
