@@ -550,3 +550,50 @@ test('the element\'s legend names what is drawn: the overlays shown, and the M-l
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** A scenario of a `size` × `size` grid of 0.1 m cells: its border and a wall with a door across the middle. */
+function gridWorld(size) {
+  const bytes = new Uint8Array(Math.ceil((size * size) / 8));
+  const set = (c, r) => {
+    const i = r * size + c;
+    bytes[i >> 3] |= 1 << (i & 7);
+  };
+  for (let k = 0; k < size; k++) {
+    set(k, 0);
+    set(k, size - 1);
+    set(0, k);
+    set(size - 1, k);
+    if (k < size * 0.4 || k > size * 0.6) set(size >> 1, k);
+  }
+  const grid = { type: 'grid', origin: [0, 0], resolution: 0.1, width: size, height: size, cells: Buffer.from(bytes).toString('base64') };
+  const m = size * 0.1;
+  return { version: 1, start: [m * 0.25, m * 0.5], goal: [m * 0.75, m * 0.5], obstacles: [grid] };
+}
+
+test('<munav-sim src> of a 600 × 600 grid world: built in its worker, not on the page (heat map from there), it runs; a world the worker refuses shows its message', async () => {
+  const page0 = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>big</title><link rel="icon" href="data:,">
+<script type="module" src="munav-sim.js"></script></head><body style="width:900px">
+<munav-sim id="big" src="big.json" overlays="trail,heat" speed="max" autoplay controls="minimal"></munav-sim>
+<munav-sim id="bad" src="bad.json" controls="minimal"></munav-sim></body></html>`;
+  const good = gridWorld(600);
+  // The goal in the wall: refused, by the worker (the page asks nothing of such a world).
+  const bad = { ...good, goal: [30, 5] };
+  const { page, context, errors } = await openPage(env, 'embed-big.html', { width: 1000, height: 1600 }, {
+    prepare: async (ctx) => {
+      await ctx.route('**/embed-big.html', (route) => route.fulfill({ contentType: 'text/html', body: page0 }));
+      await ctx.route('**/big.json', (route) => route.fulfill({ contentType: 'application/json', body: JSON.stringify(good) }));
+      await ctx.route('**/bad.json', (route) => route.fulfill({ contentType: 'application/json', body: JSON.stringify(bad) }));
+    },
+  });
+  await page.waitForFunction(() => document.getElementById('big').dataset.status === 'reached', null, { timeout: 120000 });
+  const big = await page.evaluate(() => {
+    const el = document.getElementById('big');
+    return { detached: el.runner.detached, remote: el.runner.remote, field: el.renderer.field?.cols ?? null };
+  });
+  assert.deepEqual(big, { detached: true, remote: true, field: 120 });
+  await page.waitForFunction(() => document.getElementById('bad').dataset.status === 'error', null, { timeout: 60000 });
+  assert.match(await page.locator('#bad [data-testid="error"]').textContent(), /cannot start: goal: goal is in occupied cell/);
+  await shot(page, 'embed-big-src');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
