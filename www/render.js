@@ -323,11 +323,26 @@ export class Renderer {
     const { cx, cy, scale } = this.view;
     const ox = this.width / 2 - cx * scale;
     const oy = this.height / 2 + cy * scale;
-    for (let k = 0; k + 1 < s.length; k += 2) {
-      xy[k] = ox + s[k] * scale;
-      xy[k + 1] = oy - s[k + 1] * scale;
+    // Segments wholly off the canvas are left out: the canvas dashes a path before it clips it, so
+    // zoomed in on a large map the off-screen part of the line cost most of a stroke (150 ms a
+    // view change on a 1024 × 1024 map). Each segment is a path of its own (its dashes start
+    // at its first point): leaving others out changes no pixel.
+    const x1 = this.width + 2;
+    const y1 = this.height + 2;
+    let n = 0;
+    for (let k = 0; k + 3 < s.length; k += 4) {
+      const ax = ox + s[k] * scale;
+      const ay = oy - s[k + 1] * scale;
+      const bx = ox + s[k + 2] * scale;
+      const by = oy - s[k + 3] * scale;
+      if ((ax < -2 && bx < -2) || (ax > x1 && bx > x1) || (ay < -2 && by < -2) || (ay > y1 && by > y1)) continue;
+      xy[n] = ax;
+      xy[n + 1] = ay;
+      xy[n + 2] = bx;
+      xy[n + 3] = by;
+      n += 4;
     }
-    return xy;
+    return n === xy.length ? xy : xy.slice(0, n);
   }
 
   /** Whether the contour worker would take a line now: not busy, and rested after its last one. */
@@ -355,6 +370,8 @@ export class Renderer {
     this.view.cx = (box.min[0] + box.max[0]) / 2;
     this.view.cy = (box.min[1] + box.max[1]) / 2;
     this.view.scale = Math.max(1e-3, pad * Math.min(this.width / Math.max(w, 1e-6), this.height / Math.max(h, 1e-6)));
+    /** The scale the last fit chose (`zoomAt` zooms out to a quarter of it). */
+    this.fitScale = this.view.scale;
     this.viewChanged();
   }
 
@@ -380,7 +397,10 @@ export class Renderer {
   /** Zooms by `factor` keeping the world point under (px, py) fixed. */
   zoomAt(px, py, factor) {
     const before = this.toWorld(px, py);
-    this.view.scale = Math.min(5000, Math.max(2, this.view.scale * factor));
+    // Out to a quarter of the fitted scale (a 1 km map is fitted at about 1 px/m: a floor of
+    // 2 px/m made its first wheel step a jump, and the whole map out of the wheel's reach).
+    const least = Math.min(2, (this.fitScale ?? 2) / 4);
+    this.view.scale = Math.min(5000, Math.max(least, this.view.scale * factor));
     const after = this.toWorld(px, py);
     this.view.cx += before[0] - after[0];
     this.view.cy += before[1] - after[1];
@@ -1095,7 +1115,7 @@ export class Renderer {
         const dx = (box.max[0] - box.min[0]) / cols;
         const dy = (box.max[1] - box.min[1]) / rows;
         const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
-        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at), seq: this.contourSeq };
+        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at, rhoMax), seq: this.contourSeq };
       }
     }
     if (this.contourDrawn === this.contourCache) return;

@@ -108,9 +108,11 @@ pub(crate) fn index(text: &str) -> Result<usize, String> {
 
 /// [`whole`], at least 1.
 pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
-    match whole(text)? {
-        0 => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
-        n => Ok(n),
+    match whole(text) {
+        Ok(0) => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
+        Ok(n) => Ok(n),
+        // `--every -3` said `≥ 0`, which 0 then was not.
+        Err(e) => Err(e.replace("≥ 0", "≥ 1").replace("from 0 to", "from 1 to")),
     }
 }
 
@@ -232,7 +234,7 @@ pub fn read_capped(
     limit: usize,
     source: &str,
 ) -> Result<Vec<u8>, Refused> {
-    let at = |e: std::io::Error| Refused(format!("{source}: {e}"));
+    let at = |e: std::io::Error| Refused(format!("{source}: {}", munav::error::Io(&e)));
     let too_large = || {
         Refused(format!(
             "{source}: larger than the limit of {limit} bytes ({} MiB)",
@@ -288,7 +290,7 @@ pub fn emit(line: &str) -> Result<(), Refused> {
     let mut out = std::io::stdout().lock();
     match writeln!(out, "{line}") {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => other.map_err(|e| Refused(format!("standard output: {e}"))),
+        other => other.map_err(|e| Refused(format!("standard output: {}", munav::error::Io(&e)))),
     }
 }
 
