@@ -788,9 +788,48 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
             vec!["scen", small, other, "--max-steps", "-5"],
             r#"must be a whole number ≥ 0 (got "-5")"#,
         ),
+        // Was `≥ 0`, which 0 then is not.
+        (
+            vec!["scen", small, other, "--every", "-3"],
+            r#"must be a whole number ≥ 1 (got "-3")"#,
+        ),
+        (
+            vec!["scen", small, other, "--limit", "0"],
+            r#"'--limit <N>': must be a whole number ≥ 1 (got "0")"#,
+        ),
     ] {
         assert_refused(&munav(&args), needle);
     }
+}
+
+/// `munav scen --limit N` runs the first N problems selected (after
+/// `--buckets` and `--every`), a trial of a large `.scen` file, and the
+/// report says how many of the file's problems ran.
+#[test]
+fn scen_limit_runs_the_first_problems_selected() {
+    let (m, s) = (map("rooms.map"), map("rooms.scen"));
+    let count = |args: &[&str]| {
+        let mut all = vec!["scen", &m, &s, "--json"];
+        all.extend_from_slice(args);
+        let o = munav(&all);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let rows: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+        let all = rows.iter().find(|r| r["bucket"].is_null()).unwrap();
+        all["problems"].as_u64().unwrap()
+    };
+    let every = count(&[]);
+    assert!(every > 5, "{every}");
+    assert_eq!(count(&["--limit", "5"]), 5);
+    assert_eq!(count(&["--limit", "1e9"]), every);
+    assert_eq!(count(&["--every", "3", "--limit", "2"]), 2);
+    assert_eq!(count(&["--buckets", "1-2", "--limit", "3"]), 3);
+    let o = munav(&["scen", &m, &s, "--limit", "3"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.starts_with(&format!("3 of the {every} problems of ")),
+        "{text}"
+    );
 }
 
 /// A `.scen` whose optimal length is longer than any path on its map
@@ -833,4 +872,71 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
         &munav(&["scen", small, empty.to_str().unwrap()]),
         "empty.scen\": no problems",
     );
+}
+
+/// A map file given where a scenario is read (`munav run`, `munav
+/// validate` of a file without a map extension) says what it is and which
+/// command reads it, instead of serde_json's `expected ident at line 1
+/// column 2` (a `.map`), `expected value` (YAML, `.scen`) or `not UTF-8
+/// text` (PNG, PGM); the command given works. A JSON scenario under a map's
+/// name still runs, and a map option given to `validate` with a scenario
+/// is refused rather than ignored.
+#[test]
+fn a_map_given_as_a_scenario_says_what_it_is() {
+    let dir = scratch("not-a-scenario");
+    for (file, what, kind) in [
+        ("rooms.map", "a MovingAI map", "movingai"),
+        ("rooms.png", "a PNG picture", "image"),
+        ("rooms.pgm", "a PGM picture", "image"),
+        ("rooms.yaml", "a ROS map YAML", "ros"),
+    ] {
+        let path = map(file);
+        let needle = format!("{what}, not a scenario (JSON): `munav import {path:?}` makes");
+        assert_refused(&munav(&["run", &path, "--algo", "munav"]), &needle);
+        // Without its extension.
+        let bare = dir.join(file.replace('.', "-"));
+        std::fs::copy(&path, &bare).unwrap();
+        let bare = bare.to_str().unwrap();
+        let needle = format!("`munav import --kind {kind} {bare:?}` makes");
+        assert_refused(&munav(&["run", bare, "--algo", "munav"]), &needle);
+        assert_refused(&munav(&["validate", bare]), &needle);
+        // The command works (a YAML's image is not beside the copy).
+        if kind != "ros" {
+            let o = munav(&["import", "--kind", kind, bare]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        }
+    }
+    assert_refused(
+        &munav(&["run", &map("rooms.scen"), "--algo", "munav"]),
+        "a MovingAI .scen file of problems on a map, not a scenario (JSON): `munav scen MAP",
+    );
+    // A scenario named like a map runs; map options on it are refused.
+    let scenario = dir.join("scenario.map");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#,
+    )
+    .unwrap();
+    let scenario = scenario.to_str().unwrap();
+    let o = munav(&["run", scenario, "--algo", "munav"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json = dir.join("s.json");
+    std::fs::copy(scenario, &json).unwrap();
+    let json = json.to_str().unwrap();
+    assert!(munav(&["validate", json]).status.success());
+    for option in [
+        &["--cell", "0.5"][..],
+        &["--invert"],
+        &["--threshold", "0.3"],
+    ] {
+        let mut args = vec!["validate", json];
+        args.extend_from_slice(option);
+        assert_refused(
+            &munav(&args),
+            &format!(
+                "{}: is for a map file, and {json:?} is read as a scenario",
+                option[0]
+            ),
+        );
+    }
 }
