@@ -12,10 +12,18 @@
 
 /** Decoded grids by obstacle object (obstacles are replaced, never mutated). */
 const decoded = new WeakMap();
+/** The last few decoded, by content (the bytes are read only: shared by copies of a grid). */
+const recentBits = [];
 
 /** The bitset of a grid obstacle as bytes (a Uint8Array of ⌈w·h/8⌉ bytes), or null when malformed. */
 export function gridBits(ob) {
   if (decoded.has(ob)) return decoded.get(ob);
+  // A copy of a grid decoded lately (an undo's cloned world): its bytes again.
+  const same = recentBits.find((e) => e.width === ob.width && e.height === ob.height && e.cells === ob.cells);
+  if (same) {
+    decoded.set(ob, same.bits);
+    return same.bits;
+  }
   let bits = null;
   try {
     const text = atob(ob.cells);
@@ -28,6 +36,10 @@ export function gridBits(ob) {
     bits = null;
   }
   decoded.set(ob, bits);
+  if (bits) {
+    recentBits.unshift({ width: ob.width, height: ob.height, cells: ob.cells, bits });
+    recentBits.length = Math.min(recentBits.length, 4);
+  }
   return bits;
 }
 

@@ -6,6 +6,14 @@ import { gridBits } from './grid.js';
 
 /** Bitmaps of grid obstacles, by obstacle object (obstacles are replaced, never mutated). */
 const images = new WeakMap();
+/**
+ * The last few bitmaps made, by content: a copy of the same grid (undo and
+ * redo put back a cloned world; a saved or shared one is parsed anew) takes
+ * the bitmap already made rather than drawing its cells again (a 2048 ×
+ * 2048 map: about half a second on the page's thread).
+ */
+const recent = [];
+const RECENT = 4;
 
 /**
  * A canvas of `width × height` pixels, one per cell, occupied cells in
@@ -15,6 +23,11 @@ const images = new WeakMap();
 export function gridImage(ob, colour) {
   const key = images.get(ob);
   if (key && key.colour === colour) return key.canvas;
+  const same = recent.find((e) => e.colour === colour && e.width === ob.width && e.height === ob.height && e.cells === ob.cells);
+  if (same) {
+    images.set(ob, { colour, canvas: same.canvas });
+    return same.canvas;
+  }
   const bits = gridBits(ob);
   if (!bits || typeof document === 'undefined') return null;
   const canvas = document.createElement('canvas');
@@ -51,5 +64,7 @@ export function gridImage(ob, colour) {
   }
   ctx.putImageData(img, 0, 0);
   images.set(ob, { colour, canvas });
+  recent.unshift({ colour, width: ob.width, height: ob.height, cells: ob.cells, canvas });
+  recent.length = Math.min(recent.length, RECENT);
   return canvas;
 }

@@ -34,7 +34,7 @@ test('a dropped .map is drawn and µNav runs it to reached', async () => {
   // The map importers live in the second module, fetched on the first import only. Listened to
   // from before the page loads: the core module's request starts with the page's first scripts.
   const fetched = [];
-  const { page, context, errors } = await openPage(env, 'index.html', undefined, {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', undefined, {
     prepare: (ctx) => ctx.on('request', (r) => fetched.push(new URL(r.url()).pathname.split('/').pop())),
   });
   await demoReady(page);
@@ -49,6 +49,21 @@ test('a dropped .map is drawn and µNav runs it to reached', async () => {
   const out = await runToEnd(page);
   assert.equal(out.status, 'reached', out.text);
   await shot(page, 'maps-rooms-reached');
+  // A copy of the map's grid (what undo puts back: a cloned world) takes the bitmap and the bytes already made.
+  const reused = await page.evaluate(async () => {
+    const { gridImage } = await import('./gridimage.js');
+    const { gridBits } = await import('./grid.js');
+    const ob = window.munavBench?.state.scenario.obstacles[0] ?? null;
+    if (!ob) return null;
+    const copy = structuredClone(ob);
+    const other = { ...copy, cells: `${copy.cells.slice(0, -4)}AAA=` };
+    return {
+      image: gridImage(copy, '#123456') === gridImage(ob, '#123456'),
+      bits: gridBits(copy) === gridBits(ob),
+      changed: gridImage(other, '#123456') !== gridImage(ob, '#123456'),
+    };
+  });
+  assert.deepEqual(reused, { image: true, bits: true, changed: true });
   assert.deepEqual(errors, []);
   await context.close();
 });
