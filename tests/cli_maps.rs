@@ -754,6 +754,12 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
     std::fs::write(&same, "version 1\n0\tsub\\Small.MAP\t3\t1\t0\t0\t2\t0\t2\n").unwrap();
     let o = munav(&["scen", small, same.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = munav(&["import", small, "--start", "0e0,0", "--goal", "2,0.0"]);
+    assert!(
+        o.status.success(),
+        "--start 0e0,0: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let o = munav(&[
         "import",
         small,
@@ -787,6 +793,15 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         (
             vec!["scen", small, other, "--max-steps", "-5"],
             r#"must be a whole number ≥ 0 (got "-5")"#,
+        ),
+        // Was clap's `unexpected argument '-1' found`.
+        (
+            vec!["import", small, "--start", "-1,0", "--goal", "2,0"],
+            r#"'--start <C,R>': "-1" is not a cell index (a whole number ≥ 0)"#,
+        ),
+        (
+            vec!["import", small, "--start", "0,0", "--goal", "2,-0.5"],
+            r#"'--goal <C,R>': "-0.5" is not a cell index (a whole number ≥ 0)"#,
         ),
         // Was `≥ 0`, which 0 then is not.
         (

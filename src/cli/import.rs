@@ -52,10 +52,10 @@ pub struct ImportArgs {
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
     /// the robot starts at the cell's centre. Default: the first cell from
     /// the bottom-left at least 1 m from every wall.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal", allow_hyphen_values = true)]
     start: Option<(usize, usize)>,
     /// Goal cell `COLUMN,ROW`. Default: the equally clear cell farthest from the start.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start", allow_hyphen_values = true)]
     goal: Option<(usize, usize)>,
 }
 
@@ -72,14 +72,15 @@ pub struct ValidateArgs {
     options: MapOptions,
 }
 
+/// A cell `COLUMN,ROW`: whole numbers ≥ 0, written as the other number
+/// options may be (`1e3`); `-1,2` reaches here (hyphen values allowed),
+/// where clap said `unexpected argument '-1' found`.
 fn parse_cell(text: &str) -> Result<(usize, usize), String> {
     let (c, r) = text
         .split_once(',')
         .ok_or_else(|| format!("expects COLUMN,ROW, got {text:?}"))?;
     let num = |v: &str| {
-        v.trim()
-            .parse::<usize>()
-            .map_err(|_| format!("{v:?} is not a cell index (a whole number ≥ 0)"))
+        super::index(v).map_err(|_| format!("{v:?} is not a cell index (a whole number ≥ 0)"))
     };
     Ok((num(c)?, num(r)?))
 }
