@@ -341,6 +341,17 @@ fn run_refuses_bad_input() {
         ),
         "--max-steps",
     );
+    // A budget the scenario's validation refuses is named as given: the
+    // option, not the scenario's `max_steps` field.
+    for n in ["0", "20000000"] {
+        assert_refused(
+            &munav(
+                &["run", "-", "--algo", "apf", "--max-steps", n],
+                Some(&good),
+            ),
+            &format!("standard input: --max-steps: must be in [1, 10000000] (got {n})"),
+        );
+    }
     assert_refused(&munav(&["launch"], None), "launch");
     assert_refused(&munav(&[], None), "missing command");
 }

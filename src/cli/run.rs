@@ -78,7 +78,12 @@ fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<S
                 return refusal;
             }
         }
-        Refused(format!("{source}: {e}"))
+        // A budget from the command line is named as the user gave it.
+        let message = e.to_string();
+        match message.strip_prefix("max_steps: ") {
+            Some(rest) if max_steps.is_some() => Refused(format!("{source}: --max-steps: {rest}")),
+            _ => Refused(format!("{source}: {message}")),
+        }
     })
 }
 
