@@ -754,6 +754,12 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
     std::fs::write(&same, "version 1\n0\tsub\\Small.MAP\t3\t1\t0\t0\t2\t0\t2\n").unwrap();
     let o = munav(&["scen", small, same.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = munav(&["import", small, "--start", "0e0,0", "--goal", "2,0.0"]);
+    assert!(
+        o.status.success(),
+        "--start 0e0,0: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let o = munav(&[
         "import",
         small,
@@ -787,6 +793,15 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         (
             vec!["scen", small, other, "--max-steps", "-5"],
             r#"must be a whole number ≥ 0 (got "-5")"#,
+        ),
+        // Was clap's `unexpected argument '-1' found`.
+        (
+            vec!["import", small, "--start", "-1,0", "--goal", "2,0"],
+            r#"'--start <C,R>': "-1" is not a cell index (a whole number ≥ 0)"#,
+        ),
+        (
+            vec!["import", small, "--start", "0,0", "--goal", "2,-0.5"],
+            r#"'--goal <C,R>': "-0.5" is not a cell index (a whole number ≥ 0)"#,
         ),
         // Was `≥ 0`, which 0 then is not.
         (
@@ -872,4 +887,71 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
         &munav(&["scen", small, empty.to_str().unwrap()]),
         "empty.scen\": no problems",
     );
+}
+
+/// A map file given where a scenario is read (`munav run`, `munav
+/// validate` of a file without a map extension) says what it is and which
+/// command reads it, instead of serde_json's `expected ident at line 1
+/// column 2` (a `.map`), `expected value` (YAML, `.scen`) or `not UTF-8
+/// text` (PNG, PGM); the command given works. A JSON scenario under a map's
+/// name still runs, and a map option given to `validate` with a scenario
+/// is refused rather than ignored.
+#[test]
+fn a_map_given_as_a_scenario_says_what_it_is() {
+    let dir = scratch("not-a-scenario");
+    for (file, what, kind) in [
+        ("rooms.map", "a MovingAI map", "movingai"),
+        ("rooms.png", "a PNG picture", "image"),
+        ("rooms.pgm", "a PGM picture", "image"),
+        ("rooms.yaml", "a ROS map YAML", "ros"),
+    ] {
+        let path = map(file);
+        let needle = format!("{what}, not a scenario (JSON): `munav import {path:?}` makes");
+        assert_refused(&munav(&["run", &path, "--algo", "munav"]), &needle);
+        // Without its extension.
+        let bare = dir.join(file.replace('.', "-"));
+        std::fs::copy(&path, &bare).unwrap();
+        let bare = bare.to_str().unwrap();
+        let needle = format!("`munav import --kind {kind} {bare:?}` makes");
+        assert_refused(&munav(&["run", bare, "--algo", "munav"]), &needle);
+        assert_refused(&munav(&["validate", bare]), &needle);
+        // The command works (a YAML's image is not beside the copy).
+        if kind != "ros" {
+            let o = munav(&["import", "--kind", kind, bare]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        }
+    }
+    assert_refused(
+        &munav(&["run", &map("rooms.scen"), "--algo", "munav"]),
+        "a MovingAI .scen file of problems on a map, not a scenario (JSON): `munav scen MAP",
+    );
+    // A scenario named like a map runs; map options on it are refused.
+    let scenario = dir.join("scenario.map");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#,
+    )
+    .unwrap();
+    let scenario = scenario.to_str().unwrap();
+    let o = munav(&["run", scenario, "--algo", "munav"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json = dir.join("s.json");
+    std::fs::copy(scenario, &json).unwrap();
+    let json = json.to_str().unwrap();
+    assert!(munav(&["validate", json]).status.success());
+    for option in [
+        &["--cell", "0.5"][..],
+        &["--invert"],
+        &["--threshold", "0.3"],
+    ] {
+        let mut args = vec!["validate", json];
+        args.extend_from_slice(option);
+        assert_refused(
+            &munav(&args),
+            &format!(
+                "{}: is for a map file, and {json:?} is read as a scenario",
+                option[0]
+            ),
+        );
+    }
 }
