@@ -266,7 +266,13 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     let mut buf = vec![0; header.required_bytes_rgba8bpc()];
     let mut image = minipng::decode_png(bytes, &mut buf).map_err(png_error)?;
     if let Some(entries) = palette {
-        check_indices(&image, entries)?;
+        check_indices(
+            image.pixels(),
+            image.bytes_per_row(),
+            (image.width() as usize, image.height() as usize),
+            image.bit_depth() as usize,
+            entries,
+        )?;
     }
     image.convert_to_rgba8bpc().map_err(png_error)?;
     let mut values = Vec::with_capacity(n);
@@ -320,18 +326,26 @@ fn palette_entries(bytes: &[u8]) -> Result<Option<usize>, ImportError> {
         })
 }
 
-/// Refuses an indexed picture with a pixel past the palette's `entries`.
+/// Refuses an indexed picture with a pixel past the palette's `entries`:
+/// `pixels` are its rows of `row_bytes` bytes, top row first, of
+/// `(width, height)` palette indices packed `depth` bits each (as both
+/// `minipng` and, untransformed, the `png` crate give them, so every
+/// decode of an indexed PNG, interlaced or not, takes this one check).
 ///
 /// # Errors
 /// The first such pixel (column, row from the top) and its index.
-fn check_indices(image: &minipng::ImageData<'_>, entries: usize) -> Result<(), ImportError> {
-    let depth = image.bit_depth() as usize;
-    if depth > 8 || entries >= 1 << depth {
+fn check_indices(
+    pixels: &[u8],
+    row_bytes: usize,
+    (width, height): (usize, usize),
+    depth: usize,
+    entries: usize,
+) -> Result<(), ImportError> {
+    if depth == 0 || depth > 8 || entries >= 1 << depth {
         return Ok(());
     }
-    let (width, row_bytes) = (image.width() as usize, image.bytes_per_row());
-    let rows = image.pixels().chunks(row_bytes.max(1));
-    for (r, row) in rows.take(image.height() as usize).enumerate() {
+    let rows = pixels.chunks(row_bytes.max(1));
+    for (r, row) in rows.take(height).enumerate() {
         for c in 0..width {
             let bit = c * depth;
             let byte = row.get(bit / 8).copied().unwrap_or(0);
@@ -407,20 +421,38 @@ fn over_white(colour: f64, alpha: u8) -> u16 {
 #[cfg(not(target_arch = "wasm32"))]
 fn decode_interlaced_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     let png_error = |e: png::DecodingError| ImportError(format!("image: PNG: {e}"));
-    let mut decoder =
-        png::Decoder::new_with_limits(Cursor::new(bytes), png::Limits { bytes: PNG_MEMORY });
-    decoder.set_transformations(png::Transformations::normalize_to_color8());
-    let mut reader = decoder.read_info().map_err(png_error)?;
-    let (width, height) = {
+    // The whole frame, de-interlaced, with `transformations` applied.
+    let read = |transformations| {
+        let mut decoder =
+            png::Decoder::new_with_limits(Cursor::new(bytes), png::Limits { bytes: PNG_MEMORY });
+        decoder.set_transformations(transformations);
+        let mut reader = decoder.read_info().map_err(png_error)?;
         let info = reader.info();
-        (u64::from(info.width), u64::from(info.height))
+        check_size(u64::from(info.width), u64::from(info.height))
+            .map_err(|e| ImportError(format!("image: {e}")))?;
+        let size = reader
+            .output_buffer_size()
+            .ok_or_else(|| ImportError::new("image: PNG too large"))?;
+        let mut buf = vec![0; size];
+        let frame = reader.next_frame(&mut buf).map_err(png_error)?;
+        Ok::<_, ImportError>((buf, frame))
     };
+    // An indexed picture is first read as its indices, which the `png`
+    // crate's expansion to colours would hide, and checked as `minipng`'s
+    // are: the same palette rules whichever decoder reads the file.
+    if let Some(entries) = palette_entries(bytes)? {
+        let (indices, frame) = read(png::Transformations::IDENTITY)?;
+        check_indices(
+            &indices,
+            frame.line_size,
+            (frame.width as usize, frame.height as usize),
+            frame.bit_depth as usize,
+            entries,
+        )?;
+    }
+    let (buf, frame) = read(png::Transformations::normalize_to_color8())?;
+    let (width, height) = (u64::from(frame.width), u64::from(frame.height));
     let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
-    let size = reader
-        .output_buffer_size()
-        .ok_or_else(|| ImportError::new("image: PNG too large"))?;
-    let mut buf = vec![0; size];
-    let frame = reader.next_frame(&mut buf).map_err(png_error)?;
     let samples = frame.color_type.samples();
     let line = frame.line_size;
     let mut values = Vec::with_capacity(n);
@@ -743,6 +775,114 @@ mod tests {
         );
         assert_eq!(decode(&full).unwrap().values[4], 255);
         // Without a PLTE chunk (the encoder insists on one: cut it out).
+        let mut bytes = ok.clone();
+        let at = bytes.windows(4).position(|w| w == b"PLTE").unwrap() - 4;
+        bytes.drain(at..at + 12 + 6);
+        assert_eq!(
+            decode(&bytes).unwrap_err().to_string(),
+            "image: PNG: an indexed-colour picture without its palette (no PLTE chunk)"
+        );
+    }
+
+    /// An Adam7-interlaced, 8-bit indexed PNG of `w` × `h` pixels
+    /// (`indices` row-major, top row first), written by hand: the `png`
+    /// crate's encoder does not interlace. The image data is one stored
+    /// (uncompressed) deflate block.
+    fn interlaced_indexed_png(w: usize, h: usize, palette: &[u8], indices: &[u8]) -> Vec<u8> {
+        const PASSES: [(usize, usize, usize, usize); 7] = [
+            (0, 0, 8, 8),
+            (4, 0, 8, 8),
+            (0, 4, 4, 8),
+            (2, 0, 4, 4),
+            (0, 2, 2, 4),
+            (1, 0, 2, 2),
+            (0, 1, 1, 2),
+        ];
+        let mut raw = Vec::new();
+        for (x0, y0, dx, dy) in PASSES {
+            if x0 >= w || y0 >= h {
+                continue;
+            }
+            for y in (y0..h).step_by(dy) {
+                raw.push(0);
+                raw.extend((x0..w).step_by(dx).map(|x| indices[y * w + x]));
+            }
+        }
+        let (mut a, mut b) = (1_u32, 0_u32);
+        for &v in &raw {
+            a = (a + u32::from(v)) % 65521;
+            b = (b + a) % 65521;
+        }
+        let len = u16::try_from(raw.len()).unwrap();
+        let mut zlib = vec![0x78, 0x01, 0x01];
+        zlib.extend(len.to_le_bytes());
+        zlib.extend((!len).to_le_bytes());
+        zlib.extend(&raw);
+        zlib.extend(((b << 16) | a).to_be_bytes());
+        let crc = |data: &[u8]| {
+            let mut c = !0u32;
+            for &v in data {
+                c ^= u32::from(v);
+                for _ in 0..8 {
+                    c = if c & 1 == 1 {
+                        (c >> 1) ^ 0xedb8_8320
+                    } else {
+                        c >> 1
+                    };
+                }
+            }
+            !c
+        };
+        let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
+        let mut chunk = |kind: &[u8], body: &[u8]| {
+            out.extend(u32::try_from(body.len()).unwrap().to_be_bytes());
+            let typed = [kind, body].concat();
+            out.extend(&typed);
+            out.extend(crc(&typed).to_be_bytes());
+        };
+        let (w32, h32) = (u32::try_from(w).unwrap(), u32::try_from(h).unwrap());
+        let ihdr = [&w32.to_be_bytes()[..], &h32.to_be_bytes(), &[8, 3, 0, 0, 1]].concat();
+        chunk(b"IHDR", &ihdr);
+        chunk(b"PLTE", palette);
+        chunk(b"IDAT", &zlib);
+        chunk(b"IEND", &[]);
+        out
+    }
+
+    /// The interlaced path (the `png` crate, native only) refuses what the
+    /// `minipng` path refuses: a pixel past the palette, found at its
+    /// place in the picture (not in its pass), and a missing palette. The
+    /// `png` crate decoded a pixel past the palette without a complaint.
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn an_interlaced_indexed_png_needs_a_palette_covering_its_pixels() {
+        let black_white = [0, 0, 0, 255, 255, 255];
+        let (w, h) = (11, 9);
+        let mut indices = vec![1_u8; w * h];
+        indices[0] = 0;
+        let ok = interlaced_indexed_png(w, h, &black_white, &indices);
+        assert!(matches!(
+            minipng::decode_png_header(&ok),
+            Err(minipng::Error::UnsupportedInterlace)
+        ));
+        let picture = decode(&ok).unwrap();
+        assert_eq!((picture.width, picture.height), (w, h));
+        assert_eq!(picture.values[..3], [0, 255, 255]);
+        assert!(picture.values[1..].iter().all(|&v| v == 255));
+        // Every place of the picture, so every Adam7 pass.
+        for at in [1, 4, 7 * w + 3, w * h - 1, 5 * w + 6] {
+            let mut past = indices.clone();
+            past[at] = 7;
+            let bytes = interlaced_indexed_png(w, h, &black_white, &past);
+            assert_eq!(
+                decode(&bytes).unwrap_err().to_string(),
+                format!(
+                    "image: PNG: pixel ({}, {}) is palette entry 7, past the palette's 2 entries",
+                    at % w,
+                    at / w
+                )
+            );
+        }
         let mut bytes = ok.clone();
         let at = bytes.windows(4).position(|w| w == b"PLTE").unwrap() - 4;
         bytes.drain(at..at + 12 + 6);
