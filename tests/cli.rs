@@ -215,6 +215,53 @@ fn preset_refuses_unknown_keys_names_and_values() {
     );
 }
 
+/// A whole number past 2⁵³ is quoted as the user wrote it, not as the
+/// f64 it rounds to (`9007199254740993` was quoted back as `…992`).
+#[test]
+fn preset_quotes_a_big_whole_number_exactly() {
+    for (name, set, message) in [
+        (
+            "maze",
+            "seed=9007199254740993",
+            "maze.seed: 9007199254740993 is out of range [0, 4294967295]",
+        ),
+        (
+            "random",
+            "seed=-9007199254740993",
+            "random.seed: -9007199254740993 is out of range [0, 4294967295]",
+        ),
+        (
+            "empty",
+            "distance=123456789012345678901234567890123456789012345",
+            "empty.distance: 123456789012345678901234567890123456789012345 is out of range [1, 40]",
+        ),
+    ] {
+        let o = munav(&["preset", name, "--set", set], None);
+        assert_refused(&o, message);
+    }
+    assert_refused(
+        &munav(
+            &[
+                "preset",
+                "maze",
+                "--set",
+                "seed=9007199254740993",
+                "--set",
+                "seed=9007199254740995",
+            ],
+            None,
+        ),
+        "--set: seed is given twice (seed=9007199254740993, then seed=9007199254740995)",
+    );
+    // Exact values keep the generator's own messages and results.
+    assert_refused(
+        &munav(&["preset", "maze", "--set", "seed=9007199254740992"], None),
+        "maze.seed: 9007199254740992 is out of range [0, 4294967295]",
+    );
+    let o = munav(&["preset", "maze", "--set", "seed=+4294967295"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
 #[test]
 fn run_json_has_every_field() {
     let scenario = stdout(&munav(&["preset", "empty", "--set", "distance=4"], None));
