@@ -320,6 +320,24 @@ fn bad_input_throws_its_message_and_the_module_keeps_working() -> TestResult {
         ),
         (
             sim.sample_field(
+                js(r#"{"min": [-1e300, -1], "max": [1e300, 1]}"#)?,
+                JsValue::from(3),
+                JsValue::from(3),
+            )
+            .map(|_| ()),
+            "bounds.min: coordinates must be within ±1e9 m (got -1e300)",
+        ),
+        (
+            sim.sample_field(
+                js(r#"{"min": [0, 0], "max": [1, 1000000001]}"#)?,
+                JsValue::from(3),
+                JsValue::from(3),
+            )
+            .map(|_| ()),
+            "bounds.max: coordinates must be within ±1e9 m (got 1000000001)",
+        ),
+        (
+            sim.sample_field(
                 js(r#"{"min": [0, 0], "max": [1, 1]}"#)?,
                 JsValue::from(0),
                 JsValue::from(3),
@@ -584,6 +602,18 @@ fn sample_field_is_the_potential_at_cell_centres() -> TestResult {
     assert_eq!(values[5], f64::INFINITY);
     assert!((values[6] - u(0.5)).abs() < 1e-12, "{}", values[6]);
     assert_eq!(values[9], 0.0);
+    // At the bounds' limit (±1e9 m) every value is still a number (each
+    // centre is beyond ρmax: 0). Bounds past it, such as ±1e300 m, whose
+    // values were Infinity or NaN, are refused.
+    let far = sim
+        .sample_field(
+            js(r#"{"min": [-1e9, -1e9], "max": [1e9, 1e9]}"#)?,
+            JsValue::from(3),
+            JsValue::from(3),
+        )
+        .map_err(fail)?;
+    let far: Float64Array = get(&far, "values")?.dyn_into()?;
+    assert_eq!(far.to_vec(), [0.0; 9]);
     // Rows go up from min y.
     let field = sim
         .sample_field(

@@ -18,6 +18,13 @@ use serde_json::Value;
 /// 2048 × 2048 grid), so a typo in JavaScript cannot exhaust memory.
 const MAX_FIELD_CELLS: usize = 1 << 22;
 
+/// Largest |coordinate| of [`Simulation::sample_field`]'s bounds (m): a
+/// thousand times the scenario's [`MAX_COORDINATE`](crate::scenario::limits::MAX_COORDINATE),
+/// so any view of a valid world (obstacles up to 2·10⁶ m out, a page's
+/// margins) fits, and far below where squared distances overflow
+/// (≈ 1.3·10¹⁵⁴ m), past which the values were `Infinity` or `NaN`.
+const MAX_FIELD_COORDINATE: f64 = 1e9;
+
 /// Longest [`Simulation::sample_field`] may compute (ms), checked after
 /// every row; past it the call fails naming `cols, rows`.
 const MAX_FIELD_MILLISECONDS: f64 = 2000.0;
@@ -753,7 +760,8 @@ impl Simulation {
     /// µNav's ρmax (m).
     ///
     /// # Errors
-    /// Malformed bounds, `cols` or `rows` of 0, or more than 2²² cells.
+    /// Malformed bounds, a coordinate beyond ±10⁹ m, `cols` or `rows` of 0,
+    /// or more than 2²² cells.
     #[wasm_bindgen(js_name = sampleField, unchecked_return_type = "FieldSample")]
     pub fn sample_field(
         &self,
@@ -764,6 +772,21 @@ impl Simulation {
         let cols = index_arg(&cols, "cols", f64::from(u32::MAX))?;
         let rows = index_arg(&rows, "rows", f64::from(u32::MAX))?;
         let bounds = crate::scenario::bounds_from_value(&from_js(&bounds, "bounds")?)?;
+        for (field, xy) in [("bounds.min", bounds.min), ("bounds.max", bounds.max)] {
+            let big = if xy[0].abs() > xy[1].abs() {
+                xy[0]
+            } else {
+                xy[1]
+            };
+            if big.abs() > MAX_FIELD_COORDINATE {
+                return Err(ScenarioError::OutOfRange {
+                    field: field.into(),
+                    problem: "coordinates must be within ±1e9 m".into(),
+                    value: big,
+                }
+                .into());
+            }
+        }
         if !(bounds.min[0] < bounds.max[0] && bounds.min[1] < bounds.max[1]) {
             return Err(ScenarioError::InvertedBox {
                 field: "bounds".into(),

@@ -1092,7 +1092,9 @@ impl World {
     /// (or outside the arena) the answer is `p` itself at distance 0. When
     /// several primitives are nearest at exactly the same distance, the
     /// first one (in obstacle order, edge order within an obstacle, the
-    /// arena last) gives the point.
+    /// arena last) gives the point. A distance past about 1.3·10¹⁵⁴ m
+    /// overflows to ∞ (it is computed from squares); a scenario's points
+    /// are within ±10⁶ m and `sampleField`'s within ±10⁹ m.
     ///
     /// # Example
     ///
