@@ -872,13 +872,15 @@ impl Simulation {
         let dt = self.scenario.dt;
         let mut v = math::rotate_by(self.turned, command);
         let mut speed = v.norm();
-        if speed > f64::MAX && v.x.is_finite() && v.y.is_finite() {
+        if (speed > f64::MAX || speed.is_nan()) && command.x.is_finite() && command.y.is_finite() {
             // A finite command whose length overflows (a component past
-            // about 1e154 m/s) is clipped to the speed limit like any
-            // other, through the same vector scaled by 2^-600 (exactly:
-            // the same direction, a finite length).
+            // about 1e154 m/s), or whose rotation into the world frame
+            // does (∞, or ∞ − ∞ = NaN, for components near f64::MAX), is
+            // clipped to the speed limit like any other, through the same
+            // command scaled by 2^-600 before it is turned (exactly: the
+            // same direction, a finite length).
             const TWO_TO_MINUS_600: f64 = f64::from_bits((1023 - 600) << 52);
-            let scaled = v * TWO_TO_MINUS_600;
+            let scaled = math::rotate_by(self.turned, command * TWO_TO_MINUS_600);
             v = scaled * (robot.speed / scaled.norm());
             speed = v.norm();
         }

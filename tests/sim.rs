@@ -427,7 +427,9 @@ fn an_overflowing_command_is_clipped_like_any_other() -> TestResult {
         for (x, y) in [(1.0, 1.0), (1.0, -0.25), (0.3, 1.0), (1.0, 0.0)] {
             let reference = run(Vector2::new(x, y))?;
             assert!(reference.0.coords.norm() > 0.01, "{x}, {y}: {reference:?}");
-            for scale in [1e154, 1e200, 1e300, f64::MAX / 4.0] {
+            // f64::MAX: its rotation into the world frame overflows once
+            // the robot has turned (it stopped the robot).
+            for scale in [1e154, 1e200, 1e300, f64::MAX / 4.0, f64::MAX] {
                 // The same moves but for the last bits of their rounding.
                 let huge = run(Vector2::new(x * scale, y * scale))?;
                 let off = (huge.0 - reference.0).norm() + (huge.1 - reference.1).abs();
