@@ -794,6 +794,9 @@ export class Renderer {
       if (isPrimary && frame.overlays.vectors) this.drawPercept(ctx, st);
     });
 
+    // The scale bar and the edge ticks under the start, the goal and the robots: an imported map's
+    // start sits in its bottom-left corner, where the bar's box hid it.
+    this.drawScale(ctx);
     this.drawMarker(ctx, frame.dragMarker?.which === 'start' ? frame.dragMarker.at : scenario.start, COLORS.start, 'S');
     // The goal where it is now (an event may move it: `frame.goalNow`).
     this.drawMarker(ctx, frame.dragMarker?.which === 'goal' ? frame.dragMarker.at : frame.goalNow ?? scenario.goal, COLORS.goal, 'G');
@@ -823,7 +826,6 @@ export class Renderer {
         ctx.stroke();
       }
     }
-    this.drawScale(ctx);
     if (frame.preview) frame.preview(ctx, this);
   }
 
