@@ -232,12 +232,14 @@ test('the wheel zooms a 1 km world smoothly both ways, out to the whole world an
   const fieldBox = () => page.evaluate(() => window.munavBench.renderer.field?.box);
   assert.deepEqual(await fieldBox(), { min: [0, 0], max: [1000, 1000] });
   for (let k = 0; k < 4; k++) await page.mouse.wheel(0, -400);
-  await page.waitForFunction(() => (window.munavBench.renderer.field?.box.max[0] ?? 1000) < 1000);
-  const [f, v] = await page.evaluate(() => {
+  // Once the view has settled (a loaded machine delivers the wheel's events late, or merged), the field covers it.
+  const covers = () => {
     const r = window.munavBench.renderer;
-    return [r.field.box, { min: r.toWorld(0, r.height), max: r.toWorld(r.width, 0) }];
-  });
-  assert.ok(f.min[0] < v.min[0] && f.min[1] < v.min[1] && f.max[0] > v.max[0] && f.max[1] > v.max[1], `the field ${JSON.stringify(f)} covers the view ${JSON.stringify(v)}`);
+    const f = r.field?.box;
+    const [a, b] = [r.toWorld(0, r.height), r.toWorld(r.width, 0)];
+    return Boolean(f && f.max[0] < 1000 && f.min[0] < a[0] && f.min[1] < a[1] && f.max[0] > b[0] && f.max[1] > b[1]);
+  };
+  await page.waitForFunction(covers, null, { timeout: 30000 });
   await page.keyboard.press('f');
   await page.waitForFunction(() => window.munavBench.renderer.field?.box.max[0] === 1000);
   assert.deepEqual(errors, []);
