@@ -223,17 +223,17 @@ fn preset_quotes_a_big_whole_number_exactly() {
         (
             "maze",
             "seed=9007199254740993",
-            "maze.seed: 9007199254740993 is out of range [0, 4294967295]",
+            "munav: preset: maze.seed: 9007199254740993 is out of range [0, 4294967295]",
         ),
         (
             "random",
             "seed=-9007199254740993",
-            "random.seed: -9007199254740993 is out of range [0, 4294967295]",
+            "munav: preset: random.seed: -9007199254740993 is out of range [0, 4294967295]",
         ),
         (
             "empty",
             "distance=123456789012345678901234567890123456789012345",
-            "empty.distance: 123456789012345678901234567890123456789012345 is out of range [1, 40]",
+            "munav: preset: empty.distance: 123456789012345678901234567890123456789012345 is out of range [1, 40]",
         ),
     ] {
         let o = munav(&["preset", name, "--set", set], None);
@@ -256,7 +256,7 @@ fn preset_quotes_a_big_whole_number_exactly() {
     // Exact values keep the generator's own messages and results.
     assert_refused(
         &munav(&["preset", "maze", "--set", "seed=9007199254740992"], None),
-        "maze.seed: 9007199254740992 is out of range [0, 4294967295]",
+        "munav: preset: maze.seed: 9007199254740992 is out of range [0, 4294967295]",
     );
     let o = munav(&["preset", "maze", "--set", "seed=+4294967295"], None);
     assert!(o.status.success(), "{}", stderr(&o));

@@ -78,13 +78,13 @@ fn check_exact(name: &str, set: &Setting) -> Result<(), Refused> {
     let text = &set.text;
     if set.value <= spec.min || set.value >= spec.max {
         return Err(Refused(format!(
-            "{name}.{key}: {text} is out of range [{}, {}]",
+            "preset: {name}.{key}: {text} is out of range [{}, {}]",
             Number(spec.min),
             Number(spec.max)
         )));
     }
     Err(Refused(format!(
-        "{name}.{key}: {text} has more digits than a number holds exactly (whole numbers past 2^53 = 9007199254740992 are rounded)"
+        "preset: {name}.{key}: {text} has more digits than a number holds exactly (whole numbers past 2^53 = 9007199254740992 are rounded)"
     )))
 }
 
