@@ -29,6 +29,19 @@
 use crate::scenario::import::ImportError;
 use crate::world::occupancy::Occupancy;
 
+/// The error for `value`, on line `n`, that did not parse as a whole
+/// number (`what` says which, e.g. ` ≥ 0`): digits too many for one are
+/// `too large`, not `not a whole number`.
+fn not_whole(n: usize, name: &str, value: &str, what: &str) -> ImportError {
+    if !value.is_empty() && value.bytes().all(|b| b.is_ascii_digit()) {
+        ImportError(format!("line {n}: {name}: {value} is too large"))
+    } else {
+        ImportError(format!(
+            "line {n}: {name}: not a whole number{what} (got {value:?})"
+        ))
+    }
+}
+
 /// Reads a `.map` file into cells (rows flipped: the file's last line is
 /// row 0).
 ///
@@ -72,11 +85,7 @@ pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
                 if slot.is_some() {
                     return Err(repeated(key));
                 }
-                let v: u64 = value.parse().map_err(|_| {
-                    ImportError(format!(
-                        "line {n}: {key}: not a whole number (got {value:?})"
-                    ))
-                })?;
+                let v: u64 = value.parse().map_err(|_| not_whole(n, key, value, ""))?;
                 *slot = Some(v);
             }
             (Some("map"), None, None) => break,
@@ -207,11 +216,7 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
             )));
         };
         let int = |name: &str, v: &str| -> Result<usize, ImportError> {
-            v.parse().map_err(|_| {
-                ImportError(format!(
-                    "line {n}: {name}: not a whole number ≥ 0 (got {v:?})"
-                ))
-            })
+            v.parse().map_err(|_| not_whole(n, name, v, " ≥ 0"))
         };
         let optimal: f64 = optimal
             .parse()
@@ -223,11 +228,9 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
                 ))
             })?;
         out.push(ScenEntry {
-            bucket: bucket.parse().map_err(|_| {
-                ImportError(format!(
-                    "line {n}: bucket: not a whole number ≥ 0 (got {bucket:?})"
-                ))
-            })?,
+            bucket: bucket
+                .parse()
+                .map_err(|_| not_whole(n, "bucket", bucket, " ≥ 0"))?,
             map: (*map).to_owned(),
             size: (int("map width", w)?, int("map height", h)?),
             start: (int("start x", sx)?, int("start y", sy)?),
@@ -344,6 +347,11 @@ mod tests {
                 "type octile\nheight x\nwidth 2\nmap\n",
                 "line 2: height: not a whole number",
             ),
+            // Digits too many for a number are too large, not "not whole".
+            (
+                "type octile\nheight 99999999999999999999\nwidth 2\nmap\n",
+                "line 2: height: 99999999999999999999 is too large",
+            ),
             (
                 "type octile\nheight 1\nwidth 2\nmap\n.\n",
                 "line 5: 1 cells, expected 2 (width)",
@@ -424,6 +432,14 @@ mod tests {
             (
                 "version 1\n0\ta.map\t4\t3\t-1\t1\t2\t1\t1\n",
                 "line 2: start x: not a whole number",
+            ),
+            (
+                "version 1\n0\ta.map\t4\t3\t1\t1\t2\t99999999999999999999999\t1\n",
+                "line 2: goal y: 99999999999999999999999 is too large",
+            ),
+            (
+                "version 1\n99999999999999999999999\ta.map\t4\t3\t1\t1\t2\t1\t1\n",
+                "line 2: bucket: 99999999999999999999999 is too large",
             ),
             (
                 "version 1\n0\ta.map\t4\t3\t1\t1\t2\t1\tNaN\n",

@@ -231,7 +231,7 @@ pub fn parse_yaml(text: &str) -> Result<RosMap, ImportError> {
     let [x, y, rest @ ..] = origin.as_slice() else {
         return Err(ImportError::new("origin: expected [x, y, yaw]"));
     };
-    if rest.len() > 1 || !x.is_finite() || !y.is_finite() {
+    if rest.len() > 1 || !origin.iter().all(|v| v.is_finite()) {
         return Err(ImportError::new(
             "origin: expected [x, y, yaw] of finite numbers",
         ));
@@ -421,6 +421,15 @@ mod tests {
             (
                 YAML.replace("[-1.0, 2.5, 0.0]", "[1.0, 2.0, 0.5]"),
                 "rotated",
+            ),
+            // A yaw of NaN is not a number, not "a rotated map (yaw NaN rad)".
+            (
+                YAML.replace("[-1.0, 2.5, 0.0]", "[1.0, 2.0, nan]"),
+                "origin: expected [x, y, yaw] of finite numbers",
+            ),
+            (
+                YAML.replace("[-1.0, 2.5, 0.0]", "[1.0, 2.0, -.inf]"),
+                "origin: expected [x, y, yaw] of finite numbers",
             ),
             (
                 YAML.replace("negate: 0", "negate: 3"),
