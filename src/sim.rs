@@ -477,6 +477,33 @@ enum Change {
     Move { step: u64, index: usize, shift: Xy },
 }
 
+/// A command (F_R, m/s) whose world-frame velocity, `command` turned by
+/// `turned` (the heading's sine and cosine), has a length that overflows or
+/// is NaN: the velocity clipped to `limit` (m/s) like any other, with its
+/// length, if both components of `command` are finite (a component past
+/// about 1e154 m/s, or near f64::MAX, where the rotation itself gives ∞ or
+/// ∞ − ∞ = NaN). The command is scaled by 2⁻⁶⁰⁰ before it is turned
+/// (exactly: the same direction, a finite length). `None`, so that the
+/// robot does not move, for a non-finite component. Out of line and cold:
+/// no step of a sane controller comes here, and the step's own path keeps
+/// one comparison.
+#[cold]
+#[inline(never)]
+fn clipped_overflowing(
+    turned: (f64, f64),
+    command: Vector2<f64>,
+    limit: f64,
+) -> Option<(Vector2<f64>, f64)> {
+    if !(command.x.is_finite() && command.y.is_finite()) {
+        return None;
+    }
+    const TWO_TO_MINUS_600: f64 = f64::from_bits((1023 - 600) << 52);
+    let scaled = math::rotate_by(turned, command * TWO_TO_MINUS_600);
+    let v = scaled * (limit / scaled.norm());
+    let speed = v.norm();
+    (speed <= f64::MAX).then_some((v, speed))
+}
+
 impl Simulation {
     /// Validates `scenario` and sets up a run of one of the crate's
     /// algorithms, parametrised from the scenario (µNav from
@@ -872,22 +899,13 @@ impl Simulation {
         let dt = self.scenario.dt;
         let mut v = math::rotate_by(self.turned, command);
         let mut speed = v.norm();
-        if (speed > f64::MAX || speed.is_nan()) && command.x.is_finite() && command.y.is_finite() {
-            // A finite command whose length overflows (a component past
-            // about 1e154 m/s), or whose rotation into the world frame
-            // does (∞, or ∞ − ∞ = NaN, for components near f64::MAX), is
-            // clipped to the speed limit like any other, through the same
-            // command scaled by 2^-600 before it is turned (exactly: the
-            // same direction, a finite length).
-            const TWO_TO_MINUS_600: f64 = f64::from_bits((1023 - 600) << 52);
-            let scaled = math::rotate_by(self.turned, command * TWO_TO_MINUS_600);
-            v = scaled * (robot.speed / scaled.norm());
-            speed = v.norm();
-        }
-        // A command with a non-finite component does not move the robot;
-        // one test of the length.
+        // A length that overflows or is NaN: a rare command, handled out of
+        // the step's path.
         if speed > f64::MAX || speed.is_nan() {
-            return Vector2::zeros();
+            match clipped_overflowing(self.turned, command, robot.speed) {
+                Some((clipped, length)) => (v, speed) = (clipped, length),
+                None => return Vector2::zeros(),
+            }
         }
         if speed > robot.speed {
             v *= robot.speed / speed;
