@@ -943,6 +943,8 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         &["--cell", "0.5"][..],
         &["--invert"],
         &["--threshold", "0.3"],
+        // The default's value, given: still a map option.
+        &["--threshold", "0.5"],
     ] {
         let mut args = vec!["validate", json];
         args.extend_from_slice(option);

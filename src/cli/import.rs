@@ -21,9 +21,10 @@ pub struct MapOptions {
     /// YAML's `resolution` for ROS maps.
     #[arg(long, value_name = "M", value_parser = super::number, allow_negative_numbers = true)]
     cell: Option<f64>,
-    /// Pictures: brightness (fraction of white) below which a pixel is an obstacle.
-    #[arg(long, value_name = "T", default_value_t = 0.5, value_parser = super::number, allow_negative_numbers = true)]
-    threshold: f64,
+    /// Pictures: brightness (fraction of white) below which a pixel is an
+    /// obstacle (default 0.5).
+    #[arg(long, value_name = "T", value_parser = super::number, allow_negative_numbers = true)]
+    threshold: Option<f64>,
     /// Pictures: light pixels are obstacles instead of dark ones.
     #[arg(long)]
     invert: bool,
@@ -128,7 +129,9 @@ fn kind_of(path: &Path, options: &MapOptions) -> Result<Kind, Refused> {
 fn options_of(options: &MapOptions) -> Options {
     Options {
         cell: options.cell,
-        threshold: options.threshold,
+        threshold: options
+            .threshold
+            .unwrap_or_else(|| Options::default().threshold),
         invert: options.invert,
         unknown_free: options.unknown_free,
     }
@@ -289,7 +292,7 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let o = &args.options;
     let given = [
         ("--cell", o.cell.is_some()),
-        ("--threshold", o.threshold != 0.5),
+        ("--threshold", o.threshold.is_some()),
         ("--invert", o.invert),
         ("--unknown-free", o.unknown_free),
     ];
