@@ -86,16 +86,29 @@ pub(crate) fn number(text: &str) -> Result<f64, String> {
 /// what it must be: `1e3` and `5000.0` are taken when whole, as the
 /// scenario format takes them.
 pub(crate) fn whole(text: &str) -> Result<u64, String> {
+    whole_at_least(text, 0)
+}
+
+/// [`whole`], at least `min` (the messages name `min`).
+fn whole_at_least(text: &str, min: u64) -> Result<u64, String> {
     let t = text.trim();
-    if let Ok(n) = t.parse::<u64>() {
-        return Ok(n);
-    }
-    match t.parse::<f64>() {
-        Ok(x) if x.fract() == 0.0 && (0.0..=9_007_199_254_740_991.0).contains(&x) => Ok(x as u64),
-        Ok(x) if x.fract() == 0.0 && x > 0.0 => Err(format!(
-            "must be a whole number from 0 to 9007199254740991 (got {text:?})"
-        )),
-        _ => Err(format!("must be a whole number ≥ 0 (got {text:?})")),
+    let n = match t.parse::<u64>() {
+        Ok(n) => Some(n),
+        Err(_) => match t.parse::<f64>() {
+            Ok(x) if x.fract() == 0.0 && (0.0..=9_007_199_254_740_991.0).contains(&x) => {
+                Some(x as u64)
+            }
+            Ok(x) if x.fract() == 0.0 && x > 0.0 => {
+                return Err(format!(
+                    "must be a whole number from {min} to 9007199254740991 (got {text:?})"
+                ));
+            }
+            _ => None,
+        },
+    };
+    match n {
+        Some(n) if n >= min => Ok(n),
+        _ => Err(format!("must be a whole number ≥ {min} (got {text:?})")),
     }
 }
 
@@ -108,12 +121,7 @@ pub(crate) fn index(text: &str) -> Result<usize, String> {
 
 /// [`whole`], at least 1.
 pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
-    match whole(text) {
-        Ok(0) => Err(format!("must be a whole number ≥ 1 (got {text:?})")),
-        Ok(n) => Ok(n),
-        // `--every -3` said `≥ 0`, which 0 then was not.
-        Err(e) => Err(e.replace("≥ 0", "≥ 1").replace("from 0 to", "from 1 to")),
-    }
+    whole_at_least(text, 1)
 }
 
 /// A refused command line or input: printed on one line, exit status 2.
@@ -296,6 +304,32 @@ pub fn emit(line: &str) -> Result<(), Refused> {
 
 #[cfg(test)]
 mod tests {
+    /// Whole-number options name their own lower bound in every refusal.
+    #[test]
+    fn whole_numbers_name_their_bound() {
+        assert_eq!(super::whole("1e3"), Ok(1000));
+        assert_eq!(super::positive_whole(" 5.0 "), Ok(5));
+        assert_eq!(super::whole("0"), Ok(0));
+        for (text, zero, one) in [
+            ("-3", "≥ 0", "≥ 1"),
+            ("0.5", "≥ 0", "≥ 1"),
+            ("x", "≥ 0", "≥ 1"),
+            (
+                "1e20",
+                "from 0 to 9007199254740991",
+                "from 1 to 9007199254740991",
+            ),
+        ] {
+            let at = |bound: &str| format!("must be a whole number {bound} (got {text:?})");
+            assert_eq!(super::whole(text), Err(at(zero)));
+            assert_eq!(super::positive_whole(text), Err(at(one)));
+        }
+        assert_eq!(
+            super::positive_whole("0"),
+            Err("must be a whole number ≥ 1 (got \"0\")".to_owned())
+        );
+    }
+
     /// A stream longer than the limit is read to one byte past it, and
     /// the buffer never holds more than that (growing by doubling alone
     /// took up to twice the limit).
