@@ -925,6 +925,19 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         &munav(&["run", &map("rooms.scen"), "--algo", "munav"]),
         "a MovingAI .scen file of problems on a map, not a scenario (JSON): `munav scen MAP",
     );
+    // The map and the .scen swapped: said so, not "unknown map format".
+    let (rooms_map, rooms_scen) = (map("rooms.map"), map("rooms.scen"));
+    for args in [
+        vec!["scen", &rooms_scen, &rooms_map],
+        vec!["import", &rooms_scen],
+    ] {
+        assert_refused(
+            &munav(&args),
+            &format!(
+                "{rooms_scen:?}: a MovingAI .scen file where the map is expected (`munav scen MAP SCEN`"
+            ),
+        );
+    }
     // A scenario named like a map runs; map options on it are refused.
     let scenario = dir.join("scenario.map");
     std::fs::write(

@@ -118,6 +118,14 @@ fn kind_of(path: &Path, options: &MapOptions) -> Result<Kind, Refused> {
         None => Kind::from_file_name(&path.to_string_lossy()),
     }
     .ok_or_else(|| {
+        let name = path.to_string_lossy().to_ascii_lowercase();
+        if options.kind.is_none() && name.ends_with(".scen") {
+            // `munav scen r.scen r.map`: the two files swapped.
+            return Refused(format!(
+                "{}: a MovingAI .scen file where the map is expected (`munav scen MAP SCEN`, `munav import MAP --scen SCEN`)",
+                quoted(path)
+            ));
+        }
         Refused(format!(
             "{}: unknown map format (expected .map, .yaml, .pgm or .png, or --kind)",
             quoted(path)
