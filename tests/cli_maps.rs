@@ -897,6 +897,73 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
 /// name still runs, and a map option given to `validate` with a scenario
 /// is refused rather than ignored.
 #[test]
+fn a_map_option_the_file_does_not_read_is_refused_not_ignored() {
+    // Each option with a kind that reads it (accepted) and those that
+    // would ignore it (refused, naming the option and both kinds).
+    let picture = "a picture (.pgm, .png)";
+    for (option, reads, ignores, wanted) in [
+        (
+            &["--threshold", "0.3"][..],
+            "rooms.png",
+            &["rooms.map", "rooms.yaml"][..],
+            picture,
+        ),
+        (
+            &["--invert"],
+            "rooms.pgm",
+            &["rooms.map", "rooms.yaml"],
+            picture,
+        ),
+        (
+            &["--unknown-free"],
+            "rooms.yaml",
+            &["rooms.map", "rooms.png"],
+            "a ROS map (.yaml)",
+        ),
+    ] {
+        for command in ["validate", "import"] {
+            let path = map(reads);
+            let mut args = vec![command, &path];
+            args.extend_from_slice(option);
+            let o = munav(&args);
+            assert!(
+                o.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            for file in ignores {
+                let path = map(file);
+                let mut args = vec![command, &path];
+                args.extend_from_slice(option);
+                assert_refused(
+                    &munav(&args),
+                    &format!("{}: is for {wanted}, and {path:?} is read as ", option[0]),
+                );
+            }
+        }
+    }
+    // A .scen is read alone by `validate`: every map option is refused.
+    let scen = map("rooms.scen");
+    for option in [
+        &["--cell", "0.5"][..],
+        &["--threshold", "0.3"],
+        &["--unknown-free"],
+    ] {
+        let mut args = vec!["validate", &scen];
+        args.extend_from_slice(option);
+        assert_refused(
+            &munav(&args),
+            &format!(
+                "{}: is for a map file, and {scen:?} is a MovingAI .scen",
+                option[0]
+            ),
+        );
+    }
+    let o = munav(&["validate", &scen]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
 fn a_map_given_as_a_scenario_says_what_it_is() {
     let dir = scratch("not-a-scenario");
     for (file, what, kind) in [

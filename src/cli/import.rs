@@ -152,6 +152,7 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     // The options first, by their flags (`--cell: must be a number > 0`),
     // not after the file as if it were at fault.
     opts.check().map_err(|e| Refused(format!("--{e}")))?;
+    refuse_foreign_options(path, kind, options)?;
     let bytes = read_bytes(path)?;
     let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
@@ -170,6 +171,34 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
         None
     };
     import(kind, &bytes, image.as_deref(), &opts).map_err(at)
+}
+
+/// Refuses a map option that a file of `kind` does not read, rather than
+/// ignoring it: `--threshold` and `--invert` are for pictures,
+/// `--unknown-free` for ROS maps (`--cell` is for every kind).
+fn refuse_foreign_options(path: &Path, kind: Kind, options: &MapOptions) -> Result<(), Refused> {
+    let foreign = [
+        ("--threshold", options.threshold.is_some(), Kind::Image),
+        ("--invert", options.invert, Kind::Image),
+        ("--unknown-free", options.unknown_free, Kind::Ros),
+    ];
+    let Some((option, _, wanted)) = foreign
+        .iter()
+        .find(|(_, given, wanted)| *given && *wanted != kind)
+    else {
+        return Ok(());
+    };
+    let name = |k: &Kind| match k {
+        Kind::MovingAi => "a MovingAI map",
+        Kind::Ros => "a ROS map (.yaml)",
+        Kind::Image => "a picture (.pgm, .png)",
+    };
+    Err(Refused(format!(
+        "{option}: is for {}, and {} is read as {}",
+        name(wanted),
+        quoted(path),
+        name(&kind)
+    )))
 }
 
 /// Reads a `.scen` file and checks it against the map read from
@@ -262,6 +291,20 @@ fn default_scenario(
     Ok((scenario, pair))
 }
 
+/// The first map option given (`--cell`, `--threshold`, `--invert`,
+/// `--unknown-free`), if any: `--kind` aside, what a file that is not a map
+/// would ignore.
+fn given_map_option(o: &MapOptions) -> Option<&'static str> {
+    [
+        ("--cell", o.cell.is_some()),
+        ("--threshold", o.threshold.is_some()),
+        ("--invert", o.invert),
+        ("--unknown-free", o.unknown_free),
+    ]
+    .into_iter()
+    .find_map(|(option, given)| given.then_some(option))
+}
+
 /// Validates a scenario or a map file: exit 0 with `ok`, or 2 with the
 /// first problem.
 pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
@@ -271,11 +314,19 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         let text = utf8_text(&args.file, &bytes)?;
         let entries =
             parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
+        if let Some(option) = given_map_option(&args.options) {
+            return Err(Refused(format!(
+                "{option}: is for a map file, and {} is a MovingAI .scen (`munav scen MAP {}` reads the map with it)",
+                quoted(&args.file),
+                args.file.display()
+            )));
+        }
         // A .scen names its map but is read alone: say so, rather than
         // an `ok` that `munav scen MAP SCEN` may then refuse.
+        let n = entries.len();
         return emit(&format!(
-            "ok: {} problems, read but not checked against a map (`munav scen MAP {}` checks them on one)",
-            entries.len(),
+            "ok: {n} problem{}, read but not checked against a map (`munav scen MAP {}` checks them on one)",
+            if n == 1 { "" } else { "s" },
             args.file.display()
         ));
     }
@@ -297,14 +348,7 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let scenario: Scenario = super::run::read_scenario(&args.file)?;
     // A map option on a scenario would be ignored: `ok` for a file the
     // user meant as a map (a name without a map extension).
-    let o = &args.options;
-    let given = [
-        ("--cell", o.cell.is_some()),
-        ("--threshold", o.threshold.is_some()),
-        ("--invert", o.invert),
-        ("--unknown-free", o.unknown_free),
-    ];
-    if let Some((option, _)) = given.iter().find(|(_, given)| *given) {
+    if let Some(option) = given_map_option(&args.options) {
         return Err(Refused(format!(
             "{option}: is for a map file, and {} is read as a scenario (JSON): give --kind for a map whose name has no .map, .yaml, .pgm or .png extension",
             quoted(&args.file)
