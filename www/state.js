@@ -231,9 +231,11 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
   // A later success makes an error stale (but not the fallback world loaded
   // at start-up after a refused link, whose refusal the user must still see).
   if (!keepMessage) clearError();
-  refreshField(app);
   if (!keepHistory) app.editor.clearHistory();
+  // The view first: the heat map's box follows it (`fieldBox`), and the old world's view would give
+  // a field of the old view's box, on show until the new view settles.
   if (fit) fitView(app);
+  refreshField(app);
   app.hooks.worldReplaced();
   worldEdited(app);
   return true;
