@@ -310,10 +310,8 @@ fn given_map_option(o: &MapOptions) -> Option<&'static str> {
 pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let name = args.file.to_string_lossy().to_ascii_lowercase();
     if name.ends_with(".scen") {
-        let bytes = read_bytes(&args.file)?;
-        let text = utf8_text(&args.file, &bytes)?;
-        let entries =
-            parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
+        // The options first, as `read_map` checks them: a refusal need not
+        // read a file of up to a million problems.
         if let Some(option) = given_map_option(&args.options) {
             return Err(Refused(format!(
                 "{option}: is for a map file, and {} is a MovingAI .scen (`munav scen MAP {}` reads the map with it)",
@@ -321,6 +319,10 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
                 args.file.display()
             )));
         }
+        let bytes = read_bytes(&args.file)?;
+        let text = utf8_text(&args.file, &bytes)?;
+        let entries =
+            parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
         // A .scen names its map but is read alone: say so, rather than
         // an `ok` that `munav scen MAP SCEN` may then refuse.
         let n = entries.len();
