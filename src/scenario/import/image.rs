@@ -543,6 +543,23 @@ pub fn write_png(picture: &Picture) -> Result<Vec<u8>, ImportError> {
 mod tests {
     use super::*;
 
+    /// A PNG chunk's CRC-32 (ISO 3309, the polynomial 0xedb88320
+    /// reflected), for the pictures the tests build by hand.
+    fn crc(data: &[u8]) -> u32 {
+        let mut c = !0u32;
+        for &b in data {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 == 1 {
+                    (c >> 1) ^ 0xedb8_8320
+                } else {
+                    c >> 1
+                };
+            }
+        }
+        !c
+    }
+
     #[test]
     fn reads_binary_and_text_pgm() {
         // 3 × 2: top row black, white, grey 100; bottom row white, black, 200.
@@ -695,20 +712,6 @@ mod tests {
         let mut bytes = random_png(png::ColorType::Grayscale, png::BitDepth::Eight, 1, 1);
         let ihdr = 8 + 8..8 + 8 + 13;
         bytes[ihdr.end - 1] = 1;
-        let crc = |data: &[u8]| {
-            let mut c = !0u32;
-            for &b in data {
-                c ^= u32::from(b);
-                for _ in 0..8 {
-                    c = if c & 1 == 1 {
-                        (c >> 1) ^ 0xedb8_8320
-                    } else {
-                        c >> 1
-                    };
-                }
-            }
-            !c
-        };
         let sum = crc(&bytes[ihdr.start - 4..ihdr.end]);
         bytes[ihdr.end..ihdr.end + 4].copy_from_slice(&sum.to_be_bytes());
         assert!(matches!(
@@ -819,20 +822,6 @@ mod tests {
         zlib.extend((!len).to_le_bytes());
         zlib.extend(&raw);
         zlib.extend(((b << 16) | a).to_be_bytes());
-        let crc = |data: &[u8]| {
-            let mut c = !0u32;
-            for &v in data {
-                c ^= u32::from(v);
-                for _ in 0..8 {
-                    c = if c & 1 == 1 {
-                        (c >> 1) ^ 0xedb8_8320
-                    } else {
-                        c >> 1
-                    };
-                }
-            }
-            !c
-        };
         let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
         let mut chunk = |kind: &[u8], body: &[u8]| {
             out.extend(u32::try_from(body.len()).unwrap().to_be_bytes());
