@@ -1989,13 +1989,14 @@ pub fn w_f(u: f64, ul: f64, lambda1: f64, lambda2: f64) -> f64 {
 /// quotient's arctangent.
 const ATAN2_RATIO: f64 = (1u64 << 60) as f64;
 
-/// `math::atan2(y, x)` to the last bit, without the special cases' tests
-/// where it is the arctangent of the quotient: for finite x > 0 and
-/// |y| < 2⁶⁰·x (no infinity, NaN or zero x, and a quotient far from the
-/// ±π/2 that atan2 returns past 2⁶⁴), the angle of (x, y) needs no
-/// quadrant correction and libm's atan2 is `atan(|y/x|)` with y's sign,
-/// which is `atan(y/x)` (its atan is odd to the last bit: it works on |t|
-/// and sets the sign). Everything else (x ≤ 0 in the step's uses: a goal
+/// `math::atan2(y, x)` within 1 ulp, as the arctangent of the quotient
+/// where that is what atan2 computes: for finite x > 0 and |y| < 2⁶⁰·x (no
+/// infinity, NaN or zero x, and a quotient far from the ±π/2 that atan2
+/// returns past 2⁶⁴), the angle of (x, y) needs no quadrant correction and
+/// libm's atan2 is `atan(|y/x|)` with y's sign. This takes
+/// [`math::atan`] of y/x instead, the crate's lower-latency arctangent
+/// (within 1 ulp of libm's, odd to the last bit): it is on the path of
+/// the bearing filter. Everything else (x ≤ 0 in the step's uses: a goal
 /// behind, a prediction more than π/2 off) goes to atan2 itself. A unit
 /// test compares the two on random and edge arguments. A call in wasm,
 /// where each inlined copy would cost the module's size.
@@ -2124,8 +2125,8 @@ const F_SATURATED: f64 = 701.0 * UL_GAIN_SCALE;
 /// A difference ξ − η (rad) at or above which F(ξ) ≥ F(η) as computed:
 /// 2·10⁻⁶·ξs, so that the computed −η/ξs and −ξ/ξs (each within
 /// 10⁻¹³ of its exact value below [`F_SATURATED`], and ξ − η computed
-/// within 10⁻¹⁶ of itself) differ by more than 10⁻⁶, which libm's exp
-/// (error < 1 ulp) cannot reverse.
+/// within 10⁻¹⁶ of itself) differ by more than 10⁻⁶, which [`math::exp`]
+/// (error < 2 ulp) cannot reverse.
 const F_ORDER_MARGIN: f64 = 2e-6 * UL_GAIN_SCALE;
 
 /// The normal motion law (4), F_R (m/s): `[Wg·g + Wt·t + Wf·f]·Vref`.
@@ -2150,6 +2151,7 @@ struct Weights {
 }
 
 impl Weights {
+    #[inline(always)]
     fn of(u: f64, ul: f64, params: &Params) -> Weights {
         Weights {
             wg: w_g(u, ul),
@@ -3230,8 +3232,8 @@ impl MuNav {
     /// when η ≤ 0 or is NaN (F(η) = 1 ≤ F(ξ)), when F(ξ) rounds
     /// `1 − exp(−ξ/ξs)` to 1 (ξ/ξs > 700: every F is at most that), and when
     /// −η/ξs exceeds −ξ/ξs by 10⁻⁶ or more: the exact exponentials then
-    /// differ by a factor above 1 + 10⁻⁶, which libm's exp (error < 1 ulp,
-    /// FreeBSD's e_exp.c) cannot reverse, and every other operation of F
+    /// differ by a factor above 1 + 10⁻⁶, which [`math::exp`] (within 1 ulp
+    /// of libm's, itself within 1 ulp) cannot reverse, and every other operation of F
     /// rounds monotonically (ratio ≥ 1, validated). Both are computed only
     /// within that margin of each other. The tests are made on ξ and η
     /// themselves, with the margins scaled by ξs and widened ([`F_SATURATED`],
@@ -3723,11 +3725,13 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
-    /// The step's `atan2` is libm's, to the last bit, on random arguments of
-    /// every quadrant and scale and on the edges (zeros of either sign,
-    /// x = 1, subnormals, infinities, NaN, ratios about 2⁶⁰ and 2⁶⁴).
+    /// The step's `atan2` is libm's within 1 ulp (and to the last bit
+    /// where it does not take the quotient's arctangent), on random
+    /// arguments of every quadrant and scale and on the edges (zeros of
+    /// either sign, x = 1, subnormals, infinities, NaN, ratios about 2⁶⁰ and
+    /// 2⁶⁴).
     #[test]
-    fn atan2_is_libms_atan2() {
+    fn atan2_is_libms_atan2_within_one_ulp() {
         let mut rng = ChaCha8Rng::seed_from_u64(17);
         let edges = [
             0.0,
@@ -3750,8 +3754,13 @@ mod tests {
         ];
         let check = |y: f64, x: f64| {
             let (got, want) = (atan2(y, x), math::atan2(y, x));
+            let quotient = x > 0.0 && y.abs() < x * ATAN2_RATIO && x * ATAN2_RATIO < f64::INFINITY;
+            let close = got == want
+                || (quotient
+                    && got.signum() == want.signum()
+                    && got.to_bits().abs_diff(want.to_bits()) <= 1);
             assert!(
-                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                got.to_bits() == want.to_bits() || close || (got.is_nan() && want.is_nan()),
                 "atan2({y:e}, {x:e}): {got:e} vs {want:e}"
             );
         };
@@ -3949,8 +3958,7 @@ mod tests {
     #[test]
     fn within_reset_angle_is_the_atan2_comparison() {
         let exact = |r: Vector2<f64>, p: Vector2<f64>| {
-            wrap_angle(math::atan2(r.y, r.x) - math::atan2(p.y, p.x)).abs()
-                <= RANGE_FILTER_RESET_ANGLE
+            wrap_angle(atan2(r.y, r.x) - atan2(p.y, p.x)).abs() <= RANGE_FILTER_RESET_ANGLE
         };
         let mut rng = ChaCha8Rng::seed_from_u64(16);
         let mut boundary = 0;
