@@ -89,22 +89,22 @@ impl Frame {
     /// truncates and saturates, which is `floor` clamped at 0 without a
     /// libm call; monotonic in `x`.
     fn col(&self, x: f64) -> usize {
-        (((x - self.x0) * self.inv_h) as usize).min(self.nx - 1)
+        index((x - self.x0) * self.inv_h, self.nx)
     }
 
     /// Row of `y`, clamped into the grid (as [`Frame::col`]).
     fn row(&self, y: f64) -> usize {
-        (((y - self.y0) * self.inv_h) as usize).min(self.ny - 1)
+        index((y - self.y0) * self.inv_h, self.ny)
     }
 
     /// Lower x edge of column `i` (m).
     fn left(&self, i: usize) -> f64 {
-        self.x0 + i as f64 * self.h
+        self.x0 + float(i) * self.h
     }
 
     /// Lower y edge of row `j` (m).
     fn bottom(&self, j: usize) -> f64 {
-        self.y0 + j as f64 * self.h
+        self.y0 + float(j) * self.h
     }
 
     /// Distance (m) from `p` to the box of cell `(i, j)`, less the pad.
@@ -158,6 +158,43 @@ impl Frame {
             visit(j, self.col(xa - m), self.col(xb + m));
         }
     }
+}
+
+/// `(x as usize).min(n - 1)` (`n ≥ 1`; NaN gives 0), through a signed
+/// conversion: one instruction on x86-64, where the unsigned one takes a
+/// dozen.
+#[inline]
+fn index(x: f64, n: usize) -> usize {
+    if cfg!(target_arch = "wasm32") {
+        // One instruction either way there: the smaller code.
+        (x as usize).min(n - 1)
+    } else {
+        (x as i64).max(0).min(n as i64 - 1) as usize
+    }
+}
+
+/// `k as f64` for an index (below 2⁶³), through a signed conversion: one
+/// instruction on x86-64, where the unsigned one takes several.
+#[inline]
+fn float(k: usize) -> f64 {
+    if cfg!(target_arch = "wasm32") {
+        k as f64
+    } else {
+        k as i64 as f64
+    }
+}
+
+/// The smaller of `x` and `y`, `y` when either is NaN: `f64::min` without
+/// the instructions of its NaN handling, where no NaN can occur.
+#[inline]
+fn min_of(x: f64, y: f64) -> f64 {
+    if x < y { x } else { y }
+}
+
+/// The larger of `x` and `y`, `y` when either is NaN (as [`min_of`]).
+#[inline]
+fn max_of(x: f64, y: f64) -> f64 {
+    if x > y { x } else { y }
 }
 
 /// Items listed per cell, in compressed rows, plus the distance transform
@@ -384,51 +421,86 @@ impl Search {
     }
 }
 
-/// Whether the box `bx` (`[x_lo, y_lo, x_hi, y_hi]`), widened by `wide`,
-/// misses every point `a + s·d` with `0 ≤ s ≤ s_max`; `inv` holds `1/d.x`
-/// and `1/d.y`. An axis along which `d` is too small or too large for its
-/// inverse to be finite and non-zero does not bound `s` (only `d.x == 0`
-/// tests the position), so rounding or overflow can only make the box look
+/// The box test of a segment `a + s·d` (`0 ≤ s ≤ s_max`): whether a box
+/// (`[x_lo, y_lo, x_hi, y_hi]`), widened by `wide`, misses every point of
+/// it, for many boxes. Per axis, `1/d` (given as `inv`, finite and
+/// non-zero) bounds `s` between the parameters of the box's two edges; the
+/// edge that gives the smaller one (the low edge for a positive slope) is
+/// picked once per segment, not per box. An axis along which `d` is 0
+/// holds `+∞`, so that the start lying beyond an edge gives a parameter of
+/// `+∞` or `−∞` (and an edge through the start NaN, which bounds nothing):
+/// "the start must lie within the box". An axis along which `d` is too
+/// small or too large for its inverse to be finite and non-zero holds NaN
+/// and bounds nothing, so rounding or overflow can only make a box look
 /// nearer.
-#[inline]
-pub(super) fn misses(
-    a: Point2<f64>,
-    d: Vector2<f64>,
-    inv: Vector2<f64>,
-    s_max: f64,
-    wide: f64,
-    bx: &[f64; 4],
-) -> bool {
-    misses_from(&axes(d, inv), s_max, &relative_box(a, wide, bx))
-}
-
-/// How a segment's direction bounds `s` along one axis in [`misses`].
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Axis {
-    /// The direction is 0 along it: the start must lie within the box.
-    Still,
-    /// `1/d` along it, finite and non-zero.
-    Slope(f64),
-    /// `1/d` not finite or zero: no bound.
-    Free,
+pub(super) struct Crossing {
+    a: [f64; 2],
+    ip: [f64; 2],
+    /// Per axis, the box entry (0–3) of the nearer edge and of the
+    /// farther one, and the widening added to each.
+    near: [usize; 2],
+    far: [usize; 2],
+    w_near: [f64; 2],
+    w_far: [f64; 2],
 }
 
-/// The [`Axis`] of `d` along x and y (`inv` as for [`misses`]).
-#[inline]
-pub(super) fn axes(d: Vector2<f64>, inv: Vector2<f64>) -> [Axis; 2] {
-    [(d.x, inv.x), (d.y, inv.y)].map(|(dp, ip)| {
-        if dp == 0.0 {
-            Axis::Still
-        } else if ip.is_finite() && ip != 0.0 {
-            Axis::Slope(ip)
-        } else {
-            Axis::Free
+impl Crossing {
+    /// The test for segments from `a` along `d` (`inv` holding `1/d.x`,
+    /// `1/d.y`), boxes widened by `wide`.
+    pub(super) fn new(a: Point2<f64>, d: Vector2<f64>, inv: Vector2<f64>, wide: f64) -> Crossing {
+        let ip = [(d.x, inv.x), (d.y, inv.y)].map(|(dp, ip)| {
+            if dp == 0.0 {
+                f64::INFINITY
+            } else if ip.is_finite() && ip != 0.0 {
+                ip
+            } else {
+                f64::NAN
+            }
+        });
+        let pick = |axis: usize| {
+            if ip[axis] > 0.0 {
+                (axis, axis + 2, -wide, wide)
+            } else {
+                (axis + 2, axis, wide, -wide)
+            }
+        };
+        let (x, y) = (pick(0), pick(1));
+        Crossing {
+            a: [a.x, a.y],
+            ip,
+            near: [x.0, y.0],
+            far: [x.1, y.1],
+            w_near: [x.2, y.2],
+            w_far: [x.3, y.3],
         }
-    })
+    }
+
+    /// Whether the box `bx` (`x_lo ≤ x_hi`, `y_lo ≤ y_hi`), widened, misses
+    /// the segment's part `0 ≤ s ≤ s_max` (`s_max` not NaN). (The start
+    /// lies below an edge `l` exactly when `l − a > 0`: a difference of
+    /// floats has the sign of the exact difference.)
+    #[inline]
+    pub(super) fn misses(&self, s_max: f64, bx: &[f64; 4]) -> bool {
+        let t = |axis: usize, entry: usize, w: f64| {
+            ((bx[entry & 3] + w) - self.a[axis]) * self.ip[axis]
+        };
+        let lo = max_of(
+            t(1, self.near[1], self.w_near[1]),
+            max_of(t(0, self.near[0], self.w_near[0]), 0.0),
+        );
+        let hi = min_of(
+            t(1, self.far[1], self.w_far[1]),
+            min_of(t(0, self.far[0], self.w_far[0]), s_max),
+        );
+        lo > hi
+    }
 }
 
 /// The box `bx` widened by `wide`, relative to the start `a`:
-/// `[x_lo − a.x, y_lo − a.y, x_hi − a.x, y_hi − a.y]`.
+/// `[x_lo − a.x, y_lo − a.y, x_hi − a.x, y_hi − a.y]`: for
+/// [`Crossing::misses`] from the origin without widening (the same values
+/// as from `a` with it), many segments from one start.
 #[inline]
 pub(super) fn relative_box(a: Point2<f64>, wide: f64, bx: &[f64; 4]) -> [f64; 4] {
     [
@@ -437,32 +509,6 @@ pub(super) fn relative_box(a: Point2<f64>, wide: f64, bx: &[f64; 4]) -> [f64; 4]
         (bx[2] + wide) - a.x,
         (bx[3] + wide) - a.y,
     ]
-}
-
-/// [`misses`] given the segment's [`axes`] and the [`relative_box`], for
-/// many segments from one start: each computed once. (The start lies below
-/// a bound `l` exactly when `l − a > 0`: a difference of floats has the
-/// sign of the exact difference.)
-#[inline]
-pub(super) fn misses_from(axes: &[Axis; 2], s_max: f64, rel: &[f64; 4]) -> bool {
-    let (mut lo, mut hi) = (0.0_f64, s_max);
-    for (axis, l, h) in [(axes[0], rel[0], rel[2]), (axes[1], rel[1], rel[3])] {
-        match axis {
-            Axis::Still => {
-                if l > 0.0 || h < 0.0 {
-                    return true;
-                }
-            }
-            Axis::Slope(ip) => {
-                let (t1, t2) = (l * ip, h * ip);
-                let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
-                lo = lo.max(t1);
-                hi = hi.min(t2);
-            }
-            Axis::Free => {}
-        }
-    }
-    lo > hi
 }
 
 #[cfg(test)]
@@ -1129,8 +1175,8 @@ impl Grid {
         };
         let (nu, nv) = if x_major { (f.nx, f.ny) } else { (f.ny, f.nx) };
         let (u0, v0) = if x_major { (f.x0, f.y0) } else { (f.y0, f.x0) };
-        let index_u = |u: f64| (((u - u0) * f.inv_h) as usize).min(nu - 1);
-        let index_v = |v: f64| (((v - v0) * f.inv_h) as usize).min(nv - 1);
+        let index_u = |u: f64| index((u - u0) * f.inv_h, nu);
+        let index_v = |v: f64| index((v - v0) * f.inv_h, nv);
         let inv_du = if x_major { inv.x } else { inv.y };
         // Slabs from a's side to b's: k = first, first ± 1, …, last.
         let forward = du >= 0.0;
@@ -1140,33 +1186,33 @@ impl Grid {
             (index_u(au + m), index_u(au + du - m))
         };
         let count = first.abs_diff(last) + 1;
+        // The segment's v as a function of u, `av + (u − au)·slope` over
+        // its u extent: one division per walk instead of two per slab.
+        // The rows' margin `m_v` adds to `m` a slack far beyond the
+        // rounding of that product and of the parameter form `av + t·dv`
+        // it replaces (a few units in the last place of the coordinates).
+        let slope = if du == 0.0 { 0.0 } else { dv / du };
+        let (u_min, u_max) = (au.min(au + du), au.max(au + du));
+        let m_v = m + 1e-12 * (au.abs() + av.abs() + du.abs() + dv.abs());
         // The rows of the cells that slabs `k_lo..=k_hi` cover: the part of
-        // the segment whose u is within m of them, its v range ± m.
+        // the segment whose u is within m of them (or its nearer end), its
+        // v range ± m.
+        // All finite here (a slab's u is within the grid), so `min_of` and
+        // `max_of` are `f64::min` and `f64::max`.
         let rows = |k_lo: usize, k_hi: usize| {
-            let lo_u = u0 + k_lo as f64 * f.h;
-            let hi_u = u0 + k_hi as f64 * f.h + f.h;
-            let (va, vb) = if du == 0.0 {
-                (av.min(av + dv), av.max(av + dv))
-            } else {
-                let t1 = (lo_u - m - au) / du;
-                let t2 = (hi_u + m - au) / du;
-                let (t1, t2) = (t1.min(t2).max(0.0), t1.max(t2).min(1.0));
-                if t1 > t2 {
-                    let t = t1.min(1.0);
-                    (av + t * dv, av + t * dv)
-                } else {
-                    let (v1, v2) = (av + t1 * dv, av + t2 * dv);
-                    (v1.min(v2), v1.max(v2))
-                }
-            };
-            (index_v(va - m), index_v(vb + m))
+            let lo_u = u0 + float(k_lo) * f.h;
+            let hi_u = u0 + float(k_hi) * f.h + f.h;
+            let ua = min_of(max_of(lo_u - m, u_min), u_max);
+            let ub = max_of(min_of(hi_u + m, u_max), u_min);
+            let (v1, v2) = (av + (ua - au) * slope, av + (ub - au) * slope);
+            (index_v(min_of(v1, v2) - m_v), index_v(max_of(v1, v2) + m_v))
         };
         let cell = |k: usize, r: usize| if x_major { r * f.nx + k } else { k * f.nx + r };
-        let axes = axes(d, inv);
+        let crossing = Crossing::new(a, d, inv, wide);
         let mut n = 0;
         'slabs: while n < count {
             let k = if forward { first + n } else { first - n };
-            let lo_u = u0 + k as f64 * f.h;
+            let lo_u = u0 + float(k) * f.h;
             let hi_u = lo_u + f.h;
             // Every point listed in slab k is at least this far along the
             // segment (less the slack): stop once it is beyond the bound.
@@ -1180,24 +1226,8 @@ impl Grid {
                     return false;
                 }
             }
-            // The part of the segment whose u is within m of the slab, and
-            // the cells its v range (± m) covers: `rows(k, k)`, written
-            // out for the compiler.
-            let (va, vb) = if du == 0.0 {
-                (av.min(av + dv), av.max(av + dv))
-            } else {
-                let t1 = (lo_u - m - au) / du;
-                let t2 = (hi_u + m - au) / du;
-                let (t1, t2) = (t1.min(t2).max(0.0), t1.max(t2).min(1.0));
-                if t1 > t2 {
-                    let t = t1.min(1.0);
-                    (av + t * dv, av + t * dv)
-                } else {
-                    let (v1, v2) = (av + t1 * dv, av + t2 * dv);
-                    (v1.min(v2), v1.max(v2))
-                }
-            };
-            let (r0, r1) = (index_v(va - m), index_v(vb + m));
+            // The cells of the slab: `rows(k, k)`.
+            let (r0, r1) = rows(k, k);
             // Empty space: the cells within Chebyshev distance e − 1 of
             // the slab's first cell are empty, so the next slabs whose cells all
             // lie among them (with a row to spare for the rounding of
@@ -1245,7 +1275,7 @@ impl Grid {
                     continue;
                 };
                 for (&item, bx) in items.iter().zip(boxes) {
-                    if prune && misses_from(&axes, bound.min(1.0), &relative_box(a, wide, bx)) {
+                    if prune && crossing.misses(bound.min(1.0), bx) {
                         continue;
                     }
                     #[cfg(test)]
@@ -1442,5 +1472,89 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The box test as it was written before [`Crossing`] (one match on
+    /// each axis' kind per box, the two parameters sorted per box): the
+    /// reference `Crossing::misses` must agree with exactly.
+    fn reference_misses(
+        a: Point2<f64>,
+        d: Vector2<f64>,
+        s_max: f64,
+        wide: f64,
+        bx: &[f64; 4],
+    ) -> bool {
+        let rel = relative_box(a, wide, bx);
+        let (mut lo, mut hi) = (0.0_f64, s_max);
+        for (dp, l, h) in [(d.x, rel[0], rel[2]), (d.y, rel[1], rel[3])] {
+            let ip = 1.0 / dp;
+            if dp == 0.0 {
+                if l > 0.0 || h < 0.0 {
+                    return true;
+                }
+            } else if ip.is_finite() && ip != 0.0 {
+                let (t1, t2) = (l * ip, h * ip);
+                let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+                lo = lo.max(t1);
+                hi = hi.min(t2);
+            }
+        }
+        lo > hi
+    }
+
+    #[test]
+    fn the_box_test_agrees_with_the_sorted_one() {
+        // Directions of every kind along each axis (0, tiny enough for
+        // 1/d to overflow, ordinary, huge), both signs; boxes around,
+        // beside and through the start (edges at exactly its coordinates
+        // too); bounds on the parameter from 0 to 1; with and without the
+        // widening, and from the origin against boxes made relative.
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let components = [
+            0.0, -0.0, 1e-310, -1e-310, 0.3, -0.3, 2.0, -7.5, 1e300, -1e300,
+        ];
+        let (mut misses, mut checks) = (0, 0);
+        for _ in 0..4000 {
+            let a = Point2::new(next() * 4.0 - 2.0, next() * 4.0 - 2.0);
+            let pick = |u: f64| components[(u * components.len() as f64) as usize];
+            let d = Vector2::new(pick(next()), pick(next()));
+            let inv = Vector2::new(1.0 / d.x, 1.0 / d.y);
+            let mut edge = |c: f64| match (next() * 4.0) as usize {
+                0 => c,
+                _ => c + next() * 6.0 - 3.0,
+            };
+            let (x1, x2, y1, y2) = (edge(a.x), edge(a.x), edge(a.y), edge(a.y));
+            let bx = [x1.min(x2), y1.min(y2), x1.max(x2), y1.max(y2)];
+            let s_max = [0.0, 0.25, 1.0][(next() * 3.0) as usize];
+            for wide in [0.0, 0.01, 0.5] {
+                let expected = reference_misses(a, d, s_max, wide, &bx);
+                let crossing = Crossing::new(a, d, inv, wide);
+                assert_eq!(
+                    crossing.misses(s_max, &bx),
+                    expected,
+                    "{a:?} {d:?} {bx:?} {s_max} {wide}"
+                );
+                let from_origin = Crossing::new(Point2::origin(), d, inv, 0.0);
+                let rel = relative_box(a, wide, &bx);
+                assert_eq!(
+                    from_origin.misses(s_max, &rel),
+                    expected,
+                    "{a:?} {d:?} {bx:?} {s_max} {wide}"
+                );
+                misses += usize::from(expected);
+                checks += 1;
+            }
+        }
+        // Both answers common among the cases.
+        assert!(
+            misses > checks / 5 && misses < checks * 4 / 5,
+            "{misses} of {checks}"
+        );
     }
 }

@@ -1346,7 +1346,12 @@ impl World {
                 // Ends so far apart that `d` overflows: the walk's own case.
                 self.fixed_first_contact(a, b, clearance)
             } else {
-                let axes = grid::axes(d, Vector2::new(1.0 / d.x, 1.0 / d.y));
+                let crossing = grid::Crossing::new(
+                    Point2::origin(),
+                    d,
+                    Vector2::new(1.0 / d.x, 1.0 / d.y),
+                    0.0,
+                );
                 let mut t_min = 1.0_f64;
                 let reach = d_len * (1.0 + 1e-6);
                 let mut blocked = loose.iter().any(|c| c.1.contact(d, d_len, &mut t_min));
@@ -1354,8 +1359,8 @@ impl World {
                     if blocked || *gap > t_min * reach + slack {
                         break;
                     }
-                    blocked = !grid::misses_from(&axes, t_min.min(1.0), rel)
-                        && c.contact(d, d_len, &mut t_min);
+                    blocked =
+                        !crossing.misses(t_min.min(1.0), rel) && c.contact(d, d_len, &mut t_min);
                 }
                 if blocked { 0.0 } else { t_min.clamp(0.0, 1.0) }
             };
@@ -1463,8 +1468,8 @@ impl World {
 struct SegmentProbe {
     a: Point2<f64>,
     b: Point2<f64>,
-    d: Vector2<f64>,
-    inv: Vector2<f64>,
+    /// The box test, boxes widened by the clearance and the margin.
+    crossing: grid::Crossing,
     clearance: f64,
     /// Far beyond the rounding of the distances compared (m): the grid's
     /// pad (a billionth of the world's coordinates) plus 10⁻¹² of the
@@ -1476,13 +1481,18 @@ impl SegmentProbe {
     fn new(a: Point2<f64>, b: Point2<f64>, clearance: f64, pad: f64) -> SegmentProbe {
         let d = b - a;
         let size = a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs() + clearance.abs();
+        let margin = pad + 1e-12 * size;
         SegmentProbe {
             a,
             b,
-            d,
-            inv: Vector2::new(1.0 / d.x, 1.0 / d.y),
+            crossing: grid::Crossing::new(
+                a,
+                d,
+                Vector2::new(1.0 / d.x, 1.0 / d.y),
+                clearance + margin,
+            ),
             clearance,
-            margin: pad + 1e-12 * size,
+            margin,
         }
     }
 
@@ -1512,14 +1522,7 @@ impl SegmentProbe {
                 c.a.x.max(c.b.x) + r,
                 c.a.y.max(c.b.y) + r,
             ];
-            if grid::misses(
-                self.a,
-                self.d,
-                self.inv,
-                1.0,
-                self.clearance + self.margin,
-                &bx,
-            ) {
+            if self.crossing.misses(1.0, &bx) {
                 return false;
             }
         }
