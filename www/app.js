@@ -397,19 +397,27 @@ function start(app) {
   setTool(app, 'select');
   app.renderer.resize();
 
-  let loaded = false;
-  if (location.hash) loaded = loadFromHash(app);
-  if (!loaded) {
-    const local = loadLocal(mod);
-    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
-  }
-  if (!loaded) {
-    // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+  // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+  const showcase = () => {
     const name = app.presetList.some((p) => p.name === 'spirals') ? 'spirals' : app.presetList[0]?.name;
     state.preset = { name, params: {} };
     buildPresetParams(app);
-    loaded = regeneratePreset(app, true, { keepMessage: true });
+    return regeneratePreset(app, true, { keepMessage: true });
+  };
+  let loaded = false;
+  if (location.hash) loaded = loadFromHash(app);
+  if (!loaded) {
+    // A large saved world (runner.js `detaches`) is built and validated by the simulation worker alone,
+    // not checked here first (most of a second of this thread on a 2048 × 2048 map): should the worker
+    // refuse it, the showcase takes its place (state.js `worldRefused`).
+    const heavy = (scenario) => app.runner.detaches(scenario);
+    const local = loadLocal(mod, { unchecked: heavy });
+    if (local && heavy(local.scenario)) {
+      state.accepted = { scenario: null, preset: null, undo: 0, source: 'the saved world', instead: 'The showcase is shown instead.', fallback: showcase };
+    }
+    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
   }
+  if (!loaded) loaded = showcase();
   syncControls(app);
   updateButtons(app);
   startLoop((dt) => frame(app, dt));

@@ -403,9 +403,10 @@ export function updateButtons(app) {
  * canvas (it never moves the layout). Information fades after a few seconds;
  * an error stays until the next successful edit (`clearError`) or a click on
  * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
- * highlights that obstacle on the canvas.
+ * highlights that obstacle on the canvas (unless `highlight` is false: the
+ * world shown now is another one).
  */
-export function showMessage(app, text, kind = 'error') {
+export function showMessage(app, text, kind = 'error', { highlight = true } = {}) {
   const el = $('message');
   el.textContent = text;
   el.dataset.kind = kind;
@@ -419,7 +420,7 @@ export function showMessage(app, text, kind = 'error') {
     }, 5000);
     return;
   }
-  const named = /obstacles?\s*\[?\s*(\d+)\]?/.exec(text);
+  const named = highlight ? /obstacles?\s*\[?\s*(\d+)\]?/.exec(text) : null;
   const idx = named ? Number(named[1]) : -1;
   const count = app.state.scenario?.obstacles?.length ?? 0;
   app.state.highlight = idx >= 0 && idx < count ? idx : -1;

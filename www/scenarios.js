@@ -123,10 +123,18 @@ export function decodeShare(mod, hash) {
   return checkDoc(mod, doc);
 }
 
-function checkDoc(mod, doc) {
+/**
+ * The document's shape and its world's problems (the module's), unless
+ * `unchecked(scenario)` says the world is checked elsewhere: one the
+ * simulation worker builds and validates (runner.js `detaches`), whose
+ * problems would cost the page's thread most of a second on a large map.
+ */
+function checkDoc(mod, doc, unchecked = () => false) {
   if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new Error('the link data must be an object');
   if (doc.v !== DOC_VERSION) throw new Error(`v: unsupported version ${JSON.stringify(doc.v)} (expected ${DOC_VERSION})`);
-  const problems = scenarioProblems(mod, doc.scenario);
+  const sc = doc.scenario;
+  const elsewhere = sc !== null && typeof sc === 'object' && !Array.isArray(sc) && Array.isArray(sc.obstacles) && unchecked(sc);
+  const problems = elsewhere ? [] : scenarioProblems(mod, sc);
   if (problems.length) throw new Error(`scenario: ${problems.join('; ')}`);
   if (doc.settings !== undefined && (doc.settings === null || typeof doc.settings !== 'object')) {
     throw new Error('settings: must be an object');
@@ -142,8 +150,12 @@ export function saveLocal(doc) {
   }
 }
 
-/** The document kept in local storage, or null when absent or no longer valid. */
-export function loadLocal(mod) {
+/**
+ * The document kept in local storage, or null when absent or no longer
+ * valid. `unchecked(scenario)`: its world is validated by whoever builds it
+ * (`checkDoc`), and a refusal there must put another world in its place.
+ */
+export function loadLocal(mod, { unchecked } = {}) {
   let text = null;
   try {
     text = localStorage.getItem(STORAGE_KEY);
@@ -152,7 +164,7 @@ export function loadLocal(mod) {
   }
   if (!text) return null;
   try {
-    return checkDoc(mod, JSON.parse(text));
+    return checkDoc(mod, JSON.parse(text), unchecked);
   } catch {
     return null;
   }

@@ -67,7 +67,13 @@ export function createState(mod) {
     focusBeforeHelp: null,
     /** Counts the worlds put in place by `replaceWorld` (a map still loading gives way to one chosen after it). */
     worldEpoch: 0,
-    /** The last world the runs accepted ({scenario, preset, undo: the undo stack's length}): put back when a detached world's worker refuses (`worldRefused`). */
+    /**
+     * The last world the runs accepted ({scenario, preset, undo: the undo
+     * stack's length}): put back when a detached world's worker refuses
+     * (`worldRefused`). A world restored at start-up has none before it:
+     * then `fallback()` makes one, and the refusal is of `source`, with
+     * `instead` said after it.
+     */
     accepted: null,
   };
 }
@@ -364,7 +370,7 @@ export function worldConfirmed(app) {
 export function worldRefused(app, message, what = 'edit') {
   const { state } = app;
   const back = state.accepted;
-  const refused = what === 'load' ? `Refused the world: ${message}.` : `Edit refused: ${message}.`;
+  const refused = what === 'load' ? `Refused ${back?.source ?? 'the world'}: ${message}.` : `Edit refused: ${message}.`;
   if (!back || back.scenario === state.scenario) {
     showMessage(app, refused);
     return;
@@ -374,6 +380,12 @@ export function worldRefused(app, message, what = 'edit') {
   if (editor && editor.undoStack.length > back.undo) {
     editor.undoStack.length = back.undo;
     editor.redoStack.length = 0;
+  }
+  if (back.fallback) {
+    // No world before it (one restored at start-up): another one is made.
+    back.fallback();
+    showMessage(app, `${refused} ${back.instead}`, 'error', { highlight: false });
+    return;
   }
   replaceWorld(app, back.scenario, { keepHistory: true, checked: true, source: 'the world' });
   state.preset = back.preset;

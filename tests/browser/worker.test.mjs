@@ -377,3 +377,40 @@ test('a 600 × 600 map is built and validated in the worker alone: step 0 and th
   await other.context.close();
   await context.close();
 });
+
+test('a large saved world is restored at start-up by the worker alone: taken as saved, and a refused one gives way to the showcase with the reason', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench&worker=1');
+  await demoReady(page);
+  await loadRooms(page);
+  await placeMarkers(page, [20, 30], [60, 30]);
+  await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
+  // Saved 200 ms after the last edit.
+  await page.waitForFunction(() => JSON.parse(localStorage.getItem('munav-demo/v1') ?? 'null')?.scenario.goal[0] === 60);
+  await page.reload();
+  await demoReady(page);
+  await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => window.munavBench.runner.detached), true, 'restored detached');
+  assert.deepEqual([await canvasPoint(page, 'start'), await canvasPoint(page, 'goal')], [[20, 30], [60, 30]]);
+  assert.equal(await page.isVisible('[data-testid="message"]'), false);
+  // The saved world's goal moved into a wall (x = 80…83 m), a setting changed: the page does not check it
+  // (it would drop it silently), the worker refuses it, and the showcase comes with the reason.
+  await page.evaluate(() => {
+    const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
+    doc.scenario.goal = [81.5, 30];
+    doc.settings.algorithm = 'bug2-left';
+    localStorage.setItem('munav-demo/v1', JSON.stringify(doc));
+  });
+  await page.reload();
+  await demoReady(page);
+  await page.waitForFunction(() => /^Refused the saved world: goal/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+  assert.match(await page.textContent('[data-testid="message"]'), /The showcase is shown instead\.$/);
+  assert.equal(await page.inputValue('[data-testid="preset"]'), 'spirals');
+  assert.equal(await page.evaluate(() => window.munavBench.runner.detached), false);
+  // The showcase's own arena in view, and no obstacle of it highlighted for the other world's refusal.
+  assert.equal(await page.getAttribute(world, 'data-highlight'), '');
+  assert.ok(Number(await page.getAttribute(world, 'data-scale')) > 20, 'fitted to the showcase');
+  assert.match(await page.textContent(status), /Bug2 left ready/);
+  await shot(page, 'worker-restore-refused');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
