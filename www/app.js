@@ -102,6 +102,10 @@ function createApp(mod) {
   app.runner.onConfirmed = () => worldConfirmed(app);
   app.runner.onRefused = (message, what) => worldRefused(app, message, what);
   // The samples an update brings are stroked onto the trail when it comes, between frames (the next frame only copies them).
+  // A large map's bitmap made in a worker (gridimage.js) is drawn when it comes.
+  app.renderer.onInvalidate = () => {
+    app.state.dirty = true;
+  };
   app.runner.onRemote = (runner) => {
     if (app.state.replay == null && app.state.scenario) {
       app.renderer.prepareTrails(runner.runs, runner.epoch, app.state.overlays.trail, trailJumpOf(app.state.scenario));

@@ -16,7 +16,7 @@
 // drawn as a dashed outline in that run's colour.
 
 import { obstacleBox } from './geometry.js';
-import { gridImage } from './gridimage.js';
+import { gridImage, PENDING } from './gridimage.js';
 
 const COLORS = {
   moving: '#6b5b95',
@@ -194,11 +194,12 @@ export class DynamicLayer {
   fill(ctx, r, ob, i, colour, edge) {
     if (ob.type === 'grid') {
       let g = this.grids.get(i);
-      if (!g || g.cells !== ob.cells || g.width !== ob.width || g.colour !== colour) {
-        g = { cells: ob.cells, width: ob.width, colour, bitmap: gridImage(ob, colour) };
+      if (!g || g.cells !== ob.cells || g.width !== ob.width || g.colour !== colour || g.bitmap === PENDING) {
+        // Drawn every frame: a large map's bitmap is asked for again until the worker has made it.
+        g = { cells: ob.cells, width: ob.width, colour, bitmap: gridImage(ob, colour, r.gridReady) };
         this.grids.set(i, g);
       }
-      if (!g.bitmap) return;
+      if (!g.bitmap || g.bitmap === PENDING) return;
       const [x0, y0] = r.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
       const [x1, y1] = r.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
       ctx.imageSmoothingEnabled = false;

@@ -24,23 +24,60 @@ export function gridBits(ob) {
     decoded.set(ob, same.bits);
     return same.bits;
   }
-  let bits = null;
-  try {
-    const text = atob(ob.cells);
-    const n = Math.ceil((ob.width * ob.height) / 8);
-    if (text.length === n) {
-      bits = new Uint8Array(n);
-      for (let k = 0; k < n; k++) bits[k] = text.charCodeAt(k);
-    }
-  } catch {
-    bits = null;
-  }
+  const bits = decodeCells(ob.cells, ob.width, ob.height);
   decoded.set(ob, bits);
   if (bits) {
     recentBits.unshift({ width: ob.width, height: ob.height, cells: ob.cells, bits });
     recentBits.length = Math.min(recentBits.length, 4);
   }
   return bits;
+}
+
+/** A `width`×`height` grid's `cells` as bytes (⌈w·h/8⌉), or null when it is not base64 of that length. */
+export function decodeCells(cells, width, height) {
+  try {
+    const text = atob(cells);
+    const n = Math.ceil((width * height) / 8);
+    if (text.length !== n) return null;
+    const bits = new Uint8Array(n);
+    for (let k = 0; k < n; k++) bits[k] = text.charCodeAt(k);
+    return bits;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Writes `fill` (an RGBA pixel as a 32-bit word in memory order: `pixelWord`)
+ * at the pixel of every occupied cell of `bits` (a decoded bitset, rows
+ * bottom to top) in `img` (an ImageData of width × height, its top row
+ * first): one 32-bit write per occupied cell, found a set bit at a time, and
+ * a byte of free cells skipped at once (a 4000 × 4000 map in tens of ms, not
+ * hundreds).
+ */
+export function fillGridPixels(img, bits, width, height, fill) {
+  const w = width;
+  const cells = w * height;
+  const px = new Uint32Array(img.data.buffer, img.data.byteOffset, cells);
+  const top = height - 1;
+  for (let k = 0; k < bits.length; k++) {
+    let byte = bits[k];
+    while (byte !== 0) {
+      const low = byte & -byte;
+      const i = (k << 3) + 31 - Math.clz32(low);
+      byte ^= low;
+      if (i >= cells) break;
+      // Cell i is column i % w of row i / w, counted from the bottom; the image's rows run from the top.
+      const row = (i / w) | 0;
+      px[(top - row) * w + (i - row * w)] = fill;
+    }
+  }
+}
+
+/** `[r, g, b]` (0–255) as an opaque RGBA pixel: a 32-bit word in memory order (little-endian on every platform browsers run on, checked). */
+export function pixelWord([r, g, b]) {
+  const little = new Uint8Array(new Uint32Array([1]).buffer)[0] === 1;
+  return little ? ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0 : ((r << 24) | (g << 16) | (b << 8) | 255) >>> 0;
 }
 
 /** Whether cell (c, r) of a decoded bitset of a `width`-column grid is occupied. */

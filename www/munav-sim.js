@@ -312,6 +312,10 @@ export class MunavSim extends HTMLElement {
           }
         }
         this.renderer = new Renderer(this.$('canvas.world'), mod);
+        // A large map's bitmap made in a worker (gridimage.js) is drawn when it comes.
+        this.renderer.onInvalidate = () => {
+          this.dirty = true;
+        };
         // Obstacles that move are drawn where they are now, with their paths (dynlayer.js).
         this.dynamic = new DynamicLayer();
         // A new size refits the world (the element has no pan or zoom). The

@@ -32,7 +32,7 @@
 
 import { contour, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
 import { gridRects } from './grid.js';
-import { gridImage } from './gridimage.js';
+import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
 import { drawBugState, isBug } from './bugstate.js';
 
@@ -135,6 +135,12 @@ export class Renderer {
   constructor(canvas, mod) {
     this.canvas = canvas;
     this.mod = mod;
+    /** Called when something drawn later than asked (a large map's bitmap, gridimage.js) is ready: the owner draws a frame. */
+    this.onInvalidate = () => {};
+    this.gridReady = () => {
+      this.staticDirty = true;
+      this.onInvalidate();
+    };
     // Opaque: the static layer paints every pixel, so nothing under the canvas is blended.
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.staticLayer = document.createElement('canvas');
@@ -454,8 +460,11 @@ export class Renderer {
     scenario.obstacles.forEach((ob, i) => {
       // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
       if (frame.hidden?.has(i)) return;
-      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle) : null;
-      if (bitmap) {
+      // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
+      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
+      if (bitmap === PENDING) {
+        // (Nothing of it yet.)
+      } else if (bitmap) {
         // One pixel per cell, scaled without smoothing (gridimage.js).
         const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
         const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);

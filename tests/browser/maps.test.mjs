@@ -285,6 +285,56 @@ test('a 4000 × 4000 map loads without freezing the page: decoded in a worker, i
   await context.close();
 });
 
+test("a large map's bitmap is made in a worker, not on the page's thread: the same pixels as the page's own, drawn when it comes", async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await page.setInputFiles('[data-testid="load"]', { name: 'wide.pgm', mimeType: 'image/x-portable-graymap', buffer: roomsPgm(1100) });
+  await untilMessage(page, /Loaded wide\.pgm: 1100 × 1100 cells/);
+  await page.waitForFunction(async () => (await import('./gridimage.js')).gridImageWorker.made >= 1);
+  const out = await page.evaluate(async () => {
+    const { gridImage, gridImageWorker, PENDING } = await import('./gridimage.js');
+    const ob = window.munavBench.state.scenario.obstacles[0];
+    const mask = (bitmap) => {
+      const c = document.createElement('canvas');
+      c.width = ob.width;
+      c.height = ob.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(bitmap, 0, 0);
+      return ctx.getImageData(0, 0, ob.width, ob.height).data;
+    };
+    // A copy of the grid in a colour not drawn yet: from the worker (pending, then ready)...
+    const copy = structuredClone(ob);
+    const ready = new Promise((resolve) => {
+      if (gridImage(copy, '#123456', resolve) !== PENDING) resolve('not pending');
+    });
+    const answer = await ready;
+    const theirs = gridImage(copy, '#123456', () => {});
+    // ...and the page's own, made here (another copy, another colour: not the one just made).
+    gridImageWorker.cells = Infinity;
+    const own = gridImage(structuredClone(ob), '#654321', () => {});
+    gridImageWorker.cells = 1 << 20;
+    const a = mask(theirs);
+    const b = mask(own);
+    let occupied = 0;
+    let same = true;
+    for (let i = 0; i < a.length; i += 4) {
+      if (a[i + 3] !== b[i + 3]) same = false;
+      if (a[i + 3]) {
+        occupied += 1;
+        if (a[i] !== 0x12 || a[i + 1] !== 0x34 || a[i + 2] !== 0x56 || a[i + 3] !== 255) same = false;
+      }
+    }
+    return { answer: answer ?? 'ready', bitmap: theirs instanceof ImageBitmap, same, occupied, cells: ob.width * ob.height };
+  });
+  assert.equal(out.answer, 'ready');
+  assert.equal(out.bitmap, true, "the worker's bitmap");
+  assert.equal(out.same, true, 'the same occupied pixels, in the colour asked for');
+  assert.ok(out.occupied > 0.05 * out.cells && out.occupied < 0.5 * out.cells, `${out.occupied} occupied pixels`);
+  await shot(page, 'maps-worker-bitmap');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('without the maps worker (blocked), a map is decoded on the page\'s thread and loads as before', async () => {
   const { page, context, errors } = await openPage(env, 'index.html', undefined, {
     prepare: (ctx) => ctx.route('**/maps-worker.js', (route) => route.fulfill({ status: 404, body: 'gone' })),
