@@ -14,7 +14,7 @@
 import { Phase } from './runner.js';
 import { obstacleBox, isDynamicScenario } from './geometry.js';
 import { boxCentre, drawnRun } from './dynlayer.js';
-import { editWorld, worldEdited } from './state.js';
+import { editWorld, setScenario, worldEdited } from './state.js';
 import { showMessage, fmtNum } from './readouts.js';
 import { errorMessage } from './wasm.js';
 
@@ -113,7 +113,7 @@ function syncObstacles(app) {
   const run = app.runner.runs[0];
   if (!run) return;
   const { obstacles } = run.sim.scenario();
-  app.state.scenario = { ...app.state.scenario, obstacles };
+  setScenario(app.state, { ...app.state.scenario, obstacles });
   app.renderer.worldChanged();
   app.state.dirty = true;
 }
@@ -456,7 +456,7 @@ export function applyObstacle(app, i, ob, fail) {
       fail(errorMessage(err));
       return false;
     }
-    state.scenario = { ...state.scenario, obstacles: state.scenario.obstacles.map((o, k) => (k === i ? ob : o)) };
+    setScenario(state, { ...state.scenario, obstacles: state.scenario.obstacles.map((o, k) => (k === i ? ob : o)) });
     app.dynamic.edited();
     app.renderer.worldChanged();
     app.editor.pushHistory(snapshot);

@@ -78,6 +78,28 @@ export function createState(mod) {
   };
 }
 
+/** Freezes `v` and everything in it (an obstacle: its points, motion, waypoints…); what is frozen already is passed over. */
+function deepFreeze(v) {
+  if (v === null || typeof v !== 'object' || Object.isFrozen(v)) return v;
+  Object.freeze(v);
+  for (const x of Object.values(v)) deepFreeze(x);
+  return v;
+}
+
+/**
+ * Puts `scenario` in place as the page's world, its obstacle list and every
+ * obstacle in it frozen: they are replaced, never changed in place, which
+ * the heat map's key (`refreshField`: the list by identity) and the grids'
+ * bitmaps (gridimage.js, by obstacle) rely on; a change in place throws
+ * (modules are strict) instead of leaving a stale heat map. Every
+ * assignment of `state.scenario` goes through here.
+ */
+export function setScenario(state, scenario) {
+  if (Array.isArray(scenario?.obstacles)) deepFreeze(scenario.obstacles);
+  state.scenario = scenario;
+  return scenario;
+}
+
 /** The algorithms run now: one, or all of them in compare mode. */
 export function algorithms(app) {
   const { state } = app;
@@ -188,7 +210,7 @@ export function editWorld(app, patch, apply, { quiet = false, note = '', refused
     if (!quiet) showMessage(app, `Edit refused: ${errorMessage(err)}${note ? `. ${note}` : ''}`);
     return false;
   }
-  state.scenario = { ...old, ...patch };
+  setScenario(state, { ...old, ...patch });
   state.highlight = -1;
   clearError();
   // An edited world is no longer the preset's: moving a preset slider now
@@ -223,11 +245,11 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
     return false;
   }
   const old = state.scenario;
-  state.scenario = structuredClone(scenario);
+  setScenario(state, structuredClone(scenario));
   try {
     rebuildRuns(app, state.scenario, prebuilt);
   } catch (err) {
-    state.scenario = old;
+    setScenario(state, old);
     showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
     return false;
   }
@@ -312,8 +334,8 @@ export function refreshField(app) {
   if (!run || !state.overlays.heat) return;
   // Not at every pointer move of a live drag (a resample costs tens of ms): once, when it ends.
   if (app.editor?.liveDragging()) return;
-  // The obstacle list by identity (lists are replaced, never changed in place): a string of a large map's
-  // list costs tens of ms at every edit, moving the start included.
+  // The obstacle list by identity (lists are replaced, never changed in place: `setScenario` freezes
+  // them): a string of a large map's list costs tens of ms at every edit, moving the start included.
   const box = fieldBox(sceneBox(state.scenario), app.renderer);
   const key = `${listId(state.scenario.obstacles)} ${JSON.stringify([state.scenario.bounds, state.params.rho_max, state.scenario.sensor, box])}`;
   if (key === state.fieldKey) return;

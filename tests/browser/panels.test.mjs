@@ -246,6 +246,46 @@ test('the wheel zooms a 1 km world smoothly both ways, out to the whole world an
   await context.close();
 });
 
+test("the world's obstacles are frozen (the heat map keys on the list's identity): a change in place throws, an edit replaces the list and resamples", async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await choosePreset(page, 'blocks');
+  const out = await page.evaluate(async () => {
+    // As in the page's modules (writing to a frozen object throws only in strict code).
+    'use strict';
+    const app = window.munavBench;
+    const st = await import('./state.js');
+    const list = app.state.scenario.obstacles;
+    const throws = (f) => {
+      try {
+        f();
+        return false;
+      } catch (err) {
+        return err instanceof TypeError;
+      }
+    };
+    const field = app.renderer.field;
+    const first = list[0];
+    const moved = first.type === 'rect' ? { ...first, min: [first.min[0] + 0.5, first.min[1]], max: [first.max[0] + 0.5, first.max[1]] } : null;
+    const edited = moved ? st.editWorld(app, { obstacles: [moved, ...list.slice(1)] }, (sim) => sim.setObstacles([moved, ...list.slice(1)])) : false;
+    return {
+      push: throws(() => list.push({ type: 'circle', center: [1, 1], radius: 0.5 })),
+      index: throws(() => {
+        list[0] = { type: 'circle', center: [1, 1], radius: 0.5 };
+      }),
+      deep: throws(() => {
+        (first.min ?? first.center ?? first.points)[0] = 3;
+      }),
+      edited,
+      replaced: app.state.scenario.obstacles !== list && Object.isFrozen(app.state.scenario.obstacles) && Object.isFrozen(app.state.scenario.obstacles[0]),
+      resampled: app.renderer.field !== field,
+    };
+  });
+  assert.deepEqual(out, { push: true, index: true, deep: true, edited: true, replaced: true, resampled: true });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('grid snapping puts drawn corners on the grid', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
