@@ -132,7 +132,12 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
   await page.mouse.move(at[0], at[1]);
   await page.mouse.down();
   await page.mouse.move(at[0], at[1] + scale, { steps: 8 });
-  await page.waitForTimeout(200);
+  // The robot's published position (data-robot) is that of the last frame drawn: on a loaded machine
+  // (software rendering, frames of hundreds of ms) none may have been drawn since the pointer's last
+  // move. Wait for the frame that shows the push (at most a few seconds), then read it.
+  await page
+    .waitForFunction((y0) => y0 - Number(document.querySelector('[data-testid="world"]').dataset.robot.split(',')[1]) > 0.6, robot[1], { timeout: 10000 })
+    .catch(() => {});
   const held = await canvasPoint(page, 'robot');
   await shot(page, 'dynamic-pushed');
   await page.mouse.up();
