@@ -142,12 +142,81 @@ function checkDoc(mod, doc, unchecked = () => false) {
   return { v: doc.v, scenario: doc.scenario, settings: doc.settings ?? {} };
 }
 
-export function saveLocal(doc) {
-  try {
-    localStorage.setItem(STORAGE_KEY, JSON.stringify(doc));
-  } catch {
-    // Storage full or disabled: the page works without persistence.
+/**
+ * A grid's `cells` this long or longer (a 512 × 512 map's is 43 k) is kept
+ * in local storage under a key of its own (`CELLS_PREFIX` + n), which the
+ * document names (`cellsKey` in place of `cells`): an edit of a large map's
+ * world that leaves its cells as they were (moving the start, a setting)
+ * writes the small document alone, not the megabytes of the map again
+ * (80 ms of the page's thread a time for a 2048 × 2048 map under load).
+ */
+const CELLS_APART = 1 << 15;
+const CELLS_PREFIX = `${STORAGE_KEY}/cells/`;
+/** The cells kept apart now: [{key, cells}] (compared by value: a cloned world's string is another object). */
+let keptCells = [];
+
+/** The stored keys of cells kept apart. */
+function cellsKeys() {
+  const keys = [];
+  for (let k = 0; k < localStorage.length; k++) {
+    const key = localStorage.key(k);
+    if (key?.startsWith(CELLS_PREFIX)) keys.push(key);
   }
+  return keys;
+}
+
+export function saveLocal(doc) {
+  let written = [];
+  try {
+    // Large cells apart (written once, under a new key, when they are new), the rest as one document.
+    const kept = [];
+    const obstacles = (doc.scenario?.obstacles ?? []).map((ob) => {
+      if (ob?.type !== 'grid' || typeof ob.cells !== 'string' || ob.cells.length < CELLS_APART) return ob;
+      let entry = kept.find((e) => e.cells === ob.cells) ?? keptCells.find((e) => e.cells === ob.cells);
+      if (!entry) {
+        const used = new Set([...cellsKeys(), ...kept.map((e) => e.key)]);
+        let n = 0;
+        while (used.has(`${CELLS_PREFIX}${n}`)) n += 1;
+        entry = { key: `${CELLS_PREFIX}${n}`, cells: ob.cells };
+        localStorage.setItem(entry.key, entry.cells);
+        written.push(entry.key);
+      }
+      if (!kept.includes(entry)) kept.push(entry);
+      const { cells, ...rest } = ob;
+      return { ...rest, cellsKey: entry.key };
+    });
+    const text = JSON.stringify(kept.length ? { ...doc, scenario: { ...doc.scenario, obstacles } } : doc);
+    localStorage.setItem(STORAGE_KEY, text);
+    written = [];
+    keptCells = kept;
+    // Cells no document names any more.
+    for (const key of cellsKeys()) if (!kept.some((e) => e.key === key)) localStorage.removeItem(key);
+  } catch {
+    // Storage full or disabled: the page works without persistence (and the
+    // document kept before, with its cells, stays as it was).
+    try {
+      for (const key of written) localStorage.removeItem(key);
+    } catch {
+      // (Storage disabled.)
+    }
+  }
+}
+
+/** A stored document's grids with their cells put back (`saveLocal`); throws when some are missing. */
+function withCells(doc) {
+  const obstacles = doc?.scenario?.obstacles;
+  if (!Array.isArray(obstacles) || !obstacles.some((ob) => typeof ob?.cellsKey === 'string')) return doc;
+  const kept = [];
+  const back = obstacles.map((ob) => {
+    if (typeof ob?.cellsKey !== 'string') return ob;
+    const cells = ob.cellsKey.startsWith(CELLS_PREFIX) ? localStorage.getItem(ob.cellsKey) : null;
+    if (cells === null) throw new Error(`${ob.cellsKey}: missing`);
+    if (!kept.some((e) => e.key === ob.cellsKey)) kept.push({ key: ob.cellsKey, cells });
+    const { cellsKey, ...rest } = ob;
+    return { ...rest, cells };
+  });
+  keptCells = kept;
+  return { ...doc, scenario: { ...doc.scenario, obstacles: back } };
 }
 
 /**
@@ -164,7 +233,7 @@ export function loadLocal(mod, { unchecked } = {}) {
   }
   if (!text) return null;
   try {
-    return checkDoc(mod, JSON.parse(text), unchecked);
+    return checkDoc(mod, withCells(JSON.parse(text)), unchecked);
   } catch {
     return null;
   }

@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { contour, hitsObstacle, obstacleAt, translateObstacle, rotate, sceneBox } from '../../www/geometry.js';
 import { Runner, Phase, sliderToSpeed, speedToSlider, SPEED_MAX, achievedLabel } from '../../www/runner.js';
-import { encodeShare, decodeShare, scenarioProblems, DOC_VERSION, shareBytes, shareHashLength } from '../../www/scenarios.js';
+import { encodeShare, decodeShare, scenarioProblems, DOC_VERSION, shareBytes, shareHashLength, saveLocal, loadLocal } from '../../www/scenarios.js';
 
 test('hit tests of the four obstacle types', () => {
   const rect = { type: 'rect', min: [0, 0], max: [2, 1] };
@@ -225,4 +225,60 @@ test('share links round-trip unicode and refuse damaged data', () => {
   assert.throws(() => decodeShare(mod, `#${encodeShare({ ...doc, v: 9 })}`), /v: unsupported version 9/);
   assert.throws(() => decodeShare(mod, `#${encodeShare({ ...doc, scenario: { goal: [1, 1] } })}`), /scenario: malformed scenario: missing field `start`/);
   assert.deepEqual(scenarioProblems(mod, [1, 2]), ['the scenario must be a JSON object']);
+});
+
+test('local storage: a large grid\'s cells are kept apart and written once; a full storage keeps the last document whole; missing cells drop it', () => {
+  // A Storage of the page's kind, with a quota in characters.
+  const store = new Map();
+  let quota = Infinity;
+  let writes = [];
+  globalThis.localStorage = {
+    get length() {
+      return store.size;
+    },
+    key: (k) => [...store.keys()][k] ?? null,
+    getItem: (k) => (store.has(k) ? store.get(k) : null),
+    setItem(k, v) {
+      const used = [...store].reduce((n, [key, val]) => n + (key === k ? 0 : key.length + val.length), 0);
+      if (used + k.length + v.length > quota) throw new Error('QuotaExceededError');
+      writes.push(k);
+      store.set(k, String(v));
+    },
+    removeItem: (k) => store.delete(k),
+  };
+  try {
+    const cells = 'A'.repeat(40000);
+    const grid = { type: 'grid', origin: [0, 0], resolution: 1, width: 300, height: 400, cells };
+    const doc = (start, c = cells) => ({ v: DOC_VERSION, scenario: { version: 1, start, goal: [9, 9], obstacles: [{ ...grid, cells: c }] }, settings: {} });
+    const all = { unchecked: () => true };
+    saveLocal(doc([1, 1]));
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/0']);
+    assert.ok(store.get('munav-demo/v1').length < 500);
+    assert.deepEqual(loadLocal(null, all).scenario.obstacles[0], grid);
+    // The start moved (the cells a copy, as undo makes): the document alone is written.
+    writes = [];
+    saveLocal(doc([2, 2], (` ${cells}`).slice(1)));
+    assert.deepEqual(writes, ['munav-demo/v1']);
+    assert.deepEqual(loadLocal(null, all).scenario.start, [2, 2]);
+    // Other cells: a new key, the old one removed once the document names the new.
+    saveLocal(doc([2, 2], 'B'.repeat(40000)));
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/1']);
+    assert.equal(loadLocal(null, all).scenario.obstacles[0].cells[0], 'B');
+    // Storage full: nothing half-written, the last document and its cells stay.
+    quota = 60000;
+    saveLocal(doc([3, 3], 'C'.repeat(40000)));
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/1']);
+    assert.deepEqual(loadLocal(null, all).scenario.start, [2, 2]);
+    quota = Infinity;
+    // Small grids stay in the document.
+    saveLocal(doc([4, 4], 'D'.repeat(100)));
+    assert.deepEqual([...store.keys()], ['munav-demo/v1']);
+    assert.equal(JSON.parse(store.get('munav-demo/v1')).scenario.obstacles[0].cells, 'D'.repeat(100));
+    // A document naming cells that are not there is no document.
+    saveLocal(doc([5, 5]));
+    store.delete('munav-demo/v1/cells/0');
+    assert.equal(loadLocal(null, all), null);
+  } finally {
+    delete globalThis.localStorage;
+  }
 });

@@ -378,14 +378,38 @@ test('a 600 × 600 map is built and validated in the worker alone: step 0 and th
   await context.close();
 });
 
-test('a large saved world is restored at start-up by the worker alone: taken as saved, and a refused one gives way to the showcase with the reason', async () => {
+test('a large saved world: its cells kept apart (an edit writes the small document alone), restored at start-up by the worker alone, and a refused one gives way to the showcase with the reason', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench&worker=1');
   await demoReady(page);
+  // What is written to local storage, by key.
+  await page.evaluate(() => {
+    window.written = [];
+    const set = Storage.prototype.setItem;
+    Storage.prototype.setItem = function setItem(key, value) {
+      window.written.push([key, value.length]);
+      return set.call(this, key, value);
+    };
+  });
   await loadRooms(page);
+  await page.waitForFunction(() => window.written.some(([key]) => key === 'munav-demo/v1'));
+  // The map's cells (60 k characters) are kept apart from the document, which names them.
+  const stored = () => page.evaluate(() => {
+    const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
+    const keys = Object.keys(localStorage).filter((k) => k.startsWith('munav-demo/v1/cells/'));
+    return { ref: doc.scenario.obstacles[0].cellsKey, inline: 'cells' in doc.scenario.obstacles[0], keys, length: localStorage.getItem(keys[0])?.length };
+  });
+  const first = await stored();
+  assert.equal(first.inline, false);
+  assert.deepEqual(first.keys, [first.ref]);
+  assert.equal(first.length, Math.ceil((600 * 600) / 8 / 3) * 4);
+  await page.evaluate(() => (window.written = []));
   await placeMarkers(page, [20, 30], [60, 30]);
   await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
-  // Saved 200 ms after the last edit.
+  // Saved 200 ms after the last edit: the document alone, a few hundred characters.
   await page.waitForFunction(() => JSON.parse(localStorage.getItem('munav-demo/v1') ?? 'null')?.scenario.goal[0] === 60);
+  const writes = await page.evaluate(() => window.written);
+  assert.ok(writes.length >= 1 && writes.every(([key, n]) => key === 'munav-demo/v1' && n < 5000), `written: ${JSON.stringify(writes)}`);
+  assert.deepEqual(await stored(), first);
   await page.reload();
   await demoReady(page);
   await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
@@ -411,6 +435,9 @@ test('a large saved world is restored at start-up by the worker alone: taken as 
   assert.ok(Number(await page.getAttribute(world, 'data-scale')) > 20, 'fitted to the showcase');
   assert.match(await page.textContent(status), /Bug2 left ready/);
   await shot(page, 'worker-restore-refused');
+  // The showcase saved in its place: the map's cells are gone from local storage.
+  await page.waitForFunction(() => !JSON.parse(localStorage.getItem('munav-demo/v1')).scenario.obstacles.some((ob) => ob.cellsKey));
+  assert.deepEqual(await page.evaluate(() => Object.keys(localStorage)), ['munav-demo/v1']);
   assert.deepEqual(errors, []);
   await context.close();
 });
