@@ -960,8 +960,8 @@ export class Renderer {
       avoid.push({ x0: x + 6, y0: y - 22, x1: x + 21, y1: y - 5 });
     }
     for (const [x, y] of points) avoid.push({ x, y, r: 8 });
-    // The scale bar's box (drawScale), a bar of a round length of at least 80 px.
-    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 44, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
+    // The scale bar and its label (drawScale), a bar of a round length of at least 80 px.
+    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 24, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
     avoid.push({ x0: 0, y0: 0, x1: 34, y1: this.height }, { x0: 0, y0: this.height - 20, x1: this.width, y1: this.height });
     return avoid;
   }
@@ -986,13 +986,21 @@ export class Renderer {
     const [wx1, wy1] = this.toWorld(this.width, 0);
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
+    // The scale bar (below) sits in the ticks' band at the bottom left, where no tick is drawn.
+    const len = nice(80);
+    const px = len * s;
+    const x0 = 12;
+    const y0 = this.height - 8;
+    const label = `${fmtM(len)} m`;
+    const barEnd = x0 + px + 10 + ctx.measureText(label).width;
     for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
       const [px] = this.toScreen([x, 0]);
+      if (px < barEnd + 12) continue;
       ctx.beginPath();
       ctx.moveTo(px, this.height);
       ctx.lineTo(px, this.height - 6);
       ctx.stroke();
-      if (px > 120) ctx.fillText(fmtM(x), px, this.height - 7);
+      ctx.fillText(fmtM(x), px, this.height - 7);
     }
     // The left edge's labels stand just above their ticks, not beside them: a tick before a
     // number on its line reads as a minus sign ("–10" for y = 10).
@@ -1011,25 +1019,32 @@ export class Renderer {
       }
     }
     this.publish('yTicks', yTicks.join(';'));
-    // Scale bar.
-    const len = nice(80);
-    const px = len * s;
-    const x0 = 12;
-    const y0 = this.height - 26;
-    ctx.fillStyle = 'rgba(255, 255, 255, 0.8)';
-    ctx.fillRect(x0 - 6, y0 - 16, px + 56, 24);
+    // Scale bar: in the band of the ticks, below the fitted world, with a white halo under the bar
+    // and its label where the world reaches it (zoomed in). It stood higher, in a box of 80 % white,
+    // which veiled the arena's corner and a map's start there.
+    const bar = () => {
+      ctx.beginPath();
+      ctx.moveTo(x0, y0 - 5);
+      ctx.lineTo(x0, y0);
+      ctx.lineTo(x0 + px, y0);
+      ctx.lineTo(x0 + px, y0 - 5);
+    };
+    ctx.lineJoin = 'round';
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.lineWidth = 5;
+    bar();
+    ctx.stroke();
     ctx.strokeStyle = '#111';
     ctx.lineWidth = 2;
-    ctx.beginPath();
-    ctx.moveTo(x0, y0 - 5);
-    ctx.lineTo(x0, y0);
-    ctx.lineTo(x0 + px, y0);
-    ctx.lineTo(x0 + px, y0 - 5);
+    bar();
     ctx.stroke();
-    ctx.fillStyle = '#111';
     ctx.textAlign = 'left';
     ctx.textBaseline = 'middle';
-    ctx.fillText(`${fmtM(len)} m`, x0 + px + 6, y0 - 2);
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.lineWidth = 3;
+    ctx.strokeText(label, x0 + px + 6, y0 - 2);
+    ctx.fillStyle = '#111';
+    ctx.fillText(label, x0 + px + 6, y0 - 2);
     ctx.restore();
     this.scaleBar = { metres: len, px };
   }
