@@ -262,6 +262,108 @@ fn preset_quotes_a_big_whole_number_exactly() {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
+/// A `--set` value is judged by its digits, not by the f64 read from it:
+/// `seed=1e-400` (read as 0) was taken as seed 0, and `distance=1e-400`
+/// was refused as `0 is out of range`.
+#[test]
+fn preset_judges_a_value_by_its_digits() {
+    for (name, set, message) in [
+        (
+            "maze",
+            "seed=1e-400",
+            "munav: preset: maze.seed: must be a whole number, got 1e-400",
+        ),
+        (
+            "maze",
+            "cols=5.00000000000000000001",
+            "munav: preset: maze.cols: must be a whole number, got 5.00000000000000000001",
+        ),
+        (
+            "empty",
+            "distance=1e-400",
+            "munav: preset: empty.distance: 1e-400 is out of range [1, 40]",
+        ),
+        (
+            "empty",
+            "distance=-1e-400",
+            "munav: preset: empty.distance: -1e-400 is out of range [1, 40]",
+        ),
+    ] {
+        assert_refused(&munav(&["preset", name, "--set", set], None), message);
+    }
+    // Whole however written; a real parameter rounds as every decimal does.
+    for (name, set) in [
+        ("maze", "seed=1.5e1"),
+        ("maze", "seed=150e-1"),
+        ("maze", "cols=.5e1"),
+        ("maze", "seed=-0"),
+        ("maze", "seed=0e-400"),
+        ("blocks", "angle=1e-400"),
+    ] {
+        let o = munav(&["preset", name, "--set", set], None);
+        assert!(o.status.success(), "{set}: {}", stderr(&o));
+    }
+    assert_eq!(
+        stdout(&munav(&["preset", "maze", "--set", "seed=1.5e1"], None)),
+        stdout(&munav(&["preset", "maze", "--set", "seed=15"], None))
+    );
+}
+
+/// A refusal quotes the file's number as the file writes it, not as the
+/// f64 read from it (`"version": 18446744073709551617` was quoted as
+/// `1.8446744073709552e19`, `"dt": 1e-400` as `got 0`).
+#[test]
+fn a_scenario_refusal_quotes_its_number_as_written() {
+    let with =
+        |field: &str| format!(r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], {field}}}"#);
+    for (text, message) in [
+        (
+            r#"{"version": 18446744073709551617}"#.to_owned(),
+            "standard input: malformed scenario: version: unsupported scenario version 18446744073709551617 (expected 1)",
+        ),
+        (
+            with(r#""seed": 9007199254740993"#),
+            "(got 9007199254740993)",
+        ),
+        (
+            with(r#""dt": 1e-400"#),
+            "standard input: dt: must be > 0 (got 1e-400)",
+        ),
+        (
+            with(r#""obstacles": [{"type": "circle", "center": [2, 0], "radius": -0.0}]"#),
+            "standard input: obstacles[0].radius: must be > 0 (got -0.0)",
+        ),
+        (
+            with(r#""max_steps": 2e7"#),
+            "standard input: max_steps: must be in [1, 10000000] (got 2e7)",
+        ),
+    ] {
+        assert_refused(&munav(&["validate", "-"], Some(&text)), message);
+    }
+    // A budget from the command line is the option's, not the file's.
+    assert_refused(
+        &munav(
+            &["run", "-", "--algo", "apf", "--max-steps", "1e20"],
+            Some(&with(r#""max_steps": 5e0"#)),
+        ),
+        r#"'--max-steps <N>': must be a whole number in [1, 10000000] (got "1e20")"#,
+    );
+}
+
+/// `validate` counts obstacles in words: `ok: 1 obstacle`.
+#[test]
+fn validate_counts_obstacles() {
+    let one = r#"{"version": 1, "start": [0, 0], "goal": [5, 0],
+        "obstacles": [{"type": "circle", "center": [2, 2], "radius": 0.5}]}"#;
+    let o = munav(&["validate", "-"], Some(one));
+    assert_eq!(stdout(&o).trim_end(), "ok: 1 obstacle");
+    let o = munav(
+        &["validate", "-"],
+        Some(r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#),
+    );
+    assert_eq!(stdout(&o).trim_end(), "ok: 0 obstacles");
+}
+
 #[test]
 fn run_json_has_every_field() {
     let scenario = stdout(&munav(&["preset", "empty", "--set", "distance=4"], None));
@@ -388,15 +490,15 @@ fn run_refuses_bad_input() {
         ),
         "--max-steps",
     );
-    // A budget the scenario's validation refuses is named as given: the
-    // option, not the scenario's `max_steps` field.
-    for n in ["0", "20000000"] {
+    // A budget outside the format's range is refused by the option, with
+    // one range for every value (`1e20` named 2^53, `2e7` 10,000,000).
+    for n in ["0", "20000000", "1e20", "-3", "1.5"] {
         assert_refused(
             &munav(
                 &["run", "-", "--algo", "apf", "--max-steps", n],
                 Some(&good),
             ),
-            &format!("standard input: --max-steps: must be in [1, 10000000] (got {n})"),
+            &format!("'--max-steps <N>': must be a whole number in [1, 10000000] (got \"{n}\")"),
         );
     }
     assert_refused(&munav(&["launch"], None), "launch");

@@ -408,10 +408,10 @@ fn importer_options_and_headers_found_by_probing() {
     let scen = dir.join("open.scen");
     std::fs::write(&scen, "version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n").unwrap();
     let (open, scen) = (open.to_str().unwrap(), scen.to_str().unwrap());
-    for n in ["0", "10000001"] {
+    for n in ["0", "10000001", "1e20"] {
         assert_refused(
             &munav(&["scen", open, scen, "--max-steps", n]),
-            &format!("--max-steps: must be in [1, 10000000] (got {n})"),
+            &format!("'--max-steps <N>': must be a whole number in [1, 10000000] (got \"{n}\")"),
         );
     }
     let bom = dir.join("bom.map");
@@ -792,7 +792,7 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         ),
         (
             vec!["scen", small, other, "--max-steps", "-5"],
-            r#"must be a whole number ≥ 0 (got "-5")"#,
+            r#"must be a whole number in [1, 10000000] (got "-5")"#,
         ),
         // Was clap's `unexpected argument '-1' found`.
         (
@@ -802,6 +802,20 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         (
             vec!["import", small, "--start", "0,0", "--goal", "2,-0.5"],
             r#"'--goal <C,R>': "-0.5" is not a cell index (a whole number ≥ 0)"#,
+        ),
+        // A missing value is named: `--goal` was taken as the start and
+        // clap said `unexpected argument '2,0' found`.
+        (
+            vec!["import", small, "--start", "--goal", "2,0"],
+            "a value is required for '--start <C,R>' but none was supplied",
+        ),
+        (
+            vec!["import", small, "--goal", "--start", "0,0"],
+            "a value is required for '--goal <C,R>' but none was supplied",
+        ),
+        (
+            vec!["import", small, "--start=-1,0", "--goal", "2,0"],
+            r#"'--start <C,R>': "-1" is not a cell index (a whole number ≥ 0)"#,
         ),
         // Was `≥ 0`, which 0 then is not.
         (

@@ -53,10 +53,10 @@ pub struct ImportArgs {
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
     /// the robot starts at the cell's centre. Default: the first cell from
     /// the bottom-left at least 1 m from every wall.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal", allow_hyphen_values = true)]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
     start: Option<(usize, usize)>,
     /// Goal cell `COLUMN,ROW`. Default: the equally clear cell farthest from the start.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start", allow_hyphen_values = true)]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
     goal: Option<(usize, usize)>,
 }
 
@@ -74,8 +74,9 @@ pub struct ValidateArgs {
 }
 
 /// A cell `COLUMN,ROW`: whole numbers ≥ 0, written as the other number
-/// options may be (`1e3`); `-1,2` reaches here (hyphen values allowed),
-/// where clap said `unexpected argument '-1' found`.
+/// options may be (`1e3`); `-1,2` reaches here (`--start -1,2` is joined
+/// as `--start=-1,2` before clap reads it), where clap said `unexpected
+/// argument '-1' found`.
 fn parse_cell(text: &str) -> Result<(usize, usize), String> {
     let (c, r) = text
         .split_once(',')
@@ -356,5 +357,9 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
             quoted(&args.file)
         )));
     }
-    emit(&format!("ok: {} obstacles", scenario.obstacles.len()))
+    let n = scenario.obstacles.len();
+    emit(&format!(
+        "ok: {n} obstacle{}",
+        if n == 1 { "" } else { "s" }
+    ))
 }

@@ -14,6 +14,7 @@ mod bench;
 mod completions;
 mod experiments;
 mod import;
+mod literal;
 mod presets;
 mod progress;
 mod run;
@@ -119,6 +120,20 @@ pub(crate) fn index(text: &str) -> Result<usize, String> {
     })
 }
 
+/// A step budget (`run --max-steps`, `scen --max-steps`): a whole number
+/// in the format's range [1, `MAX_STEPS`], named in every refusal (`1e20`
+/// was refused as past 2^53, then `2e7` as past 10,000,000: two ranges for
+/// one option).
+pub(crate) fn step_budget(text: &str) -> Result<u64, String> {
+    let max = munav::scenario::limits::MAX_STEPS;
+    match whole_at_least(text, 1) {
+        Ok(n) if n <= max => Ok(n),
+        _ => Err(format!(
+            "must be a whole number in [1, {max}] (got {text:?})"
+        )),
+    }
+}
+
 /// [`whole`], at least 1.
 pub(crate) fn positive_whole(text: &str) -> Result<u64, String> {
     whole_at_least(text, 1)
@@ -154,7 +169,7 @@ pub fn main() -> ExitCode {
 /// Parses a command line. `--help` and `--version` are printed here and
 /// return a `Cli` without a command's work to do... they exit instead.
 fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
-    match Cli::try_parse_from(args) {
+    match Cli::try_parse_from(join_negative_values(args)) {
         Ok(cli) => Ok(cli),
         Err(e) if !e.use_stderr() => {
             // --help, --version, `help`: print on stdout and stop.
@@ -174,11 +189,48 @@ fn parse<I: IntoIterator<Item = OsString>>(args: I) -> Result<Cli, Refused> {
     expect(dead_code, reason = "used by the property test and fuzz/")
 )]
 pub fn check_args<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), String> {
-    match Cli::try_parse_from(args) {
+    match Cli::try_parse_from(join_negative_values(args)) {
         Ok(_) => Ok(()),
         Err(e) if !e.use_stderr() => Ok(()),
         Err(e) => Err(one_line(&clap_message(&e))),
     }
+}
+
+/// The options whose value may be negative without being a number clap
+/// knows (`--start -1,2`, a cell its parser refuses with its own message).
+const NEGATIVE_VALUE_OPTIONS: [&str; 2] = ["--start", "--goal"];
+
+/// `args` with `--start -1,2` written `--start=-1,2`: clap takes a word
+/// starting with `-` for an option, so it said `unexpected argument '-1'
+/// found`. Only a next word of `-` then a digit or `.` is joined; letting
+/// the option take any word starting with `-` (`allow_hyphen_values`) made
+/// `--start --goal 1,2` take `--goal` as the start, and clap then said
+/// `unexpected argument '1,2' found` instead of naming the missing value.
+/// Nothing after `--` is joined.
+fn join_negative_values<I: IntoIterator<Item = OsString>>(args: I) -> Vec<OsString> {
+    let mut out: Vec<OsString> = Vec::new();
+    let mut escaped = false;
+    for arg in args {
+        let negative = arg
+            .to_str()
+            .and_then(|a| a.strip_prefix('-'))
+            .is_some_and(|rest| rest.starts_with(|c: char| c.is_ascii_digit() || c == '.'));
+        if let Some(last) = out.last_mut() {
+            let joins = !escaped
+                && negative
+                && last
+                    .to_str()
+                    .is_some_and(|l| NEGATIVE_VALUE_OPTIONS.contains(&l));
+            if joins {
+                last.push("=");
+                last.push(&arg);
+                continue;
+            }
+        }
+        escaped |= arg == "--";
+        out.push(arg);
+    }
+    out
 }
 
 /// clap's multi-line error ("error: ...", an indented list, a tip, the

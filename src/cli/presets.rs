@@ -44,29 +44,57 @@ fn parse_set(pair: &str) -> Result<Setting, String> {
     })
 }
 
-/// Whether `text` is a whole number in digits (`9007199254740993`, `-12`)
-/// that `value`, the f64 it was read as, does not hold exactly.
-fn inexact_whole(text: &str, value: f64) -> bool {
-    let digits = text.strip_prefix(['+', '-']).unwrap_or(text);
-    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
-        return false;
+/// Whether the decimal `text` (`12`, `-1.50e3`, `.5`, `1e-400`) is a whole
+/// number, from its digits rather than from the f64 read from it (which
+/// rounds `1e-400` to 0 and `0.99999999999999999999` to 1); `None` for a
+/// text that is not a decimal (`inf`, `NaN`).
+fn decimal_is_whole(text: &str) -> Option<bool> {
+    let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
+    let (mantissa, exponent) = match unsigned.split_once(['e', 'E']) {
+        Some((m, e)) => (m, Some(e)),
+        None => (unsigned, None),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let decimal = |d: &str| d.bytes().all(|b| b.is_ascii_digit());
+    if int.len() + frac.len() == 0 || !decimal(int) || !decimal(frac) {
+        return None;
     }
-    // Past i128 (39 digits) it cannot be exact: f64 holds no such integer
-    // below 2¹²⁷ that is not also an i128.
-    text.strip_prefix('+')
-        .unwrap_or(text)
-        .parse::<i128>()
-        .map_or(true, |whole| !value.is_finite() || value as i128 != whole)
+    // The digits' value is DIGITS × 10^(exponent − frac.len()); whole when
+    // that power, raised by the trailing zeros, is ≥ 0, or the digits are 0.
+    let exponent: i128 = match exponent {
+        None => 0,
+        Some(e) => {
+            let digits = e.strip_prefix(['+', '-']).unwrap_or(e);
+            if digits.is_empty() || !decimal(digits) {
+                return None;
+            }
+            // Past i128's range only the sign matters.
+            let magnitude = digits.parse::<i128>().unwrap_or(i128::MAX / 2);
+            if e.starts_with('-') {
+                -magnitude
+            } else {
+                magnitude
+            }
+        }
+    };
+    let digits = format!("{int}{frac}");
+    let significant = digits.trim_end_matches('0');
+    if significant.trim_start_matches('0').is_empty() {
+        return Some(true);
+    }
+    let trailing = (digits.len() - significant.len()) as i128;
+    Some(exponent - frac.len() as i128 + trailing >= 0)
 }
 
-/// Refuses a whole number that the f64 read from it rounds (an integer past
-/// 2⁵³), quoting the user's digits: out of the parameter's range if it is,
-/// else as not exact. Other problems are left to the generator.
-fn check_exact(name: &str, set: &Setting) -> Result<(), Refused> {
+/// Refuses a value whose text and f64 disagree where it matters, quoting
+/// the user's text (the generator quotes the f64): out of the parameter's
+/// range (`distance=1e-400`, read as 0, was `0 is out of range`), not whole
+/// for a whole-number parameter (`seed=1e-400` was taken as seed 0), a
+/// whole number past 2^53 that the f64 rounds (`seed=9007199254740993`).
+/// Unknown keys and values that are not finite numbers are left to the
+/// generator.
+fn check_text(name: &str, set: &Setting) -> Result<(), Refused> {
     use munav::error::Number;
-    if !inexact_whole(&set.text, set.value) {
-        return Ok(());
-    }
     let spec = generators::presets()
         .iter()
         .find(|p| p.name == name)
@@ -74,18 +102,51 @@ fn check_exact(name: &str, set: &Setting) -> Result<(), Refused> {
     let Some(spec) = spec else {
         return Ok(());
     };
-    let key = &set.key;
-    let text = &set.text;
-    if set.value <= spec.min || set.value >= spec.max {
+    let Some(whole) = decimal_is_whole(&set.text) else {
+        return Ok(());
+    };
+    let (key, text, value) = (&set.key, &set.text, set.value);
+    if !value.is_finite() {
+        return Ok(());
+    }
+    if value < spec.min || value > spec.max || (whole && inexact_whole(text, value)) {
+        // A whole number the f64 rounds is outside every range today
+        // (all are within 2^53); the message then says so as a range.
+        if value <= spec.min || value >= spec.max {
+            return Err(Refused(format!(
+                "preset: {name}.{key}: {text} is out of range [{}, {}]",
+                Number(spec.min),
+                Number(spec.max)
+            )));
+        }
         return Err(Refused(format!(
-            "preset: {name}.{key}: {text} is out of range [{}, {}]",
-            Number(spec.min),
-            Number(spec.max)
+            "preset: {name}.{key}: {text} has more digits than a number holds exactly (whole numbers past 2^53 = 9007199254740992 are rounded)"
         )));
     }
-    Err(Refused(format!(
-        "preset: {name}.{key}: {text} has more digits than a number holds exactly (whole numbers past 2^53 = 9007199254740992 are rounded)"
-    )))
+    if spec.integer && !whole {
+        return Err(Refused(format!(
+            "preset: {name}.{key}: must be a whole number, got {text}"
+        )));
+    }
+    Ok(())
+}
+
+/// Whether `text`, a whole number in decimal, is not exactly `value`, the
+/// f64 read from it.
+fn inexact_whole(text: &str, value: f64) -> bool {
+    let digits = text.strip_prefix(['+', '-']).unwrap_or(text);
+    if !digits.bytes().all(|b| b.is_ascii_digit()) {
+        // `1e3`, `5.0`: whole, and at most a few digits long in any range
+        // a parameter has; the range check sees a rounded one.
+        return false;
+    }
+    // Past i128 (39 digits) it cannot be exact: f64 holds no such integer
+    // below 2^127 that is not also an i128.
+    !text
+        .strip_prefix('+')
+        .unwrap_or(text)
+        .parse::<i128>()
+        .is_ok_and(|whole| value as i128 == whole)
 }
 
 /// Lists every family with its parameters' defaults, one per line.
@@ -116,7 +177,7 @@ pub fn preset(args: PresetArgs) -> Result<(), Refused> {
         }
     }
     for set in &args.set {
-        check_exact(&args.name, set)?;
+        check_text(&args.name, set)?;
     }
     let pairs: Vec<(String, f64)> = args
         .set
@@ -125,4 +186,54 @@ pub fn preset(args: PresetArgs) -> Result<(), Refused> {
         .collect();
     let scenario = generators::generate(&args.name, &pairs)?;
     emit(&scenario.to_json())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decimal_is_whole;
+
+    #[test]
+    fn wholeness_is_read_from_the_digits() {
+        for whole in [
+            "0",
+            "-0",
+            "+7",
+            "5.",
+            "5.000",
+            "1e3",
+            "1.5e1",
+            "150e-1",
+            ".5e1",
+            "0e-400",
+            "0.0e99999999999999999999999999999999999999999",
+            "1e99999999999999999999999999999999999999999",
+        ] {
+            assert_eq!(decimal_is_whole(whole), Some(true), "{whole}");
+        }
+        for fraction in [
+            ".5",
+            "1.5",
+            "1e-400",
+            "-1e-1",
+            "15e-1",
+            "0.99999999999999999999",
+            "1e-99999999999999999999999999999999999999999",
+        ] {
+            assert_eq!(decimal_is_whole(fraction), Some(false), "{fraction}");
+        }
+        for other in [
+            "inf",
+            "-infinity",
+            "NaN",
+            "",
+            ".",
+            "e5",
+            "1e",
+            "1e+",
+            "0x10",
+            "1_0",
+        ] {
+            assert_eq!(decimal_is_whole(other), None, "{other}");
+        }
+    }
 }

@@ -20,7 +20,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "ALGO", value_parser = algorithm_names())]
     algo: String,
     /// Overrides the scenario's `max_steps`.
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = super::whole)]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = super::step_budget)]
     max_steps: Option<u64>,
     /// Print the outcome as one JSON object, with `shortest_length`: the
     /// length (m) of the shortest path found for the robot's disc from
@@ -78,11 +78,15 @@ fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<S
                 return refusal;
             }
         }
-        // A budget from the command line is named as the user gave it.
+        // A budget from the command line is named as the user gave it, a
+        // number of the file as the file writes it.
         let message = e.to_string();
         match message.strip_prefix("max_steps: ") {
             Some(rest) if max_steps.is_some() => Refused(format!("{source}: --max-steps: {rest}")),
-            _ => Refused(format!("{source}: {message}")),
+            _ => Refused(format!(
+                "{source}: {}",
+                super::literal::as_written(&text, &message)
+            )),
         }
     })
 }

@@ -43,7 +43,7 @@ pub struct ScenArgs {
     /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
     /// length at full speed, the success benchmark's rule; at most
     /// 10,000,000 steps, the format's limit).
-    #[arg(long, value_name = "N", value_parser = super::whole, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", value_parser = super::step_budget, allow_negative_numbers = true)]
     max_steps: Option<u64>,
     /// Print one JSON object per (algorithm, bucket) row, in an array.
     #[arg(long)]
@@ -146,15 +146,8 @@ fn row(algo: Algorithm, bucket: Option<u32>, results: &[&Result1]) -> Row {
 
 /// Runs the problems and prints the report.
 pub fn run(args: ScenArgs) -> Result<(), Refused> {
-    if let Some(n) = args.max_steps {
-        let max = munav::scenario::limits::MAX_STEPS;
-        if n == 0 || n > max {
-            // Each run would refuse it and count as invalid, in silence.
-            return Err(Refused(format!(
-                "--max-steps: must be in [1, {max}] (got {n})"
-            )));
-        }
-    }
+    // `--max-steps` is in [1, MAX_STEPS] (`step_budget`): each run would
+    // refuse another budget and count as invalid, in silence.
     let map = read_map(&args.map, &args.options)?;
     let entries = read_scen(&args.scen, &args.map, &map)?;
     let algos: Vec<Algorithm> = if args.algo.is_empty() {
