@@ -564,6 +564,23 @@ fn a_failed_trace_loses_no_file() {
     let o = munav(&["run", s, "--algo", "munav", "--trace", &other]);
     assert_refused(&o, "is the scenario file itself");
     assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // The scenario read from standard input redirected from the file: the
+    // trace replaced it.
+    let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", "-", "--algo", "munav", "--trace", s])
+        .stdin(std::fs::File::open(&scenario).unwrap())
+        .output()
+        .unwrap();
+    assert_refused(&o, "is the file standard input was read from");
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // `--trace -` wrote a file named `-` in the working directory.
+    let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", s, "--algo", "munav", "--trace", "-"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_refused(&o, r#"--trace "-": standard output carries the outcome"#);
+    assert!(!dir.join("-").exists());
 
     let trace = dir.join("t.csv");
     std::fs::write(&trace, "precious\n").unwrap();

@@ -166,22 +166,58 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
 const PROGRESS_STEPS: u64 = 16_384;
 
 /// Refuses a `--trace` that names the scenario file itself (`munav run
-/// s.json --trace s.json`), which the CSV would replace.
+/// s.json --trace s.json`), which the CSV would replace, also when the
+/// scenario came from standard input (`munav run - --trace s.json <
+/// s.json` replaced it), and `--trace -`, which wrote a file named `-`
+/// where standard output was meant.
 fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
-    if input.as_os_str() == "-" {
-        return Ok(());
+    let named = format!("--trace {:?}", trace.display().to_string());
+    if trace.as_os_str() == "-" {
+        return Err(Refused(format!(
+            "{named}: standard output carries the outcome; give the trace a file (/dev/stdout writes both there)"
+        )));
     }
-    let same = match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => false,
+    let same = if input.as_os_str() == "-" {
+        stdin_is(trace)
+    } else {
+        match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        }
     };
     if same {
+        let what = if input.as_os_str() == "-" {
+            "is the file standard input was read from"
+        } else {
+            "is the scenario file itself"
+        };
         return Err(Refused(format!(
-            "--trace {:?}: is the scenario file itself; the trace would replace it",
-            trace.display().to_string()
+            "{named}: {what}; the trace would replace it"
         )));
     }
     Ok(())
+}
+
+/// Whether standard input is the regular file at `path` (the same file
+/// system and inode).
+#[cfg(unix)]
+fn stdin_is(path: &Path) -> bool {
+    use std::os::fd::AsFd;
+    use std::os::unix::fs::MetadataExt;
+    let Ok(fd) = std::io::stdin().as_fd().try_clone_to_owned() else {
+        return false;
+    };
+    let (Ok(ours), Ok(theirs)) = (std::fs::File::from(fd).metadata(), std::fs::metadata(path))
+    else {
+        return false;
+    };
+    ours.is_file() && ours.dev() == theirs.dev() && ours.ino() == theirs.ino()
+}
+
+/// Whether standard input is the file at `path`: not known here.
+#[cfg(not(unix))]
+fn stdin_is(_: &Path) -> bool {
+    false
 }
 
 /// Runs like [`Simulation::run`], writing every step's state to a CSV file.
