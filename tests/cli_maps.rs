@@ -229,7 +229,7 @@ fn bad_map_files_are_refused_on_one_line() {
         }
         text
     };
-    let cases: [(&str, &[u8], &str); 8] = [
+    let cases: [(&str, &[u8], &str); 11] = [
         (
             "dots.map",
             &dots,
@@ -242,6 +242,11 @@ fn bad_map_files_are_refused_on_one_line() {
         ("huge.map", b"type octile\nheight 100000\nwidth 100000\nmap\n", "too large"),
         ("lost.yaml", b"image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "image: "),
         ("junk.png", b"\x89PNG\r\n\x1a\nnot really", "PNG"),
+        // An emptied file (`munav import m.map > m.map`) was `truncated
+        // header`, `not a PGM (P5 or P2) or PNG picture`.
+        ("zero.map", b"", "zero.map\": the file is empty"),
+        ("zero.png", b"", "zero.png\": the file is empty"),
+        ("zero.yaml", b"image: zero.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "zero.png\": the file is empty"),
     ];
     for (name, bytes, needle) in cases {
         let path = dir.join(name);

@@ -92,12 +92,19 @@ fn quoted(path: &Path) -> String {
 }
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
-    super::read_capped(
-        path,
-        false,
-        munav::scenario::import::MAX_FILE_BYTES,
-        &quoted(path),
-    )
+    read_map_file(path, &quoted(path))
+}
+
+/// A map, `.scen` or ROS image file's bytes (`source` names it), refused
+/// when empty: a file emptied by mistake (`munav import m.map > m.map`
+/// empties it before munav reads it) said `truncated header`, `not a PGM
+/// (P5 or P2) or PNG picture` or `a .scen file starts with version 1`.
+fn read_map_file(path: &Path, source: &str) -> Result<Vec<u8>, Refused> {
+    let bytes = super::read_capped(path, false, munav::scenario::import::MAX_FILE_BYTES, source)?;
+    if bytes.is_empty() {
+        return Err(Refused(format!("{source}: the file is empty")));
+    }
+    Ok(bytes)
 }
 
 /// The file `path`'s `bytes` as UTF-8 text, or a refusal that names the
@@ -161,12 +168,7 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
-        let image = super::read_capped(
-            &image_path,
-            false,
-            munav::scenario::import::MAX_FILE_BYTES,
-            &source,
-        )?;
+        let image = read_map_file(&image_path, &source)?;
         Some(image)
     } else {
         None
