@@ -229,7 +229,7 @@ fn bad_map_files_are_refused_on_one_line() {
         }
         text
     };
-    let cases: [(&str, &[u8], &str); 11] = [
+    let cases: [(&str, &[u8], &str); 12] = [
         (
             "dots.map",
             &dots,
@@ -244,6 +244,8 @@ fn bad_map_files_are_refused_on_one_line() {
         ("junk.png", b"\x89PNG\r\n\x1a\nnot really", "PNG"),
         // An emptied file (`munav import m.map > m.map`) was `truncated
         // header`, `not a PGM (P5 or P2) or PNG picture`.
+        // Was Rust's `1..=65535`.
+        ("maxval.pgm", b"P5 2 1 65536\n\0\0\0\0", "PGM maximum value must be in [1, 65535] (got 65536)"),
         ("zero.map", b"", "zero.map\": the file is empty"),
         ("zero.png", b"", "zero.png\": the file is empty"),
         ("zero.yaml", b"image: zero.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "zero.png\": the file is empty"),

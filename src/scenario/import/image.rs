@@ -149,7 +149,7 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
     if max == 0 || max > 65535 {
         return Err(ImportError(format!(
-            "image: PGM maximum value must be in 1..=65535 (got {max})"
+            "image: PGM maximum value must be in [1, 65535] (got {max})"
         )));
     }
     let max = max as u16;
