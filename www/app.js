@@ -278,6 +278,8 @@ function draw(app) {
     dynamic: dyn.draw,
     goalNow: dyn.goalNow,
     running: runner.phase === Phase.RUNNING,
+    // A large map's (a detached world's) U = UL line is stroked in the contour worker, still or not.
+    largeWorld: runner.detached,
     trailJump: trailJumpOf(state.scenario),
   });
   app.dynamic.publish(app.canvas, renderer);

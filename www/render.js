@@ -250,7 +250,10 @@ export class Renderer {
    * comes back. Only while a run plays and only a new level on the same view
    * and field goes there (the line shown meanwhile is the last one, as when
    * CONTOUR_PERIOD_MS holds it back); a new view or field, a paused or ended
-   * run, are stroked here at once, as without a worker. The worker takes one
+   * run, are stroked here at once, as without a worker — but for a large
+   * map's line (the frame's `largeWorld`: a world stepped detached,
+   * runner.js), which goes there still or playing, for a new view or field
+   * too (nothing of it shows until it is back). The worker takes one
    * line at a time and rests CONTOUR_WORKER_REST times as long as each took
    * (`contourWorkerReady`); the level is not even traced here until it can
    * take it, so the newest UL is what it gets. If the worker fails,
@@ -278,6 +281,11 @@ export class Renderer {
         this.contourDrawn = job.cache;
         redraw();
       } else bitmap.close();
+      // A large map's line that waited for this one goes at the next frame.
+      if (cw.waiting) {
+        cw.waiting = false;
+        redraw();
+      }
       // A level traced meanwhile goes when the worker has rested (`updateContour`, at the next frames).
     };
     worker.onerror = (e) => this.dropContourWorker(e.message || 'the contour worker failed');
@@ -308,9 +316,12 @@ export class Renderer {
   dropContourWorker(message) {
     // Not an error for the page: the lines are stroked here, as without a worker.
     console.warn(`contour worker: ${message}; the U = UL line is stroked on the page's thread`);
-    this.contourWorker?.worker.terminate();
+    const cw = this.contourWorker;
+    cw?.worker.terminate();
     this.contourWorker = null;
     this.contourDrawn = null;
+    // (A line it was to stroke is stroked here at the next frame.)
+    cw?.redraw();
   }
 
   /** What a stroked contour depends on besides UL: the view (and canvas size) and the field. */
@@ -1060,7 +1071,7 @@ export class Renderer {
    */
   updateMarks(frame, primary) {
     const heat = Boolean(frame.overlays.heat && this.field && Number.isFinite(frame.ul));
-    if (heat) this.updateContour(frame.ul, frame.running);
+    if (heat) this.updateContour(frame.ul, frame.running, Boolean(frame.largeWorld));
     const mline = frame.runs.some((r) => r.algorithm.startsWith('bug2'));
     const parts = [this.viewEpoch, heat ? this.contourDrawn : null, mline ? frame.scenario : null];
     const marked = [];
@@ -1113,7 +1124,7 @@ export class Renderer {
    * still lines stroked here before is within half a pixel of it
    * (`contourStill`).
    */
-  updateContour(ul, running = false) {
+  updateContour(ul, running = false, large = false) {
     const f = this.field;
     const rhoMax = f.rho_max > 0 ? f.rho_max : 1;
     const lineAt = (u) => 1 / (Math.sqrt(Math.max(0, u)) + 1 / rhoMax);
@@ -1150,9 +1161,24 @@ export class Renderer {
       this.postContour();
       return;
     }
+    const still = this.contourStill.find((e) => e.key === key && e.cache === this.contourCache);
+    if (!still && large && this.contourWorker) {
+      // A large map's line (at the fitted view of a 2048 × 2048 map 13.6 k dashed segments: 150–170 ms
+      // of this thread to stroke and rasterise at load 14) goes to the worker as well, still or not:
+      // the last line of this view and field stays until it comes back, none of another.
+      if (this.contourFor !== key) {
+        this.contourFor = key;
+        this.contourDrawn = null;
+      }
+      const cw = this.contourWorker;
+      if (cw.busy?.cache === this.contourCache) return;
+      // (Busy with an older line: this one goes when that one is back, `useContourWorker`.)
+      if (cw.busy) cw.waiting = true;
+      else this.postContour();
+      return;
+    }
     this.contourDrawn = this.contourCache;
     this.contourFor = key;
-    const still = this.contourStill.find((e) => e.key === key && e.cache === this.contourCache);
     if (still) {
       this.showContour(still.image, 'still');
       return;

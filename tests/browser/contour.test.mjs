@@ -169,3 +169,45 @@ test('a run that starts again shows the line it had at the start without strokin
   assert.ok(await page.evaluate(() => window.munavBench.renderer.contourCache === window.startLine), "it is the start's line itself");
   assert.deepEqual(errors, []);
 });
+
+/** A `size` × `size` binary PGM of rooms (walls 3 cells thick every 40 cells, with doorways). */
+function roomsPgm(size) {
+  const head = Buffer.from(`P5\n${size} ${size}\n255\n`);
+  const px = Buffer.alloc(size * size, 254);
+  for (let y = 0; y < size; y++) {
+    for (let x = 0; x < size; x++) {
+      const wall = (x % 40 < 3 || y % 40 < 3) && !(x % 40 >= 15 && x % 40 < 25) && !(y % 40 >= 15 && y % 40 < 25);
+      if (wall) px[y * size + x] = 0;
+    }
+  }
+  return Buffer.concat([head, px]);
+}
+
+test("a large map's line is stroked in the contour worker while nothing plays, and for a new view, with the page's own pixels", async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await page.setInputFiles('[data-testid="load"]', { name: 'big.pgm', mimeType: 'image/x-portable-graymap', buffer: roomsPgm(800) });
+  await page.waitForFunction(() => /Loaded big\.pgm/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+  const settled = () => page.waitForFunction(() => {
+    const r = window.munavBench.renderer;
+    return window.munavBench.runner.detached && r.field && r.contourDrawn != null && r.contourDrawn === r.contourCache;
+  }, null, { timeout: 60000 });
+  await settled();
+  const still = await shownContour(page);
+  assert.equal(await page.getAttribute('[data-testid="status"]', 'data-phase'), 'ready');
+  assert.equal(still.from, 'worker', 'the ready run\'s line came from the worker');
+  assert.ok(still.same && still.ink > 100, `with the page's pixels (${still.ink} px)`);
+  // A new view (the wheel zooms): again from the worker, once it is back.
+  const box = await page.locator('[data-testid="world"]').boundingBox();
+  const scale = Number(await page.getAttribute('[data-testid="world"]', 'data-scale'));
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -300);
+  await page.waitForFunction((s) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > s, scale);
+  await settled();
+  const zoomed = await shownContour(page);
+  assert.equal(zoomed.from, 'worker');
+  assert.ok(zoomed.current && zoomed.same && zoomed.ink > 100);
+  await shot(page, 'contour-large-map');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
