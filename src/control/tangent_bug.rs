@@ -196,22 +196,44 @@ fn subgoals(input: &Scanned, params: &Params) -> Vec<Candidate> {
 }
 
 /// The distinct edge points of `candidates` nearest `goal`, nearest first
-/// (ties by ray index), at most [`SHOWN_DISCONTINUITIES`].
+/// (ties by ray index), at most [`SHOWN_DISCONTINUITIES`]: the first of a
+/// stable sort by (distance, ray) with each ray's point once, kept by
+/// insertion instead of sorting them all. A ray's candidates (one per side
+/// of its edge, the same point) come one after the other, as [`subgoals`]
+/// gives them.
 fn nearest_edges(
     candidates: &[Candidate],
     goal: Point2<f64>,
 ) -> [Option<Point2<f64>>; SHOWN_DISCONTINUITIES] {
-    let mut edges: Vec<(f64, usize, Point2<f64>)> = candidates
-        .iter()
-        .map(|c| ((goal - c.edge).norm(), c.ray, c.edge))
-        .collect();
-    math::sort_stable_by(&mut edges, |a, b| {
-        a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).is_lt()
-    });
-    // A ray with an edge on both sides gives two candidates, one point.
-    edges.dedup_by_key(|e| e.1);
-    let mut out = [None; SHOWN_DISCONTINUITIES];
-    for (slot, e) in out.iter_mut().zip(edges) {
+    const N: usize = SHOWN_DISCONTINUITIES;
+    let after = |x: &(f64, usize, Point2<f64>), y: &(f64, usize, Point2<f64>)| {
+        x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).is_gt()
+    };
+    let mut kept = [(0.0, 0, Point2::origin()); N];
+    let mut len = 0;
+    let mut last_ray = None;
+    for c in candidates {
+        if last_ray == Some(c.ray) {
+            continue;
+        }
+        last_ray = Some(c.ray);
+        let e = ((goal - c.edge).norm(), c.ray, c.edge);
+        let mut j = if len < N {
+            len += 1;
+            len - 1
+        } else if after(&kept[N - 1], &e) {
+            N - 1
+        } else {
+            continue;
+        };
+        kept[j] = e;
+        while j > 0 && after(&kept[j - 1], &kept[j]) {
+            kept.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    let mut out = [None; N];
+    for (slot, e) in out.iter_mut().zip(&kept[..len]) {
         *slot = Some(e.2);
     }
     out
@@ -466,6 +488,70 @@ impl Controller for TangentBug {
             .flat_map(|p| p.map_or([nan, nan], |p| [p.x, p.y]));
         for (slot, value) in out.iter_mut().skip(FIRST_DISC).zip(points) {
             *slot = value;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nearest_edges_are_the_sorted_ones() {
+        // The sort and dedup `nearest_edges` stands for, on candidate sets
+        // with rays on both sides of an edge, equal distances on different
+        // rays, fewer and more than the slots, and NaN.
+        let reference = |candidates: &[Candidate], goal: Point2<f64>| {
+            let mut edges: Vec<(f64, usize, Point2<f64>)> = candidates
+                .iter()
+                .map(|c| ((goal - c.edge).norm(), c.ray, c.edge))
+                .collect();
+            edges.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            edges.dedup_by_key(|e| e.1);
+            let mut out = [None; SHOWN_DISCONTINUITIES];
+            for (slot, e) in out.iter_mut().zip(edges) {
+                *slot = Some(e.2);
+            }
+            out
+        };
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = |n: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % n
+        };
+        let goal = Point2::new(0.0, 0.0);
+        for round in 0..2000 {
+            // As a scan gives them: rays in order, each with no edge, or
+            // an edge on one side or both (the same point twice).
+            let rays = 1 + next(36) as usize;
+            let mut candidates = Vec::new();
+            for ray in 0..rays {
+                // One point per ray, on a few circles round the goal:
+                // equal distances on different rays.
+                let (r, a) = (1.0 + (ray % 4) as f64, ray as f64 * 0.17);
+                let edge = if round % 97 == 0 && ray == 0 {
+                    Point2::new(f64::NAN, 0.0)
+                } else {
+                    Point2::new(r * math::cos(a), r * math::sin(a))
+                };
+                for _ in 0..next(3) {
+                    candidates.push(Candidate {
+                        subgoal: edge,
+                        edge,
+                        ray,
+                    });
+                }
+            }
+            let (got, want) = (
+                nearest_edges(&candidates, goal),
+                reference(&candidates, goal),
+            );
+            let bits = |e: [Option<Point2<f64>>; SHOWN_DISCONTINUITIES]| {
+                e.map(|p| p.map(|p| (p.x.to_bits(), p.y.to_bits())))
+            };
+            assert_eq!(bits(got), bits(want), "{candidates:?}");
         }
     }
 }
