@@ -470,15 +470,44 @@ fn invalid_worlds_do_not_panic() {
             max: [inf, 1.0],
         }),
     ];
+    // Finite but huge: their extent overflowed to ∞, and a rectangle from
+    // −1e308 to 1e308 panicked in the index's cell counts.
+    let max = f64::MAX;
+    let huge = vec![
+        Obstacle::Rect {
+            min: [-1e308, -1e308],
+            max: [1e308, 1e308],
+        },
+        Obstacle::Circle {
+            center: [max, -max],
+            radius: max,
+        },
+        Obstacle::Wall {
+            points: vec![[-max, 0.0], [max, 1.0], [0.0, max]],
+            thickness: 1e300,
+        },
+        Obstacle::Polygon {
+            points: vec![[-max, -max], [max, -max], [0.0, max]],
+        },
+        Obstacle::Circle {
+            center: [0.0, 0.0],
+            radius: 1.0,
+        },
+    ];
     let queries = [
         [0.5, 0.5],
         [nan, 0.0],
         [inf, -inf],
         [1e300, -1e300],
         [3.0, 3.0],
+        [max, max],
     ];
-    for b in &bounds {
-        let w = World::new(&obstacles, b.as_ref());
+    for (obstacles, b) in bounds
+        .iter()
+        .map(|b| (&obstacles, b))
+        .chain(bounds.iter().map(|b| (&huge, b)))
+    {
+        let w = World::new(obstacles, b.as_ref());
         for &q in &queries {
             let p = pt(q);
             let _ = w.closest(p, 1.0);

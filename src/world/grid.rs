@@ -6,7 +6,8 @@
 //! [`CELLS_PER_ITEM`] cells per primitive, see [`Grid::cell_size`]). Each
 //! primitive is listed in every cell its capsule (or box, for regions)
 //! touches, in compressed rows (`start[c]..start[c + 1]` into `items`), so a
-//! query reads contiguous memory. Items that are not finite go to a `loose`
+//! query reads contiguous memory. Items that are not finite (or beyond
+//! ±1e300 m, whose extent would overflow) go to a `loose`
 //! list that every query scans, so unvalidated input gives unspecified
 //! answers but never an unbounded index.
 //!
@@ -532,14 +533,25 @@ pub struct Grid {
     loose: Vec<u32>,
 }
 
-/// Whether every number of a capsule is finite (a negative radius is
-/// treated as finite: it only shrinks the capsule).
+/// Largest coordinate or radius (m) of a capsule the cells index; larger
+/// ones are `loose`, as non-finite ones are. A world's extent, its frame's
+/// sides and a query's cell arithmetic then stay finite: a rectangle from
+/// −1e308 to 1e308 (an unvalidated world; a scenario's coordinates are
+/// within ±1e6 m) made an extent of ∞, a column count that overflowed,
+/// and an index past the cell counts' end (a panic in `World::new`).
+const MAX_INDEXED: f64 = 1e300;
+
+/// Whether a capsule is indexed in cells: every number finite and within
+/// [`MAX_INDEXED`] (a negative radius is treated as finite: it only
+/// shrinks the capsule).
 fn finite(c: &Capsule) -> bool {
-    c.a.x.is_finite()
-        && c.a.y.is_finite()
-        && c.b.x.is_finite()
-        && c.b.y.is_finite()
+    let small = |v: f64| v.abs() <= MAX_INDEXED;
+    small(c.a.x)
+        && small(c.a.y)
+        && small(c.b.x)
+        && small(c.b.y)
         && c.radius.is_finite()
+        && c.radius <= MAX_INDEXED
 }
 
 /// Which capsules are exact copies of an earlier one: the same end points
