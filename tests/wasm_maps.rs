@@ -296,6 +296,91 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
     Ok(())
 }
 
+/// Proxies, revoked proxies and detached buffers as the data, an image or
+/// the options are refused with the field's message: they threw a
+/// `TypeError` through the module (the options' `Object.keys` and a
+/// `Uint8Array`'s `length` were read by imports that do not catch).
+#[wasm_bindgen_test]
+fn proxies_and_detached_buffers_are_refused_naming_the_field() -> TestResult {
+    let eval = |expr: &str| {
+        js_sys::Function::new_no_args(&format!("return ({expr});")).call0(&JsValue::UNDEFINED)
+    };
+    let yaml = "image: a.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n";
+    let small = "type octile\nheight 1\nwidth 3\nmap\n...\n";
+    let cases: Vec<(JsValue, &str, JsValue, &str)> = vec![
+        (
+            small.into(),
+            "movingai",
+            eval("(() => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; })()")?,
+            "options: reading it threw: ",
+        ),
+        (
+            small.into(),
+            "movingai",
+            eval("new Proxy({}, { ownKeys() { throw new Error('boom'); } })")?,
+            "options: reading it threw: boom",
+        ),
+        (
+            eval("new Proxy(new Uint8Array(10), {})")?,
+            "image",
+            JsValue::UNDEFINED,
+            "data: expected a string, a Uint8Array or an ArrayBuffer",
+        ),
+        (
+            yaml.into(),
+            "ros",
+            eval("({ image: new Proxy(new Uint8Array(10), {}) })")?,
+            "options.image: expected a string, a Uint8Array or an ArrayBuffer",
+        ),
+        (
+            eval(
+                "(() => { const b = new ArrayBuffer(8); structuredClone(b, { transfer: [b] }); return b; })()",
+            )?,
+            "image",
+            JsValue::UNDEFINED,
+            "data: reading it threw: ",
+        ),
+        (
+            eval(
+                "(() => { const b = new ArrayBuffer(8); const v = new Uint8Array(b); structuredClone(b, { transfer: [b] }); return v; })()",
+            )?,
+            "image",
+            JsValue::UNDEFINED,
+            "image: not a PGM",
+        ),
+    ];
+    for (data, kind, options, expected) in cases {
+        match import_map(data, kind.into(), options)
+            .map(|_| ())
+            .map_err(message)
+        {
+            Err(m) => assert!(m.contains(expected), "{m:?} should contain {expected:?}"),
+            Ok(()) => panic!("{expected:?}: accepted"),
+        }
+    }
+    match parse_scen(eval("new Proxy(new Uint8Array(4), {})")?)
+        .map(|_| ())
+        .map_err(message)
+    {
+        Err(m) => assert!(m.starts_with("data: expected a string"), "{m}"),
+        Ok(()) => panic!("a proxy was read as a .scen"),
+    }
+    // Genuine views and buffers still read.
+    import_map(
+        Uint8Array::from(ROOMS_MAP.as_bytes()).into(),
+        JsValue::from("movingai"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)?;
+    import_map(
+        Uint8Array::from(ROOMS_MAP.as_bytes()).buffer().into(),
+        JsValue::from("movingai"),
+        JsValue::UNDEFINED,
+    )
+    .map_err(JsValue::from)?;
+    Ok(())
+}
+
 #[wasm_bindgen_test]
 fn shortest_length_is_the_straight_line_in_an_empty_world_and_longer_round_a_wall() -> TestResult {
     let empty = js(r#"{"version": 1, "start": [0, 0], "goal": [6, 8]}"#)?;

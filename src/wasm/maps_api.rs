@@ -11,20 +11,45 @@ use crate::scenario::Scenario;
 use crate::scenario::import::{ImportError, Kind, Options as ImportOptions, Pair};
 
 /// The bytes of `value`: a string's UTF-8, a `Uint8Array`'s or an
-/// `ArrayBuffer`'s contents (copied).
+/// `ArrayBuffer`'s contents (copied). Only a genuine typed array is
+/// copied (`ArrayBuffer.isView`, which reads no trap), an empty one
+/// (a detached buffer's) not at all, and an `ArrayBuffer` is viewed
+/// through `Reflect.construct`, which catches: a proxy of a `Uint8Array` or a detached
+/// buffer threw a `TypeError` through the module (`Method get
+/// TypedArray.prototype.length called on incompatible receiver`).
 fn bytes_from_js(value: &JsValue, field: &str) -> Result<Vec<u8>, ImportError> {
     if let Some(text) = value.as_string() {
         return Ok(text.into_bytes());
     }
-    if let Some(array) = value.dyn_ref::<js_sys::Uint8Array>() {
-        return Ok(array.to_vec());
+    let view = if js_sys::ArrayBuffer::is_view(value) {
+        value.dyn_ref::<js_sys::Uint8Array>().cloned()
+    } else if value.is_instance_of::<js_sys::ArrayBuffer>() {
+        // `new Uint8Array(buffer)` (`Reflect.construct` catches), which
+        // throws for a detached buffer and reads a proxy's traps.
+        let constructor = js_sys::Uint8Array::new_with_length(0).constructor();
+        js_sys::Reflect::construct(&constructor, &js_sys::Array::of1(value))
+            .map_err(|e| {
+                ImportError(format!(
+                    "{field}: reading it threw: {}",
+                    super::exception(&e)
+                ))
+            })?
+            .dyn_into::<js_sys::Uint8Array>()
+            .ok()
+    } else {
+        None
+    };
+    match view {
+        Some(array) if js_sys::ArrayBuffer::is_view(array.as_ref()) => {
+            if array.byte_length() == 0 {
+                return Ok(Vec::new());
+            }
+            Ok(array.to_vec())
+        }
+        _ => Err(ImportError(format!(
+            "{field}: expected a string, a Uint8Array or an ArrayBuffer"
+        ))),
     }
-    if let Some(buffer) = value.dyn_ref::<js_sys::ArrayBuffer>() {
-        return Ok(js_sys::Uint8Array::new(buffer).to_vec());
-    }
-    Err(ImportError(format!(
-        "{field}: expected a string, a Uint8Array or an ArrayBuffer"
-    )))
 }
 
 /// A `[column, row]` pair of whole numbers ≥ 0 from JavaScript.
@@ -85,7 +110,15 @@ fn import_map_inner(
         if !options.is_object() {
             return Err(ImportError::new("options: expected an object"));
         }
-        for key in js_sys::Object::keys(options.unchecked_ref::<js_sys::Object>()).iter() {
+        // Through the `catch` import: a revoked proxy or a throwing
+        // `ownKeys` trap threw through the module.
+        let keys = super::js_object_keys(options).map_err(|e| {
+            ImportError(format!(
+                "options: reading it threw: {}",
+                super::exception(&e)
+            ))
+        })?;
+        for key in keys.iter() {
             let name = key.as_string().unwrap_or_default();
             let value = js_sys::Reflect::get(options, &key)
                 .map_err(|_| ImportError(format!("options.{name}: unreadable")))?;
