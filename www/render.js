@@ -448,6 +448,16 @@ export class Renderer {
   }
 
   drawStatic(scenario, frame) {
+    // A changed grid whose bitmap the worker is still making (a stroke painted on a large map): the
+    // layer drawn before stays until it comes (`gridReady`), rather than a frame without the map;
+    // unless the view or the canvas changed since (then it is drawn without it meanwhile).
+    const drawn = `${this.viewEpoch} ${this.staticLayer.width} ${this.staticLayer.height}`;
+    const pending = scenario.obstacles.some((ob, i) => ob.type === 'grid' && !frame.hidden?.has(i) && gridImage(ob, COLORS.obstacle, this.gridReady) === PENDING);
+    if (pending && this.staticDrawn === drawn) {
+      this.staticDirty = false;
+      return;
+    }
+    this.staticDrawn = drawn;
     const ctx = this.staticLayer.getContext('2d', { alpha: false });
     this.baseDirty = true;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);

@@ -331,6 +331,34 @@ test("a large map's bitmap is made in a worker, not on the page's thread: the sa
   assert.equal(out.same, true, 'the same occupied pixels, in the colour asked for');
   assert.ok(out.occupied > 0.05 * out.cells && out.occupied < 0.5 * out.cells, `${out.occupied} occupied pixels`);
   await shot(page, 'maps-worker-bitmap');
+  // A stroke painted on the map (cells of its size) changes its grid: while the new bitmap is made,
+  // the last one stands in; no frame shows the map gone (the dark pixels of the static layer, at each draw).
+  await page.evaluate(() => {
+    window.ink = [];
+    const r = window.munavBench.renderer;
+    const draw = r.drawStatic.bind(r);
+    r.drawStatic = (scenario, frame) => {
+      draw(scenario, frame);
+      const d = r.staticLayer.getContext('2d').getImageData(0, 0, r.staticLayer.width, r.staticLayer.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] < 90 && d[i + 1] < 90 && d[i + 2] < 110) n += 1;
+      window.ink.push(n);
+    };
+  });
+  const made = await page.evaluate(async () => (await import('./gridimage.js')).gridImageWorker.made);
+  await page.fill('[data-testid="cell-size"]', '1');
+  await page.press('[data-testid="cell-size"]', 'Enter');
+  await page.click('[data-testid="tool-paint"]');
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + box.width / 2 + 6 * k, box.y + box.height / 2);
+  await page.mouse.up();
+  await page.waitForFunction((n) => import('./gridimage.js').then((m) => m.gridImageWorker.made > n), made, { timeout: 30000 });
+  await page.waitForTimeout(300);
+  const ink = await page.evaluate(() => window.ink);
+  assert.ok(ink.length >= 2, `static draws: ${ink}`);
+  assert.ok(Math.min(...ink) > 0.8 * Math.max(...ink), `the map stays drawn: dark pixels ${ink}`);
   assert.deepEqual(errors, []);
   await context.close();
 });
