@@ -123,26 +123,58 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
   assert.equal(await page.isDisabled('[data-testid="undo"]'), false, 'the live drag is one undo step');
   await shot(page, 'dynamic-dragged');
 
-  // Shift-drag the robot 1 m down (clear floor below the corridor's middle): it is carried (swept) and carries on from there. The run slows
-  // to 1 step/s first, so the robot is still under the pointer when the button goes down.
+  // Shift-drag the robot 1 m (it is carried, swept, and carries on from there). The run slows to 1 step/s
+  // first, so the robot is still under the pointer when the button goes down. Where the robot is by
+  // now depends on the machine's load (it may be on top of the dragged box), so the push goes the first
+  // way (down, up, right, left, then the diagonals) whose metre is clear of the walls, the dragged box
+  // and the moving disc and bar where they are now, with room (at 1 step/s they move a few cm a
+  // second; a push into one stops there, which is right but not what this test checks).
   await page.locator('[data-testid="speed"]').fill('0');
+  await page.waitForTimeout(300);
   const robot = await canvasPoint(page, 'robot');
+  const startM = await canvasPoint(page, 'start');
+  const startPx = await canvasPoint(page, 'start-px');
+  const now = dynamicPositions(await page.getAttribute(world, 'data-dynamic'));
+  const worldOf = ([px, py]) => [startM[0] + (px - startPx[0]) / scale, startM[1] - (py - startPx[1]) / scale];
+  const around = (i, hw, hh) => {
+    const [cx, cy] = worldOf(now.get(i));
+    return [cx - hw, cy - hh, cx + hw, cy + hh];
+  };
+  const blocks = [
+    [4.5, 3.6, 5.2, 5.2], // the still box, dragged 1 m to the right
+    around(0, 0.6, 0.6), // the walking disc (radius 0.45)
+    around(2, 0.65, 0.3), // the oscillating bar (1 × 0.3 m)
+  ];
+  const margin = 0.25; // robot radius 0.1 + room
+  const clear = ([dx, dy]) => {
+    const [x0, x1] = [Math.min(robot[0], robot[0] + dx) - margin, Math.max(robot[0], robot[0] + dx) + margin];
+    const [y0, y1] = [Math.min(robot[1], robot[1] + dy) - margin, Math.max(robot[1], robot[1] + dy) + margin];
+    if (x0 < 0 || y0 < 0 || x1 > 12 || y1 > 6) return false;
+    return blocks.every(([a, b, c, d]) => x1 < a || x0 > c || y1 < b || y0 > d);
+  };
+  const q = Math.SQRT1_2;
+  const dir = [[0, -1], [0, 1], [1, 0], [-1, 0], [q, -q], [-q, -q], [q, q], [-q, q]].find(clear);
+  assert.ok(dir, `a clear metre around the robot at ${robot}`);
   const at = toPage(robot);
   await page.keyboard.down('Shift');
   await page.mouse.move(at[0], at[1]);
   await page.mouse.down();
-  await page.mouse.move(at[0], at[1] + scale, { steps: 8 });
+  await page.mouse.move(at[0] + dir[0] * scale, at[1] - dir[1] * scale, { steps: 8 });
   // The robot's published position (data-robot) is that of the last frame drawn: on a loaded machine
   // (software rendering, frames of hundreds of ms) none may have been drawn since the pointer's last
   // move. Wait for the frame that shows the push (at most a few seconds), then read it.
+  const along = ([x, y]) => (x - robot[0]) * dir[0] + (y - robot[1]) * dir[1];
   await page
-    .waitForFunction((y0) => y0 - Number(document.querySelector('[data-testid="world"]').dataset.robot.split(',')[1]) > 0.6, robot[1], { timeout: 10000 })
+    .waitForFunction(([r, d]) => {
+      const [x, y] = document.querySelector('[data-testid="world"]').dataset.robot.split(',').map(Number);
+      return (x - r[0]) * d[0] + (y - r[1]) * d[1] > 0.6;
+    }, [robot, dir], { timeout: 10000 })
     .catch(() => {});
   const held = await canvasPoint(page, 'robot');
   await shot(page, 'dynamic-pushed');
   await page.mouse.up();
   await page.keyboard.up('Shift');
-  assert.ok(robot[1] - held[1] > 0.6, `the robot was pushed down (${robot} → ${held})`);
+  assert.ok(along(held) > 0.6, `the robot was pushed by ${dir} m (${robot} → ${held})`);
   const stepsPushed = Number(await page.getAttribute(status, 'data-steps'));
   assert.ok(stepsPushed >= stepsAfter, 'the push did not restart the run');
 
