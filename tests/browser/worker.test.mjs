@@ -181,23 +181,55 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
   assert.ok(Number(await page.getAttribute(status, 'data-steps')) >= stepsBefore, 'no restart');
   assert.equal(await page.getAttribute(status, 'data-phase'), 'running');
 
-  // Shift-drag the robot 0.5 m back towards the start (where it came from): carried there by the worker's run.
+  // Shift-drag the robot 0.5 m: carried there by the worker's run. Towards the start, or where the
+  // robot is by now (it depends on the machine's load) puts a block in that way, the first of eight
+  // ways whose half metre is clear of every block (the dragged one where it was and where it is) and
+  // of the arena, with room: a push into a block stops there, which is right but not this test.
   await page.locator('[data-testid="speed"]').fill('0');
+  await page.waitForTimeout(300);
   const robot = await canvasPoint(page, 'robot');
   const start = await canvasPoint(page, 'start');
   const d = Math.hypot(start[0] - robot[0], start[1] - robot[1]);
-  const to = [robot[0] + (0.5 * (start[0] - robot[0])) / d, robot[1] + (0.5 * (start[1] - robot[1])) / d];
+  const { rects, bounds } = await page.evaluate((i) => {
+    const app = window.munavBench;
+    const rs = app.state.scenario.obstacles.filter((ob) => ob.type === 'rect').map((ob) => [...ob.min, ...ob.max]);
+    const now = app.runner.runs[0].sim.obstacleNow(i);
+    if (now?.type === 'rect') rs.push([...now.min, ...now.max]);
+    return { rects: rs, bounds: app.state.scenario.bounds };
+  }, geo.i);
+  // (The robot's radius, 0.1 m, and a little: it may be following a block's side closer than 0.25 m.)
+  const margin = 0.14;
+  const clear = ([dx, dy]) => {
+    const [ex, ey] = [robot[0] + 0.5 * dx, robot[1] + 0.5 * dy];
+    const [x0, x1] = [Math.min(robot[0], ex) - margin, Math.max(robot[0], ex) + margin];
+    const [y0, y1] = [Math.min(robot[1], ey) - margin, Math.max(robot[1], ey) + margin];
+    if (bounds && (x0 < bounds.min[0] || y0 < bounds.min[1] || x1 > bounds.max[0] || y1 > bounds.max[1])) return false;
+    return rects.every(([a, b, c, e]) => x1 < a || x0 > c || y1 < b || y0 > e);
+  };
+  const q = Math.SQRT1_2;
+  const ways = [[(start[0] - robot[0]) / d, (start[1] - robot[1]) / d], [-1, 0], [1, 0], [0, -1], [0, 1], [q, -q], [-q, -q], [q, q], [-q, q]];
+  const way = ways.find(clear);
+  assert.ok(way, `a clear half metre around the robot at ${robot}`);
+  const to = [robot[0] + 0.5 * way[0], robot[1] + 0.5 * way[1]];
   const [rx, ry] = await toPage(page, await page.evaluate((p) => window.munavBench.renderer.toScreen(p), robot));
   const [tx, ty] = await toPage(page, await page.evaluate((p) => window.munavBench.renderer.toScreen(p), to));
   await page.keyboard.down('Shift');
   await page.mouse.move(rx, ry);
   await page.mouse.down();
   await page.mouse.move(tx, ty, { steps: 8 });
-  await page.waitForTimeout(300);
+  // Held there: the push goes to the worker, whose update comes back, and data-robot is written by the
+  // next frame drawn; on a loaded machine that takes more than a fixed wait (0.32 m short at load 16).
+  // Wait (at most 10 s, the button still down, so the robot stays under the pointer) for the frame
+  // that shows it there, then read it.
+  await page
+    .waitForFunction((p) => {
+      const [x, y] = document.querySelector('[data-testid="world"]').dataset.robot.split(',').map(Number);
+      return Math.hypot(x - p[0], y - p[1]) < 0.15;
+    }, to, { timeout: 10000 })
+    .catch(() => {});
+  const held = await canvasPoint(page, 'robot');
   await page.mouse.up();
   await page.keyboard.up('Shift');
-  await page.waitForTimeout(300);
-  const held = await canvasPoint(page, 'robot');
   assert.ok(Math.hypot(held[0] - to[0], held[1] - to[1]) < 0.15, `the robot was carried to ${to} (${robot} → ${held})`);
   await shot(page, 'worker-live-edits');
   await fullSpeed(page);
