@@ -75,6 +75,7 @@ fn scalar(raw: &str) -> String {
 fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     let mut y = Yaml::default();
     let mut seen: [Option<usize>; 7] = [None; 7];
+    let mut first_indent: Option<(usize, usize)> = None;
     for (n, line) in crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
@@ -85,10 +86,21 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
         if content.is_empty() || content.starts_with('#') || content == "---" || content == "..." {
             continue;
         }
-        if line.starts_with([' ', '\t']) {
-            // An indented line continues a nested value: none of the keys
-            // read here has one.
+        // The mapping's lines are those indented as its first one (a
+        // whole document indented by two spaces is one mapping: it was read
+        // as nested values, `image: missing`).
+        let indent = line.len() - content.len();
+        let base = *first_indent.get_or_insert((n, indent));
+        if indent > base.1 {
+            // A more indented line continues a nested value: none of the
+            // keys read here has one.
             continue;
+        }
+        if indent < base.1 {
+            return Err(ImportError(format!(
+                "yaml line {n}: indented less than the mapping's first line (line {})",
+                base.0
+            )));
         }
         if content.starts_with('{') {
             // `{image: a.pgm, resolution: 0.05}` read as the key `{image`
@@ -379,6 +391,12 @@ mod tests {
         );
         assert_eq!(m.mode, Mode::Trinary);
         assert_eq!(image_name(YAML).unwrap(), "room.pgm");
+        // A document indented as a whole is the same mapping (it was read
+        // as nested values: `image: missing`); a nested value is skipped.
+        let indented: String = YAML.lines().map(|l| format!("  {l}\n")).collect();
+        assert_eq!(parse_yaml(&indented).unwrap(), m);
+        let nested = YAML.replace("negate: 0\n", "negate: 0\nextra:\n  image: other.pgm\n");
+        assert_eq!(parse_yaml(&nested).unwrap(), m);
         let negated = parse_yaml(&YAML.replace("negate: 0", "negate: true")).unwrap();
         assert!(negated.negate);
     }
@@ -454,6 +472,10 @@ mod tests {
             (
                 format!("image: other.pgm\n{YAML}"),
                 "image: given twice in the YAML (lines 1 and 2)",
+            ),
+            (
+                format!("# map\n  {YAML}"),
+                "yaml line 3: indented less than the mapping's first line (line 2)",
             ),
         ];
         for (text, expected) in cases {
