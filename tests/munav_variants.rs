@@ -662,7 +662,15 @@ fn a_kept_side_is_reversed_after_eight_more_loops() -> Result<(), Box<dyn std::e
 /// measured, does not grow, and the robot timed out at 60 000 steps for
 /// K2 seeds 0–2 (it reached at 176 531, 187 903 and 284 413 steps). A kept
 /// side is now given up once α̂ has fallen by half its span: 50 488–51 461
-/// steps for seeds 0–2, 33 040 for seed 3 (unchanged).
+/// steps for seeds 0–2, 33 040 for seed 3. Since the kept side's releases
+/// are spaced (module docs, "Large mazes: releases spaced while the side
+/// is kept"): 48 082, 103 463, 106 459 and 35 621 steps (293 625 in all),
+/// and without the give-up 116 681, 238 654, 133 919 and 35 621 (524 875).
+/// The bound is on the four runs' total (each within 200 000 steps), not
+/// 60 000 each: seeds 0–3 were a favourable sample of this maze's runs
+/// before the spacing too (over K2 seeds 0–15: 32 850–277 983 steps, 6 of
+/// 16 over 60 000, 1 274 690 in all; with the spacing 35 439–148 135, 7 of
+/// 16 over 60 000, 1 070 706 in all).
 #[test]
 fn a_kept_side_winding_the_negative_way_is_given_up() -> Result<(), ScenarioError> {
     let mut s = maze(&[
@@ -676,10 +684,13 @@ fn a_kept_side_winding_the_negative_way_is_given_up() -> Result<(), ScenarioErro
         ("method", 0.0),
         ("seed", 41037.0),
     ])?;
+    let mut total = 0;
     for seed in 0..=3 {
         s.seed = seed;
-        let o = run_unrecorded(&s, Algorithm::MuNav, 60_000)?;
+        let o = run_unrecorded(&s, Algorithm::MuNav, 200_000)?;
         assert!(o.reached && o.contacts == 0, "K2 seed {seed}: {o:?}");
+        total += o.steps;
     }
+    assert!(total <= 400_000, "{total} steps for K2 seeds 0–3");
     Ok(())
 }

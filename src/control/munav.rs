@@ -1280,6 +1280,72 @@
 //!   Test: `a_kept_side_winding_the_negative_way_is_given_up` (a 16 × 24
 //!   maze with loops: 50 488–51 461 steps for K2 seeds 0–2, against
 //!   176 531–284 413).
+//! - **Large mazes: releases spaced while the side is kept (extension
+//!   `keep_hand`; landed).** Why the perfect large mazes still failed
+//!   (traced with `examples/maze_probe.rs` on 5 of them; the large-maze
+//!   draw of world seeds 0–47, 576 mazes, noise-free, the benchmark's
+//!   budget and K2 seeds: the default reached 248 of 288 perfect and 257
+//!   of 288 with loops): once the side is kept the robot is a wall
+//!   follower, and a whole tour of a perfect maze's one wall system winds
+//!   α̂ by about 0, but each cond3 release in a corridor (the goal across
+//!   the facing wall) is caught 30–60 steps later on that wall, which the
+//!   kept side then follows backwards: the heading turns by π, the goal
+//!   bearing does not, so α̂ gains +π whichever the side. α̂ climbed to
+//!   115–200 rad, α with it (the positive branch), and the 35–70 releases
+//!   per run were each a jump to another point of the same tour: coverage
+//!   stalled (world seed 43, index 309 of the draw: 363 of 841 cells at
+//!   19 % of the budget, 386 at 39 %), where the left wall
+//!   follower reaches 36 of those 40 failures, some in under 4 × the
+//!   shortest. No cond3 release at all once the side is kept reaches 277
+//!   perfect but only 103 with loops (islands are never left), so the
+//!   releases are spaced instead: while a side kept from
+//!   [`KEEP_HAND_ALPHA`] on is kept, a cond3 release also needs αub to
+//!   reach α at the keeping, then twice the αub of the side's latest
+//!   release; a negative lap (α̂ fallen by 2π − π/4) in the episode, or
+//!   since the side was kept or reversed, lets cond3 alone release, and a
+//!   release that ends such a lap puts the bound back to α. A side kept
+//!   after a corridor shuttle is not spaced (spacing it too cost office
+//!   4 % of its steps and the rooms' and clutter's p95s), and neither is
+//!   a side once reversed: the reversal says the side has not led to the
+//!   goal (kept spacing after the reversal reaches 267 perfect large mazes
+//!   instead of 256, but `spirals n=6 inside=1 angle=0` at 2° then timed
+//!   out on world seeds 0 and 1, the default's release 11.8 m from the
+//!   goal held back and the spacing's bound doubling on to αub ≈ 200 for
+//!   300 000 steps). Theorem 9's releases still come: the bound is finite
+//!   and αub grows without bound.
+//!   Default before → after (success counts; median / p95 of path ÷
+//!   shortest over the runs that reached; `examples/maze_sweep.rs`):
+//!   - large draw, world seeds 0–47, noise-free: perfect 248 → 256 of 288
+//!     (17.97 / 41.91 → 15.26 / 41.71; 18 gained, 10 lost), with loops
+//!     257 → 262 (5.97 / 39.52 → 6.06 / 39.10; 13 gained, 8 lost);
+//!   - the success benchmark's worlds, world seeds 0–15, noise-free: 4 997
+//!     → 5 003 of 5 040; office, rooms, random clutter, spirals, s-shaped,
+//!     blocks, cluttered and empty the same run for run; small perfect
+//!     mazes 1 193 → 1 198 (7.12 / 27.80 → 6.76 / 22.61), small mazes
+//!     with loops 1 185 → 1 183 (2.38 / 23.31 → 2.38 / 21.20; 4 gained, 6
+//!     lost);
+//!   - the same worlds with noise (every third world): at 2°, world seeds
+//!     0–3, 415 → 419 of 420 (spirals 29 → 31 of 32); at 5°, seeds 0–3,
+//!     414 → 415 (the same spiral lost on seed 2, gained on seed 3); at
+//!     the noise bounds, seeds 0–7, 827 → 830 of 840 (mazes
+//!     with loops 197 → 200, perfect 197 → 198, rooms 44 → 44, large 29 →
+//!     28);
+//!   - 108 random grid maps (`maze_sweep rgrid:7:24`): 105 → 107 reached
+//!     (4.59 / 17.89 → 4.68 / 27.27);
+//!   - `munav experiments` (world seed 0): success noise-free 99.7 →
+//!     100.0 % (`maze, large` 11 → 12 of 12), at 5° 98.1 → 99.0 %, at the
+//!     noise bounds 99.0 → 100.0 %, at 2° 100 % unchanged; mazes with
+//!     loops' p95 21.39 → 24.59 (its median 2.44 unchanged), perfect
+//!     mazes' median 6.88 → 5.88; the paper's table: spirals 0.90 ± 0.64
+//!     → 0.89 ± 0.63, every other row unchanged; the noise study's
+//!     15°, 20° and 30° rows 0.89, 1.01, 0.53 → 0.85, 0.99, 0.49.
+//!
+//!   Test `a_kept_side_winding_the_negative_way_is_given_up` (16 × 24
+//!   maze with loops, K2 seeds 0–3): 48 082, 103 463, 106 459 and 35 621
+//!   steps; its seeds were a favourable sample of that maze before the
+//!   rule too (K2 seeds 0–15: 32 850–277 983 steps before, 35 439–148 135
+//!   after, 1 274 690 → 1 070 706 in all), so it now bounds the four
+//!   runs' total (400 000; 524 875 without the give-up of the item above).
 //! - **A held reading's disc under range noise (extensions `hold_dropouts`
 //!   and `smooth_range`; mended).** The free disc of a held reading took
 //!   its radius from the last real reading, which range noise makes up to
@@ -1423,6 +1489,11 @@ const MIN_PARALLAX_SINE: f64 = 0.02;
 /// must grow, with the side kept, before the kept side is first reversed
 /// (the span doubles at each reversal).
 pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
+
+/// Fall of α̂ (rad) that extension `keep_hand` reads as a negative lap
+/// (round an island): a lap less Algorithm 1's rounding tolerance,
+/// 2π − π/4.
+const LAP_FALL: f64 = TAU - DEFAULT_ROUND_TOLERANCE;
 
 /// How long (s) boundary following continues straight ahead with nothing
 /// sensed before the normal law takes over again.
@@ -1622,10 +1693,17 @@ pub struct Extensions {
     /// reversal span since the side was kept or last reversed: the side
     /// winds the robot round a closed path the negative way, laps that
     /// Algorithm 1 takes off α, so a span measured on α would not run out
-    /// (module docs, "Large mazes: the kept side's negative laps"). Rules
-    /// 1–3, Algorithm 1 and K2 are
-    /// unchanged, so Theorem 9's releases still take the robot off a
-    /// closed loop.
+    /// (module docs, "Large mazes: the kept side's negative laps"). While
+    /// a side kept from [`KEEP_HAND_ALPHA`] on is kept, until its first
+    /// reversal, its cond3 releases are spaced: a release also needs αub ≥ α at the side's keeping, then
+    /// twice the αub of the side's latest release, except once α̂ has
+    /// fallen by a lap (2π − π/4) in the episode or since the side was
+    /// kept or reversed (round an island), where cond3 alone releases
+    /// (module docs, "Large mazes: releases spaced while the side is
+    /// kept"). Rules 1 and 3, Algorithm 1 and K2 are unchanged, and
+    /// cond3's extra bound is finite while αub grows without bound
+    /// (ε > 0), so Theorem 9's releases still come and take the robot off
+    /// a closed loop.
     pub keep_hand: bool,
 }
 
@@ -2573,6 +2651,19 @@ pub struct MuNav {
     /// ([`KEEP_HAND_ALPHA`]; four loops more than α when a kept side was
     /// given up for winding the robot the negative way).
     hand_keep_from: f64,
+    /// Extension `keep_hand`: α̂ at the latest Rule 1 switch that restarted
+    /// αub (13), the start of the current episode of boundary following.
+    episode_alpha_hat: f64,
+    /// Extension `keep_hand`: the kept side's cond3 releases are spaced
+    /// (the side was kept from [`KEEP_HAND_ALPHA`] on, not after a
+    /// corridor shuttle, and has not been reversed since;
+    /// [`MuNav::kept_release_allowed`]).
+    releases_spaced: bool,
+    /// Extension `keep_hand`: while the releases are spaced, the αub (13)
+    /// a cond3 release needs besides α ≤ αub: α when the side was kept,
+    /// twice the αub of each later release, α again after a release that
+    /// ended a negative lap.
+    release_reach: f64,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
@@ -2766,6 +2857,9 @@ impl MuNav {
             hand_kept_span: 2.0 * KEEP_HAND_ALPHA,
             hand_kept_alpha_hat: 0.0,
             hand_keep_from: KEEP_HAND_ALPHA,
+            episode_alpha_hat: 0.0,
+            releases_spaced: false,
+            release_reach: 0.0,
             f: Vector2::zeros(),
             alpha_gain: None,
             latest: Latest {
@@ -3332,6 +3426,10 @@ impl MuNav {
                 // cycle").
                 if alpha >= self.hand_kept_alpha + self.hand_kept_span {
                     self.tangent = self.tangent.opposite();
+                    // The kept side has not led to the goal: the paper's
+                    // releases again (module docs, "Large mazes: releases
+                    // spaced while the side is kept").
+                    self.releases_spaced = false;
                     self.hand_kept_alpha = alpha;
                     self.hand_kept_alpha_hat = self.alpha_hat;
                     self.hand_kept_span *= 2.0;
@@ -3350,18 +3448,49 @@ impl MuNav {
         }
         self.tangent = choose_tangent(f);
         if !self.hand_kept && self.builder.alpha() >= self.hand_keep_from {
-            self.keep_the_hand();
+            self.keep_the_hand(true);
         }
     }
 
     /// Extension `keep_hand`: the side of the tangent is kept from now on
     /// (reversed once α has grown by 2·[`KEEP_HAND_ALPHA`], then by twice
-    /// as much for each later reversal).
-    fn keep_the_hand(&mut self) {
+    /// as much for each later reversal); `spaced`: its cond3 releases are
+    /// spaced ([`MuNav::kept_release_allowed`]).
+    fn keep_the_hand(&mut self, spaced: bool) {
         self.hand_kept_alpha_hat = self.alpha_hat;
         self.hand_kept = true;
         self.hand_kept_alpha = self.builder.alpha();
         self.hand_kept_span = 2.0 * KEEP_HAND_ALPHA;
+        self.releases_spaced = spaced;
+        self.release_reach = self.builder.alpha();
+    }
+
+    /// Whether the current episode of boundary following has wound α̂ the
+    /// negative way by a lap ([`LAP_FALL`]): round an island, whose every
+    /// lap is Algorithm 1's negative branch.
+    fn episode_lapped(&self) -> bool {
+        self.episode_alpha_hat - self.alpha_hat >= LAP_FALL
+    }
+
+    /// Extension `keep_hand`: whether cond3 (α ≤ αub, which the caller
+    /// tests) may release the robot. A side kept from [`KEEP_HAND_ALPHA`]
+    /// on makes the robot a wall follower, and in a perfect maze each of
+    /// its releases is a jump to another point of the one boundary it
+    /// follows, mostly across a corridor, where the kept side follows the
+    /// facing wall backwards (a U-turn that winds α̂ by +π). So those
+    /// releases are spaced geometrically: αub must also reach
+    /// [`MuNav::release_reach`]. A negative lap in this episode or since
+    /// the side was kept or reversed (round an island) is the sign that
+    /// the boundary followed does not lead to the goal: there cond3 alone
+    /// releases, as in the paper, and so it does once the side has been
+    /// reversed (module docs, "Large mazes: releases spaced while the side
+    /// is kept").
+    fn kept_release_allowed(&self) -> bool {
+        !self.hand_kept
+            || !self.releases_spaced
+            || self.episode_lapped()
+            || self.hand_kept_alpha_hat - self.alpha_hat >= LAP_FALL
+            || self.alpha_ub >= self.release_reach
     }
 
     /// The tangent choice (5) at a Rule 1 switch that catches a Rule 2
@@ -3385,7 +3514,7 @@ impl MuNav {
             // The second reversal in a row ends one period of the shuttle
             // (out and back): the side is kept from the next switch on.
             if std::mem::take(&mut self.shuttle_reversal) {
-                self.keep_the_hand();
+                self.keep_the_hand(false);
             } else {
                 self.shuttle_reversal = true;
             }
@@ -3585,6 +3714,7 @@ impl MuNav {
                         // on, and so does its αub.
                         if !caught {
                             self.alpha_ub = 0.0;
+                            self.episode_alpha_hat = self.alpha_hat;
                         }
                         self.lost_time = 0.0;
                     }
@@ -3605,7 +3735,19 @@ impl MuNav {
                     }
                     let near = self.params.extensions.near_goal
                         && latest.max(previous) < self.near_goal_range;
-                    if fg > 0.0 && (alpha <= self.alpha_ub || near) {
+                    // cond3, with extension `keep_hand`'s spacing of a
+                    // kept side's releases.
+                    let cond3 = alpha <= self.alpha_ub && self.kept_release_allowed();
+                    if fg > 0.0 && (cond3 || near) {
+                        if cond3 && self.hand_kept && self.releases_spaced {
+                            // The side's next release needs twice this αub,
+                            // unless this one ends a negative lap.
+                            self.release_reach = if self.episode_lapped() {
+                                alpha
+                            } else {
+                                2.0 * self.alpha_ub
+                            };
+                        }
                         self.mode = Mode::Normal;
                         self.near_goal_release = alpha > self.alpha_ub;
                         // A `near_goal` release ends no episode for
