@@ -229,7 +229,7 @@ fn bad_map_files_are_refused_on_one_line() {
         }
         text
     };
-    let cases: [(&str, &[u8], &str); 8] = [
+    let cases: [(&str, &[u8], &str); 12] = [
         (
             "dots.map",
             &dots,
@@ -242,6 +242,13 @@ fn bad_map_files_are_refused_on_one_line() {
         ("huge.map", b"type octile\nheight 100000\nwidth 100000\nmap\n", "too large"),
         ("lost.yaml", b"image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "image: "),
         ("junk.png", b"\x89PNG\r\n\x1a\nnot really", "PNG"),
+        // An emptied file (`munav import m.map > m.map`) was `truncated
+        // header`, `not a PGM (P5 or P2) or PNG picture`.
+        // Was Rust's `1..=65535`.
+        ("maxval.pgm", b"P5 2 1 65536\n\0\0\0\0", "PGM maximum value must be in [1, 65535] (got 65536)"),
+        ("zero.map", b"", "zero.map\": the file is empty"),
+        ("zero.png", b"", "zero.png\": the file is empty"),
+        ("zero.yaml", b"image: zero.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "zero.png\": the file is empty"),
     ];
     for (name, bytes, needle) in cases {
         let path = dir.join(name);
@@ -408,10 +415,10 @@ fn importer_options_and_headers_found_by_probing() {
     let scen = dir.join("open.scen");
     std::fs::write(&scen, "version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n").unwrap();
     let (open, scen) = (open.to_str().unwrap(), scen.to_str().unwrap());
-    for n in ["0", "10000001"] {
+    for n in ["0", "10000001", "1e20"] {
         assert_refused(
             &munav(&["scen", open, scen, "--max-steps", n]),
-            &format!("--max-steps: must be in [1, 10000000] (got {n})"),
+            &format!("'--max-steps <N>': must be a whole number in [1, 10000000] (got \"{n}\")"),
         );
     }
     let bom = dir.join("bom.map");
@@ -564,6 +571,23 @@ fn a_failed_trace_loses_no_file() {
     let o = munav(&["run", s, "--algo", "munav", "--trace", &other]);
     assert_refused(&o, "is the scenario file itself");
     assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // The scenario read from standard input redirected from the file: the
+    // trace replaced it.
+    let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", "-", "--algo", "munav", "--trace", s])
+        .stdin(std::fs::File::open(&scenario).unwrap())
+        .output()
+        .unwrap();
+    assert_refused(&o, "is the file standard input was read from");
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // `--trace -` wrote a file named `-` in the working directory.
+    let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", s, "--algo", "munav", "--trace", "-"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_refused(&o, r#"--trace "-": standard output carries the outcome"#);
+    assert!(!dir.join("-").exists());
 
     let trace = dir.join("t.csv");
     std::fs::write(&trace, "precious\n").unwrap();
@@ -792,7 +816,7 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         ),
         (
             vec!["scen", small, other, "--max-steps", "-5"],
-            r#"must be a whole number ≥ 0 (got "-5")"#,
+            r#"must be a whole number in [1, 10000000] (got "-5")"#,
         ),
         // Was clap's `unexpected argument '-1' found`.
         (
@@ -802,6 +826,20 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         (
             vec!["import", small, "--start", "0,0", "--goal", "2,-0.5"],
             r#"'--goal <C,R>': "-0.5" is not a cell index (a whole number ≥ 0)"#,
+        ),
+        // A missing value is named: `--goal` was taken as the start and
+        // clap said `unexpected argument '2,0' found`.
+        (
+            vec!["import", small, "--start", "--goal", "2,0"],
+            "a value is required for '--start <C,R>' but none was supplied",
+        ),
+        (
+            vec!["import", small, "--goal", "--start", "0,0"],
+            "a value is required for '--goal <C,R>' but none was supplied",
+        ),
+        (
+            vec!["import", small, "--start=-1,0", "--goal", "2,0"],
+            r#"'--start <C,R>': "-1" is not a cell index (a whole number ≥ 0)"#,
         ),
         // Was `≥ 0`, which 0 then is not.
         (

@@ -32,7 +32,7 @@
 
 import { contour, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
 import { gridRects } from './grid.js';
-import { gridImage } from './gridimage.js';
+import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
 import { drawBugState, isBug } from './bugstate.js';
 
@@ -135,6 +135,12 @@ export class Renderer {
   constructor(canvas, mod) {
     this.canvas = canvas;
     this.mod = mod;
+    /** Called when something drawn later than asked (a large map's bitmap, gridimage.js) is ready: the owner draws a frame. */
+    this.onInvalidate = () => {};
+    this.gridReady = () => {
+      this.staticDirty = true;
+      this.onInvalidate();
+    };
     // Opaque: the static layer paints every pixel, so nothing under the canvas is blended.
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.staticLayer = document.createElement('canvas');
@@ -244,7 +250,10 @@ export class Renderer {
    * comes back. Only while a run plays and only a new level on the same view
    * and field goes there (the line shown meanwhile is the last one, as when
    * CONTOUR_PERIOD_MS holds it back); a new view or field, a paused or ended
-   * run, are stroked here at once, as without a worker. The worker takes one
+   * run, are stroked here at once, as without a worker — but for a large
+   * map's line (the frame's `largeWorld`: a world stepped detached,
+   * runner.js), which goes there still or playing, for a new view or field
+   * too (nothing of it shows until it is back). The worker takes one
    * line at a time and rests CONTOUR_WORKER_REST times as long as each took
    * (`contourWorkerReady`); the level is not even traced here until it can
    * take it, so the newest UL is what it gets. If the worker fails,
@@ -272,6 +281,11 @@ export class Renderer {
         this.contourDrawn = job.cache;
         redraw();
       } else bitmap.close();
+      // A large map's line that waited for this one goes at the next frame.
+      if (cw.waiting) {
+        cw.waiting = false;
+        redraw();
+      }
       // A level traced meanwhile goes when the worker has rested (`updateContour`, at the next frames).
     };
     worker.onerror = (e) => this.dropContourWorker(e.message || 'the contour worker failed');
@@ -302,9 +316,12 @@ export class Renderer {
   dropContourWorker(message) {
     // Not an error for the page: the lines are stroked here, as without a worker.
     console.warn(`contour worker: ${message}; the U = UL line is stroked on the page's thread`);
-    this.contourWorker?.worker.terminate();
+    const cw = this.contourWorker;
+    cw?.worker.terminate();
     this.contourWorker = null;
     this.contourDrawn = null;
+    // (A line it was to stroke is stroked here at the next frame.)
+    cw?.redraw();
   }
 
   /** What a stroked contour depends on besides UL: the view (and canvas size) and the field. */
@@ -431,6 +448,16 @@ export class Renderer {
   }
 
   drawStatic(scenario, frame) {
+    // A changed grid whose bitmap the worker is still making (a stroke painted on a large map): the
+    // layer drawn before stays until it comes (`gridReady`), rather than a frame without the map;
+    // unless the view or the canvas changed since (then it is drawn without it meanwhile).
+    const drawn = `${this.viewEpoch} ${this.staticLayer.width} ${this.staticLayer.height}`;
+    const pending = scenario.obstacles.some((ob, i) => ob.type === 'grid' && !frame.hidden?.has(i) && gridImage(ob, COLORS.obstacle, this.gridReady) === PENDING);
+    if (pending && this.staticDrawn === drawn) {
+      this.staticDirty = false;
+      return;
+    }
+    this.staticDrawn = drawn;
     const ctx = this.staticLayer.getContext('2d', { alpha: false });
     this.baseDirty = true;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
@@ -454,8 +481,11 @@ export class Renderer {
     scenario.obstacles.forEach((ob, i) => {
       // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
       if (frame.hidden?.has(i)) return;
-      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle) : null;
-      if (bitmap) {
+      // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
+      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
+      if (bitmap === PENDING) {
+        // (Nothing of it yet.)
+      } else if (bitmap) {
         // One pixel per cell, scaled without smoothing (gridimage.js).
         const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
         const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
@@ -951,8 +981,8 @@ export class Renderer {
       avoid.push({ x0: x + 6, y0: y - 22, x1: x + 21, y1: y - 5 });
     }
     for (const [x, y] of points) avoid.push({ x, y, r: 8 });
-    // The scale bar's box (drawScale), a bar of a round length of at least 80 px.
-    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 44, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
+    // The scale bar and its label (drawScale), a bar of a round length of at least 80 px.
+    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 24, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
     avoid.push({ x0: 0, y0: 0, x1: 34, y1: this.height }, { x0: 0, y0: this.height - 20, x1: this.width, y1: this.height });
     return avoid;
   }
@@ -977,13 +1007,21 @@ export class Renderer {
     const [wx1, wy1] = this.toWorld(this.width, 0);
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
+    // The scale bar (below) sits in the ticks' band at the bottom left, where no tick is drawn.
+    const len = nice(80);
+    const px = len * s;
+    const x0 = 12;
+    const y0 = this.height - 8;
+    const label = `${fmtM(len)} m`;
+    const barEnd = x0 + px + 10 + ctx.measureText(label).width;
     for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
       const [px] = this.toScreen([x, 0]);
+      if (px < barEnd + 12) continue;
       ctx.beginPath();
       ctx.moveTo(px, this.height);
       ctx.lineTo(px, this.height - 6);
       ctx.stroke();
-      if (px > 120) ctx.fillText(fmtM(x), px, this.height - 7);
+      ctx.fillText(fmtM(x), px, this.height - 7);
     }
     // The left edge's labels stand just above their ticks, not beside them: a tick before a
     // number on its line reads as a minus sign ("–10" for y = 10).
@@ -1002,25 +1040,32 @@ export class Renderer {
       }
     }
     this.publish('yTicks', yTicks.join(';'));
-    // Scale bar.
-    const len = nice(80);
-    const px = len * s;
-    const x0 = 12;
-    const y0 = this.height - 26;
-    ctx.fillStyle = 'rgba(255, 255, 255, 0.8)';
-    ctx.fillRect(x0 - 6, y0 - 16, px + 56, 24);
+    // Scale bar: in the band of the ticks, below the fitted world, with a white halo under the bar
+    // and its label where the world reaches it (zoomed in). It stood higher, in a box of 80 % white,
+    // which veiled the arena's corner and a map's start there.
+    const bar = () => {
+      ctx.beginPath();
+      ctx.moveTo(x0, y0 - 5);
+      ctx.lineTo(x0, y0);
+      ctx.lineTo(x0 + px, y0);
+      ctx.lineTo(x0 + px, y0 - 5);
+    };
+    ctx.lineJoin = 'round';
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.lineWidth = 5;
+    bar();
+    ctx.stroke();
     ctx.strokeStyle = '#111';
     ctx.lineWidth = 2;
-    ctx.beginPath();
-    ctx.moveTo(x0, y0 - 5);
-    ctx.lineTo(x0, y0);
-    ctx.lineTo(x0 + px, y0);
-    ctx.lineTo(x0 + px, y0 - 5);
+    bar();
     ctx.stroke();
-    ctx.fillStyle = '#111';
     ctx.textAlign = 'left';
     ctx.textBaseline = 'middle';
-    ctx.fillText(`${fmtM(len)} m`, x0 + px + 6, y0 - 2);
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.lineWidth = 3;
+    ctx.strokeText(label, x0 + px + 6, y0 - 2);
+    ctx.fillStyle = '#111';
+    ctx.fillText(label, x0 + px + 6, y0 - 2);
     ctx.restore();
     this.scaleBar = { metres: len, px };
   }
@@ -1036,7 +1081,7 @@ export class Renderer {
    */
   updateMarks(frame, primary) {
     const heat = Boolean(frame.overlays.heat && this.field && Number.isFinite(frame.ul));
-    if (heat) this.updateContour(frame.ul, frame.running);
+    if (heat) this.updateContour(frame.ul, frame.running, Boolean(frame.largeWorld));
     const mline = frame.runs.some((r) => r.algorithm.startsWith('bug2'));
     const parts = [this.viewEpoch, heat ? this.contourDrawn : null, mline ? frame.scenario : null];
     const marked = [];
@@ -1089,7 +1134,7 @@ export class Renderer {
    * still lines stroked here before is within half a pixel of it
    * (`contourStill`).
    */
-  updateContour(ul, running = false) {
+  updateContour(ul, running = false, large = false) {
     const f = this.field;
     const rhoMax = f.rho_max > 0 ? f.rho_max : 1;
     const lineAt = (u) => 1 / (Math.sqrt(Math.max(0, u)) + 1 / rhoMax);
@@ -1126,9 +1171,24 @@ export class Renderer {
       this.postContour();
       return;
     }
+    const still = this.contourStill.find((e) => e.key === key && e.cache === this.contourCache);
+    if (!still && large && this.contourWorker) {
+      // A large map's line (at the fitted view of a 2048 × 2048 map 13.6 k dashed segments: 150–170 ms
+      // of this thread to stroke and rasterise at load 14) goes to the worker as well, still or not:
+      // the last line of this view and field stays until it comes back, none of another.
+      if (this.contourFor !== key) {
+        this.contourFor = key;
+        this.contourDrawn = null;
+      }
+      const cw = this.contourWorker;
+      if (cw.busy?.cache === this.contourCache) return;
+      // (Busy with an older line: this one goes when that one is back, `useContourWorker`.)
+      if (cw.busy) cw.waiting = true;
+      else this.postContour();
+      return;
+    }
     this.contourDrawn = this.contourCache;
     this.contourFor = key;
-    const still = this.contourStill.find((e) => e.key === key && e.cache === this.contourCache);
     if (still) {
       this.showContour(still.image, 'still');
       return;

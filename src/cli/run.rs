@@ -20,7 +20,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "ALGO", value_parser = algorithm_names())]
     algo: String,
     /// Overrides the scenario's `max_steps`.
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = super::whole)]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = super::step_budget)]
     max_steps: Option<u64>,
     /// Print the outcome as one JSON object, with `shortest_length`: the
     /// length (m) of the shortest path found for the robot's disc from
@@ -78,11 +78,15 @@ fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<S
                 return refusal;
             }
         }
-        // A budget from the command line is named as the user gave it.
+        // A budget from the command line is named as the user gave it, a
+        // number of the file as the file writes it.
         let message = e.to_string();
         match message.strip_prefix("max_steps: ") {
             Some(rest) if max_steps.is_some() => Refused(format!("{source}: --max-steps: {rest}")),
-            _ => Refused(format!("{source}: {message}")),
+            _ => Refused(format!(
+                "{source}: {}",
+                super::literal::as_written(&text, &message)
+            )),
         }
     })
 }
@@ -162,22 +166,58 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
 const PROGRESS_STEPS: u64 = 16_384;
 
 /// Refuses a `--trace` that names the scenario file itself (`munav run
-/// s.json --trace s.json`), which the CSV would replace.
+/// s.json --trace s.json`), which the CSV would replace, also when the
+/// scenario came from standard input (`munav run - --trace s.json <
+/// s.json` replaced it), and `--trace -`, which wrote a file named `-`
+/// where standard output was meant.
 fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
-    if input.as_os_str() == "-" {
-        return Ok(());
+    let named = format!("--trace {:?}", trace.display().to_string());
+    if trace.as_os_str() == "-" {
+        return Err(Refused(format!(
+            "{named}: standard output carries the outcome; give the trace a file (/dev/stdout writes both there)"
+        )));
     }
-    let same = match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => false,
+    let same = if input.as_os_str() == "-" {
+        stdin_is(trace)
+    } else {
+        match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        }
     };
     if same {
+        let what = if input.as_os_str() == "-" {
+            "is the file standard input was read from"
+        } else {
+            "is the scenario file itself"
+        };
         return Err(Refused(format!(
-            "--trace {:?}: is the scenario file itself; the trace would replace it",
-            trace.display().to_string()
+            "{named}: {what}; the trace would replace it"
         )));
     }
     Ok(())
+}
+
+/// Whether standard input is the regular file at `path` (the same file
+/// system and inode).
+#[cfg(unix)]
+fn stdin_is(path: &Path) -> bool {
+    use std::os::fd::AsFd;
+    use std::os::unix::fs::MetadataExt;
+    let Ok(fd) = std::io::stdin().as_fd().try_clone_to_owned() else {
+        return false;
+    };
+    let (Ok(ours), Ok(theirs)) = (std::fs::File::from(fd).metadata(), std::fs::metadata(path))
+    else {
+        return false;
+    };
+    ours.is_file() && ours.dev() == theirs.dev() && ours.ino() == theirs.ino()
+}
+
+/// Whether standard input is the file at `path`: not known here.
+#[cfg(not(unix))]
+fn stdin_is(_: &Path) -> bool {
+    false
 }
 
 /// Runs like [`Simulation::run`], writing every step's state to a CSV file.
