@@ -102,6 +102,10 @@ function createApp(mod) {
   app.runner.onConfirmed = () => worldConfirmed(app);
   app.runner.onRefused = (message, what) => worldRefused(app, message, what);
   // The samples an update brings are stroked onto the trail when it comes, between frames (the next frame only copies them).
+  // A large map's bitmap made in a worker (gridimage.js) is drawn when it comes.
+  app.renderer.onInvalidate = () => {
+    app.state.dirty = true;
+  };
   app.runner.onRemote = (runner) => {
     if (app.state.replay == null && app.state.scenario) {
       app.renderer.prepareTrails(runner.runs, runner.epoch, app.state.overlays.trail, trailJumpOf(app.state.scenario));
@@ -274,6 +278,8 @@ function draw(app) {
     dynamic: dyn.draw,
     goalNow: dyn.goalNow,
     running: runner.phase === Phase.RUNNING,
+    // A large map's (a detached world's) U = UL line is stroked in the contour worker, still or not.
+    largeWorld: runner.detached,
     trailJump: trailJumpOf(state.scenario),
   });
   app.dynamic.publish(app.canvas, renderer);
@@ -397,19 +403,27 @@ function start(app) {
   setTool(app, 'select');
   app.renderer.resize();
 
-  let loaded = false;
-  if (location.hash) loaded = loadFromHash(app);
-  if (!loaded) {
-    const local = loadLocal(mod);
-    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
-  }
-  if (!loaded) {
-    // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+  // The paper's showcase (and the README's figure): the robot starts inside a spiral.
+  const showcase = () => {
     const name = app.presetList.some((p) => p.name === 'spirals') ? 'spirals' : app.presetList[0]?.name;
     state.preset = { name, params: {} };
     buildPresetParams(app);
-    loaded = regeneratePreset(app, true, { keepMessage: true });
+    return regeneratePreset(app, true, { keepMessage: true });
+  };
+  let loaded = false;
+  if (location.hash) loaded = loadFromHash(app);
+  if (!loaded) {
+    // A large saved world (runner.js `detaches`) is built and validated by the simulation worker alone,
+    // not checked here first (most of a second of this thread on a 2048 × 2048 map): should the worker
+    // refuse it, the showcase takes its place (state.js `worldRefused`).
+    const heavy = (scenario) => app.runner.detaches(scenario);
+    const local = loadLocal(mod, { unchecked: heavy });
+    if (local && heavy(local.scenario)) {
+      state.accepted = { scenario: null, preset: null, undo: 0, source: 'the saved world', instead: 'The showcase is shown instead.', fallback: showcase };
+    }
+    if (local) loaded = applyDoc(app, local, 'the saved world', { keepMessage: true });
   }
+  if (!loaded) loaded = showcase();
   syncControls(app);
   updateButtons(app);
   startLoop((dt) => frame(app, dt));

@@ -53,10 +53,10 @@ pub struct ImportArgs {
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
     /// the robot starts at the cell's centre. Default: the first cell from
     /// the bottom-left at least 1 m from every wall.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal", allow_hyphen_values = true)]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
     start: Option<(usize, usize)>,
     /// Goal cell `COLUMN,ROW`. Default: the equally clear cell farthest from the start.
-    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start", allow_hyphen_values = true)]
+    #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
     goal: Option<(usize, usize)>,
 }
 
@@ -74,8 +74,9 @@ pub struct ValidateArgs {
 }
 
 /// A cell `COLUMN,ROW`: whole numbers ≥ 0, written as the other number
-/// options may be (`1e3`); `-1,2` reaches here (hyphen values allowed),
-/// where clap said `unexpected argument '-1' found`.
+/// options may be (`1e3`); `-1,2` reaches here (`--start -1,2` is joined
+/// as `--start=-1,2` before clap reads it), where clap said `unexpected
+/// argument '-1' found`.
 fn parse_cell(text: &str) -> Result<(usize, usize), String> {
     let (c, r) = text
         .split_once(',')
@@ -91,12 +92,19 @@ fn quoted(path: &Path) -> String {
 }
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
-    super::read_capped(
-        path,
-        false,
-        munav::scenario::import::MAX_FILE_BYTES,
-        &quoted(path),
-    )
+    read_map_file(path, &quoted(path))
+}
+
+/// A map, `.scen` or ROS image file's bytes (`source` names it), refused
+/// when empty: a file emptied by mistake (`munav import m.map > m.map`
+/// empties it before munav reads it) said `truncated header`, `not a PGM
+/// (P5 or P2) or PNG picture` or `a .scen file starts with version 1`.
+fn read_map_file(path: &Path, source: &str) -> Result<Vec<u8>, Refused> {
+    let bytes = super::read_capped(path, false, munav::scenario::import::MAX_FILE_BYTES, source)?;
+    if bytes.is_empty() {
+        return Err(Refused(format!("{source}: the file is empty")));
+    }
+    Ok(bytes)
 }
 
 /// The file `path`'s `bytes` as UTF-8 text, or a refusal that names the
@@ -160,12 +168,7 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
-        let image = super::read_capped(
-            &image_path,
-            false,
-            munav::scenario::import::MAX_FILE_BYTES,
-            &source,
-        )?;
+        let image = read_map_file(&image_path, &source)?;
         Some(image)
     } else {
         None
@@ -356,5 +359,9 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
             quoted(&args.file)
         )));
     }
-    emit(&format!("ok: {} obstacles", scenario.obstacles.len()))
+    let n = scenario.obstacles.len();
+    emit(&format!(
+        "ok: {n} obstacle{}",
+        if n == 1 { "" } else { "s" }
+    ))
 }

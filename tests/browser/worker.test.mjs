@@ -181,23 +181,55 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
   assert.ok(Number(await page.getAttribute(status, 'data-steps')) >= stepsBefore, 'no restart');
   assert.equal(await page.getAttribute(status, 'data-phase'), 'running');
 
-  // Shift-drag the robot 0.5 m back towards the start (where it came from): carried there by the worker's run.
+  // Shift-drag the robot 0.5 m: carried there by the worker's run. Towards the start, or where the
+  // robot is by now (it depends on the machine's load) puts a block in that way, the first of eight
+  // ways whose half metre is clear of every block (the dragged one where it was and where it is) and
+  // of the arena, with room: a push into a block stops there, which is right but not this test.
   await page.locator('[data-testid="speed"]').fill('0');
+  await page.waitForTimeout(300);
   const robot = await canvasPoint(page, 'robot');
   const start = await canvasPoint(page, 'start');
   const d = Math.hypot(start[0] - robot[0], start[1] - robot[1]);
-  const to = [robot[0] + (0.5 * (start[0] - robot[0])) / d, robot[1] + (0.5 * (start[1] - robot[1])) / d];
+  const { rects, bounds } = await page.evaluate((i) => {
+    const app = window.munavBench;
+    const rs = app.state.scenario.obstacles.filter((ob) => ob.type === 'rect').map((ob) => [...ob.min, ...ob.max]);
+    const now = app.runner.runs[0].sim.obstacleNow(i);
+    if (now?.type === 'rect') rs.push([...now.min, ...now.max]);
+    return { rects: rs, bounds: app.state.scenario.bounds };
+  }, geo.i);
+  // (The robot's radius, 0.1 m, and a little: it may be following a block's side closer than 0.25 m.)
+  const margin = 0.14;
+  const clear = ([dx, dy]) => {
+    const [ex, ey] = [robot[0] + 0.5 * dx, robot[1] + 0.5 * dy];
+    const [x0, x1] = [Math.min(robot[0], ex) - margin, Math.max(robot[0], ex) + margin];
+    const [y0, y1] = [Math.min(robot[1], ey) - margin, Math.max(robot[1], ey) + margin];
+    if (bounds && (x0 < bounds.min[0] || y0 < bounds.min[1] || x1 > bounds.max[0] || y1 > bounds.max[1])) return false;
+    return rects.every(([a, b, c, e]) => x1 < a || x0 > c || y1 < b || y0 > e);
+  };
+  const q = Math.SQRT1_2;
+  const ways = [[(start[0] - robot[0]) / d, (start[1] - robot[1]) / d], [-1, 0], [1, 0], [0, -1], [0, 1], [q, -q], [-q, -q], [q, q], [-q, q]];
+  const way = ways.find(clear);
+  assert.ok(way, `a clear half metre around the robot at ${robot}`);
+  const to = [robot[0] + 0.5 * way[0], robot[1] + 0.5 * way[1]];
   const [rx, ry] = await toPage(page, await page.evaluate((p) => window.munavBench.renderer.toScreen(p), robot));
   const [tx, ty] = await toPage(page, await page.evaluate((p) => window.munavBench.renderer.toScreen(p), to));
   await page.keyboard.down('Shift');
   await page.mouse.move(rx, ry);
   await page.mouse.down();
   await page.mouse.move(tx, ty, { steps: 8 });
-  await page.waitForTimeout(300);
+  // Held there: the push goes to the worker, whose update comes back, and data-robot is written by the
+  // next frame drawn; on a loaded machine that takes more than a fixed wait (0.32 m short at load 16).
+  // Wait (at most 10 s, the button still down, so the robot stays under the pointer) for the frame
+  // that shows it there, then read it.
+  await page
+    .waitForFunction((p) => {
+      const [x, y] = document.querySelector('[data-testid="world"]').dataset.robot.split(',').map(Number);
+      return Math.hypot(x - p[0], y - p[1]) < 0.15;
+    }, to, { timeout: 10000 })
+    .catch(() => {});
+  const held = await canvasPoint(page, 'robot');
   await page.mouse.up();
   await page.keyboard.up('Shift');
-  await page.waitForTimeout(300);
-  const held = await canvasPoint(page, 'robot');
   assert.ok(Math.hypot(held[0] - to[0], held[1] - to[1]) < 0.15, `the robot was carried to ${to} (${robot} → ${held})`);
   await shot(page, 'worker-live-edits');
   await fullSpeed(page);
@@ -375,5 +407,69 @@ test('a 600 × 600 map is built and validated in the worker alone: step 0 and th
   assert.deepEqual(errors, []);
   assert.deepEqual(other.errors, []);
   await other.context.close();
+  await context.close();
+});
+
+test('a large saved world: its cells kept apart (an edit writes the small document alone), restored at start-up by the worker alone, and a refused one gives way to the showcase with the reason', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench&worker=1');
+  await demoReady(page);
+  // What is written to local storage, by key.
+  await page.evaluate(() => {
+    window.written = [];
+    const set = Storage.prototype.setItem;
+    Storage.prototype.setItem = function setItem(key, value) {
+      window.written.push([key, value.length]);
+      return set.call(this, key, value);
+    };
+  });
+  await loadRooms(page);
+  await page.waitForFunction(() => window.written.some(([key]) => key === 'munav-demo/v1'));
+  // The map's cells (60 k characters) are kept apart from the document, which names them.
+  const stored = () => page.evaluate(() => {
+    const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
+    const keys = Object.keys(localStorage).filter((k) => k.startsWith('munav-demo/v1/cells/'));
+    return { ref: doc.scenario.obstacles[0].cellsKey, inline: 'cells' in doc.scenario.obstacles[0], keys, length: localStorage.getItem(keys[0])?.length };
+  });
+  const first = await stored();
+  assert.equal(first.inline, false);
+  assert.deepEqual(first.keys, [first.ref]);
+  assert.equal(first.length, Math.ceil((600 * 600) / 8 / 3) * 4);
+  await page.evaluate(() => (window.written = []));
+  await placeMarkers(page, [20, 30], [60, 30]);
+  await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
+  // Saved 200 ms after the last edit: the document alone, a few hundred characters.
+  await page.waitForFunction(() => JSON.parse(localStorage.getItem('munav-demo/v1') ?? 'null')?.scenario.goal[0] === 60);
+  const writes = await page.evaluate(() => window.written);
+  assert.ok(writes.length >= 1 && writes.every(([key, n]) => key === 'munav-demo/v1' && n < 5000), `written: ${JSON.stringify(writes)}`);
+  assert.deepEqual(await stored(), first);
+  await page.reload();
+  await demoReady(page);
+  await page.waitForFunction(() => window.munavBench.state.accepted?.scenario === window.munavBench.state.scenario, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => window.munavBench.runner.detached), true, 'restored detached');
+  assert.deepEqual([await canvasPoint(page, 'start'), await canvasPoint(page, 'goal')], [[20, 30], [60, 30]]);
+  assert.equal(await page.isVisible('[data-testid="message"]'), false);
+  // The saved world's goal moved into a wall (x = 80…83 m), a setting changed: the page does not check it
+  // (it would drop it silently), the worker refuses it, and the showcase comes with the reason.
+  await page.evaluate(() => {
+    const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
+    doc.scenario.goal = [81.5, 30];
+    doc.settings.algorithm = 'bug2-left';
+    localStorage.setItem('munav-demo/v1', JSON.stringify(doc));
+  });
+  await page.reload();
+  await demoReady(page);
+  await page.waitForFunction(() => /^Refused the saved world: goal/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
+  assert.match(await page.textContent('[data-testid="message"]'), /The showcase is shown instead\.$/);
+  assert.equal(await page.inputValue('[data-testid="preset"]'), 'spirals');
+  assert.equal(await page.evaluate(() => window.munavBench.runner.detached), false);
+  // The showcase's own arena in view, and no obstacle of it highlighted for the other world's refusal.
+  assert.equal(await page.getAttribute(world, 'data-highlight'), '');
+  assert.ok(Number(await page.getAttribute(world, 'data-scale')) > 20, 'fitted to the showcase');
+  assert.match(await page.textContent(status), /Bug2 left ready/);
+  await shot(page, 'worker-restore-refused');
+  // The showcase saved in its place: the map's cells are gone from local storage.
+  await page.waitForFunction(() => !JSON.parse(localStorage.getItem('munav-demo/v1')).scenario.obstacles.some((ob) => ob.cellsKey));
+  assert.deepEqual(await page.evaluate(() => Object.keys(localStorage)), ['munav-demo/v1']);
+  assert.deepEqual(errors, []);
   await context.close();
 });
