@@ -1,5 +1,7 @@
 //! The one implementation of every transcendental function the crate uses,
-//! on every target: the [`libm`] crate (a Rust port of musl's libm).
+//! on every target: the [`libm`] crate (a Rust port of musl's libm), except
+//! [`exp`] and [`atan`], which are the crate's own with libm's accuracy and
+//! less latency (µNav's step waits on them; their docs say how).
 //!
 //! `f64::sin`, `atan2`, `exp`, `ln`, `hypot`… call the platform's C
 //! library on a native build (glibc on Linux, whose results may differ from
@@ -7,7 +9,8 @@
 //! `wasm32-unknown-unknown`. A last-bit difference that feeds a threshold
 //! (µNav's switch to boundary following) makes the same scenario run
 //! differently in the CLI and in the page. Routing every call through
-//! `libm` here makes a native run and a wasm run equal to the last bit
+//! this module (libm, or arithmetic alone) makes a native run and a wasm
+//! run equal to the last bit
 //! (`tests/parity.rs` checks it on a corpus). Square roots and the basic
 //! arithmetic are exactly rounded by IEEE 754 on every target and need no
 //! wrapper; neither do `floor`, `abs`, `min`, `max`, `clamp`.
