@@ -536,11 +536,13 @@ fn the_lists_are_refused_by_their_length_as_in_a_text() -> TestResult {
 }
 
 /// A call of fewer steps than the clock's period is bounded too when each
-/// step is slow: tangent-bug's 37 rays through a knot of 10 000 wall
-/// vertices within its 1000 m range take milliseconds per step (3.7 ms in
-/// the release module, far more in this debug build), and `step(200)` ran
-/// all 200 without a look at the clock (a knot of 100 000 vertices: 50 ms
-/// per step, 13 s for the first 256).
+/// step is slow: tangent-bug's 37 rays through a knot of 60 000 wall
+/// vertices within its 1000 m range take milliseconds per step (a knot of
+/// 10 000 took 3.7 ms in the release module before 25 Dec 2026's faster
+/// ray walk, and 3.2 ms in this debug build after it, too few for 200
+/// steps to pass the 1 s bound), and `step(200)` ran all 200 without a
+/// look at the clock (a knot of 100 000 vertices: 50 ms per step, 13 s for
+/// the first 256).
 #[wasm_bindgen_test]
 fn slow_steps_are_bounded_from_the_first_one() -> TestResult {
     let scenario = eval(
@@ -548,7 +550,7 @@ fn slow_steps_are_bounded_from_the_first_one() -> TestResult {
            const obstacles = [];
            for (let k = 0; k < 5; k++) {
              const points = [];
-             for (let i = 0; i < 2000; i++) points.push([5 + rnd(), 5 + rnd()]);
+             for (let i = 0; i < 12000; i++) points.push([5 + rnd(), 5 + rnd()]);
              obstacles.push({type: 'wall', points, thickness: 0.01});
            }
            return {version: 1, start: [0, 0], goal: [20, 20], obstacles, sensor: {range: 1000}}; })()",
