@@ -68,8 +68,12 @@ fn decimal_is_whole(text: &str) -> Option<bool> {
             if digits.is_empty() || !decimal(digits) {
                 return None;
             }
-            // Past i128's range only the sign matters.
-            let magnitude = digits.parse::<i128>().unwrap_or(i128::MAX / 2);
+            // Past i128's range only the sign matters; capped at half of
+            // it, so that the sum below cannot overflow (`10e` then
+            // i128::MAX's 39 digits panicked in a debug build).
+            let magnitude = digits
+                .parse::<i128>()
+                .map_or(i128::MAX / 2, |m| m.min(i128::MAX / 2));
             if e.starts_with('-') {
                 -magnitude
             } else {
@@ -207,6 +211,9 @@ mod tests {
             "0e-400",
             "0.0e99999999999999999999999999999999999999999",
             "1e99999999999999999999999999999999999999999",
+            // Exponents of i128::MAX and −i128::MAX, digits that still move
+            // the power.
+            "10e170141183460469231731687303715884105727",
         ] {
             assert_eq!(decimal_is_whole(whole), Some(true), "{whole}");
         }
@@ -218,6 +225,7 @@ mod tests {
             "15e-1",
             "0.99999999999999999999",
             "1e-99999999999999999999999999999999999999999",
+            "1.5e-170141183460469231731687303715884105727",
         ] {
             assert_eq!(decimal_is_whole(fraction), Some(false), "{fraction}");
         }
