@@ -90,16 +90,23 @@ pub(crate) fn whole(text: &str) -> Result<u64, String> {
     whole_at_least(text, 0)
 }
 
-/// [`whole`], at least `min` (the messages name `min`).
+/// [`whole`], at least `min` (the messages name `min`). Wholeness is
+/// judged by the digits, not the f64 read from them (`1e-400` reads as 0,
+/// `0.99999999999999999999` as 1: `--index 1e-400` took problem 0).
 fn whole_at_least(text: &str, min: u64) -> Result<u64, String> {
     let t = text.trim();
+    let digits_whole = presets::decimal_is_whole(t) != Some(false);
     let n = match t.parse::<u64>() {
         Ok(n) => Some(n),
         Err(_) => match t.parse::<f64>() {
-            Ok(x) if x.fract() == 0.0 && (0.0..=9_007_199_254_740_991.0).contains(&x) => {
+            Ok(x)
+                if digits_whole
+                    && x.fract() == 0.0
+                    && (0.0..=9_007_199_254_740_991.0).contains(&x) =>
+            {
                 Some(x as u64)
             }
-            Ok(x) if x.fract() == 0.0 && x > 0.0 => {
+            Ok(x) if digits_whole && x.fract() == 0.0 && x > 0.0 => {
                 return Err(format!(
                     "must be a whole number from {min} to 9007199254740991 (got {text:?})"
                 ));
@@ -365,6 +372,12 @@ mod tests {
         for (text, zero, one) in [
             ("-3", "≥ 0", "≥ 1"),
             ("0.5", "≥ 0", "≥ 1"),
+            // Fractions that the f64 read from them rounds to a whole
+            // number: judged by their digits.
+            ("1e-400", "≥ 0", "≥ 1"),
+            ("0.99999999999999999999", "≥ 0", "≥ 1"),
+            ("3.00000000000000000001", "≥ 0", "≥ 1"),
+            ("100000000000000000000.5", "≥ 0", "≥ 1"),
             ("x", "≥ 0", "≥ 1"),
             (
                 "1e20",

@@ -48,7 +48,7 @@ fn parse_set(pair: &str) -> Result<Setting, String> {
 /// number, from its digits rather than from the f64 read from it (which
 /// rounds `1e-400` to 0 and `0.99999999999999999999` to 1); `None` for a
 /// text that is not a decimal (`inf`, `NaN`).
-fn decimal_is_whole(text: &str) -> Option<bool> {
+pub(crate) fn decimal_is_whole(text: &str) -> Option<bool> {
     let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
     let (mantissa, exponent) = match unsigned.split_once(['e', 'E']) {
         Some((m, e)) => (m, Some(e)),
