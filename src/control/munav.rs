@@ -3751,7 +3751,9 @@ impl MuNav {
                             };
                         }
                         self.mode = Mode::Normal;
-                        self.near_goal_release = alpha > self.alpha_ub;
+                        // Made by `near_goal` alone: cond3 (with the
+                        // spacing) would not have released.
+                        self.near_goal_release = !cond3;
                         // A `near_goal` release ends no episode for
                         // `switch_segments`: if Rule 1 catches it, the
                         // boundary following it interrupted goes on.
