@@ -420,6 +420,16 @@ mod tests {
         (a.to_bits() as i64).abs_diff(b.to_bits() as i64)
     }
 
+    /// Fails unless `ours` (of function `name` at `x`) is libm's `theirs`
+    /// or within 1 ulp of it; returns whether the bits differ.
+    fn assert_within_one_ulp(name: &str, x: f64, ours: f64, theirs: f64) -> bool {
+        assert!(
+            ours == theirs || ulps(ours, theirs) <= 1,
+            "{name}({x:e}): {ours:e} vs libm {theirs:e}"
+        );
+        ours.to_bits() != theirs.to_bits()
+    }
+
     #[test]
     fn exp_is_within_one_ulp_of_libms() {
         use rand::{Rng, SeedableRng};
@@ -438,23 +448,14 @@ mod tests {
                     k * std::f64::consts::LN_2 / 2.0 + rng.random_range(-1e-12..1e-12)
                 }
             };
-            let (ours, theirs) = (exp(x), libm::exp(x));
-            assert!(
-                ulps(ours, theirs) <= 1,
-                "exp({x:e}): {ours:e} vs libm {theirs:e}"
-            );
-            off += u32::from(ours != theirs);
+            off += u32::from(assert_within_one_ulp("exp", x, exp(x), libm::exp(x)));
         }
         // Mostly the same bits: a difference is a last-bit rounding.
         assert!(off < n / 20, "{off} of {n} differ");
         // Past |x| = 708: 2ᵏ in two halves, subnormal results.
         for _ in 0..100_000 {
             let x = rng.random_range(-745.1..709.78);
-            let (ours, theirs) = (exp(x), libm::exp(x));
-            assert!(
-                ulps(ours, theirs) <= 1,
-                "exp({x:e}): {ours:e} vs libm {theirs:e}"
-            );
+            assert_within_one_ulp("exp", x, exp(x), libm::exp(x));
         }
         for x in [
             0.0,
@@ -477,11 +478,7 @@ mod tests {
             f64::MAX,
             f64::MIN,
         ] {
-            let (ours, theirs) = (exp(x), libm::exp(x));
-            assert!(
-                ours == theirs || ulps(ours, theirs) <= 1,
-                "exp({x:e}): {ours:e}"
-            );
+            assert_within_one_ulp("exp", x, exp(x), libm::exp(x));
         }
         assert!(exp(f64::NAN).is_nan());
         // Increasing, as F's dominance tests assume (µNav's Rule 3).
@@ -510,12 +507,7 @@ mod tests {
                 }
                 _ => rng.random_range(-0.05..0.05),
             };
-            let (ours, theirs) = (atan(x), libm::atan(x));
-            assert!(
-                ours == theirs || ulps(ours, theirs) <= 1,
-                "atan({x:e}): {ours:e} vs libm {theirs:e}"
-            );
-            off += u32::from(ours != theirs);
+            off += u32::from(assert_within_one_ulp("atan", x, atan(x), libm::atan(x)));
         }
         assert!(off < n / 20, "{off} of {n} differ");
         for x in [
