@@ -110,6 +110,32 @@ impl<'t> Scan<'t, '_> {
         }
     }
 
+    /// Past the `{` or `[` at the cursor and the space after it: whether
+    /// the object or array is empty (its `close` is next, and passed too).
+    fn opened_empty(&mut self, close: u8) -> bool {
+        self.at += 1;
+        self.space();
+        let empty = self.peek() == Some(close);
+        if empty {
+            self.at += 1;
+        }
+        empty
+    }
+
+    /// After a member of an object or array, past the space and the `,`
+    /// (`Some(true)`: another member follows) or the closing `close`
+    /// (`Some(false)`); `None` for anything else (not JSON).
+    fn after_member(&mut self, close: u8) -> Option<bool> {
+        self.space();
+        let next = self.peek()?;
+        self.at += 1;
+        match next {
+            b',' => Some(true),
+            c if c == close => Some(false),
+            _ => None,
+        }
+    }
+
     /// Reads one value: `Some(Some(number))` when the wanted number is
     /// found in it, `Some(None)` when it is not there, `None` when the text
     /// is not JSON.
@@ -120,10 +146,7 @@ impl<'t> Scan<'t, '_> {
         self.space();
         match self.peek()? {
             b'{' => {
-                self.at += 1;
-                self.space();
-                if self.peek() == Some(b'}') {
-                    self.at += 1;
+                if self.opened_empty(b'}') {
                     return Some(None);
                 }
                 loop {
@@ -148,22 +171,13 @@ impl<'t> Scan<'t, '_> {
                         return Some(Some(found));
                     }
                     self.path.truncate(len);
-                    self.space();
-                    match self.peek()? {
-                        b',' => self.at += 1,
-                        b'}' => {
-                            self.at += 1;
-                            return Some(None);
-                        }
-                        _ => return None,
+                    if !self.after_member(b'}')? {
+                        return Some(None);
                     }
                 }
             }
             b'[' => {
-                self.at += 1;
-                self.space();
-                if self.peek() == Some(b']') {
-                    self.at += 1;
+                if self.opened_empty(b']') {
                     return Some(None);
                 }
                 for i in 0_usize.. {
@@ -173,14 +187,8 @@ impl<'t> Scan<'t, '_> {
                         return Some(Some(found));
                     }
                     self.path.truncate(len);
-                    self.space();
-                    match self.peek()? {
-                        b',' => self.at += 1,
-                        b']' => {
-                            self.at += 1;
-                            return Some(None);
-                        }
-                        _ => return None,
+                    if !self.after_member(b']')? {
+                        return Some(None);
                     }
                 }
                 None
