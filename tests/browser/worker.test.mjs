@@ -423,7 +423,8 @@ test('a large saved world: its cells kept apart (an edit writes the small docume
     };
   });
   await loadRooms(page);
-  await page.waitForFunction(() => window.written.some(([key]) => key === 'munav-demo/v1'));
+  // Saved once the map is accepted (the showcase's own save, 200 ms after start-up, may come first).
+  await page.waitForFunction(() => typeof JSON.parse(localStorage.getItem('munav-demo/v1') ?? 'null')?.scenario.obstacles[0]?.cellsKey === 'string', null, { timeout: 60000 });
   // The map's cells (60 k characters) are kept apart from the document, which names them.
   const stored = () => page.evaluate(() => {
     const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
