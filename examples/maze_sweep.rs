@@ -29,6 +29,17 @@
 //!   30 % blocked, xorshift64 seeds 1–6, as `tests/munav_variants.rs`;
 //!   `rgrid:LO:HI` with seeds LO–HI),
 //!   from near the top-left corner to near the bottom-right one;
+//! - `mai:S:N`: `N` MovingAI-style maps (1 m cells; `room`, `random` and
+//!   `maze` in turn, 40–120 cells a side; `movingai_map`), written as
+//!   `.map` text and read back by the importer, two problems each: the
+//!   importer's default pair (what `munav import` runs) and a random
+//!   `.scen`-style pair (a clear start, a clear goal from the farther half
+//!   of its free region);
+//! - `ros:S:N`: `N` ROS-style office floors (`map_server` PGM + YAML at
+//!   0.05–0.1 m a pixel, SLAM speckle and ragged walls, unknown outside;
+//!   `ros_map`), read back by the importer, the same two problems each;
+//!   a generated map without a clear pair, and a default pair on one cell,
+//!   count as `unsolved`;
 //! - `spirals`: 72 `spirals` presets (n 1–6, inside 0–2, angle 0, 45, 135,
 //!   −135).
 
@@ -40,9 +51,11 @@ use munav::analysis::experiments::success::{
     MazeDraw, WorldSpec, run_until_stalled, worlds_seeded,
 };
 use munav::scenario::Scenario;
-use munav::scenario::import::{GridMap, budget_at_most};
+use munav::scenario::import::image::{Picture, write_pgm};
+use munav::scenario::import::ros::write_yaml;
+use munav::scenario::import::{GridMap, Kind, Options, Pair, budget_at_most};
 use munav::world::occupancy::Occupancy;
-use rand::seq::SliceRandom;
+use rand::seq::{IndexedRandom, SliceRandom};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -193,6 +206,399 @@ fn random_grid(width: usize, per_mille: u64, seed: u64) -> Result<Scenario, Erro
     Ok(map.scenario(find(4, width - 5)?, find(width - 8, 2)?)?)
 }
 
+/// A random free cell of `occ` (column, row from the bottom) whose
+/// `(2k + 1)²` block is free, from `tries` draws.
+fn clear_cell(occ: &Occupancy, k: usize, rng: &mut ChaCha8Rng) -> Option<(usize, usize)> {
+    let (w, h) = (occ.width(), occ.height());
+    if w <= 2 * k + 1 || h <= 2 * k + 1 {
+        return None;
+    }
+    (0..4000).find_map(|_| {
+        let (c, r) = (rng.random_range(k..w - k), rng.random_range(k..h - k));
+        let free = (c - k..=c + k).all(|x| (r - k..=r + k).all(|y| !occ.get(x, y)));
+        free.then_some((c, r))
+    })
+}
+
+/// The free cells 4-connected to `from` (row from the bottom), as a
+/// breadth-first walk's order.
+fn reachable(occ: &Occupancy, from: (usize, usize)) -> Vec<(usize, usize)> {
+    let (w, h) = (occ.width(), occ.height());
+    let mut seen = vec![false; w * h];
+    let mut order = vec![from];
+    seen[from.1 * w + from.0] = true;
+    let mut k = 0;
+    while let Some(&(c, r)) = order.get(k) {
+        k += 1;
+        let next = [
+            (c > 0).then(|| (c - 1, r)),
+            (c + 1 < w).then(|| (c + 1, r)),
+            (r > 0).then(|| (c, r - 1)),
+            (r + 1 < h).then(|| (c, r + 1)),
+        ];
+        for (x, y) in next.into_iter().flatten() {
+            if !occ.get(x, y) && !seen[y * w + x] {
+                seen[y * w + x] = true;
+                order.push((x, y));
+            }
+        }
+    }
+    order
+}
+
+/// The scenario of `map` for pair kind `pair`: 0 the importers' default
+/// pair ([`GridMap::roomy_pair`], what `munav import` runs), 1 a random
+/// clear start and a clear goal from the farther half of its free region
+/// (a `.scen`-style problem).
+fn map_scenario(map: &GridMap, pair: u64, rng: &mut ChaCha8Rng) -> Result<Scenario, Error> {
+    if pair == 0 {
+        return Ok(map.scenario_for(Pair::Default)?);
+    }
+    // A (2k + 1)² free block: the centre more than 0.3 m from a wall.
+    let k = (0.3 / map.resolution - 0.5).ceil().max(0.0) as usize;
+    let h = map.height();
+    for _ in 0..20 {
+        let start = clear_cell(&map.occupancy, k, rng).ok_or("no clear cell")?;
+        let region = reachable(&map.occupancy, start);
+        let far = &region[region.len() / 2..];
+        for _ in 0..200 {
+            let (c, r) = far[rng.random_range(0..far.len())];
+            let clear = c >= k
+                && r >= k
+                && (c - k..=c + k).all(|x| (r - k..=r + k).all(|y| !map.occupancy.get(x, y)));
+            if clear {
+                let s = map.scenario((start.0, h - 1 - start.1), (c, h - 1 - r))?;
+                s.validate()?;
+                return Ok(s);
+            }
+        }
+    }
+    Err("no clear pair".into())
+}
+
+/// `mai`: a MovingAI-style map (1 m cells), written as a `.map` file and
+/// read back by the importer: `room` (rooms of 6–16 cells, one-cell walls,
+/// doors of 1–3 cells on a spanning tree of the rooms and on 40 % of the
+/// other walls), `random` (10–35 % of cells blocked) or `maze` (corridors
+/// and walls of 1–4 cells, 5–25 % of walls braided on odd seeds), 40–120
+/// cells a side.
+fn movingai_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6d61_6931);
+    let kind = seed % 3;
+    let (w, h) = (rng.random_range(40..=120), rng.random_range(40..=120));
+    let mut occ = Occupancy::new(w, h)?;
+    match kind {
+        0 => {
+            let size = rng.random_range(6..=16);
+            let (nx, ny) = ((w - 1) / (size + 1), (h - 1) / (size + 1));
+            let (w, h) = (nx * (size + 1) + 1, ny * (size + 1) + 1);
+            occ = Occupancy::new(w, h)?;
+            for x in 0..w {
+                for y in 0..h {
+                    occ.set(x, y, x % (size + 1) == 0 || y % (size + 1) == 0);
+                }
+            }
+            // Walls (i, j, east) on a depth-first spanning tree, and others.
+            let mut tree = std::collections::HashSet::new();
+            let mut seen = vec![false; nx * ny];
+            let mut stack = vec![(0_usize, 0_usize)];
+            seen[0] = true;
+            while let Some(&(i, j)) = stack.last() {
+                let mut next = Vec::new();
+                if i + 1 < nx && !seen[j * nx + i + 1] {
+                    next.push((i + 1, j));
+                }
+                if i > 0 && !seen[j * nx + i - 1] {
+                    next.push((i - 1, j));
+                }
+                if j + 1 < ny && !seen[(j + 1) * nx + i] {
+                    next.push((i, j + 1));
+                }
+                if j > 0 && !seen[(j - 1) * nx + i] {
+                    next.push((i, j - 1));
+                }
+                let Some(&(a, b)) = next.choose(&mut rng) else {
+                    stack.pop();
+                    continue;
+                };
+                seen[b * nx + a] = true;
+                tree.insert(if a == i {
+                    (i, j.min(b), false)
+                } else {
+                    (i.min(a), j, true)
+                });
+                stack.push((a, b));
+            }
+            for i in 0..nx {
+                for j in 0..ny {
+                    for east in [true, false] {
+                        let inner = if east { i + 1 < nx } else { j + 1 < ny };
+                        if !inner || !(tree.contains(&(i, j, east)) || rng.random::<f64>() < 0.4) {
+                            continue;
+                        }
+                        let door = rng.random_range(1..=3_usize.min(size));
+                        let at = rng.random_range(0..=size - door);
+                        for d in 0..door {
+                            let along = j * (size + 1) + 1 + at + d;
+                            let across = i * (size + 1) + 1 + at + d;
+                            if east {
+                                occ.set((i + 1) * (size + 1), along, false);
+                            } else {
+                                occ.set(across, (j + 1) * (size + 1), false);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        1 => {
+            let p = rng.random_range(0.10..=0.35);
+            for x in 0..w {
+                for y in 0..h {
+                    occ.set(x, y, rng.random::<f64>() < p);
+                }
+            }
+        }
+        _ => {
+            let c = rng.random_range(1..=4_usize);
+            let braid = if seed % 2 == 1 {
+                rng.random_range(0.05..=0.25)
+            } else {
+                0.0
+            };
+            let (n, m) = ((w - c) / (2 * c), (h - c) / (2 * c));
+            let s = grid_maze_cells(n, m, c, braid, &mut rng)?;
+            occ = s;
+        }
+    }
+    let text = munav::scenario::import::movingai::write_map(&occ);
+    let map = munav::scenario::import::import(
+        Kind::MovingAi,
+        text.as_bytes(),
+        None,
+        &Options::default(),
+    )?;
+    Ok((map, rng))
+}
+
+/// A perfect (or braided) maze of `n × m` rooms whose corridors and walls
+/// are both `c` cells wide (MovingAI's `maze512-C` form), depth-first carved.
+fn grid_maze_cells(
+    n: usize,
+    m: usize,
+    c: usize,
+    braid: f64,
+    rng: &mut ChaCha8Rng,
+) -> Result<Occupancy, Error> {
+    let (w, h) = (n * 2 * c + c, m * 2 * c + c);
+    let mut occ = Occupancy::new(w, h)?;
+    for x in 0..w {
+        for y in 0..h {
+            occ.set(x, y, true);
+        }
+    }
+    let clear = |occ: &mut Occupancy, x0: usize, y0: usize| {
+        for dx in 0..c {
+            for dy in 0..c {
+                occ.set(x0 + dx, y0 + dy, false);
+            }
+        }
+    };
+    let room = |i: usize, j: usize| (c + i * 2 * c, c + j * 2 * c);
+    let mut seen = vec![false; n * m];
+    let mut opened = std::collections::HashSet::new();
+    let mut stack = vec![(0_usize, 0_usize)];
+    seen[0] = true;
+    let (x, y) = room(0, 0);
+    clear(&mut occ, x, y);
+    while let Some(&(i, j)) = stack.last() {
+        let mut next = Vec::new();
+        if i + 1 < n && !seen[j * n + i + 1] {
+            next.push((i + 1, j));
+        }
+        if i > 0 && !seen[j * n + i - 1] {
+            next.push((i - 1, j));
+        }
+        if j + 1 < m && !seen[(j + 1) * n + i] {
+            next.push((i, j + 1));
+        }
+        if j > 0 && !seen[(j - 1) * n + i] {
+            next.push((i, j - 1));
+        }
+        let Some(&(a, b)) = next.choose(rng) else {
+            stack.pop();
+            continue;
+        };
+        seen[b * n + a] = true;
+        let (x, y) = room(a, b);
+        clear(&mut occ, x, y);
+        let (pi, pj) = (i.min(a), j.min(b));
+        let (x, y) = room(pi, pj);
+        if a == i {
+            clear(&mut occ, x, y + c);
+        } else {
+            clear(&mut occ, x + c, y);
+        }
+        opened.insert((pi, pj, a != i));
+        stack.push((a, b));
+    }
+    for i in 0..n {
+        for j in 0..m {
+            for east in [true, false] {
+                let inner = if east { i + 1 < n } else { j + 1 < m };
+                if inner && !opened.contains(&(i, j, east)) && rng.random::<f64>() < braid {
+                    let (x, y) = room(i, j);
+                    if east {
+                        clear(&mut occ, x + c, y);
+                    } else {
+                        clear(&mut occ, x, y + c);
+                    }
+                }
+            }
+        }
+    }
+    Ok(occ)
+}
+
+/// `ros`: a ROS-style office floor (`map_server` PGM + YAML, read back by
+/// the importer): a building of 14–36 × 10–24 m at 0.05–0.1 m a pixel,
+/// walls 0.1–0.25 m thick, one or two corridors (1.4–2.4 m) with rooms of
+/// 2.5–6 m on both sides, a door of 0.8–1.1 m into each room from the
+/// corridor and, for a third of them, into the next room, furniture blocks
+/// in rooms, unknown (grey) outside the walls, and a SLAM map's noise:
+/// speckles in free space and ragged wall faces.
+fn ros_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x726f_7331);
+    let res = [0.05, 0.05, 0.1, 0.075][rng.random_range(0..4)];
+    let bw = rng.random_range(14.0..=36.0);
+    let bh = rng.random_range(10.0..=24.0);
+    let margin = 1.0;
+    let (w, h) = (
+        ((bw + 2.0 * margin) / res) as usize,
+        ((bh + 2.0 * margin) / res) as usize,
+    );
+    // Values: 0 occupied, 254 free, 205 unknown; rows from the top.
+    let mut v = vec![205_u16; w * h];
+    let px = |m: f64| (m / res).round() as isize;
+    let fill = |v: &mut [u16], x0: f64, y0: f64, x1: f64, y1: f64, val: u16| {
+        let (a, b) = (px(x0 + margin).max(0), px(x1 + margin).min(w as isize));
+        let (c, d) = (px(y0 + margin).max(0), px(y1 + margin).min(h as isize));
+        for x in a..b {
+            for y in c..d {
+                v[(h - 1 - y as usize) * w + x as usize] = val;
+            }
+        }
+    };
+    let t = rng.random_range(0.1..=0.25);
+    fill(&mut v, -t, -t, bw + t, bh + t, 0);
+    fill(&mut v, 0.0, 0.0, bw, bh, 254);
+    // Corridors: horizontal bands; rooms fill the rest between walls.
+    let two = bh > 16.0 && rng.random::<bool>();
+    let cw = rng.random_range(1.4..=2.4);
+    let bands: Vec<f64> = if two {
+        vec![bh / 3.0 - cw / 2.0, 2.0 * bh / 3.0 - cw / 2.0]
+    } else {
+        vec![bh / 2.0 - cw / 2.0]
+    };
+    // Room rows: between building edges and corridors.
+    let mut edges = vec![0.0];
+    for &b in &bands {
+        edges.push(b);
+        edges.push(b + cw);
+    }
+    edges.push(bh);
+    let mut furniture = Vec::new();
+    for row in edges.chunks(2) {
+        let (y0, y1) = (row[0], row[1]);
+        let below_corridor = y1 < bh; // a corridor above this row
+        let above_corridor = y0 > 0.0; // a corridor below this row
+        // The corridor walls of this row.
+        if below_corridor {
+            fill(&mut v, 0.0, y1 - t, bw, y1, 0);
+        }
+        if above_corridor {
+            fill(&mut v, 0.0, y0, bw, y0 + t, 0);
+        }
+        let mut x = 0.0;
+        let mut first_room = true;
+        while x < bw - 2.0 {
+            let rw = rng.random_range(2.5..=6.0_f64).min(bw - x);
+            let x1 = x + rw;
+            if x1 < bw - 0.5 {
+                fill(&mut v, x1 - t / 2.0, y0, x1 + t / 2.0, y1, 0);
+            }
+            // A door into the corridor(s).
+            let dw = rng.random_range(0.8..=1.1);
+            let dx = rng.random_range(x + 0.3..=(x1 - dw - 0.3).max(x + 0.3));
+            if below_corridor {
+                fill(&mut v, dx, y1 - t - 0.01, dx + dw, y1 + 0.01, 254);
+            }
+            if above_corridor && (!below_corridor || rng.random::<bool>()) {
+                fill(&mut v, dx, y0 - 0.01, dx + dw, y0 + t + 0.01, 254);
+            }
+            // A door into the previous room.
+            if !first_room && rng.random::<f64>() < 0.33 {
+                let dy = rng.random_range(y0 + t + 0.3..=(y1 - t - dw - 0.3).max(y0 + t + 0.3));
+                fill(
+                    &mut v,
+                    x - t / 2.0 - 0.01,
+                    dy,
+                    x + t / 2.0 + 0.01,
+                    dy + dw,
+                    254,
+                );
+            }
+            // Furniture: up to two blocks clear of the doors' fronts.
+            for _ in 0..rng.random_range(0..=2) {
+                let (fw, fh) = (rng.random_range(0.4..=1.5), rng.random_range(0.4..=1.2));
+                let fx = rng.random_range(x + 0.9..=(x1 - 0.9 - fw).max(x + 0.9));
+                let fy = rng.random_range(y0 + 0.9..=(y1 - 0.9 - fh).max(y0 + 0.9));
+                if fx + fw < x1 - 0.8 && fy + fh < y1 - 0.8 {
+                    furniture.push((fx, fy, fx + fw, fy + fh));
+                }
+            }
+            first_room = false;
+            x = x1;
+        }
+    }
+    for (a, b, c, d) in furniture {
+        fill(&mut v, a, b, c, d, 0);
+    }
+    // SLAM noise: speckles in free space and ragged wall faces.
+    let speckle = rng.random_range(0.0..=0.002);
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            let i = y * w + x;
+            if v[i] == 254 {
+                let wall_next = [i - 1, i + 1, i - w, i + w].iter().any(|&j| v[j] == 0);
+                if rng.random::<f64>() < speckle || (wall_next && rng.random::<f64>() < 0.15) {
+                    v[i] = 1;
+                }
+            }
+        }
+    }
+    for x in &mut v {
+        if *x == 1 {
+            *x = 0;
+        }
+    }
+    let picture = Picture {
+        width: w,
+        height: h,
+        max: 255,
+        values: v,
+    };
+    let pgm = write_pgm(&picture);
+    let yaml = write_yaml("floor.pgm", res, [-margin, -margin]);
+    let map = munav::scenario::import::import(
+        Kind::Ros,
+        yaml.as_bytes(),
+        Some(&pgm),
+        &Options::default(),
+    )?;
+    Ok((map, rng))
+}
+
 fn build(spec: &WorldSpec) -> Result<Scenario, Error> {
     let p = |k: &str| {
         spec.params
@@ -215,6 +621,15 @@ fn build(spec: &WorldSpec) -> Result<Scenario, Error> {
                 0.0
             };
             grid_maze(n, m, braid, res, seed)
+        }
+        "mai" | "ros" => {
+            let seed = p("seed")? as u64;
+            let (map, mut rng) = if spec.family == "mai" {
+                movingai_map(seed)?
+            } else {
+                ros_map(seed)?
+            };
+            map_scenario(&map, p("pair")? as u64, &mut rng)
         }
         "rgrid" => random_grid(
             p("width")? as usize,
@@ -271,6 +686,25 @@ fn main() -> Result<(), Error> {
                         ("lo", lo as f64),
                         ("hi", hi as f64),
                     ]),
+                })
+                .collect()
+        }
+        "mai" | "ros" => {
+            let (seed, count) = (arg(1)?, arg(2)?);
+            let classes: &[&'static str] = if parts[0] == "mai" {
+                &["mai, room", "mai, random", "mai, maze"]
+            } else {
+                &["ros, office"]
+            };
+            let family: &'static str = if parts[0] == "mai" { "mai" } else { "ros" };
+            (0..count)
+                .flat_map(|k| {
+                    let world = seed * 1000 + k;
+                    (0..2).map(move |pair| WorldSpec {
+                        class: classes[(world % classes.len() as u64) as usize],
+                        family,
+                        params: params(&[("seed", world as f64), ("pair", pair as f64)]),
+                    })
                 })
                 .collect()
         }
@@ -339,11 +773,23 @@ fn main() -> Result<(), Error> {
     let rows: Vec<Row> = jobs
         .par_iter()
         .map(|&w| -> Result<Row, Error> {
-            let mut s = build(&worlds[w])?;
+            let mut s = match build(&worlds[w]) {
+                Ok(s) => s,
+                // A generated map without a clear pair (a random map's
+                // default pair, walled in): nothing to run.
+                Err(_) if matches!(worlds[w].family, "mai" | "ros") => {
+                    return Ok((w, "unsolved".into(), false, 0, 0.0, f64::NAN));
+                }
+                Err(e) => return Err(e),
+            };
             let Some(shortest) = munav::analysis::shortest::for_scenario(&s).map(|p| p.length)
             else {
                 return Ok((w, "unsolved".into(), false, 0, 0.0, f64::NAN));
             };
+            if shortest < 1.0 {
+                // A default pair on one clear cell: nothing to run.
+                return Ok((w, "unsolved".into(), false, 0, 0.0, f64::NAN));
+            }
             s.max_steps = budget_at_most(shortest, &s, cap);
             s.sensor.bearing_noise = f64::to_radians(bearing_deg);
             s.sensor.range_noise = range;

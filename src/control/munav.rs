@@ -4478,6 +4478,51 @@ mod tests {
         Ok(())
     }
 
+    /// Extension `keep_hand`'s spacing with `near_goal` (7a905a2): a
+    /// release that the spacing held back (α ≤ αub, but αub short of the
+    /// release reach) and `near_goal` made is a near-goal release. The
+    /// robot follows a kept side with the goal triangulated 0.5 m away; the
+    /// obstacle behind it and the goal ahead (f·g > 0) release it. Rule 1
+    /// then catches the release (the obstacle ahead, between robot and
+    /// goal): the near-goal range halves and αub (13) goes on, where a
+    /// cond3 release's catch would restart αub and leave the range. With the
+    /// spacing off (the reach reached) the same release is cond3's.
+    #[test]
+    fn a_release_the_spacing_held_back_is_a_near_goal_release() -> Result<(), ScenarioError> {
+        for spaced in [true, false] {
+            let mut nav = MuNav::new(Params::default())?;
+            let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+            nav.mode = Mode::BoundaryFollowing;
+            nav.keep_the_hand(true);
+            nav.alpha_ub = 50.0;
+            nav.release_reach = if spaced { 1e9 } else { 0.0 };
+            nav.triangulations = [0.5, 0.5];
+            let range = nav.near_goal_range;
+            assert!(nav.builder.alpha() <= nav.alpha_ub && 0.5 < range);
+            let behind = Percept {
+                goal_bearing: Vector2::new(1.0, 0.0),
+                obstacle: Some(Vector2::new(-0.3, 0.0)),
+            };
+            nav.step(&behind, &mut rng);
+            assert_eq!(nav.mode, Mode::Normal, "spaced {spaced}: released");
+            assert_eq!(nav.near_goal_release, spaced, "spaced {spaced}");
+            let ahead = Percept {
+                goal_bearing: Vector2::new(1.0, 0.0),
+                obstacle: Some(Vector2::new(0.3, 0.0)),
+            };
+            nav.step(&ahead, &mut rng);
+            assert_eq!(nav.mode, Mode::BoundaryFollowing, "spaced {spaced}: caught");
+            if spaced {
+                assert_eq!(nav.near_goal_range, 0.5 * range);
+                assert!(nav.alpha_ub > 50.0, "αub {} went on", nav.alpha_ub);
+            } else {
+                assert_eq!(nav.near_goal_range, range);
+                assert!(nav.alpha_ub < 1.0, "αub {} restarted", nav.alpha_ub);
+            }
+        }
+        Ok(())
+    }
+
     #[test]
     fn telemetry_has_one_value_per_channel() -> Result<(), ScenarioError> {
         let mut nav = MuNav::new(Params::default())?;
