@@ -149,9 +149,16 @@ function checkDoc(mod, doc, unchecked = () => false) {
  * world that leaves its cells as they were (moving the start, a setting)
  * writes the small document alone, not the megabytes of the map again
  * (80 ms of the page's thread a time for a 2048 × 2048 map under load).
+ *
+ * Other tabs of the page share the storage: each saves its document under
+ * the same key and removes the cells it does not name. So a key is never
+ * reused for other cells (it names this tab, `TAB`, and a count), and cells
+ * kept before are written again when another tab has removed them.
  */
 const CELLS_APART = 1 << 15;
 const CELLS_PREFIX = `${STORAGE_KEY}/cells/`;
+const TAB = `${Date.now().toString(36)}${Math.random().toString(36).slice(2, 8)}`;
+let cellsCount = 0;
 /** The cells kept apart now: [{key, cells}] (compared by value: a cloned world's string is another object). */
 let keptCells = [];
 
@@ -170,14 +177,18 @@ export function saveLocal(doc) {
   try {
     // Large cells apart (written once, under a new key, when they are new), the rest as one document.
     const kept = [];
+    let stored = null;
     const obstacles = (doc.scenario?.obstacles ?? []).map((ob) => {
       if (ob?.type !== 'grid' || typeof ob.cells !== 'string' || ob.cells.length < CELLS_APART) return ob;
-      let entry = kept.find((e) => e.cells === ob.cells) ?? keptCells.find((e) => e.cells === ob.cells);
+      let entry = kept.find((e) => e.cells === ob.cells);
       if (!entry) {
-        const used = new Set([...cellsKeys(), ...kept.map((e) => e.key)]);
-        let n = 0;
-        while (used.has(`${CELLS_PREFIX}${n}`)) n += 1;
-        entry = { key: `${CELLS_PREFIX}${n}`, cells: ob.cells };
+        stored ??= new Set(cellsKeys());
+        // Kept before and still stored (another tab may have removed it, never rewritten it).
+        entry = keptCells.find((e) => e.cells === ob.cells && stored.has(e.key));
+      }
+      if (!entry) {
+        entry = { key: `${CELLS_PREFIX}${TAB}-${cellsCount}`, cells: ob.cells };
+        cellsCount += 1;
         localStorage.setItem(entry.key, entry.cells);
         written.push(entry.key);
       }

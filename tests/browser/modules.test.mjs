@@ -227,7 +227,7 @@ test('share links round-trip unicode and refuse damaged data', () => {
   assert.deepEqual(scenarioProblems(mod, [1, 2]), ['the scenario must be a JSON object']);
 });
 
-test('local storage: a large grid\'s cells are kept apart and written once; a full storage keeps the last document whole; missing cells drop it', () => {
+test('local storage: a large grid\'s cells are kept apart and written once; a full storage keeps the last document whole; missing cells drop it; two tabs keep their own maps', async () => {
   // A Storage of the page's kind, with a quota in characters.
   const store = new Map();
   let quota = Infinity;
@@ -251,8 +251,11 @@ test('local storage: a large grid\'s cells are kept apart and written once; a fu
     const grid = { type: 'grid', origin: [0, 0], resolution: 1, width: 300, height: 400, cells };
     const doc = (start, c = cells) => ({ v: DOC_VERSION, scenario: { version: 1, start, goal: [9, 9], obstacles: [{ ...grid, cells: c }] }, settings: {} });
     const all = { unchecked: () => true };
+    const cellsKeys = () => [...store.keys()].filter((k) => k !== 'munav-demo/v1');
     saveLocal(doc([1, 1]));
-    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/0']);
+    const [first] = cellsKeys();
+    assert.match(first, /^munav-demo\/v1\/cells\/\S+$/);
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', first]);
     assert.ok(store.get('munav-demo/v1').length < 500);
     assert.deepEqual(loadLocal(null, all).scenario.obstacles[0], grid);
     // The start moved (the cells a copy, as undo makes): the document alone is written.
@@ -262,12 +265,14 @@ test('local storage: a large grid\'s cells are kept apart and written once; a fu
     assert.deepEqual(loadLocal(null, all).scenario.start, [2, 2]);
     // Other cells: a new key, the old one removed once the document names the new.
     saveLocal(doc([2, 2], 'B'.repeat(40000)));
-    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/1']);
+    const [second] = cellsKeys();
+    assert.notEqual(second, first);
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', second]);
     assert.equal(loadLocal(null, all).scenario.obstacles[0].cells[0], 'B');
     // Storage full: nothing half-written, the last document and its cells stay.
     quota = 60000;
     saveLocal(doc([3, 3], 'C'.repeat(40000)));
-    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', 'munav-demo/v1/cells/1']);
+    assert.deepEqual([...store.keys()].sort(), ['munav-demo/v1', second]);
     assert.deepEqual(loadLocal(null, all).scenario.start, [2, 2]);
     quota = Infinity;
     // Small grids stay in the document.
@@ -276,8 +281,30 @@ test('local storage: a large grid\'s cells are kept apart and written once; a fu
     assert.equal(JSON.parse(store.get('munav-demo/v1')).scenario.obstacles[0].cells, 'D'.repeat(100));
     // A document naming cells that are not there is no document.
     saveLocal(doc([5, 5]));
-    store.delete('munav-demo/v1/cells/0');
+    store.delete(cellsKeys()[0]);
     assert.equal(loadLocal(null, all), null);
+
+    // Two tabs (two instances of the module) share the storage; each save
+    // removes the cells its document does not name. A tab's later save of
+    // its own map must write the map again, and never name a key that now
+    // holds the other tab's cells.
+    const other = await import('../../www/scenarios.js?other-tab');
+    const reader = await import('../../www/scenarios.js?reloaded-tab');
+    store.clear();
+    const m1 = 'E'.repeat(40000);
+    saveLocal(doc([1, 1], m1));
+    other.saveLocal(doc([1, 1], 'F'.repeat(40000)));
+    other.saveLocal(doc([1, 1], 'G'.repeat(40000)));
+    assert.equal(reader.loadLocal(null, all).scenario.obstacles[0].cells[0], 'G');
+    saveLocal(doc([6, 6], (` ${m1}`).slice(1)));
+    const back = reader.loadLocal(null, all);
+    assert.deepEqual(back.scenario.start, [6, 6]);
+    assert.ok(back.scenario.obstacles[0].cells === m1, "this tab's map, not the other's");
+    assert.equal(cellsKeys().length, 1, 'the other tab\'s cells removed');
+    // And the other tab's next save of its map restores its map.
+    other.saveLocal(doc([7, 7], 'G'.repeat(40000)));
+    assert.equal(reader.loadLocal(null, all).scenario.obstacles[0].cells[0], 'G');
+    assert.equal(cellsKeys().length, 1);
   } finally {
     delete globalThis.localStorage;
   }
