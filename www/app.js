@@ -284,6 +284,8 @@ function draw(app) {
   });
   app.dynamic.publish(app.canvas, renderer);
   publishMarkers(app);
+  // The charts' cursor stands at the replayed sample (the plots show the followed run).
+  app.plots.showSample(replayStep == null ? null : state.replay);
   const st = states[0];
   if (st) {
     const robot = `${st.x.toFixed(3)},${st.y.toFixed(3)}`;

@@ -7,7 +7,8 @@
 // events (hit, leave, Rule 1 / Rule 2 switches, α jumps, UL raised; see
 // explain.js). Every series' legend entry carries its explanation as a
 // tooltip. Hovering a chart reports the sample index, so the page can show
-// the robot and the readouts at that time.
+// the robot and the readouts at that time; a replayed (scrubbed) sample is
+// shown by the charts' cursor and legend while no pointer is over them.
 
 import uPlot from './vendor/uPlot.esm.js';
 import { simViews, stepsView, channelNames } from './render.js';
@@ -80,6 +81,10 @@ export class Plots {
     this.onShow = () => {};
     /** The events the charts' markers show (`events` as of the charts' data). */
     this.shownEvents = null;
+    /** The sample replayed on the timeline (`showSample`), or null: the cursor stands there. */
+    this.sample = null;
+    /** Whether a pointer is over one of the charts (its cursor is then the pointer's). */
+    this.pointerIn = false;
     if (typeof IntersectionObserver === 'function') {
       this.intersection = new IntersectionObserver((entries) => {
         const visible = entries[entries.length - 1].isIntersecting;
@@ -171,13 +176,19 @@ export class Plots {
         hooks: {
           drawClear: [(u) => this.drawBand(u)],
           draw: [(u) => this.drawMarkers(u)],
-          setCursor: [(u) => this.onHover(u.cursor.idx == null ? null : u.cursor.idx * this.every)],
+          setCursor: [(u) => this.cursorMoved(u)],
         },
       };
       const el = document.createElement('div');
       this.container.append(el);
       const chart = new uPlot(opts, [[], ...present.map(() => [])], el);
-      el.addEventListener('pointerleave', () => this.onHover(null));
+      el.addEventListener('pointerenter', () => {
+        this.pointerIn = true;
+      });
+      el.addEventListener('pointerleave', () => {
+        this.pointerIn = false;
+        this.onHover(null);
+      });
       // The legend's series names explain themselves.
       const labels = el.querySelectorAll('.u-legend .u-series');
       present.forEach(([name], k) => {
@@ -192,6 +203,47 @@ export class Plots {
       if (title) title.title = present.map(([name]) => EXPLAIN[name]?.note).filter(Boolean).join('\n\n');
       this.charts.push(chart);
       this.groups.push(indices);
+    }
+  }
+
+  /**
+   * uPlot moved a chart's cursor (a pointer, another chart's pointer
+   * through the sync, new data): a pointer's position is the hovered
+   * sample; with no pointer over the charts, the cursor goes back to the
+   * replayed sample (uPlot hides it when the pointer leaves).
+   */
+  cursorMoved(u) {
+    if (this.pointerIn) {
+      this.onHover(u.cursor.idx == null ? null : u.cursor.idx * this.every);
+      return;
+    }
+    this.onHover(null);
+    if (this.sample != null) this.placeCursor(u);
+  }
+
+  /** Puts `u`'s cursor (line, points, legend values) at the replayed sample, without firing its hook or the sync. */
+  placeCursor(u) {
+    const t = this.times?.[this.sample];
+    if (t === undefined || !u.data[0]?.length) return;
+    const left = u.valToPos(t, 'x');
+    if (u.cursor.left !== left || u.cursor.idx == null) u.setCursor({ left, top: -10 }, false, false);
+  }
+
+  /**
+   * The sample of the plotted run replayed on the timeline (null: none,
+   * the run is live): every chart's cursor stands at it while no pointer is
+   * over the charts. `data-sample` on the container names it.
+   */
+  showSample(sample) {
+    const s = sample == null ? null : sample;
+    if (s === this.sample) return;
+    this.sample = s;
+    const text = s == null ? '' : String(s);
+    if (this.container.dataset.sample !== text) this.container.dataset.sample = text;
+    if (this.pointerIn) return;
+    for (const chart of this.charts) {
+      if (s == null) chart.setCursor({ left: -10, top: -10 }, false, false);
+      else this.placeCursor(chart);
     }
   }
 
@@ -290,6 +342,7 @@ export class Plots {
     this.charts.forEach((chart, k) => {
       const cols = this.groups[k].map((i) => pick(views.channel(i), clean));
       chart.setData([t, ...cols]);
+      if (this.sample != null && !this.pointerIn) this.placeCursor(chart);
     });
   }
 

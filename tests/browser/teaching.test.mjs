@@ -131,6 +131,33 @@ test('the timeline scrubs the recorded run: the robot goes to the recorded posit
   assert.ok(Math.abs(robot[0] - row[table.col('x_m')]) < 1e-3 && Math.abs(robot[1] - row[table.col('y_m')]) < 1e-3,
     `robot at the recorded (${row[table.col('x_m')]}, ${row[table.col('y_m')]}), drawn at ${robot}`);
   assert.match(await page.textContent('[data-testid="timeline-label"]'), /replay/);
+  // The plots' cursor and legend stand at the replayed time (within the charts' thinning, at most 2,500 points).
+  const rows = table.rows.filter((r) => r[0] === 'munav');
+  const tOf = (k) => rows[k][table.col('t_s')];
+  const slack = Math.ceil(n / 2500) * (tOf(n - 1) / (n - 1)) + 0.006;
+  const legendTimes = () => page.$$eval('[data-testid="plots"] .u-legend', (ls) => ls.map((l) => l.querySelector('.u-series .u-value')?.textContent));
+  await page.waitForFunction((k) => document.querySelector('[data-testid="plots"]').dataset.sample === String(k), i);
+  // (Charts off the screen are brought up to date when they come into view.)
+  const chart = page.locator('[data-testid="plots"] .u-over').first();
+  await chart.scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => [...document.querySelectorAll('[data-testid="plots"] .u-legend')].every((l) => Number.isFinite(Number(l.querySelector('.u-series .u-value')?.textContent))));
+  const atReplay = async (what) => {
+    const times = await legendTimes();
+    assert.ok(times.length >= 4, `${times.length} charts`);
+    for (const v of times) assert.ok(Math.abs(Number(v) - tOf(i)) <= slack, `${what}: a chart's legend at t = ${v}, the replay at ${tOf(i)}`);
+  };
+  await atReplay('scrubbed');
+  // A pointer over a chart takes the cursor; once it leaves, the cursor is back at the replayed time.
+  const cbox = await chart.boundingBox();
+  await page.mouse.move(cbox.x + cbox.width * 0.9, cbox.y + cbox.height / 2);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample !== '');
+  const hovered = Number((await legendTimes())[0]);
+  assert.ok(Math.abs(hovered - tOf(i)) > 1, `hovered at t = ${hovered}, away from the replay's ${tOf(i)}`);
+  await page.mouse.move(cbox.x + cbox.width / 2, cbox.y - 200);
+  await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample === String(k), i);
+  await page.waitForFunction((t) => Number(document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent) !== t, hovered);
+  await atReplay('after the pointer left');
+  await tl.scrollIntoViewIfNeeded();
   await shot(page, 'teaching-replay');
   // Play the recording: the robot moves on.
   await page.click('[data-testid="replay-play"]');
