@@ -13,7 +13,9 @@
 //! (50 × the shortest length at full speed, at most `CAP` steps: the
 //! environment variable, default 2 000 000). `OUT.tsv` gets one line per
 //! run: index, class, world, status, reached, steps, path ÷ shortest,
-//! shortest (m). The sets (`SET`):
+//! shortest (m); with the environment variable `DUMP` (a directory), each
+//! run's scenario is written there as `W.json` (for `munav run --trace`).
+//! The sets (`SET`):
 //! - `success:S`: the success benchmark's worlds of world seed `S`, with
 //!   its scenario seeds (noisy levels on every third world, as there);
 //!   `mazes:S` only its mazes, `large:S` only its large ones (every one at
@@ -795,6 +797,11 @@ fn main() -> Result<(), Error> {
             s.sensor.range_noise = range;
             s.sensor.dropout = dropout;
             s.seed = 1 + w as u64 + (world_seed << 20);
+            if let Ok(dir) = std::env::var("DUMP") {
+                // The run's scenario, for `munav run --trace` (`DUMP`: a
+                // directory).
+                std::fs::write(format!("{dir}/{w}.json"), serde_json::to_string(&s)?)?;
+            }
             let mut sim = munav::sim::Simulation::new(&s, algorithm)?;
             sim.set_recording(false);
             let (o, stalled) = run_until_stalled(&mut sim);

@@ -205,6 +205,8 @@ export interface MunavExtensions {
     near_goal: boolean;
     /** Once α has reached 8π (four loops), the side of the tangent choice (5) is kept at every later hit point and Rule 1 switch, as a wall follower keeps its hand (re-chosen only where Rule 1 catches a `near_goal` release). */
     keep_hand: boolean;
+    /** Where f turns by more than 120° within one step while U ≥ UL at two steps in a row (the nearest point jumping from side to side: a gap narrower than the UL equipotential allows), the tangent's side is swapped so the tangent keeps its direction and the robot goes on along the gap instead of going back and forth between two points. */
+    narrow_gaps: boolean;
 }
 
 /** µNav's parameters as given to the module: any subset; missing ones take their defaults. */

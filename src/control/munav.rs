@@ -1365,8 +1365,67 @@
 //!   (item "The noise row's rise at 10°") cost runs; this takes away only
 //!   what the noise added. Noise-free runs hold nothing and are unchanged. Test:
 //!   `a_held_readings_disc_is_no_larger_than_the_filtered_range`.
+//! - **Narrow gaps: the tangent kept through (extension `narrow_gaps`;
+//!   landed).** On office floors of our own ROS-style generator
+//!   (`examples/maze_sweep.rs`, set `ros:2:60`: `map_server` PGM + YAML at
+//!   0.05–0.1 m a pixel with a SLAM map's speckles and ragged wall faces,
+//!   read by the importer; 106 problems) the default reached 97 of 106
+//!   noise-free (`munav-paper` 97 too); 8 of the 9 failures sat for the
+//!   rest of the budget at one place, from steps 4 800–35 000 on: the robot
+//!   went back and forth between two points 0.025 m apart, U ≈ 16–18 above
+//!   UL (its distance ≈ 0.2 m), a wall on one side and a speckle (one
+//!   occupied pixel) or a wall bump on the other, 0.35–0.40 m apart:
+//!   closer together than twice the UL equipotential's distance. Each step
+//!   the nearest point jumped to the other obstacle, f turned round, and
+//!   the side s, kept, turned the tangent round with it: both laws then
+//!   sent the robot back where it came from (status timeout, the position
+//!   within 0.025 m for up to 40 000 steps). Where f turns by more than
+//!   120° within one step (the previous f turned into the current F_R by
+//!   the robot's own command) while U ≥ UL, at two steps in a row, the side
+//!   is swapped at the second, so the tangent keeps its direction and the
+//!   robot goes on along the gap following the other obstacle, as a wall
+//!   follower entering a narrow corridor changes hands (s(φ) is the side
+//!   the followed obstacle is on, as in (11)). A hit point still chooses by
+//!   (5). Swapping at every single jump (the first form) also rescued 8 of
+//!   the 9, but a person walking up beside the robot is one jump, and in
+//!   the robustness study's dynamic worlds that form doubled µNav's
+//!   robot-caused contacts (155 in 21 runs → 320 in 28; obstacle-caused
+//!   4 767 → 6 510); with two jumps in a row they are 146 in 22 runs and
+//!   4 810 (success 100 % both). Default before → after (the same runs;
+//!   `maze_sweep`, the success benchmark's budgets and seeds):
+//!   - ROS-style floors, noise-free: 97 → 104 of 106 (8 gained, 1 lost;
+//!     the 13 other changed runs' steps ×0.82, geometric mean); at 5° 104
+//!     → 105 (2 gained, 1 lost); at the noise bounds 106 → 105 (1 lost,
+//!     `ros seed=2019 pair=1`, which noise-free fails either way: without
+//!     the flag in the chatter, with it circling a lone speckle, α̂ ≈ −450
+//!     at the end);
+//!   - the success benchmark's worlds, world seeds 100–107 (2 520 runs
+//!     noise-free, 840 a noise level at 2°, 5° and the noise bounds, every
+//!     third world): the first form changed no run but one at the noise
+//!     bounds (both reach), and the landed form swaps only where the first
+//!     one did, so those runs are the same step for step (the one run at
+//!     the noise bounds changes with the landed form too; it still
+//!     reaches);
+//!   - MovingAI-style maps (`mai:2:90`, 170 problems), noise-free, with the
+//!     sweep's cap of 1 000 000 steps: 165 → 164 (the one lost is a maze of
+//!     1 m corridors with a 1 900 m shortest path, which reaches at
+//!     964 261 steps before and 1 044 208 after under the benchmark's
+//!     2 000 000; the 8 other changed runs' steps ×0.75);
+//!   - grid mazes `grid:9:24:8:30` and random grid maps `rgrid:30:35`
+//!     (first form): the same but one run of the 36 random maps (steps
+//!     ×2.53, both reach);
+//!   - `munav experiments` (RESULTS.md regenerated): the paper's table,
+//!     the noise study and the success benchmark (noise-free and noisy)
+//!     the same run for run; the robustness study's success 100 % as
+//!     before, robot-caused contacts 155 in 21 runs → 146 in 22,
+//!     obstacle-caused 4 767 in 57 → 4 810 in 56 (walkers 111 → 106 and
+//!     2 024 → 2 119, crowd 38 → 34 and 281 → 240, revolving door 6 → 6
+//!     and 2 462 → 2 451).
+//!
+//!   Test: `a_nearest_point_jumping_across_keeps_the_tangent`.
 //! - **Measured choice of the default** (`munav experiments`, full run,
-//!   docs/RESULTS.md; all eight flags on in `munav`, none in
+//!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth,
+//!   `narrow_gaps`, is measured in its own item above), none in
 //!   `munav-paper`):
 //!   - success benchmark, 303 worlds, noise-free: `munav` 100.0 %
 //!     (median path ÷ shortest 2.00, p95 19.8), `munav-paper` 92.1 %;
@@ -1482,6 +1541,12 @@ pub const PARALLAX_BASELINE_RANGES: f64 = 0.5;
 /// `near_goal` trusts a triangulation (≈ 1.1°); below it the goal counts as
 /// far.
 const MIN_PARALLAX_SINE: f64 = 0.02;
+
+/// Extension `narrow_gaps`: f turned by more than 120° within one step
+/// (the cosine between the previous f, turned into the current F_R, and
+/// the current one is below this) means the nearest obstacle point has
+/// jumped to the far side of the robot.
+pub const NARROW_GAP_COS: f64 = -0.5;
 
 /// α (rad) from which extension `keep_hand` keeps the side of the tangent
 /// choice: four loops' worth, so that a run that has not looped keeps the
@@ -1705,6 +1770,20 @@ pub struct Extensions {
     /// (ε > 0), so Theorem 9's releases still come and take the robot off
     /// a closed loop.
     pub keep_hand: bool,
+    /// `narrow_gaps`: where the repulsive direction f turns by more than
+    /// 120° within one step ([`NARROW_GAP_COS`]; the previous f turned
+    /// into the current F_R by the robot's own last command) while U ≥ UL,
+    /// at two steps in a row, the nearest obstacle point is jumping from
+    /// one side of the robot to the other: it is between two obstacles
+    /// closer together than twice the UL equipotential's distance (a wall
+    /// and a speckle of a SLAM map, a post by a wall). The side of the
+    /// tangent is swapped at the second jump so that the tangent keeps its
+    /// direction: the robot goes on along the gap, following the other
+    /// obstacle, where the kept side would reverse the tangent at every
+    /// step and the robot would go back and forth between two points for
+    /// ever. A single jump (a person walking up beside the robot) changes
+    /// nothing (module docs, "Narrow gaps: the tangent kept through").
+    pub narrow_gaps: bool,
 }
 
 impl Extensions {
@@ -1718,6 +1797,7 @@ impl Extensions {
         smooth_bearing: false,
         near_goal: false,
         keep_hand: false,
+        narrow_gaps: false,
     };
 
     /// Every extension on.
@@ -1730,6 +1810,7 @@ impl Extensions {
         smooth_bearing: true,
         near_goal: true,
         keep_hand: true,
+        narrow_gaps: true,
     };
 }
 
@@ -2613,7 +2694,8 @@ pub struct MuNav {
     /// [`MuNav::turned`] and [`MuNav::carried`] (computed once per step).
     frame: FrameChange,
     /// Whether an extension carries an estimate into the next frame
-    /// (`hold_dropouts`, `smooth_range`, `smooth_bearing`, `near_goal`).
+    /// (`hold_dropouts`, `smooth_range`, `smooth_bearing`, `near_goal`,
+    /// `narrow_gaps`).
     carries_frame: bool,
     /// Extension `smooth_bearing`: the filtered γ (rad) and its unit
     /// vector g (F_R).
@@ -2668,6 +2750,9 @@ pub struct MuNav {
     release_reach: f64,
     /// The repulsive direction f of the latest step (F_R), for φ.
     f: Vector2<f64>,
+    /// Extension `narrow_gaps`: the nearest point jumped to the far side
+    /// at the latest step.
+    gap_jumped: bool,
     /// The latest α given to F (Rule 3) and F(α), while α is unchanged.
     alpha_gain: Option<(f64, f64)>,
     /// The latest step's U, UL, γ, s, α and weights, for [`MuNav::detectors`]
@@ -2844,7 +2929,11 @@ impl MuNav {
             frame: FrameChange::NONE,
             carries_frame: {
                 let e = params.extensions;
-                e.hold_dropouts || e.smooth_range || e.smooth_bearing || e.near_goal
+                e.hold_dropouts
+                    || e.smooth_range
+                    || e.smooth_bearing
+                    || e.near_goal
+                    || e.narrow_gaps
             },
             goal_smooth: None,
             r_smooth: None,
@@ -2863,6 +2952,7 @@ impl MuNav {
             releases_spaced: false,
             release_reach: 0.0,
             f: Vector2::zeros(),
+            gap_jumped: false,
             alpha_gain: None,
             latest: Latest {
                 u: 0.0,
@@ -3583,6 +3673,16 @@ impl MuNav {
         // The tangent choice (5), at a hit point (U > 0 after U = 0).
         if u > 0.0 && !self.in_segment {
             self.choose_hand(f, false);
+        } else if self.params.extensions.narrow_gaps {
+            // Extension `narrow_gaps`: the nearest point jumped to the far
+            // side within the UL equipotential at this step and the one
+            // before; the other side keeps the tangent's direction (module
+            // docs, "Narrow gaps: the tangent kept through").
+            let jumped =
+                u > 0.0 && u >= self.latest.ul && self.turned(self.f).dot(&f) < NARROW_GAP_COS;
+            if std::mem::replace(&mut self.gap_jumped, jumped) && jumped {
+                self.tangent = self.tangent.opposite();
+            }
         }
         let s = if u > 0.0 {
             self.tangent.side_sign()
@@ -4518,6 +4618,62 @@ mod tests {
             } else {
                 assert_eq!(nav.near_goal_range, range);
                 assert!(nav.alpha_ub < 1.0, "αub {} restarted", nav.alpha_ub);
+            }
+        }
+        Ok(())
+    }
+
+    /// Extension `narrow_gaps`: the robot between two obstacle points on
+    /// opposite sides, each inside the UL equipotential (0.19 m, U ≈ 18.2
+    /// with UL0 = 15), whose nearest point jumps from one to the other at
+    /// two steps in a row (a wall and a speckle of a SLAM map 0.38 m
+    /// apart). At the second jump, with the flag, the tangent t goes the
+    /// way the previous step's went (turned into the new F_R by the robot's
+    /// command); without it the side stays and t turns round with f at
+    /// every jump: the period-2 chatter that held generated office maps'
+    /// runs for the whole budget (module docs, "Narrow gaps: the tangent
+    /// kept through").
+    #[test]
+    fn a_nearest_point_jumping_across_keeps_the_tangent() -> Result<(), ScenarioError> {
+        for on in [true, false] {
+            let params = Params {
+                ul0: 15.0,
+                extensions: Extensions {
+                    narrow_gaps: on,
+                    ..Extensions::ALL
+                },
+                ..Params::default()
+            };
+            // Without Rules 1–2, whose switch to boundary following would
+            // choose the side again by (5).
+            let mut nav = MuNav::new(params)?.with_switching(false);
+            let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+            let percept = |obstacle| Percept {
+                goal_bearing: Vector2::new(1.0, 0.0),
+                obstacle: Some(obstacle),
+            };
+            let mut point = Vector2::new(0.0, -0.19);
+            nav.step(&percept(point), &mut rng);
+            let mut along = Vec::new();
+            for _ in 0..2 {
+                // The previous tangent and point seen from the moved frame;
+                // the point opposite that one at the same range.
+                let before = nav.frame.turned(nav.tangent.vector(nav.f));
+                let carried = nav.frame.carried(point);
+                point = -carried * (0.19 / carried.norm());
+                nav.step(&percept(point), &mut rng);
+                assert!(nav.latest.u > nav.latest.ul, "inside UL: {}", nav.latest.u);
+                along.push(nav.tangent.vector(nav.f).dot(&before));
+            }
+            // The first jump turns t round either way.
+            assert!(along[0] < -0.9, "narrow_gaps {on}: first jump {along:?}");
+            if on {
+                assert!(along[1] > 0.9, "narrow_gaps on: t goes on ({along:?})");
+            } else {
+                assert!(
+                    along[1] < -0.9,
+                    "narrow_gaps off: t turns round ({along:?})"
+                );
             }
         }
         Ok(())

@@ -669,7 +669,7 @@ pub(crate) fn munav(v: &Value, path: &str) -> Read<munav::Params> {
 
 /// µNav's `extensions` flags.
 fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
-    const NAMES: [&str; 8] = [
+    const NAMES: [&str; 9] = [
         "switch_segments",
         "heading_segments",
         "hold_dropouts",
@@ -678,6 +678,7 @@ fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
         "smooth_bearing",
         "near_goal",
         "keep_hand",
+        "narrow_gaps",
     ];
     let mut e = munav::Extensions::default();
     fields(
@@ -695,6 +696,7 @@ fn extensions(v: &Value, path: &str) -> Read<munav::Extensions> {
                 "smooth_bearing" => &mut e.smooth_bearing,
                 "near_goal" => &mut e.near_goal,
                 "keep_hand" => &mut e.keep_hand,
+                "narrow_gaps" => &mut e.narrow_gaps,
                 _ => return Err(unknown_field(path, key, &NAMES)),
             };
             *slot = plain(v, path)?;
