@@ -431,11 +431,12 @@ pub struct Simulation {
     goal: Point2<f64>,
     /// Which events have fired.
     fired: Vec<bool>,
-    /// What the run changed in its world beyond the obstacles' motions
-    /// (events, live edits), in order, for [`Simulation::obstacle_at`].
+    /// What the run's events changed in its world beyond the obstacles'
+    /// motions, in order, for [`Simulation::obstacle_at`] (each event
+    /// fires once, so this is at most one entry per event).
     changes: Vec<Change>,
-    /// The obstacles edited during the run, each as it was at its start.
-    edited: Vec<(usize, ObstacleEntry)>,
+    /// The obstacles edited during the run, each with its edits.
+    edited: Vec<History>,
     /// The recorder's copy of the controller's telemetry, filled only when
     /// a step is recorded ([`Simulation::telemetry`] asks the controller).
     telemetry: Vec<f64>,
@@ -452,10 +453,10 @@ pub struct Simulation {
     closest_hint: ClosestHint,
 }
 
-/// A change a run made to its world that the obstacles' motions do not
-/// give (an event, a live edit), with the step it belongs to, so that a
-/// past step's world can be rebuilt ([`Simulation::obstacle_at`]).
-#[derive(Clone, Debug)]
+/// A change an event made to the run's world that the obstacles' motions
+/// do not give, with the step it belongs to, so that a past step's world
+/// can be rebuilt ([`Simulation::obstacle_at`]).
+#[derive(Clone, Copy, Debug)]
 enum Change {
     /// An event made obstacle `index` present or absent during `step`
     /// (the sample of that step shows it).
@@ -466,15 +467,107 @@ enum Change {
     },
     /// An event moved the goal to `to` during `step`.
     Goal { step: u64, to: Xy },
-    /// Obstacle `index` was replaced by `entry` after the sample of `step`.
-    Replace {
-        step: u64,
-        index: usize,
-        entry: ObstacleEntry,
-    },
-    /// Obstacle `index` was translated by `shift` (shape and motion, as
-    /// [`Simulation::move_obstacle`] does) after the sample of `step`.
-    Move { step: u64, index: usize, shift: Xy },
+}
+
+/// A live edit of an obstacle, made after the sample of its step.
+#[derive(Clone, Debug)]
+enum Edit {
+    /// The obstacle became `entry`.
+    Replace(ObstacleEntry),
+    /// The obstacle was translated by the shift (shape and motion, as
+    /// [`Simulation::move_obstacle`] does): a few bytes, however large
+    /// the shape.
+    Move(Xy),
+}
+
+/// Most work (vertices translated, [`replay_cost`]) of the drags
+/// [`Simulation::obstacle_at`] replays after the last replacement of an
+/// obstacle: a drag that would pass it is logged as the replacement it
+/// amounts to (the obstacle as it is now) instead.
+const REPLAY_BUDGET: usize = 1 << 17;
+
+/// The live edits of one obstacle during a run, for
+/// [`Simulation::obstacle_at`]. At most one edit per step: no sample falls
+/// between two edits made at one step, so a later one supersedes the
+/// earlier (they are logged as one replacement, the obstacle as the last
+/// left it; replayed, that is the same value bit for bit). Memory is thus
+/// bounded by the steps at which edits were made, not by how many there
+/// were, and a replay translates at most [`REPLAY_BUDGET`] vertices.
+#[derive(Clone, Debug)]
+struct History {
+    index: usize,
+    /// The obstacle as it was at the start of the run.
+    start: ObstacleEntry,
+    /// The edits by step, increasing.
+    edits: Vec<(u64, Edit)>,
+    /// [`replay_cost`] of the drags logged since the last replacement.
+    pending: usize,
+}
+
+impl History {
+    /// Logs an edit made at `step` (the drag by `shift`, or a
+    /// replacement), after which the obstacle is `now`.
+    fn log(&mut self, step: u64, shift: Option<Xy>, now: &ObstacleEntry) {
+        if let Some((k, last)) = self.edits.last_mut() {
+            if *k == step {
+                // Supersedes the edit made at the same step: the obstacle
+                // as it is now.
+                *last = Edit::Replace(now.clone());
+                self.pending = 0;
+                return;
+            }
+        }
+        let cost = replay_cost(now);
+        let edit = match shift {
+            Some(shift) if self.pending + cost <= REPLAY_BUDGET => {
+                self.pending += cost;
+                Edit::Move(shift)
+            }
+            _ => {
+                self.pending = 0;
+                Edit::Replace(now.clone())
+            }
+        };
+        self.edits.push((step, edit));
+    }
+
+    /// The obstacle (shape, motion) in force at recorded step `step`: as at
+    /// the start, then every edit made before that step's sample.
+    fn at(&self, step: u64) -> ObstacleEntry {
+        let done = &self.edits[..self.edits.partition_point(|(k, _)| *k < step)];
+        // The last replacement among them, then the drags since.
+        let (base, drags) = done
+            .iter()
+            .enumerate()
+            .rev()
+            .find_map(|(j, (_, e))| match e {
+                Edit::Replace(e) => Some((e, &done[j + 1..])),
+                Edit::Move(_) => None,
+            })
+            .unwrap_or((&self.start, done));
+        let mut entry = base.clone();
+        for (_, e) in drags {
+            if let Edit::Move(shift) = e {
+                moves::translate(&mut entry.shape, *shift);
+                entry.motion = entry.motion.map(|m| m.translated(*shift));
+            }
+        }
+        entry
+    }
+}
+
+/// The work of replaying one drag of `entry`: its vertices and waypoints
+/// (a grid, moved by its origin, counts 1).
+fn replay_cost(entry: &ObstacleEntry) -> usize {
+    let shape = match &entry.shape {
+        Obstacle::Polygon { points } | Obstacle::Wall { points, .. } => points.len(),
+        _ => 1,
+    };
+    let motion = match &entry.motion {
+        Some(Motion::Waypoints { points, .. }) => points.len(),
+        _ => 0,
+    };
+    shape + motion
 }
 
 /// A command (F_R, m/s) whose world-frame velocity, `command` turned by
@@ -1140,23 +1233,19 @@ impl Simulation {
         index: usize,
         obstacle: ObstacleEntry,
     ) -> Result<(), ScenarioError> {
-        let change = Change::Replace {
-            step: self.steps,
-            index,
-            entry: obstacle.clone(),
-        };
-        self.edit_obstacle(index, obstacle, change)
+        self.edit_obstacle(index, obstacle, None)
     }
 
-    /// [`Simulation::set_obstacle`], logging `change` (what it does, for
-    /// [`Simulation::obstacle_at`]) once the edit is accepted.
+    /// [`Simulation::set_obstacle`], logging the edit (for
+    /// [`Simulation::obstacle_at`]) once it is accepted: as the drag by
+    /// `shift` when it is one, else as the replacement.
     fn edit_obstacle(
         &mut self,
         index: usize,
         obstacle: ObstacleEntry,
-        change: Change,
+        shift: Option<Xy>,
     ) -> Result<(), ScenarioError> {
-        let edited: Vec<usize> = self.edited.iter().map(|(i, _)| *i).collect();
+        let edited: Vec<usize> = self.edited.iter().map(|h| h.index).collect();
         if let Some(e) = self
             .scenario
             .obstacle_problems(index, &obstacle, &edited)
@@ -1165,16 +1254,27 @@ impl Simulation {
         {
             return Err(e);
         }
-        if !self.edited.iter().any(|(i, _)| *i == index) {
-            if let Some(shape) = self.scenario.obstacles.get(index) {
-                let before = ObstacleEntry {
+        let history = match self.edited.iter().position(|h| h.index == index) {
+            Some(k) => &mut self.edited[k],
+            None => {
+                let Some(shape) = self.scenario.obstacles.get(index) else {
+                    return Err(no_obstacle(index, self.scenario.obstacles.len()));
+                };
+                let start = ObstacleEntry {
                     shape: shape.clone(),
                     motion: self.scenario.motion(index).cloned(),
                 };
-                self.edited.push((index, before));
+                self.edited.push(History {
+                    index,
+                    start,
+                    edits: Vec::new(),
+                    pending: 0,
+                });
+                let last = self.edited.len() - 1;
+                &mut self.edited[last]
             }
-        }
-        self.changes.push(change);
+        };
+        history.log(self.steps, shift, &obstacle);
         let ObstacleEntry { shape, motion } = obstacle;
         self.world
             .replace_obstacle(index, &shape, motion.as_ref(), self.time());
@@ -1220,14 +1320,8 @@ impl Simulation {
             shape: moves::translated(shape, shift),
             motion: motion.map(|m| m.translated(shift)),
         };
-        // A drag is logged as its shift (a few bytes, however large the
-        // shape), replayed exactly as done here.
-        let change = Change::Move {
-            step: self.steps,
-            index,
-            shift,
-        };
-        self.edit_obstacle(index, entry, change)
+        // A drag is logged as its shift, replayed exactly as done here.
+        self.edit_obstacle(index, entry, Some(shift))
     }
 
     /// Obstacle `index` as it was at recorded step `step` of this run (as
@@ -1236,9 +1330,14 @@ impl Simulation {
     /// undone), at its motion's pose at `step · dt`, `None` while absent
     /// (an event added it later or removed it before). Motions are
     /// functions of time, so nothing per step is recorded: only the
-    /// events that fired and the edits, each once. A `step` past the
-    /// current one gives the obstacle now; an `index` past the end, `None`.
+    /// events that fired and the edits (several at one step as the last
+    /// left the obstacle). A `step` past the current one gives the
+    /// obstacle now (edits made since the current step's sample too); an
+    /// `index` past the end, `None`.
     pub fn obstacle_at(&self, index: usize, step: u64) -> Option<Obstacle> {
+        // Edits apply from the sample after theirs; the pose and the events
+        // are those of the step, at most the current one.
+        let edits_before = step;
         let step = step.min(self.steps);
         let now = self.world.obstacles().get(index)?;
         // Present at the start: the scenario's own obstacles, not those events add.
@@ -1258,33 +1357,10 @@ impl Simulation {
         if !present {
             return None;
         }
-        let (shape, motion) = match self.edited.iter().find(|(i, _)| *i == index) {
-            Some((_, start)) => {
-                // The version at the start, then every edit made before `step` was recorded.
-                let mut shape = start.shape.clone();
-                let mut motion = start.motion.clone();
-                for c in &self.changes {
-                    match c {
-                        Change::Replace {
-                            step: k,
-                            index: i,
-                            entry,
-                        } if *i == index && *k < step => {
-                            shape = entry.shape.clone();
-                            motion = entry.motion.clone();
-                        }
-                        Change::Move {
-                            step: k,
-                            index: i,
-                            shift,
-                        } if *i == index && *k < step => {
-                            shape = moves::translated(&shape, *shift);
-                            motion = motion.map(|m| m.translated(*shift));
-                        }
-                        _ => {}
-                    }
-                }
-                (shape, motion)
+        let (shape, motion) = match self.edited.iter().find(|h| h.index == index) {
+            Some(history) => {
+                let entry = history.at(edits_before);
+                (entry.shape, entry.motion)
             }
             None => (now.clone(), self.world.motion(index).cloned()),
         };
@@ -1436,6 +1512,71 @@ mod tests {
             off.reset();
             assert!(off.telemetry().iter().all(|v| v.is_nan()), "{algorithm:?}");
         }
+    }
+
+    /// Repeated live edits keep at most one logged edit per step, however
+    /// many there were (10,000 at one step of a 1,990-vertex polygon were
+    /// 10,000 copies of it, 316 MB), and a long drag of a large shape is
+    /// logged as a replacement often enough that a replay translates at
+    /// most [`REPLAY_BUDGET`] vertices.
+    #[test]
+    #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+    fn repeated_edits_are_logged_once_per_step() {
+        let ring = |dx: f64| Obstacle::Polygon {
+            points: (0..1990)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / 1990.0;
+                    [5.0 + dx + math::cos(a), 5.0 + math::sin(a)]
+                })
+                .collect(),
+        };
+        let mut scenario = Scenario::new([0.0, 0.0], [-9.0, 9.0]);
+        scenario.obstacles = vec![
+            ring(0.0),
+            Obstacle::Circle {
+                center: [-5.0, 0.0],
+                radius: 0.5,
+            },
+        ];
+        let mut sim = Simulation::new(&scenario, Algorithm::MuNav).unwrap();
+        let edits = |sim: &Simulation, i: usize| {
+            sim.edited
+                .iter()
+                .find(|h| h.index == i)
+                .map_or(0, |h| h.edits.len())
+        };
+        for k in 0..100 {
+            let entry = ObstacleEntry {
+                shape: ring(0.001 * f64::from(k % 7)),
+                motion: None,
+            };
+            sim.set_obstacle(0, entry).unwrap();
+            sim.move_obstacle(0, [0.001, 0.0]).unwrap();
+            sim.move_obstacle(1, [0.0, 0.001]).unwrap();
+        }
+        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (1, 1));
+        let mut replacements = 0;
+        for _ in 0..140 {
+            sim.step();
+            sim.move_obstacle(0, [0.001, 0.0]).unwrap();
+            sim.move_obstacle(1, [0.0, 0.001]).unwrap();
+            let history = &sim.edited[0];
+            if matches!(history.edits.last(), Some((_, Edit::Replace(_)))) {
+                replacements += 1;
+            }
+            let since = history.edits.iter().rev();
+            let drags = since
+                .take_while(|(_, e)| matches!(e, Edit::Move(_)))
+                .count();
+            assert!(drags * 1990 <= REPLAY_BUDGET, "{drags} drags to replay");
+        }
+        assert_eq!(sim.status(), Status::Running);
+        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (141, 141));
+        assert_eq!(replacements, 140 / (REPLAY_BUDGET / 1990 + 1));
+        assert!(matches!(
+            sim.edited[1].edits.last(),
+            Some((_, Edit::Move(_)))
+        ));
     }
 
     #[test]

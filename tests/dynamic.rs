@@ -792,3 +792,128 @@ fn munav_reaches_on_every_dynamic_preset_without_driving_into_anything() {
         assert_eq!(o.contacts, 0, "{name}: robot-caused contacts");
     }
 }
+
+/// A ring of `n` vertices, radius `r` (m), centred at (`x`, `y`).
+fn ring(x: f64, y: f64, r: f64, n: usize) -> Obstacle {
+    Obstacle::Polygon {
+        points: (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                [x + r * munav::math::cos(a), y + r * munav::math::sin(a)]
+            })
+            .collect(),
+    }
+}
+
+/// Replay under many live edits, several at one step and none at others,
+/// drags and replacements of every obstacle kind (a grid, moving
+/// obstacles), at step 0 and after the run's last step:
+/// `obstacles_at(k)` is what `obstacles_now()` said after step `k`, and a
+/// later step gives the world as it is now.
+#[test]
+fn replay_stays_exact_under_many_edits_at_one_step() {
+    let mut cells = munav::world::occupancy::Occupancy::new(6, 4).unwrap();
+    for (c, r) in [(0, 0), (1, 0), (2, 1), (5, 3), (4, 2)] {
+        cells.set(c, r, true);
+    }
+    let obstacles = vec![
+        ring(-5.0, 5.0, 1.0, 300),
+        Obstacle::Wall {
+            points: vec![[2.0, -6.0], [4.0, -5.0], [5.0, -7.0]],
+            thickness: 0.2,
+        },
+        Obstacle::Rect {
+            min: [-7.0, -3.0],
+            max: [-6.0, -2.0],
+        },
+        disc(6.0, 6.0, 0.4),
+        Obstacle::grid([-8.0, -9.0], 0.25, &cells),
+        disc(0.0, 7.0, 0.3),
+    ];
+    let motions = vec![
+        None,
+        Some(Motion::Rotate {
+            center: [3.0, -6.0],
+            rate: 0.4,
+        }),
+        None,
+        Some(Motion::Waypoints {
+            points: vec![[6.0, 6.0], [8.0, 6.0], [8.0, 8.0]],
+            speed: 0.7,
+        }),
+        None,
+        Some(Motion::Linear {
+            velocity: [1.1, 0.3],
+            within: None,
+        }),
+    ];
+    let mut s = scene(obstacles.clone(), motions.clone());
+    s.max_steps = 300;
+    let mut sim = Simulation::with_controller(&s, Constant(Vector2::new(0.02, 0.0))).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut seen = Vec::new();
+    let mut edits = 0;
+    loop {
+        seen.push(sim.obstacles_now());
+        // 0 to 5 edits after this step's sample (a burst of 40 at a few steps).
+        let burst = if rng.random_bool(0.03) {
+            40
+        } else {
+            rng.random_range(0..6)
+        };
+        for _ in 0..burst {
+            let i = rng.random_range(0..obstacles.len());
+            let by = [rng.random_range(-0.05..0.05), rng.random_range(-0.05..0.05)];
+            if rng.random_bool(0.8) {
+                sim.move_obstacle(i, by).unwrap();
+            } else {
+                // Back to its first shape, with or without its motion.
+                let motion = if rng.random_bool(0.5) {
+                    motions[i].clone()
+                } else {
+                    None
+                };
+                let entry = ObstacleEntry {
+                    shape: munav::world::motion::translated(&obstacles[i], by),
+                    motion,
+                };
+                sim.set_obstacle(i, entry).unwrap();
+            }
+            edits += 1;
+        }
+        if sim.status() != Status::Running {
+            break;
+        }
+        sim.step();
+    }
+    assert_eq!(sim.outcome().steps, 300);
+    assert!(edits > 900, "{edits} edits");
+    for (k, obstacles) in seen.iter().enumerate() {
+        assert_eq!(&sim.obstacles_at(k as u64), obstacles, "step {k}");
+    }
+    // Edits made after the last step's sample show only later, and a later
+    // step gives the world now.
+    assert_eq!(sim.obstacles_at(301), sim.obstacles_now());
+    assert_eq!(sim.obstacles_at(u64::MAX), sim.obstacles_now());
+}
+
+/// A long drag of a large polygon, one shift per step (logged as shifts,
+/// and now and then as the replacement they amount to): replay gives the
+/// polygon where it was at every step.
+#[test]
+fn a_long_drag_of_a_large_polygon_replays_exactly() {
+    let mut s = scene(vec![ring(-5.0, 5.0, 1.0, 1990)], Vec::new());
+    s.max_steps = 150;
+    let mut sim = Simulation::with_controller(&s, Constant(Vector2::new(0.02, 0.0))).unwrap();
+    let mut seen = vec![sim.obstacles_now()];
+    for k in 0..150 {
+        let a = f64::from(k) * 0.1;
+        sim.move_obstacle(0, [0.01 * munav::math::cos(a), 0.013 * munav::math::sin(a)])
+            .unwrap();
+        sim.step();
+        seen.push(sim.obstacles_now());
+    }
+    for (k, obstacles) in seen.iter().enumerate() {
+        assert_eq!(&sim.obstacles_at(k as u64), obstacles, "step {k}");
+    }
+}

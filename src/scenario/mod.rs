@@ -353,7 +353,11 @@ impl Checker {
     fn finite_points(&mut self, field: &str, points: &[Xy]) -> bool {
         let mut ok = true;
         for (k, &q) in points.iter().enumerate() {
-            ok &= self.finite_xy(&format!("{field}[{k}]"), q);
+            // The field's name only for a point at fault (a large shape is
+            // checked at every live edit).
+            if !q.iter().all(|c| c.abs() <= limits::MAX_COORDINATE) {
+                ok &= self.finite_xy(&format!("{field}[{k}]"), q);
+            }
         }
         ok
     }

@@ -101,21 +101,29 @@ pub fn posed(o: &Obstacle, pose: &Pose) -> Obstacle {
 
 /// The shape `o` translated by `v` (m): the same type.
 pub fn translated(o: &Obstacle, v: Xy) -> Obstacle {
+    let mut moved = o.clone();
+    translate(&mut moved, v);
+    moved
+}
+
+/// Translates the shape `o` by `v` (m) in place, exactly as [`translated`]
+/// does (a grid by its origin, without copying its cells).
+pub fn translate(o: &mut Obstacle, v: Xy) {
+    let pose = Pose::translation(Vector2::new(v[0], v[1]));
+    let map = |q: &mut Xy| {
+        let r = pose.apply(Point2::new(q[0], q[1]));
+        *q = [r.x, r.y];
+    };
     match o {
-        Obstacle::Grid {
-            origin,
-            resolution,
-            width,
-            height,
-            cells,
-        } => Obstacle::Grid {
-            origin: [origin[0] + v[0], origin[1] + v[1]],
-            resolution: *resolution,
-            width: *width,
-            height: *height,
-            cells: cells.clone(),
-        },
-        _ => posed(o, &Pose::translation(Vector2::new(v[0], v[1]))),
+        Obstacle::Polygon { points } | Obstacle::Wall { points, .. } => {
+            points.iter_mut().for_each(map);
+        }
+        Obstacle::Circle { center, .. } => map(center),
+        Obstacle::Rect { min, max } => {
+            map(min);
+            map(max);
+        }
+        Obstacle::Grid { origin, .. } => *origin = [origin[0] + v[0], origin[1] + v[1]],
     }
 }
 
