@@ -231,6 +231,55 @@ export function contour(values, cols, rows, level, at, rhoMax = null) {
 }
 
 /**
+ * The U = UL line of a sampled field ({values, cols, rows, box, rho_max}:
+ * render.js `setField`) at level `ul`: `contour`'s segments (m), each
+ * sample at the centre of its cell of `box`. render.js traces it on the
+ * page's thread, contour-worker.js for a large map's world: the same
+ * segments.
+ */
+export function fieldContour(field, ul) {
+  const { box, cols, rows } = field;
+  const rhoMax = field.rho_max > 0 ? field.rho_max : 1;
+  const dx = (box.max[0] - box.min[0]) / cols;
+  const dy = (box.max[1] - box.min[1]) / rows;
+  const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
+  return contour(field.values, cols, rows, ul, at, rhoMax);
+}
+
+/**
+ * `fieldContour`'s segments (m) in canvas CSS px through the view
+ * {cx, cy, scale} of a `width` × `height` CSS px canvas, as `strokeContour`
+ * takes them. Segments wholly off the canvas are left out: the canvas
+ * dashes a path before it clips it, so zoomed in on a large map the
+ * off-screen part of the line cost most of a stroke (150 ms a view change
+ * on a 1024 × 1024 map). Each segment is a path of its own (its dashes
+ * start at its first point): leaving others out changes no pixel.
+ */
+export function contourToCanvas(s, view, width, height) {
+  const xy = new Float64Array(s.length);
+  // World → canvas CSS px (render.js toScreen, inlined: no arrays per point).
+  const { cx, cy, scale } = view;
+  const ox = width / 2 - cx * scale;
+  const oy = height / 2 + cy * scale;
+  const x1 = width + 2;
+  const y1 = height + 2;
+  let n = 0;
+  for (let k = 0; k + 3 < s.length; k += 4) {
+    const ax = ox + s[k] * scale;
+    const ay = oy - s[k + 1] * scale;
+    const bx = ox + s[k + 2] * scale;
+    const by = oy - s[k + 3] * scale;
+    if ((ax < -2 && bx < -2) || (ax > x1 && bx > x1) || (ay < -2 && by < -2) || (ay > y1 && by > y1)) continue;
+    xy[n] = ax;
+    xy[n + 1] = ay;
+    xy[n + 2] = bx;
+    xy[n + 3] = by;
+    n += 4;
+  }
+  return n === xy.length ? xy : xy.slice(0, n);
+}
+
+/**
  * Strokes the U = UL line as the page shows it: `xy` the segments' endpoints
  * in canvas CSS px ([x0, y0, x1, y1, ...]: `contour`'s, through the view),
  * onto a transparent canvas of `dpr` device px per CSS px, which it clears

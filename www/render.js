@@ -30,7 +30,7 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { contour, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
+import { fieldContour, contourToCanvas, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
 import { gridRects } from './grid.js';
 import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
@@ -263,7 +263,7 @@ export class Renderer {
     const cw = { worker, redraw, busy: null, seq: 0, restUntil: -Infinity };
     this.contourWorker = cw;
     worker.onmessage = (e) => {
-      const { id, bitmap, error } = e.data;
+      const { id, bitmap, error, count } = e.data;
       const job = cw.busy;
       cw.busy = null;
       if (job) {
@@ -275,6 +275,8 @@ export class Renderer {
         if (error) this.dropContourWorker(error);
         return;
       }
+      // (A line traced there: how many segments it has.)
+      if (count !== undefined) job.cache.count = count;
       // Newer than the line shown, for the same view and field: show it.
       if (this.contourFor === job.key && (this.contourDrawn?.seq ?? -1) < job.cache.seq && job.key === this.contourKey()) {
         this.showContour(bitmap, 'worker');
@@ -320,6 +322,8 @@ export class Renderer {
     cw?.worker.terminate();
     this.contourWorker = null;
     this.contourDrawn = null;
+    // A line it was to trace as well is traced here.
+    if (!this.contourCache.segments) this.contourCache = { ul: NaN, segments: [], seq: -1 };
     // (A line it was to stroke is stroked here at the next frame.)
     cw?.redraw();
   }
@@ -332,34 +336,15 @@ export class Renderer {
     return this.contourKeyCache;
   }
 
-  /** The current contour's segments in canvas CSS px (as `strokeContour` takes them). */
+  /**
+   * The current contour's segments in canvas CSS px (as `strokeContour`
+   * takes them); a large map's line traced in the worker (`segments` null)
+   * is traced here for the asking.
+   */
   contourPoints() {
-    const s = this.contourCache.segments;
-    const xy = new Float64Array(s.length);
-    // World → canvas CSS px (toScreen, inlined: no arrays per point).
-    const { cx, cy, scale } = this.view;
-    const ox = this.width / 2 - cx * scale;
-    const oy = this.height / 2 + cy * scale;
-    // Segments wholly off the canvas are left out: the canvas dashes a path before it clips it, so
-    // zoomed in on a large map the off-screen part of the line cost most of a stroke (150 ms a
-    // view change on a 1024 × 1024 map). Each segment is a path of its own (its dashes start
-    // at its first point): leaving others out changes no pixel.
-    const x1 = this.width + 2;
-    const y1 = this.height + 2;
-    let n = 0;
-    for (let k = 0; k + 3 < s.length; k += 4) {
-      const ax = ox + s[k] * scale;
-      const ay = oy - s[k + 1] * scale;
-      const bx = ox + s[k + 2] * scale;
-      const by = oy - s[k + 3] * scale;
-      if ((ax < -2 && bx < -2) || (ax > x1 && bx > x1) || (ay < -2 && by < -2) || (ay > y1 && by > y1)) continue;
-      xy[n] = ax;
-      xy[n + 1] = ay;
-      xy[n + 2] = bx;
-      xy[n + 3] = by;
-      n += 4;
-    }
-    return n === xy.length ? xy : xy.slice(0, n);
+    const c = this.contourCache;
+    const s = c.segments ?? (this.field ? fieldContour(this.field, c.ul) : []);
+    return contourToCanvas(s, this.view, this.width, this.height);
   }
 
   /** Whether the contour worker would take a line now: not busy, and rested after its last one. */
@@ -372,10 +357,22 @@ export class Renderer {
   postContour() {
     const cw = this.contourWorker;
     if (!cw || cw.busy) return;
-    const xy = this.contourPoints();
     cw.seq += 1;
-    cw.busy = { id: cw.seq, cache: this.contourCache, key: this.contourKey(), at: performance.now() };
-    cw.worker.postMessage({ id: cw.seq, width: this.contourLayer.width, height: this.contourLayer.height, dpr: this.dpr, xy }, [xy.buffer]);
+    const cache = this.contourCache;
+    cw.busy = { id: cw.seq, cache, key: this.contourKey(), at: performance.now() };
+    const job = { id: cw.seq, width: this.contourLayer.width, height: this.contourLayer.height, dpr: this.dpr };
+    if (cache.segments) {
+      const xy = this.contourPoints();
+      cw.worker.postMessage({ ...job, xy }, [xy.buffer]);
+      return;
+    }
+    // A large map's line: traced there too, from the field (sent once per field, a copy).
+    const f = this.field;
+    const field = cw.field === f ? null : { values: Float64Array.from(f.values), cols: f.cols, rows: f.rows, box: f.box, rho_max: f.rho_max };
+    cw.field = f;
+    cw.fieldId = (cw.fieldId ?? 0) + (field ? 1 : 0);
+    const trace = { ul: cache.ul, fieldId: cw.fieldId, view: { ...this.view }, cssWidth: this.width, cssHeight: this.height };
+    cw.worker.postMessage({ ...job, trace, field }, field ? [field.values.buffer] : []);
   }
 
   /** Centres and scales the view on a world box {min, max} (m). */
@@ -1101,7 +1098,7 @@ export class Renderer {
     layer.setTransform(1, 0, 0, 1, 0, 0);
     layer.clearRect(0, 0, this.marksLayer.width, this.marksLayer.height);
     let empty = true;
-    if (heat && this.contourDrawn?.segments.length) {
+    if (heat && (this.contourDrawn?.segments?.length ?? this.contourDrawn?.count) > 0) {
       layer.drawImage(this.contourImage ?? this.contourLayer, 0, 0);
       empty = false;
     }
@@ -1157,12 +1154,12 @@ export class Renderer {
         // Its line again, with a new sequence number: an older line of the worker's that comes back now is not shown over it.
         still.cache.seq = this.contourSeq;
         this.contourCache = still.cache;
+      } else if (large && this.contourWorker) {
+        // A large map's line is traced in the worker too (marching squares over the field: 16–50 ms
+        // of this thread for a 2048 × 2048 map's 13.6 k segments at load 14); `count` comes with it.
+        this.contourCache = { ul, segments: null, count: 0, seq: this.contourSeq };
       } else {
-        const { box, cols, rows } = f;
-        const dx = (box.max[0] - box.min[0]) / cols;
-        const dy = (box.max[1] - box.min[1]) / rows;
-        const at = (i, j) => [box.min[0] + (i + 0.5) * dx, box.min[1] + (j + 0.5) * dy];
-        this.contourCache = { ul, segments: contour(f.values, cols, rows, ul, at, rhoMax), seq: this.contourSeq };
+        this.contourCache = { ul, segments: fieldContour(f, ul), seq: this.contourSeq };
       }
     }
     if (this.contourDrawn === this.contourCache) return;
@@ -1181,12 +1178,14 @@ export class Renderer {
         this.contourDrawn = null;
       }
       const cw = this.contourWorker;
-      if (cw.busy?.cache === this.contourCache) return;
-      // (Busy with an older line: this one goes when that one is back, `useContourWorker`.)
+      if (cw.busy?.cache === this.contourCache && cw.busy.key === key) return;
+      // (Busy with an older line, or this one for another view: this one goes when that one is back, `useContourWorker`.)
       if (cw.busy) cw.waiting = true;
       else this.postContour();
       return;
     }
+    // (A line meant for the worker, stroked here after all: traced here.)
+    this.contourCache.segments ??= fieldContour(f, this.contourCache.ul);
     this.contourDrawn = this.contourCache;
     this.contourFor = key;
     if (still) {

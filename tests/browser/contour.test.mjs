@@ -3,6 +3,7 @@
 // comes back with the same pixels as its own stroke; a paused run, a new view
 // are stroked on the page's thread at once, as without the worker, and a
 // level stroked there before for the same view is shown again without a stroke.
+// A large map's line is traced (marching squares) and stroked in the worker.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -186,13 +187,26 @@ function roomsPgm(size) {
 test("a large map's line is stroked in the contour worker while nothing plays, and for a new view, with the page's own pixels", async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
+  // The showcase's heat map stays until the map's comes (state.js `refreshField`): its line is not the one to check.
+  await page.evaluate(() => {
+    window.showcaseField = window.munavBench.renderer.field;
+  });
   await page.setInputFiles('[data-testid="load"]', { name: 'big.pgm', mimeType: 'image/x-portable-graymap', buffer: roomsPgm(800) });
   await page.waitForFunction(() => /Loaded big\.pgm/.test(document.querySelector('[data-testid="message"]').textContent), null, { timeout: 60000 });
   const settled = () => page.waitForFunction(() => {
     const r = window.munavBench.renderer;
-    return window.munavBench.runner.detached && r.field && r.contourDrawn != null && r.contourDrawn === r.contourCache;
+    return window.munavBench.runner.detached && r.field && r.field !== window.showcaseField && r.contourDrawn != null && r.contourDrawn === r.contourCache;
   }, null, { timeout: 60000 });
   await settled();
+  // Traced in the worker too: the page holds no segments, only their count, that of its own tracing.
+  const traced = () => page.evaluate(async () => {
+    const { fieldContour } = await import('./geometry.js');
+    const r = window.munavBench.renderer;
+    return { segments: r.contourCache.segments, count: r.contourCache.count, own: fieldContour(r.field, r.contourCache.ul).length / 4 };
+  });
+  const first = await traced();
+  assert.equal(first.segments, null, 'no marching squares on the page');
+  assert.ok(first.count > 100 && first.count === first.own, `the worker's ${first.count} segments, the page's ${first.own}`);
   const still = await shownContour(page);
   assert.equal(await page.getAttribute('[data-testid="status"]', 'data-phase'), 'ready');
   assert.equal(still.from, 'worker', 'the ready run\'s line came from the worker');
@@ -204,6 +218,7 @@ test("a large map's line is stroked in the contour worker while nothing plays, a
   await page.mouse.wheel(0, -300);
   await page.waitForFunction((s) => Number(document.querySelector('[data-testid="world"]').dataset.scale) > s, scale);
   await settled();
+  assert.equal((await traced()).segments, null);
   const zoomed = await shownContour(page);
   assert.equal(zoomed.from, 'worker');
   assert.ok(zoomed.current && zoomed.same && zoomed.ink > 100);
