@@ -472,8 +472,9 @@ enum Change {
 /// A live edit of an obstacle, made after the sample of its step.
 #[derive(Clone, Debug)]
 enum Edit {
-    /// The obstacle became `entry`.
-    Replace(ObstacleEntry),
+    /// The obstacle became `entry` (boxed: a drag's entry is then a few
+    /// bytes, not the size of an obstacle's).
+    Replace(Box<ObstacleEntry>),
     /// The obstacle was translated by the shift (shape and motion, as
     /// [`Simulation::move_obstacle`] does): a few bytes, however large
     /// the shape.
@@ -487,12 +488,16 @@ enum Edit {
 const REPLAY_BUDGET: usize = 1 << 17;
 
 /// The live edits of one obstacle during a run, for
-/// [`Simulation::obstacle_at`]. At most one edit per step: no sample falls
-/// between two edits made at one step, so a later one supersedes the
-/// earlier (they are logged as one replacement, the obstacle as the last
-/// left it; replayed, that is the same value bit for bit). Memory is thus
-/// bounded by the steps at which edits were made, not by how many there
-/// were, and a replay translates at most [`REPLAY_BUDGET`] vertices.
+/// [`Simulation::obstacle_at`]. No sample falls between two edits made at
+/// one step, so a replacement made at a step supersedes the edits made
+/// before it at that step (they are logged as one replacement, the
+/// obstacle as the last left it; replayed, that is the same value bit for
+/// bit). Drags at one step are logged as their shifts while those take
+/// less memory than a copy of the obstacle ([`heap_bytes`]: a large grid
+/// dragged several times a step, a slowly paced run, is not copied at
+/// every step), then as one replacement. Memory is thus bounded by the
+/// steps at which edits were made, not by how many there were, and a
+/// replay translates at most [`REPLAY_BUDGET`] vertices.
 #[derive(Clone, Debug)]
 struct History {
     index: usize,
@@ -508,27 +513,24 @@ impl History {
     /// Logs an edit made at `step` (the drag by `shift`, or a
     /// replacement), after which the obstacle is `now`.
     fn log(&mut self, step: u64, shift: Option<Xy>, now: &ObstacleEntry) {
-        if let Some((k, last)) = self.edits.last_mut() {
-            if *k == step {
-                // Supersedes the edit made at the same step: the obstacle
-                // as it is now.
-                *last = Edit::Replace(now.clone());
-                self.pending = 0;
-                return;
-            }
-        }
+        // The edits logged at this step already (the last ones).
+        let here = self.edits.len() - self.edits.partition_point(|(k, _)| *k < step);
         let cost = replay_cost(now);
-        let edit = match shift {
-            Some(shift) if self.pending + cost <= REPLAY_BUDGET => {
-                self.pending += cost;
-                Edit::Move(shift)
-            }
-            _ => {
-                self.pending = 0;
-                Edit::Replace(now.clone())
-            }
-        };
-        self.edits.push((step, edit));
+        let drag = shift.filter(|_| {
+            self.pending + cost <= REPLAY_BUDGET
+                && (here == 0 || (here + 1) * size_of::<(u64, Edit)>() <= heap_bytes(now))
+        });
+        if let Some(shift) = drag {
+            self.pending += cost;
+            self.edits.push((step, Edit::Move(shift)));
+        } else {
+            // Supersedes the edits made at this step: the obstacle as it
+            // is now.
+            self.edits.truncate(self.edits.len() - here);
+            self.pending = 0;
+            self.edits
+                .push((step, Edit::Replace(Box::new(now.clone()))));
+        }
     }
 
     /// The obstacle (shape, motion) in force at recorded step `step`: as at
@@ -541,7 +543,7 @@ impl History {
             .enumerate()
             .rev()
             .find_map(|(j, (_, e))| match e {
-                Edit::Replace(e) => Some((e, &done[j + 1..])),
+                Edit::Replace(e) => Some((&**e, &done[j + 1..])),
                 Edit::Move(_) => None,
             })
             .unwrap_or((&self.start, done));
@@ -554,6 +556,23 @@ impl History {
         }
         entry
     }
+}
+
+/// The bytes a copy of `entry` holds beyond its own size (vertices,
+/// waypoints, a grid's cells).
+fn heap_bytes(entry: &ObstacleEntry) -> usize {
+    let shape = match &entry.shape {
+        Obstacle::Polygon { points } | Obstacle::Wall { points, .. } => {
+            points.len() * size_of::<Xy>()
+        }
+        Obstacle::Grid { cells, .. } => cells.len(),
+        _ => 0,
+    };
+    let motion = match &entry.motion {
+        Some(Motion::Waypoints { points, .. }) => points.len() * size_of::<Xy>(),
+        _ => 0,
+    };
+    shape + motion
 }
 
 /// The work of replaying one drag of `entry`: its vertices and waypoints
@@ -1514,11 +1533,11 @@ mod tests {
         }
     }
 
-    /// Repeated live edits keep at most one logged edit per step, however
-    /// many there were (10,000 at one step of a 1,990-vertex polygon were
-    /// 10,000 copies of it, 316 MB), and a long drag of a large shape is
-    /// logged as a replacement often enough that a replay translates at
-    /// most [`REPLAY_BUDGET`] vertices.
+    /// Repeated live edits keep one logged replacement per step (and the
+    /// drags after it), however many there were (10,000 at one step of a
+    /// 1,990-vertex polygon were 10,000 copies of it, 316 MB), and a long
+    /// drag of a large shape is logged as a replacement often enough that a
+    /// replay translates at most [`REPLAY_BUDGET`] vertices.
     #[test]
     #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
     fn repeated_edits_are_logged_once_per_step() {
@@ -1554,7 +1573,9 @@ mod tests {
             sim.move_obstacle(0, [0.001, 0.0]).unwrap();
             sim.move_obstacle(1, [0.0, 0.001]).unwrap();
         }
-        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (1, 1));
+        // The polygon: the last replacement and the drag after it (a shift,
+        // not a copy); the disc: one replacement.
+        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (2, 1));
         let mut replacements = 0;
         for _ in 0..140 {
             sim.step();
@@ -1571,12 +1592,53 @@ mod tests {
             assert!(drags * 1990 <= REPLAY_BUDGET, "{drags} drags to replay");
         }
         assert_eq!(sim.status(), Status::Running);
-        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (141, 141));
-        assert_eq!(replacements, 140 / (REPLAY_BUDGET / 1990 + 1));
+        assert_eq!((edits(&sim, 0), edits(&sim, 1)), (142, 141));
+        // The first after 64 drags (one was logged at step 0), then every 66th.
+        assert_eq!(replacements, 2);
         assert!(matches!(
             sim.edited[1].edits.last(),
             Some((_, Edit::Move(_)))
         ));
+    }
+
+    /// A large grid dragged several times a step (a run paced slowly, a
+    /// worker taking queued drags between slices) is logged as its shifts,
+    /// not copied (its cells) at every step edited twice; a disc dragged
+    /// as often keeps one replacement a step (a copy of it is smaller
+    /// than its shifts). Replay gives every step's world.
+    #[test]
+    #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+    fn drags_at_one_step_are_logged_as_shifts_while_smaller_than_a_copy() {
+        let mut occupancy = crate::world::occupancy::Occupancy::new(256, 256).unwrap();
+        for k in 0..256 {
+            occupancy.set(k, (k * 7) % 256, true);
+        }
+        let mut scenario = Scenario::new([0.0, 0.0], [-9.0, 9.0]);
+        scenario.obstacles = vec![
+            Obstacle::grid([2.0, 2.0], 0.01, &occupancy),
+            Obstacle::Circle {
+                center: [-5.0, 0.0],
+                radius: 0.5,
+            },
+        ];
+        let mut sim = Simulation::new(&scenario, Algorithm::MuNav).unwrap();
+        let mut seen = vec![sim.obstacles_now()];
+        for _ in 0..20 {
+            for _ in 0..5 {
+                sim.move_obstacle(0, [0.001, 0.0003]).unwrap();
+                sim.move_obstacle(1, [0.0, 0.001]).unwrap();
+            }
+            sim.step();
+            seen.push(sim.obstacles_now());
+        }
+        assert_eq!(sim.status(), Status::Running);
+        let grid = &sim.edited[0].edits;
+        assert_eq!(grid.len(), 100);
+        assert!(grid.iter().all(|(_, e)| matches!(e, Edit::Move(_))));
+        assert_eq!(sim.edited[1].edits.len(), 20);
+        for (k, obstacles) in seen.iter().enumerate() {
+            assert_eq!(&sim.obstacles_at(k as u64), obstacles, "step {k}");
+        }
     }
 
     #[test]
