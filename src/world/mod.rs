@@ -703,7 +703,8 @@ impl World {
     /// Replaces obstacle `index` (its shape as at `t = 0` and its motion)
     /// during a run: from now on it is the new obstacle at its pose at the
     /// current time. An obstacle in the grid is first moved out of it into
-    /// the per-step structure (the grid is rebuilt once, without it).
+    /// the per-step structure (the grid is rebuilt once, without it: the
+    /// index only, from the other obstacles' primitives as they are).
     /// `t` (s) is the current time of the run. Nothing is validated here;
     /// an index past the end does nothing.
     pub fn replace_obstacle(
@@ -718,15 +719,21 @@ impl World {
         }
         let active = self.is_present(index);
         if self.mover(index).is_none() {
-            let mut dynamic = vec![false; self.obstacles.len()];
-            for m in &self.movers {
-                dynamic[m.index] = true;
-            }
-            dynamic[index] = true;
-            let mut rebuilt = World::build(&self.obstacles, self.bounds.as_ref(), &dynamic);
-            rebuilt.movers = std::mem::take(&mut self.movers);
-            rebuilt.time = self.time;
-            *self = rebuilt;
+            // Out of the grid: its primitives and regions leave the lists
+            // (the others keep their order, as `World::build` would list
+            // them without it) and only the index is rebuilt, not every
+            // other obstacle's geometry (a large map's took 0.24 s).
+            (self.capsules, self.owners) = self
+                .capsules
+                .iter()
+                .zip(&self.owners)
+                .filter(|(_, o)| **o != Owner::Obstacle(index))
+                .map(|(c, o)| (*c, *o))
+                .unzip();
+            self.regions.retain(|r| r.owner != index);
+            let boxes: Vec<Option<([f64; 2], [f64; 2])>> =
+                self.regions.iter().map(|r| Some((r.lo, r.hi))).collect();
+            self.grid = Grid::build(&self.capsules, &boxes, &[]);
         }
         self.obstacles[index] = obstacle.clone();
         let bounds = self.bounds;
@@ -1604,6 +1611,61 @@ mod tests {
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12
+    }
+
+    /// An obstacle edited out of the grid leaves the world `World::build`
+    /// would give with it dynamic: the same primitives, regions and index
+    /// (only the index is rebuilt, not the others' geometry).
+    #[test]
+    #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+    fn editing_an_obstacle_out_of_the_grid_is_building_without_it() {
+        let mut cells = occupancy::Occupancy::new(5, 3).unwrap();
+        for (c, r) in [(0, 0), (1, 0), (3, 2), (4, 1)] {
+            cells.set(c, r, true);
+        }
+        let obstacles = [
+            square(),
+            Obstacle::grid([2.0, -3.0], 0.5, &cells),
+            Obstacle::Circle {
+                center: [-2.0, 2.0],
+                radius: 0.5,
+            },
+            Obstacle::Rect {
+                min: [3.0, 3.0],
+                max: [4.0, 5.0],
+            },
+            Obstacle::Wall {
+                points: vec![[-4.0, -4.0], [-2.0, -4.5], [-1.0, -3.0]],
+                thickness: 0.2,
+            },
+        ];
+        let bounds = Bounds {
+            min: [-6.0, -6.0],
+            max: [6.0, 6.0],
+        };
+        let mut dynamic = [false; 5];
+        let mut world = World::new(&obstacles, Some(&bounds));
+        for index in [3, 0, 1] {
+            world.replace_obstacle(index, &obstacles[index], None, 0.0);
+            dynamic[index] = true;
+            let built = World::build(&obstacles, Some(&bounds), &dynamic);
+            assert_eq!(world.capsules, built.capsules);
+            assert_eq!(world.owners, built.owners);
+            let rings = |w: &World| {
+                w.regions
+                    .iter()
+                    .map(|r| (r.owner, r.ring.clone()))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(rings(&world), rings(&built));
+            // The same index but for its id (each build's own, for hints).
+            let index = |w: &World| {
+                let text = format!("{:?}", w.grid);
+                let (head, tail) = text.split_once(", id: ").unwrap();
+                format!("{head}{}", &tail[tail.find(',').unwrap()..])
+            };
+            assert_eq!(index(&world), index(&built));
+        }
     }
 
     #[test]
