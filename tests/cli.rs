@@ -288,6 +288,17 @@ fn preset_judges_a_value_by_its_digits() {
             "distance=-1e-400",
             "munav: preset: empty.distance: -1e-400 is out of range [1, 40]",
         ),
+        // Past f64's range (read as ±∞): it said `must be a finite number`.
+        (
+            "office",
+            "n=1e309",
+            "munav: preset: office.n: 1e309 is out of range [1, 8]",
+        ),
+        (
+            "blocks",
+            "angle=-1e309",
+            "munav: preset: blocks.angle: -1e309 is out of range [",
+        ),
     ] {
         assert_refused(&munav(&["preset", name, "--set", set], None), message);
     }

@@ -372,6 +372,32 @@ fn scen_reports_buckets_for_each_algorithm() {
         ]),
         "no problem selected",
     );
+    // A whole number past a bucket's range was said not to be one.
+    assert_refused(
+        &munav(&[
+            "scen",
+            &map("rooms.map"),
+            &map("rooms.scen"),
+            "--buckets",
+            "2-4294967296",
+        ]),
+        "\"4294967296\" is past the largest bucket number, 4294967295",
+    );
+    // The cell size in the header in its shortest digits: 1e-300 was
+    // written as 301 decimals (every problem is then invalid: the robot
+    // does not fit).
+    let o = munav(&[
+        "scen",
+        &map("rooms.map"),
+        &map("rooms.scen"),
+        "--cell",
+        "1e-300",
+        "--limit",
+        "1",
+    ]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("(44 × 32 cells, 1e-300 m each)"), "{text}");
     assert_refused(
         &munav(&["scen", &map("rooms.map"), &map("office.scen")]),
         "differs from the map's",
@@ -607,6 +633,124 @@ fn a_failed_trace_loses_no_file() {
     );
     let o = munav(&["run", s, "--algo", "munav", "--trace", "/dev/null"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A trace onto a symbolic link writes the file the link names, as `>`
+/// does, and the link stays: the temporary file was renamed over the link
+/// when it dangled (the link became a regular file). A file already there
+/// keeps its permissions; a read-only one is refused, not replaced; a loop
+/// of links is refused.
+#[cfg(unix)]
+#[test]
+fn a_trace_through_a_link_writes_the_file_it_names() {
+    use std::os::unix::fs::{PermissionsExt, symlink};
+    let dir = scratch("trace-link");
+    let scenario = dir.join("s.json");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#,
+    )
+    .unwrap();
+    let s = scenario.to_str().unwrap();
+    let trace = |link: &Path| {
+        munav(&[
+            "run",
+            s,
+            "--algo",
+            "munav",
+            "--max-steps",
+            "10",
+            "--trace",
+            link.to_str().unwrap(),
+        ])
+    };
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    for (name, target) in [
+        ("live.csv", "out/live-target.csv"),
+        ("dangling.csv", "out/new.csv"),
+    ] {
+        if name == "live.csv" {
+            std::fs::write(dir.join(target), "old\n").unwrap();
+            std::fs::set_permissions(dir.join(target), std::fs::Permissions::from_mode(0o600))
+                .unwrap();
+        }
+        let link = dir.join(name);
+        symlink(target, &link).unwrap();
+        let o = trace(&link);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink(),
+            "{name}"
+        );
+        let written = std::fs::read_to_string(dir.join(target)).unwrap();
+        assert_eq!(written.lines().count(), 12, "{name}");
+        if name == "live.csv" {
+            let mode = std::fs::metadata(dir.join(target))
+                .unwrap()
+                .permissions()
+                .mode();
+            assert_eq!(mode & 0o777, 0o600);
+        }
+    }
+    let locked = dir.join("out/locked.csv");
+    std::fs::write(&locked, "precious\n").unwrap();
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o444)).unwrap();
+    assert_refused(&trace(&locked), "locked.csv\": permission denied");
+    assert_eq!(std::fs::read_to_string(&locked).unwrap(), "precious\n");
+    symlink("loop-b", dir.join("loop-a")).unwrap();
+    symlink("loop-a", dir.join("loop-b")).unwrap();
+    assert_refused(
+        &trace(&dir.join("loop-a")),
+        "too many levels of symbolic links",
+    );
+    assert!(
+        std::fs::symlink_metadata(dir.join("loop-a"))
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A trace whose reader closes its pipe (`munav run s.json --trace
+/// /dev/stdout | head`) ends the run quietly with exit 0, as a closed
+/// standard output ends `munav import | head`: it said `--trace
+/// "/dev/stdout": Broken pipe` and exit 2. The run is long enough (40 000
+/// steps, MBs of rows) that the pipe's buffer cannot hold the whole trace.
+#[cfg(unix)]
+#[test]
+fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
+    use std::io::BufRead;
+    use std::process::Stdio;
+    let dir = scratch("trace-pipe");
+    let scenario = dir.join("far.json");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [1000, 0], "max_steps": 100000}"#,
+    )
+    .unwrap();
+    let s = scenario.to_str().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", s, "--algo", "munav", "--trace", "/dev/stdout"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut header = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut header)
+        .unwrap();
+    // The reader is dropped here: the pipe is closed.
+    assert!(header.starts_with("step,time,x,y,heading"), "{header:?}");
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(
+        (o.status.code(), String::from_utf8_lossy(&o.stderr).as_ref()),
+        (Some(0), "")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

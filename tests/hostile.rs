@@ -501,3 +501,27 @@ fn a_ros_origin_too_far_is_refused_before_the_image_is_read() {
         "origin: must be within ±1e6 m (got [1e308, 0])"
     );
 }
+
+/// An empty map, image or `.scen` (a file emptied by mistake, an empty
+/// file dropped on the page) is refused as empty, naming which: it said
+/// `image: not a PGM (P5 or P2) or PNG picture`, `truncated header`,
+/// `image: missing` (a ROS YAML) or `a .scen file starts with version 1`.
+#[test]
+fn empty_files_are_refused_as_empty() {
+    let yaml = b"image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let picture = b"P2\n1 1\n255\n255\n";
+    for (kind, bytes, image, expected) in [
+        (Kind::Image, &b""[..], None, "image: the file is empty"),
+        (Kind::MovingAi, b"", None, "map: the file is empty"),
+        (Kind::Ros, b"", Some(&picture[..]), "map: the file is empty"),
+        (Kind::Ros, yaml, Some(&b""[..]), "image: the file is empty"),
+    ] {
+        let e = import(kind, bytes, image, &Options::default()).expect_err("empty");
+        assert_eq!(e.to_string(), expected, "{kind:?}");
+    }
+    // One byte more is a file: read, and judged on what it holds.
+    let map = import(Kind::Ros, yaml, Some(picture), &Options::default()).expect("one pixel");
+    assert_eq!((map.width(), map.height()), (1, 1));
+    let e = movingai::parse_scen("").expect_err("empty");
+    assert_eq!(e.to_string(), "the file is empty");
+}

@@ -134,6 +134,9 @@ fn parse_scen_lists_the_problems() -> TestResult {
         .map(|_| ())
         .map_err(message);
     assert!(e.is_err_and(|m| m.contains("unsupported scenario version")));
+    // It said `line 1: a .scen file starts with `version 1``.
+    let e = parse_scen(bytes(b"")).map(|_| ()).map_err(message);
+    assert_eq!(e, Err("the file is empty".to_owned()));
     Ok(())
 }
 
@@ -166,6 +169,20 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
             "width: must be ≥ 1",
         ),
         (huge.into(), "movingai", JsValue::UNDEFINED, "too large"),
+        // An empty file dropped on the page said `image: not a PGM (P5 or
+        // P2) or PNG picture`, `truncated header` or `image: missing`.
+        (bytes(b""), "image", JsValue::UNDEFINED, "image: the file is empty"),
+        ("".into(), "movingai", JsValue::UNDEFINED, "map: the file is empty"),
+        (
+            ROOMS_YAML.into(),
+            "ros",
+            js_sys::Object::from_entries(&js_sys::Array::of1(&js_sys::Array::of2(
+                &"image".into(),
+                &bytes(b""),
+            )))?
+            .into(),
+            "image: the file is empty",
+        ),
         (
             ROOMS_YAML.into(),
             "ros",
@@ -346,7 +363,7 @@ fn proxies_and_detached_buffers_are_refused_naming_the_field() -> TestResult {
             )?,
             "image",
             JsValue::UNDEFINED,
-            "image: not a PGM",
+            "image: the file is empty",
         ),
     ];
     for (data, kind, options, expected) in cases {

@@ -14,7 +14,10 @@ pub mod svg;
 /// `path` (`.NAME.munav-PID.tmp`), which is renamed over `path` once
 /// `write` succeeds, so a write that fails (a full disk, a file-size limit)
 /// leaves the file that was there as it was, and no partial one. Through a
-/// symbolic link, the file it names is replaced. For regular files: the
+/// symbolic link, the file it names is written (created if the link
+/// dangles), as `>` in a shell writes it; the link stays. A file already
+/// there keeps its permissions, and a read-only one is refused
+/// (`PermissionDenied`) rather than replaced. For regular files: the
 /// caller writes a device or pipe directly. Used by `munav experiments`
 /// (RESULTS.md, figures) and `munav run --trace`.
 #[cfg(not(target_arch = "wasm32"))]
@@ -22,11 +25,23 @@ pub fn replace_file<T>(
     path: &std::path::Path,
     write: impl FnOnce(std::fs::File) -> std::io::Result<T>,
 ) -> std::io::Result<T> {
-    let target = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    let target = link_target(path)?;
+    let kept = match std::fs::metadata(&target) {
+        Ok(m) if m.permissions().readonly() => {
+            return Err(std::io::Error::from(std::io::ErrorKind::PermissionDenied));
+        }
+        Ok(m) => Some(m.permissions()),
+        Err(_) => None,
+    };
     let name = target.file_name().unwrap_or_default().to_string_lossy();
     let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
     let written = std::fs::File::create_new(&temp)
-        .and_then(write)
+        .and_then(|file| {
+            if let Some(permissions) = kept {
+                file.set_permissions(permissions)?;
+            }
+            write(file)
+        })
         .and_then(|value| {
             std::fs::rename(&temp, &target)?;
             Ok(value)
@@ -35,4 +50,24 @@ pub fn replace_file<T>(
         let _ = std::fs::remove_file(&temp);
     }
     written
+}
+
+/// The file that writing `path` writes: `path` itself, or, through
+/// symbolic links (up to 40, as Linux follows), the file the last one
+/// names, also when it does not exist yet (a dangling link was replaced
+/// by a regular file). A loop of links is refused.
+#[cfg(not(target_arch = "wasm32"))]
+fn link_target(path: &std::path::Path) -> std::io::Result<std::path::PathBuf> {
+    let mut at = path.to_path_buf();
+    for _ in 0..40 {
+        let Ok(next) = std::fs::read_link(&at) else {
+            // Not a link (or not there): its directory's links resolved.
+            return Ok(std::fs::canonicalize(&at).unwrap_or(at));
+        };
+        at = match at.parent() {
+            Some(dir) if next.is_relative() => dir.join(next),
+            _ => next,
+        };
+    }
+    Err(std::io::Error::other("too many levels of symbolic links"))
 }

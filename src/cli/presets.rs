@@ -95,8 +95,8 @@ pub(crate) fn decimal_is_whole(text: &str) -> Option<bool> {
 /// range (`distance=1e-400`, read as 0, was `0 is out of range`), not whole
 /// for a whole-number parameter (`seed=1e-400` was taken as seed 0), a
 /// whole number past 2^53 that the f64 rounds (`seed=9007199254740993`).
-/// Unknown keys and values that are not finite numbers are left to the
-/// generator.
+/// Unknown keys and values that are not decimals (`inf`, `nan`) are left
+/// to the generator.
 fn check_text(name: &str, set: &Setting) -> Result<(), Refused> {
     use munav::error::Number;
     let spec = generators::presets()
@@ -109,10 +109,9 @@ fn check_text(name: &str, set: &Setting) -> Result<(), Refused> {
     let Some(whole) = decimal_is_whole(&set.text) else {
         return Ok(());
     };
+    // A decimal past f64's range (`n=1e309`, read as ∞) is out of the
+    // parameter's range like any other: it said `must be a finite number`.
     let (key, text, value) = (&set.key, &set.text, set.value);
-    if !value.is_finite() {
-        return Ok(());
-    }
     if value < spec.min || value > spec.max || (whole && inexact_whole(text, value)) {
         // A whole number the f64 rounds is outside every range today
         // (all are within 2^53); the message then says so as a range.

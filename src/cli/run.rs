@@ -145,11 +145,16 @@ pub fn run(args: RunArgs) -> Result<(), Refused> {
                 sim.run(PROGRESS_STEPS);
                 bar.set_position(sim.outcome().steps);
             }
-            Ok(sim.outcome())
+            Ok(Some(sim.outcome()))
         }
     };
     bar.finish_and_clear();
-    let outcome = outcome?;
+    let Some(outcome) = outcome? else {
+        // The trace's reader closed its pipe (`--trace /dev/stdout | head`):
+        // the run ends there, quietly, as a closed standard output ends
+        // `emit`'s lines. No outcome: the run was cut short.
+        return Ok(());
+    };
     let shortest = munav::analysis::shortest::for_scenario(&scenario).map(|p| p.length);
     if args.json {
         let mut value = serde_json::to_value(outcome)?;
@@ -224,14 +229,16 @@ fn stdin_is(_: &Path) -> bool {
 /// A trace to a regular file (new or existing) goes to a temporary file
 /// beside it, renamed over it once every row is written: a run that fails
 /// (a full disk) leaves the file already there as it was, and no partial
-/// trace. A device or pipe (`/dev/stdout`) is written directly.
+/// trace. A device or pipe (`/dev/stdout`) is written directly; `None`
+/// when its reader closed it, which ends the run (it said `--trace
+/// "/dev/stdout": Broken pipe`, exit 2).
 fn run_traced(
     sim: &mut Simulation,
     max_steps: u64,
     dt: f64,
     path: &Path,
     bar: &indicatif::ProgressBar,
-) -> Result<Outcome, Refused> {
+) -> Result<Option<Outcome>, Refused> {
     let at = |e: std::io::Error| {
         Refused(format!(
             "--trace {:?}: {}",
@@ -248,11 +255,15 @@ fn run_traced(
                 .write(true)
                 .open(path)
                 .map_err(at)?;
-            return write_trace(sim, max_steps, dt, file, bar).map_err(at);
+            return match write_trace(sim, max_steps, dt, file, bar) {
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(None),
+                other => other.map(Some).map_err(at),
+            };
         }
         _ => {}
     }
     munav::analysis::replace_file(path, |file| write_trace(sim, max_steps, dt, file, bar))
+        .map(Some)
         .map_err(at)
 }
 

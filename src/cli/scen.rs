@@ -60,9 +60,15 @@ fn parse_buckets(text: &str) -> Result<Buckets, String> {
     text.split(',')
         .map(|part| {
             let num = |v: &str| {
-                v.trim()
-                    .parse::<u32>()
-                    .map_err(|_| format!("{v:?} is not a bucket number (a whole number ≥ 0)"))
+                let digits = v.trim();
+                digits.parse::<u32>().map_err(|_| {
+                    if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+                        // A whole number ≥ 0 all the same: it said it was not one.
+                        format!("{v:?} is past the largest bucket number, {}", u32::MAX)
+                    } else {
+                        format!("{v:?} is not a bucket number (a whole number ≥ 0)")
+                    }
+                })
             };
             match part.split_once('-') {
                 Some((a, b)) => {
@@ -254,7 +260,8 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         args.map.display(),
         map.width(),
         map.height(),
-        map.resolution
+        // Shortest digits: `{}` wrote 1e-300 as 301 decimals.
+        munav::error::Number(map.resolution)
     ))?;
     emit("algorithm   bucket  problems  success  path/optimal median  p95")?;
     let fmt = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{v:.3}"));

@@ -515,7 +515,7 @@ pub fn size_field(kind: Kind, options: &Options) -> &'static str {
 /// the file, [`ros::image_name`] reads it).
 ///
 /// # Errors
-/// Bad options, a malformed file, a map over the size limit, or a missing
+/// Bad options, an empty or malformed file, a map over the size limit, or a missing
 /// image for a ROS map; one line naming the part at fault.
 pub fn import(
     kind: Kind,
@@ -524,8 +524,17 @@ pub fn import(
     options: &Options,
 ) -> Result<GridMap, ImportError> {
     options.check()?;
-    for (what, b) in [("map", Some(bytes)), ("image", image)] {
-        if let Some(b) = b.filter(|b| b.len() > MAX_FILE_BYTES) {
+    // A picture's bytes are its image, as the decoder's messages say.
+    let data = if kind == Kind::Image { "image" } else { "map" };
+    for (what, b) in [(data, Some(bytes)), ("image", image)] {
+        let Some(b) = b else { continue };
+        if b.is_empty() {
+            // A file emptied by mistake, or an empty drop on the page, said
+            // `not a PGM (P5 or P2) or PNG picture`, `truncated header` or
+            // (a ROS YAML) `image: missing`.
+            return Err(ImportError(format!("{what}: the file is empty")));
+        }
+        if b.len() > MAX_FILE_BYTES {
             return Err(ImportError(format!(
                 "{what}: the file is {} bytes, more than the limit of {MAX_FILE_BYTES} (256 MiB)",
                 b.len()

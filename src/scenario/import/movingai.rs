@@ -170,10 +170,14 @@ pub const MAX_SCEN_PROBLEMS: usize = 1_000_000;
 /// Reads a `.scen` file.
 ///
 /// # Errors
-/// A missing `version` line, a line without nine fields, a field that is
+/// An empty text, a missing `version` line, a line without nine fields, a field that is
 /// not a number, more than [`MAX_SCEN_PROBLEMS`] problems; the message
 /// gives the line number and the field.
 pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
+    if text.is_empty() {
+        // It said `line 1: a .scen file starts with `version 1``.
+        return Err(ImportError::new("the file is empty"));
+    }
     let mut lines = crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
@@ -423,7 +427,8 @@ mod tests {
     #[test]
     fn bad_scen_files_are_refused_with_the_line() {
         let cases = [
-            ("", "starts with `version 1`"),
+            ("", "the file is empty"),
+            ("\n", "starts with `version 1`"),
             ("version 2\n", "unsupported scenario version"),
             (
                 "version 1\n0\ta.map\t4\t3\t1\t1\t2\n",
