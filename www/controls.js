@@ -476,7 +476,7 @@ const RUN_KEYS = [
   ['. or →', 'single step (→ nudges instead while obstacles are selected)'],
   ['0 or Home', 'reset the run'],
   ['+ / −', 'faster / slower'],
-  ['1 2 3 4 5', 'µNav, Bug2 left, Bug2 right, APF, µNav as published'],
+  ['1 … 9', 'µNav, Bug2 left, Bug2 right, APF, µNav as published, Bug1, DistBug, TangentBug, wall follower left (the wall follower right: the algorithm menu)'],
   ['M', 'compare mode on / off'],
 ];
 const EDIT_KEYS = [
@@ -612,8 +612,8 @@ function onKey(app, e) {
     case '7':
     case '8':
     case '9':
-    case '0':
-      state.algorithm = ALGORITHMS[(Number(key) + 9) % 10];
+      // ('0' resets, above: the tenth algorithm is chosen in the menu.)
+      state.algorithm = ALGORITHMS[Number(key) - 1];
       state.compare = false;
       syncAlgorithm(app);
       rebuildSafely(app);

@@ -128,6 +128,8 @@ export class Plots {
     this.key = key;
     for (const c of this.charts) c.destroy();
     this.charts = [];
+    // (A pointer over a chart removed here gets no pointerleave.)
+    this.pointerIn = false;
     this.container.replaceChildren();
     this.groups = [];
     // The key of the shaded band and of the event markers.

@@ -268,6 +268,12 @@ test('keyboard shortcuts and the help overlay', async () => {
   await page.click('[data-testid="reset"]');
   await page.keyboard.press('2');
   assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'bug2-left');
+  // Each key 1 … 9 that the help lists chooses its algorithm.
+  await page.keyboard.press('9');
+  assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'wall-left');
+  assert.match(await page.textContent('[data-testid="help-overlay"]'), /1 … 9.*TangentBug, wall follower left/);
+  await page.keyboard.press('1');
+  assert.equal(await page.inputValue('[data-testid="algorithm"]'), 'munav');
   assert.deepEqual(errors, []);
   await context.close();
 });
