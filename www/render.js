@@ -79,6 +79,8 @@ const CONTOUR_PERIOD_MS = 100;
  * (2-core machine: maze 40 × 40, 15 lines a second).
  */
 const CONTOUR_WORKER_REST = 2;
+/** The band (CSS px) of the bottom edge's tick labels and scale bar (`drawScale`), kept clear by `fit`. */
+const SCALE_BAND_PX = 20;
 /** How many still lines (see `Renderer.contourStill`) are kept. */
 const CONTOUR_STILL = 4;
 /** Longest time (ms) the hit / leave markers of a growing run are not rescanned. */
@@ -375,15 +377,22 @@ export class Renderer {
     cw.worker.postMessage({ ...job, trace, field }, field ? [field.values.buffer] : []);
   }
 
-  /** Centres and scales the view on a world box {min, max} (m). */
+  /**
+   * Centres and scales the view on a world box {min, max} (m): 4 % of the
+   * canvas free on each side, and at the top and bottom at least the band
+   * of the bottom edge's ticks, labels and scale bar (`drawScale`), so that
+   * in a short canvas (a `<munav-sim height="200">`) the world's bottom
+   * edge does not run through them.
+   */
   fit(box) {
     this.resize();
     const w = box.max[0] - box.min[0];
     const h = box.max[1] - box.min[1];
-    const pad = 0.92;
+    const padX = 0.04 * this.width;
+    const padY = Math.min(Math.max(0.04 * this.height, SCALE_BAND_PX), 0.25 * this.height);
     this.view.cx = (box.min[0] + box.max[0]) / 2;
     this.view.cy = (box.min[1] + box.max[1]) / 2;
-    this.view.scale = Math.max(1e-3, pad * Math.min(this.width / Math.max(w, 1e-6), this.height / Math.max(h, 1e-6)));
+    this.view.scale = Math.max(1e-3, Math.min((this.width - 2 * padX) / Math.max(w, 1e-6), (this.height - 2 * padY) / Math.max(h, 1e-6)));
     /** The scale the last fit chose (`zoomAt` zooms out to a quarter of it). */
     this.fitScale = this.view.scale;
     this.viewChanged();
