@@ -215,6 +215,8 @@ export class MunavSim extends HTMLElement {
     this.runner?.freeRuns();
     this.runner?.host?.terminate();
     this.runner = null;
+    // (A connected element makes a renderer of its own again.)
+    this.renderer?.contourWorker?.worker.terminate();
     this.resizeObserver?.disconnect();
     this.visibility?.disconnect();
   }
@@ -229,6 +231,8 @@ export class MunavSim extends HTMLElement {
     else if (name === 'overlays') {
       this.dirty = true;
       this.applyLegend();
+      // The heat map switched on after the world loaded: sampled now (a load without it sampled none).
+      if (this.overlays().heat && this.runner?.runs.length && !this.failed && !this.heatToken) this.sampleHeat(this.loadToken);
     }
     else if (['plots', 'readout', 'legend', 'explain', 'height'].includes(name)) this.applyDisplay();
     else this.load();
@@ -346,6 +350,7 @@ export class MunavSim extends HTMLElement {
       this.applyLegend();
       this.fitWorld();
       this.renderer.worldChanged();
+      this.heatToken = null;
       if (this.overlays().heat) this.sampleHeat(token);
       else this.renderer.setField(null);
       this.stopLoop ??= startLoop((dt) => this.frame(dt));
@@ -365,6 +370,9 @@ export class MunavSim extends HTMLElement {
    * by the worker, drawn when it comes.
    */
   sampleHeat(token) {
+    // (Sampled once per world: `heatToken` names the load it was sampled for.)
+    this.heatToken = token;
+    this.startContourWorker();
     const box = sceneBox(this.scenario);
     const sim = this.runner.runs[0].sim;
     if (!sim.detached) {
@@ -382,6 +390,27 @@ export class MunavSim extends HTMLElement {
         // No heat map (the world was refused, or the worker failed: that shows itself).
       },
     );
+  }
+
+  /**
+   * The U = UL line is stroked in a worker of its own, as on the demo page
+   * (render.js `useContourWorker`): a playing maze's line is ~10 k dashed
+   * segments, a large map's is traced there too. Started with the first
+   * heat map; none where there are no module workers or OffscreenCanvas
+   * (the line is then stroked here).
+   */
+  startContourWorker() {
+    if (this.renderer.contourWorker || this.renderer.contourWorkerTried) return;
+    this.renderer.contourWorkerTried = true;
+    if (typeof Worker !== 'function' || typeof OffscreenCanvas !== 'function') return;
+    try {
+      const worker = new Worker(new URL('./contour-worker.js', import.meta.url), { type: 'module' });
+      this.renderer.useContourWorker(worker, () => {
+        this.dirty = true;
+      });
+    } catch {
+      // No module workers here: the line is stroked on this thread.
+    }
   }
 
   /** The element cannot show its world (`err`): the message on the canvas and in the status line. */
@@ -492,6 +521,9 @@ export class MunavSim extends HTMLElement {
       dynamic: dyn.draw,
       goalNow: dyn.goalNow,
       trailJump: 3 * (this.scenario.robot?.speed ?? 0.5) * (this.scenario.dt ?? 0.05),
+      // A playing run's U = UL line at most every CONTOUR_PERIOD_MS, through the contour worker; a large map's always there.
+      running: r.phase === Phase.RUNNING,
+      largeWorld: r.detached,
     });
     this.dirty = false;
   }

@@ -551,6 +551,33 @@ test('the element\'s legend names what is drawn: the overlays shown, and the M-l
   await context.close();
 });
 
+test('overlays="heat" set on a loaded element samples its heat map; a playing run\'s U = UL line comes from the element\'s contour worker', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'heated';
+    el.setAttribute('preset', 'maze');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('heated').dataset.phase === 'ready');
+  assert.equal(await page.evaluate(() => document.getElementById('heated').renderer.field), null, 'no heat map asked for');
+  // The heat overlay alone switched on (no other attribute reloads the world): sampled, its line drawn.
+  await page.evaluate(() => document.getElementById('heated').setAttribute('overlays', 'trail,heat'));
+  await page.waitForFunction(() => {
+    const r = document.getElementById('heated').renderer;
+    return r.field != null && r.contourDrawn != null && r.contourDrawn === r.contourCache;
+  }, null, { timeout: 30000 });
+  // Played: the moving level's line is stroked in the worker (the element's thread traces, the worker strokes).
+  await page.evaluate(() => {
+    const el = document.getElementById('heated');
+    el.setAttribute('speed', '40');
+    el.shadowRoot.querySelector('.play').click();
+  });
+  await page.waitForFunction(() => document.getElementById('heated').renderer.contourFrom === 'worker', null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 /** A scenario of a `size` × `size` grid of 0.1 m cells: its border and a wall with a door across the middle. */
 function gridWorld(size) {
   const bytes = new Uint8Array(Math.ceil((size * size) / 8));
@@ -591,6 +618,12 @@ test('<munav-sim src> of a 600 × 600 grid world: built in its worker, not on th
     return { detached: el.runner.detached, remote: el.runner.remote, field: el.renderer.field?.cols ?? null };
   });
   assert.deepEqual(big, { detached: true, remote: true, field: 120 });
+  // Its U = UL line traced and stroked in the element's contour worker: no segments on the page.
+  await page.waitForFunction(() => {
+    const r = document.getElementById('big').renderer;
+    return r.contourDrawn != null && r.contourDrawn === r.contourCache && r.contourFrom === 'worker';
+  }, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => document.getElementById('big').renderer.contourCache.segments), null);
   await page.waitForFunction(() => document.getElementById('bad').dataset.status === 'error', null, { timeout: 60000 });
   assert.match(await page.locator('#bad [data-testid="error"]').textContent(), /cannot start: goal: goal is in occupied cell/);
   await shot(page, 'embed-big-src');
