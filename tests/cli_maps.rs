@@ -183,7 +183,7 @@ fn import_prints_a_valid_scenario_from_every_format() {
             "--goal",
             "42,30",
         ]),
-        "start: start position is in occupied cell (column 0, row 31)",
+        "start: cell (0, 0) is occupied (a wall of the map; row 0 at the top)",
     );
     assert_refused(
         &munav(&[
@@ -636,6 +636,49 @@ fn a_failed_trace_loses_no_file() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A start or goal on a wall is named as given, (column, row from the
+/// top): the scenario's validation named the grid's cell with rows from
+/// the bottom (`--start 0,0` on the 32-row rooms map said `occupied cell
+/// (column 0, row 31)`), also for a `.scen` problem.
+#[test]
+fn a_start_on_a_wall_is_named_as_given() {
+    assert_refused(
+        &munav(&[
+            "import",
+            &map("rooms.map"),
+            "--start",
+            "0,0",
+            "--goal",
+            "20,9",
+        ]),
+        "munav: start: cell (0, 0) is occupied (a wall of the map; row 0 at the top)",
+    );
+    assert_refused(
+        &munav(&[
+            "import",
+            &map("rooms.png"),
+            "--start",
+            "20,9",
+            "--goal",
+            "43,1",
+        ]),
+        "munav: goal: cell (43, 1) is occupied",
+    );
+    let dir = scratch("wall-start");
+    let scen = dir.join("w.scen");
+    std::fs::write(&scen, "version 1\n1\trooms.map\t44\t32\t0\t2\t15\t9\t20\n").unwrap();
+    let s = scen.to_str().unwrap();
+    assert_refused(
+        &munav(&["import", &map("rooms.map"), "--scen", s, "--index", "0"]),
+        "munav: start: cell (0, 2) is occupied",
+    );
+    let o = munav(&["scen", &map("rooms.map"), s]);
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.ends_with("problem 0 (munav): start: cell (0, 2) is occupied (a wall of the map; row 0 at the top)\n"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A trace onto a symbolic link writes the file the link names, as `>`
 /// does, and the link stays: the temporary file was renamed over the link
 /// when it dangled (the link became a regular file). A file already there
@@ -786,7 +829,8 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
             let cli = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
             assert_eq!(page, cli, "{name} problem {index}");
             // The map's own budget depends on its size only.
-            let own = grid.scenario((0, 0), (0, 0)).unwrap().max_steps;
+            let (start, goal) = grid.roomy_pair().unwrap();
+            let own = grid.scenario(start, goal).unwrap().max_steps;
             if page.max_steps > own {
                 longer += 1;
             }

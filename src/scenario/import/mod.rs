@@ -218,8 +218,8 @@ impl GridMap {
     /// that a robot exploring a large map is not cut short.
     ///
     /// # Errors
-    /// A cell outside the map. The scenario is not validated (a start in
-    /// an occupied cell is reported by [`Scenario::validate`]).
+    /// A cell outside the map or occupied. The scenario is not validated
+    /// (a start too close to a wall is reported by [`Scenario::validate`]).
     pub fn scenario(
         &self,
         start: (usize, usize),
@@ -231,6 +231,14 @@ impl GridMap {
                     "{name}: cell ({c}, {r}) is outside the {} × {} map",
                     self.width(),
                     self.height()
+                )));
+            }
+            if self.blocked(c, r) {
+                // Named as given: the scenario's validation names the grid
+                // obstacle's cell, rows from the bottom (`--start 0,0` on
+                // a 32-row map said `occupied cell (column 0, row 31)`).
+                return Err(ImportError(format!(
+                    "{name}: cell ({c}, {r}) is occupied (a wall of the map; row 0 at the top)"
                 )));
             }
         }
@@ -605,7 +613,7 @@ impl GridMap {
     /// otherwise get a fraction of the rule. Not validated.
     ///
     /// # Errors
-    /// A cell outside the map.
+    /// A cell outside the map or occupied.
     pub fn problem_scenario(&self, e: &movingai::ScenEntry) -> Result<Scenario, ImportError> {
         let mut s = self.scenario(e.start, e.goal)?;
         let rule = budget_at_most(
