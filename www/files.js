@@ -37,7 +37,19 @@ export function currentDoc(app) {
 /** Saves the document to local storage a moment after the last change. */
 export function persistSoon(app) {
   clearTimeout(app.state.persistTimer);
-  app.state.persistTimer = setTimeout(() => saveLocal(currentDoc(app)), 200);
+  app.state.persistTimer = setTimeout(() => persistPending(app), 200);
+}
+
+/**
+ * Saves now what `persistSoon` was about to save, if anything: when the page
+ * goes (`pagehide`: a reload, a closed tab, a link followed within 200 ms
+ * of the last edit would otherwise lose that edit).
+ */
+export function persistPending(app) {
+  if (!app.state.persistTimer) return;
+  clearTimeout(app.state.persistTimer);
+  app.state.persistTimer = 0;
+  saveLocal(currentDoc(app));
 }
 
 /** Takes the settings of a document that passed checks, ignoring unknown values. */
@@ -156,6 +168,7 @@ const SHARE_FIELD_MAX_CHARS = 64 * 1024;
 /** Connects Save, Load, Share, PNG, CSV, the file drop and the hash to the state. */
 export function wireFiles(app) {
   const { runner, state } = app;
+  window.addEventListener('pagehide', () => persistPending(app));
   $('save').addEventListener('click', () => {
     download('munav-scenario.json', new Blob([`${JSON.stringify(scenarioForSave(app), null, 2)}\n`], { type: 'application/json' }));
   });

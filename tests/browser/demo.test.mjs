@@ -91,10 +91,28 @@ test('a drawn obstacle blocks the straight path', async () => {
   assert.equal(await obstacles(page), before);
   await page.click('[data-testid="redo"]');
   assert.equal(await obstacles(page), before + 1);
-  await page.waitForTimeout(400);
   await page.reload();
   await demoReady(page);
   assert.equal(await obstacles(page), before + 1, 'the edited world survives a reload');
+  // So does an edit made just before one: the save due 200 ms after it is made when the page goes
+  // (pagehide). The eraser takes the rectangle (between start and goal), which is saved; then Undo
+  // brings it back and, in the same task (before any timer can fire), the page hears that it goes.
+  await page.keyboard.press('e');
+  const s2 = await canvasPoint(page, 'start-px');
+  const g2 = await canvasPoint(page, 'goal-px');
+  const [ex, ey] = await toPage(page, [(s2[0] + g2[0]) / 2, (s2[1] + g2[1]) / 2]);
+  await page.mouse.click(ex, ey);
+  assert.equal(await obstacles(page), before, 'the eraser took the rectangle');
+  await page.waitForFunction((n) => JSON.parse(localStorage.getItem('munav-demo/v1') ?? 'null')?.scenario.obstacles.length === n, before);
+  const saved = await page.evaluate(() => {
+    document.querySelector('[data-testid="undo"]').click();
+    window.dispatchEvent(new PageTransitionEvent('pagehide', { persisted: false }));
+    return JSON.parse(localStorage.getItem('munav-demo/v1')).scenario.obstacles.length;
+  });
+  assert.equal(saved, before + 1, 'the last edit is saved when the page goes');
+  await page.reload();
+  await demoReady(page);
+  assert.equal(await obstacles(page), before + 1, 'the edit made just before the reload survives it');
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -322,10 +340,9 @@ test('screen readers hear the phase changes, not every step: the live status cha
     }
   });
   await page.click('[data-testid="run"]');
-  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 0);
-  await page.waitForTimeout(2000);
+  // A hundred steps and more played (however long the machine takes for them), then the live regions' changes.
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 100, null, { timeout: 30000 });
   const statusChanges = await page.evaluate(() => window.liveChanges.filter((c) => c.startsWith('status')));
-  assert.ok(Number(await page.getAttribute(status, 'data-steps')) > 100, 'the run plays');
   assert.match(await page.textContent(status), /running — µNav: step \d+/, 'the status line shows the steps');
   assert.deepEqual(statusChanges, ['status-live: running — µNav'], 'the live status said "running" once');
   await page.click('[data-testid="pause"]');
