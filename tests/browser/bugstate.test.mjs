@@ -6,7 +6,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot } from './harness.mjs';
+import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot, workerDrained, frames } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -93,7 +93,7 @@ test('Bug1 mid-run: its hit point H and closest point Q are drawn', async () => 
 });
 
 test('TangentBug mid-run: the ends of the visible boundary it sees are drawn as crosses in its colour', async () => {
-  const { page, context, errors } = await openPage(env);
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
   await choosePreset(page, 'blocks');
   await page.click('[data-testid="algorithm"]');
@@ -103,9 +103,15 @@ test('TangentBug mid-run: the ends of the visible boundary it sees are drawn as 
   await page.click('[data-testid="run"]');
   await page.waitForFunction((w) => /tangent-bug:[^;]*discontinuities/.test(document.querySelector(w).dataset.bugState ?? ''), world, { timeout: 30000 });
   await page.click('[data-testid="pause"]');
-  // One more step, so the frame drawn is the paused one.
+  // One more step, so the frame drawn is the paused one: once the worker's updates are in (the pause's,
+  // then the step's) and a frame has drawn the step, what is read below is one frame's.
+  await workerDrained(page);
+  const steps = () => page.evaluate(() => Number(document.querySelector('[data-testid="status"]').dataset.steps));
+  const paused = await steps();
   await page.click('[data-testid="step"]');
-  await page.waitForTimeout(200);
+  await page.waitForFunction((n) => Number(document.querySelector('[data-testid="status"]').dataset.steps) === n + 1, paused);
+  await workerDrained(page);
+  await frames(page);
   assert.match(await page.$eval(world, (c) => c.dataset.bugState), /tangent-bug:[^;]*discontinuities/);
   await shot(page, 'bugstate-tangent-discontinuities');
   const at = JSON.parse(await page.$eval(world, (c) => c.dataset.discontinuities));

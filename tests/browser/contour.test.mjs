@@ -6,7 +6,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, demoReady, choosePreset, shot } from './harness.mjs';
+import { setup, openPage, demoReady, choosePreset, shot, workerDrained } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -57,6 +57,8 @@ test('a playing run\'s U = UL line comes from the contour worker, with the page\
   const phase = await page.getAttribute('[data-testid="status"]', 'data-phase');
   if (phase === 'running') await page.click('[data-testid="run"]');
   await page.waitForSelector('[data-testid="status"]:is([data-phase="paused"], [data-phase="finished"])');
+  // (The worker's last update, which may move the level, in first.)
+  await workerDrained(page);
   // Paused (or ended): the newest level is shown (from the worker if it had come back, else stroked here at once).
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   const paused = await shownContour(page);

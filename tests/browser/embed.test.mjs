@@ -2,7 +2,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, shot } from './harness.mjs';
+import { setup, openPage, shot, workerDrained } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -12,19 +12,10 @@ after(async () => {
   await env?.close();
 });
 
-/** The steps of element `id` once two readings 100 ms apart agree (a worker's last update has come in). */
-function settledSteps(page, id) {
-  return page.evaluate(async (elId) => {
-    const el = document.getElementById(elId);
-    let last = -1;
-    for (let k = 0; k < 100; k++) {
-      const steps = el.outcome?.steps ?? 0;
-      if (steps === last) return steps;
-      last = steps;
-      await new Promise((r) => setTimeout(r, 100));
-    }
-    throw new Error(`${elId} kept stepping`);
-  }, id);
+/** The steps of element `id` once its worker has taken the pause (or hold) and the page every update it made (harness `workerDrained`). */
+async function settledSteps(page, id) {
+  await workerDrained(page, id);
+  return page.evaluate((elId) => document.getElementById(elId).outcome.steps, id);
 }
 
 test('the embed page runs two independent elements to an outcome', async () => {
@@ -195,15 +186,16 @@ test('an element steps in a worker, or on the page\'s thread with worker="off", 
     window.scrollTo(0, 0);
   });
   await page.waitForFunction(() => document.getElementById('below').dataset.phase === 'running', null, { timeout: 30000 });
-  await page.waitForTimeout(500);
   assert.equal(await page.evaluate(() => document.getElementById('below').runner.remote), true);
-  // (It may take a few steps before its first visibility report.)
+  // (It may take a few steps before its first visibility report, which holds its runs.)
+  await page.waitForFunction(() => document.getElementById('below').runner.held, null, { timeout: 30000 });
   const early = await settledSteps(page, 'below');
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), early, 'out of view: it holds still');
   await page.locator('#below').scrollIntoViewIfNeeded();
   await page.waitForFunction((n) => document.getElementById('below').outcome.steps > n, early, { timeout: 30000 });
   await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForFunction(() => document.getElementById('below').runner.held, null, { timeout: 30000 });
   const held = await settledSteps(page, 'below');
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), held, 'scrolled away: it holds still');
@@ -226,7 +218,8 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
     document.body.prepend(box);
     const els = [...box.querySelectorAll('munav-sim')];
     const settled = () => els.every((el) => el.dataset.phase || el.dataset.status === 'error');
-    for (let k = 0; k < 200 && !settled(); k++) await new Promise((r) => setTimeout(r, 50));
+    // Polled until all have settled (60 s at most: a loaded machine may take many seconds for them all).
+    for (const t0 = performance.now(); !settled() && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
     return els.map((el) => `${el.outerHTML.slice(0, 90)} → ${el.dataset.status ?? 'none'}`);
   }, tags);
   const bad = statuses.filter((s) => /→ (error|none)$/.test(s));
@@ -252,7 +245,13 @@ test('a playing element refits its world when the page narrows (a phone turned, 
   for (const size of [{ width: 390, height: 844 }, { width: 1000, height: 800 }]) {
     await page.setViewportSize(size);
     await page.waitForFunction((w) => document.getElementById('sim-a').renderer.width !== w, before);
-    await page.waitForTimeout(300);
+    // A playing run's frame may measure the new size before the resize observer refits the world to it:
+    // wait for the fit of the size measured (then a frame draws it).
+    await page.waitForFunction(() => {
+      const el = document.getElementById('sim-a');
+      return el.fittedSize === `${el.renderer.width}x${el.renderer.height}`;
+    }, null, { timeout: 10000 }).catch(() => {});
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.equal(await a.getAttribute('data-phase'), 'running', 'still playing');
     const e = await extent();
     assert.ok(e.left >= -0.01 && e.right <= 1.01 && e.top >= -0.01 && e.bottom <= 1.01, `the whole world shows at ${size.width} px: ${JSON.stringify(e)}`);
@@ -275,8 +274,8 @@ test('an element\'s live status speaks at phase changes only, not at every step 
     const live = [...el.shadowRoot.querySelectorAll('[aria-live], [role="status"]')].filter((x) => !x.closest('[hidden], .bar'));
     for (const x of live) new MutationObserver(() => seen.push(x.textContent)).observe(x, { childList: true, characterData: true, subtree: true });
     document.body.prepend(box);
-    for (let k = 0; k < 200 && el.dataset.phase !== 'running'; k++) await new Promise((r) => setTimeout(r, 50));
-    await new Promise((r) => setTimeout(r, 2000));
+    // Until a hundred steps and more have played, however long the machine takes for them (30 s at most).
+    for (let k = 0; k < 600 && !(el.outcome?.steps > 100); k++) await new Promise((r) => setTimeout(r, 50));
     return { seen, steps: el.outcome.steps, regions: live.length };
   });
   assert.ok(changes.regions >= 1, 'a live region outside the hidden controls');
@@ -319,7 +318,7 @@ test('height is the canvas\'s height, and the element ends where its parts end (
       + '<munav-sim id="barred" preset="blocks" height="120"></munav-sim>';
     document.body.prepend(box);
     const els = [...box.querySelectorAll('munav-sim')];
-    for (let k = 0; k < 200 && !els.every((e) => e.dataset.phase === 'ready'); k++) await new Promise((r) => setTimeout(r, 50));
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
     return els.map((e) => {
       const h = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect().height;
       return { id: e.id, host: e.getBoundingClientRect().height, canvas: h('canvas.world'), parts: h('.box') };
@@ -341,9 +340,10 @@ test('the element\'s plots keep their titles and values out of the plotted area 
     box.innerHTML = '<munav-sim id="bugplots" preset="spirals" algorithm="bug2-left" autoplay speed="max" controls="none" plots height="200"></munav-sim>';
     document.body.prepend(box);
     const el = box.firstChild;
-    for (let k = 0; k < 400 && el.dataset.phase !== 'finished'; k++) await new Promise((r) => setTimeout(r, 50));
-    await new Promise((r) => setTimeout(r, 600));
     const cv = el.shadowRoot.querySelector('[data-testid="plots"]');
+    // Finished, and its plots drawn (60 s at most), then a frame more.
+    for (const t0 = performance.now(); !(el.dataset.phase === 'finished' && cv.dataset.strips) && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const dpr = devicePixelRatio || 1;
     // The plotted area begins at the label column's right edge (78 px before the column was measured).
     const left = Number(cv.dataset.plotLeft ?? 78);

@@ -75,9 +75,9 @@ export async function openPage(env, path = 'index.html', viewport = { width: 128
   return { page, context, errors };
 }
 
-/** Waits until the demo page has loaded the module and its first world. */
+/** Waits until the demo page has loaded the module and its first world (at most a minute: a loaded machine compiles the module slowly). */
 export async function demoReady(page) {
-  await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 60000 });
 }
 
 export function shot(page, name) {
@@ -119,4 +119,71 @@ export async function runToEnd(page, timeout = 90000) {
     steps: Number(el.dataset.steps),
     pathLength: Number(el.dataset.pathLength),
   }));
+}
+
+/**
+ * Waits until the simulation worker of the page (remotesim.js `SimWorker`:
+ * the demo's, `window.munavBench.runner.host`, or that of the <munav-sim>
+ * element with id `elementId`) has taken every message the page posted so
+ * far (a pause, a hold, a step) and the page has taken every update the
+ * worker posts for them: then a paused or held run's steps are final. (An
+ * update posted before the pause may come in after it, and one the pause
+ * makes waits for the page's ack of the last, at the next frame: two
+ * readings a moment apart can agree while it is still to come.)
+ *
+ * The worker takes messages in order and posts in order: the answer to a
+ * heat-map request posted now (any answer: a refusal will do) comes after
+ * everything it posted before it took the request. Once that answer is in
+ * and the page's ack of the last update has gone, the answer to a second
+ * request comes after the update the ack released, if any. (The demo page
+ * needs `?bench` for this.)
+ */
+export async function workerDrained(page, elementId = null) {
+  await page.evaluate(async (id) => {
+    const runner = id ? document.getElementById(id).runner : window.munavBench.runner;
+    // Runs stepped on the page's thread (no worker, `?worker=0`, a world that moves) have nothing in flight.
+    if (!runner.remote) return;
+    const { host } = runner;
+    const answer = () => host.requestField({ min: [0, 0], max: [1, 1] }, 1, 1).catch(() => {});
+    await answer();
+    while (host.ackQueued) await new Promise((r) => requestAnimationFrame(r));
+    await answer();
+  }, elementId);
+}
+
+/** Waits for `n` animation frames of the page (a state set now is drawn by the second). */
+export function frames(page, n = 2) {
+  return page.evaluate((k) => new Promise((done) => {
+    const next = (left) => (left ? requestAnimationFrame(() => next(left - 1)) : done());
+    next(k);
+  }), n);
+}
+
+/** Signed distance (m) from point `p` to the box [x0, y0, x1, y1]: negative inside. */
+function boxDistance([x, y], [x0, y0, x1, y1]) {
+  const dx = Math.max(x0 - x, x - x1);
+  const dy = Math.max(y0 - y, y - y1);
+  return dx > 0 || dy > 0 ? Math.hypot(Math.max(dx, 0), Math.max(dy, 0)) : Math.max(dx, dy);
+}
+
+/**
+ * The first of `ways` (unit vectors) along which the robot at `from` can be
+ * pushed `length` m without meeting `boxes` ([x0, y0, x1, y1], with room for
+ * the robot's radius) or leaving `arena` (the same form): every point of the
+ * push (every 5 cm) keeps `margin` from each, or, where the robot is nearer
+ * than that now (where it is depends on the machine's load: it may be
+ * following a block's side, or beside a moving obstacle), comes no nearer to
+ * it than the robot is. Undefined when there is none.
+ */
+export function clearWay(from, ways, length, { boxes, arena = null, margin }) {
+  const inside = (p) => (arena ? -boxDistance(p, arena) : Infinity);
+  return ways.find(([dx, dy]) => {
+    for (let k = 1; k <= Math.ceil(length / 0.05); k++) {
+      const s = Math.min(k * 0.05, length);
+      const p = [from[0] + s * dx, from[1] + s * dy];
+      if (inside(p) < Math.min(margin, inside(from))) return false;
+      if (boxes.some((box) => boxDistance(p, box) < Math.min(margin, boxDistance(from, box)))) return false;
+    }
+    return true;
+  });
 }

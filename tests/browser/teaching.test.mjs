@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot } from './harness.mjs';
+import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot, workerDrained, frames } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -307,16 +307,20 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
 });
 
 test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
-  const { page, context, errors } = await openPage(env);
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
   await page.click('[data-testid="run"]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
   await page.click('[data-testid="pause"]');
   await page.waitForSelector(`${status}[data-phase="paused"]`);
+  // The worker's update made before the pause may still come in: the step count read below is the last.
+  await workerDrained(page);
   const tl = page.locator('[data-testid="timeline"]');
   const box = await tl.boundingBox();
   await page.mouse.click(box.x + 8 + 0.3 * (box.width - 16), box.y + box.height / 2);
   await page.waitForFunction(() => /replay/.test(document.querySelector('[data-testid="timeline-label"]').textContent));
+  // (The label is written at once; the robot at the sample is drawn, and published, by the next frame.)
+  await frames(page);
   const replayed = await page.getAttribute(world, 'data-robot');
   const steps = Number(await page.getAttribute(status, 'data-steps'));
   await page.click('[data-testid="step"]');

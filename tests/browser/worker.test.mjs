@@ -7,7 +7,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, canvasPoint, toPage } from './harness.mjs';
+import { setup, openPage, demoReady, shot, choosePreset, fullSpeed, runToEnd, canvasPoint, toPage, workerDrained, frames, clearWay } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -89,8 +89,9 @@ test('pause, step, reset and an edit with the worker', async () => {
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 20);
   await page.click('[data-testid="pause"]');
   await page.waitForSelector(`${status}[data-phase="paused"]`);
-  // The worker's last update arrives after the pause: then the count holds still.
-  await page.waitForTimeout(300);
+  // The worker's last update arrives after the pause: once it is in (and shown), the count holds still.
+  await workerDrained(page);
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) === window.munavBench.runner.runs[0].sim.outcome().steps);
   const paused = Number(await page.getAttribute(status, 'data-steps'));
   await page.waitForTimeout(300);
   assert.equal(Number(await page.getAttribute(status, 'data-steps')), paused, 'paused: no more steps');
@@ -185,8 +186,10 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
   // robot is by now (it depends on the machine's load) puts a block in that way, the first of eight
   // ways whose half metre is clear of every block (the dragged one where it was and where it is) and
   // of the arena, with room: a push into a block stops there, which is right but not this test.
+  // The worker has taken the new pace (and the page the updates made before it), then a frame shows the robot.
   await page.locator('[data-testid="speed"]').fill('0');
-  await page.waitForTimeout(300);
+  await workerDrained(page);
+  await frames(page);
   const robot = await canvasPoint(page, 'robot');
   const start = await canvasPoint(page, 'start');
   const d = Math.hypot(start[0] - robot[0], start[1] - robot[1]);
@@ -197,18 +200,11 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
     if (now?.type === 'rect') rs.push([...now.min, ...now.max]);
     return { rects: rs, bounds: app.state.scenario.bounds };
   }, geo.i);
-  // (The robot's radius, 0.1 m, and a little: it may be following a block's side closer than 0.25 m.)
-  const margin = 0.14;
-  const clear = ([dx, dy]) => {
-    const [ex, ey] = [robot[0] + 0.5 * dx, robot[1] + 0.5 * dy];
-    const [x0, x1] = [Math.min(robot[0], ex) - margin, Math.max(robot[0], ex) + margin];
-    const [y0, y1] = [Math.min(robot[1], ey) - margin, Math.max(robot[1], ey) + margin];
-    if (bounds && (x0 < bounds.min[0] || y0 < bounds.min[1] || x1 > bounds.max[0] || y1 > bounds.max[1])) return false;
-    return rects.every(([a, b, c, e]) => x1 < a || x0 > c || y1 < b || y0 > e);
-  };
+  // (margin: the robot's radius, 0.1 m, and a little; a way away from a block the robot is following is clear of it.)
   const q = Math.SQRT1_2;
   const ways = [[(start[0] - robot[0]) / d, (start[1] - robot[1]) / d], [-1, 0], [1, 0], [0, -1], [0, 1], [q, -q], [-q, -q], [q, q], [-q, q]];
-  const way = ways.find(clear);
+  const arena = bounds ? [...bounds.min, ...bounds.max] : null;
+  const way = clearWay(robot, ways, 0.5, { boxes: rects, arena, margin: 0.14 });
   assert.ok(way, `a clear half metre around the robot at ${robot}`);
   const to = [robot[0] + 0.5 * way[0], robot[1] + 0.5 * way[1]];
   const [rx, ry] = await toPage(page, await page.evaluate((p) => window.munavBench.renderer.toScreen(p), robot));
@@ -451,6 +447,9 @@ test('a large saved world: its cells kept apart (an edit writes the small docume
   assert.equal(await page.isVisible('[data-testid="message"]'), false);
   // The saved world's goal moved into a wall (x = 80…83 m), a setting changed: the page does not check it
   // (it would drop it silently), the worker refuses it, and the showcase comes with the reason.
+  // First the page's own save after start-up (200 ms on, or when the page goes: files.js
+  // `persistPending`), which would otherwise write over the document edited here.
+  await page.waitForFunction(() => !window.munavBench.state.persistTimer);
   await page.evaluate(() => {
     const doc = JSON.parse(localStorage.getItem('munav-demo/v1'));
     doc.scenario.goal = [81.5, 30];
