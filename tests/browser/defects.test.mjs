@@ -6,7 +6,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, demoReady, canvasPoint, toPage, choosePreset, shot } from './harness.mjs';
+import { setup, openPage, demoReady, canvasPoint, toPage, choosePreset, shot, frames } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -155,7 +155,8 @@ test('a refusal does not move the layout, highlights the obstacle it names, and 
   assert.deepEqual(await canvasPoint(page, 'goal'), goal, 'goal kept');
   assert.equal((await page.locator(world).boundingBox()).y, canvasTop, 'the message did not push the canvas down');
   assert.equal(await page.getAttribute(world, 'data-highlight'), '1', 'the named obstacle is highlighted');
-  await page.waitForTimeout(50);
+  // Drawn by the next frame (at the frame after it, whatever the machine's load).
+  await frames(page);
   const pinkAfter = await countColour(page, [0xe0, 0x11, 0x5f]);
   assert.ok(pinkAfter > pinkBefore + 50, `highlight drawn (${pinkBefore} → ${pinkAfter} pixels)`);
   await shot(page, 'defect-refused-highlight');

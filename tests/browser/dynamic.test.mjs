@@ -7,7 +7,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, demoReady, shot, canvasPoint, choosePreset, fullSpeed, runToEnd } from './harness.mjs';
+import { setup, openPage, demoReady, shot, canvasPoint, choosePreset, fullSpeed, runToEnd, frames, clearWay } from './harness.mjs';
 import { SCENE } from './dynamic-scene.mjs';
 
 let env;
@@ -130,7 +130,8 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
   // and the moving disc and bar where they are now, with room (at 1 step/s they move a few cm a
   // second; a push into one stops there, which is right but not what this test checks).
   await page.locator('[data-testid="speed"]').fill('0');
-  await page.waitForTimeout(300);
+  // (Stepped on the page's thread: the next frame paces it, the one after shows the robot.)
+  await frames(page);
   const robot = await canvasPoint(page, 'robot');
   const startM = await canvasPoint(page, 'start');
   const startPx = await canvasPoint(page, 'start-px');
@@ -145,15 +146,9 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
     around(0, 0.6, 0.6), // the walking disc (radius 0.45)
     around(2, 0.65, 0.3), // the oscillating bar (1 × 0.3 m)
   ];
-  const margin = 0.25; // robot radius 0.1 + room
-  const clear = ([dx, dy]) => {
-    const [x0, x1] = [Math.min(robot[0], robot[0] + dx) - margin, Math.max(robot[0], robot[0] + dx) + margin];
-    const [y0, y1] = [Math.min(robot[1], robot[1] + dy) - margin, Math.max(robot[1], robot[1] + dy) + margin];
-    if (x0 < 0 || y0 < 0 || x1 > 12 || y1 > 6) return false;
-    return blocks.every(([a, b, c, d]) => x1 < a || x0 > c || y1 < b || y0 > d);
-  };
   const q = Math.SQRT1_2;
-  const dir = [[0, -1], [0, 1], [1, 0], [-1, 0], [q, -q], [-q, -q], [q, q], [-q, q]].find(clear);
+  // (margin: the robot's radius 0.1 m and room; a way away from a block the robot is beside now is clear of it.)
+  const dir = clearWay(robot, [[0, -1], [0, 1], [1, 0], [-1, 0], [q, -q], [-q, -q], [q, q], [-q, q]], 1, { boxes: blocks, arena: [0, 0, 12, 6], margin: 0.25 });
   assert.ok(dir, `a clear metre around the robot at ${robot}`);
   const at = toPage(robot);
   await page.keyboard.down('Shift');
@@ -238,9 +233,20 @@ test('replay shows the obstacles where they were at the scrubbed step, events in
     await page.mouse.up();
     from = f;
     await page.waitForFunction(() => /replay/.test(document.querySelector('[data-testid="timeline-label"]').textContent));
-    await page.waitForTimeout(100);
-    const t = Number(/t = ([\d.]+) s/.exec(await page.textContent('[data-testid="timeline-label"]'))[1]);
-    assert.equal(Number(await page.getAttribute(world, 'data-world-time')), t, 'the drawn world is at the shown time');
+    // The label is written at once, the world drawn at the next frame (on a loaded machine, maybe hundreds
+    // of ms later): wait for the frame that draws the world at the label's time (at most 10 s).
+    const shown = () => page.evaluate(() => ({
+      label: Number(/t = ([\d.]+) s/.exec(document.querySelector('[data-testid="timeline-label"]').textContent)?.[1]),
+      drawn: Number(document.querySelector('[data-testid="world"]').dataset.worldTime),
+    }));
+    await page
+      .waitForFunction(() => {
+        const label = Number(/t = ([\d.]+) s/.exec(document.querySelector('[data-testid="timeline-label"]').textContent)?.[1]);
+        return Number(document.querySelector('[data-testid="world"]').dataset.worldTime) === label;
+      }, null, { timeout: 10000 })
+      .catch(() => {});
+    const { label: t, drawn: drawnAt } = await shown();
+    assert.equal(drawnAt, t, 'the drawn world is at the shown time');
     const drawn = dynamicPositions(await page.getAttribute(world, 'data-dynamic'));
     const want = toPage([6, walkerY(t)]);
     const got = drawn.get(0);

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { setup, openPage, demoReady, shot, fullSpeed, runToEnd } from './harness.mjs';
+import { setup, openPage, demoReady, shot, fullSpeed, runToEnd, frames } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -142,7 +142,8 @@ const TINY_MAP = 'type octile\nheight 6\nwidth 8\nmap\n@@@@@@@@\n@......@\n@..@@
 const TINY_SCEN = 'version 1\n0\ttiny.map\t8\t6\t1\t1\t6\t4\t5.82842712\n0\ttiny.map\t8\t6\t1\t4\t6\t1\t5.82842712\n0\ttiny.map\t8\t6\t3\t1\t6\t1\t3\n';
 const OTHER_MAP = 'type octile\nheight 5\nwidth 5\nmap\n@@@@@\n@...@\n@.@.@\n@...@\n@@@@@\n';
 const own = (name, text) => ({ name, bytes: [...Buffer.from(text)] });
-const untilMessage = (page, re) => page.waitForFunction((src) => new RegExp(src).test(document.querySelector('[data-testid="message"]').textContent), re.source);
+// (At most 2 minutes, not Playwright's 30 s: a 4000 × 4000 map read, decoded and drawn on a loaded machine may take longer.)
+const untilMessage = (page, re) => page.waitForFunction((src) => new RegExp(src).test(document.querySelector('[data-testid="message"]').textContent), re.source, { timeout: 120000 });
 
 test('the .scen picker belongs to the map it was dropped with: another map hides it, a refused map changes nothing', async () => {
   const { page, context, errors } = await openPage(env);
@@ -355,7 +356,8 @@ test("a large map's bitmap is made in a worker, not on the page's thread: the sa
   for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + box.width / 2 + 6 * k, box.y + box.height / 2);
   await page.mouse.up();
   await page.waitForFunction((n) => import('./gridimage.js').then((m) => m.gridImageWorker.made > n), made, { timeout: 30000 });
-  await page.waitForTimeout(300);
+  // The new bitmap is drawn at the next frame (its `ready` asks for one).
+  await frames(page);
   const ink = await page.evaluate(() => window.ink);
   assert.ok(ink.length >= 2, `static draws: ${ink}`);
   assert.ok(Math.min(...ink) > 0.8 * Math.max(...ink), `the map stays drawn: dark pixels ${ink}`);

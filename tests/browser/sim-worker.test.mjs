@@ -45,8 +45,9 @@ const updates = () => out.filter((m) => m.kind === 'update');
 test('a stalled update stops the loop until the ack (as fast as it can, and paced)', async () => {
   // The page's first message: its compiled module (none here: the worker loads its own, which node.js made).
   send({ kind: 'module', module: null });
-  for (let t = 0; !out.some((m) => m.kind === 'ready'); t += 1) {
-    assert.ok(t < 100, 'the worker is ready');
+  // (Polled for at most 30 s: instantiating the module takes seconds on a loaded machine.)
+  for (const t0 = now(); !out.some((m) => m.kind === 'ready');) {
+    assert.ok(now() - t0 < 30000, 'the worker is ready');
     await sleep(10);
   }
   // APF trapped in front of a block: it runs to max_steps, far longer than this test.
