@@ -22,6 +22,16 @@ test('the embed page runs two independent elements to an outcome', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const a = page.locator('#sim-a');
   const b = page.locator('#sim-b');
+  // Each element announces its outcome once: listened to from the start. Both slowed from the page's
+  // 400 steps/s to 40 (Bug2's run of the spiral, 1707 steps, took 4 s at 400: on a loaded machine an
+  // element could finish before the test paused it, or than the other was checked to be running).
+  await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => {
+    const el = document.getElementById(id);
+    el.setAttribute('speed', '40');
+    el.addEventListener('munav-finished', (e) => {
+      el.dataset.events = `${el.dataset.events ?? ''}${e.detail.status};`;
+    });
+  }));
   // autoplay: both start by themselves.
   await page.waitForFunction(() => ['sim-a', 'sim-b'].every((id) => document.getElementById(id).dataset.phase === 'running'), null, { timeout: 30000 });
   // Pausing one leaves the other running.
@@ -33,13 +43,6 @@ test('the embed page runs two independent elements to an outcome', async () => {
   await page.waitForTimeout(300);
   assert.equal(await page.evaluate(() => document.getElementById('sim-a').outcome.steps), paused, 'a paused element does not step');
   await a.locator('[data-testid="run"]').click();
-  // Each element announces its outcome once.
-  await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => {
-    const el = document.getElementById(id);
-    el.addEventListener('munav-finished', (e) => {
-      el.dataset.events = `${el.dataset.events ?? ''}${e.detail.status};`;
-    });
-  }));
   // Full speed for both, through the element's speed attribute.
   await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => document.getElementById(id).setAttribute('speed', 'max')));
   await page.waitForFunction(() => ['sim-a', 'sim-b'].every((id) => document.getElementById(id).dataset.phase === 'finished'), null, { timeout: 120000 });
@@ -231,6 +234,9 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
 test('a playing element refits its world when the page narrows (a phone turned, a window resized)', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html', { width: 1366, height: 900 });
   const a = page.locator('#sim-a');
+  // Slowed from 400 steps/s to 40 (its 3484 steps then take 87 s): on a loaded machine it could end
+  // within the test at 400, which needs it playing while the page narrows.
+  await a.evaluate((el) => el.setAttribute('speed', '40'));
   await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
   // Where the world's box lies on the element's canvas, as a fraction of the canvas (0..1 when it is all shown).
   const extent = () => a.evaluate(async (el) => {
