@@ -9,6 +9,28 @@ use munav::scenario::limits;
 use munav::sim::Simulation;
 use munav::{Algorithm, Scenario, ScenarioError};
 
+/// Seconds of work done by the calling thread since an arbitrary start: its
+/// CPU time where the platform has that clock (unix), else the wall clock.
+/// The time bounds below guard against runs of minutes; the wall clock of a
+/// machine loaded by parallel builds (each test thread getting a fraction of
+/// a core) would make them a matter of the load instead. The work measured is
+/// single-threaded (validation and stepping).
+fn work_seconds() -> f64 {
+    #[cfg(unix)]
+    {
+        let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
+        t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+    }
+    #[cfg(not(unix))]
+    {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_secs_f64()
+    }
+}
+
 /// The scenario refused, with a one-line message starting with `field`.
 fn refused(text: &str, field: &str) -> String {
     match Scenario::from_json(text) {
@@ -214,20 +236,20 @@ fn zigzag(n: usize) -> Vec<[f64; 2]> {
 fn polygon_validation_is_bounded_at_the_vertex_limit() {
     // At the limit, a star is accepted; one more vertex is refused by name.
     let n = limits::MAX_SHAPE_VERTICES;
-    let start = std::time::Instant::now();
+    let start = work_seconds();
     if let Err(e) = Scenario::from_json(&ring(&star(n))) {
         panic!("{e}");
     }
-    let star_time = start.elapsed();
+    let star_time = work_seconds() - start;
     let msg = refused(&ring(&star(n + 2)), "obstacles[0].points");
     assert!(msg.contains("too many vertices"), "{msg}");
     // The R-tree's worst case (every box overlaps every other) is still
     // decided, by the sweep line, in O(n log n).
-    let start = std::time::Instant::now();
+    let start = work_seconds();
     if let Err(e) = Scenario::from_json(&ring(&zigzag(n - 2))) {
         panic!("{e}");
     }
-    let zigzag_time = start.elapsed();
+    let zigzag_time = work_seconds() - start;
     let mut crossed = zigzag(n - 2);
     crossed.swap(5000, 5002);
     refused(
@@ -235,10 +257,10 @@ fn polygon_validation_is_bounded_at_the_vertex_limit() {
         "obstacles[0].points: polygon intersects itself",
     );
     // A guard against runs of minutes, not a speed measurement: generous
-    // bounds for a debug build on a machine loaded by parallel builds (20 s
-    // was exceeded at load 13); the release numbers are in docs/LIMITS.md.
-    assert!(star_time.as_secs_f64() < 60.0, "{star_time:?}");
-    assert!(zigzag_time.as_secs_f64() < 60.0, "{zigzag_time:?}");
+    // bounds of the test thread's work for a debug build (its wall clock
+    // exceeded 20 s at load 13); the release numbers are in docs/LIMITS.md.
+    assert!(star_time < 60.0, "{star_time} s");
+    assert!(zigzag_time < 60.0, "{zigzag_time} s");
 }
 
 #[test]
@@ -595,7 +617,7 @@ fn grid_primitives_are_limited_before_the_world_is_built() {
 /// gave cells of width 0 (a run that never ended).
 #[test]
 fn tiny_obstacles_build_and_run_in_bounded_time() {
-    let started = std::time::Instant::now();
+    let started = work_seconds();
     for e in [1e-9, 1e-12, 1e-15] {
         let triangle = serde_json::json!([[1.0, 1.0], [1.0 + e, 1.0], [1.0, 1.0 + e]]);
         for obstacle in [
@@ -645,7 +667,7 @@ fn tiny_obstacles_build_and_run_in_bounded_time() {
         }
     }
     // Each world has one obstacle: a guard against runs of minutes, with a
-    // debug build's and a loaded machine's slack (release: well under 1 s).
-    let t = started.elapsed();
-    assert!(t.as_secs_f64() < 60.0, "{t:?}");
+    // debug build's slack (release: well under 1 s).
+    let t = work_seconds() - started;
+    assert!(t < 60.0, "{t} s");
 }
