@@ -34,7 +34,9 @@
 //
 // Each element owns its Simulation (and its worker), renderer and animation
 // loop, so several on one page run independently; an element scrolled out of
-// view holds still (its worker too).
+// view holds still (its worker too). One moved in the document (taken out and
+// put back within a task) goes on with its run; one taken out for longer
+// frees its run and workers, and loads its world again when it comes back.
 // The host element reflects the run in its `data-phase` and `data-status`
 // attributes and fires a `munav-finished` event with the outcome. When the
 // world cannot be loaded (bad attribute, unreachable src) the canvas shows the
@@ -176,6 +178,13 @@ export class MunavSim extends HTMLElement {
   connectedCallback() {
     this.applyControls();
     this.applyDisplay();
+    // Moved in the document (taken out and put back in the same task: a carousel, a reordered list):
+    // its run goes on where it was, unless an attribute changed meanwhile.
+    if (this.runner && this.scenario && !this.failed && !this.changedOut) {
+      this.dirty = true;
+      return;
+    }
+    this.changedOut = false;
     this.load();
   }
 
@@ -210,6 +219,15 @@ export class MunavSim extends HTMLElement {
   }
 
   disconnectedCallback() {
+    // Ended once the element is still out of the document after this task's microtasks (not if it was only moved).
+    queueMicrotask(() => {
+      if (!this.isConnected) this.teardown();
+    });
+  }
+
+  /** Stops the element's run, its loop and its workers (it left the document). */
+  teardown() {
+    this.changedOut = false;
     this.stopLoop?.();
     this.stopLoop = null;
     this.runner?.freeRuns();
@@ -222,7 +240,11 @@ export class MunavSim extends HTMLElement {
   }
 
   attributeChangedCallback(name) {
-    if (!this.isConnected) return;
+    if (!this.isConnected) {
+      // (Out of the document: applied when it comes back.)
+      this.changedOut = true;
+      return;
+    }
     if (name === 'controls') this.applyControls();
     else if (name === 'speed' && this.runner) {
       this.runner.stepsPerSecond = this.speedAttr();

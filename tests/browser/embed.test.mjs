@@ -551,6 +551,45 @@ test('the element\'s legend names what is drawn: the overlays shown, and the M-l
   await context.close();
 });
 
+test('an element moved in the document goes on with its run; one changed while out reloads; one removed stops', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'moved';
+    el.setAttribute('preset', 'spirals');
+    el.setAttribute('speed', '100');
+    el.setAttribute('autoplay', '');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => Number(document.getElementById('moved').outcome?.steps) > 20, null, { timeout: 60000 });
+  const moved = await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    const runner = el.runner;
+    const box = document.createElement('div');
+    document.body.append(box);
+    box.append(el);
+    return new Promise((done) => queueMicrotask(() => done({ same: el.runner === runner, phase: el.dataset.phase })));
+  });
+  assert.deepEqual(moved, { same: true, phase: 'running' }, 'the run was kept');
+  // Changed while out, put back in the same task: the new attribute loads.
+  await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    el.remove();
+    el.setAttribute('preset', 'blocks');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('moved').scenario?.obstacles?.length === 3, null, { timeout: 30000 });
+  // Removed: ended once the task is over.
+  const removed = await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    el.remove();
+    return new Promise((done) => setTimeout(() => done(el.runner), 0));
+  });
+  assert.equal(removed, null);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('overlays="heat" set on a loaded element samples its heat map; a playing run\'s U = UL line comes from the element\'s contour worker', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   await page.evaluate(() => {
