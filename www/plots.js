@@ -83,7 +83,7 @@ export class Plots {
     this.shownEvents = null;
     /** The sample replayed on the timeline (`showSample`), or null: the cursor stands there. */
     this.sample = null;
-    /** Whether a pointer is over one of the charts (its cursor is then the pointer's). */
+    /** Whether the mouse (or a touch's last tap) is over one of the charts: its cursor is then the pointer's. */
     this.pointerIn = false;
     if (typeof IntersectionObserver === 'function') {
       this.intersection = new IntersectionObserver((entries) => {
@@ -184,12 +184,17 @@ export class Plots {
       const el = document.createElement('div');
       this.container.append(el);
       const chart = new uPlot(opts, [[], ...present.map(() => [])], el);
-      el.addEventListener('pointerenter', () => {
+      // The mouse events uPlot follows (a touch's tap sends them too: its cursor stays at the tap until
+      // the next tap elsewhere): a move over a chart is the pointer's before uPlot sees it (capture), and
+      // after uPlot has hidden its cursor on leaving, the replayed sample's cursor comes back.
+      const over = chart.over;
+      over.addEventListener('mousemove', () => {
         this.pointerIn = true;
-      });
-      el.addEventListener('pointerleave', () => {
+      }, { capture: true });
+      over.addEventListener('mouseleave', () => {
         this.pointerIn = false;
         this.onHover(null);
+        if (this.sample != null) for (const c of this.charts) this.placeCursor(c);
       });
       // The legend's series names explain themselves.
       const labels = el.querySelectorAll('.u-legend .u-series');

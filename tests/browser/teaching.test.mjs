@@ -356,6 +356,51 @@ test('Step while the timeline shows an earlier sample goes back to the live robo
   await context.close();
 });
 
+test('phone width: a tap on a chart shows that time (readout and legend); a tap elsewhere goes back to the replayed one', async () => {
+  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (err) => errors.push(err.message));
+  await page.goto(`${env.url}index.html`);
+  await demoReady(page);
+  await page.tap('[data-testid="tab-settings"]');
+  await choosePreset(page, 'blocks');
+  await page.tap('[data-testid="tab-world"]');
+  await page.evaluate(() => {
+    const s = document.querySelector('[data-testid="speed"]');
+    s.value = s.max;
+    s.dispatchEvent(new Event('input'));
+  });
+  await page.tap('[data-testid="run"]');
+  await page.waitForSelector('[data-testid="status"][data-phase="finished"]', { timeout: 90000 });
+  await page.tap('[data-testid="tab-plots"]');
+  const tl = page.locator('[data-testid="timeline"]');
+  const replayed = await tl.evaluate((el) => {
+    el.value = String(Math.round(Number(el.max) * 0.3));
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    return el.value;
+  });
+  const readout = () => page.getAttribute('[data-testid="readout"]', 'data-sample');
+  const legend = () => page.evaluate(() => document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent);
+  await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample === k, replayed);
+  await page.waitForFunction(() => Number.isFinite(Number(document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent)));
+  const atReplay = await legend();
+  const chart = page.locator('[data-testid="plots"] .u-over').first();
+  await chart.scrollIntoViewIfNeeded();
+  const box = await chart.boundingBox();
+  await page.touchscreen.tap(box.x + box.width * 0.85, box.y + box.height / 2);
+  await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample !== k, replayed);
+  assert.ok(Number(await readout()) > Number(replayed), 'the tapped (later) time');
+  assert.notEqual(await legend(), atReplay);
+  // A tap off the plotted area (on the chart's title): the replayed time again, in the readout and under the charts' cursor.
+  const title = await page.locator('[data-testid="plots"] .u-title').first().boundingBox();
+  await page.touchscreen.tap(title.x + title.width / 2, title.y + title.height / 2);
+  await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample === k, replayed);
+  await page.waitForFunction((t) => document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent === t, atReplay);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('phone width: the settings and plots tabs show their own panels near the top, without the canvas\'s key, hints and map menu', async () => {
   const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 });
   await demoReady(page);
