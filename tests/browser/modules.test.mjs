@@ -182,6 +182,9 @@ test('the run controller measures its steps per second and frames per second', (
   const r = new Runner(fakeModule({ munav: 1e9 }));
   r.load({}, ['munav'], {});
   r.stepsPerSecond = 600;
+  // The measuring is under test, not the frame's stepping budget: a process the loaded machine
+  // (CI's too) descheduled for the 8 ms budget stepped fewer than 15 (585 steps/s at load 38).
+  r.budgetMs = Infinity;
   r.play();
   // 40 frames of 25 ms (1 s): 15 steps each.
   for (let i = 0; i < 40; i++) r.advance(0.025);
