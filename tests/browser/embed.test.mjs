@@ -2,7 +2,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { setup, openPage, shot } from './harness.mjs';
+import { setup, openPage, shot, workerDrained } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -12,25 +12,26 @@ after(async () => {
   await env?.close();
 });
 
-/** The steps of element `id` once two readings 100 ms apart agree (a worker's last update has come in). */
-function settledSteps(page, id) {
-  return page.evaluate(async (elId) => {
-    const el = document.getElementById(elId);
-    let last = -1;
-    for (let k = 0; k < 100; k++) {
-      const steps = el.outcome?.steps ?? 0;
-      if (steps === last) return steps;
-      last = steps;
-      await new Promise((r) => setTimeout(r, 100));
-    }
-    throw new Error(`${elId} kept stepping`);
-  }, id);
+/** The steps of element `id` once its worker has taken the pause (or hold) and the page every update it made (harness `workerDrained`). */
+async function settledSteps(page, id) {
+  await workerDrained(page, id);
+  return page.evaluate((elId) => document.getElementById(elId).outcome.steps, id);
 }
 
 test('the embed page runs two independent elements to an outcome', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const a = page.locator('#sim-a');
   const b = page.locator('#sim-b');
+  // Each element announces its outcome once: listened to from the start. Both slowed from the page's
+  // 400 steps/s to 40 (Bug2's run of the spiral, 1707 steps, took 4 s at 400: on a loaded machine an
+  // element could finish before the test paused it, or than the other was checked to be running).
+  await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => {
+    const el = document.getElementById(id);
+    el.setAttribute('speed', '40');
+    el.addEventListener('munav-finished', (e) => {
+      el.dataset.events = `${el.dataset.events ?? ''}${e.detail.status};`;
+    });
+  }));
   // autoplay: both start by themselves.
   await page.waitForFunction(() => ['sim-a', 'sim-b'].every((id) => document.getElementById(id).dataset.phase === 'running'), null, { timeout: 30000 });
   // Pausing one leaves the other running.
@@ -42,13 +43,6 @@ test('the embed page runs two independent elements to an outcome', async () => {
   await page.waitForTimeout(300);
   assert.equal(await page.evaluate(() => document.getElementById('sim-a').outcome.steps), paused, 'a paused element does not step');
   await a.locator('[data-testid="run"]').click();
-  // Each element announces its outcome once.
-  await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => {
-    const el = document.getElementById(id);
-    el.addEventListener('munav-finished', (e) => {
-      el.dataset.events = `${el.dataset.events ?? ''}${e.detail.status};`;
-    });
-  }));
   // Full speed for both, through the element's speed attribute.
   await page.evaluate(() => ['sim-a', 'sim-b'].forEach((id) => document.getElementById(id).setAttribute('speed', 'max')));
   await page.waitForFunction(() => ['sim-a', 'sim-b'].every((id) => document.getElementById(id).dataset.phase === 'finished'), null, { timeout: 120000 });
@@ -195,15 +189,16 @@ test('an element steps in a worker, or on the page\'s thread with worker="off", 
     window.scrollTo(0, 0);
   });
   await page.waitForFunction(() => document.getElementById('below').dataset.phase === 'running', null, { timeout: 30000 });
-  await page.waitForTimeout(500);
   assert.equal(await page.evaluate(() => document.getElementById('below').runner.remote), true);
-  // (It may take a few steps before its first visibility report.)
+  // (It may take a few steps before its first visibility report, which holds its runs.)
+  await page.waitForFunction(() => document.getElementById('below').runner.held, null, { timeout: 30000 });
   const early = await settledSteps(page, 'below');
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), early, 'out of view: it holds still');
   await page.locator('#below').scrollIntoViewIfNeeded();
   await page.waitForFunction((n) => document.getElementById('below').outcome.steps > n, early, { timeout: 30000 });
   await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForFunction(() => document.getElementById('below').runner.held, null, { timeout: 30000 });
   const held = await settledSteps(page, 'below');
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => document.getElementById('below').outcome.steps), held, 'scrolled away: it holds still');
@@ -226,7 +221,8 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
     document.body.prepend(box);
     const els = [...box.querySelectorAll('munav-sim')];
     const settled = () => els.every((el) => el.dataset.phase || el.dataset.status === 'error');
-    for (let k = 0; k < 200 && !settled(); k++) await new Promise((r) => setTimeout(r, 50));
+    // Polled until all have settled (60 s at most: a loaded machine may take many seconds for them all).
+    for (const t0 = performance.now(); !settled() && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
     return els.map((el) => `${el.outerHTML.slice(0, 90)} → ${el.dataset.status ?? 'none'}`);
   }, tags);
   const bad = statuses.filter((s) => /→ (error|none)$/.test(s));
@@ -238,6 +234,9 @@ test('every <munav-sim> example in docs/EMBED.md loads without an error', async 
 test('a playing element refits its world when the page narrows (a phone turned, a window resized)', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html', { width: 1366, height: 900 });
   const a = page.locator('#sim-a');
+  // Slowed from 400 steps/s to 40 (its 3484 steps then take 87 s): on a loaded machine it could end
+  // within the test at 400, which needs it playing while the page narrows.
+  await a.evaluate((el) => el.setAttribute('speed', '40'));
   await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
   // Where the world's box lies on the element's canvas, as a fraction of the canvas (0..1 when it is all shown).
   const extent = () => a.evaluate(async (el) => {
@@ -252,7 +251,13 @@ test('a playing element refits its world when the page narrows (a phone turned, 
   for (const size of [{ width: 390, height: 844 }, { width: 1000, height: 800 }]) {
     await page.setViewportSize(size);
     await page.waitForFunction((w) => document.getElementById('sim-a').renderer.width !== w, before);
-    await page.waitForTimeout(300);
+    // A playing run's frame may measure the new size before the resize observer refits the world to it:
+    // wait for the fit of the size measured (then a frame draws it).
+    await page.waitForFunction(() => {
+      const el = document.getElementById('sim-a');
+      return el.fittedSize === `${el.renderer.width}x${el.renderer.height}`;
+    }, null, { timeout: 10000 }).catch(() => {});
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.equal(await a.getAttribute('data-phase'), 'running', 'still playing');
     const e = await extent();
     assert.ok(e.left >= -0.01 && e.right <= 1.01 && e.top >= -0.01 && e.bottom <= 1.01, `the whole world shows at ${size.width} px: ${JSON.stringify(e)}`);
@@ -275,8 +280,8 @@ test('an element\'s live status speaks at phase changes only, not at every step 
     const live = [...el.shadowRoot.querySelectorAll('[aria-live], [role="status"]')].filter((x) => !x.closest('[hidden], .bar'));
     for (const x of live) new MutationObserver(() => seen.push(x.textContent)).observe(x, { childList: true, characterData: true, subtree: true });
     document.body.prepend(box);
-    for (let k = 0; k < 200 && el.dataset.phase !== 'running'; k++) await new Promise((r) => setTimeout(r, 50));
-    await new Promise((r) => setTimeout(r, 2000));
+    // Until a hundred steps and more have played, however long the machine takes for them (30 s at most).
+    for (let k = 0; k < 600 && !(el.outcome?.steps > 100); k++) await new Promise((r) => setTimeout(r, 50));
     return { seen, steps: el.outcome.steps, regions: live.length };
   });
   assert.ok(changes.regions >= 1, 'a live region outside the hidden controls');
@@ -319,7 +324,7 @@ test('height is the canvas\'s height, and the element ends where its parts end (
       + '<munav-sim id="barred" preset="blocks" height="120"></munav-sim>';
     document.body.prepend(box);
     const els = [...box.querySelectorAll('munav-sim')];
-    for (let k = 0; k < 200 && !els.every((e) => e.dataset.phase === 'ready'); k++) await new Promise((r) => setTimeout(r, 50));
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
     return els.map((e) => {
       const h = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect().height;
       return { id: e.id, host: e.getBoundingClientRect().height, canvas: h('canvas.world'), parts: h('.box') };
@@ -341,9 +346,10 @@ test('the element\'s plots keep their titles and values out of the plotted area 
     box.innerHTML = '<munav-sim id="bugplots" preset="spirals" algorithm="bug2-left" autoplay speed="max" controls="none" plots height="200"></munav-sim>';
     document.body.prepend(box);
     const el = box.firstChild;
-    for (let k = 0; k < 400 && el.dataset.phase !== 'finished'; k++) await new Promise((r) => setTimeout(r, 50));
-    await new Promise((r) => setTimeout(r, 600));
     const cv = el.shadowRoot.querySelector('[data-testid="plots"]');
+    // Finished, and its plots drawn (60 s at most), then a frame more.
+    for (const t0 = performance.now(); !(el.dataset.phase === 'finished' && cv.dataset.strips) && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const dpr = devicePixelRatio || 1;
     // The plotted area begins at the label column's right edge (78 px before the column was measured).
     const left = Number(cv.dataset.plotLeft ?? 78);
@@ -551,6 +557,72 @@ test('the element\'s legend names what is drawn: the overlays shown, and the M-l
   await context.close();
 });
 
+test('an element moved in the document goes on with its run; one changed while out reloads; one removed stops', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'moved';
+    el.setAttribute('preset', 'spirals');
+    el.setAttribute('speed', '100');
+    el.setAttribute('autoplay', '');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => Number(document.getElementById('moved').outcome?.steps) > 20, null, { timeout: 60000 });
+  const moved = await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    const runner = el.runner;
+    const box = document.createElement('div');
+    document.body.append(box);
+    box.append(el);
+    return new Promise((done) => queueMicrotask(() => done({ same: el.runner === runner, phase: el.dataset.phase })));
+  });
+  assert.deepEqual(moved, { same: true, phase: 'running' }, 'the run was kept');
+  // Changed while out, put back in the same task: the new attribute loads.
+  await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    el.remove();
+    el.setAttribute('preset', 'blocks');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('moved').scenario?.obstacles?.length === 3, null, { timeout: 30000 });
+  // Removed: ended once the task is over.
+  const removed = await page.evaluate(() => {
+    const el = document.getElementById('moved');
+    el.remove();
+    return new Promise((done) => setTimeout(() => done(el.runner), 0));
+  });
+  assert.equal(removed, null);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('overlays="heat" set on a loaded element samples its heat map; a playing run\'s U = UL line comes from the element\'s contour worker', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'heated';
+    el.setAttribute('preset', 'maze');
+    document.body.prepend(el);
+  });
+  await page.waitForFunction(() => document.getElementById('heated').dataset.phase === 'ready');
+  assert.equal(await page.evaluate(() => document.getElementById('heated').renderer.field), null, 'no heat map asked for');
+  // The heat overlay alone switched on (no other attribute reloads the world): sampled, its line drawn.
+  await page.evaluate(() => document.getElementById('heated').setAttribute('overlays', 'trail,heat'));
+  await page.waitForFunction(() => {
+    const r = document.getElementById('heated').renderer;
+    return r.field != null && r.contourDrawn != null && r.contourDrawn === r.contourCache;
+  }, null, { timeout: 30000 });
+  // Played: the moving level's line is stroked in the worker (the element's thread traces, the worker strokes).
+  await page.evaluate(() => {
+    const el = document.getElementById('heated');
+    el.setAttribute('speed', '40');
+    el.shadowRoot.querySelector('.play').click();
+  });
+  await page.waitForFunction(() => document.getElementById('heated').renderer.contourFrom === 'worker', null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 /** A scenario of a `size` × `size` grid of 0.1 m cells: its border and a wall with a door across the middle. */
 function gridWorld(size) {
   const bytes = new Uint8Array(Math.ceil((size * size) / 8));
@@ -591,6 +663,12 @@ test('<munav-sim src> of a 600 × 600 grid world: built in its worker, not on th
     return { detached: el.runner.detached, remote: el.runner.remote, field: el.renderer.field?.cols ?? null };
   });
   assert.deepEqual(big, { detached: true, remote: true, field: 120 });
+  // Its U = UL line traced and stroked in the element's contour worker: no segments on the page.
+  await page.waitForFunction(() => {
+    const r = document.getElementById('big').renderer;
+    return r.contourDrawn != null && r.contourDrawn === r.contourCache && r.contourFrom === 'worker';
+  }, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => document.getElementById('big').renderer.contourCache.segments), null);
   await page.waitForFunction(() => document.getElementById('bad').dataset.status === 'error', null, { timeout: 60000 });
   assert.match(await page.locator('#bad [data-testid="error"]').textContent(), /cannot start: goal: goal is in occupied cell/);
   await shot(page, 'embed-big-src');
