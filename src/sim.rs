@@ -472,8 +472,9 @@ enum Change {
 /// A live edit of an obstacle, made after the sample of its step.
 #[derive(Clone, Debug)]
 enum Edit {
-    /// The obstacle became `entry`.
-    Replace(ObstacleEntry),
+    /// The obstacle became the entry (boxed, so that a drag's record is
+    /// 32 bytes, not the size of an entry: 120 on a 64-bit target).
+    Replace(Box<ObstacleEntry>),
     /// The obstacle was translated by the shift (shape and motion, as
     /// [`Simulation::move_obstacle`] does): a few bytes, however large
     /// the shape.
@@ -512,7 +513,7 @@ impl History {
             if *k == step {
                 // Supersedes the edit made at the same step: the obstacle
                 // as it is now.
-                *last = Edit::Replace(now.clone());
+                *last = Edit::Replace(Box::new(now.clone()));
                 self.pending = 0;
                 return;
             }
@@ -525,7 +526,7 @@ impl History {
             }
             _ => {
                 self.pending = 0;
-                Edit::Replace(now.clone())
+                Edit::Replace(Box::new(now.clone()))
             }
         };
         self.edits.push((step, edit));
@@ -541,7 +542,7 @@ impl History {
             .enumerate()
             .rev()
             .find_map(|(j, (_, e))| match e {
-                Edit::Replace(e) => Some((e, &done[j + 1..])),
+                Edit::Replace(e) => Some((&**e, &done[j + 1..])),
                 Edit::Move(_) => None,
             })
             .unwrap_or((&self.start, done));
@@ -1577,6 +1578,8 @@ mod tests {
             sim.edited[1].edits.last(),
             Some((_, Edit::Move(_)))
         ));
+        // A drag's record is small, however large an entry is.
+        assert!(std::mem::size_of::<(u64, Edit)>() <= 32);
     }
 
     #[test]
