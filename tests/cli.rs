@@ -439,6 +439,15 @@ fn run_human_readable() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.starts_with("bug2-right: reached after "), "{text}");
+    assert!(text.contains(" contacts, min clearance "), "{text}");
+    // No obstacle and no arena: the clearance is infinite (null in
+    // --json), and it said `min clearance inf m`.
+    let bare = r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#;
+    let text = stdout(&munav(&["run", "-", "--algo=munav"], Some(bare)));
+    assert!(
+        text.contains(" 0 contacts, no obstacle, shortest path 2.000 m"),
+        "{text}"
+    );
 }
 
 #[test]

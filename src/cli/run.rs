@@ -329,14 +329,20 @@ fn print_outcome(algo: Algorithm, o: &Outcome, shortest: Option<f64>) -> Result<
     } else {
         String::new()
     };
+    // Infinite in a world without obstacles or arena (`--json` writes
+    // null): it said `min clearance inf m`.
+    let clearance = if o.min_clearance.is_finite() {
+        format!("min clearance {:.3} m", o.min_clearance)
+    } else {
+        "no obstacle".to_owned()
+    };
     emit(&format!(
-        "{}: {} after {} steps ({:.2} s simulated), path {:.3} m, {} contacts{caused}, min clearance {:.3} m{shortest}",
+        "{}: {} after {} steps ({:.2} s simulated), path {:.3} m, {} contacts{caused}, {clearance}{shortest}",
         algo.name(),
         o.status,
         o.steps,
         o.time,
         o.path_length,
         o.contacts,
-        o.min_clearance
     ))
 }

@@ -102,6 +102,8 @@ test('a bad map is refused with a one-line message and the world is kept', async
     ['wide.map', 'type octile\nheight 1\nwidth 3\nmap\n....\n', /expected 3 \(width\)/],
     ['huge.map', 'type octile\nheight 100000\nwidth 100000\nmap\n', /too large/],
     ['lonely.yaml', 'image: gone.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n', /was not supplied/],
+    // An empty file: it said "not a PGM (P5 or P2) or PNG picture".
+    ['empty.pgm', '', /Refused empty\.pgm: image: the file is empty\./],
   ];
   for (const [name, text, expected] of bad) {
     await drop(page, [{ name, bytes: [...Buffer.from(text)] }]);
