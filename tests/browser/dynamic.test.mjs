@@ -104,6 +104,10 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 20);
   assert.equal(await page.getAttribute(world, 'data-edit-mode'), 'live');
   assert.match(await page.textContent('[data-testid="edit-mode"]'), /Live world/);
+  // From here on 1 step/s: each command of this test may take seconds on a loaded machine, and at
+  // 50 steps/s the run (628 steps) reached the goal before the Shift-drag below (load 47). (A live
+  // drag steps as fast as it can while the button is down, app.js `frame`: the box's drag is short.)
+  await page.locator('[data-testid="speed"]').fill('0');
 
   // Drag the still box (obstacle 1) 1 m to the right, with real pointer events, while the run plays.
   const from = toPage([3.85, 4.4]);
@@ -123,14 +127,13 @@ test('drag an obstacle during the run and Shift-drag the robot: the run goes on 
   assert.equal(await page.isDisabled('[data-testid="undo"]'), false, 'the live drag is one undo step');
   await shot(page, 'dynamic-dragged');
 
-  // Shift-drag the robot 1 m (it is carried, swept, and carries on from there). The run slows to 1 step/s
-  // first, so the robot is still under the pointer when the button goes down. Where the robot is by
+  // Shift-drag the robot 1 m (it is carried, swept, and carries on from there). The run is at 1 step/s,
+  // so the robot is still under the pointer when the button goes down. Where the robot is by
   // now depends on the machine's load (it may be on top of the dragged box), so the push goes the first
   // way (down, up, right, left, then the diagonals) whose metre is clear of the walls, the dragged box
   // and the moving disc and bar where they are now, with room (at 1 step/s they move a few cm a
   // second; a push into one stops there, which is right but not what this test checks).
-  await page.locator('[data-testid="speed"]').fill('0');
-  // (Stepped on the page's thread: the next frame paces it, the one after shows the robot.)
+  // (Stepped on the page's thread: a frame after the drag's last, the robot is shown where it is.)
   await frames(page);
   const robot = await canvasPoint(page, 'robot');
   const startM = await canvasPoint(page, 'start');

@@ -155,6 +155,9 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
   await page.click('[data-testid="run"]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 20);
   assert.equal(await page.evaluate(() => window.munavBench.runner.remote), true);
+  // From here on 1 step/s: each command of this test may take seconds on a loaded machine, and at
+  // 50 steps/s the run could reach the goal before the Shift-drag below (dynamic.test's did at load 47).
+  await page.locator('[data-testid="speed"]').fill('0');
   // World (m) → page px, and the obstacle farthest from the robot (a rectangle).
   const geo = await page.evaluate(() => {
     const app = window.munavBench;
@@ -186,8 +189,7 @@ test('live world edits with the worker: an obstacle dragged and the robot Shift-
   // robot is by now (it depends on the machine's load) puts a block in that way, the first of eight
   // ways whose half metre is clear of every block (the dragged one where it was and where it is) and
   // of the arena, with room: a push into a block stops there, which is right but not this test.
-  // The worker has taken the new pace (and the page the updates made before it), then a frame shows the robot.
-  await page.locator('[data-testid="speed"]').fill('0');
+  // The worker has taken the pace (and the page the updates made before it), then a frame shows the robot.
   await workerDrained(page);
   await frames(page);
   const robot = await canvasPoint(page, 'robot');
