@@ -307,7 +307,9 @@ test('motion panel: a refused motion names its field and keeps what was typed; a
   await page.fill('[data-testid="motion-speed"]', '0.8');
   await page.press('[data-testid="motion-speed"]', 'Tab');
   assert.equal(await page.isHidden('[data-testid="motion-error"]'), true);
-  // Another type while the run plays: applied live, the run goes on.
+  // Another type while the run plays: applied live, the run goes on. (At 50 steps/s: at the default
+  // 200 the run, 628 steps, ends in about 3 s, which a loaded machine's next commands may take.)
+  await page.locator('[data-testid="speed"]').fill('17');
   await page.click('[data-testid="run"]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 10);
   await page.selectOption('[data-testid="motion-type"]', 'rotate');
