@@ -372,6 +372,21 @@ fn scen_reports_buckets_for_each_algorithm() {
         ]),
         "no problem selected",
     );
+    // An algorithm given twice ran every problem twice, each row printed
+    // twice.
+    assert_refused(
+        &munav(&[
+            "scen",
+            &map("rooms.map"),
+            &map("rooms.scen"),
+            "--algo",
+            "munav",
+            "--algo",
+            "bug2-left",
+            "--algo=munav",
+        ]),
+        "munav: --algo: munav is given twice",
+    );
     // A whole number past a bucket's range was said not to be one.
     assert_refused(
         &munav(&[

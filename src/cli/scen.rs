@@ -164,6 +164,12 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
             .map(|a| algorithm(a))
             .collect::<Result<_, _>>()?
     };
+    // Twice ran every problem twice and printed each row twice.
+    for (k, a) in algos.iter().enumerate() {
+        if algos[..k].contains(a) {
+            return Err(Refused(format!("--algo: {} is given twice", a.name())));
+        }
+    }
     let selected: Vec<_> = entries
         .iter()
         .enumerate()
