@@ -472,8 +472,8 @@ enum Change {
 /// A live edit of an obstacle, made after the sample of its step.
 #[derive(Clone, Debug)]
 enum Edit {
-    /// The obstacle became `entry` (boxed: a drag's entry is then a few
-    /// bytes, not the size of an obstacle's).
+    /// The obstacle became the entry (boxed, so that a drag's record is
+    /// 32 bytes, not the size of an entry: 120 on a 64-bit target).
     Replace(Box<ObstacleEntry>),
     /// The obstacle was translated by the shift (shape and motion, as
     /// [`Simulation::move_obstacle`] does): a few bytes, however large
@@ -1599,6 +1599,8 @@ mod tests {
             sim.edited[1].edits.last(),
             Some((_, Edit::Move(_)))
         ));
+        // A drag's record is small, however large an entry is.
+        assert!(std::mem::size_of::<(u64, Edit)>() <= 32);
     }
 
     /// A large grid dragged several times a step (a run paced slowly, a
