@@ -251,7 +251,9 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
             ROOMS_MAP.into(),
             "movingai",
             js(r#"{"start": [0, 0], "goal": [5, 5]}"#)?,
-            "start: start position is in occupied cell",
+            // Named as given, row 0 at the top (validation said `occupied
+            // cell (column 0, row 31)`, the grid's row from the bottom).
+            "start: cell (0, 0) is occupied (a wall of the map; row 0 at the top)",
         ),
         (
             ROOMS_MAP.into(),
