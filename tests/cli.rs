@@ -288,6 +288,17 @@ fn preset_judges_a_value_by_its_digits() {
             "distance=-1e-400",
             "munav: preset: empty.distance: -1e-400 is out of range [1, 40]",
         ),
+        // Past f64's range (read as ±∞): it said `must be a finite number`.
+        (
+            "office",
+            "n=1e309",
+            "munav: preset: office.n: 1e309 is out of range [1, 8]",
+        ),
+        (
+            "blocks",
+            "angle=-1e309",
+            "munav: preset: blocks.angle: -1e309 is out of range [",
+        ),
     ] {
         assert_refused(&munav(&["preset", name, "--set", set], None), message);
     }
@@ -428,6 +439,15 @@ fn run_human_readable() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.starts_with("bug2-right: reached after "), "{text}");
+    assert!(text.contains(" contacts, min clearance "), "{text}");
+    // No obstacle and no arena: the clearance is infinite (null in
+    // --json), and it said `min clearance inf m`.
+    let bare = r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#;
+    let text = stdout(&munav(&["run", "-", "--algo=munav"], Some(bare)));
+    assert!(
+        text.contains(" 0 contacts, no obstacle, shortest path 2.000 m"),
+        "{text}"
+    );
 }
 
 #[test]

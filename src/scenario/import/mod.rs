@@ -218,8 +218,8 @@ impl GridMap {
     /// that a robot exploring a large map is not cut short.
     ///
     /// # Errors
-    /// A cell outside the map. The scenario is not validated (a start in
-    /// an occupied cell is reported by [`Scenario::validate`]).
+    /// A cell outside the map or occupied. The scenario is not validated
+    /// (a start too close to a wall is reported by [`Scenario::validate`]).
     pub fn scenario(
         &self,
         start: (usize, usize),
@@ -231,6 +231,14 @@ impl GridMap {
                     "{name}: cell ({c}, {r}) is outside the {} × {} map",
                     self.width(),
                     self.height()
+                )));
+            }
+            if self.blocked(c, r) {
+                // Named as given: the scenario's validation names the grid
+                // obstacle's cell, rows from the bottom (`--start 0,0` on
+                // a 32-row map said `occupied cell (column 0, row 31)`).
+                return Err(ImportError(format!(
+                    "{name}: cell ({c}, {r}) is occupied (a wall of the map; row 0 at the top)"
                 )));
             }
         }
@@ -515,7 +523,7 @@ pub fn size_field(kind: Kind, options: &Options) -> &'static str {
 /// the file, [`ros::image_name`] reads it).
 ///
 /// # Errors
-/// Bad options, a malformed file, a map over the size limit, or a missing
+/// Bad options, an empty or malformed file, a map over the size limit, or a missing
 /// image for a ROS map; one line naming the part at fault.
 pub fn import(
     kind: Kind,
@@ -524,8 +532,17 @@ pub fn import(
     options: &Options,
 ) -> Result<GridMap, ImportError> {
     options.check()?;
-    for (what, b) in [("map", Some(bytes)), ("image", image)] {
-        if let Some(b) = b.filter(|b| b.len() > MAX_FILE_BYTES) {
+    // A picture's bytes are its image, as the decoder's messages say.
+    let data = if kind == Kind::Image { "image" } else { "map" };
+    for (what, b) in [(data, Some(bytes)), ("image", image)] {
+        let Some(b) = b else { continue };
+        if b.is_empty() {
+            // A file emptied by mistake, or an empty drop on the page, said
+            // `not a PGM (P5 or P2) or PNG picture`, `truncated header` or
+            // (a ROS YAML) `image: missing`.
+            return Err(ImportError(format!("{what}: the file is empty")));
+        }
+        if b.len() > MAX_FILE_BYTES {
             return Err(ImportError(format!(
                 "{what}: the file is {} bytes, more than the limit of {MAX_FILE_BYTES} (256 MiB)",
                 b.len()
@@ -596,7 +613,7 @@ impl GridMap {
     /// otherwise get a fraction of the rule. Not validated.
     ///
     /// # Errors
-    /// A cell outside the map.
+    /// A cell outside the map or occupied.
     pub fn problem_scenario(&self, e: &movingai::ScenEntry) -> Result<Scenario, ImportError> {
         let mut s = self.scenario(e.start, e.goal)?;
         let rule = budget_at_most(
