@@ -1259,7 +1259,7 @@ impl Simulation {
             Some(k) => &mut self.edited[k],
             None => {
                 let Some(shape) = self.scenario.obstacles.get(index) else {
-                    return Err(no_obstacle(index, self.scenario.obstacles.len()));
+                    return Err(self.scenario.no_obstacle(index));
                 };
                 let start = ObstacleEntry {
                     shape: shape.clone(),
@@ -1308,7 +1308,7 @@ impl Simulation {
     pub fn move_obstacle(&mut self, index: usize, by: [f64; 2]) -> Result<(), ScenarioError> {
         check_vector("by", by)?;
         let Some(shape) = self.scenario.obstacles.get(index) else {
-            return Err(no_obstacle(index, self.scenario.obstacles.len()));
+            return Err(self.scenario.no_obstacle(index));
         };
         let motion = self.scenario.motion(index).cloned();
         let shift = match &motion {
@@ -1458,13 +1458,6 @@ pub(crate) fn check_coordinate(field: &str, x: f64) -> Result<(), ScenarioError>
         });
     }
     Ok(())
-}
-
-fn no_obstacle(index: usize, count: usize) -> ScenarioError {
-    ScenarioError::InvalidParameter {
-        field: "index".to_owned(),
-        problem: format!("no obstacle {index} in the scenario (it has {count})"),
-    }
 }
 
 /// Wraps an angle into (−π, π] (rad).

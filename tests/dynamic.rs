@@ -917,3 +917,37 @@ fn a_long_drag_of_a_large_polygon_replays_exactly() {
         assert_eq!(&sim.obstacles_at(k as u64), obstacles, "step {k}");
     }
 }
+
+/// An edit of an obstacle an event added (listed by `obstacles_now`) is
+/// refused saying so; one past every obstacle, as not there.
+#[test]
+fn editing_an_obstacle_an_event_added_is_refused_saying_so() {
+    let mut s = scene(vec![disc(3.0, 3.0, 0.5)], Vec::new());
+    s.events = vec![Event {
+        when: Trigger::Time(0.1),
+        action: Action::AddObstacle {
+            obstacle: ObstacleEntry {
+                shape: disc(-3.0, 3.0, 0.5),
+                motion: None,
+            },
+        },
+    }];
+    let mut sim = Simulation::with_controller(&s, Constant(Vector2::zeros())).unwrap();
+    sim.run(5);
+    assert!(sim.obstacles_now()[1].is_some());
+    let entry = ObstacleEntry {
+        shape: disc(-3.0, 2.0, 0.5),
+        motion: None,
+    };
+    let set = sim.set_obstacle(1, entry.clone()).unwrap_err().to_string();
+    let drag = sim.move_obstacle(1, [0.5, 0.0]).unwrap_err().to_string();
+    for e in [set, drag] {
+        assert_eq!(
+            e,
+            "index: obstacle 1 is added by an event and cannot be edited (only the scenario's own 1 can)"
+        );
+    }
+    let past = sim.set_obstacle(2, entry).unwrap_err().to_string();
+    assert_eq!(past, "index: no obstacle 2 in the scenario (it has 1)");
+    assert_eq!(sim.obstacles_now()[1], Some(disc(-3.0, 3.0, 0.5)));
+}

@@ -1541,13 +1541,7 @@ impl Scenario {
         edited: &[usize],
     ) -> Vec<ScenarioError> {
         let Some(old) = self.obstacles.get(index) else {
-            return vec![ScenarioError::InvalidParameter {
-                field: "index".to_owned(),
-                problem: format!(
-                    "no obstacle {index} in the scenario (it has {})",
-                    self.obstacles.len()
-                ),
-            }];
+            return vec![self.no_obstacle(index)];
         };
         // A grid counts toward the limit on all grids' primitives with the
         // other grids (decoded only when the edit is a grid).
@@ -1605,6 +1599,24 @@ impl Scenario {
             Action::AddObstacle { obstacle } => Some(obstacle),
             _ => None,
         })
+    }
+
+    /// The error of a live edit of obstacle `index` that is not one of the
+    /// scenario's own (named `index`): past every obstacle, or one that an
+    /// event adds, which cannot be edited.
+    pub(crate) fn no_obstacle(&self, index: usize) -> ScenarioError {
+        let own = self.obstacles.len();
+        let added = index - own.min(index) < self.added_obstacles().count();
+        ScenarioError::InvalidParameter {
+            field: "index".to_owned(),
+            problem: if added {
+                format!(
+                    "obstacle {index} is added by an event and cannot be edited (only the scenario's own {own} can)"
+                )
+            } else {
+                format!("no obstacle {index} in the scenario (it has {own})")
+            },
+        }
     }
 
     /// The motion of obstacle `i` (`None` for a static one).
