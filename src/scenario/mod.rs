@@ -1606,7 +1606,7 @@ impl Scenario {
     /// event adds, which cannot be edited.
     pub(crate) fn no_obstacle(&self, index: usize) -> ScenarioError {
         let own = self.obstacles.len();
-        let added = index - own.min(index) < self.added_obstacles().count();
+        let added = index.saturating_sub(own) < self.added_obstacles().count();
         ScenarioError::InvalidParameter {
             field: "index".to_owned(),
             problem: if added {
