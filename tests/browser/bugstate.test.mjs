@@ -99,19 +99,25 @@ test('TangentBug mid-run: the ends of the visible boundary it sees are drawn as 
   await page.click('[data-testid="algorithm"]');
   await page.selectOption('[data-testid="algorithm"]', 'tangent-bug');
   await page.keyboard.press('Escape');
-  // Run until the scan shows a discontinuity, then pause (with the pointer).
+  // Run until the scan shows a discontinuity, then pause (with the pointer). At 50 steps/s: each
+  // command of this test may take seconds on a loaded machine, and the run must not end meanwhile.
+  await page.locator('[data-testid="speed"]').fill('17');
   await page.click('[data-testid="run"]');
-  await page.waitForFunction((w) => /tangent-bug:[^;]*discontinuities/.test(document.querySelector(w).dataset.bugState ?? ''), world, { timeout: 30000 });
+  const seen = (w) => /tangent-bug:[^;]*discontinuities/.test(document.querySelector(w).dataset.bugState ?? '');
+  await page.waitForFunction(seen, world, { timeout: 30000 });
   await page.click('[data-testid="pause"]');
-  // One more step, so the frame drawn is the paused one: once the worker's updates are in (the pause's,
-  // then the step's) and a frame has drawn the step, what is read below is one frame's.
   await workerDrained(page);
+  // Then a step at a time, so the frame drawn is the paused one (once the worker's updates are in and a
+  // frame has drawn the step, what is read below is one frame's), until the scan shows a discontinuity
+  // again: the steps run between the sight and the pause may have lost it.
   const steps = () => page.evaluate(() => Number(document.querySelector('[data-testid="status"]').dataset.steps));
-  const paused = await steps();
-  await page.click('[data-testid="step"]');
-  await page.waitForFunction((n) => Number(document.querySelector('[data-testid="status"]').dataset.steps) === n + 1, paused);
-  await workerDrained(page);
-  await frames(page);
+  for (let k = 0; k === 0 || (k < 200 && !(await page.evaluate(seen, world))); k++) {
+    const paused = await steps();
+    await page.click('[data-testid="step"]');
+    await page.waitForFunction((n) => Number(document.querySelector('[data-testid="status"]').dataset.steps) === n + 1, paused);
+    await workerDrained(page);
+    await frames(page);
+  }
   assert.match(await page.$eval(world, (c) => c.dataset.bugState), /tangent-bug:[^;]*discontinuities/);
   await shot(page, 'bugstate-tangent-discontinuities');
   const at = JSON.parse(await page.$eval(world, (c) => c.dataset.discontinuities));
