@@ -396,3 +396,29 @@ fn corrupted_map_files_are_refused_on_one_line_or_imported() {
     // The corruptions leave some files readable: the success path is run too.
     assert!(imported > 500, "only {imported} imported");
 }
+
+/// The default pair is taken in the largest clear region: a pocket of free
+/// cells nearer the bottom-left than the map's open space (one cell here,
+/// walled in) gave a start with nowhere to go and the goal on it.
+#[test]
+fn the_default_pair_is_in_the_largest_free_region() {
+    let text = "type octile\nheight 6\nwidth 10\nmap\n\
+                @@@@@@@@@@\n\
+                @@@.......\n\
+                @@@.......\n\
+                @@@.......\n\
+                @@@@@@@@@@\n\
+                .@@@@@@@@@\n";
+    let map = import(Kind::MovingAi, text.as_bytes(), None, &Options::default()).unwrap();
+    let (start, goal) = map.default_pair(0.1).unwrap();
+    assert_ne!(start, goal);
+    // Both in the 7 × 3 room (columns 3…9, rows 1…3 from the top).
+    for (c, r) in [start, goal] {
+        assert!((3..10).contains(&c) && (1..4).contains(&r), "({c}, {r})");
+    }
+    assert_eq!(start, (3, 3), "the room's first cell from the bottom-left");
+    assert_eq!(goal, (9, 1), "the room's cell farthest from it");
+    // The command line's and importMap's default: cells 1 m from every wall,
+    // the room's middle row.
+    assert_eq!(map.roomy_pair(), Some(((4, 2), (8, 2))));
+}

@@ -51,11 +51,12 @@ pub struct ImportArgs {
     #[arg(long, value_name = "K", requires = "scen", value_parser = super::index, allow_negative_numbers = true)]
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
-    /// the robot starts at the cell's centre. Default: the first cell from
-    /// the bottom-left at least 1 m from every wall.
+    /// the robot starts at the cell's centre. Default: of the cells at
+    /// least 1 m from every wall, the first from the bottom-left of their
+    /// largest connected region.
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
     start: Option<(usize, usize)>,
-    /// Goal cell `COLUMN,ROW`. Default: the equally clear cell farthest from the start.
+    /// Goal cell `COLUMN,ROW`. Default: the cell of the start's region farthest from it.
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
     goal: Option<(usize, usize)>,
 }

@@ -258,11 +258,13 @@ impl GridMap {
         Ok(s)
     }
 
-    /// A start and goal for a map that comes without one: the start is the
-    /// first cell (from the bottom-left, row by row) whose neighbourhood
-    /// within `radius` (m) is free, the goal the cell of the same
-    /// 4-connected free region, equally clear, farthest from it by a
-    /// breadth-first walk. `None` when no cell is clear enough.
+    /// A start and goal for a map that comes without one. Clear cells are
+    /// those whose neighbourhood within `radius` (m) is free; of their
+    /// 4-connected regions the largest is taken (the first, from the
+    /// bottom-left, among equals). The start is its first cell (from the
+    /// bottom-left, row by row), the goal the cell of the region farthest
+    /// from it by a breadth-first walk. `None` when no cell is clear
+    /// enough.
     pub fn default_pair(&self, radius: f64) -> Option<CellPair> {
         self.pair_within(&self.clearance(), radius)
     }
@@ -275,32 +277,51 @@ impl GridMap {
         // least with (k + ½)·resolution > radius.
         let k = ((radius / self.resolution - 0.5).floor() + 1.0).clamp(0.0, 1e6) as usize;
         let clear: Vec<bool> = clearance.iter().map(|&d| usize::from(d) > k).collect();
-        let first = (0..w * h).find(|&i| clear.get(i).copied().unwrap_or(false))?;
+        // Every 4-connected region of clear cells, walked breadth-first
+        // from its first cell (row by row from the bottom-left): the
+        // largest one's first cell and the last cell its walk reaches. A
+        // pocket of a few clear cells before the map's open space (a random
+        // map's gap between blocks) would give a start with no room to go
+        // anywhere, or a goal on the start itself.
         let mut distance = vec![u32::MAX; w * h];
-        let mut queue = std::collections::VecDeque::from([first]);
-        if let Some(d) = distance.get_mut(first) {
-            *d = 0;
-        }
-        let mut last = first;
-        while let Some(i) = queue.pop_front() {
-            last = i;
-            let d = distance.get(i).copied().unwrap_or(0);
-            let (c, r) = (i % w, i / w);
-            let neighbours = [
-                (c > 0).then(|| i - 1),
-                (c + 1 < w).then(|| i + 1),
-                (r > 0).then(|| i - w),
-                (r + 1 < h).then(|| i + w),
-            ];
-            for j in neighbours.into_iter().flatten() {
-                if clear.get(j).copied().unwrap_or(false) && distance.get(j) == Some(&u32::MAX) {
-                    if let Some(dj) = distance.get_mut(j) {
-                        *dj = d + 1;
+        let mut queue = std::collections::VecDeque::new();
+        let mut best: Option<(usize, usize, usize)> = None;
+        for first in 0..w * h {
+            if !clear.get(first).copied().unwrap_or(false) || distance.get(first) != Some(&u32::MAX)
+            {
+                continue;
+            }
+            if let Some(d) = distance.get_mut(first) {
+                *d = 0;
+            }
+            queue.push_back(first);
+            let (mut last, mut cells) = (first, 0_usize);
+            while let Some(i) = queue.pop_front() {
+                last = i;
+                cells += 1;
+                let d = distance.get(i).copied().unwrap_or(0);
+                let (c, r) = (i % w, i / w);
+                let neighbours = [
+                    (c > 0).then(|| i - 1),
+                    (c + 1 < w).then(|| i + 1),
+                    (r > 0).then(|| i - w),
+                    (r + 1 < h).then(|| i + w),
+                ];
+                for j in neighbours.into_iter().flatten() {
+                    if clear.get(j).copied().unwrap_or(false) && distance.get(j) == Some(&u32::MAX)
+                    {
+                        if let Some(dj) = distance.get_mut(j) {
+                            *dj = d + 1;
+                        }
+                        queue.push_back(j);
                     }
-                    queue.push_back(j);
                 }
             }
+            if best.is_none_or(|(most, _, _)| cells > most) {
+                best = Some((cells, first, last));
+            }
         }
+        let (_, first, last) = best?;
         // Internal rows count from the bottom; the pair counts from the top.
         let to_file = |i: usize| (i % w, h - 1 - i / w);
         Some((to_file(first), to_file(last)))
