@@ -398,21 +398,8 @@ fn scen_reports_buckets_for_each_algorithm() {
         ]),
         "\"4294967296\" is past the largest bucket number, 4294967295",
     );
-    // The cell size in the header in its shortest digits: 1e-300 was
-    // written as 301 decimals (every problem is then invalid: the robot
-    // does not fit).
-    let o = munav(&[
-        "scen",
-        &map("rooms.map"),
-        &map("rooms.scen"),
-        "--cell",
-        "1e-300",
-        "--limit",
-        "1",
-    ]);
-    assert!(o.status.success());
-    let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("(44 × 32 cells, 1e-300 m each)"), "{text}");
+    // A cell of 1e-300 m (the header wrote it as 301 decimals) is now
+    // refused before any run: scen_refuses_a_map_the_robot_fits_nowhere….
     assert_refused(
         &munav(&["scen", &map("rooms.map"), &map("office.scen")]),
         "differs from the map's",
@@ -771,6 +758,25 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
             .file_type()
             .is_symlink()
     );
+    // A file with two names is written in place: the rename gave the name
+    // written a new file and left the other one with the old contents.
+    let (named, other) = (dir.join("out/named.csv"), dir.join("out/other.csv"));
+    std::fs::write(&named, "old\n").unwrap();
+    std::fs::set_permissions(&named, std::fs::Permissions::from_mode(0o640)).unwrap();
+    std::fs::hard_link(&named, &other).unwrap();
+    let o = trace(&named);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let inode = |p: &Path| std::os::unix::fs::MetadataExt::ino(&std::fs::metadata(p).unwrap());
+    assert_eq!(inode(&named), inode(&other));
+    assert_eq!(std::fs::read_to_string(&other).unwrap().lines().count(), 12);
+    let mode = std::fs::metadata(&other).unwrap().permissions().mode();
+    assert_eq!(mode & 0o777, 0o640);
+    let left: Vec<_> = std::fs::read_dir(dir.join("out"))
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -1128,6 +1134,53 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
         &munav(&["scen", small, empty.to_str().unwrap()]),
         "empty.scen\": no problems",
     );
+}
+
+/// A map on whose cells the robot fits nowhere (`--cell 1e-300`: every
+/// cell far smaller than the robot) is refused before any run, with
+/// `munav import`'s message naming the cell size that would fit; it ran
+/// every problem and reported each as invalid. The bound is safe: a plus
+/// of free cells that holds the robot's disc at its centre, though not the
+/// square block `import` asks of a default start, is still run.
+#[test]
+fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
+    let (m, s) = (map("rooms.map"), map("rooms.scen"));
+    for cell in ["1e-300", "0.01"] {
+        assert_refused(
+            &munav(&["scen", &m, &s, "--cell", cell]),
+            "rooms.map\": cell: at ",
+        );
+        let o = munav(&["scen", &m, &s, "--cell", cell]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("is not wider than the robot"), "{err}");
+    }
+    let o = munav(&["scen", &m, &s, "--cell", "0.04", "--limit", "2"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let dir = scratch("plus");
+    let plus = dir.join("plus.map");
+    std::fs::write(
+        &plus,
+        "type octile\nheight 7\nwidth 7\nmap\n@@@@@@@\n@@...@@\n@.....@\n@.....@\n@.....@\n@@...@@\n@@@@@@@\n",
+    )
+    .unwrap();
+    let scen = dir.join("plus.scen");
+    std::fs::write(&scen, "version 1\n0\tplus.map\t7\t7\t3\t3\t3\t3\t0\n").unwrap();
+    let (plus, scen) = (plus.to_str().unwrap(), scen.to_str().unwrap());
+    // 0.05 m cells: the robot (0.1 m radius) spans 2 cells from the centre,
+    // the plus's corners are 2.1 cells away.
+    assert_refused(
+        &munav(&["import", plus, "--cell", "0.05"]),
+        "is not wider than the robot",
+    );
+    let o = munav(&["scen", plus, scen, "--cell", "0.05", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    let all = rows.iter().find(|r| r["bucket"].is_null()).unwrap();
+    assert_eq!(
+        (all["reached"].as_u64(), all["errors"].as_u64()),
+        (Some(1), Some(0))
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A map file given where a scenario is read (`munav run`, `munav

@@ -363,7 +363,8 @@ fn an_unusable_output_folder_is_refused_before_running() {
     assert_eq!(o.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
-    assert!(stderr.contains("cannot create"), "{stderr}");
+    // Named by its option (it said `cannot create …: Not a directory`).
+    assert!(stderr.contains("--out: cannot create"), "{stderr}");
     assert!(!stderr.contains("rows in"), "ran before refusing: {stderr}");
 }
 

@@ -17,21 +17,24 @@ pub mod svg;
 /// symbolic link, the file it names is written (created if the link
 /// dangles), as `>` in a shell writes it; the link stays. A file already
 /// there keeps its permissions, and a read-only one is refused
-/// (`PermissionDenied`) rather than replaced. For regular files: the
-/// caller writes a device or pipe directly. Used by `munav experiments`
-/// (RESULTS.md, figures) and `munav run --trace`.
+/// (`PermissionDenied`) rather than replaced. A file with other names (hard
+/// links) is written in place once the temporary file is complete, as `>`
+/// and editors do: a rename gave `path` a new file and left the other names
+/// with the old contents. Only that copy can then fail part way. For
+/// regular files: the caller writes a device or pipe directly. Used by
+/// `munav experiments` (RESULTS.md, figures) and `munav run --trace`.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn replace_file<T>(
     path: &std::path::Path,
     write: impl FnOnce(std::fs::File) -> std::io::Result<T>,
 ) -> std::io::Result<T> {
     let target = link_target(path)?;
-    let kept = match std::fs::metadata(&target) {
+    let (kept, linked) = match std::fs::metadata(&target) {
         Ok(m) if m.permissions().readonly() => {
             return Err(std::io::Error::from(std::io::ErrorKind::PermissionDenied));
         }
-        Ok(m) => Some(m.permissions()),
-        Err(_) => None,
+        Ok(m) => (Some(m.permissions()), hard_links(&m) > 1),
+        Err(_) => (None, false),
     };
     let name = target.file_name().unwrap_or_default().to_string_lossy();
     let temp = target.with_file_name(format!(".{name}.munav-{}.tmp", std::process::id()));
@@ -43,13 +46,34 @@ pub fn replace_file<T>(
             write(file)
         })
         .and_then(|value| {
-            std::fs::rename(&temp, &target)?;
+            if linked {
+                // The same file (inode) for every name: its contents replaced.
+                std::fs::copy(&temp, &target)?;
+                std::fs::remove_file(&temp)?;
+            } else {
+                std::fs::rename(&temp, &target)?;
+            }
             Ok(value)
         });
     if written.is_err() {
         let _ = std::fs::remove_file(&temp);
     }
     written
+}
+
+/// How many names (hard links) the file of `m` has; 1 where the platform
+/// does not say.
+#[cfg(not(target_arch = "wasm32"))]
+fn hard_links(m: &std::fs::Metadata) -> u64 {
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::MetadataExt::nlink(m)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = m;
+        1
+    }
 }
 
 /// The file that writing `path` writes: `path` itself, or, through

@@ -13,7 +13,7 @@ use munav::sim::{Simulation, Status};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::import::{MapOptions, problem_scenario, read_map, read_scen};
+use super::import::{MapOptions, problem_scenario, read_map, read_scen, refuse_if_no_robot_fits};
 use super::run::{algorithm, algorithm_names};
 use super::{Refused, emit};
 
@@ -156,6 +156,7 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
     // refuse another budget and count as invalid, in silence.
     let map = read_map(&args.map, &args.options)?;
     let entries = read_scen(&args.scen, &args.map, &map)?;
+    refuse_if_no_robot_fits(&args.map, &args.options, &map)?;
     let algos: Vec<Algorithm> = if args.algo.is_empty() {
         vec![Algorithm::MuNav]
     } else {

@@ -296,7 +296,9 @@ pub fn run_with(opts: &Options, progress: &dyn Progress) -> Result<Report, Strin
     let fig_dir = opts.out.join("figures");
     std::fs::create_dir_all(&fig_dir).map_err(|e| {
         format!(
-            "cannot create {}: {}",
+            // Named by its option: `cannot create afile/figures: Not a
+            // directory` did not say which argument was at fault.
+            "--out: cannot create {}: {}",
             fig_dir.display(),
             crate::error::Io(&e)
         )

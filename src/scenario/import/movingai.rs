@@ -279,6 +279,28 @@ pub fn check_scen(entries: &[ScenEntry], width: usize, height: usize) -> Result<
                 crate::error::Number(longest)
             )));
         }
+        // Nor is any path shorter than the straight line between the
+        // cells (whatever the moves: octile, 4-connected, any-angle): an
+        // optimal length of 0 between distinct cells made each ratio 1, a
+        // length in metres on cells of 0.05 m inflated each 20 times, in
+        // silence. A length within 10 % under the line passes: a rounding
+        // by hand (`5.6` for (0, 0) to (4, 4), 5.66), not another unit.
+        let (dx, dy) = (
+            e.goal.0.abs_diff(e.start.0) as f64,
+            e.goal.1.abs_diff(e.start.1) as f64,
+        );
+        let straight = crate::math::hypot(dx, dy);
+        if e.optimal < 0.9 * straight {
+            return Err(ImportError(format!(
+                "scen entry {k}: optimal length {} is shorter than the straight line from start ({}, {}) to goal ({}, {}), {} cells",
+                crate::error::Number(e.optimal),
+                e.start.0,
+                e.start.1,
+                e.goal.0,
+                e.goal.1,
+                crate::error::Number(straight)
+            )));
+        }
     }
     Ok(())
 }
@@ -457,5 +479,43 @@ mod tests {
         }
         let e = parse_scen("version 1\n0\ta.map\t4\t3\t9\t1\t2\t1\t1\n").unwrap();
         assert!(check_scen(&e, 4, 3).unwrap_err().0.contains("outside"));
+    }
+
+    /// An optimal length more than 10 % shorter than the straight line
+    /// between start and goal is refused: 0 between distinct cells made
+    /// each ratio 1 (the report's `optimal > 0` guard), in silence. The
+    /// line itself, a length rounded to 8 decimals as MovingAI writes them
+    /// or by hand to one, and 0 from a cell to itself pass.
+    #[test]
+    fn an_optimal_length_shorter_than_the_straight_line_is_refused() {
+        let entry = |start: (u32, u32), goal: (u32, u32), optimal: &str| {
+            let text = format!(
+                "version 1\n0\ta.map\t4\t3\t{}\t{}\t{}\t{}\t{optimal}\n",
+                start.0, start.1, goal.0, goal.1
+            );
+            check_scen(&parse_scen(&text).unwrap(), 4, 3)
+        };
+        for (start, goal, optimal) in [
+            ((0, 0), (3, 2), "0"),
+            ((0, 0), (3, 2), "3.2"),
+            ((3, 2), (0, 0), "1e-300"),
+            ((0, 1), (3, 1), "2.69"),
+        ] {
+            let e = entry(start, goal, optimal).unwrap_err().0;
+            assert!(
+                e.contains("is shorter than the straight line"),
+                "{optimal}: {e}"
+            );
+        }
+        for (start, goal, optimal) in [
+            ((0, 0), (3, 2), "3.60555128"),
+            ((0, 0), (3, 2), "3.82842712"),
+            ((0, 0), (3, 2), "3.3"),
+            ((0, 1), (3, 1), "3"),
+            ((0, 1), (3, 1), "2.71"),
+            ((2, 2), (2, 2), "0"),
+        ] {
+            assert!(entry(start, goal, optimal).is_ok(), "{optimal}");
+        }
     }
 }
