@@ -18,7 +18,8 @@
 //! order), then `map`, then `height` lines of `width` characters, the first
 //! line being the top row. `.`, `G` and `S` (swamp, passable) are free;
 //! `@`, `O` (out of bounds), `T` (trees) and `W` (water, not passable from
-//! ordinary terrain) are obstacles. Any other character is refused.
+//! ordinary terrain) are obstacles. Any other character is refused, but
+//! spaces and tabs at a line's end are not read.
 //!
 //! A `.scen` file starts with `version 1` (or `version 1.0`); each further
 //! non-empty line holds nine fields separated by tabs (or spaces): bucket,
@@ -53,7 +54,9 @@ pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
     let mut lines = crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
+        // Spaces and tabs at a line's end too, as an editor may leave them
+        // (`... ` was `4 cells, expected 3`): no terrain character is one.
+        .map(|(i, l)| (i + 1, l.trim_end_matches(['\r', ' ', '\t'])));
     let mut width = None;
     let mut height = None;
     let mut typed = false;
@@ -363,6 +366,15 @@ mod tests {
         let text = "type octile\r\nwidth 2\r\nheight 1\r\nmap\r\n.@\r\n";
         let g = parse_map(text).unwrap();
         assert!(!g.get(0, 0) && g.get(1, 0));
+        // Spaces and tabs after a row are not cells; within a row they are
+        // refused as characters.
+        let g = parse_map("type octile\nwidth 2\nheight 1 \nmap\t\n.@ \t \r\n").unwrap();
+        assert!(!g.get(0, 0) && g.get(1, 0));
+        let e = parse_map("type octile\nwidth 3\nheight 1\nmap\n. @\n").unwrap_err();
+        assert!(
+            e.0.contains("line 5, column 2: unknown map character ' '"),
+            "{e}"
+        );
     }
 
     #[test]
