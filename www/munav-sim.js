@@ -185,7 +185,24 @@ export class MunavSim extends HTMLElement {
       return;
     }
     this.changedOut = false;
-    this.load();
+    this.requestLoad();
+  }
+
+  /**
+   * Loads the world the attributes name, once for all the changes of this
+   * task: an upgraded element's attributes each call attributeChangedCallback
+   * before connectedCallback, and a script may set preset, then
+   * preset-params, then algorithm; each loading at once fetched and parsed a
+   * `src` world again (the loads before the last are dropped only after
+   * their fetch).
+   */
+  requestLoad() {
+    if (this.loadQueued) return;
+    this.loadQueued = true;
+    queueMicrotask(() => {
+      this.loadQueued = false;
+      if (this.isConnected) this.load();
+    });
   }
 
   /** Whether boolean attribute `name` is on (present, and not "off" / "false"). */
@@ -246,9 +263,12 @@ export class MunavSim extends HTMLElement {
       return;
     }
     if (name === 'controls') this.applyControls();
-    else if (name === 'speed' && this.runner) {
-      this.runner.stepsPerSecond = this.speedAttr();
-      this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
+    else if (name === 'speed') {
+      // (Before the first load ends there is no runner: the load reads the attribute.)
+      if (this.runner) {
+        this.runner.stepsPerSecond = this.speedAttr();
+        this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
+      }
     }
     else if (name === 'overlays') {
       this.dirty = true;
@@ -257,7 +277,7 @@ export class MunavSim extends HTMLElement {
       if (this.overlays().heat && this.runner?.runs.length && !this.failed && !this.heatToken) this.sampleHeat(this.loadToken);
     }
     else if (['plots', 'readout', 'legend', 'explain', 'height'].includes(name)) this.applyDisplay();
-    else this.load();
+    else this.requestLoad();
   }
 
   /**

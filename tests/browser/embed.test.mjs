@@ -675,3 +675,42 @@ test('<munav-sim src> of a 600 × 600 grid world: built in its worker, not on th
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('an element loads its world once for the attributes of one task: an upgrade\'s src, speed and algorithm fetch the src once; a script\'s three changes load once', async () => {
+  const page0 = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>once</title><link rel="icon" href="data:,"></head><body style="width:700px">
+<munav-sim id="once" src="once.json" speed="50" algorithm="bug2-left" controls="full"></munav-sim>
+<script type="module" src="munav-sim.js"></script></body></html>`;
+  let fetched = 0;
+  const { page, context, errors } = await openPage(env, 'embed-once.html', { width: 800, height: 800 }, {
+    prepare: async (ctx) => {
+      await ctx.route('**/embed-once.html', (route) => route.fulfill({ contentType: 'text/html', body: page0 }));
+      await ctx.route('**/once.json', (route) => {
+        fetched += 1;
+        route.fulfill({ contentType: 'application/json', body: JSON.stringify(gridWorld(60)) });
+      });
+    },
+  });
+  // (The element is upgraded when the module defines it: each of its observed attributes is announced, then its connection.)
+  await page.waitForFunction(() => document.getElementById('once').dataset.phase === 'ready', null, { timeout: 60000 });
+  const first = await page.evaluate(() => {
+    const el = document.getElementById('once');
+    return { loads: el.loadToken, speed: el.runner.stepsPerSecond, algorithm: el.runner.runs[0].algorithm };
+  });
+  assert.deepEqual(first, { loads: 1, speed: 50, algorithm: 'bug2-left' });
+  assert.equal(fetched, 1, 'src fetched once');
+  // A script sets three attributes in a row: one load, of the last state.
+  await page.evaluate(() => {
+    const el = document.getElementById('once');
+    el.removeAttribute('src');
+    el.setAttribute('preset', 'spirals');
+    el.setAttribute('algorithm', 'munav');
+  });
+  await page.waitForFunction(() => document.getElementById('once').runner.runs[0]?.algorithm === 'munav' && document.getElementById('once').dataset.phase === 'ready');
+  assert.equal(await page.evaluate(() => document.getElementById('once').loadToken), 2);
+  assert.equal(fetched, 1);
+  // A speed set on the loaded element applies at once, without a load.
+  await page.evaluate(() => document.getElementById('once').setAttribute('speed', '120'));
+  assert.deepEqual(await page.evaluate(() => [document.getElementById('once').loadToken, document.getElementById('once').runner.stepsPerSecond]), [2, 120]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -52,10 +52,11 @@ export async function setup({ serve = join(root, 'www') } = {}) {
 
 /**
  * A fresh page (own context: empty local storage) that records console
- * errors and uncaught exceptions in `errors`.
+ * errors and uncaught exceptions in `errors`. `touch`: a phone's context
+ * (touch events, a mobile viewport: `page.tap`, `page.touchscreen`).
  */
-export async function openPage(env, path = 'index.html', viewport = { width: 1280, height: 900 }, { prepare } = {}) {
-  const context = await env.browser.newContext({ viewport });
+export async function openPage(env, path = 'index.html', viewport = { width: 1280, height: 900 }, { prepare, touch = false } = {}) {
+  const context = await env.browser.newContext({ viewport, ...(touch ? { hasTouch: true, isMobile: true } : {}) });
   // Before the page loads (e.g. `context.route`).
   await prepare?.(context);
   const page = await context.newPage();

@@ -294,11 +294,7 @@ test('compare mode: the readouts, the note, the plots and the timeline follow th
 });
 
 test('phone width: tabs between world, plots and settings; start and goal grabbed by a finger 18 px off', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 392, `no horizontal scrolling (${width})`);
@@ -323,7 +319,8 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   assert.equal(await page.isVisible(world), false, 'the canvas gives the plots the screen');
   assert.ok(await page.isVisible('[data-testid="run"]'), 'run controls stay');
   await page.tap('[data-testid="run"]');
-  await page.waitForTimeout(1500);
+  // (For the screenshot: a run under way, not a time waited.)
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 100, null, { timeout: 60000 });
   await shot(page, 'teaching-phone-plots');
   await page.tap('[data-testid="tab-settings"]');
   await page.locator('[data-testid="preset"]').waitFor({ state: 'visible', timeout: 5000 });
@@ -361,11 +358,7 @@ test('Step while the timeline shows an earlier sample goes back to the live robo
 });
 
 test('phone width: a tap on a chart shows that time (readout and legend); a tap elsewhere goes back to the replayed one', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   await page.tap('[data-testid="tab-settings"]');
   await choosePreset(page, 'blocks');
