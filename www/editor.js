@@ -31,7 +31,7 @@
 // live region).
 
 import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
-import { clearCellsAt } from './grid.js';
+import { clearCellsNear } from './grid.js';
 import {
   handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
 } from './shapes.js';
@@ -66,6 +66,10 @@ const CLICK_PX = 4;
 const WALL_SPACING_M = 0.08;
 /** Undo depth. */
 const HISTORY = 200;
+/** The eraser's path between two pointer events is tested every this many pixels (its hit slack is 4 px). */
+const ERASE_STEP_PX = 3;
+/** At most this many points of one event's path (a jump across a 3000 px canvas still sweeps every 3 px). */
+const MAX_ERASE_POINTS = 1000;
 /** Offset (m) of each paste from what was copied. */
 const PASTE_OFFSET_M = 0.5;
 /** The tools whose shape Enter on the focused canvas adds at the centre of the view. */
@@ -1053,21 +1057,51 @@ export class Editor {
 
   // ---- changing the world -------------------------------------------------
 
+  /**
+   * Erases what the pointer passed over since the stroke's last event: the
+   * segment from there to this event's point, every ERASE_STEP_PX (a quick
+   * stroke's events are tens of pixels apart, more on a loaded machine, and
+   * each one alone let a thin wall between two of them stand). Obstacles are
+   * removed whole; a grid loses only the cells under the path (all the
+   * painted walls are one grid), encoded once per event.
+   */
   eraseAt(e) {
-    const obstacles = this.host.scenario().obstacles;
-    const p = this.worldAt(e, false);
-    const slack = 4 / this.renderer.view.scale;
-    const idx = obstacleAt(obstacles, p, slack);
-    if (idx < 0) return;
+    const g = this.drag?.kind === 'erase' ? this.drag : null;
+    const q = this.worldAt(e, false);
+    const from = g?.last ?? q;
+    if (g) g.last = q;
+    const scale = this.renderer.view.scale;
+    const slack = 4 / scale;
+    const n = Math.min(MAX_ERASE_POINTS, Math.ceil((Math.hypot(q[0] - from[0], q[1] - from[1]) * scale) / ERASE_STEP_PX));
+    let obstacles = this.host.scenario().obstacles;
+    const cells = new Map();
+    let removed = false;
+    for (let k = n === 0 ? 0 : 1; k <= n; k++) {
+      const t = n === 0 ? 1 : k / n;
+      const p = [from[0] + t * (q[0] - from[0]), from[1] + t * (q[1] - from[1])];
+      const idx = obstacleAt(obstacles, p, slack);
+      if (idx < 0) continue;
+      const ob = obstacles[idx];
+      if (ob.type === 'grid') {
+        if (!cells.has(ob)) cells.set(ob, []);
+        cells.get(ob).push(p);
+      } else {
+        obstacles = obstacles.filter((_, i) => i !== idx);
+        removed = true;
+      }
+    }
+    let cleared = false;
+    for (const [ob, points] of cells) {
+      const kept = clearCellsNear(ob, points, slack);
+      if (kept === ob) continue;
+      cleared = true;
+      obstacles = kept ? obstacles.map((o) => (o === ob ? kept : o)) : obstacles.filter((o) => o !== ob);
+    }
+    if (!removed && !cleared) return;
     this.select([]);
-    // A grid loses only the cells under the pointer (all the painted walls are one grid); other obstacles go whole.
-    const ob = obstacles[idx];
-    const kept = ob.type === 'grid' ? clearCellsAt(ob, p, slack) : null;
-    if (kept === ob) return;
-    const next = kept ? obstacles.map((q, i) => (i === idx ? kept : q)) : obstacles.filter((_, i) => i !== idx);
     // Applied at once (it disappears under the pointer); the stroke is one undo step when it ends.
-    if (this.host.setObstacles(next)) {
-      if (this.drag?.kind === 'erase') this.drag.erased += 1;
+    if (this.host.setObstacles(obstacles)) {
+      if (g) g.erased += 1;
       else this.host.changed?.();
     }
   }

@@ -150,24 +150,33 @@ export function gridRects(ob) {
  * of point p cleared, or `ob` itself when none is; null when no cell is left.
  */
 export function clearCellsAt(ob, p, slack = 0) {
+  return clearCellsNear(ob, [p], slack);
+}
+
+/**
+ * `clearCellsAt` for several points at once (an eraser stroke's path between
+ * two pointer events): the cells are encoded once, not once per point.
+ */
+export function clearCellsNear(ob, points, slack = 0) {
   const bits = gridBits(ob);
   if (!bits) return ob;
   const m = ob.resolution;
-  const c0 = Math.max(0, Math.floor((p[0] - slack - ob.origin[0]) / m));
-  const c1 = Math.min(ob.width - 1, Math.floor((p[0] + slack - ob.origin[0]) / m));
-  const r0 = Math.max(0, Math.floor((p[1] - slack - ob.origin[1]) / m));
-  const r1 = Math.min(ob.height - 1, Math.floor((p[1] + slack - ob.origin[1]) / m));
-  const next = bits.slice();
-  let changed = false;
-  for (let r = r0; r <= r1; r++) {
-    for (let c = c0; c <= c1; c++) {
-      if (!bitAt(next, ob.width, c, r)) continue;
-      const i = r * ob.width + c;
-      next[i >> 3] &= ~(1 << (i & 7));
-      changed = true;
+  let next = null;
+  for (const p of points) {
+    const c0 = Math.max(0, Math.floor((p[0] - slack - ob.origin[0]) / m));
+    const c1 = Math.min(ob.width - 1, Math.floor((p[0] + slack - ob.origin[0]) / m));
+    const r0 = Math.max(0, Math.floor((p[1] - slack - ob.origin[1]) / m));
+    const r1 = Math.min(ob.height - 1, Math.floor((p[1] + slack - ob.origin[1]) / m));
+    for (let r = r0; r <= r1; r++) {
+      for (let c = c0; c <= c1; c++) {
+        if (!bitAt(next ?? bits, ob.width, c, r)) continue;
+        next ??= bits.slice();
+        const i = r * ob.width + c;
+        next[i >> 3] &= ~(1 << (i & 7));
+      }
     }
   }
-  if (!changed) return ob;
+  if (!next) return ob;
   if (next.every((b) => b === 0)) return null;
   return { ...ob, cells: encodeCells(ob.width, ob.height, (c, r) => bitAt(next, ob.width, c, r)) };
 }

@@ -118,6 +118,39 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   await context.close();
 });
 
+test('a quick eraser stroke erases what it passes over between two pointer events: a thin wall, every painted cell along it', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const cell = 0.5;
+  const at = await worldToPage(page);
+  const s = (await exported(page)).start;
+  // A row of 20 painted cells 2 m above the start; a freehand wall across the line 1.25 m below it.
+  await page.click('[data-testid="tool-paint"]');
+  const j = Math.floor((s[1] + 2) / cell);
+  const i0 = Math.floor(s[0] / cell);
+  const centre = (i) => at([(i + 0.5) * cell, (j + 0.5) * cell]);
+  await drag(page, centre(i0), centre(i0 + 19), 40);
+  await page.click('[data-testid="tool-wall"]');
+  await drag(page, at([s[0] + 3, s[1] - 2]), at([s[0] + 3, s[1] - 0.5]), 12);
+  const drawn = await exported(page);
+  assert.equal(drawn.obstacles.filter((o) => o.type === 'wall').length, 1, 'one freehand wall');
+  assert.equal(paintedCells(drawn, cell).size, 20);
+  // Strokes of one pointer move each (a quick swipe on a busy machine): the wall lies between the two events' points.
+  await page.keyboard.press('e');
+  await drag(page, at([s[0] + 1, s[1] - 1.25]), at([s[0] + 5, s[1] - 1.25]), 1);
+  assert.deepEqual((await exported(page)).obstacles.map((o) => o.type).filter((t) => t === 'wall'), [], 'the wall the stroke crossed is erased');
+  await drag(page, centre(i0), centre(i0 + 19), 1);
+  assert.equal(paintedCells(await exported(page), cell).size, 0, 'every cell along the stroke is cleared, not only those under its two events');
+  // Each stroke one undo step.
+  await page.click('[data-testid="undo"]');
+  assert.equal(paintedCells(await exported(page), cell).size, 20);
+  await page.click('[data-testid="undo"]');
+  assert.deepEqual((await exported(page)).obstacles, drawn.obstacles);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a painted maze: walls stay clear of start and goal, and µNav runs through it', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
