@@ -739,6 +739,8 @@ export function wireControls(app) {
     setTimeout(release, 0);
   });
   new ResizeObserver(() => {
+    // A fit asked for while the canvas was hidden (state.js `fitView`) is made now that it is shown.
+    if (state.fitWhenShown && canvas.clientWidth && canvas.clientHeight) fitView(app);
     if (renderer.resize()) {
       publishMarkers(app);
       state.dirty = true;

@@ -281,6 +281,12 @@ export function fitView(app) {
   const box = sceneBox(app.state.scenario);
   // The canvas takes the scene's shape, within the limits of the stylesheet.
   const wrap = document.getElementById('canvas-wrap');
+  // Not laid out (display: none: the phone layout's plots and settings tabs,
+  // where a preset, a maze or a file is chosen): no size to fit to (fitted to
+  // 1 × 1 px, the world came back as a dot in a view kilometres wide). Fitted
+  // when the canvas has a size again (controls.js, its ResizeObserver).
+  app.state.fitWhenShown = !wrap.clientWidth || !app.renderer.canvas.clientHeight;
+  if (app.state.fitWhenShown) return;
   const aspect = (box.max[1] - box.min[1]) / Math.max(1e-6, box.max[0] - box.min[0]);
   const want = Math.round(wrap.clientWidth * aspect * 1.08 + 24);
   wrap.style.height = `${Math.max(window.innerWidth < 600 ? 200 : 260, Math.min(want, Math.round(window.innerHeight * 0.72), 720))}px`;

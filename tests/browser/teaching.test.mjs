@@ -330,6 +330,41 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   await context.close();
 });
 
+test('phone width: a world chosen on the settings tab (a preset, a maze, Fit view) is fitted to the canvas when the world tab shows it', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', { width: 390, height: 844 }, { touch: true });
+  await demoReady(page);
+  // How much of the canvas the world's arena spans, across and down (1: edge to edge).
+  const span = () => page.evaluate(() => {
+    const { bounds } = window.munavBench.state.scenario;
+    const cv = document.querySelector('[data-testid="world"]');
+    const scale = Number(cv.dataset.scale);
+    return [(bounds.max[0] - bounds.min[0]) * scale / cv.clientWidth, (bounds.max[1] - bounds.min[1]) * scale / cv.clientHeight];
+  });
+  const fitted = async (what) => {
+    await page.tap('[data-testid="tab-world"]');
+    await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
+    await page.waitForFunction(() => Number(document.querySelector('[data-testid="world"]').dataset.scale) > 1);
+    const [x, y] = await span();
+    assert.ok(Math.max(x, y) > 0.8 && x <= 1 && y <= 1, `${what}: the arena spans ${x.toFixed(3)} × ${y.toFixed(3)} of the canvas`);
+  };
+  await page.tap('[data-testid="tab-settings"]');
+  await choosePreset(page, 'empty');
+  await fitted('the empty preset');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="maze-generate"]');
+  await fitted('a generated maze');
+  // Zoomed in on the world tab, then Fit view on the settings tab.
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -600);
+  for (let t = Date.now(); (await span())[0] <= 1.2; ) assert.ok(Date.now() - t < 10000, 'the wheel zooms in');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="fit"]');
+  await fitted('Fit view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
