@@ -294,11 +294,7 @@ test('compare mode: the readouts, the note, the plots and the timeline follow th
 });
 
 test('phone width: tabs between world, plots and settings; start and goal grabbed by a finger 18 px off', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 392, `no horizontal scrolling (${width})`);
@@ -323,12 +319,48 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   assert.equal(await page.isVisible(world), false, 'the canvas gives the plots the screen');
   assert.ok(await page.isVisible('[data-testid="run"]'), 'run controls stay');
   await page.tap('[data-testid="run"]');
-  await page.waitForTimeout(1500);
+  // (For the screenshot: a run under way, not a time waited.)
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 100, null, { timeout: 60000 });
   await shot(page, 'teaching-phone-plots');
   await page.tap('[data-testid="tab-settings"]');
   await page.locator('[data-testid="preset"]').waitFor({ state: 'visible', timeout: 5000 });
   await page.tap('[data-testid="tab-world"]');
   await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: a world chosen on the settings tab (a preset, a maze, Fit view) is fitted to the canvas when the world tab shows it', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', { width: 390, height: 844 }, { touch: true });
+  await demoReady(page);
+  // How much of the canvas the world's arena spans, across and down (1: edge to edge).
+  const span = () => page.evaluate(() => {
+    const { bounds } = window.munavBench.state.scenario;
+    const cv = document.querySelector('[data-testid="world"]');
+    const scale = Number(cv.dataset.scale);
+    return [(bounds.max[0] - bounds.min[0]) * scale / cv.clientWidth, (bounds.max[1] - bounds.min[1]) * scale / cv.clientHeight];
+  });
+  const fitted = async (what) => {
+    await page.tap('[data-testid="tab-world"]');
+    await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
+    await page.waitForFunction(() => Number(document.querySelector('[data-testid="world"]').dataset.scale) > 1);
+    const [x, y] = await span();
+    assert.ok(Math.max(x, y) > 0.8 && x <= 1 && y <= 1, `${what}: the arena spans ${x.toFixed(3)} × ${y.toFixed(3)} of the canvas`);
+  };
+  await page.tap('[data-testid="tab-settings"]');
+  await choosePreset(page, 'empty');
+  await fitted('the empty preset');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="maze-generate"]');
+  await fitted('a generated maze');
+  // Zoomed in on the world tab, then Fit view on the settings tab.
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -600);
+  for (let t = Date.now(); (await span())[0] <= 1.2; ) assert.ok(Date.now() - t < 10000, 'the wheel zooms in');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="fit"]');
+  await fitted('Fit view');
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -361,11 +393,7 @@ test('Step while the timeline shows an earlier sample goes back to the live robo
 });
 
 test('phone width: a tap on a chart shows that time (readout and legend); a tap elsewhere goes back to the replayed one', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   await page.tap('[data-testid="tab-settings"]');
   await choosePreset(page, 'blocks');
