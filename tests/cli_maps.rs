@@ -1096,8 +1096,9 @@ fn scen_limit_runs_the_first_problems_selected() {
 
 /// A `.scen` whose optimal length is longer than any path on its map
 /// (`1e308`: every ratio 0, the step budget at the format's limit) is
-/// refused naming the entry, by `munav scen` and `munav import --scen`;
-/// one without problems says so, not `no problem selected (check --buckets
+/// refused naming the entry, by `munav scen` and `munav import --scen`, and
+/// so is one shorter than the straight line (by `validate` too); one
+/// without problems says so, not `no problem selected (check --buckets
 /// and --every …)` (found by sweeping `munav scen`).
 #[test]
 fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
@@ -1127,6 +1128,21 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
                 assert_refused(&o, "scen entry 0: optimal length");
             }
         }
+    }
+    // Shorter than the straight line: 0 between distinct cells made each
+    // ratio 1; `validate` of the .scen alone says it too.
+    let short = dir.join("short.scen");
+    std::fs::write(&short, "version 1\n0\tsmall.map\t3\t1\t0\t0\t2\t0\t0\n").unwrap();
+    let short = short.to_str().unwrap();
+    for o in [
+        munav(&["scen", small, short]),
+        munav(&["import", small, "--scen", short, "--index", "0"]),
+        munav(&["validate", short]),
+    ] {
+        assert_refused(
+            &o,
+            "short.scen\": line 2: optimal length 0 is shorter than the straight line from start (0, 0) to goal (2, 0), 2 cells",
+        );
     }
     let empty = dir.join("empty.scen");
     std::fs::write(&empty, "version 1\n").unwrap();

@@ -168,7 +168,7 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await untilMessage(page, /Loaded tiny\.map, problem 2 of tiny\.scen/);
 
   // A refused .scen: the same.
-  await drop(page, [own('bad.scen', 'version 1\n0\ttiny.map\t8\t6\t1\t1\t99\t4\t5.8\n')]);
+  await drop(page, [own('bad.scen', 'version 1\n0\ttiny.map\t8\t6\t1\t1\t99\t4\t98.5\n')]);
   await untilMessage(page, /Refused tiny\.map, problem 0 of bad\.scen/);
   assert.equal(await pick.locator('option').count(), 3, 'the picker keeps tiny.scen');
   assert.equal(await pick.inputValue(), '2');

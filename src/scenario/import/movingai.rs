@@ -174,8 +174,9 @@ pub const MAX_SCEN_PROBLEMS: usize = 1_000_000;
 ///
 /// # Errors
 /// An empty text, a missing `version` line, a line without nine fields, a field that is
-/// not a number, more than [`MAX_SCEN_PROBLEMS`] problems; the message
-/// gives the line number and the field.
+/// not a number, an optimal length more than 10 % under the straight line
+/// from start to goal, more than [`MAX_SCEN_PROBLEMS`] problems; the
+/// message gives the line number and the field.
 pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
     if text.is_empty() {
         // It said `line 1: a .scen file starts with `version 1``.
@@ -234,14 +235,39 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
                     "line {n}: optimal length: not a number ≥ 0 (got {optimal:?})"
                 ))
             })?;
+        let bucket = bucket
+            .parse()
+            .map_err(|_| not_whole(n, "bucket", bucket, " ≥ 0"))?;
+        let size = (int("map width", w)?, int("map height", h)?);
+        let start = (int("start x", sx)?, int("start y", sy)?);
+        let goal = (int("goal x", gx)?, int("goal y", gy)?);
+        // No path is shorter than the straight line between the cells
+        // (whatever the moves: octile, 4-connected, any-angle): an optimal
+        // length of 0 between distinct cells made each ratio 1, a length in
+        // metres on cells of 0.05 m inflated each 20 times, in silence. A
+        // length within 10 % under the line passes: a rounding by hand
+        // (`5.6` for (0, 0) to (4, 4), 5.66), not another unit.
+        let straight = crate::math::hypot(
+            goal.0.abs_diff(start.0) as f64,
+            goal.1.abs_diff(start.1) as f64,
+        );
+        if optimal < 0.9 * straight {
+            return Err(ImportError(format!(
+                "line {n}: optimal length {} is shorter than the straight line from start ({}, {}) to goal ({}, {}), {} cells",
+                crate::error::Number(optimal),
+                start.0,
+                start.1,
+                goal.0,
+                goal.1,
+                crate::error::Number(straight)
+            )));
+        }
         out.push(ScenEntry {
-            bucket: bucket
-                .parse()
-                .map_err(|_| not_whole(n, "bucket", bucket, " ≥ 0"))?,
+            bucket,
             map: (*map).to_owned(),
-            size: (int("map width", w)?, int("map height", h)?),
-            start: (int("start x", sx)?, int("start y", sy)?),
-            goal: (int("goal x", gx)?, int("goal y", gy)?),
+            size,
+            start,
+            goal,
             optimal,
         });
     }
@@ -280,28 +306,6 @@ pub fn check_scen(entries: &[ScenEntry], width: usize, height: usize) -> Result<
                 "scen entry {k}: optimal length {} is longer than any path on the {width} × {height} map (at most {})",
                 crate::error::Number(e.optimal),
                 crate::error::Number(longest)
-            )));
-        }
-        // Nor is any path shorter than the straight line between the
-        // cells (whatever the moves: octile, 4-connected, any-angle): an
-        // optimal length of 0 between distinct cells made each ratio 1, a
-        // length in metres on cells of 0.05 m inflated each 20 times, in
-        // silence. A length within 10 % under the line passes: a rounding
-        // by hand (`5.6` for (0, 0) to (4, 4), 5.66), not another unit.
-        let (dx, dy) = (
-            e.goal.0.abs_diff(e.start.0) as f64,
-            e.goal.1.abs_diff(e.start.1) as f64,
-        );
-        let straight = crate::math::hypot(dx, dy);
-        if e.optimal < 0.9 * straight {
-            return Err(ImportError(format!(
-                "scen entry {k}: optimal length {} is shorter than the straight line from start ({}, {}) to goal ({}, {}), {} cells",
-                crate::error::Number(e.optimal),
-                e.start.0,
-                e.start.1,
-                e.goal.0,
-                e.goal.1,
-                crate::error::Number(straight)
             )));
         }
     }
@@ -489,7 +493,7 @@ mod tests {
             let e = parse_scen(text).unwrap_err().to_string();
             assert!(e.contains(expected), "{text:?}: {e}");
         }
-        let e = parse_scen("version 1\n0\ta.map\t4\t3\t9\t1\t2\t1\t1\n").unwrap();
+        let e = parse_scen("version 1\n0\ta.map\t4\t3\t9\t1\t2\t1\t7\n").unwrap();
         assert!(check_scen(&e, 4, 3).unwrap_err().0.contains("outside"));
     }
 
@@ -505,7 +509,7 @@ mod tests {
                 "version 1\n0\ta.map\t4\t3\t{}\t{}\t{}\t{}\t{optimal}\n",
                 start.0, start.1, goal.0, goal.1
             );
-            check_scen(&parse_scen(&text).unwrap(), 4, 3)
+            parse_scen(&text)
         };
         for (start, goal, optimal) in [
             ((0, 0), (3, 2), "0"),
@@ -515,7 +519,8 @@ mod tests {
         ] {
             let e = entry(start, goal, optimal).unwrap_err().0;
             assert!(
-                e.contains("is shorter than the straight line"),
+                e.starts_with("line 2: optimal length ")
+                    && e.contains("is shorter than the straight line"),
                 "{optimal}: {e}"
             );
         }
