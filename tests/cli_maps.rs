@@ -1155,7 +1155,8 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
 /// A map on whose cells the robot fits nowhere (`--cell 1e-300`: every
 /// cell far smaller than the robot) is refused before any run, with
 /// `munav import`'s message naming the cell size that would fit; it ran
-/// every problem and reported each as invalid. The bound is safe: a plus
+/// every problem and reported each as invalid (`import` with a start and
+/// goal said only that the start is too close to a wall). The bound is safe: a plus
 /// of free cells that holds the robot's disc at its centre, though not the
 /// square block `import` asks of a default start, is still run.
 #[test]
@@ -1172,6 +1173,27 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
     }
     let o = munav(&["scen", &m, &s, "--cell", "0.04", "--limit", "2"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // `import` with a start and goal, or a .scen problem, says the same:
+    // it said `start: start position is closer to the arena walls than the
+    // robot radius`. The suggested size is rounded up (0.015384615384615385).
+    for given in [
+        vec!["--start", "2,2", "--goal", "20,20"],
+        vec!["--scen", &s, "--index", "0"],
+    ] {
+        let mut args = vec!["import", &m, "--cell", "0.001"];
+        args.extend(given);
+        assert_refused(
+            &munav(&args),
+            "cell: at 0.001 m per cell the widest free space (13 × 13 cells, 0.013 m) is not wider than the robot (0.2 m across): a cell size above 0.0154 m would fit it",
+        );
+    }
+    // Where the robot fits somewhere, a start too near a wall is named.
+    assert_refused(
+        &munav(&[
+            "import", &m, "--cell", "0.04", "--start", "2,2", "--goal", "20,20",
+        ]),
+        "start: start position is closer to the arena walls than the robot radius",
+    );
     let dir = scratch("plus");
     let plus = dir.join("plus.map");
     std::fs::write(

@@ -488,9 +488,9 @@ fn utf16_bytes_say_what_they_are() -> TestResult {
 
 /// A ROS map whose free space is narrower than the robot at the YAML's
 /// `resolution` is refused naming `resolution`, the field the user can
-/// change there, as the command line does; with a `cell` option, `cell`.
-/// Both said `cell: … a cell size above 0.2 m would fit it`, for a file
-/// without any cell size.
+/// change there, as the command line does; with a `cell` option, `cell`;
+/// with a start and goal given too. Both said `cell: … a cell size above
+/// 0.2 m would fit it`, for a file without any cell size.
 #[wasm_bindgen_test]
 fn a_too_fine_ros_map_names_its_resolution() -> TestResult {
     let yaml = "image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
@@ -505,11 +505,17 @@ fn a_too_fine_ros_map_names_its_resolution() -> TestResult {
     };
     let by_yaml = refusal("{}")?;
     let by_option = refusal(r#"{"cell": 0.1}"#)?;
+    // A start and goal given: the same (it said `start: start position is
+    // closer to the arena walls than the robot radius`).
+    let by_cells = refusal(r#"{"start": [1, 1], "goal": [1, 1]}"#)?;
     if !by_yaml.starts_with("resolution: at 0.1 m per cell")
         || !by_yaml.ends_with("a resolution above 0.2 m would fit it")
         || !by_option.starts_with("cell: at 0.1 m per cell")
+        || by_cells != by_yaml
     {
-        return Err(JsValue::from_str(&format!("{by_yaml:?} / {by_option:?}")));
+        return Err(JsValue::from_str(&format!(
+            "{by_yaml:?} / {by_option:?} / {by_cells:?}"
+        )));
     }
     Ok(())
 }

@@ -268,7 +268,11 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
         (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
         _ => default_scenario(&args.file, &args.options, &map)?.0,
     };
-    scenario.validate()?;
+    if let Err(e) = scenario.validate() {
+        // On a map where the robot fits nowhere, the cell size is at fault.
+        refuse_if_no_robot_fits(&args.file, &args.options, &map)?;
+        return Err(e.into());
+    }
     emit(&scenario.to_json())
 }
 
@@ -295,25 +299,18 @@ fn default_scenario(
     Ok((scenario, pair))
 }
 
-/// Refuses `map` when the default robot fits on none of its cells (cell
-/// centres, as a `.scen` problem's start and goal are), with the message
-/// `munav import` gives for a map without a default start (naming the cell
-/// size to change): `munav scen --cell 1e-300` ran every problem and
-/// reported each as invalid. The test is a safe bound: the disc holds the
-/// square of half-side radius/√2, so a cell on which it fits has a free
-/// block of (2k + 1)² cells around it for the k of that square; a map
-/// with no such block has no problem that could be run, and a map with
-/// one is run (its problems judged one by one).
+/// Refuses `map` when the default robot fits on none of its cells
+/// ([`GridMap::fits_no_robot`]), with the message `munav import` gives for
+/// a map without a default start (naming the cell size to change): `munav
+/// scen --cell 1e-300` ran every problem and reported each as invalid, and
+/// `import --start`/`--scen` said only `start: start position is closer
+/// to the arena walls than the robot radius`.
 pub fn refuse_if_no_robot_fits(
     file: &Path,
     options: &MapOptions,
     map: &GridMap,
 ) -> Result<(), Refused> {
-    let radius = munav::scenario::RobotConfig::default().radius;
-    // `default_pair(ρ)` asks for the block of k = ⌊ρ/cell − ½⌋ + 1; at this
-    // ρ that is ⌊radius / (√2·cell)⌋, no more than the square's k.
-    let inner = radius / std::f64::consts::SQRT_2 - map.resolution / 2.0;
-    if map.default_pair(inner).is_some() {
+    if !map.fits_no_robot() {
         return Ok(());
     }
     let field = kind_of(file, options).map_or("cell", |k| size_field(k, &options_of(options)));

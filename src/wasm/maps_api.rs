@@ -181,11 +181,7 @@ fn import_map_inner(
     let pair = match (&scen, index, start, goal) {
         (Some(text), Some(index), None, None) => Pair::Scen { text, index },
         (None, None, Some(s), Some(g)) => Pair::Cells((s, g)),
-        // The default pair (`Pair::Default`), its refusal naming the cell
-        // size as the map has it (a ROS map's `resolution`).
-        (None, None, None, None) => Pair::Cells(map.roomy_pair().ok_or_else(|| {
-            map.no_pair_error_for(crate::scenario::import::size_field(kind, &opts))
-        })?),
+        (None, None, None, None) => Pair::Default,
         (Some(_), None, _, _) | (None, Some(_), _, _) => {
             return Err(ImportError::new(
                 "options: scen and index go together (the .scen text and a problem number)",
@@ -202,7 +198,9 @@ fn import_map_inner(
             ));
         }
     };
-    map.scenario_for(pair)
+    // A refusal for the cell size names it as the map has it (a ROS map's
+    // `resolution`).
+    map.scenario_for_named(pair, crate::scenario::import::size_field(kind, &opts))
 }
 
 /// The problems of a MovingAI `.scen` file (text or bytes), as

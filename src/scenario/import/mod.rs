@@ -338,6 +338,23 @@ impl GridMap {
             .or_else(|| self.pair_within(&clearance, radius))
     }
 
+    /// Whether the default robot fits on no cell of the map, centred on the
+    /// cell as a start or goal is: then every start and goal is refused, and
+    /// [`GridMap::no_pair_error_for`] says why and which cell size would do.
+    /// A safe bound: the robot's disc holds the square of half-side
+    /// radius/√2, so a cell on which it fits has the block of cells that
+    /// square overlaps free around it; no such block, no cell. (A map with
+    /// one may still refuse a given start, by its validation's message.)
+    pub fn fits_no_robot(&self) -> bool {
+        let radius = crate::scenario::RobotConfig::default().radius;
+        // The cells k away (Chebyshev) overlap the square's inside when
+        // (k − ½)·cell < radius/√2: the largest such k, k < x + ½.
+        let x = radius / (std::f64::consts::SQRT_2 * self.resolution);
+        let k = ((x + 0.5).ceil() - 1.0).clamp(0.0, f64::from(u16::MAX));
+        // A cell's clearance above k: that (2k + 1)² block free.
+        !self.clearance().into_iter().any(|d| f64::from(d) > k)
+    }
+
     /// Why [`GridMap::roomy_pair`] found no start: every cell occupied, or
     /// the free space narrower than the default robot at this cell size,
     /// with the cell size that would fit it (the `cell` option: `--cell` on
@@ -373,9 +390,10 @@ impl GridMap {
         ImportError(format!(
             "{size_field}: at {} m per cell the widest free space ({across} × {across} cells, {} m) is not wider than the robot ({} m across): a {what} above {} m would fit it",
             crate::error::Number(self.resolution),
-            crate::error::Number(across as f64 * self.resolution),
+            crate::error::Number(significant(across as f64 * self.resolution, 6, false)),
             crate::error::Number(2.0 * radius),
-            crate::error::Number(radius / (lo as f64 + 0.5)),
+            // Rounded up: every size above it still fits the robot.
+            crate::error::Number(significant(radius / (lo as f64 + 0.5), 3, true)),
         ))
     }
 
@@ -439,6 +457,30 @@ impl GridMap {
         }
         d
     }
+}
+
+/// `v` to `digits` significant digits, up (the least such number ≥ `v`) or
+/// to the nearest, for a message: `0.015384615384615385 m` and a product's
+/// `0.013000000000000001 m` read as `0.0154 m` and `0.013 m`. A value whose
+/// scale is past 10²² (printed with an exponent anyway) is kept as it is.
+fn significant(v: f64, digits: i32, up: bool) -> f64 {
+    if !(v.is_finite() && v > 0.0) {
+        return v;
+    }
+    let e = digits - 1 - crate::math::log10(v).floor() as i32;
+    if e.abs() > 22 {
+        return v;
+    }
+    // 10^|e|, exact (every power of ten to 10²² is a double).
+    let p = (0..e.abs()).fold(1.0_f64, |p, _| p * 10.0);
+    let (scale, unscale) = (
+        |x: f64| if e >= 0 { x * p } else { x / p },
+        |x: f64| if e >= 0 { x / p } else { x * p },
+    );
+    let x = scale(v);
+    let r = if up { x.ceil() } else { x.round() };
+    let out = unscale(r);
+    if up && out < v { unscale(r + 1.0) } else { out }
 }
 
 /// The formats [`import`] reads.
@@ -654,9 +696,28 @@ impl GridMap {
     /// default pair, or a start or goal the scenario's validation refuses
     /// (an occupied cell, too close to a wall).
     pub fn scenario_for(&self, pair: Pair<'_>) -> Result<Scenario, ImportError> {
+        self.scenario_for_named(pair, "cell")
+    }
+
+    /// [`GridMap::scenario_for`], a refusal for the cell size naming it
+    /// `size_field` ([`size_field`]: a ROS map's `resolution` when no cell
+    /// size was given): no default pair, or a start or goal refused by the
+    /// validation on a map where the robot fits on no cell
+    /// ([`GridMap::fits_no_robot`]; the validation named only the start,
+    /// `start position is closer to the arena walls than the robot radius`).
+    ///
+    /// # Errors
+    /// As [`GridMap::scenario_for`].
+    pub fn scenario_for_named(
+        &self,
+        pair: Pair<'_>,
+        size_field: &str,
+    ) -> Result<Scenario, ImportError> {
         let s = match pair {
             Pair::Default => {
-                let (start, goal) = self.roomy_pair().ok_or_else(|| self.no_pair_error())?;
+                let (start, goal) = self
+                    .roomy_pair()
+                    .ok_or_else(|| self.no_pair_error_for(size_field))?;
                 self.scenario(start, goal)?
             }
             Pair::Cells((start, goal)) => self.scenario(start, goal)?,
@@ -674,7 +735,13 @@ impl GridMap {
                 self.problem_scenario(e)?
             }
         };
-        s.validate().map_err(|e| ImportError(e.to_string()))?;
+        s.validate().map_err(|e| {
+            if self.fits_no_robot() {
+                self.no_pair_error_for(size_field)
+            } else {
+                ImportError(e.to_string())
+            }
+        })?;
         Ok(s)
     }
 }
@@ -683,6 +750,72 @@ impl GridMap {
 #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
 mod tests {
     use super::*;
+
+    /// `fits_no_robot` is sound: on a map where it says so, every free
+    /// cell's scenario is refused by the validation (so no run is lost by
+    /// refusing the map up front); and it says so on maps of cells too
+    /// small for the robot, not only on full ones.
+    #[test]
+    fn a_map_the_robot_fits_nowhere_has_no_valid_start() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut refused = 0;
+        for round in 0..300_u64 {
+            let (w, h) = (1 + next() % 9, 1 + next() % 9);
+            let mut occupancy = Occupancy::new_checked(w, h).unwrap();
+            let density = next() % 4;
+            for r in 0..h as usize {
+                for c in 0..w as usize {
+                    occupancy.set(c, r, next() % 10 < density);
+                }
+            }
+            // Cells from 0.01 to 0.5 m: the robot (0.1 m radius) spans
+            // 10 cells down to a fifth of one.
+            let resolution = [
+                0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.08, 0.1, 0.14, 0.2, 0.5,
+            ][(round % 11) as usize];
+            let map = GridMap {
+                occupancy,
+                resolution,
+                origin: [0.0, 0.0],
+            };
+            if !map.fits_no_robot() {
+                continue;
+            }
+            refused += 1;
+            for r in 0..map.height() {
+                for c in 0..map.width() {
+                    if let Ok(s) = map.scenario((c, r), (c, r)) {
+                        assert!(s.validate().is_err(), "{w}×{h} at {resolution}: ({c}, {r})");
+                    }
+                }
+            }
+        }
+        assert!(refused > 50, "{refused}");
+    }
+
+    #[test]
+    fn a_message_number_is_rounded_to_its_significant_digits() {
+        let cases = [
+            (0.015384615384615385, 3, true, "0.0154"),
+            (0.2, 3, true, "0.2"),
+            (0.04, 3, true, "0.04"),
+            (0.013000000000000001, 6, false, "0.013"),
+            (1.3e-299, 6, false, "1.3e-299"),
+            (123456.0, 3, true, "124000"),
+            (0.1 / 1.5, 3, true, "0.0667"),
+        ];
+        for (v, digits, up, text) in cases {
+            let r = significant(v, digits, up);
+            assert_eq!(crate::error::Number(r).to_string(), text, "{v}");
+            assert!(!up || r >= v, "{v}: {r}");
+        }
+    }
 
     #[test]
     fn clearance_is_the_distance_to_the_nearest_wall_or_edge() {
