@@ -140,3 +140,143 @@ fn the_readme_node_example_prints_what_the_readme_says() {
         );
     }
 }
+
+/// Every code block of `text` that opens with the fence `opener`.
+fn blocks(text: &str, opener: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut lines = text.lines();
+    while lines.by_ref().any(|l| l.trim() == opener) {
+        let block: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
+        out.push(block.join("\n"));
+    }
+    out
+}
+
+/// The README's command lines that run the tool (`target/release/munav …`),
+/// their comments cut, in order.
+fn readme_commands() -> Vec<String> {
+    blocks(&read("README.md"), "```sh")
+        .iter()
+        .flat_map(|b| b.lines().map(str::to_owned).collect::<Vec<_>>())
+        .filter(|l| l.contains("target/release/munav "))
+        .map(|l| match l.find(" # ") {
+            Some(i) => l[..i].trim_end().to_owned(),
+            None => l.trim_end().to_owned(),
+        })
+        .collect()
+}
+
+/// The README's commands, run in its order as written (in a scratch
+/// directory holding the repository's `examples/`, with `target/release/munav`
+/// the binary under test and `HOME` the scratch directory), each succeed.
+/// `bench` and `experiments` are left out: they take minutes in a debug
+/// build (tests/experiments.rs runs the harness).
+#[test]
+fn the_readme_commands_run_as_written() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("munav-docs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("target/release")).expect("scratch directory");
+    std::os::unix::fs::symlink(
+        env!("CARGO_BIN_EXE_munav"),
+        dir.join("target/release/munav"),
+    )
+    .expect("link the binary");
+    std::os::unix::fs::symlink(root.join("examples"), dir.join("examples"))
+        .expect("link examples/");
+    let commands = readme_commands();
+    let mut ran = Vec::new();
+    for command in &commands {
+        if command.contains("munav bench") || command.contains("munav experiments") {
+            continue;
+        }
+        let o = std::process::Command::new("sh")
+            .arg("-c")
+            .arg(command)
+            .current_dir(&dir)
+            .env("HOME", &dir)
+            .output()
+            .expect("sh runs");
+        assert!(
+            o.status.success(),
+            "README.md's `{command}` failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        ran.push(command.as_str());
+    }
+    // Every subcommand `munav --help` lists is shown in the README.
+    let help = std::process::Command::new(env!("CARGO_BIN_EXE_munav"))
+        .arg("--help")
+        .output()
+        .expect("munav --help");
+    let help = String::from_utf8_lossy(&help.stdout).into_owned();
+    let listed: Vec<&str> = help
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|c| *c != "help")
+        .collect();
+    assert!(listed.len() >= 9, "munav --help lists its commands: {help}");
+    for c in listed {
+        assert!(
+            commands
+                .iter()
+                .any(|l| format!("{l} ").contains(&format!("target/release/munav {c} "))),
+            "README.md shows no `munav {c}` command"
+        );
+    }
+    // What `run --json` prints is what the README says it prints.
+    let o = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("target/release/munav run s.json --algo munav --json")
+        .current_dir(&dir)
+        .output()
+        .expect("run --json");
+    let outcome: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object");
+    let mut keys: Vec<String> = outcome
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(|k| format!("\"{k}\""))
+        .collect();
+    keys.sort();
+    let words = readme_words();
+    let quoted = words
+        .split("`run --json` prints `{")
+        .nth(1)
+        .and_then(|r| r.split("}`").next())
+        .expect("the README lists run --json's fields");
+    let mut documented: Vec<String> = quoted.split(", ").map(str::to_owned).collect();
+    documented.sort();
+    assert_eq!(documented, keys, "README.md's list of `run --json` fields");
+    assert!(ran.len() >= 10, "the README's commands were found: {ran:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The scenario of the README and the fragments of docs/FORMAT.md (an
+/// obstacle with a motion, a list of events) are valid as written.
+#[test]
+fn the_json_examples_are_valid_scenarios() {
+    let readme = blocks(&read("README.md"), "```json");
+    assert_eq!(readme.len(), 1, "the README's scenario example");
+    let scenario = munav::Scenario::from_json(&readme[0]).expect("README.md's scenario is valid");
+    let mut sim = munav::sim::Simulation::new(&scenario, munav::Algorithm::MuNav).expect("it runs");
+    assert_eq!(
+        sim.run(scenario.max_steps).status,
+        munav::sim::Status::Reached
+    );
+    let format = blocks(&read("docs/FORMAT.md"), "```json");
+    assert_eq!(format.len(), 2, "docs/FORMAT.md's two fragments");
+    let world = r#""version": 1, "start": [1, 1], "goal": [15, 2],
+        "bounds": { "min": [0, 0], "max": [20, 15] }"#;
+    for text in [
+        format!("{{ {world}, \"obstacles\": [{}] }}", format[0]),
+        format!("{{ {world}, {} }}", format[1]),
+    ] {
+        if let Err(e) = munav::Scenario::from_json(&text) {
+            panic!("docs/FORMAT.md's example is refused: {e}\n{text}");
+        }
+    }
+}

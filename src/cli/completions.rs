@@ -8,8 +8,11 @@ use super::{Cli, Refused};
 /// `munav completions`.
 #[derive(Debug, Args)]
 pub struct CompletionsArgs {
-    /// The shell, e.g. `bash` (install: `munav completions bash >
-    /// ~/.local/share/bash-completion/completions/munav`).
+    /// The shell, e.g. `bash` (install: `mkdir -p
+    /// ~/.local/share/bash-completion/completions && munav completions
+    /// bash > ~/.local/share/bash-completion/completions/munav`; fish:
+    /// `munav completions fish > ~/.config/fish/completions/munav.fish`;
+    /// zsh: a file `_munav` in a directory of `$fpath`).
     shell: Shell,
 }
 

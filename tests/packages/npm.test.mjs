@@ -4,7 +4,8 @@
 //   - its TypeScript types, by `tsc --noEmit` over a consumer file
 //     (consumer.ts, api-keys.mjs) with the bundler and the Node resolutions;
 //   - under Node: `import { Simulation } from 'munav'` runs µNav to `reached`,
-//     and every returned object has exactly the keys its type declares;
+//     and every returned object has exactly the keys its type declares; the
+//     package README's Node example runs as written;
 //   - in Chromium, from a plain HTML page with an import map (no bundler):
 //     the API and the <munav-sim> element reach the goal;
 //   - in Chromium, from the same page built by Vite: the same.
@@ -185,6 +186,17 @@ sim.free();
   const listed = r.unknown.slice(r.unknown.indexOf('expected')).match(/[a-z][a-z0-9-]*/g).filter((w) => !['expected', 'or'].includes(w));
   assert.ok(listed.length >= 2, `the error lists the algorithms: ${r.unknown}`);
   assert.deepEqual([...listed].sort(), KEYS.algorithms, 'AlgorithmName lists every algorithm the module knows');
+});
+
+test("the package README's Node example runs as written in the installed package", async () => {
+  const readme = readFileSync(join(project, 'node_modules', 'munav', 'README.md'), 'utf8');
+  const section = readme.split('## Under Node')[1]?.split('\n## ')[0] ?? '';
+  const code = section.match(/^```js\n([\s\S]*?)^```/m)?.[1];
+  assert.ok(code, "the package README's \"Under Node\" section has a JavaScript example");
+  writeFileSync(join(project, 'readme-node.mjs'), code);
+  const { stdout } = await run(process.execPath, ['readme-node.mjs'], { cwd: project });
+  // It prints the outcome as its comment says: `{ status: 'reached', reached: true, steps: …, path_length: …, … }`.
+  assert.match(stdout.split(/\s+/).join(' '), /^\{ status: 'reached', reached: true, steps: \d+, path_length: [\d.]+, /, `it printed:\n${stdout}`);
 });
 
 async function runPage(path, name) {
