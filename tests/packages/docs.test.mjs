@@ -1,4 +1,6 @@
 // The documentation's JavaScript, run as written:
+//   - the README's summary of the JavaScript API runs in a page of www/
+//     (headless Chromium), as written;
 //   - the README's Node example (`try.mjs`, beside the repository's www/)
 //     prints what the README says it prints;
 //   - docs/EMBED.md's list of the files to publish for <munav-sim> names
@@ -7,7 +9,7 @@
 //     load at start.
 // Needs `make build` first (www/pkg/).
 
-import { test } from 'node:test';
+import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFile } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
@@ -16,6 +18,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { moduleGraph } from '../../scripts/build-npm.mjs';
+import { setup, openPage } from '../browser/harness.mjs';
 
 const run = promisify(execFile);
 const here = dirname(fileURLToPath(import.meta.url));
@@ -82,5 +85,35 @@ test("docs/EMBED.md's files to publish are the element's imports", async () => {
   for (const f of pkg) assert.ok(named.has(f), `docs/EMBED.md does not name pkg/${f}, which the element loads at start`);
   for (const f of named) {
     assert.ok(modules.includes(f) || f.startsWith('pkg/') || pkg.has(f) || /^munav_maps/.test(f), `docs/EMBED.md names ${f}, which the element does not load`);
+  }
+});
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+test("the README's summary of the JavaScript API runs in a page as written", async () => {
+  const readme = read('README.md');
+  const api = readme.split('## The JavaScript API')[1];
+  const code = codeBlocks(api, '```js')[0]?.code;
+  assert.ok(code?.includes("from './pkg/munav.js'"), 'the README summarises the API for a page beside pkg/');
+  const html = `<!doctype html><meta charset="utf-8"><body><script type="module">
+${code}
+document.body.dataset.done = 'yes';
+</script>`;
+  const { page, context, errors } = await openPage(env, 'readme-api.html', undefined, {
+    prepare: (ctx) => ctx.route('**/readme-api.html', (route) => route.fulfill({ contentType: 'text/html', body: html })),
+  });
+  try {
+    await page.waitForFunction(() => document.body?.dataset.done === 'yes', null, { timeout: 30000 }).catch((err) => {
+      throw new Error(`the README's example did not run to its end: ${errors.join('; ') || err.message}`);
+    });
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
   }
 });

@@ -5,7 +5,8 @@
 //     (consumer.ts, api-keys.mjs) with the bundler and the Node resolutions;
 //   - under Node: `import { Simulation } from 'munav'` runs µNav to `reached`,
 //     and every returned object has exactly the keys its type declares; the
-//     package README's Node example runs as written;
+//     package README's Node example runs as written, and so do the pages
+//     without a bundler of the README and docs/EMBED.md;
 //   - in Chromium, from a plain HTML page with an import map (no bundler):
 //     the API and the <munav-sim> element reach the goal;
 //   - in Chromium, from the same page built by Vite: the same.
@@ -197,6 +198,29 @@ test("the package README's Node example runs as written in the installed package
   const { stdout } = await run(process.execPath, ['readme-node.mjs'], { cwd: project });
   // It prints the outcome as its comment says: `{ status: 'reached', reached: true, steps: …, path_length: …, … }`.
   assert.match(stdout.split(/\s+/).join(' '), /^\{ status: 'reached', reached: true, steps: \d+, path_length: [\d.]+, /, `it printed:\n${stdout}`);
+});
+
+test("the pages without a bundler of the package's README and docs/EMBED.md work as written, served from the project's root", async () => {
+  const doc = (f) => readFileSync(join(project, 'node_modules', 'munav', f), 'utf8');
+  const pages = [
+    ['README.md', doc('README.md').split('## In a browser, without a bundler')[1]?.split('\n## ')[0]],
+    ['docs/EMBED.md', doc('docs/EMBED.md').split('From the npm package instead')[1]?.split('\n## ')[0]],
+  ];
+  for (const [file, section] of pages) {
+    const html = section?.match(/^```html\n([\s\S]*?)^```/m)?.[1];
+    assert.ok(html?.includes('<munav-sim'), `${file}'s page without a bundler has the element`);
+    // The icon link only keeps the browser's request for /favicon.ico out of the errors.
+    writeFileSync(join(project, 'doc-page.html'), `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">\n${html}`);
+    const { page, context, errors } = await openPage(env, 'doc-page.html');
+    try {
+      // autoplay: the element loads its world and steps it.
+      await page.waitForFunction(() => (document.querySelector('munav-sim')?.outcome?.steps ?? 0) > 0, null, { timeout: 60000 });
+      assert.notEqual(await page.getAttribute('munav-sim', 'data-status'), 'error', file);
+      assert.deepEqual(errors, [], `${file}: no console error, no missing file`);
+    } finally {
+      await context.close();
+    }
+  }
 });
 
 async function runPage(path, name) {
