@@ -3,8 +3,9 @@
 //! µNav — *Robust Navigation in an Unknown Environment With Minimal Sensing
 //! and Representation* (F. Mastrogiovanni, A. Sgorbissa, R. Zaccaria, IEEE
 //! Trans. SMC-B 39(1), 2009) — with the Bug2 and artificial-potential-field
-//! baselines it is compared against, a 2-D world to run them in, and the
-//! paper's scenario families.
+//! baselines it is compared against (and Bug1, DistBug, TangentBug and wall
+//! following), a 2-D world to run them in, and the paper's scenario
+//! families.
 //!
 //! The core is plain Rust on [`nalgebra`] types and does not know it may run
 //! in a browser; the only module that touches `wasm-bindgen` is `wasm`
@@ -66,8 +67,11 @@
 //!
 //! # Targets
 //!
-//! The crate has no cargo features; what it compiles depends on the target.
-//! Natively it is the library plus `analysis::experiments` (the harness behind
+//! What the crate compiles depends on the target. Its two cargo features,
+//! `wasm-core` and `wasm-maps` (both default), choose what the wasm32
+//! binding exports (the core module and the maps module of the npm package,
+//! built one feature at a time by `scripts/build-wasm.sh`); natively they
+//! change nothing. Natively it is the library plus `analysis::experiments` (the harness behind
 //! `munav experiments`) and the `munav` command-line tool (`cargo install
 //! munav`; its `rayon` and `clap` dependencies are native-only). On
 //! `wasm32-unknown-unknown` it is the library plus the `wasm` module, the

@@ -280,3 +280,25 @@ fn the_json_examples_are_valid_scenarios() {
         }
     }
 }
+
+/// The README names every one of µNav's extension flags (the fields of
+/// `munav::control::munav::Extensions`), in its paragraph on `munav` and
+/// `munav-paper`.
+#[test]
+fn the_readme_names_every_extension() {
+    let flags = serde_json::to_value(munav::control::munav::Extensions::default())
+        .expect("the flags serialise");
+    let flags = flags.as_object().expect("an object of flags");
+    assert!(flags.len() >= 9, "{flags:?}");
+    let words = readme_words();
+    let paragraph = words
+        .split("`munav.extensions` (")
+        .nth(1)
+        .and_then(|r| r.split(')').next())
+        .expect("the README lists the extensions after `munav.extensions`");
+    let mut listed: Vec<&str> = paragraph.split(", ").map(|w| w.trim_matches('`')).collect();
+    listed.sort_unstable();
+    let mut names: Vec<&str> = flags.keys().map(String::as_str).collect();
+    names.sort_unstable();
+    assert_eq!(listed, names, "README.md's list of µNav's extensions");
+}
