@@ -59,6 +59,34 @@ fn presets_lists_every_family_with_defaults() {
 }
 
 #[test]
+fn presets_name_describes_one_family_and_its_parameters() {
+    let o = munav(&["presets", "spirals"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let mut lines = text.lines();
+    let head = lines.next().unwrap_or_default();
+    assert!(head.starts_with("spirals: Fig. 16"), "{head}");
+    let family = munav::scenario::presets::presets()
+        .iter()
+        .find(|p| p.name == "spirals")
+        .expect("the spirals family");
+    let rest: Vec<&str> = lines.collect();
+    assert_eq!(rest.len(), family.params.len(), "{text}");
+    for (line, spec) in rest.iter().zip(family.params) {
+        let key = format!("{}={}", spec.name, spec.default);
+        assert!(line.trim_start().starts_with(&key), "{line}");
+        assert!(
+            line.contains(&format!("in [{}, {}]: {}", spec.min, spec.max, spec.doc)),
+            "{line}"
+        );
+    }
+    assert_refused(
+        &munav(&["presets", "spiral"], None),
+        "similar value exists: 'spirals'",
+    );
+}
+
+#[test]
 fn help_lists_every_command_and_each_has_its_own_help() {
     let o = munav(&["help"], None);
     assert!(o.status.success());

@@ -513,3 +513,39 @@ fn a_too_fine_ros_map_names_its_resolution() -> TestResult {
     }
     Ok(())
 }
+
+/// A binary picture given as a string (read as text: Latin-1 here, each
+/// byte one character) is refused naming the field, as `data` and as a ROS
+/// map's `image`: its UTF-8 is not the file, and it gave another map in
+/// silence (`docs/JS_API.md`: pictures are bytes). A text PGM (P2) as an
+/// ASCII string still reads, the same as its bytes.
+#[wasm_bindgen_test]
+fn a_binary_picture_given_as_text_is_refused() -> TestResult {
+    let latin1: String = ROOMS_PGM.iter().map(|&b| char::from(b)).collect();
+    let image = js_sys::Object::from_entries(&js_sys::Array::of1(&js_sys::Array::of2(
+        &"image".into(),
+        &latin1.clone().into(),
+    )))?;
+    for (data, kind, options, field) in [
+        (JsValue::from(latin1), "image", JsValue::UNDEFINED, "data: "),
+        (ROOMS_YAML.into(), "ros", image.into(), "options.image: "),
+    ] {
+        match import_map(data, kind.into(), options)
+            .map(|_| ())
+            .map_err(message)
+        {
+            Err(m) => assert!(
+                m.starts_with(field) && m.contains("pass its bytes"),
+                "{m:?}"
+            ),
+            Ok(()) => panic!("{field}a binary picture as text was read"),
+        }
+    }
+    let p2 = "P2\n3 1\n255\n0 255 255\n";
+    let cells_of = |data: JsValue| -> Result<String, JsValue> {
+        let options = js("{\"start\": [1, 0], \"goal\": [2, 0]}")?;
+        cells(&import_map(data, "image".into(), options).map_err(JsValue::from)?)
+    };
+    assert_eq!(cells_of(p2.into())?, cells_of(bytes(p2.as_bytes()))?);
+    Ok(())
+}

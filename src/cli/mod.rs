@@ -37,7 +37,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// List the scenario generators with their parameters' defaults.
+    /// List the scenario generators with their parameters' defaults;
+    /// `munav presets NAME` describes one.
     Presets(presets::PresetsArgs),
     /// Print a generated scenario (the JSON format).
     Preset(presets::PresetArgs),

@@ -6,9 +6,14 @@ use munav::scenario::presets as generators;
 
 use super::{Refused, emit};
 
-/// `munav presets` takes no arguments.
+/// `munav presets [NAME]`.
 #[derive(Debug, Args)]
-pub struct PresetsArgs {}
+pub struct PresetsArgs {
+    /// A family: print what it is and, for each parameter, its default,
+    /// its range and what it means (its unit).
+    #[arg(value_name = "NAME", value_parser = PossibleValuesParser::new(generators::ALL_NAMES))]
+    name: Option<String>,
+}
 
 /// `munav preset NAME [--set KEY=VALUE]...`.
 #[derive(Debug, Args)]
@@ -153,7 +158,10 @@ fn inexact_whole(text: &str, value: f64) -> bool {
 }
 
 /// Lists every family with its parameters' defaults, one per line.
-pub fn list(_: PresetsArgs) -> Result<(), Refused> {
+pub fn list(args: PresetsArgs) -> Result<(), Refused> {
+    if let Some(name) = args.name {
+        return describe(&name);
+    }
     for p in generators::presets() {
         let params: Vec<String> = p
             .params
@@ -162,6 +170,36 @@ pub fn list(_: PresetsArgs) -> Result<(), Refused> {
             .collect();
         let line = format!("{} {}", p.name, params.join(" "));
         emit(line.trim_end())?;
+    }
+    Ok(())
+}
+
+/// Prints family `name`'s description and one line per parameter:
+/// `KEY=DEFAULT`, its range (whole numbers or not) and its meaning.
+fn describe(name: &str) -> Result<(), Refused> {
+    let Some(p) = generators::presets().iter().find(|p| p.name == name) else {
+        return Err(Refused(format!("unknown family {name:?}")));
+    };
+    emit(&format!("{}: {}", p.name, p.doc))?;
+    let keys: Vec<String> = p
+        .params
+        .iter()
+        .map(|s| format!("{}={}", s.name, s.default))
+        .collect();
+    let width = keys.iter().map(|k| k.chars().count()).max().unwrap_or(0);
+    for (spec, key) in p.params.iter().zip(&keys) {
+        let kind = if spec.integer {
+            "a whole number"
+        } else {
+            "a number"
+        };
+        emit(&format!(
+            "  {key:width$}  {kind} in [{}, {}]: {}",
+            spec.min, spec.max, spec.doc
+        ))?;
+    }
+    if p.params.is_empty() {
+        emit("  (no parameters)")?;
     }
     Ok(())
 }

@@ -21,6 +21,26 @@ fn bytes_from_js(value: &JsValue, field: &str) -> Result<Vec<u8>, ImportError> {
     if let Some(text) = value.as_string() {
         return Ok(text.into_bytes());
     }
+    typed_bytes(value, field)
+}
+
+/// The bytes of a picture (`data` of kind `image`, a ROS map's `image`):
+/// as [`bytes_from_js`], but a string is taken only when it is ASCII (a
+/// text PGM, whose UTF-8 is its bytes). A binary file read as text has
+/// lost its bytes (each one past 127 became a character of two or three
+/// UTF-8 bytes, or U+FFFD), and read so it gave another map in silence.
+fn picture_bytes_from_js(value: &JsValue, field: &str) -> Result<Vec<u8>, ImportError> {
+    match value.as_string() {
+        Some(text) if !text.is_ascii() => Err(ImportError(format!(
+            "{field}: a picture given as a string with characters beyond ASCII (a binary file read as text, which changes its bytes): pass its bytes, a Uint8Array or an ArrayBuffer (`await file.arrayBuffer()`)"
+        ))),
+        Some(text) => Ok(text.into_bytes()),
+        None => typed_bytes(value, field),
+    }
+}
+
+/// The bytes of a `Uint8Array` or an `ArrayBuffer` (see [`bytes_from_js`]).
+fn typed_bytes(value: &JsValue, field: &str) -> Result<Vec<u8>, ImportError> {
     let view = if js_sys::ArrayBuffer::is_view(value) {
         value.dyn_ref::<js_sys::Uint8Array>().cloned()
     } else if value.is_instance_of::<js_sys::ArrayBuffer>() {
@@ -102,7 +122,11 @@ fn import_map_inner(
             crate::error::one_line(kind)
         ))
     })?;
-    let bytes = bytes_from_js(data, "data")?;
+    let bytes = if kind == Kind::Image {
+        picture_bytes_from_js(data, "data")?
+    } else {
+        bytes_from_js(data, "data")?
+    };
     let mut opts = ImportOptions::default();
     let mut image = None;
     let (mut start, mut goal, mut scen, mut index) = (None, None, None, None);
@@ -139,7 +163,7 @@ fn import_map_inner(
                 "threshold" => opts.threshold = number(&value)?,
                 "invert" => opts.invert = flag(&value)?,
                 "unknownFree" => opts.unknown_free = flag(&value)?,
-                "image" => image = Some(bytes_from_js(&value, &field)?),
+                "image" => image = Some(picture_bytes_from_js(&value, &field)?),
                 "scen" => {
                     scen = Some(String::from_utf8(bytes_from_js(&value, &field)?).map_err(
                         |e| {
