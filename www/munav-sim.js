@@ -92,13 +92,18 @@ canvas.plots { display: block; width: 100%; height: 220px; background: #fff; bor
 [hidden] { display: none !important; }
 `;
 
-/** The strips of the element's plots: [title, [channel, colour]…]. */
+/**
+ * The strips of the element's plots: [title, [channel, colour]…]; `{algo}`
+ * in a title is the run's algorithm without its side (every bug algorithm
+ * and the wall follower record the distance to the goal).
+ */
 const STRIPS = [
   ['α̂ (10)', [['alpha_hat', '#1f6fd1']]],
   ['α, αub (13)', [['alpha', '#d7301f'], ['alpha_ub', '#7b3294']]],
   ['β (16)', [['beta', '#1a9850']]],
   ['U (1), UL', [['UL', '#111111'], ['U', '#8a5fc0']]],
-  ['Bug2: distance (m)', [['goal_distance', '#1f6fd1'], ['hit_distance', '#d7301f']]],
+  // (What each leave rule compares the distance with: Bug2's at the last hit, Bug1's closest on the circuit, DistBug's d_min.)
+  ['{algo}: distance (m)', [['goal_distance', '#1f6fd1'], ['hit_distance', '#d7301f'], ['best_distance', '#1a9850'], ['min_distance', '#1a9850']]],
   ['APF: U', [['u', '#8a5fc0']]],
 ];
 /** Channels of the element's readout. */
@@ -607,11 +612,12 @@ export class MunavSim extends HTMLElement {
       const status = this.runner.phase === Phase.FINISHED ? run.sim.status() : 'running';
       this.$('.explain').textContent = narrate(run.algorithm, names, channel, events, i, { status });
     }
-    if (wantPlots) this.drawPlots(names, channel, n, events);
+    if (wantPlots) this.drawPlots(names, channel, n, events, run.algorithm);
   }
 
   /** Small strips of the detectors against the sample index, with the run's events as vertical lines. */
-  drawPlots(names, channel, n, events) {
+  drawPlots(names, channel, n, events, algorithm) {
+    const algo = (ALGORITHM_NAMES[algorithm] ?? algorithm).replace(/ (left|right)$/, '');
     const cv = this.$('.plots');
     const strips = STRIPS.filter(([, series]) => series.some(([c]) => names.includes(c)));
     const w = cv.clientWidth;
@@ -628,7 +634,8 @@ export class MunavSim extends HTMLElement {
     ctx.textBaseline = 'middle';
     // Each strip's range, then a label column as wide as its widest text:
     // the title in the middle, the top and bottom values at the strip's edges.
-    const ranged = strips.map(([title, series]) => {
+    const ranged = strips.map(([template, series]) => {
+      const title = template.replace('{algo}', algo);
       let lo = Infinity;
       let hi = -Infinity;
       const views = series.filter(([c]) => names.includes(c)).map(([c, colour]) => [channel(names.indexOf(c)), colour]);
@@ -686,6 +693,7 @@ export class MunavSim extends HTMLElement {
       drawn.push(title);
     });
     cv.dataset.strips = drawn.join('|');
+    cv.dataset.series = String(ranged.reduce((k, r) => k + r.views.length, 0));
     this.plotKey(names);
     cv.dataset.hits = events.hit.join(' ');
   }

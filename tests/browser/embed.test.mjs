@@ -369,6 +369,12 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   const kinds = await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plot-key"]').dataset.kinds);
   assert.equal(kinds, 'hit,leave');
   assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
+  // Another bug algorithm's strip is named after it (its goal distance, and Bug1's closest so far), not Bug2.
+  for (const [algorithm, title, series] of [['bug1', 'Bug1: distance (m)', 3], ['wall-right', 'wall follower: distance (m)', 1]]) {
+    await page.evaluate((a) => document.getElementById('bugplots').setAttribute('algorithm', a), algorithm);
+    await page.waitForFunction((t) => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.strips === t, title, { timeout: 30000 });
+    assert.equal(await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.series), String(series));
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
