@@ -284,11 +284,18 @@ export function buildTools(app) {
     b.addEventListener('click', () => setTool(app, t.id));
     box.append(b);
   }
+  // The phone layout's world tab: the same tools in a menu, with undo and redo, beside the canvas.
+  const menu = $('phone-tool');
+  for (const t of TOOLS) menu.append(new Option(t.label, t.id));
+  menu.addEventListener('change', () => setTool(app, menu.value));
+  $('phone-undo').addEventListener('click', () => app.editor.undo());
+  $('phone-redo').addEventListener('click', () => app.editor.redo());
 }
 
 export function setTool(app, id) {
   app.editor.setTool(id);
   for (const b of $('tools').querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.tool === id));
+  $('phone-tool').value = id;
   const t = TOOLS.find((x) => x.id === id);
   $('tool-hint').textContent = t ? `${t.label}: ${t.hint}. Drag S and G to move start and goal.` : '';
 }

@@ -396,6 +396,8 @@ export function updateButtons(app) {
   $('step').disabled = p === Phase.FINISHED;
   $('undo').disabled = editor.undoStack.length === 0;
   $('redo').disabled = editor.redoStack.length === 0;
+  $('phone-undo').disabled = $('undo').disabled;
+  $('phone-redo').disabled = $('redo').disabled;
 }
 
 /**

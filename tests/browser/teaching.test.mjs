@@ -365,6 +365,37 @@ test('phone width: a world chosen on the settings tab (a preset, a maze, Fit vie
   await context.close();
 });
 
+test('phone width: the world tab has its own tool menu, undo and redo: a wall drawn by a finger is undone and redone without going to the settings tab', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', { width: 390, height: 844 }, { touch: true });
+  await demoReady(page);
+  const count = () => page.evaluate(() => window.munavBench.state.scenario.obstacles.length);
+  const before = await count();
+  assert.ok(await page.isDisabled('[data-testid="phone-undo"]'), 'nothing to undo yet');
+  await page.selectOption('[data-testid="phone-tool"]', 'wall');
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+  const box = await page.locator(world).boundingBox();
+  const [x0, y0] = [box.x + box.width * 0.6, box.y + box.height * 0.2];
+  await touch('touchStart', x0, y0);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', x0 + 3 * k, y0 + 10 * k);
+  await touch('touchEnd', 0, 0);
+  await page.waitForFunction((n) => window.munavBench.state.scenario.obstacles.length === n + 1, before);
+  assert.equal(await page.evaluate(() => window.munavBench.state.scenario.obstacles.at(-1).type), 'wall');
+  await page.tap('[data-testid="phone-undo"]');
+  assert.equal(await count(), before, 'undone on the world tab');
+  await page.tap('[data-testid="phone-redo"]');
+  assert.equal(await count(), before + 1, 'redone');
+  // The settings tab's Edit panel shows the same tool chosen; the bar is the world tab's only.
+  await page.tap('[data-testid="tab-settings"]');
+  assert.equal(await page.getAttribute('[data-testid="tool-wall"]', 'aria-pressed'), 'true');
+  assert.equal(await page.isVisible('[data-testid="phone-tool"]'), false);
+  await page.click('[data-testid="tool-eraser"]');
+  await page.tap('[data-testid="tab-world"]');
+  assert.equal(await page.inputValue('[data-testid="phone-tool"]'), 'eraser');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
