@@ -59,8 +59,13 @@ const STYLE = `
 :host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
   overflow: hidden; background: #f7f8fa; contain: content; }
-.box { display: flex; flex-direction: column; }
-.stage { position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 160px; }
+/* A height given to the element itself (CSS: munav-sim { height: 300px }) is
+   filled: the canvas takes what the bar and the other parts leave (down to
+   its min-height), instead of running under them, cut off, or leaving a
+   band. An element of auto height is as tall as its parts. */
+.box { display: flex; flex-direction: column; height: 100%; }
+.box > * { flex: none; }
+.stage { position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 160px; flex: 1 1 auto; }
 canvas.world { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 .bar { display: flex; flex-wrap: wrap; gap: 0.4rem; align-items: center; padding: 0.3rem 0.4rem;
   background: #fff; border-top: 1px solid #d5dae0; }

@@ -339,6 +339,33 @@ test('height is the canvas\'s height, and the element ends where its parts end (
   await context.close();
 });
 
+test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const sizes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="styled" preset="blocks" style="width: 600px; height: 300px"></munav-sim>'
+      + '<munav-sim id="styled-plots" preset="blocks" plots style="width: 600px; height: 500px"></munav-sim>'
+      + '<munav-sim id="styled-tall" preset="blocks" style="width: 400px; height: 700px"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return els.map((e) => {
+      const rect = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect();
+      const host = e.getBoundingClientRect();
+      return { id: e.id, host: host.height, canvas: rect('canvas.world').height, drawn: e.renderer.height, lowest: Math.max(rect('.bar').bottom, rect('canvas.plots').bottom) - host.top };
+    });
+  });
+  for (const el of sizes) {
+    assert.ok(el.lowest <= el.host + 0.5, `the controls end inside the element: ${JSON.stringify(el)}`);
+    assert.ok(el.lowest >= el.host - 3, `no empty band under them (the canvas takes the room): ${JSON.stringify(el)}`);
+    assert.ok(el.canvas >= 160 && el.canvas < el.host, JSON.stringify(el));
+    assert.equal(el.drawn, Math.round(el.canvas), `the world is drawn (and fitted) at the canvas's size: ${JSON.stringify(el)}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the element\'s plots keep their titles and values out of the plotted area (a Bug2 title is wider than µNav\'s)', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html', { width: 390, height: 844 });
   const text = await page.evaluate(async () => {
