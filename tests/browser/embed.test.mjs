@@ -339,6 +339,33 @@ test('height is the canvas\'s height, and the element ends where its parts end (
   await context.close();
 });
 
+test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const sizes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="styled" preset="blocks" style="width: 600px; height: 300px"></munav-sim>'
+      + '<munav-sim id="styled-plots" preset="blocks" plots style="width: 600px; height: 500px"></munav-sim>'
+      + '<munav-sim id="styled-tall" preset="blocks" style="width: 400px; height: 700px"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return els.map((e) => {
+      const rect = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect();
+      const host = e.getBoundingClientRect();
+      return { id: e.id, host: host.height, canvas: rect('canvas.world').height, drawn: e.renderer.height, lowest: Math.max(rect('.bar').bottom, rect('canvas.plots').bottom) - host.top };
+    });
+  });
+  for (const el of sizes) {
+    assert.ok(el.lowest <= el.host + 0.5, `the controls end inside the element: ${JSON.stringify(el)}`);
+    assert.ok(el.lowest >= el.host - 3, `no empty band under them (the canvas takes the room): ${JSON.stringify(el)}`);
+    assert.ok(el.canvas >= 160 && el.canvas < el.host, JSON.stringify(el));
+    assert.equal(el.drawn, Math.round(el.canvas), `the world is drawn (and fitted) at the canvas's size: ${JSON.stringify(el)}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the element\'s plots keep their titles and values out of the plotted area (a Bug2 title is wider than µNav\'s)', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html', { width: 390, height: 844 });
   const text = await page.evaluate(async () => {
@@ -369,6 +396,12 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   const kinds = await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plot-key"]').dataset.kinds);
   assert.equal(kinds, 'hit,leave');
   assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
+  // Another bug algorithm's strip is named after it (its goal distance, and Bug1's closest so far), not Bug2.
+  for (const [algorithm, title, series] of [['bug1', 'Bug1: distance (m)', 3], ['wall-right', 'wall follower: distance (m)', 1]]) {
+    await page.evaluate((a) => document.getElementById('bugplots').setAttribute('algorithm', a), algorithm);
+    await page.waitForFunction((t) => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.strips === t, title, { timeout: 30000 });
+    assert.equal(await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.series), String(series));
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
