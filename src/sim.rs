@@ -641,6 +641,51 @@ impl Simulation {
     /// algorithms are; without it `hold_dropouts` treats the body as a
     /// point.
     ///
+    /// # Example
+    ///
+    /// A controller of your own: this one drives along the goal bearing, as
+    /// a potential field without obstacles would, and records the bearing's
+    /// lateral part. Its input is the [`Percept`]:
+    /// it cannot know where it is. The crate re-exports the `nalgebra` and
+    /// `rand_chacha` its trait's signature names, at the versions it uses.
+    ///
+    /// ```
+    /// use munav::control::{Controller, Decision};
+    /// use munav::rand_chacha::ChaCha8Rng;
+    /// use munav::sensor::Percept;
+    /// use munav::sim::{Simulation, Status};
+    /// use munav::Scenario;
+    ///
+    /// #[derive(Clone, Default)]
+    /// struct Beeline {
+    ///     lateral: f64,
+    /// }
+    ///
+    /// impl Controller for Beeline {
+    ///     type Input = Percept;
+    ///     fn name(&self) -> &'static str {
+    ///         "beeline"
+    ///     }
+    ///     fn channels(&self) -> &'static [&'static str] {
+    ///         &["lateral"]
+    ///     }
+    ///     fn step(&mut self, percept: &Percept, _rng: &mut ChaCha8Rng) -> Decision {
+    ///         self.lateral = percept.goal_bearing.y;
+    ///         Decision::Move(percept.goal_bearing * 0.5) // m/s, robot frame
+    ///     }
+    ///     fn telemetry(&self, out: &mut [f64]) {
+    ///         out[0] = self.lateral;
+    ///     }
+    /// }
+    ///
+    /// let scenario = Scenario::from_json(r#"{ "version": 1, "start": [0, 0], "goal": [5, 2] }"#)?;
+    /// let mut sim = Simulation::with_controller(&scenario, Beeline::default())?;
+    /// assert_eq!(sim.run(scenario.max_steps).status, Status::Reached);
+    /// assert_eq!(sim.algorithm_name(), "beeline");
+    /// assert!(sim.recorder().channel_by_name("lateral").is_some());
+    /// # Ok::<(), munav::ScenarioError>(())
+    /// ```
+    ///
     /// # Errors
     /// The scenario's validation error.
     pub fn with_controller<C: Controller + Clone + Send + 'static>(

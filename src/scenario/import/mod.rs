@@ -16,6 +16,28 @@
 //!
 //! Nothing here reads files: the caller passes the text or bytes (the CLI
 //! reads them, the page gets them from a drop).
+//!
+//! # Example
+//!
+//! A MovingAI map from its text (a 6 × 4 room with a 2 × 2 block), the
+//! start and goal given as cells counted as in the file (column, row from
+//! the top), and µNav run on it (what `munav import … --start 0,1 --goal
+//! 5,2` and `munav run` do):
+//!
+//! ```
+//! use munav::scenario::import::{self, Kind, Options, Pair};
+//! use munav::sim::{Simulation, Status};
+//! use munav::Algorithm;
+//!
+//! let text = "type octile\nheight 4\nwidth 6\nmap\n......\n..@@..\n..@@..\n......\n";
+//! let map = import::import(Kind::MovingAi, text.as_bytes(), None, &Options::default())?;
+//! let scenario = map.scenario_for(Pair::Cells(((0, 1), (5, 2))))?;
+//! // Rows are flipped (y up) and the robot starts at the cell's centre (m).
+//! assert_eq!((scenario.start, scenario.goal), ([0.5, 2.5], [5.5, 1.5]));
+//! let mut sim = Simulation::new(&scenario, Algorithm::MuNav)?;
+//! assert_eq!(sim.run(scenario.max_steps).status, Status::Reached);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod image;
 pub mod movingai;
