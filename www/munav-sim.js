@@ -116,6 +116,18 @@ const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_dist
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
 
+/** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
+function nextTask() {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
+}
+
 export class MunavSim extends HTMLElement {
   static observedAttributes = [
     'preset', 'preset-params', 'src', 'algorithm', 'controls', 'speed', 'overlays', 'plots', 'readout', 'legend', 'explain', 'height',
@@ -351,6 +363,11 @@ export class MunavSim extends HTMLElement {
     try {
       const mod = this.mod ?? (await loadMunav());
       this.mod = mod;
+      // The world is built in a task of this element's own: every element of a
+      // page waits for the one module, and its promise ran all their loads in
+      // one microtask checkpoint (8 elements: 1.2 s without a frame or input).
+      await nextTask();
+      if (token !== this.loadToken || !this.isConnected) return;
       const scenario = await this.scenarioFromAttributes(mod);
       if (token !== this.loadToken || !this.isConnected) return;
       this.failed = false;
