@@ -747,3 +747,26 @@ test('an element loads its world once for the attributes of one task: an upgrade
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('elements added together build their worlds in separate tasks, not all in one long task', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  // The module is loaded (the page's own elements have started).
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase !== undefined, null, { timeout: 60000 });
+  const firstSeen = await page.evaluate(() => new Promise((resolve) => {
+    const box = document.createElement('div');
+    box.id = 'together';
+    // A mutation observer's callback runs at the end of the task (its microtasks) that set the first
+    // element's data-phase: the elements loaded by then are those whose loads ran in that same task.
+    new MutationObserver((records, observer) => {
+      if (!records.some((r) => r.attributeName === 'data-phase')) return;
+      observer.disconnect();
+      resolve([...box.children].filter((el) => el.dataset.phase).length);
+    }).observe(box, { subtree: true, attributes: true, attributeFilter: ['data-phase'] });
+    box.innerHTML = ['blocks', 'rooms', 'spirals', 'maze', 'office', 'cluttered'].map((p) => `<munav-sim preset="${p}"></munav-sim>`).join('');
+    document.body.prepend(box);
+  }));
+  assert.equal(firstSeen, 1, `${firstSeen} of 6 elements loaded in the task of the first`);
+  await page.waitForFunction(() => [...document.querySelectorAll('#together > munav-sim')].every((el) => el.dataset.phase === 'ready'), null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
