@@ -780,6 +780,51 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A hard-linked file the writer may write but does not own (a shared
+/// trace, group- or world-writable) is written in place, its owner and
+/// mode kept: `fs::copy` truncated it, then failed to set its mode (EPERM:
+/// only the owner may), leaving every name with an empty file. Checked
+/// where the test runs as root (the file root's, the run as `nobody`);
+/// elsewhere it cannot make a file of another owner and passes over it.
+#[cfg(unix)]
+#[test]
+fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
+    use std::os::unix::fs::{MetadataExt, PermissionsExt};
+    use std::os::unix::process::CommandExt;
+    let dir = scratch("trace-shared");
+    let scenario = dir.join("s.json");
+    std::fs::write(
+        &scenario,
+        r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#,
+    )
+    .unwrap();
+    if std::fs::metadata(&scenario).unwrap().uid() != 0 {
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
+    // `nobody` makes its temporary file beside the trace, and reads the rest.
+    for (p, mode) in [(&dir, 0o777), (&scenario, 0o644)] {
+        std::fs::set_permissions(p, std::fs::Permissions::from_mode(mode)).unwrap();
+    }
+    let (shared, other) = (dir.join("shared.csv"), dir.join("other.csv"));
+    std::fs::write(&shared, "old\n").unwrap();
+    std::fs::set_permissions(&shared, std::fs::Permissions::from_mode(0o666)).unwrap();
+    std::fs::hard_link(&shared, &other).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["run", scenario.to_str().unwrap(), "--algo", "munav"])
+        .args(["--max-steps", "10", "--trace", shared.to_str().unwrap()])
+        .uid(65534)
+        .gid(65534)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m = std::fs::metadata(&other).unwrap();
+    assert_eq!(m.ino(), std::fs::metadata(&shared).unwrap().ino());
+    assert_eq!((m.uid(), m.mode() & 0o777), (0, 0o666));
+    assert_eq!(std::fs::read_to_string(&other).unwrap().lines().count(), 12);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A trace whose reader closes its pipe (`munav run s.json --trace
 /// /dev/stdout | head`) ends the run quietly with exit 0, as a closed
 /// standard output ends `munav import | head`: it said `--trace

@@ -47,8 +47,17 @@ pub fn replace_file<T>(
         })
         .and_then(|value| {
             if linked {
-                // The same file (inode) for every name: its contents replaced.
-                std::fs::copy(&temp, &target)?;
+                // The same file (inode) for every name: its contents replaced,
+                // its owner and mode left as they are (as `>` does). Not
+                // `fs::copy`: it truncates the target, then sets its mode,
+                // which a writer who does not own the file may not do
+                // (EPERM): the file was left empty.
+                let mut from = std::fs::File::open(&temp)?;
+                let mut to = std::fs::OpenOptions::new()
+                    .write(true)
+                    .truncate(true)
+                    .open(&target)?;
+                std::io::copy(&mut from, &mut to)?;
                 std::fs::remove_file(&temp)?;
             } else {
                 std::fs::rename(&temp, &target)?;
