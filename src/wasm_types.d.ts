@@ -283,7 +283,7 @@ export interface Outcome {
     contacts: number;
     /** Obstacle-caused contacts: steps at which a moving (or just added) obstacle reached the robot. */
     obstacle_contacts: number;
-    /** Least distance between the robot's disc and any obstacle (m); `Infinity` if none was ever in range. */
+    /** Least distance between the robot's disc and any obstacle over the run (m), in the sensor's range or not; `Infinity` in a world with neither obstacles nor arena. */
     min_clearance: number;
 }
 
@@ -294,7 +294,7 @@ export interface SimState {
     /** Robot centre, world frame (m). */
     x: number;
     y: number;
-    /** Direction of motion, world frame (rad). */
+    /** Direction of motion, world frame (rad, counter-clockwise from +x). */
     heading: number;
     status: Status;
     /** The controller's `mode` channel (0: towards the goal, 1: boundary following); `null` without one. */

@@ -52,11 +52,13 @@ pub struct ImportArgs {
     index: Option<usize>,
     /// Start cell `COLUMN,ROW`, counted as in the file (row 0 at the top);
     /// the robot starts at the cell's centre. Default: of the cells at
-    /// least 1 m from every wall, the first from the bottom-left of their
-    /// largest connected region.
+    /// least 1 m from every wall (on a map with none, those clear of the
+    /// default robot), the first from the bottom-left of their largest
+    /// connected region.
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "goal")]
     start: Option<(usize, usize)>,
-    /// Goal cell `COLUMN,ROW`. Default: the cell of the start's region farthest from it.
+    /// Goal cell `COLUMN,ROW`. Default: the cell of the start's region
+    /// farthest from it (in steps between side-adjacent cells).
     #[arg(long, value_name = "C,R", value_parser = parse_cell, requires = "start")]
     goal: Option<(usize, usize)>,
 }

@@ -379,8 +379,9 @@ impl Simulation {
     }
 
     /// `{status, reached, steps, path_length, time, contacts,
-    /// min_clearance}` (m, s; `min_clearance` is `Infinity` when no
-    /// obstacle was ever in range of an unbounded world).
+    /// obstacle_contacts, min_clearance}` (m, s; `min_clearance`, to every
+    /// obstacle in range or not, is `Infinity` in a world with neither
+    /// obstacles nor arena).
     ///
     /// # Errors
     /// Only if serialization fails.
