@@ -15,6 +15,7 @@
 //! run: index, class, world, status, reached, steps, path ÷ shortest,
 //! shortest (m); with the environment variable `DUMP` (a directory), each
 //! run's scenario is written there as `W.json` (for `munav run --trace`).
+//! `examples/maze_compare.rs` compares two builds' `OUT.tsv` run for run.
 //! The sets (`SET`):
 //! - `success:S`: the success benchmark's worlds of world seed `S`, with
 //!   its scenario seeds (noisy levels on every third world, as there);

@@ -1423,6 +1423,47 @@
 //!     and 2 462 → 2 451).
 //!
 //!   Test: `a_nearest_point_jumping_across_keeps_the_tangent`.
+//! - **Rooms under noise: the side after negative laps (tried, not
+//!   landed).** On fresh world seeds of the success benchmark's worlds
+//!   (100–107, `examples/maze_sweep.rs`; 2 520 runs noise-free and 840 a
+//!   noise level) the one world that failed most was `rooms n=6 s=3 d=8`
+//!   (three stacks of six concentric rooms, doors alternately away from
+//!   and towards the goal; 237 m of shortest path): 10 of its 24 noisy
+//!   runs timed out, none noise-free. Traced (`examples/maze_probe.rs`,
+//!   world seed 101 at 2°): the robot stays 400 000 steps in the first
+//!   stack (rings 1–3 for 84 % of the steps), α̂ falling to −542 while α
+//!   hovers at 5–35, with 58 of 440 switches within 3 steps of the one
+//!   before. One repeating cycle: released in the door of the innermost
+//!   room (which faces away from the goal), the robot crosses the room,
+//!   Rule 1 catches it on the far wall, (5) picks the side that follows
+//!   the room's inside back to the door, a lap the negative way that
+//!   Algorithm 1 takes off α, and at the door cond3 holds again (α 27.3 →
+//!   21.1 → …, α̂ −43.9 → −50.2 a lap). Tried: after a segment on one
+//!   side whose leave took a lap off α, the next tangent choice takes the
+//!   other side (which winds the positive way), unless `keep_hand` keeps
+//!   the side. Default before → after, the same runs (`maze_sweep`, the
+//!   benchmark's budgets and seeds; `examples/maze_compare.rs`):
+//!   - after one such lap: seeds 100–107 25 gained, 6 lost, 438 other
+//!     runs' steps ×1.12 (geometric mean); fresh seeds 108–111 (2 520
+//!     runs) 10 gained, 7 lost, steps ×1.16; ROS-style floors (`ros:2:60`,
+//!     118 problems, noise-free) 116 → 115; `munav experiments`: the
+//!     paper's spirals row 0.89 → 0.93 (`n=2 inside=1 angle=0` 3 484 →
+//!     9 545 steps) and the noise study's Ω without noise 1.06 → 1.37;
+//!   - after two in a row on one side (a zero segment between them leaves
+//!     the count, a positive one ends it): seeds 100–107 16 gained, 6
+//!     lost, 75 other runs' steps ×1.03; fresh seeds 6 gained, 4 lost,
+//!     steps ×0.78; ROS-style floors 116 → 114 (1 gained, 3 lost); `munav
+//!     experiments`: the paper's table and the noise study within ±0.02
+//!     of their Ω, but the success benchmark at 5° 99.0 → 98.1 % (`rooms
+//!     n=6 s=3 d=8` itself lost, 214 115 steps → timeout) and the
+//!     robustness study's robot-caused contacts 146 → 165 (walkers 106 →
+//!     125).
+//!
+//!   On the fresh seeds that world's noisy runs went 3 failures → 3 (one
+//!   reversal) and 3 → 4 (two): a coin flip, not a fix. The runs that
+//!   escape take 23 000–460 000 steps either way (noise-free: 25 800), so
+//!   what decides them is not the side after a lap; the releases and
+//!   catches a step or a few apart under noise are the lead left.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth,
 //!   `narrow_gaps`, is measured in its own item above), none in
