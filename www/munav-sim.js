@@ -59,8 +59,13 @@ const STYLE = `
 :host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
   overflow: hidden; background: #f7f8fa; contain: content; }
-.box { display: flex; flex-direction: column; }
-.stage { position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 160px; }
+/* A height given to the element itself (CSS: munav-sim { height: 300px }) is
+   filled: the canvas takes what the bar and the other parts leave (down to
+   its min-height), instead of running under them, cut off, or leaving a
+   band. An element of auto height is as tall as its parts. */
+.box { display: flex; flex-direction: column; height: 100%; }
+.box > * { flex: none; }
+.stage { position: relative; width: 100%; aspect-ratio: 4 / 3; min-height: 160px; flex: 1 1 auto; }
 canvas.world { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 .bar { display: flex; flex-wrap: wrap; gap: 0.4rem; align-items: center; padding: 0.3rem 0.4rem;
   background: #fff; border-top: 1px solid #d5dae0; }
@@ -92,19 +97,36 @@ canvas.plots { display: block; width: 100%; height: 220px; background: #fff; bor
 [hidden] { display: none !important; }
 `;
 
-/** The strips of the element's plots: [title, [channel, colour]…]. */
+/**
+ * The strips of the element's plots: [title, [channel, colour]…]; `{algo}`
+ * in a title is the run's algorithm without its side (every bug algorithm
+ * and the wall follower record the distance to the goal).
+ */
 const STRIPS = [
   ['α̂ (10)', [['alpha_hat', '#1f6fd1']]],
   ['α, αub (13)', [['alpha', '#d7301f'], ['alpha_ub', '#7b3294']]],
   ['β (16)', [['beta', '#1a9850']]],
   ['U (1), UL', [['UL', '#111111'], ['U', '#8a5fc0']]],
-  ['Bug2: distance (m)', [['goal_distance', '#1f6fd1'], ['hit_distance', '#d7301f']]],
+  // (What each leave rule compares the distance with: Bug2's at the last hit, Bug1's closest on the circuit, DistBug's d_min.)
+  ['{algo}: distance (m)', [['goal_distance', '#1f6fd1'], ['hit_distance', '#d7301f'], ['best_distance', '#1a9850'], ['min_distance', '#1a9850']]],
   ['APF: U', [['u', '#8a5fc0']]],
 ];
 /** Channels of the element's readout. */
 const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_distance', 'hit_distance', 'u'];
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
+
+/** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
+function nextTask() {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
+}
 
 export class MunavSim extends HTMLElement {
   static observedAttributes = [
@@ -185,7 +207,24 @@ export class MunavSim extends HTMLElement {
       return;
     }
     this.changedOut = false;
-    this.load();
+    this.requestLoad();
+  }
+
+  /**
+   * Loads the world the attributes name, once for all the changes of this
+   * task: an upgraded element's attributes each call attributeChangedCallback
+   * before connectedCallback, and a script may set preset, then
+   * preset-params, then algorithm; each loading at once fetched and parsed a
+   * `src` world again (the loads before the last are dropped only after
+   * their fetch).
+   */
+  requestLoad() {
+    if (this.loadQueued) return;
+    this.loadQueued = true;
+    queueMicrotask(() => {
+      this.loadQueued = false;
+      if (this.isConnected) this.load();
+    });
   }
 
   /** Whether boolean attribute `name` is on (present, and not "off" / "false"). */
@@ -246,9 +285,12 @@ export class MunavSim extends HTMLElement {
       return;
     }
     if (name === 'controls') this.applyControls();
-    else if (name === 'speed' && this.runner) {
-      this.runner.stepsPerSecond = this.speedAttr();
-      this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
+    else if (name === 'speed') {
+      // (Before the first load ends there is no runner: the load reads the attribute.)
+      if (this.runner) {
+        this.runner.stepsPerSecond = this.speedAttr();
+        this.$('.speed').value = String(speedToSlider(this.runner.stepsPerSecond));
+      }
     }
     else if (name === 'overlays') {
       this.dirty = true;
@@ -257,7 +299,7 @@ export class MunavSim extends HTMLElement {
       if (this.overlays().heat && this.runner?.runs.length && !this.failed && !this.heatToken) this.sampleHeat(this.loadToken);
     }
     else if (['plots', 'readout', 'legend', 'explain', 'height'].includes(name)) this.applyDisplay();
-    else this.load();
+    else this.requestLoad();
   }
 
   /**
@@ -321,6 +363,11 @@ export class MunavSim extends HTMLElement {
     try {
       const mod = this.mod ?? (await loadMunav());
       this.mod = mod;
+      // The world is built in a task of this element's own: every element of a
+      // page waits for the one module, and its promise ran all their loads in
+      // one microtask checkpoint (8 elements: 1.2 s without a frame or input).
+      await nextTask();
+      if (token !== this.loadToken || !this.isConnected) return;
       const scenario = await this.scenarioFromAttributes(mod);
       if (token !== this.loadToken || !this.isConnected) return;
       this.failed = false;
@@ -587,11 +634,12 @@ export class MunavSim extends HTMLElement {
       const status = this.runner.phase === Phase.FINISHED ? run.sim.status() : 'running';
       this.$('.explain').textContent = narrate(run.algorithm, names, channel, events, i, { status });
     }
-    if (wantPlots) this.drawPlots(names, channel, n, events);
+    if (wantPlots) this.drawPlots(names, channel, n, events, run.algorithm);
   }
 
   /** Small strips of the detectors against the sample index, with the run's events as vertical lines. */
-  drawPlots(names, channel, n, events) {
+  drawPlots(names, channel, n, events, algorithm) {
+    const algo = (ALGORITHM_NAMES[algorithm] ?? algorithm).replace(/ (left|right)$/, '');
     const cv = this.$('.plots');
     const strips = STRIPS.filter(([, series]) => series.some(([c]) => names.includes(c)));
     const w = cv.clientWidth;
@@ -608,7 +656,8 @@ export class MunavSim extends HTMLElement {
     ctx.textBaseline = 'middle';
     // Each strip's range, then a label column as wide as its widest text:
     // the title in the middle, the top and bottom values at the strip's edges.
-    const ranged = strips.map(([title, series]) => {
+    const ranged = strips.map(([template, series]) => {
+      const title = template.replace('{algo}', algo);
       let lo = Infinity;
       let hi = -Infinity;
       const views = series.filter(([c]) => names.includes(c)).map(([c, colour]) => [channel(names.indexOf(c)), colour]);
@@ -666,6 +715,7 @@ export class MunavSim extends HTMLElement {
       drawn.push(title);
     });
     cv.dataset.strips = drawn.join('|');
+    cv.dataset.series = String(ranged.reduce((k, r) => k + r.views.length, 0));
     this.plotKey(names);
     cv.dataset.hits = events.hit.join(' ');
   }

@@ -294,11 +294,7 @@ test('compare mode: the readouts, the note, the plots and the timeline follow th
 });
 
 test('phone width: tabs between world, plots and settings; start and goal grabbed by a finger 18 px off', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 392, `no horizontal scrolling (${width})`);
@@ -323,12 +319,79 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   assert.equal(await page.isVisible(world), false, 'the canvas gives the plots the screen');
   assert.ok(await page.isVisible('[data-testid="run"]'), 'run controls stay');
   await page.tap('[data-testid="run"]');
-  await page.waitForTimeout(1500);
+  // (For the screenshot: a run under way, not a time waited.)
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 100, null, { timeout: 60000 });
   await shot(page, 'teaching-phone-plots');
   await page.tap('[data-testid="tab-settings"]');
   await page.locator('[data-testid="preset"]').waitFor({ state: 'visible', timeout: 5000 });
   await page.tap('[data-testid="tab-world"]');
   await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: a world chosen on the settings tab (a preset, a maze, Fit view) is fitted to the canvas when the world tab shows it', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', { width: 390, height: 844 }, { touch: true });
+  await demoReady(page);
+  // How much of the canvas the world's arena spans, across and down (1: edge to edge).
+  const span = () => page.evaluate(() => {
+    const { bounds } = window.munavBench.state.scenario;
+    const cv = document.querySelector('[data-testid="world"]');
+    const scale = Number(cv.dataset.scale);
+    return [(bounds.max[0] - bounds.min[0]) * scale / cv.clientWidth, (bounds.max[1] - bounds.min[1]) * scale / cv.clientHeight];
+  });
+  const fitted = async (what) => {
+    await page.tap('[data-testid="tab-world"]');
+    await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
+    await page.waitForFunction(() => Number(document.querySelector('[data-testid="world"]').dataset.scale) > 1);
+    const [x, y] = await span();
+    assert.ok(Math.max(x, y) > 0.8 && x <= 1 && y <= 1, `${what}: the arena spans ${x.toFixed(3)} × ${y.toFixed(3)} of the canvas`);
+  };
+  await page.tap('[data-testid="tab-settings"]');
+  await choosePreset(page, 'empty');
+  await fitted('the empty preset');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="maze-generate"]');
+  await fitted('a generated maze');
+  // Zoomed in on the world tab, then Fit view on the settings tab.
+  const box = await page.locator(world).boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -600);
+  for (let t = Date.now(); (await span())[0] <= 1.2; ) assert.ok(Date.now() - t < 10000, 'the wheel zooms in');
+  await page.tap('[data-testid="tab-settings"]');
+  await page.click('[data-testid="fit"]');
+  await fitted('Fit view');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('phone width: the world tab has its own tool menu, undo and redo: a wall drawn by a finger is undone and redone without going to the settings tab', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench', { width: 390, height: 844 }, { touch: true });
+  await demoReady(page);
+  const count = () => page.evaluate(() => window.munavBench.state.scenario.obstacles.length);
+  const before = await count();
+  assert.ok(await page.isDisabled('[data-testid="phone-undo"]'), 'nothing to undo yet');
+  await page.selectOption('[data-testid="phone-tool"]', 'wall');
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+  const box = await page.locator(world).boundingBox();
+  const [x0, y0] = [box.x + box.width * 0.6, box.y + box.height * 0.2];
+  await touch('touchStart', x0, y0);
+  for (let k = 1; k <= 10; k++) await touch('touchMove', x0 + 3 * k, y0 + 10 * k);
+  await touch('touchEnd', 0, 0);
+  await page.waitForFunction((n) => window.munavBench.state.scenario.obstacles.length === n + 1, before);
+  assert.equal(await page.evaluate(() => window.munavBench.state.scenario.obstacles.at(-1).type), 'wall');
+  await page.tap('[data-testid="phone-undo"]');
+  assert.equal(await count(), before, 'undone on the world tab');
+  await page.tap('[data-testid="phone-redo"]');
+  assert.equal(await count(), before + 1, 'redone');
+  // The settings tab's Edit panel shows the same tool chosen; the bar is the world tab's only.
+  await page.tap('[data-testid="tab-settings"]');
+  assert.equal(await page.getAttribute('[data-testid="tool-wall"]', 'aria-pressed'), 'true');
+  assert.equal(await page.isVisible('[data-testid="phone-tool"]'), false);
+  await page.click('[data-testid="tool-eraser"]');
+  await page.tap('[data-testid="tab-world"]');
+  assert.equal(await page.inputValue('[data-testid="phone-tool"]'), 'eraser');
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -361,11 +424,7 @@ test('Step while the timeline shows an earlier sample goes back to the live robo
 });
 
 test('phone width: a tap on a chart shows that time (readout and legend); a tap elsewhere goes back to the replayed one', async () => {
-  const context = await env.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (err) => errors.push(err.message));
-  await page.goto(`${env.url}index.html`);
+  const { page, context, errors } = await openPage(env, 'index.html', { width: 390, height: 844 }, { touch: true });
   await demoReady(page);
   await page.tap('[data-testid="tab-settings"]');
   await choosePreset(page, 'blocks');
