@@ -2,7 +2,8 @@
 //   - the README's summary of the JavaScript API runs in a page of www/
 //     (headless Chromium), as written;
 //   - the README's Node example (`try.mjs`, beside the repository's www/)
-//     prints what the README says it prints;
+//     prints what the README says it prints, and docs/JS_API.md's
+//     zero-copy views read a simulation's trajectory and channel;
 //   - docs/EMBED.md's list of the files to publish for <munav-sim> names
 //     every module the element imports (scripts/build-npm.mjs `moduleGraph`,
 //     the list the npm package is made from) and the package files they
@@ -65,6 +66,29 @@ test("the README's Node example prints what the README says", async () => {
     const { stdout } = await run(process.execPath, ['try.mjs'], { cwd: dir });
     const printed = words(stdout);
     for (const e of expected) assert.ok(quotes(e, printed), `the README says it prints \`${e}\`; it printed:\n${stdout}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test("docs/JS_API.md's zero-copy views run as written on a simulation", async () => {
+  const api = read('docs/JS_API.md');
+  const block = codeBlocks(api.split('### Buffer layout')[1] ?? '', '```js')[0]?.code;
+  assert.ok(block?.includes('memory().buffer'), 'JS_API.md shows how to view the buffers');
+  const dir = mkdtempSync(join(tmpdir(), 'munav-views-'));
+  try {
+    writeFileSync(join(dir, 'views.mjs'), `import { Simulation, preset, memory } from ${JSON.stringify(join(repo, 'www', 'pkg', 'node.js'))};
+const sim = new Simulation(preset('spirals'), 'munav');
+sim.step(200);
+${block}
+console.log(JSON.stringify({ xy: xy.length, U: U.length, len: sim.len(), last: [xy.at(-2), xy.at(-1)], x: sim.state().x, y: sim.state().y, u: U.at(-1), state: sim.state().telemetry.U }));
+`);
+    const { stdout } = await run(process.execPath, ['views.mjs'], { cwd: dir });
+    const r = JSON.parse(stdout);
+    assert.equal(r.xy, 2 * r.len);
+    assert.equal(r.U, r.len);
+    assert.deepEqual(r.last, [r.x, r.y], 'the trajectory view ends at the robot');
+    assert.equal(r.u, r.state, "the U view's last sample is U now");
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
