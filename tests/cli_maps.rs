@@ -35,6 +35,19 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
+/// The text of the short run the `--trace` tests write traces of: 5 m in
+/// an empty world (about 200 steps; 10 with `--max-steps 10`).
+const SHORT_RUN: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
+
+/// A scratch directory `name` holding [`SHORT_RUN`] as `s.json`: the
+/// directory and the scenario's path.
+fn short_run(name: &str) -> (PathBuf, PathBuf) {
+    let dir = scratch(name);
+    let scenario = dir.join("s.json");
+    std::fs::write(&scenario, SHORT_RUN).unwrap();
+    (dir, scenario)
+}
+
 /// `munav ARGS` with the file-size limit at `blocks` (`ulimit -f`): a write
 /// past it fails (EFBIG) instead of stopping the process.
 fn munav_with_file_limit(blocks: u32, args: &[&str]) -> Output {
@@ -586,10 +599,8 @@ fn failed_experiments_lose_no_file() {
 
 #[test]
 fn a_failed_trace_loses_no_file() {
-    let dir = scratch("trace-keep");
-    let scenario = dir.join("s.json");
-    let text = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
-    std::fs::write(&scenario, text).unwrap();
+    let (dir, scenario) = short_run("trace-keep");
+    let text = SHORT_RUN;
     let s = scenario.to_str().unwrap();
     let o = munav(&["run", s, "--algo", "munav", "--trace", s]);
     assert_refused(&o, "is the scenario file itself");
@@ -690,13 +701,7 @@ fn a_start_on_a_wall_is_named_as_given() {
 #[test]
 fn a_trace_through_a_link_writes_the_file_it_names() {
     use std::os::unix::fs::{PermissionsExt, symlink};
-    let dir = scratch("trace-link");
-    let scenario = dir.join("s.json");
-    std::fs::write(
-        &scenario,
-        r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#,
-    )
-    .unwrap();
+    let (dir, scenario) = short_run("trace-link");
     let s = scenario.to_str().unwrap();
     let trace = |link: &Path| {
         munav(&[
@@ -791,13 +796,7 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
 fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
-    let dir = scratch("trace-shared");
-    let scenario = dir.join("s.json");
-    std::fs::write(
-        &scenario,
-        r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#,
-    )
-    .unwrap();
+    let (dir, scenario) = short_run("trace-shared");
     if std::fs::metadata(&scenario).unwrap().uid() != 0 {
         let _ = std::fs::remove_dir_all(&dir);
         return;
