@@ -16,6 +16,7 @@
 //! - `origin`: the world pose `[x, y, yaw]` of the **lower-left** pixel;
 //!   only `yaw = 0` is supported (the grid obstacle is axis-aligned);
 //! - `negate`: 0 or 1 (or `false`/`true`): whether white is occupied;
+//!   optional here (default 0), though `map_server` requires it;
 //! - `occupied_thresh`, `free_thresh`: a pixel's occupancy probability
 //!   `p = (255 − v) / 255` (or `v / 255` with `negate`), `v` the mean of its
 //!   colour channels, is occupied above `occupied_thresh`, free below
