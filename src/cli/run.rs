@@ -24,7 +24,9 @@ pub struct RunArgs {
     max_steps: Option<u64>,
     /// Print the outcome as one JSON object, with `shortest_length`: the
     /// length (m) of the shortest path found for the robot's disc from
-    /// start to goal (`munav::analysis::shortest`), `null` where none is found.
+    /// start to goal (`munav::analysis::shortest`), `null` where none is
+    /// found; in the world as written at t = 0 (motions, events and a moved
+    /// goal are not taken into account).
     #[arg(long)]
     json: bool,
     /// Write the run to this CSV file: one row per step (`step`, `time`
