@@ -45,7 +45,12 @@ pub struct ScenArgs {
     /// 10,000,000 steps, the format's limit).
     #[arg(long, value_name = "N", value_parser = super::step_budget, allow_negative_numbers = true)]
     max_steps: Option<u64>,
-    /// Print one JSON object per (algorithm, bucket) row, in an array.
+    /// Print one JSON object per (algorithm, bucket) row, in an array:
+    /// `algorithm`, `bucket` (`null` for the row over every bucket),
+    /// `problems`, `reached`, `success_rate` (0 to 1), `ratio_median` and
+    /// `ratio_p95` (path length ÷ the `.scen`'s optimal length over the
+    /// problems reached, nearest rank; `null` when none was), `errors`
+    /// (problems that could not be run).
     #[arg(long)]
     json: bool,
     #[command(flatten)]
