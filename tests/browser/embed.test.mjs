@@ -339,6 +339,33 @@ test('height is the canvas\'s height, and the element ends where its parts end (
   await context.close();
 });
 
+test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const sizes = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="styled" preset="blocks" style="width: 600px; height: 300px"></munav-sim>'
+      + '<munav-sim id="styled-plots" preset="blocks" plots style="width: 600px; height: 500px"></munav-sim>'
+      + '<munav-sim id="styled-tall" preset="blocks" style="width: 400px; height: 700px"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return els.map((e) => {
+      const rect = (sel) => e.shadowRoot.querySelector(sel).getBoundingClientRect();
+      const host = e.getBoundingClientRect();
+      return { id: e.id, host: host.height, canvas: rect('canvas.world').height, drawn: e.renderer.height, lowest: Math.max(rect('.bar').bottom, rect('canvas.plots').bottom) - host.top };
+    });
+  });
+  for (const el of sizes) {
+    assert.ok(el.lowest <= el.host + 0.5, `the controls end inside the element: ${JSON.stringify(el)}`);
+    assert.ok(el.lowest >= el.host - 3, `no empty band under them (the canvas takes the room): ${JSON.stringify(el)}`);
+    assert.ok(el.canvas >= 160 && el.canvas < el.host, JSON.stringify(el));
+    assert.equal(el.drawn, Math.round(el.canvas), `the world is drawn (and fitted) at the canvas's size: ${JSON.stringify(el)}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the element\'s plots keep their titles and values out of the plotted area (a Bug2 title is wider than µNav\'s)', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html', { width: 390, height: 844 });
   const text = await page.evaluate(async () => {
@@ -369,6 +396,12 @@ test('the element\'s plots keep their titles and values out of the plotted area 
   const kinds = await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plot-key"]').dataset.kinds);
   assert.equal(kinds, 'hit,leave');
   assert.equal(text.grey, 0, `no text pixels inside the plotted area (${text.grey})`);
+  // Another bug algorithm's strip is named after it (its goal distance, and Bug1's closest so far), not Bug2.
+  for (const [algorithm, title, series] of [['bug1', 'Bug1: distance (m)', 3], ['wall-right', 'wall follower: distance (m)', 1]]) {
+    await page.evaluate((a) => document.getElementById('bugplots').setAttribute('algorithm', a), algorithm);
+    await page.waitForFunction((t) => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.strips === t, title, { timeout: 30000 });
+    assert.equal(await page.evaluate(() => document.getElementById('bugplots').shadowRoot.querySelector('[data-testid="plots"]').dataset.series), String(series));
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -711,6 +744,29 @@ test('an element loads its world once for the attributes of one task: an upgrade
   // A speed set on the loaded element applies at once, without a load.
   await page.evaluate(() => document.getElementById('once').setAttribute('speed', '120'));
   assert.deepEqual(await page.evaluate(() => [document.getElementById('once').loadToken, document.getElementById('once').runner.stepsPerSecond]), [2, 120]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('elements added together build their worlds in separate tasks, not all in one long task', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  // The module is loaded (the page's own elements have started).
+  await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase !== undefined, null, { timeout: 60000 });
+  const firstSeen = await page.evaluate(() => new Promise((resolve) => {
+    const box = document.createElement('div');
+    box.id = 'together';
+    // A mutation observer's callback runs at the end of the task (its microtasks) that set the first
+    // element's data-phase: the elements loaded by then are those whose loads ran in that same task.
+    new MutationObserver((records, observer) => {
+      if (!records.some((r) => r.attributeName === 'data-phase')) return;
+      observer.disconnect();
+      resolve([...box.children].filter((el) => el.dataset.phase).length);
+    }).observe(box, { subtree: true, attributes: true, attributeFilter: ['data-phase'] });
+    box.innerHTML = ['blocks', 'rooms', 'spirals', 'maze', 'office', 'cluttered'].map((p) => `<munav-sim preset="${p}"></munav-sim>`).join('');
+    document.body.prepend(box);
+  }));
+  assert.equal(firstSeen, 1, `${firstSeen} of 6 elements loaded in the task of the first`);
+  await page.waitForFunction(() => [...document.querySelectorAll('#together > munav-sim')].every((el) => el.dataset.phase === 'ready'), null, { timeout: 60000 });
   assert.deepEqual(errors, []);
   await context.close();
 });
