@@ -343,7 +343,9 @@ test('phone width: a world chosen on the settings tab (a preset, a maze, Fit vie
   const fitted = async (what) => {
     await page.tap('[data-testid="tab-world"]');
     await page.locator(world).waitFor({ state: 'visible', timeout: 5000 });
-    await page.waitForFunction(() => Number(document.querySelector('[data-testid="world"]').dataset.scale) > 1);
+    // The fit asked for on the settings tab is made once the canvas has its size again (its ResizeObserver).
+    await page.waitForFunction(() => !window.munavBench.state.fitWhenShown);
+    await frames(page);
     const [x, y] = await span();
     assert.ok(Math.max(x, y) > 0.8 && x <= 1 && y <= 1, `${what}: the arena spans ${x.toFixed(3)} × ${y.toFixed(3)} of the canvas`);
   };
