@@ -1413,3 +1413,103 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         );
     }
 }
+
+/// `munav ARGS` in `dir` with `input` on standard input.
+fn munav_fed(dir: &Path, input: &[u8], args: &[&str]) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    // A refusal may come before the input is read: a closed pipe is fine.
+    let _ = stdin.write_all(input);
+    drop(stdin);
+    child.wait_with_output().unwrap()
+}
+
+/// A map or `.scen` given as `-` is read from standard input, as `run -`
+/// reads a scenario (`cat m.map | munav import - --kind movingai` said
+/// `"-": No such file or directory`): the same scenario as from the file;
+/// a `.scen` is then not checked against a map name; a ROS map's image is
+/// read from the current directory; both files as `-` are refused.
+#[test]
+fn a_map_or_scen_from_standard_input() {
+    let rooms = std::fs::read(map("rooms.map")).unwrap();
+    let scen = std::fs::read(map("rooms.scen")).unwrap();
+    let dir = Path::new(MAPS);
+    let from_file = munav(&[
+        "import",
+        &map("rooms.map"),
+        "--scen",
+        &map("rooms.scen"),
+        "--index",
+        "3",
+    ]);
+    assert!(from_file.status.success());
+    for o in [
+        munav_fed(
+            dir,
+            &rooms,
+            &[
+                "import",
+                "-",
+                "--kind",
+                "movingai",
+                "--scen",
+                "rooms.scen",
+                "--index",
+                "3",
+            ],
+        ),
+        munav_fed(
+            dir,
+            &scen,
+            &["import", "rooms.map", "--scen", "-", "--index", "3"],
+        ),
+    ] {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(o.stdout, from_file.stdout);
+    }
+    let o = munav_fed(
+        dir,
+        &rooms,
+        &[
+            "scen",
+            "-",
+            "rooms.scen",
+            "--kind",
+            "movingai",
+            "--limit",
+            "2",
+            "--json",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let yaml = std::fs::read(map("rooms.yaml")).unwrap();
+    let o = munav_fed(dir, &yaml, &["validate", "-", "--kind", "ros"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok: 44 × 32 cells"));
+    assert_refused(
+        &munav_fed(dir, &rooms, &["import", "-"]),
+        "\"-\": unknown map format (expected .map, .yaml, .pgm or .png, or --kind)",
+    );
+    assert_refused(
+        &munav_fed(dir, &rooms, &["scen", "-", "-", "--kind", "movingai"]),
+        "MAP and SCEN are both `-`",
+    );
+    assert_refused(
+        &munav_fed(
+            dir,
+            &rooms,
+            &[
+                "import", "-", "--kind", "movingai", "--scen", "-", "--index", "0",
+            ],
+        ),
+        "FILE and --scen are both `-`",
+    );
+}

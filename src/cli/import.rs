@@ -37,7 +37,8 @@ pub struct MapOptions {
 #[derive(Debug, Args)]
 pub struct ImportArgs {
     /// The map: MovingAI `.map`, ROS `.yaml` (its image is read from beside
-    /// it), or a `.pgm`/`.png` picture.
+    /// it), or a `.pgm`/`.png` picture; `-` for standard input, with
+    /// `--kind` (a ROS map's image is then read from the current directory).
     #[arg(value_name = "FILE")]
     file: PathBuf,
     #[command(flatten)]
@@ -94,16 +95,24 @@ fn quoted(path: &Path) -> String {
     format!("{:?}", path.display().to_string())
 }
 
+/// A map or `.scen` file's bytes, or standard input's for `-` (`cat m.map
+/// | munav import - --kind movingai` said `"-": No such file or
+/// directory`, though `run -` and `validate -` read it).
 fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
-    read_map_file(path, &quoted(path))
+    read_map_file(path, true, &quoted(path))
+}
+
+/// Whether `path` names standard input (`-`).
+fn is_stdin(path: &Path) -> bool {
+    path.as_os_str() == "-"
 }
 
 /// A map, `.scen` or ROS image file's bytes (`source` names it), refused
 /// when empty: a file emptied by mistake (`munav import m.map > m.map`
 /// empties it before munav reads it) said `truncated header`, `not a PGM
 /// (P5 or P2) or PNG picture` or `a .scen file starts with version 1`.
-fn read_map_file(path: &Path, source: &str) -> Result<Vec<u8>, Refused> {
-    let bytes = super::read_capped(path, false, munav::scenario::import::MAX_FILE_BYTES, source)?;
+fn read_map_file(path: &Path, stdin: bool, source: &str) -> Result<Vec<u8>, Refused> {
+    let bytes = super::read_capped(path, stdin, munav::scenario::import::MAX_FILE_BYTES, source)?;
     if bytes.is_empty() {
         return Err(Refused(format!("{source}: the file is empty")));
     }
@@ -171,7 +180,9 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
-        let image = read_map_file(&image_path, &source)?;
+        // Never standard input (`image: -`): a file beside the YAML (in
+        // the current directory for a YAML read from standard input).
+        let image = read_map_file(&image_path, false, &source)?;
         Some(image)
     } else {
         None
@@ -226,6 +237,10 @@ pub fn read_scen(
             .map(|s| s.to_string_lossy().to_lowercase())
             .unwrap_or_default()
     };
+    if is_stdin(map_path) {
+        // A map from standard input has no name to compare.
+        return Ok(entries);
+    }
     let ours = stem(map_path);
     // A name as written in the file, with `/` or `\` between directories.
     let named = |e: &ScenEntry| {
@@ -254,6 +269,11 @@ pub fn problem_scenario(map: &GridMap, e: &ScenEntry) -> Result<Scenario, Refuse
 
 /// Imports a map and prints a scenario on it.
 pub fn run(args: ImportArgs) -> Result<(), Refused> {
+    if is_stdin(&args.file) && args.scen.as_deref().is_some_and(is_stdin) {
+        return Err(Refused(
+            "--scen: FILE and --scen are both `-`: standard input can be only one of them".into(),
+        ));
+    }
     let map = read_map(&args.file, &args.options)?;
     let scenario = match (&args.scen, args.index, args.start, args.goal) {
         (Some(scen), Some(k), _, _) => {

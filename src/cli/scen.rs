@@ -20,10 +20,11 @@ use super::{Refused, emit};
 /// `munav scen`.
 #[derive(Debug, Args)]
 pub struct ScenArgs {
-    /// The map (`.map`, or any format `munav import` reads).
+    /// The map (`.map`, or any format `munav import` reads; `-` for
+    /// standard input, with `--kind`).
     #[arg(value_name = "MAP")]
     map: PathBuf,
-    /// The MovingAI `.scen` file of problems on it.
+    /// The MovingAI `.scen` file of problems on it (`-` for standard input).
     #[arg(value_name = "SCEN")]
     scen: PathBuf,
     /// An algorithm to run; repeatable (default: munav).
@@ -159,6 +160,11 @@ fn row(algo: Algorithm, bucket: Option<u32>, results: &[&Result1]) -> Row {
 pub fn run(args: ScenArgs) -> Result<(), Refused> {
     // `--max-steps` is in [1, MAX_STEPS] (`step_budget`): each run would
     // refuse another budget and count as invalid, in silence.
+    if args.map.as_os_str() == "-" && args.scen.as_os_str() == "-" {
+        return Err(Refused(
+            "MAP and SCEN are both `-`: standard input can be only one of them".into(),
+        ));
+    }
     let map = read_map(&args.map, &args.options)?;
     let entries = read_scen(&args.scen, &args.map, &map)?;
     refuse_if_no_robot_fits(&args.map, &args.options, &map)?;
