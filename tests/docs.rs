@@ -302,3 +302,39 @@ fn the_readme_names_every_extension() {
     names.sort_unstable();
     assert_eq!(listed, names, "README.md's list of µNav's extensions");
 }
+
+/// Where the README and docs/JS_API.md list the algorithms, they list
+/// every one `Algorithm::ALL` has (the lists said five when there were ten).
+#[test]
+fn the_algorithm_lists_name_every_algorithm() {
+    let readme = read("README.md");
+    let run_line = readme
+        .lines()
+        .find(|l| l.contains("target/release/munav run s.json --algo munav"))
+        .expect("the README's run line");
+    let js_line = readme
+        .lines()
+        .find(|l| l.contains("const sim = new Simulation(scenario, 'munav'"))
+        .expect("the README's JavaScript Simulation line");
+    let api = read("docs/JS_API.md");
+    let api_line = api
+        .lines()
+        .find(|l| l.starts_with("const sim = new Simulation(scenario, 'munav', params?)"))
+        .expect("JS_API.md's Simulation line");
+    for a in munav::Algorithm::ALL {
+        let name = a.name();
+        assert!(
+            run_line.contains(&format!(" {name}")),
+            "README's run line lacks {name}"
+        );
+        let quoted = format!("'{name}'");
+        assert!(
+            js_line.contains(&quoted),
+            "README's JavaScript line lacks {quoted}"
+        );
+        assert!(
+            api_line.contains(&quoted),
+            "JS_API.md's Simulation line lacks {quoted}"
+        );
+    }
+}
