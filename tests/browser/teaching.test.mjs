@@ -310,6 +310,9 @@ test('phone width: tabs between world, plots and settings; start and goal grabbe
   const [x0, y0] = [box.x + gpx[0] + 18, box.y + gpx[1]];
   await touch('touchStart', x0, y0);
   for (let k = 1; k <= 5; k++) await touch('touchMove', x0 - 8 * k, y0 + 8 * k);
+  // The finger rests before it lifts: a stroke lifted at speed is a fling, and Chromium spends the
+  // next tap on stopping it (no click: 6-9 taps in 10 after a quick synthetic swipe, none after a rest).
+  await page.waitForTimeout(150);
   await touch('touchEnd', 0, 0);
   await page.waitForFunction((g) => document.querySelector('[data-testid="world"]').dataset.goal !== g, goal);
   await shot(page, 'teaching-phone-world');
@@ -380,6 +383,9 @@ test('phone width: the world tab has its own tool menu, undo and redo: a wall dr
   const [x0, y0] = [box.x + box.width * 0.6, box.y + box.height * 0.2];
   await touch('touchStart', x0, y0);
   for (let k = 1; k <= 10; k++) await touch('touchMove', x0 + 3 * k, y0 + 10 * k);
+  // The finger rests before it lifts: a stroke lifted at speed is a fling, and Chromium spends the
+  // next tap on stopping it (no click: 6-9 taps in 10 after a quick synthetic swipe, none after a rest).
+  await page.waitForTimeout(150);
   await touch('touchEnd', 0, 0);
   await page.waitForFunction((n) => window.munavBench.state.scenario.obstacles.length === n + 1, before);
   assert.equal(await page.evaluate(() => window.munavBench.state.scenario.obstacles.at(-1).type), 'wall');
