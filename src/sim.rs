@@ -114,7 +114,11 @@ pub struct Outcome {
     pub time: f64,
     /// Robot-caused contacts: steps whose move (the robot driving, with
     /// every obstacle where it was at the start of the step) was clipped at
-    /// an obstacle.
+    /// an obstacle, from a pose clear of every obstacle. A move clipped
+    /// while the disc overlaps one (pinned there by a moving obstacle,
+    /// which counts each such step in `obstacle_contacts`, or under an
+    /// obstacle an edit put on it) is not the robot's doing, and is not
+    /// counted.
     pub contacts: u64,
     /// Obstacle-caused contacts: steps at which a moving obstacle reached
     /// the robot's disc and pushed it (or an obstacle an event added
@@ -427,6 +431,13 @@ pub struct Simulation {
     contacts: u64,
     obstacle_contacts: u64,
     min_clearance: f64,
+    /// Whether the robot's disc overlapped an obstacle (by more than
+    /// [`crate::world::TOUCH_TOLERANCE`]) when it last sensed: a moving
+    /// obstacle pinned it against another (each such step an
+    /// obstacle-caused contact), or an edit put an obstacle on it. Its own
+    /// moves never end overlapping, so a move clipped from there is not a
+    /// robot-caused contact.
+    overlapping: bool,
     /// The goal now (events may move it; world frame, m).
     goal: Point2<f64>,
     /// Which events have fired.
@@ -685,6 +696,7 @@ impl Simulation {
             contacts: 0,
             obstacle_contacts: 0,
             min_clearance: f64::INFINITY,
+            overlapping: false,
             goal: point(scenario.goal),
             fired: Vec::new(),
             changes: Vec::new(),
@@ -761,6 +773,7 @@ impl Simulation {
         // Nothing within range means every obstacle is farther than it.
         let clearance = reading.true_distance.unwrap_or(self.sensor.range());
         self.free_move = free_move(clearance, radius, self.position);
+        self.overlapping = clearance - radius < -crate::world::TOUCH_TOLERANCE;
         match reading.true_distance {
             // `min_clearance.min(d − radius)` as one comparison: the minimum
             // starts at ∞ and is never NaN, and a NaN clearance leaves it.
@@ -847,7 +860,9 @@ impl Simulation {
             };
             corner = start + displacement * t_safe;
             end = self.slide(corner, displacement * (1.0 - t_safe), radius);
-            self.contacts += 1;
+            if !self.overlapping {
+                self.contacts += 1;
+            }
         }
         let tolerance = self.scenario.goal_tolerance;
         // The first leg lies within `moved` of `start`: a goal farther from

@@ -279,7 +279,7 @@ export interface Outcome {
     path_length: number;
     /** Simulated time (s). */
     time: number;
-    /** Robot-caused contacts: steps whose own move was clipped at an obstacle. */
+    /** Robot-caused contacts: steps whose own move, from a pose clear of every obstacle, was clipped at an obstacle. */
     contacts: number;
     /** Obstacle-caused contacts: steps at which a moving (or just added) obstacle reached the robot. */
     obstacle_contacts: number;

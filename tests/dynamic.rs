@@ -389,6 +389,57 @@ fn driving_into_an_obstacle_is_the_robots_contact() {
 }
 
 #[test]
+fn a_robot_pinned_by_a_moving_obstacle_makes_no_contact_of_its_own() {
+    // The robot presses forward against a wall at x = 0.5 (its own
+    // contacts, one a step); a disc walking along y = 0 pins it there and
+    // overlaps it. From then on its forward moves are still clipped, but
+    // the obstacle put it there: obstacle-caused contacts, not its own
+    // (until the walker has passed over it).
+    let wall = Obstacle::Rect {
+        min: [0.5, -2.0],
+        max: [0.7, 2.0],
+    };
+    let walker = disc(-3.0, 0.0, 0.3);
+    let motion = Motion::Waypoints {
+        points: vec![[-3.0, 0.0], [3.0, 0.0]],
+        speed: 1.0,
+    };
+    let s = Scenario {
+        start: [0.39, 0.0],
+        goal: [9.0, 0.0],
+        ..scene(vec![wall, walker], vec![None, Some(motion)])
+    };
+    let mut sim = Simulation::with_controller(&s, Constant(Vector2::new(0.5, 0.0))).unwrap();
+    let (mut clear_steps, mut pinned_steps) = (0, 0);
+    for _ in 0..120 {
+        let overlapped = sim.world().clearance(sim.position()) - 0.1 < -1e-9;
+        if pinned_steps > 0 && !overlapped {
+            // The walker has passed over the robot.
+            break;
+        }
+        let before = sim.outcome();
+        sim.step();
+        let after = sim.outcome();
+        if overlapped {
+            pinned_steps += 1;
+            assert_eq!(after.contacts, before.contacts, "pinned: {after:?}");
+            assert_eq!(
+                after.obstacle_contacts,
+                before.obstacle_contacts + 1,
+                "{after:?}"
+            );
+        } else if after.obstacle_contacts == before.obstacle_contacts {
+            clear_steps += 1;
+            assert_eq!(after.contacts, before.contacts + 1, "pressing: {after:?}");
+        }
+    }
+    assert!(
+        clear_steps >= 20 && pinned_steps >= 5,
+        "{clear_steps} {pinned_steps}"
+    );
+}
+
+#[test]
 fn a_rotating_bar_sweeps_the_robot_around() {
     // A 3 m bar turning about the origin; the robot stands at (1, 0.5).
     let bar = Obstacle::Rect {

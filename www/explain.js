@@ -33,7 +33,7 @@ export const EXPLAIN = {
   u: { label: 'U (APF)', unit: '', note: 'The plain potential field’s U (eq. (1) form): it descends U plus an attraction to the goal, and can stop in a local minimum.' },
   grad_u: { label: '|∇U|', unit: '1/m', note: 'APF: the magnitude of dU/dρ, eq. (2).' },
   moving: { label: 'moving obstacle', unit: '', note: 'An obstacle with a motion (set in the Selected obstacle panel), drawn where it is now; the dashed line is the path it follows. µNav keeps no map and no position, so a world that changes costs it nothing it remembers (the paper, Section VII-B: moving obstacles, a robot pushed off course). While the run plays, drag any obstacle, or Shift-drag the robot to push it.' },
-  contacts: { label: 'contacts', unit: 'steps', note: 'Robot-caused contacts: steps at which the robot’s own move was stopped by an obstacle. Obstacle-caused: steps at which a moving obstacle reached the robot and pushed it (or an added one appeared on it) — not the controller’s fault.' },
+  contacts: { label: 'contacts', unit: 'steps', note: 'Robot-caused contacts: steps at which the robot’s own move, from a pose clear of every obstacle, was stopped by an obstacle. Obstacle-caused: steps at which a moving obstacle reached the robot and pushed it (or an added one appeared on it) — not the controller’s fault.' },
 };
 
 /** The markers drawn on the plots and their meaning. */
