@@ -1413,3 +1413,38 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         );
     }
 }
+
+/// A picture read as a text format (its extension, or `--kind`) says what
+/// it was read as and why: it said only `not UTF-8 text (…)`.
+#[test]
+fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
+    let dir = scratch("read-as");
+    let fake = dir.join("rooms.map");
+    std::fs::copy(map("rooms.png"), &fake).expect("copy the picture");
+    let fake = fake.to_string_lossy().into_owned();
+    let png = map("rooms.png");
+    for (args, expected) in [
+        (
+            vec!["import", fake.as_str()],
+            "it was read as a MovingAI map (from its extension)",
+        ),
+        (
+            vec!["import", png.as_str(), "--kind", "ros"],
+            "it was read as a ROS map YAML (from --kind)",
+        ),
+        (
+            vec!["validate", png.as_str(), "--kind", "movingai"],
+            "it was read as a MovingAI map (from --kind)",
+        ),
+    ] {
+        let o = munav(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(
+            err.contains("not UTF-8 text") && err.contains(expected),
+            "{args:?}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

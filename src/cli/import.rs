@@ -165,9 +165,28 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     opts.check().map_err(|e| Refused(format!("--{e}")))?;
     refuse_foreign_options(path, kind, options)?;
     let bytes = read_bytes(path)?;
-    let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
+    // A text format's file that is not text says what it was read as, and
+    // why: a picture given `--kind ros` said only `not UTF-8 text (…)`.
+    let read_as = |message: String| {
+        if message.contains("not UTF-8 text") {
+            let name = match kind {
+                Kind::MovingAi => "a MovingAI map",
+                Kind::Ros => "a ROS map YAML",
+                Kind::Image => "a picture",
+            };
+            let why = if options.kind.is_some() {
+                "--kind"
+            } else {
+                "its extension"
+            };
+            Refused(format!("{message}; it was read as {name} (from {why})"))
+        } else {
+            Refused(message)
+        }
+    };
+    let at = |e: munav::scenario::import::ImportError| read_as(format!("{}: {e}", quoted(path)));
     let image = if kind == Kind::Ros {
-        let text = utf8_text(path, &bytes)?;
+        let text = utf8_text(path, &bytes).map_err(|Refused(m)| read_as(m))?;
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));
