@@ -100,13 +100,14 @@ pub mod world;
 pub mod wasm;
 
 pub use control::{Algorithm, Controller, Decision};
-
 pub use error::ScenarioError;
+pub use scenario::Scenario;
+pub use sim::{Outcome, Simulation, Status};
+
+// The crates whose types the public API names, at the versions it uses.
 /// The `nalgebra` the crate's types are made of (points and vectors), at
 /// the version it uses: a controller of one's own names its `Vector2`.
 pub use nalgebra;
 /// The `rand_chacha` whose `ChaCha8Rng` [`Controller::step`] is given (the
 /// simulation's seeded generator), at the version the crate uses.
 pub use rand_chacha;
-pub use scenario::Scenario;
-pub use sim::{Outcome, Simulation, Status};
