@@ -1152,6 +1152,34 @@
 //!   34 000–50 000 steps for K2 seeds 0–5, against 116 000 to more than
 //!   400 000; 23 000–73 000 since the mend of the item "Large mazes: the
 //!   kept side's negative laps").
+//!
+//!   A shorter cycle of the same kind (mended: a caught release that
+//!   repeats the last one takes the other side). On fresh world seeds of
+//!   the success benchmark's worlds (100–107, `examples/maze_sweep.rs`,
+//!   noise-free) `maze cols=5 rows=13 cell=2.75 thickness=0.13
+//!   placement=1 braid=0.08 rooms=0 seed=105025` timed out: from step
+//!   ≈ 37 700 the kept side passed the goal 1.8 m away across a wall every
+//!   ≈ 9 600 steps, `near_goal` released the robot there and Rule 1 caught
+//!   the release 7 steps later with α 51.70, α̂ 28.55 and the side +1 each
+//!   time (α and α̂ equal to 5·10⁻⁶ between the laps), and (5) chose the
+//!   same side again: only αub and the release reach grew, and the side's
+//!   span of α would not have run out before the budget. A Rule 1 switch
+//!   that catches a `near_goal` release with α and α̂ within
+//!   [`CATCH_REPEAT_TOLERANCE`] of the previous such catch's, on the same
+//!   side, after at least a lap's worth of turning since it (αub's
+//!   increments (13) summing to 2π), now takes the other side (kept, its
+//!   releases no longer spaced, as at a reversal): that run reaches in
+//!   47 353 steps. Without the turning, a release caught again where it
+//!   was caught before counted as a repeat under noise (4 of 1 260 noisy
+//!   runs on world seeds 100–103 changed, steps ×1.16, none lost or
+//!   gained). Measured against the default before it (the same runs):
+//!   world seeds 100–111 noise-free (3 780 runs) 3 742 → 3 743 (that run;
+//!   one other run's steps ×1.08), 100–103 at 2°, 5° and the noise bounds
+//!   (1 260 runs) none gained or lost, 4 runs' steps ×1.16 (0.75–1.89);
+//!   fresh seeds 112–119 noise-free (2 520 runs) the same run for run;
+//!   `munav experiments` (RESULTS.md) the same figure for figure; the
+//!   parity corpus unchanged.
+//!   Test: `a_caught_release_repeating_the_last_takes_the_other_side`.
 //! - **Large mazes: the kept side's negative laps (extension `keep_hand`;
 //!   mended: a kept side whose laps wind the negative way is given up).**
 //!   On 16 `maze` presets of 24–40 cells a side
@@ -1596,6 +1624,12 @@ pub const NARROW_GAP_COS: f64 = -0.5;
 /// (the span doubles at each reversal).
 pub const KEEP_HAND_ALPHA: f64 = 8.0 * PI;
 
+/// Extension `keep_hand`: a Rule 1 switch catching a `near_goal` release
+/// whose α and α̂ (rad) are both within this of the previous such catch's,
+/// on the same side and after αub's increments have summed to 2π since
+/// it, repeats it.
+pub const CATCH_REPEAT_TOLERANCE: f64 = 1e-3;
+
 /// Fall of α̂ (rad) that extension `keep_hand` reads as a negative lap
 /// (round an island): a lap less Algorithm 1's rounding tolerance,
 /// 2π − π/4.
@@ -1789,7 +1823,11 @@ pub struct Extensions {
     /// the side (module docs, "The release counted once, and the corridor
     /// shuttle"). A Rule 1 switch that catches a `near_goal` release does
     /// not reverse the side a second time in a row: where (5) would, the
-    /// side is kept (module docs, "The near-goal shuttle"). A kept side is
+    /// side is kept (module docs, "The near-goal shuttle"); one that
+    /// repeats the previous such catch (α and α̂ within
+    /// [`CATCH_REPEAT_TOLERANCE`], the same side, after a lap's worth of
+    /// turning) takes the other side (module docs, "The kept side's
+    /// cycle"). A kept side is
     /// reversed once α has grown by 2·[`KEEP_HAND_ALPHA`] (eight loops)
     /// since it was kept, and again after twice as much each time: a side
     /// kept for ever can lead away from the goal at every approach, a cycle
@@ -2714,6 +2752,13 @@ pub struct MuNav {
     /// leave at U = 0, has come since (module docs, "The near-goal
     /// shuttle").
     caught_reversal: bool,
+    /// Extension `keep_hand`: α, α̂ and the side (±1) at the latest Rule 1
+    /// switch that caught a `near_goal` release (NaN before the first).
+    caught_state: [f64; 3],
+    /// Extension `keep_hand`: the sum of αub's increments (13) since that
+    /// switch (a lap's worth, 2π, tells a cycle from a release caught again
+    /// where it was).
+    turned_since_caught: f64,
     last_reading: Option<Vector2<f64>>,
     held_time: f64,
     /// Time (s) since the hold of `hold_dropouts` ran out with still no
@@ -2960,6 +3005,8 @@ impl MuNav {
             heading_crossing: None,
             shuttle_reversal: false,
             caught_reversal: false,
+            caught_state: [f64::NAN; 3],
+            turned_since_caught: 0.0,
             last_reading: None,
             held_time: 0.0,
             blind_time: 0.0,
@@ -3534,7 +3581,9 @@ impl MuNav {
     /// the side is kept once α has reached [`KEEP_HAND_ALPHA`] (or four
     /// loops more than where a kept side was given up), except at a caught
     /// release, and a caught release does not reverse the side a second
-    /// time in a row (module docs, "The near-goal shuttle"). A kept side is
+    /// time in a row (module docs, "The near-goal shuttle"); a caught
+    /// release that repeats the previous one (α, α̂, side) takes the other
+    /// side (module docs, "The kept side's cycle"). A kept side is
     /// reversed when α has grown by its span, and given up when α̂ has
     /// fallen by half of it (module docs, "Large mazes: the kept side's
     /// negative laps").
@@ -3571,6 +3620,24 @@ impl MuNav {
             }
         }
         if caught {
+            let alpha = self.builder.alpha();
+            let [a0, h0, s0] = self.caught_state;
+            let repeats = (alpha - a0).abs() <= CATCH_REPEAT_TOLERANCE
+                && (self.alpha_hat - h0).abs() <= CATCH_REPEAT_TOLERANCE
+                && self.tangent.side_sign() == s0
+                && self.turned_since_caught >= TAU;
+            self.caught_state = [alpha, self.alpha_hat, self.tangent.side_sign()];
+            self.turned_since_caught = 0.0;
+            if repeats {
+                // This catch repeats the previous one (α, α̂ and the side):
+                // the side has brought the robot round the same cycle to
+                // the same false alarm; the other side (module docs, "The
+                // kept side's cycle").
+                self.tangent = self.tangent.opposite();
+                self.caught_reversal = false;
+                self.releases_spaced = false;
+                return;
+            }
             let reverses = choose_tangent(f) != self.tangent;
             // The second reversal in a row would send the robot back along
             // the wall it has just followed out and back: keep the side.
@@ -3758,6 +3825,7 @@ impl MuNav {
         }
         let ub_increment = d_gamma_filtered.abs() + self.params.epsilon * dt;
         self.alpha_ub += ub_increment;
+        self.turned_since_caught += ub_increment;
         self.beta += -sin_gamma * s * dt;
 
         // Hit and leave points; Algorithm 1; K2 drawn at each leave.
@@ -4132,6 +4200,52 @@ mod tests {
         paper.choose_hand(right, false);
         paper.choose_hand(left, false);
         assert_eq!(paper.tangent, Tangent::Left, "munav-paper: (5) every time");
+        Ok(())
+    }
+
+    /// Extension `keep_hand`: a Rule 1 switch that catches a `near_goal`
+    /// release with the α, α̂ and side of the previous such catch (the kept
+    /// side has brought the robot round the same cycle to the same false
+    /// alarm: `maze cols=5 rows=13 … seed=105025`, world seed 105, index
+    /// 25) takes the other side, and keeps it; where α̂ differs, (5) as
+    /// before. The old code chose by (5) at every caught release.
+    #[test]
+    fn a_caught_release_repeating_the_last_takes_the_other_side() -> Result<(), ScenarioError> {
+        // (5) picks t2 (Right) for f_y < 0.
+        let right = Vector2::new(0.0, -1.0);
+        let mut nav = MuNav::new(Params::default())?;
+        nav.builder.alpha = KEEP_HAND_ALPHA;
+        nav.choose_hand(right, false);
+        assert_eq!(nav.tangent, Tangent::Right, "kept from 8π");
+        nav.choose_hand(right, true);
+        assert_eq!(nav.tangent, Tangent::Right, "the first caught release: (5)");
+        nav.alpha_hat += 0.5;
+        nav.turned_since_caught = TAU;
+        nav.choose_hand(right, true);
+        assert_eq!(nav.tangent, Tangent::Right, "α̂ differs: (5)");
+        nav.alpha_hat += 0.5 * CATCH_REPEAT_TOLERANCE;
+        nav.turned_since_caught = 0.5 * TAU;
+        nav.choose_hand(right, true);
+        assert_eq!(
+            nav.tangent,
+            Tangent::Right,
+            "caught again where it was: (5)"
+        );
+        nav.turned_since_caught = TAU;
+        nav.choose_hand(right, true);
+        assert_eq!(
+            nav.tangent,
+            Tangent::Left,
+            "the same catch after a lap: the other side"
+        );
+        nav.choose_hand(right, false);
+        assert_eq!(nav.tangent, Tangent::Left, "and kept");
+        let mut paper = MuNav::paper(Params::default())?;
+        paper.builder.alpha = KEEP_HAND_ALPHA;
+        for _ in 0..3 {
+            paper.choose_hand(right, true);
+        }
+        assert_eq!(paper.tangent, Tangent::Right, "munav-paper: (5) every time");
         Ok(())
     }
 
