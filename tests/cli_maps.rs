@@ -797,7 +797,18 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
     let (dir, scenario) = short_run("trace-shared");
-    if std::fs::metadata(&scenario).unwrap().uid() != 0 {
+    // Only root can make a file of another owner; and `nobody` must be
+    // able to run the binary where this checkout put it (not under a
+    // home directory closed to others, as a clone in /root would be).
+    let runs_as_nobody = || {
+        Command::new(env!("CARGO_BIN_EXE_munav"))
+            .arg("--version")
+            .uid(65534)
+            .gid(65534)
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    if std::fs::metadata(&scenario).unwrap().uid() != 0 || !runs_as_nobody() {
         let _ = std::fs::remove_dir_all(&dir);
         return;
     }
