@@ -797,24 +797,27 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
     let (dir, scenario) = short_run("trace-shared");
-    // Only root can make a file of another owner; and `nobody` must be
-    // able to run the binary where this checkout put it (not under a
-    // home directory closed to others, as a clone in /root would be).
-    let runs_as_nobody = || {
-        Command::new(env!("CARGO_BIN_EXE_munav"))
-            .arg("--version")
-            .uid(65534)
-            .gid(65534)
-            .output()
-            .is_ok_and(|o| o.status.success())
-    };
-    if std::fs::metadata(&scenario).unwrap().uid() != 0 || !runs_as_nobody() {
+    // Only root can make a file of another owner.
+    if std::fs::metadata(&scenario).unwrap().uid() != 0 {
         let _ = std::fs::remove_dir_all(&dir);
         return;
     }
     // `nobody` makes its temporary file beside the trace, and reads the rest.
     for (p, mode) in [(&dir, 0o777), (&scenario, 0o644)] {
         std::fs::set_permissions(p, std::fs::Permissions::from_mode(mode)).unwrap();
+    }
+    // And it must reach the binary and the scratch directory where this
+    // checkout put them (not under a home directory closed to others, as a
+    // clone or a TMPDIR in /root would be).
+    let reaches = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(["validate", scenario.to_str().unwrap()])
+        .uid(65534)
+        .gid(65534)
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !reaches {
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
     }
     let (shared, other) = (dir.join("shared.csv"), dir.join("other.csv"));
     std::fs::write(&shared, "old\n").unwrap();
