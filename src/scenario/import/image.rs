@@ -155,9 +155,18 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
     let max = max as u16;
     let mut values = Vec::with_capacity(n);
     if binary {
-        // One whitespace byte separates the header from the raster.
-        let raster = bytes.get(at + 1..).unwrap_or_default();
+        // One whitespace byte separates the header from the raster. A
+        // header whose lines end in `\r\n` (written on Windows) has two:
+        // read as the format says, its `\n` would be the first pixel and
+        // every row would shift by one, in silence. It is told apart by
+        // the length: exactly one byte more than the raster after the `\r`.
         let per = if max < 256 { 1 } else { 2 };
+        let crlf = bytes.get(at) == Some(&b'\r')
+            && bytes.get(at + 1) == Some(&b'\n')
+            && bytes.len() - at - 1 == n * per + 1;
+        let raster = bytes
+            .get(at + if crlf { 2 } else { 1 }..)
+            .unwrap_or_default();
         if raster.len() < n * per {
             return Err(ImportError(format!(
                 "image: PGM raster truncated: {width} × {height} pixels need {} bytes, got {}",
@@ -625,6 +634,24 @@ mod tests {
             .collect();
         let e = decode(&bytes).unwrap_err().to_string();
         assert!(e.starts_with("image: PNG: corrupt image data"), "{e}");
+    }
+
+    #[test]
+    fn a_binary_pgm_whose_header_lines_end_in_crlf() {
+        // 3 × 2 pixels; the CRLF file's `\n` after `255\r` is not a pixel.
+        let raster = [0_u8, 255, 10, 255, 0, 13];
+        let lf = [&b"P5\n3 2\n255\n"[..], &raster].concat();
+        let crlf = [&b"P5\r\n3 2\r\n255\r\n"[..], &raster].concat();
+        let (a, b) = (decode(&lf).unwrap(), decode(&crlf).unwrap());
+        assert_eq!(b.values, vec![0, 255, 10, 255, 0, 13]);
+        assert_eq!(a.values, b.values);
+        // A raster exactly as long as the picture after a lone `\r` is
+        // read as the format says: its first byte, `\n` (10), is a pixel.
+        let spec = [&b"P5\r3 2\r255\r\n"[..], &raster[..5]].concat();
+        assert_eq!(decode(&spec).unwrap().values, vec![10, 0, 255, 10, 255, 0]);
+        // 16 bits: two bytes a pixel.
+        let wide = [&b"P5\r\n2 1\r\n65535\r\n"[..], &[1, 0, 0, 2]].concat();
+        assert_eq!(decode(&wide).unwrap().values, vec![256, 2]);
     }
 
     #[test]
