@@ -327,6 +327,25 @@ fn run_trace_writes_every_step_and_channel() {
     );
 }
 
+/// `scen`'s header writes the cell size in its shortest digits (`0.7 m`,
+/// not the 0.69999999999999995559 that `0.7` is stored as).
+#[test]
+fn scen_header_writes_the_cell_in_shortest_digits() {
+    let o = munav(&[
+        "scen",
+        &map("rooms.map"),
+        &map("rooms.scen"),
+        "--cell",
+        "0.7",
+        "--limit",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let header = out.lines().next().unwrap_or_default();
+    assert!(header.ends_with("(44 × 32 cells, 0.7 m each)"), "{header}");
+}
+
 #[test]
 fn scen_reports_buckets_for_each_algorithm() {
     let o = munav(&[
