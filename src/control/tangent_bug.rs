@@ -514,13 +514,8 @@ mod tests {
             }
             out
         };
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = |n: u64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state % n
-        };
+        let mut draw = crate::xorshift64(0x2545_f491_4f6c_dd1d);
+        let mut next = move |n: u64| draw() % n;
         let goal = Point2::new(0.0, 0.0);
         for round in 0..2000 {
             // As a scan gives them: rays in order, each with no edge, or

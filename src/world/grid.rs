@@ -1401,13 +1401,8 @@ mod tests {
 
     #[test]
     fn coarsening_keeps_the_finest_frame_within_the_budget() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut draw = crate::xorshift64(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || (draw() >> 11) as f64 / (1u64 << 53) as f64;
         // Long segments crossing a square (coarsened several times), short
         // ones (not coarsened), and short ones with a few long ones.
         let long: Vec<Capsule> = (0..4000)
@@ -1522,13 +1517,8 @@ mod tests {
         // beside and through the start (edges at exactly its coordinates
         // too); bounds on the parameter from 0 to 1; with and without the
         // widening, and from the origin against boxes made relative.
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut draw = crate::xorshift64(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || (draw() >> 11) as f64 / (1u64 << 53) as f64;
         let components = [
             0.0, -0.0, 1e-310, -1e-310, 0.3, -0.3, 2.0, -7.5, 1e300, -1e300,
         ];

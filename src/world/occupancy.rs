@@ -784,13 +784,7 @@ mod tests {
         // Random grids of several densities and shapes, with long runs (cut
         // into pieces) and single cells: the count never builds anything,
         // yet equals the segments and rectangles `geometry` makes.
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = crate::xorshift64(0x2545_f491_4f6c_dd1d);
         for k in 0..40_usize {
             let (w, h) = (1 + k % 7 * 9, 1 + k % 5 * 11);
             let density = (k % 4) as u64;

@@ -779,13 +779,7 @@ mod tests {
     /// small for the robot, not only on full ones.
     #[test]
     fn a_map_the_robot_fits_nowhere_has_no_valid_start() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = crate::xorshift64(0x9e37_79b9_7f4a_7c15);
         let mut refused = 0;
         for round in 0..300_u64 {
             let (w, h) = (1 + next() % 9, 1 + next() % 9);
@@ -841,13 +835,7 @@ mod tests {
 
     #[test]
     fn clearance_is_the_distance_to_the_nearest_wall_or_edge() {
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = crate::xorshift64(0x2545_f491_4f6c_dd1d);
         let sizes = [(1, 1), (1, 7), (9, 1), (2, 2), (13, 8), (17, 23), (40, 31)];
         for (round, &(w, h)) in sizes.iter().cycle().take(60).enumerate() {
             let mut occupancy = Occupancy::new_checked(w, h).unwrap();
