@@ -35,6 +35,13 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
+/// Writes `text` as the file `name` in `dir`; its path.
+fn written(dir: &Path, name: &str, text: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_owned()
+}
+
 /// The text of the short run the `--trace` tests write traces of: 5 m in
 /// an empty world (about 200 steps; 10 with `--max-steps 10`).
 const SHORT_RUN: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
@@ -466,15 +473,16 @@ fn scen_reports_buckets_for_each_algorithm() {
 #[test]
 fn importer_options_and_headers_found_by_probing() {
     let dir = scratch("probes");
-    let open = dir.join("open.map");
-    std::fs::write(
-        &open,
+    let open = &written(
+        &dir,
+        "open.map",
         "type octile\nheight 5\nwidth 5\nmap\n.....\n.....\n.....\n.....\n.....\n",
-    )
-    .unwrap();
-    let scen = dir.join("open.scen");
-    std::fs::write(&scen, "version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n").unwrap();
-    let (open, scen) = (open.to_str().unwrap(), scen.to_str().unwrap());
+    );
+    let scen = &written(
+        &dir,
+        "open.scen",
+        "version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n",
+    );
     for n in ["0", "10000001", "1e20"] {
         assert_refused(
             &munav(&["scen", open, scen, "--max-steps", n]),
@@ -1272,15 +1280,16 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         "start: start position is closer to the arena walls than the robot radius",
     );
     let dir = scratch("plus");
-    let plus = dir.join("plus.map");
-    std::fs::write(
-        &plus,
+    let plus = &written(
+        &dir,
+        "plus.map",
         "type octile\nheight 7\nwidth 7\nmap\n@@@@@@@\n@@...@@\n@.....@\n@.....@\n@.....@\n@@...@@\n@@@@@@@\n",
-    )
-    .unwrap();
-    let scen = dir.join("plus.scen");
-    std::fs::write(&scen, "version 1\n0\tplus.map\t7\t7\t3\t3\t3\t3\t0\n").unwrap();
-    let (plus, scen) = (plus.to_str().unwrap(), scen.to_str().unwrap());
+    );
+    let scen = &written(
+        &dir,
+        "plus.scen",
+        "version 1\n0\tplus.map\t7\t7\t3\t3\t3\t3\t0\n",
+    );
     // 0.05 m cells: the robot (0.1 m radius) spans 2 cells from the centre,
     // the plus's corners are 2.1 cells away.
     assert_refused(
