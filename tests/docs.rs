@@ -79,6 +79,24 @@ fn readme_words() -> String {
         .join(" ")
 }
 
+/// The README's comma-separated list that follows `after` and ends at
+/// `end` (in its text with whitespace runs made single spaces), each item
+/// without backticks, sorted; `what` names it in the failure.
+fn readme_list(after: &str, end: &str, what: &str) -> Vec<String> {
+    let words = readme_words();
+    let list = words
+        .split(after)
+        .nth(1)
+        .and_then(|r| r.split(end).next())
+        .unwrap_or_else(|| panic!("the README lists {what} after {after:?}"));
+    let mut items: Vec<String> = list
+        .split(", ")
+        .map(|w| w.trim_matches('`').to_owned())
+        .collect();
+    items.sort();
+    items
+}
+
 #[test]
 fn the_readme_figure_and_its_caption_are_todays_runs() {
     let (svg, traces) =
@@ -242,14 +260,7 @@ fn the_readme_commands_run_as_written() {
         .map(|k| format!("\"{k}\""))
         .collect();
     keys.sort();
-    let words = readme_words();
-    let quoted = words
-        .split("`run --json` prints `{")
-        .nth(1)
-        .and_then(|r| r.split("}`").next())
-        .expect("the README lists run --json's fields");
-    let mut documented: Vec<String> = quoted.split(", ").map(str::to_owned).collect();
-    documented.sort();
+    let documented = readme_list("`run --json` prints `{", "}`", "run --json's fields");
     assert_eq!(documented, keys, "README.md's list of `run --json` fields");
     assert!(ran.len() >= 10, "the README's commands were found: {ran:?}");
     let _ = std::fs::remove_dir_all(&dir);
@@ -290,16 +301,9 @@ fn the_readme_names_every_extension() {
         .expect("the flags serialise");
     let flags = flags.as_object().expect("an object of flags");
     assert!(flags.len() >= 9, "{flags:?}");
-    let words = readme_words();
-    let paragraph = words
-        .split("`munav.extensions` (")
-        .nth(1)
-        .and_then(|r| r.split(')').next())
-        .expect("the README lists the extensions after `munav.extensions`");
-    let mut listed: Vec<&str> = paragraph.split(", ").map(|w| w.trim_matches('`')).collect();
-    listed.sort_unstable();
-    let mut names: Vec<&str> = flags.keys().map(String::as_str).collect();
-    names.sort_unstable();
+    let listed = readme_list("`munav.extensions` (", ")", "the extensions");
+    let mut names: Vec<String> = flags.keys().cloned().collect();
+    names.sort();
     assert_eq!(listed, names, "README.md's list of µNav's extensions");
 }
 
