@@ -70,6 +70,10 @@ const HISTORY = 200;
 const ERASE_STEP_PX = 3;
 /** At most this many points of one event's path (a jump across a 3000 px canvas still sweeps every 3 px). */
 const MAX_ERASE_POINTS = 1000;
+/** The wheel's zoom: e^(−this) per pixel scrolled (`wheelZoom`). */
+const WHEEL_ZOOM_PER_PX = 0.0015;
+/** Pixels one line of wheel scrolling (`deltaMode` 1) counts for. */
+const WHEEL_LINE_PX = 0.05 / WHEEL_ZOOM_PER_PX;
 /** Offset (m) of each paste from what was copied. */
 const PASTE_OFFSET_M = 0.5;
 /** The tools whose shape Enter on the focused canvas adds at the centre of the view. */
@@ -157,7 +161,7 @@ export class Editor {
     c.addEventListener('wheel', (e) => {
       e.preventDefault();
       const [x, y] = this.local(e);
-      this.renderer.zoomAt(x, y, Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
+      this.renderer.zoomAt(x, y, wheelZoom(e, this.renderer.height));
       this.host.redraw();
     }, { passive: false });
     c.addEventListener('contextmenu', (e) => e.preventDefault());
@@ -1452,6 +1456,19 @@ function tracePolyline(ctx, r, pts, closed) {
     else ctx.lineTo(x, y);
   });
   if (closed) ctx.closePath();
+}
+
+/**
+ * The zoom factor of one wheel event: e^(−0.0015 per pixel scrolled up or down). A line
+ * (`deltaMode` 1, Firefox's notch is 3) counts as 33 px, so a notch zooms by e^0.15 as
+ * Chrome's 100 px do; a page (`deltaMode` 2, a system set to scroll a screen a notch)
+ * as the canvas's height, which is what Chrome reports in pixels then. At most e^±1 an
+ * event (a page, or a driver's delta of thousands of pixels, zooms 2.7×, not past the
+ * scale's limits at once).
+ */
+export function wheelZoom(e, pagePx) {
+  const px = e.deltaY * (e.deltaMode === 1 ? WHEEL_LINE_PX : e.deltaMode === 2 ? pagePx : 1);
+  return Math.exp(-Math.max(-1, Math.min(1, px * WHEEL_ZOOM_PER_PX)));
 }
 
 function pinchOf(pointers) {

@@ -246,6 +246,35 @@ test('the wheel zooms a 1 km world smoothly both ways, out to the whole world an
   await context.close();
 });
 
+test('a wheel notch zooms alike in pixels, lines (Firefox) and pages (a screen a notch), at most e^1 an event', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  const out = await page.evaluate(() => {
+    const app = window.munavBench;
+    const c = document.querySelector('[data-testid="world"]');
+    const r = c.getBoundingClientRect();
+    const wheel = (deltaY, deltaMode) => c.dispatchEvent(new WheelEvent('wheel', {
+      clientX: r.left + r.width / 2, clientY: r.top + r.height / 2, deltaY, deltaMode, bubbles: true, cancelable: true,
+    }));
+    // Zoomed in by one event, then back out by its opposite (the view is left as it was).
+    const ratio = (deltaY, deltaMode = 0) => {
+      const s0 = app.renderer.view.scale;
+      wheel(deltaY, deltaMode);
+      const s = app.renderer.view.scale / s0;
+      wheel(-deltaY, deltaMode);
+      return s;
+    };
+    return { h: app.renderer.height, px: ratio(-100), lines: ratio(-3, 1), page: ratio(-1, 2), huge: ratio(-5000) };
+  });
+  const close = (v, want, what) => assert.ok(Math.abs(v / want - 1) < 1e-9, `${what}: zoomed ${v}, not ${want}`);
+  close(out.px, Math.exp(0.15), 'a 100 px notch');
+  close(out.lines, Math.exp(0.15), 'a 3-line notch');
+  close(out.page, Math.exp(Math.min(1, 0.0015 * out.h)), `a page of ${out.h} px`);
+  close(out.huge, Math.E, 'a delta of 5000 px');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("the world's obstacles are frozen (the heat map keys on the list's identity): a change in place throws, an edit replaces the list and resamples", async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
