@@ -8,7 +8,8 @@
 // explain.js). Every series' legend entry carries its explanation as a
 // tooltip. Hovering a chart reports the sample index, so the page can show
 // the robot and the readouts at that time; a replayed (scrubbed) sample is
-// shown by the charts' cursor and legend while no pointer is over them.
+// shown by the charts' cursor and legend while no pointer is over them, and
+// otherwise the legends read the last sample.
 
 import uPlot from './vendor/uPlot.esm.js';
 import { simViews, stepsView, channelNames } from './render.js';
@@ -194,7 +195,10 @@ export class Plots {
       over.addEventListener('mouseleave', () => {
         this.pointerIn = false;
         this.onHover(null);
-        if (this.sample != null) for (const c of this.charts) this.placeCursor(c);
+        for (const c of this.charts) {
+          if (this.sample != null) this.placeCursor(c);
+          else this.legendAtEnd(c);
+        }
       });
       // The legend's series names explain themselves.
       const labels = el.querySelectorAll('.u-legend .u-series');
@@ -226,6 +230,17 @@ export class Plots {
     }
     this.onHover(null);
     if (this.sample != null) this.placeCursor(u);
+    else this.legendAtEnd(u);
+  }
+
+  /**
+   * With no pointer over the charts and no replayed sample (a live run, or one paused or
+   * ended at its live end), `u`'s legend reads the last sample's values (uPlot's read "–"
+   * with the cursor hidden), as the readout above does; the cursor stays hidden.
+   */
+  legendAtEnd(u) {
+    const n = u.data[0]?.length ?? 0;
+    if (n) u.setLegend({ idx: n - 1 }, false);
   }
 
   /** Puts `u`'s cursor (line, points, legend values) at the replayed sample, without firing its hook or the sync. */
@@ -249,8 +264,10 @@ export class Plots {
     if (this.container.dataset.sample !== text) this.container.dataset.sample = text;
     if (this.pointerIn) return;
     for (const chart of this.charts) {
-      if (s == null) chart.setCursor({ left: -10, top: -10 }, false, false);
-      else this.placeCursor(chart);
+      if (s == null) {
+        chart.setCursor({ left: -10, top: -10 }, false, false);
+        this.legendAtEnd(chart);
+      } else this.placeCursor(chart);
     }
   }
 

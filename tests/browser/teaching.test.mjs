@@ -111,6 +111,35 @@ test('hovering a plot moves the readout, the note and the marker to that time', 
   assert.deepEqual(errors, []);
 });
 
+test("with no pointer over them and no replay, the plots' legends read the run's last sample (not '–')", async () => {
+  const { page, table, errors } = await finishedRun();
+  const rows = table.rows.filter((r) => r[0] === 'munav');
+  const n = rows.length;
+  // The charts plot every `every`-th sample (at most 2,500 points): the last plotted.
+  const every = Math.ceil(n / 2500);
+  const last = rows[Math.floor((n - 1) / every) * every];
+  const chart = page.locator('[data-testid="plots"] .u-over').first();
+  await chart.scrollIntoViewIfNeeded();
+  const legends = () => page.$$eval('[data-testid="plots"] .u-legend', (ls) => ls.map((l) => [...l.querySelectorAll('.u-series .u-value')].map((v) => v.textContent)));
+  const atEnd = async (what) => {
+    await page.waitForFunction(() => [...document.querySelectorAll('[data-testid="plots"] .u-legend .u-value')].every((v) => v.textContent !== '–'));
+    const all = await legends();
+    assert.ok(all.length >= 4, `${all.length} charts`);
+    for (const values of all) assert.equal(values[0], last[table.col('t_s')].toFixed(2), `${what}: a legend's time`);
+    // The first chart is α̂'s.
+    assert.equal(all[0][1], last[table.col('alpha_hat')].toFixed(3), `${what}: α̂'s legend`);
+  };
+  await atEnd('finished');
+  const box = await chart.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample !== '');
+  assert.notEqual((await legends())[0][0], last[table.col('t_s')].toFixed(2), 'the hovered time');
+  await page.mouse.move(box.x + box.width / 2, box.y - 200);
+  await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample === '');
+  await atEnd('after the pointer left');
+  assert.deepEqual(errors, []);
+});
+
 test('the timeline scrubs the recorded run: the robot goes to the recorded position', async () => {
   const { page, table, errors } = await finishedRun();
   const tl = page.locator('[data-testid="timeline"]');
