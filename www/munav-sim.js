@@ -23,8 +23,8 @@
 //   readout *      the live values of the detectors, each with its note
 //   legend *       the key of the colours and symbols
 //   explain *      the "how µNav works" note that follows the run
-//   height *       height of the canvas (CSS length, or a number of px;
-//                  default: 3/4 of the element's width)
+//   height *       height of the canvas (CSS length, a number of px, or a
+//                  percentage of the element's width; default: 75%)
 //   worker         "off": the run is stepped on the page's thread (read when
 //                  the element starts). By default a world where nothing
 //                  moves by itself is stepped in a Web Worker, as on the demo
@@ -115,6 +115,25 @@ const STRIPS = [
 const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_distance', 'hit_distance', 'u'];
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
+
+/**
+ * The canvas's `aspect-ratio` and `height` for a `height` attribute: a number of pixels or
+ * a CSS length as given; a percentage of the element's width as the ratio ("50%": half as
+ * tall as wide; the default is 75 %), as a percentage of the element's own height would be
+ * of nothing in an element of auto height (the canvas fell to 60 px). Empty or "auto": the
+ * default (both ''). Anything else is the default, with a warning naming the value.
+ */
+function heightStyle(attr) {
+  const h = (attr ?? '').trim();
+  if (h === '' || h === 'auto') return ['', ''];
+  const share = /^(\d*\.?\d+)%$/.exec(h);
+  if (share && Number(share[1]) > 0) return [`100 / ${share[1]}`, ''];
+  const css = /^\d*\.?\d+$/.test(h) ? `${h}px` : h;
+  // A length (px, em, vh, calc() of lengths…); a keyword or a bare number fails inside calc().
+  if (!css.includes('%') && CSS.supports('height', `calc(${css} + 0px)`)) return ['auto', css];
+  console.warn(`<munav-sim> height="${h}": not a number of pixels, a CSS length or a percentage of the element's width; the default height is used`);
+  return ['', ''];
+}
 
 /** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
 function nextTask() {
@@ -240,19 +259,12 @@ export class MunavSim extends HTMLElement {
     this.$('.explain').hidden = !this.flag('explain');
     this.$('.plots').hidden = !this.flag('plots');
     this.$('.plot-key').hidden = !this.flag('plots');
-    const h = this.getAttribute('height');
+    const [ratio, height] = heightStyle(this.getAttribute('height'));
     const stage = this.$('.stage');
-    if (h !== null && h.trim() !== '') {
-      const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
-      stage.style.aspectRatio = 'auto';
-      stage.style.height = css;
-      // The height asked for, not the default's floor of 160 px (down to 60 px).
-      stage.style.minHeight = '60px';
-    } else {
-      stage.style.aspectRatio = '';
-      stage.style.height = '';
-      stage.style.minHeight = '';
-    }
+    stage.style.aspectRatio = ratio;
+    stage.style.height = height;
+    // The height asked for, not the default's floor of 160 px (down to 60 px).
+    stage.style.minHeight = ratio || height ? '60px' : '';
     this.dirty = true;
     this.extrasAge = Infinity;
   }

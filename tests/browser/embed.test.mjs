@@ -339,6 +339,46 @@ test('height is the canvas\'s height, and the element ends where its parts end (
   await context.close();
 });
 
+test('height as a percentage is of the element\'s width (as the default\'s 75 %); a value that is no length is the default, with a warning', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const warnings = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'warning') warnings.push(msg.text());
+  });
+  const cases = [['half', '50%'], ['tenth', '10%'], ['px', '120'], ['vh', 'calc(10vh + 20px)'], ['auto', 'auto'], ['word', 'tall'], ['zero', '0%'], ['keyword', 'inherit'], ['none', null]];
+  const sizes = await page.evaluate(async (list) => {
+    const box = document.createElement('div');
+    box.style.width = '400px';
+    for (const [id, h] of list) {
+      const el = document.createElement('munav-sim');
+      el.id = id;
+      el.setAttribute('preset', 'blocks');
+      el.setAttribute('controls', 'none');
+      if (h !== null) el.setAttribute('height', h);
+      box.append(el);
+    }
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    return Object.fromEntries(els.map((e) => {
+      const r = e.shadowRoot.querySelector('canvas.world').getBoundingClientRect();
+      return [e.id, [r.width, r.height]];
+    }));
+  }, cases);
+  const vh = 900 / 10 + 20;
+  const w = sizes.none[0];
+  assert.ok(w > 390 && w <= 400, `a ${w} px wide canvas`);
+  const want = { half: w / 2, tenth: 60, px: 120, vh, auto: 0.75 * w, word: 0.75 * w, zero: 0.75 * w, keyword: 0.75 * w, none: 0.75 * w };
+  for (const [id, h] of Object.entries(want)) {
+    assert.equal(sizes[id][0], w, `${id}: ${sizes[id]}`);
+    assert.ok(Math.abs(sizes[id][1] - h) < 0.5, `height="${cases.find((c) => c[0] === id)[1]}": a ${sizes[id][1]} px canvas, not ${h}`);
+  }
+  for (const bad of ['tall', '0%', 'inherit']) assert.ok(warnings.some((w) => w.includes(`height="${bad}"`)), `a warning names height="${bad}": ${warnings}`);
+  assert.ok(!warnings.some((w) => /height="(50%|10%|120|auto|calc)/.test(w)), `no warning for a good value: ${warnings}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const sizes = await page.evaluate(async () => {
