@@ -11,7 +11,8 @@ import type { Outcome } from './pkg/munav.js';
  * `speed` (steps per second or `max`), `overlays` (comma list of `trail`,
  * `vectors`, `range`, `hitleave`, `heat`), and the display switches
  * `plots`, `readout`, `legend`, `explain` (on when present, unless `off` or
- * `false`), `height` (a CSS length or a number of px) and `worker` (`off`:
+ * `false`), `height` (a number of px, a CSS length or a percentage of the
+ * width) and `worker` (`off`:
  * step on the page's thread instead of a Web Worker); docs/EMBED.md has
  * an example of each. The host reflects the run in its `data-phase` and
  * `data-status` attributes and fires `munav-finished` (detail: the run's
