@@ -12,6 +12,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use tempfile::TempDir;
+
 use munav::Scenario;
 use munav::scenario::Obstacle;
 
@@ -28,11 +30,14 @@ fn map(name: &str) -> String {
     format!("{MAPS}/{name}")
 }
 
-/// A scratch directory of this test process.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("munav-cli-maps-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh scratch directory `munav-cli-maps-NAME-*` in the system's
+/// temporary folder, removed with everything in it when the test drops it
+/// (also when the test fails).
+fn scratch(name: &str) -> TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("munav-cli-maps-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 /// Writes `text` as the file `name` in `dir`; its path.
@@ -48,9 +53,9 @@ const SHORT_RUN: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
 
 /// A scratch directory `name` holding [`SHORT_RUN`] as `s.json`: the
 /// directory and the scenario's path.
-fn short_run(name: &str) -> (PathBuf, PathBuf) {
+fn short_run(name: &str) -> (TempDir, PathBuf) {
     let dir = scratch(name);
-    let scenario = dir.join("s.json");
+    let scenario = dir.path().join("s.json");
     std::fs::write(&scenario, SHORT_RUN).unwrap();
     (dir, scenario)
 }
@@ -146,7 +151,8 @@ fn import_prints_a_valid_scenario_from_every_format() {
     // 5 000 000 steps, up to the format's 10 000 000 (50 000 cells would
     // be 50 000 000).
     assert_eq!(s.max_steps, 100_000);
-    let dir = scratch("budget");
+    let tmp = scratch("budget");
+    let dir = tmp.path().to_path_buf();
     let long = dir.join("long.scen");
     // A map large enough to hold paths of 50 000 cells (a .scen's optimal
     // length is refused past 1.5 × its cells): open, 200 × 200.
@@ -225,7 +231,8 @@ fn validate_says_ok_or_names_the_problem() {
         assert!(o.status.success(), "{file}");
         assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok"));
     }
-    let dir = scratch("validate");
+    let tmp = scratch("validate");
+    let dir = tmp.path().to_path_buf();
     let bad = dir.join("bad.json");
     std::fs::write(&bad, r#"{"version": 1, "start": [0.5, 0.5], "goal": [1.5, 0.5], "obstacles": [{"type": "grid", "origin": [0, 0], "resolution": 1, "width": 2, "height": 1, "cells": "AQ"}]}"#).unwrap();
     assert_refused(
@@ -236,7 +243,8 @@ fn validate_says_ok_or_names_the_problem() {
 
 #[test]
 fn bad_map_files_are_refused_on_one_line() {
-    let dir = scratch("bad");
+    let tmp = scratch("bad");
+    let dir = tmp.path().to_path_buf();
     // Isolated obstacle cells on every other column and row: 5 primitives
     // each, 1 310 720 in all (docs/LIMITS.md).
     let dots: Vec<u8> = {
@@ -280,7 +288,8 @@ fn bad_map_files_are_refused_on_one_line() {
 
 #[test]
 fn run_trace_writes_every_step_and_channel() {
-    let dir = scratch("trace");
+    let tmp = scratch("trace");
+    let dir = tmp.path().to_path_buf();
     let scenario = dir.join("rooms.json");
     let o = munav(&[
         "import",
@@ -445,7 +454,8 @@ fn scen_reports_buckets_for_each_algorithm() {
     );
     // A problem that starts in a wall: counted as invalid in the table, and
     // the reason given once on stderr.
-    let dir = scratch("scen");
+    let tmp = scratch("scen");
+    let dir = tmp.path().to_path_buf();
     let scen = dir.join("wall.scen");
     std::fs::write(
         &scen,
@@ -472,7 +482,8 @@ fn scen_reports_buckets_for_each_algorithm() {
 /// a ROS `origin` of 1e300 was refused naming `start` → names `origin`.
 #[test]
 fn importer_options_and_headers_found_by_probing() {
-    let dir = scratch("probes");
+    let tmp = scratch("probes");
+    let dir = tmp.path().to_path_buf();
     let open = &written(
         &dir,
         "open.map",
@@ -582,7 +593,8 @@ fn importer_options_and_headers_found_by_probing() {
 fn failed_experiments_lose_no_file() {
     // RESULTS.md and the figures already there are kept when writing them
     // fails (here: a file-size limit below a figure's size).
-    let dir = scratch("experiments-keep");
+    let tmp = scratch("experiments-keep");
+    let dir = tmp.path().to_path_buf();
     let figures = dir.join("figures");
     std::fs::create_dir_all(&figures).unwrap();
     let kept = [
@@ -626,7 +638,8 @@ fn failed_experiments_lose_no_file() {
 
 #[test]
 fn a_failed_trace_loses_no_file() {
-    let (dir, scenario) = short_run("trace-keep");
+    let (tmp, scenario) = short_run("trace-keep");
+    let dir = tmp.path().to_path_buf();
     let text = SHORT_RUN;
     let s = scenario.to_str().unwrap();
     let o = munav(&["run", s, "--algo", "munav", "--trace", s]);
@@ -673,7 +686,6 @@ fn a_failed_trace_loses_no_file() {
     );
     let o = munav(&["run", s, "--algo", "munav", "--trace", "/dev/null"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A start or goal on a wall is named as given, (column, row from the
@@ -704,7 +716,8 @@ fn a_start_on_a_wall_is_named_as_given() {
         ]),
         "munav: goal: cell (43, 1) is occupied",
     );
-    let dir = scratch("wall-start");
+    let tmp = scratch("wall-start");
+    let dir = tmp.path().to_path_buf();
     let scen = dir.join("w.scen");
     std::fs::write(&scen, "version 1\n1\trooms.map\t44\t32\t0\t2\t15\t9\t20\n").unwrap();
     let s = scen.to_str().unwrap();
@@ -716,7 +729,6 @@ fn a_start_on_a_wall_is_named_as_given() {
     assert!(o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.ends_with("problem 0 (munav): start: cell (0, 2) is occupied (a wall of the map; row 0 at the top)\n"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A trace onto a symbolic link writes the file the link names, as `>`
@@ -728,7 +740,8 @@ fn a_start_on_a_wall_is_named_as_given() {
 #[test]
 fn a_trace_through_a_link_writes_the_file_it_names() {
     use std::os::unix::fs::{PermissionsExt, symlink};
-    let (dir, scenario) = short_run("trace-link");
+    let (tmp, scenario) = short_run("trace-link");
+    let dir = tmp.path().to_path_buf();
     let s = scenario.to_str().unwrap();
     let trace = |link: &Path| {
         munav(&[
@@ -809,7 +822,6 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
         .filter(|n| n.ends_with(".tmp"))
         .collect();
     assert!(left.is_empty(), "{left:?}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A hard-linked file the writer may write but does not own (a shared
@@ -823,10 +835,10 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
 fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
-    let (dir, scenario) = short_run("trace-shared");
+    let (tmp, scenario) = short_run("trace-shared");
+    let dir = tmp.path().to_path_buf();
     // Only root can make a file of another owner.
     if std::fs::metadata(&scenario).unwrap().uid() != 0 {
-        let _ = std::fs::remove_dir_all(&dir);
         return;
     }
     // `nobody` makes its temporary file beside the trace, and reads the rest.
@@ -843,7 +855,6 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !reaches {
-        let _ = std::fs::remove_dir_all(&dir);
         return;
     }
     let (shared, other) = (dir.join("shared.csv"), dir.join("other.csv"));
@@ -862,7 +873,6 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     assert_eq!(m.ino(), std::fs::metadata(&shared).unwrap().ino());
     assert_eq!((m.uid(), m.mode() & 0o777), (0, 0o666));
     assert_eq!(std::fs::read_to_string(&other).unwrap().lines().count(), 12);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A trace whose reader closes its pipe (`munav run s.json --trace
@@ -875,7 +885,8 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
 fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
     use std::io::BufRead;
     use std::process::Stdio;
-    let dir = scratch("trace-pipe");
+    let tmp = scratch("trace-pipe");
+    let dir = tmp.path().to_path_buf();
     let scenario = dir.join("far.json");
     std::fs::write(
         &scenario,
@@ -900,7 +911,6 @@ fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
         (o.status.code(), String::from_utf8_lossy(&o.stderr).as_ref()),
         (Some(0), "")
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A `.scen` problem imported by the page (`importMap` with `scen` and
@@ -952,7 +962,8 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
 /// (found by comparing `munav validate` and `munav import` on random maps).
 #[test]
 fn a_too_fine_ros_map_names_its_resolution() {
-    let dir = scratch("too-fine");
+    let tmp = scratch("too-fine");
+    let dir = tmp.path().to_path_buf();
     std::fs::write(
         dir.join("tiny.yaml"),
         "image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
@@ -981,7 +992,8 @@ fn a_too_fine_ros_map_names_its_resolution() {
 /// Random small maps of every density, seeded.
 #[test]
 fn validate_refuses_what_import_refuses() {
-    let dir = scratch("agree");
+    let tmp = scratch("agree");
+    let dir = tmp.path().to_path_buf();
     let mut state = 0x9e37_79b9_7f4a_7c15_u64;
     let mut next = move |n: u64| {
         state ^= state << 13;
@@ -1051,7 +1063,8 @@ fn validate_refuses_what_import_refuses() {
 /// string` → read as the whole number it is.
 #[test]
 fn scen_for_another_map_and_option_values_found_by_sweeping() {
-    let dir = scratch("sweep");
+    let tmp = scratch("sweep");
+    let dir = tmp.path().to_path_buf();
     let small = dir.join("small.map");
     std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
     let other = dir.join("other.scen");
@@ -1187,7 +1200,8 @@ fn scen_limit_runs_the_first_problems_selected() {
 /// and --every …)` (found by sweeping `munav scen`).
 #[test]
 fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
-    let dir = scratch("optimal");
+    let tmp = scratch("optimal");
+    let dir = tmp.path().to_path_buf();
     let small = dir.join("small.map");
     std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
     let small = small.to_str().unwrap();
@@ -1279,7 +1293,8 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         ]),
         "start: start position is closer to the arena walls than the robot radius",
     );
-    let dir = scratch("plus");
+    let tmp = scratch("plus");
+    let dir = tmp.path().to_path_buf();
     let plus = &written(
         &dir,
         "plus.map",
@@ -1304,7 +1319,6 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         (all["reached"].as_u64(), all["errors"].as_u64()),
         (Some(1), Some(0))
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A map file given where a scenario is read (`munav run`, `munav
@@ -1383,7 +1397,8 @@ fn a_map_option_the_file_does_not_read_is_refused_not_ignored() {
 
 #[test]
 fn a_map_given_as_a_scenario_says_what_it_is() {
-    let dir = scratch("not-a-scenario");
+    let tmp = scratch("not-a-scenario");
+    let dir = tmp.path().to_path_buf();
     for (file, what, kind) in [
         ("rooms.map", "a MovingAI map", "movingai"),
         ("rooms.png", "a PNG picture", "image"),
@@ -1560,7 +1575,8 @@ fn a_map_or_scen_from_standard_input() {
 /// it was read as and why: it said only `not UTF-8 text (…)`.
 #[test]
 fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
-    let dir = scratch("read-as");
+    let tmp = scratch("read-as");
+    let dir = tmp.path().to_path_buf();
     let fake = dir.join("rooms.map");
     std::fs::copy(map("rooms.png"), &fake).expect("copy the picture");
     let fake = fake.to_string_lossy().into_owned();
@@ -1588,5 +1604,4 @@ fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
             "{args:?}: {err}"
         );
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }
