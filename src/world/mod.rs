@@ -208,8 +208,28 @@ struct Bands {
 impl Bands {
     fn new(ring: &[Point2<f64>], lo: f64, hi: f64) -> Bands {
         let n = ring.len();
-        let count = (n / 4).max(1);
         let span = hi - lo;
+        // n / 4 bands, fewer where the edges are tall: an edge is listed in
+        // every band it spans, so a comb of 10 000 full-height teeth in
+        // 5 000 bands listed 5·10⁷ edges (200 MB, and seconds to build,
+        // for one valid polygon). `tall` is the mean number of edges a
+        // horizontal line meets; with at most 8n / tall bands the lists
+        // hold at most 10n edges (each edge at most 2 bands more than its
+        // share). A ray meets those `tall` edges whatever the banding, so
+        // the queries lose little; a ring that no horizontal line crosses
+        // more than 32 times keeps n / 4 bands. The banding changes no
+        // answer, only which edges are tested.
+        let tall = (0..n)
+            .map(|e| (ring[e].y - ring[(e + 1) % n].y).abs())
+            .sum::<f64>()
+            / span;
+        let count = if tall * (n / 4) as f64 > (8 * n) as f64 {
+            // The cast saturates; `tall` is finite and > 32 here.
+            ((8 * n) as f64 / tall) as usize
+        } else {
+            n / 4
+        }
+        .max(1);
         let inv_height = if span.is_finite() && span > 0.0 {
             count as f64 / span
         } else {
@@ -2230,6 +2250,41 @@ mod tests {
             let q = p(rng.random_range(4.0..16.0), rng.random_range(4.0..16.0));
             let expected = point_in_polygon(q, &points);
             assert_eq!(w.region_at(q).is_some(), expected, "at {q}");
+            inside += usize::from(expected);
+        }
+        assert!(inside > 1000);
+    }
+
+    /// A comb of 2 000 full-height teeth: every horizontal line through the
+    /// teeth meets 4 000 edges, so n / 4 bands listed 4 000 edges in each of
+    /// 2 000 bands (8·10⁶; a 20 000-vertex comb 200 MB). The lists stay
+    /// within 10 edges per vertex, and containment is unchanged.
+    #[test]
+    #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
+    fn a_ring_of_tall_edges_is_banded_in_linear_memory() {
+        let (teeth, w, h) = (2000, 0.01, 10.0);
+        let mut ring = Vec::new();
+        for i in 0..teeth {
+            let x = 2.0 * w * f64::from(i);
+            ring.extend([[x, 0.1], [x, h], [x + w, h], [x + w, 0.1]]);
+        }
+        ring.last_mut().unwrap()[1] = 0.0;
+        ring.push([0.0, 0.0]);
+        let n = ring.len();
+        let points: Vec<Point2<f64>> = ring.iter().map(|&q| point(q)).collect();
+        let world = World::new(&[Obstacle::Polygon { points: ring }], None);
+        let bands = world.regions[0].bands.as_ref().unwrap();
+        assert!(
+            bands.edges.len() <= 10 * n,
+            "{} edges listed",
+            bands.edges.len()
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let mut inside = 0;
+        for _ in 0..5000 {
+            let q = p(rng.random_range(-1.0..41.0), rng.random_range(-1.0..11.0));
+            let expected = point_in_polygon(q, &points);
+            assert_eq!(world.region_at(q).is_some(), expected, "at {q}");
             inside += usize::from(expected);
         }
         assert!(inside > 1000);
