@@ -650,6 +650,22 @@ fn a_failed_trace_loses_no_file() {
     let o = munav(&["run", s, "--algo", "munav", "--trace", &other]);
     assert_refused(&o, "is the scenario file itself");
     assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // The same file through a hard link, which the trace writes in place:
+    // the scenario became the trace.
+    let linked = dir.join("linked.json");
+    if std::fs::hard_link(&scenario, &linked).is_ok() {
+        let o = munav(&[
+            "run",
+            s,
+            "--algo",
+            "munav",
+            "--trace",
+            linked.to_str().unwrap(),
+        ]);
+        assert_refused(&o, "is the scenario file itself");
+        assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+        std::fs::remove_file(&linked).unwrap();
+    }
     // The scenario read from standard input redirected from the file: the
     // trace replaced it.
     let o = Command::new(env!("CARGO_BIN_EXE_munav"))

@@ -187,10 +187,7 @@ fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
     let same = if input.as_os_str() == "-" {
         stdin_is(trace)
     } else {
-        match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
-            (Ok(a), Ok(b)) => a == b,
-            _ => false,
-        }
+        same_file(trace, input)
     };
     if same {
         let what = if input.as_os_str() == "-" {
@@ -203,6 +200,28 @@ fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
         )));
     }
     Ok(())
+}
+
+/// Whether `a` and `b` name the same file: the same file system and
+/// inode, so also through a hard link (`--trace` writes a file with other
+/// names in place: `munav run s.json --trace hard-link-of-s.json` replaced
+/// the scenario with its trace) or a symbolic one.
+#[cfg(unix)]
+fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (std::fs::metadata(a), std::fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Whether `a` and `b` name the same file, by their canonical paths.
+#[cfg(not(unix))]
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
 }
 
 /// Whether standard input is the regular file at `path` (the same file
