@@ -52,6 +52,19 @@ export function persistPending(app) {
   saveLocal(currentDoc(app));
 }
 
+/**
+ * µNav's extension flags in `value` (a document's or a file's
+ * `munav.extensions`): the module's flags given as booleans, or null when
+ * there are none. The panel has no control for them, but a scenario file
+ * may set them, and Save, Share and the page's own storage keep them.
+ */
+function extensionFlags(app, value) {
+  if (!value || typeof value !== 'object') return null;
+  const flags = {};
+  for (const k of Object.keys(app.mod.munavDefaults().extensions ?? {})) if (typeof value[k] === 'boolean') flags[k] = value[k];
+  return Object.keys(flags).length ? flags : null;
+}
+
 /** Takes the settings of a document that passed checks, ignoring unknown values. */
 function applySettings(app, s) {
   const { state, runner } = app;
@@ -60,6 +73,8 @@ function applySettings(app, s) {
   if (s.params && typeof s.params === 'object') {
     const p = munavDefaults(app.mod);
     for (const f of MUNAV_FIELDS) if (Number.isFinite(s.params[f.key])) p[f.key] = s.params[f.key];
+    const flags = extensionFlags(app, s.params.extensions);
+    if (flags) p.extensions = flags;
     state.params = p;
   }
   if (s.speed === 'max') runner.stepsPerSecond = Infinity;
@@ -149,7 +164,9 @@ export async function loadFile(app, file) {
 function scenarioForSave(app) {
   const s = structuredClone(app.state.scenario);
   const defaults = munavDefaults(app.mod);
-  const changed = MUNAV_FIELDS.some((f) => app.state.params[f.key] !== defaults[f.key]);
+  const flags = extensionFlags(app, app.state.params.extensions) ?? {};
+  const on = app.mod.munavDefaults().extensions ?? {};
+  const changed = MUNAV_FIELDS.some((f) => app.state.params[f.key] !== defaults[f.key]) || Object.keys(flags).some((k) => flags[k] !== on[k]);
   if (changed) s.munav = { ...app.state.params };
   else delete s.munav;
   return s;

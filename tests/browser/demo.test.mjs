@@ -2,6 +2,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
 import {
   setup, openPage, demoReady, shot, canvasPoint, toPage, choosePreset, fullSpeed, runToEnd,
 } from './harness.mjs';
@@ -221,6 +222,40 @@ test('a bad file is refused with a message naming the problem, and the world is 
   await page.setInputFiles('[data-testid="load"]', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(good) });
   await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.goal === '4.00,3.00');
   assert.equal(await obstacles(page), 1);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('µNav extension flags of a loaded file survive Save, a reload and a share link', async () => {
+  // The panel has no control for them; Save dropped them (only the panel's
+  // numbers counted as changed) and a link or the page's storage lost them.
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const scenario = {
+    version: 1, start: [0, 0], goal: [6, 0], obstacles: [{ type: 'rect', min: [2, -1], max: [3, 1] }],
+    munav: { extensions: { keep_hand: false, near_goal: false } },
+  };
+  await page.setInputFiles('[data-testid="load"]', { name: 'flags.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scenario)) });
+  await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.goal === '6.00,0.00');
+  const saved = async (p) => {
+    const [dl] = await Promise.all([p.waitForEvent('download'), p.click('[data-testid="save"]')]);
+    return JSON.parse(await readFile(await dl.path(), 'utf8'));
+  };
+  const flags = (doc) => ({ keep_hand: doc.munav?.extensions?.keep_hand, near_goal: doc.munav?.extensions?.near_goal });
+  const off = { keep_hand: false, near_goal: false };
+  assert.deepEqual(flags(await saved(page)), off, 'Save');
+  await page.reload();
+  await demoReady(page);
+  await page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.goal === '6.00,0.00');
+  assert.deepEqual(flags(await saved(page)), off, 'Save after a reload (local storage)');
+  await page.click('[data-testid="share"]');
+  const link = await page.inputValue('[data-testid="share-url"]');
+  const other = await openPage(env, link.replace(env.url, ''));
+  await demoReady(other.page);
+  await other.page.waitForFunction(() => document.querySelector('[data-testid="world"]').dataset.goal === '6.00,0.00');
+  assert.deepEqual(flags(await saved(other.page)), off, 'Save from the share link');
+  assert.deepEqual(other.errors, []);
+  await other.context.close();
   assert.deepEqual(errors, []);
   await context.close();
 });
