@@ -366,7 +366,9 @@ export class Plots {
     this.charts.forEach((chart, k) => {
       const cols = this.groups[k].map((i) => pick(views.channel(i), clean));
       chart.setData([t, ...cols]);
+      // (With the cursor hidden, uPlot's legend keeps the index it had, of the data before.)
       if (this.sample != null && !this.pointerIn) this.placeCursor(chart);
+      else if (!this.pointerIn) this.legendAtEnd(chart);
     });
   }
 

@@ -433,6 +433,28 @@ test('phone width: the world tab has its own tool menu, undo and redo: a wall dr
   await context.close();
 });
 
+test("a run paused with the plots out of view: scrolled to, each legend reads its chart's last sample", async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await page.click('[data-testid="run"]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
+  await page.click('[data-testid="pause"]');
+  await page.waitForSelector(`${status}[data-phase="paused"]`);
+  await workerDrained(page);
+  await page.locator('[data-testid="plots"] .u-over').first().scrollIntoViewIfNeeded();
+  // Each value in the legend is its series' last plotted one (time to 2 decimals, the rest to 3).
+  const atEnd = () => window.munavBench.plots.charts.every((u) => {
+    const shown = [...u.root.querySelectorAll('.u-legend .u-series .u-value')].map((v) => v.textContent);
+    const last = u.data.map((col, k) => (col.at(-1) == null ? '–' : col.at(-1).toFixed(k ? 3 : 2)));
+    return u.data[0].length > 150 && shown.join() === last.join();
+  });
+  await page.waitForFunction(atEnd);
+  const legends = await page.$$eval('[data-testid="plots"] .u-legend', (ls) => ls.map((l) => [...l.querySelectorAll('.u-series .u-value')].map((v) => v.textContent)));
+  assert.ok(legends.length >= 4 && legends.every((l) => l.every((v) => v !== '–')), `no '–' in ${JSON.stringify(legends)}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
