@@ -170,7 +170,16 @@ function at(names, channel, name, i) {
   return v === undefined ? NaN : v;
 }
 
-const fmt = (v, d = 2) => (Number.isFinite(v) ? v.toFixed(d) : '–');
+/**
+ * A recorded value as the readouts, legends and notes show it: `d` decimals, '–' when not
+ * finite, and never "-0.000" (a value a little below zero that rounds to zero reads 0.000).
+ */
+export function fixed(v, d = 2) {
+  if (!Number.isFinite(v)) return '–';
+  const s = v.toFixed(d);
+  return /^-[0.]+$/.test(s) ? s.slice(1) : s;
+}
+const fmt = fixed;
 
 /**
  * What the bug algorithms other than Bug2 are doing, indexed by their

@@ -53,7 +53,7 @@ import { SimWorker, heavyCells, DETACH_CELLS } from './remotesim.js';
 import { DynamicLayer } from './dynlayer.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
-import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate, fixed } from './explain.js';
 
 const STYLE = `
 :host { display: block; position: relative; width: 100%;
@@ -629,7 +629,7 @@ export class MunavSim extends HTMLElement {
         const v = st.telemetry?.[key];
         if (typeof v !== 'number') continue;
         const ex = EXPLAIN[key];
-        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
+        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${fixed(v, 3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
       }
       this.$('.readout').replaceChildren(...items.map(([key, label, value]) => {
         const span = document.createElement('span');
@@ -676,7 +676,7 @@ export class MunavSim extends HTMLElement {
       for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
       if (!(hi >= lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
-      return { title, views, lo, hi, labels: [hi.toFixed(2), lo.toFixed(2)] };
+      return { title, views, lo, hi, labels: [fixed(hi, 2), fixed(lo, 2)] };
     });
     const widest = Math.max(0, ...ranged.flatMap((r) => [r.title, ...r.labels].map((t) => ctx.measureText(t).width)));
     const left = Math.min(Math.max(60, Math.ceil(widest) + 10), Math.round(w / 2));

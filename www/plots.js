@@ -13,7 +13,7 @@
 
 import uPlot from './vendor/uPlot.esm.js';
 import { simViews, stepsView, channelNames } from './render.js';
-import { EXPLAIN, EVENT_KINDS, runEvents, runEventsOf } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEvents, runEventsOf, fixed } from './explain.js';
 
 const GROUPS = [
   { title: 'α̂: loop detector, eq. (10) (rad)', series: [['alpha_hat', 'α̂', '#1f6fd1']] },
@@ -168,12 +168,12 @@ export class Plots {
         },
         legend: { live: true },
         series: [
-          { label: 't (s)', value: (u, v) => (v == null ? '–' : v.toFixed(2)) },
+          { label: 't (s)', value: (u, v) => (v == null ? '–' : fixed(v, 2)) },
           ...present.map(([, label, stroke]) => ({
             label,
             stroke,
             width: 1.5,
-            value: (u, v) => (v == null ? '–' : v.toFixed(3)),
+            value: (u, v) => (v == null ? '–' : fixed(v, 3)),
           })),
         ],
         hooks: {

@@ -5,7 +5,7 @@
 
 import { Phase, ALGORITHM_NAMES } from './runner.js';
 import { simViews, stepsView, channelNames } from './render.js';
-import { EXPLAIN, runEventsOf, narrate } from './explain.js';
+import { EXPLAIN, runEventsOf, narrate, fixed } from './explain.js';
 import { isDynamicScenario } from './geometry.js';
 
 const $ = (id) => document.getElementById(id);
@@ -220,7 +220,7 @@ export function updateTelemetry(app) {
     if (typeof v !== 'number') continue;
     const ex = EXPLAIN[key];
     const unit = ex?.unit ? ` ${ex.unit}` : '';
-    items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–']);
+    items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${fixed(v, 3)}${unit}` : '–']);
   }
   showItems(box, items);
   updateNarrative(app);

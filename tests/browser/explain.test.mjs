@@ -3,7 +3,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { runEvents, runEventsOf, narrate, EXPLAIN, EVENT_KINDS } from '../../www/explain.js';
+import { runEvents, runEventsOf, narrate, EXPLAIN, EVENT_KINDS, fixed } from '../../www/explain.js';
 
 const NAMES = ['U', 'UL', 'alpha_hat', 'alpha', 'alpha_ub', 'mode', 'hit', 'leave', 'Wg', 'Wt'];
 function channels(rows) {
@@ -123,4 +123,17 @@ test('a growing run scanned piece by piece has the events of one whole scan', ()
     const ch = (k) => cols[k];
     assert.deepEqual(runEventsOf(owner, epoch + 1, names, ch, 20, 1), runEvents(names, ch, 20, 1));
   }
+});
+
+test('fixed: a value to d decimals, never "-0.000" (a value just below zero that rounds to zero), "–" when not finite', () => {
+  assert.equal(fixed(1.23456, 3), '1.235');
+  assert.equal(fixed(-1.23456, 3), '-1.235');
+  assert.equal(fixed(-0.0004, 3), '0.000');
+  assert.equal(fixed(-0.0006, 3), '-0.001');
+  assert.equal(fixed(-1e-20, 2), '0.00');
+  assert.equal(fixed(-0, 2), '0.00');
+  assert.equal(fixed(-0.4, 0), '0');
+  assert.equal(fixed(-10.0004, 3), '-10.000');
+  assert.equal(fixed(NaN, 3), '–');
+  assert.equal(fixed(-Infinity), '–');
 });

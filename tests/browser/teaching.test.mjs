@@ -8,6 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { setup, openPage, demoReady, choosePreset, fullSpeed, runToEnd, shot, workerDrained, frames } from './harness.mjs';
+import { fixed } from '../../www/explain.js';
 
 let env;
 before(async () => {
@@ -104,7 +105,7 @@ test('hovering a plot moves the readout, the note and the marker to that time', 
   const t = table.rows.filter((r) => r[0] === 'munav')[sample][table.col('t_s')];
   assert.ok(text.includes(`t = ${t.toFixed(2)} s`), `readout at t = ${t}: ${text}`);
   const ah = table.rows.filter((r) => r[0] === 'munav')[sample][table.col('alpha_hat')];
-  assert.ok(text.includes(`${ah.toFixed(3)} rad`), `α̂ at the hovered sample (${ah.toFixed(3)})`);
+  assert.ok(text.includes(`${fixed(ah, 3)} rad`), `α̂ at the hovered sample (${fixed(ah, 3)})`);
   assert.doesNotMatch(await page.textContent('[data-testid="explain-now"]'), /reached the goal/, 'the note follows the cursor');
   await page.mouse.move(box.x + box.width / 2, box.y - 200);
   await page.waitForFunction(() => document.querySelector('[data-testid="readout"]').dataset.sample === '');
@@ -127,7 +128,7 @@ test("with no pointer over them and no replay, the plots' legends read the run's
     assert.ok(all.length >= 4, `${all.length} charts`);
     for (const values of all) assert.equal(values[0], last[table.col('t_s')].toFixed(2), `${what}: a legend's time`);
     // The first chart is α̂'s.
-    assert.equal(all[0][1], last[table.col('alpha_hat')].toFixed(3), `${what}: α̂'s legend`);
+    assert.equal(all[0][1], fixed(last[table.col('alpha_hat')], 3), `${what}: α̂'s legend`);
   };
   await atEnd('finished');
   const box = await chart.boundingBox();
@@ -444,9 +445,8 @@ test("a run paused with the plots out of view: scrolled to, each legend reads it
   await page.locator('[data-testid="plots"] .u-over').first().scrollIntoViewIfNeeded();
   // Each value in the legend is its series' last plotted one (time to 2 decimals, the rest to 3).
   const atEnd = () => window.munavBench.plots.charts.every((u) => {
-    const shown = [...u.root.querySelectorAll('.u-legend .u-series .u-value')].map((v) => v.textContent);
-    const last = u.data.map((col, k) => (col.at(-1) == null ? '–' : col.at(-1).toFixed(k ? 3 : 2)));
-    return u.data[0].length > 150 && shown.join() === last.join();
+    const shown = [...u.root.querySelectorAll('.u-legend .u-series .u-value')].map((v) => Number(v.textContent));
+    return u.data[0].length > 150 && u.data.every((col, k) => Math.abs(shown[k] - col.at(-1)) <= 0.5 * 10 ** (k ? -3 : -2) + 1e-9);
   });
   await page.waitForFunction(atEnd);
   const legends = await page.$$eval('[data-testid="plots"] .u-legend', (ls) => ls.map((l) => [...l.querySelectorAll('.u-series .u-value')].map((v) => v.textContent)));
