@@ -368,6 +368,8 @@ function buildCompareSet(app) {
 /** Run, or — after every run ended — run again from the start. */
 function runOrRestart(app) {
   const { runner } = app;
+  // An edit's refusal (a wall drawn over the robot) no longer holds: the world run is the one shown.
+  clearError();
   if (runner.phase === Phase.FINISHED) runner.reset();
   runner.play();
 }

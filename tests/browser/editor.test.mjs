@@ -409,6 +409,26 @@ test('polygon drafts: a crossing polygon is refused and kept, fixed by a vertex 
   await context.close();
 });
 
+test('a refused edit\'s message goes when Run starts the world as it is (it stayed over the canvas for the whole run)', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const n = await obstacleCount(page);
+  // A rectangle drawn over the start is refused, saying so.
+  const s = await canvasPoint(page, 'start-px');
+  const box = await page.locator(world).boundingBox();
+  await page.click('[data-testid="tool-rect"]');
+  await drag(page, [box.x + s[0] - 30, box.y + s[1] - 30], [box.x + s[0] + 30, box.y + s[1] + 30]);
+  await page.waitForSelector(`${message}:not([hidden])`);
+  assert.match(await page.textContent(message), /refused: start/);
+  assert.equal(await obstacleCount(page), n);
+  await page.click('[data-testid="run"]');
+  await page.waitForSelector(`${status}[data-phase="running"], ${status}[data-phase="finished"]`);
+  assert.equal(await page.isVisible(message), false, 'the refusal is gone once the run starts');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('live mode: dragging the goal after a run ended re-runs at once, without pressing Run', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
