@@ -403,7 +403,7 @@ export function updateButtons(app) {
 /**
  * Shows a message (`error` or `info`) in its fixed place over the top of the
  * canvas (it never moves the layout). Information fades after a few seconds;
- * an error stays until the next successful edit (`clearError`) or a click on
+ * an error stays until the next successful edit or Run (`clearError`) or a click on
  * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
  * highlights that obstacle on the canvas (unless `highlight` is false: the
  * world shown now is another one).
