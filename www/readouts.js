@@ -5,7 +5,7 @@
 
 import { Phase, ALGORITHM_NAMES } from './runner.js';
 import { simViews, stepsView, channelNames } from './render.js';
-import { EXPLAIN, runEventsOf, narrate } from './explain.js';
+import { EXPLAIN, runEventsOf, narrate, fixed } from './explain.js';
 import { isDynamicScenario } from './geometry.js';
 
 const $ = (id) => document.getElementById(id);
@@ -220,7 +220,7 @@ export function updateTelemetry(app) {
     if (typeof v !== 'number') continue;
     const ex = EXPLAIN[key];
     const unit = ex?.unit ? ` ${ex.unit}` : '';
-    items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${unit}` : '–']);
+    items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${fixed(v, 3)}${unit}` : '–']);
   }
   showItems(box, items);
   updateNarrative(app);
@@ -403,7 +403,7 @@ export function updateButtons(app) {
 /**
  * Shows a message (`error` or `info`) in its fixed place over the top of the
  * canvas (it never moves the layout). Information fades after a few seconds;
- * an error stays until the next successful edit (`clearError`) or a click on
+ * an error stays until the next successful edit or Run (`clearError`) or a click on
  * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
  * highlights that obstacle on the canvas (unless `highlight` is false: the
  * world shown now is another one).
