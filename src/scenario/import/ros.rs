@@ -31,7 +31,8 @@
 //!
 //! The YAML is read by a small reader of the flat mapping `map_server`
 //! writes (`key: value` lines, quoted strings, the flow list of `origin`,
-//! comments), not by a full YAML parser: `serde-saphyr` (maintained,
+//! comments; also `origin` as a block sequence of `- x` lines, as PyYAML
+//! writes it, and a `%YAML` directive), not by a full YAML parser: `serde-saphyr` (maintained,
 //! panic-free) was tried and made the wasm module almost twice as large
 //! (1,084,752 bytes against 557,367 with this reader, after `wasm-opt
 //! -Os`), for files of seven scalar keys.
@@ -77,6 +78,9 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     let mut y = Yaml::default();
     let mut seen: [Option<usize>; 7] = [None; 7];
     let mut first_indent: Option<(usize, usize)> = None;
+    // `origin:` with nothing after it: its items follow as a block
+    // sequence, one `- x` line each (what PyYAML's `yaml.dump` writes).
+    let mut items: Option<Vec<f64>> = None;
     for (n, line) in crate::scenario::import::without_bom(text)
         .lines()
         .enumerate()
@@ -87,10 +91,30 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
         if content.is_empty() || content.starts_with('#') || content == "---" || content == "..." {
             continue;
         }
+        // A directive (`%YAML 1.2`) before the document: yaml-cpp reads it.
+        if first_indent.is_none() && content.starts_with('%') {
+            continue;
+        }
+        let indent = line.len() - content.len();
+        if let Some(list) = items.as_mut() {
+            // The sequence's items, at the key's indentation or deeper.
+            if let Some(item) = content
+                .strip_prefix('-')
+                .filter(|_| first_indent.is_some_and(|(_, base)| indent >= base))
+            {
+                let item = scalar(item);
+                list.push(item.parse::<f64>().map_err(|_| {
+                    ImportError(format!(
+                        "origin: expected [x, y, yaw] of finite numbers (yaml line {n}: {item:?})"
+                    ))
+                })?);
+                continue;
+            }
+            y.origin = items.take();
+        }
         // The mapping's lines are those indented as its first one (a
         // whole document indented by two spaces is one mapping: it was read
         // as nested values, `image: missing`).
-        let indent = line.len() - content.len();
         let base = *first_indent.get_or_insert((n, indent));
         if indent > base.1 {
             // A more indented line continues a nested value: none of the
@@ -165,6 +189,10 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
             }
             "origin" => {
                 let v = value.split(" #").next().unwrap_or("").trim();
+                if v.is_empty() {
+                    items = Some(Vec::new());
+                    continue;
+                }
                 let inner = v
                     .strip_prefix('[')
                     .and_then(|v| v.strip_suffix(']'))
@@ -182,6 +210,9 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
             }
             _ => {}
         }
+    }
+    if items.is_some() {
+        y.origin = items;
     }
     Ok(y)
 }
@@ -398,6 +429,36 @@ mod tests {
         assert_eq!(parse_yaml(&indented).unwrap(), m);
         let nested = YAML.replace("negate: 0\n", "negate: 0\nextra:\n  image: other.pgm\n");
         assert_eq!(parse_yaml(&nested).unwrap(), m);
+        // `origin` as a block sequence, as PyYAML's `yaml.dump` writes it
+        // (items at the key's indentation) or indented, and a `%YAML`
+        // directive before the document, as yaml-cpp reads them (they were
+        // refused: `expected key: value`, `origin: expected [x, y, yaw]`).
+        for list in [
+            "origin:\n- -1.0\n- 2.5\n- 0.0\n",
+            "origin:   # the lower-left pixel\n  - -1.0\n  - 2.5  # y\n\n  - 0\n",
+        ] {
+            let block = YAML.replace("origin: [-1.0, 2.5, 0.0]\n", list);
+            assert_eq!(parse_yaml(&block).unwrap(), m, "{block:?}");
+            assert_eq!(parse_yaml(&format!("%YAML 1.2\n---\n{block}")).unwrap(), m);
+            let last = YAML.replace("origin: [-1.0, 2.5, 0.0]\n", "") + list;
+            assert_eq!(parse_yaml(&last).unwrap(), m, "{last:?}");
+        }
+        for (list, expected) in [
+            (
+                "origin:\n- -1.0\n- north\n",
+                "origin: expected [x, y, yaw] of finite numbers (yaml line 5: \"north\")",
+            ),
+            ("origin:\n", "origin: expected [x, y, yaw]"),
+            ("origin:\n- 1\n", "origin: expected [x, y, yaw]"),
+            (
+                "origin:\n- 1\n- 2\n- 3\n- 4\n",
+                "origin: expected [x, y, yaw] of finite numbers",
+            ),
+        ] {
+            let block = YAML.replace("origin: [-1.0, 2.5, 0.0]\n", list);
+            let e = parse_yaml(&block).unwrap_err().to_string();
+            assert!(e.contains(expected), "{block:?}: {e}");
+        }
         let negated = parse_yaml(&YAML.replace("negate: 0", "negate: true")).unwrap();
         assert!(negated.negate);
     }
