@@ -279,6 +279,38 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
             js(r#"{"start": [500, 1], "goal": [5, 5]}"#)?,
             "start: cell (500, 1) is outside",
         ),
+        // Options the kind does not read, as `munav import` refuses them
+        // (they were ignored: an inverted `.map` came out as it is).
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"invert": true}"#)?,
+            "options.invert: is for a picture (kind image), and the data is read as a MovingAI map (kind movingai)",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "map",
+            js(r#"{"threshold": 0.3}"#)?,
+            "options.threshold: is for a picture (kind image)",
+        ),
+        (
+            bytes(ROOMS_PGM),
+            "image",
+            js(r#"{"unknownFree": true}"#)?,
+            "options.unknownFree: is for a ROS map (kind ros), and the data is read as a picture (kind image)",
+        ),
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"image": "P2 1 1 255 0"}"#)?,
+            "options.image: is for a ROS map (kind ros)",
+        ),
+        (
+            ROOMS_YAML.into(),
+            "ros",
+            js(r#"{"threshold": 0.5}"#)?,
+            "options.threshold: is for a picture (kind image), and the data is read as a ROS map (kind ros)",
+        ),
     ];
     for (data, kind, options, expected) in cases {
         let e = import_map(data, kind.into(), options)

@@ -130,6 +130,7 @@ fn import_map_inner(
     let mut opts = ImportOptions::default();
     let mut image = None;
     let (mut start, mut goal, mut scen, mut index) = (None, None, None, None);
+    let mut threshold_given = false;
     if !(options.is_undefined() || options.is_null()) {
         if !options.is_object() {
             return Err(ImportError::new("options: expected an object"));
@@ -160,7 +161,10 @@ fn import_map_inner(
             };
             match name.as_str() {
                 "cell" => opts.cell = Some(number(&value)?),
-                "threshold" => opts.threshold = number(&value)?,
+                "threshold" => {
+                    opts.threshold = number(&value)?;
+                    threshold_given = true;
+                }
                 "invert" => opts.invert = flag(&value)?,
                 "unknownFree" => opts.unknown_free = flag(&value)?,
                 "image" => image = Some(picture_bytes_from_js(&value, &field)?),
@@ -201,6 +205,7 @@ fn import_map_inner(
             }
         }
     }
+    refuse_foreign_options(kind, &opts, image.is_some(), threshold_given)?;
     let map = crate::scenario::import::import(kind, &bytes, image.as_deref(), &opts)?;
     let pair = match (&scen, index, start, goal) {
         (Some(text), Some(index), None, None) => Pair::Scen { text, index },
@@ -225,6 +230,41 @@ fn import_map_inner(
     // A refusal for the cell size names it as the map has it (a ROS map's
     // `resolution`).
     map.scenario_for_named(pair, crate::scenario::import::size_field(kind, &opts))
+}
+
+/// Refuses an option that a map of `kind` does not read, as `munav
+/// import` refuses `--threshold` for a `.map`: `threshold` and `invert:
+/// true` are for pictures, `unknownFree: true` and `image` for ROS maps.
+/// They were ignored in silence (a `.map` imported with `invert: true`
+/// came out as without it).
+fn refuse_foreign_options(
+    kind: Kind,
+    opts: &ImportOptions,
+    image: bool,
+    threshold: bool,
+) -> Result<(), ImportError> {
+    let foreign = [
+        ("threshold", threshold, Kind::Image),
+        ("invert", opts.invert, Kind::Image),
+        ("unknownFree", opts.unknown_free, Kind::Ros),
+        ("image", image, Kind::Ros),
+    ];
+    let name = |k: Kind| match k {
+        Kind::MovingAi => "a MovingAI map (kind movingai)",
+        Kind::Ros => "a ROS map (kind ros)",
+        Kind::Image => "a picture (kind image)",
+    };
+    match foreign
+        .into_iter()
+        .find(|&(_, given, wanted)| given && wanted != kind)
+    {
+        Some((option, _, wanted)) => Err(ImportError(format!(
+            "options.{option}: is for {}, and the data is read as {}",
+            name(wanted),
+            name(kind)
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// The problems of a MovingAI `.scen` file (text or bytes), as
