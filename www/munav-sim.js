@@ -56,9 +56,13 @@ import { scenarioProblems } from './scenarios.js';
 import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate, fixed } from './explain.js';
 
 const STYLE = `
+/* The element's text is English, numbers and units in it: laid out left to right whatever the
+   page's direction and text styles (on a dir="rtl" page "5 m" was drawn "m 5", "-16.04" "16.04-"). */
 :host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
-  overflow: hidden; background: #f7f8fa; contain: content; }
+  overflow: hidden; background: #f7f8fa; contain: content;
+  direction: ltr; unicode-bidi: isolate; text-align: left; text-transform: none; text-indent: 0;
+  letter-spacing: normal; word-spacing: normal; white-space: normal; }
 /* A height given to the element itself (CSS: munav-sim { height: 300px }) is
    filled: the canvas takes what the bar and the other parts leave (down to
    its min-height), instead of running under them, cut off, or leaving a

@@ -379,6 +379,31 @@ test('height as a percentage is of the element\'s width (as the default\'s 75 %)
   await context.close();
 });
 
+test('on a right-to-left page with its own text styles the element reads left to right as it does elsewhere ("5 m", not "m 5")', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const styles = await page.evaluate(async () => {
+    document.documentElement.dir = 'rtl';
+    const box = document.createElement('div');
+    box.style.cssText = 'text-align: center; text-transform: uppercase; white-space: nowrap; letter-spacing: 3px; text-indent: 40px';
+    box.innerHTML = '<munav-sim id="rtl" preset="blocks" plots readout></munav-sim>';
+    document.body.prepend(box);
+    const el = box.querySelector('munav-sim');
+    for (const t0 = performance.now(); el.dataset.phase !== 'ready' && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    const of = (sel) => {
+      const cs = getComputedStyle(el.shadowRoot.querySelector(sel));
+      return [cs.direction, cs.textAlign, cs.textTransform, cs.whiteSpace, cs.letterSpacing, cs.textIndent].join(' ');
+    };
+    const ctx = el.shadowRoot.querySelector('canvas.world').getContext('2d');
+    return { status: of('.status'), readout: of('.readout'), canvas: of('canvas.world'), text: ctx.direction === 'inherit' ? getComputedStyle(ctx.canvas).direction : ctx.direction };
+  });
+  for (const [part, style] of Object.entries(styles).filter(([k]) => k !== 'text')) {
+    assert.match(style, /^ltr (left|start) none normal normal 0px$/, `${part}: ${style}`);
+  }
+  assert.equal(styles.text, 'ltr', "the canvas's text (scale bar, tick labels)");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const sizes = await page.evaluate(async () => {
