@@ -81,6 +81,7 @@ button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px s
 .status.error { color: #8a1c12; }
 .live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 input[type=range] { width: 6rem; }
+select { max-width: 100%; }
 .error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
   text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
 .replay { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); font-size: 1.1rem;

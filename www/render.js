@@ -988,9 +988,17 @@ export class Renderer {
     }
     for (const [x, y] of points) avoid.push({ x, y, r: 8 });
     // The scale bar and its label (drawScale), a bar of a round length of at least 80 px.
-    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 24, x1: 18 + niceLength(80, this.view.scale) * this.view.scale + 56, y1: this.height });
+    if (this.view.scale > 0) avoid.push({ x0: 0, y0: this.height - 24, x1: 18 + niceLength(this.scaleBarMin(), this.view.scale) * this.view.scale + 56, y1: this.height });
     avoid.push({ x0: 0, y0: 0, x1: 34, y1: this.height }, { x0: 0, y0: this.height - 20, x1: this.width, y1: this.height });
     return avoid;
+  }
+
+  /**
+   * The scale bar's least length (px): 80, less on a canvas too narrow for a bar of up to
+   * 2.5 times that and its label (a 160 px <munav-sim>'s bar ran past its right edge).
+   */
+  scaleBarMin() {
+    return Math.max(16, Math.min(80, (this.width - 80) / 2.5));
   }
 
   /**
@@ -1014,7 +1022,7 @@ export class Renderer {
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
     // The scale bar (below) sits in the ticks' band at the bottom left, where no tick is drawn.
-    const len = nice(80);
+    const len = nice(this.scaleBarMin());
     const px = len * s;
     const x0 = 12;
     const y0 = this.height - 8;

@@ -404,6 +404,33 @@ test('on a right-to-left page with its own text styles the element reads left to
   await context.close();
 });
 
+test('a narrow element (160 px) keeps its scale bar and its algorithm menu inside its edges', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const out = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="narrow" style="width: 160px" preset="spirals" controls="full"></munav-sim>'
+      + '<munav-sim id="wide" style="width: 600px" preset="spirals" controls="full"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready' && e.renderer.scaleBar) && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return els.map((e) => {
+      const host = e.getBoundingClientRect();
+      const menu = e.shadowRoot.querySelector('.algo').getBoundingClientRect();
+      return { id: e.id, width: e.renderer.width, bar: e.renderer.scaleBar, menuRight: menu.right - host.right };
+    });
+  });
+  for (const el of out) {
+    // The bar starts 12 px in, its label ("5 m", "10 m") 6 px after it.
+    assert.ok(el.bar.px >= 16 && 12 + el.bar.px + 6 + 28 <= el.width, `${el.id}: a ${el.bar.px} px bar of ${el.bar.metres} m on a ${el.width} px canvas`);
+    assert.ok(el.menuRight <= 0, `${el.id}: the menu ends ${el.menuRight} px past the element's edge`);
+  }
+  // A canvas of room enough keeps its bar of at least 80 px.
+  assert.ok(out[1].bar.px >= 80, JSON.stringify(out[1]));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const sizes = await page.evaluate(async () => {
