@@ -7,7 +7,7 @@
 import { errorMessage, sharedModule } from './wasm.js';
 import { ALGORITHMS, snapshotWorld } from './state.js';
 import { ALGORITHM_NAMES, RUN_COLORS } from './runner.js';
-import { showMessage, fmtNum } from './readouts.js';
+import { showMessage, clearError, fmtNum } from './readouts.js';
 import { buildPresetParams, regeneratePreset, showTab } from './controls.js';
 import { CELL_MIN_M, CELL_MAX_M } from './paint.js';
 import { runAll, omegaOf, stretchOf, TRAP_TIME_LIMIT_MS } from './trap.js';
@@ -59,6 +59,9 @@ function wirePaint(app) {
     if (input.value === '' || !app.editor.setCellSize(v)) {
       showMessage(app, `cell size: must be a number from ${CELL_MIN_M} to ${CELL_MAX_M} m (got "${input.value}")`);
       input.value = String(app.editor.cellSize);
+    } else {
+      // The value was taken: an earlier refusal (of a cell size, or an edit's) no longer holds.
+      clearError();
     }
   });
 }

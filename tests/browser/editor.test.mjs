@@ -429,6 +429,23 @@ test('a refused edit\'s message goes when Run starts the world as it is (it stay
   await context.close();
 });
 
+test('a paint cell size out of range is refused saying so, and the message goes when a good one is taken', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const cell = '[data-testid="cell-size"]';
+  await page.fill(cell, '0.01');
+  await page.press(cell, 'Enter');
+  await page.waitForSelector(`${message}:not([hidden])`);
+  assert.match(await page.textContent(message), /cell size: must be a number from 0\.05 to 10 m \(got "0\.01"\)/);
+  assert.equal(await page.inputValue(cell), '0.5', 'the old size is kept');
+  await page.fill(cell, '0.25');
+  await page.press(cell, 'Enter');
+  await page.waitForSelector(`${message}[hidden]`, { state: 'attached' });
+  assert.equal(await page.inputValue(cell), '0.25');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('live mode: dragging the goal after a run ended re-runs at once, without pressing Run', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
