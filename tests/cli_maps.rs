@@ -1557,7 +1557,10 @@ fn a_map_or_scen_from_standard_input() {
 }
 
 /// A picture read as a text format (its extension, or `--kind`) says what
-/// it was read as and why: it said only `not UTF-8 text (…)`.
+/// it was read as and why: it said only `not UTF-8 text (…)`. A text map
+/// refused for anything else does not, even when its message quotes those
+/// words (a file name, a header value): the suffix was chosen by looking
+/// for them in the message.
 #[test]
 fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
     let dir = scratch("read-as");
@@ -1586,6 +1589,21 @@ fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
         assert!(
             err.contains("not UTF-8 text") && err.contains(expected),
             "{args:?}: {err}"
+        );
+    }
+    let named = written(&dir, "not UTF-8 text.map", "type octile\nheight 1\n");
+    let quoting = written(
+        &dir,
+        "q.map",
+        "type not UTF-8 text\nheight 1\nwidth 1\nmap\n.\n",
+    );
+    for file in [named, quoting] {
+        let o = munav(&["import", &file]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        assert!(
+            err.contains("not UTF-8 text") && !err.contains("it was read as"),
+            "{file}: {err}"
         );
     }
     let _ = std::fs::remove_dir_all(&dir);

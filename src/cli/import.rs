@@ -8,7 +8,7 @@ use munav::Scenario;
 use munav::scenario::import::movingai::{ScenEntry, check_scen, parse_scen};
 use munav::scenario::import::{GridMap, Kind, Options, import, ros, size_field};
 
-use super::{Refused, emit};
+use super::{Refused, emit, is_stdin};
 
 /// The importers' options, shared by `import` and `scen`.
 #[derive(Debug, Args)]
@@ -102,11 +102,6 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, Refused> {
     read_map_file(path, true, &quoted(path))
 }
 
-/// Whether `path` names standard input (`-`).
-fn is_stdin(path: &Path) -> bool {
-    path.as_os_str() == "-"
-}
-
 /// A map, `.scen` or ROS image file's bytes (`source` names it), refused
 /// when empty: a file emptied by mistake (`munav import m.map > m.map`
 /// empties it before munav reads it) said `truncated header`, `not a PGM
@@ -176,26 +171,27 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<GridMap, Refused> {
     let bytes = read_bytes(path)?;
     // A text format's file that is not text says what it was read as, and
     // why: a picture given `--kind ros` said only `not UTF-8 text (…)`.
-    let read_as = |message: String| {
-        if message.contains("not UTF-8 text") {
-            let name = match kind {
-                Kind::MovingAi => "a MovingAI map",
-                Kind::Ros => "a ROS map YAML",
-                Kind::Image => "a picture",
-            };
-            let why = if options.kind.is_some() {
-                "--kind"
-            } else {
-                "its extension"
-            };
-            Refused(format!("{message}; it was read as {name} (from {why})"))
-        } else {
-            Refused(message)
-        }
+    // Checked here, by the decoding's own error, not by looking for its
+    // words in a message that also quotes the path and the file.
+    let text_format = match kind {
+        Kind::MovingAi => Some("a MovingAI map"),
+        Kind::Ros => Some("a ROS map YAML"),
+        Kind::Image => None,
     };
-    let at = |e: munav::scenario::import::ImportError| read_as(format!("{}: {e}", quoted(path)));
-    let image = if kind == Kind::Ros {
-        let text = utf8_text(path, &bytes).map_err(|Refused(m)| read_as(m))?;
+    let text = if let Some(name) = text_format {
+        let why = if options.kind.is_some() {
+            "--kind"
+        } else {
+            "its extension"
+        };
+        Some(utf8_text(path, &bytes).map_err(|Refused(message)| {
+            Refused(format!("{message}; it was read as {name} (from {why})"))
+        })?)
+    } else {
+        None
+    };
+    let at = |e: munav::scenario::import::ImportError| Refused(format!("{}: {e}", quoted(path)));
+    let image = if let (Kind::Ros, Some(text)) = (kind, text) {
         let name = ros::image_name(text).map_err(at)?;
         let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
         let source = format!("{}: image: {}", quoted(path), quoted(&image_path));

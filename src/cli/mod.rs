@@ -291,6 +291,12 @@ fn one_line(text: &str) -> String {
     out
 }
 
+/// Whether `path` names standard input (`-`), as the file arguments of
+/// `run`, `validate`, `import` and `scen` may.
+pub fn is_stdin(path: &std::path::Path) -> bool {
+    path.as_os_str() == "-"
+}
+
 /// The bytes of the file at `path`, or of standard input where `path` is
 /// `-` and `stdin` is set, at most `limit` bytes: a longer input
 /// (`/dev/zero`, a mistaken multi-gigabyte file) is refused after reading
@@ -309,7 +315,7 @@ pub fn read_capped(
             limit >> 20
         ))
     };
-    let bytes = if stdin && path.as_os_str() == "-" {
+    let bytes = if stdin && is_stdin(path) {
         read_at_most(std::io::stdin().lock(), limit).map_err(at)?
     } else {
         let file = std::fs::File::open(path).map_err(at)?;

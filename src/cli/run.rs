@@ -8,7 +8,7 @@ use munav::scenario::import::Kind;
 use munav::sim::{Outcome, Simulation};
 use munav::{Algorithm, Scenario};
 
-use super::{Refused, emit};
+use super::{Refused, emit, is_stdin};
 
 /// `munav run`.
 #[derive(Debug, Args)]
@@ -55,7 +55,7 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, Refused> {
 /// [`read_scenario`], its `max_steps` replaced by `max_steps` (when given)
 /// before validation.
 fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<Scenario, Refused> {
-    let stdin = path.as_os_str() == "-";
+    let stdin = is_stdin(path);
     let source = if stdin {
         "standard input".to_owned()
     } else {
@@ -179,12 +179,12 @@ const PROGRESS_STEPS: u64 = 16_384;
 /// where standard output was meant.
 fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
     let named = format!("--trace {:?}", trace.display().to_string());
-    if trace.as_os_str() == "-" {
+    if is_stdin(trace) {
         return Err(Refused(format!(
             "{named}: standard output carries the outcome; give the trace a file (/dev/stdout writes both there)"
         )));
     }
-    let same = if input.as_os_str() == "-" {
+    let same = if is_stdin(input) {
         stdin_is(trace)
     } else {
         match (std::fs::canonicalize(trace), std::fs::canonicalize(input)) {
@@ -193,7 +193,7 @@ fn refuse_trace_over_input(trace: &Path, input: &Path) -> Result<(), Refused> {
         }
     };
     if same {
-        let what = if input.as_os_str() == "-" {
+        let what = if is_stdin(input) {
             "is the file standard input was read from"
         } else {
             "is the scenario file itself"

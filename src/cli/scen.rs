@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use super::import::{MapOptions, problem_scenario, read_map, read_scen, refuse_if_no_robot_fits};
 use super::run::{algorithm, algorithm_names};
-use super::{Refused, emit};
+use super::{Refused, emit, is_stdin};
 
 /// `munav scen`.
 #[derive(Debug, Args)]
@@ -44,6 +44,8 @@ pub struct ScenArgs {
     /// 5 × its half-perimeter at full speed, and 50 × the problem's optimal
     /// length at full speed, the success benchmark's rule; at most
     /// 10,000,000 steps, the format's limit).
+    // `step_budget` refuses a budget outside [1, MAX_STEPS] here, before
+    // any run: each run would refuse it and count as invalid, in silence.
     #[arg(long, value_name = "N", value_parser = super::step_budget, allow_negative_numbers = true)]
     max_steps: Option<u64>,
     /// Print one JSON object per (algorithm, bucket) row, in an array:
@@ -158,9 +160,7 @@ fn row(algo: Algorithm, bucket: Option<u32>, results: &[&Result1]) -> Row {
 
 /// Runs the problems and prints the report.
 pub fn run(args: ScenArgs) -> Result<(), Refused> {
-    // `--max-steps` is in [1, MAX_STEPS] (`step_budget`): each run would
-    // refuse another budget and count as invalid, in silence.
-    if args.map.as_os_str() == "-" && args.scen.as_os_str() == "-" {
+    if is_stdin(&args.map) && is_stdin(&args.scen) {
         return Err(Refused(
             "MAP and SCEN are both `-`: standard input can be only one of them".into(),
         ));
