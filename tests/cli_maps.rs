@@ -36,7 +36,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// Writes `text` as the file `name` in `dir`; its path.
-fn written(dir: &Path, name: &str, text: &str) -> String {
+fn written(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> String {
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     path.to_str().unwrap().to_owned()
@@ -147,37 +147,28 @@ fn import_prints_a_valid_scenario_from_every_format() {
     // be 50 000 000).
     assert_eq!(s.max_steps, 100_000);
     let dir = scratch("budget");
-    let long = dir.join("long.scen");
     // A map large enough to hold paths of 50 000 cells (a .scen's optimal
     // length is refused past 1.5 × its cells): open, 200 × 200.
-    let open = dir.join("open.map");
-    std::fs::write(
-        &open,
+    let open = written(
+        &dir,
+        "open.map",
         format!(
             "type octile\nheight 200\nwidth 200\nmap\n{}",
             format!("{}\n", ".".repeat(200)).repeat(200)
         ),
-    )
-    .unwrap();
+    );
     for (optimal, budget) in [
         ("400.0", 400_000),
         ("5000.0", 5_000_000),
         ("50000.0", 10_000_000),
     ] {
-        std::fs::write(
-            &long,
+        let long = written(
+            &dir,
+            "long.scen",
             format!("version 1\n9\topen.map\t200\t200\t21\t9\t15\t9\t{optimal}\n"),
-        )
-        .unwrap();
+        );
         let o = munav(&[
-            "import",
-            open.to_str().unwrap(),
-            "--scen",
-            long.to_str().unwrap(),
-            "--index",
-            "0",
-            "--cell",
-            "0.5",
+            "import", &open, "--scen", &long, "--index", "0", "--cell", "0.5",
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let s = Scenario::from_json(&String::from_utf8_lossy(&o.stdout)).unwrap();
@@ -226,12 +217,12 @@ fn validate_says_ok_or_names_the_problem() {
         assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok"));
     }
     let dir = scratch("validate");
-    let bad = dir.join("bad.json");
-    std::fs::write(&bad, r#"{"version": 1, "start": [0.5, 0.5], "goal": [1.5, 0.5], "obstacles": [{"type": "grid", "origin": [0, 0], "resolution": 1, "width": 2, "height": 1, "cells": "AQ"}]}"#).unwrap();
-    assert_refused(
-        &munav(&["validate", bad.to_str().unwrap()]),
-        "obstacles[0].cells",
+    let bad = written(
+        &dir,
+        "bad.json",
+        r#"{"version": 1, "start": [0.5, 0.5], "goal": [1.5, 0.5], "obstacles": [{"type": "grid", "origin": [0, 0], "resolution": 1, "width": 2, "height": 1, "cells": "AQ"}]}"#,
     );
+    assert_refused(&munav(&["validate", &bad]), "obstacles[0].cells");
 }
 
 #[test]
@@ -271,10 +262,9 @@ fn bad_map_files_are_refused_on_one_line() {
         ("zero.yaml", b"image: zero.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "zero.png\": the file is empty"),
     ];
     for (name, bytes, needle) in cases {
-        let path = dir.join(name);
-        std::fs::write(&path, bytes).unwrap();
-        assert_refused(&munav(&["import", path.to_str().unwrap()]), needle);
-        assert_refused(&munav(&["validate", path.to_str().unwrap()]), needle);
+        let path = written(&dir, name, bytes);
+        assert_refused(&munav(&["import", &path]), needle);
+        assert_refused(&munav(&["validate", &path]), needle);
     }
 }
 
@@ -446,13 +436,12 @@ fn scen_reports_buckets_for_each_algorithm() {
     // A problem that starts in a wall: counted as invalid in the table, and
     // the reason given once on stderr.
     let dir = scratch("scen");
-    let scen = dir.join("wall.scen");
-    std::fs::write(
-        &scen,
+    let scen = written(
+        &dir,
+        "wall.scen",
         "version 1\n1\trooms.map\t44\t32\t21\t9\t15\t9\t6\n1\trooms.map\t44\t32\t0\t0\t15\t9\t20\n",
-    )
-    .unwrap();
-    let o = munav(&["scen", &map("rooms.map"), scen.to_str().unwrap()]);
+    );
+    let o = munav(&["scen", &map("rooms.map"), &scen]);
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stdout).contains("(1 invalid)"));
     let err = String::from_utf8_lossy(&o.stderr);
@@ -489,28 +478,19 @@ fn importer_options_and_headers_found_by_probing() {
             &format!("'--max-steps <N>': must be a whole number in [1, 10000000] (got \"{n}\")"),
         );
     }
-    let bom = dir.join("bom.map");
-    std::fs::write(
-        &bom,
+    let bom = written(
+        &dir,
+        "bom.map",
         "\u{feff}type octile\r\nheight 1\r\nwidth 3\r\nmap\r\n...\r\n",
-    )
-    .unwrap();
-    let o = munav(&["validate", bom.to_str().unwrap()]);
+    );
+    let o = munav(&["validate", &bom]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let bom_scen = dir.join("bom.scen");
-    std::fs::write(
-        &bom_scen,
+    let bom_scen = written(
+        &dir,
+        "bom.scen",
         "\u{feff}version 1\n0\topen.map\t5\t5\t0\t0\t4\t4\t5.6\n",
-    )
-    .unwrap();
-    let o = munav(&[
-        "import",
-        open,
-        "--scen",
-        bom_scen.to_str().unwrap(),
-        "--index",
-        "0",
-    ]);
+    );
+    let o = munav(&["import", open, "--scen", &bom_scen, "--index", "0"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 
     let o = munav(&["import", open, "--cell", "1e5"]);
@@ -521,16 +501,14 @@ fn importer_options_and_headers_found_by_probing() {
         &munav(&["import", open, "--cell", "1e300"]),
         "cell: a 5 × 5 map of 1e300 m cells reaches (5e300, 5e300), beyond ±1e6 m",
     );
-    let pgm = dir.join("far.pgm");
-    std::fs::write(&pgm, b"P2 2 2 255 255 255 255 255\n").unwrap();
-    let yaml = dir.join("far.yaml");
-    std::fs::write(
-        &yaml,
+    written(&dir, "far.pgm", b"P2 2 2 255 255 255 255 255\n");
+    let yaml = written(
+        &dir,
+        "far.yaml",
         "image: far.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
-    )
-    .unwrap();
+    );
     assert_refused(
-        &munav(&["validate", yaml.to_str().unwrap()]),
+        &munav(&["validate", &yaml]),
         "origin: must be within ±1e6 m (got [1e300, 0])",
     );
     std::fs::write(
@@ -539,7 +517,7 @@ fn importer_options_and_headers_found_by_probing() {
     )
     .unwrap();
     assert_refused(
-        &munav(&["validate", yaml.to_str().unwrap()]),
+        &munav(&["validate", &yaml]),
         "resolution: a 2 × 2 map of 10000000 m cells",
     );
 
@@ -551,24 +529,26 @@ fn importer_options_and_headers_found_by_probing() {
     );
     let o = munav(&["import", open, "--cell", "0.041"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let full = dir.join("full.map");
-    std::fs::write(&full, "type octile\nheight 2\nwidth 2\nmap\n@@\n@@\n").unwrap();
-    assert_refused(
-        &munav(&["import", full.to_str().unwrap()]),
-        "map: every cell is occupied",
+    let full = written(
+        &dir,
+        "full.map",
+        "type octile\nheight 2\nwidth 2\nmap\n@@\n@@\n",
     );
+    assert_refused(&munav(&["import", &full]), "map: every cell is occupied");
     // A header key given twice (the last won) and a P2 picture with more
     // values than its size are refused, not read with the wrong size.
-    let twice = dir.join("twice.map");
-    std::fs::write(&twice, "type octile\nheight 1\nwidth 3\nwidth 1\nmap\n.\n").unwrap();
+    let twice = written(
+        &dir,
+        "twice.map",
+        "type octile\nheight 1\nwidth 3\nwidth 1\nmap\n.\n",
+    );
     assert_refused(
-        &munav(&["validate", twice.to_str().unwrap()]),
+        &munav(&["validate", &twice]),
         "line 4: width: given twice in the header",
     );
-    let long = dir.join("long.pgm");
-    std::fs::write(&long, b"P2 2 1 255\n255 255\n255 255\n").unwrap();
+    let long = written(&dir, "long.pgm", b"P2 2 1 255\n255 255\n255 255\n");
     assert_refused(
-        &munav(&["validate", long.to_str().unwrap()]),
+        &munav(&["validate", &long]),
         "image: P2 raster: more than the 2 × 1 pixel values of the header",
     );
 }
@@ -655,19 +635,17 @@ fn a_failed_trace_loses_no_file() {
     assert_refused(&o, r#"--trace "-": standard output carries the outcome"#);
     assert!(!dir.join("-").exists());
 
-    let trace = dir.join("t.csv");
-    std::fs::write(&trace, "precious\n").unwrap();
-    let t = trace.to_str().unwrap();
+    let t = &written(&dir, "t.csv", "precious\n");
     let limited = munav_with_file_limit(1, &["run", s, "--algo", "munav", "--trace", t]);
     assert_refused(&limited, "--trace");
-    assert_eq!(std::fs::read_to_string(&trace).unwrap(), "precious\n");
+    assert_eq!(std::fs::read_to_string(t).unwrap(), "precious\n");
     let left = names_in(&dir);
     assert_eq!(left.len(), 2, "{left:?}");
 
     let o = munav(&["run", s, "--algo", "munav", "--trace", t]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
-        std::fs::read_to_string(&trace)
+        std::fs::read_to_string(t)
             .unwrap()
             .starts_with("step,time,x,y,heading")
     );
@@ -705,9 +683,11 @@ fn a_start_on_a_wall_is_named_as_given() {
         "munav: goal: cell (43, 1) is occupied",
     );
     let dir = scratch("wall-start");
-    let scen = dir.join("w.scen");
-    std::fs::write(&scen, "version 1\n1\trooms.map\t44\t32\t0\t2\t15\t9\t20\n").unwrap();
-    let s = scen.to_str().unwrap();
+    let s = &written(
+        &dir,
+        "w.scen",
+        "version 1\n1\trooms.map\t44\t32\t0\t2\t15\t9\t20\n",
+    );
     assert_refused(
         &munav(&["import", &map("rooms.map"), "--scen", s, "--index", "0"]),
         "munav: start: cell (0, 2) is occupied",
@@ -876,13 +856,11 @@ fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
     use std::io::BufRead;
     use std::process::Stdio;
     let dir = scratch("trace-pipe");
-    let scenario = dir.join("far.json");
-    std::fs::write(
-        &scenario,
+    let s = &written(
+        &dir,
+        "far.json",
         r#"{"version": 1, "start": [0, 0], "goal": [1000, 0], "max_steps": 100000}"#,
-    )
-    .unwrap();
-    let s = scenario.to_str().unwrap();
+    );
     let mut child = Command::new(env!("CARGO_BIN_EXE_munav"))
         .args(["run", s, "--algo", "munav", "--trace", "/dev/stdout"])
         .stdout(Stdio::piped())
@@ -953,18 +931,12 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
 #[test]
 fn a_too_fine_ros_map_names_its_resolution() {
     let dir = scratch("too-fine");
-    std::fs::write(
-        dir.join("tiny.yaml"),
+    let yaml = &written(
+        &dir,
+        "tiny.yaml",
         "image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("tiny.pgm"),
-        "P2\n3 3\n255\n0 0 0\n0 255 0\n0 0 0\n",
-    )
-    .unwrap();
-    let yaml = dir.join("tiny.yaml");
-    let yaml = yaml.to_str().unwrap();
+    );
+    written(&dir, "tiny.pgm", "P2\n3 3\n255\n0 0 0\n0 255 0\n0 0 0\n");
     let o = munav(&["import", yaml]);
     assert_refused(&o, "resolution: at 0.1 m per cell");
     assert_refused(&o, "a resolution above 0.2 m would fit it");
@@ -1000,9 +972,7 @@ fn validate_refuses_what_import_refuses() {
             }
             text.push('\n');
         }
-        let path = dir.join(format!("m{k}.map"));
-        std::fs::write(&path, &text).unwrap();
-        let path = path.to_str().unwrap();
+        let path = &written(&dir, &format!("m{k}.map"), &text);
         let cell = ["1", "0.3", "0.1"][k % 3];
         let import = munav(&["import", path, "--cell", cell]);
         let validate = munav(&["validate", path, "--cell", cell]);
@@ -1028,9 +998,12 @@ fn validate_refuses_what_import_refuses() {
     }
     assert!(ok > 5 && refused > 5, "ok {ok}, refused {refused}");
     // Every cell occupied: refused by both, naming the map.
-    let full = dir.join("full.map");
-    std::fs::write(&full, "type octile\nheight 2\nwidth 3\nmap\n@@@\n@@@\n").unwrap();
-    let o = munav(&["validate", full.to_str().unwrap()]);
+    let full = written(
+        &dir,
+        "full.map",
+        "type octile\nheight 2\nwidth 3\nmap\n@@@\n@@@\n",
+    );
+    let o = munav(&["validate", &full]);
     assert_refused(&o, "map: every cell is occupied");
     // A .scen alone says what was checked.
     let o = munav(&["validate", &map("maze.scen")]);
@@ -1052,15 +1025,16 @@ fn validate_refuses_what_import_refuses() {
 #[test]
 fn scen_for_another_map_and_option_values_found_by_sweeping() {
     let dir = scratch("sweep");
-    let small = dir.join("small.map");
-    std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
-    let other = dir.join("other.scen");
-    std::fs::write(
-        &other,
+    let small = &written(
+        &dir,
+        "small.map",
+        "type octile\nheight 1\nwidth 3\nmap\n...\n",
+    );
+    let other = &written(
+        &dir,
+        "other.scen",
         "version 1\n0\tmaps/dao/other.map\t3\t1\t0\t0\t2\t0\t2\n",
-    )
-    .unwrap();
-    let (small, other) = (small.to_str().unwrap(), other.to_str().unwrap());
+    );
     let needle = r#"problem 0 is for the map "maps/dao/other.map", not "small.map""#;
     assert_refused(&munav(&["scen", small, other]), needle);
     assert_refused(
@@ -1068,9 +1042,12 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         needle,
     );
     // The same map under another format's extension, or another directory.
-    let same = dir.join("same.scen");
-    std::fs::write(&same, "version 1\n0\tsub\\Small.MAP\t3\t1\t0\t0\t2\t0\t2\n").unwrap();
-    let o = munav(&["scen", small, same.to_str().unwrap()]);
+    let same = written(
+        &dir,
+        "same.scen",
+        "version 1\n0\tsub\\Small.MAP\t3\t1\t0\t0\t2\t0\t2\n",
+    );
+    let o = munav(&["scen", small, &same]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let o = munav(&["import", small, "--start", "0e0,0", "--goal", "2,0.0"]);
     assert!(
@@ -1078,14 +1055,7 @@ fn scen_for_another_map_and_option_values_found_by_sweeping() {
         "--start 0e0,0: {}",
         String::from_utf8_lossy(&o.stderr)
     );
-    let o = munav(&[
-        "import",
-        small,
-        "--scen",
-        same.to_str().unwrap(),
-        "--index",
-        "0e3",
-    ]);
+    let o = munav(&["import", small, "--scen", &same, "--index", "0e3"]);
     assert!(
         o.status.success(),
         "--index 0e3: {}",
@@ -1188,17 +1158,17 @@ fn scen_limit_runs_the_first_problems_selected() {
 #[test]
 fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
     let dir = scratch("optimal");
-    let small = dir.join("small.map");
-    std::fs::write(&small, "type octile\nheight 1\nwidth 3\nmap\n...\n").unwrap();
-    let small = small.to_str().unwrap();
+    let small = &written(
+        &dir,
+        "small.map",
+        "type octile\nheight 1\nwidth 3\nmap\n...\n",
+    );
     for (optimal, ok) in [("1e308", false), ("3", true), ("3.1", false), ("2", true)] {
-        let scen = dir.join(format!("o{optimal}.scen"));
-        std::fs::write(
-            &scen,
+        let scen = &written(
+            &dir,
+            &format!("o{optimal}.scen"),
             format!("version 1\n0\tsmall.map\t3\t1\t0\t0\t2\t0\t{optimal}\n"),
-        )
-        .unwrap();
-        let scen = scen.to_str().unwrap();
+        );
         for o in [
             munav(&["scen", small, scen]),
             munav(&["import", small, "--scen", scen, "--index", "0"]),
@@ -1216,9 +1186,11 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
     }
     // Shorter than the straight line: 0 between distinct cells made each
     // ratio 1; `validate` of the .scen alone says it too.
-    let short = dir.join("short.scen");
-    std::fs::write(&short, "version 1\n0\tsmall.map\t3\t1\t0\t0\t2\t0\t0\n").unwrap();
-    let short = short.to_str().unwrap();
+    let short = &written(
+        &dir,
+        "short.scen",
+        "version 1\n0\tsmall.map\t3\t1\t0\t0\t2\t0\t0\n",
+    );
     for o in [
         munav(&["scen", small, short]),
         munav(&["import", small, "--scen", short, "--index", "0"]),
@@ -1229,10 +1201,9 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
             "short.scen\": line 2: optimal length 0 is shorter than the straight line from start (0, 0) to goal (2, 0), 2 cells",
         );
     }
-    let empty = dir.join("empty.scen");
-    std::fs::write(&empty, "version 1\n").unwrap();
+    let empty = written(&dir, "empty.scen", "version 1\n");
     assert_refused(
-        &munav(&["scen", small, empty.to_str().unwrap()]),
+        &munav(&["scen", small, &empty]),
         "empty.scen\": no problems",
     );
 }
@@ -1424,13 +1395,11 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         );
     }
     // A scenario named like a map runs; map options on it are refused.
-    let scenario = dir.join("scenario.map");
-    std::fs::write(
-        &scenario,
+    let scenario = &written(
+        &dir,
+        "scenario.map",
         r#"{"version": 1, "start": [0, 0], "goal": [2, 0]}"#,
-    )
-    .unwrap();
-    let scenario = scenario.to_str().unwrap();
+    );
     let o = munav(&["run", scenario, "--algo", "munav"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json = dir.join("s.json");
