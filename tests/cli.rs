@@ -374,7 +374,7 @@ fn a_scenario_refusal_quotes_its_number_as_written() {
         ),
         (
             with(r#""max_steps": 2e7"#),
-            "standard input: max_steps: must be in [1, 10000000] (got 2e7)",
+            "standard input: max_steps: must be a whole number in [1, 10000000] (got 2e7)",
         ),
     ] {
         assert_refused(&munav(&["validate", "-"], Some(&text)), message);

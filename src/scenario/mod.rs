@@ -920,6 +920,11 @@ fn check_objects(value: &serde_json::Value) -> Result<(), ScenarioError> {
 /// Largest integer a JavaScript number holds exactly (2^53 − 1).
 pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 
+/// What `max_steps` must be, in every refusal of it (the file's value not
+/// a whole number, or out of range; `munav run --max-steps` says the
+/// same): [1, [`limits::MAX_STEPS`]].
+pub(crate) const STEP_BUDGET: &str = "a whole number in [1, 10000000]";
+
 /// A finite number `x` as JSON has it once JavaScript has read it (the
 /// wasm module's conversion of a JavaScript number): a whole number within
 /// ±(2^53 − 1) is an integer (JavaScript has no `1.0` apart from `1`, and
@@ -1456,7 +1461,7 @@ impl Scenario {
         if self.max_steps == 0 || self.max_steps > limits::MAX_STEPS {
             c.push(ScenarioError::OutOfRange {
                 field: "max_steps".to_owned(),
-                problem: "must be in [1, 10000000]".to_owned(),
+                problem: format!("must be {STEP_BUDGET}"),
                 value: self.max_steps as f64,
             });
         } else {

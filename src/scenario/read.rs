@@ -234,6 +234,15 @@ impl<'a> Object<'a> {
     }
 }
 
+/// A whole number field with a range of its own (`max_steps`): a value
+/// that is no whole number at all is refused naming that range (1.5 said
+/// `must be a whole number ≥ 0`, though 0 is refused too); one outside it
+/// is validation's to refuse, in the same words.
+#[inline(never)]
+fn whole_in(v: &Value, path: &str, range: &str) -> Read<u64> {
+    v.as_u64().ok_or_else(|| invalid_type(path, v, range))
+}
+
 /// A number (any JSON number).
 #[inline(never)]
 fn number(v: &Value, path: &str) -> Read<f64> {
@@ -778,7 +787,7 @@ pub(crate) fn scenario(v: &Value) -> Read<Scenario> {
             "sensor" => s.sensor = sensor(v, path)?,
             "dt" => s.dt = plain(v, path)?,
             "seed" => s.seed = plain(v, path)?,
-            "max_steps" => s.max_steps = plain(v, path)?,
+            "max_steps" => s.max_steps = whole_in(v, path, super::STEP_BUDGET)?,
             "goal_tolerance" => s.goal_tolerance = plain(v, path)?,
             "munav" => s.munav = maybe(v, path, munav)?,
             "bug2" => s.bug2 = maybe(v, path, bug2)?,
@@ -1114,6 +1123,44 @@ deserialize_by_hand! {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    /// `max_steps` names its range whatever is wrong with it: 1.5 said
+    /// `must be a whole number ≥ 0`, though the range is [1, 10⁷], and 0
+    /// `must be in [1, 10000000]`.
+    #[test]
+    fn max_steps_names_its_range() {
+        use crate::scenario::limits::MAX_STEPS;
+        assert_eq!(
+            super::super::STEP_BUDGET,
+            format!("a whole number in [1, {MAX_STEPS}]")
+        );
+        let text = |max_steps: &str| {
+            format!(
+                r#"{{"version": 1, "start": [0, 0], "goal": [5, 0], "max_steps": {max_steps}}}"#
+            )
+        };
+        for (v, got) in [
+            ("1.5", "1.5"),
+            ("-1", "-1"),
+            ("\"9\"", "\"9\""),
+            ("true", "true"),
+        ] {
+            assert_eq!(
+                Scenario::from_json(&text(v)).err().map(|e| e.to_string()),
+                Some(format!(
+                    "malformed scenario: max_steps: must be a whole number in [1, 10000000] (got {got})"
+                )),
+            );
+        }
+        for v in ["0", "10000001"] {
+            assert_eq!(
+                Scenario::from_json(&text(v)).err().map(|e| e.to_string()),
+                Some(format!(
+                    "max_steps: must be a whole number in [1, 10000000] (got {v})"
+                )),
+            );
+        }
+    }
 
     /// Every leaf says what it must be in the format's words, never a
     /// Rust type (serde's `expected f64`, `u64`, `floating point`,
