@@ -112,16 +112,7 @@ pub use nalgebra;
 /// simulation's seeded generator), at the version the crate uses.
 pub use rand_chacha;
 
-/// Marsaglia's xorshift64 (shifts 13, 7, 17) from `state` (nonzero): the
-/// unit tests' small deterministic source of raw 64-bit draws, where a
-/// test wants many cheap random worlds or inputs without the simulation's
-/// generator.
 #[cfg(test)]
-pub(crate) fn xorshift64(mut state: u64) -> impl FnMut() -> u64 {
-    move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state
-    }
-}
+mod xorshift;
+#[cfg(test)]
+pub(crate) use xorshift::xorshift64;

@@ -15,6 +15,9 @@ use std::process::{Command, Output};
 use munav::Scenario;
 use munav::scenario::Obstacle;
 
+#[path = "../src/xorshift.rs"]
+mod xorshift;
+
 const MAPS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/maps");
 
 fn munav(args: &[&str]) -> Output {
@@ -954,13 +957,8 @@ fn a_too_fine_ros_map_names_its_resolution() {
 #[test]
 fn validate_refuses_what_import_refuses() {
     let dir = scratch("agree");
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut next = move |n: u64| {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state % n
-    };
+    let mut draw = xorshift::xorshift64(0x9e37_79b9_7f4a_7c15);
+    let mut next = move |n: u64| draw() % n;
     let (mut ok, mut refused) = (0, 0);
     for k in 0..36 {
         let (w, h) = (1 + next(9), 1 + next(9));

@@ -20,15 +20,15 @@ use munav::scenario::import::{Kind, Options, Pair, import, movingai};
 use munav::sim::Simulation;
 use munav::{Algorithm, Scenario};
 
-/// xorshift64: a fixed, dependency-free stream.
-struct Rng(u64);
+#[path = "../src/xorshift.rs"]
+mod xorshift;
 
-impl Rng {
+/// Draws from a fixed, dependency-free stream (`Rng(xorshift64(seed))`).
+struct Rng<F>(F);
+
+impl<F: FnMut() -> u64> Rng<F> {
     fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
+        (self.0)()
     }
     fn below(&mut self, n: usize) -> usize {
         (self.next() % n as u64) as usize
@@ -189,7 +189,7 @@ fn use_map(what: &str, map: &munav::scenario::import::GridMap, scen: &str) {
 /// cells declared in a header of a few bytes, the cap being 2^24).
 #[test]
 fn declared_sizes_over_little_data_are_refused_or_read() {
-    let mut rng = Rng(0x853c_49e6_748f_ea9b);
+    let mut rng = Rng(xorshift::xorshift64(0x853c_49e6_748f_ea9b));
     let mut imported = 0;
     for case in 0..600 {
         // Half the cases small enough to be written out in full.
@@ -198,7 +198,7 @@ fn declared_sizes_over_little_data_are_refused_or_read() {
         let small = |s: &str| s.parse::<usize>().ok().filter(|&n| n <= 64);
         // Rows and columns actually written: as declared (when small), one
         // fewer or more, or none.
-        let vary = |rng: &mut Rng, s: &str| match (small(s), rng.below(4)) {
+        let vary = |rng: &mut Rng<_>, s: &str| match (small(s), rng.below(4)) {
             (Some(n), 0) => n,
             (Some(n), 1) => n.saturating_sub(1),
             (Some(n), 2) => n + 1,
@@ -320,7 +320,7 @@ fn ros_yaml_values_are_read_or_refused_by_name() {
             picture.push(if r == 0 || c == 0 { 0 } else { 255 });
         }
     }
-    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng(xorshift::xorshift64(0x2545_f491_4f6c_dd1d));
     let mut imported = 0;
     for case in 0..3000 {
         let keys = [
@@ -396,7 +396,7 @@ fn edits_of_a_running_simulation_with_extreme_values() {
         f64::INFINITY,
         f64::NEG_INFINITY,
     ];
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng(xorshift::xorshift64(0x9e37_79b9_7f4a_7c15));
     for algorithm in Algorithm::ALL {
         let mut sim = Simulation::new(&base, algorithm).unwrap();
         for case in 0..400 {

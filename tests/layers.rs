@@ -21,7 +21,8 @@ use std::path::{Path, PathBuf};
 
 /// The layers, lowest first, and the top-level modules in each.
 const LAYERS: &[(&str, &[&str])] = &[
-    ("base", &["math", "error"]),
+    // xorshift: the tests' generator (cfg(test) only).
+    ("base", &["math", "error", "xorshift"]),
     ("geometry", &["geometry"]),
     ("world", &["world"]),
     ("sensor", &["sensor"]),

@@ -6,6 +6,9 @@ use munav::scenario::import::{Kind, Options, import};
 use munav::sim::Simulation;
 use munav::{Algorithm, Controller, Scenario, ScenarioError};
 
+#[path = "../src/xorshift.rs"]
+mod xorshift;
+
 #[test]
 fn munav_paper_is_a_named_algorithm() -> Result<(), ScenarioError> {
     assert_eq!(
@@ -613,14 +616,11 @@ fn a_caught_near_goal_release_does_not_reverse_twice() -> Result<(), ScenarioErr
 /// probability `per_mille` / 1000, drawn row by row from the top by
 /// xorshift64 from `seed`: a self-made random benchmark map.
 fn random_grid_map(width: usize, per_mille: u64, seed: u64) -> String {
-    let mut x = seed;
+    let mut draw = xorshift::xorshift64(seed);
     let mut text = format!("type octile\nheight {width}\nwidth {width}\nmap\n");
     for _ in 0..width {
         for _ in 0..width {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            text.push(if x % 1000 < per_mille { '@' } else { '.' });
+            text.push(if draw() % 1000 < per_mille { '@' } else { '.' });
         }
         text.push('\n');
     }

@@ -14,15 +14,16 @@ use munav::sim::Simulation;
 use munav::{Algorithm, Scenario};
 use serde_json::{Value, json};
 
-/// xorshift64: a fixed, dependency-free stream.
-struct Gen(u64);
+#[path = "../src/xorshift.rs"]
+mod xorshift;
 
-impl Gen {
+/// Scenarios drawn from a fixed, dependency-free stream
+/// (`Gen(xorshift64(seed))`).
+struct Gen<F>(F);
+
+impl<F: FnMut() -> u64> Gen<F> {
     fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
+        (self.0)()
     }
 
     fn below(&mut self, n: u64) -> u64 {
@@ -312,7 +313,7 @@ fn speaks_rust(message: &str) -> bool {
 
 #[test]
 fn twenty_thousand_generated_scenarios_never_panic_and_refusals_name_a_field() {
-    let mut g = Gen(0x2545_f491_4f6c_dd1d);
+    let mut g = Gen(xorshift::xorshift64(0x2545_f491_4f6c_dd1d));
     let (mut accepted, mut refused) = (0, 0);
     for case in 0..20_000 {
         let value = g.scenario();

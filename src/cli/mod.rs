@@ -19,6 +19,10 @@ mod presets;
 mod progress;
 mod run;
 mod scen;
+// The library's test generator, which the binary's tests cannot reach.
+#[cfg(test)]
+#[path = "../xorshift.rs"]
+mod xorshift;
 
 /// µNav robot navigation (Mastrogiovanni, Sgorbissa, Zaccaria 2009) with
 /// the bug family and APF as baselines: scenarios, runs, benchmarks and the
@@ -519,13 +523,7 @@ mod tests {
             "abc",
             "99999999999999999999999",
         ];
-        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = super::xorshift::xorshift64(0x9e37_79b9_7f4a_7c15);
         let mut refused = 0;
         for _ in 0..20_000 {
             let len = (next() % 6) as usize;
