@@ -12,6 +12,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use tempfile::TempDir;
+
 use munav::Scenario;
 use munav::scenario::Obstacle;
 
@@ -31,11 +33,14 @@ fn map(name: &str) -> String {
     format!("{MAPS}/{name}")
 }
 
-/// A scratch directory of this test process.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("munav-cli-maps-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh scratch directory `munav-cli-maps-NAME-*` in the system's
+/// temporary folder, removed with everything in it when the test drops it
+/// (also when the test fails).
+fn scratch(name: &str) -> TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("munav-cli-maps-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 /// Writes `text` as the file `name` in `dir`; its path.
@@ -51,9 +56,9 @@ const SHORT_RUN: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
 
 /// A scratch directory `name` holding [`SHORT_RUN`] as `s.json`: the
 /// directory and the scenario's path.
-fn short_run(name: &str) -> (PathBuf, PathBuf) {
+fn short_run(name: &str) -> (TempDir, PathBuf) {
     let dir = scratch(name);
-    let scenario = dir.join("s.json");
+    let scenario = dir.path().join("s.json");
     std::fs::write(&scenario, SHORT_RUN).unwrap();
     (dir, scenario)
 }
@@ -149,7 +154,8 @@ fn import_prints_a_valid_scenario_from_every_format() {
     // 5 000 000 steps, up to the format's 10 000 000 (50 000 cells would
     // be 50 000 000).
     assert_eq!(s.max_steps, 100_000);
-    let dir = scratch("budget");
+    let tmp = scratch("budget");
+    let dir = tmp.path().to_path_buf();
     // A map large enough to hold paths of 50 000 cells (a .scen's optimal
     // length is refused past 1.5 × its cells): open, 200 × 200.
     let open = written(
@@ -219,7 +225,8 @@ fn validate_says_ok_or_names_the_problem() {
         assert!(o.status.success(), "{file}");
         assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok"));
     }
-    let dir = scratch("validate");
+    let tmp = scratch("validate");
+    let dir = tmp.path().to_path_buf();
     let bad = written(
         &dir,
         "bad.json",
@@ -230,7 +237,8 @@ fn validate_says_ok_or_names_the_problem() {
 
 #[test]
 fn bad_map_files_are_refused_on_one_line() {
-    let dir = scratch("bad");
+    let tmp = scratch("bad");
+    let dir = tmp.path().to_path_buf();
     // Isolated obstacle cells on every other column and row: 5 primitives
     // each, 1 310 720 in all (docs/LIMITS.md).
     let dots: Vec<u8> = {
@@ -273,7 +281,8 @@ fn bad_map_files_are_refused_on_one_line() {
 
 #[test]
 fn run_trace_writes_every_step_and_channel() {
-    let dir = scratch("trace");
+    let tmp = scratch("trace");
+    let dir = tmp.path().to_path_buf();
     let scenario = dir.join("rooms.json");
     let o = munav(&[
         "import",
@@ -438,7 +447,8 @@ fn scen_reports_buckets_for_each_algorithm() {
     );
     // A problem that starts in a wall: counted as invalid in the table, and
     // the reason given once on stderr.
-    let dir = scratch("scen");
+    let tmp = scratch("scen");
+    let dir = tmp.path().to_path_buf();
     let scen = written(
         &dir,
         "wall.scen",
@@ -464,7 +474,8 @@ fn scen_reports_buckets_for_each_algorithm() {
 /// a ROS `origin` of 1e300 was refused naming `start` → names `origin`.
 #[test]
 fn importer_options_and_headers_found_by_probing() {
-    let dir = scratch("probes");
+    let tmp = scratch("probes");
+    let dir = tmp.path().to_path_buf();
     let open = &written(
         &dir,
         "open.map",
@@ -565,7 +576,8 @@ fn importer_options_and_headers_found_by_probing() {
 fn failed_experiments_lose_no_file() {
     // RESULTS.md and the figures already there are kept when writing them
     // fails (here: a file-size limit below a figure's size).
-    let dir = scratch("experiments-keep");
+    let tmp = scratch("experiments-keep");
+    let dir = tmp.path().to_path_buf();
     let figures = dir.join("figures");
     std::fs::create_dir_all(&figures).unwrap();
     let kept = [
@@ -609,7 +621,8 @@ fn failed_experiments_lose_no_file() {
 
 #[test]
 fn a_failed_trace_loses_no_file() {
-    let (dir, scenario) = short_run("trace-keep");
+    let (tmp, scenario) = short_run("trace-keep");
+    let dir = tmp.path().to_path_buf();
     let text = SHORT_RUN;
     let s = scenario.to_str().unwrap();
     let o = munav(&["run", s, "--algo", "munav", "--trace", s]);
@@ -620,6 +633,22 @@ fn a_failed_trace_loses_no_file() {
     let o = munav(&["run", s, "--algo", "munav", "--trace", &other]);
     assert_refused(&o, "is the scenario file itself");
     assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    // The same file through a hard link, which the trace writes in place:
+    // the scenario became the trace.
+    let linked = dir.join("linked.json");
+    if std::fs::hard_link(&scenario, &linked).is_ok() {
+        let o = munav(&[
+            "run",
+            s,
+            "--algo",
+            "munav",
+            "--trace",
+            linked.to_str().unwrap(),
+        ]);
+        assert_refused(&o, "is the scenario file itself");
+        assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+        std::fs::remove_file(&linked).unwrap();
+    }
     // The scenario read from standard input redirected from the file: the
     // trace replaced it.
     let o = Command::new(env!("CARGO_BIN_EXE_munav"))
@@ -654,7 +683,6 @@ fn a_failed_trace_loses_no_file() {
     );
     let o = munav(&["run", s, "--algo", "munav", "--trace", "/dev/null"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A start or goal on a wall is named as given, (column, row from the
@@ -685,7 +713,8 @@ fn a_start_on_a_wall_is_named_as_given() {
         ]),
         "munav: goal: cell (43, 1) is occupied",
     );
-    let dir = scratch("wall-start");
+    let tmp = scratch("wall-start");
+    let dir = tmp.path().to_path_buf();
     let s = &written(
         &dir,
         "w.scen",
@@ -699,7 +728,6 @@ fn a_start_on_a_wall_is_named_as_given() {
     assert!(o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.ends_with("problem 0 (munav): start: cell (0, 2) is occupied (a wall of the map; row 0 at the top)\n"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A trace onto a symbolic link writes the file the link names, as `>`
@@ -711,7 +739,8 @@ fn a_start_on_a_wall_is_named_as_given() {
 #[test]
 fn a_trace_through_a_link_writes_the_file_it_names() {
     use std::os::unix::fs::{PermissionsExt, symlink};
-    let (dir, scenario) = short_run("trace-link");
+    let (tmp, scenario) = short_run("trace-link");
+    let dir = tmp.path().to_path_buf();
     let s = scenario.to_str().unwrap();
     let trace = |link: &Path| {
         munav(&[
@@ -792,7 +821,6 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
         .filter(|n| n.ends_with(".tmp"))
         .collect();
     assert!(left.is_empty(), "{left:?}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A hard-linked file the writer may write but does not own (a shared
@@ -806,10 +834,10 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
 fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
-    let (dir, scenario) = short_run("trace-shared");
+    let (tmp, scenario) = short_run("trace-shared");
+    let dir = tmp.path().to_path_buf();
     // Only root can make a file of another owner.
     if std::fs::metadata(&scenario).unwrap().uid() != 0 {
-        let _ = std::fs::remove_dir_all(&dir);
         return;
     }
     // `nobody` makes its temporary file beside the trace, and reads the rest.
@@ -826,7 +854,6 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !reaches {
-        let _ = std::fs::remove_dir_all(&dir);
         return;
     }
     let (shared, other) = (dir.join("shared.csv"), dir.join("other.csv"));
@@ -845,7 +872,6 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     assert_eq!(m.ino(), std::fs::metadata(&shared).unwrap().ino());
     assert_eq!((m.uid(), m.mode() & 0o777), (0, 0o666));
     assert_eq!(std::fs::read_to_string(&other).unwrap().lines().count(), 12);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A trace whose reader closes its pipe (`munav run s.json --trace
@@ -858,7 +884,8 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
 fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
     use std::io::BufRead;
     use std::process::Stdio;
-    let dir = scratch("trace-pipe");
+    let tmp = scratch("trace-pipe");
+    let dir = tmp.path().to_path_buf();
     let s = &written(
         &dir,
         "far.json",
@@ -881,7 +908,6 @@ fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
         (o.status.code(), String::from_utf8_lossy(&o.stderr).as_ref()),
         (Some(0), "")
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A `.scen` problem imported by the page (`importMap` with `scen` and
@@ -933,7 +959,8 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
 /// (found by comparing `munav validate` and `munav import` on random maps).
 #[test]
 fn a_too_fine_ros_map_names_its_resolution() {
-    let dir = scratch("too-fine");
+    let tmp = scratch("too-fine");
+    let dir = tmp.path().to_path_buf();
     let yaml = &written(
         &dir,
         "tiny.yaml",
@@ -956,7 +983,8 @@ fn a_too_fine_ros_map_names_its_resolution() {
 /// Random small maps of every density, seeded.
 #[test]
 fn validate_refuses_what_import_refuses() {
-    let dir = scratch("agree");
+    let tmp = scratch("agree");
+    let dir = tmp.path().to_path_buf();
     let mut draw = xorshift::xorshift64(0x9e37_79b9_7f4a_7c15);
     let mut next = move |n: u64| draw() % n;
     let (mut ok, mut refused) = (0, 0);
@@ -1022,7 +1050,8 @@ fn validate_refuses_what_import_refuses() {
 /// string` → read as the whole number it is.
 #[test]
 fn scen_for_another_map_and_option_values_found_by_sweeping() {
-    let dir = scratch("sweep");
+    let tmp = scratch("sweep");
+    let dir = tmp.path().to_path_buf();
     let small = &written(
         &dir,
         "small.map",
@@ -1155,7 +1184,8 @@ fn scen_limit_runs_the_first_problems_selected() {
 /// and --every …)` (found by sweeping `munav scen`).
 #[test]
 fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
-    let dir = scratch("optimal");
+    let tmp = scratch("optimal");
+    let dir = tmp.path().to_path_buf();
     let small = &written(
         &dir,
         "small.map",
@@ -1248,7 +1278,8 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         ]),
         "start: start position is closer to the arena walls than the robot radius",
     );
-    let dir = scratch("plus");
+    let tmp = scratch("plus");
+    let dir = tmp.path().to_path_buf();
     let plus = &written(
         &dir,
         "plus.map",
@@ -1273,7 +1304,6 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         (all["reached"].as_u64(), all["errors"].as_u64()),
         (Some(1), Some(0))
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A map file given where a scenario is read (`munav run`, `munav
@@ -1352,7 +1382,8 @@ fn a_map_option_the_file_does_not_read_is_refused_not_ignored() {
 
 #[test]
 fn a_map_given_as_a_scenario_says_what_it_is() {
-    let dir = scratch("not-a-scenario");
+    let tmp = scratch("not-a-scenario");
+    let dir = tmp.path().to_path_buf();
     for (file, what, kind) in [
         ("rooms.map", "a MovingAI map", "movingai"),
         ("rooms.png", "a PNG picture", "image"),
@@ -1530,7 +1561,8 @@ fn a_map_or_scen_from_standard_input() {
 /// for them in the message.
 #[test]
 fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
-    let dir = scratch("read-as");
+    let tmp = scratch("read-as");
+    let dir = tmp.path().to_path_buf();
     let fake = dir.join("rooms.map");
     std::fs::copy(map("rooms.png"), &fake).expect("copy the picture");
     let fake = fake.to_string_lossy().into_owned();
@@ -1573,5 +1605,4 @@ fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
             "{file}: {err}"
         );
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }

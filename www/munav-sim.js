@@ -23,8 +23,8 @@
 //   readout *      the live values of the detectors, each with its note
 //   legend *       the key of the colours and symbols
 //   explain *      the "how µNav works" note that follows the run
-//   height *       height of the canvas (CSS length, or a number of px;
-//                  default: 3/4 of the element's width)
+//   height *       height of the canvas (CSS length, a number of px, or a
+//                  percentage of the element's width; default: 75%)
 //   worker         "off": the run is stepped on the page's thread (read when
 //                  the element starts). By default a world where nothing
 //                  moves by itself is stepped in a Web Worker, as on the demo
@@ -53,7 +53,7 @@ import { SimWorker, heavyCells, DETACH_CELLS } from './remotesim.js';
 import { DynamicLayer } from './dynlayer.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
-import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate, fixed } from './explain.js';
 
 const STYLE = `
 :host { display: block; position: relative; width: 100%;
@@ -115,6 +115,25 @@ const STRIPS = [
 const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_distance', 'hit_distance', 'u'];
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
+
+/**
+ * The canvas's `aspect-ratio` and `height` for a `height` attribute: a number of pixels or
+ * a CSS length as given; a percentage of the element's width as the ratio ("50%": half as
+ * tall as wide; the default is 75 %), as a percentage of the element's own height would be
+ * of nothing in an element of auto height (the canvas fell to 60 px). Empty or "auto": the
+ * default (both ''). Anything else is the default, with a warning naming the value.
+ */
+function heightStyle(attr) {
+  const h = (attr ?? '').trim();
+  if (h === '' || h === 'auto') return ['', ''];
+  const share = /^(\d*\.?\d+)%$/.exec(h);
+  if (share && Number(share[1]) > 0) return [`100 / ${share[1]}`, ''];
+  const css = /^\d*\.?\d+$/.test(h) ? `${h}px` : h;
+  // A length (px, em, vh, calc() of lengths…); a keyword or a bare number fails inside calc().
+  if (!css.includes('%') && CSS.supports('height', `calc(${css} + 0px)`)) return ['auto', css];
+  console.warn(`<munav-sim> height="${h}": not a number of pixels, a CSS length or a percentage of the element's width; the default height is used`);
+  return ['', ''];
+}
 
 /** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
 function nextTask() {
@@ -240,19 +259,12 @@ export class MunavSim extends HTMLElement {
     this.$('.explain').hidden = !this.flag('explain');
     this.$('.plots').hidden = !this.flag('plots');
     this.$('.plot-key').hidden = !this.flag('plots');
-    const h = this.getAttribute('height');
+    const [ratio, height] = heightStyle(this.getAttribute('height'));
     const stage = this.$('.stage');
-    if (h !== null && h.trim() !== '') {
-      const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
-      stage.style.aspectRatio = 'auto';
-      stage.style.height = css;
-      // The height asked for, not the default's floor of 160 px (down to 60 px).
-      stage.style.minHeight = '60px';
-    } else {
-      stage.style.aspectRatio = '';
-      stage.style.height = '';
-      stage.style.minHeight = '';
-    }
+    stage.style.aspectRatio = ratio;
+    stage.style.height = height;
+    // The height asked for, not the default's floor of 160 px (down to 60 px).
+    stage.style.minHeight = ratio || height ? '60px' : '';
     this.dirty = true;
     this.extrasAge = Infinity;
   }
@@ -617,7 +629,7 @@ export class MunavSim extends HTMLElement {
         const v = st.telemetry?.[key];
         if (typeof v !== 'number') continue;
         const ex = EXPLAIN[key];
-        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
+        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${fixed(v, 3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
       }
       this.$('.readout').replaceChildren(...items.map(([key, label, value]) => {
         const span = document.createElement('span');
@@ -664,7 +676,7 @@ export class MunavSim extends HTMLElement {
       for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
       if (!(hi >= lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
-      return { title, views, lo, hi, labels: [hi.toFixed(2), lo.toFixed(2)] };
+      return { title, views, lo, hi, labels: [fixed(hi, 2), fixed(lo, 2)] };
     });
     const widest = Math.max(0, ...ranged.flatMap((r) => [r.title, ...r.labels].map((t) => ctx.measureText(t).width)));
     const left = Math.min(Math.max(60, Math.ceil(widest) + 10), Math.round(w / 2));
