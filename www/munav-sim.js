@@ -56,9 +56,13 @@ import { scenarioProblems } from './scenarios.js';
 import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate, fixed } from './explain.js';
 
 const STYLE = `
+/* The element's text is English, numbers and units in it: laid out left to right whatever the
+   page's direction and text styles (on a dir="rtl" page "5 m" was drawn "m 5", "-16.04" "16.04-"). */
 :host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
-  overflow: hidden; background: #f7f8fa; contain: content; }
+  overflow: hidden; background: #f7f8fa; contain: content;
+  direction: ltr; unicode-bidi: isolate; text-align: left; text-transform: none; text-indent: 0;
+  letter-spacing: normal; word-spacing: normal; white-space: normal; }
 /* A height given to the element itself (CSS: munav-sim { height: 300px }) is
    filled: the canvas takes what the bar and the other parts leave (down to
    its min-height), instead of running under them, cut off, or leaving a
@@ -77,6 +81,7 @@ button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px s
 .status.error { color: #8a1c12; }
 .live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 input[type=range] { width: 6rem; }
+select { max-width: 100%; }
 .error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
   text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
 .replay { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); font-size: 1.1rem;

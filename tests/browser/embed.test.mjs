@@ -379,6 +379,58 @@ test('height as a percentage is of the element\'s width (as the default\'s 75 %)
   await context.close();
 });
 
+test('on a right-to-left page with its own text styles the element reads left to right as it does elsewhere ("5 m", not "m 5")', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const styles = await page.evaluate(async () => {
+    document.documentElement.dir = 'rtl';
+    const box = document.createElement('div');
+    box.style.cssText = 'text-align: center; text-transform: uppercase; white-space: nowrap; letter-spacing: 3px; text-indent: 40px';
+    box.innerHTML = '<munav-sim id="rtl" preset="blocks" plots readout></munav-sim>';
+    document.body.prepend(box);
+    const el = box.querySelector('munav-sim');
+    for (const t0 = performance.now(); el.dataset.phase !== 'ready' && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    const of = (sel) => {
+      const cs = getComputedStyle(el.shadowRoot.querySelector(sel));
+      return [cs.direction, cs.textAlign, cs.textTransform, cs.whiteSpace, cs.letterSpacing, cs.textIndent].join(' ');
+    };
+    const ctx = el.shadowRoot.querySelector('canvas.world').getContext('2d');
+    return { status: of('.status'), readout: of('.readout'), canvas: of('canvas.world'), text: ctx.direction === 'inherit' ? getComputedStyle(ctx.canvas).direction : ctx.direction };
+  });
+  for (const [part, style] of Object.entries(styles).filter(([k]) => k !== 'text')) {
+    assert.match(style, /^ltr (left|start) none normal normal 0px$/, `${part}: ${style}`);
+  }
+  assert.equal(styles.text, 'ltr', "the canvas's text (scale bar, tick labels)");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a narrow element (160 px) keeps its scale bar and its algorithm menu inside its edges', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const out = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="narrow" style="width: 160px" preset="spirals" controls="full"></munav-sim>'
+      + '<munav-sim id="wide" style="width: 600px" preset="spirals" controls="full"></munav-sim>';
+    document.body.prepend(box);
+    const els = [...box.querySelectorAll('munav-sim')];
+    for (const t0 = performance.now(); !els.every((e) => e.dataset.phase === 'ready' && e.renderer.scaleBar) && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return els.map((e) => {
+      const host = e.getBoundingClientRect();
+      const menu = e.shadowRoot.querySelector('.algo').getBoundingClientRect();
+      return { id: e.id, width: e.renderer.width, bar: e.renderer.scaleBar, menuRight: menu.right - host.right };
+    });
+  });
+  for (const el of out) {
+    // The bar starts 12 px in, its label ("5 m", "10 m") 6 px after it.
+    assert.ok(el.bar.px >= 16 && 12 + el.bar.px + 6 + 28 <= el.width, `${el.id}: a ${el.bar.px} px bar of ${el.bar.metres} m on a ${el.width} px canvas`);
+    assert.ok(el.menuRight <= 0, `${el.id}: the menu ends ${el.menuRight} px past the element's edge`);
+  }
+  // A canvas of room enough keeps its bar of at least 80 px.
+  assert.ok(out[1].bar.px >= 80, JSON.stringify(out[1]));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const sizes = await page.evaluate(async () => {
