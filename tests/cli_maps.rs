@@ -1271,12 +1271,21 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
             "cell: at 0.001 m per cell the widest free space (13 × 13 cells, 0.013 m) is not wider than the robot (0.2 m across): a cell size above 0.0154 m would fit it",
         );
     }
-    // Where the robot fits somewhere, a start too near a wall is named.
+    // Where the robot fits somewhere, a start or goal too near a wall is
+    // named with its cell and its centre's distance from the wall (it was
+    // `start: start position is closer to the arena walls than the robot
+    // radius`, no cell).
     assert_refused(
         &munav(&[
             "import", &m, "--cell", "0.04", "--start", "2,2", "--goal", "20,20",
         ]),
-        "start: start position is closer to the arena walls than the robot radius",
+        "start: cell (2, 2) is too close to a wall for the robot: its centre is 0.06 m from one, within the robot's radius (0.1 m; row 0 at the top)",
+    );
+    assert_refused(
+        &munav(&[
+            "import", &m, "--cell", "0.04", "--start", "5,5", "--goal", "1,1",
+        ]),
+        "goal: cell (1, 1) is too close to a wall for the robot: its centre is 0.02 m from one",
     );
     let tmp = scratch("plus");
     let dir = tmp.path().to_path_buf();

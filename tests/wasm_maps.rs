@@ -279,6 +279,15 @@ fn hostile_input_throws_and_the_module_keeps_working() -> TestResult {
             js(r#"{"start": [500, 1], "goal": [5, 5]}"#)?,
             "start: cell (500, 1) is outside",
         ),
+        // A free cell too close to a wall, on a map where the robot fits
+        // elsewhere: the cell and its gap (it said `start: start position
+        // is closer to the arena walls than the robot radius`).
+        (
+            ROOMS_MAP.into(),
+            "movingai",
+            js(r#"{"cell": 0.04, "start": [2, 2], "goal": [20, 20]}"#)?,
+            "start: cell (2, 2) is too close to a wall for the robot: its centre is 0.06 m from one, within the robot's radius (0.1 m; row 0 at the top)",
+        ),
         // Options the kind does not read, as `munav import` refuses them
         // (they were ignored: an inverted `.map` came out as it is).
         (

@@ -290,7 +290,7 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
         ));
     }
     let map = read_map(&args.file, &args.options)?;
-    let scenario = match (&args.scen, args.index, args.start, args.goal) {
+    let (scenario, cells) = match (&args.scen, args.index, args.start, args.goal) {
         (Some(scen), Some(k), _, _) => {
             let entries = read_scen(scen, &args.file, &map)?;
             let e = entries.get(k).ok_or_else(|| {
@@ -300,15 +300,15 @@ pub fn run(args: ImportArgs) -> Result<(), Refused> {
                     entries.len()
                 ))
             })?;
-            problem_scenario(&map, e)?
+            (problem_scenario(&map, e)?, (e.start, e.goal))
         }
-        (_, _, Some(s), Some(g)) => map.scenario(s, g)?,
-        _ => default_scenario(&args.file, &args.options, &map)?.0,
+        (_, _, Some(s), Some(g)) => (map.scenario(s, g)?, (s, g)),
+        _ => default_scenario(&args.file, &args.options, &map)?,
     };
     if let Err(e) = scenario.validate() {
         // On a map where the robot fits nowhere, the cell size is at fault.
         refuse_if_no_robot_fits(&args.file, &args.options, &map)?;
-        return Err(e.into());
+        return Err(map.placement_error(&scenario, cells, &e).into());
     }
     emit(&scenario.to_json())
 }

@@ -45,6 +45,7 @@ pub mod ros;
 
 use thiserror::Error;
 
+use crate::ScenarioError;
 use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
 use crate::world::occupancy::Occupancy;
 
@@ -735,14 +736,14 @@ impl GridMap {
         pair: Pair<'_>,
         size_field: &str,
     ) -> Result<Scenario, ImportError> {
-        let s = match pair {
+        let (s, cells) = match pair {
             Pair::Default => {
                 let (start, goal) = self
                     .roomy_pair()
                     .ok_or_else(|| self.no_pair_error_for(size_field))?;
-                self.scenario(start, goal)?
+                (self.scenario(start, goal)?, (start, goal))
             }
-            Pair::Cells((start, goal)) => self.scenario(start, goal)?,
+            Pair::Cells((start, goal)) => (self.scenario(start, goal)?, (start, goal)),
             Pair::Scen { text, index } => {
                 let entries =
                     movingai::parse_scen(text).map_err(|e| ImportError(format!("scen: {e}")))?;
@@ -754,17 +755,45 @@ impl GridMap {
                         entries.len()
                     ))
                 })?;
-                self.problem_scenario(e)?
+                (self.problem_scenario(e)?, (e.start, e.goal))
             }
         };
         s.validate().map_err(|e| {
             if self.fits_no_robot() {
                 self.no_pair_error_for(size_field)
             } else {
-                ImportError(e.to_string())
+                self.placement_error(&s, cells, &e)
             }
         })?;
         Ok(s)
+    }
+
+    /// The refusal of scenario `s`, made on this map with `cells` (start,
+    /// goal; counted as in the file) and refused by its validation with
+    /// `e`: a start or goal on a free cell too close to a wall names the
+    /// cell and how far its centre is from the wall (the validation said
+    /// only `start: start position is inside obstacle 0 (or closer to it
+    /// than the robot radius)`); any other problem is `e`'s message.
+    pub fn placement_error(&self, s: &Scenario, cells: CellPair, e: &ScenarioError) -> ImportError {
+        let field = match e {
+            ScenarioError::InsideObstacle { field, .. }
+            | ScenarioError::TooCloseToBounds { field, .. } => field.as_str(),
+            _ => "",
+        };
+        let (cell, point) = match field {
+            "start" => (cells.0, s.start),
+            "goal" => (cells.1, s.goal),
+            _ => return ImportError(e.to_string()),
+        };
+        let world = crate::world::World::new(&s.obstacles, s.bounds.as_ref());
+        let gap = world.clearance(nalgebra::Point2::new(point[0], point[1]));
+        ImportError(format!(
+            "{field}: cell ({}, {}) is too close to a wall for the robot: its centre is {} m from one, within the robot's radius ({} m; row 0 at the top)",
+            cell.0,
+            cell.1,
+            crate::error::Number(significant(gap.max(0.0), 6, false)),
+            crate::error::Number(s.robot.radius),
+        ))
     }
 }
 
