@@ -126,7 +126,7 @@ const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
  * a CSS length as given; a percentage of the element's width as the ratio ("50%": half as
  * tall as wide; the default is 75 %), as a percentage of the element's own height would be
  * of nothing in an element of auto height (the canvas fell to 60 px). Empty or "auto": the
- * default (both ''). Anything else is the default, with a warning naming the value.
+ * default (both ''). Anything else: null.
  */
 function heightStyle(attr) {
   const h = (attr ?? '').trim();
@@ -136,8 +136,7 @@ function heightStyle(attr) {
   const css = /^\d*\.?\d+$/.test(h) ? `${h}px` : h;
   // A length (px, em, vh, calc() of lengths…); a keyword or a bare number fails inside calc().
   if (!css.includes('%') && CSS.supports('height', `calc(${css} + 0px)`)) return ['auto', css];
-  console.warn(`<munav-sim> height="${h}": not a number of pixels, a CSS length or a percentage of the element's width; the default height is used`);
-  return ['', ''];
+  return null;
 }
 
 /** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
@@ -264,7 +263,12 @@ export class MunavSim extends HTMLElement {
     this.$('.explain').hidden = !this.flag('explain');
     this.$('.plots').hidden = !this.flag('plots');
     this.$('.plot-key').hidden = !this.flag('plots');
-    const [ratio, height] = heightStyle(this.getAttribute('height'));
+    let style = heightStyle(this.getAttribute('height'));
+    if (!style) {
+      this.warn(`height="${this.getAttribute('height')}": not a number of pixels, a CSS length or a percentage of the element's width; the default height is used`);
+      style = ['', ''];
+    }
+    const [ratio, height] = style;
     const stage = this.$('.stage');
     stage.style.aspectRatio = ratio;
     stage.style.height = height;
@@ -331,8 +335,23 @@ export class MunavSim extends HTMLElement {
     for (const span of this.shadowRoot.querySelectorAll('.legend [data-key]')) span.hidden = !shown[span.dataset.key];
   }
 
+  /**
+   * A display attribute's value that means nothing (speed="fast"): said once per value in the
+   * console, naming the attribute, while the default applies.
+   */
+  warn(text) {
+    this.warned ??= new Set();
+    if (this.warned.has(text)) return;
+    this.warned.add(text);
+    console.warn(`<munav-sim${this.id ? ` id="${this.id}"` : ''}> ${text}`);
+  }
+
   applyControls() {
-    const mode = this.getAttribute('controls') ?? 'minimal';
+    let mode = this.getAttribute('controls') ?? 'minimal';
+    if (!['minimal', 'full', 'none'].includes(mode)) {
+      this.warn(`controls="${mode}": not minimal, full or none; minimal is used`);
+      mode = 'minimal';
+    }
     this.$('.bar').hidden = mode === 'none';
     const full = mode === 'full';
     this.$('.algo').hidden = !full;
@@ -343,12 +362,16 @@ export class MunavSim extends HTMLElement {
     const s = this.getAttribute('speed');
     if (s === 'max') return Infinity;
     const v = Number(s);
-    return s !== null && Number.isFinite(v) && v > 0 ? v : 200;
+    if (s !== null && Number.isFinite(v) && v > 0) return v;
+    if (s !== null) this.warn(`speed="${s}": not a number of steps per second above 0 or "max"; 200 is used`);
+    return 200;
   }
 
   overlays() {
     const attr = this.getAttribute('overlays');
-    const on = attr === null ? ['trail', 'vectors', 'range', 'hitleave'] : attr.split(',').map((x) => x.trim());
+    const on = attr === null ? ['trail', 'vectors', 'range', 'hitleave'] : attr.split(',').map((x) => x.trim()).filter(Boolean);
+    const unknown = on.filter((k) => !OVERLAY_NAMES.includes(k));
+    if (unknown.length) this.warn(`overlays="${attr}": no overlay ${unknown.map((k) => `"${k}"`).join(', ')} (the overlays are ${OVERLAY_NAMES.join(', ')})`);
     return Object.fromEntries(OVERLAY_NAMES.map((k) => [k, on.includes(k)]));
   }
 
@@ -357,7 +380,12 @@ export class MunavSim extends HTMLElement {
     if (src) {
       const res = await fetch(new URL(src, document.baseURI));
       if (!res.ok) throw new Error(`src: ${src} answered ${res.status}`);
-      const scenario = await res.json();
+      let scenario;
+      try {
+        scenario = await res.json();
+      } catch (err) {
+        throw new Error(`src: ${src} is not a JSON scenario (${errorMessage(err)})`);
+      }
       // A world too large to check on the page's thread is checked by the Simulation that builds it (here or in the worker).
       const problems = heavyCells(scenario) >= DETACH_CELLS ? [] : scenarioProblems(mod, scenario);
       if (problems.length) throw new Error(`src: ${problems.join('; ')}`);

@@ -431,6 +431,40 @@ test('a narrow element (160 px) keeps its scale bar and its algorithm menu insid
   await context.close();
 });
 
+test('display values that mean nothing are said once in the console, naming the attribute, and the default applies; a src that is not JSON says src', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  const warnings = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'warning') warnings.push(msg.text());
+  });
+  const out = await page.evaluate(async () => {
+    const box = document.createElement('div');
+    box.innerHTML = '<munav-sim id="odd" preset="blocks" speed="fast" controls="FULL" overlays="trail, foo"></munav-sim>'
+      + '<munav-sim id="page" src="index.html"></munav-sim>';
+    document.body.prepend(box);
+    const [odd, html] = box.querySelectorAll('munav-sim');
+    for (const t0 = performance.now(); !(odd.dataset.phase === 'ready' && html.dataset.status === 'error') && performance.now() - t0 < 60000;) await new Promise((r) => setTimeout(r, 50));
+    // A display attribute set again to the same odd value is not said again.
+    odd.setAttribute('controls', 'FULL');
+    odd.setAttribute('overlays', 'trail, foo');
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return {
+      sps: odd.runner.stepsPerSecond, bar: !odd.shadowRoot.querySelector('.bar').hidden, algo: !odd.shadowRoot.querySelector('.algo').hidden,
+      overlays: odd.overlays(), html: html.shadowRoot.querySelector('.status').textContent,
+    };
+  });
+  assert.equal(out.sps, 200);
+  assert.ok(out.bar && !out.algo, 'controls="FULL" is the minimal bar');
+  assert.deepEqual(Object.entries(out.overlays).filter(([, v]) => v).map(([k]) => k), ['trail']);
+  assert.match(out.html, /^cannot start: src: index\.html is not a JSON scenario \(/);
+  const said = (re) => warnings.filter((w) => re.test(w)).length;
+  assert.equal(said(/^<munav-sim id="odd"> speed="fast": .*200 is used$/), 1, warnings.join('\n'));
+  assert.equal(said(/^<munav-sim id="odd"> controls="FULL": not minimal, full or none; minimal is used$/), 1, warnings.join('\n'));
+  assert.equal(said(/^<munav-sim id="odd"> overlays="trail, foo": no overlay "foo" \(the overlays are trail, vectors, range, hitleave, heat\)$/), 1, warnings.join('\n'));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a CSS height on the element is filled: the canvas gives the controls and the plots their room instead of running under them', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const sizes = await page.evaluate(async () => {
