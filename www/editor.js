@@ -30,7 +30,7 @@
 // selected, moved or deleted is said through `host.announce` (a polite
 // live region).
 
-import { obstacleAt, translateObstacle, obstacleBox } from './geometry.js';
+import { obstacleAt, translateObstacle, obstacleBox, cutWall } from './geometry.js';
 import { clearCellsNear } from './grid.js';
 import {
   handlesOf, dragHandle, rotateObstacle, canRotate, groupBox, boxesOverlap, crossingEdges, MIN_SIZE_M,
@@ -48,7 +48,7 @@ export const TOOLS = [
   { id: 'polygon', key: 'p', label: 'Polygon', hint: 'click the vertices; click the first one, double-click or Enter to close; drag a vertex to fix it, Backspace removes the last (or Enter on the focused canvas: a triangle at the centre of the view, its points typed in the selected obstacle panel)' },
   { id: 'circle', key: 'c', label: 'Circle', hint: 'drag from the centre outwards (or Enter on the focused canvas: a circle of radius 0.5 m at the centre of the view)' },
   { id: 'wall', key: 'w', label: 'Freehand wall', hint: 'drag to draw a thick stroke (or Enter on the focused canvas: a 2 m wall at the centre of the view, its points typed in the selected obstacle panel)' },
-  { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them (one undo step per stroke)' },
+  { id: 'eraser', key: 'e', label: 'Eraser', hint: 'click or drag over obstacles to delete them; a freehand wall or painted cells lose only what the stroke passes over (one undo step per stroke)' },
   { id: 'pan', key: 'h', label: 'Pan', hint: 'drag to move the view; the wheel or a pinch zooms' },
 ];
 
@@ -1067,7 +1067,9 @@ export class Editor {
    * stroke's events are tens of pixels apart, more on a loaded machine, and
    * each one alone let a thin wall between two of them stand). Obstacles are
    * removed whole; a grid loses only the cells under the path (all the
-   * painted walls are one grid), encoded once per event.
+   * painted walls are one grid), encoded once per event, and a freehand wall
+   * only the stretch under it (a stroke across one opens a gap: the pieces
+   * either side stay, `cutWall`).
    */
   eraseAt(e) {
     const g = this.drag?.kind === 'erase' ? this.drag : null;
@@ -1077,8 +1079,13 @@ export class Editor {
     const scale = this.renderer.view.scale;
     const slack = 4 / scale;
     const n = Math.min(MAX_ERASE_POINTS, Math.ceil((Math.hypot(q[0] - from[0], q[1] - from[1]) * scale) / ERASE_STEP_PX));
-    let obstacles = this.host.scenario().obstacles;
+    const scenario = this.host.scenario();
+    let obstacles = scenario.obstacles;
+    // What the path passes over of a grid (its cells) or of a wall (a cut, `cutWall`), per obstacle.
     const cells = new Map();
+    // A wall is cut into pieces only where no event numbers the obstacles (a piece more shifts the
+    // indices of those after it, and of the obstacles events add); else, as any obstacle, it goes whole.
+    const cuttable = !(scenario.events?.length > 0);
     let removed = false;
     for (let k = n === 0 ? 0 : 1; k <= n; k++) {
       const t = n === 0 ? 1 : k / n;
@@ -1086,7 +1093,7 @@ export class Editor {
       const idx = obstacleAt(obstacles, p, slack);
       if (idx < 0) continue;
       const ob = obstacles[idx];
-      if (ob.type === 'grid') {
+      if (ob.type === 'grid' || (ob.type === 'wall' && cuttable)) {
         if (!cells.has(ob)) cells.set(ob, []);
         cells.get(ob).push(p);
       } else {
@@ -1096,6 +1103,14 @@ export class Editor {
     }
     let cleared = false;
     for (const [ob, points] of cells) {
+      if (ob.type === 'wall') {
+        // A wall that moves goes whole (its pieces would each move, or bounce, on their own).
+        const pieces = ob.motion ? [] : cutWall(ob, points, slack);
+        if (pieces === ob) continue;
+        cleared = true;
+        obstacles = obstacles.flatMap((o) => (o === ob ? pieces : [o]));
+        continue;
+      }
       const kept = clearCellsNear(ob, points, slack);
       if (kept === ob) continue;
       cleared = true;

@@ -62,6 +62,52 @@ export function hitsObstacle(ob, p, slack = 0) {
   }
 }
 
+/** Most points a wall is resampled at by `cutWall` (a longer wall is cut at a coarser step). */
+const CUT_MAX_POINTS = 20000;
+
+/**
+ * Wall obstacle `ob` with what lies under `points` (an eraser stroke's path, `slack` m wide)
+ * cut away: its centre line is followed every min(5 cm, thickness / 2) and the stretches within
+ * thickness / 2 + slack of a point are dropped (so what is left of the wall's body clears each
+ * point by about `slack`). Returns `ob` itself when nothing is cut, else the pieces left (each
+ * a wall of the same thickness and other fields, of at least two points: its ends where it was
+ * cut, the wall's own vertices between; none when the whole wall went).
+ */
+export function cutWall(ob, points, slack = 0) {
+  const reach = ob.thickness / 2 + slack;
+  const near = (q) => points.some((p) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach);
+  const pts = ob.points;
+  if (pts.length === 1) return near(pts[0]) ? [] : ob;
+  if (!pts.some((_, i) => i + 1 < pts.length && points.some((p) => segmentDistance(p, pts[i], pts[i + 1]) <= reach))) return ob;
+  let length = 0;
+  for (let i = 0; i + 1 < pts.length; i++) length += Math.hypot(pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1]);
+  const step = Math.max(Math.min(0.05, ob.thickness / 2), length / CUT_MAX_POINTS);
+  // The centre line as [point, whether it is one of the wall's own vertices], every `step` or less.
+  const line = [[pts[0], true]];
+  for (let i = 0; i + 1 < pts.length; i++) {
+    const [a, b] = [pts[i], pts[i + 1]];
+    const n = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / step));
+    for (let k = 1; k < n; k++) line.push([[a[0] + ((b[0] - a[0]) * k) / n, a[1] + ((b[1] - a[1]) * k) / n], false]);
+    line.push([b, true]);
+  }
+  const pieces = [];
+  let run = [];
+  let cut = false;
+  const flush = () => {
+    // A piece keeps its ends and the wall's vertices between them (straight stretches stay two points).
+    if (run.length >= 2) pieces.push({ ...ob, points: run.filter(([, own], k) => own || k === 0 || k === run.length - 1).map(([q]) => q) });
+    run = [];
+  };
+  for (const entry of line) {
+    if (near(entry[0])) {
+      cut = true;
+      flush();
+    } else run.push(entry);
+  }
+  flush();
+  return cut ? pieces : ob;
+}
+
 /** Index of the topmost obstacle under p (m), or -1. */
 export function obstacleAt(obstacles, p, slack = 0) {
   for (let i = obstacles.length - 1; i >= 0; i--) {

@@ -9,7 +9,7 @@ import {
 import { handlesOf, dragHandle, rotateObstacle, crossingEdges, segmentsCross } from '../../www/shapes.js';
 import { runAll, omegaOf, stretchOf } from '../../www/trap.js';
 import { gridBits, encodeCells, gridRects, gridHits, clearCellsAt } from '../../www/grid.js';
-import { hitsObstacle, obstacleBox, translateObstacle } from '../../www/geometry.js';
+import { hitsObstacle, obstacleBox, translateObstacle, cutWall } from '../../www/geometry.js';
 
 test('a drag paints an unbroken 4-connected run of cells', () => {
   const run = cellsAlongSegment([0.1, 0.1], [2.3, 0.2], 0.5);
@@ -202,4 +202,40 @@ test('try to trap it: every run to its end, a bounded time, Ω and path ÷ short
   controller.abort();
   const stopped = await runAll(mod, {}, ['apf'], {}, { signal: controller.signal });
   assert.equal(stopped[0].stopped, true);
+});
+
+test('cutWall: a stroke across a wall leaves the pieces either side, clear of the stroke; elsewhere the wall itself', () => {
+  const wall = { type: 'wall', points: [[0, 0], [4, 0], [4, 3]], thickness: 0.2, name: 'w' };
+  // Far from it: the very object.
+  assert.equal(cutWall(wall, [[2, 2]], 0.05), wall);
+  // Across the first segment at x = 1: two pieces, the second keeping the corner vertex.
+  const pieces = cutWall(wall, [[1, 0.3], [1, 0], [1, -0.3]], 0.05);
+  assert.equal(pieces.length, 2);
+  for (const p of pieces) {
+    assert.equal(p.thickness, 0.2);
+    assert.equal(p.name, 'w');
+    assert.ok(p.points.length >= 2);
+  }
+  const [a, b] = pieces;
+  assert.deepEqual(a.points[0], [0, 0]);
+  assert.deepEqual(b.points.slice(-2), [[4, 0], [4, 3]]);
+  // The gap: each piece's end is more than thickness / 2 + slack from the stroke, and within a step (5 cm) of that.
+  const gapA = 1 - a.points.at(-1)[0];
+  const gapB = b.points[0][0] - 1;
+  for (const gap of [gapA, gapB]) assert.ok(gap > 0.15 && gap <= 0.15 + 0.05 + 1e-9, `gap ${gap}`);
+  // No point of what is left is under the stroke (its body clears the stroke's points by about the slack).
+  for (const p of pieces) for (const s of [[1, 0.3], [1, 0], [1, -0.3]]) assert.ok(!hitsObstacle(p, s, 0.04), JSON.stringify(p.points));
+  // A stroke over the whole wall leaves nothing; over its end, one piece.
+  const all = [];
+  for (let x = 0; x <= 4; x += 0.05) all.push([x, 0]);
+  for (let y = 0; y <= 3; y += 0.05) all.push([4, y]);
+  assert.deepEqual(cutWall(wall, all, 0.05), []);
+  const end = cutWall(wall, [[4, 3]], 0.05);
+  assert.equal(end.length, 1);
+  assert.ok(end[0].points.at(-1)[1] < 3 - 0.15);
+  // A one-point wall under the stroke goes; a long wall is followed at a coarser step, in at most 20 000 points.
+  assert.deepEqual(cutWall({ type: 'wall', points: [[0, 0]], thickness: 0.2 }, [[0.1, 0]], 0.05), []);
+  const long = cutWall({ type: 'wall', points: [[0, 0], [5000, 0]], thickness: 0.2 }, [[2500, 0]], 1);
+  assert.equal(long.length, 2);
+  assert.ok(long[0].points.at(-1)[0] < 2500 - 1.1 && long[0].points.at(-1)[0] > 2500 - 1.1 - 0.25);
 });

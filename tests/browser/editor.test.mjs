@@ -118,7 +118,7 @@ test('paint mode: a 20-cell wall run painted and erased in one drag each, one un
   await context.close();
 });
 
-test('a quick eraser stroke erases what it passes over between two pointer events: a thin wall, every painted cell along it', async () => {
+test('a quick eraser stroke erases what it passes over between two pointer events: a freehand wall (cut there), every painted cell along it', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await choosePreset(page, 'empty');
@@ -139,7 +139,12 @@ test('a quick eraser stroke erases what it passes over between two pointer event
   // Strokes of one pointer move each (a quick swipe on a busy machine): the wall lies between the two events' points.
   await page.keyboard.press('e');
   await drag(page, at([s[0] + 1, s[1] - 1.25]), at([s[0] + 5, s[1] - 1.25]), 1);
-  assert.deepEqual((await exported(page)).obstacles.map((o) => o.type).filter((t) => t === 'wall'), [], 'the wall the stroke crossed is erased');
+  // The wall the stroke crossed is cut there: a piece either side, each clear of the stroke's line.
+  const cut = (await exported(page)).obstacles.filter((o) => o.type === 'wall');
+  assert.equal(cut.length, 2, 'the wall the stroke crossed is cut in two');
+  const ys = cut.map((w) => w.points.map((q) => q[1]));
+  const line = s[1] - 1.25;
+  assert.ok(ys.some((y) => Math.max(...y) < line - 0.1) && ys.some((y) => Math.min(...y) > line + 0.1), `pieces either side of y = ${line}: ${JSON.stringify(ys)}`);
   await drag(page, centre(i0), centre(i0 + 19), 1);
   assert.equal(paintedCells(await exported(page), cell).size, 0, 'every cell along the stroke is cleared, not only those under its two events');
   // Each stroke one undo step.
@@ -147,6 +152,33 @@ test('a quick eraser stroke erases what it passes over between two pointer event
   assert.equal(paintedCells(await exported(page), cell).size, 20);
   await page.click('[data-testid="undo"]');
   assert.deepEqual((await exported(page)).obstacles, drawn.obstacles);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the eraser cuts a freehand wall only where no event numbers the obstacles, and not a wall that moves: those go whole', async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  const wall = { type: 'wall', points: [[5, 1], [5, 9]], thickness: 0.2 };
+  const worlds = {
+    still: { obstacles: [wall] },
+    // (The event's obstacle before the wall: deleting the wall leaves its number as it is.)
+    events: { obstacles: [{ type: 'circle', center: [8, 8], radius: 0.5 }, wall], events: [{ when: { time: 1 }, do: { type: 'remove_obstacle', index: 0 } }] },
+    moving: { obstacles: [{ ...wall, motion: { type: 'oscillate', direction: [1, 0], amplitude: 0.5, period: 10 } }] },
+  };
+  const left = {};
+  for (const [name, extra] of Object.entries(worlds)) {
+    await page.evaluate(async (w) => {
+      const st = await import('./state.js');
+      st.replaceWorld(window.munavBench, { version: 1, start: [2, 5], goal: [8, 5], bounds: { min: [0, 0], max: [10, 10] }, ...w }, { fit: true });
+    }, extra);
+    assert.equal((await exported(page)).obstacles.length, extra.obstacles.length, `the ${name} world is loaded`);
+    const at = await worldToPage(page);
+    await page.keyboard.press('e');
+    await drag(page, at([4, 5]), at([6, 5]), 4);
+    left[name] = (await exported(page)).obstacles.filter((o) => o.type === 'wall').length;
+  }
+  assert.deepEqual(left, { still: 2, events: 0, moving: 0 });
   assert.deepEqual(errors, []);
   await context.close();
 });
