@@ -75,7 +75,11 @@ const CUT_MAX_POINTS = 20000;
  */
 export function cutWall(ob, points, slack = 0) {
   const reach = ob.thickness / 2 + slack;
-  const near = (q) => points.some((p) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach);
+  // (The stroke's box first: most of a long wall is far from a stroke's few hundred points.)
+  const xs = points.map((p) => p[0]);
+  const ys = points.map((p) => p[1]);
+  const [x0, x1, y0, y1] = [Math.min(...xs) - reach, Math.max(...xs) + reach, Math.min(...ys) - reach, Math.max(...ys) + reach];
+  const near = (q) => q[0] >= x0 && q[0] <= x1 && q[1] >= y0 && q[1] <= y1 && points.some((p) => Math.hypot(q[0] - p[0], q[1] - p[1]) <= reach);
   const pts = ob.points;
   if (pts.length === 1) return near(pts[0]) ? [] : ob;
   if (!pts.some((_, i) => i + 1 < pts.length && points.some((p) => segmentDistance(p, pts[i], pts[i + 1]) <= reach))) return ob;
