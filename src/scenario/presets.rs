@@ -63,20 +63,20 @@ pub const DYNAMIC_NAMES: [&str; 3] = ["corridor-walkers", "revolving-door", "kid
 
 /// Every generator name: [`NAMES`], then [`DYNAMIC_NAMES`] (the order of
 /// [`presets`]).
-pub const ALL_NAMES: [&str; 12] = [
-    "blocks",
-    "rooms",
-    "spirals",
-    "s-shaped",
-    "office",
-    "cluttered",
-    "random",
-    "empty",
-    "maze",
-    "corridor-walkers",
-    "revolving-door",
-    "kidnap",
-];
+pub const ALL_NAMES: [&str; NAMES.len() + DYNAMIC_NAMES.len()] = {
+    // The two lists joined at compile time, so that no name is written twice.
+    let mut all = [""; NAMES.len() + DYNAMIC_NAMES.len()];
+    let mut i = 0;
+    while i < all.len() {
+        all[i] = if i < NAMES.len() {
+            NAMES[i]
+        } else {
+            DYNAMIC_NAMES[i - NAMES.len()]
+        };
+        i += 1;
+    }
+    all
+};
 
 /// One numeric parameter of a generator.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
