@@ -7,6 +7,13 @@
 //! the time other processes hold the core, the CPU time does not, so the
 //! CPU rate is the one to compare between sittings and with `make bench`
 //! (wasm under Node, which reports the same two rates).
+//!
+//! A CPU second is not a fixed amount of work either: a core's clock moves
+//! with its temperature and its neighbours' load (this project's shared
+//! VM ran at 3.0–3.9 GHz within an hour), and a step's rate moves with it.
+//! So the machine line carries the clock as the bench measured it, before
+//! and after, and each step rate its cycles per step at that clock: the
+//! figure to compare between machines and between a host's phases.
 
 use std::time::Instant;
 
@@ -45,6 +52,37 @@ const BENCH_QUERIES: usize = 200_000;
 struct Machine {
     cpu: String,
     cores: usize,
+    /// The clock (GHz) [`clock_ghz`] measured before the step rates and
+    /// after the last of them; `null` where there is no thread CPU clock.
+    clock_ghz_start: Option<f64>,
+    clock_ghz_end: Option<f64>,
+}
+
+/// Links of the chain [`clock_ghz`] times: 10⁸ cycles, 30 ms at 3 GHz.
+const CLOCK_LINKS: u64 = 50_000_000;
+
+/// The calling thread's clock (GHz): the median of five timings, by the
+/// thread's CPU clock, of a chain of `links` dependent links of
+/// two integer operations (a rotate and an add), which a core runs at one
+/// operation per cycle (one cycle is each one's latency on the x86-64 and
+/// 64-bit Arm cores of the last decade), whatever its width. An estimate,
+/// for comparing rates; `None` without a thread CPU clock.
+fn clock_ghz(links: u64) -> Option<f64> {
+    let mut samples = Vec::new();
+    for _ in 0..5 {
+        let add = std::hint::black_box(0x9e37_79b9_7f4a_7c15_u64);
+        let (x, timing) = timed(|| {
+            let mut x = std::hint::black_box(1_u64);
+            for _ in 0..links {
+                x = x.rotate_left(1).wrapping_add(add);
+            }
+            x
+        });
+        std::hint::black_box(x);
+        samples.push(2.0 * links as f64 / timing.cpu_seconds? / 1e9);
+    }
+    samples.sort_by(f64::total_cmp);
+    Some(samples[samples.len() / 2])
 }
 
 #[derive(Serialize)]
@@ -64,6 +102,9 @@ struct StepRate {
     /// second of it; `null` where the platform has no thread CPU clock.
     cpu_seconds: Option<f64>,
     steps_per_cpu_second: Option<f64>,
+    /// Cycles per step at the clock measured before the step rates
+    /// (`machine.clock_ghz_start`): its rate per CPU second over the clock.
+    cycles_per_step: Option<f64>,
 }
 
 /// Wall-clock and CPU time of a piece of work, in seconds.
@@ -363,7 +404,17 @@ fn machine() -> Machine {
         })
         .unwrap_or_else(|| std::env::consts::ARCH.to_owned());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    Machine { cpu, cores }
+    Machine {
+        cpu,
+        cores,
+        clock_ghz_start: clock_ghz(CLOCK_LINKS),
+        clock_ghz_end: None,
+    }
+}
+
+/// A clock for the text: `3.81 GHz`, or `unknown`.
+fn shown_clock(ghz: Option<f64>) -> String {
+    ghz.map_or("unknown".to_owned(), |g| format!("{g:.2} GHz"))
 }
 
 fn per_second(count: f64, seconds: f64) -> f64 {
@@ -373,11 +424,13 @@ fn per_second(count: f64, seconds: f64) -> f64 {
 /// Runs the benchmark and prints it.
 pub fn bench(args: BenchArgs) -> Result<(), Refused> {
     let json = args.json;
-    let machine = machine();
+    let mut machine = machine();
     if !json {
         emit(&format!(
-            "machine: {}, {} cores",
-            machine.cpu, machine.cores
+            "machine: {}, {} cores, clock {} (a chain of dependent integer operations)",
+            machine.cpu,
+            machine.cores,
+            shown_clock(machine.clock_ghz_start)
         ))?;
         #[cfg(debug_assertions)]
         emit("(debug build: run `cargo run --release -- bench` for meaningful numbers)")?;
@@ -388,6 +441,9 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
             let scenario = presets::default_scenario(family)?;
             for recording in [false, true] {
                 let (outcome, timed_steps, timing) = step_rate(&scenario, algorithm, recording)?;
+                let per_cpu_second = timing
+                    .cpu_seconds
+                    .map(|cpu| per_second(timed_steps as f64, cpu));
                 let rate = StepRate {
                     algorithm: algorithm.name(),
                     family,
@@ -398,14 +454,18 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
                     seconds: timing.seconds,
                     steps_per_second: per_second(timed_steps as f64, timing.seconds),
                     cpu_seconds: timing.cpu_seconds,
-                    steps_per_cpu_second: timing
-                        .cpu_seconds
-                        .map(|cpu| per_second(timed_steps as f64, cpu)),
+                    steps_per_cpu_second: per_cpu_second,
+                    cycles_per_step: per_cpu_second
+                        .zip(machine.clock_ghz_start)
+                        .map(|(r, ghz)| per_second(ghz * 1e9, r)),
                 };
                 if !json {
-                    let cpu = rate
-                        .steps_per_cpu_second
-                        .map_or(String::new(), |r| format!(" {r:>12.0} per CPU second"));
+                    let cpu = rate.steps_per_cpu_second.map_or(String::new(), |r| {
+                        let cycles = rate
+                            .cycles_per_step
+                            .map_or(String::new(), |c| format!(" ({c:>6.0} cycles/step)"));
+                        format!(" {r:>12.0} per CPU second{cycles}")
+                    });
                     emit(&format!(
                         "steps   {:<11} {:<10} recorder {:<3} {:>6} steps ({:<11}) {:>12.0} steps/s{cpu}",
                         rate.algorithm,
@@ -494,6 +554,7 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
         ))?;
     }
     let dynamic = dynamic_cost(&office)?;
+    machine.clock_ghz_end = clock_ghz(CLOCK_LINKS);
     if !json {
         emit(&format!(
             "dynamic office + {} moving discs: µNav {:.0} steps/s, static office {:.0} steps/s: {:.2}× the static step ({}, {} robot-caused and {} obstacle-caused contacts)",
@@ -504,6 +565,10 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
             dynamic.status,
             dynamic.contacts,
             dynamic.obstacle_contacts
+        ))?;
+        emit(&format!(
+            "clock at the end: {} (the rates scale with it)",
+            shown_clock(machine.clock_ghz_end)
         ))?;
     }
     if json {
@@ -521,7 +586,7 @@ pub fn bench(args: BenchArgs) -> Result<(), Refused> {
 
 #[cfg(all(test, unix))]
 mod tests {
-    use super::timed;
+    use super::{clock_ghz, timed};
     use std::time::{Duration, Instant};
 
     #[test]
@@ -545,5 +610,15 @@ mod tests {
             "busy: {cpu} s of CPU in {} s",
             working.seconds
         );
+    }
+
+    /// The clock's chain is run, not folded away by the compiler (a folded
+    /// chain takes no time: an infinite or absurd clock), and a clock is a
+    /// positive number of GHz below any core's (a debug build's chain is
+    /// slower, so its clock lower, than a release build's).
+    #[test]
+    fn the_clock_is_a_chain_that_runs() {
+        let ghz = clock_ghz(2_000_000).unwrap_or(f64::NAN);
+        assert!(ghz > 0.0 && ghz < 20.0, "{ghz} GHz");
     }
 }
