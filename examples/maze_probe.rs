@@ -3,7 +3,7 @@
 //! catches it (for diagnosing maze failures; `maze_sweep` finds them).
 //!
 //!     cargo build --release --example maze_probe
-//!     target/release/examples/maze_probe S W ALGORITHM [NOISE] [events]
+//!     target/release/examples/maze_probe S W ALGORITHM [NOISE] [events] [svg=OUT.svg] [window=A:B]... [json=OUT.json]
 //!
 //! `S` is the world seed and `W` the world's index, as in the first
 //! column of `maze_sweep`'s `OUT.tsv`; the run gets the benchmark's budget
@@ -17,10 +17,23 @@
 //! also one line per switch. At the end: the status, the share of steps in
 //! boundary following, the closest approach to the goal and the step of
 //! the last newly visited cell.
+//!
+//! Options after `ALGORITHM` (any order; `NOISE` is the bare number):
+//! - `svg=OUT.svg` draws the world at true scale with the robot's path,
+//!   one colour per window (red, green, blue, orange, purple, teal, in
+//!   turn), a release (switch to the normal law) as a magenta dot and a
+//!   catch (switch to boundary following) as a cyan one, the start green
+//!   and the goal red;
+//! - `window=A:B` (repeatable) draws steps `A` to `B` only, in the next
+//!   colour; without one the whole run is drawn as ten windows of a tenth
+//!   of the budget each, so the colours cycle through the run;
+//! - `json=OUT.json` writes the run's scenario (its seed, budget and
+//!   noise included), for `munav run --trace` or the page.
 
 use munav::Algorithm;
-use munav::analysis::experiments::Mode;
 use munav::analysis::experiments::success::worlds_seeded;
+use munav::analysis::experiments::{Mode, decimate, draw_world, world_box};
+use munav::analysis::svg::{Anchor, Frame, Style, Svg};
 use munav::scenario::import::budget_at_most;
 use munav::sim::{Simulation, Status};
 
@@ -28,18 +41,38 @@ type Error = Box<dyn std::error::Error + Send + Sync>;
 
 fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "maze_probe S W ALGORITHM [NOISE] [events]";
+    let usage =
+        "maze_probe S W ALGORITHM [NOISE] [events] [svg=OUT.svg] [window=A:B]... [json=OUT.json]";
     let (Some(s), Some(w), Some(algorithm)) = (args.get(1), args.get(2), args.get(3)) else {
         return Err(usage.into());
     };
     let world_seed: u64 = s.parse()?;
     let w: usize = w.parse()?;
     let algorithm = Algorithm::from_name(algorithm).ok_or("unknown algorithm")?;
-    let noise: usize = match args.get(4) {
-        Some(n) if n != "events" => n.parse()?,
-        _ => 0,
-    };
-    let events = args.iter().skip(4).any(|a| a == "events");
+    let (mut noise, mut events) = (0usize, false);
+    let (mut svg_out, mut json_out, mut windows) = (None, None, Vec::new());
+    for a in args.iter().skip(4) {
+        if a == "events" {
+            events = true;
+        } else if let Some(path) = a.strip_prefix("svg=") {
+            svg_out = Some(path.to_string());
+        } else if let Some(path) = a.strip_prefix("json=") {
+            json_out = Some(path.to_string());
+        } else if let Some(range) = a.strip_prefix("window=") {
+            let (from, to) = range
+                .split_once(':')
+                .ok_or_else(|| format!("{a}: window=A:B, two step numbers"))?;
+            let (from, to): (u64, u64) = (from.parse()?, to.parse()?);
+            if from > to {
+                return Err(format!("{a}: A must not exceed B").into());
+            }
+            windows.push((from, to));
+        } else {
+            noise = a
+                .parse()
+                .map_err(|_| format!("{a}: not a noise level, `events` or an option ({usage})"))?;
+        }
+    }
     let worlds = worlds_seeded(Mode::Full, world_seed);
     let spec = worlds.get(w).ok_or("no such world")?;
     let mut sc = munav::scenario::presets::generate(spec.family, &spec.params)?;
@@ -65,6 +98,16 @@ fn main() -> Result<(), Error> {
         .map_or(([0.0, 0.0], [100.0, 100.0]), |b| (b.min, b.max));
     let cols = ((max[0] - min[0]) / cell).ceil() as usize + 1;
     let rows = ((max[1] - min[1]) / cell).ceil() as usize + 1;
+    if let Some(path) = &json_out {
+        std::fs::write(path, serde_json::to_string(&sc)?).map_err(|e| format!("{path}: {e}"))?;
+    }
+    if windows.is_empty() {
+        let tenth = (sc.max_steps / 10).max(1);
+        windows = (0..10).map(|k| (k * tenth, (k + 1) * tenth)).collect();
+    }
+    // The path in each window, and the switches in any, for `svg=`.
+    let mut drawn: Vec<Vec<[f64; 2]>> = vec![Vec::new(); windows.len()];
+    let mut switches: Vec<([f64; 2], bool)> = Vec::new();
     let mut sim = Simulation::new(&sc, algorithm)?;
     sim.set_recording(false);
     let names = sim.channels();
@@ -116,6 +159,20 @@ fn main() -> Result<(), Error> {
         if now == 1.0 {
             following += 1;
         }
+        if svg_out.is_some() {
+            for (k, &(from, to)) in windows.iter().enumerate() {
+                if (from..=to).contains(&step) {
+                    drawn[k].push([p.x, p.y]);
+                }
+            }
+            if now != mode
+                && windows
+                    .iter()
+                    .any(|&(from, to)| (from..=to).contains(&step))
+            {
+                switches.push(([p.x, p.y], now == 0.0));
+            }
+        }
         if now != mode {
             if now == 0.0 {
                 releases += 1;
@@ -153,6 +210,10 @@ fn main() -> Result<(), Error> {
             break;
         }
     }
+    if let Some(path) = &svg_out {
+        std::fs::write(path, drawing(&sc, &spec.label(), &drawn, &switches))
+            .map_err(|e| format!("{path}: {e}"))?;
+    }
     let o = sim.outcome();
     println!(
         "{} after {} steps, path ÷ shortest {:.2}, boundary following {:.0} % of the steps, closest to the goal {closest:.2} m (step {closest_step}), last new cell at step {last_new}",
@@ -162,4 +223,44 @@ fn main() -> Result<(), Error> {
         following as f64 * 100.0 / step as f64,
     );
     Ok(())
+}
+
+/// The world with the drawn windows of the path and the switches (see the
+/// module docs, `svg=`).
+fn drawing(
+    sc: &munav::scenario::Scenario,
+    title: &str,
+    drawn: &[Vec<[f64; 2]>],
+    switches: &[([f64; 2], bool)],
+) -> String {
+    const COLOURS: [&str; 6] = [
+        "#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", "#9467bd", "#17becf",
+    ];
+    let (min, max) = world_box(sc);
+    // At most 30 px a metre and 1600 px on the longer side.
+    let scale = (1600.0 / (max[0] - min[0]).max(max[1] - min[1]).max(1.0)).min(30.0);
+    let (w, h) = ((max[0] - min[0]) * scale, (max[1] - min[1]) * scale);
+    let mut svg = Svg::new(w + 20.0, h + 40.0);
+    svg.text(10.0, 18.0, 13.0, Anchor::Start, "black", title);
+    let f = Frame::fit(min, max, 10.0, 30.0, w, h);
+    draw_world(&mut svg, &f, sc);
+    for (k, path) in drawn.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = decimate(path, 20_000)
+            .iter()
+            .map(|p| f.map(p[0], p[1]))
+            .collect();
+        if pts.len() > 1 {
+            svg.polyline(&pts, &Style::stroke(COLOURS[k % COLOURS.len()], 1.2));
+        }
+    }
+    for (p, release) in switches {
+        let (x, y) = f.map(p[0], p[1]);
+        let colour = if *release { "#e377c2" } else { "#00bcd4" };
+        svg.circle(x, y, 2.5, &Style::fill(colour));
+    }
+    let (sx, sy) = f.map(sc.start[0], sc.start[1]);
+    svg.circle(sx, sy, 5.0, &Style::fill("#2ca02c"));
+    let (gx, gy) = f.map(sc.goal[0], sc.goal[1]);
+    svg.circle(gx, gy, 5.0, &Style::fill("#d62728"));
+    svg.finish()
 }

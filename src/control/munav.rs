@@ -1492,6 +1492,85 @@
 //!   escape take 23 000–460 000 steps either way (noise-free: 25 800), so
 //!   what decides them is not the side after a lap; the releases and
 //!   catches a step or a few apart under noise are the lead left.
+//! - **Large mazes on fresh world seeds (diagnosed; four rules measured,
+//!   none kept).** On world seeds 100–107 of the success benchmark's
+//!   worlds (`examples/maze_sweep.rs`, the benchmark's budgets and
+//!   scenario seeds; 2 520 runs noise-free and 840 at each of 2°, 5° and
+//!   the noise bounds) the default reached 2 503, 830, 824 and 828: 55
+//!   failures, all timeouts, 28 of them `maze, large`, 15 small mazes, 10
+//!   `rooms n=6 s=3 d=8` (item above), 2 spirals. Of the 43 maze failures,
+//!   20 are mazes with loops whose start is the centre cell and whose
+//!   goal a corner (`placement=3`; 20 of the 656 such runs fail, against
+//!   6 of 640 with `placement=1`, 8 of 664 and 9 of 632 perfect mazes
+//!   with `placement=0` and `2`). Traced with `examples/maze_probe.rs`
+//!   (its `svg=` drawing of the path and the switches):
+//!   - **A cycle made of two corridor crossings** (`maze cols=36 rows=28
+//!     cell=2.2 thickness=0.28 placement=3 braid=0.07 rooms=2 method=0
+//!     seed=104507`, world seed 104, noise-free, budget 134 930). The side
+//!     is kept at step 4 725, after a corridor shuttle (α 14.2, α̂ 5.8;
+//!     such a side's releases are not spaced). From step ≈ 31 000 the kept
+//!     side follows both faces of a wall that hangs from the one above it.
+//!     At each end of that wall cond3 releases the robot, which crosses
+//!     the corridor, and Rule 1 catches it 25–75 steps later on the facing
+//!     wall, 1.8 m away. The kept side then follows the other face back.
+//!     One lap takes ≈ 6 000 steps and enters no new cell (282 cells from
+//!     step 33 838 to 73 877). At the release at (70.0, 59.5), α̂ is 24.4,
+//!     18.1, 18.1, 11.8 and 5.6 at steps 30 989–61 295: each lap is a
+//!     negative one or a zero one. The give-up (item "Large mazes: the
+//!     kept side's negative laps") needs α̂ 8π below its 5.8 at the
+//!     keeping, which it never reaches. The reversal comes when α has
+//!     grown by 16π, at step 116 371 (α 65.1). The other side then makes
+//!     a shorter cycle of the same kind (α̂ −3.5 → −33.0 by the timeout,
+//!     2 500 steps a lap).
+//!   - **A shuttle through open space** (`maze cols=9 rows=12 cell=2.34
+//!     thickness=0.16 placement=3 braid=0.09 rooms=3 method=1
+//!     seed=105059`, world seed 105, index 59). From step 1 314 to
+//!     7 463 Rule 2 releases the robot alternately at (14.1, 9.0) and
+//!     (9.0, 9.5), and each leg reverses the side. α̂ at every catch is
+//!     3.84–3.85, and α gains 2π/K1 a leg (zero segments). This is the
+//!     corridor shuttle of the item "The release counted once", but each
+//!     leg crosses open space (U = 0), a leave that restarts that item's
+//!     count, so the side is kept only at α = 8π (step 11 754, spaced).
+//!     Then the spaced releases leave the robot on one wall system for
+//!     most of the rest: two releases in the last 23 800 steps (at steps
+//!     17 359 and 25 557, αub 56.2 and 114.6, each about twice the last).
+//!     In those steps the cells visited go from 24 to 87 of 108; the
+//!     run's closest approach to the goal is 6.1 m (step 13 726).
+//!   - **Perfect Wilson mazes** (`method=1`; 4 of the 9 noise-free large
+//!     failures, e.g. `cols=28 rows=31 cell=2.36 placement=2 method=1
+//!     seed=105502`): no cycle. 576 of the 868 cells are visited by the
+//!     timeout, with α̂ rising steadily (35 → 86). The wall followers
+//!     reach 7 of these 4 × 2 runs (path ÷ shortest 3.8–36.2; the other
+//!     is a timeout), so µNav's traversal, with its releases and
+//!     reversals, is the slower one here.
+//!
+//!   Rules tried (gained / lost runs against the default, the same runs,
+//!   at 0°, 2°, 5° and the noise bounds, `examples/maze_compare.rs`):
+//!   - the kept side's release reach capped at α at the keeping plus the
+//!     side's span (no doubling past it): +4/−11, +1/−4, +6/−1, +5/−11
+//!     (lost at 0°: 5 perfect mazes and 6 with loops; at the noise bounds
+//!     7 of the 11 are perfect mazes);
+//!   - the give-up at a quarter of the span (α̂ fallen by 4π) instead of
+//!     half: +4/−6, +5/−3, +2/−4, +4/−3; the traced maze still times out;
+//!   - the fall counted from α̂'s peak since the keeping: +6/−17, +5/−5,
+//!     +9/−5, +7/−11 (lost at 0°: 7 perfect mazes and 10 with loops): a
+//!     traversal's α̂ also falls by 8π from a peak without a cycle;
+//!   - the shuttle through open space recognised: the side kept at a
+//!     catch whose side differs from the side at its release, when the
+//!     catch before did the same and α̂ is back within π/4 of its value
+//!     two catches ago. Results +7/−8, +1/−1, +0/−5, +0/−1 (3 of the 4
+//!     noise-free `placement=3` large failures reached, 104507 in 6 555
+//!     steps; 105059 in 2 974). But the 201 other changed runs are ×1.32
+//!     slower noise-free (geometric mean): α̂ also comes back wherever
+//!     the legs between catches are zero segments, shuttle or not. With a
+//!     tolerance of 0.05 rad: +4/−3, +1/−2, +0/−3, +0/−1, and ×1.40 on
+//!     138 runs.
+//!
+//!   None gains on balance, so none is kept. The traces want two opposite
+//!   things: fewer releases where a kept side's releases close a cycle
+//!   (the first trace), and more where the kept side's wall system does
+//!   not lead to the goal (the second). No quantity at a catch that these
+//!   rules read tells the two cases apart.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth,
 //!   `narrow_gaps`, is measured in its own item above), none in

@@ -91,7 +91,7 @@ pub(super) fn algorithm_title(a: Algorithm) -> &'static str {
 
 /// World-frame box of a scenario: its bounds, or the box around start,
 /// goal and obstacles, with a margin.
-pub(super) fn world_box(s: &Scenario) -> ([f64; 2], [f64; 2]) {
+pub fn world_box(s: &Scenario) -> ([f64; 2], [f64; 2]) {
     if let Some(b) = &s.bounds {
         return (b.min, b.max);
     }
@@ -110,7 +110,10 @@ pub(super) fn world_box(s: &Scenario) -> ([f64; 2], [f64; 2]) {
     ([min[0] - m, min[1] - m], [max[0] + m, max[1] + m])
 }
 
-pub(super) fn draw_world(svg: &mut Svg, f: &Frame, s: &Scenario) {
+/// Draws a scenario's world at `t = 0` into `svg` through `f`: the arena's
+/// outline and every obstacle at true scale (walls with their thickness,
+/// grids as their merged rectangles), as the trajectory figures show it.
+pub fn draw_world(svg: &mut Svg, f: &Frame, s: &Scenario) {
     let obstacle = Style::fill("#6b6b6b");
     if let Some(b) = &s.bounds {
         let (x0, y0) = f.map(b.min[0], b.max[1]);
@@ -170,7 +173,7 @@ pub(super) fn draw_world(svg: &mut Svg, f: &Frame, s: &Scenario) {
 }
 
 /// Keeps at most `max` points of a path (first and last always kept).
-pub(super) fn decimate(path: &[[f64; 2]], max: usize) -> Vec<[f64; 2]> {
+pub fn decimate(path: &[[f64; 2]], max: usize) -> Vec<[f64; 2]> {
     if path.len() <= max || max < 2 {
         return path.to_vec();
     }
