@@ -23,8 +23,8 @@
 //   readout *      the live values of the detectors, each with its note
 //   legend *       the key of the colours and symbols
 //   explain *      the "how µNav works" note that follows the run
-//   height *       height of the canvas (CSS length, or a number of px;
-//                  default: 3/4 of the element's width)
+//   height *       height of the canvas (CSS length, a number of px, or a
+//                  percentage of the element's width; default: 75%)
 //   worker         "off": the run is stepped on the page's thread (read when
 //                  the element starts). By default a world where nothing
 //                  moves by itself is stepped in a Web Worker, as on the demo
@@ -53,12 +53,16 @@ import { SimWorker, heavyCells, DETACH_CELLS } from './remotesim.js';
 import { DynamicLayer } from './dynlayer.js';
 import { sceneBox } from './geometry.js';
 import { scenarioProblems } from './scenarios.js';
-import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate } from './explain.js';
+import { EXPLAIN, EVENT_KINDS, runEventsOf, narrate, fixed } from './explain.js';
 
 const STYLE = `
+/* The element's text is English, numbers and units in it: laid out left to right whatever the
+   page's direction and text styles (on a dir="rtl" page "5 m" was drawn "m 5", "-16.04" "16.04-"). */
 :host { display: block; position: relative; width: 100%;
   font: 14px system-ui, sans-serif; color: #1c2530; border: 1px solid #d5dae0; border-radius: 6px;
-  overflow: hidden; background: #f7f8fa; contain: content; }
+  overflow: hidden; background: #f7f8fa; contain: content;
+  direction: ltr; unicode-bidi: isolate; text-align: left; text-transform: none; text-indent: 0;
+  letter-spacing: normal; word-spacing: normal; white-space: normal; }
 /* A height given to the element itself (CSS: munav-sim { height: 300px }) is
    filled: the canvas takes what the bar and the other parts leave (down to
    its min-height), instead of running under them, cut off, or leaving a
@@ -77,6 +81,7 @@ button:focus-visible, select:focus-visible, input:focus-visible { outline: 2px s
 .status.error { color: #8a1c12; }
 .live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 input[type=range] { width: 6rem; }
+select { max-width: 100%; }
 .error-box { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1rem;
   text-align: center; background: #fdecea; color: #8a1c12; font-weight: 600; }
 .replay { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); font-size: 1.1rem;
@@ -115,6 +120,25 @@ const STRIPS = [
 const READOUT = ['alpha_hat', 'alpha', 'alpha_ub', 'beta', 'UL', 'U', 'goal_distance', 'hit_distance', 'u'];
 
 const OVERLAY_NAMES = ['trail', 'vectors', 'range', 'hitleave', 'heat'];
+
+/**
+ * The canvas's `aspect-ratio` and `height` for a `height` attribute: a number of pixels or
+ * a CSS length as given; a percentage of the element's width as the ratio ("50%": half as
+ * tall as wide; the default is 75 %), as a percentage of the element's own height would be
+ * of nothing in an element of auto height (the canvas fell to 60 px). Empty or "auto": the
+ * default (both ''). Anything else is the default, with a warning naming the value.
+ */
+function heightStyle(attr) {
+  const h = (attr ?? '').trim();
+  if (h === '' || h === 'auto') return ['', ''];
+  const share = /^(\d*\.?\d+)%$/.exec(h);
+  if (share && Number(share[1]) > 0) return [`100 / ${share[1]}`, ''];
+  const css = /^\d*\.?\d+$/.test(h) ? `${h}px` : h;
+  // A length (px, em, vh, calc() of lengths…); a keyword or a bare number fails inside calc().
+  if (!css.includes('%') && CSS.supports('height', `calc(${css} + 0px)`)) return ['auto', css];
+  console.warn(`<munav-sim> height="${h}": not a number of pixels, a CSS length or a percentage of the element's width; the default height is used`);
+  return ['', ''];
+}
 
 /** Resolves in a task of its own (a message: not throttled in a background tab as setTimeout is). */
 function nextTask() {
@@ -240,19 +264,12 @@ export class MunavSim extends HTMLElement {
     this.$('.explain').hidden = !this.flag('explain');
     this.$('.plots').hidden = !this.flag('plots');
     this.$('.plot-key').hidden = !this.flag('plots');
-    const h = this.getAttribute('height');
+    const [ratio, height] = heightStyle(this.getAttribute('height'));
     const stage = this.$('.stage');
-    if (h !== null && h.trim() !== '') {
-      const css = /^\d+(\.\d+)?$/.test(h.trim()) ? `${h.trim()}px` : h.trim();
-      stage.style.aspectRatio = 'auto';
-      stage.style.height = css;
-      // The height asked for, not the default's floor of 160 px (down to 60 px).
-      stage.style.minHeight = '60px';
-    } else {
-      stage.style.aspectRatio = '';
-      stage.style.height = '';
-      stage.style.minHeight = '';
-    }
+    stage.style.aspectRatio = ratio;
+    stage.style.height = height;
+    // The height asked for, not the default's floor of 160 px (down to 60 px).
+    stage.style.minHeight = ratio || height ? '60px' : '';
     this.dirty = true;
     this.extrasAge = Infinity;
   }
@@ -617,7 +634,7 @@ export class MunavSim extends HTMLElement {
         const v = st.telemetry?.[key];
         if (typeof v !== 'number') continue;
         const ex = EXPLAIN[key];
-        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${v.toFixed(3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
+        items.push([key, ex?.label ?? key, Number.isFinite(v) ? `${fixed(v, 3)}${ex?.unit ? ` ${ex.unit}` : ''}` : '–']);
       }
       this.$('.readout').replaceChildren(...items.map(([key, label, value]) => {
         const span = document.createElement('span');
@@ -664,7 +681,7 @@ export class MunavSim extends HTMLElement {
       for (const [v] of views) for (let i = 0; i < n; i++) if (Number.isFinite(v[i])) { lo = Math.min(lo, v[i]); hi = Math.max(hi, v[i]); }
       if (!(hi >= lo)) { lo = 0; hi = 1; }
       if (hi - lo < 1e-9) { hi += 0.5; lo -= 0.5; }
-      return { title, views, lo, hi, labels: [hi.toFixed(2), lo.toFixed(2)] };
+      return { title, views, lo, hi, labels: [fixed(hi, 2), fixed(lo, 2)] };
     });
     const widest = Math.max(0, ...ranged.flatMap((r) => [r.title, ...r.labels].map((t) => ctx.measureText(t).width)));
     const left = Math.min(Math.max(60, Math.ceil(widest) + 10), Math.round(w / 2));

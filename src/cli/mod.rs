@@ -19,6 +19,10 @@ mod presets;
 mod progress;
 mod run;
 mod scen;
+// The library's test generator, which the binary's tests cannot reach.
+#[cfg(test)]
+#[path = "../xorshift.rs"]
+mod xorshift;
 
 /// µNav robot navigation (Mastrogiovanni, Sgorbissa, Zaccaria 2009) with
 /// the bug family and APF as baselines: scenarios, runs, benchmarks and the
@@ -291,6 +295,12 @@ fn one_line(text: &str) -> String {
     out
 }
 
+/// Whether `path` names standard input (`-`), as the file arguments of
+/// `run`, `validate`, `import` and `scen` may.
+pub fn is_stdin(path: &std::path::Path) -> bool {
+    path.as_os_str() == "-"
+}
+
 /// The bytes of the file at `path`, or of standard input where `path` is
 /// `-` and `stdin` is set, at most `limit` bytes: a longer input
 /// (`/dev/zero`, a mistaken multi-gigabyte file) is refused after reading
@@ -309,7 +319,7 @@ pub fn read_capped(
             limit >> 20
         ))
     };
-    let bytes = if stdin && path.as_os_str() == "-" {
+    let bytes = if stdin && is_stdin(path) {
         read_at_most(std::io::stdin().lock(), limit).map_err(at)?
     } else {
         let file = std::fs::File::open(path).map_err(at)?;
@@ -513,13 +523,7 @@ mod tests {
             "abc",
             "99999999999999999999999",
         ];
-        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = super::xorshift::xorshift64(0x9e37_79b9_7f4a_7c15);
         let mut refused = 0;
         for _ in 0..20_000 {
             let len = (next() % 6) as usize;

@@ -409,6 +409,43 @@ test('polygon drafts: a crossing polygon is refused and kept, fixed by a vertex 
   await context.close();
 });
 
+test('a refused edit\'s message goes when Run starts the world as it is (it stayed over the canvas for the whole run)', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'empty');
+  const n = await obstacleCount(page);
+  // A rectangle drawn over the start is refused, saying so.
+  const s = await canvasPoint(page, 'start-px');
+  const box = await page.locator(world).boundingBox();
+  await page.click('[data-testid="tool-rect"]');
+  await drag(page, [box.x + s[0] - 30, box.y + s[1] - 30], [box.x + s[0] + 30, box.y + s[1] + 30]);
+  await page.waitForSelector(`${message}:not([hidden])`);
+  assert.match(await page.textContent(message), /refused: start/);
+  assert.equal(await obstacleCount(page), n);
+  await page.click('[data-testid="run"]');
+  await page.waitForSelector(`${status}[data-phase="running"], ${status}[data-phase="finished"]`);
+  assert.equal(await page.isVisible(message), false, 'the refusal is gone once the run starts');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a paint cell size out of range is refused saying so, and the message goes when a good one is taken', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  const cell = '[data-testid="cell-size"]';
+  await page.fill(cell, '0.01');
+  await page.press(cell, 'Enter');
+  await page.waitForSelector(`${message}:not([hidden])`);
+  assert.match(await page.textContent(message), /cell size: must be a number from 0\.05 to 10 m \(got "0\.01"\)/);
+  assert.equal(await page.inputValue(cell), '0.5', 'the old size is kept');
+  await page.fill(cell, '0.25');
+  await page.press(cell, 'Enter');
+  await page.waitForSelector(`${message}[hidden]`, { state: 'attached' });
+  assert.equal(await page.inputValue(cell), '0.25');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('live mode: dragging the goal after a run ended re-runs at once, without pressing Run', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
