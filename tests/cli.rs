@@ -726,3 +726,41 @@ fn utf16_and_empty_texts_say_what_they_are() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A refusal whose stderr cannot be written (`2>/dev/full`) still exits
+/// with status 2, and a run's notes on such a stderr do not stop it:
+/// `eprintln!` panicked there (status 101).
+#[test]
+fn a_stderr_that_cannot_be_written_keeps_the_exit_status() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // no /dev/full on this system
+    };
+    let status = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_munav"))
+            .args(args)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(full.try_clone().unwrap())
+            .status()
+            .unwrap()
+            .code()
+    };
+    assert_eq!(
+        status(&["run", "/no/such/file.json", "--algo", "munav"]),
+        Some(2)
+    );
+    assert_eq!(status(&["presets", "no-such-family"]), Some(2));
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap();
+    assert_eq!(
+        status(&[
+            "experiments",
+            "--quick",
+            "--family",
+            "blocks-n",
+            "--out",
+            dir
+        ]),
+        Some(0)
+    );
+}

@@ -6,6 +6,7 @@
 //! `Result<(), Refused>`.
 
 use std::ffi::OsString;
+use std::io::Write as _;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -172,7 +173,9 @@ pub fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Refused(msg)) => {
-            eprintln!("munav: {}", one_line(&msg));
+            // Not `eprintln!`, which panics (exit 101) when stderr cannot
+            // be written (`2>/dev/full`): the status says it anyway.
+            let _ = writeln!(std::io::stderr(), "munav: {}", one_line(&msg));
             ExitCode::from(2)
         }
     }

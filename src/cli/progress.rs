@@ -2,6 +2,7 @@
 //! stderr when it is a terminal, hidden when it is not or with `--json`.
 
 use std::io::IsTerminal as _;
+use std::io::Write as _;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use munav::analysis::experiments::Progress;
@@ -40,7 +41,7 @@ impl Progress for Bar {
 
     fn note(&self, line: &str) {
         if self.0.is_hidden() {
-            eprintln!("{line}");
+            let _ = writeln!(std::io::stderr(), "{line}");
         } else {
             self.0.println(line);
         }

@@ -5,6 +5,7 @@
 //! results: the `.scen`'s optimal octile length, in cells, times the cell
 //! size).
 
+use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -245,7 +246,8 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
     let invalid: Vec<&Result1> = results.iter().filter(|r| r.run.is_err()).collect();
     if let Some(first) = invalid.first() {
         // The reason, once: the table counts them.
-        eprintln!(
+        let _ = writeln!(
+            std::io::stderr(),
             "munav scen: {} of {} runs could not be run; the first, problem {} ({}): {}",
             invalid.len(),
             results.len(),

@@ -3,6 +3,8 @@
 //! shows them as a progress bar on a terminal, [`run`] prints the stage
 //! summaries on stderr ([`Lines`]).
 
+use std::io::Write as _;
+
 /// Receives the harness's progress. `advance` is called from rayon's worker
 /// threads, hence `Sync`.
 pub trait Progress: Sync {
@@ -24,6 +26,8 @@ impl Progress for Lines {
     fn advance(&self) {}
 
     fn note(&self, line: &str) {
-        eprintln!("{line}");
+        // A stderr that cannot be written (`2>/dev/full`) does not stop
+        // the run (`eprintln!` panicked).
+        let _ = writeln!(std::io::stderr(), "{line}");
     }
 }

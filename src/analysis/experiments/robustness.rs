@@ -31,6 +31,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
+use std::io::Write as _;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -294,7 +295,8 @@ pub fn run(mode: Mode) -> Study {
         runs,
         seconds: t0.elapsed().as_secs_f64(),
     };
-    eprintln!(
+    let _ = writeln!(
+        std::io::stderr(),
         "experiments: robustness study: {} worlds, {} runs in {:.1} s",
         study.worlds.len(),
         study.runs.len(),
