@@ -130,6 +130,29 @@ pub(crate) fn without_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
+/// The lines of a text file (`str::lines`), also where they end in a lone
+/// `\r` (a classic Mac OS file): read by `str::lines`, such a `.scen` was
+/// one line, its `version 1` followed by every problem, and read as a
+/// file of no problems; a `.map` or ROS YAML was refused with its whole
+/// text as line 1. No line of a valid file holds a `\r`.
+pub(crate) fn text_lines(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text);
+    std::iter::from_fn(move || {
+        let t = rest?;
+        let Some(i) = t.find(['\n', '\r']) else {
+            rest = None;
+            return (!t.is_empty()).then_some(t);
+        };
+        let end = if t.get(i..i + 2) == Some("\r\n") {
+            i + 2
+        } else {
+            i + 1
+        };
+        rest = t.get(end..);
+        t.get(..i)
+    })
+}
+
 /// An imported occupancy map in world units.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GridMap {
@@ -801,6 +824,50 @@ impl GridMap {
 #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
 mod tests {
     use super::*;
+
+    /// `text_lines` is `str::lines` where no line ends in a lone `\r`, and
+    /// also ends a line there; a `.map`, `.scen` and ROS YAML written with
+    /// lone `\r`s read as with `\n`s (the `.scen` read as no problems, the
+    /// others were refused with their whole text as line 1).
+    #[test]
+    fn lines_may_end_in_a_lone_carriage_return() {
+        for text in [
+            "",
+            "a",
+            "a\n",
+            "a\r\n",
+            "\n",
+            "\n\n",
+            "a\n\nb",
+            "a\r\nb\r\n\r\nc",
+            "\r\n",
+            "x\ny",
+        ] {
+            let ours: Vec<&str> = text_lines(text).collect();
+            let std: Vec<&str> = text.lines().collect();
+            assert_eq!(ours, std, "{text:?}");
+        }
+        assert_eq!(
+            text_lines("a\rb\r\rc\r").collect::<Vec<_>>(),
+            ["a", "b", "", "c"]
+        );
+        assert_eq!(text_lines("a\r\r\nb").collect::<Vec<_>>(), ["a", "", "b"]);
+        let map = "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n";
+        let scen = "version 1\n0\tm.map\t3\t2\t0\t0\t2\t1\t2.5\n1\tm.map\t3\t2\t0\t1\t2\t1\t2\n";
+        let yaml = "image: m.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        let cr = |t: &str| t.replace('\n', "\r");
+        assert_eq!(
+            movingai::parse_map(&cr(map)).unwrap(),
+            movingai::parse_map(map).unwrap()
+        );
+        let entries = movingai::parse_scen(&cr(scen)).unwrap();
+        assert_eq!(entries.len(), 2);
+        assert_eq!(entries, movingai::parse_scen(scen).unwrap());
+        assert_eq!(
+            ros::parse_yaml(&cr(yaml)).unwrap(),
+            ros::parse_yaml(yaml).unwrap()
+        );
+    }
 
     /// `fits_no_robot` is sound: on a map where it says so, every free
     /// cell's scenario is refused by the validation (so no run is lost by

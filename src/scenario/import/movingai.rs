@@ -51,8 +51,7 @@ fn not_whole(n: usize, name: &str, value: &str, what: &str) -> ImportError {
 /// [`crate::world::occupancy::MAX_GRID_CELLS`], too few or too short/long rows, an
 /// unknown character; the message gives the line number.
 pub fn parse_map(text: &str) -> Result<Occupancy, ImportError> {
-    let mut lines = crate::scenario::import::without_bom(text)
-        .lines()
+    let mut lines = crate::scenario::import::text_lines(crate::scenario::import::without_bom(text))
         .enumerate()
         // Spaces and tabs at a line's end too, as an editor may leave them
         // (`... ` was `4 cells, expected 3`): no terrain character is one.
@@ -182,8 +181,7 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenEntry>, ImportError> {
         // It said `line 1: a .scen file starts with `version 1``.
         return Err(ImportError::new("the file is empty"));
     }
-    let mut lines = crate::scenario::import::without_bom(text)
-        .lines()
+    let mut lines = crate::scenario::import::text_lines(crate::scenario::import::without_bom(text))
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
     match lines.next() {

@@ -81,9 +81,8 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
     // `origin:` with nothing after it: its items follow as a block
     // sequence, one `- x` line each (what PyYAML's `yaml.dump` writes).
     let mut items: Option<Vec<f64>> = None;
-    for (n, line) in crate::scenario::import::without_bom(text)
-        .lines()
-        .enumerate()
+    for (n, line) in
+        crate::scenario::import::text_lines(crate::scenario::import::without_bom(text)).enumerate()
     {
         let n = n + 1;
         let line = line.trim_end_matches('\r');
