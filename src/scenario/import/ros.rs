@@ -71,6 +71,9 @@ fn scalar(raw: &str) -> String {
     v.split(" #").next().unwrap_or("").trim().to_owned()
 }
 
+/// The items of `origin`: x, y and yaw.
+const ORIGIN_ITEMS: usize = 3;
+
 /// Reads the flat `key: value` mapping `map_server` writes (scalars, quoted
 /// strings, a flow list `[x, y, yaw]`, `#` comments), keys named above;
 /// other keys are ignored, as `map_server` ignores them.
@@ -103,11 +106,17 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
                 .filter(|_| first_indent.is_some_and(|(_, base)| indent >= base))
             {
                 let item = scalar(item);
-                list.push(item.parse::<f64>().map_err(|_| {
+                let bad = |why: &str| {
                     ImportError(format!(
-                        "origin: expected [x, y, yaw] of finite numbers (yaml line {n}: {item:?})"
+                        "origin: expected [x, y, yaw] of finite numbers (yaml line {n}: {why})"
                     ))
-                })?);
+                };
+                if list.len() == ORIGIN_ITEMS {
+                    // Refused here, not after a file of `- 1` lines has
+                    // been read into a list twice its size.
+                    return Err(bad("a 4th item"));
+                }
+                list.push(item.parse::<f64>().map_err(|_| bad(&format!("{item:?}")))?);
                 continue;
             }
             y.origin = items.take();
@@ -197,9 +206,13 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
                     .strip_prefix('[')
                     .and_then(|v| v.strip_suffix(']'))
                     .ok_or_else(|| ImportError::new("origin: expected [x, y, yaw]"))?;
+                // At most one item past the three (enough to refuse the
+                // list as too long): a one-line list of a million numbers
+                // was read whole into a list four times the text's size.
                 y.origin = Some(
                     inner
                         .split(',')
+                        .take(ORIGIN_ITEMS + 1)
                         .map(|x| {
                             x.trim().parse::<f64>().map_err(|_| {
                                 ImportError::new("origin: expected [x, y, yaw] of finite numbers")
@@ -453,6 +466,12 @@ mod tests {
             (
                 "origin:\n- 1\n- 2\n- 3\n- 4\n",
                 "origin: expected [x, y, yaw] of finite numbers",
+            ),
+            // Refused at the 4th item (the list was read to its end: a
+            // file of `- 1` lines made a list twice the file's size).
+            (
+                "origin:\n- 1\n- 2\n- 3\n- 4\n- north\n",
+                "origin: expected [x, y, yaw] of finite numbers (yaml line 7: a 4th item)",
             ),
         ] {
             let block = YAML.replace("origin: [-1.0, 2.5, 0.0]\n", list);
