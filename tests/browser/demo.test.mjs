@@ -118,7 +118,7 @@ test('a drawn obstacle blocks the straight path', async () => {
   await context.close();
 });
 
-test('polygon and freehand wall tools add obstacles; the eraser removes them', async () => {
+test('polygon and freehand wall tools add obstacles; the eraser cuts a wall, and removes it', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
   await choosePreset(page, 'empty');
@@ -141,7 +141,13 @@ test('polygon and freehand wall tools add obstacles; the eraser removes them', a
   await page.mouse.up();
   assert.equal(await obstacles(page), before + 2, 'wall added');
   await page.keyboard.press('e');
+  // A click on a freehand wall cuts it there; a stroke along it takes what is left.
   await page.mouse.click(wx + 40, wy - 5);
+  assert.equal(await obstacles(page), before + 3, 'the eraser cut the wall in two');
+  await page.mouse.move(wx - 10, wy + 1.25);
+  await page.mouse.down();
+  await page.mouse.move(wx + 90, wy - 11.25, { steps: 20 });
+  await page.mouse.up();
   assert.equal(await obstacles(page), before + 1, 'eraser removed the wall');
   assert.deepEqual(errors, []);
   await context.close();
