@@ -134,7 +134,11 @@ pub(crate) fn without_bom(text: &str) -> &str {
 /// `\r` (a classic Mac OS file): read by `str::lines`, such a `.scen` was
 /// one line, its `version 1` followed by every problem, and read as a
 /// file of no problems; a `.map` or ROS YAML was refused with its whole
-/// text as line 1. No line of a valid file holds a `\r`.
+/// text as line 1. No line of a valid file holds a `\r`. A run of `\r`s
+/// before a `\n` ends one line, as `\r\n` does: `\r\r\n` is a Windows
+/// line end converted twice (which `str::lines` read as one line and a
+/// `\r`, trimmed), not an empty line (a `.map` so written was refused,
+/// `line 2: expected `type T`… (got "")`).
 pub(crate) fn text_lines(text: &str) -> impl Iterator<Item = &str> {
     let mut rest = Some(text);
     std::iter::from_fn(move || {
@@ -143,8 +147,11 @@ pub(crate) fn text_lines(text: &str) -> impl Iterator<Item = &str> {
             rest = None;
             return (!t.is_empty()).then_some(t);
         };
-        let end = if t.get(i..i + 2) == Some("\r\n") {
-            i + 2
+        let crs = t
+            .get(i..)
+            .map_or(0, |r| r.len() - r.trim_start_matches('\r').len());
+        let end = if t.get(i + crs..i + crs + 1) == Some("\n") {
+            i + crs + 1
         } else {
             i + 1
         };
@@ -851,13 +858,23 @@ mod tests {
             text_lines("a\rb\r\rc\r").collect::<Vec<_>>(),
             ["a", "b", "", "c"]
         );
-        assert_eq!(text_lines("a\r\r\nb").collect::<Vec<_>>(), ["a", "", "b"]);
+        // `\r\r\n`, a Windows line end converted twice, ends one line, as
+        // `str::lines` read it (its line `a\r`, the `\r` trimmed).
+        assert_eq!(text_lines("a\r\r\nb").collect::<Vec<_>>(), ["a", "b"]);
+        assert_eq!(
+            text_lines("a\r\r\r\n\r\nb\r\rc").collect::<Vec<_>>(),
+            ["a", "", "b", "", "c"]
+        );
         let map = "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n";
         let scen = "version 1\n0\tm.map\t3\t2\t0\t0\t2\t1\t2.5\n1\tm.map\t3\t2\t0\t1\t2\t1\t2\n";
         let yaml = "image: m.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
         let cr = |t: &str| t.replace('\n', "\r");
         assert_eq!(
             movingai::parse_map(&cr(map)).unwrap(),
+            movingai::parse_map(map).unwrap()
+        );
+        assert_eq!(
+            movingai::parse_map(&map.replace('\n', "\r\r\n")).unwrap(),
             movingai::parse_map(map).unwrap()
         );
         let entries = movingai::parse_scen(&cr(scen)).unwrap();
