@@ -764,3 +764,48 @@ fn a_stderr_that_cannot_be_written_keeps_the_exit_status() {
         Some(0)
     );
 }
+
+/// `munav experiments`' summary on a standard output that cannot be
+/// written (`> /dev/full`) is refused with status 2 and says so, and one
+/// whose reader has gone (`| head -1`) ends quietly with status 0, as the
+/// other commands' output does: its `println!` panicked (status 101).
+#[test]
+fn experiments_output_onto_a_full_or_closed_stdout() {
+    let out = tempfile::tempdir().unwrap();
+    let dir = out.path().to_str().unwrap();
+    let args = [
+        "experiments",
+        "--quick",
+        "--family",
+        "blocks-n",
+        "--out",
+        dir,
+    ];
+    if let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") {
+        let o = Command::new(env!("CARGO_BIN_EXE_munav"))
+            .args(args)
+            .stdin(Stdio::null())
+            .stdout(full)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains("munav: standard output: "), "{err}");
+    }
+    // A reader that has gone before the summary is written.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_munav"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

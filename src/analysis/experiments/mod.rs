@@ -386,26 +386,34 @@ pub fn execute_with(opts: &Options, progress: &dyn Progress) -> Result<(), Strin
     check_family(opts.family.as_deref())?;
     check_selection(opts)?;
     let report = run_with(opts, progress)?;
+    // The summary is written in one piece at the end, as `emit` writes the
+    // other commands' output: `println!` panicked (status 101) on a
+    // reader that went away (`| head -1`) or a full disk (`> /dev/full`).
+    let mut text = String::new();
+    let mut say = |line: String| {
+        text.push_str(&line);
+        text.push('\n');
+    };
     if opts.json {
         for row in report.json_rows() {
             let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;
-            println!("{line}");
+            say(line);
         }
         for row in report.json_success() {
             let line = serde_json::to_string(&row).map_err(|e| e.to_string())?;
-            println!("{line}");
+            say(line);
         }
     } else {
         let mut by_family: BTreeMap<&str, usize> = BTreeMap::new();
         for r in &report.rows {
             *by_family.entry(r.spec.family).or_default() += r.stats.cases;
         }
-        println!(
+        say(format!(
             "{:<16} {:>8} {:>8} {:>6} {:>7} {:>7}",
             "row", "Ω", "paper", "cases", "µNav", "Bug2"
-        );
+        ));
         for j in report.json_rows() {
-            println!(
+            say(format!(
                 "{:<16} {:>8} {:>8} {:>6} {:>6.0}% {:>6.0}%",
                 j.id,
                 fmt_opt(j.omega),
@@ -413,28 +421,28 @@ pub fn execute_with(opts: &Options, progress: &dyn Progress) -> Result<(), Strin
                 j.cases,
                 100.0 * j.munav_success,
                 100.0 * j.bug2_success
-            );
+            ));
         }
         if let Some((bench, _)) = &report.success {
-            println!(
+            say(format!(
                 "\nsuccess benchmark ({} worlds, noise-free): success, path ÷ shortest median / p95",
                 bench.worlds.len()
-            );
+            ));
             for (k, level) in bench.noise.iter().enumerate() {
                 if k > 0 {
-                    println!(
+                    say(format!(
                         "at noise {}°, {} m, {}:",
                         trim_num(level.bearing_deg),
                         trim_num(level.range),
                         trim_num(level.dropout)
-                    );
+                    ));
                 }
                 for a in success::ALGORITHMS {
                     let s = bench.stats(None, a.name(), k);
                     if s.runs == 0 {
                         continue;
                     }
-                    println!(
+                    say(format!(
                         "{:<12} {:>6.1}% {:>6} {:>6} {:>4} runs, {} with contacts",
                         a.name(),
                         100.0 * s.success,
@@ -442,24 +450,36 @@ pub fn execute_with(opts: &Options, progress: &dyn Progress) -> Result<(), Strin
                         s.p95_ratio.map_or("-".into(), |x| format!("{x:.2}")),
                         s.runs,
                         s.runs_with_contacts
-                    );
+                    ));
                 }
             }
             let fmt = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.2}"));
             for (label, mazes) in [("all worlds", false), ("mazes", true)] {
                 let (ran, reached, median, p95) = bench.yardstick(mazes);
                 if ran > 0 {
-                    println!(
+                    say(format!(
                         "yardstick, a planner with position and map ({label}): {reached} of {ran} reached, path / same-grid shortest {} / {}",
                         fmt(median),
                         fmt(p95)
-                    );
+                    ));
                 }
             }
         }
-        println!("wrote {}", opts.out.join("RESULTS.md").display());
+        say(format!("wrote {}", opts.out.join("RESULTS.md").display()));
     }
-    Ok(())
+    write_stdout(&text)
+}
+
+/// Writes `text` to standard output: a reader that went away (`| head`)
+/// ends the output quietly, as for the other commands; any other failure
+/// (`> /dev/full`) is the error, `standard output: …`.
+fn write_stdout(text: &str) -> Result<(), String> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other.map_err(|e| format!("standard output: {}", crate::error::Io(&e))),
+    }
 }
 
 #[cfg(test)]
