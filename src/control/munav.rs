@@ -1571,6 +1571,57 @@
 //!   (the first trace), and more where the kept side's wall system does
 //!   not lead to the goal (the second). No quantity at a catch that these
 //!   rules read tells the two cases apart.
+//! - **Brief releases (tried, not landed; branch `maze-brief-releases`).**
+//!   The lead of the item "Rooms under noise" above, tested. Under noise
+//!   f·g flickers about 0 while the robot follows a wall, and with α ≤ αub
+//!   each flicker above 0 is a cond3 release that Rule 1 catches a step or
+//!   two later. Each such catch restarts αub (13), which puts the next
+//!   real release back by α of turning, and chooses the side again by
+//!   (5). In the traced run (`rooms n=6 s=3 d=8`, world seed 101, index
+//!   189), 22 releases at 2° were caught at the very next step; at the
+//!   noise bounds 120 were caught within 3 steps (101 at the next step, 16
+//!   at the second, 3 at the third). Tried: a cond3 release that Rule 1
+//!   catches within 3 steps, with U > 0 at each of them (the robot never
+//!   left the boundary's band), is no release. The boundary following goes
+//!   on: αub is not restarted, the side is kept, and `switch_segments`
+//!   makes no leave and hit of it. Noise-free such catches come too, at
+//!   some corners (7 in the run of `maze cols=37 rows=40 cell=2.42
+//!   placement=3 braid=0.22 rooms=3 method=1 seed=100511`). The traced run
+//!   then reaches in 25 080 steps at 2° (a timeout at 474 212 before;
+//!   25 800 noise-free), 87 895 at 5° and 32 567 at the noise bounds.
+//!   Default before → after, the same runs (`examples/maze_sweep.rs`,
+//!   the benchmark's budgets and scenario seeds; `examples/maze_compare.rs`;
+//!   noise-free, 2°, 5° and the noise bounds):
+//!   - world seeds 100–107 (2 520 runs noise-free, 840 at each noise
+//!     level): 2 503 → 2 502, 830 → 831, 824 → 828, 828 → 831 (gained /
+//!     lost 7 / 8, 5 / 4, 11 / 7, 10 / 7). By class over the four levels:
+//!     rooms 262 → 272 of 272 (`rooms n=6 s=3 d=8`: 14 → 24 of its 24
+//!     noisy runs), mazes with loops 1 187 → 1 186, `maze, large` 164 →
+//!     162 of 192, every other class the same. The other changed runs'
+//!     steps ×1.03, ×1.02, ×1.04, ×1.01 (geometric means over 190, 161,
+//!     191 and 335 runs);
+//!   - fresh world seeds 108–115: 2 493 → 2 496, 834 → 835, 829 → 833,
+//!     833 → 836 (gained / lost 11 / 8, 3 / 2, 9 / 5, 5 / 2). By class:
+//!     rooms 262 → 272 of 272 (that world 14 → 24 of 24), perfect mazes
+//!     1 195 → 1 196, mazes with loops 1 184 → 1 182, spirals 381 → 383,
+//!     `maze, large` 175 → 175. Steps ×1.10, ×0.92, ×0.96, ×0.99 (166,
+//!     144, 202 and 318 runs);
+//!   - `munav experiments` (world seed 0): the paper's table the same but
+//!     office-top, Ω 0.79 ± 0.33 → 0.89 ± 0.44 (paper ≈ 0.5; noise-free,
+//!     `n=4` 3 549 → 4 274 steps, `n=7` 5 703 → 8 853); the noise study's
+//!     Ω at 10°, 15°, 20°, 30° 0.97, 0.85, 0.99, 0.49 → 0.92, 0.86, 0.77,
+//!     0.50, now not rising at any level; success noise-free 100.0 % (all
+//!     classes' medians within ±0.3 but `maze, large` 17.51 / 33.39 →
+//!     15.03 / 45.45), at 2° 100.0 → 100.0 %, at 5° 99.0 → 100.0 %, at the
+//!     noise bounds 100.0 → 99.0 % (`maze cols=32 rows=27 cell=2.3
+//!     placement=0 seed=500` times out); robustness: robot-caused contacts
+//!     1 → 0, obstacle-caused 4 810 → 5 007 (revolving door 2 451 → 2 578,
+//!     crowd 240 → 310).
+//!
+//!   It mends the rooms world under noise (20 of 20 failures over 16 world
+//!   seeds) and gains on the fresh seeds, but the office-top row moves
+//!   away from the paper and the noise bounds lose a run, so by the bar
+//!   (nothing regresses) it is not in the default.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth,
 //!   `narrow_gaps`, is measured in its own item above), none in
