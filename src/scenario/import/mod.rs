@@ -45,6 +45,7 @@ pub mod ros;
 
 use thiserror::Error;
 
+use crate::ScenarioError;
 use crate::scenario::{Bounds, Obstacle, Scenario, Xy};
 use crate::world::occupancy::Occupancy;
 
@@ -127,6 +128,36 @@ pub(crate) fn check_origin(origin: Xy) -> Result<(), ImportError> {
 /// Windows write at the start of UTF-8 files: the text formats read past it.
 pub(crate) fn without_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// The lines of a text file (`str::lines`), also where they end in a lone
+/// `\r` (a classic Mac OS file): read by `str::lines`, such a `.scen` was
+/// one line, its `version 1` followed by every problem, and read as a
+/// file of no problems; a `.map` or ROS YAML was refused with its whole
+/// text as line 1. No line of a valid file holds a `\r`. A run of `\r`s
+/// before a `\n` ends one line, as `\r\n` does: `\r\r\n` is a Windows
+/// line end converted twice (which `str::lines` read as one line and a
+/// `\r`, trimmed), not an empty line (a `.map` so written was refused,
+/// `line 2: expected `type T`… (got "")`).
+pub(crate) fn text_lines(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text);
+    std::iter::from_fn(move || {
+        let t = rest?;
+        let Some(i) = t.find(['\n', '\r']) else {
+            rest = None;
+            return (!t.is_empty()).then_some(t);
+        };
+        let crs = t
+            .get(i..)
+            .map_or(0, |r| r.len() - r.trim_start_matches('\r').len());
+        let end = if t.get(i + crs..i + crs + 1) == Some("\n") {
+            i + crs + 1
+        } else {
+            i + 1
+        };
+        rest = t.get(end..);
+        t.get(..i)
+    })
 }
 
 /// An imported occupancy map in world units.
@@ -735,14 +766,14 @@ impl GridMap {
         pair: Pair<'_>,
         size_field: &str,
     ) -> Result<Scenario, ImportError> {
-        let s = match pair {
+        let (s, cells) = match pair {
             Pair::Default => {
                 let (start, goal) = self
                     .roomy_pair()
                     .ok_or_else(|| self.no_pair_error_for(size_field))?;
-                self.scenario(start, goal)?
+                (self.scenario(start, goal)?, (start, goal))
             }
-            Pair::Cells((start, goal)) => self.scenario(start, goal)?,
+            Pair::Cells((start, goal)) => (self.scenario(start, goal)?, (start, goal)),
             Pair::Scen { text, index } => {
                 let entries =
                     movingai::parse_scen(text).map_err(|e| ImportError(format!("scen: {e}")))?;
@@ -754,17 +785,45 @@ impl GridMap {
                         entries.len()
                     ))
                 })?;
-                self.problem_scenario(e)?
+                (self.problem_scenario(e)?, (e.start, e.goal))
             }
         };
         s.validate().map_err(|e| {
             if self.fits_no_robot() {
                 self.no_pair_error_for(size_field)
             } else {
-                ImportError(e.to_string())
+                self.placement_error(&s, cells, &e)
             }
         })?;
         Ok(s)
+    }
+
+    /// The refusal of scenario `s`, made on this map with `cells` (start,
+    /// goal; counted as in the file) and refused by its validation with
+    /// `e`: a start or goal on a free cell too close to a wall names the
+    /// cell and how far its centre is from the wall (the validation said
+    /// only `start: start position is inside obstacle 0 (or closer to it
+    /// than the robot radius)`); any other problem is `e`'s message.
+    pub fn placement_error(&self, s: &Scenario, cells: CellPair, e: &ScenarioError) -> ImportError {
+        let field = match e {
+            ScenarioError::InsideObstacle { field, .. }
+            | ScenarioError::TooCloseToBounds { field, .. } => field.as_str(),
+            _ => "",
+        };
+        let (cell, point) = match field {
+            "start" => (cells.0, s.start),
+            "goal" => (cells.1, s.goal),
+            _ => return ImportError(e.to_string()),
+        };
+        let world = crate::world::World::new(&s.obstacles, s.bounds.as_ref());
+        let gap = world.clearance(nalgebra::Point2::new(point[0], point[1]));
+        ImportError(format!(
+            "{field}: cell ({}, {}) is too close to a wall for the robot: its centre is {} m from one, within the robot's radius ({} m; row 0 at the top)",
+            cell.0,
+            cell.1,
+            crate::error::Number(significant(gap.max(0.0), 6, false)),
+            crate::error::Number(s.robot.radius),
+        ))
     }
 }
 
@@ -772,6 +831,60 @@ impl GridMap {
 #[expect(clippy::unwrap_used, reason = "a test fails by panicking")]
 mod tests {
     use super::*;
+
+    /// `text_lines` is `str::lines` where no line ends in a lone `\r`, and
+    /// also ends a line there; a `.map`, `.scen` and ROS YAML written with
+    /// lone `\r`s read as with `\n`s (the `.scen` read as no problems, the
+    /// others were refused with their whole text as line 1).
+    #[test]
+    fn lines_may_end_in_a_lone_carriage_return() {
+        for text in [
+            "",
+            "a",
+            "a\n",
+            "a\r\n",
+            "\n",
+            "\n\n",
+            "a\n\nb",
+            "a\r\nb\r\n\r\nc",
+            "\r\n",
+            "x\ny",
+        ] {
+            let ours: Vec<&str> = text_lines(text).collect();
+            let std: Vec<&str> = text.lines().collect();
+            assert_eq!(ours, std, "{text:?}");
+        }
+        assert_eq!(
+            text_lines("a\rb\r\rc\r").collect::<Vec<_>>(),
+            ["a", "b", "", "c"]
+        );
+        // `\r\r\n`, a Windows line end converted twice, ends one line, as
+        // `str::lines` read it (its line `a\r`, the `\r` trimmed).
+        assert_eq!(text_lines("a\r\r\nb").collect::<Vec<_>>(), ["a", "b"]);
+        assert_eq!(
+            text_lines("a\r\r\r\n\r\nb\r\rc").collect::<Vec<_>>(),
+            ["a", "", "b", "", "c"]
+        );
+        let map = "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n";
+        let scen = "version 1\n0\tm.map\t3\t2\t0\t0\t2\t1\t2.5\n1\tm.map\t3\t2\t0\t1\t2\t1\t2\n";
+        let yaml = "image: m.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        let cr = |t: &str| t.replace('\n', "\r");
+        assert_eq!(
+            movingai::parse_map(&cr(map)).unwrap(),
+            movingai::parse_map(map).unwrap()
+        );
+        assert_eq!(
+            movingai::parse_map(&map.replace('\n', "\r\r\n")).unwrap(),
+            movingai::parse_map(map).unwrap()
+        );
+        let entries = movingai::parse_scen(&cr(scen)).unwrap();
+        assert_eq!(entries.len(), 2);
+        assert_eq!(entries, movingai::parse_scen(scen).unwrap());
+        assert_eq!(
+            ros::parse_yaml(&cr(yaml)).unwrap(),
+            ros::parse_yaml(yaml).unwrap()
+        );
+    }
 
     /// `fits_no_robot` is sound: on a map where it says so, every free
     /// cell's scenario is refused by the validation (so no run is lost by
