@@ -20,13 +20,5 @@ pub struct CompletionsArgs {
 pub fn completions(args: CompletionsArgs) -> Result<(), Refused> {
     let mut out = Vec::new();
     clap_complete::generate(args.shell, &mut Cli::command(), "munav", &mut out);
-    use std::io::Write;
-    let mut stdout = std::io::stdout().lock();
-    match stdout.write_all(&out).and_then(|()| stdout.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Refused(format!(
-            "standard output: {}",
-            munav::error::Io(&e)
-        ))),
-        _ => Ok(()),
-    }
+    super::write_out(&[&out])
 }

@@ -364,12 +364,24 @@ fn read_at_most(mut r: impl std::io::Read, limit: usize) -> std::io::Result<Vec<
     Ok(bytes)
 }
 
-/// Prints one line on standard output. A closed pipe (`munav presets |
-/// head -1`) ends the output quietly instead of panicking.
+/// Prints one line on standard output ([`write_out`]).
 pub fn emit(line: &str) -> Result<(), Refused> {
+    write_out(&[line.as_bytes(), b"\n"])
+}
+
+/// Writes `parts` on standard output, one after the other, and flushes
+/// them. A closed pipe (`munav presets | head -1`) ends the output quietly
+/// instead of panicking; any other failure (`> /dev/full`) is `standard
+/// output: …`. The one way the commands write standard output (`emit`,
+/// `completions`).
+pub fn write_out(parts: &[&[u8]]) -> Result<(), Refused> {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
-    match writeln!(out, "{line}") {
+    let written = parts
+        .iter()
+        .try_for_each(|part| out.write_all(part))
+        .and_then(|()| out.flush());
+    match written {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         other => other.map_err(|e| Refused(format!("standard output: {}", munav::error::Io(&e)))),
     }
