@@ -1539,6 +1539,26 @@ fn a_map_or_scen_from_standard_input() {
         ],
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The report names a file read from standard input so (it said `of
+    // rooms.scen on -`).
+    let o = munav_fed(
+        dir,
+        &rooms,
+        &[
+            "scen",
+            "-",
+            "rooms.scen",
+            "--kind",
+            "movingai",
+            "--limit",
+            "1",
+        ],
+    );
+    let report = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        report.starts_with("1 of the 24 problems of rooms.scen on standard input (44 × 32 cells"),
+        "{report}"
+    );
     let yaml = std::fs::read(map("rooms.yaml")).unwrap();
     let o = munav_fed(dir, &yaml, &["validate", "-", "--kind", "ros"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -272,12 +272,20 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
     if args.json {
         return emit(&serde_json::to_string_pretty(&rows)?);
     }
+    // A file read from standard input is named so, not `-`.
+    let named = |path: &std::path::Path| {
+        if super::is_stdin(path) {
+            "standard input".to_owned()
+        } else {
+            path.display().to_string()
+        }
+    };
     emit(&format!(
         "{} of the {} problems of {} on {} ({} × {} cells, {} m each)",
         selected.len(),
         entries.len(),
-        args.scen.display(),
-        args.map.display(),
+        named(&args.scen),
+        named(&args.map),
         map.width(),
         map.height(),
         // Shortest digits: `{}` wrote 1e-300 as 301 decimals.
