@@ -10,10 +10,15 @@
 //!
 //! A CPU second is not a fixed amount of work either: a core's clock moves
 //! with its temperature and its neighbours' load (this project's shared
-//! VM ran at 3.0–3.9 GHz within an hour), and a step's rate moves with it.
-//! So the machine line carries the clock as the bench measured it, before
-//! and after, and each step rate its cycles per step at that clock: the
-//! figure to compare between machines and between a host's phases.
+//! VM ran at 2.5–3.9 GHz within two hours), and a step's rate moves with
+//! it. So the machine line carries the clock as the bench measured it,
+//! before and after, and each step rate its cycles per step at that clock,
+//! which takes the clock's share out of a comparison between sittings or
+//! machines. What the clock does not explain stays in the cycles: a core
+//! shared with another thread (SMT) or caches shared with other tenants
+//! slow a step that issues several operations a cycle more than they slow
+//! the one-operation chain that measures the clock (on that VM, µNav's
+//! `office` step took 580–810 cycles at 3.1–3.4 GHz).
 
 use std::time::Instant;
 
