@@ -496,16 +496,25 @@ test('phone width: a tap on a chart shows that time (readout and legend); a tap 
   await page.tap('[data-testid="run"]');
   await page.waitForSelector('[data-testid="status"][data-phase="finished"]', { timeout: 90000 });
   await page.tap('[data-testid="tab-plots"]');
+  const readout = () => page.getAttribute('[data-testid="readout"]', 'data-sample');
+  const legend = () => page.evaluate(() => document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent);
+  // The charts caught up with the finished run: the first legend (t) reads its last sample.
+  const legendReads = () => Number.isFinite(Number(document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent));
+  await page.waitForFunction(legendReads);
+  const atEnd = await legend();
   const tl = page.locator('[data-testid="timeline"]');
   const replayed = await tl.evaluate((el) => {
     el.value = String(Math.round(Number(el.max) * 0.3));
     el.dispatchEvent(new Event('input', { bubbles: true }));
     return el.value;
   });
-  const readout = () => page.getAttribute('[data-testid="readout"]', 'data-sample');
-  const legend = () => page.evaluate(() => document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent);
   await page.waitForFunction((k) => document.querySelector('[data-testid="readout"]').dataset.sample === k, replayed);
-  await page.waitForFunction(() => Number.isFinite(Number(document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent)));
+  // The legend reads the replayed time, not the end's (which it reads at the live end, and may
+  // still read for a frame after the readout has moved).
+  await page.waitForFunction((end) => {
+    const v = document.querySelector('[data-testid="plots"] .u-legend .u-series .u-value')?.textContent;
+    return Number.isFinite(Number(v)) && v !== end;
+  }, atEnd);
   const atReplay = await legend();
   const chart = page.locator('[data-testid="plots"] .u-over').first();
   await chart.scrollIntoViewIfNeeded();
