@@ -170,7 +170,12 @@ test('the timeline scrubs the recorded run: the robot goes to the recorded posit
   // (Charts off the screen are brought up to date when they come into view.)
   const chart = page.locator('[data-testid="plots"] .u-over').first();
   await chart.scrollIntoViewIfNeeded();
-  await page.waitForFunction(() => [...document.querySelectorAll('[data-testid="plots"] .u-legend')].every((l) => Number.isFinite(Number(l.querySelector('.u-series .u-value')?.textContent))));
+  // Every legend reads the replayed time (at the live end they read the last sample's, which they
+  // may still show for a frame after the charts' data-sample has moved).
+  await page.waitForFunction(([t, d]) => [...document.querySelectorAll('[data-testid="plots"] .u-legend')].every((l) => {
+    const v = Number(l.querySelector('.u-series .u-value')?.textContent);
+    return Number.isFinite(v) && Math.abs(v - t) <= d;
+  }), [tOf(i), slack]);
   const atReplay = async (what) => {
     const times = await legendTimes();
     assert.ok(times.length >= 4, `${times.length} charts`);
