@@ -35,12 +35,30 @@ fn map(name: &str) -> String {
 
 /// A fresh scratch directory `munav-cli-maps-NAME-*` in the system's
 /// temporary folder, removed with everything in it when the test drops it
-/// (also when the test fails).
-fn scratch(name: &str) -> TempDir {
-    tempfile::Builder::new()
-        .prefix(&format!("munav-cli-maps-{name}-"))
-        .tempdir()
-        .unwrap()
+/// (also when the test fails). It reads as its path.
+fn scratch(name: &str) -> Scratch {
+    Scratch(
+        tempfile::Builder::new()
+            .prefix(&format!("munav-cli-maps-{name}-"))
+            .tempdir()
+            .unwrap(),
+    )
+}
+
+/// A [`scratch`] directory: a [`TempDir`] that reads as its [`Path`].
+struct Scratch(TempDir);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        self.0.path()
+    }
 }
 
 /// Writes `text` as the file `name` in `dir`; its path.
@@ -56,9 +74,9 @@ const SHORT_RUN: &str = r#"{"version": 1, "start": [0, 0], "goal": [5, 0]}"#;
 
 /// A scratch directory `name` holding [`SHORT_RUN`] as `s.json`: the
 /// directory and the scenario's path.
-fn short_run(name: &str) -> (TempDir, PathBuf) {
+fn short_run(name: &str) -> (Scratch, PathBuf) {
     let dir = scratch(name);
-    let scenario = dir.path().join("s.json");
+    let scenario = dir.join("s.json");
     std::fs::write(&scenario, SHORT_RUN).unwrap();
     (dir, scenario)
 }
@@ -154,8 +172,7 @@ fn import_prints_a_valid_scenario_from_every_format() {
     // 5 000 000 steps, up to the format's 10 000 000 (50 000 cells would
     // be 50 000 000).
     assert_eq!(s.max_steps, 100_000);
-    let tmp = scratch("budget");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("budget");
     // A map large enough to hold paths of 50 000 cells (a .scen's optimal
     // length is refused past 1.5 × its cells): open, 200 × 200.
     let open = written(
@@ -225,8 +242,7 @@ fn validate_says_ok_or_names_the_problem() {
         assert!(o.status.success(), "{file}");
         assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok"));
     }
-    let tmp = scratch("validate");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("validate");
     let bad = written(
         &dir,
         "bad.json",
@@ -237,8 +253,7 @@ fn validate_says_ok_or_names_the_problem() {
 
 #[test]
 fn bad_map_files_are_refused_on_one_line() {
-    let tmp = scratch("bad");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("bad");
     // Isolated obstacle cells on every other column and row: 5 primitives
     // each, 1 310 720 in all (docs/LIMITS.md).
     let dots: Vec<u8> = {
@@ -281,8 +296,7 @@ fn bad_map_files_are_refused_on_one_line() {
 
 #[test]
 fn run_trace_writes_every_step_and_channel() {
-    let tmp = scratch("trace");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("trace");
     let scenario = dir.join("rooms.json");
     let o = munav(&[
         "import",
@@ -447,8 +461,7 @@ fn scen_reports_buckets_for_each_algorithm() {
     );
     // A problem that starts in a wall: counted as invalid in the table, and
     // the reason given once on stderr.
-    let tmp = scratch("scen");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("scen");
     let scen = written(
         &dir,
         "wall.scen",
@@ -474,8 +487,7 @@ fn scen_reports_buckets_for_each_algorithm() {
 /// a ROS `origin` of 1e300 was refused naming `start` → names `origin`.
 #[test]
 fn importer_options_and_headers_found_by_probing() {
-    let tmp = scratch("probes");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("probes");
     let open = &written(
         &dir,
         "open.map",
@@ -576,8 +588,7 @@ fn importer_options_and_headers_found_by_probing() {
 fn failed_experiments_lose_no_file() {
     // RESULTS.md and the figures already there are kept when writing them
     // fails (here: a file-size limit below a figure's size).
-    let tmp = scratch("experiments-keep");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("experiments-keep");
     let figures = dir.join("figures");
     std::fs::create_dir_all(&figures).unwrap();
     let kept = [
@@ -621,8 +632,7 @@ fn failed_experiments_lose_no_file() {
 
 #[test]
 fn a_failed_trace_loses_no_file() {
-    let (tmp, scenario) = short_run("trace-keep");
-    let dir = tmp.path().to_path_buf();
+    let (dir, scenario) = short_run("trace-keep");
     let text = SHORT_RUN;
     let s = scenario.to_str().unwrap();
     let o = munav(&["run", s, "--algo", "munav", "--trace", s]);
@@ -713,8 +723,7 @@ fn a_start_on_a_wall_is_named_as_given() {
         ]),
         "munav: goal: cell (43, 1) is occupied",
     );
-    let tmp = scratch("wall-start");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("wall-start");
     let s = &written(
         &dir,
         "w.scen",
@@ -739,8 +748,7 @@ fn a_start_on_a_wall_is_named_as_given() {
 #[test]
 fn a_trace_through_a_link_writes_the_file_it_names() {
     use std::os::unix::fs::{PermissionsExt, symlink};
-    let (tmp, scenario) = short_run("trace-link");
-    let dir = tmp.path().to_path_buf();
+    let (dir, scenario) = short_run("trace-link");
     let s = scenario.to_str().unwrap();
     let trace = |link: &Path| {
         munav(&[
@@ -834,14 +842,13 @@ fn a_trace_through_a_link_writes_the_file_it_names() {
 fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
     use std::os::unix::fs::{MetadataExt, PermissionsExt};
     use std::os::unix::process::CommandExt;
-    let (tmp, scenario) = short_run("trace-shared");
-    let dir = tmp.path().to_path_buf();
+    let (dir, scenario) = short_run("trace-shared");
     // Only root can make a file of another owner.
     if std::fs::metadata(&scenario).unwrap().uid() != 0 {
         return;
     }
     // `nobody` makes its temporary file beside the trace, and reads the rest.
-    for (p, mode) in [(&dir, 0o777), (&scenario, 0o644)] {
+    for (p, mode) in [(&*dir, 0o777), (scenario.as_path(), 0o644)] {
         std::fs::set_permissions(p, std::fs::Permissions::from_mode(mode)).unwrap();
     }
     // And it must reach the binary and the scratch directory where this
@@ -884,8 +891,7 @@ fn a_hard_linked_trace_of_another_owner_is_written_in_place() {
 fn a_trace_whose_reader_leaves_ends_the_run_quietly() {
     use std::io::BufRead;
     use std::process::Stdio;
-    let tmp = scratch("trace-pipe");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("trace-pipe");
     let s = &written(
         &dir,
         "far.json",
@@ -959,8 +965,7 @@ fn a_scen_problem_is_the_same_scenario_in_the_cli_and_the_page() {
 /// (found by comparing `munav validate` and `munav import` on random maps).
 #[test]
 fn a_too_fine_ros_map_names_its_resolution() {
-    let tmp = scratch("too-fine");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("too-fine");
     let yaml = &written(
         &dir,
         "tiny.yaml",
@@ -983,8 +988,7 @@ fn a_too_fine_ros_map_names_its_resolution() {
 /// Random small maps of every density, seeded.
 #[test]
 fn validate_refuses_what_import_refuses() {
-    let tmp = scratch("agree");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("agree");
     let mut draw = xorshift::xorshift64(0x9e37_79b9_7f4a_7c15);
     let mut next = move |n: u64| draw() % n;
     let (mut ok, mut refused) = (0, 0);
@@ -1050,8 +1054,7 @@ fn validate_refuses_what_import_refuses() {
 /// string` → read as the whole number it is.
 #[test]
 fn scen_for_another_map_and_option_values_found_by_sweeping() {
-    let tmp = scratch("sweep");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("sweep");
     let small = &written(
         &dir,
         "small.map",
@@ -1184,8 +1187,7 @@ fn scen_limit_runs_the_first_problems_selected() {
 /// and --every …)` (found by sweeping `munav scen`).
 #[test]
 fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
-    let tmp = scratch("optimal");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("optimal");
     let small = &written(
         &dir,
         "small.map",
@@ -1287,8 +1289,7 @@ fn scen_refuses_a_map_the_robot_fits_nowhere_before_running() {
         ]),
         "goal: cell (1, 1) is too close to a wall for the robot: its centre is 0.02 m from one",
     );
-    let tmp = scratch("plus");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("plus");
     let plus = &written(
         &dir,
         "plus.map",
@@ -1391,8 +1392,7 @@ fn a_map_option_the_file_does_not_read_is_refused_not_ignored() {
 
 #[test]
 fn a_map_given_as_a_scenario_says_what_it_is() {
-    let tmp = scratch("not-a-scenario");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("not-a-scenario");
     for (file, what, kind) in [
         ("rooms.map", "a MovingAI map", "movingai"),
         ("rooms.png", "a PNG picture", "image"),
@@ -1590,8 +1590,7 @@ fn a_map_or_scen_from_standard_input() {
 /// for them in the message.
 #[test]
 fn a_picture_read_as_a_text_map_says_what_it_was_read_as() {
-    let tmp = scratch("read-as");
-    let dir = tmp.path().to_path_buf();
+    let dir = scratch("read-as");
     let fake = dir.join("rooms.map");
     std::fs::copy(map("rooms.png"), &fake).expect("copy the picture");
     let fake = fake.to_string_lossy().into_owned();
