@@ -439,14 +439,20 @@ test('phone width: the world tab has its own tool menu, undo and redo: a wall dr
   await context.close();
 });
 
-test("a run paused with the plots out of view: scrolled to, each legend reads its chart's last sample", async () => {
-  const { page, context, errors } = await openPage(env, 'index.html?bench');
-  await demoReady(page);
+/** Runs the page's scenario past 150 steps and pauses it, once the worker's last update (made before
+ * the pause, which may still come in) has arrived: what the page shows is then the paused run's last step. */
+async function pausedAfter150Steps(page) {
   await page.click('[data-testid="run"]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
   await page.click('[data-testid="pause"]');
   await page.waitForSelector(`${status}[data-phase="paused"]`);
   await workerDrained(page);
+}
+
+test("a run paused with the plots out of view: scrolled to, each legend reads its chart's last sample", async () => {
+  const { page, context, errors } = await openPage(env, 'index.html?bench');
+  await demoReady(page);
+  await pausedAfter150Steps(page);
   await page.locator('[data-testid="plots"] .u-over').first().scrollIntoViewIfNeeded();
   // Each value in the legend is its series' last plotted one (time to 2 decimals, the rest to 3).
   const atEnd = () => window.munavBench.plots.charts.every((u) => {
@@ -463,12 +469,7 @@ test("a run paused with the plots out of view: scrolled to, each legend reads it
 test('Step while the timeline shows an earlier sample goes back to the live robot, one step on', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
-  await page.click('[data-testid="run"]');
-  await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]').dataset.steps) > 150);
-  await page.click('[data-testid="pause"]');
-  await page.waitForSelector(`${status}[data-phase="paused"]`);
-  // The worker's update made before the pause may still come in: the step count read below is the last.
-  await workerDrained(page);
+  await pausedAfter150Steps(page);
   const tl = page.locator('[data-testid="timeline"]');
   const box = await tl.boundingBox();
   await page.mouse.click(box.x + 8 + 0.3 * (box.width - 16), box.y + box.height / 2);
