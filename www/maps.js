@@ -111,8 +111,17 @@ const ext = (name) => name.toLowerCase().replace(/^.*\./, '');
  */
 const last = { data: null, kind: null, options: {}, name: '', problems: null, scenName: '', scenBytes: null, index: 0 };
 
-/** A file name without its directories and extension ("maps/dao/arena.map" → "arena"). */
-const stem = (name) => String(name).split(/[\\/]/).pop().replace(/\.[^.]*$/, '');
+/**
+ * A file name without its directories and extension ("maps/dao/arena.map" → "arena"), composed
+ * (NFC) and lower-case, as the CLI compares them (`src/cli/import.rs` `read_scen`): macOS writes
+ * "räume.map" decomposed ("ra\u0308ume.map"), and "Arena.map" is the "arena.map" a `.scen` names on a
+ * case-insensitive disk. A name of only an extension (".map") is its own stem, as Rust's `file_stem`.
+ */
+export const stem = (name) => {
+  const file = String(name).split(/[\\/]/).pop();
+  const dot = file.lastIndexOf('.');
+  return (dot > 0 ? file.slice(0, dot) : file).normalize('NFC').toLowerCase();
+};
 
 /**
  * Imports `data` of `kind` with `options` and replaces the world; false (the

@@ -177,6 +177,14 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await drop(page, [own('other.map', OTHER_MAP)]);
   await untilMessage(page, /Loaded other\.map: 5 × 5/);
   assert.equal(await pick.isVisible(), false, 'no picker of another map\'s problems');
+
+  // Its own map under another spelling of its name (the case, an ä decomposed as macOS writes file
+  // names): still its problems, as the CLI compares names (composed, without case).
+  await drop(page, [own('räume.map', TINY_MAP), own('räume.scen', TINY_SCEN.replaceAll('tiny.map', 'räume.map'))]);
+  await untilMessage(page, /Loaded räume\.map, problem 0 of räume\.scen/);
+  await drop(page, [own('RA\u0308UME.MAP', TINY_MAP)]);
+  await untilMessage(page, /Loaded RA\u0308UME\.MAP, problem 0 of räume\.scen/);
+  assert.equal(await pick.locator('option').count(), 3, 'the picker offers räume.scen\'s problems');
   assert.deepEqual(errors, []);
   await context.close();
 });
