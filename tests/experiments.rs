@@ -244,15 +244,24 @@ fn munav_bin(args: &[&str]) -> std::process::Output {
     }
 }
 
+/// The path of a scratch folder `name` in Cargo's temporary directory for
+/// an `--out` option, with nothing there (whatever a previous run left is
+/// removed), and the path as the option's text.
+fn scratch_out(name: &str) -> (std::path::PathBuf, String) {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_file(&out);
+    let Some(dir) = out.to_str().map(str::to_owned) else {
+        panic!("temporary path is not UTF-8");
+    };
+    (out, dir)
+}
+
 /// Runs `munav experiments --quick --family <family> --json` into a fresh
 /// temporary folder `<folder>`; returns the folder, the JSON lines on
 /// stdout, parsed, and stdout itself.
 fn quick_json(family: &str, folder: &str) -> (std::path::PathBuf, Vec<serde_json::Value>, String) {
-    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(folder);
-    let _ = std::fs::remove_dir_all(&out);
-    let Some(dir) = out.to_str() else {
-        panic!("temporary path is not UTF-8");
-    };
+    let (out, dir) = scratch_out(folder);
     let o = munav_bin(&[
         "experiments",
         "--quick",
@@ -260,7 +269,7 @@ fn quick_json(family: &str, folder: &str) -> (std::path::PathBuf, Vec<serde_json
         family,
         "--json",
         "--out",
-        dir,
+        &dir,
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
@@ -347,18 +356,15 @@ fn bad_arguments_exit_with_status_2() {
 /// line (before, the rows ran first and their work was lost).
 #[test]
 fn an_unusable_output_folder_is_refused_before_running() {
-    let file = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-out-is-a-file");
+    let (file, out) = scratch_out("experiments-out-is-a-file");
     std::fs::write(&file, "not a folder").unwrap_or_else(|e| panic!("{e}"));
-    let Some(out) = file.to_str() else {
-        panic!("temporary path is not UTF-8");
-    };
     let o = munav_bin(&[
         "experiments",
         "--quick",
         "--family",
         "blocks-n",
         "--out",
-        out,
+        &out,
     ]);
     assert_eq!(o.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&o.stderr);
@@ -448,11 +454,7 @@ fn quick_success_benchmark_json_has_every_class_and_algorithm() {
 /// "0 runs" of the success benchmark's).
 #[test]
 fn results_header_names_the_command_and_counts_every_run() {
-    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-header");
-    let _ = std::fs::remove_dir_all(&out);
-    let Some(dir) = out.to_str() else {
-        panic!("temporary path is not UTF-8");
-    };
+    let (out, dir) = scratch_out("experiments-header");
     let o = munav_bin(&[
         "experiments",
         "--quick",
@@ -465,7 +467,7 @@ fn results_header_names_the_command_and_counts_every_run() {
         "--seed",
         "3",
         "--out",
-        dir,
+        &dir,
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = std::fs::read_to_string(out.join("RESULTS.md")).unwrap_or_default();
@@ -500,18 +502,14 @@ fn results_header_names_the_command_and_counts_every_run() {
 /// study done`, and its summary began with the rows' empty table header.
 #[test]
 fn a_family_says_only_what_it_ran() {
-    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("experiments-robustness");
-    let _ = std::fs::remove_dir_all(&out);
-    let Some(dir) = out.to_str() else {
-        panic!("temporary path is not UTF-8");
-    };
+    let (_, dir) = scratch_out("experiments-robustness");
     let o = munav_bin(&[
         "experiments",
         "--quick",
         "--family",
         "robustness",
         "--out",
-        dir,
+        &dir,
     ]);
     let (stdout, stderr) = (
         String::from_utf8_lossy(&o.stdout),
