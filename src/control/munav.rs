@@ -3029,10 +3029,15 @@ pub struct MuNav {
     /// each release Rule 1 caught again, 1 again when the goal is far.
     near_goal_share: f64,
     /// Extension `near_goal`: the distance (m) commanded in the normal law
-    /// since the latest switch to it.
+    /// since the start, the latest Rule 2 release or the latest Rule 1
+    /// switch other than a `brief_releases` catch, whichever is latest. A
+    /// catch and a lost obstacle's return to the normal law restart
+    /// nothing, so after a catch and then such a return it counts the
+    /// caught release's steps too.
     free_run: f64,
-    /// Extension `near_goal`: the distance (m) of the latest normal-law
-    /// stretch that Rule 1 ended (0 before the first).
+    /// Extension `near_goal`: [`MuNav::free_run`] as the latest Rule 1
+    /// switch other than a `brief_releases` catch found it (0 before the
+    /// first): the normal-law stretch that switch ended.
     open_run: f64,
     /// Extension `near_goal`: the current normal-law episode began with a
     /// release that cond3 alone would not have made.
