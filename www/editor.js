@@ -105,7 +105,7 @@ export class Editor {
    * @param {HTMLCanvasElement} canvas
    * @param {import('./render.js').Renderer} renderer
    * @param {object} host {scenario(): object,
-   *   setObstacles(list, {quiet, note}): boolean, setMarker(which, xy, {quiet}): boolean,
+   *   setObstacles(list, {quiet, note, origin}): boolean, setMarker(which, xy, {quiet}): boolean,
    *   snapshot(): object (what undo restores), restore(snapshot): boolean, redraw(), changed(), settled() (a gesture ended), selectionChanged(),
    *   message(text, kind), live(): boolean, resume(), restyle(),
    *   dynamic (optional): {liveWorld(), hitObstacles(), robotAt(px, touch), startCarry(run, at), carry(c),
@@ -953,7 +953,8 @@ export class Editor {
     if (!set.size) return;
     const one = set.size === 1 ? [...set][0] : -1;
     this.select([]);
-    if (this.propose(obstacles.filter((_, i) => !set.has(i)), { removed: set })) {
+    const origin = obstacles.map((_, i) => i).filter((i) => !set.has(i));
+    if (this.propose(obstacles.filter((_, i) => !set.has(i)), { origin })) {
       const left = obstacles.length - set.size;
       const what = one >= 0 ? `Obstacle ${one}` : `${set.size} obstacles`;
       // The next Tab selects the obstacle that took its place.
@@ -1108,9 +1109,6 @@ export class Editor {
     let origin = obstacles.map((_, i) => i);
     // What the path passes over of a grid (its cells) or of a wall (a cut, `cutWall`), per obstacle.
     const cells = new Map();
-    // A wall is cut into pieces only where no event numbers the obstacles (a piece more shifts the
-    // indices of those after it, and of the obstacles events add); else, as any obstacle, it goes whole.
-    const cuttable = !(scenario.events?.length > 0);
     let removed = false;
     for (let k = n === 0 ? 0 : 1; k <= n; k++) {
       const t = n === 0 ? 1 : k / n;
@@ -1118,7 +1116,7 @@ export class Editor {
       const idx = obstacleAt(obstacles, p, slack);
       if (idx < 0) continue;
       const ob = obstacles[idx];
-      if (ob.type === 'grid' || (ob.type === 'wall' && cuttable)) {
+      if (ob.type === 'grid' || ob.type === 'wall') {
         if (!cells.has(ob)) cells.set(ob, []);
         cells.get(ob).push(p);
       } else {
@@ -1134,7 +1132,6 @@ export class Editor {
         const pieces = ob.motion ? [] : cutWall(ob, points, slack);
         if (pieces === ob) continue;
         cleared = true;
-        // (Walls are cut only in worlds without events: nothing to renumber.)
         origin = obstacles.flatMap((o, i) => (o === ob ? pieces.map(() => origin[i]) : [origin[i]]));
         obstacles = obstacles.flatMap((o) => (o === ob ? pieces : [o]));
         continue;
@@ -1147,10 +1144,8 @@ export class Editor {
     }
     if (!removed && !cleared) return;
     this.select([]);
-    const left = new Set(origin);
-    const gone = new Set(scenario.obstacles.map((_, i) => i).filter((i) => !left.has(i)));
     // Applied at once (it disappears under the pointer); the stroke is one undo step when it ends.
-    if (this.host.setObstacles(obstacles, { removed: gone })) {
+    if (this.host.setObstacles(obstacles, { origin })) {
       if (g) g.erased += 1;
       else this.host.changed?.();
     }
@@ -1159,15 +1154,15 @@ export class Editor {
   /**
    * Offers a new obstacle list to the host; records one undo step when
    * accepted (taken before the change, or `opts.snapshot`). `opts.note` is
-   * added to the host's message on refusal; `opts.removed` (a Set of the old
-   * list's indices) says the edit deleted those and kept the rest in order
-   * (the host renumbers the events that name obstacles). Returns whether it
-   * was accepted.
+   * added to the host's message on refusal; `opts.origin` (the old list's
+   * index of each obstacle of the new one) says the edit deleted or cut
+   * obstacles and kept the rest in order (the host renumbers the events that
+   * name obstacles). Returns whether it was accepted.
    */
   propose(obstacles, opts = {}) {
     const snapshot = opts.snapshot ?? this.snapshot();
     const live = this.host.live?.();
-    const ok = this.host.setObstacles(obstacles, { note: opts.note, removed: opts.removed });
+    const ok = this.host.setObstacles(obstacles, { note: opts.note, origin: opts.origin });
     if (ok) {
       this.pushHistory(snapshot);
       if (live) this.host.resume?.();

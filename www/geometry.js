@@ -154,30 +154,43 @@ export function isDynamicScenario(scenario) {
 }
 
 /**
- * The scenario's `events` once its own obstacles of the indices in `removed` (a Set) are deleted and
- * the others keep their order: a `remove_obstacle` of a later obstacle (or of one an event adds,
- * numbered after the scenario's own) is renumbered to follow it; one of a deleted obstacle is dropped
- * (what it would remove is gone). `{events, dropped, renumbered}`: `dropped` the dropped events'
- * positions in the old list, `renumbered` how many took a new index.
+ * The scenario's `events` once its `count` own obstacles became the list `origin` describes: its
+ * k-th obstacle is (all or a piece of) the old obstacle `origin[k]`, in the old order (an obstacle
+ * deleted appears nowhere; a wall the eraser cut appears once per piece, `cutWall`). A
+ * `remove_obstacle` follows its obstacle: renumbered when that moved (later obstacles move down past
+ * deleted ones and up past the extra pieces of a cut one; those events add are numbered after the
+ * scenario's own, so they move by the change of count); dropped when it was deleted (what it would
+ * remove is gone); made one event per piece when it was cut, each with the same trigger (events that
+ * fire at the same step act in list order). `{events, dropped, renumbered, split}`: `dropped` the
+ * dropped events' positions in the old list, `renumbered` how many took another index, `split` how
+ * many became one per piece.
  */
-export function eventsAfterDeleting(events, removed) {
-  const gone = [...removed].sort((a, b) => a - b);
+export function eventsAfterEdit(events, origin, count) {
+  const now = new Map();
+  origin.forEach((i, k) => {
+    if (!now.has(i)) now.set(i, []);
+    now.get(i).push(k);
+  });
   const dropped = [];
   let renumbered = 0;
+  let split = 0;
   const kept = [];
   (events ?? []).forEach((ev, k) => {
     const i = ev?.do?.type === 'remove_obstacle' ? ev.do.index : null;
-    if (!Number.isInteger(i)) {
-      kept.push(ev);
-    } else if (removed.has(i)) {
+    const at = !Number.isInteger(i) || i < 0 ? [i] : i >= count ? [i - count + origin.length] : (now.get(i) ?? []);
+    if (at.length === 0) {
       dropped.push(k);
+    } else if (at.length > 1) {
+      split += 1;
+      for (const index of at) kept.push({ ...ev, do: { ...ev.do, index } });
+    } else if (at[0] !== i) {
+      renumbered += 1;
+      kept.push({ ...ev, do: { ...ev.do, index: at[0] } });
     } else {
-      const shift = gone.filter((r) => r < i).length;
-      if (shift) renumbered += 1;
-      kept.push(shift ? { ...ev, do: { ...ev.do, index: i - shift } } : ev);
+      kept.push(ev);
     }
   });
-  return { events: kept, dropped, renumbered };
+  return { events: kept, dropped, renumbered, split };
 }
 
 /** Axis-aligned bounding box {min, max} (m) of one obstacle. */

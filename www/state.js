@@ -6,7 +6,7 @@
 // state, hooks}, built by app.js); nothing is global.
 
 import { errorMessage } from './wasm.js';
-import { sceneBox, eventsAfterDeleting } from './geometry.js';
+import { sceneBox, eventsAfterEdit } from './geometry.js';
 import { munavDefaults, scenarioProblems } from './scenarios.js';
 import { updateReadouts, updateButtons, showMessage, clearError, followedRun } from './readouts.js';
 
@@ -226,16 +226,17 @@ export function editWorld(app, patch, apply, { quiet = false, note = '', refused
 }
 
 /**
- * The editor's `setObstacles`: the world's obstacles become `obstacles` (`editWorld`). `removed`:
- * the edit deleted the old list's obstacles of these indices (a Set) and kept the others in order,
- * so the events that remove obstacles by index are renumbered to name the same obstacles (one of a
- * deleted obstacle is dropped, and the message says so). A Simulation takes no new events as an
- * edit: such a world is rebuilt, as undo does (`replaceWorld`).
+ * The editor's `setObstacles`: the world's obstacles become `obstacles` (`editWorld`). `origin`: the
+ * edit deleted or cut obstacles and kept the rest in order, `obstacles[k]` being (all or a piece of)
+ * the old list's obstacle `origin[k]`, so the events that remove obstacles by index are renumbered to
+ * name the same obstacles, one of a cut wall made one per piece, one of a deleted obstacle dropped
+ * (`eventsAfterEdit`), and the message says so. A Simulation takes no new events as an edit: such a
+ * world is rebuilt, as undo does (`replaceWorld`).
  */
-export function setObstacles(app, obstacles, { removed = null, ...opts } = {}) {
+export function setObstacles(app, obstacles, { origin = null, ...opts } = {}) {
   const old = app.state.scenario;
-  const after = removed?.size ? eventsAfterDeleting(old.events, removed) : null;
-  if (!after || (after.dropped.length === 0 && after.renumbered === 0)) {
+  const after = origin && old.events?.length ? eventsAfterEdit(old.events, origin, old.obstacles.length) : null;
+  if (!after || (after.dropped.length === 0 && after.renumbered === 0 && after.split === 0)) {
     return editWorld(app, { obstacles }, (sim) => sim.setObstacles(obstacles), opts);
   }
   if (!replaceWorld(app, { ...old, obstacles, events: after.events }, { keepHistory: true, source: 'the edit' })) return false;
@@ -246,6 +247,7 @@ export function setObstacles(app, obstacles, { removed = null, ...opts } = {}) {
   const plural = (n) => (n === 1 ? '' : 's');
   const parts = [];
   if (after.renumbered) parts.push(`${after.renumbered} event${plural(after.renumbered)} renumbered to follow ${after.renumbered === 1 ? 'its obstacle' : 'their obstacles'}`);
+  if (after.split) parts.push(`${after.split} event${plural(after.split)} made one per piece of ${after.split === 1 ? 'its' : 'their'} cut wall`);
   const n = after.dropped.length;
   if (n) parts.push(`event${plural(n)} ${after.dropped.map((k) => k + 1).join(', ')} dropped (${n === 1 ? 'it' : 'they'} removed a deleted obstacle)`);
   const text = parts.join('; ');

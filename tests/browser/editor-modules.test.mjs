@@ -9,7 +9,7 @@ import {
 import { handlesOf, dragHandle, rotateObstacle, crossingEdges, segmentsCross } from '../../www/shapes.js';
 import { runAll, omegaOf, stretchOf } from '../../www/trap.js';
 import { gridBits, encodeCells, gridRects, gridHits, clearCellsAt } from '../../www/grid.js';
-import { hitsObstacle, obstacleBox, translateObstacle, cutWall, eventsAfterDeleting } from '../../www/geometry.js';
+import { hitsObstacle, obstacleBox, translateObstacle, cutWall, eventsAfterEdit } from '../../www/geometry.js';
 
 test('a drag paints an unbroken 4-connected run of cells', () => {
   const run = cellsAlongSegment([0.1, 0.1], [2.3, 0.2], 0.5);
@@ -240,20 +240,26 @@ test('cutWall: a stroke across a wall leaves the pieces either side, clear of th
   assert.ok(long[0].points.at(-1)[0] < 2500 - 1.1 && long[0].points.at(-1)[0] > 2500 - 1.1 - 0.25);
 });
 
-test('eventsAfterDeleting: remove_obstacle events follow their obstacles past deleted ones (the scenario\'s own and those events add); one of a deleted obstacle is dropped', () => {
+test('eventsAfterEdit: remove_obstacle events follow their obstacles past deleted ones and cut ones\' pieces (the scenario\'s own and those events add); one of a deleted obstacle is dropped, one of a cut wall made one per piece', () => {
   const rm = (index, time = 1) => ({ when: { time }, do: { type: 'remove_obstacle', index } });
   const add = { when: { time: 2 }, do: { type: 'add_obstacle', obstacle: { type: 'circle', center: [1, 1], radius: 1 } } };
   const teleport = { when: { time: 3 }, do: { type: 'teleport', to: [1, 2] } };
   // Five own obstacles (0-4), the event adds obstacle 5; 1 and 3 deleted.
   const events = [rm(0), rm(1), rm(2), teleport, rm(3), add, rm(4), rm(5)];
-  const out = eventsAfterDeleting(events, new Set([3, 1]));
+  const out = eventsAfterEdit(events, [0, 2, 4], 5);
   assert.deepEqual(out.events.map((e) => e.do.index ?? e.do.type), [0, 1, 'teleport', 'add_obstacle', 2, 3]);
   assert.deepEqual(out.dropped, [1, 4]);
   assert.equal(out.renumbered, 3);
+  assert.equal(out.split, 0);
   // The events given are not changed; those kept as they were are the same objects.
   assert.equal(events[2].do.index, 2);
   assert.equal(out.events[0], events[0]);
-  // Nothing after the deleted obstacle: nothing to do.
-  assert.deepEqual(eventsAfterDeleting(events, new Set([9])), { events, dropped: [], renumbered: 0 });
-  assert.deepEqual(eventsAfterDeleting(undefined, new Set([0])), { events: [], dropped: [], renumbered: 0 });
+  // Obstacle 2 cut in three, 4 deleted: 2's event one per piece (same trigger), 3 and the added one moved up.
+  const cut = eventsAfterEdit([rm(3, 7), rm(2, { enter: 1 }), rm(5), rm(1)], [0, 1, 2, 2, 2, 3], 5);
+  assert.deepEqual(cut.events.map((e) => [e.when.time, e.do.index]), [[7, 5], [{ enter: 1 }, 2], [{ enter: 1 }, 3], [{ enter: 1 }, 4], [1, 6], [1, 1]]);
+  assert.deepEqual([cut.dropped, cut.renumbered, cut.split], [[], 2, 1]);
+  // Nothing after the deleted obstacle: nothing to do; an index the module refuses is left to it.
+  assert.deepEqual(eventsAfterEdit(events, [0, 1, 2, 3, 4, 5, 6, 7, 8], 10), { events, dropped: [], renumbered: 0, split: 0 });
+  assert.deepEqual(eventsAfterEdit([rm(-1), rm(1.5)], [1], 2), { events: [rm(-1), rm(1.5)], dropped: [], renumbered: 0, split: 0 });
+  assert.deepEqual(eventsAfterEdit(undefined, [], 1), { events: [], dropped: [], renumbered: 0, split: 0 });
 });

@@ -156,14 +156,21 @@ test('a quick eraser stroke erases what it passes over between two pointer event
   await context.close();
 });
 
-test('the eraser cuts a freehand wall only where no event numbers the obstacles, and not a wall that moves: those go whole', async () => {
+test('the eraser cuts a freehand wall, in a world whose events number the obstacles too (an event of the wall made one per piece, later ones renumbered); a wall that moves goes whole', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
   const wall = { type: 'wall', points: [[5, 1], [5, 9]], thickness: 0.2 };
+  const disc = { type: 'circle', center: [8, 8], radius: 0.5 };
+  // The wall (obstacle 1) goes at t = 1; an event adds a disc (obstacle 2, after the own ones) that another removes.
+  const events = [
+    { when: { time: 1 }, do: { type: 'remove_obstacle', index: 1 } },
+    { when: { time: 2 }, do: { type: 'add_obstacle', obstacle: { type: 'circle', center: [2, 8], radius: 0.5 } } },
+    { when: { time: 3 }, do: { type: 'remove_obstacle', index: 2 } },
+    { when: { time: 4 }, do: { type: 'remove_obstacle', index: 0 } },
+  ];
   const worlds = {
     still: { obstacles: [wall] },
-    // (The event's obstacle before the wall: deleting the wall leaves its number as it is.)
-    events: { obstacles: [{ type: 'circle', center: [8, 8], radius: 0.5 }, wall], events: [{ when: { time: 1 }, do: { type: 'remove_obstacle', index: 0 } }] },
+    events: { obstacles: [disc, wall], events },
     moving: { obstacles: [{ ...wall, motion: { type: 'oscillate', direction: [1, 0], amplitude: 0.5, period: 10 } }] },
   };
   const left = {};
@@ -177,8 +184,23 @@ test('the eraser cuts a freehand wall only where no event numbers the obstacles,
     await page.keyboard.press('e');
     await drag(page, at([4, 5]), at([6, 5]), 4);
     left[name] = (await exported(page)).obstacles.filter((o) => o.type === 'wall').length;
+    if (name !== 'events') continue;
+    // The wall's event: one per piece (obstacles 1 and 2), at the same time; the added disc's moved up one.
+    const doc = await exported(page);
+    assert.deepEqual(doc.events.map((e) => [e.when.time, e.do.index ?? e.do.type]), [[1, 1], [1, 2], [2, 'add_obstacle'], [3, 3], [4, 0]]);
+    assert.deepEqual(doc.obstacles.map((o) => o.type), ['circle', 'wall', 'wall']);
+    assert.match(await page.textContent(message), /^1 event renumbered to follow its obstacle; 1 event made one per piece of its cut wall\.$/);
+    // The module takes the world: the run goes to the goal.
+    await fullSpeed(page);
+    const out = await runToEnd(page);
+    assert.equal(out.status, 'reached', out.text);
+    // Undo: the wall whole and the events as they were.
+    await page.click('[data-testid="undo"]');
+    const back = await exported(page);
+    assert.deepEqual(back.events, events);
+    assert.equal(back.obstacles.length, 2);
   }
-  assert.deepEqual(left, { still: 2, events: 0, moving: 0 });
+  assert.deepEqual(left, { still: 2, events: 2, moving: 0 });
   assert.deepEqual(errors, []);
   await context.close();
 });
