@@ -5,10 +5,10 @@
 // legend and a scale bar.
 
 import { ALGORITHM_NAMES } from './runner.js';
-import { simViews } from './render.js';
+import { simViews, BEYOND_ALPHA } from './render.js';
 import { runEvents } from './explain.js';
 import { channelNames } from './render.js';
-import { sceneBox } from './geometry.js';
+import { sceneBox, obstacleBox } from './geometry.js';
 
 /** Most points of a trajectory written to the SVG. */
 const SVG_POINTS = 4000;
@@ -134,16 +134,17 @@ export function svgText(app) {
     }
     out.push('</g>');
   }
-  out.push('<g class="obstacles" fill="#3d4753" stroke="#20262d">');
-  for (const ob of app.dynamic?.drawnObstacles(scenario) ?? scenario.obstacles) {
+  const obstacles = app.dynamic?.drawnObstacles(scenario) ?? scenario.obstacles;
+  const shape = (ob) => {
     if (ob.type === 'rect') {
-      out.push(`<rect x="${X(ob.min[0])}" y="${Y(ob.max[1])}" width="${((ob.max[0] - ob.min[0]) * k).toFixed(1)}" height="${((ob.max[1] - ob.min[1]) * k).toFixed(1)}"/>`);
+      return `<rect x="${X(ob.min[0])}" y="${Y(ob.max[1])}" width="${((ob.max[0] - ob.min[0]) * k).toFixed(1)}" height="${((ob.max[1] - ob.min[1]) * k).toFixed(1)}"/>`;
     } else if (ob.type === 'circle') {
-      out.push(`<circle cx="${X(ob.center[0])}" cy="${Y(ob.center[1])}" r="${(ob.radius * k).toFixed(1)}"/>`);
+      return `<circle cx="${X(ob.center[0])}" cy="${Y(ob.center[1])}" r="${(ob.radius * k).toFixed(1)}"/>`;
     } else if (ob.type === 'polygon') {
-      out.push(`<polygon points="${ob.points.map(P).join(' ')}"/>`);
+      return `<polygon points="${ob.points.map(P).join(' ')}"/>`;
     } else if (ob.type === 'grid') {
       // One rectangle per run of occupied cells in a row.
+      const rects = [];
       const bits = Uint8Array.from(atob(ob.cells), (c) => c.charCodeAt(0));
       const on = (c, r) => (bits[(r * ob.width + c) >> 3] >> ((r * ob.width + c) & 7)) & 1;
       const cw = ob.resolution * k;
@@ -153,15 +154,34 @@ export function svgText(app) {
           let e = c;
           while (e + 1 < ob.width && on(e + 1, r)) e++;
           const y = ob.origin[1] + (r + 1) * ob.resolution;
-          out.push(`<rect x="${X(ob.origin[0] + c * ob.resolution)}" y="${Y(y)}" width="${((e - c + 1) * cw).toFixed(1)}" height="${cw.toFixed(1)}" stroke="none"/>`);
+          rects.push(`<rect x="${X(ob.origin[0] + c * ob.resolution)}" y="${Y(y)}" width="${((e - c + 1) * cw).toFixed(1)}" height="${cw.toFixed(1)}" stroke="none"/>`);
           c = e;
         }
       }
+      return rects.join('\n');
     } else if (ob.type === 'wall') {
-      out.push(`<polyline points="${ob.points.map(P).join(' ')}" fill="none" stroke="#3d4753" stroke-width="${(ob.thickness * k).toFixed(1)}" stroke-linecap="round" stroke-linejoin="round"/>`);
+      return `<polyline points="${ob.points.map(P).join(' ')}" fill="none" stroke="#3d4753" stroke-width="${(ob.thickness * k).toFixed(1)}" stroke-linecap="round" stroke-linejoin="round"/>`;
     }
+    return '';
+  };
+  // As on the canvas (render.js `beyondArena`): inside the arena in full, what pokes past its walls faint.
+  const b = scenario.bounds;
+  const beyond = b ? obstacles.filter((ob) => {
+    const box = obstacleBox(ob);
+    return box.min[0] < b.min[0] || box.min[1] < b.min[1] || box.max[0] > b.max[0] || box.max[1] > b.max[1];
+  }) : [];
+  if (beyond.length) {
+    const arena = `M${X(b.min[0])},${Y(b.max[1])}H${X(b.max[0])}V${Y(b.min[1])}H${X(b.min[0])}Z`;
+    out.push(`<defs><clipPath id="arena"><path d="${arena}"/></clipPath><clipPath id="beyond"><path clip-rule="evenodd" d="M0,0H${W}V${H}H0Z${arena}"/></clipPath></defs>`);
   }
+  out.push(`<g class="obstacles" fill="#3d4753" stroke="#20262d"${beyond.length ? ' clip-path="url(#arena)"' : ''}>`);
+  for (const ob of obstacles) out.push(shape(ob));
   out.push('</g>');
+  if (beyond.length) {
+    out.push(`<g class="beyond-arena" fill="#3d4753" stroke="#20262d" opacity="${BEYOND_ALPHA}" clip-path="url(#beyond)">`);
+    for (const ob of beyond) out.push(shape(ob));
+    out.push('</g>');
+  }
   if (app.runner.runs.some((r) => r.algorithm.startsWith('bug2'))) {
     out.push(`<line class="m-line" x1="${X(scenario.start[0])}" y1="${Y(scenario.start[1])}" x2="${X(scenario.goal[0])}" y2="${Y(scenario.goal[1])}" stroke="#444" stroke-width="1.5" stroke-dasharray="10 4 2 4"/>`);
   }

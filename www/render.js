@@ -36,6 +36,9 @@ import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
 import { drawBugState, isBug } from './bugstate.js';
 
+/** The opacity of what lies beyond the arena's walls (`beyondArena`). */
+export const BEYOND_ALPHA = 0.2;
+
 const COLORS = {
   background: '#f7f8fa',
   grid: '#e3e6eb',
@@ -433,6 +436,7 @@ export class Renderer {
   /** The world changed (obstacles, bounds): redraw the static layer. */
   worldChanged() {
     this.staticDirty = true;
+    this.beyondCache = null;
   }
 
   /**
@@ -484,34 +488,32 @@ export class Renderer {
       ctx.lineWidth = 3;
       ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
     }
+    // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
+    const draw = (ob, i) => {
+      if (!frame.hidden?.has(i)) this.drawObstacle(ctx, ob);
+    };
+    // The arena's walls are obstacles: nothing inside senses what lies beyond them. What pokes out
+    // (the maze preset's inner walls end on the edge, their round caps past it; a wall drawn to the
+    // edge) is drawn in full inside the arena and faint outside, where it can still be seen and edited.
+    const beyond = this.beyondArena(scenario);
+    if (beyond.length) {
+      // (The others first, unclipped: obstacles are all one colour, so the order matters little.)
+      const clipped = new Set(beyond);
+      scenario.obstacles.forEach((ob, i) => clipped.has(i) || draw(ob, i));
+      ctx.save();
+      this.arenaClip(ctx, scenario.bounds, false);
+      for (const i of beyond) draw(scenario.obstacles[i], i);
+      ctx.restore();
+      ctx.save();
+      this.arenaClip(ctx, scenario.bounds, true);
+      ctx.globalAlpha = BEYOND_ALPHA;
+      for (const i of beyond) draw(scenario.obstacles[i], i);
+      ctx.restore();
+    } else {
+      scenario.obstacles.forEach(draw);
+    }
     scenario.obstacles.forEach((ob, i) => {
-      // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
       if (frame.hidden?.has(i)) return;
-      // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
-      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
-      if (bitmap === PENDING) {
-        // (Nothing of it yet.)
-      } else if (bitmap) {
-        // One pixel per cell, scaled without smoothing (gridimage.js).
-        const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
-        const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
-        ctx.imageSmoothingEnabled = false;
-        ctx.drawImage(bitmap, x0, y0, x1 - x0, y1 - y0);
-      } else if (ob.type === 'wall') {
-        this.obstaclePath(ctx, ob);
-        ctx.strokeStyle = COLORS.obstacle;
-        ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
-        ctx.lineCap = 'round';
-        ctx.lineJoin = 'round';
-        ctx.stroke();
-      } else {
-        this.obstaclePath(ctx, ob);
-        ctx.fillStyle = COLORS.obstacle;
-        ctx.fill();
-        ctx.strokeStyle = COLORS.obstacleEdge;
-        ctx.lineWidth = 1;
-        ctx.stroke();
-      }
       if (i === frame.highlight) {
         // The obstacle a refusal names ("inside obstacle 6"): outlined, with its index.
         this.obstaclePath(ctx, ob);
@@ -538,6 +540,64 @@ export class Renderer {
       }
     });
     this.staticDirty = false;
+  }
+
+  /** One obstacle of the static layer, in its colours (a grid as its bitmap once the worker made it). */
+  drawObstacle(ctx, ob) {
+    // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
+    const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
+    if (bitmap === PENDING) {
+      // (Nothing of it yet.)
+    } else if (bitmap) {
+      // One pixel per cell, scaled without smoothing (gridimage.js).
+      const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
+      const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
+      ctx.imageSmoothingEnabled = false;
+      ctx.drawImage(bitmap, x0, y0, x1 - x0, y1 - y0);
+    } else if (ob.type === 'wall') {
+      this.obstaclePath(ctx, ob);
+      ctx.strokeStyle = COLORS.obstacle;
+      ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
+      ctx.lineCap = 'round';
+      ctx.lineJoin = 'round';
+      ctx.stroke();
+    } else {
+      this.obstaclePath(ctx, ob);
+      ctx.fillStyle = COLORS.obstacle;
+      ctx.fill();
+      ctx.strokeStyle = COLORS.obstacleEdge;
+      ctx.lineWidth = 1;
+      ctx.stroke();
+    }
+  }
+
+  /**
+   * The indices of the obstacles that reach past the arena's walls (their boxes, `obstacleBox`),
+   * none without `bounds`; kept for the same obstacle list and bounds (a redraw of the view).
+   */
+  beyondArena(scenario) {
+    const b = scenario.bounds;
+    const c = this.beyondCache;
+    if (c && c.obstacles === scenario.obstacles && c.bounds === b) return c.list;
+    const list = [];
+    if (b) {
+      scenario.obstacles.forEach((ob, i) => {
+        const box = obstacleBox(ob);
+        if (box.min[0] < b.min[0] || box.min[1] < b.min[1] || box.max[0] > b.max[0] || box.max[1] > b.max[1]) list.push(i);
+      });
+    }
+    this.beyondCache = { obstacles: scenario.obstacles, bounds: b, list };
+    return list;
+  }
+
+  /** Clips `ctx` to the arena `bounds` on screen, or (`outside`) to the canvas less the arena. */
+  arenaClip(ctx, bounds, outside) {
+    const [x0, y0] = this.toScreen([bounds.min[0], bounds.max[1]]);
+    const [x1, y1] = this.toScreen([bounds.max[0], bounds.min[1]]);
+    ctx.beginPath();
+    if (outside) ctx.rect(0, 0, this.width, this.height);
+    ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    ctx.clip('evenodd');
   }
 
   drawGrid(ctx, step) {

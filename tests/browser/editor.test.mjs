@@ -297,6 +297,39 @@ test('a painted maze: walls stay clear of start and goal, and µNav runs through
   await context.close();
 });
 
+test('what pokes past the arena\'s walls (the maze preset\'s inner walls end on its edge, their round caps past it) is drawn faint, on the canvas and in the SVG', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'maze');
+  const maze = await exported(page);
+  const b = maze.bounds;
+  // A wall's end below the arena's floor (y < min): the centre of its cap; a point of the same wall inside.
+  const wall = maze.obstacles.find((o) => o.type === 'wall' && o.points.some((q) => q[1] < b.min[1]));
+  assert.ok(wall, 'a maze wall ends on the arena\'s floor');
+  const end = wall.points.find((q) => q[1] < b.min[1]);
+  const at = await worldToPage(page);
+  const box = await page.locator(world).boundingBox();
+  const px = (p) => at(p).map((v, k) => v - (k ? box.y : box.x));
+  // Read once the static layer shows the maze (the inside point dark: the wall drawn there).
+  const read = await page.evaluate(async ([inside, outside]) => {
+    const c = document.querySelector('[data-testid="world"]');
+    const dpr = c.width / c.clientWidth;
+    const rgb = (q) => Array.from(c.getContext('2d').getImageData(Math.round(q[0] * dpr), Math.round(q[1] * dpr), 1, 1).data).slice(0, 3);
+    for (let k = 0; k < 600 && rgb(inside)[0] > 100; k++) await new Promise((r) => requestAnimationFrame(r));
+    return { inside: rgb(inside), outside: rgb(outside) };
+  }, [px([end[0], b.min[1] + 0.3]), px(end)]);
+  assert.ok(read.inside[0] < 100, `the wall inside the arena in full: ${read.inside}`);
+  assert.ok(read.outside[0] > 150, `its cap past the floor faint: ${read.outside}`);
+  // The SVG: the obstacles clipped to the arena, what pokes out again in a faint group clipped to the rest.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid="svg"]')]);
+  const svg = await readFile(await dl.path(), 'utf8');
+  assert.match(svg, /<g class="obstacles"[^>]* clip-path="url\(#arena\)">/);
+  const faint = svg.match(/<g class="beyond-arena"[^>]* opacity="0\.2" clip-path="url\(#beyond\)">[^]*?<\/g>/)?.[0] ?? '';
+  assert.ok((faint.match(/<polyline /g) ?? []).length >= 1, 'the walls that poke out, faint');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the maze generator fills the world with a connected maze that a run solves; undo brings the old world back', async () => {
   const { page, context, errors } = await openPage(env);
   await demoReady(page);
