@@ -1447,11 +1447,15 @@ fn a_map_given_as_a_scenario_says_what_it_is() {
         let bare = bare.to_str().unwrap();
         let needle = format!("`munav import {bare:?}` makes");
         assert_refused(&munav(&["run", bare, "--algo", "munav"]), &needle);
-        assert_refused(&munav(&["validate", bare]), &needle);
-        // The command works (a YAML's image is not beside the copy).
-        if kind != "ros" {
-            let o = munav(&["import", bare]);
-            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        // The command works, and `validate` reads it as `import` does (a
+        // YAML's image is not beside the copy).
+        if kind == "ros" {
+            assert_refused(&munav(&["validate", bare]), "image: ");
+        } else {
+            for command in ["import", "validate"] {
+                let o = munav(&[command, bare]);
+                assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            }
         }
         // With the extension of another kind, or `.scen`: `--kind` says it.
         for (ext, ext_kind) in [("png", "image"), ("map", "movingai"), ("scen", "")] {
@@ -1702,19 +1706,56 @@ fn a_map_without_a_telling_name_is_read_by_its_content() {
             String::from_utf8_lossy(&o.stderr)
         );
         assert_eq!(o.stdout, from_file.stdout, "{file}");
+        // `validate -` checks it as a map, as `validate FILE` does: it said
+        // `a MovingAI map, not a scenario (JSON)`.
+        let checked = munav(&["validate", &map(file)]);
+        assert!(checked.status.success(), "{file}");
+        let o = munav_fed(dir, &bytes, &["validate", "-"]);
+        assert!(
+            o.status.success(),
+            "{file}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(o.stdout, checked.stdout, "{file}");
         if file != "rooms.yaml" {
             // A copy without its extension (a YAML's image is not beside it).
             let copy = bare.join(file.replace('.', "-"));
             std::fs::copy(map(file), &copy).unwrap();
-            let o = munav(&["import", copy.to_str().unwrap()]);
-            assert!(
-                o.status.success(),
-                "{file}: {}",
-                String::from_utf8_lossy(&o.stderr)
-            );
-            assert_eq!(o.stdout, from_file.stdout, "{file}");
+            for (command, expected) in [("import", &from_file), ("validate", &checked)] {
+                let o = munav(&[command, copy.to_str().unwrap()]);
+                assert!(
+                    o.status.success(),
+                    "{file}: {}",
+                    String::from_utf8_lossy(&o.stderr)
+                );
+                assert_eq!(o.stdout, expected.stdout, "{file}");
+            }
         }
     }
+    // A .scen and a scenario on standard input, and the map options a
+    // map read from it does not read.
+    let o = munav_fed(
+        dir,
+        &std::fs::read(map("rooms.scen")).unwrap(),
+        &["validate", "-"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("ok: "));
+    let o = munav_fed(
+        dir,
+        b"{\"version\": 1, \"start\": [0, 0], \"goal\": [1, 0]}",
+        &["validate", "-"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8_lossy(&o.stdout), "ok: 0 obstacles\n");
+    assert_refused(
+        &munav_fed(
+            dir,
+            &std::fs::read(map("rooms.map")).unwrap(),
+            &["validate", "-", "--invert"],
+        ),
+        "--invert: is for a picture",
+    );
     let rooms = std::fs::read(map("rooms.map")).unwrap();
     let o = munav_fed(dir, &rooms, &["scen", "-", "rooms.scen", "--limit", "1"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -16,8 +16,9 @@ use super::{Refused, emit, is_stdin};
 #[derive(Debug, Args)]
 pub struct MapOptions {
     /// The file's format; by default from its extension (`.map`,
-    /// `.yaml`/`.yml`, `.pgm`/`.png`), and for `import` and `scen` a file
-    /// whose name does not say (`-`, no extension) from its first bytes.
+    /// `.yaml`/`.yml`, `.pgm`/`.png`), and for `import`, `scen` and
+    /// `validate` a file whose name does not say (`-`, no extension) from
+    /// its first bytes.
     #[arg(long, value_name = "KIND", value_parser = PossibleValuesParser::new(Kind::ALL.map(Kind::name)))]
     kind: Option<String>,
     /// Side of a cell (m); default 1 m for MovingAI maps and pictures, the
@@ -202,6 +203,16 @@ fn options_of(options: &MapOptions) -> Options {
 
 /// Reads and imports a map file (a ROS YAML's image from beside it).
 pub fn read_map(path: &Path, options: &MapOptions) -> Result<(GridMap, Kind), Refused> {
+    read_map_from(path, options, None)
+}
+
+/// [`read_map`] of the file's `bytes` when they were already read
+/// (standard input, which can be read only once), else of the file.
+fn read_map_from(
+    path: &Path,
+    options: &MapOptions,
+    bytes: Option<Vec<u8>>,
+) -> Result<(GridMap, Kind), Refused> {
     let named = kind_named(path, options)?;
     let opts = options_of(options);
     // The options first, by their flags (`--cell: must be a number > 0`),
@@ -210,7 +221,13 @@ pub fn read_map(path: &Path, options: &MapOptions) -> Result<(GridMap, Kind), Re
     if let Some(kind) = named {
         refuse_foreign_options(path, kind, options)?;
     }
-    let bytes = read_bytes(path)?;
+    let bytes = match bytes {
+        Some(bytes) if bytes.is_empty() => {
+            return Err(Refused(format!("{}: the file is empty", quoted(path))));
+        }
+        Some(bytes) => bytes,
+        None => read_bytes(path)?,
+    };
     let (kind, why) = match named {
         Some(kind) if options.kind.is_some() => (kind, "--kind"),
         Some(kind) => (kind, "its extension"),
@@ -448,48 +465,47 @@ fn given_map_option(o: &MapOptions) -> Option<&'static str> {
 }
 
 /// Validates a scenario or a map file: exit 0 with `ok`, or 2 with the
-/// first problem.
+/// first problem. A file whose name says neither (`-`, no extension) is
+/// read by its first bytes ([`sniff`]), as `munav import` reads it: a map
+/// on standard input was refused as `not a scenario (JSON)`, with a tip
+/// to run `munav import` on it.
 pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let name = args.file.to_string_lossy().to_ascii_lowercase();
-    if name.ends_with(".scen") {
-        // The options first, as `read_map` checks them: a refusal need not
-        // read a file of up to a million problems.
-        if let Some(option) = given_map_option(&args.options) {
-            return Err(Refused(format!(
-                "{option}: is for a map file, and {} is a MovingAI .scen (`munav scen MAP {}` reads the map with it)",
-                quoted(&args.file),
-                args.file.display()
-            )));
+    let named = name.ends_with(".scen")
+        || args.options.kind.is_some()
+        || Kind::from_file_name(&name).is_some();
+    let (what, bytes) = if named {
+        (None, None)
+    } else if is_stdin(&args.file) {
+        // Read once, up to a map's limit; a scenario's is checked below.
+        let bytes = super::read_capped(
+            &args.file,
+            true,
+            munav::scenario::import::MAX_FILE_BYTES,
+            "standard input",
+        )?;
+        (sniff(&bytes), Some(bytes))
+    } else {
+        // A file is read again by what reads it: its first bytes only.
+        (sniff(&file_head(&args.file)), None)
+    };
+    match what {
+        Some(Sniffed::Scen) => return validate_scen(&args, bytes),
+        Some(Sniffed::Map(..)) => return validate_map(&args, bytes),
+        None if name.ends_with(".scen") => return validate_scen(&args, bytes),
+        None if named => return validate_map(&args, bytes),
+        None => {}
+    }
+    let scenario: Scenario = match bytes {
+        Some(bytes) => {
+            let limit = munav::scenario::limits::MAX_JSON_BYTES;
+            if bytes.len() > limit {
+                return Err(super::too_large("standard input", limit));
+            }
+            super::run::scenario_of_bytes(&args.file, bytes, None)?
         }
-        let bytes = read_bytes(&args.file)?;
-        let text = utf8_text(&args.file, &bytes)?;
-        let entries =
-            parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
-        // A .scen names its map but is read alone: say so, rather than
-        // an `ok` that `munav scen MAP SCEN` may then refuse.
-        let n = entries.len();
-        return emit(&format!(
-            "ok: {n} problem{}, read but not checked against a map (`munav scen MAP {}` checks them on one)",
-            if n == 1 { "" } else { "s" },
-            args.file.display()
-        ));
-    }
-    if args.options.kind.is_some() || Kind::from_file_name(&name).is_some() {
-        let (map, kind) = read_map(&args.file, &args.options)?;
-        let (_, (start, goal)) = default_scenario(&args.file, &args.options, kind, &map)?;
-        return emit(&format!(
-            "ok: {} × {} cells, {} occupied, {} m per cell; munav import's default start cell ({}, {}), goal cell ({}, {})",
-            map.width(),
-            map.height(),
-            map.occupancy.count_occupied(),
-            munav::error::Number(map.resolution),
-            start.0,
-            start.1,
-            goal.0,
-            goal.1
-        ));
-    }
-    let scenario: Scenario = super::run::read_scenario(&args.file)?;
+        None => super::run::read_scenario(&args.file)?,
+    };
     // A map option on a scenario would be ignored: `ok` for a file the
     // user meant as a map (a name without a map extension).
     if let Some(option) = given_map_option(&args.options) {
@@ -502,5 +518,62 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     emit(&format!(
         "ok: {n} obstacle{}",
         if n == 1 { "" } else { "s" }
+    ))
+}
+
+/// The first bytes of the file at `path` (what [`sniff`] reads), empty
+/// where it cannot be read: what then reads the whole file says why.
+fn file_head(path: &Path) -> Vec<u8> {
+    use std::io::Read as _;
+    let mut head = Vec::new();
+    if let Ok(file) = std::fs::File::open(path) {
+        // A directory or an unreadable file: the error is the reader's.
+        let _ = file.take(4096).read_to_end(&mut head);
+    }
+    head
+}
+
+/// `munav validate` of a MovingAI `.scen` file (its `bytes` when already
+/// read).
+fn validate_scen(args: &ValidateArgs, bytes: Option<Vec<u8>>) -> Result<(), Refused> {
+    // The options first, as `read_map` checks them: a refusal need not
+    // read a file of up to a million problems.
+    if let Some(option) = given_map_option(&args.options) {
+        return Err(Refused(format!(
+            "{option}: is for a map file, and {} is a MovingAI .scen (`munav scen MAP {}` reads the map with it)",
+            quoted(&args.file),
+            args.file.display()
+        )));
+    }
+    let bytes = match bytes {
+        Some(bytes) => bytes,
+        None => read_bytes(&args.file)?,
+    };
+    let text = utf8_text(&args.file, &bytes)?;
+    let entries = parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
+    // A .scen names its map but is read alone: say so, rather than
+    // an `ok` that `munav scen MAP SCEN` may then refuse.
+    let n = entries.len();
+    emit(&format!(
+        "ok: {n} problem{}, read but not checked against a map (`munav scen MAP {}` checks them on one)",
+        if n == 1 { "" } else { "s" },
+        args.file.display()
+    ))
+}
+
+/// `munav validate` of a map file (its `bytes` when already read).
+fn validate_map(args: &ValidateArgs, bytes: Option<Vec<u8>>) -> Result<(), Refused> {
+    let (map, kind) = read_map_from(&args.file, &args.options, bytes)?;
+    let (_, (start, goal)) = default_scenario(&args.file, &args.options, kind, &map)?;
+    emit(&format!(
+        "ok: {} × {} cells, {} occupied, {} m per cell; munav import's default start cell ({}, {}), goal cell ({}, {})",
+        map.width(),
+        map.height(),
+        map.occupancy.count_occupied(),
+        munav::error::Number(map.resolution),
+        start.0,
+        start.1,
+        goal.0,
+        goal.1
     ))
 }

@@ -376,12 +376,7 @@ pub fn read_capped(
     source: &str,
 ) -> Result<Vec<u8>, Refused> {
     let at = |e: std::io::Error| Refused(format!("{source}: {}", munav::error::Io(&e)));
-    let too_large = || {
-        Refused(format!(
-            "{source}: larger than the limit of {limit} bytes ({} MiB)",
-            limit >> 20
-        ))
-    };
+    let too_large = || too_large(source, limit);
     let bytes = if stdin && is_stdin(path) {
         read_at_most(std::io::stdin().lock(), limit).map_err(at)?
     } else {
@@ -397,6 +392,14 @@ pub fn read_capped(
         return Err(too_large());
     }
     Ok(bytes)
+}
+
+/// The refusal of an input (`source`) longer than `limit` bytes.
+pub fn too_large(source: &str, limit: usize) -> Refused {
+    Refused(format!(
+        "{source}: larger than the limit of {limit} bytes ({} MiB)",
+        limit >> 20
+    ))
 }
 
 /// The bytes of `r`, at most `limit + 1` of them (one more than `limit`

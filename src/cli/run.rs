@@ -65,6 +65,22 @@ fn read_scenario_with_max_steps(path: &Path, max_steps: Option<u64>) -> Result<S
         format!("{:?}", path.display().to_string())
     };
     let bytes = super::read_capped(path, true, munav::scenario::limits::MAX_JSON_BYTES, &source)?;
+    scenario_of_bytes(path, bytes, max_steps)
+}
+
+/// The scenario of the file `path`'s `bytes` (standard input's for `-`),
+/// its `max_steps` replaced by `max_steps` (when given) before validation.
+pub(crate) fn scenario_of_bytes(
+    path: &Path,
+    bytes: Vec<u8>,
+    max_steps: Option<u64>,
+) -> Result<Scenario, Refused> {
+    let stdin = is_stdin(path);
+    let source = if stdin {
+        "standard input".to_owned()
+    } else {
+        format!("{:?}", path.display().to_string())
+    };
     let not_a_scenario = |bytes: &[u8]| {
         let file = if stdin { "FILE" } else { &source };
         not_a_scenario(path, bytes, file).map(|what| Refused(format!("{source}: {what}")))
