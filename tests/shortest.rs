@@ -44,6 +44,18 @@ fn around(p: [f64; 2], c: [f64; 2], rho: f64, q: [f64; 2], span: f64) -> f64 {
     (dp * dp - rho * rho).sqrt() + (dq * dq - rho * rho).sqrt() + rho * arc
 }
 
+/// A path `length` that the closed-form optimum `exact` bounds from below,
+/// within 0.02 % above it (`case` names the world in the messages).
+fn assert_near_optimum(case: &str, length: f64, exact: f64) {
+    let error = (length - exact) / exact;
+    eprintln!("{case}: {length} vs {exact} ({:.4} %)", 100.0 * error);
+    assert!(
+        error > -1e-9,
+        "{case}: shorter than the optimum: {length} < {exact}"
+    );
+    assert!(error < 2e-4, "{case}: {length} vs {exact}");
+}
+
 #[test]
 fn empty_world_is_the_straight_line() {
     let bounds = Bounds {
@@ -76,18 +88,7 @@ fn around_a_disc() {
             .abs()
             .min(2.0 * std::f64::consts::PI - (a - b).abs());
         let exact = around(start, [5.0, 0.0], rho, goal, span);
-        let error = (p.length - exact) / exact;
-        eprintln!(
-            "disc r={radius}: {} vs {exact} ({:.4} %)",
-            p.length,
-            100.0 * error
-        );
-        assert!(
-            error > -1e-9,
-            "shorter than the optimum: {} < {exact}",
-            p.length
-        );
-        assert!(error < 2e-4, "{} vs {exact}", p.length);
+        assert_near_optimum(&format!("disc r={radius}"), p.length, exact);
     }
 }
 
@@ -125,18 +126,7 @@ fn through_a_gap_in_a_wall() {
             goal,
             2.0 * std::f64::consts::PI - inner,
         );
-        let error = (p.length - exact) / exact;
-        eprintln!(
-            "gap {start:?}→{goal:?}: {} vs {exact} ({:.4} %)",
-            p.length,
-            100.0 * error
-        );
-        assert!(
-            error > -1e-9,
-            "shorter than the optimum: {} < {exact}",
-            p.length
-        );
-        assert!(error < 2e-4, "{} vs {exact}", p.length);
+        assert_near_optimum(&format!("gap {start:?}→{goal:?}"), p.length, exact);
     }
 }
 

@@ -845,8 +845,14 @@ mod tests {
             5,
         );
         assert_eq!(decode(&full).unwrap().values[4], 255);
-        // Without a PLTE chunk (the encoder insists on one: cut it out).
-        let mut bytes = ok.clone();
+        refused_without_its_palette(&ok);
+    }
+
+    /// `png`, an indexed-colour PNG, with its PLTE chunk cut out (encoders
+    /// insist on one), is refused for want of it. The palette must be the
+    /// two entries black and white (6 bytes).
+    fn refused_without_its_palette(png: &[u8]) {
+        let mut bytes = png.to_vec();
         let at = bytes.windows(4).position(|w| w == b"PLTE").unwrap() - 4;
         bytes.drain(at..at + 12 + 6);
         assert_eq!(
@@ -940,13 +946,7 @@ mod tests {
                 )
             );
         }
-        let mut bytes = ok.clone();
-        let at = bytes.windows(4).position(|w| w == b"PLTE").unwrap() - 4;
-        bytes.drain(at..at + 12 + 6);
-        assert_eq!(
-            decode(&bytes).unwrap_err().to_string(),
-            "image: PNG: an indexed-colour picture without its palette (no PLTE chunk)"
-        );
+        refused_without_its_palette(&ok);
     }
 
     #[test]
