@@ -127,6 +127,9 @@ fn help_lists_every_command_and_each_has_its_own_help() {
         "bench",
         "experiments",
         "completions",
+        "import",
+        "validate",
+        "scen",
     ] {
         assert!(stdout(&o).contains(&format!("\n  {command} ")), "{command}");
         let o = munav(&[command, "--help"], None);
