@@ -6,7 +6,8 @@
 //! Colour pixels are reduced to grey as the mean of their red, green and
 //! blue samples (what ROS `map_server` does), and a pixel with an alpha
 //! channel is composited over white first, so a transparent pixel is
-//! light. By default a pixel darker than the threshold is an obstacle:
+//! light (a ROS map's picture is read by its alpha as `map_server` reads
+//! it: [`decode_with_alpha`], `ros`). By default a pixel darker than the threshold is an obstacle:
 //! walls drawn in black on white.
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -68,15 +69,38 @@ impl Picture {
     }
 }
 
+/// The samples a picture with an alpha channel had before [`Picture`]
+/// composited them over white, which ROS `map_server` reads
+/// ([`decode_with_alpha`]): row-major, the top row first, as
+/// [`Picture::values`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Alpha {
+    /// Each pixel's opacity, 0 (transparent) to 255 (opaque).
+    pub alpha: Vec<u8>,
+    /// Each pixel's red, green and blue samples added (0–765; three times
+    /// the grey of a grey pixel), 8 bits each, before compositing.
+    pub rgb_sum: Vec<u16>,
+}
+
 /// Decodes a PGM or PNG picture, recognised by its first bytes.
 ///
 /// # Errors
 /// Neither format, or a malformed, truncated or too large picture.
 pub fn decode(bytes: &[u8]) -> Result<Picture, ImportError> {
+    decode_with_alpha(bytes).map(|(picture, _)| picture)
+}
+
+/// [`decode`], with the picture's [`Alpha`] when it has an alpha channel
+/// (a grey-alpha or RGBA PNG, or a palette with transparent entries;
+/// never a PGM): `None` for an opaque picture.
+///
+/// # Errors
+/// As [`decode`].
+pub fn decode_with_alpha(bytes: &[u8]) -> Result<(Picture, Option<Alpha>), ImportError> {
     if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
         decode_png(bytes)
     } else if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
-        decode_pgm(bytes)
+        decode_pgm(bytes).map(|picture| (picture, None))
     } else {
         Err(ImportError::new(
             "image: not a PGM (P5 or P2) or PNG picture",
@@ -251,7 +275,7 @@ fn decode_pgm(bytes: &[u8]) -> Result<Picture, ImportError> {
 /// gzipped module). `minipng` does not read Adam7-interlaced pictures: the
 /// native build decodes those with the `png` crate, the wasm build refuses
 /// them with a one-line error.
-fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
+fn decode_png(bytes: &[u8]) -> Result<(Picture, Option<Alpha>), ImportError> {
     let png_error = |e: minipng::Error| ImportError(format!("image: PNG: {e}"));
     // The size its header declares, checked before `minipng` reads the
     // header: a 100000 × 100000 picture of a few bytes was `compressed data
@@ -300,21 +324,45 @@ fn decode_png(bytes: &[u8]) -> Result<Picture, ImportError> {
             entries,
         )?;
     }
+    let channel = matches!(
+        image.color_type(),
+        minipng::ColorType::GrayAlpha | minipng::ColorType::Rgba
+    );
+    // A palette may hold transparent entries (`tRNS`).
+    let keep = channel || image.color_type() == minipng::ColorType::Indexed;
     image.convert_to_rgba8bpc().map_err(png_error)?;
     let mut values = Vec::with_capacity(n);
+    let mut alpha = Alpha {
+        alpha: Vec::new(),
+        rgb_sum: Vec::new(),
+    };
     for px in image.pixels().chunks_exact(4).take(n) {
-        let colour = (f64::from(px[0]) + f64::from(px[1]) + f64::from(px[2])) / 3.0;
-        values.push(over_white(colour, px[3]));
+        let sum = u16::from(px[0]) + u16::from(px[1]) + u16::from(px[2]);
+        values.push(over_white(f64::from(sum) / 3.0, px[3]));
+        if keep {
+            alpha.alpha.push(px[3]);
+            alpha.rgb_sum.push(sum);
+        }
     }
     if values.len() < n {
         return Err(ImportError::new("image: PNG: truncated frame"));
     }
-    Ok(Picture {
-        width: width as usize,
-        height: height as usize,
-        max: 255,
-        values,
-    })
+    Ok((
+        Picture {
+            width: width as usize,
+            height: height as usize,
+            max: 255,
+            values,
+        },
+        with_alpha(alpha, channel),
+    ))
+}
+
+/// The [`Alpha`] of a picture that has an alpha channel (`channel`) or a
+/// transparent pixel (a palette's transparent entry), else `None` (also
+/// where no sample was kept).
+fn with_alpha(alpha: Alpha, channel: bool) -> Option<Alpha> {
+    (!alpha.alpha.is_empty() && (channel || alpha.alpha.iter().any(|&a| a < 255))).then_some(alpha)
 }
 
 /// The chunks of a PNG after its signature (type, data), up to `IEND` or
@@ -445,7 +493,7 @@ fn over_white(colour: f64, alpha: u8) -> u16 {
 /// An Adam7-interlaced PNG, which `minipng` does not read, decoded by the
 /// `png` crate (native builds only) to the same [`Picture`].
 #[cfg(not(target_arch = "wasm32"))]
-fn decode_interlaced_png(bytes: &[u8]) -> Result<Picture, ImportError> {
+fn decode_interlaced_png(bytes: &[u8]) -> Result<(Picture, Option<Alpha>), ImportError> {
     let png_error = |e: png::DecodingError| ImportError(format!("image: PNG: {e}"));
     // The whole frame, de-interlaced, with `transformations` applied.
     let read = |transformations| {
@@ -481,30 +529,46 @@ fn decode_interlaced_png(bytes: &[u8]) -> Result<Picture, ImportError> {
     let n = check_size(width, height).map_err(|e| ImportError(format!("image: {e}")))?;
     let samples = frame.color_type.samples();
     let line = frame.line_size;
+    let channel = matches!(
+        frame.color_type,
+        png::ColorType::GrayscaleAlpha | png::ColorType::Rgba
+    );
     let mut values = Vec::with_capacity(n);
+    let mut alpha = Alpha {
+        alpha: Vec::new(),
+        rgb_sum: Vec::new(),
+    };
     for row in 0..height as usize {
         let Some(scan) = buf.get(row * line..row * line + width as usize * samples) else {
             return Err(ImportError::new("image: PNG: truncated frame"));
         };
         for px in scan.chunks_exact(samples) {
-            let grey = |c: &[u8]| -> f64 {
-                c.iter().map(|&v| f64::from(v)).sum::<f64>() / c.len().max(1) as f64
+            let (c, a) = if channel {
+                let (c, a) = px.split_at(samples - 1);
+                (c, a.first().copied().unwrap_or(255))
+            } else {
+                (px, 255)
             };
-            values.push(match frame.color_type {
-                png::ColorType::GrayscaleAlpha | png::ColorType::Rgba => {
-                    let (c, a) = px.split_at(samples - 1);
-                    over_white(grey(c), a.first().copied().unwrap_or(255))
-                }
-                _ => over_white(grey(px), 255),
-            });
+            // A grey sample counts as its red, green and blue.
+            let sum: u16 = c.iter().map(|&v| u16::from(v)).sum();
+            let sum = if c.len() == 1 { 3 * sum } else { sum };
+            let grey = c.iter().map(|&v| f64::from(v)).sum::<f64>() / c.len().max(1) as f64;
+            values.push(over_white(grey, a));
+            if channel {
+                alpha.alpha.push(a);
+                alpha.rgb_sum.push(sum);
+            }
         }
     }
-    Ok(Picture {
-        width: width as usize,
-        height: height as usize,
-        max: 255,
-        values,
-    })
+    Ok((
+        Picture {
+            width: width as usize,
+            height: height as usize,
+            max: 255,
+            values,
+        },
+        with_alpha(alpha, channel),
+    ))
 }
 
 /// Writes a picture as a binary PGM (`P5`, 8 bits if `max` < 256).
@@ -765,7 +829,7 @@ mod tests {
                 for (w, h) in [(7, 5), (1, 1), (33, 2)] {
                     let bytes = random_png(color, depth, w, h);
                     let ours = decode(&bytes).unwrap();
-                    let reference = decode_interlaced_png(&bytes).unwrap();
+                    let reference = decode_interlaced_png(&bytes).unwrap().0;
                     assert_eq!(ours, reference, "{color:?} {depth:?} {w} x {h}");
                 }
             }

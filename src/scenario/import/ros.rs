@@ -19,11 +19,23 @@
 //!   optional here (default 0), though `map_server` requires it;
 //! - `occupied_thresh`, `free_thresh`: a pixel's occupancy probability
 //!   `p = (255 − v) / 255` (or `v / 255` with `negate`), `v` the mean of its
-//!   colour channels, is occupied above `occupied_thresh`, free below
-//!   `free_thresh`, and unknown in between;
+//!   red, green and blue samples (0–255), is occupied above
+//!   `occupied_thresh`, free below `free_thresh`, and unknown in between;
 //! - `mode` (optional): `trinary` (default) or `scale` read as above;
-//!   `raw` reads `v` itself as the occupancy in percent (`v > 100`
-//!   unknown).
+//!   `raw` reads `v` itself, rounded, as the occupancy in percent (`v >
+//!   100` unknown), compared with the two thresholds as `p` is, and
+//!   ignores `negate`.
+//!
+//! A picture with an alpha channel is read as ROS 2's `nav2_map_server`
+//! reads it (`map_io.cpp`): in `trinary` mode its alpha `a` is averaged in
+//! with the colour, `v = (r + g + b + a) / 4`; in `scale` mode a pixel that
+//! is not opaque is unknown (`map_saver` writes unknown cells so); `raw`
+//! ignores it. Elsewhere (the image importer) a pixel is composited over
+//! white, which made a `scale` map's unknown cells free. Where ROS 1's
+//! `map_server` differs, ROS 2 is followed: ROS 1 negates `raw` values
+//! and reads a transparent `scale` pixel by its colour when that is past a
+//! threshold. A picture whose full brightness is not 255 (a 16-bit PGM, a
+//! PGM of `maxval` 100) is scaled to 0–255 first, as both do.
 //!
 //! Unknown cells are obstacles by default ([`Options::unknown_free`]
 //! makes them free): a robot should not plan through what the map does not
@@ -37,7 +49,7 @@
 //! (1,084,752 bytes against 557,367 with this reader, after `wasm-opt
 //! -Os`), for files of seven scalar keys.
 
-use crate::scenario::import::image::decode;
+use crate::scenario::import::image::decode_with_alpha;
 use crate::scenario::import::{GridMap, ImportError, Options};
 
 /// `negate` as ROS writes it: 0/1 or a boolean.
@@ -234,9 +246,12 @@ fn read_mapping(text: &str) -> Result<Yaml, ImportError> {
 pub enum Mode {
     /// Occupied, free or unknown by the two thresholds.
     Trinary,
-    /// As `Trinary` for a binary grid (intermediate values are unknown).
+    /// As `Trinary` for a binary grid (intermediate values are unknown),
+    /// but a pixel that is not opaque is unknown and the alpha channel is
+    /// not averaged in.
     Scale,
-    /// The pixel value is the occupancy in percent.
+    /// The pixel value (0–255) is the occupancy in percent; `negate` and
+    /// the alpha channel are ignored.
     Raw,
 }
 
@@ -364,7 +379,7 @@ pub fn image_name(text: &str) -> Result<String, ImportError> {
 pub fn import(meta: &RosMap, image: &[u8], options: &Options) -> Result<GridMap, ImportError> {
     // Before the image is decoded (seconds for a large one).
     crate::scenario::import::check_origin(meta.origin)?;
-    let picture = decode(image)?;
+    let (picture, alpha) = decode_with_alpha(image)?;
     let mut grid = crate::world::occupancy::Occupancy::new_checked(
         picture.width as u64,
         picture.height as u64,
@@ -372,18 +387,34 @@ pub fn import(meta: &RosMap, image: &[u8], options: &Options) -> Result<GridMap,
     let h = picture.height;
     for row in 0..h {
         for col in 0..picture.width {
-            let b = picture.brightness(col, row);
+            // The pixel's brightness in [0, 1] (`nav2_map_server`'s
+            // `shade`) and whether it is opaque.
+            let i = row * picture.width + col;
+            let (shade, opaque) = match &alpha {
+                Some(a) => {
+                    let sum = f64::from(a.rgb_sum.get(i).copied().unwrap_or(765));
+                    let opacity = a.alpha.get(i).copied().unwrap_or(255);
+                    let shade = if meta.mode == Mode::Trinary {
+                        (sum + f64::from(opacity)) / (4.0 * 255.0)
+                    } else {
+                        sum / (3.0 * 255.0)
+                    };
+                    (shade, opacity == 255)
+                }
+                None => (picture.brightness(col, row), true),
+            };
             let occupied = match meta.mode {
                 Mode::Raw => {
-                    let v = (b * f64::from(picture.max)).round();
+                    let v = (shade * 255.0).round();
                     if v > 100.0 {
                         None
                     } else {
                         classify(meta, v / 100.0)
                     }
                 }
+                Mode::Scale if !opaque => None,
                 Mode::Trinary | Mode::Scale => {
-                    classify(meta, if meta.negate { b } else { 1.0 - b })
+                    classify(meta, if meta.negate { shade } else { 1.0 - shade })
                 }
             };
             let blocked = occupied.unwrap_or(!options.unknown_free);
@@ -505,6 +536,95 @@ mod tests {
         let map = import(&neg, &pgm, &Options::default()).unwrap();
         let cells: Vec<bool> = (0..3).map(|c| map.occupancy.get(c, 0)).collect();
         assert_eq!(cells, [false, true, true]);
+    }
+
+    /// The cells of a one-row map (column 0 first).
+    fn row_of(meta: &RosMap, image: &[u8], unknown_free: bool) -> Vec<bool> {
+        let options = Options {
+            unknown_free,
+            ..Options::default()
+        };
+        let map = import(meta, image, &options).unwrap();
+        (0..map.occupancy.width())
+            .map(|c| map.occupancy.get(c, 0))
+            .collect()
+    }
+
+    /// A one-row 8-bit RGBA PNG of these pixels.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn rgba_png(pixels: &[[u8; 4]]) -> Vec<u8> {
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, pixels.len() as u32, 1);
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().unwrap();
+        writer.write_image_data(&pixels.concat()).unwrap();
+        writer.finish().unwrap();
+        out
+    }
+
+    #[test]
+    #[cfg(not(target_arch = "wasm32"))]
+    fn alpha_is_read_as_nav2_map_server_reads_it() {
+        let trinary = parse_yaml(YAML).unwrap();
+        let scale = RosMap {
+            mode: Mode::Scale,
+            ..trinary.clone()
+        };
+        // `map_saver`'s scale mode writes an unknown cell as transparent
+        // grey: unknown, not free as composited over white.
+        let png = rgba_png(&[[0, 0, 0, 255], [254, 254, 254, 255], [128, 128, 128, 0]]);
+        assert_eq!(row_of(&scale, &png, false), [true, false, true]);
+        assert_eq!(row_of(&scale, &png, true), [true, false, false]);
+        // Trinary averages the alpha in: transparent black is (0 + 0 + 0 +
+        // 0) / 4, occupied; opaque grey 60 is (180 + 255) / 4 = 108.75, p =
+        // 0.57, unknown (p = 0.76 without the alpha: occupied).
+        let png = rgba_png(&[[0, 0, 0, 0], [60, 60, 60, 255], [255, 255, 255, 255]]);
+        assert_eq!(row_of(&trinary, &png, true), [true, false, false]);
+        assert_eq!(row_of(&trinary, &png, false), [true, true, false]);
+        // Raw reads the colour, whatever the alpha.
+        let raw = RosMap {
+            mode: Mode::Raw,
+            ..trinary
+        };
+        let png = rgba_png(&[[90, 90, 90, 0], [10, 10, 10, 0], [200, 200, 200, 255]]);
+        assert_eq!(row_of(&raw, &png, true), [true, false, false]);
+        assert_eq!(row_of(&raw, &png, false), [true, false, true]);
+    }
+
+    #[test]
+    fn raw_values_are_scaled_to_255_and_not_negated() {
+        let raw = RosMap {
+            mode: Mode::Raw,
+            ..parse_yaml(YAML).unwrap()
+        };
+        // A 16-bit PGM: 17990 of 65535 is 70 of 255, 70 % (occupied); 65535
+        // is 255 (unknown); 0 is 0 % (free). It read 17990 as 17990 %.
+        let mut pgm = b"P5 3 1 65535\n".to_vec();
+        for v in [17990u16, 65535, 0] {
+            pgm.extend_from_slice(&v.to_be_bytes());
+        }
+        assert_eq!(row_of(&raw, &pgm, true), [true, false, false]);
+        assert_eq!(row_of(&raw, &pgm, false), [true, true, false]);
+        // A PGM of maxval 100 is scaled too: 100 is white (255, unknown).
+        let pgm = b"P2 3 1 100 27 100 0\n";
+        assert_eq!(row_of(&raw, pgm, true), [true, false, false]);
+        // `negate` does not apply to raw values (nav2_map_server).
+        let negated = RosMap {
+            negate: true,
+            ..raw
+        };
+        assert_eq!(
+            row_of(&negated, &pgm_of(&[70, 10, 255]), true),
+            [true, false, false]
+        );
+    }
+
+    /// A one-row 8-bit P5 of these values.
+    fn pgm_of(values: &[u8]) -> Vec<u8> {
+        let mut pgm = format!("P5 {} 1 255\n", values.len()).into_bytes();
+        pgm.extend_from_slice(values);
+        pgm
     }
 
     #[test]
