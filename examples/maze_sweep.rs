@@ -47,7 +47,13 @@
 //!   0.05–0.1 m a pixel, SLAM speckle and ragged walls, unknown outside;
 //!   `ros_map`), read back by the importer, the same two problems each;
 //!   a generated map without a clear pair, and a default pair on one cell,
-//!   count as `unsolved`;
+//!   count as `unsolved`; with the environment variable `SPECKLE` (a
+//!   fraction, e.g. `SPECKLE=0`), every floor has that rate of speckles
+//!   (each a free pixel made occupied) instead of its own draw of 0–0.2 %,
+//!   the rest of the floor unchanged;
+//! - `open:S:N`: `N` open MovingAI-style maps (`city`, `clutter` and
+//!   `walls` in turn: streets between blocks, scattered clutter, long thin
+//!   walls with one-cell gaps; `open_map`), the same two problems each;
 //! - `spirals`: 72 `spirals` presets (n 1–6, inside 0–2, angle 0, 45, 135,
 //!   −135).
 
@@ -468,6 +474,127 @@ fn grid_maze_cells(
     Ok(occ)
 }
 
+/// A filled rectangle of `occ`, clipped to the map (cells `x0..x1`,
+/// `y0..y1`).
+fn fill_cells(occ: &mut Occupancy, x0: usize, y0: usize, x1: usize, y1: usize, v: bool) {
+    for x in x0..x1.min(occ.width()) {
+        for y in y0..y1.min(occ.height()) {
+            occ.set(x, y, v);
+        }
+    }
+}
+
+/// `open`: an open MovingAI-style map (1 m cells, 60–160 cells a side),
+/// written as a `.map` file and read back by the importer: `city` (blocks
+/// of 6–24 cells between streets of 2–6, each block one building, an L of
+/// two, or two to four buildings with alleys of 1–2 cells, a tenth of the
+/// blocks left open as squares), `clutter` (an open floor with 1–8 % of
+/// its cells single blocked cells and 3–12 blobs of 2–6 cells) or `walls`
+/// (3–8 long walls of 1–2 cells across the floor, horizontal or vertical,
+/// 60–100 % of the side, each with 1–3 gaps of one cell: at least one if
+/// it spans the side).
+fn open_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6f70_656e);
+    let (w, h) = (rng.random_range(60..=160), rng.random_range(60..=160));
+    let mut occ = Occupancy::new(w, h)?;
+    match seed % 3 {
+        0 => {
+            let street = rng.random_range(2..=6);
+            let mut y = street;
+            while y + 6 < h {
+                let bh = rng.random_range(6..=24).min(h - y - 1);
+                let mut x = street;
+                while x + 6 < w {
+                    let bw = rng.random_range(6..=24).min(w - x - 1);
+                    let (x1, y1) = (x + bw, y + bh);
+                    match rng.random_range(0..10) {
+                        0 => {}
+                        1..=4 => fill_cells(&mut occ, x, y, x1, y1, true),
+                        5..=6 => {
+                            // An L: the block less one corner quarter.
+                            fill_cells(&mut occ, x, y, x1, y1, true);
+                            let (cx, cy) = (x + bw / 2, y + bh / 2);
+                            match rng.random_range(0..4) {
+                                0 => fill_cells(&mut occ, x, y, cx, cy, false),
+                                1 => fill_cells(&mut occ, cx, y, x1, cy, false),
+                                2 => fill_cells(&mut occ, x, cy, cx, y1, false),
+                                _ => fill_cells(&mut occ, cx, cy, x1, y1, false),
+                            }
+                        }
+                        _ => {
+                            fill_cells(&mut occ, x, y, x1, y1, true);
+                            let alley = rng.random_range(1..=2);
+                            if bw > 8 && rng.random::<bool>() {
+                                let at = rng.random_range(x + 3..x1 - 3);
+                                fill_cells(&mut occ, at, y, at + alley, y1, false);
+                            }
+                            if bh > 8 && rng.random::<bool>() {
+                                let at = rng.random_range(y + 3..y1 - 3);
+                                fill_cells(&mut occ, x, at, x1, at + alley, false);
+                            }
+                        }
+                    }
+                    x = x1 + rng.random_range(2..=6);
+                }
+                y += bh + rng.random_range(2..=6);
+            }
+        }
+        1 => {
+            let p = rng.random_range(0.01..=0.08);
+            for x in 0..w {
+                for y in 0..h {
+                    occ.set(x, y, rng.random::<f64>() < p);
+                }
+            }
+            for _ in 0..rng.random_range(3..=12) {
+                let (bw, bh) = (rng.random_range(2..=6), rng.random_range(2..=6));
+                let (x, y) = (rng.random_range(0..w - bw), rng.random_range(0..h - bh));
+                fill_cells(&mut occ, x, y, x + bw, y + bh, true);
+            }
+        }
+        _ => {
+            for _ in 0..rng.random_range(3..=8) {
+                let across = rng.random::<bool>();
+                let (side, other) = if across { (w, h) } else { (h, w) };
+                let len = (side as f64 * rng.random_range(0.6..=1.0)).round() as usize;
+                let from = if len >= side {
+                    0
+                } else {
+                    rng.random_range(0..=side - len)
+                };
+                let thick = rng.random_range(1..=2);
+                let at = rng.random_range(4..other - 4 - thick);
+                let gaps = if len >= side {
+                    rng.random_range(1..=3)
+                } else {
+                    rng.random_range(0..=3)
+                };
+                let gap_at: Vec<usize> = (0..gaps)
+                    .map(|_| rng.random_range(from + 1..from + len - 1))
+                    .collect();
+                for k in from..from + len {
+                    let v = !gap_at.contains(&k);
+                    for t in 0..thick {
+                        if across {
+                            occ.set(k, at + t, v);
+                        } else {
+                            occ.set(at + t, k, v);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let text = munav::scenario::import::movingai::write_map(&occ);
+    let map = munav::scenario::import::import(
+        Kind::MovingAi,
+        text.as_bytes(),
+        None,
+        &Options::default(),
+    )?;
+    Ok((map, rng))
+}
+
 /// `ros`: a ROS-style office floor (`map_server` PGM + YAML, read back by
 /// the importer): a building of 14–36 × 10–24 m at 0.05–0.1 m a pixel,
 /// walls 0.1–0.25 m thick, one or two corridors (1.4–2.4 m) with rooms of
@@ -574,6 +701,15 @@ fn ros_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
     }
     // SLAM noise: speckles in free space and ragged wall faces.
     let speckle = rng.random_range(0.0..=0.002);
+    // `SPECKLE`: every floor's speckle rate instead (the draw is kept, so
+    // the rest of the floor is the same).
+    let speckle = match std::env::var("SPECKLE") {
+        Ok(v) => match v.parse::<f64>() {
+            Ok(x) if (0.0..=1.0).contains(&x) => x,
+            _ => return Err(format!("SPECKLE: not a fraction in [0, 1]: {v}").into()),
+        },
+        Err(_) => speckle,
+    };
     for y in 1..h - 1 {
         for x in 1..w - 1 {
             let i = y * w + x;
@@ -630,12 +766,12 @@ fn build(spec: &WorldSpec) -> Result<Scenario, Error> {
             };
             grid_maze(n, m, braid, res, seed)
         }
-        "mai" | "ros" => {
+        "mai" | "ros" | "open" => {
             let seed = p("seed")? as u64;
-            let (map, mut rng) = if spec.family == "mai" {
-                movingai_map(seed)?
-            } else {
-                ros_map(seed)?
+            let (map, mut rng) = match spec.family {
+                "mai" => movingai_map(seed)?,
+                "open" => open_map(seed)?,
+                _ => ros_map(seed)?,
             };
             map_scenario(&map, p("pair")? as u64, &mut rng)
         }
@@ -730,14 +866,13 @@ fn main() -> Result<(), Error> {
                 })
                 .collect()
         }
-        "mai" | "ros" => {
+        "mai" | "ros" | "open" => {
             let (seed, count) = (arg(1)?, arg(2)?);
-            let classes: &[&'static str] = if parts[0] == "mai" {
-                &["mai, room", "mai, random", "mai, maze"]
-            } else {
-                &["ros, office"]
+            let (family, classes): (&'static str, &[&'static str]) = match parts[0] {
+                "mai" => ("mai", &["mai, room", "mai, random", "mai, maze"]),
+                "open" => ("open", &["open, city", "open, clutter", "open, walls"]),
+                _ => ("ros", &["ros, office"]),
             };
-            let family: &'static str = if parts[0] == "mai" { "mai" } else { "ros" };
             (0..count)
                 .flat_map(|k| {
                     let world = seed * 1000 + k;
@@ -818,7 +953,7 @@ fn main() -> Result<(), Error> {
                 Ok(s) => s,
                 // A generated map without a clear pair (a random map's
                 // default pair, walled in): nothing to run.
-                Err(_) if matches!(worlds[w].family, "mai" | "ros") => {
+                Err(_) if matches!(worlds[w].family, "mai" | "ros" | "open") => {
                     return Ok((w, "unsolved".into(), false, 0, 0.0, f64::NAN));
                 }
                 Err(e) => return Err(e),

@@ -1682,6 +1682,54 @@
 //!   net over 5 040 noisy runs); the price is one large maze at the noise
 //!   bounds of world seed 0, and a few runs net (−4 of 516) on worlds
 //!   outside the benchmark, large mazes and spirals.
+//! - **A brief release and the kept side's release reach (tried, not
+//!   landed).** A cond3 release from a kept side raises `keep_hand`'s
+//!   release reach to 2·αub (the spacing of its releases), and a brief
+//!   catch (item above) leaves it raised, so the side's next real release
+//!   waits for αub to double. Putting the reach back as it was before the
+//!   release, at a brief catch, changes only noisy runs (a brief release
+//!   needs measured range noise). Measured on world seeds not used before
+//!   (`maze_sweep success:S`, S = 200–207, 840 runs a noise level; the
+//!   same runs before and after, `maze_compare`): at 2° 837 → 837 reached
+//!   (the 8 runs that changed ×1.53 in steps, geometric mean); at 5° 831
+//!   → 831 (2 gained, 2 lost; 33 runs ×1.19); at the noise bounds 829 →
+//!   832 (6 gained, 3 lost; 56 runs ×1.13). That is +3 runs of 2 520 and
+//!   longer runs at every level (on world seed 0 it lost one run at the
+//!   noise bounds), so it is not kept.
+//! - **Worlds outside the benchmark against Bug2 (measured).** Noise-free
+//!   unless said, with the benchmark's budgets (`examples/maze_sweep.rs`),
+//!   two problems a map (the importer's default pair and a random
+//!   `.scen`-style pair). The columns are reached by `munav`, `bug2-left`
+//!   and `bug2-right`, then `munav`'s steps ÷ `bug2-left`'s (geometric
+//!   mean over the runs both reach):
+//!   - open MovingAI-style maps read at the importer's defaults (1 m
+//!     cells; set `open`, `open:3:100` and `open:2:60`): city blocks
+//!     108 / 108 / 108, ×0.73; clutter 106 / 106 / 106, ×1.04; long thin
+//!     walls with one-cell gaps 105 / 106 / 106, ×0.89; at 5°
+//!     (`open:2:60`) 120 / 117 / 117;
+//!   - MovingAI-style rooms, random and maze maps (`mai:9:45`): 89 / 90 /
+//!     90 (rooms ×0.78, random ×1.32, mazes ×1.33); at 5° 88 / 89 / 90
+//!     (mazes ×1.90);
+//!   - ROS-style office floors (`ros:3:40` and `ros:9:20`): 114 / 113 /
+//!     108, ×1.11; at 5° (`ros:9:20`) 40 / 40 / 40. All six failures are
+//!     random pairs. The floors' SLAM speckles (one occupied pixel each,
+//!     0–0.2 % of the free pixels) cause them. Without speckles
+//!     (`SPECKLE=0`, the floors otherwise the same) all three algorithms
+//!     reach 120 of 120 (×0.85). With 0.2 % on every floor they reach
+//!     108 / 103 / 97 of 113 (×1.18). Traced (`ros seed=9017 pair=1`, a
+//!     timeout at 44 353 steps, 1 868 steps without its 226 speckles),
+//!     a speckle is nearly always within ρmax (U = 0 at 169 of its
+//!     44 353 steps), the robot is in boundary following at 94 % of them,
+//!     going from speckle to speckle and wall and circling some speckles,
+//!     α̂ falls to −364 and α (13–66) stays above αub most of the time,
+//!     so Rule 2 seldom releases. Speckles hurt Bug2 as much or more.
+//!
+//!   The one `open` failure (`open seed=3089 pair=1`, walls; a timeout
+//!   at 374 521 steps, Bug2 22 228) is the robot following the arena's
+//!   bounds and the walls round the whole map, lap after lap, past the
+//!   goal in the open with f·g > 0 but α > αub. That is the α-against-αub
+//!   wait of the item "Mazes in general, after that fix", on a loop that
+//!   encloses the goal.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth
 //!   and tenth, `narrow_gaps` and `brief_releases`, are measured in their
