@@ -493,6 +493,62 @@ fn run_reads_a_file_and_reports_timeout_exit_zero() {
     assert!(v["shortest_length"].as_f64().unwrap() > straight);
 }
 
+/// A trace that may pass 1 GB is announced on standard error, once, after
+/// its first 16,384 steps (a 10⁷-step trace wrote 1.2 GB without a
+/// word); a smaller budget or a run that ends sooner says nothing. Here the
+/// goal is 500 m away (20,000 steps, a 2 MB trace) under a budget of 10⁷.
+#[test]
+fn a_trace_that_may_pass_a_gigabyte_says_so() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("far.json");
+    std::fs::write(
+        &path,
+        r#"{"version": 1, "start": [0, 0], "goal": [500, 0], "max_steps": 10000000}"#,
+    )
+    .unwrap();
+    let file = path.to_string_lossy().into_owned();
+    let trace = tmp.path().join("t.csv");
+    let trace = trace.to_string_lossy().into_owned();
+    let o = munav(
+        &["run", &file, "--algo", "munav", "--trace", &trace, "--json"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["status"], "reached");
+    let told = stderr(&o);
+    assert!(
+        told.starts_with("munav: --trace: about ")
+            && told.contains(" GB if the run takes its budget of 10000000 steps (")
+            && told.ends_with(" bytes a row so far); --max-steps bounds it\n")
+            && told.lines().count() == 1,
+        "{told:?}"
+    );
+    // A tenth of the budget: about 0.1 GB, nothing said; nor for a run that
+    // ends before the first 16,384 steps.
+    let o = munav(
+        &[
+            "run",
+            &file,
+            "--algo",
+            "munav",
+            "--trace",
+            &trace,
+            "--max-steps",
+            "1000000",
+        ],
+        None,
+    );
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+    std::fs::write(
+        &path,
+        r#"{"version": 1, "start": [0, 0], "goal": [100, 0], "max_steps": 10000000}"#,
+    )
+    .unwrap();
+    let o = munav(&["run", &file, "--algo", "munav", "--trace", &trace], None);
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+}
+
 #[test]
 fn run_human_readable() {
     let scenario = stdout(&munav(&["preset", "empty", "--set", "distance=2"], None));

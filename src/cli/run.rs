@@ -34,7 +34,9 @@ pub struct RunArgs {
     /// Write the run to this CSV file: one row per step (`step`, `time`
     /// s, `x`, `y` m world frame, `heading` rad, then every telemetry
     /// channel of the algorithm, by name; a cell is empty at step 0 and
-    /// where a channel is not a finite number).
+    /// where a channel is not a finite number). A trace that may pass 1 GB
+    /// is announced on standard error once its first 16,384 steps are
+    /// written.
     #[arg(long, value_name = "FILE.csv")]
     trace: Option<PathBuf>,
 }
@@ -330,20 +332,48 @@ fn write_trace(
                 line.push_str(&format!("{v:?}"));
             }
         }
-        writeln!(out, "{line}")
+        writeln!(out, "{line}")?;
+        Ok::<_, std::io::Error>(line.len() + 1)
     };
-    row(sim, 0, &mut out)?;
+    let mut written = row(sim, 0, &mut out)?;
+    let mut told = false;
     let mut step = 0;
     while step < max_steps && sim.status() == munav::Status::Running {
         sim.step();
         step += 1;
-        row(sim, step, &mut out)?;
+        written += row(sim, step, &mut out)?;
         if step % PROGRESS_STEPS == 0 {
             bar.set_position(step);
+            if !told && sim.status() == munav::Status::Running {
+                told = true;
+                if let Some(line) = large_trace(written as f64 / (step + 1) as f64, max_steps) {
+                    use munav::analysis::experiments::Progress as _;
+                    super::progress::Bar(bar.clone()).note(&line);
+                }
+            }
         }
     }
     out.flush()?;
     Ok(sim.outcome())
+}
+
+/// Bytes of a trace above which `munav run --trace` says how large it may
+/// grow (1 GB).
+const LARGE_TRACE: f64 = 1e9;
+
+/// The line `munav run --trace` prints on standard error, once, after
+/// the first [`PROGRESS_STEPS`] steps of a run still going, when their
+/// rows' mean length (`row` bytes) for every step of the budget
+/// (`max_steps`) would pass [`LARGE_TRACE`]: a 10⁷-step run wrote 1.2 GB
+/// in 2 s without a word.
+fn large_trace(row: f64, max_steps: u64) -> Option<String> {
+    let bytes = row * (max_steps + 1) as f64;
+    (bytes >= LARGE_TRACE).then(|| {
+        format!(
+            "munav: --trace: about {:.1} GB if the run takes its budget of {max_steps} steps ({row:.0} bytes a row so far); --max-steps bounds it",
+            bytes / 1e9
+        )
+    })
 }
 
 fn print_outcome(algo: Algorithm, o: &Outcome, shortest: Option<f64>) -> Result<(), Refused> {
