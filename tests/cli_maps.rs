@@ -1270,11 +1270,15 @@ fn a_scen_with_an_impossible_optimal_length_or_no_problem_is_refused() {
             "short.scen\": line 2: optimal length 0 is shorter than the straight line from start (0, 0) to goal (2, 0), 2 cells",
         );
     }
+    // Without problems: `validate` said `ok: 0 problems`, which `scen`
+    // then refused.
     let empty = written(&dir, "empty.scen", "version 1\n");
-    assert_refused(
-        &munav(&["scen", small, &empty]),
-        "empty.scen\": no problems",
-    );
+    for o in [
+        munav(&["scen", small, &empty]),
+        munav(&["validate", &empty]),
+    ] {
+        assert_refused(&o, "empty.scen\": no problems");
+    }
 }
 
 /// A map on whose cells the robot fits nowhere (`--cell 1e-300`: every

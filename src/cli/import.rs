@@ -551,6 +551,10 @@ fn validate_scen(args: &ValidateArgs, bytes: Option<Vec<u8>>) -> Result<(), Refu
     };
     let text = utf8_text(&args.file, &bytes)?;
     let entries = parse_scen(text).map_err(|e| Refused(format!("{}: {e}", quoted(&args.file))))?;
+    // As `munav scen` refuses it: it said `ok: 0 problems`.
+    if entries.is_empty() {
+        return Err(super::scen::no_problems(&args.file));
+    }
     // A .scen names its map but is read alone: say so, rather than
     // an `ok` that `munav scen MAP SCEN` may then refuse.
     let n = entries.len();

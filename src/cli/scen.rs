@@ -6,7 +6,7 @@
 //! size).
 
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use munav::Algorithm;
@@ -203,10 +203,7 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         )
         .collect();
     if entries.is_empty() {
-        return Err(Refused(format!(
-            "{:?}: no problems (a .scen file lists one a line after `version 1`)",
-            args.scen.display().to_string()
-        )));
+        return Err(no_problems(&args.scen));
     }
     if selected.is_empty() {
         return Err(Refused(
@@ -315,4 +312,12 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
         ))?;
     }
     Ok(())
+}
+
+/// The refusal of a `.scen` file (`path`) that lists no problems.
+pub fn no_problems(path: &Path) -> Refused {
+    Refused(format!(
+        "{:?}: no problems (a .scen file lists one a line after `version 1`)",
+        path.display().to_string()
+    ))
 }
