@@ -293,18 +293,25 @@ export function wireFiles(app) {
     download('munav-trajectory.csv', new Blob([trajectoryCsv(app.mod, runner.runs, state.scenario.dt ?? 0.05)], { type: 'text/csv' }));
   });
 
-  const wrap = $('canvas-wrap');
-  wrap.addEventListener('dragover', (e) => {
+  // A file dropped anywhere on the page loads, not only on the canvas: elsewhere (the side panel,
+  // the plots, a field) the browser would open the file in place of the page. A drag of text (into
+  // a field) keeps the browser's own behaviour. The hint over the canvas shows while a file is dragged.
+  const isFileDrag = (e) => Array.from(e.dataTransfer?.types ?? []).includes('Files');
+  window.addEventListener('dragover', (e) => {
+    if (!isFileDrag(e)) return;
     e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
     $('drop-hint').hidden = false;
   });
-  wrap.addEventListener('dragleave', () => {
-    $('drop-hint').hidden = true;
+  window.addEventListener('dragleave', (e) => {
+    // Out of the window (no element of the page entered); between elements another dragover follows.
+    if (!e.relatedTarget) $('drop-hint').hidden = true;
   });
-  wrap.addEventListener('drop', (e) => {
+  window.addEventListener('drop', (e) => {
+    if (!isFileDrag(e)) return;
     e.preventDefault();
     $('drop-hint').hidden = true;
-    const files = e.dataTransfer?.files;
+    const files = e.dataTransfer.files;
     // Occupancy maps (.map, .scen, .yaml + image, .pgm, .png): maps.js.
     if (files && isMapDrop(files)) loadMapFiles(app, files);
     else if (files?.[0]) loadFile(app, files[0]);

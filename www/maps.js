@@ -1,4 +1,4 @@
-// Occupancy maps on the page: files dropped on the canvas (a MovingAI `.map`,
+// Occupancy maps on the page: files dropped on it (a MovingAI `.map`,
 // its `.scen`, a ROS `.yaml` with its `.pgm`/`.png`, or a picture) are handed
 // as bytes to the package's importMap (docs/JS_API.md), which decodes them in
 // the core, so the page, the CLI and the npm package read maps the same way.

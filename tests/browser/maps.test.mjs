@@ -189,6 +189,40 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await context.close();
 });
 
+test('a file dropped anywhere on the page loads (the side panel, a text field), not only on the canvas: the browser does not open it in place of the page; a drag of text is left to the browser', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Drag events as a browser sends them, on `selector`: `files` ({name, text}) or a drag of text; whether the page took it.
+  const send = (type, selector, files) =>
+    page.evaluate(([t, sel, list]) => {
+      const dt = new DataTransfer();
+      if (list) for (const f of list) dt.items.add(new File([f.text], f.name));
+      else dt.setData('text/plain', '42');
+      const ev = new DragEvent(t, { dataTransfer: dt, bubbles: true, cancelable: true });
+      document.querySelector(sel).dispatchEvent(ev);
+      return ev.defaultPrevented;
+    }, [type, selector, files]);
+  const hint = page.locator('#drop-hint');
+  const map = [{ name: 'tiny.map', text: TINY_MAP }];
+  assert.equal(await send('dragover', '[data-testid="preset"]', map), true, 'a file may be dropped on the side panel');
+  assert.ok(await hint.isVisible(), 'the hint shows while a file is dragged over the page');
+  await send('dragleave', 'body', map);
+  assert.equal(await hint.isVisible(), false, 'the hint goes when the drag leaves the window');
+  assert.equal(await send('drop', '[data-testid="preset"]', map), true, 'the browser does not open the file');
+  await untilMessage(page, /Loaded tiny\.map: 8 × 6 cells/);
+  // On a text field: a scenario file loads too.
+  const json = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [] });
+  const field = (await page.locator('input[type="text"], input[type="number"]').first().getAttribute('data-testid')) ?? null;
+  const onField = field ? `[data-testid="${field}"]` : 'input';
+  assert.equal(await send('drop', onField, [{ name: 'plain.json', text: json }]), true);
+  await untilMessage(page, /Loaded plain\.json/);
+  // A drag of text: the browser's (into a field), not the page's.
+  assert.equal(await send('dragover', onField, null), false, 'a text drag is the browser\'s');
+  assert.equal(await send('drop', onField, null), false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the Load button, reached with the keyboard, loads a map with its .scen chosen together', async () => {
   const { page, context, errors } = await openPage(env);
   // Listening from the start turns the file chooser's interception on before any press (waitForEvent alone can race it).
