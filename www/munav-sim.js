@@ -472,6 +472,7 @@ export class MunavSim extends HTMLElement {
       this.stopLoop ??= startLoop((dt) => this.frame(dt));
       if (this.hasAttribute('autoplay')) this.runner.play();
       this.$('.error-box').hidden = true;
+      this.enableRun(true);
       this.dirty = true;
       this.phaseChanged();
     } catch (err) {
@@ -546,6 +547,13 @@ export class MunavSim extends HTMLElement {
     box.hidden = false;
     this.$('.live').textContent = box.textContent;
     this.dataset.status = 'error';
+    // Run and Reset have nothing to run: greyed out (they looked ready and did nothing) until a world loads.
+    this.enableRun(false);
+  }
+
+  /** Run, Reset and the canvas's replay button answer (`on`), or are greyed out while the element is in error. */
+  enableRun(on) {
+    for (const b of this.shadowRoot.querySelectorAll('.play, .reset, .replay')) b.disabled = !on;
   }
 
   /** Fits the view to the world at the canvas's size (kept in `fittedSize`). */

@@ -300,7 +300,7 @@ test('an element\'s live status speaks at phase changes only, not at every step 
   await context.close();
 });
 
-test('a bad attribute on a playing element stops its old run under the message: data-status stays "error", Run does nothing, a good value loads', async () => {
+test('a bad attribute on a playing element stops its old run under the message: data-status stays "error", Run and Reset greyed out and inert, a good value loads', async () => {
   const { page, context, errors } = await openPage(env, 'embed.html');
   const a = page.locator('#sim-a');
   await page.waitForFunction(() => document.getElementById('sim-a').dataset.phase === 'running', null, { timeout: 30000 });
@@ -312,13 +312,17 @@ test('a bad attribute on a playing element stops its old run under the message: 
   assert.equal(await a.getAttribute('data-status'), 'error', 'still in error');
   assert.match(await status(), /cannot start: preset: unknown preset "nope"/, 'the status line keeps the reason');
   assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'the old run does not go on under the message');
-  await a.locator('[data-testid="run"]').click();
+  const run = a.locator('[data-testid="run"]');
+  const reset = a.locator('[data-testid="reset"]');
+  assert.ok((await run.isDisabled()) && (await reset.isDisabled()), 'Run and Reset greyed out: nothing to run');
+  await run.click({ force: true });
   await page.waitForTimeout(400);
   assert.equal(await a.evaluate((el) => el.outcome.steps), held, 'Run does not start the hidden run');
   assert.equal(await a.getAttribute('data-status'), 'error');
   await a.evaluate((el) => el.setAttribute('preset', 'rooms'));
   await page.waitForFunction(() => document.getElementById('sim-a').dataset.status === 'running');
   assert.equal(await a.evaluate((el) => el.shadowRoot.querySelector('[data-testid="error"]').hidden), true);
+  assert.ok((await run.isEnabled()) && (await reset.isEnabled()), 'Run and Reset answer again');
   await page.waitForFunction(() => document.getElementById('sim-a').outcome.steps > 20, null, { timeout: 10000 });
   assert.deepEqual(errors, []);
   await context.close();
