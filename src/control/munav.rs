@@ -1724,12 +1724,22 @@
 //!     α̂ falls to −364 and α (13–66) stays above αub most of the time,
 //!     so Rule 2 seldom releases. Speckles hurt Bug2 as much or more.
 //!
-//!   The one `open` failure (`open seed=3089 pair=1`, walls; a timeout
-//!   at 374 521 steps, Bug2 22 228) is the robot following the arena's
-//!   bounds and the walls round the whole map, lap after lap, past the
-//!   goal in the open with f·g > 0 but α > αub. That is the α-against-αub
-//!   wait of the item "Mazes in general, after that fix", on a loop that
-//!   encloses the goal.
+//!   The `open` failures (walls, random pairs: `open seed=3089 pair=1`, a
+//!   timeout at 374 521 steps where Bug2 takes 22 228, and on `open:4:60`
+//!   `open seed=4055 pair=1`, 318 680 against 22 954; 2 of 146 walls
+//!   runs) are `keep_hand`'s spaced releases. The kept side tours the
+//!   walls and the arena's bounds, lap after lap, past the goal in the
+//!   open with α > αub, and each release is caught within 26–120 steps.
+//!   In the first run the spacing's bound stays at αub ≈ 113, one whole
+//!   tour, so every release comes at the same point of the tour, every
+//!   52 000 steps. In the second it doubles (αub 54, 108, 216, 437 at
+//!   the releases, the gaps between them 28 000, 51 000 and 104 000
+//!   steps). With `keep_hand` off both reach (221 599 and 53 574 steps).
+//!   Over the 440 `open` runs (`open:3:100`, `open:4:60`, `open:2:60`),
+//!   `keep_hand` off reaches 439 against 438 (2 gained, 1 lost), and the
+//!   60 runs whose steps change take ×0.91 as many steps. The spacing
+//!   stays: it was measured for mazes (item "Large mazes: releases spaced
+//!   while the side is kept").
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth
 //!   and tenth, `narrow_gaps` and `brief_releases`, are measured in their
