@@ -156,14 +156,21 @@ test('a quick eraser stroke erases what it passes over between two pointer event
   await context.close();
 });
 
-test('the eraser cuts a freehand wall only where no event numbers the obstacles, and not a wall that moves: those go whole', async () => {
+test('the eraser cuts a freehand wall, in a world whose events number the obstacles too (an event of the wall made one per piece, later ones renumbered); a wall that moves goes whole', async () => {
   const { page, context, errors } = await openPage(env, 'index.html?bench');
   await demoReady(page);
   const wall = { type: 'wall', points: [[5, 1], [5, 9]], thickness: 0.2 };
+  const disc = { type: 'circle', center: [8, 8], radius: 0.5 };
+  // The wall (obstacle 1) goes at t = 1; an event adds a disc (obstacle 2, after the own ones) that another removes.
+  const events = [
+    { when: { time: 1 }, do: { type: 'remove_obstacle', index: 1 } },
+    { when: { time: 2 }, do: { type: 'add_obstacle', obstacle: { type: 'circle', center: [2, 8], radius: 0.5 } } },
+    { when: { time: 3 }, do: { type: 'remove_obstacle', index: 2 } },
+    { when: { time: 4 }, do: { type: 'remove_obstacle', index: 0 } },
+  ];
   const worlds = {
     still: { obstacles: [wall] },
-    // (The event's obstacle before the wall: deleting the wall leaves its number as it is.)
-    events: { obstacles: [{ type: 'circle', center: [8, 8], radius: 0.5 }, wall], events: [{ when: { time: 1 }, do: { type: 'remove_obstacle', index: 0 } }] },
+    events: { obstacles: [disc, wall], events },
     moving: { obstacles: [{ ...wall, motion: { type: 'oscillate', direction: [1, 0], amplitude: 0.5, period: 10 } }] },
   };
   const left = {};
@@ -177,8 +184,23 @@ test('the eraser cuts a freehand wall only where no event numbers the obstacles,
     await page.keyboard.press('e');
     await drag(page, at([4, 5]), at([6, 5]), 4);
     left[name] = (await exported(page)).obstacles.filter((o) => o.type === 'wall').length;
+    if (name !== 'events') continue;
+    // The wall's event: one per piece (obstacles 1 and 2), at the same time; the added disc's moved up one.
+    const doc = await exported(page);
+    assert.deepEqual(doc.events.map((e) => [e.when.time, e.do.index ?? e.do.type]), [[1, 1], [1, 2], [2, 'add_obstacle'], [3, 3], [4, 0]]);
+    assert.deepEqual(doc.obstacles.map((o) => o.type), ['circle', 'wall', 'wall']);
+    assert.match(await page.textContent(message), /^1 event renumbered to follow its obstacle; 1 event made one per piece of its cut wall\.$/);
+    // The module takes the world: the run goes to the goal.
+    await fullSpeed(page);
+    const out = await runToEnd(page);
+    assert.equal(out.status, 'reached', out.text);
+    // Undo: the wall whole and the events as they were.
+    await page.click('[data-testid="undo"]');
+    const back = await exported(page);
+    assert.deepEqual(back.events, events);
+    assert.equal(back.obstacles.length, 2);
   }
-  assert.deepEqual(left, { still: 2, events: 0, moving: 0 });
+  assert.deepEqual(left, { still: 2, events: 2, moving: 0 });
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -271,6 +293,39 @@ test('a painted maze: walls stay clear of start and goal, and µNav runs through
   const out = await runToEnd(page);
   assert.equal(out.status, 'reached', out.text);
   await shot(page, 'editor-painted-maze');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('what pokes past the arena\'s walls (the maze preset\'s inner walls end on its edge, their round caps past it) is drawn faint, on the canvas and in the SVG', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  await choosePreset(page, 'maze');
+  const maze = await exported(page);
+  const b = maze.bounds;
+  // A wall's end below the arena's floor (y < min): the centre of its cap; a point of the same wall inside.
+  const wall = maze.obstacles.find((o) => o.type === 'wall' && o.points.some((q) => q[1] < b.min[1]));
+  assert.ok(wall, 'a maze wall ends on the arena\'s floor');
+  const end = wall.points.find((q) => q[1] < b.min[1]);
+  const at = await worldToPage(page);
+  const box = await page.locator(world).boundingBox();
+  const px = (p) => at(p).map((v, k) => v - (k ? box.y : box.x));
+  // Read once the static layer shows the maze (the inside point dark: the wall drawn there).
+  const read = await page.evaluate(async ([inside, outside]) => {
+    const c = document.querySelector('[data-testid="world"]');
+    const dpr = c.width / c.clientWidth;
+    const rgb = (q) => Array.from(c.getContext('2d').getImageData(Math.round(q[0] * dpr), Math.round(q[1] * dpr), 1, 1).data).slice(0, 3);
+    for (let k = 0; k < 600 && rgb(inside)[0] > 100; k++) await new Promise((r) => requestAnimationFrame(r));
+    return { inside: rgb(inside), outside: rgb(outside) };
+  }, [px([end[0], b.min[1] + 0.3]), px(end)]);
+  assert.ok(read.inside[0] < 100, `the wall inside the arena in full: ${read.inside}`);
+  assert.ok(read.outside[0] > 150, `its cap past the floor faint: ${read.outside}`);
+  // The SVG: the obstacles clipped to the arena, what pokes out again in a faint group clipped to the rest.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid="svg"]')]);
+  const svg = await readFile(await dl.path(), 'utf8');
+  assert.match(svg, /<g class="obstacles"[^>]* clip-path="url\(#arena\)">/);
+  const faint = svg.match(/<g class="beyond-arena"[^>]* opacity="0\.2" clip-path="url\(#beyond\)">[^]*?<\/g>/)?.[0] ?? '';
+  assert.ok((faint.match(/<polyline /g) ?? []).length >= 1, 'the walls that poke out, faint');
   assert.deepEqual(errors, []);
   await context.close();
 });
