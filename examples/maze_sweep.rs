@@ -54,6 +54,8 @@
 //! - `open:S:N`: `N` open MovingAI-style maps (`city`, `clutter` and
 //!   `walls` in turn: streets between blocks, scattered clutter, long thin
 //!   walls with one-cell gaps; `open_map`), the same two problems each;
+//! - `caves:S:N`: `N` cave maps (a game map's irregular walls, grown by a
+//!   cellular automaton; `cave_map`), the same two problems each;
 //! - `spirals`: 72 `spirals` presets (n 1–6, inside 0–2, angle 0, 45, 135,
 //!   −135).
 
@@ -595,6 +597,52 @@ fn open_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
     Ok((map, rng))
 }
 
+/// `caves`: a cave map (1 m cells, 60–160 cells a side; a game map's
+/// irregular walls, as MovingAI's game maps have), written as a `.map`
+/// file and read back by the importer: 40–50 % of the cells blocked at
+/// random, then 4–6 rounds of the cellular automaton's 4–5 rule (a cell is
+/// blocked where at least 5 of the 9 cells around and at it are, the
+/// map's outside counting as blocked).
+fn cave_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6361_7665);
+    let (w, h) = (rng.random_range(60..=160), rng.random_range(60..=160));
+    let p = rng.random_range(0.40..=0.50);
+    let mut cells: Vec<bool> = (0..w * h).map(|_| rng.random::<f64>() < p).collect();
+    for _ in 0..rng.random_range(4..=6) {
+        let mut next = cells.clone();
+        for y in 0..h {
+            for x in 0..w {
+                let mut n = 0;
+                for dy in -1_isize..=1 {
+                    for dx in -1_isize..=1 {
+                        let (a, b) = (x as isize + dx, y as isize + dy);
+                        let outside = a < 0 || b < 0 || a >= w as isize || b >= h as isize;
+                        if outside || cells[b as usize * w + a as usize] {
+                            n += 1;
+                        }
+                    }
+                }
+                next[y * w + x] = n >= 5;
+            }
+        }
+        cells = next;
+    }
+    let mut occ = Occupancy::new(w, h)?;
+    for y in 0..h {
+        for x in 0..w {
+            occ.set(x, y, cells[y * w + x]);
+        }
+    }
+    let text = munav::scenario::import::movingai::write_map(&occ);
+    let map = munav::scenario::import::import(
+        Kind::MovingAi,
+        text.as_bytes(),
+        None,
+        &Options::default(),
+    )?;
+    Ok((map, rng))
+}
+
 /// `ros`: a ROS-style office floor (`map_server` PGM + YAML, read back by
 /// the importer): a building of 14–36 × 10–24 m at 0.05–0.1 m a pixel,
 /// walls 0.1–0.25 m thick, one or two corridors (1.4–2.4 m) with rooms of
@@ -766,11 +814,12 @@ fn build(spec: &WorldSpec) -> Result<Scenario, Error> {
             };
             grid_maze(n, m, braid, res, seed)
         }
-        "mai" | "ros" | "open" => {
+        "mai" | "ros" | "open" | "caves" => {
             let seed = p("seed")? as u64;
             let (map, mut rng) = match spec.family {
                 "mai" => movingai_map(seed)?,
                 "open" => open_map(seed)?,
+                "caves" => cave_map(seed)?,
                 _ => ros_map(seed)?,
             };
             map_scenario(&map, p("pair")? as u64, &mut rng)
@@ -866,11 +915,12 @@ fn main() -> Result<(), Error> {
                 })
                 .collect()
         }
-        "mai" | "ros" | "open" => {
+        "mai" | "ros" | "open" | "caves" => {
             let (seed, count) = (arg(1)?, arg(2)?);
             let (family, classes): (&'static str, &[&'static str]) = match parts[0] {
                 "mai" => ("mai", &["mai, room", "mai, random", "mai, maze"]),
                 "open" => ("open", &["open, city", "open, clutter", "open, walls"]),
+                "caves" => ("caves", &["caves"]),
                 _ => ("ros", &["ros, office"]),
             };
             (0..count)
@@ -953,7 +1003,7 @@ fn main() -> Result<(), Error> {
                 Ok(s) => s,
                 // A generated map without a clear pair (a random map's
                 // default pair, walled in): nothing to run.
-                Err(_) if matches!(worlds[w].family, "mai" | "ros" | "open") => {
+                Err(_) if matches!(worlds[w].family, "mai" | "ros" | "open" | "caves") => {
                     return Ok((w, "unsolved".into(), false, 0, 0.0, f64::NAN));
                 }
                 Err(e) => return Err(e),

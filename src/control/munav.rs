@@ -1710,6 +1710,10 @@
 //!   - MovingAI-style rooms, random and maze maps (`mai:9:45`): 89 / 90 /
 //!     90 (rooms ×0.78, random ×1.32, mazes ×1.33); at 5° 88 / 89 / 90
 //!     (mazes ×1.90);
+//!   - cave maps (`caves:1:60` and `caves:2:60`; a game map's irregular
+//!     walls, grown by a cellular automaton): 236 / 240 / 239, ×0.83; at
+//!     5° (`caves:1:60`) 118 / 120 / 119. Here µNav fails where Bug2
+//!     does not;
 //!   - ROS-style office floors (`ros:3:40` and `ros:9:20`): 114 / 113 /
 //!     108, ×1.11; at 5° (`ros:9:20`) 40 / 40 / 40. All six failures are
 //!     random pairs. The floors' SLAM speckles (one occupied pixel each,
@@ -1737,9 +1741,15 @@
 //!   steps). With `keep_hand` off both reach (221 599 and 53 574 steps).
 //!   Over the 440 `open` runs (`open:3:100`, `open:4:60`, `open:2:60`),
 //!   `keep_hand` off reaches 439 against 438 (2 gained, 1 lost), and the
-//!   60 runs whose steps change take ×0.91 as many steps. The spacing
-//!   stays: it was measured for mazes (item "Large mazes: releases spaced
-//!   while the side is kept").
+//!   60 runs whose steps change take ×0.91 as many steps. The cave
+//!   failure traced (`caves seed=1008 pair=1`) is the same: the kept side
+//!   tours the cave's walls past the goal. With `keep_hand` off all four
+//!   cave failures reach, and the caves reach 239 of 240 (4 gained, 1
+//!   lost; the 68 changed runs ×1.04 and ×0.76 in steps on the two
+//!   sets). The spacing stays: it was measured for mazes (item "Large
+//!   mazes: releases spaced while the side is kept"), and a rule that
+//!   tells a maze's corridor from an open floor or a cave at a catch is
+//!   not known.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth
 //!   and tenth, `narrow_gaps` and `brief_releases`, are measured in their
