@@ -331,7 +331,8 @@ function frame(app, dt) {
       syncTimeline(app);
     }
   }
-  if (running || stepped || state.dirty) draw(app);
+  // (A zoom of the page changes the pixel ratio: the canvas is drawn again at the new one.)
+  if (running || stepped || state.dirty || app.renderer.pixelRatioChanged()) draw(app);
   // The view moved (wheel, pinch, pan, fit): the heat map follows once it has settled (zoomed in,
   // it is sampled over the view: state.js `fieldBox`; a resample costs tens of ms).
   if (app.renderer.viewEpoch !== app.fieldView) {

@@ -607,6 +607,11 @@ export class MunavSim extends HTMLElement {
     r.hold(this.visible === false);
     if (this.visible === false) return;
     const stepped = r.advance(dt);
+    // A zoom of the page (the pixel ratio changed, the element's CSS size may not have): canvas and plots again, sharp.
+    if (this.renderer.pixelRatioChanged()) {
+      this.dirty = true;
+      this.extrasAge = Infinity;
+    }
     if (!stepped && !this.dirty && r.phase !== Phase.RUNNING) return;
     this.paint();
     this.readoutAge += dt;

@@ -224,7 +224,7 @@ export class Renderer {
    * changed the page's text does not lay it out again.
    */
   resize(lazy = false) {
-    if (lazy && !this.sizeDirty) return false;
+    if (lazy && !this.sizeDirty && !this.pixelRatioChanged()) return false;
     this.sizeDirty = !this.sizeWatched;
     const rect = this.canvas.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
@@ -240,6 +240,16 @@ export class Renderer {
     }
     this.viewChanged();
     return true;
+  }
+
+  /**
+   * Whether the device pixel ratio differs from the backing stores' (a zoom of the page, a window
+   * moved to a screen of another density): a canvas of a fixed CSS size (a `<munav-sim>` 500 px
+   * wide) keeps its size then, so no ResizeObserver sees it, and it would stay blurred (or 4 times
+   * the pixels it needs) until its size changed. Cheap (no layout): asked every frame.
+   */
+  pixelRatioChanged() {
+    return (window.devicePixelRatio || 1) !== this.dpr;
   }
 
   viewChanged() {

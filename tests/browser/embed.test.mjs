@@ -932,3 +932,39 @@ test('elements added together build their worlds in separate tasks, not all in o
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a zoom of the page (the pixel ratio changes, a fixed-width element keeps its CSS size) redraws the canvases sharp: an element paused, its plots, and the demo page', async () => {
+  const { page, context, errors } = await openPage(env, 'embed.html');
+  await page.evaluate(() => {
+    const el = document.createElement('munav-sim');
+    el.id = 'fixed';
+    el.setAttribute('preset', 'blocks');
+    el.setAttribute('plots', '');
+    el.style.width = '420px';
+    document.body.prepend(el);
+  });
+  await waitUntil(page, '#fixed to be ready', () => document.getElementById('fixed')?.dataset.phase === 'ready', null, { state: elementStates, timeout: 30000 });
+  // Each canvas's backing store against its CSS width times the pixel ratio.
+  const sharp = (sel) => {
+    const root = sel ? document.querySelector(sel).shadowRoot : document;
+    const list = [...root.querySelectorAll(sel ? 'canvas.world, canvas.plots' : '[data-testid="world"]')];
+    return list.length > 0 && list.every((c) => c.clientWidth > 0 && c.width === Math.round(c.clientWidth * devicePixelRatio));
+  };
+  const sizes = (sel) => {
+    const root = sel ? document.querySelector(sel).shadowRoot : document;
+    return `pixel ratio ${devicePixelRatio}: ${[...root.querySelectorAll('canvas')].map((c) => `${c.className || c.dataset.testid} ${c.width} for ${c.clientWidth} px`).join(', ')}`;
+  };
+  await waitUntil(page, 'the element drawn at ratio 1', sharp, '#fixed', { state: sizes, timeout: 30000 });
+  // As Ctrl + plus does to the pixel ratio (the DevTools protocol's emulation: no resize of the window).
+  const zoom = async (p) => (await context.newCDPSession(p)).send('Emulation.setDeviceMetricsOverride', { width: 1280, height: 900, deviceScaleFactor: 2, mobile: false });
+  await zoom(page);
+  await waitUntil(page, 'the paused element and its plots drawn at ratio 2', sharp, '#fixed', { state: sizes, timeout: 30000 });
+  const demo = await context.newPage();
+  await demo.goto(new URL('index.html', page.url()).href);
+  await demo.waitForSelector('body[data-ready="true"]', { timeout: 60000 });
+  await waitUntil(demo, 'the demo\'s canvas drawn at ratio 1', sharp, null, { state: sizes, timeout: 30000 });
+  await zoom(demo);
+  await waitUntil(demo, 'the demo\'s canvas drawn at ratio 2', sharp, null, { state: sizes, timeout: 30000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
