@@ -154,6 +154,16 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await drop(page, [own('tiny.map', TINY_MAP), own('tiny.scen', TINY_SCEN)]);
   await untilMessage(page, /Loaded tiny\.map, problem 0 of tiny\.scen/);
   assert.equal(await pick.locator('option').count(), 3);
+  // Its width is set, not measured from its options (a .scen of 20 000 problems: 1.7-2.7 s of layout a pick).
+  const widths = await pick.evaluate((el) => {
+    const before = el.getBoundingClientRect().width;
+    const long = new Option('#999999 bucket 99999: (1000,1000) → (1000,1000), optimal 99999.99 and then some more words');
+    el.append(long);
+    const after = el.getBoundingClientRect().width;
+    long.remove();
+    return [before, after];
+  });
+  assert.equal(widths[0], widths[1], `the picker's width does not follow its options: ${widths}`);
   await pick.selectOption('1');
   await untilMessage(page, /Loaded tiny\.map, problem 1 of tiny\.scen/);
   const goal1 = await page.getAttribute(world, 'data-goal');
