@@ -1746,10 +1746,18 @@
 //!   tours the cave's walls past the goal. With `keep_hand` off all four
 //!   cave failures reach, and the caves reach 239 of 240 (4 gained, 1
 //!   lost; the 68 changed runs ×1.04 and ×0.76 in steps on the two
-//!   sets). The spacing stays: it was measured for mazes (item "Large
-//!   mazes: releases spaced while the side is kept"), and a rule that
-//!   tells a maze's corridor from an open floor or a cave at a catch is
-//!   not known.
+//!   sets). Of three cave failures traced, two are the doubling bound
+//!   too (αub 57 → 114 → … → 1 845 and 90 → 180 → … → 2 920 at the
+//!   releases, the gaps between them doubling); in the third α itself
+//!   grows (α ≈ αub ≈ 117–133 at each release). Growing the bound by at most 8π or
+//!   16π a release instead of doubling it (tried, not landed): open maps
+//!   and caves (680 runs) 674 → 677 and → 678, but the large-maze draw
+//!   of world seeds 0–47 (576 runs, noise-free) 520 → 519 (17 gained, 18
+//!   lost; 170 changed runs ×1.13 in steps) and → 514 (15 / 21; ×1.17).
+//!   The spacing stays: it was measured for mazes (item "Large mazes:
+//!   releases spaced while the side is kept"), and a rule that tells a
+//!   maze's corridor from an open floor or a cave at a catch is not
+//!   known.
 //! - **Measured choice of the default** (`munav experiments`, full run,
 //!   docs/RESULTS.md; all the flags on in `munav` (eight then; the ninth
 //!   and tenth, `narrow_gaps` and `brief_releases`, are measured in their
