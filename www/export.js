@@ -8,7 +8,7 @@ import { ALGORITHM_NAMES } from './runner.js';
 import { simViews, BEYOND_ALPHA } from './render.js';
 import { runEvents } from './explain.js';
 import { channelNames } from './render.js';
-import { sceneBox, obstacleBox } from './geometry.js';
+import { sceneBox, reachesPastBounds } from './geometry.js';
 
 /** Most points of a trajectory written to the SVG. */
 const SVG_POINTS = 4000;
@@ -166,10 +166,7 @@ export function svgText(app) {
   };
   // As on the canvas (render.js `beyondArena`): inside the arena in full, what pokes past its walls faint.
   const b = scenario.bounds;
-  const beyond = b ? obstacles.filter((ob) => {
-    const box = obstacleBox(ob);
-    return box.min[0] < b.min[0] || box.min[1] < b.min[1] || box.max[0] > b.max[0] || box.max[1] > b.max[1];
-  }) : [];
+  const beyond = b ? obstacles.filter((ob) => reachesPastBounds(ob, b)) : [];
   if (beyond.length) {
     const arena = `M${X(b.min[0])},${Y(b.max[1])}H${X(b.max[0])}V${Y(b.min[1])}H${X(b.min[0])}Z`;
     out.push(`<defs><clipPath id="arena"><path d="${arena}"/></clipPath><clipPath id="beyond"><path clip-rule="evenodd" d="M0,0H${W}V${H}H0Z${arena}"/></clipPath></defs>`);

@@ -220,6 +220,12 @@ export function obstacleBox(ob) {
   }
 }
 
+/** Whether obstacle `ob`'s box (`obstacleBox`) reaches past the arena `bounds` ({min, max}, m). */
+export function reachesPastBounds(ob, bounds) {
+  const box = obstacleBox(ob);
+  return box.min[0] < bounds.min[0] || box.min[1] < bounds.min[1] || box.max[0] > bounds.max[0] || box.max[1] > bounds.max[1];
+}
+
 /**
  * The region worth showing for a scenario (m): its bounds when it has some,
  * otherwise the box around start, goal and obstacles, with a margin.

@@ -30,7 +30,7 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { fieldContour, contourToCanvas, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
+import { fieldContour, contourToCanvas, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel, reachesPastBounds } from './geometry.js';
 import { gridRects } from './grid.js';
 import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
@@ -572,7 +572,7 @@ export class Renderer {
   }
 
   /**
-   * The indices of the obstacles that reach past the arena's walls (their boxes, `obstacleBox`),
+   * The indices of the obstacles that reach past the arena's walls (their boxes, `reachesPastBounds`),
    * none without `bounds`; kept for the same obstacle list and bounds (a redraw of the view).
    */
   beyondArena(scenario) {
@@ -582,8 +582,7 @@ export class Renderer {
     const list = [];
     if (b) {
       scenario.obstacles.forEach((ob, i) => {
-        const box = obstacleBox(ob);
-        if (box.min[0] < b.min[0] || box.min[1] < b.min[1] || box.max[0] > b.max[0] || box.max[1] > b.max[1]) list.push(i);
+        if (reachesPastBounds(ob, b)) list.push(i);
       });
     }
     this.beyondCache = { obstacles: scenario.obstacles, bounds: b, list };
