@@ -1754,6 +1754,9 @@
 //!   and caves (680 runs) 674 → 677 and → 678, but the large-maze draw
 //!   of world seeds 0–47 (576 runs, noise-free) 520 → 519 (17 gained, 18
 //!   lost; 170 changed runs ×1.13 in steps) and → 514 (15 / 21; ×1.17).
+//!   A random bound (αub times a uniform draw from [1, 3], from the run's
+//!   generator, so that releases do not come at one point of a repeated
+//!   tour) is worse on both: 520 → 511 (18 / 27) and 674 → 672.
 //!   The spacing stays: it was measured for mazes (item "Large mazes:
 //!   releases spaced while the side is kept"), and a rule that tells a
 //!   maze's corridor from an open floor or a cave at a catch is not
