@@ -126,8 +126,9 @@ export const stem = (name) => {
 /**
  * Imports `data` of `kind` with `options` and replaces the world; false (the
  * world kept) on refusal, or when a later load (or another world) superseded this one.
+ * `note` follows the message that says it loaded.
  */
-async function importAndShow(app, data, kind, options, source) {
+async function importAndShow(app, data, kind, options, source, note = '') {
   const token = ++loads;
   // Another world chosen meanwhile (a preset, a file, a link, undo: every replaceWorld counts) wins too.
   const epoch = app.state.worldEpoch;
@@ -181,7 +182,7 @@ async function importAndShow(app, data, kind, options, source) {
   app.state.preset = { name: null, params: {} };
   buildPresetParams(app);
   const g = scenario.obstacles[0];
-  showMessage(app, `Loaded ${source}: ${g.width} × ${g.height} cells of ${g.resolution} m.`, 'info');
+  showMessage(app, `Loaded ${source}: ${g.width} × ${g.height} cells of ${g.resolution} m.${note}`, 'info');
   return true;
 }
 
@@ -226,9 +227,17 @@ export async function loadMapFiles(app, fileList) {
   }
   // A new map without a `.scen` keeps the problems held only when they are
   // its own (the `.scen` names its map: "arena.map" for arena.map,
-  // arena.yaml or arena.png); another map's problems are dropped.
-  if (map && scen < 0 && scenState.problems && !scenState.problems.every((p) => stem(p.map) === stem(map.name))) {
-    scenState = { problems: null, scenName: '', scenBytes: null };
+  // arena.yaml or arena.png); another map's problems are dropped. One dropped
+  // before any map waited for this one: the message says why they are not run.
+  let note = '';
+  if (map && scen < 0 && scenState.problems) {
+    const other = scenState.problems.find((p) => stem(p.map) !== stem(map.name));
+    if (other) {
+      const named = other.map.split(/[\\/]/).pop();
+      const shown = named.length > 80 ? `${named.slice(0, 80)}…` : named;
+      if (!last.data) note = ` ${scenState.scenName}'s problems are for ${shown}, not this map: drop the two together to run them on it.`;
+      scenState = { problems: null, scenName: '', scenBytes: null };
+    }
   }
   const target = map ?? (last.data ? { data: last.data, kind: last.kind, options: last.options, name: last.name } : null);
   if (!target) {
@@ -243,7 +252,7 @@ export async function loadMapFiles(app, fileList) {
   }
   const options = withProblems ? { ...target.options, scen: scenState.scenBytes, index: 0 } : target.options;
   const source = withProblems ? `${target.name}, problem 0 of ${scenState.scenName}` : target.name;
-  if (!(await importAndShow(app, target.data, target.kind, options, source))) return false;
+  if (!(await importAndShow(app, target.data, target.kind, options, source, note))) return false;
   Object.assign(last, target, scenState, { index: 0 });
   showPicker(app);
   return true;

@@ -214,12 +214,16 @@ test('a file dropped anywhere on the page loads (the side panel, a text field), 
     }, [type, selector, files]);
   const hint = page.locator('#drop-hint');
   const map = [{ name: 'tiny.map', text: TINY_MAP }];
+  // A .scen before any map waits for it; a map of another name then loads without its problems, saying why.
+  assert.equal(await send('drop', '[data-testid="preset"]', [{ name: 'tiny.scen', text: TINY_SCEN.replaceAll('tiny.map', 'maps/elsewhere.map') }]), true);
+  await untilMessage(page, /Loaded tiny\.scen: load \(or drop\) its \.map file too/);
   assert.equal(await send('dragover', '[data-testid="preset"]', map), true, 'a file may be dropped on the side panel');
   assert.ok(await hint.isVisible(), 'the hint shows while a file is dragged over the page');
   await send('dragleave', 'body', map);
   assert.equal(await hint.isVisible(), false, 'the hint goes when the drag leaves the window');
   assert.equal(await send('drop', '[data-testid="preset"]', map), true, 'the browser does not open the file');
-  await untilMessage(page, /Loaded tiny\.map: 8 × 6 cells/);
+  await untilMessage(page, /Loaded tiny\.map: 8 × 6 cells of 1 m\. tiny\.scen's problems are for elsewhere\.map, not this map: drop the two together to run them on it\.$/);
+  assert.equal(await page.locator('[data-testid="scen-pick"]').isVisible(), false, 'no picker of another map\'s problems');
   // On a text field: a scenario file loads too.
   const json = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [] });
   const field = (await page.locator('input[type="text"], input[type="number"]').first().getAttribute('data-testid')) ?? null;
