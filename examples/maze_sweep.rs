@@ -643,6 +643,18 @@ fn cave_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
     Ok((map, rng))
 }
 
+/// The environment variable `SPECKLE`: a fraction in [0, 1], or `None`
+/// when it is not set.
+fn speckle_override() -> Result<Option<f64>, Error> {
+    match std::env::var("SPECKLE") {
+        Ok(v) => match v.parse::<f64>() {
+            Ok(x) if (0.0..=1.0).contains(&x) => Ok(Some(x)),
+            _ => Err(format!("SPECKLE: not a fraction in [0, 1]: {v}").into()),
+        },
+        Err(_) => Ok(None),
+    }
+}
+
 /// `ros`: a ROS-style office floor (`map_server` PGM + YAML, read back by
 /// the importer): a building of 14–36 × 10–24 m at 0.05–0.1 m a pixel,
 /// walls 0.1–0.25 m thick, one or two corridors (1.4–2.4 m) with rooms of
@@ -751,13 +763,7 @@ fn ros_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
     let speckle = rng.random_range(0.0..=0.002);
     // `SPECKLE`: every floor's speckle rate instead (the draw is kept, so
     // the rest of the floor is the same).
-    let speckle = match std::env::var("SPECKLE") {
-        Ok(v) => match v.parse::<f64>() {
-            Ok(x) if (0.0..=1.0).contains(&x) => x,
-            _ => return Err(format!("SPECKLE: not a fraction in [0, 1]: {v}").into()),
-        },
-        Err(_) => speckle,
-    };
+    let speckle = speckle_override()?.unwrap_or(speckle);
     for y in 1..h - 1 {
         for x in 1..w - 1 {
             let i = y * w + x;
@@ -888,6 +894,8 @@ fn main() -> Result<(), Error> {
             .collect(),
         Err(_) => Vec::new(),
     };
+    // Refused here: a map that fails to build counts as `unsolved`.
+    speckle_override()?;
     let parts: Vec<&str> = set.split(':').collect();
     let arg = |i: usize| -> Result<u64, Error> { Ok(parts.get(i).ok_or(usage)?.parse()?) };
     let mut world_seed = 0;
