@@ -1752,6 +1752,24 @@ fn a_map_without_a_telling_name_is_read_by_its_content() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(String::from_utf8_lossy(&o.stdout), "ok: 0 obstacles\n");
+    // A path that can be read only once (`/dev/stdin` fed by a pipe, as
+    // `<(munav preset blocks)` is): read once, not its first bytes and then
+    // the rest (a scenario said `the scenario text is empty`, a map `the
+    // file is empty`).
+    if Path::new("/dev/stdin").exists() {
+        let checked = munav(&["validate", &map("rooms.map")]);
+        for (input, expected) in [
+            (
+                &b"{\"version\": 1, \"start\": [0, 0], \"goal\": [1, 0]}"[..],
+                &b"ok: 0 obstacles\n"[..],
+            ),
+            (&std::fs::read(map("rooms.map")).unwrap(), &checked.stdout),
+        ] {
+            let o = munav_fed(dir, input, &["validate", "/dev/stdin"]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            assert_eq!(o.stdout, expected);
+        }
+    }
     assert_refused(
         &munav_fed(
             dir,

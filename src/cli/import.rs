@@ -474,15 +474,20 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let named = name.ends_with(".scen")
         || args.options.kind.is_some()
         || Kind::from_file_name(&name).is_some();
+    let source = if is_stdin(&args.file) {
+        "standard input".to_owned()
+    } else {
+        quoted(&args.file)
+    };
     let (what, bytes) = if named {
         (None, None)
-    } else if is_stdin(&args.file) {
+    } else if is_stdin(&args.file) || read_once(&args.file) {
         // Read once, up to a map's limit; a scenario's is checked below.
         let bytes = super::read_capped(
             &args.file,
             true,
             munav::scenario::import::MAX_FILE_BYTES,
-            "standard input",
+            &source,
         )?;
         (sniff(&bytes), Some(bytes))
     } else {
@@ -500,7 +505,7 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         Some(bytes) => {
             let limit = munav::scenario::limits::MAX_JSON_BYTES;
             if bytes.len() > limit {
-                return Err(super::too_large("standard input", limit));
+                return Err(super::too_large(&source, limit));
             }
             super::run::scenario_of_bytes(&args.file, bytes, None)?
         }
@@ -519,6 +524,15 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         "ok: {n} obstacle{}",
         if n == 1 { "" } else { "s" }
     ))
+}
+
+/// Whether the file at `path` can be read only once: a pipe, a FIFO or a
+/// device (`munav validate <(munav preset blocks)`, `/dev/stdin` fed by a
+/// pipe), whose first bytes [`file_head`] would take from what then reads
+/// it (`the scenario text is empty`). Not a regular file, a directory or a
+/// path that does not exist (what reads it says why).
+fn read_once(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
 /// The first bytes of the file at `path` (what [`sniff`] reads), empty
