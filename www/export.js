@@ -114,7 +114,9 @@ export function svgText(app) {
   const P = (p) => `${X(p[0])},${Y(p[1])}`;
   const legend = legendEntries(app);
   const lines = outcomeLines(app);
-  const footer = 26 + (1 + lines.length) * 18;
+  // Under the drawing: the scale bar's row, then the legend and the outcomes.
+  const BAR_ROW = 22;
+  const footer = BAR_ROW + 26 + (1 + lines.length) * 18;
   const out = [];
   out.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H + footer}" viewBox="0 0 ${W} ${H + footer}" font-family="system-ui, sans-serif" font-size="13">`);
   out.push(`<title>${esc(`µNav demo — ${worldTitle(app)}`)}</title>`);
@@ -207,11 +209,13 @@ export function svgText(app) {
   const raw = 100 / k;
   const p10 = 10 ** Math.floor(Math.log10(raw));
   const len = [1, 2, 5, 10].map((m) => m * p10).find((v) => v >= raw);
+  // Below the drawing, not over it: its box of 80 % white veiled the arena's bottom-left corner and
+  // edge, and whatever of the world lay there (the canvas's bar moved out of the world before).
   const sx = 12;
-  const sy = H - 14;
-  out.push(`<g class="scale-bar"><rect x="${sx - 6}" y="${sy - 16}" width="${(len * k + 60).toFixed(1)}" height="24" fill="#fff" fill-opacity="0.8"/><path d="M${sx},${sy - 5}V${sy}H${(sx + len * k).toFixed(1)}V${sy - 5}" fill="none" stroke="#111" stroke-width="2"/><text x="${(sx + len * k + 6).toFixed(1)}" y="${sy + 2}">${len} m</text></g>`);
-  // Legend and outcomes below the drawing.
-  out.push(`<g class="legend" transform="translate(10 ${H + 8})">`);
+  const sy = H + 14;
+  out.push(`<g class="scale-bar"><path d="M${sx},${sy - 5}V${sy}H${(sx + len * k).toFixed(1)}V${sy - 5}" fill="none" stroke="#111" stroke-width="2"/><text x="${(sx + len * k + 6).toFixed(1)}" y="${sy + 2}">${len} m</text></g>`);
+  // Legend and outcomes below the scale bar.
+  out.push(`<g class="legend" transform="translate(10 ${H + BAR_ROW + 8})">`);
   let x = 0;
   for (const e of legend) {
     const dash = e.dash.length ? ` stroke-dasharray="${e.dash.join(' ')}"` : '';

@@ -267,6 +267,12 @@ test('compare mode: µNav as published beside µNav, distinct keys, "compare" in
   assert.equal((svg.match(/<g class="obstacles"[^]*?<\/g>/)[0].match(/<(rect|polygon|circle|polyline) /g) ?? []).length, 3);
   assert.match(svg, /class="m-line"/);
   assert.match(svg, /class="scale-bar"[^]*? m<\/text>/);
+  // The scale bar is under the drawing (its box of 80 % white veiled the arena's corner and edge).
+  const arena = /<rect class="arena" x="[^"]+" y="([^"]+)" width="[^"]+" height="([^"]+)"/.exec(svg);
+  const bar = /<g class="scale-bar">[^]*?<path d="M[\d.]+,([\d.]+)/.exec(svg);
+  assert.ok(arena && bar, 'the arena and the scale bar are drawn');
+  assert.ok(Number(bar[1]) > Number(arena[1]) + Number(arena[2]) + 1.5, `the scale bar (top ${bar[1]}) under the arena (bottom ${Number(arena[1]) + Number(arena[2])})`);
+  assert.doesNotMatch(svg.match(/<g class="scale-bar">[^]*?<\/g>/)[0], /<rect/, 'no box over the world');
   for (const name of ['µNav', 'Bug2 left', 'Bug2 right', 'APF', 'µNav as published']) assert.ok(svg.includes(`>${name}<`), `legend ${name}`);
   assert.equal((svg.match(/class="outcome"/g) ?? []).length, 5);
   await page.click('[data-testid="compare"]');
