@@ -605,6 +605,52 @@ fn a_door_that_appears_on_the_robot_is_the_obstacles_contact() {
     assert_eq!(sim.outcome().obstacle_contacts, 1);
 }
 
+/// A bug following a wall that an event removes (a door opening) carries
+/// on: it held the wall's last point seen as a dropped reading, waited for
+/// a reading that never came, and stood still until the budget ran out
+/// (Bug1, Bug2, DistBug and the wall followers). Now a held point is
+/// forgotten after `munav::BLIND_TIME` of missing readings. Bug1 is then
+/// left circling the arena for the hit point it cannot return to (a
+/// static-world algorithm), but it moves.
+#[test]
+fn a_bug_following_a_removed_wall_does_not_wait_for_ever() {
+    let s = Scenario::from_json(
+        r#"{"version": 1, "start": [1, 5], "goal": [19, 5], "max_steps": 4000,
+            "bounds": {"min": [0, 0], "max": [20, 10]},
+            "obstacles": [{"type": "rect", "min": [8, 2], "max": [10, 8]}],
+            "events": [{"when": {"time": 25}, "do": {"type": "remove_obstacle", "index": 0}}]}"#,
+    )
+    .unwrap();
+    for algorithm in [
+        Algorithm::Bug2Left,
+        Algorithm::Bug2Right,
+        Algorithm::DistBug,
+        Algorithm::WallLeft,
+        Algorithm::WallRight,
+        Algorithm::Bug1,
+    ] {
+        let mut sim = Simulation::new(&s, algorithm).unwrap();
+        // Following the wall when it goes (step 500).
+        sim.run(500);
+        assert_eq!(sim.status(), Status::Running, "{algorithm:?}");
+        let at = sim.position();
+        // Beside the wall (by its follow distance) as it goes.
+        let gap = Vector2::new(
+            (8.0 - at.x).max(at.x - 10.0).max(0.0),
+            (2.0 - at.y).max(at.y - 8.0).max(0.0),
+        );
+        assert!(gap.norm() < 0.5, "{algorithm:?} at {at}");
+        let outcome = sim.run(4000);
+        assert!(
+            (sim.position() - at).norm() > 1.0,
+            "{algorithm:?} stood at {at}"
+        );
+        if algorithm != Algorithm::Bug1 {
+            assert_eq!(outcome.status, Status::Reached, "{algorithm:?}");
+        }
+    }
+}
+
 fn hash(sim: &mut Simulation) -> (u64, Status) {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     while sim.status() == Status::Running {

@@ -10,6 +10,7 @@
 //! Every vector here lives in one frame chosen by the caller (the bugs
 //! work in the world frame); lengths are in metres.
 
+use crate::control::munav::BLIND_TIME;
 use nalgebra::{Point2, Vector2};
 
 use crate::control::Decision;
@@ -147,8 +148,19 @@ impl Trail {
 /// that point is still within the sensing range, the reading was dropped
 /// (the true closest obstacle is at most that far), and the point's vector
 /// is used instead. Without dropout a reading is never missing while the
-/// point is in range, so this changes nothing. The bugs are localised, so
-/// the point stays exact as the robot moves.
+/// point is in range in a world that stands still, so this changes nothing
+/// there. The bugs are localised, so the point stays exact as the robot
+/// moves.
+///
+/// A point is held for at most [`BLIND_TIME`] of consecutive missing
+/// readings (as µNav's `hold_dropouts` and APF bound theirs), then
+/// forgotten: in a world that changes the missing reading may be true, the
+/// obstacle removed (a `remove_obstacle` event, an edit) or moved out of
+/// range, and a robot following it waited for a reading for ever (Bug1,
+/// Bug2, DistBug and the wall followers stood still until the step budget
+/// ran out). Under a dropout probability p a held obstacle goes unseen
+/// that long with probability p^(BLIND_TIME / dt): 3·10⁻⁵ at p = 0.9 and
+/// dt = 0.05 s.
 ///
 /// A held point is one point of the obstacles, not their closest point
 /// now (at a concave corner the wall ahead was never the closest one):
@@ -159,6 +171,8 @@ impl Trail {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Held {
     point: Option<Point2<f64>>,
+    /// How long (s) the point has stood in for missing readings.
+    held_for: f64,
     /// Where the last real reading was taken, and its range (m).
     seen_from: Option<(Point2<f64>, f64)>,
     /// Whether the last [`Held::fill`] filled a dropped reading in.
@@ -167,18 +181,21 @@ pub struct Held {
 
 impl Held {
     /// Records `local`'s reading taken at `position`, or fills a dropped
-    /// one in from the last point seen.
-    pub fn fill(&mut self, local: &mut Local, position: Point2<f64>, range: f64) {
+    /// one in from the last point seen (for at most [`BLIND_TIME`] of
+    /// steps `dt` s long).
+    pub fn fill(&mut self, local: &mut Local, position: Point2<f64>, range: f64, dt: f64) {
         self.filled = false;
         if let Some(r) = local.r {
             self.point = Some(position + r);
             self.seen_from = Some((position, local.rho));
+            self.held_for = 0.0;
             return;
         }
         let Some(q) = self.point else { return };
         let r = q - position;
         let rho = r.norm();
-        if rho > 0.0 && rho <= range {
+        self.held_for += dt;
+        if rho > 0.0 && rho <= range && self.held_for <= BLIND_TIME + 1e-9 {
             local.r = Some(r);
             local.rho = rho;
             local.f = Some(-r / rho);
@@ -245,10 +262,11 @@ impl Pilot {
         percept: &crate::sensor::Percept,
         truth: &crate::control::Truth,
         range: f64,
+        dt: f64,
     ) -> Sensed {
         let (previous, moved) = self.trail.advance(truth.position);
         let mut local = Local::new(percept, truth);
-        self.held.fill(&mut local, truth.position, range);
+        self.held.fill(&mut local, truth.position, range, dt);
         self.position = truth.position;
         self.heading = truth.heading;
         self.sensed = (percept.obstacle, range);
@@ -397,7 +415,7 @@ mod tests {
             goal_distance: 5.0,
         };
         let mut held = Held::default();
-        held.fill(&mut local, Point2::origin(), 1.0);
+        held.fill(&mut local, Point2::origin(), 1.0, 0.05);
         // Dropped one step later, 0.1 m on: the same world point, 0.1 m back.
         let mut dropped = Local {
             r: None,
@@ -405,7 +423,7 @@ mod tests {
             f: None,
             ..local
         };
-        held.fill(&mut dropped, Point2::new(0.1, 0.0), 1.0);
+        held.fill(&mut dropped, Point2::new(0.1, 0.0), 1.0, 0.05);
         let r = dropped.r.unwrap_or_default();
         assert!((r - Vector2::new(-0.1, -0.3)).norm() < 1e-12, "{r}");
         assert!((dropped.rho - r.norm()).abs() < 1e-12);
@@ -416,11 +434,46 @@ mod tests {
             f: None,
             ..local
         };
-        held.fill(&mut far, Point2::new(3.0, 0.0), 1.0);
+        held.fill(&mut far, Point2::new(3.0, 0.0), 1.0, 0.05);
         assert_eq!(far.r, None);
         let mut back = far;
-        held.fill(&mut back, Point2::origin(), 1.0);
+        held.fill(&mut back, Point2::origin(), 1.0, 0.05);
         assert_eq!(back.r, None);
+    }
+
+    #[test]
+    fn a_held_point_is_forgotten_after_the_blind_time() {
+        let seen = Local {
+            g: Vector2::x(),
+            r: Some(Vector2::new(0.0, -0.2)),
+            rho: 0.2,
+            f: Some(Vector2::y()),
+            goal_distance: 5.0,
+        };
+        let none = Local {
+            r: None,
+            rho: f64::INFINITY,
+            f: None,
+            ..seen
+        };
+        let dt = 0.05;
+        let steps = (BLIND_TIME / dt).round() as usize;
+        let mut held = Held::default();
+        for round in 0..2 {
+            // A real reading restarts the count.
+            let mut real = seen;
+            held.fill(&mut real, Point2::origin(), 1.0, dt);
+            for step in 0..steps {
+                let mut dropped = none;
+                held.fill(&mut dropped, Point2::origin(), 1.0, dt);
+                assert!(dropped.r.is_some(), "round {round}, step {step}: held");
+            }
+            // One more: the obstacle may be gone (removed, moved away).
+            let mut dropped = none;
+            held.fill(&mut dropped, Point2::origin(), 1.0, dt);
+            assert_eq!(dropped.r, None, "round {round}");
+            assert_eq!(held.blind_step(Point2::origin(), &params()), f64::INFINITY);
+        }
     }
 
     #[test]
@@ -434,7 +487,7 @@ mod tests {
             f: Some(Vector2::y()),
             goal_distance: 5.0,
         };
-        held.fill(&mut seen, Point2::origin(), 1.0);
+        held.fill(&mut seen, Point2::origin(), 1.0, 0.05);
         // A real reading: no limit.
         assert_eq!(held.blind_step(Point2::origin(), &p), f64::INFINITY);
         // Dropped 0.1 m on: 0.5 − 0.2 (follow distance) − 0.1 moved.
@@ -446,12 +499,12 @@ mod tests {
         };
         let mut dropped = none;
         let at = Point2::new(0.1, 0.0);
-        held.fill(&mut dropped, at, 1.0);
+        held.fill(&mut dropped, at, 1.0, 0.05);
         assert!((held.blind_step(at, &p) - 0.2).abs() < 1e-12);
         // Farther than that from where it was seen: wait for a reading.
         let far = Point2::new(0.35, 0.0);
         let mut dropped = none;
-        held.fill(&mut dropped, far, 1.0);
+        held.fill(&mut dropped, far, 1.0, 0.05);
         assert_eq!(held.blind_step(far, &p), 0.0);
         // And a pilot driving on it does not move.
         let mut pilot = Pilot::default();
@@ -464,7 +517,7 @@ mod tests {
             goal_bearing: Vector2::x(),
             obstacle: Some(Vector2::new(0.0, -0.19)),
         };
-        pilot.sense(&near, &truth, 1.0);
+        pilot.sense(&near, &truth, 1.0, 0.05);
         let lost = crate::sensor::Percept {
             obstacle: None,
             ..near
@@ -473,7 +526,7 @@ mod tests {
             position: Point2::new(0.025, 0.0),
             ..truth
         };
-        let sensed = pilot.sense(&lost, &moved, 1.0);
+        let sensed = pilot.sense(&lost, &moved, 1.0, 0.05);
         assert!(sensed.local.r.is_some(), "filled in");
         assert_eq!(
             pilot.drive(Vector2::x(), &p),

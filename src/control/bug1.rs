@@ -115,7 +115,9 @@ impl Controller for Bug1 {
             local,
             previous,
             moved,
-        } = self.pilot.sense(&input.percept, &input.truth, p.range);
+        } = self
+            .pilot
+            .sense(&input.percept, &input.truth, p.range, p.dt);
         let d = local.goal_distance;
         self.goal_distance = d;
 

@@ -473,7 +473,7 @@ impl Controller for Bug2 {
             f: r.map(|r| -r / r.norm()),
             goal_distance: distance,
         };
-        self.held.fill(&mut local, pos, p.range);
+        self.held.fill(&mut local, pos, p.range, p.dt);
         let (r, rho, f) = (local.r, local.rho, local.f);
         self.goal_distance = distance;
         let goal_side_free = f.is_none_or(|f| f.dot(&g) >= 0.0);

@@ -117,7 +117,9 @@ impl Controller for DistBug {
         let pos = input.truth.position;
         let Sensed {
             local, previous, ..
-        } = self.pilot.sense(&input.percept, &input.truth, p.range);
+        } = self
+            .pilot
+            .sense(&input.percept, &input.truth, p.range, p.dt);
         let d = local.goal_distance;
         let free = input.goal_range.min(p.range);
         self.goal_distance = d;

@@ -339,7 +339,9 @@ impl Controller for TangentBug {
         let goal = input.truth.goal;
         let Sensed {
             local, previous, ..
-        } = self.pilot.sense(&input.percept, &input.truth, p.range);
+        } = self
+            .pilot
+            .sense(&input.percept, &input.truth, p.range, p.dt);
         let d = local.goal_distance;
         self.goal_distance = d;
         let free = input.scan.goal_range.min(p.range);

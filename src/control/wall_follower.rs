@@ -120,7 +120,7 @@ impl Controller for WallFollower {
         let p = self.params;
         let local = self
             .pilot
-            .sense(&input.percept, &input.truth, p.range)
+            .sense(&input.percept, &input.truth, p.range, p.dt)
             .local;
         let pos = input.truth.position;
         let d = local.goal_distance;
