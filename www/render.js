@@ -30,11 +30,14 @@
 // The world frame has y up; the screen has y down. `view` holds the world
 // point at the canvas centre (m) and the scale (CSS pixels per metre).
 
-import { fieldContour, contourToCanvas, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel } from './geometry.js';
+import { fieldContour, contourToCanvas, strokeContour, rotate, obstacleBox, obstacleAt, placeLineLabel, reachesPastBounds } from './geometry.js';
 import { gridRects } from './grid.js';
 import { gridImage, PENDING } from './gridimage.js';
 import { runEventsOf } from './explain.js';
 import { drawBugState, isBug } from './bugstate.js';
+
+/** The opacity of what lies beyond the arena's walls (`beyondArena`). */
+export const BEYOND_ALPHA = 0.2;
 
 const COLORS = {
   background: '#f7f8fa',
@@ -221,7 +224,7 @@ export class Renderer {
    * changed the page's text does not lay it out again.
    */
   resize(lazy = false) {
-    if (lazy && !this.sizeDirty) return false;
+    if (lazy && !this.sizeDirty && !this.pixelRatioChanged()) return false;
     this.sizeDirty = !this.sizeWatched;
     const rect = this.canvas.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
@@ -237,6 +240,16 @@ export class Renderer {
     }
     this.viewChanged();
     return true;
+  }
+
+  /**
+   * Whether the device pixel ratio differs from the backing stores' (a zoom of the page, a window
+   * moved to a screen of another density): a canvas of a fixed CSS size (a `<munav-sim>` 500 px
+   * wide) keeps its size then, so no ResizeObserver sees it, and it would stay blurred (or 4 times
+   * the pixels it needs) until its size changed. Cheap (no layout): asked every frame.
+   */
+  pixelRatioChanged() {
+    return (window.devicePixelRatio || 1) !== this.dpr;
   }
 
   viewChanged() {
@@ -433,6 +446,7 @@ export class Renderer {
   /** The world changed (obstacles, bounds): redraw the static layer. */
   worldChanged() {
     this.staticDirty = true;
+    this.beyondCache = null;
   }
 
   /**
@@ -484,34 +498,32 @@ export class Renderer {
       ctx.lineWidth = 3;
       ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
     }
+    // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
+    const draw = (ob, i) => {
+      if (!frame.hidden?.has(i)) this.drawObstacle(ctx, ob);
+    };
+    // The arena's walls are obstacles: nothing inside senses what lies beyond them. What pokes out
+    // (the maze preset's inner walls end on the edge, their round caps past it; a wall drawn to the
+    // edge) is drawn in full inside the arena and faint outside, where it can still be seen and edited.
+    const beyond = this.beyondArena(scenario);
+    if (beyond.length) {
+      // (The others first, unclipped: obstacles are all one colour, so the order matters little.)
+      const clipped = new Set(beyond);
+      scenario.obstacles.forEach((ob, i) => clipped.has(i) || draw(ob, i));
+      ctx.save();
+      this.arenaClip(ctx, scenario.bounds, false);
+      for (const i of beyond) draw(scenario.obstacles[i], i);
+      ctx.restore();
+      ctx.save();
+      this.arenaClip(ctx, scenario.bounds, true);
+      ctx.globalAlpha = BEYOND_ALPHA;
+      for (const i of beyond) draw(scenario.obstacles[i], i);
+      ctx.restore();
+    } else {
+      scenario.obstacles.forEach(draw);
+    }
     scenario.obstacles.forEach((ob, i) => {
-      // Obstacles that move or were edited live are drawn every frame (`frame.dynamic`, dynamic.js).
       if (frame.hidden?.has(i)) return;
-      // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
-      const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
-      if (bitmap === PENDING) {
-        // (Nothing of it yet.)
-      } else if (bitmap) {
-        // One pixel per cell, scaled without smoothing (gridimage.js).
-        const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
-        const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
-        ctx.imageSmoothingEnabled = false;
-        ctx.drawImage(bitmap, x0, y0, x1 - x0, y1 - y0);
-      } else if (ob.type === 'wall') {
-        this.obstaclePath(ctx, ob);
-        ctx.strokeStyle = COLORS.obstacle;
-        ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
-        ctx.lineCap = 'round';
-        ctx.lineJoin = 'round';
-        ctx.stroke();
-      } else {
-        this.obstaclePath(ctx, ob);
-        ctx.fillStyle = COLORS.obstacle;
-        ctx.fill();
-        ctx.strokeStyle = COLORS.obstacleEdge;
-        ctx.lineWidth = 1;
-        ctx.stroke();
-      }
       if (i === frame.highlight) {
         // The obstacle a refusal names ("inside obstacle 6"): outlined, with its index.
         this.obstaclePath(ctx, ob);
@@ -538,6 +550,63 @@ export class Renderer {
       }
     });
     this.staticDirty = false;
+  }
+
+  /** One obstacle of the static layer, in its colours (a grid as its bitmap once the worker made it). */
+  drawObstacle(ctx, ob) {
+    // A large map's bitmap comes from a worker (gridimage.js): drawn when it is ready (`gridReady`).
+    const bitmap = ob.type === 'grid' ? gridImage(ob, COLORS.obstacle, this.gridReady) : null;
+    if (bitmap === PENDING) {
+      // (Nothing of it yet.)
+    } else if (bitmap) {
+      // One pixel per cell, scaled without smoothing (gridimage.js).
+      const [x0, y0] = this.toScreen([ob.origin[0], ob.origin[1] + ob.height * ob.resolution]);
+      const [x1, y1] = this.toScreen([ob.origin[0] + ob.width * ob.resolution, ob.origin[1]]);
+      ctx.imageSmoothingEnabled = false;
+      ctx.drawImage(bitmap, x0, y0, x1 - x0, y1 - y0);
+    } else if (ob.type === 'wall') {
+      this.obstaclePath(ctx, ob);
+      ctx.strokeStyle = COLORS.obstacle;
+      ctx.lineWidth = Math.max(1, ob.thickness * this.view.scale);
+      ctx.lineCap = 'round';
+      ctx.lineJoin = 'round';
+      ctx.stroke();
+    } else {
+      this.obstaclePath(ctx, ob);
+      ctx.fillStyle = COLORS.obstacle;
+      ctx.fill();
+      ctx.strokeStyle = COLORS.obstacleEdge;
+      ctx.lineWidth = 1;
+      ctx.stroke();
+    }
+  }
+
+  /**
+   * The indices of the obstacles that reach past the arena's walls (their boxes, `reachesPastBounds`),
+   * none without `bounds`; kept for the same obstacle list and bounds (a redraw of the view).
+   */
+  beyondArena(scenario) {
+    const b = scenario.bounds;
+    const c = this.beyondCache;
+    if (c && c.obstacles === scenario.obstacles && c.bounds === b) return c.list;
+    const list = [];
+    if (b) {
+      scenario.obstacles.forEach((ob, i) => {
+        if (reachesPastBounds(ob, b)) list.push(i);
+      });
+    }
+    this.beyondCache = { obstacles: scenario.obstacles, bounds: b, list };
+    return list;
+  }
+
+  /** Clips `ctx` to the arena `bounds` on screen, or (`outside`) to the canvas less the arena. */
+  arenaClip(ctx, bounds, outside) {
+    const [x0, y0] = this.toScreen([bounds.min[0], bounds.max[1]]);
+    const [x1, y1] = this.toScreen([bounds.max[0], bounds.min[1]]);
+    ctx.beginPath();
+    if (outside) ctx.rect(0, 0, this.width, this.height);
+    ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    ctx.clip('evenodd');
   }
 
   drawGrid(ctx, step) {

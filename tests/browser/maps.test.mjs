@@ -154,6 +154,16 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await drop(page, [own('tiny.map', TINY_MAP), own('tiny.scen', TINY_SCEN)]);
   await untilMessage(page, /Loaded tiny\.map, problem 0 of tiny\.scen/);
   assert.equal(await pick.locator('option').count(), 3);
+  // Its width is set, not measured from its options (a .scen of 20 000 problems: 1.7-2.7 s of layout a pick).
+  const widths = await pick.evaluate((el) => {
+    const before = el.getBoundingClientRect().width;
+    const long = new Option('#999999 bucket 99999: (1000,1000) → (1000,1000), optimal 99999.99 and then some more words');
+    el.append(long);
+    const after = el.getBoundingClientRect().width;
+    long.remove();
+    return [before, after];
+  });
+  assert.equal(widths[0], widths[1], `the picker's width does not follow its options: ${widths}`);
   await pick.selectOption('1');
   await untilMessage(page, /Loaded tiny\.map, problem 1 of tiny\.scen/);
   const goal1 = await page.getAttribute(world, 'data-goal');
@@ -185,6 +195,40 @@ test('the .scen picker belongs to the map it was dropped with: another map hides
   await drop(page, [own('RA\u0308UME.MAP', TINY_MAP)]);
   await untilMessage(page, /Loaded RA\u0308UME\.MAP, problem 0 of räume\.scen/);
   assert.equal(await pick.locator('option').count(), 3, 'the picker offers räume.scen\'s problems');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a file dropped anywhere on the page loads (the side panel, a text field), not only on the canvas: the browser does not open it in place of the page; a drag of text is left to the browser', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Drag events as a browser sends them, on `selector`: `files` ({name, text}) or a drag of text; whether the page took it.
+  const send = (type, selector, files) =>
+    page.evaluate(([t, sel, list]) => {
+      const dt = new DataTransfer();
+      if (list) for (const f of list) dt.items.add(new File([f.text], f.name));
+      else dt.setData('text/plain', '42');
+      const ev = new DragEvent(t, { dataTransfer: dt, bubbles: true, cancelable: true });
+      document.querySelector(sel).dispatchEvent(ev);
+      return ev.defaultPrevented;
+    }, [type, selector, files]);
+  const hint = page.locator('#drop-hint');
+  const map = [{ name: 'tiny.map', text: TINY_MAP }];
+  assert.equal(await send('dragover', '[data-testid="preset"]', map), true, 'a file may be dropped on the side panel');
+  assert.ok(await hint.isVisible(), 'the hint shows while a file is dragged over the page');
+  await send('dragleave', 'body', map);
+  assert.equal(await hint.isVisible(), false, 'the hint goes when the drag leaves the window');
+  assert.equal(await send('drop', '[data-testid="preset"]', map), true, 'the browser does not open the file');
+  await untilMessage(page, /Loaded tiny\.map: 8 × 6 cells/);
+  // On a text field: a scenario file loads too.
+  const json = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [] });
+  const field = (await page.locator('input[type="text"], input[type="number"]').first().getAttribute('data-testid')) ?? null;
+  const onField = field ? `[data-testid="${field}"]` : 'input';
+  assert.equal(await send('drop', onField, [{ name: 'plain.json', text: json }]), true);
+  await untilMessage(page, /Loaded plain\.json/);
+  // A drag of text: the browser's (into a field), not the page's.
+  assert.equal(await send('dragover', onField, null), false, 'a text drag is the browser\'s');
+  assert.equal(await send('drop', onField, null), false);
   assert.deepEqual(errors, []);
   await context.close();
 });
