@@ -1769,6 +1769,12 @@ fn a_map_without_a_telling_name_is_read_by_its_content() {
             assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
             assert_eq!(o.stdout, expected);
         }
+        // Nor is its name compared with a .scen's map name, as `-`'s is not
+        // (it was `not "stdin"`, or `not "63"` for `<(…)`).
+        let rooms = std::fs::read(map("rooms.map")).unwrap();
+        let scen = map("rooms.scen");
+        let o = munav_fed(dir, &rooms, &["scen", "/dev/stdin", &scen, "--limit", "1"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     assert_refused(
         &munav_fed(

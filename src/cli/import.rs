@@ -346,8 +346,9 @@ pub fn read_scen(
             .map(|s| s.to_string_lossy().nfc().collect::<String>().to_lowercase())
             .unwrap_or_default()
     };
-    if is_stdin(map_path) {
-        // A map from standard input has no name to compare.
+    if is_stdin(map_path) || read_once(map_path) {
+        // A map from standard input or a pipe (`<(gunzip -c m.map.gz)`,
+        // named `/dev/fd/63`) has no name to compare.
         return Ok(entries);
     }
     let ours = stem(map_path);
