@@ -124,7 +124,7 @@ export async function readShareHash(mod, hash = location.hash) {
 /** Loads the world and settings of a share link read by `readShareHash`, if it carries one; false if none or refused. */
 export function loadFromHash(app, { hash, doc, error }) {
   if (error) {
-    showMessage(app, `Refused the share link: ${errorMessage(error)}. The current world is kept.`);
+    showMessage(app, `Refused the share link: ${errorMessage(error)}. The current world is kept.`, 'error', { highlight: false });
     return false;
   }
   if (!doc) return false;
@@ -150,7 +150,7 @@ export async function loadFile(app, file) {
   try {
     scenario = parseScenarioText(app.mod, text);
   } catch (err) {
-    showMessage(app, `Refused ${file.name}: ${errorMessage(err)}. The current world is kept.`);
+    showMessage(app, `Refused ${file.name}: ${errorMessage(err)}. The current world is kept.`, 'error', { highlight: false });
     return;
   }
   // parseScenarioText checked it.

@@ -146,7 +146,7 @@ async function importAndShow(app, data, kind, options, source, note = '') {
   } catch (err) {
     if (!current()) return drop();
     doneLoading();
-    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`, 'error', { highlight: false });
     return false;
   }
   if (!current()) return drop();
@@ -163,7 +163,7 @@ async function importAndShow(app, data, kind, options, source, note = '') {
   } catch (err) {
     if (!current()) return drop();
     doneLoading();
-    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`, 'error', { highlight: false });
     return false;
   }
   if (prebuilt && current()) {
@@ -206,7 +206,7 @@ export async function loadMapFiles(app, fileList) {
     try {
       scenState = { problems: await mapsCall(app, 'parseScen', bytes[scen]), scenName: files[scen].name, scenBytes: bytes[scen] };
     } catch (err) {
-      showMessage(app, `Refused ${files[scen].name}: ${errorMessage(err)}. The current world is kept.`);
+      showMessage(app, `Refused ${files[scen].name}: ${errorMessage(err)}. The current world is kept.`, 'error', { highlight: false });
       return false;
     }
   }

@@ -407,7 +407,8 @@ export function updateButtons(app) {
  * an error stays until the next successful edit or Run (`clearError`) or a click on
  * it. A refusal that names an obstacle ("obstacles[6]", "obstacle 6")
  * highlights that obstacle on the canvas (unless `highlight` is false: the
- * world shown now is another one).
+ * world shown now is another one, as for every "Refused …: The current world
+ * is kept.", whose obstacles are the refused file's, link's or map's).
  */
 export function showMessage(app, text, kind = 'error', { highlight = true } = {}) {
   const el = $('message');

@@ -271,7 +271,7 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
   const problems = checked || app.runner.detaches(scenario) ? [] : scenarioProblems(app.mod, scenario);
   if (problems.length) {
     for (const sim of prebuilt?.sims ?? []) sim.free();
-    showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`);
+    showMessage(app, `Refused ${source}: ${problems.join('; ')}. The current world is kept.`, 'error', { highlight: false });
     return false;
   }
   const old = state.scenario;
@@ -280,7 +280,7 @@ export function replaceWorld(app, scenario, { fit = false, keepHistory = false, 
     rebuildRuns(app, state.scenario, prebuilt);
   } catch (err) {
     setScenario(state, old);
-    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`);
+    showMessage(app, `Refused ${source}: ${errorMessage(err)}. The current world is kept.`, 'error', { highlight: false });
     return false;
   }
   state.worldEpoch += 1;

@@ -224,6 +224,17 @@ test('a file dropped anywhere on the page loads (the side panel, a text field), 
   assert.equal(await send('drop', '[data-testid="preset"]', map), true, 'the browser does not open the file');
   await untilMessage(page, /Loaded tiny\.map: 8 × 6 cells of 1 m\. tiny\.scen's problems are for elsewhere\.map, not this map: drop the two together to run them on it\.$/);
   assert.equal(await page.locator('[data-testid="scen-pick"]').isVisible(), false, 'no picker of another map\'s problems');
+  // A refused file's message names its own obstacles[0]: the world kept (the map, obstacle 0) is not
+  // highlighted for it; a long file name breaks inside the message's box, which stays short.
+  const bad = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [{ type: 'circle' }] });
+  await send('drop', '#canvas-wrap', [{ name: `${'a'.repeat(3000)}.json`, text: bad }]);
+  await untilMessage(page, /^Refused a+\.json: [^]*obstacles\[0\]/);
+  assert.equal(await page.getAttribute(world, 'data-highlight'), '', 'no obstacle of the world kept highlighted');
+  const box = await page.locator('[data-testid="message"]').evaluate((el) => ({
+    inside: el.scrollWidth <= el.clientWidth,
+    short: el.getBoundingClientRect().height <= 0.5 * el.parentElement.getBoundingClientRect().height,
+  }));
+  assert.deepEqual(box, { inside: true, short: true }, 'the message fits its box, in half the canvas at most');
   // On a text field: a scenario file loads too.
   const json = JSON.stringify({ version: 1, start: [1, 1], goal: [6, 1], obstacles: [] });
   const field = (await page.locator('input[type="text"], input[type="number"]').first().getAttribute('data-testid')) ?? null;
