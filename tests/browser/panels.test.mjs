@@ -383,3 +383,25 @@ test('a screen reader hears what the sliders mean: the speed in steps per second
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('forced colours (a high contrast theme): the pressed tool is marked in the system\'s highlight colours, unlike the others, and follows the tool chosen', async () => {
+  const { page, context, errors } = await openPage(env);
+  await demoReady(page);
+  // Playwright's emulation of a high contrast theme (Windows' forced colours).
+  await page.emulateMedia({ forcedColors: 'active' });
+  const looks = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.tools button[data-testid^="tool-"]')].map((b) => ({ id: b.dataset.testid, pressed: b.getAttribute('aria-pressed') === 'true', bg: getComputedStyle(b).backgroundColor })));
+  const check = async (id) => {
+    const all = await looks();
+    const on = all.find((b) => b.id === id);
+    assert.ok(on?.pressed, `${id} pressed: ${JSON.stringify(all)}`);
+    const others = all.filter((b) => b.id !== id);
+    assert.ok(others.length > 0 && others.every((b) => b.bg !== on.bg), `the pressed tool looks unlike the others: ${JSON.stringify(all)}`);
+  };
+  await check('tool-select');
+  await page.click('[data-testid="tool-eraser"]');
+  await check('tool-eraser');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
