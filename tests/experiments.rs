@@ -350,6 +350,36 @@ fn bad_arguments_exit_with_status_2() {
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     }
+    // An algorithm named twice (in one list or two flags), as `scen --algo`
+    // refuses it: it was accepted, ran once and was named twice in
+    // RESULTS.md's command line.
+    for args in [
+        &[
+            "experiments",
+            "--quick",
+            "--family",
+            "success",
+            "--algorithm",
+            "munav,munav",
+        ][..],
+        &[
+            "experiments",
+            "--quick",
+            "--algorithm",
+            "apf",
+            "--algorithm",
+            "bug1,apf",
+        ][..],
+    ] {
+        let o = munav_bin(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            stderr.ends_with(" is given twice\n") && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        assert!(!stderr.contains("runs in"), "ran before refusing: {stderr}");
+    }
 }
 
 /// An output folder that cannot be made is refused before any run, on one
