@@ -333,7 +333,8 @@ fn write_trace(
             }
         }
         writeln!(out, "{line}")?;
-        Ok::<_, std::io::Error>(line.len() + 1)
+        // u64: a 32-bit usize would overflow past 4 GB.
+        Ok::<_, std::io::Error>(line.len() as u64 + 1)
     };
     let mut written = row(sim, 0, &mut out)?;
     let mut told = false;
