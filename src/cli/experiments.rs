@@ -54,14 +54,7 @@ fn parse_algorithm(name: &str) -> Result<Algorithm, String> {
 
 /// Runs the harness.
 pub fn experiments(args: ExperimentsArgs) -> Result<(), Refused> {
-    // Twice ran nothing more (the list is a set) but was written twice
-    // into RESULTS.md's command line; `scen --algo` refuses it too.
-    let chosen = args.algorithm.as_deref().unwrap_or_default();
-    for (k, a) in chosen.iter().enumerate() {
-        if chosen[..k].contains(a) {
-            return Err(Refused(format!("--algorithm: {} is given twice", a.name())));
-        }
-    }
+    super::run::refuse_repeated("--algorithm", args.algorithm.as_deref().unwrap_or_default())?;
     let opts = Options {
         quick: args.quick,
         family: args.family,

@@ -52,6 +52,19 @@ pub fn algorithm(name: &str) -> Result<Algorithm, Refused> {
         .ok_or_else(|| munav::ScenarioError::UnknownAlgorithm(name.to_owned()).into())
 }
 
+/// Refuses an algorithm named twice in the list of option `flag`
+/// (`--algo: munav is given twice`): `scen --algo` ran every problem twice
+/// and printed each row twice, `experiments --algorithm` ran it once but
+/// wrote the list as given into RESULTS.md's command line.
+pub fn refuse_repeated(flag: &str, algos: &[Algorithm]) -> Result<(), Refused> {
+    for (k, a) in algos.iter().enumerate() {
+        if algos[..k].contains(a) {
+            return Err(Refused(format!("{flag}: {} is given twice", a.name())));
+        }
+    }
+    Ok(())
+}
+
 /// Reads and validates a scenario from a file, or standard input for `-`.
 pub fn read_scenario(path: &Path) -> Result<Scenario, Refused> {
     read_scenario_with_max_steps(path, None)

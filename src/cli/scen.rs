@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::import::{MapOptions, problem_scenario, read_map, read_scen, refuse_if_no_robot_fits};
-use super::run::{algorithm, algorithm_names};
+use super::run::{algorithm, algorithm_names, refuse_repeated};
 use super::{Refused, emit, is_stdin};
 
 /// `munav scen`.
@@ -182,12 +182,7 @@ pub fn run(args: ScenArgs) -> Result<(), Refused> {
             .map(|a| algorithm(a))
             .collect::<Result<_, _>>()?
     };
-    // Twice ran every problem twice and printed each row twice.
-    for (k, a) in algos.iter().enumerate() {
-        if algos[..k].contains(a) {
-            return Err(Refused(format!("--algo: {} is given twice", a.name())));
-        }
-    }
+    refuse_repeated("--algo", &algos)?;
     let selected: Vec<_> = entries
         .iter()
         .enumerate()
