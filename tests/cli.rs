@@ -645,11 +645,17 @@ fn oversized_inputs_are_refused_after_the_limit() {
     );
     assert_refused(
         &munav(&["validate", "-"], Some(&big)),
-        "larger than the limit",
+        "standard input: larger than the limit of 33554432 bytes",
     );
     if std::path::Path::new("/dev/zero").exists() {
         assert_refused(
             &munav(&["run", "/dev/zero", "--algo", "apf"], None),
+            "\"/dev/zero\": larger than the limit of 33554432 bytes",
+        );
+        // Read once, by its content: not a map, so a scenario's limit (it
+        // read on to a map's, 256 MiB).
+        assert_refused(
+            &munav(&["validate", "/dev/zero"], None),
             "\"/dev/zero\": larger than the limit of 33554432 bytes",
         );
         for kind in ["movingai", "image", "ros"] {

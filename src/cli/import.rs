@@ -483,13 +483,8 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
     let (what, bytes) = if named {
         (None, None)
     } else if is_stdin(&args.file) || read_once(&args.file) {
-        // Read once, up to a map's limit; a scenario's is checked below.
-        let bytes = super::read_capped(
-            &args.file,
-            true,
-            munav::scenario::import::MAX_FILE_BYTES,
-            &source,
-        )?;
+        // Read once; a scenario's limit is checked below.
+        let bytes = read_sniffed(&args.file, &source)?;
         (sniff(&bytes), Some(bytes))
     } else {
         // A file is read again by what reads it: its first bytes only.
@@ -525,6 +520,32 @@ pub fn validate(args: ValidateArgs) -> Result<(), Refused> {
         "ok: {n} obstacle{}",
         if n == 1 { "" } else { "s" }
     ))
+}
+
+/// The bytes of a file that can be read only once (standard input, a
+/// pipe, a device), read up to a scenario's limit, and on up to a map's
+/// only when its first bytes are a map's or a `.scen`'s ([`sniff`]): an
+/// endless stream that is neither (`validate - < /dev/zero`) is refused
+/// after 32 MiB, as `munav run` refuses it, not after 256 MiB (0.44 s and
+/// 266 MB).
+fn read_sniffed(path: &Path, source: &str) -> Result<Vec<u8>, Refused> {
+    let at = |e: std::io::Error| Refused(format!("{source}: {}", munav::error::Io(&e)));
+    let mut reader: Box<dyn std::io::Read> = if is_stdin(path) {
+        Box::new(std::io::stdin().lock())
+    } else {
+        Box::new(std::fs::File::open(path).map_err(at)?)
+    };
+    let json = munav::scenario::limits::MAX_JSON_BYTES;
+    let map = munav::scenario::import::MAX_FILE_BYTES;
+    let mut bytes = super::read_at_most(&mut reader, json).map_err(at)?;
+    if bytes.len() > json && sniff(&bytes).is_some() {
+        let rest = super::read_at_most(&mut reader, map - bytes.len()).map_err(at)?;
+        bytes.extend_from_slice(&rest);
+        if bytes.len() > map {
+            return Err(super::too_large(source, map));
+        }
+    }
+    Ok(bytes)
 }
 
 /// Whether the file at `path` can be read only once: a pipe, a FIFO or a

@@ -405,7 +405,7 @@ pub fn too_large(source: &str, limit: usize) -> Refused {
 /// The bytes of `r`, at most `limit + 1` of them (one more than `limit`
 /// tells a longer input), in a buffer that never holds more than
 /// `limit + 1` bytes: it grows by doubling, but not past that.
-fn read_at_most(mut r: impl std::io::Read, limit: usize) -> std::io::Result<Vec<u8>> {
+pub fn read_at_most(mut r: impl std::io::Read, limit: usize) -> std::io::Result<Vec<u8>> {
     const CHUNK: usize = 64 << 10;
     let cap = limit.saturating_add(1);
     let mut bytes: Vec<u8> = Vec::with_capacity(cap.min(CHUNK));
