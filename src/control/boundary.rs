@@ -160,7 +160,8 @@ impl Trail {
 /// Bug2, DistBug and the wall followers stood still until the step budget
 /// ran out). Under a dropout probability p a held obstacle goes unseen
 /// that long with probability p^(BLIND_TIME / dt): 3·10⁻⁵ at p = 0.9 and
-/// dt = 0.05 s (the family defaults run as without the bound), but 0.37 at
+/// dt = 0.05 s (Bug2-left and DistBug on the blocks, rooms and office
+/// defaults ran step for step as without the bound), but 0.37 at
 /// p = 0.99, where the robot then drives as if nothing were near: on the
 /// blocks, rooms and office defaults at p = 0.99, Bug2-left reached 2 of 3
 /// (it timed out on all 3, waiting) with 1 075–2 293 robot-caused contacts
