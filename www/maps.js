@@ -211,11 +211,19 @@ export async function loadMapFiles(app, fileList) {
     }
   }
   let map = null;
+  // Said after the message that the map loaded: a picture other than the one the .yaml names, or a .scen not run.
+  let note = '';
+  const cut = (name) => (name.length > 80 ? `${name.slice(0, 80)}…` : name);
   if (yaml >= 0) {
     const text = new TextDecoder().decode(bytes[yaml]);
     const named = /^\s*image\s*:\s*["']?([^"'\n#]+?)["']?\s*(#.*)?$/m.exec(text)?.[1]?.split(/[\\/]/).pop();
-    let image = files.findIndex((f) => f.name === named);
-    if (image < 0) image = byExt('pgm', 'png');
+    // The picture the .yaml names (its name as a case-insensitive disk gives it back), else the one dropped with it.
+    const same = (a) => a.normalize('NFC').toLowerCase() === String(named).normalize('NFC').toLowerCase();
+    let image = named ? files.findIndex((f) => same(f.name)) : -1;
+    if (image < 0) {
+      image = byExt('pgm', 'png');
+      if (image >= 0 && named) note = ` The .yaml names the picture ${cut(named)}: ${cut(files[image].name)}, dropped with it, was read instead.`;
+    }
     const options = image >= 0 ? { image: bytes[image] } : {};
     map = { data: bytes[yaml], kind: 'ros', options, name: files[yaml].name };
   } else if (mapFile >= 0) {
@@ -229,13 +237,10 @@ export async function loadMapFiles(app, fileList) {
   // its own (the `.scen` names its map: "arena.map" for arena.map,
   // arena.yaml or arena.png); another map's problems are dropped. One dropped
   // before any map waited for this one: the message says why they are not run.
-  let note = '';
   if (map && scen < 0 && scenState.problems) {
     const other = scenState.problems.find((p) => stem(p.map) !== stem(map.name));
     if (other) {
-      const named = other.map.split(/[\\/]/).pop();
-      const shown = named.length > 80 ? `${named.slice(0, 80)}…` : named;
-      if (!last.data) note = ` ${scenState.scenName}'s problems are for ${shown}, not this map: drop the two together to run them on it.`;
+      if (!last.data) note += ` ${scenState.scenName}'s problems are for ${cut(other.map.split(/[\\/]/).pop())}, not this map: drop the two together to run them on it.`;
       scenState = { problems: null, scenName: '', scenBytes: null };
     }
   }

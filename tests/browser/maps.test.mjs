@@ -84,7 +84,14 @@ test('a dropped .map with its .scen offers the problems; ROS yaml + pgm loads', 
 
   await drop(page, [file('maze.yaml'), file('maze.pgm')]);
   await page.waitForFunction(() => /Loaded maze\.yaml/.test(document.querySelector('[data-testid="message"]').textContent));
-  assert.match(await message(page), /31 × 31 cells of 0\.5 m/);
+  assert.match(await message(page), /31 × 31 cells of 0\.5 m\.$/);
+  // The picture it names under another case is its own; another picture is read, and the message says so.
+  await drop(page, [file('rooms.yaml'), { ...file('rooms.pgm'), name: 'ROOMS.PGM' }]);
+  await page.waitForFunction(() => /Loaded rooms\.yaml/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.doesNotMatch(await message(page), /names the picture/);
+  await drop(page, [file('office.yaml'), file('rooms.pgm')]);
+  await page.waitForFunction(() => /Loaded office\.yaml/.test(document.querySelector('[data-testid="message"]').textContent));
+  assert.match(await message(page), / The \.yaml names the picture office\.pgm: rooms\.pgm, dropped with it, was read instead\.$/);
 
   // The "open example map" menu.
   await page.selectOption('[data-testid="map-example"]', { label: 'rooms (.png picture)' });
