@@ -387,14 +387,19 @@ fn movingai_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
             occ = s;
         }
     }
-    let text = munav::scenario::import::movingai::write_map(&occ);
-    let map = munav::scenario::import::import(
+    Ok((read_back(&occ)?, rng))
+}
+
+/// `occ` written as MovingAI `.map` text and read back by the importer at
+/// its defaults, as a user's map file would be.
+fn read_back(occ: &Occupancy) -> Result<GridMap, Error> {
+    let text = munav::scenario::import::movingai::write_map(occ);
+    Ok(munav::scenario::import::import(
         Kind::MovingAi,
         text.as_bytes(),
         None,
         &Options::default(),
-    )?;
-    Ok((map, rng))
+    )?)
 }
 
 /// A perfect (or braided) maze of `n × m` rooms whose corridors and walls
@@ -587,14 +592,7 @@ fn open_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
             }
         }
     }
-    let text = munav::scenario::import::movingai::write_map(&occ);
-    let map = munav::scenario::import::import(
-        Kind::MovingAi,
-        text.as_bytes(),
-        None,
-        &Options::default(),
-    )?;
-    Ok((map, rng))
+    Ok((read_back(&occ)?, rng))
 }
 
 /// `caves`: a cave map (1 m cells, 60–160 cells a side; a game map's
@@ -633,14 +631,7 @@ fn cave_map(seed: u64) -> Result<(GridMap, ChaCha8Rng), Error> {
             occ.set(x, y, cells[y * w + x]);
         }
     }
-    let text = munav::scenario::import::movingai::write_map(&occ);
-    let map = munav::scenario::import::import(
-        Kind::MovingAi,
-        text.as_bytes(),
-        None,
-        &Options::default(),
-    )?;
-    Ok((map, rng))
+    Ok((read_back(&occ)?, rng))
 }
 
 /// The environment variable `SPECKLE`: a fraction in [0, 1], or `None`
