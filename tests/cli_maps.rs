@@ -1701,38 +1701,28 @@ fn a_map_without_a_telling_name_is_read_by_its_content() {
     let bare = scratch("sniffed");
     for file in ["rooms.map", "rooms.png", "rooms.pgm", "rooms.yaml"] {
         let bytes = std::fs::read(map(file)).unwrap();
-        let from_file = munav(&["import", &map(file)]);
-        assert!(from_file.status.success());
-        let o = munav_fed(dir, &bytes, &["import", "-"]);
-        assert!(
-            o.status.success(),
-            "{file}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        assert_eq!(o.stdout, from_file.stdout, "{file}");
-        // `validate -` checks it as a map, as `validate FILE` does: it said
-        // `a MovingAI map, not a scenario (JSON)`.
-        let checked = munav(&["validate", &map(file)]);
-        assert!(checked.status.success(), "{file}");
-        let o = munav_fed(dir, &bytes, &["validate", "-"]);
-        assert!(
-            o.status.success(),
-            "{file}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        assert_eq!(o.stdout, checked.stdout, "{file}");
-        if file != "rooms.yaml" {
-            // A copy without its extension (a YAML's image is not beside it).
+        // A copy without its extension (a YAML's image is not beside it).
+        let copy = (file != "rooms.yaml").then(|| {
             let copy = bare.join(file.replace('.', "-"));
             std::fs::copy(map(file), &copy).unwrap();
-            for (command, expected) in [("import", &from_file), ("validate", &checked)] {
-                let o = munav(&[command, copy.to_str().unwrap()]);
+            copy
+        });
+        // `validate -` checks it as a map, as `validate FILE` does: it said
+        // `a MovingAI map, not a scenario (JSON)`.
+        for command in ["import", "validate"] {
+            let named = munav(&[command, &map(file)]);
+            assert!(named.status.success(), "{command} {file}");
+            let fed = munav_fed(dir, &bytes, &[command, "-"]);
+            let bare_name = copy
+                .as_ref()
+                .map(|c| munav(&[command, c.to_str().unwrap()]));
+            for o in std::iter::once(&fed).chain(bare_name.as_ref()) {
                 assert!(
                     o.status.success(),
-                    "{file}: {}",
+                    "{command} {file}: {}",
                     String::from_utf8_lossy(&o.stderr)
                 );
-                assert_eq!(o.stdout, expected.stdout, "{file}");
+                assert_eq!(o.stdout, named.stdout, "{command} {file}");
             }
         }
     }
